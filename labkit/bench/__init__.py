@@ -1,0 +1,1 @@
+"""Benchmarks that print numbers: ``labkit bench NAME`` runs ``labkit/bench/NAME.py``."""

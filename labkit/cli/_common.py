@@ -1,0 +1,37 @@
+"""What every command shares: the console and the mapping of errors to exit codes."""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from typing import ParamSpec, TypeVar
+
+import typer
+from rich.console import Console
+
+from labkit.errors import LabkitError
+
+__all__ = ["EXIT_ERROR", "console", "err_console", "handle_errors"]
+
+#: Exit status of a command stopped by a :class:`~labkit.errors.LabkitError`.
+EXIT_ERROR = 2
+
+console = Console()
+err_console = Console(stderr=True)
+
+P = ParamSpec("P")
+R = TypeVar("R")
+
+
+def handle_errors(func: Callable[P, R]) -> Callable[P, R]:
+    """Turn a :class:`LabkitError` raised by ``func`` into its message and exit status 2."""
+
+    @functools.wraps(func)
+    def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
+        try:
+            return func(*args, **kwargs)
+        except LabkitError as error:
+            err_console.print(f"[bold red]error:[/] {error}", markup=True, highlight=False)
+            raise typer.Exit(EXIT_ERROR) from None
+
+    return wrapper

@@ -1,0 +1,11 @@
+"""`labkit` commands of this area (registered by :func:`register`)."""
+
+from __future__ import annotations
+
+import typer
+
+__all__ = ["register"]
+
+
+def register(app: typer.Typer) -> None:
+    """Add this module's commands to ``app``; none yet."""

@@ -1,0 +1,3 @@
+"""Feedback channels (GUI, AR, haptic) composed per condition."""
+
+__all__: list[str] = []

@@ -1,0 +1,3 @@
+"""The simulated participant: a model of a person teleoperating in the paper's setting."""
+
+__all__: list[str] = []
