@@ -34,14 +34,14 @@ def test_console_script_help_lists_commands():
 
 def test_every_command_has_help_text():
     """Every registered command and group answers --help with a description (no empty help)."""
-    import click
     import typer.main
 
     root = typer.main.get_command(app)
 
-    def walk(cmd: click.Command, path: list[str]):
+    def walk(cmd, path: list[str]):
         yield path, cmd
-        if isinstance(cmd, click.Group):
+        # typer vendors its own click; a group is whatever has sub-commands.
+        if hasattr(cmd, "commands"):
             for name, sub in cmd.commands.items():
                 yield from walk(sub, [*path, name])
 
