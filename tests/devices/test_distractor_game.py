@@ -1,0 +1,172 @@
+"""The distractor game model: seeded path, bounds, smoothness, score, pause, payloads."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from labkit.devices.distractor import (
+    DistractorConfig,
+    DistractorError,
+    DistractorGame,
+)
+from labkit.record.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE, validate_message
+
+FRAME_NS = 1e9 / 60
+
+
+def _path(game: DistractorGame, frames: int) -> list[tuple[float, float]]:
+    return [game.step((0.0, 0.0)).target_xy for _ in range(frames)]
+
+
+def test_same_seed_same_path_and_other_names_another() -> None:
+    a = _path(DistractorGame.from_seed(3, "P01", 1), 300)
+    b = _path(DistractorGame.from_seed(3, "P01", 1), 300)
+    c = _path(DistractorGame.from_seed(3, "P01", 2), 300)
+    assert a == b
+    assert a != c
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    seed=st.integers(0, 2**31),
+    width=st.integers(200, 2000),
+    height=st.integers(200, 1200),
+    mean_speed=st.floats(0.05, 3.0),
+)
+def test_target_stays_on_screen_and_moves_smoothly(
+    seed: int, width: int, height: int, mean_speed: float
+) -> None:
+    radius = 0.08 * min(width, height)
+    config = DistractorConfig(size_px=(width, height), radius_px=radius, mean_speed=mean_speed)
+    game = DistractorGame.from_seed(seed, config=config)
+    path = _path(game, 60 * 120)
+    # The whole circle stays on screen, in pixels.
+    for x, y in path:
+        assert radius - 1e-6 <= x * width <= width - radius + 1e-6
+        assert radius - 1e-6 <= y * height <= height - radius + 1e-6
+    # Smooth: a frame's step is at most sum |A_i w_i| / 60, a small fraction of the screen.
+    steps = [math.dist(p, q) for p, q in itertools.pairwise(path)]
+    bound = sum(abs(a * w) for path_axis in game._paths for a, w, _ in path_axis) / 60
+    assert max(steps) <= bound + 1e-12
+    assert max(steps) < 0.05
+    # And it does move: over two minutes the target visits a good part of the screen.
+    xs, ys = zip(*path, strict=True)
+    assert max(xs) - min(xs) > 0.1 and max(ys) - min(ys) > 0.1
+
+
+def test_rms_speed_matches_the_configured_mean_speed() -> None:
+    config = DistractorConfig(mean_speed=0.2)
+    path = _path(DistractorGame.from_seed(11, config=config), 60 * 600)
+    width, height = config.size_px
+    speeds2 = [
+        (((q[0] - p[0]) * width / height) ** 2 + (q[1] - p[1]) ** 2) * 3600
+        for p, q in itertools.pairwise(path)
+    ]
+    rms = math.sqrt(sum(speeds2) / len(speeds2))
+    assert rms == pytest.approx(0.2, rel=0.2)  # clipping to the screen may slow it a little
+
+
+def test_score_is_the_fraction_of_play_time_on_target() -> None:
+    game = DistractorGame.from_seed(5)
+    for k in range(600):  # on target for the first 150 frames of every 200
+        cursor = game.target_xy if k % 200 < 150 else (0.0, 1.0)
+        game.step(cursor)
+    score = game.stop()
+    assert score.frames == 600 and score.frames_on_target == 450
+    assert score.elapsed_ns == 10_000_000_000  # 600 frames at 60 Hz, no drift
+    assert score.score == pytest.approx(0.75, abs=1e-9)
+    assert score.on_target_s == pytest.approx(7.5, abs=1e-6)
+    assert score.play_s == 10.0
+    assert score.points == pytest.approx(75.0, abs=1e-6)
+    assert score.final
+
+
+def test_on_target_is_measured_in_pixels_on_a_wide_screen() -> None:
+    config = DistractorConfig(size_px=(1600, 400), radius_px=40.0)
+    game = DistractorGame.from_seed(0, config=config)
+    tx, ty = game.target_xy
+    # 39 px to the right is inside; 41 px is outside (in normalised x that is 39/1600 vs 41/1600).
+    assert game.step((tx + 39 / 1600, ty)).on_target
+    tx, ty = game.target_xy
+    assert not game.step((tx + 41 / 1600, ty)).on_target
+    tx, ty = game.target_xy
+    assert game.step((tx, ty + 39 / 400)).on_target
+    tx, ty = game.target_xy
+    assert not game.step((tx, ty - 41 / 400)).on_target
+
+
+def test_paused_time_does_not_count_and_the_target_freezes_then_continues() -> None:
+    reference = _path(DistractorGame.from_seed(9), 120)
+    game = DistractorGame.from_seed(9)
+    played = [game.step(game.target_xy) for _ in range(60)]
+    game.pause()
+    paused = [game.step(game.target_xy) for _ in range(30)]
+    game.resume()
+    played += [game.step(game.target_xy) for _ in range(60)]
+    assert all(not f.running and not f.on_target for f in paused)
+    assert {f.target_xy for f in paused} == {reference[60]}  # frozen where play left it
+    # The frame index counts every frame; the path over play time is the unpaused path.
+    assert [f.frame for f in played[60:]] == list(range(90, 150))
+    assert [f.target_xy for f in played] == reference
+    score = game.stop()
+    assert score.frames == 120 and score.frames_on_target == 120 and score.score == 1.0
+    assert score.elapsed_ns == 2_000_000_000
+
+
+def test_stop_ends_the_game() -> None:
+    game = DistractorGame.from_seed(1)
+    game.step((0.5, 0.5))
+    final = game.stop()
+    assert game.stop() == final
+    with pytest.raises(DistractorError, match="stopped"):
+        game.step((0.5, 0.5))
+    with pytest.raises(DistractorError, match="stopped"):
+        game.resume()
+
+
+def test_a_score_is_due_once_per_second_of_play() -> None:
+    game = DistractorGame.from_seed(2)
+    due = []
+    for k in range(180):
+        if k == 100:
+            game.pause()
+        if k == 130:
+            game.resume()
+        game.step((0.5, 0.5))
+        score = game.take_score()
+        if score is not None:
+            due.append((k, score.frames))
+    assert due == [(59, 60), (149, 120)]
+
+
+def test_payloads_match_the_recording_schemas() -> None:
+    config = DistractorConfig(size_px=(1000, 500), radius_px=30.0)
+    game = DistractorGame.from_seed(4, config=config)
+    frame = game.step((0.25, 0.5))
+    payload = frame.to_payload()
+    validate_message(DISTRACTOR_FRAME, payload)
+    assert payload["cursor_px"] == [250.0, 250.0]
+    assert payload["target_radius_px"] == 30.0
+    game.pause()
+    validate_message(DISTRACTOR_FRAME, game.step((0.25, 0.5)).to_payload())
+    validate_message(DISTRACTOR_SCORE, game.score().to_payload())
+    validate_message(DISTRACTOR_SCORE, game.stop().to_payload())
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"size_px": (0, 100)}, "size_px"),
+        ({"radius_px": 400.0}, "radius_px"),
+        ({"frame_rate_hz": 0.0}, "frame_rate_hz"),
+        ({"frequency_range_hz": (0.3, 0.1)}, "frequency_range_hz"),
+    ],
+)
+def test_bad_configs_are_refused_with_the_field_named(kwargs: dict, message: str) -> None:
+    with pytest.raises(DistractorError, match=message):
+        DistractorConfig(**kwargs)
