@@ -1,0 +1,405 @@
+"""The trial recorder: one MCAP file per trial, written on a background thread.
+
+The control loop calls :meth:`TrialRecorder.write` (or :meth:`~TrialRecorder.write_many` for a
+tick's worth of messages); that only appends to a queue, well under a microsecond. A writer
+thread encodes the payloads with orjson, packs them into the open chunk
+(:class:`~labkit.record.mcap_writer.McapWriter`), and closes the chunk — compressed, indexed,
+handed to the operating system — when it reaches ``chunk_max_bytes`` *or* when it has been open
+``chunk_max_age_s`` of wall time. So a SIGKILL loses at most about ``chunk_max_age_s`` plus one
+wake-up interval of data; with ``fsync=True`` each chunk is also forced to disk, which bounds a
+power cut's loss the same way. An exception on the writer thread is re-raised by the next
+``write``/``close``, never swallowed.
+
+Payload ownership passes to the recorder: do not mutate a payload (or a numpy array in it)
+after writing it, since it is encoded later, on the writer thread.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> from labkit.record.channels import CRITICALITY
+>>> folder = pathlib.Path(tempfile.mkdtemp())
+>>> meta = dict(study="s", participant="P01", session=1, condition="ar", task="placing",
+...             trial=1, protocol_sha256="0" * 64, seed=7)
+>>> with TrialRecorder(folder / "t1.mcap", metadata=meta) as rec:
+...     for tick in range(3):
+...         rec.write(CRITICALITY, 1_000_000 * tick,
+...                   {"tick": tick, "C": 0.0, "sigma": 0.01, "critical": False})
+>>> rec.summary.message_counts[CRITICALITY], rec.summary.last_log_time_ns
+(3, 2000000)
+"""
+
+from __future__ import annotations
+
+import collections
+import contextlib
+import hashlib
+import os
+import threading
+import time
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from types import TracebackType
+from typing import Any
+
+import orjson
+
+import labkit
+from labkit.errors import RecordError
+from labkit.record.channels import CHANNELS, channel, schema_bytes, validate_message
+from labkit.record.mcap_writer import McapWriter
+
+__all__ = [
+    "METADATA_KEYS",
+    "METADATA_NAME",
+    "RecorderClosedError",
+    "RecorderFailedError",
+    "RecordingSummary",
+    "TrialRecorder",
+]
+
+#: Name of the MCAP metadata record describing the trial.
+METADATA_NAME = "labkit.trial"
+#: Keys the trial's metadata record must have (``labkit_version`` is filled in when absent).
+METADATA_KEYS = (
+    "study", "participant", "session", "condition", "task", "trial", "protocol_sha256",
+    "labkit_version", "seed",
+)
+
+_ENCODE_OPTIONS = orjson.OPT_SERIALIZE_NUMPY
+# Messages the writer thread handles before it lets the loop thread have the GIL.
+_SLICE = 512
+
+
+class RecorderFailedError(RecordError):
+    """The writer thread failed; the file holds every chunk closed before the failure."""
+
+
+class RecorderClosedError(RecordError):
+    """A write after :meth:`TrialRecorder.close`."""
+
+
+@dataclass(frozen=True)
+class RecordingSummary:
+    """What a closed trial file holds; the ledger stores it with the trial.
+
+    Attributes
+    ----------
+    path : Path
+        The MCAP file.
+    sha256 : str
+        Hex SHA-256 of the whole file.
+    message_counts : dict of str to int
+        Messages per topic, every declared topic included (0 when none).
+    first_log_time_ns, last_log_time_ns : int or None
+        Earliest and latest message log time, nanoseconds; ``None`` for a file with no message.
+    size_bytes : int
+        File size.
+    chunk_count : int
+        Chunks written.
+    """
+
+    path: Path
+    sha256: str
+    message_counts: dict[str, int]
+    first_log_time_ns: int | None
+    last_log_time_ns: int | None
+    size_bytes: int
+    chunk_count: int
+
+    @property
+    def message_count(self) -> int:
+        """Messages over all topics."""
+        return sum(self.message_counts.values())
+
+
+class TrialRecorder:
+    """Record one trial to a new MCAP file at ``path`` (never overwrites an existing file).
+
+    Parameters
+    ----------
+    path : path-like
+        The file to create; its folder must exist. An existing file is an error.
+    metadata : mapping
+        The trial's metadata record; needs every key of :data:`METADATA_KEYS` (values are
+        stored as strings; ``labkit_version`` defaults to this labkit's version).
+    topics : iterable of str, optional
+        Channels to declare; default every channel of :data:`~labkit.record.channels.CHANNELS`
+        (a declared channel with no message still shows in the file, with count 0).
+    chunk_max_age_s : float
+        Close the open chunk once it has been open this long (wall time, seconds). This is the
+        bound on what a SIGKILL loses.
+    chunk_max_bytes : int
+        Close the open chunk once its uncompressed records reach this size.
+    compression : {"zstd", "lz4", ""}
+        Chunk compression (zstd by measurement: see ``labkit bench recorder``).
+    fsync : bool
+        ``os.fsync`` after every chunk, so a power cut loses no more than a SIGKILL.
+    validate : bool
+        Validate every payload against its schema on the writer thread (slow; for tests).
+    max_pending : int
+        Messages allowed in the queue; a ``write`` beyond it waits for the writer thread.
+    """
+
+    def __init__(
+        self,
+        path: str | os.PathLike[str],
+        *,
+        metadata: Mapping[str, object],
+        topics: Iterable[str] | None = None,
+        chunk_max_age_s: float = 0.1,
+        chunk_max_bytes: int = 1 << 20,
+        compression: str = "zstd",
+        fsync: bool = False,
+        validate: bool = False,
+        max_pending: int = 200_000,
+    ) -> None:
+        if not 0 < chunk_max_age_s <= 10:
+            raise RecordError(f"chunk_max_age_s must be in (0, 10] seconds; got {chunk_max_age_s}")
+        self.path = Path(path)
+        self._metadata = _metadata_strings(metadata)
+        self._chunk_max_age_s = chunk_max_age_s
+        self._chunk_max_bytes = chunk_max_bytes
+        self._fsync = fsync
+        self._validate = validate
+        self._max_pending = max_pending
+        self._pending: collections.deque[tuple[Any, ...]] = collections.deque()
+        self._wake = threading.Event()
+        self._drained = threading.Condition()
+        self._stopping = False
+        self._error: BaseException | None = None
+        self._summary: RecordingSummary | None = None
+        self._sha = hashlib.sha256()
+        try:
+            self._file = open(self.path, "xb")  # noqa: SIM115 - closed by the writer thread
+        except FileExistsError:
+            raise RecordError(
+                f"{self.path} exists; a recording is never overwritten: use a new trial file"
+            ) from None
+        except OSError as error:
+            raise RecordError(f"cannot create {self.path}: {error}") from error
+        self._writer = McapWriter(
+            self._file, compression=compression, library=f"labkit {labkit.__version__}",
+            on_bytes=self._sha.update,
+        )
+        self._ids: dict[str, int] = {}
+        self._topics: list[str] = []
+        schema_ids: dict[str, int] = {}
+        for topic in CHANNELS if topics is None else topics:
+            name = channel(topic).schema_name
+            if name not in schema_ids:
+                schema_ids[name] = self._writer.add_schema(name, "jsonschema", schema_bytes(name))
+            self._ids[topic] = self._writer.add_channel(topic, schema_ids[name], "json")
+            self._topics.append(topic)
+        self._writer.add_metadata(METADATA_NAME, self._metadata)
+        self._file.flush()
+        self._thread = threading.Thread(
+            target=self._run, name=f"TrialRecorder({self.path.name})", daemon=True
+        )
+        self._thread.start()
+
+    # -- the loop thread's side ------------------------------------------------------------
+
+    def write(self, topic: str, log_time_ns: int, payload: Mapping[str, Any] | bytes) -> None:
+        """Queue one message. ``payload``: a JSON-able dict (numpy allowed) or encoded JSON bytes.
+
+        ``log_time_ns`` is the session clock's time, integer nanoseconds.
+        """
+        if self._error is not None:
+            self._raise_error()
+        try:
+            channel_id = self._ids[topic]
+        except KeyError:
+            raise self._unknown(topic) from None
+        self._pending.append((channel_id, log_time_ns, payload))
+        if len(self._pending) > self._max_pending:
+            self._throttle()
+
+    def write_many(
+        self, log_time_ns: int, messages: Iterable[tuple[str, Mapping[str, Any] | bytes]]
+    ) -> None:
+        """Queue several ``(topic, payload)`` messages with one log time (one control tick).
+
+        The cheapest way to record a tick: one queue entry for all of them. Topics are checked
+        on the writer thread; an unknown one fails the next call.
+        """
+        if self._error is not None:
+            self._raise_error()
+        self._pending.append((None, log_time_ns, messages))
+        if len(self._pending) > self._max_pending:
+            self._throttle()
+
+    def close(self) -> RecordingSummary:
+        """Write everything queued, finish the file (summary and indexes) and return its summary.
+
+        Safe to call more than once. Re-raises a writer-thread failure.
+        """
+        if self._summary is not None:
+            return self._summary
+        if isinstance(self._error, RecorderClosedError):
+            raise self._error
+        self._stopping = True
+        self._wake.set()
+        self._thread.join()
+        if self._error is not None:
+            self._raise_error()
+        counts = self._writer.message_counts
+        span = self._writer.log_time_span_ns
+        self._summary = RecordingSummary(
+            path=self.path,
+            sha256=self._sha.hexdigest(),
+            message_counts={topic: counts[self._ids[topic]] for topic in self._topics},
+            first_log_time_ns=None if span is None else span[0],
+            last_log_time_ns=None if span is None else span[1],
+            size_bytes=self.path.stat().st_size,
+            chunk_count=self._writer.chunk_count,
+        )
+        self._error = RecorderClosedError(f"{self.path} is closed; start a new recorder")
+        return self._summary
+
+    @property
+    def summary(self) -> RecordingSummary:
+        """The summary of a closed recorder."""
+        if self._summary is None:
+            raise RecordError(f"{self.path} is still open; close() it first")
+        return self._summary
+
+    @property
+    def pending(self) -> int:
+        """Queue entries not yet taken by the writer thread."""
+        return len(self._pending)
+
+    def __enter__(self) -> TrialRecorder:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        if exc_type is None:
+            self.close()
+            return
+        # Keep the original exception; still finish the file so nothing queued is lost.
+        with contextlib.suppress(RecordError):
+            self.close()
+
+    def _raise_error(self) -> None:
+        error = self._error
+        if isinstance(error, RecordError):
+            raise error
+        raise RecorderFailedError(
+            f"recording to {self.path} failed on the writer thread: {error!r}; the file keeps "
+            f"every chunk closed before the failure (run `labkit recover` on it)"
+        ) from error
+
+    def _unknown(self, topic: str) -> RecordError:
+        channel(topic)  # raises UnknownTopicError for a topic labkit does not know at all
+        return RecordError(
+            f"{topic} was not declared for {self.path.name}; pass it in topics= when "
+            f"creating the recorder"
+        )
+
+    def _throttle(self) -> None:
+        with self._drained:
+            self._wake.set()
+            self._drained.wait_for(
+                lambda: len(self._pending) <= self._max_pending // 2 or self._error is not None,
+                timeout=30,
+            )
+        if self._error is not None:
+            self._raise_error()
+
+    # -- the writer thread -----------------------------------------------------------------
+
+    def _run(self) -> None:
+        wake_s = min(self._chunk_max_age_s / 4, 0.025)
+        chunk_opened = 0.0
+        try:
+            while True:
+                self._wake.wait(wake_s)
+                self._wake.clear()
+                stopping = self._stopping
+                while self._pending:
+                    if self._writer.open_chunk_bytes == 0:
+                        chunk_opened = time.monotonic()
+                    self._encode_slice()
+                    if (
+                        self._writer.open_chunk_bytes >= self._chunk_max_bytes
+                        or time.monotonic() - chunk_opened >= self._chunk_max_age_s
+                    ):
+                        self._close_chunk()
+                    if len(self._pending) <= self._max_pending // 2:
+                        with self._drained:
+                            self._drained.notify_all()
+                    time.sleep(0)  # let the loop thread take the GIL between slices
+                if (
+                    self._writer.open_chunk_bytes
+                    and time.monotonic() - chunk_opened >= self._chunk_max_age_s
+                ):
+                    self._close_chunk()
+                if stopping:
+                    break
+            self._writer.finish()
+            self._file.flush()
+            if self._fsync:
+                os.fsync(self._file.fileno())
+        except BaseException as error:  # re-raised on the loop thread by write/close
+            self._error = error
+            with self._drained:
+                self._drained.notify_all()
+        finally:
+            self._file.close()
+
+    def _close_chunk(self) -> None:
+        self._writer.close_chunk()
+        self._file.flush()
+        if self._fsync:
+            os.fsync(self._file.fileno())
+
+    def _encode_slice(self) -> None:
+        pending = self._pending
+        ids = self._ids
+        dumps = orjson.dumps
+        validate = self._validate
+        encoded: list[tuple[int, int, bytes]] = []
+        for _ in range(min(_SLICE, len(pending))):
+            channel_id, log_time_ns, payload = pending.popleft()
+            if channel_id is None:
+                for topic, item in payload:
+                    topic_id = ids.get(topic)
+                    if topic_id is None:
+                        raise self._unknown(topic)
+                    encoded.append((topic_id, log_time_ns, self._encode(topic, item, validate)))
+            elif validate or type(payload) is not dict:
+                encoded.append(
+                    (channel_id, log_time_ns,
+                     self._encode(self._topics[channel_id], payload, validate))
+                )
+            else:
+                encoded.append((channel_id, log_time_ns, dumps(payload, option=_ENCODE_OPTIONS)))
+        self._writer.add_messages(encoded)
+
+    @staticmethod
+    def _encode(topic: str, payload: Any, validate: bool) -> bytes:
+        if isinstance(payload, bytes | bytearray | memoryview):
+            data = bytes(payload)
+            if validate:
+                validate_message(topic, orjson.loads(data))
+            return data
+        if validate:
+            validate_message(topic, payload)
+        return orjson.dumps(payload, option=_ENCODE_OPTIONS)
+
+
+def _metadata_strings(metadata: Mapping[str, object]) -> dict[str, str]:
+    values = {str(k): str(v) for k, v in metadata.items()}
+    values.setdefault("labkit_version", labkit.__version__)
+    missing = [k for k in METADATA_KEYS if k not in values]
+    if missing:
+        raise RecordError(
+            f"trial metadata lacks {', '.join(missing)}; a trial file needs every one of "
+            f"{', '.join(METADATA_KEYS)}"
+        )
+    return values
