@@ -1,0 +1,242 @@
+"""Internal consistency of questionnaire scales: reverse-coding and Cronbach's alpha."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+from analysis._data import AnalysisInputError
+
+__all__ = ["alpha_if_deleted", "cronbach_alpha", "score_items"]
+
+
+def score_items(
+    answers: pd.DataFrame | pd.Series,
+    *,
+    reverse: Mapping[str, bool] | Sequence[bool] | pd.Series | bool,
+    scale_max: int = 7,
+    scale_min: int = 1,
+) -> pd.DataFrame | pd.Series:
+    """Apply reverse-coding to Likert answers.
+
+    Parameters
+    ----------
+    answers : :py:class:`pandas.DataFrame` or :py:class:`pandas.Series`
+        Raw answers on the integer scale ``scale_min`` … ``scale_max``. A DataFrame has one
+        column per item; a Series is one item per element (the long form of a questionnaire).
+    reverse : mapping, sequence of bool, Series or bool
+        Which items are reverse-coded (from the protocol). For a DataFrame, a mapping from
+        column name to flag (columns not named are not reversed); for a Series, one flag per
+        element (or a single flag for all).
+    scale_max, scale_min : int
+        The ends of the answer scale (7 and 1 for a 7-point Likert item).
+
+    Returns
+    -------
+    scored : same type as ``answers``
+        Floats; reversed items become :math:`x_{\\min} + x_{\\max} - x`. Missing answers stay NaN.
+
+    Notes
+    -----
+    Reverse-coding mirrors the answer about the scale's midpoint, so "strongly agree" (7) with a
+    negatively phrased item counts as "strongly disagree" (1):
+
+    .. math:: x' = x_{\\min} + x_{\\max} - x
+
+    Answers outside the scale raise :class:`~analysis._data.AnalysisInputError` instead of being
+    silently mirrored to impossible values.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from analysis.reliability import score_items
+    >>> raw = pd.DataFrame({"q1": [7, 5, 2], "q2": [1, 3, 6]})
+    >>> score_items(raw, reverse={"q2": True})
+        q1   q2
+    0  7.0  7.0
+    1  5.0  5.0
+    2  2.0  2.0
+    >>> score_items(pd.Series([1, 4, 7]), reverse=[False, True, True]).tolist()
+    [1.0, 4.0, 1.0]
+    """
+    if scale_max <= scale_min:
+        raise AnalysisInputError(
+            f"scale_max ({scale_max}) must exceed scale_min ({scale_min})"
+        )
+    values = answers.astype(float)
+    bad = values.notna() & ((values < scale_min) | (values > scale_max))
+    if bool(np.asarray(bad).any()):
+        found = np.asarray(values)[np.asarray(bad)]
+        raise AnalysisInputError(
+            f"answers must lie in {scale_min}..{scale_max}; found {sorted(set(found.tolist()))}"
+        )
+    mirrored = scale_min + scale_max - values
+    if isinstance(values, pd.DataFrame):
+        if not isinstance(reverse, Mapping):
+            raise AnalysisInputError(
+                "for a DataFrame of items, give reverse as a mapping {column: bool}"
+            )
+        unknown = [name for name in reverse if name not in values.columns]
+        if unknown:
+            raise AnalysisInputError(f"reverse names unknown items {unknown}")
+        out = values.copy()
+        for name, flag in reverse.items():
+            if flag:
+                out[name] = mirrored[name]
+        return out
+    if isinstance(reverse, Mapping):
+        raise AnalysisInputError("for a Series of answers, give one reverse flag per element")
+    flags = np.broadcast_to(np.asarray(reverse, dtype=bool), values.shape)
+    return values.where(~flags, mirrored)
+
+
+def _complete_items(items: pd.DataFrame) -> pd.DataFrame:
+    if not isinstance(items, pd.DataFrame):
+        raise AnalysisInputError(
+            f"expected a wide DataFrame (one column per item), found {type(items).__name__}"
+        )
+    complete = items.astype(float).dropna()
+    n, k = complete.shape
+    if k < 2 or n < 2:
+        raise AnalysisInputError(
+            f"Cronbach's alpha needs at least 2 items and 2 complete responses; "
+            f"found {k} items and {n} complete responses"
+        )
+    return complete
+
+
+def _alpha(covariance: np.ndarray) -> float:
+    k = covariance.shape[0]
+    total = covariance.sum()
+    if total <= 0:
+        return float("nan")
+    return float(k / (k - 1) * (1 - np.trace(covariance) / total))
+
+
+def cronbach_alpha(items: pd.DataFrame, *, ci: float = 0.95) -> dict[str, float]:
+    """Cronbach's alpha of a scale, with Feldt's F-based confidence interval.
+
+    Parameters
+    ----------
+    items : :py:class:`pandas.DataFrame`
+        Scored items (already reverse-coded): one column per item, one row per response (here:
+        one participant × condition). Rows with a missing item are dropped (listwise, as SPSS's
+        RELIABILITY does).
+    ci : float
+        Confidence level of the interval (0.95).
+
+    Returns
+    -------
+    result : dict
+        * ``'alpha'``: Cronbach's alpha
+        * ``'ci_low'``, ``'ci_high'``: the confidence interval (Feldt)
+        * ``'alpha_standardized'``: alpha from the mean inter-item correlation
+        * ``'n'``: complete responses used; ``'k'``: items
+
+    Notes
+    -----
+    With :math:`k` items of variances :math:`\\sigma_i^2` and total-score variance
+    :math:`\\sigma_X^2`,
+
+    .. math:: \\alpha = \\frac{k}{k-1}\\left(1 - \\frac{\\sum_i \\sigma_i^2}{\\sigma_X^2}\\right)
+
+    The standardized alpha uses the mean off-diagonal correlation :math:`\\bar r`:
+    :math:`\\alpha_{std} = k\\bar r / (1 + (k-1)\\bar r)`.
+
+    Feldt (1965) showed that :math:`(1-\\alpha)/(1-\\hat\\alpha)` follows an F distribution with
+    :math:`n-1` and :math:`(n-1)(k-1)` degrees of freedom, so the :math:`1-\\gamma` interval is
+
+    .. math:: \\left[1 - (1-\\hat\\alpha) F_{1-\\gamma/2},\\;
+        1 - (1-\\hat\\alpha) F_{\\gamma/2}\\right]
+
+    (this is also the interval of the consistency ICC(3,k), to which alpha is equal). Unlike
+    :func:`pingouin.cronbach_alpha`, the bounds are not rounded.
+
+    References
+    ----------
+    .. [1] Cronbach, L. J. (1951). Coefficient alpha and the internal structure of tests.
+       Psychometrika, 16(3), 297-334.
+    .. [2] Feldt, L. S. (1965). The approximate sampling distribution of Kuder-Richardson
+       reliability coefficient twenty. Psychometrika, 30(3), 357-370.
+
+    Examples
+    --------
+    Three items answered by five people:
+
+    >>> import pandas as pd
+    >>> from analysis.reliability import cronbach_alpha
+    >>> items = pd.DataFrame({"q1": [2, 4, 5, 6, 7], "q2": [3, 4, 4, 6, 6], "q3": [1, 3, 5, 5, 7]})
+    >>> result = cronbach_alpha(items)
+    >>> round(result["alpha"], 3), round(result["ci_low"], 3), round(result["ci_high"], 3)
+    (0.952, 0.759, 0.995)
+    """
+    if not 0 < ci < 1:
+        raise AnalysisInputError(f"ci must lie strictly between 0 and 1; found {ci}")
+    complete = _complete_items(items)
+    n, k = complete.shape
+    alpha = _alpha(complete.cov().to_numpy())
+    correlation = complete.corr().to_numpy()
+    mean_r = correlation[~np.eye(k, dtype=bool)].mean()
+    standardized = float(k * mean_r / (1 + (k - 1) * mean_r))
+    tail = (1 - ci) / 2
+    df1, df2 = n - 1, (n - 1) * (k - 1)
+    low = 1 - (1 - alpha) * stats.f.isf(tail, df1, df2)
+    high = 1 - (1 - alpha) * stats.f.isf(1 - tail, df1, df2)
+    return {
+        "alpha": alpha,
+        "ci_low": float(low),
+        "ci_high": float(high),
+        "alpha_standardized": standardized,
+        "n": float(n),
+        "k": float(k),
+    }
+
+
+def alpha_if_deleted(items: pd.DataFrame) -> pd.Series:
+    """Cronbach's alpha of the scale with each item left out in turn.
+
+    Parameters
+    ----------
+    items : :py:class:`pandas.DataFrame`
+        Scored items, one column per item (at least 3, so that two remain), rows as in
+        :func:`cronbach_alpha` (listwise complete over all items).
+
+    Returns
+    -------
+    alphas : :py:class:`pandas.Series`
+        Indexed by item: alpha of the other items. An item whose removal raises alpha above the
+        full scale's is a candidate for revision.
+
+    Notes
+    -----
+    .. math:: \\alpha_{(-j)} = \\frac{k-1}{k-2}\\left(1 -
+       \\frac{\\sum_{i \\ne j} \\sigma_i^2}{\\sigma_{X-j}^2}\\right)
+
+    computed on the same complete rows as the full-scale alpha (SPSS's "Cronbach's Alpha if
+    Item Deleted").
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from analysis.reliability import alpha_if_deleted
+    >>> items = pd.DataFrame({"q1": [2, 4, 5, 6, 7], "q2": [3, 4, 4, 6, 6], "q3": [7, 1, 5, 2, 3]})
+    >>> alpha_if_deleted(items).round(3)
+    q1   -2.108
+    q2   -2.419
+    q3    0.932
+    Name: alpha_if_deleted, dtype: float64
+    """
+    complete = _complete_items(items)
+    if complete.shape[1] < 3:
+        raise AnalysisInputError(
+            f"alpha if deleted needs at least 3 items; found {complete.shape[1]}"
+        )
+    covariance = complete.cov().to_numpy()
+    values = []
+    for j in range(covariance.shape[0]):
+        keep = [i for i in range(covariance.shape[0]) if i != j]
+        values.append(_alpha(covariance[np.ix_(keep, keep)]))
+    return pd.Series(values, index=complete.columns, name="alpha_if_deleted")
