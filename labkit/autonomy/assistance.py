@@ -1,0 +1,141 @@
+"""The robot's assistance and its blend with the human's command (Mullen et al., 2021, eqs. 1-2)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from labkit.autonomy._validate import (
+    as_belief,
+    as_goals,
+    as_vector,
+    check_fraction,
+    check_positive,
+)
+
+__all__ = ["assistive_action", "blend"]
+
+FloatArray = NDArray[np.float64]
+
+
+def assistive_action(
+    belief: ArrayLike, s: ArrayLike, goals: ArrayLike, *, horizon: float, max_speed: float
+) -> FloatArray:
+    """The robot's assistance: the action that is best in expectation over the belief.
+
+    Parameters
+    ----------
+    belief : array_like, shape (G,)
+        :math:`b`, a probability distribution over the goals.
+    s : array_like, shape (D,)
+        State (metres).
+    goals : array_like, shape (G, D)
+        Candidate goals (metres).
+    horizon : float
+        :math:`\\Delta` in seconds.
+    max_speed : float
+        :math:`v_{max}` in m/s.
+
+    Returns
+    -------
+    numpy.ndarray, shape (D,)
+        :math:`a_r` in m/s.
+
+    Notes
+    -----
+    Eq. 2 of the paper with :math:`Q_g(s, a) = -\\lVert s + \\Delta a - g \\rVert^2`. Because
+    :math:`\\sum_g b(g) = 1`, the expected value is, up to a constant, minus the squared distance
+    of :math:`s + \\Delta a` to the belief-weighted mean goal, so the argmax over the ball is a
+    projection:
+
+    .. math::
+
+        a_r = \\arg\\max_{\\lVert a \\rVert \\le v_{max}} \\sum_g b(g)\\, Q_g(s, a)
+            = \\operatorname{clip}\\left(\\frac{\\sum_g b(g)\\, g - s}{\\Delta}, v_{max}\\right)
+
+    References
+    ----------
+    Javdani, S., Admoni, H., Pellegrinelli, S., Srinivasa, S. S., & Bagnell, J. A. (2018).
+    Shared autonomy via hindsight optimization for teleoperation and teaming. The International
+    Journal of Robotics Research, 37(7), 717-742.
+
+    Examples
+    --------
+    Two shelves one above the other, both 0.6 m ahead: with an even belief the robot heads
+    between them, at its top speed.
+
+    >>> import numpy as np
+    >>> from labkit.autonomy import assistive_action
+    >>> goals = np.array([[0.6, 0.0, 0.5], [0.6, 0.0, 0.2]])
+    >>> assistive_action([0.5, 0.5], [0.0, 0.0, 0.35], goals, horizon=1.0, max_speed=0.1).round(12)
+    array([0.1, 0. , 0. ])
+    """
+    s = as_vector(s, "s")
+    goals = as_goals(goals, d=s.shape[0])
+    belief = as_belief(belief, goals.shape[0])
+    horizon = check_positive(horizon, "horizon")
+    reach = horizon * check_positive(max_speed, "max_speed")
+    step, _, _ = _assist_step(belief, goals - s, reach)
+    return step / horizon
+
+
+def blend(a_h: ArrayLike, a_r: ArrayLike, *, alpha: float) -> FloatArray:
+    """Linear arbitration between the human's command and the robot's assistance.
+
+    Parameters
+    ----------
+    a_h : array_like, shape (D,)
+        The human's command (m/s).
+    a_r : array_like, shape (D,)
+        The robot's assistance (m/s).
+    alpha : float
+        :math:`\\alpha \\in [0, 1]`, the robot's share; the paper used 0.4.
+
+    Returns
+    -------
+    numpy.ndarray, shape (D,)
+        :math:`a`, the command sent to the robot (m/s).
+
+    Notes
+    -----
+    Eq. 1 of the paper:
+
+    .. math:: a = (1 - \\alpha)\\, a_h + \\alpha\\, a_r
+
+    References
+    ----------
+    Dragan, A. D., & Srinivasa, S. S. (2013). A policy-blending formalism for shared control.
+    The International Journal of Robotics Research, 32(7), 790-805.
+
+    Examples
+    --------
+    >>> from labkit.autonomy import blend
+    >>> blend([0.1, 0.0], [0.0, 0.1], alpha=0.4)
+    array([0.06, 0.04])
+    """
+    a_h = as_vector(a_h, "a_h")
+    a_r = as_vector(a_r, "a_r", a_h.shape[0])
+    alpha = check_fraction(alpha, "alpha")
+    return _blend(a_h, a_r, alpha)
+
+
+def _blend(a_h: FloatArray, a_r: FloatArray, alpha: float) -> FloatArray:
+    return (1.0 - alpha) * a_h + alpha * a_r
+
+
+def _assist_step(
+    belief: FloatArray, diff: FloatArray, reach: float
+) -> tuple[FloatArray, float, float]:
+    """Delta * a_r from a normalised belief and the offsets ``g - s`` (G, D).
+
+    Also returns ``|sum_g b(g) (g - s)|^2`` and the clip factor ``k`` (1 when not clipped),
+    which the criticality needs.
+    """
+    mean_offset = belief @ diff
+    offset_sq = float(mean_offset @ mean_offset)
+    if offset_sq <= reach * reach:
+        return mean_offset, offset_sq, 1.0
+    k = reach / math.sqrt(offset_sq)
+    return mean_offset * k, offset_sq, k

@@ -1,0 +1,133 @@
+"""Bayesian inference of the human's goal from their commands (Mullen et al., 2021, eqs. 3-4)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from labkit.autonomy._validate import (
+    as_belief,
+    as_goals,
+    as_vector,
+    check_nonnegative,
+    check_positive,
+)
+from labkit.autonomy.model import _offsets, _shortfall_sq
+
+__all__ = ["update_belief"]
+
+FloatArray = NDArray[np.float64]
+
+
+def update_belief(
+    belief: ArrayLike,
+    s: ArrayLike,
+    a_h: ArrayLike,
+    goals: ArrayLike,
+    *,
+    beta: float,
+    horizon: float,
+    max_speed: float,
+) -> FloatArray:
+    """One Bayesian update of the belief from one human command.
+
+    Parameters
+    ----------
+    belief : array_like, shape (G,)
+        :math:`b`, the prior of this update: a probability distribution over the goals.
+    s : array_like, shape (D,)
+        State (metres) at which the human gave the command.
+    a_h : array_like, shape (D,)
+        The human's command (m/s). This function always updates; ignoring commands inside the
+        input deadband is the caller's job (see :class:`~labkit.autonomy.SharedAutonomy`).
+    goals : array_like, shape (G, D)
+        Candidate goals (metres).
+    beta : float
+        :math:`\\beta \\ge 0`, the rationality of the Boltzmann model per update; the paper used
+        0.1 per tick at 1 kHz.
+    horizon : float
+        :math:`\\Delta` in seconds.
+    max_speed : float
+        :math:`v_{max}` in m/s (for :math:`a_g`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (G,)
+        :math:`b'`, the posterior: non-negative and summing to 1. Goals with prior 0 stay at 0.
+
+    Notes
+    -----
+    Eqs. 3-4 of the paper, with the Laplace approximation of the normaliser of the Boltzmann
+    model (the optimal action :math:`a_g` in place of the integral over actions):
+
+    .. math::
+
+        b'(g) \\propto b(g)\\, \\frac{e^{\\beta Q_g(s, a_h)}}{e^{\\beta Q_g(s, a_g)}}
+              = b(g) \\exp\\left(\\beta\\, [Q_g(s, a_h) - Q_g(s, a_g)]\\right)
+
+    computed in log space (subtracting the largest log-posterior before exponentiating), so
+    that :math:`\\beta\\,\\Delta Q` of :math:`\\pm 10^6` neither overflows nor empties the belief.
+    With the approximation, a command slower than :math:`v_{max}` is penalised more for distant
+    goals, which biases the belief toward nearer goals in the same direction.
+
+    References
+    ----------
+    Dragan, A. D., & Srinivasa, S. S. (2013). A policy-blending formalism for shared control.
+    The International Journal of Robotics Research, 32(7), 790-805.
+
+    Examples
+    --------
+    A command downward at the top speed, just in front of two shelves, shifts the belief
+    toward the bottom shelf:
+
+    >>> import numpy as np
+    >>> from labkit.autonomy import update_belief
+    >>> goals = np.array([[0.6, 0.0, 0.5], [0.6, 0.0, 0.2]])
+    >>> b = update_belief([0.5, 0.5], [0.55, 0.0, 0.35], [0.0, 0.0, -0.1], goals,
+    ...                   beta=10.0, horizon=1.0, max_speed=0.1)
+    >>> b.round(3)
+    array([0.354, 0.646])
+    >>> update_belief(b, [0.55, 0.0, 0.35], [0.0, 0.0, -0.1], goals,
+    ...               beta=0.0, horizon=1.0, max_speed=0.1).round(3)
+    array([0.354, 0.646])
+    """
+    s = as_vector(s, "s")
+    goals = as_goals(goals, d=s.shape[0])
+    belief = as_belief(belief, goals.shape[0])
+    a_h = as_vector(a_h, "a_h", s.shape[0])
+    beta = check_nonnegative(beta, "beta")
+    horizon = check_positive(horizon, "horizon")
+    reach = horizon * check_positive(max_speed, "max_speed")
+    diff, dist2 = _offsets(s, goals)
+    with np.errstate(divide="ignore"):
+        log_prior = np.log(belief)
+    _, posterior = _log_update(log_prior, diff, horizon * a_h, _shortfall_sq(dist2, reach), beta)
+    return posterior
+
+
+def _log_update(
+    log_belief: FloatArray,
+    diff: FloatArray,
+    step_h: FloatArray,
+    shortfall_sq: FloatArray,
+    beta: float,
+) -> tuple[FloatArray, FloatArray]:
+    """The posterior's logarithm and the posterior, from the prior's logarithm (-inf for 0).
+
+    ``step_h`` is horizon * a_h, ``shortfall_sq`` is -Q_g(s, a_g). The largest entry of the
+    log-posterior is finite whenever one prior entry is positive, so the result never is NaN
+    or all zero.
+    """
+    miss = diff - step_h  # g - T(s, a_h): -Q_g(s, a_h) is its squared norm
+    log_post = np.einsum("ij,ij->i", miss, miss)
+    np.subtract(shortfall_sq, log_post, out=log_post)  # Q_g(s, a_h) - Q_g(s, a_g)
+    log_post *= beta
+    log_post += log_belief
+    log_post -= log_post.max()
+    posterior = np.exp(log_post)
+    total = float(posterior.sum())  # >= 1: the largest term is exp(0)
+    posterior /= total
+    log_post -= math.log(total)
+    return log_post, posterior

@@ -1,0 +1,211 @@
+"""Which prompt to give: the expected information gain of each prompt's answer (eqs. 6-8)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from labkit.autonomy._validate import (
+    as_belief,
+    as_goals,
+    as_prompts,
+    as_vector,
+    check_nonnegative,
+    check_positive,
+)
+
+__all__ = ["TIE_TOLERANCE_BITS", "information_gain", "select_prompt"]
+
+FloatArray = NDArray[np.float64]
+
+#: Gains closer than this to the best count as ties (and the lowest index wins). The gain is a
+#: difference of entropies of about 1 bit, so its rounding error is about 1e-16 bit times G;
+#: closer gains cannot be told apart.
+TIE_TOLERANCE_BITS = 1e-13
+
+_LN2 = math.log(2.0)
+# Keeps 0 * log(0) at 0 without a warning; below every probability that matters.
+_TINY = 1e-300
+# Turns tanh(x) into the pair of probabilities (sigmoid(2x), sigmoid(-2x)) in one broadcast.
+_PAIR_SIGNS = np.array([[0.5], [-0.5]])
+
+
+def information_gain(
+    belief: ArrayLike,
+    s: ArrayLike,
+    goals: ArrayLike,
+    prompts: ArrayLike,
+    *,
+    beta: float,
+    horizon: float,
+) -> FloatArray:
+    """The expected information about the goal, in bits, from the answer to each prompt.
+
+    Parameters
+    ----------
+    belief : array_like, shape (G,)
+        :math:`b`, a probability distribution over the goals.
+    s : array_like, shape (D,)
+        State (metres).
+    goals : array_like, shape (G, D)
+        Candidate goals (metres).
+    prompts : array_like, shape (U, 2, D)
+        Each prompt :math:`u` as the pair of actions (m/s) a participant would answer it with,
+        e.g. up and down at the prompt speed.
+    beta : float
+        :math:`\\beta \\ge 0`, the rationality of the response model.
+    horizon : float
+        :math:`\\Delta` in seconds.
+
+    Returns
+    -------
+    numpy.ndarray, shape (U,)
+        :math:`I(g; a_h \\mid u)` in bits for each prompt, in :math:`[0, 1]` (an answer with
+        two options carries at most one bit); 0 for a point-mass belief.
+
+    Notes
+    -----
+    The response model (eq. 8) is Boltzmann-rational over the prompt's two actions:
+
+    .. math::
+
+        P(a \\mid u, s, g) = \\frac{e^{\\beta Q_g(s, a)}}{\\sum_{a' \\in u} e^{\\beta Q_g(s, a')}}
+
+    and the gain (eqs. 6-7, with the prime on the inner sum that the printed eq. 7 drops) is
+
+    .. math::
+
+        I(u) = \\sum_{a \\in u} \\sum_g b(g)\\, P(a \\mid u, s, g)
+               \\log_2 \\frac{P(a \\mid u, s, g)}{\\sum_{g'} b(g')\\, P(a \\mid u, s, g')}
+
+    evaluated as the entropy of the answer minus its expected entropy given the goal. For two
+    actions :math:`P` is a logistic function of
+    :math:`\\beta [Q_g(s, a_1) - Q_g(s, a_2)] = \\beta [2\\Delta (a_1 - a_2)\\cdot(g - s) -
+    \\Delta^2 (\\lVert a_1 \\rVert^2 - \\lVert a_2 \\rVert^2)]`, computed with ``tanh`` so that
+    any :math:`\\beta\\,\\Delta Q` is safe.
+
+    References
+    ----------
+    Biyik, E., Losey, D. P., Palan, M., Landolfi, N. C., Shevchuk, G., & Sadigh, D. (2022).
+    Learning reward functions from diverse sources of human feedback: Optimally integrating
+    demonstrations and preferences. The International Journal of Robotics Research, 41(1).
+
+    Examples
+    --------
+    In front of two shelves one above the other, asking "up or down?" is informative; asking
+    "left or right?" is not.
+
+    >>> import numpy as np
+    >>> from labkit.autonomy import information_gain
+    >>> goals = np.array([[0.6, 0.0, 0.5], [0.6, 0.0, 0.2]])
+    >>> up_down = [[0.0, 0.0, 0.1], [0.0, 0.0, -0.1]]
+    >>> left_right = [[0.0, 0.1, 0.0], [0.0, -0.1, 0.0]]
+    >>> information_gain([0.5, 0.5], [0.55, 0.0, 0.35], goals, [up_down, left_right],
+    ...                  beta=100.0, horizon=1.0).round(3)
+    array([0.975, 0.   ])
+    """
+    s = as_vector(s, "s")
+    goals = as_goals(goals, d=s.shape[0])
+    belief = as_belief(belief, goals.shape[0])
+    prompts = as_prompts(prompts, s.shape[0])
+    beta = check_nonnegative(beta, "beta")
+    horizon = check_positive(horizon, "horizon")
+    weights, offsets = _prompt_coefficients(prompts, beta=beta, horizon=horizon)
+    return _information_gain(belief, goals - s, weights, offsets)
+
+
+def select_prompt(
+    belief: ArrayLike,
+    s: ArrayLike,
+    goals: ArrayLike,
+    prompts: ArrayLike,
+    *,
+    beta: float,
+    horizon: float,
+) -> int:
+    """The index of the most informative prompt (ties: the lowest index).
+
+    Parameters
+    ----------
+    belief, s, goals, prompts, beta, horizon
+        As for :func:`information_gain`.
+
+    Returns
+    -------
+    int
+        :math:`u^* = \\arg\\max_u I(u)`, an index into ``prompts``. Gains within
+        :data:`TIE_TOLERANCE_BITS` of the best are ties, and the lowest index among them wins.
+
+    Notes
+    -----
+    Eq. 6 of the paper: the prompt whose answer greedily maximises the expected information gain
+    about the goal,
+
+    .. math:: u^* = \\arg\\max_{u \\in \\mathcal{U}} I(g; a_h \\mid u, s, b)
+
+    References
+    ----------
+    Mullen, J. F., Mosier, J., Chakrabarti, S., Chen, A., White, T., & Losey, D. P. (2021).
+    Communicating inferred goals with passive augmented reality and active haptic feedback.
+    IEEE Robotics and Automation Letters, 6(4), 8522-8529.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from labkit.autonomy import select_prompt
+    >>> goals = np.array([[0.6, 0.0, 0.5], [0.6, 0.0, 0.2]])
+    >>> prompts = [[[0.0, 0.1, 0.0], [0.0, -0.1, 0.0]],   # left / right
+    ...            [[0.0, 0.0, 0.1], [0.0, 0.0, -0.1]]]   # up / down
+    >>> select_prompt([0.5, 0.5], [0.55, 0.0, 0.35], goals, prompts, beta=0.1, horizon=1.0)
+    1
+    >>> select_prompt([0.0, 1.0], [0.55, 0.0, 0.35], goals, prompts, beta=0.1, horizon=1.0)
+    0
+    """
+    return _best_prompt(information_gain(belief, s, goals, prompts, beta=beta, horizon=horizon))
+
+
+def _prompt_coefficients(
+    prompts: FloatArray, *, beta: float, horizon: float
+) -> tuple[FloatArray, FloatArray]:
+    """Per prompt, ``w`` (U, D) and ``c`` (U, 1) with beta (Q_1 - Q_2) / 2 = w . (g - s) - c.
+
+    Depends only on the prompts and the parameters, so :class:`SharedAutonomy` computes it once.
+    """
+    first, second = prompts[:, 0, :], prompts[:, 1, :]
+    weights = beta * horizon * (first - second)
+    sq_first = np.einsum("ij,ij->i", first, first)
+    sq_second = np.einsum("ij,ij->i", second, second)
+    offsets = 0.5 * beta * horizon * horizon * (sq_first - sq_second)
+    return np.ascontiguousarray(weights), offsets[:, np.newaxis]
+
+
+def _information_gain(
+    belief: FloatArray, diff: FloatArray, weights: FloatArray, offsets: FloatArray
+) -> FloatArray:
+    """Bits per prompt from a normalised belief, the offsets ``g - s`` and the coefficients."""
+    half_logit = weights @ diff.T  # (U, G)
+    half_logit -= offsets
+    np.tanh(half_logit, out=half_logit)
+    # P[u, i, g] = P(a_i | u, s, g) = (1 +/- tanh(beta (Q_1 - Q_2) / 2)) / 2
+    p = half_logit[:, np.newaxis, :] * _PAIR_SIGNS
+    p += 0.5
+    p_log_p = np.log(p + _TINY)
+    p_log_p *= p
+    answer = p @ belief  # (U, 2): P(a_i | u, s) under the belief
+    gain = p_log_p @ belief  # sum_g b(g) P log P = -E_g[H(answer | g)]
+    answer_log = np.log(answer + _TINY)
+    answer_log *= answer
+    gain -= answer_log  # + H(answer)
+    bits = gain @ _NATS_TO_BITS_PAIR
+    np.clip(bits, 0.0, 1.0, out=bits)  # mutual information of a binary answer, minus rounding
+    return bits
+
+
+_NATS_TO_BITS_PAIR = np.full(2, 1.0 / _LN2)
+
+
+def _best_prompt(bits: FloatArray) -> int:
+    """The lowest index among the gains within :data:`TIE_TOLERANCE_BITS` of the best."""
+    return int(np.argmax(bits >= bits.max() - TIE_TOLERANCE_BITS))

@@ -1,0 +1,297 @@
+"""The belief over one trial, and one control tick of shared autonomy with active prompts.
+
+:class:`SharedAutonomy` runs the paper's equations in the order of ARCHITECTURE.md, once per
+control tick (1 kHz in a study), sharing the intermediates between them. Its inputs are checked
+once, when they are given (construction, :meth:`~SharedAutonomy.set_goals`,
+:meth:`~SharedAutonomy.reset`); :meth:`~SharedAutonomy.step` only checks shapes and that the
+tick's results are finite, and keeps its state unchanged when they are not.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from labkit.autonomy._validate import (
+    NonFiniteError,
+    ShapeError,
+    as_belief,
+    as_goals,
+    as_prompts,
+    check_fraction,
+    check_nonnegative,
+    check_positive,
+    check_threshold,
+)
+from labkit.autonomy.assistance import _assist_step, _blend
+from labkit.autonomy.belief import _log_update
+from labkit.autonomy.criticality import _criticality
+from labkit.autonomy.model import _offsets, _shortfall_sq
+from labkit.autonomy.prompts import _best_prompt, _information_gain, _prompt_coefficients
+
+__all__ = ["SharedAutonomy", "Tick"]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True, slots=True)
+class Tick:
+    """What one control tick inferred and commanded. The arrays are read-only.
+
+    Attributes
+    ----------
+    t : float
+        The tick's time in seconds, as given to :meth:`SharedAutonomy.step`.
+    belief : numpy.ndarray, shape (G,)
+        The belief after this tick's update.
+    a_r : numpy.ndarray, shape (D,)
+        The robot's assistance (m/s), eq. 2.
+    a : numpy.ndarray, shape (D,)
+        The blended command sent to the robot (m/s), eq. 1.
+    criticality : float
+        :math:`C(s) \\ge 0` in square metres, eq. 5.
+    critical : bool
+        ``criticality > sigma``.
+    prompt : int or None
+        The index of the prompt to give now (eq. 6), or None: a prompt is chosen only on a
+        critical tick at least ``refractory_s`` after the previous prompt.
+    information_gain : numpy.ndarray of shape (U,), or None
+        Bits per prompt (eqs. 6-8) when a prompt was chosen, else None.
+    updated : bool
+        Whether the belief was updated, i.e. the command exceeded the input deadband.
+    """
+
+    t: float
+    belief: FloatArray
+    a_r: FloatArray
+    a: FloatArray
+    criticality: float
+    critical: bool
+    prompt: int | None
+    information_gain: FloatArray | None
+    updated: bool
+
+
+class SharedAutonomy:
+    """Goal inference, assistance, criticality and prompt choice over one trial.
+
+    Parameters
+    ----------
+    goals : array_like, shape (G, D)
+        The candidate goals' targets (metres); see :meth:`set_goals` for moving goals.
+    alpha : float
+        :math:`\\alpha \\in [0, 1]`, the robot's share of the command (eq. 1).
+    beta : float
+        :math:`\\beta \\ge 0` per belief update, i.e. per tick (eqs. 3-4, 8).
+    horizon : float
+        :math:`\\Delta` in seconds.
+    max_speed : float
+        :math:`v_{max}` in m/s.
+    deadband : float
+        The input deadband in m/s: the belief is updated only when :math:`\\lVert a_h \\rVert`
+        exceeds it.
+    sigma : float
+        :math:`\\sigma`, the criticality threshold in square metres; ``-inf`` makes every tick
+        critical, ``inf`` none.
+    prompts : array_like, shape (U, 2, D)
+        The prompts, each as its pair of response actions (m/s), U >= 1.
+    refractory_s : float
+        The least time in seconds between two prompts (may be ``inf``: prompt once).
+    prior : array_like, shape (G,), optional
+        The belief at the start and after :meth:`reset`; uniform by default.
+
+    Notes
+    -----
+    One :meth:`step` does, in this order: the belief update (only if
+    :math:`\\lVert a_h \\rVert >` ``deadband``; never from :math:`a_r`), then :math:`a_r`,
+    :math:`a` and :math:`C(s)` from the updated belief, then, only on a critical tick with
+    :math:`t - t_{last\\,prompt} \\ge` ``refractory_s``, the information gain and the prompt.
+    It is deterministic: the same calls give the same ticks.
+
+    Examples
+    --------
+    The paper's running example: a robot carries a cup toward two shelves, one above the other,
+    and the human has not said which. Far from the shelves heading between them is nearly as
+    good as heading to either, so the state is not critical; in front of them it is, and the
+    robot asks "up or down?".
+
+    >>> import numpy as np
+    >>> from labkit.autonomy import SharedAutonomy
+    >>> shelves = np.array([[0.6, 0.0, 0.5], [0.6, 0.0, 0.2]])   # top, bottom (metres)
+    >>> prompts = np.array([[[0, 0.1, 0], [0, -0.1, 0]],         # left_right
+    ...                     [[0, 0, 0.1], [0, 0, -0.1]]])        # up_down
+    >>> sa = SharedAutonomy(shelves, alpha=0.4, beta=0.1, horizon=1.0, max_speed=0.1,
+    ...                     deadband=0.01, sigma=0.01, prompts=prompts, refractory_s=2.0)
+    >>> far = sa.step(0.0, np.array([0.0, 0.0, 0.35]), np.zeros(3))
+    >>> far.critical, far.prompt, far.a_r.round(12)
+    (False, None, array([0.1, 0. , 0. ]))
+    >>> near = sa.step(6.0, np.array([0.55, 0.0, 0.35]), np.zeros(3))
+    >>> near.critical, near.prompt
+    (True, 1)
+    >>> sa.step(6.001, np.array([0.55, 0.0, 0.35]), np.zeros(3)).prompt is None  # refractory
+    True
+
+    Half a second of "down" at 1 kHz moves the belief to the bottom shelf:
+
+    >>> for i in range(500):
+    ...     tick = sa.step(6.002 + i / 1000, np.array([0.55, 0.0, 0.35]), np.array([0, 0, -0.1]))
+    >>> tick.belief.round(3), tick.updated
+    (array([0.047, 0.953]), True)
+    """
+
+    def __init__(
+        self,
+        goals: ArrayLike,
+        *,
+        alpha: float,
+        beta: float,
+        horizon: float,
+        max_speed: float,
+        deadband: float,
+        sigma: float,
+        prompts: ArrayLike,
+        refractory_s: float,
+        prior: ArrayLike | None = None,
+    ) -> None:
+        self._goals = _read_only(as_goals(goals).copy())
+        g, d = self._goals.shape
+        self._alpha = check_fraction(alpha, "alpha")
+        self._beta = check_nonnegative(beta, "beta")
+        self._horizon = check_positive(horizon, "horizon")
+        self._max_speed = check_positive(max_speed, "max_speed")
+        self._reach = self._horizon * self._max_speed
+        self._deadband = check_nonnegative(deadband, "deadband")
+        self._deadband_sq = self._deadband * self._deadband
+        self._sigma = check_threshold(sigma, "sigma")
+        self._prompts = _read_only(as_prompts(prompts, d).copy())
+        self._refractory_s = check_nonnegative(refractory_s, "refractory_s", allow_inf=True)
+        self._prompt_weights, self._prompt_offsets = _prompt_coefficients(
+            self._prompts, beta=self._beta, horizon=self._horizon
+        )
+        self._prior = _read_only(
+            np.full(g, 1.0 / g) if prior is None else as_belief(prior, g, "prior")
+        )
+        self._vector_shape = (d,)
+        self._last_prompt_t = -math.inf
+        self._log_belief: FloatArray
+        self._belief: FloatArray
+        self._set_belief(self._prior)
+
+    @property
+    def belief(self) -> FloatArray:
+        """The current belief over the goals, (G,), read-only."""
+        return self._belief
+
+    @property
+    def goals(self) -> FloatArray:
+        """The current goal targets, (G, D), read-only."""
+        return self._goals
+
+    @property
+    def prompts(self) -> FloatArray:
+        """The prompts' response actions, (U, 2, D), read-only."""
+        return self._prompts
+
+    @property
+    def last_prompt_t(self) -> float | None:
+        """The time in seconds of the last prompt, or None before the first."""
+        return None if self._last_prompt_t == -math.inf else self._last_prompt_t
+
+    def reset(self, prior: ArrayLike | None = None) -> None:
+        """Forget what was learned: set the belief to ``prior`` or to the construction prior.
+
+        The refractory timer is left alone, so a reset does not allow an early prompt.
+        """
+        if prior is None:
+            self._set_belief(self._prior)
+        else:
+            self._set_belief(as_belief(prior, self._goals.shape[0], "prior"))
+
+    def set_goals(self, targets: ArrayLike) -> None:
+        """Move the goals' targets (the *Avoiding* task's look-ahead points); same G and D."""
+        targets = as_goals(targets, "targets", d=self._goals.shape[1])
+        if targets.shape != self._goals.shape:
+            raise ShapeError("targets", f"(G, D) = {self._goals.shape}", targets.shape)
+        self._goals = _read_only(targets.copy())
+
+    def step(self, t: float, s: FloatArray, a_h: FloatArray) -> Tick:
+        """Run one control tick at time ``t`` (seconds), state ``s`` and command ``a_h``.
+
+        Parameters
+        ----------
+        t : float
+            Time in seconds (any origin; only differences matter, for the refractory period).
+        s : numpy.ndarray, shape (D,)
+            The robot's state (metres).
+        a_h : numpy.ndarray, shape (D,)
+            The human's command (m/s), expected inside the speed ball.
+
+        Returns
+        -------
+        Tick
+            The updated belief, the assistance, the blended command, the criticality and the
+            prompt, if any.
+
+        Raises
+        ------
+        ShapeError
+            ``s`` or ``a_h`` does not have shape (D,).
+        NonFiniteError
+            ``s``, ``a_h`` or ``t`` is not finite; the belief is then left unchanged.
+        """
+        s = np.asarray(s, dtype=np.float64)
+        a_h = np.asarray(a_h, dtype=np.float64)
+        if s.shape != self._vector_shape or a_h.shape != self._vector_shape:
+            bad, arg = (s, "s") if s.shape != self._vector_shape else (a_h, "a_h")
+            raise ShapeError(arg, f"(D,) = {self._vector_shape}", bad.shape)
+        diff, dist2 = _offsets(s, self._goals)
+        shortfall_sq = _shortfall_sq(dist2, self._reach)
+        speed_sq = float(a_h @ a_h)
+        updated = speed_sq > self._deadband_sq
+        if updated:
+            log_belief, belief = _log_update(
+                self._log_belief, diff, self._horizon * a_h, shortfall_sq, self._beta
+            )
+        else:
+            log_belief, belief = self._log_belief, self._belief
+        step_r, offset_sq, k = _assist_step(belief, diff, self._reach)
+        crit = _criticality(belief, dist2, shortfall_sq, offset_sq, k)
+        # C is finite exactly when s is (any NaN or inf in s reaches it); a_h's norm likewise.
+        if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):
+            raise NonFiniteError(_first_non_finite(s=s, a_h=a_h, t=t))
+        a_r = step_r / self._horizon
+        a = _blend(a_h, a_r, self._alpha)
+        critical = crit > self._sigma
+        prompt = None
+        gain = None
+        if critical and t - self._last_prompt_t >= self._refractory_s:
+            gain = _information_gain(belief, diff, self._prompt_weights, self._prompt_offsets)
+            prompt = _best_prompt(gain)
+            self._last_prompt_t = t
+            gain.flags.writeable = False
+        if updated:
+            belief.flags.writeable = False
+            self._log_belief, self._belief = log_belief, belief
+        a_r.flags.writeable = False
+        a.flags.writeable = False
+        return Tick(t, belief, a_r, a, crit, critical, prompt, gain, updated)
+
+    def _set_belief(self, belief: FloatArray) -> None:
+        with np.errstate(divide="ignore"):  # log(0) = -inf: a goal ruled out stays ruled out
+            self._log_belief = np.log(belief)
+        self._belief = _read_only(belief)
+
+
+def _first_non_finite(**arguments: object) -> str:
+    for name, value in arguments.items():
+        if not np.isfinite(value).all():  # type: ignore[call-overload]
+            return name
+    return "s"  # finite inputs whose squares overflow
+
+
+def _read_only(array: FloatArray) -> FloatArray:
+    array.flags.writeable = False
+    return array
