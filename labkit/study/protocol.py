@@ -1,0 +1,458 @@
+"""The study protocol: a YAML file, validated, loaded into frozen dataclasses.
+
+:func:`load_protocol` reads a protocol file, checks it (see :mod:`labkit.study.protocol_schema`)
+and returns a :class:`Protocol`, or raises :class:`ProtocolValidationError` listing every located
+problem. :func:`validate_protocol` returns the problems instead.
+
+The shipped protocols (``mullen2021``, ``demo-quick``) and the protocol's JSON Schema are part of
+the installed package (``labkit/protocols/``), so ``labkit demo`` works after a non-editable
+install. The canonical, human-edited files are ``protocols/*.yaml`` and
+``data_schema/protocol.schema.json`` at the repository's top; a test keeps the bundled copies
+byte-identical to them (copy them over after an edit).
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Mapping
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+
+from labkit.errors import ProtocolError
+from labkit.study.protocol_schema import (
+    ProtocolProblem,
+    ProtocolValidationError,
+    check_protocol_text,
+    read_protocol_text,
+)
+from labkit.study.questionnaire import Item, Questionnaire, Scale
+from labkit.study.tasks import Forgetting, Goal, Obstacle, Prompt, Task, rotvec_from_rpy
+
+__all__ = [
+    "AnalysisPlan",
+    "AutonomyParams",
+    "AxisMap",
+    "Condition",
+    "Counterbalancing",
+    "DistractorSettings",
+    "FeedbackSettings",
+    "JoystickConfig",
+    "Protocol",
+    "ProtocolError",
+    "ProtocolProblem",
+    "ProtocolValidationError",
+    "SpreadParam",
+    "bundled_protocol",
+    "bundled_protocol_names",
+    "load_protocol",
+    "parse_protocol",
+    "protocols_dir",
+    "validate_protocol",
+]
+
+
+@dataclass(frozen=True, slots=True)
+class Condition:
+    """A feedback condition: an id, a display name and the channels it enables."""
+
+    id: str
+    name: str
+    channels: tuple[str, ...]
+    description: str = ""
+
+    def has(self, channel: str) -> bool:
+        """Whether the condition enables ``channel`` (``gui``, ``ar`` or ``haptic``)."""
+        return channel in self.channels
+
+
+@dataclass(frozen=True, slots=True)
+class AutonomyParams:
+    """The shared-autonomy parameters (ARCHITECTURE.md, paper §IV).
+
+    Attributes
+    ----------
+    alpha : float
+        Blending weight of the assistance, eq. (1).
+    beta : float
+        Rationality per belief update (per control tick), eq. (3).
+    horizon_s : float
+        Δ of the transition model, seconds.
+    max_speed : float
+        Speed bound of all actions, m/s.
+    input_deadband : float
+        ‖a_h‖ (m/s) at or below which the belief is not updated.
+    sigma : float
+        Criticality threshold, m².
+    refractory_s : float
+        Minimum seconds between two prompts.
+    control_rate_hz : float
+        The protocol's control rate, for :attr:`evidence_rate_per_s`.
+    """
+
+    alpha: float
+    beta: float
+    horizon_s: float
+    max_speed: float
+    input_deadband: float
+    sigma: float
+    refractory_s: float
+    control_rate_hz: float
+
+    @property
+    def evidence_rate_per_s(self) -> float:
+        """β × control rate: how much evidence one second of input contributes."""
+        return self.beta * self.control_rate_hz
+
+    def shared_autonomy_kwargs(self) -> dict[str, float]:
+        """Keyword arguments of ``labkit.autonomy.SharedAutonomy`` (besides goals/prompts)."""
+        return {
+            "alpha": self.alpha, "beta": self.beta, "horizon": self.horizon_s,
+            "max_speed": self.max_speed, "deadband": self.input_deadband, "sigma": self.sigma,
+            "refractory_s": self.refractory_s,
+        }
+
+
+@dataclass(frozen=True, slots=True)
+class AxisMap:
+    """One joystick axis driving one state component: ``sign × scale × axis value``."""
+
+    axis: int
+    component: str
+    sign: int = 1
+    scale: float = 1.0
+
+
+@dataclass(frozen=True, slots=True)
+class JoystickConfig:
+    """Joystick axes → state components in translation and rotation mode, and the buttons."""
+
+    axis_deadband: float
+    translation: tuple[AxisMap, ...]
+    rotation: tuple[AxisMap, ...]
+    mode_button: int | None
+    stop_button: int
+
+
+@dataclass(frozen=True, slots=True)
+class FeedbackSettings:
+    """Rates and durations of the feedback channels."""
+
+    ar_frame_rate_hz: float
+    gui_update_hz: float
+    haptic_squeeze_s: float
+    haptic_pattern_s: float
+    haptic_power: int
+
+
+@dataclass(frozen=True, slots=True)
+class DistractorSettings:
+    """The distractor game: frame rate, target size and speed (normalised screen units)."""
+
+    frame_rate_hz: float
+    target_radius: float
+    target_speed: float
+    points_per_s: float
+
+
+@dataclass(frozen=True, slots=True)
+class Counterbalancing:
+    """How the order of conditions is counterbalanced across participants."""
+
+    scheme: str
+    seed: int | None
+    conditions: tuple[str, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class AnalysisPlan:
+    """The pre-registered analysis: measures, aggregation, tests and correction."""
+
+    measures: tuple[str, ...]
+    aggregate_over: str
+    aggregate_statistic: str
+    test: str
+    posthoc_test: str
+    correction: str
+    reliability_statistic: str
+    reliability_min: float
+    significance: float
+
+
+@dataclass(frozen=True, slots=True)
+class SpreadParam:
+    """A simulated-participant parameter that varies between participants.
+
+    A participant's value is drawn from a normal distribution (mean, sd), clipped to
+    [min, max].
+    """
+
+    mean: float
+    sd: float
+    min: float
+    max: float
+
+    def draw(self, rng: np.random.Generator) -> float:
+        """One participant's value."""
+        return float(np.clip(rng.normal(self.mean, self.sd), self.min, self.max))
+
+
+@dataclass(frozen=True, eq=False)
+class Protocol:
+    """A validated study protocol.
+
+    Attributes
+    ----------
+    id, name, description : str
+    version : int
+    control_rate_hz : float
+    conditions : tuple of Condition
+    tasks : tuple of Task
+    autonomy : AutonomyParams
+    joystick : JoystickConfig
+    feedback : FeedbackSettings
+    distractor : DistractorSettings
+    familiarisation_max_s : float
+        Up to this many seconds of familiarisation per condition.
+    familiarisation_task : str or None
+    counterbalancing : Counterbalancing
+    questionnaire : Questionnaire
+    analysis : AnalysisPlan
+    simulated_participant : Mapping of str to SpreadParam
+    prompt_patterns : Mapping of str to str
+        Prompt id → wristband pattern name.
+    text : str
+        The file's text, as loaded.
+    sha256 : str
+        Hex SHA-256 of the file's bytes (recorded with every study).
+    path : str
+        Where it was loaded from.
+    """
+
+    id: str
+    name: str
+    description: str
+    version: int
+    control_rate_hz: float
+    conditions: tuple[Condition, ...]
+    tasks: tuple[Task, ...]
+    autonomy: AutonomyParams
+    joystick: JoystickConfig
+    feedback: FeedbackSettings
+    distractor: DistractorSettings
+    familiarisation_max_s: float
+    familiarisation_task: str | None
+    counterbalancing: Counterbalancing
+    questionnaire: Questionnaire
+    analysis: AnalysisPlan
+    simulated_participant: Mapping[str, SpreadParam]
+    prompt_patterns: Mapping[str, str]
+    text: str
+    sha256: str
+    path: str
+
+    def condition(self, condition_id: str) -> Condition:
+        """The condition with id ``condition_id``."""
+        for c in self.conditions:
+            if c.id == condition_id:
+                return c
+        raise ProtocolError(f"protocol {self.id!r} has no condition {condition_id!r}; it has "
+                            f"{[c.id for c in self.conditions]}")
+
+    def task(self, task_id: str) -> Task:
+        """The task with id ``task_id``."""
+        for t in self.tasks:
+            if t.id == task_id:
+                return t
+        raise ProtocolError(f"protocol {self.id!r} has no task {task_id!r}; it has "
+                            f"{[t.id for t in self.tasks]}")
+
+    @property
+    def condition_ids(self) -> tuple[str, ...]:
+        """Condition ids in protocol order."""
+        return tuple(c.id for c in self.conditions)
+
+    @property
+    def task_ids(self) -> tuple[str, ...]:
+        """Task ids in protocol order."""
+        return tuple(t.id for t in self.tasks)
+
+    @property
+    def dt_s(self) -> float:
+        """One control period, seconds."""
+        return 1.0 / self.control_rate_hz
+
+
+# --------------------------------------------------------------------------- building
+def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
+    state = tuple(raw["state"])
+    weight = float(raw.get("orientation_weight", 1.0))
+    zero = [0.0, 0.0, 0.0]
+
+    def target(position: list[float], rpy: list[float] | None) -> np.ndarray:
+        rotvec = rotvec_from_rpy(np.asarray(rpy or zero, dtype=float))
+        pose: np.ndarray = np.concatenate((np.asarray(position, dtype=float), rotvec * weight))
+        return pose[[("x", "y", "z", "rx", "ry", "rz").index(c) for c in state]]
+
+    goals = []
+    for g in raw["goals"]:
+        if "path" in g:
+            path = np.array(g["path"], dtype=float)
+            path.setflags(write=False)
+            goals.append(Goal(g["id"], g["name"], None, path=path))
+        else:
+            goals.append(Goal(g["id"], g["name"], target(g["position"], g.get("rpy")),
+                              position=np.array(g["position"], float),
+                              rpy=np.array(g.get("rpy", zero), float)))
+    prior_raw = raw.get("prior", "uniform")
+    prior = (np.full(len(goals), 1.0 / len(goals)) if prior_raw == "uniform"
+             else np.array(prior_raw, dtype=float))
+    prior = prior / prior.sum()
+    prior.setflags(write=False)
+    prompts = tuple(Prompt(pid, np.array(p["responses"], dtype=float), patterns[pid])
+                    for pid, p in raw["prompts"].items())
+    for p in prompts:
+        p.responses.setflags(write=False)
+    forgetting = raw.get("forgetting")
+    obstacle = raw.get("obstacle")
+    return Task(
+        id=raw["id"], name=raw["name"], description=raw.get("description", ""), state=state,
+        orientation_weight=weight,
+        start_position=np.array(raw["start"]["position"], float),
+        start_rpy=np.array(raw["start"].get("rpy", zero), float),
+        goals=tuple(goals), true_goal=raw["true_goal"], prior=prior,
+        tolerance=float(raw["end"]["tolerance"]), time_limit_s=float(raw["end"]["time_limit_s"]),
+        prompts=prompts, lookahead_m=raw.get("lookahead_m"),
+        forgetting=Forgetting(forgetting.get("at_s"), forgetting.get("progress_fraction"))
+        if forgetting else None,
+        obstacle=Obstacle(tuple(obstacle["center"]), tuple(obstacle["half_extents"]),
+                          float(obstacle.get("opening_radius", 0.0))) if obstacle else None,
+    )
+
+
+def _axes(raw: list[dict[str, Any]]) -> tuple[AxisMap, ...]:
+    return tuple(AxisMap(a["axis"], a["component"], a["sign"], float(a.get("scale", 1.0)))
+                 for a in raw)
+
+
+def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
+    rate = float(data["control_rate_hz"])
+    patterns = MappingProxyType({pid: p["pattern"] for pid, p in data["prompts"].items()})
+    a = data["autonomy"]
+    j = data["joystick"]
+    f = data["feedback"]
+    d = data["distractor"]
+    q = data["questionnaire"]
+    an = data["analysis"]
+    cb = data["counterbalancing"]
+    conditions = tuple(Condition(c["id"], c["name"], tuple(c["channels"]),
+                                 c.get("description", "")) for c in data["conditions"])
+    scales = tuple(Scale(s["id"], s["name"], tuple(
+        Item(i["id"], s["id"], i["text"], bool(i.get("reverse", False))) for i in s["items"]),
+        s.get("description", "")) for s in q["scales"])
+    comment = q.get("comment", {})
+    return Protocol(
+        id=data["id"], name=data["name"], description=data.get("description", ""),
+        version=data["version"], control_rate_hz=rate, conditions=conditions,
+        tasks=tuple(_task(t, patterns) for t in data["tasks"]),
+        autonomy=AutonomyParams(a["alpha"], a["beta"], a["horizon_s"], a["max_speed"],
+                                a["input_deadband"], a["sigma"], a["refractory_s"], rate),
+        joystick=JoystickConfig(j["axis_deadband"], _axes(j["translation"]),
+                                _axes(j.get("rotation", [])), j.get("mode_button"),
+                                j["stop_button"]),
+        feedback=FeedbackSettings(f["ar_frame_rate_hz"], f["gui_update_hz"],
+                                  f["haptic"]["squeeze_s"], f["haptic"]["pattern_s"],
+                                  f["haptic"]["power"]),
+        distractor=DistractorSettings(d["frame_rate_hz"], d["target_radius"],
+                                      d["target_speed"], d["points_per_s"]),
+        familiarisation_max_s=float(data["familiarisation"]["max_s_per_condition"]),
+        familiarisation_task=data["familiarisation"].get("task"),
+        counterbalancing=Counterbalancing(cb["scheme"], cb.get("seed"), tuple(
+            cb.get("conditions") or [c.id for c in conditions])),
+        questionnaire=Questionnaire(q["points"], (q["anchors"][0], q["anchors"][1]), scales,
+                                    comment.get("prompt") if comment.get("enabled") else None),
+        analysis=AnalysisPlan(
+            tuple(an["measures"]), an["aggregation"]["over"], an["aggregation"]["statistic"],
+            an["test"], an["posthoc"]["test"], an["posthoc"]["correction"],
+            an["reliability"]["statistic"], an["reliability"]["min"], an["significance"]),
+        simulated_participant=MappingProxyType({
+            name: SpreadParam(p["mean"], p["sd"], p["min"], p["max"])
+            for name, p in data["simulated_participant"].items()}),
+        prompt_patterns=patterns,
+        text=text, sha256=hashlib.sha256(text.encode("utf-8")).hexdigest(), path=path,
+    )
+
+
+# --------------------------------------------------------------------------- public API
+def validate_protocol(path: str | Path) -> list[ProtocolProblem]:
+    """Check a protocol file; return its located problems (empty when it is valid).
+
+    Examples
+    --------
+    >>> validate_protocol(bundled_protocol("demo-quick"))
+    []
+    """
+    path = Path(path)
+    try:
+        text = read_protocol_text(path)
+    except ProtocolValidationError as error:
+        return error.problems
+    return check_protocol_text(text, str(path))[1]
+
+
+def parse_protocol(text: str, path: str = "<protocol>") -> Protocol:
+    """Validate protocol ``text`` and build the :class:`Protocol`; raise on any problem."""
+    data, problems = check_protocol_text(text, path)
+    if problems or data is None:
+        raise ProtocolValidationError(problems)
+    return _build(data, text, path)
+
+
+def load_protocol(path: str | Path) -> Protocol:
+    """Load and validate a protocol file.
+
+    Parameters
+    ----------
+    path : str or Path
+        A YAML protocol file.
+
+    Returns
+    -------
+    Protocol
+
+    Raises
+    ------
+    ProtocolValidationError
+        With every located problem, when the file cannot be read or does not validate.
+
+    Examples
+    --------
+    >>> p = load_protocol(bundled_protocol("mullen2021"))
+    >>> p.condition_ids, p.autonomy.evidence_rate_per_s
+    (('gui', 'ar', 'haptic', 'ar_haptic'), 100.0)
+    """
+    path = Path(path)
+    return parse_protocol(read_protocol_text(path), str(path))
+
+
+def protocols_dir() -> Path:
+    """The folder of the protocols bundled with the installed package."""
+    return Path(str(resources.files("labkit.protocols")))
+
+
+def bundled_protocol_names() -> tuple[str, ...]:
+    """Names of the bundled protocols (file names without ``.yaml``)."""
+    return tuple(sorted(p.stem for p in protocols_dir().glob("*.yaml")))
+
+
+def bundled_protocol(name: str) -> Path:
+    """The path of the bundled protocol ``name`` (e.g. ``mullen2021`` or ``demo-quick``)."""
+    path = protocols_dir() / f"{name.removesuffix('.yaml')}.yaml"
+    if not path.is_file():
+        raise ProtocolError(f"no bundled protocol {name!r}; there are: "
+                            f"{', '.join(bundled_protocol_names())}")
+    return path

@@ -1,0 +1,472 @@
+"""Checking a protocol file: YAML with line numbers, the JSON Schema, then the semantic rules.
+
+A protocol is checked in three passes, each of which reports *located* problems (file, line,
+key path, what was expected, what was found) instead of raising on the first one:
+
+1. **YAML.** The file is composed with PyYAML's safe loader, which keeps each node's position,
+   so every later problem points at a line. Empty files, YAML syntax errors, a top level that is
+   not a mapping and duplicate keys (which PyYAML would silently resolve to the last one) are
+   reported here.
+2. **Schema.** The document is checked against ``protocol.schema.json`` (JSON Schema draft
+   2020-12; the canonical copy lives in ``data_schema/``): unknown keys, missing sections, wrong
+   types and out-of-range numbers.
+3. **Semantics.** Rules a schema cannot express: a prior has one entry per goal and sums to 1,
+   ids are unique, references (true goal, prompt ids, condition ids) resolve, vectors have one
+   entry per state component, the stated evidence rate equals β × control rate, and so on. This
+   pass runs only on a document that passed the schema, so it can rely on the types.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from labkit.errors import ProtocolError
+
+__all__ = [
+    "KNOWN_PROMPTS",
+    "ORIENTATION_COMPONENTS",
+    "POSITION_COMPONENTS",
+    "ProtocolProblem",
+    "ProtocolValidationError",
+    "check_protocol_text",
+    "protocol_schema",
+    "read_protocol_text",
+]
+
+#: State components a task may use, in the order a pose provides them.
+POSITION_COMPONENTS = ("x", "y", "z")
+ORIENTATION_COMPONENTS = ("rx", "ry", "rz")
+
+#: Prompt ids the wristband knows, each with the orientation need of its response pair.
+KNOWN_PROMPTS = {"up_down": False, "left_right": False, "circular": True}
+
+# Relative tolerance of "sums to 1" and of "evidence rate = beta x rate".
+_SUM_TOLERANCE = 1e-6
+
+
+@dataclass(frozen=True, slots=True)
+class ProtocolProblem:
+    """One located problem in a protocol file.
+
+    Attributes
+    ----------
+    file : str
+        The file's path as given.
+    line : int
+        1-based line of the offending node (0 when the whole file is at fault).
+    key_path : str
+        Where in the document, e.g. ``tasks[2].prior`` (empty for the whole file).
+    expected : str
+        What a valid protocol has there.
+    found : str
+        What the file has there.
+    message : str
+        One sentence saying what is wrong and how to fix it.
+    """
+
+    file: str
+    line: int
+    key_path: str
+    expected: str
+    found: str
+    message: str
+
+    def __str__(self) -> str:
+        where = f"{self.file}:{self.line}" if self.line else self.file
+        path = f" {self.key_path}:" if self.key_path else ""
+        return f"{where}:{path} {self.message} (expected {self.expected}; found {self.found})"
+
+
+class ProtocolValidationError(ProtocolError):
+    """A protocol file did not validate; :attr:`problems` lists every located problem."""
+
+    def __init__(self, problems: list[ProtocolProblem]) -> None:
+        self.problems = list(problems)
+        shown = "\n".join(f"  {p}" for p in self.problems)
+        super().__init__(f"the protocol has {len(self.problems)} problem(s):\n{shown}")
+
+
+@cache
+def protocol_schema() -> dict[str, Any]:
+    """The protocol's JSON Schema (the copy bundled with the package), parsed."""
+    text = resources.files("labkit.protocols").joinpath("protocol.schema.json").read_text("utf-8")
+    schema: dict[str, Any] = json.loads(text)
+    return schema
+
+
+# --------------------------------------------------------------------------- YAML with marks
+Path_ = tuple[str | int, ...]
+
+
+def _format_path(path: Path_) -> str:
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out
+
+
+def _describe(value: Any) -> str:
+    """A short description of a found value: its YAML type and, if small, its value."""
+    kind = {
+        bool: "boolean", int: "integer", float: "number", str: "string",
+        list: "list", dict: "mapping", type(None): "null",
+    }.get(type(value), type(value).__name__)
+    if isinstance(value, list | dict):
+        return f"a {kind} of {len(value)} entries"
+    text = repr(value)
+    return f"{kind} {text if len(text) <= 40 else text[:37] + '...'}"
+
+
+class _Marked:
+    """The document as Python values plus the line of every key path."""
+
+    def __init__(self, file: str) -> None:
+        self.file = file
+        self.lines: dict[Path_, int] = {}
+        self.problems: list[ProtocolProblem] = []
+
+    def line(self, path: Path_) -> int:
+        """Line of ``path``, or of its nearest ancestor that exists in the file."""
+        while path not in self.lines and path:
+            path = path[:-1]
+        return self.lines.get(path, 0)
+
+    def problem(self, path: Path_, expected: str, found: str, message: str) -> None:
+        self.problems.append(
+            ProtocolProblem(self.file, self.line(path), _format_path(path), expected, found,
+                            message)
+        )
+
+    def build(self, loader: yaml.SafeLoader, node: yaml.Node, path: Path_) -> Any:
+        self.lines[path] = node.start_mark.line + 1
+        if isinstance(node, yaml.MappingNode):
+            out: dict[Any, Any] = {}
+            for key_node, value_node in node.value:
+                key = loader.construct_object(key_node, deep=True)
+                if not isinstance(key, str):
+                    self.lines[(*path, str(key))] = key_node.start_mark.line + 1
+                    self.problem((*path, str(key)), "a string key", _describe(key),
+                                 "mapping keys must be strings")
+                    continue
+                if key in out:
+                    self.lines[(*path, key)] = key_node.start_mark.line + 1
+                    self.problem((*path, key), "each key once", f"{key!r} again",
+                                 f"duplicate key {key!r}; remove one of them")
+                    continue
+                out[key] = self.build(loader, value_node, (*path, key))
+                # A key's own line is more useful than its value's (a nested mapping starts
+                # on the next line).
+                self.lines[(*path, key)] = key_node.start_mark.line + 1
+            return out
+        if isinstance(node, yaml.SequenceNode):
+            return [self.build(loader, item, (*path, i)) for i, item in enumerate(node.value)]
+        return loader.construct_object(node, deep=True)
+
+
+def _parse(text: str, file: str) -> tuple[Any, _Marked]:
+    marked = _Marked(file)
+    if not text.strip():
+        marked.problem((), "a YAML mapping of protocol sections", "an empty file",
+                       "the file is empty; start from protocols/demo-quick.yaml")
+        return None, marked
+    try:
+        loader = yaml.SafeLoader(text)
+        try:
+            node = loader.get_single_node()
+            if node is None:
+                marked.problem((), "a YAML mapping of protocol sections",
+                               "a document with no content",
+                               "the file holds no YAML content (only comments or '---')")
+                return None, marked
+            data = marked.build(loader, node, ())
+        finally:
+            loader.dispose()
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        line = mark.line + 1 if mark is not None else 0
+        reason = getattr(error, "problem", None) or str(error).splitlines()[0]
+        marked.problems.append(ProtocolProblem(
+            file, line, "", "valid YAML", f"a YAML syntax error: {reason}",
+            "the file is not valid YAML; fix the syntax at this line"))
+        return None, marked
+    if not isinstance(data, dict):
+        marked.problem((), "a YAML mapping of protocol sections", _describe(data),
+                       "the top level of a protocol must be a mapping (key: value lines)")
+        return None, marked
+    return data, marked
+
+
+# --------------------------------------------------------------------------- schema pass
+_JSON_TYPES = {
+    "object": "a mapping", "array": "a list", "string": "a string", "integer": "an integer",
+    "number": "a number", "boolean": "true or false", "null": "null",
+}
+
+
+def _schema_problems(data: dict[str, Any], marked: _Marked) -> None:
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(protocol_schema())
+    errors = sorted(validator.iter_errors(data), key=lambda e: (marked.line(tuple(e.path)),
+                                                                 list(map(str, e.path))))
+    for error in errors:
+        _report_schema_error(error, marked)
+
+
+def _report_schema_error(error: Any, marked: _Marked) -> None:
+    path: Path_ = tuple(error.absolute_path)
+    value = error.instance
+    kind = error.validator
+    spec = error.validator_value
+    if kind == "additionalProperties":
+        allowed = sorted(error.schema.get("properties", {}))
+        for key in sorted(set(value) - set(allowed)):
+            marked.problem((*path, key), "one of: " + ", ".join(allowed), repr(key),
+                           f"unknown key {key!r}; remove it or fix its spelling")
+    elif kind == "required":
+        missing = [k for k in spec if k not in value]
+        for key in missing:
+            marked.problem(path, f"a key {key!r}", "no such key",
+                           f"missing required key {key!r}")
+    elif kind == "type":
+        types = spec if isinstance(spec, list) else [spec]
+        expected = " or ".join(_JSON_TYPES.get(str(t), str(t)) for t in types)
+        marked.problem(path, expected, _describe(value), f"wrong type: use {expected}")
+    elif kind in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
+        relation = {"minimum": ">=", "maximum": "<=", "exclusiveMinimum": ">",
+                    "exclusiveMaximum": "<"}[kind]
+        marked.problem(path, f"a number {relation} {spec}", _describe(value),
+                       "number out of range")
+    elif kind in ("minItems", "maxItems"):
+        relation = "at least" if kind == "minItems" else "at most"
+        marked.problem(path, f"{relation} {spec} entries", f"{len(value)} entries",
+                       f"the list needs {relation} {spec} entries")
+    elif kind == "enum":
+        marked.problem(path, "one of: " + ", ".join(map(str, spec)), _describe(value),
+                       "not an allowed value")
+    elif kind == "const":
+        marked.problem(path, repr(spec), _describe(value), "the value is fixed")
+    elif kind == "pattern":
+        marked.problem(path, f"a string matching {spec}", _describe(value),
+                       "ids are lower-case letters, digits and underscores")
+    elif kind == "minLength":
+        marked.problem(path, "a non-empty string", _describe(value), "the string is empty")
+    elif kind == "uniqueItems":
+        marked.problem(path, "no repeated entries", _describe(value),
+                       "the list repeats an entry")
+    elif kind in ("oneOf", "anyOf"):
+        marked.problem(path, error.schema.get("description", "one of the allowed forms"),
+                       _describe(value), "does not match any allowed form")
+    else:  # Any other keyword: jsonschema's own message is specific enough.
+        marked.problem(path, f"to satisfy '{kind}'", _describe(value), error.message)
+
+
+# --------------------------------------------------------------------------- semantic pass
+def _unique_ids(items: list[dict[str, Any]], path: Path_, what: str, marked: _Marked) -> None:
+    seen: dict[str, int] = {}
+    for i, item in enumerate(items):
+        ident = item["id"]
+        if ident in seen:
+            marked.problem((*path, i, "id"), f"unique {what} ids",
+                           f"{ident!r} again (first at {_format_path((*path, seen[ident]))})",
+                           f"duplicate {what} id {ident!r}; give each {what} its own id")
+        else:
+            seen[ident] = i
+
+
+def _check_vector(value: list[float], size: int, path: Path_, what: str,
+                  marked: _Marked) -> bool:
+    if len(value) != size:
+        marked.problem(path, f"{size} numbers ({what})", f"{len(value)} numbers",
+                       f"wrong vector length: give one number per {what}")
+        return False
+    return True
+
+
+def _check_task(task: dict[str, Any], path: Path_, prompt_ids: set[str],
+                marked: _Marked) -> None:
+    state: list[str] = task["state"]
+    dim = len(state)
+    if len(set(state)) != dim:
+        marked.problem((*path, "state"), "each component once", repr(state),
+                       "a state component is repeated")
+    if not set(state) & set(POSITION_COMPONENTS):
+        marked.problem((*path, "state"), "at least one of x, y, z", repr(state),
+                       "a task's state needs a position component")
+    has_orientation = bool(set(state) & set(ORIENTATION_COMPONENTS))
+    if has_orientation and "orientation_weight" not in task:
+        marked.problem(path, "a key 'orientation_weight' (metres per radian)", "no such key",
+                       "the task's state includes orientation, so it needs orientation_weight")
+    goals: list[dict[str, Any]] = task["goals"]
+    _unique_ids(goals, (*path, "goals"), "goal", marked)
+    for j, goal in enumerate(goals):
+        gpath = (*path, "goals", j)
+        if "path" in goal:
+            if has_orientation:
+                marked.problem((*gpath, "path"), "a static pose (position, rpy)",
+                               "a moving goal in a task with orientation",
+                               "moving goals are supported only for position-only states")
+            for k, point in enumerate(goal["path"]):
+                _check_vector(point, dim, (*gpath, "path", k), "state component", marked)
+        elif has_orientation and "rpy" not in goal:
+            marked.problem(gpath, "a key 'rpy'", "no such key",
+                           "the task's state includes orientation, so each goal needs rpy")
+    moving = ["path" in goal for goal in goals]
+    if any(moving) and not all(moving):
+        marked.problem((*path, "goals"), "all goals static or all moving", "a mixture",
+                       "mix of static and moving goals; use one kind per task")
+    if any(moving) and "lookahead_m" not in task:
+        marked.problem(path, "a key 'lookahead_m'", "no such key",
+                       "moving goals need lookahead_m (metres along each path)")
+    if has_orientation and "rpy" not in task["start"]:
+        marked.problem((*path, "start"), "a key 'rpy'", "no such key",
+                       "the task's state includes orientation, so the start needs rpy")
+    goal_ids = [goal["id"] for goal in goals]
+    if task["true_goal"] not in goal_ids:
+        marked.problem((*path, "true_goal"), "one of: " + ", ".join(goal_ids),
+                       repr(task["true_goal"]), "true_goal names no goal of this task")
+    prior = task.get("prior", "uniform")
+    if isinstance(prior, list):
+        if len(prior) != len(goals):
+            marked.problem((*path, "prior"), f"{len(goals)} entries (one per goal)",
+                           f"{len(prior)} entries",
+                           f"tasks.{task['id']}.goals has {len(goals)} entries but prior has "
+                           f"{len(prior)}; give one prior per goal")
+        total = math.fsum(prior)
+        if not math.isclose(total, 1.0, rel_tol=0, abs_tol=_SUM_TOLERANCE):
+            marked.problem((*path, "prior"), "entries summing to 1", f"a sum of {total:.6g}",
+                           "the prior must be a probability distribution")
+    for pid, prompt in task.get("prompts", {}).items():
+        ppath = (*path, "prompts", pid)
+        if pid not in prompt_ids:
+            marked.problem(ppath, "a prompt id declared under 'prompts': "
+                           + ", ".join(sorted(prompt_ids)), repr(pid), "unknown prompt id")
+            continue
+        if KNOWN_PROMPTS.get(pid) and not has_orientation:
+            marked.problem(ppath, "a task whose state includes orientation",
+                           f"state {state!r}",
+                           f"prompt {pid!r} answers with rotations; drop it from this task")
+        responses = prompt["responses"]
+        ok = all(_check_vector(r, dim, (*ppath, "responses", k), "state component", marked)
+                 for k, r in enumerate(responses))
+        if ok and all(v == 0 for r in responses for v in r):
+            marked.problem((*ppath, "responses"), "non-zero response vectors", "zeros",
+                           "a prompt's responses must be actions (state units per second)")
+    forgetting = task.get("forgetting")
+    if forgetting and forgetting.get("at_s", 0) >= task["end"]["time_limit_s"]:
+        marked.problem((*path, "forgetting", "at_s"),
+                       f"a time < the time limit {task['end']['time_limit_s']} s",
+                       _describe(forgetting["at_s"]), "the reset would never happen")
+
+
+def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
+    _unique_ids(data["conditions"], ("conditions",), "condition", marked)
+    _unique_ids(data["tasks"], ("tasks",), "task", marked)
+    condition_ids = [c["id"] for c in data["conditions"]]
+    for i, condition in enumerate(data["conditions"]):
+        if len(set(condition["channels"])) != len(condition["channels"]):
+            marked.problem(("conditions", i, "channels"), "each channel once",
+                           repr(condition["channels"]), "a channel is repeated")
+    prompt_ids = set(data["prompts"])
+    for pid in prompt_ids - set(KNOWN_PROMPTS):
+        marked.problem(("prompts", pid), "one of: " + ", ".join(KNOWN_PROMPTS), repr(pid),
+                       "unknown prompt id; the wristband has no such pattern")
+    for i, task in enumerate(data["tasks"]):
+        _check_task(task, ("tasks", i), prompt_ids & set(KNOWN_PROMPTS), marked)
+
+    autonomy = data["autonomy"]
+    implied = autonomy["beta"] * data["control_rate_hz"]
+    stated = autonomy.get("evidence_rate_per_s")
+    if stated is not None and not math.isclose(stated, implied, rel_tol=_SUM_TOLERANCE):
+        marked.problem(("autonomy", "evidence_rate_per_s"),
+                       f"beta x control_rate_hz = {implied:g}", _describe(stated),
+                       "the stated evidence rate per second disagrees with beta and the rate")
+
+    counterbalancing = data["counterbalancing"]
+    if counterbalancing["scheme"] == "random" and counterbalancing.get("seed") is None:
+        marked.problem(("counterbalancing", "seed"), "an integer seed for scheme 'random'",
+                       "no seed", "a random order must be seeded to be reproducible")
+    order = counterbalancing.get("conditions")
+    for k, cid in enumerate(order or []):
+        if cid not in condition_ids:
+            marked.problem(("counterbalancing", "conditions", k),
+                           "one of: " + ", ".join(condition_ids), repr(cid),
+                           "unknown condition id")
+    if order is not None and len(set(order)) != len(order):
+        marked.problem(("counterbalancing", "conditions"), "each condition once", repr(order),
+                       "a condition is listed twice")
+
+    questionnaire = data["questionnaire"]
+    _unique_ids(questionnaire["scales"], ("questionnaire", "scales"), "scale", marked)
+    items = [(i, j, item) for i, scale in enumerate(questionnaire["scales"])
+             for j, item in enumerate(scale["items"])]
+    seen: dict[str, str] = {}
+    for i, j, item in items:
+        where = _format_path(("questionnaire", "scales", i, "items", j))
+        if item["id"] in seen:
+            marked.problem(("questionnaire", "scales", i, "items", j, "id"), "unique item ids",
+                           f"{item['id']!r} again (first at {seen[item['id']]})",
+                           "duplicate questionnaire item id")
+        seen.setdefault(item["id"], where)
+
+    for name, spec in data["simulated_participant"].items():
+        path = ("simulated_participant", name)
+        if isinstance(spec, Mapping) and not spec["min"] <= spec["mean"] <= spec["max"]:
+            marked.problem((*path, "mean"), f"min {spec['min']} <= mean <= max {spec['max']}",
+                           _describe(spec["mean"]), "the mean lies outside its bounds")
+
+
+def check_protocol_text(text: str, file: str) -> tuple[dict[str, Any] | None,
+                                                       list[ProtocolProblem]]:
+    """Check a protocol's text; return the parsed document (when it parsed) and its problems.
+
+    Parameters
+    ----------
+    text : str
+        The file's content.
+    file : str
+        The name to put in each problem.
+
+    Returns
+    -------
+    data : dict or None
+        The parsed mapping, or ``None`` when the text is not a YAML mapping.
+    problems : list of ProtocolProblem
+        Empty when the protocol is valid; otherwise ordered by pass, then by line.
+
+    Examples
+    --------
+    >>> _, problems = check_protocol_text("id: x\\nid: y\\n", "p.yaml")
+    >>> print(problems[0])
+    p.yaml:2: id: duplicate key 'id'; remove one of them (expected each key once; found 'id' again)
+    """
+    data, marked = _parse(text, file)
+    if data is None or marked.problems:
+        return data, marked.problems
+    _schema_problems(data, marked)
+    if not marked.problems:
+        _semantic_problems(data, marked)
+    return data, marked.problems
+
+
+def read_protocol_text(path: Path) -> str:
+    """The file's text, or a :class:`ProtocolValidationError` saying why it cannot be read."""
+    try:
+        return path.read_bytes().decode("utf-8")
+    except OSError as error:
+        raise ProtocolValidationError([ProtocolProblem(
+            str(path), 0, "", "a readable file", error.strerror or str(error),
+            "cannot read the protocol file")]) from None
+    except UnicodeDecodeError as error:
+        raise ProtocolValidationError([ProtocolProblem(
+            str(path), 0, "", "UTF-8 text", f"undecodable byte at offset {error.start}",
+            "the file is not UTF-8 text (is it a YAML file?)")]) from None

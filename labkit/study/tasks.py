@@ -1,0 +1,362 @@
+"""A task of a protocol: its state space, goals, prompts and end condition, ready for the loop.
+
+The trial loop calls these methods every control tick (1 kHz), so everything that can be is
+computed once at load time: index maps between poses and the task's state, the goal array, the
+densely resampled paths of moving goals, the prompt array.
+
+State space (ARCHITECTURE.md): the task's ``state`` lists components out of
+``x, y, z`` (position, metres) and ``rx, ry, rz`` (the end effector's rotation vector in the
+robot's base frame, radians, multiplied by ``orientation_weight`` metres per radian), so every
+distance is a plain Euclidean norm in metres.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+__all__ = [
+    "Forgetting",
+    "Goal",
+    "Obstacle",
+    "Prompt",
+    "Task",
+    "rotvec_from_rpy",
+]
+
+_COMPONENTS = ("x", "y", "z", "rx", "ry", "rz")
+# Spacing of the dense resampling of moving goals' paths, metres: fine enough that the
+# look-ahead point moves smoothly, coarse enough that projecting onto the paths stays cheap.
+_PATH_STEP_M = 0.005
+
+
+def rotvec_from_rpy(rpy: np.ndarray) -> np.ndarray:
+    """Convert roll, pitch, yaw (radians) to a rotation vector (radians).
+
+    Parameters
+    ----------
+    rpy : array_like, shape (3,) or (N, 3)
+        Roll about x, pitch about y, yaw about z, applied in that order about the fixed base
+        axes (R = Rz(yaw)·Ry(pitch)·Rx(roll)), the convention of the original study's logs.
+
+    Returns
+    -------
+    numpy.ndarray
+        The rotation vector(s): axis × angle, angle in [0, π].
+
+    Examples
+    --------
+    >>> rotvec_from_rpy([0.0, 0.0, np.pi / 2]).round(4)
+    array([0.    , 0.    , 1.5708])
+    """
+    return np.asarray(Rotation.from_euler("xyz", np.asarray(rpy, dtype=float)).as_rotvec())
+
+
+def _frozen(array: np.ndarray) -> np.ndarray:
+    array = np.array(array, dtype=float)
+    array.setflags(write=False)
+    return array
+
+
+@dataclass(frozen=True, eq=False, slots=True)
+class Goal:
+    """One candidate goal.
+
+    Attributes
+    ----------
+    id, name : str
+        Identifier and display name.
+    target : numpy.ndarray or None
+        Shape (D,): a static goal's state (None for a moving goal).
+    path : numpy.ndarray or None
+        Shape (K, D): the waypoints of a moving goal, state units (None for a static goal).
+    position, rpy : numpy.ndarray or None
+        The static goal's pose as written in the protocol (metres, radians).
+    """
+
+    id: str
+    name: str
+    target: np.ndarray | None
+    path: np.ndarray | None = None
+    position: np.ndarray | None = None
+    rpy: np.ndarray | None = None
+
+
+@dataclass(frozen=True, eq=False, slots=True)
+class Prompt:
+    """A prompt of a task: the two actions that answer it and the wristband pattern that asks.
+
+    Attributes
+    ----------
+    id : str
+        ``up_down``, ``left_right`` or ``circular``.
+    responses : numpy.ndarray
+        Shape (2, D), state units per second.
+    pattern : str
+        The wristband pattern's name (``alternate_top_bottom``, ...).
+    """
+
+    id: str
+    responses: np.ndarray
+    pattern: str
+
+
+@dataclass(frozen=True, slots=True)
+class Forgetting:
+    """When the robot forgets: the belief resets to the prior once, at a time or a progress.
+
+    Exactly one of ``at_s`` (trial seconds) and ``progress_fraction`` (fraction of the start's
+    distance to the true goal that the robot has covered) is set.
+    """
+
+    at_s: float | None = None
+    progress_fraction: float | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Obstacle:
+    """An axis-aligned box in the workspace (metres), drawn by the AR and pybullet scenes."""
+
+    center: tuple[float, float, float]
+    half_extents: tuple[float, float, float]
+    opening_radius: float = 0.0
+
+
+@dataclass(frozen=True, eq=False)
+class Task:
+    """A task as the trial loop needs it.
+
+    Attributes
+    ----------
+    id, name, description : str
+    state : tuple of str
+        The state components, e.g. ``("x", "y", "z", "rx", "ry", "rz")``.
+    orientation_weight : float
+        Metres per radian applied to the rotation-vector components.
+    start_position, start_rpy : numpy.ndarray
+        The robot's start pose (metres, radians).
+    goals : tuple of Goal
+    true_goal : str
+        The id of the goal the participant is asked to teach.
+    prior : numpy.ndarray
+        Shape (G,), the belief at the trial's start (and after a forgetting reset).
+    tolerance : float
+        The trial ends when the state is this close to the true goal's final target (metres).
+    time_limit_s : float
+        ... or when this much trial time has passed.
+    prompts : tuple of Prompt
+    lookahead_m : float or None
+        For moving goals: how far ahead of the robot's projection onto each path its target is.
+    forgetting : Forgetting or None
+    obstacle : Obstacle or None
+    """
+
+    id: str
+    name: str
+    description: str
+    state: tuple[str, ...]
+    orientation_weight: float
+    start_position: np.ndarray
+    start_rpy: np.ndarray
+    goals: tuple[Goal, ...]
+    true_goal: str
+    prior: np.ndarray
+    tolerance: float
+    time_limit_s: float
+    prompts: tuple[Prompt, ...]
+    lookahead_m: float | None = None
+    forgetting: Forgetting | None = None
+    obstacle: Obstacle | None = None
+    # Precomputed in __post_init__.
+    _select: np.ndarray = field(init=False, repr=False)
+    _command_scale: np.ndarray = field(init=False, repr=False)
+    _static_goals: np.ndarray | None = field(init=False, repr=False)
+    _dense: np.ndarray | None = field(init=False, repr=False)
+    _dense_last: np.ndarray | None = field(init=False, repr=False)
+    _lookahead_steps: int = field(init=False, repr=False)
+    _prompt_array: np.ndarray = field(init=False, repr=False)
+    _final_true: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        put = object.__setattr__
+        select = np.array([_COMPONENTS.index(c) for c in self.state], dtype=np.intp)
+        put(self, "_select", select)
+        scale = np.where(select >= 3, 1.0 / self.orientation_weight, 1.0)
+        put(self, "_command_scale", scale)
+        targets = [g.target for g in self.goals if g.target is not None]
+        if len(targets) == len(self.goals):
+            static = _frozen(np.stack(targets))
+            put(self, "_static_goals", static)
+            put(self, "_dense", None)
+            put(self, "_dense_last", None)
+            put(self, "_lookahead_steps", 0)
+            final = static[self.true_goal_index]
+        else:
+            dense = [_resample(g.path) for g in self.goals]  # type: ignore[arg-type]
+            n = max(len(d) for d in dense)
+            # Pad with each path's last point, so one (G, N, D) array serves all paths.
+            padded = np.stack([np.vstack([d, np.repeat(d[-1:], n - len(d), 0)]) for d in dense])
+            put(self, "_static_goals", None)
+            put(self, "_dense", _frozen(padded))
+            put(self, "_dense_last", np.array([len(d) - 1 for d in dense], dtype=np.intp))
+            put(self, "_lookahead_steps", round((self.lookahead_m or 0.0) / _PATH_STEP_M))
+            final = dense[self.true_goal_index][-1]
+        put(self, "_final_true", _frozen(final))
+        arr = (np.stack([p.responses for p in self.prompts]) if self.prompts
+               else np.zeros((0, 2, self.dim)))
+        put(self, "_prompt_array", _frozen(arr))
+
+    # ------------------------------------------------------------------ shape and names
+    @property
+    def dim(self) -> int:
+        """D, the number of state components."""
+        return len(self.state)
+
+    @property
+    def has_orientation(self) -> bool:
+        """Whether the state includes rotation components."""
+        return bool(np.any(self._select >= 3))
+
+    @property
+    def moving_goals(self) -> bool:
+        """Whether the goals are trajectories (the Avoiding task)."""
+        return self._static_goals is None
+
+    @property
+    def goal_names(self) -> tuple[str, ...]:
+        """Display names of the goals, in goal order."""
+        return tuple(g.name for g in self.goals)
+
+    @property
+    def goal_ids(self) -> tuple[str, ...]:
+        """Ids of the goals, in goal order."""
+        return tuple(g.id for g in self.goals)
+
+    @property
+    def true_goal_index(self) -> int:
+        """Index of the true goal in goal order."""
+        return self.goal_ids.index(self.true_goal)
+
+    @property
+    def prompt_ids(self) -> tuple[str, ...]:
+        """Ids of this task's prompts, in the order of :attr:`prompt_array`."""
+        return tuple(p.id for p in self.prompts)
+
+    @property
+    def prompt_array(self) -> np.ndarray:
+        """Shape (U, 2, D): each prompt's two response actions (state units per second)."""
+        return self._prompt_array
+
+    def prompt(self, prompt_id: str) -> Prompt:
+        """The prompt with id ``prompt_id``; ``KeyError`` when the task has none."""
+        for p in self.prompts:
+            if p.id == prompt_id:
+                return p
+        raise KeyError(f"task {self.id!r} has no prompt {prompt_id!r}; it has {self.prompt_ids}")
+
+    # ------------------------------------------------------------------ poses and commands
+    def state_from_pose(self, position: np.ndarray, rotvec: np.ndarray) -> np.ndarray:
+        """The task state of an end-effector pose.
+
+        Parameters
+        ----------
+        position : array_like, shape (3,)
+            Metres, robot base frame.
+        rotvec : array_like, shape (3,)
+            Rotation vector, radians.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (D,): the selected components, rotation scaled by ``orientation_weight``.
+        """
+        pose = np.concatenate((position, np.asarray(rotvec) * self.orientation_weight))
+        return pose[self._select]
+
+    @property
+    def start_state(self) -> np.ndarray:
+        """The state of the start pose."""
+        return self.state_from_pose(self.start_position, rotvec_from_rpy(self.start_rpy))
+
+    @property
+    def start_rotvec(self) -> np.ndarray:
+        """The start orientation as a rotation vector (radians)."""
+        return rotvec_from_rpy(self.start_rpy)
+
+    def command_from_action(self, a: np.ndarray) -> np.ndarray:
+        """The end-effector twist that realises action ``a``.
+
+        Parameters
+        ----------
+        a : array_like, shape (D,)
+            Action in state units per second.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (6,): linear velocity (m/s) then angular velocity (rad/s); components the
+            task's state lacks are zero.
+
+        Notes
+        -----
+        The orientation part is divided by ``orientation_weight``. It is the rate of change of
+        the rotation vector, which equals the angular velocity for small rotations about the
+        current orientation; the robot backends integrate it as an angular velocity.
+        """
+        twist = np.zeros(6)
+        twist[self._select] = np.asarray(a) * self._command_scale
+        return twist
+
+    # ------------------------------------------------------------------ goals and end
+    def goals_at(self, t_s: float, s: np.ndarray) -> np.ndarray:
+        """The goals' current targets, shape (G, D).
+
+        Static goals are returned as they are. For moving goals each goal's target is the
+        point ``lookahead_m`` ahead (along its path) of the path point nearest to the state
+        ``s``: the targets advance as the robot advances and stand still while it stands still,
+        as in the original study's logs. ``t_s`` (trial seconds) is accepted so that the loop
+        has one call for every task; no task of the shipped protocols moves its goals by time.
+        """
+        if self._static_goals is not None:
+            return self._static_goals
+        dense, last = self._dense, self._dense_last
+        if dense is None or last is None:  # unreachable: set together with _static_goals=None
+            raise RuntimeError("moving goals without resampled paths")
+        nearest = np.argmin(np.sum((dense - s) ** 2, axis=2), axis=1)
+        index = np.minimum(nearest + self._lookahead_steps, last)
+        return dense[np.arange(len(index)), index]
+
+    def final_target(self) -> np.ndarray:
+        """Where the true goal ends: its target, or the end of its path."""
+        return self._final_true
+
+    def distance_to_true_goal(self, s: np.ndarray) -> float:
+        """Euclidean distance (metres) of ``s`` from the true goal's final target."""
+        d = s - self._final_true
+        return float(np.sqrt(d @ d))
+
+    def is_done(self, s: np.ndarray, t_s: float) -> bool:
+        """Whether the trial ends: the true goal reached within the tolerance, or time is up."""
+        return t_s >= self.time_limit_s or self.distance_to_true_goal(s) <= self.tolerance
+
+    def forgetting_due(self, s: np.ndarray, t_s: float) -> bool:
+        """Whether the forgetting reset is due at ``(s, t_s)``; the loop applies it once."""
+        f = self.forgetting
+        if f is None:
+            return False
+        if f.at_s is not None:
+            return t_s >= f.at_s
+        start = float(np.linalg.norm(self.start_state - self._final_true))
+        covered = start - self.distance_to_true_goal(s)
+        return covered >= (f.progress_fraction or 0.0) * start
+
+
+def _resample(path: np.ndarray) -> np.ndarray:
+    """Points every ``_PATH_STEP_M`` metres of arc length along a polyline (ends included)."""
+    seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
+    arc = np.concatenate(([0.0], np.cumsum(seg)))
+    n = max(2, int(np.ceil(arc[-1] / _PATH_STEP_M)) + 1)
+    at = np.linspace(0.0, arc[-1], n)
+    return np.stack([np.interp(at, arc, path[:, k]) for k in range(path.shape[1])], axis=1)
