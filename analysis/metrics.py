@@ -1,0 +1,243 @@
+"""Per-trial objective measures from the tidy per-tick tables of a study.
+
+The input tables are the ones :mod:`labkit.record.tables` reads from a study (one row per
+control tick, per prompt, per distractor frame). Every time-based measure integrates the
+measured tick durations instead of assuming the protocol's rate, so a late or skipped tick
+counts for the time it really lasted.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from analysis._data import AnalysisInputError, check_columns
+
+__all__ = ["MEASURES", "TRIAL_COLUMNS", "belief_columns", "tick_durations_s", "trial_metrics"]
+
+#: Columns of the long table :func:`trial_metrics` returns.
+TRIAL_COLUMNS = ("participant", "condition", "task", "trial", "measure", "value")
+
+#: Each measure :func:`trial_metrics` can return, with its unit.
+MEASURES = {
+    "interaction_time_s": "s",
+    "interaction_time_nominal_s": "s",
+    "trial_time_s": "s",
+    "final_belief_true_goal": "probability",
+    "teaching_efficiency": "1/s",
+    "teaching_efficiency_nominal": "1/s",
+    "distractor_score": "fraction of play time (labkit) or the source's unit (imports)",
+    "prompt_count": "count",
+    "time_to_first_prompt_s": "s",
+    "critical_time_s": "s",
+    "mean_belief_entropy_bits": "bits",
+}
+
+
+def belief_columns(ticks: pd.DataFrame) -> list[str]:
+    """The ``belief_<i>`` columns of a tick table, in goal order."""
+    columns = [c for c in ticks.columns if c.startswith("belief_") and c[7:].isdigit()]
+    return sorted(columns, key=lambda c: int(c[7:]))
+
+
+def tick_durations_s(t_s: pd.Series, end_s: float | None = None) -> np.ndarray:
+    """How long each tick lasted: the time to the next tick, seconds.
+
+    The last tick lasts until ``end_s`` (the trial's end) when given and later than it, else
+    the median spacing of the others (a one-tick trial without ``end_s`` lasts 0 s).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> tick_durations_s(pd.Series([0.0, 0.1, 0.25, 0.35])).round(3).tolist()
+    [0.1, 0.15, 0.1, 0.1]
+    >>> tick_durations_s(pd.Series([0.0, 0.1]), end_s=0.3).round(3).tolist()
+    [0.1, 0.2]
+    """
+    times = np.asarray(t_s, dtype=float)
+    if times.size == 0:
+        return times
+    if np.any(np.diff(times) < 0):
+        raise AnalysisInputError("tick times must be sorted within a trial")
+    durations = np.diff(times)
+    if end_s is not None and np.isfinite(end_s) and end_s >= times[-1]:
+        last = end_s - times[-1]
+    else:
+        last = float(np.median(durations)) if durations.size else 0.0
+    return np.append(durations, last)
+
+
+def _entropy_bits(beliefs: np.ndarray) -> np.ndarray:
+    with np.errstate(divide="ignore", invalid="ignore"):
+        terms = np.where(beliefs > 0, -beliefs * np.log2(beliefs), 0.0)
+    return np.nansum(terms, axis=1)
+
+
+def _per_trial(
+    ticks: pd.DataFrame, end_s: float | None, true_goal: int, deadband: float,
+    nominal_period_s: float | None,
+) -> dict[str, float]:
+    dt = tick_durations_s(ticks["t_s"], end_s)
+    active = ticks["a_h_norm"].to_numpy(dtype=float) > deadband
+    interaction = float(dt[active].sum())
+    total = float(dt.sum())
+    beliefs = ticks[belief_columns(ticks)].to_numpy(dtype=float)
+    final = float(beliefs[-1, true_goal]) if beliefs.size else np.nan
+    out = {
+        "interaction_time_s": interaction,
+        "trial_time_s": total,
+        "final_belief_true_goal": final,
+        "teaching_efficiency": final / interaction if interaction > 0 else np.nan,
+        "critical_time_s": float(dt[ticks["critical"].to_numpy(dtype=bool)].sum()),
+        "mean_belief_entropy_bits": (
+            float(np.average(_entropy_bits(beliefs), weights=dt)) if total > 0 else np.nan
+        ),
+    }
+    if nominal_period_s is not None:
+        nominal = float(active.sum()) * nominal_period_s
+        out["interaction_time_nominal_s"] = nominal
+        out["teaching_efficiency_nominal"] = final / nominal if nominal > 0 else np.nan
+    return out
+
+
+def _time_on_target(frames: pd.DataFrame) -> float:
+    frames = frames.sort_values("t_s")
+    dt = tick_durations_s(frames["t_s"])
+    running = frames["running"].to_numpy(dtype=bool) if "running" in frames else np.ones(len(dt),
+                                                                                       bool)
+    on = frames["on_target"].to_numpy(dtype=bool) & running
+    play = float(dt[running].sum())
+    return float(dt[on].sum()) / play if play > 0 else np.nan
+
+
+def trial_metrics(
+    trials: pd.DataFrame,
+    ticks: pd.DataFrame,
+    *,
+    input_deadband: float,
+    prompts: pd.DataFrame | None = None,
+    frames: pd.DataFrame | None = None,
+    nominal_period_s: float | None = None,
+    include_practice: bool = False,
+) -> pd.DataFrame:
+    """Objective measures of every (non-practice) trial, as a tidy long DataFrame.
+
+    Parameters
+    ----------
+    trials : :py:class:`pandas.DataFrame`
+        One row per trial: ``trial`` (id), ``participant``, ``condition``, ``task``,
+        ``practice`` (bool), ``true_goal_index`` (0-based index into the belief); optional
+        ``end_s`` (trial end, seconds after its start: bounds the last tick) and
+        ``distractor_score`` (a score recorded by other means, used for trials without frames).
+    ticks : :py:class:`pandas.DataFrame`
+        One row per control tick: ``trial``, ``t_s`` (seconds since the trial's start, from the
+        log times), ``a_h_norm`` (‖a_h‖, the task's action units: m/s in labkit), ``critical``
+        (bool), and ``belief_0`` … ``belief_<G-1>`` (the belief after the tick's update; NaN
+        beyond a task's goal count).
+    input_deadband : float
+        ‖a_h‖ at or below which a tick is not interaction (the protocol's ``input_deadband``).
+    prompts : :py:class:`pandas.DataFrame`, optional
+        One row per prompt decision: ``trial``, ``t_s``.
+    frames : :py:class:`pandas.DataFrame`, optional
+        Distractor frames: ``trial``, ``t_s``, ``on_target`` (bool), optional ``running``.
+    nominal_period_s : float, optional
+        Also return ``interaction_time_nominal_s`` (this period × the number of ticks above the
+        deadband: the original study's definition, 0.1 s per sample) and
+        ``teaching_efficiency_nominal``.
+    include_practice : bool
+        Keep practice trials (default: dropped).
+
+    Returns
+    -------
+    long : :py:class:`pandas.DataFrame`
+        Columns ``participant, condition, task, trial, measure, value``; one row per trial and
+        measure (see :data:`MEASURES` for units):
+
+        * ``interaction_time_s``: time with ‖a_h‖ > deadband, s
+        * ``trial_time_s``: time from the first tick to the trial's end, s
+        * ``final_belief_true_goal``: b(true goal) after the last tick
+        * ``teaching_efficiency``: final belief ÷ interaction time, 1/s (NaN for 0 s)
+        * ``distractor_score``: fraction of (unpaused) play time with the cursor on target
+          (from ``frames``), else the trial's recorded ``distractor_score``
+        * ``prompt_count``; ``time_to_first_prompt_s`` (NaN without a prompt)
+        * ``critical_time_s``: time in critical states, s
+        * ``mean_belief_entropy_bits``: time-weighted mean entropy of the belief, bits
+
+    Notes
+    -----
+    With tick start times :math:`t_i` and durations :math:`\\Delta_i = t_{i+1} - t_i`,
+
+    .. math::
+        T_{int} = \\sum_i \\Delta_i\\,[\\lVert a_{h,i} \\rVert > d], \\qquad
+        \\eta = b_{end}(g^*) / T_{int}, \\qquad
+        \\bar H = \\frac{\\sum_i \\Delta_i H(b_i)}{\\sum_i \\Delta_i},\\;
+        H(b) = -\\sum_g b(g) \\log_2 b(g)
+
+    Teaching efficiency follows Sena & Howard (2020), as in Mullen et al. (2021).
+
+    References
+    ----------
+    .. [1] Sena, A., & Howard, M. (2020). Quantifying teaching behavior in robot learning from
+       demonstration. IJRR, 39(1), 54-72.
+    .. [2] Mullen, J. F., Mosier, J., Chakrabarti, S., Chen, A., White, T., & Losey, D. P.
+       (2021). Communicating inferred goals with passive augmented reality and active haptic
+       feedback. IEEE RA-L, 6(4), 8522-8529.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from analysis.metrics import trial_metrics
+    >>> trials = pd.DataFrame({"trial": [1], "participant": ["P01"], "condition": ["ar"],
+    ...                        "task": ["sorting"], "practice": [False], "true_goal_index": [1]})
+    >>> ticks = pd.DataFrame({"trial": 1, "t_s": [0.0, 0.1, 0.3, 0.4],
+    ...                       "a_h_norm": [0.0, 0.05, 0.05, 0.0],
+    ...                       "critical": [False, True, False, False],
+    ...                       "belief_0": [0.5, 0.4, 0.2, 0.2], "belief_1": [0.5, 0.6, 0.8, 0.8]})
+    >>> m = trial_metrics(trials, ticks, input_deadband=0.01, nominal_period_s=0.1)
+    >>> m.set_index("measure")["value"].round(3)[["interaction_time_s",
+    ...     "interaction_time_nominal_s", "teaching_efficiency", "critical_time_s"]]
+    measure
+    interaction_time_s            0.3
+    interaction_time_nominal_s    0.2
+    teaching_efficiency           2.667
+    critical_time_s               0.2
+    Name: value, dtype: float64
+    """
+    check_columns(trials, ["trial", "participant", "condition", "task", "practice",
+                           "true_goal_index"])
+    check_columns(ticks, ["trial", "t_s", "a_h_norm", "critical"])
+    if not belief_columns(ticks):
+        raise AnalysisInputError("ticks has no belief_<i> columns (belief_0, belief_1, ...)")
+    if input_deadband < 0:
+        raise AnalysisInputError(f"input_deadband must be >= 0; found {input_deadband}")
+    kept = trials if include_practice else trials[~trials["practice"].astype(bool)]
+    by_trial = dict(tuple(ticks.sort_values(["trial", "t_s"]).groupby("trial", sort=False)))
+    prompt_times = (
+        prompts.groupby("trial")["t_s"].agg(["count", "min"]) if prompts is not None
+        and len(prompts) else pd.DataFrame(columns=["count", "min"])
+    )
+    frame_groups = dict(tuple(frames.groupby("trial"))) if frames is not None else {}
+    rows = []
+    for trial in kept.itertuples(index=False):
+        trial_ticks = by_trial.get(trial.trial)
+        if trial_ticks is None or trial_ticks.empty:
+            raise AnalysisInputError(
+                f"trial {trial.trial!r} has no ticks; record or re-export it, or drop it from "
+                f"trials before computing metrics"
+            )
+        end_s = getattr(trial, "end_s", None)
+        values = _per_trial(trial_ticks, end_s, int(trial.true_goal_index), input_deadband,
+                            nominal_period_s)
+        if trial.trial in frame_groups:
+            values["distractor_score"] = _time_on_target(frame_groups[trial.trial])
+        else:
+            values["distractor_score"] = float(getattr(trial, "distractor_score", np.nan))
+        if trial.trial in prompt_times.index:
+            values["prompt_count"] = float(prompt_times.loc[trial.trial, "count"])
+            values["time_to_first_prompt_s"] = float(prompt_times.loc[trial.trial, "min"])
+        else:
+            values["prompt_count"], values["time_to_first_prompt_s"] = 0.0, np.nan
+        for measure, value in values.items():
+            rows.append((trial.participant, trial.condition, trial.task, trial.trial, measure,
+                         value))
+    return pd.DataFrame(rows, columns=list(TRIAL_COLUMNS))
