@@ -1,0 +1,162 @@
+"""The study ledger on SQLite and PostgreSQL: migrations, transitions, commits, refusals."""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.metadata
+from pathlib import Path
+
+import pytest
+from alembic.autogenerate import compare_metadata
+from alembic.migration import MigrationContext
+from sqlalchemy import text
+
+from labkit.errors import StudyError
+from labkit.record.channels import BELIEF
+from labkit.record.db import (
+    FOLDERS,
+    LedgerError,
+    PlannedTrial,
+    TrialStateError,
+    create_study,
+    file_sha256,
+    open_study,
+)
+from labkit.record.models import Base, ParticipantStatus, TrialState
+from labkit.record.recorder import TrialRecorder
+
+
+def test_init_lays_out_the_folder_and_migrates_to_the_models(
+    tmp_path: Path, db_url: str | None, protocol_path: Path
+) -> None:
+    ledger = create_study(tmp_path / "study", protocol_path, db_url=db_url)
+    for sub in FOLDERS:
+        assert (tmp_path / "study" / sub).is_dir()
+    assert (tmp_path / "study" / "study.db").exists() == (db_url is None)
+    with ledger.engine.connect() as connection:
+        diff = compare_metadata(MigrationContext.configure(connection), Base.metadata)
+        assert diff == []
+        assert connection.execute(text("select version_num from alembic_version")).scalar() \
+            == "0001"
+    protocol = ledger.protocol()
+    raw = protocol_path.read_bytes()
+    assert protocol.content == raw.decode() and protocol.sha256 == hashlib.sha256(raw).hexdigest()
+    ledger.close()
+    with pytest.raises(StudyError, match="not empty"):
+        create_study(tmp_path / "study", protocol_path, db_url=db_url)
+
+
+def test_sqlite_uses_wal_and_the_synchronous_setting(tmp_path: Path, protocol_path: Path) -> None:
+    create_study(tmp_path / "s", protocol_path).close()
+    for setting, code in (("NORMAL", 1), ("FULL", 2)):
+        ledger = open_study(tmp_path / "s", synchronous=setting)
+        with ledger.engine.connect() as connection:
+            assert connection.execute(text("PRAGMA journal_mode")).scalar() == "wal"
+            assert connection.execute(text("PRAGMA synchronous")).scalar() == code
+        ledger.close()
+
+
+def test_a_participants_trials_run_abort_retry_and_complete(
+    tmp_path: Path, db_url: str | None, protocol_path: Path, trial_metadata: dict
+) -> None:
+    folder = tmp_path / "study"
+    ledger = create_study(folder, protocol_path, db_url=db_url)
+    # A second, independent connection sees every change as soon as the call returns.
+    observer = open_study(folder)
+
+    p1 = ledger.add_participant("P01", consent=True, condition_order=["gui", "ar"],
+                                demographics={"age_years": 31, "handedness": "left"})
+    p2 = ledger.add_participant("P02", consent=False, condition_order=["ar", "gui"])
+    assert (p1.enrolment_index, p2.enrolment_index) == (0, 1)
+    assert observer.demographics("P01") == {"age_years": 31, "handedness": "left"}
+    assert observer.demographics("P02") is None
+    with pytest.raises(StudyError, match="already enrolled"):
+        ledger.add_participant("P01", consent=True, condition_order=["gui"])
+    with pytest.raises(StudyError, match="not consented"):
+        ledger.start_session("P02", seed=1, clock_kind="wall", robot_backend="kinematic")
+
+    session = ledger.start_session("P01", seed=2**40 + 3, clock_kind="virtual",
+                                   robot_backend="kinematic", clock_anchor_utc_ns=10**18)
+    plan = [PlannedTrial(0, "gui", "placing", True), PlannedTrial(0, "gui", "placing"),
+            PlannedTrial(1, "ar", "sorting")]
+    trials = ledger.plan_trials(session.id, plan)
+    assert [t.position for t in trials] == [0, 1, 2]
+    assert [(b.position, b.condition) for b in observer.blocks(session.id)] == [(0, "gui"),
+                                                                                (1, "ar")]
+    with pytest.raises(StudyError, match="cannot join"):
+        ledger.plan_trials(session.id, [PlannedTrial(1, "gui", "placing")])
+
+    first = observer.next_unfinished_trial("P01")
+    assert first is not None and first.id == trials[0].id and first.practice
+    with pytest.raises(TrialStateError, match="planned"):
+        ledger.trial_complete(first.id, None)
+    mcap = folder / "recordings" / "t1.mcap"
+    ledger.trial_running(first.id, mcap, nominal_rate_hz=1000.0)
+    running = observer.trial(first.id)
+    assert running.state is TrialState.RUNNING and running.mcap_path == "recordings/t1.mcap"
+    assert running.started_utc_ns is not None and running.nominal_rate_hz == 1000.0
+
+    # The process "dies": the running trial is what is unfinished; abort it and rerun.
+    assert observer.next_unfinished_trial("P01").id == first.id
+    rerun = ledger.trial_aborted(first.id, "interrupted: process ended during the trial")
+    assert rerun is not None
+    assert (rerun.attempt, rerun.retry_of_id, rerun.position) == (2, first.id, 0)
+    aborted = observer.trial(first.id)
+    assert aborted.state is TrialState.ABORTED and aborted.abort_reason.startswith("interrupted")
+    with pytest.raises(TrialStateError):
+        ledger.trial_running(first.id, mcap)
+    assert observer.next_unfinished_trial("P01").id == rerun.id
+
+    mcap2 = folder / "recordings" / "t1-2.mcap"
+    ledger.trial_running(rerun.id, mcap2, nominal_rate_hz=1000.0)
+    with TrialRecorder(mcap2, metadata=trial_metadata) as recorder:
+        recorder.write(BELIEF, 5, {"tick": 0, "belief": [1.0], "updated": False})
+    summary = recorder.summary
+    ledger.trial_complete(rerun.id, summary, {"interaction_time_s": 1.5, "score": None})
+    done = observer.trial(rerun.id)
+    assert done.state is TrialState.COMPLETE and done.sha256 == file_sha256(mcap2)
+    assert done.message_counts[BELIEF] == 1 and done.first_log_time_ns == 5
+    assert observer.metrics(rerun.id) == {"interaction_time_s": 1.5, "score": None}
+    with pytest.raises(LedgerError, match="refused"):
+        ledger.set_metrics(rerun.id, {"interaction_time_s": 2.0})  # never overwritten
+    assert observer.next_unfinished_trial("P01").id == trials[1].id
+    history = [(t.position, t.attempt, t.state) for t in observer.trials("P01")]
+    assert history[:2] == [(0, 1, TrialState.ABORTED), (0, 2, TrialState.COMPLETE)]
+
+    ledger.add_answers(session.id, "post_condition", {"intent_1": 7, "prompt_1": 1},
+                       block_position=0, comment="the bars were easy to read")
+    for bad in (0, 8, 3.5, True):
+        with pytest.raises(StudyError, match="integer 1-7"):
+            ledger.add_answers(session.id, "post_condition", {"intent_1": bad})
+    [(response, answers)] = observer.answers(session.id)
+    assert answers == {"intent_1": 7, "prompt_1": 1}
+    assert response.comment == "the bars were easy to read"
+
+    ledger.add_note("participant sneezed", session_id=session.id, trial_id=rerun.id)
+    ledger.add_note("familiarisation cut to 3 min", kind="deviation", session_id=session.id)
+    assert [n.kind for n in observer.notes()] == ["note", "deviation"]
+    ledger.add_fault("wristband", "heartbeat_lost", detail="no heartbeat for 0.5 s",
+                     session_id=session.id, trial_id=rerun.id, log_time_ns=123)
+    assert [(f.device, f.code) for f in observer.faults(session.id)] == [
+        ("wristband", "heartbeat_lost")]
+
+    provenance = ledger.record_provenance(session_id=session.id, seeds={"session": 7})
+    assert provenance.packages["sqlalchemy"] == importlib.metadata.version("sqlalchemy")
+    assert provenance.git_commit is None or len(provenance.git_commit) == 40
+    assert observer.provenance()[0].seeds == {"session": 7}
+
+    with pytest.raises(StudyError, match="needs a reason"):
+        ledger.set_participant_status("P01", "withdrawn")
+    ledger.set_participant_status("P01", ParticipantStatus.WITHDRAWN, "asked to stop")
+    assert observer.participant("P01").status is ParticipantStatus.WITHDRAWN
+    with pytest.raises(StudyError, match="withdrawn"):
+        ledger.start_session("P01", seed=1, clock_kind="wall", robot_backend="kinematic")
+    ledger.end_session(session.id)
+    assert observer.sessions("P01")[0].ended_utc_ns is not None
+    ledger.close()
+    observer.close()
+
+
+def test_open_refuses_a_folder_that_is_not_a_study(tmp_path: Path) -> None:
+    with pytest.raises(StudyError, match="not a study folder"):
+        open_study(tmp_path)
