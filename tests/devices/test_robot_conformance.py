@@ -25,7 +25,7 @@ from labkit.devices.robot import (
 )
 from labkit.errors import DeviceError, SafetyError
 
-BACKENDS = ["sim"]
+BACKENDS = ["sim", "pybullet"]
 
 
 def make_backend(kind: str, **options: object) -> Robot:
