@@ -77,8 +77,8 @@ def assistive_action(
     belief = as_belief(belief, goals.shape[0])
     horizon = check_positive(horizon, "horizon")
     reach = horizon * check_positive(max_speed, "max_speed")
-    step, _, _ = _assist_step(belief, goals - s, reach)
-    return step / horizon
+    a_r, _, _ = _assist(belief, goals - s, reach=reach, horizon=horizon)
+    return a_r
 
 
 def blend(a_h: ArrayLike, a_r: ArrayLike, *, alpha: float) -> FloatArray:
@@ -125,17 +125,16 @@ def _blend(a_h: FloatArray, a_r: FloatArray, alpha: float) -> FloatArray:
     return (1.0 - alpha) * a_h + alpha * a_r
 
 
-def _assist_step(
-    belief: FloatArray, diff: FloatArray, reach: float
+def _assist(
+    belief: FloatArray, diff: FloatArray, *, reach: float, horizon: float
 ) -> tuple[FloatArray, float, float]:
-    """Delta * a_r from a normalised belief and the offsets ``g - s`` (G, D).
+    """a_r from a normalised belief and the offsets ``g - s`` (G, D); ``reach`` = Delta v_max.
 
-    Also returns ``|sum_g b(g) (g - s)|^2`` and the clip factor ``k`` (1 when not clipped),
-    which the criticality needs.
+    Also returns ``|m|^2`` with m = sum_g b(g) (g - s) and the clip factor ``k`` (1 when not
+    clipped, so that Delta a_r = k m), which the criticality needs.
     """
     mean_offset = belief @ diff
     offset_sq = float(mean_offset @ mean_offset)
-    if offset_sq <= reach * reach:
-        return mean_offset, offset_sq, 1.0
-    k = reach / math.sqrt(offset_sq)
-    return mean_offset * k, offset_sq, k
+    k = 1.0 if offset_sq <= reach * reach else reach / math.sqrt(offset_sq)
+    mean_offset *= k / horizon
+    return mean_offset, offset_sq, k

@@ -14,7 +14,7 @@ from labkit.autonomy._validate import (
     check_nonnegative,
     check_positive,
 )
-from labkit.autonomy.model import _offsets, _shortfall_sq
+from labkit.autonomy.model import _offsets, _rest_regret
 
 __all__ = ["update_belief"]
 
@@ -99,35 +99,65 @@ def update_belief(
     a_h = as_vector(a_h, "a_h", s.shape[0])
     beta = check_nonnegative(beta, "beta")
     horizon = check_positive(horizon, "horizon")
-    reach = horizon * check_positive(max_speed, "max_speed")
+    max_speed = check_positive(max_speed, "max_speed")
+    reach = horizon * max_speed
     diff, dist2 = _offsets(s, goals)
     with np.errstate(divide="ignore"):
         log_prior = np.log(belief)
-    _, posterior = _log_update(log_prior, diff, horizon * a_h, _shortfall_sq(dist2, reach), beta)
+    _, posterior = _log_update(
+        log_prior,
+        diff,
+        a_h,
+        _rest_regret(dist2, reach),
+        beta=beta,
+        horizon=horizon,
+        speed_sq=float(a_h @ a_h),
+        max_speed=max_speed,
+    )
     return posterior
 
 
 def _log_update(
     log_belief: FloatArray,
     diff: FloatArray,
-    step_h: FloatArray,
-    shortfall_sq: FloatArray,
+    a_h: FloatArray,
+    regret: FloatArray,
+    *,
     beta: float,
+    horizon: float,
+    speed_sq: float,
+    max_speed: float,
 ) -> tuple[FloatArray, FloatArray]:
     """The posterior's logarithm and the posterior, from the prior's logarithm (-inf for 0).
 
-    ``step_h`` is horizon * a_h, ``shortfall_sq`` is -Q_g(s, a_g). The largest entry of the
-    log-posterior is finite whenever one prior entry is positive, so the result never is NaN
-    or all zero.
+    ``diff`` is g - s (G, D), ``regret`` is Q_g(s, a_g) - Q_g(s, 0) (G,) and ``speed_sq`` is
+    |a_h|^2. With
+    Q_g(s, a_h) - Q_g(s, 0) = 2 horizon (g - s).a_h - horizon^2 |a_h|^2 the log-likelihood
+    ratio needs one matrix-vector product. The log-prior is normalised (its largest entry is at
+    most 0), and for a command inside the speed ball every log-likelihood ratio is at most 0
+    (a_g is the best action in the ball), so the log-posterior can be exponentiated without a
+    shift unless all of it underflows; then, or for a command outside the ball, the largest
+    entry is subtracted first. The largest entry is then exp(0) = 1, so the result is never NaN
+    or all zero, and the stored logarithm stays finite even where the posterior underflows to 0,
+    so such a goal can still recover.
     """
-    miss = diff - step_h  # g - T(s, a_h): -Q_g(s, a_h) is its squared norm
-    log_post = np.einsum("ij,ij->i", miss, miss)
-    np.subtract(shortfall_sq, log_post, out=log_post)  # Q_g(s, a_h) - Q_g(s, a_g)
-    log_post *= beta
+    log_post = diff @ a_h
+    log_post *= 2.0 * beta * horizon
+    log_post -= beta * regret
     log_post += log_belief
-    log_post -= log_post.max()
-    posterior = np.exp(log_post)
-    total = float(posterior.sum())  # >= 1: the largest term is exp(0)
+    log_post -= beta * horizon * horizon * speed_sq
+    inside_ball = speed_sq <= max_speed * max_speed
+    if inside_ball:
+        posterior = np.exp(log_post)
+        total = float(np.add.reduce(posterior))
+    if not inside_ball or not total > _SMALLEST_SAFE_TOTAL:
+        log_post -= log_post.max()
+        posterior = np.exp(log_post)
+        total = float(np.add.reduce(posterior))  # >= 1: the largest term is exp(0)
     posterior /= total
     log_post -= math.log(total)
     return log_post, posterior
+
+
+# Below this sum the largest posterior term may be denormal or zero: shift before normalising.
+_SMALLEST_SAFE_TOTAL = 1e-250

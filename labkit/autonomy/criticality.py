@@ -6,8 +6,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from labkit.autonomy._validate import as_belief, as_goals, as_vector, check_positive
-from labkit.autonomy.assistance import _assist_step
-from labkit.autonomy.model import _offsets, _shortfall_sq
+from labkit.autonomy.assistance import _assist
+from labkit.autonomy.model import _offsets, _rest_regret
 
 __all__ = ["criticality"]
 
@@ -46,10 +46,13 @@ def criticality(
 
     Every term is non-negative (:math:`a_g` maximises :math:`Q_g` over the ball that contains
     :math:`a_r`), so :math:`C` is clamped at 0 against rounding. It is 0 for a point-mass
-    belief. With :math:`d_g = g - s` and :math:`w = \\Delta a_r = k \\sum_g b(g) d_g` (clip
-    factor :math:`k \\le 1`), the sum is evaluated in closed form as
-    :math:`\\sum_g b(g) (\\lVert d_g \\rVert^2 + Q_g(s, a_g)) - k(2 - k) \\lVert \\sum_g b(g)
-    d_g \\rVert^2`.
+    belief. With :math:`d_g = g - s`, :math:`m = \\sum_g b(g) d_g` and
+    :math:`\\Delta a_r = k m` (clip factor :math:`k \\le 1`), the sum is evaluated in closed form:
+
+    .. math::
+
+        C(s) = \\sum_g b(g) \\left[ Q_g(s, a_g) - Q_g(s, 0) \\right] - k (2 - k)
+               \\lVert m \\rVert^2
 
     References
     ----------
@@ -74,19 +77,19 @@ def criticality(
     s = as_vector(s, "s")
     goals = as_goals(goals, d=s.shape[0])
     belief = as_belief(belief, goals.shape[0])
-    reach = check_positive(horizon, "horizon") * check_positive(max_speed, "max_speed")
+    horizon = check_positive(horizon, "horizon")
+    reach = horizon * check_positive(max_speed, "max_speed")
     diff, dist2 = _offsets(s, goals)
-    _, offset_sq, k = _assist_step(belief, diff, reach)
-    return _criticality(belief, dist2, _shortfall_sq(dist2, reach), offset_sq, k)
+    _, offset_sq, k = _assist(belief, diff, reach=reach, horizon=horizon)
+    return _criticality(belief, _rest_regret(dist2, reach), offset_sq, k)
 
 
-def _criticality(
-    belief: FloatArray, dist2: FloatArray, shortfall_sq: FloatArray, offset_sq: float, k: float
-) -> float:
-    """C(s) from the intermediates of :func:`_assist_step` and :func:`_shortfall_sq`.
+def _criticality(belief: FloatArray, regret: FloatArray, offset_sq: float, k: float) -> float:
+    """C(s) from the intermediates of :func:`_assist` and :func:`_rest_regret`.
 
-    sum_g b(g) |d_g - w|^2 = sum_g b(g) |d_g|^2 - 2 w . m + |w|^2 with m = sum_g b(g) d_g and
-    w = k m, hence sum_g b(g) |d_g|^2 - k (2 - k) |m|^2.
+    Q_g(s, a_g) - Q_g(s, a_r) = regret_g + Q_g(s, 0) - Q_g(s, a_r), and with m = sum_g b(g) d_g,
+    w = horizon * a_r = k m: sum_g b(g) (|d_g|^2 - |d_g - w|^2) = 2 w . m - |w|^2
+    = k (2 - k) |m|^2.
     """
-    value = float(belief @ (dist2 - shortfall_sq)) - k * (2.0 - k) * offset_sq
+    value = float(belief @ regret) - k * (2.0 - k) * offset_sq
     return value if value > 0.0 else 0.0

@@ -188,20 +188,35 @@ def optimal_actions(
     return diff * (reach / np.maximum(np.sqrt(dist2), reach) / horizon)[:, np.newaxis]
 
 
+if hasattr(np, "vecdot"):  # numpy >= 2: twice as fast as einsum on a (8, 6) array
+
+    def _rowwise_sq_norm(rows: FloatArray) -> FloatArray:
+        """The squared norm of each row of a 2-D array."""
+        return np.vecdot(rows, rows)  # type: ignore[no-any-return]
+
+else:  # pragma: no cover - numpy 1.26
+
+    def _rowwise_sq_norm(rows: FloatArray) -> FloatArray:
+        """The squared norm of each row of a 2-D array."""
+        return np.einsum("ij,ij->i", rows, rows)
+
+
 def _offsets(s: FloatArray, goals: FloatArray) -> tuple[FloatArray, FloatArray]:
     """``g - s`` for every goal, (G, D), and its squared norm, (G,) (= -Q_g(s, 0))."""
     diff = goals - s
-    return diff, np.einsum("ij,ij->i", diff, diff)
+    return diff, _rowwise_sq_norm(diff)
 
 
-def _shortfall_sq(dist2: FloatArray, reach: float) -> FloatArray:
-    """-Q_g(s, a_g): the squared distance still left after the best step of length ``reach``.
+def _rest_regret(dist2: FloatArray, reach: float) -> FloatArray:
+    """Q_g(s, a_g) - Q_g(s, 0) >= 0: how much better the best step is than standing still.
 
-    ``reach`` is horizon * max_speed (metres). The closed form avoids forming a_g and dividing
-    by a zero distance when a goal equals the state.
+    With r = |g - s| and R = horizon * max_speed (``reach``, metres), the best step covers
+    m = min(r, R), so the regret is r^2 - (r - m)^2 = m (2 r - m): no division (a goal may equal
+    the state) and no cancellation between two large squares for distant goals.
     """
-    short = np.sqrt(dist2)
-    short -= reach
-    np.maximum(short, 0.0, out=short)
-    short *= short
-    return short
+    r = np.sqrt(dist2)
+    covered = np.minimum(r, reach)
+    r *= 2.0
+    r -= covered
+    r *= covered
+    return r

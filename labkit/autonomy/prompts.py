@@ -199,7 +199,9 @@ def _information_gain(
     answer_log *= answer
     gain -= answer_log  # + H(answer)
     bits = gain @ _NATS_TO_BITS_PAIR
-    np.clip(bits, 0.0, 1.0, out=bits)  # mutual information of a binary answer, minus rounding
+    # The mutual information of a binary answer lies in [0, 1] bit; clip the rounding.
+    np.maximum(bits, 0.0, out=bits)
+    np.minimum(bits, 1.0, out=bits)
     return bits
 
 
@@ -208,4 +210,6 @@ _NATS_TO_BITS_PAIR = np.full(2, 1.0 / _LN2)
 
 def _best_prompt(bits: FloatArray) -> int:
     """The lowest index among the gains within :data:`TIE_TOLERANCE_BITS` of the best."""
-    return int(np.argmax(bits >= bits.max() - TIE_TOLERANCE_BITS))
+    gains = bits.tolist()  # U is small: plain floats are faster than numpy reductions
+    good_enough = max(gains) - TIE_TOLERANCE_BITS
+    return next(index for index, gain in enumerate(gains) if gain >= good_enough)

@@ -26,10 +26,10 @@ from labkit.autonomy._validate import (
     check_positive,
     check_threshold,
 )
-from labkit.autonomy.assistance import _assist_step, _blend
+from labkit.autonomy.assistance import _assist, _blend
 from labkit.autonomy.belief import _log_update
 from labkit.autonomy.criticality import _criticality
-from labkit.autonomy.model import _offsets, _shortfall_sq
+from labkit.autonomy.model import _offsets, _rest_regret
 from labkit.autonomy.prompts import _best_prompt, _information_gain, _prompt_coefficients
 
 __all__ = ["SharedAutonomy", "Tick"]
@@ -39,7 +39,10 @@ FloatArray = NDArray[np.float64]
 
 @dataclass(frozen=True, slots=True)
 class Tick:
-    """What one control tick inferred and commanded. The arrays are read-only.
+    """What one control tick inferred and commanded.
+
+    ``belief`` is read-only (it is the autonomy's state until the next update); the other arrays
+    are fresh each tick and belong to the caller.
 
     Attributes
     ----------
@@ -248,22 +251,27 @@ class SharedAutonomy:
             bad, arg = (s, "s") if s.shape != self._vector_shape else (a_h, "a_h")
             raise ShapeError(arg, f"(D,) = {self._vector_shape}", bad.shape)
         diff, dist2 = _offsets(s, self._goals)
-        shortfall_sq = _shortfall_sq(dist2, self._reach)
+        regret = _rest_regret(dist2, self._reach)
         speed_sq = float(a_h @ a_h)
         updated = speed_sq > self._deadband_sq
         if updated:
             log_belief, belief = _log_update(
-                self._log_belief, diff, self._horizon * a_h, shortfall_sq, self._beta
+                self._log_belief,
+                diff,
+                a_h,
+                regret,
+                beta=self._beta,
+                horizon=self._horizon,
+                speed_sq=speed_sq,
+                max_speed=self._max_speed,
             )
         else:
             log_belief, belief = self._log_belief, self._belief
-        step_r, offset_sq, k = _assist_step(belief, diff, self._reach)
-        crit = _criticality(belief, dist2, shortfall_sq, offset_sq, k)
-        # C is finite exactly when s is (any NaN or inf in s reaches it); a_h's norm likewise.
+        a_r, offset_sq, k = _assist(belief, diff, reach=self._reach, horizon=self._horizon)
+        crit = _criticality(belief, regret, offset_sq, k)
+        # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
         if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):
             raise NonFiniteError(_first_non_finite(s=s, a_h=a_h, t=t))
-        a_r = step_r / self._horizon
-        a = _blend(a_h, a_r, self._alpha)
         critical = crit > self._sigma
         prompt = None
         gain = None
@@ -271,13 +279,12 @@ class SharedAutonomy:
             gain = _information_gain(belief, diff, self._prompt_weights, self._prompt_offsets)
             prompt = _best_prompt(gain)
             self._last_prompt_t = t
-            gain.flags.writeable = False
         if updated:
             belief.flags.writeable = False
             self._log_belief, self._belief = log_belief, belief
-        a_r.flags.writeable = False
-        a.flags.writeable = False
-        return Tick(t, belief, a_r, a, crit, critical, prompt, gain, updated)
+        return Tick(
+            t, belief, a_r, _blend(a_h, a_r, self._alpha), crit, critical, prompt, gain, updated
+        )
 
     def _set_belief(self, belief: FloatArray) -> None:
         with np.errstate(divide="ignore"):  # log(0) = -inf: a goal ruled out stays ruled out
