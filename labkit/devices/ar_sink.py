@@ -1,0 +1,113 @@
+"""Where AR frames go: the headset interface and the simulated headset.
+
+An :class:`ARSink` receives each AR frame (a ``foxglove.SceneUpdate`` as a JSON-ready dict: per
+goal, a marker and waypoint spheres/arrows whose opacity is the belief) and shows it to the
+participant. The real headset client (``hololens/``) will connect over a WebSocket; until then,
+:class:`SimulatedHeadset` keeps the latest frame, and the simulated participant "sees" the
+belief through it while it looks at the robot.
+
+Examples
+--------
+>>> with SimulatedHeadset() as headset:
+...     headset.push({"entities": [
+...         {"id": "goal/a", "metadata": [{"key": "belief", "value": "0.75"}]},
+...         {"id": "goal/b", "metadata": [{"key": "belief", "value": "0.25"}]}]})
+...     headset.frames_received, headset.seen_belief()
+(1, (0.75, 0.25))
+"""
+
+from __future__ import annotations
+
+import abc
+from collections.abc import Mapping
+from types import TracebackType
+from typing import Any
+
+from labkit.errors import DeviceError
+
+__all__ = ["ARSink", "ARSinkError", "SimulatedHeadset"]
+
+
+class ARSinkError(DeviceError):
+    """The AR sink is not connected or refused a frame."""
+
+
+class ARSink(abc.ABC):
+    """What the AR channel needs from a headset link."""
+
+    #: Device name in ``/device/status`` messages.
+    name = "ar"
+
+    @abc.abstractmethod
+    def connect(self) -> None:
+        """Open the link; raises :class:`ARSinkError` when the headset cannot be reached."""
+
+    @abc.abstractmethod
+    def close(self) -> None:
+        """Release the link; safe to call twice."""
+
+    @property
+    @abc.abstractmethod
+    def connected(self) -> bool:
+        """``True`` while frames can be pushed."""
+
+    @abc.abstractmethod
+    def push(self, frame: Mapping[str, Any]) -> None:
+        """Hand one frame to the headset without blocking (a slow link drops old frames)."""
+
+    def __enter__(self) -> ARSink:
+        self.connect()
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()
+
+
+class SimulatedHeadset(ARSink):
+    """A headset twin that keeps the latest frame for the simulated participant to look at."""
+
+    def __init__(self) -> None:
+        self._connected = False
+        #: The most recent frame pushed, or ``None``.
+        self.latest: Mapping[str, Any] | None = None
+        #: Frames pushed since :meth:`connect`.
+        self.frames_received = 0
+
+    @property
+    def connected(self) -> bool:
+        return self._connected
+
+    def connect(self) -> None:
+        self._connected = True
+        self.latest = None
+        self.frames_received = 0
+
+    def close(self) -> None:
+        self._connected = False
+
+    def push(self, frame: Mapping[str, Any]) -> None:
+        if not self._connected:
+            raise ARSinkError("AR sink is not connected; call connect() before push()")
+        self.latest = frame
+        self.frames_received += 1
+
+    def seen_belief(self) -> tuple[float, ...] | None:
+        """The belief per goal as the overlay shows it (each goal entity's ``belief``), or None.
+
+        Goal entities are those whose ``metadata`` carries a ``belief`` key, in frame order.
+        """
+        frame = self.latest
+        if frame is None:
+            return None
+        out = []
+        for entity in frame.get("entities", ()):
+            for item in entity.get("metadata", ()):
+                if item.get("key") == "belief":
+                    out.append(float(item["value"]))
+                    break
+        return tuple(out)

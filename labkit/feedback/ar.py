@@ -1,0 +1,237 @@
+"""The AR channel: the belief drawn as waypoint trajectories from the end effector to each goal.
+
+At the protocol's frame rate (30–60 Hz) the channel builds one ``foxglove.SceneUpdate`` (JSON)
+frame, records it on ``/ar/scene`` and pushes it to the AR sink. Per goal the frame holds one
+entity (ARCHITECTURE.md, paper §III):
+
+* waypoints evenly spaced from the end effector (the first moves with it) toward the goal:
+  spheres for positions and, when the task's state includes orientation, arrows for
+  orientations (interpolated rotation vectors);
+* the goal marker: a larger sphere (and arrow) at the goal;
+* opacity ``a = b(g)`` (transparent at 0, opaque at 1) and colour linear from dull grey to
+  vibrant orange with ``b(g)``; the entity's metadata carries the goal id and ``b(g)``.
+
+Examples
+--------
+>>> import numpy as np
+>>> frame = build_scene_update(
+...     1_609_459_200_500_000_000, np.array([0.3, 0.0, 0.5, 0, 0, 0]),
+...     np.array([[0.45, -0.5, 0.65, 0, 0, 0], [0.45, -0.5, 0.2, 0, 0, 0]]),
+...     np.array([0.75, 0.25]), ("top", "bottom"), orientation=False)
+>>> [e["id"] for e in frame["entities"]], len(frame["entities"][0]["spheres"])
+(['goal/top', 'goal/bottom'], 5)
+>>> frame["entities"][1]["spheres"][0]["color"]["a"], frame["entities"][0]["timestamp"]
+(0.25, {'sec': 1609459200, 'nsec': 500000000})
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from labkit.feedback.channel import (
+    FeedbackChannel,
+    FeedbackContext,
+    FeedbackError,
+    register_channel,
+)
+from labkit.record.channels import AR_SCENE
+
+if TYPE_CHECKING:
+    from labkit.autonomy import Tick
+
+__all__ = [
+    "GREY_RGB",
+    "ORANGE_RGB",
+    "WAYPOINTS",
+    "ARChannel",
+    "belief_colour",
+    "build_scene_update",
+    "quaternions_from_rotvecs",
+]
+
+#: Colour of a goal the robot rules out (b = 0): a dull grey (r, g, b in [0, 1]).
+GREY_RGB = (0.55, 0.55, 0.55)
+#: Colour of a goal the robot is sure of (b = 1): a vibrant orange.
+ORANGE_RGB = (1.0, 0.45, 0.0)
+#: Waypoints per goal between the end effector and the goal marker (the first at the effector).
+WAYPOINTS = 4
+
+_WAYPOINT_DIAMETER_M = 0.02
+_MARKER_DIAMETER_M = 0.05
+_ARROW = {"shaft_length": 0.05, "shaft_diameter": 0.006, "head_length": 0.02,
+          "head_diameter": 0.014}
+_IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
+_COMPONENTS = ("x", "y", "z", "rx", "ry", "rz")
+
+
+def belief_colour(belief: np.ndarray) -> np.ndarray:
+    """RGBA per goal: linear grey → orange with ``b(g)``, alpha = ``b(g)``; shape (G, 4).
+
+    Examples
+    --------
+    >>> belief_colour(np.array([0.0, 1.0])).round(2).tolist()
+    [[0.55, 0.55, 0.55, 0.0], [1.0, 0.45, 0.0, 1.0]]
+    """
+    b = np.clip(np.asarray(belief, dtype=float), 0.0, 1.0)[:, None]
+    grey = np.asarray(GREY_RGB)
+    rgb = grey + b * (np.asarray(ORANGE_RGB) - grey)
+    return np.clip(np.hstack((rgb, b)), 0.0, 1.0)
+
+
+def quaternions_from_rotvecs(rotvecs: np.ndarray) -> np.ndarray:
+    """Unit quaternions (x, y, z, w) of rotation vectors (radians), shape (..., 4).
+
+    Examples
+    --------
+    >>> quaternions_from_rotvecs(np.array([[0.0, 0.0, np.pi]])).round(6).tolist()
+    [[0.0, 0.0, 1.0, 0.0]]
+    """
+    r = np.asarray(rotvecs, dtype=float)
+    angle = np.linalg.norm(r, axis=-1, keepdims=True)
+    half = 0.5 * angle
+    # sin(θ/2)/θ → 1/2 as θ → 0; the series keeps tiny rotations exact.
+    with np.errstate(invalid="ignore", divide="ignore"):
+        scale = np.where(angle > 1e-8, np.sin(half) / np.where(angle > 0, angle, 1.0),
+                         0.5 - angle * angle / 48.0)
+    return np.concatenate((r * scale, np.cos(half)), axis=-1)
+
+
+def build_scene_update(
+    t_ns: int,
+    effector_pose: np.ndarray,
+    goal_poses: np.ndarray,
+    belief: np.ndarray,
+    goal_ids: tuple[str, ...],
+    *,
+    orientation: bool,
+    orientation_weight: float = 1.0,
+    waypoints: int = WAYPOINTS,
+) -> dict[str, Any]:
+    """One AR frame as a ``foxglove.SceneUpdate`` dict (JSON-ready).
+
+    Parameters
+    ----------
+    t_ns : int
+        Frame time, session clock, nanoseconds since the Unix epoch.
+    effector_pose : numpy.ndarray
+        Shape (6,): end-effector position (m) and rotation vector × ``orientation_weight``.
+    goal_poses : numpy.ndarray
+        Shape (G, 6): each goal's current pose, same units.
+    belief : numpy.ndarray
+        Shape (G,): b(g).
+    goal_ids : tuple of str
+        Entity ids are ``goal/<id>``.
+    orientation : bool
+        Draw orientation arrows (tasks whose state includes orientation).
+    orientation_weight : float
+        Metres per radian of the rotation components (divided out for the quaternions).
+    waypoints : int
+        Waypoints per goal, the first at the end effector.
+
+    Returns
+    -------
+    dict
+        ``{"deletions": [], "entities": [...]}``, one entity per goal.
+    """
+    stamp = {"sec": t_ns // 1_000_000_000, "nsec": t_ns % 1_000_000_000}
+    g = goal_poses.shape[0]
+    frac = np.arange(waypoints + 1, dtype=float) / waypoints  # last one = the goal marker
+    path = effector_pose + frac[None, :, None] * (goal_poses - effector_pose)[:, None, :]
+    positions = path[:, :, :3].tolist()
+    colours = belief_colour(belief).tolist()
+    quats = (quaternions_from_rotvecs(path[:, :, 3:] / orientation_weight).tolist()
+             if orientation else None)
+    diameters = [_WAYPOINT_DIAMETER_M] * waypoints + [_MARKER_DIAMETER_M]
+    entities = []
+    for k in range(g):
+        r, gr, bl, a = colours[k]
+        colour = {"r": r, "g": gr, "b": bl, "a": a}
+        spheres = []
+        arrows = []
+        for j, (x, y, z) in enumerate(positions[k]):
+            position = {"x": x, "y": y, "z": z}
+            d = diameters[j]
+            spheres.append({"pose": {"position": position, "orientation": _IDENTITY},
+                            "size": {"x": d, "y": d, "z": d}, "color": colour})
+            if quats is not None:
+                qx, qy, qz, qw = quats[k][j]
+                arrows.append({"pose": {"position": position,
+                                        "orientation": {"x": qx, "y": qy, "z": qz, "w": qw}},
+                               **_ARROW, "color": colour})
+        entities.append({
+            "timestamp": stamp, "frame_id": "world", "id": f"goal/{goal_ids[k]}",
+            "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": False,
+            "metadata": [{"key": "goal_id", "value": goal_ids[k]},
+                         {"key": "belief", "value": f"{a:.6f}"}],
+            "arrows": arrows, "cubes": [], "spheres": spheres, "cylinders": [], "lines": [],
+            "triangles": [], "texts": [], "models": [],
+        })
+    return {"deletions": [], "entities": entities}
+
+
+def _clear_all(t_ns: int) -> dict[str, Any]:
+    stamp = {"sec": t_ns // 1_000_000_000, "nsec": t_ns % 1_000_000_000}
+    return {"deletions": [{"timestamp": stamp, "type": 1, "id": ""}], "entities": []}
+
+
+@register_channel
+class ARChannel(FeedbackChannel):
+    """Builds, records and pushes the AR frame at the protocol's frame rate."""
+
+    id = "ar"
+
+    def __init__(self) -> None:
+        self._ctx: FeedbackContext | None = None
+        self._next_ns = 0
+        self._period_ns = 0
+        #: The belief in the last frame pushed (what the overlay shows), or None.
+        self.shown_belief: np.ndarray | None = None
+        #: Frames built this trial.
+        self.frames = 0
+
+    def start(self, ctx: FeedbackContext) -> None:
+        self._ctx = ctx
+        self._period_ns = round(1e9 / ctx.ar_frame_rate_hz)
+        self._next_ns = ctx.start_ns
+        self._select = np.array([_COMPONENTS.index(c) for c in ctx.state_components])
+        self._orientation = bool(np.any(self._select >= 3))
+        self._base = np.asarray(ctx.base_pose, dtype=float)
+        self.shown_belief = None
+        self.frames = 0
+
+    def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
+        if t_ns < self._next_ns:
+            return
+        self._next_ns += self._period_ns
+        if self._next_ns <= t_ns:  # after a stall: the next frame is one period from now
+            self._next_ns = t_ns + self._period_ns
+        ctx = self._ctx
+        if ctx is None:
+            raise FeedbackError("the AR channel got a tick before start(); start it first")
+        effector = self._base.copy()
+        effector[self._select] = state
+        targets = ctx.targets()
+        goals = np.tile(self._base, (targets.shape[0], 1))
+        goals[:, self._select] = targets
+        frame = build_scene_update(
+            t_ns, effector, goals, tick.belief, ctx.goal_ids, orientation=self._orientation,
+            orientation_weight=ctx.orientation_weight,
+        )
+        ctx.write(AR_SCENE, t_ns, frame)
+        if ctx.ar_sink is not None:
+            ctx.ar_sink.push(frame)
+        self.shown_belief = tick.belief
+        self.frames += 1
+
+    def stop(self) -> None:
+        ctx = self._ctx
+        if ctx is None:
+            return
+        self._ctx = None
+        frame = _clear_all(ctx.clock.now_ns())
+        ctx.write(AR_SCENE, ctx.clock.now_ns(), frame)
+        if ctx.ar_sink is not None and ctx.ar_sink.connected:
+            ctx.ar_sink.push(frame)
+        self.shown_belief = None

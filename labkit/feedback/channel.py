@@ -1,0 +1,250 @@
+"""The feedback-channel interface, the context a trial gives the channels, and their registry.
+
+A condition is a stack of channels (:class:`FeedbackStack`), built from the protocol's channel
+list through :data:`CHANNEL_TYPES` (channel id → class): there is no ``if condition == …``
+anywhere. Each channel has the same small life cycle over a trial:
+
+* :meth:`FeedbackChannel.start` with the trial's :class:`FeedbackContext` (what it needs to know
+  about the task, where to record, which devices to drive);
+* :meth:`FeedbackChannel.on_tick` once per control tick with the inference of that tick; a
+  channel keeps its own rate (AR at its frame rate, the GUI at the screen's rate) and returns at
+  once on the ticks in between, so a tick costs one call per enabled channel;
+* :meth:`FeedbackChannel.stop` at the trial's end.
+
+Examples
+--------
+>>> stack = FeedbackStack.from_ids(["ar", "haptic"])
+>>> stack.ids, stack.delivers_prompts
+(('ar', 'haptic'), True)
+>>> FeedbackStack.from_ids([]).ids
+()
+"""
+
+from __future__ import annotations
+
+import abc
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
+
+import numpy as np
+
+from labkit.errors import LabkitError
+
+if TYPE_CHECKING:
+    from labkit.autonomy import Tick
+    from labkit.clock import Clock
+    from labkit.devices.ar_sink import ARSink
+    from labkit.devices.wristband import Wristband
+    from labkit.feedback.views import GuiView
+
+__all__ = [
+    "CHANNEL_TYPES",
+    "FeedbackChannel",
+    "FeedbackContext",
+    "FeedbackError",
+    "FeedbackStack",
+    "register_channel",
+]
+
+#: ``write(topic, log_time_ns, payload)``: how channels record (a TrialRecorder's ``write``).
+WriteFn = Callable[[str, int, Any], None]
+
+
+class FeedbackError(LabkitError, ValueError):
+    """An unknown channel id, or a channel started without what it needs."""
+
+
+@dataclass
+class FeedbackContext:
+    """What a trial tells its feedback channels.
+
+    Attributes
+    ----------
+    write : callable
+        ``write(topic, log_time_ns, payload)``, the recorder's write.
+    clock : Clock
+        The session clock (log times of anything a channel records outside ``on_tick``).
+    goal_ids, goal_names : tuple of str
+        The task's goals, in goal order (belief order).
+    state_components : tuple of str
+        The task's state components out of ``x, y, z, rx, ry, rz``.
+    orientation_weight : float
+        Metres per radian of the rotation components of the state.
+    base_pose : numpy.ndarray
+        Shape (6,): position (m) and rotation vector × ``orientation_weight`` of the start pose;
+        fills the pose components the state lacks when drawing.
+    targets : callable
+        ``targets() -> (G, D)`` the goals' current targets (they move in the Avoiding task).
+    prompt_ids : tuple of str
+        Candidate prompts, in the inference's prompt order.
+    prompt_patterns : tuple of str
+        The wristband pattern of each prompt.
+    prompt_responses : numpy.ndarray
+        Shape (U, 2, D): each prompt's two response actions.
+    ar_frame_rate_hz, gui_update_hz : float
+        Channel rates, Hz.
+    haptic_squeeze_s, haptic_pattern_s : float
+        Durations of the squeeze and of the pattern that follows it, seconds.
+    start_ns : int
+        The trial's first tick, session clock (ns); a channel's trial time is relative to it.
+    ar_sink : ARSink or None
+        Where AR frames go.
+    wristband : Wristband or None
+        Where haptic cues go.
+    screen : callable or None
+        ``screen(view)`` draws a :class:`~labkit.feedback.views.GuiView` on the distractor
+        screen (GUI condition only).
+    """
+
+    write: WriteFn
+    clock: Clock
+    goal_ids: tuple[str, ...]
+    goal_names: tuple[str, ...]
+    state_components: tuple[str, ...]
+    targets: Callable[[], np.ndarray]
+    prompt_ids: tuple[str, ...] = ()
+    prompt_patterns: tuple[str, ...] = ()
+    prompt_responses: np.ndarray = field(default_factory=lambda: np.zeros((0, 2, 3)))
+    orientation_weight: float = 1.0
+    base_pose: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    ar_frame_rate_hz: float = 30.0
+    gui_update_hz: float = 30.0
+    haptic_squeeze_s: float = 1.0
+    haptic_pattern_s: float = 1.0
+    start_ns: int = 0
+    ar_sink: ARSink | None = None
+    wristband: Wristband | None = None
+    screen: Callable[[GuiView], None] | None = None
+
+    @classmethod
+    def for_task(cls, task: Any, feedback: Any, **kwargs: Any) -> FeedbackContext:
+        """A context from a protocol ``Task`` and its ``FeedbackSettings`` (plus ``kwargs``)."""
+        from labkit.study.tasks import rotvec_from_rpy  # the study layer's pose convention
+
+        w = float(task.orientation_weight)
+        base = np.concatenate((task.start_position, rotvec_from_rpy(task.start_rpy) * w))
+        values: dict[str, Any] = dict(
+            goal_ids=task.goal_ids, goal_names=task.goal_names,
+            state_components=tuple(task.state), orientation_weight=w, base_pose=base,
+            prompt_ids=task.prompt_ids, prompt_patterns=tuple(p.pattern for p in task.prompts),
+            prompt_responses=task.prompt_array,
+            ar_frame_rate_hz=feedback.ar_frame_rate_hz, gui_update_hz=feedback.gui_update_hz,
+            haptic_squeeze_s=feedback.haptic_squeeze_s,
+            haptic_pattern_s=feedback.haptic_pattern_s,
+        )
+        values.update(kwargs)
+        return cls(**values)
+
+
+class FeedbackChannel(abc.ABC):
+    """One feedback modality over one trial (see the module docstring for the life cycle)."""
+
+    #: The protocol's id of the channel (``"gui"``, ``"ar"``, ``"haptic"``).
+    id: ClassVar[str]
+    #: Whether the channel delivers prompts to the participant (the prompt log records it).
+    delivers_prompts: ClassVar[bool] = False
+
+    @abc.abstractmethod
+    def start(self, ctx: FeedbackContext) -> None:
+        """Prepare for a trial (called before its first tick)."""
+
+    @abc.abstractmethod
+    def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
+        """Show the inference of control tick ``index`` (at session time ``t_ns``, state ``s``)."""
+
+    @abc.abstractmethod
+    def stop(self) -> None:
+        """End the trial: clear the display, turn the motors off; safe to call twice."""
+
+
+#: The registry: channel id → class. :func:`register_channel` fills it.
+CHANNEL_TYPES: dict[str, type[FeedbackChannel]] = {}
+
+C = TypeVar("C", bound=type[FeedbackChannel])
+
+
+def register_channel(cls: C) -> C:
+    """Class decorator: make ``cls`` the channel of its ``id`` in :data:`CHANNEL_TYPES`."""
+    CHANNEL_TYPES[cls.id] = cls
+    return cls
+
+
+class FeedbackStack:
+    """The channels of one condition, run in the protocol's order.
+
+    Parameters
+    ----------
+    channels : iterable of FeedbackChannel
+        The condition's channels (at most one per id).
+    """
+
+    def __init__(self, channels: Iterable[FeedbackChannel]) -> None:
+        self.channels: tuple[FeedbackChannel, ...] = tuple(channels)
+        ids = [c.id for c in self.channels]
+        if len(set(ids)) != len(ids):
+            raise FeedbackError(f"a condition enables each channel at most once; got {ids}")
+        self._by_id: Mapping[str, FeedbackChannel] = {c.id: c for c in self.channels}
+
+    @classmethod
+    def from_ids(cls, channel_ids: Iterable[str]) -> FeedbackStack:
+        """Build the stack of a condition from its channel ids (``condition.channels``)."""
+        _ensure_builtin_channels()
+        chans = []
+        for cid in channel_ids:
+            try:
+                chans.append(CHANNEL_TYPES[cid]())
+            except KeyError:
+                known = ", ".join(sorted(CHANNEL_TYPES))
+                raise FeedbackError(
+                    f"unknown feedback channel {cid!r}; expected one of {known}"
+                ) from None
+        return cls(chans)
+
+    @property
+    def ids(self) -> tuple[str, ...]:
+        """The ids of the enabled channels, in order."""
+        return tuple(c.id for c in self.channels)
+
+    @property
+    def delivers_prompts(self) -> bool:
+        """Whether some channel of this condition delivers prompts to the participant."""
+        return any(c.delivers_prompts for c in self.channels)
+
+    def get(self, channel_id: str) -> FeedbackChannel | None:
+        """The enabled channel ``channel_id``, or None when the condition does not enable it."""
+        return self._by_id.get(channel_id)
+
+    def __iter__(self) -> Iterator[FeedbackChannel]:
+        return iter(self.channels)
+
+    def __len__(self) -> int:
+        return len(self.channels)
+
+    def start(self, ctx: FeedbackContext) -> None:
+        """Start every channel."""
+        for c in self.channels:
+            c.start(ctx)
+
+    def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
+        """Give every channel the tick (the trial loop binds the channels' methods instead)."""
+        for c in self.channels:
+            c.on_tick(index, tick, state, t_ns)
+
+    def stop(self) -> None:
+        """Stop every channel, even when one of them fails (the first error is re-raised)."""
+        first: BaseException | None = None
+        for c in self.channels:
+            try:
+                c.stop()
+            except BaseException as error:  # stop the others first, then report
+                first = first or error
+        if first is not None:
+            raise first
+
+
+def _ensure_builtin_channels() -> None:
+    # Importing the modules registers their channels; done lazily to keep imports acyclic.
+    import labkit.feedback.ar
+    import labkit.feedback.gui
+    import labkit.feedback.haptic  # noqa: F401

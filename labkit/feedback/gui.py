@@ -1,0 +1,88 @@
+"""The GUI channel (the paper's baseline): belief bars and a critical-state alert on the screen.
+
+At the screen's update rate the channel computes a :class:`~labkit.feedback.views.GuiView`
+(the belief over each goal, labelled with the goals' display names, and a text alert while the
+state is critical), records it on ``/gui/state`` and hands it to the distractor screen. Only the
+GUI condition enables this channel, so in every other condition the screen never receives
+anything of the robot's inference.
+
+Examples
+--------
+>>> import numpy as np
+>>> gui_payload(7, GuiView(("Top", "Bottom"), np.array([0.5, 0.5]), alert=True),
+...             ("top", "bottom"))["alert_text"]
+'The robot is unsure: please guide it'
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from labkit.feedback.channel import (
+    FeedbackChannel,
+    FeedbackContext,
+    FeedbackError,
+    register_channel,
+)
+from labkit.feedback.views import GuiView
+from labkit.record.channels import GUI_STATE
+
+if TYPE_CHECKING:
+    from labkit.autonomy import Tick
+
+__all__ = ["GuiChannel", "gui_payload"]
+
+
+def gui_payload(index: int, view: GuiView, goal_ids: tuple[str, ...]) -> dict[str, Any]:
+    """The ``/gui/state`` message of ``view`` shown at control tick ``index``."""
+    return {
+        "tick": index, "shown": True, "belief": view.belief, "goal_ids": goal_ids,
+        "alert": view.alert, "alert_text": view.alert_text if view.alert else None,
+    }
+
+
+@register_channel
+class GuiChannel(FeedbackChannel):
+    """Computes, records and shows the GUI view at the screen's rate."""
+
+    id = "gui"
+
+    def __init__(self) -> None:
+        self._ctx: FeedbackContext | None = None
+        self._next_ns = 0
+        self._period_ns = 0
+        self._ids: tuple[str, ...] = ()
+        #: The last view handed to the screen, or None.
+        self.view: GuiView | None = None
+        #: Views shown this trial.
+        self.updates = 0
+
+    def start(self, ctx: FeedbackContext) -> None:
+        self._ctx = ctx
+        self._period_ns = round(1e9 / ctx.gui_update_hz)
+        self._next_ns = ctx.start_ns
+        self._ids = tuple(ctx.goal_ids)
+        self.view = None
+        self.updates = 0
+
+    def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
+        if t_ns < self._next_ns:
+            return
+        self._next_ns += self._period_ns
+        if self._next_ns <= t_ns:
+            self._next_ns = t_ns + self._period_ns
+        ctx = self._ctx
+        if ctx is None:
+            raise FeedbackError("the GUI channel got a tick before start(); start it first")
+        view = GuiView(ctx.goal_names, tick.belief, alert=tick.critical)
+        ctx.write(GUI_STATE, t_ns, gui_payload(index, view, self._ids))
+        if ctx.screen is not None:
+            ctx.screen(view)
+        self.view = view
+        self.updates += 1
+
+    def stop(self) -> None:
+        self._ctx = None
+        self.view = None
