@@ -185,7 +185,7 @@ def test_gui_alert_follows_criticality_and_is_recorded() -> None:
 
 
 def test_haptic_records_ack_and_latency_for_every_prompt() -> None:
-    write, _, band, _, stack = _run(["haptic"], seconds=7.0)
+    write, _, band, _, _ = _run(["haptic"], seconds=7.0)
     prompts = write.on(PROMPT)
     decided = [p for p in prompts if p["event"] == "decided"]
     acked = [p for p in prompts if p["event"] == "acknowledged"]
