@@ -1,0 +1,78 @@
+"""pygame plumbing shared by the screen, mouse, keyboard and joystick drivers.
+
+SDL delivers input as events on one queue per process, and only the thread that owns the
+window may pump it. So every pygame input device here is *event-driven*: its state changes
+only in :meth:`EventDevice.handle_event`, which is fed either
+
+* by the device itself (``pump_events=True``, the default): :meth:`EventDevice.pump` takes
+  only the device's own event types off the queue, leaving the rest for others — right for a
+  joystick in a process without a window; or
+* by the distractor screen, which owns the queue while its window is open and hands every
+  event to the devices attached to it (``screen.attach(device)`` switches the device to
+  ``pump_events=False``).
+
+Because the logic is driven by events, the tests exercise the same code path by posting
+events to SDL's queue under the dummy video driver.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, ClassVar
+
+from labkit.errors import DeviceError
+
+__all__ = ["EventDevice", "ensure_video"]
+
+
+def ensure_video() -> None:
+    """Initialise pygame's video subsystem (needed for its event queue), without a window.
+
+    Raises
+    ------
+    DeviceError
+        When SDL finds no video device; on a machine without a display set
+        ``SDL_VIDEODRIVER=dummy``.
+    """
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+    import pygame
+
+    if pygame.display.get_init():
+        return
+    try:
+        pygame.display.init()
+    except pygame.error as error:
+        driver = os.environ.get("SDL_VIDEODRIVER", "<unset>")
+        raise DeviceError(
+            f"pygame could not start its video system (SDL_VIDEODRIVER={driver}): {error}; "
+            "on a machine without a display set SDL_VIDEODRIVER=dummy"
+        ) from error
+
+
+class EventDevice:
+    """Base of the event-driven pygame devices (see the module docstring)."""
+
+    #: The pygame event types this device consumes; subclasses fill it in at connect time.
+    event_types: ClassVar[tuple[str, ...]] = ()
+
+    def __init__(self, *, pump_events: bool = True) -> None:
+        self.pump_events = pump_events
+        self._event_ids: list[int] = []
+
+    def _resolve_event_types(self) -> None:
+        import pygame
+
+        self._event_ids = [getattr(pygame, name) for name in self.event_types]
+
+    def pump(self) -> None:
+        """Take this device's events off the queue, when it owns them (``pump_events``)."""
+        if not self.pump_events:
+            return
+        import pygame
+
+        for event in pygame.event.get(eventtype=self._event_ids):
+            self.handle_event(event)
+
+    def handle_event(self, event: Any) -> None:
+        """Update the device's state from one pygame event (others are ignored)."""
+        raise NotImplementedError

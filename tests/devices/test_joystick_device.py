@@ -1,0 +1,199 @@
+"""PygameJoystick against SDL's virtual joystick driver: readings, unplug, replug, errors.
+
+pygame 2.6 does not expose ``SDL_JoystickAttachVirtual``, but it links SDL 2.28, which has it;
+the tests call it through ctypes on the very SDL library pygame loaded. The virtual device goes
+through SDL's joystick subsystem like a USB pad (device added/removed events, axis and button
+state, event generation on ``SDL_JoystickUpdate``), so everything above the kernel driver is
+the real code path: pygame's joystick and event modules and :class:`PygameJoystick`.
+Not covered without hardware: a physical pad's evdev/udev driver, its axis order and ranges.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import glob
+import os
+from collections.abc import Iterator
+
+import pytest
+
+from labkit.devices.inputs import JoystickDevice, JoystickReading
+from labkit.devices.joystick import JoystickNotFoundError, PygameJoystick, list_joysticks
+
+SDL_JOYSTICK_TYPE_GAMECONTROLLER = 1
+SDL_JOYSTICK_TYPE_WHEEL = 2
+# A gamepad at rest in SDL's standard layout: sticks centred, both triggers released (-1).
+REST_AXES = (0.0, 0.0, 0.0, 0.0, -1.0, -1.0)
+
+
+class VirtualGamepad:
+    """A gamepad plugged into SDL's virtual joystick driver (the hardware boundary's twin)."""
+
+    def __init__(
+        self, sdl: ctypes.CDLL, n_axes: int = 6, n_buttons: int = 11,
+        kind: int = SDL_JOYSTICK_TYPE_GAMECONTROLLER,
+    ) -> None:
+        self._sdl = sdl
+        self.n_axes, self.n_buttons, self.kind = n_axes, n_buttons, kind
+        self.index = -1
+        self._handle: int | None = None
+
+    def plug(self) -> None:
+        self.index = self._sdl.SDL_JoystickAttachVirtual(
+            self.kind, self.n_axes, self.n_buttons, 0
+        )
+        if self.index < 0:
+            raise RuntimeError(self._sdl.SDL_GetError().decode())
+        self._handle = self._sdl.SDL_JoystickOpen(self.index)
+
+    def unplug(self) -> None:
+        if self._handle is not None:
+            self._sdl.SDL_JoystickClose(self._handle)
+            self._handle = None
+            self._sdl.SDL_JoystickDetachVirtual(self.index)
+
+    def set_axis(self, axis: int, value: float) -> None:
+        raw = max(-32768, min(32767, round(value * 32767)))
+        assert self._sdl.SDL_JoystickSetVirtualAxis(self._handle, axis, raw) == 0
+
+    def set_button(self, button: int, pressed: bool) -> None:
+        assert self._sdl.SDL_JoystickSetVirtualButton(self._handle, button, int(pressed)) == 0
+
+
+@pytest.fixture
+def pygame_video(monkeypatch: pytest.MonkeyPatch) -> Iterator[object]:
+    monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")
+    import pygame
+
+    pygame.display.init()
+    pygame.joystick.init()
+    yield pygame
+    pygame.joystick.quit()
+    pygame.display.quit()
+
+
+@pytest.fixture
+def sdl(pygame_video: object) -> ctypes.CDLL:
+    import pygame
+
+    libs = os.path.join(os.path.dirname(pygame.__file__), os.pardir, "pygame.libs")
+    found = sorted(glob.glob(os.path.join(libs, "libSDL2-2*")))
+    lib = ctypes.CDLL(found[0] if found else "libSDL2-2.0.so.0")
+    if not hasattr(lib, "SDL_JoystickAttachVirtual"):
+        pytest.skip("this SDL has no virtual joystick API")
+    lib.SDL_JoystickAttachVirtual.restype = ctypes.c_int
+    lib.SDL_JoystickOpen.restype = ctypes.c_void_p
+    lib.SDL_JoystickClose.argtypes = [ctypes.c_void_p]
+    lib.SDL_JoystickSetVirtualAxis.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int16]
+    lib.SDL_JoystickSetVirtualButton.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_uint8]
+    lib.SDL_GetError.restype = ctypes.c_char_p
+    return lib
+
+
+@pytest.fixture
+def gamepad(sdl: ctypes.CDLL) -> Iterator[VirtualGamepad]:
+    pad = VirtualGamepad(sdl)
+    pad.plug()
+    yield pad
+    pad.unplug()
+
+
+def test_connect_without_a_joystick_lists_what_was_found(pygame_video: object) -> None:
+    device = PygameJoystick()
+    with pytest.raises(JoystickNotFoundError, match=r"found 0 joystick\(s\) \(none\)"):
+        device.connect()
+
+
+def test_connect_names_the_joysticks_that_do_not_match(gamepad: VirtualGamepad) -> None:
+    with pytest.raises(JoystickNotFoundError, match=r"'Xbox'.*0: 'Virtual Controller'"):
+        PygameJoystick(name="Xbox").connect()
+    with pytest.raises(JoystickNotFoundError, match="joystick 1"):
+        PygameJoystick(index=1).connect()
+    assert list_joysticks() == ["Virtual Controller"]
+
+
+def test_readings_follow_the_device(gamepad: VirtualGamepad) -> None:
+    device = PygameJoystick(name="virtual")
+    assert isinstance(device, JoystickDevice)
+    device.connect()
+    first = device.read()
+    assert first == JoystickReading(REST_AXES, (False,) * 11, True)
+    gamepad.set_axis(1, -1.0)
+    gamepad.set_axis(3, 0.5)
+    gamepad.set_button(2, True)
+    reading = device.read()
+    assert reading.connected
+    assert reading.axes[1] == -1.0
+    assert reading.axes[3] == pytest.approx(0.5, abs=1e-4)
+    assert reading.buttons[2] and not any(reading.buttons[:2])
+    gamepad.set_button(2, False)
+    gamepad.set_axis(1, 0.0)
+    reading = device.read()
+    assert reading.axes[1] == 0.0 and not reading.buttons[2]
+    device.close()
+    device.close()  # safe twice
+
+
+def test_unplug_gives_disconnected_zero_readings_and_replug_resumes(
+    gamepad: VirtualGamepad,
+) -> None:
+    device = PygameJoystick()
+    device.connect()
+    gamepad.set_axis(0, 0.8)
+    gamepad.set_button(0, True)
+    assert device.read().axes[0] == pytest.approx(0.8, abs=1e-4)
+    gamepad.unplug()
+    lost = device.read()
+    assert lost == JoystickReading((0.0,) * 6, (False,) * 11, False)
+    assert device.disconnects == 1
+    assert device.read().connected is False  # stays disconnected until it comes back
+    gamepad.plug()
+    back = device.read()
+    assert back.connected and back.axes == REST_AXES
+    gamepad.set_axis(4, -0.25)
+    assert device.read().axes[4] == pytest.approx(-0.25, abs=1e-4)
+    assert device.disconnects == 1
+
+
+def test_a_different_model_plugged_in_is_not_adopted(sdl: ctypes.CDLL) -> None:
+    pad = VirtualGamepad(sdl)
+    pad.plug()
+    device = PygameJoystick()
+    device.connect()
+    pad.unplug()
+    assert not device.read().connected
+    other = VirtualGamepad(sdl, kind=SDL_JOYSTICK_TYPE_WHEEL)  # another GUID
+    other.plug()
+    try:
+        assert not device.read().connected
+    finally:
+        other.unplug()
+
+
+def test_events_fed_by_an_owner_of_the_queue_drive_the_same_logic(
+    gamepad: VirtualGamepad,
+) -> None:
+    """The distractor screen feeds devices with events it took off the queue itself."""
+    import pygame
+
+    device = PygameJoystick(pump_events=False)
+    device.connect()
+    instance = pygame.joystick.Joystick(gamepad.index).get_instance_id()
+    pygame.event.post(pygame.event.Event(
+        pygame.JOYAXISMOTION, joy=0, instance_id=instance, axis=3, value=-1.00003
+    ))
+    pygame.event.post(pygame.event.Event(pygame.JOYBUTTONDOWN, joy=0, instance_id=instance,
+                                         button=7))
+    pygame.event.post(pygame.event.Event(pygame.JOYAXISMOTION, joy=0, instance_id=instance + 9,
+                                         axis=0, value=1.0))  # another device's event
+    assert device.read().axes[3] == 0.0  # nothing is pumped by a device that does not own it
+    for event in pygame.event.get():
+        device.handle_event(event)
+    reading = device.read()
+    assert reading.axes[3] == -1.0  # clipped to [-1, 1]
+    assert reading.axes[0] == 0.0
+    assert reading.buttons[7]
+    pygame.event.post(pygame.event.Event(pygame.JOYDEVICEREMOVED, instance_id=instance))
+    for event in pygame.event.get():
+        device.handle_event(event)
+    assert device.read().connected is False
