@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator
+from typing import Any
 
 import numpy as np
 import pytest
@@ -23,12 +24,15 @@ from labkit.devices.robot import (
     UnsafeCommandError,
     make_robot,
 )
+from labkit.devices.robot.franka_twin import PandaPyTwin
 from labkit.errors import DeviceError, SafetyError
 
-BACKENDS = ["sim", "pybullet"]
+BACKENDS = ["sim", "pybullet", "franka"]
 
 
-def make_backend(kind: str, **options: object) -> Robot:
+def make_backend(kind: str, **options: Any) -> Robot:
+    if kind == "franka":  # the adapter's own code, against a twin of panda-py
+        options["library"] = PandaPyTwin(options["clock"])
     return make_robot(kind, **options)
 
 

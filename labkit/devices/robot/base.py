@@ -175,6 +175,9 @@ class RobotBase:
         """The backend's own time, ns."""
         raise NotImplementedError
 
+    def _check_health(self) -> None:
+        """Raise a fault a backend's own thread recorded (default: none)."""
+
     # --- the interface -----------------------------------------------------------------------
 
     @property
@@ -248,6 +251,7 @@ class RobotBase:
     def state(self) -> RobotState:
         with self._lock:
             self._require_connected()
+            self._check_health()
             self.check_watchdog()
             return self._read_state()
 
@@ -259,6 +263,7 @@ class RobotBase:
     def command(self, velocity: Any, dt: float) -> None:
         with self._lock:
             self._require_connected()
+            self._check_health()
             now = self._now_ns()
             try:
                 twist = as_twist(velocity)

@@ -319,6 +319,11 @@ class SafetyStage:
         self._last_command_ns = time_ns
         self._period_s = period_s
 
+    @property
+    def period_s(self) -> float:
+        """The ``dt`` of the last command, seconds (0 before the first)."""
+        return self._period_s
+
     def disarm(self) -> None:
         """The robot is at rest on purpose (reset, stop): nothing to guard until a command."""
         self._last_command_ns = None
