@@ -1,0 +1,155 @@
+"""Rebuild a complete, indexed MCAP file from a truncated or damaged one.
+
+``labkit recover FILE`` reads ``FILE`` (never writing to it), keeps every message of every
+intact chunk (and any unchunked message), and writes them with the original schemas, channels
+and metadata to a new file with a full summary: statistics, chunk and message indexes. It
+reports how many messages and what time span it kept and what it could not read (damaged
+chunks with their time ranges, and unreadable bytes such as a chunk cut short by a kill).
+
+Examples
+--------
+>>> import pathlib, tempfile
+>>> from labkit.record.mcap_writer import McapWriter
+>>> folder = pathlib.Path(tempfile.mkdtemp())
+>>> with open(folder / "t.mcap", "wb") as f:
+...     w = McapWriter(f)
+...     cid = w.add_channel("/x", w.add_schema("x", "jsonschema", b"{}"))
+...     for t in range(3):
+...         w.add_message(cid, t, b"{}")
+...         _ = w.close_chunk()
+...     w.finish()
+>>> cut = folder / "cut.mcap"
+>>> _ = cut.write_bytes((folder / "t.mcap").read_bytes()[:-400])  # lose the summary
+>>> report = recover(cut)
+>>> report.message_counts, report.complete_before, report.output.name
+({'/x': 3}, False, 'cut.mcap.recovered.mcap')
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from labkit.errors import RecordError
+from labkit.record.mcap_scan import McapScan, scan_mcap
+from labkit.record.mcap_writer import McapWriter
+
+__all__ = ["RecoveryReport", "default_output", "recover"]
+
+
+@dataclass(frozen=True)
+class RecoveryReport:
+    """What :func:`recover` kept and lost.
+
+    Attributes
+    ----------
+    source, output : Path
+        The damaged file (untouched) and the rebuilt one.
+    complete_before : bool
+        The source was already a complete, valid file (the output is then a faithful copy).
+    message_counts : dict of str to int
+        Messages kept per topic.
+    first_log_time_ns, last_log_time_ns : int or None
+        Time span of the kept messages.
+    lost_chunks : list of (start_ns, end_ns, detail)
+        Damaged chunks: the time range their header declared and why they were dropped.
+    unreadable_bytes : int
+        Bytes of the source that could not be parsed (a cut-off tail, a damaged header).
+    problems : list of str
+        Everything the scan found wrong, in file order.
+    sha256 : str
+        SHA-256 of the output file.
+    """
+
+    source: Path
+    output: Path
+    complete_before: bool
+    message_counts: dict[str, int]
+    first_log_time_ns: int | None
+    last_log_time_ns: int | None
+    lost_chunks: list[tuple[int, int, str]] = field(default_factory=list)
+    unreadable_bytes: int = 0
+    problems: list[str] = field(default_factory=list)
+    sha256: str = ""
+
+    @property
+    def message_count(self) -> int:
+        """Messages kept over all topics."""
+        return sum(self.message_counts.values())
+
+
+def default_output(path: str | os.PathLike[str]) -> Path:
+    """``FILE.recovered.mcap`` beside ``FILE``."""
+    path = Path(path)
+    return path.with_name(path.name + ".recovered.mcap")
+
+
+def recover(
+    path: str | os.PathLike[str],
+    out: str | os.PathLike[str] | None = None,
+    *,
+    compression: str = "zstd",
+    chunk_max_bytes: int = 1 << 20,
+) -> RecoveryReport:
+    """Rebuild ``path`` into ``out`` (default :func:`default_output`), keeping intact messages.
+
+    Raises
+    ------
+    RecordError
+        When ``path`` is missing or not an MCAP file at all, or ``out`` exists or is ``path``.
+    """
+    source = Path(path)
+    output = default_output(source) if out is None else Path(out)
+    if not source.is_file():
+        raise RecordError(f"{source} does not exist")
+    if output.exists():
+        raise RecordError(f"{output} exists; recover never overwrites: pass another --out")
+    digest = hashlib.sha256()
+    batches: list[list[tuple[int, int, bytes]]] = []
+    scan = scan_mcap(source, on_messages=batches.append)
+    if scan.header is None and not scan.channels:
+        raise RecordError(f"{source} is not an MCAP file (or its start is destroyed): "
+                          f"{'; '.join(scan.problems) or 'no header'}")
+    with open(output, "xb") as f:
+        writer = McapWriter(f, compression=compression,
+                            profile=scan.header[0] if scan.header else "",
+                            library="labkit recover", on_bytes=digest.update)
+        schema_ids = {old: writer.add_schema(name, encoding, data)
+                      for old, (name, encoding, data) in sorted(scan.schemas.items())}
+        channel_ids = {
+            old: writer.add_channel(c.topic, schema_ids.get(c.schema_id, 0),
+                                    c.message_encoding, c.metadata)
+            for old, c in sorted(scan.channels.items())
+        }
+        for name, values in scan.metadata:
+            writer.add_metadata(name, values)
+        kept: dict[int, int] = {}
+        for batch in batches:
+            for old, log_time, data in batch:
+                new = channel_ids.get(old)
+                if new is None:  # a message whose channel record was lost: unusable
+                    continue
+                writer.add_message(new, log_time, data)
+                kept[old] = kept.get(old, 0) + 1
+                if writer.open_chunk_bytes >= chunk_max_bytes:
+                    writer.close_chunk()
+        writer.finish()
+    return _report(scan, source, output, kept, digest.hexdigest(), writer.log_time_span_ns)
+
+
+def _report(scan: McapScan, source: Path, output: Path, kept: dict[int, int], sha256: str,
+            span: tuple[int, int] | None) -> RecoveryReport:
+    counts = {c.topic: kept.get(cid, 0) for cid, c in sorted(scan.channels.items())}
+    dropped = sum(n for cid, n in scan.counts.items() if cid not in scan.channels)
+    problems = list(scan.problems)
+    if dropped:
+        problems.append(f"{dropped} messages on channels whose definition was lost")
+    return RecoveryReport(
+        source=source, output=output, complete_before=scan.complete, message_counts=counts,
+        first_log_time_ns=None if span is None else span[0],
+        last_log_time_ns=None if span is None else span[1],
+        lost_chunks=[(c.start_ns, c.end_ns, c.problem or "") for c in scan.lost_chunks],
+        unreadable_bytes=scan.skipped_bytes, problems=problems, sha256=sha256,
+    )
