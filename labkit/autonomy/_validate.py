@@ -22,6 +22,7 @@ __all__ = [
     "as_belief",
     "as_goals",
     "as_prompts",
+    "as_state_and_goals",
     "as_vector",
     "check_fraction",
     "check_nonnegative",
@@ -118,6 +119,14 @@ def as_goals(
         expected = "(G, D)" if d is None else f"(G, D) = (G, {d})"
         raise ShapeError(argument, expected, array.shape)
     return np.ascontiguousarray(array)
+
+
+def as_state_and_goals(
+    s: ArrayLike, goals: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The state (D,) and the goals (G, D); the goals fix D."""
+    goals = as_goals(goals)
+    return as_vector(s, "s", goals.shape[1]), goals
 
 
 def as_actions(value: ArrayLike, argument: str, d: int) -> NDArray[np.float64]:

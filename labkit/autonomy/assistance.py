@@ -9,7 +9,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from labkit.autonomy._validate import (
     as_belief,
-    as_goals,
+    as_state_and_goals,
     as_vector,
     check_fraction,
     check_positive,
@@ -72,12 +72,11 @@ def assistive_action(
     >>> assistive_action([0.5, 0.5], [0.0, 0.0, 0.35], goals, horizon=1.0, max_speed=0.1).round(12)
     array([0.1, 0. , 0. ])
     """
-    s = as_vector(s, "s")
-    goals = as_goals(goals, d=s.shape[0])
+    s, goals = as_state_and_goals(s, goals)
     belief = as_belief(belief, goals.shape[0])
     horizon = check_positive(horizon, "horizon")
     reach = horizon * check_positive(max_speed, "max_speed")
-    a_r, _, _ = _assist(belief, goals - s, reach=reach, horizon=horizon)
+    a_r, _ = _assist(belief, goals - s, reach=reach, horizon=horizon)
     return a_r
 
 
@@ -127,14 +126,15 @@ def _blend(a_h: FloatArray, a_r: FloatArray, alpha: float) -> FloatArray:
 
 def _assist(
     belief: FloatArray, diff: FloatArray, *, reach: float, horizon: float
-) -> tuple[FloatArray, float, float]:
+) -> tuple[FloatArray, float]:
     """a_r from a normalised belief and the offsets ``g - s`` (G, D); ``reach`` = Delta v_max.
 
-    Also returns ``|m|^2`` with m = sum_g b(g) (g - s) and the clip factor ``k`` (1 when not
-    clipped, so that Delta a_r = k m), which the criticality needs.
+    Also returns the regret of standing still for a goal at the belief-weighted mean offset
+    m = sum_g b(g) (g - s), m' (2 |m| - m') with m' = min(|m|, reach), computed exactly as
+    :func:`~labkit.autonomy.model._rest_regret` does per goal, which the criticality needs.
     """
     mean_offset = belief @ diff
-    offset_sq = float(mean_offset @ mean_offset)
-    k = 1.0 if offset_sq <= reach * reach else reach / math.sqrt(offset_sq)
-    mean_offset *= k / horizon
-    return mean_offset, offset_sq, k
+    distance = math.sqrt(float(mean_offset @ mean_offset))
+    covered = min(distance, reach)
+    mean_offset *= (covered / distance if distance > reach else 1.0) / horizon
+    return mean_offset, covered * (2.0 * distance - covered)

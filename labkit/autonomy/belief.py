@@ -9,7 +9,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from labkit.autonomy._validate import (
     as_belief,
-    as_goals,
+    as_state_and_goals,
     as_vector,
     check_nonnegative,
     check_positive,
@@ -93,8 +93,7 @@ def update_belief(
     ...               beta=0.0, horizon=1.0, max_speed=0.1).round(3)
     array([0.354, 0.646])
     """
-    s = as_vector(s, "s")
-    goals = as_goals(goals, d=s.shape[0])
+    s, goals = as_state_and_goals(s, goals)
     belief = as_belief(belief, goals.shape[0])
     a_h = as_vector(a_h, "a_h", s.shape[0])
     beta = check_nonnegative(beta, "beta")

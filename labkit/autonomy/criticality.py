@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from labkit.autonomy._validate import as_belief, as_goals, as_vector, check_positive
+from labkit.autonomy._validate import as_belief, as_state_and_goals, check_positive
 from labkit.autonomy.assistance import _assist
 from labkit.autonomy.model import _offsets, _rest_regret
 
@@ -46,13 +46,12 @@ def criticality(
 
     Every term is non-negative (:math:`a_g` maximises :math:`Q_g` over the ball that contains
     :math:`a_r`), so :math:`C` is clamped at 0 against rounding. It is 0 for a point-mass
-    belief. With :math:`d_g = g - s`, :math:`m = \\sum_g b(g) d_g` and
-    :math:`\\Delta a_r = k m` (clip factor :math:`k \\le 1`), the sum is evaluated in closed form:
+    belief. With :math:`d_g = g - s`, :math:`R = \\Delta v_{max}` and the regret of standing
+    still :math:`\\rho(d) = Q(a^*) - Q(0) = r'(2\\lVert d \\rVert - r')`,
+    :math:`r' = \\min(\\lVert d \\rVert, R)`, the sum is evaluated in closed form as a Jensen
+    gap:
 
-    .. math::
-
-        C(s) = \\sum_g b(g) \\left[ Q_g(s, a_g) - Q_g(s, 0) \\right] - k (2 - k)
-               \\lVert m \\rVert^2
+    .. math:: C(s) = \\sum_g b(g)\\, \\rho(d_g) - \\rho\\Big(\\sum_g b(g)\\, d_g\\Big)
 
     References
     ----------
@@ -74,22 +73,23 @@ def criticality(
     >>> criticality([0.0, 1.0], [0.55, 0.0, 0.35], goals, horizon=1.0, max_speed=0.1)
     0.0
     """
-    s = as_vector(s, "s")
-    goals = as_goals(goals, d=s.shape[0])
+    s, goals = as_state_and_goals(s, goals)
     belief = as_belief(belief, goals.shape[0])
     horizon = check_positive(horizon, "horizon")
     reach = horizon * check_positive(max_speed, "max_speed")
     diff, dist2 = _offsets(s, goals)
-    _, offset_sq, k = _assist(belief, diff, reach=reach, horizon=horizon)
-    return _criticality(belief, _rest_regret(dist2, reach), offset_sq, k)
+    _, mean_regret = _assist(belief, diff, reach=reach, horizon=horizon)
+    return _criticality(belief, _rest_regret(dist2, reach), mean_regret)
 
 
-def _criticality(belief: FloatArray, regret: FloatArray, offset_sq: float, k: float) -> float:
-    """C(s) from the intermediates of :func:`_assist` and :func:`_rest_regret`.
+def _criticality(belief: FloatArray, regret: FloatArray, mean_regret: float) -> float:
+    """C(s) from the goals' regrets of standing still and that of their weighted mean offset.
 
-    Q_g(s, a_g) - Q_g(s, a_r) = regret_g + Q_g(s, 0) - Q_g(s, a_r), and with m = sum_g b(g) d_g,
-    w = horizon * a_r = k m: sum_g b(g) (|d_g|^2 - |d_g - w|^2) = 2 w . m - |w|^2
-    = k (2 - k) |m|^2.
+    Q_g(s, a_g) - Q_g(s, a_r) = regret_g + Q_g(s, 0) - Q_g(s, a_r). With m = sum_g b(g) d_g and
+    w = horizon * a_r = k m (k = min(1, reach / |m|)), sum_g b(g) (|d_g|^2 - |d_g - w|^2)
+    = 2 w . m - |w|^2 = k (2 - k) |m|^2, which is ``mean_regret`` = m' (2 |m| - m'),
+    m' = min(|m|, reach). For a point mass m is the goal's own offset, so both terms are
+    computed alike and C is exactly 0.
     """
-    value = float(belief @ regret) - k * (2.0 - k) * offset_sq
+    value = float(belief @ regret) - mean_regret
     return value if value > 0.0 else 0.0

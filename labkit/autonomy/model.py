@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from labkit.autonomy._validate import as_actions, as_goals, as_vector, check_positive
+from labkit.autonomy._validate import as_actions, as_state_and_goals, as_vector, check_positive
 
 __all__ = ["clip", "optimal_actions", "q_values", "transition"]
 
@@ -131,8 +131,7 @@ def q_values(s: ArrayLike, actions: ArrayLike, goals: ArrayLike, *, horizon: flo
     array([[-0.25, -1.25],
            [-1.  , -1.  ]])
     """
-    s = as_vector(s, "s")
-    goals = as_goals(goals, d=s.shape[0])
+    s, goals = as_state_and_goals(s, goals)
     actions = as_actions(actions, "actions", s.shape[0])
     horizon = check_positive(horizon, "horizon")
     reached = s + horizon * actions  # (D,) or (K, D)
@@ -180,8 +179,7 @@ def optimal_actions(
            [0.  , 0.05],
            [0.  , 0.  ]])
     """
-    s = as_vector(s, "s")
-    goals = as_goals(goals, d=s.shape[0])
+    s, goals = as_state_and_goals(s, goals)
     horizon = check_positive(horizon, "horizon")
     reach = horizon * check_positive(max_speed, "max_speed")
     diff, dist2 = _offsets(s, goals)

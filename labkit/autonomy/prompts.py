@@ -9,9 +9,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from labkit.autonomy._validate import (
     as_belief,
-    as_goals,
     as_prompts,
-    as_vector,
+    as_state_and_goals,
     check_nonnegative,
     check_positive,
 )
@@ -106,8 +105,7 @@ def information_gain(
     ...                  beta=100.0, horizon=1.0).round(3)
     array([0.975, 0.   ])
     """
-    s = as_vector(s, "s")
-    goals = as_goals(goals, d=s.shape[0])
+    s, goals = as_state_and_goals(s, goals)
     belief = as_belief(belief, goals.shape[0])
     prompts = as_prompts(prompts, s.shape[0])
     beta = check_nonnegative(beta, "beta")

@@ -267,8 +267,8 @@ class SharedAutonomy:
             )
         else:
             log_belief, belief = self._log_belief, self._belief
-        a_r, offset_sq, k = _assist(belief, diff, reach=self._reach, horizon=self._horizon)
-        crit = _criticality(belief, regret, offset_sq, k)
+        a_r, mean_regret = _assist(belief, diff, reach=self._reach, horizon=self._horizon)
+        crit = _criticality(belief, regret, mean_regret)
         # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
         if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):
             raise NonFiniteError(_first_non_finite(s=s, a_h=a_h, t=t))
