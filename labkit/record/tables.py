@@ -1,0 +1,321 @@
+"""A study folder read into tidy pandas DataFrames: the ledger's rows and the trials' samples.
+
+:func:`read_study` reads the database (participants, trials, questionnaire answers item by
+item, scored with the protocol's reverse flags, demographics kept apart, notes, faults,
+provenance); :func:`read_samples` reads the trials' MCAP files with the ``mcap`` library's
+reader into one row per control tick, per prompt decision and per distractor frame. These are
+the tables :mod:`analysis` computes on and :mod:`labkit.record.export` writes.
+
+Times in the sample tables are seconds since the trial's first control tick (``t_s``), plus the
+raw ``log_time_ns`` on the session clock.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import orjson
+import pandas as pd
+
+from labkit.errors import RecordError
+from labkit.record.channels import (
+    BELIEF,
+    CONTROL_TICK,
+    CRITICALITY,
+    DISTRACTOR_FRAME,
+    JOYSTICK,
+    PROMPT,
+    ROBOT_STATE,
+)
+
+__all__ = [
+    "Samples",
+    "StudyData",
+    "TrialFileError",
+    "read_samples",
+    "read_study",
+    "read_trial_samples",
+]
+
+_TICK_TOPICS = (CONTROL_TICK, JOYSTICK, BELIEF, CRITICALITY, ROBOT_STATE)
+
+
+class TrialFileError(RecordError):
+    """A trial's MCAP file is missing, unreadable or lacks the control-tick channels."""
+
+
+@dataclass(frozen=True)
+class Samples:
+    """The per-tick, per-prompt and per-frame tables of some trials.
+
+    Attributes
+    ----------
+    ticks : DataFrame
+        ``trial, tick, log_time_ns, t_s, a_h_<i>, a_h_norm, C, critical, belief_<g>,
+        state_<i>`` — one row per control tick (belief after the tick's update; NaN beyond a
+        task's goal count or dimension).
+    prompts : DataFrame
+        ``trial, tick, log_time_ns, t_s, prompt_id, delivered`` — one row per prompt decision.
+    frames : DataFrame
+        ``trial, frame, log_time_ns, t_s, on_target, running`` — one row per distractor frame.
+    end_s : dict
+        Trial id → seconds from its first tick to its last recorded message.
+    """
+
+    ticks: pd.DataFrame
+    prompts: pd.DataFrame
+    frames: pd.DataFrame
+    end_s: dict[int, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class StudyData:
+    """A study's ledger as DataFrames (see :func:`read_study`)."""
+
+    folder: Path
+    name: str
+    protocol: Any
+    protocol_sha256: str
+    participants: pd.DataFrame
+    trials: pd.DataFrame
+    questionnaire: pd.DataFrame
+    demographics: pd.DataFrame
+    notes: pd.DataFrame
+    faults: pd.DataFrame
+    provenance: list[dict[str, Any]]
+
+    def analysed_trials(self) -> pd.DataFrame:
+        """Complete trials of active participants (practice kept, flagged), as analysed."""
+        active = set(self.participants.loc[self.participants.status == "active", "participant"])
+        keep = (self.trials.state == "complete") & self.trials.participant.isin(active)
+        return self.trials[keep].reset_index(drop=True)
+
+    def excluded(self) -> pd.DataFrame:
+        """Participants not analysed (withdrawn or excluded), with the recorded reason."""
+        rows = self.participants[self.participants.status != "active"]
+        return rows[["participant", "status", "status_reason"]].reset_index(drop=True)
+
+
+def _json_rows(reader: Any, topics: Iterable[str]) -> Iterable[tuple[str, int, dict]]:
+    for _, channel, message in reader.iter_messages(topics=list(topics)):
+        yield channel.topic, message.log_time, orjson.loads(message.data)
+
+
+def _spread(frame: pd.DataFrame, column: str, prefix: str) -> pd.DataFrame:
+    """Replace a column of equal-or-ragged lists by ``prefix_0 ... prefix_{n-1}`` columns."""
+    if column not in frame:
+        return frame
+    values = frame.pop(column).tolist()
+    width = max((len(v) for v in values if v is not None), default=0)
+    matrix = np.full((len(values), width), np.nan)
+    for i, v in enumerate(values):
+        if v is not None:
+            matrix[i, : len(v)] = v
+    spread = pd.DataFrame(matrix, columns=[f"{prefix}_{j}" for j in range(width)],
+                          index=frame.index)
+    return pd.concat([frame, spread], axis=1)
+
+
+def read_trial_samples(path: str | os.PathLike[str], trial: int) -> Samples:
+    """Read one trial's MCAP file into :class:`Samples` (``trial`` labels its rows).
+
+    Ticks are joined on the ``tick`` index of ``/joystick``, ``/autonomy/belief``,
+    ``/autonomy/criticality`` and ``/robot/state``; a tick's time is its ``/control/tick``
+    log time, else its belief's.
+    """
+    from mcap.exceptions import McapError
+    from mcap.reader import make_reader
+
+    path = Path(path)
+    if not path.is_file():
+        raise TrialFileError(f"trial {trial}: recording {path} does not exist")
+    per_topic: dict[str, list[tuple[int, dict]]] = {}
+    last_ns: int | None = None
+    try:
+        with open(path, "rb") as stream:
+            reader = make_reader(stream)
+            for topic, log_time, payload in _json_rows(
+                reader, (*_TICK_TOPICS, PROMPT, DISTRACTOR_FRAME)
+            ):
+                per_topic.setdefault(topic, []).append((log_time, payload))
+            summary = reader.get_summary()
+            if summary is not None and summary.statistics is not None:
+                last_ns = summary.statistics.message_end_time
+    except (McapError, OSError, ValueError) as error:
+        raise TrialFileError(f"trial {trial}: cannot read {path}: {error}; try `labkit "
+                             f"recover`") from error
+    beliefs = per_topic.get(BELIEF, [])
+    if not beliefs:
+        raise TrialFileError(f"trial {trial}: {path} has no {BELIEF} messages")
+    ticks = pd.DataFrame({"tick": [p["tick"] for _, p in beliefs],
+                          "log_time_ns": [t for t, _ in beliefs],
+                          "belief": [p["belief"] for _, p in beliefs]})
+    timing = per_topic.get(CONTROL_TICK)
+    if timing:
+        times = pd.Series({p["tick"]: t for t, p in timing}, name="tick_ns")
+        ticks["log_time_ns"] = ticks["tick"].map(times).fillna(ticks["log_time_ns"]).astype(
+            "int64")
+    joystick = per_topic.get(JOYSTICK, [])
+    a_h = pd.Series({p["tick"]: p["a_h"] for _, p in joystick}, dtype=object)
+    ticks["a_h"] = ticks["tick"].map(a_h)
+    crit = per_topic.get(CRITICALITY, [])
+    ticks["C"] = ticks["tick"].map(pd.Series({p["tick"]: p["C"] for _, p in crit},
+                                             dtype=float))
+    ticks["critical"] = ticks["tick"].map(
+        pd.Series({p["tick"]: p["critical"] for _, p in crit}, dtype=object)
+    ).fillna(False).astype(bool)
+    robot = per_topic.get(ROBOT_STATE, [])
+    ticks["state"] = ticks["tick"].map(pd.Series({p["tick"]: p["state"] for _, p in robot},
+                                                 dtype=object))
+    ticks = ticks.sort_values("tick").reset_index(drop=True)
+    t0 = int(ticks["log_time_ns"].iloc[0])
+    ticks.insert(0, "trial", trial)
+    ticks.insert(3, "t_s", (ticks["log_time_ns"] - t0) / 1e9)
+    norms = [float(np.linalg.norm(v)) if isinstance(v, list) else np.nan for v in ticks["a_h"]]
+    ticks = _spread(ticks, "a_h", "a_h")
+    ticks["a_h_norm"] = norms
+    ticks = _spread(_spread(ticks, "belief", "belief"), "state", "state")
+    prompts = pd.DataFrame(
+        [{"trial": trial, "tick": p["tick"], "log_time_ns": t, "t_s": (t - t0) / 1e9,
+          "prompt_id": p["prompt_id"], "delivered": bool(p["delivered"])}
+         for t, p in per_topic.get(PROMPT, []) if p.get("event", "decided") == "decided"],
+        columns=["trial", "tick", "log_time_ns", "t_s", "prompt_id", "delivered"],
+    )
+    frames = pd.DataFrame(
+        [{"trial": trial, "frame": p["frame"], "log_time_ns": t, "t_s": (t - t0) / 1e9,
+          "on_target": bool(p["on_target"]), "running": bool(p.get("running", True))}
+         for t, p in per_topic.get(DISTRACTOR_FRAME, [])],
+        columns=["trial", "frame", "log_time_ns", "t_s", "on_target", "running"],
+    )
+    end = (last_ns - t0) / 1e9 if last_ns is not None else float(ticks["t_s"].iloc[-1])
+    return Samples(ticks, prompts, frames, {trial: end})
+
+
+def read_samples(study: StudyData, trials: pd.DataFrame | None = None) -> Samples:
+    """Read the samples of ``trials`` (default: :meth:`StudyData.analysed_trials`)."""
+    chosen = study.analysed_trials() if trials is None else trials
+    parts = [read_trial_samples(study.folder / row.mcap_path, int(row.trial))
+             for row in chosen.itertuples(index=False)]
+    if not parts:
+        empty = pd.DataFrame(columns=["trial", "t_s"])
+        return Samples(empty, empty.copy(), empty.copy(), {})
+    end: dict[int, float] = {}
+    for part in parts:
+        end.update(part.end_s)
+    return Samples(
+        pd.concat([p.ticks for p in parts], ignore_index=True),
+        pd.concat([p.prompts for p in parts if len(p.prompts)] or [parts[0].prompts],
+                  ignore_index=True),
+        pd.concat([p.frames for p in parts if len(p.frames)] or [parts[0].frames],
+                  ignore_index=True),
+        end,
+    )
+
+
+def read_study(folder: str | os.PathLike[str]) -> StudyData:
+    """Read a study folder's ledger into :class:`StudyData`.
+
+    Returns
+    -------
+    StudyData
+        ``participants``: ``participant, status, status_reason, enrolment_index,
+        condition_order``. ``trials``: every attempt, ``trial`` (ledger id), ``participant,
+        session, block, position, attempt, condition, task, practice, state, abort_reason,
+        true_goal_index, mcap_path, sha256, nominal_rate_hz`` and one ``recorded_<measure>``
+        column per metric stored with the trials (``distractor_score`` is a copy of
+        ``recorded_distractor_score``, the recorded score used when a trial has no distractor
+        frames). ``questionnaire``: ``participant, condition, scale, item, reverse, raw,
+        scored`` (scored = reverse-coded with the protocol's flags). ``demographics``: one row
+        per participant who gave any.
+    """
+    from labkit.record.db import open_study
+    from labkit.study.protocol import parse_protocol
+
+    folder = Path(folder)
+    with open_study(folder) as ledger:
+        study = ledger.study()
+        protocol_row = ledger.protocol()
+        protocol = parse_protocol(protocol_row.content, f"{folder.name}:protocol")
+        people = ledger.participants()
+        participants = pd.DataFrame(
+            [{"participant": p.code, "status": p.status.value, "status_reason": p.status_reason,
+              "enrolment_index": p.enrolment_index, "condition_order": list(p.condition_order)}
+             for p in people],
+            columns=["participant", "status", "status_reason", "enrolment_index",
+                     "condition_order"],
+        )
+        trial_rows: list[dict[str, Any]] = []
+        answer_rows: list[dict[str, Any]] = []
+        demographic_rows: list[dict[str, Any]] = []
+        items = {item.id: item for item in protocol.questionnaire.items}
+        for person in people:
+            demographics = ledger.demographics(person.code)
+            if demographics:
+                demographic_rows.append({"participant": person.code, **demographics})
+            for session in ledger.sessions(person.code):
+                blocks = {b.id: b for b in ledger.blocks(session.id)}
+                for trial in ledger.trials(person.code, session_id=session.id):
+                    task = protocol.task(trial.task)
+                    row = {
+                        "trial": trial.id, "participant": person.code, "session": session.id,
+                        "block": blocks[trial.block_id].position, "position": trial.position,
+                        "attempt": trial.attempt, "condition": trial.condition,
+                        "task": trial.task, "practice": bool(trial.practice),
+                        "state": trial.state.value, "abort_reason": trial.abort_reason,
+                        "true_goal_index": task.true_goal_index, "mcap_path": trial.mcap_path,
+                        "sha256": trial.sha256, "nominal_rate_hz": trial.nominal_rate_hz,
+                    }
+                    for measure, value in ledger.metrics(trial.id).items():
+                        row[f"recorded_{measure}"] = np.nan if value is None else value
+                    trial_rows.append(row)
+                for response, answers in ledger.answers(session.id):
+                    block = blocks.get(response.block_id) if response.block_id else None
+                    for item_id, raw in answers.items():
+                        item = items.get(item_id)
+                        if item is None:
+                            raise RecordError(
+                                f"participant {person.code}: answer to {item_id!r}, which the "
+                                f"study's protocol {protocol.id!r} does not define")
+                        answer_rows.append({
+                            "participant": person.code,
+                            "condition": block.condition if block else None,
+                            "scale": item.scale, "item": item_id, "reverse": item.reverse,
+                            "raw": raw,
+                            "scored": protocol.questionnaire.score(item_id, raw),
+                        })
+        trials = pd.DataFrame(trial_rows)
+        if trials.empty:
+            trials = pd.DataFrame(columns=["trial", "participant", "condition", "task",
+                                           "practice", "state", "true_goal_index", "mcap_path"])
+        if "recorded_distractor_score" in trials:
+            trials["distractor_score"] = trials["recorded_distractor_score"]
+        notes = pd.DataFrame(
+            [{"id": n.id, "kind": n.kind, "session": n.session_id, "trial": n.trial_id,
+              "text": n.text, "created_utc_ns": n.created_utc_ns} for n in ledger.notes()],
+            columns=["id", "kind", "session", "trial", "text", "created_utc_ns"],
+        )
+        faults = pd.DataFrame(
+            [{"device": f.device, "code": f.code, "severity": f.severity, "detail": f.detail,
+              "session": f.session_id, "trial": f.trial_id} for f in ledger.faults()],
+            columns=["device", "code", "severity", "detail", "session", "trial"],
+        )
+        provenance = [
+            {"labkit_version": p.labkit_version, "git_commit": p.git_commit,
+             "python_version": p.python_version, "platform": p.platform,
+             "packages": dict(p.packages), "seeds": dict(p.seeds), "session": p.session_id,
+             "created_utc_ns": p.created_utc_ns}
+            for p in ledger.provenance()
+        ]
+    return StudyData(
+        folder=folder, name=study.name, protocol=protocol, protocol_sha256=protocol_row.sha256,
+        participants=participants, trials=trials,
+        questionnaire=pd.DataFrame(answer_rows, columns=[
+            "participant", "condition", "scale", "item", "reverse", "raw", "scored"]),
+        demographics=pd.DataFrame(demographic_rows), notes=notes, faults=faults,
+        provenance=provenance,
+    )
