@@ -92,4 +92,4 @@ def _criticality(belief: FloatArray, regret: FloatArray, mean_regret: float) -> 
     computed alike and C is exactly 0.
     """
     value = float(belief @ regret) - mean_regret
-    return value if value > 0.0 else 0.0
+    return 0.0 if value < 0.0 else value  # a NaN passes, for the caller's finiteness check
