@@ -59,8 +59,9 @@ class PygameMouse(EventDevice):
         ensure_video()
         import pygame
 
-        width, height = pygame.display.get_window_size()
-        if pygame.display.get_surface() is None or width <= 0 or height <= 0:
+        surface = pygame.display.get_surface()
+        width, height = surface.get_size() if surface is not None else (0, 0)
+        if width <= 0 or height <= 0:
             raise DeviceError(
                 "the mouse is read relative to the distractor window, but no pygame window is "
                 "open; connect the DistractorScreen first"

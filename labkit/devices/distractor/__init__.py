@@ -1,4 +1,12 @@
-"""The distractor game (a pure model) and the participant's screen that draws it and the GUI."""
+"""The distractor game (a pure model) and the participant's screen that draws it and the GUI.
+
+* :mod:`~labkit.devices.distractor.game` — :class:`DistractorGame`, no pygame: the demo plays it
+  window-less; the recorded payloads come from :class:`DistractorFrame` and
+  :class:`DistractorScore`.
+* :mod:`~labkit.devices.distractor.screen` — :class:`DistractorScreen`, the pygame window.
+* :mod:`~labkit.devices.distractor.process` — :class:`ScreenProcess`, the window in a process of
+  its own so that rendering never delays the 1 kHz controller.
+"""
 
 from labkit.devices.distractor.game import (
     DistractorConfig,
@@ -7,6 +15,14 @@ from labkit.devices.distractor.game import (
     DistractorGame,
     DistractorScore,
 )
+from labkit.devices.distractor.process import (
+    ScreenMessage,
+    ScreenProcess,
+    ScreenProcessError,
+    ScreenSpec,
+    SharedKeyboard,
+)
+from labkit.devices.distractor.screen import DistractorScreen, GuiChannelOffError
 
 __all__ = [
     "DistractorConfig",
@@ -14,4 +30,11 @@ __all__ = [
     "DistractorFrame",
     "DistractorGame",
     "DistractorScore",
+    "DistractorScreen",
+    "GuiChannelOffError",
+    "ScreenMessage",
+    "ScreenProcess",
+    "ScreenProcessError",
+    "ScreenSpec",
+    "SharedKeyboard",
 ]

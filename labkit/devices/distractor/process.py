@@ -1,0 +1,570 @@
+"""The distractor screen in a process of its own, so that rendering never delays the controller.
+
+Within one CPython process the 60 Hz window (event pumping, drawing, flipping, text rendering)
+holds the interpreter lock for hundreds of microseconds to milliseconds at a time, and a 1 kHz
+control tick that falls due meanwhile waits (``labkit bench screen`` measures it). So in a
+session the screen, the game, the mouse and the keyboard fallback run in a child process
+(started with ``spawn``, so it shares no pygame state with the parent), and the controller's
+side talks to it without ever blocking:
+
+=====================  =================================  ====================================
+what                   direction, carrier                 controller side
+=====================  =================================  ====================================
+belief bars and alert  parent → child, shared memory      :meth:`ScreenProcess.show_gui`: a
+                       (a sequence lock)                  few µs, never waits for the child
+goal names, alert      parent → child, pipe, only when    :meth:`show_gui` when they change
+text                   they change
+pause/resume/stop,     parent → child, pipe               :meth:`pause`, :meth:`resume`,
+next trial                                                :meth:`stop`, :meth:`start_trial`
+frames and scores      child → parent, queue              :meth:`poll`: drains what arrived
+keyboard readings      child → parent, shared memory      :attr:`keyboard`, a JoystickDevice
+=====================  =================================  ====================================
+
+Frames are stamped in the child with the system-wide monotonic clock when they were flipped,
+and converted to the session clock in the parent, so they line up with the control ticks.
+
+The child dies with the parent: on Linux the kernel sends it ``SIGTERM`` when the parent goes
+(``PR_SET_PDEATHSIG``), and on every platform it exits when its parent's pid changes or its
+command pipe closes.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import multiprocessing as mp
+import os
+import queue
+import signal
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from labkit.clock import Clock, WallClock
+from labkit.devices.distractor.game import (
+    DistractorConfig,
+    DistractorFrame,
+    DistractorGame,
+    DistractorScore,
+)
+from labkit.devices.distractor.screen import GuiChannelOffError
+from labkit.devices.inputs import JoystickReading
+from labkit.devices.keyboard import GAMEPAD_AXES, GAMEPAD_BUTTONS
+from labkit.errors import DeviceError
+from labkit.feedback.views import GuiView
+
+__all__ = [
+    "MAX_GOALS",
+    "ScreenMessage",
+    "ScreenProcess",
+    "ScreenProcessError",
+    "ScreenSpec",
+    "SharedKeyboard",
+]
+
+#: The most goals the shared GUI slot holds.
+MAX_GOALS = 32
+
+_GUI_HEADER = 4  # seq, layout version, alert, goal count
+_KEY_HEADER = 2  # seq, connected
+_N_AXES, _N_BUTTONS = len(GAMEPAD_AXES), len(GAMEPAD_BUTTONS)
+
+
+class ScreenProcessError(DeviceError):
+    """The screen process could not start, or died, or did not answer in time."""
+
+
+@dataclass(frozen=True, slots=True)
+class ScreenSpec:
+    """What the screen process needs to build its window (must pickle: it crosses ``spawn``).
+
+    Attributes
+    ----------
+    seed : int
+        The session's seed; trial ``names`` draw the game's path from
+        ``component_rng(seed, "distractor", *names)``.
+    gui_channel : bool
+        ``True`` only in the GUI condition.
+    config : DistractorConfig
+        The game's parameters.
+    window_px : tuple of int, optional
+        Window size, pixels (default: the game's size).
+    fullscreen : bool
+        Open a full-screen window.
+    keyboard : bool
+        Run the keyboard fallback in the window and share its readings.
+    video_driver : str, optional
+        ``SDL_VIDEODRIVER`` for the child (``"dummy"`` for tests and benchmarks).
+    """
+
+    seed: int
+    gui_channel: bool
+    config: DistractorConfig = field(default_factory=DistractorConfig)
+    window_px: tuple[int, int] | None = None
+    fullscreen: bool = False
+    keyboard: bool = False
+    video_driver: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class ScreenMessage:
+    """What :meth:`ScreenProcess.poll` returns: a frame or a score, stamped on the session clock.
+
+    Attributes
+    ----------
+    log_time_ns : int
+        When the child flipped the frame (or computed the score), session-clock nanoseconds.
+    frame : DistractorFrame, optional
+        The frame, for ``/distractor/frame``.
+    score : DistractorScore, optional
+        A score, for ``/distractor/score`` (``score.final`` after :meth:`ScreenProcess.stop`).
+    """
+
+    log_time_ns: int
+    frame: DistractorFrame | None = None
+    score: DistractorScore | None = None
+
+
+class ScreenProcess:
+    """The parent's handle on the screen process (see the module docstring).
+
+    Parameters
+    ----------
+    spec : ScreenSpec
+        The window to build.
+    clock : Clock, optional
+        The session clock frames are stamped on (a wall clock; default a new one).
+    start_timeout_s : float
+        How long :meth:`connect` waits for the window to open, seconds.
+    """
+
+    def __init__(
+        self, spec: ScreenSpec, clock: Clock | None = None, *, start_timeout_s: float = 30.0
+    ) -> None:
+        self.spec = spec
+        self.clock = clock if clock is not None else WallClock()
+        self.start_timeout_s = start_timeout_s
+        self._ctx = mp.get_context("spawn")
+        self._process: Any = None
+        self._commands: Any = None
+        self._events: Any = None
+        self._gui = self._ctx.RawArray("d", _GUI_HEADER + MAX_GOALS)
+        self._keys = self._ctx.RawArray("d", _KEY_HEADER + _N_AXES + _N_BUTTONS)
+        self._layout: tuple[tuple[str, ...], str] | None = None
+        self._layout_version = 0
+        self._backlog: list[ScreenMessage] = []
+        self._mono_to_clock_ns = 0
+        self._closing = False
+        self.keyboard = SharedKeyboard(self)
+
+    # --- lifecycle ----------------------------------------------------------------------
+    def connect(self) -> None:
+        """Start the child and wait until its window is open.
+
+        Raises
+        ------
+        ScreenProcessError
+            When the child fails to open the window (its error is in the message) or does not
+            answer within ``start_timeout_s``.
+        """
+        if self._process is not None:
+            return
+        parent_end, child_end = self._ctx.Pipe(duplex=False)
+        self._commands = child_end  # the parent writes here
+        self._events = self._ctx.Queue()
+        self._process = self._ctx.Process(
+            target=_child_main,
+            args=(self.spec, parent_end, self._events, self._gui, self._keys, os.getpid()),
+            name="labkit-screen",
+            daemon=True,
+        )
+        self._process.start()
+        parent_end.close()
+        self._mono_to_clock_ns = self.clock.now_ns() - time.monotonic_ns()
+        try:
+            kind, payload = self._events.get(timeout=self.start_timeout_s)
+        except queue.Empty:
+            self.close()
+            raise ScreenProcessError(
+                f"the screen process did not open its window within {self.start_timeout_s} s"
+            ) from None
+        if kind != "ready":
+            self.close()
+            raise ScreenProcessError(f"the screen process failed to start: {payload}")
+
+    def close(self, timeout_s: float = 5.0) -> None:
+        """Ask the child to close its window and exit; kill it if it does not. Idempotent."""
+        if self._process is None:
+            return
+        self._closing = True
+        with contextlib.suppress(OSError, ValueError):
+            self._commands.send(("close", None))
+        self._process.join(timeout_s)
+        if self._process.is_alive():
+            self._process.kill()
+            self._process.join(timeout_s)
+        self._commands.close()
+        self._events.close()
+        self._events.join_thread()
+        self._process = None
+
+    def __enter__(self) -> ScreenProcess:
+        self.connect()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @property
+    def alive(self) -> bool:
+        return self._process is not None and self._process.is_alive()
+
+    @property
+    def pid(self) -> int | None:
+        return None if self._process is None else self._process.pid
+
+    # --- what the session runner and the controller call ----------------------------------
+    def start_trial(self, *names: str | int) -> None:
+        """Start a new game whose path is seeded by ``(seed, "distractor", *names)``."""
+        self._send("start", names)
+
+    def pause(self) -> None:
+        self._send("pause")
+
+    def resume(self) -> None:
+        self._send("resume")
+
+    def stop(self, timeout_s: float = 5.0) -> DistractorScore:
+        """Stop the trial's game and return its final score (frames before it stay in :meth:`poll`).
+
+        Raises
+        ------
+        ScreenProcessError
+            When the child does not answer within ``timeout_s``.
+        """
+        self._send("stop")
+        deadline = time.monotonic() + timeout_s
+        while True:
+            remaining = deadline - time.monotonic()
+            try:
+                message = self._receive(timeout_s=max(remaining, 0.0))
+            except queue.Empty:
+                raise ScreenProcessError(
+                    f"the screen process did not report the final score within {timeout_s} s"
+                ) from None
+            self._backlog.append(message)
+            if message.score is not None and message.score.final:
+                return message.score
+
+    def show_gui(self, view: GuiView | None) -> None:
+        """Show ``view`` on the screen from its next frame on; never waits for the child.
+
+        Raises
+        ------
+        GuiChannelOffError
+            When the screen's condition has no GUI channel and ``view`` is not ``None``.
+        ScreenProcessError
+            For more than :data:`MAX_GOALS` goals.
+        """
+        gui = self._gui
+        if view is None:
+            gui[0] += 1
+            gui[3] = 0.0
+            gui[0] += 1
+            return
+        if not self.spec.gui_channel:
+            raise GuiChannelOffError(
+                "this condition's screen has no GUI channel, so nothing of the robot's "
+                "inference may be shown on it; use gui_channel=True only in the GUI condition"
+            )
+        n = len(view.goal_names)
+        if n > MAX_GOALS:
+            raise ScreenProcessError(f"the screen shows at most {MAX_GOALS} goals; got {n}")
+        layout = (view.goal_names, view.alert_text)
+        if layout != self._layout:
+            self._layout = layout
+            self._layout_version += 1
+            self._send("layout", (self._layout_version, *layout))
+        gui[0] += 1  # odd: a write is under way
+        gui[1] = self._layout_version
+        gui[2] = 1.0 if view.alert else 0.0
+        gui[3] = n
+        gui[_GUI_HEADER : _GUI_HEADER + n] = [float(b) for b in view.belief]
+        gui[0] += 1
+
+    def poll(self) -> list[ScreenMessage]:
+        """The frames and scores that arrived since the last call; never blocks.
+
+        Raises
+        ------
+        ScreenProcessError
+            When the child has died without being closed (after returning what it sent).
+        """
+        out, self._backlog = self._backlog, []
+        while True:
+            try:
+                out.append(self._receive(timeout_s=None))
+            except queue.Empty:
+                break
+        if not out and self._process is not None and not self._process.is_alive():
+            raise ScreenProcessError(
+                f"the screen process died (exit code {self._process.exitcode}); the distractor "
+                "is no longer recorded"
+            )
+        return out
+
+    def screenshot(self, path: str | os.PathLike[str], timeout_s: float = 5.0) -> Path:
+        """Have the child save its window as a PNG at ``path`` and wait until the file is there.
+
+        Raises
+        ------
+        ScreenProcessError
+            When the file does not appear within ``timeout_s``.
+        """
+        out = Path(path).resolve()
+        out.unlink(missing_ok=True)
+        self._send("screenshot", str(out))
+        deadline = time.monotonic() + timeout_s
+        while not out.exists():  # the child writes a temporary file and renames it
+            if time.monotonic() > deadline or not self.alive:
+                raise ScreenProcessError(f"the screen process did not save {out} in time")
+            time.sleep(0.01)
+        return out
+
+    def inject_event(self, event_type: str, **attributes: Any) -> None:
+        """Post a pygame event (e.g. ``"MOUSEMOTION"``, ``pos=(x, y)``) into the child's queue.
+
+        For tests and for the experimenter's remote checks; the child handles it exactly like
+        an event from the real mouse or keyboard.
+        """
+        self._send("event", (event_type, attributes))
+
+    # --- internals -------------------------------------------------------------------------
+    def _send(self, command: str, payload: Any = None) -> None:
+        if self._process is None:
+            raise ScreenProcessError("the screen process is not running; call connect() first")
+        try:
+            self._commands.send((command, payload))
+        except (BrokenPipeError, OSError) as error:
+            raise ScreenProcessError(f"the screen process is gone ({error})") from error
+
+    def _receive(self, timeout_s: float | None) -> ScreenMessage:
+        if timeout_s is None:
+            kind, payload = self._events.get_nowait()
+        else:
+            kind, payload = self._events.get(timeout=timeout_s)
+        mono_ns, item = payload
+        log_time_ns = mono_ns + self._mono_to_clock_ns
+        if kind == "frame":
+            return ScreenMessage(log_time_ns, frame=item)
+        if kind == "score":
+            return ScreenMessage(log_time_ns, score=item)
+        raise ScreenProcessError(f"the screen process reported: {item}")
+
+
+class SharedKeyboard:
+    """The keyboard fallback of a :class:`ScreenProcess`, as a JoystickDevice in the parent.
+
+    Readings are the child's latest (updated every frame, 60 Hz); while the screen process is
+    not running they are ``connected=False``, so the trial loop stops the robot.
+    """
+
+    def __init__(self, owner: ScreenProcess) -> None:
+        self._owner = owner
+        self._last = JoystickReading((0.0,) * _N_AXES, (False,) * _N_BUTTONS, False)
+
+    def connect(self) -> None:
+        if not self._owner.spec.keyboard:
+            raise DeviceError(
+                "the screen process was started without the keyboard fallback; build its "
+                "ScreenSpec with keyboard=True"
+            )
+        if not self._owner.alive:
+            raise DeviceError("the keyboard lives in the screen process; connect it first")
+
+    def close(self) -> None:
+        pass
+
+    def read(self) -> JoystickReading:
+        keys = self._owner._keys
+        for _ in range(8):  # a write takes microseconds; retry a torn read
+            seq = keys[0]
+            if int(seq) % 2:
+                continue
+            values = keys[:]
+            if keys[0] == seq:
+                break
+        else:
+            return self._last
+        connected = bool(values[1]) and self._owner.alive
+        axes = tuple(values[_KEY_HEADER : _KEY_HEADER + _N_AXES])
+        buttons = tuple(v > 0.5 for v in values[_KEY_HEADER + _N_AXES :])
+        self._last = JoystickReading(axes, buttons, connected)
+        return self._last
+
+
+# --- the child -----------------------------------------------------------------------------
+def _die_with_parent() -> None:
+    if sys.platform.startswith("linux"):
+        with contextlib.suppress(OSError, AttributeError):
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+
+
+def _child_main(
+    spec: ScreenSpec, commands: Any, events: Any, gui: Any, keys: Any, parent_pid: int
+) -> None:
+    _die_with_parent()
+    if os.getppid() != parent_pid:  # the parent died before prctl took effect
+        return
+    if spec.video_driver:
+        os.environ["SDL_VIDEODRIVER"] = spec.video_driver
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+    try:
+        _ScreenChild(spec, commands, events, gui, keys, parent_pid).run()
+    except Exception as error:  # report, then exit: the parent turns it into a device fault
+        with contextlib.suppress(Exception):
+            events.put(("error", (time.monotonic_ns(), f"{type(error).__name__}: {error}")))
+        raise
+    finally:
+        events.close()
+        events.join_thread()
+
+
+class _ScreenChild:
+    def __init__(
+        self, spec: ScreenSpec, commands: Any, events: Any, gui: Any, keys: Any, parent_pid: int
+    ) -> None:
+        self.spec, self.commands, self.events = spec, commands, events
+        self.gui, self.keys, self.parent_pid = gui, keys, parent_pid
+        self.layout: tuple[int, tuple[str, ...], str] | None = None
+        self.running = True
+        self.trials = 0
+
+    def run(self) -> None:
+        import pygame
+
+        from labkit.devices.distractor.screen import DistractorScreen
+        from labkit.devices.keyboard import KeyboardJoystick
+
+        # Until the first start_trial the screen shows a placeholder game it never plays.
+        game = DistractorGame.from_seed(self.spec.seed, "idle", config=self.spec.config)
+        game.stop()
+        screen = DistractorScreen(
+            game, gui_channel=self.spec.gui_channel, window_px=self.spec.window_px,
+            fullscreen=self.spec.fullscreen,
+        )
+        keyboard = KeyboardJoystick() if self.spec.keyboard else None
+        screen.connect()
+        if keyboard is not None:
+            keyboard.connect()
+            screen.attach(keyboard)
+        self.screen, self.pygame = screen, pygame
+        self.events.put(("ready", (time.monotonic_ns(), None)))
+        period_ns = 1e9 / self.spec.config.frame_rate_hz
+        start_ns = time.monotonic_ns()
+        k = 0
+        try:
+            while self.running:
+                self._handle_commands()
+                if not self.running:
+                    break
+                self._apply_gui()
+                if screen.game.stopped:
+                    if self.trials:  # keep the last trial's final frame and score on screen
+                        screen.pump()
+                        pygame.display.flip()
+                    else:
+                        screen.draw_idle()
+                else:
+                    frame = screen.frame()
+                    now_ns = time.monotonic_ns()
+                    self.events.put(("frame", (now_ns, frame)))
+                    score = screen.game.take_score()
+                    if score is not None:
+                        self.events.put(("score", (now_ns, score)))
+                if keyboard is not None:
+                    self._share_keyboard(keyboard.read())
+                if os.getppid() != self.parent_pid:
+                    break
+                # Sleep (never spin: the controller needs the other core) to the next frame;
+                # after a stall, skip ahead rather than render a burst of frames.
+                k += 1
+                next_ns = start_ns + round(k * period_ns)
+                now_ns = time.monotonic_ns()
+                if now_ns > next_ns + period_ns:
+                    k = int((now_ns - start_ns) / period_ns) + 1
+                    next_ns = start_ns + round(k * period_ns)
+                time.sleep(max(0.0, (next_ns - now_ns) / 1e9))
+        finally:
+            self.keys[0] += 1
+            self.keys[1] = 0.0
+            self.keys[0] += 1
+            screen.close()
+
+    def _handle_commands(self) -> None:
+        screen = self.screen
+        try:
+            while self.commands.poll(0):
+                command, payload = self.commands.recv()
+                if command == "close":
+                    self.running = False
+                    return
+                if command == "start":
+                    self.trials += 1
+                    screen.new_game(
+                        DistractorGame.from_seed(
+                            self.spec.seed, *payload, config=self.spec.config
+                        )
+                    )
+                elif command == "pause" and not screen.game.stopped:
+                    screen.pause()
+                elif command == "resume" and not screen.game.stopped:
+                    screen.resume()
+                elif command == "stop":
+                    final = screen.stop()
+                    self.events.put(("score", (time.monotonic_ns(), final)))
+                elif command == "layout":
+                    self.layout = payload
+                elif command == "screenshot":
+                    partial = payload + ".partial.png"
+                    screen.screenshot(partial)
+                    os.replace(partial, payload)
+                elif command == "event":
+                    kind, attributes = payload
+                    event_type = getattr(self.pygame, kind)
+                    self.pygame.event.post(self.pygame.event.Event(event_type, **attributes))
+        except (EOFError, OSError):  # the parent closed its end: it is gone
+            self.running = False
+
+    def _apply_gui(self) -> None:
+        if not self.spec.gui_channel:
+            return
+        gui = self.gui
+        for _ in range(8):
+            seq = gui[0]
+            if int(seq) % 2:
+                continue
+            version, alert, n = int(gui[1]), gui[2] > 0.5, int(gui[3])
+            belief = gui[_GUI_HEADER : _GUI_HEADER + n]
+            if gui[0] == seq:
+                break
+        else:
+            return  # a torn read eight times over: keep last frame's view
+        if n == 0 or self.layout is None or self.layout[0] != version:
+            self.screen.show_gui(None)
+            return
+        import numpy as np
+
+        _, names, alert_text = self.layout
+        self.screen.show_gui(GuiView(names, np.asarray(belief), alert, alert_text))
+
+    def _share_keyboard(self, reading: JoystickReading) -> None:
+        keys = self.keys
+        keys[0] += 1
+        keys[1] = 1.0
+        keys[_KEY_HEADER : _KEY_HEADER + _N_AXES] = list(reading.axes)
+        keys[_KEY_HEADER + _N_AXES :] = [1.0 if b else 0.0 for b in reading.buttons]
+        keys[0] += 1
