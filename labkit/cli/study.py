@@ -1,11 +1,39 @@
-"""`labkit` commands of this area (registered by :func:`register`)."""
+"""`labkit study`: create a study folder (its layout, database and protocol)."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import typer
+
+from labkit.cli._common import console, handle_errors
 
 __all__ = ["register"]
 
 
 def register(app: typer.Typer) -> None:
-    """Add this module's commands to ``app``; none yet."""
+    """Add the ``study`` commands to ``app``."""
+    sub = typer.Typer(help="Create and inspect study folders.", no_args_is_help=True)
+    app.add_typer(sub, name="study")
+
+    @sub.command("init")
+    @handle_errors
+    def init(
+        folder: Path = typer.Argument(..., help="The new (or empty) study folder."),
+        protocol: Path = typer.Option(..., "--protocol", help="The study's protocol YAML."),
+        db: str | None = typer.Option(
+            None, "--db", help="SQLAlchemy URL of the database (default: SQLite study.db in "
+                               "the folder), e.g. postgresql+psycopg://user@host/db."),
+        name: str | None = typer.Option(None, "--name", help="Study name (default: folder's)."),
+    ) -> None:
+        """Create a study: study.db, recordings/, exports/, reports/, the protocol and its hash."""
+        from labkit.record.db import create_study
+
+        with create_study(folder, protocol, db_url=db, name=name) as ledger:
+            stored = ledger.protocol()
+            study = ledger.study()
+        console.print(f"created study {study.name!r} in {folder}", markup=False,
+                      highlight=False)
+        console.print(f"  protocol {stored.name} sha256 {stored.sha256}", markup=False,
+                      highlight=False)
+        console.print(f"  database {db or folder / 'study.db'}", markup=False, highlight=False)

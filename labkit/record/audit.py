@@ -1,0 +1,362 @@
+"""Audit a study: is every recorded trial complete, intact and traceable to its protocol?
+
+For every trial of the ledger that has (or should have) a file, :func:`audit_study` checks the
+file against the database and the protocol, and names each problem with a code from
+:data:`PROBLEM_CODES` (a fixed list; the CLI's ``--json`` output uses these codes):
+
+==================== ======== ==================================================================
+code                 severity meaning
+==================== ======== ==================================================================
+missing_file         error    the trial's MCAP file does not exist
+hash_mismatch        error    the file's sha256 differs from the one the ledger stored
+invalid_mcap         error    the file is structurally damaged: magic, CRCs, a chunk, the
+                              summary, statistics, chunk or message indexes (a warning for an
+                              aborted trial, whose file a crash may have cut short)
+count_mismatch       error    a channel's message count in the file differs from the ledger's
+non_monotonic        error    log_time goes backwards within a channel
+gap                  warning  the control-tick stream (``/control/tick``) skips periods of the
+                              trial's nominal rate: count and longest; an *error* when one gap
+                              reaches the watchdog's limit or the gaps add up to more than 1% of
+                              the trial
+missing_channel      error    a topic the trial's condition requires has no message (or, for an
+                              event-driven topic, is not declared)
+metadata_mismatch    error    the file's ``labkit.trial`` metadata names another trial,
+                              participant, condition or task than the ledger (a swapped file)
+state_inconsistent   error    the trial's state disagrees with its file or its ledger fields
+                              (complete without hash or counts, planned with a file, ...)
+protocol_mismatch    error    the stored protocol text does not hash to its stored sha256, or
+                              the file was recorded under another protocol
+trial_interrupted    warning  the trial is still ``running`` in the ledger (in progress, or the
+                              process died: ``labkit session run`` resumes it)
+orphan_file          warning  a file in ``recordings/`` that no trial refers to
+==================== ======== ==================================================================
+
+Examples
+--------
+>>> sorted(PROBLEM_CODES)[:3]
+['count_mismatch', 'gap', 'hash_mismatch']
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from labkit.record.channels import CHANNELS, CONTROL_TICK, CORE_TOPICS, required_topics
+from labkit.record.db import Ledger, open_study
+from labkit.record.mcap_scan import scan_mcap
+from labkit.record.models import Trial, TrialState
+from labkit.record.recorder import METADATA_NAME
+
+__all__ = [
+    "GAP_ERROR_FRACTION",
+    "PROBLEM_CODES",
+    "AuditReport",
+    "Problem",
+    "TrialAudit",
+    "audit_study",
+    "control_tick_gaps",
+]
+
+#: Every code the audit can report, with its usual severity.
+PROBLEM_CODES: dict[str, str] = {
+    "missing_file": "error",
+    "hash_mismatch": "error",
+    "invalid_mcap": "error",
+    "count_mismatch": "error",
+    "non_monotonic": "error",
+    "gap": "warning",
+    "missing_channel": "error",
+    "metadata_mismatch": "error",
+    "state_inconsistent": "error",
+    "protocol_mismatch": "error",
+    "trial_interrupted": "warning",
+    "orphan_file": "warning",
+}
+#: Gaps adding up to more than this fraction of a trial are an error.
+GAP_ERROR_FRACTION = 0.01
+# A tick interval longer than this many periods counts as a gap (jitter is not a gap).
+_GAP_PERIODS = 1.5
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One finding: a code from :data:`PROBLEM_CODES`, ``error`` or ``warning``, a detail."""
+
+    code: str
+    severity: str
+    detail: str
+
+    def as_dict(self) -> dict[str, str]:
+        return {"code": self.code, "severity": self.severity, "detail": self.detail}
+
+
+@dataclass
+class TrialAudit:
+    """The audit of one trial (``trial`` is ``None`` for a study-level finding)."""
+
+    trial: int | None
+    file: str | None
+    state: str | None
+    problems: list[Problem] = field(default_factory=list)
+    channels: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return not any(p.severity == "error" for p in self.problems)
+
+    def add(self, code: str, detail: str, severity: str | None = None) -> None:
+        self.problems.append(Problem(code, severity or PROBLEM_CODES[code], detail))
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"trial": self.trial, "file": self.file, "state": self.state, "ok": self.ok,
+                "problems": [p.as_dict() for p in self.problems], "channels": self.channels}
+
+
+@dataclass
+class AuditReport:
+    """Every trial's audit and the study-level findings; ``ok`` when no error was found."""
+
+    study: str
+    trials: list[TrialAudit]
+    #: Findings about the study rather than one trial (protocol, orphan files).
+    problems: list[Problem] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return all(t.ok for t in self.trials) and not any(
+            p.severity == "error" for p in self.problems)
+
+    def codes(self) -> set[str]:
+        """Every problem code found, study-level and per trial."""
+        return {p.code for p in self.problems} | {
+            p.code for t in self.trials for p in t.problems}
+
+    def as_dict(self) -> dict[str, Any]:
+        """The ``--json`` document: ``{"ok", "study", "problems": [...], "trials": [...]}``."""
+        return {"ok": self.ok, "study": self.study,
+                "problems": [p.as_dict() for p in self.problems],
+                "trials": [t.as_dict() for t in self.trials]}
+
+
+def control_tick_gaps(
+    log_times_ns: np.ndarray, nominal_rate_hz: float
+) -> tuple[int, float, float]:
+    """Gaps in a control-tick stream: (count, longest in periods, missing time in seconds).
+
+    An interval counts as a gap when it is longer than 1.5 periods; the time a gap misses is
+    its length less one period.
+
+    Examples
+    --------
+    >>> times = np.array([0, 1, 2, 5, 6, 10]) * 1_000_000  # ms ticks at 1 kHz
+    >>> control_tick_gaps(times, 1000.0)
+    (2, 4.0, 0.005)
+    """
+    period_ns = 1e9 / nominal_rate_hz
+    intervals = np.diff(np.asarray(log_times_ns, dtype=np.int64)).astype(np.float64)
+    gaps = intervals[intervals > _GAP_PERIODS * period_ns]
+    if gaps.size == 0:
+        return 0, 0.0, 0.0
+    missing_s = float(np.sum(gaps - period_ns)) / 1e9
+    return int(gaps.size), float(gaps.max() / period_ns), round(missing_s, 9)
+
+
+def _file_sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+class _Auditor:
+    def __init__(self, ledger: Ledger, watchdog_periods: int) -> None:
+        self.ledger = ledger
+        self.watchdog_periods = watchdog_periods
+        protocol = ledger.protocol()
+        self.protocol_sha256 = protocol.sha256
+        self.protocol_hash_ok = (
+            hashlib.sha256(protocol.content.encode()).hexdigest() == protocol.sha256
+        )
+        self.conditions: dict[str, tuple[str, ...]] | None = None
+        try:
+            from labkit.study.protocol import parse_protocol
+
+            parsed = parse_protocol(protocol.content)
+            self.conditions = {c.id: tuple(c.channels) for c in parsed.conditions}
+        except Exception as error:  # a protocol that no longer parses is itself a finding
+            self.protocol_error = str(error)
+        else:
+            self.protocol_error = ""
+        self.participants = {p.id: p.code for p in ledger.participants()}
+        self.session_participant = {
+            s.id: s.participant_id for code in self.participants.values()
+            for s in ledger.sessions(code)
+        }
+
+    def study_level(self) -> TrialAudit:
+        audit = TrialAudit(trial=None, file=None, state=None)
+        if not self.protocol_hash_ok:
+            audit.add("protocol_mismatch", "the stored protocol text does not hash to the "
+                      "stored sha256 (the database was edited)")
+        if self.protocol_error:
+            audit.add("protocol_mismatch", f"the stored protocol does not validate any more: "
+                      f"{self.protocol_error}")
+        return audit
+
+    def trial(self, trial: Trial) -> TrialAudit:
+        audit = TrialAudit(trial=trial.id, file=trial.mcap_path, state=trial.state.value)
+        state = trial.state
+        if state is TrialState.RUNNING:
+            audit.add("trial_interrupted", "the trial is still running in the ledger (in "
+                      "progress, or the process ended during it)")
+        if state is TrialState.PLANNED:
+            if trial.mcap_path:
+                audit.add("state_inconsistent", "a planned trial already has a file path")
+            return audit
+        if not trial.mcap_path:
+            if state is not TrialState.ABORTED:
+                audit.add("state_inconsistent", f"a {state.value} trial has no file path")
+            return audit
+        path = self.ledger.folder / trial.mcap_path
+        if not path.is_file():
+            audit.add("missing_file", f"{trial.mcap_path} does not exist")
+            return audit
+        if state is TrialState.COMPLETE:
+            missing = [name for name in ("sha256", "message_counts", "first_log_time_ns")
+                       if getattr(trial, name) is None]
+            if missing:
+                audit.add("state_inconsistent", f"a complete trial lacks {', '.join(missing)}")
+        if trial.sha256 is not None and _file_sha256(path) != trial.sha256:
+            audit.add("hash_mismatch", f"{trial.mcap_path} does not hash to the sha256 the "
+                      f"ledger stored when the trial ended")
+        times: dict[int, list[np.ndarray]] = {}
+
+        def collect(batch: list[tuple[int, int, bytes]]) -> None:
+            by_channel: dict[int, list[int]] = {}
+            for channel_id, log_time, _ in batch:
+                by_channel.setdefault(channel_id, []).append(log_time)
+            for channel_id, values in by_channel.items():
+                times.setdefault(channel_id, []).append(np.asarray(values, dtype=np.int64))
+
+        scan = scan_mcap(path, on_messages=collect)
+        if scan.problems or not scan.summary_ok:
+            severity = "warning" if state is not TrialState.COMPLETE else "error"
+            audit.add("invalid_mcap", "; ".join(scan.problems) or "no valid summary", severity)
+        audit.channels = scan.message_counts()
+        self._counts(audit, trial, audit.channels)
+        topic_times = {
+            scan.channels[cid].topic: np.concatenate(parts)
+            for cid, parts in times.items() if cid in scan.channels
+        }
+        for topic, values in sorted(topic_times.items()):
+            backwards = int(np.sum(np.diff(values) < 0))
+            if backwards:
+                audit.add("non_monotonic", f"{topic}: log_time goes backwards {backwards} times")
+        if state is TrialState.COMPLETE:
+            self._channels(audit, trial, scan)
+            self._gaps(audit, trial, topic_times.get(CONTROL_TICK))
+        self._metadata(audit, trial, dict(scan.metadata).get(METADATA_NAME))
+        return audit
+
+    def _counts(self, audit: TrialAudit, trial: Trial, found: dict[str, int]) -> None:
+        if trial.message_counts is None:
+            return
+        stored = {k: int(v) for k, v in trial.message_counts.items()}
+        for topic in sorted(set(stored) | set(found)):
+            a, b = stored.get(topic, 0), found.get(topic, 0)
+            if a != b:
+                audit.add("count_mismatch", f"{topic}: the ledger says {a} messages, the file "
+                          f"holds {b}")
+
+    def _channels(self, audit: TrialAudit, trial: Trial, scan: Any) -> None:
+        if self.conditions is not None and trial.condition in self.conditions:
+            required = required_topics(self.conditions[trial.condition])
+        else:
+            required = CORE_TOPICS
+        declared = {c.topic for c in scan.channels.values()}
+        counts = audit.channels
+        for topic in sorted(required):
+            if CHANNELS[topic].event_driven:
+                if topic not in declared:
+                    audit.add("missing_channel", f"{topic} is not declared in the file")
+            elif counts.get(topic, 0) == 0:
+                audit.add("missing_channel", f"{topic} has no message; condition "
+                          f"{trial.condition!r} requires it")
+
+    def _gaps(self, audit: TrialAudit, trial: Trial, ticks: np.ndarray | None) -> None:
+        if ticks is None or ticks.size < 2 or not trial.nominal_rate_hz:
+            return
+        count, longest, missing_s = control_tick_gaps(ticks, trial.nominal_rate_hz)
+        if count == 0:
+            return
+        duration_s = (int(ticks[-1]) - int(ticks[0])) / 1e9
+        fraction = missing_s / duration_s if duration_s > 0 else 1.0
+        severity = "error" if (longest >= self.watchdog_periods
+                               or fraction > GAP_ERROR_FRACTION) else "warning"
+        audit.add("gap", f"{count} gaps in {CONTROL_TICK} at {trial.nominal_rate_hz:g} Hz, "
+                  f"longest {longest:.1f} periods, {missing_s * 1000:.1f} ms missing "
+                  f"({fraction:.2%} of the trial)", severity)
+
+    def _metadata(self, audit: TrialAudit, trial: Trial, meta: dict[str, str] | None) -> None:
+        if meta is None:
+            audit.add("metadata_mismatch", f"the file has no {METADATA_NAME} metadata record")
+            return
+        expected = {
+            "trial": str(trial.id),
+            "session": str(trial.session_id),
+            "participant": self.participants.get(
+                self.session_participant.get(trial.session_id, -1), "?"),
+            "condition": trial.condition,
+            "task": trial.task,
+        }
+        wrong = [f"{k} {meta.get(k)!r} (ledger: {v!r})" for k, v in expected.items()
+                 if meta.get(k) != v]
+        if wrong:
+            audit.add("metadata_mismatch", "the file was recorded for another trial: "
+                      + ", ".join(wrong))
+        if meta.get("protocol_sha256") != self.protocol_sha256:
+            audit.add("protocol_mismatch", "the file was recorded under protocol "
+                      f"{meta.get('protocol_sha256', '?')[:12]}…, the study's is "
+                      f"{self.protocol_sha256[:12]}…")
+
+
+def audit_study(
+    folder: str | os.PathLike[str], *, trial_id: int | None = None, watchdog_periods: int = 10
+) -> AuditReport:
+    """Audit the study in ``folder`` (or only ``trial_id``); never modifies anything.
+
+    Parameters
+    ----------
+    folder : path-like
+        A study folder (see :func:`labkit.record.db.create_study`).
+    trial_id : int, optional
+        Audit only this trial.
+    watchdog_periods : int
+        A control-tick gap of this many periods or more is an error (the robot's watchdog
+        stops it after this long without a command; see ``labkit.devices.robot.safety``).
+    """
+    with open_study(folder) as ledger:
+        auditor = _Auditor(ledger, watchdog_periods)
+        trials = ledger.trials()
+        if trial_id is not None:
+            trials = [t for t in trials if t.id == trial_id]
+            if not trials:
+                from labkit.errors import StudyError
+
+                raise StudyError(f"no trial {trial_id} in {folder}; `labkit session status` "
+                                 f"lists the trials")
+        audits = [auditor.trial(t) for t in trials]
+        study_level = auditor.study_level()
+        if trial_id is None:
+            known = {t.mcap_path for t in trials if t.mcap_path}
+            recordings = ledger.folder / "recordings"
+            for path in sorted(recordings.glob("*.mcap")) if recordings.is_dir() else []:
+                name = path.relative_to(ledger.folder).as_posix()
+                if name in known or name.removesuffix(".recovered.mcap") in known:
+                    continue  # a recovered copy sits beside the file it was rebuilt from
+                study_level.add("orphan_file", f"{name} belongs to no trial")
+        return AuditReport(study=ledger.study().name, trials=audits,
+                           problems=study_level.problems)
