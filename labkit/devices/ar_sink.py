@@ -77,6 +77,7 @@ class SimulatedHeadset(ARSink):
         self.latest: Mapping[str, Any] | None = None
         #: Frames pushed since :meth:`connect`.
         self.frames_received = 0
+        self._seen: tuple[float, ...] | None = None
 
     @property
     def connected(self) -> bool:
@@ -86,6 +87,7 @@ class SimulatedHeadset(ARSink):
         self._connected = True
         self.latest = None
         self.frames_received = 0
+        self._seen = None
 
     def close(self) -> None:
         self._connected = False
@@ -95,19 +97,24 @@ class SimulatedHeadset(ARSink):
             raise ARSinkError("AR sink is not connected; call connect() before push()")
         self.latest = frame
         self.frames_received += 1
+        self._seen = None
 
     def seen_belief(self) -> tuple[float, ...] | None:
         """The belief per goal as the overlay shows it (each goal entity's ``belief``), or None.
 
         Goal entities are those whose ``metadata`` carries a ``belief`` key, in frame order.
+        The answer is cached until the next frame, so looking every control tick is cheap.
         """
         frame = self.latest
         if frame is None:
             return None
+        if self._seen is not None:
+            return self._seen
         out = []
         for entity in frame.get("entities", ()):
             for item in entity.get("metadata", ()):
                 if item.get("key") == "belief":
                     out.append(float(item["value"]))
                     break
-        return tuple(out)
+        self._seen = tuple(out)
+        return self._seen

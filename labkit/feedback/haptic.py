@@ -54,6 +54,8 @@ class HapticChannel(FeedbackChannel):
         self._next_poll_ns = 0
         #: The cue the participant feels now, or None.
         self.active_cue: HapticCue | None = None
+        #: The latest cue the device started playing (kept after it ended), or None.
+        self.last_cue: HapticCue | None = None
         #: Cues sent this trial, and how many the device acknowledged.
         self.sent = 0
         self.acknowledged = 0
@@ -71,6 +73,7 @@ class HapticChannel(FeedbackChannel):
         self._next_poll_ns = ctx.start_ns
         self._duration_s = ctx.haptic_squeeze_s + ctx.haptic_pattern_s
         self.active_cue = None
+        self.last_cue = None
         self.sent = 0
         self.acknowledged = 0
 
@@ -115,6 +118,7 @@ class HapticChannel(FeedbackChannel):
                 self.acknowledged += 1
                 self._active_id = cid
                 self.active_cue = cue
+                self.last_cue = cue
             elif event.kind == "timeout" and cid in self._pending:
                 seq, u, gain, _ = self._pending.pop(cid)
                 ctx.write(PROMPT, t_ns, self._payload(

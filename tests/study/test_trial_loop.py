@@ -1,0 +1,308 @@
+"""The trial loop on the kinematic robot, the recorder and real MCAP files read back.
+
+The participant here is a steering hand: a joystick twin that pushes the stick toward the true
+goal at full deflection (as the ARCHITECTURE notes people mostly do), or that misbehaves on
+purpose (unplugs, raises). Tests of the loop with the simulated participant of ``labkit.sim``
+are in ``test_trial_loop_sim.py``.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import Counter, defaultdict
+from pathlib import Path
+
+import numpy as np
+import orjson
+import pytest
+from mcap.reader import make_reader
+
+from labkit.clock import VirtualClock, WallClock
+from labkit.devices.ar_sink import SimulatedHeadset
+from labkit.devices.inputs import JoystickReading
+from labkit.devices.joystick_mapping import JoystickMapping
+from labkit.devices.robot.factory import make_robot
+from labkit.devices.wristband import SimulatedWristband
+from labkit.record.channels import (
+    AR_SCENE,
+    BELIEF,
+    CONTROL_TICK,
+    CORE_TOPICS,
+    DEVICE_STATUS,
+    DISTRACTOR_FRAME,
+    GUI_STATE,
+    JOYSTICK,
+    PROMPT,
+    TRIAL_EVENTS,
+    required_topics,
+    validate_message,
+)
+from labkit.record.recorder import TrialRecorder
+from labkit.study.protocol import bundled_protocol, load_protocol
+from labkit.study.scheduler import DeadlineRule
+from labkit.study.trial_loop import (
+    StopRequest,
+    TrialDevices,
+    TrialError,
+    TrialSpec,
+    run_trial,
+)
+
+PROTOCOL = load_protocol(bundled_protocol("mullen2021"))
+MS = 1_000_000
+PER_TICK = (CONTROL_TICK, JOYSTICK, "/robot/state", BELIEF, "/autonomy/assistance",
+            "/autonomy/criticality")
+
+
+class SteeringHand:
+    """A joystick twin: full deflection toward the true goal; faults on request."""
+
+    source = "simulated"
+
+    def __init__(self, robot, task, *, unplug_at: int | None = None,
+                 raise_at: int | None = None, on_read=None) -> None:
+        self.robot, self.task = robot, task
+        self.map = JoystickMapping.from_protocol(PROTOCOL.joystick, task.state,
+                                                 PROTOCOL.autonomy.max_speed)
+        self.unplug_at, self.raise_at, self.on_read = unplug_at, raise_at, on_read
+        self.reads = 0
+
+    def connect(self) -> None: ...
+
+    def close(self) -> None: ...
+
+    def read(self) -> JoystickReading:
+        n = self.reads
+        self.reads += 1
+        if self.on_read is not None:
+            self.on_read(n)
+        if n == self.raise_at:
+            raise RuntimeError("the joystick driver crashed")
+        if n == self.unplug_at:
+            return JoystickReading((0.0,) * self.map.n_axes, (), connected=False)
+        st = self.robot.state()
+        s = self.task.state_from_pose(st.pose.position, st.pose.orientation)
+        v = self.task.final_target() - s
+        norm = float(np.linalg.norm(v))
+        v = v / norm * PROTOCOL.autonomy.max_speed if norm > 0 else v
+        # Quantise like a real stick, so a held direction repeats the same reading.
+        axes = tuple(round(a, 2) for a in self.map.axes_for(v))
+        return JoystickReading(axes, self.map.buttons_for())
+
+
+def _trial(tmp_path: Path, task_id="sorting", condition_id="ar_haptic", *, seed=1,
+           clock=None, name="t.mcap", hand_kwargs=None, validate=False, **run_kwargs):
+    clock = clock or VirtualClock()
+    meta = dict(study="s", participant="P01", session=1, condition=condition_id,
+                task=task_id, trial=1, protocol_sha256="0" * 64, seed=seed)
+    task = PROTOCOL.task(task_id)
+    spec_kwargs = {k: run_kwargs.pop(k) for k in ("time_limit_s", "end_at_goal")
+                   if k in run_kwargs}
+    with make_robot("sim", clock=clock) as robot, \
+            SimulatedWristband(clock, seed=seed) as band, SimulatedHeadset() as headset:
+        hand = SteeringHand(robot, task, **(hand_kwargs or {}))
+        devices = TrialDevices(robot, joystick=hand, wristband=band, ar_sink=headset)
+        spec = TrialSpec(PROTOCOL, task_id, condition_id, seed=seed, **spec_kwargs)
+        with TrialRecorder(tmp_path / name, metadata=meta, validate=validate) as recorder:
+            result = run_trial(spec, devices, recorder, clock, close_recorder=True, **run_kwargs)
+        stopped = robot.state().stopped
+    return result, tmp_path / name, stopped
+
+
+def _messages(path: Path) -> list[tuple[str, int, bytes]]:
+    with open(path, "rb") as f:
+        return [(c.topic, m.log_time, m.data) for _, c, m in
+                make_reader(f).iter_messages(log_time_order=False)]
+
+
+def test_a_trial_reaches_its_goal_and_records_every_tick(tmp_path: Path) -> None:
+    result, path, stopped = _trial(tmp_path)
+    assert result.end_reason == "goal_reached" and not result.aborted
+    assert stopped
+    assert result.metrics["final_belief_true_goal"] > 0.9
+    assert result.metrics["distance_to_goal_m"] <= PROTOCOL.task("sorting").tolerance
+    messages = _messages(path)
+    counts = Counter(t for t, _, _ in messages)
+    for topic in PER_TICK:  # no decimation
+        assert counts[topic] == result.ticks, topic
+    assert required_topics(["ar", "haptic"]) <= set(counts)
+    assert counts[GUI_STATE] == 0  # not this condition's channel
+    # Frame-rate streams: AR at 30 Hz, the distractor at 60 Hz (±1 frame).
+    assert abs(counts[AR_SCENE] - 1 - result.duration_s * 30) <= 2
+    assert abs(counts[DISTRACTOR_FRAME] - result.duration_s * 60) <= 2
+    assert result.recording.message_counts == {t: counts.get(t, 0) for t in
+                                               result.recording.message_counts}
+    by_topic: dict[str, list[int]] = defaultdict(list)
+    for topic, log_time, _ in messages:
+        by_topic[topic].append(log_time)
+    for topic, times in by_topic.items():
+        assert times == sorted(times), f"{topic} log times go backwards"
+    ticks = by_topic[CONTROL_TICK]
+    assert ticks == [result.start_ns + k * MS for k in range(result.ticks)]
+    events = [orjson.loads(d)["event"] for t, _, d in messages if t == TRIAL_EVENTS]
+    assert events == ["start", "end"]
+
+
+def test_every_recorded_payload_validates(tmp_path: Path) -> None:
+    result, path, _ = _trial(tmp_path, "avoiding", "ar_haptic", time_limit_s=1.5)
+    seen: Counter = Counter()
+    for topic, _, data in _messages(path):
+        # Validate each kind of message, a few of each (the AR frames are large).
+        if seen[topic] < 50 or topic in (PROMPT, TRIAL_EVENTS, DEVICE_STATUS):
+            validate_message(topic, orjson.loads(data))
+        seen[topic] += 1
+    assert seen[CONTROL_TICK] == result.ticks
+
+
+def test_a_seeded_virtual_run_reproduces_its_stream_exactly(tmp_path: Path) -> None:
+    a, path_a, _ = _trial(tmp_path, "forgetting", "ar_haptic", name="a.mcap", time_limit_s=4)
+    b, path_b, _ = _trial(tmp_path, "forgetting", "ar_haptic", name="b.mcap", time_limit_s=4)
+    assert _messages(path_a) == _messages(path_b)
+    assert a.metrics == b.metrics
+    _, path_c, _ = _trial(tmp_path, "forgetting", "ar_haptic", name="c.mcap", seed=2,
+                          time_limit_s=4)
+    assert _messages(path_c) != _messages(path_a)  # the seed reaches the distractor and band
+
+
+def test_forgetting_resets_the_belief_and_is_recorded(tmp_path: Path) -> None:
+    result, path, _ = _trial(tmp_path, "forgetting", "haptic")
+    assert result.metrics["forgetting_applied"]
+    messages = _messages(path)
+    events = [orjson.loads(d) for t, _, d in messages if t == TRIAL_EVENTS]
+    assert [e["event"] for e in events] == ["start", "forgetting", "end"]
+    at = events[1]["tick"]
+    beliefs = [orjson.loads(d) for t, _, d in messages if t == BELIEF]
+    assert beliefs[at].get("reset") is True
+    prior = PROTOCOL.task("forgetting").prior
+    before = beliefs[at - 1]["belief"]
+    assert max(before) > 2 * max(prior)  # it had learned something before the reset
+    assert np.allclose(beliefs[at]["belief"], prior, atol=0.05)
+
+
+def test_moving_goals_follow_the_robot(tmp_path: Path) -> None:
+    _, path, _ = _trial(tmp_path, "avoiding", "ar", time_limit_s=3)
+    beliefs = [orjson.loads(d) for t, _, d in _messages(path) if t == BELIEF]
+    first, last = np.array(beliefs[0]["targets"]), np.array(beliefs[-1]["targets"])
+    assert first.shape == (4, 3) and not np.allclose(first, last)
+
+
+def test_prompt_decisions_are_recorded_without_a_haptic_channel(tmp_path: Path) -> None:
+    result, path, _ = _trial(tmp_path, "placing", "gui", time_limit_s=20)
+    prompts = [orjson.loads(d) for t, _, d in _messages(path) if t == PROMPT]
+    assert prompts and result.metrics["prompts"] == len(prompts)
+    assert all(p["event"] == "decided" and p["delivered"] is False and p["pattern"] is None
+               for p in prompts)
+
+
+def test_time_limit_and_experimenter_stop(tmp_path: Path) -> None:
+    result, _, _ = _trial(tmp_path, "sorting", "gui", time_limit_s=0.5, name="a.mcap")
+    assert result.end_reason == "time_limit" and result.ticks == 501
+    stop = StopRequest()
+    result, _, stopped = _trial(
+        tmp_path, "sorting", "gui", name="b.mcap", stop=stop,
+        hand_kwargs={"on_read": lambda n: n == 300 and stop.set("experimenter pressed s")})
+    assert result.end_reason == "experimenter_stop" and result.ticks == 301
+    assert result.detail == "experimenter pressed s" and stopped
+
+
+def test_stop_from_another_thread_under_the_wall_clock(tmp_path: Path) -> None:
+    stop = StopRequest()
+    timer = threading.Timer(0.3, stop.set, args=("from the terminal",))
+    timer.start()
+    try:
+        result, path, stopped = _trial(tmp_path, "sorting", "ar", clock=WallClock(), stop=stop,
+                                       end_at_goal=False)
+    finally:
+        timer.cancel()
+    assert result.end_reason == "experimenter_stop" and stopped
+    assert 200 < result.ticks < 3000
+    assert result.lateness["ticks"] == result.ticks
+    ticks = [orjson.loads(d) for t, _, d in _messages(path) if t == CONTROL_TICK]
+    assert all(t["lateness_ns"] >= 0 and "compute_ns" in t for t in ticks)
+
+
+def test_lost_joystick_stops_the_robot_and_records_a_fault(tmp_path: Path) -> None:
+    result, path, stopped = _trial(tmp_path, "sorting", "ar", hand_kwargs={"unplug_at": 250})
+    assert result.end_reason == "joystick_lost" and result.aborted and stopped
+    assert result.ticks == 250
+    messages = _messages(path)
+    faults = [orjson.loads(d) for t, _, d in messages if t == DEVICE_STATUS]
+    assert any(f["device"] == "joystick" and f["status"] == "disconnected" for f in faults)
+    assert [orjson.loads(d)["event"] for t, _, d in messages if t == TRIAL_EVENTS] == \
+        ["start", "abort"]
+
+
+def test_an_exception_stops_the_robot_and_reaches_the_caller(tmp_path: Path) -> None:
+    clock = VirtualClock()
+    task = PROTOCOL.task("sorting")
+    meta = dict(study="s", participant="P01", session=1, condition="haptic", task="sorting",
+                trial=1, protocol_sha256="0" * 64, seed=1)
+    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock) as band:
+        hand = SteeringHand(robot, task, raise_at=400)
+        with pytest.raises(RuntimeError, match="joystick driver crashed"), \
+                TrialRecorder(tmp_path / "x.mcap", metadata=meta) as recorder:
+            run_trial(TrialSpec(PROTOCOL, "sorting", "haptic"),
+                      TrialDevices(robot, joystick=hand, wristband=band), recorder, clock)
+        assert robot.state().stopped
+    events = [orjson.loads(d) for t, _, d in _messages(tmp_path / "x.mcap") if t == TRIAL_EVENTS]
+    assert events[-1]["event"] == "abort" and "RuntimeError" in events[-1]["detail"]
+    counts = Counter(t for t, _, _ in _messages(tmp_path / "x.mcap"))
+    assert counts[CONTROL_TICK] == 400  # everything before the failure is kept
+
+
+class StallingClock:
+    """A wall-like clock that stalls on chosen ticks (the OS taking the CPU away)."""
+
+    virtual = False
+
+    def __init__(self, stall_every: int, stall_ns: int) -> None:
+        self.anchor_utc_ns = 1_700_000_000 * 10**9
+        self._now = self.anchor_utc_ns
+        self._n = 0
+        self._every, self._stall = stall_every, stall_ns
+
+    def now_ns(self) -> int:
+        return self._now
+
+    def sleep_until(self, t_ns: int) -> None:
+        self._n += 1
+        self._now = max(self._now, t_ns) + (self._stall if self._n % self._every == 0 else 0)
+
+
+def test_persistent_deadline_misses_stop_the_robot(tmp_path: Path) -> None:
+    clock = StallingClock(stall_every=40, stall_ns=4 * MS)
+    result, path, stopped = _trial(tmp_path, "sorting", "ar", clock=clock,
+                                   deadline_rule=DeadlineRule(margin_ns=2 * MS, max_late=5))
+    assert result.end_reason == "deadline_missed" and result.aborted and stopped
+    assert "within 1000 ms" in result.detail
+    assert result.lateness["skipped"] > 0
+    faults = [orjson.loads(d) for t, _, d in _messages(path) if t == DEVICE_STATUS]
+    assert any(f["device"] == "controller" and f["status"] == "fault" for f in faults)
+
+
+def test_isolated_stalls_do_not_end_a_trial(tmp_path: Path) -> None:
+    clock = StallingClock(stall_every=1500, stall_ns=15 * MS)
+    result, _, _ = _trial(tmp_path, "sorting", "ar", clock=clock, time_limit_s=4)
+    assert result.end_reason == "time_limit"
+    assert result.lateness["max_ns"] == 15 * MS
+
+
+def test_haptic_condition_without_wristband_is_refused(tmp_path: Path) -> None:
+    clock = VirtualClock()
+    with make_robot("sim", clock=clock) as robot:
+        hand = SteeringHand(robot, PROTOCOL.task("sorting"))
+        with pytest.raises(TrialError, match="no wristband"):
+            run_trial(TrialSpec(PROTOCOL, "sorting", "haptic"),
+                      TrialDevices(robot, joystick=hand), None, clock)  # type: ignore[arg-type]
+        with pytest.raises(TrialError, match="needs a participant"):
+            run_trial(TrialSpec(PROTOCOL, "sorting", "ar"), TrialDevices(robot), None, clock)
+
+
+def test_core_topics_are_present_in_every_condition(tmp_path: Path) -> None:
+    for condition in PROTOCOL.conditions:
+        _, path, _ = _trial(tmp_path, "sorting", condition.id, name=f"{condition.id}.mcap",
+                                 time_limit_s=0.3)
+        topics = {t for t, _, _ in _messages(path)}
+        assert CORE_TOPICS - {PROMPT} <= topics, condition.id
+        assert (GUI_STATE in topics) == condition.has("gui")
+        assert (AR_SCENE in topics) == condition.has("ar")
