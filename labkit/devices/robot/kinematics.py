@@ -34,6 +34,7 @@ def resolved_rate(
     twist: ArrayLike,
     *,
     damping: float = 0.05,
+    singular_threshold: float | None = 0.1,
     joint_speed_limits: ArrayLike | None = None,
     q: ArrayLike | None = None,
     q_rest: ArrayLike | None = None,
@@ -49,8 +50,12 @@ def resolved_rate(
     twist : array_like, shape (6,)
         Desired end-effector twist: linear m/s, then angular rad/s, base frame.
     damping : float
-        λ, in the units of the twist (m/s-equivalent). Larger values trade tracking accuracy
-        for bounded joint speeds near singularities.
+        λ_max, the largest damping, in the units of the Jacobian's singular values. Larger
+        values trade tracking accuracy for bounded joint speeds near singularities.
+    singular_threshold : float or None
+        ε: damping applies only where the smallest singular value σ_min of J is below ε, and
+        grows to λ_max as σ_min → 0, so the twist is tracked exactly away from singularities.
+        ``None`` damps with λ_max everywhere.
     joint_speed_limits : array_like, shape (n,), optional
         Largest |q̇ᵢ| in rad/s. When any is exceeded the whole q̇ is scaled down by one
         factor, so the end effector keeps its direction and only slows.
@@ -68,7 +73,10 @@ def resolved_rate(
 
     Notes
     -----
-    With :math:`J^{\\dagger}_\\lambda = J^\\top (J J^\\top + \\lambda^2 I)^{-1}`,
+    With :math:`J^{\\dagger}_\\lambda = J^\\top (J J^\\top + \\lambda^2 I)^{-1}` and the
+    variable damping of [3]_,
+    :math:`\\lambda^2 = \\lambda_{max}^2 \\, (1 - (\\sigma_{min}/\\epsilon)^2)` when
+    :math:`\\sigma_{min} < \\epsilon` and 0 otherwise,
 
     .. math::
 
@@ -84,6 +92,9 @@ def resolved_rate(
        Cybernetics, 16(1), 93–101.
     .. [2] Nakamura, Y., & Hanafusa, H. (1986). Inverse kinematic solutions with singularity
        robustness for robot manipulator control. J. Dyn. Sys., Meas., Control, 108(3).
+    .. [3] Chiaverini, S., Siciliano, B., & Egeland, O. (1994). Review of the damped
+       least-squares inverse kinematics with experiments on an industrial robot manipulator.
+       IEEE Trans. Control Systems Technology, 2(2), 123–134.
 
     Examples
     --------
@@ -107,7 +118,12 @@ def resolved_rate(
     if v.shape != (6,):
         raise CommandError(f"a twist must have shape (6,), found {v.shape}")
     A = J @ J.T
-    A[np.diag_indices(6)] += damping * damping
+    lambda_sq = damping * damping
+    if singular_threshold is not None:
+        sigma_min = float(np.sqrt(max(np.linalg.eigvalsh(A)[0], 0.0)))
+        ratio = sigma_min / singular_threshold
+        lambda_sq = 0.0 if ratio >= 1.0 else lambda_sq * (1.0 - ratio * ratio)
+    A[np.diag_indices(6)] += lambda_sq
     qd = J.T @ np.linalg.solve(A, v)
     if nullspace_gain and q is not None and q_rest is not None:
         secondary = nullspace_gain * (np.asarray(q_rest, float) - np.asarray(q, float))

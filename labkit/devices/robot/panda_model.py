@@ -3,8 +3,11 @@
 :class:`PandaModel` loads the URDF into a pybullet client and answers the kinematic questions
 the backends ask: forward kinematics of the end effector, its geometric Jacobian, inverse
 kinematics to a pose. The end effector is the URDF's ``panda_grasptarget`` link, 0.105 m past
-the flange along its z axis — the same point as libfranka's default end-effector frame for the
-Franka Hand (0.1034 m), so a pose means the same on the simulated and the real arm.
+the flange along its z axis, moved back by ``EE_OFFSET_M`` (2 mm) so that the model's end
+effector is panda-py's (``panda_py.fk``, libfranka's end-effector frame for the Franka Hand):
+over random configurations the two agree to 1e-7 m and 1e-4 in the rotation matrix (checked
+against panda-python 1.1.1; reference values are in the tests). A pose therefore means the
+same on the simulated and the real arm.
 
 pybullet is imported lazily (see :func:`import_pybullet`), so this module imports without it.
 """
@@ -21,12 +24,14 @@ from labkit.devices.robot.errors import BackendUnavailableError, RobotError
 from labkit.devices.robot.kinematics import PANDA_READY_Q_RAD
 from labkit.devices.robot.pose import Pose
 
-__all__ = ["PandaModel", "import_pybullet"]
+__all__ = ["EE_OFFSET_M", "PandaModel", "import_pybullet"]
 
 _URDF = "franka_panda/panda.urdf"
 _ARM_JOINTS = tuple(range(7))
 _FINGER_JOINTS = (9, 10)
 _EE_LINK = 11  # panda_grasptarget; its inertial frame is its link frame
+#: The end effector in the ``panda_grasptarget`` frame, metres.
+EE_OFFSET_M = (0.0, 0.0, -0.002)
 #: Largest IK residual accepted by :meth:`PandaModel.solve_ik`, metres / radians.
 IK_POSITION_TOL_M = 1e-3
 IK_ANGLE_TOL_RAD = 1e-2
@@ -93,7 +98,10 @@ class PandaModel:
         link = self.p.getLinkState(
             self.body, _EE_LINK, computeForwardKinematics=1, physicsClientId=self.client
         )
-        return link[4], link[5]
+        position, _ = self.p.multiplyTransforms(
+            link[4], link[5], EE_OFFSET_M, (0.0, 0.0, 0.0, 1.0), physicsClientId=self.client
+        )
+        return position, link[5]
 
     def ee_pose(self) -> Pose:
         """End-effector pose in the base frame."""
@@ -112,7 +120,7 @@ class PandaModel:
         linear, angular = self.p.calculateJacobian(
             self.body,
             _EE_LINK,
-            [0.0, 0.0, 0.0],
+            list(EE_OFFSET_M),
             positions,
             zeros,
             zeros,
@@ -135,7 +143,9 @@ class PandaModel:
         """
         seed = PANDA_READY_Q_RAD if q_seed is None else np.asarray(q_seed, dtype=np.float64)
         self.set_joints(seed)
-        position = pose.position.tolist()
+        # pybullet solves for the link's frame; the end effector is EE_OFFSET_M inside it.
+        rotation = pose.to_matrix()[:3, :3]
+        position = (pose.position - rotation @ np.asarray(EE_OFFSET_M)).tolist()
         quat = pose.to_quaternion().tolist()
         ranges = (self.upper - self.lower).tolist()
         linear = angle = float("inf")

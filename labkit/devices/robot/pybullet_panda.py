@@ -51,7 +51,7 @@ class PyBulletPanda(RobotBase):
         self,
         *,
         gui: bool = False,
-        damping: float = 0.02,
+        damping: float = 0.05,
         joint_speed_limits_radps: ArrayLike | None = None,
         nullspace_gain: float = 1.0,
         **base: Any,
