@@ -210,8 +210,10 @@ def test_stop_from_another_thread_under_the_wall_clock(tmp_path: Path) -> None:
     timer = threading.Timer(0.3, stop.set, args=("from the terminal",))
     timer.start()
     try:
+        # This test is about the stop request: tolerate any stall of a loaded CI machine.
+        lenient = DeadlineRule(max_late=10**6, hard_limit_ns=10**10)
         result, path, stopped = _trial(tmp_path, "sorting", "ar", clock=WallClock(), stop=stop,
-                                       end_at_goal=False)
+                                       end_at_goal=False, deadline_rule=lenient)
     finally:
         timer.cancel()
     assert result.end_reason == "experimenter_stop" and stopped
