@@ -130,26 +130,27 @@ def _log_update(
     """The posterior's logarithm and the posterior, from the prior's logarithm (-inf for 0).
 
     ``diff`` is g - s (G, D), ``regret`` is Q_g(s, a_g) - Q_g(s, 0) (G,) and ``speed_sq`` is
-    |a_h|^2. With
-    Q_g(s, a_h) - Q_g(s, 0) = 2 horizon (g - s).a_h - horizon^2 |a_h|^2 the log-likelihood
-    ratio needs one matrix-vector product. The log-prior is normalised (its largest entry is at
-    most 0), and for a command inside the speed ball every log-likelihood ratio is at most 0
-    (a_g is the best action in the ball), so the log-posterior can be exponentiated without a
-    shift unless all of it underflows; then, or for a command outside the ball, the largest
-    entry is subtracted first. The largest entry is then exp(0) = 1, so the result is never NaN
-    or all zero, and the stored logarithm stays finite even where the posterior underflows to 0,
-    so such a goal can still recover.
+    |a_h|^2. Since Q_g(s, a_h) - Q_g(s, 0) = 2 horizon (g - s).a_h - horizon^2 |a_h|^2, the
+    log-posterior is, up to the constant c = beta horizon^2 |a_h|^2 that normalisation removes,
+    log b(g) + 2 beta horizon (g - s).a_h - beta regret_g: one matrix-vector product.
+
+    Exponentiating needs no shift by the maximum when nothing can overflow: the log-prior is
+    normalised (largest entry <= 0) and, for a command inside the speed ball, every
+    beta [Q_g(s, a_h) - Q_g(s, a_g)] <= 0 because a_g is the best action in the ball, so every
+    entry is <= c. Otherwise (a command outside the ball, c > 700, or a sum that underflowed)
+    the largest entry is subtracted first and the largest term is exp(0) = 1. So the result is
+    never NaN or all zero, and the stored logarithm stays finite where the posterior underflows
+    to 0, so such a goal can still recover.
     """
     log_post = diff @ a_h
     log_post *= 2.0 * beta * horizon
     log_post -= beta * regret
     log_post += log_belief
-    log_post -= beta * horizon * horizon * speed_sq
-    inside_ball = speed_sq <= max_speed * max_speed
-    if inside_ball:
+    safe = speed_sq <= max_speed * max_speed and beta * horizon * horizon * speed_sq <= 700.0
+    if safe:
         posterior = np.exp(log_post)
         total = float(np.add.reduce(posterior))
-    if not inside_ball or not total > _SMALLEST_SAFE_TOTAL:
+    if not safe or not total > _SMALLEST_SAFE_TOTAL:
         log_post -= log_post.max()
         posterior = np.exp(log_post)
         total = float(np.add.reduce(posterior))  # >= 1: the largest term is exp(0)
