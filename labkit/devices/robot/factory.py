@@ -69,13 +69,14 @@ def make_robot(kind: str = "sim", **options: Any) -> Robot:
             f"run `{install}`"
         )
     cls: type[RobotBase] = getattr(importlib.import_module(module_name), class_name)
-    # A backend passes **base on to RobotBase: accept the keyword-only names of the chain.
+    # A backend passes **base on to RobotBase: accept the named parameters of the chain.
     accepted = [
         name
         for klass in cls.__mro__
         if "__init__" in vars(klass)
         for name, p in inspect.signature(vars(klass)["__init__"]).parameters.items()
-        if p.kind is inspect.Parameter.KEYWORD_ONLY
+        if name != "self"
+        and p.kind in (inspect.Parameter.POSITIONAL_OR_KEYWORD, inspect.Parameter.KEYWORD_ONLY)
     ]
     unknown = sorted(set(options) - set(accepted))
     if unknown:
