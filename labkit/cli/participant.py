@@ -1,11 +1,106 @@
-"""`labkit` commands of this area (registered by :func:`register`)."""
+"""``labkit participant add|withdraw|exclude`` and ``labkit note``."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import typer
+
+from labkit.cli._common import console, handle_errors
 
 __all__ = ["register"]
 
+_DIR = typer.Argument(..., help="The study folder (made by `labkit study init`).")
+_ID = typer.Argument(..., help="The participant's pseudonymous id, e.g. P07 (never a name).")
+
 
 def register(app: typer.Typer) -> None:
-    """Add this module's commands to ``app``; none yet."""
+    participant = typer.Typer(help="Enrol participants and mark withdrawals and exclusions.",
+                              no_args_is_help=True)
+    app.add_typer(participant, name="participant")
+
+    @participant.command("add")
+    @handle_errors
+    def add(
+        study: Path = _DIR,
+        participant_id: str = _ID,
+        age: int | None = typer.Option(None, "--age", min=0, max=130, help="Age in years."),
+        gender: str | None = typer.Option(None, "--gender", help="Gender, as self-described."),
+        handedness: str | None = typer.Option(None, "--handedness", help="left, right or both."),
+        robot_experience: str | None = typer.Option(
+            None, "--robot-experience", help="Previous experience with robot arms."),
+        ar_experience: str | None = typer.Option(
+            None, "--ar-experience", help="Previous experience with augmented reality."),
+        consent: bool = typer.Option(
+            False, "--consent", help="Informed consent was given (asked for when absent)."),
+    ) -> None:
+        """Enrol a participant; their condition order is assigned from the counterbalancing."""
+        from labkit.errors import StudyError
+        from labkit.record.db import open_study
+        from labkit.study.enrolment import enrol
+
+        if not consent:
+            consent = typer.confirm(
+                f"Has {participant_id} given informed consent to take part?", default=False)
+        if not consent:
+            raise StudyError(f"{participant_id} was not enrolled: no session may run without "
+                             f"informed consent (enrol again with --consent once given)")
+        demographics = {"age": age, "gender": gender, "handedness": handedness,
+                        "robot_experience": robot_experience, "ar_experience": ar_experience}
+        with open_study(study) as ledger:
+            row = enrol(ledger, participant_id, consent=True, demographics=demographics)
+        console.print(f"Enrolled [bold]{row.code}[/] (enrolment #{row.enrolment_index + 1}); "
+                      f"condition order: {' → '.join(row.condition_order)}")
+
+    def _mark(status: str, study: Path, participant_id: str, reason: str) -> None:
+        from labkit.record.db import open_study
+        from labkit.study.enrolment import set_status
+
+        with open_study(study) as ledger:
+            set_status(ledger, participant_id, status, reason)
+            ledger.add_note(f"participant {participant_id} {status}: {reason}", kind="deviation")
+        console.print(f"{participant_id} marked {status}; their data is kept, and analysis "
+                      f"leaves them out and says so.")
+
+    @participant.command("withdraw")
+    @handle_errors
+    def withdraw(
+        study: Path = _DIR,
+        participant_id: str = _ID,
+        reason: str = typer.Option(..., "--reason", help="Why the participant withdrew."),
+    ) -> None:
+        """Mark a participant withdrawn (their data is kept and marked)."""
+        _mark("withdrawn", study, participant_id, reason)
+
+    @participant.command("exclude")
+    @handle_errors
+    def exclude(
+        study: Path = _DIR,
+        participant_id: str = _ID,
+        reason: str = typer.Option(..., "--reason", help="Why the participant is excluded."),
+    ) -> None:
+        """Exclude a participant from analysis (their data is kept and marked)."""
+        _mark("excluded", study, participant_id, reason)
+
+    @app.command("note")
+    @handle_errors
+    def note(
+        study: Path = _DIR,
+        participant_id: str = _ID,
+        text: str = typer.Argument(..., help="The note's text."),
+        deviation: bool = typer.Option(
+            False, "--deviation", help="Record it as a deviation from the protocol."),
+    ) -> None:
+        """Add an experimenter note (or a protocol deviation) to a participant's session."""
+        from labkit.record.db import open_study
+
+        with open_study(study) as ledger:
+            ledger.participant(participant_id)  # a clear error for an unknown id
+            sessions = ledger.sessions(participant_id)
+            session_id = sessions[-1].id if sessions else None
+            running = [t for t in ledger.trials(participant_id) if t.state.value == "running"]
+            row = ledger.add_note(f"[{participant_id}] {text}",
+                                  kind="deviation" if deviation else "note",
+                                  session_id=session_id,
+                                  trial_id=running[-1].id if running else None)
+        console.print(f"Noted (#{row.id}).")

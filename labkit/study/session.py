@@ -1,0 +1,468 @@
+"""The session runner: one participant's counterbalanced session, trial by trial, resumable.
+
+A session is the participant's condition order (fixed at enrolment) unrolled into blocks; each
+block is an optional familiarisation (a practice trial, recorded like any other and left out of
+analysis), one trial per task, then the questionnaire about that condition. The ledger holds
+the plan, so the runner is a loop over "the next unfinished trial":
+
+1. the participant must be active and have consented;
+2. a trial left ``running`` by a crash, SIGKILL or Ctrl-C is marked ``aborted`` with its
+   reason, its file is recovered beside it (``.recovered.mcap``; the original is never
+   touched), and its rerun (attempt + 1) is planned;
+3. for each unfinished trial: the experimenter confirms (the robot is reset, start), the trial
+   is marked ``running`` before its first message, the trial loop runs, the ledger records it
+   complete (file hash, counts, metrics) or aborted (and plans its rerun);
+4. after a block's last trial, its questionnaire, item by item, answers validated 1..points
+   and stored raw, plus an optional comment.
+
+Running the same command again after any interruption resumes at step 2. Nothing recorded is
+ever overwritten: every attempt has its own file.
+
+The experimenter-facing side (prompts, progress, the key that ends a trial) is a
+:class:`SessionUI`; the CLI passes a rich console UI, the demo a quiet one.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import secrets
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Protocol
+
+from labkit.clock import Clock, VirtualClock, WallClock
+from labkit.errors import StudyError
+from labkit.record.db import Ledger, PlannedTrial, open_study
+from labkit.record.models import ParticipantStatus, Trial, TrialState
+from labkit.record.recorder import TrialRecorder
+from labkit.study.enrolment import study_protocol
+from labkit.study.protocol import Protocol as StudyProtocol
+from labkit.study.questionnaire import Item
+from labkit.study.trial_loop import TrialLoop, TrialResult, TrialSpec
+
+__all__ = [
+    "CLOCKS",
+    "PARTICIPANT_KINDS",
+    "QuietUI",
+    "SessionOptions",
+    "SessionOutcome",
+    "SessionUI",
+    "plan_session",
+    "run_session",
+    "session_seed",
+]
+
+CLOCKS = ("wall", "virtual")
+PARTICIPANT_KINDS = ("human", "sim")
+_QUESTIONNAIRE = "post_condition"
+
+
+@dataclass(frozen=True)
+class SessionOptions:
+    """How to run a session.
+
+    Attributes
+    ----------
+    robot : str
+        Robot backend: ``sim`` (kinematic, default), ``pybullet`` or ``franka``.
+    participant : str
+        ``human`` (joystick, mouse, questionnaire at the terminal) or ``sim`` (the simulated
+        participant drives joystick and mouse and answers the questionnaire).
+    clock : str or None
+        ``virtual`` (as fast as possible; the default with a simulated participant) or ``wall``
+        (real time; the default with a person).
+    yes : bool
+        Skip the experimenter's confirmations (dry runs and tests).
+    familiarisation : bool
+        Run each condition's familiarisation (a practice trial) before its trials.
+    seed : int or None
+        The session's seed; by default derived from the study and participant for simulated
+        participants (reproducible) and drawn at random for people. Always recorded.
+    joystick : str
+        ``pygame`` (a gamepad) or ``keyboard`` (the fallback), for a person.
+    window : bool
+        Open the distractor window for a person (``False``: a model without a screen).
+    fullscreen : bool
+        Open the distractor window full screen.
+    """
+
+    robot: str = "sim"
+    participant: str = "human"
+    clock: str | None = None
+    yes: bool = False
+    familiarisation: bool = True
+    seed: int | None = None
+    joystick: str = "pygame"
+    window: bool = True
+    fullscreen: bool = False
+
+    def __post_init__(self) -> None:
+        if self.participant not in PARTICIPANT_KINDS:
+            raise StudyError(f"--participant must be one of {', '.join(PARTICIPANT_KINDS)}; "
+                             f"got {self.participant!r}")
+        if self.clock is not None and self.clock not in CLOCKS:
+            raise StudyError(f"--clock must be one of {', '.join(CLOCKS)}; got {self.clock!r}")
+        if self.participant == "human" and self.clock_kind == "virtual":
+            raise StudyError("a person cannot take part on a virtual clock; use --clock wall "
+                             "or --participant sim")
+
+    @property
+    def clock_kind(self) -> str:
+        """The clock this session runs on."""
+        return self.clock or ("virtual" if self.participant == "sim" else "wall")
+
+
+@dataclass
+class SessionOutcome:
+    """What one call of :func:`run_session` did."""
+
+    participant: str
+    session_id: int
+    resumed: bool
+    trials_run: int = 0
+    trials_aborted: int = 0
+    recovered: list[str] = field(default_factory=list)
+    questionnaires: int = 0
+    finished: bool = False
+
+
+class SessionUI(Protocol):
+    """The experimenter's side of a session."""
+
+    def session_started(self, code: str, order: list[str], resumed: bool,
+                        trials: list[Trial]) -> None:
+        """Show the participant, their condition order and the plan."""
+        ...
+
+    def trial_recovered(self, trial: Trial, detail: str) -> None:
+        """An interrupted trial was marked aborted and its file recovered."""
+        ...
+
+    def block_started(self, position: int, condition: str, name: str) -> None:
+        """A new condition starts."""
+        ...
+
+    def confirm_trial(self, trial: Trial, *, practice: bool) -> bool:
+        """Ask to start the trial; ``False`` skips it (allowed for familiarisation only)."""
+        ...
+
+    def watch_trial(self, trial: Trial, loop: TrialLoop) -> contextlib.AbstractContextManager[Any]:
+        """Show progress while ``loop`` runs, and let the experimenter end it (``loop.stop``)."""
+        ...
+
+    def trial_finished(self, trial: Trial, result: TrialResult) -> None:
+        """Show how the trial ended."""
+        ...
+
+    def ask_answer(self, item: Item, points: int, condition_name: str) -> int:
+        """One questionnaire answer from the participant, validated to 1..``points``."""
+        ...
+
+    def ask_comment(self, condition_name: str) -> str | None:
+        """The participant's optional free-text comment."""
+        ...
+
+    def session_finished(self, outcome: SessionOutcome) -> None:
+        """The session is complete."""
+        ...
+
+
+class QuietUI:
+    """A :class:`SessionUI` that confirms everything and shows nothing (the demo's workers)."""
+
+    def session_started(self, code: str, order: list[str], resumed: bool,
+                        trials: list[Trial]) -> None:
+        """Nothing to show."""
+
+    def trial_recovered(self, trial: Trial, detail: str) -> None:
+        """Nothing to show."""
+
+    def block_started(self, position: int, condition: str, name: str) -> None:
+        """Nothing to show."""
+
+    def confirm_trial(self, trial: Trial, *, practice: bool) -> bool:
+        """Always start."""
+        return True
+
+    def watch_trial(self, trial: Trial, loop: TrialLoop) -> contextlib.AbstractContextManager[Any]:
+        """No display."""
+        return contextlib.nullcontext()
+
+    def trial_finished(self, trial: Trial, result: TrialResult) -> None:
+        """Nothing to show."""
+
+    def ask_answer(self, item: Item, points: int, condition_name: str) -> int:
+        """A quiet UI has nobody to ask."""
+        raise StudyError("QuietUI cannot ask a person; run with --participant sim")
+
+    def ask_comment(self, condition_name: str) -> str | None:
+        """No comment."""
+        return None
+
+    def session_finished(self, outcome: SessionOutcome) -> None:
+        """Nothing to show."""
+
+
+def session_seed(study_name: str, code: str, seed: int | None, *, simulated: bool) -> int:
+    """The session's seed: ``seed`` when given; reproducible for simulated participants.
+
+    A simulated participant's seed is derived from the study's name and the participant's id
+    (so a dry run is repeatable); a person's is drawn at random. Either way it is recorded.
+    """
+    if seed is not None:
+        if seed < 0:
+            raise StudyError(f"--seed must be a non-negative integer; got {seed}")
+        return seed
+    if simulated:
+        digest = hashlib.sha256(f"{study_name}/{code}".encode()).digest()
+        return int.from_bytes(digest[:4], "little")
+    return secrets.randbits(32)
+
+
+def plan_session(protocol: StudyProtocol, order: list[str], *,
+                 familiarisation: bool) -> list[PlannedTrial]:
+    """The trials of a session: per condition in ``order``, familiarisation then each task."""
+    plan = []
+    practice_task = protocol.familiarisation_task or protocol.task_ids[0]
+    for block, condition in enumerate(order):
+        if familiarisation and protocol.familiarisation_max_s > 0:
+            plan.append(PlannedTrial(block, condition, practice_task, True))
+        plan.extend(PlannedTrial(block, condition, task) for task in protocol.task_ids)
+    return plan
+
+
+# ---------------------------------------------------------------------------- the runner
+class _Runner:
+    def __init__(self, ledger: Ledger, code: str, options: SessionOptions, ui: SessionUI) -> None:
+        self.ledger = ledger
+        self.code = code
+        self.options = options
+        self.ui = ui
+        self.protocol = study_protocol(ledger)
+        self.study_name = ledger.study().name
+        self.participant = ledger.participant(code)
+
+    # -- the session row ----------------------------------------------------------------
+    def open_session(self) -> tuple[int, int, bool]:
+        """(session id, seed, resumed): the unfinished session, or a new planned one."""
+        p = self.participant
+        if p.status is not ParticipantStatus.ACTIVE:
+            raise StudyError(f"participant {self.code!r} is {p.status.value} "
+                             f"({p.status_reason}); no session runs")
+        if not p.consent:
+            raise StudyError(f"participant {self.code!r} has no recorded consent; no session "
+                             f"runs without it")
+        unfinished = self.ledger.next_unfinished_trial(self.code)
+        if unfinished is not None:
+            session = next(s for s in self.ledger.sessions(self.code)
+                           if s.id == unfinished.session_id)
+            if session.clock_kind != self.options.clock_kind:
+                raise StudyError(
+                    f"session {session.id} of {self.code} ran on the {session.clock_kind} clock; "
+                    f"resume it with --clock {session.clock_kind}")
+            return session.id, session.seed, True
+        if self.ledger.sessions(self.code):
+            raise StudyError(f"participant {self.code!r} has completed every planned trial; "
+                             f"see `labkit session status {self.ledger.folder} {self.code}`")
+        seed = session_seed(self.study_name, self.code, self.options.seed,
+                            simulated=self.options.participant == "sim")
+        session = self.ledger.start_session(self.code, seed=seed,
+                                            clock_kind=self.options.clock_kind,
+                                            robot_backend=self.options.robot)
+        self.ledger.plan_trials(session.id, plan_session(
+            self.protocol, list(p.condition_order),
+            familiarisation=self.options.familiarisation))
+        self.ledger.record_provenance(session_id=session.id, seeds={"session": seed})
+        return session.id, seed, False
+
+    # -- recovery -------------------------------------------------------------------------
+    def recover_interrupted(self, outcome: SessionOutcome) -> None:
+        from labkit.record.recover import recover
+
+        for trial in self.ledger.trials(self.code, session_id=outcome.session_id):
+            if trial.state is not TrialState.RUNNING:
+                continue
+            detail = "no file was written"
+            summary = None
+            if trial.mcap_path:
+                source = self.ledger.folder / trial.mcap_path
+                if source.is_file():
+                    report = recover(source)
+                    summary = report
+                    span = ((report.last_log_time_ns or 0) - (report.first_log_time_ns or 0)) / 1e9
+                    detail = (f"kept {report.message_count} messages ({span:.2f} s) in "
+                              f"{report.output.name}")
+            self.ledger.trial_aborted(
+                trial.id, "interrupted: the session process ended during the trial "
+                f"(crash, SIGKILL or Ctrl-C); {detail}", summary=summary)
+            outcome.recovered.append(f"trial {trial.id}: {detail}")
+            self.ui.trial_recovered(trial, detail)
+
+    # -- one trial ------------------------------------------------------------------------
+    def _clock(self, session_id: int) -> Clock:
+        if self.options.clock_kind == "wall":
+            return WallClock()
+        # Continue the virtual timeline after whatever this session already recorded, so
+        # a resumed session's log times stay increasing.
+        last = max((t.last_log_time_ns or 0 for t in self.ledger.trials(
+            self.code, session_id=session_id)), default=0)
+        clock = VirtualClock()
+        if last > clock.now_ns():
+            clock.advance(last - clock.now_ns() + 1_000_000_000)
+        return clock
+
+    def recording_path(self, trial: Trial) -> Path:
+        kind = "practice" if trial.practice else trial.task
+        name = (f"{self.code}_s{trial.session_id}_p{trial.position:02d}_{trial.condition}_"
+                f"{kind}_t{trial.id}_a{trial.attempt}.mcap")
+        return self.ledger.folder / "recordings" / name
+
+    def run_trial(self, trial: Trial, seed: int, clock: Clock, devices: Any,
+                  outcome: SessionOutcome) -> None:
+        path = self.recording_path(trial)
+        metadata = {
+            "study": self.study_name, "participant": self.code, "session": trial.session_id,
+            "condition": trial.condition, "task": trial.task, "trial": trial.id,
+            "protocol_sha256": self.protocol.sha256, "seed": seed,
+            "attempt": trial.attempt, "practice": trial.practice,
+            "clock": self.options.clock_kind, "robot": self.options.robot,
+        }
+        practice_s = self.protocol.familiarisation_max_s
+        spec = TrialSpec(
+            protocol=self.protocol, task_id=trial.task, condition_id=trial.condition, seed=seed,
+            practice=trial.practice, time_limit_s=practice_s if trial.practice else None,
+            end_at_goal=not trial.practice, names=(self.code, trial.position, trial.attempt),
+        )
+        self.ledger.trial_running(trial.id, path, nominal_rate_hz=self.protocol.control_rate_hz)
+        recorder = TrialRecorder(path, metadata=metadata)
+        loop = TrialLoop(spec, devices.for_trial(clock, trial.condition), recorder, clock)
+        try:
+            with self.ui.watch_trial(trial, loop):
+                result = loop.run()
+        except BaseException as error:
+            summary = _close_quietly(recorder)
+            reason = ("interrupted by the experimenter (Ctrl-C)"
+                      if isinstance(error, KeyboardInterrupt) else f"error: {error}")
+            self.ledger.trial_aborted(trial.id, reason, summary=summary)
+            raise
+        summary = recorder.close()
+        self._record_faults(trial, result)
+        if result.aborted:
+            self.ledger.trial_aborted(trial.id, f"{result.end_reason}: {result.detail}",
+                                      summary=summary)
+            outcome.trials_aborted += 1
+        else:
+            metrics = {k: float(v) for k, v in result.metrics.items()
+                       if isinstance(v, int | float) and not isinstance(v, bool)}
+            self.ledger.trial_complete(trial.id, summary, metrics)
+        outcome.trials_run += 1
+        self.ui.trial_finished(trial, result)
+
+    def _record_faults(self, trial: Trial, result: TrialResult) -> None:
+        if result.end_reason in ("joystick_lost", "deadline_missed", "safety_stop", "error"):
+            self.ledger.add_fault("controller", result.end_reason, detail=result.detail,
+                                  session_id=trial.session_id, trial_id=trial.id,
+                                  log_time_ns=result.end_ns)
+
+    # -- the questionnaire ----------------------------------------------------------------
+    def questionnaire(self, session_id: int, block: Any, devices: Any) -> None:
+        questionnaire = self.protocol.questionnaire
+        condition = self.protocol.condition(block.condition)
+        answers: dict[str, int] = {}
+        for item in questionnaire.items:
+            if devices.simulated is not None:
+                value = devices.simulated.answer(item, block.condition)
+            else:
+                value = self.ui.ask_answer(item, questionnaire.points, condition.name)
+            answers[item.id] = questionnaire.check_answer(item.id, value)
+        if devices.simulated is not None:
+            comment = devices.simulated.comment(block.condition) or None
+        else:
+            comment = self.ui.ask_comment(condition.name)
+        self.ledger.add_answers(session_id, _QUESTIONNAIRE, answers,
+                                block_position=block.position, comment=comment,
+                                scale_max=questionnaire.points)
+
+    # -- the whole session ----------------------------------------------------------------
+    def run(self) -> SessionOutcome:
+        from labkit.study.session_devices import SessionDevices
+
+        session_id, seed, resumed = self.open_session()
+        outcome = SessionOutcome(self.code, session_id, resumed)
+        self.ui.session_started(self.code, list(self.participant.condition_order), resumed,
+                                self.ledger.trials(self.code, session_id=session_id))
+        self.recover_interrupted(outcome)
+        clock = self._clock(session_id)
+        answered = {r.block_id for r, _ in self.ledger.answers(session_id)}
+        blocks = self.ledger.blocks(session_id)
+        with SessionDevices(self.protocol, self.options, self.participant, seed) as devices:
+            for block in blocks:
+                trials = [t for t in self.ledger.trials(self.code, session_id=session_id)
+                          if t.block_id == block.id]
+                pending = [t for t in trials if t.state is TrialState.PLANNED]
+                if not pending and block.id in answered:
+                    continue
+                self.ui.block_started(block.position, block.condition,
+                                      self.protocol.condition(block.condition).name)
+                for trial in pending:
+                    self._run_until_done(trial, seed, clock, devices, outcome)
+                if block.id not in answered:
+                    self.questionnaire(session_id, block, devices)
+                    outcome.questionnaires += 1
+        self.ledger.end_session(session_id)
+        outcome.finished = True
+        self.ui.session_finished(outcome)
+        return outcome
+
+    def _run_until_done(self, trial: Trial, seed: int, clock: Clock, devices: Any,
+                        outcome: SessionOutcome) -> None:
+        """Run ``trial``, and its reruns while it aborts (each rerun asks to start again)."""
+        current: Trial | None = trial
+        while current is not None:
+            if not self.ui.confirm_trial(current, practice=current.practice):
+                if not current.practice:
+                    raise StudyError("only a familiarisation may be skipped")
+                self.ledger.trial_aborted(current.id, "familiarisation skipped by the "
+                                          "experimenter", retry=False)
+                return
+            self.run_trial(current, seed, clock, devices, outcome)
+            done = self.ledger.trial(current.id)
+            if done.state is TrialState.COMPLETE:
+                return
+            current = self.ledger.next_unfinished_trial(self.code)
+            if current is None or current.retry_of_id != done.id:
+                return
+
+
+def _close_quietly(recorder: TrialRecorder) -> Any:
+    """Close the recorder after a failure; its summary, or ``None`` if it failed too."""
+    try:
+        return recorder.close()
+    except Exception:
+        return None
+
+
+def run_session(
+    folder: str | Path, code: str, options: SessionOptions, ui: SessionUI | None = None
+) -> SessionOutcome:
+    """Run (or resume) participant ``code``'s session in the study at ``folder``.
+
+    Parameters
+    ----------
+    folder : path-like
+        The study folder.
+    code : str
+        The participant's pseudonymous id.
+    options : SessionOptions
+        Robot backend, participant kind, clock, confirmations.
+    ui : SessionUI, optional
+        The experimenter's side; :class:`QuietUI` by default.
+
+    Returns
+    -------
+    SessionOutcome
+        What ran in this call.
+    """
+    with open_study(folder) as ledger:
+        return _Runner(ledger, code, options, ui or QuietUI()).run()

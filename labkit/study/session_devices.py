@@ -1,0 +1,203 @@
+"""The devices of a session, opened once and handed to each trial.
+
+Which devices a session uses follows from its options: a simulated participant brings its own
+hands (:class:`~labkit.sim.SimJoystick`, :class:`~labkit.sim.SimPointer`) and sees through the
+simulated headset and feels the simulated wristband; a person uses a gamepad (or the keyboard
+fallback) and the distractor window, which runs in its own process so its rendering never
+delays the controller. The robot is the chosen backend in both cases.
+
+The wristband firmware and the headset client are not yet part of labkit, so the haptic and
+AR channels drive their simulated twins (:class:`~labkit.devices.wristband.SimulatedWristband`,
+:class:`~labkit.devices.ar_sink.SimulatedHeadset`); ``labkit devices check`` says so.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from dataclasses import dataclass
+from typing import Any
+
+from labkit.clock import Clock
+from labkit.errors import DeviceError
+from labkit.study.protocol import Protocol
+from labkit.study.trial_loop import TrialDevices, distractor_config
+
+__all__ = ["DeviceCheck", "SessionDevices", "check_devices"]
+
+
+@dataclass(frozen=True)
+class DeviceCheck:
+    """One device's readiness, as ``labkit devices check`` reports it."""
+
+    device: str
+    ready: bool
+    simulated: bool
+    detail: str
+
+
+def _needs(protocol: Protocol, channel: str) -> bool:
+    return any(c.has(channel) for c in protocol.conditions)
+
+
+def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = "human",
+                  joystick: str = "pygame", window: bool = True) -> list[DeviceCheck]:
+    """Check every device the protocol needs, opening and closing each one.
+
+    Returns
+    -------
+    list of DeviceCheck
+        robot, joystick, distractor screen, wristband (if a condition has the haptic channel)
+        and AR sink (if a condition has the AR channel).
+    """
+    from labkit.devices.robot import make_robot
+
+    checks = []
+    try:
+        with make_robot(robot) as arm:
+            state = arm.state()
+        checks.append(DeviceCheck("robot", True, robot != "franka",
+                                  f"{robot} backend answered; end effector at "
+                                  f"{[round(float(v), 3) for v in state.pose.position]} m"))
+    except DeviceError as error:
+        checks.append(DeviceCheck("robot", False, robot != "franka", str(error)))
+    if participant == "sim":
+        checks.append(DeviceCheck("joystick", True, True, "the simulated participant's hand"))
+        checks.append(DeviceCheck("distractor screen", True, True,
+                                  "window-less game model played by the simulated participant"))
+    else:
+        checks.append(_check_joystick(joystick))
+        checks.append(DeviceCheck(
+            "distractor screen", True, not window,
+            "pygame window in its own process" if window else "window-less game model"))
+    if _needs(protocol, "haptic"):
+        checks.append(DeviceCheck("wristband", True, True,
+                                  "simulated wristband (the firmware driver is not part of "
+                                  "labkit yet)"))
+    if _needs(protocol, "ar"):
+        checks.append(DeviceCheck("AR sink", True, True,
+                                  "simulated headset (the headset client is not part of "
+                                  "labkit yet)"))
+    return checks
+
+
+def _check_joystick(kind: str) -> DeviceCheck:
+    if kind == "keyboard":
+        return DeviceCheck("joystick", True, False,
+                           "keyboard fallback in the distractor window (arrows/WASD)")
+    from labkit.devices.joystick import PygameJoystick
+
+    device = PygameJoystick()
+    try:
+        device.connect()
+    except DeviceError as error:
+        return DeviceCheck("joystick", False, False, f"{error} (or use --joystick keyboard)")
+    try:
+        return DeviceCheck("joystick", True, False, f"gamepad {device.name!r}")
+    finally:
+        device.close()
+
+
+class SessionDevices:
+    """Open a session's devices on entry, close them on exit (context manager).
+
+    Parameters
+    ----------
+    protocol : Protocol
+        The study's protocol.
+    options : SessionOptions
+        The session's options (robot backend, participant kind, joystick, window).
+    participant : Participant
+        The ledger row (its enrolment index seeds the simulated participant's traits).
+    seed : int
+        The session's seed.
+    """
+
+    def __init__(self, protocol: Protocol, options: Any, participant: Any, seed: int) -> None:
+        self.protocol = protocol
+        self.options = options
+        self.participant_row = participant
+        self.seed = seed
+        #: The simulated participant, or ``None`` for a person.
+        self.simulated: Any = None
+        self._robot: Any = None
+        self._screen: Any = None
+        self._joystick: Any = None
+        self._clock: Clock | None = None
+        self._wristband: Any = None
+        self._headset: Any = None
+
+    def __enter__(self) -> SessionDevices:
+        from labkit.devices.robot import make_robot
+
+        self._robot = make_robot(self.options.robot)
+        self._robot.connect()
+        try:
+            if self.options.participant == "sim":
+                from labkit.sim import SimulatedParticipant
+
+                self.simulated = SimulatedParticipant.from_protocol(
+                    self.protocol, self.participant_row.enrolment_index, self.seed)
+        except BaseException:
+            self._robot.close()
+            raise
+        return self
+
+    def for_trial(self, clock: Clock, condition: str) -> TrialDevices:
+        """The trial's devices on the session ``clock`` (twins are made on first use).
+
+        A person's distractor window is reopened when the GUI channel comes or goes with the
+        condition, so that outside the GUI condition the screen cannot show any inference.
+        """
+        from labkit.devices.ar_sink import SimulatedHeadset
+        from labkit.devices.wristband import SimulatedWristband
+
+        if self._clock is not clock:
+            self._clock = clock
+            if self._wristband is not None:
+                self._wristband.close()
+            self._wristband = SimulatedWristband(clock, seed=self.seed)
+            self._wristband.connect()
+            self._headset = SimulatedHeadset()
+            self._headset.connect()
+        if self.simulated is None:
+            self._open_person_devices(clock, self.protocol.condition(condition).has("gui"))
+        if self.simulated is not None:
+            return TrialDevices(robot=self._robot, participant=self.simulated,
+                                wristband=self._wristband, ar_sink=self._headset)
+        return TrialDevices(robot=self._robot, joystick=self._joystick,
+                            wristband=self._wristband, ar_sink=self._headset,
+                            screen=self._screen)
+
+    def _open_person_devices(self, clock: Clock, gui: bool) -> None:
+        from labkit.devices.distractor import ScreenProcess, ScreenSpec
+
+        if self._screen is not None and self._screen.spec.gui_channel == gui:
+            return
+        for device in (self._joystick, self._screen):
+            if device is not None:
+                device.close()
+        self._screen = self._joystick = None
+        if self.options.window:
+            spec = ScreenSpec(seed=self.seed, gui_channel=gui,
+                              config=distractor_config(self.protocol.distractor),
+                              fullscreen=self.options.fullscreen,
+                              keyboard=self.options.joystick == "keyboard")
+            self._screen = ScreenProcess(spec, clock)
+            self._screen.connect()
+        if self.options.joystick == "keyboard":
+            if self._screen is None:
+                raise DeviceError("the keyboard fallback reads keys in the distractor window; "
+                                  "it needs the window (drop --no-window)")
+            self._joystick = self._screen.keyboard
+        else:
+            from labkit.devices.joystick import PygameJoystick
+
+            self._joystick = PygameJoystick()
+        self._joystick.connect()
+
+    def __exit__(self, *exc: object) -> None:
+        for device in (self._joystick, self._screen, self._wristband, self._headset,
+                       self._robot):
+            if device is not None:
+                with contextlib.suppress(DeviceError):
+                    device.close()
