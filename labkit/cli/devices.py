@@ -1,11 +1,46 @@
-"""`labkit` commands of this area (registered by :func:`register`)."""
+"""``labkit devices check``: is every device the protocol needs ready?"""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import typer
+
+from labkit.cli._common import EXIT_ERROR, handle_errors
 
 __all__ = ["register"]
 
 
 def register(app: typer.Typer) -> None:
-    """Add this module's commands to ``app``; none yet."""
+    devices = typer.Typer(help="Check the study's devices.", no_args_is_help=True)
+    app.add_typer(devices, name="devices")
+
+    @devices.command("check")
+    @handle_errors
+    def check(
+        study: Path | None = typer.Argument(
+            None, help="A study folder (its protocol); default the bundled mullen2021."),
+        protocol_file: Path | None = typer.Option(
+            None, "--protocol", help="Check for this protocol file instead."),
+        robot: str = typer.Option("sim", "--robot", help="Robot backend: sim, pybullet, franka."),
+        participant: str = typer.Option("human", "--participant", help="human or sim."),
+        joystick: str = typer.Option("pygame", "--joystick", help="pygame or keyboard."),
+        window: bool = typer.Option(True, "--window/--no-window", help="Distractor window."),
+    ) -> None:
+        """Report each device the protocol needs as ready or not (and whether it is a twin)."""
+        from labkit.cli.session import _print_checks
+        from labkit.record.db import open_study
+        from labkit.study.enrolment import study_protocol
+        from labkit.study.protocol import bundled_protocol, load_protocol
+        from labkit.study.session_devices import check_devices
+
+        if study is not None:
+            with open_study(study) as ledger:
+                protocol = study_protocol(ledger)
+        else:
+            protocol = load_protocol(protocol_file or bundled_protocol("mullen2021"))
+        checks = check_devices(protocol, robot=robot, participant=participant,
+                               joystick=joystick, window=window)
+        _print_checks(checks)
+        if not all(c.ready for c in checks):
+            raise typer.Exit(EXIT_ERROR)
