@@ -1,3 +1,63 @@
-"""Everything that reads or writes study data: MCAP, the study database, recovery, audit."""
+"""Everything that reads or writes study data: MCAP, the study database, recovery, audit.
 
-__all__: list[str] = []
+* :mod:`labkit.record.channels` — the MCAP topics, their JSON Schemas, ``validate_message``.
+* :mod:`labkit.record.recorder` — :class:`TrialRecorder`, one MCAP file per trial, written on a
+  background thread (:mod:`labkit.record.mcap_writer` is the file format underneath).
+* :mod:`labkit.record.db` / :mod:`labkit.record.models` — the study folder and its ledger
+  (:class:`Ledger`), SQLAlchemy models and Alembic migrations.
+* :mod:`labkit.record.recover` — ``recover()`` rebuilds a damaged MCAP file (``labkit
+  recover``);
+  :mod:`labkit.record.mcap_scan` reads what is intact.
+* :mod:`labkit.record.audit` — check a study's files against its ledger (``labkit audit``).
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from labkit.record.audit import PROBLEM_CODES, AuditReport, audit_study
+    from labkit.record.channels import CHANNELS, Channel, required_topics, validate_message
+    from labkit.record.db import Ledger, PlannedTrial, create_study, open_study
+    from labkit.record.models import ParticipantStatus, TrialState
+    from labkit.record.recorder import RecordingSummary, TrialRecorder
+    from labkit.record.recover import RecoveryReport
+
+# Loaded on first use, so importing one submodule (say, channels in a device's tests) does not
+# pull in SQLAlchemy and the audit.
+_SOURCES = {
+    "PROBLEM_CODES": "audit", "AuditReport": "audit", "audit_study": "audit",
+    "CHANNELS": "channels", "Channel": "channels", "required_topics": "channels",
+    "validate_message": "channels",
+    "Ledger": "db", "PlannedTrial": "db", "create_study": "db", "open_study": "db",
+    "ParticipantStatus": "models", "TrialState": "models",
+    "RecordingSummary": "recorder", "TrialRecorder": "recorder",
+    "RecoveryReport": "recover",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _SOURCES:
+        return getattr(importlib.import_module(f"labkit.record.{_SOURCES[name]}"), name)
+    raise AttributeError(f"module 'labkit.record' has no attribute {name!r}")
+
+
+__all__ = [
+    "CHANNELS",
+    "PROBLEM_CODES",
+    "AuditReport",
+    "Channel",
+    "Ledger",
+    "ParticipantStatus",
+    "PlannedTrial",
+    "RecordingSummary",
+    "RecoveryReport",
+    "TrialRecorder",
+    "TrialState",
+    "audit_study",
+    "create_study",
+    "open_study",
+    "required_topics",
+    "validate_message",
+]
