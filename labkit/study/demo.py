@@ -1,0 +1,158 @@
+"""``labkit demo``: a whole simulated study, end to end, on embedded defaults.
+
+It creates a study folder from a bundled protocol, enrols N simulated participants (their
+condition orders from the protocol's counterbalancing), runs each one's session through the
+same session runner a person's session uses — simulated robot, simulated participant, virtual
+clock, no familiarisation, no window (the GUI channel's state is still computed and recorded) —
+with participants in parallel worker processes across the cores.
+
+Every tick of every stream is recorded; nothing is decimated for speed.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as futures
+import multiprocessing as mp
+import os
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+
+from labkit.errors import StudyError
+from labkit.record.db import create_study, open_study
+from labkit.record.models import TrialState
+from labkit.seeding import component_rng
+from labkit.study.enrolment import enrol
+from labkit.study.protocol import bundled_protocol
+from labkit.study.session import SessionOptions, run_session
+
+__all__ = ["DemoResult", "default_out", "run_demo", "run_sessions", "simulated_demographics"]
+
+
+@dataclass
+class DemoResult:
+    """What :func:`run_demo` made and how long it took."""
+
+    folder: Path
+    participants: list[str]
+    trials: int
+    ticks: int
+    sessions_s: float
+
+
+def default_out(now: datetime | None = None) -> Path:
+    """A new folder name in the working directory: ``labkit-demo-YYYYmmdd-HHMMSS``."""
+    stamp = (now or datetime.now(UTC)).strftime("%Y%m%d-%H%M%S")
+    return Path(f"labkit-demo-{stamp}")
+
+
+def simulated_demographics(seed: int, code: str) -> dict[str, object]:
+    """Plausible demographics of a simulated participant (the paper's sample: 24.3 ± 3.0 years).
+
+    Examples
+    --------
+    >>> d = simulated_demographics(1, "P01")
+    >>> sorted(d), 18 <= d["age"] <= 40
+    (['age', 'ar_experience', 'gender', 'handedness', 'robot_experience'], True)
+    """
+    rng = component_rng(seed, "demo", code, "demographics")
+    return {
+        "age": int(min(40, max(18, round(rng.normal(24.3, 3.0))))),
+        "gender": str(rng.choice(["female", "male"], p=[0.4, 0.6])),
+        "handedness": str(rng.choice(["right", "left"], p=[0.9, 0.1])),
+        "robot_experience": str(rng.choice(["yes", "no"])),
+        "ar_experience": str(rng.choice(["yes", "no"], p=[0.2, 0.8])),
+    }
+
+
+def _session_worker(folder: str, code: str, seed: int) -> tuple[str, int]:
+    """Run one simulated participant's session (in a worker process)."""
+    options = SessionOptions(participant="sim", clock="virtual", yes=True,
+                             familiarisation=False, seed=seed)
+    outcome = run_session(folder, code, options)
+    return code, outcome.trials_run
+
+
+def run_sessions(
+    folder: Path,
+    codes: list[str],
+    seeds: dict[str, int],
+    *,
+    workers: int | None = None,
+    on_progress: Callable[[int, int], None] | None = None,
+) -> None:
+    """Run the simulated sessions of ``codes`` in parallel worker processes.
+
+    ``on_progress(complete_trials, planned_trials)`` is called while they run (the ledger is
+    read twice a second), so a caller can draw a progress bar.
+    """
+    workers = max(1, min(workers or os.cpu_count() or 1, len(codes)))
+    context = mp.get_context("spawn")
+    with futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool, \
+            open_study(folder) as ledger:
+        running = {pool.submit(_session_worker, str(folder), code, seeds[code]): code
+                   for code in codes}
+        pending = set(running)
+        while pending:
+            done, pending = futures.wait(pending, timeout=0.5)
+            for job in done:
+                job.result()  # re-raise a worker's error here, with its message
+            if on_progress is not None:
+                trials = ledger.trials()
+                complete = sum(t.state is TrialState.COMPLETE for t in trials)
+                planned = max(len(trials), 1)
+                on_progress(complete, max(planned, complete))
+
+
+def run_demo(
+    out: Path | None = None,
+    *,
+    participants: int = 10,
+    seed: int = 0,
+    quick: bool = False,
+    workers: int | None = None,
+    on_progress: Callable[[int, int], None] | None = None,
+) -> DemoResult:
+    """Create a study, run ``participants`` simulated sessions, analyse; see the module doc.
+
+    Parameters
+    ----------
+    out : Path, optional
+        A new or empty folder for the study; default :func:`default_out`.
+    participants : int
+        How many simulated participants (10, as in the paper).
+    seed : int
+        The demo's seed; each participant's session seed derives from it (recorded).
+    quick : bool
+        Use ``demo-quick`` (2 conditions, 2 short tasks) instead of ``mullen2021``.
+    workers : int, optional
+        Worker processes; default one per core.
+    on_progress : callable, optional
+        See :func:`run_sessions`.
+
+    The analysis is not run here (``labkit.study`` does not import ``analysis``): the
+    ``labkit demo`` command runs it on :attr:`DemoResult.folder` afterwards, exactly as
+    ``labkit analyze`` would.
+    """
+    if participants < 1:
+        raise StudyError(f"--participants must be at least 1; got {participants}")
+    if seed < 0:
+        raise StudyError(f"--seed must be a non-negative integer; got {seed}")
+    folder = Path(out) if out is not None else default_out()
+    protocol_path = bundled_protocol("demo-quick" if quick else "mullen2021")
+    codes = [f"P{i + 1:02d}" for i in range(participants)]
+    seeds = {code: int(component_rng(seed, "demo", code).integers(0, 2**31)) for code in codes}
+    with create_study(folder, protocol_path) as ledger:
+        for code in codes:
+            enrol(ledger, code, consent=True, demographics=simulated_demographics(seed, code))
+        ledger.add_note(f"labkit demo: {participants} simulated participants, seed {seed}, "
+                        f"protocol {protocol_path.name}")
+    started = time.perf_counter()
+    run_sessions(folder, codes, seeds, workers=workers, on_progress=on_progress)
+    sessions_s = time.perf_counter() - started
+    with open_study(folder) as ledger:
+        trials = [t for t in ledger.trials() if t.state is TrialState.COMPLETE]
+        ticks = sum(int((t.message_counts or {}).get("/control/tick", 0)) for t in trials)
+    return DemoResult(folder, codes, len(trials), ticks, sessions_s)
