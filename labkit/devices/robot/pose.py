@@ -28,7 +28,10 @@ Quat = tuple[float, float, float, float]
 
 
 def _vector3(value: ArrayLike, name: str) -> NDArray[np.float64]:
-    array = np.array(value, dtype=np.float64).reshape(-1)
+    try:
+        array = np.array(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        raise DeviceError(f"Pose.{name} must be 3 finite numbers, found {value!r}") from None
     if array.shape != (3,) or not np.all(np.isfinite(array)):
         raise DeviceError(
             f"Pose.{name} must be 3 finite numbers, found {np.asarray(value).tolist()!r}"
@@ -71,6 +74,8 @@ class Pose:
     def _trusted(cls, position: NDArray[np.float64], orientation: NDArray[np.float64]) -> Pose:
         """A pose from arrays already known to be finite float (3,): skips validation (hot path)."""
         pose = object.__new__(cls)
+        position.flags.writeable = False
+        orientation.flags.writeable = False
         object.__setattr__(pose, "position", position)
         object.__setattr__(pose, "orientation", orientation)
         return pose
