@@ -169,6 +169,12 @@ def optimal_actions(
     so :math:`Q_g(s, a_g) = -\\max(0, \\lVert g - s \\rVert - \\Delta v_{max})^2`. A goal equal
     to the state gives :math:`a_g = 0`.
 
+    References
+    ----------
+    Mullen, J. F., Mosier, J., Chakrabarti, S., Chen, A., White, T., & Losey, D. P. (2021).
+    Communicating inferred goals with passive augmented reality and active haptic feedback.
+    IEEE Robotics and Automation Letters, 6(4), 8522-8529.
+
     Examples
     --------
     >>> import numpy as np

@@ -114,6 +114,12 @@ class SharedAutonomy:
     :math:`t - t_{last\\,prompt} \\ge` ``refractory_s``, the information gain and the prompt.
     It is deterministic: the same calls give the same ticks.
 
+    References
+    ----------
+    Mullen, J. F., Mosier, J., Chakrabarti, S., Chen, A., White, T., & Losey, D. P. (2021).
+    Communicating inferred goals with passive augmented reality and active haptic feedback.
+    IEEE Robotics and Automation Letters, 6(4), 8522-8529.
+
     Examples
     --------
     The paper's running example: a robot carries a cup toward two shelves, one above the other,

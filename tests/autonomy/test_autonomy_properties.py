@@ -159,3 +159,24 @@ def test_assistive_action_is_the_argmax_over_the_ball(p):
     delta = spacing * np.sqrt(d)
     far = np.linalg.norm(a_r - c)
     assert np.linalg.norm(best - a_r) <= np.sqrt(2 * far * delta + delta**2) + 1e-12
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    near=st.floats(0.2, 1.0),
+    further=st.floats(0.05, 1.0),
+    fraction=st.floats(0.1, 0.95),
+    beta=st.floats(0.01, 10.0),
+)
+def test_an_input_slower_than_max_speed_favours_the_nearer_goal_on_its_line(
+    near, further, fraction, beta
+):
+    # ARCHITECTURE.md's calibration note: with the Laplace approximation a slow input is
+    # penalised in proportion to each goal's distance; at full speed both goals explain it.
+    direction = np.array([0.6, 0.0, 0.8])
+    goals = np.array([near * direction, (near + further) * direction])
+    kw = dict(beta=beta, horizon=1.0, max_speed=0.1)
+    slow = update_belief([0.5, 0.5], np.zeros(3), fraction * 0.1 * direction, goals, **kw)
+    assert slow[0] > 0.5
+    full = update_belief([0.5, 0.5], np.zeros(3), 0.1 * direction, goals, **kw)
+    np.testing.assert_allclose(full, [0.5, 0.5], atol=1e-12)
