@@ -1,12 +1,14 @@
 """Offline analysis of labkit studies: metrics, reliability, ANOVA, figures, reports.
 
 Pure functions from the tidy DataFrames that :mod:`labkit.record` produces; never imports the
-devices or the study runner.
+devices or the study runner. Submodules load on first use (pingouin and matplotlib take
+seconds to import), so ``import analysis.metrics`` stays fast.
 """
 
-from analysis._data import AnalysisInputError, DuplicatesAveragedWarning
-from analysis.anova import friedman, posthoc, rm_anova
-from analysis.reliability import alpha_if_deleted, cronbach_alpha, score_items
+from __future__ import annotations
+
+import importlib
+from typing import Any
 
 __all__ = [
     "AnalysisInputError",
@@ -17,4 +19,27 @@ __all__ = [
     "posthoc",
     "rm_anova",
     "score_items",
+    "trial_metrics",
 ]
+
+_WHERE = {
+    "AnalysisInputError": "analysis._data",
+    "DuplicatesAveragedWarning": "analysis._data",
+    "alpha_if_deleted": "analysis.reliability",
+    "cronbach_alpha": "analysis.reliability",
+    "score_items": "analysis.reliability",
+    "friedman": "analysis.anova",
+    "posthoc": "analysis.anova",
+    "rm_anova": "analysis.anova",
+    "trial_metrics": "analysis.metrics",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _WHERE:
+        raise AttributeError(f"module 'analysis' has no attribute {name!r}")
+    return getattr(importlib.import_module(_WHERE[name]), name)
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)

@@ -102,7 +102,8 @@ class StudyData:
 
 
 def _json_rows(reader: Any, topics: Iterable[str]) -> Iterable[tuple[str, int, dict]]:
-    for _, channel, message in reader.iter_messages(topics=list(topics)):
+    # file order, not log-time order: ordering through mcap's heap costs more than sorting by tick
+    for _, channel, message in reader.iter_messages(topics=list(topics), log_time_order=False):
         yield channel.topic, message.log_time, orjson.loads(message.data)
 
 
@@ -111,18 +112,23 @@ def _spread(frame: pd.DataFrame, column: str, prefix: str) -> pd.DataFrame:
     if column not in frame:
         return frame
     values = frame.pop(column).tolist()
-    width = max((len(v) for v in values if v is not None), default=0)
+    width = max((len(v) for v in values if isinstance(v, list)), default=0)
     matrix = np.full((len(values), width), np.nan)
     for i, v in enumerate(values):
-        if v is not None:
+        if isinstance(v, list):
             matrix[i, : len(v)] = v
     spread = pd.DataFrame(matrix, columns=[f"{prefix}_{j}" for j in range(width)],
                           index=frame.index)
     return pd.concat([frame, spread], axis=1)
 
 
-def read_trial_samples(path: str | os.PathLike[str], trial: int) -> Samples:
+def read_trial_samples(
+    path: str | os.PathLike[str], trial: int, *, robot_state: bool = True
+) -> Samples:
     """Read one trial's MCAP file into :class:`Samples` (``trial`` labels its rows).
+
+    ``robot_state=False`` skips ``/robot/state`` (no ``state_<i>`` columns), which the
+    metrics do not need, for a faster read.
 
     Ticks are joined on the ``tick`` index of ``/joystick``, ``/autonomy/belief``,
     ``/autonomy/criticality`` and ``/robot/state``; a tick's time is its ``/control/tick``
@@ -139,9 +145,9 @@ def read_trial_samples(path: str | os.PathLike[str], trial: int) -> Samples:
     try:
         with open(path, "rb") as stream:
             reader = make_reader(stream)
-            for topic, log_time, payload in _json_rows(
-                reader, (*_TICK_TOPICS, PROMPT, DISTRACTOR_FRAME)
-            ):
+            topics = [t for t in (*_TICK_TOPICS, PROMPT, DISTRACTOR_FRAME)
+                      if robot_state or t != ROBOT_STATE]
+            for topic, log_time, payload in _json_rows(reader, topics):
                 per_topic.setdefault(topic, []).append((log_time, payload))
             summary = reader.get_summary()
             if summary is not None and summary.statistics is not None:
@@ -169,9 +175,10 @@ def read_trial_samples(path: str | os.PathLike[str], trial: int) -> Samples:
     ticks["critical"] = ticks["tick"].map(
         pd.Series({p["tick"]: p["critical"] for _, p in crit}, dtype=object)
     ).fillna(False).astype(bool)
-    robot = per_topic.get(ROBOT_STATE, [])
-    ticks["state"] = ticks["tick"].map(pd.Series({p["tick"]: p["state"] for _, p in robot},
-                                                 dtype=object))
+    if robot_state:
+        robot = per_topic.get(ROBOT_STATE, [])
+        ticks["state"] = ticks["tick"].map(
+            pd.Series({p["tick"]: p["state"] for _, p in robot}, dtype=object))
     ticks = ticks.sort_values("tick").reset_index(drop=True)
     t0 = int(ticks["log_time_ns"].iloc[0])
     ticks.insert(0, "trial", trial)
@@ -191,15 +198,19 @@ def read_trial_samples(path: str | os.PathLike[str], trial: int) -> Samples:
           "on_target": bool(p["on_target"]), "running": bool(p.get("running", True))}
          for t, p in per_topic.get(DISTRACTOR_FRAME, [])],
         columns=["trial", "frame", "log_time_ns", "t_s", "on_target", "running"],
-    )
+    ).sort_values("log_time_ns", kind="stable").reset_index(drop=True)
+    prompts = prompts.sort_values("log_time_ns", kind="stable").reset_index(drop=True)
     end = (last_ns - t0) / 1e9 if last_ns is not None else float(ticks["t_s"].iloc[-1])
     return Samples(ticks, prompts, frames, {trial: end})
 
 
-def read_samples(study: StudyData, trials: pd.DataFrame | None = None) -> Samples:
+def read_samples(
+    study: StudyData, trials: pd.DataFrame | None = None, *, robot_state: bool = True
+) -> Samples:
     """Read the samples of ``trials`` (default: :meth:`StudyData.analysed_trials`)."""
     chosen = study.analysed_trials() if trials is None else trials
-    parts = [read_trial_samples(study.folder / row.mcap_path, int(row.trial))
+    parts = [read_trial_samples(study.folder / row.mcap_path, int(row.trial),
+                                robot_state=robot_state)
              for row in chosen.itertuples(index=False)]
     if not parts:
         empty = pd.DataFrame(columns=["trial", "t_s"])

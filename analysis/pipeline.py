@@ -1,0 +1,408 @@
+"""Run a protocol's analysis plan on tidy tables: aggregate, test, post-hoc, reliability.
+
+:func:`analyse` is pure (DataFrames in, :class:`AnalysisResult` out); :func:`analyse_study`
+reads a study folder with :mod:`labkit.record.tables` and runs the study's own plan on it.
+:func:`sensitivity` re-runs the post-hoc tests under other reasonable choices (aggregation
+level, correction, the nominal vs measured interaction time) to show which conclusions depend
+on them.
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from analysis._data import AnalysisInputError, DuplicatesAveragedWarning, check_columns
+from analysis.anova import friedman, posthoc, rm_anova
+from analysis.reliability import cronbach_alpha, score_items
+
+__all__ = [
+    "PADJUST",
+    "AnalysisResult",
+    "aggregate",
+    "analyse",
+    "analyse_study",
+    "describe",
+    "published_reference",
+    "reliability_table",
+    "scale_scores",
+    "sensitivity",
+]
+
+#: The protocol's correction names → pingouin's.
+PADJUST = {"holm": "holm", "bonferroni": "bonf", "bonf": "bonf", "fdr_bh": "fdr_bh",
+           "none": "none", "sidak": "sidak"}
+
+
+@dataclass
+class AnalysisResult:
+    """Everything a report shows; every table a DataFrame.
+
+    Attributes
+    ----------
+    order : list of str
+        Condition order.
+    measures : list of str
+        The plan's measures.
+    trial_measures : DataFrame
+        Long per-trial table (``participant, condition, task, trial, measure, value``).
+    aggregated : DataFrame
+        ``participant, condition, measure, value``: one value per participant × condition.
+    descriptives : DataFrame
+        ``measure, condition, mean, sd, se, n`` of the aggregated values.
+    anova : DataFrame
+        One row per measure: ``measure`` + the columns of :func:`analysis.anova.rm_anova`.
+    posthoc : dict of str to DataFrame
+        Per measure, the :func:`analysis.anova.posthoc` table.
+    friedman : DataFrame
+        One row per measure (``measure`` + :func:`analysis.anova.friedman` columns).
+    scale_scores : DataFrame
+        ``participant, condition, scale, score`` (empty without answers).
+    reliability : DataFrame
+        ``scale, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable``;
+        ``condition`` is ``"all"`` for the scale over every response.
+    scale_anova, scale_posthoc :
+        As ``anova`` / ``posthoc`` for the scale scores.
+    plan : dict
+        The plan as run (measures, aggregation, test, post-hoc, correction, significance).
+    messages : list of str
+        Warnings raised while analysing (e.g. duplicates averaged), for the report.
+    """
+
+    order: list[str]
+    measures: list[str]
+    trial_measures: pd.DataFrame
+    aggregated: pd.DataFrame
+    descriptives: pd.DataFrame
+    anova: pd.DataFrame
+    posthoc: dict[str, pd.DataFrame]
+    friedman: pd.DataFrame
+    scale_scores: pd.DataFrame
+    reliability: pd.DataFrame
+    scale_anova: pd.DataFrame
+    scale_posthoc: dict[str, pd.DataFrame]
+    plan: dict[str, Any]
+    messages: list[str] = field(default_factory=list)
+    context: dict[str, Any] = field(default_factory=dict)
+
+
+def aggregate(trial_measures: pd.DataFrame, *, statistic: str = "mean") -> pd.DataFrame:
+    """One value per participant × condition × measure: the ``statistic`` over its trials.
+
+    NaN trial values (e.g. teaching efficiency of a trial without interaction) are left out of
+    the participant's statistic.
+
+    >>> import pandas as pd
+    >>> t = pd.DataFrame({"participant": ["a"] * 3, "condition": ["gui"] * 3,
+    ...                   "task": ["x", "y", "z"], "trial": [1, 2, 3],
+    ...                   "measure": "m", "value": [1.0, 2.0, float("nan")]})
+    >>> aggregate(t)
+      participant condition measure  value
+    0           a       gui       m    1.5
+    """
+    check_columns(trial_measures, ["participant", "condition", "measure", "value"])
+    if statistic not in ("mean", "median"):
+        raise AnalysisInputError(f"aggregation statistic must be mean or median; found "
+                                 f"{statistic!r}")
+    grouped = trial_measures.groupby(["participant", "condition", "measure"], observed=True)
+    return grouped["value"].agg(statistic).reset_index()
+
+
+def describe(aggregated: pd.DataFrame, *, order: Sequence[str], by: str = "measure",
+             value: str = "value") -> pd.DataFrame:
+    """Mean, SD, SE and n per ``by`` × condition (conditions in ``order``)."""
+    grouped = aggregated.groupby([by, "condition"], observed=True)[value]
+    table = grouped.agg(mean="mean", sd="std", se="sem", n="count").reset_index()
+    table["condition"] = pd.Categorical(table["condition"], categories=list(order))
+    return table.sort_values([by, "condition"]).reset_index(drop=True)
+
+
+def scale_scores(questionnaire: pd.DataFrame) -> pd.DataFrame:
+    """Each participant's score per scale and condition: the mean of the scale's scored items.
+
+    ``questionnaire`` is the long table of :func:`labkit.record.tables.read_study`
+    (``participant, condition, scale, item, reverse, raw``); items are scored here with
+    :func:`analysis.reliability.score_items` from ``raw`` and ``reverse``.
+    """
+    check_columns(questionnaire, ["participant", "condition", "scale", "item", "reverse",
+                                  "raw"])
+    frame = questionnaire.copy()
+    frame["scored"] = score_items(frame["raw"], reverse=frame["reverse"].to_numpy(dtype=bool))
+    grouped = frame.groupby(["participant", "condition", "scale"], observed=True)["scored"]
+    return grouped.mean().rename("score").reset_index()
+
+
+def reliability_table(questionnaire: pd.DataFrame, *, order: Sequence[str],
+                      minimum: float = 0.7) -> pd.DataFrame:
+    """Cronbach's alpha per scale: over all participant × condition responses, and per condition.
+
+    Scales with a single item have no alpha (NaN, ``k = 1``).
+    """
+    check_columns(questionnaire, ["participant", "condition", "scale", "item", "reverse",
+                                  "raw"])
+    frame = questionnaire.copy()
+    frame["scored"] = score_items(frame["raw"], reverse=frame["reverse"].to_numpy(dtype=bool))
+    rows = []
+    for scale, items in frame.groupby("scale", sort=False):
+        wide_all = items.pivot_table(index=["participant", "condition"], columns="item",
+                                     values="scored")
+        groups = [("all", wide_all)] + [
+            (c, wide_all.xs(c, level="condition")) for c in order
+            if c in wide_all.index.get_level_values("condition")
+        ]
+        for condition, wide in groups:
+            row: dict[str, Any] = {"scale": scale, "condition": condition}
+            if wide.shape[1] >= 2 and len(wide.dropna()) >= 2:
+                row.update(cronbach_alpha(wide))
+            else:
+                row.update(alpha=np.nan, ci_low=np.nan, ci_high=np.nan,
+                           alpha_standardized=np.nan, n=float(len(wide)),
+                           k=float(wide.shape[1]))
+            row["reliable"] = bool(row["alpha"] >= minimum) if np.isfinite(row["alpha"]) else None
+            rows.append(row)
+    return pd.DataFrame(rows, columns=["scale", "condition", "alpha", "ci_low", "ci_high",
+                                       "alpha_standardized", "n", "k", "reliable"])
+
+
+def _tests(data: pd.DataFrame, *, key: str, value: str, order: Sequence[str], padjust: str,
+           parametric: bool, messages: list[str]) -> tuple[pd.DataFrame, dict, pd.DataFrame]:
+    anova_rows, fried_rows, pairs = [], [], {}
+    for name, rows in data.groupby(key, sort=False):
+        rows = rows.dropna(subset=[value])
+        if rows["participant"].nunique() < 2 or rows["condition"].nunique() < 2:
+            messages.append(f"{name}: too few participants or conditions to test; skipped")
+            continue
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", DuplicatesAveragedWarning)
+            table = rm_anova(rows, dv=value, within="condition", subject="participant",
+                             order=order)
+            pairs[name] = posthoc(rows, dv=value, within="condition", subject="participant",
+                                  padjust=padjust, parametric=parametric, order=order)
+            fr = friedman(rows, dv=value, within="condition", subject="participant")
+        messages.extend(f"{name}: {w.message}" for w in caught
+                        if issubclass(w.category, DuplicatesAveragedWarning))
+        anova_rows.append(table.assign(**{key: name}))
+        fried_rows.append(fr.assign(**{key: name}))
+    anova = pd.concat(anova_rows, ignore_index=True) if anova_rows else pd.DataFrame()
+    fried = pd.concat(fried_rows, ignore_index=True) if fried_rows else pd.DataFrame()
+    for frame in (anova, fried):
+        if not frame.empty:
+            frame.insert(0, key, frame.pop(key))
+    return anova, pairs, fried
+
+
+def analyse(
+    trial_measures: pd.DataFrame,
+    *,
+    order: Sequence[str],
+    measures: Sequence[str],
+    statistic: str = "mean",
+    posthoc_test: str = "paired_t",
+    correction: str = "holm",
+    significance: float = 0.05,
+    questionnaire: pd.DataFrame | None = None,
+    reliability_min: float = 0.7,
+) -> AnalysisResult:
+    """Run an analysis plan: aggregate the trials, then test every measure over conditions.
+
+    Parameters
+    ----------
+    trial_measures : DataFrame
+        The long per-trial table of :func:`analysis.metrics.trial_metrics`.
+    order : sequence of str
+        The protocol's condition order (post-hoc pairs and figures follow it).
+    measures : sequence of str
+        The plan's measures.
+    statistic : {"mean", "median"}
+        Aggregation over each participant's trials of a condition (the plan's
+        ``aggregation.statistic``).
+    posthoc_test : {"paired_t", "wilcoxon"}
+    correction : {"holm", "bonferroni", "fdr_bh", "none"}
+    significance : float
+    questionnaire : DataFrame, optional
+        Long answers (``participant, condition, scale, item, reverse, raw``).
+    reliability_min : float
+        Alpha at which a scale counts as reliable (the plan's ``reliability.min``).
+
+    Returns
+    -------
+    AnalysisResult
+    """
+    if posthoc_test not in ("paired_t", "wilcoxon"):
+        raise AnalysisInputError(f"post-hoc test must be paired_t or wilcoxon; found "
+                                 f"{posthoc_test!r}")
+    if correction not in PADJUST:
+        raise AnalysisInputError(f"correction must be one of {sorted(PADJUST)}; found "
+                                 f"{correction!r}")
+    missing = sorted(set(measures) - set(trial_measures["measure"]))
+    if missing:
+        raise AnalysisInputError(f"the plan's measures {missing} are not in the data (have "
+                                 f"{sorted(set(trial_measures['measure']))})")
+    messages: list[str] = []
+    chosen = trial_measures[trial_measures["measure"].isin(measures)]
+    aggregated = aggregate(chosen, statistic=statistic)
+    aggregated["measure"] = pd.Categorical(aggregated["measure"], categories=list(measures))
+    aggregated = aggregated.sort_values("measure").reset_index(drop=True)
+    padjust, parametric = PADJUST[correction], posthoc_test == "paired_t"
+    anova, pairs, fried = _tests(aggregated, key="measure", value="value", order=order,
+                                 padjust=padjust, parametric=parametric, messages=messages)
+    empty_scores = pd.DataFrame(columns=["participant", "condition", "scale", "score"])
+    scores, reliability = empty_scores, pd.DataFrame()
+    scale_anova = pd.DataFrame()
+    scale_pairs: dict[str, pd.DataFrame] = {}
+    if questionnaire is not None and len(questionnaire):
+        scores = scale_scores(questionnaire)
+        reliability = reliability_table(questionnaire, order=order, minimum=reliability_min)
+        scale_anova, scale_pairs, _ = _tests(scores, key="scale", value="score", order=order,
+                                             padjust=padjust, parametric=parametric,
+                                             messages=messages)
+    plan = {"measures": list(measures), "aggregation": f"{statistic} over each participant's "
+            f"trials of a condition", "test": "one-way repeated-measures ANOVA (GG and HF "
+            "corrections reported)", "posthoc": posthoc_test, "correction": correction,
+            "significance": significance, "reliability_min": reliability_min}
+    return AnalysisResult(
+        order=list(order), measures=list(measures), trial_measures=trial_measures,
+        aggregated=aggregated, descriptives=describe(aggregated, order=order), anova=anova,
+        posthoc=pairs, friedman=fried, scale_scores=scores, reliability=reliability,
+        scale_anova=scale_anova, scale_posthoc=scale_pairs, plan=plan, messages=messages,
+    )
+
+
+def sensitivity(
+    trial_measures: pd.DataFrame,
+    *,
+    order: Sequence[str],
+    measures: Sequence[str],
+    corrections: Sequence[str] = ("none", "holm", "bonferroni"),
+) -> pd.DataFrame:
+    """Post-hoc p-values of every pair under other aggregation levels and corrections.
+
+    Aggregation levels: ``participant_mean`` (each participant's mean over a condition's
+    trials: n = participants), ``participant_median``, and ``trial`` (trials paired by
+    participant × task: n = participants × tasks, which treats trials of one person as
+    independent and so overstates the evidence).
+
+    Returns
+    -------
+    DataFrame
+        ``measure, aggregation, correction, A, B, mean_diff, T, dof, p`` (p corrected over the
+        pairs of one measure).
+    """
+    check_columns(trial_measures, ["participant", "condition", "task", "measure", "value"])
+    rows = []
+    for measure in measures:
+        data = trial_measures[trial_measures["measure"] == measure].dropna(subset=["value"])
+        if data.empty:
+            continue
+        levels = {
+            "participant_mean": aggregate(data, statistic="mean"),
+            "participant_median": aggregate(data, statistic="median"),
+            "trial": data.assign(participant=data["participant"].astype(str) + "/" +
+                                 data["task"].astype(str)),
+        }
+        for level, table in levels.items():
+            for correction in corrections:
+                pairs = posthoc(table, dv="value", within="condition", subject="participant",
+                                padjust=PADJUST[correction], order=order)
+                for pair in pairs.itertuples(index=False):
+                    rows.append({"measure": measure, "aggregation": level,
+                                 "correction": correction, "A": pair.A, "B": pair.B,
+                                 "mean_diff": pair.mean_diff, "T": pair.T, "dof": pair.dof,
+                                 "p": pair.p_corr})
+    return pd.DataFrame(rows)
+
+
+def _demographics_summary(demographics: pd.DataFrame) -> pd.DataFrame:
+    rows = []
+    for column in demographics.columns:
+        if column == "participant":
+            continue
+        values = demographics[column].dropna()
+        numeric = pd.to_numeric(values, errors="coerce")
+        if len(values) and numeric.notna().all():
+            rows.append({"field": column, "summary": f"{numeric.mean():.1f} ± "
+                         f"{numeric.std(ddof=1):.1f} (mean ± SD), range {numeric.min():g}–"
+                         f"{numeric.max():g}", "n": len(values)})
+        else:
+            counts = values.astype(str).value_counts()
+            rows.append({"field": column, "summary": ", ".join(f"{k}: {v}" for k, v in
+                                                              counts.items()),
+                         "n": len(values)})
+    return pd.DataFrame(rows, columns=["field", "summary", "n"])
+
+
+def analyse_study(
+    folder: str | os.PathLike[str],
+    *,
+    measures: Sequence[str] | None = None,
+    reference: pd.DataFrame | None = None,
+) -> AnalysisResult:
+    """Read a study folder and run its protocol's analysis plan.
+
+    The per-trial measures are recomputed from the MCAP samples
+    (:func:`analysis.metrics.trial_metrics`, nominal period = 1 / the protocol's control
+    rate); a recorded ``distractor_score`` metric stands in for trials without distractor
+    frames. :attr:`AnalysisResult.context` carries what the report needs besides the tables:
+    study name, protocol id and sha256, excluded participants, notes, demographics summary,
+    provenance and ``reference`` (published values to show beside Fig. 5, or ``None``).
+    """
+    from analysis.metrics import trial_metrics
+    from labkit.record.tables import read_samples, read_study
+
+    study = read_study(folder)
+    protocol = study.protocol
+    trials = study.analysed_trials()
+    if trials.empty:
+        raise AnalysisInputError(f"{folder}: no complete trials of active participants to "
+                                 f"analyse")
+    samples = read_samples(study, trials, robot_state=False)
+    trials = trials.assign(end_s=trials["trial"].map(samples.end_s))
+    per_trial = trial_metrics(
+        trials, samples.ticks, input_deadband=protocol.autonomy.input_deadband,
+        prompts=samples.prompts, frames=samples.frames if len(samples.frames) else None,
+        nominal_period_s=1.0 / protocol.control_rate_hz,
+    )
+    plan = protocol.analysis
+    result = analyse(
+        per_trial, order=list(protocol.condition_ids),
+        measures=list(measures or plan.measures), statistic=plan.aggregate_statistic,
+        posthoc_test=plan.posthoc_test, correction=plan.correction,
+        significance=plan.significance,
+        questionnaire=study.questionnaire if len(study.questionnaire) else None,
+        reliability_min=plan.reliability_min,
+    )
+    result.plan["aggregation"] = (f"{plan.aggregate_statistic} over {plan.aggregate_over} "
+                                  f"(each participant's trials of a condition)")
+    result.context = {
+        "study": study.name,
+        "folder": str(folder),
+        "protocol_id": protocol.id,
+        "protocol_name": protocol.name,
+        "protocol_sha256": study.protocol_sha256,
+        "condition_names": {c.id: c.name for c in protocol.conditions},
+        "scales": [s.id for s in protocol.questionnaire.scales],
+        "scale_max": protocol.questionnaire.points,
+        "participants": sorted(trials["participant"].unique().tolist()),
+        "tasks": list(protocol.task_ids),
+        "excluded": study.excluded(),
+        "notes": study.notes,
+        "demographics": _demographics_summary(study.demographics),
+        "provenance": study.provenance,
+        "trials_analysed": int((~trials["practice"].astype(bool)).sum()),
+        "practice_trials": int(trials["practice"].astype(bool).sum()),
+        "reference": reference,
+    }
+    return result
+
+
+def published_reference(rows: Mapping[str, Mapping[str, tuple[float, float]]]) -> pd.DataFrame:
+    """``{scale: {condition: (mean, sd)}}`` → the ``reference`` table of the subjective figure."""
+    return pd.DataFrame([{"scale": s, "condition": c, "mean": m, "sd": sd}
+                         for s, per in rows.items() for c, (m, sd) in per.items()])
+

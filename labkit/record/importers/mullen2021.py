@@ -1,0 +1,486 @@
+"""Import the raw logs of Mullen et al. (RA-L 2021) into a labkit study.
+
+The authors published one pickle per trial (``users/userN/taskT/data_method_M[_prior_P].pkl``,
+rows every 0.1 s) and one per distractor score (``game_...pkl``); the format is in
+``users/README.md`` beside the data. :func:`import_mullen2021` creates a study with the protocol
+``protocols/mullen2021-original.yaml`` and, per participant, one session with four blocks (one
+per condition) of five trials:
+
+=============  ==================  ===========================================================
+source         labkit task         paper
+=============  ==================  ===========================================================
+task1          ``placing``         Placing (8 goals; true goal index 5)
+task2          ``avoiding``        Avoiding (4 moving goals; true goal index 2)
+task3 prior A  ``sorting``         Sorting (4 goals; true goal index 3)
+task3 prior B  ``sorting_certain``  not one of the paper's four names: belief set to certainty
+                                   after 1.5 s of effort (the authors' task 4)
+task3 prior C  ``forgetting``      Forgetting: the depth is confused part-way (the authors'
+                                   task 5)
+=============  ==================  ===========================================================
+
+Method letters map to conditions: A → ``gui``, B → ``haptic``, C → ``ar``, D → ``ar_haptic``.
+
+Each logged row becomes one control tick, written at its logged time (seconds since the
+authors' start, on labkit's virtual epoch: the wall-clock date was not logged) on
+``/control/tick`` (scheduled on the nominal 10 Hz grid, so ``lateness_ns`` shows the real
+0.100-0.120 s spacing), ``/joystick`` (a_h as logged, the authors' action units; raw axes were
+not logged), ``/autonomy/belief``, ``/autonomy/assistance`` (a_r as logged; the blended ``a``
+recomputed with the protocol's alpha, since the logs do not hold it), ``/autonomy/criticality``
+(the logged cost; ``critical`` against the protocol's sigma, a placeholder), ``/robot/state``
+(position and state; joint states are not imported), ``/gui/state`` in the GUI condition, a
+``/autonomy/prompt`` decision where a haptic trigger flag first turns true, and ``start`` /
+``end`` events carrying the source file's name and sha256. No ``/ar/scene`` is written: the
+HoloLens frames were not logged.
+
+Metrics stored with each trial (ledger ``trial_metric``): every measure of
+:func:`analysis.metrics.trial_metrics` from the same ticks, so ``interaction_time_nominal_s``
+and ``teaching_efficiency_nominal`` are the authors' definitions (0.1 s per row with
+‖a_h‖ > 0.01) and ``interaction_time_s`` the time-based one; ``distractor_score`` is the game
+pickle's value: the original game's count of events with the cursor on the target per second
+of play ("points per second"), not labkit's fraction of time.
+
+Pickles run code of their author's choosing when loaded; :func:`load_pickle` admits only the
+four numpy constructors these files use and refuses anything else with
+:class:`UnsafePickleError`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import io
+import os
+import pickle
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+import labkit
+from labkit.clock import VIRTUAL_EPOCH_NS
+from labkit.errors import RecordError
+from labkit.record.channels import (
+    ASSISTANCE,
+    BELIEF,
+    CLOCK_ANCHOR,
+    CONTROL_TICK,
+    CRITICALITY,
+    GUI_STATE,
+    JOYSTICK,
+    PROMPT,
+    ROBOT_STATE,
+    TRIAL_EVENTS,
+)
+
+__all__ = [
+    "CONDITIONS",
+    "TASKS",
+    "ImportReport",
+    "UnsafePickleError",
+    "default_protocol_path",
+    "import_mullen2021",
+    "load_pickle",
+]
+
+#: Method letter → labkit condition id.
+CONDITIONS = {"A": "gui", "B": "haptic", "C": "ar", "D": "ar_haptic"}
+
+#: (source folder, prior letter or None) → labkit task id, in the protocol's order.
+TASKS = {
+    ("task1", None): "placing",
+    ("task2", None): "avoiding",
+    ("task3", "A"): "sorting",
+    ("task3", "B"): "sorting_certain",
+    ("task3", "C"): "forgetting",
+}
+
+#: Per source task: the labkit prompt id of each trailing trigger flag, in row order.
+PROMPT_FLAGS = {
+    "task1": ("up_down", "circular", "left_right"),   # z_triggered, rot_triggered, x_triggered
+    "task2": ("left_right",),                         # y_triggered
+    "task3": ("up_down", "left_right"),               # z_triggered, y_triggered
+}
+
+ROW_PERIOD_S = 0.1
+_NS = 1_000_000_000
+
+# The only globals these pickles reference (numpy arrays and scalars, pickled by numpy 1.x).
+# numpy 2 moved numpy.core to numpy._core; the old path still imports, with a warning.
+_ALLOWED_GLOBALS = {
+    ("numpy.core.multiarray", "_reconstruct"),
+    ("numpy._core.multiarray", "_reconstruct"),
+    ("numpy.core.multiarray", "scalar"),
+    ("numpy._core.multiarray", "scalar"),
+    ("numpy", "ndarray"),
+    ("numpy", "dtype"),
+}
+
+
+class UnsafePickleError(RecordError):
+    """A pickle referenced a global this importer does not admit."""
+
+
+class _RestrictedUnpickler(pickle.Unpickler):
+    """An unpickler that resolves only :data:`_ALLOWED_GLOBALS`."""
+
+    def find_class(self, module: str, name: str) -> Any:
+        if (module, name) not in _ALLOWED_GLOBALS:
+            raise UnsafePickleError(
+                f"{self.source}: the pickle asks for {module}.{name}, which the mullen2021 "
+                f"importer does not admit (only numpy arrays, dtypes and scalars); the file is "
+                f"not one of the original study's logs, or was modified — refusing to load it"
+            )
+        if module == "numpy.core.multiarray":
+            module = "numpy._core.multiarray" if hasattr(np, "_core") else module
+        return getattr(importlib.import_module(module), name)
+
+    source = "<pickle>"
+
+
+def load_pickle(path: str | os.PathLike[str]) -> Any:
+    """Load one of the original study's pickles, admitting only numpy arrays and scalars.
+
+    Raises
+    ------
+    UnsafePickleError
+        When the pickle references any other global (a class, a function such as
+        ``os.system``): nothing it asks for is imported or called.
+    RecordError
+        When the file is unreadable or not a pickle.
+
+    Examples
+    --------
+    >>> import io, pickle, tempfile, pathlib, numpy as np
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "ok.pkl"
+    >>> path.write_bytes(pickle.dumps([0.1, np.arange(3), {"q": np.float64(2)}]))
+    ...
+    >>> load_pickle(path)[1].tolist()
+    [0, 1, 2]
+    """
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        raise RecordError(f"cannot read {path}: {error}") from error
+    unpickler = _RestrictedUnpickler(io.BytesIO(data))
+    unpickler.source = str(path)
+    try:
+        return unpickler.load()
+    except UnsafePickleError:
+        raise
+    except Exception as error:  # a corrupt pickle can fail in many ways; say which file
+        raise RecordError(f"{path} is not a readable pickle: {error}") from error
+
+
+@dataclass
+class ImportReport:
+    """What :func:`import_mullen2021` did.
+
+    Attributes
+    ----------
+    study : Path
+        The new study folder.
+    participants : list of str
+        Participant codes imported (the source folder names, e.g. ``user1``).
+    skipped : dict of str to str
+        Source folders not imported, with the reason.
+    trials : int
+        Trials imported.
+    messages : int
+        MCAP messages written over all trials.
+    """
+
+    study: Path
+    participants: list[str] = field(default_factory=list)
+    skipped: dict[str, str] = field(default_factory=dict)
+    trials: int = 0
+    messages: int = 0
+
+
+def default_protocol_path() -> Path:
+    """``protocols/mullen2021-original.yaml`` of the labkit source tree."""
+    path = Path(labkit.__file__).resolve().parents[1] / "protocols" / "mullen2021-original.yaml"
+    if not path.is_file():
+        raise RecordError(f"{path} not found; pass the protocol explicitly (--protocol FILE)")
+    return path
+
+
+def _users_folder(src: Path) -> Path:
+    for candidate in (src, src / "users"):
+        if candidate.is_dir() and any(candidate.glob("user*")):
+            return candidate
+    raise RecordError(f"{src} holds no user* folders; pass the dataset's users/ folder "
+                      f"(../shared/datasets/mullen2021/users)")
+
+
+def _trial_files(user: Path, method: str) -> list[tuple[str, Path, Path]]:
+    files = []
+    for (folder, prior), task in TASKS.items():
+        suffix = f"method_{method}" + (f"_prior_{prior}" if prior else "")
+        files.append((task, user / folder / f"data_{suffix}.pkl",
+                      user / folder / f"game_{suffix}.pkl"))
+    return files
+
+
+def _missing(user: Path) -> list[str]:
+    return [str(p.relative_to(user)) for method in CONDITIONS
+            for _, data, game in _trial_files(user, method) for p in (data, game)
+            if not p.is_file()]
+
+
+def _participants(users: Path) -> tuple[list[Path], dict[str, str]]:
+    found, skipped = [], {}
+    for folder in sorted(p for p in users.iterdir() if p.is_dir()):
+        match = re.fullmatch(r"user(\d+)", folder.name)
+        missing = _missing(folder)
+        if match is None or missing:
+            total = len(CONDITIONS) * len(TASKS) * 2
+            reason = (f"incomplete: {total - len(missing)} of {total} trial files present"
+                      if missing else "not a participant folder (user<N>)")
+            if match is None and missing:
+                reason = f"not a participant folder (user<N>) and {reason}"
+            skipped[folder.name] = reason
+            continue
+        found.append(folder)
+    found.sort(key=lambda p: int(p.name[4:]))
+    return found, skipped
+
+
+def _rows_to_ticks(rows: list, task: Any, flags: tuple[str, ...]) -> dict[str, Any]:
+    """The logged rows as arrays, in labkit's state space where poses are involved."""
+    t = np.array([float(r[0]) for r in rows])
+    pose = np.array([np.asarray(r[2], dtype=float) for r in rows])
+    goals = np.array([np.asarray(r[3], dtype=float) for r in rows])  # (T, G, pose dim)
+    if pose.shape[1] == 6:  # x, y, z, roll, pitch, yaw -> position + weighted rotation vector
+        from labkit.study.tasks import rotvec_from_rpy
+
+        state = np.hstack([pose[:, :3], rotvec_from_rpy(pose[:, 3:]) * task.orientation_weight])
+        flat = goals.reshape(-1, 6)
+        targets = np.hstack([flat[:, :3], rotvec_from_rpy(flat[:, 3:]) * task.orientation_weight])
+        targets = targets.reshape(goals.shape)
+    else:
+        state, targets = pose, goals
+    triggered = np.array([[bool(x) for x in r[9:9 + len(flags)]] for r in rows])
+    return {
+        "t": t, "state": state, "position": pose[:, :3], "targets": targets,
+        "a_h": np.array([np.asarray(r[4], dtype=float) for r in rows]),
+        "a_r": np.array([np.asarray(r[6], dtype=float) for r in rows]),
+        "belief": np.array([np.asarray(r[7], dtype=float) for r in rows]),
+        "cost": np.array([float(r[8]) for r in rows]),
+        "triggered": triggered,
+    }
+
+
+def _check_rows(rows: Any, path: Path, n_goals: int, n_flags: int) -> None:
+    if not isinstance(rows, list) or not rows:
+        raise RecordError(f"{path}: expected a non-empty list of rows; found {type(rows)}")
+    width = 9 + n_flags
+    for i, row in enumerate(rows):
+        if not isinstance(row, list | tuple) or len(row) != width:
+            raise RecordError(f"{path}: row {i} has {len(row) if hasattr(row, '__len__') else '?'}"
+                              f" fields; the format (users/README.md) has {width}")
+        if np.shape(row[7]) != (n_goals,):
+            raise RecordError(f"{path}: row {i}'s belief has shape {np.shape(row[7])}; the "
+                              f"protocol's task has {n_goals} goals")
+
+
+def _write_trial(recorder: Any, ticks: dict[str, Any], task: Any, condition: Any,
+                 protocol: Any, source: Path, source_sha256: str, flags: tuple[str, ...]) -> None:
+    t0 = ticks["t"][0]
+    log_ns = VIRTUAL_EPOCH_NS + np.round((ticks["t"] - t0) * _NS).astype(np.int64)
+    period_ns = round(ROW_PERIOD_S * _NS)
+    alpha = protocol.autonomy.alpha
+    sigma = protocol.autonomy.sigma
+    deadband = protocol.autonomy.input_deadband
+    goal_ids = list(task.goal_ids)
+    candidates = list(task.prompt_ids)
+    shown_gui = condition.has("gui")
+    recorder.write(CLOCK_ANCHOR, int(log_ns[0]), {
+        "clock": "virtual", "anchor_utc_ns": VIRTUAL_EPOCH_NS, "utc_ns": None,
+        "monotonic_ns": None, "source": "session"})
+    recorder.write(TRIAL_EVENTS, int(log_ns[0]), {
+        "event": "start", "tick": 0, "detail": f"imported from {source.name}",
+        "data": {"source_file": source.as_posix(), "source_sha256": source_sha256,
+                 "true_goal": task.true_goal, "rows": len(log_ns)}})
+    fired = np.zeros(ticks["triggered"].shape[1], dtype=bool)
+    seq = 0
+    for k, now in enumerate(log_ns.tolist()):
+        a_h, a_r = ticks["a_h"][k], ticks["a_r"][k]
+        belief = ticks["belief"][k]
+        cost = float(ticks["cost"][k])
+        critical = cost > sigma
+        messages: list[tuple[str, dict[str, Any]]] = [
+            (CONTROL_TICK, {"tick": k, "scheduled_ns": int(log_ns[0]) + k * period_ns,
+                            "actual_ns": now, "lateness_ns": now - int(log_ns[0]) - k * period_ns}),
+            (JOYSTICK, {"tick": k, "axes": [], "buttons": [], "a_h": a_h, "source": "gamepad"}),
+            (BELIEF, {"tick": k, "belief": belief, "goal_ids": goal_ids,
+                      "updated": bool(np.linalg.norm(a_h) > deadband),
+                      "targets": ticks["targets"][k]}),
+            (ASSISTANCE, {"tick": k, "a_h": a_h, "a_r": a_r, "a": (1 - alpha) * a_h + alpha * a_r,
+                          "alpha": alpha}),
+            (CRITICALITY, {"tick": k, "C": max(cost, 0.0), "sigma": sigma,
+                           "critical": bool(critical)}),
+            (ROBOT_STATE, {"tick": k, "state": ticks["state"][k],
+                           "position_m": ticks["position"][k], "backend": "franka"}),
+        ]
+        if shown_gui:
+            messages.append((GUI_STATE, {"tick": k, "shown": True, "belief": belief,
+                                         "goal_ids": goal_ids, "alert": bool(critical),
+                                         "alert_text": None}))
+        for j in np.flatnonzero(ticks["triggered"][k] & ~fired):
+            prompt_id = flags[j]
+            messages.append((PROMPT, {
+                "tick": k, "seq": seq, "event": "decided", "prompt_id": prompt_id,
+                "prompt_index": candidates.index(prompt_id) if prompt_id in candidates else 0,
+                "candidate_ids": candidates, "info_gain_bits": [],
+                "pattern": protocol.prompt_patterns.get(prompt_id), "delivered": True,
+                "ack": None, "ack_latency_ns": None}))
+            fired[j] = True
+            seq += 1
+        recorder.write_many(now, messages)
+    recorder.write(TRIAL_EVENTS, int(log_ns[-1]), {
+        "event": "end", "tick": len(log_ns) - 1, "detail": "end of the logged rows"})
+
+
+def _metrics(ticks: dict[str, Any], task: Any, condition: str, code: str, protocol: Any,
+             distractor: float) -> dict[str, float | None]:
+    from analysis.metrics import trial_metrics
+
+    n = len(ticks["t"])
+    table = pd.DataFrame({"trial": 0, "t_s": ticks["t"] - ticks["t"][0],
+                          "a_h_norm": np.linalg.norm(ticks["a_h"], axis=1),
+                          "critical": ticks["cost"] > protocol.autonomy.sigma})
+    for g in range(ticks["belief"].shape[1]):
+        table[f"belief_{g}"] = ticks["belief"][:, g]
+    prompts = pd.DataFrame({"trial": 0, "t_s": [table["t_s"].iloc[i] for i in
+                            _first_true_rows(ticks["triggered"])]})
+    trials = pd.DataFrame({"trial": [0], "participant": [code], "condition": [condition],
+                           "task": [task.id], "practice": [False],
+                           "true_goal_index": [task.true_goal_index],
+                           "end_s": [float(table["t_s"].iloc[n - 1])],
+                           "distractor_score": [distractor]})
+    long = trial_metrics(trials, table, input_deadband=protocol.autonomy.input_deadband,
+                         prompts=prompts, nominal_period_s=ROW_PERIOD_S)
+    return {m: (None if not np.isfinite(v) else float(v))
+            for m, v in zip(long["measure"], long["value"], strict=True)}
+
+
+def _first_true_rows(triggered: np.ndarray) -> list[int]:
+    rows = []
+    for j in range(triggered.shape[1]):
+        hits = np.flatnonzero(triggered[:, j])
+        if hits.size:
+            rows.append(int(hits[0]))
+    return sorted(rows)
+
+
+def import_mullen2021(
+    src: str | os.PathLike[str],
+    study: str | os.PathLike[str],
+    *,
+    protocol_path: str | os.PathLike[str] | None = None,
+    participants: list[str] | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> ImportReport:
+    """Create the study ``study`` from the original study's logs in ``src``.
+
+    Parameters
+    ----------
+    src : path-like
+        The dataset's ``users/`` folder (or the folder holding it).
+    study : path-like
+        A new or empty folder for the study.
+    protocol_path : path-like, optional
+        Default :func:`default_protocol_path` (``protocols/mullen2021-original.yaml``).
+    participants : list of str, optional
+        Import only these source folders (e.g. ``["user1", "user2"]``); default all complete
+        ones. Incomplete folders (``userx``) are reported in :attr:`ImportReport.skipped`.
+    progress : callable, optional
+        Called with a line of text per participant.
+
+    Returns
+    -------
+    ImportReport
+    """
+    from labkit.record.db import PlannedTrial, create_study
+    from labkit.record.recorder import TrialRecorder
+
+    users = _users_folder(Path(src))
+    protocol_file = Path(protocol_path) if protocol_path else default_protocol_path()
+    folders, skipped = _participants(users)
+    if participants is not None:
+        unknown = sorted(set(participants) - {f.name for f in folders})
+        if unknown:
+            raise RecordError(f"no complete participant folders {unknown} in {users}")
+        folders = [f for f in folders if f.name in participants]
+    ledger = create_study(study, protocol_file)
+    report = ImportReport(study=Path(study), skipped=skipped)
+    try:
+        protocol = ledger.protocol()
+        from labkit.study.protocol import parse_protocol
+
+        spec = parse_protocol(protocol.content, str(protocol_file))
+        order = list(spec.condition_ids)
+        for name, reason in skipped.items():
+            ledger.add_note(f"source folder {name} not imported: {reason}", kind="deviation")
+        ledger.add_note(
+            f"imported by `labkit import mullen2021` from {users} (Mullen et al. 2021 raw logs); "
+            f"condition orders, wall-clock dates, joystick axes and AR frames were not logged: "
+            f"each participant's order is recorded as the protocol's, times are relative to the "
+            f"first row on labkit's virtual epoch"
+        )
+        ledger.record_provenance(seeds={})
+        for folder in folders:
+            code = folder.name
+            ledger.add_participant(code, consent=True, condition_order=order)
+            session = ledger.start_session(code, seed=0, clock_kind="virtual",
+                                           robot_backend="franka",
+                                           clock_anchor_utc_ns=VIRTUAL_EPOCH_NS)
+            letters = {v: k for k, v in CONDITIONS.items()}
+            plan = [PlannedTrial(b, cond, task) for b, cond in enumerate(order)
+                    for task in TASKS.values()]
+            planned = ledger.plan_trials(session.id, plan)
+            files = {(CONDITIONS[m], task): (data, game) for m in CONDITIONS
+                     for task, data, game in _trial_files(folder, m)}
+            for row in planned:
+                data_path, game_path = files[(row.condition, row.task)]
+                task = spec.task(row.task)
+                source_task = data_path.parent.name
+                flags = PROMPT_FLAGS[source_task]
+                rows = load_pickle(data_path)
+                _check_rows(rows, data_path, len(task.goals), len(flags))
+                distractor = load_pickle(game_path)
+                if not isinstance(distractor, float | int | np.floating):
+                    raise RecordError(f"{game_path}: expected a number (the distractor score); "
+                                      f"found {type(distractor).__name__}")
+                ticks = _rows_to_ticks(rows, task, flags)
+                mcap_path = (Path(study) / "recordings" /
+                             f"{code}_{row.condition}_{row.task}.mcap")
+                ledger.trial_running(row.id, mcap_path, nominal_rate_hz=spec.control_rate_hz)
+                metadata = {"study": ledger.study().name, "participant": code,
+                            "session": session.id, "condition": row.condition,
+                            "task": row.task, "trial": row.id,
+                            "protocol_sha256": protocol.sha256, "seed": 0,
+                            "source": "mullen2021", "source_method": letters[row.condition],
+                            "source_file": data_path.relative_to(users).as_posix()}
+                relative = Path(data_path.relative_to(users))
+                sha = hashlib.sha256(data_path.read_bytes()).hexdigest()
+                with TrialRecorder(mcap_path, metadata=metadata) as recorder:
+                    _write_trial(recorder, ticks, task, spec.condition(row.condition), spec,
+                                 relative, sha, flags)
+                summary = recorder.close()
+                metrics = _metrics(ticks, task, row.condition, code, spec, float(distractor))
+                ledger.trial_complete(row.id, summary, metrics)
+                report.trials += 1
+                report.messages += summary.message_count
+            ledger.end_session(session.id)
+            report.participants.append(code)
+            if progress is not None:
+                progress(f"{code}: {len(planned)} trials")
+    finally:
+        ledger.close()
+    return report
