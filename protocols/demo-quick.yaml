@@ -23,7 +23,7 @@ autonomy:
   horizon_s: 1.0
   max_speed: 0.1
   input_deadband: 0.01
-  sigma: 0.0015
+  sigma: 0.002
   refractory_s: 3.0
 
 tasks:
@@ -62,7 +62,7 @@ tasks:
       left_right:
         responses: [[0, 0.1, 0, 0, 0, 0], [0, -0.1, 0, 0, 0, 0]]
       circular:
-        responses: [[0, 0, 0, -0.0015, 0.0712, -0.0699], [0, 0, 0, 0.0015, -0.0712, 0.0699]]
+        responses: [[0, 0, 0, 0.0015, -0.0714, 0.07], [0, 0, 0, -0.0015, 0.0714, -0.07]]
 
 joystick:
   axis_deadband: 0.1         # the original's gamepad deadband
@@ -156,7 +156,7 @@ simulated_participant:
   glance_rate_with_alerts_hz: {mean: 0.04, sd: 0.02, min: 0.0, max: 0.15}
   glance_duration_s: {mean: 1.2, sd: 0.3, min: 0.5, max: 2.5}
   gui_reading_delay_s: {mean: 0.6, sd: 0.15, min: 0.3, max: 1.2}
-  confidence_threshold: {mean: 0.8, sd: 0.07, min: 0.6, max: 0.95}
+  confidence_threshold: {mean: 0.9, sd: 0.04, min: 0.8, max: 0.98}
   teach_guess_s: {mean: 4.0, sd: 1.5, min: 1.5, max: 10.0}
   prompt_answer_s: {mean: 1.5, sd: 0.4, min: 0.5, max: 3.0}
   distractor_skill: {mean: 0.8, sd: 0.1, min: 0.4, max: 1.0}

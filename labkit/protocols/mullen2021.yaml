@@ -53,7 +53,7 @@ autonomy:
   horizon_s: 1.0             # calibrated (CALIBRATION.md)
   max_speed: 0.1             # m/s; full joystick deflection
   input_deadband: 0.01       # m/s; as the original analysis' interaction-time threshold
-  sigma: 0.0015              # m^2; calibrated (CALIBRATION.md)
+  sigma: 0.002               # m^2; calibrated (CALIBRATION.md)
   refractory_s: 6.0          # s between prompts: a prompt plus the participant's answer
 
 tasks:
@@ -83,7 +83,7 @@ tasks:
       circular:
         # +/- the unit direction from the upright to the side orientation in the weighted
         # rotation-vector space, at the prompt speed (calibration.py prints it).
-        responses: [[0, 0, 0, -0.0015, 0.0712, -0.0699], [0, 0, 0, 0.0015, -0.0712, 0.0699]]
+        responses: [[0, 0, 0, 0.0015, -0.0714, 0.07], [0, 0, 0, -0.0015, 0.0714, -0.07]]
 
   - id: avoiding
     name: Avoiding
@@ -251,7 +251,7 @@ simulated_participant:
   glance_rate_with_alerts_hz: {mean: 0.04, sd: 0.02, min: 0.0, max: 0.15}
   glance_duration_s: {mean: 1.2, sd: 0.3, min: 0.5, max: 2.5}
   gui_reading_delay_s: {mean: 0.6, sd: 0.15, min: 0.3, max: 1.2}
-  confidence_threshold: {mean: 0.8, sd: 0.07, min: 0.6, max: 0.95}
+  confidence_threshold: {mean: 0.9, sd: 0.04, min: 0.8, max: 0.98}
   teach_guess_s: {mean: 4.0, sd: 1.5, min: 1.5, max: 10.0}
   prompt_answer_s: {mean: 1.5, sd: 0.4, min: 0.5, max: 3.0}
   distractor_skill: {mean: 0.8, sd: 0.1, min: 0.4, max: 1.0}

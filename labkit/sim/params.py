@@ -1,0 +1,74 @@
+"""One simulated participant's parameters, drawn from the protocol's per-participant spread."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
+from typing import Any
+
+import numpy as np
+
+from labkit.errors import SimError
+
+__all__ = ["ParticipantParams"]
+
+
+@dataclass(frozen=True, slots=True)
+class ParticipantParams:
+    """The parameters of one simulated participant (the protocol documents each one).
+
+    Attributes
+    ----------
+    decision_interval_s : float
+        Seconds between decisions; axes are held in between (human rate: 0.05-0.15 s).
+    reaction_time_s : float
+        Seconds from perceiving a haptic cue to acting on it.
+    rationality : float
+        Boltzmann inverse temperature of the joystick direction choice.
+    deflection : float
+        Fraction of full stick deflection used when steering.
+    glance_rate_hz, glance_rate_with_alerts_hz : float
+        Glances at the robot per second, without / with an alert channel in the condition.
+    glance_duration_s : float
+    gui_reading_delay_s : float
+        Seconds to take in a change on the GUI.
+    confidence_threshold : float
+        Belief in the true goal at which it thinks the robot has learned.
+    teach_guess_s : float
+        Seconds of teaching it guesses are enough when it cannot see the belief.
+    prompt_answer_s : float
+        Seconds it pushes in the prompted direction.
+    distractor_skill : float
+        0..1, how closely the cursor tracks the distractor's target.
+    answer_noise_sd, answer_bias : float
+        Item-level noise and personal shift of questionnaire answers (scale points).
+    """
+
+    decision_interval_s: float
+    reaction_time_s: float
+    rationality: float
+    deflection: float
+    glance_rate_hz: float
+    glance_rate_with_alerts_hz: float
+    glance_duration_s: float
+    gui_reading_delay_s: float
+    confidence_threshold: float
+    teach_guess_s: float
+    prompt_answer_s: float
+    distractor_skill: float
+    answer_noise_sd: float
+    answer_bias: float
+
+    @classmethod
+    def draw(cls, spread: Mapping[str, Any], rng: np.random.Generator) -> ParticipantParams:
+        """Draw one participant from the protocol's ``simulated_participant`` section.
+
+        Each entry has ``draw(rng)`` (``labkit.study.protocol.SpreadParam``); they are drawn in
+        this class's field order, so a participant's values depend only on the generator.
+        """
+        names = [f.name for f in fields(cls)]
+        missing = [n for n in names if n not in spread]
+        if missing:
+            raise SimError(f"the protocol's simulated_participant lacks {missing}; "
+                           f"it must give {names}")
+        return cls(**{n: float(spread[n].draw(rng)) for n in names})
