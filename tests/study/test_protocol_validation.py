@@ -62,7 +62,7 @@ def test_sha256_and_text_are_the_files() -> None:
 
 
 def test_unknown_key(tmp_path: Path) -> None:
-    path = edited(tmp_path, "  sigma: 0.0015\n", "  sigma: 0.0015\n  sigmaa: 1\n")
+    path = edited(tmp_path, "  max_speed: 0.1\n", "  max_speed: 0.1\n  sigmaa: 1\n")
     [problem] = validate_protocol(path)
     assert problem.key_path == "autonomy.sigmaa"
     assert problem.line == line_of(path, "sigmaa")
