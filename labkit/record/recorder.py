@@ -13,6 +13,23 @@ power cut's loss the same way. An exception on the writer thread is re-raised by
 Payload ownership passes to the recorder: do not mutate a payload (or a numpy array in it)
 after writing it, since it is encoded later, on the writer thread.
 
+The trial's metadata record (``labkit.trial``, string values) has the keys of
+:data:`METADATA_KEYS`; ``labkit audit`` compares them with the ledger, so they mean:
+
+================= =========================================================================
+``study``         the study's name (``Ledger.study().name``)
+``participant``   the participant's pseudonymous code (``P01``)
+``session``       the ledger's session id (``Session.id``)
+``condition``     condition id (``gui``, ``ar``, ``haptic``, ``ar_haptic``)
+``task``          task id (``placing``, ...)
+``trial``         the ledger's trial id (``Trial.id``; a rerun has its own id)
+``protocol_sha256`` the study protocol's sha256 (``Ledger.protocol().sha256``)
+``labkit_version`` filled in when absent
+``seed``          the session's seed
+================= =========================================================================
+
+Extra keys (``attempt``, ``practice``, ``clock``...) are kept as given.
+
 Examples
 --------
 >>> import tempfile, pathlib
