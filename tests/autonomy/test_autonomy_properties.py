@@ -114,8 +114,8 @@ def test_information_gain_is_at_most_one_bit_and_zero_for_a_point_mass(p):
     assert ((gain >= 0) & (gain <= 1)).all()
     for j in range(p["goals"].shape[0]):
         sure = point_mass(p["goals"].shape[0], j)
-        np.testing.assert_allclose(
-            information_gain(sure, *args, beta=p["beta"], horizon=p["horizon"]), 0.0, atol=1e-12
+        np.testing.assert_array_equal(
+            information_gain(sure, *args, beta=p["beta"], horizon=p["horizon"]), 0.0
         )
         # every prompt ties at 0 bit: the lowest index wins
         assert select_prompt(sure, *args, beta=p["beta"], horizon=p["horizon"]) == 0
