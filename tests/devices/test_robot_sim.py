@@ -13,6 +13,7 @@ from scipy.spatial.transform import Rotation
 
 from labkit.clock import VirtualClock
 from labkit.devices.robot import (
+    DEFAULT_START_POSE,
     ROBOT_KINDS,
     BackendUnavailableError,
     CommandError,
@@ -95,6 +96,11 @@ def test_pose_representations_round_trip(
         Pose.from_vector(pose.as_vector()),
     ):
         assert again.distance_to(pose) == pytest.approx((0.0, 0.0), abs=1e-7)
+
+
+def test_default_start_pose_is_its_documented_rpy() -> None:
+    documented = Pose.from_rpy([0.45, -0.25, 0.40], [1.59, 0.0, 0.04])
+    assert DEFAULT_START_POSE.distance_to(documented) == pytest.approx((0, 0), abs=1e-12)
 
 
 def test_pose_is_frozen_validated_and_hashable() -> None:

@@ -17,7 +17,11 @@ from labkit.devices.robot.errors import (
     UnsafeCommandError,
 )
 from labkit.devices.robot.factory import ROBOT_KINDS, make_robot
+from labkit.devices.robot.franka import FrankaRobot, twist_to_joint_velocity
+from labkit.devices.robot.franka_twin import PandaPyTwin
+from labkit.devices.robot.kinematics import resolved_rate
 from labkit.devices.robot.pose import Pose, RobotState
+from labkit.devices.robot.pybullet_panda import PyBulletPanda
 from labkit.devices.robot.safety import DEFAULT_LIMITS, SafetyEvent, SafetyLimits, SafetyStage
 from labkit.devices.robot.sim import KinematicRobot
 
@@ -27,9 +31,12 @@ __all__ = [
     "ROBOT_KINDS",
     "BackendUnavailableError",
     "CommandError",
+    "FrankaRobot",
     "KinematicRobot",
     "NotConnectedError",
+    "PandaPyTwin",
     "Pose",
+    "PyBulletPanda",
     "Robot",
     "RobotBase",
     "RobotError",
@@ -39,4 +46,6 @@ __all__ = [
     "SafetyStage",
     "UnsafeCommandError",
     "make_robot",
+    "resolved_rate",
+    "twist_to_joint_velocity",
 ]

@@ -41,7 +41,12 @@ __all__ = ["DEFAULT_START_POSE", "Robot", "RobotBase"]
 #: Between the Mullen et al. (2021) shelves and the robot, the gripper's axis pointing at the
 #: shelves (−y), as in the paper's goal orientations (roll ≈ 1.59 rad). Away from a rotation
 #: of π, so the reported rotation vector does not flip sign under small motions.
-DEFAULT_START_POSE = Pose.from_rpy([0.45, -0.25, 0.40], [1.59, 0.0, 0.04])
+#: Written as a rotation vector so importing this module needs no scipy; it is
+#: ``Pose.from_rpy([0.45, -0.25, 0.40], [1.59, 0.0, 0.04])`` (a test checks it).
+DEFAULT_START_POSE = Pose(
+    np.array([0.45, -0.25, 0.40]),
+    np.array([1.5897683701537917, 0.03179960746380725, 0.031194727562859393]),
+)
 
 
 @runtime_checkable
@@ -93,7 +98,10 @@ class Robot(Protocol):
         ...
 
     def stop(self) -> None:
-        """Zero the velocity now; the next command moves the robot again."""
+        """Zero the velocity now; the next command moves the robot again.
+
+        Does nothing on a robot that is not connected (it was halted when it closed).
+        """
         ...
 
     def check_watchdog(self, now_ns: int | None = None) -> bool:
@@ -291,7 +299,8 @@ class RobotBase:
 
     def stop(self) -> None:
         with self._lock:
-            self._require_connected()
+            if not self._connected:
+                return  # close() already halted it; stop() stays safe in `finally` blocks
             self._halt()
             self._velocity, self._stopped = ZERO_TWIST, True
             self._safety.disarm()

@@ -51,9 +51,9 @@ __all__ = [
 DEFAULT_JOINT_SPEED_LIMIT_RADPS = 1.0
 
 _INSTALL_HINT = (
-    "install panda-py with `pip install 'labkit[franka]'` (PyPI: panda-python; its wheels bundle "
-    "one libfranka version — take the release matching your robot's firmware from "
-    "https://github.com/JeanElsner/panda-py/releases if it differs)"
+    "install panda-py with `pip install 'labkit[franka]'` (PyPI: panda-python; its 1.1.1 wheels "
+    "bundle libfranka 0.9.2 — if your robot's system version needs another libfranka, take the "
+    "matching wheel from https://github.com/JeanElsner/panda-py/releases)"
 )
 
 

@@ -3,7 +3,7 @@
 A :class:`Pose` is a position in metres and an orientation as a rotation vector in radians
 (axis × angle, the angle in [0, π]), both expressed in the robot's base frame. Roll-pitch-yaw
 angles follow the ROS convention: extrinsic rotations about the fixed x, y, z axes, in that
-order (``scipy.spatial.transform.Rotation.from_euler("xyz", ...)``). Quaternions are
+order (``scipy.spatial.transform._scipy_rotation().from_euler("xyz", ...)``). Quaternions are
 ``(x, y, z, w)``, scalar last, as scipy and pybullet order them.
 
 The private ``_quat_*`` helpers work on plain Python floats: the kinematic simulator calls them
@@ -14,15 +14,25 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.spatial.transform import Rotation
 
 from labkit.errors import DeviceError
 
+if TYPE_CHECKING:
+    from scipy.spatial.transform import Rotation
+
 __all__ = ["Pose", "RobotState"]
+
+
+def _scipy_rotation() -> type[Rotation]:
+    # scipy.spatial.transform takes ~0.2 s to import; only the conversions need it.
+    from scipy.spatial.transform import Rotation
+
+    return Rotation
+
 
 Quat = tuple[float, float, float, float]
 
@@ -83,7 +93,7 @@ class Pose:
     @classmethod
     def from_rpy(cls, position: ArrayLike, rpy: ArrayLike) -> Pose:
         """A pose from a position (m) and roll, pitch, yaw (rad; extrinsic x-y-z)."""
-        rotation = Rotation.from_euler("xyz", _vector3(rpy, "rpy"))
+        rotation = _scipy_rotation().from_euler("xyz", _vector3(rpy, "rpy"))
         return cls(np.asarray(position, dtype=np.float64), rotation.as_rotvec())
 
     @classmethod
@@ -92,7 +102,9 @@ class Pose:
         quat = np.asarray(quaternion, dtype=np.float64).reshape(-1)
         if quat.shape != (4,) or not np.all(np.isfinite(quat)) or np.linalg.norm(quat) < 1e-9:
             raise DeviceError(f"a quaternion must be 4 finite numbers (x, y, z, w), found {quat}")
-        return cls(np.asarray(position, dtype=np.float64), Rotation.from_quat(quat).as_rotvec())
+        return cls(
+            np.asarray(position, dtype=np.float64), _scipy_rotation().from_quat(quat).as_rotvec()
+        )
 
     @classmethod
     def from_matrix(cls, transform: ArrayLike) -> Pose:
@@ -100,7 +112,7 @@ class Pose:
         matrix = np.asarray(transform, dtype=np.float64)
         if matrix.shape != (4, 4):
             raise DeviceError(f"a transform must be 4×4, found shape {matrix.shape}")
-        return cls(matrix[:3, 3], Rotation.from_matrix(matrix[:3, :3]).as_rotvec())
+        return cls(matrix[:3, 3], _scipy_rotation().from_matrix(matrix[:3, :3]).as_rotvec())
 
     @classmethod
     def from_vector(cls, vector: ArrayLike) -> Pose:
@@ -112,7 +124,7 @@ class Pose:
 
     def _rotation(self) -> Rotation:
         # scipy refuses read-only buffers, and the fields are read-only.
-        return Rotation.from_rotvec(np.array(self.orientation))
+        return _scipy_rotation().from_rotvec(np.array(self.orientation))
 
     def to_rpy(self) -> NDArray[np.float64]:
         """Roll, pitch, yaw in radians (extrinsic x-y-z)."""
