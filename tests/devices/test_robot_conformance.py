@@ -264,7 +264,7 @@ def test_bad_commands_are_refused_and_stop_the_robot(
     with pytest.raises(error) as caught:
         robot.command(velocity, dt)
     assert isinstance(caught.value, DeviceError)
-    assert "stopped" in str(caught.value) or "dt" in str(caught.value)
+    assert "the robot was stopped" in str(caught.value)
     state = robot.state()
     assert state.stopped and np.allclose(state.velocity, 0.0)
     assert [e.kind for e in robot.pop_events()] == ["invalid_command"]

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import threading
 from types import TracebackType
-from typing import Any, ClassVar, Protocol, runtime_checkable
+from typing import Any, ClassVar, NoReturn, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -263,7 +263,7 @@ class RobotBase:
             self.check_watchdog()
             return self._read_state()
 
-    def _refuse(self, error: Exception) -> None:
+    def _refuse(self, error: Exception) -> NoReturn:
         self._halt()
         self._velocity, self._stopped = ZERO_TWIST, True
         raise error
@@ -292,7 +292,7 @@ class RobotBase:
                 safe = self._safety.filter(self._position(), twist, dt, now)
             except CommandError as error:
                 self._safety.record("invalid_command", now, str(error))
-                self._refuse(error)
+                self._refuse(CommandError(f"{error}; the robot was stopped"))
             self._apply(safe, dt)
             self._velocity, self._stopped = safe, False
             self._safety.note_command(now, dt)
