@@ -126,6 +126,7 @@ def objective_figure(
     significance: float = 0.05,
     condition_names: Mapping[str, str] | None = None,
     title: str | None = None,
+    labels: Mapping[str, str] | None = None,
 ) -> Figure:
     """Fig. 4: one panel per measure, one bar per condition (mean ± SE over participants).
 
@@ -146,6 +147,8 @@ def objective_figure(
     condition_names : mapping, optional
         Display names of the conditions.
     title : str, optional
+    labels : mapping, optional
+        Y-axis labels by measure, overriding the built-in ones (e.g. another unit).
 
     Returns
     -------
@@ -174,7 +177,8 @@ def objective_figure(
             raise AnalysisInputError(f"no values of measure {measure!r} to draw")
         summary = condition_summary(rows, value="value", order=order)
         pairs = (posthoc or {}).get(measure)
-        _bar_panel(ax, summary, pairs, significance, LABELS.get(measure, measure), names)
+        label = (labels or {}).get(measure) or LABELS.get(measure, measure)
+        _bar_panel(ax, summary, pairs, significance, label, names)
     if title:
         figure.suptitle(title)
     return figure

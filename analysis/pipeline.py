@@ -353,6 +353,7 @@ def analyse_study(
     provenance and ``reference`` (published values to show beside Fig. 5, or ``None``).
     """
     from analysis.metrics import trial_metrics
+    from labkit.record.importers import mullen2021 as _mullen
     from labkit.record.tables import read_samples, read_study
 
     study = read_study(folder)
@@ -368,6 +369,12 @@ def analyse_study(
         prompts=samples.prompts, frames=samples.frames if len(samples.frames) else None,
         nominal_period_s=1.0 / protocol.control_rate_hz,
     )
+    labels: dict[str, str] = {}
+    if reference is None and protocol.id == _mullen.PROTOCOL_ID:
+        # an import of the original study: show the authors' published Likert summary beside
+        # Fig. 5 (clearly labelled), and the distractor score in its own unit
+        reference = published_reference(_mullen.PUBLISHED_LIKERT)
+        labels["distractor_score"] = _mullen.DISTRACTOR_LABEL
     plan = protocol.analysis
     result = analyse(
         per_trial, order=list(protocol.condition_ids),
@@ -397,6 +404,7 @@ def analyse_study(
         "trials_analysed": int((~trials["practice"].astype(bool)).sum()),
         "practice_trials": int(trials["practice"].astype(bool).sum()),
         "reference": reference,
+        "measure_labels": labels,
     }
     return result
 

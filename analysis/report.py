@@ -129,6 +129,7 @@ def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, Path]]:
         measures=result.measures, order=result.order, posthoc=result.posthoc,
         significance=significance, condition_names=names,
         title=f"Objective measures ({result.context.get('study', '')})",
+        labels=result.context.get("measure_labels"),
     )
     figures.append(("Fig. 4: objective measures", save_figure(fig4, out / "fig4_objective")[0]))
     scales: Sequence[str] = result.context.get("scales", [])

@@ -1,11 +1,82 @@
-"""`labkit` commands of this area (registered by :func:`register`)."""
+"""`labkit export`, `labkit analyze`, `labkit import`: a study folder to files and reports."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import typer
+
+from labkit.cli._common import console, handle_errors
 
 __all__ = ["register"]
 
 
 def register(app: typer.Typer) -> None:
-    """Add this module's commands to ``app``; none yet."""
+    """Add ``export``, ``analyze`` and the ``import`` group to ``app``."""
+
+    @app.command("export")
+    @handle_errors
+    def export(
+        study: Path = typer.Argument(..., help="The study folder."),
+        fmt: str = typer.Option("csv", "--format", help="File format: csv or parquet."),
+        out: Path | None = typer.Option(
+            None, "--out", help="Output folder (default: the study's exports/)."),
+        per_condition: bool = typer.Option(
+            False, "--per-condition", help="Also write one file per condition."),
+        samples: bool = typer.Option(
+            False, "--samples", help="Also write the per-tick, prompt and frame streams."),
+        include_demographics: bool = typer.Option(
+            False, "--include-demographics", help="Also write demographics (off by default)."),
+    ) -> None:
+        """Export tidy trial measures and questionnaire answers, with a data dictionary."""
+        from labkit.record.export import export_study
+
+        paths = export_study(study, out or study / "exports", fmt=fmt,
+                             per_condition=per_condition, samples=samples,
+                             include_demographics=include_demographics)
+        for path in paths:
+            console.print(str(path), markup=False, highlight=False)
+
+    @app.command("analyze")
+    @handle_errors
+    def analyze(
+        study: Path = typer.Argument(..., help="The study folder."),
+        out: Path | None = typer.Option(
+            None, "--out", help="Report folder (default: the study's reports/analysis)."),
+        as_json: bool = typer.Option(False, "--json", help="Print every table as JSON."),
+    ) -> None:
+        """Run the protocol's analysis plan; write the HTML/Markdown report and figures."""
+        from analysis.pipeline import analyse_study
+        from analysis.report import main_table, tables_json, write_report
+
+        result = analyse_study(study)
+        files = write_report(result, out or study / "reports" / "analysis")
+        if as_json:
+            typer.echo(tables_json(result))
+            return
+        typer.echo(main_table(result).round(4).to_string(index=False))
+        console.print(f"report: {files.html}", markup=False, highlight=False)
+
+    importers = typer.Typer(help="Import other studies' data as labkit studies.",
+                            no_args_is_help=True)
+    app.add_typer(importers, name="import")
+
+    @importers.command("mullen2021")
+    @handle_errors
+    def mullen2021(
+        src: Path = typer.Argument(..., help="The original study's users/ folder."),
+        study: Path = typer.Argument(..., help="The new (or empty) study folder."),
+        protocol: Path | None = typer.Option(
+            None, "--protocol", help="Protocol (default: protocols/mullen2021-original.yaml)."),
+    ) -> None:
+        """Import the raw logs of Mullen et al. (RA-L 2021) into a new labkit study."""
+        from labkit.record.importers import import_mullen2021
+
+        report = import_mullen2021(src, study, protocol_path=protocol,
+                                   progress=lambda line: console.print(line, markup=False,
+                                                                       highlight=False))
+        for name, reason in report.skipped.items():
+            console.print(f"skipped {name}: {reason}", markup=False, highlight=False)
+        console.print(f"imported {len(report.participants)} participants, {report.trials} "
+                      f"trials, {report.messages} messages into {report.study}",
+                      markup=False, highlight=False)

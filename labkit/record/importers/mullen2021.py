@@ -78,6 +78,8 @@ from labkit.record.channels import (
 
 __all__ = [
     "CONDITIONS",
+    "PROTOCOL_ID",
+    "PUBLISHED_LIKERT",
     "TASKS",
     "ImportReport",
     "UnsafePickleError",
@@ -106,6 +108,28 @@ PROMPT_FLAGS = {
 }
 
 ROW_PERIOD_S = 0.1
+
+#: The id of ``protocols/mullen2021-original.yaml``: a study with it is an import of these logs.
+PROTOCOL_ID = "mullen2021-original"
+
+#: The questionnaire summary the authors typed into their plotting script (mean, SD of the
+#: 7-point answers of the 10 participants, per scale and condition). Not item-level data: shown
+#: beside Fig. 5 as published values, never analysed as if recomputed.
+PUBLISHED_LIKERT: dict[str, dict[str, tuple[float, float]]] = {
+    "intent": {"gui": (5.95, 0.985), "haptic": (4.20, 2.111), "ar": (6.40, 0.699),
+               "ar_haptic": (6.70, 0.422)},
+    "prompt": {"gui": (4.25, 1.830), "haptic": (6.55, 0.599), "ar": (2.35, 1.180),
+               "ar_haptic": (6.90, 0.211)},
+    "teaching": {"gui": (5.45, 1.480), "haptic": (5.35, 1.001), "ar": (5.70, 0.823),
+                 "ar_haptic": (6.55, 0.550)},
+    "reveal": {"gui": (5.65, 1.355), "haptic": (5.30, 0.888), "ar": (5.50, 1.312),
+               "ar_haptic": (6.20, 1.206)},
+    "prefer": {"gui": (4.90, 1.595), "haptic": (5.60, 1.350), "ar": (4.70, 1.494),
+               "ar_haptic": (6.70, 0.483)},
+}
+
+#: Axis label of the imported distractor score (its unit is not labkit's).
+DISTRACTOR_LABEL = "Distractor score (points/s, original game)"
 _NS = 1_000_000_000
 
 # The only globals these pickles reference (numpy arrays and scalars, pickled by numpy 1.x).
