@@ -1,19 +1,21 @@
-"""1 kHz control-tick lateness with the distractor window: none, on a thread, in its own process.
+"""1 kHz trial-loop tick lateness with the distractor window: none, on a thread, own process.
 
-Each run ticks a :class:`~labkit.study.scheduler.FixedRateScheduler` at 1 kHz on the wall
-clock. A tick does what a control tick does: one :class:`~labkit.autonomy.SharedAutonomy` step
-(8 goals, 6-D state: the Placing task), the GUI view from its belief, and the tick's messages
-queued on a real :class:`~labkit.record.recorder.TrialRecorder` (its writer thread running, so
-recording is on). The distractor window (1280x720, SDL's dummy video driver unless
-``SDL_VIDEODRIVER`` says otherwise) renders at 60 Hz:
+Each segment runs the real trial loop (:class:`~labkit.study.trial_loop.TrialLoop`) on the wall
+clock: the mullen2021 protocol's *Sorting* task in the *GUI* condition at its 1 kHz control
+rate, the kinematic robot, a steering hand on the joystick interface (full deflection toward
+the true goal), MCAP recording on (a real :class:`~labkit.record.recorder.TrialRecorder`), and
+the GUI channel computing its view. The distractor window (the protocol's 60 Hz, 1280x720,
+SDL's dummy video driver unless ``SDL_VIDEODRIVER`` says otherwise) is:
 
-* ``none``: no window (the reference);
-* ``thread``: the window rendering on a thread of the controller's process, as one process
-  would do it; its frames are recorded by the same recorder;
-* ``process``: the window in a :class:`~labkit.devices.distractor.ScreenProcess`; the tick
-  writes the GUI view into shared memory and, every 16 ticks, records the frames that arrived.
+* ``none``: no window; the loop steps the distractor model itself (the window-less demo's path);
+* ``thread``: as ``none``, plus a :class:`~labkit.devices.distractor.DistractorScreen` rendering
+  the GUI view at 60 Hz on a thread of the loop's process — one process for everything;
+* ``process``: the window in a :class:`~labkit.devices.distractor.ScreenProcess`; the loop hands
+  it GUI views through shared memory and records the frames it sends back.
 
-Lateness is the tick's start minus its deadline. Goal: p99 <= 0.5 ms and p99.9 <= 2 ms.
+The modes run interleaved, round after round, so a change in the machine's other load affects
+all of them alike; the load average is printed before and after. Lateness is the tick's start
+minus its deadline (the loop's scheduler). Goal: p99 <= 0.5 ms and p99.9 <= 2 ms.
 """
 
 from __future__ import annotations
@@ -22,156 +24,189 @@ import os
 import tempfile
 import threading
 import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-__all__ = ["main", "run_mode"]
+__all__ = ["MODES", "main", "run_segment"]
 
 MODES = ("none", "thread", "process")
-_GOAL_NAMES = tuple(
-    f"{depth} {height} {pose}"
-    for depth in ("front", "back") for height in ("top", "bottom") for pose in ("upright", "side")
-)
+_TASK, _CONDITION = "sorting", "gui"
 
 
-def _autonomy() -> Any:
-    from labkit.autonomy import SharedAutonomy
+class _SteeringHand:
+    """A joystick twin: full deflection toward the task's true goal (as people mostly steer)."""
 
-    rng = np.random.default_rng(0)
-    goals = rng.uniform(-0.3, 0.3, (8, 6))
-    speed = 0.1
-    prompts = np.array([
-        [np.eye(6)[2] * speed, -np.eye(6)[2] * speed],
-        [np.eye(6)[1] * speed, -np.eye(6)[1] * speed],
-    ])
-    return SharedAutonomy(
-        goals, alpha=0.4, beta=0.1, horizon=1.0, max_speed=speed, deadband=0.01, sigma=0.01,
-        prompts=prompts, refractory_s=2.0,
-    )
+    source = "simulated"
+
+    def __init__(self, robot: Any, task: Any, mapping: Any, max_speed: float) -> None:
+        self._robot, self._task, self._mapping = robot, task, mapping
+        self._max_speed = max_speed
+
+    def connect(self) -> None: ...
+
+    def close(self) -> None: ...
+
+    def read(self) -> Any:
+        from labkit.devices.inputs import JoystickReading
+
+        pose = self._robot.state().pose
+        offset = self._task.final_target() - self._task.state_from_pose(
+            pose.position, pose.orientation
+        )
+        norm = float(np.linalg.norm(offset))
+        velocity = offset * (self._max_speed / norm) if norm > 1e-3 else offset * 0.0
+        return JoystickReading(self._mapping.axes_for(velocity), self._mapping.buttons_for())
 
 
-def run_mode(mode: str, duration_s: float, folder: Path) -> dict[str, Any]:
-    """Tick at 1 kHz for ``duration_s`` seconds with the window in ``mode``; return the stats."""
+class _CentrePointer:
+    def connect(self) -> None: ...
+
+    def close(self) -> None: ...
+
+    def position(self) -> tuple[float, float]:
+        return (0.5, 0.5)
+
+
+class _ThreadedScreen:
+    """A DistractorScreen rendering on a thread of this process (the one-process design)."""
+
+    def __init__(self, config: Any) -> None:
+        self._config = config
+        self._view: Any = None
+        self._stop = threading.Event()
+        self._ready = threading.Event()
+        self.frames = 0
+        self._thread = threading.Thread(target=self._render, name="screen", daemon=True)
+
+    def start(self) -> None:
+        self._thread.start()
+        self._ready.wait(30)
+
+    def show_gui(self, view: Any) -> None:
+        self._view = view  # one reference store: the render thread draws the latest
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join(10)
+
+    def _render(self) -> None:
+        from labkit.devices.distractor import DistractorGame, DistractorScreen
+
+        screen = DistractorScreen(
+            DistractorGame.from_seed(0, "bench", config=self._config), gui_channel=True
+        )
+        screen.connect()
+        self._ready.set()
+        period_ns = 1e9 / self._config.frame_rate_hz
+        start_ns = time.monotonic_ns()
+        try:
+            while not self._stop.is_set():
+                screen.show_gui(self._view)
+                screen.frame()
+                self.frames += 1
+                next_ns = start_ns + round(self.frames * period_ns)
+                time.sleep(max(0.0, (next_ns - time.monotonic_ns()) / 1e9))
+        finally:
+            screen.close()
+
+
+def run_segment(mode: str, duration_s: float, folder: Path) -> dict[str, Any]:
+    """Run one trial of ``duration_s`` seconds with the window in ``mode``.
+
+    Returns ``{"lateness_ns": array, "skipped": int, "frames": int, "recorded_frames": int}``:
+    frames drawn by the window (``none``: stepped by the loop) and frames in the recording.
+    """
     from labkit.clock import WallClock
-    from labkit.devices.distractor import (
-        DistractorConfig,
-        DistractorGame,
-        DistractorScreen,
-        ScreenProcess,
-        ScreenSpec,
-    )
-    from labkit.feedback.views import GuiView
-    from labkit.record.channels import BELIEF, CONTROL_TICK, DISTRACTOR_FRAME
+    from labkit.devices.ar_sink import SimulatedHeadset
+    from labkit.devices.distractor import ScreenProcess, ScreenSpec
+    from labkit.devices.joystick_mapping import JoystickMapping
+    from labkit.devices.robot.factory import make_robot
+    from labkit.devices.wristband import SimulatedWristband
+    from labkit.record.channels import DISTRACTOR_FRAME
     from labkit.record.recorder import METADATA_KEYS, TrialRecorder
-    from labkit.study.scheduler import FixedRateScheduler
+    from labkit.study.protocol import bundled_protocol, load_protocol
+    from labkit.study.scheduler import DeadlineRule
+    from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec, distractor_config
 
     if mode not in MODES:
         raise ValueError(f"mode must be one of {MODES}; got {mode!r}")
+    protocol = load_protocol(bundled_protocol("mullen2021"))
+    task = protocol.task(_TASK)
+    config = distractor_config(protocol.distractor, size_px=(1280, 720))
     clock = WallClock()
-    config = DistractorConfig(size_px=(1280, 720))
-    recorder = TrialRecorder(
-        folder / f"bench-{mode}.mcap", metadata=dict.fromkeys(METADATA_KEYS, "bench")
-    )
-    sa = _autonomy()
-    s = np.zeros(6)
-    a_h = np.array([0.1, 0.0, 0.0, 0.0, 0.0, 0.0])
-    frames = [0]
-    stop = threading.Event()
-    show_gui: Callable[[GuiView], None] = lambda view: None  # noqa: E731
-    drain: Callable[[], None] = lambda: None  # noqa: E731
-    screen_thread = None
-    process = None
-
-    if mode == "thread":
-        holder: dict[str, Any] = {}
-
-        def render() -> None:
-            screen = DistractorScreen(
-                DistractorGame.from_seed(0, "bench", config=config), gui_channel=True
+    folder.mkdir(parents=True, exist_ok=True)
+    # The bench measures lateness; it must not end the trial on missed deadlines.
+    never = DeadlineRule(max_late=10**9, hard_limit_ns=10**15)
+    threaded = process = None
+    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock) as band, \
+            SimulatedHeadset() as headset:
+        mapping = JoystickMapping.from_protocol(protocol.joystick, task.state,
+                                                protocol.autonomy.max_speed)
+        hand = _SteeringHand(robot, task, mapping, protocol.autonomy.max_speed)
+        devices = TrialDevices(robot, joystick=hand, pointer=_CentrePointer(), wristband=band,
+                               ar_sink=headset)
+        if mode == "thread":
+            threaded = _ThreadedScreen(config)
+            threaded.start()
+            devices.gui_screen = threaded.show_gui
+        elif mode == "process":
+            driver = os.environ.get("SDL_VIDEODRIVER")
+            process = ScreenProcess(
+                ScreenSpec(seed=0, gui_channel=True, config=config, video_driver=driver), clock
             )
-            screen.connect()
-            holder["screen"] = screen
-            period_ns = round(1e9 / config.frame_rate_hz)
-            next_ns = time.monotonic_ns()
-            while not stop.is_set():
-                view = holder.get("view")
-                if view is not None:
-                    screen.show_gui(view)
-                frame = screen.frame()
-                recorder.write(DISTRACTOR_FRAME, clock.now_ns(), frame.to_payload())
-                frames[0] += 1
-                next_ns += period_ns
-                time.sleep(max(0.0, (next_ns - time.monotonic_ns()) / 1e9))
-            screen.close()
-
-        screen_thread = threading.Thread(target=render, name="screen", daemon=True)
-        screen_thread.start()
-        while "screen" not in holder:
-            time.sleep(0.01)
-        show_gui = lambda view: holder.__setitem__("view", view)  # noqa: E731
-    elif mode == "process":
-        driver = os.environ.get("SDL_VIDEODRIVER")
-        process = ScreenProcess(
-            ScreenSpec(seed=0, gui_channel=True, config=config, video_driver=driver), clock
-        )
-        process.connect()
-        process.start_trial("bench")
-        show_gui = process.show_gui
-
-        def drain() -> None:
-            for message in process.poll():
-                if message.frame is not None:
-                    recorder.write(DISTRACTOR_FRAME, message.log_time_ns,
-                                   message.frame.to_payload())
-                    frames[0] += 1
-
-    scheduler = FixedRateScheduler(clock, 1000.0)
-    ticks = round(duration_s * 1000)
-    time.sleep(0.2)  # let the window settle before measuring
-    scheduler.start()
-    try:
-        for k in range(ticks):
-            due = scheduler.wait()
-            actual = clock.now_ns()
-            tick = sa.step(k / 1000.0, s, a_h)
-            show_gui(GuiView(_GOAL_NAMES, tick.belief, alert=bool(tick.critical)))
-            recorder.write_many(due, [
-                (CONTROL_TICK, {"tick": k, "scheduled_ns": due, "actual_ns": actual,
-                                "lateness_ns": actual - due}),
-                (BELIEF, {"tick": k, "belief": tick.belief, "updated": True}),
-            ])
-            if k % 16 == 0:
-                drain()
-    finally:
-        stop.set()
-        if screen_thread is not None:
-            screen_thread.join(5.0)
-        if process is not None:
-            drain()
-            process.close()
-        recorder.close()
-    stats: dict[str, Any] = dict(scheduler.lateness_stats())
-    stats.update(frames=frames[0], mode=mode)
-    return stats
+            process.connect()
+            process.start_trial("bench")
+            devices.screen, devices.gui_screen = process, process.show_gui
+        try:
+            time.sleep(0.2)  # let the window settle
+            spec = TrialSpec(protocol, _TASK, _CONDITION, time_limit_s=duration_s,
+                             end_at_goal=False)
+            metadata = dict.fromkeys(METADATA_KEYS, "bench")
+            recorder = TrialRecorder(folder / f"{mode}.mcap", metadata=metadata)
+            try:
+                loop = TrialLoop(spec, devices, recorder, clock, deadline_rule=never)
+                loop.run()
+            finally:
+                summary = recorder.close()
+        finally:
+            if threaded is not None:
+                threaded.close()
+            if process is not None:
+                process.close()
+    scheduler = loop.scheduler
+    recorded = summary.message_counts.get(DISTRACTOR_FRAME, 0)
+    return {"lateness_ns": scheduler.lateness_ns.copy(), "skipped": scheduler.skipped,
+            "frames": threaded.frames if threaded is not None else recorded,
+            "recorded_frames": recorded}
 
 
 def main(quick: bool) -> None:
-    """Print tick lateness per mode (quick: 2 s per mode; full: 30 s per mode)."""
+    """Print tick lateness per mode (quick: one 1 s trial each; full: 10 rounds of 3 s)."""
+    from labkit.study.scheduler import lateness_summary
+
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
-    duration_s = 2.0 if quick else 30.0
-    print(f"1 kHz tick lateness, {duration_s:.0f} s per mode, SDL_VIDEODRIVER="
-          f"{os.environ['SDL_VIDEODRIVER']}, {os.cpu_count()} CPUs; goal p99 <= 500 us, "
-          "p99.9 <= 2000 us")
-    header = (f"{'window':<8} {'ticks':>6} {'p50 us':>7} {'p99 us':>7} {'p99.9 us':>9} "
-              f"{'max us':>8} {'>5ms':>5} {'skipped':>7} {'frames':>6}")
-    print(header)
-    with tempfile.TemporaryDirectory() as tmp:
-        for mode in MODES:
-            r = run_mode(mode, duration_s, Path(tmp))
-            print(f"{mode:<8} {r['ticks']:>6} {r['p50_ns'] / 1e3:>7.1f} {r['p99_ns'] / 1e3:>7.1f} "
-                  f"{r['p999_ns'] / 1e3:>9.1f} {r['max_ns'] / 1e3:>8.1f} {r['over_5ms']:>5} "
-                  f"{r['skipped']:>7} {r['frames']:>6}")
+    rounds, segment_s = (1, 1.0) if quick else (10, 3.0)
+    load_before = os.getloadavg()[0]
+    print(f"trial-loop tick lateness at 1 kHz, {rounds} x {segment_s:.0f} s per mode "
+          f"(interleaved), SDL_VIDEODRIVER={os.environ['SDL_VIDEODRIVER']}, {os.cpu_count()} "
+          f"CPUs, load {load_before:.2f}; goal p99 <= 500 us, p99.9 <= 2000 us")
+    results: dict[str, list[dict[str, Any]]] = {mode: [] for mode in MODES}
+    with tempfile.TemporaryDirectory(prefix="labkit-bench-screen-") as tmp:
+        for r in range(rounds):
+            for mode in MODES:
+                results[mode].append(run_segment(mode, segment_s, Path(tmp) / str(r)))
+    print(f"{'window':<8} {'ticks':>6} {'p50 us':>7} {'p99 us':>7} {'p99.9 us':>9} "
+          f"{'max us':>8} {'>5ms':>5} {'skipped':>7} {'frames':>6}")
+    for mode, runs in results.items():
+        stats = lateness_summary(
+            np.concatenate([run["lateness_ns"] for run in runs]),
+            skipped=sum(run["skipped"] for run in runs),
+        )
+        frames = sum(run["frames"] for run in runs)
+        print(f"{mode:<8} {stats.ticks:>6} {stats.p50_ns / 1e3:>7.1f} {stats.p99_ns / 1e3:>7.1f} "
+              f"{stats.p999_ns / 1e3:>9.1f} {stats.max_ns / 1e3:>8.1f} {stats.over_5ms:>5} "
+              f"{stats.skipped:>7} {frames:>6}")
+    print(f"load average after: {os.getloadavg()[0]:.2f}")

@@ -132,6 +132,25 @@ def test_the_keyboard_fallback_is_shared_with_the_parent(gui_screen: ScreenProce
     assert keyboard.read().connected is False  # the trial loop stops the robot
 
 
+def test_each_trial_gets_only_its_own_frames(gui_screen: ScreenProcess) -> None:
+    process = gui_screen
+    with pytest.raises(ScreenProcessError, match="start_trial"):
+        process.poll()  # a loop polling a screen that plays nothing would record nothing
+    process.start_trial("P01", 1)
+    _frames_until(process, 5)
+    time.sleep(0.2)  # frames of trial 1 pile up unpolled...
+    process.start_trial("P01", 2)  # ...and are dropped: they are not trial 2's
+    messages = _frames_until(process, 10)
+    frames = [m.frame for m in messages if m.frame is not None]
+    assert [f.frame for f in frames] == list(range(len(frames)))
+    final = process.stop()
+    assert final.final and final.frames >= len(frames)
+    process.start_trial("P01", 3)
+    later = _frames_until(process, 3)
+    assert not any(m.score is not None and m.score.final for m in later)  # trial 2's final is gone
+    assert next(m.frame for m in later if m.frame is not None).frame == 0
+
+
 def test_a_screen_without_the_gui_channel_refuses_views() -> None:
     with ScreenProcess(_spec(gui_channel=False)) as process:
         with pytest.raises(GuiChannelOffError):
@@ -145,6 +164,7 @@ def test_a_child_that_dies_is_reported() -> None:
     process = ScreenProcess(_spec(gui_channel=False))
     process.connect()
     try:
+        process.start_trial("doomed")
         os.kill(process.pid, signal.SIGKILL)  # type: ignore[arg-type]
         time.sleep(0.5)
         with pytest.raises(ScreenProcessError, match="died"):

@@ -155,6 +155,7 @@ class ScreenProcess:
         self._layout: tuple[tuple[str, ...], str] | None = None
         self._layout_version = 0
         self._backlog: list[ScreenMessage] = []
+        self._trial = 0  # trials started; the child tags every frame and score with it
         self._mono_to_clock_ns = 0
         self._closing = False
         self.keyboard = SharedKeyboard(self)
@@ -192,7 +193,7 @@ class ScreenProcess:
             ) from None
         if kind != "ready":
             self.close()
-            raise ScreenProcessError(f"the screen process failed to start: {payload}")
+            raise ScreenProcessError(f"the screen process failed to start: {payload[2]}")
 
     def close(self, timeout_s: float = 5.0) -> None:
         """Ask the child to close its window and exit; kill it if it does not. Idempotent."""
@@ -227,8 +228,14 @@ class ScreenProcess:
 
     # --- what the session runner and the controller call ----------------------------------
     def start_trial(self, *names: str | int) -> None:
-        """Start a new game whose path is seeded by ``(seed, "distractor", *names)``."""
-        self._send("start", names)
+        """Start the trial's game, its path seeded by ``(seed, "distractor", *names)``.
+
+        Call it before the trial loop first polls. Whatever the previous trial's game sent and
+        was not polled is dropped: it belongs to that trial's recording, not this one's.
+        """
+        self._trial += 1
+        self._backlog = []
+        self._send("start", (self._trial, names))
 
     def pause(self) -> None:
         self._send("pause")
@@ -244,6 +251,7 @@ class ScreenProcess:
         ScreenProcessError
             When the child does not answer within ``timeout_s``.
         """
+        self._require_trial("stop")
         self._send("stop")
         deadline = time.monotonic() + timeout_s
         while True:
@@ -254,6 +262,8 @@ class ScreenProcess:
                 raise ScreenProcessError(
                     f"the screen process did not report the final score within {timeout_s} s"
                 ) from None
+            if message is None:
+                continue
             self._backlog.append(message)
             if message.score is not None and message.score.final:
                 return message.score
@@ -300,14 +310,18 @@ class ScreenProcess:
         Raises
         ------
         ScreenProcessError
-            When the child has died without being closed (after returning what it sent).
+            When no trial was started (:meth:`start_trial`), or when the child has died without
+            being closed (after returning what it sent).
         """
+        self._require_trial("poll")
         out, self._backlog = self._backlog, []
         while True:
             try:
-                out.append(self._receive(timeout_s=None))
+                message = self._receive(timeout_s=None)
             except queue.Empty:
                 break
+            if message is not None:
+                out.append(message)
         if not out and self._process is not None and not self._process.is_alive():
             raise ScreenProcessError(
                 f"the screen process died (exit code {self._process.exitcode}); the distractor "
@@ -350,12 +364,22 @@ class ScreenProcess:
         except (BrokenPipeError, OSError) as error:
             raise ScreenProcessError(f"the screen process is gone ({error})") from error
 
-    def _receive(self, timeout_s: float | None) -> ScreenMessage:
+    def _require_trial(self, action: str) -> None:
+        if self._trial == 0:
+            raise ScreenProcessError(
+                f"cannot {action}: no trial is playing on the distractor screen; call "
+                "start_trial(*names) when the trial starts"
+            )
+
+    def _receive(self, timeout_s: float | None) -> ScreenMessage | None:
+        """The next message, ``None`` for one of an earlier trial; raises queue.Empty."""
         if timeout_s is None:
             kind, payload = self._events.get_nowait()
         else:
             kind, payload = self._events.get(timeout=timeout_s)
-        mono_ns, item = payload
+        mono_ns, trial, item = payload
+        if kind in ("frame", "score") and trial != self._trial:
+            return None
         log_time_ns = mono_ns + self._mono_to_clock_ns
         if kind == "frame":
             return ScreenMessage(log_time_ns, frame=item)
@@ -426,7 +450,7 @@ def _child_main(
         _ScreenChild(spec, commands, events, gui, keys, parent_pid).run()
     except Exception as error:  # report, then exit: the parent turns it into a device fault
         with contextlib.suppress(Exception):
-            events.put(("error", (time.monotonic_ns(), f"{type(error).__name__}: {error}")))
+            events.put(("error", (time.monotonic_ns(), 0, f"{type(error).__name__}: {error}")))
         raise
     finally:
         events.close()
@@ -441,7 +465,7 @@ class _ScreenChild:
         self.gui, self.keys, self.parent_pid = gui, keys, parent_pid
         self.layout: tuple[int, tuple[str, ...], str] | None = None
         self.running = True
-        self.trials = 0
+        self.trial = 0  # the parent's number of the trial being played (0: none yet)
 
     def run(self) -> None:
         import pygame
@@ -462,7 +486,7 @@ class _ScreenChild:
             keyboard.connect()
             screen.attach(keyboard)
         self.screen, self.pygame = screen, pygame
-        self.events.put(("ready", (time.monotonic_ns(), None)))
+        self.events.put(("ready", (time.monotonic_ns(), 0, None)))
         period_ns = 1e9 / self.spec.config.frame_rate_hz
         start_ns = time.monotonic_ns()
         k = 0
@@ -473,7 +497,7 @@ class _ScreenChild:
                     break
                 self._apply_gui()
                 if screen.game.stopped:
-                    if self.trials:  # keep the last trial's final frame and score on screen
+                    if self.trial:  # keep the last trial's final frame and score on screen
                         screen.pump()
                         pygame.display.flip()
                     else:
@@ -481,10 +505,10 @@ class _ScreenChild:
                 else:
                     frame = screen.frame()
                     now_ns = time.monotonic_ns()
-                    self.events.put(("frame", (now_ns, frame)))
+                    self.events.put(("frame", (now_ns, self.trial, frame)))
                     score = screen.game.take_score()
                     if score is not None:
-                        self.events.put(("score", (now_ns, score)))
+                        self.events.put(("score", (now_ns, self.trial, score)))
                 if keyboard is not None:
                     self._share_keyboard(keyboard.read())
                 if os.getppid() != self.parent_pid:
@@ -513,11 +537,9 @@ class _ScreenChild:
                     self.running = False
                     return
                 if command == "start":
-                    self.trials += 1
+                    self.trial, names = payload
                     screen.new_game(
-                        DistractorGame.from_seed(
-                            self.spec.seed, *payload, config=self.spec.config
-                        )
+                        DistractorGame.from_seed(self.spec.seed, *names, config=self.spec.config)
                     )
                 elif command == "pause" and not screen.game.stopped:
                     screen.pause()
@@ -525,7 +547,7 @@ class _ScreenChild:
                     screen.resume()
                 elif command == "stop":
                     final = screen.stop()
-                    self.events.put(("score", (time.monotonic_ns(), final)))
+                    self.events.put(("score", (time.monotonic_ns(), self.trial, final)))
                 elif command == "layout":
                     self.layout = payload
                 elif command == "screenshot":

@@ -1,0 +1,23 @@
+"""Smoke test of ``labkit bench screen``: it runs every mode and prints its table (no timing)."""
+
+from __future__ import annotations
+
+import pytest
+
+from labkit.bench import screen
+
+
+@pytest.mark.slow
+def test_the_screen_benchmark_prints_a_row_per_mode(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")
+    screen.main(quick=True)
+    out = capsys.readouterr().out
+    rows = {line.split()[0]: line.split() for line in out.splitlines() if line.split()}
+    for mode in screen.MODES:
+        ticks, skipped, frames = int(rows[mode][1]), int(rows[mode][7]), int(rows[mode][8])
+        # A 1 s trial at 1 kHz: every grid tick either ran or was skipped after a stall.
+        assert abs(ticks + skipped - 1000) <= 20
+        # About a second of 60 Hz distractor frames (rendered, or stepped by the loop).
+        assert 20 < frames <= 70
