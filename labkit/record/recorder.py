@@ -114,6 +114,8 @@ class RecordingSummary:
         File size.
     chunk_count : int
         Chunks written.
+    writer_cpu_s : float
+        CPU time the writer thread spent (encoding, packing, compressing, writing), seconds.
     """
 
     path: Path
@@ -123,6 +125,7 @@ class RecordingSummary:
     last_log_time_ns: int | None
     size_bytes: int
     chunk_count: int
+    writer_cpu_s: float = 0.0
 
     @property
     def message_count(self) -> int:
@@ -187,6 +190,7 @@ class TrialRecorder:
         self._error: BaseException | None = None
         self._summary: RecordingSummary | None = None
         self._sha = hashlib.sha256()
+        self._writer_cpu_s = 0.0
         try:
             self._file = open(self.path, "xb")  # noqa: SIM115 - closed by the writer thread
         except FileExistsError:
@@ -270,6 +274,7 @@ class TrialRecorder:
             last_log_time_ns=None if span is None else span[1],
             size_bytes=self.path.stat().st_size,
             chunk_count=self._writer.chunk_count,
+            writer_cpu_s=self._writer_cpu_s,
         )
         self._error = RecorderClosedError(f"{self.path} is closed; start a new recorder")
         return self._summary
@@ -333,6 +338,7 @@ class TrialRecorder:
     def _run(self) -> None:
         wake_s = min(self._chunk_max_age_s / 4, 0.025)
         chunk_opened = 0.0
+        cpu_start = time.thread_time()
         try:
             while True:
                 self._wake.wait(wake_s)
@@ -368,6 +374,7 @@ class TrialRecorder:
                 self._drained.notify_all()
         finally:
             self._file.close()
+            self._writer_cpu_s = time.thread_time() - cpu_start
 
     def _close_chunk(self) -> None:
         self._writer.close_chunk()

@@ -83,3 +83,16 @@ def test_scene_update_schema_accepts_a_goal_marker() -> None:
     }
     ch.validate_message(ch.AR_SCENE, {"deletions": [], "entities": [entity]})
     assert json.dumps(ch.schema_for(ch.AR_SCENE))  # serialisable
+
+
+def test_schemas_ship_as_package_data() -> None:
+    """The packaged copies are real files that setuptools' package-data picks up (a
+    non-editable install has no data_schema/ beside it)."""
+    import tomllib
+
+    package_data = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["setuptools"][
+        "package-data"]["labkit"]
+    assert "**/*.json" in package_data
+    for c in ch.CHANNELS.values():
+        packaged = REPO / "labkit" / "record" / "schemas" / f"{c.schema_name}.json"
+        assert packaged.is_file() and not packaged.is_symlink()
