@@ -19,5 +19,6 @@ def test_the_screen_benchmark_prints_a_row_per_mode(
         ticks, skipped, frames = int(rows[mode][1]), int(rows[mode][7]), int(rows[mode][8])
         # A 1 s trial at 1 kHz: every grid tick either ran or was skipped after a stall.
         assert abs(ticks + skipped - 1000) <= 20
-        # About a second of 60 Hz distractor frames (rendered, or stepped by the loop).
-        assert 20 < frames <= 70
+        # About a second of 60 Hz distractor frames (the thread also renders while the trial
+        # is set up and torn down).
+        assert 20 < frames <= 120
