@@ -2,12 +2,19 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Iterator
 
 import numpy as np
 import pytest
 
-from labkit.devices.robot import Pose, RobotError, SafetyLimits, make_robot
+from labkit.devices.robot import (
+    BackendUnavailableError,
+    Pose,
+    RobotError,
+    SafetyLimits,
+    make_robot,
+)
 from labkit.devices.robot.pybullet_panda import PyBulletPanda
 
 DT = 0.001
@@ -104,3 +111,12 @@ def test_options_reach_the_backend() -> None:
     assert isinstance(robot, PyBulletPanda)
     assert (robot.gui, robot.damping, robot.nullspace_gain) == (False, 0.1, 0.0)
     assert not robot.connected  # no I/O before connect()
+
+
+def test_gui_without_a_display_is_refused_not_a_crash(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.setattr(sys, "platform", "linux")
+    robot = make_robot("pybullet", gui=True)
+    with pytest.raises(BackendUnavailableError, match="needs a display"):
+        robot.connect()
+    assert not robot.connected

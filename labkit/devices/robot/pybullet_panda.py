@@ -13,6 +13,8 @@ physics client, so several can run in one process.
 
 from __future__ import annotations
 
+import os
+import sys
 from typing import Any
 
 import numpy as np
@@ -77,6 +79,12 @@ class PyBulletPanda(RobotBase):
     def _open(self) -> None:
         p, _ = import_pybullet()
         self._p = p
+        if self.gui and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+            # pybullet's GUI aborts the whole process without an X display; refuse first.
+            raise BackendUnavailableError(
+                "gui=True needs a display, and DISPLAY is not set; run on a desktop session "
+                "(or with xvfb-run), or use the headless default gui=False"
+            )
         client = p.connect(p.GUI if self.gui else p.DIRECT)
         if client < 0:
             raise BackendUnavailableError(
