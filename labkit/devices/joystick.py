@@ -59,6 +59,8 @@ class PygameJoystick(EventDevice):
     event_types: ClassVar[tuple[str, ...]] = (
         "JOYAXISMOTION", "JOYBUTTONDOWN", "JOYBUTTONUP", "JOYDEVICEADDED", "JOYDEVICEREMOVED",
     )
+    #: What the trial loop records as the input's ``source``.
+    source = "gamepad"
 
     def __init__(self, index: int = 0, *, name: str | None = None, pump_events: bool = True):
         super().__init__(pump_events=pump_events)
@@ -125,6 +127,21 @@ class PygameJoystick(EventDevice):
         self._instance_id = None
         self._connected = False
         self._opened = False
+
+    def pump(self) -> None:
+        """Take the joystick's events; in a process without a window, drop all the others.
+
+        Nothing else reads the queue of a window-less process (the controller's), and events
+        nobody takes (hats, the system's) would pile up to SDL's limit, after which SDL drops
+        new events, the joystick's among them.
+        """
+        if not self.pump_events:
+            return
+        super().pump()
+        import pygame
+
+        if pygame.display.get_surface() is None:
+            pygame.event.clear()
 
     def read(self) -> JoystickReading:
         """The latest reading (zeros and ``connected=False`` while unplugged); never blocks."""

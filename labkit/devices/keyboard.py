@@ -84,6 +84,8 @@ class KeyboardJoystick(EventDevice):
     """
 
     event_types: ClassVar[tuple[str, ...]] = ("KEYDOWN", "KEYUP", "WINDOWFOCUSLOST")
+    #: What the trial loop records as the input's ``source``.
+    source = "keyboard"
 
     def __init__(self, *, pump_events: bool = True) -> None:
         super().__init__(pump_events=pump_events)

@@ -197,3 +197,21 @@ def test_events_fed_by_an_owner_of_the_queue_drive_the_same_logic(
     for event in pygame.event.get():
         device.handle_event(event)
     assert device.read().connected is False
+
+
+def test_in_a_process_without_a_window_unclaimed_events_do_not_pile_up(
+    gamepad: VirtualGamepad,
+) -> None:
+    """SDL drops new events once its queue is full; nothing else drains a window-less queue."""
+    import pygame
+
+    device = PygameJoystick()
+    device.connect()
+    for _ in range(100):
+        pygame.event.post(pygame.event.Event(pygame.JOYHATMOTION, joy=0, instance_id=0, hat=0,
+                                             value=(1, 0)))
+    device.read()
+    assert not pygame.event.peek(pygame.JOYHATMOTION)
+    gamepad.set_axis(0, 1.0)
+    assert device.read().axes[0] == 1.0
+    assert device.source == "gamepad"

@@ -395,6 +395,9 @@ class SharedKeyboard:
     not running they are ``connected=False``, so the trial loop stops the robot.
     """
 
+    #: What the trial loop records as the input's ``source``.
+    source = "keyboard"
+
     def __init__(self, owner: ScreenProcess) -> None:
         self._owner = owner
         self._last = JoystickReading((0.0,) * _N_AXES, (False,) * _N_BUTTONS, False)
