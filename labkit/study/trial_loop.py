@@ -304,6 +304,9 @@ class TrialLoop:
         Close the recorder at the end and put its summary in the result.
     """
 
+    #: Builds the trial's inference (a benchmark may substitute an instrumented subclass).
+    autonomy_factory: Callable[..., SharedAutonomy] = SharedAutonomy
+
     def __init__(
         self,
         spec: TrialSpec,
@@ -353,14 +356,16 @@ class TrialLoop:
         robot = devices.robot
         rate = float(protocol.control_rate_hz)
         sched = FixedRateScheduler(clock, rate, rule=self.deadline_rule)
+        #: The trial's scheduler (per-tick lateness after the run, under the wall clock).
+        self.scheduler = sched
         period_ns = sched.period_ns
         dt_s = period_ns / 1e9
         virtual = sched.virtual
 
         start_state = robot.reset(Pose.from_rpy(task.start_position, task.start_rpy))
         s0 = task.state_from_pose(start_state.pose.position, start_state.pose.orientation)
-        sa = SharedAutonomy(task.goals_at(0.0, s0), prompts=task.prompt_array, prior=task.prior,
-                            **params.shared_autonomy_kwargs())
+        sa = self.autonomy_factory(task.goals_at(0.0, s0), prompts=task.prompt_array,
+                                   prior=task.prior, **params.shared_autonomy_kwargs())
         mapping = JoystickMapping.from_protocol(protocol.joystick, task.state, params.max_speed)
         modes = ModeSwitch(mapping)
         single_mode = len(mapping.modes) == 1
@@ -402,6 +407,11 @@ class TrialLoop:
         robot_state, pop_events = robot.state, robot.pop_events
         participant = devices.participant
         view_of = _ViewBuilder(stack, devices, distractor) if participant is not None else None
+        next_decision_s = -math.inf
+        action: Any = None
+        begin = getattr(participant, "begin_trial", None)
+        if begin is not None:
+            begin(task, self.condition)
         joystick = devices.joystick
         source = "simulated" if participant is not None else getattr(joystick, "source",
                                                                       "gamepad")
@@ -426,7 +436,10 @@ class TrialLoop:
                 t_s = (t_ns - start_ns) / 1e9
                 # 1. input
                 if participant is not None:
-                    action = participant.act(t_s, view_of(s, sa.goals))  # type: ignore[misc]
+                    # Between its decisions the participant holds its action: no view needed.
+                    if t_s >= next_decision_s:
+                        action = participant.act(t_s, view_of(s, sa.goals))  # type: ignore[misc]
+                        next_decision_s = getattr(participant, "next_decision_s", -math.inf)
                     reading: JoystickReading = action.joystick
                     cursor = action.pointer
                 else:
@@ -554,6 +567,9 @@ class TrialLoop:
                 robot.stop()
         stack.stop()
         score = distractor.stop(t_ns)
+        end = getattr(participant, "end_trial", None)
+        if end is not None:
+            end(s)
         belief = tuple(float(b) for b in sa.belief)
         b_true = belief[task.true_goal_index]
         interaction_s = interaction_ticks * dt_s

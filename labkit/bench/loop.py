@@ -1,0 +1,90 @@
+"""Wall-clock 1 kHz trial loop with recording on: tick lateness p50/p99/p99.9/max and > 5 ms.
+
+One long trial of the heaviest kind — the Placing task (6-D state, 8 goals, 3 prompts) in the
+AR+Haptic condition — runs under the wall clock on the kinematic robot with the simulated
+participant, the simulated wristband and headset, and every stream recorded to an MCAP file in
+a temporary folder, for 10 minutes (``--quick``: 10 s; the environment variable
+``LABKIT_BENCH_LOOP_S`` sets another duration in seconds). The trial does not end at the goal;
+the deadline rule is relaxed so that the run measures rather than stops, and the benchmark
+reports whether the default rule (:class:`~labkit.study.scheduler.DeadlineRule`) would have
+stopped the robot.
+
+Goal on this shared 2-core machine: p99 ≤ 0.5 ms, p99.9 ≤ 2 ms.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from pathlib import Path
+
+__all__ = ["main", "run_loop"]
+
+
+def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str = "ar_haptic",
+             seed: int = 1) -> dict[str, object]:
+    """Run the trial loop for ``duration_s`` of wall time; return lateness and the rule check."""
+    from labkit.clock import WallClock
+    from labkit.devices.ar_sink import SimulatedHeadset
+    from labkit.devices.robot.factory import make_robot
+    from labkit.devices.wristband import SimulatedWristband
+    from labkit.record.recorder import TrialRecorder
+    from labkit.sim.participant import SimulatedParticipant
+    from labkit.study.protocol import bundled_protocol, load_protocol
+    from labkit.study.scheduler import DeadlineMonitor, DeadlineRule
+    from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
+
+    protocol = load_protocol(bundled_protocol("mullen2021"))
+    clock = WallClock()
+    participant = SimulatedParticipant.from_protocol(protocol, 0, seed=seed)
+    measure_only = DeadlineRule(max_late=10**9, hard_limit_ns=10**12)
+    with tempfile.TemporaryDirectory(prefix="labkit-bench-loop-") as folder:
+        meta = dict(study="bench", participant="P00", session=1, condition=condition_id,
+                    task=task_id, trial=1, protocol_sha256="0" * 64, seed=seed)
+        with make_robot("sim", clock=clock) as robot, \
+                SimulatedWristband(clock, seed=seed) as band, SimulatedHeadset() as headset:
+            recorder = TrialRecorder(Path(folder) / "loop.mcap", metadata=meta)
+            spec = TrialSpec(protocol, task_id, condition_id, seed=seed, end_at_goal=False,
+                             time_limit_s=duration_s)
+            loop = TrialLoop(spec, TrialDevices(robot, participant=participant,
+                                                wristband=band, ar_sink=headset),
+                             recorder, clock, deadline_rule=measure_only, close_recorder=True)
+            c0 = time.process_time()
+            result = loop.run()
+            cpu_s = time.process_time() - c0
+        size = result.recording.size_bytes
+    # Replay the lateness through the default rule: would it have stopped the robot?
+    period_ns = round(1e9 / protocol.control_rate_hz)
+    monitor = DeadlineMonitor(DeadlineRule())
+    lateness = loop.scheduler.lateness_ns
+    tripped_at = None
+    for k, late in enumerate(lateness):
+        if monitor.observe(k * period_ns, int(late)):
+            tripped_at = k
+            break
+    return {"result": result, "cpu_s": cpu_s, "file_bytes": size, "rule_tripped_at": tripped_at,
+            "rule_reason": monitor.reason, "lateness": lateness}
+
+
+def main(quick: bool, duration_s: float | None = None) -> None:
+    """Print the lateness table."""
+    if duration_s is None:
+        duration_s = 10.0 if quick else float(os.environ.get("LABKIT_BENCH_LOOP_S", "600"))
+    out = run_loop(duration_s)
+    result = out["result"]
+    lat = result.lateness  # type: ignore[attr-defined]
+    ticks = lat["ticks"]
+    print(f"labkit bench loop — wall clock, 1 kHz, {duration_s:.0f} s, Placing in AR+Haptic, "
+          f"simulated participant, recording on ({out['file_bytes'] / 1e6:.0f} MB)")
+    print(f"ticks {ticks}  skipped {lat['skipped']}  CPU {out['cpu_s']:.1f} s "
+          f"({out['cpu_s'] / max(ticks, 1) * 1e6:.0f} µs/tick)")
+    print(f"{'lateness':<10}{'p50':>10}{'p99':>10}{'p99.9':>10}{'max':>10}{'> 5 ms':>8}")
+    print(f"{'ms':<10}{lat['p50_ns'] / 1e6:>10.3f}{lat['p99_ns'] / 1e6:>10.3f}"
+          f"{lat['p999_ns'] / 1e6:>10.3f}{lat['max_ns'] / 1e6:>10.3f}{lat['over_5ms']:>8}")
+    goal = lat["p99_ns"] <= 500_000 and lat["p999_ns"] <= 2_000_000
+    print(f"goal p99 ≤ 0.5 ms and p99.9 ≤ 2 ms: {'met' if goal else 'NOT met'}")
+    tripped = out["rule_tripped_at"]
+    print("default deadline rule (> 10 ticks later than 2 ms within 1 s, or one > 50 ms): "
+          + ("never tripped" if tripped is None else
+             f"would have stopped the robot at tick {tripped}: {out['rule_reason']}"))

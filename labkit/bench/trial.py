@@ -1,0 +1,212 @@
+"""Virtual-clock trial throughput: ticks/s and CPU µs per tick by stage (inference, sim, robot...).
+
+Runs the real trial loop (kinematic robot, simulated participant, simulated wristband and
+headset, MCAP recording to a temporary folder) under the virtual clock, as ``labkit demo``
+does, over every task × condition of the protocol (``--quick``: the quick protocol). Two passes:
+
+1. **plain** — the loop as the demo runs it: ticks per second of wall time and CPU µs per tick
+   of the whole process (the loop thread plus the recorder's writer thread);
+2. **by stage** — the same trials with timing wrappers around each stage's calls: inference
+   (``SharedAutonomy.step``), the simulated participant (``act``), the robot (``state``,
+   ``command``, ``pop_events``), the task's geometry (``goals_at`` of moving goals,
+   ``forgetting_due``, ``state_from_pose``, ``command_from_action``), the feedback channels
+   (``on_tick``), recording on the loop
+   thread (queueing) and on the writer thread (encoding, chunking, compression; measured as the
+   process's CPU time outside the loop thread). "loop" is the rest: joystick mapping, task
+   geometry, payload building, the distractor, the scheduler. Stages are CPU time of the loop
+   thread (``thread_time``), so waits for the interpreter lock do not count; the wrappers' own
+   cost is calibrated and taken out.
+
+The demo's budget: ~7 million ticks in ≤ 5 min on 2 cores is ≈ 85 µs of CPU per tick.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+from labkit.autonomy import SharedAutonomy
+
+__all__ = ["main", "run_trials"]
+
+_STAGES = ("inference", "participant", "robot", "task", "feedback", "record_queue",
+           "record_writer", "loop")
+# The task geometry the loop calls each tick (labkit.study.tasks.Task).
+_TASK_METHODS = ("goals_at", "forgetting_due", "state_from_pose", "command_from_action")
+
+
+class _Timer:
+    """CPU time of the calling thread per stage (waits for the interpreter lock excluded).
+
+    Each wrapped call costs two ``thread_time_ns`` reads (a system call, ~0.25 µs each); the
+    cost is calibrated once and subtracted per call, so the stages add up to the loop's CPU.
+    """
+
+    def __init__(self) -> None:
+        self.ns = dict.fromkeys(_STAGES, 0)
+        self.calls = dict.fromkeys(_STAGES, 0)
+        noop = self.wrap("loop", lambda: None)
+        n = 20_000
+        t0 = time.thread_time_ns()
+        for _ in range(n):
+            noop()
+        # What a wrapped call adds (measured outside the wrapper) and what it counts inside.
+        self.overhead_ns = (time.thread_time_ns() - t0) / n
+        self.inside_ns = self.ns["loop"] / n
+        self.ns["loop"] = self.calls["loop"] = 0
+
+    def wrap(self, stage: str, fn: Any) -> Any:
+        clock = time.thread_time_ns
+        ns, calls = self.ns, self.calls
+
+        def timed(*args: Any, **kwargs: Any) -> Any:
+            t0 = clock()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                ns[stage] += clock() - t0
+                calls[stage] += 1
+
+        return timed
+
+    def corrected(self) -> dict[str, float]:
+        """Stage times minus the timer's own share counted inside each stage."""
+        return {k: max(v - self.calls[k] * self.inside_ns, 0.0) for k, v in self.ns.items()}
+
+    def total_overhead_ns(self) -> float:
+        """CPU the wrappers added to the loop thread."""
+        return sum(self.calls.values()) * self.overhead_ns
+
+
+class _TimedRobot:
+    def __init__(self, robot: Any, timer: _Timer) -> None:
+        self._robot = robot
+        self.kind = robot.kind
+        self.state = timer.wrap("robot", robot.state)
+        self.command = timer.wrap("robot", robot.command)
+        self.pop_events = timer.wrap("robot", robot.pop_events)
+        self.reset = robot.reset
+        self.stop = robot.stop
+
+    @property
+    def connected(self) -> bool:
+        return bool(self._robot.connected)
+
+
+class _TimedParticipant:
+    def __init__(self, participant: Any, timer: _Timer) -> None:
+        self._p = participant
+        self.act = timer.wrap("participant", participant.act)
+        self.begin_trial = participant.begin_trial
+        self.end_trial = participant.end_trial
+
+    @property
+    def next_decision_s(self) -> float:
+        return float(self._p.next_decision_s)
+
+
+class _TimedRecorder:
+    def __init__(self, recorder: Any, timer: _Timer) -> None:
+        self._rec = recorder
+        self.write = timer.wrap("record_queue", recorder.write)
+        self.write_many = timer.wrap("record_queue", recorder.write_many)
+
+    def close(self) -> Any:
+        return self._rec.close()
+
+
+def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
+               max_trial_s: float | None = None) -> dict[str, Any]:
+    """Run every task × condition of a bundled protocol once; return ticks, times and stages."""
+    from labkit.clock import VirtualClock
+    from labkit.devices.ar_sink import SimulatedHeadset
+    from labkit.devices.robot.factory import make_robot
+    from labkit.devices.wristband import SimulatedWristband
+    from labkit.record.recorder import TrialRecorder
+    from labkit.sim.participant import SimulatedParticipant
+    from labkit.study.protocol import bundled_protocol, load_protocol
+    from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
+
+    protocol = load_protocol(bundled_protocol(protocol_name))
+    timer = _Timer()
+    ticks = 0
+    wall_ns = cpu_ns = loop_cpu_ns = 0
+    participant = SimulatedParticipant.from_protocol(protocol, 0, seed=seed)
+
+    class TimedAutonomy(SharedAutonomy):
+        step = timer.wrap("inference", SharedAutonomy.step)  # type: ignore[assignment]
+
+    with tempfile.TemporaryDirectory(prefix="labkit-bench-trial-") as folder:
+        n = 0
+        for condition in protocol.conditions:
+            for task in protocol.tasks:
+                n += 1
+                clock = VirtualClock()
+                meta = dict(study="bench", participant="P00", session=1,
+                            condition=condition.id, task=task.id, trial=n,
+                            protocol_sha256="0" * 64, seed=seed)
+                with make_robot("sim", clock=clock) as robot, \
+                        SimulatedWristband(clock, seed=seed) as band, \
+                        SimulatedHeadset() as headset:
+                    recorder: Any = TrialRecorder(Path(folder) / f"t{n}.mcap", metadata=meta)
+                    hands: Any = participant
+                    arm: Any = robot
+                    if instrument:
+                        recorder = _TimedRecorder(recorder, timer)
+                        hands = _TimedParticipant(participant, timer)
+                        arm = _TimedRobot(robot, timer)
+                    spec = TrialSpec(protocol, task.id, condition.id, seed=seed, names=(n,),
+                                     time_limit_s=max_trial_s)
+                    loop = TrialLoop(spec, TrialDevices(arm, participant=hands, wristband=band,
+                                                        ar_sink=headset),
+                                     recorder, clock, close_recorder=True)
+                    if instrument:
+                        loop.autonomy_factory = TimedAutonomy
+                        for method in _TASK_METHODS:  # Task is frozen: set on the instance
+                            original = getattr(type(task), method).__get__(task)
+                            object.__setattr__(task, method, timer.wrap("task", original))
+                        for channel in loop.stack:
+                            channel.on_tick = timer.wrap(  # type: ignore[method-assign]
+                                "feedback", channel.on_tick)
+                    w0, c0, l0 = time.perf_counter_ns(), time.process_time_ns(), \
+                        time.thread_time_ns()
+                    result = loop.run()  # closes the recorder: the writer thread's work is in
+                    wall_ns += time.perf_counter_ns() - w0
+                    cpu_ns += time.process_time_ns() - c0
+                    loop_cpu_ns += time.thread_time_ns() - l0
+                    ticks += result.ticks
+    stages = timer.corrected()
+    if instrument:
+        stages["record_writer"] = cpu_ns - loop_cpu_ns
+        measured = sum(v for k, v in stages.items() if k not in ("record_writer", "loop"))
+        stages["loop"] = max(loop_cpu_ns - timer.total_overhead_ns() - measured, 0)
+    return {"ticks": ticks, "trials": n, "wall_ns": wall_ns, "cpu_ns": cpu_ns,
+            "loop_cpu_ns": loop_cpu_ns, "stages": stages}
+
+
+def main(quick: bool) -> None:
+    """Print throughput and the per-stage breakdown."""
+    name = "demo-quick" if quick else "mullen2021"
+    limit = 5.0 if quick else 30.0
+    plain = run_trials(name, instrument=False, max_trial_s=limit)
+    timed = run_trials(name, instrument=True, max_trial_s=limit)
+    t = plain["ticks"]
+    print(f"labkit bench trial — protocol {name}, {plain['trials']} trials "
+          f"(each ≤ {limit:.0f} s of trial time), {t} ticks, virtual clock, recording on")
+    print(f"plain:  {t / (plain['wall_ns'] / 1e9):,.0f} ticks/s wall; "
+          f"CPU {plain['cpu_ns'] / t / 1e3:.1f} µs/tick (loop thread "
+          f"{plain['loop_cpu_ns'] / t / 1e3:.1f}, writer thread "
+          f"{(plain['cpu_ns'] - plain['loop_cpu_ns']) / t / 1e3:.1f})")
+    tt = timed["ticks"]
+    total = sum(timed["stages"].values())
+    print(f"by stage ({tt} ticks, with timing wrappers; total {total / tt / 1e3:.1f} µs/tick):")
+    print(f"  {'stage':<14}{'µs/tick':>10}{'share':>8}")
+    for stage in _STAGES:
+        ns = timed["stages"][stage]
+        print(f"  {stage:<14}{ns / tt / 1e3:>10.1f}{ns / total:>8.0%}")
+    demo_ticks = 7_000_000
+    est = demo_ticks * plain["cpu_ns"] / t / 1e9 / 2
+    print(f"estimate for labkit demo (≈{demo_ticks / 1e6:.0f} M ticks on 2 cores, 2 processes): "
+          f"{est:.0f} s of CPU per core (budget 300 s)")
