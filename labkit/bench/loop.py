@@ -18,12 +18,13 @@ import os
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 __all__ = ["main", "run_loop"]
 
 
 def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str = "ar_haptic",
-             seed: int = 1) -> dict[str, object]:
+             seed: int = 1) -> dict[str, Any]:
     """Run the trial loop for ``duration_s`` of wall time; return lateness and the rule check."""
     from labkit.clock import WallClock
     from labkit.devices.ar_sink import SimulatedHeadset
