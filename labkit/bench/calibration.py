@@ -69,7 +69,8 @@ def _scenarios(protocol: Any, task: Any, condition: Any) -> dict[str, Any]:
     return {"directed": directed, "brief": brief, "true": true}
 
 
-def _answer_run(protocol: Any, task: Any, condition: Any) -> tuple[Any, float, str]:
+def _answer_run(protocol: Any, task: Any, condition: Any,
+                speed_factor: float = 1.0) -> tuple[Any, float, str]:
     """Hands off; answer the first prompt after 1 s correctly for ANSWER_S; hands off."""
     from labkit.sim.dry_run import run_trial
 
@@ -80,7 +81,7 @@ def _answer_run(protocol: Any, task: Any, condition: Any) -> tuple[Any, float, s
     if not later:
         return idle, float("nan"), "-"
     t_prompt, pid = later[0]
-    responses = task.prompt(pid).responses
+    responses = task.prompt(pid).responses * speed_factor
 
     def answer(t: float, s: np.ndarray, goals: np.ndarray) -> np.ndarray:
         if not t_prompt <= t < t_prompt + ANSWER_S:
@@ -126,27 +127,26 @@ def main(quick: bool) -> None:
                   f"{d.final_belief[true]:>5.2f}  {b.duration_s:>9.1f} "
                   f"{b.final_belief[true]:>5.2f} {b.reached_goal!s:>7}  {crit}")
     print()
-    print("where C(s) exceeds sigma in the brief run: median distance to the true goal (m) "
-          "of critical samples, and of all samples")
+    print(f"when and where the directed run is critical at the chosen sigma {a.sigma}: "
+          "intervals (start-end s, distance to the true goal at their start, m)")
     protocol = base
     for task in protocol.tasks:
-        r = _scenarios(protocol, task, condition)
-        b = r["brief"]
-        goal = task.final_target()
-        dist = np.linalg.norm(b.states - goal, axis=1)
-        cells = []
-        for s in SIGMAS:
-            m = b.criticality > s
-            cells.append(f"{np.median(dist[m]):.2f}" if m.any() else "  - ")
-        print(f"  {task.id:<11} all {np.median(dist):.2f}  critical at sigma "
-              + " ".join(f"{s:g}:{c}" for s, c in zip(SIGMAS, cells, strict=True)))
+        d = _scenarios(protocol, task, condition)["directed"]
+        dist = np.linalg.norm(d.states - task.final_target(), axis=1)
+        mask = np.r_[0, (d.criticality > a.sigma).astype(int), 0]
+        edges = np.flatnonzero(np.diff(mask))
+        spans = [f"{d.times_s[i]:.2f}-{d.times_s[j - 1]:.2f} s at {dist[i]:.2f} m"
+                 for i, j in zip(edges[::2], edges[1::2], strict=True)]
+        print(f"  {task.id:<11} trial {d.duration_s:.1f} s, start {dist[0]:.2f} m: "
+              + ("; ".join(spans) or "never critical"))
     print()
     print(f"answer: hands off; the first prompt after 1 s answered toward the true goal for "
           f"{ANSWER_S:g} s at the prompt speed (H {a.horizon_s} s, sigma {a.sigma})")
     print(f"  {'task':<11}{'prompt':>11} {'at s':>6} {'b before':>8} {'b after':>8} "
           f"{'end s':>6} {'reached':>7} {'prompts':>7}")
-    for task in protocol.tasks:
-        run, t_prompt, pid = _answer_run(protocol, task, condition)
+    for task, factor in [(t, 1.0) for t in protocol.tasks] + [(t, 0.5) for t in
+                                                              protocol.tasks[:2]]:
+        run, t_prompt, pid = _answer_run(protocol, task, condition, factor)
         true = task.true_goal_index
         if np.isnan(t_prompt):
             print(f"  {task.id:<11}{'none':>11}")
@@ -154,10 +154,10 @@ def main(quick: bool) -> None:
         before = run.beliefs[np.searchsorted(run.times_s, t_prompt), true]
         after = run.beliefs[min(np.searchsorted(run.times_s, t_prompt + ANSWER_S),
                                 len(run.times_s) - 1), true]
-        speed = float(np.linalg.norm(task.prompt(pid).responses[0]))
+        speed = factor * float(np.linalg.norm(task.prompt(pid).responses[0]))
         print(f"  {task.id:<11}{pid:>11} {t_prompt:>6.2f} {before:>8.2f} {after:>8.2f} "
               f"{run.duration_s:>6.1f} {run.reached_goal!s:>7} {len(run.prompts):>7}"
-              f"   (prompt speed {speed:g} m/s)")
+              f"   (prompt speed {speed:.3g} m/s)")
     placing = next((t for t in base.tasks if t.has_orientation), None)
     if placing is not None:
         from labkit.study.tasks import rotvec_from_rpy
