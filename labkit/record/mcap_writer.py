@@ -170,7 +170,7 @@ class McapWriter:
         self._data_crc = 0
         self._schemas: list[bytes] = []
         self._channels: list[bytes] = []
-        self._channel_seq: dict[int, int] = {}
+        self._channel_seq: list[int] = []  # by channel id (ids are 0, 1, 2, ...)
         self._metadata_index: list[bytes] = []
         self._chunks: list[ChunkInfo] = []
         self._stats = _Stats()
@@ -189,8 +189,8 @@ class McapWriter:
 
     def _reset_chunk(self) -> None:
         self._buffer = bytearray()
-        # channel id -> flat [log_time, offset, log_time, offset, ...]
-        self._index: dict[int, list[int]] = {}
+        # By channel id: flat [log_time, offset, log_time, offset, ...] of the open chunk.
+        self._index: list[list[int]] = [[] for _ in self._channels]
 
     def add_schema(self, name: str, encoding: str, data: bytes) -> int:
         """Write a schema record; return its id (from 1)."""
@@ -219,7 +219,8 @@ class McapWriter:
             + _string(message_encoding) + _string_map(metadata or {}),
         )
         self._channels.append(rec)
-        self._channel_seq[channel_id] = 0
+        self._channel_seq.append(0)
+        self._index.append([])
         self._stats.channel_counts[channel_id] = 0
         self._emit(rec)
         return channel_id
@@ -247,11 +248,7 @@ class McapWriter:
         for channel_id, log_time_ns, data in messages:
             n = seq[channel_id]
             seq[channel_id] = n + 1
-            entries = index.get(channel_id)
-            if entries is None:
-                entries = index[channel_id] = []
-            entries.append(log_time_ns)
-            entries.append(len(buffer))
+            index[channel_id] += (log_time_ns, len(buffer))
             buffer += pack(op, _MESSAGE_FIXED + len(data), channel_id, n, log_time_ns, log_time_ns)
             buffer += data
 
@@ -265,7 +262,7 @@ class McapWriter:
         if not self._buffer:
             return None
         records = bytes(self._buffer)
-        index = self._index
+        index = {cid: entries for cid, entries in enumerate(self._index) if entries}
         self._reset_chunk()
         start_ns = min(min(entries[0::2]) for entries in index.values())
         end_ns = max(max(entries[0::2]) for entries in index.values())
