@@ -222,6 +222,12 @@ class _Scanner:
                 if resync is None:
                     what = f"a record (opcode 0x{op:02x})" if op in _KNOWN_OPS else "garbage"
                     self._truncated(pos, what)
+                    if op == Op.CHUNK and pos + _COMPRESSION_AT <= size:
+                        # The cut chunk's header still says which time span was lost.
+                        start_ns, end_ns, _, _ = _CHUNK_FIXED.unpack_from(buf, pos + _HEAD.size)
+                        scan.chunks.append(ChunkScan(
+                            pos, size - pos, start_ns, end_ns, "", ok=False,
+                            problem=f"chunk at offset {pos} is cut short by the end of the file"))
                     break
                 scan.problems.append(
                     f"unreadable bytes at offsets {pos}-{resync} (a damaged record header)")
