@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["MODES", "main", "run_segment"]
+__all__ = ["MODES", "main", "realtime_available", "run_segment"]
 
 MODES = ("none", "thread", "process")
 _TASK, _CONDITION = "sorting", "gui"
@@ -78,6 +78,9 @@ class _ThreadedScreen:
         self._stop = threading.Event()
         self._ready = threading.Event()
         self.frames = 0
+        #: CPU time of each frame on the render thread (it holds the interpreter lock for
+        #: most of it), nanoseconds.
+        self.frame_cpu_ns: list[int] = []
         self._thread = threading.Thread(target=self._render, name="screen", daemon=True)
 
     def start(self) -> None:
@@ -104,7 +107,9 @@ class _ThreadedScreen:
         try:
             while not self._stop.is_set():
                 screen.show_gui(self._view)
+                cpu_ns = time.thread_time_ns()
                 screen.frame()
+                self.frame_cpu_ns.append(time.thread_time_ns() - cpu_ns)
                 self.frames += 1
                 next_ns = start_ns + round(self.frames * period_ns)
                 time.sleep(max(0.0, (next_ns - time.monotonic_ns()) / 1e9))
@@ -112,11 +117,31 @@ class _ThreadedScreen:
             screen.close()
 
 
-def run_segment(mode: str, duration_s: float, folder: Path) -> dict[str, Any]:
+def realtime_available() -> bool:
+    """Whether this process may run its loop thread under ``SCHED_FIFO`` (Linux, privileged)."""
+    if not hasattr(os, "SCHED_FIFO"):
+        return False
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO | os.SCHED_RESET_ON_FORK, os.sched_param(1))
+    except (OSError, PermissionError):
+        return False
+    os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+    return True
+
+
+def run_segment(
+    mode: str, duration_s: float, folder: Path, *, realtime: bool = False
+) -> dict[str, Any]:
     """Run one trial of ``duration_s`` seconds with the window in ``mode``.
 
-    Returns ``{"lateness_ns": array, "skipped": int, "frames": int, "recorded_frames": int}``:
-    frames drawn by the window (``none``: stepped by the loop) and frames in the recording.
+    With ``realtime`` the loop's thread runs under ``SCHED_FIFO`` priority 50 with
+    ``SCHED_RESET_ON_FORK``, so threads and processes it starts (the recorder's writer, the
+    render thread, the screen process) run at normal priority: the other load on the machine
+    can no longer take the loop's core, and what remains is what the window itself costs.
+
+    Returns a dict: ``lateness_ns`` (array), ``skipped``, ``frames`` (drawn by the window;
+    ``none``: stepped by the loop), ``recorded_frames`` (in the recording) and, for ``thread``,
+    ``frame_cpu_ns`` (the render thread's CPU per frame).
     """
     from labkit.clock import WallClock
     from labkit.devices.ar_sink import SimulatedHeadset
@@ -167,7 +192,15 @@ def run_segment(mode: str, duration_s: float, folder: Path) -> dict[str, Any]:
             recorder = TrialRecorder(folder / f"{mode}.mcap", metadata=metadata)
             try:
                 loop = TrialLoop(spec, devices, recorder, clock, deadline_rule=never)
-                loop.run()
+                if realtime:
+                    os.sched_setscheduler(
+                        0, os.SCHED_FIFO | os.SCHED_RESET_ON_FORK, os.sched_param(50)
+                    )
+                try:
+                    loop.run()
+                finally:
+                    if realtime:
+                        os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
             finally:
                 summary = recorder.close()
         finally:
@@ -179,34 +212,50 @@ def run_segment(mode: str, duration_s: float, folder: Path) -> dict[str, Any]:
     recorded = summary.message_counts.get(DISTRACTOR_FRAME, 0)
     return {"lateness_ns": scheduler.lateness_ns.copy(), "skipped": scheduler.skipped,
             "frames": threaded.frames if threaded is not None else recorded,
-            "recorded_frames": recorded}
+            "recorded_frames": recorded,
+            "frame_cpu_ns": threaded.frame_cpu_ns if threaded is not None else []}
 
 
 def main(quick: bool) -> None:
-    """Print tick lateness per mode (quick: one 1 s trial each; full: 10 rounds of 3 s)."""
+    """Print tick lateness per mode (quick: one 1 s trial each; full: 10 rounds of 3 s).
+
+    The full run measures each mode twice: with the loop at normal priority, and (where the
+    process may) under ``SCHED_FIFO``, which takes the machine's other load out of the picture.
+    """
     from labkit.study.scheduler import lateness_summary
 
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     rounds, segment_s = (1, 1.0) if quick else (10, 3.0)
+    priorities = ["normal"] + (["fifo"] if not quick and realtime_available() else [])
     load_before = os.getloadavg()[0]
-    print(f"trial-loop tick lateness at 1 kHz, {rounds} x {segment_s:.0f} s per mode "
+    print(f"trial-loop tick lateness at 1 kHz, {rounds} x {segment_s:.0f} s per row "
           f"(interleaved), SDL_VIDEODRIVER={os.environ['SDL_VIDEODRIVER']}, {os.cpu_count()} "
           f"CPUs, load {load_before:.2f}; goal p99 <= 500 us, p99.9 <= 2000 us")
-    results: dict[str, list[dict[str, Any]]] = {mode: [] for mode in MODES}
+    rows = [(mode, priority) for priority in priorities for mode in MODES]
+    results: dict[tuple[str, str], list[dict[str, Any]]] = {row: [] for row in rows}
     with tempfile.TemporaryDirectory(prefix="labkit-bench-screen-") as tmp:
         for r in range(rounds):
-            for mode in MODES:
-                results[mode].append(run_segment(mode, segment_s, Path(tmp) / str(r)))
-    print(f"{'window':<8} {'ticks':>6} {'p50 us':>7} {'p99 us':>7} {'p99.9 us':>9} "
+            for mode, priority in rows:
+                results[mode, priority].append(run_segment(
+                    mode, segment_s, Path(tmp) / str(r), realtime=priority == "fifo"
+                ))
+    print(f"{'window':<8} {'loop':<7} {'ticks':>6} {'p50 us':>7} {'p99 us':>7} {'p99.9 us':>9} "
           f"{'max us':>8} {'>5ms':>5} {'skipped':>7} {'frames':>6}")
-    for mode, runs in results.items():
+    for (mode, priority), runs in results.items():
         stats = lateness_summary(
             np.concatenate([run["lateness_ns"] for run in runs]),
             skipped=sum(run["skipped"] for run in runs),
         )
         frames = sum(run["frames"] for run in runs)
-        print(f"{mode:<8} {stats.ticks:>6} {stats.p50_ns / 1e3:>7.1f} {stats.p99_ns / 1e3:>7.1f} "
-              f"{stats.p999_ns / 1e3:>9.1f} {stats.max_ns / 1e3:>8.1f} {stats.over_5ms:>5} "
-              f"{stats.skipped:>7} {frames:>6}")
+        print(f"{mode:<8} {priority:<7} {stats.ticks:>6} {stats.p50_ns / 1e3:>7.1f} "
+              f"{stats.p99_ns / 1e3:>7.1f} {stats.p999_ns / 1e3:>9.1f} "
+              f"{stats.max_ns / 1e3:>8.1f} {stats.over_5ms:>5} {stats.skipped:>7} {frames:>6}")
+    cpu = np.concatenate([
+        np.asarray(run["frame_cpu_ns"], float)
+        for (mode, _), runs in results.items() if mode == "thread" for run in runs
+    ])
+    if cpu.size:
+        print(f"render thread CPU per frame (ms): p50 {np.percentile(cpu, 50) / 1e6:.2f}, "
+              f"p99 {np.percentile(cpu, 99) / 1e6:.2f}, max {cpu.max() / 1e6:.2f}")
     print(f"load average after: {os.getloadavg()[0]:.2f}")

@@ -16,7 +16,8 @@ def test_the_screen_benchmark_prints_a_row_per_mode(
     out = capsys.readouterr().out
     rows = {line.split()[0]: line.split() for line in out.splitlines() if line.split()}
     for mode in screen.MODES:
-        ticks, skipped, frames = int(rows[mode][1]), int(rows[mode][7]), int(rows[mode][8])
+        assert rows[mode][1] == "normal"
+        ticks, skipped, frames = int(rows[mode][2]), int(rows[mode][8]), int(rows[mode][9])
         # A 1 s trial at 1 kHz: every grid tick either ran or was skipped after a stall.
         assert abs(ticks + skipped - 1000) <= 20
         # About a second of 60 Hz distractor frames (the thread also renders while the trial

@@ -97,6 +97,9 @@ class ScreenSpec:
         Run the keyboard fallback in the window and share its readings.
     video_driver : str, optional
         ``SDL_VIDEODRIVER`` for the child (``"dummy"`` for tests and benchmarks).
+    nice : int
+        How much lower than the parent's the child's CPU priority is (``os.nice``): when the
+        two compete for a core, the controller wins; 60 frames a second still get drawn.
     """
 
     seed: int
@@ -106,6 +109,7 @@ class ScreenSpec:
     fullscreen: bool = False
     keyboard: bool = False
     video_driver: str | None = None
+    nice: int = 5
 
 
 @dataclass(frozen=True, slots=True)
@@ -446,6 +450,8 @@ def _child_main(
     _die_with_parent()
     if os.getppid() != parent_pid:  # the parent died before prctl took effect
         return
+    if spec.nice > 0 and hasattr(os, "nice"):
+        os.nice(spec.nice)
     if spec.video_driver:
         os.environ["SDL_VIDEODRIVER"] = spec.video_driver
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
