@@ -43,9 +43,9 @@ def main(quick: bool) -> None:
     demo = load_protocol(bundled_protocol("demo-quick" if quick else "mullen2021"))
     for task in demo.tasks[: 1 if quick else len(demo.tasks)]:
         sim = SimulatedParticipant.from_protocol(demo, 0, 1)
-        start = time.perf_counter()
+        began = time.perf_counter()
         result = run_trial(demo, task, demo.conditions[-1], sim)
-        wall = time.perf_counter() - start
+        wall = time.perf_counter() - began
         ticks = round(result.duration_s * demo.control_rate_hz)
         print(f"{'dry run ' + task.id + ' (' + demo.conditions[-1].id + '), us/tick':<44}"
               f"{1e6 * wall / max(ticks, 1):>12.1f}")

@@ -74,8 +74,8 @@ def test_moving_goals_look_ahead_of_the_robot_along_each_path() -> None:
 
 def test_is_done_by_tolerance_or_time_limit() -> None:
     goal = SORTING.final_target()
-    assert SORTING.is_done(goal + [0.0, 0.0, 0.019], 1.0)
-    assert not SORTING.is_done(goal + [0.0, 0.0, 0.03], 1.0)
+    assert SORTING.is_done(goal + np.array([0.0, 0.0, 0.019]), 1.0)
+    assert not SORTING.is_done(goal + np.array([0.0, 0.0, 0.03]), 1.0)
     assert SORTING.is_done(SORTING.start_state, SORTING.time_limit_s)
 
 
