@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -54,6 +54,8 @@ __all__ = [
     "protocols_dir",
     "validate_protocol",
 ]
+
+_T = TypeVar("_T")
 
 
 @dataclass(frozen=True, slots=True)
@@ -257,19 +259,18 @@ class Protocol:
 
     def condition(self, condition_id: str) -> Condition:
         """The condition with id ``condition_id``."""
-        for c in self.conditions:
-            if c.id == condition_id:
-                return c
-        raise ProtocolError(f"protocol {self.id!r} has no condition {condition_id!r}; it has "
-                            f"{[c.id for c in self.conditions]}")
+        return self._by_id(self.conditions, condition_id, "condition")
 
     def task(self, task_id: str) -> Task:
         """The task with id ``task_id``."""
-        for t in self.tasks:
-            if t.id == task_id:
-                return t
-        raise ProtocolError(f"protocol {self.id!r} has no task {task_id!r}; it has "
-                            f"{[t.id for t in self.tasks]}")
+        return self._by_id(self.tasks, task_id, "task")
+
+    def _by_id(self, items: tuple[_T, ...], ident: str, what: str) -> _T:
+        for item in items:
+            if item.id == ident:  # type: ignore[attr-defined]
+                return item
+        known = [item.id for item in items]  # type: ignore[attr-defined]
+        raise ProtocolError(f"protocol {self.id!r} has no {what} {ident!r}; it has {known}")
 
     @property
     def condition_ids(self) -> tuple[str, ...]:
