@@ -20,9 +20,9 @@ from __future__ import annotations
 
 import abc
 from collections.abc import Mapping
-from types import TracebackType
 from typing import Any
 
+from labkit.devices._link import Link
 from labkit.errors import DeviceError
 
 __all__ = ["ARSink", "ARSinkError", "SimulatedHeadset"]
@@ -32,40 +32,15 @@ class ARSinkError(DeviceError):
     """The AR sink is not connected or refused a frame."""
 
 
-class ARSink(abc.ABC):
-    """What the AR channel needs from a headset link."""
+class ARSink(Link):
+    """What the AR channel needs from a headset link (``connect``/``close``/``with`` as
+    :class:`~labkit.devices._link.Link`)."""
 
-    #: Device name in ``/device/status`` messages.
     name = "ar"
-
-    @abc.abstractmethod
-    def connect(self) -> None:
-        """Open the link; raises :class:`ARSinkError` when the headset cannot be reached."""
-
-    @abc.abstractmethod
-    def close(self) -> None:
-        """Release the link; safe to call twice."""
-
-    @property
-    @abc.abstractmethod
-    def connected(self) -> bool:
-        """``True`` while frames can be pushed."""
 
     @abc.abstractmethod
     def push(self, frame: Mapping[str, Any]) -> None:
         """Hand one frame to the headset without blocking (a slow link drops old frames)."""
-
-    def __enter__(self) -> ARSink:
-        self.connect()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.close()
 
 
 class SimulatedHeadset(ARSink):

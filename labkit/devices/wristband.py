@@ -30,10 +30,10 @@ from __future__ import annotations
 import abc
 import heapq
 from dataclasses import dataclass
-from types import TracebackType
 from typing import Literal
 
 from labkit.clock import Clock
+from labkit.devices._link import Link
 from labkit.errors import DeviceError
 from labkit.feedback.views import HapticCue
 from labkit.seeding import component_rng
@@ -80,24 +80,12 @@ class WristbandEvent:
     detail: str = ""
 
 
-class Wristband(abc.ABC):
-    """What the haptic channel needs from a wristband driver (real or simulated)."""
+class Wristband(Link):
+    """What the haptic channel needs from a wristband driver, real or simulated
+    (``connect``/``close``/``with`` as :class:`~labkit.devices._link.Link`; ``close`` turns every
+    motor off)."""
 
-    #: Device name in ``/device/status`` messages.
     name = "wristband"
-
-    @abc.abstractmethod
-    def connect(self) -> None:
-        """Open the link; raises :class:`WristbandError` when the device cannot be reached."""
-
-    @abc.abstractmethod
-    def close(self) -> None:
-        """Turn every motor off and release the link; safe to call twice."""
-
-    @property
-    @abc.abstractmethod
-    def connected(self) -> bool:
-        """``True`` between :meth:`connect` and :meth:`close` while the link is up."""
 
     @abc.abstractmethod
     def play(self, cue: HapticCue) -> int:
@@ -115,18 +103,6 @@ class Wristband(abc.ABC):
     def pending(self) -> int:
         """Commands sent and not yet acknowledged or finished (0 when idle)."""
         return 0
-
-    def __enter__(self) -> Wristband:
-        self.connect()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.close()
 
 
 class SimulatedWristband(Wristband):

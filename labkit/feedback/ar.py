@@ -34,6 +34,7 @@ from labkit.feedback.channel import (
     FeedbackChannel,
     FeedbackContext,
     FeedbackError,
+    Pacer,
     register_channel,
 )
 from labkit.record.channels import AR_SCENE
@@ -184,8 +185,7 @@ class ARChannel(FeedbackChannel):
 
     def __init__(self) -> None:
         self._ctx: FeedbackContext | None = None
-        self._next_ns = 0
-        self._period_ns = 0
+        self._pacer = Pacer(1.0, 0)
         #: The belief in the last frame pushed (what the overlay shows), or None.
         self.shown_belief: np.ndarray | None = None
         #: Frames built this trial.
@@ -193,8 +193,7 @@ class ARChannel(FeedbackChannel):
 
     def start(self, ctx: FeedbackContext) -> None:
         self._ctx = ctx
-        self._period_ns = round(1e9 / ctx.ar_frame_rate_hz)
-        self._next_ns = ctx.start_ns
+        self._pacer = Pacer(ctx.ar_frame_rate_hz, ctx.start_ns)
         self._select = np.array([_COMPONENTS.index(c) for c in ctx.state_components])
         self._orientation = bool(np.any(self._select >= 3))
         self._base = np.asarray(ctx.base_pose, dtype=float)
@@ -202,11 +201,8 @@ class ARChannel(FeedbackChannel):
         self.frames = 0
 
     def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
-        if t_ns < self._next_ns:
+        if not self._pacer.due(t_ns):
             return
-        self._next_ns += self._period_ns
-        if self._next_ns <= t_ns:  # after a stall: the next frame is one period from now
-            self._next_ns = t_ns + self._period_ns
         ctx = self._ctx
         if ctx is None:
             raise FeedbackError("the AR channel got a tick before start(); start it first")

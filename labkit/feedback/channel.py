@@ -44,6 +44,7 @@ __all__ = [
     "FeedbackContext",
     "FeedbackError",
     "FeedbackStack",
+    "Pacer",
     "register_channel",
 ]
 
@@ -135,6 +136,37 @@ class FeedbackContext:
         )
         values.update(kwargs)
         return cls(**values)
+
+
+class Pacer:
+    """Says when a channel's next update is due, at a fixed rate on the session clock.
+
+    After a stall the next update is one period after the late one: no burst of catch-up
+    frames.
+
+    Examples
+    --------
+    >>> pacer = Pacer(30.0, start_ns=0)
+    >>> [t for t in range(0, 100_000_000, 1_000_000) if pacer.due(t)]
+    [0, 34000000, 67000000]
+    """
+
+    __slots__ = ("next_ns", "period_ns")
+
+    def __init__(self, rate_hz: float, start_ns: int) -> None:
+        if not rate_hz > 0:
+            raise FeedbackError(f"a channel's rate must be > 0 Hz; got {rate_hz}")
+        self.period_ns = round(1e9 / rate_hz)
+        self.next_ns = start_ns
+
+    def due(self, t_ns: int) -> bool:
+        """Whether an update is due at ``t_ns``; if so, the next one is scheduled."""
+        if t_ns < self.next_ns:
+            return False
+        self.next_ns += self.period_ns
+        if self.next_ns <= t_ns:
+            self.next_ns = t_ns + self.period_ns
+        return True
 
 
 class FeedbackChannel(abc.ABC):

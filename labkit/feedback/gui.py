@@ -24,6 +24,7 @@ from labkit.feedback.channel import (
     FeedbackChannel,
     FeedbackContext,
     FeedbackError,
+    Pacer,
     register_channel,
 )
 from labkit.feedback.views import GuiView
@@ -51,8 +52,7 @@ class GuiChannel(FeedbackChannel):
 
     def __init__(self) -> None:
         self._ctx: FeedbackContext | None = None
-        self._next_ns = 0
-        self._period_ns = 0
+        self._pacer = Pacer(1.0, 0)
         self._ids: tuple[str, ...] = ()
         #: The last view handed to the screen, or None.
         self.view: GuiView | None = None
@@ -61,18 +61,14 @@ class GuiChannel(FeedbackChannel):
 
     def start(self, ctx: FeedbackContext) -> None:
         self._ctx = ctx
-        self._period_ns = round(1e9 / ctx.gui_update_hz)
-        self._next_ns = ctx.start_ns
+        self._pacer = Pacer(ctx.gui_update_hz, ctx.start_ns)
         self._ids = tuple(ctx.goal_ids)
         self.view = None
         self.updates = 0
 
     def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
-        if t_ns < self._next_ns:
+        if not self._pacer.due(t_ns):
             return
-        self._next_ns += self._period_ns
-        if self._next_ns <= t_ns:
-            self._next_ns = t_ns + self._period_ns
         ctx = self._ctx
         if ctx is None:
             raise FeedbackError("the GUI channel got a tick before start(); start it first")

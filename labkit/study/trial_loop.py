@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import sys
 import threading
 import time
 from collections.abc import Callable
@@ -90,6 +91,9 @@ END_REASONS = (
 )
 # Which end reasons the ledger should mark as an aborted trial.
 _ABORTS = frozenset({"joystick_lost", "deadline_missed"})
+
+# Interpreter-lock switch interval during a wall-clock trial, seconds (see TrialLoop.run).
+_SWITCH_INTERVAL_S = 0.00025
 
 _SAFETY_OUTCOME = {
     "speed_clip": "speed_limited", "workspace_clip": "workspace_limited",
@@ -427,6 +431,11 @@ class TrialLoop:
 
         stack.start(ctx)
         distractor.start(start_ns)
+        switch_interval_s = sys.getswitchinterval()
+        if not virtual:
+            # The recorder's writer thread shares the interpreter lock; a short switch interval
+            # bounds how long it can hold the lock while a tick is due (default 5 ms).
+            sys.setswitchinterval(min(switch_interval_s, _SWITCH_INTERVAL_S))
         sched.start(start_ns)
         try:
             while True:
@@ -565,6 +574,7 @@ class TrialLoop:
             # Whatever happened, the robot is left at rest.
             with contextlib.suppress(Exception):
                 robot.stop()
+            sys.setswitchinterval(switch_interval_s)
         stack.stop()
         score = distractor.stop(t_ns)
         end = getattr(participant, "end_trial", None)
@@ -769,16 +779,11 @@ class _ScreenDistractor(_Distractor):
 
 
 def run_trial(
-    spec: TrialSpec,
-    devices: TrialDevices,
-    recorder: Recorder,
-    clock: Clock,
-    *,
-    stop: StopRequest | None = None,
-    deadline_rule: DeadlineRule | None = None,
-    close_recorder: bool = False,
+    spec: TrialSpec, devices: TrialDevices, recorder: Recorder, clock: Clock, **options: Any
 ) -> TrialResult:
-    """Run one trial (see :class:`TrialLoop`) and return its :class:`TrialResult`."""
-    return TrialLoop(spec, devices, recorder, clock, stop=stop, deadline_rule=deadline_rule,
-                     close_recorder=close_recorder).run()
+    """Run one trial and return its :class:`TrialResult`.
 
+    ``options`` are :class:`TrialLoop`'s keywords: ``stop``, ``deadline_rule``,
+    ``close_recorder``.
+    """
+    return TrialLoop(spec, devices, recorder, clock, **options).run()
