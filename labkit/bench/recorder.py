@@ -71,7 +71,22 @@ def _enqueue_and_throughput(folder: Path, n: int) -> None:
         total = time.perf_counter() - start
         print(f"  write(), {size}-byte JSON, flat out, {label}: {_pct(costs)}")
         print(f"    sustained {n / total:,.0f} msg/s end to end ({n / enqueued:,.0f} msg/s "
-              f"enqueued); {summary.chunk_count} chunks, {summary.size_bytes / n:.1f} B/msg")
+              f"enqueued); {summary.chunk_count} chunks, {summary.size_bytes / n:.1f} B/msg; "
+              f"writer thread {summary.writer_cpu_s / n * 1e6:.2f} µs CPU/msg")
+    # The alternative: encode on the loop thread and hand the recorder bytes.
+    rec = TrialRecorder(folder / "bytes.mcap", metadata=_META)
+    costs = np.empty(n, dtype=np.int64)
+    dumps = orjson.dumps
+    start = time.perf_counter()
+    for i in range(n):
+        a = clock()
+        rec.write(BELIEF, i, dumps(payload))
+        costs[i] = clock() - a
+    summary = rec.close()
+    total = time.perf_counter() - start
+    print(f"  write(orjson.dumps(payload)) — encoding on the loop thread: {_pct(costs)}")
+    print(f"    sustained {n / total:,.0f} msg/s end to end; writer thread "
+          f"{summary.writer_cpu_s / n * 1e6:.2f} µs CPU/msg")
 
 
 def _paced_loop(folder: Path, seconds: float) -> None:
