@@ -399,7 +399,9 @@ def analyse_study(
         "tasks": list(protocol.task_ids),
         "excluded": study.excluded(),
         "notes": study.notes,
-        "demographics": _demographics_summary(study.demographics),
+        "demographics": _demographics_summary(
+            study.demographics[study.demographics["participant"].isin(trials["participant"])]
+            if len(study.demographics) else study.demographics),
         "provenance": study.provenance,
         "trials_analysed": int((~trials["practice"].astype(bool)).sum()),
         "practice_trials": int(trials["practice"].astype(bool).sum()),

@@ -180,8 +180,7 @@ def load_pickle(path: str | os.PathLike[str]) -> Any:
     --------
     >>> import io, pickle, tempfile, pathlib, numpy as np
     >>> path = pathlib.Path(tempfile.mkdtemp()) / "ok.pkl"
-    >>> path.write_bytes(pickle.dumps([0.1, np.arange(3), {"q": np.float64(2)}]))
-    ...
+    >>> _ = path.write_bytes(pickle.dumps([0.1, np.arange(3), {"q": np.float64(2)}]))
     >>> load_pickle(path)[1].tolist()
     [0, 1, 2]
     """
