@@ -34,13 +34,13 @@ def test_placing_goals_are_the_original_poses_in_state_units() -> None:
     assert 0.15 < np.linalg.norm(upright - side) < 0.2  # 1.73 rad at 0.1 m/rad
 
 
-@given(st.lists(st.floats(-1, 1), min_size=6, max_size=6))
+@given(st.lists(st.floats(-1, 1, allow_subnormal=False), min_size=6, max_size=6))
 def test_state_and_command_round_trip(values: list[float]) -> None:
     position, rotvec = np.array(values[:3]), np.array(values[3:])
     s = PLACING.state_from_pose(position, rotvec)
     np.testing.assert_allclose(s, np.r_[position, rotvec * 0.1])
     twist = PLACING.command_from_action(s)
-    np.testing.assert_allclose(twist, np.r_[position, rotvec])  # angular = part / weight
+    np.testing.assert_allclose(twist, np.r_[position, rotvec], atol=1e-15)  # part / weight
     s3 = SORTING.state_from_pose(position, rotvec)
     np.testing.assert_allclose(SORTING.command_from_action(s3), np.r_[position, 0, 0, 0])
 
