@@ -169,7 +169,12 @@ class _Marked:
             return out
         if isinstance(node, yaml.SequenceNode):
             return [self.build(loader, item, (*path, i)) for i, item in enumerate(node.value)]
-        return loader.construct_object(node, deep=True)
+        value = loader.construct_object(node, deep=True)
+        if isinstance(value, float) and not math.isfinite(value):
+            # JSON Schema's range checks are all false for NaN, so catch it here.
+            self.problem(path, "a finite number", _describe(value),
+                         "numbers must be finite (no .nan or .inf)")
+        return value
 
 
 def _parse(text: str, file: str) -> tuple[Any, _Marked]:

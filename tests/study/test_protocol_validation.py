@@ -95,6 +95,13 @@ def test_out_of_range_number(tmp_path: Path) -> None:
     assert problem.expected == "a number <= 1" and "1.4" in problem.found
 
 
+@pytest.mark.parametrize("value", [".nan", ".inf", "-.inf"])
+def test_non_finite_numbers(tmp_path: Path, value: str) -> None:
+    path = edited(tmp_path, "  alpha: 0.4\n", f"  alpha: {value}\n")
+    [problem] = validate_protocol(path)
+    assert problem.key_path == "autonomy.alpha" and problem.expected == "a finite number"
+
+
 def test_prior_length_differs_from_goals(tmp_path: Path) -> None:
     path = edited(tmp_path, "prior: [0.25, 0.25, 0.25, 0.25]", "prior: [0.5, 0.5]")
     [problem] = validate_protocol(path)
