@@ -40,6 +40,7 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import importlib.metadata
 import json
@@ -155,9 +156,13 @@ def upgrade(engine: Engine, revision: str = "head") -> None:
 
     config = Config()
     config.set_main_option("script_location", str(Path(__file__).parent / "migrations"))
-    with engine.begin() as connection:
-        config.attributes["connection"] = connection
-        command.upgrade(config, revision)
+    try:
+        with engine.begin() as connection:
+            config.attributes["connection"] = connection
+            command.upgrade(config, revision)
+    except SQLAlchemyError as error:
+        raise RecordError(f"cannot migrate the study database at {engine.url!r}: "
+                          f"{error.__class__.__name__}: {getattr(error, 'orig', error)}") from error
 
 
 def _protocol_text_and_hash(protocol_path: Path) -> tuple[str, str, str]:
@@ -193,7 +198,17 @@ def create_study(
     if folder.exists() and any(folder.iterdir()):
         raise StudyError(f"{folder} is not empty; a study is created in a new or empty folder")
     text, sha256, protocol_name = _protocol_text_and_hash(Path(protocol_path))
+    existed = folder.exists()
     folder.mkdir(parents=True, exist_ok=True)
+    try:
+        return _lay_out(folder, text, sha256, protocol_name, db_url, name, synchronous)
+    except BaseException:
+        _undo_layout(folder, existed)  # the folder was empty: leave it as it was
+        raise
+
+
+def _lay_out(folder: Path, text: str, sha256: str, protocol_name: str, db_url: str | None,
+             name: str | None, synchronous: str) -> Ledger:
     for sub in FOLDERS:
         (folder / sub).mkdir()
     url = db_url or f"sqlite:///{(folder / DB_FILE).resolve()}"
@@ -215,11 +230,24 @@ def create_study(
             db.flush()
             study_id = study.id
     except IntegrityError as error:
+        engine.dispose()
         raise LedgerError(f"the database already holds a study named {study_name!r}; pass "
                           f"another name") from error
     settings = {"format": 1, "study": study_name, "study_id": study_id, "db_url": db_url}
     (folder / STUDY_FILE).write_text(json.dumps(settings, indent=2) + "\n")
     return Ledger(engine, folder=folder, study_id=study_id)
+
+
+def _undo_layout(folder: Path, existed: bool) -> None:
+    for sub in FOLDERS:
+        with contextlib.suppress(OSError):
+            (folder / sub).rmdir()
+    for name in (STUDY_FILE, DB_FILE, f"{DB_FILE}-wal", f"{DB_FILE}-shm"):
+        with contextlib.suppress(OSError):
+            (folder / name).unlink()
+    if not existed:
+        with contextlib.suppress(OSError):
+            folder.rmdir()
 
 
 def open_study(folder: str | os.PathLike[str], *, synchronous: str = "NORMAL") -> Ledger:

@@ -11,7 +11,7 @@ from alembic.autogenerate import compare_metadata
 from alembic.migration import MigrationContext
 from sqlalchemy import text
 
-from labkit.errors import StudyError
+from labkit.errors import RecordError, StudyError
 from labkit.record.channels import BELIEF
 from labkit.record.db import (
     FOLDERS,
@@ -160,3 +160,14 @@ def test_a_participants_trials_run_abort_retry_and_complete(
 def test_open_refuses_a_folder_that_is_not_a_study(tmp_path: Path) -> None:
     with pytest.raises(StudyError, match="not a study folder"):
         open_study(tmp_path)
+
+
+def test_an_unreachable_database_is_a_clean_error_that_leaves_no_half_study(
+    tmp_path: Path, protocol_path: Path
+) -> None:
+    folder = tmp_path / "study"
+    url = "postgresql+psycopg://nobody@127.0.0.1:1/none?connect_timeout=2"
+    with pytest.raises(RecordError, match="cannot migrate"):
+        create_study(folder, protocol_path, db_url=url)
+    assert not folder.exists()
+    create_study(folder, protocol_path).close()  # the folder is free for a real attempt
