@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from labkit.study.protocol import (
     ProtocolValidationError,
@@ -14,6 +16,7 @@ from labkit.study.protocol import (
     load_protocol,
     validate_protocol,
 )
+from labkit.study.protocol_schema import ProtocolProblem, check_protocol_text
 
 REPO = Path(__file__).resolve().parents[2]
 DEMO = REPO / "protocols" / "demo-quick.yaml"
@@ -225,3 +228,21 @@ def test_every_schema_property_is_documented_in_mullen2021() -> None:
     schema = yaml.safe_load((REPO / "data_schema" / "protocol.schema.json").read_text())
     data = yaml.safe_load((REPO / "protocols" / "mullen2021.yaml").read_text())
     assert set(schema["properties"]) == set(data)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.text(max_size=200))
+def test_arbitrary_text_never_raises(text: str) -> None:
+    _, problems = check_protocol_text(text, "fuzz.yaml")
+    assert all(isinstance(p, ProtocolProblem) for p in problems)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.data())
+def test_a_mangled_protocol_gives_problems_not_tracebacks(data: st.DataObject) -> None:
+    lines = DEMO.read_text().splitlines()
+    i = data.draw(st.integers(0, len(lines) - 1))
+    replacement = data.draw(st.sampled_from(["", "  x: 1", "- 3", "  id: [", "prior: 7"]))
+    text = "\n".join([*lines[:i], replacement, *lines[i + 1:]])
+    _, problems = check_protocol_text(text, "mangled.yaml")
+    assert all(p.file == "mangled.yaml" for p in problems)
