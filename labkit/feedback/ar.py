@@ -61,9 +61,12 @@ WAYPOINTS = 4
 
 _WAYPOINT_DIAMETER_M = 0.02
 _MARKER_DIAMETER_M = 0.05
-_ARROW = {"shaft_length": 0.05, "shaft_diameter": 0.006, "head_length": 0.02,
-          "head_diameter": 0.014}
+_SHAFT_LENGTH_M, _SHAFT_DIAMETER_M, _HEAD_LENGTH_M, _HEAD_DIAMETER_M = 0.05, 0.006, 0.02, 0.014
+# Constant parts of every frame, shared by its primitives (orjson encodes them each time).
+_WAYPOINT_SIZE = dict.fromkeys("xyz", _WAYPOINT_DIAMETER_M)
+_MARKER_SIZE = dict.fromkeys("xyz", _MARKER_DIAMETER_M)
 _IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
+_FOREVER = {"sec": 0, "nsec": 0}
 _COMPONENTS = ("x", "y", "z", "rx", "ry", "rz")
 
 
@@ -141,30 +144,35 @@ def build_scene_update(
     frac = np.arange(waypoints + 1, dtype=float) / waypoints  # last one = the goal marker
     path = effector_pose + frac[None, :, None] * (goal_poses - effector_pose)[:, None, :]
     positions = path[:, :, :3].tolist()
-    colours = belief_colour(belief).tolist()
     quats = (quaternions_from_rotvecs(path[:, :, 3:] / orientation_weight).tolist()
              if orientation else None)
-    diameters = [_WAYPOINT_DIAMETER_M] * waypoints + [_MARKER_DIAMETER_M]
+    sizes = [_WAYPOINT_SIZE] * waypoints + [_MARKER_SIZE]
+    # Plain floats: eight goals are cheaper in Python than through numpy.
+    grey_r, grey_g, grey_b = GREY_RGB
+    dr, dg, db = (o - c for o, c in zip(ORANGE_RGB, GREY_RGB, strict=True))
     entities = []
     for k in range(g):
-        r, gr, bl, a = colours[k]
-        colour = {"r": r, "g": gr, "b": bl, "a": a}
+        a = min(max(float(belief[k]), 0.0), 1.0)
+        colour = {"r": grey_r + a * dr, "g": grey_g + a * dg, "b": grey_b + a * db, "a": a}
         spheres = []
         arrows = []
         for j, (x, y, z) in enumerate(positions[k]):
             position = {"x": x, "y": y, "z": z}
-            d = diameters[j]
             spheres.append({"pose": {"position": position, "orientation": _IDENTITY},
-                            "size": {"x": d, "y": d, "z": d}, "color": colour})
+                            "size": sizes[j], "color": colour})
             if quats is not None:
                 qx, qy, qz, qw = quats[k][j]
-                arrows.append({"pose": {"position": position,
-                                        "orientation": {"x": qx, "y": qy, "z": qz, "w": qw}},
-                               **_ARROW, "color": colour})
+                arrows.append({
+                    "pose": {"position": position,
+                             "orientation": {"x": qx, "y": qy, "z": qz, "w": qw}},
+                    "shaft_length": _SHAFT_LENGTH_M, "shaft_diameter": _SHAFT_DIAMETER_M,
+                    "head_length": _HEAD_LENGTH_M, "head_diameter": _HEAD_DIAMETER_M,
+                    "color": colour})
+        goal_id = goal_ids[k]
         entities.append({
-            "timestamp": stamp, "frame_id": "world", "id": f"goal/{goal_ids[k]}",
-            "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": False,
-            "metadata": [{"key": "goal_id", "value": goal_ids[k]},
+            "timestamp": stamp, "frame_id": "world", "id": f"goal/{goal_id}",
+            "lifetime": _FOREVER, "frame_locked": False,
+            "metadata": [{"key": "goal_id", "value": goal_id},
                          {"key": "belief", "value": f"{a:.6f}"}],
             "arrows": arrows, "cubes": [], "spheres": spheres, "cylinders": [], "lines": [],
             "triangles": [], "texts": [], "models": [],
