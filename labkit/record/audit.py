@@ -241,7 +241,7 @@ class _Auditor:
             for channel_id, values in by_channel.items():
                 times.setdefault(channel_id, []).append(np.asarray(values, dtype=np.int64))
 
-        scan = scan_mcap(path, on_messages=collect)
+        scan = scan_mcap(path, on_messages=collect, keep_data=False)
         if scan.problems or not scan.summary_ok:
             severity = "warning" if state is not TrialState.COMPLETE else "error"
             audit.add("invalid_mcap", "; ".join(scan.problems) or "no valid summary", severity)

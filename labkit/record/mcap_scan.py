@@ -162,7 +162,8 @@ def _decompress(compression: str, data: bytes, size: int) -> bytes:
 
 
 class _Scanner:
-    def __init__(self, buf: bytes, on_messages: MessageSink | None) -> None:
+    def __init__(self, buf: bytes, on_messages: MessageSink | None, keep_data: bool) -> None:
+        self.keep_data = keep_data
         self.buf = buf
         self.view = memoryview(buf)
         self.sink = on_messages
@@ -316,6 +317,7 @@ class _Scanner:
         view = memoryview(records)
         p = 0
         head, msg = _HEAD.unpack_from, _MSG.unpack_from
+        keep_data = self.keep_data
         try:
             while p < usize:
                 op, n = head(records, p)
@@ -325,7 +327,8 @@ class _Scanner:
                     raise ValueError("a record runs past the chunk's end")
                 if op == Op.MESSAGE:
                     cid, _seq, log_time, _pub = msg(records, body_start)
-                    messages.append((cid, log_time, records[body_start + _MSG.size:p]))
+                    messages.append((cid, log_time, records[body_start + _MSG.size:p]
+                                     if keep_data else b""))
                     counts[cid] = counts.get(cid, 0) + 1
                 else:
                     self._definition(op, view[body_start:p])
@@ -408,13 +411,22 @@ class _Scanner:
         scan.summary_ok = True
 
 
-def scan_mcap_bytes(data: bytes, on_messages: MessageSink | None = None) -> McapScan:
-    """Scan an MCAP file's bytes; ``on_messages`` receives every intact batch of messages."""
-    return _Scanner(data, on_messages).run()
+def scan_mcap_bytes(
+    data: bytes, on_messages: MessageSink | None = None, *, keep_data: bool = True
+) -> McapScan:
+    """Scan an MCAP file's bytes; ``on_messages`` receives every intact batch of messages.
+
+    With ``keep_data=False`` the sink gets ``b""`` for each message's data (channel and log
+    time only), which is all the audit needs.
+    """
+    return _Scanner(data, on_messages, keep_data).run()
 
 
-def scan_mcap(path: str | os.PathLike[str], on_messages: MessageSink | None = None) -> McapScan:
+def scan_mcap(
+    path: str | os.PathLike[str], on_messages: MessageSink | None = None, *,
+    keep_data: bool = True,
+) -> McapScan:
     """Scan the MCAP file at ``path`` (read-only); see :func:`scan_mcap_bytes`."""
     with open(path, "rb") as f:
         data = f.read()
-    return scan_mcap_bytes(data, on_messages)
+    return scan_mcap_bytes(data, on_messages, keep_data=keep_data)
