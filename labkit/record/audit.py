@@ -23,7 +23,8 @@ missing_channel      error    a topic the trial's condition requires has no mess
 metadata_mismatch    error    the file's ``labkit.trial`` metadata names another trial,
                               participant, condition or task than the ledger (a swapped file)
 state_inconsistent   error    the trial's state disagrees with its file or its ledger fields
-                              (complete without hash or counts, planned with a file, ...)
+                              (complete without hash or counts, or without a start and an end
+                              event on ``/trial/events``, or with an abort; planned with a file)
 protocol_mismatch    error    the stored protocol text does not hash to its stored sha256, or
                               the file was recorded under another protocol
 trial_interrupted    warning  the trial is still ``running`` in the ledger (in progress, or the
@@ -46,8 +47,15 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import orjson
 
-from labkit.record.channels import CHANNELS, CONTROL_TICK, CORE_TOPICS, required_topics
+from labkit.record.channels import (
+    CHANNELS,
+    CONTROL_TICK,
+    CORE_TOPICS,
+    TRIAL_EVENTS,
+    required_topics,
+)
 from labkit.record.db import Ledger, open_study
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.models import Trial, TrialState
@@ -233,15 +241,18 @@ class _Auditor:
             audit.add("hash_mismatch", f"{trial.mcap_path} does not hash to the sha256 the "
                       f"ledger stored when the trial ended")
         times: dict[int, list[np.ndarray]] = {}
+        events: list[bytes] = []
 
         def collect(batch: list[tuple[int, int, bytes]]) -> None:
             by_channel: dict[int, list[int]] = {}
-            for channel_id, log_time, _ in batch:
+            for channel_id, log_time, data in batch:
                 by_channel.setdefault(channel_id, []).append(log_time)
+                if data:
+                    events.append(data)
             for channel_id, values in by_channel.items():
                 times.setdefault(channel_id, []).append(np.asarray(values, dtype=np.int64))
 
-        scan = scan_mcap(path, on_messages=collect, keep_data=False)
+        scan = scan_mcap(path, on_messages=collect, keep_data=frozenset({TRIAL_EVENTS}))
         if scan.problems or not scan.summary_ok:
             severity = "warning" if state is not TrialState.COMPLETE else "error"
             audit.add("invalid_mcap", "; ".join(scan.problems) or "no valid summary", severity)
@@ -258,8 +269,25 @@ class _Auditor:
         if state is TrialState.COMPLETE:
             self._channels(audit, trial, scan)
             self._gaps(audit, trial, topic_times.get(CONTROL_TICK))
+            self._events(audit, events)
         self._metadata(audit, trial, dict(scan.metadata).get(METADATA_NAME))
         return audit
+
+    @staticmethod
+    def _events(audit: TrialAudit, events: list[bytes]) -> None:
+        kinds = []
+        for data in events:
+            try:
+                kinds.append(orjson.loads(data).get("event"))
+            except (orjson.JSONDecodeError, AttributeError):
+                audit.add("invalid_mcap", f"a {TRIAL_EVENTS} message is not a JSON object")
+        missing = [k for k in ("start", "end") if k not in kinds]
+        if missing:
+            audit.add("state_inconsistent", f"the trial is complete but its file has no "
+                      f"{' or '.join(missing)} event on {TRIAL_EVENTS}")
+        if "abort" in kinds:
+            audit.add("state_inconsistent", "the trial is complete but its file records an "
+                      "abort event")
 
     def _counts(self, audit: TrialAudit, trial: Trial, found: dict[str, int]) -> None:
         if trial.message_counts is None:

@@ -162,7 +162,8 @@ def _decompress(compression: str, data: bytes, size: int) -> bytes:
 
 
 class _Scanner:
-    def __init__(self, buf: bytes, on_messages: MessageSink | None, keep_data: bool) -> None:
+    def __init__(self, buf: bytes, on_messages: MessageSink | None,
+                 keep_data: bool | frozenset[str]) -> None:
         self.keep_data = keep_data
         self.buf = buf
         self.view = memoryview(buf)
@@ -317,7 +318,12 @@ class _Scanner:
         view = memoryview(records)
         p = 0
         head, msg = _HEAD.unpack_from, _MSG.unpack_from
-        keep_data = self.keep_data
+        if isinstance(self.keep_data, bool):
+            keep_all, keep_ids = self.keep_data, frozenset[int]()
+        else:
+            keep_all = False
+            keep_ids = frozenset(c.id for c in self.scan.channels.values()
+                                 if c.topic in self.keep_data)
         try:
             while p < usize:
                 op, n = head(records, p)
@@ -328,7 +334,7 @@ class _Scanner:
                 if op == Op.MESSAGE:
                     cid, _seq, log_time, _pub = msg(records, body_start)
                     messages.append((cid, log_time, records[body_start + _MSG.size:p]
-                                     if keep_data else b""))
+                                     if keep_all or cid in keep_ids else b""))
                     counts[cid] = counts.get(cid, 0) + 1
                 else:
                     self._definition(op, view[body_start:p])
@@ -412,19 +418,21 @@ class _Scanner:
 
 
 def scan_mcap_bytes(
-    data: bytes, on_messages: MessageSink | None = None, *, keep_data: bool = True
+    data: bytes, on_messages: MessageSink | None = None, *,
+    keep_data: bool | frozenset[str] = True,
 ) -> McapScan:
     """Scan an MCAP file's bytes; ``on_messages`` receives every intact batch of messages.
 
     With ``keep_data=False`` the sink gets ``b""`` for each message's data (channel and log
-    time only), which is all the audit needs.
+    time only); with a set of topics, only those topics' messages keep their data (the audit
+    reads the trial events and nothing else).
     """
     return _Scanner(data, on_messages, keep_data).run()
 
 
 def scan_mcap(
     path: str | os.PathLike[str], on_messages: MessageSink | None = None, *,
-    keep_data: bool = True,
+    keep_data: bool | frozenset[str] = True,
 ) -> McapScan:
     """Scan the MCAP file at ``path`` (read-only); see :func:`scan_mcap_bytes`."""
     with open(path, "rb") as f:

@@ -24,7 +24,7 @@ EMPTY_SCENE = {"deletions": [], "entities": []}
 
 
 def _record(ledger: Ledger, trial: Trial, *, ticks: int = 300, skip: range = range(0),
-            backwards_at: int | None = None, sha256: str = "") -> None:
+            backwards_at: int | None = None, sha256: str = "", end_event: bool = True) -> None:
     """Run ``trial`` through the ledger, recording every required channel at 1 kHz."""
     path = ledger.folder / "recordings" / f"trial-{trial.id}.mcap"
     ledger.trial_running(trial.id, path, nominal_rate_hz=RATE_HZ)
@@ -55,7 +55,8 @@ def _record(ledger: Ledger, trial: Trial, *, ticks: int = 300, skip: range = ran
                                 "belief": [0.5, 0.5], "alert": False}),
                 (ch.AR_SCENE, EMPTY_SCENE),
             ])
-        rec.write(ch.TRIAL_EVENTS, t0 + ticks * PERIOD_NS, {"event": "end"})
+        if end_event:
+            rec.write(ch.TRIAL_EVENTS, t0 + ticks * PERIOD_NS, {"event": "end"})
     ledger.trial_complete(trial.id, rec.summary, {"interaction_time_s": 0.3})
 
 
@@ -173,12 +174,13 @@ def test_gaps_backward_time_and_protocol_of_a_file(tmp_path: Path, protocol_path
         ledger.add_participant("P01", consent=True, condition_order=["gui"])
         session = ledger.start_session("P01", seed=1, clock_kind="wall",
                                        robot_backend="kinematic")
-        trials = ledger.plan_trials(session.id, [PlannedTrial(0, "gui", "placing")] * 5)
+        trials = ledger.plan_trials(session.id, [PlannedTrial(0, "gui", "placing")] * 6)
         _record(ledger, trials[0], ticks=1000, skip=range(100, 102))        # a 3-period gap
         _record(ledger, trials[1], ticks=1000, skip=range(100, 130))        # past the watchdog
         _record(ledger, trials[2], backwards_at=50)
         _record(ledger, trials[3], sha256="f" * 64)
         ledger.trial_running(trials[4].id, folder / "recordings" / "never-written.mcap")
+        _record(ledger, trials[5], end_event=False)  # "complete", yet the file never ended
     report = audit_study(folder)
     by_trial = {t.trial: t for t in report.trials}
     [gap] = by_trial[trials[0].id].problems
@@ -190,6 +192,8 @@ def test_gaps_backward_time_and_protocol_of_a_file(tmp_path: Path, protocol_path
     assert {p.code for p in by_trial[trials[3].id].problems} == {"protocol_mismatch"}
     assert {p.code for p in by_trial[trials[4].id].problems} == {"trial_interrupted",
                                                                 "missing_file"}
+    [ended] = by_trial[trials[5].id].problems
+    assert ended.code == "state_inconsistent" and "no end event" in ended.detail
 
 
 def test_recover_and_study_init_commands(study: Path, tmp_path: Path,
