@@ -220,3 +220,24 @@ def test_recover_and_study_init_commands(study: Path, tmp_path: Path,
     refused = CliRunner().invoke(app, ["study", "init", str(tmp_path / "new"),
                                        "--protocol", str(protocol_path)])
     assert refused.exit_code == 2 and "not empty" in " ".join(refused.output.split())
+
+
+def test_audit_reads_a_study_on_any_backend(tmp_path: Path, protocol_path: Path,
+                                            db_url: str | None) -> None:
+    folder = tmp_path / "study"
+    with create_study(folder, protocol_path, db_url=db_url) as ledger:
+        ledger.add_participant("P01", consent=True, condition_order=["ar"])
+        session = ledger.start_session("P01", seed=1, clock_kind="virtual",
+                                       robot_backend="kinematic")
+        [trial] = ledger.plan_trials(session.id, [PlannedTrial(0, "ar", "placing")])
+        _record(ledger, trial, ticks=50)
+    report = audit_study(folder)
+    assert report.ok and report.codes() == set()
+    (folder / trial_path(folder)).unlink()
+    assert audit_study(folder).codes() == {"missing_file"}
+
+
+def trial_path(folder: Path) -> str:
+    with open_study(folder) as ledger:
+        [trial] = ledger.trials()
+        return str(trial.mcap_path)
