@@ -158,7 +158,9 @@ class TrialRecorder:
     validate : bool
         Validate every payload against its schema on the writer thread (slow; for tests).
     max_pending : int
-        Messages allowed in the queue; a ``write`` beyond it waits for the writer thread.
+        Queue entries (one per ``write``, one per ``write_many``) allowed before a write waits
+        for the writer thread to catch up: back-pressure that bounds memory (20 000 ticks of
+        ``write_many`` is 20 s at 1 kHz, far more than the writer ever lags in real time).
     """
 
     def __init__(
@@ -172,7 +174,7 @@ class TrialRecorder:
         compression: str = "zstd",
         fsync: bool = False,
         validate: bool = False,
-        max_pending: int = 200_000,
+        max_pending: int = 20_000,
     ) -> None:
         if not 0 < chunk_max_age_s <= 10:
             raise RecordError(f"chunk_max_age_s must be in (0, 10] seconds; got {chunk_max_age_s}")
@@ -199,14 +201,26 @@ class TrialRecorder:
             ) from None
         except OSError as error:
             raise RecordError(f"cannot create {self.path}: {error}") from error
-        self._writer = McapWriter(
-            self._file, compression=compression, library=f"labkit {labkit.__version__}",
-            on_bytes=self._sha.update,
-        )
         self._ids: dict[str, int] = {}
         self._topics: list[str] = []
+        try:
+            self._writer = McapWriter(
+                self._file, compression=compression, library=f"labkit {labkit.__version__}",
+                on_bytes=self._sha.update,
+            )
+            self._declare(CHANNELS if topics is None else topics)
+        except BaseException:
+            self._file.close()
+            self.path.unlink()  # ours, just created, and holds nothing yet
+            raise
+        self._thread = threading.Thread(
+            target=self._run, name=f"TrialRecorder({self.path.name})", daemon=True
+        )
+        self._thread.start()
+
+    def _declare(self, topics: Iterable[str]) -> None:
         schema_ids: dict[str, int] = {}
-        for topic in CHANNELS if topics is None else topics:
+        for topic in topics:
             name = channel(topic).schema_name
             if name not in schema_ids:
                 schema_ids[name] = self._writer.add_schema(name, "jsonschema", schema_bytes(name))
@@ -214,10 +228,6 @@ class TrialRecorder:
             self._topics.append(topic)
         self._writer.add_metadata(METADATA_NAME, self._metadata)
         self._file.flush()
-        self._thread = threading.Thread(
-            target=self._run, name=f"TrialRecorder({self.path.name})", daemon=True
-        )
-        self._thread.start()
 
     # -- the loop thread's side ------------------------------------------------------------
 

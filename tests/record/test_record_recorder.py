@@ -118,6 +118,9 @@ def test_refusals(tmp_path: Path, trial_metadata: dict) -> None:
     with pytest.raises(RecordError, match="lacks participant"):
         TrialRecorder(tmp_path / "u.mcap",
                       metadata={k: v for k, v in trial_metadata.items() if k != "participant"})
+    with pytest.raises(ch.UnknownTopicError):
+        TrialRecorder(tmp_path / "w.mcap", metadata=trial_metadata, topics=["/bogus"])
+    assert not (tmp_path / "w.mcap").exists()
     rec = TrialRecorder(tmp_path / "v.mcap", metadata=trial_metadata, topics=[ch.BELIEF])
     with pytest.raises(ch.UnknownTopicError, match="/no/such"):
         rec.write("/no/such", 0, {})
