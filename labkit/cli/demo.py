@@ -1,11 +1,59 @@
-"""`labkit` commands of this area (registered by :func:`register`)."""
+"""``labkit demo``: a whole simulated study, from enrolment to the report, in one command."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import typer
+
+from labkit.cli._common import console, handle_errors
 
 __all__ = ["register"]
 
 
 def register(app: typer.Typer) -> None:
-    """Add this module's commands to ``app``; none yet."""
+    @app.command("demo")
+    @handle_errors
+    def demo(
+        participants: int = typer.Option(10, "--participants", "-n", min=1,
+                                         help="Simulated participants (the paper had 10)."),
+        out: Path | None = typer.Option(
+            None, "--out", help="A new or empty folder for the study (default: a new "
+                                "labkit-demo-<time> folder here)."),
+        seed: int = typer.Option(0, "--seed", min=0, help="The demo's seed (recorded)."),
+        quick: bool = typer.Option(
+            False, "--quick", help="2 conditions, 2 short tasks (demo-quick) instead of the "
+                                   "full mullen2021 protocol."),
+        workers: int | None = typer.Option(
+            None, "--workers", min=1, help="Worker processes (default: one per core)."),
+    ) -> None:
+        """Dry-run a whole study with simulated participants, then analyse it."""
+        import time
+
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+        from labkit.cli._analysis_job import analyse_and_report
+        from labkit.study.demo import run_demo
+
+        started = time.perf_counter()
+        progress = Progress("[bold]{task.description}", BarColumn(), MofNCompleteColumn(),
+                            TimeElapsedColumn(), console=console)
+        with progress:
+            job = progress.add_task("simulated trials", total=None)
+
+            def on_progress(done: int, planned: int) -> None:
+                progress.update(job, completed=done, total=planned)
+
+            result = run_demo(out, participants=participants, seed=seed, quick=quick,
+                              workers=workers, on_progress=on_progress)
+        console.print(
+            f"Ran {len(result.participants)} simulated participants: {result.trials} trials, "
+            f"{result.ticks:,} control ticks in {result.sessions_s:.1f} s "
+            f"({result.ticks / max(result.sessions_s, 1e-9):,.0f} ticks/s).")
+        console.print(f"Study folder: {result.folder}", markup=False, highlight=False)
+        analyse_and_report(result.folder, None)
+        console.print(f"Done in {time.perf_counter() - started:.1f} s. Next: "
+                      f"`labkit session status {result.folder}`, "
+                      f"`labkit audit {result.folder}`, "
+                      f"`labkit export {result.folder} --format csv --out exports/`.",
+                      markup=False, highlight=False)

@@ -48,7 +48,7 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
     else:
         cycle = cycle_length(n_conditions, scheme)
         missing = cycle - len(participants) % cycle
-        note = (f"{len(participants)} participants is not a multiple of the {scheme} design's "
+        note = (f"{len(participants)} participant(s) is not a multiple of the {scheme} design's "
                 f"{cycle} orders: enrol {missing} more for a balanced study")
     rows = []
     for participant in participants:
