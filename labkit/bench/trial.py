@@ -15,7 +15,8 @@ does, over every task × condition of the protocol (``--quick``: the quick proto
    process's CPU time outside the loop thread). "loop" is the rest: joystick mapping, task
    geometry, payload building, the distractor, the scheduler. Stages are CPU time of the loop
    thread (``thread_time``), so waits for the interpreter lock do not count; the wrappers' own
-   cost is calibrated and taken out.
+   cost is calibrated and taken out, and "loop" is the plain pass's loop-thread CPU minus the
+   wrapped stages (the passes run the same seeded trials tick for tick).
 
 The demo's budget: ~7 million ticks in ≤ 5 min on 2 cores is ≈ 85 µs of CPU per tick.
 """
@@ -49,11 +50,9 @@ class _Timer:
         self.calls = dict.fromkeys(_STAGES, 0)
         noop = self.wrap("loop", lambda: None)
         n = 20_000
-        t0 = time.thread_time_ns()
         for _ in range(n):
             noop()
-        # What a wrapped call adds (measured outside the wrapper) and what it counts inside.
-        self.overhead_ns = (time.thread_time_ns() - t0) / n
+        # What a wrapped call counts of its own cost inside its stage.
         self.inside_ns = self.ns["loop"] / n
         self.ns["loop"] = self.calls["loop"] = 0
 
@@ -75,9 +74,6 @@ class _Timer:
         """Stage times minus the timer's own share counted inside each stage."""
         return {k: max(v - self.calls[k] * self.inside_ns, 0.0) for k, v in self.ns.items()}
 
-    def total_overhead_ns(self) -> float:
-        """CPU the wrappers added to the loop thread."""
-        return sum(self.calls.values()) * self.overhead_ns
 
 
 class _TimedRobot:
@@ -178,10 +174,6 @@ def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
                     loop_cpu_ns += time.thread_time_ns() - l0
                     ticks += result.ticks
     stages = timer.corrected()
-    if instrument:
-        stages["record_writer"] = cpu_ns - loop_cpu_ns
-        measured = sum(v for k, v in stages.items() if k not in ("record_writer", "loop"))
-        stages["loop"] = max(loop_cpu_ns - timer.total_overhead_ns() - measured, 0)
     return {"ticks": ticks, "trials": n, "wall_ns": wall_ns, "cpu_ns": cpu_ns,
             "loop_cpu_ns": loop_cpu_ns, "stages": stages}
 
@@ -199,13 +191,20 @@ def main(quick: bool) -> None:
           f"CPU {plain['cpu_ns'] / t / 1e3:.1f} µs/tick (loop thread "
           f"{plain['loop_cpu_ns'] / t / 1e3:.1f}, writer thread "
           f"{(plain['cpu_ns'] - plain['loop_cpu_ns']) / t / 1e3:.1f})")
-    tt = timed["ticks"]
-    total = sum(timed["stages"].values())
-    print(f"by stage ({tt} ticks, with timing wrappers; total {total / tt / 1e3:.1f} µs/tick):")
+    if timed["ticks"] != t:
+        raise RuntimeError(f"the two passes ran {t} and {timed['ticks']} ticks; they must match")
+    # Both passes run the same seeded trials, tick for tick: the wrapped stages come from the
+    # instrumented pass, the rest of the loop thread and the writer thread from the plain one.
+    stages = dict(timed["stages"])
+    wrapped = sum(v for k, v in stages.items() if k not in ("record_writer", "loop"))
+    stages["loop"] = max(plain["loop_cpu_ns"] - wrapped, 0)
+    stages["record_writer"] = plain["cpu_ns"] - plain["loop_cpu_ns"]
+    total = sum(stages.values())
+    print(f"by stage (CPU µs per tick; total {total / t / 1e3:.1f}):")
     print(f"  {'stage':<14}{'µs/tick':>10}{'share':>8}")
     for stage in _STAGES:
-        ns = timed["stages"][stage]
-        print(f"  {stage:<14}{ns / tt / 1e3:>10.1f}{ns / total:>8.0%}")
+        ns = stages[stage]
+        print(f"  {stage:<14}{ns / t / 1e3:>10.1f}{ns / total:>8.0%}")
     demo_ticks = 7_000_000
     est = demo_ticks * plain["cpu_ns"] / t / 1e9 / 2
     print(f"estimate for labkit demo (≈{demo_ticks / 1e6:.0f} M ticks on 2 cores, 2 processes): "

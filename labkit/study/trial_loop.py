@@ -396,10 +396,8 @@ class TrialLoop:
         s = s0
         interaction_ticks = 0
         forgotten = False
-        deadband_sq = params.input_deadband ** 2
         sigma = params.sigma
         alpha = params.alpha
-        kind = robot.kind
         moving = task.moving_goals
         has_forgetting = task.forgetting is not None
         tolerance = task.tolerance
@@ -417,11 +415,10 @@ class TrialLoop:
         if begin is not None:
             begin(task, self.condition)
         joystick = devices.joystick
-        source = "simulated" if participant is not None else getattr(joystick, "source",
-                                                                      "gamepad")
         pointer = devices.pointer
         cursor: tuple[float, float] = (0.5, 0.5)
-        buttons_cache: dict[tuple[bool, ...], list[int]] = {}
+        last_buttons: tuple[bool, ...] | None = None
+        buttons: list[int] = []
         monitor = sched.monitor
         last_axes: tuple[float, ...] | None = None
         last_mode = ""
@@ -463,10 +460,14 @@ class TrialLoop:
                         "faults": [{"code": "unplugged", "severity": "error",
                                     "detail": "joystick lost mid-trial; robot stopped"}]})
                     break
-                if mapping.stop_pressed(reading):
-                    robot.stop()
-                    end_reason, detail = "stop_button", "the joystick's stop button was pressed"
-                    break
+                if reading.buttons is not last_buttons:
+                    # Buttons change rarely: check the stop button and convert them only then.
+                    last_buttons = reading.buttons
+                    buttons = [int(b) for b in last_buttons]
+                    if mapping.stop_pressed(reading):
+                        robot.stop()
+                        end_reason, detail = "stop_button", "the joystick's stop button was pressed"
+                        break
                 mode = "translation" if single_mode else modes.update(reading)
                 # A held stick repeats its reading: map it once (a pure function of axes, mode).
                 axes = reading.axes
@@ -501,12 +502,8 @@ class TrialLoop:
                 for on_tick in on_ticks:
                     on_tick(i, tick, s, t_ns)
                 # 7. recording
-                speed_sq = float(a_h @ a_h)
-                if speed_sq > deadband_sq:
+                if tick.updated:  # ‖a_h‖ above the input deadband: the participant taught
                     interaction_ticks += 1
-                buttons = buttons_cache.get(reading.buttons)
-                if buttons is None:
-                    buttons = buttons_cache[reading.buttons] = [int(b) for b in reading.buttons]
                 belief_msg: dict[str, Any] = {"tick": i, "belief": tick.belief,
                                               "updated": tick.updated}
                 if reset:
@@ -523,10 +520,9 @@ class TrialLoop:
                 write_many(t_ns, (
                     (CONTROL_TICK, control),
                     (JOYSTICK, {"tick": i, "axes": reading.axes, "buttons": buttons,
-                                "a_h": a_h, "mode": mode, "source": source,
-                                "connected": True}),
+                                "a_h": a_h, "mode": mode}),
                     (ROBOT_STATE, {"tick": i, "state": s, "position_m": pose.position,
-                                   "safety": safety, "backend": kind}),
+                                   "safety": safety}),
                     (BELIEF, belief_msg),
                     (ASSISTANCE, {"tick": i, "a_h": a_h, "a_r": tick.a_r, "a": tick.a,
                                   "alpha": alpha}),
@@ -626,6 +622,8 @@ class TrialLoop:
                 "goal_ids": list(task.goal_ids), "practice": spec.practice,
                 "control_rate_hz": float(spec.protocol.control_rate_hz), "seed": spec.seed,
                 "prior": [float(b) for b in sa.belief], "robot": robot.kind,
+                "input_source": "simulated" if self.devices.participant is not None else
+                getattr(self.devices.joystick, "source", "gamepad"),
             }})
         for name, device in (("robot", robot), ("wristband", self.devices.wristband),
                              ("ar", self.devices.ar_sink)):
