@@ -1,0 +1,114 @@
+"""Check a paper's quoted post-hoc results against a re-analysis of its raw data.
+
+A :class:`Claim` is one sentence of a results section: "A had lower interaction time than B
+(p < .01)" or "no difference between A and B (p = .55)". :func:`check_claims` recomputes each
+claim's pairwise test under every analysis choice of :func:`analysis.pipeline.sensitivity`
+(aggregation level × correction) and says, for each, whether the claim holds.
+:data:`MULLEN2021_CLAIMS` are the objective-measure claims of Mullen et al. (RA-L 2021, §V).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import pandas as pd
+
+from analysis._data import AnalysisInputError
+from analysis.pipeline import sensitivity
+
+__all__ = ["MULLEN2021_CLAIMS", "Claim", "check_claims"]
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One quoted pairwise result.
+
+    Attributes
+    ----------
+    measure : str
+        Measure of the long per-trial table.
+    a, b : str
+        The two conditions.
+    relation : {"lower", "higher", "no_difference"}
+        What the paper says about A relative to B.
+    p : float
+        The quoted p-value: an upper bound for "lower"/"higher" (``p < p``), the exact quoted
+        value for "no_difference" (``p = p``).
+    text : str
+        The paper's words.
+    """
+
+    measure: str
+    a: str
+    b: str
+    relation: str
+    p: float
+    text: str = ""
+
+
+def _mullen(measure: str, a: str, b: str, relation: str, p: float, text: str) -> Claim:
+    return Claim(measure, a, b, relation, p, text)
+
+
+_IT, _TE, _DS = "interaction_time_nominal_s", "teaching_efficiency_nominal", "distractor_score"
+#: The objective claims of Mullen et al. 2021, §V "Results -- Objective" and Fig. 4's caption;
+#: interaction time and teaching efficiency by the authors' definition (0.1 s per sample).
+MULLEN2021_CLAIMS: tuple[Claim, ...] = (
+    _mullen(_IT, "ar", "gui", "no_difference", 0.55, "no difference AR vs GUI (p=.55)"),
+    _mullen(_IT, "ar", "haptic", "no_difference", 0.93, "no difference AR vs Haptic (p=.93)"),
+    _mullen(_DS, "ar_haptic", "haptic", "no_difference", 0.65,
+            "no difference in distractor score AR+Haptic vs Haptic (p=0.65)"),
+    *(_mullen(_IT, "ar_haptic", other, "lower", 0.01,
+              f"AR+Haptic lower interaction time than {other} (p<.01)")
+      for other in ("gui", "haptic", "ar")),
+    *(_mullen(_TE, "ar_haptic", other, "higher", 0.01,
+              f"AR+Haptic higher teaching efficiency than {other} (p<.01)")
+      for other in ("gui", "haptic", "ar")),
+    *(_mullen(_DS, a, b, "higher", 0.01, f"{a} higher distractor score than {b} (p<.01)")
+      for a in ("haptic", "ar_haptic") for b in ("gui", "ar")),
+)
+
+
+def check_claims(
+    trial_measures: pd.DataFrame,
+    claims: Sequence[Claim],
+    *,
+    order: Sequence[str],
+    corrections: Sequence[str] = ("none", "holm", "bonferroni"),
+) -> pd.DataFrame:
+    """Recompute every claim under each aggregation level and correction.
+
+    Returns
+    -------
+    DataFrame
+        One row per claim × aggregation × correction: ``claim, measure, A, B, relation,
+        quoted_p, aggregation, correction, mean_diff`` (A − B, in the measure's unit),
+        ``direction_ok`` (the sign the claim states; always true for "no_difference"),
+        ``p`` (paired t-test, corrected over the pairs of the measure) and ``holds``:
+        for "lower"/"higher", the direction is right and ``p < quoted_p``; for
+        "no_difference", ``p >= 0.05``.
+    """
+    measures = sorted({c.measure for c in claims})
+    missing = sorted(set(measures) - set(trial_measures["measure"]))
+    if missing:
+        raise AnalysisInputError(f"claims need measures {missing}, absent from the data")
+    table = sensitivity(trial_measures, order=order, measures=measures, corrections=corrections)
+    rows = []
+    for claim in claims:
+        for test in table[(table.measure == claim.measure)].itertuples(index=False):
+            if {test.A, test.B} != {claim.a, claim.b}:
+                continue
+            same_order = claim.a == test.A
+            diff = test.mean_diff if same_order else -test.mean_diff
+            direction = {"lower": diff < 0, "higher": diff > 0}.get(claim.relation, True)
+            if claim.relation == "no_difference":
+                holds = bool(test.p >= 0.05)
+            else:
+                holds = bool(direction and test.p < claim.p)
+            rows.append({"claim": claim.text, "measure": claim.measure, "A": claim.a,
+                         "B": claim.b, "relation": claim.relation, "quoted_p": claim.p,
+                         "aggregation": test.aggregation, "correction": test.correction,
+                         "mean_diff": diff, "direction_ok": bool(direction), "p": test.p,
+                         "holds": holds})
+    return pd.DataFrame(rows)

@@ -1,0 +1,51 @@
+"""The notebooks execute top to bottom (nbclient) and reproduce what the README reports."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import nbformat
+import pytest
+from conftest import REPO, require_external
+from nbclient import NotebookClient
+
+USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"
+
+
+@pytest.mark.slow
+def test_reproduce_mullen2021_notebook(tmp_path: Path, monkeypatch) -> None:
+    require_external(USERS.is_dir(), f"the original study's data is not at {USERS}")
+    monkeypatch.setenv("LABKIT_MULLEN2021_USERS", str(USERS))
+    monkeypatch.setenv("LABKIT_NOTEBOOK_STUDY", str(tmp_path / "study"))
+    monkeypatch.setenv("LABKIT_NOTEBOOK_OUT", str(tmp_path / "out"))
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    notebook = nbformat.read(REPO / "notebooks" / "reproduce_mullen2021.ipynb", as_version=4)
+    NotebookClient(notebook, timeout=300, kernel_name="python3",
+                   resources={"metadata": {"path": str(REPO / "notebooks")}}).execute()
+    errors = [o for cell in notebook.cells for o in cell.get("outputs", [])
+              if o.get("output_type") == "error"]
+    assert not errors
+    images = [o for cell in notebook.cells for o in cell.get("outputs", [])
+              if "image/png" in o.get("data", {})]
+    assert len(images) == 2  # Fig. 4 and Fig. 5
+    summary = json.loads((tmp_path / "out" / "reproduction.json").read_text())
+    assert len(summary["participants"]) == 10 and summary["trials"] == 200
+    claims = {(c["claim"], c["aggregation"], c["correction"]): c for c in summary["claims"]}
+    # the directions of every claimed effect reproduce
+    assert all(c["direction_ok"] for c in summary["claims"])
+    # the three "no difference" claims hold with participant means or trials, any correction;
+    # with participant medians AR vs Haptic interaction time differs (p = .011 uncorrected)
+    for (text, aggregation, _correction), c in claims.items():
+        if c["relation"] == "no_difference" and aggregation != "participant_median":
+            assert c["holds"], text
+    median = claims[("no difference AR vs Haptic (p=.93)", "participant_median", "none")]
+    assert 0.005 < median["p"] < 0.02
+    # the plan's analysis (participant means, Holm) supports only 4 of the 13 claims; pairing
+    # trials as if independent and not correcting supports 12 (README, "What reproduces")
+    assert summary["holds"]["participant_mean/holm"] == 4
+    assert summary["holds"]["trial/none"] == 12
+    anova = {row["measure"]: row for row in summary["anova"]}
+    assert anova["interaction_time_s"]["p_unc"] < 0.01 < anova["interaction_time_s"]["p_gg"]
+    assert os.path.exists(tmp_path / "out" / "analysis" / "report.html")
