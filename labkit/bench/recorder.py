@@ -209,6 +209,7 @@ def _compression(n: int) -> None:
     raw = bytes(records)
     for name, level in (("zstd", 1), ("zstd", 3), ("lz4", 0)):
         compress = compressor(name, level)
+        compress(raw)  # warm up (the first call allocates the codec's tables)
         repeats = 5
         start = time.perf_counter()
         for _ in range(repeats):
