@@ -20,6 +20,7 @@ minus its deadline (the loop's scheduler). Goal: p99 <= 0.5 ms and p99.9 <= 2 ms
 
 from __future__ import annotations
 
+import contextlib
 import os
 import tempfile
 import threading
@@ -129,15 +130,33 @@ def realtime_available() -> bool:
     return True
 
 
+def _set_realtime() -> list[int]:
+    """SCHED_FIFO for this process's threads: the loop at 50, the others (the recorder's
+    writer, a render thread) at 40, so a thread holding the interpreter lock is never
+    preempted by the machine's other load while the loop waits for the lock. Returns the
+    thread ids changed."""
+    changed = []
+    me = threading.get_native_id()
+    for thread in threading.enumerate():
+        tid = thread.native_id
+        if tid is None:
+            continue
+        priority = 50 if tid == me else 40
+        os.sched_setscheduler(tid, os.SCHED_FIFO | os.SCHED_RESET_ON_FORK,
+                              os.sched_param(priority))
+        changed.append(tid)
+    return changed
+
+
 def run_segment(
     mode: str, duration_s: float, folder: Path, *, realtime: bool = False
 ) -> dict[str, Any]:
     """Run one trial of ``duration_s`` seconds with the window in ``mode``.
 
-    With ``realtime`` the loop's thread runs under ``SCHED_FIFO`` priority 50 with
-    ``SCHED_RESET_ON_FORK``, so threads and processes it starts (the recorder's writer, the
-    render thread, the screen process) run at normal priority: the other load on the machine
-    can no longer take the loop's core, and what remains is what the window itself costs.
+    With ``realtime`` every thread of this process runs under ``SCHED_FIFO`` (the loop at 50,
+    the recorder's writer and a render thread at 40; ``SCHED_RESET_ON_FORK``, so the screen
+    process stays at normal priority): the machine's other load can no longer take the loop's
+    core or a thread holding the interpreter lock, and what remains is what the design costs.
 
     Returns a dict: ``lateness_ns`` (array), ``skipped``, ``frames`` (drawn by the window;
     ``none``: stepped by the loop), ``recorded_frames`` (in the recording) and, for ``thread``,
@@ -189,18 +208,17 @@ def run_segment(
             spec = TrialSpec(protocol, _TASK, _CONDITION, time_limit_s=duration_s,
                              end_at_goal=False)
             metadata = dict.fromkeys(METADATA_KEYS, "bench")
-            recorder = TrialRecorder(folder / f"{mode}.mcap", metadata=metadata)
+            path = folder / f"{mode}-{'fifo' if realtime else 'normal'}.mcap"
+            recorder = TrialRecorder(path, metadata=metadata)
             try:
                 loop = TrialLoop(spec, devices, recorder, clock, deadline_rule=never)
-                if realtime:
-                    os.sched_setscheduler(
-                        0, os.SCHED_FIFO | os.SCHED_RESET_ON_FORK, os.sched_param(50)
-                    )
+                threads = _set_realtime() if realtime else []
                 try:
                     loop.run()
                 finally:
-                    if realtime:
-                        os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+                    for tid in threads:
+                        with contextlib.suppress(OSError):
+                            os.sched_setscheduler(tid, os.SCHED_OTHER, os.sched_param(0))
             finally:
                 summary = recorder.close()
         finally:

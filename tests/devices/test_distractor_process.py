@@ -212,3 +212,10 @@ def _alive(pid: int) -> bool:
             return stat.read().split(") ")[1][0] != "Z"
     except FileNotFoundError:
         return False
+
+
+def test_a_virtual_clock_is_refused() -> None:
+    from labkit.clock import VirtualClock
+
+    with pytest.raises(ScreenProcessError, match="wall clock"):
+        ScreenProcess(_spec(gui_channel=False), VirtualClock())

@@ -175,3 +175,18 @@ def test_drawing_needs_an_open_window(pygame_video: Any) -> None:
     with pytest.raises(DeviceError, match="not open"):
         screen.frame()
     screen.close()  # closing an unopened screen is harmless
+
+
+def test_fullscreen_takes_the_desktop_size_and_records_in_game_pixels(
+    pygame_video: Any,
+) -> None:
+    game = DistractorGame.from_seed(2, config=DistractorConfig(size_px=SIZE))
+    with DistractorScreen(game, gui_channel=False, fullscreen=True) as screen:
+        desktop = pygame_video.display.get_desktop_sizes()[0]
+        assert screen.surface.get_size() == desktop
+        pygame_video.event.post(pygame_video.event.Event(
+            pygame_video.MOUSEMOTION, pos=(desktop[0] // 2, desktop[1] // 4), rel=(0, 0),
+            buttons=(0, 0, 0)))
+        frame = screen.frame()
+    assert frame.cursor_xy == (0.5, 0.25)  # normalised by the window, whatever its size
+    assert frame.to_payload()["cursor_px"] == [SIZE[0] / 2, SIZE[1] / 4]

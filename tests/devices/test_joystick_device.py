@@ -215,3 +215,45 @@ def test_in_a_process_without_a_window_unclaimed_events_do_not_pile_up(
     gamepad.set_axis(0, 1.0)
     assert device.read().axes[0] == 1.0
     assert device.source == "gamepad"
+
+
+@pytest.mark.parametrize("kind", ["gamepad", "keyboard", "screen_keyboard"])
+def test_every_joystick_device_reads_the_same_raw_layout(
+    kind: str, sdl: ctypes.CDLL, request: pytest.FixtureRequest
+) -> None:
+    """One conformance body over every JoystickDevice of this package (same layout at rest)."""
+    import time
+
+    from labkit.devices.distractor import ScreenProcess, ScreenSpec
+    from labkit.devices.keyboard import KeyboardJoystick
+
+    process = None
+    if kind == "gamepad":
+        pad = VirtualGamepad(sdl)
+        pad.plug()
+        request.addfinalizer(pad.unplug)
+        device: JoystickDevice = PygameJoystick()
+    elif kind == "keyboard":
+        device = KeyboardJoystick()
+    else:
+        process = ScreenProcess(ScreenSpec(seed=0, gui_channel=False, keyboard=True,
+                                           video_driver="dummy"))
+        process.connect()
+        request.addfinalizer(process.close)
+        device = process.keyboard
+        deadline = time.monotonic() + 5
+        while not device.read().connected:  # the child shares its first reading
+            assert time.monotonic() < deadline
+            time.sleep(0.01)
+    assert isinstance(device, JoystickDevice)
+    device.connect()
+    started = time.perf_counter()
+    readings = [device.read() for _ in range(100)]
+    assert time.perf_counter() - started < 1.0  # never blocks (generous: a loaded machine)
+    for reading in readings:
+        assert isinstance(reading, JoystickReading) and reading.connected
+        assert reading.axes == REST_AXES
+        assert reading.buttons == (False,) * 11
+    assert isinstance(getattr(device, "source", None), str)
+    device.close()
+    device.close()

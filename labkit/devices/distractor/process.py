@@ -139,7 +139,9 @@ class ScreenProcess:
     spec : ScreenSpec
         The window to build.
     clock : Clock, optional
-        The session clock frames are stamped on (a wall clock; default a new one).
+        The session clock frames are stamped on (a wall clock; default a new one). Frames are
+        stamped in the child with ``time.monotonic_ns`` (one clock for every process) and
+        shifted by the session clock's offset from it, measured at :meth:`connect`.
     start_timeout_s : float
         How long :meth:`connect` waits for the window to open, seconds.
     """
@@ -147,6 +149,11 @@ class ScreenProcess:
     def __init__(
         self, spec: ScreenSpec, clock: Clock | None = None, *, start_timeout_s: float = 30.0
     ) -> None:
+        if clock is not None and clock.virtual:
+            raise ScreenProcessError(
+                "the screen process paces itself in real time and needs a wall clock; a "
+                "simulated run steps DistractorGame in the loop instead"
+            )
         self.spec = spec
         self.clock = clock if clock is not None else WallClock()
         self.start_timeout_s = start_timeout_s
@@ -161,7 +168,6 @@ class ScreenProcess:
         self._backlog: list[ScreenMessage] = []
         self._trial = 0  # trials started; the child tags every frame and score with it
         self._mono_to_clock_ns = 0
-        self._closing = False
         self.keyboard = SharedKeyboard(self)
 
     # --- lifecycle ----------------------------------------------------------------------
@@ -176,17 +182,17 @@ class ScreenProcess:
         """
         if self._process is not None:
             return
-        parent_end, child_end = self._ctx.Pipe(duplex=False)
-        self._commands = child_end  # the parent writes here
+        reader, writer = self._ctx.Pipe(duplex=False)
+        self._commands = writer
         self._events = self._ctx.Queue()
         self._process = self._ctx.Process(
             target=_child_main,
-            args=(self.spec, parent_end, self._events, self._gui, self._keys, os.getpid()),
+            args=(self.spec, reader, self._events, self._gui, self._keys, os.getpid()),
             name="labkit-screen",
             daemon=True,
         )
         self._process.start()
-        parent_end.close()
+        reader.close()  # the child has its own copy; the pipe reports EOF to it once we are gone
         self._mono_to_clock_ns = self.clock.now_ns() - time.monotonic_ns()
         try:
             kind, payload = self._events.get(timeout=self.start_timeout_s)
@@ -203,7 +209,6 @@ class ScreenProcess:
         """Ask the child to close its window and exit; kill it if it does not. Idempotent."""
         if self._process is None:
             return
-        self._closing = True
         with contextlib.suppress(OSError, ValueError):
             self._commands.send(("close", None))
         self._process.join(timeout_s)
