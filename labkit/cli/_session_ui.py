@@ -70,7 +70,7 @@ class ConsoleUI:
         while True:
             answer = self.console.input(
                 f"Reset the robot to the start pose, then press [bold]Enter[/] to start{skip}, "
-                f"or type [bold]n <text>[/] to add a note: ").strip()
+                f"or type [bold]n TEXT[/] to add a note: ").strip()
             if answer == "":
                 return True
             if practice and answer.lower() == "s":
@@ -80,7 +80,7 @@ class ConsoleUI:
                 self.console.print("Noted.")
                 continue
             self.console.print(f"[red]Expected Enter{', s' if practice else ''} or "
-                               f"'n <text>'; got {answer!r}[/]")
+                               f"'n TEXT'; got {answer!r}[/]")
 
     @contextlib.contextmanager
     def watch_trial(self, trial: Any, loop: Any) -> Iterator[None]:
