@@ -8,7 +8,10 @@ file against the database and the protocol, and names each problem with a code f
 code                 severity meaning
 ==================== ======== ==================================================================
 missing_file         error    the trial's MCAP file does not exist
-hash_mismatch        error    the file's sha256 differs from the one the ledger stored
+hash_mismatch        error    the file's sha256 differs from the one the ledger stored (for an
+                              aborted trial, the ``FILE.recovered.mcap`` that ``labkit recover``
+                              rebuilt beside it may be the one the ledger describes: it is
+                              checked instead)
 invalid_mcap         error    the file is structurally damaged: magic, CRCs, a chunk, the
                               summary, statistics, chunk or message indexes (a warning for an
                               aborted trial, whose file a crash may have cut short)
@@ -60,6 +63,7 @@ from labkit.record.db import Ledger, open_study
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.models import Trial, TrialState
 from labkit.record.recorder import METADATA_NAME
+from labkit.record.recover import default_output
 
 __all__ = [
     "GAP_ERROR_FRACTION",
@@ -238,8 +242,16 @@ class _Auditor:
             if missing:
                 audit.add("state_inconsistent", f"a complete trial lacks {', '.join(missing)}")
         if trial.sha256 is not None and _file_sha256(path) != trial.sha256:
-            audit.add("hash_mismatch", f"{trial.mcap_path} does not hash to the sha256 the "
-                      f"ledger stored when the trial ended")
+            recovered = default_output(path)
+            if (state is TrialState.ABORTED and recovered.is_file()
+                    and _file_sha256(recovered) == trial.sha256):
+                # An interrupted trial: the ledger stored the summary of the file `labkit
+                # recover` rebuilt beside the killed one; that copy is what to check.
+                path = recovered
+                audit.file = recovered.relative_to(self.ledger.folder).as_posix()
+            else:
+                audit.add("hash_mismatch", f"{trial.mcap_path} does not hash to the sha256 the "
+                          f"ledger stored when the trial ended")
         times: dict[int, list[np.ndarray]] = {}
         events: list[bytes] = []
 

@@ -241,3 +241,30 @@ def trial_path(folder: Path) -> str:
     with open_study(folder) as ledger:
         [trial] = ledger.trials()
         return str(trial.mcap_path)
+
+
+def test_an_interrupted_trial_recovered_and_aborted_passes(tmp_path: Path,
+                                                           protocol_path: Path) -> None:
+    from labkit.record.recover import recover
+
+    folder = tmp_path / "study"
+    with create_study(folder, protocol_path) as ledger:
+        ledger.add_participant("P01", consent=True, condition_order=["gui"])
+        session = ledger.start_session("P01", seed=1, clock_kind="virtual",
+                                       robot_backend="kinematic")
+        [trial] = ledger.plan_trials(session.id, [PlannedTrial(0, "gui", "placing")])
+        _record(ledger, trial, ticks=400)
+    # Pretend the process was killed mid-trial: the file lost its tail, the ledger says running.
+    with open_study(folder) as ledger, ledger.engine.begin() as connection:
+        connection.execute(text("UPDATE trial SET state = 'running', sha256 = NULL, "
+                                "message_counts = NULL WHERE id = :i"), {"i": trial.id})
+        path = folder / ledger.trial(trial.id).mcap_path
+    path.write_bytes(path.read_bytes()[: path.stat().st_size * 2 // 3])
+    assert "trial_interrupted" in audit_study(folder).codes()
+    with open_study(folder) as ledger:  # what the session runner does when it resumes
+        report = recover(path)
+        ledger.trial_aborted(trial.id, "interrupted", summary=report)
+    audit = audit_study(folder)
+    [aborted] = [t for t in audit.trials if t.trial == trial.id]
+    assert aborted.problems == [] and aborted.file.endswith(".recovered.mcap")
+    assert audit.problems == []  # the recovered copy is no orphan
