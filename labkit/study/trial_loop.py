@@ -20,9 +20,12 @@ Each control tick (1 kHz in the paper's protocol), in this order:
    request (:class:`StopRequest`, thread-safe).
 
 Safety. The robot is stopped, and the trial ends, when the loop misses its deadlines
-persistently (:class:`~labkit.study.scheduler.DeadlineRule`), when the joystick disappears
-(``connected=False``: a fault on ``/device/status``), when the stop button is pressed, and when
-anything raises: ``robot.stop()`` runs in a ``finally`` and the exception reaches the caller.
+persistently (:class:`~labkit.study.scheduler.DeadlineRule`), when the stop button is pressed,
+and when anything raises: ``robot.stop()`` runs in a ``finally`` and the exception reaches the
+caller. When the joystick disappears (``connected=False``) the robot is stopped at once, a fault
+goes to ``/device/status`` and the trial pauses (no command reaches the robot; every stream is
+still recorded); a reconnect resumes it, and a joystick that stays away for
+``joystick_timeout_s`` ends the trial as ``joystick_lost``.
 
 Time. Everything is stamped by the one session clock. Under a
 :class:`~labkit.clock.VirtualClock` the scheduler advances the clock one period per tick, so a
@@ -204,8 +207,9 @@ class TrialDevices:
     distractor : DistractorGame, optional
         The in-loop distractor model; by default one is made from the protocol and the seed.
     screen : object, optional
-        An external distractor screen (``ScreenProcess``): its ``poll()`` messages are recorded
-        instead of stepping a model in the loop.
+        An external distractor screen (``ScreenProcess``): the loop starts its trial's game
+        (``start_trial``), records what its ``poll()`` returns instead of stepping a model, and
+        stops it at the end. Pass its ``show_gui`` as ``gui_screen``.
     """
 
     robot: Any
@@ -306,6 +310,10 @@ class TrialLoop:
         When late ticks stop the robot (wall clock only).
     close_recorder : bool
         Close the recorder at the end and put its summary in the result.
+    joystick_timeout_s : float
+        A joystick that disconnects stops the robot and pauses the trial (``pause`` event,
+        a fault on ``/device/status``); when it reconnects the trial resumes (``resume``);
+        when it stays away this long (seconds) the trial ends as ``joystick_lost`` (aborted).
     """
 
     #: Builds the trial's inference (a benchmark may substitute an instrumented subclass).
@@ -321,6 +329,7 @@ class TrialLoop:
         stop: StopRequest | None = None,
         deadline_rule: DeadlineRule | None = None,
         close_recorder: bool = False,
+        joystick_timeout_s: float = 10.0,
     ) -> None:
         protocol = spec.protocol
         try:
@@ -335,6 +344,7 @@ class TrialLoop:
         self.stop = stop if stop is not None else StopRequest()
         self.deadline_rule = deadline_rule
         self.close_recorder = close_recorder
+        self.joystick_timeout_s = joystick_timeout_s
         self.stack = FeedbackStack.from_ids(self.condition.channels)
         if devices.participant is None and devices.joystick is None:
             raise TrialError(
@@ -418,6 +428,8 @@ class TrialLoop:
         pointer = devices.pointer
         cursor: tuple[float, float] = (0.5, 0.5)
         last_buttons: tuple[bool, ...] | None = None
+        lost_at_s: float | None = None
+        joystick_timeout_s = self.joystick_timeout_s
         buttons: list[int] = []
         monitor = sched.monitor
         last_axes: tuple[float, ...] | None = None
@@ -453,13 +465,25 @@ class TrialLoop:
                     if pointer is not None and distractor.frame_due(t_ns):
                         cursor = pointer.position()
                 if not reading.connected:
-                    robot.stop()
-                    end_reason, detail = "joystick_lost", "the joystick reported connected=False"
-                    write(DEVICE_STATUS, t_ns, {
-                        "device": "joystick", "status": "disconnected",
-                        "faults": [{"code": "unplugged", "severity": "error",
-                                    "detail": "joystick lost mid-trial; robot stopped"}]})
-                    break
+                    if lost_at_s is None:
+                        # Stop at once; the trial pauses until the joystick comes back.
+                        robot.stop()
+                        lost_at_s = t_s
+                        write(DEVICE_STATUS, t_ns, {
+                            "device": "joystick", "status": "disconnected",
+                            "faults": [{"code": "unplugged", "severity": "error",
+                                        "detail": "joystick lost mid-trial; robot stopped"}]})
+                        write(TRIAL_EVENTS, t_ns, {"event": "pause", "tick": i,
+                                                   "detail": "joystick disconnected"})
+                    elif t_s - lost_at_s >= joystick_timeout_s:
+                        end_reason = "joystick_lost"
+                        detail = f"the joystick stayed disconnected for {joystick_timeout_s:g} s"
+                        break
+                elif lost_at_s is not None:
+                    lost_at_s = None
+                    write(DEVICE_STATUS, t_ns, {"device": "joystick", "status": "connected"})
+                    write(TRIAL_EVENTS, t_ns, {"event": "resume", "tick": i,
+                                               "detail": "joystick reconnected"})
                 if reading.buttons is not last_buttons:
                     # Buttons change rarely: check the stop button and convert them only then.
                     last_buttons = reading.buttons
@@ -489,10 +513,14 @@ class TrialLoop:
                                                "detail": "belief reset to the prior"})
                 # 4. inference
                 tick = step(t_s, s, a_h)
-                # 5. command (the backend's safety stage and watchdog apply)
-                command(command_from_action(tick.a), dt_s)
-                events = pop_events()
+                # 5. command (the backend's safety stage and watchdog apply); none while the
+                # joystick is away: the robot stays stopped.
                 safety = "ok"
+                if lost_at_s is None:
+                    command(command_from_action(tick.a), dt_s)
+                else:
+                    safety = "stopped"
+                events = pop_events()
                 if events:
                     safety = self._record_safety(events, t_ns)
                 # 6. feedback
@@ -510,6 +538,10 @@ class TrialLoop:
                     belief_msg["reset"] = True
                 if moving:
                     belief_msg["targets"] = sa.goals
+                joystick_msg: dict[str, Any] = {"tick": i, "axes": reading.axes,
+                                                "buttons": buttons, "a_h": a_h, "mode": mode}
+                if lost_at_s is not None:
+                    joystick_msg["connected"] = False
                 control: dict[str, Any] = {"tick": i, "scheduled_ns": due, "actual_ns": t_ns,
                                            "lateness_ns": t_ns - due}
                 if not virtual:
@@ -519,8 +551,7 @@ class TrialLoop:
                     control["overrun"] = compute > period_ns
                 write_many(t_ns, (
                     (CONTROL_TICK, control),
-                    (JOYSTICK, {"tick": i, "axes": reading.axes, "buttons": buttons,
-                                "a_h": a_h, "mode": mode}),
+                    (JOYSTICK, joystick_msg),
                     (ROBOT_STATE, {"tick": i, "state": s, "position_m": pose.position,
                                    "safety": safety}),
                     (BELIEF, belief_msg),
@@ -680,7 +711,7 @@ class _Distractor:
     def create(spec: TrialSpec, devices: TrialDevices, protocol: Any,
                write: Callable[[str, int, Any], None]) -> _Distractor:
         if devices.screen is not None:
-            return _ScreenDistractor(devices.screen, write)
+            return _ScreenDistractor(devices.screen, write, (*spec.names, spec.task_id))
         game = devices.distractor
         if game is None:
             game = DistractorGame.from_seed(spec.seed, *spec.names, spec.task_id,
@@ -745,13 +776,17 @@ class _ScreenDistractor(_Distractor):
 
     _POLL_NS = 16_000_000
 
-    def __init__(self, screen: Any, write: Callable[[str, int, Any], None]) -> None:
+    def __init__(self, screen: Any, write: Callable[[str, int, Any], None],
+                 names: tuple[str | int, ...]) -> None:
         self._screen = screen
         self._write = write
+        self._names = names
         self._next_ns = 0
         self._last_ns = 0
 
     def start(self, t_ns: int) -> None:
+        # The trial's game, its path seeded by the same names as the in-loop model's.
+        self._screen.start_trial(*self._names)
         self._next_ns = t_ns
         self._last_ns = t_ns
 
@@ -782,6 +817,6 @@ def run_trial(
     """Run one trial and return its :class:`TrialResult`.
 
     ``options`` are :class:`TrialLoop`'s keywords: ``stop``, ``deadline_rule``,
-    ``close_recorder``.
+    ``close_recorder``, ``joystick_timeout_s``.
     """
     return TrialLoop(spec, devices, recorder, clock, **options).run()

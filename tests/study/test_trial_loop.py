@@ -60,11 +60,13 @@ class SteeringHand:
     source = "simulated"
 
     def __init__(self, robot, task, *, unplug_at: int | None = None,
-                 raise_at: int | None = None, on_read=None) -> None:
+                 unplug_for: int | None = None, raise_at: int | None = None,
+                 on_read=None) -> None:
         self.robot, self.task = robot, task
         self.map = JoystickMapping.from_protocol(PROTOCOL.joystick, task.state,
                                                  PROTOCOL.autonomy.max_speed)
         self.unplug_at, self.raise_at, self.on_read = unplug_at, raise_at, on_read
+        self.unplug_for = unplug_for
         self.reads = 0
 
     def connect(self) -> None: ...
@@ -78,7 +80,8 @@ class SteeringHand:
             self.on_read(n)
         if n == self.raise_at:
             raise RuntimeError("the joystick driver crashed")
-        if n == self.unplug_at:
+        if self.unplug_at is not None and n >= self.unplug_at and (
+                self.unplug_for is None or n < self.unplug_at + self.unplug_for):
             return JoystickReading((0.0,) * self.map.n_axes, (), connected=False)
         st = self.robot.state()
         s = self.task.state_from_pose(st.pose.position, st.pose.orientation)
@@ -224,14 +227,33 @@ def test_stop_from_another_thread_under_the_wall_clock(tmp_path: Path) -> None:
 
 
 def test_lost_joystick_stops_the_robot_and_records_a_fault(tmp_path: Path) -> None:
-    result, path, stopped = _trial(tmp_path, "sorting", "ar", hand_kwargs={"unplug_at": 250})
+    result, path, stopped = _trial(tmp_path, "sorting", "ar", hand_kwargs={"unplug_at": 250},
+                                   joystick_timeout_s=2.0)
     assert result.end_reason == "joystick_lost" and result.aborted and stopped
-    assert result.ticks == 250
+    assert result.ticks == 250 + 2000
     messages = _messages(path)
     faults = [orjson.loads(d) for t, _, d in messages if t == DEVICE_STATUS]
     assert any(f["device"] == "joystick" and f["status"] == "disconnected" for f in faults)
     assert [orjson.loads(d)["event"] for t, _, d in messages if t == TRIAL_EVENTS] == \
-        ["start", "abort"]
+        ["start", "pause", "abort"]
+    states = [orjson.loads(d) for t, _, d in messages if t == "/robot/state"]
+    # Not one command reached the robot after the disconnect.
+    assert all(s["position_m"] == states[250]["position_m"] for s in states[250:])
+    assert {s["safety"] for s in states[250:]} == {"stopped"}
+
+
+def test_a_reconnected_joystick_resumes_the_trial(tmp_path: Path) -> None:
+    result, path, _ = _trial(tmp_path, "sorting", "ar",
+                             hand_kwargs={"unplug_at": 250, "unplug_for": 300})
+    assert result.end_reason == "goal_reached" and not result.aborted
+    messages = _messages(path)
+    events = [orjson.loads(d) for t, _, d in messages if t == TRIAL_EVENTS]
+    assert [(e["event"], e.get("tick")) for e in events[:3]] == \
+        [("start", 0), ("pause", 250), ("resume", 550)]
+    joystick = [orjson.loads(d) for t, _, d in messages if t == JOYSTICK]
+    assert [j.get("connected", True) for j in joystick[249:552:50]] == \
+        [True, False, False, False, False, False, False]
+    assert len(joystick) == result.ticks  # every tick recorded through the pause
 
 
 def test_an_exception_stops_the_robot_and_reaches_the_caller(tmp_path: Path) -> None:
@@ -308,3 +330,30 @@ def test_core_topics_are_present_in_every_condition(tmp_path: Path) -> None:
         assert CORE_TOPICS - {PROMPT} <= topics, condition.id
         assert (GUI_STATE in topics) == condition.has("gui")
         assert (AR_SCENE in topics) == condition.has("ar")
+
+
+@pytest.mark.slow
+def test_an_external_screen_process_is_started_polled_and_recorded(tmp_path: Path) -> None:
+    from labkit.devices.distractor.process import ScreenProcess, ScreenSpec
+    from labkit.study.trial_loop import distractor_config
+
+    clock = WallClock()
+    spec = ScreenSpec(seed=1, gui_channel=True, video_driver="dummy",
+                      config=distractor_config(PROTOCOL.distractor))
+    meta = dict(study="s", participant="P01", session=1, condition="gui", task="sorting",
+                trial=1, protocol_sha256="0" * 64, seed=1)
+    lenient = DeadlineRule(max_late=10**6, hard_limit_ns=10**10)
+    with ScreenProcess(spec, clock) as screen, make_robot("sim", clock=clock) as robot, \
+            TrialRecorder(tmp_path / "s.mcap", metadata=meta) as recorder:
+        hand = SteeringHand(robot, PROTOCOL.task("sorting"))
+        result = run_trial(
+            TrialSpec(PROTOCOL, "sorting", "gui", seed=1, time_limit_s=1.5, end_at_goal=False),
+            TrialDevices(robot, joystick=hand, screen=screen, gui_screen=screen.show_gui),
+            recorder, clock, deadline_rule=lenient, close_recorder=True)
+    counts = Counter(t for t, _, _ in _messages(tmp_path / "s.mcap"))
+    assert result.end_reason == "time_limit"
+    assert 30 <= counts[DISTRACTOR_FRAME] <= 100  # the screen paces itself at 60 Hz
+    assert counts[GUI_STATE] >= 30
+    scores = [orjson.loads(d) for t, _, d in _messages(tmp_path / "s.mcap")
+              if t == "/distractor/score"]
+    assert scores and scores[-1]["final"] is True
