@@ -554,6 +554,9 @@ class Ledger:
         ``summary`` is the :class:`~labkit.record.recorder.RecordingSummary` that closing
         the recorder returned.
         """
+        if summary is None or not getattr(summary, "sha256", None):
+            raise StudyError(f"completing trial {trial_id} needs its file's summary (what "
+                             f"TrialRecorder.close() returned); got {summary!r}")
         with self._transaction() as db:
             row = self._transition(db, trial_id, (TrialState.RUNNING,), TrialState.COMPLETE)
             self._store_summary(row, summary)

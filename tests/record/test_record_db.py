@@ -88,7 +88,7 @@ def test_a_participants_trials_run_abort_retry_and_complete(
 
     first = observer.next_unfinished_trial("P01")
     assert first is not None and first.id == trials[0].id and first.practice
-    with pytest.raises(TrialStateError, match="planned"):
+    with pytest.raises(StudyError, match="needs its file's summary"):
         ledger.trial_complete(first.id, None)
     mcap = folder / "recordings" / "t1.mcap"
     ledger.trial_running(first.id, mcap, nominal_rate_hz=1000.0)
@@ -103,7 +103,7 @@ def test_a_participants_trials_run_abort_retry_and_complete(
     assert (rerun.attempt, rerun.retry_of_id, rerun.position) == (2, first.id, 0)
     aborted = observer.trial(first.id)
     assert aborted.state is TrialState.ABORTED and aborted.abort_reason.startswith("interrupted")
-    with pytest.raises(TrialStateError):
+    with pytest.raises(TrialStateError, match="aborted; it can become running only from planned"):
         ledger.trial_running(first.id, mcap)
     assert observer.next_unfinished_trial("P01").id == rerun.id
 
@@ -112,6 +112,8 @@ def test_a_participants_trials_run_abort_retry_and_complete(
     with TrialRecorder(mcap2, metadata=trial_metadata) as recorder:
         recorder.write(BELIEF, 5, {"tick": 0, "belief": [1.0], "updated": False})
     summary = recorder.summary
+    with pytest.raises(TrialStateError, match="planned; it can become complete only from running"):
+        ledger.trial_complete(trials[2].id, summary)
     ledger.trial_complete(rerun.id, summary, {"interaction_time_s": 1.5, "score": None})
     done = observer.trial(rerun.id)
     assert done.state is TrialState.COMPLETE and done.sha256 == file_sha256(mcap2)
