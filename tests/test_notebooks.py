@@ -2,16 +2,26 @@
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 from pathlib import Path
 
 import nbformat
 import pytest
-from conftest import REPO, require_external
 from nbclient import NotebookClient
 
+REPO = Path(__file__).resolve().parents[1]
 USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"
+
+
+def require_external(available: bool, reason: str) -> None:
+    """The root conftest's rule, loaded by path: ``import conftest`` may resolve to a
+    subfolder's conftest.py when several test folders are collected together."""
+    spec = importlib.util.spec_from_file_location("_root_conftest", REPO / "tests" / "conftest.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    module.require_external(available, reason)
 
 
 @pytest.mark.slow
