@@ -63,7 +63,10 @@ def rm_anova(
         * ``'eps_gg'``, ``'p_gg'``: Greenhouse-Geisser epsilon and corrected p-value
         * ``'eps_hf'``, ``'p_hf'``: Huynh-Feldt epsilon (capped at 1) and corrected p-value
         * ``'n'``: subjects analysed; ``'n_dropped'``: subjects dropped for a missing level
-        * ``'n_averaged'``: subject × level cells that averaged several rows
+
+        ``table.attrs["n_averaged"]`` counts the subject × level cells that averaged several
+        rows (each averaging also raises a
+        :class:`~analysis._data.DuplicatesAveragedWarning`).
 
     Notes
     -----
@@ -148,9 +151,10 @@ def rm_anova(
         "p_hf": float(stats.f.sf(F, ddof1 * eps_hf, ddof2 * eps_hf)),
         "n": n,
         "n_dropped": n_dropped,
-        "n_averaged": n_averaged,
     }
-    return pd.DataFrame([row])
+    table = pd.DataFrame([row])
+    table.attrs["n_averaged"] = n_averaged
+    return table
 
 
 def _hedges_g(x: np.ndarray, y: np.ndarray) -> float:

@@ -212,9 +212,9 @@ def subjective_figure(
     scale_max : int
         Top of the answer scale (the y axis).
     reference : :py:class:`pandas.DataFrame`, optional
-        Published values drawn as hollow black diamonds beside each bar (with their SD as a
-        thin line), for comparison: ``scale, condition, mean, sd``. Labelled "published" in
-        the legend.
+        Published values for comparison: ``scale, condition, mean, sd``. Drawn as hollow black
+        diamonds (± SD) over the recomputed bars, or, when ``scores`` is empty, as hatched
+        bars (± SD); labelled "published" in the legend either way.
     condition_names : mapping, optional
     title : str, optional
 
@@ -250,10 +250,16 @@ def subjective_figure(
         if reference is not None:
             ref = reference[reference["condition"] == condition].set_index("scale")
             ref = ref.reindex(scales)
-            ax.errorbar(offsets, ref["mean"], yerr=ref["sd"], fmt="D", mfc="none",
-                        mec="black", ecolor="black", elinewidth=0.6, markersize=4,
-                        label="published mean ± SD" if j == 0 else None,
-                        color=colours[j] if scores.empty else "black")
+            if scores.empty:
+                # nothing recomputed: the published values are the bars, hatched to say so
+                ax.bar(offsets, ref["mean"], width * 0.95, yerr=ref["sd"], capsize=2,
+                       color=colours[j], alpha=0.55, hatch="//", edgecolor="black",
+                       linewidth=0.5, label=f"{names.get(condition, condition)} (published "
+                       f"mean ± SD)")
+            else:
+                ax.errorbar(offsets, ref["mean"], yerr=ref["sd"], fmt="D", mfc="none",
+                            mec="black", ecolor="black", elinewidth=0.6, markersize=4,
+                            label="published mean ± SD" if j == 0 else None)
     for i, scale in enumerate(scales):
         pairs = (posthoc or {}).get(scale)
         if pairs is None:
@@ -267,7 +273,7 @@ def subjective_figure(
     ax.set_ylim(0, scale_max + 1.2)
     ax.set_ylabel(f"Rating (1–{scale_max})")
     ax.spines[["top", "right"]].set_visible(False)
-    ax.legend(fontsize=7, ncols=min(5, len(order) + 1), loc="upper center",
+    ax.legend(fontsize=7, ncols=min(4, len(order) + 1), loc="upper center",
               bbox_to_anchor=(0.5, -0.08), frameon=False)
     if title:
         figure.suptitle(title)

@@ -55,7 +55,7 @@ def test_rm_anova_matches_spss_with_both_corrections() -> None:
     # GG epsilon = .533, HF epsilon = .666; F(3, 21) = 3.79, p = .026; GG p = .063, HF p = .048
     table = rm_anova(_long(BUSHTUCKER), dv="y", within="level", subject="subject")
     row = table.iloc[0]
-    assert list(table.columns[:15]) == [
+    assert list(table.columns) == [
         "Source", "F", "ddof1", "ddof2", "p_unc", "np2", "ng2", "W_mauchly", "p_mauchly",
         "eps_gg", "p_gg", "eps_hf", "p_hf", "n", "n_dropped",
     ]
@@ -154,8 +154,9 @@ def test_posthoc_order_and_holm_bonferroni() -> None:
 def test_duplicates_are_averaged_with_a_warning() -> None:
     doubled = pd.concat([SLEEP, SLEEP.assign(extra=SLEEP.extra + 1)])
     with pytest.warns(DuplicatesAveragedWarning, match="20 subject"):
-        row = rm_anova(doubled, dv="extra", within="group", subject="ID").iloc[0]
-    assert row.n_averaged == 20
+        table = rm_anova(doubled, dv="extra", within="group", subject="ID")
+    assert table.attrs["n_averaged"] == 20
+    row = table.iloc[0]
     assert row["F"] == pytest.approx(4.0621**2, rel=1e-4)  # +0.5 in every cell changes nothing
     with warnings.catch_warnings():
         warnings.simplefilter("error", DuplicatesAveragedWarning)
