@@ -68,21 +68,40 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
             "rule_reason": monitor.reason, "lateness": lateness}
 
 
+def baseline(duration_s: float) -> dict[str, int]:
+    """Lateness of an empty 1 kHz sleep-and-spin loop now: how quiet the machine is."""
+    from labkit.clock import WallClock
+    from labkit.study.scheduler import FixedRateScheduler
+
+    sched = FixedRateScheduler(WallClock(), 1000.0)
+    sched.start()
+    for _ in range(round(duration_s * 1000)):
+        sched.wait()
+    return sched.lateness_stats()
+
+
+def _row(name: str, lat: dict[str, int]) -> str:
+    return (f"{name:<10}{lat['p50_ns'] / 1e6:>10.3f}{lat['p99_ns'] / 1e6:>10.3f}"
+            f"{lat['p999_ns'] / 1e6:>10.3f}{lat['max_ns'] / 1e6:>10.3f}{lat['over_5ms']:>8}")
+
+
 def main(quick: bool, duration_s: float | None = None) -> None:
     """Print the lateness table."""
     if duration_s is None:
         duration_s = 10.0 if quick else float(os.environ.get("LABKIT_BENCH_LOOP_S", "600"))
+    empty = baseline(min(10.0, max(1.0, duration_s / 10)))
     out = run_loop(duration_s)
     result = out["result"]
     lat = result.lateness  # type: ignore[attr-defined]
     ticks = lat["ticks"]
     print(f"labkit bench loop — wall clock, 1 kHz, {duration_s:.0f} s, Placing in AR+Haptic, "
           f"simulated participant, recording on ({out['file_bytes'] / 1e6:.0f} MB)")
-    print(f"ticks {ticks}  skipped {lat['skipped']}  CPU {out['cpu_s']:.1f} s "
-          f"({out['cpu_s'] / max(ticks, 1) * 1e6:.0f} µs/tick)")
-    print(f"{'lateness':<10}{'p50':>10}{'p99':>10}{'p99.9':>10}{'max':>10}{'> 5 ms':>8}")
-    print(f"{'ms':<10}{lat['p50_ns'] / 1e6:>10.3f}{lat['p99_ns'] / 1e6:>10.3f}"
-          f"{lat['p999_ns'] / 1e6:>10.3f}{lat['max_ns'] / 1e6:>10.3f}{lat['over_5ms']:>8}")
+    print(f"ticks {ticks}  skipped {lat['skipped']}  CPU {out['cpu_s']:.1f} s (including the "
+          f"scheduler's spin before each deadline)")
+    print(f"{'lateness ms':<10}{'p50':>10}{'p99':>10}{'p99.9':>10}{'max':>10}{'> 5 ms':>8}")
+    print(_row("trial", lat))
+    print(_row("empty", empty) + f"   (an empty sleep-and-spin loop just before, "
+          f"{empty['ticks'] / 1000:.0f} s: the machine's own noise)")
     goal = lat["p99_ns"] <= 500_000 and lat["p999_ns"] <= 2_000_000
     print(f"goal p99 ≤ 0.5 ms and p99.9 ≤ 2 ms: {'met' if goal else 'NOT met'}")
     tripped = out["rule_tripped_at"]

@@ -38,6 +38,7 @@ with the stop request and the live state exposed.
 from __future__ import annotations
 
 import contextlib
+import gc
 import math
 import sys
 import threading
@@ -362,6 +363,24 @@ class TrialLoop:
     # ------------------------------------------------------------------------------ run
     def run(self) -> TrialResult:
         """Run the trial to its end; see the module docstring. Re-raises any failure."""
+        if self.clock.virtual:
+            return self._run()
+        switch_interval_s = sys.getswitchinterval()
+        # The recorder's writer thread shares the interpreter lock; a short switch interval
+        # bounds how long it can hold the lock while a tick is due (default 5 ms).
+        sys.setswitchinterval(min(switch_interval_s, _SWITCH_INTERVAL_S))
+        # A full garbage collection walks every live object (tens of milliseconds with numpy,
+        # scipy and pandas loaded): collect now and freeze what exists, so that collections
+        # during the trial only walk the trial's own objects.
+        gc.collect()
+        gc.freeze()
+        try:
+            return self._run()
+        finally:
+            gc.unfreeze()
+            sys.setswitchinterval(switch_interval_s)
+
+    def _run(self) -> TrialResult:
         spec, task, devices, clock = self.spec, self.task, self.devices, self.clock
         protocol = spec.protocol
         params = protocol.autonomy
@@ -440,11 +459,6 @@ class TrialLoop:
 
         stack.start(ctx)
         distractor.start(start_ns)
-        switch_interval_s = sys.getswitchinterval()
-        if not virtual:
-            # The recorder's writer thread shares the interpreter lock; a short switch interval
-            # bounds how long it can hold the lock while a tick is due (default 5 ms).
-            sys.setswitchinterval(min(switch_interval_s, _SWITCH_INTERVAL_S))
         sched.start(start_ns)
         try:
             while True:
@@ -601,7 +615,6 @@ class TrialLoop:
             # Whatever happened, the robot is left at rest.
             with contextlib.suppress(Exception):
                 robot.stop()
-            sys.setswitchinterval(switch_interval_s)
         stack.stop()
         score = distractor.stop(t_ns)
         end = getattr(participant, "end_trial", None)
