@@ -90,3 +90,16 @@ def test_the_participant_feels_and_answers_prompts(tmp_path) -> None:
     assert any(v.haptic is not None for v in sim.views)
     assert sim.activities["answer"] > 0
     assert result.metrics["prompts"] == sum(p["event"] == "decided" for p in prompts)
+
+
+def test_a_seeded_simulated_trial_reproduces_its_file_exactly(tmp_path) -> None:
+    def stream(folder: Path) -> list[tuple[str, int, bytes]]:
+        folder.mkdir()
+        _, _, path = _run(folder, "avoiding", "ar_haptic", seed=5, time_limit_s=6)
+        with open(path, "rb") as f:
+            return [(c.topic, m.log_time, m.data) for _, c, m in
+                    make_reader(f).iter_messages(log_time_order=False)]
+
+    first, second = stream(tmp_path / "a"), stream(tmp_path / "b")
+    assert len(first) > 6 * 6000
+    assert first == second
