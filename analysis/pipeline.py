@@ -407,6 +407,8 @@ def analyse_study(
         "practice_trials": int(trials["practice"].astype(bool).sum()),
         "reference": reference,
         "measure_labels": labels,
+        "sensitivity": sensitivity(per_trial, order=list(protocol.condition_ids),
+                                   measures=list(result.measures)),
     }
     return result
 

@@ -183,6 +183,17 @@ def _sections(result: AnalysisResult, figures: list[tuple[str, Path]]) -> list[t
         ("Subjective scales: ANOVA", tables["scale_anova"]),
         ("Subjective scales: post-hoc", tables["scale_posthoc"]),
     ]
+    robustness = ctx.get("sensitivity")
+    if robustness is not None and len(robustness):
+        wide = robustness.assign(pair=robustness["A"] + " vs " + robustness["B"],
+                                 choice=robustness["aggregation"] + " / "
+                                 + robustness["correction"])
+        wide = wide.pivot_table(index=["measure", "pair"], columns="choice", values="p",
+                                aggfunc="first", sort=False).reset_index()
+        wide.columns.name = None
+        sections.append(("Sensitivity: post-hoc p under other aggregations and corrections "
+                         "(paired t; 'trial' pairs trials by participant × task, treating "
+                         "them as independent)", wide))
     reference = ctx.get("reference")
     if reference is not None:
         sections.append(("Published questionnaire summary (typed in by the original authors; "

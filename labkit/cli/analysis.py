@@ -68,11 +68,13 @@ def register(app: typer.Typer) -> None:
         study: Path = typer.Argument(..., help="The new (or empty) study folder."),
         protocol: Path | None = typer.Option(
             None, "--protocol", help="Protocol (default: protocols/mullen2021-original.yaml)."),
+        only: list[str] | None = typer.Option(
+            None, "--only", help="Import only this source folder (repeatable), e.g. user1."),
     ) -> None:
         """Import the raw logs of Mullen et al. (RA-L 2021) into a new labkit study."""
         from labkit.record.importers import import_mullen2021
 
-        report = import_mullen2021(src, study, protocol_path=protocol,
+        report = import_mullen2021(src, study, protocol_path=protocol, participants=only or None,
                                    progress=lambda line: console.print(line, markup=False,
                                                                        highlight=False))
         for name, reason in report.skipped.items():

@@ -45,7 +45,7 @@ def test_report_is_self_contained_and_has_every_section(study: Path, tmp_path: P
     text = files.markdown.read_text()
     for heading in ("Analysis plan", "Excluded or withdrawn participants", "Demographics",
                     "Descriptives", "Repeated-measures ANOVA", "Post-hoc tests",
-                    "Reliability", "Provenance", "Fig. 4", "Fig. 5"):
+                    "Reliability", "Provenance", "Fig. 4", "Fig. 5", "Sensitivity"):
         assert f"## {heading}" in text, heading
     assert "did not follow instructions" in text
     assert result.context["protocol_sha256"] in text

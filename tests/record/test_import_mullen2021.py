@@ -178,3 +178,18 @@ def test_import_refuses_unknown_participants_and_a_used_folder(two_participants,
         import_mullen2021(users, tmp_path / "new", participants=["user99"])
     with pytest.raises(Exception, match="not empty"):
         import_mullen2021(users, study, participants=["user1"])
+
+
+def test_import_command(users: Path, tmp_path: Path) -> None:
+    from typer.testing import CliRunner
+
+    from labkit.cli import app
+
+    runner = CliRunner()
+    result = runner.invoke(app, ["import", "mullen2021", str(users), str(tmp_path / "s"),
+                                 "--only", "user2"])
+    assert result.exit_code == 0, result.output
+    assert "skipped userx" in result.output
+    assert "imported 1 participants, 20 trials" in " ".join(result.output.split())
+    again = runner.invoke(app, ["import", "mullen2021", str(users), str(tmp_path / "s")])
+    assert again.exit_code == 2 and "not empty" in again.output
