@@ -33,7 +33,7 @@ Examples
 >>> _ = pygame.event.post(pygame.event.Event(pygame.KEYUP, key=pygame.K_UP, mod=0))
 >>> keyboard.read().axes[:2]
 (0.0, 0.0)
->>> keyboard.close()
+>>> keyboard.close(); pygame.display.quit()
 """
 
 from __future__ import annotations
