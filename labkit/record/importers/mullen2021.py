@@ -225,8 +225,13 @@ class ImportReport:
 
 
 def default_protocol_path() -> Path:
-    """``protocols/mullen2021-original.yaml`` of the labkit source tree."""
-    path = Path(labkit.__file__).resolve().parents[1] / "protocols" / "mullen2021-original.yaml"
+    """``mullen2021-original.yaml``: the bundled copy if the package has one, else the source
+    tree's ``protocols/`` (an editable install)."""
+    from labkit.study.protocol import bundled_protocol_names, protocols_dir
+
+    if PROTOCOL_ID in bundled_protocol_names():
+        return protocols_dir() / f"{PROTOCOL_ID}.yaml"
+    path = Path(labkit.__file__).resolve().parents[1] / "protocols" / f"{PROTOCOL_ID}.yaml"
     if not path.is_file():
         raise RecordError(f"{path} not found; pass the protocol explicitly (--protocol FILE)")
     return path
