@@ -46,16 +46,9 @@ def register(app: typer.Typer) -> None:
         as_json: bool = typer.Option(False, "--json", help="Print every table as JSON."),
     ) -> None:
         """Run the protocol's analysis plan; write the HTML/Markdown report and figures."""
-        from analysis.pipeline import analyse_study
-        from analysis.report import main_table, tables_json, write_report
+        from labkit.cli._analysis_job import analyse_and_report
 
-        result = analyse_study(study)
-        files = write_report(result, out or study / "reports" / "analysis")
-        if as_json:
-            typer.echo(tables_json(result))
-            return
-        typer.echo(main_table(result).round(4).to_string(index=False))
-        console.print(f"report: {files.html}", markup=False, highlight=False)
+        analyse_and_report(study, out, as_json=as_json)
 
     importers = typer.Typer(help="Import other studies' data as labkit studies.",
                             no_args_is_help=True)
