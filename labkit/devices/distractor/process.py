@@ -294,10 +294,7 @@ class ScreenProcess:
             gui[0] += 1
             return
         if not self.spec.gui_channel:
-            raise GuiChannelOffError(
-                "this condition's screen has no GUI channel, so nothing of the robot's "
-                "inference may be shown on it; use gui_channel=True only in the GUI condition"
-            )
+            raise GuiChannelOffError()
         n = len(view.goal_names)
         if n > MAX_GOALS:
             raise ScreenProcessError(f"the screen shows at most {MAX_GOALS} goals; got {n}")

@@ -61,6 +61,13 @@ _LABEL_WIDTH = 0.42  # fraction of the panel taken by the goal's name
 class GuiChannelOffError(DeviceError):
     """A GUI view was sent to a screen whose condition has no GUI channel."""
 
+    def __init__(self) -> None:
+        super().__init__(
+            "this condition's screen has no GUI channel, so nothing of the robot's inference "
+            "may be shown on it; build the screen with gui_channel=True only for the GUI "
+            "condition"
+        )
+
 
 class EventListener(Protocol):
     """A device fed by the screen's event queue (see :mod:`labkit.devices._pygame`)."""
@@ -172,11 +179,7 @@ class DistractorScreen:
             When this screen's condition has no GUI channel and ``view`` is not ``None``.
         """
         if view is not None and not self.gui_channel:
-            raise GuiChannelOffError(
-                "this condition's screen has no GUI channel, so nothing of the robot's "
-                "inference may be shown on it; build the screen with gui_channel=True only "
-                "for the GUI condition"
-            )
+            raise GuiChannelOffError()
         self._view = view
 
     def pause(self) -> None:
