@@ -6,17 +6,17 @@ rows every 0.1 s) and one per distractor score (``game_...pkl``); the format is 
 ``protocols/mullen2021-original.yaml`` and, per participant, one session with four blocks (one
 per condition) of five trials:
 
-=============  ==================  ===========================================================
-source         labkit task         paper
-=============  ==================  ===========================================================
-task1          ``placing``         Placing (8 goals; true goal index 5)
-task2          ``avoiding``        Avoiding (4 moving goals; true goal index 2)
-task3 prior A  ``sorting``         Sorting (4 goals; true goal index 3)
-task3 prior B  ``sorting_certain``  not one of the paper's four names: belief set to certainty
-                                   after 1.5 s of effort (the authors' task 4)
-task3 prior C  ``forgetting``      Forgetting: the depth is confused part-way (the authors'
-                                   task 5)
-=============  ==================  ===========================================================
+=============  =====================  ========================================================
+source         labkit task            paper
+=============  =====================  ========================================================
+task1          ``placing``            Placing (8 goals; true goal index 5)
+task2          ``avoiding``           Avoiding (4 moving goals; true goal index 2)
+task3 prior A  ``sorting``            Sorting (4 goals; true goal index 3)
+task3 prior B  ``sorting_certain``    not one of the paper's four names: belief set to
+                                      certainty after 1.5 s of effort (the authors' task 4)
+task3 prior C  ``forgetting``         Forgetting: the depth is confused part-way (the
+                                      authors' task 5)
+=============  =====================  ========================================================
 
 Method letters map to conditions: A → ``gui``, B → ``haptic``, C → ``ar``, D → ``ar_haptic``.
 
@@ -267,11 +267,11 @@ def _participants(users: Path) -> tuple[list[Path], dict[str, str]]:
         missing = _missing(folder)
         if match is None or missing:
             total = len(CONDITIONS) * len(TASKS) * 2
-            reason = (f"incomplete: {total - len(missing)} of {total} trial files present"
-                      if missing else "not a participant folder (user<N>)")
-            if match is None and missing:
-                reason = f"not a participant folder (user<N>) and {reason}"
-            skipped[folder.name] = reason
+            reasons = [f"incomplete: {total - len(missing)} of {total} trial files present"
+                       ] if missing else []
+            if match is None:
+                reasons.append("not a numbered participant folder (user<N>)")
+            skipped[folder.name] = "; ".join(reasons)
             continue
         found.append(folder)
     found.sort(key=lambda p: int(p.name[4:]))
