@@ -445,6 +445,8 @@ class TrialLoop:
             begin(task, self.condition)
         joystick = devices.joystick
         pointer = devices.pointer
+        source = self._input_source()
+        backend = robot.kind
         cursor: tuple[float, float] = (0.5, 0.5)
         last_buttons: tuple[bool, ...] | None = None
         lost_at_s: float | None = None
@@ -552,10 +554,8 @@ class TrialLoop:
                     belief_msg["reset"] = True
                 if moving:
                     belief_msg["targets"] = sa.goals
-                joystick_msg: dict[str, Any] = {"tick": i, "axes": reading.axes,
-                                                "buttons": buttons, "a_h": a_h, "mode": mode}
-                if lost_at_s is not None:
-                    joystick_msg["connected"] = False
+                joystick_msg = {"tick": i, "axes": reading.axes, "buttons": buttons, "a_h": a_h,
+                                "mode": mode, "source": source, "connected": lost_at_s is None}
                 control: dict[str, Any] = {"tick": i, "scheduled_ns": due, "actual_ns": t_ns,
                                            "lateness_ns": t_ns - due}
                 if not virtual:
@@ -567,7 +567,7 @@ class TrialLoop:
                     (CONTROL_TICK, control),
                     (JOYSTICK, joystick_msg),
                     (ROBOT_STATE, {"tick": i, "state": s, "position_m": pose.position,
-                                   "safety": safety}),
+                                   "safety": safety, "backend": backend}),
                     (BELIEF, belief_msg),
                     (ASSISTANCE, {"tick": i, "a_h": a_h, "a_r": tick.a_r, "a": tick.a,
                                   "alpha": alpha}),
@@ -666,8 +666,7 @@ class TrialLoop:
                 "goal_ids": list(task.goal_ids), "practice": spec.practice,
                 "control_rate_hz": float(spec.protocol.control_rate_hz), "seed": spec.seed,
                 "prior": [float(b) for b in sa.belief], "robot": robot.kind,
-                "input_source": "simulated" if self.devices.participant is not None else
-                getattr(self.devices.joystick, "source", "gamepad"),
+                "input_source": self._input_source(),
             }})
         for name, device in (("robot", robot), ("wristband", self.devices.wristband),
                              ("ar", self.devices.ar_sink)):
@@ -676,6 +675,11 @@ class TrialLoop:
                     "device": name,
                     "status": "connected" if getattr(device, "connected", True) else
                     "disconnected"})
+
+    def _input_source(self) -> str:
+        if self.devices.participant is not None:
+            return "simulated"
+        return str(getattr(self.devices.joystick, "source", "gamepad"))
 
     def _record_safety(self, events: list[Any], t_ns: int) -> str:
         faults = [{"code": e.kind, "detail": e.detail,
