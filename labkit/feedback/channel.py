@@ -121,10 +121,8 @@ class FeedbackContext:
     @classmethod
     def for_task(cls, task: Any, feedback: Any, **kwargs: Any) -> FeedbackContext:
         """A context from a protocol ``Task`` and its ``FeedbackSettings`` (plus ``kwargs``)."""
-        from labkit.study.tasks import rotvec_from_rpy  # the study layer's pose convention
-
         w = float(task.orientation_weight)
-        base = np.concatenate((task.start_position, rotvec_from_rpy(task.start_rpy) * w))
+        base = np.concatenate((task.start_position, np.asarray(task.start_rotvec) * w))
         values: dict[str, Any] = dict(
             goal_ids=task.goal_ids, goal_names=task.goal_names,
             state_components=tuple(task.state), orientation_weight=w, base_pose=base,
