@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from labkit.clock import VirtualClock, WallClock
 from labkit.study.scheduler import (
@@ -137,3 +139,21 @@ def test_summary_percentiles() -> None:
 def test_bad_parameters_raise(make) -> None:
     with pytest.raises(SchedulerError):
         make()
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.dictionaries(st.integers(0, 299), st.integers(0, 30 * MS), max_size=20))
+def test_stalls_never_cause_bursts_and_the_grid_holds(stalls: dict[int, int]) -> None:
+    clock = StallingClock(stalls)
+    sched = FixedRateScheduler(clock, rate_hz=1000)
+    sched.start()
+    due = [sched.wait() for _ in range(300)]
+    offsets = [d - clock.anchor_utc_ns for d in due]
+    assert all(o % MS == 0 for o in offsets)  # always on the grid
+    # No catch-up burst: each tick's deadline lies after the previous tick's start, so a
+    # late tick is never followed by ticks that were already overdue when it ran ...
+    starts = [d + late for d, late in zip(due, sched.lateness_ns, strict=True)]
+    assert all(d_next > start for start, d_next in zip(starts, due[1:], strict=False))
+    assert all(late >= 0 for late in sched.lateness_ns)
+    # ... and every grid point is either run or counted as skipped.
+    assert offsets[-1] // MS + 1 == sched.ticks + sched.skipped
