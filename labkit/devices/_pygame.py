@@ -18,7 +18,7 @@ events to SDL's queue under the dummy video driver.
 from __future__ import annotations
 
 import os
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Self
 
 from labkit.errors import DeviceError
 
@@ -63,6 +63,19 @@ class EventDevice:
         import pygame
 
         self._event_ids = [getattr(pygame, name) for name in self.event_types]
+
+    def connect(self) -> None:
+        raise NotImplementedError
+
+    def close(self) -> None:
+        raise NotImplementedError
+
+    def __enter__(self) -> Self:
+        self.connect()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
     def pump(self) -> None:
         """Take this device's events off the queue, when it owns them (``pump_events``)."""

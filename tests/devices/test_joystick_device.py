@@ -137,8 +137,12 @@ def test_readings_follow_the_device(gamepad: VirtualGamepad) -> None:
 def test_unplug_gives_disconnected_zero_readings_and_replug_resumes(
     gamepad: VirtualGamepad,
 ) -> None:
-    device = PygameJoystick()
-    device.connect()
+    with PygameJoystick() as device:
+        _unplug_and_replug(gamepad, device)
+    assert not device.connected
+
+
+def _unplug_and_replug(gamepad: VirtualGamepad, device: PygameJoystick) -> None:
     gamepad.set_axis(0, 0.8)
     gamepad.set_button(0, True)
     assert device.read().axes[0] == pytest.approx(0.8, abs=1e-4)

@@ -29,10 +29,8 @@ def pygame_video(monkeypatch: pytest.MonkeyPatch) -> Iterator[Any]:
 
 @pytest.fixture
 def keyboard(pygame_video: Any) -> Iterator[KeyboardJoystick]:
-    device = KeyboardJoystick()
-    device.connect()
-    yield device
-    device.close()
+    with KeyboardJoystick() as device:
+        yield device
 
 
 def _key(pygame: Any, down: bool, key: int, mod: int = 0) -> None:

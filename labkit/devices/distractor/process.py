@@ -418,7 +418,14 @@ class SharedKeyboard:
             raise DeviceError("the keyboard lives in the screen process; connect it first")
 
     def close(self) -> None:
-        pass
+        """Nothing to release: the screen process owns the keyboard."""
+
+    def __enter__(self) -> SharedKeyboard:
+        self.connect()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
     def read(self) -> JoystickReading:
         keys = self._owner._keys
