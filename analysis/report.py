@@ -155,6 +155,7 @@ def _sections(result: AnalysisResult, figures: list[tuple[str, Path]]) -> list[t
     plan = pd.DataFrame([{"setting": k, "value": ", ".join(v) if isinstance(v, list) else v}
                          for k, v in result.plan.items()])
     excluded = ctx.get("excluded", pd.DataFrame())
+    demographics = ctx.get("demographics", pd.DataFrame())
     notes = ctx.get("notes", pd.DataFrame())
     provenance = pd.DataFrame([
         {k: (json.dumps(v, sort_keys=True) if isinstance(v, dict) else v)
@@ -168,7 +169,8 @@ def _sections(result: AnalysisResult, figures: list[tuple[str, Path]]) -> list[t
         ("Analysis plan", plan),
         ("Excluded or withdrawn participants",
          excluded if len(excluded) else "None: every enrolled participant is analysed."),
-        ("Demographics", ctx.get("demographics", pd.DataFrame())),
+        ("Demographics", demographics if len(demographics) else
+         "No demographics recorded for the analysed participants (see the notes)."),
         ("Descriptives (one value per participant and condition)", tables["descriptives"]),
     ]
     sections += [(title, path) for title, path in figures]

@@ -461,6 +461,11 @@ def import_mullen2021(
             f"each participant's order is recorded as the protocol's, times are relative to the "
             f"first row on labkit's virtual epoch"
         )
+        ledger.add_note(
+            "demographics were published only in aggregate (paper §V): 10 participants from "
+            "the Virginia Tech community, 4 female, age 24.3 ± 3.0 years; half had used a robot "
+            "arm before, two had used AR; none are stored per participant"
+        )
         ledger.record_provenance(seeds={})
         for folder in folders:
             code = folder.name
