@@ -204,6 +204,23 @@ def read_trial_samples(
     return Samples(ticks, prompts, frames, {trial: end})
 
 
+_FIXED = ("trial", "tick", "log_time_ns", "t_s")
+_GROUPS = ("a_h_", "a_h_norm", "C", "critical", "belief_", "state_")
+
+
+def _column_rank(column: str) -> tuple[int, int]:
+    """Sort key: fixed columns, then each group in order, vectors by index."""
+    if column in _FIXED:
+        return (_FIXED.index(column), 0)
+    for rank, prefix in enumerate(_GROUPS, start=len(_FIXED)):
+        if column == prefix:
+            return (rank, 0)
+        tail = column[len(prefix):]
+        if prefix.endswith("_") and column.startswith(prefix) and tail.isdigit():
+            return (rank, int(tail))
+    return (len(_FIXED) + len(_GROUPS), 0)
+
+
 def read_samples(
     study: StudyData, trials: pd.DataFrame | None = None, *, robot_state: bool = True
 ) -> Samples:
@@ -218,8 +235,9 @@ def read_samples(
     end: dict[int, float] = {}
     for part in parts:
         end.update(part.end_s)
+    ticks = pd.concat([p.ticks for p in parts], ignore_index=True)
     return Samples(
-        pd.concat([p.ticks for p in parts], ignore_index=True),
+        ticks[sorted(ticks.columns, key=_column_rank)],
         pd.concat([p.prompts for p in parts if len(p.prompts)] or [parts[0].prompts],
                   ignore_index=True),
         pd.concat([p.frames for p in parts if len(p.frames)] or [parts[0].frames],
