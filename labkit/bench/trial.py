@@ -2,7 +2,8 @@
 
 Runs the real trial loop (kinematic robot, simulated participant, simulated wristband and
 headset, MCAP recording to a temporary folder) under the virtual clock, as ``labkit demo``
-does, over every task × condition of the protocol (``--quick``: the quick protocol). Two passes:
+does, over every task × condition of the protocol, each trial to its end (``--quick``: the
+quick protocol, trials cut at 5 s). Two passes:
 
 1. **plain** — the loop as the demo runs it: ticks per second of wall time and CPU µs per tick
    of the whole process (the loop thread plus the recorder's writer thread);
@@ -181,7 +182,8 @@ def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
 def main(quick: bool) -> None:
     """Print throughput and the per-stage breakdown."""
     name = "demo-quick" if quick else "mullen2021"
-    limit = 5.0 if quick else 30.0
+    # Full runs play every trial to its end, so the mix of tasks is the demo's.
+    limit = 5.0 if quick else None
     # This machine is shared: repeat each pass and keep its quietest run (least CPU).
     repeats = 3 if quick else 1
     plain = min((run_trials(name, instrument=False, max_trial_s=limit) for _ in range(repeats)),
@@ -189,8 +191,9 @@ def main(quick: bool) -> None:
     timed = min((run_trials(name, instrument=True, max_trial_s=limit) for _ in range(repeats)),
                 key=lambda r: sum(r["stages"].values()))
     t = plain["ticks"]
-    print(f"labkit bench trial — protocol {name}, {plain['trials']} trials "
-          f"(each ≤ {limit:.0f} s of trial time), {t} ticks, virtual clock, recording on")
+    length = f"each ≤ {limit:.0f} s of trial time" if limit else "each to its end"
+    print(f"labkit bench trial — protocol {name}, {plain['trials']} trials ({length}), {t} "
+          "ticks, one simulated participant, virtual clock, recording on")
     print(f"plain:  {t / (plain['wall_ns'] / 1e9):,.0f} ticks/s wall; "
           f"CPU {plain['cpu_ns'] / t / 1e3:.1f} µs/tick (loop thread "
           f"{plain['loop_cpu_ns'] / t / 1e3:.1f}, writer thread "
