@@ -212,7 +212,8 @@ def main(quick: bool) -> None:
     for stage in _STAGES:
         ns = stages[stage]
         print(f"  {stage:<14}{ns / t / 1e3:>10.1f}{ns / total:>8.0%}")
-    demo_ticks = 7_000_000
-    est = demo_ticks * plain["cpu_ns"] / t / 1e9 / 2
-    print(f"estimate for labkit demo (≈{demo_ticks / 1e6:.0f} M ticks on 2 cores, 2 processes): "
-          f"{est:.0f} s of CPU per core (budget 300 s)")
+    per_tick_s = plain["cpu_ns"] / t / 1e9
+    demo = [7_000_000] if quick else [10 * t, 7_000_000]  # 10 participants like this one
+    for ticks in demo:
+        print(f"estimate for labkit demo at {ticks / 1e6:.1f} M ticks on 2 cores (2 processes): "
+              f"{ticks * per_tick_s / 2:.0f} s of CPU per core (budget 300 s)")
