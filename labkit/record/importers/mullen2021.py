@@ -406,6 +406,38 @@ def _first_true_rows(triggered: np.ndarray) -> list[int]:
     return sorted(rows)
 
 
+def _import_trial(ledger: Any, spec: Any, users: Path, code: str, session_id: int, row: Any,
+                  data_path: Path, game_path: Path) -> Any:
+    """One planned trial: load and check its two pickles, record its MCAP, complete it."""
+    from labkit.record.recorder import TrialRecorder
+
+    task = spec.task(row.task)
+    flags = PROMPT_FLAGS[data_path.parent.name]
+    rows = load_pickle(data_path)
+    _check_rows(rows, data_path, len(task.goals), len(flags))
+    distractor = load_pickle(game_path)
+    if not isinstance(distractor, float | int | np.floating):
+        raise RecordError(f"{game_path}: expected a number (the distractor score); found "
+                          f"{type(distractor).__name__}")
+    ticks = _rows_to_ticks(rows, task, flags)
+    mcap_path = ledger.folder / "recordings" / f"{code}_{row.condition}_{row.task}.mcap"
+    ledger.trial_running(row.id, mcap_path, nominal_rate_hz=spec.control_rate_hz)
+    relative = data_path.relative_to(users)
+    method = {c: m for m, c in CONDITIONS.items()}[row.condition]
+    metadata = {"study": ledger.study().name, "participant": code, "session": session_id,
+                "condition": row.condition, "task": row.task, "trial": row.id,
+                "protocol_sha256": spec.sha256, "seed": 0, "source": "mullen2021",
+                "source_method": method, "source_file": relative.as_posix()}
+    sha = hashlib.sha256(data_path.read_bytes()).hexdigest()
+    with TrialRecorder(mcap_path, metadata=metadata) as recorder:
+        _write_trial(recorder, ticks, task, spec.condition(row.condition), spec, relative, sha,
+                     flags)
+    summary = recorder.close()
+    metrics = _metrics(ticks, task, row.condition, code, spec, float(distractor))
+    ledger.trial_complete(row.id, summary, metrics)
+    return summary
+
+
 def import_mullen2021(
     src: str | os.PathLike[str],
     study: str | os.PathLike[str],
@@ -435,7 +467,6 @@ def import_mullen2021(
     ImportReport
     """
     from labkit.record.db import PlannedTrial, create_study
-    from labkit.record.recorder import TrialRecorder
 
     users = _users_folder(Path(src))
     protocol_file = Path(protocol_path) if protocol_path else default_protocol_path()
@@ -448,10 +479,9 @@ def import_mullen2021(
     ledger = create_study(study, protocol_file)
     report = ImportReport(study=Path(study), skipped=skipped)
     try:
-        protocol = ledger.protocol()
         from labkit.study.protocol import parse_protocol
 
-        spec = parse_protocol(protocol.content, str(protocol_file))
+        spec = parse_protocol(ledger.protocol().content, str(protocol_file))
         order = list(spec.condition_ids)
         for name, reason in skipped.items():
             ledger.add_note(f"source folder {name} not imported: {reason}", kind="deviation")
@@ -473,41 +503,14 @@ def import_mullen2021(
             session = ledger.start_session(code, seed=0, clock_kind="virtual",
                                            robot_backend="franka",
                                            clock_anchor_utc_ns=VIRTUAL_EPOCH_NS)
-            letters = {v: k for k, v in CONDITIONS.items()}
             plan = [PlannedTrial(b, cond, task) for b, cond in enumerate(order)
                     for task in TASKS.values()]
             planned = ledger.plan_trials(session.id, plan)
             files = {(CONDITIONS[m], task): (data, game) for m in CONDITIONS
                      for task, data, game in _trial_files(folder, m)}
             for row in planned:
-                data_path, game_path = files[(row.condition, row.task)]
-                task = spec.task(row.task)
-                source_task = data_path.parent.name
-                flags = PROMPT_FLAGS[source_task]
-                rows = load_pickle(data_path)
-                _check_rows(rows, data_path, len(task.goals), len(flags))
-                distractor = load_pickle(game_path)
-                if not isinstance(distractor, float | int | np.floating):
-                    raise RecordError(f"{game_path}: expected a number (the distractor score); "
-                                      f"found {type(distractor).__name__}")
-                ticks = _rows_to_ticks(rows, task, flags)
-                mcap_path = (Path(study) / "recordings" /
-                             f"{code}_{row.condition}_{row.task}.mcap")
-                ledger.trial_running(row.id, mcap_path, nominal_rate_hz=spec.control_rate_hz)
-                metadata = {"study": ledger.study().name, "participant": code,
-                            "session": session.id, "condition": row.condition,
-                            "task": row.task, "trial": row.id,
-                            "protocol_sha256": protocol.sha256, "seed": 0,
-                            "source": "mullen2021", "source_method": letters[row.condition],
-                            "source_file": data_path.relative_to(users).as_posix()}
-                relative = Path(data_path.relative_to(users))
-                sha = hashlib.sha256(data_path.read_bytes()).hexdigest()
-                with TrialRecorder(mcap_path, metadata=metadata) as recorder:
-                    _write_trial(recorder, ticks, task, spec.condition(row.condition), spec,
-                                 relative, sha, flags)
-                summary = recorder.close()
-                metrics = _metrics(ticks, task, row.condition, code, spec, float(distractor))
-                ledger.trial_complete(row.id, summary, metrics)
+                summary = _import_trial(ledger, spec, users, code, session.id, row,
+                                        *files[(row.condition, row.task)])
                 report.trials += 1
                 report.messages += summary.message_count
             ledger.end_session(session.id)
