@@ -153,6 +153,8 @@ def test_mcap_files_hold_every_row_on_labkits_channels(two_participants, users: 
             topics=[CONTROL_TICK, BELIEF, JOYSTICK, PROMPT, TRIAL_EVENTS])]
     assert counts[CONTROL_TICK] == counts[BELIEF] == counts[JOYSTICK] == len(rows)
     assert metadata["labkit.trial"]["source_method"] == "B"
+    with open_study(study) as ledger:
+        assert metadata["labkit.trial"]["protocol_sha256"] == ledger.protocol().sha256
     assert metadata["labkit.trial"]["source_file"] == "user3/task3/data_method_B_prior_C.pkl"
     import orjson
 
