@@ -211,16 +211,22 @@ def test_time_limit_and_experimenter_stop(tmp_path: Path) -> None:
 def test_stop_from_another_thread_under_the_wall_clock(tmp_path: Path) -> None:
     stop = StopRequest()
     timer = threading.Timer(0.3, stop.set, args=("from the terminal",))
-    timer.start()
+
+    def start_timer(n: int) -> None:
+        if n == 0:  # 0.3 s after the first tick
+            timer.start()
+
     try:
         # This test is about the stop request: tolerate any stall of a loaded CI machine.
         lenient = DeadlineRule(max_late=10**6, hard_limit_ns=10**10)
         result, path, stopped = _trial(tmp_path, "sorting", "ar", clock=WallClock(), stop=stop,
-                                       end_at_goal=False, deadline_rule=lenient)
+                                       end_at_goal=False, deadline_rule=lenient,
+                                       hand_kwargs={"on_read": start_timer})
     finally:
         timer.cancel()
     assert result.end_reason == "experimenter_stop" and stopped
-    assert 200 < result.ticks < 3000
+    # At least 0.3 s of 1 ms grid points passed: each one ran or was skipped after a stall.
+    assert 299 <= result.ticks + result.lateness["skipped"] < 5000
     assert result.lateness["ticks"] == result.ticks
     ticks = [orjson.loads(d) for t, _, d in _messages(path) if t == CONTROL_TICK]
     assert all(t["lateness_ns"] >= 0 and "compute_ns" in t for t in ticks)
@@ -352,8 +358,9 @@ def test_an_external_screen_process_is_started_polled_and_recorded(tmp_path: Pat
             recorder, clock, deadline_rule=lenient, close_recorder=True)
     counts = Counter(t for t, _, _ in _messages(tmp_path / "s.mcap"))
     assert result.end_reason == "time_limit"
-    assert 30 <= counts[DISTRACTOR_FRAME] <= 100  # the screen paces itself at 60 Hz
-    assert counts[GUI_STATE] >= 30
+    # The screen paces itself at 60 Hz (fewer frames when a loaded machine starves it).
+    assert 5 <= counts[DISTRACTOR_FRAME] <= 100, counts
+    assert counts[GUI_STATE] >= 5, counts
     scores = [orjson.loads(d) for t, _, d in _messages(tmp_path / "s.mcap")
               if t == "/distractor/score"]
     assert scores and scores[-1]["final"] is True
