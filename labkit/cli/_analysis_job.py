@@ -25,7 +25,7 @@ def analyse_and_report(study: Path, out: Path | None, *, as_json: bool = False) 
     if as_json:
         typer.echo(tables_json(result))
         return files
-    console.print(main_table(result).round(4).to_string(index=False), markup=False,
-                  highlight=False)
+    # typer.echo, not rich: the table is wider than rich's default 80 columns would wrap.
+    typer.echo(main_table(result).round(4).to_string(index=False))
     console.print(f"report: {files.html}", markup=False, highlight=False)
     return files
