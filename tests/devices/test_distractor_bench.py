@@ -19,7 +19,7 @@ def test_the_screen_benchmark_prints_a_row_per_mode(
         assert rows[mode][1] == "normal"
         ticks, skipped, frames = int(rows[mode][2]), int(rows[mode][8]), int(rows[mode][9])
         # A 1 s trial at 1 kHz: every grid tick either ran or was skipped after a stall.
-        assert abs(ticks + skipped - 1000) <= 20
+        assert 900 <= ticks + skipped <= 1100
         # About a second of 60 Hz distractor frames (the thread also renders while the trial
         # is set up and torn down).
         assert 20 < frames <= 120

@@ -49,11 +49,11 @@ def test_target_stays_on_screen_and_moves_smoothly(
     for x, y in path:
         assert radius - 1e-6 <= x * width <= width - radius + 1e-6
         assert radius - 1e-6 <= y * height <= height - radius + 1e-6
-    # Smooth: a frame's step is at most sum |A_i w_i| / 60, a small fraction of the screen.
-    steps = [math.dist(p, q) for p, q in itertools.pairwise(path)]
-    bound = sum(abs(a * w) for path_axis in game._paths for a, w, _ in path_axis) / 60
-    assert max(steps) <= bound + 1e-12
-    assert max(steps) < 0.05
+    # Smooth: the speed never exceeds sum |A_i w_i| <= sqrt(12) x the RMS speed (Cauchy-Schwarz
+    # over the six components), in screen heights per second.
+    steps = [math.hypot((q[0] - p[0]) * width / height, q[1] - p[1])
+             for p, q in itertools.pairwise(path)]
+    assert max(steps) * 60 <= math.sqrt(12) * mean_speed * (1 + 1e-9)
     # And it does move: over two minutes the target visits a good part of the screen.
     xs, ys = zip(*path, strict=True)
     assert max(xs) - min(xs) > 0.1 and max(ys) - min(ys) > 0.1
@@ -68,7 +68,7 @@ def test_rms_speed_matches_the_configured_mean_speed() -> None:
         for p, q in itertools.pairwise(path)
     ]
     rms = math.sqrt(sum(speeds2) / len(speeds2))
-    assert rms == pytest.approx(0.2, rel=0.2)  # clipping to the screen may slow it a little
+    assert rms == pytest.approx(0.2, rel=0.1)
 
 
 def test_score_is_the_fraction_of_play_time_on_target() -> None:
@@ -164,7 +164,8 @@ def test_payloads_match_the_recording_schemas() -> None:
         ({"size_px": (0, 100)}, "size_px"),
         ({"radius_px": 400.0}, "radius_px"),
         ({"frame_rate_hz": 0.0}, "frame_rate_hz"),
-        ({"frequency_range_hz": (0.3, 0.1)}, "frequency_range_hz"),
+        ({"frequency_spread": 0.5}, "frequency_spread"),
+        ({"mean_speed": 0.0}, "mean_speed"),
     ],
 )
 def test_bad_configs_are_refused_with_the_field_named(kwargs: dict, message: str) -> None:

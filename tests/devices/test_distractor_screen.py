@@ -130,7 +130,7 @@ def test_gui_condition_draws_bars_and_alert_and_others_show_nothing(
         assert filled[: max(1, round(b * width) - 1)].all()
     assert _has_colour(gui, ALERT_COLOUR)
     # Without the GUI channel (or with the view cleared) no bar, no alert: the bar region is
-    # background (seed 1's target is at about (0.52, 0.33) in these frames, clear of it).
+    # background (seed 1's target is at about (0.54, 0.28) in these frames, clear of it).
     for pixels in (plain, cleared):
         assert not _has_colour(pixels, BAR_COLOUR) and not _has_colour(pixels, ALERT_COLOUR)
         for left, top, width, height in bars:

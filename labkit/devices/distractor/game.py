@@ -74,11 +74,11 @@ class DistractorConfig:
         Points earned per second with the cursor on the target.
     n_components : int
         Sinusoids summed per axis of the target's path.
-    frequency_range_hz : tuple of float
-        Range from which each sinusoid's frequency is drawn, Hz.
+    frequency_spread : float
+        Ratio of the fastest to the slowest sinusoid (>= 1); the frequencies are drawn in
+        ``[1, frequency_spread]`` and then scaled so that the path has the mean speed.
     mean_speed : float
-        Approximate mean target speed in screen heights per second; the amplitudes are scaled
-        so that the root-mean-square speed of the path equals it (clipped to stay on screen).
+        Root-mean-square speed of the target, screen heights per second.
     score_period_s : float
         A score message is due at least this often during play, seconds.
     """
@@ -88,7 +88,7 @@ class DistractorConfig:
     frame_rate_hz: float = 60.0
     points_per_s: float = 10.0
     n_components: int = 3
-    frequency_range_hz: tuple[float, float] = (0.05, 0.25)
+    frequency_spread: float = 5.0
     mean_speed: float = 0.25
     score_period_s: float = 1.0
 
@@ -106,11 +106,10 @@ class DistractorConfig:
                 "frame_rate_hz and score_period_s must be positive and n_components >= 1; got "
                 f"{self.frame_rate_hz}, {self.score_period_s}, {self.n_components}"
             )
-        low, high = self.frequency_range_hz
-        if not 0 < low <= high:
+        if not self.frequency_spread >= 1 or not self.mean_speed > 0:
             raise DistractorError(
-                f"frequency_range_hz must be (low, high) with 0 < low <= high; got "
-                f"{self.frequency_range_hz}"
+                "frequency_spread must be >= 1 and mean_speed > 0; got "
+                f"{self.frequency_spread}, {self.mean_speed}"
             )
 
 
@@ -231,14 +230,16 @@ class DistractorGame:
 
     .. math::
 
-        x(t) = \\tfrac{1}{2} + \\sum_{i=1}^{n} A_i \\sin(2\\pi f_i t + \\varphi_i),
-        \\qquad \\sum_i A_i \\le \\tfrac{1}{2} - r,
+        x(t) = \\tfrac{1}{2} + \\sum_{i=1}^{n} A_i \\sin(\\omega_i t + \\varphi_i),
+        \\qquad \\sum_i A_i = \\tfrac{1}{2} - r,
 
-    with :math:`f_i` uniform in ``frequency_range_hz``, :math:`\\varphi_i` uniform in
-    :math:`[0, 2\\pi)`, random positive weights for :math:`A_i`, scaled so the RMS speed is
-    ``mean_speed`` (in screen heights per second), and clipped so the target never leaves the
-    screen (:math:`r` is the radius as a fraction of that axis). ``t`` is play time: the target
-    freezes while paused and moves on smoothly after :meth:`resume`.
+    so the target roams the whole screen and never leaves it (:math:`r` is the radius as a
+    fraction of that axis), with random positive weights for the :math:`A_i`, phases
+    :math:`\\varphi_i` uniform in :math:`[0, 2\\pi)`, and relative frequencies drawn one per
+    slice of ``[1, frequency_spread]`` (so no two are close), all scaled by one factor per axis
+    so that the axis's RMS speed :math:`\\sqrt{\\sum_i (A_i \\omega_i)^2 / 2}` carries half of
+    ``mean_speed``'s square. ``t`` is play time: the target freezes while paused and moves on
+    smoothly after :meth:`resume`.
     """
 
     def __init__(self, rng: np.random.Generator, config: DistractorConfig | None = None) -> None:
@@ -380,14 +381,13 @@ def _path_at(path: _Path, t_s: float) -> float:
 
 
 def _draw_frequencies(rng: np.random.Generator, config: DistractorConfig) -> np.ndarray:
-    """Both axes' frequencies, Hz, shape (2, n): one per equal slice of the range, shuffled.
+    """Both axes' relative frequencies, shape (2, n): one per equal slice of the spread, shuffled.
 
     Stratifying keeps every pair of frequencies apart, so no two components beat slowly
     against each other and the x and y motions never lock into a fixed line.
     """
     n = config.n_components
-    low, high = config.frequency_range_hz
-    edges = np.linspace(low, high, 2 * n + 1)
+    edges = np.linspace(1.0, config.frequency_spread, 2 * n + 1)
     frequencies = rng.uniform(edges[:-1], edges[1:])
     return rng.permutation(frequencies).reshape(2, n)
 
@@ -400,19 +400,17 @@ def _draw_path(
     axis_px: int,
     height_px: int,
 ) -> _Path:
-    """Draw one axis's sinusoids; amplitudes in this axis's normalised units."""
+    """One axis's sinusoids (amplitude, rad/s, phase), amplitudes in this axis's units."""
     n = config.n_components
     phases = rng.uniform(0.0, _TAU, n)
     weights = rng.uniform(0.5, 1.0, n)
-    # RMS speed of sum A_i sin(w_i t) with distinct w_i is sqrt(sum (A_i w_i)^2 / 2); each axis
-    # carries half the speed's variance, so the 2-D RMS speed is mean_speed.
-    omegas = _TAU * frequencies
-    speed_axis = config.mean_speed * height_px / axis_px / math.sqrt(2.0)
-    amplitudes = weights * speed_axis / math.sqrt(float(np.sum((weights * omegas) ** 2)) / 2.0)
     reach = 0.5 - config.radius_px / axis_px
-    total = float(np.sum(amplitudes))
-    if total > reach:
-        amplitudes *= reach / total
+    amplitudes = weights * (reach / float(np.sum(weights)))
+    # The RMS speed of sum A_i sin(w_i t + p_i) with distinct w_i is sqrt(sum (A_i w_i)^2 / 2);
+    # each axis carries half of the 2-D speed's square. Speeds in this axis's units per second.
+    speed_axis = config.mean_speed * height_px / axis_px / math.sqrt(2.0)
+    scale = speed_axis / math.sqrt(float(np.sum((amplitudes * frequencies) ** 2)) / 2.0)
+    omegas = frequencies * scale
     return tuple(
         (float(a), float(w), float(p)) for a, w, p in zip(amplitudes, omegas, phases, strict=True)
     )
