@@ -44,7 +44,8 @@ def test_shipped_protocols_validate(name: str) -> None:
     assert protocol.control_rate_hz == 1000
 
 
-@pytest.mark.parametrize("name", ["mullen2021.yaml", "demo-quick.yaml"])
+@pytest.mark.parametrize("name", ["mullen2021.yaml", "demo-quick.yaml",
+                                  "mullen2021-original.yaml"])
 def test_bundled_copies_are_byte_identical(name: str) -> None:
     canonical = (REPO / "protocols" / name).read_bytes()
     bundled = bundled_protocol(name).read_bytes()

@@ -60,7 +60,6 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-import labkit
 from labkit.clock import VIRTUAL_EPOCH_NS
 from labkit.errors import RecordError
 from labkit.record.channels import (
@@ -225,16 +224,10 @@ class ImportReport:
 
 
 def default_protocol_path() -> Path:
-    """``mullen2021-original.yaml``: the bundled copy if the package has one, else the source
-    tree's ``protocols/`` (an editable install)."""
-    from labkit.study.protocol import bundled_protocol_names, protocols_dir
+    """The bundled ``mullen2021-original.yaml``."""
+    from labkit.study.protocol import bundled_protocol
 
-    if PROTOCOL_ID in bundled_protocol_names():
-        return protocols_dir() / f"{PROTOCOL_ID}.yaml"
-    path = Path(labkit.__file__).resolve().parents[1] / "protocols" / f"{PROTOCOL_ID}.yaml"
-    if not path.is_file():
-        raise RecordError(f"{path} not found; pass the protocol explicitly (--protocol FILE)")
-    return path
+    return bundled_protocol(PROTOCOL_ID)
 
 
 def _users_folder(src: Path) -> Path:

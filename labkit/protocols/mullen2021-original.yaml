@@ -1,0 +1,260 @@
+# The user study of Mullen et al., RA-L 2021, AS IT WAS RUN, for importing the authors' raw logs
+# (../shared/datasets/mullen2021/users, read by `labkit import mullen2021`). Not for running new
+# sessions: protocols/mullen2021.yaml is labkit's protocol of the study.
+#
+# What differs from protocols/mullen2021.yaml, and why:
+# - 10 Hz: the original loop logged one row every 0.1 s (the real spacing is 0.100-0.120 s).
+# - Five trials per condition, as in the logs: task1 (Placing), task2 (Avoiding) and task3 run
+#   three times, once per scripted prior (A: confusion about the shelf = Sorting; B: like A but
+#   the belief is set to certainty after 1.5 s of effort = sorting_certain; C: like A but the
+#   depth is then confused = Forgetting). The authors' own analysis treats them as tasks 3-5.
+# - Condition order is the authors' method letters A-D: gui, haptic, ar, ar_haptic.
+# - Goals, priors and start poses are the values in the logs (identical for every participant,
+#   except Avoiding's moving look-ahead points; its paths below are user1's method-A look-ahead
+#   points, sub-sampled: an approximation, the real trajectories were not published).
+# - Units are the authors': poses in metres and roll/pitch/yaw radians; a_h, the logged human
+#   action, is in the authors' command units (|a_h| <= about 1.1, not m/s). Their test for
+#   "the joystick was used" is |a_h| > 0.01, which is input_deadband below.
+# - alpha, beta, horizon_s and sigma are the paper's (alpha, beta) or placeholders: the
+#   original code used other values per task (ARCHITECTURE.md), and none affect an import,
+#   which records the logged belief, assistance and criticality as they were.
+# - Facts the logs do not hold (joystick axes, feedback rates, distractor geometry, the order of
+#   conditions per participant, the questionnaire items) are given the schema's required values
+#   and marked "not recorded".
+id: mullen2021-original
+name: Mullen et al. 2021 user study as run (imported raw logs)
+version: 1
+description: >-
+  The original study's design as recorded in the authors' logs: ten participants, four feedback
+  conditions (method letters A-D), five trials per condition at 10 Hz. Used only to import and
+  re-analyse those logs.
+control_rate_hz: 10
+
+conditions:
+  - id: gui
+    name: GUI
+    description: "method A: monitor feedback (belief bars and a text alert)"
+    channels: [gui]
+  - id: haptic
+    name: Haptic
+    description: "method B: haptic wristband prompts only"
+    channels: [haptic]
+  - id: ar
+    name: AR
+    description: "method C: HoloLens feedback only"
+    channels: [ar]
+  - id: ar_haptic
+    name: AR+Haptic
+    description: "method D: HoloLens and haptic wristband"
+    channels: [ar, haptic]
+
+prompts:
+  up_down:
+    pattern: alternate_top_bottom
+    description: the logs' z_triggered flag
+  left_right:
+    pattern: alternate_left_right
+    description: the logs' y_triggered flag (task 1's x_triggered, see placing)
+  circular:
+    pattern: sweep_all
+    description: the logs' rot_triggered flag (task 1)
+
+autonomy:
+  alpha: 0.4                 # the paper's; the original code varied it by task
+  beta: 0.1                  # the paper's, per logged row
+  evidence_rate_per_s: 1.0   # beta x 10 Hz
+  horizon_s: 1.0             # not recorded
+  max_speed: 1.0             # the authors' action units: |a_h| reached 1.0 (1.12 in Avoiding)
+  input_deadband: 0.01       # the authors' interaction threshold, |a_h| > 0.01
+  sigma: 0.01                # not recorded; the logged criticality ranged 0-0.04
+  refractory_s: 5.5          # each haptic prompt blocked the loop for about 5.5 s
+
+tasks:
+  - id: placing
+    name: Placing (task 1)
+    description: >-
+      place a cup on the shelf: front or back, top or bottom, two orientations. Which logged
+      orientation is "upright" is not stated in the data; the names follow
+      protocols/mullen2021.yaml. Prompt flags z_triggered, rot_triggered, x_triggered are
+      recorded as up_down, circular, left_right (the goals differ in y, z and orientation; the
+      flag the authors called x is taken as the depth prompt).
+    state: [x, y, z, rx, ry, rz]
+    orientation_weight: 1.0
+    start: {position: [0.307, 0.001, 0.478], rpy: [1.588, 0.775, 0.034]}
+    goals:
+      - {id: front_top_upright, name: Front top (upright), position: [0.45, -0.485, 0.65], rpy: [1.59, 0.766, 0.058]}
+      - {id: front_bottom_upright, name: Front bottom (upright), position: [0.45, -0.485, 0.222], rpy: [1.59, 0.766, 0.058]}
+      - {id: front_top_side, name: Front top (side), position: [0.45, -0.485, 0.65], rpy: [1.59, -0.795, 0.027]}
+      - {id: front_bottom_side, name: Front bottom (side), position: [0.45, -0.485, 0.222], rpy: [1.59, -0.795, 0.027]}
+      - {id: back_top_upright, name: Back top (upright), position: [0.45, -0.65, 0.62], rpy: [1.59, 0.766, 0.058]}
+      - {id: back_bottom_upright, name: Back bottom (upright), position: [0.45, -0.65, 0.19], rpy: [1.59, 0.766, 0.058]}
+      - {id: back_top_side, name: Back top (side), position: [0.45, -0.65, 0.62], rpy: [1.59, -0.795, 0.027]}
+      - {id: back_bottom_side, name: Back bottom (side), position: [0.45, -0.65, 0.19], rpy: [1.59, -0.795, 0.027]}
+    true_goal: back_bottom_upright   # index 5 (the authors' analysis script)
+    prior: uniform
+    end: {tolerance: 0.02, time_limit_s: 120}
+    prompts:
+      up_down:
+        responses: [[0, 0, 1, 0, 0, 0], [0, 0, -1, 0, 0, 0]]
+      left_right:
+        responses: [[0, 1, 0, 0, 0, 0], [0, -1, 0, 0, 0, 0]]
+      circular:
+        responses: [[0, 0, 0, 0, 0, 1], [0, 0, 0, 0, 0, -1]]
+
+  - id: avoiding
+    name: Avoiding (task 2)
+    description: >-
+      adjust the robot's motion around an obstacle; four moving goals (through, left, right,
+      above), each the look-ahead point of a trajectory, logged every row. Paths: user1's
+      method-A look-ahead points (an approximation). Prompt flag y_triggered = left_right.
+    state: [x, y, z]
+    start: {position: [0.307, 0.0, 0.486]}
+    lookahead_m: 0.05
+    goals:
+      - id: through
+        name: Through
+        path: [[0.364, 0.039, 0.422], [0.404, 0.065, 0.377], [0.504, 0.123, 0.284], [0.529, 0.134, 0.264], [0.618, 0.172, 0.162], [0.771, 0.224, 0.061], [0.774, 0.223, 0.058]]
+      - id: left
+        name: Left
+        path: [[0.373, 0.033, 0.404], [0.403, 0.054, 0.364], [0.503, 0.129, 0.31], [0.714, 0.214, 0.193], [0.771, 0.223, 0.069], [0.774, 0.223, 0.058]]
+      - id: right
+        name: Right
+        path: [[0.39, 0.082, 0.429], [0.416, 0.109, 0.396], [0.487, 0.048, 0.291], [0.592, -0.054, 0.257], [0.748, 0.079, 0.149], [0.772, 0.206, 0.065], [0.772, 0.223, 0.056]]
+      - id: above
+        name: Above
+        path: [[0.387, 0.004, 0.418], [0.423, 0.021, 0.377], [0.474, 0.162, 0.302], [0.468, 0.118, 0.313], [0.774, 0.223, 0.058]]
+    true_goal: right   # index 2 (the authors' analysis script)
+    prior: [0.4, 0.2, 0.2, 0.2]   # as logged: the robot starts biased toward moving through
+    end: {tolerance: 0.02, time_limit_s: 120}
+    prompts:
+      left_right:
+        responses: [[0, 1, 0], [0, -1, 0]]
+
+  - id: sorting
+    name: Sorting (task 3, prior A)
+    description: "put a glue bottle on one of four shelf places; scripted prior A: confusion about the shelf"
+    state: [x, y, z]
+    start: {position: [0.307, 0.001, 0.478]}
+    goals: &shelf
+      - {id: front_top, name: Front top, position: [0.45, -0.485, 0.65]}
+      - {id: front_bottom, name: Front bottom, position: [0.45, -0.485, 0.222]}
+      - {id: back_top, name: Back top, position: [0.45, -0.65, 0.65]}
+      - {id: back_bottom, name: Back bottom, position: [0.45, -0.65, 0.222]}
+    true_goal: back_bottom   # index 3 (the authors' analysis script)
+    prior: uniform
+    end: {tolerance: 0.02, time_limit_s: 120}
+    prompts: &shelf_prompts
+      up_down:
+        responses: [[0, 0, 1], [0, 0, -1]]
+      left_right:
+        responses: [[0, 1, 0], [0, -1, 0]]
+
+  - id: sorting_certain
+    name: Sorting, certain after 1.5 s (task 3, prior B)
+    description: >-
+      as Sorting, but the script set the belief to certainty after 1.5 s of the participant's
+      effort (not one of the paper's four named tasks; the authors' task 4)
+    state: [x, y, z]
+    start: {position: [0.307, 0.001, 0.478]}
+    goals: *shelf
+    true_goal: back_bottom
+    prior: uniform
+    end: {tolerance: 0.02, time_limit_s: 120}
+    prompts: *shelf_prompts
+
+  - id: forgetting
+    name: Forgetting (task 3, prior C)
+    description: >-
+      as Sorting, but the script then confused the depth (front/back), so the robot needed
+      teaching again; the moment is in the logged belief, not a fixed time
+    state: [x, y, z]
+    start: {position: [0.307, 0.001, 0.478]}
+    goals: *shelf
+    true_goal: back_bottom
+    prior: uniform
+    forgetting: {progress_fraction: 0.5}
+    end: {tolerance: 0.02, time_limit_s: 120}
+    prompts: *shelf_prompts
+
+joystick:                    # not recorded beyond the deadband (the original's gamepad: 0.1)
+  axis_deadband: 0.1
+  translation:
+    - {axis: 1, component: x, sign: -1}
+    - {axis: 0, component: y, sign: -1}
+    - {axis: 4, component: z, sign: -1}
+  rotation:
+    - {axis: 1, component: rx, sign: -1}
+    - {axis: 0, component: ry, sign: -1}
+    - {axis: 4, component: rz, sign: -1}
+  mode_button: 0
+  stop_button: 1
+
+feedback:                    # the HoloLens polled files every frame; the wristband blocked ~5.5 s
+  ar_frame_rate_hz: 60
+  gui_update_hz: 10
+  haptic: {squeeze_s: 1.0, pattern_s: 3.5, power: 5}
+
+distractor:
+  # The original pygame game counted events while the cursor was on the target; its logged
+  # score is that count per second of play, not a fraction of time. Geometry not recorded.
+  frame_rate_hz: 60
+  target_radius: 0.05
+  target_speed: 0.15
+  points_per_s: 60
+
+familiarisation: {max_s_per_condition: 300}
+
+counterbalancing:            # counterbalanced (paper); the orders are not in the logs
+  scheme: williams
+  conditions: [gui, haptic, ar, ar_haptic]
+
+questionnaire:
+  # The five scales of the paper; the items were not published, so each scale has one
+  # placeholder item carrying the paper's description. No answers are imported.
+  points: 7
+  anchors: [Strongly disagree, Strongly agree]
+  after: each_condition
+  scales:
+    - id: intent
+      name: Intent
+      items: [{id: intent_1, text: "Did I understand the robot's intent? (item text not published)"}]
+    - id: prompt
+      name: Prompt
+      items: [{id: prompt_1, text: "Did I know when the robot needed more teaching? (item text not published)"}]
+    - id: teaching
+      name: Teaching
+      items: [{id: teaching_1, text: "Did the robot make clear what type of teaching to provide? (item text not published)"}]
+    - id: reveal
+      name: Reveal
+      items: [{id: reveal_1, text: "Did the robot reveal what it knew and did not know? (item text not published)"}]
+    - id: prefer
+      name: Prefer
+      items: [{id: prefer_1, text: "Did I prefer this feedback method to the alternatives? (item text not published)"}]
+
+analysis:
+  # Fig. 4 of the paper: the three objective measures, each participant's mean over the five
+  # trials of a condition, then a one-way repeated-measures ANOVA over the four conditions.
+  # The paper does not say which post-hoc test or correction it used; Holm is labkit's default
+  # (the reproduction report also shows uncorrected and Bonferroni p-values).
+  measures: [interaction_time_s, teaching_efficiency, distractor_score]
+  aggregation: {over: tasks, statistic: mean}
+  test: rm_anova
+  posthoc: {test: paired_t, correction: holm}
+  reliability: {statistic: cronbach_alpha, min: 0.7}
+  significance: 0.05
+
+simulated_participant:       # required by the schema; unused for an imported study
+  decision_interval_s: {mean: 0.1, sd: 0.02, min: 0.05, max: 0.15}
+  reaction_time_s: {mean: 0.45, sd: 0.1, min: 0.2, max: 0.9}
+  rationality: {mean: 12.0, sd: 3.0, min: 4.0, max: 25.0}
+  deflection: {mean: 0.97, sd: 0.03, min: 0.85, max: 1.0}
+  glance_rate_hz: {mean: 0.2, sd: 0.05, min: 0.05, max: 0.5}
+  glance_rate_with_alerts_hz: {mean: 0.04, sd: 0.02, min: 0.0, max: 0.15}
+  glance_duration_s: {mean: 1.2, sd: 0.3, min: 0.5, max: 2.5}
+  gui_reading_delay_s: {mean: 0.6, sd: 0.15, min: 0.3, max: 1.2}
+  confidence_threshold: {mean: 0.8, sd: 0.07, min: 0.6, max: 0.95}
+  teach_guess_s: {mean: 4.0, sd: 1.5, min: 1.5, max: 10.0}
+  prompt_answer_s: {mean: 1.5, sd: 0.4, min: 0.5, max: 3.0}
+  distractor_skill: {mean: 0.8, sd: 0.1, min: 0.4, max: 1.0}
+  answer_noise_sd: {mean: 0.6, sd: 0.15, min: 0.2, max: 1.2}
+  answer_bias: {mean: 0.0, sd: 0.5, min: -1.5, max: 1.5}
