@@ -312,7 +312,13 @@ class _Auditor:
                           f"holds {b}")
 
     def _channels(self, audit: TrialAudit, trial: Trial, scan: Any) -> None:
-        if self.conditions is not None and trial.condition in self.conditions:
+        meta = dict(scan.metadata).get(METADATA_NAME) or {}
+        if meta.get("source"):
+            # Imported from another study's logs (``labkit import``): that study recorded no
+            # feedback streams (the original Mullen et al. logs have no AR frames), so only
+            # the core streams are required of it.
+            required = CORE_TOPICS
+        elif self.conditions is not None and trial.condition in self.conditions:
             required = required_topics(self.conditions[trial.condition])
         else:
             required = CORE_TOPICS
