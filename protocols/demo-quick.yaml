@@ -69,11 +69,11 @@ joystick:
   translation:
     - {axis: 1, component: x, sign: -1}   # left stick forward: away from the robot's base
     - {axis: 0, component: y, sign: -1}   # left stick right: toward -y
-    - {axis: 4, component: z, sign: -1}   # right stick forward: up
+    - {axis: 3, component: z, sign: -1}   # right stick forward: up
   rotation:
     - {axis: 1, component: rx, sign: -1}
     - {axis: 0, component: ry, sign: -1}
-    - {axis: 4, component: rz, sign: -1}
+    - {axis: 3, component: rz, sign: -1}
   mode_button: 0             # toggles translation / rotation
   stop_button: 1             # stops the robot and aborts the trial
 

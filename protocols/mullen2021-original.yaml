@@ -181,11 +181,11 @@ joystick:                    # not recorded beyond the deadband (the original's 
   translation:
     - {axis: 1, component: x, sign: -1}
     - {axis: 0, component: y, sign: -1}
-    - {axis: 4, component: z, sign: -1}
+    - {axis: 3, component: z, sign: -1}
   rotation:
     - {axis: 1, component: rx, sign: -1}
     - {axis: 0, component: ry, sign: -1}
-    - {axis: 4, component: rz, sign: -1}
+    - {axis: 3, component: rz, sign: -1}
   mode_button: 0
   stop_button: 1
 

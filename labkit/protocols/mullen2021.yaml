@@ -157,18 +157,20 @@ tasks:
       left_right:
         responses: [[0, 0.1, 0], [0, -0.1, 0]]
 
-# A gamepad in pygame's axis order (0: left stick x, 1: left stick y (down +), 3: right stick x,
-# 4: right stick y). Full deflection = autonomy.max_speed.
+# A gamepad in SDL's standard gamepad axis order, which the keyboard fallback also produces
+# (0: left stick x, 1: left stick y (down +), 2: right stick x, 3: right stick y (down +),
+# 4/5: triggers, resting at -1 - never map a trigger to a motion axis). Full deflection =
+# autonomy.max_speed.
 joystick:
   axis_deadband: 0.1         # the original's gamepad deadband
   translation:
     - {axis: 1, component: x, sign: -1}   # left stick forward: away from the robot's base
     - {axis: 0, component: y, sign: -1}   # left stick right: toward -y
-    - {axis: 4, component: z, sign: -1}   # right stick forward: up
+    - {axis: 3, component: z, sign: -1}   # right stick forward: up
   rotation:
     - {axis: 1, component: rx, sign: -1}
     - {axis: 0, component: ry, sign: -1}
-    - {axis: 4, component: rz, sign: -1}
+    - {axis: 3, component: rz, sign: -1}
   mode_button: 0             # toggles translation / rotation
   stop_button: 1             # stops the robot and aborts the trial
 

@@ -52,7 +52,7 @@ def test_full_deflection_is_max_speed_along_the_mapped_component() -> None:
     m = mapping(SORTING)
     a = m.map(JoystickReading((0.0, -1.0, 0.0, 0.0, 0.0, 0.0)))   # left stick forward
     np.testing.assert_allclose(a, [MAX_SPEED, 0.0, 0.0])
-    a = m.map(JoystickReading((0.0, 0.0, 0.0, 0.0, 1.0, 0.0)))    # right stick back: down
+    a = m.map(JoystickReading((0.0, 0.0, 0.0, 1.0, -1.0, -1.0)))  # right stick back: down
     np.testing.assert_allclose(a, [0.0, 0.0, -MAX_SPEED])
 
 
@@ -109,3 +109,15 @@ def test_too_few_axes_is_a_device_error() -> None:
 def test_bad_mode_is_a_device_error() -> None:
     with pytest.raises(DeviceError, match="mode must be one of"):
         mapping().map(JoystickReading((0.0,) * 6), "sideways")
+
+
+@pytest.mark.parametrize("name", ["mullen2021", "demo-quick", "mullen2021-original"])
+def test_a_resting_gamepad_commands_nothing_with_the_shipped_protocols(name: str) -> None:
+    """Sticks centred and triggers at rest (-1 in SDL's gamepad layout) give a_h = 0."""
+    protocol = load_protocol(bundled_protocol(name))
+    resting = JoystickReading((0.0, 0.0, 0.0, 0.0, -1.0, -1.0), (False,) * 11)
+    for task in protocol.tasks:
+        m = JoystickMapping.from_protocol(protocol.joystick, task.state,
+                                          protocol.autonomy.max_speed)
+        for mode in ("translation", "rotation") if task.has_orientation else ("translation",):
+            np.testing.assert_array_equal(m.map(resting, mode), np.zeros(len(task.state)))

@@ -155,5 +155,7 @@ def test_stalls_never_cause_bursts_and_the_grid_holds(stalls: dict[int, int]) ->
     starts = [d + late for d, late in zip(due, sched.lateness_ns, strict=True)]
     assert all(d_next > start for start, d_next in zip(starts, due[1:], strict=False))
     assert all(late >= 0 for late in sched.lateness_ns)
-    # ... and every grid point is either run or counted as skipped.
-    assert offsets[-1] // MS + 1 == sched.ticks + sched.skipped
+    # ... and every grid point is either run or counted as skipped (a late last tick has
+    # already skipped the grid points it overran).
+    trailing = int(sched.lateness_ns[-1]) // MS
+    assert offsets[-1] // MS + 1 + trailing == sched.ticks + sched.skipped
