@@ -164,9 +164,11 @@ class SessionDevices:
         if self.simulated is not None:
             return TrialDevices(robot=self._robot, participant=self.simulated,
                                 wristband=self._wristband, ar_sink=self._headset)
+        gui = self._screen.show_gui if (
+            self._screen is not None and self.protocol.condition(condition).has("gui")) else None
         return TrialDevices(robot=self._robot, joystick=self._joystick,
                             wristband=self._wristband, ar_sink=self._headset,
-                            screen=self._screen)
+                            screen=self._screen, gui_screen=gui)
 
     def _open_person_devices(self, clock: Clock, gui: bool) -> None:
         from labkit.devices.distractor import ScreenProcess, ScreenSpec
