@@ -599,6 +599,7 @@ class TrialLoop:
                     break
                 if not i & 127:
                     live.tick, live.t_s = i, t_s
+                    live.belief, live.prompts = tuple(tick.belief.tolist()), prompt_log.count
         except BaseException as error:
             with contextlib.suppress(Exception):
                 robot.stop()
