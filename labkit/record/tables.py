@@ -13,7 +13,6 @@ raw ``log_time_ns`` on the session clock.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -101,12 +100,6 @@ class StudyData:
         return rows[["participant", "status", "status_reason"]].reset_index(drop=True)
 
 
-def _json_rows(reader: Any, topics: Iterable[str]) -> Iterable[tuple[str, int, dict]]:
-    # file order, not log-time order: ordering through mcap's heap costs more than sorting by tick
-    for _, channel, message in reader.iter_messages(topics=list(topics), log_time_order=False):
-        yield channel.topic, message.log_time, orjson.loads(message.data)
-
-
 def _spread(frame: pd.DataFrame, column: str, prefix: str) -> pd.DataFrame:
     """Replace a column of equal-or-ragged lists by ``prefix_0 ... prefix_{n-1}`` columns."""
     if column not in frame:
@@ -134,27 +127,32 @@ def read_trial_samples(
     ``/autonomy/criticality`` and ``/robot/state``; a tick's time is its ``/control/tick``
     log time, else its belief's.
     """
-    from mcap.exceptions import McapError
-    from mcap.reader import make_reader
+    from labkit.record.mcap_scan import scan_mcap
 
     path = Path(path)
     if not path.is_file():
         raise TrialFileError(f"trial {trial}: recording {path} does not exist")
-    per_topic: dict[str, list[tuple[int, dict]]] = {}
-    last_ns: int | None = None
+    topics = frozenset(t for t in (*_TICK_TOPICS, PROMPT, DISTRACTOR_FRAME)
+                       if robot_state or t != ROBOT_STATE)
+    batches: list[list[tuple[int, int, bytes]]] = []
     try:
-        with open(path, "rb") as stream:
-            reader = make_reader(stream)
-            topics = [t for t in (*_TICK_TOPICS, PROMPT, DISTRACTOR_FRAME)
-                      if robot_state or t != ROBOT_STATE]
-            for topic, log_time, payload in _json_rows(reader, topics):
-                per_topic.setdefault(topic, []).append((log_time, payload))
-            summary = reader.get_summary()
-            if summary is not None and summary.statistics is not None:
-                last_ns = summary.statistics.message_end_time
-    except (McapError, OSError, ValueError) as error:
-        raise TrialFileError(f"trial {trial}: cannot read {path}: {error}; try `labkit "
-                             f"recover`") from error
+        # labkit's own scanner, not the mcap package's reader: ~1 µs a message instead of
+        # ~25 µs, which decides whether a 3-million-tick study is analysed in seconds.
+        scan = scan_mcap(path, on_messages=batches.append, keep_data=topics)
+    except OSError as error:
+        raise TrialFileError(f"trial {trial}: cannot read {path}: {error}") from error
+    if not scan.complete:
+        raise TrialFileError(f"trial {trial}: {path} is damaged ({'; '.join(scan.problems)}); "
+                             f"check it with `labkit audit` or rebuild it with `labkit recover`")
+    wanted = {cid: c.topic for cid, c in scan.channels.items() if c.topic in topics}
+    per_topic: dict[str, list[tuple[int, dict]]] = {topic: [] for topic in wanted.values()}
+    loads = orjson.loads
+    for batch in batches:
+        for channel_id, log_time, data in batch:
+            topic = wanted.get(channel_id)
+            if topic is not None:
+                per_topic[topic].append((log_time, loads(data)))
+    last_ns: int | None = scan.end_ns
     beliefs = per_topic.get(BELIEF, [])
     if not beliefs:
         raise TrialFileError(f"trial {trial}: {path} has no {BELIEF} messages")
