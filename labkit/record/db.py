@@ -393,6 +393,17 @@ class Ledger:
             row.status, row.status_reason = status, reason
             return row
 
+    def runnable_participant(self, code: str) -> Participant:
+        """The participant ``code``, if they may take part now (active and consenting).
+
+        Raises
+        ------
+        StudyError
+            When they are withdrawn or excluded, or have no recorded consent.
+        """
+        with self._transaction() as db:
+            return _require_runnable(self._participant(db, code))
+
     def set_consent(self, code: str, consent: bool) -> Participant:
         """Record (or revoke) a participant's consent."""
         with self._transaction() as db:
@@ -413,13 +424,7 @@ class Ledger:
     ) -> Session:
         """Open a session for an active, consenting participant."""
         with self._transaction() as db:
-            participant = self._participant(db, code)
-            if participant.status is not ParticipantStatus.ACTIVE:
-                raise StudyError(f"participant {code!r} is {participant.status.value} "
-                                 f"({participant.status_reason}); no new session")
-            if not participant.consent:
-                raise StudyError(f"participant {code!r} has not consented; record consent "
-                                 f"before starting a session")
+            participant = _require_runnable(self._participant(db, code))
             row = Session(participant_id=participant.id, seed=seed, clock_kind=clock_kind,
                           robot_backend=robot_backend, clock_anchor_utc_ns=clock_anchor_utc_ns,
                           started_utc_ns=_now_ns())
@@ -722,6 +727,17 @@ class Ledger:
         with self._transaction() as db:
             return list(db.scalars(select(Provenance).where(
                 Provenance.study_id == self.study_id).order_by(Provenance.id)))
+
+
+def _require_runnable(participant: Participant) -> Participant:
+    code = participant.code
+    if participant.status is not ParticipantStatus.ACTIVE:
+        raise StudyError(f"participant {code!r} is {participant.status.value} "
+                         f"({participant.status_reason}); no session runs")
+    if not participant.consent:
+        raise StudyError(f"participant {code!r} has not consented; record consent "
+                         f"before starting a session")
+    return participant
 
 
 def _git_commit() -> str | None:

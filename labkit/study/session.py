@@ -34,7 +34,7 @@ from typing import Any, Protocol
 from labkit.clock import Clock, VirtualClock, WallClock
 from labkit.errors import StudyError
 from labkit.record.db import Ledger, PlannedTrial, open_study
-from labkit.record.models import ParticipantStatus, Trial, TrialState
+from labkit.record.models import Trial, TrialState
 from labkit.record.recorder import TrialRecorder
 from labkit.study.enrolment import study_protocol
 from labkit.study.protocol import Protocol as StudyProtocol
@@ -246,13 +246,7 @@ class _Runner:
     # -- the session row ----------------------------------------------------------------
     def open_session(self) -> tuple[int, int, bool]:
         """(session id, seed, resumed): the unfinished session, or a new planned one."""
-        p = self.participant
-        if p.status is not ParticipantStatus.ACTIVE:
-            raise StudyError(f"participant {self.code!r} is {p.status.value} "
-                             f"({p.status_reason}); no session runs")
-        if not p.consent:
-            raise StudyError(f"participant {self.code!r} has no recorded consent; no session "
-                             f"runs without it")
+        p = self.ledger.runnable_participant(self.code)
         unfinished = self.ledger.next_unfinished_trial(self.code)
         if unfinished is not None:
             session = next(s for s in self.ledger.sessions(self.code)
