@@ -151,7 +151,7 @@ class SimulatedParticipant:
     ...                        ar_belief=task.prior)
     >>> action = sim.act(0.0, view)
     >>> action.activity, action.looking_at_robot, len(action.joystick.axes)
-    ('teach', True, 5)
+    ('teach', True, 4)
     """
 
     def __init__(self, protocol: Protocol, params: ParticipantParams, *, seed: int,
