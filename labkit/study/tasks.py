@@ -176,8 +176,11 @@ class Task:
     _dense: np.ndarray | None = field(init=False, repr=False)
     _dense_last: np.ndarray | None = field(init=False, repr=False)
     _lookahead_steps: int = field(init=False, repr=False)
+    _dense_flat: np.ndarray | None = field(init=False, repr=False)
+    _dense_sq: np.ndarray | None = field(init=False, repr=False)
     _prompt_array: np.ndarray = field(init=False, repr=False)
     _final_true: np.ndarray = field(init=False, repr=False)
+    _start_distance: float = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         put = object.__setattr__
@@ -191,6 +194,8 @@ class Task:
             put(self, "_static_goals", static)
             put(self, "_dense", None)
             put(self, "_dense_last", None)
+            put(self, "_dense_flat", None)
+            put(self, "_dense_sq", None)
             put(self, "_lookahead_steps", 0)
             final = static[self.true_goal_index]
         else:
@@ -200,10 +205,18 @@ class Task:
             padded = np.stack([np.vstack([d, np.repeat(d[-1:], n - len(d), 0)]) for d in dense])
             put(self, "_static_goals", None)
             put(self, "_dense", _frozen(padded))
+            # For the nearest point per path, ||p - s||² = ||p||² - 2 p·s + ||s||²; the last
+            # term is the same for every p, so one matrix-vector product finds the minimum.
+            flat = padded.reshape(-1, padded.shape[2])
+            put(self, "_dense_flat", _frozen(flat))
+            put(self, "_dense_sq", _frozen(np.einsum("ij,ij->i", flat, flat)))
             put(self, "_dense_last", np.array([len(d) - 1 for d in dense], dtype=np.intp))
             put(self, "_lookahead_steps", round((self.lookahead_m or 0.0) / _PATH_STEP_M))
             final = dense[self.true_goal_index][-1]
         put(self, "_final_true", _frozen(final))
+        # Per tick the Forgetting check needs the start's distance; the start state costs a
+        # scipy rotation to build, so it is computed once here.
+        put(self, "_start_distance", float(np.linalg.norm(self.start_state - final)))
         arr = (np.stack([p.responses for p in self.prompts]) if self.prompts
                else np.zeros((0, 2, self.dim)))
         put(self, "_prompt_array", _frozen(arr))
@@ -324,7 +337,8 @@ class Task:
         dense, last = self._dense, self._dense_last
         if dense is None or last is None:  # unreachable: set together with _static_goals=None
             raise RuntimeError("moving goals without resampled paths")
-        nearest = np.argmin(np.sum((dense - s) ** 2, axis=2), axis=1)
+        distance = self._dense_sq - 2.0 * (self._dense_flat @ s)  # type: ignore[operator]
+        nearest = distance.reshape(dense.shape[0], dense.shape[1]).argmin(axis=1)
         index = np.minimum(nearest + self._lookahead_steps, last)
         return dense[np.arange(len(index)), index]
 
@@ -348,7 +362,7 @@ class Task:
             return False
         if f.at_s is not None:
             return t_s >= f.at_s
-        start = float(np.linalg.norm(self.start_state - self._final_true))
+        start = self._start_distance
         covered = start - self.distance_to_true_goal(s)
         return covered >= (f.progress_fraction or 0.0) * start
 
