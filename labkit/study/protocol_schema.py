@@ -223,7 +223,15 @@ def _schema_problems(data: dict[str, Any], marked: _Marked) -> None:
     validator = jsonschema.Draft202012Validator(protocol_schema())
     errors = sorted(validator.iter_errors(data), key=lambda e: (marked.line(tuple(e.path)),
                                                                  list(map(str, e.path))))
+    required_seen: set[tuple[Any, ...]] = set()
     for error in errors:
+        if error.validator == "required":
+            # jsonschema raises one 'required' error per missing key, each carrying the
+            # whole list; report the missing keys of a mapping once.
+            where = tuple(error.absolute_path)
+            if where in required_seen:
+                continue
+            required_seen.add(where)
         _report_schema_error(error, marked)
 
 

@@ -84,6 +84,15 @@ def test_missing_section(tmp_path: Path) -> None:
     assert problem.line == line_of(path, "id: demo-quick")  # the top-level mapping
 
 
+def test_each_missing_section_is_reported_once(tmp_path: Path) -> None:
+    path = tmp_path / "p.yaml"
+    path.write_text("id: x\nname: X\n")
+    problems = validate_protocol(path)
+    messages = [p.message for p in problems]
+    assert len(messages) == len(set(messages))
+    assert any("'tasks'" in m for m in messages) and any("'autonomy'" in m for m in messages)
+
+
 def test_wrong_type(tmp_path: Path) -> None:
     path = edited(tmp_path, "  alpha: 0.4\n", "  alpha: high\n")
     [problem] = validate_protocol(path)
