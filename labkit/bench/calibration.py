@@ -1,8 +1,9 @@
 """Calibration of horizon, sigma and prompt speed for the mullen2021 protocol (CALIBRATION.md).
 
-With the paper's alpha = 0.4 and beta = 0.1 per update at 1 kHz fixed, this closes the loop
-(:mod:`labkit.sim.dry_run`: a kinematic robot, the real inference) with scripted input on every
-task of the protocol and prints, per candidate horizon and sigma:
+With the paper's alpha = 0.4 and beta = 0.1 per update at 1 kHz fixed, this runs the study's
+trial loop (:func:`labkit.sim.dry_run.dry_run`: the kinematic robot, the real inference and
+feedback, recorded in memory) with scripted input on every task of the protocol and prints, per
+candidate horizon and sigma:
 
 * ``directed``: full-speed input toward the true goal for the whole trial. How fast does the
   belief move (seconds to b(true) >= 0.5 and >= 0.9), how much of the trial is critical?
@@ -56,14 +57,14 @@ def _first(times: np.ndarray, mask: np.ndarray) -> float:
 
 
 def _scenarios(protocol: Any, task: Any, condition: Any) -> dict[str, Any]:
-    from labkit.sim.dry_run import run_trial
+    from labkit.sim.dry_run import dry_run
 
     v = protocol.autonomy.max_speed
     toward = _toward_true(task, v)
     true = task.true_goal_index
-    directed = run_trial(protocol, task, condition, lambda t, s, g: toward(s, g),
+    directed = dry_run(protocol, task, condition, lambda t, s, g: toward(s, g),
                          sample_every=10, time_limit_s=LIMIT_S)
-    brief = run_trial(protocol, task, condition,
+    brief = dry_run(protocol, task, condition,
                       lambda t, s, g: toward(s, g) if t < TEACH_S else np.zeros_like(s),
                       sample_every=10, time_limit_s=LIMIT_S)
     return {"directed": directed, "brief": brief, "true": true}
@@ -72,10 +73,10 @@ def _scenarios(protocol: Any, task: Any, condition: Any) -> dict[str, Any]:
 def _answer_run(protocol: Any, task: Any, condition: Any,
                 speed_factor: float = 1.0) -> tuple[Any, float, str]:
     """Hands off; answer the first prompt after 1 s correctly for ANSWER_S; hands off."""
-    from labkit.sim.dry_run import run_trial
+    from labkit.sim.dry_run import dry_run
 
     # Find the first prompt after 1 s of the hands-off run, then replay with the answer.
-    idle = run_trial(protocol, task, condition, lambda t, s, g: np.zeros_like(s),
+    idle = dry_run(protocol, task, condition, lambda t, s, g: np.zeros_like(s),
                      sample_every=10, time_limit_s=LIMIT_S)
     later = [(t, pid) for t, pid in idle.prompts if t >= 1.0]
     if not later:
@@ -89,7 +90,7 @@ def _answer_run(protocol: Any, task: Any, condition: Any,
         way = goals[task.true_goal_index] - s
         return responses[int(np.argmax(responses @ way))]
 
-    run = run_trial(protocol, task, condition, answer, sample_every=10, time_limit_s=LIMIT_S)
+    run = dry_run(protocol, task, condition, answer, sample_every=10, time_limit_s=LIMIT_S)
     return run, t_prompt, pid
 
 

@@ -9,10 +9,8 @@ __all__ = ["main"]
 
 def main(quick: bool) -> None:
     """Print the per-call cost of ``SimulatedParticipant.act`` and dry-run throughput."""
-
-
     from labkit.sim import ParticipantView, SimulatedParticipant
-    from labkit.sim.dry_run import run_trial
+    from labkit.sim.dry_run import dry_run
     from labkit.study.protocol import bundled_protocol, load_protocol
 
     protocol = load_protocol(bundled_protocol("mullen2021"))
@@ -44,9 +42,9 @@ def main(quick: bool) -> None:
     for task in demo.tasks[: 1 if quick else len(demo.tasks)]:
         sim = SimulatedParticipant.from_protocol(demo, 0, 1)
         began = time.perf_counter()
-        result = run_trial(demo, task, demo.conditions[-1], sim)
+        result = dry_run(demo, task, demo.conditions[-1], sim)
         wall = time.perf_counter() - began
-        ticks = round(result.duration_s * demo.control_rate_hz)
+        ticks = result.trial.ticks if result.trial is not None else 0
         print(f"{'dry run ' + task.id + ' (' + demo.conditions[-1].id + '), us/tick':<44}"
               f"{1e6 * wall / max(ticks, 1):>12.1f}")
 

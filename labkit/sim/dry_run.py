@@ -1,40 +1,165 @@
-"""A minimal closed loop: one task, a kinematic robot, the inference, and a participant.
+"""A dry run: one trial of the real trial loop on simulated devices, kept in memory.
 
-For calibrating a protocol and testing the participant model without devices, recording or
-the session machinery. The robot is a perfect integrator of the blended command
-(``s ← s + a·dt``); the GUI shows the belief and the critical-state alert; the AR overlay shows
-the belief; a prompt becomes a :class:`~labkit.feedback.views.HapticCue`; the distractor's
-target follows a smooth Lissajous path at about the protocol's target speed. The real trial
-loop (``labkit.study``) does the same with real devices, feedback channels and the recorder.
+For calibrating a protocol and testing the participant model without hardware, files or the
+session machinery. :func:`dry_run` runs :func:`labkit.study.trial_loop.run_trial` under a
+:class:`~labkit.clock.VirtualClock` on the kinematic robot (``make_robot("sim")``), the
+simulated wristband and headset, and records into a :class:`MemoryRecorder` instead of an MCAP
+file. Everything else — inference, feedback channels, distractor, end conditions — is the
+study's own loop.
 
 The participant is either a :class:`~labkit.sim.participant.SimulatedParticipant` (driving the
-joystick mapping, as a person would) or a function ``f(t_s, s, goals) -> a_h`` of scripted
-input (for calibration).
+protocol's joystick mapping, as a person would) or a function ``f(t_s, s, goals) -> a_h`` of
+scripted input (for calibration), which :class:`ScriptedHands` turns into joystick readings.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from labkit.autonomy import SharedAutonomy
-from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
-from labkit.feedback.views import GuiView, HapticCue
+from labkit.clock import VirtualClock
+from labkit.devices.ar_sink import SimulatedHeadset
+from labkit.devices.inputs import JoystickReading
+from labkit.devices.joystick_mapping import JoystickMapping
+from labkit.devices.robot.factory import make_robot
+from labkit.devices.wristband import SimulatedWristband
+from labkit.errors import SimError
+from labkit.record.channels import BELIEF, CRITICALITY, PROMPT, ROBOT_STATE, TRIAL_EVENTS
 from labkit.sim.participant import SimulatedParticipant
-from labkit.sim.view import ParticipantView
+from labkit.sim.view import ParticipantView, SimAction
+from labkit.study.protocol import AxisMap, JoystickConfig
+from labkit.study.trial_loop import TrialDevices, TrialResult, TrialSpec, run_trial
 
 if TYPE_CHECKING:
     from labkit.study.protocol import Condition, Protocol
     from labkit.study.tasks import Task
 
-__all__ = ["DryRunResult", "ScriptedInput", "distractor_target", "run_trial"]
+__all__ = ["STATE_STICK", "DryRunResult", "MemoryRecorder", "ScriptedHands", "ScriptedInput",
+           "dry_run"]
 
-#: ``f(t_s, s, goals) -> a_h``: scripted human input.
+#: ``f(t_s, s, goals) -> a_h``: scripted human input, state units per second.
 ScriptedInput = Callable[[float, np.ndarray, np.ndarray], np.ndarray]
+
+#: An ideal input device for scripted input: axis k drives state component k (x, y, z, rx, ry,
+#: rz) with no deadband and no mode switch, so a scripted 6-D a_h reaches the loop unchanged
+#: (a person's gamepad switches between translation and rotation).
+STATE_STICK = JoystickConfig(
+    axis_deadband=0.0,
+    translation=tuple(AxisMap(k, c) for k, c in enumerate(("x", "y", "z", "rx", "ry", "rz"))),
+    rotation=(), mode_button=None, stop_button=0)
+
+# The per-tick topics a MemoryRecorder keeps (decimated) and the event topics (all kept).
+_SAMPLED = (BELIEF, CRITICALITY, ROBOT_STATE)
+_EVENTS = (PROMPT, TRIAL_EVENTS)
+
+
+class MemoryRecorder:
+    """A trial recorder that keeps in memory what a dry run reads back.
+
+    It has the two methods the trial loop writes with (:class:`~labkit.study.trial_loop.Recorder`).
+
+    Parameters
+    ----------
+    sample_every : int
+        Keep the ``/autonomy/belief``, ``/autonomy/criticality`` and ``/robot/state`` messages
+        of one tick in this many (1: every tick).
+    activity : callable, optional
+        Called at each kept tick; its value (the simulated participant's activity) is kept in
+        :attr:`activities`.
+
+    Attributes
+    ----------
+    messages : dict of str to list of (int, dict)
+        ``(log_time_ns, payload)`` per topic: the kept ticks of the sampled topics, and every
+        ``/autonomy/prompt`` and ``/trial/events`` message.
+    critical_ticks : int
+        Ticks whose state was critical (counted on every tick).
+    start_ns : int or None
+        Log time of the trial's ``start`` event.
+
+    Examples
+    --------
+    >>> rec = MemoryRecorder(sample_every=2)
+    >>> rec.write(TRIAL_EVENTS, 5, {"event": "start", "tick": 0})
+    >>> for i in range(3):
+    ...     rec.write_many(5 + i, [(CRITICALITY, {"tick": i, "C": 0.1, "critical": i > 0})])
+    >>> rec.start_ns, rec.critical_ticks, [t for t, _ in rec.messages[CRITICALITY]]
+    (5, 2, [5, 7])
+    """
+
+    def __init__(self, sample_every: int = 1, *,
+                 activity: Callable[[], str] | None = None) -> None:
+        if sample_every < 1:
+            raise SimError(f"sample_every must be a positive tick count; got {sample_every}")
+        self.sample_every = sample_every
+        self.messages: dict[str, list[tuple[int, Any]]] = {t: [] for t in _SAMPLED + _EVENTS}
+        self.activities: list[str] = []
+        self.critical_ticks = 0
+        self.start_ns: int | None = None
+        self._activity = activity
+
+    def write(self, topic: str, log_time_ns: int, payload: Any) -> None:
+        """Keep a prompt or trial event (other event topics are dropped)."""
+        if topic in _EVENTS:
+            self.messages[topic].append((log_time_ns, payload))
+            if topic == TRIAL_EVENTS and payload["event"] == "start":
+                self.start_ns = log_time_ns
+
+    def write_many(self, log_time_ns: int, messages: Any) -> None:
+        """Keep one control tick's belief, criticality and robot state if it is a kept tick."""
+        kept = False
+        for topic, payload in messages:
+            if topic == CRITICALITY and payload["critical"]:
+                self.critical_ticks += 1
+            if topic in _SAMPLED and payload["tick"] % self.sample_every == 0:
+                self.messages[topic].append((log_time_ns, payload))
+                kept = True
+        if kept and self._activity is not None:
+            self.activities.append(self._activity())
+
+
+class ScriptedHands:
+    """Scripted input as the trial loop's simulated participant.
+
+    The loop calls :meth:`act` on every tick (there is no ``next_decision_s``); the script sees
+    the robot's state and the goals' current targets in the view, and its a_h is held on the
+    :data:`STATE_STICK` (the loop must run with that joystick configuration, as
+    :func:`dry_run` does). The cursor rests at the screen's centre.
+
+    Parameters
+    ----------
+    script : callable
+        ``f(t_s, s, goals) -> a_h``, state units per second (clipped to ``max_speed``).
+    max_speed : float
+        The protocol's ``autonomy.max_speed``, m/s at full deflection.
+    """
+
+    activity = "script"
+
+    def __init__(self, script: ScriptedInput, max_speed: float) -> None:
+        self._script = script
+        self._max_speed = max_speed
+        self._mapping: JoystickMapping | None = None
+        self._buttons: tuple[bool, ...] = ()
+
+    def begin_trial(self, task: Task, condition: Condition) -> None:
+        """Map the task's state components onto the stick's axes."""
+        self._mapping = JoystickMapping.from_protocol(STATE_STICK, task.state, self._max_speed)
+        self._buttons = self._mapping.buttons_for()
+
+    def act(self, t_s: float, view: ParticipantView) -> SimAction:
+        """The stick held at the script's a_h for trial time ``t_s``."""
+        if self._mapping is None:
+            raise SimError("ScriptedHands.act was called before begin_trial; the trial loop "
+                           "calls begin_trial first: run it through dry_run or run_trial")
+        a_h = np.asarray(self._script(t_s, view.s, view.goals), dtype=float)
+        reading = JoystickReading(self._mapping.axes_for(a_h), self._buttons)
+        return SimAction(reading, (0.5, 0.5), True, self.activity)
 
 
 @dataclass
@@ -44,7 +169,7 @@ class DryRunResult:
     Attributes
     ----------
     duration_s : float
-        Trial time until the end condition.
+        Trial time from the first to the last tick.
     reached_goal : bool
         Whether it ended at the true goal (not by the time limit).
     interaction_time_s : float
@@ -52,15 +177,17 @@ class DryRunResult:
     final_belief : numpy.ndarray
         The belief at the end, (G,).
     prompts : list of (float, str)
-        Time and id of each prompt.
+        Time and id of each prompt decided.
     critical_fraction : float
         Fraction of ticks that were critical.
     distractor_score : float
-        Points scored (cursor inside the target), at the protocol's points per second.
+        Points the distractor game scored.
     times_s, beliefs, states, criticality : numpy.ndarray
         Samples every ``sample_every`` ticks: (N,), (N, G), (N, D), (N,).
     activities : list of str
         The participant's activity at each sample (empty for scripted input).
+    trial : TrialResult or None
+        The trial loop's own result (end reason, metrics, ticks).
     """
 
     duration_s: float
@@ -75,114 +202,69 @@ class DryRunResult:
     states: np.ndarray
     criticality: np.ndarray
     activities: list[str] = field(default_factory=list)
+    trial: TrialResult | None = None
 
 
-def distractor_target(t_s: float, speed: float) -> tuple[float, float]:
-    """The dry run's distractor target at ``t_s``: a Lissajous path of about ``speed``/s."""
-    w = max(speed, 1e-9) / 0.3  # amplitude 0.3: angular rate giving roughly this speed
-    return (0.5 + 0.3 * math.sin(w * t_s), 0.5 + 0.3 * math.sin(1.37 * w * t_s + 0.9))
-
-
-def run_trial(protocol: Protocol, task: Task, condition: Condition,
-              participant: SimulatedParticipant | ScriptedInput, *,
-              sample_every: int = 100, time_limit_s: float | None = None) -> DryRunResult:
-    """Run one trial of ``task`` under ``condition`` to its end condition.
+def dry_run(protocol: Protocol, task: Task, condition: Condition,
+            participant: SimulatedParticipant | ScriptedInput, *, sample_every: int = 100,
+            time_limit_s: float | None = None, seed: int = 0) -> DryRunResult:
+    """Run one trial of ``task`` under ``condition`` in the real trial loop, to its end.
 
     Parameters
     ----------
     protocol : Protocol
     task : Task
+        One of ``protocol``'s tasks.
     condition : Condition
+        One of ``protocol``'s conditions.
     participant : SimulatedParticipant or callable
-        Who steers: a simulated participant, or scripted input ``f(t_s, s, goals) -> a_h``.
+        Who steers: a simulated participant, or scripted input ``f(t_s, s, goals) -> a_h``
+        (held on :data:`STATE_STICK`).
     sample_every : int
         Keep one sample of belief, state and criticality per this many ticks.
     time_limit_s : float, optional
         Stop earlier than the task's limit.
+    seed : int
+        The trial's seed (distractor path, wristband latencies).
 
     Returns
     -------
     DryRunResult
     """
-    auto = protocol.autonomy
-    dt = protocol.dt_s
-    s = task.start_state.copy()
-    sa = SharedAutonomy(task.goals_at(0.0, s), prompts=task.prompt_array, prior=task.prior,
-                        **auto.shared_autonomy_kwargs())
-    sim: SimulatedParticipant | None = None
-    script: ScriptedInput | None = None
+    hands: Any
+    activity: Callable[[], str] | None
     if isinstance(participant, SimulatedParticipant):
         sim = participant
+        hands, activity = sim, lambda: sim.activity  # its activity at each kept sample
     else:
-        script = participant
-    mapping = JoystickMapping.from_protocol(protocol.joystick, task.state, auto.max_speed)
-    switch = ModeSwitch(mapping)
-    if sim is not None:
-        sim.begin_trial(task, condition)
-    limit = min(task.time_limit_s, time_limit_s or math.inf)
-    has_ar, has_gui, has_haptic = (condition.has(c) for c in ("ar", "gui", "haptic"))
-    cue_s = protocol.feedback.haptic_squeeze_s + protocol.feedback.haptic_pattern_s
-    radius = protocol.distractor.target_radius
-    belief = sa.belief
-    critical = False
-    cue: HapticCue | None = None
-    forgotten = False
-    interaction = 0.0
-    score_s = 0.0
-    n_critical = 0
-    prompts: list[tuple[float, str]] = []
-    samples: list[tuple[float, np.ndarray, np.ndarray, float]] = []
-    activities: list[str] = []
-    k = 0
-    t = 0.0
-    while True:
-        t = k * dt
-        goals = task.goals_at(t, s)
-        if task.moving_goals:
-            sa.set_goals(goals)
-        if not forgotten and task.forgetting_due(s, t):
-            sa.reset()
-            forgotten = True
-        target = distractor_target(t, protocol.distractor.target_speed)
-        if sim is not None:
-            if t >= sim.next_decision_s:
-                view = ParticipantView(
-                    s, goals, ar_belief=belief if has_ar else None,
-                    gui=GuiView(task.goal_names, belief, alert=critical) if has_gui else None,
-                    haptic=cue, distractor_target=target, distractor_radius=radius)
-                sim.act(t, view)
-            reading = sim.joystick.read()
-            a_h = mapping.map(reading, switch.update(reading))
-            px, py = sim.pointer.position()
-            if (px - target[0]) ** 2 + (py - target[1]) ** 2 <= radius * radius:
-                score_s += dt
-        elif script is not None:
-            a_h = np.asarray(script(t, s, goals), dtype=float)
-        tick = sa.step(t, s, a_h)
-        belief, critical = tick.belief, tick.critical
-        n_critical += critical
-        if tick.updated:
-            interaction += dt
-        if tick.prompt is not None:
-            pid = task.prompt_ids[tick.prompt]
-            prompts.append((t, pid))
-            if has_haptic:
-                cue = HapticCue(pid, task.prompt_array[tick.prompt], t, cue_s)
-        if k % sample_every == 0:
-            samples.append((t, belief, s.copy(), tick.criticality))
-            if sim is not None:
-                activities.append(sim.activity)
-        s = s + tick.a * dt
-        k += 1
-        if task.is_done(s, (k) * dt) or k * dt >= limit:
-            break
-    if sim is not None:
-        sim.end_trial(s)
-    times, beliefs, states, crit = zip(*samples, strict=True)
+        hands, activity = ScriptedHands(participant, protocol.autonomy.max_speed), None
+        protocol = dataclasses.replace(protocol, joystick=STATE_STICK)
+    limit_s = min(task.time_limit_s, time_limit_s if time_limit_s is not None else math.inf)
+    clock = VirtualClock()
+    recorder = MemoryRecorder(sample_every, activity=activity)
+    spec = TrialSpec(protocol, task.id, condition.id, seed=seed, time_limit_s=limit_s)
+    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock, seed=seed) as band, \
+            SimulatedHeadset() as headset:
+        devices = TrialDevices(robot, participant=hands, wristband=band, ar_sink=headset)
+        result = run_trial(spec, devices, recorder, clock)
+    return _result(result, recorder)
+
+
+def _result(trial: TrialResult, recorder: MemoryRecorder) -> DryRunResult:
+    messages = recorder.messages
+    start_ns = recorder.start_ns if recorder.start_ns is not None else trial.start_ns
+
+    def column(topic: str, key: str) -> np.ndarray:
+        return np.array([payload[key] for _, payload in messages[topic]], dtype=float)
+
+    prompts = [((t_ns - start_ns) / 1e9, p["prompt_id"]) for t_ns, p in messages[PROMPT]
+               if p["event"] == "decided"]
     return DryRunResult(
-        duration_s=k * dt, reached_goal=task.distance_to_true_goal(s) <= task.tolerance,
-        interaction_time_s=interaction, final_belief=np.array(belief), prompts=prompts,
-        critical_fraction=n_critical / k,
-        distractor_score=score_s * protocol.distractor.points_per_s,
-        times_s=np.array(times), beliefs=np.array(beliefs), states=np.array(states),
-        criticality=np.array(crit), activities=activities)
+        duration_s=trial.duration_s, reached_goal=trial.end_reason == "goal_reached",
+        interaction_time_s=float(trial.metrics["interaction_time_s"] or 0.0),
+        final_belief=np.array(trial.final_belief), prompts=prompts,
+        critical_fraction=recorder.critical_ticks / max(trial.ticks, 1),
+        distractor_score=float(trial.metrics["distractor_score"] or 0.0),
+        times_s=np.array([(t_ns - start_ns) / 1e9 for t_ns, _ in messages[ROBOT_STATE]]),
+        beliefs=column(BELIEF, "belief"), states=column(ROBOT_STATE, "state"),
+        criticality=column(CRITICALITY, "C"), activities=recorder.activities, trial=trial)

@@ -13,7 +13,7 @@ from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
 from labkit.errors import SimError
 from labkit.feedback.views import GuiView, HapticCue
 from labkit.sim import ParticipantView, SimulatedParticipant
-from labkit.sim.dry_run import run_trial
+from labkit.sim.dry_run import dry_run
 from labkit.study.protocol import bundled_protocol, load_protocol
 
 MULLEN = load_protocol(bundled_protocol("mullen2021"))
@@ -226,15 +226,17 @@ def test_it_switches_joystick_mode_for_orientation() -> None:
 
 def dry(seed: int):
     sim = SimulatedParticipant.from_protocol(DEMO, 0, seed)
-    result = run_trial(DEMO, DEMO.task("sorting"), DEMO.condition("ar_haptic"), sim)
+    result = dry_run(DEMO, DEMO.task("sorting"), DEMO.condition("ar_haptic"), sim)
     return result, sim
 
 
 def test_deterministic_under_a_seed() -> None:
     (a, _), (b, _), (c, _) = dry(5), dry(5), dry(6)
     assert a.activities == b.activities and a.duration_s == b.duration_s
+    assert len(a.activities) == len(a.times_s) > 0
     np.testing.assert_array_equal(a.states, b.states)
-    assert a.distractor_score == b.distractor_score
+    np.testing.assert_array_equal(a.beliefs, b.beliefs)
+    assert a.prompts == b.prompts and a.distractor_score == b.distractor_score
     assert (a.activities, a.duration_s) != (c.activities, c.duration_s) or not np.array_equal(
         a.states, c.states)
 
@@ -260,7 +262,7 @@ def test_answers_follow_experience_not_condition_names() -> None:
     sim.params = dataclasses.replace(sim.params, answer_noise_sd=0.0)
     item = DEMO.questionnaire.item("prompt_1")
     for cid in ("gui", "ar_haptic"):
-        run_trial(DEMO, DEMO.task("sorting"), DEMO.condition(cid), sim)
+        dry_run(DEMO, DEMO.task("sorting"), DEMO.condition(cid), sim)
     prompted = sim.experience("ar_haptic").prompts
     alerted = sim.experience("gui").alerts_read
     assert prompted > 0.5 * alerted
