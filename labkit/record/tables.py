@@ -219,14 +219,34 @@ def _column_rank(column: str) -> tuple[int, int]:
     return (len(_FIXED) + len(_GROUPS), 0)
 
 
+#: Below this many trials per worker, one process reads them faster than starting workers.
+_TRIALS_PER_WORKER = 16
+
+
+def _read_job(job: tuple[Path, int], *, robot_state: bool) -> Samples:
+    return read_trial_samples(job[0], job[1], robot_state=robot_state)
+
+
 def read_samples(
     study: StudyData, trials: pd.DataFrame | None = None, *, robot_state: bool = True
 ) -> Samples:
     """Read the samples of ``trials`` (default: :meth:`StudyData.analysed_trials`)."""
     chosen = study.analysed_trials() if trials is None else trials
-    parts = [read_trial_samples(study.folder / row.mcap_path, int(row.trial),
-                                robot_state=robot_state)
-             for row in chosen.itertuples(index=False)]
+    jobs = [(study.folder / row.mcap_path, int(row.trial)) for row in
+            chosen.itertuples(index=False)]
+    workers = min(os.cpu_count() or 1, len(jobs) // _TRIALS_PER_WORKER)
+    if workers > 1:
+        # Parsing JSON samples is CPU-bound Python: spread the trials over the cores.
+        import concurrent.futures
+        import functools
+        import multiprocessing
+
+        read = functools.partial(_read_job, robot_state=robot_state)
+        with concurrent.futures.ProcessPoolExecutor(
+                workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            parts = list(pool.map(read, jobs, chunksize=4))
+    else:
+        parts = [_read_job(job, robot_state=robot_state) for job in jobs]
     if not parts:
         empty = pd.DataFrame(columns=["trial", "t_s"])
         return Samples(empty, empty.copy(), empty.copy(), {})
