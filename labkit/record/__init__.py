@@ -13,8 +13,9 @@
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from labkit._lazy import lazy_exports
 
 if TYPE_CHECKING:
     from labkit.record.audit import PROBLEM_CODES, AuditReport, audit_study
@@ -26,7 +27,7 @@ if TYPE_CHECKING:
 
 # Loaded on first use, so importing one submodule (say, channels in a device's tests) does not
 # pull in SQLAlchemy and the audit.
-_SOURCES = {
+_SOURCES = {name: f"labkit.record.{module}" for name, module in {
     "PROBLEM_CODES": "audit", "AuditReport": "audit", "audit_study": "audit",
     "CHANNELS": "channels", "Channel": "channels", "required_topics": "channels",
     "validate_message": "channels",
@@ -34,14 +35,8 @@ _SOURCES = {
     "ParticipantStatus": "models", "TrialState": "models",
     "RecordingSummary": "recorder", "TrialRecorder": "recorder",
     "RecoveryReport": "recover",
-}
-
-
-def __getattr__(name: str) -> Any:
-    if name in _SOURCES:
-        return getattr(importlib.import_module(f"labkit.record.{_SOURCES[name]}"), name)
-    raise AttributeError(f"module 'labkit.record' has no attribute {name!r}")
-
+}.items()}
+__getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
 __all__ = [
     "CHANNELS",
