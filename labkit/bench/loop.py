@@ -50,7 +50,8 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
                              time_limit_s=duration_s)
             loop = TrialLoop(spec, TrialDevices(robot, participant=participant,
                                                 wristband=band, ar_sink=headset),
-                             recorder, clock, deadline_rule=measure_only, close_recorder=True)
+                             recorder, clock, deadline_rule=measure_only, close_recorder=True,
+                             realtime=True)
             c0 = time.process_time()
             result = loop.run()
             cpu_s = time.process_time() - c0
@@ -65,6 +66,7 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
             tripped_at = k
             break
     return {"result": result, "cpu_s": cpu_s, "file_bytes": size, "rule_tripped_at": tripped_at,
+            "realtime": loop.realtime_applied,
             "rule_reason": monitor.reason, "lateness": lateness}
 
 
@@ -95,7 +97,8 @@ def main(quick: bool, duration_s: float | None = None) -> None:
     lat = result.lateness  # type: ignore[attr-defined]
     ticks = lat["ticks"]
     print(f"labkit bench loop — wall clock, 1 kHz, {duration_s:.0f} s, Placing in AR+Haptic, "
-          f"simulated participant, recording on ({out['file_bytes'] / 1e6:.0f} MB)")
+          f"simulated participant, recording on ({out['file_bytes'] / 1e6:.0f} MB), "
+          f"{'SCHED_FIFO' if out['realtime'] else 'normal scheduling (SCHED_FIFO not permitted)'}")
     print(f"ticks {ticks}  skipped {lat['skipped']}  CPU {out['cpu_s']:.1f} s (including the "
           f"scheduler's spin before each deadline)")
     print(f"{'lateness ms':<10}{'p50':>10}{'p99':>10}{'p99.9':>10}{'max':>10}{'> 5 ms':>8}")

@@ -20,7 +20,6 @@ minus its deadline (the loop's scheduler). Goal: p99 <= 0.5 ms and p99.9 <= 2 ms
 
 from __future__ import annotations
 
-import contextlib
 import os
 import tempfile
 import threading
@@ -30,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["MODES", "main", "realtime_available", "run_segment"]
+__all__ = ["MODES", "main", "run_segment"]
 
 MODES = ("none", "thread", "process")
 _TASK, _CONDITION = "sorting", "gui"
@@ -118,36 +117,6 @@ class _ThreadedScreen:
             screen.close()
 
 
-def realtime_available() -> bool:
-    """Whether this process may run its loop thread under ``SCHED_FIFO`` (Linux, privileged)."""
-    if not hasattr(os, "SCHED_FIFO"):
-        return False
-    try:
-        os.sched_setscheduler(0, os.SCHED_FIFO | os.SCHED_RESET_ON_FORK, os.sched_param(1))
-    except (OSError, PermissionError):
-        return False
-    os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
-    return True
-
-
-def _set_realtime() -> list[int]:
-    """SCHED_FIFO for this process's threads: the loop at 50, the others (the recorder's
-    writer, a render thread) at 40, so a thread holding the interpreter lock is never
-    preempted by the machine's other load while the loop waits for the lock. Returns the
-    thread ids changed."""
-    changed = []
-    me = threading.get_native_id()
-    for thread in threading.enumerate():
-        tid = thread.native_id
-        if tid is None:
-            continue
-        priority = 50 if tid == me else 40
-        os.sched_setscheduler(tid, os.SCHED_FIFO | os.SCHED_RESET_ON_FORK,
-                              os.sched_param(priority))
-        changed.append(tid)
-    return changed
-
-
 def run_segment(
     mode: str, duration_s: float, folder: Path, *, realtime: bool = False
 ) -> dict[str, Any]:
@@ -211,14 +180,9 @@ def run_segment(
             path = folder / f"{mode}-{'fifo' if realtime else 'normal'}.mcap"
             recorder = TrialRecorder(path, metadata=metadata)
             try:
-                loop = TrialLoop(spec, devices, recorder, clock, deadline_rule=never)
-                threads = _set_realtime() if realtime else []
-                try:
-                    loop.run()
-                finally:
-                    for tid in threads:
-                        with contextlib.suppress(OSError):
-                            os.sched_setscheduler(tid, os.SCHED_OTHER, os.sched_param(0))
+                loop = TrialLoop(spec, devices, recorder, clock, deadline_rule=never,
+                                 realtime=realtime)
+                loop.run()
             finally:
                 summary = recorder.close()
         finally:
@@ -245,6 +209,8 @@ def main(quick: bool) -> None:
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     rounds, segment_s = (1, 1.0) if quick else (10, 3.0)
+    from labkit.study.realtime import realtime_available
+
     priorities = ["normal"] + (["fifo"] if not quick and realtime_available() else [])
     load_before = os.getloadavg()[0]
     print(f"trial-loop tick lateness at 1 kHz, {rounds} x {segment_s:.0f} s per row "

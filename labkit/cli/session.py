@@ -40,6 +40,9 @@ def register(app: typer.Typer) -> None:
         window: bool = typer.Option(
             True, "--window/--no-window", help="Open the distractor window (a person)."),
         fullscreen: bool = typer.Option(False, "--fullscreen", help="Distractor full screen."),
+        realtime: bool = typer.Option(
+            True, "--realtime/--no-realtime",
+            help="Run wall-clock trials under SCHED_FIFO where permitted (recorded)."),
     ) -> None:
         """Run (or resume) a session: devices, each condition's trials, questionnaires."""
         from labkit.cli._session_ui import ConsoleUI
@@ -50,7 +53,7 @@ def register(app: typer.Typer) -> None:
 
         options = SessionOptions(robot=robot, participant=participant, clock=clock, yes=yes,
                                  familiarisation=familiarisation, seed=seed, joystick=joystick,
-                                 window=window, fullscreen=fullscreen)
+                                 window=window, fullscreen=fullscreen, realtime=realtime)
         with open_study(study) as ledger:
             protocol = study_protocol(ledger)
             checks = check_devices(protocol, robot=robot, participant=participant,

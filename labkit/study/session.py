@@ -85,6 +85,9 @@ class SessionOptions:
         Open the distractor window for a person (``False``: a model without a screen).
     fullscreen : bool
         Open the distractor window full screen.
+    realtime : bool
+        Run wall-clock trials under ``SCHED_FIFO`` where the process is permitted
+        (:mod:`labkit.study.realtime`); each trial's start event records whether it did.
     """
 
     robot: str = "sim"
@@ -96,6 +99,7 @@ class SessionOptions:
     joystick: str = "pygame"
     window: bool = True
     fullscreen: bool = False
+    realtime: bool = True
 
     def __post_init__(self) -> None:
         if self.participant not in PARTICIPANT_KINDS:
@@ -330,7 +334,8 @@ class _Runner:
         )
         self.ledger.trial_running(trial.id, path, nominal_rate_hz=self.protocol.control_rate_hz)
         recorder = TrialRecorder(path, metadata=metadata)
-        loop = TrialLoop(spec, devices.for_trial(clock, trial.condition), recorder, clock)
+        loop = TrialLoop(spec, devices.for_trial(clock, trial.condition), recorder, clock,
+                         realtime=self.options.realtime)
         try:
             with self.ui.watch_trial(trial, loop):
                 result = loop.run()

@@ -73,6 +73,7 @@ from labkit.record.channels import (
     ROBOT_STATE,
     TRIAL_EVENTS,
 )
+from labkit.study.realtime import realtime_priority
 from labkit.study.scheduler import DeadlineRule, FixedRateScheduler
 
 __all__ = [
@@ -315,6 +316,10 @@ class TrialLoop:
         A joystick that disconnects stops the robot and pauses the trial (``pause`` event,
         a fault on ``/device/status``); when it reconnects the trial resumes (``resume``);
         when it stays away this long (seconds) the trial ends as ``joystick_lost`` (aborted).
+    realtime : bool
+        On a wall clock, run the trial with this process's threads under ``SCHED_FIFO`` where
+        permitted (:func:`~labkit.study.realtime.realtime_priority`); the trial's start event
+        records whether it was.
     """
 
     #: Builds the trial's inference (a benchmark may substitute an instrumented subclass).
@@ -331,6 +336,7 @@ class TrialLoop:
         deadline_rule: DeadlineRule | None = None,
         close_recorder: bool = False,
         joystick_timeout_s: float = 10.0,
+        realtime: bool = False,
     ) -> None:
         protocol = spec.protocol
         try:
@@ -345,6 +351,9 @@ class TrialLoop:
         self.stop = stop if stop is not None else StopRequest()
         self.deadline_rule = deadline_rule
         self.close_recorder = close_recorder
+        self.realtime = realtime
+        #: Whether the trial ran under ``SCHED_FIFO`` (set by :meth:`run`).
+        self.realtime_applied = False
         self.joystick_timeout_s = joystick_timeout_s
         self.stack = FeedbackStack.from_ids(self.condition.channels)
         if devices.participant is None and devices.joystick is None:
@@ -375,7 +384,9 @@ class TrialLoop:
         gc.collect()
         gc.freeze()
         try:
-            return self._run()
+            with realtime_priority(self.realtime) as applied:
+                self.realtime_applied = applied
+                return self._run()
         finally:
             gc.unfreeze()
             sys.setswitchinterval(switch_interval_s)
@@ -668,6 +679,7 @@ class TrialLoop:
                 "control_rate_hz": float(spec.protocol.control_rate_hz), "seed": spec.seed,
                 "prior": [float(b) for b in sa.belief], "robot": robot.kind,
                 "input_source": self._input_source(),
+                "realtime": self.realtime_applied,
             }})
         for name, device in (("robot", robot), ("wristband", self.devices.wristband),
                              ("ar", self.devices.ar_sink)):
