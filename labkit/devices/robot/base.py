@@ -24,6 +24,7 @@ from typing import Any, ClassVar, NoReturn, Protocol, runtime_checkable
 import numpy as np
 
 from labkit.clock import Clock
+from labkit.devices._link import Link
 from labkit.devices.robot.errors import CommandError, NotConnectedError, UnsafeCommandError
 from labkit.devices.robot.pose import Pose, RobotState
 from labkit.devices.robot.safety import (
@@ -113,7 +114,7 @@ class Robot(Protocol):
         ...
 
 
-class RobotBase:
+class RobotBase(Link):
     """Shared implementation of :class:`Robot`; backends override the ``_hooks``.
 
     Parameters
@@ -215,18 +216,6 @@ class RobotBase:
                 self._velocity, self._stopped = ZERO_TWIST, True
                 self._connected = False
                 self._shutdown()
-
-    def __enter__(self) -> RobotBase:
-        self.connect()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.close()
 
     def _require_connected(self) -> None:
         if not self._connected:
