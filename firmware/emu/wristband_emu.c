@@ -1,0 +1,186 @@
+/* Runs the AVR image under simavr with USART0 on a pseudo-terminal, and traces the motors.
+ *
+ * usage: wristband_emu [-t TRACE] [-l LINK] [-f] wristband.elf
+ *
+ * The first line on stdout is the pty's path (simavr's own messages go to stderr). -l also
+ * makes LINK a symlink to it, so a host can reopen the same path after the emulator restarts.
+ * The harness paces the simulated CPU to the wall clock (-f: as fast as it can), because the
+ * firmware's heartbeat timeout must mean the same on both sides of the link. It runs until
+ * SIGINT/SIGTERM; SIGUSR1 resets the simulated CPU (a device reset mid-session).
+ *
+ * Trace: after every simulated instruction the harness compares the six PWM compare registers
+ * and the two H-bridge pins with their last values and writes each change as
+ * "<cycle> <name> <value>" (names m0..m5, tighten, loosen; "<cycle> reset 1" on a reset),
+ * after a header "# f_cpu <Hz>". Times are simulated CPU cycles, not the wall clock.
+ */
+#define _DEFAULT_SOURCE
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <simavr/sim_avr.h>
+#include <simavr/sim_elf.h>
+#include <simavr/parts/uart_pty.h>
+
+#define F_CPU_HZ 16000000u
+
+/* ATmega328P data-space addresses of the registers the firmware drives the motors with. */
+enum {
+    A_OCR0A = 0x47, A_OCR0B = 0x48,
+    A_OCR1AL = 0x88, A_OCR1AH = 0x89, A_OCR1BL = 0x8A, A_OCR1BH = 0x8B,
+    A_OCR2A = 0xB3, A_OCR2B = 0xB4,
+    A_PORTD = 0x2B
+};
+
+static volatile sig_atomic_t g_stop, g_reset;
+
+static void on_stop(int sig) { (void)sig; g_stop = 1; }
+static void on_reset(int sig) { (void)sig; g_reset = 1; }
+
+static uint64_t wall_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint64_t)ts.tv_sec * 1000000000u + (uint64_t)ts.tv_nsec;
+}
+
+static void read_outputs(const avr_t *avr, unsigned v[8])
+{
+    const uint8_t *d = avr->data;
+    v[0] = d[A_OCR0A];
+    v[1] = d[A_OCR0B];
+    v[2] = (unsigned)d[A_OCR1AL] | ((unsigned)d[A_OCR1AH] << 8);
+    v[3] = (unsigned)d[A_OCR1BL] | ((unsigned)d[A_OCR1BH] << 8);
+    v[4] = d[A_OCR2A];
+    v[5] = d[A_OCR2B];
+    v[6] = (d[A_PORTD] >> 2) & 1u; /* PD2: tighten */
+    v[7] = (d[A_PORTD] >> 4) & 1u; /* PD4: loosen */
+}
+
+int main(int argc, char **argv)
+{
+    static const char *names[8] = {"m0", "m1", "m2", "m3", "m4", "m5", "tighten", "loosen"};
+    const char *trace_path = NULL, *link_path = NULL;
+    int fast = 0, opt, saved_stdout;
+    elf_firmware_t fw;
+    avr_t *avr;
+    uart_pty_t pty;
+    FILE *trace = NULL;
+    unsigned last[8], now_v[8];
+    uint64_t start_ns, next_pace = 0;
+    struct sigaction sa;
+
+    while ((opt = getopt(argc, argv, "t:l:f")) != -1) {
+        switch (opt) {
+        case 't': trace_path = optarg; break;
+        case 'l': link_path = optarg; break;
+        case 'f': fast = 1; break;
+        default:
+            fprintf(stderr, "usage: %s [-t TRACE] [-l LINK] [-f] wristband.elf\n", argv[0]);
+            return 2;
+        }
+    }
+    if (optind != argc - 1) {
+        fprintf(stderr, "usage: %s [-t TRACE] [-l LINK] [-f] wristband.elf\n", argv[0]);
+        return 2;
+    }
+    /* simavr prints to stdout while loading; keep stdout's first line for the pty's path. */
+    fflush(stdout);
+    saved_stdout = dup(STDOUT_FILENO);
+    dup2(STDERR_FILENO, STDOUT_FILENO);
+    memset(&fw, 0, sizeof fw);
+    if (elf_read_firmware(argv[optind], &fw) != 0) {
+        fprintf(stderr, "wristband_emu: cannot read the firmware %s; build it with "
+                        "`make -C firmware avr`\n", argv[optind]);
+        return 1;
+    }
+    strcpy(fw.mmcu, "atmega328p");
+    fw.frequency = F_CPU_HZ;
+    avr = avr_make_mcu_by_name(fw.mmcu);
+    if (avr == NULL) {
+        fprintf(stderr, "wristband_emu: this simavr has no atmega328p core\n");
+        return 1;
+    }
+    avr_init(avr);
+    avr_load_firmware(avr, &fw);
+    if (trace_path != NULL) {
+        trace = fopen(trace_path, "w");
+        if (trace == NULL) {
+            fprintf(stderr, "wristband_emu: cannot write the trace %s: %s\n", trace_path,
+                    strerror(errno));
+            return 1;
+        }
+        fprintf(trace, "# f_cpu %u\n", F_CPU_HZ);
+        fflush(trace);
+    }
+    uart_pty_init(avr, &pty);
+    uart_pty_connect(&pty, '0');
+    fflush(stdout);
+    dup2(saved_stdout, STDOUT_FILENO);
+    close(saved_stdout);
+    if (link_path != NULL) {
+        unlink(link_path);
+        if (symlink(pty.pty.slavename, link_path) != 0) {
+            fprintf(stderr, "wristband_emu: cannot link %s: %s\n", link_path, strerror(errno));
+            return 1;
+        }
+    }
+    printf("%s\n", pty.pty.slavename);
+    fflush(stdout);
+
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sa.sa_handler = on_reset;
+    sigaction(SIGUSR1, &sa, NULL);
+
+    read_outputs(avr, last);
+    start_ns = wall_ns();
+    while (!g_stop) {
+        int state;
+        if (g_reset) {
+            g_reset = 0;
+            avr_reset(avr);
+            if (trace != NULL) fprintf(trace, "%llu reset 1\n", (unsigned long long)avr->cycle);
+        }
+        state = avr_run(avr);
+        if (state == cpu_Done || state == cpu_Crashed) {
+            fprintf(stderr, "wristband_emu: the firmware stopped (state %d)\n", state);
+            break;
+        }
+        read_outputs(avr, now_v);
+        for (int i = 0; i < 8; i++) {
+            if (now_v[i] != last[i]) {
+                last[i] = now_v[i];
+                if (trace != NULL) {
+                    fprintf(trace, "%llu %s %u\n", (unsigned long long)avr->cycle, names[i],
+                            now_v[i]);
+                }
+            }
+        }
+        if (avr->cycle >= next_pace) {
+            next_pace = avr->cycle + F_CPU_HZ / 1000u;
+            if (trace != NULL) fflush(trace);
+            if (!fast) {
+                uint64_t sim_ns = avr->cycle * 1000u / (F_CPU_HZ / 1000000u);
+                uint64_t wall = wall_ns() - start_ns;
+                if (sim_ns > wall + 1000000u) {
+                    uint64_t ahead = sim_ns - wall;
+                    struct timespec ts = {(time_t)(ahead / 1000000000u),
+                                          (long)(ahead % 1000000000u)};
+                    nanosleep(&ts, NULL);
+                }
+            }
+        }
+    }
+    if (trace != NULL) fclose(trace);
+    uart_pty_stop(&pty);
+    if (link_path != NULL) unlink(link_path);
+    avr_terminate(avr);
+    return 0;
+}
