@@ -11,6 +11,8 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
+import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
@@ -61,3 +63,29 @@ def run_node(script: Path, *args: str, timeout: float = 120) -> subprocess.Compl
         ["node", str(script), *args], capture_output=True, text=True, timeout=timeout, env=env,
         check=False,
     )
+
+
+@dataclass(frozen=True)
+class DemoRun:
+    """A finished ``labkit demo --quick --participants 4 --seed 3`` run in a fresh folder."""
+
+    folder: Path
+    proc: subprocess.CompletedProcess
+
+
+@pytest.fixture(scope="session")
+def quick_demo(tmp_path_factory: pytest.TempPathFactory) -> DemoRun:
+    """The seeded quick demo, run once per test session as a new user runs it (a subprocess).
+
+    Several tests read its study folder (the demo test, the golden digests), so the ~15 s run is
+    paid once.
+    """
+    home = tmp_path_factory.mktemp("demo-home")
+    out = home / "demo"
+    proc = subprocess.run(
+        [sys.executable, "-m", "labkit", "demo", "--quick", "--participants", "4", "--out",
+         str(out), "--seed", "3"],
+        capture_output=True, text=True, timeout=600, check=False,
+        env={"COLUMNS": "160", "PATH": "/usr/bin:/bin", "HOME": str(home)},
+    )
+    return DemoRun(out, proc)

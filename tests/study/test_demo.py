@@ -15,14 +15,8 @@ from labkit.study.demo import default_out
 
 
 @pytest.mark.slow
-def test_demo_quick_runs_a_whole_simulated_study(tmp_path):
-    out = tmp_path / "demo"
-    proc = subprocess.run(
-        [sys.executable, "-m", "labkit", "demo", "--quick", "--participants", "4", "--out",
-         str(out), "--seed", "3"],
-        capture_output=True, text=True, timeout=600, check=False,
-        env={"COLUMNS": "160", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path)},
-    )
+def test_demo_quick_runs_a_whole_simulated_study(quick_demo):
+    out, proc = quick_demo.folder, quick_demo.proc
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "Ran 4 simulated participants" in proc.stdout
     assert "interaction_time_s" in proc.stdout and "teaching_efficiency" in proc.stdout

@@ -1,0 +1,140 @@
+"""Golden digests: a seeded simulated study must reproduce its recordings and ledger exactly.
+
+The quick demo (``labkit demo --quick --participants 4 --seed 3``, virtual clock) is run once
+(the ``quick_demo`` fixture) and compared against ``tests/goldens/``:
+
+* the sha256 of one trial's MCAP bytes (the first trial: GUI, Sorting, ~2.9 s of virtual time)
+  as records: every schema, channel, metadata record and message (topic, sequence, log and
+  publish time, payload bytes) in file order. The file's raw bytes are not reproducible: the
+  recorder closes a chunk after ``chunk_max_age_s`` of *wall* time (the crash-loss bound), so
+  chunk boundaries, and with them the compressed bytes, depend on the machine's load;
+* the ledger's ``trial`` and ``trial_metric`` tables, canonicalised: one tab-separated line per
+  row, sorted, floats to 12 significant digits, each trial's file as its record digest, and
+  without the columns that legitimately differ between two runs (row ids, wall-clock times, the
+  study folder's paths, the file's raw-byte sha256).
+
+A refactoring must leave all three unchanged. A deliberate change of behaviour regenerates them
+(``python tests/test_goldens.py <study folder>``) in its own commit, and the diff of the
+``.tsv`` files shows what moved.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import json
+import sqlite3
+import sys
+from pathlib import Path
+
+from mcap.reader import make_reader
+
+GOLDENS = Path(__file__).resolve().parent / "goldens"
+#: The trial whose MCAP bytes are compared (the others are covered by the trial table's sha256).
+GOLDEN_MCAP = "recordings/P01_s1_p00_gui_sorting_t1_a1.mcap"
+
+_TRIALS_SQL = """
+SELECT p.code, t.position, t.attempt, t.condition, t.task, t.practice, t.state,
+       t.abort_reason, t.mcap_path, t.message_counts, t.first_log_time_ns, t.last_log_time_ns,
+       t.nominal_rate_hz
+FROM trial t JOIN session s ON s.id = t.session_id JOIN participant p ON p.id = s.participant_id
+"""
+_METRICS_SQL = """
+SELECT p.code, t.position, t.attempt, m.measure, m.value
+FROM trial_metric m JOIN trial t ON t.id = m.trial_id JOIN session s ON s.id = t.session_id
+JOIN participant p ON p.id = s.participant_id
+"""
+
+
+def mcap_records_sha256(path: Path) -> str:
+    """sha256 over an MCAP file's schemas, channels, metadata and messages, in file order."""
+    h = hashlib.sha256()
+    with path.open("rb") as f:
+        reader = make_reader(f)
+        summary = reader.get_summary()
+        assert summary is not None, f"{path} has no summary section"
+        for sid in sorted(summary.schemas):
+            sch = summary.schemas[sid]
+            h.update(f"schema {sid} {sch.name} {sch.encoding}\n".encode() + sch.data)
+        for cid in sorted(summary.channels):
+            ch = summary.channels[cid]
+            h.update(f"channel {cid} {ch.topic} {ch.schema_id} {ch.message_encoding} "
+                     f"{sorted(ch.metadata.items())}\n".encode())
+        for meta in reader.iter_metadata():
+            h.update(f"metadata {meta.name} {sorted(meta.metadata.items())}\n".encode())
+        for _, channel, msg in reader.iter_messages(log_time_order=False):
+            h.update(f"message {channel.topic} {msg.sequence} {msg.log_time} "
+                     f"{msg.publish_time} {len(msg.data)}\n".encode() + msg.data)
+    return h.hexdigest()
+
+
+def _cell(value: object) -> str:
+    if value is None:
+        return "NULL"
+    if isinstance(value, float):
+        return f"{value:.12g}"
+    return str(value)
+
+
+def canonical_table(db: Path, sql: str, mcap_column: int | None = None) -> str:
+    """The rows of ``sql`` on ``db`` as sorted, tab-separated lines with stable formatting.
+
+    ``mcap_column`` is the index of a column holding an MCAP path relative to the study
+    folder; it is replaced by the file's :func:`mcap_records_sha256`.
+    """
+    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as con:
+        rows = [list(r) for r in con.execute(sql).fetchall()]
+    if mcap_column is not None:
+        for r in rows:
+            if r[mcap_column] is not None:
+                r[mcap_column] = mcap_records_sha256(db.parent / r[mcap_column])
+    return "".join(line + "\n" for line in sorted("\t".join(map(_cell, r)) for r in rows))
+
+
+def digests(folder: Path) -> dict[str, str]:
+    """The golden digests of a quick-demo study folder, and the canonical tables behind them."""
+    db = folder / "study.db"
+    trials = canonical_table(db, _TRIALS_SQL, mcap_column=8)
+    metrics = canonical_table(db, _METRICS_SQL)
+    return {
+        "mcap_sha256": mcap_records_sha256(folder / GOLDEN_MCAP),
+        "trials_sha256": hashlib.sha256(trials.encode()).hexdigest(),
+        "metrics_sha256": hashlib.sha256(metrics.encode()).hexdigest(),
+        "trials": trials,
+        "metrics": metrics,
+    }
+
+
+def _diff(name: str, found: str) -> str:
+    expected = (GOLDENS / f"quick_demo_{name}.tsv").read_text()
+    return "".join(difflib.unified_diff(expected.splitlines(True), found.splitlines(True),
+                                        f"golden {name}", f"this run's {name}", n=0))
+
+
+def test_seeded_quick_demo_reproduces_the_golden_digests(quick_demo) -> None:
+    assert quick_demo.proc.returncode == 0, quick_demo.proc.stdout + quick_demo.proc.stderr
+    golden = json.loads((GOLDENS / "quick_demo.json").read_text())
+    found = digests(quick_demo.folder)
+    assert found["trials_sha256"] == golden["trials_sha256"], _diff("trials", found["trials"])
+    assert found["metrics_sha256"] == golden["metrics_sha256"], _diff("metrics", found["metrics"])
+    assert found["mcap_sha256"] == golden["mcap_sha256"]
+
+
+def test_canonical_tables_ignore_row_order_and_float_noise(tmp_path) -> None:
+    db = tmp_path / "t.db"
+    with sqlite3.connect(db) as con:
+        con.execute("CREATE TABLE m (code TEXT, value REAL)")
+        con.executemany("INSERT INTO m VALUES (?, ?)", [("b", 0.1 + 0.2), ("a", None)])
+    text = canonical_table(db, "SELECT code, value FROM m")
+    assert text == "a\tNULL\nb\t0.3\n"
+    with sqlite3.connect(db) as con:
+        con.execute("UPDATE m SET value = 0.31 WHERE code = 'b'")
+    assert canonical_table(db, "SELECT code, value FROM m") != text  # a real change shows
+
+
+if __name__ == "__main__":  # regenerate: python tests/test_goldens.py <quick-demo study folder>
+    found = digests(Path(sys.argv[1]))
+    for name in ("trials", "metrics"):
+        (GOLDENS / f"quick_demo_{name}.tsv").write_text(found.pop(name))
+    (GOLDENS / "quick_demo.json").write_text(json.dumps(
+        dict(found, mcap=GOLDEN_MCAP), indent=2, sort_keys=True) + "\n")
