@@ -316,9 +316,6 @@ class RobotBase(Link):
     def _now_ns(self) -> int:
         return self._clock.now_ns() if self._clock is not None else self._robot_time_ns()
 
-    def _velocity_array(self) -> np.ndarray:
-        return np.array(self._velocity)
-
     def __repr__(self) -> str:
         status = "connected" if self._connected else "not connected"
         return f"<{type(self).__name__} kind={self.kind!r} {status}>"

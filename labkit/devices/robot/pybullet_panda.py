@@ -111,9 +111,11 @@ class PyBulletPanda(RobotBase):
         q = model.solve_ik(pose, PANDA_READY_Q_RAD)
         self._q_rest = q  # hold the start posture in the null space
         model.set_joints(q)
-        self._motors(np.zeros(7), q)
+        self._motors(np.zeros(7))
 
-    def _motors(self, qd: np.ndarray, q_hold: np.ndarray | None = None) -> None:
+    def _motors(self, qd: np.ndarray) -> None:
+        # Velocity control of the arm (zero holds the posture: the joint motors brake),
+        # position control of the two fingers at the task's opening.
         p, model = self._p, self.model
         p.setJointMotorControlArray(
             model.body,
