@@ -2,7 +2,7 @@
 
 Pure functions from the tidy DataFrames that :mod:`labkit.record` produces; never imports the
 devices or the study runner. Submodules load on first use (pingouin and matplotlib take
-seconds to import), so ``import analysis.metrics`` stays fast.
+seconds to import), so ``import analysis.anova`` loads only what it needs.
 """
 
 from __future__ import annotations
@@ -18,11 +18,10 @@ __all__ = [
     "posthoc",
     "rm_anova",
     "score_items",
-    "trial_metrics",
 ]
 
 _WHERE = {
-    "AnalysisInputError": "analysis._data",
+    "AnalysisInputError": "labkit.errors",
     "DuplicatesAveragedWarning": "analysis._data",
     "alpha_if_deleted": "analysis.reliability",
     "cronbach_alpha": "analysis.reliability",
@@ -30,7 +29,6 @@ _WHERE = {
     "friedman": "analysis.anova",
     "posthoc": "analysis.anova",
     "rm_anova": "analysis.anova",
-    "trial_metrics": "analysis.metrics",
 }
 
 

@@ -11,36 +11,18 @@ from collections.abc import Sequence
 
 import pandas as pd
 
-from labkit.errors import AnalysisError
+from labkit.errors import AnalysisInputError
+from labkit.record.tables import check_columns
 
 __all__ = [
-    "AnalysisInputError",
     "DuplicatesAveragedWarning",
-    "check_columns",
     "level_order",
     "subject_matrix",
 ]
 
 
-class AnalysisInputError(AnalysisError, ValueError):
-    """The data given to an analysis function has the wrong shape or content."""
-
-
 class DuplicatesAveragedWarning(UserWarning):
     """Several rows shared one subject and level; their mean was used."""
-
-
-def check_columns(data: pd.DataFrame, columns: Sequence[str]) -> None:
-    """Raise :class:`AnalysisInputError` unless ``data`` is a DataFrame with ``columns``."""
-    if not isinstance(data, pd.DataFrame):
-        raise AnalysisInputError(
-            f"expected a pandas DataFrame in long format, found {type(data).__name__}"
-        )
-    missing = [column for column in columns if column not in data.columns]
-    if missing:
-        raise AnalysisInputError(
-            f"expected columns {list(columns)}; missing {missing} (have {list(data.columns)})"
-        )
 
 
 def level_order(data: pd.DataFrame, within: str, order: Sequence[str] | None) -> list:

@@ -10,7 +10,8 @@ import pandas as pd
 import pingouin as pg
 from scipy import stats
 
-from analysis._data import AnalysisInputError, subject_matrix
+from analysis._data import subject_matrix
+from labkit.errors import AnalysisInputError
 
 __all__ = ["friedman", "posthoc", "rm_anova"]
 

@@ -16,7 +16,8 @@ import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from analysis._data import AnalysisInputError, check_columns
+from labkit.errors import AnalysisInputError
+from labkit.record.tables import check_columns
 
 __all__ = [
     "CONDITION_COLOURS",

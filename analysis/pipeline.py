@@ -18,9 +18,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from analysis._data import AnalysisInputError, DuplicatesAveragedWarning, check_columns
+from analysis._data import DuplicatesAveragedWarning
 from analysis.anova import friedman, posthoc, rm_anova
 from analysis.reliability import cronbach_alpha, score_items
+from labkit.errors import AnalysisInputError
+from labkit.record.tables import check_columns
 
 __all__ = [
     "PADJUST",
@@ -214,7 +216,7 @@ def analyse(
     Parameters
     ----------
     trial_measures : DataFrame
-        The long per-trial table of :func:`analysis.metrics.trial_metrics`.
+        The long per-trial table of :func:`labkit.record.metrics.trial_metrics`.
     order : sequence of str
         The protocol's condition order (post-hoc pairs and figures follow it).
     measures : sequence of str
@@ -346,14 +348,13 @@ def analyse_study(
     """Read a study folder and run its protocol's analysis plan.
 
     The per-trial measures are recomputed from the MCAP samples
-    (:func:`analysis.metrics.trial_metrics`, nominal period = 1 / the protocol's control
+    (:func:`labkit.record.metrics.trial_metrics`, nominal period = 1 / the protocol's control
     rate); a recorded ``distractor_score`` metric stands in for trials without distractor
     frames. :attr:`AnalysisResult.context` carries what the report needs besides the tables:
     study name, protocol id and sha256, excluded participants, notes, demographics summary,
     provenance and ``reference`` (published values to show beside Fig. 5, or ``None``).
     """
-    from analysis.metrics import trial_metrics
-    from labkit.record.importers import mullen2021 as _mullen
+    from labkit.record.metrics import trial_metrics
     from labkit.record.tables import read_samples, read_study
 
     study = read_study(folder)
@@ -369,13 +370,11 @@ def analyse_study(
         prompts=samples.prompts, frames=samples.frames if len(samples.frames) else None,
         nominal_period_s=1.0 / protocol.control_rate_hz,
     )
-    labels: dict[str, str] = {}
-    if reference is None and protocol.id == _mullen.PROTOCOL_ID:
-        # an import of the original study: show the authors' published Likert summary beside
-        # Fig. 5 (clearly labelled), and the distractor score in its own unit
-        reference = published_reference(_mullen.PUBLISHED_LIKERT)
-        labels["distractor_score"] = _mullen.DISTRACTOR_LABEL
     plan = protocol.analysis
+    labels = dict(plan.measure_labels)
+    if reference is None and plan.published_likert:
+        # the protocol's published questionnaire summary, shown beside Fig. 5 (labelled so)
+        reference = published_reference(plan.published_likert)
     result = analyse(
         per_trial, order=list(protocol.condition_ids),
         measures=list(measures or plan.measures), statistic=plan.aggregate_statistic,

@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from analysis._data import AnalysisInputError
+from labkit.errors import AnalysisInputError
 
 __all__ = ["alpha_if_deleted", "cronbach_alpha", "score_items"]
 

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 
 import pandas as pd
 
-from analysis._data import AnalysisInputError
 from analysis.pipeline import sensitivity
+from labkit.errors import AnalysisInputError
 
 __all__ = ["MULLEN2021_CLAIMS", "Claim", "check_claims"]
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 __all__ = [
     "AnalysisError",
+    "AnalysisInputError",
     "AutonomyError",
     "DeviceError",
     "LabkitError",
@@ -21,6 +22,7 @@ __all__ = [
     "SafetyError",
     "SimError",
     "StudyError",
+    "TrialStateError",
 ]
 
 
@@ -55,9 +57,17 @@ class StudyError(LabkitError):
     """The study, participant or session is not in a state that allows the request."""
 
 
+class TrialStateError(StudyError):
+    """A trial transition its current state does not allow (e.g. completing a planned trial)."""
+
+
 class SimError(LabkitError):
     """Bad parameters for the simulated participant."""
 
 
 class AnalysisError(LabkitError):
     """The data cannot be analysed as asked (missing columns, too few subjects, ...)."""
+
+
+class AnalysisInputError(AnalysisError, ValueError):
+    """The data given to an analysis function has the wrong shape or content."""

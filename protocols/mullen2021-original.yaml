@@ -242,6 +242,20 @@ analysis:
   posthoc: {test: paired_t, correction: holm}
   reliability: {statistic: cronbach_alpha, min: 0.7}
   significance: 0.05
+  # What the source publication reports, shown beside labkit's figures as published values and
+  # never analysed as if recomputed. The questionnaire summary the authors typed into their
+  # plotting script (mean, SD of the 7-point answers of the 10 participants, per scale and
+  # condition): the item-level answers were not published.
+  published:
+    likert:
+      intent: {gui: [5.95, 0.985], haptic: [4.20, 2.111], ar: [6.40, 0.699], ar_haptic: [6.70, 0.422]}
+      prompt: {gui: [4.25, 1.830], haptic: [6.55, 0.599], ar: [2.35, 1.180], ar_haptic: [6.90, 0.211]}
+      teaching: {gui: [5.45, 1.480], haptic: [5.35, 1.001], ar: [5.70, 0.823], ar_haptic: [6.55, 0.550]}
+      reveal: {gui: [5.65, 1.355], haptic: [5.30, 0.888], ar: [5.50, 1.312], ar_haptic: [6.20, 1.206]}
+      prefer: {gui: [4.90, 1.595], haptic: [5.60, 1.350], ar: [4.70, 1.494], ar_haptic: [6.70, 0.483]}
+  # The imported distractor score keeps the original game's unit (points per second).
+  measure_labels:
+    distractor_score: "Distractor score (points/s, original game)"
 
 simulated_participant:       # required by the schema; unused for an imported study
   decision_interval_s: {mean: 0.1, sd: 0.02, min: 0.05, max: 0.15}

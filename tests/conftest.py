@@ -12,8 +12,10 @@ import os
 import shutil
 import subprocess
 import sys
-from dataclasses import dataclass
+import tempfile
+from collections.abc import Iterator
 from pathlib import Path
+from typing import NamedTuple
 
 import pytest
 
@@ -65,8 +67,7 @@ def run_node(script: Path, *args: str, timeout: float = 120) -> subprocess.Compl
     )
 
 
-@dataclass(frozen=True)
-class DemoRun:
+class DemoRun(NamedTuple):
     """A finished ``labkit demo --quick --participants 4 --seed 3`` run in a fresh folder."""
 
     folder: Path
@@ -74,18 +75,23 @@ class DemoRun:
 
 
 @pytest.fixture(scope="session")
-def quick_demo(tmp_path_factory: pytest.TempPathFactory) -> DemoRun:
+def quick_demo() -> Iterator[DemoRun]:
     """The seeded quick demo, run once per test session as a new user runs it (a subprocess).
 
     Several tests read its study folder (the demo test, the golden digests), so the ~15 s run is
-    paid once.
+    paid once. The folder is a private temporary directory, not pytest's ``tmp_path_factory``:
+    pytest keeps only the three newest base directories, so on a machine where other pytest
+    sessions run in parallel a long session's early directories can vanish under it.
     """
-    home = tmp_path_factory.mktemp("demo-home")
+    home = Path(tempfile.mkdtemp(prefix="labkit-quick-demo-"))
     out = home / "demo"
-    proc = subprocess.run(
-        [sys.executable, "-m", "labkit", "demo", "--quick", "--participants", "4", "--out",
-         str(out), "--seed", "3"],
-        capture_output=True, text=True, timeout=600, check=False,
-        env={"COLUMNS": "160", "PATH": "/usr/bin:/bin", "HOME": str(home)},
-    )
-    return DemoRun(out, proc)
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-m", "labkit", "demo", "--quick", "--participants", "4", "--out",
+             str(out), "--seed", "3"],
+            capture_output=True, text=True, timeout=600, check=False,
+            env={"COLUMNS": "160", "PATH": "/usr/bin:/bin", "HOME": str(home)},
+        )
+        yield DemoRun(out, proc)
+    finally:
+        shutil.rmtree(home, ignore_errors=True)

@@ -1,7 +1,7 @@
 """Calibration of horizon, sigma and prompt speed for the mullen2021 protocol (CALIBRATION.md).
 
 With the paper's alpha = 0.4 and beta = 0.1 per update at 1 kHz fixed, this runs the study's
-trial loop (:func:`labkit.sim.dry_run.dry_run`: the kinematic robot, the real inference and
+trial loop (:func:`labkit.bench.dry_run.dry_run`: the kinematic robot, the real inference and
 feedback, recorded in memory) with scripted input on every task of the protocol and prints, per
 candidate horizon and sigma:
 
@@ -57,7 +57,7 @@ def _first(times: np.ndarray, mask: np.ndarray) -> float:
 
 
 def _scenarios(protocol: Any, task: Any, condition: Any) -> dict[str, Any]:
-    from labkit.sim.dry_run import dry_run
+    from labkit.bench.dry_run import dry_run
 
     v = protocol.autonomy.max_speed
     toward = _toward_true(task, v)
@@ -73,7 +73,7 @@ def _scenarios(protocol: Any, task: Any, condition: Any) -> dict[str, Any]:
 def _answer_run(protocol: Any, task: Any, condition: Any,
                 speed_factor: float = 1.0) -> tuple[Any, float, str]:
     """Hands off; answer the first prompt after 1 s correctly for ANSWER_S; hands off."""
-    from labkit.sim.dry_run import dry_run
+    from labkit.bench.dry_run import dry_run
 
     # Find the first prompt after 1 s of the hands-off run, then replay with the answer.
     idle = dry_run(protocol, task, condition, lambda t, s, g: np.zeros_like(s),
@@ -96,7 +96,7 @@ def _answer_run(protocol: Any, task: Any, condition: Any,
 
 def main(quick: bool) -> None:
     """Print the calibration tables (see the module docstring)."""
-    from labkit.study.protocol import bundled_protocol, load_protocol
+    from labkit.spec.protocol import bundled_protocol, load_protocol
 
     name = "demo-quick" if quick else "mullen2021"
     base = load_protocol(bundled_protocol(name))
@@ -161,7 +161,7 @@ def main(quick: bool) -> None:
               f"   (prompt speed {speed:.3g} m/s)")
     placing = next((t for t in base.tasks if t.has_orientation), None)
     if placing is not None:
-        from labkit.study.tasks import rotvec_from_rpy
+        from labkit.spec.tasks import rotvec_from_rpy
 
         upright = rotvec_from_rpy(np.array([1.59, 0.766, 0.058]))
         side = rotvec_from_rpy(np.array([1.59, -0.795, 0.027]))

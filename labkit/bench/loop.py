@@ -32,7 +32,7 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
     from labkit.devices.wristband import SimulatedWristband
     from labkit.record.recorder import TrialRecorder
     from labkit.sim.participant import SimulatedParticipant
-    from labkit.study.protocol import bundled_protocol, load_protocol
+    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.scheduler import DeadlineMonitor, DeadlineRule
     from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
 

@@ -137,9 +137,9 @@ def run_segment(
     from labkit.devices.joystick_mapping import JoystickMapping
     from labkit.devices.robot.factory import make_robot
     from labkit.devices.wristband import SimulatedWristband
-    from labkit.record.channels import DISTRACTOR_FRAME
     from labkit.record.recorder import METADATA_KEYS, TrialRecorder
-    from labkit.study.protocol import bundled_protocol, load_protocol
+    from labkit.spec.channels import DISTRACTOR_FRAME
+    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.scheduler import DeadlineRule
     from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec, distractor_config
 

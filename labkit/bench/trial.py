@@ -35,7 +35,7 @@ __all__ = ["main", "run_trials"]
 
 _STAGES = ("inference", "participant", "robot", "task", "feedback", "record_queue",
            "record_writer", "loop")
-# The task geometry the loop calls each tick (labkit.study.tasks.Task).
+# The task geometry the loop calls each tick (labkit.spec.tasks.Task).
 _TASK_METHODS = ("goals_at", "forgetting_due", "state_from_pose", "command_from_action")
 
 
@@ -123,7 +123,7 @@ def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
     from labkit.devices.wristband import SimulatedWristband
     from labkit.record.recorder import TrialRecorder
     from labkit.sim.participant import SimulatedParticipant
-    from labkit.study.protocol import bundled_protocol, load_protocol
+    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
 
     protocol = load_protocol(bundled_protocol(protocol_name))

@@ -33,6 +33,7 @@ def register(app: typer.Typer) -> None:
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
         from labkit.cli._analysis_job import analyse_and_report
+        from labkit.sim import SimulatedParticipant
         from labkit.study.demo import run_demo
 
         started = time.perf_counter()
@@ -44,7 +45,8 @@ def register(app: typer.Typer) -> None:
             def on_progress(done: int, planned: int) -> None:
                 progress.update(job, completed=done, total=planned)
 
-            result = run_demo(out, participants=participants, seed=seed, quick=quick,
+            result = run_demo(out, simulated=SimulatedParticipant.from_protocol,
+                              participants=participants, seed=seed, quick=quick,
                               workers=workers, on_progress=on_progress)
         console.print(
             f"Ran {len(result.participants)} simulated participants: {result.trials} trials, "

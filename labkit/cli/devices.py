@@ -30,8 +30,8 @@ def register(app: typer.Typer) -> None:
         """Report each device the protocol needs as ready or not (and whether it is a twin)."""
         from labkit.cli.session import _print_checks
         from labkit.record.db import open_study
+        from labkit.spec.protocol import bundled_protocol, load_protocol
         from labkit.study.enrolment import study_protocol
-        from labkit.study.protocol import bundled_protocol, load_protocol
         from labkit.study.session_devices import check_devices
 
         if study is not None:

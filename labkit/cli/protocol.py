@@ -28,7 +28,7 @@ def register(app: typer.Typer) -> None:
         file: Path = typer.Argument(..., help="The protocol YAML file to check."),
     ) -> None:
         """Check a protocol file; print each located problem and exit 2 if there are any."""
-        from labkit.study.protocol import validate_protocol
+        from labkit.spec.protocol import validate_protocol
 
         problems = validate_protocol(file)
         for problem in problems:
@@ -46,7 +46,7 @@ def register(app: typer.Typer) -> None:
                       "demo-quick)."),
     ) -> None:
         """Summarise a protocol: conditions, tasks, autonomy parameters and its hash."""
-        from labkit.study.protocol import bundled_protocol, load_protocol
+        from labkit.spec.protocol import bundled_protocol, load_protocol
 
         path = Path(file) if Path(file).suffix or Path(file).exists() else bundled_protocol(file)
         p = load_protocol(path)

@@ -51,9 +51,15 @@ def register(app: typer.Typer) -> None:
         from labkit.study.session import SessionOptions, run_session
         from labkit.study.session_devices import check_devices
 
+        simulated = None
+        if participant == "sim":
+            from labkit.sim import SimulatedParticipant
+
+            simulated = SimulatedParticipant.from_protocol
         options = SessionOptions(robot=robot, participant=participant, clock=clock, yes=yes,
                                  familiarisation=familiarisation, seed=seed, joystick=joystick,
-                                 window=window, fullscreen=fullscreen, realtime=realtime)
+                                 window=window, fullscreen=fullscreen, realtime=realtime,
+                                 simulated=simulated)
         with open_study(study) as ledger:
             protocol = study_protocol(ledger)
             checks = check_devices(protocol, robot=robot, participant=participant,

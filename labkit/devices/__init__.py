@@ -8,6 +8,8 @@
 * :mod:`~labkit.devices.distractor` — the distractor game, its window, the window's process.
 * :mod:`~labkit.devices.wristband`, :mod:`~labkit.devices.ar_sink` — interfaces and simulated
   twins of the haptic wristband and the AR headset.
+* :mod:`~labkit.devices.views` — what the screen and the wristband are asked to show (the GUI's
+  content, a haptic cue), the values the feedback channels hand to the devices.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ _SOURCES = {name: f"labkit.devices.{module}" for name, module in {
     "ScreenProcess": "distractor",
     "Wristband": "wristband", "SimulatedWristband": "wristband",
     "ARSink": "ar_sink", "SimulatedHeadset": "ar_sink",
+    "GuiView": "views", "HapticCue": "views",
 }.items()}
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 

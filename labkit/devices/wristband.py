@@ -1,6 +1,6 @@
 """The haptic wristband: the host-side interface and its simulated twin.
 
-A :class:`Wristband` takes a :class:`~labkit.feedback.views.HapticCue` (a squeeze, then the
+A :class:`Wristband` takes a :class:`~labkit.devices.views.HapticCue` (a squeeze, then the
 pattern of one prompt) and returns at once with a command id: patterns never block the control
 loop. What the device says back arrives later as :class:`WristbandEvent` values from
 :meth:`Wristband.poll`: the acknowledgement of a command (with its round-trip latency), the
@@ -16,7 +16,7 @@ Examples
 --------
 >>> import numpy as np
 >>> from labkit.clock import VirtualClock
->>> from labkit.feedback.views import HapticCue
+>>> from labkit.devices.views import HapticCue
 >>> clock = VirtualClock()
 >>> with SimulatedWristband(clock, seed=1) as band:
 ...     cid = band.play(HapticCue("up_down", np.zeros((2, 3)), onset_s=0.0, duration_s=2.0))
@@ -34,8 +34,8 @@ from typing import Literal
 
 from labkit.clock import Clock
 from labkit.devices._link import Link
+from labkit.devices.views import HapticCue
 from labkit.errors import DeviceError
-from labkit.feedback.views import HapticCue
 from labkit.seeding import component_rng
 
 __all__ = [

@@ -35,9 +35,8 @@ from labkit.feedback.channel import (
     FeedbackContext,
     FeedbackError,
     Pacer,
-    register_channel,
 )
-from labkit.record.channels import AR_SCENE
+from labkit.spec.channels import AR_SCENE
 
 if TYPE_CHECKING:
     from labkit.autonomy import Tick
@@ -185,7 +184,6 @@ def _clear_all(t_ns: int) -> dict[str, Any]:
     return {"deletions": [{"timestamp": stamp, "type": 1, "id": ""}], "entities": []}
 
 
-@register_channel
 class ARChannel(FeedbackChannel):
     """Builds, records and pushes the AR frame at the protocol's frame rate."""
 

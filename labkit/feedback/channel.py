@@ -1,8 +1,8 @@
-"""The feedback-channel interface, the context a trial gives the channels, and their registry.
+"""The feedback-channel interface and the context a trial gives the channels.
 
-A condition is a stack of channels (:class:`FeedbackStack`), built from the protocol's channel
-list through :data:`CHANNEL_TYPES` (channel id → class): there is no ``if condition == …``
-anywhere. Each channel has the same small life cycle over a trial:
+A condition is a stack of channels (:class:`~labkit.feedback.stack.FeedbackStack`), built from
+the protocol's channel list: there is no ``if condition == …`` anywhere. Each channel has the
+same small life cycle over a trial:
 
 * :meth:`FeedbackChannel.start` with the trial's :class:`FeedbackContext` (what it needs to know
   about the task, where to record, which devices to drive);
@@ -10,22 +10,14 @@ anywhere. Each channel has the same small life cycle over a trial:
   channel keeps its own rate (AR at its frame rate, the GUI at the screen's rate) and returns at
   once on the ticks in between, so a tick costs one call per enabled channel;
 * :meth:`FeedbackChannel.stop` at the trial's end.
-
-Examples
---------
->>> stack = FeedbackStack.from_ids(["ar", "haptic"])
->>> stack.ids, stack.delivers_prompts
-(('ar', 'haptic'), True)
->>> FeedbackStack.from_ids([]).ids
-()
 """
 
 from __future__ import annotations
 
 import abc
-from collections.abc import Callable, Iterable, Iterator, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
@@ -35,17 +27,14 @@ if TYPE_CHECKING:
     from labkit.autonomy import Tick
     from labkit.clock import Clock
     from labkit.devices.ar_sink import ARSink
+    from labkit.devices.views import GuiView
     from labkit.devices.wristband import Wristband
-    from labkit.feedback.views import GuiView
 
 __all__ = [
-    "CHANNEL_TYPES",
     "FeedbackChannel",
     "FeedbackContext",
     "FeedbackError",
-    "FeedbackStack",
     "Pacer",
-    "register_channel",
 ]
 
 #: ``write(topic, log_time_ns, payload)``: how channels record (a TrialRecorder's ``write``).
@@ -94,7 +83,7 @@ class FeedbackContext:
     wristband : Wristband or None
         Where haptic cues go.
     screen : callable or None
-        ``screen(view)`` draws a :class:`~labkit.feedback.views.GuiView` on the distractor
+        ``screen(view)`` draws a :class:`~labkit.devices.views.GuiView` on the distractor
         screen (GUI condition only).
     """
 
@@ -186,95 +175,3 @@ class FeedbackChannel(abc.ABC):
     @abc.abstractmethod
     def stop(self) -> None:
         """End the trial: clear the display, turn the motors off; safe to call twice."""
-
-
-#: The registry: channel id → class. :func:`register_channel` fills it.
-CHANNEL_TYPES: dict[str, type[FeedbackChannel]] = {}
-
-C = TypeVar("C", bound=type[FeedbackChannel])
-
-
-def register_channel(cls: C) -> C:
-    """Class decorator: make ``cls`` the channel of its ``id`` in :data:`CHANNEL_TYPES`."""
-    CHANNEL_TYPES[cls.id] = cls
-    return cls
-
-
-class FeedbackStack:
-    """The channels of one condition, run in the protocol's order.
-
-    Parameters
-    ----------
-    channels : iterable of FeedbackChannel
-        The condition's channels (at most one per id).
-    """
-
-    def __init__(self, channels: Iterable[FeedbackChannel]) -> None:
-        self.channels: tuple[FeedbackChannel, ...] = tuple(channels)
-        ids = [c.id for c in self.channels]
-        if len(set(ids)) != len(ids):
-            raise FeedbackError(f"a condition enables each channel at most once; got {ids}")
-        self._by_id: Mapping[str, FeedbackChannel] = {c.id: c for c in self.channels}
-
-    @classmethod
-    def from_ids(cls, channel_ids: Iterable[str]) -> FeedbackStack:
-        """Build the stack of a condition from its channel ids (``condition.channels``)."""
-        _ensure_builtin_channels()
-        chans = []
-        for cid in channel_ids:
-            try:
-                chans.append(CHANNEL_TYPES[cid]())
-            except KeyError:
-                known = ", ".join(sorted(CHANNEL_TYPES))
-                raise FeedbackError(
-                    f"unknown feedback channel {cid!r}; expected one of {known}"
-                ) from None
-        return cls(chans)
-
-    @property
-    def ids(self) -> tuple[str, ...]:
-        """The ids of the enabled channels, in order."""
-        return tuple(c.id for c in self.channels)
-
-    @property
-    def delivers_prompts(self) -> bool:
-        """Whether some channel of this condition delivers prompts to the participant."""
-        return any(c.delivers_prompts for c in self.channels)
-
-    def get(self, channel_id: str) -> FeedbackChannel | None:
-        """The enabled channel ``channel_id``, or None when the condition does not enable it."""
-        return self._by_id.get(channel_id)
-
-    def __iter__(self) -> Iterator[FeedbackChannel]:
-        return iter(self.channels)
-
-    def __len__(self) -> int:
-        return len(self.channels)
-
-    def start(self, ctx: FeedbackContext) -> None:
-        """Start every channel."""
-        for c in self.channels:
-            c.start(ctx)
-
-    def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
-        """Give every channel the tick (the trial loop binds the channels' methods instead)."""
-        for c in self.channels:
-            c.on_tick(index, tick, state, t_ns)
-
-    def stop(self) -> None:
-        """Stop every channel, even when one of them fails (the first error is re-raised)."""
-        first: BaseException | None = None
-        for c in self.channels:
-            try:
-                c.stop()
-            except BaseException as error:  # stop the others first, then report
-                first = first or error
-        if first is not None:
-            raise first
-
-
-def _ensure_builtin_channels() -> None:
-    # Importing the modules registers their channels; done lazily to keep imports acyclic.
-    import labkit.feedback.ar
-    import labkit.feedback.gui
-    import labkit.feedback.haptic  # noqa: F401

@@ -1,6 +1,6 @@
 """The GUI channel (the paper's baseline): belief bars and a critical-state alert on the screen.
 
-At the screen's update rate the channel computes a :class:`~labkit.feedback.views.GuiView`
+At the screen's update rate the channel computes a :class:`~labkit.devices.views.GuiView`
 (the belief over each goal, labelled with the goals' display names, and a text alert while the
 state is critical), records it on ``/gui/state`` and hands it to the distractor screen. Only the
 GUI condition enables this channel, so in every other condition the screen never receives
@@ -20,15 +20,14 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from labkit.devices.views import GuiView
 from labkit.feedback.channel import (
     FeedbackChannel,
     FeedbackContext,
     FeedbackError,
     Pacer,
-    register_channel,
 )
-from labkit.feedback.views import GuiView
-from labkit.record.channels import GUI_STATE
+from labkit.spec.channels import GUI_STATE
 
 if TYPE_CHECKING:
     from labkit.autonomy import Tick
@@ -44,7 +43,6 @@ def gui_payload(index: int, view: GuiView, goal_ids: tuple[str, ...]) -> dict[st
     }
 
 
-@register_channel
 class GuiChannel(FeedbackChannel):
     """Computes, records and shows the GUI view at the screen's rate."""
 

@@ -1,7 +1,7 @@
 """The haptic channel: on each prompt, a squeeze and then the prompt's pattern on the wristband.
 
 When the inference chooses a prompt, the channel sends a
-:class:`~labkit.feedback.views.HapticCue` to the wristband driver without waiting (patterns are
+:class:`~labkit.devices.views.HapticCue` to the wristband driver without waiting (patterns are
 non-blocking) and then follows the driver's reports on later ticks: the acknowledgement, with
 its latency, is recorded on ``/autonomy/prompt`` as an ``acknowledged`` event of the same
 ``seq`` as the decision; a command never acknowledged is recorded as ``failed``; device faults go
@@ -19,16 +19,15 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from labkit.devices.views import HapticCue
 from labkit.errors import DeviceError
 from labkit.feedback.channel import (
     FeedbackChannel,
     FeedbackContext,
     FeedbackError,
-    register_channel,
 )
 from labkit.feedback.prompts import pattern_sent
-from labkit.feedback.views import HapticCue
-from labkit.record.channels import DEVICE_STATUS, PROMPT
+from labkit.spec.channels import DEVICE_STATUS, PROMPT
 
 if TYPE_CHECKING:
     from labkit.autonomy import Tick
@@ -39,7 +38,6 @@ __all__ = ["HapticChannel"]
 _FAULT_POLL_NS = 100_000_000
 
 
-@register_channel
 class HapticChannel(FeedbackChannel):
     """Sends each prompt to the wristband and records its acknowledgement and latency."""
 

@@ -1,6 +1,5 @@
 """Everything that reads or writes study data: MCAP, the study database, recovery, audit.
 
-* :mod:`labkit.record.channels` — the MCAP topics, their JSON Schemas, ``validate_message``.
 * :mod:`labkit.record.recorder` — :class:`TrialRecorder`, one MCAP file per trial, written on a
   background thread (:mod:`labkit.record.mcap_writer` is the file format underneath).
 * :mod:`labkit.record.db` / :mod:`labkit.record.models` — the study folder and its ledger
@@ -19,18 +18,15 @@ from labkit._lazy import lazy_exports
 
 if TYPE_CHECKING:
     from labkit.record.audit import PROBLEM_CODES, AuditReport, audit_study
-    from labkit.record.channels import CHANNELS, Channel, required_topics, validate_message
     from labkit.record.db import Ledger, PlannedTrial, create_study, open_study
     from labkit.record.models import ParticipantStatus, TrialState
     from labkit.record.recorder import RecordingSummary, TrialRecorder
     from labkit.record.recover import RecoveryReport
 
-# Loaded on first use, so importing one submodule (say, channels in a device's tests) does not
-# pull in SQLAlchemy and the audit.
+# Loaded on first use, so importing one submodule (say, the recorder in a device's tests) does
+# not pull in SQLAlchemy and the audit.
 _SOURCES = {name: f"labkit.record.{module}" for name, module in {
     "PROBLEM_CODES": "audit", "AuditReport": "audit", "audit_study": "audit",
-    "CHANNELS": "channels", "Channel": "channels", "required_topics": "channels",
-    "validate_message": "channels",
     "Ledger": "db", "PlannedTrial": "db", "create_study": "db", "open_study": "db",
     "ParticipantStatus": "models", "TrialState": "models",
     "RecordingSummary": "recorder", "TrialRecorder": "recorder",
@@ -39,10 +35,8 @@ _SOURCES = {name: f"labkit.record.{module}" for name, module in {
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
 __all__ = [
-    "CHANNELS",
     "PROBLEM_CODES",
     "AuditReport",
-    "Channel",
     "Ledger",
     "ParticipantStatus",
     "PlannedTrial",
@@ -53,6 +47,4 @@ __all__ = [
     "audit_study",
     "create_study",
     "open_study",
-    "required_topics",
-    "validate_message",
 ]

@@ -52,18 +52,18 @@ from typing import Any
 import numpy as np
 import orjson
 
-from labkit.record.channels import (
+from labkit.record.db import Ledger, open_study
+from labkit.record.mcap_scan import scan_mcap
+from labkit.record.models import Trial, TrialState
+from labkit.record.recorder import METADATA_NAME
+from labkit.record.recover import default_output
+from labkit.spec.channels import (
     CHANNELS,
     CONTROL_TICK,
     CORE_TOPICS,
     TRIAL_EVENTS,
     required_topics,
 )
-from labkit.record.db import Ledger, open_study
-from labkit.record.mcap_scan import scan_mcap
-from labkit.record.models import Trial, TrialState
-from labkit.record.recorder import METADATA_NAME
-from labkit.record.recover import default_output
 
 __all__ = [
     "GAP_ERROR_FRACTION",
@@ -194,7 +194,7 @@ class _Auditor:
         )
         self.conditions: dict[str, tuple[str, ...]] | None = None
         try:
-            from labkit.study.protocol import parse_protocol
+            from labkit.spec.protocol import parse_protocol
 
             parsed = parse_protocol(protocol.content)
             self.conditions = {c.id: tuple(c.channels) for c in parsed.conditions}

@@ -21,7 +21,7 @@ survives a power cut, at a cost measured by ``labkit bench recorder``.
 Examples
 --------
 >>> import tempfile, pathlib
->>> from labkit.study.protocol import bundled_protocol
+>>> from labkit.spec.protocol import bundled_protocol
 >>> folder = pathlib.Path(tempfile.mkdtemp()) / "study"
 >>> ledger = create_study(folder, bundled_protocol("demo-quick"))
 >>> p = ledger.add_participant("P01", consent=True, condition_order=["gui", "ar"])
@@ -60,7 +60,7 @@ from sqlalchemy.orm import Session as OrmSession
 from sqlalchemy.orm import sessionmaker
 
 import labkit
-from labkit.errors import RecordError, StudyError
+from labkit.errors import RecordError, StudyError, TrialStateError
 from labkit.record.models import (
     Answer,
     Block,
@@ -86,7 +86,6 @@ __all__ = [
     "Ledger",
     "LedgerError",
     "PlannedTrial",
-    "TrialStateError",
     "create_study",
     "file_sha256",
     "make_engine",
@@ -107,10 +106,6 @@ T = TypeVar("T")
 
 class LedgerError(RecordError):
     """The study database refused a change (a duplicate id, a missing row)."""
-
-
-class TrialStateError(StudyError):
-    """A trial transition its current state does not allow (e.g. completing a planned trial)."""
 
 
 class PlannedTrial(NamedTuple):
@@ -167,7 +162,7 @@ def upgrade(engine: Engine, revision: str = "head") -> None:
 
 def _protocol_text_and_hash(protocol_path: Path) -> tuple[str, str, str]:
     """(text, sha256 of the file's bytes, name), validated by the protocol loader."""
-    from labkit.study.protocol import load_protocol
+    from labkit.spec.protocol import load_protocol
 
     protocol = load_protocol(protocol_path)
     return protocol.text, protocol.sha256, protocol.id

@@ -4,7 +4,7 @@
 
 - ``trials.<ext>``: one row per (non-practice) trial and measure, ``participant, condition,
   task, trial, measure, value``, recomputed from the recordings by
-  :func:`analysis.metrics.trial_metrics`;
+  :func:`labkit.record.metrics.trial_metrics`;
 - ``questionnaire.<ext>``: ``participant, condition, scale, item, reverse, raw, scored``;
 - with ``samples=True``: ``ticks.<ext>``, ``prompts.<ext>``, ``frames.<ext>`` (the per-tick,
   per-prompt and per-frame streams of :func:`labkit.record.tables.read_samples`);
@@ -127,7 +127,7 @@ def export_study(
     include_demographics : bool
         Write ``demographics.<ext>`` (never written otherwise).
     """
-    from analysis.metrics import MEASURES, trial_metrics
+    from labkit.record.metrics import MEASURES, trial_metrics
     from labkit.record.tables import read_samples, read_study
 
     if fmt not in FORMATS:

@@ -33,7 +33,7 @@ Extra keys (``attempt``, ``practice``, ``clock``...) are kept as given.
 Examples
 --------
 >>> import tempfile, pathlib
->>> from labkit.record.channels import CRITICALITY
+>>> from labkit.spec.channels import CRITICALITY
 >>> folder = pathlib.Path(tempfile.mkdtemp())
 >>> meta = dict(study="s", participant="P01", session=1, condition="ar", task="placing",
 ...             trial=1, protocol_sha256="0" * 64, seed=7)
@@ -63,8 +63,8 @@ import orjson
 
 import labkit
 from labkit.errors import RecordError
-from labkit.record.channels import CHANNELS, channel, schema_bytes, validate_message
 from labkit.record.mcap_writer import McapWriter
+from labkit.spec.channels import CHANNELS, channel, schema_bytes, validate_message
 
 __all__ = [
     "METADATA_KEYS",
@@ -144,7 +144,7 @@ class TrialRecorder:
         The trial's metadata record; needs every key of :data:`METADATA_KEYS` (values are
         stored as strings; ``labkit_version`` defaults to this labkit's version).
     topics : iterable of str, optional
-        Channels to declare; default every channel of :data:`~labkit.record.channels.CHANNELS`
+        Channels to declare; default every channel of :data:`~labkit.spec.channels.CHANNELS`
         (a declared channel with no message still shows in the file, with count 0).
     chunk_max_age_s : float
         Close the open chunk once it has been open this long (wall time, seconds). This is the

@@ -13,6 +13,7 @@ raw ``log_time_ns`` on the session clock.
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -21,8 +22,8 @@ import numpy as np
 import orjson
 import pandas as pd
 
-from labkit.errors import RecordError
-from labkit.record.channels import (
+from labkit.errors import AnalysisInputError, RecordError
+from labkit.spec.channels import (
     BELIEF,
     CONTROL_TICK,
     CRITICALITY,
@@ -36,6 +37,7 @@ __all__ = [
     "Samples",
     "StudyData",
     "TrialFileError",
+    "check_columns",
     "read_samples",
     "read_study",
     "read_trial_samples",
@@ -46,6 +48,20 @@ _TICK_TOPICS = (CONTROL_TICK, JOYSTICK, BELIEF, CRITICALITY, ROBOT_STATE)
 
 class TrialFileError(RecordError):
     """A trial's MCAP file is missing, unreadable or lacks the control-tick channels."""
+
+
+def check_columns(data: pd.DataFrame, columns: Sequence[str]) -> None:
+    """Raise :class:`~labkit.errors.AnalysisInputError` unless ``data`` is a DataFrame with
+    ``columns`` (the check every consumer of a tidy table starts with)."""
+    if not isinstance(data, pd.DataFrame):
+        raise AnalysisInputError(
+            f"expected a pandas DataFrame in long format, found {type(data).__name__}"
+        )
+    missing = [column for column in columns if column not in data.columns]
+    if missing:
+        raise AnalysisInputError(
+            f"expected columns {list(columns)}; missing {missing} (have {list(data.columns)})"
+        )
 
 
 @dataclass(frozen=True)
@@ -281,7 +297,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         per participant who gave any.
     """
     from labkit.record.db import open_study
-    from labkit.study.protocol import parse_protocol
+    from labkit.spec.protocol import parse_protocol
 
     folder = Path(folder)
     with open_study(folder) as ledger:

@@ -63,7 +63,7 @@ class ParticipantParams:
     def draw(cls, spread: Mapping[str, Any], rng: np.random.Generator) -> ParticipantParams:
         """Draw one participant from the protocol's ``simulated_participant`` section.
 
-        Each entry has ``draw(rng)`` (``labkit.study.protocol.SpreadParam``); they are drawn in
+        Each entry has ``draw(rng)`` (``labkit.spec.protocol.SpreadParam``); they are drawn in
         this class's field order, so a participant's values depend only on the generator.
         """
         names = [f.name for f in fields(cls)]

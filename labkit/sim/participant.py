@@ -60,14 +60,15 @@ from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping
 from labkit.errors import SimError
 from labkit.seeding import component_rng
+from labkit.sim.action import SimAction
 from labkit.sim.answers import Experience, answer_item, scale_latent
 from labkit.sim.params import ParticipantParams
-from labkit.sim.view import ParticipantView, SimAction
 
-if TYPE_CHECKING:  # the study layer imports labkit.sim, so only for type checking
-    from labkit.study.protocol import Condition, Protocol
-    from labkit.study.questionnaire import Item
-    from labkit.study.tasks import Task
+if TYPE_CHECKING:  # sim implements the study's participant contract without importing study
+    from labkit.spec.protocol import Condition, Protocol
+    from labkit.spec.questionnaire import Item
+    from labkit.spec.tasks import Task
+    from labkit.study.participant import ParticipantView
 
 __all__ = ["SimJoystick", "SimPointer", "SimulatedParticipant"]
 
@@ -142,7 +143,8 @@ class SimulatedParticipant:
 
     Examples
     --------
-    >>> from labkit.study.protocol import bundled_protocol, load_protocol
+    >>> from labkit.spec.protocol import bundled_protocol, load_protocol
+    >>> from labkit.study.participant import ParticipantView
     >>> protocol = load_protocol(bundled_protocol("demo-quick"))
     >>> sim = SimulatedParticipant.from_protocol(protocol, participant_index=0, seed=1)
     >>> task = protocol.task("sorting")

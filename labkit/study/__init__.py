@@ -1,7 +1,5 @@
-"""Protocols, counterbalancing, the session ledger's runner and the real-time trial loop.
+"""Counterbalancing, the session ledger's runner and the real-time trial loop.
 
-* :mod:`~labkit.study.protocol` — load and validate protocols (:func:`load_protocol`); the task
-  model is in :mod:`~labkit.study.tasks`, the questionnaire in :mod:`~labkit.study.questionnaire`.
 * :mod:`~labkit.study.counterbalance` — Williams squares and the other order schemes.
 * :mod:`~labkit.study.scheduler` — the fixed-rate tick scheduler and the deadline rule.
 * :mod:`~labkit.study.trial_loop` — one trial, ticking at the control rate.
@@ -15,8 +13,6 @@ from __future__ import annotations
 from labkit._lazy import lazy_exports
 
 _SOURCES = {name: f"labkit.study.{module}" for name, module in {
-    "Protocol": "protocol", "load_protocol": "protocol", "validate_protocol": "protocol",
-    "bundled_protocol": "protocol",
     "condition_order": "counterbalance", "williams_square": "counterbalance",
     "is_balanced": "counterbalance",
     "DeadlineRule": "scheduler", "FixedRateScheduler": "scheduler",

@@ -24,8 +24,9 @@ from labkit.errors import StudyError
 from labkit.record.db import create_study, open_study
 from labkit.record.models import TrialState
 from labkit.seeding import component_rng
+from labkit.spec.protocol import bundled_protocol
 from labkit.study.enrolment import enrol
-from labkit.study.protocol import bundled_protocol
+from labkit.study.participant import ParticipantFactory
 from labkit.study.session import SessionOptions, run_session
 
 __all__ = ["DemoResult", "default_out", "run_demo", "run_sessions", "simulated_demographics"]
@@ -67,10 +68,11 @@ def simulated_demographics(seed: int, code: str) -> dict[str, object]:
     }
 
 
-def _session_worker(folder: str, code: str, seed: int) -> tuple[str, int]:
+def _session_worker(folder: str, code: str, seed: int,
+                    simulated: ParticipantFactory) -> tuple[str, int]:
     """Run one simulated participant's session (in a worker process)."""
     options = SessionOptions(participant="sim", clock="virtual", yes=True,
-                             familiarisation=False, seed=seed)
+                             familiarisation=False, seed=seed, simulated=simulated)
     outcome = run_session(folder, code, options)
     return code, outcome.trials_run
 
@@ -79,11 +81,15 @@ def run_sessions(
     folder: Path,
     codes: list[str],
     seeds: dict[str, int],
+    simulated: ParticipantFactory,
     *,
     workers: int | None = None,
     on_progress: Callable[[int, int], None] | None = None,
 ) -> None:
     """Run the simulated sessions of ``codes`` in parallel worker processes.
+
+    ``simulated`` builds each session's simulated participant (it must pickle: a module-level
+    function or a class's ``from_protocol``).
 
     ``on_progress(complete_trials, planned_trials)`` is called while they run (the ledger is
     read twice a second), so a caller can draw a progress bar.
@@ -92,7 +98,7 @@ def run_sessions(
     context = mp.get_context("spawn")
     with futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool, \
             open_study(folder) as ledger:
-        running = {pool.submit(_session_worker, str(folder), code, seeds[code]): code
+        running = {pool.submit(_session_worker, str(folder), code, seeds[code], simulated): code
                    for code in codes}
         pending = set(running)
         while pending:
@@ -109,6 +115,7 @@ def run_sessions(
 def run_demo(
     out: Path | None = None,
     *,
+    simulated: ParticipantFactory,
     participants: int = 10,
     seed: int = 0,
     quick: bool = False,
@@ -121,6 +128,9 @@ def run_demo(
     ----------
     out : Path, optional
         A new or empty folder for the study; default :func:`default_out`.
+    simulated : ParticipantFactory
+        Builds the simulated participants (``labkit.sim.SimulatedParticipant.from_protocol``;
+        handed down by the caller, as the study layer does not import :mod:`labkit.sim`).
     participants : int
         How many simulated participants (10, as in the paper).
     seed : int
@@ -150,7 +160,7 @@ def run_demo(
         ledger.add_note(f"labkit demo: {participants} simulated participants, seed {seed}, "
                         f"protocol {protocol_path.name}")
     started = time.perf_counter()
-    run_sessions(folder, codes, seeds, workers=workers, on_progress=on_progress)
+    run_sessions(folder, codes, seeds, simulated, workers=workers, on_progress=on_progress)
     sessions_s = time.perf_counter() - started
     with open_study(folder) as ledger:
         trials = [t for t in ledger.trials() if t.state is TrialState.COMPLETE]

@@ -13,8 +13,8 @@ from typing import Any
 from labkit.errors import StudyError
 from labkit.record.db import Ledger
 from labkit.record.models import Participant, ParticipantStatus
+from labkit.spec.protocol import Protocol, parse_protocol
 from labkit.study.counterbalance import condition_order
-from labkit.study.protocol import Protocol, parse_protocol
 
 __all__ = ["DEMOGRAPHIC_FIELDS", "enrol", "set_status", "study_protocol"]
 

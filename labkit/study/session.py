@@ -36,9 +36,10 @@ from labkit.errors import StudyError
 from labkit.record.db import Ledger, PlannedTrial, open_study
 from labkit.record.models import Trial, TrialState
 from labkit.record.recorder import TrialRecorder
+from labkit.spec.protocol import Protocol as StudyProtocol
+from labkit.spec.questionnaire import Item
 from labkit.study.enrolment import study_protocol
-from labkit.study.protocol import Protocol as StudyProtocol
-from labkit.study.questionnaire import Item
+from labkit.study.participant import ParticipantFactory
 from labkit.study.trial_loop import TrialLoop, TrialResult, TrialSpec
 
 __all__ = [
@@ -88,6 +89,10 @@ class SessionOptions:
     realtime : bool
         Run wall-clock trials under ``SCHED_FIFO`` where the process is permitted
         (:mod:`labkit.study.realtime`); each trial's start event records whether it did.
+    simulated : ParticipantFactory or None
+        With ``participant="sim"``: builds the simulated participant
+        (``labkit.sim.SimulatedParticipant.from_protocol``). The caller hands it down, so the
+        study layer never imports :mod:`labkit.sim`.
     """
 
     robot: str = "sim"
@@ -100,6 +105,7 @@ class SessionOptions:
     window: bool = True
     fullscreen: bool = False
     realtime: bool = True
+    simulated: ParticipantFactory | None = None
 
     def __post_init__(self) -> None:
         if self.participant not in PARTICIPANT_KINDS:
@@ -107,6 +113,10 @@ class SessionOptions:
                              f"got {self.participant!r}")
         if self.clock is not None and self.clock not in CLOCKS:
             raise StudyError(f"--clock must be one of {', '.join(CLOCKS)}; got {self.clock!r}")
+        if self.participant == "sim" and self.simulated is None:
+            raise StudyError("a simulated session needs the simulated participant's factory: "
+                             "SessionOptions(participant='sim', "
+                             "simulated=labkit.sim.SimulatedParticipant.from_protocol)")
         if self.participant == "human" and self.clock_kind == "virtual":
             raise StudyError("a person cannot take part on a virtual clock; use --clock wall "
                              "or --participant sim")

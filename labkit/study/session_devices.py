@@ -19,7 +19,7 @@ from typing import Any
 
 from labkit.clock import Clock
 from labkit.errors import DeviceError
-from labkit.study.protocol import Protocol
+from labkit.spec.protocol import Protocol
 from labkit.study.trial_loop import TrialDevices, distractor_config
 
 __all__ = ["DeviceCheck", "SessionDevices", "check_devices"]
@@ -132,10 +132,8 @@ class SessionDevices:
         self._robot = make_robot(self.options.robot)
         self._robot.connect()
         try:
-            if self.options.participant == "sim":
-                from labkit.sim import SimulatedParticipant
-
-                self.simulated = SimulatedParticipant.from_protocol(
+            if self.options.simulated is not None:
+                self.simulated = self.options.simulated(
                     self.protocol, self.participant_row.enrolment_index, self.seed)
         except BaseException:
             self._robot.close()

@@ -56,10 +56,11 @@ from labkit.devices.distractor import DistractorConfig, DistractorGame
 from labkit.devices.inputs import JoystickDevice, JoystickReading, PointerDevice
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
 from labkit.devices.robot.pose import Pose
+from labkit.devices.views import GuiView
 from labkit.devices.wristband import Wristband
 from labkit.errors import StudyError
-from labkit.feedback import FeedbackContext, FeedbackStack, GuiView, PromptLog
-from labkit.record.channels import (
+from labkit.feedback import FeedbackContext, FeedbackStack, PromptLog
+from labkit.spec.channels import (
     ASSISTANCE,
     BELIEF,
     CLOCK_ANCHOR,
@@ -73,6 +74,7 @@ from labkit.record.channels import (
     ROBOT_STATE,
     TRIAL_EVENTS,
 )
+from labkit.study.participant import ParticipantView
 from labkit.study.realtime import realtime_priority
 from labkit.study.scheduler import DeadlineRule, FixedRateScheduler
 
@@ -158,7 +160,7 @@ class TrialSpec:
     Attributes
     ----------
     protocol : Protocol
-        The loaded protocol (``labkit.study.protocol.load_protocol``).
+        The loaded protocol (``labkit.spec.protocol.load_protocol``).
     task_id, condition_id : str
         The task and the condition.
     seed : int
@@ -708,8 +710,6 @@ class _ViewBuilder:
     """Fills the simulated participant's view with what the condition shows (and no more)."""
 
     def __init__(self, stack: FeedbackStack, devices: TrialDevices, distractor: _Distractor):
-        from labkit.sim.view import ParticipantView  # the simulated participant's own type
-
         self._make = ParticipantView
         self._ar = stack.get("ar")
         self._gui = stack.get("gui")

@@ -13,7 +13,9 @@ from pathlib import Path
 import numpy as np
 
 from labkit.clock import VIRTUAL_EPOCH_NS
-from labkit.record.channels import (
+from labkit.record.db import PlannedTrial, create_study
+from labkit.record.recorder import TrialRecorder
+from labkit.spec.channels import (
     BELIEF,
     CONTROL_TICK,
     CRITICALITY,
@@ -21,9 +23,7 @@ from labkit.record.channels import (
     JOYSTICK,
     PROMPT,
 )
-from labkit.record.db import PlannedTrial, create_study
-from labkit.record.recorder import TrialRecorder
-from labkit.study.protocol import bundled_protocol, load_protocol
+from labkit.spec.protocol import bundled_protocol, load_protocol
 
 __all__ = ["build_study"]
 

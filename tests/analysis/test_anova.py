@@ -8,8 +8,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis._data import AnalysisInputError, DuplicatesAveragedWarning
+from analysis._data import DuplicatesAveragedWarning
 from analysis.anova import friedman, posthoc, rm_anova
+from labkit.errors import AnalysisInputError
 
 # Field, A. (2013). Discovering Statistics Using IBM SPSS Statistics (4th ed.), ch. 14,
 # "Bushtucker" data: seconds to retch for 8 celebrities eating 4 animals.

@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from analysis._data import AnalysisInputError
 from analysis.reliability import alpha_if_deleted, cronbach_alpha, score_items
+from labkit.errors import AnalysisInputError
 
 # Denis, D. J. (2021). Applied Univariate, Bivariate, and Multivariate Statistics (2nd ed.),
 # Wiley, section "Cronbach's alpha": five items, ten people, SPSS RELIABILITY /MODEL=ALPHA.

@@ -14,7 +14,7 @@ from labkit.devices.distractor import (
     DistractorError,
     DistractorGame,
 )
-from labkit.record.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE, validate_message
+from labkit.spec.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE, validate_message
 
 FRAME_NS = 1e9 / 60
 

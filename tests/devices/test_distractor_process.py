@@ -24,7 +24,7 @@ from labkit.devices.distractor import (
 )
 from labkit.devices.distractor.screen import ALERT_COLOUR, BAR_COLOUR
 from labkit.devices.keyboard import GAMEPAD_AXES
-from labkit.feedback.views import GuiView
+from labkit.devices.views import GuiView
 
 # A target that barely moves, so the test can put the mouse on it from the frames it receives.
 STILL = DistractorConfig(size_px=(640, 360), radius_px=30.0, mean_speed=0.002)

@@ -26,8 +26,8 @@ from labkit.devices.distractor.screen import (
 )
 from labkit.devices.keyboard import KeyboardJoystick
 from labkit.devices.mouse import PygameMouse
+from labkit.devices.views import GuiView
 from labkit.errors import DeviceError
-from labkit.feedback.views import GuiView
 
 GOALS = ("front top upright", "front top side", "back top upright", "back top side",
          "front bottom upright", "front bottom side", "back bottom upright", "back bottom side")

@@ -10,8 +10,8 @@ import pytest
 
 from labkit.clock import VirtualClock
 from labkit.devices.ar_sink import ARSink, ARSinkError, SimulatedHeadset, WebSocketSink
+from labkit.devices.views import HapticCue
 from labkit.devices.wristband import SimulatedWristband, Wristband, WristbandError
-from labkit.feedback.views import HapticCue
 
 MS = 1_000_000
 

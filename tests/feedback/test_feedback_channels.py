@@ -21,7 +21,7 @@ from labkit.feedback import (
     build_scene_update,
 )
 from labkit.feedback.ar import belief_colour
-from labkit.record.channels import (
+from labkit.spec.channels import (
     AR_SCENE,
     CONDITION_TOPICS,
     DEVICE_STATUS,
@@ -29,7 +29,7 @@ from labkit.record.channels import (
     PROMPT,
     validate_message,
 )
-from labkit.study.protocol import bundled_protocol, load_protocol
+from labkit.spec.protocol import bundled_protocol, load_protocol
 
 MS = 1_000_000
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))

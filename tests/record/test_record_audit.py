@@ -11,12 +11,12 @@ from sqlalchemy import text
 from typer.testing import CliRunner
 
 from labkit.cli import app
-from labkit.record import channels as ch
 from labkit.record.audit import PROBLEM_CODES, audit_study
 from labkit.record.db import Ledger, PlannedTrial, create_study, open_study
 from labkit.record.mcap_writer import McapWriter
 from labkit.record.models import Trial
 from labkit.record.recorder import TrialRecorder
+from labkit.spec import channels as ch
 
 RATE_HZ = 1000.0
 PERIOD_NS = 1_000_000

@@ -11,19 +11,18 @@ from alembic.autogenerate import compare_metadata
 from alembic.migration import MigrationContext
 from sqlalchemy import text
 
-from labkit.errors import RecordError, StudyError
-from labkit.record.channels import BELIEF
+from labkit.errors import RecordError, StudyError, TrialStateError
 from labkit.record.db import (
     FOLDERS,
     LedgerError,
     PlannedTrial,
-    TrialStateError,
     create_study,
     file_sha256,
     open_study,
 )
 from labkit.record.models import Base, ParticipantStatus, TrialState
 from labkit.record.recorder import TrialRecorder
+from labkit.spec.channels import BELIEF
 
 
 def test_init_lays_out_the_folder_and_migrates_to_the_models(

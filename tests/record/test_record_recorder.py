@@ -18,7 +18,6 @@ from hypothesis import strategies as st
 from mcap.reader import make_reader
 
 from labkit.errors import RecordError
-from labkit.record import channels as ch
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.recorder import (
     METADATA_NAME,
@@ -27,6 +26,7 @@ from labkit.record.recorder import (
     TrialRecorder,
 )
 from labkit.record.recover import recover
+from labkit.spec import channels as ch
 
 
 def _tick_messages(tick: int) -> list[tuple[str, dict]]:

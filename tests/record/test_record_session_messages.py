@@ -17,9 +17,10 @@ from labkit.record.recorder import TrialRecorder
 def test_a_simulated_session_records_only_schema_valid_messages(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    from labkit.sim import SimulatedParticipant
+    from labkit.spec.protocol import bundled_protocol
     from labkit.study import session
     from labkit.study.enrolment import enrol
-    from labkit.study.protocol import bundled_protocol
 
     # The session's recorders validate every payload on the writer thread; a payload that
     # breaks its schema fails the recorder's close and so the session.
@@ -29,7 +30,8 @@ def test_a_simulated_session_records_only_schema_valid_messages(
     with create_study(folder, bundled_protocol("demo-quick")) as ledger:
         enrol(ledger, "P01", consent=True, demographics={"age": 30})
     options = session.SessionOptions(participant="sim", clock="virtual", yes=True,
-                                     familiarisation=False, seed=3)
+                                     familiarisation=False, seed=3,
+                                     simulated=SimulatedParticipant.from_protocol)
     outcome = session.run_session(folder, "P01", options)
     assert outcome.trials_run >= 4 and outcome.trials_aborted == 0
     report = audit_study(folder)

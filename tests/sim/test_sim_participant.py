@@ -8,13 +8,14 @@ import itertools
 import numpy as np
 import pytest
 
+from labkit.bench.dry_run import dry_run
 from labkit.devices.inputs import JoystickDevice, PointerDevice
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
+from labkit.devices.views import GuiView, HapticCue
 from labkit.errors import SimError
-from labkit.feedback.views import GuiView, HapticCue
-from labkit.sim import ParticipantView, SimulatedParticipant
-from labkit.sim.dry_run import dry_run
-from labkit.study.protocol import bundled_protocol, load_protocol
+from labkit.sim import SimulatedParticipant
+from labkit.spec.protocol import bundled_protocol, load_protocol
+from labkit.study.participant import ParticipantView
 
 MULLEN = load_protocol(bundled_protocol("mullen2021"))
 DEMO = load_protocol(bundled_protocol("demo-quick"))

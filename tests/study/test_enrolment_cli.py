@@ -9,8 +9,8 @@ from typer.testing import CliRunner
 
 from labkit.cli import app
 from labkit.record.db import open_study
+from labkit.spec.protocol import bundled_protocol
 from labkit.study.counterbalance import williams_square
-from labkit.study.protocol import bundled_protocol
 
 runner = CliRunner()
 

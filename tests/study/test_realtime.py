@@ -36,11 +36,11 @@ def test_a_wall_clock_trial_records_whether_it_ran_realtime(tmp_path):
     from labkit.devices.ar_sink import SimulatedHeadset
     from labkit.devices.robot import make_robot
     from labkit.devices.wristband import SimulatedWristband
-    from labkit.record.channels import TRIAL_EVENTS
     from labkit.record.mcap_scan import scan_mcap
     from labkit.record.recorder import METADATA_KEYS, TrialRecorder
     from labkit.sim import SimulatedParticipant
-    from labkit.study.protocol import bundled_protocol, load_protocol
+    from labkit.spec.channels import TRIAL_EVENTS
+    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.scheduler import DeadlineRule
     from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
 

@@ -22,7 +22,7 @@ from typer.testing import CliRunner
 from labkit.cli import app
 from labkit.record.db import open_study
 from labkit.record.models import TrialState
-from labkit.study.protocol import bundled_protocol
+from labkit.spec.protocol import bundled_protocol
 
 pexpect = pytest.importorskip("pexpect")
 

@@ -23,7 +23,8 @@ from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping
 from labkit.devices.robot.factory import make_robot
 from labkit.devices.wristband import SimulatedWristband
-from labkit.record.channels import (
+from labkit.record.recorder import TrialRecorder
+from labkit.spec.channels import (
     AR_SCENE,
     BELIEF,
     CONTROL_TICK,
@@ -37,8 +38,7 @@ from labkit.record.channels import (
     required_topics,
     validate_message,
 )
-from labkit.record.recorder import TrialRecorder
-from labkit.study.protocol import bundled_protocol, load_protocol
+from labkit.spec.protocol import bundled_protocol, load_protocol
 from labkit.study.scheduler import DeadlineRule
 from labkit.study.trial_loop import (
     StopRequest,

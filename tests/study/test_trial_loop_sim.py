@@ -13,10 +13,10 @@ from labkit.clock import VirtualClock
 from labkit.devices.ar_sink import SimulatedHeadset
 from labkit.devices.robot.factory import make_robot
 from labkit.devices.wristband import SimulatedWristband
-from labkit.record.channels import PROMPT
 from labkit.record.recorder import TrialRecorder
 from labkit.sim.participant import SimulatedParticipant
-from labkit.study.protocol import bundled_protocol, load_protocol
+from labkit.spec.channels import PROMPT
+from labkit.spec.protocol import bundled_protocol, load_protocol
 from labkit.study.trial_loop import TrialDevices, TrialSpec, run_trial
 
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))

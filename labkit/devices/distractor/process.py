@@ -52,8 +52,8 @@ from labkit.devices.distractor.game import (
 from labkit.devices.distractor.screen import GuiChannelOffError
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.keyboard import GAMEPAD_AXES, GAMEPAD_BUTTONS
+from labkit.devices.views import GuiView
 from labkit.errors import DeviceError
-from labkit.feedback.views import GuiView
 
 __all__ = [
     "MAX_GOALS",

@@ -27,8 +27,8 @@ from labkit.devices._pygame import ensure_video
 from labkit.devices.distractor.game import DistractorFrame, DistractorGame, DistractorScore
 from labkit.devices.inputs import PointerDevice
 from labkit.devices.mouse import PygameMouse
+from labkit.devices.views import GuiView
 from labkit.errors import DeviceError
-from labkit.feedback.views import GuiView
 
 __all__ = [
     "ALERT_COLOUR",

@@ -33,7 +33,7 @@ recomputed with the protocol's alpha, since the logs do not hold it), ``/autonom
 HoloLens frames were not logged.
 
 Metrics stored with each trial (ledger ``trial_metric``): every measure of
-:func:`analysis.metrics.trial_metrics` from the same ticks, so ``interaction_time_nominal_s``
+:func:`labkit.record.metrics.trial_metrics` from the same ticks, so ``interaction_time_nominal_s``
 and ``teaching_efficiency_nominal`` are the authors' definitions (0.1 s per row with
 ‖a_h‖ > 0.01) and ``interaction_time_s`` the time-based one; ``distractor_score`` is the game
 pickle's value: the original game's count of events with the cursor on the target per second
@@ -62,7 +62,7 @@ import pandas as pd
 
 from labkit.clock import VIRTUAL_EPOCH_NS
 from labkit.errors import RecordError
-from labkit.record.channels import (
+from labkit.spec.channels import (
     ASSISTANCE,
     BELIEF,
     CLOCK_ANCHOR,
@@ -78,7 +78,6 @@ from labkit.record.channels import (
 __all__ = [
     "CONDITIONS",
     "PROTOCOL_ID",
-    "PUBLISHED_LIKERT",
     "TASKS",
     "ImportReport",
     "UnsafePickleError",
@@ -111,24 +110,6 @@ ROW_PERIOD_S = 0.1
 #: The id of ``protocols/mullen2021-original.yaml``: a study with it is an import of these logs.
 PROTOCOL_ID = "mullen2021-original"
 
-#: The questionnaire summary the authors typed into their plotting script (mean, SD of the
-#: 7-point answers of the 10 participants, per scale and condition). Not item-level data: shown
-#: beside Fig. 5 as published values, never analysed as if recomputed.
-PUBLISHED_LIKERT: dict[str, dict[str, tuple[float, float]]] = {
-    "intent": {"gui": (5.95, 0.985), "haptic": (4.20, 2.111), "ar": (6.40, 0.699),
-               "ar_haptic": (6.70, 0.422)},
-    "prompt": {"gui": (4.25, 1.830), "haptic": (6.55, 0.599), "ar": (2.35, 1.180),
-               "ar_haptic": (6.90, 0.211)},
-    "teaching": {"gui": (5.45, 1.480), "haptic": (5.35, 1.001), "ar": (5.70, 0.823),
-                 "ar_haptic": (6.55, 0.550)},
-    "reveal": {"gui": (5.65, 1.355), "haptic": (5.30, 0.888), "ar": (5.50, 1.312),
-               "ar_haptic": (6.20, 1.206)},
-    "prefer": {"gui": (4.90, 1.595), "haptic": (5.60, 1.350), "ar": (4.70, 1.494),
-               "ar_haptic": (6.70, 0.483)},
-}
-
-#: Axis label of the imported distractor score (its unit is not labkit's).
-DISTRACTOR_LABEL = "Distractor score (points/s, original game)"
 _NS = 1_000_000_000
 
 # The only globals these pickles reference (numpy arrays and scalars, pickled by numpy 1.x).
@@ -225,7 +206,7 @@ class ImportReport:
 
 def default_protocol_path() -> Path:
     """The bundled ``mullen2021-original.yaml``."""
-    from labkit.study.protocol import bundled_protocol
+    from labkit.spec.protocol import bundled_protocol
 
     return bundled_protocol(PROTOCOL_ID)
 
@@ -277,7 +258,7 @@ def _rows_to_ticks(rows: list, task: Any, flags: tuple[str, ...]) -> dict[str, A
     pose = np.array([np.asarray(r[2], dtype=float) for r in rows])
     goals = np.array([np.asarray(r[3], dtype=float) for r in rows])  # (T, G, pose dim)
     if pose.shape[1] == 6:  # x, y, z, roll, pitch, yaw -> position + weighted rotation vector
-        from labkit.study.tasks import rotvec_from_rpy
+        from labkit.spec.tasks import rotvec_from_rpy
 
         state = np.hstack([pose[:, :3], rotvec_from_rpy(pose[:, 3:]) * task.orientation_weight])
         flat = goals.reshape(-1, 6)
@@ -369,7 +350,7 @@ def _write_trial(recorder: Any, ticks: dict[str, Any], task: Any, condition: Any
 
 def _metrics(ticks: dict[str, Any], task: Any, condition: str, code: str, protocol: Any,
              distractor: float) -> dict[str, float | None]:
-    from analysis.metrics import trial_metrics
+    from labkit.record.metrics import trial_metrics
 
     n = len(ticks["t"])
     table = pd.DataFrame({"trial": 0, "t_s": ticks["t"] - ticks["t"][0],
@@ -472,7 +453,7 @@ def import_mullen2021(
     ledger = create_study(study, protocol_file)
     report = ImportReport(study=Path(study), skipped=skipped)
     try:
-        from labkit.study.protocol import parse_protocol
+        from labkit.spec.protocol import parse_protocol
 
         spec = parse_protocol(ledger.protocol().content, str(protocol_file))
         order = list(spec.condition_ids)

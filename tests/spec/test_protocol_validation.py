@@ -10,13 +10,13 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from labkit.study.protocol import (
+from labkit.spec.protocol import (
     ProtocolValidationError,
     bundled_protocol,
     load_protocol,
     validate_protocol,
 )
-from labkit.study.protocol_schema import ProtocolProblem, check_protocol_text
+from labkit.spec.protocol_schema import ProtocolProblem, check_protocol_text
 
 REPO = Path(__file__).resolve().parents[2]
 DEMO = REPO / "protocols" / "demo-quick.yaml"
@@ -143,6 +143,24 @@ def test_unknown_condition_id(tmp_path: Path) -> None:
     [problem] = validate_protocol(path)
     assert problem.key_path == "counterbalancing.conditions[1]"
     assert "ar_hapticc" in problem.found and "ar_haptic" in problem.expected
+
+
+def test_published_values_come_from_the_protocol_file() -> None:
+    original = load_protocol(REPO / "protocols" / "mullen2021-original.yaml")
+    # The authors' plotting script: intent under AR+Haptic, mean 6.70, SD 0.422.
+    assert original.analysis.published_likert["intent"]["ar_haptic"] == (6.70, 0.422)
+    assert set(original.analysis.published_likert) == {s.id for s in original.questionnaire.scales}
+    assert "points/s" in original.analysis.measure_labels["distractor_score"]
+    assert not load_protocol(DEMO).analysis.published_likert  # labkit's own protocols: none
+
+
+def test_published_values_of_unknown_scales_and_conditions(tmp_path: Path) -> None:
+    source = REPO / "protocols" / "mullen2021-original.yaml"
+    path = edited(tmp_path, "      prefer: {gui: [4.90", "      liking: {guii: [4.90", source)
+    problems = validate_protocol(path)
+    assert [p.key_path for p in problems] == ["analysis.published.likert.liking",
+                                              "analysis.published.likert.liking.guii"]
+    assert all(p.line == line_of(path, "liking:") for p in problems)
 
 
 def test_duplicate_ids(tmp_path: Path) -> None:

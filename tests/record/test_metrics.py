@@ -8,8 +8,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from analysis._data import AnalysisInputError
-from analysis.metrics import TRIAL_COLUMNS, trial_metrics
+from labkit.errors import AnalysisInputError
+from labkit.record.metrics import TRIAL_COLUMNS, trial_metrics
 
 
 def _trials(**extra) -> pd.DataFrame:

@@ -1,7 +1,7 @@
 """The channel registry: every MCAP topic labkit records, its schema, rate and producer.
 
 One place says what a trial file may contain. Each :class:`Channel` names its topic, the JSON
-Schema (draft 2020-12) of its messages (shipped in ``labkit/record/schemas/`` and mirrored in
+Schema (draft 2020-12) of its messages (shipped in ``labkit/spec/schemas/`` and mirrored in
 ``data_schema/``), the nominal rate, and which part of labkit writes it. The recorder embeds the
 schemas in every file; tests call :func:`validate_message` on every payload they produce.
 
@@ -188,14 +188,14 @@ def channel(topic: str) -> Channel:
     except KeyError:
         known = ", ".join(sorted(CHANNELS))
         raise UnknownTopicError(
-            f"no channel {topic!r} in labkit.record.channels; known topics: {known}"
+            f"no channel {topic!r} in labkit.spec.channels; known topics: {known}"
         ) from None
 
 
 @functools.cache
 def schema_bytes(schema_name: str) -> bytes:
-    """The schema's JSON text as embedded in MCAP files (``labkit/record/schemas/NAME.json``)."""
-    path = resources.files("labkit.record").joinpath("schemas", f"{schema_name}.json")
+    """The schema's JSON text as embedded in MCAP files (``labkit/spec/schemas/NAME.json``)."""
+    path = resources.files("labkit.spec").joinpath("schemas", f"{schema_name}.json")
     try:
         return path.read_bytes()
     except FileNotFoundError:

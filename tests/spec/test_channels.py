@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from labkit.errors import RecordError
-from labkit.record import channels as ch
+from labkit.spec import channels as ch
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -94,5 +94,5 @@ def test_schemas_ship_as_package_data() -> None:
         "package-data"]["labkit"]
     assert "**/*.json" in package_data
     for c in ch.CHANNELS.values():
-        packaged = REPO / "labkit" / "record" / "schemas" / f"{c.schema_name}.json"
+        packaged = REPO / "labkit" / "spec" / "schemas" / f"{c.schema_name}.json"
         assert packaged.is_file() and not packaged.is_symlink()

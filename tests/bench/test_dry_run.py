@@ -7,10 +7,11 @@ import math
 
 import numpy as np
 
+from labkit.bench.dry_run import dry_run
 from labkit.devices.joystick_mapping import JoystickMapping
-from labkit.sim.dry_run import STATE_STICK, ScriptedHands, dry_run
-from labkit.sim.view import ParticipantView
-from labkit.study.protocol import bundled_protocol, load_protocol
+from labkit.sim.scripted import STATE_STICK, ScriptedHands
+from labkit.spec.protocol import bundled_protocol, load_protocol
+from labkit.study.participant import ParticipantView
 
 DEMO = load_protocol(bundled_protocol("demo-quick"))
 AR_HAPTIC = DEMO.condition("ar_haptic")

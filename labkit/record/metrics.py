@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from analysis._data import AnalysisInputError, check_columns
+from labkit.errors import AnalysisInputError
+from labkit.record.tables import check_columns
 
 __all__ = ["MEASURES", "TRIAL_COLUMNS", "belief_columns", "tick_durations_s", "trial_metrics"]
 
@@ -186,7 +187,7 @@ def trial_metrics(
     Examples
     --------
     >>> import pandas as pd
-    >>> from analysis.metrics import trial_metrics
+    >>> from labkit.record.metrics import trial_metrics
     >>> trials = pd.DataFrame({"trial": [1], "participant": ["P01"], "condition": ["ar"],
     ...                        "task": ["sorting"], "practice": [False], "true_goal_index": [1]})
     >>> ticks = pd.DataFrame({"trial": 1, "t_s": [0.0, 0.1, 0.3, 0.4],

@@ -431,6 +431,19 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
                            "duplicate questionnaire item id")
         seen.setdefault(item["id"], where)
 
+    scale_ids = [scale["id"] for scale in questionnaire["scales"]]
+    published = data["analysis"].get("published", {}).get("likert", {})
+    for scale, by_condition in published.items():
+        likert_path: Path_ = ("analysis", "published", "likert", scale)
+        if scale not in scale_ids:
+            marked.problem(likert_path,
+                           "one of the questionnaire's scales: " + ", ".join(scale_ids),
+                           repr(scale), "a published value for an unknown scale")
+        for cid in by_condition:
+            if cid not in condition_ids:
+                marked.problem((*likert_path, cid), "one of: " + ", ".join(condition_ids),
+                               repr(cid), "a published value for an unknown condition")
+
     for name, spec in data["simulated_participant"].items():
         path = ("simulated_participant", name)
         if isinstance(spec, Mapping) and not spec["min"] <= spec["mean"] <= spec["max"]:

@@ -1,6 +1,6 @@
 """The study protocol: a YAML file, validated, loaded into frozen dataclasses.
 
-:func:`load_protocol` reads a protocol file, checks it (see :mod:`labkit.study.protocol_schema`)
+:func:`load_protocol` reads a protocol file, checks it (see :mod:`labkit.spec.protocol_schema`)
 and returns a :class:`Protocol`, or raises :class:`ProtocolValidationError` listing every located
 problem. :func:`validate_protocol` returns the problems instead.
 
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import hashlib
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
@@ -24,14 +24,14 @@ from typing import Any, TypeVar
 import numpy as np
 
 from labkit.errors import ProtocolError
-from labkit.study.protocol_schema import (
+from labkit.spec.protocol_schema import (
     ProtocolProblem,
     ProtocolValidationError,
     check_protocol_text,
     read_protocol_text,
 )
-from labkit.study.questionnaire import Item, Questionnaire, Scale
-from labkit.study.tasks import Forgetting, Goal, Obstacle, Prompt, Task, rotvec_from_rpy
+from labkit.spec.questionnaire import Item, Questionnaire, Scale
+from labkit.spec.tasks import Forgetting, Goal, Obstacle, Prompt, Task, rotvec_from_rpy
 
 __all__ = [
     "AnalysisPlan",
@@ -172,7 +172,13 @@ class Counterbalancing:
 
 @dataclass(frozen=True, slots=True)
 class AnalysisPlan:
-    """The pre-registered analysis: measures, aggregation, tests and correction."""
+    """The pre-registered analysis: measures, aggregation, tests and correction.
+
+    ``published_likert`` holds what a source publication reports of the questionnaire
+    (``{scale: {condition: (mean, sd)}}``), shown beside the figures and never analysed;
+    ``measure_labels`` replaces labkit's axis label of some measures (a measure kept in an
+    imported study's unit).
+    """
 
     measures: tuple[str, ...]
     aggregate_over: str
@@ -183,6 +189,9 @@ class AnalysisPlan:
     reliability_statistic: str
     reliability_min: float
     significance: float
+    published_likert: Mapping[str, Mapping[str, tuple[float, float]]] = field(
+        default_factory=dict)
+    measure_labels: Mapping[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, slots=True)
@@ -379,7 +388,11 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
         analysis=AnalysisPlan(
             tuple(an["measures"]), an["aggregation"]["over"], an["aggregation"]["statistic"],
             an["test"], an["posthoc"]["test"], an["posthoc"]["correction"],
-            an["reliability"]["statistic"], an["reliability"]["min"], an["significance"]),
+            an["reliability"]["statistic"], an["reliability"]["min"], an["significance"],
+            published_likert=MappingProxyType({
+                scale: MappingProxyType({c: (float(m), float(sd)) for c, (m, sd) in by.items()})
+                for scale, by in an.get("published", {}).get("likert", {}).items()}),
+            measure_labels=MappingProxyType(dict(an.get("measure_labels", {})))),
         simulated_participant=MappingProxyType({
             name: SpreadParam(p["mean"], p["sd"], p["min"], p["max"])
             for name, p in data["simulated_participant"].items()}),
