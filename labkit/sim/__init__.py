@@ -3,9 +3,10 @@
 :class:`SimulatedParticipant` implements the study's participant contract
 (:mod:`labkit.study.participant`, without importing it): it perceives a ``ParticipantView`` as
 its condition and its attention allow, and acts through :class:`SimJoystick` and
-:class:`SimPointer`, the same interfaces as a person's joystick and mouse; :mod:`labkit.sim.answers` is its questionnaire
-response model; :class:`ScriptedHands` turns a scripted input function into joystick readings
-for calibration (:mod:`labkit.bench.dry_run` runs either in the real trial loop, in memory).
+:class:`SimPointer`, the same interfaces as a person's joystick and mouse;
+:mod:`labkit.sim.answers` is its questionnaire response model; :class:`ScriptedHands` turns a
+scripted input function into joystick readings for calibration (:mod:`labkit.bench.dry_run`
+runs either in the real trial loop, in memory).
 """
 
 from labkit.sim.action import SimAction
