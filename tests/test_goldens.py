@@ -3,11 +3,14 @@
 The quick demo (``labkit demo --quick --participants 4 --seed 3``, virtual clock) is run once
 (the ``quick_demo`` fixture) and compared against ``tests/goldens/``:
 
-* the sha256 of one trial's MCAP bytes (the first trial: GUI, Sorting, ~2.9 s of virtual time)
-  as records: every schema, channel, metadata record and message (topic, sequence, log and
-  publish time, payload bytes) in file order. The file's raw bytes are not reproducible: the
-  recorder closes a chunk after ``chunk_max_age_s`` of *wall* time (the crash-loss bound), so
-  chunk boundaries, and with them the compressed bytes, depend on the machine's load;
+* the sha256 of one trial's MCAP bytes (P01's first trial: GUI, Sorting, ~2.9 s of virtual
+  time) as records: every schema, channel, metadata record and message (topic, sequence, log
+  and publish time, payload bytes) in file order. Left out: the metadata's ``session`` and
+  ``trial``, ledger row ids, which depend on which of the demo's worker processes inserts its
+  rows first (as do the file names, which contain them). The file's raw bytes are not
+  reproducible: the recorder closes a chunk after ``chunk_max_age_s`` of *wall* time (the
+  crash-loss bound), so chunk boundaries, and with them the compressed bytes, depend on the
+  machine's load;
 * the ledger's ``trial`` and ``trial_metric`` tables, canonicalised: one tab-separated line per
   row, sorted, floats to 12 significant digits, each trial's file as its record digest, and
   without the columns that legitimately differ between two runs (row ids, wall-clock times, the
@@ -30,8 +33,11 @@ from pathlib import Path
 from mcap.reader import make_reader
 
 GOLDENS = Path(__file__).resolve().parent / "goldens"
-#: The trial whose MCAP bytes are compared (the others are covered by the trial table's sha256).
-GOLDEN_MCAP = "recordings/P01_s1_p00_gui_sorting_t1_a1.mcap"
+#: The trial whose MCAP records are compared on their own (participant, position); every
+#: trial's record digest is in the trial table as well.
+GOLDEN_TRIAL = ("P01", 0)
+#: Metadata keys that are ledger row ids (they vary with the worker processes' timing).
+ROW_ID_KEYS = frozenset({"session", "trial"})
 
 _TRIALS_SQL = """
 SELECT p.code, t.position, t.attempt, t.condition, t.task, t.practice, t.state,
@@ -61,7 +67,8 @@ def mcap_records_sha256(path: Path) -> str:
             h.update(f"channel {cid} {ch.topic} {ch.schema_id} {ch.message_encoding} "
                      f"{sorted(ch.metadata.items())}\n".encode())
         for meta in reader.iter_metadata():
-            h.update(f"metadata {meta.name} {sorted(meta.metadata.items())}\n".encode())
+            kept = sorted((k, v) for k, v in meta.metadata.items() if k not in ROW_ID_KEYS)
+            h.update(f"metadata {meta.name} {kept}\n".encode())
         for _, channel, msg in reader.iter_messages(log_time_order=False):
             h.update(f"message {channel.topic} {msg.sequence} {msg.log_time} "
                      f"{msg.publish_time} {len(msg.data)}\n".encode() + msg.data)
@@ -91,13 +98,23 @@ def canonical_table(db: Path, sql: str, mcap_column: int | None = None) -> str:
     return "".join(line + "\n" for line in sorted("\t".join(map(_cell, r)) for r in rows))
 
 
+def golden_mcap(folder: Path) -> Path:
+    """The MCAP file of :data:`GOLDEN_TRIAL` in a study folder."""
+    with sqlite3.connect(f"file:{folder / 'study.db'}?mode=ro", uri=True) as con:
+        [(path,)] = con.execute(
+            "SELECT t.mcap_path FROM trial t JOIN session s ON s.id = t.session_id "
+            "JOIN participant p ON p.id = s.participant_id "
+            "WHERE p.code = ? AND t.position = ? AND t.attempt = 1", GOLDEN_TRIAL).fetchall()
+    return folder / path
+
+
 def digests(folder: Path) -> dict[str, str]:
     """The golden digests of a quick-demo study folder, and the canonical tables behind them."""
     db = folder / "study.db"
     trials = canonical_table(db, _TRIALS_SQL, mcap_column=8)
     metrics = canonical_table(db, _METRICS_SQL)
     return {
-        "mcap_sha256": mcap_records_sha256(folder / GOLDEN_MCAP),
+        "mcap_sha256": mcap_records_sha256(golden_mcap(folder)),
         "trials_sha256": hashlib.sha256(trials.encode()).hexdigest(),
         "metrics_sha256": hashlib.sha256(metrics.encode()).hexdigest(),
         "trials": trials,
@@ -137,4 +154,4 @@ if __name__ == "__main__":  # regenerate: python tests/test_goldens.py <quick-de
     for name in ("trials", "metrics"):
         (GOLDENS / f"quick_demo_{name}.tsv").write_text(found.pop(name))
     (GOLDENS / "quick_demo.json").write_text(json.dumps(
-        dict(found, mcap=GOLDEN_MCAP), indent=2, sort_keys=True) + "\n")
+        dict(found, trial=list(GOLDEN_TRIAL)), indent=2, sort_keys=True) + "\n")
