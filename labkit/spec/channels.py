@@ -30,6 +30,8 @@ import orjson
 from labkit.errors import RecordError
 
 __all__ = [
+    "AR_CALIBRATION",
+    "AR_RENDERED",
     "AR_SCENE",
     "ASSISTANCE",
     "BELIEF",
@@ -46,6 +48,7 @@ __all__ = [
     "JOYSTICK",
     "PROMPT",
     "ROBOT_STATE",
+    "TF",
     "TRIAL_EVENTS",
     "Channel",
     "MessageValidationError",
@@ -64,6 +67,9 @@ ASSISTANCE = "/autonomy/assistance"
 CRITICALITY = "/autonomy/criticality"
 PROMPT = "/autonomy/prompt"
 AR_SCENE = "/ar/scene"
+AR_RENDERED = "/ar/rendered"
+AR_CALIBRATION = "/ar/calibration"
+TF = "/tf"
 GUI_STATE = "/gui/state"
 DISTRACTOR_FRAME = "/distractor/frame"
 DISTRACTOR_SCORE = "/distractor/score"
@@ -131,6 +137,11 @@ CHANNELS: dict[str, Channel] = {
         Channel(CRITICALITY, "labkit.Criticality", "control", "labkit.autonomy via labkit.study"),
         Channel(PROMPT, "labkit.Prompt", "event", "labkit.feedback (haptic decision)", True),
         Channel(AR_SCENE, "foxglove.SceneUpdate", "control", "labkit.feedback (AR channel)"),
+        Channel(TF, "foxglove.FrameTransform", "frame",
+                "labkit.feedback (AR channel); labkit.live (calibration)"),
+        Channel(AR_RENDERED, "labkit.ARRendered", "event", "labkit.live (headset echo)", True),
+        Channel(AR_CALIBRATION, "labkit.ARCalibration", "event", "labkit.live (calibration)",
+                True),
         Channel(GUI_STATE, "labkit.GuiState", "control", "labkit.feedback (GUI channel)"),
         Channel(DISTRACTOR_FRAME, "labkit.DistractorFrame", "frame", "labkit.devices.distractor"),
         Channel(DISTRACTOR_SCORE, "labkit.DistractorScore", "event", "labkit.devices.distractor",
