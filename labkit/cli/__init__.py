@@ -31,6 +31,7 @@ COMMAND_MODULES = (
     "participant",
     "session",
     "devices",
+    "live",
     "protocol",
     "record",
     "analysis",

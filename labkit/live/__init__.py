@@ -1,0 +1,51 @@
+"""The live view: a session's channels over the Foxglove WebSocket protocol, and the headset page.
+
+* :mod:`labkit.live.server` — :class:`LiveServer` (``session run --live``): the SDK's server on
+  loopback behind labkit's token-checking proxy (:mod:`labkit.live.proxy`), publishing off the
+  loop thread (:mod:`labkit.live.publisher`), TLS off loopback (:mod:`labkit.live.tls`).
+* :mod:`labkit.live.replay` — serve a recorded trial at its recorded pace (``labkit live
+  replay``).
+* :mod:`labkit.live.calibration` — the robot base frame in the headset's space (Kabsch fit).
+* :mod:`labkit.live.tap` — :class:`LiveTap`, a trial recorder that also offers every message to
+  the live server.
+* ``labkit/live/web/`` — the built headset page from ``hololens/`` (served by the server).
+
+This package sits above :mod:`labkit.record` (it reads MCAP for replay and records what clients
+send) and below :mod:`labkit.study`.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from labkit._lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from labkit.live.calibration import CalibrationError, RigidFit, check_fit, fit_rigid
+    from labkit.live.proxy import LiveServerError
+    from labkit.live.replay import replay_trial
+    from labkit.live.server import LiveServer, LiveStatus, parse_address
+    from labkit.live.tap import LiveTap
+    from labkit.live.tls import TlsFiles
+
+_SOURCES = {name: f"labkit.live.{module}" for name, module in {
+    "CalibrationError": "calibration", "RigidFit": "calibration", "check_fit": "calibration",
+    "fit_rigid": "calibration", "LiveServerError": "proxy", "replay_trial": "replay",
+    "LiveServer": "server", "LiveStatus": "server", "parse_address": "server",
+    "LiveTap": "tap", "TlsFiles": "tls",
+}.items()}
+__getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
+
+__all__ = [
+    "CalibrationError",
+    "LiveServer",
+    "LiveServerError",
+    "LiveStatus",
+    "LiveTap",
+    "RigidFit",
+    "TlsFiles",
+    "check_fit",
+    "fit_rigid",
+    "parse_address",
+    "replay_trial",
+]
