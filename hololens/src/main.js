@@ -1,0 +1,275 @@
+// labkit's headset page: the live AR scene in WebXR immersive-ar (HoloLens 2) or as a desktop
+// 3-D preview. See hololens/README.md.
+import * as THREE from "three";
+import { CalibrationError, MAX_RMS_RESIDUAL_M, checkFit, fitRigid } from "./calibration.js";
+import { LiveConnection } from "./connection.js";
+import { SceneModel } from "./scene.js";
+import { StatusPanel } from "./status.js";
+
+const SCENE = "/ar/scene";
+const TF = "/tf";
+const EVENTS = "/trial/events";
+const CALIBRATION = "/ar/calibration";
+const RENDERED = "/ar/rendered";
+const TRIAL_OVER = new Set(["end", "abort", "goal_reached", "timeout"]);
+// Preview background: a known, opaque colour (tests predict pixels over it).
+const PREVIEW_BACKGROUND = [1, 1, 1];
+const BAR_PX = 28; // the status bar above the canvas (index.html)
+
+// Colours exactly as labkit sends them: no sRGB conversion anywhere.
+THREE.ColorManagement.enabled = false;
+
+const params = new URLSearchParams(location.search);
+const token = params.get("token") ?? "";
+const wsUrl = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws?token=${encodeURIComponent(token)}`;
+
+const renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
+renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+renderer.setPixelRatio(1);
+renderer.setSize(innerWidth, innerHeight - BAR_PX);
+renderer.setClearColor(new THREE.Color(...PREVIEW_BACKGROUND), 1);
+renderer.xr.enabled = true;
+renderer.xr.setReferenceSpaceType("local-floor");
+document.body.appendChild(renderer.domElement);
+
+const scene = new THREE.Scene();
+const camera = new THREE.PerspectiveCamera(50, innerWidth / (innerHeight - BAR_PX), 0.01, 50);
+scene.add(camera);
+// The robot base frame (z up, as labkit's poses) placed in the page's space (y up).
+const robotBase = new THREE.Group();
+robotBase.name = "robot_base";
+scene.add(robotBase);
+const model = new SceneModel(robotBase);
+const placed = new THREE.Group(); // calibration points as placed, in headset space
+scene.add(placed);
+
+const status = new StatusPanel(document.getElementById("status"), camera);
+const state = {
+  connected: false,
+  framesReceived: 0,
+  framesRendered: 0,
+  entities: 0,
+  lastLogTimeNs: null,
+  frameAgeMs: null,
+  calibrated: false,
+  calibrationRmsM: null,
+  calibrationMessage: "not calibrated",
+  xr: false,
+  blendMode: null,
+  reconnects: 0,
+  why: "connecting",
+};
+let lastFrameAt = null;
+let pendingEcho = null;
+let effector = null; // robot_base -> end_effector translation (robot frame), from /tf
+let calibration = null; // {quaternion, translation} robot_base in headset space
+let framed = false;
+const points = { robot: [], headset: [] };
+
+function placeUncalibrated() {
+  // z-up robot frame -> y-up page: -90 degrees about x; a metre in front, at table height.
+  robotBase.quaternion.setFromAxisAngle(new THREE.Vector3(1, 0, 0), -Math.PI / 2);
+  robotBase.position.set(0, state.xr ? 0.8 : 0, state.xr ? -1.0 : 0);
+}
+
+function placeCalibrated() {
+  const { rotation: q, translation: t } = calibration;
+  robotBase.quaternion.set(q.x, q.y, q.z, q.w);
+  robotBase.position.set(t.x, t.y, t.z);
+}
+
+function placeRobot() {
+  if (calibration) placeCalibrated();
+  else placeUncalibrated();
+  robotBase.updateMatrixWorld(true);
+}
+placeRobot();
+
+function frameCamera() {
+  // Desktop preview: look at the scene's bounding box from the front, slightly above.
+  const box = new THREE.Box3().setFromObject(robotBase);
+  if (box.isEmpty()) return;
+  const centre = box.getCenter(new THREE.Vector3());
+  const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 0.1);
+  const distance = radius / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.15;
+  camera.position.copy(centre).add(new THREE.Vector3(0, 0.35, 1).normalize().multiplyScalar(distance));
+  camera.lookAt(centre);
+  camera.updateMatrixWorld(true);
+  framed = true;
+}
+
+function clearScene(why) {
+  model.clear();
+  state.entities = 0;
+  pendingEcho = null;
+  framed = false;
+  status.note(why);
+}
+
+const connection = new LiveConnection(wsUrl, [SCENE, TF, EVENTS, CALIBRATION], [RENDERED, CALIBRATION], {
+  onStatus(connected, why) {
+    state.connected = connected;
+    state.why = why;
+    state.reconnects = connection?.reconnects ?? 0;
+    // A stale overlay misleads the participant: nothing is shown while offline.
+    if (!connected) clearScene(why);
+  },
+  onSession() {
+    clearScene("server restarted");
+  },
+  onMessage(topic, logTimeNs, value) {
+    if (topic === SCENE) {
+      state.framesReceived += 1;
+      model.apply(value, performance.now());
+      state.entities = model.size;
+      state.lastLogTimeNs = logTimeNs.toString();
+      lastFrameAt = performance.now();
+      pendingEcho = { log_time_ns: logTimeNs.toString(), entities: model.size };
+      if (!framed && !state.xr) frameCamera();
+    } else if (topic === TF) {
+      if (value.parent_frame_id === "robot_base" && value.child_frame_id === "end_effector") {
+        effector = [value.translation.x, value.translation.y, value.translation.z];
+      } else if (value.parent_frame_id === "headset" && value.child_frame_id === "robot_base") {
+        calibration = { rotation: value.rotation, translation: value.translation };
+        placeRobot();
+      }
+    } else if (topic === CALIBRATION) {
+      if (value.accepted) {
+        calibration = { rotation: value.rotation, translation: value.translation };
+        state.calibrated = true;
+        state.calibrationRmsM = value.rms_residual_m;
+        state.calibrationMessage = `calibrated (RMS ${(value.rms_residual_m * 1000).toFixed(1)} mm)`;
+        placeRobot();
+      } else {
+        state.calibrationMessage = value.reason ?? "calibration refused";
+      }
+    } else if (topic === EVENTS) {
+      if (TRIAL_OVER.has(value.event)) clearScene(`trial ${value.event}`);
+    }
+  },
+});
+
+function sendCalibration(robotPoints, headsetPoints) {
+  // The page's own fit, for the experimenter to confirm; labkit recomputes and decides.
+  const fit = checkFit(fitRigid(robotPoints, headsetPoints));
+  connection.publish(CALIBRATION, { robot_points: robotPoints, headset_points: headsetPoints });
+  return fit;
+}
+
+function locate(id, kind = "spheres", index = -1) {
+  const world = model.worldPosition(id, kind, index);
+  if (!world) return null;
+  const ndc = world.clone().project(camera);
+  const rect = renderer.domElement.getBoundingClientRect();
+  return { x: rect.left + ((ndc.x + 1) / 2) * rect.width, y: rect.top + ((1 - ndc.y) / 2) * rect.height };
+}
+
+// What scripts (tests, monitoring) read; see hololens/README.md.
+window.labkitAR = Object.assign(state, {
+  locate,
+  fitRigid,
+  checkFit,
+  CalibrationError,
+  maxRmsResidualM: MAX_RMS_RESIDUAL_M,
+  calibrate: sendCalibration,
+  background: PREVIEW_BACKGROUND,
+});
+
+// -- WebXR -------------------------------------------------------------------------------------
+const button = document.getElementById("enter-ar");
+async function setUpXR() {
+  if (!navigator.xr || !(await navigator.xr.isSessionSupported("immersive-ar").catch(() => false))) {
+    button.textContent = "AR not available (3-D preview)";
+    button.disabled = true;
+    return;
+  }
+  button.disabled = false;
+  button.textContent = "Enter AR";
+  button.onclick = async () => {
+    const session = await navigator.xr.requestSession("immersive-ar", {
+      requiredFeatures: ["local-floor"],
+    });
+    session.addEventListener("end", () => {
+      state.xr = false;
+      renderer.setClearColor(new THREE.Color(...PREVIEW_BACKGROUND), 1);
+      placeRobot();
+      framed = false;
+    });
+    session.addEventListener("select", (event) => addPoint(event));
+    session.addEventListener("squeeze", () => confirmPoints());
+    renderer.setClearColor(0x000000, 0); // alpha-blend: the room shows through
+    await renderer.xr.setSession(session);
+    state.xr = true;
+    state.blendMode = session.environmentBlendMode ?? null;
+    placeRobot();
+  };
+}
+setUpXR();
+
+function addPoint(event) {
+  // The experimenter moved the end effector to a spot and pinches there: one point pair.
+  if (!effector) {
+    status.note("no robot position yet (/tf): cannot place a point");
+    return;
+  }
+  const space = event.inputSource.gripSpace ?? event.inputSource.targetRaySpace;
+  const pose = event.frame.getPose(space, renderer.xr.getReferenceSpace());
+  if (!pose) return;
+  const p = pose.transform.position;
+  points.robot.push([...effector]);
+  points.headset.push([p.x, p.y, p.z]);
+  const marker = new THREE.Mesh(new THREE.SphereGeometry(0.01), new THREE.MeshBasicMaterial({ color: 0x00ffff }));
+  marker.position.set(p.x, p.y, p.z);
+  placed.add(marker);
+  if (points.robot.length >= 3) {
+    try {
+      const fit = checkFit(fitRigid(points.robot, points.headset));
+      calibration = {
+        rotation: { x: fit.quaternion[0], y: fit.quaternion[1], z: fit.quaternion[2], w: fit.quaternion[3] },
+        translation: { x: fit.translation[0], y: fit.translation[1], z: fit.translation[2] },
+      };
+      placeRobot(); // shown for confirmation: squeeze to send, pinch to add points
+      state.calibrationMessage = `${points.robot.length} points, RMS ${(fit.rmsResidual * 1000).toFixed(1)} mm: squeeze to confirm`;
+    } catch (error) {
+      state.calibrationMessage = error.message;
+    }
+  } else {
+    state.calibrationMessage = `${points.robot.length} of at least 3 points placed`;
+  }
+}
+
+function confirmPoints() {
+  try {
+    sendCalibration(points.robot, points.headset);
+    state.calibrationMessage = "sent to labkit for checking";
+  } catch (error) {
+    state.calibrationMessage = error.message;
+  }
+  points.robot = [];
+  points.headset = [];
+  placed.clear();
+}
+
+// -- the frame loop ----------------------------------------------------------------------------
+addEventListener("resize", () => {
+  camera.aspect = innerWidth / (innerHeight - BAR_PX);
+  camera.updateProjectionMatrix();
+  renderer.setSize(innerWidth, innerHeight - BAR_PX);
+});
+
+renderer.setAnimationLoop(() => {
+  const now = performance.now();
+  model.expire(now);
+  state.entities = model.size;
+  state.frameAgeMs = lastFrameAt === null ? null : now - lastFrameAt;
+  state.reconnects = connection.reconnects;
+  status.update(state);
+  renderer.render(scene, camera);
+  if (pendingEcho !== null) {
+    // Rendered: echo the frame's own log_time (the headset's clock is not the PC's).
+    const echo = { ...pendingEcho, client_time_ms: now };
+    pendingEcho = null;
+    state.framesRendered += 1;
+    connection.publish(RENDERED, echo);
+  }
+});
