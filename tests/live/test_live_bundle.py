@@ -1,0 +1,40 @@
+"""The headset page shipped in the Python package is exactly what ``hololens/`` builds."""
+
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import pytest
+from conftest import HOLOLENS, REPO
+
+SHIPPED = REPO / "labkit" / "live" / "web"
+FILES = ("index.html", "assets/labkit-ar.js", "assets/LICENSES.txt")
+
+
+@pytest.mark.external
+def test_the_shipped_bundle_matches_a_fresh_build(hololens_modules: Path, tmp_path: Path) -> None:
+    result = subprocess.run(["node", str(HOLOLENS / "build.mjs"), str(tmp_path)],
+                            capture_output=True, text=True, timeout=180, cwd=HOLOLENS)
+    assert result.returncode == 0, result.stderr
+    for name in FILES:
+        fresh, shipped = (tmp_path / name).read_bytes(), (SHIPPED / name).read_bytes()
+        assert fresh == shipped, f"{name} differs from a fresh build: `npm run build` in hololens/"
+    assert sorted(p.relative_to(SHIPPED).as_posix() for p in SHIPPED.rglob("*") if p.is_file()) \
+        == sorted(FILES)
+
+
+def test_the_bundle_is_package_data_and_needs_no_network() -> None:
+    from labkit.live.server import web_file
+
+    page, kind = web_file("/")
+    assert kind.startswith("text/html") and b'src="assets/labkit-ar.js"' in page
+    bundle, kind = web_file("/assets/labkit-ar.js")
+    assert kind.startswith("text/javascript") and len(bundle) > 100_000
+    # Nothing is fetched from elsewhere at run time: no CDN, no absolute http(s) URL loaded.
+    for text in (page.decode(), bundle.decode()):
+        assert "cdn." not in text and "unpkg" not in text and "jsdelivr" not in text
+    licences = web_file("/assets/LICENSES.txt")[0].decode()
+    for package in ("three", "@foxglove/ws-protocol", "eventemitter3"):
+        assert f"== {package} " in licences
+    assert web_file("/assets/../server.py") is None and web_file("/etc/passwd") is None
