@@ -26,6 +26,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("labkit.devices",),
     ("labkit.feedback",),
     ("labkit.record",),
+    ("labkit.live",),
     ("labkit.sim",),
     ("labkit.study",),
     ("labkit.bench",),

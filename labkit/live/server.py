@@ -41,7 +41,7 @@ from labkit.live.calibration import MAX_RMS_RESIDUAL_M, CalibrationError, check_
 from labkit.live.proxy import AuthProxy, LiveServerError, ProxyStats
 from labkit.live.publisher import Publisher
 from labkit.live.tls import TlsFiles, is_loopback, lan_address, ssl_context, study_certificate
-from labkit.record.channels import (
+from labkit.spec.channels import (
     AR_CALIBRATION,
     AR_RENDERED,
     AR_SCENE,

@@ -21,7 +21,7 @@ from mcap.reader import make_reader
 from labkit.feedback.ar import belief_colour
 from labkit.live.replay import serve_recording
 from labkit.live.server import LiveServer
-from labkit.record.channels import AR_SCENE
+from labkit.spec.channels import AR_SCENE
 
 pytestmark = [pytest.mark.external, pytest.mark.slow]
 

@@ -13,7 +13,7 @@ import pytest
 from mcap.reader import make_reader
 
 from labkit.live.replay import replay_trial
-from labkit.record.channels import AR_SCENE, TRIAL_EVENTS
+from labkit.spec.channels import AR_SCENE, TRIAL_EVENTS
 
 
 def _recorded(path: Path, topic: str) -> list[tuple[int, bytes]]:
