@@ -37,23 +37,19 @@ function setPose(object, pose) {
   object.quaternion.set(q.x ?? 0, q.y ?? 0, q.z ?? 0, q.w ?? 1);
 }
 
+// A unit mesh posed, scaled to `size` and coloured: spheres (size = diameters) and cubes.
+const scaled = (geometry) => ({
+  make: () => new THREE.Mesh(geometry, basic()),
+  update(mesh, s) {
+    setPose(mesh, s.pose);
+    mesh.scale.set(s.size?.x ?? 0, s.size?.y ?? 0, s.size?.z ?? 0);
+    setMaterial(mesh.material, s.color);
+  },
+});
+
 const BUILDERS = {
-  spheres: {
-    make: () => new THREE.Mesh(SPHERE, basic()),
-    update(mesh, s) {
-      setPose(mesh, s.pose);
-      mesh.scale.set(s.size?.x ?? 0, s.size?.y ?? 0, s.size?.z ?? 0);
-      setMaterial(mesh.material, s.color);
-    },
-  },
-  cubes: {
-    make: () => new THREE.Mesh(BOX, basic()),
-    update(mesh, s) {
-      setPose(mesh, s.pose);
-      mesh.scale.set(s.size?.x ?? 0, s.size?.y ?? 0, s.size?.z ?? 0);
-      setMaterial(mesh.material, s.color);
-    },
-  },
+  spheres: scaled(SPHERE),
+  cubes: scaled(BOX),
   cylinders: {
     // Foxglove cylinders stand along z; three's along y.
     make() {
