@@ -187,6 +187,11 @@ distractor:
 
 familiarisation: {max_s_per_condition: 300, task: sorting}
 
+enrolment:
+  # Participant ids are pseudonymous codes (never names); they name files, so the pattern is
+  # matched in full and ids are unique ignoring case.
+  id_pattern: '^[A-Za-z][A-Za-z0-9_-]{0,15}$'
+
 counterbalancing:
   scheme: williams
   conditions: [gui, ar, haptic, ar_haptic]

@@ -61,6 +61,7 @@ def register(app: typer.Typer) -> None:
                                  window=window, fullscreen=fullscreen, realtime=realtime,
                                  simulated=simulated)
         with open_study(study) as ledger:
+            ledger.participant(participant_id)  # a clear error for an unknown id, first
             protocol = study_protocol(ledger)
             checks = check_devices(protocol, robot=robot, participant=participant,
                                    joystick=joystick, window=window)

@@ -7,6 +7,8 @@ A study is one folder::
     recordings/     one MCAP file per trial
     exports/        tidy tables written by the analysis
     reports/        reports written by the analysis
+    locks/          one session lock per participant (made by the first session;
+                    labkit.record.session_lock)
 
 :class:`Ledger` is the only way labkit writes the database. Every method that changes state is
 one transaction, committed before it returns, so a crash never loses a change that was
@@ -78,6 +80,7 @@ from labkit.record.models import (
     TrialMetric,
     TrialState,
 )
+from labkit.spec.participant_id import SAFE_ID, check_participant_id
 
 __all__ = [
     "DB_FILE",
@@ -335,13 +338,18 @@ class Ledger:
         ``enrolment_index`` defaults to the next free index (0 for the first participant); it
         is what counterbalancing uses to pick the participant's order.
         """
-        if not code or not code.strip():
-            raise StudyError("a participant needs a non-empty pseudonymous code, e.g. 'P01'")
+        # The file-name safety rule (the protocol's own pattern is checked by enrolment).
+        check_participant_id(code, SAFE_ID.pattern)
         with self._transaction() as db:
+            # Unique ignoring case: P01 and p01 would be one person in two rows. The rule
+            # makes codes ASCII, so lower() is the case-folding.
             existing = db.scalar(select(Participant).where(
-                Participant.study_id == self.study_id, Participant.code == code))
+                Participant.study_id == self.study_id,
+                func.lower(Participant.code) == code.lower()))
             if existing is not None:
-                raise StudyError(f"participant {code!r} is already enrolled; pick another code")
+                same = "" if existing.code == code else f" as {existing.code!r} (ids ignore case)"
+                raise StudyError(f"participant {code!r} is already enrolled{same}; pick another "
+                                 f"code")
             if enrolment_index is None:
                 highest = db.scalar(select(func.max(Participant.enrolment_index)).where(
                     Participant.study_id == self.study_id))

@@ -24,6 +24,7 @@ from typing import Any, TypeVar
 import numpy as np
 
 from labkit.errors import ProtocolError
+from labkit.spec.participant_id import DEFAULT_ID_PATTERN
 from labkit.spec.protocol_schema import (
     ProtocolProblem,
     ProtocolValidationError,
@@ -40,6 +41,7 @@ __all__ = [
     "Condition",
     "Counterbalancing",
     "DistractorSettings",
+    "Enrolment",
     "FeedbackSettings",
     "JoystickConfig",
     "Protocol",
@@ -212,6 +214,20 @@ class SpreadParam:
         return float(np.clip(rng.normal(self.mean, self.sd), self.min, self.max))
 
 
+@dataclass(frozen=True, slots=True)
+class Enrolment:
+    """How participants join the study (the protocol's optional ``enrolment`` section).
+
+    Attributes
+    ----------
+    id_pattern : str
+        Regular expression every participant id matches in full
+        (:func:`labkit.spec.participant_id.check_participant_id`).
+    """
+
+    id_pattern: str = DEFAULT_ID_PATTERN
+
+
 @dataclass(frozen=True, eq=False)
 class Protocol:
     """A validated study protocol.
@@ -242,6 +258,8 @@ class Protocol:
         Hex SHA-256 of the file's bytes (recorded with every study).
     path : str
         Where it was loaded from.
+    enrolment : Enrolment
+        How participants are enrolled (the id pattern).
     """
 
     id: str
@@ -265,6 +283,7 @@ class Protocol:
     text: str
     sha256: str
     path: str
+    enrolment: Enrolment = field(default_factory=Enrolment)
 
     def condition(self, condition_id: str) -> Condition:
         """The condition with id ``condition_id``."""
@@ -398,6 +417,8 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             for name, p in data["simulated_participant"].items()}),
         prompt_patterns=patterns,
         text=text, sha256=hashlib.sha256(text.encode("utf-8")).hexdigest(), path=path,
+        enrolment=Enrolment(
+            id_pattern=data.get("enrolment", {}).get("id_pattern", DEFAULT_ID_PATTERN)),
     )
 
 

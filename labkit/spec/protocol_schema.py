@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
@@ -403,6 +404,14 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
         marked.problem(("autonomy", "evidence_rate_per_s"),
                        f"beta x control_rate_hz = {implied:g}", _describe(stated),
                        "the stated evidence rate per second disagrees with beta and the rate")
+
+    pattern = data.get("enrolment", {}).get("id_pattern")
+    if pattern is not None:
+        try:
+            re.compile(pattern)
+        except re.error as error:
+            marked.problem(("enrolment", "id_pattern"), "a regular expression",
+                           _describe(pattern), f"the pattern does not compile: {error}")
 
     counterbalancing = data["counterbalancing"]
     if counterbalancing["scheme"] == "random" and counterbalancing.get("seed") is None:

@@ -13,6 +13,7 @@ from typing import Any
 from labkit.errors import StudyError
 from labkit.record.db import Ledger
 from labkit.record.models import Participant, ParticipantStatus
+from labkit.spec.participant_id import check_participant_id
 from labkit.spec.protocol import Protocol, parse_protocol
 from labkit.study.counterbalance import condition_order
 
@@ -43,7 +44,8 @@ def enrol(
     ledger : Ledger
         The study's ledger.
     code : str
-        Pseudonymous participant id (for example ``P07``); never a name.
+        Pseudonymous participant id (for example ``P07``); never a name. It must match the
+        protocol's ``enrolment.id_pattern`` and be new to the study ignoring case.
     consent : bool
         Whether informed consent was given; no session runs without it.
     demographics : mapping, optional
@@ -57,6 +59,7 @@ def enrol(
         The new row, with ``enrolment_index`` and ``condition_order``.
     """
     protocol = protocol or study_protocol(ledger)
+    check_participant_id(code, protocol.enrolment.id_pattern)
     index = max((p.enrolment_index for p in ledger.participants()), default=-1) + 1
     scheme = protocol.counterbalancing
     conditions = scheme.conditions or protocol.condition_ids

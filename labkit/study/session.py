@@ -18,6 +18,13 @@ the plan, so the runner is a loop over "the next unfinished trial":
 Running the same command again after any interruption resumes at step 2. Nothing recorded is
 ever overwritten: every attempt has its own file.
 
+A session holds its participant's :class:`~labkit.record.session_lock.SessionLock` from before
+step 1 to its end, so a second ``session run`` for the same participant is refused (naming the
+holder) instead of aborting and recovering the first one's running trial. Another command can
+stop the session with :func:`~labkit.record.session_lock.request_stop` (a withdrawal): the
+running trial ends at once as ``aborted`` with the reason, and :class:`SessionStoppedError` is
+raised.
+
 The experimenter-facing side (prompts, progress, the key that ends a trial) is a
 :class:`SessionUI`; the CLI passes a rich console UI, the demo a quiet one.
 """
@@ -27,6 +34,9 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import secrets
+import signal
+import threading
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
@@ -35,7 +45,9 @@ from labkit.clock import Clock, VirtualClock, WallClock
 from labkit.errors import StudyError
 from labkit.record.db import Ledger, PlannedTrial, open_study
 from labkit.record.models import Trial, TrialState
+from labkit.record.paths import inside
 from labkit.record.recorder import TrialRecorder
+from labkit.record.session_lock import SessionLock, SessionStoppedError
 from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.spec.questionnaire import Item
 from labkit.study.enrolment import study_protocol
@@ -48,6 +60,7 @@ __all__ = [
     "QuietUI",
     "SessionOptions",
     "SessionOutcome",
+    "SessionStoppedError",
     "SessionUI",
     "plan_session",
     "run_session",
@@ -248,14 +261,55 @@ def plan_session(protocol: StudyProtocol, order: list[str], *,
 
 # ---------------------------------------------------------------------------- the runner
 class _Runner:
-    def __init__(self, ledger: Ledger, code: str, options: SessionOptions, ui: SessionUI) -> None:
+    def __init__(self, ledger: Ledger, code: str, options: SessionOptions, ui: SessionUI,
+                 lock: SessionLock) -> None:
         self.ledger = ledger
         self.code = code
         self.options = options
         self.ui = ui
+        self.lock = lock
         self.protocol = study_protocol(ledger)
         self.study_name = ledger.study().name
         self.participant = ledger.participant(code)
+        # A stop request (request_stop from another process) and what it must interrupt.
+        self._stop_reason: str | None = None
+        self._state = threading.Lock()
+        self._loop: TrialLoop | None = None
+        self._waiting = False
+        self._main = (threading.get_ident()
+                      if threading.current_thread() is threading.main_thread() else None)
+
+    # -- a stop requested by another command ------------------------------------------------
+    def _on_stop(self, reason: str) -> None:
+        """Called on the lock's watcher thread: end the trial, or interrupt a wait for input."""
+        with self._state:
+            self._stop_reason = reason
+            if self._loop is not None:
+                self._loop.stop.set(f"session stopped: {reason}")
+            elif self._waiting and self._main is not None:
+                # A person is being asked something (a blocking read on the main thread):
+                # interrupt it as Ctrl-C would; nothing half-answered is stored.
+                signal.pthread_kill(self._main, signal.SIGINT)
+
+    @contextlib.contextmanager
+    def _asking_person(self) -> Iterator[None]:
+        with self._state:
+            self._check_stop()
+            self._waiting = True
+        try:
+            yield
+        finally:
+            with self._state:
+                self._waiting = False
+
+    def _stopped(self) -> SessionStoppedError:
+        return SessionStoppedError(
+            f"the session of {self.code!r} was stopped: {self._stop_reason}; its running "
+            f"trial is kept as aborted and nothing more was recorded")
+
+    def _check_stop(self) -> None:
+        if self._stop_reason is not None:
+            raise self._stopped()
 
     # -- the session row ----------------------------------------------------------------
     def open_session(self) -> tuple[int, int, bool]:
@@ -322,9 +376,11 @@ class _Runner:
 
     def recording_path(self, trial: Trial) -> Path:
         kind = "practice" if trial.practice else trial.task
+        # Every part is validated (the participant id at enrolment and by the session lock,
+        # the condition and task ids by the protocol's schema); inside() checks the result.
         name = (f"{self.code}_s{trial.session_id}_p{trial.position:02d}_{trial.condition}_"
                 f"{kind}_t{trial.id}_a{trial.attempt}.mcap")
-        return self.ledger.folder / "recordings" / name
+        return inside(self.ledger.folder, "recordings", name)
 
     def run_trial(self, trial: Trial, seed: int, clock: Clock, devices: Any,
                   outcome: SessionOutcome) -> None:
@@ -342,10 +398,15 @@ class _Runner:
             practice=trial.practice, time_limit_s=practice_s if trial.practice else None,
             end_at_goal=not trial.practice, names=(self.code, trial.position, trial.attempt),
         )
+        self._check_stop()
         self.ledger.trial_running(trial.id, path, nominal_rate_hz=self.protocol.control_rate_hz)
         recorder = TrialRecorder(path, metadata=metadata)
         loop = TrialLoop(spec, devices.for_trial(clock, trial.condition), recorder, clock,
                          realtime=self.options.realtime)
+        with self._state:
+            self._loop = loop
+            if self._stop_reason is not None:  # requested while the trial was being set up
+                loop.stop.set(f"session stopped: {self._stop_reason}")
         try:
             with self.ui.watch_trial(trial, loop):
                 result = loop.run()
@@ -355,8 +416,15 @@ class _Runner:
                       if isinstance(error, KeyboardInterrupt) else f"error: {error}")
             self.ledger.trial_aborted(trial.id, reason, summary=summary)
             raise
+        finally:
+            with self._state:
+                self._loop = None
         summary = recorder.close()
         self._record_faults(trial, result)
+        if self._stop_reason is not None:
+            self.ledger.trial_aborted(trial.id, f"session stopped: {self._stop_reason}",
+                                      summary=summary)
+            self._check_stop()
         if result.aborted:
             self.ledger.trial_aborted(trial.id, f"{result.end_reason}: {result.detail}",
                                       summary=summary)
@@ -395,6 +463,15 @@ class _Runner:
 
     # -- the whole session ----------------------------------------------------------------
     def run(self) -> SessionOutcome:
+        with self.lock.watch(self._on_stop):
+            try:
+                return self._run()
+            except KeyboardInterrupt:
+                if self._stop_reason is None:
+                    raise
+                raise self._stopped() from None
+
+    def _run(self) -> SessionOutcome:
         from labkit.study.session_devices import SessionDevices
 
         session_id, seed, resumed = self.open_session()
@@ -417,7 +494,8 @@ class _Runner:
                 for trial in pending:
                     self._run_until_done(trial, seed, clock, devices, outcome)
                 if block.id not in answered:
-                    self.questionnaire(session_id, block, devices)
+                    with self._asking_person():
+                        self.questionnaire(session_id, block, devices)
                     outcome.questionnaires += 1
         self.ledger.end_session(session_id)
         outcome.finished = True
@@ -429,7 +507,9 @@ class _Runner:
         """Run ``trial``, and its reruns while it aborts (each rerun asks to start again)."""
         current: Trial | None = trial
         while current is not None:
-            if not self.ui.confirm_trial(current, practice=current.practice):
+            with self._asking_person():
+                confirmed = self.ui.confirm_trial(current, practice=current.practice)
+            if not confirmed:
                 if not current.practice:
                     raise StudyError("only a familiarisation may be skipped")
                 self.ledger.trial_aborted(current.id, "familiarisation skipped by the "
@@ -474,4 +554,6 @@ def run_session(
         What ran in this call.
     """
     with open_study(folder) as ledger:
-        return _Runner(ledger, code, options, ui or QuietUI()).run()
+        ledger.participant(code)  # an unknown id: "no participant ...", before any file
+        with SessionLock(ledger.folder, code) as lock:
+            return _Runner(ledger, code, options, ui or QuietUI(), lock).run()

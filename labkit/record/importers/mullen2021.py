@@ -62,6 +62,7 @@ import pandas as pd
 
 from labkit.clock import VIRTUAL_EPOCH_NS
 from labkit.errors import RecordError
+from labkit.record.paths import inside
 from labkit.spec.channels import (
     ASSISTANCE,
     BELIEF,
@@ -394,7 +395,7 @@ def _import_trial(ledger: Any, spec: Any, users: Path, code: str, session_id: in
         raise RecordError(f"{game_path}: expected a number (the distractor score); found "
                           f"{type(distractor).__name__}")
     ticks = _rows_to_ticks(rows, task, flags)
-    mcap_path = ledger.folder / "recordings" / f"{code}_{row.condition}_{row.task}.mcap"
+    mcap_path = inside(ledger.folder, "recordings", f"{code}_{row.condition}_{row.task}.mcap")
     ledger.trial_running(row.id, mcap_path, nominal_rate_hz=spec.control_rate_hz)
     relative = data_path.relative_to(users)
     method = {c: m for m, c in CONDITIONS.items()}[row.condition]

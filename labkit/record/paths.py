@@ -1,0 +1,60 @@
+"""Paths inside a study folder: every file labkit writes stays inside its study.
+
+A file name that labkit builds from data (a participant id, a condition, a task) goes through
+:func:`inside`, which joins the parts, resolves the result (following ``..`` and symbolic
+links) and refuses anything that would land outside the study folder. The parts themselves
+are validated where they come from (:mod:`labkit.spec.participant_id`, the protocol's ids);
+this is the check that does not depend on every caller having done so.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> study = pathlib.Path(tempfile.mkdtemp())
+>>> inside(study, "recordings", "P01_t1.mcap").relative_to(study.resolve()).as_posix()
+'recordings/P01_t1.mcap'
+>>> inside(study, "recordings", "../../x.mcap")
+Traceback (most recent call last):
+...
+labkit.errors.RecordError: refusing to write outside the study folder: ...
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from labkit.errors import RecordError
+
+__all__ = ["inside"]
+
+
+def inside(folder: str | os.PathLike[str], *parts: str) -> Path:
+    """``folder / parts...``, resolved, checked to lie inside ``folder``.
+
+    Parameters
+    ----------
+    folder : path-like
+        The study folder.
+    *parts : str
+        Path components below it (each a single name or a relative path).
+
+    Returns
+    -------
+    Path
+        The resolved path.
+
+    Raises
+    ------
+    RecordError
+        When a part is absolute or the resolved path is not below ``folder``.
+    """
+    root = Path(folder).resolve()
+    for part in parts:
+        if not part or Path(part).is_absolute() or "\x00" in part:
+            raise RecordError(f"refusing to write outside the study folder: {part!r} is not a "
+                              f"relative name inside {root}")
+    path = root.joinpath(*parts).resolve()
+    if path == root or not path.is_relative_to(root):
+        raise RecordError(f"refusing to write outside the study folder: {'/'.join(parts)!r} "
+                          f"resolves to {path}, which is not inside {root}")
+    return path

@@ -1,0 +1,145 @@
+"""Two sessions for one participant (issue 11): a per-participant OS lock, and stopping it.
+
+The issue started a second ``session run`` while the first ran: the second aborted the first's
+running trial and recovered it, the first went on writing and then failed. Here the second is
+refused naming the holder; a SIGKILLed holder leaves no stuck lock; and another command can
+stop the running session through :func:`labkit.record.session_lock.request_stop`.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from labkit.record.db import open_study
+from labkit.record.session_lock import (
+    SessionLock,
+    SessionLockedError,
+    SessionStoppedError,
+    request_stop,
+    session_holder,
+)
+from labkit.sim import SimulatedParticipant
+from labkit.study.session import QuietUI, SessionOptions, run_session
+from tests.faults.conftest import assert_one_line_error, labkit, labkit_popen
+
+WALL_SIM = ("--participant", "sim", "--clock", "wall", "--yes", "--no-realtime")
+
+
+def _wait_for(predicate, timeout_s: float = 60.0, what: str = "condition"):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.05)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def _running_trial(study: Path, code: str):
+    with open_study(study) as ledger:
+        return next((t for t in ledger.trials(code) if t.state.value == "running"), None)
+
+
+@pytest.fixture()
+def enrolled(quick_study: Path) -> Path:
+    assert labkit("participant", "add", quick_study, "P01", "--consent").returncode == 0
+    return quick_study
+
+
+def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
+    first = labkit_popen("session", "run", enrolled, "P01", *WALL_SIM)
+    try:
+        trial = _wait_for(lambda: _running_trial(enrolled, "P01"), what="a running trial")
+        holder = session_holder(enrolled, "p01")
+        assert holder is not None and holder.pid == first.pid
+
+        second = labkit("session", "run", enrolled, "P01", *WALL_SIM)
+        line = assert_one_line_error(second, "already has a session running", f"pid {first.pid}")
+        assert holder.host in line
+        assert first.poll() is None
+        with open_study(enrolled) as ledger:  # the second aborted and recovered nothing
+            assert not any((t.abort_reason or "").startswith("interrupted")
+                           for t in ledger.trials("P01"))
+
+        asked = time.monotonic()
+        outcome = request_stop(enrolled, "P01", "participant withdrew", wait_s=5.0)
+        took = time.monotonic() - asked
+        print(f"session stopped {took:.3f} s after request_stop")
+        assert outcome.stopped and outcome.holder is not None and outcome.holder.pid == first.pid
+        assert took < 1.0
+        out, err = first.communicate(timeout=30)
+    finally:
+        if first.poll() is None:
+            first.kill()
+            first.wait()
+    assert first.returncode == 2 and "Traceback" not in out + err
+    assert "was stopped: participant withdrew" in err
+    with open_study(enrolled) as ledger:
+        # Whichever trial ran at that moment (under a loaded machine's wall clock, earlier
+        # attempts may have ended as deadline_missed and been rerun).
+        stopped = [t for t in ledger.trials("P01")
+                   if t.abort_reason == "session stopped: participant withdrew"]
+        assert len(stopped) == 1 and stopped[0].id >= trial.id
+        assert stopped[0].sha256  # its file was closed properly and is in the ledger
+        assert not any(t.state.value == "running" for t in ledger.trials("P01"))
+    assert session_holder(enrolled, "P01") is None
+    assert request_stop(enrolled, "P01", "again") == (None, True)
+
+
+def test_a_killed_session_leaves_no_stuck_lock(enrolled: Path):
+    first = labkit_popen("session", "run", enrolled, "P01", *WALL_SIM)
+    _wait_for(lambda: _running_trial(enrolled, "P01"), what="a running trial")
+    os.kill(first.pid, signal.SIGKILL)
+    first.wait(timeout=30)
+    assert session_holder(enrolled, "P01") is None
+    # The lock file still names the dead holder; the next session takes the lock anyway and
+    # resumes (it recovers the killed trial).
+    assert json.loads((enrolled / "locks" / "p01.lock").read_text())["pid"] == first.pid
+    second = labkit_popen("session", "run", enrolled, "P01", *WALL_SIM)
+    try:
+        _wait_for(lambda: (h := session_holder(enrolled, "P01")) and h.pid == second.pid,
+                  what="the second session's lock")
+        _wait_for(lambda: _running_trial(enrolled, "P01"), what="the resumed trial")
+        assert request_stop(enrolled, "P01", "test over", wait_s=5.0).stopped
+        second.communicate(timeout=30)
+    finally:
+        if second.poll() is None:
+            second.kill()
+            second.wait()
+    with open_study(enrolled) as ledger:
+        reasons = [t.abort_reason for t in ledger.trials("P01") if t.state.value == "aborted"]
+    assert any(r.startswith("interrupted: the session process ended") for r in reasons), reasons
+    assert "session stopped: test over" in reasons
+
+
+class _BlockedAtConfirmation(QuietUI):
+    """A UI whose experimenter never answers the 'start the trial?' question."""
+
+    def confirm_trial(self, trial, *, practice):
+        time.sleep(60)
+        return True
+
+
+def test_a_session_waiting_for_a_person_is_interrupted(enrolled: Path):
+    options = SessionOptions(participant="sim", simulated=SimulatedParticipant.from_protocol,
+                             yes=False)
+    threading.Timer(0.5, request_stop, (enrolled, "P01", "excluded by the PI")).start()
+    started = time.monotonic()
+    with pytest.raises(SessionStoppedError, match="excluded by the PI"):
+        run_session(enrolled, "P01", options, _BlockedAtConfirmation())
+    assert time.monotonic() - started < 2.0
+    with open_study(enrolled) as ledger:
+        assert all(t.state.value == "planned" for t in ledger.trials("P01"))
+
+
+def test_lock_in_one_process_refuses_another_handle(enrolled: Path):
+    with SessionLock(enrolled, "P01"), pytest.raises(SessionLockedError, match="pid"):
+        SessionLock(enrolled, "P01").acquire()
+    assert session_holder(enrolled, "P01") is None
