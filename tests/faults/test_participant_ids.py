@@ -12,13 +12,13 @@ import json
 from pathlib import Path
 
 import pytest
+from faultkit import assert_one_line_error, labkit
 
 from labkit.errors import RecordError, StudyError
 from labkit.record.db import open_study
 from labkit.record.paths import inside
 from labkit.spec.participant_id import ParticipantIdError, check_participant_id
 from labkit.spec.protocol import bundled_protocol, validate_protocol
-from tests.faults.conftest import assert_one_line_error, labkit
 
 # The ids (through the CLI), then more for the library's check.
 HOSTILE = ["../evil", "../../x/P9", "a/b", "P" * 10_000, "P0\n1", "P\x01", "P\u202e1", ".",
@@ -30,6 +30,7 @@ def _tree(root: Path) -> set[str]:
     return {p.relative_to(root).as_posix() for p in root.rglob("*")}
 
 
+@pytest.mark.slow
 def test_hostile_ids_are_refused_by_participant_add_and_session_run(quick_study: Path):
     root = quick_study.parent
     assert labkit("participant", "add", quick_study, "P01", "--consent").returncode == 0
@@ -49,6 +50,7 @@ def test_hostile_ids_are_refused_by_participant_add_and_session_run(quick_study:
     assert _tree(root) == before  # no recording, lock or folder appeared anywhere
 
 
+@pytest.mark.slow
 def test_protocol_id_pattern_is_enforced(tmp_path: Path):
     text = bundled_protocol("demo-quick").read_text()
     protocol = tmp_path / "site.yaml"

@@ -16,6 +16,7 @@ import time
 from pathlib import Path
 
 import pytest
+from faultkit import assert_one_line_error, labkit, labkit_popen
 
 from labkit.record.db import open_study
 from labkit.record.session_lock import (
@@ -27,7 +28,8 @@ from labkit.record.session_lock import (
 )
 from labkit.sim import SimulatedParticipant
 from labkit.study.session import QuietUI, SessionOptions, run_session
-from tests.faults.conftest import assert_one_line_error, labkit, labkit_popen
+
+pytestmark = pytest.mark.slow  # sessions in subprocesses, on the wall clock
 
 WALL_SIM = ("--participant", "sim", "--clock", "wall", "--yes", "--no-realtime")
 
