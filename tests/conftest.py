@@ -1,18 +1,20 @@
 """Shared fixtures: the external parts some tests need, and where artifacts go.
 
 A test that needs an external part (a PostgreSQL server, node with the npm packages of
-``tests/js``) asks for it through :func:`require_external`. On a developer's machine a missing
-part skips the test with the reason; under ``CI=true`` it fails the test instead, because CI
-installs every part and a skip there would hide a broken install.
+``tests/js``, an X server) asks for it through :func:`require_external`. On a developer's
+machine a missing part skips the test with the reason; under ``CI=true`` it fails the test
+instead, because CI installs every part and a skip there would hide a broken install.
 """
 
 from __future__ import annotations
 
 import os
+import secrets
 import shutil
 import subprocess
 import sys
 import tempfile
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import NamedTuple
@@ -94,4 +96,85 @@ def quick_demo() -> Iterator[DemoRun]:
         )
         yield DemoRun(out, proc)
     finally:
+        shutil.rmtree(home, ignore_errors=True)
+
+
+class XDisplay(NamedTuple):
+    """A private X server (Xvfb) for tests of what a person sees and types."""
+
+    display: str
+    xauthority: Path
+
+    def env(self, base: dict[str, str] | None = None) -> dict[str, str]:
+        """``base`` (default: this process's environment) pointed at this display, with SDL
+        on its X11 driver (never the dummy one)."""
+        env = dict(os.environ if base is None else base)
+        env.pop("SDL_VIDEODRIVER", None)
+        env.update(DISPLAY=self.display, XAUTHORITY=str(self.xauthority),
+                   SDL_VIDEODRIVER="x11", SDL_AUDIODRIVER="dummy",
+                   PYGAME_HIDE_SUPPORT_PROMPT="1")
+        return env
+
+    def xdotool(self, *args: str) -> None:
+        """Run ``xdotool args`` on this display: real key and pointer events (XTEST)."""
+        subprocess.run(["xdotool", *args], env=self.env(), check=True, timeout=10,
+                       capture_output=True)
+
+    def wait_for_window(self, name: str, timeout_s: float = 30.0) -> str:
+        """The id of the first window whose title contains ``name``, once it is mapped."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            # (`search --name` misses SDL's windows, whose name is UTF-8 only: match it here.)
+            found = subprocess.run(["xdotool", "search", "--onlyvisible", "--class", "."],
+                                   env=self.env(), capture_output=True, text=True, timeout=10)
+            for window in found.stdout.split():
+                title = subprocess.run(["xdotool", "getwindowname", window], env=self.env(),
+                                       capture_output=True, text=True, timeout=10).stdout
+                if name in title:
+                    return window
+            time.sleep(0.1)
+        raise AssertionError(f"no window named {name!r} appeared on {self.display}")
+
+    def press(self, window: str, *keys: str) -> None:
+        """Focus ``window`` and type ``keys`` (X key names: ``Escape``, ``Up``...) into it."""
+        self.xdotool("windowfocus", "--sync", window)
+        self.xdotool("key", "--delay", "50", *keys)
+
+
+@pytest.fixture(scope="session")
+def x_display() -> Iterator[XDisplay]:
+    """An Xvfb server on a free display number, with an MIT cookie (as ``xvfb-run`` makes).
+
+    Missing Xvfb, xauth or xdotool skips (outside CI) or fails (under ``CI=true``).
+    """
+    for tool in ("Xvfb", "xauth", "xdotool"):
+        require_external(shutil.which(tool) is not None,
+                         f"{tool} is not installed (apt-get install xvfb xauth xdotool)")
+    home = Path(tempfile.mkdtemp(prefix="labkit-xvfb-"))
+    cookie = secrets.token_hex(16)
+    server_auth = home / "server.xauth"
+    subprocess.run(["xauth", "-f", str(server_auth), "add", ":0", "MIT-MAGIC-COOKIE-1", cookie],
+                   check=True, capture_output=True)
+    read_fd, write_fd = os.pipe()
+    # -displayfd: the server picks a free display number and writes it to the pipe.
+    server = subprocess.Popen(
+        ["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten", "tcp",
+         "-auth", str(server_auth)],
+        pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write_fd)
+    try:
+        with os.fdopen(read_fd) as pipe:
+            number = pipe.readline().strip()
+        require_external(number.isdigit(), "Xvfb did not start")
+        client_auth = home / "client.xauth"
+        subprocess.run(["xauth", "-f", str(client_auth), "add", f":{number}",
+                        "MIT-MAGIC-COOKIE-1", cookie], check=True, capture_output=True)
+        yield XDisplay(f":{number}", client_auth)
+    finally:
+        server.terminate()
+        try:
+            server.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            server.wait()
         shutil.rmtree(home, ignore_errors=True)

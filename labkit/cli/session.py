@@ -125,12 +125,13 @@ def _print_status(data: dict) -> None:
         reason = f" ({p['status_reason']})" if p["status_reason"] else ""
         table = Table(title=f"{p['id']} — {p['status']}{reason} — order "
                             f"{' → '.join(p['order'])} — {done}/{planned} trials complete")
-        for column in ("trial", "condition", "task", "practice", "attempt", "state",
+        for column in ("trial", "condition", "task", "practice", "attempt", "state", "ended by",
                        "duration (s)"):
             table.add_column(column)
         for t in p["trials"]:
             state = t["state"] + (f": {t['abort_reason']}" if t["abort_reason"] else "")
             table.add_row(str(t["trial"]), t["condition"], t["task"],
                           "yes" if t["practice"] else "", str(t["attempt"]), state,
+                          t["end_reason"] or "",
                           "" if t["duration_s"] is None else f"{t['duration_s']:.1f}")
         console.print(table)

@@ -16,8 +16,10 @@ Space, Esc, Tab, Enter buttons ``a`` (0), ``b`` (1), ``x`` (2), ``start`` (6)
 =====================  ==================================================================
 
 Keys are full deflection (the paper's mapping works best at full speed, see the design notes).
-Opposite keys held together cancel. Losing the window's focus releases every key, so a key
-can never stay stuck down while the participant is in another window.
+Opposite keys held together cancel. A button pressed and released between two reads still reads
+as pressed once, so a quick tap of the stop button (Esc) is never lost between frames. Losing
+the window's focus releases every key, so a key can never stay stuck down while the
+participant is in another window.
 
 Examples
 --------
@@ -90,6 +92,8 @@ class KeyboardJoystick(EventDevice):
     def __init__(self, *, pump_events: bool = True) -> None:
         super().__init__(pump_events=pump_events)
         self._held: set[int] = set()
+        # Keys pressed since the last read (a tap shorter than one read still counts).
+        self._tapped: set[int] = set()
         self._shift = False
         self._keys: dict[int, tuple[int, int, float]] = {}
         self._triggers: dict[int, int] = {}
@@ -113,10 +117,12 @@ class KeyboardJoystick(EventDevice):
         }
         self._shift_mask = pygame.KMOD_SHIFT
         self._held.clear()
+        self._tapped.clear()
         self._shift = False
 
     def close(self) -> None:
         self._held.clear()
+        self._tapped.clear()
 
     def read(self) -> JoystickReading:
         """The reading of the keys held now; never blocks, always connected."""
@@ -138,8 +144,9 @@ class KeyboardJoystick(EventDevice):
             axes[index] -= 1.0
         buttons = [False] * len(GAMEPAD_BUTTONS)
         for key, index in self._buttons.items():
-            if key in self._held:
+            if key in self._held or key in self._tapped:
                 buttons[index] = True
+        self._tapped.clear()
         return JoystickReading(tuple(axes), tuple(buttons), True)
 
     def handle_event(self, event: Any) -> None:
@@ -147,6 +154,7 @@ class KeyboardJoystick(EventDevice):
 
         if event.type == pygame.KEYDOWN:
             self._held.add(event.key)
+            self._tapped.add(event.key)
             self._shift = bool(getattr(event, "mod", 0) & self._shift_mask)
         elif event.type == pygame.KEYUP:
             self._held.discard(event.key)

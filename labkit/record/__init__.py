@@ -19,7 +19,7 @@ from labkit._lazy import lazy_exports
 if TYPE_CHECKING:
     from labkit.record.audit import PROBLEM_CODES, AuditReport, audit_study
     from labkit.record.db import Ledger, PlannedTrial, create_study, open_study
-    from labkit.record.models import ParticipantStatus, TrialState
+    from labkit.record.models import EndReason, ParticipantStatus, TrialState
     from labkit.record.recorder import RecordingSummary, TrialRecorder
     from labkit.record.recover import RecoveryReport
 
@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 _SOURCES = {name: f"labkit.record.{module}" for name, module in {
     "PROBLEM_CODES": "audit", "AuditReport": "audit", "audit_study": "audit",
     "Ledger": "db", "PlannedTrial": "db", "create_study": "db", "open_study": "db",
-    "ParticipantStatus": "models", "TrialState": "models",
+    "EndReason": "models", "ParticipantStatus": "models", "TrialState": "models",
     "RecordingSummary": "recorder", "TrialRecorder": "recorder",
     "RecoveryReport": "recover",
 }.items()}
@@ -37,6 +37,7 @@ __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 __all__ = [
     "PROBLEM_CODES",
     "AuditReport",
+    "EndReason",
     "Ledger",
     "ParticipantStatus",
     "PlannedTrial",

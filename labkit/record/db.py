@@ -35,7 +35,7 @@ Examples
 ('gui', 'planned')
 >>> ledger.trial_running(t.id, folder / "recordings" / "t1.mcap").state.value
 'running'
->>> ledger.trial_aborted(t.id, "robot fault").attempt
+>>> ledger.trial_aborted(t.id, "robot fault", end_reason="error").attempt
 2
 >>> ledger.close()
 """
@@ -68,6 +68,7 @@ from labkit.record.models import (
     Block,
     Demographics,
     DeviceFault,
+    EndReason,
     Note,
     Participant,
     ParticipantStatus,
@@ -555,18 +556,25 @@ class Ledger:
             return row
 
     def trial_complete(
-        self, trial_id: int, summary: Any, metrics: Mapping[str, float | None] | None = None
+        self, trial_id: int, summary: Any, metrics: Mapping[str, float | None] | None = None,
+        *, end_reason: EndReason | str,
     ) -> Trial:
-        """Mark a running trial complete with its file's summary and its metrics.
+        """Mark a running trial complete with its file's summary, its metrics and how it ended.
 
         ``summary`` is the :class:`~labkit.record.recorder.RecordingSummary` that closing
-        the recorder returned.
+        the recorder returned; ``end_reason`` one of the :class:`EndReason` values that
+        complete a trial (``goal_reached``, ``time_limit``, ``experimenter``, ``imported``).
         """
+        reason = _end_reason(end_reason)
+        if reason.aborts:
+            raise StudyError(f"a trial that ended by {reason.value!r} is aborted, not complete; "
+                             f"record it with trial_aborted()")
         if summary is None or not getattr(summary, "sha256", None):
             raise StudyError(f"completing trial {trial_id} needs its file's summary (what "
                              f"TrialRecorder.close() returned); got {summary!r}")
         with self._transaction() as db:
             row = self._transition(db, trial_id, (TrialState.RUNNING,), TrialState.COMPLETE)
+            row.end_reason = reason.value
             self._store_summary(row, summary)
             row.ended_utc_ns = _now_ns()
             for measure, value in (metrics or {}).items():
@@ -582,16 +590,27 @@ class Ledger:
         row.last_log_time_ns = summary.last_log_time_ns
 
     def trial_aborted(
-        self, trial_id: int, reason: str, *, summary: Any = None, retry: bool = True
+        self, trial_id: int, reason: str, *, end_reason: EndReason | str, summary: Any = None,
+        retry: bool = True,
     ) -> Trial | None:
         """Mark a planned or running trial aborted; plan its rerun (returned) unless ``retry``
-        is false. ``summary``: what its file holds, when it was closed (or recovered)."""
+        is false.
+
+        ``reason`` is the text shown to people; ``end_reason`` the :class:`EndReason` that
+        aborts (``stop_button``, ``crash``, ``skipped``, ...). ``summary``: what its file holds,
+        when it was closed (or recovered).
+        """
         if not reason:
             raise StudyError("an aborted trial needs a reason")
+        end = _end_reason(end_reason)
+        if not end.aborts:
+            raise StudyError(f"a trial that ended by {end.value!r} is complete, not aborted; "
+                             f"record it with trial_complete()")
         with self._transaction() as db:
             row = self._transition(db, trial_id, (TrialState.PLANNED, TrialState.RUNNING),
                                    TrialState.ABORTED)
             row.abort_reason = reason
+            row.end_reason = end.value
             row.ended_utc_ns = _now_ns()
             if summary is not None:
                 self._store_summary(row, summary)
@@ -730,6 +749,14 @@ class Ledger:
         with self._transaction() as db:
             return list(db.scalars(select(Provenance).where(
                 Provenance.study_id == self.study_id).order_by(Provenance.id)))
+
+
+def _end_reason(value: EndReason | str) -> EndReason:
+    try:
+        return EndReason(value)
+    except ValueError:
+        raise StudyError(f"end_reason must be one of {', '.join(e.value for e in EndReason)}; "
+                         f"got {value!r}") from None
 
 
 def _require_runnable(participant: Participant) -> Participant:

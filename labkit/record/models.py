@@ -15,8 +15,9 @@ Tables
 ``demographics``     kept apart from the participant row (one row per participant).
 ``session``          seed, clock kind, robot backend, start / end.
 ``block``            the counterbalanced order: position -> condition, per session.
-``trial``            planned -> running -> complete | aborted (+ reason); practice; attempt;
-                     MCAP path, sha256, per-channel counts, first / last log time, nominal rate.
+``trial``            planned -> running -> complete | aborted (+ reason); how it ended
+                     (``end_reason``, one of :class:`EndReason`); practice; attempt; MCAP path,
+                     sha256, per-channel counts, first / last log time, nominal rate.
 ``trial_metric``     (trial, measure) -> value.
 ``questionnaire_response`` / ``answer``  a questionnaire after a block, item by item (raw 1-7),
                      and its free-text comment.
@@ -50,6 +51,7 @@ __all__ = [
     "Block",
     "Demographics",
     "DeviceFault",
+    "EndReason",
     "Note",
     "Participant",
     "ParticipantStatus",
@@ -83,6 +85,38 @@ class TrialState(enum.StrEnum):
     RUNNING = "running"
     COMPLETE = "complete"
     ABORTED = "aborted"
+
+
+class EndReason(enum.StrEnum):
+    """How a trial ended: the ledger's ``trial.end_reason`` and the exports' column.
+
+    The first two are the protocol's own ends; ``experimenter`` is the experimenter ending a
+    trial at the terminal (a complete trial, e.g. a familiarisation the participant is done
+    with). Every other reason marks the trial ``aborted``.
+    """
+
+    GOAL_REACHED = "goal_reached"      #: the true goal within the task's tolerance
+    TIME_LIMIT = "time_limit"          #: the task's (or familiarisation's) time limit
+    EXPERIMENTER = "experimenter"      #: ended by the experimenter's key
+    STOP_BUTTON = "stop_button"        #: the participant's stop button (Esc on the keyboard)
+    DEADLINE_MISSED = "deadline_missed"  #: the control loop broke the protocol's deadline rule
+    JOYSTICK_LOST = "joystick_lost"    #: the joystick stayed disconnected too long
+    CRASH = "crash"                    #: the process ended during the trial (found at resume)
+    INTERRUPTED = "interrupted"        #: Ctrl-C or SIGTERM during the trial
+    ERROR = "error"                    #: an exception in the loop or a device
+    SKIPPED = "skipped"                #: not run: the experimenter skipped it, with a reason
+    WITHDRAWN = "withdrawn"            #: the participant withdrew while it ran
+    EXCLUDED = "excluded"              #: the participant was excluded while it ran
+    IMPORTED = "imported"              #: imported from a study that did not record its end
+
+    @property
+    def aborts(self) -> bool:
+        """Whether a trial that ended this way is ``aborted`` (not a protocol end)."""
+        return self not in _COMPLETE_ENDS
+
+
+_COMPLETE_ENDS = frozenset({EndReason.GOAL_REACHED, EndReason.TIME_LIMIT,
+                            EndReason.EXPERIMENTER, EndReason.IMPORTED})
 
 
 def _enum(cls: type[enum.Enum], name: str) -> Enum:
@@ -192,6 +226,9 @@ class Trial(Base):
         _enum(TrialState, "trial_state"), default=TrialState.PLANNED
     )
     abort_reason: Mapped[str | None] = mapped_column(Text)
+    #: How the trial ended (an :class:`EndReason` value); ``None`` while planned or running.
+    #: Checked by the ledger, stored as text so that a new reason needs no migration.
+    end_reason: Mapped[str | None] = mapped_column(String(32))
     planned_utc_ns: Mapped[int] = mapped_column(BigInteger)
     started_utc_ns: Mapped[int | None] = mapped_column(BigInteger)
     ended_utc_ns: Mapped[int | None] = mapped_column(BigInteger)

@@ -288,13 +288,13 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
     StudyData
         ``participants``: ``participant, status, status_reason, enrolment_index,
         condition_order``. ``trials``: every attempt, ``trial`` (ledger id), ``participant,
-        session, block, position, attempt, condition, task, practice, state, abort_reason,
-        true_goal_index, mcap_path, sha256, nominal_rate_hz`` and one ``recorded_<measure>``
-        column per metric stored with the trials (``distractor_score`` is a copy of
-        ``recorded_distractor_score``, the recorded score used when a trial has no distractor
-        frames). ``questionnaire``: ``participant, condition, scale, item, reverse, raw,
-        scored`` (scored = reverse-coded with the protocol's flags). ``demographics``: one row
-        per participant who gave any.
+        session, block, position, attempt, condition, task, practice, state, end_reason,
+        abort_reason, true_goal_index, mcap_path, sha256, nominal_rate_hz`` and one
+        ``recorded_<measure>`` column per metric stored with the trials (``distractor_score``
+        is a copy of ``recorded_distractor_score``, the recorded score used when a trial has
+        no distractor frames). ``questionnaire``: ``participant, condition, scale, item,
+        reverse, raw, scored`` (scored = reverse-coded with the protocol's flags).
+        ``demographics``: one row per participant who gave any.
     """
     from labkit.record.db import open_study
     from labkit.spec.protocol import parse_protocol
@@ -329,7 +329,8 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                         "block": blocks[trial.block_id].position, "position": trial.position,
                         "attempt": trial.attempt, "condition": trial.condition,
                         "task": trial.task, "practice": bool(trial.practice),
-                        "state": trial.state.value, "abort_reason": trial.abort_reason,
+                        "state": trial.state.value, "end_reason": trial.end_reason,
+                        "abort_reason": trial.abort_reason,
                         "true_goal_index": task.true_goal_index, "mcap_path": trial.mcap_path,
                         "sha256": trial.sha256, "nominal_rate_hz": trial.nominal_rate_hz,
                     }

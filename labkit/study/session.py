@@ -44,7 +44,7 @@ from typing import Any, Protocol
 from labkit.clock import Clock, VirtualClock, WallClock
 from labkit.errors import StudyError
 from labkit.record.db import Ledger, PlannedTrial, open_study
-from labkit.record.models import Trial, TrialState
+from labkit.record.models import EndReason, Trial, TrialState
 from labkit.record.paths import inside
 from labkit.record.recorder import TrialRecorder
 from labkit.record.session_lock import SessionLock, SessionStoppedError
@@ -307,6 +307,12 @@ class _Runner:
             f"the session of {self.code!r} was stopped: {self._stop_reason}; its running "
             f"trial is kept as aborted and nothing more was recorded")
 
+    def _stop_end_reason(self) -> EndReason:
+        """How a trial ended by a stop request ended: the participant's new status says."""
+        status = self.ledger.participant(self.code).status.value
+        return {"withdrawn": EndReason.WITHDRAWN,
+                "excluded": EndReason.EXCLUDED}.get(status, EndReason.INTERRUPTED)
+
     def _check_stop(self) -> None:
         if self._stop_reason is not None:
             raise self._stopped()
@@ -357,7 +363,8 @@ class _Runner:
                               f"{report.output.name}")
             self.ledger.trial_aborted(
                 trial.id, "interrupted: the session process ended during the trial "
-                f"(crash, SIGKILL or Ctrl-C); {detail}", summary=summary)
+                f"(crash, SIGKILL or power loss); {detail}", end_reason=EndReason.CRASH,
+                summary=summary)
             outcome.recovered.append(f"trial {trial.id}: {detail}")
             self.ui.trial_recovered(trial, detail)
 
@@ -412,9 +419,11 @@ class _Runner:
                 result = loop.run()
         except BaseException as error:
             summary = _close_quietly(recorder)
-            reason = ("interrupted by the experimenter (Ctrl-C)"
-                      if isinstance(error, KeyboardInterrupt) else f"error: {error}")
-            self.ledger.trial_aborted(trial.id, reason, summary=summary)
+            if isinstance(error, KeyboardInterrupt):
+                reason, end = "interrupted by the experimenter (Ctrl-C)", EndReason.INTERRUPTED
+            else:
+                reason, end = f"error: {error}", EndReason.ERROR
+            self.ledger.trial_aborted(trial.id, reason, end_reason=end, summary=summary)
             raise
         finally:
             with self._state:
@@ -423,16 +432,16 @@ class _Runner:
         self._record_faults(trial, result)
         if self._stop_reason is not None:
             self.ledger.trial_aborted(trial.id, f"session stopped: {self._stop_reason}",
-                                      summary=summary)
+                                      end_reason=self._stop_end_reason(), summary=summary)
             self._check_stop()
         if result.aborted:
             self.ledger.trial_aborted(trial.id, f"{result.end_reason}: {result.detail}",
-                                      summary=summary)
+                                      end_reason=result.end_reason, summary=summary)
             outcome.trials_aborted += 1
         else:
             metrics = {k: float(v) for k, v in result.metrics.items()
                        if isinstance(v, int | float) and not isinstance(v, bool)}
-            self.ledger.trial_complete(trial.id, summary, metrics)
+            self.ledger.trial_complete(trial.id, summary, metrics, end_reason=result.end_reason)
         outcome.trials_run += 1
         self.ui.trial_finished(trial, result)
 
@@ -513,7 +522,8 @@ class _Runner:
                 if not current.practice:
                     raise StudyError("only a familiarisation may be skipped")
                 self.ledger.trial_aborted(current.id, "familiarisation skipped by the "
-                                          "experimenter", retry=False)
+                                          "experimenter", end_reason=EndReason.SKIPPED,
+                                          retry=False)
                 return
             self.run_trial(current, seed, clock, devices, outcome)
             done = self.ledger.trial(current.id)

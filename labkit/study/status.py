@@ -32,9 +32,9 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
     dict
         ``{"balanced": bool, "balance_note": str, "participants": [{"id", "status",
         "status_reason", "consent", "order", "trials": [{"trial", "condition", "task",
-        "practice", "attempt", "state", "abort_reason", "duration_s"}]}]}``. ``balanced`` says
-        whether the enrolled participants complete whole cycles of the counterbalancing
-        scheme; ``balance_note`` says why not.
+        "practice", "attempt", "state", "end_reason", "abort_reason", "duration_s"}]}]}``.
+        ``balanced`` says whether the enrolled participants complete whole cycles of the
+        counterbalancing scheme; ``balance_note`` says why not.
     """
     protocol = study_protocol(ledger)
     participants = ledger.participants()
@@ -62,6 +62,7 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
                 "practice": bool(t.practice),
                 "attempt": t.attempt,
                 "state": t.state.value,
+                "end_reason": t.end_reason,
                 "abort_reason": t.abort_reason,
                 "duration_s": _duration_s(t),
             }

@@ -91,13 +91,15 @@ __all__ = [
     "run_trial",
 ]
 
-#: Why a trial ends. The first two are the protocol's end conditions.
+#: Why a trial ends (the ledger's ``EndReason`` values the loop itself decides). The first two
+#: are the protocol's end conditions; ``experimenter`` is the experimenter's key.
 END_REASONS = (
-    "goal_reached", "time_limit", "experimenter_stop", "stop_button", "joystick_lost",
+    "goal_reached", "time_limit", "experimenter", "stop_button", "joystick_lost",
     "deadline_missed",
 )
-# Which end reasons the ledger should mark as an aborted trial.
-_ABORTS = frozenset({"joystick_lost", "deadline_missed"})
+# Which end reasons the ledger should mark as an aborted trial: the protocol says the stop
+# button aborts the trial (the robot stops; the trial is run again).
+_ABORTS = frozenset({"stop_button", "joystick_lost", "deadline_missed"})
 
 # Interpreter-lock switch interval during a wall-clock trial, seconds (see TrialLoop.run).
 _SWITCH_INTERVAL_S = 0.00025
@@ -236,8 +238,8 @@ class TrialResult:
     end_reason : str
         One of :data:`END_REASONS`.
     aborted : bool
-        The trial did not end by its protocol (lost joystick, missed deadlines); the ledger
-        marks it ``aborted`` and the session runs it again.
+        The trial did not end by its protocol (stop button, lost joystick, missed deadlines); the
+        ledger marks it ``aborted`` and the session offers to run it again.
     detail : str
         Free text about the end (the stop request's reason, the deadline rule broken).
     ticks : int
@@ -600,7 +602,7 @@ class TrialLoop:
                     end_reason = "time_limit"
                     break
                 if stop.requested:
-                    end_reason, detail = "experimenter_stop", stop.reason
+                    end_reason, detail = "experimenter", stop.reason
                     break
                 if monitor.tripped:
                     end_reason, detail = "deadline_missed", monitor.reason

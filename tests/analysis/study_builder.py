@@ -89,7 +89,7 @@ def build_study(folder: Path, seed: int = 11) -> Path:
                 fraction = 0.25 if trial.condition == "ar_haptic" else 0.5
                 summary = _record(path, meta, rng, fraction + 0.02 * trait, len(task.goals),
                                   task.true_goal_index, task.dim, trial.condition == "ar_haptic")
-                ledger.trial_complete(trial.id, summary)
+                ledger.trial_complete(trial.id, summary, end_reason="goal_reached")
             for block, condition in enumerate(order):
                 base = 5.5 if condition == "ar_haptic" else 4.0
                 answers = {}

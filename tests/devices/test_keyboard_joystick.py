@@ -101,6 +101,18 @@ def test_triggers_and_buttons(pygame_video: Any, keyboard: KeyboardJoystick) -> 
     assert pressed == {"a", "b", "x", "start"}
 
 
+def test_a_tap_between_two_reads_is_read_once(pygame_video: Any,
+                                             keyboard: KeyboardJoystick) -> None:
+    # The screen reads the keys once a frame: a quick tap of Esc (the stop button) pressed and
+    # released within one frame must still reach the trial.
+    pg = pygame_video
+    _key(pg, True, pg.K_ESCAPE)
+    _key(pg, False, pg.K_ESCAPE)
+    stop = GAMEPAD_BUTTONS.index("b")
+    assert keyboard.read().buttons[stop]
+    assert not keyboard.read().buttons[stop]
+
+
 def test_losing_focus_releases_every_key(pygame_video: Any, keyboard: KeyboardJoystick) -> None:
     pg = pygame_video
     _key(pg, True, pg.K_RIGHT)

@@ -57,7 +57,8 @@ def _record(ledger: Ledger, trial: Trial, *, ticks: int = 300, skip: range = ran
             ])
         if end_event:
             rec.write(ch.TRIAL_EVENTS, t0 + ticks * PERIOD_NS, {"event": "end"})
-    ledger.trial_complete(trial.id, rec.summary, {"interaction_time_s": 0.3})
+    ledger.trial_complete(trial.id, rec.summary, {"interaction_time_s": 0.3},
+                          end_reason="goal_reached")
 
 
 @pytest.fixture
@@ -263,7 +264,7 @@ def test_an_interrupted_trial_recovered_and_aborted_passes(tmp_path: Path,
     assert "trial_interrupted" in audit_study(folder).codes()
     with open_study(folder) as ledger:  # what the session runner does when it resumes
         report = recover(path)
-        ledger.trial_aborted(trial.id, "interrupted", summary=report)
+        ledger.trial_aborted(trial.id, "interrupted", end_reason="crash", summary=report)
     audit = audit_study(folder)
     [aborted] = [t for t in audit.trials if t.trial == trial.id]
     assert aborted.problems == [] and aborted.file.endswith(".recovered.mcap")

@@ -25,6 +25,17 @@ from labkit.record.recorder import TrialRecorder
 from labkit.spec.channels import BELIEF
 
 
+def _script():
+    from alembic.config import Config
+    from alembic.script import ScriptDirectory
+
+    import labkit.record.db as db
+
+    config = Config()
+    config.set_main_option("script_location", str(Path(db.__file__).parent / "migrations"))
+    return ScriptDirectory.from_config(config)
+
+
 def test_init_lays_out_the_folder_and_migrates_to_the_models(
     tmp_path: Path, db_url: str | None, protocol_path: Path
 ) -> None:
@@ -35,8 +46,10 @@ def test_init_lays_out_the_folder_and_migrates_to_the_models(
     with ledger.engine.connect() as connection:
         diff = compare_metadata(MigrationContext.configure(connection), Base.metadata)
         assert diff == []
+        heads = _script().get_heads()
+        assert len(heads) == 1, f"the migrations must have one head; found {heads}"
         assert connection.execute(text("select version_num from alembic_version")).scalar() \
-            == "0001"
+            == heads[0]
     protocol = ledger.protocol()
     raw = protocol_path.read_bytes()
     assert protocol.content == raw.decode() and protocol.sha256 == hashlib.sha256(raw).hexdigest()
@@ -88,7 +101,7 @@ def test_a_participants_trials_run_abort_retry_and_complete(
     first = observer.next_unfinished_trial("P01")
     assert first is not None and first.id == trials[0].id and first.practice
     with pytest.raises(StudyError, match="needs its file's summary"):
-        ledger.trial_complete(first.id, None)
+        ledger.trial_complete(first.id, None, end_reason="goal_reached")
     mcap = folder / "recordings" / "t1.mcap"
     ledger.trial_running(first.id, mcap, nominal_rate_hz=1000.0)
     running = observer.trial(first.id)
@@ -97,11 +110,13 @@ def test_a_participants_trials_run_abort_retry_and_complete(
 
     # The process "dies": the running trial is what is unfinished; abort it and rerun.
     assert observer.next_unfinished_trial("P01").id == first.id
-    rerun = ledger.trial_aborted(first.id, "interrupted: process ended during the trial")
+    rerun = ledger.trial_aborted(first.id, "interrupted: process ended during the trial",
+                                 end_reason="crash")
     assert rerun is not None
     assert (rerun.attempt, rerun.retry_of_id, rerun.position) == (2, first.id, 0)
     aborted = observer.trial(first.id)
     assert aborted.state is TrialState.ABORTED and aborted.abort_reason.startswith("interrupted")
+    assert aborted.end_reason == "crash"
     with pytest.raises(TrialStateError, match="aborted; it can become running only from planned"):
         ledger.trial_running(first.id, mcap)
     assert observer.next_unfinished_trial("P01").id == rerun.id
@@ -112,10 +127,16 @@ def test_a_participants_trials_run_abort_retry_and_complete(
         recorder.write(BELIEF, 5, {"tick": 0, "belief": [1.0], "updated": False})
     summary = recorder.summary
     with pytest.raises(TrialStateError, match="planned; it can become complete only from running"):
-        ledger.trial_complete(trials[2].id, summary)
-    ledger.trial_complete(rerun.id, summary, {"interaction_time_s": 1.5, "score": None})
+        ledger.trial_complete(trials[2].id, summary, end_reason="goal_reached")
+    with pytest.raises(StudyError, match="is aborted, not complete"):
+        ledger.trial_complete(rerun.id, summary, end_reason="stop_button")
+    with pytest.raises(StudyError, match="end_reason must be one of goal_reached"):
+        ledger.trial_complete(rerun.id, summary, end_reason="finished")
+    ledger.trial_complete(rerun.id, summary, {"interaction_time_s": 1.5, "score": None},
+                          end_reason="time_limit")
     done = observer.trial(rerun.id)
     assert done.state is TrialState.COMPLETE and done.sha256 == file_sha256(mcap2)
+    assert done.end_reason == "time_limit"
     assert done.message_counts[BELIEF] == 1 and done.first_log_time_ns == 5
     assert observer.metrics(rerun.id) == {"interaction_time_s": 1.5, "score": None}
     with pytest.raises(LedgerError, match="refused"):
@@ -172,3 +193,38 @@ def test_an_unreachable_database_is_a_clean_error_that_leaves_no_half_study(
         create_study(folder, protocol_path, db_url=url)
     assert not folder.exists()
     create_study(folder, protocol_path).close()  # the folder is free for a real attempt
+
+
+def test_migration_0002_fills_end_reason_from_the_abort_text(tmp_path: Path,
+                                                             protocol_path: Path) -> None:
+    """A study made before ``trial.end_reason`` existed gets it from what its rows say."""
+    from labkit.record.db import make_engine, upgrade
+
+    ledger = create_study(tmp_path / "study", protocol_path)
+    ledger.add_participant("P01", consent=True, condition_order=["gui"])
+    session = ledger.start_session("P01", seed=1, clock_kind="virtual", robot_backend="sim")
+    ledger.plan_trials(session.id, [PlannedTrial(0, "gui", t) for t in
+                                    ("placing", "sorting", "avoiding", "forgetting", "placing")])
+    ledger.close()
+    engine = make_engine(f"sqlite:///{tmp_path / 'study' / 'study.db'}")
+    with engine.begin() as connection:
+        connection.execute(text("DROP TABLE alembic_version"))
+    with engine.begin() as connection:  # back to the schema of revision 0001
+        connection.execute(text("ALTER TABLE trial DROP COLUMN end_reason"))
+        connection.execute(text(
+            "CREATE TABLE alembic_version (version_num VARCHAR(32) NOT NULL PRIMARY KEY)"))
+        connection.execute(text("INSERT INTO alembic_version VALUES ('0001')"))
+        reasons = ["interrupted: the session process ended during the trial (crash)",
+                   "interrupted by the experimenter (Ctrl-C)",
+                   "deadline_missed: 11 ticks later than 2.0 ms within 1000 ms",
+                   "robot fault", None]
+        for position, reason in enumerate(reasons):
+            state = "aborted" if reason else "complete"
+            connection.execute(text("UPDATE trial SET state = :s, abort_reason = :r "
+                                    "WHERE position = :p"),
+                               {"s": state, "r": reason, "p": position})
+    upgrade(engine)
+    with engine.connect() as connection:
+        got = connection.execute(text("SELECT end_reason FROM trial ORDER BY position")).all()
+    engine.dispose()
+    assert [r[0] for r in got] == ["crash", "interrupted", "deadline_missed", "error", None]

@@ -61,12 +61,13 @@ class SteeringHand:
 
     def __init__(self, robot, task, *, unplug_at: int | None = None,
                  unplug_for: int | None = None, raise_at: int | None = None,
-                 on_read=None) -> None:
+                 on_read=None, stop_at: int | None = None) -> None:
         self.robot, self.task = robot, task
         self.map = JoystickMapping.from_protocol(PROTOCOL.joystick, task.state,
                                                  PROTOCOL.autonomy.max_speed)
         self.unplug_at, self.raise_at, self.on_read = unplug_at, raise_at, on_read
         self.unplug_for = unplug_for
+        self.stop_at = stop_at
         self.reads = 0
 
     def connect(self) -> None: ...
@@ -90,7 +91,8 @@ class SteeringHand:
         v = v / norm * PROTOCOL.autonomy.max_speed if norm > 0 else v
         # Quantise like a real stick, so a held direction repeats the same reading.
         axes = tuple(round(a, 2) for a in self.map.axes_for(v))
-        return JoystickReading(axes, self.map.buttons_for())
+        stop = self.stop_at is not None and n >= self.stop_at
+        return JoystickReading(axes, self.map.buttons_for(stop_pressed=stop))
 
 
 def _trial(tmp_path: Path, task_id="sorting", condition_id="ar_haptic", *, seed=1,
@@ -204,8 +206,18 @@ def test_time_limit_and_experimenter_stop(tmp_path: Path) -> None:
     result, _, stopped = _trial(
         tmp_path, "sorting", "gui", name="b.mcap", stop=stop,
         hand_kwargs={"on_read": lambda n: n == 300 and stop.set("experimenter pressed s")})
-    assert result.end_reason == "experimenter_stop" and result.ticks == 301
+    assert result.end_reason == "experimenter" and result.ticks == 301
     assert result.detail == "experimenter pressed s" and stopped
+
+
+def test_the_stop_button_aborts_the_trial_and_stops_the_robot(tmp_path: Path) -> None:
+    # Observed: the stop button (Esc on the keyboard fallback) ended the trial as complete.
+    result, path, stopped = _trial(tmp_path, "sorting", "gui", hand_kwargs={"stop_at": 400})
+    assert result.end_reason == "stop_button" and result.aborted and stopped
+    assert result.ticks == 400
+    events = [orjson.loads(d) for t, _, d in _messages(path) if t == TRIAL_EVENTS]
+    assert events[-1]["event"] == "abort"
+    assert events[-1]["data"]["end_reason"] == "stop_button"
 
 
 def test_stop_from_another_thread_under_the_wall_clock(tmp_path: Path) -> None:
@@ -224,7 +236,7 @@ def test_stop_from_another_thread_under_the_wall_clock(tmp_path: Path) -> None:
                                        hand_kwargs={"on_read": start_timer})
     finally:
         timer.cancel()
-    assert result.end_reason == "experimenter_stop" and stopped
+    assert result.end_reason == "experimenter" and stopped
     # At least 0.3 s of 1 ms grid points passed: each one ran or was skipped after a stall.
     assert 299 <= result.ticks + result.lateness["skipped"] < 5000
     assert result.lateness["ticks"] == result.ticks

@@ -409,7 +409,8 @@ def _import_trial(ledger: Any, spec: Any, users: Path, code: str, session_id: in
                      flags)
     summary = recorder.close()
     metrics = _metrics(ticks, task, row.condition, code, spec, float(distractor))
-    ledger.trial_complete(row.id, summary, metrics)
+    # The original logs do not say how a trial ended (goal, time limit or the experimenter).
+    ledger.trial_complete(row.id, summary, metrics, end_reason="imported")
     return summary
 
 

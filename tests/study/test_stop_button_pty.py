@@ -1,0 +1,77 @@
+"""The stop button as a participant presses it: Esc in the real distractor window.
+
+Observed: pressing the stop button (Esc on the keyboard fallback) ended the trial as
+``complete``, offered no retry, and exported it as a normal trial. Here a person's session runs
+in a real pseudo-terminal with its window on a private X server (Xvfb); Esc is a real key event
+(XTEST, through xdotool) into that window. The trial must end ``aborted`` with
+``end_reason='stop_button'``, the robot stopped, and the rerun offered at once.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import orjson
+import pytest
+from mcap.reader import make_reader
+from typer.testing import CliRunner
+
+from labkit.cli import app
+from labkit.record.db import open_study
+from labkit.record.models import TrialState
+from labkit.spec.channels import ROBOT_STATE, TRIAL_EVENTS
+from labkit.spec.protocol import bundled_protocol
+
+pexpect = pytest.importorskip("pexpect")
+
+
+def _study(tmp_path: Path) -> Path:
+    study = tmp_path / "study"
+    runner = CliRunner()
+    assert runner.invoke(app, ["study", "init", str(study), "--protocol",
+                               str(bundled_protocol("demo-quick"))]).exit_code == 0
+    assert runner.invoke(app, ["participant", "add", str(study), "P01", "--consent"]
+                         ).exit_code == 0
+    return study
+
+
+def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(tmp_path, x_display):
+    study = _study(tmp_path)
+    env = x_display.env()
+    env.update(TERM="dumb", COLUMNS="200")
+    child = pexpect.spawn(sys.executable, ["-m", "labkit", "session", "run", str(study), "P01",
+                                           "--joystick", "keyboard", "--no-familiarisation"],
+                          env=env, encoding="utf-8", timeout=90, dimensions=(60, 200))
+    try:
+        child.expect("to start")
+        child.sendline("")
+        child.expect(r"Trial \d+ running")
+        window = x_display.wait_for_window("labkit distractor")
+        time.sleep(1.0)  # well into the trial (9.5 s long), as a participant would press it
+        x_display.press(window, "Escape")  # one tap, as a person taps it
+        child.expect(r"aborted: stop_button")
+        child.expect("attempt 2")  # the retry is offered, not started
+        child.expect("to start")
+        child.sendintr()
+        child.expect(pexpect.EOF)
+    finally:
+        child.close(force=True)
+
+    with open_study(study) as ledger:
+        trials = ledger.trials("P01")
+        first = trials[0]
+        assert first.state is TrialState.ABORTED and first.end_reason == "stop_button"
+        [rerun] = [t for t in trials if t.retry_of_id == first.id]
+        assert rerun.state is TrialState.PLANNED and rerun.attempt == 2
+        path = study / first.mcap_path
+    with open(path, "rb") as f:
+        messages = [(c.topic, orjson.loads(m.data)) for _, c, m in
+                    make_reader(f).iter_messages()]
+    events = [m for t, m in messages if t == TRIAL_EVENTS]
+    assert events[-1]["event"] == "abort" and events[-1]["data"]["end_reason"] == "stop_button"
+    # Well before the task's 9.5 s time limit, and nothing moved the robot after the press.
+    assert 300 < events[-1]["data"]["ticks"] < 9000
+    states = [m for t, m in messages if t == ROBOT_STATE]
+    assert len(states) == events[-1]["data"]["ticks"]
