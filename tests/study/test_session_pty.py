@@ -22,7 +22,6 @@ from typer.testing import CliRunner
 from labkit.cli import app
 from labkit.record.db import open_study
 from labkit.record.models import TrialState
-from labkit.spec.protocol import bundled_protocol
 
 pexpect = pytest.importorskip("pexpect")
 
@@ -78,13 +77,9 @@ def _drive(child, *, kill_in_trial: int | None = None, answers: list[str] | None
 
 
 @pytest.mark.slow
-def test_interactive_session_with_sigkill_and_resume(tmp_path):
-    study = tmp_path / "study"
+def test_interactive_session_with_sigkill_and_resume(enrolled_study):
+    study = enrolled_study("P01")
     runner = CliRunner()
-    assert runner.invoke(app, ["study", "init", str(study), "--protocol",
-                               str(bundled_protocol("demo-quick"))]).exit_code == 0
-    assert runner.invoke(app, ["participant", "add", str(study), "P01", "--consent"]
-                         ).exit_code == 0
     env = dict(os.environ, TERM="dumb", SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy",
                PYGAME_HIDE_SUPPORT_PROMPT="1", COLUMNS="200")
     log: list[str] = []

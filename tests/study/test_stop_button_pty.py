@@ -11,34 +11,20 @@ from __future__ import annotations
 
 import sys
 import time
-from pathlib import Path
 
 import orjson
 import pytest
 from mcap.reader import make_reader
-from typer.testing import CliRunner
 
-from labkit.cli import app
 from labkit.record.db import open_study
 from labkit.record.models import TrialState
 from labkit.spec.channels import ROBOT_STATE, TRIAL_EVENTS
-from labkit.spec.protocol import bundled_protocol
 
 pexpect = pytest.importorskip("pexpect")
 
 
-def _study(tmp_path: Path) -> Path:
-    study = tmp_path / "study"
-    runner = CliRunner()
-    assert runner.invoke(app, ["study", "init", str(study), "--protocol",
-                               str(bundled_protocol("demo-quick"))]).exit_code == 0
-    assert runner.invoke(app, ["participant", "add", str(study), "P01", "--consent"]
-                         ).exit_code == 0
-    return study
-
-
-def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(tmp_path, x_display):
-    study = _study(tmp_path)
+def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(enrolled_study, x_display):
+    study = enrolled_study("P01")
     env = x_display.env()
     env.update(TERM="dumb", COLUMNS="200")
     child = pexpect.spawn(sys.executable, ["-m", "labkit", "session", "run", str(study), "P01",
