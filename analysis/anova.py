@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -124,6 +125,13 @@ def rm_anova(
             f"a repeated-measures ANOVA needs 2+ levels and 2+ complete subjects; found {k} "
             f"levels and {n} complete subjects (dropped {n_dropped} incomplete)"
         )
+    values = wide.to_numpy(dtype=float)
+    residual = (values - values.mean(axis=1, keepdims=True) - values.mean(axis=0)
+                + values.mean())
+    if not np.any(np.abs(residual) > 1e-12 * max(1.0, float(np.abs(values).max()))):
+        # No error variance (e.g. every answer the same): F is undefined or infinite, and
+        # pingouin's sphericity test divides by zero. Report what is defined.
+        return _degenerate_anova(values, within, n, k, n_dropped, n_averaged)
     long = _long(wide, dv, within, subject)
     detailed = pg.rm_anova(long, dv=dv, within=within, subject=subject, detailed=True)
     ss_effect, ss_error = float(detailed.loc[0, "SS"]), float(detailed.loc[1, "SS"])
@@ -154,6 +162,21 @@ def rm_anova(
         "n_dropped": n_dropped,
     }
     table = pd.DataFrame([row])
+    table.attrs["n_averaged"] = n_averaged
+    return table
+
+
+def _degenerate_anova(values: np.ndarray, within: str, n: int, k: int, n_dropped: int,
+                      n_averaged: int) -> pd.DataFrame:
+    """The ANOVA row of data without error variance: F = inf (p = 0) if the levels differ."""
+    effect = float(n * ((values.mean(axis=0) - values.mean()) ** 2).sum())
+    F, p = (math.inf, 0.0) if effect > 0 else (math.nan, math.nan)
+    nan = math.nan
+    table = pd.DataFrame([{
+        "Source": within, "F": F, "ddof1": k - 1, "ddof2": (k - 1) * (n - 1), "p_unc": p,
+        "np2": 1.0 if effect > 0 else nan, "ng2": nan, "W_mauchly": nan, "p_mauchly": nan,
+        "eps_gg": nan, "p_gg": p, "eps_hf": nan, "p_hf": p, "n": n, "n_dropped": n_dropped,
+    }])
     table.attrs["n_averaged"] = n_averaged
     return table
 
