@@ -51,7 +51,7 @@ from labkit.record.session_lock import SessionLock, SessionStoppedError
 from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.spec.questionnaire import Item
 from labkit.study.enrolment import study_protocol
-from labkit.study.participant import ParticipantFactory
+from labkit.study.participant import ParticipantFactory, Respondent
 from labkit.study.trial_loop import TrialLoop, TrialResult, TrialSpec
 
 __all__ = [
@@ -65,6 +65,8 @@ __all__ = [
     "plan_session",
     "run_session",
     "session_seed",
+    "session_trial_spec",
+    "simulated_answers",
 ]
 
 CLOCKS = ("wall", "virtual")
@@ -259,6 +261,29 @@ def plan_session(protocol: StudyProtocol, order: list[str], *,
     return plan
 
 
+def session_trial_spec(protocol: StudyProtocol, trial: Any, *, seed: int,
+                       names: tuple[str | int, ...]) -> TrialSpec:
+    """The :class:`TrialSpec` of a planned session trial (``task``, ``condition``, ``practice``).
+
+    A familiarisation runs for the protocol's maximum and does not end at the goal; ``names``
+    (participant, position, attempt) seed the trial's own streams.
+    """
+    return TrialSpec(
+        protocol=protocol, task_id=trial.task, condition_id=trial.condition, seed=seed,
+        practice=trial.practice,
+        time_limit_s=protocol.familiarisation_max_s if trial.practice else None,
+        end_at_goal=not trial.practice, names=names,
+    )
+
+
+def simulated_answers(protocol: StudyProtocol, respondent: Respondent,
+                      condition: str) -> dict[str, int]:
+    """A simulated participant's questionnaire about ``condition``, every answer validated."""
+    questionnaire = protocol.questionnaire
+    return {item.id: questionnaire.check_answer(item.id, respondent.answer(item, condition))
+            for item in questionnaire.items}
+
+
 # ---------------------------------------------------------------------------- the runner
 class _Runner:
     def __init__(self, ledger: Ledger, code: str, options: SessionOptions, ui: SessionUI,
@@ -399,12 +424,8 @@ class _Runner:
             "attempt": trial.attempt, "practice": trial.practice,
             "clock": self.options.clock_kind, "robot": self.options.robot,
         }
-        practice_s = self.protocol.familiarisation_max_s
-        spec = TrialSpec(
-            protocol=self.protocol, task_id=trial.task, condition_id=trial.condition, seed=seed,
-            practice=trial.practice, time_limit_s=practice_s if trial.practice else None,
-            end_at_goal=not trial.practice, names=(self.code, trial.position, trial.attempt),
-        )
+        spec = session_trial_spec(self.protocol, trial, seed=seed,
+                                  names=(self.code, trial.position, trial.attempt))
         self._check_stop()
         self.ledger.trial_running(trial.id, path, nominal_rate_hz=self.protocol.control_rate_hz)
         recorder = TrialRecorder(path, metadata=metadata)
@@ -455,16 +476,12 @@ class _Runner:
     def questionnaire(self, session_id: int, block: Any, devices: Any) -> None:
         questionnaire = self.protocol.questionnaire
         condition = self.protocol.condition(block.condition)
-        answers: dict[str, int] = {}
-        for item in questionnaire.items:
-            if devices.simulated is not None:
-                value = devices.simulated.answer(item, block.condition)
-            else:
-                value = self.ui.ask_answer(item, questionnaire.points, condition.name)
-            answers[item.id] = questionnaire.check_answer(item.id, value)
         if devices.simulated is not None:
+            answers = simulated_answers(self.protocol, devices.simulated, block.condition)
             comment = devices.simulated.comment(block.condition) or None
         else:
+            answers = {item.id: questionnaire.check_answer(item.id, self.ui.ask_answer(
+                item, questionnaire.points, condition.name)) for item in questionnaire.items}
             comment = self.ui.ask_comment(condition.name)
         self.ledger.add_answers(session_id, _QUESTIONNAIRE, answers,
                                 block_position=block.position, comment=comment,
