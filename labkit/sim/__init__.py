@@ -12,12 +12,19 @@ runs either in the real trial loop, in memory).
 from labkit.sim.action import SimAction
 from labkit.sim.answers import Experience
 from labkit.sim.params import ParticipantParams
+from labkit.sim.params_file import (
+    FittedParticipants,
+    load_sim_params,
+    sim_params_factory,
+    write_sim_params,
+)
 from labkit.sim.participant import SimJoystick, SimPointer, SimulatedParticipant
 from labkit.sim.scripted import STATE_STICK, ScriptedHands, ScriptedInput
 
 __all__ = [
     "STATE_STICK",
     "Experience",
+    "FittedParticipants",
     "ParticipantParams",
     "ScriptedHands",
     "ScriptedInput",
@@ -25,4 +32,7 @@ __all__ = [
     "SimJoystick",
     "SimPointer",
     "SimulatedParticipant",
+    "load_sim_params",
+    "sim_params_factory",
+    "write_sim_params",
 ]

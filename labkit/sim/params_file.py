@@ -1,0 +1,124 @@
+"""A file of simulated-participant parameters (``labkit fit-model`` writes it).
+
+The file replaces some or all of a protocol's ``simulated_participant`` spreads (population
+mean, between-participant SD, and the clip range of each parameter)::
+
+    format: labkit-sim-params/1
+    protocol: mullen2021            # the protocol it was fitted to (informative)
+    simulated_participant:
+      rationality: {mean: 9.5, sd: 2.1, min: 4.0, max: 25.0}
+      ...
+    fit: {...}                      # how it was fitted (informative; never read back)
+
+:func:`sim_params_factory` turns it into the factory that ``session run --participant sim``,
+``labkit demo`` and ``labkit simulate`` hand to the study layer, and the file's sha256 that
+they record.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+from collections.abc import Mapping
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import yaml
+
+from labkit.errors import SimError
+from labkit.sim.params import ParticipantParams
+from labkit.sim.participant import SimulatedParticipant
+from labkit.spec.protocol import SpreadParam
+
+if TYPE_CHECKING:
+    from labkit.spec.protocol import Protocol
+
+__all__ = ["FORMAT", "FittedParticipants", "load_sim_params", "sim_params_factory",
+           "write_sim_params"]
+
+FORMAT = "labkit-sim-params/1"
+_NAMES = tuple(f.name for f in dataclasses.fields(ParticipantParams))
+
+
+@dataclasses.dataclass(frozen=True)
+class FittedParticipants:
+    """A participant factory whose parameters are drawn from ``spread`` (picklable).
+
+    ``spread`` replaces the protocol's entries of the same name; the others stay.
+    """
+
+    spread: dict[str, SpreadParam]
+
+    def __call__(self, protocol: Protocol, participant_index: int,
+                 seed: int) -> SimulatedParticipant:
+        """Participant ``participant_index`` under session seed ``seed``."""
+        merged = {**protocol.simulated_participant, **self.spread}
+        return SimulatedParticipant.from_protocol(
+            dataclasses.replace(protocol, simulated_participant=merged), participant_index,
+            seed)
+
+
+def _spread(name: str, entry: Any, where: str) -> SpreadParam:
+    if not isinstance(entry, Mapping) or set(entry) != {"mean", "sd", "min", "max"}:
+        raise SimError(f"{where}: simulated_participant.{name} must be "
+                       f"{{mean, sd, min, max}}; found {entry!r}")
+    try:
+        mean, sd, lo, hi = (float(entry[k]) for k in ("mean", "sd", "min", "max"))
+    except (TypeError, ValueError):
+        raise SimError(f"{where}: simulated_participant.{name} must hold numbers; found "
+                       f"{entry!r}") from None
+    if sd < 0 or lo > hi:
+        raise SimError(f"{where}: simulated_participant.{name} needs sd >= 0 and min <= max; "
+                       f"found {entry!r}")
+    return SpreadParam(mean, sd, lo, hi)
+
+
+def load_sim_params(path: str | Path) -> tuple[dict[str, SpreadParam], str]:
+    """The spreads of a parameters file and the file's sha256.
+
+    Raises
+    ------
+    SimError
+        A file that is not a parameters file, or names a parameter the model does not have.
+    """
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+        data = yaml.safe_load(raw)
+    except (OSError, yaml.YAMLError) as error:
+        raise SimError(f"{path}: cannot read the parameters file: {error}") from None
+    if not isinstance(data, Mapping) or data.get("format") != FORMAT:
+        raise SimError(f"{path}: not a simulated-participant parameters file (expected "
+                       f"'format: {FORMAT}'); write one with `labkit fit-model`")
+    section = data.get("simulated_participant")
+    if not isinstance(section, Mapping) or not section:
+        raise SimError(f"{path}: simulated_participant must map parameter names to "
+                       f"{{mean, sd, min, max}}")
+    unknown = sorted(set(section) - set(_NAMES))
+    if unknown:
+        raise SimError(f"{path}: unknown parameters {unknown}; the model has {list(_NAMES)}")
+    spread = {name: _spread(name, entry, str(path)) for name, entry in section.items()}
+    return spread, hashlib.sha256(raw).hexdigest()
+
+
+def sim_params_factory(path: str | Path | None) -> tuple[Any, str | None]:
+    """``(factory, sha256)`` of a parameters file; the protocol's own spreads for ``None``."""
+    if path is None:
+        return SimulatedParticipant.from_protocol, None
+    spread, digest = load_sim_params(path)
+    return FittedParticipants(spread), digest
+
+
+def write_sim_params(path: str | Path, spread: Mapping[str, SpreadParam], *, protocol_id: str,
+                     fit: Mapping[str, Any] | None = None) -> str:
+    """Write a parameters file; its sha256."""
+    data = {
+        "format": FORMAT, "protocol": protocol_id,
+        "simulated_participant": {name: {"mean": float(p.mean), "sd": float(p.sd),
+                                         "min": float(p.min), "max": float(p.max)}
+                                  for name, p in spread.items()},
+        "fit": dict(fit or {}),
+    }
+    text = yaml.safe_dump(data, sort_keys=False)
+    Path(path).write_text(text, "utf-8")
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
