@@ -29,6 +29,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("labkit.live",),
     ("labkit.sim",),
     ("labkit.study",),
+    ("labkit.design",),
     ("labkit.bench",),
     ("labkit.cli",),
     ("labkit.__main__",),
@@ -37,8 +38,9 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 ANALYSIS_MAY_USE = (*LAYERS[0], "labkit.spec")
 #: ... and record's readers (the tidy tables of a study and the per-trial measures).
 RECORD_READERS = ("labkit.record.tables", "labkit.record.metrics")
-#: Who may import ``analysis``: only the top layer (the CLI glues analysis to the study).
-ANALYSIS_USERS = ("labkit.bench", "labkit.cli")
+#: Who may import ``analysis``: the top layers (the CLI glues analysis to the study; design
+#: analyses the studies it simulates with the protocol's plan).
+ANALYSIS_USERS = ("labkit.design", "labkit.bench", "labkit.cli")
 #: Downward imports that are still not allowed, and why.
 FORBIDDEN = {("labkit.study", "labkit.sim"): "the study layer drives a participant through its "
              "contract (labkit.study.participant); the caller hands the simulated one down"}
@@ -250,7 +252,7 @@ def test_a_lazy_circle_is_caught(tmp_path: Path) -> None:
     graph = import_graph(root)
     assert ["labkit.feedback.ar", "labkit.feedback.channel"] in circles(graph)
     assert ["analysis", "labkit.record"] in package_circles(graph)
-    assert any("only labkit.bench, labkit.cli may import analysis" in p
+    assert any("only labkit.design, labkit.bench, labkit.cli may import analysis" in p
                for p in layer_violations(graph))
 
 

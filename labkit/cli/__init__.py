@@ -27,6 +27,7 @@ app = typer.Typer(
 #: Modules of ``labkit.cli`` that register commands, in the order ``--help`` lists them.
 COMMAND_MODULES = (
     "demo",
+    "design",
     "study",
     "participant",
     "session",

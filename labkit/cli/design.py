@@ -1,0 +1,98 @@
+"""``labkit simulate``: power of a protocol's planned contrasts from simulated studies."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from labkit.cli._common import console, handle_errors
+
+__all__ = ["register"]
+
+
+def _counts(text: str) -> list[int]:
+    from labkit.errors import SimError
+
+    try:
+        return [int(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise SimError(f"--participants must be comma-separated whole numbers such as "
+                       f"8,12,16; got {text!r}") from None
+
+
+def _protocol_path(name: str) -> Path:
+    from labkit.spec.protocol import bundled_protocol
+
+    path = Path(name)
+    return path if path.suffix or path.exists() else bundled_protocol(name)
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("simulate")
+    @handle_errors
+    def simulate(
+        protocol: str = typer.Argument(
+            ..., help="A protocol YAML file, or a bundled protocol's name (mullen2021, "
+                      "demo-quick)."),
+        participants: str = typer.Option(
+            "8,12,16,24,32", "--participants", "-n",
+            help="Study sizes N to evaluate, comma-separated."),
+        replicates: int = typer.Option(
+            100, "--replicates", "-r", min=1,
+            help="Simulated studies; 1 is a dry run (trial durations, prompts, critical "
+                 "states per task)."),
+        params: Path | None = typer.Option(
+            None, "--params", "--sim-params", exists=True, dir_okay=False,
+            help="Fitted simulated-participant parameters (`labkit fit-model`'s file)."),
+        seed: int = typer.Option(0, "--seed", min=0, help="The design's seed."),
+        out: Path | None = typer.Option(
+            None, "--out", help="The run's folder (default: <protocol>-power-<time>); an "
+                                "earlier run there with the same arguments is resumed."),
+        scheduler: str | None = typer.Option(
+            None, "--scheduler", help="A Dask scheduler, tcp://HOST:PORT (default: a local "
+                                      "process pool)."),
+        workers: int | None = typer.Option(
+            None, "--workers", min=1, help="Local worker processes (default: one per core)."),
+        record: int = typer.Option(
+            0, "--record", min=0, help="Keep this many sampled participants as MCAP files "
+                                       "under OUT/recordings/."),
+    ) -> None:
+        """Estimate the power of a protocol's planned contrasts by simulating whole studies."""
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        from labkit.design.simulate import simulate as run
+        from labkit.sim import sim_params_factory
+
+        simulated, params_sha = sim_params_factory(params)
+        progress = Progress("[bold]{task.description}", BarColumn(), MofNCompleteColumn(),
+                            TimeElapsedColumn(), "ETA", TimeRemainingColumn(), console=console)
+        with progress:
+            job = progress.add_task("simulated participants", total=None)
+
+            def on_progress(done: int, total: int) -> None:
+                progress.update(job, completed=done, total=total)
+
+            result = run(_protocol_path(protocol), participants=_counts(participants),
+                         replicates=replicates, simulated=simulated, params_sha256=params_sha,
+                         seed=seed, out=out, scheduler=scheduler, workers=workers,
+                         record=record, on_progress=on_progress)
+        if replicates == 1:
+            console.print("Dry run, per task and condition:")
+            console.print(result.dry_run.to_string(index=False, float_format="{:.3g}".format),
+                          markup=False, highlight=False)
+        else:
+            console.print(result.power.to_string(index=False, float_format="{:.3f}".format),
+                          markup=False, highlight=False)
+        console.print(
+            f"{result.tasks_run} participants simulated now, {result.tasks_resumed} found done; "
+            f"{result.wall_s:.1f} s wall, {result.cpu_s_per_participant:.2f} s CPU per "
+            f"participant.", markup=False, highlight=False)
+        console.print(f"Results: {result.folder}/power.csv, report {result.report}",
+                      markup=False, highlight=False)

@@ -1,0 +1,156 @@
+"""The figures and the HTML report of a design run (power curve, effect sizes, balance)."""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from labkit.spec.protocol import Protocol
+
+__all__ = ["balance_table", "write_report"]
+
+
+def balance_table(power: pd.DataFrame, cycle: int) -> pd.DataFrame:
+    """Per ``n``: whether the counterbalancing is complete, and what the last step bought.
+
+    Columns ``n, balanced, full_cycles, extra_participants, mean_power,
+    power_gain_per_participant`` (mean over contrasts of the change in power from the
+    previous ``n``, per added participant).
+    """
+    if power.empty:
+        return pd.DataFrame(columns=["n", "balanced", "full_cycles", "extra_participants",
+                                     "mean_power", "power_gain_per_participant"])
+    mean = power.groupby("n")["power"].mean()
+    rows, previous = [], None
+    for n, value in mean.items():
+        n = int(n)
+        gain: float | None = None if previous is None else (value - previous[1]) / (n - previous[0])
+        rows.append({"n": n, "balanced": n % cycle == 0, "full_cycles": n // cycle,
+                     "extra_participants": n % cycle, "mean_power": value,
+                     "power_gain_per_participant": gain})
+        previous = (n, value)
+    return pd.DataFrame(rows)
+
+
+def _png(fig: Any) -> str:
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
+    return base64.b64encode(buffer.getvalue()).decode("ascii")
+
+
+def _power_figure(power: pd.DataFrame, folder: Path) -> Any:
+    import matplotlib.pyplot as plt
+
+    measures = list(dict.fromkeys(power["measure"]))
+    cols = min(3, max(1, len(measures)))
+    rows = -(-len(measures) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
+    for ax, measure in zip(axes.flat, measures, strict=False):
+        part = power[power["measure"] == measure]
+        for contrast, g in part.groupby("contrast", sort=False):
+            ax.errorbar(g["n"], g["power"], yerr=[g["power"] - g["power_lo"],
+                                                  g["power_hi"] - g["power"]],
+                        marker="o", capsize=2, label=contrast,
+                        linewidth=2.2 if contrast == "omnibus" else 1.0)
+        ax.axhline(0.8, color="grey", linestyle=":", linewidth=1)
+        ax.set_ylim(-0.02, 1.02)
+        ax.set_title(measure, fontsize=9)
+        ax.set_xlabel("participants (N)")
+        ax.set_ylabel("power")
+        ax.legend(fontsize=6)
+    for ax in list(axes.flat)[len(measures):]:
+        ax.set_visible(False)
+    fig.tight_layout()
+    fig.savefig(folder / "power.png", dpi=110)
+    return fig
+
+
+def _effects_figure(effects: pd.DataFrame, folder: Path) -> Any:
+    import matplotlib.pyplot as plt
+
+    n = int(effects["n"].max())
+    part = effects[effects["n"] == n]
+    measures = list(dict.fromkeys(part["measure"]))
+    cols = min(3, max(1, len(measures)))
+    rows = -(-len(measures) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
+    for ax, measure in zip(axes.flat, measures, strict=False):
+        m = part[(part["measure"] == measure) & (part["contrast"] != "omnibus")]
+        labels = list(dict.fromkeys(m["contrast"]))
+        data = [m.loc[m["contrast"] == c, "effect"].dropna().to_numpy() for c in labels]
+        if labels:
+            ax.boxplot(data, orientation="horizontal", tick_labels=labels)
+        ax.axvline(0.0, color="grey", linewidth=1)
+        ax.set_title(f"{measure} (N = {n})", fontsize=9)
+        ax.set_xlabel("Hedges' g (X − Y)")
+        ax.tick_params(axis="y", labelsize=7)
+    for ax in list(axes.flat)[len(measures):]:
+        ax.set_visible(False)
+    fig.tight_layout()
+    fig.savefig(folder / "effects.png", dpi=110)
+    return fig
+
+
+def _table(frame: pd.DataFrame) -> str:
+    return frame.to_html(index=False, float_format=lambda x: f"{x:.3g}", border=0)
+
+
+def write_report(folder: Path, protocol: Protocol, power: pd.DataFrame, effects: pd.DataFrame,
+                 dry_run: pd.DataFrame, *, cycle: int, manifest: Mapping[str, Any],
+                 cpu_s_per_participant: float) -> Path:
+    """Write ``power.png``, ``effects.png`` and ``report.html`` into ``folder``; the report."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    figures = []
+    if not power.empty:
+        for make in (_power_figure, _effects_figure):
+            fig = make(power if make is _power_figure else effects, folder)
+            figures.append(_png(fig))
+            plt.close(fig)
+    balance = balance_table(power, cycle)
+    plan = protocol.analysis
+    head = html.escape(f"{protocol.name} ({protocol.id}): power of the planned contrasts")
+    settings = ", ".join(f"{k} = {html.escape(str(v))}" for k, v in manifest.items())
+    parts = [
+        f"<!doctype html><html><head><meta charset='utf-8'><title>{head}</title>"
+        "<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}"
+        "td,th{padding:2px 8px;text-align:right}</style></head><body>",
+        f"<h1>{head}</h1>",
+        f"<p>Run: {settings}. Mean CPU per simulated participant: "
+        f"{cpu_s_per_participant:.2f} s.</p>",
+        "<p>Each replicate is a whole simulated study (enrolment in the counterbalanced order, "
+        "every condition and task through the real trial loop on the virtual clock, the "
+        "questionnaire after each condition) analysed with the protocol's plan: "
+        f"{html.escape(plan.aggregate_statistic)} over tasks, one-way repeated-measures ANOVA "
+        f"(omnibus: Greenhouse-Geisser p), post-hoc {html.escape(plan.posthoc_test)} with "
+        f"{html.escape(plan.correction)} correction, α = {plan.significance}. Power is the "
+        "fraction of replicates with p &lt; α, with a 95 % Wilson interval. Studies of "
+        "different N are nested: a study of N is a replicate's first N participants.</p>",
+    ]
+    if figures:
+        parts.append("<h2>Power against N</h2>")
+        parts.append(f"<img src='data:image/png;base64,{figures[0]}' style='max-width:100%'>")
+        parts.append("<h2>Estimated effect sizes at the largest N</h2>")
+        parts.append(f"<img src='data:image/png;base64,{figures[1]}' style='max-width:100%'>")
+    parts += ["<h2>Power table</h2>", _table(power),
+              f"<h2>Counterbalancing: N against a full cycle of {cycle} orders</h2>",
+              "<p>An N that is not a multiple of the cycle leaves some orders more frequent "
+              "than others. The simulated participant has no carry-over between conditions "
+              "(no learning or fatigue across blocks), so in simulation the extra "
+              "participants only add power (the gain per participant below); the cost of the "
+              "order confound an unbalanced N adds in real data is not in the model and is "
+              "not estimated here.</p>", _table(balance),
+              "<h2>Dry run: per task and condition</h2>", _table(dry_run),
+              "</body></html>"]
+    report = folder / "report.html"
+    report.write_text("\n".join(parts), "utf-8")
+    return report

@@ -1,0 +1,259 @@
+"""``labkit simulate``: the power of a protocol's planned contrasts, by simulating whole studies.
+
+A design run simulates ``replicates`` studies of ``max(participants)`` participants each; a
+study of ``n`` is a replicate's first ``n`` participants (so the participant counts are nested,
+as adding people to one study would be, and cost only the largest). Each participant is one
+task (:mod:`labkit.design.task`), run through an executor (:mod:`labkit.design.executor`)
+and streamed to ``participants.jsonl`` as it finishes. When every participant of a replicate
+is in, its studies of each ``n`` are analysed with the plan (:mod:`labkit.design.power`) and
+streamed to ``analyses.jsonl``. At the end: ``power.csv``, ``effects.csv``,
+``dry_run.csv`` (trial durations, prompts, critical-state frequency per task and condition)
+and the report (:mod:`labkit.design.report`).
+
+The folder's ``design.json`` holds the arguments; the same command again resumes where it
+stopped, other arguments are refused (:func:`labkit.design.results.check_manifest`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+import labkit
+from labkit.design.executor import open_executor, run_tasks
+from labkit.design.power import analyse_replicate, power_table
+from labkit.design.results import JsonLines, check_manifest, require_folder
+from labkit.design.task import ParticipantTask, run_participant_task
+from labkit.errors import SimError
+from labkit.seeding import component_rng
+from labkit.spec.protocol import Protocol, parse_protocol
+from labkit.study.counterbalance import cycle_length
+from labkit.study.participant import ParticipantFactory
+
+__all__ = ["SimulationResult", "default_out", "dry_run_table", "effects_table", "simulate"]
+
+
+@dataclass
+class SimulationResult:
+    """What :func:`simulate` made.
+
+    Attributes
+    ----------
+    folder : Path
+    power : DataFrame
+        ``power.csv``'s table.
+    dry_run : DataFrame
+        Per task and condition: trials, mean/SD/max duration, prompts per trial, fraction of
+        critical ticks.
+    tasks_run, tasks_resumed : int
+        Participants simulated in this call, and found already done on disk.
+    wall_s : float
+        This call's wall time, seconds.
+    cpu_s_per_participant : float
+        Mean CPU seconds per simulated participant (over all records).
+    """
+
+    folder: Path
+    power: pd.DataFrame
+    dry_run: pd.DataFrame
+    tasks_run: int
+    tasks_resumed: int
+    wall_s: float
+    cpu_s_per_participant: float
+    report: Path | None = None
+
+
+def default_out(protocol_id: str, now: datetime | None = None) -> Path:
+    """``<protocol>-power-YYYYmmdd-HHMMSS`` in the working directory."""
+    stamp = (now or datetime.now(UTC)).strftime("%Y%m%d-%H%M%S")
+    return Path(f"{protocol_id}-power-{stamp}")
+
+
+def _participant_counts(participants: Sequence[int], protocol: Protocol) -> list[int]:
+    counts = sorted(set(int(n) for n in participants))
+    if not counts or counts[0] < 2:
+        raise SimError(f"--participants needs counts of at least 2 (a repeated-measures "
+                       f"ANOVA needs 2 participants); got {list(participants)}")
+    return counts
+
+
+def _recorded_keys(seed: int, replicates: int, participants: int, k: int
+                   ) -> set[tuple[int, int]]:
+    """The ``k`` participants kept as MCAP files, drawn from the design's seed."""
+    if k <= 0:
+        return set()
+    keys = [(r, i) for r in range(replicates) for i in range(participants)]
+    chosen = component_rng(seed, "design", "record").choice(len(keys), min(k, len(keys)),
+                                                            replace=False)
+    return {keys[int(j)] for j in chosen}
+
+
+def dry_run_table(records: Sequence[dict[str, Any]], protocol: Protocol) -> pd.DataFrame:
+    """Per task and condition: trial durations, prompts and critical-state frequency."""
+    rows = [{**t, "participant": r["code"], "replicate": r["replicate"]}
+            for r in records for t in r["trials"] if not t["practice"]]
+    columns = ["task", "condition", "trials", "duration_mean_s", "duration_sd_s",
+               "duration_max_s", "time_limit_reached", "prompts_per_trial",
+               "critical_fraction"]
+    if not rows:
+        return pd.DataFrame(columns=columns)
+    frame = pd.DataFrame(rows)
+    out = []
+    for (task, condition), g in frame.groupby(["task", "condition"], sort=False):
+        out.append({
+            "task": task, "condition": condition, "trials": len(g),
+            "duration_mean_s": g["duration_s"].mean(), "duration_sd_s": g["duration_s"].std(),
+            "duration_max_s": g["duration_s"].max(),
+            "time_limit_reached": int((g["end_reason"] == "time_limit").sum()),
+            "prompts_per_trial": g["prompts"].mean(),
+            "critical_fraction": g["critical_ticks"].sum() / max(int(g["ticks"].sum()), 1)})
+    table = pd.DataFrame(out, columns=columns)
+    tasks = {t: i for i, t in enumerate(protocol.task_ids)}
+    conditions = {c: i for i, c in enumerate(protocol.condition_ids)}
+    return table.sort_values(["task", "condition"], key=lambda s: s.map(
+        tasks if s.name == "task" else conditions)).reset_index(drop=True)
+
+
+def effects_table(analyses: Sequence[dict[str, Any]]) -> pd.DataFrame:
+    """Every replicate's estimated effect and p per contrast and ``n`` (``effects.csv``)."""
+    rows = [{"replicate": a["replicate"], "n": a["n"], **c} for a in analyses
+            for c in a["contrasts"]]
+    return pd.DataFrame(rows, columns=["replicate", "n", "measure", "contrast", "effect", "p",
+                                       "significant"])
+
+
+def simulate(
+    protocol_path: str | Path,
+    *,
+    participants: Sequence[int],
+    replicates: int,
+    simulated: ParticipantFactory,
+    params_sha256: str | None = None,
+    seed: int = 0,
+    out: Path | None = None,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    record: int = 0,
+    report: bool = True,
+    on_progress: Callable[[int, int], None] | None = None,
+) -> SimulationResult:
+    """Simulate ``replicates`` studies of the protocol and estimate its contrasts' power.
+
+    Parameters
+    ----------
+    protocol_path : path-like
+        The protocol file.
+    participants : sequence of int
+        The study sizes ``n`` to evaluate (e.g. 8, 12, 16, 24, 32).
+    replicates : int
+        Simulated studies (1: a dry run of the protocol).
+    simulated : ParticipantFactory
+        Builds each simulated participant (``SimulatedParticipant.from_protocol``, or a
+        fitted parameters file's factory); handed down by the caller.
+    params_sha256 : str, optional
+        The parameters file's hash (recorded in the manifest: other parameters, other run).
+    seed : int
+        The design's seed; participant ``i`` of replicate ``r`` is seeded from (seed, r, i).
+    out : Path, optional
+        The run's folder (default :func:`default_out`); an earlier run there is resumed.
+    scheduler : str, optional
+        A Dask scheduler (``tcp://HOST:PORT``); default: a local process pool.
+    workers : int, optional
+        Local worker processes (default: one per core).
+    record : int
+        Keep this many participants, drawn from the seed, as MCAP files under
+        ``out/recordings/``.
+    report : bool
+        Write the figures and ``report.html``.
+    on_progress : callable, optional
+        ``on_progress(done, total)`` participants, after each one.
+    """
+    if replicates < 1:
+        raise SimError(f"--replicates must be at least 1; got {replicates}")
+    if seed < 0:
+        raise SimError(f"--seed must be a non-negative integer; got {seed}")
+    if record < 0:
+        raise SimError(f"--record must be 0 or more participants; got {record}")
+    path = Path(protocol_path)
+    text = path.read_text("utf-8")
+    protocol = parse_protocol(text, str(path))
+    counts = _participant_counts(participants, protocol)
+    largest = counts[-1]
+    folder = require_folder(Path(out) if out is not None else default_out(protocol.id))
+    manifest = {
+        "protocol_id": protocol.id, "protocol_sha256": protocol.sha256,
+        "participants": counts, "replicates": replicates, "seed": seed,
+        "sim_params_sha256": params_sha256, "record": record,
+        "labkit_version": labkit.__version__,
+    }
+    check_manifest(folder, manifest)
+    started = time.perf_counter()
+    participants_log = JsonLines(folder / "participants.jsonl")
+    analyses_log = JsonLines(folder / "analyses.jsonl")
+    records: dict[tuple[int, int], dict[str, Any]] = {
+        (r["replicate"], r["index"]): r for r in participants_log}
+    analysed = {(a["replicate"], a["n"]) for a in analyses_log}
+    recorded = _recorded_keys(seed, replicates, largest, record)
+    recordings = str(folder / "recordings")
+    tasks = [ParticipantTask(text, simulated, seed, r, i,
+                             recordings if (r, i) in recorded else None)
+             for r in range(replicates) for i in range(largest) if (r, i) not in records]
+    resumed = len(records)
+    total = replicates * largest
+
+    def analyse_ready(replicate: int) -> None:
+        batch = [records[(replicate, i)] for i in range(largest) if (replicate, i) in records]
+        if len(batch) < largest:
+            return
+        for n in counts:
+            if (replicate, n) not in analysed:
+                analyses_log.append({"replicate": replicate, "n": n,
+                                     "contrasts": analyse_replicate(batch, protocol, n)})
+                analysed.add((replicate, n))
+
+    for replicate in range(replicates):  # finish what an interrupted run had simulated
+        analyse_ready(replicate)
+    if on_progress is not None:
+        on_progress(len(records), total)
+
+    def on_result(task: ParticipantTask, result: dict[str, Any]) -> None:
+        participants_log.append(result)
+        records[task.key] = result
+        analyse_ready(task.replicate)
+        if on_progress is not None:
+            on_progress(len(records), total)
+
+    if tasks:
+        with open_executor(scheduler, workers=workers) as executor_factory:
+            run_tasks(tasks, run_participant_task, executor_factory, on_result)
+    ordered = [records[k] for k in sorted(records)]
+    analyses = sorted(analyses_log, key=lambda a: (a["replicate"], a["n"]))
+    power = power_table(analyses)
+    power.to_csv(folder / "power.csv", index=False)
+    effects = effects_table(analyses)
+    effects.to_csv(folder / "effects.csv", index=False)
+    dry = dry_run_table(ordered, protocol)
+    dry.to_csv(folder / "dry_run.csv", index=False)
+    cpu = sum(float(r.get("cpu_s", 0.0)) for r in ordered) / max(len(ordered), 1)
+    result = SimulationResult(folder, power, dry, len(tasks), resumed,
+                              time.perf_counter() - started, cpu)
+    if report:
+        from labkit.design.report import write_report
+
+        cycle = cycle_length(len(protocol.counterbalancing.conditions or protocol.condition_ids),
+                             protocol.counterbalancing.scheme)
+        result.report = write_report(folder, protocol, power, effects, dry, cycle=cycle,
+                                     manifest=manifest, cpu_s_per_participant=cpu)
+    return result
+
+
+def file_sha256(path: Path) -> str:
+    """The sha256 of a file's bytes (hex)."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()

@@ -1,0 +1,198 @@
+"""labkit simulate: one trial loop, the plan's analysis, resume/refuse, identical on every executor.
+
+Everything runs the real trial loop on demo-quick (2 conditions, 2 short tasks, ~2 s of CPU
+per simulated participant), so the designs here are tiny: enough participants and replicates
+to exercise each path, never to estimate a real power.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import threading
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from labkit.design.executor import SerialExecutor, open_executor, run_tasks
+from labkit.design.power import POWER_COLUMNS
+from labkit.design.results import JsonLines
+from labkit.design.simulate import simulate
+from labkit.design.task import ParticipantTask, run_participant_task, task_seed
+from labkit.errors import SimError
+from labkit.record.db import create_study, open_study
+from labkit.sim import SimulatedParticipant
+from labkit.spec.protocol import bundled_protocol
+from labkit.study.enrolment import enrol
+from labkit.study.session import SessionOptions, run_session
+
+QUICK = bundled_protocol("demo-quick")
+FACTORY = SimulatedParticipant.from_protocol
+
+
+def _deterministic(folder: Path) -> dict[str, object]:
+    """Everything a run wrote that must not depend on where tasks ran (not cpu_s)."""
+    records = sorted(({k: v for k, v in r.items() if k != "cpu_s"}
+                      for r in JsonLines(folder / "participants.jsonl")),
+                     key=lambda r: (r["replicate"], r["index"]))
+    analyses = sorted(JsonLines(folder / "analyses.jsonl"),
+                      key=lambda a: (a["replicate"], a["n"]))
+    return {"records": records, "analyses": analyses,
+            "power": (folder / "power.csv").read_text(),
+            "effects": (folder / "effects.csv").read_text(),
+            "dry_run": (folder / "dry_run.csv").read_text()}
+
+
+def test_a_task_is_the_session_runner_without_a_ledger(tmp_path: Path) -> None:
+    # The same participant through run_session (ledger, MCAP files) and through a design task
+    # (null recorder): every trial's metrics and every answer are the same.
+    task = ParticipantTask(QUICK.read_text(), FACTORY, seed=5, replicate=1, index=1)
+    record = run_participant_task(task)
+    folder = tmp_path / "study"
+    with create_study(folder, QUICK) as ledger:
+        enrol(ledger, "P01", consent=True)
+        enrol(ledger, "P02", consent=True)
+    seed = task_seed(5, 1, 1)
+    run_session(folder, "P02", SessionOptions(participant="sim", clock="virtual", yes=True,
+                                              familiarisation=False, seed=seed,
+                                              simulated=FACTORY))
+    with open_study(folder) as ledger:
+        trials = sorted(ledger.trials("P02"), key=lambda t: t.position)
+        metrics = [(t.condition, t.task, ledger.metrics(t.id)) for t in trials]
+        answers = [values for _, values in ledger.answers(trials[0].session_id)]
+    assert record["order"] == [t.condition for t in trials][::2]
+    assert len(record["trials"]) == len(metrics) == 4
+    for ours, (condition, task_id, theirs) in zip(record["trials"], metrics, strict=True):
+        assert (ours["condition"], ours["task"]) == (condition, task_id)
+        for name in ("interaction_time_s", "final_belief_true_goal", "distractor_score"):
+            assert ours[name] == pytest.approx(theirs[name], rel=0, abs=1e-12), name
+    assert answers == [record["answers"][c] for c in record["order"]]
+
+
+def test_power_csv_and_report(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    result = simulate(QUICK, participants=[2, 3], replicates=2, simulated=FACTORY, seed=2,
+                      out=out, workers=1)
+    power = pd.read_csv(out / "power.csv")
+    assert list(power.columns) == POWER_COLUMNS
+    measures = ["interaction_time_s", "distractor_score", "teaching_efficiency",
+                "final_belief_true_goal"]
+    assert set(measures) <= set(power["measure"])
+    assert {"scale:prefer", "scale:intent"} <= set(power["measure"])
+    # one row per contrast, measure and N: demo-quick has 2 conditions, so 1 pair + omnibus
+    assert set(power["contrast"]) == {"omnibus", "ar_haptic-gui"}
+    assert len(power) == power[["contrast", "measure", "n"]].drop_duplicates().shape[0]
+    assert sorted(power["n"].unique()) == [2, 3]
+    assert ((power["power_lo"] <= power["power"]) & (power["power"] <= power["power_hi"])).all()
+    # power is the fraction of replicates with a significant contrast
+    effects = pd.read_csv(out / "effects.csv")
+    for row in power.itertuples():
+        part = effects[(effects["measure"] == row.measure) & (effects["contrast"] == row.contrast)
+                       & (effects["n"] == row.n)]
+        assert len(part) == 2
+        assert row.power == pytest.approx(part["significant"].mean())
+    html = (out / "report.html").read_text()
+    assert "Power against N" in html and "data:image/png;base64" in html
+    assert (out / "power.png").stat().st_size > 1000
+    dry = pd.read_csv(out / "dry_run.csv")
+    assert set(dry["task"]) == {"sorting", "placing"} and (dry["trials"] == 6).all()
+    assert ((dry["critical_fraction"] > 0) & (dry["critical_fraction"] < 1)).all()
+    assert result.tasks_run == 6 and result.cpu_s_per_participant > 0
+
+
+def test_resume_and_refuse(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    full = tmp_path / "full"
+    simulate(QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=4, out=full,
+             workers=1, report=False)
+    # An interrupted run: one participant on disk plus a line torn by the crash.
+    first = next(iter(JsonLines(full / "participants.jsonl")))
+    simulate(QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=4, out=out,
+             workers=1, report=False)
+    (out / "participants.jsonl").write_text(json.dumps(first, sort_keys=True) + "\n"
+                                            + '{"replicate": 1, "ind')
+    (out / "analyses.jsonl").unlink()
+    resumed = simulate(QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=4,
+                       out=out, workers=1, report=False)
+    assert (resumed.tasks_resumed, resumed.tasks_run) == (1, 3)
+    assert _deterministic(out) == _deterministic(full)
+    with pytest.raises(SimError, match=r"other arguments \(seed: 4 there, 5 now\)"):
+        simulate(QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=5, out=out,
+                 workers=1)
+    (tmp_path / "junk").mkdir()
+    (tmp_path / "junk" / "x.txt").write_text("x")
+    with pytest.raises(SimError, match="not empty"):
+        simulate(QUICK, participants=[2], replicates=1, simulated=FACTORY, out=tmp_path / "junk")
+
+
+@pytest.mark.slow
+def test_identical_in_one_process_a_local_pool_and_dask(tmp_path: Path) -> None:
+    distributed = pytest.importorskip("distributed")
+    args = dict(participants=[2], replicates=2, simulated=FACTORY, seed=11, report=False)
+    simulate(QUICK, out=tmp_path / "serial", workers=1, **args)
+    simulate(QUICK, out=tmp_path / "pool", workers=2, **args)
+    with distributed.LocalCluster(host="127.0.0.1", n_workers=2, threads_per_worker=1,
+                                  processes=True, dashboard_address=None) as cluster:
+        assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
+        simulate(QUICK, out=tmp_path / "dask", scheduler=cluster.scheduler_address, **args)
+    serial = _deterministic(tmp_path / "serial")
+    assert serial == _deterministic(tmp_path / "pool")
+    assert serial == _deterministic(tmp_path / "dask")
+
+
+@pytest.mark.slow
+def test_a_killed_worker_has_its_tasks_rerun_with_the_same_result(tmp_path: Path) -> None:
+    text = QUICK.read_text()
+    tasks = [ParticipantTask(text, FACTORY, seed=8, replicate=0, index=i) for i in range(4)]
+    expected = {t.key: run_participant_task(t) for t in tasks}
+    results: dict[tuple[int, int], dict] = {}
+    pools = []
+    killed: list[int] = []
+
+    with open_executor(workers=2) as factory:
+        def tracking_factory():
+            pools.append(factory())
+            return pools[-1]
+
+        def killer() -> None:
+            # SIGKILL one of the first pool's worker processes while its tasks run.
+            deadline = time.monotonic() + 60
+            while time.monotonic() < deadline:
+                procs = getattr(pools[0], "_processes", None) if pools else None
+                if procs:
+                    pid = next(iter(procs))
+                    time.sleep(0.5)
+                    os.kill(pid, signal.SIGKILL)
+                    killed.append(pid)
+                    return
+                time.sleep(0.05)
+
+        thread = threading.Thread(target=killer)
+        thread.start()
+        run_tasks(tasks, run_participant_task, tracking_factory,
+                  lambda task, result: results.__setitem__(task.key, result))
+        thread.join()
+    assert killed, "no worker was killed"
+    assert len(pools) >= 2, "the broken pool was not replaced"
+    assert set(results) == set(expected)
+    for key, record in results.items():
+        assert {k: v for k, v in record.items() if k != "cpu_s"} == \
+            {k: v for k, v in expected[key].items() if k != "cpu_s"}
+
+
+def test_serial_executor_reports_a_task_error() -> None:
+    def boom(x: int) -> int:
+        raise SimError("bad task")
+
+    with pytest.raises(SimError, match="bad task"):
+        run_tasks([1], boom, SerialExecutor, lambda t, r: None)
+
+
+def test_bad_arguments_are_one_line(tmp_path: Path) -> None:
+    with pytest.raises(SimError, match="at least 2"):
+        simulate(QUICK, participants=[1], replicates=1, simulated=FACTORY, out=tmp_path / "a")
+    with pytest.raises(SimError, match="--replicates"):
+        simulate(QUICK, participants=[2], replicates=0, simulated=FACTORY, out=tmp_path / "b")

@@ -1,0 +1,47 @@
+"""`labkit simulate` on the command line: a dry run's table, the power table, clean errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+from typer.testing import CliRunner
+
+from labkit.cli import app
+
+
+def test_a_dry_run_reports_durations_prompts_and_critical_states(tmp_path: Path) -> None:
+    out = tmp_path / "dry"
+    result = CliRunner().invoke(app, ["simulate", "demo-quick", "--participants", "2",
+                                      "--replicates", "1", "--workers", "1", "--record", "1",
+                                      "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert "Dry run, per task and condition" in result.output
+    assert "critical_fraction" in result.output and "prompts_per_trial" in result.output
+    dry = pd.read_csv(out / "dry_run.csv")
+    assert len(dry) == 4 and (dry["duration_mean_s"] > 0).all()
+    # --record 1: one participant's four trials kept as MCAP files, read back
+    from mcap.reader import make_reader
+
+    files = sorted((out / "recordings").glob("*.mcap"))
+    assert len(files) == 4
+    with open(files[0], "rb") as handle:
+        topics = {channel.topic for channel in make_reader(handle).get_summary().channels.values()}
+    assert {"/autonomy/belief", "/joystick", "/trial/events"} <= topics
+    again = CliRunner().invoke(app, ["simulate", "demo-quick", "--participants", "2",
+                                     "--replicates", "1", "--workers", "1", "--record", "1",
+                                     "--out", str(out)])
+    assert again.exit_code == 0 and "0 participants simulated now, 2 found done" in again.output
+
+
+def test_bad_arguments_exit_two_with_one_line(tmp_path: Path) -> None:
+    result = CliRunner().invoke(app, ["simulate", "demo-quick", "--participants", "8,x",
+                                      "--out", str(tmp_path / "x")])
+    assert result.exit_code == 2
+    assert "comma-separated whole numbers" in result.output and "Traceback" not in result.output
+    bad = tmp_path / "params.yaml"
+    bad.write_text("format: something-else\n")
+    result = CliRunner().invoke(app, ["simulate", "demo-quick", "--params", str(bad),
+                                      "--out", str(tmp_path / "y")])
+    assert result.exit_code == 2 and "not a simulated-participant parameters file" in \
+        result.output
