@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Callable
+from pathlib import Path
 from typing import ParamSpec, TypeVar
 
 import typer
@@ -11,7 +12,7 @@ from rich.console import Console
 
 from labkit.errors import LabkitError
 
-__all__ = ["EXIT_ERROR", "console", "err_console", "handle_errors"]
+__all__ = ["EXIT_ERROR", "console", "err_console", "handle_errors", "protocol_file"]
 
 #: Exit status of a command stopped by a :class:`~labkit.errors.LabkitError`.
 EXIT_ERROR = 2
@@ -37,3 +38,11 @@ def handle_errors(func: Callable[P, R]) -> Callable[P, R]:
             raise typer.Exit(EXIT_ERROR) from None
 
     return wrapper
+
+
+def protocol_file(name: str) -> Path:
+    """A protocol argument: a file (a name with a suffix, or an existing path) or a bundled id."""
+    from labkit.spec.protocol import bundled_protocol
+
+    path = Path(name)
+    return path if path.suffix or path.exists() else bundled_protocol(name)

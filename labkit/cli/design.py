@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from labkit.cli._common import console, handle_errors
+from labkit.cli._common import console, handle_errors, protocol_file
 
 __all__ = ["register"]
 
@@ -19,13 +19,6 @@ def _counts(text: str) -> list[int]:
     except ValueError:
         raise SimError(f"--participants must be comma-separated whole numbers such as "
                        f"8,12,16; got {text!r}") from None
-
-
-def _protocol_path(name: str) -> Path:
-    from labkit.spec.protocol import bundled_protocol
-
-    path = Path(name)
-    return path if path.suffix or path.exists() else bundled_protocol(name)
 
 
 def register(app: typer.Typer) -> None:
@@ -79,7 +72,7 @@ def register(app: typer.Typer) -> None:
             def on_progress(done: int, total: int) -> None:
                 progress.update(job, completed=done, total=total)
 
-            result = run(_protocol_path(protocol), participants=_counts(participants),
+            result = run(protocol_file(protocol), participants=_counts(participants),
                          replicates=replicates, simulated=simulated, params_sha256=params_sha,
                          seed=seed, out=out, scheduler=scheduler, workers=workers,
                          record=record, on_progress=on_progress)

@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 from rich.console import Console
 
-from labkit.cli._common import EXIT_ERROR, console, err_console, handle_errors
+from labkit.cli._common import EXIT_ERROR, console, err_console, handle_errors, protocol_file
 
 __all__ = ["register"]
 
@@ -46,10 +46,9 @@ def register(app: typer.Typer) -> None:
                       "demo-quick)."),
     ) -> None:
         """Summarise a protocol: conditions, tasks, autonomy parameters and its hash."""
-        from labkit.spec.protocol import bundled_protocol, load_protocol
+        from labkit.spec.protocol import load_protocol
 
-        path = Path(file) if Path(file).suffix or Path(file).exists() else bundled_protocol(file)
-        p = load_protocol(path)
+        p = load_protocol(protocol_file(file))
         a = p.autonomy
         say(console, f"{p.id} v{p.version}: {p.name}")
         say(console, f"  sha256 {p.sha256}")
