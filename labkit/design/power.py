@@ -86,7 +86,10 @@ def wilson_interval(successes: int, trials: int, *, z: float = 1.959963984540054
     centre = p + z2 / (2 * trials)
     half = z * math.sqrt(p * (1 - p) / trials + z2 / (4 * trials * trials))
     denominator = 1 + z2 / trials
-    return max(0.0, (centre - half) / denominator), min(1.0, (centre + half) / denominator)
+    # At k = 0 and k = R the bound is exactly 0 or 1 (rounding would leave it a hair inside).
+    lo = 0.0 if successes == 0 else max(0.0, (centre - half) / denominator)
+    hi = 1.0 if successes == trials else min(1.0, (centre + half) / denominator)
+    return lo, hi
 
 
 def study_tables(records: Sequence[Mapping[str, Any]], protocol: Protocol,

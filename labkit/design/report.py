@@ -54,8 +54,9 @@ def _power_figure(power: pd.DataFrame, folder: Path) -> Any:
     for ax, measure in zip(axes.flat, measures, strict=False):
         part = power[power["measure"] == measure]
         for contrast, g in part.groupby("contrast", sort=False):
-            ax.errorbar(g["n"], g["power"], yerr=[g["power"] - g["power_lo"],
-                                                  g["power_hi"] - g["power"]],
+            below = (g["power"] - g["power_lo"]).clip(lower=0.0)
+            above = (g["power_hi"] - g["power"]).clip(lower=0.0)
+            ax.errorbar(g["n"], g["power"], yerr=[below, above],
                         marker="o", capsize=2, label=contrast,
                         linewidth=2.2 if contrast == "omnibus" else 1.0)
         ax.axhline(0.8, color="grey", linestyle=":", linewidth=1)
