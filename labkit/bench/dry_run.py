@@ -30,7 +30,8 @@ from labkit.errors import SimError
 from labkit.sim.participant import SimulatedParticipant
 from labkit.sim.scripted import STATE_STICK, ScriptedHands, ScriptedInput
 from labkit.spec.channels import BELIEF, CRITICALITY, PROMPT, ROBOT_STATE, TRIAL_EVENTS
-from labkit.study.trial_loop import TrialDevices, TrialResult, TrialSpec, run_trial
+from labkit.study.trial import TrialDevices, TrialResult, TrialSpec
+from labkit.study.trial_loop import run_trial
 
 if TYPE_CHECKING:
     from labkit.spec.protocol import Condition, Protocol
@@ -46,7 +47,7 @@ _EVENTS = (PROMPT, TRIAL_EVENTS)
 class MemoryRecorder:
     """A trial recorder that keeps in memory what a dry run reads back.
 
-    It has the two methods the trial loop writes with (:class:`~labkit.study.trial_loop.Recorder`).
+    It has the two methods the trial loop writes with (:class:`~labkit.study.trial.Recorder`).
 
     Parameters
     ----------

@@ -34,7 +34,8 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
     from labkit.sim.participant import SimulatedParticipant
     from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.scheduler import DeadlineMonitor, DeadlineRule
-    from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
+    from labkit.study.trial import TrialDevices, TrialSpec
+    from labkit.study.trial_loop import TrialLoop
 
     protocol = load_protocol(bundled_protocol("mullen2021"))
     clock = WallClock()

@@ -140,8 +140,10 @@ def run_segment(
     from labkit.record.recorder import METADATA_KEYS, TrialRecorder
     from labkit.spec.channels import DISTRACTOR_FRAME
     from labkit.spec.protocol import bundled_protocol, load_protocol
+    from labkit.study.distractor_drivers import distractor_config
     from labkit.study.scheduler import DeadlineRule
-    from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec, distractor_config
+    from labkit.study.trial import TrialDevices, TrialSpec
+    from labkit.study.trial_loop import TrialLoop
 
     if mode not in MODES:
         raise ValueError(f"mode must be one of {MODES}; got {mode!r}")

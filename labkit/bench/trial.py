@@ -124,7 +124,8 @@ def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
     from labkit.record.recorder import TrialRecorder
     from labkit.sim.participant import SimulatedParticipant
     from labkit.spec.protocol import bundled_protocol, load_protocol
-    from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
+    from labkit.study.trial import TrialDevices, TrialSpec
+    from labkit.study.trial_loop import TrialLoop
 
     protocol = load_protocol(bundled_protocol(protocol_name))
     timer = _Timer()

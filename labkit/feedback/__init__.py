@@ -6,7 +6,7 @@ condition by a :class:`PromptLog`, which is not a channel.
 """
 
 from labkit.feedback.ar import ARChannel, build_scene_update
-from labkit.feedback.channel import FeedbackChannel, FeedbackContext, FeedbackError
+from labkit.feedback.channel import FeedbackChannel, FeedbackContext, FeedbackError, Pacer
 from labkit.feedback.gui import GuiChannel
 from labkit.feedback.haptic import HapticChannel
 from labkit.feedback.prompts import PromptLog
@@ -21,6 +21,7 @@ __all__ = [
     "FeedbackStack",
     "GuiChannel",
     "HapticChannel",
+    "Pacer",
     "PromptLog",
     "build_scene_update",
 ]

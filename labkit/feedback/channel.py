@@ -126,33 +126,43 @@ class FeedbackContext:
 
 
 class Pacer:
-    """Says when a channel's next update is due, at a fixed rate on the session clock.
+    """Says when the next update of a fixed-rate activity is due, on the session clock.
 
-    After a stall the next update is one period after the late one: no burst of catch-up
-    frames.
+    Updates lie on the grid ``start + round(k / rate)`` (the period is not rounded, so 60 Hz
+    stays 60 Hz over a long trial); after a stall the next update is the first grid point after
+    the late one: no burst of catch-up frames. The feedback channels and the distractor's
+    drivers all pace themselves with it.
 
     Examples
     --------
     >>> pacer = Pacer(30.0, start_ns=0)
     >>> [t for t in range(0, 100_000_000, 1_000_000) if pacer.due(t)]
     [0, 34000000, 67000000]
+    >>> late = Pacer(60.0, start_ns=0)
+    >>> late.due(0), late.due(100_000_000), late.next_ns  # a stall of 100 ms: one update
+    (True, True, 116666667)
     """
 
-    __slots__ = ("next_ns", "period_ns")
+    __slots__ = ("_count", "_period_ns", "_start_ns", "next_ns")
 
     def __init__(self, rate_hz: float, start_ns: int) -> None:
         if not rate_hz > 0:
             raise FeedbackError(f"a channel's rate must be > 0 Hz; got {rate_hz}")
-        self.period_ns = round(1e9 / rate_hz)
+        self._period_ns = 1e9 / rate_hz
+        self._start_ns = start_ns
+        self._count = 0
+        #: Session time of the next update, nanoseconds.
         self.next_ns = start_ns
 
     def due(self, t_ns: int) -> bool:
         """Whether an update is due at ``t_ns``; if so, the next one is scheduled."""
         if t_ns < self.next_ns:
             return False
-        self.next_ns += self.period_ns
+        self._count += 1
+        self.next_ns = self._start_ns + round(self._count * self._period_ns)
         if self.next_ns <= t_ns:
-            self.next_ns = t_ns + self.period_ns
+            self._count = int((t_ns - self._start_ns) // self._period_ns) + 1
+            self.next_ns = self._start_ns + round(self._count * self._period_ns)
         return True
 
 

@@ -2,7 +2,11 @@
 
 * :mod:`~labkit.study.counterbalance` — Williams squares and the other order schemes.
 * :mod:`~labkit.study.scheduler` — the fixed-rate tick scheduler and the deadline rule.
-* :mod:`~labkit.study.trial_loop` — one trial, ticking at the control rate.
+* :mod:`~labkit.study.trial_loop` — one trial, ticking at the control rate: the runner of a
+  :mod:`~labkit.study.trial_controller` (``start / step / stop``); the value types in
+  :mod:`~labkit.study.trial`, the messages in :mod:`~labkit.study.trial_messages`, the
+  distractor's drivers in :mod:`~labkit.study.distractor_drivers`, the simulated participant's
+  view in :mod:`~labkit.study.view_builder` and its contract in :mod:`~labkit.study.participant`.
 * :mod:`~labkit.study.session` — a participant's counterbalanced, resumable session;
   :mod:`~labkit.study.enrolment`, :mod:`~labkit.study.status`,
   :mod:`~labkit.study.session_devices` around it; :mod:`~labkit.study.demo` the simulated study.
@@ -16,8 +20,10 @@ _SOURCES = {name: f"labkit.study.{module}" for name, module in {
     "condition_order": "counterbalance", "williams_square": "counterbalance",
     "is_balanced": "counterbalance",
     "DeadlineRule": "scheduler", "FixedRateScheduler": "scheduler",
-    "TrialDevices": "trial_loop", "TrialLoop": "trial_loop", "TrialResult": "trial_loop",
-    "TrialSpec": "trial_loop", "run_trial": "trial_loop",
+    "TrialDevices": "trial", "TrialResult": "trial", "TrialSpec": "trial",
+    "StopRequest": "trial", "TrialController": "trial_controller",
+    "TrialLoop": "trial_loop", "run_trial": "trial_loop",
+    "Participant": "participant", "ParticipantView": "participant",
     "SessionOptions": "session", "run_session": "session",
     "enrol": "enrolment", "study_status": "status", "check_devices": "session_devices",
     "run_demo": "demo",

@@ -52,7 +52,8 @@ from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.spec.questionnaire import Item
 from labkit.study.enrolment import study_protocol
 from labkit.study.participant import ParticipantFactory, Respondent
-from labkit.study.trial_loop import TrialLoop, TrialResult, TrialSpec
+from labkit.study.trial import TrialResult, TrialSpec
+from labkit.study.trial_loop import TrialLoop
 
 __all__ = [
     "CLOCKS",

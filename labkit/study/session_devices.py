@@ -20,7 +20,8 @@ from typing import Any
 from labkit.clock import Clock
 from labkit.errors import DeviceError
 from labkit.spec.protocol import Protocol
-from labkit.study.trial_loop import TrialDevices, distractor_config
+from labkit.study.distractor_drivers import distractor_config
+from labkit.study.trial import TrialDevices
 
 __all__ = ["DeviceCheck", "SessionDevices", "check_devices"]
 

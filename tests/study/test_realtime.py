@@ -42,7 +42,8 @@ def test_a_wall_clock_trial_records_whether_it_ran_realtime(tmp_path):
     from labkit.spec.channels import TRIAL_EVENTS
     from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.scheduler import DeadlineRule
-    from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
+    from labkit.study.trial import TrialDevices, TrialSpec
+    from labkit.study.trial_loop import TrialLoop
 
     protocol = load_protocol(bundled_protocol("demo-quick"))
     clock = WallClock()

@@ -40,13 +40,8 @@ from labkit.spec.channels import (
 )
 from labkit.spec.protocol import bundled_protocol, load_protocol
 from labkit.study.scheduler import DeadlineRule
-from labkit.study.trial_loop import (
-    StopRequest,
-    TrialDevices,
-    TrialError,
-    TrialSpec,
-    run_trial,
-)
+from labkit.study.trial import StopRequest, TrialDevices, TrialError, TrialSpec
+from labkit.study.trial_loop import run_trial
 
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))
 MS = 1_000_000
@@ -353,7 +348,7 @@ def test_core_topics_are_present_in_every_condition(tmp_path: Path) -> None:
 @pytest.mark.slow
 def test_an_external_screen_process_is_started_polled_and_recorded(tmp_path: Path) -> None:
     from labkit.devices.distractor.process import ScreenProcess, ScreenSpec
-    from labkit.study.trial_loop import distractor_config
+    from labkit.study.distractor_drivers import distractor_config
 
     clock = WallClock()
     spec = ScreenSpec(seed=1, gui_channel=True, video_driver="dummy",

@@ -17,7 +17,8 @@ from labkit.record.recorder import TrialRecorder
 from labkit.sim.participant import SimulatedParticipant
 from labkit.spec.channels import PROMPT
 from labkit.spec.protocol import bundled_protocol, load_protocol
-from labkit.study.trial_loop import TrialDevices, TrialSpec, run_trial
+from labkit.study.trial import TrialDevices, TrialSpec
+from labkit.study.trial_loop import run_trial
 
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))
 

@@ -1,0 +1,141 @@
+"""The distractor as the trial loop drives it: a game model stepped in the loop, or a screen.
+
+:func:`make_distractor` picks the driver of a trial's devices. Both keep their cadence with the
+one :class:`~labkit.feedback.Pacer` the feedback channels use: the model steps a frame at the
+game's frame rate, the screen is polled for what it drew at ``SCREEN_POLL_HZ``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from labkit.devices.distractor import DistractorConfig, DistractorGame
+from labkit.feedback import Pacer
+from labkit.spec.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE
+from labkit.study.trial import TrialDevices, TrialSpec
+
+__all__ = ["SCREEN_POLL_HZ", "DistractorDriver", "ModelDistractor", "ScreenDistractor",
+           "distractor_config", "make_distractor"]
+
+#: How often an external screen's messages are collected, hertz (it paces itself).
+SCREEN_POLL_HZ = 62.5
+
+WriteFn = Callable[[str, int, Any], None]
+
+
+def distractor_config(settings: Any, size_px: tuple[int, int] = (1280, 720)) -> DistractorConfig:
+    """The :class:`DistractorConfig` of a protocol's ``distractor`` section.
+
+    The protocol gives the target's radius and speed in screen heights (normalised units).
+    """
+    return DistractorConfig(
+        size_px=size_px, radius_px=float(settings.target_radius) * size_px[1],
+        frame_rate_hz=float(settings.frame_rate_hz), points_per_s=float(settings.points_per_s),
+        mean_speed=float(settings.target_speed),
+    )
+
+
+class DistractorDriver:
+    """The distractor of one trial: started, ticked with the cursor, stopped for its score."""
+
+    #: The target's centre (normalised screen coordinates) and radius, for the participant.
+    target_xy: tuple[float, float] = (0.5, 0.5)
+    radius: float = 0.05
+
+    def start(self, t_ns: int) -> None:
+        """Begin at session time ``t_ns``."""
+
+    def frame_due(self, t_ns: int) -> bool:
+        """Whether the next tick at ``t_ns`` steps a frame (then the cursor is worth reading)."""
+        return False
+
+    def on_tick(self, t_ns: int, cursor: tuple[float, float]) -> None:
+        """A control tick at ``t_ns`` with the participant's cursor."""
+
+    def stop(self, t_ns: int) -> float | None:
+        """End the game; its final score (``None`` when there is none)."""
+        return None
+
+
+def make_distractor(spec: TrialSpec, devices: TrialDevices, protocol: Any,
+                    write: WriteFn) -> DistractorDriver:
+    """The trial's driver: the external screen if the devices have one, else the game model."""
+    if devices.screen is not None:
+        return ScreenDistractor(devices.screen, write, (*spec.names, spec.task_id))
+    game = devices.distractor
+    if game is None:
+        game = DistractorGame.from_seed(spec.seed, *spec.names, spec.task_id,
+                                        config=distractor_config(protocol.distractor))
+    return ModelDistractor(game, write)
+
+
+class ModelDistractor(DistractorDriver):
+    """The game model, stepped in the loop at its frame rate and recorded frame by frame."""
+
+    def __init__(self, game: DistractorGame, write: WriteFn) -> None:
+        self._game = game
+        self._write = write
+        config = game.config
+        self._rate_hz = config.frame_rate_hz
+        self._pacer = Pacer(self._rate_hz, 0)
+        self.radius = config.radius_px / config.size_px[1]
+        self.target_xy = game.target_xy
+
+    def start(self, t_ns: int) -> None:
+        self._pacer = Pacer(self._rate_hz, t_ns)
+
+    def frame_due(self, t_ns: int) -> bool:
+        return t_ns >= self._pacer.next_ns
+
+    def on_tick(self, t_ns: int, cursor: tuple[float, float]) -> None:
+        if not self._pacer.due(t_ns):
+            return
+        game, write = self._game, self._write
+        frame = game.step(cursor)
+        write(DISTRACTOR_FRAME, t_ns, frame.to_payload())
+        score = game.take_score()
+        if score is not None:
+            write(DISTRACTOR_SCORE, t_ns, score.to_payload())
+        self.target_xy = game.target_xy
+
+    def stop(self, t_ns: int) -> float | None:
+        score = self._game.stop()
+        self._write(DISTRACTOR_SCORE, t_ns, score.to_payload())
+        return float(score.score)
+
+
+class ScreenDistractor(DistractorDriver):
+    """An external screen (``ScreenProcess``): record what it reports; it paces itself."""
+
+    def __init__(self, screen: Any, write: WriteFn, names: tuple[str | int, ...]) -> None:
+        self._screen = screen
+        self._write = write
+        self._names = names
+        self._pacer = Pacer(SCREEN_POLL_HZ, 0)
+        self._last_ns = 0
+
+    def start(self, t_ns: int) -> None:
+        # The trial's game, its path seeded by the same names as the in-loop model's.
+        self._screen.start_trial(*self._names)
+        self._pacer = Pacer(SCREEN_POLL_HZ, t_ns)
+        self._last_ns = t_ns
+
+    def on_tick(self, t_ns: int, cursor: tuple[float, float]) -> None:
+        if self._pacer.due(t_ns):
+            self._drain()
+
+    def _drain(self) -> None:
+        for message in self._screen.poll():
+            # Stamped by the screen on the session clock; never before what was written.
+            log_ns = max(int(message.log_time_ns), self._last_ns)
+            self._last_ns = log_ns
+            if message.frame is not None:
+                self._write(DISTRACTOR_FRAME, log_ns, message.frame.to_payload())
+            if message.score is not None:
+                self._write(DISTRACTOR_SCORE, log_ns, message.score.to_payload())
+
+    def stop(self, t_ns: int) -> float | None:
+        final = self._screen.stop()
+        self._drain()
+        return float(final.score)

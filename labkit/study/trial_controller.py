@@ -1,0 +1,361 @@
+"""The trial controller: one trial's logic as ``start / step / stop``, in panda-py's manner.
+
+:class:`TrialController` knows the task, the condition, the inference and the devices; the
+runner (:class:`~labkit.study.trial_loop.TrialLoop`) owns time: it waits for each tick, calls
+:meth:`TrialController.step`, ends the trial on a stop request or missed deadlines, and stops
+the robot whatever happens. Each control tick, in this order:
+
+1. **input** — the participant's joystick reading (a device, or the simulated participant, who
+   acts on what the condition showed it at its last decision) → :class:`JoystickMapping` → a_h;
+2. **robot state** — ``robot.state()`` → the task state s;
+3. **goals and forgetting** — moving goals' targets (``task.goals_at``) → ``set_goals``; at the
+   protocol's moment the belief is reset to the prior (a ``forgetting`` trial event);
+4. **inference** — ``SharedAutonomy.step(t, s, a_h)``;
+5. **command** — ``task.command_from_action(a)`` → ``robot.command`` (the backend's safety stage
+   and watchdog apply); none while the joystick is away;
+6. **feedback** — the prompt decision is recorded in every condition
+   (:class:`~labkit.feedback.PromptLog`), then the condition's channels;
+7. **recording** — the six per-tick messages in one queue entry
+   (:class:`~labkit.study.trial_messages.TrialMessages`);
+8. the **distractor** (:mod:`labkit.study.distractor_drivers`) with the participant's cursor;
+9. the **end condition** — the true goal reached within the tolerance, or the time limit.
+
+A joystick that disconnects stops the robot at once and pauses the trial (every stream is still
+recorded); a reconnect resumes it, and one that stays away ``joystick_timeout_s`` ends the trial
+as ``joystick_lost``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from labkit.autonomy import SharedAutonomy, Tick
+from labkit.clock import Clock
+from labkit.devices.inputs import JoystickReading
+from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
+from labkit.devices.robot.pose import Pose
+from labkit.feedback import FeedbackContext, FeedbackStack, PromptLog
+from labkit.spec.channels import PROMPT, TRIAL_EVENTS
+from labkit.study.distractor_drivers import make_distractor
+from labkit.study.trial import ABORTS, Recorder, TrialDevices, TrialError, TrialResult, TrialSpec
+from labkit.study.trial_messages import TrialMessages
+from labkit.study.view_builder import ViewBuilder
+
+__all__ = ["LiveState", "TrialController"]
+
+
+class LiveState:
+    """What a running trial exposes for display (read from other threads; display only)."""
+
+    __slots__ = ("belief", "distance_m", "prompts", "t_s", "tick")
+
+    def __init__(self) -> None:
+        self.tick = 0
+        self.t_s = 0.0
+        self.belief: tuple[float, ...] = ()
+        self.distance_m = math.nan
+        self.prompts = 0
+
+
+class TrialController:
+    """One trial of one task in one condition: :meth:`start`, :meth:`step` per tick, :meth:`stop`.
+
+    Parameters
+    ----------
+    spec : TrialSpec
+        The trial.
+    devices : TrialDevices
+        Connected devices.
+    recorder : Recorder
+        The trial's recorder.
+    clock : Clock
+        The session clock.
+    joystick_timeout_s : float
+        How long a disconnected joystick may stay away before the trial ends (seconds).
+    """
+
+    #: Builds the trial's inference (a benchmark may substitute an instrumented subclass).
+    autonomy_factory: Callable[..., SharedAutonomy] = SharedAutonomy
+
+    def __init__(self, spec: TrialSpec, devices: TrialDevices, recorder: Recorder, clock: Clock,
+                 *, joystick_timeout_s: float = 10.0) -> None:
+        protocol = spec.protocol
+        try:
+            self.task = protocol.task(spec.task_id)
+            self.condition = protocol.condition(spec.condition_id)
+        except (KeyError, LookupError) as error:
+            raise TrialError(f"cannot run trial: {error}") from None
+        self.spec, self.devices, self.recorder, self.clock = spec, devices, recorder, clock
+        self.joystick_timeout_s = joystick_timeout_s
+        self.stack = FeedbackStack.from_ids(self.condition.channels)
+        if devices.participant is None and devices.joystick is None:
+            raise TrialError(
+                "a trial needs a participant: pass TrialDevices(participant=...) for a simulated "
+                "one or joystick=... (and pointer=...) for a person"
+            )
+        if self.stack.get("haptic") is not None and devices.wristband is None:
+            raise TrialError(
+                f"condition {self.condition.id!r} has the haptic channel but no wristband was "
+                "given; pass TrialDevices(wristband=SimulatedWristband(clock)) for a dry run"
+            )
+        #: Live progress, for a display thread.
+        self.live = LiveState()
+        #: Control ticks run so far.
+        self.ticks = 0
+        #: Free text about the end (set with the end reason).
+        self.detail = ""
+
+    # ------------------------------------------------------------------------------ start
+    def start(self, *, period_ns: int, realtime: bool = False) -> int:
+        """Reset the robot, build the inference, record the start; return the start time (ns).
+
+        ``period_ns`` is the runner's tick period; ``realtime`` whether the trial runs under
+        ``SCHED_FIFO`` (recorded in the start event).
+        """
+        spec, task, devices, clock = self.spec, self.task, self.devices, self.clock
+        protocol = spec.protocol
+        params = protocol.autonomy
+        robot = devices.robot
+        start_state = robot.reset(Pose.from_rpy(task.start_position, task.start_rpy))
+        self.s = task.state_from_pose(start_state.pose.position, start_state.pose.orientation)
+        sa = self.sa = self.autonomy_factory(
+            task.goals_at(0.0, self.s), prompts=task.prompt_array, prior=task.prior,
+            **params.shared_autonomy_kwargs())
+        self.mapping = JoystickMapping.from_protocol(protocol.joystick, task.state,
+                                                     params.max_speed)
+        self._modes = ModeSwitch(self.mapping)
+        self._single_mode = len(self.mapping.modes) == 1
+        self.start_ns = start_ns = clock.now_ns()
+        self.t_ns = start_ns
+        self._period_ns, self._dt_s = period_ns, period_ns / 1e9
+        write = self.recorder.write
+        ctx = FeedbackContext.for_task(
+            task, protocol.feedback, write=write, clock=clock, targets=lambda: sa.goals,
+            start_ns=start_ns, ar_sink=devices.ar_sink, wristband=devices.wristband,
+            screen=devices.gui_screen,
+        )
+        self.prompt_log = PromptLog(task.prompt_ids, ctx.prompt_patterns,
+                                    delivered=self.stack.delivers_prompts)
+        self.distractor = make_distractor(spec, devices, protocol, write)
+        source = "simulated" if devices.participant is not None else str(
+            getattr(devices.joystick, "source", "gamepad"))
+        self.messages = TrialMessages(self.recorder, clock, source=source, backend=robot.kind,
+                                      alpha=params.alpha, sigma=params.sigma)
+        self.messages.start(start_ns, {
+            "task": task.id, "condition": self.condition.id,
+            "channels": list(self.condition.channels), "true_goal": task.true_goal,
+            "goal_ids": list(task.goal_ids), "practice": spec.practice,
+            "control_rate_hz": float(protocol.control_rate_hz), "seed": spec.seed,
+            "prior": [float(b) for b in sa.belief], "robot": robot.kind,
+            "input_source": source, "realtime": realtime,
+        }, {"robot": robot, "wristband": devices.wristband, "ar": devices.ar_sink})
+        self._bind()
+        if devices.participant is not None:
+            devices.participant.begin_trial(task, self.condition)
+        self.stack.start(ctx)
+        self.distractor.start(start_ns)
+        return start_ns
+
+    def _bind(self) -> None:
+        """The per-tick state and the bound methods :meth:`step` calls."""
+        task, devices, sa, spec = self.task, self.devices, self.sa, self.spec
+        robot = devices.robot
+        self.time_limit_s = task.time_limit_s if spec.time_limit_s is None else spec.time_limit_s
+        self._end_at_goal, self._tolerance_sq = spec.end_at_goal, task.tolerance ** 2
+        self._final_target = task.final_target()
+        self._moving, self._has_forgetting = task.moving_goals, task.forgetting is not None
+        self._goals_at, self._step_sa = task.goals_at, sa.step
+        self._state_from_pose, self._command_from_action = (task.state_from_pose,
+                                                            task.command_from_action)
+        self._robot_state, self._command, self._pop_events = (robot.state, robot.command,
+                                                              robot.pop_events)
+        self._on_ticks = [c.on_tick for c in self.stack]
+        self._participant = devices.participant
+        self._view_of = (ViewBuilder(self.stack, devices, self.distractor)
+                         if devices.participant is not None else None)
+        self._next_decision_s = -math.inf
+        self._action: Any = None
+        self._cursor: tuple[float, float] = (0.5, 0.5)
+        self._last_buttons: tuple[bool, ...] | None = None
+        self._buttons: list[int] = []
+        self._last_axes: tuple[float, ...] | None = None
+        self._last_mode = ""
+        self._a_h = np.zeros(task.dim)
+        self._lost_at_s: float | None = None
+        self._forgotten = False
+        self._interaction_ticks = 0
+        self._virtual = self.clock.virtual
+
+    # ------------------------------------------------------------------------------- step
+    def step(self, due_ns: int, t_ns: int, work_start_ns: int) -> str:
+        """Run the control tick due at ``due_ns`` (now ``t_ns``); return an end reason or ``""``.
+
+        ``work_start_ns`` is the tick's ``perf_counter_ns`` start (compute time, wall clock).
+        """
+        i = self.ticks
+        self.t_ns = t_ns
+        t_s = (t_ns - self.start_ns) / 1e9
+        reading = self._read_input(t_s, t_ns)  # 1. input
+        lost = not reading.connected or self._lost_at_s is not None
+        if lost and self._input_lost(reading, t_s, t_ns, i):
+            return "joystick_lost"
+        if reading.buttons is not self._last_buttons and self._buttons_changed(reading):
+            return "stop_button"
+        mode = "translation" if self._single_mode else self._modes.update(reading)
+        if reading.axes != self._last_axes or mode != self._last_mode:
+            # A held stick repeats its reading: map it once (a pure function of axes, mode).
+            self._a_h = self.mapping.map(reading, mode)
+            self._last_axes, self._last_mode = reading.axes, mode
+        a_h = self._a_h
+        pose = self._robot_state().pose  # 2. robot state
+        s = self.s = self._state_from_pose(pose.position, pose.orientation)
+        if self._moving:  # 3. goals and forgetting
+            self.sa.set_goals(self._goals_at(t_s, s))
+        reset = self._has_forgetting and not self._forgotten and self._forget(s, t_s, t_ns, i)
+        tick = self._step_sa(t_s, s, a_h)  # 4. inference
+        safety = self._command_robot(tick, t_ns)  # 5. command
+        if tick.prompt is not None:  # 6. feedback
+            self.messages.write(PROMPT, t_ns, self.prompt_log.decision(
+                i, tick.prompt, tick.information_gain))
+        for on_tick in self._on_ticks:
+            on_tick(i, tick, s, t_ns)
+        if tick.updated:  # ‖a_h‖ above the input deadband: the participant taught
+            self._interaction_ticks += 1
+        self.messages.tick(  # 7. recording
+            i, due_ns, t_ns, None if self._virtual else time.perf_counter_ns() - work_start_ns,
+            self._period_ns, reading, self._buttons, a_h, mode, self._lost_at_s is None, s,
+            pose.position, safety, tick, reset, self.sa.goals if self._moving else None)
+        self.distractor.on_tick(t_ns, self._cursor)  # 8. distractor
+        self.ticks = i + 1
+        return self._end_reason(s, t_s)  # 9. end conditions
+
+    # ------------------------------------------------------------ the steps' rarer parts
+    def _read_input(self, t_s: float, t_ns: int) -> JoystickReading:
+        participant = self._participant
+        if participant is not None:
+            # Between its decisions the participant holds its action: no view needed.
+            if t_s >= self._next_decision_s:
+                self._action = participant.act(t_s, self._view_of(self.s, self.sa.goals))  # type: ignore[misc]
+                self._next_decision_s = participant.next_decision_s
+            self._cursor = self._action.pointer
+            return self._action.joystick  # type: ignore[no-any-return]
+        reading = self.devices.joystick.read()  # type: ignore[union-attr]
+        pointer = self.devices.pointer
+        if pointer is not None and self.distractor.frame_due(t_ns):
+            self._cursor = pointer.position()
+        return reading
+
+    def _input_lost(self, reading: JoystickReading, t_s: float, t_ns: int, i: int) -> bool:
+        """Pause while the joystick is away, resume when it is back; True: it stayed away."""
+        if reading.connected:
+            self._lost_at_s = None
+            self.messages.joystick_back(t_ns, i)
+        elif self._lost_at_s is None:
+            # Stop at once; the trial pauses until the joystick comes back.
+            self.devices.robot.stop()
+            self._lost_at_s = t_s
+            self.messages.joystick_lost(t_ns, i)
+        elif t_s - self._lost_at_s >= self.joystick_timeout_s:
+            self.detail = f"the joystick stayed disconnected for {self.joystick_timeout_s:g} s"
+            return True
+        return False
+
+    def _buttons_changed(self, reading: JoystickReading) -> bool:
+        """Buttons change rarely: convert them, and check the stop button, only then."""
+        self._last_buttons = reading.buttons
+        self._buttons = [int(b) for b in reading.buttons]
+        if self.mapping.stop_pressed(reading):
+            self.devices.robot.stop()
+            self.detail = "the joystick's stop button was pressed"
+            return True
+        return False
+
+    def _forget(self, s: np.ndarray, t_s: float, t_ns: int, i: int) -> bool:
+        if not self.task.forgetting_due(s, t_s):
+            return False
+        self.sa.reset()
+        self._forgotten = True
+        self.messages.event(t_ns, "forgetting", i, "belief reset to the prior")
+        return True
+
+    def _command_robot(self, tick: Tick, t_ns: int) -> str:
+        """Command the robot (none while the joystick is away); the tick's safety field."""
+        safety = "ok"
+        if self._lost_at_s is None:
+            self._command(self._command_from_action(tick.a), self._dt_s)
+        else:
+            safety = "stopped"
+        events = self._pop_events()
+        if events:
+            safety = self.messages.safety(events, t_ns)
+        return safety
+
+    def _end_reason(self, s: np.ndarray, t_s: float) -> str:
+        if self._end_at_goal:
+            d = s - self._final_target
+            if float(d @ d) <= self._tolerance_sq:
+                return "goal_reached"
+        if t_s >= self.time_limit_s:
+            return "time_limit"
+        if not self.ticks & 127:
+            live = self.live
+            live.tick, live.t_s = self.ticks, t_s
+            live.belief, live.prompts = tuple(self.sa.belief.tolist()), self.prompt_log.count
+        return ""
+
+    # ------------------------------------------------------------------------------- stop
+    def deadline_missed(self, reason: str) -> None:
+        """The runner's deadline rule tripped: stop the robot and record the fault."""
+        self.detail = reason
+        self.devices.robot.stop()
+        self.messages.deadline_missed(self.t_ns, reason)
+
+    def abort(self, error: BaseException) -> None:
+        """Something raised: stop the robot, record the abort, stop feedback and distractor."""
+        with contextlib.suppress(Exception):
+            self.devices.robot.stop()
+        with contextlib.suppress(Exception):
+            self.recorder.write(TRIAL_EVENTS, self.clock.now_ns(), {
+                "event": "abort", "tick": self.ticks,
+                "detail": f"{type(error).__name__}: {error}"[:500]})
+        with contextlib.suppress(Exception):
+            self.stack.stop()
+        with contextlib.suppress(Exception):
+            self.distractor.stop(self.clock.now_ns())
+
+    def stop(self, end_reason: str) -> TrialResult:
+        """End the trial (the robot is already at rest): feedback, distractor, the end event."""
+        t_ns, s, i, task = self.t_ns, self.s, self.ticks, self.task
+        self.stack.stop()
+        score = self.distractor.stop(t_ns)
+        if self._participant is not None:
+            self._participant.end_trial(s)
+        belief = tuple(float(b) for b in self.sa.belief)
+        b_true = belief[task.true_goal_index]
+        interaction_s = self._interaction_ticks * self._dt_s
+        distance = task.distance_to_true_goal(s)
+        metrics: dict[str, float | int | bool | None] = {
+            "interaction_time_s": interaction_s,
+            "final_belief_true_goal": b_true,
+            "teaching_efficiency": b_true / interaction_s if interaction_s > 0 else None,
+            "distractor_score": score,
+            "prompts": self.prompt_log.count,
+            "forgetting_applied": self._forgotten,
+            "distance_to_goal_m": distance,
+        }
+        aborted = end_reason in ABORTS
+        self.messages.end(t_ns, max(i - 1, 0), aborted, end_reason, self.detail, i, metrics)
+        live = self.live
+        live.tick, live.t_s = i, (t_ns - self.start_ns) / 1e9
+        live.belief, live.distance_m, live.prompts = belief, distance, self.prompt_log.count
+        return TrialResult(
+            end_reason=end_reason, aborted=aborted, detail=self.detail, ticks=i,
+            start_ns=self.start_ns, end_ns=t_ns, duration_s=(t_ns - self.start_ns) / 1e9,
+            lateness={}, metrics=metrics, final_belief=belief,
+        )

@@ -1,0 +1,156 @@
+"""The messages a trial records besides the feedback channels' and the distractor's.
+
+:class:`TrialMessages` builds every payload the trial controller writes: the start (clock
+anchor, start event, device states), the six per-tick messages in one queue entry, the events
+of a tick (forgetting, a lost or returned joystick, safety events, missed deadlines) and the
+end. Payload keys are the JSON Schemas' in ``labkit/spec/schemas``.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from labkit.clock import Clock
+from labkit.spec.channels import (
+    ASSISTANCE,
+    BELIEF,
+    CLOCK_ANCHOR,
+    CONTROL_TICK,
+    CRITICALITY,
+    DEVICE_STATUS,
+    JOYSTICK,
+    ROBOT_STATE,
+    TRIAL_EVENTS,
+)
+from labkit.study.trial import Recorder
+
+__all__ = ["SAFETY_OUTCOME", "TrialMessages"]
+
+#: The ``/robot/state`` safety field after the robot's last safety event of a tick.
+SAFETY_OUTCOME = {
+    "speed_clip": "speed_limited", "workspace_clip": "workspace_limited",
+    "watchdog_stop": "watchdog_stop", "stop": "stopped", "invalid_command": "stopped",
+}
+
+
+class TrialMessages:
+    """Writes one trial's own messages to its recorder.
+
+    Parameters
+    ----------
+    recorder : Recorder
+        The trial's recorder.
+    clock : Clock
+        The session clock (the anchor, and whether wall-clock noise may be recorded).
+    source : str
+        The input source for ``/joystick`` (``simulated``, ``gamepad``, ``keyboard``).
+    backend : str
+        The robot backend's kind for ``/robot/state``.
+    alpha, sigma : float
+        The protocol's blending weight and criticality threshold, recorded each tick.
+    """
+
+    __slots__ = ("_alpha", "_backend", "_clock", "_sigma", "_source", "_virtual", "write",
+                 "write_many")
+
+    def __init__(self, recorder: Recorder, clock: Clock, *, source: str, backend: str,
+                 alpha: float, sigma: float) -> None:
+        self.write = recorder.write
+        self.write_many = recorder.write_many
+        self._clock = clock
+        self._virtual = clock.virtual
+        self._source = source
+        self._backend = backend
+        self._alpha = alpha
+        self._sigma = sigma
+
+    def start(self, t_ns: int, data: dict[str, Any], devices: dict[str, Any]) -> None:
+        """The clock anchor, the start event (``data``) and each given device's state."""
+        clock, write = self._clock, self.write
+        write(CLOCK_ANCHOR, t_ns, {
+            "clock": "virtual" if clock.virtual else "wall", "source": "session",
+            "anchor_utc_ns": clock.anchor_utc_ns,
+            "utc_ns": None if clock.virtual else time.time_ns(),
+            "monotonic_ns": None if clock.virtual else time.monotonic_ns(),
+        })
+        write(TRIAL_EVENTS, t_ns, {
+            "event": "start", "tick": 0, "detail": f"{data['task']} in {data['condition']}",
+            "data": data})
+        for name, device in devices.items():
+            if device is not None:
+                write(DEVICE_STATUS, t_ns, {
+                    "device": name,
+                    "status": "connected" if getattr(device, "connected", True) else
+                    "disconnected"})
+
+    def tick(self, i: int, due_ns: int, t_ns: int, compute_ns: int | None, period_ns: int,
+             reading: Any, buttons: list[int], a_h: Any, mode: str, connected: bool,
+             s: Any, position: Any, safety: str, tick: Any, reset: bool,
+             targets: Any) -> None:
+        """The six per-tick messages, one queue entry (``targets``: moving goals, or None)."""
+        belief_msg: dict[str, Any] = {"tick": i, "belief": tick.belief, "updated": tick.updated}
+        if reset:
+            belief_msg["reset"] = True
+        if targets is not None:
+            belief_msg["targets"] = targets
+        control: dict[str, Any] = {"tick": i, "scheduled_ns": due_ns, "actual_ns": t_ns,
+                                   "lateness_ns": t_ns - due_ns}
+        if compute_ns is not None:
+            # Wall-clock noise, so only under the wall clock (a virtual run stays reproducible
+            # byte for byte); measured up to the hand-off to the recorder.
+            control["compute_ns"] = compute_ns
+            control["overrun"] = compute_ns > period_ns
+        self.write_many(t_ns, (
+            (CONTROL_TICK, control),
+            (JOYSTICK, {"tick": i, "axes": reading.axes, "buttons": buttons, "a_h": a_h,
+                        "mode": mode, "source": self._source, "connected": connected}),
+            (ROBOT_STATE, {"tick": i, "state": s, "position_m": position, "safety": safety,
+                           "backend": self._backend}),
+            (BELIEF, belief_msg),
+            (ASSISTANCE, {"tick": i, "a_h": a_h, "a_r": tick.a_r, "a": tick.a,
+                          "alpha": self._alpha}),
+            (CRITICALITY, {"tick": i, "C": tick.criticality, "sigma": self._sigma,
+                           "critical": tick.critical}),
+        ))
+
+    def event(self, t_ns: int, event: str, i: int, detail: str) -> None:
+        """A ``/trial/events`` message (``forgetting``, ``pause``, ``resume``...)."""
+        self.write(TRIAL_EVENTS, t_ns, {"event": event, "tick": i, "detail": detail})
+
+    def joystick_lost(self, t_ns: int, i: int) -> None:
+        """The joystick went away: a fault and the pause."""
+        self.write(DEVICE_STATUS, t_ns, {
+            "device": "joystick", "status": "disconnected",
+            "faults": [{"code": "unplugged", "severity": "error",
+                        "detail": "joystick lost mid-trial; robot stopped"}]})
+        self.event(t_ns, "pause", i, "joystick disconnected")
+
+    def joystick_back(self, t_ns: int, i: int) -> None:
+        """The joystick came back: connected again, and the resume."""
+        self.write(DEVICE_STATUS, t_ns, {"device": "joystick", "status": "connected"})
+        self.event(t_ns, "resume", i, "joystick reconnected")
+
+    def safety(self, events: list[Any], t_ns: int) -> str:
+        """The robot's safety events of a tick as a fault; returns the tick's safety field."""
+        faults = [{"code": e.kind, "detail": e.detail,
+                   "severity": "error" if e.kind == "watchdog_stop" else "warning"}
+                  for e in events]
+        fault = any(e.kind == "watchdog_stop" for e in events)
+        self.write(DEVICE_STATUS, t_ns, {
+            "device": "robot", "status": "fault" if fault else "degraded", "faults": faults})
+        return SAFETY_OUTCOME.get(events[-1].kind, "ok")
+
+    def deadline_missed(self, t_ns: int, reason: str) -> None:
+        """The controller missed its deadlines persistently (the robot was stopped)."""
+        self.write(DEVICE_STATUS, t_ns, {
+            "device": "controller", "status": "fault",
+            "faults": [{"code": "deadline_missed", "severity": "error", "detail": reason}]})
+
+    def end(self, t_ns: int, i: int, aborted: bool, end_reason: str, detail: str,
+            ticks: int, metrics: dict[str, Any]) -> None:
+        """The trial's end (or abort) event with its quick measures."""
+        self.write(TRIAL_EVENTS, t_ns, {
+            "event": "abort" if aborted else "end", "tick": i,
+            "detail": end_reason + (f": {detail}" if detail else ""),
+            "data": {"end_reason": end_reason, "ticks": ticks, **metrics}})
