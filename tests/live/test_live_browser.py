@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import GOAL_IDS, PHASES, FoxgloveClient
+from conftest import EFFECTOR, GOAL_IDS, GOALS, PHASES, FoxgloveClient
 from mcap.reader import make_reader
 
 from labkit.feedback.ar import belief_colour
@@ -124,8 +124,6 @@ def test_a_wrong_token_is_refused_by_the_page_server_and_the_stream(new_page) ->
 
 
 def _publish_frames(live: LiveServer, belief, count: int = 1, hz: float = 30.0) -> list[int]:
-    from conftest import EFFECTOR, GOALS
-
     from labkit.feedback.ar import build_scene_update
 
     stamps = []
