@@ -17,6 +17,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from labkit.errors import AnalysisInputError
+from labkit.record.measures import MEASURES
 from labkit.record.tables import check_columns
 
 __all__ = [
@@ -37,17 +38,8 @@ CONDITION_COLOURS = {
 }
 _FALLBACK = ("#c44e52", "#8172b3", "#937860", "#da8bc3", "#ccb974", "#64b5cd")
 
-#: Axis labels of the measures and scales the figures know.
-LABELS = {
-    "interaction_time_s": "Interaction time (s)",
-    "interaction_time_nominal_s": "Interaction time, 0.1 s/sample (s)",
-    "teaching_efficiency": "Teaching efficiency (1/s)",
-    "teaching_efficiency_nominal": "Teaching efficiency, 0.1 s/sample (1/s)",
-    "distractor_score": "Distractor score",
-    "final_belief_true_goal": "Final belief in true goal",
-    "prompt_count": "Prompts per trial",
-    "trial_time_s": "Trial time (s)",
-}
+#: Axis labels of the measures (from the one registry, :data:`labkit.record.measures.MEASURES`).
+LABELS = {name: m.label for name, m in MEASURES.items()}
 
 
 def significance_label(p: float) -> str:

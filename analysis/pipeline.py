@@ -216,7 +216,7 @@ def analyse(
     Parameters
     ----------
     trial_measures : DataFrame
-        The long per-trial table of :func:`labkit.record.metrics.trial_metrics`.
+        The long per-trial table of :func:`labkit.record.measures.trial_metrics`.
     order : sequence of str
         The protocol's condition order (post-hoc pairs and figures follow it).
     measures : sequence of str
@@ -348,13 +348,13 @@ def analyse_study(
     """Read a study folder and run its protocol's analysis plan.
 
     The per-trial measures are recomputed from the MCAP samples
-    (:func:`labkit.record.metrics.trial_metrics`, nominal period = 1 / the protocol's control
+    (:func:`labkit.record.measures.trial_metrics`, nominal period = 1 / the protocol's control
     rate); a recorded ``distractor_score`` metric stands in for trials without distractor
     frames. :attr:`AnalysisResult.context` carries what the report needs besides the tables:
     study name, protocol id and sha256, excluded participants, notes, demographics summary,
     provenance and ``reference`` (published values to show beside Fig. 5, or ``None``).
     """
-    from labkit.record.metrics import trial_metrics
+    from labkit.record.measures import trial_metrics
     from labkit.record.tables import read_samples, read_study
 
     study = read_study(folder)
@@ -367,7 +367,7 @@ def analyse_study(
     trials = trials.assign(end_s=trials["trial"].map(samples.end_s))
     per_trial = trial_metrics(
         trials, samples.ticks, input_deadband=protocol.autonomy.input_deadband,
-        prompts=samples.prompts, frames=samples.frames if len(samples.frames) else None,
+        prompts=samples.prompts,
         nominal_period_s=1.0 / protocol.control_rate_hz,
     )
     plan = protocol.analysis

@@ -37,7 +37,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 #: What ``analysis`` may import besides itself: the base and the protocol package...
 ANALYSIS_MAY_USE = (*LAYERS[0], "labkit.spec")
 #: ... and record's readers (the tidy tables of a study and the per-trial measures).
-RECORD_READERS = ("labkit.record.tables", "labkit.record.metrics")
+RECORD_READERS = ("labkit.record.tables", "labkit.record.measures")
 #: Who may import ``analysis``: the top layers (the CLI glues analysis to the study; design
 #: analyses the studies it simulates with the protocol's plan).
 ANALYSIS_USERS = ("labkit.design", "labkit.bench", "labkit.cli")

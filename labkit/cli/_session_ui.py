@@ -131,7 +131,7 @@ class ConsoleUI:
         self.console.print(
             f"[{colour}]Trial {trial.id} {verb}[/]: {result.end_reason} after "
             f"{result.duration_s:.1f} s; b(true goal)={_fmt(m.get('final_belief_true_goal'))}, "
-            f"interaction {_fmt(m.get('interaction_time_s'))} s, prompts {m.get('prompts', 0)}"
+            f"interaction {_fmt(m.get('interaction_time_s'))} s, prompts {m.get('prompt_count', 0)}"
             + (f" — {result.detail}" if result.detail else ""))
 
     # -- questionnaire ------------------------------------------------------------------

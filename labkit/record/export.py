@@ -4,7 +4,7 @@
 
 - ``trials.<ext>``: one row per (non-practice) trial and measure, ``participant, condition,
   task, trial, measure, value``, recomputed from the recordings by
-  :func:`labkit.record.metrics.trial_metrics`;
+  :func:`labkit.record.measures.trial_metrics`;
 - ``questionnaire.<ext>``: ``participant, condition, scale, item, reverse, raw, scored``;
 - with ``samples=True``: ``ticks.<ext>``, ``prompts.<ext>``, ``frames.<ext>`` (the per-tick,
   per-prompt and per-frame streams of :func:`labkit.record.tables.read_samples`);
@@ -20,11 +20,13 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Mapping
 from pathlib import Path
 
 import pandas as pd
 
 from labkit.errors import RecordError
+from labkit.record.measures import Measure
 
 __all__ = ["COLUMNS", "FORMATS", "export_study"]
 
@@ -85,7 +87,7 @@ def _write(frame: pd.DataFrame, path: Path, fmt: str) -> Path:
     return path
 
 
-def _dictionary(written: dict[str, pd.DataFrame], measures: dict[str, str]) -> str:
+def _dictionary(written: dict[str, pd.DataFrame], measures: Mapping[str, Measure]) -> str:
     lines = ["# Data dictionary", "",
              "Files written by `labkit export`; one section per file, one row per column.", ""]
     for name, frame in written.items():
@@ -96,8 +98,8 @@ def _dictionary(written: dict[str, pd.DataFrame], measures: dict[str, str]) -> s
             lines.append(f"| `{column}` | {meaning} | {unit} | {kind} |")
         lines.append("")
     lines += ["## Measures (`measure` column of the trials files)", "",
-              "| measure | unit |", "|---|---|"]
-    lines += [f"| `{m}` | {unit} |" for m, unit in measures.items()]
+              "| measure | unit | definition |", "|---|---|---|"]
+    lines += [f"| `{m.name}` | {m.unit} | {m.definition} |" for m in measures.values()]
     lines.append("")
     return "\n".join(lines)
 
@@ -127,7 +129,7 @@ def export_study(
     include_demographics : bool
         Write ``demographics.<ext>`` (never written otherwise).
     """
-    from labkit.record.metrics import MEASURES, trial_metrics
+    from labkit.record.measures import MEASURES, trial_metrics
     from labkit.record.tables import read_samples, read_study
 
     if fmt not in FORMATS:
@@ -141,7 +143,7 @@ def export_study(
         trials = trials.assign(end_s=trials["trial"].map(data.end_s))
         metrics = trial_metrics(
             trials, data.ticks, input_deadband=study.protocol.autonomy.input_deadband,
-            prompts=data.prompts, frames=data.frames if len(data.frames) else None,
+            prompts=data.prompts,
             nominal_period_s=1.0 / study.protocol.control_rate_hz,
         )
     else:

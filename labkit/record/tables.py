@@ -31,6 +31,7 @@ from labkit.spec.channels import (
     JOYSTICK,
     PROMPT,
     ROBOT_STATE,
+    TRIAL_EVENTS,
 )
 
 __all__ = [
@@ -148,7 +149,7 @@ def read_trial_samples(
     path = Path(path)
     if not path.is_file():
         raise TrialFileError(f"trial {trial}: recording {path} does not exist")
-    topics = frozenset(t for t in (*_TICK_TOPICS, PROMPT, DISTRACTOR_FRAME)
+    topics = frozenset(t for t in (*_TICK_TOPICS, PROMPT, DISTRACTOR_FRAME, TRIAL_EVENTS)
                        if robot_state or t != ROBOT_STATE)
     batches: list[list[tuple[int, int, bytes]]] = []
     try:
@@ -168,11 +169,16 @@ def read_trial_samples(
             topic = wanted.get(channel_id)
             if topic is not None:
                 per_topic[topic].append((log_time, loads(data)))
-    last_ns: int | None = scan.end_ns
+    # The trial ends at its end (or abort) event, as the trial loop's measures say; a file
+    # cut short by a crash ends at its last message.
+    last_ns: int | None = next(
+        (t for t, p in reversed(per_topic.get(TRIAL_EVENTS, []))
+         if p.get("event") in ("end", "abort")), scan.end_ns)
     beliefs = per_topic.get(BELIEF, [])
     if not beliefs:
         raise TrialFileError(f"trial {trial}: {path} has no {BELIEF} messages")
     ticks = pd.DataFrame({"tick": [p["tick"] for _, p in beliefs],
+                          "updated": [bool(p.get("updated", False)) for _, p in beliefs],
                           "log_time_ns": [t for t, _ in beliefs],
                           "belief": [p["belief"] for _, p in beliefs]})
     timing = per_topic.get(CONTROL_TICK)

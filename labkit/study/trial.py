@@ -175,9 +175,9 @@ class TrialResult:
         Tick lateness statistics (``p50_ns``, ``p99_ns``, ``p999_ns``, ``max_ns``, ``over_5ms``,
         ``skipped``; zeros under the virtual clock).
     metrics : dict
-        Quick per-trial measures: ``interaction_time_s``, ``final_belief_true_goal``,
-        ``teaching_efficiency``, ``distractor_score``, ``prompts``, ``forgetting_applied``,
-        ``distance_to_goal_m``.
+        Per-trial measures (:data:`labkit.record.measures.MEASURES`): ``interaction_time_s``,
+        ``final_belief_true_goal``, ``teaching_efficiency``, ``distractor_score``,
+        ``prompt_count``, ``distance_to_goal_m``; and ``forgetting_applied``.
     final_belief : tuple of float
         The belief at the end.
     recording : object or None

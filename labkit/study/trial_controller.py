@@ -41,6 +41,7 @@ from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
 from labkit.devices.robot.pose import Pose
 from labkit.feedback import FeedbackContext, FeedbackStack, PromptLog
+from labkit.record.measures import interaction_time_s, teaching_efficiency
 from labkit.spec.channels import PROMPT, TRIAL_EVENTS
 from labkit.study.distractor_drivers import make_distractor
 from labkit.study.trial import ABORTS, Recorder, TrialDevices, TrialError, TrialResult, TrialSpec
@@ -189,7 +190,10 @@ class TrialController:
         self._a_h = np.zeros(task.dim)
         self._lost_at_s: float | None = None
         self._forgotten = False
-        self._interaction_ticks = 0
+        # Each tick's time and whether it taught the inference (‖a_h‖ > deadband): the
+        # interaction time is computed from them at the end, by the measures' one definition.
+        self._tick_ns: list[int] = []
+        self._taught: list[bool] = []
         self._virtual = self.clock.virtual
 
     # ------------------------------------------------------------------------------- step
@@ -225,8 +229,8 @@ class TrialController:
                 i, tick.prompt, tick.information_gain))
         for on_tick in self._on_ticks:
             on_tick(i, tick, s, t_ns)
-        if tick.updated:  # ‖a_h‖ above the input deadband: the participant taught
-            self._interaction_ticks += 1
+        self._tick_ns.append(t_ns)
+        self._taught.append(tick.updated)
         self.messages.tick(  # 7. recording
             i, due_ns, t_ns, None if self._virtual else time.perf_counter_ns() - work_start_ns,
             self._period_ns, reading, self._buttons, a_h, mode, self._lost_at_s is None, s,
@@ -338,14 +342,19 @@ class TrialController:
             self._participant.end_trial(s)
         belief = tuple(float(b) for b in self.sa.belief)
         b_true = belief[task.true_goal_index]
-        interaction_s = self._interaction_ticks * self._dt_s
+        # Tick times from the first tick, the trial ending at the last one (its end event).
+        first_ns = self._tick_ns[0] if self._tick_ns else t_ns
+        times_s = (np.array(self._tick_ns, dtype=np.int64) - first_ns) / 1e9
+        interaction_s = interaction_time_s(times_s, np.array(self._taught, dtype=bool),
+                                           end_s=(t_ns - first_ns) / 1e9)
+        efficiency = teaching_efficiency(b_true, interaction_s)
         distance = task.distance_to_true_goal(s)
         metrics: dict[str, float | int | bool | None] = {
             "interaction_time_s": interaction_s,
             "final_belief_true_goal": b_true,
-            "teaching_efficiency": b_true / interaction_s if interaction_s > 0 else None,
+            "teaching_efficiency": None if math.isnan(efficiency) else efficiency,
             "distractor_score": score,
-            "prompts": self.prompt_log.count,
+            "prompt_count": self.prompt_log.count,
             "forgetting_applied": self._forgotten,
             "distance_to_goal_m": distance,
         }

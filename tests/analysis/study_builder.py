@@ -53,11 +53,16 @@ def _record(path: Path, meta: dict, rng: np.random.Generator, active_fraction: f
             if prompt and k == 120:
                 rec.write(PROMPT, t, {"tick": k, "prompt_id": "up_down",
                                       "info_gain_bits": [0.5, 0.2], "delivered": True})
-        for f in range(int((log_ns[-1] - log_ns[0]) / 16_666_667)):
+        on = 0
+        frames = int((log_ns[-1] - log_ns[0]) / 16_666_667)
+        for f in range(frames):
+            on_target = bool(rng.random() < (0.8 if prompt else 0.5))
+            on += on_target
             rec.write(DISTRACTOR_FRAME, int(log_ns[0]) + f * 16_666_667, {
                 "frame": f, "target_px": [100, 100], "cursor_px": [100, 100],
-                "on_target": bool(rng.random() < (0.8 if prompt else 0.5)), "running": True})
-    return rec.summary
+                "on_target": on_target, "running": True})
+    # the game's score, as the trial loop records it in the ledger (equal frames)
+    return rec.summary, on / max(frames, 1)
 
 
 def build_study(folder: Path, seed: int = 11) -> Path:
@@ -87,9 +92,10 @@ def build_study(folder: Path, seed: int = 11) -> Path:
                             condition=trial.condition, task=trial.task, trial=trial.id,
                             protocol_sha256=protocol.sha256, seed=p)
                 fraction = 0.25 if trial.condition == "ar_haptic" else 0.5
-                summary = _record(path, meta, rng, fraction + 0.02 * trait, len(task.goals),
+                summary, score = _record(path, meta, rng, fraction + 0.02 * trait, len(task.goals),
                                   task.true_goal_index, task.dim, trial.condition == "ar_haptic")
-                ledger.trial_complete(trial.id, summary, end_reason="goal_reached")
+                ledger.trial_complete(trial.id, summary, {"distractor_score": score},
+                                      end_reason="goal_reached")
             for block, condition in enumerate(order):
                 base = 5.5 if condition == "ar_haptic" else 4.0
                 answers = {}

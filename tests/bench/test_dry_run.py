@@ -78,6 +78,6 @@ def test_hands_off_run_keeps_decimated_samples_and_every_prompt() -> None:
     # once per refractory period, as many prompts as the loop itself counted.
     assert run.critical_fraction > 0.5
     times = [t for t, _ in run.prompts]
-    assert times and times[0] == 0.0 and len(times) == run.trial.metrics["prompts"]
+    assert times and times[0] == 0.0 and len(times) == run.trial.metrics["prompt_count"]
     refractory_s = DEMO.autonomy.refractory_s
     assert all(b - a >= refractory_s - 1e-9 for a, b in itertools.pairwise(times))

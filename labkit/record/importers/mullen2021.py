@@ -33,7 +33,7 @@ recomputed with the protocol's alpha, since the logs do not hold it), ``/autonom
 HoloLens frames were not logged.
 
 Metrics stored with each trial (ledger ``trial_metric``): every measure of
-:func:`labkit.record.metrics.trial_metrics` from the same ticks, so ``interaction_time_nominal_s``
+:func:`labkit.record.measures.trial_metrics` from the same ticks, so ``interaction_time_nominal_s``
 and ``teaching_efficiency_nominal`` are the authors' definitions (0.1 s per row with
 ‖a_h‖ > 0.01) and ``interaction_time_s`` the time-based one; ``distractor_score`` is the game
 pickle's value: the original game's count of events with the cursor on the target per second
@@ -351,7 +351,7 @@ def _write_trial(recorder: Any, ticks: dict[str, Any], task: Any, condition: Any
 
 def _metrics(ticks: dict[str, Any], task: Any, condition: str, code: str, protocol: Any,
              distractor: float) -> dict[str, float | None]:
-    from labkit.record.metrics import trial_metrics
+    from labkit.record.measures import trial_metrics
 
     n = len(ticks["t"])
     table = pd.DataFrame({"trial": 0, "t_s": ticks["t"] - ticks["t"][0],

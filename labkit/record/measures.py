@@ -1,12 +1,24 @@
-"""Per-trial objective measures from the tidy per-tick tables of a study.
+"""The measures of a trial: one registry (name, unit, label, definition) and one definition each.
 
-The input tables are the ones :mod:`labkit.record.tables` reads from a study (one row per
-control tick, per prompt, per distractor frame). Every time-based measure integrates the
-measured tick durations instead of assuming the protocol's rate, so a late or skipped tick
-counts for the time it really lasted.
+The trial loop (:class:`~labkit.study.trial_controller.TrialController`, the ledger's per-trial
+values), the importer, the export and the analysis all compute a trial's measures here:
+
+* :data:`MEASURES` — every measure's unit, axis label and definition (the export's data
+  dictionary and the figures' labels read it);
+* :func:`tick_durations_s`, :func:`interaction_time_s`, :func:`teaching_efficiency` — the
+  definitions on plain arrays, which the trial loop calls on its own ticks at a trial's end;
+* :func:`trial_metrics` — the same on the tidy per-tick tables of
+  :mod:`labkit.record.tables` (one row per control tick, per prompt), for whole studies.
+
+Every time-based measure integrates the measured tick durations instead of assuming the
+protocol's rate, so a late or skipped tick counts for the time it really lasted.
 """
 
 from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 import pandas as pd
@@ -14,26 +26,54 @@ import pandas as pd
 from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
 
-__all__ = ["MEASURES", "TRIAL_COLUMNS", "belief_columns", "tick_durations_s", "trial_metrics"]
+__all__ = ["MEASURES", "TRIAL_COLUMNS", "Measure", "belief_columns", "interaction_time_s",
+           "teaching_efficiency", "tick_durations_s", "trial_metrics"]
 
 #: Columns of the long table :func:`trial_metrics` returns.
 TRIAL_COLUMNS = ("participant", "condition", "task", "trial", "measure", "value")
 
-#: Each measure :func:`trial_metrics` can return, with its unit.
-MEASURES = {
-    "interaction_time_s": "s",
-    "interaction_time_nominal_s": "s",
-    "trial_time_s": "s",
-    "final_belief_true_goal": "probability",
-    "teaching_efficiency": "1/s",
-    "teaching_efficiency_nominal": "1/s",
-    "distractor_score": "fraction of play time (labkit) or the source's unit (imports)",
-    "prompt_count": "count",
-    "time_to_first_prompt_s": "s",
-    "critical_time_s": "s",
-    "mean_belief_entropy_bits": "bits",
-}
 
+@dataclass(frozen=True, slots=True)
+class Measure:
+    """One per-trial measure: its name, unit, axis label and definition (one sentence)."""
+
+    name: str
+    unit: str
+    label: str
+    definition: str
+
+
+#: Every per-trial measure labkit computes, by name.
+MEASURES: Mapping[str, Measure] = MappingProxyType({m.name: m for m in (
+    Measure("interaction_time_s", "s", "Interaction time (s)",
+            "time the joystick was used: the summed measured durations of the ticks with "
+            "‖a_h‖ above the input deadband (each tick lasts until the next; the last until "
+            "the trial's end)"),
+    Measure("interaction_time_nominal_s", "s", "Interaction time, 0.1 s/sample (s)",
+            "the protocol's tick period × the number of ticks above the deadband (the "
+            "original study's definition)"),
+    Measure("trial_time_s", "s", "Trial time (s)",
+            "time from the first tick to the trial's end"),
+    Measure("final_belief_true_goal", "probability", "Final belief in true goal",
+            "b(true goal) after the last tick"),
+    Measure("teaching_efficiency", "1/s", "Teaching efficiency (1/s)",
+            "final belief in the true goal ÷ interaction time (none for 0 s)"),
+    Measure("teaching_efficiency_nominal", "1/s", "Teaching efficiency, 0.1 s/sample (1/s)",
+            "final belief in the true goal ÷ nominal interaction time"),
+    Measure("distractor_score", "fraction of play time (labkit) or the source's unit (imports)",
+            "Distractor score",
+            "the distractor game's final score: time on target ÷ play time, by the game's clock"),
+    Measure("prompt_count", "count", "Prompts per trial", "prompt decisions in the trial"),
+    Measure("time_to_first_prompt_s", "s", "Time to first prompt (s)",
+            "trial time of the first prompt decision (none without one)"),
+    Measure("critical_time_s", "s", "Time in critical states (s)",
+            "summed durations of the ticks with C(s) > σ"),
+    Measure("mean_belief_entropy_bits", "bits", "Mean belief entropy (bits)",
+            "time-weighted mean entropy of the belief"),
+    Measure("distance_to_goal_m", "m", "Final distance to the true goal (m)",
+            "distance in the task's state space from the robot's last state to the true goal's "
+            "final target (recorded by the trial loop)"),
+)})
 
 def belief_columns(ticks: pd.DataFrame) -> list[str]:
     """The ``belief_<i>`` columns of a tick table, in goal order."""
@@ -68,6 +108,45 @@ def tick_durations_s(t_s: pd.Series, end_s: float | None = None) -> np.ndarray:
     return np.append(durations, last)
 
 
+def interaction_time_s(t_s: np.ndarray, active: np.ndarray, end_s: float | None) -> float:
+    """Time the joystick was used: ``interaction_time_s`` of :data:`MEASURES`, seconds.
+
+    Parameters
+    ----------
+    t_s : array of float
+        Each tick's time, seconds (sorted).
+    active : array of bool
+        Whether the tick's ‖a_h‖ was above the input deadband.
+    end_s : float or None
+        The trial's end; see :func:`tick_durations_s`.
+
+    Notes
+    -----
+    With tick times :math:`t_i` and durations :math:`\\Delta_i = t_{i+1} - t_i`,
+    :math:`T_{int} = \\sum_i \\Delta_i\\,[\\lVert a_{h,i} \\rVert > d]`.
+
+    Examples
+    --------
+    >>> interaction_time_s(np.array([0.0, 0.1, 0.3]), np.array([True, False, True]), end_s=0.4)
+    0.2
+    """
+    dt = tick_durations_s(pd.Series(t_s), end_s)
+    return float(dt[np.asarray(active, dtype=bool)].sum())
+
+
+def teaching_efficiency(final_belief: float, interaction_s: float) -> float:
+    """``teaching_efficiency`` of :data:`MEASURES`: final belief ÷ interaction time, 1/s.
+
+    NaN when there was no interaction (Sena & Howard 2020, as in Mullen et al. 2021).
+
+    Examples
+    --------
+    >>> teaching_efficiency(0.8, 0.4), teaching_efficiency(0.8, 0.0)
+    (2.0, nan)
+    """
+    return final_belief / interaction_s if interaction_s > 0 else float("nan")
+
+
 def _entropy_bits(beliefs: np.ndarray) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         terms = np.where(beliefs > 0, -beliefs * np.log2(beliefs), 0.0)
@@ -79,8 +158,11 @@ def _per_trial(
     nominal_period_s: float | None,
 ) -> dict[str, float]:
     dt = tick_durations_s(ticks["t_s"], end_s)
-    active = ticks["a_h_norm"].to_numpy(dtype=float) > deadband
-    interaction = float(dt[active].sum())
+    # The inference's own record of which ticks taught it (‖a_h‖ > deadband), where there is
+    # one (labkit's recordings); imported ticks have only ‖a_h‖.
+    active = (ticks["updated"].to_numpy(dtype=bool) if "updated" in ticks
+              else ticks["a_h_norm"].to_numpy(dtype=float) > deadband)
+    interaction = interaction_time_s(ticks["t_s"].to_numpy(dtype=float), active, end_s)
     total = float(dt.sum())
     beliefs = ticks[belief_columns(ticks)].to_numpy(dtype=float)
     final = float(beliefs[-1, true_goal]) if beliefs.size else np.nan
@@ -88,7 +170,7 @@ def _per_trial(
         "interaction_time_s": interaction,
         "trial_time_s": total,
         "final_belief_true_goal": final,
-        "teaching_efficiency": final / interaction if interaction > 0 else np.nan,
+        "teaching_efficiency": teaching_efficiency(final, interaction),
         "critical_time_s": float(dt[ticks["critical"].to_numpy(dtype=bool)].sum()),
         "mean_belief_entropy_bits": (
             float(np.average(_entropy_bits(beliefs), weights=dt)) if total > 0 else np.nan
@@ -97,18 +179,8 @@ def _per_trial(
     if nominal_period_s is not None:
         nominal = float(active.sum()) * nominal_period_s
         out["interaction_time_nominal_s"] = nominal
-        out["teaching_efficiency_nominal"] = final / nominal if nominal > 0 else np.nan
+        out["teaching_efficiency_nominal"] = teaching_efficiency(final, nominal)
     return out
-
-
-def _time_on_target(frames: pd.DataFrame) -> float:
-    frames = frames.sort_values("t_s")
-    dt = tick_durations_s(frames["t_s"])
-    running = frames["running"].to_numpy(dtype=bool) if "running" in frames else np.ones(len(dt),
-                                                                                       bool)
-    on = frames["on_target"].to_numpy(dtype=bool) & running
-    play = float(dt[running].sum())
-    return float(dt[on].sum()) / play if play > 0 else np.nan
 
 
 def trial_metrics(
@@ -117,7 +189,6 @@ def trial_metrics(
     *,
     input_deadband: float,
     prompts: pd.DataFrame | None = None,
-    frames: pd.DataFrame | None = None,
     nominal_period_s: float | None = None,
     include_practice: bool = False,
 ) -> pd.DataFrame:
@@ -129,18 +200,18 @@ def trial_metrics(
         One row per trial: ``trial`` (id), ``participant``, ``condition``, ``task``,
         ``practice`` (bool), ``true_goal_index`` (0-based index into the belief); optional
         ``end_s`` (trial end, seconds after its start: bounds the last tick) and
-        ``distractor_score`` (a score recorded by other means, used for trials without frames).
+        ``distractor_score`` (the trial's recorded score: the game's, or an import's).
     ticks : :py:class:`pandas.DataFrame`
         One row per control tick: ``trial``, ``t_s`` (seconds since the trial's start, from the
         log times), ``a_h_norm`` (‖a_h‖, the task's action units: m/s in labkit), ``critical``
-        (bool), and ``belief_0`` … ``belief_<G-1>`` (the belief after the tick's update; NaN
+        (bool), optional ``updated`` (bool: the inference updated its belief, i.e.
+        ‖a_h‖ > deadband; used instead of ``a_h_norm`` when present), and ``belief_0`` …
+        ``belief_<G-1>`` (the belief after the tick's update; NaN
         beyond a task's goal count).
     input_deadband : float
         ‖a_h‖ at or below which a tick is not interaction (the protocol's ``input_deadband``).
     prompts : :py:class:`pandas.DataFrame`, optional
         One row per prompt decision: ``trial``, ``t_s``.
-    frames : :py:class:`pandas.DataFrame`, optional
-        Distractor frames: ``trial``, ``t_s``, ``on_target`` (bool), optional ``running``.
     nominal_period_s : float, optional
         Also return ``interaction_time_nominal_s`` (this period × the number of ticks above the
         deadband: the original study's definition, 0.1 s per sample) and
@@ -152,14 +223,14 @@ def trial_metrics(
     -------
     long : :py:class:`pandas.DataFrame`
         Columns ``participant, condition, task, trial, measure, value``; one row per trial and
-        measure (see :data:`MEASURES` for units):
+        measure (see :data:`MEASURES` for units and definitions):
 
         * ``interaction_time_s``: time with ‖a_h‖ > deadband, s
         * ``trial_time_s``: time from the first tick to the trial's end, s
         * ``final_belief_true_goal``: b(true goal) after the last tick
         * ``teaching_efficiency``: final belief ÷ interaction time, 1/s (NaN for 0 s)
-        * ``distractor_score``: fraction of (unpaused) play time with the cursor on target
-          (from ``frames``), else the trial's recorded ``distractor_score``
+        * ``distractor_score``: the trial's recorded ``distractor_score`` (the game's fraction
+          of play time on target)
         * ``prompt_count``; ``time_to_first_prompt_s`` (NaN without a prompt)
         * ``critical_time_s``: time in critical states, s
         * ``mean_belief_entropy_bits``: time-weighted mean entropy of the belief, bits
@@ -187,7 +258,7 @@ def trial_metrics(
     Examples
     --------
     >>> import pandas as pd
-    >>> from labkit.record.metrics import trial_metrics
+    >>> from labkit.record.measures import trial_metrics
     >>> trials = pd.DataFrame({"trial": [1], "participant": ["P01"], "condition": ["ar"],
     ...                        "task": ["sorting"], "practice": [False], "true_goal_index": [1]})
     >>> ticks = pd.DataFrame({"trial": 1, "t_s": [0.0, 0.1, 0.3, 0.4],
@@ -217,7 +288,6 @@ def trial_metrics(
         prompts.groupby("trial")["t_s"].agg(["count", "min"]) if prompts is not None
         and len(prompts) else pd.DataFrame(columns=["count", "min"])
     )
-    frame_groups = dict(tuple(frames.groupby("trial"))) if frames is not None else {}
     rows = []
     for trial in kept.itertuples(index=False):
         trial_ticks = by_trial.get(trial.trial)
@@ -229,10 +299,7 @@ def trial_metrics(
         end_s = getattr(trial, "end_s", None)
         values = _per_trial(trial_ticks, end_s, int(trial.true_goal_index), input_deadband,
                             nominal_period_s)
-        if trial.trial in frame_groups:
-            values["distractor_score"] = _time_on_target(frame_groups[trial.trial])
-        else:
-            values["distractor_score"] = float(getattr(trial, "distractor_score", np.nan))
+        values["distractor_score"] = float(getattr(trial, "distractor_score", np.nan))
         if trial.trial in prompt_times.index:
             values["prompt_count"] = float(prompt_times.loc[trial.trial, "count"])
             values["time_to_first_prompt_s"] = float(prompt_times.loc[trial.trial, "min"])

@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from labkit.errors import AnalysisInputError
-from labkit.record.metrics import TRIAL_COLUMNS, trial_metrics
+from labkit.record.measures import TRIAL_COLUMNS, trial_metrics
 
 
 def _trials(**extra) -> pd.DataFrame:
@@ -69,21 +69,7 @@ def test_zero_interaction_gives_nan_efficiency_and_no_prompt_gives_nan_latency()
     assert v["prompt_count"] == 0 and np.isnan(v["time_to_first_prompt_s"])
 
 
-def test_distractor_fraction_of_running_time_from_frames() -> None:
-    ticks = pd.concat([_ticks(1, [0.0, 1.0], [0, 0], [1, 1]), _ticks(2, [0.0], [0], [1])])
-    frames = pd.DataFrame({
-        "trial": 1, "t_s": [0.0, 0.5, 1.0, 1.5, 2.0],
-        "on_target": [True, True, False, True, True],
-        "running": [True, True, True, False, True],
-    })
-    v = _values(trial_metrics(_trials(distractor_score=[9.0, 9.0]), ticks, input_deadband=0.0,
-                              frames=frames))
-    # frames last 0.5 s each (the last one the median spacing); 4 running = 2.0 s of play, of
-    # which frames 0, 1 and 4 (1.5 s) are on target; the paused frame 3 does not count
-    assert v["distractor_score"] == pytest.approx(1.5 / 2.0)
-
-
-def test_recorded_score_is_used_without_frames_and_missing_ticks_are_an_error() -> None:
+def test_the_recorded_score_is_the_distractor_score_and_missing_ticks_are_an_error() -> None:
     ticks = pd.concat([_ticks(1, [0.0, 1.0], [0, 0], [1, 1]), _ticks(2, [0.0], [0], [1])])
     v = _values(trial_metrics(_trials(distractor_score=[5.5, 1.0]), ticks, input_deadband=0))
     assert v["distractor_score"] == 5.5
