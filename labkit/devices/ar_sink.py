@@ -40,14 +40,23 @@ class ARSink(Link):
     :class:`~labkit.devices._link.Link`)."""
 
     name = "ar"
+    #: Whether :meth:`seen_belief` reports what the overlay showed (a twin can; a real link
+    #: does not know); otherwise the simulated participant sees what the AR channel sent.
+    reports_seen: bool = False
 
     @abc.abstractmethod
     def push(self, frame: Mapping[str, Any]) -> None:
         """Hand one frame to the headset without blocking (a slow link drops old frames)."""
 
+    def seen_belief(self) -> tuple[float, ...] | None:
+        """The belief per goal as the overlay shows it, when :attr:`reports_seen`; else None."""
+        return None
+
 
 class SimulatedHeadset(ARSink):
     """A headset twin that keeps the latest frame for the simulated participant to look at."""
+
+    reports_seen = True
 
     def __init__(self) -> None:
         self._connected = False

@@ -13,7 +13,7 @@ from typing import Any
 from labkit.devices.distractor import DistractorConfig, DistractorGame
 from labkit.feedback import Pacer
 from labkit.spec.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE
-from labkit.study.trial import TrialDevices, TrialSpec
+from labkit.study.trial import ExternalScreen, TrialDevices, TrialSpec
 
 __all__ = ["SCREEN_POLL_HZ", "DistractorDriver", "ModelDistractor", "ScreenDistractor",
            "distractor_config", "make_distractor"]
@@ -108,7 +108,8 @@ class ModelDistractor(DistractorDriver):
 class ScreenDistractor(DistractorDriver):
     """An external screen (``ScreenProcess``): record what it reports; it paces itself."""
 
-    def __init__(self, screen: Any, write: WriteFn, names: tuple[str | int, ...]) -> None:
+    def __init__(self, screen: ExternalScreen, write: WriteFn,
+                 names: tuple[str | int, ...]) -> None:
         self._screen = screen
         self._write = write
         self._names = names

@@ -13,15 +13,20 @@ from typing import Any, Protocol
 
 from labkit.devices.ar_sink import ARSink
 from labkit.devices.distractor import DistractorGame
+from labkit.devices.distractor.game import DistractorScore
+from labkit.devices.distractor.process import ScreenMessage
 from labkit.devices.inputs import JoystickDevice, PointerDevice
+from labkit.devices.robot.base import Robot
 from labkit.devices.views import GuiView
 from labkit.devices.wristband import Wristband
 from labkit.errors import StudyError
+from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.study.participant import Participant
 
 __all__ = [
     "ABORTS",
     "END_REASONS",
+    "ExternalScreen",
     "Recorder",
     "StopRequest",
     "TrialDevices",
@@ -51,6 +56,26 @@ class Recorder(Protocol):
     def write(self, topic: str, log_time_ns: int, payload: Any) -> None: ...
 
     def write_many(self, log_time_ns: int, messages: Any) -> None: ...
+
+
+class ExternalScreen(Protocol):
+    """A distractor screen that runs its own game (``ScreenProcess``), as the loop drives it."""
+
+    def start_trial(self, *names: str | int) -> None:
+        """Start the trial's game, its path seeded by ``names``."""
+        ...
+
+    def poll(self) -> list[ScreenMessage]:
+        """The frames and scores drawn since the last poll."""
+        ...
+
+    def stop(self, timeout_s: float = 5.0) -> DistractorScore:
+        """End the game; its final score."""
+        ...
+
+    def show_gui(self, view: GuiView | None) -> None:
+        """Draw the GUI condition's view (``None``: clear it)."""
+        ...
 
 
 class StopRequest:
@@ -101,7 +126,7 @@ class TrialSpec:
         one session draw different distractor paths.
     """
 
-    protocol: Any
+    protocol: StudyProtocol
     task_id: str
     condition_id: str
     seed: int = 0
@@ -141,7 +166,7 @@ class TrialDevices:
         stops it at the end. Pass its ``show_gui`` as ``gui_screen``.
     """
 
-    robot: Any
+    robot: Robot
     joystick: JoystickDevice | None = None
     pointer: PointerDevice | None = None
     participant: Participant | None = None
@@ -149,7 +174,7 @@ class TrialDevices:
     ar_sink: ARSink | None = None
     gui_screen: Callable[[GuiView], None] | None = None
     distractor: DistractorGame | None = None
-    screen: Any = None
+    screen: ExternalScreen | None = None
 
 
 @dataclass(frozen=True)

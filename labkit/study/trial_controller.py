@@ -31,7 +31,6 @@ import contextlib
 import math
 import time
 from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 
@@ -44,6 +43,7 @@ from labkit.feedback import FeedbackContext, FeedbackStack, PromptLog
 from labkit.record.measures import interaction_time_s, teaching_efficiency
 from labkit.spec.channels import PROMPT, TRIAL_EVENTS
 from labkit.study.distractor_drivers import make_distractor
+from labkit.study.participant import ParticipantAction
 from labkit.study.trial import ABORTS, Recorder, TrialDevices, TrialError, TrialResult, TrialSpec
 from labkit.study.trial_messages import TrialMessages
 from labkit.study.view_builder import ViewBuilder
@@ -181,7 +181,7 @@ class TrialController:
         self._view_of = (ViewBuilder(self.stack, devices, self.distractor)
                          if devices.participant is not None else None)
         self._next_decision_s = -math.inf
-        self._action: Any = None
+        self._action: ParticipantAction  # set at the first tick (the first decision is due)
         self._cursor: tuple[float, float] = (0.5, 0.5)
         self._last_buttons: tuple[bool, ...] | None = None
         self._buttons: list[int] = []
@@ -241,15 +241,18 @@ class TrialController:
 
     # ------------------------------------------------------------ the steps' rarer parts
     def _read_input(self, t_s: float, t_ns: int) -> JoystickReading:
-        participant = self._participant
-        if participant is not None:
+        participant, view_of = self._participant, self._view_of
+        if participant is not None and view_of is not None:
             # Between its decisions the participant holds its action: no view needed.
             if t_s >= self._next_decision_s:
-                self._action = participant.act(t_s, self._view_of(self.s, self.sa.goals))  # type: ignore[misc]
+                self._action = participant.act(t_s, view_of(self.s, self.sa.goals))
                 self._next_decision_s = participant.next_decision_s
             self._cursor = self._action.pointer
-            return self._action.joystick  # type: ignore[no-any-return]
-        reading = self.devices.joystick.read()  # type: ignore[union-attr]
+            return self._action.joystick
+        joystick = self.devices.joystick
+        if joystick is None:  # __init__ refuses such devices; a caller may have changed them
+            raise TrialError("the trial's devices lost both participant and joystick")
+        reading = joystick.read()
         pointer = self.devices.pointer
         if pointer is not None and self.distractor.frame_due(t_ns):
             self._cursor = pointer.position()
