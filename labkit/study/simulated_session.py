@@ -29,7 +29,8 @@ from labkit.study.session import (
     simulated_answers,
 )
 from labkit.study.session_devices import SessionDevices
-from labkit.study.trial_loop import Recorder, TrialLoop, TrialResult
+from labkit.study.trial import Recorder, TrialResult
+from labkit.study.trial_loop import TrialLoop
 
 __all__ = ["SessionTrial", "SimulatedSession", "run_simulated_session"]
 
