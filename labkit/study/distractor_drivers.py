@@ -89,7 +89,7 @@ class ModelDistractor(DistractorDriver):
         return t_ns >= self._pacer.next_ns
 
     def on_tick(self, t_ns: int, cursor: tuple[float, float]) -> None:
-        if not self._pacer.due(t_ns):
+        if t_ns < self._pacer.next_ns or not self._pacer.due(t_ns):
             return
         game, write = self._game, self._write
         frame = game.step(cursor)

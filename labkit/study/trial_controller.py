@@ -34,7 +34,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from labkit.autonomy import SharedAutonomy, Tick
+from labkit.autonomy import SharedAutonomy
 from labkit.clock import Clock
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
@@ -147,7 +147,8 @@ class TrialController:
         source = "simulated" if devices.participant is not None else str(
             getattr(devices.joystick, "source", "gamepad"))
         self.messages = TrialMessages(self.recorder, clock, source=source, backend=robot.kind,
-                                      alpha=params.alpha, sigma=params.sigma)
+                                      alpha=params.alpha, sigma=params.sigma,
+                                      period_ns=period_ns)
         self.messages.start(start_ns, {
             "task": task.id, "condition": self.condition.id,
             "channels": list(self.condition.channels), "true_goal": task.true_goal,
@@ -202,7 +203,7 @@ class TrialController:
 
         ``work_start_ns`` is the tick's ``perf_counter_ns`` start (compute time, wall clock).
         """
-        i = self.ticks
+        i, sa, messages = self.ticks, self.sa, self.messages
         self.t_ns = t_ns
         t_s = (t_ns - self.start_ns) / 1e9
         reading = self._read_input(t_s, t_ns)  # 1. input
@@ -220,24 +221,37 @@ class TrialController:
         pose = self._robot_state().pose  # 2. robot state
         s = self.s = self._state_from_pose(pose.position, pose.orientation)
         if self._moving:  # 3. goals and forgetting
-            self.sa.set_goals(self._goals_at(t_s, s))
+            sa.set_goals(self._goals_at(t_s, s))
         reset = self._has_forgetting and not self._forgotten and self._forget(s, t_s, t_ns, i)
         tick = self._step_sa(t_s, s, a_h)  # 4. inference
-        safety = self._command_robot(tick, t_ns)  # 5. command
+        safety = "ok" if self._lost_at_s is None else "stopped"
+        if safety == "ok":  # 5. command (none while the joystick is away: the robot stays put)
+            self._command(self._command_from_action(tick.a), self._dt_s)
+        events = self._pop_events()
+        if events:
+            safety = messages.safety(events, t_ns)
         if tick.prompt is not None:  # 6. feedback
-            self.messages.write(PROMPT, t_ns, self.prompt_log.decision(
+            messages.write(PROMPT, t_ns, self.prompt_log.decision(
                 i, tick.prompt, tick.information_gain))
         for on_tick in self._on_ticks:
             on_tick(i, tick, s, t_ns)
         self._tick_ns.append(t_ns)
         self._taught.append(tick.updated)
-        self.messages.tick(  # 7. recording
+        messages.tick(  # 7. recording
             i, due_ns, t_ns, None if self._virtual else time.perf_counter_ns() - work_start_ns,
-            self._period_ns, reading, self._buttons, a_h, mode, self._lost_at_s is None, s,
-            pose.position, safety, tick, reset, self.sa.goals if self._moving else None)
+            reading, self._buttons, a_h, mode, self._lost_at_s is None,
+            s, pose.position, safety, tick, reset, sa.goals if self._moving else None)
         self.distractor.on_tick(t_ns, self._cursor)  # 8. distractor
         self.ticks = i + 1
-        return self._end_reason(s, t_s)  # 9. end conditions
+        if self._end_at_goal:  # 9. end conditions
+            d = s - self._final_target
+            if float(d @ d) <= self._tolerance_sq:
+                return "goal_reached"
+        if t_s >= self.time_limit_s:
+            return "time_limit"
+        if not self.ticks & 127:
+            self._show_live(t_s)
+        return ""
 
     # ------------------------------------------------------------ the steps' rarer parts
     def _read_input(self, t_s: float, t_ns: int) -> JoystickReading:
@@ -291,30 +305,10 @@ class TrialController:
         self.messages.event(t_ns, "forgetting", i, "belief reset to the prior")
         return True
 
-    def _command_robot(self, tick: Tick, t_ns: int) -> str:
-        """Command the robot (none while the joystick is away); the tick's safety field."""
-        safety = "ok"
-        if self._lost_at_s is None:
-            self._command(self._command_from_action(tick.a), self._dt_s)
-        else:
-            safety = "stopped"
-        events = self._pop_events()
-        if events:
-            safety = self.messages.safety(events, t_ns)
-        return safety
-
-    def _end_reason(self, s: np.ndarray, t_s: float) -> str:
-        if self._end_at_goal:
-            d = s - self._final_target
-            if float(d @ d) <= self._tolerance_sq:
-                return "goal_reached"
-        if t_s >= self.time_limit_s:
-            return "time_limit"
-        if not self.ticks & 127:
-            live = self.live
-            live.tick, live.t_s = self.ticks, t_s
-            live.belief, live.prompts = tuple(self.sa.belief.tolist()), self.prompt_log.count
-        return ""
+    def _show_live(self, t_s: float) -> None:
+        live = self.live
+        live.tick, live.t_s = self.ticks, t_s
+        live.belief, live.prompts = tuple(self.sa.belief.tolist()), self.prompt_log.count
 
     # ------------------------------------------------------------------------------- stop
     def deadline_missed(self, reason: str) -> None:

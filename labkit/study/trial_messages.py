@@ -49,13 +49,15 @@ class TrialMessages:
         The robot backend's kind for ``/robot/state``.
     alpha, sigma : float
         The protocol's blending weight and criticality threshold, recorded each tick.
+    period_ns : int
+        The tick period (a tick whose compute time exceeds it is an ``overrun``).
     """
 
-    __slots__ = ("_alpha", "_backend", "_clock", "_sigma", "_source", "_virtual", "write",
-                 "write_many")
+    __slots__ = ("_alpha", "_backend", "_clock", "_period_ns", "_sigma", "_source", "_virtual",
+                 "write", "write_many")
 
     def __init__(self, recorder: Recorder, clock: Clock, *, source: str, backend: str,
-                 alpha: float, sigma: float) -> None:
+                 alpha: float, sigma: float, period_ns: int) -> None:
         self.write = recorder.write
         self.write_many = recorder.write_many
         self._clock = clock
@@ -64,6 +66,7 @@ class TrialMessages:
         self._backend = backend
         self._alpha = alpha
         self._sigma = sigma
+        self._period_ns = period_ns
 
     def start(self, t_ns: int, data: dict[str, Any], devices: dict[str, Any]) -> None:
         """The clock anchor, the start event (``data``) and each given device's state."""
@@ -84,8 +87,8 @@ class TrialMessages:
                     "status": "connected" if getattr(device, "connected", True) else
                     "disconnected"})
 
-    def tick(self, i: int, due_ns: int, t_ns: int, compute_ns: int | None, period_ns: int,
-             reading: Any, buttons: list[int], a_h: Any, mode: str, connected: bool,
+    def tick(self, i: int, due_ns: int, t_ns: int, compute_ns: int | None, reading: Any,
+             buttons: list[int], a_h: Any, mode: str, connected: bool,
              s: Any, position: Any, safety: str, tick: Any, reset: bool,
              targets: Any) -> None:
         """The six per-tick messages, one queue entry (``targets``: moving goals, or None)."""
@@ -100,7 +103,7 @@ class TrialMessages:
             # Wall-clock noise, so only under the wall clock (a virtual run stays reproducible
             # byte for byte); measured up to the hand-off to the recorder.
             control["compute_ns"] = compute_ns
-            control["overrun"] = compute_ns > period_ns
+            control["overrun"] = compute_ns > self._period_ns
         self.write_many(t_ns, (
             (CONTROL_TICK, control),
             (JOYSTICK, {"tick": i, "axes": reading.axes, "buttons": buttons, "a_h": a_h,
