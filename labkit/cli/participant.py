@@ -35,20 +35,16 @@ def register(app: typer.Typer) -> None:
             False, "--consent", help="Informed consent was given (asked for when absent)."),
     ) -> None:
         """Enrol a participant; their condition order is assigned from the counterbalancing."""
-        from labkit.errors import StudyError
         from labkit.record.db import open_study
         from labkit.study.enrolment import enrol
 
         if not consent:
             consent = typer.confirm(
                 f"Has {participant_id} given informed consent to take part?", default=False)
-        if not consent:
-            raise StudyError(f"{participant_id} was not enrolled: no session may run without "
-                             f"informed consent (enrol again with --consent once given)")
         demographics = {"age": age, "gender": gender, "handedness": handedness,
                         "robot_experience": robot_experience, "ar_experience": ar_experience}
         with open_study(study) as ledger:
-            row = enrol(ledger, participant_id, consent=True, demographics=demographics)
+            row = enrol(ledger, participant_id, consent=consent, demographics=demographics)
         console.print(f"Enrolled [bold]{row.code}[/] (enrolment #{row.enrolment_index + 1}); "
                       f"condition order: {' → '.join(row.condition_order)}")
 
@@ -58,7 +54,6 @@ def register(app: typer.Typer) -> None:
 
         with open_study(study) as ledger:
             set_status(ledger, participant_id, status, reason)
-            ledger.add_note(f"participant {participant_id} {status}: {reason}", kind="deviation")
         console.print(f"{participant_id} marked {status}; their data is kept, and analysis "
                       f"leaves them out and says so.")
 
@@ -93,14 +88,8 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Add an experimenter note (or a protocol deviation) to a participant's session."""
         from labkit.record.db import open_study
+        from labkit.study.enrolment import add_note
 
         with open_study(study) as ledger:
-            ledger.participant(participant_id)  # a clear error for an unknown id
-            sessions = ledger.sessions(participant_id)
-            session_id = sessions[-1].id if sessions else None
-            running = [t for t in ledger.trials(participant_id) if t.state.value == "running"]
-            row = ledger.add_note(f"[{participant_id}] {text}",
-                                  kind="deviation" if deviation else "note",
-                                  session_id=session_id,
-                                  trial_id=running[-1].id if running else None)
+            row = add_note(ledger, participant_id, text, deviation=deviation)
         console.print(f"Noted (#{row.id}).")
