@@ -10,11 +10,20 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import pandas as pd
+from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.transforms import (
+    Affine2D,
+    Affine2DBase,
+    ScaledTranslation,
+    Transform,
+    blended_transform_factory,
+)
 
 from labkit.errors import AnalysisInputError
 from labkit.record.measures import MEASURES
@@ -22,10 +31,12 @@ from labkit.record.tables import check_columns
 
 __all__ = [
     "CONDITION_COLOURS",
+    "bracket_levels",
     "condition_summary",
     "objective_figure",
     "save_figure",
     "significance_label",
+    "star_key",
     "subjective_figure",
 ]
 
@@ -83,31 +94,100 @@ def _colours(levels: Sequence[str]) -> list[str]:
     return [CONDITION_COLOURS.get(level) or next(spare) for level in levels]
 
 
-def _bar_panel(ax, summary: pd.DataFrame, pairs: pd.DataFrame | None, significance: float,
-               ylabel: str, names: Mapping[str, str]) -> None:
-    levels = list(summary.index)
-    x = np.arange(len(levels))
-    ax.bar(x, summary["mean"], yerr=summary["se"], color=_colours(levels), capsize=4,
-           edgecolor="black", linewidth=0.6)
-    ax.set_xticks(x, [names.get(level, level) for level in levels], rotation=20, ha="right")
-    ax.set_ylabel(ylabel)
-    ax.spines[["top", "right"]].set_visible(False)
+def star_key(significance: float = 0.05) -> str:
+    """What the stars over a bracket mean, for a legend (only the levels below ``significance``).
+
+    >>> star_key(0.05)
+    '* p < .05, ** p < .01, *** p < .001'
+    >>> star_key(0.01)
+    '** p < .01, *** p < .001'
+    """
+    levels = [(0.05, "*"), (0.01, "**"), (0.001, "***")]
+    return ", ".join(f"{stars} p < {str(cut).lstrip('0')}" for cut, stars in levels
+                     if cut <= significance)
+
+
+def bracket_levels(spans: Sequence[tuple[float, float]], *, gap: float = 0.15) -> list[int]:
+    """Stack brackets: each span gets the lowest level free of every overlapping span.
+
+    Spans are ``(x_start, x_end)`` in data units; two spans share a level only when they are at
+    least ``gap`` apart, so neither their lines nor their stars touch. Shorter spans are placed
+    first (they sit nearest the bars).
+
+    >>> bracket_levels([(0, 1), (1, 2), (0, 2), (2, 3)])
+    [0, 1, 2, 0]
+    """
+    order = sorted(range(len(spans)), key=lambda i: (abs(spans[i][1] - spans[i][0]), spans[i]))
+    placed: list[tuple[float, float, int]] = []
+    levels = [0] * len(spans)
+    for i in order:
+        lo, hi = sorted(spans[i])
+        level = 0
+        while any(level == lv and lo < b + gap and a < hi + gap for a, b, lv in placed):
+            level += 1
+        placed.append((lo, hi, level))
+        levels[i] = level
+    return levels
+
+
+#: Height of one bracket level and of a bracket's legs, points.
+_LEVEL_PT, _LEG_PT, _BASE_PT = 15.0, 3.0, 4.0
+
+
+def _above_axes(ax: Axes) -> Transform:
+    """x in data units, y in points above the top of ``ax`` (so brackets never meet the bars)."""
+    figure = ax.get_figure(root=True)
+    if figure is None:
+        raise AnalysisInputError("brackets need axes that belong to a figure")
+    y = (Affine2D().scale(1, 1 / 72) + figure.dpi_scale_trans
+         + ScaledTranslation(0, 1, cast(Affine2DBase, ax.transAxes)))  # a BboxTransformTo
+    return blended_transform_factory(ax.transData, y)
+
+
+def _brackets(ax: Axes, positions: Mapping[str, float], pairs: pd.DataFrame | None,
+              significance: float) -> None:
+    """Draw a bracket with stars over each pair with ``p_corr < significance``."""
     if pairs is None or pairs.empty:
         return
-    top = float(np.nanmax(summary["mean"] + summary["se"].fillna(0)))
-    step = 0.08 * (top if top > 0 else 1.0)
-    height = top + step * 0.5
-    significant = pairs[pairs["p_corr"] < significance]
-    for pair in significant.itertuples(index=False):
-        if pair.A not in levels or pair.B not in levels:
-            continue
-        xa, xb = levels.index(pair.A), levels.index(pair.B)
-        ax.plot([xa, xa, xb, xb], [height, height + step * 0.3, height + step * 0.3, height],
-                color="black", linewidth=0.8, gid="significance")
-        ax.text((xa + xb) / 2, height + step * 0.3, significance_label(pair.p_corr) or "*",
-                ha="center", va="bottom", fontsize=9)
-        height += step
-    ax.set_ylim(top=max(ax.get_ylim()[1], height + step * 0.5))
+    chosen = [p for p in pairs.itertuples(index=False)
+              if p.p_corr < significance and p.A in positions and p.B in positions]
+    spans = [(positions[p.A], positions[p.B]) for p in chosen]
+    transform = _above_axes(ax)
+    for pair, (xa, xb), level in zip(chosen, spans, bracket_levels(spans), strict=True):
+        top = _BASE_PT + level * _LEVEL_PT + _LEG_PT
+        ax.plot([xa, xa, xb, xb], [top - _LEG_PT, top, top, top - _LEG_PT], color="black",
+                linewidth=0.8, gid="significance", transform=transform, clip_on=False)
+        ax.text((xa + xb) / 2, top - 1.5, significance_label(pair.p_corr), ha="center",
+                va="bottom", fontsize=8, gid="significance", transform=transform,
+                clip_on=False)
+
+
+def _value_axis(ax: Axes, unit: str | None, *, scale: tuple[int, int] | None = None) -> None:
+    """Limits that fit the quantity: a probability ends at 1, a rating scale is its points."""
+    if scale is not None:
+        low, high = scale
+        ax.set_ylim(low, high)
+        ax.set_yticks(range(low, high + 1))
+    elif unit == "probability":
+        ax.set_ylim(0, 1)
+    else:
+        ax.set_ylim(bottom=0)
+
+
+def _legend(figure: Figure, handles: list, *, ncols: int) -> None:
+    figure.legend(handles=handles, loc="outside lower center", ncols=ncols, fontsize=7,
+                  frameon=False)
+
+
+def _key_handles(error_label: str, significance: float, posthoc_label: str | None) -> list:
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color="black", marker="|", markersize=9, linestyle="none",
+                      label=error_label)]
+    if posthoc_label:
+        handles.append(Line2D([], [], color="none",
+                              label=f"brackets: {posthoc_label}; {star_key(significance)}"))
+    return handles
 
 
 def objective_figure(
@@ -120,8 +200,10 @@ def objective_figure(
     condition_names: Mapping[str, str] | None = None,
     title: str | None = None,
     labels: Mapping[str, str] | None = None,
+    units: Mapping[str, str] | None = None,
+    posthoc_label: str = "post-hoc test, corrected p",
 ) -> Figure:
-    """Fig. 4: one panel per measure, one bar per condition (mean ± SE over participants).
+    """Fig. 4: one panel per measure, one bar per condition (mean ± 1 SE over participants).
 
     Parameters
     ----------
@@ -131,10 +213,11 @@ def objective_figure(
     measures : sequence of str
         Measures to draw, one panel each, in this order.
     order : sequence of str
-        Condition order (the protocol's).
+        Condition order (the protocol's); bars follow it.
     posthoc : mapping of measure to DataFrame, optional
         :func:`analysis.anova.posthoc` tables; pairs with ``p_corr < significance`` get a
-        bracket with stars (``*`` < .05, ``**`` < .01, ``***`` < .001).
+        bracket with stars (``*`` < .05, ``**`` < .01, ``***`` < .001) above the panel, stacked
+        so that no two brackets overlap.
     significance : float
         Threshold for drawing a bracket.
     condition_names : mapping, optional
@@ -142,11 +225,16 @@ def objective_figure(
     title : str, optional
     labels : mapping, optional
         Y-axis labels by measure, overriding the built-in ones (e.g. another unit).
+    units : mapping, optional
+        Unit by measure; ``"probability"`` makes the axis end at 1.
+    posthoc_label : str
+        How the brackets were tested, for the legend (e.g. "paired t, Holm-corrected p").
 
     Returns
     -------
     figure : :py:class:`matplotlib.figure.Figure`
-        Drawn on an Agg canvas; write it with :func:`save_figure`.
+        Drawn on an Agg canvas; write it with :func:`save_figure`. Its legend says what the
+        error bars are and what the stars mean.
 
     Examples
     --------
@@ -161,17 +249,30 @@ def objective_figure(
     if not measures:
         raise AnalysisInputError("objective_figure needs at least one measure")
     names = dict(condition_names or {})
-    figure = Figure(figsize=(3.2 * len(measures), 3.4), layout="constrained")
+    figure = Figure(figsize=(max(6.0, 3.0 * len(measures)), 3.9), layout="constrained")
     FigureCanvasAgg(figure)
     axes = figure.subplots(1, len(measures), squeeze=False)[0]
+    n_max = 0
     for ax, measure in zip(axes, measures, strict=True):
         rows = data[data["measure"] == measure]
         if rows.empty:
             raise AnalysisInputError(f"no values of measure {measure!r} to draw")
         summary = condition_summary(rows, value="value", order=order)
-        pairs = (posthoc or {}).get(measure)
-        label = (labels or {}).get(measure) or LABELS.get(measure, measure)
-        _bar_panel(ax, summary, pairs, significance, label, names)
+        n_max = max(n_max, int(summary["n"].max()))
+        levels = list(summary.index)
+        x = np.arange(len(levels))
+        ax.bar(x, summary["mean"], yerr=summary["se"], color=_colours(levels), capsize=4,
+               edgecolor="black", linewidth=0.6)
+        ax.set_xticks(x, [names.get(level, level) for level in levels], rotation=30, ha="right",
+                      rotation_mode="anchor")
+        ax.set_ylabel((labels or {}).get(measure) or LABELS.get(measure, measure))
+        ax.spines[["top", "right"]].set_visible(False)
+        _value_axis(ax, (units or {}).get(measure))
+        _brackets(ax, {level: float(i) for i, level in enumerate(levels)},
+                  (posthoc or {}).get(measure), significance)
+    handles = _key_handles(f"error bars: ±1 SE of the participant means (n = {n_max})",
+                           significance, posthoc_label if posthoc else None)
+    _legend(figure, handles, ncols=len(handles))
     if title:
         figure.suptitle(title)
     return figure
@@ -188,8 +289,9 @@ def subjective_figure(
     reference: pd.DataFrame | None = None,
     condition_names: Mapping[str, str] | None = None,
     title: str | None = None,
+    posthoc_label: str = "post-hoc test, corrected p",
 ) -> Figure:
-    """Fig. 5: grouped bars of the questionnaire scales, one group per scale.
+    """Fig. 5: grouped bars of the questionnaire scales on the answer scale (1 to ``scale_max``).
 
     Parameters
     ----------
@@ -199,17 +301,20 @@ def subjective_figure(
     scales : sequence of str
         Scales in display order.
     order : sequence of str
-        Condition order.
+        Condition order (the protocol's).
     posthoc : mapping of scale to DataFrame, optional
-        Post-hoc tables per scale; significant pairs are listed under the group.
+        Post-hoc tables per scale; significant pairs get non-overlapping brackets above the
+        group, as in :func:`objective_figure`.
     scale_max : int
-        Top of the answer scale (the y axis).
+        Top answer of the scale: the bars rise from 1 and the axis runs 1 .. ``scale_max``.
     reference : :py:class:`pandas.DataFrame`, optional
         Published values for comparison: ``scale, condition, mean, sd``. Drawn as hollow black
         diamonds (± SD) over the recomputed bars, or, when ``scores`` is empty, as hatched
-        bars (± SD); labelled "published" in the legend either way.
+        bars (± SD); labelled "published mean ± SD" in the legend either way.
     condition_names : mapping, optional
     title : str, optional
+    posthoc_label : str
+        How the brackets were tested, for the legend.
 
     Returns
     -------
@@ -221,53 +326,66 @@ def subjective_figure(
     >>> s = pd.DataFrame({"participant": [1, 1, 2, 2], "condition": ["gui", "ar"] * 2,
     ...                   "scale": "intent", "score": [4.0, 6.0, 5.0, 6.5]})
     >>> fig = subjective_figure(s, scales=["intent"], order=["gui", "ar"])
-    >>> bool(fig.axes[0].get_ylim()[1] >= 7)
-    True
+    >>> tuple(float(y) for y in fig.axes[0].get_ylim())
+    (1.0, 7.0)
     """
+    from matplotlib.patches import Patch
+
     check_columns(scores, ["participant", "condition", "scale", "score"])
     names = dict(condition_names or {})
-    figure = Figure(figsize=(max(5.0, 1.6 * len(scales) + 1.5), 3.6), layout="constrained")
+    figure = Figure(figsize=(max(6.0, 1.7 * len(scales) + 1.5), 4.2), layout="constrained")
     FigureCanvasAgg(figure)
     ax = figure.subplots()
     width = 0.8 / max(1, len(order))
     colours = _colours(list(order))
+    published_only = scores.empty and reference is not None
+    handles: list = []
+    positions: dict[str, dict[str, float]] = {scale: {} for scale in scales}
+    n_max = 0
     for j, condition in enumerate(order):
         offsets = np.arange(len(scales)) + (j - (len(order) - 1) / 2) * width
+        for scale, offset in zip(scales, offsets, strict=True):
+            positions[scale][condition] = float(offset)
+        label = names.get(condition, condition)
         if not scores.empty:
             rows = scores[scores["condition"] == condition]
             summary = condition_summary(rows, value="score", within="scale", order=scales)
             summary = summary.reindex(scales)
-            ax.bar(offsets, summary["mean"], width * 0.95, yerr=summary["se"], capsize=2,
-                   color=colours[j], edgecolor="black", linewidth=0.5,
-                   label=names.get(condition, condition))
+            n_max = max(n_max, int(summary["n"].max()) if summary["n"].notna().any() else 0)
+            ax.bar(offsets, summary["mean"] - 1, width * 0.95, bottom=1, yerr=summary["se"],
+                   capsize=2, color=colours[j], edgecolor="black", linewidth=0.5)
+            handles.append(Patch(facecolor=colours[j], edgecolor="black", label=label))
         if reference is not None:
             ref = reference[reference["condition"] == condition].set_index("scale")
             ref = ref.reindex(scales)
-            if scores.empty:
+            if published_only:
                 # nothing recomputed: the published values are the bars, hatched to say so
-                ax.bar(offsets, ref["mean"], width * 0.95, yerr=ref["sd"], capsize=2,
-                       color=colours[j], alpha=0.55, hatch="//", edgecolor="black",
-                       linewidth=0.5, label=f"{names.get(condition, condition)} (published "
-                       f"mean ± SD)")
+                ax.bar(offsets, ref["mean"] - 1, width * 0.95, bottom=1, yerr=ref["sd"],
+                       capsize=2, color=colours[j], alpha=0.55, hatch="//", edgecolor="black",
+                       linewidth=0.5)
+                handles.append(Patch(facecolor=colours[j], alpha=0.55, hatch="//",
+                                     edgecolor="black", label=f"{label} (published)"))
             else:
                 ax.errorbar(offsets, ref["mean"], yerr=ref["sd"], fmt="D", mfc="none",
-                            mec="black", ecolor="black", elinewidth=0.6, markersize=4,
-                            label="published mean ± SD" if j == 0 else None)
-    for i, scale in enumerate(scales):
-        pairs = (posthoc or {}).get(scale)
-        if pairs is None:
-            continue
-        significant = pairs[pairs["p_corr"] < significance]
-        text = "\n".join(f"{names.get(p.A, p.A)}–{names.get(p.B, p.B)}"
-                         f"{significance_label(p.p_corr)}" for p in significant.itertuples())
-        if text:
-            ax.text(i, scale_max + 0.15, text, ha="center", va="bottom", fontsize=6)
+                            mec="black", ecolor="black", elinewidth=0.6, markersize=4)
     ax.set_xticks(np.arange(len(scales)), scales)
-    ax.set_ylim(0, scale_max + 1.2)
-    ax.set_ylabel(f"Rating (1–{scale_max})")
+    _value_axis(ax, None, scale=(1, scale_max))
+    ax.set_ylabel(f"Rating (1–{scale_max}, Likert points)")
     ax.spines[["top", "right"]].set_visible(False)
-    ax.legend(fontsize=7, ncols=min(4, len(order) + 1), loc="upper center",
-              bbox_to_anchor=(0.5, -0.08), frameon=False)
+    for scale in scales:
+        _brackets(ax, positions[scale], (posthoc or {}).get(scale), significance)
+    from matplotlib.lines import Line2D
+
+    if published_only:
+        key = [Line2D([], [], color="black", marker="|", markersize=9, linestyle="none",
+                      label="error bars: ±1 SD as published (not recomputed)")]
+    else:
+        key = _key_handles(f"error bars: ±1 SE of the participant scores (n = {n_max})",
+                           significance, posthoc_label if posthoc else None)
+        if reference is not None:
+            key.append(Line2D([], [], color="black", marker="D", mfc="none", markersize=4,
+                              linestyle="none", label="published mean ± SD"))
+    _legend(figure, handles + key, ncols=min(4, len(handles) + len(key)))
     if title:
         figure.suptitle(title)
     return figure

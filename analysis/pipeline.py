@@ -30,12 +30,17 @@ __all__ = [
     "aggregate",
     "analyse",
     "analyse_study",
+    "demographics_summary",
     "describe",
     "published_reference",
     "reliability_table",
     "scale_scores",
     "sensitivity",
 ]
+
+#: Which trials every plan uses (:meth:`labkit.record.tables.StudyData.trial_selection`).
+TRIALS_USED = ("complete trials, not practice, the last attempt at each planned trial, of "
+               "active participants")
 
 #: The protocol's correction names → pingouin's.
 PADJUST = {"holm": "holm", "bonferroni": "bonf", "bonf": "bonf", "fdr_bh": "fdr_bh",
@@ -320,22 +325,58 @@ def sensitivity(
     return pd.DataFrame(rows)
 
 
-def _demographics_summary(demographics: pd.DataFrame) -> pd.DataFrame:
+def demographics_summary(demographics: pd.DataFrame, *, min_cell: int = 5) -> pd.DataFrame:
+    """Aggregate demographics that identify no one: no free text, no cell below ``min_cell``.
+
+    Numeric fields give mean ± SD and range when at least ``min_cell`` participants answered.
+    Other fields are counted by value; a value given by fewer than ``min_cell`` participants
+    is never printed: such values are merged into one "other values" cell, which itself is
+    shown as "< min_cell" when it is that small. So a free-text answer appears only when at
+    least ``min_cell`` people gave exactly it.
+
+    Parameters
+    ----------
+    demographics : DataFrame
+        One row per participant (``participant`` plus one column per field).
+    min_cell : int
+        The smallest count shown (5 by default, a common disclosure-control threshold).
+
+    Returns
+    -------
+    DataFrame
+        ``field, summary, n``.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> d = pd.DataFrame({"participant": list("abcdefg"), "age": [20, 21, 22, 23, 24, 25, 26],
+    ...                   "gender": ["f"] * 5 + ["m", "x"]})
+    >>> demographics_summary(d, min_cell=5)[["field", "summary"]].values.tolist()
+    [['age', '23.0 ± 2.2 (mean ± SD), range 20–26'], ['gender', 'f: 5, other values: < 5']]
+    """
+    if min_cell < 1:
+        raise AnalysisInputError(f"the minimum cell size must be at least 1; found {min_cell}")
+    small = f"< {min_cell}"
     rows = []
     for column in demographics.columns:
         if column == "participant":
             continue
         values = demographics[column].dropna()
+        values = values[values.astype(str).str.strip() != ""]
+        n = len(values)
         numeric = pd.to_numeric(values, errors="coerce")
-        if len(values) and numeric.notna().all():
-            rows.append({"field": column, "summary": f"{numeric.mean():.1f} ± "
-                         f"{numeric.std(ddof=1):.1f} (mean ± SD), range {numeric.min():g}–"
-                         f"{numeric.max():g}", "n": len(values)})
+        if n and numeric.notna().all():
+            summary = (f"{numeric.mean():.1f} ± {numeric.std(ddof=1):.1f} (mean ± SD), range "
+                       f"{numeric.min():g}–{numeric.max():g}" if n >= min_cell else
+                       f"not shown: fewer than {min_cell} answers")
         else:
-            counts = values.astype(str).value_counts()
-            rows.append({"field": column, "summary": ", ".join(f"{k}: {v}" for k, v in
-                                                              counts.items()),
-                         "n": len(values)})
+            counts = values.astype(str).str.strip().str.lower().value_counts()
+            shown = [f"{value}: {count}" for value, count in counts.items() if count >= min_cell]
+            rest = int(counts[counts < min_cell].sum())
+            if rest:
+                shown.append(f"other values: {rest if rest >= min_cell else small}")
+            summary = ", ".join(shown) if shown else "none"
+        rows.append({"field": column, "summary": summary, "n": n if n >= min_cell else small})
     return pd.DataFrame(rows, columns=["field", "summary", "n"])
 
 
@@ -344,21 +385,29 @@ def analyse_study(
     *,
     measures: Sequence[str] | None = None,
     reference: pd.DataFrame | None = None,
+    min_cell: int = 5,
+    include_notes: bool = False,
 ) -> AnalysisResult:
     """Read a study folder and run its protocol's analysis plan.
 
-    The per-trial measures are recomputed from the MCAP samples
+    The plan uses the trials :meth:`labkit.record.tables.StudyData.trial_selection` selects
+    (complete, not practice, the last attempt, of active participants); the context counts
+    the others by reason. The per-trial measures are recomputed from the MCAP samples
     (:func:`labkit.record.measures.trial_metrics`, nominal period = 1 / the protocol's control
     rate); a recorded ``distractor_score`` metric stands in for trials without distractor
     frames. :attr:`AnalysisResult.context` carries what the report needs besides the tables:
-    study name, protocol id and sha256, excluded participants, notes, demographics summary,
-    provenance and ``reference`` (published values to show beside Fig. 5, or ``None``).
+    study name, protocol id and sha256, whether the data are simulated, excluded
+    participants, the trial selection, notes (shown only with ``include_notes``), the
+    demographics summary (aggregate, no cell below ``min_cell``; see
+    :func:`demographics_summary`), provenance and ``reference`` (published values to show
+    beside Fig. 5, or ``None``).
     """
-    from labkit.record.measures import trial_metrics
+    from labkit.record.measures import MEASURES, trial_metrics
     from labkit.record.tables import read_samples, read_study
 
     study = read_study(folder)
     protocol = study.protocol
+    selection = study.trial_selection()
     trials = study.analysed_trials()
     if trials.empty:
         raise AnalysisInputError(f"{folder}: no complete trials of active participants to "
@@ -385,9 +434,19 @@ def analyse_study(
     )
     result.plan["aggregation"] = (f"{plan.aggregate_statistic} over {plan.aggregate_over} "
                                   f"(each participant's trials of a condition)")
+    result.plan["trials"] = TRIALS_USED
+    left_out = selection[selection["left_out"] != ""]
+    counts = (left_out.groupby("left_out").size().rename("trials").reset_index()
+              .rename(columns={"left_out": "reason"}).sort_values("trials", ascending=False)
+              .reset_index(drop=True))
+    demographics = study.demographics
+    if len(demographics):
+        demographics = demographics[demographics["participant"].isin(trials["participant"])]
     result.context = {
         "study": study.name,
         "folder": str(folder),
+        "simulated": study.simulated,
+        "statistic": plan.aggregate_statistic,
         "protocol_id": protocol.id,
         "protocol_name": protocol.name,
         "protocol_sha256": study.protocol_sha256,
@@ -398,14 +457,16 @@ def analyse_study(
         "tasks": list(protocol.task_ids),
         "excluded": study.excluded(),
         "notes": study.notes,
-        "demographics": _demographics_summary(
-            study.demographics[study.demographics["participant"].isin(trials["participant"])]
-            if len(study.demographics) else study.demographics),
+        "include_notes": include_notes,
+        "demographics": demographics_summary(demographics, min_cell=min_cell),
+        "min_cell": min_cell,
         "provenance": study.provenance,
-        "trials_analysed": int((~trials["practice"].astype(bool)).sum()),
-        "practice_trials": int(trials["practice"].astype(bool).sum()),
+        "trials_analysed": len(trials),
+        "practice_trials": int((selection["left_out"] == "practice").sum()),
+        "trial_selection": counts,
         "reference": reference,
         "measure_labels": labels,
+        "units": {m: MEASURES[m].unit if m in MEASURES else "" for m in result.measures},
         "sensitivity": sensitivity(per_trial, order=list(protocol.condition_ids),
                                    measures=list(result.measures)),
     }

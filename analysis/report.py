@@ -1,8 +1,14 @@
 """Write an :class:`~analysis.pipeline.AnalysisResult` as a report: HTML, Markdown, figures, JSON.
 
-The HTML file is self-contained (figures embedded as base64 PNG, no external CSS or script),
-so it can be mailed or archived as one file. The Markdown file has the same sections and links
-the figure files beside it.
+The report is a list of sections (a heading and Markdown prose, a table or a figure with its
+caption), written twice: as ``report.md`` (figures linked beside it) and as ``report.html``,
+whose prose goes through a Markdown renderer and whose tables and figures are written as HTML
+directly. The HTML file is self-contained (figures embedded as base64 PNG, no external CSS or
+script), so it can be mailed or archived as one file.
+
+What a reader sees is formatted for reading: counts as integers, p-values to three decimals
+(``< .001`` below), timestamps as ISO 8601 UTC, numbers never broken inside a cell, conditions
+in the protocol's order and by their names, provenance one row per distinct set of values.
 """
 
 from __future__ import annotations
@@ -11,21 +17,28 @@ import base64
 import html
 import json
 import math
-from collections.abc import Sequence
+import re
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import markdown as markdown_lib
 import numpy as np
 import pandas as pd
 
-from analysis.figures import objective_figure, save_figure, subjective_figure
+from analysis.apa import CORRECTION_NAMES, TEST_NAMES, results_text
+from analysis.figures import LABELS, objective_figure, save_figure, subjective_figure
 from analysis.pipeline import AnalysisResult
+from labkit.clock import utc_iso
 
 __all__ = [
     "ReportFiles",
+    "format_cell",
     "main_table",
     "markdown_table",
+    "measure_label",
+    "posthoc_console_table",
     "result_tables",
     "tables_json",
     "write_report",
@@ -42,46 +55,102 @@ class ReportFiles:
     figures: list[Path]
 
 
-def _format(value: Any) -> str:
-    if value is None:
+#: Columns that hold counts (printed as integers).
+COUNT_COLUMNS = frozenset({"n", "k", "n_dropped", "trials", "sessions", "records",
+                           "participants",
+                           "ddof1", "ddof2", "dof", "notes", "deviations"})
+#: Columns that hold p-values.
+P_COLUMNS = re.compile(r"^(p|p_.*|p \(.*\)|.* / (none|holm|bonferroni|fdr_bh|sidak))$")
+#: Display names of the tables' columns.
+HEADERS = {"p_unc": "p", "p_corr": "p (corrected)", "p_gg": "p (GG)", "p_hf": "p (HF)",
+           "eps_gg": "ε (GG)", "eps_hf": "ε (HF)", "np2": "ηp²", "ng2": "ηG²",
+           "W_mauchly": "Mauchly's W", "p_mauchly": "p (Mauchly)", "ddof1": "df1",
+           "ddof2": "df2", "dof": "df", "mean_diff": "mean diff (A − B)",
+           "ci_low": "95% CI low", "ci_high": "95% CI high", "hedges": "Hedges' g",
+           "padjust": "correction", "alpha_standardized": "standardized α", "alpha": "α"}
+
+
+def format_cell(value: Any, column: str = "") -> str:
+    """One table cell as text: counts as integers, p-values APA-style, floats to 3 decimals.
+
+    >>> format_cell(40.0, "n"), format_cell(0.00017, "p_gg"), format_cell(0.0326, "p")
+    ('40', '< .001', '.033')
+    >>> format_cell(2.71828), format_cell(0.000173), format_cell(float("nan"))
+    ('2.718', '1.73×10⁻⁴', '')
+    """
+    if value is None or value is pd.NA:
         return ""
     if isinstance(value, bool | np.bool_):
         return "yes" if value else "no"
+    if isinstance(value, int | np.integer):
+        return str(int(value))
     if isinstance(value, float | np.floating):
         value = float(value)
         if math.isnan(value):
             return ""
+        if column in COUNT_COLUMNS and value.is_integer():
+            return str(int(value))
+        if P_COLUMNS.match(column):
+            return "< .001" if value < 0.001 else f"{value:.3f}".replace("0.", ".", 1)
         if value != 0 and (abs(value) < 0.001 or abs(value) >= 1e5):
-            return f"{value:.2e}"
+            mantissa, exponent = f"{value:.2e}".split("e")
+            superscript = str(int(exponent)).translate(str.maketrans("-0123456789",
+                                                                     "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"))
+            return f"{mantissa}×10{superscript}"
         return f"{value:.3f}"
+    if column.endswith("_utc_ns"):
+        return utc_iso(value) or ""
     return str(value)
 
 
+def _display(frame: pd.DataFrame) -> list[str]:
+    return [HEADERS.get(str(c), str(c)) for c in frame.columns]
+
+
 def markdown_table(frame: pd.DataFrame) -> str:
-    """A GitHub-flavoured Markdown table of ``frame`` (floats to 3 decimals).
+    """A GitHub-flavoured Markdown table of ``frame`` (cells by :func:`format_cell`).
 
     >>> import pandas as pd
-    >>> print(markdown_table(pd.DataFrame({"a": [1.23456], "b": ["x"]})))
-    | a | b |
+    >>> print(markdown_table(pd.DataFrame({"a": [1.23456], "n": [40.0]})))
+    | a | n |
     |---|---|
-    | 1.235 | x |
+    | 1.235 | 40 |
     """
     if frame.empty:
         return "_(none)_"
-    header = "| " + " | ".join(map(str, frame.columns)) + " |"
+    header = "| " + " | ".join(_display(frame)) + " |"
     rule = "|" + "---|" * len(frame.columns)
-    body = ["| " + " | ".join(_format(v).replace("|", "\\|") for v in row) + " |"
+    body = ["| " + " | ".join(format_cell(v, str(c)).replace("|", "\\|")
+                              for c, v in zip(frame.columns, row, strict=True)) + " |"
             for row in frame.itertuples(index=False)]
     return "\n".join([header, rule, *body])
+
+
+def _unbroken(text: str) -> bool:
+    """Short cells and identifiers (timestamps, hashes, platform strings) never wrap."""
+    return len(text) <= 24 or (" " not in text and len(text) <= 60)
 
 
 def _html_table(frame: pd.DataFrame) -> str:
     if frame.empty:
         return "<p><em>(none)</em></p>"
-    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in frame.columns)
-    rows = "".join("<tr>" + "".join(f"<td>{html.escape(_format(v))}</td>" for v in row)
-                   + "</tr>" for row in frame.itertuples(index=False))
-    return f"<table><thead><tr>{head}</tr></thead><tbody>{rows}</tbody></table>"
+    numeric = [pd.api.types.is_numeric_dtype(frame[c]) and not pd.api.types.is_bool_dtype(
+        frame[c]) for c in frame.columns]
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in _display(frame))
+    rows = []
+    for row in frame.itertuples(index=False):
+        texts = [format_cell(v, str(c)) for c, v in zip(frame.columns, row, strict=True)]
+        # numbers, identifiers and timestamps never break inside a cell; prose may
+        cells = "".join(
+            f'<td class="{"num" if num else "id" if _unbroken(text) else "text"}">'
+            f"{html.escape(text)}</td>" for text, num in zip(texts, numeric, strict=True))
+        rows.append(f"<tr>{cells}</tr>")
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(rows)}</tbody></table>"
+
+
+def measure_label(measure: str, labels: Mapping[str, str] | None = None) -> str:
+    """A measure's name with its unit: the protocol's label, else labkit's."""
+    return (labels or {}).get(measure) or LABELS.get(measure, measure)
 
 
 def _posthoc_frame(pairs: dict[str, pd.DataFrame], key: str) -> pd.DataFrame:
@@ -92,18 +161,34 @@ def _posthoc_frame(pairs: dict[str, pd.DataFrame], key: str) -> pd.DataFrame:
 
 
 def main_table(result: AnalysisResult) -> pd.DataFrame:
-    """The table ``labkit analyze`` prints: per measure, the condition means, F and p-values."""
+    """The table ``labkit analyze`` prints: per measure, the condition means, F and corrected p.
+
+    ``p (GG)`` is the Greenhouse–Geisser corrected p (the plain p with two conditions, where
+    sphericity holds trivially), the p the written results report; the uncorrected p is in
+    :func:`result_tables` and the report.
+    """
     rows = []
     means = result.descriptives.pivot_table(index="measure", columns="condition", values="mean",
                                             observed=False)
     for record in result.anova.to_dict("records"):
-        row = {"measure": record["measure"]}
+        row: dict[str, Any] = {"measure": record["measure"]}
         for condition in result.order:
             row[condition] = means.loc[record["measure"], condition]
-        row.update(F=record["F"], df=f"{record['ddof1']}, {record['ddof2']}",
-                   p=record["p_unc"], p_gg=record["p_gg"], n=record["n"])
+        row.update({"F": record["F"], "df": f"{record['ddof1']:g}, {record['ddof2']:g}",
+                    "p (GG)": record["p_gg"], "ηp²": record["np2"], "n": int(record["n"])})
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+def posthoc_console_table(result: AnalysisResult) -> pd.DataFrame:
+    """The post-hoc pairs ``labkit analyze`` prints, with the plan's corrected p."""
+    pairs = _posthoc_frame(result.posthoc, "measure")
+    if pairs.empty:
+        return pairs
+    stat = "T" if "T" in pairs else "W"
+    label = f"p ({result.plan.get('correction')})"
+    return pairs.assign(**{label: pairs["p_corr"]})[
+        ["measure", "A", "B", stat, *(["dof"] if "dof" in pairs else []), "mean_diff", label]]
 
 
 def result_tables(result: AnalysisResult) -> dict[str, pd.DataFrame]:
@@ -120,90 +205,283 @@ def result_tables(result: AnalysisResult) -> dict[str, pd.DataFrame]:
     }
 
 
-def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, Path]]:
-    names = result.context.get("condition_names", {})
+# --- the report's content -------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Figure:
+    path: Path
+    caption: str
+
+
+def _posthoc_label(plan: Mapping[str, Any]) -> str:
+    test = TEST_NAMES.get(str(plan.get("posthoc")), str(plan.get("posthoc")))
+    correction = CORRECTION_NAMES.get(str(plan.get("correction")), str(plan.get("correction")))
+    return f"{test}, {correction}-corrected p"
+
+
+def _simulated_tag(ctx: Mapping[str, Any]) -> str:
+    return "SIMULATED DATA: " if ctx.get("simulated") else ""
+
+
+def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, _Figure]]:
+    ctx = result.context
+    names = ctx.get("condition_names", {})
     significance = result.plan.get("significance", 0.05)
+    tag = _simulated_tag(ctx)
+    heading = "SIMULATED DATA — " if tag else ""
+    how = _posthoc_label(result.plan)
     figures = []
+    aggregated = result.aggregated.assign(measure=lambda f: f.measure.astype(str))
+    n = int(aggregated["participant"].nunique())
     fig4 = objective_figure(
-        result.aggregated.assign(measure=lambda f: f.measure.astype(str)),
-        measures=result.measures, order=result.order, posthoc=result.posthoc,
+        aggregated, measures=result.measures, order=result.order, posthoc=result.posthoc,
         significance=significance, condition_names=names,
-        title=f"Objective measures ({result.context.get('study', '')})",
-        labels=result.context.get("measure_labels"),
+        title=f"{heading}Objective measures ({ctx.get('study', '')})",
+        labels={m: measure_label(m, ctx.get("measure_labels")) for m in result.measures},
+        units=ctx.get("units"), posthoc_label=how,
     )
-    figures.append(("Fig. 4: objective measures", save_figure(fig4, out / "fig4_objective")[0]))
-    scales: Sequence[str] = result.context.get("scales", [])
-    reference = result.context.get("reference")
+    caption = (f"{tag}Fig. 4. Objective measures by condition (protocol order). Bars: mean over "
+               f"the {n} participants of each participant's {ctx.get('statistic', 'mean')} over "
+               f"the trials of a condition; error bars: ±1 standard error (SE) of those "
+               f"participant values. Brackets: pairs whose post-hoc test ({how}) is below "
+               f"α = {significance}; * p < .05, ** p < .01, *** p < .001.")
+    figures.append(("Fig. 4: objective measures",
+                    _Figure(save_figure(fig4, out / "fig4_objective")[0], caption)))
+    scales: Sequence[str] = ctx.get("scales", [])
+    reference = ctx.get("reference")
     if scales and (len(result.scale_scores) or reference is not None):
+        published_only = not len(result.scale_scores)
         fig5 = subjective_figure(
             result.scale_scores, scales=scales, order=result.order,
             posthoc=result.scale_posthoc, significance=significance,
-            scale_max=result.context.get("scale_max", 7), reference=reference,
-            condition_names=names,
-            title="Subjective scales" + ("" if len(result.scale_scores) else
-                                         " (published values only, not recomputed)"),
+            scale_max=ctx.get("scale_max", 7), reference=reference, condition_names=names,
+            title=f"{heading}Subjective scales" + (" (published values only, not recomputed)"
+                                                   if published_only else ""),
+            posthoc_label=how,
         )
+        points = ctx.get("scale_max", 7)
+        if published_only:
+            caption = (f"{tag}Fig. 5. Subjective scales (1–{points} Likert points) as published "
+                       f"by the source study: hatched bars are the published means and the "
+                       f"error bars the published standard deviations (SD) across "
+                       f"participants, not recomputed (the answers were not published item by "
+                       f"item, so no test could be run).")
+        else:
+            caption = (f"{tag}Fig. 5. Subjective scales by condition (protocol order), on the "
+                       f"1–{points} answer scale. Bars: mean over participants of each "
+                       f"participant's scale score (the mean of the scale's scored items); "
+                       f"error bars: ±1 SE. Brackets: pairs whose post-hoc test ({how}) is "
+                       f"below α = {significance}; * p < .05, ** p < .01, *** p < .001."
+                       + (" Diamonds: published mean ± SD of the source study."
+                          if reference is not None else ""))
         figures.append(("Fig. 5: subjective scales",
-                        save_figure(fig5, out / "fig5_subjective")[0]))
+                        _Figure(save_figure(fig5, out / "fig5_subjective")[0], caption)))
     return figures
 
 
-def _sections(result: AnalysisResult, figures: list[tuple[str, Path]]) -> list[tuple[str, Any]]:
-    """(heading, content) pairs; content is text, a DataFrame, or a figure path."""
+def _by_name(frame: pd.DataFrame, names: Mapping[str, str],
+             columns: Sequence[str] = ("condition", "A", "B")) -> pd.DataFrame:
+    """Conditions by display name (the order of the rows is kept)."""
+    frame = frame.copy()
+    for column in columns:
+        if column in frame:
+            frame[column] = frame[column].astype(str).map(lambda c: names.get(c, c))
+    return frame
+
+
+def _in_order(frame: pd.DataFrame, column: str, order: Sequence[str]) -> pd.DataFrame:
+    """Rows sorted by ``column`` in ``order`` (stable within; unknown values last)."""
+    if frame.empty or column not in frame:
+        return frame
+    rank = {value: i for i, value in enumerate(order)}
+    return frame.sort_values(column, key=lambda c: c.map(lambda v: rank.get(v, len(rank))),
+                             kind="stable").reset_index(drop=True)
+
+
+def _provenance_table(provenance: Sequence[Mapping[str, Any]]) -> pd.DataFrame:
+    """One row per distinct set of code, platform and package versions, with its sessions."""
+    if not provenance:
+        return pd.DataFrame()
+    frame = pd.DataFrame(provenance)
+    frame["packages"] = frame["packages"].map(
+        lambda p: ", ".join(f"{k} {v}" for k, v in sorted(dict(p).items())))
+    frame["git_commit"] = frame["git_commit"].fillna("").str[:12]
+    key = ["labkit_version", "git_commit", "python_version", "platform", "packages"]
+    grouped = frame.groupby(key, sort=False, dropna=False)
+    table = grouped.agg(records=("created_utc_ns", "size"),
+                        sessions=("session", lambda s: int(s.notna().sum())),
+                        first_utc_ns=("created_utc_ns", "min"),
+                        last_utc_ns=("created_utc_ns", "max")).reset_index()
+    table = table.rename(columns={"labkit_version": "labkit", "git_commit": "git commit",
+                                  "python_version": "Python", "first_utc_ns": "first (UTC)",
+                                  "last_utc_ns": "last (UTC)"})
+    for column in ("first (UTC)", "last (UTC)"):
+        table[column] = table[column].map(lambda ns: utc_iso(ns) or "")
+    # the package list is long: one label per distinct set, spelled out under the table
+    sets = list(dict.fromkeys(table["packages"]))
+    table["package set"] = table["packages"].map(lambda p: chr(ord("A") + sets.index(p)))
+    table.attrs["package_sets"] = sets
+    return table[["records", "sessions", "labkit", "git commit", "Python", "platform",
+                  "first (UTC)", "last (UTC)", "package set"]]
+
+
+def _study_paragraph(result: AnalysisResult) -> str:
     ctx = result.context
+    selection = ctx.get("trial_selection")
+    left_out = int(selection["trials"].sum()) if selection is not None and len(selection) else 0
+    text = (f"Study **{ctx.get('study', '?')}**, protocol `{ctx.get('protocol_id', '?')}` "
+            f"({ctx.get('protocol_name', '')}), protocol SHA-256 "
+            f"`{ctx.get('protocol_sha256', '?')}`. {len(ctx.get('participants', []))} "
+            f"participants analysed, {ctx.get('trials_analysed', '?')} trials analysed; "
+            f"{left_out} recorded trials left out by the plan (see below).")
+    if ctx.get("simulated"):
+        text = ("**Simulated data.** Every analysed session was run by simulated participants "
+                "(`labkit.sim`) on a simulated robot; nothing here was measured on people. "
+                + text)
+    return text
+
+
+def _results_prose(result: AnalysisResult) -> str:
+    ctx = result.context
+    names = ctx.get("condition_names", {})
+    labels = ctx.get("measure_labels")
+    significance = result.plan.get("significance", 0.05)
+    paragraphs = []
+    anova = result.anova.set_index("measure") if len(result.anova) else pd.DataFrame()
+    for measure in result.measures:
+        rows = result.descriptives[result.descriptives["measure"] == measure]
+        row = anova.loc[measure].to_dict() if measure in anova.index else None
+        paragraphs.append(results_text(
+            measure_label(measure, labels), rows, row, result.posthoc.get(measure),
+            order=result.order, names=names, posthoc_test=str(result.plan.get("posthoc")),
+            correction=str(result.plan.get("correction")), significance=significance))
+    if len(result.scale_anova):
+        scale_rows = result.scale_anova.set_index("scale")
+        descriptives = result.scale_scores.pipe(
+            lambda f: f.groupby(["scale", "condition"], observed=True)["score"]
+            .agg(mean="mean", sd="std", n="count").reset_index())
+        for scale in ctx.get("scales", []):
+            if scale not in scale_rows.index:
+                continue
+            paragraphs.append(results_text(
+                f"Scale {scale} (1–{ctx.get('scale_max', 7)})",
+                descriptives[descriptives["scale"] == scale], scale_rows.loc[scale].to_dict(),
+                result.scale_posthoc.get(scale), order=result.order, names=names,
+                posthoc_test=str(result.plan.get("posthoc")),
+                correction=str(result.plan.get("correction")), significance=significance))
+    return "\n\n".join(paragraphs)
+
+
+def _sections(result: AnalysisResult,
+              figures: list[tuple[str, _Figure]]) -> list[tuple[str, Any]]:
+    """(heading, content) pairs; content is Markdown text, a DataFrame, or a :class:`_Figure`."""
+    ctx = result.context
+    names = ctx.get("condition_names", {})
     tables = result_tables(result)
-    plan = pd.DataFrame([{"setting": k, "value": ", ".join(v) if isinstance(v, list) else v}
-                         for k, v in result.plan.items()])
+    plan = pd.DataFrame([{"setting": k, "value": ", ".join(map(str, v)) if isinstance(v, list)
+                          else str(v)} for k, v in result.plan.items()])
     excluded = ctx.get("excluded", pd.DataFrame())
     demographics = ctx.get("demographics", pd.DataFrame())
-    notes = ctx.get("notes", pd.DataFrame())
-    provenance = pd.DataFrame([
-        {k: (json.dumps(v, sort_keys=True) if isinstance(v, dict) else v)
-         for k, v in p.items()} for p in ctx.get("provenance", [])])
+    selection = ctx.get("trial_selection", pd.DataFrame())
+    scales = list(ctx.get("scales", []))
     sections: list[tuple[str, Any]] = [
-        ("Study", (f"Study **{ctx.get('study', '?')}**, protocol `{ctx.get('protocol_id', '?')}`"
-                   f" ({ctx.get('protocol_name', '')}), protocol sha256 "
-                   f"`{ctx.get('protocol_sha256', '?')}`. {len(ctx.get('participants', []))} "
-                   f"participants analysed, {ctx.get('trials_analysed', '?')} trials "
-                   f"(practice trials excluded: {ctx.get('practice_trials', 0)}).")),
+        ("Study", _study_paragraph(result)),
         ("Analysis plan", plan),
+        ("Trials left out by the plan", selection if len(selection) else
+         "None: every recorded trial is analysed."),
         ("Excluded or withdrawn participants",
          excluded if len(excluded) else "None: every enrolled participant is analysed."),
-        ("Demographics", demographics if len(demographics) else
-         "No demographics recorded for the analysed participants (see the notes)."),
-        ("Descriptives (one value per participant and condition)", tables["descriptives"]),
+        (f"Demographics (aggregate only; no cell below {ctx.get('min_cell', 5)})",
+         demographics if len(demographics) else
+         "No demographics recorded per participant for the analysed participants."),
+        ("Results", _results_prose(result)),
     ]
-    sections += [(title, path) for title, path in figures]
+    sections += [(title, figure) for title, figure in figures]
     sections += [
+        ("Descriptives (one value per participant and condition)",
+         _by_name(tables["descriptives"], names)),
         ("Repeated-measures ANOVA", tables["anova"]),
         (f"Post-hoc tests ({result.plan.get('posthoc')}, {result.plan.get('correction')} "
-         f"correction)", tables["posthoc"]),
+         f"correction)", _by_name(tables["posthoc"], names)),
         ("Friedman test (rank-based check)", tables["friedman"]),
         ("Reliability (Cronbach's alpha per scale; overall and per condition)",
-         tables["reliability"] if len(tables["reliability"]) else
+         _by_name(_in_order(tables["reliability"], "scale", scales), names)
+         if len(tables["reliability"]) else
          "No item-level questionnaire answers in this study."),
-        ("Subjective scales: ANOVA", tables["scale_anova"]),
-        ("Subjective scales: post-hoc", tables["scale_posthoc"]),
+        ("Subjective scales: ANOVA", _in_order(tables["scale_anova"], "scale", scales)
+         if len(tables["scale_anova"]) else "No item-level questionnaire answers to test."),
+        ("Subjective scales: post-hoc",
+         _by_name(_in_order(tables["scale_posthoc"], "scale", scales), names)
+         if len(tables["scale_posthoc"]) else "No item-level questionnaire answers to test."),
     ]
     robustness = ctx.get("sensitivity")
     if robustness is not None and len(robustness):
-        wide = robustness.assign(pair=robustness["A"] + " vs " + robustness["B"],
-                                 choice=robustness["aggregation"] + " / "
-                                 + robustness["correction"])
-        wide = wide.pivot_table(index=["measure", "pair"], columns="choice", values="p",
-                                aggfunc="first", sort=False).reset_index()
+        named = _by_name(robustness, names, ("A", "B"))
+        wide = named.assign(pair=named["A"] + " vs " + named["B"])
+        wide = wide.pivot_table(index=["measure", "pair", "aggregation"], columns="correction",
+                                values="p", aggfunc="first", sort=False).reset_index()
         wide.columns.name = None
+        wide = wide.rename(columns={c: f"p ({c})" for c in ("none", "holm", "bonferroni")})
         sections.append(("Sensitivity: post-hoc p under other aggregations and corrections "
                          "(paired t; 'trial' pairs trials by participant × task, treating "
                          "them as independent)", wide))
     reference = ctx.get("reference")
     if reference is not None:
-        sections.append(("Published questionnaire summary (typed in by the original authors; "
-                         "NOT recomputed from answers)", reference))
+        cells = reference.assign(value=[f"{m:.2f} ({sd:.2f})" for m, sd in
+                                        zip(reference["mean"], reference["sd"], strict=True)])
+        published = cells.pivot_table(index="scale", columns="condition", values="value",
+                                      aggfunc="first", sort=False)
+        published = published.reindex(index=[s for s in scales if s in published.index],
+                                      columns=[c for c in result.order if c in published])
+        published = published.rename(columns=names).reset_index()
+        published.columns.name = None
+        sections.append(("Published questionnaire summary: mean (SD) per scale, typed in by the "
+                         "original authors, NOT recomputed from answers", published))
     if result.messages:
         sections.append(("Messages", "\n".join(f"- {m}" for m in result.messages)))
-    sections += [("Notes and deviations", notes), ("Provenance", provenance)]
+    notes = ctx.get("notes", pd.DataFrame())
+    if ctx.get("include_notes"):
+        sections.append(("Notes and deviations (shown because notes were asked for)",
+                         notes.rename(columns={"created_utc_ns": "created_utc_ns"})))
+    else:
+        counts = notes["kind"].value_counts() if len(notes) else pd.Series(dtype=int)
+        n_notes, n_deviations = int(counts.get("note", 0)), int(counts.get("deviation", 0))
+        sections.append(("Notes and deviations",
+                         f"{n_notes} experimenter note{'' if n_notes == 1 else 's'} and "
+                         f"{n_deviations} protocol deviation{'' if n_deviations == 1 else 's'} "
+                         f"recorded; "
+                         f"their text is not shown (it may identify a participant). "
+                         f"`labkit analyze --include-notes` shows them."))
+    provenance = _provenance_table(ctx.get("provenance", []))
+    sections.append(("Provenance (one row per distinct set of versions)", provenance))
+    if len(provenance):
+        lines = [f"Package set {chr(ord('A') + i)}: {packages}."
+                 for i, packages in enumerate(provenance.attrs["package_sets"])]
+        seeds = [(f"session {p['session']}" if p.get("session") else "study") + ": "
+                 + ", ".join(str(v) if k == "session" else f"{k} {v}"
+                             for k, v in sorted(dict(p["seeds"]).items()))
+                 for p in ctx.get("provenance", []) if p.get("seeds")]
+        if seeds:
+            lines.append("Seeds by session: " + "; ".join(seeds) + ".")
+        sections.append(("Package versions and seeds", "\n\n".join(lines)))
     return sections
+
+
+_STYLE = ("body{font-family:sans-serif;max-width:75em;margin:2em auto;padding:0 1em;"
+          "line-height:1.45}"
+          "table{border-collapse:collapse;margin:0.5em 0;font-size:0.85em}"
+          "td,th{border:1px solid #bbb;padding:2px 6px;vertical-align:top}"
+          "th{background:#eee;text-align:left}td.num{text-align:right;white-space:nowrap}"
+          "td.text{text-align:left}td.id{text-align:left;white-space:nowrap}"
+          "img{max-width:100%}figure{margin:1em 0}"
+          "figcaption{font-size:0.9em;color:#333;max-width:60em}"
+          ".simulated{background:#fff3cd;border:1px solid #d39e00;padding:0.5em 1em}"
+          ".table-wrap{overflow-x:auto}")
+
+
+def _prose_html(text: str) -> str:
+    return markdown_lib.markdown(text, extensions=["tables"], output_format="html")
 
 
 def write_report(result: AnalysisResult, out: str | Path) -> ReportFiles:
@@ -212,7 +490,10 @@ def write_report(result: AnalysisResult, out: str | Path) -> ReportFiles:
     out.mkdir(parents=True, exist_ok=True)
     figures = _figures(result, out)
     sections = _sections(result, figures)
-    title = f"labkit analysis: {result.context.get('study', 'study')}"
+    ctx = result.context
+    title = f"labkit analysis: {ctx.get('study', 'study')}"
+    if ctx.get("simulated"):
+        title = f"SIMULATED DATA — {title}"
     md = [f"# {title}", ""]
     body = [f"<h1>{html.escape(title)}</h1>"]
     for heading, content in sections:
@@ -220,37 +501,43 @@ def write_report(result: AnalysisResult, out: str | Path) -> ReportFiles:
         body.append(f"<h2>{html.escape(heading)}</h2>")
         if isinstance(content, pd.DataFrame):
             md.append(markdown_table(content))
-            body.append(_html_table(content))
-        elif isinstance(content, Path):
-            md.append(f"![{heading}]({content.name}) ([PDF]({content.with_suffix('.pdf').name}))")
-            encoded = base64.b64encode(content.read_bytes()).decode("ascii")
-            body.append(f'<img alt="{html.escape(heading)}" src="data:image/png;base64,'
-                        f'{encoded}">')
+            body.append(f'<div class="table-wrap">{_html_table(content)}</div>')
+        elif isinstance(content, _Figure):
+            path = content.path
+            md += [f"![{heading}]({path.name}) ([PDF]({path.with_suffix('.pdf').name}))", "",
+                   f"*{content.caption.replace('*', chr(92) + '*')}*"]
+            encoded = base64.b64encode(path.read_bytes()).decode("ascii")
+            body.append(f'<figure><img alt="{html.escape(heading)}" '
+                        f'src="data:image/png;base64,{encoded}"><figcaption>'
+                        f"{html.escape(content.caption)}</figcaption></figure>")
         else:
             md.append(str(content))
-            body.append("".join(f"<p>{html.escape(line)}</p>"
-                                for line in str(content).splitlines()))
+            prose = _prose_html(str(content))
+            if heading == "Study" and ctx.get("simulated"):
+                prose = f'<div class="simulated">{prose}</div>'
+            body.append(prose)
         md.append("")
-    style = ("body{font-family:sans-serif;max-width:70em;margin:2em auto;line-height:1.4}"
-             "table{border-collapse:collapse;margin:0.5em 0;font-size:0.85em}"
-             "td,th{border:1px solid #bbb;padding:2px 6px;text-align:right}"
-             "th{background:#eee}img{max-width:100%}")
-    document = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}"
-                f"</title><style>{style}</style></head><body>{''.join(body)}</body></html>")
+    document = (f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+                f"<title>{html.escape(title)}</title><style>{_STYLE}</style></head>"
+                f"<body>{''.join(body)}</body></html>")
     html_path, md_path, json_path = out / "report.html", out / "report.md", out / "results.json"
     html_path.write_text(document, encoding="utf-8")
     md_path.write_text("\n".join(md), encoding="utf-8")
     json_path.write_text(tables_json(result), encoding="utf-8")
-    paths = [p for _, png in figures for p in (png, png.with_suffix(".pdf"))]
+    paths = [p for _, fig in figures for p in (fig.path, fig.path.with_suffix(".pdf"))]
     return ReportFiles(html=html_path, markdown=md_path, json=json_path, figures=paths)
 
 
 def tables_json(result: AnalysisResult) -> str:
-    """Every table of :func:`result_tables` as one JSON document (NaN → null)."""
-    payload = {name: json.loads(table.to_json(orient="records"))
-               for name, table in result_tables(result).items()}
+    """Every table of :func:`result_tables` as one JSON document (NaN → null), with the plan,
+    the messages, the written results and whether the data are simulated."""
+    payload: dict[str, Any] = {name: json.loads(table.to_json(orient="records"))
+                               for name, table in result_tables(result).items()}
     payload["plan"] = result.plan
     payload["messages"] = result.messages
+    payload["simulated"] = bool(result.context.get("simulated", False))
+    payload["results_text"] = _results_prose(result) if len(result.anova) else ""
+    selection = result.context.get("trial_selection")
+    if selection is not None:
+        payload["trial_selection"] = json.loads(selection.to_json(orient="records"))
     return json.dumps(payload, indent=1, default=str)
-
-

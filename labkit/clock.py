@@ -15,10 +15,24 @@ from __future__ import annotations
 import time
 from typing import Protocol, runtime_checkable
 
-__all__ = ["VIRTUAL_EPOCH_NS", "Clock", "VirtualClock", "WallClock"]
+__all__ = ["VIRTUAL_EPOCH_NS", "Clock", "VirtualClock", "WallClock", "utc_iso"]
 
 #: The anchor of every virtual clock: 2021-01-01T00:00:00Z, in nanoseconds since the Unix epoch.
 VIRTUAL_EPOCH_NS = 1_609_459_200_000_000_000
+
+
+def utc_iso(ns: int | float | None) -> str | None:
+    """Nanoseconds since the Unix epoch as ISO 8601 UTC to the second (what people read);
+    ``None`` (or NaN) stays ``None``.
+
+    >>> utc_iso(VIRTUAL_EPOCH_NS), utc_iso(None)
+    ('2021-01-01T00:00:00Z', None)
+    """
+    from datetime import UTC, datetime
+
+    if ns is None or ns != ns:  # None or NaN
+        return None
+    return datetime.fromtimestamp(int(ns) / 1e9, UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
 @runtime_checkable

@@ -10,22 +10,31 @@ from labkit.cli._common import console
 __all__ = ["analyse_and_report"]
 
 
-def analyse_and_report(study: Path, out: Path | None, *, as_json: bool = False) -> Any:
-    """Run the study's analysis plan, write its report and figures, print the main table.
+def analyse_and_report(study: Path, out: Path | None, *, as_json: bool = False,
+                       include_notes: bool = False, min_cell: int = 5) -> Any:
+    """Run the study's analysis plan, write its report and figures, print the main tables.
 
+    The console shows, per measure, the condition means, F with its df and the
+    Greenhouse–Geisser corrected p, then the post-hoc pairs with the plan's corrected p.
     Returns the report's files (``analysis.report.ReportFiles``).
     """
     import typer
 
     from analysis.pipeline import analyse_study
-    from analysis.report import main_table, tables_json, write_report
+    from analysis.report import main_table, posthoc_console_table, tables_json, write_report
 
-    result = analyse_study(study)
+    result = analyse_study(study, include_notes=include_notes, min_cell=min_cell)
     files = write_report(result, out or Path(study) / "reports" / "analysis")
     if as_json:
         typer.echo(tables_json(result))
         return files
+    if result.context.get("simulated"):
+        typer.echo("SIMULATED DATA (simulated participants): not measured on people.")
     # typer.echo, not rich: the table is wider than rich's default 80 columns would wrap.
     typer.echo(main_table(result).round(4).to_string(index=False))
+    pairs = posthoc_console_table(result)
+    if len(pairs):
+        typer.echo("")
+        typer.echo(pairs.round(4).to_string(index=False))
     console.print(f"report: {files.html}", markup=False, highlight=False)
     return files

@@ -27,13 +27,26 @@ def register(app: typer.Typer) -> None:
             False, "--samples", help="Also write the per-tick, prompt and frame streams."),
         include_demographics: bool = typer.Option(
             False, "--include-demographics", help="Also write demographics (off by default)."),
+        include_notes: bool = typer.Option(
+            False, "--include-notes",
+            help="Also write the questionnaires' free-text comments and the experimenter's "
+                 "notes, each to its own file (off by default; never with --anonymise)."),
+        anonymise: bool = typer.Option(
+            False, "--anonymise",
+            help="Leave out notes, comments and exact timestamps (start times become minutes "
+                 "from the participant's first trial)."),
     ) -> None:
-        """Export tidy trial measures and questionnaire answers, with a data dictionary."""
+        """Export one row per trial attempt with its measures, the questionnaire answers, and
+        a Frictionless Data Package (datapackage.json) with a Markdown data dictionary."""
         from labkit.record.export import export_study
 
         paths = export_study(study, out or study / "exports", fmt=fmt,
                              per_condition=per_condition, samples=samples,
-                             include_demographics=include_demographics)
+                             include_demographics=include_demographics,
+                             include_notes=include_notes, anonymise=anonymise)
+        if include_notes and anonymise:
+            console.print("--anonymise leaves out notes and comments (asked for with "
+                          "--include-notes)", markup=False, highlight=False)
         for path in paths:
             console.print(str(path), markup=False, highlight=False)
 
@@ -44,11 +57,19 @@ def register(app: typer.Typer) -> None:
         out: Path | None = typer.Option(
             None, "--out", help="Report folder (default: the study's reports/analysis)."),
         as_json: bool = typer.Option(False, "--json", help="Print every table as JSON."),
+        include_notes: bool = typer.Option(
+            False, "--include-notes",
+            help="Quote the experimenter's notes and deviations in the report (they may "
+                 "identify a participant; off by default)."),
+        min_cell: int = typer.Option(
+            5, "--min-cell", min=1,
+            help="Smallest demographic count the report shows; smaller cells read '< N'."),
     ) -> None:
         """Run the protocol's analysis plan; write the HTML/Markdown report and figures."""
         from labkit.cli._analysis_job import analyse_and_report
 
-        analyse_and_report(study, out, as_json=as_json)
+        analyse_and_report(study, out, as_json=as_json, include_notes=include_notes,
+                           min_cell=min_cell)
 
     importers = typer.Typer(help="Import other studies' data as labkit studies.",
                             no_args_is_help=True)

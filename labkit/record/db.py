@@ -425,13 +425,20 @@ class Ledger:
         clock_kind: str,
         robot_backend: str,
         clock_anchor_utc_ns: int | None = None,
+        participant_kind: str = "human",
     ) -> Session:
-        """Open a session for an active, consenting participant."""
+        """Open a session for an active, consenting participant.
+
+        ``participant_kind`` is ``human`` or ``sim`` (a simulated participant), so that every
+        report and export of the data can say which it is.
+        """
+        if participant_kind not in ("human", "sim"):
+            raise LedgerError(f"participant_kind must be human or sim; got {participant_kind!r}")
         with self._transaction() as db:
             participant = _require_runnable(self._participant(db, code))
             row = Session(participant_id=participant.id, seed=seed, clock_kind=clock_kind,
                           robot_backend=robot_backend, clock_anchor_utc_ns=clock_anchor_utc_ns,
-                          started_utc_ns=_now_ns())
+                          participant_kind=participant_kind, started_utc_ns=_now_ns())
             db.add(row)
             db.flush()
             return row

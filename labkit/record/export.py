@@ -1,82 +1,56 @@
-"""Export a study as tidy files (CSV or Parquet) with a data dictionary.
+"""Export a study as tidy files (CSV or Parquet) in a Frictionless Data Package.
 
 :func:`export_study` writes, into one folder:
 
-- ``trials.<ext>``: one row per (non-practice) trial and measure, ``participant, condition,
-  task, trial, measure, value``, recomputed from the recordings by
-  :func:`labkit.record.measures.trial_metrics`;
+- ``trials.<ext>``: one row per trial attempt of the active participants (practice and aborted
+  attempts included, flagged by ``practice``, ``end_reason``, ``analysed`` and ``left_out``),
+  with ``participant, session, period, condition, task, trial, trial_id, attempt, practice,
+  end_reason, start_time_utc`` and one column per measure, recomputed from the recordings by
+  :func:`labkit.record.measures.trial_metrics` (a measure only the trial loop records, such
+  as ``distance_to_goal_m``, from the ledger);
 - ``questionnaire.<ext>``: ``participant, condition, scale, item, reverse, raw, scored``;
+- with ``include_notes=True`` only (and never with ``anonymise=True``): ``comments.<ext>``
+  (the questionnaires' free-text comments) and ``notes.<ext>`` (experimenter notes and
+  deviations);
 - with ``samples=True``: ``ticks.<ext>``, ``prompts.<ext>``, ``frames.<ext>`` (the per-tick,
   per-prompt and per-frame streams of :func:`labkit.record.tables.read_samples`);
 - with ``per_condition=True``: the same tables split into ``<table>_<condition>.<ext>``;
 - with ``include_demographics=True`` only: ``demographics.<ext>``;
-- ``data_dictionary.md``: every column of every file written, with meaning, unit and type.
+- ``datapackage.json``: a Frictionless Data Package, one resource per file with its Table
+  Schema (types, units, descriptions, missing values), and ``data_dictionary.md``, the same
+  definitions (:mod:`labkit.record.dictionary`) for people.
 
-Only complete trials of active participants are exported (withdrawn and excluded participants
-are left out, as in the analysis).
+``anonymise=True`` drops notes and comments whatever else is asked, replaces
+``start_time_utc`` by ``start_min`` (minutes from the participant's first trial) and drops the
+sample streams' ``log_time_ns``. Withdrawn and excluded participants are never exported.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import re
-from collections.abc import Mapping
+import time
 from pathlib import Path
+from typing import Any
 
+import numpy as np
 import pandas as pd
 
+from labkit.clock import utc_iso
 from labkit.errors import RecordError
-from labkit.record.measures import Measure
+from labkit.record.dictionary import Field, markdown_dictionary, measure_fields, table_schema
 
-__all__ = ["COLUMNS", "FORMATS", "export_study"]
+__all__ = ["FORMATS", "TRIAL_COLUMNS", "export_study"]
 
 FORMATS = ("csv", "parquet")
 
-#: Column → (meaning, unit, type) for the data dictionary. ``<i>`` / ``<g>`` stand for indices.
-COLUMNS: dict[str, tuple[str, str, str]] = {
-    "participant": ("pseudonymous participant code", "", "string"),
-    "condition": ("feedback condition id (protocol)", "", "string"),
-    "task": ("task id (protocol)", "", "string"),
-    "trial": ("trial id in the study database (one per attempt)", "", "integer"),
-    "measure": ("name of the measure; see the measures table below", "", "string"),
-    "value": ("value of the measure for this trial", "see measure", "float"),
-    "scale": ("questionnaire scale id", "", "string"),
-    "item": ("questionnaire item id", "", "string"),
-    "reverse": ("item is reverse-coded", "", "boolean"),
-    "raw": ("answer as given", "scale points (1..points)", "integer"),
-    "scored": ("answer after reverse-coding (points + 1 - raw when reverse)", "scale points",
-               "integer"),
-    "tick": ("control-tick index within the trial, from 0", "", "integer"),
-    "frame": ("distractor frame index within the trial, from 0", "", "integer"),
-    "log_time_ns": ("log time on the session clock (UTC-anchored)", "ns since the Unix epoch",
-                    "integer"),
-    "t_s": ("time since the trial's first control tick", "s", "float"),
-    "a_h_<i>": ("component i of the human command a_h (task state space)",
-                "m/s (imports: the source's units)", "float"),
-    "a_h_norm": ("norm of a_h", "as a_h", "float"),
-    "C": ("criticality C(s) (eq. 5)", "m^2", "float"),
-    "critical": ("C above the protocol's sigma", "", "boolean"),
-    "belief_<g>": ("belief b(g) in goal g (protocol goal order) after this tick's update; "
-                   "empty beyond the task's goal count", "probability", "float"),
-    "state_<i>": ("component i of the task state s (position, weighted rotation vector)",
-                  "m", "float"),
-    "prompt_id": ("prompt chosen (up_down, left_right, circular)", "", "string"),
-    "delivered": ("prompt sent to the wristband", "", "boolean"),
-    "on_target": ("cursor inside the distractor target this frame", "", "boolean"),
-    "running": ("distractor game running (not paused)", "", "boolean"),
-}
+#: The per-trial columns of ``trials.<ext>`` before the measures, in order.
+TRIAL_COLUMNS = ("participant", "session", "period", "condition", "task", "trial", "trial_id",
+                 "attempt", "practice", "end_reason", "start_time_utc", "analysed", "left_out")
 
-
-def _describe(column: str) -> tuple[str, str, str]:
-    if column in COLUMNS:
-        return COLUMNS[column]
-    pattern = re.sub(r"_\d+$", "_<i>", column)
-    if pattern in COLUMNS:
-        return COLUMNS[pattern]
-    pattern = re.sub(r"_\d+$", "_<g>", column)
-    if pattern in COLUMNS:
-        return COLUMNS[pattern]
-    return ("participant-supplied field" if column else "", "", "as given")
+_MEDIA = {"csv": "text/csv", "parquet": "application/vnd.apache.parquet"}
+_STREAMS = ("ticks", "prompts", "frames")
 
 
 def _write(frame: pd.DataFrame, path: Path, fmt: str) -> Path:
@@ -87,21 +61,93 @@ def _write(frame: pd.DataFrame, path: Path, fmt: str) -> Path:
     return path
 
 
-def _dictionary(written: dict[str, pd.DataFrame], measures: Mapping[str, Measure]) -> str:
-    lines = ["# Data dictionary", "",
-             "Files written by `labkit export`; one section per file, one row per column.", ""]
-    for name, frame in written.items():
-        lines += [f"## `{name}`", "", f"{len(frame)} rows.", "",
-                  "| column | meaning | unit | type |", "|---|---|---|---|"]
-        for column in frame.columns:
-            meaning, unit, kind = _describe(str(column))
-            lines.append(f"| `{column}` | {meaning} | {unit} | {kind} |")
-        lines.append("")
-    lines += ["## Measures (`measure` column of the trials files)", "",
-              "| measure | unit | definition |", "|---|---|---|"]
-    lines += [f"| `{m.name}` | {m.unit} | {m.definition} |" for m in measures.values()]
-    lines.append("")
-    return "\n".join(lines)
+def _units(study: Any) -> dict[str, str]:
+    """Each measure's unit: the registry's, or the one the protocol's axis label names (a
+    measure an imported study keeps in its source's unit)."""
+    from labkit.record.measures import MEASURES
+
+    units = {name: m.unit for name, m in MEASURES.items()}
+    for measure, label in study.protocol.analysis.measure_labels.items():
+        found = re.search(r"\(([^)]*)\)\s*$", label)
+        if found and measure in units:
+            units[measure] = found.group(1)
+    return units
+
+
+def _measures(study: Any, chosen: pd.DataFrame, *, samples: bool) -> tuple[pd.DataFrame, Any]:
+    """Per-trial measures of every chosen attempt whose recording can be read (wide), and the
+    samples of the complete ones."""
+    from labkit.record.measures import trial_metrics
+    from labkit.record.tables import TrialFileError, read_samples, read_trial_samples
+
+    complete = chosen[chosen["state"] == "complete"]
+    data = read_samples(study, complete, robot_state=samples)
+    parts = [data]
+    for row in chosen[chosen["state"] == "aborted"].itertuples(index=False):
+        if not isinstance(row.mcap_path, str):
+            continue
+        try:
+            parts.append(read_trial_samples(study.folder / row.mcap_path, int(row.trial),
+                                            robot_state=False))
+        except TrialFileError:
+            continue  # an aborted attempt whose file is gone or damaged: no measures
+    ticks = pd.concat([p.ticks for p in parts if len(p.ticks)] or [data.ticks],
+                      ignore_index=True)
+    prompts = pd.concat([p.prompts for p in parts if len(p.prompts)] or [data.prompts],
+                        ignore_index=True)
+    end = {k: v for p in parts for k, v in p.end_s.items()}
+    recorded = chosen[chosen["trial"].isin(end)]
+    if recorded.empty:
+        return pd.DataFrame(columns=["trial"]), data
+    long = trial_metrics(
+        recorded.assign(end_s=recorded["trial"].map(end)), ticks,
+        input_deadband=study.protocol.autonomy.input_deadband,
+        prompts=prompts if len(prompts) else None, nominal_period_s=1.0 / study.protocol.control_rate_hz, include_practice=True,
+    )
+    wide = long.pivot_table(index="trial", columns="measure", values="value", aggfunc="first",
+                            dropna=False)
+    wide.columns.name = None
+    return wide.reset_index(), data
+
+
+def _trials_table(chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str], *,
+                  anonymise: bool) -> pd.DataFrame:
+    measures = list(units)
+    table = chosen.sort_values(["participant", "session", "position", "attempt"]).rename(
+        columns={"trial": "trial_id", "trial_number": "trial"})
+    # an imported trial's start is the import's clock, not when it ran: unknown
+    started = table["started_utc_ns"].where(table.get("end_reason") != "imported")
+    table["start_time_utc"] = started.map(utc_iso)
+    table["analysed"] = table["left_out"] == ""
+    table["left_out"] = table["left_out"].replace("", None)
+    if "end_reason" not in table:
+        table["end_reason"] = None
+    columns = list(TRIAL_COLUMNS)
+    if anonymise:
+        first = started.groupby(table["participant"]).transform("min")
+        table["start_min"] = ((started - first) / 60e9).round(3)
+        columns[columns.index("start_time_utc")] = "start_min"
+    # the ledger's copy of a recorded measure (distractor_score) gives way to the recomputed one
+    table = table.drop(columns=[m for m in measures if m in table]).merge(
+        wide.rename(columns={"trial": "trial_id"}), on="trial_id", how="left")
+    for measure in measures:
+        if measure not in table:  # recorded by the trial loop only, or never
+            recorded = f"recorded_{measure}"
+            table[measure] = table[recorded] if recorded in table else np.nan
+    counts = [m for m in measures if units.get(m) == "count"]  # integers in the files
+    for column in ("session", "period", "trial", "trial_id", "attempt", *counts):
+        table[column] = table[column].astype("Int64")
+    table["practice"] = table["practice"].astype(bool)
+    return table[[*columns, *measures]].reset_index(drop=True)
+
+
+def _resource(name: str, path: Path, frame: pd.DataFrame, fmt: str,
+              extra: dict[str, Field], description: str) -> dict[str, Any]:
+    key = ["trial_id"] if name.startswith("trials") else []
+    return {"name": re.sub(r"[^a-z0-9._-]", "-", name.lower()), "path": path.name,
+            "profile": "tabular-data-resource", "format": fmt, "mediatype": _MEDIA[fmt],
+            "encoding": "utf-8", "description": description,
+            "schema": table_schema([str(c) for c in frame.columns], extra, key)}
 
 
 def export_study(
@@ -112,6 +158,8 @@ def export_study(
     per_condition: bool = False,
     samples: bool = False,
     include_demographics: bool = False,
+    include_notes: bool = False,
+    anonymise: bool = False,
 ) -> list[Path]:
     """Export the study in ``folder`` into ``out``; returns the files written.
 
@@ -128,59 +176,105 @@ def export_study(
         Also write the per-tick, per-prompt and per-frame streams.
     include_demographics : bool
         Write ``demographics.<ext>`` (never written otherwise).
+    include_notes : bool
+        Write ``comments.<ext>`` and ``notes.<ext>`` (free text that may identify someone;
+        never written otherwise, and never with ``anonymise``).
+    anonymise : bool
+        Drop notes and comments, and every exact timestamp (``start_time_utc`` becomes
+        ``start_min``; the streams lose ``log_time_ns``).
     """
-    from labkit.record.measures import MEASURES, trial_metrics
-    from labkit.record.tables import read_samples, read_study
+    from labkit.record.tables import read_study
 
     if fmt not in FORMATS:
         raise RecordError(f"export format must be one of {FORMATS}; got {fmt!r}")
-    study = read_study(folder)
     out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise RecordError(f"--out {out} is a file; give a folder (it is created if missing)")
+    study = read_study(folder)
     out.mkdir(parents=True, exist_ok=True)
-    trials = study.analysed_trials()
-    data = read_samples(study, trials, robot_state=samples)
-    if len(trials):
-        trials = trials.assign(end_s=trials["trial"].map(data.end_s))
-        metrics = trial_metrics(
-            trials, data.ticks, input_deadband=study.protocol.autonomy.input_deadband,
-            prompts=data.prompts,
-            nominal_period_s=1.0 / study.protocol.control_rate_hz,
-        )
+    selection = study.trial_selection()
+    chosen = selection[~selection["left_out"].str.startswith("participant ")] if len(
+        selection) else selection
+    units = _units(study)
+    extra = measure_fields(units)
+    if len(chosen):
+        wide, data = _measures(study, chosen, samples=samples)
     else:
-        metrics = pd.DataFrame(columns=["participant", "condition", "task", "trial", "measure",
-                                        "value"])
+        wide, data = pd.DataFrame(columns=["trial"]), None
     active = set(study.participants.loc[study.participants.status == "active", "participant"])
     questionnaire = study.questionnaire[study.questionnaire.participant.isin(active)]
-    tables: dict[str, pd.DataFrame] = {"trials": metrics, "questionnaire": questionnaire}
-    if samples:
-        condition_of = trials.set_index("trial")["condition"] if len(trials) else pd.Series()
+    published = bool(study.protocol.analysis.published_likert)
+    notes_for: dict[str, str] = {
+        "questionnaire": "" if len(questionnaire) else (
+            "Empty on purpose: the source study published only each condition's mean and SD "
+            "of the questionnaire (the protocol's analysis.published.likert), not the answers "
+            "item by item, so there is nothing to export." if published else
+            "Empty: no questionnaire answers are recorded in this study."),
+    }
+    tables: dict[str, pd.DataFrame] = {
+        "trials": _trials_table(chosen, wide, units, anonymise=anonymise),
+        "questionnaire": questionnaire.reset_index(drop=True),
+    }
+    if include_notes and not anonymise:
+        comments = study.comments[study.comments.participant.isin(active)]
+        tables["comments"] = comments.assign(
+            submitted_utc=comments["submitted_utc_ns"].map(utc_iso)).drop(
+            columns="submitted_utc_ns")
+        tables["notes"] = study.notes.rename(columns={"id": "note_id", "trial": "trial_id"}) \
+            .assign(created_utc=lambda f: f["created_utc_ns"].map(utc_iso)) \
+            .drop(columns="created_utc_ns")
+    if samples and data is not None:
+        condition_of = chosen.set_index("trial")["condition"]
         for name, frame in (("ticks", data.ticks), ("prompts", data.prompts),
                             ("frames", data.frames)):
-            tables[name] = frame.assign(condition=frame["trial"].map(condition_of)) \
-                if per_condition and "trial" in frame else frame
+            if anonymise and "log_time_ns" in frame:
+                frame = frame.drop(columns="log_time_ns")
+            if "trial" in frame:  # the ledger's id, as trials.<ext> calls it
+                frame = frame.rename(columns={"trial": "trial_id"})
+            tables[name] = frame.assign(condition=frame["trial_id"].map(condition_of)) \
+                if per_condition and "trial_id" in frame else frame
     if include_demographics:
         tables["demographics"] = study.demographics[
             study.demographics.get("participant", pd.Series(dtype=str)).isin(active)
         ] if len(study.demographics) else study.demographics
     ext = "csv" if fmt == "csv" else "parquet"
-    written: dict[str, pd.DataFrame] = {}
-    paths: list[Path] = []
+    written: dict[str, tuple[pd.DataFrame, str]] = {}
     for name, frame in tables.items():
-        paths.append(_write(frame, out / f"{name}.{ext}", fmt))
-        written[f"{name}.{ext}"] = frame
-        if per_condition and "condition" in frame and name != "demographics":
+        split = per_condition and "condition" in frame and name != "demographics"
+        whole = frame.drop(columns="condition") if split and name in _STREAMS else frame
+        written[f"{name}.{ext}"] = (whole, notes_for.get(name, ""))
+        if split:
             for condition in study.protocol.condition_ids:
                 part = frame[frame["condition"] == condition]
-                if name in ("ticks", "prompts", "frames"):
+                if name in _STREAMS:
                     part = part.drop(columns="condition")
-                file = f"{name}_{condition}.{ext}"
-                paths.append(_write(part, out / file, fmt))
-                written[file] = part
-        if per_condition and name in ("ticks", "prompts", "frames") and "condition" in frame:
-            # the unsplit stream file keeps its documented columns
-            _write(frame.drop(columns="condition"), out / f"{name}.{ext}", fmt)
-            written[f"{name}.{ext}"] = frame.drop(columns="condition")
+                written[f"{name}_{condition}.{ext}"] = (part, f"the {condition} rows of "
+                                                              f"{name}.{ext}")
+    paths = [_write(frame, out / file, fmt) for file, (frame, _) in written.items()]
+    simulated = study.simulated
+    label = "SIMULATED DATA (simulated participants, labkit.sim): " if simulated else ""
+    title = f"{label}labkit export of study {study.name}"
+    preamble = [f"Study `{study.name}`, protocol `{study.protocol.id}` (sha256 "
+                f"`{study.protocol_sha256}`)."]
+    if simulated:
+        preamble.insert(0, "**Simulated data.** Every session was run by simulated "
+                           "participants; nothing here was measured on people.")
+    if anonymise:
+        preamble.append("Anonymised: notes, comments and exact timestamps are left out.")
+    package = {
+        "profile": "tabular-data-package",
+        "name": re.sub(r"[^a-z0-9._-]", "-", f"labkit-{study.name}".lower()),
+        "title": title, "description": " ".join(preamble).replace("**", "").replace("`", ""),
+        "created": utc_iso(time.time_ns()), "simulated": simulated,
+        "resources": [_resource(file.rsplit(".", 1)[0], out / file, frame, fmt, extra, note)
+                      for file, (frame, note) in written.items()],
+    }
+    package_path = out / "datapackage.json"
+    package_path.write_text(json.dumps(package, indent=1, ensure_ascii=False),
+                            encoding="utf-8")
     dictionary = out / "data_dictionary.md"
-    dictionary.write_text(_dictionary(written, MEASURES), encoding="utf-8")
-    paths.append(dictionary)
-    return paths
+    dictionary.write_text(markdown_dictionary(
+        {file: [str(c) for c in frame.columns] for file, (frame, _) in written.items()},
+        measures=extra, title=f"Data dictionary: {title}", preamble=preamble,
+        notes={file: note for file, (_, note) in written.items()}), encoding="utf-8")
+    return [*paths, package_path, dictionary]

@@ -35,12 +35,14 @@ TRIAL_COLUMNS = ("participant", "condition", "task", "trial", "measure", "value"
 
 @dataclass(frozen=True, slots=True)
 class Measure:
-    """One per-trial measure: its name, unit, axis label and definition (one sentence)."""
+    """One per-trial measure: its name, unit, axis label (with the unit), definition (one
+    sentence) and what a missing value means."""
 
     name: str
     unit: str
     label: str
     definition: str
+    missing: str = "the trial's recording could not be read"
 
 
 #: Every per-trial measure labkit computes, by name.
@@ -54,25 +56,32 @@ MEASURES: Mapping[str, Measure] = MappingProxyType({m.name: m for m in (
             "original study's definition)"),
     Measure("trial_time_s", "s", "Trial time (s)",
             "time from the first tick to the trial's end"),
-    Measure("final_belief_true_goal", "probability", "Final belief in true goal",
-            "b(true goal) after the last tick"),
+    Measure("final_belief_true_goal", "probability",
+            "Final belief in the true goal (probability)", "b(true goal) after the last tick"),
     Measure("teaching_efficiency", "1/s", "Teaching efficiency (1/s)",
-            "final belief in the true goal ÷ interaction time (none for 0 s)"),
+            "final belief in the true goal ÷ interaction time (none for 0 s)",
+            "no interaction in the trial (interaction time 0 s)"),
     Measure("teaching_efficiency_nominal", "1/s", "Teaching efficiency, 0.1 s/sample (1/s)",
-            "final belief in the true goal ÷ nominal interaction time"),
-    Measure("distractor_score", "fraction of play time (labkit) or the source's unit (imports)",
-            "Distractor score",
-            "the distractor game's final score: time on target ÷ play time, by the game's clock"),
-    Measure("prompt_count", "count", "Prompts per trial", "prompt decisions in the trial"),
+            "final belief in the true goal ÷ nominal interaction time",
+            "no interaction in the trial (interaction time 0 s)"),
+    # an imported study keeps its source's unit, named by its protocol's analysis.measure_labels
+    Measure("distractor_score", "fraction of play time",
+            "Distractor score (fraction of play time)",
+            "the distractor game's final score: time on target ÷ play time, by the game's clock",
+            "no distractor score was recorded for the trial"),
+    Measure("prompt_count", "count", "Prompts per trial (count)",
+            "prompt decisions in the trial"),
     Measure("time_to_first_prompt_s", "s", "Time to first prompt (s)",
-            "trial time of the first prompt decision (none without one)"),
+            "trial time of the first prompt decision (none without one)",
+            "no prompt was given in the trial"),
     Measure("critical_time_s", "s", "Time in critical states (s)",
             "summed durations of the ticks with C(s) > σ"),
     Measure("mean_belief_entropy_bits", "bits", "Mean belief entropy (bits)",
             "time-weighted mean entropy of the belief"),
     Measure("distance_to_goal_m", "m", "Final distance to the true goal (m)",
             "distance in the task's state space from the robot's last state to the true goal's "
-            "final target (recorded by the trial loop)"),
+            "final target (recorded by the trial loop)",
+            "not recorded (the trial loop records it; imports and older studies may not)"),
 )})
 
 def belief_columns(ticks: pd.DataFrame) -> list[str]:

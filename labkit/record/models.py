@@ -187,6 +187,8 @@ class Session(Base):
     #: ``wall`` or ``virtual`` (see :mod:`labkit.clock`).
     clock_kind: Mapped[str] = mapped_column(String(16))
     robot_backend: Mapped[str] = mapped_column(String(64))
+    #: ``human`` or ``sim`` (a simulated participant); None in sessions recorded before it was.
+    participant_kind: Mapped[str | None] = mapped_column(String(16))
     #: The session clock's UTC anchor, nanoseconds.
     clock_anchor_utc_ns: Mapped[int | None] = mapped_column(BigInteger)
     started_utc_ns: Mapped[int] = mapped_column(BigInteger)

@@ -104,12 +104,87 @@ class StudyData:
     notes: pd.DataFrame
     faults: pd.DataFrame
     provenance: list[dict[str, Any]]
+    #: ``session, participant, participant_kind, clock_kind, robot_backend, started_utc_ns``.
+    sessions: pd.DataFrame = field(default_factory=pd.DataFrame)
+    #: Free-text comments given with the questionnaires: ``participant, condition, comment``.
+    comments: pd.DataFrame = field(default_factory=pd.DataFrame)
+
+    @property
+    def simulated(self) -> bool:
+        """Whether simulated participants produced any of the study's sessions.
+
+        Sessions record who took part (``participant_kind``); in sessions recorded before that
+        column existed, a virtual clock on a simulated robot means a simulated participant
+        (the session runner refuses a person on the virtual clock).
+        """
+        if self.sessions.empty:
+            return False
+        kind = self.sessions["participant_kind"]
+        legacy = kind.isna() & (self.sessions["clock_kind"] == "virtual") & (
+            self.sessions["robot_backend"] != "franka")
+        return bool(((kind == "sim") | legacy).any())
+
+    def trial_selection(self) -> pd.DataFrame:
+        """Every recorded attempt with why the analysis leaves it out (``""``: analysed).
+
+        The analysis uses a trial when its participant is active, it is complete, it is not
+        practice, and it is the last attempt at its planned trial (a rerun replaces an earlier
+        attempt). Otherwise ``left_out`` gives the first reason that applies, in this order:
+        ``participant withdrawn`` / ``participant excluded``, ``not run`` (planned or still
+        running), ``aborted`` (``aborted: <end_reason>`` when one was recorded), ``practice``,
+        ``superseded by a later attempt``.
+
+        Returns
+        -------
+        DataFrame
+            :attr:`trials` plus ``period`` (the condition's place in the participant's order,
+            from 1), ``trial_number`` (the participant's own trial number, from 1, in the
+            order run; practice trials are numbered apart, also from 1) and ``left_out``.
+        """
+        trials = self.trials.copy()
+        if trials.empty:
+            return trials.assign(period=pd.Series(dtype="Int64"),
+                                 trial_number=pd.Series(dtype="Int64"),
+                                 left_out=pd.Series(dtype=str))
+        people = self.participants.set_index("participant")
+        orders = people["condition_order"].to_dict()
+        trials["period"] = [
+            (list(orders.get(p) or []).index(c) + 1) if c in (orders.get(p) or []) else pd.NA
+            for p, c in zip(trials["participant"], trials["condition"], strict=True)]
+        trials["period"] = trials["period"].astype("Int64")
+        planned = trials[["participant", "session", "position", "practice"]].drop_duplicates()
+        planned = planned.sort_values(["participant", "session", "position"])
+        planned["trial_number"] = planned.groupby(["participant", "practice"]).cumcount() + 1
+        trials = trials.merge(planned, on=["participant", "session", "position", "practice"],
+                              how="left")
+        trials["trial_number"] = trials["trial_number"].astype("Int64")
+        last = trials.groupby(["session", "position"])["attempt"].transform("max")
+        status = trials["participant"].map(people["status"])
+        reasons = []
+        for row, person, latest in zip(trials.itertuples(index=False), status, last,
+                                       strict=True):
+            if person != "active":
+                reasons.append(f"participant {person}")
+            elif row.state in ("planned", "running"):
+                reasons.append("not run")
+            elif row.state == "aborted":
+                why = getattr(row, "end_reason", None) or getattr(row, "abort_reason", None)
+                reasons.append(f"aborted: {why}" if isinstance(why, str) and why else "aborted")
+            elif row.practice:
+                reasons.append("practice")
+            elif row.attempt < latest:
+                reasons.append("superseded by a later attempt")
+            else:
+                reasons.append("")
+        trials["left_out"] = reasons
+        return trials
 
     def analysed_trials(self) -> pd.DataFrame:
-        """Complete trials of active participants (practice kept, flagged), as analysed."""
-        active = set(self.participants.loc[self.participants.status == "active", "participant"])
-        keep = (self.trials.state == "complete") & self.trials.participant.isin(active)
-        return self.trials[keep].reset_index(drop=True)
+        """The trials the analysis uses (see :meth:`trial_selection`): complete, not practice,
+        the last attempt, of active participants."""
+        selection = self.trial_selection()
+        chosen = selection[selection["left_out"] == ""] if len(selection) else selection
+        return chosen.reset_index(drop=True)
 
     def excluded(self) -> pd.DataFrame:
         """Participants not analysed (withdrawn or excluded), with the recorded reason."""
@@ -295,12 +370,12 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         ``participants``: ``participant, status, status_reason, enrolment_index,
         condition_order``. ``trials``: every attempt, ``trial`` (ledger id), ``participant,
         session, block, position, attempt, condition, task, practice, state, end_reason,
-        abort_reason, true_goal_index, mcap_path, sha256, nominal_rate_hz`` and one
-        ``recorded_<measure>`` column per metric stored with the trials (``distractor_score``
-        is a copy of ``recorded_distractor_score``, the recorded score used when a trial has
-        no distractor frames). ``questionnaire``: ``participant, condition, scale, item,
-        reverse, raw, scored`` (scored = reverse-coded with the protocol's flags).
-        ``demographics``: one row per participant who gave any.
+        abort_reason, started_utc_ns, true_goal_index, mcap_path, sha256, nominal_rate_hz`` and
+        one ``recorded_<measure>`` column per metric stored with the trials
+        (``distractor_score`` is a copy of ``recorded_distractor_score``, the recorded score
+        used when a trial has no distractor frames). ``questionnaire``: ``participant,
+        condition, scale, item, reverse, raw, scored`` (scored = reverse-coded with the
+        protocol's flags). ``demographics``: one row per participant who gave any.
     """
     from labkit.record.db import open_study
     from labkit.spec.protocol import parse_protocol
@@ -320,6 +395,8 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         )
         trial_rows: list[dict[str, Any]] = []
         answer_rows: list[dict[str, Any]] = []
+        session_rows: list[dict[str, Any]] = []
+        comment_rows: list[dict[str, Any]] = []
         demographic_rows: list[dict[str, Any]] = []
         items = {item.id: item for item in protocol.questionnaire.items}
         for person in people:
@@ -327,6 +404,11 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
             if demographics:
                 demographic_rows.append({"participant": person.code, **demographics})
             for session in ledger.sessions(person.code):
+                session_rows.append({
+                    "session": session.id, "participant": person.code,
+                    "participant_kind": session.participant_kind,
+                    "clock_kind": session.clock_kind, "robot_backend": session.robot_backend,
+                    "started_utc_ns": session.started_utc_ns})
                 blocks = {b.id: b for b in ledger.blocks(session.id)}
                 for trial in ledger.trials(person.code, session_id=session.id):
                     task = protocol.task(trial.task)
@@ -337,6 +419,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                         "task": trial.task, "practice": bool(trial.practice),
                         "state": trial.state.value, "end_reason": trial.end_reason,
                         "abort_reason": trial.abort_reason,
+                        "started_utc_ns": trial.started_utc_ns,
                         "true_goal_index": task.true_goal_index, "mcap_path": trial.mcap_path,
                         "sha256": trial.sha256, "nominal_rate_hz": trial.nominal_rate_hz,
                     }
@@ -345,6 +428,12 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                     trial_rows.append(row)
                 for response, answers in ledger.answers(session.id):
                     block = blocks.get(response.block_id) if response.block_id else None
+                    if response.comment:
+                        comment_rows.append({
+                            "participant": person.code,
+                            "condition": block.condition if block else None,
+                            "comment": response.comment,
+                            "submitted_utc_ns": response.submitted_utc_ns})
                     for item_id, raw in answers.items():
                         item = items.get(item_id)
                         if item is None:
@@ -388,4 +477,9 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
             "participant", "condition", "scale", "item", "reverse", "raw", "scored"]),
         demographics=pd.DataFrame(demographic_rows), notes=notes, faults=faults,
         provenance=provenance,
+        sessions=pd.DataFrame(session_rows, columns=[
+            "session", "participant", "participant_kind", "clock_kind", "robot_backend",
+            "started_utc_ns"]),
+        comments=pd.DataFrame(comment_rows, columns=[
+            "participant", "condition", "comment", "submitted_utc_ns"]),
     )

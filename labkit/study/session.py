@@ -363,7 +363,8 @@ class _Runner:
                             simulated=self.options.participant == "sim")
         session = self.ledger.start_session(self.code, seed=seed,
                                             clock_kind=self.options.clock_kind,
-                                            robot_backend=self.options.robot)
+                                            robot_backend=self.options.robot,
+                                            participant_kind=self.options.participant)
         self.ledger.plan_trials(session.id, plan_session(
             self.protocol, list(p.condition_order),
             familiarisation=self.options.familiarisation))

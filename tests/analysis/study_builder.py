@@ -2,8 +2,11 @@
 
 Six participants of the ``demo-quick`` protocol (conditions gui, ar_haptic; tasks sorting,
 placing), one practice trial each, ~1 kHz ticks with jitter, 60 Hz distractor frames,
-questionnaire answers item by item and demographics; P06 is excluded with a reason. The
-values are drawn from a seeded generator, with a known effect: less interaction in ar_haptic.
+questionnaire answers item by item (P01 adds a free-text comment) and demographics (with a
+free-text occupation); P06 is excluded with a reason; P02's first counted trial is aborted by
+the stop button and rerun. The values are drawn from a seeded generator, with a known effect:
+less interaction in ar_haptic. ``simulated=True`` records the sessions as run by simulated
+participants.
 """
 
 from __future__ import annotations
@@ -65,7 +68,7 @@ def _record(path: Path, meta: dict, rng: np.random.Generator, active_fraction: f
     return rec.summary, on / max(frames, 1)
 
 
-def build_study(folder: Path, seed: int = 11) -> Path:
+def build_study(folder: Path, seed: int = 11, *, simulated: bool = False) -> Path:
     """Create the synthetic study in ``folder`` (new or empty) and return it."""
     rng = np.random.default_rng(seed)
     protocol = load_protocol(bundled_protocol("demo-quick"))
@@ -77,14 +80,22 @@ def build_study(folder: Path, seed: int = 11) -> Path:
             code = f"P{p:02d}"
             order = list(protocol.condition_ids)[:: 1 if p % 2 else -1]
             ledger.add_participant(code, consent=True, condition_order=order,
-                                   demographics={"age": 20 + p, "gender": "f" if p % 2 else "m"})
+                                   demographics={"age": 20 + p, "gender": "f" if p % 2 else "m",
+                                                 "occupation": f"job {p}"})
             session = ledger.start_session(code, seed=p, clock_kind="virtual",
-                                           robot_backend="kinematic")
+                                           robot_backend="kinematic",
+                                           participant_kind="sim" if simulated else "human")
             plan = [PlannedTrial(0, order[0], "sorting", practice=True)]
             plan += [PlannedTrial(b, c, t) for b, c in enumerate(order)
                      for t in protocol.task_ids]
             trait = rng.normal(0, 1)
             for trial in ledger.plan_trials(session.id, plan):
+                if code == "P02" and trial.position == 1:
+                    # the participant presses the stop button in the first counted trial; rerun
+                    ledger.trial_running(trial.id, folder / "recordings" / f"{code}_{trial.id}"
+                                         ".mcap", nominal_rate_hz=1000)
+                    trial = ledger.trial_aborted(trial.id, "stop button pressed",
+                                                 end_reason="stop_button")
                 task = protocol.task(trial.task)
                 path = folder / "recordings" / f"{code}_{trial.id}.mcap"
                 ledger.trial_running(trial.id, path, nominal_rate_hz=1000)
@@ -102,9 +113,11 @@ def build_study(folder: Path, seed: int = 11) -> Path:
                 for item in items:
                     score = int(np.clip(round(base + trait + rng.normal(0, 0.6)), 1, 7))
                     answers[item.id] = 8 - score if item.reverse else score
-                ledger.add_answers(session.id, "post_condition", answers, block_position=block)
+                ledger.add_answers(session.id, "post_condition", answers, block_position=block,
+                                   comment="felt dizzy, Jane" if code == "P01" else None)
             ledger.end_session(session.id)
         ledger.set_participant_status("P06", "excluded", "did not follow instructions")
         ledger.add_note("synthetic study for tests", kind="note")
+        ledger.add_note("P03 (Jane Roe) mentioned a migraine", kind="note")
     return folder
 

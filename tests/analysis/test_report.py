@@ -25,6 +25,10 @@ def test_plan_runs_on_the_study_and_finds_the_built_in_effect(study: Path) -> No
     result = analyse_study(study)
     assert result.context["participants"] == ["P01", "P02", "P03", "P04", "P05"]  # P06 excluded
     assert result.context["trials_analysed"] == 20 and result.context["practice_trials"] == 5
+    # P02's aborted attempt and everything of the excluded P06 are counted as left out
+    left_out = result.context["trial_selection"].set_index("reason")["trials"]
+    assert left_out["aborted: stop_button"] == 1 and left_out["participant excluded"] == 5
+    assert left_out["practice"] == 5 and not result.context["simulated"]
     assert list(result.anova["measure"]) == list(result.measures)
     means = result.descriptives.set_index(["measure", "condition"])["mean"]
     assert means[("interaction_time_s", "ar_haptic")] < means[("interaction_time_s", "gui")]
@@ -43,16 +47,51 @@ def test_report_is_self_contained_and_has_every_section(study: Path, tmp_path: P
     assert page.count("data:image/png;base64,") == 2
     assert not re.search(r"""(src|href)=["']https?:""", page)
     text = files.markdown.read_text()
-    for heading in ("Analysis plan", "Excluded or withdrawn participants", "Demographics",
-                    "Descriptives", "Repeated-measures ANOVA", "Post-hoc tests",
-                    "Reliability", "Provenance", "Fig. 4", "Fig. 5", "Sensitivity"):
+    for heading in ("Analysis plan", "Trials left out", "Excluded or withdrawn participants",
+                    "Demographics", "Results", "Descriptives", "Repeated-measures ANOVA",
+                    "Post-hoc tests", "Reliability", "Provenance", "Fig. 4", "Fig. 5",
+                    "Sensitivity"):
         assert f"## {heading}" in text, heading
     assert "did not follow instructions" in text
     assert result.context["protocol_sha256"] in text
     assert "| age | 23.0 ± 1.6 (mean ± SD), range 21–25 | 5 |" in text  # P06 not in it
+    # privacy: no small cell, no free text, no note text without the flag
+    assert "| gender | other values: 5 | 5 |" in text  # f: 3 and m: 2 are both too small
+    assert "job 1" not in text and "Jane" not in text and "migraine" not in text
+    assert "2 experimenter notes and 0 protocol deviations recorded" in text
+    # provenance: one row per distinct set of versions, with its session count
+    provenance = text.split("## Provenance")[1]
+    assert provenance.count("\n| ") == 2  # the header and one row
+    # written results: per measure the test with df, p, effect size with CI
+    assert re.search(r"\*\*Interaction time \(s\)\.\*\* GUI: M = [\d.]+, SD = [\d.]+; "
+                     r"AR\+Haptic: M = [\d.]+, SD = [\d.]+ \(n = 5 participants\)\. One-way "
+                     r"repeated-measures ANOVA: F\(1, 4\) = [\d.]+, p [<=] \.\d{3}, "
+                     r"ηp² = (\.\d\d|1\.00), "
+                     r"90% CI \[(\.\d\d|1\.00), (\.\d\d|1\.00)\]", text)
+    assert "Post-hoc paired t-tests (Holm-corrected p): GUI vs AR+Haptic: t(4) = " in text
+    assert "SIMULATED" not in text
     tables = json.loads(files.json.read_text())
     assert {"main", "anova", "posthoc", "reliability"} <= set(tables)
     assert all(f.exists() for f in files.figures) and len(files.figures) == 4
+
+
+def test_notes_only_with_the_flag(study: Path, tmp_path: Path) -> None:
+    files = write_report(analyse_study(study, include_notes=True, min_cell=1), tmp_path / "n")
+    text = files.markdown.read_text()
+    assert "P03 (Jane Roe) mentioned a migraine" in text
+    assert "| gender | f: 3, m: 2 | 5 |" in text  # min_cell 1: every cell shown
+    assert "job 1" in text  # ...and with cells of one, free text is a cell like any other
+
+
+def test_simulated_study_is_labelled_in_title_figures_and_json(tmp_path: Path) -> None:
+    folder = build_study(tmp_path / "sim", simulated=True)
+    result = analyse_study(folder)
+    assert result.context["simulated"]
+    files = write_report(result, tmp_path / "report")
+    text = files.markdown.read_text()
+    assert text.startswith("# SIMULATED DATA — labkit analysis")
+    assert text.count("*SIMULATED DATA: Fig. ") == 2  # both captions, in italics
+    assert json.loads(files.json.read_text())["simulated"] is True
 
 
 def test_analyze_command_prints_the_main_table_and_json(study: Path, tmp_path: Path) -> None:
@@ -60,6 +99,9 @@ def test_analyze_command_prints_the_main_table_and_json(study: Path, tmp_path: P
     result = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "r")])
     assert result.exit_code == 0, result.output
     assert "interaction_time_s" in result.output and "report:" in result.output
+    header = result.output.splitlines()[0]
+    assert "p (GG)" in header and not re.search(r" p(?! \()", header)  # no uncorrected p
+    assert "p (holm)" in result.output  # the post-hoc pairs with the plan's correction
     as_json = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "j"),
                                   "--json"])
     assert as_json.exit_code == 0

@@ -195,3 +195,30 @@ def test_import_command(users: Path, tmp_path: Path) -> None:
     assert "imported 1 participants, 20 trials" in " ".join(result.output.split())
     again = runner.invoke(app, ["import", "mullen2021", str(users), str(tmp_path / "s")])
     assert again.exit_code == 2 and "not empty" in again.output
+
+
+def test_imported_export_says_why_its_questionnaire_is_empty(two_participants,
+                                                             tmp_path: Path) -> None:
+    import json
+
+    import pandas as pd
+
+    from labkit.record.export import export_study
+
+    frictionless = pytest.importorskip("frictionless")
+    study, _ = two_participants
+    out = tmp_path / "export"
+    export_study(study, out)
+    assert frictionless.validate(out / "datapackage.json").valid
+    package = json.loads((out / "datapackage.json").read_text())
+    resources = {r["name"]: r for r in package["resources"]}
+    assert "published only each condition's mean and SD" in \
+        resources["questionnaire"]["description"]
+    assert "Empty on purpose" in (out / "data_dictionary.md").read_text()
+    trials = pd.read_csv(out / "trials.csv")
+    assert len(trials) == 40 and trials.analysed.all()
+    assert set(trials.end_reason) == {"imported"}
+    assert trials.start_time_utc.isna().all()  # the logs never said when a trial ran
+    assert trials.distractor_score.notna().all()  # the source's recorded score, points/s
+    fields = {f["name"]: f for f in resources["trials"]["schema"]["fields"]}
+    assert fields["distractor_score"]["unit"] == "points/s, original game"
