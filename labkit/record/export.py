@@ -102,7 +102,8 @@ def _measures(study: Any, chosen: pd.DataFrame, *, samples: bool) -> tuple[pd.Da
     long = trial_metrics(
         recorded.assign(end_s=recorded["trial"].map(end)), ticks,
         input_deadband=study.protocol.autonomy.input_deadband,
-        prompts=prompts if len(prompts) else None, nominal_period_s=1.0 / study.protocol.control_rate_hz, include_practice=True,
+        prompts=prompts if len(prompts) else None,
+        nominal_period_s=1.0 / study.protocol.control_rate_hz, include_practice=True,
     )
     wide = long.pivot_table(index="trial", columns="measure", values="value", aggfunc="first",
                             dropna=False)
@@ -133,7 +134,7 @@ def _trials_table(chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str
     for measure in measures:
         if measure not in table:  # recorded by the trial loop only, or never
             recorded = f"recorded_{measure}"
-            table[measure] = table[recorded] if recorded in table else np.nan
+            table[measure] = table.get(recorded, np.nan)
     counts = [m for m in measures if units.get(m) == "count"]  # integers in the files
     for column in ("session", "period", "trial", "trial_id", "attempt", *counts):
         table[column] = table[column].astype("Int64")

@@ -101,8 +101,8 @@ def test_the_export_is_a_valid_frictionless_data_package(study: Path, tmp_path: 
     # the dictionary for people: every column once, every measure with its definition
     dictionary = (out / "data_dictionary.md").read_text()
     assert dictionary.count("| `participant` |") == 1
-    assert "| `time_to_first_prompt_s` | s | time from the trial's first tick to its first " \
-           "prompt | no prompt was given in the trial |" in dictionary
+    assert "| `time_to_first_prompt_s` | s | trial time of the first prompt decision (none " \
+           "without one) | no prompt was given in the trial |" in dictionary
 
 
 def test_notes_on_request_and_anonymise_drops_them_and_exact_times(study: Path,
