@@ -6,7 +6,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import HOLOLENS, REPO
+from live_support import HOLOLENS, REPO
 
 SHIPPED = REPO / "labkit" / "live" / "web"
 FILES = ("index.html", "assets/labkit-ar.js", "assets/LICENSES.txt")
