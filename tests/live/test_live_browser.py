@@ -46,6 +46,8 @@ def test_page_renders_a_replayed_trial_in_the_mappings_colours(new_page, phases_
                                                               artifacts_dir) -> None:
     path, phase_of = phases_trial
     with LiveServer(port=0, topics=()) as live:
+        echoes: list[dict] = []
+        live.begin_trial(lambda topic, t, message: echoes.append(message), time.time_ns)
         page = _open(new_page, live.page_url)
         replay = threading.Thread(target=serve_recording, args=(live, path))
         replay.start()
@@ -78,7 +80,8 @@ def test_page_renders_a_replayed_trial_in_the_mappings_colours(new_page, phases_
             replay.join()
         # The page echoed the frames it drew (as many as its animation frames allowed on this
         # machine's software renderer), each with a recorded frame's own log_time.
-        assert sum(live.rendered.values()) >= len(PHASES)
+        assert len(echoes) == sum(live.rendered.values()) >= len(PHASES)
+        assert all(e["frame_log_time_ns"] in phase_of for e in echoes)
 
 
 @pytest.fixture(scope="module")
