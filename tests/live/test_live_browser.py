@@ -81,7 +81,10 @@ def test_page_renders_a_replayed_trial_in_the_mappings_colours(new_page, phases_
         # The page echoed the frames it drew (as many as its animation frames allowed on this
         # machine's software renderer), each with a recorded frame's own log_time.
         assert len(echoes) == sum(live.rendered.values()) >= len(PHASES)
-        assert all(e["frame_log_time_ns"] in phase_of for e in echoes)
+        with path.open("rb") as handle:
+            scene_times = {m.log_time for _, _, m in make_reader(handle).iter_messages(
+                topics=[AR_SCENE])}
+        assert all(e["frame_log_time_ns"] in scene_times for e in echoes)
 
 
 @pytest.fixture(scope="module")
