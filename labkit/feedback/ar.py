@@ -36,7 +36,7 @@ from labkit.feedback.channel import (
     FeedbackError,
     Pacer,
 )
-from labkit.spec.channels import AR_SCENE
+from labkit.spec.channels import AR_SCENE, TF
 
 if TYPE_CHECKING:
     from labkit.autonomy import Tick
@@ -48,6 +48,7 @@ __all__ = [
     "ARChannel",
     "belief_colour",
     "build_scene_update",
+    "effector_transform",
     "quaternions_from_rotvecs",
 ]
 
@@ -67,6 +68,36 @@ _MARKER_SIZE = dict.fromkeys("xyz", _MARKER_DIAMETER_M)
 _IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
 _FOREVER = {"sec": 0, "nsec": 0}
 _COMPONENTS = ("x", "y", "z", "rx", "ry", "rz")
+#: The frame the scene's poses are in (and the parent of ``end_effector`` on ``/tf``).
+ROBOT_BASE = "robot_base"
+
+
+def effector_transform(t_ns: int, effector_pose: np.ndarray,
+                       orientation_weight: float = 1.0) -> dict[str, Any]:
+    """``foxglove.FrameTransform`` robot_base → end_effector for ``/tf`` (JSON-ready).
+
+    Parameters
+    ----------
+    t_ns : int
+        Session clock, nanoseconds since the Unix epoch.
+    effector_pose : numpy.ndarray
+        Shape (6,): position (m) and rotation vector × ``orientation_weight``.
+    orientation_weight : float
+        Metres per radian of the rotation components.
+
+    Examples
+    --------
+    >>> tf = effector_transform(5, np.array([0.3, 0.0, 0.5, 0.0, 0.0, np.pi]))
+    >>> tf["child_frame_id"], tf["translation"], round(tf["rotation"]["z"], 6)
+    ('end_effector', {'x': 0.3, 'y': 0.0, 'z': 0.5}, 1.0)
+    """
+    x, y, z = (float(v) for v in effector_pose[:3])
+    qx, qy, qz, qw = quaternions_from_rotvecs(
+        np.asarray(effector_pose[3:6], dtype=float) / orientation_weight).tolist()
+    return {"timestamp": {"sec": t_ns // 1_000_000_000, "nsec": t_ns % 1_000_000_000},
+            "parent_frame_id": ROBOT_BASE, "child_frame_id": "end_effector",
+            "translation": {"x": x, "y": y, "z": z},
+            "rotation": {"x": qx, "y": qy, "z": qz, "w": qw}}
 
 
 def belief_colour(belief: np.ndarray) -> np.ndarray:
@@ -169,7 +200,7 @@ def build_scene_update(
                     "color": colour})
         goal_id = goal_ids[k]
         entities.append({
-            "timestamp": stamp, "frame_id": "world", "id": f"goal/{goal_id}",
+            "timestamp": stamp, "frame_id": ROBOT_BASE, "id": f"goal/{goal_id}",
             "lifetime": _FOREVER, "frame_locked": False,
             "metadata": [{"key": "goal_id", "value": goal_id},
                          {"key": "belief", "value": f"{a:.6f}"}],
@@ -222,6 +253,9 @@ class ARChannel(FeedbackChannel):
             orientation_weight=ctx.orientation_weight,
         )
         ctx.write(AR_SCENE, t_ns, frame)
+        # Where the end effector is, in the scene's frame: the 3-D view's robot, and the robot
+        # positions the headset's calibration pairs its placed points with.
+        ctx.write(TF, t_ns, effector_transform(t_ns, effector, ctx.orientation_weight))
         if ctx.ar_sink is not None:
             ctx.ar_sink.push(frame)
         self.shown_belief = tick.belief

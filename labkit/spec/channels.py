@@ -13,7 +13,7 @@ Examples
 'labkit.Belief'
 >>> validate_message(CRITICALITY, {"tick": 3, "C": 0.02, "sigma": 0.01, "critical": True})
 >>> sorted(required_topics(["ar", "haptic"]) - required_topics([]))
-['/ar/scene']
+['/ar/calibration', '/ar/rendered', '/ar/scene', '/tf']
 """
 
 from __future__ import annotations
@@ -165,7 +165,7 @@ CORE_TOPICS: frozenset[str] = frozenset(
 #: channel adds none: its decisions are on :data:`PROMPT` in every condition.
 CONDITION_TOPICS: dict[str, frozenset[str]] = {
     "gui": frozenset({GUI_STATE}),
-    "ar": frozenset({AR_SCENE}),
+    "ar": frozenset({AR_SCENE, TF, AR_RENDERED, AR_CALIBRATION}),
     "haptic": frozenset(),
 }
 

@@ -23,6 +23,7 @@ from labkit.feedback import (
 from labkit.feedback.ar import belief_colour
 from labkit.spec.channels import (
     AR_SCENE,
+    CHANNELS,
     CONDITION_TOPICS,
     DEVICE_STATUS,
     GUI_STATE,
@@ -105,6 +106,9 @@ def test_a_condition_enables_exactly_its_channels(ids: tuple[str, ...]) -> None:
     topics = set(write.topics())
     for cid, extra in CONDITION_TOPICS.items():
         for topic in extra:
+            if CHANNELS[topic].event_driven:  # the headset's echoes: only with a live server
+                assert topic not in topics
+                continue
             assert (topic in topics) == (cid in channels), (cid, topic)
     assert (headset.frames_received > 0) == ("ar" in channels)
     assert bool(screen_views) == ("gui" in channels)  # no inference on the screen otherwise

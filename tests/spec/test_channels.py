@@ -63,7 +63,8 @@ def test_required_topics_follow_the_condition_channels() -> None:
     assert ch.required_topics([]) == ch.CORE_TOPICS
     assert ch.PROMPT in ch.required_topics(["gui"])
     everything = ch.required_topics(["gui", "ar", "haptic"])
-    assert everything == ch.CORE_TOPICS | {ch.GUI_STATE, ch.AR_SCENE}
+    assert everything == ch.CORE_TOPICS | {ch.GUI_STATE, ch.AR_SCENE, ch.TF, ch.AR_RENDERED,
+                                           ch.AR_CALIBRATION}
     with pytest.raises(RecordError, match="unknown feedback channel"):
         ch.required_topics(["smell"])
 
