@@ -26,6 +26,14 @@ def register(app: typer.Typer) -> None:
         participant: str = typer.Option("human", "--participant", help="human or sim."),
         joystick: str = typer.Option("pygame", "--joystick", help="pygame or keyboard."),
         window: bool = typer.Option(True, "--window/--no-window", help="Distractor window."),
+        live: str | None = typer.Option(
+            None, "--live", metavar="[HOST:]PORT",
+            help="Serve the headset page (URL and QR code printed) and report the headset."),
+        wait: float = typer.Option(
+            0.0, "--wait", help="With --live: seconds to wait for the headset to connect and "
+                                "calibrate."),
+        tls_cert: Path | None = typer.Option(None, "--tls-cert", help="PEM certificate."),
+        tls_key: Path | None = typer.Option(None, "--tls-key", help="PEM private key."),
     ) -> None:
         """Report each device the protocol needs as ready or not (and whether it is a twin)."""
         from labkit.cli.session import _print_checks
@@ -39,8 +47,19 @@ def register(app: typer.Typer) -> None:
                 protocol = study_protocol(ledger)
         else:
             protocol = load_protocol(protocol_file or bundled_protocol("mullen2021"))
-        checks = check_devices(protocol, robot=robot, participant=participant,
-                               joystick=joystick, window=window)
+        server = None
+        if live is not None:
+            from labkit.cli.live import start_live
+
+            server = start_live(live, study, tls_cert, tls_key)
+        try:
+            if server is not None and wait > 0:
+                server.wait_for_headset(wait)
+            checks = check_devices(protocol, robot=robot, participant=participant,
+                                   joystick=joystick, window=window, live=server)
+        finally:
+            if server is not None:
+                server.stop()
         _print_checks(checks)
         if not all(c.ready for c in checks):
             raise typer.Exit(EXIT_ERROR)

@@ -4,12 +4,16 @@ from __future__ import annotations
 
 import logging
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import typer
 
 from labkit.cli._common import handle_errors
 
-__all__ = ["register", "setup_live_logging"]
+if TYPE_CHECKING:
+    from labkit.live.tls import TlsFiles
+
+__all__ = ["register", "setup_live_logging", "start_live"]
 
 
 def setup_live_logging() -> None:
@@ -53,9 +57,30 @@ def register(app: typer.Typer) -> None:
             raise typer.Exit(130) from None
 
 
-def _tls(cert: Path | None, key: Path | None, files: type) -> object | None:
+def _tls(cert: Path | None, key: Path | None, files: type[TlsFiles]) -> TlsFiles | None:
     from labkit.live.proxy import LiveServerError
 
     if (cert is None) != (key is None):
         raise LiveServerError("give both --tls-cert and --tls-key (or neither)")
-    return None if cert is None else files(cert, key)
+    return None if cert is None or key is None else files(cert, key)
+
+
+def start_live(address: str, study: Path | None, tls_cert: Path | None,
+               tls_key: Path | None) -> Any:
+    """Start the study's live server at ``address`` and print its page URL and QR code."""
+    from labkit.cli._common import console
+    from labkit.live.qr import terminal_qr
+    from labkit.live.server import LiveServer, parse_address
+    from labkit.live.tls import TlsFiles
+
+    setup_live_logging()
+    host, port = parse_address(address)
+    tls = _tls(tls_cert, tls_key, TlsFiles)
+    server = LiveServer.for_study(study, host, port, tls=tls)
+    server.start()
+    console.print(f"Live: headset page [bold]{server.page_url}[/]", soft_wrap=True,
+                  highlight=False)
+    console.print(f"      Foxglove/Lichtblick: open a WebSocket connection to {server.ws_url}",
+                  soft_wrap=True, highlight=False)
+    console.print(terminal_qr(server.page_url), highlight=False, markup=False)
+    return server

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -43,6 +44,13 @@ def register(app: typer.Typer) -> None:
         realtime: bool = typer.Option(
             True, "--realtime/--no-realtime",
             help="Run wall-clock trials under SCHED_FIFO where permitted (recorded)."),
+        live: str | None = typer.Option(
+            None, "--live", metavar="[HOST:]PORT",
+            help="Serve the session live (headset page, Foxglove); 0 picks a free port; "
+                 "wall clock only; off loopback with TLS."),
+        tls_cert: Path | None = typer.Option(None, "--tls-cert", help="The lab's PEM "
+                                             "certificate for --live (default: the study's)."),
+        tls_key: Path | None = typer.Option(None, "--tls-key", help="Its PEM private key."),
     ) -> None:
         """Run (or resume) a session: devices, each condition's trials, questionnaires."""
         from labkit.cli._session_ui import ConsoleUI
@@ -60,28 +68,43 @@ def register(app: typer.Typer) -> None:
                                  familiarisation=familiarisation, seed=seed, joystick=joystick,
                                  window=window, fullscreen=fullscreen, realtime=realtime,
                                  simulated=simulated)
-        with open_study(study) as ledger:
-            ledger.participant(participant_id)  # a clear error for an unknown id, first
-            protocol = study_protocol(ledger)
-            checks = check_devices(protocol, robot=robot, participant=participant,
-                                   joystick=joystick, window=window)
-            _print_checks(checks)
-            if not all(c.ready for c in checks):
-                console.print("[red]Not every device is ready; fix the ones marked, or run "
-                              "with --participant sim for a dry run.[/]")
-                raise typer.Exit(EXIT_ERROR)
+        server = None
+        if live is not None:
+            from labkit.cli.live import start_live
+            from labkit.errors import StudyError
 
-            def note(text: str, trial_id: int | None) -> None:
-                ledger.add_note(f"[{participant_id}] {text}", trial_id=trial_id)
-
-            ui = ConsoleUI(console, note, yes=yes,
-                           listen_keys=options.clock_kind == "wall")
+            if options.clock_kind != "wall":
+                raise StudyError("--live needs a wall-clock session (a virtual clock runs "
+                                 "faster than anyone could watch); add --clock wall")
+            server = start_live(live, study, tls_cert, tls_key)
+            options = dataclasses.replace(options, live=server)
         try:
-            run_session(study, participant_id, options, ui)
-        except KeyboardInterrupt:
-            console.print("\n[yellow]Interrupted. The running trial is marked aborted and its "
-                          "file kept; run the same command to resume.[/]")
-            raise typer.Exit(130) from None
+            with open_study(study) as ledger:
+                ledger.participant(participant_id)  # a clear error for an unknown id, first
+                protocol = study_protocol(ledger)
+                checks = check_devices(protocol, robot=robot, participant=participant,
+                                       joystick=joystick, window=window,
+                                       live=server)
+                _print_checks(checks)
+                if not all(c.ready for c in checks):
+                    console.print("[red]Not every device is ready; fix the ones marked, or run "
+                                  "with --participant sim for a dry run.[/]")
+                    raise typer.Exit(EXIT_ERROR)
+
+                def note(text: str, trial_id: int | None) -> None:
+                    ledger.add_note(f"[{participant_id}] {text}", trial_id=trial_id)
+
+                ui = ConsoleUI(console, note, yes=yes,
+                               listen_keys=options.clock_kind == "wall")
+            try:
+                run_session(study, participant_id, options, ui)
+            except KeyboardInterrupt:
+                console.print("\n[yellow]Interrupted. The running trial is marked aborted and its "
+                              "file kept; run the same command to resume.[/]")
+                raise typer.Exit(130) from None
+        finally:
+            if server is not None:
+                server.stop()
 
     @session.command("status")
     @handle_errors

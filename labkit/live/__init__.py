@@ -23,6 +23,7 @@ from labkit._lazy import lazy_exports
 if TYPE_CHECKING:
     from labkit.live.calibration import CalibrationError, RigidFit, check_fit, fit_rigid
     from labkit.live.proxy import LiveServerError
+    from labkit.live.qr import terminal_qr
     from labkit.live.replay import replay_trial
     from labkit.live.server import LiveServer, LiveStatus, parse_address
     from labkit.live.tap import LiveTap
@@ -32,7 +33,7 @@ _SOURCES = {name: f"labkit.live.{module}" for name, module in {
     "CalibrationError": "calibration", "RigidFit": "calibration", "check_fit": "calibration",
     "fit_rigid": "calibration", "LiveServerError": "proxy", "replay_trial": "replay",
     "LiveServer": "server", "LiveStatus": "server", "parse_address": "server",
-    "LiveTap": "tap", "TlsFiles": "tls",
+    "LiveTap": "tap", "TlsFiles": "tls", "terminal_qr": "qr",
 }.items()}
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
@@ -48,4 +49,5 @@ __all__ = [
     "fit_rigid",
     "parse_address",
     "replay_trial",
+    "terminal_qr",
 ]

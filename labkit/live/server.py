@@ -230,6 +230,19 @@ class LiveServer:
         #: Echoes received, per client.
         self.rendered: collections.Counter[str] = collections.Counter()
 
+    @classmethod
+    def for_study(cls, study: Path | None, host: str = "127.0.0.1", port: int = 0, *,
+                  tls: TlsFiles | None = None, **options: Any) -> LiveServer:
+        """A server for a study folder: its certificate in ``<study>/live/tls/`` (made when
+        needed off loopback) and the headset's calibration stored in
+        ``<study>/live/calibration.json``."""
+        if study is None:
+            return cls(host, port, tls=tls, **options)
+        folder = Path(study) / "live"
+        folder.mkdir(exist_ok=True)
+        return cls(host, port, tls=tls, tls_folder=folder / "tls",
+                   calibration_file=folder / "calibration.json", **options)
+
     # -- lifecycle --------------------------------------------------------------------------
 
     @property
@@ -378,6 +391,24 @@ class LiveServer:
             write(AR_CALIBRATION, t, self.calibration)
             write(TF, t, self._headset_tf(t))
         self.republish_calibration()
+
+    def tap(self, recorder: Any) -> Any:
+        """``recorder`` wrapped so that every message written to it is also offered here."""
+        from labkit.live.tap import LiveTap
+
+        return LiveTap(recorder, self)
+
+    def wait_for_headset(self, timeout_s: float, *, calibrated: bool = True) -> LiveStatus:
+        """Wait up to ``timeout_s`` for a headset page to connect (and, by default, to be
+        calibrated); return the status either way."""
+        deadline = time.monotonic() + timeout_s
+        while True:
+            status = self.status()
+            if status.headset_connected and (status.calibrated or not calibrated):
+                return status
+            if time.monotonic() >= deadline:
+                return status
+            time.sleep(0.1)
 
     def end_trial(self) -> None:
         """Stop recording echoes (the trial's recorder is about to close)."""

@@ -36,7 +36,7 @@ import hashlib
 import secrets
 import signal
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
@@ -58,6 +58,7 @@ from labkit.study.trial_loop import TrialLoop
 __all__ = [
     "CLOCKS",
     "PARTICIPANT_KINDS",
+    "LiveLink",
     "QuietUI",
     "SessionOptions",
     "SessionOutcome",
@@ -74,6 +75,24 @@ CLOCKS = ("wall", "virtual")
 PARTICIPANT_KINDS = ("human", "sim")
 _QUESTIONNAIRE = "post_condition"
 
+
+
+class LiveLink(Protocol):
+    """What a session needs from the live server (``labkit.live.LiveServer``; the CLI makes it,
+    so the study layer does not depend on the live package)."""
+
+    def begin_trial(self, write: Callable[[str, int, Any], None],
+                    clock_ns: Callable[[], int]) -> None:
+        """Record the clients' echoes and calibration with ``write``, stamped on ``clock_ns``."""
+
+    def tap(self, recorder: Any) -> Any:
+        """``recorder`` wrapped so that every message written is also published live."""
+
+    def end_trial(self) -> None:
+        """Stop recording into the trial's file (it is about to close)."""
+
+    def status(self) -> Any:
+        """The headset's state for the devices check."""
 
 @dataclass(frozen=True)
 class SessionOptions:
@@ -109,6 +128,10 @@ class SessionOptions:
         With ``participant="sim"``: builds the simulated participant
         (``labkit.sim.SimulatedParticipant.from_protocol``). The caller hands it down, so the
         study layer never imports :mod:`labkit.sim`.
+    live : LiveLink or None
+        A started live server (``labkit.live.LiveServer``, from ``session run --live``): every
+        recorded message is also offered to it, and it records the headset's echoes and
+        calibration in the trial's file. Wall-clock sessions only.
     """
 
     robot: str = "sim"
@@ -122,6 +145,7 @@ class SessionOptions:
     fullscreen: bool = False
     realtime: bool = True
     simulated: ParticipantFactory | None = None
+    live: LiveLink | None = None
 
     def __post_init__(self) -> None:
         if self.participant not in PARTICIPANT_KINDS:
@@ -136,6 +160,9 @@ class SessionOptions:
         if self.participant == "human" and self.clock_kind == "virtual":
             raise StudyError("a person cannot take part on a virtual clock; use --clock wall "
                              "or --participant sim")
+        if self.live is not None and self.clock_kind != "wall":
+            raise StudyError("--live needs a wall-clock session (a virtual clock runs faster "
+                             "than anyone could watch); add --clock wall or drop --live")
 
     @property
     def clock_kind(self) -> str:
@@ -431,7 +458,12 @@ class _Runner:
         self._check_stop()
         self.ledger.trial_running(trial.id, path, nominal_rate_hz=self.protocol.control_rate_hz)
         recorder = TrialRecorder(path, metadata=metadata)
-        loop = TrialLoop(spec, devices.for_trial(clock, trial.condition), recorder, clock,
+        live = self.options.live
+        sink: Any = recorder
+        if live is not None:
+            live.begin_trial(recorder.write, clock.now_ns)
+            sink = live.tap(recorder)
+        loop = TrialLoop(spec, devices.for_trial(clock, trial.condition), sink, clock,
                          realtime=self.options.realtime)
         with self._state:
             self._loop = loop
@@ -441,6 +473,8 @@ class _Runner:
             with self.ui.watch_trial(trial, loop):
                 result = loop.run()
         except BaseException as error:
+            if live is not None:
+                live.end_trial()
             summary = _close_quietly(recorder)
             if isinstance(error, KeyboardInterrupt):
                 reason, end = "interrupted by the experimenter (Ctrl-C)", EndReason.INTERRUPTED
@@ -451,6 +485,8 @@ class _Runner:
         finally:
             with self._state:
                 self._loop = None
+        if live is not None:
+            live.end_trial()
         summary = recorder.close()
         self._record_faults(trial, result)
         if self._stop_reason is not None:

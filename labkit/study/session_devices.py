@@ -41,14 +41,17 @@ def _needs(protocol: Protocol, channel: str) -> bool:
 
 
 def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = "human",
-                  joystick: str = "pygame", window: bool = True) -> list[DeviceCheck]:
+                  joystick: str = "pygame", window: bool = True,
+                  live: Any = None) -> list[DeviceCheck]:
     """Check every device the protocol needs, opening and closing each one.
 
     Returns
     -------
     list of DeviceCheck
         robot, joystick, distractor screen, wristband (if a condition has the haptic channel)
-        and AR sink (if a condition has the AR channel).
+        and AR sink (if a condition has the AR channel): with ``live`` (a started
+        ``labkit.live.LiveServer``) the headset page's URL, whether a headset is connected
+        and whether it is calibrated.
     """
     from labkit.devices.robot import make_robot
 
@@ -75,10 +78,21 @@ def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = 
                                   "simulated wristband (the firmware driver is not part of "
                                   "labkit yet)"))
     if _needs(protocol, "ar"):
-        checks.append(DeviceCheck("AR sink", True, True,
-                                  "simulated headset (the headset client is not part of "
-                                  "labkit yet)"))
+        checks.append(_check_headset(live))
     return checks
+
+
+def _check_headset(live: Any) -> DeviceCheck:
+    if live is None:
+        return DeviceCheck("AR headset", True, True,
+                           "simulated headset only (add --live [HOST:]PORT to serve the "
+                           "headset page)")
+    status = live.status()
+    calibration = (f"calibrated (RMS {status.calibration_rms_m * 1000:.1f} mm)"
+                   if status.calibrated else "not calibrated")
+    link = "connected" if status.headset_connected else "not connected yet"
+    return DeviceCheck("AR headset", True, not status.headset_connected,
+                       f"{link}, {calibration}; page {status.page_url}")
 
 
 def _check_joystick(kind: str) -> DeviceCheck:
