@@ -1,0 +1,126 @@
+"""The Foxglove layout names only topics and fields that a recorded trial holds."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+from typing import Any
+
+import orjson
+import pytest
+from live_support import HOLOLENS
+from mcap.reader import make_reader
+
+from labkit.spec.channels import CHANNELS
+
+LAYOUT = HOLOLENS / "labkit.foxglove-layout.json"
+
+
+@pytest.fixture(scope="module")
+def placing_trial(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """2 s of the mullen2021 Placing task (8 goals) in AR+Haptic, recorded by the real loop on
+    the virtual clock with the simulated participant."""
+    from labkit.clock import VirtualClock
+    from labkit.devices.ar_sink import SimulatedHeadset
+    from labkit.devices.robot.factory import make_robot
+    from labkit.devices.wristband import SimulatedWristband
+    from labkit.record.recorder import TrialRecorder
+    from labkit.sim.participant import SimulatedParticipant
+    from labkit.spec.protocol import bundled_protocol, load_protocol
+    from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
+
+    protocol = load_protocol(bundled_protocol("mullen2021"))
+    clock = VirtualClock()
+    path = tmp_path_factory.mktemp("layout") / "placing.mcap"
+    meta = dict(study="layout", participant="P01", session=1, condition="ar_haptic",
+                task="placing", trial=1, protocol_sha256=protocol.sha256, seed=2)
+    participant = SimulatedParticipant.from_protocol(protocol, 0, seed=2)
+    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock, seed=2) as band, \
+            SimulatedHeadset() as headset:
+        spec = TrialSpec(protocol, "placing", "ar_haptic", seed=2, end_at_goal=False,
+                         time_limit_s=2.0)
+        TrialLoop(spec, TrialDevices(robot, participant=participant, wristband=band,
+                                     ar_sink=headset),
+                  TrialRecorder(path, metadata=meta), clock, close_recorder=True).run()
+    return path
+
+
+def _messages(path: Path) -> dict[str, list[Any]]:
+    out: dict[str, list[Any]] = {}
+    with path.open("rb") as handle:
+        for _, channel, message in make_reader(handle).iter_messages():
+            out.setdefault(channel.topic, []).append(orjson.loads(message.data))
+    return out
+
+
+def _resolve(value: Any, path: str) -> bool:
+    """Does ``value`` have the field path ``.a.b[3].c``?"""
+    for name, index in re.findall(r"\.([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]", path):
+        if name:
+            if not isinstance(value, dict) or name not in value:
+                return False
+            value = value[name]
+        else:
+            if not isinstance(value, list) or int(index) >= len(value):
+                return False
+            value = value[int(index)]
+    return True
+
+
+def _named_paths(layout: dict[str, Any]) -> list[str]:
+    paths = []
+    for panel, config in layout["configById"].items():
+        if panel.startswith("Plot!"):
+            paths += [p["value"] for p in config["paths"]]
+        elif panel.startswith("RawMessages!"):
+            paths.append(config["topicPath"])
+        elif panel.startswith("3D!"):
+            paths += list(config["topics"])
+    return paths
+
+
+def _split(message_path: str) -> tuple[str, str]:
+    topic = max((t for t in CHANNELS if message_path == t or message_path.startswith(t + ".")),
+                key=len, default=None)
+    assert topic is not None, f"{message_path}: no recorded topic"
+    return topic, message_path[len(topic):]
+
+
+def test_every_topic_and_field_of_the_layout_is_in_a_recorded_trial(placing_trial) -> None:
+    layout = json.loads(LAYOUT.read_text())
+    recorded = _messages(placing_trial)
+    paths = _named_paths(layout)
+    assert len(paths) >= 14
+    for message_path in paths:
+        topic, fields = _split(message_path)
+        assert recorded.get(topic), f"{topic} has no message in the trial"
+        assert any(_resolve(m, fields) for m in recorded[topic]), \
+            f"{message_path}: no {topic} message has {fields}"
+    # The 3-D panel follows a frame that /tf carries, and the scene is drawn in it.
+    frames = {tf["parent_frame_id"] for tf in recorded["/tf"]} | \
+        {tf["child_frame_id"] for tf in recorded["/tf"]}
+    config = layout["configById"]["3D!labkit-scene"]
+    assert config["followTf"] in frames
+    assert {e["frame_id"] for m in recorded["/ar/scene"] for e in m["entities"]} <= frames
+
+
+def test_the_layout_is_well_formed() -> None:
+    layout = json.loads(LAYOUT.read_text())
+    assert set(layout) == {"configById", "layout", "globalVariables", "userNodes",
+                           "playbackConfig"}
+
+    def leaves(node: Any) -> list[str]:
+        if isinstance(node, str):
+            return [node]
+        assert set(node) == {"first", "second", "direction", "splitPercentage"}
+        assert node["direction"] in ("row", "column") and 0 < node["splitPercentage"] < 100
+        return leaves(node["first"]) + leaves(node["second"])
+
+    assert sorted(leaves(layout["layout"])) == sorted(layout["configById"])
+
+
+def test_resolve_finds_only_what_is_there() -> None:
+    msg = {"belief": [0.5, 0.5], "a": {"b": 1}}
+    assert _resolve(msg, ".belief[1]") and _resolve(msg, ".a.b") and _resolve(msg, "")
+    assert not _resolve(msg, ".belief[2]") and not _resolve(msg, ".a.c")
