@@ -17,6 +17,7 @@ from __future__ import annotations
 import os
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -24,8 +25,12 @@ __all__ = ["main", "run_loop"]
 
 
 def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str = "ar_haptic",
-             seed: int = 1) -> dict[str, Any]:
-    """Run the trial loop for ``duration_s`` of wall time; return lateness and the rule check."""
+             seed: int = 1, wrap_recorder: Callable[[Any], Any] | None = None) -> dict[str, Any]:
+    """Run the trial loop for ``duration_s`` of wall time; return lateness and the rule check.
+
+    ``wrap_recorder`` wraps the trial's recorder before the loop gets it (``labkit bench live``
+    passes ``LiveServer.tap``, to measure the loop with the live server attached).
+    """
     from labkit.clock import WallClock
     from labkit.devices.ar_sink import SimulatedHeadset
     from labkit.devices.robot.factory import make_robot
@@ -46,7 +51,9 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
                     task=task_id, trial=1, protocol_sha256="0" * 64, seed=seed)
         with make_robot("sim", clock=clock) as robot, \
                 SimulatedWristband(clock, seed=seed) as band, SimulatedHeadset() as headset:
-            recorder = TrialRecorder(Path(folder) / "loop.mcap", metadata=meta)
+            recorder: Any = TrialRecorder(Path(folder) / "loop.mcap", metadata=meta)
+            if wrap_recorder is not None:
+                recorder = wrap_recorder(recorder)
             spec = TrialSpec(protocol, task_id, condition_id, seed=seed, end_at_goal=False,
                              time_limit_s=duration_s)
             loop = TrialLoop(spec, TrialDevices(robot, participant=participant,
