@@ -98,6 +98,6 @@ def test_note_for_unknown_participant_is_an_error_and_known_one_is_stored(study)
 def test_devices_check_reports_twins_for_a_simulated_participant():
     result = runner.invoke(app, ["devices", "check", "--participant", "sim"])
     assert result.exit_code == 0, result.output
-    for device in ("robot", "joystick", "distractor screen", "wristband", "AR sink"):
+    for device in ("robot", "joystick", "distractor screen", "wristband", "AR headset"):
         assert device in result.output
     assert "simulated twin" in result.output

@@ -27,6 +27,7 @@ from labkit.record.recorder import TrialRecorder
 from labkit.spec.channels import (
     AR_SCENE,
     BELIEF,
+    CHANNELS,
     CONTROL_TICK,
     CORE_TOPICS,
     DEVICE_STATUS,
@@ -125,7 +126,10 @@ def test_a_trial_reaches_its_goal_and_records_every_tick(tmp_path: Path) -> None
     counts = Counter(t for t, _, _ in messages)
     for topic in PER_TICK:  # no decimation
         assert counts[topic] == result.ticks, topic
-    assert required_topics(["ar", "haptic"]) <= set(counts)
+    # Every required topic has messages, but the event-driven ones (the live headset's echoes
+    # and calibration: no live server here) need only be declared.
+    assert {t for t in required_topics(["ar", "haptic"]) if not CHANNELS[t].event_driven} \
+        <= set(counts)
     assert counts[GUI_STATE] == 0  # not this condition's channel
     # Frame-rate streams: AR at 30 Hz, the distractor at 60 Hz (±1 frame).
     assert abs(counts[AR_SCENE] - 1 - result.duration_s * 30) <= 2
