@@ -135,14 +135,16 @@ def scale_scores(questionnaire: pd.DataFrame) -> pd.DataFrame:
 
     ``questionnaire`` is the long table of :func:`labkit.record.tables.read_study`
     (``participant, condition, scale, item, reverse, raw``); items are scored here with
-    :func:`analysis.reliability.score_items` from ``raw`` and ``reverse``.
+    :func:`analysis.reliability.score_items` from ``raw`` and ``reverse``. A response with a
+    missing item ("prefer not to answer", NaN) has no score on that scale (NaN): the scale's
+    tests use its complete cases only, never a mean of the items that happen to be there.
     """
     check_columns(questionnaire, ["participant", "condition", "scale", "item", "reverse",
                                   "raw"])
     frame = questionnaire.copy()
     frame["scored"] = score_items(frame["raw"], reverse=frame["reverse"].to_numpy(dtype=bool))
     grouped = frame.groupby(["participant", "condition", "scale"], observed=True)["scored"]
-    return grouped.mean().rename("score").reset_index()
+    return grouped.agg(lambda s: s.mean(skipna=False)).rename("score").reset_index()
 
 
 def reliability_table(questionnaire: pd.DataFrame, *, order: Sequence[str],

@@ -191,6 +191,20 @@ enrolment:
   # Participant ids are pseudonymous codes (never names); they name files, so the pattern is
   # matched in full and ids are unique ignoring case.
   id_pattern: '^[A-Za-z][A-Za-z0-9_-]{0,15}$'
+  # The next enrolment after a withdrawal or exclusion takes over that participant's order.
+  replace_withdrawn: true
+  demographics:
+    age: {integer: {min: 18, max: 99}}
+    gender: {text: true}
+    handedness: {choices: [left, right, both]}
+    robot_experience: {choices: [none, some, regular]}
+    ar_experience: {choices: [none, some, regular]}
+
+# The control loop's deadline rule (robot stopped, trial aborted as deadline_missed) and the
+# timing check a wall-clock session runs on the PC before its first trial.
+timing:
+  deadline: {margin_ms: 2, max_late: 10, window_ms: 1000, hard_limit_ms: 50}
+  check_s: 3
 
 counterbalancing:
   scheme: williams

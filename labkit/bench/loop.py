@@ -21,15 +21,18 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-__all__ = ["main", "run_loop"]
+__all__ = ["check_timing", "main", "run_loop"]
 
 
 def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str = "ar_haptic",
-             seed: int = 1, wrap_recorder: Callable[[Any], Any] | None = None) -> dict[str, Any]:
+             seed: int = 1, wrap_recorder: Callable[[Any], Any] | None = None,
+             protocol: Any = None) -> dict[str, Any]:
     """Run the trial loop for ``duration_s`` of wall time; return lateness and the rule check.
 
     ``wrap_recorder`` wraps the trial's recorder before the loop gets it (``labkit bench live``
     passes ``LiveServer.tap``, to measure the loop with the live server attached).
+    ``protocol``: a loaded protocol (default: the bundled mullen2021), whose deadline rule the
+    lateness is replayed through.
     """
     from labkit.clock import WallClock
     from labkit.devices.ar_sink import SimulatedHeadset
@@ -38,11 +41,12 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
     from labkit.record.recorder import TrialRecorder
     from labkit.sim.participant import SimulatedParticipant
     from labkit.spec.protocol import bundled_protocol, load_protocol
-    from labkit.study.scheduler import DeadlineMonitor, DeadlineRule
+    from labkit.study.scheduler import DeadlineRule
     from labkit.study.trial import TrialDevices, TrialSpec
     from labkit.study.trial_loop import TrialLoop
 
-    protocol = load_protocol(bundled_protocol("mullen2021"))
+    if protocol is None:
+        protocol = load_protocol(bundled_protocol("mullen2021"))
     clock = WallClock()
     participant = SimulatedParticipant.from_protocol(protocol, 0, seed=seed)
     measure_only = DeadlineRule(max_late=10**9, hard_limit_ns=10**12)
@@ -64,18 +68,30 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
             result = loop.run()
             cpu_s = time.process_time() - c0
         size = result.recording.size_bytes
-    # Replay the lateness through the default rule: would it have stopped the robot?
-    period_ns = round(1e9 / protocol.control_rate_hz)
-    monitor = DeadlineMonitor(DeadlineRule())
+    # Replay the lateness through the protocol's rule: would it have stopped the robot?
     lateness = loop.scheduler.lateness_ns
-    tripped_at = None
-    for k, late in enumerate(lateness):
-        if monitor.observe(k * period_ns, int(late)):
-            tripped_at = k
-            break
+    tripped_at, reason = DeadlineRule.from_timing(protocol.timing).first_trip(
+        lateness, round(1e9 / protocol.control_rate_hz))
     return {"result": result, "cpu_s": cpu_s, "file_bytes": size, "rule_tripped_at": tripped_at,
             "realtime": loop.realtime_applied,
-            "rule_reason": monitor.reason, "lateness": lateness}
+            "rule_reason": reason, "lateness": lateness}
+
+
+def check_timing(protocol: Any, duration_s: float | None = None) -> Any:
+    """Measure this PC's loop briefly under ``protocol`` and judge it by its deadline rule.
+
+    Runs :func:`run_loop` for ``duration_s`` (default: the protocol's ``timing.check_s``) on
+    the protocol's heaviest task and condition (most state dimensions and goals; most
+    channels); returns a :class:`labkit.study.timing_check.TimingCheck`.
+    """
+    from labkit.study.timing_check import judge_timing
+
+    task = max(protocol.tasks, key=lambda t: (t.dim, len(t.goal_ids)))
+    condition = max(protocol.conditions, key=lambda c: len(c.channels))
+    out = run_loop(protocol.timing.check_s if duration_s is None else duration_s,
+                   task_id=task.id, condition_id=condition.id, protocol=protocol)
+    return judge_timing(out["lateness"], protocol.control_rate_hz, protocol.timing,
+                        realtime=out["realtime"])
 
 
 def baseline(duration_s: float) -> dict[str, int]:

@@ -20,7 +20,7 @@ app = typer.Typer(
     name="labkit",
     help="Run, record and analyse shared-autonomy human-robot-interaction user studies.",
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,
     pretty_exceptions_show_locals=False,
 )
 

@@ -10,6 +10,7 @@ import contextlib
 import os
 import select
 import sys
+import termios
 import threading
 from collections.abc import Iterator
 from typing import Any
@@ -35,6 +36,10 @@ class ConsoleUI:
         Confirm every trial without asking (dry runs).
     listen_keys : bool
         Let the experimenter end a running trial with Enter (wall-clock sessions at a terminal).
+
+    Starting a trial takes the word ``start`` (Enter alone ends a running trial, so it never
+    starts one), and whatever was typed before a prompt appeared is discarded
+    (``termios.tcflush``): a key pressed during a trial cannot answer the next question.
     """
 
     def __init__(self, console: Console, ledger_note: Any, *, yes: bool = False,
@@ -43,14 +48,24 @@ class ConsoleUI:
         self.note = ledger_note
         self.yes = yes
         self.listen_keys = listen_keys and sys.stdin.isatty()
+        self._number: Any = None
+
+    def _ask(self, prompt: str) -> str:
+        """One line from the experimenter, typed after the prompt appeared."""
+        _flush_typeahead()
+        return self.console.input(prompt).strip()
 
     # -- session ------------------------------------------------------------------------
     def session_started(self, code: str, order: list[str], resumed: bool,
                         trials: list[Any]) -> None:
-        done = sum(t.state.value == "complete" for t in trials)
+        counted = [t for t in trials if not t.practice]
+        done = sum(t.state.value == "complete" for t in counted)
+        slots = len({(t.session_id, t.position) for t in counted})
+        practice = len({(t.session_id, t.position) for t in trials if t.practice})
         title = "Resuming session" if resumed else "New session"
         body = (f"Participant [bold]{code}[/]\nCondition order: [bold]{' → '.join(order)}[/]\n"
-                f"Trials complete: {done} of {sum(t.state.value != 'aborted' for t in trials)}")
+                f"Trials complete: {done} of {slots}"
+                + (f" (and {practice} practice trials, not counted)" if practice else ""))
         self.console.print(Panel(body, title=title, expand=False))
 
     def trial_recovered(self, trial: Any, detail: str) -> None:
@@ -60,27 +75,58 @@ class ConsoleUI:
     def block_started(self, position: int, condition: str, name: str) -> None:
         self.console.rule(f"Condition {position + 1}: {name} ({condition})")
 
-    def confirm_trial(self, trial: Any, *, practice: bool) -> bool:
-        what = "familiarisation" if practice else f"task {trial.task}"
+    def announce_trial(self, trial: Any, number: Any, robot_note: str) -> None:
+        self._number = number
         attempt = f", attempt {trial.attempt}" if trial.attempt > 1 else ""
-        self.console.print(f"Next: [bold]{what}[/] in condition {trial.condition}{attempt}.")
+        what = (f"practice ({trial.task}; not counted)" if number.practice
+                else f"{number} ({trial.task})")
+        self.console.print(f"Next: [bold]{what}[/] in condition {trial.condition}{attempt}. "
+                           f"{robot_note}")
+
+    def confirm_trial(self, trial: Any, *, practice: bool) -> bool:
         if self.yes:
             return True
-        skip = ", [bold]s[/] to skip it" if practice else ""
+        skip = ", [bold]skip[/] to skip the practice" if practice else ""
         while True:
-            answer = self.console.input(
-                f"Reset the robot to the start pose, then press [bold]Enter[/] to start{skip}, "
-                f"or type [bold]n TEXT[/] to add a note: ").strip()
-            if answer == "":
+            answer = self._ask(f"Type [bold]start[/] and press Enter to begin{skip}, or "
+                               f"[bold]n TEXT[/] to add a note: ")
+            if answer.lower() == "start":
                 return True
-            if practice and answer.lower() == "s":
+            if practice and answer.lower() == "skip":
                 return False
             if answer.lower().startswith("n "):
                 self.note(answer[2:].strip(), None)
                 self.console.print("Noted.")
                 continue
-            self.console.print(f"[red]Expected Enter{', s' if practice else ''} or "
+            if answer == "":
+                self.console.print("[yellow]Enter alone does not start a trial (it ends a "
+                                   "running one); type start.[/]")
+                continue
+            self.console.print(f"[red]Expected start{', skip' if practice else ''} or "
                                f"'n TEXT'; got {answer!r}[/]")
+
+    def after_abort(self, trial: Any, number: Any) -> Any:
+        from labkit.study.session import AbortChoice
+
+        if self.yes:
+            return AbortChoice("retry")
+        self.console.print(f"[red]{str(number).capitalize()} was aborted "
+                           f"({trial.end_reason}).[/] The robot is stopped.")
+        while True:
+            answer = self._ask("Type [bold]retry[/] to run it again now, [bold]skip REASON[/] "
+                               "to go on without it (recorded as a deviation), or [bold]end[/] "
+                               "to end the session here (the same command resumes it): ")
+            word, _, rest = answer.partition(" ")
+            if word.lower() == "retry" and not rest:
+                return AbortChoice("retry")
+            if word.lower() == "end" and not rest:
+                return AbortChoice("end")
+            if word.lower() == "skip":
+                if rest.strip():
+                    return AbortChoice("skip", rest.strip())
+                self.console.print("[red]Say why it is skipped: skip REASON[/]")
+                continue
+            self.console.print(f"[red]Expected retry, 'skip REASON' or end; got {answer!r}[/]")
 
     @contextlib.contextmanager
     def watch_trial(self, trial: Any, loop: Any) -> Iterator[None]:
@@ -89,10 +135,12 @@ class ConsoleUI:
         progress = Progress(TextColumn("[bold]{task.description}"), BarColumn(),
                             TextColumn("{task.fields[status]}"), TimeElapsedColumn(),
                             console=self.console, transient=False)
-        job = progress.add_task(f"trial {trial.id} {trial.task}", total=limit or None,
+        label = str(self._number) if self._number is not None else f"trial {trial.id}"
+        job = progress.add_task(f"{label} {trial.task}", total=limit or None,
                                 status="starting")
         hint = " — press Enter to end it" if self.listen_keys else ""
-        self.console.print(f"[green]Trial {trial.id} running[/]{hint}")
+        self.console.print(f"[green]{label.capitalize()} running[/]{hint}")
+        _flush_typeahead()  # a key pressed before the trial started must not end it
 
         def update() -> None:
             while not done.wait(0.2):
@@ -108,7 +156,7 @@ class ConsoleUI:
                 if ready:
                     line = os.read(sys.stdin.fileno(), 1024)
                     if line:
-                        loop.stop.set("ended by the experimenter")
+                        loop.stop.set("ended by the experimenter (Enter)")
                         return
 
         threads = [threading.Thread(target=update, daemon=True)]
@@ -128,35 +176,59 @@ class ConsoleUI:
         m = result.metrics
         colour = "red" if result.aborted else "green"
         verb = "aborted" if result.aborted else "done"
+        label = str(self._number) if self._number is not None else f"trial {trial.id}"
         self.console.print(
-            f"[{colour}]Trial {trial.id} {verb}[/]: {result.end_reason} after "
+            f"[{colour}]{label.capitalize()} {verb}[/]: {result.end_reason} after "
             f"{result.duration_s:.1f} s; b(true goal)={_fmt(m.get('final_belief_true_goal'))}, "
             f"interaction {_fmt(m.get('interaction_time_s'))} s, prompts {m.get('prompt_count', 0)}"
             + (f" — {result.detail}" if result.detail else ""))
 
     # -- questionnaire ------------------------------------------------------------------
-    def ask_answer(self, item: Any, points: int, condition_name: str) -> int:
-        self.console.print(f"\n[bold]{condition_name}[/] — {item.text}")
+    def ask_answer(self, item: Any, points: int, condition_name: str, *,
+                   position: tuple[int, int], can_decline: bool = False) -> int | str | None:
+        from labkit.study.session import BACK
+
+        k, n = position
+        self.console.print(f"\n[bold]{condition_name}[/], item {k} of {n} — {item.text}")
+        back = ", [bold]b[/] to correct the previous answer" if k > 1 else ""
+        decline = ", [bold]x[/] prefer not to answer" if can_decline else ""
         while True:
-            raw = self.console.input(f"  1 (strongly disagree) … {points} (strongly agree): ")
-            raw = raw.strip()
+            raw = self._ask(f"  1 (strongly disagree) … {points} (strongly agree){decline}"
+                            f"{back}: ")
             if raw.isdigit() and 1 <= int(raw) <= points:
                 return int(raw)
-            self.console.print(f"  [red]expected a whole number from 1 to {points}; "
+            if raw.lower() == "b" and k > 1:
+                return BACK
+            if raw.lower() == "x" and can_decline:
+                return None
+            extra = (" or x" if can_decline else "") + (" or b" if k > 1 else "")
+            self.console.print(f"  [red]expected a whole number from 1 to {points}{extra}; "
                                f"got {raw!r}[/]")
 
     def ask_comment(self, condition_name: str) -> str | None:
-        text = self.console.input(f"Any comment on {condition_name}? (Enter to skip): ").strip()
+        text = self._ask(f"Any comment on {condition_name}? (Enter to skip): ")
         return text or None
 
     def session_finished(self, outcome: Any) -> None:
-        table = Table(title=f"Session of {outcome.participant} complete", show_header=False)
+        title = (f"Session of {outcome.participant} ended by the experimenter; run the same "
+                 "command to resume" if outcome.ended_early
+                 else f"Session of {outcome.participant} complete")
+        table = Table(title=title, show_header=False)
         table.add_row("trials run now", str(outcome.trials_run))
         table.add_row("trials aborted (rerun)", str(outcome.trials_aborted))
         table.add_row("questionnaires", str(outcome.questionnaires))
         if outcome.recovered:
             table.add_row("recovered", "\n".join(outcome.recovered))
+        if outcome.skipped:
+            table.add_row("skipped (deviations)", "\n".join(outcome.skipped))
         self.console.print(table)
+
+
+def _flush_typeahead() -> None:
+    """Discard what was typed at the terminal and not yet read (keys pressed too early)."""
+    if sys.stdin.isatty():
+        with contextlib.suppress(termios.error, OSError):
+            termios.tcflush(sys.stdin.fileno(), termios.TCIFLUSH)
 
 
 def _fmt(value: Any) -> str:

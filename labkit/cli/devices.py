@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import typer
 
-from labkit.cli._common import EXIT_ERROR, handle_errors
+from labkit.cli._choices import JoystickChoice, ParticipantChoice, RobotChoice
+from labkit.cli._common import EXIT_ERROR, console, handle_errors, protocol_file
 
 __all__ = ["register"]
 
@@ -20,12 +22,21 @@ def register(app: typer.Typer) -> None:
     def check(
         study: Path | None = typer.Argument(
             None, help="A study folder (its protocol); default the bundled mullen2021."),
-        protocol_file: Path | None = typer.Option(
-            None, "--protocol", help="Check for this protocol file instead."),
-        robot: str = typer.Option("sim", "--robot", help="Robot backend: sim, pybullet, franka."),
-        participant: str = typer.Option("human", "--participant", help="human or sim."),
-        joystick: str = typer.Option("pygame", "--joystick", help="pygame or keyboard."),
-        window: bool = typer.Option(True, "--window/--no-window", help="Distractor window."),
+        protocol_name: str | None = typer.Option(
+            None, "--protocol", help="Check for this protocol (a file or a bundled name)."),
+        robot: RobotChoice = typer.Option(RobotChoice.SIM, "--robot", help="Robot backend."),
+        participant: ParticipantChoice = typer.Option(
+            ParticipantChoice.HUMAN, "--participant", help="human, or sim (headless)."),
+        joystick: JoystickChoice = typer.Option(
+            JoystickChoice.PYGAME, "--joystick",
+            help="pygame (a gamepad) or keyboard (the fallback)."),
+        window: bool = typer.Option(
+            True, "--window/--no-window", help="Open the distractor window (a person)."),
+        timing: bool = typer.Option(
+            True, "--timing/--no-timing",
+            help="With a person: measure the PC's loop against the protocol's deadline rule."),
+        as_json: bool = typer.Option(
+            False, "--json", help='Print {"ready": bool, "devices": [...], "timing": ...}.'),
         live: str | None = typer.Option(
             None, "--live", metavar="[HOST:]PORT",
             help="Serve the headset page (URL and QR code printed) and report the headset."),
@@ -35,10 +46,14 @@ def register(app: typer.Typer) -> None:
         tls_cert: Path | None = typer.Option(None, "--tls-cert", help="PEM certificate."),
         tls_key: Path | None = typer.Option(None, "--tls-key", help="PEM private key."),
     ) -> None:
-        """Report each device the protocol needs as ready or not (and whether it is a twin)."""
+        """Report each device the protocol needs as ready or not (and whether it is a twin).
+
+        With a person (the default) it also checks for a real display and measures this PC's
+        control loop for a few seconds against the protocol's deadline rule.
+        """
         from labkit.cli.session import _print_checks
         from labkit.record.db import open_study
-        from labkit.spec.protocol import bundled_protocol, load_protocol
+        from labkit.spec.protocol import load_protocol
         from labkit.study.enrolment import study_protocol
         from labkit.study.session_devices import check_devices
 
@@ -46,7 +61,7 @@ def register(app: typer.Typer) -> None:
             with open_study(study) as ledger:
                 protocol = study_protocol(ledger)
         else:
-            protocol = load_protocol(protocol_file or bundled_protocol("mullen2021"))
+            protocol = load_protocol(protocol_file(protocol_name or "mullen2021"))
         server = None
         if live is not None:
             from labkit.cli.live import start_live
@@ -55,11 +70,34 @@ def register(app: typer.Typer) -> None:
         try:
             if server is not None and wait > 0:
                 server.wait_for_headset(wait)
-            checks = check_devices(protocol, robot=robot, participant=participant,
-                                   joystick=joystick, window=window, live=server)
+            checks = check_devices(protocol, robot=robot.value, participant=participant.value,
+                                   joystick=joystick.value, window=window, live=server)
         finally:
             if server is not None:
                 server.stop()
-        _print_checks(checks)
-        if not all(c.ready for c in checks):
+        measured = None
+        if timing and participant is ParticipantChoice.HUMAN:
+            from labkit.bench.loop import check_timing
+
+            if not as_json:
+                console.print(f"Measuring this PC's control loop for "
+                              f"{protocol.timing.check_s:g} s ...")
+            measured = check_timing(protocol)
+        ready = all(c.ready for c in checks) and (measured is None or measured.ok)
+        if as_json:
+            typer.echo(json.dumps({
+                "ready": ready, "devices": [c.as_dict() for c in checks],
+                "timing": None if measured is None else measured.as_dict()}, indent=2))
+        else:
+            _print_checks(checks)
+            if measured is not None:
+                colour = "green" if measured.ok else "red"
+                console.print(f"[{colour}]{measured.summary()}[/]", soft_wrap=True)
+                if not measured.ok:
+                    console.print("`session run` refuses to start on this PC unless given "
+                                  "--accept-timing.", soft_wrap=True)
+            elif participant is ParticipantChoice.SIM:
+                console.print("Simulated participant: runs headless on the virtual clock "
+                              "(no display, no timing check needed).")
+        if not ready:
             raise typer.Exit(EXIT_ERROR)

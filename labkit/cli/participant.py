@@ -45,17 +45,31 @@ def register(app: typer.Typer) -> None:
                         "robot_experience": robot_experience, "ar_experience": ar_experience}
         with open_study(study) as ledger:
             row = enrol(ledger, participant_id, consent=consent, demographics=demographics)
-        console.print(f"Enrolled [bold]{row.code}[/] (enrolment #{row.enrolment_index + 1}); "
-                      f"condition order: {' → '.join(row.condition_order)}")
+        replacing = ""
+        if row.replaces_id is not None:
+            with open_study(study) as ledger:
+                gone = next(p for p in ledger.participants() if p.id == row.replaces_id)
+            replacing = f", replacing {gone.status.value} {gone.code}"
+        console.print(f"Enrolled [bold]{row.code}[/] (enrolment #{row.enrolment_index + 1}"
+                      f"{replacing}); condition order: {' → '.join(row.condition_order)}")
 
     def _mark(status: str, study: Path, participant_id: str, reason: str) -> None:
         from labkit.record.db import open_study
+        from labkit.record.session_lock import request_stop
         from labkit.study.enrolment import set_status
 
         with open_study(study) as ledger:
             set_status(ledger, participant_id, status, reason)
+            folder = ledger.folder
+        # After the status is committed (see labkit.record.session_lock): a running session
+        # of this participant stops its trial at once and records nothing more.
+        stop = request_stop(folder, participant_id, f"participant {status}: {reason}", wait_s=5)
         console.print(f"{participant_id} marked {status}; their data is kept, and analysis "
                       f"leaves them out and says so.")
+        if stop.holder is not None:
+            console.print(f"Their running session ({stop.holder}) "
+                          + ("was stopped: its trial is aborted and nothing more was recorded."
+                             if stop.stopped else "was asked to stop but has not ended yet."))
 
     @participant.command("withdraw")
     @handle_errors

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import json
 
 import typer
 from rich.console import Console
@@ -25,12 +25,24 @@ def register(app: typer.Typer) -> None:
     @sub.command("validate")
     @handle_errors
     def validate(
-        file: Path = typer.Argument(..., help="The protocol YAML file to check."),
+        file: str = typer.Argument(
+            ..., help="The protocol YAML file to check, or the name of a bundled one."),
+        as_json: bool = typer.Option(
+            False, "--json", help='Print {"ok": bool, "file", "problems": [{"path", "line", '
+                                  '"expected", "found", "message"}]}.'),
     ) -> None:
         """Check a protocol file; print each located problem and exit 2 if there are any."""
         from labkit.spec.protocol import validate_protocol
 
-        problems = validate_protocol(file)
+        path = protocol_file(file)
+        problems = validate_protocol(path)
+        if as_json:
+            typer.echo(json.dumps({"ok": not problems, "file": str(path), "problems": [
+                {"path": p.key_path, "line": p.line, "expected": p.expected, "found": p.found,
+                 "message": p.message} for p in problems]}, indent=2))
+            if problems:
+                raise typer.Exit(EXIT_ERROR)
+            return
         for problem in problems:
             say(err_console, str(problem))
         if problems:

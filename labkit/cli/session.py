@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
-import dataclasses
 import json
+from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import typer
 
+from labkit.cli._choices import ClockChoice, JoystickChoice, ParticipantChoice, RobotChoice
 from labkit.cli._common import EXIT_ERROR, console, handle_errors
 
 __all__ = ["register"]
@@ -25,10 +27,11 @@ def register(app: typer.Typer) -> None:
     def run(
         study: Path = _DIR,
         participant_id: str = typer.Argument(..., help="The participant's pseudonymous id."),
-        robot: str = typer.Option("sim", "--robot", help="Robot backend: sim, pybullet, franka."),
-        participant: str = typer.Option(
-            "human", "--participant", help="human, or sim for the simulated participant."),
-        clock: str | None = typer.Option(
+        robot: RobotChoice = typer.Option(RobotChoice.SIM, "--robot", help="Robot backend."),
+        participant: ParticipantChoice = typer.Option(
+            ParticipantChoice.HUMAN, "--participant",
+            help="human, or sim for the simulated participant."),
+        clock: ClockChoice | None = typer.Option(
             None, "--clock", help="wall (real time) or virtual (as fast as possible; the "
                                   "default with --participant sim)."),
         yes: bool = typer.Option(False, "--yes", "-y", help="Skip the confirmations."),
@@ -36,14 +39,18 @@ def register(app: typer.Typer) -> None:
             True, "--familiarisation/--no-familiarisation",
             help="Run each condition's familiarisation first."),
         seed: int | None = typer.Option(None, "--seed", help="The session's seed (recorded)."),
-        joystick: str = typer.Option(
-            "pygame", "--joystick", help="pygame (a gamepad) or keyboard (the fallback)."),
+        joystick: JoystickChoice = typer.Option(
+            JoystickChoice.PYGAME, "--joystick",
+            help="pygame (a gamepad) or keyboard (the fallback)."),
         window: bool = typer.Option(
             True, "--window/--no-window", help="Open the distractor window (a person)."),
         fullscreen: bool = typer.Option(False, "--fullscreen", help="Distractor full screen."),
         realtime: bool = typer.Option(
             True, "--realtime/--no-realtime",
             help="Run wall-clock trials under SCHED_FIFO where permitted (recorded)."),
+        accept_timing: bool = typer.Option(
+            False, "--accept-timing",
+            help="Start although this PC misses the protocol's deadline rule (recorded)."),
         live: str | None = typer.Option(
             None, "--live", metavar="[HOST:]PORT",
             help="Serve the session live (headset page, Foxglove); 0 picks a free port; "
@@ -52,11 +59,16 @@ def register(app: typer.Typer) -> None:
                                              "certificate for --live (default: the study's)."),
         tls_key: Path | None = typer.Option(None, "--tls-key", help="Its PEM private key."),
     ) -> None:
-        """Run (or resume) a session: devices, each condition's trials, questionnaires."""
+        """Run (or resume) a session: devices, timing, each condition's trials, questionnaires.
+
+        Before the first trial of a wall-clock session the PC's control loop is measured for
+        a few seconds against the protocol's deadline rule (timing.deadline); a PC that misses
+        it is refused unless --accept-timing.
+        """
         from labkit.cli._session_ui import ConsoleUI
         from labkit.record.db import open_study
         from labkit.study.enrolment import study_protocol
-        from labkit.study.session import SessionOptions, run_session
+        from labkit.study.session import SessionInterruptedError, SessionOptions, run_session
         from labkit.study.session_devices import check_devices
 
         simulated = None
@@ -64,10 +76,15 @@ def register(app: typer.Typer) -> None:
             from labkit.sim import SimulatedParticipant
 
             simulated = SimulatedParticipant.from_protocol
-        options = SessionOptions(robot=robot, participant=participant, clock=clock, yes=yes,
-                                 familiarisation=familiarisation, seed=seed, joystick=joystick,
-                                 window=window, fullscreen=fullscreen, realtime=realtime,
-                                 simulated=simulated)
+        options = SessionOptions(robot=robot.value, participant=participant.value,
+                                 clock=clock.value if clock else None, yes=yes,
+                                 familiarisation=familiarisation, seed=seed,
+                                 joystick=joystick.value, window=window, fullscreen=fullscreen,
+                                 realtime=realtime, simulated=simulated,
+                                 accept_timing=accept_timing)
+        with open_study(study) as ledger:
+            # A clear error for an unknown, withdrawn or unconsented id, before any device.
+            ledger.runnable_participant(participant_id)
         server = None
         if live is not None:
             from labkit.cli.live import start_live
@@ -77,19 +94,20 @@ def register(app: typer.Typer) -> None:
                 raise StudyError("--live needs a wall-clock session (a virtual clock runs "
                                  "faster than anyone could watch); add --clock wall")
             server = start_live(live, study, tls_cert, tls_key)
-            options = dataclasses.replace(options, live=server)
+            options = replace(options, live=server)
         try:
             with open_study(study) as ledger:
-                ledger.participant(participant_id)  # a clear error for an unknown id, first
                 protocol = study_protocol(ledger)
-                checks = check_devices(protocol, robot=robot, participant=participant,
-                                       joystick=joystick, window=window,
-                                       live=server)
+                checks = check_devices(protocol, robot=robot.value,
+                                       participant=participant.value, joystick=joystick.value,
+                                       window=window, live=server)
                 _print_checks(checks)
                 if not all(c.ready for c in checks):
                     console.print("[red]Not every device is ready; fix the ones marked, or run "
                                   "with --participant sim for a dry run.[/]")
                     raise typer.Exit(EXIT_ERROR)
+                if options.clock_kind == "wall":
+                    options = replace(options, timing=_timing(protocol, accept_timing))
 
                 def note(text: str, trial_id: int | None) -> None:
                     ledger.add_note(f"[{participant_id}] {text}", trial_id=trial_id)
@@ -97,11 +115,18 @@ def register(app: typer.Typer) -> None:
                 ui = ConsoleUI(console, note, yes=yes,
                                listen_keys=options.clock_kind == "wall")
             try:
-                run_session(study, participant_id, options, ui)
-            except KeyboardInterrupt:
-                console.print("\n[yellow]Interrupted. The running trial is marked aborted and its "
-                              "file kept; run the same command to resume.[/]")
+                outcome = run_session(study, participant_id, options, ui)
+            except SessionInterruptedError as interrupted:
+                console.print(f"\n[yellow]{interrupted}[/]")
                 raise typer.Exit(130) from None
+            except KeyboardInterrupt:  # before the session took its lock: nothing was opened
+                console.print("\n[yellow]Interrupted (Ctrl-C) before the session started: no "
+                              "trial was running and nothing was recorded.[/]")
+                raise typer.Exit(130) from None
+            if outcome.ended_early:
+                console.print("[yellow]The session was ended after an aborted trial; its "
+                              "remaining trials stay planned. Run the same command to "
+                              "resume.[/]")
         finally:
             if server is not None:
                 server.stop()
@@ -123,6 +148,18 @@ def register(app: typer.Typer) -> None:
             typer.echo(json.dumps(data, indent=2))
             return
         _print_status(data)
+
+
+def _timing(protocol: Any, accept: bool) -> Any:
+    """Measure the PC's loop (``timing.check_s``), say the verdict, refuse unless accepted."""
+    from labkit.bench.loop import check_timing
+
+    console.print(f"Measuring this PC's control loop for {protocol.timing.check_s:g} s "
+                  "(the protocol's deadline rule) ...")
+    check = check_timing(protocol)
+    colour = "green" if check.ok else ("yellow" if accept else "red")
+    console.print(f"[{colour}]{check.summary()}[/]", soft_wrap=True)
+    return check.require(accept)
 
 
 def _print_checks(checks: list) -> None:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from labkit.cli._common import console, handle_errors
+from labkit.cli._common import console, handle_errors, protocol_file
 
 __all__ = ["register"]
 
@@ -20,7 +20,9 @@ def register(app: typer.Typer) -> None:
     @handle_errors
     def init(
         folder: Path = typer.Argument(..., help="The new (or empty) study folder."),
-        protocol: Path = typer.Option(..., "--protocol", help="The study's protocol YAML."),
+        protocol: str = typer.Option(
+            ..., "--protocol", help="The study's protocol: a YAML file, or the name of a "
+                                    "bundled one (mullen2021, demo-quick)."),
         db: str | None = typer.Option(
             None, "--db", help="SQLAlchemy URL of the database (default: SQLite study.db in "
                                "the folder), e.g. postgresql+psycopg://user@host/db."),
@@ -29,7 +31,7 @@ def register(app: typer.Typer) -> None:
         """Create a study: study.db, recordings/, exports/, reports/, the protocol and its hash."""
         from labkit.record.db import create_study
 
-        with create_study(folder, protocol, db_url=db, name=name) as ledger:
+        with create_study(folder, protocol_file(protocol), db_url=db, name=name) as ledger:
             stored = ledger.protocol()
             study = ledger.study()
         console.print(f"created study {study.name!r} in {folder}", markup=False,

@@ -111,7 +111,7 @@ class PygameJoystick(EventDevice):
             )
             raise JoystickNotFoundError(
                 f"expected {request}, but SDL found {len(found)} joystick(s) ({names}); plug "
-                "one in, pick another with --joystick-index/name, or use the keyboard fallback"
+                "one in, or use the keyboard fallback"
             )
         joystick = wanted[self.index]
         self._guid = joystick.get_guid()

@@ -333,6 +333,7 @@ class Ledger:
         condition_order: Sequence[str],
         demographics: Mapping[str, Any] | None = None,
         enrolment_index: int | None = None,
+        replaces_id: int | None = None,
     ) -> Participant:
         """Enrol a participant (pseudonymous ``code``) with their condition order.
 
@@ -360,7 +361,7 @@ class Ledger:
                 study_id=self.study_id, code=code, enrolment_index=enrolment_index,
                 status=ParticipantStatus.ACTIVE, consent=bool(consent),
                 consent_utc_ns=now if consent else None, condition_order=list(condition_order),
-                created_utc_ns=now,
+                created_utc_ns=now, replaces_id=replaces_id,
             )
             db.add(row)
             db.flush()
@@ -651,14 +652,21 @@ class Ledger:
         self,
         session_id: int,
         questionnaire: str,
-        answers: Mapping[str, int],
+        answers: Mapping[str, int | None],
         *,
         block_position: int | None = None,
         comment: str | None = None,
         scale_max: int = 7,
+        may_decline: frozenset[str] = frozenset(),
     ) -> QuestionnaireResponse:
-        """Store a questionnaire's answers item by item (raw integers 1..``scale_max``)."""
+        """Store a questionnaire's answers item by item (raw integers 1..``scale_max``).
+
+        ``None`` ("prefer not to answer") is stored as missing, for the items in
+        ``may_decline`` only (the protocol's ``prefer_not_to_answer`` items).
+        """
         for item, value in answers.items():
+            if value is None and item in may_decline:
+                continue
             if isinstance(value, bool) or not isinstance(value, int) or not (
                     1 <= value <= scale_max):
                 raise StudyError(f"answer to {item!r} must be an integer 1-{scale_max}; "
@@ -681,7 +689,8 @@ class Ledger:
                 db.add(Answer(response_id=response.id, item=item, value=value))
             return response
 
-    def answers(self, session_id: int) -> list[tuple[QuestionnaireResponse, dict[str, int]]]:
+    def answers(self, session_id: int
+                ) -> list[tuple[QuestionnaireResponse, dict[str, int | None]]]:
         """The session's questionnaire responses with their answers, in submission order."""
         with self._transaction() as db:
             responses = list(db.scalars(select(QuestionnaireResponse).where(

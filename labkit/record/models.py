@@ -165,6 +165,9 @@ class Participant(Base):
     consent_utc_ns: Mapped[int | None] = mapped_column(BigInteger)
     #: Conditions in the order this participant runs them (the counterbalancing's row).
     condition_order: Mapped[list[Any]] = mapped_column(JSON)
+    #: The withdrawn or excluded participant whose condition order this one took over.
+    replaces_id: Mapped[int | None] = mapped_column(
+        ForeignKey("participant.id", name="fk_participant_replaces"))
     created_utc_ns: Mapped[int] = mapped_column(BigInteger)
 
 
@@ -269,14 +272,15 @@ class QuestionnaireResponse(Base):
 
 
 class Answer(Base):
-    """One questionnaire item's raw answer (1-7 on the paper's Likert scale)."""
+    """One questionnaire item's raw answer (1-7 on the paper's Likert scale); ``None`` when the
+    participant preferred not to answer (only where the protocol offers it)."""
 
     __tablename__ = "answer"
     __table_args__ = (UniqueConstraint("response_id", "item"),)
     id: Mapped[int] = mapped_column(primary_key=True)
     response_id: Mapped[int] = mapped_column(ForeignKey("questionnaire_response.id"))
     item: Mapped[str] = mapped_column(String(100))
-    value: Mapped[int] = mapped_column(Integer)
+    value: Mapped[int | None] = mapped_column(Integer)
 
 
 class Note(Base):

@@ -444,8 +444,9 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                             "participant": person.code,
                             "condition": block.condition if block else None,
                             "scale": item.scale, "item": item_id, "reverse": item.reverse,
-                            "raw": raw,
-                            "scored": protocol.questionnaire.score(item_id, raw),
+                            "raw": np.nan if raw is None else raw,
+                            "scored": np.nan if raw is None
+                            else protocol.questionnaire.score(item_id, raw),
                         })
         trials = pd.DataFrame(trial_rows)
         if trials.empty:

@@ -35,11 +35,13 @@ from labkit.spec.questionnaire import Item, Questionnaire, Scale
 from labkit.spec.tasks import Forgetting, Goal, Obstacle, Prompt, Task, rotvec_from_rpy
 
 __all__ = [
+    "DEFAULT_DEMOGRAPHICS",
     "AnalysisPlan",
     "AutonomyParams",
     "AxisMap",
     "Condition",
     "Counterbalancing",
+    "DemographicField",
     "DistractorSettings",
     "Enrolment",
     "FeedbackSettings",
@@ -49,6 +51,7 @@ __all__ = [
     "ProtocolProblem",
     "ProtocolValidationError",
     "SpreadParam",
+    "Timing",
     "bundled_protocol",
     "bundled_protocol_names",
     "load_protocol",
@@ -226,6 +229,81 @@ class Enrolment:
     """
 
     id_pattern: str = DEFAULT_ID_PATTERN
+    replace_withdrawn: bool = True
+    demographics: Mapping[str, DemographicField] = field(
+        default_factory=lambda: DEFAULT_DEMOGRAPHICS)
+
+
+@dataclass(frozen=True, slots=True)
+class DemographicField:
+    """One demographic question and what it accepts: ``choices``, an integer range, or text.
+
+    Examples
+    --------
+    >>> DemographicField(choices=("left", "right", "both")).check("handedness", "Right")
+    'right'
+    >>> DemographicField(integer=(18, 99)).check("age", "27")
+    27
+    """
+
+    choices: tuple[str, ...] = ()
+    integer: tuple[int, int] | None = None
+
+    def check(self, name: str, value: Any) -> Any:
+        """``value`` as stored (a choice in its protocol spelling, an int, or the text)."""
+        if self.choices:
+            for choice in self.choices:
+                if str(value).strip().lower() == choice.lower():
+                    return choice
+            raise ProtocolError(f"--{name.replace('_', '-')} must be one of "
+                                f"{', '.join(self.choices)}; got {value!r}")
+        if self.integer is not None:
+            low, high = self.integer
+            try:
+                number = int(str(value).strip())
+            except ValueError:
+                number = None
+            if number is None or not low <= number <= high:
+                raise ProtocolError(f"--{name.replace('_', '-')} must be a whole number from "
+                                    f"{low} to {high}; got {value!r}")
+            return number
+        text = str(value).strip()
+        if len(text) > 100 or not text.isprintable():
+            raise ProtocolError(f"--{name.replace('_', '-')} must be printable text of at most "
+                                f"100 characters; got {len(text)} characters")
+        return text
+
+
+_EXPERIENCE = ("none", "some", "regular")
+#: The demographics asked when a protocol does not list its own.
+DEFAULT_DEMOGRAPHICS: Mapping[str, DemographicField] = MappingProxyType({
+    "age": DemographicField(integer=(0, 130)),
+    "gender": DemographicField(),
+    "handedness": DemographicField(choices=("left", "right", "both")),
+    "robot_experience": DemographicField(choices=_EXPERIENCE),
+    "ar_experience": DemographicField(choices=_EXPERIENCE),
+})
+
+
+@dataclass(frozen=True, slots=True)
+class Timing:
+    """The protocol's timing rule (its optional ``timing`` section), in milliseconds.
+
+    A tick later than ``margin_ms`` is late; more than ``max_late`` late ticks within
+    ``window_ms``, or one later than ``hard_limit_ms``, stop the robot (``deadline_missed``).
+    A wall-clock session first measures ``check_s`` seconds of the PC's loop against it.
+    """
+
+    margin_ms: float = 2.0
+    max_late: int = 10
+    window_ms: float = 1000.0
+    hard_limit_ms: float = 50.0
+    check_s: float = 3.0
+
+    def describe(self) -> str:
+        """The rule in words."""
+        return (f"at most {self.max_late} ticks later than {self.margin_ms:g} ms within "
+                f"{self.window_ms:g} ms, and none later than {self.hard_limit_ms:g} ms")
 
 
 @dataclass(frozen=True, eq=False)
@@ -259,7 +337,9 @@ class Protocol:
     path : str
         Where it was loaded from.
     enrolment : Enrolment
-        How participants are enrolled (the id pattern).
+        How participants are enrolled (the id pattern, replacements, demographics).
+    timing : Timing
+        The deadline rule and the start-up timing check.
     """
 
     id: str
@@ -284,6 +364,7 @@ class Protocol:
     sha256: str
     path: str
     enrolment: Enrolment = field(default_factory=Enrolment)
+    timing: Timing = field(default_factory=Timing)
 
     def condition(self, condition_id: str) -> Condition:
         """The condition with id ``condition_id``."""
@@ -381,8 +462,11 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
     conditions = tuple(Condition(c["id"], c["name"], tuple(c["channels"]),
                                  c.get("description", "")) for c in data["conditions"])
     scales = tuple(Scale(s["id"], s["name"], tuple(
-        Item(i["id"], s["id"], i["text"], bool(i.get("reverse", False))) for i in s["items"]),
-        s.get("description", "")) for s in q["scales"])
+        Item(i["id"], s["id"], i["text"], bool(i.get("reverse", False)),
+             bool(i.get("prefer_not_to_answer", s.get("prefer_not_to_answer", False))))
+        for i in s["items"]), s.get("description", "")) for s in q["scales"])
+    e = data.get("enrolment", {})
+    deadline = data.get("timing", {}).get("deadline", {})
     comment = q.get("comment", {})
     return Protocol(
         id=data["id"], name=data["name"], description=data.get("description", ""),
@@ -418,7 +502,19 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
         prompt_patterns=patterns,
         text=text, sha256=hashlib.sha256(text.encode("utf-8")).hexdigest(), path=path,
         enrolment=Enrolment(
-            id_pattern=data.get("enrolment", {}).get("id_pattern", DEFAULT_ID_PATTERN)),
+            id_pattern=e.get("id_pattern", DEFAULT_ID_PATTERN),
+            replace_withdrawn=bool(e.get("replace_withdrawn", True)),
+            demographics=MappingProxyType({
+                name: DemographicField(
+                    tuple(f.get("choices", ())),
+                    (f["integer"]["min"], f["integer"]["max"]) if "integer" in f else None)
+                for name, f in e["demographics"].items()}) if "demographics" in e
+            else DEFAULT_DEMOGRAPHICS),
+        timing=Timing(**{k: v for k, v in {
+            "margin_ms": deadline.get("margin_ms"), "max_late": deadline.get("max_late"),
+            "window_ms": deadline.get("window_ms"),
+            "hard_limit_ms": deadline.get("hard_limit_ms"),
+            "check_s": data.get("timing", {}).get("check_s")}.items() if v is not None}),
     )
 
 

@@ -413,6 +413,22 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
             marked.problem(("enrolment", "id_pattern"), "a regular expression",
                            _describe(pattern), f"the pattern does not compile: {error}")
 
+    deadline = data.get("timing", {}).get("deadline", {})
+    margin, hard = deadline.get("margin_ms", 2.0), deadline.get("hard_limit_ms", 50.0)
+    if hard < margin:
+        marked.problem(("timing", "deadline", "hard_limit_ms"), f"at least margin_ms ({margin:g})",
+                       _describe(hard), "a tick cannot be too late before it is late")
+
+    for name, spec in data.get("enrolment", {}).get("demographics", {}).items():
+        kinds = [k for k in ("choices", "integer", "text") if k in spec]
+        if len(kinds) != 1:
+            marked.problem(("enrolment", "demographics", name),
+                           "exactly one of choices, integer, text", ", ".join(kinds) or "none",
+                           "say what the field accepts")
+        elif kinds == ["integer"] and spec["integer"]["min"] > spec["integer"]["max"]:
+            marked.problem(("enrolment", "demographics", name, "integer"), "min <= max",
+                           _describe(spec["integer"]), "an empty range")
+
     counterbalancing = data["counterbalancing"]
     if counterbalancing["scheme"] == "random" and counterbalancing.get("seed") is None:
         marked.problem(("counterbalancing", "seed"), "an integer seed for scheme 'random'",

@@ -31,12 +31,15 @@ class Item:
         The statement the participant rates.
     reverse : bool
         ``True`` when agreeing is unfavourable, so the score is the reversed answer.
+    can_decline : bool
+        The protocol offers "prefer not to answer" for it (stored as missing, ``None``).
     """
 
     id: str
     scale: str
     text: str
     reverse: bool = False
+    can_decline: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -91,9 +94,12 @@ class Questionnaire:
                 return item
         raise StudyError(f"the questionnaire has no item {item_id!r}")
 
-    def check_answer(self, item_id: str, answer: int) -> int:
-        """Return ``answer`` when it is an integer in ``1..points``; else raise StudyError."""
-        self.item(item_id)
+    def check_answer(self, item_id: str, answer: int | None) -> int | None:
+        """Return ``answer`` when it is an integer in ``1..points`` (or ``None``, "prefer not
+        to answer", where the item allows it); else raise StudyError."""
+        item = self.item(item_id)
+        if answer is None and item.can_decline:
+            return None
         if isinstance(answer, bool) or not isinstance(answer, int) or not (
                 1 <= answer <= self.points):
             raise StudyError(
@@ -101,16 +107,25 @@ class Questionnaire:
                 f"got {answer!r}")
         return answer
 
-    def score(self, item_id: str, answer: int) -> int:
-        """The item's score: the answer, reversed (``points + 1 − answer``) for reverse items."""
-        answer = self.check_answer(item_id, answer)
-        return self.points + 1 - answer if self.item(item_id).reverse else answer
+    def score(self, item_id: str, answer: int | None) -> int | None:
+        """The item's score: the answer, reversed (``points + 1 − answer``) for reverse items;
+        ``None`` for "prefer not to answer"."""
+        checked = self.check_answer(item_id, answer)
+        if checked is None:
+            return None
+        return self.points + 1 - checked if self.item(item_id).reverse else checked
 
-    def scale_scores(self, answers: Mapping[str, int]) -> dict[str, float]:
-        """Mean item score per scale over the answered items (scales with none are left out)."""
+    @property
+    def may_decline(self) -> frozenset[str]:
+        """Ids of the items that offer "prefer not to answer"."""
+        return frozenset(i.id for i in self.items if i.can_decline)
+
+    def scale_scores(self, answers: Mapping[str, int | None]) -> dict[str, float]:
+        """Mean item score per scale over the answered items (scales with none are left out;
+        a scale with a declined item has no score: complete cases only)."""
         out: dict[str, float] = {}
         for scale in self.scales:
             scores = [self.score(i.id, answers[i.id]) for i in scale.items if i.id in answers]
-            if scores:
-                out[scale.id] = sum(scores) / len(scores)
+            if scores and all(s is not None for s in scores):
+                out[scale.id] = sum(s for s in scores if s is not None) / len(scores)
         return out

@@ -3,21 +3,28 @@
 The order is fixed at enrolment, from the protocol's counterbalancing scheme and the
 participant's enrolment index (0 for the first), and stored in the ledger, so every later
 session of that participant runs the same order and ``session status`` can check the balance.
+
+With the protocol's ``enrolment.replace_withdrawn`` (default true) the next enrolment after a
+withdrawal or exclusion takes over that participant's order (the earliest one not yet taken
+over), and the ledger records whom it replaces (``participant.replaces_id``), so the design
+stays complete among the participants who count. Demographics are checked against the
+protocol's ``enrolment.demographics`` choices.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
-from labkit.errors import StudyError
+from labkit.errors import ProtocolError, StudyError
 from labkit.record.db import Ledger
 from labkit.record.models import Note, Participant, ParticipantStatus, TrialState
 from labkit.spec.participant_id import check_participant_id
 from labkit.spec.protocol import Protocol, parse_protocol
 from labkit.study.counterbalance import condition_order
 
-__all__ = ["DEMOGRAPHIC_FIELDS", "add_note", "enrol", "set_status", "study_protocol"]
+__all__ = ["DEMOGRAPHIC_FIELDS", "add_note", "check_demographics", "enrol", "open_order",
+           "set_status", "study_protocol"]
 
 #: Demographic fields the CLI asks for; kept in their own table, apart from the data.
 DEMOGRAPHIC_FIELDS = ("age", "gender", "handedness", "robot_experience", "ar_experience")
@@ -64,13 +71,48 @@ def enrol(
                          f"consent (enrol again with --consent once given)")
     protocol = protocol or study_protocol(ledger)
     check_participant_id(code, protocol.enrolment.id_pattern)
-    index = max((p.enrolment_index for p in ledger.participants()), default=-1) + 1
-    scheme = protocol.counterbalancing
-    conditions = scheme.conditions or protocol.condition_ids
-    order = condition_order(list(conditions), index, scheme.scheme, seed=scheme.seed or 0)
-    kept = {k: v for k, v in (demographics or {}).items() if v not in (None, "")}
+    kept = check_demographics(protocol, demographics)
+    people = ledger.participants()
+    index = max((p.enrolment_index for p in people), default=-1) + 1
+    replaced = open_order(people) if protocol.enrolment.replace_withdrawn else None
+    if replaced is not None:
+        order = list(replaced.condition_order)
+    else:
+        scheme = protocol.counterbalancing
+        conditions = scheme.conditions or protocol.condition_ids
+        # Rows go to fresh orders only: a replacement reuses a row and takes none.
+        row = sum(1 for p in people if p.replaces_id is None)
+        order = condition_order(list(conditions), row, scheme.scheme, seed=scheme.seed or 0)
     return ledger.add_participant(code, consent=consent, condition_order=order,
-                                  demographics=kept or None, enrolment_index=index)
+                                  demographics=kept or None, enrolment_index=index,
+                                  replaces_id=None if replaced is None else replaced.id)
+
+
+def open_order(people: Sequence[Participant]) -> Participant | None:
+    """The earliest withdrawn or excluded participant whose order nobody has taken over yet."""
+    taken = {p.replaces_id for p in people if p.replaces_id is not None}
+    gone = [p for p in people
+            if p.status is not ParticipantStatus.ACTIVE and p.id not in taken]
+    return min(gone, key=lambda p: p.enrolment_index) if gone else None
+
+
+def check_demographics(protocol: Protocol,
+                       demographics: Mapping[str, Any] | None) -> dict[str, Any]:
+    """The given demographics checked against the protocol's ``enrolment.demographics``;
+    empty values are dropped."""
+    fields = protocol.enrolment.demographics
+    out: dict[str, Any] = {}
+    for name, value in (demographics or {}).items():
+        if value in (None, ""):
+            continue
+        if name not in fields:
+            raise StudyError(f"the protocol asks no demographic {name!r}; it asks "
+                             f"{', '.join(fields)}")
+        try:
+            out[name] = fields[name].check(name, value)
+        except ProtocolError as error:
+            raise StudyError(str(error)) from None
+    return out
 
 
 def set_status(ledger: Ledger, code: str, status: str, reason: str) -> Participant:

@@ -46,6 +46,7 @@ from __future__ import annotations
 from array import array
 from collections import deque
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -86,6 +87,22 @@ class DeadlineRule:
     max_late: int = 10
     window_ns: int = 1_000_000_000
     hard_limit_ns: int = 50_000_000
+
+    @classmethod
+    def from_timing(cls, timing: Any) -> DeadlineRule:
+        """The rule of a protocol's ``timing.deadline`` (:class:`labkit.spec.protocol.Timing`)."""
+        return cls(margin_ns=round(timing.margin_ms * 1e6), max_late=int(timing.max_late),
+                   window_ns=round(timing.window_ms * 1e6),
+                   hard_limit_ns=round(timing.hard_limit_ms * 1e6))
+
+    def first_trip(self, lateness_ns: Any, period_ns: int) -> tuple[int | None, str]:
+        """Replay per-tick lateness (tick k at ``k·period_ns``) through this rule: the tick at
+        which it would have stopped the robot (``None``: never) and why."""
+        monitor = DeadlineMonitor(self)
+        for k, late in enumerate(lateness_ns):
+            if monitor.observe(k * period_ns, int(late)):
+                return k, monitor.reason
+        return None, ""
 
     def __post_init__(self) -> None:
         if self.margin_ns <= 0 or self.window_ns <= 0 or self.max_late < 0:

@@ -45,6 +45,7 @@ from labkit.clock import Clock, VirtualClock, WallClock
 from labkit.errors import StudyError
 from labkit.record.db import Ledger, PlannedTrial, open_study
 from labkit.record.models import EndReason, Trial, TrialState
+from labkit.record.numbering import TrialNumber, trial_numbers
 from labkit.record.paths import inside
 from labkit.record.recorder import TrialRecorder
 from labkit.record.session_lock import SessionLock, SessionStoppedError
@@ -52,14 +53,19 @@ from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.spec.questionnaire import Item
 from labkit.study.enrolment import study_protocol
 from labkit.study.participant import ParticipantFactory, Respondent
+from labkit.study.scheduler import DeadlineRule
+from labkit.study.timing_check import TimingCheck, TimingError
 from labkit.study.trial import TrialResult, TrialSpec
 from labkit.study.trial_loop import TrialLoop
 
 __all__ = [
+    "BACK",
     "CLOCKS",
     "PARTICIPANT_KINDS",
+    "AbortChoice",
     "LiveLink",
     "QuietUI",
+    "SessionInterruptedError",
     "SessionOptions",
     "SessionOutcome",
     "SessionStoppedError",
@@ -72,6 +78,8 @@ __all__ = [
 ]
 
 CLOCKS = ("wall", "virtual")
+#: What :meth:`SessionUI.ask_answer` returns to go back and correct the previous answer.
+BACK = "back"
 PARTICIPANT_KINDS = ("human", "sim")
 _QUESTIONNAIRE = "post_condition"
 
@@ -132,6 +140,12 @@ class SessionOptions:
         A started live server (``labkit.live.LiveServer``, from ``session run --live``): every
         recorded message is also offered to it, and it records the headset's echoes and
         calibration in the trial's file. Wall-clock sessions only.
+    timing : TimingCheck or None
+        The start-up timing check of this PC (``labkit.bench.loop.check_timing``); a
+        wall-clock session refuses to run without one, and with a failing one unless
+        ``accept_timing``. Virtual-clock sessions need none.
+    accept_timing : bool
+        Run although the timing check failed (recorded in the ledger and each start event).
     """
 
     robot: str = "sim"
@@ -146,6 +160,8 @@ class SessionOptions:
     realtime: bool = True
     simulated: ParticipantFactory | None = None
     live: LiveLink | None = None
+    timing: TimingCheck | None = None
+    accept_timing: bool = False
 
     def __post_init__(self) -> None:
         if self.participant not in PARTICIPANT_KINDS:
@@ -182,6 +198,39 @@ class SessionOutcome:
     recovered: list[str] = field(default_factory=list)
     questionnaires: int = 0
     finished: bool = False
+    #: Trials skipped by the experimenter after an abort (``"trial 3 of 16: reason"``).
+    skipped: list[str] = field(default_factory=list)
+    #: Set when the experimenter ended the session before its end (it resumes later).
+    ended_early: bool = False
+
+
+@dataclass(frozen=True)
+class AbortChoice:
+    """What the experimenter chose after an aborted trial.
+
+    Attributes
+    ----------
+    action : str
+        ``retry`` (run it again now), ``skip`` (go on without it; ``reason`` is required and
+        recorded as a protocol deviation) or ``end`` (end the session here; the same command
+        resumes it, at this trial).
+    reason : str
+        Why the trial is skipped.
+    """
+
+    action: str
+    reason: str = ""
+
+    def __post_init__(self) -> None:
+        if self.action not in ("retry", "skip", "end"):
+            raise StudyError(f"after an abort the choice is retry, skip or end; "
+                             f"got {self.action!r}")
+        if self.action == "skip" and not self.reason.strip():
+            raise StudyError("skipping a trial needs a reason (it is recorded as a deviation)")
+
+
+class SessionInterruptedError(StudyError):
+    """Ctrl-C (SIGINT) ended the session; the message says what was running and what is kept."""
 
 
 class SessionUI(Protocol):
@@ -200,8 +249,16 @@ class SessionUI(Protocol):
         """A new condition starts."""
         ...
 
+    def announce_trial(self, trial: Trial, number: TrialNumber, robot_note: str) -> None:
+        """Say which trial is next (the participant's own number) and how the robot resets."""
+        ...
+
     def confirm_trial(self, trial: Trial, *, practice: bool) -> bool:
         """Ask to start the trial; ``False`` skips it (allowed for familiarisation only)."""
+        ...
+
+    def after_abort(self, trial: Trial, number: TrialNumber) -> AbortChoice:
+        """The trial aborted (``trial.end_reason``): retry it, skip it with a reason, or end."""
         ...
 
     def watch_trial(self, trial: Trial, loop: TrialLoop) -> contextlib.AbstractContextManager[Any]:
@@ -212,8 +269,11 @@ class SessionUI(Protocol):
         """Show how the trial ended."""
         ...
 
-    def ask_answer(self, item: Item, points: int, condition_name: str) -> int:
-        """One questionnaire answer from the participant, validated to 1..``points``."""
+    def ask_answer(self, item: Item, points: int, condition_name: str, *,
+                   position: tuple[int, int], can_decline: bool = False) -> int | str | None:
+        """One questionnaire answer (item ``k`` of ``n`` = ``position``): an integer in
+        1..``points``, ``None`` for "prefer not to answer" (only when ``can_decline``), or
+        :data:`BACK` to correct the previous item's answer first."""
         ...
 
     def ask_comment(self, condition_name: str) -> str | None:
@@ -238,9 +298,16 @@ class QuietUI:
     def block_started(self, position: int, condition: str, name: str) -> None:
         """Nothing to show."""
 
+    def announce_trial(self, trial: Trial, number: TrialNumber, robot_note: str) -> None:
+        """Nothing to show."""
+
     def confirm_trial(self, trial: Trial, *, practice: bool) -> bool:
         """Always start."""
         return True
+
+    def after_abort(self, trial: Trial, number: TrialNumber) -> AbortChoice:
+        """Always run it again (a dry run's reruns)."""
+        return AbortChoice("retry")
 
     def watch_trial(self, trial: Trial, loop: TrialLoop) -> contextlib.AbstractContextManager[Any]:
         """No display."""
@@ -249,7 +316,8 @@ class QuietUI:
     def trial_finished(self, trial: Trial, result: TrialResult) -> None:
         """Nothing to show."""
 
-    def ask_answer(self, item: Item, points: int, condition_name: str) -> int:
+    def ask_answer(self, item: Item, points: int, condition_name: str, *,
+                   position: tuple[int, int], can_decline: bool = False) -> int | str | None:
         """A quiet UI has nobody to ask."""
         raise StudyError("QuietUI cannot ask a person; run with --participant sim")
 
@@ -305,7 +373,7 @@ def session_trial_spec(protocol: StudyProtocol, trial: Any, *, seed: int,
 
 
 def simulated_answers(protocol: StudyProtocol, respondent: Respondent,
-                      condition: str) -> dict[str, int]:
+                      condition: str) -> dict[str, int | None]:
     """A simulated participant's questionnaire about ``condition``, every answer validated."""
     questionnaire = protocol.questionnaire
     return {item.id: questionnaire.check_answer(item.id, respondent.answer(item, condition))
@@ -331,6 +399,12 @@ class _Runner:
         self._waiting = False
         self._main = (threading.get_ident()
                       if threading.current_thread() is threading.main_thread() else None)
+        self.timing = self._check_timing()
+        self._start_data = {} if self.timing is None else {"timing_check":
+                                                           self.timing.as_dict()}
+        # What the session is doing, for an accurate message if Ctrl-C ends it.
+        self._doing = "starting the session (nothing recorded yet)"
+        self._running: Trial | None = None
 
     # -- a stop requested by another command ------------------------------------------------
     def _on_stop(self, reason: str) -> None:
@@ -464,7 +538,9 @@ class _Runner:
             live.begin_trial(recorder.write, clock.now_ns)
             sink = live.tap(recorder)
         loop = TrialLoop(spec, devices.for_trial(clock, trial.condition), sink, clock,
-                         realtime=self.options.realtime)
+                         realtime=self.options.realtime,
+                         deadline_rule=DeadlineRule.from_timing(self.protocol.timing),
+                         start_data=self._start_data)
         with self._state:
             self._loop = loop
             if self._stop_reason is not None:  # requested while the trial was being set up
@@ -514,16 +590,37 @@ class _Runner:
     def questionnaire(self, session_id: int, block: Any, devices: Any) -> None:
         questionnaire = self.protocol.questionnaire
         condition = self.protocol.condition(block.condition)
+        answers: dict[str, int | None]
         if devices.simulated is not None:
-            answers = simulated_answers(self.protocol, devices.simulated, block.condition)
+            answers = dict(simulated_answers(self.protocol, devices.simulated, block.condition))
             comment = devices.simulated.comment(block.condition) or None
         else:
-            answers = {item.id: questionnaire.check_answer(item.id, self.ui.ask_answer(
-                item, questionnaire.points, condition.name)) for item in questionnaire.items}
+            answers = self._ask_questionnaire(condition.name)
             comment = self.ui.ask_comment(condition.name)
         self.ledger.add_answers(session_id, _QUESTIONNAIRE, answers,
                                 block_position=block.position, comment=comment,
-                                scale_max=questionnaire.points)
+                                scale_max=questionnaire.points,
+                                may_decline=questionnaire.may_decline)
+
+    def _ask_questionnaire(self, condition_name: str) -> dict[str, int | None]:
+        """A person's answers, item k of n; BACK asks the previous item again (nothing is
+        stored until the whole block is answered)."""
+        questionnaire = self.protocol.questionnaire
+        items = questionnaire.items
+        answers: dict[str, int | None] = {}
+        k = 0
+        while k < len(items):
+            item = items[k]
+            value = self.ui.ask_answer(item, questionnaire.points, condition_name,
+                                       position=(k + 1, len(items)),
+                                       can_decline=item.can_decline)
+            if value == BACK:
+                k = max(k - 1, 0)
+                continue
+            answers[item.id] = questionnaire.check_answer(
+                item.id, value if isinstance(value, int) else None)
+            k += 1
+        return answers
 
     # -- the whole session ----------------------------------------------------------------
     def run(self) -> SessionOutcome:
@@ -532,13 +629,58 @@ class _Runner:
                 return self._run()
             except KeyboardInterrupt:
                 if self._stop_reason is None:
-                    raise
+                    raise self._interrupted() from None
                 raise self._stopped() from None
+            except _EndSession as ended:
+                ended.outcome.ended_early = True
+                self.ui.session_finished(ended.outcome)
+                return ended.outcome
+
+    def _check_timing(self) -> TimingCheck | None:
+        """The PC's timing check, required of wall-clock sessions (see SessionOptions)."""
+        if self.options.clock_kind != "wall":
+            return None
+        if self.options.timing is None:
+            raise TimingError("a wall-clock session needs the PC's timing check first "
+                              "(labkit.bench.loop.check_timing); `labkit session run` runs it")
+        return self.options.timing.require(self.options.accept_timing)
+
+    def _record_timing(self, session_id: int) -> None:
+        if self.timing is None:
+            return
+        accepted = " Started anyway: --accept-timing." if self.timing.accepted else ""
+        self.ledger.add_note(f"[{self.code}] {self.timing.summary()}{accepted}",
+                             kind="deviation" if self.timing.accepted else "note",
+                             session_id=session_id)
+
+    def _interrupted(self) -> SessionInterruptedError:
+        resume = "Run the same command to resume"
+        if self._running is not None:
+            t = self._running
+            return SessionInterruptedError(
+                f"Interrupted (Ctrl-C) during {self._number(t)} ({t.task} in {t.condition}): "
+                f"the robot was stopped, the trial is marked aborted (interrupted) and its file "
+                f"kept. {resume}; it offers that trial again.")
+        return SessionInterruptedError(
+            f"Interrupted (Ctrl-C) while {self._doing}: no trial was running and nothing "
+            f"recorded was lost. {resume}.")
+
+    def _number(self, trial: Trial) -> TrialNumber:
+        return trial_numbers(self.ledger.trials(self.code))[trial.id]
+
+    def _robot_note(self, trial: Trial) -> str:
+        task = self.protocol.task(trial.task)
+        if self.options.robot == "franka":
+            return (f"The robot drives itself to the start pose of {task.name} when the trial "
+                    "starts: make sure its workspace is clear and the object is in its gripper.")
+        return (f"The simulated robot ({self.options.robot}) resets itself to the start pose "
+                "automatically: nothing to do.")
 
     def _run(self) -> SessionOutcome:
         from labkit.study.session_devices import SessionDevices
 
         session_id, seed, resumed = self.open_session()
+        self._record_timing(session_id)
         outcome = SessionOutcome(self.code, session_id, resumed)
         self.ui.session_started(self.code, list(self.participant.condition_order), resumed,
                                 self.ledger.trials(self.code, session_id=session_id))
@@ -558,6 +700,10 @@ class _Runner:
                 for trial in pending:
                     self._run_until_done(trial, seed, clock, devices, outcome)
                 if block.id not in answered:
+                    self._doing = (f"the questionnaire on "
+                                   f"{self.protocol.condition(block.condition).name} was asked "
+                                   "(its answers are saved only once it is complete, so it is "
+                                   "asked again)")
                     with self._asking_person():
                         self.questionnaire(session_id, block, devices)
                     outcome.questionnaires += 1
@@ -568,9 +714,12 @@ class _Runner:
 
     def _run_until_done(self, trial: Trial, seed: int, clock: Clock, devices: Any,
                         outcome: SessionOutcome) -> None:
-        """Run ``trial``, and its reruns while it aborts (each rerun asks to start again)."""
+        """Run ``trial``; after an abort the experimenter retries it, skips it or ends."""
         current: Trial | None = trial
         while current is not None:
+            number = self._number(current)
+            self.ui.announce_trial(current, number, self._robot_note(current))
+            self._doing = f"waiting to start {number}"
             with self._asking_person():
                 confirmed = self.ui.confirm_trial(current, practice=current.practice)
             if not confirmed:
@@ -580,13 +729,43 @@ class _Runner:
                                           "experimenter", end_reason=EndReason.SKIPPED,
                                           retry=False)
                 return
+            self._running = current
             self.run_trial(current, seed, clock, devices, outcome)
+            self._running = None
             done = self.ledger.trial(current.id)
             if done.state is TrialState.COMPLETE:
                 return
-            current = self.ledger.next_unfinished_trial(self.code)
-            if current is None or current.retry_of_id != done.id:
+            rerun = self.ledger.next_unfinished_trial(self.code)
+            if rerun is None or rerun.retry_of_id != done.id:
                 return
+            self._doing = f"asking what to do after {number} aborted"
+            with self._asking_person():
+                choice = self.ui.after_abort(done, number)
+            if choice.action == "end":
+                raise _EndSession(outcome)
+            if choice.action == "skip":
+                self._skip(rerun, number, done, choice.reason, outcome)
+                return
+            current = rerun
+
+    def _skip(self, rerun: Trial, number: TrialNumber, aborted: Trial, reason: str,
+              outcome: SessionOutcome) -> None:
+        """Go on without the trial: its planned rerun is aborted as skipped, a deviation noted."""
+        self.ledger.trial_aborted(rerun.id, f"skipped by the experimenter: {reason}",
+                                  end_reason=EndReason.SKIPPED, retry=False)
+        self.ledger.add_note(
+            f"[{self.code}] {number} ({aborted.task} in {aborted.condition}) skipped after "
+            f"attempt {aborted.attempt} ended by {aborted.end_reason}: {reason}",
+            kind="deviation", session_id=aborted.session_id, trial_id=aborted.id)
+        outcome.skipped.append(f"{number}: {reason}")
+
+
+class _EndSession(Exception):  # noqa: N818 - control flow, not an error
+    """The experimenter chose to end the session after an abort."""
+
+    def __init__(self, outcome: SessionOutcome) -> None:
+        super().__init__("session ended by the experimenter")
+        self.outcome = outcome
 
 
 def _close_quietly(recorder: TrialRecorder) -> Any:

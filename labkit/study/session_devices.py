@@ -28,12 +28,59 @@ __all__ = ["DeviceCheck", "SessionDevices", "check_devices"]
 
 @dataclass(frozen=True)
 class DeviceCheck:
-    """One device's readiness, as ``labkit devices check`` reports it."""
+    """One device's readiness, as ``labkit devices check`` reports it.
+
+    ``backend`` names what answered (``sim``, ``franka``, ``keyboard``, ``x11``...);
+    :meth:`as_dict` is the ``--json`` form.
+    """
 
     device: str
     ready: bool
     simulated: bool
     detail: str
+    backend: str = ""
+
+    @property
+    def status(self) -> str:
+        """``ready`` or ``not ready``."""
+        return "ready" if self.ready else "not ready"
+
+    def as_dict(self) -> dict[str, Any]:
+        """``{"device", "status", "backend", "detail", "ready", "simulated"}``."""
+        return {"device": self.device, "status": self.status, "backend": self.backend,
+                "detail": self.detail, "ready": self.ready, "simulated": self.simulated}
+
+
+def _pose_offset(protocol: Protocol, pose: Any) -> tuple[float, float, str]:
+    """(metres, degrees, task name) from ``pose`` to the first task's start pose."""
+    import numpy as np
+    from scipy.spatial.transform import Rotation
+
+    from labkit.spec.tasks import rotvec_from_rpy
+
+    task = protocol.tasks[0]
+    metres = float(np.linalg.norm(np.asarray(pose.position) - task.start_position))
+    turn = (Rotation.from_rotvec(np.array(rotvec_from_rpy(task.start_rpy), dtype=float)).inv()
+            * Rotation.from_rotvec(np.array(pose.orientation, dtype=float)))
+    return metres, float(np.degrees(turn.magnitude())), task.name
+
+
+def _check_robot(protocol: Protocol, robot: str) -> DeviceCheck:
+    from labkit.devices.robot import make_robot
+
+    simulated = robot != "franka"
+    try:
+        with make_robot(robot) as arm:
+            state = arm.state()
+    except DeviceError as error:
+        return DeviceCheck("robot", False, simulated, str(error), robot)
+    metres, degrees, task = _pose_offset(protocol, state.pose)
+    where = f"end effector {metres:.3f} m and {degrees:.0f}° from the start pose of {task}"
+    if simulated:
+        return DeviceCheck("robot", True, True, f"{robot} backend answered ({where}); the "
+                           "simulated robot resets itself to each trial's start pose", robot)
+    return DeviceCheck("robot", True, False, f"{robot} answered: {where}; it drives itself "
+                       "there when a trial starts, so clear its path first", robot)
 
 
 def _needs(protocol: Protocol, channel: str) -> bool:
@@ -53,30 +100,20 @@ def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = 
         ``labkit.live.LiveServer``) the headset page's URL, whether a headset is connected
         and whether it is calibrated.
     """
-    from labkit.devices.robot import make_robot
-
-    checks = []
-    try:
-        with make_robot(robot) as arm:
-            state = arm.state()
-        checks.append(DeviceCheck("robot", True, robot != "franka",
-                                  f"{robot} backend answered; end effector at "
-                                  f"{[round(float(v), 3) for v in state.pose.position]} m"))
-    except DeviceError as error:
-        checks.append(DeviceCheck("robot", False, robot != "franka", str(error)))
+    checks = [_check_robot(protocol, robot)]
     if participant == "sim":
-        checks.append(DeviceCheck("joystick", True, True, "the simulated participant's hand"))
+        checks.append(DeviceCheck("joystick", True, True, "the simulated participant's hand",
+                                  "sim"))
         checks.append(DeviceCheck("distractor screen", True, True,
-                                  "window-less game model played by the simulated participant"))
+                                  "headless: a simulated participant needs no display (the "
+                                  "game runs as a model, without a window)", "model"))
     else:
         checks.append(_check_joystick(joystick))
-        checks.append(DeviceCheck(
-            "distractor screen", True, not window,
-            "pygame window in its own process" if window else "window-less game model"))
+        checks.append(_check_screen(window))
     if _needs(protocol, "haptic"):
         checks.append(DeviceCheck("wristband", True, True,
                                   "simulated wristband (the firmware driver is not part of "
-                                  "labkit yet)"))
+                                  "labkit yet)", "sim"))
     if _needs(protocol, "ar"):
         checks.append(_check_headset(live))
     return checks
@@ -86,28 +123,45 @@ def _check_headset(live: Any) -> DeviceCheck:
     if live is None:
         return DeviceCheck("AR headset", True, True,
                            "simulated headset only (add --live [HOST:]PORT to serve the "
-                           "headset page)")
+                           "headset page)", "sim")
     status = live.status()
     calibration = (f"calibrated (RMS {status.calibration_rms_m * 1000:.1f} mm)"
                    if status.calibrated else "not calibrated")
     link = "connected" if status.headset_connected else "not connected yet"
     return DeviceCheck("AR headset", True, not status.headset_connected,
-                       f"{link}, {calibration}; page {status.page_url}")
+                       f"{link}, {calibration}; page {status.page_url}", "live")
+
+
+def _check_screen(window: bool) -> DeviceCheck:
+    from labkit.devices.display import find_display
+
+    if not window:
+        return DeviceCheck("distractor screen", False, False,
+                           "--no-window: a person would have no game to play and no GUI "
+                           "condition to see; only --participant sim runs without a window",
+                           "none")
+    display = find_display()
+    if not display.ready:
+        return DeviceCheck("distractor screen", False, False, display.detail, display.kind)
+    return DeviceCheck("distractor screen", True, False,
+                       f"pygame window in its own process on {display.detail}", display.kind)
 
 
 def _check_joystick(kind: str) -> DeviceCheck:
     if kind == "keyboard":
         return DeviceCheck("joystick", True, False,
-                           "keyboard fallback in the distractor window (arrows/WASD)")
+                           "keyboard fallback in the distractor window (arrows/WASD; Esc is "
+                           "the stop button)", "keyboard")
     from labkit.devices.joystick import PygameJoystick
 
     device = PygameJoystick()
     try:
         device.connect()
     except DeviceError as error:
-        return DeviceCheck("joystick", False, False, f"{error} (or use --joystick keyboard)")
+        return DeviceCheck("joystick", False, False, f"{error} (--joystick keyboard)",
+                           "pygame")
     try:
-        return DeviceCheck("joystick", True, False, f"gamepad {device.name!r}")
+        return DeviceCheck("joystick", True, False, f"gamepad {device.name!r}", "pygame")
     finally:
         device.close()
 
@@ -143,6 +197,11 @@ class SessionDevices:
 
     def __enter__(self) -> SessionDevices:
         from labkit.devices.robot import make_robot
+
+        if self.options.simulated is None:
+            screen = _check_screen(self.options.window)
+            if not screen.ready:
+                raise DeviceError(f"cannot run a session with a person: {screen.detail}")
 
         self._robot = make_robot(self.options.robot)
         self._robot.connect()

@@ -69,7 +69,7 @@ class SimulatedSession:
     code: str
     order: list[str]
     trials: list[SessionTrial] = field(default_factory=list)
-    answers: dict[str, dict[str, int]] = field(default_factory=dict)
+    answers: dict[str, dict[str, int | None]] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

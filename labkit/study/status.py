@@ -6,10 +6,12 @@ data as rich tables.
 
 from __future__ import annotations
 
+from collections import Counter
 from typing import Any
 
 from labkit.record.db import Ledger
-from labkit.study.counterbalance import cycle_length, is_balanced
+from labkit.record.models import ParticipantStatus
+from labkit.study.counterbalance import cycle_length, order_rows
 from labkit.study.enrolment import study_protocol
 
 __all__ = ["study_status"]
@@ -24,6 +26,20 @@ def _duration_s(trial: Any) -> float | None:
     return None
 
 
+def _whole_cycles(counted: list[Any], conditions: list[str], scheme: str) -> bool:
+    """Whether the counted participants' orders are whole cycles: each row equally often."""
+    if not counted or len(conditions) == 1:
+        return True
+    if scheme == "random":
+        return False
+    rows = [tuple(conditions[i] for i in row) for row in order_rows(len(conditions), scheme)]
+    if len(counted) % len(rows):
+        return False
+    per_row = len(counted) // len(rows)
+    seen = Counter(tuple(p.condition_order) for p in counted)
+    return all(seen[row] == per_row for row in rows)
+
+
 def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
     """The ledger of the study (or of one participant) as plain JSON-ready values.
 
@@ -31,25 +47,36 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
     -------
     dict
         ``{"balanced": bool, "balance_note": str, "participants": [{"id", "status",
-        "status_reason", "consent", "order", "trials": [{"trial", "condition", "task",
-        "practice", "attempt", "state", "end_reason", "abort_reason", "duration_s"}]}]}``.
-        ``balanced`` says whether the enrolled participants complete whole cycles of the
-        counterbalancing scheme; ``balance_note`` says why not.
+        "status_reason", "consent", "order", "replaces", "counted", "trials": [{"trial",
+        "condition", "task", "practice", "attempt", "state", "end_reason", "abort_reason",
+        "duration_s"}]}]}``.
+        ``balanced`` says whether the participants who count (active: not withdrawn or
+        excluded) complete whole cycles of the counterbalancing scheme, each order equally
+        often; ``balance_note`` says why not. ``replaces``: whose order a participant took
+        over.
     """
     protocol = study_protocol(ledger)
     participants = ledger.participants()
-    n_conditions = len(protocol.counterbalancing.conditions or protocol.condition_ids)
+    conditions = list(protocol.counterbalancing.conditions or protocol.condition_ids)
     scheme = protocol.counterbalancing.scheme
-    balanced = is_balanced(len(participants), n_conditions, scheme)
+    # Only those who count: withdrawn and excluded participants' orders are open for others.
+    counted = [p for p in participants if p.status is ParticipantStatus.ACTIVE]
+    left = len(participants) - len(counted)
+    apart = f" ({left} withdrawn or excluded not counted)" if left else ""
+    balanced = _whole_cycles(counted, conditions, scheme)
     if balanced:
-        note = f"{len(participants)} participants complete whole cycles of the {scheme} design"
+        note = (f"{len(counted)} participants complete whole cycles of the {scheme} design"
+                f"{apart}")
     elif scheme == "random":
         note = "random orders are not balanced by construction"
     else:
-        cycle = cycle_length(n_conditions, scheme)
-        missing = cycle - len(participants) % cycle
-        note = (f"{len(participants)} participant(s) is not a multiple of the {scheme} design's "
-                f"{cycle} orders: enrol {missing} more for a balanced study")
+        cycle = cycle_length(len(conditions), scheme)
+        missing = cycle - len(counted) % cycle if len(counted) % cycle else 0
+        more = (f"enrol {missing} more for a balanced study" if missing else
+                "their orders are not whole cycles (refill the withdrawn orders)")
+        note = (f"{len(counted)} counted participant(s){apart} do not complete whole cycles of "
+                f"the {scheme} design's {cycle} orders: {more}")
+    codes = {p.id: p.code for p in participants}
     rows = []
     for participant in participants:
         if code is not None and participant.code != code:
@@ -74,6 +101,8 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
             "status_reason": participant.status_reason,
             "consent": bool(participant.consent),
             "order": list(participant.condition_order),
+            "replaces": codes.get(participant.replaces_id) if participant.replaces_id else None,
+            "counted": participant.status is ParticipantStatus.ACTIVE,
             "trials": trials,
         })
     return {"balanced": balanced, "balance_note": note, "participants": rows}

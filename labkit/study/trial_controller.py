@@ -31,6 +31,7 @@ import contextlib
 import math
 import time
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -113,11 +114,13 @@ class TrialController:
         self.detail = ""
 
     # ------------------------------------------------------------------------------ start
-    def start(self, *, period_ns: int, realtime: bool = False) -> int:
+    def start(self, *, period_ns: int, realtime: bool = False,
+              start_data: dict[str, Any] | None = None) -> int:
         """Reset the robot, build the inference, record the start; return the start time (ns).
 
         ``period_ns`` is the runner's tick period; ``realtime`` whether the trial runs under
-        ``SCHED_FIFO`` (recorded in the start event).
+        ``SCHED_FIFO`` (recorded in the start event); ``start_data`` more fields for the start
+        event (the session's timing check).
         """
         spec, task, devices, clock = self.spec, self.task, self.devices, self.clock
         protocol = spec.protocol
@@ -155,7 +158,7 @@ class TrialController:
             "goal_ids": list(task.goal_ids), "practice": spec.practice,
             "control_rate_hz": float(protocol.control_rate_hz), "seed": spec.seed,
             "prior": [float(b) for b in sa.belief], "robot": robot.kind,
-            "input_source": source, "realtime": realtime,
+            "input_source": source, "realtime": realtime, **(start_data or {}),
         }, {"robot": robot, "wristband": devices.wristband, "ar": devices.ar_sink})
         self._bind()
         if devices.participant is not None:

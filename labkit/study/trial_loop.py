@@ -74,6 +74,8 @@ class TrialLoop:
         On a wall clock, run the trial with this process's threads under ``SCHED_FIFO`` where
         permitted (:func:`~labkit.study.realtime.realtime_priority`); the trial's start event
         records whether it was.
+    start_data : mapping, optional
+        More fields for the start event's ``data`` (the session's timing check).
     """
 
     def __init__(
@@ -88,6 +90,7 @@ class TrialLoop:
         close_recorder: bool = False,
         joystick_timeout_s: float = 10.0,
         realtime: bool = False,
+        start_data: dict[str, Any] | None = None,
     ) -> None:
         self.controller = TrialController(spec, devices, recorder, clock,
                                           joystick_timeout_s=joystick_timeout_s)
@@ -96,6 +99,7 @@ class TrialLoop:
         self.deadline_rule = deadline_rule
         self.close_recorder = close_recorder
         self.realtime = realtime
+        self.start_data = dict(start_data or {})
         #: Whether the trial ran under ``SCHED_FIFO`` (set by :meth:`run`).
         self.realtime_applied = False
         #: The trial's scheduler (per-tick lateness after the run, under the wall clock).
@@ -138,7 +142,8 @@ class TrialLoop:
         controller, sched, stop = self.controller, self.scheduler, self.stop
         monitor, virtual, perf = sched.monitor, sched.virtual, time.perf_counter_ns
         step = controller.step
-        start_ns = controller.start(period_ns=sched.period_ns, realtime=self.realtime_applied)
+        start_ns = controller.start(period_ns=sched.period_ns, realtime=self.realtime_applied,
+                                    start_data=self.start_data)
         sched.start(start_ns)
         try:
             while True:

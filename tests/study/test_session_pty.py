@@ -1,10 +1,11 @@
 """``labkit session run`` driven as an experimenter would: through a real pseudo-terminal.
 
 The participant is a person (``--participant human``) on the keyboard fallback in a real
-distractor window (SDL's dummy video driver), on the wall clock. The test confirms trials, adds
-a note at a prompt, ends trials with the experimenter's key, answers the questionnaire
-(invalid answers first), SIGKILLs the session in the middle of a trial, resumes it with the
-same command, and then checks the ledger and the files.
+distractor window on a private X server (Xvfb), on the wall clock. The test starts trials
+(the word ``start``; a bare Enter is refused), adds a note at a prompt, ends trials with the
+experimenter's key, answers the questionnaire (invalid answers first, and one correction of the
+previous answer), SIGKILLs the session in the middle of a trial, resumes it with the same
+command, and then checks the ledger and the files.
 """
 
 from __future__ import annotations
@@ -25,17 +26,18 @@ from labkit.record.models import TrialState
 
 pexpect = pytest.importorskip("pexpect")
 
-START = "press Enter to start"
-RUNNING = r"Trial \d+ running"
+START = "Type start and press Enter"
+RUNNING = r"Trial \d+ of \d+ running"
 ANSWER = r"1 \(strongly disagree\)"
 COMMENT = "Any comment on"
 FINISHED = r"Session of P01 complete"
-ENDED = r"Trial \d+ (done|aborted)"
+ENDED = r"Trial \d+ of \d+ (done|aborted)"
+RETRY = "Type retry"
 
 
 def _labkit(study: Path, env: dict[str, str]):
     command = [sys.executable, "-m", "labkit", "session", "run", str(study), "P01",
-               "--joystick", "keyboard", "--no-familiarisation"]
+               "--joystick", "keyboard", "--no-familiarisation", "--accept-timing"]
     return pexpect.spawn(command[0], command[1:], env=env, encoding="utf-8", timeout=90,
                          dimensions=(60, 200))
 
@@ -49,10 +51,10 @@ def _drive(child, *, kill_in_trial: int | None = None, answers: list[str] | None
     trials_started = 0
     answers = list(answers or [])
     while True:
-        index = child.expect([START, RUNNING, ANSWER, COMMENT, FINISHED, pexpect.EOF])
+        index = child.expect([START, RUNNING, ANSWER, COMMENT, FINISHED, RETRY, pexpect.EOF])
         log.append(child.before + (child.after if isinstance(child.after, str) else ""))
         if index == 0:
-            child.sendline("")
+            child.sendline("start")
         elif index == 1:
             trials_started += 1
             if kill_in_trial == trials_started:
@@ -66,30 +68,40 @@ def _drive(child, *, kill_in_trial: int | None = None, answers: list[str] | None
                 child.sendline("")
                 child.expect(ENDED)
         elif index == 2:
-            child.sendline(answers.pop(0) if answers else "5")
+            answer = answers.pop(0) if answers else "5"
+            child.sendline(answer)
+            if answer == "b":  # the previous item is asked again
+                child.expect(r"item 2 of \d+")
         elif index == 3:
             child.sendline("clear enough")
         elif index == 4:
             child.expect(pexpect.EOF)
             return "finished"
+        elif index == 5:  # a deadline miss on a busy machine aborted a trial: run it again
+            child.sendline("retry")
         else:
             raise AssertionError("the session ended unexpectedly:\n" + "".join(log[-5:]))
 
 
 @pytest.mark.slow
-def test_interactive_session_with_sigkill_and_resume(enrolled_study):
+def test_interactive_session_with_sigkill_and_resume(enrolled_study, x_display):
     study = enrolled_study("P01")
     runner = CliRunner()
-    env = dict(os.environ, TERM="dumb", SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy",
-               PYGAME_HIDE_SUPPORT_PROMPT="1", COLUMNS="200")
+    env = x_display.env()
+    env.update(TERM="dumb", COLUMNS="200")
     log: list[str] = []
 
     # First run: a note at the first prompt, one trial ended by the experimenter, then a
     # SIGKILL in the middle of the second trial.
     child = _labkit(study, env)
+    child.expect(r"Next: trial 1 of 4 \(sorting\)")
+    child.expect("automatically: nothing to do")
+    child.expect(START)
+    child.sendline("")  # Enter alone ends a running trial; it never starts one
+    child.expect("Enter alone does not start a trial")
     child.expect(START)
     child.sendline("x")  # not a valid reply: explained, asked again
-    child.expect("Expected Enter")
+    child.expect("Expected start")
     child.expect(START)
     child.sendline("n participant asked about the wristband")
     child.expect("Noted")
@@ -108,7 +120,9 @@ def test_interactive_session_with_sigkill_and_resume(enrolled_study):
     child = _labkit(study, env)
     child.expect("Resuming session")
     child.expect("was interrupted")
-    invalid_then_valid = ["9", "four", "0", "4"]
+    # The first item: three invalid answers, then 4; the second: 2, then at the third item
+    # b goes back and corrects the second to 6.
+    invalid_then_valid = ["9", "four", "0", "4", "2", "b", "6"]
     assert _drive(child, answers=invalid_then_valid, log=log) == "finished"
     text = "".join(log)
     assert text.count("expected a whole number from 1 to 7") >= 3
@@ -135,8 +149,9 @@ def test_interactive_session_with_sigkill_and_resume(enrolled_study):
             assert response.comment == "clear enough"
             questionnaire_items = len(answers)
         assert len(responses) == 2 and questionnaire_items > 0
-        first = responses[0][1]
-        assert next(iter(first.values())) == 4  # the first valid answer after three invalid
+        first = list(responses[0][1].values())
+        assert first[0] == 4  # the first valid answer after three invalid
+        assert first[1] == 6  # the second item's answer as corrected, not the 2 first given
         notes = [n.text for n in ledger.notes()]
         assert "[P01] participant asked about the wristband" in notes
 

@@ -28,19 +28,21 @@ def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(enrolled_study,
     env = x_display.env()
     env.update(TERM="dumb", COLUMNS="200")
     child = pexpect.spawn(sys.executable, ["-m", "labkit", "session", "run", str(study), "P01",
-                                           "--joystick", "keyboard", "--no-familiarisation"],
+                                           "--joystick", "keyboard", "--no-familiarisation",
+                                           "--accept-timing"],
                           env=env, encoding="utf-8", timeout=90, dimensions=(60, 200))
     try:
-        child.expect("to start")
-        child.sendline("")
-        child.expect(r"Trial \d+ running")
+        child.expect("Type start")
+        child.sendline("start")
+        child.expect(r"Trial 1 of 4 running")
         window = x_display.wait_for_window("labkit distractor")
         time.sleep(1.0)  # well into the trial (9.5 s long), as a participant would press it
         x_display.press(window, "Escape")  # one tap, as a person taps it
         child.expect(r"aborted: stop_button")
-        child.expect("attempt 2")  # the retry is offered, not started
-        child.expect("to start")
-        child.sendintr()
+        child.expect("The robot is stopped")
+        child.expect("Type retry")  # the experimenter chooses: nothing starts by itself
+        child.sendline("end")
+        child.expect("remaining trials stay planned")
         child.expect(pexpect.EOF)
     finally:
         child.close(force=True)

@@ -457,6 +457,10 @@ def _child_main(
     spec: ScreenSpec, commands: Any, events: Any, gui: Any, keys: Any, parent_pid: int
 ) -> None:
     _die_with_parent()
+    # Ctrl-C at the experimenter's terminal goes to the whole foreground process group; the
+    # parent decides what it means and closes this window, so the screen never dies of it
+    # (nor prints a traceback over the experimenter's prompt).
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     if os.getppid() != parent_pid:  # the parent died before prctl took effect
         return
     if spec.nice > 0 and hasattr(os, "nice"):

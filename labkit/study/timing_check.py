@@ -1,0 +1,105 @@
+"""Does this PC keep the protocol's timing? The check a wall-clock session runs first.
+
+Before a person's first trial, ``labkit session run`` (and ``labkit devices check``) run the real
+trial loop on this machine for a few seconds (``timing.check_s`` of the protocol, default 3) with
+a simulated participant and recording on, and replay each tick's lateness through the protocol's
+deadline rule (``timing.deadline``, :class:`~labkit.study.scheduler.DeadlineRule`). A machine
+whose loop would have tripped the rule would abort trials with ``deadline_missed`` in front of a
+participant, so the session refuses to start unless the experimenter accepts it
+(``--accept-timing``), which is recorded in the ledger (a deviation note) and in every trial's
+start event. Virtual-clock (simulated) runs are exempt: their timing is exact by construction.
+
+The measurement itself is :func:`labkit.bench.loop.check_timing` (the benchmark's loop, for a
+short run); this module holds the verdict and the rule it applies.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+from labkit.errors import StudyError
+from labkit.study.scheduler import DeadlineRule, lateness_summary
+
+__all__ = ["TimingCheck", "TimingError", "judge_timing"]
+
+
+class TimingError(StudyError):
+    """This PC misses the protocol's deadline rule and the session was not told to accept it."""
+
+
+@dataclass(frozen=True)
+class TimingCheck:
+    """The verdict of a short wall-clock run of the trial loop.
+
+    Attributes
+    ----------
+    ok : bool
+        The loop kept the protocol's deadline rule for the whole run.
+    seconds : float
+        How long the loop ran, seconds.
+    ticks : int
+        Ticks run.
+    late : int
+        Ticks later than the rule's margin.
+    p99_ms, max_ms : float
+        Tick lateness, milliseconds.
+    rule : str
+        The protocol's rule in words.
+    reason : str
+        Why the rule would have stopped the robot (``""`` when ``ok``).
+    realtime : bool
+        Whether the run had ``SCHED_FIFO``.
+    accepted : bool
+        The experimenter accepted a failing check (``--accept-timing``).
+    """
+
+    ok: bool
+    seconds: float
+    ticks: int
+    late: int
+    p99_ms: float
+    max_ms: float
+    rule: str
+    reason: str
+    realtime: bool
+    accepted: bool = False
+
+    def summary(self) -> str:
+        """One plain sentence for the experimenter."""
+        measured = (f"{self.seconds:.0f} s of the 1 kHz loop on this PC: p99 lateness "
+                    f"{self.p99_ms:.2f} ms, worst {self.max_ms:.1f} ms, {self.late} late ticks")
+        if self.ok:
+            return f"Timing OK: {measured}; the protocol's rule ({self.rule}) holds."
+        return (f"Timing NOT OK: {measured}; the protocol's rule ({self.rule}) would have "
+                f"stopped the robot: {self.reason}.")
+
+    def as_dict(self) -> dict[str, Any]:
+        """For the ledger and the trial's start event."""
+        return asdict(self)
+
+    def require(self, accept: bool) -> TimingCheck:
+        """This check, marked accepted; raise :class:`TimingError` when it failed and not
+        ``accept``."""
+        if self.ok:
+            return self
+        if not accept:
+            raise TimingError(
+                f"{self.summary()} Trials would abort with deadline_missed in front of the "
+                "participant. Close other programs (or allow SCHED_FIFO) and try again, or "
+                "start anyway with --accept-timing (recorded in the ledger and every trial)")
+        return TimingCheck(**{**self.as_dict(), "accepted": True})
+
+
+def judge_timing(lateness_ns: Any, rate_hz: float, timing: Any, *,
+                 realtime: bool) -> TimingCheck:
+    """The verdict on per-tick lateness (ns) of a run at ``rate_hz`` under the protocol's
+    ``timing`` (:class:`labkit.spec.protocol.Timing`)."""
+    rule = DeadlineRule.from_timing(timing)
+    period_ns = round(1e9 / rate_hz)
+    tripped, reason = rule.first_trip(lateness_ns, period_ns)
+    stats = lateness_summary(lateness_ns)
+    late = sum(1 for v in lateness_ns if int(v) > rule.margin_ns)
+    return TimingCheck(ok=tripped is None, seconds=stats.ticks / rate_hz, ticks=stats.ticks,
+                       late=late, p99_ms=stats.p99_ns / 1e6, max_ms=stats.max_ns / 1e6,
+                       rule=timing.describe(), reason=reason, realtime=realtime)
