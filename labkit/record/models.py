@@ -165,9 +165,9 @@ class Participant(Base):
     consent_utc_ns: Mapped[int | None] = mapped_column(BigInteger)
     #: Conditions in the order this participant runs them (the counterbalancing's row).
     condition_order: Mapped[list[Any]] = mapped_column(JSON)
-    #: The withdrawn or excluded participant whose condition order this one took over.
-    replaces_id: Mapped[int | None] = mapped_column(
-        ForeignKey("participant.id", name="fk_participant_replaces"))
+    #: The ``participant.id`` of the withdrawn or excluded participant whose condition order
+    #: this one took over (a plain column: see migration 0004).
+    replaces_id: Mapped[int | None] = mapped_column(Integer)
     created_utc_ns: Mapped[int] = mapped_column(BigInteger)
 
 

@@ -197,24 +197,28 @@ def test_an_unreachable_database_is_a_clean_error_that_leaves_no_half_study(
 
 def test_migration_0002_fills_end_reason_from_the_abort_text(tmp_path: Path,
                                                              protocol_path: Path) -> None:
-    """A study made before ``trial.end_reason`` existed gets it from what its rows say."""
+    """A study made before ``trial.end_reason`` existed gets it from what its rows say (and
+    the later migrations run on a ledger with data, foreign keys on)."""
     from labkit.record.db import make_engine, upgrade
 
-    ledger = create_study(tmp_path / "study", protocol_path)
-    ledger.add_participant("P01", consent=True, condition_order=["gui"])
-    session = ledger.start_session("P01", seed=1, clock_kind="virtual", robot_backend="sim")
-    ledger.plan_trials(session.id, [PlannedTrial(0, "gui", t) for t in
-                                    ("placing", "sorting", "avoiding", "forgetting", "placing")])
-    ledger.close()
-    engine = make_engine(f"sqlite:///{tmp_path / 'study' / 'study.db'}")
+    # A ledger at revision 0001 (before end_reason), with five trials.
+    engine = make_engine(f"sqlite:///{tmp_path / 'old.db'}")
+    upgrade(engine, "0001")
     with engine.begin() as connection:
-        connection.execute(text("DROP TABLE alembic_version"))
-    with engine.begin() as connection:  # back to the schema of revision 0001
-        connection.execute(text("ALTER TABLE trial DROP COLUMN end_reason"))
-        connection.execute(text("ALTER TABLE session DROP COLUMN participant_kind"))  # 0003
-        connection.execute(text(
-            "CREATE TABLE alembic_version (version_num VARCHAR(32) NOT NULL PRIMARY KEY)"))
-        connection.execute(text("INSERT INTO alembic_version VALUES ('0001')"))
+        for sql in (
+                "INSERT INTO protocol VALUES (1, '0', 'p', 'x', 0)",
+                "INSERT INTO study VALUES (1, 's', 1, 0, '0')",
+                "INSERT INTO participant (id, study_id, code, enrolment_index, status, consent, "
+                "condition_order, created_utc_ns) VALUES (1, 1, 'P01', 0, 'active', 1, '[]', 0)",
+                "INSERT INTO session (id, participant_id, seed, clock_kind, robot_backend, "
+                "started_utc_ns) VALUES (1, 1, 0, 'virtual', 'sim', 0)",
+                "INSERT INTO block VALUES (1, 1, 0, 'gui')"):
+            connection.execute(text(sql))
+        for position in range(5):
+            connection.execute(text(
+                "INSERT INTO trial (session_id, block_id, position, attempt, condition, task, "
+                "practice, state, planned_utc_ns) VALUES (1, 1, :p, 1, 'gui', 'placing', 0, "
+                "'planned', 0)"), {"p": position})
         reasons = ["interrupted: the session process ended during the trial (crash)",
                    "interrupted by the experimenter (Ctrl-C)",
                    "deadline_missed: 11 ticks later than 2.0 ms within 1000 ms",

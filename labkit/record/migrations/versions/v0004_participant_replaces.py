@@ -6,7 +6,9 @@ Create Date: 2026-12-14 06:00:00
 
 With the protocol's ``enrolment.replace_withdrawn`` (default true), a participant enrolled after
 someone withdrew or was excluded takes over that person's condition order; ``replaces_id``
-points at the participant whose order it refills (``NULL``: a new order).
+holds the ``participant.id`` whose order it refills (``NULL``: a new order). A plain column
+(no foreign-key constraint): adding a constraint would make SQLite rebuild the participant
+table, which the other tables' foreign keys forbid in a study that has data; the ledger sets it.
 """
 
 from __future__ import annotations
@@ -21,13 +23,8 @@ depends_on = None
 
 
 def upgrade() -> None:
-    with op.batch_alter_table("participant") as batch:
-        batch.add_column(sa.Column("replaces_id", sa.Integer(), nullable=True))
-        batch.create_foreign_key("fk_participant_replaces", "participant", ["replaces_id"],
-                                 ["id"])
+    op.add_column("participant", sa.Column("replaces_id", sa.Integer(), nullable=True))
 
 
 def downgrade() -> None:
-    with op.batch_alter_table("participant") as batch:
-        batch.drop_constraint("fk_participant_replaces", type_="foreignkey")
-        batch.drop_column("replaces_id")
+    op.drop_column("participant", "replaces_id")
