@@ -1,7 +1,7 @@
 """A questionnaire answer may be missing: "prefer not to answer" is stored as NULL.
 
-Revision ID: 0003
-Revises: 0002
+Revision ID: 0004
+Revises: 0003
 Create Date: 2026-12-14 05:55:00
 
 Only items for which the protocol offers "prefer not to answer" can have a NULL ``answer.value``
@@ -13,8 +13,8 @@ from __future__ import annotations
 import sqlalchemy as sa
 from alembic import op
 
-revision = "0003"
-down_revision = "0002"
+revision = "0004"
+down_revision = "0003"
 branch_labels = None
 depends_on = None
 

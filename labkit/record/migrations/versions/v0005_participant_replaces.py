@@ -1,7 +1,7 @@
 """Who replaced whom: ``participant.replaces_id``.
 
-Revision ID: 0004
-Revises: 0003
+Revision ID: 0005
+Revises: 0004
 Create Date: 2026-12-14 06:00:00
 
 With the protocol's ``enrolment.replace_withdrawn`` (default true), a participant enrolled after
@@ -16,8 +16,8 @@ from __future__ import annotations
 import sqlalchemy as sa
 from alembic import op
 
-revision = "0004"
-down_revision = "0003"
+revision = "0005"
+down_revision = "0004"
 branch_labels = None
 depends_on = None
 
