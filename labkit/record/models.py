@@ -166,7 +166,7 @@ class Participant(Base):
     #: Conditions in the order this participant runs them (the counterbalancing's row).
     condition_order: Mapped[list[Any]] = mapped_column(JSON)
     #: The ``participant.id`` of the withdrawn or excluded participant whose condition order
-    #: this one took over (a plain column: see migration 0004).
+    #: this one took over (a plain column: see the migration that added it).
     replaces_id: Mapped[int | None] = mapped_column(Integer)
     created_utc_ns: Mapped[int] = mapped_column(BigInteger)
 
