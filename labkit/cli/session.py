@@ -117,7 +117,7 @@ def register(app: typer.Typer) -> None:
         from labkit.record.db import open_study
         from labkit.study.status import study_status
 
-        with open_study(study) as ledger:
+        with open_study(study, read_only=True) as ledger:
             data = study_status(ledger, participant_id)
         if as_json:
             typer.echo(json.dumps(data, indent=2))

@@ -26,14 +26,20 @@ def register(app: typer.Typer) -> None:
                                "the folder), e.g. postgresql+psycopg://user@host/db."),
         name: str | None = typer.Option(None, "--name", help="Study name (default: folder's)."),
     ) -> None:
-        """Create a study: study.db, recordings/, exports/, reports/, the protocol and its hash."""
+        """Create a study: study.db, recordings/, exports/, reports/, the protocol and its hash.
+
+        The study is built in a hidden folder and renamed into place when complete, so an
+        interrupted init leaves nothing half-made; running it again completes it (and says so
+        when the same study already exists).
+        """
         from labkit.record.db import create_study
 
-        with create_study(folder, protocol, db_url=db, name=name) as ledger:
+        with create_study(folder, protocol, db_url=db, name=name, exist_ok=True) as ledger:
             stored = ledger.protocol()
             study = ledger.study()
-        console.print(f"created study {study.name!r} in {folder}", markup=False,
-                      highlight=False)
+            existed = ledger.existed
+        what = "study already exists, unchanged:" if existed else "created study"
+        console.print(f"{what} {study.name!r} in {folder}", markup=False, highlight=False)
         console.print(f"  protocol {stored.name} sha256 {stored.sha256}", markup=False,
                       highlight=False)
         console.print(f"  database {db or folder / 'study.db'}", markup=False, highlight=False)

@@ -33,6 +33,10 @@ protocol_mismatch    error    the stored protocol text does not hash to its stor
 trial_interrupted    warning  the trial is still ``running`` in the ledger (in progress, or the
                               process died: ``labkit session run`` resumes it)
 orphan_file          warning  a file in ``recordings/`` that no trial refers to
+ledger_behind        error    a file of the trial (the one it was recovered from, or another
+                              recovery) holds more messages than the ledger records: something
+                              went on writing after the ledger was closed on it (two sessions
+                              of one participant at once)
 ==================== ======== ==================================================================
 
 Examples
@@ -56,7 +60,7 @@ from labkit.record.db import Ledger, open_study
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.models import Trial, TrialState
 from labkit.record.recorder import METADATA_NAME
-from labkit.record.recover import default_output
+from labkit.record.recover import recovered_copies, recovered_from
 from labkit.spec.channels import (
     CHANNELS,
     CONTROL_TICK,
@@ -89,6 +93,7 @@ PROBLEM_CODES: dict[str, str] = {
     "protocol_mismatch": "error",
     "trial_interrupted": "warning",
     "orphan_file": "warning",
+    "ledger_behind": "error",
 }
 #: Gaps adding up to more than this fraction of a trial are an error.
 GAP_ERROR_FRACTION = 0.01
@@ -241,10 +246,11 @@ class _Auditor:
                        if getattr(trial, name) is None]
             if missing:
                 audit.add("state_inconsistent", f"a complete trial lacks {', '.join(missing)}")
+        original = path
         if trial.sha256 is not None and _file_sha256(path) != trial.sha256:
-            recovered = default_output(path)
-            if (state is TrialState.ABORTED and recovered.is_file()
-                    and _file_sha256(recovered) == trial.sha256):
+            recovered = next((copy for copy in recovered_copies(path)
+                              if _file_sha256(copy) == trial.sha256), None)
+            if state is TrialState.ABORTED and recovered is not None:
                 # An interrupted trial: the ledger stored the summary of the file `labkit
                 # recover` rebuilt beside the killed one; that copy is what to check.
                 path = recovered
@@ -252,6 +258,7 @@ class _Auditor:
             else:
                 audit.add("hash_mismatch", f"{trial.mcap_path} does not hash to the sha256 the "
                           f"ledger stored when the trial ended")
+        self._ledger_behind(audit, trial, path, [original, *recovered_copies(original)])
         times: dict[int, list[np.ndarray]] = {}
         events: list[bytes] = []
 
@@ -284,6 +291,25 @@ class _Auditor:
             self._events(audit, events)
         self._metadata(audit, trial, dict(scan.metadata).get(METADATA_NAME))
         return audit
+
+    @staticmethod
+    def _ledger_behind(audit: TrialAudit, trial: Trial, checked: Path,
+                       files: list[Path]) -> None:
+        """A file of the same trial that holds more messages than the ledger says."""
+        if trial.message_counts is None:
+            return
+        recorded = sum(trial.message_counts.values())
+        for other in files:
+            if other == checked:
+                continue
+            scan = scan_mcap(other, keep_data=False)
+            # Messages whose channel record was lost are not recoverable: not counted.
+            held = sum(n for cid, n in scan.counts.items() if cid in scan.channels)
+            if held > recorded:
+                audit.add("ledger_behind", f"{other.name} holds {held} messages but the ledger "
+                          f"records {recorded} for this trial (from {checked.name}): it was "
+                          f"written to after the trial was closed; was a second session of "
+                          f"this participant running?")
 
     @staticmethod
     def _events(audit: TrialAudit, events: list[bytes]) -> None:
@@ -384,7 +410,7 @@ def audit_study(
         A control-tick gap of this many periods or more is an error (the robot's watchdog
         stops it after this long without a command; see ``labkit.devices.robot.safety``).
     """
-    with open_study(folder) as ledger:
+    with open_study(folder, read_only=True) as ledger:
         auditor = _Auditor(ledger, watchdog_periods)
         trials = ledger.trials()
         if trial_id is not None:
@@ -401,7 +427,7 @@ def audit_study(
             recordings = ledger.folder / "recordings"
             for path in sorted(recordings.glob("*.mcap")) if recordings.is_dir() else []:
                 name = path.relative_to(ledger.folder).as_posix()
-                if name in known or name.removesuffix(".recovered.mcap") in known:
+                if name in known or (recovered_from(name) or "") in known:
                     continue  # a recovered copy sits beside the file it was rebuilt from
                 study_level.add("orphan_file", f"{name} belongs to no trial")
         return AuditReport(study=ledger.study().name, trials=audits,

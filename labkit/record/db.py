@@ -42,12 +42,12 @@ Examples
 
 from __future__ import annotations
 
-import contextlib
-import hashlib
 import importlib.metadata
 import json
 import os
 import platform
+import secrets
+import shutil
 import subprocess
 import sys
 import time
@@ -56,13 +56,14 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, NamedTuple, TypeVar
 
-from sqlalchemy import Engine, create_engine, event, func, select
+from sqlalchemy import Engine, create_engine, event, func, make_url, select
 from sqlalchemy.exc import IntegrityError, SQLAlchemyError
 from sqlalchemy.orm import Session as OrmSession
 from sqlalchemy.orm import sessionmaker
 
 import labkit
 from labkit.errors import RecordError, StudyError, TrialStateError
+from labkit.record.atomic import fsync_folder, write_atomic
 from labkit.record.models import (
     Answer,
     Block,
@@ -81,6 +82,7 @@ from labkit.record.models import (
     TrialMetric,
     TrialState,
 )
+from labkit.record.paths import file_sha256
 from labkit.spec.participant_id import SAFE_ID, check_participant_id
 
 __all__ = [
@@ -179,6 +181,7 @@ def create_study(
     db_url: str | None = None,
     name: str | None = None,
     synchronous: str = "NORMAL",
+    exist_ok: bool = False,
 ) -> Ledger:
     """Create a study folder: its layout, the database schema (by migration), the protocol.
 
@@ -192,28 +195,97 @@ def create_study(
         SQLAlchemy URL of the database; default SQLite ``study.db`` in the folder.
     name : str, optional
         The study's name; default the folder's name.
+    exist_ok : bool
+        When ``folder`` already holds a study of this same protocol, name and database, open
+        it instead of failing (so the command that was interrupted after the study was made
+        completes when run again); the returned ledger's ``existed`` is then true.
     """
     folder = Path(folder)
-    if folder.exists() and any(folder.iterdir()):
-        raise StudyError(f"{folder} is not empty; a study is created in a new or empty folder")
     text, sha256, protocol_name = _protocol_text_and_hash(Path(protocol_path))
-    existed = folder.exists()
-    folder.mkdir(parents=True, exist_ok=True)
+    db_url = _check_db_url(db_url)
+    study_name = name or folder.resolve().name
+    if exist_ok and (folder / STUDY_FILE).is_file():
+        return _existing_study(folder, sha256, study_name, db_url)
+    _check_new_folder(folder)
     try:
-        return _lay_out(folder, text, sha256, protocol_name, db_url, name, synchronous)
-    except BaseException:
-        _undo_layout(folder, existed)  # the folder was empty: leave it as it was
+        folder.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise StudyError(f"cannot create {folder.parent}: {error.strerror or error}") from None
+    # Built in a hidden folder beside the target and renamed into place only when complete,
+    # so a kill at any point leaves either no study or a whole one (never a study.db without
+    # its study.json); a rerun of the same command clears what a killed one left.
+    for stale in folder.parent.glob(f".{folder.name}.init-*"):
+        shutil.rmtree(stale, ignore_errors=True)
+    staging = folder.parent / f".{folder.name}.init-{secrets.token_hex(4)}"
+    staging.mkdir()
+    try:
+        study_id = _lay_out(staging, text, sha256, protocol_name, db_url, study_name,
+                            synchronous)
+        fsync_folder(staging)
+        os.replace(staging, folder)  # atomic; the target is absent or an empty folder
+        fsync_folder(folder.parent)
+    except BaseException as error:
+        shutil.rmtree(staging, ignore_errors=True)
+        if isinstance(error, OSError):
+            raise RecordError(f"cannot create the study in {folder}: "
+                              f"{error.strerror or error}") from None
         raise
+    url = db_url or f"sqlite:///{(folder / DB_FILE).resolve()}"
+    return Ledger(make_engine(url, synchronous=synchronous), folder=folder, study_id=study_id)
+
+
+def _existing_study(folder: Path, sha256: str, name: str, db_url: str | None) -> Ledger:
+    ledger = open_study(folder)
+    same = (ledger.protocol().sha256 == sha256 and ledger.study().name == name
+            and _read_settings(folder)["db_url"] == db_url)
+    if not same:
+        ledger.close()
+        raise StudyError(f"{folder} already holds another study (another protocol, name or "
+                         f"database); a study is created in a new or empty folder")
+    ledger.existed = True
+    return ledger
+
+
+def _check_new_folder(folder: Path) -> None:
+    if folder.is_file() or (folder.exists() and not folder.is_dir()):
+        raise StudyError(f"{folder} is a file, not a folder; a study is created in a new or "
+                         f"empty folder: pick another path")
+    if folder.is_dir() and any(folder.iterdir()):
+        raise StudyError(f"{folder} is not empty; a study is created in a new or empty folder")
+
+
+def _check_db_url(db_url: str | None) -> str | None:
+    """Refuse a database that would not outlive the command or would move with the cwd."""
+    if db_url is None:
+        return None
+    try:
+        url = make_url(db_url)
+    except (SQLAlchemyError, ValueError) as error:
+        raise StudyError(f"--db {db_url!r} is not a database URL ({error}); e.g. "
+                         f"postgresql+psycopg://user@host/db, or leave --db out for SQLite "
+                         f"study.db in the folder") from None
+    if url.get_backend_name() == "sqlite":
+        database = url.database or ""
+        if database in ("", ":memory:") or database.startswith("file::memory:") or \
+                url.query.get("mode") == "memory":
+            raise StudyError(f"--db {db_url!r} is an in-memory SQLite database, which is gone "
+                             f"when the command ends; leave --db out (study.db in the folder) "
+                             f"or give an absolute path, sqlite:////abs/path/study.db")
+        if not Path(database).is_absolute():
+            raise StudyError(f"--db {db_url!r} is a relative SQLite path, which would be "
+                             f"resolved against whatever folder a later command runs in; give "
+                             f"an absolute path (sqlite:////abs/path/study.db) or leave --db "
+                             f"out for study.db in the study folder")
+    return db_url
 
 
 def _lay_out(folder: Path, text: str, sha256: str, protocol_name: str, db_url: str | None,
-             name: str | None, synchronous: str) -> Ledger:
+             study_name: str, synchronous: str) -> int:
     for sub in FOLDERS:
         (folder / sub).mkdir()
     url = db_url or f"sqlite:///{(folder / DB_FILE).resolve()}"
     engine = make_engine(url, synchronous=synchronous)
     upgrade(engine)
-    study_name = name or folder.resolve().name
     factory = sessionmaker(engine, expire_on_commit=False)
     try:
         with factory.begin() as db:
@@ -229,38 +301,116 @@ def _lay_out(folder: Path, text: str, sha256: str, protocol_name: str, db_url: s
             db.flush()
             study_id = study.id
     except IntegrityError as error:
-        engine.dispose()
         raise LedgerError(f"the database already holds a study named {study_name!r}; pass "
                           f"another name") from error
+    finally:
+        engine.dispose()  # SQLite checkpoints its WAL into study.db on the last close
     settings = {"format": 1, "study": study_name, "study_id": study_id, "db_url": db_url}
-    (folder / STUDY_FILE).write_text(json.dumps(settings, indent=2) + "\n")
-    return Ledger(engine, folder=folder, study_id=study_id)
+    write_atomic(folder / STUDY_FILE, (json.dumps(settings, indent=2) + "\n").encode())
+    return study_id
 
 
-def _undo_layout(folder: Path, existed: bool) -> None:
-    for sub in FOLDERS:
-        with contextlib.suppress(OSError):
-            (folder / sub).rmdir()
-    for name in (STUDY_FILE, DB_FILE, f"{DB_FILE}-wal", f"{DB_FILE}-shm"):
-        with contextlib.suppress(OSError):
-            (folder / name).unlink()
-    if not existed:
-        with contextlib.suppress(OSError):
-            folder.rmdir()
+def open_study(folder: str | os.PathLike[str], *, synchronous: str = "NORMAL",
+               read_only: bool = False) -> Ledger:
+    """Open the ledger of an existing study folder.
 
+    Parameters
+    ----------
+    folder : path-like
+        The study folder.
+    synchronous : str
+        SQLite's ``synchronous`` setting for this connection.
+    read_only : bool
+        For commands that only read (``audit``, ``session status``): the schema is not
+        upgraded (an older study is refused with how to upgrade it), so the command changes
+        nothing.
 
-def open_study(folder: str | os.PathLike[str], *, synchronous: str = "NORMAL") -> Ledger:
-    """Open the ledger of an existing study folder (upgrading its schema if labkit is newer)."""
+    Raises
+    ------
+    StudyError
+        When the folder is not a study, its ``study.json`` is damaged, or its database is
+        missing or empty (a lost ledger is never silently replaced by a new empty one).
+    """
     folder = Path(folder)
-    settings_path = folder / STUDY_FILE
-    if not settings_path.is_file():
+    settings = _read_settings(folder)
+    url = settings["db_url"] or f"sqlite:///{(folder / DB_FILE).resolve()}"
+    if settings["db_url"] is None:
+        _require_ledger_file(folder / DB_FILE)
+    else:
+        _check_db_url(settings["db_url"])
+    engine = make_engine(url, synchronous=synchronous)
+    if read_only:
+        _require_current_schema(engine, folder)
+    else:
+        upgrade(engine)
+    ledger = Ledger(engine, folder=folder, study_id=settings["study_id"])
+    try:
+        ledger.study()
+    except (LedgerError, SQLAlchemyError) as error:
+        ledger.close()
+        raise StudyError(f"{folder}/{STUDY_FILE} names study {settings['study_id']}, which its "
+                         f"database does not hold ({error}); is study.json from another "
+                         f"study?") from None
+    return ledger
+
+
+def _read_settings(folder: Path) -> dict[str, Any]:
+    """``study.json``, checked: a clear error for every way it can be missing or damaged."""
+    path = folder / STUDY_FILE
+    if not folder.is_dir():
+        what = "does not exist" if not folder.exists() else "is not a folder"
+        raise StudyError(f"{folder} {what}; give a study folder (made by `labkit study init`)")
+    if not path.is_file():
         raise StudyError(f"{folder} is not a study folder (no {STUDY_FILE}); create one with "
                          f"`labkit study init {folder} --protocol FILE`")
-    settings = json.loads(settings_path.read_text())
-    url = settings.get("db_url") or f"sqlite:///{(folder / DB_FILE).resolve()}"
-    engine = make_engine(url, synchronous=synchronous)
-    upgrade(engine)
-    return Ledger(engine, folder=folder, study_id=int(settings["study_id"]))
+    fix = (f"restore {path} from a backup, or rewrite it as "
+           f'{{"format": 1, "study": NAME, "study_id": 1, "db_url": null}}')
+    try:
+        settings = json.loads(path.read_bytes().decode("utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as error:
+        raise StudyError(f"{path} is damaged (not JSON: {error}); {fix}") from None
+    if not isinstance(settings, dict):
+        raise StudyError(f"{path} is damaged (a JSON {type(settings).__name__}, expected an "
+                         f"object); {fix}")
+    study_id = settings.get("study_id")
+    db_url = settings.get("db_url")
+    if isinstance(study_id, bool) or not isinstance(study_id, int) or study_id < 1:
+        raise StudyError(f"{path} is damaged (study_id is {study_id!r}, expected a positive "
+                         f"integer); {fix}")
+    if db_url is not None and not isinstance(db_url, str):
+        raise StudyError(f"{path} is damaged (db_url is {db_url!r}, expected a URL or "
+                         f"null); {fix}")
+    return {"study_id": study_id, "db_url": db_url or None}
+
+
+def _require_ledger_file(path: Path) -> None:
+    if not path.is_file():
+        raise StudyError(f"{path} is missing: the study's ledger is gone. Restore it from a "
+                         f"backup; labkit never replaces a lost ledger with an empty one")
+    if path.stat().st_size == 0:
+        raise StudyError(f"{path} is empty (0 bytes): the study's ledger is lost. Restore it "
+                         f"from a backup; labkit never replaces it with an empty one")
+
+
+def _require_current_schema(engine: Engine, folder: Path) -> None:
+    from alembic.config import Config
+    from alembic.runtime.migration import MigrationContext
+    from alembic.script import ScriptDirectory
+
+    config = Config()
+    config.set_main_option("script_location", str(Path(__file__).parent / "migrations"))
+    heads = set(ScriptDirectory.from_config(config).get_heads())
+    try:
+        with engine.connect() as connection:
+            current = set(MigrationContext.configure(connection).get_current_heads())
+    except SQLAlchemyError as error:
+        raise StudyError(f"cannot read the study database of {folder}: "
+                         f"{getattr(error, 'orig', error)}") from None
+    if current != heads:
+        raise StudyError(f"the study database of {folder} is at schema revision "
+                         f"{sorted(current) or 'none'}, this labkit's is {sorted(heads)}; this "
+                         f"command only reads, so run one that writes (e.g. `labkit note`) "
+                         f"to upgrade it first")
 
 
 class Ledger:
@@ -275,6 +425,8 @@ class Ledger:
         self.engine = engine
         self.folder = folder
         self.study_id = study_id
+        #: Whether :func:`create_study` (``exist_ok=True``) found the study already made.
+        self.existed = False
         self._sessions = sessionmaker(engine, expire_on_commit=False)
 
     def close(self) -> None:
@@ -798,11 +950,3 @@ def _package_versions() -> dict[str, str]:
             continue
     return versions
 
-
-def file_sha256(path: str | os.PathLike[str]) -> str:
-    """Hex SHA-256 of a file's bytes."""
-    digest = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()

@@ -1,4 +1,4 @@
-"""Paths inside a study folder: every file labkit writes stays inside its study.
+"""Files of a study folder: every file labkit writes stays inside its study; their hashes.
 
 A file name that labkit builds from data (a participant id, a condition, a task) goes through
 :func:`inside`, which joins the parts, resolves the result (following ``..`` and symbolic
@@ -20,12 +20,13 @@ labkit.errors.RecordError: refusing to write outside the study folder: ...
 
 from __future__ import annotations
 
+import hashlib
 import os
 from pathlib import Path
 
 from labkit.errors import RecordError
 
-__all__ = ["inside"]
+__all__ = ["file_sha256", "inside"]
 
 
 def inside(folder: str | os.PathLike[str], *parts: str) -> Path:
@@ -58,3 +59,12 @@ def inside(folder: str | os.PathLike[str], *parts: str) -> Path:
         raise RecordError(f"refusing to write outside the study folder: {'/'.join(parts)!r} "
                           f"resolves to {path}, which is not inside {root}")
     return path
+
+
+def file_sha256(path: str | os.PathLike[str]) -> str:
+    """Hex SHA-256 of a file's bytes."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()

@@ -6,10 +6,17 @@ and metadata to a new file with a full summary: statistics, chunk and message in
 reports how many messages and what time span it kept and what it could not read (damaged
 chunks with their time ranges, and unreadable bytes such as a chunk cut short by a kill).
 
+The output is written under a temporary name, fsynced and renamed into place, so a kill or a
+full disk during recovery never leaves a partial file under the output's name.
+:func:`recover_once` is the session's resume step: it keeps a complete earlier recovery
+instead of failing on it, and writes beside a partial one left by an older labkit, so a
+resume is never blocked by its own earlier attempt.
+
 Examples
 --------
 >>> import pathlib, tempfile
 >>> from labkit.record.mcap_writer import McapWriter
+from labkit.record.paths import file_sha256
 >>> folder = pathlib.Path(tempfile.mkdtemp())
 >>> with open(folder / "t.mcap", "wb") as f:
 ...     w = McapWriter(f)
@@ -27,16 +34,22 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
+import glob
 import hashlib
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from labkit.errors import RecordError
+from labkit.record.atomic import remove_stale_temporaries, temporary_beside
 from labkit.record.mcap_scan import McapScan, scan_mcap
 from labkit.record.mcap_writer import McapWriter
+from labkit.record.paths import file_sha256
 
-__all__ = ["RecoveryReport", "default_output", "recover"]
+__all__ = ["RecoveryReport", "default_output", "recover", "recover_once", "recovered_copies",
+           "recovered_from"]
 
 
 @dataclass(frozen=True)
@@ -102,17 +115,21 @@ def recover(
     """
     source = Path(path)
     output = default_output(source) if out is None else Path(out)
-    if not source.is_file():
-        raise RecordError(f"{source} does not exist")
-    if output.exists():
+    _check_source(source)
+    if output.exists() or output.is_symlink():
         raise RecordError(f"{output} exists; recover never overwrites: pass another --out")
+    if not output.parent.is_dir():
+        raise RecordError(f"cannot write {output}: the folder {output.parent} does not exist; "
+                          f"create it first or pass another --out")
+    if output.resolve() == source.resolve():
+        raise RecordError(f"--out {output} is the damaged file itself; pass another path")
     digest = hashlib.sha256()
     batches: list[list[tuple[int, int, bytes]]] = []
     scan = scan_mcap(source, on_messages=batches.append)
     if scan.header is None and not scan.channels:
         raise RecordError(f"{source} is not an MCAP file (or its start is destroyed): "
                           f"{'; '.join(scan.problems) or 'no header'}")
-    with open(output, "xb") as f:
+    with temporary_beside(output) as (_, f):
         writer = McapWriter(f, compression=compression,
                             profile=scan.header[0] if scan.header else "",
                             library="labkit recover", on_bytes=digest.update)
@@ -137,6 +154,62 @@ def recover(
                     writer.close_chunk()
         writer.finish()
     return _report(scan, source, output, kept, digest.hexdigest(), writer.log_time_span_ns)
+
+
+def _check_source(source: Path) -> None:
+    """A clear error for a source that is not a readable regular file."""
+    if not source.exists():
+        raise RecordError(f"{source} does not exist")
+    if source.is_dir():
+        raise RecordError(f"{source} is a directory, not an MCAP file; give one trial's file "
+                          f"(e.g. recordings/<name>.mcap)")
+    if not source.is_file():
+        raise RecordError(f"{source} is not a regular file (a FIFO, socket or device); recover "
+                          f"reads only MCAP files")
+
+
+def recovered_copies(path: str | os.PathLike[str]) -> list[Path]:
+    """The recoveries of ``path`` that exist beside it (``.recovered.mcap``, then numbered)."""
+    path = Path(path)
+    numbered = sorted(path.parent.glob(f"{glob.escape(path.name)}.recovered-*.mcap"),
+                      key=lambda p: (len(p.name), p.name))
+    first = default_output(path)
+    return ([first] if first.is_file() else []) + [p for p in numbered if p.is_file()]
+
+
+def recovered_from(name: str) -> str | None:
+    """The name of the file that ``name`` is a recovery of, or ``None``."""
+    match = _RECOVERED.fullmatch(name)
+    return match.group(1) if match else None
+
+
+_RECOVERED = re.compile(r"(.+)\.recovered(?:-\d+)?\.mcap")
+
+
+def recover_once(path: str | os.PathLike[str]) -> RecoveryReport:
+    """Recover ``path`` for a resumed session; never blocked by an earlier attempt.
+
+    * A complete ``FILE.recovered.mcap`` (an earlier resume finished recovering but was killed
+      before the ledger recorded it) is kept and reported as it is.
+    * A partial or empty one (left by a labkit that did not write atomically, or by a full
+      disk) is left untouched for the audit, and the recovery is written to
+      ``FILE.recovered-2.mcap`` (or the next free number).
+    * Temporaries of an interrupted recovery are removed first.
+    """
+    source = Path(path)
+    output = default_output(source)
+    for n in range(2, 100):
+        remove_stale_temporaries(output.parent, output.name)
+        if not output.exists():
+            return recover(source, output)
+        with contextlib.suppress(RecordError, OSError):
+            scan = scan_mcap(output)
+            if scan.complete:
+                return _report(scan, source, output, dict(scan.counts), file_sha256(output),
+                               None if scan.start_ns is None else (scan.start_ns,
+                                                                   scan.end_ns or scan.start_ns))
+        output = source.with_name(f"{source.name}.recovered-{n}.mcap")
+    raise RecordError(f"{source} has 98 earlier recoveries beside it; remove the partial ones")
 
 
 def _report(scan: McapScan, source: Path, output: Path, kept: dict[int, int], sha256: str,

@@ -381,7 +381,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
     from labkit.spec.protocol import parse_protocol
 
     folder = Path(folder)
-    with open_study(folder) as ledger:
+    with open_study(folder, read_only=True) as ledger:
         study = ledger.study()
         protocol_row = ledger.protocol()
         protocol = parse_protocol(protocol_row.content, f"{folder.name}:protocol")

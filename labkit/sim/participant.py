@@ -50,6 +50,7 @@ order of calls to :meth:`answer` does not change the answers.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 from typing import TYPE_CHECKING, Any
@@ -58,7 +59,7 @@ import numpy as np
 
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping
-from labkit.errors import SimError
+from labkit.errors import LabkitError, SimError
 from labkit.seeding import component_rng
 from labkit.sim.action import SimAction
 from labkit.sim.answers import Experience, answer_item, scale_latent
@@ -208,6 +209,35 @@ class SimulatedParticipant:
             raise SimError(f"the participant has no experience of condition {cid!r} yet; "
                            "run a trial with begin_trial() first")
         return self._experience[cid]
+
+    # ------------------------------------------------------------------ memory
+    def memory(self) -> dict[str, Any]:
+        """What it remembers of the session so far, as JSON-able data.
+
+        A session stores this after every trial, so a session resumed in a new process
+        (after a kill) gives it back with :meth:`remember`: the questionnaire then asks about
+        what it lived through, and later trials draw the random streams they would have.
+        """
+        return {"trials": self._trial_count,
+                "condition": self._condition.id if self._condition else None,
+                "experience": {cid: dataclasses.asdict(e) for cid, e in self._experience.items()}}
+
+    def remember(self, memory: dict[str, Any]) -> None:
+        """Take back what :meth:`memory` returned (before the first trial of a resumed session).
+
+        Raises
+        ------
+        SimError
+            When ``memory`` is not what :meth:`memory` returns.
+        """
+        try:
+            experience = {str(cid): Experience(**e) for cid, e in memory["experience"].items()}
+            trials = int(memory["trials"])
+            condition = memory["condition"]
+            current = None if condition is None else self.protocol.condition(condition)
+        except (KeyError, TypeError, AttributeError, ValueError, LabkitError) as error:
+            raise SimError(f"cannot restore the simulated participant's memory: {error}") from None
+        self._experience, self._trial_count, self._condition = experience, trials, current
 
     # ------------------------------------------------------------------ per trial
     def begin_trial(self, task: Task, condition: Condition) -> None:

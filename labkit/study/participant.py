@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -118,6 +118,14 @@ class Respondent(Protocol):
 
     def comment(self, condition_id: str | None = None) -> str:
         """A free-text comment about the condition."""
+        ...
+
+    def memory(self) -> dict[str, Any]:
+        """What it remembers of the session so far (JSON-able), stored after every trial."""
+        ...
+
+    def remember(self, memory: dict[str, Any]) -> None:
+        """Take back a stored :meth:`memory` when a session resumes in a new process."""
         ...
 
 

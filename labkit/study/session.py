@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import json
 import secrets
 import signal
 import threading
@@ -43,6 +44,7 @@ from typing import Any, Protocol
 
 from labkit.clock import Clock, VirtualClock, WallClock
 from labkit.errors import StudyError
+from labkit.record.atomic import write_atomic
 from labkit.record.db import Ledger, PlannedTrial, open_study
 from labkit.record.models import EndReason, Trial, TrialState
 from labkit.record.paths import inside
@@ -374,16 +376,20 @@ class _Runner:
     def open_session(self) -> tuple[int, int, bool]:
         """(session id, seed, resumed): the unfinished session, or a new planned one."""
         p = self.ledger.runnable_participant(self.code)
-        unfinished = self.ledger.next_unfinished_trial(self.code)
-        if unfinished is not None:
-            session = next(s for s in self.ledger.sessions(self.code)
-                           if s.id == unfinished.session_id)
+        sessions = self.ledger.sessions(self.code)
+        # A session is unfinished until it is stamped ended (after its last questionnaire),
+        # so a kill after its last trial, or before its plan was stored, still resumes it.
+        unfinished = [s for s in sessions if s.ended_utc_ns is None]
+        if unfinished:
+            session = unfinished[-1]
             if session.clock_kind != self.options.clock_kind:
                 raise StudyError(
                     f"session {session.id} of {self.code} ran on the {session.clock_kind} clock; "
                     f"resume it with --clock {session.clock_kind}")
+            if not self.ledger.trials(self.code, session_id=session.id):
+                self._plan(session.id, session.seed, list(p.condition_order))
             return session.id, session.seed, True
-        if self.ledger.sessions(self.code):
+        if sessions:
             raise StudyError(f"participant {self.code!r} has completed every planned trial; "
                              f"see `labkit session status {self.ledger.folder} {self.code}`")
         seed = session_seed(self.study_name, self.code, self.options.seed,
@@ -392,15 +398,19 @@ class _Runner:
                                             clock_kind=self.options.clock_kind,
                                             robot_backend=self.options.robot,
                                             participant_kind=self.options.participant)
-        self.ledger.plan_trials(session.id, plan_session(
-            self.protocol, list(p.condition_order),
-            familiarisation=self.options.familiarisation))
-        self.ledger.record_provenance(session_id=session.id, seeds={"session": seed})
+        self._plan(session.id, seed, list(p.condition_order))
         return session.id, seed, False
+
+    def _plan(self, session_id: int, seed: int, order: list[str]) -> None:
+        # One transaction for the plan, then the provenance; a kill between start_session
+        # and here leaves a session without trials, which open_session plans again.
+        self.ledger.plan_trials(session_id, plan_session(
+            self.protocol, order, familiarisation=self.options.familiarisation))
+        self.ledger.record_provenance(session_id=session_id, seeds={"session": seed})
 
     # -- recovery -------------------------------------------------------------------------
     def recover_interrupted(self, outcome: SessionOutcome) -> None:
-        from labkit.record.recover import recover
+        from labkit.record.recover import recover_once
 
         for trial in self.ledger.trials(self.code, session_id=outcome.session_id):
             if trial.state is not TrialState.RUNNING:
@@ -410,7 +420,7 @@ class _Runner:
             if trial.mcap_path:
                 source = self.ledger.folder / trial.mcap_path
                 if source.is_file():
-                    report = recover(source)
+                    report = recover_once(source)
                     summary = report
                     span = ((report.last_log_time_ns or 0) - (report.first_log_time_ns or 0)) / 1e9
                     detail = (f"kept {report.message_count} messages ({span:.2f} s) in "
@@ -488,6 +498,8 @@ class _Runner:
         if live is not None:
             live.end_trial()
         summary = recorder.close()
+        if devices.simulated is not None:  # before the ledger: what the trial's end records
+            write_atomic(_memory_path(path), json.dumps(devices.simulated.memory()).encode())
         self._record_faults(trial, result)
         if self._stop_reason is not None:
             self.ledger.trial_aborted(trial.id, f"session stopped: {self._stop_reason}",
@@ -547,6 +559,8 @@ class _Runner:
         answered = {r.block_id for r, _ in self.ledger.answers(session_id)}
         blocks = self.ledger.blocks(session_id)
         with SessionDevices(self.protocol, self.options, self.participant, seed) as devices:
+            if resumed and devices.simulated is not None:
+                self._restore_memory(session_id, devices.simulated)
             for block in blocks:
                 trials = [t for t in self.ledger.trials(self.code, session_id=session_id)
                           if t.block_id == block.id]
@@ -565,6 +579,16 @@ class _Runner:
         outcome.finished = True
         self.ui.session_finished(outcome)
         return outcome
+
+    def _restore_memory(self, session_id: int, simulated: Any) -> None:
+        """Give a resumed simulated participant what it remembered after its last trial."""
+        done = [t for t in self.ledger.trials(self.code, session_id=session_id)
+                if t.state is TrialState.COMPLETE and t.mcap_path]
+        for trial in sorted(done, key=lambda t: t.id, reverse=True):
+            path = _memory_path(self.ledger.folder / str(trial.mcap_path))
+            if path.is_file():
+                simulated.remember(json.loads(path.read_text("utf-8")))
+                return
 
     def _run_until_done(self, trial: Trial, seed: int, clock: Clock, devices: Any,
                         outcome: SessionOutcome) -> None:
@@ -587,6 +611,11 @@ class _Runner:
             current = self.ledger.next_unfinished_trial(self.code)
             if current is None or current.retry_of_id != done.id:
                 return
+
+
+def _memory_path(recording: Path) -> Path:
+    """Where a simulated participant's memory after a trial is kept (beside its file)."""
+    return recording.with_name(recording.stem + ".participant.json")
 
 
 def _close_quietly(recorder: TrialRecorder) -> Any:

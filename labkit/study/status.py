@@ -37,6 +37,8 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
         counterbalancing scheme; ``balance_note`` says why not.
     """
     protocol = study_protocol(ledger)
+    if code is not None:
+        ledger.participant(code)  # "no participant ..." rather than an empty table
     participants = ledger.participants()
     n_conditions = len(protocol.counterbalancing.conditions or protocol.condition_ids)
     scheme = protocol.counterbalancing.scheme

@@ -11,6 +11,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from labkit.spec.protocol import bundled_protocol
+
 ENV = dict(os.environ, SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy", MPLBACKEND="Agg",
            PYTHONUNBUFFERED="1")
 
@@ -41,3 +43,11 @@ def assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> s
     for needle in needles:
         assert needle in errors[0], (needle, errors[0])
     return errors[0]
+
+
+def new_quick_study(tmp_path: Path, name: str = "S") -> Path:
+    """A new study of the bundled quick demo protocol, made by ``labkit study init``."""
+    folder = tmp_path / name
+    proc = labkit("study", "init", folder, "--protocol", bundled_protocol("demo-quick"))
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return folder

@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 
 import pytest
-from faultkit import assert_one_line_error, labkit
+from faultkit import assert_one_line_error, labkit, new_quick_study
 
 from labkit.errors import RecordError, StudyError
 from labkit.record.db import open_study
@@ -24,6 +24,11 @@ from labkit.spec.protocol import bundled_protocol, validate_protocol
 HOSTILE = ["../evil", "../../x/P9", "a/b", "P" * 10_000, "P0\n1", "P\x01", "P\u202e1", ".",
            " P01", "Jane Doe"]
 MORE = ["..", "P01.mcap", "ünï", "P01\\x", "", "1abc", "P" * 17, "P\t1", "P\x00"]
+
+
+@pytest.fixture()
+def quick_study(tmp_path: Path) -> Path:
+    return new_quick_study(tmp_path)
 
 
 def _tree(root: Path) -> set[str]:

@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 
 import pytest
-from faultkit import assert_one_line_error, labkit, labkit_popen
+from faultkit import assert_one_line_error, labkit, labkit_popen, new_quick_study
 
 from labkit.record.db import open_study
 from labkit.record.session_lock import (
@@ -32,6 +32,11 @@ from labkit.study.session import QuietUI, SessionOptions, run_session
 pytestmark = pytest.mark.slow  # sessions in subprocesses, on the wall clock
 
 WALL_SIM = ("--participant", "sim", "--clock", "wall", "--yes", "--no-realtime")
+
+
+@pytest.fixture()
+def quick_study(tmp_path: Path) -> Path:
+    return new_quick_study(tmp_path)
 
 
 def _wait_for(predicate, timeout_s: float = 60.0, what: str = "condition"):
