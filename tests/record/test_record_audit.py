@@ -218,9 +218,14 @@ def test_recover_and_study_init_commands(study: Path, tmp_path: Path,
     assert "sha256" in created.stdout
     assert {"study.db", "study.json", "recordings", "exports", "reports"} <= {
         p.name for p in (tmp_path / "new").iterdir()}
+    # The same init again (say, after it was interrupted) completes and changes nothing;
+    # another study in that folder is refused.
+    again = CliRunner().invoke(app, ["study", "init", str(tmp_path / "new"),
+                                     "--protocol", str(protocol_path)])
+    assert again.exit_code == 0 and "already exists, unchanged" in again.stdout
     refused = CliRunner().invoke(app, ["study", "init", str(tmp_path / "new"),
-                                       "--protocol", str(protocol_path)])
-    assert refused.exit_code == 2 and "not empty" in " ".join(refused.output.split())
+                                       "--protocol", str(protocol_path), "--name", "other"])
+    assert refused.exit_code == 2 and "another study" in " ".join(refused.output.split())
 
 
 def test_audit_reads_a_study_on_any_backend(tmp_path: Path, protocol_path: Path,
