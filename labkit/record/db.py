@@ -358,8 +358,9 @@ def _read_settings(folder: Path) -> dict[str, Any]:
     """``study.json``, checked: a clear error for every way it can be missing or damaged."""
     path = folder / STUDY_FILE
     if not folder.is_dir():
-        what = "does not exist" if not folder.exists() else "is not a folder"
-        raise StudyError(f"{folder} {what}; give a study folder (made by `labkit study init`)")
+        what = "does not exist" if not folder.exists() else "is a file"
+        raise StudyError(f"{folder} is not a study folder ({what}); give the folder that "
+                         f"`labkit study init` made")
     if not path.is_file():
         raise StudyError(f"{folder} is not a study folder (no {STUDY_FILE}); create one with "
                          f"`labkit study init {folder} --protocol FILE`")
