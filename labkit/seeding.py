@@ -12,7 +12,10 @@ import hashlib
 
 import numpy as np
 
-__all__ = ["component_rng"]
+__all__ = ["MAX_SEED", "check_seed", "component_rng"]
+
+#: The largest seed: seeds are stored as signed 64-bit integers (SQL BIGINT).
+MAX_SEED = 2**63 - 1
 
 
 def component_rng(seed: int, *names: str | int) -> np.random.Generator:
@@ -42,3 +45,20 @@ def component_rng(seed: int, *names: str | int) -> np.random.Generator:
         raise ValueError(f"seed must be a non-negative integer; got {seed}")
     key = [int.from_bytes(hashlib.sha256(str(n).encode()).digest()[:4], "little") for n in names]
     return np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=key)))
+
+
+def check_seed(seed: int, what: str = "--seed") -> int:
+    """Return ``seed`` when it is a recordable seed (0 to :data:`MAX_SEED`); else raise.
+
+    Examples
+    --------
+    >>> check_seed(7)
+    7
+    """
+    from labkit.errors import LabkitError
+
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
+        shown = str(seed) if len(str(seed)) <= 30 else f"{str(seed)[:27]}..."
+        raise LabkitError(f"{what} must be an integer from 0 to {MAX_SEED} (2^63 - 1: seeds are "
+                          f"stored as 64-bit integers); got {shown}")
+    return seed

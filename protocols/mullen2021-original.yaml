@@ -204,6 +204,12 @@ distractor:
 
 familiarisation: {max_s_per_condition: 300}
 
+robot:
+  # The logged Avoiding paths end at x = 0.774 m, past the backends' default box (x <= 0.75):
+  # the original robot reached there, so this protocol's workspace is widened to x <= 0.80 m
+  # (the robot's safety stage then uses this box).
+  workspace: {min: [0.20, -0.80, 0.05], max: [0.80, 0.30, 0.85]}
+
 counterbalancing:            # counterbalanced (paper); the orders are not in the logs
   scheme: williams
   conditions: [gui, haptic, ar, ar_haptic]

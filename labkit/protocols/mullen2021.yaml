@@ -187,6 +187,13 @@ distractor:
 
 familiarisation: {max_s_per_condition: 300, task: sorting}
 
+robot:
+  # Every start pose and goal must lie in this box (metres, the Panda's base frame): the robot
+  # backends' default safety limits. Goals closer than min_goal_separation_m (state units) to
+  # each other or to the start cannot be told apart by the inference.
+  workspace: {min: [0.20, -0.80, 0.05], max: [0.75, 0.30, 0.85]}
+  min_goal_separation_m: 0.05
+
 enrolment:
   # Participant ids are pseudonymous codes (never names); they name files, so the pattern is
   # matched in full and ids are unique ignoring case.

@@ -57,13 +57,14 @@ from pathlib import Path
 from typing import Any, NamedTuple, TypeVar
 
 from sqlalchemy import Engine, create_engine, event, func, make_url, select
-from sqlalchemy.exc import IntegrityError, SQLAlchemyError
+from sqlalchemy.exc import IntegrityError, OperationalError, SQLAlchemyError
 from sqlalchemy.orm import Session as OrmSession
 from sqlalchemy.orm import sessionmaker
 
 import labkit
 from labkit.errors import RecordError, StudyError, TrialStateError
 from labkit.record.atomic import fsync_folder, write_atomic
+from labkit.record.disk import disk_full_error, is_disk_full
 from labkit.record.models import (
     Answer,
     Block,
@@ -447,6 +448,11 @@ class Ledger:
                 yield db
         except IntegrityError as error:
             raise LedgerError(f"the study database refused the change: {error.orig}") from error
+        except OperationalError as error:
+            if is_disk_full(error):
+                raise disk_full_error(self.folder, "writing the study database") from error
+            raise LedgerError(f"the study database could not be read or written: "
+                              f"{error.orig}") from error
 
     @staticmethod
     def _get(db: OrmSession, model: type[T], ident: int, kind: str) -> T:
@@ -518,6 +524,9 @@ class Ledger:
             db.add(row)
             db.flush()
             if demographics is not None:
+                for key, value in demographics.items():
+                    if isinstance(value, str):
+                        _check_text(value, f"the demographic {key!r}")
                 db.add(Demographics(participant_id=row.id, data=dict(demographics)))
             return row
 
@@ -545,6 +554,8 @@ class Ledger:
         status = ParticipantStatus(status)
         if status is not ParticipantStatus.ACTIVE and not reason:
             raise StudyError(f"marking a participant {status.value} needs a reason")
+        if reason is not None:
+            _check_text(reason, "the reason")
         with self._transaction() as db:
             row = self._participant(db, code)
             row.status, row.status_reason = status, reason
@@ -851,6 +862,7 @@ class Ledger:
         """An experimenter's note, or (``kind="deviation"``) a deviation from the protocol."""
         if kind not in ("note", "deviation"):
             raise StudyError(f"a note's kind is 'note' or 'deviation'; got {kind!r}")
+        _check_text(text, "the note")
         with self._transaction() as db:
             row = Note(study_id=self.study_id, session_id=session_id, trial_id=trial_id,
                        kind=kind, text=text, created_utc_ns=_now_ns())
@@ -917,6 +929,24 @@ def _end_reason(value: EndReason | str) -> EndReason:
     except ValueError:
         raise StudyError(f"end_reason must be one of {', '.join(e.value for e in EndReason)}; "
                          f"got {value!r}") from None
+
+
+def _check_text(text: str, what: str) -> str:
+    """``text``, when it can be stored (UTF-8); a clear error for undecodable input bytes.
+
+    Text from the command line that was not valid UTF-8 arrives with each bad byte as a lone
+    surrogate (Python's ``surrogateescape``), which no database can store.
+    """
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as error:
+        bad = text[error.start]
+        byte = f"byte 0x{ord(bad) - 0xDC00:02x}" if 0xDC80 <= ord(bad) <= 0xDCFF else \
+            f"U+{ord(bad):04X}"
+        raise StudyError(f"{what} is not valid UTF-8 text ({byte} at character "
+                         f"{error.start + 1}); check the terminal's encoding (locale) and type "
+                         f"it again") from None
+    return text
 
 
 def _require_runnable(participant: Participant) -> Participant:

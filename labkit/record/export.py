@@ -40,6 +40,7 @@ import pandas as pd
 from labkit.clock import utc_iso
 from labkit.errors import RecordError
 from labkit.record.dictionary import Field, markdown_dictionary, measure_fields, table_schema
+from labkit.record.paths import output_folder
 
 __all__ = ["FORMATS", "TRIAL_COLUMNS", "export_study"]
 
@@ -188,11 +189,8 @@ def export_study(
 
     if fmt not in FORMATS:
         raise RecordError(f"export format must be one of {FORMATS}; got {fmt!r}")
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise RecordError(f"--out {out} is a file; give a folder (it is created if missing)")
     study = read_study(folder)
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_folder(out)
     selection = study.trial_selection()
     chosen = selection[~selection["left_out"].str.startswith("participant ")] if len(
         selection) else selection

@@ -26,7 +26,7 @@ from pathlib import Path
 
 from labkit.errors import RecordError
 
-__all__ = ["file_sha256", "inside"]
+__all__ = ["file_sha256", "inside", "output_folder"]
 
 
 def inside(folder: str | os.PathLike[str], *parts: str) -> Path:
@@ -68,3 +68,23 @@ def file_sha256(path: str | os.PathLike[str]) -> str:
         for block in iter(lambda: f.read(1 << 20), b""):
             digest.update(block)
     return digest.hexdigest()
+
+
+def output_folder(path: str | os.PathLike[str], what: str = "--out") -> Path:
+    """Make (if needed) and return the folder ``path`` that a command writes its files into.
+
+    Raises
+    ------
+    RecordError
+        When ``path`` is a file (or another non-folder), or cannot be created.
+    """
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise RecordError(f"{what} {path} is a file, not a folder; give a folder to write into "
+                          f"(it is created when missing)")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise RecordError(f"cannot create the folder {what} {path}: "
+                          f"{error.strerror or error}") from None
+    return path

@@ -63,6 +63,7 @@ import orjson
 
 import labkit
 from labkit.errors import RecordError
+from labkit.record.disk import disk_full_error, is_disk_full
 from labkit.record.mcap_writer import McapWriter
 from labkit.spec.channels import CHANNELS, channel, schema_bytes, validate_message
 
@@ -209,9 +210,12 @@ class TrialRecorder:
                 on_bytes=self._sha.update,
             )
             self._declare(CHANNELS if topics is None else topics)
-        except BaseException:
-            self._file.close()
+        except BaseException as error:
+            with contextlib.suppress(OSError):
+                self._file.close()
             self.path.unlink()  # ours, just created, and holds nothing yet
+            if is_disk_full(error):
+                raise disk_full_error(self.path.parent, f"creating {self.path.name}") from None
             raise
         self._thread = threading.Thread(
             target=self._run, name=f"TrialRecorder({self.path.name})", daemon=True
@@ -321,6 +325,8 @@ class TrialRecorder:
         error = self._error
         if isinstance(error, RecordError):
             raise error
+        if is_disk_full(error):
+            raise disk_full_error(self.path.parent, f"recording {self.path.name}") from error
         raise RecorderFailedError(
             f"recording to {self.path} failed on the writer thread: {error!r}; the file keeps "
             f"every chunk closed before the failure (run `labkit recover` on it)"
@@ -383,7 +389,11 @@ class TrialRecorder:
             with self._drained:
                 self._drained.notify_all()
         finally:
-            self._file.close()
+            try:
+                self._file.close()  # flushes what is buffered: may fail on a full disk too
+            except OSError as error:
+                if self._error is None:
+                    self._error = error
             self._writer_cpu_s = time.thread_time() - cpu_start
 
     def _close_chunk(self) -> None:

@@ -41,9 +41,11 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from labkit.errors import RecordError
 from labkit.record.atomic import remove_stale_temporaries, temporary_beside
+from labkit.record.disk import disk_full_error, is_disk_full
 from labkit.record.mcap_scan import McapScan, scan_mcap
 from labkit.record.mcap_writer import McapWriter
 from labkit.record.paths import file_sha256
@@ -129,6 +131,18 @@ def recover(
     if scan.header is None and not scan.channels:
         raise RecordError(f"{source} is not an MCAP file (or its start is destroyed): "
                           f"{'; '.join(scan.problems) or 'no header'}")
+    try:
+        kept, writer = _rewrite(scan, batches, output, digest, compression, chunk_max_bytes)
+    except OSError as error:  # the temporary file is gone; nothing partial is left
+        if is_disk_full(error):
+            raise disk_full_error(output.parent, f"recovering {source.name}") from None
+        raise RecordError(f"cannot write {output}: {error.strerror or error}") from None
+    return _report(scan, source, output, kept, digest.hexdigest(), writer.log_time_span_ns)
+
+
+def _rewrite(scan: McapScan, batches: list[list[tuple[int, int, bytes]]], output: Path,
+             digest: Any, compression: str, chunk_max_bytes: int) -> tuple[dict[int, int],
+                                                                            McapWriter]:
     with temporary_beside(output) as (_, f):
         writer = McapWriter(f, compression=compression,
                             profile=scan.header[0] if scan.header else "",
@@ -153,7 +167,7 @@ def recover(
                 if writer.open_chunk_bytes >= chunk_max_bytes:
                     writer.close_chunk()
         writer.finish()
-    return _report(scan, source, output, kept, digest.hexdigest(), writer.log_time_span_ns)
+    return kept, writer
 
 
 def _check_source(source: Path) -> None:

@@ -32,7 +32,8 @@ from labkit.spec.protocol_schema import (
     read_protocol_text,
 )
 from labkit.spec.questionnaire import Item, Questionnaire, Scale
-from labkit.spec.tasks import Forgetting, Goal, Obstacle, Prompt, Task, rotvec_from_rpy
+from labkit.spec.tasks import Forgetting, Goal, Obstacle, Prompt, Task, state_point
+from labkit.spec.workspace import Workspace
 
 __all__ = [
     "AnalysisPlan",
@@ -260,6 +261,8 @@ class Protocol:
         Where it was loaded from.
     enrolment : Enrolment
         How participants are enrolled (the id pattern).
+    workspace : Workspace
+        The robot's workspace box and the goals' minimum separation (``robot`` section).
     """
 
     id: str
@@ -284,6 +287,7 @@ class Protocol:
     sha256: str
     path: str
     enrolment: Enrolment = field(default_factory=Enrolment)
+    workspace: Workspace = field(default_factory=Workspace)
 
     def condition(self, condition_id: str) -> Condition:
         """The condition with id ``condition_id``."""
@@ -323,9 +327,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
     zero = [0.0, 0.0, 0.0]
 
     def target(position: list[float], rpy: list[float] | None) -> np.ndarray:
-        rotvec = rotvec_from_rpy(np.asarray(rpy or zero, dtype=float))
-        pose: np.ndarray = np.concatenate((np.asarray(position, dtype=float), rotvec * weight))
-        return pose[[("x", "y", "z", "rx", "ry", "rz").index(c) for c in state]]
+        return state_point(state, weight, position, rpy)
 
     goals = []
     for g in raw["goals"]:
@@ -419,6 +421,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
         text=text, sha256=hashlib.sha256(text.encode("utf-8")).hexdigest(), path=path,
         enrolment=Enrolment(
             id_pattern=data.get("enrolment", {}).get("id_pattern", DEFAULT_ID_PATTERN)),
+        workspace=Workspace.from_section(data.get("robot")),
     )
 
 

@@ -28,9 +28,11 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from labkit.errors import ProtocolError
+from labkit.spec.workspace import Workspace
 
 __all__ = [
     "KNOWN_PROMPTS",
@@ -134,6 +136,7 @@ class _Marked:
         self.file = file
         self.lines: dict[Path_, int] = {}
         self.problems: list[ProtocolProblem] = []
+        self.built = 0
 
     def line(self, path: Path_) -> int:
         """Line of ``path``, or of its nearest ancestor that exists in the file."""
@@ -148,6 +151,10 @@ class _Marked:
         )
 
     def build(self, loader: yaml.SafeLoader, node: yaml.Node, path: Path_) -> Any:
+        self.built += 1
+        if self.built > MAX_YAML_NODES:  # aliases expand: count what is built, not read
+            raise _YamlBoundError(f"more than {MAX_YAML_NODES} values once its aliases are "
+                                  f"expanded", node.start_mark.line + 1)
         self.lines[path] = node.start_mark.line + 1
         if isinstance(node, yaml.MappingNode):
             out: dict[Any, Any] = {}
@@ -178,14 +185,60 @@ class _Marked:
         return value
 
 
+#: Bounds on a protocol file, checked before any object is built (a protocol is a few kB).
+MAX_PROTOCOL_BYTES = 1 << 20
+MAX_YAML_DEPTH = 32
+MAX_YAML_ALIASES = 100
+MAX_YAML_NODES = 200_000
+
+
+class _YamlBoundError(yaml.YAMLError):
+    def __init__(self, what: str, line: int) -> None:
+        super().__init__(what)
+        self.what, self.line = what, line
+
+
+class _BoundedLoader(yaml.SafeLoader):
+    """PyYAML's safe loader that refuses deep nesting and many aliases while composing.
+
+    Composing is recursive in PyYAML (50,000 nested ``[`` would exhaust Python's stack) and an
+    alias is a pointer, so a few hundred bytes can describe billions of nodes (the "billion
+    laughs"); both are refused here, as the nodes are read, before anything is built.
+    """
+
+    def __init__(self, stream: str) -> None:
+        super().__init__(stream)
+        self._depth = 0
+        self._aliases = 0
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.AliasEvent):
+            self._aliases += 1
+            if self._aliases > MAX_YAML_ALIASES:
+                raise _YamlBoundError(f"more than {MAX_YAML_ALIASES} aliases (*name)",
+                                      self.peek_event().start_mark.line + 1)
+        self._depth += 1
+        if self._depth > MAX_YAML_DEPTH:
+            raise _YamlBoundError(f"nesting deeper than {MAX_YAML_DEPTH} levels",
+                                  self.peek_event().start_mark.line + 1)
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
 def _parse(text: str, file: str) -> tuple[Any, _Marked]:
     marked = _Marked(file)
+    if len(text) > MAX_PROTOCOL_BYTES:
+        marked.problem((), f"a protocol file of at most {MAX_PROTOCOL_BYTES} characters",
+                       f"{len(text)} characters", "the file is far too large to be a protocol")
+        return None, marked
     if not text.strip():
         marked.problem((), "a YAML mapping of protocol sections", "an empty file",
                        "the file is empty; start from protocols/demo-quick.yaml")
         return None, marked
     try:
-        loader = yaml.SafeLoader(text)
+        loader = _BoundedLoader(text)
         try:
             node = loader.get_single_node()
             if node is None:
@@ -196,6 +249,12 @@ def _parse(text: str, file: str) -> tuple[Any, _Marked]:
             data = marked.build(loader, node, ())
         finally:
             loader.dispose()
+    except _YamlBoundError as error:
+        marked.problems.append(ProtocolProblem(
+            file, error.line, "", "a plain protocol file",
+            error.what, "the file is refused before it is read: a protocol needs no deep "
+            "nesting and few aliases (is it the file you meant?)"))
+        return None, marked
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         line = mark.line + 1 if mark is not None else 0
@@ -405,6 +464,20 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
                        f"beta x control_rate_hz = {implied:g}", _describe(stated),
                        "the stated evidence rate per second disagrees with beta and the rate")
 
+    _geometry_problems(data, marked)
+    familiarisation = data["familiarisation"].get("task")
+    task_ids = [t["id"] for t in data["tasks"]]
+    if familiarisation is not None and familiarisation not in task_ids:
+        marked.problem(("familiarisation", "task"), "one of: " + ", ".join(task_ids),
+                       repr(familiarisation), "the familiarisation task is not a task of this "
+                       "protocol")
+    joystick = data["joystick"]
+    if joystick.get("mode_button") is not None and \
+            joystick["mode_button"] == joystick["stop_button"]:
+        marked.problem(("joystick", "mode_button"), "a button other than the stop button",
+                       _describe(joystick["mode_button"]), "the mode and stop buttons are the "
+                       "same button: switching mode would stop the trial")
+
     pattern = data.get("enrolment", {}).get("id_pattern")
     if pattern is not None:
         try:
@@ -458,6 +531,61 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
         if isinstance(spec, Mapping) and not spec["min"] <= spec["mean"] <= spec["max"]:
             marked.problem((*path, "mean"), f"min {spec['min']} <= mean <= max {spec['max']}",
                            _describe(spec["mean"]), "the mean lies outside its bounds")
+
+
+def _geometry_problems(data: dict[str, Any], marked: _Marked) -> None:
+    """Start poses and goals inside the workspace; goals apart from each other and the start."""
+    from labkit.spec.tasks import state_point
+
+    box = Workspace.from_section(data.get("robot"))
+    if not all(a < b for a, b in zip(box.min, box.max, strict=True)):
+        marked.problem(("robot", "workspace"), "min below max on every axis",
+                       f"min {list(box.min)}, max {list(box.max)}", "the workspace box is empty")
+        return
+    where = f"the workspace {list(box.min)}..{list(box.max)} m"
+    for i, task in enumerate(data["tasks"]):
+        path: Path_ = ("tasks", i)
+        state: list[str] = task["state"]
+        weight = float(task.get("orientation_weight", 1.0))
+
+        def inside(position: list[float], at: Path_, what: str) -> bool:
+            if len(position) == 3 and box.contains(position):
+                return True
+            marked.problem(at, f"a position inside {where}", _describe(position),
+                           f"{what} is outside the robot's workspace; move it or widen "
+                           f"robot.workspace")
+            return False
+
+        start = task["start"]
+        inside(start["position"], (*path, "start", "position"), "the start pose")
+        targets: list[tuple[str, np.ndarray]] = []
+        for j, goal in enumerate(task["goals"]):
+            gpath = (*path, "goals", j)
+            if "path" in goal:
+                for k, p in enumerate(goal["path"]):
+                    full = dict(zip(state, p, strict=False))
+                    if all(c in full for c in ("x", "y", "z")):
+                        inside([full["x"], full["y"], full["z"]], (*gpath, "path", k),
+                               f"goal {goal['id']!r}'s path point {k}")
+                continue
+            if inside(goal["position"], (*gpath, "position"), f"goal {goal['id']!r}"):
+                targets.append((goal["id"], state_point(state, weight, goal["position"],
+                                                        goal.get("rpy"))))
+        minimum = box.min_goal_separation_m
+        s0 = state_point(state, weight, start["position"], start.get("rpy"))
+        for j, (gid, g) in enumerate(targets):
+            near = float(np.linalg.norm(g - s0))
+            if near < minimum:
+                marked.problem((*path, "goals", j), f"at least {minimum} m from the start",
+                               f"{near:.3f} m", f"goal {gid!r} is too close to the start pose "
+                               f"(robot.min_goal_separation_m)")
+            for hid, h in targets[j + 1:]:
+                apart = float(np.linalg.norm(g - h))
+                if apart < minimum:
+                    marked.problem((*path, "goals", j), f"at least {minimum} m from every other "
+                                   f"goal", f"{apart:.3f} m from {hid!r}",
+                                   f"goals {gid!r} and {hid!r} are too close to tell apart "
+                                   f"(robot.min_goal_separation_m)")
 
 
 def check_protocol_text(text: str, file: str) -> tuple[dict[str, Any] | None,

@@ -24,6 +24,7 @@ __all__ = [
     "Prompt",
     "Task",
     "rotvec_from_rpy",
+    "state_point",
 ]
 
 _COMPONENTS = ("x", "y", "z", "rx", "ry", "rz")
@@ -52,6 +53,26 @@ def rotvec_from_rpy(rpy: np.ndarray) -> np.ndarray:
     array([0.    , 0.    , 1.5708])
     """
     return np.asarray(Rotation.from_euler("xyz", np.asarray(rpy, dtype=float)).as_rotvec())
+
+
+def state_point(state: tuple[str, ...] | list[str], orientation_weight: float,
+                position: object, rpy: object | None = None) -> np.ndarray:
+    """A pose as a point of a task's state space.
+
+    .. math:: s = [p,\\; w \\cdot r(\\mathrm{rpy})]_{\text{state}}
+
+    where p is the position (metres), r the rotation vector of the roll-pitch-yaw angles
+    (radians), w the ``orientation_weight`` (metres per radian), and only the state's
+    components are kept, in its order.
+
+    Examples
+    --------
+    >>> state_point(("x", "z"), 0.1, [0.4, 0.0, 0.3]).tolist()
+    [0.4, 0.3]
+    """
+    rotvec = rotvec_from_rpy(np.asarray(rpy if rpy is not None else [0.0, 0.0, 0.0], float))
+    pose = np.concatenate((np.asarray(position, dtype=float), rotvec * orientation_weight))
+    return pose[[_COMPONENTS.index(c) for c in state]]
 
 
 def _frozen(array: np.ndarray) -> np.ndarray:

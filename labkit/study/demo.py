@@ -23,7 +23,7 @@ from pathlib import Path
 from labkit.errors import StudyError
 from labkit.record.db import create_study, open_study
 from labkit.record.models import TrialState
-from labkit.seeding import component_rng
+from labkit.seeding import check_seed, component_rng
 from labkit.spec.protocol import bundled_protocol
 from labkit.study.enrolment import enrol
 from labkit.study.participant import ParticipantFactory
@@ -148,8 +148,7 @@ def run_demo(
     """
     if participants < 1:
         raise StudyError(f"--participants must be at least 1; got {participants}")
-    if seed < 0:
-        raise StudyError(f"--seed must be a non-negative integer; got {seed}")
+    check_seed(seed)
     folder = Path(out) if out is not None else default_out()
     protocol_path = bundled_protocol("demo-quick" if quick else "mullen2021")
     codes = [f"P{i + 1:02d}" for i in range(participants)]

@@ -43,13 +43,15 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from labkit.clock import Clock, VirtualClock, WallClock
-from labkit.errors import StudyError
+from labkit.errors import RecordError, StudyError, TrialStateError
 from labkit.record.atomic import write_atomic
 from labkit.record.db import Ledger, PlannedTrial, open_study
+from labkit.record.disk import DiskFullError, DiskReserve, disk_full_error, is_disk_full
 from labkit.record.models import EndReason, Trial, TrialState
 from labkit.record.paths import inside
 from labkit.record.recorder import TrialRecorder
 from labkit.record.session_lock import SessionLock, SessionStoppedError
+from labkit.seeding import check_seed
 from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.spec.questionnaire import Item
 from labkit.study.enrolment import study_protocol
@@ -270,9 +272,7 @@ def session_seed(study_name: str, code: str, seed: int | None, *, simulated: boo
     (so a dry run is repeatable); a person's is drawn at random. Either way it is recorded.
     """
     if seed is not None:
-        if seed < 0:
-            raise StudyError(f"--seed must be a non-negative integer; got {seed}")
-        return seed
+        return check_seed(seed)
     if simulated:
         digest = hashlib.sha256(f"{study_name}/{code}".encode()).digest()
         return int.from_bytes(digest[:4], "little")
@@ -331,6 +331,8 @@ class _Runner:
         self._state = threading.Lock()
         self._loop: TrialLoop | None = None
         self._waiting = False
+        #: Space held on the study's disk, given back to record a trial's end when it fills.
+        self.reserve = DiskReserve(lock.path.with_suffix(".reserve"))
         self._main = (threading.get_ident()
                       if threading.current_thread() is threading.main_thread() else None)
 
@@ -480,26 +482,49 @@ class _Runner:
             if self._stop_reason is not None:  # requested while the trial was being set up
                 loop.stop.set(f"session stopped: {self._stop_reason}")
         try:
-            with self.ui.watch_trial(trial, loop):
-                result = loop.run()
+            try:
+                with self.ui.watch_trial(trial, loop):
+                    result = loop.run()
+            finally:
+                with self._state:
+                    self._loop = None
+                if live is not None:
+                    live.end_trial()
+            summary = recorder.close()
+            if devices.simulated is not None:  # before the ledger: what the trial's end records
+                write_atomic(_memory_path(path), json.dumps(devices.simulated.memory()).encode())
         except BaseException as error:
-            if live is not None:
-                live.end_trial()
-            summary = _close_quietly(recorder)
-            if isinstance(error, KeyboardInterrupt):
-                reason, end = "interrupted by the experimenter (Ctrl-C)", EndReason.INTERRUPTED
-            else:
-                reason, end = f"error: {error}", EndReason.ERROR
-            self.ledger.trial_aborted(trial.id, reason, end_reason=end, summary=summary)
+            self._abort_failed(trial, recorder, error)
             raise
-        finally:
-            with self._state:
-                self._loop = None
-        if live is not None:
-            live.end_trial()
-        summary = recorder.close()
-        if devices.simulated is not None:  # before the ledger: what the trial's end records
-            write_atomic(_memory_path(path), json.dumps(devices.simulated.memory()).encode())
+        try:
+            self._end_trial(trial, result, summary, outcome)
+        except DiskFullError as error:
+            # The ledger could not record the trial's end: give back the reserve and record
+            # it as aborted (its file is complete and kept), then stop.
+            self.reserve.release()
+            with contextlib.suppress(TrialStateError):
+                self.ledger.trial_aborted(trial.id, f"error: {error}", end_reason=EndReason.ERROR,
+                                          summary=summary)
+            raise
+
+    def _abort_failed(self, trial: Trial, recorder: TrialRecorder, error: BaseException) -> None:
+        """A trial that raised: close its file if possible and record it aborted, at once."""
+        full = is_disk_full(error)
+        if full:
+            self.reserve.release()  # room to finish the file and commit the abort
+        summary = _close_quietly(recorder)
+        if isinstance(error, KeyboardInterrupt):
+            reason, end = "interrupted by the experimenter (Ctrl-C)", EndReason.INTERRUPTED
+        elif full:
+            reason, end = f"the disk is full: {error}", EndReason.ERROR
+        else:
+            reason, end = f"error: {error}", EndReason.ERROR
+        self.ledger.trial_aborted(trial.id, reason, end_reason=end, summary=summary)
+        if full and not isinstance(error, DiskFullError):
+            raise disk_full_error(self.ledger.folder, f"recording trial {trial.id}") from error
+
+    def _end_trial(self, trial: Trial, result: TrialResult, summary: Any,
+                   outcome: SessionOutcome) -> None:
         self._record_faults(trial, result)
         if self._stop_reason is not None:
             self.ledger.trial_aborted(trial.id, f"session stopped: {self._stop_reason}",
@@ -539,13 +564,17 @@ class _Runner:
 
     # -- the whole session ----------------------------------------------------------------
     def run(self) -> SessionOutcome:
-        with self.lock.watch(self._on_stop):
+        with self.lock.watch(self._on_stop), self.reserve:
             try:
                 return self._run()
             except KeyboardInterrupt:
                 if self._stop_reason is None:
                     raise
                 raise self._stopped() from None
+            except OSError as error:  # a write outside the recorder and the ledger
+                if is_disk_full(error):
+                    raise disk_full_error(self.ledger.folder, "writing the session") from None
+                raise RecordError(f"writing the session failed: {error}") from None
 
     def _run(self) -> SessionOutcome:
         from labkit.study.session_devices import SessionDevices

@@ -144,7 +144,9 @@ class SessionDevices:
     def __enter__(self) -> SessionDevices:
         from labkit.devices.robot import make_robot
 
-        self._robot = make_robot(self.options.robot)
+        box = self.protocol.workspace  # the protocol's box is the safety stage's too
+        self._robot = make_robot(self.options.robot, limits={
+            "workspace_min": box.min, "workspace_max": box.max})
         self._robot.connect()
         try:
             if self.options.simulated is not None:

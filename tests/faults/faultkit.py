@@ -51,3 +51,16 @@ def new_quick_study(tmp_path: Path, name: str = "S") -> Path:
     proc = labkit("study", "init", folder, "--protocol", bundled_protocol("demo-quick"))
     assert proc.returncode == 0, proc.stdout + proc.stderr
     return folder
+
+
+def require_root(reason: str) -> None:
+    """Skip (outside CI) or fail (under ``CI=true``) when not root, as tests/conftest.py's
+    ``require_external`` does for other external parts (imported here it would clash with the
+    folders' other conftest modules)."""
+    import pytest
+
+    if os.geteuid() == 0:
+        return
+    if os.environ.get("CI", "").lower() == "true":
+        pytest.fail(f"CI=true runs as root, but this run is not: {reason}", pytrace=False)
+    pytest.skip(reason)

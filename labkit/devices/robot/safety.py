@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from labkit.devices.robot.errors import CommandError
+from labkit.spec.workspace import DEFAULT_WORKSPACE_MAX, DEFAULT_WORKSPACE_MIN
 
 __all__ = [
     "DEFAULT_LIMITS",
@@ -76,8 +77,8 @@ class SafetyLimits:
     labkit.devices.robot.errors.CommandError: workspace_min must be below workspace_max ...
     """
 
-    workspace_min: tuple[float, float, float] = (0.20, -0.80, 0.05)
-    workspace_max: tuple[float, float, float] = (0.75, 0.30, 0.85)
+    workspace_min: tuple[float, float, float] = DEFAULT_WORKSPACE_MIN
+    workspace_max: tuple[float, float, float] = DEFAULT_WORKSPACE_MAX
     max_linear_speed_mps: float = 0.25
     max_angular_speed_radps: float = 1.0
     watchdog_periods: int = 10

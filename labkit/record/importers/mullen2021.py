@@ -49,9 +49,12 @@ from __future__ import annotations
 import hashlib
 import importlib
 import io
+import math
 import os
 import pickle
 import re
+import secrets
+import shutil
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -167,17 +170,61 @@ def load_pickle(path: str | os.PathLike[str]) -> Any:
     """
     path = Path(path)
     try:
+        size = path.stat().st_size
+        if size > MAX_PICKLE_BYTES:
+            raise RecordError(f"{path} is {size} bytes; the original study's pickles are at most "
+                              f"a few MB (limit {MAX_PICKLE_BYTES}): not one of its logs")
         data = path.read_bytes()
     except OSError as error:
-        raise RecordError(f"cannot read {path}: {error}") from error
+        raise RecordError(f"cannot read {path}: {error.strerror or error}") from None
     unpickler = _RestrictedUnpickler(io.BytesIO(data))
     unpickler.source = str(path)
     try:
-        return unpickler.load()
+        value = unpickler.load()
     except UnsafePickleError:
         raise
     except Exception as error:  # a corrupt pickle can fail in many ways; say which file
-        raise RecordError(f"{path} is not a readable pickle: {error}") from error
+        raise RecordError(f"{path} is not a readable pickle: {error}") from None
+    _bounded(value, path)
+    return value
+
+
+#: Bounds on one pickle: its size, and the values it holds counted with repetition (a
+#: reference to one list a million times counts a million), nested at most this deep.
+MAX_PICKLE_BYTES = 64 << 20
+MAX_PICKLE_ITEMS = 20_000_000
+MAX_PICKLE_DEPTH = 8
+
+
+def _bounded(value: Any, path: Path) -> None:
+    """Refuse a pickle whose content is too big or too deep before anything walks it.
+
+    A few hundred bytes of pickle can describe a list that holds one shared list a million
+    times, each holding it again: reading it is cheap, turning it into arrays is not.
+    """
+    budget = MAX_PICKLE_ITEMS
+    stack: list[tuple[Any, int]] = [(value, 0)]
+    while stack:
+        item, depth = stack.pop()
+        if depth > MAX_PICKLE_DEPTH:
+            raise RecordError(f"{path}: values nested deeper than {MAX_PICKLE_DEPTH} levels; the "
+                              f"original study's rows are lists of arrays (users/README.md)")
+        if isinstance(item, np.ndarray):
+            if item.dtype.kind == "O":
+                raise RecordError(f"{path}: an array of Python objects; the original study's "
+                                  f"arrays hold numbers")
+            budget -= item.size
+        elif isinstance(item, list | tuple | dict):
+            children = item.values() if isinstance(item, dict) else item
+            budget -= len(children)
+            if budget >= 0:
+                stack.extend((child, depth + 1) for child in children)
+        else:
+            budget -= 1
+        if budget < 0:
+            raise RecordError(f"{path} holds more than {MAX_PICKLE_ITEMS} values (shared values "
+                              f"counted each time they are used): not one of the original "
+                              f"study's logs")
 
 
 @dataclass
@@ -278,17 +325,62 @@ def _rows_to_ticks(rows: list, task: Any, flags: tuple[str, ...]) -> dict[str, A
     }
 
 
-def _check_rows(rows: Any, path: Path, n_goals: int, n_flags: int) -> None:
+def _check_rows(rows: Any, path: Path, task: Any, n_flags: int) -> None:
+    """Every field the importer uses: its type, shape and range (users/README.md's format)."""
     if not isinstance(rows, list) or not rows:
-        raise RecordError(f"{path}: expected a non-empty list of rows; found {type(rows)}")
+        raise RecordError(f"{path}: expected a non-empty list of rows; found "
+                          f"{type(rows).__name__}")
     width = 9 + n_flags
+    n_goals = len(task.goals)
+    dim = 6 if set(task.state) & {"rx", "ry", "rz"} else 3
+    previous = -math.inf
     for i, row in enumerate(rows):
         if not isinstance(row, list | tuple) or len(row) != width:
             raise RecordError(f"{path}: row {i} has {len(row) if hasattr(row, '__len__') else '?'}"
                               f" fields; the format (users/README.md) has {width}")
-        if np.shape(row[7]) != (n_goals,):
-            raise RecordError(f"{path}: row {i}'s belief has shape {np.shape(row[7])}; the "
-                              f"protocol's task has {n_goals} goals")
+
+        def real(k: int, shape: tuple[int, ...], what: str, row: Any = row,
+                 i: int = i) -> np.ndarray:
+            return _real_field(row[k], shape, f"{path}: row {i}'s {what} (field {k})")
+
+        t = float(real(0, (), "time"))
+        if t < previous:
+            raise RecordError(f"{path}: row {i}'s time {t} s is before row {i - 1}'s "
+                              f"{previous} s; the rows must be in time order")
+        previous = t
+        real(2, (dim,), "pose")
+        real(3, (n_goals, dim), "goals")
+        real(4, (dim,), "a_h")
+        real(6, (dim,), "a_r")
+        belief = real(7, (n_goals,), "belief")
+        # Not checked to sum to 1: the authors' Forgetting manipulation logs beliefs that do
+        # not (user8, task3 prior C, sums up to 1.75).
+        if np.any(belief < 0) or np.any(belief > 1):
+            raise RecordError(f"{path}: row {i}'s belief {belief.tolist()} has entries outside "
+                              f"[0, 1]; a belief is a probability per goal")
+        real(8, (), "cost")
+        for k in range(9, width):
+            if not isinstance(row[k], bool | np.bool_) and row[k] not in (0, 1):
+                raise RecordError(f"{path}: row {i}'s field {k} is {row[k]!r}; a trigger flag "
+                                  f"is true or false")
+
+
+def _real_field(value: Any, shape: tuple[int, ...], where: str) -> np.ndarray:
+    """``value`` as a finite real array of ``shape``, or a :class:`RecordError` naming it."""
+    if isinstance(value, str | bytes):
+        raise RecordError(f"{where} is the text {value!r:.40}; expected a number")
+    try:
+        array = np.asarray(value)
+    except (ValueError, TypeError) as error:
+        raise RecordError(f"{where} is not an array of numbers: {error}") from None
+    if array.dtype.kind not in "biuf":
+        kind = "complex" if array.dtype.kind == "c" else str(array.dtype)
+        raise RecordError(f"{where} holds {kind} values; expected real numbers")
+    if array.shape != shape:
+        raise RecordError(f"{where} has shape {array.shape}; expected {shape}")
+    if not np.all(np.isfinite(array)):
+        raise RecordError(f"{where} holds NaN or infinity; expected finite numbers")
+    return array.astype(float)
 
 
 def _write_trial(recorder: Any, ticks: dict[str, Any], task: Any, condition: Any,
@@ -389,11 +481,14 @@ def _import_trial(ledger: Any, spec: Any, users: Path, code: str, session_id: in
     task = spec.task(row.task)
     flags = PROMPT_FLAGS[data_path.parent.name]
     rows = load_pickle(data_path)
-    _check_rows(rows, data_path, len(task.goals), len(flags))
+    _check_rows(rows, data_path, task, len(flags))
     distractor = load_pickle(game_path)
-    if not isinstance(distractor, float | int | np.floating):
+    if isinstance(distractor, bool) or not isinstance(distractor, float | int | np.floating):
         raise RecordError(f"{game_path}: expected a number (the distractor score); found "
                           f"{type(distractor).__name__}")
+    if not math.isfinite(float(distractor)) or distractor < 0:
+        raise RecordError(f"{game_path}: the distractor score is {distractor}; expected a "
+                          f"finite number >= 0")
     ticks = _rows_to_ticks(rows, task, flags)
     mcap_path = inside(ledger.folder, "recordings", f"{code}_{row.condition}_{row.task}.mcap")
     ledger.trial_running(row.id, mcap_path, nominal_rate_hz=spec.control_rate_hz)
@@ -442,7 +537,6 @@ def import_mullen2021(
     -------
     ImportReport
     """
-    from labkit.record.db import PlannedTrial, create_study
 
     users = _users_folder(Path(src))
     protocol_file = Path(protocol_path) if protocol_path else default_protocol_path()
@@ -452,8 +546,31 @@ def import_mullen2021(
         if unknown:
             raise RecordError(f"no complete participant folders {unknown} in {users}")
         folders = [f for f in folders if f.name in participants]
-    ledger = create_study(study, protocol_file)
-    report = ImportReport(study=Path(study), skipped=skipped)
+    target = Path(study)
+    if target.exists() and (not target.is_dir() or any(target.iterdir())):
+        raise RecordError(f"{target} is not a new or empty folder; an import creates a study")
+    # The study is built in a hidden folder beside the target and renamed into place only
+    # when every trial imported: a refused (or killed) import leaves no half-made study.
+    target.parent.mkdir(parents=True, exist_ok=True)
+    for stale in target.parent.glob(f".{target.name}.import-*"):
+        shutil.rmtree(stale, ignore_errors=True)
+    staging = target.parent / f".{target.name}.import-{secrets.token_hex(4)}"
+    try:
+        report = _import_into(staging, target, users, protocol_file, folders, skipped, progress)
+        os.replace(staging, target)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return report
+
+
+def _import_into(staging: Path, target: Path, users: Path, protocol_file: Path,
+                 folders: list[Path], skipped: dict[str, str],
+                 progress: Callable[[str], None] | None) -> ImportReport:
+    from labkit.record.db import PlannedTrial, create_study
+
+    ledger = create_study(staging, protocol_file, name=target.resolve().name)
+    report = ImportReport(study=target, skipped=skipped)
     try:
         from labkit.spec.protocol import parse_protocol
 
