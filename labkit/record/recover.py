@@ -16,7 +16,6 @@ Examples
 --------
 >>> import pathlib, tempfile
 >>> from labkit.record.mcap_writer import McapWriter
-from labkit.record.paths import file_sha256
 >>> folder = pathlib.Path(tempfile.mkdtemp())
 >>> with open(folder / "t.mcap", "wb") as f:
 ...     w = McapWriter(f)
