@@ -32,7 +32,8 @@ from labkit.spec.protocol_schema import (
     read_protocol_text,
 )
 from labkit.spec.questionnaire import Item, Questionnaire, Scale
-from labkit.spec.tasks import Forgetting, Goal, Obstacle, Prompt, Task, rotvec_from_rpy
+from labkit.spec.tasks import Forgetting, Goal, Obstacle, Prompt, Task, state_point
+from labkit.spec.workspace import Workspace
 
 __all__ = [
     "DEFAULT_DEMOGRAPHICS",
@@ -340,6 +341,8 @@ class Protocol:
         How participants are enrolled (the id pattern, replacements, demographics).
     timing : Timing
         The deadline rule and the start-up timing check.
+    workspace : Workspace
+        The robot's workspace box and the goals' minimum separation (``robot`` section).
     """
 
     id: str
@@ -365,6 +368,7 @@ class Protocol:
     path: str
     enrolment: Enrolment = field(default_factory=Enrolment)
     timing: Timing = field(default_factory=Timing)
+    workspace: Workspace = field(default_factory=Workspace)
 
     def condition(self, condition_id: str) -> Condition:
         """The condition with id ``condition_id``."""
@@ -404,9 +408,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
     zero = [0.0, 0.0, 0.0]
 
     def target(position: list[float], rpy: list[float] | None) -> np.ndarray:
-        rotvec = rotvec_from_rpy(np.asarray(rpy or zero, dtype=float))
-        pose: np.ndarray = np.concatenate((np.asarray(position, dtype=float), rotvec * weight))
-        return pose[[("x", "y", "z", "rx", "ry", "rz").index(c) for c in state]]
+        return state_point(state, weight, position, rpy)
 
     goals = []
     for g in raw["goals"]:
@@ -515,6 +517,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             "window_ms": deadline.get("window_ms"),
             "hard_limit_ms": deadline.get("hard_limit_ms"),
             "check_s": data.get("timing", {}).get("check_s")}.items() if v is not None}),
+        workspace=Workspace.from_section(data.get("robot")),
     )
 
 

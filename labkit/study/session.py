@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import json
 import secrets
 import signal
 import threading
@@ -42,13 +43,16 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from labkit.clock import Clock, VirtualClock, WallClock
-from labkit.errors import StudyError
+from labkit.errors import RecordError, StudyError, TrialStateError
+from labkit.record.atomic import write_atomic
 from labkit.record.db import Ledger, PlannedTrial, open_study
+from labkit.record.disk import DiskFullError, DiskReserve, disk_full_error, is_disk_full
 from labkit.record.models import EndReason, Trial, TrialState
 from labkit.record.numbering import TrialNumber, trial_numbers
 from labkit.record.paths import inside
 from labkit.record.recorder import TrialRecorder
 from labkit.record.session_lock import SessionLock, SessionStoppedError
+from labkit.seeding import check_seed
 from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.spec.questionnaire import Item
 from labkit.study.enrolment import study_protocol
@@ -336,9 +340,7 @@ def session_seed(study_name: str, code: str, seed: int | None, *, simulated: boo
     (so a dry run is repeatable); a person's is drawn at random. Either way it is recorded.
     """
     if seed is not None:
-        if seed < 0:
-            raise StudyError(f"--seed must be a non-negative integer; got {seed}")
-        return seed
+        return check_seed(seed)
     if simulated:
         digest = hashlib.sha256(f"{study_name}/{code}".encode()).digest()
         return int.from_bytes(digest[:4], "little")
@@ -397,6 +399,8 @@ class _Runner:
         self._state = threading.Lock()
         self._loop: TrialLoop | None = None
         self._waiting = False
+        #: Space held on the study's disk, given back to record a trial's end when it fills.
+        self.reserve = DiskReserve(lock.path.with_suffix(".reserve"))
         self._main = (threading.get_ident()
                       if threading.current_thread() is threading.main_thread() else None)
         self.timing = self._check_timing()
@@ -448,16 +452,20 @@ class _Runner:
     def open_session(self) -> tuple[int, int, bool]:
         """(session id, seed, resumed): the unfinished session, or a new planned one."""
         p = self.ledger.runnable_participant(self.code)
-        unfinished = self.ledger.next_unfinished_trial(self.code)
-        if unfinished is not None:
-            session = next(s for s in self.ledger.sessions(self.code)
-                           if s.id == unfinished.session_id)
+        sessions = self.ledger.sessions(self.code)
+        # A session is unfinished until it is stamped ended (after its last questionnaire),
+        # so a kill after its last trial, or before its plan was stored, still resumes it.
+        unfinished = [s for s in sessions if s.ended_utc_ns is None]
+        if unfinished:
+            session = unfinished[-1]
             if session.clock_kind != self.options.clock_kind:
                 raise StudyError(
                     f"session {session.id} of {self.code} ran on the {session.clock_kind} clock; "
                     f"resume it with --clock {session.clock_kind}")
+            if not self.ledger.trials(self.code, session_id=session.id):
+                self._plan(session.id, session.seed, list(p.condition_order))
             return session.id, session.seed, True
-        if self.ledger.sessions(self.code):
+        if sessions:
             raise StudyError(f"participant {self.code!r} has completed every planned trial; "
                              f"see `labkit session status {self.ledger.folder} {self.code}`")
         seed = session_seed(self.study_name, self.code, self.options.seed,
@@ -466,15 +474,19 @@ class _Runner:
                                             clock_kind=self.options.clock_kind,
                                             robot_backend=self.options.robot,
                                             participant_kind=self.options.participant)
-        self.ledger.plan_trials(session.id, plan_session(
-            self.protocol, list(p.condition_order),
-            familiarisation=self.options.familiarisation))
-        self.ledger.record_provenance(session_id=session.id, seeds={"session": seed})
+        self._plan(session.id, seed, list(p.condition_order))
         return session.id, seed, False
+
+    def _plan(self, session_id: int, seed: int, order: list[str]) -> None:
+        # One transaction for the plan, then the provenance; a kill between start_session
+        # and here leaves a session without trials, which open_session plans again.
+        self.ledger.plan_trials(session_id, plan_session(
+            self.protocol, order, familiarisation=self.options.familiarisation))
+        self.ledger.record_provenance(session_id=session_id, seeds={"session": seed})
 
     # -- recovery -------------------------------------------------------------------------
     def recover_interrupted(self, outcome: SessionOutcome) -> None:
-        from labkit.record.recover import recover
+        from labkit.record.recover import recover_once
 
         for trial in self.ledger.trials(self.code, session_id=outcome.session_id):
             if trial.state is not TrialState.RUNNING:
@@ -484,7 +496,7 @@ class _Runner:
             if trial.mcap_path:
                 source = self.ledger.folder / trial.mcap_path
                 if source.is_file():
-                    report = recover(source)
+                    report = recover_once(source)
                     summary = report
                     span = ((report.last_log_time_ns or 0) - (report.first_log_time_ns or 0)) / 1e9
                     detail = (f"kept {report.message_count} messages ({span:.2f} s) in "
@@ -546,24 +558,49 @@ class _Runner:
             if self._stop_reason is not None:  # requested while the trial was being set up
                 loop.stop.set(f"session stopped: {self._stop_reason}")
         try:
-            with self.ui.watch_trial(trial, loop):
-                result = loop.run()
+            try:
+                with self.ui.watch_trial(trial, loop):
+                    result = loop.run()
+            finally:
+                with self._state:
+                    self._loop = None
+                if live is not None:
+                    live.end_trial()
+            summary = recorder.close()
+            if devices.simulated is not None:  # before the ledger: what the trial's end records
+                write_atomic(_memory_path(path), json.dumps(devices.simulated.memory()).encode())
         except BaseException as error:
-            if live is not None:
-                live.end_trial()
-            summary = _close_quietly(recorder)
-            if isinstance(error, KeyboardInterrupt):
-                reason, end = "interrupted by the experimenter (Ctrl-C)", EndReason.INTERRUPTED
-            else:
-                reason, end = f"error: {error}", EndReason.ERROR
-            self.ledger.trial_aborted(trial.id, reason, end_reason=end, summary=summary)
+            self._abort_failed(trial, recorder, error)
             raise
-        finally:
-            with self._state:
-                self._loop = None
-        if live is not None:
-            live.end_trial()
-        summary = recorder.close()
+        try:
+            self._end_trial(trial, result, summary, outcome)
+        except DiskFullError as error:
+            # The ledger could not record the trial's end: give back the reserve and record
+            # it as aborted (its file is complete and kept), then stop.
+            self.reserve.release()
+            with contextlib.suppress(TrialStateError):
+                self.ledger.trial_aborted(trial.id, f"error: {error}", end_reason=EndReason.ERROR,
+                                          summary=summary)
+            raise
+
+    def _abort_failed(self, trial: Trial, recorder: TrialRecorder, error: BaseException) -> None:
+        """A trial that raised: close its file if possible and record it aborted, at once."""
+        full = is_disk_full(error)
+        if full:
+            self.reserve.release()  # room to finish the file and commit the abort
+        summary = _close_quietly(recorder)
+        if isinstance(error, KeyboardInterrupt):
+            reason, end = "interrupted by the experimenter (Ctrl-C)", EndReason.INTERRUPTED
+        elif full:
+            reason, end = f"the disk is full: {error}", EndReason.ERROR
+        else:
+            reason, end = f"error: {error}", EndReason.ERROR
+        self.ledger.trial_aborted(trial.id, reason, end_reason=end, summary=summary)
+        if full and not isinstance(error, DiskFullError):
+            raise disk_full_error(self.ledger.folder, f"recording trial {trial.id}") from error
+
+    def _end_trial(self, trial: Trial, result: TrialResult, summary: Any,
+                   outcome: SessionOutcome) -> None:
         self._record_faults(trial, result)
         if self._stop_reason is not None:
             self.ledger.trial_aborted(trial.id, f"session stopped: {self._stop_reason}",
@@ -624,7 +661,7 @@ class _Runner:
 
     # -- the whole session ----------------------------------------------------------------
     def run(self) -> SessionOutcome:
-        with self.lock.watch(self._on_stop):
+        with self.lock.watch(self._on_stop), self.reserve:
             try:
                 return self._run()
             except KeyboardInterrupt:
@@ -635,6 +672,10 @@ class _Runner:
                 ended.outcome.ended_early = True
                 self.ui.session_finished(ended.outcome)
                 return ended.outcome
+            except OSError as error:  # a write outside the recorder and the ledger
+                if is_disk_full(error):
+                    raise disk_full_error(self.ledger.folder, "writing the session") from None
+                raise RecordError(f"writing the session failed: {error}") from None
 
     def _check_timing(self) -> TimingCheck | None:
         """The PC's timing check, required of wall-clock sessions (see SessionOptions)."""
@@ -689,6 +730,8 @@ class _Runner:
         answered = {r.block_id for r, _ in self.ledger.answers(session_id)}
         blocks = self.ledger.blocks(session_id)
         with SessionDevices(self.protocol, self.options, self.participant, seed) as devices:
+            if resumed and devices.simulated is not None:
+                self._restore_memory(session_id, devices.simulated)
             for block in blocks:
                 trials = [t for t in self.ledger.trials(self.code, session_id=session_id)
                           if t.block_id == block.id]
@@ -711,6 +754,16 @@ class _Runner:
         outcome.finished = True
         self.ui.session_finished(outcome)
         return outcome
+
+    def _restore_memory(self, session_id: int, simulated: Any) -> None:
+        """Give a resumed simulated participant what it remembered after its last trial."""
+        done = [t for t in self.ledger.trials(self.code, session_id=session_id)
+                if t.state is TrialState.COMPLETE and t.mcap_path]
+        for trial in sorted(done, key=lambda t: t.id, reverse=True):
+            path = _memory_path(self.ledger.folder / str(trial.mcap_path))
+            if path.is_file():
+                simulated.remember(json.loads(path.read_text("utf-8")))
+                return
 
     def _run_until_done(self, trial: Trial, seed: int, clock: Clock, devices: Any,
                         outcome: SessionOutcome) -> None:
@@ -766,6 +819,11 @@ class _EndSession(Exception):  # noqa: N818 - control flow, not an error
     def __init__(self, outcome: SessionOutcome) -> None:
         super().__init__("session ended by the experimenter")
         self.outcome = outcome
+
+
+def _memory_path(recording: Path) -> Path:
+    """Where a simulated participant's memory after a trial is kept (beside its file)."""
+    return recording.with_name(recording.stem + ".participant.json")
 
 
 def _close_quietly(recorder: TrialRecorder) -> Any:

@@ -203,7 +203,9 @@ class SessionDevices:
             if not screen.ready:
                 raise DeviceError(f"cannot run a session with a person: {screen.detail}")
 
-        self._robot = make_robot(self.options.robot)
+        box = self.protocol.workspace  # the protocol's box is the safety stage's too
+        self._robot = make_robot(self.options.robot, limits={
+            "workspace_min": box.min, "workspace_max": box.max})
         self._robot.connect()
         try:
             if self.options.simulated is not None:

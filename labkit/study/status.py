@@ -56,6 +56,8 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
         over.
     """
     protocol = study_protocol(ledger)
+    if code is not None:
+        ledger.participant(code)  # "no participant ..." rather than an empty table
     participants = ledger.participants()
     conditions = list(protocol.counterbalancing.conditions or protocol.condition_ids)
     scheme = protocol.counterbalancing.scheme

@@ -11,6 +11,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from labkit.spec.protocol import bundled_protocol
+
 ENV = dict(os.environ, SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy", MPLBACKEND="Agg",
            PYTHONUNBUFFERED="1")
 
@@ -41,3 +43,24 @@ def assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> s
     for needle in needles:
         assert needle in errors[0], (needle, errors[0])
     return errors[0]
+
+
+def new_quick_study(tmp_path: Path, name: str = "S") -> Path:
+    """A new study of the bundled quick demo protocol, made by ``labkit study init``."""
+    folder = tmp_path / name
+    proc = labkit("study", "init", folder, "--protocol", bundled_protocol("demo-quick"))
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return folder
+
+
+def require_root(reason: str) -> None:
+    """Skip (outside CI) or fail (under ``CI=true``) when not root, as tests/conftest.py's
+    ``require_external`` does for other external parts (imported here it would clash with the
+    folders' other conftest modules)."""
+    import pytest
+
+    if os.geteuid() == 0:
+        return
+    if os.environ.get("CI", "").lower() == "true":
+        pytest.fail(f"CI=true runs as root, but this run is not: {reason}", pytrace=False)
+    pytest.skip(reason)
