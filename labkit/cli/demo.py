@@ -26,6 +26,10 @@ def register(app: typer.Typer) -> None:
                                    "full mullen2021 protocol."),
         workers: int | None = typer.Option(
             None, "--workers", min=1, help="Worker processes (default: one per core)."),
+        sim_params: Path | None = typer.Option(
+            None, "--sim-params", exists=True, dir_okay=False,
+            help="Simulated-participant parameters (`labkit fit-model`'s file; its sha256 "
+                 "is recorded in the provenance)."),
     ) -> None:
         """Dry-run a whole study with simulated participants, then analyse it."""
         import time
@@ -33,9 +37,10 @@ def register(app: typer.Typer) -> None:
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
         from labkit.cli._analysis_job import analyse_and_report
-        from labkit.sim import SimulatedParticipant
+        from labkit.sim import sim_params_factory
         from labkit.study.demo import run_demo
 
+        simulated, params_sha = sim_params_factory(sim_params)
         started = time.perf_counter()
         progress = Progress("[bold]{task.description}", BarColumn(), MofNCompleteColumn(),
                             TimeElapsedColumn(), console=console)
@@ -45,9 +50,9 @@ def register(app: typer.Typer) -> None:
             def on_progress(done: int, planned: int) -> None:
                 progress.update(job, completed=done, total=planned)
 
-            result = run_demo(out, simulated=SimulatedParticipant.from_protocol,
-                              participants=participants, seed=seed, quick=quick,
-                              workers=workers, on_progress=on_progress)
+            result = run_demo(out, simulated=simulated, participants=participants, seed=seed,
+                              quick=quick, workers=workers, on_progress=on_progress,
+                              sim_params_sha256=params_sha)
         console.print(
             f"Ran {len(result.participants)} simulated participants: {result.trials} trials, "
             f"{result.ticks:,} control ticks in {result.sessions_s:.1f} s "

@@ -51,6 +51,10 @@ def register(app: typer.Typer) -> None:
         tls_cert: Path | None = typer.Option(None, "--tls-cert", help="The lab's PEM "
                                              "certificate for --live (default: the study's)."),
         tls_key: Path | None = typer.Option(None, "--tls-key", help="Its PEM private key."),
+        sim_params: Path | None = typer.Option(
+            None, "--sim-params", exists=True, dir_okay=False,
+            help="With --participant sim: the simulated participant's parameters "
+                 "(`labkit fit-model`'s file; its sha256 is recorded in the provenance)."),
     ) -> None:
         """Run (or resume) a session: devices, each condition's trials, questionnaires."""
         from labkit.cli._session_ui import ConsoleUI
@@ -59,15 +63,20 @@ def register(app: typer.Typer) -> None:
         from labkit.study.session import SessionOptions, run_session
         from labkit.study.session_devices import check_devices
 
-        simulated = None
+        simulated, params_sha = None, None
         if participant == "sim":
-            from labkit.sim import SimulatedParticipant
+            from labkit.sim import sim_params_factory
 
-            simulated = SimulatedParticipant.from_protocol
+            simulated, params_sha = sim_params_factory(sim_params)
+        elif sim_params is not None:
+            from labkit.errors import StudyError
+
+            raise StudyError("--sim-params is for a simulated participant; add "
+                             "--participant sim")
         options = SessionOptions(robot=robot, participant=participant, clock=clock, yes=yes,
                                  familiarisation=familiarisation, seed=seed, joystick=joystick,
                                  window=window, fullscreen=fullscreen, realtime=realtime,
-                                 simulated=simulated)
+                                 simulated=simulated, sim_params_sha256=params_sha)
         server = None
         if live is not None:
             from labkit.cli.live import start_live

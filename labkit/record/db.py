@@ -736,16 +736,21 @@ class Ledger:
             return list(db.scalars(query.order_by(DeviceFault.id)))
 
     def record_provenance(
-        self, *, session_id: int | None = None, seeds: Mapping[str, int] | None = None
+        self, *, session_id: int | None = None, seeds: Mapping[str, int] | None = None,
+        sim_params_sha256: str | None = None,
     ) -> Provenance:
-        """Store what is producing the data: labkit version, git commit, packages, seeds."""
+        """Store what is producing the data: labkit version, git commit, packages, seeds.
+
+        ``sim_params_sha256`` is the hash of the simulated participant's parameters file
+        (``--sim-params``), when a session's simulated participant drew from one.
+        """
         with self._transaction() as db:
             row = Provenance(
                 study_id=self.study_id, session_id=session_id,
                 labkit_version=labkit.__version__, git_commit=_git_commit(),
                 python_version=sys.version.split()[0], platform=platform.platform(),
                 packages=_package_versions(), seeds=dict(seeds or {}),
-                created_utc_ns=_now_ns(),
+                created_utc_ns=_now_ns(), sim_params_sha256=sim_params_sha256,
             )
             db.add(row)
             db.flush()

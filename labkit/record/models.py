@@ -324,3 +324,6 @@ class Provenance(Base):
     #: Seeds in use (``{"session": 7, ...}``).
     seeds: Mapped[dict[str, Any]] = mapped_column(JSON)
     created_utc_ns: Mapped[int] = mapped_column(BigInteger)
+    #: sha256 of the simulated participant's parameters file (``--sim-params``), if one was
+    #: used (migration 0004).
+    sim_params_sha256: Mapped[str | None] = mapped_column(String(64), nullable=True)

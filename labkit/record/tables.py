@@ -467,7 +467,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
             {"labkit_version": p.labkit_version, "git_commit": p.git_commit,
              "python_version": p.python_version, "platform": p.platform,
              "packages": dict(p.packages), "seeds": dict(p.seeds), "session": p.session_id,
-             "created_utc_ns": p.created_utc_ns}
+             "created_utc_ns": p.created_utc_ns, "sim_params_sha256": p.sim_params_sha256}
             for p in ledger.provenance()
         ]
     return StudyData(

@@ -120,5 +120,6 @@ def write_sim_params(path: str | Path, spread: Mapping[str, SpreadParam], *, pro
         "fit": dict(fit or {}),
     }
     text = yaml.safe_dump(data, sort_keys=False)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
     Path(path).write_text(text, "utf-8")
     return hashlib.sha256(text.encode("utf-8")).hexdigest()

@@ -68,11 +68,12 @@ def simulated_demographics(seed: int, code: str) -> dict[str, object]:
     }
 
 
-def _session_worker(folder: str, code: str, seed: int,
-                    simulated: ParticipantFactory) -> tuple[str, int]:
+def _session_worker(folder: str, code: str, seed: int, simulated: ParticipantFactory,
+                    sim_params_sha256: str | None = None) -> tuple[str, int]:
     """Run one simulated participant's session (in a worker process)."""
     options = SessionOptions(participant="sim", clock="virtual", yes=True,
-                             familiarisation=False, seed=seed, simulated=simulated)
+                             familiarisation=False, seed=seed, simulated=simulated,
+                             sim_params_sha256=sim_params_sha256)
     outcome = run_session(folder, code, options)
     return code, outcome.trials_run
 
@@ -85,6 +86,7 @@ def run_sessions(
     *,
     workers: int | None = None,
     on_progress: Callable[[int, int], None] | None = None,
+    sim_params_sha256: str | None = None,
 ) -> None:
     """Run the simulated sessions of ``codes`` in parallel worker processes.
 
@@ -98,7 +100,8 @@ def run_sessions(
     context = mp.get_context("spawn")
     with futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool, \
             open_study(folder) as ledger:
-        running = {pool.submit(_session_worker, str(folder), code, seeds[code], simulated): code
+        running = {pool.submit(_session_worker, str(folder), code, seeds[code], simulated,
+                               sim_params_sha256): code
                    for code in codes}
         pending = set(running)
         while pending:
@@ -121,6 +124,7 @@ def run_demo(
     quick: bool = False,
     workers: int | None = None,
     on_progress: Callable[[int, int], None] | None = None,
+    sim_params_sha256: str | None = None,
 ) -> DemoResult:
     """Create a study, run ``participants`` simulated sessions, analyse; see the module doc.
 
@@ -141,6 +145,8 @@ def run_demo(
         Worker processes; default one per core.
     on_progress : callable, optional
         See :func:`run_sessions`.
+    sim_params_sha256 : str, optional
+        The hash of the parameters file ``simulated`` draws from, for the provenance.
 
     The analysis is not run here (``labkit.study`` does not import ``analysis``): the
     ``labkit demo`` command runs it on :attr:`DemoResult.folder` afterwards, exactly as
@@ -160,7 +166,8 @@ def run_demo(
         ledger.add_note(f"labkit demo: {participants} simulated participants, seed {seed}, "
                         f"protocol {protocol_path.name}")
     started = time.perf_counter()
-    run_sessions(folder, codes, seeds, simulated, workers=workers, on_progress=on_progress)
+    run_sessions(folder, codes, seeds, simulated, workers=workers, on_progress=on_progress,
+                 sim_params_sha256=sim_params_sha256)
     sessions_s = time.perf_counter() - started
     with open_study(folder) as ledger:
         trials = [t for t in ledger.trials() if t.state is TrialState.COMPLETE]

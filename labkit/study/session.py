@@ -132,6 +132,9 @@ class SessionOptions:
         A started live server (``labkit.live.LiveServer``, from ``session run --live``): every
         recorded message is also offered to it, and it records the headset's echoes and
         calibration in the trial's file. Wall-clock sessions only.
+    sim_params_sha256 : str or None
+        The sha256 of the parameters file ``simulated`` draws from (``--sim-params``); it is
+        recorded in the session's provenance.
     """
 
     robot: str = "sim"
@@ -146,6 +149,7 @@ class SessionOptions:
     realtime: bool = True
     simulated: ParticipantFactory | None = None
     live: LiveLink | None = None
+    sim_params_sha256: str | None = None
 
     def __post_init__(self) -> None:
         if self.participant not in PARTICIPANT_KINDS:
@@ -395,7 +399,8 @@ class _Runner:
         self.ledger.plan_trials(session.id, plan_session(
             self.protocol, list(p.condition_order),
             familiarisation=self.options.familiarisation))
-        self.ledger.record_provenance(session_id=session.id, seeds={"session": seed})
+        self.ledger.record_provenance(session_id=session.id, seeds={"session": seed},
+                                      sim_params_sha256=self.options.sim_params_sha256)
         return session.id, seed, False
 
     # -- recovery -------------------------------------------------------------------------

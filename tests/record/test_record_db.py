@@ -212,6 +212,7 @@ def test_migration_0002_fills_end_reason_from_the_abort_text(tmp_path: Path,
     with engine.begin() as connection:  # back to the schema of revision 0001
         connection.execute(text("ALTER TABLE trial DROP COLUMN end_reason"))
         connection.execute(text("ALTER TABLE session DROP COLUMN participant_kind"))  # 0003
+        connection.execute(text("ALTER TABLE provenance DROP COLUMN sim_params_sha256"))  # 0004
         connection.execute(text(
             "CREATE TABLE alembic_version (version_num VARCHAR(32) NOT NULL PRIMARY KEY)"))
         connection.execute(text("INSERT INTO alembic_version VALUES ('0001')"))
