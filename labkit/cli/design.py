@@ -89,3 +89,50 @@ def register(app: typer.Typer) -> None:
             f"participant.", markup=False, highlight=False)
         console.print(f"Results: {result.folder}/power.csv, report {result.report}",
                       markup=False, highlight=False)
+
+    @app.command("fit-model")
+    @handle_errors
+    def fit_model(
+        study: Path = typer.Argument(..., exists=True, file_okay=False,
+                                     help="A study folder (e.g. `labkit import mullen2021`'s)."),
+        budget: int = typer.Option(40, "--budget", min=2,
+                                   help="Simulated studies the main fit may run."),
+        out: Path = typer.Option(Path("params.yaml"), "--out",
+                                 help="The parameters file to write."),
+        report: Path | None = typer.Option(
+            None, "--report", help="Folder for fit.md and fit.png (default: beside --out)."),
+        seed: int = typer.Option(0, "--seed", min=0, help="Seeds the optimiser and the "
+                                                          "simulated participants."),
+        participants: int | None = typer.Option(
+            None, "--participants", min=2, help="Simulated participants per simulated study "
+                                                "(default: as many as the study has)."),
+        workers: int | None = typer.Option(None, "--workers", min=1,
+                                           help="Local worker processes."),
+        scheduler: str | None = typer.Option(None, "--scheduler",
+                                             help="A Dask scheduler, tcp://HOST:PORT."),
+    ) -> None:
+        """Fit the simulated participant's parameters to a study's recorded trials."""
+        import time
+
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+        from labkit.design.fit import fit_model as run
+        from labkit.design.fit_report import write_fit_report
+
+        started = time.perf_counter()
+        progress = Progress("[bold]{task.description}", BarColumn(), MofNCompleteColumn(),
+                            TimeElapsedColumn(), console=console)
+        with progress:
+            job = progress.add_task("simulated studies", total=budget)
+            result = run(study, budget=budget, seed=seed, participants=participants,
+                         workers=workers, scheduler=scheduler, out=out,
+                         on_progress=lambda done, total: progress.update(job, completed=done))
+        wall = time.perf_counter() - started
+        path = write_fit_report(result, report or out.parent, study=str(study), budget=budget,
+                                wall_s=wall)
+        for name, value in result.estimate.items():
+            console.print(f"  {name:<28}{value:>10.4g}  ± {result.stderr.get(name, 0):.3g}",
+                          markup=False, highlight=False)
+        console.print(f"J = {result.objective:.1f} after {result.evaluations} simulated studies "
+                      f"in {wall:.0f} s. Parameters: {out}; report: {path}",
+                      markup=False, highlight=False)

@@ -1,0 +1,423 @@
+"""``labkit fit-model``: the simulated participant's parameters, fitted to a recorded study.
+
+Method: the simulated method of moments (McFadden 1989; Gouriéroux & Monfort 1996).
+
+Moments. For each condition ``c`` and measure ``m`` (interaction time, teaching efficiency,
+distractor score, trial duration, prompts per trial) the study gives the mean and the
+between-participant SD of the participants' per-condition values (each participant's mean over
+the condition's trials). The distractor score is divided by its grand mean, in the observed
+and in the simulated data alike, because an imported study keeps the source's unit (the
+original game's events per second) and labkit's game scores a fraction of time: only its
+pattern over conditions is comparable.
+
+Objective. With the observed moment :math:`\\hat m_j`, its standard error :math:`s_j`
+(:math:`SD/\\sqrt n` for a mean, :math:`SD/\\sqrt{2(n-1)}` for an SD) and the moment
+:math:`\\tilde m_j(\\theta)` of :math:`S` simulated participants,
+
+.. math::
+    J(\\theta) = \\sum_j \\frac{(\\tilde m_j(\\theta) - \\hat m_j)^2}
+                              {s_j^2\\,(1 + n/S)}
+
+(the factor :math:`1 + n/S` is the simulation noise of :math:`\\tilde m_j`). The simulated
+participants keep the same seeds for every :math:`\\theta` (common random numbers), so
+:math:`J` changes only with :math:`\\theta`.
+
+Parameters :math:`\\theta`: the population means of the parameters whose mechanisms the
+measures inform (``FITTED``), and one factor that scales every between-participant SD of the
+protocol. Condition enters only through the mechanisms (glance rate with and without an alert
+channel, what each channel lets it see); no parameter is set per condition.
+
+Optimiser (seeded, within the protocol's ranges): a Latin hypercube over the box
+(``scipy.stats.qmc``) for half the budget, then Nelder–Mead (``scipy.optimize.minimize``) from
+the best point for the rest; ``budget`` counts simulated studies (evaluations of :math:`J`).
+
+Uncertainty: the asymptotic SMM covariance with this diagonal weight,
+:math:`(1 + n/S)\\,(G^\\top \\Omega^{-1} G)^{-1}`, :math:`\\Omega = \\mathrm{diag}(s_j^2)`,
+with the Jacobian :math:`G` of the moments by forward differences (one evaluation per
+parameter, from the budget).
+
+Held-out check: the participants are split in two (seeded); a fit on one part predicts the
+other's moments, reported as :math:`J` per moment on the held-out part beside the in-sample one.
+
+References
+----------
+.. [1] McFadden, D. (1989). A method of simulated moments for estimation of discrete response
+   models without numerical integration. Econometrica, 57(5), 995-1026.
+.. [2] Gouriéroux, C., & Monfort, A. (1996). Simulation-Based Econometric Methods. Oxford.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from labkit.design.executor import open_executor, run_tasks
+from labkit.design.task import ParticipantTask, run_participant_task
+from labkit.errors import SimError
+from labkit.seeding import component_rng
+from labkit.sim.params_file import FittedParticipants, write_sim_params
+from labkit.spec.protocol import Protocol, SpreadParam
+
+__all__ = ["FITTED", "FIT_MEASURES", "FitResult", "fit_model", "observed_values",
+           "simulated_values"]
+
+#: Parameters whose population means are fitted (the others keep the protocol's values).
+FITTED = ("rationality", "teach_guess_s", "confidence_threshold", "glance_rate_hz",
+          "glance_rate_with_alerts_hz", "prompt_answer_s", "distractor_skill")
+#: The measures matched, as named in the fit report.
+FIT_MEASURES = ("interaction_time_s", "teaching_efficiency", "distractor_score",
+                "trial_time_s", "prompts")
+_SPREAD_RANGE = (0.25, 3.0)   # the factor on the protocol's between-participant SDs
+_NORMALISED = "distractor_score"
+
+
+@dataclass
+class FitResult:
+    """What :func:`fit_model` found (see the module docstring)."""
+
+    protocol_id: str
+    estimate: dict[str, float]
+    stderr: dict[str, float]
+    objective: float
+    evaluations: int
+    moments: pd.DataFrame
+    heldout: pd.DataFrame
+    history: list[tuple[dict[str, float], float]] = field(default_factory=list)
+    spread: dict[str, SpreadParam] = field(default_factory=dict)
+    messages: list[str] = field(default_factory=list)
+
+
+# ------------------------------------------------------------------------ the data
+def observed_values(folder: str | Path) -> tuple[pd.DataFrame, Protocol]:
+    """Per participant × condition, each measure's mean over its trials, from a study folder.
+
+    Reads the ledger's per-trial metrics (``labkit.record.tables.read_study``); the trial
+    duration is the recorded ``trial_time_s`` (an import's) or the span of the trial's log
+    times (a labkit study's), prompts the recorded prompt count.
+    """
+    from labkit.record.tables import read_study
+
+    study = read_study(folder)
+    trials = study.analysed_trials()
+    trials = trials[~trials["practice"].astype(bool)]
+    if trials.empty:
+        raise SimError(f"{folder}: no complete trials of active participants to fit to")
+    columns = {"interaction_time_s": "recorded_interaction_time_s",
+               "teaching_efficiency": "recorded_teaching_efficiency",
+               "distractor_score": "recorded_distractor_score",
+               "trial_time_s": "recorded_trial_time_s",
+               "prompts": ("recorded_prompt_count", "recorded_prompts")}
+    frame = pd.DataFrame({"participant": trials["participant"],
+                          "condition": trials["condition"]})
+    if "recorded_trial_time_s" not in trials:
+        # A labkit study's ledger has each trial's first and last log time (session clock).
+        from labkit.record.db import open_study
+
+        with open_study(folder) as ledger:
+            spans = {t.id: ((t.last_log_time_ns or 0) - (t.first_log_time_ns or 0)) / 1e9
+                     for t in ledger.trials()}
+        trials = trials.assign(recorded_trial_time_s=trials["trial"].map(spans))
+    for measure, source in columns.items():
+        names = source if isinstance(source, tuple) else (source,)
+        found = next((n for n in names if n in trials), None)
+        if found is None:
+            raise SimError(f"{folder}: the trials have no {measure} ({' or '.join(names)}); "
+                           f"the fit needs {list(FIT_MEASURES)}")
+        frame[measure] = pd.to_numeric(trials[found], errors="coerce").to_numpy()
+    per = frame.groupby(["participant", "condition"], sort=False).mean().reset_index()
+    return per, study.protocol
+
+
+def simulated_values(records: Sequence[dict[str, Any]]) -> pd.DataFrame:
+    """The same table from simulated participants' records."""
+    rows = []
+    for record in records:
+        for trial in record["trials"]:
+            if trial["practice"]:
+                continue
+            rows.append({"participant": f"{record['replicate']}/{record['code']}",
+                         "condition": trial["condition"],
+                         "interaction_time_s": trial["interaction_time_s"],
+                         "teaching_efficiency": trial["teaching_efficiency"],
+                         "distractor_score": trial["distractor_score"],
+                         "trial_time_s": trial["duration_s"], "prompts": trial["prompts"]})
+    frame = pd.DataFrame(rows).astype({m: float for m in FIT_MEASURES})
+    return frame.groupby(["participant", "condition"], sort=False).mean().reset_index()
+
+
+def moments(values: pd.DataFrame, order: Sequence[str]) -> pd.DataFrame:
+    """``condition, measure, statistic (mean|sd), value, se, n`` of a per-condition table."""
+    data = values.copy()
+    grand = float(data[_NORMALISED].mean())
+    data[_NORMALISED] = data[_NORMALISED] / grand if grand else np.nan
+    rows = []
+    for condition in order:
+        part = data[data["condition"] == condition]
+        for measure in FIT_MEASURES:
+            x = part[measure].dropna().to_numpy(dtype=float)
+            n = len(x)
+            mean = float(x.mean()) if n else math.nan
+            sd = float(x.std(ddof=1)) if n > 1 else math.nan
+            rows.append((condition, measure, "mean", mean, sd / math.sqrt(n) if n else math.nan,
+                         n))
+            rows.append((condition, measure, "sd", sd,
+                         sd / math.sqrt(2 * (n - 1)) if n > 1 else math.nan, n))
+    return pd.DataFrame(rows, columns=["condition", "measure", "statistic", "value", "se", "n"])
+
+
+# ------------------------------------------------------------------------ the objective
+@dataclass
+class _Problem:
+    protocol: Protocol
+    observed: pd.DataFrame
+    participants: int
+    seed: int
+    workers: int | None
+    scheduler: str | None
+    lower: np.ndarray
+    upper: np.ndarray
+    names: tuple[str, ...]
+    evaluations: int = 0
+    history: list[tuple[dict[str, float], float]] = field(default_factory=list)
+
+    def spread(self, theta: np.ndarray) -> dict[str, SpreadParam]:
+        base = self.protocol.simulated_participant
+        k = float(theta[-1])
+        out = {}
+        for name, p in base.items():
+            mean = float(theta[self.names.index(name)]) if name in self.names else p.mean
+            out[name] = SpreadParam(mean, p.sd * k, p.min, p.max)
+        return out
+
+    def theta_dict(self, theta: np.ndarray) -> dict[str, float]:
+        return {**{n: float(theta[i]) for i, n in enumerate(self.names)},
+                "spread_factor": float(theta[-1])}
+
+    def simulate(self, thetas: Sequence[np.ndarray]) -> list[pd.DataFrame]:
+        """Simulated moments for each parameter vector (one simulated study each)."""
+        # Common random numbers: participant i has the same seed under every theta.
+        pairs = [(j, ParticipantTask(self.protocol.text, FittedParticipants(self.spread(theta)),
+                                     self.seed, 0, i))
+                 for j, theta in enumerate(thetas) for i in range(self.participants)]
+        owner = {id(task): j for j, task in pairs}
+        results: dict[int, list[dict[str, Any]]] = {j: [] for j in range(len(thetas))}
+        with open_executor(self.scheduler, workers=self.workers) as factory:
+            run_tasks([task for _, task in pairs], run_participant_task, factory,
+                      lambda task, result: results[owner[id(task)]].append(result))
+        self.evaluations += len(thetas)
+        order = list(self.protocol.condition_ids)
+        return [moments(simulated_values(results[j]), order) for j in range(len(thetas))]
+
+    def objective(self, simulated: pd.DataFrame, observed: pd.DataFrame | None = None) -> float:
+        obs = self.observed if observed is None else observed
+        return float(np.nansum(self.terms(simulated, obs)))
+
+    def terms(self, simulated: pd.DataFrame, observed: pd.DataFrame) -> np.ndarray:
+        n = observed["n"].to_numpy(dtype=float)
+        se2 = observed["se"].to_numpy(dtype=float) ** 2 * (1.0 + n / self.participants)
+        diff = simulated["value"].to_numpy(dtype=float) - observed["value"].to_numpy(dtype=float)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            terms = np.where(se2 > 0, diff * diff / se2, np.nan)
+        return terms
+
+
+def _fit(problem: _Problem, budget: int, seed: int,
+         on_progress: Callable[[int, int], None] | None) -> tuple[np.ndarray, float]:
+    from scipy.optimize import minimize
+    from scipy.stats import qmc
+
+    lower, upper = problem.lower, problem.upper
+    dim = len(lower)
+    n_init = max(1, budget // 2)
+    unit = qmc.LatinHypercube(d=dim, seed=np.random.default_rng(seed)).random(n_init)
+    starts = [lower + u * (upper - lower) for u in unit]
+    scores = [problem.objective(m) for m in problem.simulate(starts)]
+    for theta, score in zip(starts, scores, strict=True):
+        problem.history.append((problem.theta_dict(theta), score))
+    if on_progress is not None:
+        on_progress(problem.evaluations, budget)
+    best = int(np.nanargmin(scores))
+    x0 = (starts[best] - lower) / (upper - lower)
+    remaining = budget - n_init
+    if remaining <= 0:
+        return starts[best], scores[best]
+
+    def f(u: np.ndarray) -> float:
+        theta = lower + np.clip(u, 0.0, 1.0) * (upper - lower)
+        score = problem.objective(problem.simulate([theta])[0])
+        problem.history.append((problem.theta_dict(theta), score))
+        if on_progress is not None:
+            on_progress(problem.evaluations, budget)
+        return score
+
+    result = minimize(f, x0, method="Nelder-Mead", bounds=[(0.0, 1.0)] * dim,
+                      options={"maxfev": remaining, "initial_simplex": _simplex(x0),
+                               "xatol": 1e-3, "fatol": 1e-3})
+    theta = lower + np.clip(result.x, 0.0, 1.0) * (upper - lower)
+    if result.fun <= scores[best]:
+        return theta, float(result.fun)
+    return starts[best], scores[best]
+
+
+def _simplex(x0: np.ndarray, step: float = 0.15) -> np.ndarray:
+    """A Nelder–Mead start simplex of ``step`` of each range around ``x0``, inside the box."""
+    points = [x0]
+    for i in range(len(x0)):
+        p = x0.copy()
+        p[i] = p[i] + step if p[i] + step <= 1.0 else p[i] - step
+        points.append(p)
+    return np.array(points)
+
+
+def _stderr(problem: _Problem, theta: np.ndarray, base: pd.DataFrame) -> np.ndarray:
+    """Standard errors from the asymptotic SMM covariance (forward-difference Jacobian)."""
+    lower, upper = problem.lower, problem.upper
+    h = 0.05 * (upper - lower)
+    shifted = []
+    for i in range(len(theta)):
+        t = theta.copy()
+        t[i] = t[i] + h[i] if t[i] + h[i] <= upper[i] else t[i] - h[i]
+        shifted.append(t)
+    columns = []
+    for t, sim in zip(shifted, problem.simulate(shifted), strict=True):
+        step = t - theta
+        i = int(np.flatnonzero(step)[0])
+        columns.append((sim["value"].to_numpy() - base["value"].to_numpy()) / step[i])
+    G = np.column_stack(columns)
+    obs = problem.observed
+    n = obs["n"].to_numpy(dtype=float)
+    omega = obs["se"].to_numpy(dtype=float) ** 2
+    keep = np.isfinite(G).all(axis=1) & np.isfinite(omega) & (omega > 0)
+    G, omega, n = G[keep], omega[keep], n[keep]
+    info = G.T @ (G / omega[:, None])
+    inflate = 1.0 + float(np.mean(n)) / problem.participants
+    # A parameter that moves no moment is not identified: its SE is undefined (NaN), not 0.
+    moved = np.abs(G).sum(axis=0) > 0
+    se = np.full(len(theta), np.nan)
+    if moved.any():
+        sub = info[np.ix_(moved, moved)]
+        with contextlib.suppress(np.linalg.LinAlgError):  # pinv's SVD did not converge
+            se[moved] = np.sqrt(np.clip(np.diag(inflate * np.linalg.pinv(sub)), 0.0, None))
+    return se
+
+
+def _split(participants: Sequence[str], seed: int) -> tuple[list[str], list[str]]:
+    codes = sorted(participants)
+    rng = component_rng(seed, "fit", "heldout")
+    chosen = set(rng.permutation(len(codes))[: max(1, len(codes) // 2)].tolist())
+    train = [c for i, c in enumerate(codes) if i not in chosen]
+    test = [c for i, c in enumerate(codes) if i in chosen]
+    return train, test
+
+
+def fit_model(
+    study: str | Path,
+    *,
+    budget: int = 40,
+    seed: int = 0,
+    participants: int | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    out: Path | None = None,
+    heldout: bool = True,
+    on_progress: Callable[[int, int], None] | None = None,
+) -> FitResult:
+    """Fit the simulated participant to the study at ``study`` (see the module docstring).
+
+    Parameters
+    ----------
+    study : path-like
+        A study folder (an imported one, or any labkit study).
+    budget : int
+        Simulated studies for the main fit (the held-out fit gets half, the standard errors
+        one per parameter more).
+    seed : int
+        Seeds the optimiser and the simulated participants.
+    participants : int, optional
+        Simulated participants per simulated study (default: as many as the study has).
+    workers, scheduler :
+        Where the simulations run (:func:`labkit.design.executor.open_executor`).
+    out : Path, optional
+        Write the parameters file here.
+    heldout : bool
+        Also run the held-out check.
+    """
+    if budget < 2:
+        raise SimError(f"--budget must be at least 2 simulated studies; got {budget}")
+    per, protocol = observed_values(study)
+    order = list(protocol.condition_ids)
+    codes = sorted(per["participant"].unique())
+    size = participants or len(codes)
+    spreads = protocol.simulated_participant
+    names = tuple(n for n in FITTED if n in spreads)
+    lower = np.array([spreads[n].min for n in names] + [_SPREAD_RANGE[0]])
+    upper = np.array([spreads[n].max for n in names] + [_SPREAD_RANGE[1]])
+
+    def problem_for(rows: pd.DataFrame) -> _Problem:
+        return _Problem(protocol, moments(rows, order), size, seed, workers, scheduler, lower,
+                        upper, names)
+
+    main = problem_for(per)
+    theta, score = _fit(main, budget, seed, on_progress)
+    best_sim = main.simulate([theta])[0]
+    stderr = _stderr(main, theta, best_sim)
+    table = main.observed[["condition", "measure", "statistic", "n"]].copy()
+    table["observed"] = main.observed["value"]
+    table["observed_se"] = main.observed["se"]
+    table["simulated"] = best_sim["value"].to_numpy()
+    scale = table["observed_se"] * np.sqrt(1.0 + table["n"] / size)
+    table["z"] = ((table["simulated"] - table["observed"]) / scale).where(scale > 0)
+    held = pd.DataFrame()
+    if heldout and len(codes) >= 4:
+        train, test = _split(codes, seed)
+        part = problem_for(per[per["participant"].isin(train)])
+        part.participants = size
+        theta_train, _ = _fit(part, max(2, budget // 2), seed + 1, None)
+        sim_train = part.simulate([theta_train])[0]
+        test_obs = moments(per[per["participant"].isin(test)], order)
+        held = test_obs[["condition", "measure", "statistic"]].copy()
+        held["train_terms"] = part.terms(sim_train, part.observed)
+        held["heldout_terms"] = part.terms(sim_train, test_obs)
+        held.attrs.update(train=train, test=test)
+    messages = _unreproduced(table, order)
+    result = FitResult(protocol.id, main.theta_dict(theta),
+                       dict(zip([*names, "spread_factor"], stderr.tolist(), strict=True)),
+                       score, main.evaluations, table, held, main.history,
+                       main.spread(theta), messages)
+    if out is not None:
+        write_sim_params(out, result.spread, protocol_id=protocol.id, fit={
+            "method": "simulated method of moments (see labkit.design.fit)",
+            "study": str(study), "budget": budget, "seed": seed,
+            "simulated_participants_per_study": size, "objective": score,
+            "evaluations": main.evaluations, "estimate": result.estimate,
+            "stderr": result.stderr})
+    return result
+
+
+def _unreproduced(table: pd.DataFrame, order: Sequence[str]) -> list[str]:
+    """Effects of the study the fitted model does not reproduce, in words."""
+    means = table[table["statistic"] == "mean"]
+    notes = []
+    for measure in FIT_MEASURES:
+        part = means[means["measure"] == measure].set_index("condition")
+        if part.empty or part["observed"].isna().all():
+            continue
+        obs_best = part["observed"].idxmin() if measure in (
+            "interaction_time_s", "trial_time_s") else part["observed"].idxmax()
+        sim_best = part["simulated"].idxmin() if measure in (
+            "interaction_time_s", "trial_time_s") else part["simulated"].idxmax()
+        if obs_best != sim_best:
+            notes.append(f"{measure}: the study's best condition is {obs_best}, the fitted "
+                         f"model's is {sim_best}")
+        off = part[part["z"].abs() > 3] if "z" in part else part.iloc[0:0]
+        for condition, row in off.iterrows():
+            notes.append(f"{measure} in {condition}: observed {row['observed']:.3g}, "
+                         f"simulated {row['simulated']:.3g} (z = {row['z']:.1f})")
+    return notes

@@ -1,0 +1,110 @@
+"""labkit fit-model and --sim-params: a small seeded fit of demo-quick (CI's budget), the file
+accepted by session run, demo and simulate, its sha256 in the ledger's provenance."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from labkit.cli import app
+from labkit.record.db import create_study, open_study
+from labkit.sim import FittedParticipants, load_sim_params, sim_params_factory, write_sim_params
+from labkit.spec.protocol import SpreadParam, bundled_protocol, load_protocol
+from labkit.study.enrolment import enrol
+
+QUICK = bundled_protocol("demo-quick")
+
+
+def _params_file(tmp_path: Path) -> Path:
+    path = tmp_path / "params.yaml"
+    write_sim_params(path, {"distractor_skill": SpreadParam(0.55, 0.0, 0.4, 1.0),
+                            "rationality": SpreadParam(9.0, 0.0, 4.0, 25.0)},
+                     protocol_id="demo-quick")
+    return path
+
+
+def test_a_params_file_sets_the_participants_parameters(tmp_path: Path) -> None:
+    path = _params_file(tmp_path)
+    spread, digest = load_sim_params(path)
+    assert digest == hashlib.sha256(path.read_bytes()).hexdigest()
+    factory, sha = sim_params_factory(path)
+    assert isinstance(factory, FittedParticipants) and sha == digest
+    protocol = load_protocol(QUICK)
+    sim = factory(protocol, 0, 7)
+    assert (sim.params.distractor_skill, sim.params.rationality) == (0.55, 9.0)
+    # the others still come from the protocol's spreads
+    default = FittedParticipants({})(protocol, 0, 7).params
+    assert sim.params.decision_interval_s == default.decision_interval_s
+
+
+def test_a_bad_params_file_is_one_line(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("format: labkit-sim-params/1\nsimulated_participant:\n  wisdom: "
+                   "{mean: 1, sd: 0, min: 0, max: 2}\n")
+    with pytest.raises(Exception, match=r"unknown parameters \['wisdom'\]"):
+        load_sim_params(bad)
+
+
+def test_session_run_records_the_params_sha256(tmp_path: Path) -> None:
+    path = _params_file(tmp_path)
+    folder = tmp_path / "study"
+    with create_study(folder, QUICK) as ledger:
+        enrol(ledger, "P01", consent=True)
+    result = CliRunner().invoke(app, ["session", "run", str(folder), "P01", "--participant",
+                                      "sim", "--yes", "--no-familiarisation", "--sim-params",
+                                      str(path)])
+    assert result.exit_code == 0, result.output
+    with open_study(folder) as ledger:
+        rows = [p for p in ledger.provenance() if p.session_id is not None]
+    assert [p.sim_params_sha256 for p in rows] == [hashlib.sha256(path.read_bytes()).hexdigest()]
+    person = CliRunner().invoke(app, ["session", "run", str(folder), "P01", "--sim-params",
+                                      str(path)])
+    assert person.exit_code == 2 and "add --participant sim" in person.output
+
+
+@pytest.mark.slow
+def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
+    out = tmp_path / "fit" / "params.yaml"
+    result = CliRunner().invoke(app, ["fit-model", str(quick_demo.folder), "--budget", "4",
+                                      "--participants", "2", "--workers", "1", "--seed", "2",
+                                      "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    spread, _ = load_sim_params(out)
+    assert {"rationality", "teach_guess_s", "distractor_skill"} <= set(spread)
+    report = (out.parent / "fit.md").read_text()
+    for heading in ("## Parameters", "## Observed vs simulated", "## Held-out check",
+                    "## What the model does not reproduce"):
+        assert heading in report
+    assert (out.parent / "fit.png").stat().st_size > 1000
+    assert "J = " in result.output
+    # the fitted file drives a simulated study (simulate --params)
+    sim = CliRunner().invoke(app, ["simulate", "demo-quick", "--participants", "2",
+                                   "--replicates", "1", "--workers", "1", "--params", str(out),
+                                   "--out", str(tmp_path / "sim")])
+    assert sim.exit_code == 0, sim.output
+    import json
+
+    manifest = json.loads((tmp_path / "sim" / "design.json").read_text())
+    assert manifest["sim_params_sha256"] == hashlib.sha256(out.read_bytes()).hexdigest()
+
+
+def test_moments_of_a_table() -> None:
+    import pandas as pd
+
+    from labkit.design.fit import moments
+
+    values = pd.DataFrame({"participant": ["a", "b", "a", "b"], "condition": ["x", "x", "y", "y"],
+                           "interaction_time_s": [1.0, 3.0, 2.0, 2.0],
+                           "teaching_efficiency": [0.1, 0.3, 0.2, 0.2],
+                           "distractor_score": [1.0, 1.0, 3.0, 3.0],
+                           "trial_time_s": [5.0, 7.0, 6.0, 6.0], "prompts": [1.0, 1.0, 2.0, 2.0]})
+    table = moments(values, ["x", "y"]).set_index(["condition", "measure", "statistic"])
+    assert table.loc[("x", "interaction_time_s", "mean"), "value"] == 2.0
+    assert table.loc[("x", "interaction_time_s", "sd"), "value"] == pytest.approx(math.sqrt(2))
+    assert table.loc[("x", "interaction_time_s", "mean"), "se"] == pytest.approx(1.0)
+    # the distractor score is divided by its grand mean (2.0): only its pattern is compared
+    assert table.loc[("y", "distractor_score", "mean"), "value"] == 1.5
