@@ -45,3 +45,10 @@ def test_bad_arguments_exit_two_with_one_line(tmp_path: Path) -> None:
                                       "--out", str(tmp_path / "y")])
     assert result.exit_code == 2 and "not a simulated-participant parameters file" in \
         result.output
+
+
+def test_the_design_benchmark_prints_cpu_per_participant() -> None:
+    result = CliRunner().invoke(app, ["bench", "design", "--quick"])
+    assert result.exit_code == 0, result.output
+    assert "CPU per participant, s" in result.output and "CPU per tick, us" in result.output
+    assert "autonomy (inference, assistance, prompts)" in result.output
