@@ -30,6 +30,7 @@ def _params_file(tmp_path: Path) -> Path:
 def test_a_params_file_sets_the_participants_parameters(tmp_path: Path) -> None:
     path = _params_file(tmp_path)
     spread, digest = load_sim_params(path)
+    assert spread["distractor_skill"] == SpreadParam(0.55, 0.0, 0.4, 1.0)
     assert digest == hashlib.sha256(path.read_bytes()).hexdigest()
     factory, sha = sim_params_factory(path)
     assert isinstance(factory, FittedParticipants) and sha == digest
