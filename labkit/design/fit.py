@@ -3,7 +3,7 @@
 Method: the simulated method of moments (McFadden 1989; Gouriéroux & Monfort 1996).
 
 Moments. For each condition ``c`` and measure ``m`` (interaction time, teaching efficiency,
-distractor score, trial duration, prompts per trial) the study gives the mean and the
+distractor score, trial duration, prompt count per trial) the study gives the mean and the
 between-participant SD of the participants' per-condition values (each participant's mean over
 the condition's trials). The distractor score is divided by its grand mean, in the observed
 and in the simulated data alike, because an imported study keeps the source's unit (the
@@ -73,7 +73,7 @@ FITTED = ("rationality", "teach_guess_s", "confidence_threshold", "glance_rate_h
           "glance_rate_with_alerts_hz", "prompt_answer_s", "distractor_skill")
 #: The measures matched, as named in the fit report.
 FIT_MEASURES = ("interaction_time_s", "teaching_efficiency", "distractor_score",
-                "trial_time_s", "prompts")
+                "trial_time_s", "prompt_count")
 _SPREAD_RANGE = (0.25, 3.0)   # the factor on the protocol's between-participant SDs
 _NORMALISED = "distractor_score"
 
@@ -113,7 +113,7 @@ def observed_values(folder: str | Path) -> tuple[pd.DataFrame, Protocol]:
                "teaching_efficiency": "recorded_teaching_efficiency",
                "distractor_score": "recorded_distractor_score",
                "trial_time_s": "recorded_trial_time_s",
-               "prompts": ("recorded_prompt_count", "recorded_prompts")}
+               "prompt_count": ("recorded_prompt_count", "recorded_prompts")}
     frame = pd.DataFrame({"participant": trials["participant"],
                           "condition": trials["condition"]})
     if "recorded_trial_time_s" not in trials:
@@ -147,7 +147,8 @@ def simulated_values(records: Sequence[dict[str, Any]]) -> pd.DataFrame:
                          "interaction_time_s": trial["interaction_time_s"],
                          "teaching_efficiency": trial["teaching_efficiency"],
                          "distractor_score": trial["distractor_score"],
-                         "trial_time_s": trial["duration_s"], "prompts": trial["prompts"]})
+                         "trial_time_s": trial["duration_s"],
+                         "prompt_count": trial["prompt_count"]})
     frame = pd.DataFrame(rows).astype({m: float for m in FIT_MEASURES})
     return frame.groupby(["participant", "condition"], sort=False).mean().reset_index()
 
@@ -407,7 +408,7 @@ def _unreproduced(table: pd.DataFrame, order: Sequence[str]) -> list[str]:
     notes = []
     for measure in FIT_MEASURES:
         part = means[means["measure"] == measure].set_index("condition")
-        if part.empty or part["observed"].isna().all():
+        if part.empty or part["observed"].isna().all() or part["simulated"].isna().all():
             continue
         obs_best = part["observed"].idxmin() if measure in (
             "interaction_time_s", "trial_time_s") else part["observed"].idxmax()

@@ -112,7 +112,7 @@ def dry_run_table(records: Sequence[dict[str, Any]], protocol: Protocol) -> pd.D
             "duration_mean_s": g["duration_s"].mean(), "duration_sd_s": g["duration_s"].std(),
             "duration_max_s": g["duration_s"].max(),
             "time_limit_reached": int((g["end_reason"] == "time_limit").sum()),
-            "prompts_per_trial": g["prompts"].mean(),
+            "prompts_per_trial": g["prompt_count"].mean(),
             "critical_fraction": g["critical_ticks"].sum() / max(int(g["ticks"].sum()), 1)})
     table = pd.DataFrame(out, columns=columns)
     tasks = {t: i for i, t in enumerate(protocol.task_ids)}

@@ -30,7 +30,7 @@ __all__ = ["ParticipantTask", "participant_code", "run_participant_task", "task_
 
 #: The trial-loop measures a task keeps per trial (``TrialResult.metrics`` keys).
 TRIAL_MEASURES = ("interaction_time_s", "final_belief_true_goal", "teaching_efficiency",
-                  "distractor_score", "prompts", "distance_to_goal_m")
+                  "distractor_score", "prompt_count", "distance_to_goal_m")
 
 _PROTOCOLS: dict[str, Protocol] = {}
 

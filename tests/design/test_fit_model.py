@@ -102,7 +102,8 @@ def test_moments_of_a_table() -> None:
                            "interaction_time_s": [1.0, 3.0, 2.0, 2.0],
                            "teaching_efficiency": [0.1, 0.3, 0.2, 0.2],
                            "distractor_score": [1.0, 1.0, 3.0, 3.0],
-                           "trial_time_s": [5.0, 7.0, 6.0, 6.0], "prompts": [1.0, 1.0, 2.0, 2.0]})
+                           "trial_time_s": [5.0, 7.0, 6.0, 6.0],
+                           "prompt_count": [1.0, 1.0, 2.0, 2.0]})
     table = moments(values, ["x", "y"]).set_index(["condition", "measure", "statistic"])
     assert table.loc[("x", "interaction_time_s", "mean"), "value"] == 2.0
     assert table.loc[("x", "interaction_time_s", "sd"), "value"] == pytest.approx(math.sqrt(2))

@@ -100,6 +100,7 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
     dry = pd.read_csv(out / "dry_run.csv")
     assert set(dry["task"]) == {"sorting", "placing"} and (dry["trials"] == 6).all()
     assert ((dry["critical_fraction"] > 0) & (dry["critical_fraction"] < 1)).all()
+    assert (dry["prompts_per_trial"] >= 1).all()  # every demo-quick trial has a prompt
     assert result.tasks_run == 6 and result.cpu_s_per_participant > 0
 
 
