@@ -150,6 +150,9 @@ class SessionOptions:
         ``accept_timing``. Virtual-clock sessions need none.
     accept_timing : bool
         Run although the timing check failed (recorded in the ledger and each start event).
+    sim_params_sha256 : str or None
+        The sha256 of the parameters file ``simulated`` draws from (``--sim-params``); it is
+        recorded in the session's provenance.
     """
 
     robot: str = "sim"
@@ -166,6 +169,7 @@ class SessionOptions:
     live: LiveLink | None = None
     timing: TimingCheck | None = None
     accept_timing: bool = False
+    sim_params_sha256: str | None = None
 
     def __post_init__(self) -> None:
         if self.participant not in PARTICIPANT_KINDS:
@@ -482,7 +486,8 @@ class _Runner:
         # and here leaves a session without trials, which open_session plans again.
         self.ledger.plan_trials(session_id, plan_session(
             self.protocol, order, familiarisation=self.options.familiarisation))
-        self.ledger.record_provenance(session_id=session_id, seeds={"session": seed})
+        self.ledger.record_provenance(session_id=session_id, seeds={"session": seed},
+                                      sim_params_sha256=self.options.sim_params_sha256)
 
     # -- recovery -------------------------------------------------------------------------
     def recover_interrupted(self, outcome: SessionOutcome) -> None:
