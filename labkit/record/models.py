@@ -329,5 +329,5 @@ class Provenance(Base):
     seeds: Mapped[dict[str, Any]] = mapped_column(JSON)
     created_utc_ns: Mapped[int] = mapped_column(BigInteger)
     #: sha256 of the simulated participant's parameters file (``--sim-params``), if one was
-    #: used (migration 0004).
+    #: used (migration 0006).
     sim_params_sha256: Mapped[str | None] = mapped_column(String(64), nullable=True)
