@@ -63,8 +63,10 @@ def simulated_demographics(seed: int, code: str) -> dict[str, object]:
         "age": int(min(40, max(18, round(rng.normal(24.3, 3.0))))),
         "gender": str(rng.choice(["female", "male"], p=[0.4, 0.6])),
         "handedness": str(rng.choice(["right", "left"], p=[0.9, 0.1])),
-        "robot_experience": str(rng.choice(["yes", "no"])),
-        "ar_experience": str(rng.choice(["yes", "no"], p=[0.2, 0.8])),
+        # The default protocol's choices (labkit.spec.protocol.DEFAULT_DEMOGRAPHICS), which
+        # enrolment validates.
+        "robot_experience": str(rng.choice(["none", "some", "regular"], p=[0.5, 0.35, 0.15])),
+        "ar_experience": str(rng.choice(["none", "some", "regular"], p=[0.8, 0.15, 0.05])),
     }
 
 
