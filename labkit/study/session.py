@@ -407,6 +407,11 @@ class _Runner:
         self.reserve = DiskReserve(lock.path.with_suffix(".reserve"))
         self._main = (threading.get_ident()
                       if threading.current_thread() is threading.main_thread() else None)
+        if self._main is not None and signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+            # A process started in the background (nohup, `cmd &` in a script, a CI job)
+            # inherits SIGINT ignored, and then a withdrawal could not interrupt a question
+            # (see _on_stop): the session takes SIGINT back.
+            signal.signal(signal.SIGINT, signal.default_int_handler)
         self.timing = self._check_timing()
         self._start_data = {} if self.timing is None else {"timing_check":
                                                            self.timing.as_dict()}
