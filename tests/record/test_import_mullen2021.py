@@ -178,7 +178,7 @@ def test_import_refuses_unknown_participants_and_a_used_folder(two_participants,
     study, _ = two_participants
     with pytest.raises(RecordError, match="user99"):
         import_mullen2021(users, tmp_path / "new", participants=["user99"])
-    with pytest.raises(Exception, match="not empty"):
+    with pytest.raises(Exception, match="not a new or empty folder"):
         import_mullen2021(users, study, participants=["user1"])
 
 
@@ -194,7 +194,7 @@ def test_import_command(users: Path, tmp_path: Path) -> None:
     assert "skipped userx" in result.output
     assert "imported 1 participants, 20 trials" in " ".join(result.output.split())
     again = runner.invoke(app, ["import", "mullen2021", str(users), str(tmp_path / "s")])
-    assert again.exit_code == 2 and "not empty" in again.output
+    assert again.exit_code == 2 and "not a new or empty folder" in again.output
 
 
 def test_imported_export_says_why_its_questionnaire_is_empty(two_participants,

@@ -548,7 +548,8 @@ def import_mullen2021(
         folders = [f for f in folders if f.name in participants]
     target = Path(study)
     if target.exists() and (not target.is_dir() or any(target.iterdir())):
-        raise RecordError(f"{target} is not a new or empty folder; an import creates a study")
+        raise RecordError(f"{target} is not a new or empty folder; an import creates a study "
+                          "of its own: name a folder that does not exist yet")
     # The study is built in a hidden folder beside the target and renamed into place only
     # when every trial imported: a refused (or killed) import leaves no half-made study.
     target.parent.mkdir(parents=True, exist_ok=True)
