@@ -331,6 +331,11 @@ class _Runner:
         self._waiting = False
         self._main = (threading.get_ident()
                       if threading.current_thread() is threading.main_thread() else None)
+        if self._main is not None and signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+            # A process started in the background (nohup, `cmd &` in a script, a CI job)
+            # inherits SIGINT ignored, and then a withdrawal could not interrupt a question
+            # (see _on_stop): the session takes SIGINT back.
+            signal.signal(signal.SIGINT, signal.default_int_handler)
 
     # -- a stop requested by another command ------------------------------------------------
     def _on_stop(self, reason: str) -> None:
