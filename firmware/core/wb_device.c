@@ -22,16 +22,22 @@ static void put(frame_out *f, const char *s)
     }
 }
 
+/* Decimal by repeated subtraction of powers of ten: an AVR has no divider, and a 32-bit
+ * division in software costs ~600 cycles a digit, which made a reply take most of a ms. */
 static void put_u32(frame_out *f, uint32_t v)
 {
-    char digits[11];
-    uint8_t n = 0;
-    do {
-        digits[n++] = (char)('0' + v % 10u);
-        v /= 10u;
-    } while (v != 0u);
+    static const uint32_t powers[] = {1000000000uL, 100000000uL, 10000000uL, 1000000uL,
+                                      100000uL, 10000uL, 1000u, 100u, 10u, 1u};
     char text[11];
-    for (uint8_t i = 0; i < n; i++) text[i] = digits[n - 1u - i];
+    uint8_t n = 0;
+    for (uint8_t i = 0; i < 10u; i++) {
+        char digit = '0';
+        while (v >= powers[i]) {
+            v -= powers[i];
+            digit++;
+        }
+        if (digit != '0' || n > 0u || i == 9u) text[n++] = digit;
+    }
     text[n] = '\0';
     put(f, text);
 }

@@ -64,11 +64,13 @@ void wb_sched_start(wb_sched *s, const wb_pattern *p, uint8_t power, uint16_t sq
     s->pattern_ms = pattern_ms == 0u ? p->nominal_ms : pattern_ms;
     s->seq = seq;
     s->active = 1;
+    /* The timeline starts on the next millisecond tick, not part-way through this one: every
+     * edge of the pattern then falls on the 1 ms grid, whatever time the command took. */
     if (s->tightened_ms > 0u) {
-        enter(s, WB_PH_PRE_RELEASE, now_ms, s->tightened_ms);
+        enter(s, WB_PH_PRE_RELEASE, now_ms + 1u, s->tightened_ms);
     } else {
         s->phase = WB_PH_IDLE;
-        enter_pattern(s, now_ms);
+        enter_pattern(s, now_ms + 1u);
     }
 }
 
@@ -77,8 +79,12 @@ uint8_t wb_sched_stop(wb_sched *s, uint32_t now_ms)
     uint8_t was_active = s->active;
     uint32_t elapsed = now_ms - s->phase_start_ms;
     uint32_t left;
+    if ((int32_t)elapsed < 0) elapsed = 0; /* stopped before its first tick */
     switch (s->phase) {
     case WB_PH_TIGHTEN:
+        /* The current millisecond has begun and the motor is still pulling: count it, so the
+         * release is never shorter than the tightening (at most 1 ms longer). */
+        elapsed += 1u;
         s->tightened_ms = (uint16_t)(s->tightened_ms +
                                      (elapsed < s->phase_len_ms ? elapsed : s->phase_len_ms));
         break;
@@ -135,7 +141,7 @@ wb_event wb_sched_tick(wb_sched *s, uint32_t now_ms, wb_outputs *out)
     for (;;) {
         uint32_t elapsed = now_ms - s->phase_start_ms;
         uint32_t end = s->phase_start_ms + s->phase_len_ms;
-        if (s->phase == WB_PH_IDLE) break;
+        if (s->phase == WB_PH_IDLE || (int32_t)elapsed < 0) break; /* idle, or not yet started */
         if (s->phase == WB_PH_STEPS) {
             const wb_pattern *p = s->pattern;
             if (elapsed >= s->phase_len_ms) {

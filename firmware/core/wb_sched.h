@@ -52,7 +52,8 @@ void wb_sched_init(wb_sched *s);
 /** Duty (per mille) of power 0..WB_POWER_MAX: power / WB_POWER_MAX, linear, rounded. */
 uint16_t wb_duty_of_power(uint8_t power);
 
-/** Start pattern p now (the caller has pre-empted whatever was active; see wb_sched_stop). */
+/** Start pattern p on the next millisecond tick, now_ms + 1 (the caller has pre-empted
+ * whatever was active; see wb_sched_stop). */
 void wb_sched_start(wb_sched *s, const wb_pattern *p, uint8_t power, uint16_t squeeze_ms,
                     uint32_t pattern_ms, uint16_t seq, uint32_t now_ms);
 

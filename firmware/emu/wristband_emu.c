@@ -8,10 +8,11 @@
  * firmware's heartbeat timeout must mean the same on both sides of the link. It runs until
  * SIGINT/SIGTERM; SIGUSR1 resets the simulated CPU (a device reset mid-session).
  *
- * Trace: after every simulated instruction the harness compares the six PWM compare registers
+ * Trace: every 16 simulated instructions (at most ~2 us) the harness compares the six PWM compare registers
  * and the two H-bridge pins with their last values and writes each change as
  * "<cycle> <name> <value>" (names m0..m5, tighten, loosen; "<cycle> reset 1" on a reset),
- * after a header "# f_cpu <Hz>". Times are simulated CPU cycles, not the wall clock.
+ * after a header "# f_cpu <Hz>"; "<cycle> rx_eol 1" / "<cycle> tx_eol 1" mark the end of each line
+ * the firmware receives / sends. Times are simulated CPU cycles, not the wall clock.
  */
 #define _DEFAULT_SOURCE
 #include <errno.h>
@@ -22,6 +23,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <simavr/avr_uart.h>
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
 #include <simavr/parts/uart_pty.h>
@@ -37,6 +39,16 @@ enum {
 };
 
 static volatile sig_atomic_t g_stop, g_reset;
+static FILE *g_trace;
+
+/* Line ends on the serial link, so a trace relates outputs to frames in simulated time. */
+static void on_uart(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+    if (g_trace != NULL && value == '\n') {
+        fprintf(g_trace, "%llu %s 1\n", (unsigned long long)((avr_t *)param)->cycle,
+                irq->irq == UART_IRQ_INPUT ? "rx_eol" : "tx_eol");
+    }
+}
 
 static void on_stop(int sig) { (void)sig; g_stop = 1; }
 static void on_reset(int sig) { (void)sig; g_reset = 1; }
@@ -72,6 +84,7 @@ int main(int argc, char **argv)
     FILE *trace = NULL;
     unsigned last[8], now_v[8];
     uint64_t start_ns, next_pace = 0;
+    unsigned steps = 0;
     struct sigaction sa;
 
     while ((opt = getopt(argc, argv, "t:l:f")) != -1) {
@@ -116,6 +129,11 @@ int main(int argc, char **argv)
         }
         fprintf(trace, "# f_cpu %u\n", F_CPU_HZ);
         fflush(trace);
+        g_trace = trace;
+        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT),
+                                on_uart, avr);
+        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT),
+                                on_uart, avr);
     }
     uart_pty_init(avr, &pty);
     uart_pty_connect(&pty, '0');
@@ -153,6 +171,10 @@ int main(int argc, char **argv)
             fprintf(stderr, "wristband_emu: the firmware stopped (state %d)\n", state);
             break;
         }
+        /* Every 16th step, and whenever the CPU goes to sleep (before simavr skips the idle
+         * cycles): reading the registers after every instruction made the simulation 3.5 times
+         * slower; 16 instructions are at most ~2 us of simulated time. */
+        if ((++steps & 15u) != 0u && state == cpu_Running) continue;
         read_outputs(avr, now_v);
         for (int i = 0; i < 8; i++) {
             if (now_v[i] != last[i]) {
@@ -178,9 +200,13 @@ int main(int argc, char **argv)
             }
         }
     }
+    g_trace = NULL;
     if (trace != NULL) fclose(trace);
-    uart_pty_stop(&pty);
+    fprintf(stderr, "wristband_emu: simulated %.0f ms in %.0f ms of wall time\n",
+            (double)avr->cycle / (F_CPU_HZ / 1000u), (double)(wall_ns() - start_ns) / 1e6);
+    /* No uart_pty_stop(): it stops its thread with SIGINT, which this harness catches, and
+     * would then wait for it forever. Exiting ends the thread; the kernel closes the pty. */
     if (link_path != NULL) unlink(link_path);
-    avr_terminate(avr);
-    return 0;
+    fflush(NULL);
+    _exit(0);
 }

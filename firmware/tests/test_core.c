@@ -198,8 +198,10 @@ static void check_timeline(const wb_pattern *p, uint16_t squeeze_ms, uint32_t pa
     const uint32_t t0 = 4000000000u; /* close to the 32-bit wrap: differences must still hold */
     wb_sched_init(&s);
     wb_sched_start(&s, p, 7, squeeze_ms, pattern_ms, 5, t0);
+    assert_int_equal(wb_sched_tick(&s, t0, &o), WB_EV_NONE); /* it starts on the next tick */
+    assert_true(all_off(&o));
     for (uint32_t t = 0; t <= end + 5u; t++) {
-        wb_event ev = wb_sched_tick(&s, t0 + t, &o);
+        wb_event ev = wb_sched_tick(&s, t0 + 1u + t, &o);
         if (ev == WB_EV_DONE) {
             assert_int_equal(done_at, UINT32_MAX);
             done_at = t;
@@ -254,12 +256,12 @@ static void test_late_ticks_do_not_drift(void **state)
     (void)state;
     wb_sched_init(&s);
     wb_sched_start(&s, p, 9, 1000, 0, 1, 0);
-    /* A tick 37 ms late lands in the right step; the end is still at 1000 + 3500 + 1000. */
-    wb_sched_tick(&s, 1000 + 1537, &o);
+    /* A tick 37 ms late lands in the right step; the end is still at 1 + 1000 + 3500 + 1000. */
+    wb_sched_tick(&s, 1 + 1000 + 1537, &o);
     assert_int_equal(o.duty[4], 1000);
     assert_int_equal(o.duty[0], 0);
-    assert_int_equal(wb_sched_tick(&s, 5499, &o), WB_EV_NONE);
-    assert_int_equal(wb_sched_tick(&s, 5500, &o), WB_EV_DONE);
+    assert_int_equal(wb_sched_tick(&s, 5500, &o), WB_EV_NONE);
+    assert_int_equal(wb_sched_tick(&s, 5501, &o), WB_EV_DONE);
 }
 
 static void test_squeeze_hard_max_on_time(void **state)
@@ -291,7 +293,7 @@ static void test_guard_cuts_a_pin_driven_too_long(void **state)
     s.phase_len_ms = 5000;
     for (uint32_t t = 0; t < 3000; t++) {
         wb_sched_tick(&s, t, &o);
-        if (t >= WB_SQUEEZE_MAX_ON_MS) assert_false(o.tighten);
+        if (t >= 1u + WB_SQUEEZE_MAX_ON_MS) assert_false(o.tighten);
     }
     assert_true(s.guard_tripped);
 }
@@ -304,13 +306,13 @@ static void test_preemption_releases_squeeze_first(void **state)
     (void)state;
     wb_sched_init(&s);
     wb_sched_start(&s, pattern("up_down"), 9, 1000, 0, 1, 0);
-    for (uint32_t t = 0; t < 600; t++) wb_sched_tick(&s, t, &o);
+    for (uint32_t t = 0; t < 601; t++) wb_sched_tick(&s, t, &o);
     assert_true(o.tighten);
-    assert_true(wb_sched_stop(&s, 600));  /* tightened for 600 ms */
-    wb_sched_start(&s, pattern("left_right"), 9, 1000, 0, 2, 600);
-    for (uint32_t t = 600; t < 600 + 600 + 1000 + 3500 + 1000 + 10; t++) {
+    assert_true(wb_sched_stop(&s, 601));  /* tightened from t = 1 to 601: 600 ms, +1 begun */
+    wb_sched_start(&s, pattern("left_right"), 9, 1000, 0, 2, 601);
+    for (uint32_t t = 601; t < 602 + 600 + 1000 + 3500 + 1000 + 10; t++) {
         wb_event ev = wb_sched_tick(&s, t, &o);
-        if (t == 600) assert_true(o.loosen && !o.tighten);
+        if (t == 602) assert_true(o.loosen && !o.tighten);
         assert_false(o.tighten && o.loosen);
         if (o.loosen && first_tighten_after == 0) loosened++;
         if (o.tighten && first_tighten_after == 0) first_tighten_after = t;
@@ -319,8 +321,8 @@ static void test_preemption_releases_squeeze_first(void **state)
         }
         if (ev == WB_EV_DONE) assert_int_equal(s.seq, 2);
     }
-    assert_int_equal(loosened, 600);          /* exactly what had been reeled in */
-    assert_int_equal(first_tighten_after, 1200);
+    assert_int_equal(loosened, 601);          /* what had been reeled in, never less */
+    assert_int_equal(first_tighten_after, 1203);
     assert_true(all_off(&o));
 }
 
@@ -367,9 +369,9 @@ static void test_play_ack_before_pattern_then_done(void **state)
     assert_int_equal(count_frames(drain(&d), "1 3 ACK*"), 1); /* before any tick */
     for (uint32_t t = 10; t < 200; t++) {
         wb_device_tick(&d, t, &o);
-        if (t < 110) assert_int_equal(o.duty[0], 1000);
+        assert_int_equal(o.duty[0], t >= 11 && t < 111 ? 1000 : 0);
         done += count_frames(drain(&d), "1 3 DONE*");
-        if (t < 110) assert_int_equal(done, 0);
+        if (t < 111) assert_int_equal(done, 0);
     }
     assert_int_equal(done, 1);
     assert_true(all_off(&o));
@@ -392,12 +394,13 @@ static void test_device_preemption_order(void **state)
     assert_non_null(pre);
     assert_non_null(ack);
     assert_true(pre < ack);
-    wb_device_tick(&d, 300, &o);
-    assert_true(o.loosen && !o.tighten); /* the 300 ms squeeze is released first */
-    for (uint32_t t = 301; t < 300 + 300 + 1000 + 2820 + 1000 + 5; t++) {
+    wb_device_tick(&d, 301, &o);
+    assert_true(o.loosen && !o.tighten); /* the 299 (+1) ms squeeze is released first */
+    for (uint32_t t = 302; t < 301 + 300 + 1000 + 2820 + 1000 + 5; t++) {
+        if (t % 200u == 0u) send_body(&d, "1 3 PING", t); /* the host stays alive */
         wb_device_tick(&d, t, &o);
-        assert_int_equal(count_frames(drain(&d), "1 1 DONE"), 0);
-        if (t < 300 + 300 + 1000 + 2820 + 1000 - 1) assert_int_equal(count_frames(drain(&d), "DONE"), 0);
+        int done = count_frames(drain(&d), "1 2 DONE");
+        assert_int_equal(done, t == 301 + 300 + 1000 + 2820 + 1000 ? 1 : 0);
     }
     assert_true(all_off(&o));
 }
@@ -417,7 +420,7 @@ static void test_stop_preempts_and_releases(void **state)
     assert_int_equal(count_frames(out, "1 2 ACK*"), 1);
     for (uint32_t t = 400; t < 800; t++) {
         wb_device_tick(&d, t, &o);
-        assert_true(o.loosen);
+        assert_true(o.loosen); /* tightened from 1 to 400: 399 ms, +1 begun */
     }
     wb_device_tick(&d, 800, &o);
     assert_true(all_off(&o));
