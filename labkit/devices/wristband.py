@@ -46,7 +46,7 @@ __all__ = [
     "WristbandEventKind",
 ]
 
-WristbandEventKind = Literal["ack", "finished", "preempted", "timeout", "fault"]
+WristbandEventKind = Literal["ack", "finished", "preempted", "failed", "timeout", "fault", "status"]
 
 
 class WristbandError(DeviceError):
@@ -59,10 +59,12 @@ class WristbandEvent:
 
     Attributes
     ----------
-    kind : {"ack", "finished", "preempted", "timeout", "fault"}
+    kind : {"ack", "finished", "preempted", "failed", "timeout", "fault", "status"}
         ``ack``: the command arrived and its pattern started; ``finished``: its pattern ended;
-        ``preempted``: a newer command replaced it; ``timeout``: no acknowledgement within the
-        driver's timeout; ``fault``: a device fault (``detail`` says which).
+        ``preempted``: a newer command replaced it; ``failed``: the device refused it or it
+        was cut (a fail-safe, a reset, a lost link; ``detail`` says which); ``timeout``: no
+        acknowledgement within the driver's timeout; ``fault``: a device fault (``detail``
+        says which); ``status``: a link event such as ``"reconnected: ..."`` (not a fault).
     command_id : int
         The id :meth:`Wristband.play` returned (``-1`` for faults not tied to a command).
     t_ns : int

@@ -6,7 +6,9 @@ firmware's C tables are generated: host and device cannot drift, and a non-edita
 still knows the patterns. The firmware reports the table's CRC-16 in ``HELLO``;
 :attr:`PatternTable.crc_hex` is the same number for this copy.
 
-A ``PLAY`` of pattern p with ``squeeze_ms`` and ``pattern_ms`` plays, from its acceptance:
+A ``PLAY`` of pattern p with ``squeeze_ms`` and ``pattern_ms`` plays, from its start (the
+firmware's first millisecond tick after it accepted the command, so that every edge falls on
+its 1 ms grid):
 
 * tighten for :math:`s = \\min(\\text{squeeze\\_ms}, s_{max})` if p squeezes (else :math:`s = 0`),
 * p's steps rescaled to :math:`L` = ``pattern_ms`` (or the nominal length :math:`N` when 0):
@@ -67,7 +69,7 @@ class Pattern:
 
 @dataclass(frozen=True, slots=True)
 class Timeline:
-    """When each output is on during one ``PLAY``, ms from the command's acceptance.
+    """When each output is on during one ``PLAY``, ms from the pattern's start.
 
     Attributes
     ----------
