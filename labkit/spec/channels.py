@@ -50,6 +50,7 @@ __all__ = [
     "ROBOT_STATE",
     "TF",
     "TRIAL_EVENTS",
+    "WRISTBAND_FRAMES",
     "Channel",
     "MessageValidationError",
     "UnknownTopicError",
@@ -77,6 +78,7 @@ TRIAL_EVENTS = "/trial/events"
 DEVICE_STATUS = "/device/status"
 CLOCK_ANCHOR = "/clock/anchor"
 CONTROL_TICK = "/control/tick"
+WRISTBAND_FRAMES = "/wristband/frames"
 
 
 class UnknownTopicError(RecordError, KeyError):
@@ -151,6 +153,8 @@ CHANNELS: dict[str, Channel] = {
                 True),
         Channel(CLOCK_ANCHOR, "labkit.ClockAnchor", "event", "labkit.study (session clock)"),
         Channel(CONTROL_TICK, "labkit.ControlTick", "control", "labkit.study (scheduler)"),
+        Channel(WRISTBAND_FRAMES, "labkit.WristbandFrame", "event",
+                "labkit.devices.wristband_serial", True),
     )
 }
 
