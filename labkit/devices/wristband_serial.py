@@ -34,6 +34,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from labkit.clock import Clock, WallClock
+from labkit.devices.views import HapticCue
 from labkit.devices.wristband import (
     Wristband,
     WristbandError,
@@ -50,7 +51,6 @@ from labkit.devices.wristband_wire import (
     decode,
     encode,
 )
-from labkit.feedback.views import HapticCue
 
 __all__ = ["DeviceInfo", "SerialWristband", "WristbandVersionError", "parse_port_spec"]
 
