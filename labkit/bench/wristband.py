@@ -5,7 +5,8 @@ Python twin, the firmware's C core built for the host (``firmware/build/native/w
 and the AVR image under simavr at 115200 baud (``firmware/build/emu/wristband_emu``); the last
 two are skipped with a note when ``make -C firmware native emu-build`` has not been run. One
 command every 30 ms (each acknowledged before the next); latency is the driver's, from writing
-the frame to reading its ``ACK`` (wall clock). ``play()`` is timed on the calling thread:
+the frame to reading its ``ACK`` (wall clock); ``play->write`` is the wait in the queue before
+the I/O thread writes it (it looks every millisecond). ``play()`` is timed on the calling thread:
 wall time and that thread's CPU time (``CLOCK_THREAD_CPUTIME_ID``) per call.
 """
 
@@ -77,6 +78,7 @@ def main(quick: bool) -> None:
             continue
         with opener() as path, SerialWristband(path, ack_timeout_s=2.0) as band:
             latencies: list[int] = []
+            queued: list[int] = []
             for _ in range(n):
                 t0, c0 = time.perf_counter_ns(), time.thread_time_ns()
                 cid = band.play_pattern("off", squeeze_ms=0, pattern_ms=0)
@@ -91,10 +93,12 @@ def main(quick: bool) -> None:
                     time.sleep(0.0005)
                 if acked is not None:
                     latencies.append(acked)
+                    queued.append(band.queue_delay_ns or 0)
                 time.sleep(0.03)
             lost = n - len(latencies)
             print(f"{name:<14} {_pct(np.array(latencies, float), 1e6, 'ms')}"
                   + (f"  ({lost} not acknowledged)" if lost else ""))
+            print(f"{'  play->write':<14} {_pct(np.array(queued, float), 1e6, 'ms')}")
     print(f"play() on the loop thread, {len(play_wall)} calls:")
     print(f"  wall {_pct(np.array(play_wall, float), 1e3, 'µs')}")
     print(f"  CPU  {_pct(np.array(play_cpu, float), 1e3, 'µs')}")

@@ -9,10 +9,10 @@ for all of them.
 * :meth:`~SerialWristband.connect` opens the port and does ``HELLO``; a device that speaks
   another protocol version, or does not answer, is refused with a one-line error.
 * :meth:`~SerialWristband.play` never blocks the control loop: it appends the command to a
-  queue and wakes the I/O thread (about 2 µs; ``labkit bench wristband``). The I/O thread
-  writes the frame, sends a ``PING`` every ``heartbeat_s`` of link silence (the firmware's
-  fail-safe trips after 1 s without one), reads every reply, and reconnects with backoff when
-  the device vanishes or resets.
+  queue (a few µs, no system call; ``labkit bench wristband``), which the I/O thread looks at
+  every millisecond. The I/O thread writes the frame, sends a ``PING`` every ``heartbeat_s``
+  of link silence (the firmware's fail-safe trips after 1 s without one), reads every reply,
+  and reconnects with backoff when the device vanishes or resets.
 * What the device says comes back through :meth:`~SerialWristband.poll` as
   :class:`~labkit.devices.wristband.WristbandEvent` values: ``ack`` (with the command → ACK
   latency), ``finished`` (``DONE``), ``preempted`` (``PRE``), ``failed`` (``ERR``, a fail-safe
@@ -55,6 +55,8 @@ from labkit.devices.wristband_wire import (
 __all__ = ["DeviceInfo", "SerialWristband", "WristbandVersionError", "parse_port_spec"]
 
 DEFAULT_BAUD = 115200
+# How often the I/O thread looks at the queue of commands play() fills, seconds.
+_POLL_S = 0.001
 
 
 class WristbandVersionError(WristbandError):
@@ -210,6 +212,8 @@ class SerialWristband(Wristband):
         self.info: DeviceInfo | None = None
         #: Latest PING → PONG round trip, nanoseconds.
         self.latency_ns: int | None = None
+        #: Latest delay from play() to the frame's write, nanoseconds.
+        self.queue_delay_ns: int | None = None
         #: Link losses and device resets since connect().
         self.reconnects = 0
 
@@ -275,11 +279,12 @@ class SerialWristband(Wristband):
             raise WristbandError("wristband is not connected; call connect() before play()")
         cid = self._next_id
         self._next_id += 1
+        # No wake-up call here: a write to the wake pipe releases the GIL to the I/O thread and
+        # cost the loop thread 12-30 µs a call; the I/O thread looks at the queue every ms.
         self._outbox.append((cid, pattern, self.power if power is None else power,
                              self.squeeze_ms if squeeze_ms is None else squeeze_ms,
                              self.pattern_ms if pattern_ms is None else pattern_ms,
                              self._clock.now_ns()))
-        self._wake()
         return cid
 
     def stop_all(self) -> None:
@@ -489,7 +494,7 @@ class SerialWristband(Wristband):
         for sent in self._sent.values():
             if not sent.acked:
                 deadline = min(deadline, sent.sent_ns + self._ack_timeout_ns)
-        timeout = max(0.0, (deadline - now) / 1e9)
+        timeout = min(_POLL_S, max(0.0, (deadline - now) / 1e9))
         ready, _, _ = select.select([self._serial.fileno(), self._wake_r], [], [], timeout)
         if self._wake_r in ready:
             with contextlib.suppress(BlockingIOError):
@@ -529,6 +534,7 @@ class SerialWristband(Wristband):
                 continue
             sent_ns = self._write(seq, "PLAY", pattern, power, squeeze_ms, pattern_ms)
             self._sent[seq] = _Sent(cid, seq, pattern, queued_ns, sent_ns)
+            self.queue_delay_ns = sent_ns - queued_ns
 
     def _handle(self, frame: Frame) -> None:
         cmd, seq = frame.command, frame.seq
