@@ -1,11 +1,13 @@
 /* Runs the AVR image under simavr with USART0 on a pseudo-terminal, and traces the motors.
  *
- * usage: wristband_emu [-t TRACE] [-l LINK] [-f] wristband.elf
+ * usage: wristband_emu [-t TRACE] [-l LINK] [-f | -s SPEED] wristband.elf
  *
  * The first line on stdout is the pty's path (simavr's own messages go to stderr). -l also
  * makes LINK a symlink to it, so a host can reopen the same path after the emulator restarts.
  * The harness paces the simulated CPU to the wall clock (-f: as fast as it can), because the
- * firmware's heartbeat timeout must mean the same on both sides of the link. It runs until
+ * firmware's heartbeat timeout must mean the same on both sides of the link; -s SPEED runs it
+ * at SPEED simulated seconds per wall second (tests use 0.5, so that a stall of a loaded
+ * machine is not mistaken for a silent host; timing is checked in simulated time). It runs until
  * SIGINT/SIGTERM; SIGUSR1 resets the simulated CPU (a device reset mid-session).
  *
  * Trace: every 16 simulated instructions (at most ~2 us) the harness compares the six PWM compare registers
@@ -53,6 +55,15 @@ static void on_uart(struct avr_irq_t *irq, uint32_t value, void *param)
 static void on_stop(int sig) { (void)sig; g_stop = 1; }
 static void on_reset(int sig) { (void)sig; g_reset = 1; }
 
+/* simavr's own sleep callback usleeps for as long as the simulated CPU sleeps, on top of the
+ * time it takes to simulate the rest: the emulation then falls behind the wall clock. The
+ * harness paces simulated time itself, so a sleeping CPU here costs nothing. */
+static void no_sleep(avr_t *avr, avr_cycle_count_t how_long)
+{
+    (void)avr;
+    (void)how_long;
+}
+
 static uint64_t wall_ns(void)
 {
     struct timespec ts;
@@ -78,6 +89,7 @@ int main(int argc, char **argv)
     static const char *names[8] = {"m0", "m1", "m2", "m3", "m4", "m5", "tighten", "loosen"};
     const char *trace_path = NULL, *link_path = NULL;
     int fast = 0, opt, saved_stdout;
+    double speed = 1.0;
     elf_firmware_t fw;
     avr_t *avr;
     uart_pty_t pty;
@@ -87,18 +99,21 @@ int main(int argc, char **argv)
     unsigned steps = 0;
     struct sigaction sa;
 
-    while ((opt = getopt(argc, argv, "t:l:f")) != -1) {
+    while ((opt = getopt(argc, argv, "t:l:fs:")) != -1) {
         switch (opt) {
         case 't': trace_path = optarg; break;
         case 'l': link_path = optarg; break;
         case 'f': fast = 1; break;
+        case 's': speed = atof(optarg); break;
         default:
-            fprintf(stderr, "usage: %s [-t TRACE] [-l LINK] [-f] wristband.elf\n", argv[0]);
+            fprintf(stderr, "usage: %s [-t TRACE] [-l LINK] [-f | -s SPEED] wristband.elf\n",
+                    argv[0]);
             return 2;
         }
     }
-    if (optind != argc - 1) {
-        fprintf(stderr, "usage: %s [-t TRACE] [-l LINK] [-f] wristband.elf\n", argv[0]);
+    if (optind != argc - 1 || !(speed > 0.0)) {
+        fprintf(stderr, "usage: %s [-t TRACE] [-l LINK] [-f | -s SPEED] wristband.elf "
+                        "(SPEED > 0)\n", argv[0]);
         return 2;
     }
     /* simavr prints to stdout while loading; keep stdout's first line for the pty's path. */
@@ -119,6 +134,7 @@ int main(int argc, char **argv)
         return 1;
     }
     avr_init(avr);
+    avr->sleep = no_sleep;
     avr_load_firmware(avr, &fw);
     if (trace_path != NULL) {
         trace = fopen(trace_path, "w");
@@ -189,7 +205,8 @@ int main(int argc, char **argv)
             next_pace = avr->cycle + F_CPU_HZ / 1000u;
             if (trace != NULL) fflush(trace);
             if (!fast) {
-                uint64_t sim_ns = avr->cycle * 1000u / (F_CPU_HZ / 1000000u);
+                uint64_t sim_ns = (uint64_t)((double)(avr->cycle * 1000u / (F_CPU_HZ / 1000000u))
+                                             / speed);
                 uint64_t wall = wall_ns() - start_ns;
                 if (sim_ns > wall + 1000000u) {
                     uint64_t ahead = sim_ns - wall;

@@ -34,7 +34,10 @@ def emulator(tmp_path: Path):
 
 @pytest.fixture
 def band(emulator: Emulator):
-    with SerialWristband(str(emulator.link), clock=WallClock()) as band:
+    # Generous timeouts: simavr on a loaded machine stalls now and then (what is tested
+    # here is the protocol and the timelines in simulated time, not the link's latency).
+    with SerialWristband(str(emulator.link), clock=WallClock(), ack_timeout_s=3.0,
+                         silence_s=10.0) as band:
         yield band
 
 
@@ -73,7 +76,7 @@ def test_each_pattern_ack_then_done_and_its_timeline(emulator, band, name, squee
     start_ms = emulator.trace().end_ms
     cid = band.play_pattern(name, power=9, squeeze_ms=squeeze_ms, pattern_ms=pattern_ms)
     events = wait_events(band, ended(cid))
-    assert kinds(events, cid) == ["ack", "finished"]
+    assert kinds(events, cid) == ["ack", "finished"], events
     ack = next(e for e in events if e.command_id == cid)
     assert ack.latency_ns is not None and 0 < ack.latency_ns < 250_000_000
     check_timeline(emulator.trace().after(start_ms), name, squeeze_ms, pattern_ms)

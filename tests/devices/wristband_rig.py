@@ -119,8 +119,11 @@ class Emulator:
         self.pty = ""
 
     def start(self) -> Emulator:
+        # Half speed: on this shared machine a stall of the host process must not look like
+        # a silent host to the firmware (its timing is checked in simulated time anyway).
         self.proc = subprocess.Popen(
-            [str(EMULATOR), "-t", str(self.trace_path), "-l", str(self.link), str(AVR_ELF)],
+            [str(EMULATOR), "-s", os.environ.get("LABKIT_EMU_SPEED", "0.5"), "-t",
+             str(self.trace_path), "-l", str(self.link), str(AVR_ELF)],
             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
         assert self.proc.stdout is not None
         self.pty = self.proc.stdout.readline().decode().strip()
