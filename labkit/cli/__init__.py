@@ -32,6 +32,7 @@ COMMAND_MODULES = (
     "participant",
     "session",
     "devices",
+    "wristband",
     "live",
     "protocol",
     "record",

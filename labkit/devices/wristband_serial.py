@@ -52,7 +52,13 @@ from labkit.devices.wristband_wire import (
     encode,
 )
 
-__all__ = ["DeviceInfo", "SerialWristband", "WristbandVersionError", "parse_port_spec"]
+__all__ = [
+    "DeviceInfo",
+    "SerialWristband",
+    "WristbandVersionError",
+    "parse_port_spec",
+    "ping_wristband",
+]
 
 DEFAULT_BAUD = 115200
 # How often the I/O thread looks at the queue of commands play() fills, seconds.
@@ -167,9 +173,9 @@ class SerialWristband(Wristband):
         pattern_s: float = 0.0,
         power: int = 9,
         connect_timeout_s: float = 2.0,
-        ack_timeout_s: float = 0.25,
+        ack_timeout_s: float = 0.5,
         heartbeat_s: float = 0.25,
-        silence_s: float = 1.5,
+        silence_s: float = 3.0,
         reconnect_max_s: float = 2.0,
         table: PatternTable | None = None,
     ) -> None:
@@ -609,3 +615,45 @@ class SerialWristband(Wristband):
         self._link_up = True
         self._last_rx_ns = self._clock.now_ns()
         self._status("reconnected", f"{self.port}: {self._describe()}")
+
+
+def ping_wristband(spec: str, *, pattern: str | None = None, connect_timeout_s: float = 2.0,
+                   timeout_s: float = 30.0) -> dict[str, Any]:
+    """Connect to ``PORT[@BAUD]``, PING, optionally play ``pattern``; what happened, as a dict.
+
+    Returns
+    -------
+    dict
+        ``port``, ``baud``, ``firmware``, ``protocol``, ``motors``, ``capabilities``,
+        ``target``, ``table_crc``, ``table_matches``, ``ping_ms`` (PING → PONG, ms), and with a
+        pattern: ``pattern``, ``ack_latency_ms`` (PLAY → ACK, ms, or None), ``done`` (whether
+        DONE came) and ``detail`` (why not).
+    """
+    port, baud = parse_port_spec(spec)
+    with SerialWristband(port, baud=baud, connect_timeout_s=connect_timeout_s,
+                         squeeze_s=0.2, ack_timeout_s=2.0) as band:
+        assert band.info is not None
+        report: dict[str, Any] = {"port": port, "baud": baud, **band.info.as_dict()}
+        deadline = time.monotonic() + timeout_s
+        while band.latency_ns is None and time.monotonic() < deadline:
+            time.sleep(0.01)  # the I/O thread pings after heartbeat_s of silence
+        report["ping_ms"] = None if band.latency_ns is None else band.latency_ns / 1e6
+        if pattern is not None:
+            band.table.pattern(pattern)  # an unknown name: one clear error, before sending
+            cid = band.play_pattern(pattern)
+            report.update(pattern=pattern, ack_latency_ms=None, done=False, detail="")
+            ended = False
+            while not ended and time.monotonic() < deadline:
+                for event in band.poll():
+                    if event.command_id != cid:
+                        continue
+                    if event.kind == "ack" and event.latency_ns is not None:
+                        report["ack_latency_ms"] = event.latency_ns / 1e6
+                    elif event.kind == "finished":
+                        report["done"], ended = True, True
+                    elif event.kind in ("failed", "timeout", "preempted"):
+                        report["detail"], ended = event.detail or event.kind, True
+                time.sleep(0.005)
+            if not ended:
+                report["detail"] = f"no DONE within {timeout_s:g} s"
+    return report
