@@ -426,11 +426,13 @@ class Ledger:
         robot_backend: str,
         clock_anchor_utc_ns: int | None = None,
         participant_kind: str = "human",
+        wristband: str = "sim",
     ) -> Session:
         """Open a session for an active, consenting participant.
 
         ``participant_kind`` is ``human`` or ``sim`` (a simulated participant), so that every
-        report and export of the data can say which it is.
+        report and export of the data can say which it is. ``wristband`` is where its haptic
+        prompts go: ``sim`` or a serial ``PORT[@BAUD]``.
         """
         if participant_kind not in ("human", "sim"):
             raise LedgerError(f"participant_kind must be human or sim; got {participant_kind!r}")
@@ -438,7 +440,8 @@ class Ledger:
             participant = _require_runnable(self._participant(db, code))
             row = Session(participant_id=participant.id, seed=seed, clock_kind=clock_kind,
                           robot_backend=robot_backend, clock_anchor_utc_ns=clock_anchor_utc_ns,
-                          participant_kind=participant_kind, started_utc_ns=_now_ns())
+                          participant_kind=participant_kind, wristband=wristband,
+                          started_utc_ns=_now_ns())
             db.add(row)
             db.flush()
             return row
@@ -587,6 +590,16 @@ class Ledger:
             for measure, value in (metrics or {}).items():
                 db.add(TrialMetric(trial_id=row.id, measure=measure,
                                    value=None if value is None else float(value)))
+            return row
+
+    def mark_degraded(self, trial_id: int) -> Trial:
+        """Mark a trial degraded: a device fault (recorded with :meth:`add_fault`) happened
+        during it without stopping it. Never cleared; the exports carry it."""
+        with self._transaction() as db:
+            row = db.get(Trial, trial_id)
+            if row is None:
+                raise StudyError(f"no trial {trial_id} in this study")
+            row.degraded = True
             return row
 
     @staticmethod

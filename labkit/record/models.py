@@ -13,11 +13,12 @@ Tables
 ``participant``      pseudonymous code, status (active / withdrawn / excluded + reason),
                      consent, enrolment index, condition order.
 ``demographics``     kept apart from the participant row (one row per participant).
-``session``          seed, clock kind, robot backend, start / end.
+``session``          seed, clock kind, robot backend, wristband (``sim`` or its port), start / end.
 ``block``            the counterbalanced order: position -> condition, per session.
 ``trial``            planned -> running -> complete | aborted (+ reason); how it ended
                      (``end_reason``, one of :class:`EndReason`); practice; attempt; MCAP path,
-                     sha256, per-channel counts, first / last log time, nominal rate.
+                     sha256, per-channel counts, first / last log time, nominal rate;
+                     ``degraded`` (a device fault that did not stop it).
 ``trial_metric``     (trial, measure) -> value.
 ``questionnaire_response`` / ``answer``  a questionnaire after a block, item by item (raw 1-7),
                      and its free-text comment.
@@ -42,6 +43,7 @@ from sqlalchemy import (
     String,
     Text,
     UniqueConstraint,
+    false,
 )
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 
@@ -189,6 +191,8 @@ class Session(Base):
     robot_backend: Mapped[str] = mapped_column(String(64))
     #: ``human`` or ``sim`` (a simulated participant); None in sessions recorded before it was.
     participant_kind: Mapped[str | None] = mapped_column(String(16))
+    #: Where the haptic prompts went: ``sim`` (the twin) or the serial port (``PORT@BAUD``).
+    wristband: Mapped[str] = mapped_column(String(200), default="sim", server_default="sim")
     #: The session clock's UTC anchor, nanoseconds.
     clock_anchor_utc_ns: Mapped[int | None] = mapped_column(BigInteger)
     started_utc_ns: Mapped[int] = mapped_column(BigInteger)
@@ -231,6 +235,10 @@ class Trial(Base):
     #: How the trial ended (an :class:`EndReason` value); ``None`` while planned or running.
     #: Checked by the ledger, stored as text so that a new reason needs no migration.
     end_reason: Mapped[str | None] = mapped_column(String(32))
+    #: A device fault that did not stop the trial happened during it (a wristband fault: a
+    #: refused or lost prompt, a fail-safe, a reset, a lost link); the faults are in
+    #: ``device_fault``.
+    degraded: Mapped[bool] = mapped_column(Boolean, default=False, server_default=false())
     planned_utc_ns: Mapped[int] = mapped_column(BigInteger)
     started_utc_ns: Mapped[int | None] = mapped_column(BigInteger)
     ended_utc_ns: Mapped[int | None] = mapped_column(BigInteger)

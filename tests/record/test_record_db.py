@@ -212,6 +212,8 @@ def test_migration_0002_fills_end_reason_from_the_abort_text(tmp_path: Path,
     with engine.begin() as connection:  # back to the schema of revision 0001
         connection.execute(text("ALTER TABLE trial DROP COLUMN end_reason"))
         connection.execute(text("ALTER TABLE session DROP COLUMN participant_kind"))  # 0003
+        connection.execute(text("ALTER TABLE trial DROP COLUMN degraded"))  # 0004's
+        connection.execute(text("ALTER TABLE session DROP COLUMN wristband"))
         connection.execute(text(
             "CREATE TABLE alembic_version (version_num VARCHAR(32) NOT NULL PRIMARY KEY)"))
         connection.execute(text("INSERT INTO alembic_version VALUES ('0001')"))
@@ -229,3 +231,38 @@ def test_migration_0002_fills_end_reason_from_the_abort_text(tmp_path: Path,
         got = connection.execute(text("SELECT end_reason FROM trial ORDER BY position")).all()
     engine.dispose()
     assert [r[0] for r in got] == ["crash", "interrupted", "deadline_missed", "error", None]
+
+
+def test_migration_0004_gives_old_sessions_the_twin_and_old_trials_no_fault(
+        tmp_path: Path, protocol_path: Path) -> None:
+    """A study made before ``session.wristband`` and ``trial.degraded`` gets ``sim`` and
+    ``false``; the ledger then stores a port and marks a degraded trial."""
+    from labkit.record.db import make_engine, upgrade
+
+    ledger = create_study(tmp_path / "study", protocol_path)
+    ledger.add_participant("P01", consent=True, condition_order=["gui"])
+    session = ledger.start_session("P01", seed=1, clock_kind="virtual", robot_backend="sim")
+    ledger.plan_trials(session.id, [PlannedTrial(0, "gui", "sorting")])
+    ledger.close()
+    engine = make_engine(f"sqlite:///{tmp_path / 'study' / 'study.db'}")
+    with engine.begin() as connection:  # back to the schema of revision 0003
+        connection.execute(text("ALTER TABLE trial DROP COLUMN degraded"))
+        connection.execute(text("ALTER TABLE session DROP COLUMN wristband"))
+        connection.execute(text("UPDATE alembic_version SET version_num = '0003'"))
+    upgrade(engine)
+    with engine.connect() as connection:
+        assert connection.execute(text("SELECT wristband FROM session")).all() == [("sim",)]
+        assert connection.execute(text("SELECT degraded FROM trial")).all() == [(0,)]
+    engine.dispose()
+    ledger = open_study(tmp_path / "study")
+    try:
+        ledger.add_participant("P02", consent=True, condition_order=["gui"])
+        second = ledger.start_session("P02", seed=2, clock_kind="wall", robot_backend="sim",
+                                      wristband="/dev/rfcomm0@115200")
+        assert ledger.sessions("P02")[0].wristband == "/dev/rfcomm0@115200"
+        trial = ledger.plan_trials(second.id, [PlannedTrial(0, "gui", "sorting")])[0]
+        assert not ledger.trial(trial.id).degraded
+        ledger.mark_degraded(trial.id)
+        assert ledger.trial(trial.id).degraded
+    finally:
+        ledger.close()
