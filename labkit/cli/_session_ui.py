@@ -133,6 +133,11 @@ class ConsoleUI:
             f"{result.duration_s:.1f} s; b(true goal)={_fmt(m.get('final_belief_true_goal'))}, "
             f"interaction {_fmt(m.get('interaction_time_s'))} s, prompts {m.get('prompt_count', 0)}"
             + (f" — {result.detail}" if result.detail else ""))
+        faults = getattr(result, "device_faults", ())
+        if faults:
+            codes = ", ".join(sorted({f"{device} {code}" for device, code, _, _ in faults}))
+            self.console.print(f"[yellow]  degraded: {len(faults)} device fault(s) during the "
+                               f"trial ({codes}); recorded in the ledger[/]")
 
     # -- questionnaire ------------------------------------------------------------------
     def ask_answer(self, item: Any, points: int, condition_name: str) -> int:

@@ -34,6 +34,10 @@ def register(app: typer.Typer) -> None:
                                 "calibrate."),
         tls_cert: Path | None = typer.Option(None, "--tls-cert", help="PEM certificate."),
         tls_key: Path | None = typer.Option(None, "--tls-key", help="PEM private key."),
+        wristband: str = typer.Option(
+            "sim", "--wristband", help="sim, or the wristband's serial port PORT[@BAUD]."),
+        play_test: bool = typer.Option(
+            False, "--play-test", help="Also play the wristband's test pattern (each motor)."),
     ) -> None:
         """Report each device the protocol needs as ready or not (and whether it is a twin)."""
         from labkit.cli.session import _print_checks
@@ -56,7 +60,8 @@ def register(app: typer.Typer) -> None:
             if server is not None and wait > 0:
                 server.wait_for_headset(wait)
             checks = check_devices(protocol, robot=robot, participant=participant,
-                                   joystick=joystick, window=window, live=server)
+                                   joystick=joystick, window=window, live=server,
+                                   wristband=wristband, play_test=play_test)
         finally:
             if server is not None:
                 server.stop()

@@ -51,6 +51,9 @@ def register(app: typer.Typer) -> None:
         tls_cert: Path | None = typer.Option(None, "--tls-cert", help="The lab's PEM "
                                              "certificate for --live (default: the study's)."),
         tls_key: Path | None = typer.Option(None, "--tls-key", help="Its PEM private key."),
+        wristband: str = typer.Option(
+            "sim", "--wristband", help="sim (the twin), or the wristband's serial port "
+                                       "PORT[@BAUD], e.g. /dev/rfcomm0 (needs --clock wall)."),
     ) -> None:
         """Run (or resume) a session: devices, each condition's trials, questionnaires."""
         from labkit.cli._session_ui import ConsoleUI
@@ -67,7 +70,7 @@ def register(app: typer.Typer) -> None:
         options = SessionOptions(robot=robot, participant=participant, clock=clock, yes=yes,
                                  familiarisation=familiarisation, seed=seed, joystick=joystick,
                                  window=window, fullscreen=fullscreen, realtime=realtime,
-                                 simulated=simulated)
+                                 simulated=simulated, wristband=wristband)
         server = None
         if live is not None:
             from labkit.cli.live import start_live
@@ -84,7 +87,7 @@ def register(app: typer.Typer) -> None:
                 protocol = study_protocol(ledger)
                 checks = check_devices(protocol, robot=robot, participant=participant,
                                        joystick=joystick, window=window,
-                                       live=server)
+                                       live=server, wristband=wristband)
                 _print_checks(checks)
                 if not all(c.ready for c in checks):
                     console.print("[red]Not every device is ready; fix the ones marked, or run "

@@ -2,12 +2,15 @@
 
 When the inference chooses a prompt, the channel sends a
 :class:`~labkit.devices.views.HapticCue` to the wristband driver without waiting (patterns are
-non-blocking) and then follows the driver's reports on later ticks: the acknowledgement, with
-its latency, is recorded on ``/autonomy/prompt`` as an ``acknowledged`` event of the same
-``seq`` as the decision; a command never acknowledged is recorded as ``failed``; device faults go
-to ``/device/status``. The decision itself is recorded by the trial's
-:class:`~labkit.feedback.prompts.PromptLog` (with ``delivered: true`` because this channel is
-in the stack).
+non-blocking) and then follows the driver's reports on later ticks, recording each prompt's whole
+life on ``/autonomy/prompt`` under the ``seq`` of its decision: ``acknowledged`` (with the
+command → ACK latency), then ``finished`` or ``preempted``, or ``failed`` (refused, never
+acknowledged, cut by a fail-safe, a reset or a lost link), each with ``latency_ns`` from
+sending. Device faults and link events go to ``/device/status``, and a serial wristband's raw
+frames to ``/wristband/frames``. A fault never stops the trial: :attr:`HapticChannel.faults`
+lists them, and the session records them in the ledger and marks the trial degraded. The
+decision itself is recorded by the trial's :class:`~labkit.feedback.prompts.PromptLog` (with
+``delivered: true`` because this channel is in the stack).
 
 While a cue plays (from its acknowledgement until the pattern ends) :attr:`HapticChannel.
 active_cue` holds it: that is what the participant feels, wherever they look.
@@ -27,7 +30,7 @@ from labkit.feedback.channel import (
     FeedbackError,
 )
 from labkit.feedback.prompts import pattern_sent
-from labkit.spec.channels import DEVICE_STATUS, PROMPT
+from labkit.spec.channels import DEVICE_STATUS, PROMPT, WRISTBAND_FRAMES
 
 if TYPE_CHECKING:
     from labkit.autonomy import Tick
@@ -47,16 +50,21 @@ class HapticChannel(FeedbackChannel):
     def __init__(self) -> None:
         self._ctx: FeedbackContext | None = None
         self._seq = 0
-        self._pending: dict[int, tuple[int, int, Any, HapticCue]] = {}
+        self._pending: dict[int, tuple[int, int, Any, HapticCue, int]] = {}
+        self._take_frames: Any = None
         self._active_id = -1
         self._next_poll_ns = 0
         #: The cue the participant feels now, or None.
         self.active_cue: HapticCue | None = None
         #: The latest cue the device started playing (kept after it ended), or None.
         self.last_cue: HapticCue | None = None
-        #: Cues sent this trial, and how many the device acknowledged.
+        #: Cues sent this trial, how many the device acknowledged and how many it finished.
         self.sent = 0
         self.acknowledged = 0
+        self.finished = 0
+        #: Wristband faults this trial: (session time ns, code, detail). They never stop the
+        #: trial; the session records them in the ledger and marks the trial degraded.
+        self.faults: list[tuple[int, str, str]] = []
 
     def start(self, ctx: FeedbackContext) -> None:
         if ctx.wristband is None:
@@ -74,6 +82,13 @@ class HapticChannel(FeedbackChannel):
         self.last_cue = None
         self.sent = 0
         self.acknowledged = 0
+        self.finished = 0
+        self.faults = []
+        # A serial wristband keeps its raw frames for /wristband/frames; those from before the
+        # trial (the heartbeat between trials) are not this trial's.
+        self._take_frames = getattr(ctx.wristband, "take_frames", None)
+        if self._take_frames is not None:
+            self._take_frames()
 
     def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
         if tick.prompt is not None:
@@ -94,67 +109,102 @@ class HapticChannel(FeedbackChannel):
             cid = ctx.wristband.play(cue)
         except DeviceError as error:
             ctx.write(PROMPT, t_ns, self._payload(ctx, index, seq, u, gain,
-                                                  "failed", False, None))
-            ctx.write(DEVICE_STATUS, t_ns, {
-                "device": ctx.wristband.name, "status": "fault",
-                "faults": [{"code": "send_failed", "detail": str(error), "severity": "error"}],
-            })
+                                                  "failed", False, None, detail=str(error)))
+            self._fault(t_ns, "send_failed", str(error), "fault")
             return
         self.sent += 1
-        self._pending[cid] = (seq, u, gain, cue)
+        self._pending[cid] = (seq, u, gain, cue, t_ns)
+
+    def _fault(self, t_ns: int, code: str, detail: str, status: str,
+               severity: str = "error") -> None:
+        """Record a wristband fault: on /device/status now, and for the ledger at the end."""
+        ctx = self._ctx
+        if ctx is None or ctx.wristband is None:
+            return
+        fault: dict[str, Any] = {"code": code, "severity": severity}
+        if detail:
+            fault["detail"] = detail
+        ctx.write(DEVICE_STATUS, t_ns, {"device": ctx.wristband.name, "status": status,
+                                        "faults": [fault]})
+        self.faults.append((t_ns, code, detail))
 
     def _poll(self, index: int, t_ns: int) -> None:
         ctx = self._ctx
         if ctx is None or ctx.wristband is None:
             return
-        for event in ctx.wristband.poll():
+        band = ctx.wristband
+        if self._take_frames is not None:
+            for frame_ns, frame in self._take_frames():
+                ctx.write(WRISTBAND_FRAMES, frame_ns, frame)
+        for event in band.poll():
             cid = event.command_id
-            if event.kind == "ack" and cid in self._pending:
-                seq, u, gain, cue = self._pending[cid]
+            entry = self._pending.get(cid)
+            if entry is not None:
+                seq, u, gain, cue, sent_ns = entry
+                since_ns = max(0, event.t_ns - sent_ns)
+            if event.kind == "ack" and entry is not None:
                 ctx.write(PROMPT, t_ns, self._payload(
-                    ctx, index, seq, u, gain, "acknowledged", True, event.latency_ns))
+                    ctx, index, seq, u, gain, "acknowledged", True, event.latency_ns,
+                    latency_ns=event.latency_ns))
                 self.acknowledged += 1
                 self._active_id = cid
                 self.active_cue = cue
                 self.last_cue = cue
-            elif event.kind == "timeout" and cid in self._pending:
-                seq, u, gain, _ = self._pending.pop(cid)
+            elif event.kind in ("finished", "preempted") and entry is not None:
+                del self._pending[cid]
                 ctx.write(PROMPT, t_ns, self._payload(
-                    ctx, index, seq, u, gain, "failed", False, None))
-                ctx.write(DEVICE_STATUS, t_ns, {
-                    "device": ctx.wristband.name, "status": "degraded",
-                    "faults": [{"code": "ack_timeout", "severity": "warning",
-                                "detail": f"prompt {seq} was not acknowledged"}],
-                })
-            elif event.kind in ("finished", "preempted"):
-                self._pending.pop(cid, None)
+                    ctx, index, seq, u, gain, event.kind, None, None, latency_ns=since_ns,
+                    detail=event.detail))
+                if event.kind == "finished":
+                    self.finished += 1
                 if cid == self._active_id:
                     self._active_id = -1
                     self.active_cue = None
+            elif event.kind in ("timeout", "failed") and entry is not None:
+                del self._pending[cid]
+                detail = event.detail or f"prompt {seq} was not acknowledged"
+                ctx.write(PROMPT, t_ns, self._payload(
+                    ctx, index, seq, u, gain, "failed", False, None, latency_ns=since_ns,
+                    detail=detail))
+                if cid == self._active_id:
+                    self._active_id = -1
+                    self.active_cue = None
+                code = "ack_timeout" if event.kind == "timeout" else "prompt_failed"
+                self._fault(t_ns, code, f"prompt {seq}: {detail}", "degraded", "warning")
             elif event.kind == "fault":
+                code, _, detail = (event.detail or "fault").partition(": ")
+                self._fault(t_ns, code, detail, "degraded" if band.connected else "fault")
+            elif event.kind == "status":
+                state, _, detail = event.detail.partition(": ")
                 ctx.write(DEVICE_STATUS, t_ns, {
-                    "device": ctx.wristband.name,
-                    "status": "fault" if not ctx.wristband.connected else "degraded",
-                    "faults": [{"code": event.detail or "fault", "severity": "error"}],
-                })
+                    "device": band.name, "detail": event.detail,
+                    "status": "reconnecting" if state == "reconnecting" else "connected"})
 
     @staticmethod
     def _payload(
         ctx: FeedbackContext, index: int, seq: int, u: int, gain: Any, event: str, ack: bool | None,
-        latency_ns: int | None,
+        ack_latency_ns: int | None, *, latency_ns: int | None = None, detail: str = "",
     ) -> dict[str, Any]:
-        return {
+        payload = {
             "tick": index, "seq": seq, "event": event, "prompt_id": ctx.prompt_ids[u],
             "prompt_index": u, "candidate_ids": ctx.prompt_ids,
             "info_gain_bits": gain if gain is not None else [],
             "pattern": pattern_sent(ctx.prompt_patterns[u]), "delivered": True,
-            "ack": ack, "ack_latency_ns": latency_ns,
+            "ack": ack, "ack_latency_ns": ack_latency_ns,
         }
+        if latency_ns is not None:
+            payload["latency_ns"] = latency_ns
+        if detail:
+            payload["detail"] = detail
+        return payload
 
     def stop(self) -> None:
         ctx = self._ctx
+        if ctx is not None and ctx.wristband is not None and ctx.wristband.connected:
+            ctx.wristband.stop_all()
+        if ctx is not None and self._take_frames is not None:
+            for frame_ns, frame in self._take_frames():  # what came before the trial ended
+                ctx.write(WRISTBAND_FRAMES, frame_ns, frame)
         self._ctx = None
         self.active_cue = None
         self._active_id = -1
-        if ctx is not None and ctx.wristband is not None and ctx.wristband.connected:
-            ctx.wristband.stop_all()

@@ -124,6 +124,10 @@ class SessionOptions:
     realtime : bool
         Run wall-clock trials under ``SCHED_FIFO`` where the process is permitted
         (:mod:`labkit.study.realtime`); each trial's start event records whether it did.
+    wristband : str
+        Where the haptic prompts go: ``sim`` (the twin, default) or the serial port of a
+        wristband with labkit's firmware, ``PORT[@BAUD]`` (``/dev/rfcomm0``; needs the wall
+        clock). Recorded with the session and in every trial file's metadata.
     simulated : ParticipantFactory or None
         With ``participant="sim"``: builds the simulated participant
         (``labkit.sim.SimulatedParticipant.from_protocol``). The caller hands it down, so the
@@ -146,6 +150,7 @@ class SessionOptions:
     realtime: bool = True
     simulated: ParticipantFactory | None = None
     live: LiveLink | None = None
+    wristband: str = "sim"
 
     def __post_init__(self) -> None:
         if self.participant not in PARTICIPANT_KINDS:
@@ -157,6 +162,13 @@ class SessionOptions:
             raise StudyError("a simulated session needs the simulated participant's factory: "
                              "SessionOptions(participant='sim', "
                              "simulated=labkit.sim.SimulatedParticipant.from_protocol)")
+        if self.wristband != "sim":
+            from labkit.devices.wristband_serial import parse_port_spec
+
+            parse_port_spec(self.wristband)  # a malformed PORT@BAUD: one clear error now
+            if self.clock_kind != "wall":
+                raise StudyError(f"a serial wristband ({self.wristband}) plays in real time; "
+                                 "run the session with --clock wall (or --wristband sim)")
         if self.participant == "human" and self.clock_kind == "virtual":
             raise StudyError("a person cannot take part on a virtual clock; use --clock wall "
                              "or --participant sim")
@@ -391,7 +403,8 @@ class _Runner:
         session = self.ledger.start_session(self.code, seed=seed,
                                             clock_kind=self.options.clock_kind,
                                             robot_backend=self.options.robot,
-                                            participant_kind=self.options.participant)
+                                            participant_kind=self.options.participant,
+                                            wristband=self.options.wristband)
         self.ledger.plan_trials(session.id, plan_session(
             self.protocol, list(p.condition_order),
             familiarisation=self.options.familiarisation))
@@ -452,6 +465,7 @@ class _Runner:
             "protocol_sha256": self.protocol.sha256, "seed": seed,
             "attempt": trial.attempt, "practice": trial.practice,
             "clock": self.options.clock_kind, "robot": self.options.robot,
+            "wristband": self.options.wristband,
         }
         spec = session_trial_spec(self.protocol, trial, seed=seed,
                                   names=(self.code, trial.position, trial.attempt))
@@ -509,6 +523,14 @@ class _Runner:
             self.ledger.add_fault("controller", result.end_reason, detail=result.detail,
                                   session_id=trial.session_id, trial_id=trial.id,
                                   log_time_ns=result.end_ns)
+        # Faults that did not stop the trial (the wristband's): recorded, and the trial is
+        # marked degraded rather than aborted; the robot never stopped for them.
+        for device, code, log_time_ns, detail in result.device_faults:
+            self.ledger.add_fault(device, code, detail=detail or None, severity="warning",
+                                  session_id=trial.session_id, trial_id=trial.id,
+                                  log_time_ns=log_time_ns)
+        if result.device_faults:
+            self.ledger.mark_degraded(trial.id)
 
     # -- the questionnaire ----------------------------------------------------------------
     def questionnaire(self, session_id: int, block: Any, devices: Any) -> None:

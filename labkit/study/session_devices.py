@@ -6,9 +6,11 @@ simulated headset and feels the simulated wristband; a person uses a gamepad (or
 fallback) and the distractor window, which runs in its own process so its rendering never
 delays the controller. The robot is the chosen backend in both cases.
 
-The wristband firmware and the headset client are not yet part of labkit, so the haptic and
-AR channels drive their simulated twins (:class:`~labkit.devices.wristband.SimulatedWristband`,
-:class:`~labkit.devices.ar_sink.SimulatedHeadset`); ``labkit devices check`` says so.
+The wristband is chosen per session (``--wristband``): ``sim``, the twin on the session clock
+(:class:`~labkit.devices.wristband.SimulatedWristband`), or a serial port with the firmware of
+``firmware/`` (:class:`~labkit.devices.wristband_serial.SerialWristband`, wall clock only), opened
+once for the session. The headset client is not yet part of labkit, so the AR channel drives
+its twin (:class:`~labkit.devices.ar_sink.SimulatedHeadset`); ``labkit devices check`` says so.
 """
 
 from __future__ import annotations
@@ -41,9 +43,12 @@ def _needs(protocol: Protocol, channel: str) -> bool:
 
 
 def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = "human",
-                  joystick: str = "pygame", window: bool = True,
-                  live: Any = None) -> list[DeviceCheck]:
+                  joystick: str = "pygame", window: bool = True, live: Any = None,
+                  wristband: str = "sim", play_test: bool = False) -> list[DeviceCheck]:
     """Check every device the protocol needs, opening and closing each one.
+
+    ``wristband`` is ``sim`` or a serial ``PORT[@BAUD]``; with ``play_test`` a serial wristband
+    also plays its ``test`` pattern (every vibrotactor in turn, a short squeeze).
 
     Returns
     -------
@@ -74,9 +79,7 @@ def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = 
             "distractor screen", True, not window,
             "pygame window in its own process" if window else "window-less game model"))
     if _needs(protocol, "haptic"):
-        checks.append(DeviceCheck("wristband", True, True,
-                                  "simulated wristband (the firmware driver is not part of "
-                                  "labkit yet)"))
+        checks.append(_check_wristband(wristband, play_test))
     if _needs(protocol, "ar"):
         checks.append(_check_headset(live))
     return checks
@@ -93,6 +96,29 @@ def _check_headset(live: Any) -> DeviceCheck:
     link = "connected" if status.headset_connected else "not connected yet"
     return DeviceCheck("AR headset", True, not status.headset_connected,
                        f"{link}, {calibration}; page {status.page_url}")
+
+
+def _check_wristband(spec: str, play_test: bool) -> DeviceCheck:
+    if spec == "sim":
+        return DeviceCheck("wristband", True, True,
+                           "simulated wristband (the twin; --wristband PORT for the device)")
+    from labkit.devices.wristband_serial import ping_wristband
+
+    try:
+        r = ping_wristband(spec, pattern="test" if play_test else None)
+    except DeviceError as error:
+        return DeviceCheck("wristband", False, False, str(error))
+    detail = (f"firmware {r['firmware']} ({r['target']}) on {r['port']}, protocol "
+              f"{r['protocol']}, {r['motors']} motors"
+              + (f", PING {r['ping_ms']:.1f} ms" if r["ping_ms"] is not None else "")
+              + ("" if r["table_matches"] else
+                 f"; its pattern table {r['table_crc']} differs from labkit's"))
+    if play_test:
+        if not r["done"]:
+            return DeviceCheck("wristband", False, False,
+                               f"{detail}; the test pattern did not finish: {r['detail']}")
+        detail += f"; test pattern played (ACK {r['ack_latency_ms']:.1f} ms, DONE)"
+    return DeviceCheck("wristband", True, False, detail)
 
 
 def _check_joystick(kind: str) -> DeviceCheck:
@@ -162,14 +188,12 @@ class SessionDevices:
         condition, so that outside the GUI condition the screen cannot show any inference.
         """
         from labkit.devices.ar_sink import SimulatedHeadset
-        from labkit.devices.wristband import SimulatedWristband
 
         if self._clock is not clock:
             self._clock = clock
             if self._wristband is not None:
                 self._wristband.close()
-            self._wristband = SimulatedWristband(clock, seed=self.seed)
-            self._wristband.connect()
+            self._wristband = self._open_wristband(clock)
             self._headset = SimulatedHeadset()
             self._headset.connect()
         if self.simulated is None:
@@ -182,6 +206,22 @@ class SessionDevices:
         return TrialDevices(robot=self._robot, joystick=self._joystick,
                             wristband=self._wristband, ar_sink=self._headset,
                             screen=self._screen, gui_screen=gui)
+
+    def _open_wristband(self, clock: Clock) -> Any:
+        """The twin, or the serial wristband (wall clock only), stamping events on ``clock``."""
+        if self.options.wristband == "sim":
+            from labkit.devices.wristband import SimulatedWristband
+
+            band: Any = SimulatedWristband(clock, seed=self.seed)
+        else:
+            from labkit.devices.wristband_serial import SerialWristband, parse_port_spec
+
+            port, baud = parse_port_spec(self.options.wristband)
+            f = self.protocol.feedback
+            band = SerialWristband(port, clock=clock, baud=baud, squeeze_s=f.haptic_squeeze_s,
+                                   pattern_s=f.haptic_pattern_s, power=f.haptic_power)
+        band.connect()
+        return band
 
     def _open_person_devices(self, clock: Clock, gui: bool) -> None:
         from labkit.devices.distractor import ScreenProcess, ScreenSpec

@@ -207,6 +207,9 @@ class TrialResult:
         The belief at the end.
     recording : object or None
         The recorder's summary when the loop closed it (``close_recorder=True``).
+    device_faults : tuple of (str, str, int, str)
+        Faults of devices that did not stop the trial (``(device, code, log_time_ns,
+        detail)``; the wristband's): the session records them and marks the trial degraded.
     """
 
     end_reason: str
@@ -220,3 +223,4 @@ class TrialResult:
     metrics: dict[str, float | int | bool | None]
     final_belief: tuple[float, ...]
     recording: Any = None
+    device_faults: tuple[tuple[str, str, int, str], ...] = ()

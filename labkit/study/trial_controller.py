@@ -364,4 +364,14 @@ class TrialController:
             end_reason=end_reason, aborted=aborted, detail=self.detail, ticks=i,
             start_ns=self.start_ns, end_ns=t_ns, duration_s=(t_ns - self.start_ns) / 1e9,
             lateness={}, metrics=metrics, final_belief=belief,
+            device_faults=self._device_faults(),
         )
+
+    def _device_faults(self) -> tuple[tuple[str, str, int, str], ...]:
+        """The wristband's faults this trial (they never stop it; the session records them)."""
+        haptic = self.stack.get("haptic")
+        band = self.devices.wristband
+        if haptic is None or band is None:
+            return ()
+        return tuple((band.name, code, t_ns, detail)
+                     for t_ns, code, detail in getattr(haptic, "faults", ()))
