@@ -22,7 +22,9 @@ gap                  warning  the control-tick stream (``/control/tick``) skips 
                               reaches the watchdog's limit or the gaps add up to more than 1% of
                               the trial
 missing_channel      error    a topic the trial's condition requires has no message (or, for an
-                              event-driven topic, is not declared)
+                              event-driven topic, is not declared); a haptic condition run on a
+                              serial wristband (metadata ``wristband`` not ``sim``) requires
+                              messages on ``/wristband/frames``
 metadata_mismatch    error    the file's ``labkit.trial`` metadata names another trial,
                               participant, condition or task than the ledger (a swapped file)
 state_inconsistent   error    the trial's state disagrees with its file or its ledger fields
@@ -62,6 +64,7 @@ from labkit.spec.channels import (
     CONTROL_TICK,
     CORE_TOPICS,
     TRIAL_EVENTS,
+    WRISTBAND_FRAMES,
     required_topics,
 )
 
@@ -322,9 +325,19 @@ class _Auditor:
             required = required_topics(self.conditions[trial.condition])
         else:
             required = CORE_TOPICS
+        if meta.get("wristband", "sim") != "sim" and "haptic" in (
+                (self.conditions or {}).get(trial.condition, ())):
+            # A serial wristband's frames are the evidence of what reached the device.
+            required = required | {WRISTBAND_FRAMES}
         declared = {c.topic for c in scan.channels.values()}
         counts = audit.channels
         for topic in sorted(required):
+            if topic == WRISTBAND_FRAMES:
+                if counts.get(topic, 0) == 0:
+                    audit.add("missing_channel", f"{topic} has no message; a haptic condition "
+                              f"run on a serial wristband ({meta.get('wristband')}) records "
+                              "every frame sent and received")
+                continue
             if CHANNELS[topic].event_driven:
                 if topic not in declared:
                     audit.add("missing_channel", f"{topic} is not declared in the file")

@@ -73,6 +73,9 @@ FIELDS: dict[str, Field] = _fields(
           + ", ".join(e.value for e in EndReason if not e.aborts) + " (complete) or "
           + ", ".join(e.value for e in EndReason if e.aborts) + " (aborted)",
           missing="the trial was recorded before labkit stored how trials end, or never ran"),
+    Field("degraded", "boolean", "a device fault that did not stop the trial happened during "
+          "it (the wristband's: a refused or lost prompt, its fail-safe, a reset, a lost link; "
+          "see the ledger's device_fault table)"),
     Field("start_time_utc", "datetime", "when the trial started (the study computer's clock "
           "as the ledger recorded it), ISO 8601 UTC",
           missing="the trial never started, or it was imported from a study that did not "

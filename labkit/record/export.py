@@ -47,7 +47,8 @@ FORMATS = ("csv", "parquet")
 
 #: The per-trial columns of ``trials.<ext>`` before the measures, in order.
 TRIAL_COLUMNS = ("participant", "session", "period", "condition", "task", "trial", "trial_id",
-                 "attempt", "practice", "end_reason", "start_time_utc", "analysed", "left_out")
+                 "attempt", "practice", "end_reason", "degraded", "start_time_utc", "analysed",
+                 "left_out")
 
 _MEDIA = {"csv": "text/csv", "parquet": "application/vnd.apache.parquet"}
 _STREAMS = ("ticks", "prompts", "frames")
@@ -123,6 +124,8 @@ def _trials_table(chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str
     table["left_out"] = table["left_out"].replace("", None)
     if "end_reason" not in table:
         table["end_reason"] = None
+    table["degraded"] = table["degraded"].fillna(False).astype(bool) if "degraded" in table \
+        else False
     columns = list(TRIAL_COLUMNS)
     if anonymise:
         first = started.groupby(table["participant"]).transform("min")

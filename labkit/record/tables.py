@@ -370,7 +370,8 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         ``participants``: ``participant, status, status_reason, enrolment_index,
         condition_order``. ``trials``: every attempt, ``trial`` (ledger id), ``participant,
         session, block, position, attempt, condition, task, practice, state, end_reason,
-        abort_reason, started_utc_ns, true_goal_index, mcap_path, sha256, nominal_rate_hz`` and
+        abort_reason, started_utc_ns, degraded, true_goal_index, mcap_path, sha256,
+        nominal_rate_hz`` and
         one ``recorded_<measure>`` column per metric stored with the trials
         (``distractor_score`` is a copy of ``recorded_distractor_score``, the recorded score
         used when a trial has no distractor frames). ``questionnaire``: ``participant,
@@ -420,6 +421,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                         "state": trial.state.value, "end_reason": trial.end_reason,
                         "abort_reason": trial.abort_reason,
                         "started_utc_ns": trial.started_utc_ns,
+                        "degraded": bool(trial.degraded),
                         "true_goal_index": task.true_goal_index, "mcap_path": trial.mcap_path,
                         "sha256": trial.sha256, "nominal_rate_hz": trial.nominal_rate_hz,
                     }

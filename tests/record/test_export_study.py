@@ -47,6 +47,7 @@ def test_trials_are_one_row_per_attempt_with_the_analysts_columns(study: Path,
     trials = pd.read_csv(out / "trials.csv")
     assert list(trials.columns[:len(TRIAL_COLUMNS)]) == list(TRIAL_COLUMNS)
     assert {"interaction_time_s", "time_to_first_prompt_s"} <= set(trials.columns)
+    assert not trials.degraded.any()  # simulated wristband, no fault
     assert "P06" not in set(trials.participant)  # excluded participants are not exported
     # 5 participants x (1 practice + 4 trials) + P02's aborted attempt
     assert len(trials) == 26 and trials.trial_id.is_unique
