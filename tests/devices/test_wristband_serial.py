@@ -37,8 +37,9 @@ def test_hello_and_frames_recorded(twin: PtyTwin):
         assert band.info is not None and band.info.target == "twin"
         assert band.info.table_matches and band.info.protocol == 1
         frames = [payload for _, payload in band.take_frames()]
-    assert [(f["direction"], f["command"]) for f in frames[:2]] == [("tx", "HELLO"),
-                                                                   ("rx", "HELLO")]
+    # The twin's BOOT may arrive after the port opened; the driver records it and ignores it.
+    commands = [(f["direction"], f["command"]) for f in frames if f["command"] != "BOOT"]
+    assert commands[:2] == [("tx", "HELLO"), ("rx", "HELLO")]
     assert all(f["ok"] and decode(f["line"].encode()).line == f["line"] for f in frames)
 
 
