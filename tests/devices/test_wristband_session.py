@@ -22,7 +22,7 @@ import pytest
 from mcap.reader import make_reader
 from mcap.writer import Writer
 from typer.testing import CliRunner
-from wristband_rig import Emulator, require_firmware_builds
+from wristband_rig import Emulator, emulator_fixture
 
 from labkit.cli import app
 from labkit.devices.wristband_twin import PtyTwin
@@ -73,12 +73,7 @@ def _complete_trial_file(study: Path) -> Path:
 
 @pytest.fixture
 def emulator(tmp_path: Path):
-    require_firmware_builds()
-    emu = Emulator(tmp_path).start()
-    try:
-        yield emu
-    finally:
-        emu.stop()
+    yield from emulator_fixture(tmp_path)
 
 
 def _strip_frames(src: Path, dst: Path) -> None:
