@@ -96,6 +96,9 @@ def main(quick: bool) -> None:
                     queued.append(band.queue_delay_ns or 0)
                 time.sleep(0.03)
             lost = n - len(latencies)
+            if not latencies:
+                print(f"{name:<14} no ACK within 5 s for any of {n} commands")
+                continue
             print(f"{name:<14} {_pct(np.array(latencies, float), 1e6, 'ms')}"
                   + (f"  ({lost} not acknowledged)" if lost else ""))
             print(f"{'  play->write':<14} {_pct(np.array(queued, float), 1e6, 'ms')}")

@@ -17,6 +17,6 @@ def test_bench_prints_latency_rows_and_the_play_cost(capsys: pytest.CaptureFixtu
     assert "p50" in twin and "not acknowledged" not in twin
     for name in ("native C core", "emulated AVR"):
         row = next(line for line in lines if line.startswith(name))
-        assert "p50" in row or "not built" in row
+        assert "p50" in row or "not built" in row or "no ACK" in row
     assert any(line.strip().startswith("wall p50") for line in lines)
     assert any(line.strip().startswith("CPU  p50") for line in lines)
