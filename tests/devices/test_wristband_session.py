@@ -18,6 +18,7 @@ import threading
 import time
 from pathlib import Path
 
+import pandas as pd
 import pytest
 from mcap.reader import make_reader
 from mcap.writer import Writer
@@ -173,10 +174,10 @@ def test_a_device_reset_mid_trial_degrades_the_trial_but_never_stops_it(
     # The robot never stopped for it: the degraded trial ran to its protocol end.
     assert complete and complete[0].end_reason == "goal_reached"
     exported = export_study(study, tmp_path / "out")
-    table = next(p for p in exported if p.name == "trials.csv").read_text().splitlines()
-    assert table[0].split(",")[4] == "degraded"
-    if complete[0].degraded:
-        assert all(row.split(",")[4] == "True" for row in table[1:])
+    table = pd.read_csv(next(p for p in exported if p.name == "trials.csv"))
+    assert "degraded" in table.columns
+    by_id = dict(zip(table.trial_id, table.degraded, strict=True))
+    assert all(by_id[t.id] for t in degraded if t.id in by_id)
 
 
 def test_wristband_ping_cli_against_the_twin(tmp_path: Path):
