@@ -62,6 +62,9 @@ def register(app: typer.Typer) -> None:
             None, "--sim-params", exists=True, dir_okay=False,
             help="With --participant sim: the simulated participant's parameters "
                  "(`labkit fit-model`'s file; its sha256 is recorded in the provenance)."),
+        wristband: str = typer.Option(
+            "sim", "--wristband", help="sim (the twin), or the wristband's serial port "
+                                       "PORT[@BAUD], e.g. /dev/rfcomm0 (needs --clock wall)."),
     ) -> None:
         """Run (or resume) a session: devices, timing, each condition's trials, questionnaires.
 
@@ -90,7 +93,8 @@ def register(app: typer.Typer) -> None:
                                  familiarisation=familiarisation, seed=seed,
                                  joystick=joystick.value, window=window, fullscreen=fullscreen,
                                  realtime=realtime, simulated=simulated,
-                                 accept_timing=accept_timing, sim_params_sha256=params_sha)
+                                 accept_timing=accept_timing, sim_params_sha256=params_sha,
+                                 wristband=wristband)
         with open_study(study) as ledger:
             # A clear error for an unknown, withdrawn or unconsented id, before any device.
             ledger.runnable_participant(participant_id)
@@ -109,7 +113,7 @@ def register(app: typer.Typer) -> None:
                 protocol = study_protocol(ledger)
                 checks = check_devices(protocol, robot=robot.value,
                                        participant=participant.value, joystick=joystick.value,
-                                       window=window, live=server)
+                                       window=window, live=server, wristband=wristband)
                 _print_checks(checks)
                 if not all(c.ready for c in checks):
                     console.print("[red]Not every device is ready; fix the ones marked, or run "

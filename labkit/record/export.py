@@ -5,7 +5,7 @@
 - ``trials.<ext>``: one row per trial attempt of the active participants (practice and aborted
   attempts included, flagged by ``practice``, ``end_reason``, ``analysed`` and ``left_out``),
   with ``participant, session, period, condition, task, trial, trial_id, attempt, practice,
-  end_reason, start_time_utc`` and one column per measure, recomputed from the recordings by
+  end_reason, degraded, start_time_utc`` and one column per measure, recomputed from the recordings by
   :func:`labkit.record.measures.trial_metrics` (a measure only the trial loop records, such
   as ``distance_to_goal_m``, from the ledger);
 - ``questionnaire.<ext>``: ``participant, condition, scale, item, reverse, raw, scored``;
@@ -48,7 +48,8 @@ FORMATS = ("csv", "parquet")
 
 #: The per-trial columns of ``trials.<ext>`` before the measures, in order.
 TRIAL_COLUMNS = ("participant", "session", "period", "condition", "task", "trial", "trial_id",
-                 "attempt", "practice", "end_reason", "start_time_utc", "analysed", "left_out")
+                 "attempt", "practice", "end_reason", "degraded", "start_time_utc", "analysed",
+                 "left_out")
 
 _MEDIA = {"csv": "text/csv", "parquet": "application/vnd.apache.parquet"}
 _STREAMS = ("ticks", "prompts", "frames")
@@ -124,6 +125,8 @@ def _trials_table(chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str
     table["left_out"] = table["left_out"].replace("", None)
     if "end_reason" not in table:
         table["end_reason"] = None
+    table["degraded"] = table["degraded"].fillna(False).astype(bool) if "degraded" in table \
+        else False
     columns = list(TRIAL_COLUMNS)
     if anonymise:
         first = started.groupby(table["participant"]).transform("min")
