@@ -5,9 +5,9 @@
 - ``trials.<ext>``: one row per trial attempt of the active participants (practice and aborted
   attempts included, flagged by ``practice``, ``end_reason``, ``analysed`` and ``left_out``),
   with ``participant, session, period, condition, task, trial, trial_id, attempt, practice,
-  end_reason, degraded, start_time_utc`` and one column per measure, recomputed from the recordings by
-  :func:`labkit.record.measures.trial_metrics` (a measure only the trial loop records, such
-  as ``distance_to_goal_m``, from the ledger);
+  end_reason, degraded, start_time_utc`` and one column per measure, recomputed from the
+  recordings by :func:`labkit.record.measures.trial_metrics` (a measure only the trial loop
+  records, such as ``distance_to_goal_m``, from the ledger);
 - ``questionnaire.<ext>``: ``participant, condition, scale, item, reverse, raw, scored``;
 - with ``include_notes=True`` only (and never with ``anonymise=True``): ``comments.<ext>``
   (the questionnaires' free-text comments) and ``notes.<ext>`` (experimenter notes and
