@@ -297,6 +297,9 @@ def trial_metrics(
         prompts.groupby("trial")["t_s"].agg(["count", "min"]) if prompts is not None
         and len(prompts) else pd.DataFrame(columns=["count", "min"])
     )
+    # end_s and distractor_score are optional columns: a ledger row has them, a bare table of
+    # trials need not (then the trial ends at its last tick and has no score).
+    has_end, has_score = "end_s" in kept.columns, "distractor_score" in kept.columns
     rows = []
     for trial in kept.itertuples(index=False):
         trial_ticks = by_trial.get(trial.trial)
@@ -305,10 +308,10 @@ def trial_metrics(
                 f"trial {trial.trial!r} has no ticks; record or re-export it, or drop it from "
                 f"trials before computing metrics"
             )
-        end_s = getattr(trial, "end_s", None)
+        end_s = trial.end_s if has_end else None
         values = _per_trial(trial_ticks, end_s, int(trial.true_goal_index), input_deadband,
                             nominal_period_s)
-        values["distractor_score"] = float(getattr(trial, "distractor_score", np.nan))
+        values["distractor_score"] = float(trial.distractor_score) if has_score else np.nan
         if trial.trial in prompt_times.index:
             values["prompt_count"] = float(prompt_times.loc[trial.trial, "count"])
             values["time_to_first_prompt_s"] = float(prompt_times.loc[trial.trial, "min"])

@@ -168,7 +168,7 @@ class StudyData:
             elif row.state in ("planned", "running"):
                 reasons.append("not run")
             elif row.state == "aborted":
-                why = getattr(row, "end_reason", None) or getattr(row, "abort_reason", None)
+                why = row.end_reason or row.abort_reason
                 reasons.append(f"aborted: {why}" if isinstance(why, str) and why else "aborted")
             elif row.practice:
                 reasons.append("practice")
