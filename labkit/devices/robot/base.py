@@ -247,9 +247,11 @@ class RobotBase(Link):
 
     def state(self) -> RobotState:
         with self._lock:
-            self._require_connected()
+            if not self._connected:
+                self._require_connected()
             self._check_health()
-            self.check_watchdog()
+            if self._safety.watchdog_expired(self._now_ns()):
+                self.check_watchdog()
             return self._read_state()
 
     def _refuse(self, error: Exception) -> NoReturn:
@@ -259,7 +261,8 @@ class RobotBase(Link):
 
     def command(self, velocity: Any, dt: float) -> None:
         with self._lock:
-            self._require_connected()
+            if not self._connected:
+                self._require_connected()
             self._check_health()
             now = self._now_ns()
             try:
@@ -308,6 +311,8 @@ class RobotBase(Link):
             return True
 
     def pop_events(self) -> list[SafetyEvent]:
+        if not self._safety.pending:  # the usual tick: nothing to hand over, no lock needed
+            return []
         with self._lock:
             return self._safety.pop_events()
 

@@ -215,6 +215,9 @@ class SafetyStage:
         self._active: set[str] = set()  # clip kinds in a running episode
         self._last_command_ns: int | None = None
         self._period_s = 0.0
+        # The watchdog's timeout for the current period, ns (kept by note_command: the hot
+        # path checks it twice a tick).
+        self._timeout_ns = 0
 
     # --- events -------------------------------------------------------------------------------
 
@@ -224,6 +227,11 @@ class SafetyStage:
             self._events.popleft()
             self.counts["dropped_events"] += 1
         self._events.append(SafetyEvent(kind, int(time_ns), detail))
+
+    @property
+    def pending(self) -> bool:
+        """Whether events wait for :meth:`pop_events`."""
+        return bool(self._events)
 
     def pop_events(self) -> list[SafetyEvent]:
         """The events recorded since the last call, oldest first."""
@@ -272,7 +280,10 @@ class SafetyStage:
         if clipped_rate:
             scale = limits.max_angular_speed_radps / rate
             wx, wy, wz = wx * scale, wy * scale, wz * scale
-        if self._episode("speed_clip", clipped or clipped_rate):
+        # An episode changes only on a clipped tick or the first one after it.
+        if (clipped or clipped_rate or self._active) and self._episode(
+            "speed_clip", clipped or clipped_rate
+        ):
             self.record(
                 "speed_clip",
                 time_ns,
@@ -295,7 +306,7 @@ class SafetyStage:
             clipped_v = _clip_axis(vz, z, lo[2], hi[2], dt)
             if clipped_v != vz:
                 vz, walls = clipped_v, walls + "z"
-        if self._episode("workspace_clip", bool(walls)):
+        if (walls or self._active) and self._episode("workspace_clip", bool(walls)):
             self.record(
                 "workspace_clip",
                 time_ns,
@@ -318,7 +329,9 @@ class SafetyStage:
     def note_command(self, time_ns: int, period_s: float) -> None:
         """Feed the watchdog: a command for the next ``period_s`` seconds arrived now."""
         self._last_command_ns = time_ns
-        self._period_s = period_s
+        if period_s != self._period_s:
+            self._period_s = period_s
+            self._timeout_ns = round(self.limits.watchdog_periods * period_s * 1e9)
 
     @property
     def period_s(self) -> float:
@@ -335,14 +348,12 @@ class SafetyStage:
         """Silence after which the watchdog fires, ns; ``None`` before the first command."""
         if self._last_command_ns is None:
             return None
-        return round(self.limits.watchdog_periods * self._period_s * 1e9)
+        return self._timeout_ns
 
     def watchdog_expired(self, now_ns: int) -> bool:
         """``True`` when more than ``watchdog_periods`` periods passed since the last command."""
-        timeout = self.watchdog_timeout_ns
-        if timeout is None or self._last_command_ns is None:
-            return False
-        return now_ns - self._last_command_ns > timeout
+        last = self._last_command_ns
+        return last is not None and now_ns - last > self._timeout_ns
 
     def watchdog_fired(self, now_ns: int) -> None:
         """Record a watchdog stop and disarm until the next command."""

@@ -62,6 +62,8 @@ class KinematicRobot(RobotBase):
         self._p = [float(c) for c in pose.position]
         rx, ry, rz = (float(c) for c in pose.orientation)
         self._q: Quat = _quat_from_rotvec(rx, ry, rz)
+        self._rotvec_of: Quat | None = None  # the quaternion self._rotvec was computed from
+        self._rotvec = np.zeros(3)
 
     def _apply(self, twist: Twist, dt: float) -> None:
         vx, vy, vz, wx, wy, wz = twist
@@ -86,9 +88,13 @@ class KinematicRobot(RobotBase):
 
     def _read_state(self) -> RobotState:
         position = np.array(self._p)
-        orientation = np.array(_quat_to_rotvec(self._q))
+        if self._rotvec_of is not self._q:
+            # Most tasks never turn the gripper: convert the orientation once per change (the
+            # array is read-only, so the states can share it).
+            self._rotvec = np.array(_quat_to_rotvec(self._q))
+            self._rotvec_of = self._q
         return RobotState(
-            Pose._trusted(position, orientation),
+            Pose._trusted(position, self._rotvec),
             self._time_ns,
             np.array(self._velocity),
             None,
