@@ -4,6 +4,11 @@ A power analysis keeps each trial's metrics in memory (the trial loop's
 :class:`~labkit.study.trial_loop.TrialResult`); its messages go to a :class:`CountingRecorder`,
 which drops them after counting the critical ticks (a dry run reports how often a task's state
 is critical) — or, for a participant kept as files, hands them on to a ``TrialRecorder``.
+
+Without a file it is a null recorder: ``tick_messages`` is False, so the trial loop builds none
+of the six per-tick payloads and calls :meth:`CountingRecorder.count_critical` on each critical
+tick instead (see :mod:`labkit.study.trial_messages`); a test checks both ways count the same
+and run the same ticks.
 """
 
 from __future__ import annotations
@@ -36,6 +41,15 @@ class CountingRecorder:
     def __init__(self, inner: Any = None) -> None:
         self.inner = inner
         self.critical_ticks = 0
+
+    @property
+    def tick_messages(self) -> bool:
+        """Whether the per-tick messages are wanted: only to hand them on to a file."""
+        return self.inner is not None
+
+    def count_critical(self) -> None:
+        """One more critical tick (the loop's call when :attr:`tick_messages` is False)."""
+        self.critical_ticks += 1
 
     def write(self, topic: str, log_time_ns: int, payload: Any) -> None:
         """Hand one message on (or drop it)."""

@@ -16,7 +16,8 @@ the robot whatever happens. Each control tick, in this order:
 6. **feedback** — the prompt decision is recorded in every condition
    (:class:`~labkit.feedback.PromptLog`), then the condition's channels;
 7. **recording** — the six per-tick messages in one queue entry
-   (:class:`~labkit.study.trial_messages.TrialMessages`);
+   (:class:`~labkit.study.trial_messages.TrialMessages`; a null recorder that keeps none of
+   them is only told whether the tick was critical);
 8. the **distractor** (:mod:`labkit.study.distractor_drivers`) with the participant's cursor;
 9. the **end condition** — the true goal reached within the tolerance, or the time limit.
 
@@ -199,6 +200,8 @@ class TrialController:
         self._tick_ns: list[int] = []
         self._taught: list[bool] = []
         self._virtual = self.clock.virtual
+        self._keeps_ticks, self._count_critical = (self.messages.keeps_ticks,
+                                                   self.messages.count_critical)
 
     # ------------------------------------------------------------------------------- step
     def step(self, due_ns: int, t_ns: int, work_start_ns: int) -> str:
@@ -240,10 +243,13 @@ class TrialController:
             on_tick(i, tick, s, t_ns)
         self._tick_ns.append(t_ns)
         self._taught.append(tick.updated)
-        messages.tick(  # 7. recording
-            i, due_ns, t_ns, None if self._virtual else time.perf_counter_ns() - work_start_ns,
-            reading, self._buttons, a_h, mode, self._lost_at_s is None,
-            s, pose.position, safety, tick, reset, sa.goals if self._moving else None)
+        if self._keeps_ticks:  # 7. recording
+            messages.tick(
+                i, due_ns, t_ns, None if self._virtual else time.perf_counter_ns() - work_start_ns,
+                reading, self._buttons, a_h, mode, self._lost_at_s is None,
+                s, pose.position, safety, tick, reset, sa.goals if self._moving else None)
+        elif tick.critical:  # a null recorder: no payloads, only the count it keeps
+            self._count_critical()
         self.distractor.on_tick(t_ns, self._cursor)  # 8. distractor
         self.ticks = i + 1
         if self._end_at_goal:  # 9. end conditions

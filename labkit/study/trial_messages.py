@@ -4,6 +4,12 @@
 anchor, start event, device states), the six per-tick messages in one queue entry, the events
 of a tick (forgetting, a lost or returned joystick, safety events, missed deadlines) and the
 end. Payload keys are the JSON Schemas' in ``labkit/spec/schemas``.
+
+A recorder that keeps none of the per-tick messages (a power analysis's counting null recorder,
+:class:`~labkit.design.recorders.CountingRecorder` without a file) says so with
+``tick_messages = False`` and offers ``count_critical()``: the controller then builds no per-tick
+payloads and calls ``count_critical()`` on each critical tick instead. Every other message
+(start, events, feedback, distractor, end) is written as usual.
 """
 
 from __future__ import annotations
@@ -54,12 +60,18 @@ class TrialMessages:
     """
 
     __slots__ = ("_alpha", "_backend", "_clock", "_period_ns", "_sigma", "_source", "_virtual",
-                 "write", "write_many")
+                 "count_critical", "keeps_ticks", "write", "write_many")
 
     def __init__(self, recorder: Recorder, clock: Clock, *, source: str, backend: str,
                  alpha: float, sigma: float, period_ns: int) -> None:
         self.write = recorder.write
         self.write_many = recorder.write_many
+        #: Whether :meth:`tick` is called (see the module docstring); otherwise the
+        #: recorder's ``count_critical`` is, on each critical tick.
+        self.keeps_ticks = bool(getattr(recorder, "tick_messages", True))
+        self.count_critical = getattr(recorder, "count_critical", None)
+        if not self.keeps_ticks and self.count_critical is None:
+            raise TypeError("a recorder with tick_messages = False needs count_critical()")
         self._clock = clock
         self._virtual = clock.virtual
         self._source = source
