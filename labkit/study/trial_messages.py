@@ -15,6 +15,7 @@ payloads and calls ``count_critical()`` on each critical tick instead. Every oth
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from typing import Any
 
 from labkit.clock import Clock
@@ -38,6 +39,10 @@ SAFETY_OUTCOME = {
     "speed_clip": "speed_limited", "workspace_clip": "workspace_limited",
     "watchdog_stop": "watchdog_stop", "stop": "stopped", "invalid_command": "stopped",
 }
+
+
+def _nothing() -> None:
+    """What ``count_critical`` is for a recorder that takes the tick messages instead."""
 
 
 class TrialMessages:
@@ -69,9 +74,10 @@ class TrialMessages:
         #: Whether :meth:`tick` is called (see the module docstring); otherwise the
         #: recorder's ``count_critical`` is, on each critical tick.
         self.keeps_ticks = bool(getattr(recorder, "tick_messages", True))
-        self.count_critical = getattr(recorder, "count_critical", None)
-        if not self.keeps_ticks and self.count_critical is None:
+        count: Callable[[], None] | None = getattr(recorder, "count_critical", None)
+        if count is None and not self.keeps_ticks:
             raise TypeError("a recorder with tick_messages = False needs count_critical()")
+        self.count_critical: Callable[[], None] = count if count is not None else _nothing
         self._clock = clock
         self._virtual = clock.virtual
         self._source = source
