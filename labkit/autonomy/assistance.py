@@ -117,11 +117,17 @@ def blend(a_h: ArrayLike, a_r: ArrayLike, *, alpha: float) -> FloatArray:
     a_h = as_vector(a_h, "a_h")
     a_r = as_vector(a_r, "a_r", a_h.shape[0])
     alpha = check_fraction(alpha, "alpha")
-    return _blend(a_h, a_r, alpha)
+    return _blend(a_h, a_r, 1.0 - alpha, alpha)
 
 
-def _blend(a_h: FloatArray, a_r: FloatArray, alpha: float) -> FloatArray:
-    return (1.0 - alpha) * a_h + alpha * a_r
+def _blend(a_h: FloatArray, a_r: FloatArray, human: float | FloatArray,
+           robot: float | FloatArray) -> FloatArray:
+    """``human * a_h + robot * a_r`` with ``human`` = 1 - alpha and ``robot`` = alpha.
+
+    The weights may be 0-d arrays: the per-tick caller keeps them so, which halves the cost of
+    each product (numpy converts a Python float on every call); the values are the same.
+    """
+    return human * a_h + robot * a_r
 
 
 def _assist(
@@ -133,8 +139,9 @@ def _assist(
     m = sum_g b(g) (g - s), m' (2 |m| - m') with m' = min(|m|, reach), computed exactly as
     :func:`~labkit.autonomy.model._rest_regret` does per goal, which the criticality needs.
     """
-    mean_offset = belief @ diff
-    distance = math.sqrt(float(mean_offset @ mean_offset))
+    # ndarray.dot is the same BLAS product as ``@`` for these shapes, with less call overhead.
+    mean_offset = belief.dot(diff)
+    distance = math.sqrt(float(mean_offset.dot(mean_offset)))
     covered = min(distance, reach)
     mean_offset *= (covered / distance if distance > reach else 1.0) / horizon
     return mean_offset, covered * (2.0 * distance - covered)

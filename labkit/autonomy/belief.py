@@ -142,7 +142,7 @@ def _log_update(
     never NaN or all zero, and the stored logarithm stays finite where the posterior underflows
     to 0, so such a goal can still recover.
     """
-    log_post = diff @ a_h
+    log_post = diff.dot(a_h)
     log_post *= 2.0 * beta * horizon
     log_post -= beta * regret
     log_post += log_belief

@@ -91,5 +91,5 @@ def _criticality(belief: FloatArray, regret: FloatArray, mean_regret: float) -> 
     m' = min(|m|, reach). For a point mass m is the goal's own offset, so both terms are
     computed alike and C is exactly 0.
     """
-    value = float(belief @ regret) - mean_regret
+    value = float(belief.dot(regret)) - mean_regret
     return 0.0 if value < 0.0 else value  # a NaN passes, for the caller's finiteness check

@@ -211,7 +211,7 @@ def _offsets(s: FloatArray, goals: FloatArray) -> tuple[FloatArray, FloatArray]:
     return diff, _rowwise_sq_norm(diff)
 
 
-def _rest_regret(dist2: FloatArray, reach: float) -> FloatArray:
+def _rest_regret(dist2: FloatArray, reach: float | FloatArray) -> FloatArray:
     """Q_g(s, a_g) - Q_g(s, 0) >= 0: how much better the best step is than standing still.
 
     With r = |g - s| and R = horizon * max_speed (``reach``, metres), the best step covers
@@ -220,7 +220,7 @@ def _rest_regret(dist2: FloatArray, reach: float) -> FloatArray:
     """
     r = np.sqrt(dist2)
     covered = np.minimum(r, reach)
-    r *= 2.0
+    r += r  # 2 r, exactly (cheaper than multiplying by a Python float)
     r -= covered
     r *= covered
     return r

@@ -168,10 +168,13 @@ class SharedAutonomy:
         self._goals = _read_only(as_goals(goals).copy())
         g, d = self._goals.shape
         self._alpha = check_fraction(alpha, "alpha")
+        # The blend's weights as 0-d arrays (see assistance._blend).
+        self._human_weight, self._robot_weight = np.array(1.0 - self._alpha), np.array(self._alpha)
         self._beta = check_nonnegative(beta, "beta")
         self._horizon = check_positive(horizon, "horizon")
         self._max_speed = check_positive(max_speed, "max_speed")
         self._reach = self._horizon * self._max_speed
+        self._reach_array = np.array(self._reach)  # for the per-tick np.minimum (see _blend)
         self._deadband = check_nonnegative(deadband, "deadband")
         self._deadband_sq = self._deadband * self._deadband
         self._sigma = check_threshold(sigma, "sigma")
@@ -257,8 +260,8 @@ class SharedAutonomy:
             bad, arg = (s, "s") if s.shape != self._vector_shape else (a_h, "a_h")
             raise ShapeError(arg, f"(D,) = {self._vector_shape}", bad.shape)
         diff, dist2 = _offsets(s, self._goals)
-        regret = _rest_regret(dist2, self._reach)
-        speed_sq = float(a_h @ a_h)
+        regret = _rest_regret(dist2, self._reach_array)
+        speed_sq = float(a_h.dot(a_h))
         updated = speed_sq > self._deadband_sq
         if updated:
             log_belief, belief = _log_update(
@@ -286,11 +289,10 @@ class SharedAutonomy:
             prompt = _best_prompt(gain)
             self._last_prompt_t = t
         if updated:
-            belief.flags.writeable = False
+            belief.setflags(write=False)
             self._log_belief, self._belief = log_belief, belief
-        return Tick(
-            t, belief, a_r, _blend(a_h, a_r, self._alpha), crit, critical, prompt, gain, updated
-        )
+        a = _blend(a_h, a_r, self._human_weight, self._robot_weight)
+        return Tick(t, belief, a_r, a, crit, critical, prompt, gain, updated)
 
     def _set_belief(self, belief: FloatArray) -> None:
         with np.errstate(divide="ignore"):  # log(0) = -inf: a goal ruled out stays ruled out
@@ -306,5 +308,5 @@ def _first_non_finite(**arguments: object) -> str:
 
 
 def _read_only(array: FloatArray) -> FloatArray:
-    array.flags.writeable = False
+    array.setflags(write=False)
     return array

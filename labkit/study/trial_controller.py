@@ -254,7 +254,7 @@ class TrialController:
         self.ticks = i + 1
         if self._end_at_goal:  # 9. end conditions
             d = s - self._final_target
-            if float(d @ d) <= self._tolerance_sq:
+            if float(d.dot(d)) <= self._tolerance_sq:
                 return "goal_reached"
         if t_s >= self.time_limit_s:
             return "time_limit"

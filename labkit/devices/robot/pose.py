@@ -84,8 +84,8 @@ class Pose:
     def _trusted(cls, position: NDArray[np.float64], orientation: NDArray[np.float64]) -> Pose:
         """A pose from arrays already known to be finite float (3,): skips validation (hot path)."""
         pose = object.__new__(cls)
-        position.flags.writeable = False
-        orientation.flags.writeable = False
+        position.setflags(write=False)  # half the cost of `.flags.writeable = False`
+        orientation.setflags(write=False)
         object.__setattr__(pose, "position", position)
         object.__setattr__(pose, "orientation", orientation)
         return pose
