@@ -1,43 +1,86 @@
 """Design runs: CPU per simulated participant (whole session, null recorder) and where it goes.
 
 One task of ``labkit simulate`` — a participant's whole session through the real trial loop on
-the virtual clock, recording off — is timed in CPU seconds (``time.process_time``), then run
-again under ``cProfile`` to split its time by package. The profiler slows every Python call, so
-the split is a guide to where the time goes, not a measurement of each part's cost.
-``--quick`` uses demo-quick; the full run is one participant of mullen2021.
+the virtual clock, recording off — is timed in CPU seconds (``time.process_time``). It is then
+run again with a timer around each stage's calls, to split the CPU per tick by stage:
+
+* **inference** — ``SharedAutonomy.step`` (belief update, assistance, criticality, prompts);
+* **robot twin** — the kinematic robot's ``state``, ``command`` (its safety stage and
+  watchdog) and ``pop_events``;
+* **task geometry** — ``Task.state_from_pose``, ``command_from_action``, ``goals_at`` (the
+  moving goals) and ``forgetting_due``;
+* **feedback** — the condition's channels' ``on_tick``; **distractor** — the game's
+  ``on_tick``; **participant** — the simulated participant's decisions (``act``);
+  **scheduler** — the virtual clock's ``wait``;
+* **loop** — the rest: the controller's own step (input, mode, end conditions, the null
+  recorder's count) and the runner, i.e. the plain run's CPU minus the timed stages.
+
+Each timed call costs two ``thread_time_ns`` reads; that cost is calibrated and taken out
+(:class:`labkit.bench.trial._Timer`), and both runs are the same seeded session tick for tick.
+What the calibration misses (the wrapper's own call) stays in the timed stages, so they read a
+little high and "loop" a little low; the total is the plain run's CPU.
+The session's trials are listed with their ticks, since a trial that runs to its time limit
+costs as much as several that end at the goal. ``--quick`` uses demo-quick; the full run is one
+participant of mullen2021.
 """
 
 from __future__ import annotations
 
-import cProfile
-import pstats
+import contextlib
 import time
-from collections import defaultdict
+from collections.abc import Iterator
+from typing import Any
+
+from labkit.bench.trial import _Timer
 
 __all__ = ["main"]
 
-_GROUPS = (
-    ("labkit/autonomy/", "autonomy (inference, assistance, prompts)"),
-    ("labkit/devices/robot/", "robot twin (command, state, safety)"),
-    ("labkit/study/trial_loop", "trial loop body"),
-    ("labkit/feedback/", "feedback channels"),
-    ("labkit/spec/tasks", "task geometry (state from pose, command)"),
-    ("labkit/sim/", "simulated participant"),
-    ("labkit/devices/", "other devices (distractor, wristband, headset)"),
-    ("labkit/design/", "null recorder and task"),
-    ("numpy", "numpy internals"),
-)
+#: The stages, in the order printed, with what each times (class, method names).
+_STAGES = ("inference", "robot twin", "task geometry", "feedback", "distractor", "participant",
+           "scheduler", "loop")
 
 
-def _group(filename: str) -> str:
-    for needle, label in _GROUPS:
-        if needle in filename:
-            return label
-    return "other"
+def _timed_methods() -> list[tuple[str, type, str]]:
+    """(stage, class, method) for every call the stage split times."""
+    from labkit.autonomy import SharedAutonomy
+    from labkit.devices.robot.base import RobotBase
+    from labkit.feedback.ar import ARChannel
+    from labkit.feedback.gui import GuiChannel
+    from labkit.feedback.haptic import HapticChannel
+    from labkit.sim import SimulatedParticipant
+    from labkit.spec.tasks import Task
+    from labkit.study.distractor_drivers import ModelDistractor
+    from labkit.study.scheduler import FixedRateScheduler
+
+    return [
+        ("inference", SharedAutonomy, "step"),
+        *(("robot twin", RobotBase, m) for m in ("state", "command", "pop_events")),
+        *(("task geometry", Task, m) for m in ("state_from_pose", "command_from_action",
+                                               "goals_at", "forgetting_due")),
+        *(("feedback", c, "on_tick") for c in (ARChannel, GuiChannel, HapticChannel)),
+        ("distractor", ModelDistractor, "on_tick"),
+        ("participant", SimulatedParticipant, "act"),
+        ("scheduler", FixedRateScheduler, "wait"),
+    ]
+
+
+@contextlib.contextmanager
+def _stage_timers(timer: _Timer) -> Iterator[None]:
+    """Wrap every timed method (on its class) while the block runs; restore them after."""
+    saved = []
+    try:
+        for stage, cls, name in _timed_methods():
+            original = cls.__dict__[name]
+            saved.append((cls, name, original))
+            setattr(cls, name, timer.wrap(stage, original))
+        yield
+    finally:
+        for cls, name, original in reversed(saved):
+            setattr(cls, name, original)
 
 
 def main(quick: bool) -> None:
-    """Print the CPU of one simulated participant and the profile's split by package."""
+    """Print the CPU of one simulated participant and its split by stage."""
     from labkit.design.task import ParticipantTask, run_participant_task
     from labkit.sim import SimulatedParticipant
     from labkit.spec.protocol import bundled_protocol
@@ -56,15 +99,30 @@ def main(quick: bool) -> None:
     print(f"{'control ticks':<52}{ticks:>12,}")
     print(f"{'CPU per participant, s':<52}{cpu:>12.2f}")
     print(f"{'CPU per tick, us':<52}{1e6 * cpu / max(ticks, 1):>12.1f}")
-    profile = cProfile.Profile()
-    profile.enable()
-    run_participant_task(task)
-    profile.disable()
-    totals: dict[str, float] = defaultdict(float)
-    stats = pstats.Stats(profile)
-    for (filename, _, _), (_, _, tottime, _, _) in stats.stats.items():  # type: ignore[attr-defined]
-        totals[_group(filename)] += tottime
-    whole = sum(totals.values()) or 1.0
-    print("share of the profiled time (own time of each package's functions):")
-    for label, value in sorted(totals.items(), key=lambda kv: -kv[1]):
-        print(f"  {label:<50}{100 * value / whole:>11.1f}%")
+    _print_trials(record["trials"])
+    _print_stages(task, cpu, ticks)
+
+
+def _print_trials(trials: list[dict[str, Any]]) -> None:
+    print("trials (condition, task: ticks, how it ended):")
+    for t in sorted(trials, key=lambda t: -t["ticks"]):
+        print(f"  {t['condition'] + ', ' + t['task']:<34}{t['ticks']:>10,}  {t['end_reason']}")
+
+
+def _print_stages(task: Any, cpu_s: float, ticks: int) -> None:
+    from labkit.design.task import run_participant_task
+
+    timer = _Timer()
+    timer.ns = dict.fromkeys(_STAGES, 0)
+    timer.calls = dict.fromkeys(_STAGES, 0)
+    with _stage_timers(timer):
+        record = run_participant_task(task)
+    if sum(t["ticks"] for t in record["trials"]) != ticks:
+        raise RuntimeError("the timed run ran other ticks than the plain one; they must match")
+    stages = timer.corrected()
+    stages["loop"] = max(cpu_s * 1e9 - sum(stages.values()), 0.0)
+    total = sum(stages.values()) or 1.0
+    print("CPU per tick by stage (us; the timed run, calibrated; loop = the rest):")
+    for stage in _STAGES:
+        ns = stages[stage]
+        print(f"  {stage:<50}{ns / max(ticks, 1) / 1e3:>11.1f}{ns / total:>8.0%}")

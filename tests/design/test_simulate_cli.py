@@ -51,4 +51,10 @@ def test_the_design_benchmark_prints_cpu_per_participant() -> None:
     result = CliRunner().invoke(app, ["bench", "design", "--quick"])
     assert result.exit_code == 0, result.output
     assert "CPU per participant, s" in result.output and "CPU per tick, us" in result.output
-    assert "autonomy (inference, assistance, prompts)" in result.output
+    # Every stage is split out (µs a tick, share), and the trials are listed with their ticks.
+    _, split = result.output.split("CPU per tick by stage")
+    rows = {line[:52].strip(): line[52:].split() for line in split.splitlines()[1:]}
+    assert set(rows) == {"inference", "robot twin", "task geometry", "feedback", "distractor",
+                         "participant", "scheduler", "loop"}
+    assert float(rows["inference"][0]) > 0 and rows["inference"][1].endswith("%")
+    assert "ar_haptic, placing" in result.output and "goal_reached" in result.output
