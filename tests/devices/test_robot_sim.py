@@ -164,6 +164,37 @@ def test_a_long_clip_is_one_event_and_every_tick_is_counted() -> None:
     assert stage.counts["dropped_events"] == 1
 
 
+def test_the_watchdog_timeout_follows_the_commanded_period() -> None:
+    # The stage keeps the timeout for the current period; a new dt must move it.
+    stage = SafetyStage(SafetyLimits(watchdog_periods=10))
+    assert stage.watchdog_timeout_ns is None and not stage.watchdog_expired(10**12)
+    stage.note_command(0, 0.001)
+    assert stage.watchdog_timeout_ns == 10_000_000
+    assert not stage.watchdog_expired(10_000_000) and stage.watchdog_expired(10_000_001)
+    stage.note_command(0, 0.004)
+    assert stage.watchdog_timeout_ns == 40_000_000
+    assert not stage.watchdog_expired(40_000_000) and stage.watchdog_expired(40_000_001)
+    stage.disarm()
+    assert stage.watchdog_timeout_ns is None and not stage.watchdog_expired(10**12)
+
+
+def test_the_reported_orientation_follows_every_rotation() -> None:
+    # The twin converts its orientation only when it changed: a state read between turns
+    # must still see each turn, and a state held from before must keep its value.
+    clock = VirtualClock()
+    with KinematicRobot(clock=clock) as robot:
+        robot.reset(Pose([0.45, -0.3, 0.4]))
+        before = robot.state()
+        robot.command([0, 0, 0, 0, 0, 0.5], 0.1)
+        turned = robot.state()
+        robot.command([0.01, 0, 0, 0, 0, 0], 0.1)  # moves, does not turn
+        moved = robot.state()
+    assert before.pose.orientation.tolist() == [0.0, 0.0, 0.0]
+    assert turned.pose.orientation.tolist() == pytest.approx([0.0, 0.0, 0.05])
+    assert moved.pose.orientation.tolist() == turned.pose.orientation.tolist()
+    assert not moved.pose.orientation.flags.writeable
+
+
 # --- the factory --------------------------------------------------------------------------------
 
 
