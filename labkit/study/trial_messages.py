@@ -76,7 +76,10 @@ class TrialMessages:
         self.keeps_ticks = bool(getattr(recorder, "tick_messages", True))
         count: Callable[[], None] | None = getattr(recorder, "count_critical", None)
         if count is None and not self.keeps_ticks:
-            raise TypeError("a recorder with tick_messages = False needs count_critical()")
+            raise TypeError(
+                f"a recorder that declines the tick messages (tick_messages = False) must count "
+                f"the critical ticks, but {type(recorder).__name__} has no count_critical(); "
+                "add one, or take the messages (tick_messages = True)")
         self.count_critical: Callable[[], None] = count if count is not None else _nothing
         self._clock = clock
         self._virtual = clock.virtual

@@ -174,6 +174,9 @@ def test_the_watchdog_timeout_follows_the_commanded_period() -> None:
     stage.note_command(0, 0.004)
     assert stage.watchdog_timeout_ns == 40_000_000
     assert not stage.watchdog_expired(40_000_000) and stage.watchdog_expired(40_000_001)
+    stage.limits = SafetyLimits(watchdog_periods=3)  # new limits count from the next command
+    stage.note_command(0, 0.004)
+    assert stage.watchdog_timeout_ns == 12_000_000
     stage.disarm()
     assert stage.watchdog_timeout_ns is None and not stage.watchdog_expired(10**12)
 

@@ -215,9 +215,10 @@ class SafetyStage:
         self._active: set[str] = set()  # clip kinds in a running episode
         self._last_command_ns: int | None = None
         self._period_s = 0.0
-        # The watchdog's timeout for the current period, ns (kept by note_command: the hot
-        # path checks it twice a tick).
+        # The watchdog's timeout for the current period and limits, ns (kept by note_command:
+        # the hot path checks it twice a tick).
         self._timeout_ns = 0
+        self._timeout_of: tuple[float, SafetyLimits] = (0.0, limits)
 
     # --- events -------------------------------------------------------------------------------
 
@@ -329,8 +330,10 @@ class SafetyStage:
     def note_command(self, time_ns: int, period_s: float) -> None:
         """Feed the watchdog: a command for the next ``period_s`` seconds arrived now."""
         self._last_command_ns = time_ns
-        if period_s != self._period_s:
-            self._period_s = period_s
+        self._period_s = period_s
+        period, limits = self._timeout_of
+        if period_s != period or self.limits is not limits:
+            self._timeout_of = (period_s, self.limits)
             self._timeout_ns = round(self.limits.watchdog_periods * period_s * 1e9)
 
     @property
