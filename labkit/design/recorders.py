@@ -17,11 +17,12 @@ from collections.abc import Iterable
 from typing import Any
 
 from labkit.spec.channels import CRITICALITY
+from labkit.study.trial_messages import CriticalTickCounter
 
 __all__ = ["CountingRecorder"]
 
 
-class CountingRecorder:
+class CountingRecorder(CriticalTickCounter):
     """A trial recorder (``write``/``write_many``) that counts critical ticks.
 
     Parameters

@@ -6,14 +6,15 @@ of a tick (forgetting, a lost or returned joystick, safety events, missed deadli
 end. Payload keys are the JSON Schemas' in ``labkit/spec/schemas``.
 
 A recorder that keeps none of the per-tick messages (a power analysis's counting null recorder,
-:class:`~labkit.design.recorders.CountingRecorder` without a file) says so with
-``tick_messages = False`` and offers ``count_critical()``: the controller then builds no per-tick
-payloads and calls ``count_critical()`` on each critical tick instead. Every other message
-(start, events, feedback, distractor, end) is written as usual.
+:class:`~labkit.design.recorders.CountingRecorder` without a file) is a
+:class:`CriticalTickCounter` whose ``tick_messages`` is False: the controller then builds no
+per-tick payloads and calls its ``count_critical()`` on each critical tick instead. Every other
+message (start, events, feedback, distractor, end) is written as usual.
 """
 
 from __future__ import annotations
 
+import abc
 import time
 from collections.abc import Callable
 from typing import Any
@@ -32,13 +33,26 @@ from labkit.spec.channels import (
 )
 from labkit.study.trial import Recorder
 
-__all__ = ["SAFETY_OUTCOME", "TrialMessages"]
+__all__ = ["SAFETY_OUTCOME", "CriticalTickCounter", "TrialMessages"]
 
 #: The ``/robot/state`` safety field after the robot's last safety event of a tick.
 SAFETY_OUTCOME = {
     "speed_clip": "speed_limited", "workspace_clip": "workspace_limited",
     "watchdog_stop": "watchdog_stop", "stop": "stopped", "invalid_command": "stopped",
 }
+
+
+class CriticalTickCounter(abc.ABC):
+    """A recorder that may stand in for the per-tick messages with a count of critical ticks."""
+
+    @property
+    @abc.abstractmethod
+    def tick_messages(self) -> bool:
+        """Whether it takes the six per-tick messages; False: only :meth:`count_critical`."""
+
+    @abc.abstractmethod
+    def count_critical(self) -> None:
+        """One more critical tick (called instead of the tick messages)."""
 
 
 def _nothing() -> None:
@@ -73,14 +87,10 @@ class TrialMessages:
         self.write_many = recorder.write_many
         #: Whether :meth:`tick` is called (see the module docstring); otherwise the
         #: recorder's ``count_critical`` is, on each critical tick.
-        self.keeps_ticks = bool(getattr(recorder, "tick_messages", True))
-        count: Callable[[], None] | None = getattr(recorder, "count_critical", None)
-        if count is None and not self.keeps_ticks:
-            raise TypeError(
-                f"a recorder that declines the tick messages (tick_messages = False) must count "
-                f"the critical ticks, but {type(recorder).__name__} has no count_critical(); "
-                "add one, or take the messages (tick_messages = True)")
-        self.count_critical: Callable[[], None] = count if count is not None else _nothing
+        counter = recorder if isinstance(recorder, CriticalTickCounter) else None
+        self.keeps_ticks = counter is None or counter.tick_messages
+        self.count_critical: Callable[[], None] = (
+            _nothing if counter is None else counter.count_critical)
         self._clock = clock
         self._virtual = clock.virtual
         self._source = source

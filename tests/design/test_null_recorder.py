@@ -109,15 +109,3 @@ def test_a_counting_recorder_with_a_file_wants_the_tick_messages() -> None:
     rec.count_critical()
     rec.count_critical()
     assert rec.critical_ticks == 2
-
-
-def test_a_recorder_that_declines_tick_messages_must_count_them() -> None:
-    from labkit.clock import VirtualClock
-    from labkit.study.trial_messages import TrialMessages
-
-    class Declines(_Messages):
-        tick_messages = False
-
-    with pytest.raises(TypeError, match="count_critical"):
-        TrialMessages(Declines(), VirtualClock(), source="simulated", backend="sim",
-                      alpha=0.4, sigma=0.002, period_ns=1_000_000)
