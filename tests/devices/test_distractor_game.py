@@ -1,4 +1,5 @@
-"""The distractor game model: seeded path, bounds, smoothness, score, pause, payloads."""
+"""The distractor game model: seeded path, bounds, smoothness, score, pause, payloads, and
+the target kept off the GUI panel in every condition."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ from labkit.devices.distractor import (
     DistractorError,
     DistractorGame,
 )
+from labkit.devices.distractor.layout import GUI_PANEL, Rect
 from labkit.spec.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE, validate_message
 
 FRAME_NS = 1e9 / 60
@@ -49,26 +51,87 @@ def test_target_stays_on_screen_and_moves_smoothly(
     for x, y in path:
         assert radius - 1e-6 <= x * width <= width - radius + 1e-6
         assert radius - 1e-6 <= y * height <= height - radius + 1e-6
-    # Smooth: the speed never exceeds sum |A_i w_i| <= sqrt(12) x the RMS speed (Cauchy-Schwarz
-    # over the six components), in screen heights per second.
-    steps = [math.hypot((q[0] - p[0]) * width / height, q[1] - p[1])
+    # Smooth: the sinusoids' speed never exceeds sum |A_i w_i| <= sqrt(12) x their RMS speed
+    # (Cauchy-Schwarz over the six components), in screen heights per second, played
+    # speed_up times faster; the bend around the panel scales x by at most 1 and adds at most
+    # max|c'(y)| x the vertical speed (see DistractorGame's Notes).
+    aspect = width / height
+    bend_slope = 1.5 * (1 - GUI_PANEL.left) / (1 - radius / height - GUI_PANEL.bottom
+                                               - radius / height)
+    steps = [math.hypot((q[0] - p[0]) * aspect, q[1] - p[1])
              for p, q in itertools.pairwise(path)]
-    assert max(steps) * 60 <= math.sqrt(12) * mean_speed * (1 + 1e-9)
+    bound = math.sqrt(12) * mean_speed * game.speed_up * (1 + bend_slope * aspect)
+    assert max(steps) * 60 <= bound * (1 + 1e-9)
     # And it does move: over two minutes the target visits a good part of the screen.
     xs, ys = zip(*path, strict=True)
     assert max(xs) - min(xs) > 0.1 and max(ys) - min(ys) > 0.1
 
 
-def test_rms_speed_matches_the_configured_mean_speed() -> None:
+@pytest.mark.parametrize("seed", [11, 12, 13])
+def test_rms_speed_matches_the_configured_mean_speed(seed: int) -> None:
+    # The bend around the GUI panel slows the target; the game plays its path speed_up times
+    # faster to make up for it (measured: speed_up 1.06-1.10, RMS within 3 % of mean_speed).
     config = DistractorConfig(mean_speed=0.2)
-    path = _path(DistractorGame.from_seed(11, config=config), 60 * 600)
+    game = DistractorGame.from_seed(seed, config=config)
+    path = _path(game, 60 * 600)
     width, height = config.size_px
     speeds2 = [
         (((q[0] - p[0]) * width / height) ** 2 + (q[1] - p[1]) ** 2) * 3600
         for p, q in itertools.pairwise(path)
     ]
     rms = math.sqrt(sum(speeds2) / len(speeds2))
+    print(f"seed {seed}: RMS speed {rms:.4f} screen heights/s for mean_speed 0.2, "
+          f"speed_up {game.speed_up:.3f}")
+    assert 1.0 < game.speed_up < 1.5
     assert rms == pytest.approx(0.2, rel=0.1)
+
+
+def _gap_px(target_xy: tuple[float, float], radius_px: float, size_px: tuple[int, int],
+            rect: Rect) -> float:
+    """Distance in pixels from the target's circle to ``rect`` (negative: they overlap)."""
+    width, height = size_px
+    x, y = target_xy[0] * width, target_xy[1] * height
+    dx = max(rect.left * width - x, 0.0, x - rect.right * width)
+    dy = max(rect.top * height - y, 0.0, y - rect.bottom * height)
+    return math.hypot(dx, dy) - radius_px
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    seed=st.integers(0, 2**63 - 1),
+    width=st.integers(320, 2560),
+    height=st.integers(240, 1440),
+    radius_frac=st.floats(0.02, 0.12),
+    mean_speed=st.floats(0.05, 1.0),
+)
+def test_no_target_ever_overlaps_the_gui_panel(
+    seed: int, width: int, height: int, radius_frac: float, mean_speed: float
+) -> None:
+    """Two minutes of play per seed: the target's circle never touches the GUI panel's rect
+    (the rectangle the screen draws the belief panel in), in pixels, in any condition (the
+    game has no condition: it is the same for all)."""
+    radius = radius_frac * height
+    config = DistractorConfig(size_px=(width, height), radius_px=radius, mean_speed=mean_speed)
+    game = DistractorGame.from_seed(seed, "P01", 3, config=config)
+    gaps = [_gap_px(game.step((0.5, 0.5)).target_xy, radius, config.size_px, GUI_PANEL)
+            for _ in range(60 * 120)]
+    assert min(gaps) >= -1e-6
+
+
+def test_the_target_comes_close_to_the_panel_and_roams_under_it() -> None:
+    """The keep-out is not bought by shrinking the game: over ten minutes the target passes
+    close by the panel and roams from the left fifth to the right fifth, top to bottom."""
+    config = DistractorConfig()
+    radius = config.radius_px
+    game = DistractorGame.from_seed(0, "P01", 1, config=config)
+    path = _path(game, 60 * 600)
+    gaps = [_gap_px(xy, radius, config.size_px, GUI_PANEL) for xy in path]
+    print(f"closest approach to the GUI panel: {min(gaps):.1f} px")
+    assert 0 <= min(gaps) < 10
+    xs, ys = zip(*path, strict=True)
+    assert max(xs) > 0.8 and max(ys) > 0.8 and min(xs) < 0.2 and min(ys) < 0.2
+    # Under the panel (right of its left edge) the target does go.
+    assert any(x > GUI_PANEL.left + 0.1 and y > GUI_PANEL.bottom for x, y in path)
 
 
 def test_score_is_the_fraction_of_play_time_on_target() -> None:
@@ -163,6 +226,7 @@ def test_payloads_match_the_recording_schemas() -> None:
     [
         ({"size_px": (0, 100)}, "size_px"),
         ({"radius_px": 400.0}, "radius_px"),
+        ({"size_px": (1280, 300), "radius_px": 80.0}, "below the GUI panel"),
         ({"frame_rate_hz": 0.0}, "frame_rate_hz"),
         ({"frequency_spread": 0.5}, "frequency_spread"),
         ({"mean_speed": 0.0}, "mean_speed"),

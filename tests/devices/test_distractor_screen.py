@@ -105,7 +105,7 @@ def test_gui_condition_draws_bars_and_alert_and_others_show_nothing(
         for _ in range(3):
             _move_mouse(pygame_video, (0.3, 0.6))
             gui_screen.frame()
-        bars = [gui_screen.bar_rect(g) for g in range(len(GOALS))]
+        bars = [gui_screen.bar_rect(g, len(GOALS)) for g in range(len(GOALS))]
         gui_png = gui_screen.screenshot(artifacts_dir / "distractor_gui.png")
         # Clearing the view clears the panel.
         gui_screen.show_gui(None)

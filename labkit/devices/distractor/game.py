@@ -10,6 +10,12 @@ This module holds the game's rules only, with no pygame and no clock, so that th
 * The target's centre follows a sum of sinusoids per axis with seeded frequencies, amplitudes
   and phases: smooth (bounded speed and acceleration), not periodic within a trial (the
   frequencies are incommensurate), and kept inside the screen with a margin of one radius.
+* The target never enters the GUI panel's rectangle
+  (:data:`~labkit.devices.distractor.layout.GUI_PANEL`, top right), in every condition: the
+  GUI condition draws its belief panel there, and the game is the same in all conditions so
+  that the distractor score measures the same thing in each. The play area's right edge bends
+  smoothly around the panel, so the path stays smooth, and the path plays a little faster to
+  keep its RMS speed (the Notes of :class:`DistractorGame`).
 * A frame is *on target* when the cursor lies inside the target's circle, measured in pixels
   so that the circle is round on a screen of any aspect ratio.
 * Score: ``distractor_score`` is the fraction of play time with the cursor on the target;
@@ -40,6 +46,7 @@ from typing import Any
 
 import numpy as np
 
+from labkit.devices.distractor.layout import GUI_PANEL, Rect
 from labkit.errors import DeviceError
 from labkit.seeding import component_rng
 
@@ -105,6 +112,13 @@ class DistractorConfig:
             raise DistractorError(
                 "frame_rate_hz and score_period_s must be positive and n_components >= 1; got "
                 f"{self.frame_rate_hz}, {self.score_period_s}, {self.n_components}"
+            )
+        r_x, r_y = self.radius_px / width, self.radius_px / height
+        if not (2 * r_x < GUI_PANEL.left and GUI_PANEL.bottom + 2 * r_y < 1):
+            raise DistractorError(
+                f"radius_px must let the target pass left of and below the GUI panel on the "
+                f"{width}x{height} screen (at most {GUI_PANEL.left * width / 2:.0f} and "
+                f"{(1 - GUI_PANEL.bottom) * height / 2:.0f} px); got radius_px={self.radius_px}"
             )
         if not self.frequency_spread >= 1 or not self.mean_speed > 0:
             raise DistractorError(
@@ -240,6 +254,32 @@ class DistractorGame:
     so that the axis's RMS speed :math:`\\sqrt{\\sum_i (A_i \\omega_i)^2 / 2}` carries half of
     ``mean_speed``'s square. ``t`` is play time: the target freezes while paused and moves on
     smoothly after :meth:`resume`.
+
+    The point :math:`(x, y)` is then bent around the GUI panel, the rectangle
+    :math:`[L, R] \\times [T, B]` of :data:`~labkit.devices.distractor.layout.GUI_PANEL` (top
+    right), so that the target's circle never overlaps it. With :math:`r_x, r_y` the radius as a
+    fraction of the width and of the height, the right edge of the play area is
+
+    .. math::
+
+        c(y) = (L - r_x) + (1 - L)\\, S\\!\\left(\\frac{y - y_a}{1 - r_y - y_a}\\right),
+        \\qquad y_a = B + r_y, \\qquad S(u) = 3u^2 - 2u^3 \\text{ on } [0, 1]
+
+    (:math:`S = 0` below and 1 above), and the target is drawn at
+
+    .. math::
+
+        x' = r_x + (x - r_x)\\, \\frac{c(y) - r_x}{1 - 2 r_x}, \\qquad y' = y.
+
+    Level with the panel (:math:`y < y_a`) the circle stays left of it
+    (:math:`x' + r_x \\le L`); below it (:math:`y \\ge y_a`) its top is under the panel's
+    bottom; at the bottom edge the play area has its full width. The bend is the same in every
+    condition, so the game (and the score) is the same whether or not the panel is shown.
+
+    The bend slows the target's horizontal motion level with the panel (by about 4-12 % in
+    RMS speed on the default 1280 x 720 game). So the path plays :attr:`speed_up` times faster,
+    the ratio of the unbent to the bent path's RMS speed measured over 20 minutes of this path,
+    and the target's RMS speed is ``mean_speed`` again.
     """
 
     def __init__(self, rng: np.random.Generator, config: DistractorConfig | None = None) -> None:
@@ -249,10 +289,14 @@ class DistractorGame:
         self._radius_px = float(config.radius_px)
         self._radius2_px = self._radius_px**2
         frequencies = _draw_frequencies(rng, config)
-        self._paths = (
+        paths = (
             _draw_path(rng, config, frequencies[0], axis_px=width, height_px=height),
             _draw_path(rng, config, frequencies[1], axis_px=height, height_px=height),
         )
+        self._bend = _Bend.around(GUI_PANEL, self._radius_px / width, self._radius_px / height)
+        # The bend slows the target level with the panel: speed the path up to make up for it.
+        self._speed_up = 1.0 / self._bend.speed_loss(paths, width / height)
+        self._paths = _faster(paths, self._speed_up)
         self._frame_ns_f = 1e9 / config.frame_rate_hz
         self._score_period_frames = max(1, round(config.score_period_s * config.frame_rate_hz))
         self._points_per_ns = config.points_per_s / 1e9
@@ -278,6 +322,12 @@ class DistractorGame:
     def target_xy(self) -> tuple[float, float]:
         """The target's current centre, normalised screen coordinates."""
         return self._target_xy
+
+    @property
+    def speed_up(self) -> float:
+        """How much faster than drawn the path plays (>= 1), so that bending it around the GUI
+        panel keeps its RMS speed at ``mean_speed`` (see the Notes)."""
+        return self._speed_up
 
     @property
     def paused(self) -> bool:
@@ -362,14 +412,78 @@ class DistractorGame:
         )
 
     def _target_at(self, t_s: float) -> tuple[float, float]:
-        return (_path_at(self._paths[0], t_s), _path_at(self._paths[1], t_s))
+        return self._bend.apply(_path_at(self._paths[0], t_s), _path_at(self._paths[1], t_s))
 
     def _check_not_stopped(self, action: str) -> None:
         if self._stopped:
             raise DistractorError(f"cannot {action} a distractor game that was stopped")
 
 
+@dataclass(frozen=True, slots=True)
+class _Bend:
+    """The play area's right edge bent around a keep-out rectangle at the top right.
+
+    See the Notes of :class:`DistractorGame` for the formulas; ``r_x`` and ``r_y`` are the
+    target's radius as fractions of the width and the height.
+    """
+
+    r_x: float
+    r_y: float
+    edge_level: float  # c(y) level with the panel, L - r_x
+    edge_rise: float  # 1 - L: how much further right the edge reaches at the bottom
+    y_start: float  # y_a = B + r_y: the edge begins to widen here
+    y_span: float  # 1 - r_y - y_a: and reaches the right side of the screen at the bottom
+
+    @classmethod
+    def around(cls, panel: Rect, r_x: float, r_y: float) -> _Bend:
+        y_start = panel.bottom + r_y
+        return cls(r_x, r_y, panel.left - r_x, 1.0 - panel.left, y_start, 1.0 - r_y - y_start)
+
+    def apply(self, x: float, y: float) -> tuple[float, float]:
+        """The bent point of the sinusoids' point ``(x, y)``."""
+        return (self._bent_x(x, min(max((y - self.y_start) / self.y_span, 0.0), 1.0)), y)
+
+    def _bent_x(self, x: Any, u: Any) -> Any:
+        # Works on floats and on arrays alike (u already clipped to [0, 1]).
+        edge = self.edge_level + self.edge_rise * u * u * (3.0 - 2.0 * u)
+        return self.r_x + (x - self.r_x) * (edge - self.r_x) / (1.0 - 2.0 * self.r_x)
+
+    def speed_loss(self, paths: tuple[_Path, _Path], aspect: float) -> float:
+        """The bent path's RMS speed over the unbent one's, estimated over 20 minutes of play.
+
+        Both speeds are measured from the same 24,000 pairs of points 1 ms apart (central
+        differences), in screen heights per second (``aspect`` is width over height), so the
+        ratio does not depend on how well the sinusoids' own RMS speed was hit.
+        """
+        t = np.linspace(0.0, 1200.0, 24_000)
+        half_ms = 5e-4
+        before = [(_path_array(path, t - half_ms), _path_array(path, t + half_ms))
+                  for path in paths]
+        (x0, x1), (y0, y1) = before
+        bent0 = self._bent_x(x0, np.clip((y0 - self.y_start) / self.y_span, 0.0, 1.0))
+        bent1 = self._bent_x(x1, np.clip((y1 - self.y_start) / self.y_span, 0.0, 1.0))
+        dy2 = (y1 - y0) ** 2
+        raw = float(np.sum(((x1 - x0) * aspect) ** 2 + dy2))
+        bent = float(np.sum(((bent1 - bent0) * aspect) ** 2 + dy2))
+        return math.sqrt(bent / raw) if raw > 0 and bent > 0 else 1.0
+
+
 _Path = tuple[tuple[float, float, float], ...]  # (amplitude, angular frequency rad/s, phase)
+
+
+def _path_array(path: _Path, t_s: np.ndarray) -> np.ndarray:
+    """:func:`_path_at` at many times at once."""
+    position = np.full_like(t_s, 0.5)
+    for amplitude, omega, phase in path:
+        position += amplitude * np.sin(omega * t_s + phase)
+    return position
+
+
+def _faster(paths: tuple[_Path, _Path], factor: float) -> tuple[_Path, _Path]:
+    """``paths`` played ``factor`` times as fast (same shape, every frequency scaled)."""
+    return tuple(  # type: ignore[return-value]
+        tuple((a, w * factor, p) for a, w, p in path) for path in paths
+    )
 
 
 def _path_at(path: _Path, t_s: float) -> float:

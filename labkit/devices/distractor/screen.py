@@ -12,9 +12,11 @@ view (:class:`GuiChannelOffError`), so in the AR, Haptic and AR+Haptic condition
 robot's inference can reach the participant's screen, by construction rather than by care.
 
 Layout (fractions of the window): the game fills the window; the score is at the top left;
-the belief bars are a translucent panel at the top right (:meth:`DistractorScreen.bar_rect`);
-the alert is a red banner at the top centre. The target and the cursor are drawn over the
-panel, so the game looks the same in every condition.
+the belief bars are a panel at the top right, inside
+:data:`~labkit.devices.distractor.layout.GUI_PANEL` (:meth:`DistractorScreen.panel_rect`,
+:meth:`DistractorScreen.bar_rect`); the alert is a red banner at the top centre. The game never
+moves the target into that rectangle, in any condition, so the target is never drawn over the
+panel and the game is the same with or without it. Only the cursor can cross the panel.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from typing import Any, Protocol
 
 from labkit.devices._pygame import ensure_video
 from labkit.devices.distractor.game import DistractorFrame, DistractorGame, DistractorScore
+from labkit.devices.distractor.layout import GUI_PANEL, PANEL_HEADER_HEIGHT
 from labkit.devices.inputs import PointerDevice
 from labkit.devices.mouse import PygameMouse
 from labkit.devices.views import GuiView
@@ -52,9 +55,6 @@ BAR_TRACK_COLOUR = (70, 76, 90)
 BAR_COLOUR = (70, 150, 240)
 ALERT_COLOUR = (200, 40, 40)
 
-# The GUI panel, as fractions of the window: left, top, width; one row per goal.
-_PANEL_LEFT, _PANEL_TOP, _PANEL_WIDTH = 0.66, 0.03, 0.32
-_ROW_HEIGHT = 0.055
 _LABEL_WIDTH = 0.42  # fraction of the panel taken by the goal's name
 
 
@@ -259,20 +259,25 @@ class DistractorScreen:
         surface.blit(label, label.get_rect(center=surface.get_rect().center))
         pygame.display.flip()
 
-    def bar_rect(self, goal: int) -> tuple[int, int, int, int]:
-        """The full-length bar of goal ``goal`` as ``(left, top, width, height)``, pixels."""
+    def panel_rect(self, rows: int) -> tuple[int, int, int, int]:
+        """The panel drawn for ``rows`` goals as ``(left, top, width, height)``, pixels: the top
+        of :data:`~labkit.devices.distractor.layout.GUI_PANEL`, as tall as the rows need."""
+        size = self._require_open().get_size()
+        left, top, width, height = GUI_PANEL.pixels(size)
+        return (left, top, width, min(height, round(GUI_PANEL.used_height(rows) * size[1])))
+
+    def bar_rect(self, goal: int, rows: int) -> tuple[int, int, int, int]:
+        """The full-length bar of goal ``goal`` (of ``rows``) as ``(left, top, width, height)``,
+        pixels."""
         surface = self._require_open()
         width, height = surface.get_size()
-        panel_left = _PANEL_LEFT * width
-        panel_w = _PANEL_WIDTH * width
-        row_h = _ROW_HEIGHT * height
-        top = _PANEL_TOP * height + self._header_px() + row_h * goal + 0.2 * row_h
+        panel_left = GUI_PANEL.left * width
+        panel_w = GUI_PANEL.width * width
+        row_h = GUI_PANEL.row_height(rows) * height
+        top = (GUI_PANEL.top + PANEL_HEADER_HEIGHT) * height + row_h * goal + 0.2 * row_h
         left = panel_left + _LABEL_WIDTH * panel_w
         return (round(left), round(top), round(panel_w * (1 - _LABEL_WIDTH) - 0.04 * panel_w),
-                round(0.6 * row_h))
-
-    def _header_px(self) -> int:
-        return int(self._small_font.get_linesize()) + 8
+                max(1, round(0.6 * row_h)))
 
     def screenshot(self, path: str | os.PathLike[str]) -> Path:
         """Save what the window shows now as a PNG."""
@@ -293,18 +298,14 @@ class DistractorScreen:
 
         width, height = surface.get_size()
         rows = len(view.goal_names)
-        panel = pygame.Rect(
-            round(_PANEL_LEFT * width), round(_PANEL_TOP * height),
-            round(_PANEL_WIDTH * width),
-            self._header_px() + round(_ROW_HEIGHT * height * (rows + 0.3)),
-        )
+        panel = pygame.Rect(self.panel_rect(rows))
         pygame.draw.rect(surface, PANEL_COLOUR, panel, border_radius=6)
         surface.blit(
             self._text("Robot's guess", self._small_font, TEXT_COLOUR),
             (panel.left + 8, panel.top + 4),
         )
         for goal, (name, belief) in enumerate(zip(view.goal_names, view.belief, strict=True)):
-            left, top, bar_w, bar_h = self.bar_rect(goal)
+            left, top, bar_w, bar_h = self.bar_rect(goal, rows)
             label = self._labels.get(name)
             if label is None:
                 label = self._small_font.render(name, True, TEXT_COLOUR)
@@ -322,7 +323,7 @@ class DistractorScreen:
         if view.alert:
             text = self._text(view.alert_text, self._font, (255, 255, 255))
             # Centred over the game area left of the panel, so it never hides a bar.
-            centre_x = max(round(_PANEL_LEFT * width / 2), text.get_width() // 2 + 16)
+            centre_x = max(round(GUI_PANEL.left * width / 2), text.get_width() // 2 + 16)
             banner = text.get_rect(midtop=(centre_x, height // 12)).inflate(24, 12)
             pygame.draw.rect(surface, ALERT_COLOUR, banner, border_radius=6)
             surface.blit(text, text.get_rect(center=banner.center))
