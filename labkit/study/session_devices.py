@@ -25,7 +25,7 @@ from labkit.spec.protocol import Protocol
 from labkit.study.distractor_drivers import distractor_config
 from labkit.study.trial import TrialDevices
 
-__all__ = ["DeviceCheck", "SessionDevices", "check_devices"]
+__all__ = ["DeviceCheck", "SessionDevices", "check_devices", "check_robot_pose"]
 
 
 @dataclass(frozen=True)
@@ -70,19 +70,30 @@ def _pose_offset(protocol: Protocol, pose: Any) -> tuple[float, float, str]:
 def _check_robot(protocol: Protocol, robot: str) -> DeviceCheck:
     from labkit.devices.robot import make_robot
 
-    simulated = robot != "franka"
     try:
         with make_robot(robot) as arm:
-            state = arm.state()
+            return check_robot_pose(protocol, arm)
     except DeviceError as error:
-        return DeviceCheck("robot", False, simulated, str(error), robot)
-    metres, degrees, task = _pose_offset(protocol, state.pose)
+        return DeviceCheck("robot", False, robot != "franka", str(error), robot)
+
+
+def check_robot_pose(protocol: Protocol, arm: Any) -> DeviceCheck:
+    """The robot check of a connected ``arm``: how far its end effector is from the start pose.
+
+    The distance is the Euclidean distance of the end effector's position from the first
+    task's start position, in metres, and the angle of the rotation between their
+    orientations, in degrees. A real robot (``franka``) drives itself to the start pose when a
+    trial starts, so the message asks to clear its path; a simulated one (``sim``,
+    ``pybullet``) is put there, so there is nothing to do.
+    """
+    kind = arm.kind
+    metres, degrees, task = _pose_offset(protocol, arm.state().pose)
     where = f"end effector {metres:.3f} m and {degrees:.0f}° from the start pose of {task}"
-    if simulated:
-        return DeviceCheck("robot", True, True, f"{robot} backend answered ({where}); the "
-                           "simulated robot resets itself to each trial's start pose", robot)
-    return DeviceCheck("robot", True, False, f"{robot} answered: {where}; it drives itself "
-                       "there when a trial starts, so clear its path first", robot)
+    if kind != "franka":
+        return DeviceCheck("robot", True, True, f"{kind} backend answered ({where}); the "
+                           "simulated robot resets itself to each trial's start pose", kind)
+    return DeviceCheck("robot", True, False, f"{kind} answered: {where}; it drives itself "
+                       "there when a trial starts, so clear its path first", kind)
 
 
 def _needs(protocol: Protocol, channel: str) -> bool:
