@@ -193,18 +193,30 @@ def _print_status(data: dict) -> None:
     colour = "green" if data["balanced"] else "yellow"
     console.print(f"[{colour}]Counterbalancing: {data['balance_note']}[/]")
     for p in data["participants"]:
-        done = sum(t["state"] == "complete" for t in p["trials"])
-        planned = sum(t["state"] != "aborted" for t in p["trials"])
+        # Counted as the session's screen counts them: the participant's own numbered trials
+        # (every attempt keeps its number), practice apart.
+        numbered = {t["number"] for t in p["trials"] if t["number"] is not None}
+        done = {t["number"] for t in p["trials"]
+                if t["number"] is not None and t["state"] == "complete"}
+        practice = {(t["condition"], t["task"]) for t in p["trials"] if t["practice"]}
+        practice_done = {(t["condition"], t["task"]) for t in p["trials"]
+                         if t["practice"] and t["state"] == "complete"}
         reason = f" ({p['status_reason']})" if p["status_reason"] else ""
-        table = Table(title=f"{p['id']} — {p['status']}{reason} — order "
-                            f"{' → '.join(p['order'])} — {done}/{planned} trials complete")
-        for column in ("trial", "condition", "task", "practice", "attempt", "state", "ended by",
-                       "duration (s)"):
+        extra = (f" (and {len(practice_done)} of {len(practice)} practice trials, not counted)"
+                 if practice else "")
+        console.print(f"[bold]{p['id']}[/] — {p['status']}{reason} — order "
+                      f"{' → '.join(p['order'])} — {len(done)} of {len(numbered)} trials "
+                      f"complete{extra}", soft_wrap=True)
+        table = Table()
+        for column in ("trial", "condition", "task", "attempt", "state", "ended by",
+                       "duration (s)", "ledger id"):
             table.add_column(column)
+        total = len(numbered)
         for t in p["trials"]:
             state = t["state"] + (f": {t['abort_reason']}" if t["abort_reason"] else "")
-            table.add_row(str(t["trial"]), t["condition"], t["task"],
-                          "yes" if t["practice"] else "", str(t["attempt"]), state,
+            label = "practice" if t["number"] is None else f"{t['number']} of {total}"
+            table.add_row(label, t["condition"], t["task"], str(t["attempt"]), state,
                           t["end_reason"] or "",
-                          "" if t["duration_s"] is None else f"{t['duration_s']:.1f}")
+                          "" if t["duration_s"] is None else f"{t['duration_s']:.1f}",
+                          str(t["trial"]))
         console.print(table)

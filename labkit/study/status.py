@@ -11,6 +11,7 @@ from typing import Any
 
 from labkit.record.db import Ledger
 from labkit.record.models import ParticipantStatus
+from labkit.record.numbering import trial_numbers
 from labkit.study.counterbalance import cycle_length, order_rows
 from labkit.study.enrolment import study_protocol
 
@@ -48,8 +49,11 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
     dict
         ``{"balanced": bool, "balance_note": str, "participants": [{"id", "status",
         "status_reason", "consent", "order", "replaces", "counted", "trials": [{"trial",
-        "condition", "task", "practice", "attempt", "state", "end_reason", "abort_reason",
-        "duration_s"}]}]}``.
+        "number", "condition", "task", "practice", "attempt", "state", "end_reason",
+        "abort_reason", "duration_s"}]}]}``.
+        ``trial`` is the ledger's trial id; ``number`` the participant's own trial number
+        (1 to n in plan order, as the session's screen says "trial 3 of 16"; every attempt
+        keeps it), ``None`` for a practice trial.
         ``balanced`` says whether the participants who count (active: not withdrawn or
         excluded) complete whole cycles of the counterbalancing scheme, each order equally
         often; ``balance_note`` says why not. ``replaces``: whose order a participant took
@@ -83,9 +87,12 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
     for participant in participants:
         if code is not None and participant.code != code:
             continue
+        rows_of = ledger.trials(participant.code)
+        numbers = trial_numbers(rows_of)
         trials = [
             {
                 "trial": t.id,
+                "number": numbers[t.id].number,
                 "condition": t.condition,
                 "task": t.task,
                 "practice": bool(t.practice),
@@ -95,7 +102,7 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
                 "abort_reason": t.abort_reason,
                 "duration_s": _duration_s(t),
             }
-            for t in ledger.trials(participant.code)
+            for t in rows_of
         ]
         rows.append({
             "id": participant.code,
