@@ -190,11 +190,15 @@ class ConsoleUI:
 
     # -- questionnaire ------------------------------------------------------------------
     def ask_answer(self, item: Any, points: int, condition_name: str, *,
-                   position: tuple[int, int], can_decline: bool = False) -> int | str | None:
+                   position: tuple[int, int], can_decline: bool = False,
+                   previous: str | None = None) -> int | str | None:
         from labkit.study.session import BACK
 
         k, n = position
         self.console.print(f"\n[bold]{condition_name}[/], item {k} of {n} — {item.text}")
+        if previous is not None:
+            self.console.print(f"  (correcting: the answer given was {previous}; type the "
+                               f"new one)")
         back = ", [bold]b[/] to correct the previous answer" if k > 1 else ""
         decline = ", [bold]x[/] prefer not to answer" if can_decline else ""
         while True:
@@ -211,7 +215,8 @@ class ConsoleUI:
                                f"got {raw!r}[/]")
 
     def ask_comment(self, condition_name: str) -> str | None:
-        text = self._ask(f"Any comment on {condition_name}? (Enter to skip): ")
+        text = self._ask(f"Any comment on {condition_name}? (Enter to skip; the answers are "
+                         f"saved then): ")
         return text or None
 
     def session_finished(self, outcome: Any) -> None:

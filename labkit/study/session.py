@@ -290,10 +290,12 @@ class SessionUI(Protocol):
         ...
 
     def ask_answer(self, item: Item, points: int, condition_name: str, *,
-                   position: tuple[int, int], can_decline: bool = False) -> int | str | None:
+                   position: tuple[int, int], can_decline: bool = False,
+                   previous: str | None = None) -> int | str | None:
         """One questionnaire answer (item ``k`` of ``n`` = ``position``): an integer in
         1..``points``, ``None`` for "prefer not to answer" (only when ``can_decline``), or
-        :data:`BACK` to correct the previous item's answer first."""
+        :data:`BACK` to correct the previous item's answer first. ``previous`` is the answer
+        given before, as text, when the item is asked again to be corrected."""
         ...
 
     def ask_comment(self, condition_name: str) -> str | None:
@@ -337,7 +339,8 @@ class QuietUI:
         """Nothing to show."""
 
     def ask_answer(self, item: Item, points: int, condition_name: str, *,
-                   position: tuple[int, int], can_decline: bool = False) -> int | str | None:
+                   position: tuple[int, int], can_decline: bool = False,
+                   previous: str | None = None) -> int | str | None:
         """A quiet UI has nobody to ask."""
         raise StudyError("QuietUI cannot ask a person; run with --participant sim")
 
@@ -680,9 +683,13 @@ class _Runner:
         k = 0
         while k < len(items):
             item = items[k]
+            previous = None
+            if item.id in answers:  # asked again after BACK: show what it was
+                given = answers[item.id]
+                previous = "prefer not to answer" if given is None else str(given)
             value = self.ui.ask_answer(item, questionnaire.points, condition_name,
                                        position=(k + 1, len(items)),
-                                       can_decline=item.can_decline)
+                                       can_decline=item.can_decline, previous=previous)
             if value == BACK:
                 k = max(k - 1, 0)
                 continue

@@ -70,8 +70,9 @@ def _drive(child, *, kill_in_trial: int | None = None, answers: list[str] | None
         elif index == 2:
             answer = answers.pop(0) if answers else "5"
             child.sendline(answer)
-            if answer == "b":  # the previous item is asked again
+            if answer == "b":  # the previous item is asked again, with what it was
                 child.expect(r"item 2 of \d+")
+                child.expect(r"correcting: the answer given was 2")
         elif index == 3:
             child.sendline("clear enough")
         elif index == 4:
