@@ -9,7 +9,6 @@ in a real pseudo-terminal with its window on a private X server (Xvfb); Esc is a
 
 from __future__ import annotations
 
-import sys
 import time
 
 import orjson
@@ -23,14 +22,10 @@ from labkit.spec.channels import ROBOT_STATE, TRIAL_EVENTS
 pexpect = pytest.importorskip("pexpect")
 
 
-def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(enrolled_study, x_display):
+def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(enrolled_study, x_display,
+                                                                 person_session):
     study = enrolled_study("P01")
-    env = x_display.env()
-    env.update(TERM="dumb", COLUMNS="200")
-    child = pexpect.spawn(sys.executable, ["-m", "labkit", "session", "run", str(study), "P01",
-                                           "--joystick", "keyboard", "--no-familiarisation",
-                                           "--accept-timing"],
-                          env=env, encoding="utf-8", timeout=90, dimensions=(60, 200))
+    child, _ = person_session(study)
     try:
         child.expect("Type start")
         child.sendline("start")

@@ -56,13 +56,6 @@ LIVENESS_S = 10.0
 RUNNING = r"Trial (\d+) of \d+ running"
 
 
-def _session(study: Path, env: dict[str, str]):
-    return pexpect.spawn(sys.executable, ["-m", "labkit", "session", "run", str(study), "P01",
-                                          "--joystick", "keyboard", "--no-familiarisation",
-                                          "--accept-timing"],
-                         env=env, encoding="utf-8", timeout=90, dimensions=(60, 200))
-
-
 def _mark(study: Path, verb: str, reason: str, env: dict[str, str]) -> subprocess.Popen:
     """``labkit participant withdraw|exclude`` as a separate process (another terminal)."""
     return subprocess.Popen([sys.executable, "-m", "labkit", "participant", verb, str(study),
@@ -93,12 +86,10 @@ def _messages(path: Path) -> list[tuple[str, int, dict]]:
 @pytest.mark.parametrize(("verb", "status"), [("withdraw", "withdrawn"),
                                               ("exclude", "excluded")])
 def test_a_withdrawal_stops_the_running_trial_and_the_session(
-    enrolled_study, x_display, verb: str, status: str
+    enrolled_study, person_session, x_display, verb: str, status: str
 ) -> None:
     study = enrolled_study("P01")
-    env = x_display.env()
-    env.update(TERM="dumb", COLUMNS="200")
-    child = _session(study, env)
+    child, env = person_session(study)
     try:
         child.expect("Type start")
         child.sendline("start")
@@ -166,12 +157,10 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
 
 
 def test_a_withdrawal_while_answering_the_questionnaire_stores_nothing_half_done(
-    enrolled_study, x_display
+    enrolled_study, person_session
 ) -> None:
     study = enrolled_study("P01")
-    env = x_display.env()
-    env.update(TERM="dumb", COLUMNS="200")
-    child = _session(study, env)
+    child, env = person_session(study)
     try:
         # The first condition's trials, each ended by the experimenter (or rerun if a busy
         # machine's deadline rule aborted one), up to its questionnaire.
