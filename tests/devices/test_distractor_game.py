@@ -7,7 +7,7 @@ import itertools
 import math
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from labkit.devices.distractor import (
@@ -111,6 +111,8 @@ def test_no_target_ever_overlaps_the_gui_panel(
     (the rectangle the screen draws the belief panel in), in pixels, in any condition (the
     game has no condition: it is the same for all)."""
     radius = radius_frac * height
+    # Only screens where the target fits beside the panel (others are refused: see below).
+    assume(2 * radius / width < GUI_PANEL.left)
     config = DistractorConfig(size_px=(width, height), radius_px=radius, mean_speed=mean_speed)
     game = DistractorGame.from_seed(seed, "P01", 3, config=config)
     gaps = [_gap_px(game.step((0.5, 0.5)).target_xy, radius, config.size_px, GUI_PANEL)

@@ -117,8 +117,8 @@ class DistractorConfig:
         if not (2 * r_x < GUI_PANEL.left and GUI_PANEL.bottom + 2 * r_y < 1):
             raise DistractorError(
                 f"radius_px must let the target pass left of and below the GUI panel on the "
-                f"{width}x{height} screen (at most {GUI_PANEL.left * width / 2:.0f} and "
-                f"{(1 - GUI_PANEL.bottom) * height / 2:.0f} px); got radius_px={self.radius_px}"
+                f"{width}x{height} screen (less than {GUI_PANEL.left * width / 2:.1f} and "
+                f"{(1 - GUI_PANEL.bottom) * height / 2:.1f} px); got radius_px={self.radius_px}"
             )
         if not self.frequency_spread >= 1 or not self.mean_speed > 0:
             raise DistractorError(
