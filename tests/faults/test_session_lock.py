@@ -102,7 +102,7 @@ def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
 
 def test_a_killed_session_leaves_no_stuck_lock(enrolled: Path):
     first = labkit_popen("session", "run", enrolled, "P01", *WALL_SIM)
-    _wait_for(lambda: _running_trial(enrolled, "P01"), what="a running trial")
+    killed = _wait_for(lambda: _running_trial(enrolled, "P01"), what="a running trial")
     os.kill(first.pid, signal.SIGKILL)
     first.wait(timeout=30)
     assert session_holder(enrolled, "P01") is None
@@ -113,7 +113,10 @@ def test_a_killed_session_leaves_no_stuck_lock(enrolled: Path):
     try:
         _wait_for(lambda: (h := session_holder(enrolled, "P01")) and h.pid == second.pid,
                   what="the second session's lock")
-        _wait_for(lambda: _running_trial(enrolled, "P01"), what="the resumed trial")
+        # A trial of the second session: the killed one stays `running` until it recovers it,
+        # and a stop requested before a trial runs aborts none.
+        _wait_for(lambda: (t := _running_trial(enrolled, "P01")) and t.id != killed.id,
+                  what="the resumed trial")
         assert request_stop(enrolled, "P01", "test over", wait_s=5.0).stopped
         second.communicate(timeout=30)
     finally:
