@@ -63,7 +63,8 @@ def register(app: typer.Typer) -> None:
             folder = ledger.folder
         # After the status is committed (see labkit.record.session_lock): a running session
         # of this participant stops its trial at once and records nothing more.
-        stop = request_stop(folder, participant_id, f"participant {status}: {reason}", wait_s=5)
+        stop = request_stop(folder, participant_id, f"participant {status}: {reason}", wait_s=5,
+                            end_reason=status)
         console.print(f"{participant_id} marked {status}; their data is kept, and analysis "
                       f"leaves them out and says so.")
         if stop.holder is not None:

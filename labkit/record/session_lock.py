@@ -13,8 +13,9 @@ API for other commands (a withdrawal or an exclusion stopping the running sessio
     Who is running ``code``'s session now (``None`` when nobody is). Read-only: it creates
     nothing, and it asks the kernel (a non-blocking ``flock``), so a dead holder's file is
     never mistaken for a running session.
-``request_stop(folder, code, reason, wait_s=0) -> StopOutcome``
-    Ask the running session to stop: writes ``locks/<id>.stop`` atomically (with ``reason``),
+``request_stop(folder, code, reason, wait_s=0, end_reason="interrupted") -> StopOutcome``
+    Ask the running session to stop: writes ``locks/<id>.stop`` atomically (with ``reason``
+    and ``end_reason``, how the running trial's file and ledger row say it ended),
     which the session polls every :data:`POLL_S` (0.1 s). The session then ends its running
     trial at once (robot stopped, the trial marked ``aborted`` with the reason, its rerun
     planned), stores nothing more, and exits with the reason; a session waiting for a person
@@ -64,6 +65,7 @@ from labkit.spec.participant_id import SAFE_ID, check_participant_id, id_key
 __all__ = [
     "LOCK_FOLDER",
     "POLL_S",
+    "STOP_END_REASONS",
     "LockHolder",
     "SessionLock",
     "SessionLockedError",
@@ -77,6 +79,8 @@ __all__ = [
 LOCK_FOLDER = "locks"
 #: How often a running session looks for a stop request, seconds.
 POLL_S = 0.1
+#: How a stop request may say the running trial ended (the ledger's ``EndReason`` values).
+STOP_END_REASONS = ("withdrawn", "excluded", "interrupted")
 
 
 @dataclass(frozen=True)
@@ -211,6 +215,16 @@ class SessionLock:
     def __exit__(self, *exc: object) -> None:
         self.release()
 
+    def requested_end_reason(self) -> str:
+        """How the pending stop request says the running trial ended (``interrupted`` when
+        the request names none or cannot be read)."""
+        try:
+            data = json.loads(self.stop_path.read_text("utf-8"))
+        except (OSError, ValueError):
+            return "interrupted"
+        end = data.get("end_reason") if isinstance(data, dict) else None
+        return end if end in STOP_END_REASONS else "interrupted"
+
     def stop_requested(self) -> str | None:
         """The reason of a pending stop request, or ``None``."""
         try:
@@ -258,7 +272,7 @@ def session_holder(folder: str | os.PathLike[str], code: str) -> LockHolder | No
 
 
 def request_stop(folder: str | os.PathLike[str], code: str, reason: str, *,
-                 wait_s: float = 0.0) -> StopOutcome:
+                 wait_s: float = 0.0, end_reason: str = "interrupted") -> StopOutcome:
     """Ask ``code``'s running session to stop; see the module docstring for the protocol.
 
     Parameters
@@ -271,6 +285,8 @@ def request_stop(folder: str | os.PathLike[str], code: str, reason: str, *,
         Why (recorded as the running trial's abort reason and printed by the session).
     wait_s : float
         Wait up to this many seconds for the session to release its lock.
+    end_reason : str
+        How the running trial ended: ``withdrawn``, ``excluded`` or ``interrupted``.
 
     Returns
     -------
@@ -280,12 +296,15 @@ def request_stop(folder: str | os.PathLike[str], code: str, reason: str, *,
     """
     if not reason or not reason.strip():
         raise StudyError("a stop request needs a reason")
+    if end_reason not in STOP_END_REASONS:
+        raise StudyError(f"a stop request's end_reason must be one of {STOP_END_REASONS}; "
+                         f"found {end_reason!r}")
     _, stop_path = _paths(folder, code)
     holder = session_holder(folder, code)
     if holder is None:
         return StopOutcome(None, True)
-    payload = {"reason": reason, "requested_utc": datetime.now(UTC).isoformat(),
-               "by_pid": os.getpid()}
+    payload = {"reason": reason, "end_reason": end_reason,
+               "requested_utc": datetime.now(UTC).isoformat(), "by_pid": os.getpid()}
     write_atomic(stop_path, json.dumps(payload).encode())
     deadline = time.monotonic() + wait_s
     while True:

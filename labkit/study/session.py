@@ -415,6 +415,7 @@ class _Runner:
         self.participant = ledger.participant(code)
         # A stop request (request_stop from another process) and what it must interrupt.
         self._stop_reason: str | None = None
+        self._stop_end = "interrupted"  # how a stop request says the running trial ended
         self._state = threading.Lock()
         self._loop: TrialLoop | None = None
         self._waiting = False
@@ -439,8 +440,9 @@ class _Runner:
         """Called on the lock's watcher thread: end the trial, or interrupt a wait for input."""
         with self._state:
             self._stop_reason = reason
+            self._stop_end = self.lock.requested_end_reason()
             if self._loop is not None:
-                self._loop.stop.set(f"session stopped: {reason}")
+                self._loop.stop.set(f"session stopped: {reason}", self._stop_end)
             elif self._waiting and self._main is not None:
                 # A person is being asked something (a blocking read on the main thread):
                 # interrupt it as Ctrl-C would; nothing half-answered is stored.
@@ -583,7 +585,7 @@ class _Runner:
         with self._state:
             self._loop = loop
             if self._stop_reason is not None:  # requested while the trial was being set up
-                loop.stop.set(f"session stopped: {self._stop_reason}")
+                loop.stop.set(f"session stopped: {self._stop_reason}", self._stop_end)
         try:
             try:
                 with self.ui.watch_trial(trial, loop):

@@ -35,15 +35,18 @@ __all__ = [
     "TrialSpec",
 ]
 
-#: Why a trial ends (the ledger's ``EndReason`` values the loop itself decides). The first two
-#: are the protocol's end conditions; ``experimenter`` is the experimenter's key.
+#: Why a trial ends (the ledger's ``EndReason`` values the loop itself records). The first two
+#: are the protocol's end conditions; ``experimenter`` is the experimenter's key; the last
+#: three come with a :class:`StopRequest` from another command (a withdrawal, an exclusion,
+#: any other request to stop the session).
 END_REASONS = (
     "goal_reached", "time_limit", "experimenter", "stop_button", "joystick_lost",
-    "deadline_missed",
+    "deadline_missed", "withdrawn", "excluded", "interrupted",
 )
 #: The end reasons the ledger marks as an aborted trial: the protocol says the stop button
 #: aborts the trial (the robot stops; the trial is run again).
-ABORTS = frozenset({"stop_button", "joystick_lost", "deadline_missed"})
+ABORTS = frozenset({"stop_button", "joystick_lost", "deadline_missed", "withdrawn", "excluded",
+                    "interrupted"})
 
 
 class TrialError(StudyError):
@@ -86,15 +89,25 @@ class StopRequest:
     >>> stop = StopRequest()
     >>> stop.requested, stop.set("experimenter pressed s"), stop.requested, stop.reason
     (False, None, True, 'experimenter pressed s')
+    >>> stop.end_reason
+    'experimenter'
     """
 
     def __init__(self) -> None:
         self._event = threading.Event()
         self.reason = ""
+        self.end_reason = "experimenter"
 
-    def set(self, reason: str = "experimenter stop") -> None:
-        """Ask the loop to end at its next tick (callable from any thread)."""
-        self.reason = reason
+    def set(self, reason: str = "experimenter stop", end_reason: str = "experimenter") -> None:
+        """Ask the loop to end at its next tick (callable from any thread).
+
+        ``end_reason`` (one of :data:`END_REASONS`) is how the trial's end event says it
+        ended: ``experimenter`` (a complete trial), or ``withdrawn``, ``excluded`` or
+        ``interrupted`` for a session stopped by another command (an aborted trial).
+        """
+        if end_reason not in END_REASONS:
+            raise ValueError(f"end_reason must be one of {END_REASONS}; found {end_reason!r}")
+        self.reason, self.end_reason = reason, end_reason
         self._event.set()
 
     @property

@@ -152,7 +152,7 @@ class TrialLoop:
                 if end:
                     break
                 if stop.requested:
-                    end, controller.detail = "experimenter", stop.reason
+                    end, controller.detail = stop.end_reason, stop.reason
                     break
                 if monitor.tripped:
                     end = "deadline_missed"

@@ -135,6 +135,8 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
     events = [(t, m) for topic, t, m in messages if topic == TRIAL_EVENTS]
     end_ns, end = events[-1]
     assert f"participant {status}: asked to stop" in end["detail"]
+    # The file says how the trial ended as the ledger does: aborted, withdrawn/excluded.
+    assert end["event"] == "abort" and end["data"]["end_reason"] == status
     # The file ends with the trial: one robot state per tick, nothing of the robot, the
     # joystick or the autonomy after the end event. Only the distractor window (its own
     # process, stamped when it flipped) adds the frame it was drawing and its final score.
