@@ -209,6 +209,22 @@ def test_time_limit_and_experimenter_stop(tmp_path: Path) -> None:
     assert result.detail == "experimenter pressed s" and stopped
 
 
+def test_a_withdrawal_stop_aborts_the_trial_stops_the_robot_and_says_so_in_the_file(
+        tmp_path: Path) -> None:
+    # A stop request from another command carries its end reason into the trial's end event.
+    stop = StopRequest()
+    result, path, stopped = _trial(
+        tmp_path, "sorting", "gui", stop=stop,
+        hand_kwargs={"on_read": lambda n: n == 300 and stop.set("participant withdrawn: x",
+                                                                 "withdrawn")})
+    assert result.end_reason == "withdrawn" and result.aborted and stopped
+    events = [orjson.loads(d) for t, _, d in _messages(path) if t == TRIAL_EVENTS]
+    assert events[-1]["event"] == "abort"
+    assert events[-1]["data"]["end_reason"] == "withdrawn"
+    with pytest.raises(ValueError, match="end_reason must be one of"):
+        StopRequest().set("a typo", "withdrew")
+
+
 def test_the_stop_button_aborts_the_trial_and_stops_the_robot(tmp_path: Path) -> None:
     # Observed: the stop button (Esc on the keyboard fallback) ended the trial as complete.
     result, path, stopped = _trial(tmp_path, "sorting", "gui", hand_kwargs={"stop_at": 400})
