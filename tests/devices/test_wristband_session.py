@@ -55,8 +55,10 @@ def _study(folder: Path) -> Path:
 
 def _run_session(study: Path, port: Path) -> subprocess.CompletedProcess[str]:
     # SCHED_FIFO (--realtime, the default) where permitted: the emulator takes most of a core.
+    # --accept-timing: this shared machine may miss the deadline rule in the start-up timing
+    # check, which is not what this test is about (the trial's own rule still applies).
     return _cli("session", "run", str(study), "P01", "--participant", "sim", "--clock", "wall",
-                "--wristband", str(port), "--yes", "--no-familiarisation")
+                "--wristband", str(port), "--yes", "--no-familiarisation", "--accept-timing")
 
 
 def _messages(path: Path, topic: str) -> list[tuple[int, dict]]:

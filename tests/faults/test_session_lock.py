@@ -31,7 +31,7 @@ from labkit.study.session import QuietUI, SessionOptions, run_session
 
 pytestmark = pytest.mark.slow  # sessions in subprocesses, on the wall clock
 
-WALL_SIM = ("--participant", "sim", "--clock", "wall", "--yes", "--no-realtime")
+WALL_SIM = ("--participant", "sim", "--clock", "wall", "--yes", "--no-realtime", "--accept-timing")
 
 
 @pytest.fixture()

@@ -54,7 +54,7 @@ def test_a_live_session_is_seen_by_foxglove_clients_and_the_headset_page(study, 
     env = dict(os.environ, COLUMNS="200", SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy")
     proc = subprocess.Popen(
         [sys.executable, "-m", "labkit", "session", "run", str(study), "P01", "--participant",
-         "sim", "--clock", "wall", "--yes", "--no-familiarisation", "--live",
+         "sim", "--clock", "wall", "--yes", "--no-familiarisation", "--accept-timing", "--live",
          "127.0.0.1:0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     lines: list[str] = []
     try:
