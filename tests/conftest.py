@@ -183,17 +183,18 @@ def x_display() -> Iterator[XDisplay]:
 @pytest.fixture
 def enrolled_study(tmp_path: Path):
     """``enrolled_study(*codes, protocol="demo-quick")``: ``study init`` then ``participant
-    add CODE --consent`` for each code, through the command line; returns the folder."""
+    add CODE --consent`` for each code, through the command line; returns the folder.
+    ``protocol`` is a bundled protocol's name or a protocol file's path."""
     from typer.testing import CliRunner
 
     from labkit.cli import app
     from labkit.spec.protocol import bundled_protocol
 
-    def make(*codes: str, protocol: str = "demo-quick") -> Path:
+    def make(*codes: str, protocol: str | Path = "demo-quick") -> Path:
         study = tmp_path / "study"
         runner = CliRunner()
-        made = runner.invoke(app, ["study", "init", str(study), "--protocol",
-                                   str(bundled_protocol(protocol))])
+        source = protocol if isinstance(protocol, Path) else bundled_protocol(protocol)
+        made = runner.invoke(app, ["study", "init", str(study), "--protocol", str(source)])
         assert made.exit_code == 0, made.output
         for code in codes or ("P01",):
             added = runner.invoke(app, ["participant", "add", str(study), code, "--consent"])

@@ -83,12 +83,27 @@ def _messages(path: Path) -> list[tuple[str, int, dict]]:
                 for _, c, m in make_reader(f).iter_messages()]
 
 
+def _lenient_protocol(folder: Path) -> Path:
+    """demo-quick with a deadline rule no stall of a shared CI machine trips: the trial must
+    still be running when the stop arrives (a deadline_missed abort just before it would
+    leave the session waiting for a choice, with no trial to stop)."""
+    import yaml
+
+    from labkit.spec.protocol import bundled_protocol
+
+    data = yaml.safe_load(bundled_protocol("demo-quick").read_text("utf-8"))
+    data.setdefault("timing", {})["deadline"] = {"max_late": 100000, "hard_limit_ms": 10000}
+    path = folder / "demo-quick-lenient.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False), "utf-8")
+    return path
+
+
 @pytest.mark.parametrize(("verb", "status"), [("withdraw", "withdrawn"),
                                               ("exclude", "excluded")])
 def test_a_withdrawal_stops_the_running_trial_and_the_session(
-    enrolled_study, person_session, x_display, verb: str, status: str
+    enrolled_study, person_session, x_display, tmp_path: Path, verb: str, status: str
 ) -> None:
-    study = enrolled_study("P01")
+    study = enrolled_study("P01", protocol=_lenient_protocol(tmp_path))
     child, env = person_session(study)
     try:
         child.expect("Type start")
@@ -119,7 +134,10 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
         participant = ledger.participant("P01")
         answers = [a for s in ledger.sessions("P01") for a in ledger.answers(s.id)]
     assert participant.status.value == status
-    [stopped] = [t for t in trials if t.end_reason == status]
+    stopped_trials = [t for t in trials if t.end_reason == status]
+    assert len(stopped_trials) == 1, [(t.id, t.state, t.end_reason, t.abort_reason)
+                                      for t in trials]
+    [stopped] = stopped_trials
     assert stopped.state is TrialState.ABORTED and stopped.sha256
     assert stopped.abort_reason == f"session stopped: participant {status}: asked to stop"
     # Nothing more: the other trials were never started, no questionnaire, no other file.
