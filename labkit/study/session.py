@@ -415,7 +415,9 @@ class _Runner:
         self.participant = ledger.participant(code)
         # A stop request (request_stop from another process) and what it must interrupt.
         self._stop_reason: str | None = None
-        self._stop_end = "interrupted"  # how a stop request says the running trial ended
+        # How the stop request says the running trial ended (withdrawn, excluded...): the one
+        # source for both the trial's file and its ledger row.
+        self._stop_end = EndReason.INTERRUPTED
         self._state = threading.Lock()
         self._loop: TrialLoop | None = None
         self._waiting = False
@@ -439,10 +441,11 @@ class _Runner:
     def _on_stop(self, reason: str) -> None:
         """Called on the lock's watcher thread: end the trial, or interrupt a wait for input."""
         with self._state:
+            # The end reason first: the main thread reads it once it sees _stop_reason.
+            self._stop_end = EndReason(self.lock.requested_end_reason())
             self._stop_reason = reason
-            self._stop_end = self.lock.requested_end_reason()
             if self._loop is not None:
-                self._loop.stop.set(f"session stopped: {reason}", self._stop_end)
+                self._loop.stop.set(f"session stopped: {reason}", self._stop_end.value)
             elif self._waiting and self._main is not None:
                 # A person is being asked something (a blocking read on the main thread):
                 # interrupt it as Ctrl-C would; nothing half-answered is stored.
@@ -463,12 +466,6 @@ class _Runner:
         return SessionStoppedError(
             f"the session of {self.code!r} was stopped: {self._stop_reason}; its running "
             f"trial is kept as aborted and nothing more was recorded")
-
-    def _stop_end_reason(self) -> EndReason:
-        """How a trial ended by a stop request ended: the participant's new status says."""
-        status = self.ledger.participant(self.code).status.value
-        return {"withdrawn": EndReason.WITHDRAWN,
-                "excluded": EndReason.EXCLUDED}.get(status, EndReason.INTERRUPTED)
 
     def _check_stop(self) -> None:
         if self._stop_reason is not None:
@@ -585,7 +582,7 @@ class _Runner:
         with self._state:
             self._loop = loop
             if self._stop_reason is not None:  # requested while the trial was being set up
-                loop.stop.set(f"session stopped: {self._stop_reason}", self._stop_end)
+                loop.stop.set(f"session stopped: {self._stop_reason}", self._stop_end.value)
         try:
             try:
                 with self.ui.watch_trial(trial, loop):
@@ -633,7 +630,7 @@ class _Runner:
         self._record_faults(trial, result)
         if self._stop_reason is not None:
             self.ledger.trial_aborted(trial.id, f"session stopped: {self._stop_reason}",
-                                      end_reason=self._stop_end_reason(), summary=summary)
+                                      end_reason=self._stop_end, summary=summary)
             self._check_stop()
         if result.aborted:
             self.ledger.trial_aborted(trial.id, f"{result.end_reason}: {result.detail}",
