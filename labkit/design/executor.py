@@ -105,7 +105,9 @@ def run_tasks(
 ) -> None:
     """Run ``fn(task)`` for every task, ``on_result(task, result)`` as each finishes.
 
-    At most ``window`` tasks are in flight (so a large design is not pickled at once). A local
+    At most ``window`` tasks are in flight (so a large design is not pickled at once); one
+    with a :class:`SerialExecutor`, which runs a task as it is submitted, so that each
+    result reaches ``on_result`` (and the disk) before the next task starts. A local
     pool broken by a dead worker is replaced (``executor_factory()`` again) and the unfinished
     tasks are submitted again, up to :data:`MAX_RESUBMITS` times each; any other error of a
     task stops the run and is raised here.
@@ -117,7 +119,8 @@ def run_tasks(
     resubmits: dict[int, int] = {}
 
     def fill() -> None:
-        while queue and len(running) < window:
+        limit = 1 if isinstance(executor, SerialExecutor) else window
+        while queue and len(running) < limit:
             task = queue.pop()
             running[executor.submit(fn, task)] = task
 

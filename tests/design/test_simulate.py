@@ -192,6 +192,19 @@ def test_serial_executor_reports_a_task_error() -> None:
         run_tasks([1], boom, SerialExecutor, lambda t, r: None)
 
 
+def test_serial_executor_hands_each_result_on_before_the_next_task_runs() -> None:
+    # --workers 1 runs tasks in this process: each result must reach on_result (the resume
+    # file) as it finishes, not after a window of 64 tasks has run.
+    log: list[str] = []
+
+    def task(x: int) -> int:
+        log.append(f"run {x}")
+        return x
+
+    run_tasks(range(3), task, SerialExecutor, lambda t, r: log.append(f"saved {r}"))
+    assert log == ["run 0", "saved 0", "run 1", "saved 1", "run 2", "saved 2"]
+
+
 def test_bad_arguments_are_one_line(tmp_path: Path) -> None:
     with pytest.raises(SimError, match="at least 2"):
         simulate(QUICK, participants=[1], replicates=1, simulated=FACTORY, out=tmp_path / "a")
