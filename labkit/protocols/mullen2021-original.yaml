@@ -68,6 +68,10 @@ autonomy:
   input_deadband: 0.01       # the authors' interaction threshold, |a_h| > 0.01
   sigma: 0.01                # not recorded; the logged criticality ranged 0-0.04
   refractory_s: 5.5          # each haptic prompt blocked the loop for about 5.5 s
+  # For simulating this protocol (labkit fit-model): the end effector's speed per action unit,
+  # measured in the logs as the median speed / |a_h| over the 7,025 rows with |a_h| > 0.9
+  # (p10-p90 0.021-0.043 m/s). An import does not use it.
+  command_unit_mps: 0.035
 
 tasks:
   - id: placing
@@ -263,7 +267,7 @@ analysis:
   measure_labels:
     distractor_score: "Distractor score (points/s, original game)"
 
-simulated_participant:       # required by the schema; unused for an imported study
+simulated_participant:       # unused by an import; the start of `labkit fit-model`
   decision_interval_s: {mean: 0.1, sd: 0.02, min: 0.05, max: 0.15}
   reaction_time_s: {mean: 0.45, sd: 0.1, min: 0.2, max: 0.9}
   rationality: {mean: 12.0, sd: 3.0, min: 4.0, max: 25.0}

@@ -402,7 +402,7 @@ class Protocol:
 
 
 # --------------------------------------------------------------------------- building
-def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
+def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: float) -> Task:
     state = tuple(raw["state"])
     weight = float(raw.get("orientation_weight", 1.0))
     zero = [0.0, 0.0, 0.0]
@@ -443,6 +443,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
         if forgetting else None,
         obstacle=Obstacle(tuple(obstacle["center"]), tuple(obstacle["half_extents"]),
                           float(obstacle.get("opening_radius", 0.0))) if obstacle else None,
+        command_unit_mps=command_unit_mps,
     )
 
 
@@ -473,7 +474,8 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
     return Protocol(
         id=data["id"], name=data["name"], description=data.get("description", ""),
         version=data["version"], control_rate_hz=rate, conditions=conditions,
-        tasks=tuple(_task(t, patterns) for t in data["tasks"]),
+        tasks=tuple(_task(t, patterns, float(a.get("command_unit_mps", 1.0)))
+                    for t in data["tasks"]),
         autonomy=AutonomyParams(a["alpha"], a["beta"], a["horizon_s"], a["max_speed"],
                                 a["input_deadband"], a["sigma"], a["refractory_s"], rate),
         joystick=JoystickConfig(j["axis_deadband"], _axes(j["translation"]),

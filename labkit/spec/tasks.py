@@ -172,6 +172,10 @@ class Task:
         For moving goals: how far ahead of the robot's projection onto each path its target is.
     forgetting : Forgetting or None
     obstacle : Obstacle or None
+    command_unit_mps : float
+        The end-effector speed of one unit of action (the protocol's
+        ``autonomy.command_unit_mps``): 1 when actions are in m/s, as in labkit's protocols;
+        a source's own unit for a protocol that reproduces it (mullen2021-original).
     """
 
     id: str
@@ -190,6 +194,7 @@ class Task:
     lookahead_m: float | None = None
     forgetting: Forgetting | None = None
     obstacle: Obstacle | None = None
+    command_unit_mps: float = 1.0
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
     _command_scale: np.ndarray = field(init=False, repr=False)
@@ -207,7 +212,7 @@ class Task:
         put = object.__setattr__
         select = np.array([_COMPONENTS.index(c) for c in self.state], dtype=np.intp)
         put(self, "_select", select)
-        scale = np.where(select >= 3, 1.0 / self.orientation_weight, 1.0)
+        scale = np.where(select >= 3, 1.0 / self.orientation_weight, 1.0) * self.command_unit_mps
         put(self, "_command_scale", scale)
         targets = [g.target for g in self.goals if g.target is not None]
         if len(targets) == len(self.goals):
@@ -325,7 +330,8 @@ class Task:
         Parameters
         ----------
         a : array_like, shape (D,)
-            Action in state units per second.
+            Action in state units per second, times ``command_unit_mps`` when the protocol's
+            actions are in a unit of its own.
 
         Returns
         -------
@@ -335,6 +341,8 @@ class Task:
 
         Notes
         -----
+        :math:`\\text{twist} = a \\cdot u \\cdot w`, with :math:`u` = ``command_unit_mps``
+        and :math:`w` = 1 for position components, 1 / ``orientation_weight`` for orientation.
         The orientation part is divided by ``orientation_weight``. It is the rate of change of
         the rotation vector, which equals the angular velocity for small rotations about the
         current orientation; the robot backends integrate it as an angular velocity.

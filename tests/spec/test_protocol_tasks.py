@@ -45,6 +45,20 @@ def test_state_and_command_round_trip(values: list[float]) -> None:
     np.testing.assert_allclose(SORTING.command_from_action(s3), np.r_[position, 0, 0, 0])
 
 
+def test_a_protocol_in_its_own_action_units_scales_commands_to_m_per_s() -> None:
+    # labkit's protocols act in m/s; mullen2021-original acts in the authors' units, one of
+    # which moved the original robot about 0.035 m/s.
+    assert SORTING.command_unit_mps == 1.0
+    original = load_protocol(bundled_protocol("mullen2021-original"))
+    placing = original.task("placing")
+    assert placing.command_unit_mps == 0.035
+    a = np.array([1.0, -0.5, 0.25, 0.1, 0.0, -0.1])
+    twist = placing.command_from_action(a)
+    np.testing.assert_allclose(twist[:3], 0.035 * a[:3], rtol=1e-15)
+    np.testing.assert_allclose(twist[3:], 0.035 * a[3:] / placing.orientation_weight,
+                               rtol=1e-15)
+
+
 def test_static_goals_and_prompt_arrays() -> None:
     goals = SORTING.goals_at(3.0, SORTING.start_state)
     assert goals.shape == (4, 3) and not goals.flags.writeable
