@@ -282,3 +282,5 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   distractor_skill: {mean: 0.8, sd: 0.1, min: 0.4, max: 1.0}
   answer_noise_sd: {mean: 0.6, sd: 0.15, min: 0.2, max: 1.2}
   answer_bias: {mean: 0.0, sd: 0.5, min: -1.5, max: 1.5}
+  # Bounded teaching effort (optional; labkit.sim): the logs show 2.6-8.9 s of input per trial.
+  teach_effort_s: {mean: 6.0, sd: 2.0, min: 1.0, max: 30.0}

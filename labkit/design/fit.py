@@ -69,8 +69,8 @@ __all__ = ["FITTED", "FIT_MEASURES", "FitResult", "fit_model", "observed_values"
            "simulated_values"]
 
 #: Parameters whose population means are fitted (the others keep the protocol's values).
-FITTED = ("rationality", "teach_guess_s", "confidence_threshold", "glance_rate_hz",
-          "glance_rate_with_alerts_hz", "prompt_answer_s", "distractor_skill")
+FITTED = ("rationality", "teach_guess_s", "teach_effort_s", "confidence_threshold",
+          "glance_rate_hz", "glance_rate_with_alerts_hz", "prompt_answer_s", "distractor_skill")
 #: The measures matched, as named in the fit report.
 FIT_MEASURES = ("interaction_time_s", "teaching_efficiency", "distractor_score",
                 "trial_time_s", "prompt_count")

@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
-from dataclasses import dataclass, fields
+from dataclasses import MISSING, dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -42,6 +43,10 @@ class ParticipantParams:
         0..1, how closely the cursor tracks the distractor's target.
     answer_noise_sd, answer_bias : float
         Item-level noise and personal shift of questionnaire answers (scale points).
+    teach_effort_s : float
+        Seconds of teaching on its own initiative it will spend on one trial (bounded
+        teaching effort); after that it leaves the rest to the robot, confident or not, and
+        only answers prompts. Optional in a protocol: without it the effort is unbounded.
     """
 
     decision_interval_s: float
@@ -58,17 +63,21 @@ class ParticipantParams:
     distractor_skill: float
     answer_noise_sd: float
     answer_bias: float
+    teach_effort_s: float = math.inf
 
     @classmethod
     def draw(cls, spread: Mapping[str, Any], rng: np.random.Generator) -> ParticipantParams:
         """Draw one participant from the protocol's ``simulated_participant`` section.
 
         Each entry has ``draw(rng)`` (``labkit.spec.protocol.SpreadParam``); they are drawn in
-        this class's field order, so a participant's values depend only on the generator.
+        this class's field order, so a participant's values depend only on the generator. A
+        parameter with a default (``teach_effort_s``) may be left out; it then keeps its
+        default and draws nothing, so the others are drawn as before.
         """
-        names = [f.name for f in fields(cls)]
-        missing = [n for n in names if n not in spread]
+        required = [f.name for f in fields(cls) if f.default is MISSING]
+        missing = [n for n in required if n not in spread]
         if missing:
             raise SimError(f"the protocol's simulated_participant lacks {missing}; "
-                           f"it must give {names}")
-        return cls(**{n: float(spread[n].draw(rng)) for n in names})
+                           f"it must give {required}")
+        return cls(**{f.name: float(spread[f.name].draw(rng)) for f in fields(cls)
+                      if f.name in spread})

@@ -25,7 +25,11 @@ Activities (a small state machine)
     between translation and rotation mode with the mode button, by which part of the way is
     longer. It stops when it believes the robot has learned: when it sees (AR) a belief in its
     goal ≥ ``confidence_threshold``; without AR after ``teach_guess_s``, then (GUI) it looks
-    at the screen to ``check`` the bars and teaches again if they are low.
+    at the screen to ``check`` the bars and teaches again if they are low. Its effort is
+    bounded: once it has taught ``teach_effort_s`` in a trial (on its own initiative; answering
+    prompts does not count) it stops and leaves the rest to the robot whatever it sees, and
+    from then on it only glances and answers prompts (unbounded when the protocol does not
+    give ``teach_effort_s``).
     ``answer``: after a haptic cue and its reaction time it looks at the robot and pushes, for
     ``prompt_answer_s``, the one of the cue's two responses that leads toward its goal
     (Boltzmann choice with the same rationality); then it teaches on if it sees the AR overlay,
@@ -284,6 +288,7 @@ class SimulatedParticipant:
         self._answer_end = 0.0
         self._last_s = task.start_state
         self._pointer = (0.5, 0.5)
+        self._effort_left_s = self.params.teach_effort_s
         self._start_teach(0.0, intervention=False)
         self._next_s = 0.0
         self._action = SimAction(self._idle, self._pointer, True, "teach")
@@ -352,12 +357,18 @@ class SimulatedParticipant:
             e.belief_seen_s += dt
         if any(a.joystick.axes):
             e.teaching_s += dt
+        if a.activity == "teach":
+            self._effort_left_s -= dt
         if a.activity == "check":
             e.checking_s += dt
 
     # ------------------------------------------------------------------ activities
     def _believed_learned(self, belief: np.ndarray | None) -> bool:
         return belief is not None and belief[self._true] >= self.params.confidence_threshold
+
+    def _effort_spent(self) -> bool:
+        """It has taught ``teach_effort_s`` this trial: it teaches no more on its own."""
+        return self._effort_left_s <= 0.0
 
     def _start_teach(self, t: float, *, intervention: bool) -> None:
         self._activity = "teach"
@@ -379,7 +390,9 @@ class SimulatedParticipant:
         self._answer_end = t + self.params.prompt_answer_s
 
     def _on_teach(self, t: float, view: ParticipantView) -> None:
-        if self._has_ar:
+        if self._effort_spent():
+            self._start_distractor(t)
+        elif self._has_ar:
             # It gives the robot a push of at least _MIN_TEACH_S before it trusts what it sees.
             if t - self._teach_start >= _MIN_TEACH_S and self._believed_learned(view.ar_belief):
                 self._start_distractor(t)
@@ -392,7 +405,8 @@ class SimulatedParticipant:
 
     def _on_answer(self, t: float, view: ParticipantView) -> None:
         if t >= self._answer_end:
-            if self._has_ar and not self._believed_learned(view.ar_belief):
+            if (self._has_ar and not self._believed_learned(view.ar_belief)
+                    and not self._effort_spent()):
                 self._start_teach(t, intervention=False)
             else:  # it has turned to the robot anyway: watch where it goes now
                 self._start_glance(t, view)
@@ -403,7 +417,8 @@ class SimulatedParticipant:
         gui = view.gui
         if gui is not None and gui.alert:
             self._exp.alerts_read += 1
-        if gui is not None and not gui.alert and self._believed_learned(gui.belief):
+        if self._effort_spent() or (gui is not None and not gui.alert
+                                    and self._believed_learned(gui.belief)):
             self._start_distractor(t)
         else:
             self._start_teach(t, intervention=False)
@@ -415,6 +430,10 @@ class SimulatedParticipant:
         self._glance_end = t + self.params.glance_duration_s
 
     def _on_glance(self, t: float, view: ParticipantView) -> None:
+        if self._effort_spent():  # it only watches now
+            if t >= self._glance_end:
+                self._start_distractor(t)
+            return
         if self._has_ar and not self._believed_learned(view.ar_belief):
             self._start_teach(t, intervention=True)
             return
@@ -435,6 +454,8 @@ class SimulatedParticipant:
 
     def _on_distractor(self, t: float, view: ParticipantView) -> None:
         gui = view.gui
+        if self._effort_spent():  # it has left the rest to the robot: the screen moves it no more
+            gui = None
         if gui is not None and (gui.alert or not self._believed_learned(gui.belief)):
             if self._gui_noticed_t is None:
                 self._gui_noticed_t = t

@@ -149,6 +149,50 @@ def test_without_ar_it_teaches_for_its_own_guess_then_leaves() -> None:
     assert 2.0 <= stop <= 2.0 + 0.2
 
 
+def test_bounded_effort_it_stops_teaching_though_the_overlay_looks_unsure() -> None:
+    # The AR overlay never shows a confident robot: unbounded, it teaches all along; with an
+    # effort of 2 s it stops after 2 s of teaching and leaves the rest to the robot.
+    def teaching_s(**params: float) -> float:
+        sim = participant(glance_rate_hz=0.5, **params)
+        sim.begin_trial(SORTING, MULLEN.condition("ar"))
+        decisions = run(sim, 20.0, lambda t: ParticipantView(
+            SORTING.start_state, SORTING.goals_at(t, None), ar_belief=belief(0.3)))
+        return sim.experience().teaching_s, decisions
+
+    unbounded, _ = teaching_s()
+    bounded, decisions = teaching_s(teach_effort_s=2.0)
+    assert unbounded > 19.0
+    assert 2.0 <= bounded <= 2.0 + 0.2
+    # Afterwards it still glances at the unsure overlay, but no longer steps in.
+    later = [a for t, a in decisions if t > 3.0]
+    assert any(a.activity == "glance" for a in later)
+    assert all(a.activity in ("glance", "distractor") and not any(a.joystick.axes)
+               for a in later)
+
+
+def test_bounded_effort_still_answers_prompts_which_do_not_use_it_up() -> None:
+    sim = participant(teach_effort_s=1.0)
+    sim.begin_trial(SORTING, MULLEN.condition("ar_haptic"))
+    up_down = SORTING.prompt("up_down")
+    cue = HapticCue("up_down", up_down.responses, onset_s=5.0, duration_s=3.0)
+    decisions = run(sim, 12.0, lambda t: ParticipantView(
+        SORTING.start_state, SORTING.goals_at(t, None), ar_belief=belief(0.3),
+        haptic=cue if t >= 5.0 else None))
+    answering = [a for t, a in decisions if a.activity == "answer"]
+    assert answering and all(any(a.joystick.axes) for a in answering)
+    # After the answer it only watches: the spent effort is not renewed by the prompt.
+    assert not any(a.activity == "teach" for t, a in decisions if t > 5.0)
+
+
+def test_without_teach_effort_in_the_protocol_the_effort_is_unbounded() -> None:
+    assert "teach_effort_s" not in MULLEN.simulated_participant
+    assert participant().params.teach_effort_s == float("inf")
+    original = load_protocol(bundled_protocol("mullen2021-original"))
+    spread = original.simulated_participant["teach_effort_s"]
+    value = SimulatedParticipant.from_protocol(original, 0, 3).params.teach_effort_s
+    assert spread.min <= value <= spread.max
+
+
 def test_it_does_not_see_the_ar_overlay_while_on_the_distractor() -> None:
     sim = participant(glance_rate_hz=0.0)  # never glances: the overlay stays unseen
     sim.begin_trial(SORTING, MULLEN.condition("ar"))
