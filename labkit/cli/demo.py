@@ -34,22 +34,14 @@ def register(app: typer.Typer) -> None:
         """Dry-run a whole study with simulated participants, then analyse it."""
         import time
 
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
-
         from labkit.cli._analysis_job import analyse_and_report
+        from labkit.cli._progress import counted_progress
         from labkit.sim import sim_params_factory
         from labkit.study.demo import run_demo
 
         simulated, params_sha = sim_params_factory(sim_params)
         started = time.perf_counter()
-        progress = Progress("[bold]{task.description}", BarColumn(), MofNCompleteColumn(),
-                            TimeElapsedColumn(), console=console)
-        with progress:
-            job = progress.add_task("simulated trials", total=None)
-
-            def on_progress(done: int, planned: int) -> None:
-                progress.update(job, completed=done, total=planned)
-
+        with counted_progress(console, "simulated trials", eta=False) as on_progress:
             result = run_demo(out, simulated=simulated, participants=participants, seed=seed,
                               quick=quick, workers=workers, on_progress=on_progress,
                               sim_params_sha256=params_sha)

@@ -52,26 +52,12 @@ def register(app: typer.Typer) -> None:
                                        "under OUT/recordings/."),
     ) -> None:
         """Estimate the power of a protocol's planned contrasts by simulating whole studies."""
-        from rich.progress import (
-            BarColumn,
-            MofNCompleteColumn,
-            Progress,
-            TimeElapsedColumn,
-            TimeRemainingColumn,
-        )
-
+        from labkit.cli._progress import counted_progress
         from labkit.design.simulate import simulate as run
         from labkit.sim import sim_params_factory
 
         simulated, params_sha = sim_params_factory(params)
-        progress = Progress("[bold]{task.description}", BarColumn(), MofNCompleteColumn(),
-                            TimeElapsedColumn(), "ETA", TimeRemainingColumn(), console=console)
-        with progress:
-            job = progress.add_task("simulated participants", total=None)
-
-            def on_progress(done: int, total: int) -> None:
-                progress.update(job, completed=done, total=total)
-
+        with counted_progress(console, "simulated participants") as on_progress:
             result = run(protocol_file(protocol), participants=_counts(participants),
                          replicates=replicates, simulated=simulated, params_sha256=params_sha,
                          seed=seed, out=out, scheduler=scheduler, workers=workers,
@@ -114,19 +100,17 @@ def register(app: typer.Typer) -> None:
         """Fit the simulated participant's parameters to a study's recorded trials."""
         import time
 
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
-
+        from labkit.cli._progress import counted_progress
         from labkit.design.fit import fit_model as run
         from labkit.design.fit_report import write_fit_report
 
         started = time.perf_counter()
-        progress = Progress("[bold]{task.description}", BarColumn(), MofNCompleteColumn(),
-                            TimeElapsedColumn(), console=console)
-        with progress:
-            job = progress.add_task("simulated studies", total=budget)
+        # The main fit's budget; the held-out fit and the standard errors run after it.
+        with counted_progress(console, "simulated studies (main fit)", total=budget,
+                              eta=False) as update:
             result = run(study, budget=budget, seed=seed, participants=participants,
                          workers=workers, scheduler=scheduler, out=out,
-                         on_progress=lambda done, total: progress.update(job, completed=done))
+                         on_progress=lambda done, total: update(done))
         wall = time.perf_counter() - started
         path = write_fit_report(result, report or out.parent, study=str(study), budget=budget,
                                 wall_s=wall)

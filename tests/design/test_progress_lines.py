@@ -1,0 +1,45 @@
+"""Progress of long commands in a log file: plain lines with the count and the time left."""
+
+from __future__ import annotations
+
+import io
+import subprocess
+import sys
+from pathlib import Path
+
+from rich.console import Console
+
+from labkit.cli import _progress
+from labkit.cli._progress import counted_progress
+
+
+def test_in_a_log_it_prints_a_line_per_interval_and_one_at_the_end(monkeypatch) -> None:
+    now = [100.0]
+    monkeypatch.setattr(_progress.time, "monotonic", lambda: now[0])
+    out = io.StringIO()
+    console = Console(file=out, force_terminal=False, width=200)
+    with counted_progress(console, "simulated participants", interval_s=30.0) as update:
+        update(0, 240)
+        for done, at in ((10, 110.0), (40, 160.0), (41, 161.0), (240, 700.0), (240, 701.0)):
+            now[0] = at
+            update(done)
+    lines = out.getvalue().splitlines()
+    assert lines == [
+        "simulated participants: 0/240 (0 %), 0 s elapsed",
+        # 10 done at 10 s is not shown (30 s since the last line have not passed)
+        "simulated participants: 40/240 (17 %), 1 min 00 s elapsed, about 5 min 00 s left",
+        "simulated participants: 240/240 (100 %), 10 min 00 s elapsed",
+    ]
+
+
+def test_a_simulate_run_into_a_log_file_shows_its_progress(tmp_path: Path) -> None:
+    log = tmp_path / "run.log"
+    with open(log, "w") as handle:
+        done = subprocess.run(
+            [sys.executable, "-m", "labkit", "simulate", "demo-quick", "--participants", "2",
+             "--replicates", "2", "--workers", "1", "--out", str(tmp_path / "run")],
+            stdout=handle, stderr=subprocess.STDOUT, timeout=300)
+    text = log.read_text()
+    assert done.returncode == 0, text
+    assert "simulated participants: 0/4 (0 %)" in text
+    assert "simulated participants: 4/4 (100 %)" in text
