@@ -96,6 +96,10 @@ def register(app: typer.Typer) -> None:
                                            help="Local worker processes."),
         scheduler: str | None = typer.Option(None, "--scheduler",
                                              help="A Dask scheduler, tcp://HOST:PORT."),
+        protocol: str | None = typer.Option(
+            None, "--protocol", help="The protocol to simulate, a file or a bundled name "
+                                     "(default: the study's own, as recorded); it must have "
+                                     "the study's conditions."),
     ) -> None:
         """Fit the simulated participant's parameters to a study's recorded trials."""
         import time
@@ -103,13 +107,15 @@ def register(app: typer.Typer) -> None:
         from labkit.cli._progress import counted_progress
         from labkit.design.fit import fit_model as run
         from labkit.design.fit_report import write_fit_report
+        from labkit.spec.protocol import load_protocol
 
+        simulated = None if protocol is None else load_protocol(protocol_file(protocol))
         started = time.perf_counter()
         # The main fit's budget; the held-out fit and the standard errors run after it.
         with counted_progress(console, "simulated studies (main fit)", total=budget,
                               eta=False) as update:
             result = run(study, budget=budget, seed=seed, participants=participants,
-                         workers=workers, scheduler=scheduler, out=out,
+                         workers=workers, scheduler=scheduler, out=out, protocol=simulated,
                          on_progress=lambda done, total: update(done))
         wall = time.perf_counter() - started
         path = write_fit_report(result, report or out.parent, study=str(study), budget=budget,

@@ -328,6 +328,7 @@ def fit_model(
     scheduler: str | None = None,
     out: Path | None = None,
     heldout: bool = True,
+    protocol: Protocol | None = None,
     on_progress: Callable[[int, int], None] | None = None,
 ) -> FitResult:
     """Fit the simulated participant to the study at ``study`` (see the module docstring).
@@ -349,10 +350,19 @@ def fit_model(
         Write the parameters file here.
     heldout : bool
         Also run the held-out check.
+    protocol : Protocol, optional
+        The protocol to simulate (default: the study's own, as recorded). It must have the
+        study's conditions; its ``simulated_participant`` is the fit's start and box.
     """
     if budget < 2:
         raise SimError(f"--budget must be at least 2 simulated studies; got {budget}")
-    per, protocol = observed_values(study)
+    per, recorded = observed_values(study)
+    protocol = recorded if protocol is None else protocol
+    if set(protocol.condition_ids) != set(recorded.condition_ids):
+        raise SimError(f"--protocol {protocol.id} has conditions {list(protocol.condition_ids)}"
+                       f" but the study was run with {list(recorded.condition_ids)}; the fit "
+                       f"matches moments per condition, so give a protocol with the same "
+                       f"condition ids")
     order = list(protocol.condition_ids)
     codes = sorted(per["participant"].unique())
     size = participants or len(codes)

@@ -93,6 +93,31 @@ def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
     assert manifest["sim_params_sha256"] == hashlib.sha256(out.read_bytes()).hexdigest()
 
 
+def test_fit_model_simulates_the_protocol_it_is_given(quick_demo, tmp_path: Path) -> None:
+    # --protocol: simulate another version of the study's protocol (here demo-quick with the
+    # optional bounded-effort parameter), so its parameter is fitted too.
+    text = Path(QUICK).read_text()
+    anchor = "simulated_participant:\n"
+    assert anchor in text
+    edited = tmp_path / "with-effort.yaml"
+    edited.write_text(text.replace(anchor, anchor + "  teach_effort_s: "
+                                   "{mean: 5.0, sd: 1.0, min: 1.0, max: 20.0}\n"))
+    out = tmp_path / "fit" / "params.yaml"
+    result = CliRunner().invoke(app, ["fit-model", str(quick_demo.folder), "--protocol",
+                                      str(edited), "--budget", "2", "--participants", "2",
+                                      "--workers", "1", "--seed", "2", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    spread, _ = load_sim_params(out)
+    assert "teach_effort_s" in spread and 1.0 <= spread["teach_effort_s"].mean <= 20.0
+    assert "teach_effort_s" in result.output
+    # A protocol with other conditions cannot be compared per condition: one line, exit 2.
+    other = CliRunner().invoke(app, ["fit-model", str(quick_demo.folder), "--protocol",
+                                     "mullen2021-original", "--budget", "2",
+                                     "--out", str(tmp_path / "x.yaml")])
+    assert other.exit_code == 2 and "same condition ids" in other.output, other.output
+    assert "Traceback" not in other.output
+
+
 def test_moments_of_a_table() -> None:
     import pandas as pd
 
