@@ -277,8 +277,9 @@ def _simplex(x0: np.ndarray, step: float = 0.15) -> np.ndarray:
     return np.array(points)
 
 
-def _stderr(problem: _Problem, theta: np.ndarray, base: pd.DataFrame) -> np.ndarray:
-    """Standard errors from the asymptotic SMM covariance (forward-difference Jacobian)."""
+def _jacobian(problem: _Problem, theta: np.ndarray, base: pd.DataFrame) -> np.ndarray:
+    """:math:`G_{ji} = \\partial \\tilde m_j / \\partial \\theta_i` by forward differences
+    (a step of 5 % of each range, backward at the upper bound); moments × parameters."""
     lower, upper = problem.lower, problem.upper
     h = 0.05 * (upper - lower)
     shifted = []
@@ -291,7 +292,12 @@ def _stderr(problem: _Problem, theta: np.ndarray, base: pd.DataFrame) -> np.ndar
         step = t - theta
         i = int(np.flatnonzero(step)[0])
         columns.append((sim["value"].to_numpy() - base["value"].to_numpy()) / step[i])
-    G = np.column_stack(columns)
+    return np.column_stack(columns)
+
+
+def _stderr(problem: _Problem, G: np.ndarray) -> np.ndarray:
+    """Standard errors from the asymptotic SMM covariance, given the Jacobian ``G``."""
+    theta_dim = G.shape[1]
     obs = problem.observed
     n = obs["n"].to_numpy(dtype=float)
     omega = obs["se"].to_numpy(dtype=float) ** 2
@@ -301,7 +307,7 @@ def _stderr(problem: _Problem, theta: np.ndarray, base: pd.DataFrame) -> np.ndar
     inflate = 1.0 + float(np.mean(n)) / problem.participants
     # A parameter that moves no moment is not identified: its SE is undefined (NaN), not 0.
     moved = np.abs(G).sum(axis=0) > 0
-    se = np.full(len(theta), np.nan)
+    se = np.full(theta_dim, np.nan)
     if moved.any():
         sub = info[np.ix_(moved, moved)]
         with contextlib.suppress(np.linalg.LinAlgError):  # pinv's SVD did not converge
@@ -378,7 +384,8 @@ def fit_model(
     main = problem_for(per)
     theta, score = _fit(main, budget, seed, on_progress)
     best_sim = main.simulate([theta])[0]
-    stderr = _stderr(main, theta, best_sim)
+    jacobian = _jacobian(main, theta, best_sim)
+    stderr = _stderr(main, jacobian)
     table = main.observed[["condition", "measure", "statistic", "n"]].copy()
     table["observed"] = main.observed["value"]
     table["observed_se"] = main.observed["se"]
@@ -397,7 +404,8 @@ def fit_model(
         held["train_terms"] = part.terms(sim_train, part.observed)
         held["heldout_terms"] = part.terms(sim_train, test_obs)
         held.attrs.update(train=train, test=test)
-    messages = _unreproduced(table, order)
+    messages = _unreproduced(table, order, _Reach(jacobian, theta, lower, upper,
+                                                  (*names, "spread_factor")))
     result = FitResult(protocol.id, main.theta_dict(theta),
                        dict(zip([*names, "spread_factor"], stderr.tolist(), strict=True)),
                        score, main.evaluations, table, held, main.history,
@@ -412,23 +420,100 @@ def fit_model(
     return result
 
 
-def _unreproduced(table: pd.DataFrame, order: Sequence[str]) -> list[str]:
-    """Effects of the study the fitted model does not reproduce, in words."""
+#: What moves each measure in the model, named when no fitted parameter can close a gap.
+MECHANISMS = {
+    "interaction_time_s": "how long it teaches: until the AR overlay looks confident "
+                          "(confidence_threshold) or for its guess (teach_guess_s), stepping in "
+                          "after glances, answering prompts (prompt_answer_s), at most "
+                          "teach_effort_s a trial",
+    "teaching_efficiency": "belief gained per second of teaching: the robot's inference (the "
+                           "protocol's beta and alpha) and how well the input points at the "
+                           "goal (rationality)",
+    "distractor_score": "time on the screen (glance rates and durations, time spent teaching) "
+                        "and distractor_skill",
+    "trial_time_s": "the robot's speed and assistance (the protocol) and how soon the belief "
+                    "points at the true goal",
+    "prompt_count": "the robot's criticality and refractory period (the protocol); the "
+                    "participant only answers prompts",
+}
+
+
+@dataclass(frozen=True)
+class _Reach:
+    """How far the fitted parameters can move a moment, by the Jacobian at the estimate.
+
+    A gap :math:`d = \\hat m_j - \\tilde m_j` closes, to first order, by moving one
+    parameter alone by :math:`d / G_{ji}`; it can when that stays inside the parameter's range.
+    """
+
+    jacobian: np.ndarray
+    theta: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    names: tuple[str, ...]
+
+    def closers(self, gradient: np.ndarray, gap: float) -> tuple[list[str], list[str]]:
+        """(parameters that could close ``gap`` alone in range, those that move it at all)."""
+        able, moving = [], []
+        for i, name in enumerate(self.names):
+            g = float(gradient[i])
+            if not math.isfinite(g) or g == 0.0:
+                continue
+            moving.append(name)
+            target = self.theta[i] + gap / g
+            if self.lower[i] <= target <= self.upper[i]:
+                able.append(name)
+        return able, moving
+
+    def diagnosis(self, measure: str, gradient: np.ndarray, gap: float) -> str:
+        """Whether a fitted parameter could close the gap, else which mechanism is missing."""
+        able, moving = self.closers(gradient, gap)
+        if able:
+            return (f"{', '.join(able)} could close it alone within range, so the fit traded "
+                    f"it for other moments")
+        if not moving:
+            return (f"no fitted parameter moves it: what drives it is outside the "
+                    f"participant model ({MECHANISMS[measure]})")
+        return (f"{', '.join(moving)} move it, but none far enough within range: a mechanism "
+                f"is missing from {MECHANISMS[measure]}")
+
+
+def _unreproduced(table: pd.DataFrame, order: Sequence[str], reach: _Reach | None = None,
+                  ) -> list[str]:
+    """Effects of the study the fitted model does not reproduce, in words, each with why.
+
+    With ``reach`` (the fit's Jacobian), each says whether some fitted parameter could close
+    the gap within its range (the fit traded it against other moments) or none can (a
+    mechanism is missing, and which measure's mechanisms it belongs to).
+    """
     means = table[table["statistic"] == "mean"]
+    rows = {key: j for j, key in enumerate(zip(table["condition"], table["measure"],
+                                               table["statistic"], strict=True))}
     notes = []
     for measure in FIT_MEASURES:
         part = means[means["measure"] == measure].set_index("condition")
         if part.empty or part["observed"].isna().all() or part["simulated"].isna().all():
             continue
-        obs_best = part["observed"].idxmin() if measure in (
-            "interaction_time_s", "trial_time_s") else part["observed"].idxmax()
-        sim_best = part["simulated"].idxmin() if measure in (
-            "interaction_time_s", "trial_time_s") else part["simulated"].idxmax()
+        lower_is_better = measure in ("interaction_time_s", "trial_time_s")
+        obs_best = part["observed"].idxmin() if lower_is_better else part["observed"].idxmax()
+        sim_best = part["simulated"].idxmin() if lower_is_better else part["simulated"].idxmax()
         if obs_best != sim_best:
-            notes.append(f"{measure}: the study's best condition is {obs_best}, the fitted "
-                         f"model's is {sim_best}")
+            note = (f"{measure}: the study's best condition is {obs_best}, the fitted "
+                    f"model's is {sim_best}")
+            if reach is not None:
+                a, b = rows[(obs_best, measure, "mean")], rows[(sim_best, measure, "mean")]
+                gap = float((part.loc[obs_best, "observed"] - part.loc[sim_best, "observed"])
+                            - (part.loc[obs_best, "simulated"] - part.loc[sim_best, "simulated"]))
+                note += " — " + reach.diagnosis(measure, reach.jacobian[a] - reach.jacobian[b],
+                                                gap)
+            notes.append(note)
         off = part[part["z"].abs() > 3] if "z" in part else part.iloc[0:0]
         for condition, row in off.iterrows():
-            notes.append(f"{measure} in {condition}: observed {row['observed']:.3g}, "
-                         f"simulated {row['simulated']:.3g} (z = {row['z']:.1f})")
+            note = (f"{measure} in {condition}: observed {row['observed']:.3g}, "
+                    f"simulated {row['simulated']:.3g} (z = {row['z']:.1f})")
+            if reach is not None:
+                j = rows[(condition, measure, "mean")]
+                note += " — " + reach.diagnosis(measure, reach.jacobian[j],
+                                                float(row["observed"] - row["simulated"]))
+            notes.append(note)
     return notes

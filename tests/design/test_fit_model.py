@@ -135,3 +135,38 @@ def test_moments_of_a_table() -> None:
     assert table.loc[("x", "interaction_time_s", "mean"), "se"] == pytest.approx(1.0)
     # the distractor score is divided by its grand mean (2.0): only its pattern is compared
     assert table.loc[("y", "distractor_score", "mean"), "value"] == 1.5
+
+
+def _table(observed: dict[str, float], simulated: dict[str, float]):
+    """A fit table of one measure's means (interaction time) in conditions x and y."""
+    import pandas as pd
+
+    rows = [{"condition": c, "measure": "interaction_time_s", "statistic": "mean", "n": 10,
+             "observed": observed[c], "observed_se": 0.1, "simulated": simulated[c],
+             "z": (simulated[c] - observed[c]) / 0.1} for c in ("x", "y")]
+    return pd.DataFrame(rows)
+
+
+def test_an_unreproduced_effect_says_whether_a_parameter_could_close_it() -> None:
+    import numpy as np
+
+    from labkit.design.fit import MECHANISMS, _Reach, _unreproduced
+
+    # Observed: x is faster (4 vs 6 s); simulated: y is faster (9 vs 8 s).
+    table = _table({"x": 4.0, "y": 6.0}, {"x": 9.0, "y": 8.0})
+    lower, upper, theta = np.array([1.0, 0.5]), np.array([30.0, 3.0]), np.array([10.0, 1.0])
+    # teach_effort_s lowers x's interaction time by 1 s per s; the spread factor moves nothing.
+    jacobian = np.array([[1.0, 0.0], [0.0, 0.0]])
+    reach = _Reach(jacobian, theta, lower, upper, ("teach_effort_s", "spread_factor"))
+    notes = _unreproduced(table, ["x", "y"], reach)
+    best, off_x, off_y = notes
+    # the contrast: needs x − y to fall by 3 s → teach_effort_s −3, inside [1, 30]
+    assert best.startswith("interaction_time_s: the study's best condition is x")
+    assert "teach_effort_s could close it alone within range" in best
+    # x's mean: −5 s → teach_effort_s 5, in range; y's mean: nothing moves it
+    assert "teach_effort_s could close it alone" in off_x
+    assert "no fitted parameter moves it" in off_y and MECHANISMS["interaction_time_s"] in off_y
+    # The same gap with a parameter that is near its bound: a mechanism is missing.
+    near = _Reach(jacobian, np.array([2.0, 1.0]), lower, upper, reach.names)
+    assert "none far enough within range: a mechanism is missing" in \
+        _unreproduced(table, ["x", "y"], near)[1]
