@@ -365,7 +365,8 @@ class TrialController:
             "distance_to_goal_m": distance,
         }
         aborted = end_reason in ABORTS
-        self.messages.end(t_ns, max(i - 1, 0), aborted, end_reason, self.detail, i, metrics)
+        self.messages.end(t_ns, max(i - 1, 0), aborted, end_reason, self.detail, i, metrics,
+                          robot=self._robot_at_rest(t_ns))
         live = self.live
         live.tick, live.t_s = i, (t_ns - self.start_ns) / 1e9
         live.belief, live.distance_m, live.prompts = belief, distance, self.prompt_log.count
@@ -375,6 +376,26 @@ class TrialController:
             lateness={}, metrics=metrics, final_belief=belief,
             device_faults=self._device_faults(),
         )
+
+    def _robot_at_rest(self, t_ns: int) -> dict[str, Any]:
+        """The runner's stop as the robot reports it, for the end event (so the file shows it).
+
+        ``stopped``: the robot logged the stop; ``stop_time_ns``: when, on the robot's time
+        base; ``speed_mps``: its linear speed after it (None when it could not be read). A
+        safety event between the last tick and the stop (a watchdog) is recorded as usual.
+        """
+        robot = self.devices.robot
+        events = robot.pop_events()
+        stops = [e for e in events if e.kind == "stop"]
+        others = [e for e in events if e.kind != "stop"]
+        if others:
+            self.messages.safety(others, t_ns)
+        try:
+            speed: float | None = float(np.linalg.norm(robot.state().velocity[:3]))
+        except Exception:  # a robot that failed: the end event is written all the same
+            speed = None
+        return {"stopped": bool(stops), "stop_time_ns": stops[-1].time_ns if stops else None,
+                "speed_mps": speed}
 
     def _device_faults(self) -> tuple[tuple[str, str, int, str], ...]:
         """The wristband's faults this trial (they never stop it; the session records them)."""

@@ -182,9 +182,10 @@ class TrialMessages:
             "faults": [{"code": "deadline_missed", "severity": "error", "detail": reason}]})
 
     def end(self, t_ns: int, i: int, aborted: bool, end_reason: str, detail: str,
-            ticks: int, metrics: dict[str, Any]) -> None:
-        """The trial's end (or abort) event with its quick measures."""
+            ticks: int, metrics: dict[str, Any], *, robot: dict[str, Any] | None = None) -> None:
+        """The trial's end (or abort) event with its quick measures and the robot's stop."""
         self.write(TRIAL_EVENTS, t_ns, {
             "event": "abort" if aborted else "end", "tick": i,
             "detail": end_reason + (f": {detail}" if detail else ""),
-            "data": {"end_reason": end_reason, "ticks": ticks, **metrics}})
+            "data": {"end_reason": end_reason, "ticks": ticks, **metrics,
+                     **({} if robot is None else {"robot": robot})}})

@@ -143,8 +143,12 @@ def test_a_trial_reaches_its_goal_and_records_every_tick(tmp_path: Path) -> None
         assert times == sorted(times), f"{topic} log times go backwards"
     ticks = by_topic[CONTROL_TICK]
     assert ticks == [result.start_ns + k * MS for k in range(result.ticks)]
-    events = [orjson.loads(d)["event"] for t, _, d in messages if t == TRIAL_EVENTS]
-    assert events == ["start", "end"]
+    events = [orjson.loads(d) for t, _, d in messages if t == TRIAL_EVENTS]
+    assert [e["event"] for e in events] == ["start", "end"]
+    # The file shows that the robot was stopped at the end, after the last tick, and at rest.
+    robot = events[-1]["data"]["robot"]
+    assert robot["stopped"] is True and robot["speed_mps"] == 0.0
+    assert robot["stop_time_ns"] >= ticks[-1]
 
 
 def test_every_recorded_payload_validates(tmp_path: Path) -> None:
