@@ -151,6 +151,30 @@ def test_a_trial_reaches_its_goal_and_records_every_tick(tmp_path: Path) -> None
     assert robot["stop_time_ns"] >= ticks[-1]
 
 
+def test_the_next_trial_on_the_same_robot_starts_without_the_last_ones_stop(
+        tmp_path: Path) -> None:
+    # A session runs its trials on one robot: the stop that ended a trial belongs to that
+    # trial's end event, not to a fault at the start of the next one.
+    clock = VirtualClock()
+    task = PROTOCOL.task("sorting")
+    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock, seed=1) as band:
+        devices = TrialDevices(robot, joystick=SteeringHand(robot, task), wristband=band)
+        for name in ("first.mcap", "second.mcap"):
+            spec = TrialSpec(PROTOCOL, "sorting", "haptic", seed=1)
+            meta = dict(study="s", participant="P01", session=1, condition="haptic",
+                        task="sorting", trial=1, protocol_sha256="0" * 64, seed=1)
+            with TrialRecorder(tmp_path / name, metadata=meta) as recorder:
+                run_trial(spec, devices, recorder, clock, close_recorder=True)
+    files = {name: _messages(tmp_path / name) for name in ("first.mcap", "second.mcap")}
+    for name, messages in files.items():
+        faults = [f["code"] for t, _, d in messages if t == DEVICE_STATUS
+                  for f in orjson.loads(d).get("faults", [])]
+        assert "stop" not in faults, (name, faults)
+    for messages in files.values():
+        end = [orjson.loads(d) for t, _, d in messages if t == TRIAL_EVENTS][-1]
+        assert end["event"] == "end" and end["data"]["robot"]["stopped"] is True
+
+
 def test_every_recorded_payload_validates(tmp_path: Path) -> None:
     result, path, _ = _trial(tmp_path, "avoiding", "ar_haptic", time_limit_s=1.5)
     seen: Counter = Counter()
