@@ -54,17 +54,24 @@ class DeviceCheck:
 
 
 def _pose_offset(protocol: Protocol, pose: Any) -> tuple[float, float, str]:
-    """(metres, degrees, task name) from ``pose`` to the first task's start pose."""
+    """(metres, degrees, which task) from ``pose`` to the start pose of a session's first trial.
+
+    The first trial is the session plan's (:func:`labkit.study.session.plan_session`): the
+    familiarisation task when the protocol has a familiarisation, else the first task.
+    """
     import numpy as np
     from scipy.spatial.transform import Rotation
 
     from labkit.spec.tasks import rotvec_from_rpy
+    from labkit.study.session import plan_session
 
-    task = protocol.tasks[0]
+    first = plan_session(protocol, [protocol.condition_ids[0]], familiarisation=True)[0]
+    task = protocol.task(first.task)
     metres = float(np.linalg.norm(np.asarray(pose.position) - task.start_position))
     turn = (Rotation.from_rotvec(np.array(rotvec_from_rpy(task.start_rpy), dtype=float)).inv()
             * Rotation.from_rotvec(np.array(pose.orientation, dtype=float)))
-    return metres, float(np.degrees(turn.magnitude())), task.name
+    which = f"the first trial ({task.name}{', the familiarisation' if first.practice else ''})"
+    return metres, float(np.degrees(turn.magnitude())), which
 
 
 def _check_robot(protocol: Protocol, robot: str) -> DeviceCheck:
@@ -80,8 +87,8 @@ def _check_robot(protocol: Protocol, robot: str) -> DeviceCheck:
 def check_robot_pose(protocol: Protocol, arm: Any) -> DeviceCheck:
     """The robot check of a connected ``arm``: how far its end effector is from the start pose.
 
-    The distance is the Euclidean distance of the end effector's position from the first
-    task's start position, in metres, and the angle of the rotation between their
+    The distance is the Euclidean distance of the end effector's position from the start
+    position of a session's first trial, in metres, and the angle of the rotation between their
     orientations, in degrees. A real robot (``franka``) drives itself to the start pose when a
     trial starts, so the message asks to clear its path; a simulated one (``sim``,
     ``pybullet``) is put there, so there is nothing to do.
@@ -90,7 +97,7 @@ def check_robot_pose(protocol: Protocol, arm: Any) -> DeviceCheck:
     metres, degrees, task = _pose_offset(protocol, arm.state().pose)
     where = f"end effector {metres:.3f} m and {degrees:.0f}° from the start pose of {task}"
     if kind != "franka":
-        return DeviceCheck("robot", True, True, f"{kind} backend answered ({where}); the "
+        return DeviceCheck("robot", True, True, f"{kind} backend answered: {where}; the "
                            "simulated robot resets itself to each trial's start pose", kind)
     return DeviceCheck("robot", True, False, f"{kind} answered: {where}; it drives itself "
                        "there when a trial starts, so clear its path first", kind)

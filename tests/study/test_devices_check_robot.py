@@ -28,10 +28,11 @@ from labkit.spec.tasks import rotvec_from_rpy
 from labkit.study.session_devices import check_robot_pose
 
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))
-TASK = PROTOCOL.tasks[0]
+# A session's first trial is the familiarisation (Sorting), not the first listed task (Placing).
+TASK = PROTOCOL.task(PROTOCOL.familiarisation_task or "")
 START = Pose(np.array(TASK.start_position, dtype=float),
              np.array(rotvec_from_rpy(TASK.start_rpy), dtype=float))
-WHERE = re.compile(r"end effector (\d+\.\d{3}) m and (\d+)° from the start pose of (.+?)[;)]")
+WHERE = re.compile(r"end effector (\d+\.\d{3}) m and (\d+)° from the start pose of (.+?);")
 
 
 def _offset(pose) -> tuple[float, float]:
@@ -61,7 +62,8 @@ def test_pybullet_driven_off_the_start_pose_is_reported_with_its_distance() -> N
     assert _stated(at_start.detail)[:2] == (0.0, 0.0)
     stated_m, stated_deg, task = _stated(moved.detail)
     print(f"pybullet driven off the start pose: {moved.detail}")
-    assert task == TASK.name
+    assert task == f"the first trial ({TASK.name}, the familiarisation)"
+    assert TASK.name == "Sorting" != PROTOCOL.tasks[0].name
     assert metres > 0.05
     assert stated_m == pytest.approx(metres, abs=0.0005)
     assert stated_deg == pytest.approx(degrees, abs=0.5)
