@@ -142,13 +142,16 @@ class ConsoleUI:
         self.console.print(f"[green]{label.capitalize()} running[/]{hint}")
         _flush_typeahead()  # a key pressed before the trial started must not end it
 
+        def show() -> None:
+            live = loop.live
+            belief = max(live.belief) if live.belief else float("nan")
+            progress.update(job, completed=live.t_s,
+                            status=f"t={live.t_s:6.1f} s  max b={belief:.2f}  "
+                                   f"prompts={live.prompts}")
+
         def update() -> None:
             while not done.wait(0.2):
-                live = loop.live
-                belief = max(live.belief) if live.belief else float("nan")
-                progress.update(job, completed=live.t_s,
-                                status=f"t={live.t_s:6.1f} s  max b={belief:.2f}  "
-                                       f"prompts={live.prompts}")
+                show()
 
         def keys() -> None:
             while not done.is_set():
@@ -171,6 +174,7 @@ class ConsoleUI:
                 done.set()
                 for thread in threads:
                     thread.join(timeout=1)
+                show()  # the bar's last line shows how the trial ended, not its last 0.2 s
 
     def trial_finished(self, trial: Any, result: Any) -> None:
         m = result.metrics
