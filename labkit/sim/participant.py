@@ -257,7 +257,9 @@ class SimulatedParticipant:
         self._rng = component_rng(self.seed, "sim", self.index, "trial", self._trial_count)
         self._mapping = JoystickMapping.from_protocol(
             self.protocol.joystick, task.state, self.protocol.autonomy.max_speed)
-        self._max_speed = self.protocol.autonomy.max_speed
+        self._max_speed = self.protocol.autonomy.max_speed  # action units (for its hand)
+        # ... and what the robot's end effector then does, m/s (for judging its motion)
+        self._max_speed_mps = self._max_speed * task.command_unit_mps
         self._true = task.true_goal_index
         self._has_ar = condition.has("ar")
         self._has_gui = condition.has("gui")
@@ -417,8 +419,7 @@ class SimulatedParticipant:
         gui = view.gui
         if gui is not None and gui.alert:
             self._exp.alerts_read += 1
-        if self._effort_spent() or (gui is not None and not gui.alert
-                                    and self._believed_learned(gui.belief)):
+        if gui is not None and not gui.alert and self._believed_learned(gui.belief):
             self._start_distractor(t)
         else:
             self._start_teach(t, intervention=False)
@@ -445,7 +446,8 @@ class SimulatedParticipant:
             travelled = float(np.linalg.norm(moved))
             progress = float(moved @ way) / max(distance, 1e-12)
             headway = (travelled > 0 and progress / travelled >= _MOTION_COS_OK
-                       and progress >= _MIN_HEADWAY * self._max_speed * (t - self._glance_start))
+                       and progress >= _MIN_HEADWAY * self._max_speed_mps
+                       * (t - self._glance_start))
             if distance > self._task.tolerance and not headway:
                 self._start_teach(t, intervention=True)
                 return

@@ -152,7 +152,7 @@ def test_without_ar_it_teaches_for_its_own_guess_then_leaves() -> None:
 def test_bounded_effort_it_stops_teaching_though_the_overlay_looks_unsure() -> None:
     # The AR overlay never shows a confident robot: unbounded, it teaches all along; with an
     # effort of 2 s it stops after 2 s of teaching and leaves the rest to the robot.
-    def teaching_s(**params: float) -> float:
+    def teaching_s(**params: float) -> tuple[float, list]:
         sim = participant(glance_rate_hz=0.5, **params)
         sim.begin_trial(SORTING, MULLEN.condition("ar"))
         decisions = run(sim, 20.0, lambda t: ParticipantView(
@@ -171,17 +171,46 @@ def test_bounded_effort_it_stops_teaching_though_the_overlay_looks_unsure() -> N
 
 
 def test_bounded_effort_still_answers_prompts_which_do_not_use_it_up() -> None:
-    sim = participant(teach_effort_s=1.0)
+    # A prompt at 0.5 s interrupts its teaching; answering it (prompt_answer_s) does not count
+    # against the effort, so afterwards it teaches on (the overlay is unsure) until its own
+    # teaching reaches teach_effort_s. Were answering counted, nothing would be left for it.
+    sim = participant(teach_effort_s=1.5, prompt_answer_s=1.5, reaction_time_s=0.4,
+                      glance_rate_hz=0.0)
     sim.begin_trial(SORTING, MULLEN.condition("ar_haptic"))
     up_down = SORTING.prompt("up_down")
-    cue = HapticCue("up_down", up_down.responses, onset_s=5.0, duration_s=3.0)
-    decisions = run(sim, 12.0, lambda t: ParticipantView(
+    cue = HapticCue("up_down", up_down.responses, onset_s=0.5, duration_s=3.0)
+    decisions = run(sim, 10.0, lambda t: ParticipantView(
         SORTING.start_state, SORTING.goals_at(t, None), ar_belief=belief(0.3),
-        haptic=cue if t >= 5.0 else None))
-    answering = [a for t, a in decisions if a.activity == "answer"]
-    assert answering and all(any(a.joystick.axes) for a in answering)
-    # After the answer it only watches: the spent effort is not renewed by the prompt.
-    assert not any(a.activity == "teach" for t, a in decisions if t > 5.0)
+        haptic=cue if t >= 0.5 else None))
+    answering = [t for t, a in decisions if a.activity == "answer"]
+    assert answering and all(any(a.joystick.axes) for t, a in decisions if t in answering)
+    taught_after = [t for t, a in decisions if a.activity == "teach" and t > answering[-1]]
+    assert taught_after, "it did not teach on after the answer"
+    teach_s = sum(b - t for (t, a), (b, _) in itertools.pairwise(decisions)
+                  if a.activity == "teach")
+    assert 1.5 <= teach_s <= 1.5 + 0.2
+    assert not any(a.activity == "teach" for t, a in decisions if t > taught_after[-1] + 0.2)
+
+
+def test_a_glance_judges_the_robots_headway_in_metres_per_second() -> None:
+    # mullen2021-original acts in the authors' units (one = 0.035 m/s): a robot heading
+    # straight for the goal at its usual speed is making headway, a stalled one is not.
+    original = load_protocol(bundled_protocol("mullen2021-original"))
+    task = original.task("sorting")
+    way = task.final_target() - task.start_state
+    unit = way / np.linalg.norm(way)
+
+    def interventions(speed_mps: float) -> int:
+        sim = SimulatedParticipant.from_protocol(original, 0, 5)
+        sim.params = dataclasses.replace(sim.params, glance_rate_with_alerts_hz=1.0,
+                                         teach_guess_s=1.0, teach_effort_s=float("inf"))
+        sim.begin_trial(task, original.condition("haptic"))
+        run(sim, 20.0, lambda t: ParticipantView(task.start_state + unit * speed_mps * t,
+                                                 task.goals_at(t, None)))
+        return sim.experience().interventions
+
+    assert interventions(0.8 * original.autonomy.max_speed * task.command_unit_mps) == 0
+    assert interventions(0.0) >= 3
 
 
 def test_without_teach_effort_in_the_protocol_the_effort_is_unbounded() -> None:
