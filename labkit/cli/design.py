@@ -111,12 +111,11 @@ def register(app: typer.Typer) -> None:
 
         simulated = None if protocol is None else load_protocol(protocol_file(protocol))
         started = time.perf_counter()
-        # The main fit's budget; the held-out fit and the standard errors run after it.
-        with counted_progress(console, "simulated studies (main fit)", total=budget,
-                              eta=False) as update:
+        # All stages: the main fit's budget, the standard errors and the held-out check.
+        with counted_progress(console, "simulated studies") as update:
             result = run(study, budget=budget, seed=seed, participants=participants,
                          workers=workers, scheduler=scheduler, out=out, protocol=simulated,
-                         on_progress=lambda done, total: update(done))
+                         on_progress=update)
         wall = time.perf_counter() - started
         path = write_fit_report(result, report or out.parent, study=str(study), budget=budget,
                                 wall_s=wall)

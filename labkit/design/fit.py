@@ -92,6 +92,8 @@ class FitResult:
     history: list[tuple[dict[str, float], float]] = field(default_factory=list)
     spread: dict[str, SpreadParam] = field(default_factory=dict)
     messages: list[str] = field(default_factory=list)
+    #: The simulated protocol's sha256 (the study's own, or ``--protocol``'s).
+    protocol_sha256: str = ""
 
 
 # ------------------------------------------------------------------------ the data
@@ -187,6 +189,8 @@ class _Problem:
     names: tuple[str, ...]
     evaluations: int = 0
     history: list[tuple[dict[str, float], float]] = field(default_factory=list)
+    #: Called with the number of simulated studies just run (the command's progress).
+    on_simulated: Callable[[int], None] | None = None
 
     def spread(self, theta: np.ndarray) -> dict[str, SpreadParam]:
         base = self.protocol.simulated_participant
@@ -213,6 +217,8 @@ class _Problem:
             run_tasks([task for _, task in pairs], run_participant_task, factory,
                       lambda task, result: results[owner[id(task)]].append(result))
         self.evaluations += len(thetas)
+        if self.on_simulated is not None:
+            self.on_simulated(len(thetas))
         order = list(self.protocol.condition_ids)
         return [moments(simulated_values(results[j]), order) for j in range(len(thetas))]
 
@@ -229,8 +235,7 @@ class _Problem:
         return terms
 
 
-def _fit(problem: _Problem, budget: int, seed: int,
-         on_progress: Callable[[int, int], None] | None) -> tuple[np.ndarray, float]:
+def _fit(problem: _Problem, budget: int, seed: int) -> tuple[np.ndarray, float]:
     from scipy.optimize import minimize
     from scipy.stats import qmc
 
@@ -242,8 +247,6 @@ def _fit(problem: _Problem, budget: int, seed: int,
     scores = [problem.objective(m) for m in problem.simulate(starts)]
     for theta, score in zip(starts, scores, strict=True):
         problem.history.append((problem.theta_dict(theta), score))
-    if on_progress is not None:
-        on_progress(problem.evaluations, budget)
     best = int(np.nanargmin(scores))
     x0 = (starts[best] - lower) / (upper - lower)
     remaining = budget - n_init
@@ -254,8 +257,6 @@ def _fit(problem: _Problem, budget: int, seed: int,
         theta = lower + np.clip(u, 0.0, 1.0) * (upper - lower)
         score = problem.objective(problem.simulate([theta])[0])
         problem.history.append((problem.theta_dict(theta), score))
-        if on_progress is not None:
-            on_progress(problem.evaluations, budget)
         return score
 
     result = minimize(f, x0, method="Nelder-Mead", bounds=[(0.0, 1.0)] * dim,
@@ -359,6 +360,8 @@ def fit_model(
     protocol : Protocol, optional
         The protocol to simulate (default: the study's own, as recorded). It must have the
         study's conditions; its ``simulated_participant`` is the fit's start and box.
+    on_progress : callable, optional
+        ``on_progress(done, planned)`` after each batch of simulated studies (all stages).
     """
     if budget < 2:
         raise SimError(f"--budget must be at least 2 simulated studies; got {budget}")
@@ -377,12 +380,23 @@ def fit_model(
     lower = np.array([spreads[n].min for n in names] + [_SPREAD_RANGE[0]])
     upper = np.array([spreads[n].max for n in names] + [_SPREAD_RANGE[1]])
 
+    split = heldout and len(codes) >= 4
+    # Every simulated study the command runs: the main fit's budget (Nelder-Mead may stop
+    # sooner), the best point, the Jacobian (one per parameter), the held-out fit and its point.
+    planned = budget + 1 + len(names) + 1 + ((max(2, budget // 2) + 1) if split else 0)
+    done = [0]
+
+    def simulated(count: int) -> None:
+        done[0] += count
+        if on_progress is not None:
+            on_progress(done[0], max(planned, done[0]))
+
     def problem_for(rows: pd.DataFrame) -> _Problem:
         return _Problem(protocol, moments(rows, order), size, seed, workers, scheduler, lower,
-                        upper, names)
+                        upper, names, on_simulated=simulated)
 
     main = problem_for(per)
-    theta, score = _fit(main, budget, seed, on_progress)
+    theta, score = _fit(main, budget, seed)
     best_sim = main.simulate([theta])[0]
     jacobian = _jacobian(main, theta, best_sim)
     stderr = _stderr(main, jacobian)
@@ -393,11 +407,11 @@ def fit_model(
     scale = table["observed_se"] * np.sqrt(1.0 + table["n"] / size)
     table["z"] = ((table["simulated"] - table["observed"]) / scale).where(scale > 0)
     held = pd.DataFrame()
-    if heldout and len(codes) >= 4:
+    if split:
         train, test = _split(codes, seed)
         part = problem_for(per[per["participant"].isin(train)])
         part.participants = size
-        theta_train, _ = _fit(part, max(2, budget // 2), seed + 1, None)
+        theta_train, _ = _fit(part, max(2, budget // 2), seed + 1)
         sim_train = part.simulate([theta_train])[0]
         test_obs = moments(per[per["participant"].isin(test)], order)
         held = test_obs[["condition", "measure", "statistic"]].copy()
@@ -409,11 +423,13 @@ def fit_model(
     result = FitResult(protocol.id, main.theta_dict(theta),
                        dict(zip([*names, "spread_factor"], stderr.tolist(), strict=True)),
                        score, main.evaluations, table, held, main.history,
-                       main.spread(theta), messages)
+                       main.spread(theta), messages, protocol.sha256)
     if out is not None:
         write_sim_params(out, result.spread, protocol_id=protocol.id, fit={
             "method": "simulated method of moments (see labkit.design.fit)",
-            "study": str(study), "budget": budget, "seed": seed,
+            "study": str(study), "protocol_sha256": protocol.sha256,
+            "protocol_path": str(protocol.path) if protocol.path else None,
+            "budget": budget, "seed": seed,
             "simulated_participants_per_study": size, "objective": score,
             "evaluations": main.evaluations, "estimate": result.estimate,
             "stderr": result.stderr})

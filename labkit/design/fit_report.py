@@ -59,7 +59,8 @@ def write_fit_report(result: FitResult, folder: Path, *, study: str, budget: int
     parts = [
         f"# Fit of the simulated participant to {study}",
         "",
-        f"Protocol `{result.protocol_id}`; simulated method of moments (labkit.design.fit), "
+        f"Protocol `{result.protocol_id}` (sha256 {result.protocol_sha256[:12]}…, the one "
+        "simulated); simulated method of moments (labkit.design.fit), "
         f"budget {budget} simulated studies, {result.evaluations} run in all (held-out fit "
         f"and standard errors included), {wall_s:.0f} s wall. Objective J = "
         f"{result.objective:.1f} over {int(result.moments['observed'].notna().sum())} "

@@ -82,6 +82,15 @@ def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
         assert heading in report
     assert (out.parent / "fit.png").stat().st_size > 1000
     assert "J = " in result.output
+    # Progress counts every simulated study of all stages (main fit, standard errors,
+    # held-out check) and ends at 100 %, so a long fit is never silent.
+    import re
+
+    assert re.search(r"simulated studies: (\d+)/\1 \(100 %\)", result.output), result.output
+    import yaml
+
+    fit = yaml.safe_load(out.read_text())["fit"]
+    assert fit["protocol_sha256"] == load_protocol(QUICK).sha256
     # the fitted file drives a simulated study (simulate --params)
     sim = CliRunner().invoke(app, ["simulate", "demo-quick", "--participants", "2",
                                    "--replicates", "1", "--workers", "1", "--params", str(out),

@@ -27,8 +27,26 @@ def test_in_a_log_it_prints_a_line_per_interval_and_one_at_the_end(monkeypatch) 
     assert lines == [
         "simulated participants: 0/240 (0 %), 0 s elapsed",
         # 10 done at 10 s is not shown (30 s since the last line have not passed)
-        "simulated participants: 40/240 (17 %), 1 min 00 s elapsed, about 5 min 00 s left",
+        "simulated participants: 40/240 (16 %), 1 min 00 s elapsed, about 5 min 00 s left",
         "simulated participants: 240/240 (100 %), 10 min 00 s elapsed",
+    ]
+
+
+def test_a_resumed_run_estimates_the_time_left_from_its_own_work(monkeypatch) -> None:
+    now = [0.0]
+    monkeypatch.setattr(_progress.time, "monotonic", lambda: now[0])
+    out = io.StringIO()
+    console = Console(file=out, force_terminal=False, width=200)
+    with counted_progress(console, "simulated participants") as update:
+        update(200, 240)  # found done on disk: no estimate yet
+        now[0] = 30.0
+        update(201)       # one in 30 s here: 39 more take 19.5 min
+        now[0] = 60.0
+        update(239)
+    assert out.getvalue().splitlines() == [
+        "simulated participants: 200/240 (83 %), 0 s elapsed",
+        "simulated participants: 201/240 (83 %), 30 s elapsed, about 19 min 30 s left",
+        "simulated participants: 239/240 (99 %), 1 min 00 s elapsed, about 2 s left",
     ]
 
 
