@@ -162,6 +162,12 @@ class TrialController:
             "input_source": source, "realtime": realtime, **(start_data or {}),
         }, {"robot": robot, "wristband": devices.wristband, "ar": devices.ar_sink})
         self._bind()
+        # A stop logged before this trial belongs to the trial it ended (whose end or abort
+        # event reports it); anything else still pending (a watchdog between trials) is a
+        # fault of this trial's start.
+        earlier = [e for e in robot.pop_events() if e.kind != "stop"]
+        if earlier:
+            self.messages.safety(earlier, start_ns)
         if devices.participant is not None:
             devices.participant.begin_trial(task, self.condition)
         self.stack.start(ctx)
@@ -330,10 +336,14 @@ class TrialController:
         """Something raised: stop the robot, record the abort, stop feedback and distractor."""
         with contextlib.suppress(Exception):
             self.devices.robot.stop()
+        robot: dict[str, Any] | None = None
+        with contextlib.suppress(Exception):
+            robot = self._robot_at_rest(self.clock.now_ns())
         with contextlib.suppress(Exception):
             self.recorder.write(TRIAL_EVENTS, self.clock.now_ns(), {
                 "event": "abort", "tick": self.ticks,
-                "detail": f"{type(error).__name__}: {error}"[:500]})
+                "detail": f"{type(error).__name__}: {error}"[:500],
+                **({} if robot is None else {"data": {"robot": robot}})})
         with contextlib.suppress(Exception):
             self.stack.stop()
         with contextlib.suppress(Exception):
@@ -378,24 +388,25 @@ class TrialController:
         )
 
     def _robot_at_rest(self, t_ns: int) -> dict[str, Any]:
-        """The runner's stop as the robot reports it, for the end event (so the file shows it).
+        """The runner's stop as the robot reports it, for the end or abort event.
 
-        ``stopped``: the robot logged the stop; ``stop_time_ns``: when, on the robot's time
-        base; ``speed_mps``: its linear speed after it (None when it could not be read). A
-        safety event between the last tick and the stop (a watchdog) is recorded as usual.
+        The runner stops the robot after the last tick, so no tick shows it; this does:
+        ``stopped``, whether the robot says it is at rest (None when it could not be read);
+        ``stop_time_ns``, when it logged the stop, on its own time base (None: it logged
+        none). The state is read first, since reading it may fire the watchdog; any safety
+        event other than the stop (that watchdog, say) is recorded as usual.
         """
         robot = self.devices.robot
+        try:
+            stopped: bool | None = bool(robot.state().stopped)
+        except Exception:  # a robot that failed: the event is written all the same
+            stopped = None
         events = robot.pop_events()
         stops = [e for e in events if e.kind == "stop"]
         others = [e for e in events if e.kind != "stop"]
         if others:
             self.messages.safety(others, t_ns)
-        try:
-            speed: float | None = float(np.linalg.norm(robot.state().velocity[:3]))
-        except Exception:  # a robot that failed: the end event is written all the same
-            speed = None
-        return {"stopped": bool(stops), "stop_time_ns": stops[-1].time_ns if stops else None,
-                "speed_mps": speed}
+        return {"stopped": stopped, "stop_time_ns": stops[-1].time_ns if stops else None}
 
     def _device_faults(self) -> tuple[tuple[str, str, int, str], ...]:
         """The wristband's faults this trial (they never stop it; the session records them)."""
