@@ -113,7 +113,8 @@ def register(app: typer.Typer) -> None:
                 protocol = study_protocol(ledger)
                 checks = check_devices(protocol, robot=robot.value,
                                        participant=participant.value, joystick=joystick.value,
-                                       window=window, live=server, wristband=wristband)
+                                       window=window, live=server, wristband=wristband,
+                                       familiarisation=familiarisation)
                 _print_checks(checks)
                 if not all(c.ready for c in checks):
                     console.print("[red]Not every device is ready; fix the ones marked, or run "

@@ -53,11 +53,12 @@ class DeviceCheck:
                 "detail": self.detail, "ready": self.ready, "simulated": self.simulated}
 
 
-def _pose_offset(protocol: Protocol, pose: Any) -> tuple[float, float, str]:
+def _pose_offset(protocol: Protocol, pose: Any, *,
+                 familiarisation: bool = True) -> tuple[float, float, str]:
     """(metres, degrees, which task) from ``pose`` to the start pose of a session's first trial.
 
     The first trial is the session plan's (:func:`labkit.study.session.plan_session`): the
-    familiarisation task when the protocol has a familiarisation, else the first task.
+    familiarisation task when the session has a familiarisation, else the first task.
     """
     import numpy as np
     from scipy.spatial.transform import Rotation
@@ -65,7 +66,8 @@ def _pose_offset(protocol: Protocol, pose: Any) -> tuple[float, float, str]:
     from labkit.spec.tasks import rotvec_from_rpy
     from labkit.study.session import plan_session
 
-    first = plan_session(protocol, [protocol.condition_ids[0]], familiarisation=True)[0]
+    first = plan_session(protocol, [protocol.condition_ids[0]],
+                         familiarisation=familiarisation)[0]
     task = protocol.task(first.task)
     metres = float(np.linalg.norm(np.asarray(pose.position) - task.start_position))
     turn = (Rotation.from_rotvec(np.array(rotvec_from_rpy(task.start_rpy), dtype=float)).inv()
@@ -74,17 +76,18 @@ def _pose_offset(protocol: Protocol, pose: Any) -> tuple[float, float, str]:
     return metres, float(np.degrees(turn.magnitude())), which
 
 
-def _check_robot(protocol: Protocol, robot: str) -> DeviceCheck:
+def _check_robot(protocol: Protocol, robot: str, familiarisation: bool) -> DeviceCheck:
     from labkit.devices.robot import make_robot
 
     try:
         with make_robot(robot) as arm:
-            return check_robot_pose(protocol, arm)
+            return check_robot_pose(protocol, arm, familiarisation=familiarisation)
     except DeviceError as error:
         return DeviceCheck("robot", False, robot != "franka", str(error), robot)
 
 
-def check_robot_pose(protocol: Protocol, arm: Any) -> DeviceCheck:
+def check_robot_pose(protocol: Protocol, arm: Any, *,
+                     familiarisation: bool = True) -> DeviceCheck:
     """The robot check of a connected ``arm``: how far its end effector is from the start pose.
 
     The distance is the Euclidean distance of the end effector's position from the start
@@ -94,7 +97,8 @@ def check_robot_pose(protocol: Protocol, arm: Any) -> DeviceCheck:
     ``pybullet``) is put there, so there is nothing to do.
     """
     kind = arm.kind
-    metres, degrees, task = _pose_offset(protocol, arm.state().pose)
+    metres, degrees, task = _pose_offset(protocol, arm.state().pose,
+                                         familiarisation=familiarisation)
     where = f"end effector {metres:.3f} m and {degrees:.0f}° from the start pose of {task}"
     if kind != "franka":
         return DeviceCheck("robot", True, True, f"{kind} backend answered: {where}; the "
@@ -109,11 +113,14 @@ def _needs(protocol: Protocol, channel: str) -> bool:
 
 def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = "human",
                   joystick: str = "pygame", window: bool = True, live: Any = None,
-                  wristband: str = "sim", play_test: bool = False) -> list[DeviceCheck]:
+                  wristband: str = "sim", play_test: bool = False,
+                  familiarisation: bool = True) -> list[DeviceCheck]:
     """Check every device the protocol needs, opening and closing each one.
 
     ``wristband`` is ``sim`` or a serial ``PORT[@BAUD]``; with ``play_test`` a serial wristband
     also plays its ``test`` pattern (every vibrotactor in turn, a short squeeze).
+    ``familiarisation`` says whether the session starts with one (the robot's start pose is
+    then the familiarisation task's).
 
     Returns
     -------
@@ -123,7 +130,7 @@ def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = 
         ``labkit.live.LiveServer``) the headset page's URL, whether a headset is connected
         and whether it is calibrated.
     """
-    checks = [_check_robot(protocol, robot)]
+    checks = [_check_robot(protocol, robot, familiarisation)]
     if participant == "sim":
         checks.append(DeviceCheck("joystick", True, True, "the simulated participant's hand",
                                   "sim"))

@@ -100,3 +100,12 @@ def test_a_real_robots_check_asks_to_clear_its_path_and_says_how_far() -> None:
     assert stated_deg == pytest.approx(degrees, abs=0.5)
     assert "drives itself there when a trial starts, so clear its path first" in away.detail
     assert _stated(there.detail)[0] < 0.002
+
+
+def test_without_familiarisation_the_first_trial_is_the_first_task() -> None:
+    # session run --no-familiarisation starts with the first listed task (Placing): the check
+    # it runs before the first trial measures against that pose.
+    with make_robot("sim") as arm:
+        check = check_robot_pose(PROTOCOL, arm, familiarisation=False)
+    _, _, which = _stated(check.detail)
+    assert which == f"the first trial ({PROTOCOL.tasks[0].name})"
