@@ -68,6 +68,8 @@ autonomy:
   input_deadband: 0.01       # the authors' interaction threshold, |a_h| > 0.01
   sigma: 0.01                # not recorded; the logged criticality ranged 0-0.04
   refractory_s: 5.5          # each haptic prompt blocked the loop for about 5.5 s
+  # max_speed, input_deadband, sigma and the reach horizon_s x max_speed are all in these
+  # action units (a reach of 1 unit is 0.035 m of the end effector's travel).
   # For simulating this protocol (labkit fit-model): the end effector's speed per action unit,
   # measured in the logs as the median speed / |a_h| over the 7,025 rows with |a_h| > 0.9
   # (p10-p90 0.021-0.043 m/s). An import does not use it.

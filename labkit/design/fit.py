@@ -396,6 +396,7 @@ def fit_model(
                         upper, names, on_simulated=simulated)
 
     main = problem_for(per)
+    simulated(0)  # shown at once: the first batch (the Latin hypercube) takes a while
     theta, score = _fit(main, budget, seed)
     best_sim = main.simulate([theta])[0]
     jacobian = _jacobian(main, theta, best_sim)
@@ -441,7 +442,7 @@ MECHANISMS = {
     "interaction_time_s": "how long it teaches: until the AR overlay looks confident "
                           "(confidence_threshold) or for its guess (teach_guess_s), stepping in "
                           "after glances, answering prompts (prompt_answer_s), at most "
-                          "teach_effort_s a trial",
+                          "teach_effort_s a trial when the protocol bounds the effort",
     "teaching_efficiency": "belief gained per second of teaching: the robot's inference (the "
                            "protocol's beta and alpha) and how well the input points at the "
                            "goal (rationality)",
@@ -483,15 +484,18 @@ class _Reach:
 
     def diagnosis(self, measure: str, gradient: np.ndarray, gap: float) -> str:
         """Whether a fitted parameter could close the gap, else which mechanism is missing."""
+        if not np.isfinite(gradient).any():
+            return "not diagnosed: the simulated moment was not computable near the estimate"
         able, moving = self.closers(gradient, gap)
+        model = f"the model's mechanisms for {measure}: {MECHANISMS[measure]}"
         if able:
             return (f"{', '.join(able)} could close it alone within range, so the fit traded "
                     f"it for other moments")
         if not moving:
-            return (f"no fitted parameter moves it: what drives it is outside the "
-                    f"participant model ({MECHANISMS[measure]})")
-        return (f"{', '.join(moving)} move it, but none far enough within range: a mechanism "
-                f"is missing from {MECHANISMS[measure]}")
+            return (f"no fitted parameter moves it, so a mechanism outside the fitted ones "
+                    f"is missing ({model})")
+        return (f"{', '.join(moving)} move it, but none far enough within its range, so a "
+                f"mechanism is missing ({model})")
 
 
 def _unreproduced(table: pd.DataFrame, order: Sequence[str], reach: _Reach | None = None,

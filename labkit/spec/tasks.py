@@ -330,8 +330,9 @@ class Task:
         Parameters
         ----------
         a : array_like, shape (D,)
-            Action in state units per second, times ``command_unit_mps`` when the protocol's
-            actions are in a unit of its own.
+            Action, in the protocol's action units: state units per second when
+            ``command_unit_mps`` is 1 (labkit's protocols), else units of which one moves the
+            end effector ``command_unit_mps`` m/s.
 
         Returns
         -------

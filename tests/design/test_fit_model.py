@@ -86,6 +86,7 @@ def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
     # held-out check) and ends at 100 %, so a long fit is never silent.
     import re
 
+    assert re.search(r"simulated studies: 0/\d+ \(0 %\)", result.output), result.output
     assert re.search(r"simulated studies: (\d+)/\1 \(100 %\)", result.output), result.output
     import yaml
 
@@ -164,7 +165,7 @@ def test_an_unreproduced_effect_says_whether_a_parameter_could_close_it() -> Non
     # Observed: x is faster (4 vs 6 s); simulated: y is faster (9 vs 8 s).
     table = _table({"x": 4.0, "y": 6.0}, {"x": 9.0, "y": 8.0})
     lower, upper, theta = np.array([1.0, 0.5]), np.array([30.0, 3.0]), np.array([10.0, 1.0])
-    # teach_effort_s lowers x's interaction time by 1 s per s; the spread factor moves nothing.
+    # x's interaction time rises 1 s per s of teach_effort_s; the spread factor moves nothing.
     jacobian = np.array([[1.0, 0.0], [0.0, 0.0]])
     reach = _Reach(jacobian, theta, lower, upper, ("teach_effort_s", "spread_factor"))
     notes = _unreproduced(table, ["x", "y"], reach)
@@ -177,5 +178,8 @@ def test_an_unreproduced_effect_says_whether_a_parameter_could_close_it() -> Non
     assert "no fitted parameter moves it" in off_y and MECHANISMS["interaction_time_s"] in off_y
     # The same gap with a parameter that is near its bound: a mechanism is missing.
     near = _Reach(jacobian, np.array([2.0, 1.0]), lower, upper, reach.names)
-    assert "none far enough within range: a mechanism is missing" in \
+    assert "none far enough within its range, so a mechanism is missing" in \
         _unreproduced(table, ["x", "y"], near)[1]
+    # A moment the Jacobian could not compute is not diagnosed, rather than blamed.
+    blind = _Reach(np.full((2, 2), np.nan), theta, lower, upper, reach.names)
+    assert "not diagnosed" in _unreproduced(table, ["x", "y"], blind)[1]
