@@ -93,7 +93,10 @@ def test_duty_is_power_over_nine_in_the_compare_registers(emulator, band):
 
 
 def test_preemption_releases_the_squeeze_first(emulator, band):
-    first = band.play_pattern("up_down", power=9, squeeze_ms=800, pattern_ms=0)
+    # The longest squeeze the firmware allows (1500 ms), so that the second pattern still finds
+    # it tightening when this shared machine stalls the test between the two (800 ms was seen
+    # to run out under load).
+    first = band.play_pattern("up_down", power=9, squeeze_ms=1500, pattern_ms=0)
     wait_events(band, lambda ev: "ack" in kinds(ev, first))
     time.sleep(0.3)
     second = band.play_pattern("left_right", power=9, squeeze_ms=400, pattern_ms=500)
