@@ -3,9 +3,9 @@
 On a terminal it is a rich progress bar. In a log file (``> run.log``, a batch job, CI) a bar
 draws nothing until the end, so there it is a plain line at most every ``interval_s`` and at
 the end: ``simulated participants: 40/240 (17 %), 9 min 12 s elapsed, about 46 min left``.
-The time left is the elapsed time scaled by the work still to do, counting only the work done
-in this run (a resumed run starts at ``done_0``):
-:math:`t_{left} = t_{elapsed} \\cdot (total - done) / (done - done_0)`.
+The time left is the work still to do at the pace since the first update (``done_0`` at
+``t_0``: a resumed run's work found done, or a first batch's):
+:math:`t_{left} = (total - done) \\cdot (t - t_0) / (done - done_0)`.
 """
 
 from __future__ import annotations
@@ -80,14 +80,15 @@ class _LogLines:
         self.shown_at = -interval_s
         self.finished = False
         self.first: int | None = None  # the count at the first update (a resumed run's start)
+        self.first_at = 0.0             # ... and when it came
 
     def update(self, done: int, total: int | None = None) -> None:
         """Print a line when ``interval_s`` has passed since the last, and once at the end."""
         if total is not None:
             self.total = total
-        if self.first is None:
-            self.first = done
         elapsed = time.monotonic() - self.started
+        if self.first is None:
+            self.first, self.first_at = done, elapsed
         complete = bool(self.total) and done >= (self.total or 0)
         if self.finished or (elapsed - self.shown_at < self.interval_s and not complete):
             return
@@ -97,7 +98,7 @@ class _LogLines:
     def line(self, done: int, elapsed: float) -> str:
         """``description: done/total (p %), elapsed, about … left``.
 
-        The time left is estimated from the work done during this run only (a resumed run
+        The time left is estimated from the pace since the first update only (a resumed run
         found some done already), and the percentage is rounded down (99 % until the end).
         """
         total = self.total
@@ -106,5 +107,6 @@ class _LogLines:
         text += f", {_duration(elapsed)} elapsed"
         here = done - (self.first or 0)
         if self.eta and total and here > 0 and done < total:
-            text += f", about {_duration(elapsed * (total - done) / here)} left"
+            rate = here / max(elapsed - self.first_at, 1e-9)
+            text += f", about {_duration((total - done) / rate)} left"
         return text

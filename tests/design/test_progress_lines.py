@@ -61,3 +61,20 @@ def test_a_simulate_run_into_a_log_file_shows_its_progress(tmp_path: Path) -> No
     assert done.returncode == 0, text
     assert "simulated participants: 0/4 (0 %)" in text
     assert "simulated participants: 4/4 (100 %)" in text
+
+
+def test_the_pace_is_taken_from_the_first_update_on(monkeypatch) -> None:
+    # fit-model's first batch (a Latin hypercube of 12 studies) reports after 4 min: the time
+    # left comes from the pace after it (2 studies in 50 s), not from 14 studies in 5 min.
+    now = [0.0]
+    monkeypatch.setattr(_progress.time, "monotonic", lambda: now[0])
+    out = io.StringIO()
+    console = Console(file=out, force_terminal=False, width=200)
+    with counted_progress(console, "simulated studies") as update:
+        now[0] = 254.0
+        update(12, 47)
+        now[0] = 304.0
+        update(14, 47)
+    lines = out.getvalue().splitlines()
+    assert lines[-1] == ("simulated studies: 14/47 (29 %), 5 min 04 s elapsed, "
+                         "about 13 min 45 s left")
