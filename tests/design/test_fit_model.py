@@ -183,3 +183,15 @@ def test_an_unreproduced_effect_says_whether_a_parameter_could_close_it() -> Non
     # A moment the Jacobian could not compute is not diagnosed, rather than blamed.
     blind = _Reach(np.full((2, 2), np.nan), theta, lower, upper, reach.names)
     assert "not diagnosed" in _unreproduced(table, ["x", "y"], blind)[1]
+
+
+def test_the_original_studys_fitted_file_in_docs_loads() -> None:
+    # The README shows this run's report; its parameters file must be one the commands accept.
+    path = Path(__file__).resolve().parents[2] / "docs" / "design" / "mullen2021-fit" / \
+        "params.yaml"
+    spread, _ = load_sim_params(path)
+    assert spread["teach_effort_s"].min <= spread["teach_effort_s"].mean <= \
+        spread["teach_effort_s"].max
+    factory, _ = sim_params_factory(path)
+    sim = factory(load_protocol(bundled_protocol("mullen2021")), 0, 1)
+    assert math.isfinite(sim.params.teach_effort_s)
