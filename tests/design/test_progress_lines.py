@@ -13,18 +13,27 @@ from labkit.cli import _progress
 from labkit.cli._progress import counted_progress
 
 
+class _LogClock:
+    """A console writing to a string, as into a log file, and the clock its lines read."""
+
+    def __init__(self, monkeypatch, start_s: float = 0.0) -> None:
+        self.now = start_s
+        monkeypatch.setattr(_progress.time, "monotonic", lambda: self.now)
+        self.out = io.StringIO()
+        self.console = Console(file=self.out, force_terminal=False, width=200)
+
+    def lines(self) -> list[str]:
+        return self.out.getvalue().splitlines()
+
+
 def test_in_a_log_it_prints_a_line_per_interval_and_one_at_the_end(monkeypatch) -> None:
-    now = [100.0]
-    monkeypatch.setattr(_progress.time, "monotonic", lambda: now[0])
-    out = io.StringIO()
-    console = Console(file=out, force_terminal=False, width=200)
-    with counted_progress(console, "simulated participants", interval_s=30.0) as update:
+    log = _LogClock(monkeypatch, 100.0)
+    with counted_progress(log.console, "simulated participants", interval_s=30.0) as update:
         update(0, 240)
         for done, at in ((10, 110.0), (40, 160.0), (41, 161.0), (240, 700.0), (240, 701.0)):
-            now[0] = at
+            log.now = at
             update(done)
-    lines = out.getvalue().splitlines()
-    assert lines == [
+    assert log.lines() == [
         "simulated participants: 0/240 (0 %), 0 s elapsed",
         # 10 done at 10 s is not shown (30 s since the last line have not passed)
         "simulated participants: 40/240 (16 %), 1 min 00 s elapsed, about 5 min 00 s left",
@@ -33,17 +42,14 @@ def test_in_a_log_it_prints_a_line_per_interval_and_one_at_the_end(monkeypatch) 
 
 
 def test_a_resumed_run_estimates_the_time_left_from_its_own_work(monkeypatch) -> None:
-    now = [0.0]
-    monkeypatch.setattr(_progress.time, "monotonic", lambda: now[0])
-    out = io.StringIO()
-    console = Console(file=out, force_terminal=False, width=200)
-    with counted_progress(console, "simulated participants") as update:
+    log = _LogClock(monkeypatch)
+    with counted_progress(log.console, "simulated participants") as update:
         update(200, 240)  # found done on disk: no estimate yet
-        now[0] = 30.0
+        log.now = 30.0
         update(201)       # one in 30 s here: 39 more take 19.5 min
-        now[0] = 60.0
+        log.now = 60.0
         update(239)
-    assert out.getvalue().splitlines() == [
+    assert log.lines() == [
         "simulated participants: 200/240 (83 %), 0 s elapsed",
         "simulated participants: 201/240 (83 %), 30 s elapsed, about 19 min 30 s left",
         "simulated participants: 239/240 (99 %), 1 min 00 s elapsed, about 2 s left",
@@ -66,15 +72,11 @@ def test_a_simulate_run_into_a_log_file_shows_its_progress(tmp_path: Path) -> No
 def test_the_pace_is_taken_from_the_first_update_on(monkeypatch) -> None:
     # fit-model's first batch (a Latin hypercube of 12 studies) reports after 4 min: the time
     # left comes from the pace after it (2 studies in 50 s), not from 14 studies in 5 min.
-    now = [0.0]
-    monkeypatch.setattr(_progress.time, "monotonic", lambda: now[0])
-    out = io.StringIO()
-    console = Console(file=out, force_terminal=False, width=200)
-    with counted_progress(console, "simulated studies") as update:
-        now[0] = 254.0
+    log = _LogClock(monkeypatch)
+    with counted_progress(log.console, "simulated studies") as update:
+        log.now = 254.0
         update(12, 47)
-        now[0] = 304.0
+        log.now = 304.0
         update(14, 47)
-    lines = out.getvalue().splitlines()
-    assert lines[-1] == ("simulated studies: 14/47 (29 %), 5 min 04 s elapsed, "
+    assert log.lines()[-1] == ("simulated studies: 14/47 (29 %), 5 min 04 s elapsed, "
                          "about 13 min 45 s left")
