@@ -93,7 +93,9 @@ class _LogLines:
         if self.finished or (elapsed - self.shown_at < self.interval_s and not complete):
             return
         self.shown_at, self.finished = elapsed, complete
-        self.console.print(self.line(done, elapsed), markup=False, highlight=False)
+        # soft_wrap: one line per update in the log, however narrow the console thinks it is
+        self.console.print(self.line(done, elapsed), markup=False, highlight=False,
+                           soft_wrap=True)
 
     def line(self, done: int, elapsed: float) -> str:
         """``description: done/total (p %), elapsed, about … left``.

@@ -20,7 +20,7 @@ class _LogClock:
         self.now = start_s
         monkeypatch.setattr(_progress.time, "monotonic", lambda: self.now)
         self.out = io.StringIO()
-        self.console = Console(file=self.out, force_terminal=False, width=200)
+        self.console = Console(file=self.out, force_terminal=False, width=60)  # lines longer
 
     def lines(self) -> list[str]:
         return self.out.getvalue().splitlines()
