@@ -13,7 +13,29 @@ import pandas as pd
 
 from labkit.spec.protocol import Protocol
 
-__all__ = ["balance_table", "write_report"]
+__all__ = ["balance_table", "direction_table", "write_report"]
+
+
+def direction_table(effects: pd.DataFrame) -> pd.DataFrame:
+    """Per pair contrast, measure and ``n``: how often it was significant in each direction.
+
+    Power counts p < α whatever the sign; a contrast can be well powered in the direction
+    opposite to a hypothesis. Columns ``contrast, measure, n, mean_effect,
+    significant_positive, significant_negative`` (fractions of replicates whose effect,
+    X − Y, was significant and > 0, or < 0).
+    """
+    columns = ["contrast", "measure", "n", "mean_effect", "significant_positive",
+               "significant_negative"]
+    pairs = effects[effects["contrast"] != "omnibus"] if not effects.empty else effects
+    if pairs.empty:
+        return pd.DataFrame(columns=columns)
+    signed = pairs.assign(
+        significant_positive=pairs["significant"].astype(bool) & (pairs["effect"] > 0),
+        significant_negative=pairs["significant"].astype(bool) & (pairs["effect"] < 0))
+    table = signed.groupby(["contrast", "measure", "n"], sort=False).agg(
+        mean_effect=("effect", "mean"), significant_positive=("significant_positive", "mean"),
+        significant_negative=("significant_negative", "mean")).reset_index()
+    return table[columns]
 
 
 def balance_table(power: pd.DataFrame, cycle: int) -> pd.DataFrame:
@@ -143,6 +165,12 @@ def write_report(folder: Path, protocol: Protocol, power: pd.DataFrame, effects:
         parts.append("<h2>Estimated effect sizes at the largest N</h2>")
         parts.append(f"<img src='data:image/png;base64,{figures[1]}' style='max-width:100%'>")
     parts += ["<h2>Power table</h2>", _table(power),
+              "<h2>Which way the significant effects went</h2>",
+              "<p>Power counts p &lt; α in either direction. Here each pair contrast's "
+              "replicates are split by the sign of the estimated effect (X − Y, Hedges' g): a "
+              "contrast that is powered only in the direction opposite to the hypothesis "
+              "shows as <code>significant_negative</code> or <code>significant_positive"
+              "</code> where the other was expected.</p>", _table(direction_table(effects)),
               f"<h2>Counterbalancing: N against a full cycle of {cycle} orders</h2>",
               "<p>An N that is not a multiple of the cycle leaves some orders more frequent "
               "than others. The simulated participant has no carry-over between conditions "

@@ -96,6 +96,7 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
         assert row.power == pytest.approx(part["significant"].mean())
     html = (out / "report.html").read_text()
     assert "Power against N" in html and "data:image/png;base64" in html
+    assert "Which way the significant effects went" in html
     assert (out / "power.png").stat().st_size > 1000
     dry = pd.read_csv(out / "dry_run.csv")
     assert set(dry["task"]) == {"sorting", "placing"} and (dry["trials"] == 6).all()
@@ -210,3 +211,21 @@ def test_bad_arguments_are_one_line(tmp_path: Path) -> None:
         simulate(QUICK, participants=[1], replicates=1, simulated=FACTORY, out=tmp_path / "a")
     with pytest.raises(SimError, match="--replicates"):
         simulate(QUICK, participants=[2], replicates=0, simulated=FACTORY, out=tmp_path / "b")
+
+
+def test_the_direction_table_splits_power_by_the_effects_sign() -> None:
+    from labkit.design.report import direction_table
+
+    effects = pd.DataFrame({
+        "replicate": [0, 1, 2, 3, 0, 1], "n": [8, 8, 8, 8, 8, 8],
+        "measure": ["interaction_time_s"] * 6,
+        "contrast": ["ar_haptic-gui"] * 4 + ["omnibus"] * 2,
+        "effect": [1.2, 0.9, -0.4, 0.1, 0.5, 0.6],
+        "p": [0.01, 0.02, 0.03, 0.4, 0.01, 0.01],
+        "significant": [True, True, True, False, True, True]})
+    table = direction_table(effects)
+    assert len(table) == 1  # the omnibus has no direction
+    row = table.iloc[0]
+    assert (row["contrast"], row["n"]) == ("ar_haptic-gui", 8)
+    assert row["significant_positive"] == 0.5 and row["significant_negative"] == 0.25
+    assert row["mean_effect"] == pytest.approx(0.45)
