@@ -45,7 +45,7 @@ from typing import Any, Protocol
 from labkit.clock import Clock, VirtualClock, WallClock
 from labkit.errors import RecordError, StudyError, TrialStateError
 from labkit.record.atomic import write_atomic
-from labkit.record.db import Ledger, PlannedTrial, open_study
+from labkit.record.db import Ledger, open_study
 from labkit.record.disk import DiskFullError, DiskReserve, disk_full_error, is_disk_full
 from labkit.record.models import EndReason, Trial, TrialState
 from labkit.record.numbering import TrialNumber, trial_numbers
@@ -57,6 +57,7 @@ from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.spec.questionnaire import Item
 from labkit.study.enrolment import study_protocol
 from labkit.study.participant import ParticipantFactory, Respondent
+from labkit.study.plan import plan_session
 from labkit.study.scheduler import DeadlineRule
 from labkit.study.timing_check import TimingCheck, TimingError
 from labkit.study.trial import TrialResult, TrialSpec
@@ -364,18 +365,6 @@ def session_seed(study_name: str, code: str, seed: int | None, *, simulated: boo
         digest = hashlib.sha256(f"{study_name}/{code}".encode()).digest()
         return int.from_bytes(digest[:4], "little")
     return secrets.randbits(32)
-
-
-def plan_session(protocol: StudyProtocol, order: list[str], *,
-                 familiarisation: bool) -> list[PlannedTrial]:
-    """The trials of a session: per condition in ``order``, familiarisation then each task."""
-    plan = []
-    practice_task = protocol.familiarisation_task or protocol.task_ids[0]
-    for block, condition in enumerate(order):
-        if familiarisation and protocol.familiarisation_max_s > 0:
-            plan.append(PlannedTrial(block, condition, practice_task, True))
-        plan.extend(PlannedTrial(block, condition, task) for task in protocol.task_ids)
-    return plan
 
 
 def session_trial_spec(protocol: StudyProtocol, trial: Any, *, seed: int,

@@ -57,14 +57,14 @@ def _pose_offset(protocol: Protocol, pose: Any, *,
                  familiarisation: bool = True) -> tuple[float, float, str]:
     """(metres, degrees, which task) from ``pose`` to the start pose of a session's first trial.
 
-    The first trial is the session plan's (:func:`labkit.study.session.plan_session`): the
+    The first trial is the session plan's (:func:`labkit.study.plan.plan_session`): the
     familiarisation task when the session has a familiarisation, else the first task.
     """
     import numpy as np
     from scipy.spatial.transform import Rotation
 
     from labkit.spec.tasks import rotvec_from_rpy
-    from labkit.study.session import plan_session
+    from labkit.study.plan import plan_session
 
     first = plan_session(protocol, [protocol.condition_ids[0]],
                          familiarisation=familiarisation)[0]

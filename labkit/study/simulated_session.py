@@ -1,7 +1,7 @@
 """A simulated participant's whole session in memory: no ledger, recording by choice.
 
 :func:`run_simulated_session` is what :func:`~labkit.study.session.run_session` does for a
-simulated participant — the same plan (:func:`~labkit.study.session.plan_session`), the same
+simulated participant — the same plan (:func:`~labkit.study.plan.plan_session`), the same
 devices (:class:`~labkit.study.session_devices.SessionDevices`), one virtual clock for the
 session, the same trial specs and seeds (:func:`~labkit.study.session.session_trial_spec`), the
 real trial loop, the questionnaire after each block
