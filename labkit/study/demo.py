@@ -25,8 +25,9 @@ from labkit.record.db import create_study, open_study
 from labkit.record.models import TrialState
 from labkit.seeding import check_seed, component_rng
 from labkit.spec.protocol import bundled_protocol
-from labkit.study.enrolment import enrol
+from labkit.study.enrolment import enrol, study_protocol
 from labkit.study.participant import ParticipantFactory
+from labkit.study.plan import plan_session
 from labkit.study.session import SessionOptions, run_session
 
 __all__ = ["DemoResult", "default_out", "run_demo", "run_sessions", "simulated_demographics"]
@@ -70,11 +71,15 @@ def simulated_demographics(seed: int, code: str) -> dict[str, object]:
     }
 
 
+#: The demo's sessions skip the familiarisation (each condition's practice trial).
+_FAMILIARISATION = False
+
+
 def _session_worker(folder: str, code: str, seed: int, simulated: ParticipantFactory,
                     sim_params_sha256: str | None = None) -> tuple[str, int]:
     """Run one simulated participant's session (in a worker process)."""
     options = SessionOptions(participant="sim", clock="virtual", yes=True,
-                             familiarisation=False, seed=seed, simulated=simulated,
+                             familiarisation=_FAMILIARISATION, seed=seed, simulated=simulated,
                              sim_params_sha256=sim_params_sha256)
     outcome = run_session(folder, code, options)
     return code, outcome.trials_run
@@ -96,12 +101,17 @@ def run_sessions(
     function or a class's ``from_protocol``).
 
     ``on_progress(complete_trials, planned_trials)`` is called while they run (the ledger is
-    read twice a second), so a caller can draw a progress bar.
+    read twice a second), so a caller can draw a progress bar. ``planned_trials`` is every
+    session's plan from the start (sessions plan their trials in the ledger only as they
+    begin), plus any rerun of an aborted trial.
     """
     workers = max(1, min(workers or os.cpu_count() or 1, len(codes)))
     context = mp.get_context("spawn")
     with futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool, \
             open_study(folder) as ledger:
+        protocol = study_protocol(ledger)
+        expected = len(codes) * len(plan_session(protocol, list(protocol.condition_ids),
+                                                 familiarisation=_FAMILIARISATION))
         running = {pool.submit(_session_worker, str(folder), code, seeds[code], simulated,
                                sim_params_sha256): code
                    for code in codes}
@@ -113,8 +123,7 @@ def run_sessions(
             if on_progress is not None:
                 trials = ledger.trials()
                 complete = sum(t.state is TrialState.COMPLETE for t in trials)
-                planned = max(len(trials), 1)
-                on_progress(complete, max(planned, complete))
+                on_progress(complete, max(len(trials), expected, complete, 1))
 
 
 def run_demo(

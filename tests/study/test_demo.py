@@ -57,3 +57,17 @@ def test_default_out_is_a_new_timestamped_folder_name():
 
     assert default_out(datetime(2026, 1, 2, 3, 4, 5, tzinfo=UTC)).name == \
         "labkit-demo-20260102-030405"
+
+
+def test_demo_progress_counts_every_sessions_trials_from_the_start(tmp_path):
+    # Sessions plan their trials in the ledger only as they begin; the progress total is the
+    # whole demo's from the first report (2 participants x 4 trials of demo-quick).
+    from labkit.sim import SimulatedParticipant
+    from labkit.study.demo import run_demo
+
+    seen: list[tuple[int, int]] = []
+    run_demo(tmp_path / "demo", simulated=SimulatedParticipant.from_protocol, participants=2,
+             seed=1, quick=True, workers=1, on_progress=lambda done, total: seen.append(
+                 (done, total)))
+    assert seen and {total for _, total in seen} == {8}
+    assert seen[-1] == (8, 8)
