@@ -259,6 +259,34 @@ class SharedAutonomy:
         if s.shape != self._vector_shape or a_h.shape != self._vector_shape:
             bad, arg = (s, "s") if s.shape != self._vector_shape else (a_h, "a_h")
             raise ShapeError(arg, f"(D,) = {self._vector_shape}", bad.shape)
+        diff, log_belief, belief, a_r, a, crit, updated, speed_sq = self._infer(s, a_h)
+        # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
+        if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):
+            raise NonFiniteError(_first_non_finite(s=s, a_h=a_h, t=t))
+        critical = crit > self._sigma
+        prompt = None
+        gain = None
+        if critical and t - self._last_prompt_t >= self._refractory_s:
+            if diff is None:
+                diff = self._goals - s
+            gain = _information_gain(belief, diff, self._prompt_weights, self._prompt_offsets)
+            prompt = _best_prompt(gain)
+            self._last_prompt_t = t
+        if updated:
+            belief.setflags(write=False)
+            self._log_belief, self._belief = log_belief, belief
+        return Tick(t, belief, a_r, a, crit, critical, prompt, gain, updated)
+
+    def _infer(self, s: FloatArray, a_h: FloatArray) -> tuple[
+            FloatArray | None, FloatArray, FloatArray, FloatArray, FloatArray, float, bool, float]:
+        """Eqs. 1-5 for one tick, leaving the state alone (:meth:`step` commits it).
+
+        Returns ``(diff, log_belief, belief, a_r, a, criticality, updated, speed_sq)``: the
+        offsets ``g - s`` (or None, for :meth:`step` to compute on a prompt tick), the
+        updated belief and its logarithm (the current ones when not ``updated``), eqs. 2, 1
+        and 5, and :math:`\\lVert a_h \\rVert^2`. A compiled kernel overrides this
+        (:class:`labkit.autonomy.compiled.CompiledSharedAutonomy`).
+        """
         diff, dist2 = _offsets(s, self._goals)
         regret = _rest_regret(dist2, self._reach_array)
         speed_sq = float(a_h.dot(a_h))
@@ -278,21 +306,8 @@ class SharedAutonomy:
             log_belief, belief = self._log_belief, self._belief
         a_r, mean_regret = _assist(belief, diff, reach=self._reach, horizon=self._horizon)
         crit = _criticality(belief, regret, mean_regret)
-        # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
-        if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):
-            raise NonFiniteError(_first_non_finite(s=s, a_h=a_h, t=t))
-        critical = crit > self._sigma
-        prompt = None
-        gain = None
-        if critical and t - self._last_prompt_t >= self._refractory_s:
-            gain = _information_gain(belief, diff, self._prompt_weights, self._prompt_offsets)
-            prompt = _best_prompt(gain)
-            self._last_prompt_t = t
-        if updated:
-            belief.setflags(write=False)
-            self._log_belief, self._belief = log_belief, belief
         a = _blend(a_h, a_r, self._human_weight, self._robot_weight)
-        return Tick(t, belief, a_r, a, crit, critical, prompt, gain, updated)
+        return diff, log_belief, belief, a_r, a, crit, updated, speed_sq
 
     def _set_belief(self, belief: FloatArray) -> None:
         with np.errstate(divide="ignore"):  # log(0) = -inf: a goal ruled out stays ruled out

@@ -1,8 +1,10 @@
 """Design runs: CPU per simulated participant (whole session, null recorder) and where it goes.
 
 One task of ``labkit simulate`` — a participant's whole session through the real trial loop on
-the virtual clock, recording off — is timed in CPU seconds (``time.process_time``). It is then
-run again with a timer around each stage's calls, to split the CPU per tick by stage:
+the virtual clock, recording off — is timed in CPU seconds (``time.process_time``), with the
+compiled inference kernel that design runs use and with the numpy reference (the same ticks).
+The compiled run is then repeated with a timer around each stage's calls, to split the CPU per
+tick by stage:
 
 * **inference** — ``SharedAutonomy.step`` (belief update, assistance, criticality, prompts);
 * **robot twin** — the kinematic robot's ``state``, ``command`` (its safety stage and
@@ -27,6 +29,7 @@ participant of mullen2021.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import time
 from collections.abc import Iterator
 from typing import Any
@@ -88,19 +91,34 @@ def main(quick: bool) -> None:
     name = "demo-quick" if quick else "mullen2021"
     task = ParticipantTask(bundled_protocol(name).read_text(),
                            SimulatedParticipant.from_protocol, seed=1, replicate=0, index=0)
-    if quick:  # warm the imports, which would dominate so short a run
+    reference = dataclasses.replace(task, compiled=False)
+    if quick:  # warm the imports (and the kernel's compile), which would dominate so short a run
         run_participant_task(task)
-    started = time.process_time()
-    record = run_participant_task(task)
-    cpu = time.process_time() - started
+        run_participant_task(reference)
+    reference_cpu, reference_record = _cpu(reference)
+    cpu, record = _cpu(task)
     ticks = sum(t["ticks"] for t in record["trials"])
+    if sum(t["ticks"] for t in reference_record["trials"]) != ticks:
+        raise RuntimeError("the compiled kernel ran other ticks than the numpy reference")
     print(f"{'measure (' + name + ', one participant)':<52}{'value':>12}")
     print(f"{'trials':<52}{len(record['trials']):>12}")
     print(f"{'control ticks':<52}{ticks:>12,}")
-    print(f"{'CPU per participant, s':<52}{cpu:>12.2f}")
-    print(f"{'CPU per tick, us':<52}{1e6 * cpu / max(ticks, 1):>12.1f}")
+    print(f"{'CPU per participant, s (compiled kernel)':<52}{cpu:>12.2f}")
+    print(f"{'CPU per tick, us (compiled kernel)':<52}{1e6 * cpu / max(ticks, 1):>12.1f}")
+    print(f"{'CPU per participant, s (numpy reference)':<52}{reference_cpu:>12.2f}")
+    print(f"{'CPU per tick, us (numpy reference)':<52}"
+          f"{1e6 * reference_cpu / max(ticks, 1):>12.1f}")
     _print_trials(record["trials"])
     _print_stages(task, cpu, ticks)
+
+
+def _cpu(task: Any) -> tuple[float, dict[str, Any]]:
+    """One task's CPU seconds (this process) and its record."""
+    from labkit.design.task import run_participant_task
+
+    started = time.process_time()
+    record = run_participant_task(task)
+    return time.process_time() - started, record
 
 
 def _print_trials(trials: list[dict[str, Any]]) -> None:

@@ -14,10 +14,12 @@ from __future__ import annotations
 
 import os
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from labkit.autonomy import SharedAutonomy
 from labkit.design.recorders import CountingRecorder
 from labkit.record.db import PlannedTrial
 from labkit.seeding import component_rng
@@ -55,6 +57,9 @@ class ParticipantTask:
     record_dir : str or None
         Write this participant's trials as MCAP files into this folder; ``None``: keep only
         the measures.
+    compiled : bool
+        Run the inference through the compiled kernel (:mod:`labkit.autonomy.compiled`, equal
+        to the reference tick by tick to within rounding); ``False``: the numpy reference.
     """
 
     protocol_text: str
@@ -63,6 +68,7 @@ class ParticipantTask:
     replicate: int
     index: int
     record_dir: str | None = None
+    compiled: bool = True
 
     @property
     def key(self) -> tuple[int, int]:
@@ -95,6 +101,15 @@ def _protocol(text: str) -> Protocol:
     if protocol is None:
         protocol = _PROTOCOLS[digest] = parse_protocol(text, f"<protocol {digest[:12]}>")
     return protocol
+
+
+def _autonomy(task: ParticipantTask) -> Callable[..., SharedAutonomy] | None:
+    """The trials' inference: the compiled kernel, or None (the loop's numpy reference)."""
+    if not task.compiled:
+        return None
+    from labkit.autonomy.compiled import CompiledSharedAutonomy
+
+    return CompiledSharedAutonomy
 
 
 def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
@@ -141,7 +156,7 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
 
     session = run_simulated_session(protocol, order, task.simulated,
                                     enrolment_index=task.index, seed=seed, code=code,
-                                    recorder_for=recorder_for)
+                                    recorder_for=recorder_for, autonomy=_autonomy(task))
     trials = []
     for trial in session.trials:
         result = trial.result

@@ -17,6 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from labkit.autonomy import SharedAutonomy
 from labkit.clock import VirtualClock
 from labkit.errors import StudyError
 from labkit.record.db import PlannedTrial
@@ -89,6 +90,7 @@ def run_simulated_session(
     code: str,
     recorder_for: RecorderFactory,
     familiarisation: bool = False,
+    autonomy: Callable[..., SharedAutonomy] | None = None,
 ) -> SimulatedSession:
     """Run one simulated participant's session on the virtual clock (see the module doc).
 
@@ -110,6 +112,9 @@ def run_simulated_session(
         ``close()`` is closed after its trial.
     familiarisation : bool
         Run each block's familiarisation trial first.
+    autonomy : callable, optional
+        Builds each trial's inference in place of :class:`~labkit.autonomy.SharedAutonomy`
+        (the design runs' compiled kernel, :mod:`labkit.autonomy.compiled`).
 
     Returns
     -------
@@ -125,8 +130,11 @@ def run_simulated_session(
             spec = session_trial_spec(protocol, planned, seed=seed, names=(code, position, 1))
             recorder = recorder_for(position, planned)
             try:
-                result = TrialLoop(spec, devices.for_trial(clock, planned.condition), recorder,
-                                   clock, realtime=False).run()
+                loop = TrialLoop(spec, devices.for_trial(clock, planned.condition), recorder,
+                                 clock, realtime=False)
+                if autonomy is not None:
+                    loop.autonomy_factory = autonomy
+                result = loop.run()
             finally:
                 close: Any = getattr(recorder, "close", None)
                 if close is not None:
