@@ -197,6 +197,7 @@ class Task:
     command_unit_mps: float = 1.0
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
+    _layout: str = field(init=False, repr=False)
     _command_scale: np.ndarray = field(init=False, repr=False)
     _static_goals: np.ndarray | None = field(init=False, repr=False)
     _dense: np.ndarray | None = field(init=False, repr=False)
@@ -212,6 +213,9 @@ class Task:
         put = object.__setattr__
         select = np.array([_COMPONENTS.index(c) for c in self.state], dtype=np.intp)
         put(self, "_select", select)
+        # The two layouts of labkit's protocols skip the selection (the loop's 1 kHz path).
+        layout = {3: "position", 6: "pose"}.get(len(select), "selected")
+        put(self, "_layout", layout if select.tolist() == list(range(len(select))) else "selected")
         scale = np.where(select >= 3, 1.0 / self.orientation_weight, 1.0) * self.command_unit_mps
         put(self, "_command_scale", scale)
         targets = [g.target for g in self.goals if g.target is not None]
@@ -311,8 +315,11 @@ class Task:
         numpy.ndarray
             Shape (D,): the selected components, rotation scaled by ``orientation_weight``.
         """
+        layout = self._layout
+        if layout == "position":  # x, y, z
+            return np.array(position, dtype=np.float64)
         pose = np.concatenate((position, np.asarray(rotvec) * self.orientation_weight))
-        return pose[self._select]
+        return pose if layout == "pose" else pose[self._select]
 
     @property
     def start_state(self) -> np.ndarray:
