@@ -3,6 +3,7 @@
 Shapes: state ``s`` (D,), ``goals`` (G, D), ``belief`` (G,), actions (D,) or (K, D),
 ``prompts`` (U, 2, D). Positions in metres (orientation scaled to metres by the protocol),
 velocities in m/s, ``horizon`` and times in seconds. No I/O, no clocks, no randomness.
+:mod:`labkit.autonomy.compiled` (imported only by design runs) is one tick of it compiled.
 """
 
 from labkit.autonomy._validate import BeliefError, NonFiniteError, ParameterError, ShapeError
