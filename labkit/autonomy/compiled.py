@@ -10,13 +10,17 @@ the reference's own code.
 The kernel is the reference's arithmetic in the reference's order, but not bit for bit: numpy
 sums the few-element products through BLAS and takes ``exp`` from its own vector library, the
 kernel sums in index order and calls the C library. The two differ by a few units in the last
-place (seen: under 1e-15 on the belief), which is why the kernel serves simulation only
-(``labkit simulate`` and ``labkit fit-model``), where a test runs seeded sessions through the
-real trial loop with each and checks them equal tick by tick; recorded sessions, the demo
-included, use the reference.
+place (seen: under 1e-15 on the belief at the protocols' beta, up to about 1e-12 at beta of
+1e3 and more). Rounding could in principle tip a threshold (the deadband, sigma, the goal
+tolerance) one tick earlier and so change a trajectory; on the seeded sessions the tests run
+through the real trial loop with each, it never did. That is why the kernel serves design runs
+only (``labkit simulate``, its ``--record`` files included, and ``labkit fit-model``); sessions
+run with ``labkit session run`` and the demo use the reference.
 
-Numba compiles the kernel on its first call in a process (about 2 s) and caches the machine
-code beside this file (``__pycache__``), so later processes load it in milliseconds.
+Numba compiles the kernel on its first call in a process (about 1.7 s) and caches the machine
+code in ``__pycache__`` beside this file, or under ``NUMBA_CACHE_DIR`` when that is set; a new
+process then spends about 0.7 s importing numba and loading it. Where no cache folder is
+writable (a read-only install and home), it compiles in every process instead.
 """
 
 from __future__ import annotations
@@ -33,11 +37,16 @@ __all__ = ["CompiledSharedAutonomy"]
 
 FloatArray = NDArray[np.float64]
 
-# As belief._SMALLEST_SAFE_TOTAL: below this sum, shift by the maximum before normalising.
-_SMALLEST_SAFE_TOTAL = 1e-250
 
 
-@njit(cache=True, nogil=True)  # type: ignore[misc]
+def _compiled(function):  # type: ignore[no-untyped-def]
+    """``function`` compiled, its machine code cached where numba can write one."""
+    try:
+        return njit(cache=True, nogil=True)(function)
+    except RuntimeError:  # "cannot cache function ...: no locator available": nowhere to write
+        return njit(nogil=True)(function)
+
+
 def _tick(log_belief, belief, goals, s, a_h, beta, horizon, max_speed, reach,  # type: ignore[no-untyped-def]
           deadband_sq, human_weight, robot_weight):
     """Eqs. 1-5 for one tick; ``(updated, log_belief', belief', a_r, a, C, |a_h|^2)``.
@@ -57,6 +66,9 @@ def _tick(log_belief, belief, goals, s, a_h, beta, horizon, max_speed, reach,  #
       d \\rVert - \\bar m))`, :math:`\\bar m = \\min(\\lVert \\bar d \\rVert, R)`.
 
     When not updated, the returned belief and its logarithm are the arguments themselves.
+    The two constants of the shift's rule, 700 and 1e-250, are the reference's own
+    (``belief._log_update``), written out since numba's cache tracks this file only; the tests
+    pin both by their effect (tests/autonomy/test_kernel_edges.py).
     """
     n_goals, dim = goals.shape
     diff = np.empty((n_goals, dim))
@@ -85,7 +97,7 @@ def _tick(log_belief, belief, goals, s, a_h, beta, horizon, max_speed, reach,  #
         safe = speed_sq <= max_speed * max_speed and beta * horizon * horizon * speed_sq <= 700.0
         post = np.exp(log_post)
         total = post.sum()
-        if not safe or not total > _SMALLEST_SAFE_TOTAL:
+        if not safe or not total > 1e-250:
             log_post -= log_post.max()
             post = np.exp(log_post)
             total = post.sum()
@@ -113,6 +125,9 @@ def _tick(log_belief, belief, goals, s, a_h, beta, horizon, max_speed, reach,  #
     return updated, log_post, post, mean, a, crit, speed_sq
 
 
+_tick = _compiled(_tick)
+
+
 class CompiledSharedAutonomy(SharedAutonomy):
     """:class:`SharedAutonomy` with eqs. 1-5 compiled (see the module docstring).
 
@@ -125,6 +140,6 @@ class CompiledSharedAutonomy(SharedAutonomy):
         updated, log_belief, belief, a_r, a, crit, speed_sq = _tick(
             self._log_belief, self._belief, self._goals, s, a_h, self._beta, self._horizon,
             self._max_speed, self._reach, self._deadband_sq, 1.0 - self._alpha, self._alpha)
-        if not updated:  # the state's own arrays (the kernel's boxes of them are copies' views)
+        if not updated:  # the state's own arrays, whatever numba hands back for them
             log_belief, belief = self._log_belief, self._belief
         return None, log_belief, belief, a_r, a, crit, updated, speed_sq

@@ -92,9 +92,12 @@ def main(quick: bool) -> None:
     task = ParticipantTask(bundled_protocol(name).read_text(),
                            SimulatedParticipant.from_protocol, seed=1, replicate=0, index=0)
     reference = dataclasses.replace(task, compiled=False)
-    if quick:  # warm the imports (and the kernel's compile), which would dominate so short a run
-        run_participant_task(task)
-        run_participant_task(reference)
+    # Warm the imports and numba's load (or compile) of the kernel, ~1 s that a design run
+    # pays once per worker process, not per participant.
+    warm = ParticipantTask(bundled_protocol("demo-quick").read_text(), task.simulated, seed=1,
+                           replicate=0, index=0)
+    run_participant_task(warm)
+    run_participant_task(dataclasses.replace(warm, compiled=False))
     reference_cpu, reference_record = _cpu(reference)
     cpu, record = _cpu(task)
     ticks = sum(t["ticks"] for t in record["trials"])

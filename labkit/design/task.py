@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import os
 import time
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -58,8 +59,8 @@ class ParticipantTask:
         Write this participant's trials as MCAP files into this folder; ``None``: keep only
         the measures.
     compiled : bool
-        Run the inference through the compiled kernel (:mod:`labkit.autonomy.compiled`, equal
-        to the reference tick by tick to within rounding); ``False``: the numpy reference.
+        Run the inference through the compiled kernel (:mod:`labkit.autonomy.compiled`, which
+        agrees with the reference to within rounding); ``False``: the numpy reference.
     """
 
     protocol_text: str
@@ -104,11 +105,20 @@ def _protocol(text: str) -> Protocol:
 
 
 def _autonomy(task: ParticipantTask) -> Callable[..., SharedAutonomy] | None:
-    """The trials' inference: the compiled kernel, or None (the loop's numpy reference)."""
+    """The trials' inference: the compiled kernel, or None (the loop's numpy reference).
+
+    Where numba cannot be imported (say, a numpy newer than it supports), the reference runs,
+    with a warning: the same results to within rounding, about 25 % more CPU.
+    """
     if not task.compiled:
         return None
-    from labkit.autonomy.compiled import CompiledSharedAutonomy
-
+    try:
+        from labkit.autonomy.compiled import CompiledSharedAutonomy
+    except ImportError as error:
+        warnings.warn(f"the compiled inference kernel is unavailable ({error}); simulating "
+                      "with the numpy reference, about 25 % slower", RuntimeWarning,
+                      stacklevel=2)
+        return None
     return CompiledSharedAutonomy
 
 
