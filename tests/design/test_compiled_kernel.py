@@ -146,3 +146,17 @@ def test_design_tasks_run_the_kernel_unless_told_not_to(kernel_calls: list[int])
     reference = run_participant_task(dataclasses.replace(task, compiled=False))
     assert kernel_calls == [ticks]  # the reference ran without it
     assert [t["ticks"] for t in reference["trials"]] == [t["ticks"] for t in compiled["trials"]]
+
+
+def test_without_numba_design_tasks_warn_and_run_the_reference(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys
+
+    from labkit.design import task as design_task
+
+    monkeypatch.setitem(sys.modules, "numba", None)  # as if numba could not be imported
+    monkeypatch.delitem(sys.modules, "labkit.autonomy.compiled")
+    task = ParticipantTask(bundled_protocol("demo-quick").read_text(),
+                           SimulatedParticipant.from_protocol, seed=2, replicate=0, index=0)
+    with pytest.warns(RuntimeWarning, match="compiled inference kernel is unavailable"):
+        assert design_task._autonomy(task) is None
