@@ -38,7 +38,6 @@ __all__ = ["CompiledSharedAutonomy"]
 FloatArray = NDArray[np.float64]
 
 
-
 def _compiled(function):  # type: ignore[no-untyped-def]
     """``function`` compiled, its machine code cached where numba can write one."""
     try:
@@ -47,6 +46,7 @@ def _compiled(function):  # type: ignore[no-untyped-def]
         return njit(nogil=True)(function)
 
 
+@_compiled
 def _tick(log_belief, belief, goals, s, a_h, beta, horizon, max_speed, reach,  # type: ignore[no-untyped-def]
           deadband_sq, human_weight, robot_weight):
     """Eqs. 1-5 for one tick; ``(updated, log_belief', belief', a_r, a, C, |a_h|^2)``.
@@ -124,8 +124,6 @@ def _tick(log_belief, belief, goals, s, a_h, beta, horizon, max_speed, reach,  #
     a = human_weight * a_h + robot_weight * mean
     return updated, log_post, post, mean, a, crit, speed_sq
 
-
-_tick = _compiled(_tick)
 
 
 class CompiledSharedAutonomy(SharedAutonomy):
