@@ -138,9 +138,14 @@ def observed_values(folder: str | Path) -> tuple[pd.DataFrame, Protocol]:
 
 
 def simulated_values(records: Sequence[dict[str, Any]]) -> pd.DataFrame:
-    """The same table from simulated participants' records."""
+    """The same table from simulated participants' records, in participant order.
+
+    The records arrive in the order their tasks finished, which differs from run to run on a
+    pool; sorting them first makes the moments' sums the same in every run, to the last bit
+    (else a parameter that moves nothing gets a Jacobian column of rounding noise).
+    """
     rows = []
-    for record in records:
+    for record in sorted(records, key=lambda r: (r["replicate"], r["index"])):
         for trial in record["trials"]:
             if trial["practice"]:
                 continue

@@ -195,3 +195,20 @@ def test_the_original_studys_fitted_file_in_docs_loads() -> None:
     factory, _ = sim_params_factory(path)
     sim = factory(load_protocol(bundled_protocol("mullen2021")), 0, 1)
     assert math.isfinite(sim.params.teach_effort_s)
+
+
+def test_simulated_moments_do_not_depend_on_the_order_tasks_finished() -> None:
+    # A pool hands the records back as their tasks finish. Values whose sum depends on the
+    # order of addition (1e16 + 1 - 1e16) show whether the moments are summed in one order.
+    from labkit.design.fit import moments, simulated_values
+
+    def record(index: int, value: float) -> dict[str, object]:
+        trial = {"practice": False, "condition": "gui", "interaction_time_s": value,
+                 "teaching_efficiency": 0.1, "distractor_score": 1.0, "duration_s": 10.0,
+                 "prompt_count": 1}
+        return {"replicate": 0, "index": index, "code": f"P{index + 1:02d}", "trials": [trial]}
+
+    records = [record(0, 1e16), record(1, 1.0), record(2, -1e16)]
+    in_order = moments(simulated_values(records), ["gui"])
+    finished = moments(simulated_values([records[0], records[2], records[1]]), ["gui"])
+    assert in_order["value"].tolist() == finished["value"].tolist()
