@@ -97,12 +97,12 @@ fit:
     distractor_skill: 0.7445236898084786
     spread_factor: 1.0760689238442107
   stderr:
-    rationality: 0.3174008465132699
+    rationality: 0.31740084651326544
     teach_guess_s: .nan
-    teach_effort_s: 0.17971515897713405
+    teach_effort_s: 0.17971515897713086
     confidence_threshold: .nan
-    glance_rate_hz: 0.1261264938692925
-    glance_rate_with_alerts_hz: 0.004765603299265224
-    prompt_answer_s: 0.04752143002135757
-    distractor_skill: 0.05171193269126945
-    spread_factor: 0.04009637836507124
+    glance_rate_hz: 0.12612649386929242
+    glance_rate_with_alerts_hz: 0.004765603299265178
+    prompt_answer_s: 0.04752143002135692
+    distractor_skill: 0.05171193269126937
+    spread_factor: 0.040096378365070365
