@@ -48,9 +48,9 @@ class CountingRecorder(CriticalTickCounter):
         """Whether the per-tick messages are wanted: only to hand them on to a file."""
         return self.inner is not None
 
-    def count_critical(self) -> None:
-        """One more critical tick (the loop's call when :attr:`tick_messages` is False)."""
-        self.critical_ticks += 1
+    def count_critical(self, ticks: int = 1) -> None:
+        """``ticks`` more critical ticks (the loop's call when :attr:`tick_messages` is False)."""
+        self.critical_ticks += ticks
 
     def write(self, topic: str, log_time_ns: int, payload: Any) -> None:
         """Hand one message on (or drop it)."""

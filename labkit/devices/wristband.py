@@ -39,6 +39,7 @@ from labkit.errors import DeviceError
 from labkit.seeding import component_rng
 
 __all__ = [
+    "NEVER_NS",
     "SimulatedWristband",
     "Wristband",
     "WristbandError",
@@ -47,6 +48,9 @@ __all__ = [
 ]
 
 WristbandEventKind = Literal["ack", "finished", "preempted", "failed", "timeout", "fault", "status"]
+
+#: :meth:`Wristband.next_event_ns` of a twin with nothing scheduled (the largest int64).
+NEVER_NS = 2**63 - 1
 
 
 class WristbandError(DeviceError):
@@ -105,6 +109,15 @@ class Wristband(Link):
     def pending(self) -> int:
         """Commands sent and not yet acknowledged or finished (0 when idle)."""
         return 0
+
+    def next_event_ns(self) -> int | None:
+        """Before this session time :meth:`poll` returns nothing, if the driver can tell.
+
+        ``None`` (a real device: events arrive when they arrive) means poll on every tick. A
+        twin that knows its schedule says when its next event is due, so the quiet-tick fast
+        path of design runs may skip the polls before it.
+        """
+        return None
 
 
 class SimulatedWristband(Wristband):
@@ -217,6 +230,11 @@ class SimulatedWristband(Wristband):
                     self._playing = None
             out.append(event)
         return out
+
+    def next_event_ns(self) -> int | None:
+        # Events are released in due order, by poll() on the session clock; none queued:
+        # nothing until the next play(), inject_fault() or stop_all().
+        return self._queue[0][0] if self._queue else NEVER_NS
 
     def stop_all(self) -> None:
         now = self._clock.now_ns()

@@ -237,6 +237,9 @@ class ARChannel(FeedbackChannel):
         self.shown_belief = None
         self.frames = 0
 
+    def idle_until_ns(self) -> int:
+        return self._pacer.next_ns  # on_tick draws only when its pacer is due
+
     def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
         if not self._pacer.due(t_ns):
             return

@@ -182,6 +182,22 @@ class FeedbackChannel(abc.ABC):
     def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
         """Show the inference of control tick ``index`` (at session time ``t_ns``, state ``s``)."""
 
+    def idle_until_ns(self) -> int:
+        """Before this session time, :meth:`on_tick` of a tick without a prompt does nothing.
+
+        The quiet-tick fast path (:mod:`labkit.study.quiet_ticks`) skips the calls it would
+        make before then. The default, -1, says the channel acts on every tick.
+        """
+        return -1
+
+    def idle_ticks_skipped(self, last_ns: int) -> None:
+        """The fast path skipped this channel's calls up to the tick at ``last_ns``.
+
+        Only a channel whose idle calls keep time (the haptic channel's poll schedule) does
+        anything here; every skipped call was before :meth:`idle_until_ns`.
+        """
+        return None  # the default: its idle calls keep nothing
+
     @abc.abstractmethod
     def stop(self) -> None:
         """End the trial: clear the display, turn the motors off; safe to call twice."""

@@ -90,6 +90,22 @@ class HapticChannel(FeedbackChannel):
         if self._take_frames is not None:
             self._take_frames()
 
+    def idle_until_ns(self) -> int:
+        # Without a prompt, on_tick polls the wristband: every tick while a cue is pending or
+        # playing, else at the next fault poll. A poll before the wristband's next event
+        # changes nothing but the poll schedule (idle_ticks_skipped keeps it); a driver that
+        # cannot tell when that is, or keeps raw frames, is polled on every tick.
+        if not (self._pending or self._active_id >= 0):
+            return self._next_poll_ns
+        ctx = self._ctx
+        band = None if ctx is None else ctx.wristband
+        next_event = None if band is None or self._take_frames else band.next_event_ns()
+        return -1 if next_event is None else next_event
+
+    def idle_ticks_skipped(self, last_ns: int) -> None:
+        if self._pending or self._active_id >= 0:  # on_tick polled at each of those ticks
+            self._next_poll_ns = last_ns + _FAULT_POLL_NS
+
     def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
         if tick.prompt is not None:
             self._send(index, tick.prompt, tick.information_gain, t_ns)

@@ -53,6 +53,11 @@ class DistractorDriver:
     def on_tick(self, t_ns: int, cursor: tuple[float, float]) -> None:
         """A control tick at ``t_ns`` with the participant's cursor."""
 
+    def idle_until_ns(self) -> int:
+        """Before this session time :meth:`on_tick` does nothing (-1: it acts on every tick;
+        the quiet-tick fast path skips the calls before then)."""
+        return -1
+
     def stop(self, t_ns: int) -> float | None:
         """End the game; its final score (``None`` when there is none)."""
         return None
@@ -87,6 +92,9 @@ class ModelDistractor(DistractorDriver):
 
     def frame_due(self, t_ns: int) -> bool:
         return t_ns >= self._pacer.next_ns
+
+    def idle_until_ns(self) -> int:
+        return self._pacer.next_ns
 
     def on_tick(self, t_ns: int, cursor: tuple[float, float]) -> None:
         if t_ns < self._pacer.next_ns or not self._pacer.due(t_ns):

@@ -306,6 +306,31 @@ class FixedRateScheduler:
         return due
 
     @property
+    def next_due_ns(self) -> int:
+        """The scheduled time of the next tick, ns (after :meth:`start`)."""
+        return self._next_ns
+
+    def skip(self, ticks: int) -> int:
+        """Virtual clock only: hand out ``ticks`` ticks at once; the last one's time, ns.
+
+        The clock and the tick count end as after as many :meth:`wait` calls (the quiet-tick
+        stretch of :mod:`labkit.study.quiet_ticks` ran those ticks).
+        """
+        if not (self._virtual and isinstance(self._clock, VirtualClock)):
+            raise SchedulerError("only a virtual clock's ticks can be skipped")
+        if self._next_ns < 0:
+            raise SchedulerError("call start() before skip()")
+        if ticks < 1:
+            raise SchedulerError(f"skip() needs at least one tick; got {ticks}")
+        last = self._next_ns + (ticks - 1) * self.period_ns
+        now = self._clock.now_ns()
+        if last > now:
+            self._clock.advance(last - now)
+        self._next_ns = last + self.period_ns
+        self.ticks += ticks
+        return last
+
+    @property
     def lateness_ns(self) -> np.ndarray:
         """Lateness of every tick so far, nanoseconds (empty under a virtual clock)."""
         return np.frombuffer(self._lateness, dtype=np.int64) if self._lateness else np.zeros(

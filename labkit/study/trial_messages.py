@@ -51,11 +51,11 @@ class CriticalTickCounter(abc.ABC):
         """Whether it takes the six per-tick messages; False: only :meth:`count_critical`."""
 
     @abc.abstractmethod
-    def count_critical(self) -> None:
-        """One more critical tick (called instead of the tick messages)."""
+    def count_critical(self, ticks: int = 1) -> None:
+        """``ticks`` more critical ticks (called instead of the tick messages)."""
 
 
-def _nothing() -> None:
+def _nothing(ticks: int = 1) -> None:
     """What ``count_critical`` is for a recorder that takes the tick messages instead."""
 
 
@@ -89,7 +89,7 @@ class TrialMessages:
         #: recorder's ``count_critical`` is, on each critical tick.
         counter = recorder if isinstance(recorder, CriticalTickCounter) else None
         self.keeps_ticks = counter is None or counter.tick_messages
-        self.count_critical: Callable[[], None] = (
+        self.count_critical: Callable[..., None] = (
             _nothing if counter is None else counter.count_critical)
         self._clock = clock
         self._virtual = clock.virtual
