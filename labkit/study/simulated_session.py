@@ -91,6 +91,7 @@ def run_simulated_session(
     recorder_for: RecorderFactory,
     familiarisation: bool = False,
     autonomy: Callable[..., SharedAutonomy] | None = None,
+    quiet_ticks: bool = False,
 ) -> SimulatedSession:
     """Run one simulated participant's session on the virtual clock (see the module doc).
 
@@ -115,6 +116,9 @@ def run_simulated_session(
     autonomy : callable, optional
         Builds each trial's inference in place of :class:`~labkit.autonomy.SharedAutonomy`
         (the design runs' compiled kernel, :mod:`labkit.autonomy.compiled`).
+    quiet_ticks : bool
+        Run quiet ticks in the compiled stretch (:mod:`labkit.study.quiet_ticks`; it applies
+        with the compiled kernel and a recorder that keeps no tick messages).
 
     Returns
     -------
@@ -131,7 +135,7 @@ def run_simulated_session(
             recorder = recorder_for(position, planned)
             try:
                 loop = TrialLoop(spec, devices.for_trial(clock, planned.condition), recorder,
-                                 clock, realtime=False)
+                                 clock, realtime=False, quiet_ticks=quiet_ticks)
                 if autonomy is not None:
                     loop.autonomy_factory = autonomy
                 result = loop.run()

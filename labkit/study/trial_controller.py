@@ -46,6 +46,7 @@ from labkit.record.measures import interaction_time_s, teaching_efficiency
 from labkit.spec.channels import PROMPT, TRIAL_EVENTS
 from labkit.study.distractor_drivers import make_distractor
 from labkit.study.participant import ParticipantAction
+from labkit.study.quiet_ticks import QuietTicks
 from labkit.study.trial import ABORTS, Recorder, TrialDevices, TrialError, TrialResult, TrialSpec
 from labkit.study.trial_messages import TrialMessages
 from labkit.study.view_builder import ViewBuilder
@@ -85,6 +86,9 @@ class TrialController:
 
     #: Builds the trial's inference (a benchmark may substitute an instrumented subclass).
     autonomy_factory: Callable[..., SharedAutonomy] = SharedAutonomy
+    #: Run quiet ticks in the compiled stretch where it applies (design runs; see
+    #: :mod:`labkit.study.quiet_ticks`).
+    quiet_ticks = False
 
     def __init__(self, spec: TrialSpec, devices: TrialDevices, recorder: Recorder, clock: Clock,
                  *, joystick_timeout_s: float = 10.0) -> None:
@@ -172,6 +176,8 @@ class TrialController:
             devices.participant.begin_trial(task, self.condition)
         self.stack.start(ctx)
         self.distractor.start(start_ns)
+        #: The quiet-tick fast path, or ``None`` (off, or not applicable to this trial).
+        self.quiet = QuietTicks.for_trial(self) if self.quiet_ticks else None
         return start_ns
 
     def _bind(self) -> None:

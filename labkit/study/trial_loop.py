@@ -76,6 +76,10 @@ class TrialLoop:
         records whether it was.
     start_data : mapping, optional
         More fields for the start event's ``data`` (the session's timing check).
+    quiet_ticks : bool
+        Run the ticks at which nothing but the robot and the inference is due in one compiled
+        call (:mod:`labkit.study.quiet_ticks`; design runs). Where it does not apply (a wall
+        clock, a recorder that keeps the tick messages, a person) every tick is a step.
     """
 
     def __init__(
@@ -91,9 +95,11 @@ class TrialLoop:
         joystick_timeout_s: float = 10.0,
         realtime: bool = False,
         start_data: dict[str, Any] | None = None,
+        quiet_ticks: bool = False,
     ) -> None:
         self.controller = TrialController(spec, devices, recorder, clock,
                                           joystick_timeout_s=joystick_timeout_s)
+        self.controller.quiet_ticks = quiet_ticks
         self.spec, self.devices, self.recorder, self.clock = spec, devices, recorder, clock
         self.stop = stop if stop is not None else StopRequest()
         self.deadline_rule = deadline_rule
@@ -145,6 +151,7 @@ class TrialLoop:
         start_ns = controller.start(period_ns=sched.period_ns, realtime=self.realtime_applied,
                                     start_data=self.start_data)
         sched.start(start_ns)
+        quiet = controller.quiet
         try:
             while True:
                 due = sched.wait()
@@ -158,6 +165,8 @@ class TrialLoop:
                     end = "deadline_missed"
                     controller.deadline_missed(monitor.reason)
                     break
+                if quiet is not None:  # the ticks up to the next one anything else is due at
+                    quiet.run(sched)
         except BaseException as error:
             controller.abort(error)
             raise
@@ -176,6 +185,6 @@ def run_trial(
     """Run one trial and return its :class:`~labkit.study.trial.TrialResult`.
 
     ``options`` are :class:`TrialLoop`'s keywords: ``stop``, ``deadline_rule``,
-    ``close_recorder``, ``joystick_timeout_s``, ``realtime``.
+    ``close_recorder``, ``joystick_timeout_s``, ``realtime``, ``start_data``, ``quiet_ticks``.
     """
     return TrialLoop(spec, devices, recorder, clock, **options).run()

@@ -1,0 +1,191 @@
+"""The compiled quiet-tick stretch of :mod:`labkit.study.quiet_ticks` (numba).
+
+:func:`_stretch` runs control ticks of one simulated trial while nothing written in Python is
+due: it is the trial controller's tick (:meth:`labkit.study.trial_controller.TrialController.step`)
+restricted to what such a tick does — robot state, task state, moving goals, the inference
+(the compiled kernel's own :func:`labkit.autonomy.compiled._tick`), the command through the
+safety stage and the kinematic robot's integration — with every operation in the order and
+precision the Python objects use, so that each tick's numbers are the same bit for bit.
+
+Before a tick changes anything, the kernel checks whether the tick would do more than that:
+a decision or a frame due, the time limit, the goal reached, forgetting due, a prompt, a
+non-finite value, a speed or workspace clip, a watchdog stop. If so it stops *before* the tick
+and returns how many ticks it ran; the trial controller then runs that tick itself.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from labkit.autonomy.compiled import _compiled, _tick
+
+# Indices into the float constants (``fc``) and the integer constants (``ic``) of a stretch.
+F_NEXT_DECISION_S, F_TIME_LIMIT_S, F_TOLERANCE_SQ, F_LAST_PROMPT_T, F_REFRACTORY_S = 0, 1, 2, 3, 4
+F_SIGMA, F_BETA, F_HORIZON, F_MAX_SPEED, F_REACH, F_DEADBAND_SQ = 5, 6, 7, 8, 9, 10
+F_HUMAN_WEIGHT, F_ROBOT_WEIGHT, F_DT, F_MAX_LINEAR, F_MAX_ANGULAR = 11, 12, 13, 14, 15
+F_LO, F_HI, F_ORIENTATION_WEIGHT, F_FORGET_AT_S, F_FORGET_COVERED, F_START_DISTANCE = (
+    16, 19, 22, 23, 24, 25)
+N_FLOAT = 26
+I_FIRST_NS, I_PERIOD_NS, I_START_NS, I_QUIET_UNTIL_NS, I_LAYOUT, I_MOVING = 0, 1, 2, 3, 4, 5
+I_FORGETTING, I_LOOKAHEAD, I_ROBOT_NS, I_LAST_COMMAND_NS, I_TIMEOUT_NS, I_ROBOT_DT_NS = (
+    6, 7, 8, 9, 10, 11)
+I_END_AT_GOAL = 12
+N_INT = 13
+#: ``I_LAYOUT``: the task state is the position, the whole pose, or a selection of the pose.
+LAYOUT_POSITION, LAYOUT_POSE, LAYOUT_SELECTED = 0, 1, 2
+#: ``I_FORGETTING``: none (or applied), at a trial time, at a fraction of the way.
+FORGET_NONE, FORGET_AT_TIME, FORGET_AT_PROGRESS = 0, 1, 2
+
+
+@_compiled
+def _rotvec(q, out):  # type: ignore[no-untyped-def]
+    """``labkit.devices.robot.pose._quat_to_rotvec`` into ``out``."""
+    x, y, z, w = q[0], q[1], q[2], q[3]
+    if w < 0.0:
+        x, y, z, w = -x, -y, -z, -w
+    s = math.sqrt(x * x + y * y + z * z)
+    scale = 2.0 + s * s / 3.0 if s < 1e-6 else 2.0 * math.atan2(s, w) / s
+    out[0], out[1], out[2] = x * scale, y * scale, z * scale
+
+
+@_compiled
+def _turn(q, wx, wy, wz):  # type: ignore[no-untyped-def]
+    """``q`` after the rotation vector ``(wx, wy, wz)``, normalised (the kinematic robot's
+    ``_quat_normalized(_quat_multiply(_quat_from_rotvec(w·dt), q))``), in place."""
+    angle = math.sqrt(wx * wx + wy * wy + wz * wz)
+    scale = 0.5 - angle * angle / 48.0 if angle < 1e-6 else math.sin(0.5 * angle) / angle
+    ax, ay, az, aw = wx * scale, wy * scale, wz * scale, math.cos(0.5 * angle)
+    bx, by, bz, bw = q[0], q[1], q[2], q[3]
+    x = aw * bx + ax * bw + ay * bz - az * by
+    y = aw * by - ax * bz + ay * bw + az * bx
+    z = aw * bz + ax * by - ay * bx + az * bw
+    w = aw * bw - ax * bx - ay * by - az * bz
+    n = math.sqrt(x * x + y * y + z * z + w * w)
+    q[0], q[1], q[2], q[3] = x / n, y / n, z / n, w / n
+
+
+@_compiled
+def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief, belief,  # type: ignore[no-untyped-def]
+             goals, dense, dense_flat, dense_sq, dense_last, velocity, out_s, out_belief,
+             out_taught, out_critical):
+    """Run quiet ticks from ``ic[I_FIRST_NS]`` on; ``(ticks run, critical ticks)``.
+
+    State updated in place after each tick: the robot's position ``p`` (3,), orientation ``q``
+    (x, y, z, w), time ``ic[I_ROBOT_NS]``, last command ``ic[I_LAST_COMMAND_NS]`` and last
+    safe twist ``velocity`` (6,); the belief ``log_belief``, ``belief`` (G,); the moving
+    goals ``goals`` (G, D). Per tick ``k``: the state ``out_s[k]``, the belief
+    ``out_belief[k]``, whether it taught the inference ``out_taught[k]`` and whether it was
+    critical ``out_critical[k]``. At most ``len(out_taught)`` ticks.
+    """
+    n_goals, dim = goals.shape
+    first_ns, period_ns, start_ns = ic[I_FIRST_NS], ic[I_PERIOD_NS], ic[I_START_NS]
+    layout, end_at_goal, forgetting = ic[I_LAYOUT], ic[I_END_AT_GOAL], ic[I_FORGETTING]
+    dt, w_or = fc[F_DT], fc[F_ORIENTATION_WEIGHT]
+    s = np.empty(dim)
+    pose = np.empty(6)
+    rotvec = np.empty(3)
+    twist = np.empty(6)
+    new_goals = np.empty((n_goals, dim))
+    critical_ticks = 0
+    for k in range(out_taught.shape[0]):
+        t_ns = first_ns + k * period_ns
+        t_s = (t_ns - start_ns) / 1e9
+        # Something in Python is due: a participant's decision, a frame, the time limit.
+        if t_ns >= ic[I_QUIET_UNTIL_NS] or t_s >= fc[F_NEXT_DECISION_S]:
+            return k, critical_ticks
+        if t_s >= fc[F_TIME_LIMIT_S]:
+            return k, critical_ticks
+        robot_ns = ic[I_ROBOT_NS]
+        if robot_ns - ic[I_LAST_COMMAND_NS] > ic[I_TIMEOUT_NS]:  # the watchdog would fire
+            return k, critical_ticks
+        # 2. robot state -> task state (Task.state_from_pose)
+        if layout == LAYOUT_POSITION:
+            for j in range(3):
+                s[j] = p[j]
+        else:
+            _rotvec(q, rotvec)
+            for j in range(3):
+                pose[j] = p[j]
+                pose[3 + j] = rotvec[j] * w_or
+            for j in range(dim):
+                s[j] = pose[j] if layout == LAYOUT_POSE else pose[select[j]]
+        if end_at_goal:  # 9. the goal reached ends the trial at this tick
+            dist_sq = 0.0
+            for j in range(dim):
+                d = s[j] - final_target[j]
+                dist_sq += d * d
+            if dist_sq <= fc[F_TOLERANCE_SQ]:
+                return k, critical_ticks
+        # 3. moving goals (Task.goals_at) and forgetting (Task.forgetting_due)
+        if ic[I_MOVING]:
+            n_points = dense.shape[1]
+            for g in range(n_goals):
+                best, nearest = np.inf, 0
+                for m in range(n_points):
+                    row = g * n_points + m
+                    along = 0.0
+                    for j in range(dim):
+                        along += dense_flat[row, j] * s[j]
+                    distance = dense_sq[row] - 2.0 * along
+                    if distance < best:
+                        best, nearest = distance, m
+                index = min(nearest + ic[I_LOOKAHEAD], dense_last[g])
+                for j in range(dim):
+                    new_goals[g, j] = dense[g, index, j]
+        else:
+            new_goals[:, :] = goals
+        if forgetting == FORGET_AT_TIME and t_s >= fc[F_FORGET_AT_S]:
+            return k, critical_ticks
+        if forgetting == FORGET_AT_PROGRESS:
+            dist_sq = 0.0
+            for j in range(dim):
+                d = s[j] - final_target[j]
+                dist_sq += d * d
+            if fc[F_START_DISTANCE] - math.sqrt(dist_sq) >= fc[F_FORGET_COVERED]:
+                return k, critical_ticks
+        # 4. inference (eqs. 1-5), then the prompt gate of SharedAutonomy.step
+        updated, new_log, new_belief, _, a, crit, speed_sq = _tick(
+            log_belief, belief, new_goals, s, a_h, fc[F_BETA], fc[F_HORIZON], fc[F_MAX_SPEED],
+            fc[F_REACH], fc[F_DEADBAND_SQ], fc[F_HUMAN_WEIGHT], fc[F_ROBOT_WEIGHT])
+        if not (math.isfinite(crit) and math.isfinite(speed_sq)):
+            return k, critical_ticks
+        critical = crit > fc[F_SIGMA]
+        if critical and t_s - fc[F_LAST_PROMPT_T] >= fc[F_REFRACTORY_S]:
+            return k, critical_ticks
+        # 5. the command (Task.command_from_action) through the safety stage
+        twist[:] = 0.0
+        for j in range(dim):
+            twist[select[j]] = a[j] * command_scale[j]
+        for j in range(6):
+            if not math.isfinite(twist[j]):
+                return k, critical_ticks
+        vx, vy, vz, wx, wy, wz = twist[0], twist[1], twist[2], twist[3], twist[4], twist[5]
+        if math.sqrt(vx * vx + vy * vy + vz * vz) > fc[F_MAX_LINEAR]:
+            return k, critical_ticks
+        if math.sqrt(wx * wx + wy * wy + wz * wz) > fc[F_MAX_ANGULAR]:
+            return k, critical_ticks
+        for j in range(3):
+            reach = p[j] + twist[j] * dt
+            if reach > fc[F_HI + j] or reach < fc[F_LO + j]:
+                return k, critical_ticks
+        # A quiet tick: commit it (the kinematic robot's _apply, the watchdog, the inference).
+        for j in range(3):
+            p[j] += twist[j] * dt
+        if wx or wy or wz:
+            _turn(q, wx * dt, wy * dt, wz * dt)
+        ic[I_LAST_COMMAND_NS] = robot_ns
+        ic[I_ROBOT_NS] = robot_ns + ic[I_ROBOT_DT_NS]
+        velocity[:] = twist
+        goals[:, :] = new_goals
+        if updated:
+            log_belief[:] = new_log
+            belief[:] = new_belief
+        out_s[k, :] = s
+        out_belief[k, :] = belief
+        out_taught[k] = updated
+        out_critical[k] = critical
+        if critical:
+            critical_ticks += 1
+    return out_taught.shape[0], critical_ticks
