@@ -1,10 +1,12 @@
 """Design runs: CPU per simulated participant (whole session, null recorder) and where it goes.
 
 One task of ``labkit simulate`` — a participant's whole session through the real trial loop on
-the virtual clock, recording off — is timed in CPU seconds (``time.process_time``), with the
-compiled inference kernel that design runs use and with the numpy reference (the same ticks).
-The compiled run is then repeated with a timer around each stage's calls, to split the CPU per
-tick by stage:
+the virtual clock, recording off — is timed in CPU seconds (``time.process_time``) three ways,
+on the same ticks: as design runs do it (the compiled inference kernel, and the quiet ticks in
+one compiled stretch, :mod:`labkit.study.quiet_ticks`); with the kernel on every tick of the
+loop; and with the numpy reference. The share of ticks that ran in the stretch is printed.
+The tick-by-tick compiled run is then repeated with a timer around each stage's calls, to
+split the CPU of an ordinary tick by stage:
 
 * **inference** — ``SharedAutonomy.step`` (belief update, assistance, criticality, prompts);
 * **robot twin** — the kinematic robot's ``state``, ``command`` (its safety stage and
@@ -91,28 +93,53 @@ def main(quick: bool) -> None:
     name = "demo-quick" if quick else "mullen2021"
     task = ParticipantTask(bundled_protocol(name).read_text(),
                            SimulatedParticipant.from_protocol, seed=1, replicate=0, index=0)
+    per_tick = dataclasses.replace(task, quiet_ticks=False)
     reference = dataclasses.replace(task, compiled=False)
-    # Warm the imports and numba's load (or compile) of the kernel, ~1 s that a design run
+    # Warm the imports and numba's load (or compile) of the kernels, ~1 s that a design run
     # pays once per worker process, not per participant.
     warm = ParticipantTask(bundled_protocol("demo-quick").read_text(), task.simulated, seed=1,
                            replicate=0, index=0)
-    run_participant_task(warm)
-    run_participant_task(dataclasses.replace(warm, compiled=False))
+    for variant in (warm, dataclasses.replace(warm, compiled=False)):
+        run_participant_task(variant)
     reference_cpu, reference_record = _cpu(reference)
-    cpu, record = _cpu(task)
+    per_tick_cpu, per_tick_record = _cpu(per_tick)
+    with _counting_quiet_ticks() as quiet:
+        cpu, record = _cpu(task)
     ticks = sum(t["ticks"] for t in record["trials"])
+    if per_tick_record["trials"] != record["trials"]:
+        raise RuntimeError("quiet ticks changed the session's trials; they must not")
     if sum(t["ticks"] for t in reference_record["trials"]) != ticks:
-        raise RuntimeError("the compiled kernel ran other ticks than the numpy reference")
+        raise RuntimeError("the numpy reference ran other ticks than the kernel")
     print(f"{'measure (' + name + ', one participant)':<52}{'value':>12}")
     print(f"{'trials':<52}{len(record['trials']):>12}")
     print(f"{'control ticks':<52}{ticks:>12,}")
-    print(f"{'CPU per participant, s (compiled kernel)':<52}{cpu:>12.2f}")
-    print(f"{'CPU per tick, us (compiled kernel)':<52}{1e6 * cpu / max(ticks, 1):>12.1f}")
-    print(f"{'CPU per participant, s (numpy reference)':<52}{reference_cpu:>12.2f}")
-    print(f"{'CPU per tick, us (numpy reference)':<52}"
-          f"{1e6 * reference_cpu / max(ticks, 1):>12.1f}")
+    print(f"{'ticks run in the quiet stretch':<52}{quiet[0] / max(ticks, 1):>12.0%}")
+    for label, seconds in (("quiet ticks + kernel", cpu),
+                           ("kernel, every tick", per_tick_cpu),
+                           ("numpy reference", reference_cpu)):
+        print(f"{'CPU per participant, s (' + label + ')':<52}{seconds:>12.2f}")
+        print(f"{'CPU per tick, us (' + label + ')':<52}{1e6 * seconds / max(ticks, 1):>12.1f}")
     _print_trials(record["trials"])
-    _print_stages(task, cpu, ticks)
+    _print_stages(per_tick, per_tick_cpu, ticks)
+
+
+@contextlib.contextmanager
+def _counting_quiet_ticks() -> Iterator[list[int]]:
+    """Counts the ticks the quiet stretch runs while the block runs."""
+    from labkit.study.quiet_ticks import QuietTicks
+
+    count = [0]
+    commit = QuietTicks._commit
+
+    def counted(self: QuietTicks, scheduler: Any, first_ns: int, n: int, critical: int) -> None:
+        count[0] += n
+        commit(self, scheduler, first_ns, n, critical)
+
+    QuietTicks._commit = counted  # type: ignore[method-assign]
+    try:
+        yield count
+    finally:
+        QuietTicks._commit = commit  # type: ignore[method-assign]
 
 
 def _cpu(task: Any) -> tuple[float, dict[str, Any]]:
@@ -143,7 +170,8 @@ def _print_stages(task: Any, cpu_s: float, ticks: int) -> None:
     stages = timer.corrected()
     stages["loop"] = max(cpu_s * 1e9 - sum(stages.values()), 0.0)
     total = sum(stages.values()) or 1.0
-    print("CPU per tick by stage (us; the timed run, calibrated; loop = the rest):")
+    print("CPU per tick by stage, kernel on every tick (us; the timed run, calibrated; "
+          "loop = the rest):")
     for stage in _STAGES:
         ns = stages[stage]
         print(f"  {stage:<50}{ns / max(ticks, 1) / 1e3:>11.1f}{ns / total:>8.0%}")

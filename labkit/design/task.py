@@ -61,6 +61,10 @@ class ParticipantTask:
     compiled : bool
         Run the inference through the compiled kernel (:mod:`labkit.autonomy.compiled`, which
         agrees with the reference to within rounding); ``False``: the numpy reference.
+    quiet_ticks : bool
+        With the kernel, run the ticks at which only the robot and the inference are due in
+        one compiled call (:mod:`labkit.study.quiet_ticks`; the same ticks bit for bit;
+        unused while recording); ``False``: every tick is a step of the loop.
     """
 
     protocol_text: str
@@ -70,6 +74,7 @@ class ParticipantTask:
     index: int
     record_dir: str | None = None
     compiled: bool = True
+    quiet_ticks: bool = True
 
     @property
     def key(self) -> tuple[int, int]:
@@ -164,9 +169,12 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
         counters[position] = recorder = CountingRecorder(inner)
         return recorder
 
+    autonomy = _autonomy(task)
+    # Quiet ticks run compiled where they apply: with the kernel, and not while recording.
     session = run_simulated_session(protocol, order, task.simulated,
                                     enrolment_index=task.index, seed=seed, code=code,
-                                    recorder_for=recorder_for, autonomy=_autonomy(task))
+                                    recorder_for=recorder_for, autonomy=autonomy,
+                                    quiet_ticks=task.quiet_ticks and autonomy is not None)
     trials = []
     for trial in session.trials:
         result = trial.result

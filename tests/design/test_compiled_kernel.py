@@ -28,6 +28,7 @@ from labkit.design.task import ParticipantTask, participant_code, run_participan
 from labkit.sim import SimulatedParticipant
 from labkit.spec.protocol import Protocol, bundled_protocol, load_protocol, parse_protocol
 from labkit.study.counterbalance import condition_order
+from labkit.study.quiet_ticks import QuietTicks
 from labkit.study.simulated_session import run_simulated_session
 
 pytestmark = pytest.mark.slow  # whole simulated sessions, each run twice
@@ -137,7 +138,11 @@ def _assert_same_results(reference: dict[str, Any], compiled: dict[str, Any]) ->
                 assert fast.metrics[name] == value, name
 
 
-def test_design_tasks_run_the_kernel_unless_told_not_to(kernel_calls: list[int]) -> None:
+def test_design_tasks_run_the_kernel_unless_told_not_to(
+        kernel_calls: list[int], monkeypatch: pytest.MonkeyPatch) -> None:
+    # Tick by tick: the quiet ticks' stretch calls the kernel from compiled code, uncounted
+    # (tests/study/test_quiet_ticks.py checks design tasks run it).
+    monkeypatch.setattr(QuietTicks, "for_trial", classmethod(lambda cls, controller: None))
     task = ParticipantTask(bundled_protocol("demo-quick").read_text(),
                            SimulatedParticipant.from_protocol, seed=2, replicate=0, index=0)
     compiled = run_participant_task(task)

@@ -51,6 +51,9 @@ def test_the_design_benchmark_prints_cpu_per_participant() -> None:
     result = CliRunner().invoke(app, ["bench", "design", "--quick"])
     assert result.exit_code == 0, result.output
     assert "CPU per participant, s" in result.output and "CPU per tick, us" in result.output
+    share = next(line for line in result.output.splitlines()
+                 if line.startswith("ticks run in the quiet stretch"))
+    assert 0 < int(share.split()[-1].rstrip("%")) <= 100
     # Every stage is split out (µs a tick, share), and the trials are listed with their ticks.
     _, split = result.output.split("CPU per tick by stage")
     rows = {line[:52].strip(): line[52:].split() for line in split.splitlines()[1:]}
