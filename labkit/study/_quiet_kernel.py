@@ -11,6 +11,14 @@ Before a tick changes anything, the kernel checks whether the tick would do more
 a decision or a frame due, the time limit, the goal reached, forgetting due, a prompt, a
 non-finite value, a speed or workspace clip, a watchdog stop. If so it stops *before* the tick
 and returns how many ticks it ran; the trial controller then runs that tick itself.
+
+Three of the loop's decisions rest on sums that numpy hands to BLAS, which rounds them
+otherwise than this kernel's sums in index order (in the last bit, for a fifth of random
+vectors): the goal distance ``d·d``, the forgetting progress, and the moving goals' nearest
+path point (``dense_flat @ s``). Near those thresholds the kernel does not decide: it stops
+when the distance is within a relative :data:`NEAR` of the tolerance or of the forgetting
+point, or when another path point that would give another target is within :data:`NEAR`
+of the nearest, and the loop's own step decides as it always does.
 """
 
 from __future__ import annotations
@@ -33,6 +41,9 @@ I_FORGETTING, I_LOOKAHEAD, I_ROBOT_NS, I_LAST_COMMAND_NS, I_TIMEOUT_NS, I_ROBOT_
     6, 7, 8, 9, 10, 11)
 I_END_AT_GOAL = 12
 N_INT = 13
+#: Relative margin around the loop's thresholds within which the kernel leaves the decision
+#: to the loop (see the module docstring); a few ulps would do, 1e-12 is a wide berth.
+NEAR = 1e-12
 #: ``I_LAYOUT``: the task state is the position, the whole pose, or a selection of the pose.
 LAYOUT_POSITION, LAYOUT_POSE, LAYOUT_SELECTED = 0, 1, 2
 #: ``I_FORGETTING``: none (or applied), at a trial time, at a fraction of the way.
@@ -88,6 +99,9 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
     rotvec = np.empty(3)
     twist = np.empty(6)
     new_goals = np.empty((n_goals, dim))
+    distances = np.empty(dense.shape[1])
+    # The scale of a path point's distance term |p|^2 - 2 p.s (its rounding is relative to it).
+    dense_scale = np.abs(dense_sq).max() if ic[I_MOVING] else 0.0
     critical_ticks = 0
     for k in range(out_taught.shape[0]):
         t_ns = first_ns + k * period_ns
@@ -98,7 +112,9 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
         if t_s >= fc[F_TIME_LIMIT_S]:
             return k, critical_ticks
         robot_ns = ic[I_ROBOT_NS]
-        if robot_ns - ic[I_LAST_COMMAND_NS] > ic[I_TIMEOUT_NS]:  # the watchdog would fire
+        # The watchdog (RobotBase.state and .command). It cannot fire here, the twin's time
+        # being one period after its last command; checked so no tick it stops runs here.
+        if robot_ns - ic[I_LAST_COMMAND_NS] > ic[I_TIMEOUT_NS]:
             return k, critical_ticks
         # 2. robot state -> task state (Task.state_from_pose)
         if layout == LAYOUT_POSITION:
@@ -111,16 +127,20 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
                 pose[3 + j] = rotvec[j] * w_or
             for j in range(dim):
                 s[j] = pose[j] if layout == LAYOUT_POSE else pose[select[j]]
-        if end_at_goal:  # 9. the goal reached ends the trial at this tick
+        if end_at_goal:  # 9., looked at first: it depends on this tick's state only
             dist_sq = 0.0
             for j in range(dim):
                 d = s[j] - final_target[j]
                 dist_sq += d * d
-            if dist_sq <= fc[F_TOLERANCE_SQ]:
+            if dist_sq <= fc[F_TOLERANCE_SQ] * (1.0 + NEAR):  # reached, or too near to tell
                 return k, critical_ticks
         # 3. moving goals (Task.goals_at) and forgetting (Task.forgetting_due)
         if ic[I_MOVING]:
             n_points = dense.shape[1]
+            s_sq = 0.0
+            for j in range(dim):
+                s_sq += s[j] * s[j]
+            margin = NEAR * (dense_scale + s_sq)
             for g in range(n_goals):
                 best, nearest = np.inf, 0
                 for m in range(n_points):
@@ -128,10 +148,14 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
                     along = 0.0
                     for j in range(dim):
                         along += dense_flat[row, j] * s[j]
-                    distance = dense_sq[row] - 2.0 * along
-                    if distance < best:
-                        best, nearest = distance, m
+                    distances[m] = dense_sq[row] - 2.0 * along
+                    if distances[m] < best:
+                        best, nearest = distances[m], m
                 index = min(nearest + ic[I_LOOKAHEAD], dense_last[g])
+                for m in range(n_points):  # a near tie that BLAS could break the other way
+                    if distances[m] <= best + margin and min(
+                            m + ic[I_LOOKAHEAD], dense_last[g]) != index:
+                        return k, critical_ticks
                 for j in range(dim):
                     new_goals[g, j] = dense[g, index, j]
         else:
@@ -143,7 +167,8 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
             for j in range(dim):
                 d = s[j] - final_target[j]
                 dist_sq += d * d
-            if fc[F_START_DISTANCE] - math.sqrt(dist_sq) >= fc[F_FORGET_COVERED]:
+            covered = fc[F_START_DISTANCE] - math.sqrt(dist_sq)
+            if covered >= fc[F_FORGET_COVERED] - NEAR * fc[F_START_DISTANCE]:  # or too near
                 return k, critical_ticks
         # 4. inference (eqs. 1-5), then the prompt gate of SharedAutonomy.step
         updated, new_log, new_belief, _, a, crit, speed_sq = _tick(

@@ -42,8 +42,9 @@ if TYPE_CHECKING:
 
 __all__ = ["QuietTicks"]
 
-#: The most ticks one compiled call runs (the arrays it writes per tick are this long); a
-#: longer quiet stretch is a second call.
+#: The most ticks one compiled call runs (the arrays it writes per tick are this long); the
+#: loop then runs one ordinary step and the next stretch (the shipped protocols' 60 Hz
+#: distractor ends every stretch after at most 17 ticks anyway).
 _MAX_TICKS = 256
 
 
@@ -69,8 +70,7 @@ class QuietTicks:
         if not (isinstance(controller.clock, VirtualClock)
                 and not controller.messages.keeps_ticks
                 and participant is not None
-                and isinstance(robot, KinematicRobot) and type(robot) is KinematicRobot
-                and robot._clock is None
+                and type(robot) is KinematicRobot and robot._clock is None
                 and type(controller.sa) is CompiledSharedAutonomy):
             return None
         return cls(controller, robot, participant)
@@ -111,7 +111,6 @@ class QuietTicks:
                                "selected": kernel.LAYOUT_SELECTED}[task._layout]
         ic[kernel.I_MOVING] = task.moving_goals
         ic[kernel.I_LOOKAHEAD] = task._lookahead_steps
-        ic[kernel.I_TIMEOUT_NS] = round(limits.watchdog_periods * c._dt_s * 1e9)
         ic[kernel.I_ROBOT_DT_NS] = round(c._dt_s * 1e9)
         ic[kernel.I_END_AT_GOAL] = c._end_at_goal
         forgetting = task.forgetting
@@ -147,10 +146,13 @@ class QuietTicks:
         c, safety, kernel = self.controller, self._safety, self._kernel
         first_ns = scheduler.next_due_ns
         quiet_until = min(idle() for idle in self._idle)
-        if (quiet_until <= first_ns + c._period_ns or c._lost_at_s is not None
-                or safety._active or safety.pending or safety._last_command_ns is None):
-            return 0  # at most one quiet tick, or the tick needs the safety stage's Python
-        next_decision_s = self._participant.next_decision_s
+        if quiet_until <= first_ns + c._period_ns:
+            return 0  # at most one quiet tick: not worth the call
+        if safety._active or safety.pending or safety._last_command_ns is None:
+            return 0  # a clip episode to end, events to hand over, no command yet
+        if c._lost_at_s is not None:  # defensive: a lost joystick disarms the watchdog too
+            return 0
+        next_decision_s = c._next_decision_s  # what step compares the tick's time with
         if (first_ns - c.start_ns) / 1e9 >= next_decision_s:
             return 0  # the participant decides at the next tick (the stretch would stop there)
         robot, sa, fc, ic = self._robot, self._sa, self._fc, self._ic
@@ -159,6 +161,7 @@ class QuietTicks:
         ic[kernel.I_FIRST_NS], ic[kernel.I_QUIET_UNTIL_NS] = first_ns, quiet_until
         ic[kernel.I_ROBOT_NS] = robot._time_ns
         ic[kernel.I_LAST_COMMAND_NS] = safety._last_command_ns
+        ic[kernel.I_TIMEOUT_NS] = safety._timeout_ns  # kept by the last command
         ic[kernel.I_FORGETTING] = kernel.FORGET_NONE if c._forgotten else self._forgetting
         p, q = self._p, self._q
         p[:], q[:] = robot._p, robot._q
@@ -204,7 +207,7 @@ class QuietTicks:
         c.s = self._out_s[n - 1].copy()
         c.t_ns = last_ns
         before, c.ticks = c.ticks, c.ticks + n
-        if before >> 7 != c.ticks >> 7:
+        if before >> 7 != c.ticks >> 7:  # the display's every-128-ticks update, at the end
             c._show_live((last_ns - c.start_ns) / 1e9)
         trace = QuietTicks.trace
         if trace is not None:

@@ -1,16 +1,18 @@
 """The quiet-tick fast path of design runs against the trial loop without it, tick by tick.
 
 :mod:`labkit.study.quiet_ticks` runs the ticks at which only the robot and the inference are
-due in one compiled call. Every test here runs the same seeded trials twice through the real
+due in one compiled call. Most tests here run the same seeded trials twice through the real
 trial loop with the compiled inference — once tick by tick, once with quiet ticks — and
-requires the same ticks bit for bit: each tick's time, task state, belief and criticality
-(the ordinary ticks seen by ``SharedAutonomy.step``, the quiet ones by the stretch's trace),
-and the same trial results, critical-tick counts, answers and robot. The protocols cover every
-task kind: static goals (demo-quick; mullen2021's Sorting), 6-D poses that turn the gripper
-(Placing), moving goals (Avoiding) and the forgetting reset; robots with a tight workspace and
-speed limit make the stretch stop at clips.
+require the same ticks bit for bit: each tick's time, task state, belief, criticality and
+prompt (the ordinary ticks seen by ``SharedAutonomy.step``, the quiet ones by the stretch's
+trace), every recorded message but the per-tick ones, and the same results, critical-tick
+counts, answers and robot. They cover every task kind (static goals, 6-D and partial poses
+that turn the gripper, moving goals, forgetting by progress and by the clock), every
+condition with frame rates that do not share a grid, clips of each kind, prompts and time
+limits between frames, and a stretch longer than its buffer. The others start a trial and
+put it where the stretch must stop before a tick: a clip that would begin inside it, a goal
+distance or a path-point tie that BLAS and the kernel could round apart.
 """
-
 from __future__ import annotations
 
 import re
@@ -20,6 +22,8 @@ import numpy as np
 import orjson
 import pytest
 
+import labkit.study._quiet_kernel
+import labkit.study.quiet_ticks
 from labkit.autonomy.compiled import CompiledSharedAutonomy
 from labkit.clock import VirtualClock
 from labkit.design.recorders import CountingRecorder
@@ -159,8 +163,10 @@ def test_quiet_ticks_run_every_mullen2021_task_as_the_loop_does(
 
 
 def _trial(task_id: str, quiet: bool, limits: dict[str, Any], condition: str = "haptic",
-           protocol: Protocol | None = None) -> tuple[Any, dict, list]:
-    """One mullen2021 trial on a robot with ``limits``: result, safety counts, final pose.
+           protocol: Protocol | None = None) -> tuple[Any, ...]:
+    """One mullen2021 trial on a robot with ``limits``: its result, the robot's safety counts
+    and final pose, every message but the per-tick ones, the critical-tick count and the
+    haptic channel's next poll.
 
     Its time limit, 12.005 s, falls on no frame or poll of the trial: the stretch itself must
     stop at it.
@@ -168,32 +174,91 @@ def _trial(task_id: str, quiet: bool, limits: dict[str, Any], condition: str = "
     protocol = protocol or load_protocol(bundled_protocol("mullen2021"))
     clock = VirtualClock()
     sim = SimulatedParticipant.from_protocol(protocol, 0, seed=4)
+    recorder = KeepingCounter()
     with make_robot("sim", limits=limits) as robot, SimulatedWristband(clock, seed=4) as band:
         loop = TrialLoop(TrialSpec(protocol, task_id, condition, seed=4, time_limit_s=12.005),
                          TrialDevices(robot, participant=sim, wristband=band),
-                         CountingRecorder(), clock, quiet_ticks=quiet)
+                         recorder, clock, quiet_ticks=quiet)
         loop.autonomy_factory = CompiledSharedAutonomy
         result = loop.run()
         pose = robot.state().pose
-        return result, robot.safety_counts, [*pose.position.tolist(),
-                                             *pose.orientation.tolist()]
+        haptic = loop.stack.get("haptic")
+        return (result, robot.safety_counts, [*pose.position.tolist(),
+                                              *pose.orientation.tolist()],
+                recorder.messages, recorder.critical_ticks,
+                None if haptic is None else haptic._next_poll_ns)
 
 
-@pytest.mark.parametrize(("task_id", "limits", "clip"), [
-    ("sorting", {"workspace_min": (0.20, -0.80, 0.30)}, "workspace_clip"),
-    ("placing", {"max_linear_speed_mps": 0.07}, "speed_clip"),
-])
-def test_the_stretch_stops_at_every_clip(
-        task_id: str, limits: dict[str, Any], clip: str, trace: Trace,
-        quiet_count: list[int]) -> None:
-    slow = _trial(task_id, False, limits)
+def _assert_same_trials(task_id: str, limits: dict[str, Any], condition: str,
+                        protocol: Protocol | None, trace: Trace) -> tuple[Any, ...]:
+    """The trial without and with quiet ticks: the same ticks and everything else."""
+    slow = _trial(task_id, False, limits, condition, protocol)
     slow_ticks = list(trace)
     trace.clear()
-    fast = _trial(task_id, True, limits)
-    assert slow[1][clip] > 100  # the safety stage clipped many ticks
-    assert quiet_count[0] > 1000  # and the stretch ran the others
+    fast = _trial(task_id, True, limits, condition, protocol)
     _assert_same_ticks(slow_ticks, trace)
     assert fast == slow
+    return slow
+
+
+@pytest.mark.parametrize(("task_id", "condition", "limits", "clip"), [
+    ("sorting", "haptic", {"workspace_min": (0.20, -0.80, 0.30)}, "workspace_clip"),
+    ("sorting", "ar", {"workspace_max": (0.40, 0.20, 1.00)}, "workspace_clip"),
+    ("placing", "haptic", {"max_linear_speed_mps": 0.07}, "speed_clip"),
+    ("placing", "ar", {"max_angular_speed_radps": 0.05}, "speed_clip"),
+])
+def test_the_stretch_stops_at_every_clip(
+        task_id: str, condition: str, limits: dict[str, Any], clip: str, trace: Trace,
+        quiet_count: list[int]) -> None:
+    slow = _assert_same_trials(task_id, limits, condition, None, trace)
+    assert slow[1][clip] > 100  # the safety stage clipped many ticks
+    assert quiet_count[0] > 1000  # and the stretch ran the others
+    clips = [m for topic, _, m in slow[3] if topic == "/device/status" and clip.encode() in m]
+    assert clips  # each clip episode's start was recorded, at the same ticks
+
+
+@pytest.mark.parametrize("condition", ["gui", "ar", "haptic", "ar_haptic"])
+def test_each_channel_ends_a_stretch_on_its_own(
+        condition: str, trace: Trace, quiet_count: list[int]) -> None:
+    # A 31 Hz distractor, a 47 Hz AR view and a 23 Hz GUI: no grid hides another's frames
+    # (at the shipped rates every AR, GUI and poll tick is also a distractor frame).
+    text = bundled_protocol("mullen2021").read_text()
+    text, n = re.subn(r"(\n  frame_rate_hz:) 60", r"\1 31", text)
+    text = text.replace("ar_frame_rate_hz: 30", "ar_frame_rate_hz: 47")
+    text = text.replace("gui_update_hz: 30", "gui_update_hz: 23")
+    assert n == 1 and "ar_frame_rate_hz: 47" in text and "gui_update_hz: 23" in text
+    protocol = parse_protocol(text, "<mullen2021, co-prime frame rates>")
+    slow = _assert_same_trials("sorting", {}, condition, protocol, trace)
+    assert quiet_count[0] > 1000
+    frames = {"gui": "/gui/state", "ar": "/ar/scene", "haptic": "/autonomy/prompt",
+              "ar_haptic": "/ar/scene"}[condition]
+    assert any(topic == frames for topic, _, _ in slow[3])
+
+
+def test_a_task_of_some_pose_components_runs_as_the_loop_does(
+        trace: Trace, quiet_count: list[int]) -> None:
+    # demo-quick's Placing with the state x, y, z, rz: the "selected" layout, and a twist
+    # that turns the gripper about z alone.
+    text = bundled_protocol("demo-quick").read_text()
+    for old, new in [
+            ("state: [x, y, z, rx, ry, rz]", "state: [x, y, z, rz]"),
+            ("[[0, 0.1, 0, 0, 0, 0], [0, -0.1, 0, 0, 0, 0]]", "[[0, 0.1, 0, 0], [0, -0.1, 0, 0]]"),
+            ("[[0, 0, 0, 0.0015, -0.0714, 0.07], [0, 0, 0, -0.0015, 0.0714, -0.07]]",
+             "[[0, 0, 0, 0.07], [0, 0, 0, -0.07]]")]:
+        assert text.count(old) == 1
+        text = text.replace(old, new)
+    protocol = parse_protocol(text, "<demo-quick, Placing in x, y, z, rz>")
+    assert protocol.task("placing")._layout == "selected"
+    slow = _assert_same_trials("placing", {}, "ar_haptic", protocol, trace)
+    assert quiet_count[0] > 1000
+    assert abs(slow[2][3:] - np.asarray(protocol.task("placing").start_rotvec)).max() > 1e-3
+
+
+def test_a_stretch_longer_than_its_buffer_is_several_calls(
+        monkeypatch: pytest.MonkeyPatch, trace: Trace, quiet_count: list[int]) -> None:
+    monkeypatch.setattr(labkit.study.quiet_ticks, "_MAX_TICKS", 3)
+    _assert_same_trials("placing", {}, "ar_haptic", None, trace)
+    assert quiet_count[0] > 1000
 
 
 def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: list[int]) -> None:
@@ -253,6 +318,20 @@ def test_the_fast_path_applies_only_where_it_is_exact() -> None:
     assert quiet(keeps, CompiledSharedAutonomy) is None  # a recorder that keeps tick messages
 
 
+def test_a_robot_on_the_session_clock_runs_every_tick() -> None:
+    # On the clock, the twin's watchdog and times follow the clock, which the stretch does
+    # not model: such a robot gets no quiet ticks.
+    protocol = load_protocol(bundled_protocol("demo-quick"))
+    clock = VirtualClock()
+    with make_robot("sim", clock=clock) as robot:
+        loop = TrialLoop(TrialSpec(protocol, protocol.tasks[0].id, "gui", seed=1),
+                         TrialDevices(robot, participant=SimulatedParticipant.from_protocol(
+                             protocol, 0, seed=1)), CountingRecorder(), clock, quiet_ticks=True)
+        loop.autonomy_factory = CompiledSharedAutonomy
+        loop.controller.start(period_ns=1_000_000)
+        assert loop.controller.quiet is None
+
+
 class _Dropping:
     def write(self, *args: Any) -> None:
         pass
@@ -291,3 +370,110 @@ def test_skip_hands_out_ticks_as_waits_do() -> None:
 
     with pytest.raises(SchedulerError, match="virtual clock"):
         FixedRateScheduler(WallClock(), 1000).skip(1)
+
+
+def _started(task_id: str) -> tuple[TrialLoop, Any]:
+    """A mullen2021 trial in the AR condition, started, after its first ordinary tick."""
+    protocol = load_protocol(bundled_protocol("mullen2021"))
+    robot = make_robot("sim")
+    robot.connect()
+    loop = TrialLoop(TrialSpec(protocol, task_id, "ar", seed=4),
+                     TrialDevices(robot, participant=SimulatedParticipant.from_protocol(
+                         protocol, 0, seed=4)), CountingRecorder(), VirtualClock(),
+                     quiet_ticks=True)
+    loop.autonomy_factory = CompiledSharedAutonomy
+    controller, scheduler = loop.controller, loop.scheduler
+    scheduler.start(controller.start(period_ns=scheduler.period_ns))
+    due = scheduler.wait()
+    assert controller.step(due, due, 0) == ""
+    assert controller.quiet is not None
+    return loop, robot
+
+
+def _index_order_sum_of_squares(d: np.ndarray) -> float:
+    total = 0.0
+    for x in d.tolist():
+        total += x * x
+    return total
+
+
+def test_near_the_goal_the_loop_decides_not_the_stretch() -> None:
+    # numpy's d.dot(d) (BLAS) and the kernel's sum can differ in the last bit: at a distance
+    # where the loop's own test says "reached" and the kernel's sum says "not yet", the
+    # stretch must leave the tick to the loop.
+    loop, robot = _started("sorting")
+    controller, quiet = loop.controller, loop.controller.quiet
+    rng, final = np.random.default_rng(0), controller.task.final_target()
+    for _ in range(10_000):
+        position = final + rng.uniform(-0.05, 0.05, 3)
+        d = position - final  # as the step computes it from the robot's state
+        if float(d.dot(d)) < _index_order_sum_of_squares(d):
+            break
+    else:
+        pytest.fail("no offset found whose two sums differ")
+    robot._p = position.tolist()
+    quiet._fc[labkit.study._quiet_kernel.F_TOLERANCE_SQ] = float(d.dot(d))
+    controller._tolerance_sq = float(d.dot(d))
+    next_due = loop.scheduler.next_due_ns
+    assert quiet.run(loop.scheduler) == 0  # stopped before the tick
+    assert loop.scheduler.next_due_ns == next_due
+    due = loop.scheduler.wait()
+    assert controller.step(due, due, 0) == "goal_reached"  # the loop's step ends the trial
+    robot.close()
+
+
+@pytest.mark.parametrize(("task_id", "a_h", "limit"), [
+    ("sorting", [2.0, 0.0, 0.0], "max_linear_speed_mps"),
+    ("placing", [0.0, 0.0, 0.0, 0.0, 0.0, 2.0], "max_angular_speed_radps"),
+])
+def test_a_clip_that_would_begin_inside_a_stretch_ends_it(
+        task_id: str, a_h: list[float], limit: str) -> None:
+    loop, robot = _started(task_id)
+    controller, quiet = loop.controller, loop.controller.quiet
+    assert not robot._safety._active  # the ordinary tick was not clipped
+    controller._a_h = np.array(a_h)  # held from the next tick on: a twist over the limit
+    before = (list(robot._p), robot._q, robot._time_ns, loop.scheduler.next_due_ns)
+    assert quiet.run(loop.scheduler) == 0
+    assert (list(robot._p), robot._q, robot._time_ns, loop.scheduler.next_due_ns) == before
+    due = loop.scheduler.wait()
+    controller.step(due, due, 0)
+    assert robot.safety_counts["speed_clip"] == 1, getattr(robot.limits, limit)
+    robot.close()
+
+
+def test_the_stretch_turns_the_gripper_as_the_twin_does() -> None:
+    from labkit.devices.robot import pose
+    from labkit.study._quiet_kernel import _rotvec, _turn
+
+    rng = np.random.default_rng(1)
+    out, q = np.empty(3), np.empty(4)
+    for k in range(2000):
+        axis = rng.normal(size=3)
+        axis /= np.linalg.norm(axis)
+        angle = [1e-12, 1e-7, 1e-3, 0.5, 3.0, np.pi][k % 6]
+        start = pose._quat_from_rotvec(*(axis * angle).tolist())
+        if k % 2:  # the same rotation with w < 0
+            start = tuple(-c for c in start)
+        step = (0.0, 0.0, 1e-4 * (k % 7 - 3)) if k % 3 == 0 else tuple(
+            (rng.normal(size=3) * [1e-9, 1e-3, 0.1][k % 3]).tolist())
+        _rotvec(np.array(start), out)
+        assert tuple(out.tolist()) == pose._quat_to_rotvec(start)
+        q[:] = start
+        _turn(q, *step)
+        expected = pose._quat_normalized(pose._quat_multiply(pose._quat_from_rotvec(*step),
+                                                             start))
+        assert tuple(q.tolist()) == expected, (start, step)
+
+
+def test_between_two_path_points_the_loop_chooses_the_moving_target() -> None:
+    # Halfway between two points of a moving goal's path, the nearest is a tie that numpy's
+    # matrix product and the kernel's sums may break either way: the loop decides.
+    loop, robot = _started("avoiding")
+    quiet, task = loop.controller.quiet, loop.controller.task
+    dense, m = task._dense[0], task._dense.shape[1] // 2
+    assert not np.array_equal(dense[m], dense[m + 1])
+    robot._p = ((dense[m] + dense[m + 1]) / 2).tolist()
+    assert quiet.run(loop.scheduler) == 0
+    robot._p = (0.9 * dense[m] + 0.1 * dense[m + 1]).tolist()  # no tie: the stretch runs
+    assert quiet.run(loop.scheduler) > 0
+    robot.close()
