@@ -27,7 +27,8 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import BinaryIO
 
-__all__ = ["fsync_folder", "remove_stale_temporaries", "temporary_beside", "write_atomic"]
+__all__ = ["fsync_folder", "publish_new", "remove_stale_temporaries", "temporary_beside",
+           "temporary_name", "write_atomic"]
 
 _SUFFIX = ".tmp"
 
@@ -41,8 +42,29 @@ def fsync_folder(folder: str | os.PathLike[str]) -> None:
         os.close(fd)
 
 
-def _temporary_name(path: Path) -> Path:
+def temporary_name(path: Path) -> Path:
+    """A fresh temporary name beside ``path``: ``.<name>.<random>.tmp``."""
     return path.with_name(f".{path.name}.{secrets.token_hex(4)}{_SUFFIX}")
+
+
+def publish_new(tmp: Path, path: Path) -> None:
+    """Give the temporary file ``tmp`` the name ``path``, which must not exist yet.
+
+    A hard link then the temporary name's removal, so an existing ``path`` is never replaced
+    (:class:`FileExistsError`); an open file object of ``tmp`` goes on writing to ``path``.
+    Where the filesystem has no hard links, a rename after checking that ``path`` is free.
+    A crash in between leaves ``tmp`` beside the new file (:func:`remove_stale_temporaries`).
+    """
+    try:
+        os.link(tmp, path)
+    except FileExistsError:
+        raise
+    except OSError:  # no hard links here (some network and FAT filesystems)
+        if path.exists() or path.is_symlink():
+            raise FileExistsError(f"{path} exists") from None
+        os.rename(tmp, path)
+        return
+    os.unlink(tmp)
 
 
 @contextlib.contextmanager
@@ -53,7 +75,7 @@ def temporary_beside(path: str | os.PathLike[str]) -> Iterator[tuple[Path, Binar
     temporary path and the open binary file.
     """
     path = Path(path)
-    tmp = _temporary_name(path)
+    tmp = temporary_name(path)
     f = open(tmp, "xb")  # noqa: SIM115 - closed below, on both paths
     try:
         yield tmp, f

@@ -776,14 +776,15 @@ class Ledger:
 
     def trial_aborted(
         self, trial_id: int, reason: str, *, end_reason: EndReason | str, summary: Any = None,
-        retry: bool = True,
+        retry: bool = True, file_written: bool = True,
     ) -> Trial | None:
         """Mark a planned or running trial aborted; plan its rerun (returned) unless ``retry``
         is false.
 
         ``reason`` is the text shown to people; ``end_reason`` the :class:`EndReason` that
         aborts (``stop_button``, ``crash``, ``skipped``, ...). ``summary``: what its file holds,
-        when it was closed (or recovered).
+        when it was closed (or recovered). ``file_written=False``: the process ended before
+        the trial's file began (none exists), so the trial keeps no file path.
         """
         if not reason:
             raise StudyError("an aborted trial needs a reason")
@@ -797,6 +798,8 @@ class Ledger:
             row.abort_reason = reason
             row.end_reason = end.value
             row.ended_utc_ns = _now_ns()
+            if not file_written:
+                row.mcap_path = None
             if summary is not None:
                 self._store_summary(row, summary)
             if not retry:

@@ -63,6 +63,7 @@ import orjson
 
 import labkit
 from labkit.errors import RecordError
+from labkit.record.atomic import fsync_folder, publish_new, temporary_name
 from labkit.record.disk import disk_full_error, is_disk_full
 from labkit.record.mcap_writer import McapWriter
 from labkit.spec.channels import CHANNELS, channel, schema_bytes, validate_message
@@ -194,12 +195,16 @@ class TrialRecorder:
         self._summary: RecordingSummary | None = None
         self._sha = hashlib.sha256()
         self._writer_cpu_s = 0.0
+        exists = RecordError(
+            f"{self.path} exists; a recording is never overwritten: use a new trial file")
+        if self.path.exists() or self.path.is_symlink():
+            raise exists
+        # The file's start (header, schemas, channels, the trial's metadata) is written under
+        # a temporary name and only then given its own: a kill at any moment leaves either no
+        # file or one that begins a whole recording, never an empty or headless one.
+        start = temporary_name(self.path)
         try:
-            self._file = open(self.path, "xb")  # noqa: SIM115 - closed by the writer thread
-        except FileExistsError:
-            raise RecordError(
-                f"{self.path} exists; a recording is never overwritten: use a new trial file"
-            ) from None
+            self._file = open(start, "xb")  # noqa: SIM115 - closed by the writer thread
         except OSError as error:
             raise RecordError(f"cannot create {self.path}: {error}") from error
         self._ids: dict[str, int] = {}
@@ -210,10 +215,18 @@ class TrialRecorder:
                 on_bytes=self._sha.update,
             )
             self._declare(CHANNELS if topics is None else topics)
+            if fsync:
+                os.fsync(self._file.fileno())
+            publish_new(start, self.path)
+            if fsync:
+                fsync_folder(self.path.parent)
         except BaseException as error:
             with contextlib.suppress(OSError):
                 self._file.close()
-            self.path.unlink()  # ours, just created, and holds nothing yet
+            with contextlib.suppress(OSError):
+                start.unlink()  # ours, just created, and holds no message yet
+            if isinstance(error, FileExistsError):
+                raise exists from None
             if is_disk_full(error):
                 raise disk_full_error(self.path.parent, f"creating {self.path.name}") from None
             raise

@@ -500,6 +500,7 @@ class _Runner:
 
     # -- recovery -------------------------------------------------------------------------
     def recover_interrupted(self, outcome: SessionOutcome) -> None:
+        from labkit.record.atomic import remove_stale_temporaries
         from labkit.record.recover import recover_once
 
         for trial in self.ledger.trials(self.code, session_id=outcome.session_id):
@@ -507,18 +508,27 @@ class _Runner:
                 continue
             detail = "no file was written"
             summary = None
+            written = False
             if trial.mcap_path:
                 source = self.ledger.folder / trial.mcap_path
-                if source.is_file():
+                # A recording's start is written under a temporary name (TrialRecorder): a
+                # kill before it took the file's name leaves only that.
+                remove_stale_temporaries(source.parent, source.name)
+                if source.is_file() and source.stat().st_size == 0:
+                    # Nothing reached the disk (a power cut as the file was made, or a file
+                    # of an older labkit, which made it before writing its start).
+                    source.unlink()
+                    detail = "its file was empty (removed)"
+                elif source.is_file():
                     report = recover_once(source)
-                    summary = report
+                    summary, written = report, True
                     span = ((report.last_log_time_ns or 0) - (report.first_log_time_ns or 0)) / 1e9
                     detail = (f"kept {report.message_count} messages ({span:.2f} s) in "
                               f"{report.output.name}")
             self.ledger.trial_aborted(
                 trial.id, "interrupted: the session process ended during the trial "
                 f"(crash, SIGKILL or power loss); {detail}", end_reason=EndReason.CRASH,
-                summary=summary)
+                summary=summary, file_written=written)
             outcome.recovered.append(f"trial {trial.id}: {detail}")
             self.ui.trial_recovered(trial, detail)
 

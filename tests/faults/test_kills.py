@@ -136,6 +136,35 @@ def test_kills_during_the_resumes_recovery_never_block_the_next_resume(tmp_path:
           f"run completed the session")
 
 
+@pytest.mark.parametrize("left", ["temporary start", "empty file"])
+def test_a_trial_killed_as_its_file_was_made_resumes_and_audits_clean(
+        tmp_path: Path, left: str) -> None:
+    # What a kill, or a power cut, leaves at the very start of a trial's recording: only the
+    # temporary start (the file never took its name) or an empty file under its name. The
+    # resume records the trial aborted without a file and runs it again.
+    study = new_quick_study(tmp_path)
+    _start_with_a_running_trial(study)
+    db = sqlite3.connect(study / "study.db")
+    ((trial_id, path),) = db.execute(
+        "SELECT id, mcap_path FROM trial WHERE state = 'running'").fetchall()
+    db.close()
+    source = study / path
+    if left == "temporary start":
+        temporary = source.with_name(f".{source.name}.0badcafe.tmp")
+        source.rename(temporary)
+    else:
+        source.write_bytes(b"")
+    done = labkit("session", "run", study, "P01", *SIM)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr
+    assert not list((study / "recordings").glob(".*.tmp")) and not source.exists()
+    with open_study(study) as ledger:
+        trial = next(t for t in ledger.trials("P01") if t.id == trial_id)
+    assert trial.state.value == "aborted" and trial.mcap_path is None, trial
+    assert ("no file was written" if left == "temporary start" else "empty") in (
+        trial.abort_reason or "")
+    _audit_ok(study)
+
+
 _KILL_AFTER_BLOCKS_LAST_TRIAL = textwrap.dedent("""
     import os, signal, sys
     from labkit.sim import SimulatedParticipant

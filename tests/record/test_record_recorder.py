@@ -131,6 +131,51 @@ def test_refusals(tmp_path: Path, trial_metadata: dict) -> None:
         rec.write(ch.BELIEF, 0, {"tick": 0, "belief": [1.0], "updated": False})
 
 
+def test_a_recording_takes_its_name_only_once_its_start_is_written(
+        tmp_path: Path, trial_metadata: dict, monkeypatch: pytest.MonkeyPatch) -> None:
+    import labkit.record.recorder as recorder_module
+
+    path = tmp_path / "t.mcap"
+    seen = []
+    publish = recorder_module.publish_new
+
+    def watched(tmp: Path, final: Path) -> None:
+        start = scan_mcap(tmp)  # what is on disk under the temporary name at that moment
+        seen.append((final.exists(), start.header is not None, len(start.channels),
+                     dict(start.metadata).get("labkit.trial", {}).get("participant")))
+        publish(tmp, final)
+
+    monkeypatch.setattr(recorder_module, "publish_new", watched)
+    with TrialRecorder(path, metadata=trial_metadata) as rec:
+        rec.write(ch.TRIAL_EVENTS, 1, {"event": "start", "tick": 0})
+    assert seen == [(False, True, len(ch.CHANNELS), trial_metadata["participant"])]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["t.mcap"]
+    assert scan_mcap(path).complete
+
+
+_KILLED_AT_THE_START = textwrap.dedent("""
+    import os, signal, sys
+    import labkit.record.recorder as recorder
+    from labkit.record.recorder import TrialRecorder
+
+    recorder.publish_new = lambda tmp, final: os.kill(os.getpid(), signal.SIGKILL)
+    TrialRecorder(sys.argv[1], metadata={
+        "study": "s", "participant": "P01", "session": 1, "condition": "gui", "task": "t",
+        "trial": 1, "protocol_sha256": "0" * 64, "seed": 1})
+""")
+
+
+def test_a_kill_before_the_start_is_whole_leaves_no_file_under_the_trials_name(
+        tmp_path: Path) -> None:
+    path = tmp_path / "t.mcap"
+    child = subprocess.run([sys.executable, "-c", _KILLED_AT_THE_START, str(path)], timeout=60,
+                           check=False)
+    assert child.returncode == -signal.SIGKILL
+    assert not path.exists()
+    (left,) = tmp_path.iterdir()  # only the temporary start, which resume clears
+    assert left.name.startswith(".t.mcap.") and left.name.endswith(".tmp")
+
+
 def test_a_writer_thread_failure_is_raised_not_swallowed(
     tmp_path: Path, trial_metadata: dict
 ) -> None:
