@@ -3,7 +3,8 @@
 At 1 kHz most control ticks of a simulated trial do the same few things: read the kinematic
 robot, update the belief, send the blended command through the safety stage. The participant
 decides every ~100 ms, the distractor steps at 60 Hz, the AR and GUI views update at 30 Hz,
-the wristband is polled every 100 ms; a prompt, a clip, forgetting or the trial's end are rare.
+the wristband is polled every 100 ms (while a cue plays, at its twin's next event); a prompt,
+a clip, forgetting or the trial's end are rare.
 A tick at which none of those is due is *quiet*: the feedback channels' and the distractor's
 ``on_tick`` return at once, the participant holds its action, and the null recorder of a
 design run only counts it if it is critical.
@@ -16,14 +17,19 @@ the controller's tick times and teaching flags, the critical-tick count, the vir
 the scheduler. The next tick — the one something was due at — is an ordinary
 :meth:`~labkit.study.trial_controller.TrialController.step`. There is still one trial loop: the
 stretch only runs ticks that the loop would have run with the same result, and
-``tests/study/test_quiet_ticks.py`` checks each tick's state, belief and criticality against the
-loop without it on seeded sessions of both protocols.
+``tests/study/test_quiet_ticks.py`` checks each tick's state, belief, criticality and prompt,
+and every recorded message, against the loop without it, bit for bit.
 
 It applies only where that equality holds by construction: the virtual clock, a null recorder
 (``tick_messages`` False), a simulated participant, the ``sim`` robot on its own time base, and
 the compiled inference (:class:`~labkit.autonomy.compiled.CompiledSharedAutonomy`, whose kernel
 the stretch calls). Everything else runs tick by tick as before. Design runs
 (``labkit simulate``, ``labkit fit-model``) turn it on; sessions and the demo do not.
+
+It stands in for those objects' own code, so it reads and writes their private state: the
+kinematic robot's position, orientation, time and velocity, its safety stage's watchdog, the
+inference's belief, goals and last prompt, the controller's tick bookkeeping. Eligibility
+checks the robot's and the inference's exact types: a subclass of either runs tick by tick.
 """
 
 from __future__ import annotations
