@@ -103,8 +103,11 @@ def main(quick: bool) -> None:
         run_participant_task(variant)
     reference_cpu, reference_record = _cpu(reference)
     per_tick_cpu, per_tick_record = _cpu(per_tick)
-    with _counting_quiet_ticks() as quiet:
-        cpu, record = _cpu(task)
+    from labkit.study.quiet_ticks import QuietTicks
+
+    quiet_before = QuietTicks.ticks_run
+    cpu, record = _cpu(task)
+    quiet = QuietTicks.ticks_run - quiet_before
     ticks = sum(t["ticks"] for t in record["trials"])
     if per_tick_record["trials"] != record["trials"]:
         raise RuntimeError("quiet ticks changed the session's trials; they must not")
@@ -113,7 +116,7 @@ def main(quick: bool) -> None:
     print(f"{'measure (' + name + ', one participant)':<52}{'value':>12}")
     print(f"{'trials':<52}{len(record['trials']):>12}")
     print(f"{'control ticks':<52}{ticks:>12,}")
-    print(f"{'ticks run in the quiet stretch':<52}{quiet[0] / max(ticks, 1):>12.0%}")
+    print(f"{'ticks run in the quiet stretch':<52}{quiet / max(ticks, 1):>12.0%}")
     for label, seconds in (("quiet ticks + kernel", cpu),
                            ("kernel, every tick", per_tick_cpu),
                            ("numpy reference", reference_cpu)):
@@ -121,25 +124,6 @@ def main(quick: bool) -> None:
         print(f"{'CPU per tick, us (' + label + ')':<52}{1e6 * seconds / max(ticks, 1):>12.1f}")
     _print_trials(record["trials"])
     _print_stages(per_tick, per_tick_cpu, ticks)
-
-
-@contextlib.contextmanager
-def _counting_quiet_ticks() -> Iterator[list[int]]:
-    """Counts the ticks the quiet stretch runs while the block runs."""
-    from labkit.study.quiet_ticks import QuietTicks
-
-    count = [0]
-    commit = QuietTicks._commit
-
-    def counted(self: QuietTicks, scheduler: Any, first_ns: int, n: int, critical: int) -> None:
-        count[0] += n
-        commit(self, scheduler, first_ns, n, critical)
-
-    QuietTicks._commit = counted  # type: ignore[method-assign]
-    try:
-        yield count
-    finally:
-        QuietTicks._commit = commit  # type: ignore[method-assign]
 
 
 def _cpu(task: Any) -> tuple[float, dict[str, Any]]:

@@ -127,13 +127,14 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
                 pose[3 + j] = rotvec[j] * w_or
             for j in range(dim):
                 s[j] = pose[j] if layout == LAYOUT_POSE else pose[select[j]]
-        if end_at_goal:  # 9., looked at first: it depends on this tick's state only
-            dist_sq = 0.0
-            for j in range(dim):
-                d = s[j] - final_target[j]
-                dist_sq += d * d
-            if dist_sq <= fc[F_TOLERANCE_SQ] * (1.0 + NEAR):  # reached, or too near to tell
-                return k, critical_ticks
+        # |s - final target|^2, for the goal (9., looked at first: it depends on this tick's
+        # state only) and for forgetting by progress.
+        dist_sq = 0.0
+        for j in range(dim):
+            d = s[j] - final_target[j]
+            dist_sq += d * d
+        if end_at_goal and dist_sq <= fc[F_TOLERANCE_SQ] * (1.0 + NEAR):  # or too near to tell
+            return k, critical_ticks
         # 3. moving goals (Task.goals_at) and forgetting (Task.forgetting_due)
         if ic[I_MOVING]:
             n_points = dense.shape[1]
@@ -158,21 +159,18 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
                         return k, critical_ticks
                 for j in range(dim):
                     new_goals[g, j] = dense[g, index, j]
+            targets = new_goals
         else:
-            new_goals[:, :] = goals
+            targets = goals
         if forgetting == FORGET_AT_TIME and t_s >= fc[F_FORGET_AT_S]:
             return k, critical_ticks
         if forgetting == FORGET_AT_PROGRESS:
-            dist_sq = 0.0
-            for j in range(dim):
-                d = s[j] - final_target[j]
-                dist_sq += d * d
             covered = fc[F_START_DISTANCE] - math.sqrt(dist_sq)
             if covered >= fc[F_FORGET_COVERED] - NEAR * fc[F_START_DISTANCE]:  # or too near
                 return k, critical_ticks
         # 4. inference (eqs. 1-5), then the prompt gate of SharedAutonomy.step
         updated, new_log, new_belief, _, a, crit, speed_sq = _tick(
-            log_belief, belief, new_goals, s, a_h, fc[F_BETA], fc[F_HORIZON], fc[F_MAX_SPEED],
+            log_belief, belief, targets, s, a_h, fc[F_BETA], fc[F_HORIZON], fc[F_MAX_SPEED],
             fc[F_REACH], fc[F_DEADBAND_SQ], fc[F_HUMAN_WEIGHT], fc[F_ROBOT_WEIGHT])
         if not (math.isfinite(crit) and math.isfinite(speed_sq)):
             return k, critical_ticks
@@ -203,7 +201,8 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
         ic[I_LAST_COMMAND_NS] = robot_ns
         ic[I_ROBOT_NS] = robot_ns + ic[I_ROBOT_DT_NS]
         velocity[:] = twist
-        goals[:, :] = new_goals
+        if ic[I_MOVING]:
+            goals[:, :] = new_goals
         if updated:
             log_belief[:] = new_log
             belief[:] = new_belief

@@ -64,6 +64,8 @@ class QuietTicks:
     #: seconds, as ``SharedAutonomy.step`` is given them); the tests compare these, with the
     #: ordinary ticks, to a run without the fast path.
     trace: ClassVar[list[tuple[float, np.ndarray, np.ndarray, bool]] | None] = None
+    #: Ticks run in the stretch by this process so far (benchmarks and tests read its change).
+    ticks_run: ClassVar[int] = 0
 
     @classmethod
     def for_trial(cls, controller: TrialController) -> QuietTicks | None:
@@ -213,6 +215,7 @@ class QuietTicks:
         c.s = self._out_s[n - 1].copy()
         c.t_ns = last_ns
         before, c.ticks = c.ticks, c.ticks + n
+        QuietTicks.ticks_run += n
         if before >> 7 != c.ticks >> 7:  # the display's every-128-ticks update, at the end
             c._show_live((last_ns - c.start_ns) / 1e9)
         trace = QuietTicks.trace

@@ -16,6 +16,7 @@ distance or a path-point tie that BLAS and the kernel could round apart.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -60,17 +61,11 @@ def trace(monkeypatch: pytest.MonkeyPatch) -> Trace:
 
 
 @pytest.fixture
-def quiet_count(monkeypatch: pytest.MonkeyPatch) -> list[int]:
-    """The number of ticks the stretch ran (so a test knows the fast path did run)."""
-    count = [0]
-    commit = QuietTicks._commit
-
-    def counted(self: QuietTicks, scheduler: Any, first_ns: int, n: int, critical: int) -> None:
-        count[0] += n
-        commit(self, scheduler, first_ns, n, critical)
-
-    monkeypatch.setattr(QuietTicks, "_commit", counted)
-    return count
+def quiet_count() -> Callable[[], int]:
+    """The number of ticks the stretch has run since the test began (so a test knows the fast
+    path did run)."""
+    before = QuietTicks.ticks_run
+    return lambda: QuietTicks.ticks_run - before
 
 
 def _assert_same_ticks(slow: Trace, fast: Trace) -> None:
@@ -135,26 +130,26 @@ def _assert_same_sessions(slow: dict, fast: dict) -> None:
 @pytest.mark.slow
 @pytest.mark.parametrize(("index", "seed"), [(0, 3), (1, 11)])
 def test_quiet_ticks_run_demo_quick_as_the_loop_does(
-        index: int, seed: int, trace: Trace, quiet_count: list[int]) -> None:
+        index: int, seed: int, trace: Trace, quiet_count: Callable[[], int]) -> None:
     protocol = load_protocol(bundled_protocol("demo-quick"))
     slow = _session(protocol, index, seed, False, trace)
-    assert quiet_count == [0]
+    assert quiet_count() == 0
     fast = _session(protocol, index, seed, True, trace)
     total = len(slow["ticks"])
-    assert total > 10_000 and quiet_count[0] > total // 2  # most ticks ran in the stretch
+    assert total > 10_000 and quiet_count() > total // 2  # most ticks ran in the stretch
     _assert_same_sessions(slow, fast)
 
 
 @pytest.mark.slow
 def test_quiet_ticks_run_every_mullen2021_task_as_the_loop_does(
-        trace: Trace, quiet_count: list[int]) -> None:
+        trace: Trace, quiet_count: Callable[[], int]) -> None:
     text = bundled_protocol("mullen2021").read_text()
     short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
     assert count >= 4
     protocol = parse_protocol(short, "<mullen2021, 12 s trials>")
     slow = _session(protocol, 2, 7, False, trace)
     fast = _session(protocol, 2, 7, True, trace)
-    assert quiet_count[0] > len(slow["ticks"]) // 2
+    assert quiet_count() > len(slow["ticks"]) // 2
     reasons = {r[0] for r in slow["results"]}
     assert reasons == {"goal_reached", "time_limit"}  # trials ended both ways
     assert {r[4]["forgetting_applied"] for r in slow["results"]} == {True, False}
@@ -209,17 +204,17 @@ def _assert_same_trials(task_id: str, limits: dict[str, Any], condition: str,
 ])
 def test_the_stretch_stops_at_every_clip(
         task_id: str, condition: str, limits: dict[str, Any], clip: str, trace: Trace,
-        quiet_count: list[int]) -> None:
+        quiet_count: Callable[[], int]) -> None:
     slow = _assert_same_trials(task_id, limits, condition, None, trace)
     assert slow[1][clip] > 100  # the safety stage clipped many ticks
-    assert quiet_count[0] > 1000  # and the stretch ran the others
+    assert quiet_count() > 1000  # and the stretch ran the others
     clips = [m for topic, _, m in slow[3] if topic == "/device/status" and clip.encode() in m]
     assert clips  # each clip episode's start was recorded, at the same ticks
 
 
 @pytest.mark.parametrize("condition", ["gui", "ar", "haptic", "ar_haptic"])
 def test_each_channel_ends_a_stretch_on_its_own(
-        condition: str, trace: Trace, quiet_count: list[int]) -> None:
+        condition: str, trace: Trace, quiet_count: Callable[[], int]) -> None:
     # A 31 Hz distractor, a 47 Hz AR view and a 23 Hz GUI: no grid hides another's frames
     # (at the shipped rates every AR, GUI and poll tick is also a distractor frame).
     text = bundled_protocol("mullen2021").read_text()
@@ -229,14 +224,14 @@ def test_each_channel_ends_a_stretch_on_its_own(
     assert n == 1 and "ar_frame_rate_hz: 47" in text and "gui_update_hz: 23" in text
     protocol = parse_protocol(text, "<mullen2021, co-prime frame rates>")
     slow = _assert_same_trials("sorting", {}, condition, protocol, trace)
-    assert quiet_count[0] > 1000
+    assert quiet_count() > 1000
     frames = {"gui": "/gui/state", "ar": "/ar/scene", "haptic": "/autonomy/prompt",
               "ar_haptic": "/ar/scene"}[condition]
     assert any(topic == frames for topic, _, _ in slow[3])
 
 
 def test_a_task_of_some_pose_components_runs_as_the_loop_does(
-        trace: Trace, quiet_count: list[int]) -> None:
+        trace: Trace, quiet_count: Callable[[], int]) -> None:
     # demo-quick's Placing with the state x, y, z, rz: the "selected" layout, and a twist
     # that turns the gripper about z alone.
     text = bundled_protocol("demo-quick").read_text()
@@ -250,18 +245,18 @@ def test_a_task_of_some_pose_components_runs_as_the_loop_does(
     protocol = parse_protocol(text, "<demo-quick, Placing in x, y, z, rz>")
     assert protocol.task("placing")._layout == "selected"
     slow = _assert_same_trials("placing", {}, "ar_haptic", protocol, trace)
-    assert quiet_count[0] > 1000
+    assert quiet_count() > 1000
     assert abs(slow[2][3:] - np.asarray(protocol.task("placing").start_rotvec)).max() > 1e-3
 
 
 def test_a_stretch_longer_than_its_buffer_is_several_calls(
-        monkeypatch: pytest.MonkeyPatch, trace: Trace, quiet_count: list[int]) -> None:
+        monkeypatch: pytest.MonkeyPatch, trace: Trace, quiet_count: Callable[[], int]) -> None:
     monkeypatch.setattr(labkit.study.quiet_ticks, "_MAX_TICKS", 3)
     _assert_same_trials("placing", {}, "ar_haptic", None, trace)
-    assert quiet_count[0] > 1000
+    assert quiet_count() > 1000
 
 
-def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: list[int]) -> None:
+def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: Callable[[], int]) -> None:
     # Every tick with C > 0 is critical and prompts come every 0.255 s: on the 1 kHz grid the
     # gate t - t_last >= refractory opens exactly on a tick, between the frames.
     text = bundled_protocol("mullen2021").read_text()
@@ -274,13 +269,13 @@ def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: list[int])
     trace.clear()
     fast = _trial("sorting", True, {}, "ar", protocol)
     assert slow[0].metrics["prompt_count"] > 20
-    assert quiet_count[0] > 1000
+    assert quiet_count() > 1000
     _assert_same_ticks(slow_ticks, trace)
     assert fast == slow
 
 
 def test_the_stretch_stops_at_forgetting_by_the_clock(
-        trace: Trace, quiet_count: list[int]) -> None:
+        trace: Trace, quiet_count: Callable[[], int]) -> None:
     # The shipped protocols forget at a fraction of the way; this one at 3.005 s, a tick on
     # no frame's or decision's grid.
     text = bundled_protocol("mullen2021").read_text()
@@ -291,7 +286,7 @@ def test_the_stretch_stops_at_forgetting_by_the_clock(
     slow_ticks = list(trace)
     trace.clear()
     fast = _trial("forgetting", True, {}, "ar", protocol)
-    assert slow[0].metrics["forgetting_applied"] and quiet_count[0] > 1000
+    assert slow[0].metrics["forgetting_applied"] and quiet_count() > 1000
     _assert_same_ticks(slow_ticks, trace)
     assert fast == slow
 
@@ -341,16 +336,16 @@ class _Dropping:
 
 
 @pytest.mark.slow
-def test_design_tasks_run_quiet_ticks(quiet_count: list[int],
+def test_design_tasks_run_quiet_ticks(quiet_count: Callable[[], int],
                                       monkeypatch: pytest.MonkeyPatch) -> None:
     task = ParticipantTask(bundled_protocol("demo-quick").read_text(),
                            SimulatedParticipant.from_protocol, seed=2, replicate=0, index=0)
     fast = run_participant_task(task)
-    ran = quiet_count[0]
+    ran = quiet_count()
     assert ran > sum(t["ticks"] for t in fast["trials"]) // 4
     monkeypatch.setattr(QuietTicks, "for_trial", classmethod(lambda cls, controller: None))
     slow = run_participant_task(task)
-    assert quiet_count[0] == ran  # the second run went tick by tick
+    assert quiet_count() == ran  # the second run went tick by tick
     fast.pop("cpu_s"), slow.pop("cpu_s")
     assert fast == slow  # the same record, with the kernel on every tick
 
