@@ -49,8 +49,8 @@ from labkit.record.mcap_scan import McapScan, scan_mcap
 from labkit.record.mcap_writer import McapWriter
 from labkit.record.paths import file_sha256
 
-__all__ = ["RecoveryReport", "default_output", "recover", "recover_once", "recovered_copies",
-           "recovered_from"]
+__all__ = ["RecoveryReport", "default_output", "recover", "recover_once", "recover_trial_file",
+           "recovered_copies", "recovered_from"]
 
 
 @dataclass(frozen=True)
@@ -223,6 +223,24 @@ def recover_once(path: str | os.PathLike[str]) -> RecoveryReport:
                                                                    scan.end_ns or scan.start_ns))
         output = source.with_name(f"{source.name}.recovered-{n}.mcap")
     raise RecordError(f"{source} has 98 earlier recoveries beside it; remove the partial ones")
+
+
+def recover_trial_file(path: str | os.PathLike[str]) -> RecoveryReport | None:
+    """Recover the file of a trial whose process was killed; ``None``: it recorded nothing.
+
+    A recording's start is written under a temporary name (:class:`~labkit.record.recorder.
+    TrialRecorder`), so a kill before it took the file's name leaves only that temporary,
+    which is removed. An empty file (a power cut as the file was made, or a file of an older
+    labkit, which made it before writing its start) holds nothing and is removed too.
+    Anything else is recovered by :func:`recover_once`.
+    """
+    source = Path(path)
+    remove_stale_temporaries(source.parent, source.name)
+    if source.is_file() and source.stat().st_size == 0:
+        source.unlink()
+    if not source.is_file():
+        return None
+    return recover_once(source)
 
 
 def _report(scan: McapScan, source: Path, output: Path, kept: dict[int, int], sha256: str,

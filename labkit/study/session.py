@@ -500,35 +500,22 @@ class _Runner:
 
     # -- recovery -------------------------------------------------------------------------
     def recover_interrupted(self, outcome: SessionOutcome) -> None:
-        from labkit.record.atomic import remove_stale_temporaries
-        from labkit.record.recover import recover_once
+        from labkit.record.recover import recover_trial_file
 
         for trial in self.ledger.trials(self.code, session_id=outcome.session_id):
             if trial.state is not TrialState.RUNNING:
                 continue
-            detail = "no file was written"
-            summary = None
-            written = False
-            if trial.mcap_path:
-                source = self.ledger.folder / trial.mcap_path
-                # A recording's start is written under a temporary name (TrialRecorder): a
-                # kill before it took the file's name leaves only that.
-                remove_stale_temporaries(source.parent, source.name)
-                if source.is_file() and source.stat().st_size == 0:
-                    # Nothing reached the disk (a power cut as the file was made, or a file
-                    # of an older labkit, which made it before writing its start).
-                    source.unlink()
-                    detail = "its file was empty (removed)"
-                elif source.is_file():
-                    report = recover_once(source)
-                    summary, written = report, True
-                    span = ((report.last_log_time_ns or 0) - (report.first_log_time_ns or 0)) / 1e9
-                    detail = (f"kept {report.message_count} messages ({span:.2f} s) in "
-                              f"{report.output.name}")
+            report = (recover_trial_file(self.ledger.folder / trial.mcap_path)
+                      if trial.mcap_path else None)
+            detail = "no recording was written"
+            if report is not None:
+                span = ((report.last_log_time_ns or 0) - (report.first_log_time_ns or 0)) / 1e9
+                detail = (f"kept {report.message_count} messages ({span:.2f} s) in "
+                          f"{report.output.name}")
             self.ledger.trial_aborted(
                 trial.id, "interrupted: the session process ended during the trial "
                 f"(crash, SIGKILL or power loss); {detail}", end_reason=EndReason.CRASH,
-                summary=summary, file_written=written)
+                summary=report, file_written=report is not None)
             outcome.recovered.append(f"trial {trial.id}: {detail}")
             self.ui.trial_recovered(trial, detail)
 

@@ -160,8 +160,7 @@ def test_a_trial_killed_as_its_file_was_made_resumes_and_audits_clean(
     with open_study(study) as ledger:
         trial = next(t for t in ledger.trials("P01") if t.id == trial_id)
     assert trial.state.value == "aborted" and trial.mcap_path is None, trial
-    assert ("no file was written" if left == "temporary start" else "empty") in (
-        trial.abort_reason or "")
+    assert "no recording was written" in (trial.abort_reason or "")
     _audit_ok(study)
 
 
