@@ -27,9 +27,11 @@ import difflib
 import hashlib
 import json
 import sqlite3
+import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from mcap.reader import make_reader
 
 GOLDENS = Path(__file__).resolve().parent / "goldens"
@@ -147,6 +149,47 @@ def test_canonical_tables_ignore_row_order_and_float_noise(tmp_path) -> None:
     with sqlite3.connect(db) as con:
         con.execute("UPDATE m SET value = 0.31 WHERE code = 'b'")
     assert canonical_table(db, "SELECT code, value FROM m") != text  # a real change shows
+
+
+#: A second numeric environment on the same machine, as another CPU would give one: OpenBLAS
+#: on its oldest x86-64 kernel (SSE3) instead of the one it picks for this CPU, numpy without
+#: its AVX2/AVX-512 loops, numba compiling for a generic x86-64 instead of this CPU. If any
+#: number a trial records went through BLAS or a CPU-dispatched numpy loop, or through code
+#: numba compiles differently per CPU, the two runs' recordings differ.
+OTHER_CPU_ENV = {"OPENBLAS_CORETYPE": "Prescott", "NPY_DISABLE_CPU_FEATURES": "X86_V3 X86_V4",
+                 "NUMBA_CPU_NAME": "generic"}
+
+
+def _quick_demo_digests(home: Path, extra_env: dict[str, str]) -> dict[str, str]:
+    """Run a two-participant seeded quick demo; each trial's record digest, by position."""
+    out = home / "demo"
+    env = {"COLUMNS": "160", "PATH": "/usr/bin:/bin", "HOME": str(home),
+           "NUMBA_CACHE_DIR": str(home / "numba-cache"), **extra_env}
+    proc = subprocess.run(
+        [sys.executable, "-m", "labkit", "demo", "--quick", "--participants", "2", "--out",
+         str(out), "--seed", "3"],
+        capture_output=True, text=True, timeout=900, check=False, env=env)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    with sqlite3.connect(f"file:{out / 'study.db'}?mode=ro", uri=True) as con:
+        rows = con.execute(
+            "SELECT p.code, t.position, t.attempt, t.mcap_path FROM trial t "
+            "JOIN session s ON s.id = t.session_id "
+            "JOIN participant p ON p.id = s.participant_id").fetchall()
+    assert rows, "the demo recorded no trial"
+    return {f"{code} trial {position}.{attempt}": mcap_records_sha256(out / path)
+            for code, position, attempt, path in rows}
+
+
+@pytest.mark.slow
+def test_another_blas_kernel_and_simd_level_record_the_same_bytes(tmp_path) -> None:
+    """The seeded trials are bit-identical under two numeric environments of one machine."""
+    this_cpu = _quick_demo_digests(tmp_path / "this", {})
+    other_cpu = _quick_demo_digests(tmp_path / "other", OTHER_CPU_ENV)
+    differing = sorted(k for k in this_cpu if this_cpu[k] != other_cpu.get(k))
+    assert not differing, (
+        f"trials {differing} of {len(this_cpu)} recorded other bytes under {OTHER_CPU_ENV}: "
+        "some recorded number depends on the BLAS kernel, numpy's SIMD level or numba's "
+        "target CPU (see docs/numerics.md)")
 
 
 if __name__ == "__main__":  # regenerate: python tests/test_goldens.py <quick-demo study folder>
