@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from labkit.autonomy import kernel
 from labkit.autonomy._validate import (
     as_belief,
     as_state_and_goals,
@@ -76,8 +75,8 @@ def assistive_action(
     belief = as_belief(belief, goals.shape[0])
     horizon = check_positive(horizon, "horizon")
     reach = horizon * check_positive(max_speed, "max_speed")
-    a_r, _ = _assist(belief, goals - s, reach=reach, horizon=horizon)
-    return a_r
+    a_r, _ = kernel.at_rest(belief, s, goals, horizon, reach)
+    return a_r  # type: ignore[no-any-return]
 
 
 def blend(a_h: ArrayLike, a_r: ArrayLike, *, alpha: float) -> FloatArray:
@@ -117,31 +116,5 @@ def blend(a_h: ArrayLike, a_r: ArrayLike, *, alpha: float) -> FloatArray:
     a_h = as_vector(a_h, "a_h")
     a_r = as_vector(a_r, "a_r", a_h.shape[0])
     alpha = check_fraction(alpha, "alpha")
-    return _blend(a_h, a_r, 1.0 - alpha, alpha)
-
-
-def _blend(a_h: FloatArray, a_r: FloatArray, human: float | FloatArray,
-           robot: float | FloatArray) -> FloatArray:
-    """``human * a_h + robot * a_r`` with ``human`` = 1 - alpha and ``robot`` = alpha.
-
-    The weights may be 0-d arrays: the per-tick caller keeps them so, which halves the cost of
-    each product (numpy converts a Python float on every call); the values are the same.
-    """
-    return human * a_h + robot * a_r
-
-
-def _assist(
-    belief: FloatArray, diff: FloatArray, *, reach: float, horizon: float
-) -> tuple[FloatArray, float]:
-    """a_r from a normalised belief and the offsets ``g - s`` (G, D); ``reach`` = Delta v_max.
-
-    Also returns the regret of standing still for a goal at the belief-weighted mean offset
-    m = sum_g b(g) (g - s), m' (2 |m| - m') with m' = min(|m|, reach), computed exactly as
-    :func:`~labkit.autonomy.model._rest_regret` does per goal, which the criticality needs.
-    """
-    # ndarray.dot is the same BLAS product as ``@`` for these shapes, with less call overhead.
-    mean_offset = belief.dot(diff)
-    distance = math.sqrt(float(mean_offset.dot(mean_offset)))
-    covered = min(distance, reach)
-    mean_offset *= (covered / distance if distance > reach else 1.0) / horizon
-    return mean_offset, covered * (2.0 * distance - covered)
+    # Elementwise, so the same bits as the tick's own blend in labkit.autonomy.kernel.infer.
+    return (1.0 - alpha) * a_h + alpha * a_r  # type: ignore[no-any-return]

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from labkit.autonomy import kernel
 from labkit.autonomy._validate import (
     as_belief,
     as_state_and_goals,
@@ -14,7 +13,6 @@ from labkit.autonomy._validate import (
     check_nonnegative,
     check_positive,
 )
-from labkit.autonomy.model import _offsets, _rest_regret
 
 __all__ = ["update_belief"]
 
@@ -100,64 +98,8 @@ def update_belief(
     horizon = check_positive(horizon, "horizon")
     max_speed = check_positive(max_speed, "max_speed")
     reach = horizon * max_speed
-    diff, dist2 = _offsets(s, goals)
-    with np.errstate(divide="ignore"):
-        log_prior = np.log(belief)
-    _, posterior = _log_update(
-        log_prior,
-        diff,
-        a_h,
-        _rest_regret(dist2, reach),
-        beta=beta,
-        horizon=horizon,
-        speed_sq=float(a_h @ a_h),
-        max_speed=max_speed,
-    )
-    return posterior
-
-
-def _log_update(
-    log_belief: FloatArray,
-    diff: FloatArray,
-    a_h: FloatArray,
-    regret: FloatArray,
-    *,
-    beta: float,
-    horizon: float,
-    speed_sq: float,
-    max_speed: float,
-) -> tuple[FloatArray, FloatArray]:
-    """The posterior's logarithm and the posterior, from the prior's logarithm (-inf for 0).
-
-    ``diff`` is g - s (G, D), ``regret`` is Q_g(s, a_g) - Q_g(s, 0) (G,) and ``speed_sq`` is
-    |a_h|^2. Since Q_g(s, a_h) - Q_g(s, 0) = 2 horizon (g - s).a_h - horizon^2 |a_h|^2, the
-    log-posterior is, up to the constant c = beta horizon^2 |a_h|^2 that normalisation removes,
-    log b(g) + 2 beta horizon (g - s).a_h - beta regret_g: one matrix-vector product.
-
-    Exponentiating needs no shift by the maximum when nothing can overflow: the log-prior is
-    normalised (largest entry <= 0) and, for a command inside the speed ball, every
-    beta [Q_g(s, a_h) - Q_g(s, a_g)] <= 0 because a_g is the best action in the ball, so every
-    entry is <= c. Otherwise (a command outside the ball, c > 700, or a sum that underflowed)
-    the largest entry is subtracted first and the largest term is exp(0) = 1. So the result is
-    never NaN or all zero, and the stored logarithm stays finite where the posterior underflows
-    to 0, so such a goal can still recover.
-    """
-    log_post = diff.dot(a_h)
-    log_post *= 2.0 * beta * horizon
-    log_post -= beta * regret
-    log_post += log_belief
-    safe = speed_sq <= max_speed * max_speed and beta * horizon * horizon * speed_sq <= 700.0
-    if safe:
-        posterior = np.exp(log_post)
-        total = float(np.add.reduce(posterior))
-    if not safe or not total > _SMALLEST_SAFE_TOTAL:
-        log_post -= log_post.max()
-        posterior = np.exp(log_post)
-        total = float(np.add.reduce(posterior))  # >= 1: the largest term is exp(0)
-    posterior /= total
-    log_post -= math.log(total)
-    return log_post, posterior
-
-
-# Below this sum the largest posterior term may be denormal or zero: shift before normalising.
-_SMALLEST_SAFE_TOTAL = 1e-250
+    # Always an update (a deadband of -1): ignoring commands is SharedAutonomy's job.
+    _, _, posterior, _, _, _, _ = kernel.infer(
+        kernel.log_of(belief), belief, goals, s, a_h, beta, horizon, max_speed, reach, -1.0,
+        1.0, 0.0)
+    return posterior  # type: ignore[no-any-return]

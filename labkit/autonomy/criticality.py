@@ -5,9 +5,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from labkit.autonomy import kernel
 from labkit.autonomy._validate import as_belief, as_state_and_goals, check_positive
-from labkit.autonomy.assistance import _assist
-from labkit.autonomy.model import _offsets, _rest_regret
 
 __all__ = ["criticality"]
 
@@ -77,19 +76,5 @@ def criticality(
     belief = as_belief(belief, goals.shape[0])
     horizon = check_positive(horizon, "horizon")
     reach = horizon * check_positive(max_speed, "max_speed")
-    diff, dist2 = _offsets(s, goals)
-    _, mean_regret = _assist(belief, diff, reach=reach, horizon=horizon)
-    return _criticality(belief, _rest_regret(dist2, reach), mean_regret)
-
-
-def _criticality(belief: FloatArray, regret: FloatArray, mean_regret: float) -> float:
-    """C(s) from the goals' regrets of standing still and that of their weighted mean offset.
-
-    Q_g(s, a_g) - Q_g(s, a_r) = regret_g + Q_g(s, 0) - Q_g(s, a_r). With m = sum_g b(g) d_g and
-    w = horizon * a_r = k m (k = min(1, reach / |m|)), sum_g b(g) (|d_g|^2 - |d_g - w|^2)
-    = 2 w . m - |w|^2 = k (2 - k) |m|^2, which is ``mean_regret`` = m' (2 |m| - m'),
-    m' = min(|m|, reach). For a point mass m is the goal's own offset, so both terms are
-    computed alike and C is exactly 0.
-    """
-    value = float(belief.dot(regret)) - mean_regret
-    return 0.0 if value < 0.0 else value  # a NaN passes, for the caller's finiteness check
+    _, crit = kernel.at_rest(belief, s, goals, horizon, reach)
+    return float(crit)

@@ -209,18 +209,3 @@ def _offsets(s: FloatArray, goals: FloatArray) -> tuple[FloatArray, FloatArray]:
     """``g - s`` for every goal, (G, D), and its squared norm, (G,) (= -Q_g(s, 0))."""
     diff = goals - s
     return diff, _rowwise_sq_norm(diff)
-
-
-def _rest_regret(dist2: FloatArray, reach: float | FloatArray) -> FloatArray:
-    """Q_g(s, a_g) - Q_g(s, 0) >= 0: how much better the best step is than standing still.
-
-    With r = |g - s| and R = horizon * max_speed (``reach``, metres), the best step covers
-    m = min(r, R), so the regret is r^2 - (r - m)^2 = m (2 r - m): no division (a goal may equal
-    the state) and no cancellation between two large squares for distant goals.
-    """
-    r = np.sqrt(dist2)
-    covered = np.minimum(r, reach)
-    r += r  # 2 r, exactly (cheaper than multiplying by a Python float)
-    r -= covered
-    r *= covered
-    return r

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from labkit.autonomy import kernel
 from labkit.autonomy._validate import (
     as_belief,
     as_prompts,
@@ -24,11 +23,6 @@ FloatArray = NDArray[np.float64]
 #: closer gains cannot be told apart.
 TIE_TOLERANCE_BITS = 1e-13
 
-_LN2 = math.log(2.0)
-# Keeps 0 * log(0) at 0 without a warning; below every probability that matters.
-_TINY = 1e-300
-# Turns tanh(x) into the pair of probabilities (sigmoid(2x), sigmoid(-2x)) in one broadcast.
-_PAIR_SIGNS = np.array([[0.5], [-0.5]])
 
 
 def information_gain(
@@ -111,7 +105,7 @@ def information_gain(
     beta = check_nonnegative(beta, "beta")
     horizon = check_positive(horizon, "horizon")
     weights, offsets = _prompt_coefficients(prompts, beta=beta, horizon=horizon)
-    return _information_gain(belief, goals - s, weights, offsets)
+    return kernel.information_gain(belief, goals, s, weights, offsets)  # type: ignore[no-any-return]
 
 
 def select_prompt(
@@ -167,43 +161,15 @@ def select_prompt(
 def _prompt_coefficients(
     prompts: FloatArray, *, beta: float, horizon: float
 ) -> tuple[FloatArray, FloatArray]:
-    """Per prompt, ``w`` (U, D) and ``c`` (U, 1) with beta (Q_1 - Q_2) / 2 = w . (g - s) - c.
+    """Per prompt, ``w`` (U, D) and ``c`` (U,) with beta (Q_1 - Q_2) / 2 = w . (g - s) - c.
 
     Depends only on the prompts and the parameters, so :class:`SharedAutonomy` computes it once.
     """
     first, second = prompts[:, 0, :], prompts[:, 1, :]
     weights = beta * horizon * (first - second)
-    sq_first = np.einsum("ij,ij->i", first, first)
-    sq_second = np.einsum("ij,ij->i", second, second)
-    offsets = 0.5 * beta * horizon * horizon * (sq_first - sq_second)
-    return np.ascontiguousarray(weights), offsets[:, np.newaxis]
-
-
-def _information_gain(
-    belief: FloatArray, diff: FloatArray, weights: FloatArray, offsets: FloatArray
-) -> FloatArray:
-    """Bits per prompt from a normalised belief, the offsets ``g - s`` and the coefficients."""
-    half_logit = weights @ diff.T  # (U, G)
-    half_logit -= offsets
-    np.tanh(half_logit, out=half_logit)
-    # P[u, i, g] = P(a_i | u, s, g) = (1 +/- tanh(beta (Q_1 - Q_2) / 2)) / 2
-    p = half_logit[:, np.newaxis, :] * _PAIR_SIGNS
-    p += 0.5
-    p_log_p = np.log(p + _TINY)
-    p_log_p *= p
-    answer = p @ belief  # (U, 2): P(a_i | u, s) under the belief
-    gain = p_log_p @ belief  # sum_g b(g) P log P = -E_g[H(answer | g)]
-    answer_log = np.log(answer + _TINY)
-    answer_log *= answer
-    gain -= answer_log  # + H(answer)
-    bits = gain @ _NATS_TO_BITS_PAIR
-    # The mutual information of a binary answer lies in [0, 1] bit; clip the rounding.
-    np.maximum(bits, 0.0, out=bits)
-    np.minimum(bits, 1.0, out=bits)
-    return bits
-
-
-_NATS_TO_BITS_PAIR = np.full(2, 1.0 / _LN2)
+    offsets = 0.5 * beta * horizon * horizon * (kernel.row_sq_norms(first)
+                                                - kernel.row_sq_norms(second))
+    return np.ascontiguousarray(weights), offsets
 
 
 def _best_prompt(bits: FloatArray) -> int:

@@ -4,7 +4,9 @@
 control tick (1 kHz in a study), sharing the intermediates between them. Its inputs are checked
 once, when they are given (construction, :meth:`~SharedAutonomy.set_goals`,
 :meth:`~SharedAutonomy.reset`); :meth:`~SharedAutonomy.step` only checks shapes and that the
-tick's results are finite, and keeps its state unchanged when they are not.
+tick's results are finite, and keeps its state unchanged when they are not. The arithmetic of a
+tick is :mod:`labkit.autonomy.kernel`'s, the one implementation of eqs. 1-8 (the public
+functions of this package call it too), so a tick gives the same bits on every CPU.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from labkit.autonomy import kernel
 from labkit.autonomy._validate import (
     NonFiniteError,
     ShapeError,
@@ -26,11 +29,7 @@ from labkit.autonomy._validate import (
     check_positive,
     check_threshold,
 )
-from labkit.autonomy.assistance import _assist, _blend
-from labkit.autonomy.belief import _log_update
-from labkit.autonomy.criticality import _criticality
-from labkit.autonomy.model import _offsets, _rest_regret
-from labkit.autonomy.prompts import _best_prompt, _information_gain, _prompt_coefficients
+from labkit.autonomy.prompts import _best_prompt, _prompt_coefficients
 
 __all__ = ["SharedAutonomy", "Tick"]
 
@@ -168,13 +167,10 @@ class SharedAutonomy:
         self._goals = _read_only(as_goals(goals).copy())
         g, d = self._goals.shape
         self._alpha = check_fraction(alpha, "alpha")
-        # The blend's weights as 0-d arrays (see assistance._blend).
-        self._human_weight, self._robot_weight = np.array(1.0 - self._alpha), np.array(self._alpha)
         self._beta = check_nonnegative(beta, "beta")
         self._horizon = check_positive(horizon, "horizon")
         self._max_speed = check_positive(max_speed, "max_speed")
         self._reach = self._horizon * self._max_speed
-        self._reach_array = np.array(self._reach)  # for the per-tick np.minimum (see _blend)
         self._deadband = check_nonnegative(deadband, "deadband")
         self._deadband_sq = self._deadband * self._deadband
         self._sigma = check_threshold(sigma, "sigma")
@@ -259,17 +255,20 @@ class SharedAutonomy:
         if s.shape != self._vector_shape or a_h.shape != self._vector_shape:
             bad, arg = (s, "s") if s.shape != self._vector_shape else (a_h, "a_h")
             raise ShapeError(arg, f"(D,) = {self._vector_shape}", bad.shape)
-        diff, log_belief, belief, a_r, a, crit, updated, speed_sq = self._infer(s, a_h)
+        updated, log_belief, belief, a_r, a, crit, speed_sq = kernel.infer(
+            self._log_belief, self._belief, self._goals, s, a_h, self._beta, self._horizon,
+            self._max_speed, self._reach, self._deadband_sq, 1.0 - self._alpha, self._alpha)
         # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
         if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):
             raise NonFiniteError(_first_non_finite(s=s, a_h=a_h, t=t))
+        if not updated:  # the state's own arrays, whatever numba hands back for them
+            log_belief, belief = self._log_belief, self._belief
         critical = crit > self._sigma
         prompt = None
         gain = None
         if critical and t - self._last_prompt_t >= self._refractory_s:
-            if diff is None:
-                diff = self._goals - s
-            gain = _information_gain(belief, diff, self._prompt_weights, self._prompt_offsets)
+            gain = kernel.information_gain(belief, self._goals, s, self._prompt_weights,
+                                           self._prompt_offsets)
             prompt = _best_prompt(gain)
             self._last_prompt_t = t
         if updated:
@@ -277,41 +276,8 @@ class SharedAutonomy:
             self._log_belief, self._belief = log_belief, belief
         return Tick(t, belief, a_r, a, crit, critical, prompt, gain, updated)
 
-    def _infer(self, s: FloatArray, a_h: FloatArray) -> tuple[
-            FloatArray | None, FloatArray, FloatArray, FloatArray, FloatArray, float, bool, float]:
-        """Eqs. 1-5 for one tick, leaving the state alone (:meth:`step` commits it).
-
-        Returns ``(diff, log_belief, belief, a_r, a, criticality, updated, speed_sq)``: the
-        offsets ``g - s`` (or None, for :meth:`step` to compute on a prompt tick), the
-        updated belief and its logarithm (the current ones when not ``updated``), eqs. 2, 1
-        and 5, and :math:`\\lVert a_h \\rVert^2`. A compiled kernel overrides this
-        (:class:`labkit.autonomy.compiled.CompiledSharedAutonomy`).
-        """
-        diff, dist2 = _offsets(s, self._goals)
-        regret = _rest_regret(dist2, self._reach_array)
-        speed_sq = float(a_h.dot(a_h))
-        updated = speed_sq > self._deadband_sq
-        if updated:
-            log_belief, belief = _log_update(
-                self._log_belief,
-                diff,
-                a_h,
-                regret,
-                beta=self._beta,
-                horizon=self._horizon,
-                speed_sq=speed_sq,
-                max_speed=self._max_speed,
-            )
-        else:
-            log_belief, belief = self._log_belief, self._belief
-        a_r, mean_regret = _assist(belief, diff, reach=self._reach, horizon=self._horizon)
-        crit = _criticality(belief, regret, mean_regret)
-        a = _blend(a_h, a_r, self._human_weight, self._robot_weight)
-        return diff, log_belief, belief, a_r, a, crit, updated, speed_sq
-
     def _set_belief(self, belief: FloatArray) -> None:
-        with np.errstate(divide="ignore"):  # log(0) = -inf: a goal ruled out stays ruled out
-            self._log_belief = np.log(belief)
+        self._log_belief = kernel.log_of(belief)  # -inf for 0: a ruled-out goal stays out
         self._belief = _read_only(belief)
 
 

@@ -6,9 +6,8 @@ inside the speed ball, 3 prompts) through :class:`labkit.autonomy.SharedAutonomy
 checking that both give the same outputs. "prompt every tick" uses ``sigma = -inf`` and
 ``refractory_s = 0``, so every tick computes the information gain of every prompt;
 "non-critical" uses ``sigma = inf`` (no prompt), which is the common tick of a trial.
-``ratio`` = inline time / step time (>= 1 means step is at least as fast). "compiled" is the
-non-critical tick of :class:`labkit.autonomy.compiled.CompiledSharedAutonomy`, the kernel
-design runs use, checked against the inline tick too. Times are the
+``ratio`` = inline time / step time (>= 1 means step is at least as fast); the step is the
+compiled tick of :mod:`labkit.autonomy.kernel`, the one every trial runs. Times are the
 thread's CPU time (so other processes on a busy machine inflate them less than wall time), the
 best of several repeats of the mean over the sequence, on one core.
 """
@@ -111,9 +110,8 @@ def _time_per_call(run: Callable[[], object], n: int, repeats: int) -> float:
     return best
 
 
-def _make(goals: FloatArray, prompts: FloatArray, sigma: float,
-          cls: type[SharedAutonomy] = SharedAutonomy) -> SharedAutonomy:
-    return cls(
+def _make(goals: FloatArray, prompts: FloatArray, sigma: float) -> SharedAutonomy:
+    return SharedAutonomy(
         goals,
         alpha=ALPHA,
         beta=BETA,
@@ -126,10 +124,9 @@ def _make(goals: FloatArray, prompts: FloatArray, sigma: float,
     )
 
 
-def _check_same(goals: FloatArray, prompts: FloatArray, ticks: list,
-                cls: type[SharedAutonomy] = SharedAutonomy) -> None:
-    """Raise if ``cls.step`` and the inline tick disagree on any output of any tick."""
-    autonomy = _make(goals, prompts, -np.inf, cls)
+def _check_same(goals: FloatArray, prompts: FloatArray, ticks: list) -> None:
+    """Raise if ``SharedAutonomy.step`` and the inline tick disagree on any output of any tick."""
+    autonomy = _make(goals, prompts, -np.inf)
     state = _InlineState(np.full(goals.shape[0], 1.0 / goals.shape[0]))
     for t, s, a_h in ticks:
         tick = autonomy.step(t, s, a_h)
@@ -145,19 +142,16 @@ def _check_same(goals: FloatArray, prompts: FloatArray, ticks: list,
             and tick.prompt == prompt
         )
         if not same:
-            raise RuntimeError(f"{cls.__name__}.step and the inline tick differ at t = {t}")
+            raise RuntimeError(f"SharedAutonomy.step and the inline tick differ at t = {t}")
 
 
 def _bench_shape(g: int, d: int, n: int, repeats: int) -> dict[str, float]:
-    from labkit.autonomy.compiled import CompiledSharedAutonomy
-
     goals, prompts, ticks = _scenario(g, d, n, seed=g * 100 + d)
     _check_same(goals, prompts, ticks[: min(n, 300)])
-    _check_same(goals, prompts, ticks[: min(n, 300)], CompiledSharedAutonomy)
 
-    def run_step(sigma: float, cls: type[SharedAutonomy] = SharedAutonomy) -> Callable[[], object]:
+    def run_step(sigma: float) -> Callable[[], object]:
         def run() -> None:
-            autonomy = _make(goals, prompts, sigma, cls)
+            autonomy = _make(goals, prompts, sigma)
             step = autonomy.step
             for t, s, a_h in ticks:
                 step(t, s, a_h)
@@ -172,8 +166,7 @@ def _bench_shape(g: int, d: int, n: int, repeats: int) -> dict[str, float]:
     step_us = _time_per_call(run_step(-np.inf), n, repeats)
     inline_us = _time_per_call(run_inline, n, repeats)
     quiet_us = _time_per_call(run_step(np.inf), n, repeats)
-    compiled_us = _time_per_call(run_step(np.inf, CompiledSharedAutonomy), n, repeats)
-    return {"step": step_us, "inline": inline_us, "quiet": quiet_us, "compiled": compiled_us}
+    return {"step": step_us, "inline": inline_us, "quiet": quiet_us}
 
 
 def main(quick: bool) -> None:
@@ -186,14 +179,14 @@ def main(quick: bool) -> None:
     print()
     print(
         "|  G |  D | step, prompt every tick (µs) | inline numpy (µs) | ratio | "
-        "step, non-critical (µs) | compiled, non-critical (µs) | steps/s (prompt every tick) |"
+        "step, non-critical (µs) | steps/s (prompt every tick) |"
     )
-    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---:|---:|---:|---:|---:|---:|---:|")
     for g, d in SHAPES:
         r = _bench_shape(g, d, n, repeats)
         print(
             f"| {g:2d} | {d:2d} | {r['step']:.1f} | {r['inline']:.1f} | "
-            f"{r['inline'] / r['step']:.2f} | {r['quiet']:.1f} | {r['compiled']:.1f} | "
+            f"{r['inline'] / r['step']:.2f} | {r['quiet']:.1f} | "
             f"{1e6 / r['step']:,.0f} |"
         )
     print()

@@ -14,7 +14,7 @@ def test_bench_autonomy_quick_prints_every_shape(capsys):
     assert [tuple(int(x) for x in row.split("|")[1:3]) for row in rows] == bench.SHAPES
     for row in rows:
         cells = [c.strip() for c in row.split("|")[3:-1]]
-        assert len(cells) == 6 and all(float(c.replace(",", "")) > 0 for c in cells)
+        assert len(cells) == 5 and all(float(c.replace(",", "")) > 0 for c in cells)
 
 
 def test_the_check_against_the_inline_tick_catches_a_difference(monkeypatch):

@@ -1,21 +1,22 @@
-"""The compiled kernel on the reference's hard cases: the same ticks, the same errors.
+"""The compiled tick on the hard cases: the definitions' results, the same errors.
 
-:class:`~labkit.autonomy.compiled.CompiledSharedAutonomy` runs in lock step with
-:class:`~labkit.autonomy.SharedAutonomy` through the cases where the belief update takes its
-other branch (a command outside the speed ball, a rationality so large that the exponential
-would overflow, a goal whose belief underflows to 0 and then recovers), a goal at the state,
-one goal, and bad input, which must raise the same error and leave the state as it was. Each
-case of the shift's rule (its 700 cap, its 1e-250 floor, the speed ball) is one where skipping
-the rule gives NaN or a visibly wrong belief, so the rule's constants are pinned here.
+:class:`~labkit.autonomy.SharedAutonomy` (whose tick is :mod:`labkit.autonomy.kernel`'s) runs
+in lock step with a plain-Python transcription of the equations (``plain_tick``) through the
+cases where the belief update takes its other branch (a command outside the speed ball, a
+rationality so large that the exponential would overflow, a goal whose belief underflows to 0
+and then recovers), a goal at the state and one goal; bad input must raise a clear error and
+leave the state as it was. Each case of the shift's rule (its 700 cap, its 1e-250 floor, the
+speed ball) is one where skipping the rule gives NaN or a visibly wrong belief, so the rule's
+constants are pinned here.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from plain_tick import PlainAutonomy
 
 from labkit.autonomy import NonFiniteError, ShapeError, SharedAutonomy
-from labkit.autonomy.compiled import CompiledSharedAutonomy
 
 GOALS = np.array([[0.6, 0.0, 0.5], [0.6, 0.0, 0.2], [0.2, 0.3, 0.3]])
 PROMPTS = np.array([[[0, 0.1, 0], [0, -0.1, 0]], [[0, 0, 0.1], [0, 0, -0.1]]])
@@ -26,28 +27,28 @@ PARAMS = dict(alpha=0.4, beta=0.1, horizon=1.0, max_speed=0.1, deadband=0.01, si
 
 def _pair(goals=GOALS, **overrides):
     params = {**PARAMS, **overrides}
-    return SharedAutonomy(goals, **params), CompiledSharedAutonomy(goals, **params)
+    return PlainAutonomy(goals, **params), SharedAutonomy(goals, **params)
 
 
 def _lockstep(pair, commands, s=S, dt=1e-3):
-    """Step both through ``commands`` (moving along the blend); the reference's last tick."""
+    """Step both through ``commands`` (moving along the blend); the oracle's last tick."""
     reference, compiled = pair
     for i, a_h in enumerate(commands):
         ours, theirs = compiled.step(i * dt, s, a_h), reference.step(i * dt, s, a_h)
         assert (ours.critical, ours.prompt, ours.updated) == (
             theirs.critical, theirs.prompt, theirs.updated), i
-        np.testing.assert_allclose(ours.belief, theirs.belief, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(ours.belief, theirs.belief, rtol=1e-9, atol=1e-12)
         np.testing.assert_allclose(ours.a, theirs.a, rtol=0, atol=1e-12)
         np.testing.assert_allclose(ours.a_r, theirs.a_r, rtol=0, atol=1e-12)
-        assert ours.criticality == pytest.approx(theirs.criticality, rel=0, abs=1e-12)
+        assert ours.criticality == pytest.approx(theirs.criticality, rel=1e-9, abs=1e-12)
         if theirs.information_gain is None:
             assert ours.information_gain is None
         else:
             np.testing.assert_allclose(ours.information_gain, theirs.information_gain,
-                                       rtol=0, atol=1e-12)
+                                       rtol=0, atol=1e-9)
         # The logarithm is the state carried to the next tick (-inf where a goal is ruled out).
         np.testing.assert_allclose(compiled._log_belief, reference._log_belief,
-                                   rtol=1e-12, atol=1e-12)
+                                   rtol=1e-9, atol=1e-9)
         s = s + theirs.a * dt
     return theirs
 
@@ -145,10 +146,9 @@ def test_reset_and_moving_goals_alike():
     assert tick.belief.max() > 0.5  # it learned again, after the reset, from the moved goals
 
 
-@pytest.mark.filterwarnings("ignore:invalid value:RuntimeWarning")  # the reference, on inf
 @pytest.mark.parametrize(("argument", "bad"), [("s", np.nan), ("a_h", np.inf), ("t", np.nan)])
-def test_a_non_finite_input_raises_the_same_error_and_changes_nothing(argument, bad):
-    for autonomy in _pair():
+def test_a_non_finite_input_raises_a_clear_error_and_changes_nothing(argument, bad):
+    for autonomy in _pair()[1:]:
         autonomy.step(0.0, S, np.array([0.0, 0.0, -0.1]))
         before = autonomy.belief.copy()
         s, a_h, t = S.copy(), np.array([0.0, 0.0, -0.1]), 1e-3
@@ -163,15 +163,15 @@ def test_a_non_finite_input_raises_the_same_error_and_changes_nothing(argument, 
         assert np.array_equal(autonomy.belief, before)
 
 
-def test_a_wrong_shape_is_refused_alike():
-    for autonomy in _pair():
+def test_a_wrong_shape_is_refused():
+    for autonomy in _pair()[1:]:
         with pytest.raises(ShapeError, match=r"^a_h: expected shape \(D,\) = \(3,\), got \(2,\)"):
             autonomy.step(0.0, S, np.zeros(2))
 
 
 def test_without_a_writable_cache_folder_the_kernel_compiles_uncached(monkeypatch):
     # numba refuses cache=True where neither the install nor the home folder is writable.
-    import labkit.autonomy.compiled as compiled
+    import labkit.autonomy.kernel as compiled
 
     real = compiled.njit
 
@@ -185,6 +185,6 @@ def test_without_a_writable_cache_folder_the_kernel_compiles_uncached(monkeypatc
     def double(x):
         return 2.0 * x
 
-    kernel = compiled._compiled(double)
+    kernel = compiled.compiled(double)
     assert kernel(1.5) == 3.0  # compiled all the same
     assert type(kernel._cache).__name__ == "NullCache"  # numba keeps no cache for it

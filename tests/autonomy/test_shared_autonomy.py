@@ -1,7 +1,6 @@
 """SharedAutonomy over a trial: order of work, deadband, refractory period, reset, moving goals.
 
-Every test runs twice: on the numpy reference and on the compiled kernel that design runs use
-(:class:`~labkit.autonomy.compiled.CompiledSharedAutonomy`), which must behave the same.
+The tick is :mod:`labkit.autonomy.kernel`'s, the one every trial and design run uses.
 """
 
 from __future__ import annotations
@@ -42,16 +41,6 @@ PARAMS = dict(
     prompts=PROMPTS,
     refractory_s=2.0,
 )
-
-
-@pytest.fixture(autouse=True, params=["numpy", "compiled"])
-def implementation(request, monkeypatch):
-    """Each test on both implementations (``make`` and every ``SharedAutonomy(...)`` here)."""
-    if request.param == "compiled":
-        from labkit.autonomy.compiled import CompiledSharedAutonomy
-
-        monkeypatch.setitem(globals(), "SharedAutonomy", CompiledSharedAutonomy)
-    return request.param
 
 
 def make(goals=SHELVES, **overrides):
