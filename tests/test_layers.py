@@ -22,7 +22,8 @@ REPO = Path(__file__).resolve().parents[1]
 #: packages of lower layers.
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("labkit", "labkit.errors", "labkit.clock", "labkit.seeding", "labkit._lazy"),
-    ("labkit.autonomy", "labkit.spec", "labkit.protocols"),
+    ("labkit.autonomy",),
+    ("labkit.spec", "labkit.protocols"),
     ("labkit.devices",),
     ("labkit.feedback",),
     ("labkit.record",),

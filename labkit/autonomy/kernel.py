@@ -39,6 +39,7 @@ __all__ = [
     "log_of",
     "path_targets",
     "row_sq_norms",
+    "sin_of",
     "sq_distance",
 ]
 
@@ -267,3 +268,69 @@ def at_rest(belief, s, goals, horizon, reach):  # type: ignore[no-untyped-def]
     _, _, _, a_r, _, crit, _ = infer(log_of(belief), belief, goals, s, np.zeros(s.shape[0]),
                                      0.0, horizon, reach / horizon, reach, np.inf, 0.0, 1.0)
     return a_r, crit
+
+
+@compiled
+def dot(a, b):  # type: ignore[no-untyped-def]
+    """:math:`a \\cdot b = \\sum_k a_k b_k`, summed in index order (not BLAS's ``ddot``)."""
+    total = 0.0
+    for k in range(a.shape[0]):
+        total += a[k] * b[k]
+    return total
+
+
+@compiled
+def row_dots(rows, v):  # type: ignore[no-untyped-def]
+    """``rows @ v`` for a 2-D array, (N,), each row's sum in index order (not BLAS's ``dgemv``)."""
+    out = np.empty(rows.shape[0])
+    for i in range(rows.shape[0]):
+        total = 0.0
+        for k in range(rows.shape[1]):
+            total += rows[i, k] * v[k]
+        out[i] = total
+    return out
+
+
+@compiled
+def exp_of(x):  # type: ignore[no-untyped-def]
+    """``exp`` of a 1-D array, elementwise, from the C library.
+
+    numpy's own float64 ``exp``, ``log``, ``sin``, ``cos`` and ``tanh`` have AVX2 and AVX-512
+    versions that it picks by CPU, which need not round alike; these do not.
+    """
+    out = np.empty(x.shape[0])
+    for i in range(x.shape[0]):
+        out[i] = math.exp(x[i])
+    return out
+
+
+@compiled
+def log2_of(x):  # type: ignore[no-untyped-def]
+    """``log2`` of a 1-D array of positive numbers, elementwise, from the C library."""
+    out = np.empty(x.shape[0])
+    for i in range(x.shape[0]):
+        out[i] = math.log2(x[i])
+    return out
+
+
+@compiled
+def sin_of(x):  # type: ignore[no-untyped-def]
+    """``sin`` of a 1-D array, elementwise, from the C library."""
+    out = np.empty(x.shape[0])
+    for i in range(x.shape[0]):
+        out[i] = math.sin(x[i])
+    return out
+
+
+@compiled
+def cos_of(x):  # type: ignore[no-untyped-def]
+    """``cos`` of a 1-D array, elementwise, from the C library."""
+    out = np.empty(x.shape[0])
+    for i in range(x.shape[0]):
+        out[i] = math.cos(x[i])
+    return out
+
+
+def norm(v) -> float:  # type: ignore[no-untyped-def]
+    """:math:`\\lVert v \\rVert`, the square root of :func:`dot` (``v`` a float64 vector)."""
+    return math.sqrt(dot(v, v))

@@ -2,10 +2,10 @@
 
 One task of ``labkit simulate`` — a participant's whole session through the real trial loop on
 the virtual clock, recording off — is timed in CPU seconds (``time.process_time``) three ways,
-on the same ticks: as design runs do it (the compiled inference kernel, and the quiet ticks in
-one compiled stretch, :mod:`labkit.study.quiet_ticks`); with the kernel on every tick of the
-loop; and with the numpy reference. The share of ticks that ran in the stretch is printed.
-The tick-by-tick compiled run is then repeated with a timer around each stage's calls, to
+on the same ticks two ways: as design runs do it (the quiet ticks in one compiled stretch,
+:mod:`labkit.study.quiet_ticks`), and tick by tick through the loop, as a recorded session
+runs. The share of ticks that ran in the stretch is printed.
+The tick-by-tick run is then repeated with a timer around each stage's calls, to
 split the CPU of an ordinary tick by stage:
 
 * **inference** — ``SharedAutonomy.step`` (belief update, assistance, criticality, prompts);
@@ -94,14 +94,12 @@ def main(quick: bool) -> None:
     task = ParticipantTask(bundled_protocol(name).read_text(),
                            SimulatedParticipant.from_protocol, seed=1, replicate=0, index=0)
     per_tick = dataclasses.replace(task, quiet_ticks=False)
-    reference = dataclasses.replace(task, compiled=False)
     # Warm the imports and numba's load (or compile) of the kernels, ~1 s that a design run
     # pays once per worker process, not per participant.
     warm = ParticipantTask(bundled_protocol("demo-quick").read_text(), task.simulated, seed=1,
                            replicate=0, index=0)
-    for variant in (warm, dataclasses.replace(warm, compiled=False)):
+    for variant in (warm, dataclasses.replace(warm, quiet_ticks=False)):
         run_participant_task(variant)
-    reference_cpu, reference_record = _cpu(reference)
     per_tick_cpu, per_tick_record = _cpu(per_tick)
     from labkit.study.quiet_ticks import QuietTicks
 
@@ -111,15 +109,11 @@ def main(quick: bool) -> None:
     ticks = sum(t["ticks"] for t in record["trials"])
     if per_tick_record["trials"] != record["trials"]:
         raise RuntimeError("quiet ticks changed the session's trials; they must not")
-    if sum(t["ticks"] for t in reference_record["trials"]) != ticks:
-        raise RuntimeError("the numpy reference ran other ticks than the kernel")
     print(f"{'measure (' + name + ', one participant)':<52}{'value':>12}")
     print(f"{'trials':<52}{len(record['trials']):>12}")
     print(f"{'control ticks':<52}{ticks:>12,}")
     print(f"{'ticks run in the quiet stretch':<52}{quiet / max(ticks, 1):>12.0%}")
-    for label, seconds in (("quiet ticks + kernel", cpu),
-                           ("kernel, every tick", per_tick_cpu),
-                           ("numpy reference", reference_cpu)):
+    for label, seconds in (("quiet ticks", cpu), ("every tick through the loop", per_tick_cpu)):
         print(f"{'CPU per participant, s (' + label + ')':<52}{seconds:>12.2f}")
         print(f"{'CPU per tick, us (' + label + ')':<52}{1e6 * seconds / max(ticks, 1):>12.1f}")
     _print_trials(record["trials"])

@@ -14,13 +14,10 @@ from __future__ import annotations
 
 import os
 import time
-import warnings
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from labkit.autonomy import SharedAutonomy
 from labkit.design.recorders import CountingRecorder
 from labkit.record.db import PlannedTrial
 from labkit.seeding import component_rng
@@ -58,11 +55,8 @@ class ParticipantTask:
     record_dir : str or None
         Write this participant's trials as MCAP files into this folder; ``None``: keep only
         the measures.
-    compiled : bool
-        Run the inference through the compiled kernel (:mod:`labkit.autonomy.compiled`, which
-        agrees with the reference to within rounding); ``False``: the numpy reference.
     quiet_ticks : bool
-        With the kernel, run the ticks at which only the robot and the inference are due in
+        Run the ticks at which only the robot and the inference are due in
         one compiled call (:mod:`labkit.study.quiet_ticks`; the same ticks bit for bit;
         unused while recording); ``False``: every tick is a step of the loop.
     """
@@ -73,7 +67,6 @@ class ParticipantTask:
     replicate: int
     index: int
     record_dir: str | None = None
-    compiled: bool = True
     quiet_ticks: bool = True
 
     @property
@@ -107,24 +100,6 @@ def _protocol(text: str) -> Protocol:
     if protocol is None:
         protocol = _PROTOCOLS[digest] = parse_protocol(text, f"<protocol {digest[:12]}>")
     return protocol
-
-
-def _autonomy(task: ParticipantTask) -> Callable[..., SharedAutonomy] | None:
-    """The trials' inference: the compiled kernel, or None (the loop's numpy reference).
-
-    Where numba cannot be imported (say, a numpy newer than it supports), the reference runs,
-    with a warning: the same results to within rounding, about 25 % more CPU.
-    """
-    if not task.compiled:
-        return None
-    try:
-        from labkit.autonomy.compiled import CompiledSharedAutonomy
-    except ImportError as error:
-        warnings.warn(f"the compiled inference kernel is unavailable ({error}); simulating "
-                      "with the numpy reference, about 25 % slower", RuntimeWarning,
-                      stacklevel=2)
-        return None
-    return CompiledSharedAutonomy
 
 
 def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
@@ -169,12 +144,10 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
         counters[position] = recorder = CountingRecorder(inner)
         return recorder
 
-    autonomy = _autonomy(task)
-    # Quiet ticks run compiled where they apply: with the kernel, and not while recording.
+    # Quiet ticks run compiled where they apply (not while recording every tick).
     session = run_simulated_session(protocol, order, task.simulated,
                                     enrolment_index=task.index, seed=seed, code=code,
-                                    recorder_for=recorder_for, autonomy=autonomy,
-                                    quiet_ticks=task.quiet_ticks and autonomy is not None)
+                                    recorder_for=recorder_for, quiet_ticks=task.quiet_ticks)
     trials = []
     for trial in session.trials:
         result = trial.result

@@ -26,6 +26,7 @@ from typing import Protocol
 
 import numpy as np
 
+from labkit.autonomy import kernel
 from labkit.devices.inputs import JoystickReading
 from labkit.errors import DeviceError
 
@@ -186,7 +187,7 @@ class JoystickMapping:
                 f"{self.n_axes - 1}; use a gamepad with more axes or change joystick.translation")
         raw = np.asarray(reading.axes, dtype=float)[axis]
         np.add.at(a, comp, gain * apply_deadband(raw, self.axis_deadband))
-        norm = float(np.sqrt(a @ a))
+        norm = kernel.norm(a)
         return a * (self.max_speed / max(norm, 1.0))
 
     def axes_for(self, velocity: np.ndarray, mode: str = "translation") -> tuple[float, ...]:
@@ -197,7 +198,7 @@ class JoystickMapping:
         """
         axis, comp, gain = self._table(mode)
         u = np.asarray(velocity, dtype=float) / self.max_speed
-        norm = float(np.sqrt(u @ u))
+        norm = kernel.norm(u)
         if norm > 1.0:
             u = u / norm
         axes = np.zeros(self.n_axes)

@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from labkit.autonomy import kernel
 from labkit.feedback.channel import (
     FeedbackChannel,
     FeedbackContext,
@@ -126,10 +127,13 @@ def quaternions_from_rotvecs(rotvecs: np.ndarray) -> np.ndarray:
     angle = np.linalg.norm(r, axis=-1, keepdims=True)
     half = 0.5 * angle
     # sin(θ/2)/θ → 1/2 as θ → 0; the series keeps tiny rotations exact.
+    flat = np.ascontiguousarray(half, dtype=np.float64).reshape(-1)
+    sin_half = kernel.sin_of(flat).reshape(half.shape)
+    cos_half = kernel.cos_of(flat).reshape(half.shape)
     with np.errstate(invalid="ignore", divide="ignore"):
-        scale = np.where(angle > 1e-8, np.sin(half) / np.where(angle > 0, angle, 1.0),
+        scale = np.where(angle > 1e-8, sin_half / np.where(angle > 0, angle, 1.0),
                          0.5 - angle * angle / 48.0)
-    return np.concatenate((r * scale, np.cos(half)), axis=-1)
+    return np.concatenate((r * scale, cos_half), axis=-1)
 
 
 def build_scene_update(

@@ -23,6 +23,7 @@ from types import MappingProxyType
 import numpy as np
 import pandas as pd
 
+from labkit.autonomy import kernel
 from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
 
@@ -157,8 +158,9 @@ def teaching_efficiency(final_belief: float, interaction_s: float) -> float:
 
 
 def _entropy_bits(beliefs: np.ndarray) -> np.ndarray:
-    with np.errstate(divide="ignore", invalid="ignore"):
-        terms = np.where(beliefs > 0, -beliefs * np.log2(beliefs), 0.0)
+    flat = np.ascontiguousarray(beliefs, dtype=np.float64).reshape(-1)
+    logs = kernel.log2_of(np.where(flat > 0, flat, 1.0)).reshape(beliefs.shape)
+    terms = np.where(beliefs > 0, -beliefs * logs, 0.0)
     return np.nansum(terms, axis=1)
 
 

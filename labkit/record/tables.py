@@ -22,6 +22,7 @@ import numpy as np
 import orjson
 import pandas as pd
 
+from labkit.autonomy import kernel
 from labkit.errors import AnalysisInputError, RecordError
 from labkit.spec.channels import (
     BELIEF,
@@ -278,7 +279,8 @@ def read_trial_samples(
     t0 = int(ticks["log_time_ns"].iloc[0])
     ticks.insert(0, "trial", trial)
     ticks.insert(3, "t_s", (ticks["log_time_ns"] - t0) / 1e9)
-    norms = [float(np.linalg.norm(v)) if isinstance(v, list) else np.nan for v in ticks["a_h"]]
+    norms = [kernel.norm(np.asarray(v, dtype=np.float64)) if isinstance(v, list) else np.nan
+             for v in ticks["a_h"]]
     ticks = _spread(ticks, "a_h", "a_h")
     ticks["a_h_norm"] = norms
     ticks = _spread(_spread(ticks, "belief", "belief"), "state", "state")

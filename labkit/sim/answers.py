@@ -43,6 +43,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from labkit.autonomy import kernel
+
 __all__ = ["FEATURES", "SCALE_WEIGHTS", "Experience", "answer_item", "scale_latent"]
 
 #: Feature names, in the order of :data:`SCALE_WEIGHTS`' columns.
@@ -100,7 +102,8 @@ class Experience:
 def scale_latent(scale_id: str, features: np.ndarray) -> float:
     """The latent agreement in [0, 1] of scale ``scale_id`` given the features."""
     intercept, weights = SCALE_WEIGHTS.get(scale_id, _DEFAULT_WEIGHTS)
-    return float(np.clip(intercept + np.dot(weights, features), 0.0, 1.0))
+    value = intercept + kernel.dot(np.asarray(weights, dtype=np.float64), features)
+    return float(np.clip(value, 0.0, 1.0))
 
 
 def answer_item(latent: float, *, reverse: bool, points: int, bias: float,

@@ -61,6 +61,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from labkit.autonomy import kernel
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping
 from labkit.errors import LabkitError, SimError
@@ -129,7 +130,7 @@ class SimPointer:
 def _grid_directions(k: int) -> np.ndarray:
     """Unit vectors of the 3^k − 1 non-zero points of {−1, 0, 1}^k."""
     points = np.array([p for p in itertools.product((-1.0, 0.0, 1.0), repeat=k) if any(p)])
-    return points / np.linalg.norm(points, axis=1, keepdims=True)
+    return points / np.sqrt(kernel.row_sq_norms(points))[:, np.newaxis]
 
 
 class SimulatedParticipant:
@@ -442,9 +443,9 @@ class SimulatedParticipant:
             # Is the robot making headway toward the goal: aligned, and not merely creeping?
             moved = view.s - self._glance_s
             way = view.goals[self._true] - view.s
-            distance = float(np.linalg.norm(way))
-            travelled = float(np.linalg.norm(moved))
-            progress = float(moved @ way) / max(distance, 1e-12)
+            distance = kernel.norm(way)
+            travelled = kernel.norm(moved)
+            progress = kernel.dot(moved, way) / max(distance, 1e-12)
             headway = (travelled > 0 and progress / travelled >= _MOTION_COS_OK
                        and progress >= _MIN_HEADWAY * self._max_speed_mps
                        * (t - self._glance_start))
@@ -474,11 +475,12 @@ class SimulatedParticipant:
     # ------------------------------------------------------------------ hands
     def _boltzmann(self, candidates: np.ndarray, way: np.ndarray) -> int:
         """Index of a candidate action, P ∝ exp(rationality · cos(candidate, way))."""
-        norms = np.linalg.norm(candidates, axis=1) * max(float(np.linalg.norm(way)), 1e-12)
-        cos = candidates @ way / np.maximum(norms, 1e-12)
+        norms = np.sqrt(kernel.row_sq_norms(candidates)) * max(kernel.norm(way), 1e-12)
+        cos = kernel.row_dots(candidates, way) / np.maximum(norms, 1e-12)
         logits = self.params.rationality * (cos - cos.max())
-        weights = np.exp(logits)
-        return int(self._rng.choice(len(candidates), p=weights / weights.sum()))
+        weights = kernel.exp_of(logits)
+        # math.fsum: a correctly rounded total, the same on every CPU (see labkit.autonomy.kernel)
+        return int(self._rng.choice(len(candidates), p=weights / math.fsum(weights)))
 
     def _hands(self, t: float, view: ParticipantView) -> tuple[tuple[float, ...],
                                                              tuple[bool, ...]]:
@@ -502,7 +504,8 @@ class SimulatedParticipant:
         """The mode for ``velocity``: the current one unless the other part is much longer."""
         if len(self._candidates) < 2:
             return "translation"
-        parts = {m: float(np.linalg.norm(velocity[i])) for m, i in self._mode_index.items()}
+        parts = {m: kernel.norm(np.ascontiguousarray(velocity[i]))
+                 for m, i in self._mode_index.items()}
         other = "rotation" if self._mode == "translation" else "translation"
         return other if parts[other] > _MODE_HYSTERESIS * parts[self._mode] else self._mode
 
@@ -511,7 +514,7 @@ class SimulatedParticipant:
         idx = self._mode_index[self._mode]
         part = np.zeros_like(way)
         part[idx] = way[idx]
-        distance = float(np.linalg.norm(part))
+        distance = kernel.norm(part)
         if distance < 1e-9:
             return part
         candidates = np.vstack([part / distance, self._candidates[self._mode]])

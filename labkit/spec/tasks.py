@@ -12,10 +12,13 @@ distance is a plain Euclidean norm in metres.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial.transform import Rotation
+
+from labkit.autonomy import kernel
 
 __all__ = [
     "Forgetting",
@@ -239,14 +242,14 @@ class Task:
             # term is the same for every p, so one matrix-vector product finds the minimum.
             flat = padded.reshape(-1, padded.shape[2])
             put(self, "_dense_flat", _frozen(flat))
-            put(self, "_dense_sq", _frozen(np.einsum("ij,ij->i", flat, flat)))
+            put(self, "_dense_sq", _frozen(kernel.row_sq_norms(flat)))
             put(self, "_dense_last", np.array([len(d) - 1 for d in dense], dtype=np.intp))
             put(self, "_lookahead_steps", round((self.lookahead_m or 0.0) / _PATH_STEP_M))
             final = dense[self.true_goal_index][-1]
         put(self, "_final_true", _frozen(final))
         # Per tick the Forgetting check needs the start's distance; the start state costs a
         # scipy rotation to build, so it is computed once here.
-        put(self, "_start_distance", float(np.linalg.norm(self.start_state - final)))
+        put(self, "_start_distance", math.sqrt(kernel.sq_distance(self.start_state, final)))
         arr = (np.stack([p.responses for p in self.prompts]) if self.prompts
                else np.zeros((0, 2, self.dim)))
         put(self, "_prompt_array", _frozen(arr))
@@ -374,10 +377,9 @@ class Task:
         dense, last = self._dense, self._dense_last
         if dense is None or last is None:  # unreachable: set together with _static_goals=None
             raise RuntimeError("moving goals without resampled paths")
-        distance = self._dense_sq - 2.0 * (self._dense_flat @ s)  # type: ignore[operator]
-        nearest = distance.reshape(dense.shape[0], dense.shape[1]).argmin(axis=1)
-        index = np.minimum(nearest + self._lookahead_steps, last)
-        return dense[np.arange(len(index)), index]
+        return kernel.path_targets(  # type: ignore[no-any-return]
+            dense, self._dense_flat, self._dense_sq, last, self._lookahead_steps,
+            np.asarray(s, dtype=np.float64), np.empty((dense.shape[0], dense.shape[2])))
 
     def final_target(self) -> np.ndarray:
         """Where the true goal ends: its target, or the end of its path."""
@@ -385,8 +387,7 @@ class Task:
 
     def distance_to_true_goal(self, s: np.ndarray) -> float:
         """Euclidean distance (metres) of ``s`` from the true goal's final target."""
-        d = s - self._final_true
-        return float(np.sqrt(d @ d))
+        return math.sqrt(kernel.sq_distance(np.asarray(s, dtype=np.float64), self._final_true))
 
     def is_done(self, s: np.ndarray, t_s: float) -> bool:
         """Whether the trial ends: the true goal reached within the tolerance, or time is up."""

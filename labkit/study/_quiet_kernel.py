@@ -3,7 +3,7 @@
 :func:`_stretch` runs control ticks of one simulated trial while nothing written in Python is
 due: it is the trial controller's tick (:meth:`labkit.study.trial_controller.TrialController.step`)
 restricted to what such a tick does — robot state, task state, moving goals, the inference
-(the compiled kernel's own :func:`labkit.autonomy.compiled._tick`), the command through the
+(:func:`labkit.autonomy.kernel.infer`), the command through the
 safety stage and the kinematic robot's integration — with every operation in the order and
 precision the Python objects use, so that each tick's numbers are the same bit for bit.
 
@@ -12,13 +12,10 @@ a decision or a frame due, the time limit, the goal reached, forgetting due, a p
 non-finite value, a speed or workspace clip, a watchdog stop. If so it stops *before* the tick
 and returns how many ticks it ran; the trial controller then runs that tick itself.
 
-Three of the loop's decisions rest on sums that numpy hands to BLAS, which rounds them
-otherwise than this kernel's sums in index order (in the last bit, for a fifth of random
-vectors): the goal distance ``d·d``, the forgetting progress, and the moving goals' nearest
-path point (``dense_flat @ s``). Near those thresholds the kernel does not decide: it stops
-when the distance is within a relative :data:`NEAR` of the tolerance or of the forgetting
-point, or when another path point that would give another target is within :data:`NEAR`
-of the nearest, and the loop's own step decides as it always does.
+The goal distance, the forgetting progress, the moving goals' targets and the inference are
+computed by the functions of :mod:`labkit.autonomy.kernel` that the loop's own objects call
+(:meth:`~labkit.spec.tasks.Task.goals_at`, :meth:`~labkit.spec.tasks.Task.distance_to_true_goal`,
+:class:`~labkit.autonomy.SharedAutonomy`), so every threshold is decided on the same bits.
 """
 
 from __future__ import annotations
@@ -27,7 +24,7 @@ import math
 
 import numpy as np
 
-from labkit.autonomy.compiled import _compiled, _tick
+from labkit.autonomy.kernel import compiled, infer, path_targets, sq_distance
 
 # Indices into the float constants (``fc``) and the integer constants (``ic``) of a stretch.
 F_NEXT_DECISION_S, F_TIME_LIMIT_S, F_TOLERANCE_SQ, F_LAST_PROMPT_T, F_REFRACTORY_S = 0, 1, 2, 3, 4
@@ -41,16 +38,13 @@ I_FORGETTING, I_LOOKAHEAD, I_ROBOT_NS, I_LAST_COMMAND_NS, I_TIMEOUT_NS, I_ROBOT_
     6, 7, 8, 9, 10, 11)
 I_END_AT_GOAL = 12
 N_INT = 13
-#: Relative margin around the loop's thresholds within which the kernel leaves the decision
-#: to the loop (see the module docstring); a few ulps would do, 1e-12 is a wide berth.
-NEAR = 1e-12
 #: ``I_LAYOUT``: the task state is the position, the whole pose, or a selection of the pose.
 LAYOUT_POSITION, LAYOUT_POSE, LAYOUT_SELECTED = 0, 1, 2
 #: ``I_FORGETTING``: none (or applied), at a trial time, at a fraction of the way.
 FORGET_NONE, FORGET_AT_TIME, FORGET_AT_PROGRESS = 0, 1, 2
 
 
-@_compiled
+@compiled
 def _rotvec(q, out):  # type: ignore[no-untyped-def]
     """``labkit.devices.robot.pose._quat_to_rotvec`` into ``out``."""
     x, y, z, w = q[0], q[1], q[2], q[3]
@@ -61,7 +55,7 @@ def _rotvec(q, out):  # type: ignore[no-untyped-def]
     out[0], out[1], out[2] = x * scale, y * scale, z * scale
 
 
-@_compiled
+@compiled
 def _turn(q, wx, wy, wz):  # type: ignore[no-untyped-def]
     """``q`` after the rotation vector ``(wx, wy, wz)``, normalised (the kinematic robot's
     ``_quat_normalized(_quat_multiply(_quat_from_rotvec(w·dt), q))``), in place."""
@@ -77,7 +71,7 @@ def _turn(q, wx, wy, wz):  # type: ignore[no-untyped-def]
     q[0], q[1], q[2], q[3] = x / n, y / n, z / n, w / n
 
 
-@_compiled
+@compiled
 def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief, belief,  # type: ignore[no-untyped-def]
              goals, dense, dense_flat, dense_sq, dense_last, velocity, out_s, out_belief,
              out_taught, out_critical):
@@ -99,9 +93,6 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
     rotvec = np.empty(3)
     twist = np.empty(6)
     new_goals = np.empty((n_goals, dim))
-    distances = np.empty(dense.shape[1])
-    # The scale of a path point's distance term |p|^2 - 2 p.s (its rounding is relative to it).
-    dense_scale = np.abs(dense_sq).max() if ic[I_MOVING] else 0.0
     critical_ticks = 0
     for k in range(out_taught.shape[0]):
         t_ns = first_ns + k * period_ns
@@ -128,48 +119,24 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
             for j in range(dim):
                 s[j] = pose[j] if layout == LAYOUT_POSE else pose[select[j]]
         # |s - final target|^2, for the goal (9., looked at first: it depends on this tick's
-        # state only) and for forgetting by progress.
-        dist_sq = 0.0
-        for j in range(dim):
-            d = s[j] - final_target[j]
-            dist_sq += d * d
-        if end_at_goal and dist_sq <= fc[F_TOLERANCE_SQ] * (1.0 + NEAR):  # or too near to tell
+        # state only) and for forgetting by progress, as Task and the controller compute it.
+        dist_sq = sq_distance(s, final_target)
+        if end_at_goal and dist_sq <= fc[F_TOLERANCE_SQ]:
             return k, critical_ticks
         # 3. moving goals (Task.goals_at) and forgetting (Task.forgetting_due)
         if ic[I_MOVING]:
-            n_points = dense.shape[1]
-            s_sq = 0.0
-            for j in range(dim):
-                s_sq += s[j] * s[j]
-            margin = NEAR * (dense_scale + s_sq)
-            for g in range(n_goals):
-                best, nearest = np.inf, 0
-                for m in range(n_points):
-                    row = g * n_points + m
-                    along = 0.0
-                    for j in range(dim):
-                        along += dense_flat[row, j] * s[j]
-                    distances[m] = dense_sq[row] - 2.0 * along
-                    if distances[m] < best:
-                        best, nearest = distances[m], m
-                index = min(nearest + ic[I_LOOKAHEAD], dense_last[g])
-                for m in range(n_points):  # a near tie that BLAS could break the other way
-                    if distances[m] <= best + margin and min(
-                            m + ic[I_LOOKAHEAD], dense_last[g]) != index:
-                        return k, critical_ticks
-                for j in range(dim):
-                    new_goals[g, j] = dense[g, index, j]
-            targets = new_goals
+            targets = path_targets(dense, dense_flat, dense_sq, dense_last, ic[I_LOOKAHEAD], s,
+                                   new_goals)
         else:
             targets = goals
         if forgetting == FORGET_AT_TIME and t_s >= fc[F_FORGET_AT_S]:
             return k, critical_ticks
         if forgetting == FORGET_AT_PROGRESS:
             covered = fc[F_START_DISTANCE] - math.sqrt(dist_sq)
-            if covered >= fc[F_FORGET_COVERED] - NEAR * fc[F_START_DISTANCE]:  # or too near
+            if covered >= fc[F_FORGET_COVERED]:
                 return k, critical_ticks
         # 4. inference (eqs. 1-5), then the prompt gate of SharedAutonomy.step
-        updated, new_log, new_belief, _, a, crit, speed_sq = _tick(
+        updated, new_log, new_belief, _, a, crit, speed_sq = infer(
             log_belief, belief, targets, s, a_h, fc[F_BETA], fc[F_HORIZON], fc[F_MAX_SPEED],
             fc[F_REACH], fc[F_DEADBAND_SQ], fc[F_HUMAN_WEIGHT], fc[F_ROBOT_WEIGHT])
         if not (math.isfinite(crit) and math.isfinite(speed_sq)):

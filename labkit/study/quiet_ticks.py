@@ -22,8 +22,8 @@ and every recorded message, against the loop without it, bit for bit.
 
 It applies only where that equality holds by construction: the virtual clock, a null recorder
 (``tick_messages`` False), a simulated participant, the ``sim`` robot on its own time base, and
-the compiled inference (:class:`~labkit.autonomy.compiled.CompiledSharedAutonomy`, whose kernel
-the stretch calls). Everything else runs tick by tick as before. Design runs
+the inference of :class:`~labkit.autonomy.SharedAutonomy` itself (whose kernel the stretch
+calls). Everything else runs tick by tick as before. Design runs
 (``labkit simulate``, ``labkit fit-model``) turn it on; sessions and the demo do not.
 
 It stands in for those objects' own code, so it reads and writes their private state: the
@@ -70,7 +70,7 @@ class QuietTicks:
     @classmethod
     def for_trial(cls, controller: TrialController) -> QuietTicks | None:
         """The fast path of a started trial, or ``None`` where it does not apply."""
-        from labkit.autonomy.compiled import CompiledSharedAutonomy
+        from labkit.autonomy import SharedAutonomy
         from labkit.devices.robot.sim import KinematicRobot
 
         devices = controller.devices
@@ -79,7 +79,7 @@ class QuietTicks:
                 and not controller.messages.keeps_ticks
                 and participant is not None
                 and type(robot) is KinematicRobot and robot._clock is None
-                and type(controller.sa) is CompiledSharedAutonomy):
+                and type(controller.sa) is SharedAutonomy):
             return None
         return cls(controller, robot, participant)
 

@@ -115,10 +115,10 @@ def run_simulated_session(
         Run each block's familiarisation trial first.
     autonomy : callable, optional
         Builds each trial's inference in place of :class:`~labkit.autonomy.SharedAutonomy`
-        (the design runs' compiled kernel, :mod:`labkit.autonomy.compiled`).
+        (a test's traced subclass, say).
     quiet_ticks : bool
         Run quiet ticks in the compiled stretch (:mod:`labkit.study.quiet_ticks`; it applies
-        with the compiled kernel and a recorder that keeps no tick messages).
+        with the plain inference and a recorder that keeps no tick messages).
 
     Returns
     -------

@@ -36,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from labkit.autonomy import SharedAutonomy
+from labkit.autonomy import SharedAutonomy, kernel
 from labkit.clock import Clock
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
@@ -264,10 +264,9 @@ class TrialController:
             self._count_critical()
         self.distractor.on_tick(t_ns, self._cursor)  # 8. distractor
         self.ticks = i + 1
-        if self._end_at_goal:  # 9. end conditions
-            d = s - self._final_target
-            if float(d.dot(d)) <= self._tolerance_sq:
-                return "goal_reached"
+        # 9. end conditions
+        if self._end_at_goal and kernel.sq_distance(s, self._final_target) <= self._tolerance_sq:
+            return "goal_reached"
         if t_s >= self.time_limit_s:
             return "time_limit"
         if not self.ticks & 127:

@@ -2,7 +2,7 @@
 
 :mod:`labkit.study.quiet_ticks` runs the ticks at which only the robot and the inference are
 due in one compiled call. Most tests here run the same seeded trials twice through the real
-trial loop with the compiled inference — once tick by tick, once with quiet ticks — and
+trial loop — once tick by tick, once with quiet ticks — and
 require the same ticks bit for bit: each tick's time, task state, belief, criticality and
 prompt (the ordinary ticks seen by ``SharedAutonomy.step``, the quiet ones by the stretch's
 trace), every recorded message but the per-tick ones, and the same results, critical-tick
@@ -10,8 +10,8 @@ counts, answers and robot. They cover every task kind (static goals, 6-D and par
 that turn the gripper, moving goals, forgetting by progress and by the clock), every
 condition with frame rates that do not share a grid, clips of each kind, prompts and time
 limits between frames, and a stretch longer than its buffer. The others start a trial and
-put it where the stretch must stop before a tick: a clip that would begin inside it, a goal
-distance or a path-point tie that BLAS and the kernel could round apart.
+put it where the stretch must stop before a tick (a clip that would begin inside it, the goal
+reached exactly at its tolerance) or decide as the loop would (a tie between two path points).
 """
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ import pytest
 
 import labkit.study._quiet_kernel
 import labkit.study.quiet_ticks
-from labkit.autonomy.compiled import CompiledSharedAutonomy
+from labkit.autonomy import SharedAutonomy, kernel
 from labkit.clock import VirtualClock
 from labkit.design.recorders import CountingRecorder
 from labkit.design.task import ParticipantTask, participant_code, run_participant_task, task_seed
@@ -48,14 +48,14 @@ def trace(monkeypatch: pytest.MonkeyPatch) -> Trace:
     """Every tick in the order it ran: ``(t_s, s, belief, critical[, prompt])``, ordinary
     (with its prompt) and quiet (which never prompts)."""
     ticks: Trace = []
-    step = CompiledSharedAutonomy.step
+    step = SharedAutonomy.step
 
-    def traced(self: CompiledSharedAutonomy, t: float, s: Any, a_h: Any) -> Any:
+    def traced(self: SharedAutonomy, t: float, s: Any, a_h: Any) -> Any:
         tick = step(self, t, s, a_h)
         ticks.append((t, s.copy(), tick.belief.copy(), tick.critical, tick.prompt))
         return tick
 
-    monkeypatch.setattr(CompiledSharedAutonomy, "step", traced)
+    monkeypatch.setattr(SharedAutonomy, "step", traced)
     monkeypatch.setattr(QuietTicks, "trace", ticks)
     return ticks
 
@@ -107,7 +107,7 @@ def _session(protocol: Protocol, index: int, seed: int, quiet: bool, trace: Trac
     session = run_simulated_session(
         protocol, order, SimulatedParticipant.from_protocol, enrolment_index=index,
         seed=task_seed(seed, 0, index), code=participant_code(index),
-        recorder_for=recorder_for, autonomy=CompiledSharedAutonomy, quiet_ticks=quiet)
+        recorder_for=recorder_for, autonomy=SharedAutonomy, quiet_ticks=quiet)
     return {"ticks": list(trace), "answers": session.answers,
             "critical": [c.critical_ticks for c in counters],
             "messages": [c.messages for c in counters],
@@ -174,7 +174,7 @@ def _trial(task_id: str, quiet: bool, limits: dict[str, Any], condition: str = "
         loop = TrialLoop(TrialSpec(protocol, task_id, condition, seed=4, time_limit_s=12.005),
                          TrialDevices(robot, participant=sim, wristband=band),
                          recorder, clock, quiet_ticks=quiet)
-        loop.autonomy_factory = CompiledSharedAutonomy
+        loop.autonomy_factory = SharedAutonomy
         result = loop.run()
         pose = robot.state().pose
         haptic = loop.stack.get("haptic")
@@ -305,12 +305,14 @@ def test_the_fast_path_applies_only_where_it_is_exact() -> None:
             loop.controller.start(period_ns=1_000_000)
             return loop.controller.quiet
 
-    assert isinstance(quiet(CountingRecorder(), CompiledSharedAutonomy), QuietTicks)
-    from labkit.autonomy import SharedAutonomy
+    assert isinstance(quiet(CountingRecorder(), SharedAutonomy), QuietTicks)
 
-    assert quiet(CountingRecorder(), SharedAutonomy) is None  # the numpy reference
+    class Traced(SharedAutonomy):  # a subclass may do more per tick than the stretch knows
+        pass
+
+    assert quiet(CountingRecorder(), Traced) is None
     keeps = CountingRecorder(inner=_Dropping())
-    assert quiet(keeps, CompiledSharedAutonomy) is None  # a recorder that keeps tick messages
+    assert quiet(keeps, SharedAutonomy) is None  # a recorder that keeps tick messages
 
 
 def test_a_robot_on_the_session_clock_runs_every_tick() -> None:
@@ -322,7 +324,7 @@ def test_a_robot_on_the_session_clock_runs_every_tick() -> None:
         loop = TrialLoop(TrialSpec(protocol, protocol.tasks[0].id, "gui", seed=1),
                          TrialDevices(robot, participant=SimulatedParticipant.from_protocol(
                              protocol, 0, seed=1)), CountingRecorder(), clock, quiet_ticks=True)
-        loop.autonomy_factory = CompiledSharedAutonomy
+        loop.autonomy_factory = SharedAutonomy
         loop.controller.start(period_ns=1_000_000)
         assert loop.controller.quiet is None
 
@@ -376,7 +378,7 @@ def _started(task_id: str) -> tuple[TrialLoop, Any]:
                      TrialDevices(robot, participant=SimulatedParticipant.from_protocol(
                          protocol, 0, seed=4)), CountingRecorder(), VirtualClock(),
                      quiet_ticks=True)
-    loop.autonomy_factory = CompiledSharedAutonomy
+    loop.autonomy_factory = SharedAutonomy
     controller, scheduler = loop.controller, loop.scheduler
     scheduler.start(controller.start(period_ns=scheduler.period_ns))
     due = scheduler.wait()
@@ -385,30 +387,18 @@ def _started(task_id: str) -> tuple[TrialLoop, Any]:
     return loop, robot
 
 
-def _index_order_sum_of_squares(d: np.ndarray) -> float:
-    total = 0.0
-    for x in d.tolist():
-        total += x * x
-    return total
-
-
-def test_near_the_goal_the_loop_decides_not_the_stretch() -> None:
-    # numpy's d.dot(d) (BLAS) and the kernel's sum can differ in the last bit: at a distance
-    # where the loop's own test says "reached" and the kernel's sum says "not yet", the
-    # stretch must leave the tick to the loop.
+def test_exactly_at_the_goal_tolerance_the_stretch_stops_and_the_loop_ends_the_trial() -> None:
+    # The stretch and the step compute the goal distance with the same kernel function, so
+    # at a distance equal to the tolerance both say "reached": the stretch stops before the
+    # tick and the loop's step ends the trial on it.
     loop, robot = _started("sorting")
     controller, quiet = loop.controller, loop.controller.quiet
-    rng, final = np.random.default_rng(0), controller.task.final_target()
-    for _ in range(10_000):
-        position = final + rng.uniform(-0.05, 0.05, 3)
-        d = position - final  # as the step computes it from the robot's state
-        if float(d.dot(d)) < _index_order_sum_of_squares(d):
-            break
-    else:
-        pytest.fail("no offset found whose two sums differ")
+    final = controller.task.final_target()
+    position = final + np.array([0.0123, -0.0071, 0.0049])
     robot._p = position.tolist()
-    quiet._fc[labkit.study._quiet_kernel.F_TOLERANCE_SQ] = float(d.dot(d))
-    controller._tolerance_sq = float(d.dot(d))
+    reached_sq = kernel.sq_distance(position, final)
+    quiet._fc[labkit.study._quiet_kernel.F_TOLERANCE_SQ] = reached_sq
+    controller._tolerance_sq = reached_sq
     next_due = loop.scheduler.next_due_ns
     assert quiet.run(loop.scheduler) == 0  # stopped before the tick
     assert loop.scheduler.next_due_ns == next_due
@@ -460,15 +450,14 @@ def test_the_stretch_turns_the_gripper_as_the_twin_does() -> None:
         assert tuple(q.tolist()) == expected, (start, step)
 
 
-def test_between_two_path_points_the_loop_chooses_the_moving_target() -> None:
-    # Halfway between two points of a moving goal's path, the nearest is a tie that numpy's
-    # matrix product and the kernel's sums may break either way: the loop decides.
+def test_between_two_path_points_the_stretch_chooses_the_loops_moving_target() -> None:
+    # Halfway between two points of a moving goal's path the nearest point is a tie; the
+    # stretch and Task.goals_at break it with the same kernel function, the same way.
     loop, robot = _started("avoiding")
-    quiet, task = loop.controller.quiet, loop.controller.task
+    controller, quiet, task = loop.controller, loop.controller.quiet, loop.controller.task
     dense, m = task._dense[0], task._dense.shape[1] // 2
     assert not np.array_equal(dense[m], dense[m + 1])
     robot._p = ((dense[m] + dense[m + 1]) / 2).tolist()
-    assert quiet.run(loop.scheduler) == 0
-    robot._p = (0.9 * dense[m] + 0.1 * dense[m + 1]).tolist()  # no tie: the stretch runs
     assert quiet.run(loop.scheduler) > 0
+    assert np.array_equal(controller.sa.goals, task.goals_at(0.0, controller.s))
     robot.close()

@@ -46,6 +46,7 @@ from typing import Any
 
 import numpy as np
 
+from labkit.autonomy import kernel
 from labkit.devices.distractor.layout import GUI_PANEL, Rect
 from labkit.errors import DeviceError
 from labkit.seeding import component_rng
@@ -474,8 +475,10 @@ _Path = tuple[tuple[float, float, float], ...]  # (amplitude, angular frequency 
 def _path_array(path: _Path, t_s: np.ndarray) -> np.ndarray:
     """:func:`_path_at` at many times at once."""
     position = np.full_like(t_s, 0.5)
+    shape = position.shape
     for amplitude, omega, phase in path:
-        position += amplitude * np.sin(omega * t_s + phase)
+        angles = np.ascontiguousarray(omega * t_s + phase, dtype=np.float64).reshape(-1)
+        position += amplitude * kernel.sin_of(angles).reshape(shape)
     return position
 
 
