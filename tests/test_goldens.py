@@ -40,6 +40,9 @@ GOLDENS = Path(__file__).resolve().parent / "goldens"
 GOLDEN_TRIAL = ("P01", 0)
 #: Metadata keys that are ledger row ids (they vary with the worker processes' timing).
 ROW_ID_KEYS = frozenset({"session", "trial"})
+#: Metadata records that describe the machine, not the trial (the CPU, the BLAS kernel...):
+#: left out of the digest, which must be the same on every machine.
+MACHINE_RECORDS = frozenset({"labkit.numeric_environment"})
 
 _TRIALS_SQL = """
 SELECT p.code, t.position, t.attempt, t.condition, t.task, t.practice, t.state,
@@ -69,6 +72,8 @@ def mcap_records_sha256(path: Path) -> str:
             h.update(f"channel {cid} {ch.topic} {ch.schema_id} {ch.message_encoding} "
                      f"{sorted(ch.metadata.items())}\n".encode())
         for meta in reader.iter_metadata():
+            if meta.name in MACHINE_RECORDS:
+                continue
             kept = sorted((k, v) for k, v in meta.metadata.items() if k not in ROW_ID_KEYS)
             h.update(f"metadata {meta.name} {kept}\n".encode())
         for _, channel, msg in reader.iter_messages(log_time_order=False):

@@ -21,7 +21,8 @@ REPO = Path(__file__).resolve().parents[1]
 #: Layers from the ground up (docs/architecture.md). A module imports only its own package and
 #: packages of lower layers.
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("labkit", "labkit.errors", "labkit.clock", "labkit.seeding", "labkit._lazy"),
+    ("labkit", "labkit.errors", "labkit.clock", "labkit.seeding", "labkit._lazy",
+     "labkit.numeric_environment"),
     ("labkit.autonomy",),
     ("labkit.spec", "labkit.protocols"),
     ("labkit.devices",),

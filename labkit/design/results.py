@@ -23,8 +23,15 @@ __all__ = ["JsonLines", "check_manifest"]
 MANIFEST = "design.json"
 
 
+#: Manifest keys that describe where a run started rather than what it computes: written, and
+#: kept from the first start when a run is resumed (on another machine, say), never compared.
+DESCRIPTIVE_KEYS = frozenset({"numeric_environment"})
+
+
 def check_manifest(folder: Path, manifest: Mapping[str, Any]) -> bool:
     """Write ``manifest`` into a new or empty ``folder``, or check it against the one there.
+
+    The keys of :data:`DESCRIPTIVE_KEYS` are written but not compared.
 
     Returns
     -------
@@ -41,7 +48,8 @@ def check_manifest(folder: Path, manifest: Mapping[str, Any]) -> bool:
     wanted = json.loads(json.dumps(dict(manifest)))
     if path.is_file():
         found = json.loads(path.read_text("utf-8"))
-        differ = sorted(k for k in set(found) | set(wanted) if found.get(k) != wanted.get(k))
+        differ = sorted(k for k in (set(found) | set(wanted)) - DESCRIPTIVE_KEYS
+                        if found.get(k) != wanted.get(k))
         if differ:
             shown = "; ".join(f"{k}: {found.get(k)!r} there, {wanted.get(k)!r} now"
                               for k in differ)

@@ -32,6 +32,7 @@ from labkit.design.power import analyse_replicate, power_table
 from labkit.design.results import JsonLines, check_manifest, require_folder
 from labkit.design.task import ParticipantTask, run_participant_task
 from labkit.errors import SimError
+from labkit.numeric_environment import numeric_environment
 from labkit.seeding import component_rng
 from labkit.spec.protocol import Protocol, parse_protocol
 from labkit.study.counterbalance import cycle_length
@@ -192,6 +193,8 @@ def simulate(
         "participants": counts, "replicates": replicates, "seed": seed,
         "sim_params_sha256": params_sha256, "record": record,
         "labkit_version": labkit.__version__,
+        # Where the run started; each recorded trial file holds its own worker's.
+        "numeric_environment": numeric_environment(),
     }
     check_manifest(folder, manifest)
     started = time.perf_counter()

@@ -63,6 +63,7 @@ import orjson
 
 import labkit
 from labkit.errors import RecordError
+from labkit.numeric_environment import numeric_environment
 from labkit.record.atomic import fsync_folder, publish_new, temporary_name
 from labkit.record.disk import disk_full_error, is_disk_full
 from labkit.record.mcap_writer import McapWriter
@@ -71,6 +72,7 @@ from labkit.spec.channels import CHANNELS, channel, schema_bytes, validate_messa
 __all__ = [
     "METADATA_KEYS",
     "METADATA_NAME",
+    "NUMERIC_ENVIRONMENT_NAME",
     "RecorderClosedError",
     "RecorderFailedError",
     "RecordingSummary",
@@ -79,6 +81,9 @@ __all__ = [
 
 #: Name of the MCAP metadata record describing the trial.
 METADATA_NAME = "labkit.trial"
+#: Name of the MCAP metadata record of the machine's numeric environment
+#: (:func:`labkit.numeric_environment.numeric_environment`): CPU, BLAS kernel, SIMD, libm.
+NUMERIC_ENVIRONMENT_NAME = "labkit.numeric_environment"
 #: Keys the trial's metadata record must have (``labkit_version`` is filled in when absent).
 METADATA_KEYS = (
     "study", "participant", "session", "condition", "task", "trial", "protocol_sha256",
@@ -244,6 +249,7 @@ class TrialRecorder:
             self._ids[topic] = self._writer.add_channel(topic, schema_ids[name], "json")
             self._topics.append(topic)
         self._writer.add_metadata(METADATA_NAME, self._metadata)
+        self._writer.add_metadata(NUMERIC_ENVIRONMENT_NAME, numeric_environment())
         self._file.flush()
 
     # -- the loop thread's side ------------------------------------------------------------

@@ -18,9 +18,11 @@ from hypothesis import strategies as st
 from mcap.reader import make_reader
 
 from labkit.errors import RecordError
+from labkit.numeric_environment import numeric_environment
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.recorder import (
     METADATA_NAME,
+    NUMERIC_ENVIRONMENT_NAME,
     RecorderClosedError,
     RecorderFailedError,
     TrialRecorder,
@@ -76,7 +78,7 @@ def test_round_trip_embeds_schemas_metadata_and_every_message(
     with open(path, "rb") as f:
         reader = make_reader(f, validate_crcs=True)
         summary_section = reader.get_summary()
-        [meta] = list(reader.iter_metadata())
+        meta, machine = list(reader.iter_metadata())
     assert summary_section is not None and summary_section.statistics is not None
     assert summary_section.statistics.message_count == len(written)
     names = {s.name: s for s in summary_section.schemas.values()}
@@ -86,6 +88,9 @@ def test_round_trip_embeds_schemas_metadata_and_every_message(
     assert meta.name == METADATA_NAME
     assert meta.metadata["participant"] == "P01" and meta.metadata["seed"] == "7"
     assert meta.metadata["labkit_version"]
+    # The machine's numeric environment, to explain a last-bit difference between two runs.
+    assert machine.name == NUMERIC_ENVIRONMENT_NAME
+    assert machine.metadata == numeric_environment() and machine.metadata["blas"]
     assert all(c.message_encoding == "json" for c in summary_section.channels.values())
     scan = scan_mcap(path)
     assert scan.complete, scan.problems
