@@ -1,10 +1,10 @@
 """The wristband's pattern table, as the firmware plays it.
 
-``wristband_patterns.json`` in this package is a byte-identical copy of
-``firmware/patterns.json`` (a test keeps them so), the one source of truth from which the
-firmware's C tables are generated: host and device cannot drift, and a non-editable install
-still knows the patterns. The firmware reports the table's CRC-16 in ``HELLO``;
-:attr:`PatternTable.crc_hex` is the same number for this copy.
+The table is ``firmware/patterns.json``, the one source of truth from which the firmware's C
+tables are generated and which labkit reads (:func:`labkit.bundled.pattern_table_file`; a wheel
+carries it): host and device cannot drift, and a non-editable install still knows the patterns.
+The firmware reports the table's CRC-16 in ``HELLO``; :attr:`PatternTable.crc_hex` is the same
+number for this file.
 
 A ``PLAY`` of pattern p with ``squeeze_ms`` and ``pattern_ms`` plays, from its start (the
 firmware's first millisecond tick after it accepted the command, so that every edge falls on
@@ -31,10 +31,10 @@ from __future__ import annotations
 import binascii
 import json
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from labkit import bundled
 from labkit.errors import DeviceError
 
 __all__ = ["Pattern", "PatternTable", "Timeline", "duty_of_power"]
@@ -118,11 +118,9 @@ class PatternTable:
 
     @classmethod
     def load(cls, path: str | Path | None = None) -> PatternTable:
-        """The packaged table, or the one at ``path``."""
-        if path is None:
-            raw = resources.files("labkit.devices").joinpath("wristband_patterns.json").read_bytes()
-            return cls(raw, "labkit/devices/wristband_patterns.json")
-        return cls(Path(path).read_bytes(), str(path))
+        """The bundled table (the firmware's ``patterns.json``), or the one at ``path``."""
+        path = bundled.pattern_table_file() if path is None else Path(path)
+        return cls(path.read_bytes(), str(path))
 
     def pattern(self, name: str) -> Pattern:
         """The pattern called ``name``; a :class:`DeviceError` naming the known ones if none."""

@@ -1,9 +1,10 @@
 """The channel registry: every MCAP topic labkit records, its schema, rate and producer.
 
 One place says what a trial file may contain. Each :class:`Channel` names its topic, the JSON
-Schema (draft 2020-12) of its messages (shipped in ``labkit/spec/schemas/`` and mirrored in
-``data_schema/``), the nominal rate, and which part of labkit writes it. The recorder embeds the
-schemas in every file; tests call :func:`validate_message` on every payload they produce.
+Schema (draft 2020-12) of its messages (``data_schema/NAME.json``, found by
+:mod:`labkit.bundled` in a checkout and in an installed wheel), the nominal rate, and which part
+of labkit writes it. The recorder embeds the schemas in every file; tests call
+:func:`validate_message` on every payload they produce.
 
 Examples
 --------
@@ -22,11 +23,11 @@ import functools
 import json
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from importlib import resources
 from typing import Any
 
 import orjson
 
+from labkit import bundled
 from labkit.errors import RecordError
 
 __all__ = [
@@ -209,8 +210,8 @@ def channel(topic: str) -> Channel:
 
 @functools.cache
 def schema_bytes(schema_name: str) -> bytes:
-    """The schema's JSON text as embedded in MCAP files (``labkit/spec/schemas/NAME.json``)."""
-    path = resources.files("labkit.spec").joinpath("schemas", f"{schema_name}.json")
+    """The schema's JSON text as embedded in MCAP files (``data_schema/NAME.json``)."""
+    path = bundled.schema_file(schema_name)
     try:
         return path.read_bytes()
     except FileNotFoundError:

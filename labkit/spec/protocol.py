@@ -4,11 +4,10 @@
 and returns a :class:`Protocol`, or raises :class:`ProtocolValidationError` listing every located
 problem. :func:`validate_protocol` returns the problems instead.
 
-The shipped protocols (``mullen2021``, ``demo-quick``) and the protocol's JSON Schema are part of
-the installed package (``labkit/protocols/``), so ``labkit demo`` works after a non-editable
-install. The canonical, human-edited files are ``protocols/*.yaml`` and
-``data_schema/protocol.schema.json`` at the repository's top; a test keeps the bundled copies
-byte-identical to them (copy them over after an edit).
+The shipped protocols (``mullen2021``, ``demo-quick``, ``mullen2021-original``) are the files of
+``protocols/`` at the repository's top, and the protocol's JSON Schema is
+``data_schema/protocol.schema.json``; :mod:`labkit.bundled` finds them in a checkout and in an
+installed wheel alike, so ``labkit demo`` works after a non-editable install.
 """
 
 from __future__ import annotations
@@ -16,13 +15,13 @@ from __future__ import annotations
 import hashlib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any, TypeVar
 
 import numpy as np
 
+from labkit import bundled
 from labkit.errors import ProtocolError
 from labkit.spec.participant_id import DEFAULT_ID_PATTERN
 from labkit.spec.protocol_schema import (
@@ -576,8 +575,8 @@ def load_protocol(path: str | Path) -> Protocol:
 
 
 def protocols_dir() -> Path:
-    """The folder of the protocols bundled with the installed package."""
-    return Path(str(resources.files("labkit.protocols")))
+    """The folder of the bundled protocols (``protocols/``; see :mod:`labkit.bundled`)."""
+    return bundled.protocols_dir()
 
 
 def bundled_protocol_names() -> tuple[str, ...]:

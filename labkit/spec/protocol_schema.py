@@ -8,8 +8,8 @@ key path, what was expected, what was found) instead of raising on the first one
    not a mapping and duplicate keys (which PyYAML would silently resolve to the last one) are
    reported here.
 2. **Schema.** The document is checked against ``protocol.schema.json`` (JSON Schema draft
-   2020-12; the canonical copy lives in ``data_schema/``): unknown keys, missing sections, wrong
-   types and out-of-range numbers.
+   2020-12; the file is ``data_schema/protocol.schema.json``): unknown keys, missing sections,
+   wrong types and out-of-range numbers.
 3. **Semantics.** Rules a schema cannot express: a prior has one entry per goal and sums to 1,
    ids are unique, references (true goal, prompt ids, condition ids) resolve, vectors have one
    entry per state component, the stated evidence rate equals β × control rate, and so on. This
@@ -24,13 +24,13 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
 
+from labkit import bundled
 from labkit.errors import ProtocolError
 from labkit.spec.workspace import Workspace
 
@@ -100,8 +100,8 @@ class ProtocolValidationError(ProtocolError):
 
 @cache
 def protocol_schema() -> dict[str, Any]:
-    """The protocol's JSON Schema (the copy bundled with the package), parsed."""
-    text = resources.files("labkit.protocols").joinpath("protocol.schema.json").read_text("utf-8")
+    """The protocol's JSON Schema (``data_schema/protocol.schema.json``), parsed."""
+    text = bundled.schema_file("protocol.schema").read_text("utf-8")
     schema: dict[str, Any] = json.loads(text)
     return schema
 

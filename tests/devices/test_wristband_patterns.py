@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import subprocess
 import sys
-from importlib import resources
 from pathlib import Path
 
 import pytest
@@ -16,16 +15,10 @@ REPO = Path(__file__).resolve().parents[2]
 FIRMWARE_TABLE = REPO / "firmware" / "patterns.json"
 
 
-def test_packaged_table_is_byte_identical_to_the_firmware_one():
-    packaged = resources.files("labkit.devices").joinpath("wristband_patterns.json").read_bytes()
-    assert packaged == FIRMWARE_TABLE.read_bytes(), (
-        "labkit/devices/wristband_patterns.json differs from firmware/patterns.json; "
-        "copy firmware/patterns.json over it")
-
-
 def test_generated_c_header_carries_the_same_table_crc(tmp_path):
     # The C build's generator, run as the Makefile runs it: the CRC the firmware reports in
-    # HELLO is the CRC labkit computes for its own copy.
+    # HELLO is the CRC labkit computes for the table it loads (tests/test_bundled.py: the same
+    # file in a checkout, its copy in a wheel).
     subprocess.run([sys.executable, str(REPO / "firmware/tools/gen_patterns.py"),
                     str(FIRMWARE_TABLE), str(tmp_path)], check=True)
     header = (tmp_path / "wb_table.h").read_text()

@@ -29,13 +29,6 @@ def test_every_schema_is_a_valid_named_versioned_2020_12_schema(topic: str) -> N
             assert field.get("description"), f"{c.schema_name}.{name} has no description"
 
 
-@pytest.mark.parametrize("topic", sorted(ch.CHANNELS))
-def test_data_schema_mirrors_the_packaged_schema(topic: str) -> None:
-    name = ch.CHANNELS[topic].schema_name
-    mirrored = REPO / "data_schema" / f"{name}.json"
-    assert mirrored.read_bytes() == ch.schema_bytes(name)
-
-
 def test_readme_lists_every_topic() -> None:
     readme = (REPO / "data_schema" / "README.md").read_text()
     for topic, c in ch.CHANNELS.items():
@@ -84,16 +77,3 @@ def test_scene_update_schema_accepts_a_goal_marker() -> None:
     }
     ch.validate_message(ch.AR_SCENE, {"deletions": [], "entities": [entity]})
     assert json.dumps(ch.schema_for(ch.AR_SCENE))  # serialisable
-
-
-def test_schemas_ship_as_package_data() -> None:
-    """The packaged copies are real files that setuptools' package-data picks up (a
-    non-editable install has no data_schema/ beside it)."""
-    import tomllib
-
-    package_data = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["setuptools"][
-        "package-data"]["labkit"]
-    assert "**/*.json" in package_data
-    for c in ch.CHANNELS.values():
-        packaged = REPO / "labkit" / "spec" / "schemas" / f"{c.schema_name}.json"
-        assert packaged.is_file() and not packaged.is_symlink()

@@ -44,20 +44,6 @@ def test_shipped_protocols_validate(name: str) -> None:
     assert protocol.control_rate_hz == 1000
 
 
-@pytest.mark.parametrize("name", ["mullen2021.yaml", "demo-quick.yaml",
-                                  "mullen2021-original.yaml"])
-def test_bundled_copies_are_byte_identical(name: str) -> None:
-    canonical = (REPO / "protocols" / name).read_bytes()
-    bundled = bundled_protocol(name).read_bytes()
-    assert bundled == canonical, f"run: cp protocols/{name} labkit/protocols/{name}"
-
-
-def test_bundled_schema_is_byte_identical() -> None:
-    canonical = (REPO / "data_schema" / "protocol.schema.json").read_bytes()
-    bundled = (REPO / "labkit" / "protocols" / "protocol.schema.json").read_bytes()
-    assert bundled == canonical, "run: cp data_schema/protocol.schema.json labkit/protocols/"
-
-
 def test_sha256_and_text_are_the_files() -> None:
     path = bundled_protocol("mullen2021")
     protocol = load_protocol(path)
