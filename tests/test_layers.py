@@ -21,8 +21,9 @@ REPO = Path(__file__).resolve().parents[1]
 #: Layers from the ground up (docs/architecture.md). A module imports only its own package and
 #: packages of lower layers.
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("labkit", "labkit.errors", "labkit.clock", "labkit.seeding", "labkit._lazy"),
-    ("labkit.autonomy", "labkit.spec", "labkit.protocols"),
+    ("labkit", "labkit.errors", "labkit.clock", "labkit.seeding", "labkit._lazy",
+     "labkit.bundled"),
+    ("labkit.autonomy", "labkit.spec"),
     ("labkit.devices",),
     ("labkit.feedback",),
     ("labkit.record",),
