@@ -22,9 +22,9 @@ REPO = Path(__file__).resolve().parents[1]
 #: packages of lower layers.
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("labkit", "labkit.errors", "labkit.clock", "labkit.seeding", "labkit._lazy",
-     "labkit.numeric_environment"),
+     "labkit.numeric_environment", "labkit.bundled"),
     ("labkit.autonomy",),
-    ("labkit.spec", "labkit.protocols"),
+    ("labkit.spec",),
     ("labkit.devices",),
     ("labkit.feedback",),
     ("labkit.record",),
