@@ -1,0 +1,93 @@
+"""The documentation: the generated CLI page is current, the site builds strictly, the README.
+
+* ``docs/reference/cli.md`` is generated from ``labkit ... --help`` by ``docs/gen_cli.py``;
+  a changed command, option or help text fails here until the page is regenerated.
+* ``mkdocs build --strict`` (any warning, a broken link or anchor among them, is an error) runs
+  when the ``docs`` extra is installed (``pip install -e ".[docs]"``) and skips otherwise.
+* The README keeps its two set-up commands word for word, the fast subset's command, and links
+  only to files that exist.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+README = ROOT / "README.md"
+
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
+    return env
+
+
+def test_cli_reference_is_current() -> None:
+    check = subprocess.run([sys.executable, "docs/gen_cli.py", "--check"], cwd=ROOT,
+                           env=_env(), capture_output=True, text=True, timeout=120)
+    assert check.returncode == 0, (
+        "docs/reference/cli.md differs from what `labkit ... --help` prints now: run "
+        "`python docs/gen_cli.py` and commit the page.\n" + check.stdout[-4000:]
+        + check.stderr[-2000:])
+
+
+def test_cli_reference_covers_every_command() -> None:
+    page = (ROOT / "docs" / "reference" / "cli.md").read_text(encoding="utf-8")
+    for command in ("labkit session run", "labkit participant withdraw", "labkit bench",
+                    "labkit import mullen2021", "labkit live replay", "labkit wristband ping"):
+        assert f"`{command}`" in page, command
+    # Deterministic: no colour escapes, no trailing spaces, no rich panels.
+    assert "\x1b[" not in page
+    assert not any(line != line.rstrip() for line in page.splitlines())
+    assert "╭" not in page
+
+
+def test_readme_keeps_its_commands() -> None:
+    text = README.read_text(encoding="utf-8")
+    for command in (
+        "python3 -m venv .venv && . .venv/bin/activate && pip install -e . && labkit demo",
+        'python3 -m venv .venv && . .venv/bin/activate && pip install -e ".[test]" '
+        "&& python -m pytest",
+        'python -m pytest -m "not slow"',
+    ):
+        assert command in text, command
+
+
+def test_readme_links_exist() -> None:
+    text = README.read_text(encoding="utf-8")
+    links = re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", text)
+    local = [link for link in links if "://" not in link]
+    assert local, "the README links to the documentation pages"
+    missing = [link for link in local if not (ROOT / link).exists()]
+    assert not missing, f"README links to files that do not exist: {missing}"
+
+
+def _have(*modules: str) -> bool:
+    return all(importlib.util.find_spec(m) is not None for m in modules)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not _have("mkdocs", "material", "mkdocstrings", "mkdocstrings_handlers"),
+                    reason='the docs extra is not installed: pip install -e ".[docs]"')
+def test_site_builds_strictly(tmp_path: Path) -> None:
+    env = _env()
+    env["NO_MKDOCS_2_WARNING"] = "1"
+    build = subprocess.run(
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(tmp_path / "site")],
+        cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+    assert build.returncode == 0, (
+        "`mkdocs build --strict` failed (a warning is an error):\n" + build.stderr[-6000:])
+    site = tmp_path / "site"
+    for page in ("index.html", "guide/experimenter/index.html", "reference/cli/index.html",
+                 "reference/api/record/index.html", "measurements/index.html"):
+        assert (site / page).is_file(), page
+    api = (site / "reference/api/autonomy/index.html").read_text(encoding="utf-8")
+    assert 'id="labkit.autonomy.shared_autonomy.SharedAutonomy"' in api
+    assert ":class:`" not in api and ":math:`" not in api
