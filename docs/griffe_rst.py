@@ -233,7 +233,7 @@ def _public_sources(pkg: griffe.Module) -> dict[str, str]:
     """Each name of the package's ``__all__`` → the module that defines it."""
     try:
         live = importlib.import_module(pkg.path)
-    except ImportError:
+    except Exception:  # a package that cannot be imported here is documented from its source
         live = None
     names = [str(n) for n in (pkg.exports or getattr(live, "__all__", None) or [])]
     lazy: dict[str, str] = {}

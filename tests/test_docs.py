@@ -89,5 +89,63 @@ def test_site_builds_strictly(tmp_path: Path) -> None:
                  "reference/api/record/index.html", "measurements/index.html"):
         assert (site / page).is_file(), page
     api = (site / "reference/api/autonomy/index.html").read_text(encoding="utf-8")
-    assert 'id="labkit.autonomy.shared_autonomy.SharedAutonomy"' in api
+    # Rendered from its module, whatever the module is called.
+    assert re.search(r'id="labkit\.autonomy\.[\w.]*SharedAutonomy"', api)
     assert ":class:`" not in api and ":math:`" not in api
+
+
+DOCS_EXTRA = 'the docs extra is not installed: pip install -e ".[docs]"'
+
+
+def _griffe_rst():  # docs/griffe_rst.py, which imports griffe (the docs extra)
+    pytest.importorskip("griffe", reason=DOCS_EXTRA)
+    spec = importlib.util.spec_from_file_location("griffe_rst", ROOT / "docs" / "griffe_rst.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_docstring_rest_becomes_markdown() -> None:
+    rewrite = _griffe_rst().rewrite
+    text = rewrite(
+        "See :class:`~labkit.autonomy.SharedAutonomy` and :func:`labkit.record.open_study`;\n"
+        ":math:`\\beta \\ge 0`.\n"
+        "\n"
+        ".. math::\n"
+        "\n"
+        "    b'(g) \\propto b(g)\n"
+        "\n"
+        "===== =========\n"
+        "key   meaning\n"
+        "===== =========\n"
+        "a     the first\n"
+        "      continued\n"
+        "b|c   the second\n"
+        "===== =========\n"
+        "\n"
+        ">>> [1, 2]\n"
+        "[1, 2]\n"
+        "\n"
+        "Parameters\n"
+        "----------\n"
+        "x : :class:`numpy.ndarray`\n"
+        "    The input.\n"
+        "\n"
+        "The prose after the parameters.\n"
+    )
+    assert "`SharedAutonomy`" in text and "`labkit.record.open_study`" in text
+    assert "\\(\\beta \\ge 0\\)" in text
+    assert "\\[\nb'(g) \\propto b(g)\n\\]" in text
+    assert "| key | meaning |" in text and "| a | the first continued |" in text
+    assert "| b\\|c | the second |" in text
+    assert "```pycon\n>>> [1, 2]\n[1, 2]\n```" in text
+    assert "x : numpy.ndarray\n" in text
+    assert "Notes\n-----\nThe prose after the parameters." in text
+    assert ":class:" not in text and ":math:" not in text and ".. math::" not in text
+
+
+def test_doctests_inside_examples_are_left_to_the_parser() -> None:
+    rewrite = _griffe_rst().rewrite
+    text = "Examples\n--------\n>>> 1 + 1\n2\n"
+    assert rewrite(text) == text
