@@ -3,7 +3,8 @@
 Shapes: state ``s`` (D,), ``goals`` (G, D), ``belief`` (G,), actions (D,) or (K, D),
 ``prompts`` (U, 2, D). Positions in metres (orientation scaled to metres by the protocol),
 velocities in m/s, ``horizon`` and times in seconds. No I/O, no clocks, no randomness.
-:mod:`labkit.autonomy.compiled` (imported only by design runs) is one tick of it compiled.
+:mod:`labkit.autonomy.kernel` is the one implementation of the arithmetic, compiled, the same
+bits on every CPU; the functions here check their inputs and call it.
 """
 
 from labkit.autonomy._validate import BeliefError, NonFiniteError, ParameterError, ShapeError
@@ -12,9 +13,10 @@ from labkit.autonomy.belief import update_belief
 from labkit.autonomy.criticality import criticality
 from labkit.autonomy.model import optimal_actions, q_values
 from labkit.autonomy.prompts import information_gain, select_prompt
-from labkit.autonomy.shared_autonomy import SharedAutonomy, Tick
+from labkit.autonomy.shared_autonomy import AutonomyParameters, SharedAutonomy, Tick
 
 __all__ = [
+    "AutonomyParameters",
     "BeliefError",
     "NonFiniteError",
     "ParameterError",

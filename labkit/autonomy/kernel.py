@@ -14,7 +14,7 @@ study under a second BLAS kernel, SIMD level and numba target and compares the b
 
 The trial loop (:class:`~labkit.autonomy.SharedAutonomy`, :class:`~labkit.spec.tasks.Task`,
 the trial controller) calls these functions once a tick, and the design runs' fast path
-(:mod:`labkit.study._quiet_kernel`) calls the very same functions from its compiled loop, so
+(:mod:`labkit.design._quiet_kernel`) calls the very same functions from its compiled loop, so
 the two agree bit for bit by construction.
 
 Numba compiles each function on its first call in a process and caches the machine code in

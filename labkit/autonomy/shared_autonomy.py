@@ -31,7 +31,7 @@ from labkit.autonomy._validate import (
 )
 from labkit.autonomy.prompts import _best_prompt, _prompt_coefficients
 
-__all__ = ["SharedAutonomy", "Tick"]
+__all__ = ["AutonomyParameters", "SharedAutonomy", "Tick"]
 
 FloatArray = NDArray[np.float64]
 
@@ -75,6 +75,24 @@ class Tick:
     prompt: int | None
     information_gain: FloatArray | None
     updated: bool
+
+
+@dataclass(frozen=True, slots=True)
+class AutonomyParameters:
+    r"""The checked parameters of a :class:`SharedAutonomy` (see its docstring for each).
+
+    ``reach`` is :math:`\Delta v_{max}` (metres) and ``deadband_sq`` the input deadband
+    squared (m²/s²), the forms :func:`labkit.autonomy.kernel.infer` takes.
+    """
+
+    alpha: float
+    beta: float
+    horizon: float
+    max_speed: float
+    reach: float
+    deadband_sq: float
+    sigma: float
+    refractory_s: float
 
 
 class SharedAutonomy:
@@ -192,6 +210,33 @@ class SharedAutonomy:
     def belief(self) -> FloatArray:
         """The current belief over the goals, (G,), read-only."""
         return self._belief
+
+    @property
+    def log_belief(self) -> FloatArray:
+        """The belief's logarithm, (G,): the state the next update starts from (finite where
+        the belief underflowed to 0, so that goal can recover; -inf where the prior ruled a
+        goal out). Do not modify it."""
+        return self._log_belief
+
+    @property
+    def parameters(self) -> AutonomyParameters:
+        """The parameters, checked, in the forms the tick uses."""
+        return AutonomyParameters(self._alpha, self._beta, self._horizon, self._max_speed,
+                                  self._reach, self._deadband_sq, self._sigma,
+                                  self._refractory_s)
+
+    def restore(self, log_belief: FloatArray, belief: FloatArray,
+                goals: FloatArray | None = None) -> None:
+        """Take the state that ticks run elsewhere left: the belief, its logarithm, the goals.
+
+        For a fast path that ran this autonomy's own ticks (with
+        :func:`labkit.autonomy.kernel.infer`, as :meth:`step` does); the arrays are copied and
+        trusted as they are, not checked (``belief`` normalised, ``goals`` of shape (G, D)).
+        """
+        self._log_belief = np.array(log_belief, dtype=np.float64)
+        self._belief = _read_only(np.array(belief, dtype=np.float64))
+        if goals is not None:
+            self._goals = _read_only(np.array(goals, dtype=np.float64))
 
     @property
     def goals(self) -> FloatArray:

@@ -3,7 +3,7 @@
 One task of ``labkit simulate`` — a participant's whole session through the real trial loop on
 the virtual clock, recording off — is timed in CPU seconds (``time.process_time``) three ways,
 on the same ticks two ways: as design runs do it (the quiet ticks in one compiled stretch,
-:mod:`labkit.study.quiet_ticks`), and tick by tick through the loop, as a recorded session
+:mod:`labkit.design.quiet_ticks`), and tick by tick through the loop, as a recorded session
 runs. The share of ticks that ran in the stretch is printed.
 The tick-by-tick run is then repeated with a timer around each stage's calls, to
 split the CPU of an ordinary tick by stage:
@@ -101,7 +101,7 @@ def main(quick: bool) -> None:
     for variant in (warm, dataclasses.replace(warm, quiet_ticks=False)):
         run_participant_task(variant)
     per_tick_cpu, per_tick_record = _cpu(per_tick)
-    from labkit.study.quiet_ticks import QuietTicks
+    from labkit.design.quiet_ticks import QuietTicks
 
     quiet_before = QuietTicks.ticks_run
     cpu, record = _cpu(task)

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from labkit.design.quiet_ticks import QuietTicks
 from labkit.design.recorders import CountingRecorder
 from labkit.record.db import PlannedTrial
 from labkit.seeding import component_rng
@@ -57,7 +58,7 @@ class ParticipantTask:
         the measures.
     quiet_ticks : bool
         Run the ticks at which only the robot and the inference are due in
-        one compiled call (:mod:`labkit.study.quiet_ticks`; the same ticks bit for bit;
+        one compiled call (:mod:`labkit.design.quiet_ticks`; the same ticks bit for bit;
         unused while recording); ``False``: every tick is a step of the loop.
     """
 
@@ -145,9 +146,9 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
         return recorder
 
     # Quiet ticks run compiled where they apply (not while recording every tick).
-    session = run_simulated_session(protocol, order, task.simulated,
-                                    enrolment_index=task.index, seed=seed, code=code,
-                                    recorder_for=recorder_for, quiet_ticks=task.quiet_ticks)
+    session = run_simulated_session(
+        protocol, order, task.simulated, enrolment_index=task.index, seed=seed, code=code,
+        recorder_for=recorder_for, fast_path=QuietTicks.for_trial if task.quiet_ticks else None)
     trials = []
     for trial in session.trials:
         result = trial.result

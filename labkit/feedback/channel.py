@@ -185,7 +185,7 @@ class FeedbackChannel(abc.ABC):
     def idle_until_ns(self) -> int:
         """Before this session time, :meth:`on_tick` of a tick without a prompt does nothing.
 
-        The quiet-tick fast path (:mod:`labkit.study.quiet_ticks`) skips the calls it would
+        The quiet-tick fast path (:mod:`labkit.design.quiet_ticks`) skips the calls it would
         make before then. The default, -1, says the channel acts on every tick.
         """
         return -1

@@ -26,6 +26,7 @@ __all__ = [
     "Obstacle",
     "Prompt",
     "Task",
+    "TaskGeometry",
     "rotvec_from_rpy",
     "state_point",
 ]
@@ -146,6 +147,36 @@ class Obstacle:
     center: tuple[float, float, float]
     half_extents: tuple[float, float, float]
     opening_radius: float = 0.0
+
+
+@dataclass(frozen=True, eq=False)
+class TaskGeometry:
+    """The arrays a task's per-tick methods compute with, for a compiled fast path.
+
+    ``layout`` is how :meth:`Task.state_from_pose` builds the state (``position``: x, y, z;
+    ``pose``: the whole pose; ``selected``: the components ``select`` picks from the pose,
+    rotation scaled by ``orientation_weight``); ``command_scale`` maps an action to the twist
+    (:meth:`Task.command_from_action`); ``final_target`` and ``start_distance`` (metres) are the
+    true goal's end and the start state's distance from it. For moving goals ``dense`` (G, N, D),
+    ``dense_flat`` (G·N, D), ``dense_sq`` (G·N,), ``dense_last`` (G,) and ``lookahead_steps``
+    are what :func:`labkit.autonomy.kernel.path_targets` takes (``None`` and 0 for static
+    goals). ``forget_at_s`` or ``forget_covered_m`` is the forgetting reset's threshold in
+    trial seconds or in metres covered toward the true goal (:meth:`Task.forgetting_due`).
+    """
+
+    layout: str
+    select: np.ndarray
+    command_scale: np.ndarray
+    orientation_weight: float
+    final_target: np.ndarray
+    start_distance: float
+    dense: np.ndarray | None
+    dense_flat: np.ndarray | None
+    dense_sq: np.ndarray | None
+    dense_last: np.ndarray | None
+    lookahead_steps: int
+    forget_at_s: float | None
+    forget_covered_m: float | None
 
 
 @dataclass(frozen=True, eq=False)
@@ -400,9 +431,25 @@ class Task:
             return False
         if f.at_s is not None:
             return t_s >= f.at_s
-        start = self._start_distance
-        covered = start - self.distance_to_true_goal(s)
-        return covered >= (f.progress_fraction or 0.0) * start
+        covered = self._start_distance - self.distance_to_true_goal(s)
+        return covered >= self._forget_covered_m()
+
+    def _forget_covered_m(self) -> float:
+        """The distance covered toward the true goal at which forgetting by progress is due."""
+        fraction = 0.0 if self.forgetting is None else self.forgetting.progress_fraction or 0.0
+        return fraction * self._start_distance
+
+    def geometry(self) -> TaskGeometry:
+        """The arrays the per-tick methods compute with (see :class:`TaskGeometry`)."""
+        f = self.forgetting
+        at_s = None if f is None else f.at_s
+        covered = None if f is None or at_s is not None else self._forget_covered_m()
+        return TaskGeometry(
+            self._layout, self._select.astype(np.int64), self._command_scale,
+            self.orientation_weight, self._final_true, self._start_distance, self._dense,
+            self._dense_flat, self._dense_sq,
+            None if self._dense_last is None else self._dense_last.astype(np.int64),
+            self._lookahead_steps, at_s, covered)
 
 
 def _resample(path: np.ndarray) -> np.ndarray:

@@ -314,7 +314,7 @@ class FixedRateScheduler:
         """Virtual clock only: hand out ``ticks`` ticks at once; the last one's time, ns.
 
         The clock and the tick count end as after as many :meth:`wait` calls (the quiet-tick
-        stretch of :mod:`labkit.study.quiet_ticks` ran those ticks).
+        stretch of :mod:`labkit.design.quiet_ticks` ran those ticks).
         """
         if not (self._virtual and isinstance(self._clock, VirtualClock)):
             raise SchedulerError("only a virtual clock's ticks can be skipped")

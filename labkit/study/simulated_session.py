@@ -22,6 +22,7 @@ from labkit.clock import VirtualClock
 from labkit.errors import StudyError
 from labkit.record.db import PlannedTrial
 from labkit.spec.protocol import Protocol
+from labkit.study.fast_path import FastPathFactory
 from labkit.study.participant import ParticipantFactory
 from labkit.study.session import (
     SessionOptions,
@@ -91,7 +92,7 @@ def run_simulated_session(
     recorder_for: RecorderFactory,
     familiarisation: bool = False,
     autonomy: Callable[..., SharedAutonomy] | None = None,
-    quiet_ticks: bool = False,
+    fast_path: FastPathFactory | None = None,
 ) -> SimulatedSession:
     """Run one simulated participant's session on the virtual clock (see the module doc).
 
@@ -116,9 +117,9 @@ def run_simulated_session(
     autonomy : callable, optional
         Builds each trial's inference in place of :class:`~labkit.autonomy.SharedAutonomy`
         (a test's traced subclass, say).
-    quiet_ticks : bool
-        Run quiet ticks in the compiled stretch (:mod:`labkit.study.quiet_ticks`; it applies
-        with the plain inference and a recorder that keeps no tick messages).
+    fast_path : callable, optional
+        Builds each trial's fast path (:mod:`labkit.study.fast_path`; design runs inject
+        :meth:`labkit.design.quiet_ticks.QuietTicks.for_trial`).
 
     Returns
     -------
@@ -135,7 +136,7 @@ def run_simulated_session(
             recorder = recorder_for(position, planned)
             try:
                 loop = TrialLoop(spec, devices.for_trial(clock, planned.condition), recorder,
-                                 clock, realtime=False, quiet_ticks=quiet_ticks)
+                                 clock, realtime=False, fast_path=fast_path)
                 if autonomy is not None:
                     loop.autonomy_factory = autonomy
                 result = loop.run()

@@ -32,6 +32,7 @@ import contextlib
 import math
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -45,8 +46,8 @@ from labkit.feedback import FeedbackContext, FeedbackStack, PromptLog
 from labkit.record.measures import interaction_time_s, teaching_efficiency
 from labkit.spec.channels import PROMPT, TRIAL_EVENTS
 from labkit.study.distractor_drivers import make_distractor
+from labkit.study.fast_path import FastPathFactory
 from labkit.study.participant import ParticipantAction
-from labkit.study.quiet_ticks import QuietTicks
 from labkit.study.trial import ABORTS, Recorder, TrialDevices, TrialError, TrialResult, TrialSpec
 from labkit.study.trial_messages import TrialMessages
 from labkit.study.view_builder import ViewBuilder
@@ -65,6 +66,29 @@ class LiveState:
         self.belief: tuple[float, ...] = ()
         self.distance_m = math.nan
         self.prompts = 0
+
+
+@dataclass(frozen=True, slots=True)
+class TrialSetting:
+    """A started trial's constants: the tick period (ns) and ``dt`` (s), the goal tolerance
+    squared (m²), whether reaching the goal ends the trial, the time limit (s)."""
+
+    period_ns: int
+    dt_s: float
+    tolerance_sq: float
+    end_at_goal: bool
+    time_limit_s: float
+
+
+@dataclass(frozen=True, slots=True)
+class HeldInput:
+    """The human command ``a_h`` the next tick acts on, when the participant next decides
+    (trial seconds), whether the joystick is away and whether forgetting was applied."""
+
+    a_h: np.ndarray
+    next_decision_s: float
+    joystick_lost: bool
+    forgotten: bool
 
 
 class TrialController:
@@ -86,9 +110,9 @@ class TrialController:
 
     #: Builds the trial's inference (a benchmark may substitute an instrumented subclass).
     autonomy_factory: Callable[..., SharedAutonomy] = SharedAutonomy
-    #: Run quiet ticks in the compiled stretch where it applies (design runs; see
-    #: :mod:`labkit.study.quiet_ticks`).
-    quiet_ticks = False
+    #: Builds the trial's fast path, if any (design runs inject
+    #: :class:`labkit.design.quiet_ticks.QuietTicks`; see :mod:`labkit.study.fast_path`).
+    fast_path: FastPathFactory | None = None
 
     def __init__(self, spec: TrialSpec, devices: TrialDevices, recorder: Recorder, clock: Clock,
                  *, joystick_timeout_s: float = 10.0) -> None:
@@ -176,8 +200,8 @@ class TrialController:
             devices.participant.begin_trial(task, self.condition)
         self.stack.start(ctx)
         self.distractor.start(start_ns)
-        #: The quiet-tick fast path, or ``None`` (off, or not applicable to this trial).
-        self.quiet = QuietTicks.for_trial(self) if self.quiet_ticks else None
+        #: The fast path, or ``None`` (none injected, or not applicable to this trial).
+        self.quiet = self.fast_path(self) if self.fast_path is not None else None
         return start_ns
 
     def _bind(self) -> None:
@@ -214,6 +238,36 @@ class TrialController:
         self._virtual = self.clock.virtual
         self._keeps_ticks, self._count_critical = (self.messages.keeps_ticks,
                                                    self.messages.count_critical)
+
+    # ---------------------------------------------------------- what a fast path may use
+    def setting(self) -> TrialSetting:
+        """The started trial's constants a fast path computes with."""
+        return TrialSetting(self._period_ns, self._dt_s, self._tolerance_sq, self._end_at_goal,
+                            self.time_limit_s)
+
+    def held_input(self) -> HeldInput:
+        """What the next tick will act on, unless the participant decides anew at it."""
+        return HeldInput(self._a_h, self._next_decision_s, self._lost_at_s is not None,
+                         self._forgotten)
+
+    def account_ticks(self, first_ns: int, taught: list[bool], s: np.ndarray,
+                      critical: int) -> None:
+        """Book ``len(taught)`` ticks run elsewhere from ``first_ns`` on, as :meth:`step` does.
+
+        ``taught`` says per tick whether it updated the belief (for the interaction time),
+        ``s`` is the last tick's task state and ``critical`` how many were critical (for the
+        null recorder's count). The live display updates if a 128-tick boundary was crossed.
+        """
+        n = len(taught)
+        last_ns = first_ns + (n - 1) * self._period_ns
+        self._tick_ns.extend(range(first_ns, last_ns + 1, self._period_ns))
+        self._taught.extend(taught)
+        if critical:
+            self._count_critical(critical)
+        self.s, self.t_ns = s, last_ns
+        before, self.ticks = self.ticks, self.ticks + n
+        if before >> 7 != self.ticks >> 7:  # the display's every-128-ticks update
+            self._show_live((last_ns - self.start_ns) / 1e9)
 
     # ------------------------------------------------------------------------------- step
     def step(self, due_ns: int, t_ns: int, work_start_ns: int) -> str:

@@ -30,6 +30,7 @@ from typing import Any
 
 from labkit.autonomy import SharedAutonomy
 from labkit.clock import Clock
+from labkit.study.fast_path import FastPathFactory
 from labkit.study.realtime import realtime_priority
 from labkit.study.scheduler import DeadlineRule, FixedRateScheduler
 from labkit.study.trial import (
@@ -76,9 +77,10 @@ class TrialLoop:
         records whether it was.
     start_data : mapping, optional
         More fields for the start event's ``data`` (the session's timing check).
-    quiet_ticks : bool
-        Run the ticks at which nothing but the robot and the inference is due in one compiled
-        call (:mod:`labkit.study.quiet_ticks`; design runs). Where it does not apply (a wall
+    fast_path : callable, optional
+        Builds the trial's fast path (:mod:`labkit.study.fast_path`), which runs ticks in bulk
+        where that gives the loop's own results; design runs inject
+        :meth:`labkit.design.quiet_ticks.QuietTicks.for_trial`. Where it does not apply (a wall
         clock, a recorder that keeps the tick messages, a person) every tick is a step.
     """
 
@@ -95,11 +97,11 @@ class TrialLoop:
         joystick_timeout_s: float = 10.0,
         realtime: bool = False,
         start_data: dict[str, Any] | None = None,
-        quiet_ticks: bool = False,
+        fast_path: FastPathFactory | None = None,
     ) -> None:
         self.controller = TrialController(spec, devices, recorder, clock,
                                           joystick_timeout_s=joystick_timeout_s)
-        self.controller.quiet_ticks = quiet_ticks
+        self.controller.fast_path = fast_path
         self.spec, self.devices, self.recorder, self.clock = spec, devices, recorder, clock
         self.stop = stop if stop is not None else StopRequest()
         self.deadline_rule = deadline_rule
@@ -185,6 +187,6 @@ def run_trial(
     """Run one trial and return its :class:`~labkit.study.trial.TrialResult`.
 
     ``options`` are :class:`TrialLoop`'s keywords: ``stop``, ``deadline_rule``,
-    ``close_recorder``, ``joystick_timeout_s``, ``realtime``, ``start_data``, ``quiet_ticks``.
+    ``close_recorder``, ``joystick_timeout_s``, ``realtime``, ``start_data``, ``fast_path``.
     """
     return TrialLoop(spec, devices, recorder, clock, **options).run()

@@ -194,6 +194,11 @@ class RobotBase(Link):
         return self._connected
 
     @property
+    def safety(self) -> SafetyStage:
+        """The safety stage every command passes through (its limits, episodes, watchdog)."""
+        return self._safety
+
+    @property
     def safety_counts(self) -> dict[str, int]:
         """Interventions so far by kind (including every tick of a long clip)."""
         return dict(self._safety.counts)

@@ -19,12 +19,13 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from labkit.autonomy.kernel import compiled
 from labkit.errors import DeviceError
 
 if TYPE_CHECKING:
     from scipy.spatial.transform import Rotation
 
-__all__ = ["Pose", "RobotState"]
+__all__ = ["Pose", "RobotState", "quat_from_rotvec", "quat_to_rotvec", "turned"]
 
 
 def _scipy_rotation() -> type[Rotation]:
@@ -221,17 +222,23 @@ class RobotState:
         }
 
 
-# --- float-only quaternion helpers for 1 kHz loops -------------------------------------------
+# --- quaternion helpers for 1 kHz loops: float tuples in, float tuples out -------------------
+# Compiled (labkit.autonomy.kernel.compiled), so the kinematic robot's Python path and the design
+# runs' compiled quiet ticks (labkit.design.quiet_ticks) call the one implementation.
 
 
-def _quat_from_rotvec(rx: float, ry: float, rz: float) -> Quat:
+@compiled
+def quat_from_rotvec(rx: float, ry: float, rz: float) -> Quat:
+    """The unit quaternion ``(x, y, z, w)`` of the rotation vector ``(rx, ry, rz)`` (radians)."""
     angle = math.sqrt(rx * rx + ry * ry + rz * rz)
     # sin(a/2)/a, by its Taylor series for a tiny angle (exact to double precision there).
     scale = 0.5 - angle * angle / 48.0 if angle < 1e-6 else math.sin(0.5 * angle) / angle
     return (rx * scale, ry * scale, rz * scale, math.cos(0.5 * angle))
 
 
-def _quat_to_rotvec(q: Quat) -> tuple[float, float, float]:
+@compiled
+def quat_to_rotvec(q: Quat) -> tuple[float, float, float]:
+    """The rotation vector (radians, angle in [0, π]) of the unit quaternion ``q``."""
     x, y, z, w = q
     if w < 0.0:  # the same rotation; keeps the angle in [0, π]
         x, y, z, w = -x, -y, -z, -w
@@ -241,18 +248,18 @@ def _quat_to_rotvec(q: Quat) -> tuple[float, float, float]:
     return (x * scale, y * scale, z * scale)
 
 
-def _quat_multiply(a: Quat, b: Quat) -> Quat:
-    """The rotation ``a`` after ``b`` (Hamilton product, scalar last)."""
-    ax, ay, az, aw = a
-    bx, by, bz, bw = b
-    return (
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-        aw * bw - ax * bx - ay * by - az * bz,
-    )
+@compiled
+def turned(q: Quat, rx: float, ry: float, rz: float) -> Quat:
+    """``q`` after the rotation vector ``(rx, ry, rz)`` in the base frame, normalised.
 
-
-def _quat_normalized(q: Quat) -> Quat:
-    n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
-    return (q[0] / n, q[1] / n, q[2] / n, q[3] / n)
+    The Hamilton product (scalar last) of the increment's quaternion and ``q``: the increment
+    multiplies from the left because the angular velocity is in the base frame.
+    """
+    ax, ay, az, aw = quat_from_rotvec(rx, ry, rz)
+    bx, by, bz, bw = q
+    x = aw * bx + ax * bw + ay * bz - az * by
+    y = aw * by - ax * bz + ay * bw + az * bx
+    z = aw * bz + ax * by - ay * bx + az * bw
+    w = aw * bw - ax * bx - ay * by - az * bz
+    n = math.sqrt(x * x + y * y + z * z + w * w)
+    return (x / n, y / n, z / n, w / n)

@@ -337,6 +337,18 @@ class SafetyStage:
             self._timeout_ns = round(self.limits.watchdog_periods * period_s * 1e9)
 
     @property
+    def last_command_ns(self) -> int | None:
+        """When the watchdog was last fed (robot time, ns), or ``None`` while disarmed."""
+        return self._last_command_ns
+
+    @property
+    def steady(self) -> bool:
+        """Commanded, no clip episode running and no event waiting: the next in-limits command
+        changes nothing here but the watchdog's time (a fast path may then run ticks itself
+        and feed the watchdog with :meth:`note_command`)."""
+        return not self._active and not self._events and self._last_command_ns is not None
+
+    @property
     def period_s(self) -> float:
         """The ``dt`` of the last command, seconds (0 before the first)."""
         return self._period_s

@@ -14,6 +14,8 @@ The hot path uses plain Python floats (see :mod:`~labkit.devices.robot.pose`); m
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from labkit.devices.robot.base import RobotBase
@@ -21,14 +23,24 @@ from labkit.devices.robot.pose import (
     Pose,
     Quat,
     RobotState,
-    _quat_from_rotvec,
-    _quat_multiply,
-    _quat_normalized,
-    _quat_to_rotvec,
+    quat_from_rotvec,
+    quat_to_rotvec,
+    turned,
 )
 from labkit.devices.robot.safety import Twist
 
-__all__ = ["KinematicRobot"]
+__all__ = ["KinematicRobot", "KinematicState"]
+
+
+@dataclass(frozen=True, slots=True)
+class KinematicState:
+    """What the kinematic robot integrates: position (m), orientation (unit quaternion, scalar
+    last), its own time (ns) and the last safe twist (m/s, rad/s)."""
+
+    position: tuple[float, float, float]
+    orientation: Quat
+    time_ns: int
+    velocity: tuple[float, float, float, float, float, float]
 
 
 class KinematicRobot(RobotBase):
@@ -61,7 +73,7 @@ class KinematicRobot(RobotBase):
     def _reset(self, pose: Pose) -> None:
         self._p = [float(c) for c in pose.position]
         rx, ry, rz = (float(c) for c in pose.orientation)
-        self._q: Quat = _quat_from_rotvec(rx, ry, rz)
+        self._q: Quat = quat_from_rotvec(rx, ry, rz)
         self._rotvec_of: Quat | None = None  # the quaternion self._rotvec was computed from
         self._rotvec = np.zeros(3)
 
@@ -72,9 +84,33 @@ class KinematicRobot(RobotBase):
         p[1] += vy * dt
         p[2] += vz * dt
         if wx or wy or wz:
-            step = _quat_from_rotvec(wx * dt, wy * dt, wz * dt)
-            self._q = _quat_normalized(_quat_multiply(step, self._q))
+            self._q = turned(self._q, wx * dt, wy * dt, wz * dt)
         self._time_ns += round(dt * 1e9)
+
+    @property
+    def on_own_time_base(self) -> bool:
+        """Whether the robot keeps its own time (advanced by each command's ``dt``) rather than
+        reading the session's clock."""
+        return self._clock is None
+
+    def kinematic_state(self) -> KinematicState:
+        """The integrated state, for a fast path that runs this robot's ticks itself."""
+        p = self._p
+        vx, vy, vz, wx, wy, wz = self._velocity
+        return KinematicState((p[0], p[1], p[2]), self._q, self._time_ns,
+                              (vx, vy, vz, wx, wy, wz))
+
+    def restore_kinematics(self, state: KinematicState) -> None:
+        """Take the state that commands run elsewhere left (the robot is moving, not stopped).
+
+        The fast path must have integrated as :meth:`_apply` does (:func:`turned` for the
+        orientation) and fed the safety stage's watchdog itself.
+        """
+        self._p = list(state.position)
+        if state.orientation != self._q:  # a new orientation (its rotation vector is recomputed)
+            self._q = state.orientation
+        self._time_ns = state.time_ns
+        self._velocity, self._stopped = state.velocity, False
 
     def _halt(self) -> None:
         pass  # a massless end effector stops at once
@@ -91,7 +127,7 @@ class KinematicRobot(RobotBase):
         if self._rotvec_of is not self._q:
             # Most tasks never turn the gripper: convert the orientation once per change (the
             # array is read-only, so the states can share it).
-            self._rotvec = np.array(_quat_to_rotvec(self._q))
+            self._rotvec = np.array(quat_to_rotvec(self._q))
             self._rotvec_of = self._q
         return RobotState(
             Pose._trusted(position, self._rotvec),

@@ -1,6 +1,6 @@
 """The quiet-tick fast path of design runs against the trial loop without it, tick by tick.
 
-:mod:`labkit.study.quiet_ticks` runs the ticks at which only the robot and the inference are
+:mod:`labkit.design.quiet_ticks` runs the ticks at which only the robot and the inference are
 due in one compiled call. Most tests here run the same seeded trials twice through the real
 trial loop — once tick by tick, once with quiet ticks — and
 require the same ticks bit for bit: each tick's time, task state, belief, criticality and
@@ -23,10 +23,11 @@ import numpy as np
 import orjson
 import pytest
 
-import labkit.study._quiet_kernel
-import labkit.study.quiet_ticks
+import labkit.design._quiet_kernel
+import labkit.design.quiet_ticks
 from labkit.autonomy import SharedAutonomy, kernel
 from labkit.clock import VirtualClock
+from labkit.design.quiet_ticks import QuietTicks
 from labkit.design.recorders import CountingRecorder
 from labkit.design.task import ParticipantTask, participant_code, run_participant_task, task_seed
 from labkit.devices.robot.factory import make_robot
@@ -34,7 +35,6 @@ from labkit.devices.wristband import SimulatedWristband
 from labkit.sim import SimulatedParticipant
 from labkit.spec.protocol import Protocol, bundled_protocol, load_protocol, parse_protocol
 from labkit.study.counterbalance import condition_order
-from labkit.study.quiet_ticks import QuietTicks
 from labkit.study.scheduler import FixedRateScheduler, SchedulerError
 from labkit.study.simulated_session import run_simulated_session
 from labkit.study.trial import TrialDevices, TrialSpec
@@ -56,7 +56,6 @@ def trace(monkeypatch: pytest.MonkeyPatch) -> Trace:
         return tick
 
     monkeypatch.setattr(SharedAutonomy, "step", traced)
-    monkeypatch.setattr(QuietTicks, "trace", ticks)
     return ticks
 
 
@@ -107,7 +106,8 @@ def _session(protocol: Protocol, index: int, seed: int, quiet: bool, trace: Trac
     session = run_simulated_session(
         protocol, order, SimulatedParticipant.from_protocol, enrolment_index=index,
         seed=task_seed(seed, 0, index), code=participant_code(index),
-        recorder_for=recorder_for, autonomy=SharedAutonomy, quiet_ticks=quiet)
+        recorder_for=recorder_for, autonomy=SharedAutonomy,
+        fast_path=QuietTicks.tracing(trace) if quiet else None)
     return {"ticks": list(trace), "answers": session.answers,
             "critical": [c.critical_ticks for c in counters],
             "messages": [c.messages for c in counters],
@@ -158,7 +158,7 @@ def test_quiet_ticks_run_every_mullen2021_task_as_the_loop_does(
 
 
 def _trial(task_id: str, quiet: bool, limits: dict[str, Any], condition: str = "haptic",
-           protocol: Protocol | None = None) -> tuple[Any, ...]:
+           protocol: Protocol | None = None, trace: Trace | None = None) -> tuple[Any, ...]:
     """One mullen2021 trial on a robot with ``limits``: its result, the robot's safety counts
     and final pose, every message but the per-tick ones, the critical-tick count and the
     haptic channel's next poll.
@@ -173,7 +173,9 @@ def _trial(task_id: str, quiet: bool, limits: dict[str, Any], condition: str = "
     with make_robot("sim", limits=limits) as robot, SimulatedWristband(clock, seed=4) as band:
         loop = TrialLoop(TrialSpec(protocol, task_id, condition, seed=4, time_limit_s=12.005),
                          TrialDevices(robot, participant=sim, wristband=band),
-                         recorder, clock, quiet_ticks=quiet)
+                         recorder, clock,
+                         fast_path=(QuietTicks.tracing(trace) if trace is not None
+                                    else QuietTicks.for_trial) if quiet else None)
         loop.autonomy_factory = SharedAutonomy
         result = loop.run()
         pose = robot.state().pose
@@ -190,7 +192,7 @@ def _assert_same_trials(task_id: str, limits: dict[str, Any], condition: str,
     slow = _trial(task_id, False, limits, condition, protocol)
     slow_ticks = list(trace)
     trace.clear()
-    fast = _trial(task_id, True, limits, condition, protocol)
+    fast = _trial(task_id, True, limits, condition, protocol, trace)
     _assert_same_ticks(slow_ticks, trace)
     assert fast == slow
     return slow
@@ -251,7 +253,7 @@ def test_a_task_of_some_pose_components_runs_as_the_loop_does(
 
 def test_a_stretch_longer_than_its_buffer_is_several_calls(
         monkeypatch: pytest.MonkeyPatch, trace: Trace, quiet_count: Callable[[], int]) -> None:
-    monkeypatch.setattr(labkit.study.quiet_ticks, "_MAX_TICKS", 3)
+    monkeypatch.setattr(labkit.design.quiet_ticks, "_MAX_TICKS", 3)
     _assert_same_trials("placing", {}, "ar_haptic", None, trace)
     assert quiet_count() > 1000
 
@@ -267,7 +269,7 @@ def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: Callable[[
     slow = _trial("sorting", False, {}, "ar", protocol)
     slow_ticks = list(trace)
     trace.clear()
-    fast = _trial("sorting", True, {}, "ar", protocol)
+    fast = _trial("sorting", True, {}, "ar", protocol, trace)
     assert slow[0].metrics["prompt_count"] > 20
     assert quiet_count() > 1000
     _assert_same_ticks(slow_ticks, trace)
@@ -285,7 +287,7 @@ def test_the_stretch_stops_at_forgetting_by_the_clock(
     slow = _trial("forgetting", False, {}, "ar", protocol)
     slow_ticks = list(trace)
     trace.clear()
-    fast = _trial("forgetting", True, {}, "ar", protocol)
+    fast = _trial("forgetting", True, {}, "ar", protocol, trace)
     assert slow[0].metrics["forgetting_applied"] and quiet_count() > 1000
     _assert_same_ticks(slow_ticks, trace)
     assert fast == slow
@@ -300,7 +302,7 @@ def test_the_fast_path_applies_only_where_it_is_exact() -> None:
         with make_robot("sim") as robot:
             loop = TrialLoop(spec, TrialDevices(robot, participant=SimulatedParticipant.
                                                 from_protocol(protocol, 0, seed=1)),
-                             recorder, clock, quiet_ticks=True)
+                             recorder, clock, fast_path=QuietTicks.for_trial)
             loop.autonomy_factory = autonomy
             loop.controller.start(period_ns=1_000_000)
             return loop.controller.quiet
@@ -323,7 +325,8 @@ def test_a_robot_on_the_session_clock_runs_every_tick() -> None:
     with make_robot("sim", clock=clock) as robot:
         loop = TrialLoop(TrialSpec(protocol, protocol.tasks[0].id, "gui", seed=1),
                          TrialDevices(robot, participant=SimulatedParticipant.from_protocol(
-                             protocol, 0, seed=1)), CountingRecorder(), clock, quiet_ticks=True)
+                             protocol, 0, seed=1)), CountingRecorder(), clock,
+                         fast_path=QuietTicks.for_trial)
         loop.autonomy_factory = SharedAutonomy
         loop.controller.start(period_ns=1_000_000)
         assert loop.controller.quiet is None
@@ -377,7 +380,7 @@ def _started(task_id: str) -> tuple[TrialLoop, Any]:
     loop = TrialLoop(TrialSpec(protocol, task_id, "ar", seed=4),
                      TrialDevices(robot, participant=SimulatedParticipant.from_protocol(
                          protocol, 0, seed=4)), CountingRecorder(), VirtualClock(),
-                     quiet_ticks=True)
+                     fast_path=QuietTicks.for_trial)
     loop.autonomy_factory = SharedAutonomy
     controller, scheduler = loop.controller, loop.scheduler
     scheduler.start(controller.start(period_ns=scheduler.period_ns))
@@ -397,7 +400,7 @@ def test_exactly_at_the_goal_tolerance_the_stretch_stops_and_the_loop_ends_the_t
     position = final + np.array([0.0123, -0.0071, 0.0049])
     robot._p = position.tolist()
     reached_sq = kernel.sq_distance(position, final)
-    quiet._fc[labkit.study._quiet_kernel.F_TOLERANCE_SQ] = reached_sq
+    quiet._fc[labkit.design._quiet_kernel.F_TOLERANCE_SQ] = reached_sq
     controller._tolerance_sq = reached_sq
     next_due = loop.scheduler.next_due_ns
     assert quiet.run(loop.scheduler) == 0  # stopped before the tick
@@ -426,28 +429,24 @@ def test_a_clip_that_would_begin_inside_a_stretch_ends_it(
     robot.close()
 
 
-def test_the_stretch_turns_the_gripper_as_the_twin_does() -> None:
+def test_the_gripper_turns_by_one_compiled_implementation_exactly_as_written() -> None:
+    # The twin and the stretch call the same compiled pose functions; compiled, they equal
+    # their own Python source bit for bit (no reordering, no fused multiply-add).
     from labkit.devices.robot import pose
-    from labkit.study._quiet_kernel import _rotvec, _turn
 
     rng = np.random.default_rng(1)
-    out, q = np.empty(3), np.empty(4)
     for k in range(2000):
         axis = rng.normal(size=3)
         axis /= np.linalg.norm(axis)
         angle = [1e-12, 1e-7, 1e-3, 0.5, 3.0, np.pi][k % 6]
-        start = pose._quat_from_rotvec(*(axis * angle).tolist())
+        start = pose.quat_from_rotvec(*(axis * angle).tolist())
+        assert start == pose.quat_from_rotvec.py_func(*(axis * angle).tolist())
         if k % 2:  # the same rotation with w < 0
             start = tuple(-c for c in start)
         step = (0.0, 0.0, 1e-4 * (k % 7 - 3)) if k % 3 == 0 else tuple(
             (rng.normal(size=3) * [1e-9, 1e-3, 0.1][k % 3]).tolist())
-        _rotvec(np.array(start), out)
-        assert tuple(out.tolist()) == pose._quat_to_rotvec(start)
-        q[:] = start
-        _turn(q, *step)
-        expected = pose._quat_normalized(pose._quat_multiply(pose._quat_from_rotvec(*step),
-                                                             start))
-        assert tuple(q.tolist()) == expected, (start, step)
+        assert pose.quat_to_rotvec(start) == pose.quat_to_rotvec.py_func(start)
+        assert pose.turned(start, *step) == pose.turned.py_func(start, *step), (start, step)
 
 
 def test_between_two_path_points_the_stretch_chooses_the_loops_moving_target() -> None:

@@ -1,21 +1,21 @@
-"""The compiled quiet-tick stretch of :mod:`labkit.study.quiet_ticks` (numba).
+"""The compiled quiet-tick stretch of :mod:`labkit.design.quiet_ticks` (numba).
 
-:func:`_stretch` runs control ticks of one simulated trial while nothing written in Python is
+:func:`stretch` runs control ticks of one simulated trial while nothing written in Python is
 due: it is the trial controller's tick (:meth:`labkit.study.trial_controller.TrialController.step`)
-restricted to what such a tick does — robot state, task state, moving goals, the inference
-(:func:`labkit.autonomy.kernel.infer`), the command through the
-safety stage and the kinematic robot's integration — with every operation in the order and
-precision the Python objects use, so that each tick's numbers are the same bit for bit.
+restricted to what such a tick does — robot state, task state, moving goals, the inference, the
+command through the safety stage and the kinematic robot's integration. The arithmetic is the
+loop objects' own: the inference, goal distance, forgetting progress and moving goals' targets
+are :mod:`labkit.autonomy.kernel`'s functions, which :class:`~labkit.autonomy.SharedAutonomy`
+and :class:`~labkit.spec.tasks.Task` call, and the orientation is
+:mod:`labkit.devices.robot.pose`'s compiled :func:`~labkit.devices.robot.pose.quat_to_rotvec`
+and :func:`~labkit.devices.robot.pose.turned`, which the kinematic robot calls; the few sums
+written here (the speed limits, the workspace walls) are the safety stage's, in its order.
+So each tick's numbers are the loop's bit for bit, and every threshold is decided alike.
 
 Before a tick changes anything, the kernel checks whether the tick would do more than that:
 a decision or a frame due, the time limit, the goal reached, forgetting due, a prompt, a
 non-finite value, a speed or workspace clip, a watchdog stop. If so it stops *before* the tick
 and returns how many ticks it ran; the trial controller then runs that tick itself.
-
-The goal distance, the forgetting progress, the moving goals' targets and the inference are
-computed by the functions of :mod:`labkit.autonomy.kernel` that the loop's own objects call
-(:meth:`~labkit.spec.tasks.Task.goals_at`, :meth:`~labkit.spec.tasks.Task.distance_to_true_goal`,
-:class:`~labkit.autonomy.SharedAutonomy`), so every threshold is decided on the same bits.
 """
 
 from __future__ import annotations
@@ -25,6 +25,7 @@ import math
 import numpy as np
 
 from labkit.autonomy.kernel import compiled, infer, path_targets, sq_distance
+from labkit.devices.robot.pose import quat_to_rotvec, turned
 
 # Indices into the float constants (``fc``) and the integer constants (``ic``) of a stretch.
 F_NEXT_DECISION_S, F_TIME_LIMIT_S, F_TOLERANCE_SQ, F_LAST_PROMPT_T, F_REFRACTORY_S = 0, 1, 2, 3, 4
@@ -45,34 +46,7 @@ FORGET_NONE, FORGET_AT_TIME, FORGET_AT_PROGRESS = 0, 1, 2
 
 
 @compiled
-def _rotvec(q, out):  # type: ignore[no-untyped-def]
-    """``labkit.devices.robot.pose._quat_to_rotvec`` into ``out``."""
-    x, y, z, w = q[0], q[1], q[2], q[3]
-    if w < 0.0:
-        x, y, z, w = -x, -y, -z, -w
-    s = math.sqrt(x * x + y * y + z * z)
-    scale = 2.0 + s * s / 3.0 if s < 1e-6 else 2.0 * math.atan2(s, w) / s
-    out[0], out[1], out[2] = x * scale, y * scale, z * scale
-
-
-@compiled
-def _turn(q, wx, wy, wz):  # type: ignore[no-untyped-def]
-    """``q`` after the rotation vector ``(wx, wy, wz)``, normalised (the kinematic robot's
-    ``_quat_normalized(_quat_multiply(_quat_from_rotvec(w·dt), q))``), in place."""
-    angle = math.sqrt(wx * wx + wy * wy + wz * wz)
-    scale = 0.5 - angle * angle / 48.0 if angle < 1e-6 else math.sin(0.5 * angle) / angle
-    ax, ay, az, aw = wx * scale, wy * scale, wz * scale, math.cos(0.5 * angle)
-    bx, by, bz, bw = q[0], q[1], q[2], q[3]
-    x = aw * bx + ax * bw + ay * bz - az * by
-    y = aw * by - ax * bz + ay * bw + az * bx
-    z = aw * bz + ax * by - ay * bx + az * bw
-    w = aw * bw - ax * bx - ay * by - az * bz
-    n = math.sqrt(x * x + y * y + z * z + w * w)
-    q[0], q[1], q[2], q[3] = x / n, y / n, z / n, w / n
-
-
-@compiled
-def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief, belief,  # type: ignore[no-untyped-def]
+def stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief, belief,  # type: ignore[no-untyped-def]
              goals, dense, dense_flat, dense_sq, dense_last, velocity, out_s, out_belief,
              out_taught, out_critical):
     """Run quiet ticks from ``ic[I_FIRST_NS]`` on; ``(ticks run, critical ticks)``.
@@ -90,7 +64,6 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
     dt, w_or = fc[F_DT], fc[F_ORIENTATION_WEIGHT]
     s = np.empty(dim)
     pose = np.empty(6)
-    rotvec = np.empty(3)
     twist = np.empty(6)
     new_goals = np.empty((n_goals, dim))
     critical_ticks = 0
@@ -112,7 +85,7 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
             for j in range(3):
                 s[j] = p[j]
         else:
-            _rotvec(q, rotvec)
+            rotvec = quat_to_rotvec((q[0], q[1], q[2], q[3]))
             for j in range(3):
                 pose[j] = p[j]
                 pose[3 + j] = rotvec[j] * w_or
@@ -164,7 +137,7 @@ def _stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief,
         for j in range(3):
             p[j] += twist[j] * dt
         if wx or wy or wz:
-            _turn(q, wx * dt, wy * dt, wz * dt)
+            q[0], q[1], q[2], q[3] = turned((q[0], q[1], q[2], q[3]), wx * dt, wy * dt, wz * dt)
         ic[I_LAST_COMMAND_NS] = robot_ns
         ic[I_ROBOT_NS] = robot_ns + ic[I_ROBOT_DT_NS]
         velocity[:] = twist
