@@ -119,6 +119,7 @@ nav:
           - labkit.record: reference/api/record.md
           - analysis: reference/api/analysis.md
   - Measurements: measurements.md
+  - Numerics and reproducibility: numerics.md
   - Known limits: limits.md
   - Architecture: architecture.md
   - Development: development.md

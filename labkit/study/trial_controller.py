@@ -49,7 +49,7 @@ from labkit.study.distractor_drivers import make_distractor
 from labkit.study.fast_path import FastPathFactory
 from labkit.study.participant import ParticipantAction
 from labkit.study.trial import ABORTS, Recorder, TrialDevices, TrialError, TrialResult, TrialSpec
-from labkit.study.trial_messages import TrialMessages
+from labkit.study.trial_messages import TickRecord, TrialMessages
 from labkit.study.view_builder import ViewBuilder
 
 __all__ = ["LiveState", "TrialController"]
@@ -310,10 +310,10 @@ class TrialController:
         self._tick_ns.append(t_ns)
         self._taught.append(tick.updated)
         if self._keeps_ticks:  # 7. recording
-            messages.tick(
+            messages.tick(TickRecord(
                 i, due_ns, t_ns, None if self._virtual else time.perf_counter_ns() - work_start_ns,
                 reading, self._buttons, a_h, mode, self._lost_at_s is None,
-                s, pose.position, safety, tick, reset, sa.goals if self._moving else None)
+                s, pose.position, safety, tick, reset, sa.goals if self._moving else None))
         elif tick.critical:  # a null recorder: no payloads, only the count it keeps
             self._count_critical()
         self.distractor.on_tick(t_ns, self._cursor)  # 8. distractor

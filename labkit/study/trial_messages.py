@@ -17,9 +17,14 @@ from __future__ import annotations
 import abc
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
+from labkit.autonomy import Tick
 from labkit.clock import Clock
+from labkit.devices.inputs import JoystickReading
 from labkit.spec.channels import (
     ASSISTANCE,
     BELIEF,
@@ -33,7 +38,7 @@ from labkit.spec.channels import (
 )
 from labkit.study.trial import Recorder
 
-__all__ = ["SAFETY_OUTCOME", "CriticalTickCounter", "TrialMessages"]
+__all__ = ["SAFETY_OUTCOME", "CriticalTickCounter", "TickRecord", "TrialMessages"]
 
 #: The ``/robot/state`` safety field after the robot's last safety event of a tick.
 SAFETY_OUTCOME = {
@@ -53,6 +58,37 @@ class CriticalTickCounter(abc.ABC):
     @abc.abstractmethod
     def count_critical(self, ticks: int = 1) -> None:
         """``ticks`` more critical ticks (called instead of the tick messages)."""
+
+
+@dataclass(slots=True)
+class TickRecord:
+    """One control tick as its six per-tick messages record it.
+
+    ``index`` is the tick's number in the trial; ``due_ns`` and ``t_ns`` when it was due and
+    when it ran (session clock, ns); ``compute_ns`` its compute time on the wall clock (None
+    under the virtual clock, so a seeded run stays byte for byte the same); ``reading``,
+    ``buttons``, ``a_h`` (state units per second), ``mode`` and ``connected`` the joystick's
+    side; ``s`` the task state and ``position`` the end effector's position (m); ``safety``
+    the safety stage's outcome (:data:`SAFETY_OUTCOME`); ``tick`` the inference's
+    :class:`~labkit.autonomy.Tick`; ``reset`` whether forgetting reset the belief at this tick;
+    ``targets`` the moving goals' current targets (None for static goals).
+    """
+
+    index: int
+    due_ns: int
+    t_ns: int
+    compute_ns: int | None
+    reading: JoystickReading
+    buttons: list[int]
+    a_h: np.ndarray
+    mode: str
+    connected: bool
+    s: np.ndarray
+    position: np.ndarray
+    safety: str
+    tick: Tick
+    reset: bool
+    targets: np.ndarray | None
 
 
 def _nothing(ticks: int = 1) -> None:
@@ -118,29 +154,29 @@ class TrialMessages:
                     "status": "connected" if getattr(device, "connected", True) else
                     "disconnected"})
 
-    def tick(self, i: int, due_ns: int, t_ns: int, compute_ns: int | None, reading: Any,
-             buttons: list[int], a_h: Any, mode: str, connected: bool,
-             s: Any, position: Any, safety: str, tick: Any, reset: bool,
-             targets: Any) -> None:
-        """The six per-tick messages, one queue entry (``targets``: moving goals, or None)."""
+    def tick(self, record: TickRecord) -> None:
+        """The six per-tick messages of ``record``, in one queue entry."""
+        i, t_ns, due_ns, tick, a_h = (record.index, record.t_ns, record.due_ns, record.tick,
+                                      record.a_h)
         belief_msg: dict[str, Any] = {"tick": i, "belief": tick.belief, "updated": tick.updated}
-        if reset:
+        if record.reset:
             belief_msg["reset"] = True
-        if targets is not None:
-            belief_msg["targets"] = targets
+        if record.targets is not None:
+            belief_msg["targets"] = record.targets
         control: dict[str, Any] = {"tick": i, "scheduled_ns": due_ns, "actual_ns": t_ns,
                                    "lateness_ns": t_ns - due_ns}
-        if compute_ns is not None:
+        if record.compute_ns is not None:
             # Wall-clock noise, so only under the wall clock (a virtual run stays reproducible
             # byte for byte); measured up to the hand-off to the recorder.
-            control["compute_ns"] = compute_ns
-            control["overrun"] = compute_ns > self._period_ns
+            control["compute_ns"] = record.compute_ns
+            control["overrun"] = record.compute_ns > self._period_ns
         self.write_many(t_ns, (
             (CONTROL_TICK, control),
-            (JOYSTICK, {"tick": i, "axes": reading.axes, "buttons": buttons, "a_h": a_h,
-                        "mode": mode, "source": self._source, "connected": connected}),
-            (ROBOT_STATE, {"tick": i, "state": s, "position_m": position, "safety": safety,
-                           "backend": self._backend}),
+            (JOYSTICK, {"tick": i, "axes": record.reading.axes, "buttons": record.buttons,
+                        "a_h": a_h, "mode": record.mode, "source": self._source,
+                        "connected": record.connected}),
+            (ROBOT_STATE, {"tick": i, "state": record.s, "position_m": record.position,
+                           "safety": record.safety, "backend": self._backend}),
             (BELIEF, belief_msg),
             (ASSISTANCE, {"tick": i, "a_h": a_h, "a_r": tick.a_r, "a": tick.a,
                           "alpha": self._alpha}),
