@@ -82,7 +82,7 @@ def _llvm_target_cpu() -> str:
         from numba.core import config  # type: ignore[import-untyped]
     except ImportError:
         return "unknown"
-    return str(config.CPU_NAME or llvm.get_host_cpu_name())
+    return str(getattr(config, "CPU_NAME", None) or llvm.get_host_cpu_name())
 
 
 def _numpy_simd() -> str:

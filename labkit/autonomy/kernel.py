@@ -57,9 +57,9 @@ _LN2 = math.log(2.0)
 def compiled(function: F) -> F:
     """``function`` compiled by numba (strict IEEE, no fastmath), cached where it can be."""
     try:
-        return njit(cache=True, nogil=True)(function)  # type: ignore[no-any-return]
+        return njit(cache=True, nogil=True)(function)  # type: ignore[return-value]
     except RuntimeError:  # "cannot cache function ...: no locator available": nowhere to write
-        return njit(nogil=True)(function)  # type: ignore[no-any-return]
+        return njit(nogil=True)(function)  # type: ignore[return-value]
 
 
 @compiled
