@@ -20,8 +20,14 @@ from pathlib import Path
 from typing import NamedTuple
 
 import pytest
+from hypothesis import settings
 
 REPO = Path(__file__).resolve().parents[1]
+
+# No property test has a deadline: hypothesis's default (200 ms an example) is a timed assertion,
+# which a loaded machine, or an example that first loads numba's compiled kernel, fails.
+settings.register_profile("labkit", deadline=None)
+settings.load_profile("labkit")
 IN_CI = os.environ.get("CI", "").lower() == "true"
 
 

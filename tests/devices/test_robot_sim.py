@@ -24,7 +24,7 @@ from labkit.devices.robot import (
     SafetyStage,
     make_robot,
 )
-from labkit.devices.robot.pose import _quat_from_rotvec, _quat_to_rotvec
+from labkit.devices.robot.pose import quat_from_rotvec, quat_to_rotvec
 from labkit.errors import DeviceError
 
 finite = st.floats(-3.0, 3.0, allow_nan=False)
@@ -78,9 +78,9 @@ def test_sim_state_time_starts_at_the_clock() -> None:
 @settings(max_examples=200, deadline=None)
 @given(rotvecs)
 def test_float_quaternion_helpers_agree_with_scipy(rotvec: tuple[float, float, float]) -> None:
-    quat = _quat_from_rotvec(*rotvec)
+    quat = quat_from_rotvec(*rotvec)
     assert np.array(quat) == pytest.approx(Rotation.from_rotvec(rotvec).as_quat(), abs=1e-12)
-    assert np.array(_quat_to_rotvec(quat)) == pytest.approx(rotvec, abs=1e-9)
+    assert np.array(quat_to_rotvec(quat)) == pytest.approx(rotvec, abs=1e-9)
 
 
 @settings(max_examples=100, deadline=None)
