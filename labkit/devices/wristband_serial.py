@@ -24,32 +24,20 @@ for all of them.
 
 from __future__ import annotations
 
-import contextlib
-import os
-import select
-import threading
 import time
 from collections import deque
-from dataclasses import dataclass
 from typing import Any
 
 from labkit.clock import Clock, WallClock
 from labkit.devices.views import HapticCue
-from labkit.devices.wristband import (
-    Wristband,
-    WristbandError,
-    WristbandEvent,
-    WristbandEventKind,
-)
+from labkit.devices.wristband import Wristband, WristbandError, WristbandEvent
+from labkit.devices.wristband_link import SerialLink
 from labkit.devices.wristband_patterns import PatternTable
-from labkit.devices.wristband_wire import (
-    DEVICE_LINE_MAX,
-    PROTOCOL_VERSION,
-    Frame,
-    FrameError,
-    LineSplitter,
-    decode,
-    encode,
+from labkit.devices.wristband_session import (
+    DeviceInfo,
+    FrameRecord,
+    WristbandSession,
+    WristbandVersionError,
 )
 
 __all__ = [
@@ -64,9 +52,9 @@ DEFAULT_BAUD = 115200
 # How often the I/O thread looks at the queue of commands play() fills, seconds.
 _POLL_S = 0.001
 
-
-class WristbandVersionError(WristbandError):
-    """The device answered HELLO with a protocol version this labkit does not speak."""
+#: A command play() or stop_all() queued: (id, pattern, power, squeeze_ms, pattern_ms,
+#: queued_ns); id -1 is STOP. A tuple: building it is the cheapest thing the loop thread can do.
+_Command = tuple[int, str, int, int, int, int]
 
 
 def parse_port_spec(spec: str) -> tuple[str, int]:
@@ -84,65 +72,98 @@ def parse_port_spec(spec: str) -> tuple[str, int]:
     return port, int(baud)
 
 
-@dataclass(frozen=True, slots=True)
-class DeviceInfo:
-    """What the device said in HELLO.
+class _Exchange:
+    """The link's side of :class:`SerialWristband` (a
+    :class:`~labkit.devices.wristband_link.LinkHandler`): on the I/O thread, it hands the
+    session the bytes read and the commands the loop thread queued, with the session clock's
+    time, and hands back the bytes to write and the events and frames to poll.
 
-    Attributes
-    ----------
-    firmware : str
-        Firmware version (``fw=``).
-    protocol : int
-        Wire protocol version (``proto=``).
-    motors : int
-        Vibrotactors.
-    capabilities : tuple of str
-        ``caps=`` (``pwm``, ``squeeze``, ``stop``).
-    heartbeat_timeout_ms : int
-        The device's fail-safe timeout for host silence, ms.
-    table_crc : str
-        CRC-16 of the pattern table the image was built from.
-    target : str
-        ``avr``, ``esp32``, ``native``, ``twin``.
-    table_matches : bool
-        Whether ``table_crc`` equals labkit's own copy's.
+    The deques are the only state both threads touch (``append`` and ``popleft`` are atomic).
     """
 
-    firmware: str
-    protocol: int
-    motors: int
-    capabilities: tuple[str, ...]
-    heartbeat_timeout_ms: int
-    table_crc: str
-    target: str
-    table_matches: bool
+    def __init__(self, session: WristbandSession, clock: Clock) -> None:
+        self.session = session
+        self.clock = clock
+        self.commands: deque[_Command] = deque()
+        self.raw: deque[bytes] = deque()
+        self.events: deque[WristbandEvent] = deque()
+        self.frames: deque[tuple[int, FrameRecord]] = deque(maxlen=50_000)
 
-    def as_dict(self) -> dict[str, Any]:
-        return {"firmware": self.firmware, "protocol": self.protocol, "motors": self.motors,
-                "capabilities": list(self.capabilities),
-                "heartbeat_timeout_ms": self.heartbeat_timeout_ms, "table_crc": self.table_crc,
-                "target": self.target, "table_matches": self.table_matches}
+    @property
+    def connected(self) -> bool:
+        return self.session.up
 
+    def wait_s(self) -> float:
+        left_ns = self.session.next_deadline_ns() - self.clock.now_ns()
+        return min(_POLL_S, max(0.0, left_ns / 1e9))
 
-@dataclass(slots=True)
-class _Sent:
-    cid: int
-    seq: int
-    pattern: str
-    queued_ns: int
-    sent_ns: int
-    acked: bool = False
+    def opened(self) -> None:
+        self.session.open(self.clock.now_ns())
+        self._publish()
+
+    def exchange(self, received: bytes) -> bytes:
+        now = self.clock.now_ns()
+        session = self.session
+        try:
+            if received:
+                session.receive(received, now)
+            self._hand_over(now)
+            session.tick(now)
+            return session.take_output()
+        finally:
+            self._publish()
+
+    def lost(self, reason: str) -> None:
+        self.session.link_lost(reason, self.clock.now_ns())
+        self._publish()
+
+    def retrying(self) -> None:
+        # Commands played while the link is down fail at once rather than wait for it.
+        self._hand_over(self.clock.now_ns())
+        self._publish()
+
+    def closing(self) -> bytes:
+        self._hand_over(self.clock.now_ns())
+        self._publish()
+        return self.session.take_output()
+
+    def _hand_over(self, now: int) -> None:
+        session, raw, commands = self.session, self.raw, self.commands
+        while raw:
+            session.send_raw(raw.popleft(), now)
+        while commands:
+            cid, pattern, power, squeeze_ms, pattern_ms, queued_ns = commands.popleft()
+            if cid < 0:
+                session.stop(now)
+            else:
+                session.play(cid, pattern, power, squeeze_ms, pattern_ms, queued_ns=queued_ns,
+                             now_ns=now)
+
+    def _publish(self) -> None:
+        session = self.session
+        events = session.take_events()
+        if events:
+            self.events.extend(events)
+        frames = session.take_frames()
+        if frames:
+            self.frames.extend(frames)
 
 
 class SerialWristband(Wristband):
     """The wristband on a serial port (any pyserial port, a pty included).
+
+    A :class:`~labkit.devices.wristband_session.WristbandSession` (the protocol, no I/O) over a
+    :class:`~labkit.devices.wristband_link.SerialLink` (the port, the I/O thread, the
+    reconnection); this class only hands commands from the control loop to the I/O thread and
+    events back.
 
     Parameters
     ----------
     port : str
         Device path, e.g. ``/dev/rfcomm0``.
     clock : Clock, optional
-        The session clock (a wall clock; events and frames are stamped with it).
+        The session clock (a wall clock; events and frames are stamped with it, and the
+        protocol's timers run on it).
     baud : int
         Baud rate (115200: the firmware's).
     squeeze_s, pattern_s : float
@@ -182,92 +203,79 @@ class SerialWristband(Wristband):
         self.port = port
         self.baud = baud
         self._clock: Clock = clock if clock is not None else WallClock()
+        if self._clock.virtual:
+            raise WristbandError("a serial wristband plays in real time: its heartbeat and "
+                                 "timeouts need a wall clock (or use SimulatedWristband)")
         self.table = table if table is not None else PatternTable.load()
         self.squeeze_ms = round(squeeze_s * 1000)
         self.pattern_ms = round(pattern_s * 1000)
         self.power = power
         # A bad setting is an error now, not a refused frame later.
         self.table.check_command("off", power, self.squeeze_ms, self.pattern_ms)
-        if not 0 < heartbeat_s < self.table.heartbeat_timeout_ms / 1000:
-            raise WristbandError(
-                f"heartbeat_s must be in (0, {self.table.heartbeat_timeout_ms / 1000}) s, the "
-                f"firmware's silence timeout; got {heartbeat_s}")
-        self._connect_timeout_ns = round(connect_timeout_s * 1e9)
-        self._ack_timeout_ns = round(ack_timeout_s * 1e9)
-        self._heartbeat_ns = round(heartbeat_s * 1e9)
-        self._silence_ns = round(silence_s * 1e9)
-        self._reconnect_max_s = reconnect_max_s
-        self._serial: Any = None
-        self._thread: threading.Thread | None = None
-        self._stop = threading.Event()
-        self._wake_r = self._wake_w = -1
-        self._outbox: deque[tuple[int, str, int, int, int, int]] = deque()
-        self._events: deque[WristbandEvent] = deque()
-        self._raw: deque[bytes] = deque()
-        self._frames: deque[tuple[int, dict[str, Any]]] = deque(maxlen=50_000)
-        self._sent: dict[int, _Sent] = {}          # by seq, until DONE / PRE / failure
-        self._seq = 0
+        self._session = WristbandSession(
+            self.table, port=port, baud=baud, connect_timeout_s=connect_timeout_s,
+            ack_timeout_s=ack_timeout_s, heartbeat_s=heartbeat_s, silence_s=silence_s)
+        self._exchange = _Exchange(self._session, self._clock)
+        self._link = SerialLink(port, baud, self._exchange, reconnect_max_s=reconnect_max_s,
+                                refusals=(WristbandVersionError,))
         self._next_id = 0
-        self._link_up = False
         self._opened = False
-        self._last_tx_ns = 0
-        self._last_rx_ns = 0
-        self._splitter = LineSplitter(DEVICE_LINE_MAX)
-        self._handshaking = False
-        #: What the device said in its latest HELLO (None before :meth:`connect`).
-        self.info: DeviceInfo | None = None
-        #: Latest PING → PONG round trip, nanoseconds.
-        self.latency_ns: int | None = None
-        #: Latest delay from play() to the frame's write, nanoseconds.
-        self.queue_delay_ns: int | None = None
-        #: Link losses and device resets since connect().
-        self.reconnects = 0
+
+    # -- what the protocol session knows ----------------------------------------------------
+    @property
+    def info(self) -> DeviceInfo | None:
+        """What the device said in its latest HELLO (None before :meth:`connect`)."""
+        return self._session.info
+
+    @property
+    def latency_ns(self) -> int | None:
+        """Latest PING → PONG round trip, nanoseconds."""
+        return self._session.latency_ns
+
+    @property
+    def queue_delay_ns(self) -> int | None:
+        """Latest delay from play() to the frame's write, nanoseconds."""
+        return self._session.queue_delay_ns
+
+    @property
+    def reconnects(self) -> int:
+        """Link losses and device resets since connect()."""
+        return self._session.reconnects
 
     # -- life cycle -------------------------------------------------------------------------
     @property
     def connected(self) -> bool:
-        return self._opened and self._link_up
+        return self._opened and self._session.up
 
     @property
     def pending(self) -> int:
-        return len(self._outbox) + sum(1 for s in self._sent.values() if not s.acked)
+        return len(self._exchange.commands) + self._session.pending
 
     def connect(self) -> None:
         if self._opened:
             return
-        self._serial = self._open()
+        self._link.connect()
         try:
-            self._handshake()
+            # The handshake runs here, on the caller's thread, so that its failure is the
+            # caller's exception; the I/O thread starts once the device has answered.
+            self._exchange.opened()
+            while not self._session.up:
+                self._link.cycle()
         except BaseException:
-            self._close_port()
+            self._link.close()
+            self._session.close()
             raise
-        self._wake_r, self._wake_w = os.pipe()
-        os.set_blocking(self._wake_r, False)
-        os.set_blocking(self._wake_w, False)
-        self._stop.clear()
         self._opened = True
-        self._link_up = True
-        self._status("connected", f"{self.port}: {self._describe()}")
-        self._thread = threading.Thread(target=self._run, name="wristband-io", daemon=True)
-        self._thread.start()
+        self._link.start()
 
     def close(self) -> None:
         if not self._opened:
             return
-        if self._link_up:
+        if self._session.up:
             self.stop_all()
-        self._stop.set()
-        self._wake()
-        if self._thread is not None:
-            self._thread.join(timeout=5)
-        self._thread = None
+        self._link.close()  # its thread writes the STOP before it ends
         self._opened = False
-        self._link_up = False
-        self._close_port()
-        for fd in (self._wake_r, self._wake_w):
-            if fd >= 0:
-                os.close(fd)
-        self._wake_r = self._wake_w = -1
+        self._session.close()
 
     # -- the loop thread's side: enqueue and poll, never block ------------------------------
     def play(self, cue: HapticCue) -> int:
@@ -287,20 +295,20 @@ class SerialWristband(Wristband):
         self._next_id += 1
         # No wake-up call here: a write to the wake pipe releases the GIL to the I/O thread and
         # cost the loop thread 12-30 µs a call; the I/O thread looks at the queue every ms.
-        self._outbox.append((cid, pattern, self.power if power is None else power,
-                             self.squeeze_ms if squeeze_ms is None else squeeze_ms,
-                             self.pattern_ms if pattern_ms is None else pattern_ms,
-                             self._clock.now_ns()))
+        self._exchange.commands.append((
+            cid, pattern, self.power if power is None else power,
+            self.squeeze_ms if squeeze_ms is None else squeeze_ms,
+            self.pattern_ms if pattern_ms is None else pattern_ms, self._clock.now_ns()))
         return cid
 
     def stop_all(self) -> None:
         if not self._opened:
             return
-        self._outbox.append((-1, "", 0, 0, 0, self._clock.now_ns()))
-        self._wake()
+        self._exchange.commands.append((-1, "", 0, 0, 0, self._clock.now_ns()))
+        self._link.wake()
 
     def poll(self) -> list[WristbandEvent]:
-        events = self._events
+        events = self._exchange.events
         if not events:
             return []
         out = []
@@ -313,308 +321,17 @@ class SerialWristband(Wristband):
         a bad checksum, an oversized line). What comes back arrives as usual."""
         if not self._opened:
             raise WristbandError("wristband is not connected; call connect() first")
-        self._raw.append(bytes(data))
-        self._wake()
+        self._exchange.raw.append(bytes(data))
+        self._link.wake()
 
-    def take_frames(self) -> list[tuple[int, dict[str, Any]]]:
+    def take_frames(self) -> list[tuple[int, FrameRecord]]:
         """``(t_ns, payload)`` of every frame since the last call, oldest first: the messages
         of ``/wristband/frames`` (schema ``labkit.WristbandFrame``), session clock."""
-        frames = self._frames
+        frames = self._exchange.frames
         out = []
         while frames:
             out.append(frames.popleft())
         return out
-
-    # -- internals --------------------------------------------------------------------------
-    def _wake(self) -> None:
-        # try/except rather than contextlib.suppress: this runs on the loop thread in play().
-        try:  # noqa: SIM105
-            os.write(self._wake_w, b"!")
-        except (BlockingIOError, OSError):
-            pass  # already awake (pipe full) or closing
-
-    def _open(self) -> Any:
-        import serial
-
-        try:
-            port = serial.Serial(self.port, self.baud, timeout=0, write_timeout=1.0,
-                                 exclusive=True)
-        except (serial.SerialException, OSError, ValueError) as error:
-            raise WristbandError(
-                f"cannot open the wristband port {self.port}: {error}; check the path "
-                "(labkit wristband ping PORT), the cable or `rfcomm bind`, and that no other "
-                "program has it open") from None
-        port.reset_input_buffer()
-        return port
-
-    def _close_port(self) -> None:
-        if self._serial is not None:
-            with contextlib.suppress(Exception):
-                self._serial.close()
-        self._serial = None
-
-    def _describe(self) -> str:
-        i = self.info
-        if i is None:
-            return "no HELLO"
-        return (f"firmware {i.firmware} ({i.target}), protocol {i.protocol}, {i.motors} motors"
-                + ("" if i.table_matches else f", pattern table {i.table_crc} differs from "
-                   f"labkit's {self.table.crc_hex}"))
-
-    def _next_seq(self) -> int:
-        self._seq = self._seq % 65535 + 1
-        return self._seq
-
-    def _record(self, direction: str, line: str, frame: Frame | None,
-                error: FrameError | None = None) -> None:
-        payload: dict[str, Any] = {"direction": direction, "line": line, "ok": frame is not None}
-        if frame is not None:
-            payload.update(version=frame.version, seq=frame.seq, command=frame.command,
-                           args=list(frame.args))
-        if error is not None:
-            payload["error"] = error.code
-        self._frames.append((self._clock.now_ns(), payload))
-
-    def _write(self, seq: int, command: str, *args: object) -> int:
-        data = encode(seq, command, *args)
-        self._serial.write(data)
-        now = self._clock.now_ns()
-        self._last_tx_ns = now
-        self._record("tx", data[:-1].decode("ascii"),
-                     Frame(PROTOCOL_VERSION, seq, command, tuple(str(a) for a in args),
-                           data[:-1].decode("ascii")))
-        return now
-
-    def _read_frames(self) -> list[Frame]:
-        data = self._serial.read(self._serial.in_waiting or 1)
-        frames = []
-        for raw in self._splitter.feed(data):
-            self._last_rx_ns = self._clock.now_ns()
-            try:
-                frame = decode(raw)
-            except FrameError as error:
-                self._record("rx", error.line, None, error)
-                if not self._handshaking:  # the tail of an old line when the port opened
-                    self._fault("bad_frame", str(error), severity="warning")
-                continue
-            self._record("rx", frame.line, frame)
-            frames.append(frame)
-        return frames
-
-    def _handshake(self) -> None:
-        self._handshaking = True
-        try:
-            self._hello()
-        finally:
-            self._handshaking = False
-
-    def _hello(self) -> None:
-        seq = self._next_seq()
-        self._write(seq, "HELLO")
-        deadline = time.monotonic_ns() + self._connect_timeout_ns
-        fd = self._serial.fileno()
-        while True:
-            left = deadline - time.monotonic_ns()
-            if left <= 0:
-                raise WristbandError(
-                    f"no HELLO reply from {self.port} within {self._connect_timeout_ns / 1e9:g} s "
-                    f"at {self.baud} baud; is it a labkit wristband (firmware/), powered, at "
-                    "this baud rate?")
-            select.select([fd], [], [], left / 1e9)
-            for frame in self._read_frames():
-                if frame.command == "HELLO" and frame.seq == seq:
-                    self._accept_hello(frame)
-                    return
-                if frame.command == "ERR" and frame.seq == seq and frame.args[:1] == ("VERSION",):
-                    raise WristbandVersionError(
-                        f"{self.port} refused protocol version {PROTOCOL_VERSION} (ERR VERSION); "
-                        "flash it with labkit's firmware/ (make -C firmware avr)")
-
-    def _accept_hello(self, frame: Frame) -> None:
-        f = frame.fields()
-        try:
-            proto = int(f.get("proto", "0"))
-        except ValueError:
-            proto = 0
-        if proto != PROTOCOL_VERSION:
-            raise WristbandVersionError(
-                f"{self.port} speaks wristband protocol version {f.get('proto', '?')} "
-                f"(firmware {f.get('fw', '?')}); labkit needs version {PROTOCOL_VERSION}: "
-                "flash it with labkit's firmware/ or use a matching labkit")
-        try:
-            self.info = DeviceInfo(
-                firmware=f.get("fw", "?"), protocol=proto, motors=int(f.get("motors", "0")),
-                capabilities=tuple(c for c in f.get("caps", "").split(",") if c),
-                heartbeat_timeout_ms=int(f.get("hb", "0")), table_crc=f.get("table", ""),
-                target=f.get("target", "?"),
-                table_matches=f.get("table", "") == self.table.crc_hex)
-        except ValueError:
-            raise WristbandError(f"{self.port}: malformed HELLO reply {frame.line!r}") from None
-        if not self.info.table_matches:
-            self._fault("table_mismatch", self._describe(), severity="warning")
-
-    def _event(self, kind: WristbandEventKind, cid: int, latency_ns: int | None = None,
-               detail: str = "") -> None:
-        self._events.append(WristbandEvent(kind, cid, self._clock.now_ns(),
-                                           latency_ns=latency_ns, detail=detail))
-
-    def _status(self, status: str, detail: str) -> None:
-        self._event("status", -1, detail=f"{status}: {detail}")
-
-    def _fault(self, code: str, detail: str, *, severity: str = "error") -> None:
-        self._event("fault", -1, detail=f"{code}: {detail}" if detail else code)
-
-    def _fail_all(self, reason: str) -> None:
-        for sent in list(self._sent.values()):
-            self._event("failed", sent.cid, detail=reason)
-        self._sent.clear()
-        while self._outbox:
-            cid = self._outbox.popleft()[0]
-            if cid >= 0:
-                self._event("failed", cid, detail=reason)
-
-    # -- the I/O thread ---------------------------------------------------------------------
-    def _run(self) -> None:
-        while not self._stop.is_set():
-            try:
-                if self._serial is None:
-                    self._reconnect()
-                    continue
-                self._cycle()
-            except WristbandVersionError as error:
-                self._fault("version", str(error))
-                self._lose_link(str(error))
-                self._backoff_wait(self._reconnect_max_s)
-            except Exception as error:
-                if self._stop.is_set():
-                    break
-                self._lose_link(f"{type(error).__name__}: {error}")
-        # Leave the device safe: its pattern stops and its squeeze is released.
-        if self._serial is not None and self._link_up:
-            with contextlib.suppress(Exception):
-                self._flush_outbox()
-
-    def _cycle(self) -> None:
-        now = self._clock.now_ns()
-        deadline = self._last_tx_ns + self._heartbeat_ns
-        for sent in self._sent.values():
-            if not sent.acked:
-                deadline = min(deadline, sent.sent_ns + self._ack_timeout_ns)
-        timeout = min(_POLL_S, max(0.0, (deadline - now) / 1e9))
-        ready, _, _ = select.select([self._serial.fileno(), self._wake_r], [], [], timeout)
-        if self._wake_r in ready:
-            with contextlib.suppress(BlockingIOError):
-                os.read(self._wake_r, 4096)
-        if self._serial.fileno() in ready:
-            for frame in self._read_frames():
-                self._handle(frame)
-        self._flush_outbox()
-        now = self._clock.now_ns()
-        for sent in list(self._sent.values()):
-            if not sent.acked and now - sent.sent_ns > self._ack_timeout_ns:
-                del self._sent[sent.seq]
-                self._event("timeout", sent.cid, detail=f"no ACK for seq {sent.seq}")
-        if now - self._last_tx_ns >= self._heartbeat_ns:
-            self._ping_ns = self._write(self._next_seq(), "PING")
-        if self._last_rx_ns and now - self._last_rx_ns > self._silence_ns:
-            raise WristbandError(f"no reply from {self.port} for "
-                                 f"{(now - self._last_rx_ns) / 1e9:.1f} s")
-
-    def _flush_outbox(self) -> None:
-        while self._raw:
-            data = self._raw.popleft()
-            self._serial.write(data)
-            self._last_tx_ns = self._clock.now_ns()
-            for raw in data.rstrip(b"\n").split(b"\n"):
-                try:
-                    frame = decode(raw)
-                except FrameError as error:
-                    self._record("tx", error.line, None, error)
-                else:
-                    self._record("tx", frame.line, frame)
-        while self._outbox:
-            cid, pattern, power, squeeze_ms, pattern_ms, queued_ns = self._outbox.popleft()
-            seq = self._next_seq()
-            if cid < 0:
-                self._write(seq, "STOP")
-                continue
-            sent_ns = self._write(seq, "PLAY", pattern, power, squeeze_ms, pattern_ms)
-            self._sent[seq] = _Sent(cid, seq, pattern, queued_ns, sent_ns)
-            self.queue_delay_ns = sent_ns - queued_ns
-
-    def _handle(self, frame: Frame) -> None:
-        cmd, seq = frame.command, frame.seq
-        sent = self._sent.get(seq)
-        if cmd == "ACK" and sent is not None:
-            sent.acked = True
-            self._event("ack", sent.cid, latency_ns=self._clock.now_ns() - sent.sent_ns)
-        elif cmd == "DONE" and sent is not None:
-            del self._sent[seq]
-            self._event("finished", sent.cid)
-        elif cmd == "PRE" and sent is not None:
-            del self._sent[seq]
-            self._event("preempted", sent.cid, detail=" ".join(frame.args))
-        elif cmd == "ERR":
-            code = frame.args[0] if frame.args else "?"
-            if sent is not None:
-                del self._sent[seq]
-                self._event("failed", sent.cid, detail=f"ERR {code}")
-            self._fault(f"device_err_{code.lower()}", f"the device refused seq {seq}: {code}",
-                        severity="warning")
-        elif cmd == "SAFE":
-            reason = frame.args[0] if frame.args else "?"
-            if sent is not None:
-                del self._sent[seq]
-                self._event("failed", sent.cid, detail=f"fail-safe: {reason}")
-            self._fault(f"failsafe_{reason}", "the device's fail-safe turned every motor off")
-        elif cmd == "PONG":
-            if getattr(self, "_ping_ns", None) is not None:
-                self.latency_ns = self._clock.now_ns() - self._ping_ns
-        elif cmd == "BOOT":
-            # The device restarted (power, watchdog, reset): what it was playing is gone.
-            self.reconnects += 1
-            self._fail_all("device reset")
-            self._fault("device_reset", f"{self.port} restarted ({' '.join(frame.args)})")
-            self._handshake()
-            self._status("reconnected", f"{self.port}: {self._describe()}")
-
-    def _lose_link(self, reason: str) -> None:
-        was_up = self._link_up
-        self._link_up = False
-        self._close_port()
-        self._fail_all("link lost")
-        if was_up:
-            self.reconnects += 1
-            self._fault("link_lost", f"{self.port}: {reason}")
-            self._status("reconnecting", self.port)
-        self._backoff = 0.1
-
-    def _backoff_wait(self, seconds: float) -> None:
-        if self._wake_r >= 0:
-            select.select([self._wake_r], [], [], seconds)
-            with contextlib.suppress(BlockingIOError, OSError):
-                os.read(self._wake_r, 4096)
-
-    def _reconnect(self) -> None:
-        backoff = getattr(self, "_backoff", 0.1)
-        # Commands played while the link is down fail at once rather than wait for it.
-        self._fail_all("link down")
-        try:
-            self._serial = self._open()
-            self._splitter = LineSplitter(DEVICE_LINE_MAX)
-            self._last_rx_ns = 0
-            self._handshake()
-        except WristbandVersionError:
-            self._close_port()
-            raise
-        except WristbandError:
-            self._close_port()
-            self._backoff = min(backoff * 2, self._reconnect_max_s)
-            self._backoff_wait(backoff)
-            return
-        self._link_up = True
-        self._last_rx_ns = self._clock.now_ns()
-        self._status("reconnected", f"{self.port}: {self._describe()}")
 
 
 def ping_wristband(spec: str, *, pattern: str | None = None, connect_timeout_s: float = 2.0,
