@@ -20,6 +20,13 @@ for all of them.
   and ``status`` (link events).
 * Every frame sent and received is kept for :meth:`~SerialWristband.take_frames`, the payloads
   of ``/wristband/frames``.
+
+It is split as the firmware is (``firmware/core`` has no I/O, the targets move the bytes): the
+protocol is :class:`~labkit.devices.wristband_session.WristbandSession` (no thread, no port, no
+clock: bytes and ``now_ns`` in, bytes, events and frames out), the port and the I/O thread are
+:class:`~labkit.devices.wristband_link.SerialLink` (it moves bytes and reconnects), and this
+module only joins them and hands commands and events between the control loop's thread and
+the I/O thread.
 """
 
 from __future__ import annotations
@@ -254,8 +261,8 @@ class SerialWristband(Wristband):
     def connect(self) -> None:
         if self._opened:
             return
-        self._link.connect()
         try:
+            self._link.connect()
             # The handshake runs here, on the caller's thread, so that its failure is the
             # caller's exception; the I/O thread starts once the device has answered.
             self._exchange.opened()

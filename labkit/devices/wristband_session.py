@@ -137,7 +137,7 @@ class _Sent:
 
 
 @dataclass(frozen=True, slots=True)
-class _Play:
+class _Command:
     """A command held back while the handshake runs (``cid < 0``: STOP)."""
 
     cid: int
@@ -206,7 +206,7 @@ class WristbandSession:
         self._seq = 0
         self._sent: dict[int, _Sent] = {}         # by seq, until DONE / PRE / failure
         self._unacked = 0                         # of _sent: an int, read from other threads
-        self._held: list[_Play] = []              # commands waiting for the handshake
+        self._held: list[_Command] = []           # commands waiting for the handshake
         self._held_raw: list[bytes] = []
         self._last_tx_ns = 0
         self._last_rx_ns = 0
@@ -355,7 +355,7 @@ class WristbandSession:
              queued_ns: int, now_ns: int) -> None:
         """``PLAY`` for command ``cid`` (queued by the caller at ``queued_ns``): sent if ready,
         held while handshaking, failed at once while closed."""
-        command = _Play(cid, pattern, power, squeeze_ms, pattern_ms, queued_ns)
+        command = _Command(cid, pattern, power, squeeze_ms, pattern_ms, queued_ns)
         if not self._open:
             self._event("failed", cid, now_ns, detail="link down")
         elif self._hello_seq is not None:
@@ -367,7 +367,7 @@ class WristbandSession:
         """``STOP`` (every motor off, the squeeze released); dropped while closed."""
         if not self._open:
             return
-        command = _Play(-1, "", 0, 0, 0, now_ns)
+        command = _Command(-1, "", 0, 0, 0, now_ns)
         if self._hello_seq is not None:
             self._held.append(command)
         else:
@@ -508,7 +508,7 @@ class WristbandSession:
                         now_ns)
             self._start_handshake(now_ns)
 
-    def _send_play(self, command: _Play, now_ns: int) -> None:
+    def _send_play(self, command: _Command, now_ns: int) -> None:
         seq = self._next_seq()
         if command.cid < 0:
             self._send(seq, "STOP", now_ns=now_ns)
