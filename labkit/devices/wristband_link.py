@@ -153,7 +153,12 @@ class SerialLink(Link):
         if self._wake_r in ready:
             with contextlib.suppress(BlockingIOError):
                 os.read(self._wake_r, 4096)
-        data = port.read(port.in_waiting or 1) if fd in ready else b""
+        # Ask the port as well as select: a thread that waited long for the CPU after select
+        # timed out (a loaded machine, a stopped process) would otherwise hand the handler
+        # nothing, at a late time, with the device's frames sitting in the buffer: a silence
+        # or an ACK timeout that never was.
+        waiting = port.in_waiting
+        data = port.read(waiting or 1) if waiting or fd in ready else b""
         out = self._handler.exchange(data)
         if out:
             port.write(out)
