@@ -1,6 +1,6 @@
 """Run a protocol's analysis plan on tidy tables: aggregate, test, post-hoc, reliability.
 
-:func:`analyse` is pure (DataFrames in, :class:`AnalysisResult` out); :func:`analyse_study`
+:func:`analyze` is pure (DataFrames in, :class:`AnalysisResult` out); :func:`analyze_study`
 reads a study folder with :mod:`labkit.record.tables` and runs the study's own plan on it.
 :func:`sensitivity` re-runs the post-hoc tests under other reasonable choices (aggregation
 level, correction, the nominal vs measured interaction time) to show which conclusions depend
@@ -28,8 +28,8 @@ __all__ = [
     "PADJUST",
     "AnalysisResult",
     "aggregate",
-    "analyse",
-    "analyse_study",
+    "analyze",
+    "analyze_study",
     "demographics_summary",
     "describe",
     "published_reference",
@@ -206,7 +206,7 @@ def _tests(data: pd.DataFrame, *, key: str, value: str, order: Sequence[str], pa
     return anova, pairs, fried
 
 
-def analyse(
+def analyze(
     trial_measures: pd.DataFrame,
     *,
     order: Sequence[str],
@@ -382,7 +382,7 @@ def demographics_summary(demographics: pd.DataFrame, *, min_cell: int = 5) -> pd
     return pd.DataFrame(rows, columns=["field", "summary", "n"])
 
 
-def analyse_study(
+def analyze_study(
     folder: str | os.PathLike[str],
     *,
     measures: Sequence[str] | None = None,
@@ -413,7 +413,7 @@ def analyse_study(
     trials = study.analysed_trials()
     if trials.empty:
         raise AnalysisInputError(f"{folder}: no complete trials of active participants to "
-                                 f"analyse")
+                                 f"analyze")
     samples = read_samples(study, trials, robot_state=False)
     trials = trials.assign(end_s=trials["trial"].map(samples.end_s))
     per_trial = trial_metrics(
@@ -426,7 +426,7 @@ def analyse_study(
     if reference is None and plan.published_likert:
         # the protocol's published questionnaire summary, shown beside Fig. 5 (labelled so)
         reference = published_reference(plan.published_likert)
-    result = analyse(
+    result = analyze(
         per_trial, order=list(protocol.condition_ids),
         measures=list(measures or plan.measures), statistic=plan.aggregate_statistic,
         posthoc_test=plan.posthoc_test, correction=plan.correction,

@@ -7,10 +7,10 @@ from typing import Any
 
 from labkit.cli._common import console
 
-__all__ = ["analyse_and_report"]
+__all__ = ["analyze_and_report"]
 
 
-def analyse_and_report(study: Path, out: Path | None, *, as_json: bool = False,
+def analyze_and_report(study: Path, out: Path | None, *, as_json: bool = False,
                        include_notes: bool = False, min_cell: int = 5) -> Any:
     """Run the study's analysis plan, write its report and figures, print the main tables.
 
@@ -20,10 +20,10 @@ def analyse_and_report(study: Path, out: Path | None, *, as_json: bool = False,
     """
     import typer
 
-    from analysis.pipeline import analyse_study
+    from analysis.pipeline import analyze_study
     from analysis.report import main_table, posthoc_console_table, tables_json, write_report
 
-    result = analyse_study(study, include_notes=include_notes, min_cell=min_cell)
+    result = analyze_study(study, include_notes=include_notes, min_cell=min_cell)
     files = write_report(result, out or Path(study) / "reports" / "analysis")
     if as_json:
         typer.echo(tables_json(result))

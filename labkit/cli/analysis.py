@@ -66,9 +66,9 @@ def register(app: typer.Typer) -> None:
             help="Smallest demographic count the report shows; smaller cells read '< N'."),
     ) -> None:
         """Run the protocol's analysis plan; write the HTML/Markdown report and figures."""
-        from labkit.cli._analysis_job import analyse_and_report
+        from labkit.cli._analysis_job import analyze_and_report
 
-        analyse_and_report(study, out, as_json=as_json, include_notes=include_notes,
+        analyze_and_report(study, out, as_json=as_json, include_notes=include_notes,
                            min_cell=min_cell)
 
     importers = typer.Typer(help="Import other studies' data as labkit studies.",

@@ -34,7 +34,7 @@ def register(app: typer.Typer) -> None:
         """Dry-run a whole study with simulated participants, then analyse it."""
         import time
 
-        from labkit.cli._analysis_job import analyse_and_report
+        from labkit.cli._analysis_job import analyze_and_report
         from labkit.cli._progress import counted_progress
         from labkit.sim import sim_params_factory
         from labkit.study.demo import run_demo
@@ -50,7 +50,7 @@ def register(app: typer.Typer) -> None:
             f"{result.ticks:,} control ticks in {result.sessions_s:.1f} s "
             f"({result.ticks / max(result.sessions_s, 1e-9):,.0f} ticks/s).")
         console.print(f"Study folder: {result.folder}", markup=False, highlight=False)
-        analyse_and_report(result.folder, None)
+        analyze_and_report(result.folder, None)
         console.print(f"Done in {time.perf_counter() - started:.1f} s. Next: "
                       f"`labkit session status {result.folder}`, "
                       f"`labkit audit {result.folder}`, "

@@ -22,7 +22,7 @@ from labkit._lazy import lazy_exports
 _SOURCES = {name: f"labkit.design.{module}" for name, module in {
     "ParticipantTask": "task", "run_participant_task": "task", "task_seed": "task",
     "open_executor": "executor", "run_tasks": "executor", "SerialExecutor": "executor",
-    "analyse_replicate": "power", "power_table": "power", "wilson_interval": "power",
+    "analyze_replicate": "power", "power_table": "power", "wilson_interval": "power",
     "SimulationResult": "simulate", "simulate": "simulate",
     "FitResult": "fit", "fit_model": "fit", "write_fit_report": "fit_report",
 }.items()}

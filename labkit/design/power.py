@@ -2,7 +2,7 @@
 
 A replicate's first ``n`` participants (enrolment indices ``0 … n−1``, so their orders are the
 first ``n`` rows of the protocol's counterbalancing, exactly as in a study of ``n``) are
-analysed by the protocol's own plan, :func:`analysis.pipeline.analyse`: aggregation over each
+analysed by the protocol's own plan, :func:`analysis.pipeline.analyze`: aggregation over each
 participant's trials of a condition, the one-way repeated-measures ANOVA, the post-hoc tests
 with the plan's correction, and the questionnaire's scale scores through the same tests.
 
@@ -32,7 +32,7 @@ import pandas as pd
 
 from labkit.spec.protocol import Protocol
 
-__all__ = ["analyse_replicate", "power_table", "study_tables", "wilson_interval"]
+__all__ = ["analyze_replicate", "power_table", "study_tables", "wilson_interval"]
 
 #: Columns of ``power.csv``.
 POWER_COLUMNS = ["contrast", "measure", "n", "power", "power_lo", "power_hi"]
@@ -94,7 +94,7 @@ def wilson_interval(successes: int, trials: int, *, z: float = 1.959963984540054
 
 def study_tables(records: Sequence[Mapping[str, Any]], protocol: Protocol,
                  measures: Sequence[str]) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The long tables :func:`analysis.pipeline.analyse` takes, from participant records.
+    """The long tables :func:`analysis.pipeline.analyze` takes, from participant records.
 
     Returns
     -------
@@ -136,7 +136,7 @@ def _pair_rows(measure: str, table: pd.DataFrame | None, alpha: float) -> list[d
     return rows
 
 
-def analyse_replicate(records: Sequence[Mapping[str, Any]], protocol: Protocol,
+def analyze_replicate(records: Sequence[Mapping[str, Any]], protocol: Protocol,
                       n: int) -> list[dict[str, Any]]:
     """Every planned contrast of the study made of the first ``n`` participants of a replicate.
 
@@ -145,14 +145,14 @@ def analyse_replicate(records: Sequence[Mapping[str, Any]], protocol: Protocol,
     list of dict
         ``measure, contrast, p, effect, significant`` per contrast (see the module docstring).
     """
-    from analysis.pipeline import analyse
+    from analysis.pipeline import analyze
 
     plan = protocol.analysis
     chosen = sorted((r for r in records if r["index"] < n), key=lambda r: r["index"])
     trials, answers = study_tables(chosen, protocol, plan.measures)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # pingouin's and numpy's notes on degenerate cells
-        result = analyse(trials, order=list(protocol.condition_ids),
+        result = analyze(trials, order=list(protocol.condition_ids),
                          measures=list(plan.measures), statistic=plan.aggregate_statistic,
                          posthoc_test=plan.posthoc_test, correction=plan.correction,
                          significance=plan.significance,
@@ -179,7 +179,7 @@ def power_table(analyses: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
     """``power.csv``: per contrast, measure and ``n``, the power and its Wilson interval.
 
     ``analyses`` are records ``{"replicate", "n", "contrasts": [...]}`` (one per replicate
-    and ``n``, each with :func:`analyse_replicate`'s rows). A contrast that could not be
+    and ``n``, each with :func:`analyze_replicate`'s rows). A contrast that could not be
     tested in a replicate (too few participants) counts as not significant there.
     """
     rows = []

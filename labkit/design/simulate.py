@@ -28,7 +28,7 @@ import pandas as pd
 
 import labkit
 from labkit.design.executor import open_executor, run_tasks
-from labkit.design.power import analyse_replicate, power_table
+from labkit.design.power import analyze_replicate, power_table
 from labkit.design.results import JsonLines, check_manifest, require_folder
 from labkit.design.task import ParticipantTask, run_participant_task
 from labkit.errors import SimError
@@ -211,25 +211,25 @@ def simulate(
     resumed = len(records)
     total = replicates * largest
 
-    def analyse_ready(replicate: int) -> None:
+    def analyze_ready(replicate: int) -> None:
         batch = [records[(replicate, i)] for i in range(largest) if (replicate, i) in records]
         if len(batch) < largest:
             return
         for n in counts:
             if (replicate, n) not in analysed:
                 analyses_log.append({"replicate": replicate, "n": n,
-                                     "contrasts": analyse_replicate(batch, protocol, n)})
+                                     "contrasts": analyze_replicate(batch, protocol, n)})
                 analysed.add((replicate, n))
 
     for replicate in range(replicates):  # finish what an interrupted run had simulated
-        analyse_ready(replicate)
+        analyze_ready(replicate)
     if on_progress is not None:
         on_progress(len(records), total)
 
     def on_result(task: ParticipantTask, result: dict[str, Any]) -> None:
         participants_log.append(result)
         records[task.key] = result
-        analyse_ready(task.replicate)
+        analyze_ready(task.replicate)
         if on_progress is not None:
             on_progress(len(records), total)
 

@@ -137,7 +137,7 @@ def run_demo(
     on_progress: Callable[[int, int], None] | None = None,
     sim_params_sha256: str | None = None,
 ) -> DemoResult:
-    """Create a study, run ``participants`` simulated sessions, analyse; see the module doc.
+    """Create a study, run ``participants`` simulated sessions, analyze; see the module doc.
 
     Parameters
     ----------

@@ -1,4 +1,4 @@
-"""analyse_study + write_report on a synthetic study written through the real ledger/recorder."""
+"""analyze_study + write_report on a synthetic study written through the real ledger/recorder."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import pytest
 from study_builder import build_study
 from typer.testing import CliRunner
 
-from analysis.pipeline import aggregate, analyse, analyse_study, sensitivity
+from analysis.pipeline import aggregate, analyze, analyze_study, sensitivity
 from analysis.report import markdown_table, write_report
 from labkit.cli import app
 
@@ -22,7 +22,7 @@ def study(tmp_path_factory) -> Path:
 
 
 def test_plan_runs_on_the_study_and_finds_the_built_in_effect(study: Path) -> None:
-    result = analyse_study(study)
+    result = analyze_study(study)
     assert result.context["participants"] == ["P01", "P02", "P03", "P04", "P05"]  # P06 excluded
     assert result.context["trials_analysed"] == 20 and result.context["practice_trials"] == 5
     # P02's aborted attempt and everything of the excluded P06 are counted as left out
@@ -41,7 +41,7 @@ def test_plan_runs_on_the_study_and_finds_the_built_in_effect(study: Path) -> No
 
 
 def test_report_is_self_contained_and_has_every_section(study: Path, tmp_path: Path) -> None:
-    result = analyse_study(study)
+    result = analyze_study(study)
     files = write_report(result, tmp_path / "report")
     page = files.html.read_text()
     assert page.count("data:image/png;base64,") == 2
@@ -76,7 +76,7 @@ def test_report_is_self_contained_and_has_every_section(study: Path, tmp_path: P
 
 
 def test_notes_only_with_the_flag(study: Path, tmp_path: Path) -> None:
-    files = write_report(analyse_study(study, include_notes=True, min_cell=1), tmp_path / "n")
+    files = write_report(analyze_study(study, include_notes=True, min_cell=1), tmp_path / "n")
     text = files.markdown.read_text()
     assert "P03 (Jane Roe) mentioned a migraine" in text
     assert "| gender | f: 3, m: 2 | 5 |" in text  # min_cell 1: every cell shown
@@ -85,7 +85,7 @@ def test_notes_only_with_the_flag(study: Path, tmp_path: Path) -> None:
 
 def test_simulated_study_is_labelled_in_title_figures_and_json(tmp_path: Path) -> None:
     folder = build_study(tmp_path / "sim", simulated=True)
-    result = analyse_study(folder)
+    result = analyze_study(folder)
     assert result.context["simulated"]
     files = write_report(result, tmp_path / "report")
     text = files.markdown.read_text()
@@ -124,7 +124,7 @@ def test_sensitivity_covers_aggregations_and_corrections() -> None:
     assert set(table["correction"]) == {"none", "holm", "bonferroni"}
     trial_level = table.query("aggregation == 'trial' and correction == 'none'").iloc[0]
     assert trial_level.dof == 17  # 6 participants x 3 tasks - 1
-    agg = analyse(long, order=["a", "b"], measures=["m"])
+    agg = analyze(long, order=["a", "b"], measures=["m"])
     assert agg.anova.iloc[0]["n"] == 6
     assert aggregate(long).shape[0] == 12
 
@@ -133,5 +133,5 @@ def test_metrics_and_plan_refuse_unknown_measures() -> None:
     long = pd.DataFrame({"participant": [1], "condition": ["a"], "task": ["t"], "trial": [1],
                          "measure": ["m"], "value": [1.0]})
     with pytest.raises(Exception, match="not in the data"):
-        analyse(long, order=["a"], measures=["other"])
+        analyze(long, order=["a"], measures=["other"])
     assert markdown_table(pd.DataFrame()) == "_(none)_"
