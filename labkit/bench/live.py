@@ -98,7 +98,7 @@ def offer_cost(ticks: int) -> dict[str, float]:
                     time.sleep(0.001)  # the publisher runs as it would beside a 1 kHz loop
             out[f"{name}_p50"], out[f"{name}_p99"] = np.percentile(samples, [50, 99])
             out[f"{name}_max"] = float(samples.max())
-        out["published"] = float(sum(live._publisher.published.values()))
+        out["published"] = float(sum(live.published.values()))
         stop.set()
         viewer.join(timeout=5)
     return out
@@ -115,7 +115,7 @@ def loop_lateness(duration_s: float) -> dict[str, dict[str, Any]]:
         viewer = _viewer(live.ws_url, stop)
         time.sleep(0.5)
         out["with"] = run_loop(duration_s, wrap_recorder=live.tap)["result"].lateness
-        published = dict(live._publisher.published)
+        published = dict(live.published)
         stop.set()
         viewer.join(timeout=5)
     out["published"] = published

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import logging
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import typer
 
 from labkit.cli._common import handle_errors
 
 if TYPE_CHECKING:
+    from labkit.live.server import LiveServer
     from labkit.live.tls import TlsFiles
 
 __all__ = ["register", "setup_live_logging", "start_live"]
@@ -66,12 +67,13 @@ def _tls(cert: Path | None, key: Path | None, files: type[TlsFiles]) -> TlsFiles
 
 
 def start_live(address: str, study: Path | None, tls_cert: Path | None,
-               tls_key: Path | None) -> Any:
+               tls_key: Path | None) -> LiveServer:
     """Start the study's live server at ``address`` and print its page URL and QR code."""
     from labkit.cli._common import console
     from labkit.live.qr import terminal_qr
-    from labkit.live.server import LiveServer, parse_address
+    from labkit.live.server import LiveServer
     from labkit.live.tls import TlsFiles
+    from labkit.live.transport import parse_address
 
     setup_live_logging()
     host, port = parse_address(address)

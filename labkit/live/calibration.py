@@ -7,6 +7,11 @@ the least squared error (Kabsch's method), and :func:`check_fit` refuses a fit w
 says the points were placed badly. The page (``hololens/src/calibration.js``) computes the same
 fit for display; labkit recomputes it here and its verdict is the one recorded.
 
+:class:`HeadsetCalibration` is the calibration a live server uses: it judges what a page sends
+(:meth:`~HeadsetCalibration.judge`, the ``/ar/calibration`` verdict), keeps an accepted one,
+stores it with the session and restores it (checked again) when the session's server starts,
+and gives the ``/tf`` transform headset → robot_base that the page places the scene with.
+
 Examples
 --------
 >>> import numpy as np
@@ -21,21 +26,32 @@ True
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
-from typing import Any
+from pathlib import Path
+from typing import Any, TypedDict, cast
 
 import numpy as np
+import orjson
 
 from labkit.errors import DeviceError
 
 __all__ = [
     "MAX_RMS_RESIDUAL_M",
     "CalibrationError",
+    "CalibrationVerdict",
+    "HeadsetCalibration",
+    "HeadsetTransform",
+    "Quaternion",
     "RigidFit",
+    "Stamp",
+    "Vector3",
     "check_fit",
     "fit_rigid",
     "quaternion_from_matrix",
 ]
+
+_log = logging.getLogger("labkit.live")
 
 #: Largest RMS residual accepted, metres: a hand-placed point is good to about a centimetre,
 #: and the overlay's waypoints are 2 cm spheres, so 2 cm RMS still draws them on their targets.
@@ -44,6 +60,57 @@ MAX_RMS_RESIDUAL_M = 0.02
 
 class CalibrationError(DeviceError):
     """Calibration points that cannot give a trustworthy robot-to-headset transform."""
+
+
+class Vector3(TypedDict):
+    """A point or translation, metres (foxglove's ``Vector3``)."""
+
+    x: float
+    y: float
+    z: float
+
+
+class Quaternion(TypedDict):
+    """A rotation as a unit quaternion (foxglove's ``Quaternion``)."""
+
+    x: float
+    y: float
+    z: float
+    w: float
+
+
+class Stamp(TypedDict):
+    """A time as foxglove writes it: whole seconds and nanoseconds."""
+
+    sec: int
+    nsec: int
+
+
+class CalibrationVerdict(TypedDict):
+    """labkit's answer to a calibration request: the ``/ar/calibration`` message as recorded
+    (schema ``labkit.ARCalibration``); the fit's fields are None when no fit was possible."""
+
+    accepted: bool
+    reason: str | None
+    rotation: Quaternion | None
+    translation: Vector3 | None
+    rms_residual_m: float | None
+    max_residual_m: float | None
+    max_rms_residual_m: float
+    client: str | None
+    robot_points: list[list[float]]
+    headset_points: list[list[float]]
+
+
+class HeadsetTransform(TypedDict):
+    """Where the robot base stands in the headset's space: the ``/tf`` message (schema
+    ``foxglove.FrameTransform``) headset → robot_base."""
+
+    timestamp: Stamp
+    parent_frame_id: str
+    child_frame_id: str
+    translation: Vector3
+    rotation: Quaternion
 
 
 @dataclass(frozen=True)
@@ -76,11 +143,18 @@ class RigidFit:
 
     def as_message(self) -> dict[str, Any]:
         """Rotation (quaternion x, y, z, w) and translation as JSON-ready dicts."""
-        qx, qy, qz, qw = quaternion_from_matrix(self.rotation)
-        tx, ty, tz = (float(v) for v in self.translation)
-        return {"rotation": {"x": qx, "y": qy, "z": qz, "w": qw},
-                "translation": {"x": tx, "y": ty, "z": tz},
+        return {"rotation": self.quaternion(), "translation": self.translation_m(),
                 "rms_residual_m": self.rms_residual_m, "max_residual_m": self.max_residual_m}
+
+    def quaternion(self) -> Quaternion:
+        """The rotation as a unit quaternion (w ≥ 0)."""
+        qx, qy, qz, qw = quaternion_from_matrix(self.rotation)
+        return {"x": qx, "y": qy, "z": qz, "w": qw}
+
+    def translation_m(self) -> Vector3:
+        """The translation, metres."""
+        tx, ty, tz = (float(v) for v in self.translation)
+        return {"x": tx, "y": ty, "z": tz}
 
 
 def _points(name: str, value: Any) -> np.ndarray:
@@ -220,3 +294,116 @@ def quaternion_from_matrix(rotation: np.ndarray) -> tuple[float, float, float, f
     sign = -1.0 if q[3] < 0 else 1.0
     x, y, z, w = (float(sign * v) for v in q)
     return (x, y, z, w)
+
+
+class HeadsetCalibration:
+    """The calibration a live server uses: judged, kept, stored with the session, restored.
+
+    Parameters
+    ----------
+    file : path, optional
+        Where an accepted calibration is stored (``<study>/live/calibration.json``) and restored
+        from; None keeps it in memory only.
+    max_rms_residual_m : float
+        Calibrations with a larger RMS residual are refused, metres.
+
+    Examples
+    --------
+    >>> cal = HeadsetCalibration()
+    >>> pts = [[0, 0, 0], [0.5, 0, 0], [0, 0.4, 0], [0, 0, 0.3]]
+    >>> verdict = cal.judge("ws-1", orjson.dumps({"robot_points": pts, "headset_points": pts}))
+    >>> verdict["accepted"], cal.current is verdict, cal.transform(5)["child_frame_id"]
+    (True, True, 'robot_base')
+    >>> cal.judge(None, b"[]")["reason"].endswith("got a malformed message")
+    True
+    """
+
+    def __init__(self, file: Path | None = None,
+                 max_rms_residual_m: float = MAX_RMS_RESIDUAL_M) -> None:
+        self.file = file
+        self.max_rms_residual_m = max_rms_residual_m
+        #: The accepted verdict in use, or None (not calibrated).
+        self.current: CalibrationVerdict | None = None
+
+    def judge(self, client: str | None, data: bytes) -> CalibrationVerdict:
+        """Fit and check a page's request ``data``; keep and store it if accepted.
+
+        The verdict is returned either way (a refusal says why), for the caller to record.
+        """
+        verdict: CalibrationVerdict = {
+            "accepted": False, "reason": None, "rotation": None, "translation": None,
+            "rms_residual_m": None, "max_residual_m": None,
+            "max_rms_residual_m": self.max_rms_residual_m, "client": client,
+            "robot_points": [], "headset_points": []}
+        robot: object = []
+        headset: object = []
+        try:
+            request = orjson.loads(data)
+            robot, headset = request["robot_points"], request["headset_points"]
+            fit = fit_rigid(robot, headset)
+            verdict["rotation"], verdict["translation"] = fit.quaternion(), fit.translation_m()
+            verdict["rms_residual_m"] = fit.rms_residual_m
+            verdict["max_residual_m"] = fit.max_residual_m
+            check_fit(fit, self.max_rms_residual_m)
+        except CalibrationError as error:
+            verdict["reason"] = str(error)
+        except (orjson.JSONDecodeError, KeyError, TypeError):
+            verdict["reason"] = ("calibration: expected {robot_points: [[x, y, z], ...], "
+                                 "headset_points: [[x, y, z], ...]}; got a malformed message")
+        else:
+            verdict["accepted"] = True
+        verdict["robot_points"] = _point_list(robot)
+        verdict["headset_points"] = _point_list(headset)
+        if verdict["accepted"]:
+            self.current = verdict
+            self._store(verdict)
+            _log.info("live: calibration accepted from %s (RMS %.4f m)", client,
+                      verdict["rms_residual_m"])
+        else:
+            _log.warning("live: %s", verdict["reason"])
+        return verdict
+
+    def transform(self, t_ns: int) -> HeadsetTransform:
+        """The ``/tf`` message headset → robot_base at ``t_ns`` for the calibration in use."""
+        cal = self.current
+        if cal is None or cal["rotation"] is None or cal["translation"] is None:
+            raise CalibrationError("calibration: no accepted calibration to place the robot")
+        return {"timestamp": {"sec": t_ns // 1_000_000_000, "nsec": t_ns % 1_000_000_000},
+                "parent_frame_id": "headset", "child_frame_id": "robot_base",
+                "translation": cal["translation"], "rotation": cal["rotation"]}
+
+    def _store(self, verdict: CalibrationVerdict) -> None:
+        path = self.file
+        if path is None:
+            return
+        tmp = path.with_suffix(".tmp")
+        tmp.write_bytes(orjson.dumps(verdict, option=orjson.OPT_INDENT_2))
+        tmp.replace(path)
+
+    def restore(self) -> None:
+        """Use the stored calibration if there is one and it still passes the check (a file
+        edited by hand or a stricter limit since: a warning, and the headset is calibrated
+        again)."""
+        path = self.file
+        if path is None or not path.is_file():
+            return
+        try:
+            stored = orjson.loads(path.read_bytes())
+            check_fit(fit_rigid(stored["robot_points"], stored["headset_points"]),
+                      self.max_rms_residual_m)
+        except (CalibrationError, orjson.JSONDecodeError, KeyError, TypeError) as error:
+            _log.warning("live: ignored the stored calibration %s (%s); calibrate again", path,
+                         error)
+            return
+        # The file was written by _store from an accepted verdict, and its points fit again.
+        self.current = cast(CalibrationVerdict, {**stored, "client": None})
+
+
+def _point_list(points: object) -> list[list[float]]:
+    """The [x, y, z] points of a request as recorded (anything else left out)."""
+    if not isinstance(points, list):
+        return []
+    try:
+        return [[float(v) for v in p] for p in points if isinstance(p, list) and len(p) == 3]
+    except (TypeError, ValueError):
+        return []

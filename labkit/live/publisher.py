@@ -29,18 +29,50 @@ import collections
 import logging
 import threading
 import time
-from collections.abc import Callable, Mapping
-from typing import Any
+from collections.abc import Callable, Iterable, Mapping
 
 import orjson
 
-__all__ = ["POLICIES", "Publisher"]
+from labkit.spec.channels import AR_SCENE, CHANNELS, CONTROL_TICK, TF
+
+__all__ = ["POLICIES", "Payload", "Publisher", "default_pacing"]
 
 #: How a topic is paced: see the module's docstring.
 POLICIES = ("every", "latest", "sampled")
 
+#: What the loop hands over: a JSON-able message (numpy arrays allowed), or its encoded bytes
+#: (a replay's recorded data). Encoded on the publisher thread, never on the loop's.
+Payload = Mapping[str, object] | bytes
+
 _log = logging.getLogger("labkit.live")
 _EVENT_BACKLOG = 4096
+
+
+def default_pacing(monitor_rate_hz: float = 30.0) -> dict[str, tuple[str, float]]:
+    """How each recorded topic is published live: topic → ``(policy, rate_hz)``.
+
+    The AR scene and ``/tf`` go out frame by frame; per-tick channels at ``monitor_rate_hz``;
+    events all. The control loop's own bookkeeping (``/control/tick``) stays in the file.
+
+    Examples
+    --------
+    >>> pacing = default_pacing(30.0)
+    >>> pacing["/ar/scene"], pacing["/trial/events"], pacing["/autonomy/belief"]
+    (('latest', 0.0), ('every', 0.0), ('sampled', 30.0))
+    >>> "/control/tick" in pacing
+    False
+    """
+    pacing: dict[str, tuple[str, float]] = {}
+    for topic, ch in CHANNELS.items():
+        if topic == CONTROL_TICK:
+            continue
+        if topic in (AR_SCENE, TF):
+            pacing[topic] = ("latest", 0.0)
+        elif ch.rate == "event":
+            pacing[topic] = ("every", 0.0)
+        else:
+            pacing[topic] = ("sampled", monitor_rate_hz)
+    return pacing
 
 
 class Publisher:
@@ -65,8 +97,8 @@ class Publisher:
         self._every = {t for t, (p, _) in pacing.items() if p == "every"}
         self._latest = {t for t, (p, _) in pacing.items() if p == "latest"}
         self._period_ns = {t: int(1e9 / r) for t, (p, r) in pacing.items() if p == "sampled"}
-        self._queue: collections.deque[tuple[str, int, Any]] = collections.deque()
-        self._slots: dict[str, tuple[int, Any]] = {}
+        self._queue: collections.deque[tuple[str, int, Payload]] = collections.deque()
+        self._slots: dict[str, tuple[int, Payload]] = {}
         self._sent_ns: dict[str, int] = dict.fromkeys(self._period_ns, 0)
         self._wake = threading.Event()
         self._stop = False
@@ -79,7 +111,7 @@ class Publisher:
 
     # -- the loop thread's side (any thread may call these) ---------------------------------
 
-    def offer(self, topic: str, log_time_ns: int, payload: Any) -> None:
+    def offer(self, topic: str, log_time_ns: int, payload: Payload) -> None:
         """Hand over one message (a JSON-able dict, numpy allowed, or encoded bytes)."""
         if topic in self._period_ns:
             self._slots[topic] = (log_time_ns, payload)
@@ -90,7 +122,7 @@ class Publisher:
             self._queue.append((topic, log_time_ns, payload))
             self._wake.set()
 
-    def offer_many(self, log_time_ns: int, messages: Any) -> None:
+    def offer_many(self, log_time_ns: int, messages: Iterable[tuple[str, Payload]]) -> None:
         """Hand over several ``(topic, payload)`` pairs with one log time (one control tick)."""
         for topic, payload in messages:
             self.offer(topic, log_time_ns, payload)
@@ -134,7 +166,7 @@ class Publisher:
                 self._sent_ns[topic] = now
             self._publish(topic, item[0], item[1])
 
-    def _publish(self, topic: str, log_time_ns: int, payload: Any) -> None:
+    def _publish(self, topic: str, log_time_ns: int, payload: Payload) -> None:
         data = payload if isinstance(payload, bytes | bytearray) else orjson.dumps(
             payload, option=orjson.OPT_SERIALIZE_NUMPY)
         try:

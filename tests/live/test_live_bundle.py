@@ -25,7 +25,7 @@ def test_the_shipped_bundle_matches_a_fresh_build(hololens_modules: Path, tmp_pa
 
 
 def test_the_bundle_is_package_data_and_needs_no_network() -> None:
-    from labkit.live.server import web_file
+    from labkit.live.transport import web_file
 
     page, kind = web_file("/")
     assert kind.startswith("text/html") and b'src="assets/labkit-ar.js"' in page

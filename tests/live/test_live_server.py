@@ -17,8 +17,9 @@ import pytest
 
 from labkit.live.proxy import LiveServerError
 from labkit.live.publisher import Publisher
-from labkit.live.server import LiveServer, parse_address
+from labkit.live.server import LiveServer
 from labkit.live.tls import TlsFiles, study_certificate
+from labkit.live.transport import parse_address
 from labkit.spec.channels import AR_CALIBRATION, AR_RENDERED, AR_SCENE, TF, validate_message
 
 
