@@ -2,16 +2,19 @@
 // 3-D preview. See hololens/README.md.
 import * as THREE from "three";
 import { CalibrationError, MAX_RMS_RESIDUAL_M, checkFit, fitRigid } from "./calibration.js";
+import { loadChannels, publishedTopics, subscribedTopics } from "./channels.js";
 import { LiveConnection } from "./connection.js";
+import {
+  calibrationVerdict,
+  placementOfFit,
+  placingMessage,
+  renderEcho,
+  transformUpdate,
+  trialOverNote,
+  wsUrlFor,
+} from "./messages.js";
 import { SceneModel } from "./scene.js";
 import { StatusPanel } from "./status.js";
-
-const SCENE = "/ar/scene";
-const TF = "/tf";
-const EVENTS = "/trial/events";
-const CALIBRATION = "/ar/calibration";
-const RENDERED = "/ar/rendered";
-const TRIAL_OVER = new Set(["end", "abort", "goal_reached", "timeout"]);
 // Preview background: a known, opaque colour (tests predict pixels over it).
 const PREVIEW_BACKGROUND = [1, 1, 1];
 const BAR_PX = 28; // the status bar above the canvas (index.html)
@@ -21,7 +24,8 @@ THREE.ColorManagement.enabled = false;
 
 const params = new URLSearchParams(location.search);
 const token = params.get("token") ?? "";
-const wsUrl = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws?token=${encodeURIComponent(token)}`;
+const wsUrl = wsUrlFor(location, token);
+const CHANNELS_RETRY_MS = 1000;
 
 const renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
 renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
@@ -65,6 +69,8 @@ let effector = null; // robot_base -> end_effector translation (robot frame), fr
 let calibration = null; // {quaternion, translation} robot_base in headset space
 let framed = false;
 const points = { robot: [], headset: [] };
+let channels = null; // the topic names, from the server (channels.js)
+let connection = null;
 
 function placeUncalibrated() {
   // z-up robot frame -> y-up page: -90 degrees about x; a metre in front, at table height.
@@ -106,53 +112,72 @@ function clearScene(why) {
   status.note(why);
 }
 
-const connection = new LiveConnection(wsUrl, [SCENE, TF, EVENTS, CALIBRATION], [RENDERED, CALIBRATION], {
-  onStatus(connected, why) {
-    state.connected = connected;
-    state.why = why;
-    state.reconnects = connection?.reconnects ?? 0;
-    // A stale overlay misleads the participant: nothing is shown while offline.
-    if (!connected) clearScene(why);
-  },
-  onSession() {
-    clearScene("server restarted");
-  },
-  onMessage(topic, logTimeNs, value) {
-    if (topic === SCENE) {
-      state.framesReceived += 1;
-      model.apply(value, performance.now());
-      state.entities = model.size;
-      state.lastLogTimeNs = logTimeNs.toString();
-      lastFrameAt = performance.now();
-      pendingEcho = { log_time_ns: logTimeNs.toString(), entities: model.size };
-      if (!framed && !state.xr) frameCamera();
-    } else if (topic === TF) {
-      if (value.parent_frame_id === "robot_base" && value.child_frame_id === "end_effector") {
-        effector = [value.translation.x, value.translation.y, value.translation.z];
-      } else if (value.parent_frame_id === "headset" && value.child_frame_id === "robot_base") {
-        calibration = { rotation: value.rotation, translation: value.translation };
-        placeRobot();
-      }
-    } else if (topic === CALIBRATION) {
-      if (value.accepted) {
-        calibration = { rotation: value.rotation, translation: value.translation };
-        state.calibrated = true;
-        state.calibrationRmsM = value.rms_residual_m;
-        state.calibrationMessage = `calibrated (RMS ${(value.rms_residual_m * 1000).toFixed(1)} mm)`;
-        placeRobot();
-      } else {
-        state.calibrationMessage = value.reason ?? "calibration refused";
-      }
-    } else if (topic === EVENTS) {
-      if (TRIAL_OVER.has(value.event)) clearScene(`trial ${value.event}`);
+function onMessage(topic, logTimeNs, value) {
+  if (topic === channels.scene) {
+    state.framesReceived += 1;
+    model.apply(value, performance.now());
+    state.entities = model.size;
+    state.lastLogTimeNs = logTimeNs.toString();
+    lastFrameAt = performance.now();
+    pendingEcho = { logTimeNs, entities: model.size };
+    if (!framed && !state.xr) frameCamera();
+  } else if (topic === channels.tf) {
+    const update = transformUpdate(value);
+    if (update?.effector) effector = update.effector;
+    if (update?.calibration) {
+      calibration = update.calibration;
+      placeRobot();
     }
-  },
-});
+  } else if (topic === channels.calibration) {
+    const verdict = calibrationVerdict(value);
+    state.calibrationMessage = verdict.message;
+    if (verdict.accepted) {
+      calibration = verdict.calibration;
+      state.calibrated = true;
+      state.calibrationRmsM = verdict.rmsM;
+      placeRobot();
+    }
+  } else if (topic === channels.events) {
+    const note = trialOverNote(value, channels.trialOver);
+    if (note !== null) clearScene(note);
+  }
+}
+
+function connect(names) {
+  channels = names;
+  connection = new LiveConnection(wsUrl, subscribedTopics(names), publishedTopics(names), {
+    onStatus(connected, why) {
+      state.connected = connected;
+      state.why = why;
+      state.reconnects = connection?.reconnects ?? 0;
+      // A stale overlay misleads the participant: nothing is shown while offline.
+      if (!connected) clearScene(why);
+    },
+    onSession() {
+      clearScene("server restarted");
+    },
+    onMessage,
+  });
+}
+
+async function start() {
+  // The channel names come first: without them there is nothing to subscribe to.
+  for (;;) {
+    try {
+      connect(await loadChannels(fetch));
+      return;
+    } catch (error) {
+      state.why = error.message;
+      await new Promise((resolve) => setTimeout(resolve, CHANNELS_RETRY_MS));
+    }
+  }
+}
+start();
 
 function sendCalibration(robotPoints, headsetPoints) {
   // The page's own fit, for the experimenter to confirm; labkit recomputes and decides.
   const fit = checkFit(fitRigid(robotPoints, headsetPoints));
-  connection.publish(CALIBRATION, { robot_points: robotPoints, headset_points: headsetPoints });
+  connection?.publish(channels.calibration, { robot_points: robotPoints, headset_points: headsetPoints });
   return fit;
 }
 
@@ -224,17 +249,14 @@ function addPoint(event) {
   if (points.robot.length >= 3) {
     try {
       const fit = checkFit(fitRigid(points.robot, points.headset));
-      calibration = {
-        rotation: { x: fit.quaternion[0], y: fit.quaternion[1], z: fit.quaternion[2], w: fit.quaternion[3] },
-        translation: { x: fit.translation[0], y: fit.translation[1], z: fit.translation[2] },
-      };
+      calibration = placementOfFit(fit);
       placeRobot(); // shown for confirmation: squeeze to send, pinch to add points
-      state.calibrationMessage = `${points.robot.length} points, RMS ${(fit.rmsResidual * 1000).toFixed(1)} mm: squeeze to confirm`;
+      state.calibrationMessage = placingMessage(points.robot.length, fit);
     } catch (error) {
       state.calibrationMessage = error.message;
     }
   } else {
-    state.calibrationMessage = `${points.robot.length} of at least 3 points placed`;
+    state.calibrationMessage = placingMessage(points.robot.length);
   }
 }
 
@@ -262,14 +284,14 @@ renderer.setAnimationLoop(() => {
   model.expire(now);
   state.entities = model.size;
   state.frameAgeMs = lastFrameAt === null ? null : now - lastFrameAt;
-  state.reconnects = connection.reconnects;
+  state.reconnects = connection?.reconnects ?? 0;
   status.update(state);
   renderer.render(scene, camera);
   if (pendingEcho !== null) {
     // Rendered: echo the frame's own log_time (the headset's clock is not the PC's).
-    const echo = { ...pendingEcho, client_time_ms: now };
+    const echo = renderEcho(pendingEcho.logTimeNs, pendingEcho.entities, now);
     pendingEcho = null;
     state.framesRendered += 1;
-    connection.publish(RENDERED, echo);
+    connection?.publish(channels.rendered, echo);
   }
 });

@@ -2,6 +2,13 @@
 // immersive-ar (no DOM there) the same text on a head-locked sprite below the line of sight.
 import * as THREE from "three";
 
+/** The status line's text for the page's state (and the latest note, if any). */
+export function statusText(state, note = "") {
+  const age = state.frameAgeMs === null ? "no frame yet" : `frame age ${Math.round(state.frameAgeMs)} ms`;
+  const link = state.connected ? "connected" : `offline: ${state.why}, reconnecting`;
+  return `${link} · ${age} · ${state.entities} entities · ${state.calibrationMessage}` + (note ? ` · ${note}` : "");
+}
+
 export class StatusPanel {
   constructor(element, camera) {
     this.element = element;
@@ -24,10 +31,7 @@ export class StatusPanel {
   }
 
   update(state) {
-    const age = state.frameAgeMs === null ? "no frame yet" : `frame age ${Math.round(state.frameAgeMs)} ms`;
-    const link = state.connected ? "connected" : `offline: ${state.why}, reconnecting`;
-    const text = `${link} · ${age} · ${state.entities} entities · ${state.calibrationMessage}` +
-      (this.message ? ` · ${this.message}` : "");
+    const text = statusText(state, this.message);
     this.sprite.visible = state.xr;
     if (text === this.text) return;
     this.text = text;

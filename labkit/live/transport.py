@@ -37,12 +37,33 @@ from foxglove.websocket import (
 
 from labkit.live.proxy import AuthProxy, LiveServerError, ProxyStats
 from labkit.live.tls import TlsFiles, is_loopback, lan_address, ssl_context, study_certificate
-from labkit.spec.channels import AR_CALIBRATION, AR_RENDERED, CHANNELS, schema_bytes
+from labkit.spec.channels import (
+    AR_CALIBRATION,
+    AR_RENDERED,
+    AR_SCENE,
+    CHANNELS,
+    TF,
+    TRIAL_EVENTS,
+    schema_bytes,
+)
 
-__all__ = ["CLIENT_TOPICS", "Transport", "parse_address", "web_file"]
+__all__ = [
+    "CLIENT_TOPICS",
+    "PAGE_CHANNELS_PATH",
+    "TRIAL_OVER_EVENTS",
+    "Transport",
+    "page_channels",
+    "parse_address",
+    "web_file",
+]
 
 #: The only topics a client may publish on.
 CLIENT_TOPICS = (AR_RENDERED, AR_CALIBRATION)
+#: The ``/trial/events`` events that end a trial (written by ``labkit.study.trial_messages``;
+#: how it ended is the event's ``data.end_reason``): the headset page clears its scene on them.
+TRIAL_OVER_EVENTS = ("end", "abort")
+#: Where the page reads its channel names (served from :func:`page_channels`, not a file).
+PAGE_CHANNELS_PATH = "/assets/labkit-channels.json"
 _CONTENT_TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
                   ".txt": "text/plain; charset=utf-8", ".css": "text/css; charset=utf-8",
                   ".json": "application/json"}
@@ -72,8 +93,28 @@ def parse_address(text: str) -> tuple[str, int]:
     return host, number
 
 
+def page_channels() -> bytes:
+    """What the headset page needs to know of labkit's channels, as JSON.
+
+    The page subscribes to and publishes on these topics and clears its scene on these events:
+    they come from labkit's channel registry at run time, so the page holds no copy of them.
+
+    Examples
+    --------
+    >>> names = orjson.loads(page_channels())
+    >>> names["scene"], names["rendered"], names["trial_over"]
+    ('/ar/scene', '/ar/rendered', ['end', 'abort'])
+    """
+    return orjson.dumps({"scene": AR_SCENE, "tf": TF, "events": TRIAL_EVENTS,
+                         "calibration": AR_CALIBRATION, "rendered": AR_RENDERED,
+                         "trial_over": list(TRIAL_OVER_EVENTS)})
+
+
 def web_file(path: str) -> tuple[bytes, str] | None:
-    """The headset page's file at URL ``path`` (``/`` is the page), from the installed package."""
+    """The headset page's file at URL ``path`` (``/`` is the page), from the installed package;
+    :data:`PAGE_CHANNELS_PATH` is made from the channel registry."""
+    if path == PAGE_CHANNELS_PATH:
+        return page_channels(), _CONTENT_TYPES[".json"]
     if path in ("/", "/index.html"):
         name = "index.html"
     elif path.startswith("/assets/") and "/" not in path[8:] and ".." not in path:

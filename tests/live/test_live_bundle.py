@@ -38,3 +38,45 @@ def test_the_bundle_is_package_data_and_needs_no_network() -> None:
     for package in ("three", "@foxglove/ws-protocol", "eventemitter3"):
         assert f"== {package} " in licences
     assert web_file("/assets/../server.py") is None and web_file("/etc/passwd") is None
+
+
+def test_the_page_takes_its_channel_names_from_the_server_not_a_copy() -> None:
+    import orjson
+
+    from labkit.live.transport import PAGE_CHANNELS_PATH, TRIAL_OVER_EVENTS, web_file
+    from labkit.spec.channels import (
+        AR_CALIBRATION,
+        AR_RENDERED,
+        AR_SCENE,
+        CHANNELS,
+        TF,
+        TRIAL_EVENTS,
+    )
+
+    served = web_file(PAGE_CHANNELS_PATH)
+    assert served is not None and served[1] == "application/json"
+    names = orjson.loads(served[0])
+    assert names == {"scene": AR_SCENE, "tf": TF, "events": TRIAL_EVENTS,
+                     "calibration": AR_CALIBRATION, "rendered": AR_RENDERED,
+                     "trial_over": list(TRIAL_OVER_EVENTS)}
+    assert all(names[k] in CHANNELS for k in ("scene", "tf", "events", "calibration", "rendered"))
+    # The page's URL for them is the server's path (relative to the page at /).
+    assert f'"{PAGE_CHANNELS_PATH[1:]}"' in (HOLOLENS / "src" / "channels.js").read_text()
+    # No topic is spelled out in the page's sources (the tests' own copies aside).
+    for source in sorted((HOLOLENS / "src").glob("*.js")):
+        text = source.read_text()
+        for topic in CHANNELS:
+            assert f'"{topic}"' not in text and f"'{topic}'" not in text, (source.name, topic)
+
+
+def test_the_trial_over_events_are_the_ones_a_trial_ends_with() -> None:
+    # What labkit writes on /trial/events when a trial ends (trial_messages.end): "end", or
+    # "abort" when aborted, with the end reason in data.
+    import inspect
+
+    from labkit.live.transport import TRIAL_OVER_EVENTS
+    from labkit.study import trial_messages
+
+    source = inspect.getsource(trial_messages)
+    assert '"event": "abort" if aborted else "end"' in source
+    assert set(TRIAL_OVER_EVENTS) == {"end", "abort"}
