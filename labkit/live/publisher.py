@@ -85,15 +85,20 @@ class Publisher:
     pacing : mapping
         Topic → ``(policy, rate_hz)``; ``policy`` is one of :data:`POLICIES` (``rate_hz`` is
         used by ``sampled`` only). Other topics are ignored by :meth:`offer`.
+    clock_ns : callable
+        The monotonic clock ``sampled`` is paced on, nanoseconds (a test gives its own, so a
+        slow machine cannot move a sample into the next slot).
     """
 
     def __init__(self, send: Callable[[str, int, bytes], None],
-                 pacing: Mapping[str, tuple[str, float]]) -> None:
+                 pacing: Mapping[str, tuple[str, float]],
+                 clock_ns: Callable[[], int] = time.monotonic_ns) -> None:
         for topic, (policy, rate) in pacing.items():
             if policy not in POLICIES or (policy == "sampled" and rate <= 0):
                 raise ValueError(f"{topic}: pacing must be one of {POLICIES} (sampled with a "
                                  f"rate > 0); got {policy!r} at {rate} Hz")
         self._send = send
+        self._clock_ns = clock_ns
         self._every = {t for t, (p, _) in pacing.items() if p == "every"}
         self._latest = {t for t, (p, _) in pacing.items() if p == "latest"}
         self._period_ns = {t: int(1e9 / r) for t, (p, r) in pacing.items() if p == "sampled"}
@@ -148,7 +153,7 @@ class Publisher:
 
     def flush(self) -> None:
         """Publish everything pending now (on the caller's thread; the thread does this too)."""
-        now = time.monotonic_ns()
+        now = self._clock_ns()
         while len(self._queue) > _EVENT_BACKLOG:
             self._queue.popleft()
             self.dropped += 1

@@ -222,6 +222,10 @@ class LiveServer:
         """Tell every client to reset (a replay starting over)."""
         self._transport.clear_session()
 
+    def subscribers(self, topic: str) -> int:
+        """Clients subscribed to ``topic`` now."""
+        return self._transport.subscribers(topic)
+
     @property
     def published(self) -> Mapping[str, int]:
         """Messages published so far, per topic (``labkit bench live`` reports them)."""

@@ -18,8 +18,10 @@ True
 
 from __future__ import annotations
 
+import collections
 import secrets
 import ssl
+import threading
 from collections.abc import Callable, Iterable
 from importlib import resources
 from pathlib import Path
@@ -138,6 +140,9 @@ class _Listener(ServerListener):
         self._on_message = on_message
         self._on_subscribe = on_subscribe
         self._topics: dict[tuple[int, int], str] = {}
+        self._lock = threading.Lock()
+        #: Subscriptions per topic, now (the SDK tells of every one, and of its end).
+        self.subscribers: collections.Counter[str] = collections.Counter()
 
     def on_client_advertise(self, client: Client, channel: ClientChannel) -> None:
         self._topics[(client.id, channel.id)] = channel.topic
@@ -146,7 +151,13 @@ class _Listener(ServerListener):
         self._topics.pop((client.id, client_channel_id), None)
 
     def on_subscribe(self, client: Client, channel: ChannelView) -> None:
+        with self._lock:
+            self.subscribers[channel.topic] += 1
         self._on_subscribe(channel.topic)
+
+    def on_unsubscribe(self, client: Client, channel: ChannelView) -> None:
+        with self._lock:
+            self.subscribers[channel.topic] -= 1
 
     def on_message_data(self, client: Client, client_channel_id: int, data: bytes) -> None:
         topic = self._topics.get((client.id, client_channel_id))
@@ -322,6 +333,11 @@ class Transport:
         """Tell every client to reset (a replay starting over)."""
         if self._sdk is not None:
             self._sdk.clear_session()
+
+    def subscribers(self, topic: str) -> int:
+        """Clients subscribed to ``topic`` now: a message logged once this is positive reaches
+        them (what a test waits for rather than for a while)."""
+        return max(self._listener.subscribers[topic], 0)
 
     @property
     def stats(self) -> ProxyStats:

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from live_support import HOLOLENS, REPO, FoxgloveClient, record_phases
+from live_support import DEADLINE_MS, DEADLINE_S, HOLOLENS, REPO, FoxgloveClient, record_phases
 
 # The root conftest's rule (skip here, fail under CI=true), loaded by path: this folder's own
 # conftest.py shadows the module name ``conftest``.
@@ -63,7 +63,7 @@ def iwer_script(hololens_modules: Path, tmp_path_factory: pytest.TempPathFactory
     result = subprocess.run(
         [str(hololens_modules / ".bin" / "esbuild"), str(HOLOLENS / "test" / "iwer-entry.js"),
          "--bundle", "--format=iife", "--log-level=warning", f"--outfile={out}"],
-        capture_output=True, text=True, check=False, timeout=120, cwd=HOLOLENS)
+        capture_output=True, text=True, check=False, timeout=3 * DEADLINE_S, cwd=HOLOLENS)
     assert result.returncode == 0, result.stderr
     return out.read_text()
 
@@ -88,14 +88,21 @@ def browser() -> Iterator[Any]:
 
 @pytest.fixture
 def new_page(browser: Any) -> Iterator[Any]:
-    """``new_page(init_script=None)``: a page in a fresh Chromium profile, closed afterwards."""
+    """``new_page(init_script=None)``: a page in a fresh Chromium profile, closed afterwards.
+
+    Every wait of the page (launch, navigation, ``wait_for_function``) has the live tests'
+    generous deadline: they wait for events, and a loaded machine only makes them later.
+    """
     contexts = []
 
     def make(init_script: str | None = None, width: int = 800, height: int = 628) -> Any:
         profile = tempfile.mkdtemp(prefix="labkit-chromium-")
         context = browser.chromium.launch_persistent_context(
             profile, executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, headless=True,
-            viewport={"width": width, "height": height}, env={**os.environ, "TZ": "UTC"})
+            viewport={"width": width, "height": height}, env={**os.environ, "TZ": "UTC"},
+            timeout=DEADLINE_MS)
+        context.set_default_timeout(DEADLINE_MS)
+        context.set_default_navigation_timeout(DEADLINE_MS)
         contexts.append((context, profile))
         if init_script:
             context.add_init_script(init_script)

@@ -8,6 +8,8 @@ from the protocol's spec so the tests do not trust labkit's own encoder for what
 
 from __future__ import annotations
 
+import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +17,25 @@ import orjson
 
 REPO = Path(__file__).resolve().parents[2]
 HOLOLENS = REPO / "hololens"
+
+#: How long a test waits for something that must happen, seconds. Generous on purpose: the
+#: tests wait on events (a frame drawn, a message received) and never on the clock, so a busy
+#: machine makes them slower, not red; the deadline only ends a test whose event never comes.
+DEADLINE_S = 120.0
+DEADLINE_MS = int(DEADLINE_S * 1000)
+
+
+def wait_until(condition: Callable[[], Any], what: str, timeout_s: float = DEADLINE_S) -> Any:
+    """Poll ``condition()`` until it is truthy and return its value; fail saying ``what`` did
+    not happen within ``timeout_s``."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        value = condition()
+        if value:
+            return value
+        if time.monotonic() >= deadline:
+            raise AssertionError(f"{what}: not within {timeout_s:.0f} s")
+        time.sleep(0.02)
 
 
 class FoxgloveClient:
@@ -24,7 +45,7 @@ class FoxgloveClient:
         from websockets.sync.client import connect
 
         self._opened = connect(url, subprotocols=[subprotocol], compression=None,
-                               max_size=None, open_timeout=5, **options)
+                               max_size=None, open_timeout=DEADLINE_S, **options)
         self.ws = self._opened.__enter__()
         self.channels: dict[str, dict[str, Any]] = {}
         self.subs: dict[int, str] = {}
@@ -34,8 +55,6 @@ class FoxgloveClient:
 
     def pump(self, timeout: float = 0.5, until: Any = None) -> None:
         """Read what arrives for ``timeout`` seconds (or until ``until()`` is true)."""
-        import time
-
         end = time.monotonic() + timeout
         while time.monotonic() < end and not (until and until()):
             try:
@@ -53,8 +72,15 @@ class FoxgloveClient:
                 t = int.from_bytes(msg[5:13], "little")
                 self.messages.append((self.subs.get(sub, "?"), t, bytes(msg[13:])))
 
+    def pump_until(self, until: Callable[[], Any], what: str) -> None:
+        """Read until ``until()`` is true; fail saying ``what`` did not arrive by the deadline."""
+        self.pump(DEADLINE_S, until=until)
+        if not until():
+            raise AssertionError(f"{what}: not within {DEADLINE_S:.0f} s")
+
     def subscribe(self, *topics: str) -> None:
-        self.pump(2.0, until=lambda: all(t in self.channels for t in topics))
+        self.pump_until(lambda: all(t in self.channels for t in topics),
+                        f"the server's advertisement of {topics}")
         subs = []
         for topic in topics:
             self._next += 1
@@ -124,5 +150,7 @@ def record_phases(path: Path, start_ns: int = 1_800_000_000_000_000_000) -> dict
         rec.write(AR_SCENE, t, {"deletions": [{"timestamp": {"sec": t // 10**9,
                                                              "nsec": t % 10**9},
                                                "type": 1, "id": ""}], "entities": []})
-        rec.write(TRIAL_EVENTS, t, {"event": "end", "detail": "goal_reached"})
+        # As labkit.study.trial_messages writes a trial's end: how it ended in data.end_reason.
+        rec.write(TRIAL_EVENTS, t, {"event": "end", "detail": "goal_reached",
+                                    "data": {"end_reason": "goal_reached"}})
     return phase_of

@@ -8,7 +8,7 @@ import sys
 import time
 
 import numpy as np
-from live_support import FoxgloveClient
+from live_support import DEADLINE_S, FoxgloveClient
 from typer.testing import CliRunner
 
 from labkit.cli import app
@@ -29,7 +29,7 @@ def test_devices_check_waits_for_a_headset_and_reports_its_calibration() -> None
     env = dict(os.environ, COLUMNS="250")
     proc = subprocess.Popen(
         [sys.executable, "-m", "labkit", "devices", "check", "--participant", "sim",
-         "--no-window", "--live", "127.0.0.1:0", "--wait", "30"],
+         "--no-window", "--live", "127.0.0.1:0", "--wait", str(int(DEADLINE_S))],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     try:
         line = ""
@@ -45,7 +45,7 @@ def test_devices_check_waits_for_a_headset_and_reports_its_calibration() -> None
         robot = np.array([[0.3, -0.3, 0.2], [0.6, 0.2, 0.2], [0.4, 0.0, 0.7]])
         headset.publish(2, {"robot_points": robot.tolist(),
                             "headset_points": (robot + np.array([0.1, 1.0, -0.5])).tolist()})
-        out, err = proc.communicate(timeout=60)
+        out, err = proc.communicate(timeout=3 * DEADLINE_S)
         headset.close()
     finally:
         if proc.poll() is None:

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import orjson
 import pytest
+from live_support import DEADLINE_S
 from mcap.reader import make_reader
 
 from labkit.live.replay import replay_trial
@@ -39,7 +40,7 @@ def replay_cli(phases_trial):
     yield start
     for proc in procs:
         proc.terminate()
-        proc.wait(timeout=10)
+        proc.wait(timeout=DEADLINE_S)
 
 
 def test_replay_prints_one_ready_line_and_serves_the_recorded_frames(
@@ -48,18 +49,21 @@ def test_replay_prints_one_ready_line_and_serves_the_recorded_frames(
     assert set(ready) == {"ws", "page", "token"}
     assert ready["ws"].startswith("ws://127.0.0.1:") and f"token={ready['token']}" in ready["ws"]
     assert ready["page"].startswith("http://127.0.0.1:") and ready["token"] in ready["page"]
+    # Started before the subscription: every frame the client gets was sent after it.
+    start = time.monotonic()
     client = foxglove_client(ready["ws"])
     client.subscribe(AR_SCENE, TRIAL_EVENTS)
-    start = time.monotonic()
-    client.pump(2.5, until=lambda: len(client.on(AR_SCENE)) >= 45)
+    client.pump_until(lambda: len(client.on(AR_SCENE)) >= 45, "45 replayed frames")
     elapsed = time.monotonic() - start
     got = [(t, d) for topic, t, d in client.messages if topic == AR_SCENE]
     recorded = dict(_recorded(phases_trial[0], AR_SCENE))
-    assert len(got) >= 45
-    # Byte for byte what the file holds, with its log_time; at the recorded pace (30 Hz).
+    # Byte for byte what the file holds, with its log_time; never faster than the recorded
+    # pace (30 Hz) — a busy machine can only make a replay slower.
     assert all(recorded[t] == data for t, data in got)
-    span_s = (got[-1][0] - got[0][0]) / 1e9
-    assert span_s <= elapsed + 0.2
+    times = [t for t, _ in got]  # up to where the loop started over
+    upto = next((i for i in range(1, len(times)) if times[i] < times[i - 1]), len(times))
+    span_s = (times[upto - 1] - times[0]) / 1e9
+    assert span_s <= elapsed
 
 
 def test_replay_loops_when_asked(phases_trial) -> None:
@@ -90,7 +94,7 @@ def test_replay_of_a_bad_file_is_one_clear_line(tmp_path: Path, content, expecte
     if content is not None:
         path.write_bytes(content)
     result = subprocess.run([sys.executable, "-m", "labkit", "live", "replay", str(path)],
-                            capture_output=True, text=True, timeout=60)
+                            capture_output=True, text=True, timeout=DEADLINE_S)
     assert result.returncode == 2
     assert expected in result.stderr and "Traceback" not in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
@@ -99,5 +103,5 @@ def test_replay_of_a_bad_file_is_one_clear_line(tmp_path: Path, content, expecte
 
 def test_replay_help() -> None:
     result = subprocess.run([sys.executable, "-m", "labkit", "live", "replay", "--help"],
-                            capture_output=True, text=True, timeout=60)
+                            capture_output=True, text=True, timeout=DEADLINE_S)
     assert result.returncode == 0 and "recorded pace" in result.stdout

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import orjson
 import pytest
+from live_support import DEADLINE_S, wait_until
 
 from labkit.live.proxy import LiveServerError
 from labkit.live.publisher import Publisher
@@ -32,7 +33,7 @@ def live():
 
 def _status(url: str, context: ssl.SSLContext | None = None) -> int:
     try:
-        with urllib.request.urlopen(url, timeout=5, context=context) as response:
+        with urllib.request.urlopen(url, timeout=DEADLINE_S, context=context) as response:
             return response.status
     except urllib.error.HTTPError as error:
         return error.code
@@ -66,7 +67,7 @@ def test_a_client_without_the_foxglove_subprotocol_is_refused(live) -> None:
 
 def test_lichtblick_subprotocol_is_accepted_too(live, foxglove_client) -> None:
     client = foxglove_client(live.ws_url, subprotocol="foxglove.websocket.v1")
-    client.pump(2.0, until=lambda: AR_SCENE in client.channels)
+    client.pump_until(lambda: AR_SCENE in client.channels, "the advertisement")
     assert client.channels[AR_SCENE]["schemaName"] == "foxglove.SceneUpdate"
 
 
@@ -77,10 +78,10 @@ def test_channels_carry_the_recorded_schemas_and_payloads(live, foxglove_client)
     client.subscribe(AR_SCENE)
     assert client.channels[AR_SCENE]["encoding"] == "json"
     assert client.channels[AR_SCENE]["schema"] == schema_bytes("foxglove.SceneUpdate").decode()
-    time.sleep(0.2)
+    wait_until(lambda: live.subscribers(AR_SCENE), "the subscription")
     frame = {"deletions": [], "entities": [{"id": "goal/a", "spheres": [], "metadata": []}]}
     live.offer(AR_SCENE, 123_456_789, frame)
-    client.pump(2.0, until=lambda: client.on(AR_SCENE))
+    client.pump_until(lambda: client.on(AR_SCENE), "the frame")
     assert client.on(AR_SCENE) == [(123_456_789, frame)]
 
 
@@ -95,9 +96,9 @@ def test_clients_may_publish_only_rendered_and_calibration(live, foxglove_client
     time.sleep(0.3)
     client.publish(1, {"log_time_ns": "5", "entities": 1})  # on the refused channel
     client.publish(2, {"log_time_ns": "7", "entities": 3})
-    deadline = time.monotonic() + 3
-    while not live.rendered and time.monotonic() < deadline:
-        time.sleep(0.02)
+    # Messages of one client reach the server in order: once the allowed one is in, the
+    # refused ones before it were blocked (and logged), not late.
+    wait_until(lambda: live.rendered, "the echo on the allowed channel")
     assert sum(live.rendered.values()) == 1
     blocked = [r.getMessage() for r in caplog.records if "blocked" in r.getMessage()]
     assert any("'/robot/state'" in m for m in blocked)
@@ -116,9 +117,7 @@ def test_render_echo_is_stamped_on_the_session_clock_and_recorded(live, foxglove
     time.sleep(0.2)
     client.publish(9, {"log_time_ns": str(session_now[0] - 40_000_000), "entities": 8,
                        "client_time_ms": 1234.5})
-    deadline = time.monotonic() + 3
-    while not written and time.monotonic() < deadline:
-        time.sleep(0.02)
+    wait_until(lambda: written, "the recorded echo")
     live.end_trial()
     [(topic, t, message)] = written
     assert topic == AR_RENDERED and t == session_now[0] == message["received_ns"]
@@ -149,7 +148,8 @@ def test_calibration_is_fitted_recorded_stored_and_published(tmp_path: Path,
         time.sleep(0.2)
         headset_page.publish(4, {"robot_points": robot.tolist(),
                                  "headset_points": headset.tolist()})
-        viewer.pump(3.0, until=lambda: viewer.on(AR_CALIBRATION) and viewer.on(TF))
+        viewer.pump_until(lambda: viewer.on(AR_CALIBRATION) and viewer.on(TF),
+                          "the calibration and its /tf")
         assert live.status().calibrated
     topics = [w[0] for w in written]
     assert topics == [AR_CALIBRATION, TF]
@@ -217,7 +217,7 @@ def test_the_study_certificate_serves_https_and_wss(tmp_path: Path, foxglove_cli
         assert live.ws_url.startswith("wss://") and live.page_url.startswith("https://")
         assert _status(live.page_url, trust) == 200
         client = foxglove_client(live.ws_url, ssl=trust)
-        client.pump(2.0, until=lambda: AR_SCENE in client.channels)
+        client.pump_until(lambda: AR_SCENE in client.channels, "the advertisement over wss")
         assert AR_SCENE in client.channels
 
 
@@ -227,10 +227,9 @@ def test_a_stalled_client_drops_its_frames_and_delays_no_one(live, foxglove_clie
     stalled.subscribe(AR_SCENE)
     healthy = foxglove_client(live.ws_url)
     healthy.subscribe(AR_SCENE)
-    time.sleep(0.3)
+    wait_until(lambda: live.subscribers(AR_SCENE) >= 2, "both subscriptions")
     padding = "x" * 60_000  # big frames fill the stalled client's socket buffers quickly
     frames = 120
-    offer_s = []
     received: list = []
     done = threading.Event()
 
@@ -241,35 +240,49 @@ def test_a_stalled_client_drops_its_frames_and_delays_no_one(live, foxglove_clie
 
     reader = threading.Thread(target=read)
     reader.start()
-    for k in range(frames):
-        start = time.perf_counter()
-        live.offer(AR_SCENE, k + 1, {"deletions": [], "entities": [], "pad": padding})
-        offer_s.append(time.perf_counter() - start)
-        time.sleep(1 / 60)
-    time.sleep(0.5)
-    done.set()
-    reader.join()
-    # The healthy client got (nearly) every frame; the stalled one's were dropped for it.
-    assert len(received) >= 0.9 * frames
-    assert [t for t, _ in received] == sorted(t for t, _ in received)
-    assert live.status().dropped > 0
-    # offer() only stores a reference: it never waited for the stalled socket (which would
-    # have held it for the whole test). Its cost is measured by `labkit bench live`.
-    assert max(offer_s) < 1.0, max(offer_s)
+    try:
+        # Frames go out until the stalled client's buffers are full and its frames are being
+        # dropped (how many that takes depends on the machine's socket buffers and on how many
+        # frames the publisher coalesced). offer() only stores a reference, so this loop runs
+        # on while the stalled socket is full; had it waited for it, the loop would end only at
+        # the deadline. What offer() costs is measured by `labkit bench live`.
+        last, deadline = 0, time.monotonic() + DEADLINE_S
+        while last < frames or not live.status().dropped:
+            assert time.monotonic() < deadline, "no frame was dropped for the stalled client"
+            last += 1
+            live.offer(AR_SCENE, last, {"deletions": [], "entities": [], "pad": padding})
+            time.sleep(1 / 60)
+        # The healthy client gets the newest frame, in order after the others it got (how
+        # many of them it keeps depends on how fast it reads: a slow reader's oldest are
+        # dropped too).
+        wait_until(lambda: any(t == last for t, _ in healthy.on(AR_SCENE)),
+                   "the newest frame at the healthy client")
+    finally:
+        done.set()
+        reader.join()
+    times = [t for t, _ in received]
+    assert times == sorted(times) and times[-1] == last
+    assert len(set(times)) == len(times)
 
 
 def test_publisher_paces_each_topic_by_its_policy() -> None:
     sent: list[tuple[str, int]] = []
+    now = [10**12]  # the publisher's clock, ns: moved by the test alone
     pub = Publisher(lambda topic, t, data: sent.append((topic, t)),
-                    {"/event": ("every", 0), "/scene": ("latest", 0), "/tick": ("sampled", 1.0)})
+                    {"/event": ("every", 0), "/scene": ("latest", 0), "/tick": ("sampled", 1.0)},
+                    clock_ns=lambda: now[0])
     for t in range(5):
         pub.offer("/event", t, {})
         pub.offer("/scene", t, {})
         pub.offer("/tick", t, {})
     pub.flush()
+    now[0] += 999_999_999
     pub.offer("/tick", 9, {})  # within 1 s of the last: waits for its next slot
     pub.flush()
     assert sent == [("/event", t) for t in range(5)] + [("/scene", 4), ("/tick", 4)]
+    now[0] += 1
+    pub.flush()  # its slot has come
+    assert sent[-1] == ("/tick", 9)
     with pytest.raises(ValueError, match="pacing"):
         Publisher(lambda *a: None, {"/x": ("sometimes", 0)})
 

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import orjson
 import pytest
-from live_support import FoxgloveClient
+from live_support import DEADLINE_S, FoxgloveClient
 from mcap.reader import make_reader
 from typer.testing import CliRunner
 
@@ -39,7 +39,7 @@ def study(tmp_path: Path) -> Path:
 
 
 def _page_url(proc: subprocess.Popen, lines: list[str]) -> str:
-    deadline = time.monotonic() + 60
+    deadline = time.monotonic() + DEADLINE_S
     while time.monotonic() < deadline:
         line = proc.stdout.readline()
         if not line:
@@ -74,10 +74,11 @@ def test_a_live_session_is_seen_by_foxglove_clients_and_the_headset_page(study, 
         watcher.start()
         page = new_page()
         page.goto(page_url)
-        page.wait_for_function("window.labkitAR && window.labkitAR.connected", timeout=30_000)
-        page.wait_for_function("window.labkitAR.framesRendered > 10", timeout=120_000)
-        watcher.join(timeout=300)
-        out, err = proc.communicate(timeout=120)
+        page.wait_for_function("window.labkitAR && window.labkitAR.connected")
+        # At least one AR frame drawn (how many depends on the machine: `labkit bench live`).
+        page.wait_for_function("window.labkitAR.framesRendered > 0")
+        watcher.join(timeout=10 * DEADLINE_S)
+        out, err = proc.communicate(timeout=3 * DEADLINE_S)
     finally:
         if proc.poll() is None:
             proc.kill()
@@ -100,7 +101,7 @@ def test_a_live_session_is_seen_by_foxglove_clients_and_the_headset_page(study, 
                     rendered += 1
     live_frames = [(t, data) for topic, t, data in viewer.messages if topic == "/ar/scene"]
     assert live_frames and all(recorded[t] == data for t, data in live_frames)
-    assert rendered > 10
+    assert rendered > 0
     # The audit finds every channel it requires of an AR trial (/tf with messages; the echoes
     # and calibration, event-driven, declared). Gaps in /control/tick on this loaded shared
     # machine are the loop's business, and are not what this test is about.
