@@ -1,6 +1,6 @@
 """The live server's cost to the 1 kHz loop, and the overlay's publish → render latency.
 
-Three measurements, each printed as a table row:
+Four measurements, each printed as a table row:
 
 * ``offer``: what publishing adds to the loop thread per control tick — a trial recorder's
   ``write_many`` of one tick's six messages through :class:`~labkit.live.tap.LiveTap` into a
@@ -10,16 +10,23 @@ Three measurements, each printed as a table row:
   stream recorded) without and with the live server and a subscribed client: tick lateness;
 * ``latency``: publish → render → echo round trip of AR frames at 30 Hz on loopback, as the
   headset page in Debian's Chromium reports it on ``/ar/rendered`` (needs ``/usr/bin/chromium``
-  and the ``playwright`` package, the test extra; otherwise that row says why it is missing).
+  and the ``playwright`` package, the test extra; otherwise that row says why it is missing);
+* ``stalled``: while a second client is subscribed and never reads, what share of a 30 Hz AR
+  stream the headset page receives and draws, and its frames drawn per second (the same
+  Chromium). These depend on the machine and its load, which is why the tests
+  (``tests/live/``) do not assert them: they only require the newest frame to arrive and be
+  drawn.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import tempfile
 import threading
 import time
+from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
@@ -122,46 +129,72 @@ def loop_lateness(duration_s: float) -> dict[str, dict[str, Any]]:
     return out
 
 
-def render_latency(duration_s: float) -> dict[str, float] | str:
-    """Round trips publish → render in Chromium → echo, ms; or why it could not run."""
+def _browser_missing() -> str | None:
     if not os.path.exists(_CHROMIUM):
         return f"{_CHROMIUM} missing (apt-get install chromium)"
     try:
-        from playwright.sync_api import sync_playwright
+        import playwright.sync_api  # noqa: F401
     except ImportError:
         return "the playwright package is missing (pip install -e '.[test]')"
-    from labkit.feedback.ar import build_scene_update
-    from labkit.live.server import LiveServer
+    return None
 
-    goals = np.array([[0.55, -0.35, 0.55, 0, 0, 0], [0.55, 0.35, 0.55, 0, 0, 0],
-                      [0.35, 0.0, 0.15, 0, 0, 0], [0.6, 0.0, 0.3, 0, 0, 0]])
+
+@contextlib.contextmanager
+def _headset_page(url: str) -> Iterator[Any]:
+    """The headset page at ``url`` in a fresh headless Chromium profile, connected."""
+    from playwright.sync_api import sync_playwright
+
     profile = tempfile.mkdtemp(prefix="labkit-bench-chromium-")
     try:
-        with LiveServer(port=0) as live, sync_playwright() as p:
+        with sync_playwright() as p:
             context = p.chromium.launch_persistent_context(
                 profile, executable_path=_CHROMIUM, args=_ARGS, headless=True,
-                viewport={"width": 800, "height": 600})
+                viewport={"width": 800, "height": 600}, timeout=120_000)
             try:
                 page = context.pages[0] if context.pages else context.new_page()
-                page.goto(live.page_url)
+                page.goto(url, timeout=120_000)
                 page.wait_for_function("window.labkitAR && window.labkitAR.connected",
-                                       timeout=30_000)
-                end = time.monotonic() + duration_s
-                frames = 0
-                while time.monotonic() < end:
-                    t = time.time_ns()
-                    belief = np.random.default_rng(frames).dirichlet(np.ones(4))
-                    live.offer("/ar/scene", t, build_scene_update(
-                        t, np.array([0.3, 0, 0.45, 0, 0, 0]), goals, belief,
-                        ("a", "b", "c", "d"), orientation=False))
-                    frames += 1
-                    time.sleep(1 / 30)
-                time.sleep(0.5)
+                                       timeout=120_000)
+                yield page
             finally:
                 context.close()
-            trips = np.asarray(live.round_trips_ns, dtype=float) / 1e6
     finally:
         shutil.rmtree(profile, ignore_errors=True)
+
+
+_GOALS = np.array([[0.55, -0.35, 0.55, 0, 0, 0], [0.55, 0.35, 0.55, 0, 0, 0],
+                   [0.35, 0.0, 0.15, 0, 0, 0], [0.6, 0.0, 0.3, 0, 0, 0]])
+
+
+def _stream(live: Any, duration_s: float) -> tuple[int, int]:
+    """AR frames at 30 Hz for ``duration_s``; (frames offered, log time of the last)."""
+    from labkit.feedback.ar import build_scene_update
+
+    end = time.monotonic() + duration_s
+    frames, t = 0, 0
+    while time.monotonic() < end:
+        t = time.time_ns()
+        belief = np.random.default_rng(frames).dirichlet(np.ones(4))
+        live.offer("/ar/scene", t, build_scene_update(
+            t, np.array([0.3, 0, 0.45, 0, 0, 0]), _GOALS, belief, ("a", "b", "c", "d"),
+            orientation=False))
+        frames += 1
+        time.sleep(1 / 30)
+    return frames, t
+
+
+def render_latency(duration_s: float) -> dict[str, float] | str:
+    """Round trips publish → render in Chromium → echo, ms; or why it could not run."""
+    missing = _browser_missing()
+    if missing:
+        return missing
+    from labkit.live.server import LiveServer
+
+    with LiveServer(port=0) as live:
+        with _headset_page(live.page_url):
+            frames, _ = _stream(live, duration_s)
+            time.sleep(0.5)
+        trips = np.asarray(live.round_trips_ns, dtype=float) / 1e6
     if trips.size == 0:
         return "no frame was echoed"
     p50, p99 = np.percentile(trips, [50, 99])
@@ -169,11 +202,50 @@ def render_latency(duration_s: float) -> dict[str, float] | str:
             "max": float(trips.max())}
 
 
+def stalled_client(duration_s: float) -> dict[str, float] | str:
+    """The page's share of a 30 Hz stream received and drawn while another client stalls."""
+    missing = _browser_missing()
+    if missing:
+        return missing
+    import orjson
+    from websockets.sync.client import connect
+    from websockets.typing import Subprotocol
+
+    from labkit.live.server import LiveServer
+
+    counts = "[window.labkitAR.framesReceived, window.labkitAR.framesRendered]"
+    with LiveServer(port=0) as live, connect(
+            live.ws_url, subprotocols=[Subprotocol("foxglove.sdk.v1")], max_size=None) as ws:
+        while True:  # subscribe to the scene, then never read again
+            obj = orjson.loads(ws.recv(timeout=60))
+            if obj.get("op") == "advertise":
+                scene = next(c for c in obj["channels"] if c["topic"] == "/ar/scene")
+                ws.send(orjson.dumps({"op": "subscribe", "subscriptions": [
+                    {"id": 1, "channelId": scene["id"]}]}).decode())
+                break
+        with _headset_page(live.page_url) as page:
+            deadline = time.monotonic() + 60
+            while live.subscribers("/ar/scene") < 2 and time.monotonic() < deadline:
+                time.sleep(0.05)
+            start = page.evaluate(counts)
+            began = time.monotonic()
+            frames, last = _stream(live, duration_s)
+            page.wait_for_function("(t) => window.labkitAR.lastLogTimeNs === t", arg=str(last),
+                                   timeout=120_000)
+            took = time.monotonic() - began
+            end = page.evaluate(counts)
+        dropped = live.status().dropped
+    received, rendered = end[0] - start[0], end[1] - start[1]
+    return {"frames": frames, "received": received, "rendered": rendered,
+            "fps": rendered / took, "dropped": dropped}
+
+
 def main(quick: bool) -> None:
     """Print the three rows."""
     ticks = 5_000 if quick else 50_000
     loop_s = 5.0 if quick else 60.0
     latency_s = 5.0 if quick else 30.0
+    stalled_s = 3.0 if quick else 10.0
     print("labkit bench live — the live server beside the 1 kHz loop (loopback, one "
           "Foxglove client subscribed to every channel)")
     cost = offer_cost(ticks)
@@ -199,3 +271,12 @@ def main(quick: bool) -> None:
         print(f"latency  publish → render (Chromium, SwiftShader) → echo, ms: p50 "
               f"{trips['p50']:.1f}  p99 {trips['p99']:.1f}  max {trips['max']:.1f}  "
               f"({trips['echoed']} of {trips['frames']} frames echoed at 30 Hz)")
+    stalled = stalled_client(stalled_s)
+    if isinstance(stalled, str):
+        print(f"stalled  not measured: {stalled}")
+    else:
+        sent, got, drew = stalled["frames"], stalled["received"], stalled["rendered"]
+        print(f"stalled  with a second client subscribed and never reading: the page received "
+              f"{got:.0f} of {sent:.0f} frames ({100 * got / sent:.0f} %) and drew {drew:.0f} "
+              f"({100 * drew / sent:.0f} %, {stalled['fps']:.1f} frames/s); "
+              f"{stalled['dropped']:.0f} frames dropped for the stalled client")
