@@ -178,7 +178,7 @@ def _fsync_cost(folder: Path, chunks: int) -> None:
 
 
 def _sqlite_synchronous(folder: Path, commits: int) -> None:
-    from labkit.record.db import create_study, open_study
+    from labkit.record.study_folder import create_study, open_study
     from labkit.spec.protocol import bundled_protocol
 
     study = folder / "study"

@@ -56,7 +56,7 @@ def register(app: typer.Typer) -> None:
         control loop for a few seconds against the protocol's deadline rule.
         """
         from labkit.cli.session import _print_checks
-        from labkit.record.db import open_study
+        from labkit.record.study_folder import open_study
         from labkit.spec.protocol import load_protocol
         from labkit.study.enrolment import study_protocol
         from labkit.study.session_devices import check_devices

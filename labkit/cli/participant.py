@@ -35,7 +35,7 @@ def register(app: typer.Typer) -> None:
             False, "--consent", help="Informed consent was given (asked for when absent)."),
     ) -> None:
         """Enrol a participant; their condition order is assigned from the counterbalancing."""
-        from labkit.record.db import open_study
+        from labkit.record.study_folder import open_study
         from labkit.study.enrolment import enrol
 
         if not consent:
@@ -54,8 +54,8 @@ def register(app: typer.Typer) -> None:
                       f"{replacing}); condition order: {' → '.join(row.condition_order)}")
 
     def _mark(status: str, study: Path, participant_id: str, reason: str) -> None:
-        from labkit.record.db import open_study
         from labkit.record.session_lock import request_stop
+        from labkit.record.study_folder import open_study
         from labkit.study.enrolment import set_status
 
         with open_study(study) as ledger:
@@ -102,7 +102,7 @@ def register(app: typer.Typer) -> None:
             False, "--deviation", help="Record it as a deviation from the protocol."),
     ) -> None:
         """Add an experimenter note (or a protocol deviation) to a participant's session."""
-        from labkit.record.db import open_study
+        from labkit.record.study_folder import open_study
         from labkit.study.enrolment import add_note
 
         with open_study(study) as ledger:

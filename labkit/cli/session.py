@@ -73,7 +73,7 @@ def register(app: typer.Typer) -> None:
         it is refused unless --accept-timing.
         """
         from labkit.cli._session_ui import ConsoleUI
-        from labkit.record.db import open_study
+        from labkit.record.study_folder import open_study
         from labkit.study.enrolment import study_protocol
         from labkit.study.session import SessionInterruptedError, SessionOptions, run_session
         from labkit.study.session_devices import check_devices
@@ -153,7 +153,7 @@ def register(app: typer.Typer) -> None:
         as_json: bool = typer.Option(False, "--json", help="Print the ledger as JSON."),
     ) -> None:
         """Show the session ledger: each participant's order and trials, and the balance."""
-        from labkit.record.db import open_study
+        from labkit.record.study_folder import open_study
         from labkit.study.status import study_status
 
         with open_study(study, read_only=True) as ledger:

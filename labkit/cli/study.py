@@ -34,7 +34,7 @@ def register(app: typer.Typer) -> None:
         interrupted init leaves nothing half-made; running it again completes it (and says so
         when the same study already exists).
         """
-        from labkit.record.db import create_study
+        from labkit.record.study_folder import create_study
 
         with create_study(folder, protocol_file(protocol), db_url=db, name=name,
                           exist_ok=True) as ledger:

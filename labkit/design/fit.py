@@ -120,7 +120,7 @@ def observed_values(folder: str | Path) -> tuple[pd.DataFrame, Protocol]:
                           "condition": trials["condition"]})
     if "recorded_trial_time_s" not in trials:
         # A labkit study's ledger has each trial's first and last log time (session clock).
-        from labkit.record.db import open_study
+        from labkit.record.study_folder import open_study
 
         with open_study(folder) as ledger:
             spans = {t.id: ((t.last_log_time_ns or 0) - (t.first_log_time_ns or 0)) / 1e9

@@ -22,7 +22,7 @@ from typing import Any
 
 from labkit.autonomy import SharedAutonomy
 from labkit.design.recorders import CountingRecorder
-from labkit.record.db import PlannedTrial
+from labkit.record.planned_trial import PlannedTrial
 from labkit.seeding import component_rng
 from labkit.spec.protocol import Protocol, parse_protocol
 from labkit.study.counterbalance import condition_order

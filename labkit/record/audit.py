@@ -58,11 +58,12 @@ from typing import Any
 import numpy as np
 import orjson
 
-from labkit.record.db import Ledger, open_study
+from labkit.record.ledger import Ledger
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.models import Trial, TrialState
 from labkit.record.recorder import METADATA_NAME
 from labkit.record.recover import recovered_copies, recovered_from
+from labkit.record.study_folder import open_study
 from labkit.spec.channels import (
     CHANNELS,
     CONTROL_TICK,

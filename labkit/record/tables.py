@@ -378,7 +378,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         condition, scale, item, reverse, raw, scored`` (scored = reverse-coded with the
         protocol's flags). ``demographics``: one row per participant who gave any.
     """
-    from labkit.record.db import open_study
+    from labkit.record.study_folder import open_study
     from labkit.spec.protocol import parse_protocol
 
     folder = Path(folder)

@@ -21,8 +21,8 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from labkit.errors import StudyError
-from labkit.record.db import create_study, open_study
 from labkit.record.models import TrialState
+from labkit.record.study_folder import create_study, open_study
 from labkit.seeding import check_seed, component_rng
 from labkit.spec.protocol import bundled_protocol
 from labkit.study.enrolment import enrol, study_protocol

@@ -17,7 +17,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from labkit.errors import ProtocolError, StudyError
-from labkit.record.db import Ledger
+from labkit.record.ledger import Ledger
 from labkit.record.models import Note, Participant, ParticipantStatus, TrialState
 from labkit.spec.participant_id import check_participant_id
 from labkit.spec.protocol import Protocol, parse_protocol

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from labkit.record.db import PlannedTrial
+from labkit.record.planned_trial import PlannedTrial
 from labkit.spec.protocol import Protocol
 
 __all__ = ["plan_session"]

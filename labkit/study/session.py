@@ -45,13 +45,14 @@ from typing import Any, Protocol
 from labkit.clock import Clock, VirtualClock, WallClock
 from labkit.errors import RecordError, StudyError, TrialStateError
 from labkit.record.atomic import write_atomic
-from labkit.record.db import Ledger, open_study
 from labkit.record.disk import DiskFullError, DiskReserve, disk_full_error, is_disk_full
+from labkit.record.ledger import Ledger
 from labkit.record.models import EndReason, Trial, TrialState
 from labkit.record.numbering import TrialNumber, trial_numbers
 from labkit.record.paths import inside
 from labkit.record.recorder import TrialRecorder
 from labkit.record.session_lock import SessionLock, SessionStoppedError
+from labkit.record.study_folder import open_study
 from labkit.seeding import check_seed
 from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.spec.questionnaire import Item

@@ -20,7 +20,7 @@ from typing import Any
 from labkit.autonomy import SharedAutonomy
 from labkit.clock import VirtualClock
 from labkit.errors import StudyError
-from labkit.record.db import PlannedTrial
+from labkit.record.planned_trial import PlannedTrial
 from labkit.spec.protocol import Protocol
 from labkit.study.participant import ParticipantFactory
 from labkit.study.session import (

@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections import Counter
 from typing import Any
 
-from labkit.record.db import Ledger
+from labkit.record.ledger import Ledger
 from labkit.record.models import ParticipantStatus
 from labkit.record.numbering import trial_numbers
 from labkit.study.counterbalance import cycle_length, order_rows

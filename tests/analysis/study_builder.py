@@ -16,8 +16,9 @@ from pathlib import Path
 import numpy as np
 
 from labkit.clock import VIRTUAL_EPOCH_NS
-from labkit.record.db import PlannedTrial, create_study
+from labkit.record.planned_trial import PlannedTrial
 from labkit.record.recorder import TrialRecorder
+from labkit.record.study_folder import create_study
 from labkit.spec.channels import (
     BELIEF,
     CONTROL_TICK,

@@ -27,8 +27,8 @@ from wristband_rig import Emulator, emulator_fixture
 
 from labkit.cli import app
 from labkit.devices.wristband_twin import PtyTwin
-from labkit.record.db import open_study
 from labkit.record.export import export_study
+from labkit.record.study_folder import open_study
 from labkit.spec.protocol import load_protocol
 from labkit.study.session_devices import check_devices
 

@@ -18,9 +18,9 @@ from pathlib import Path
 import pytest
 from faultkit import assert_one_line_error, labkit, new_quick_study, require_root
 
-from labkit.record.db import open_study
 from labkit.record.disk import RESERVE_BYTES
 from labkit.record.mcap_scan import scan_mcap
+from labkit.record.study_folder import open_study
 
 pytestmark = pytest.mark.slow
 SIM = ("--participant", "sim", "--yes")

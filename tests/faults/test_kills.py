@@ -25,8 +25,8 @@ from pathlib import Path
 import pytest
 from faultkit import ENV, labkit, labkit_popen, new_quick_study
 
-from labkit.record.db import open_study
 from labkit.record.mcap_scan import scan_mcap
+from labkit.record.study_folder import open_study
 from labkit.spec.protocol import bundled_protocol
 
 pytestmark = pytest.mark.slow  # every test runs and kills several labkit processes

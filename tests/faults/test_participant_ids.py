@@ -15,8 +15,8 @@ import pytest
 from faultkit import assert_one_line_error, labkit, new_quick_study
 
 from labkit.errors import RecordError, StudyError
-from labkit.record.db import open_study
 from labkit.record.paths import inside
+from labkit.record.study_folder import open_study
 from labkit.spec.participant_id import ParticipantIdError, check_participant_id
 from labkit.spec.protocol import bundled_protocol, validate_protocol
 

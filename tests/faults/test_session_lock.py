@@ -18,7 +18,6 @@ from pathlib import Path
 import pytest
 from faultkit import assert_one_line_error, labkit, labkit_popen, new_quick_study
 
-from labkit.record.db import open_study
 from labkit.record.session_lock import (
     SessionLock,
     SessionLockedError,
@@ -26,6 +25,7 @@ from labkit.record.session_lock import (
     request_stop,
     session_holder,
 )
+from labkit.record.study_folder import open_study
 from labkit.sim import SimulatedParticipant
 from labkit.study.session import QuietUI, SessionOptions, run_session
 

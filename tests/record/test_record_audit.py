@@ -12,10 +12,12 @@ from typer.testing import CliRunner
 
 from labkit.cli import app
 from labkit.record.audit import PROBLEM_CODES, audit_study
-from labkit.record.db import Ledger, PlannedTrial, create_study, open_study
+from labkit.record.ledger import Ledger
 from labkit.record.mcap_writer import McapWriter
 from labkit.record.models import Trial
+from labkit.record.planned_trial import PlannedTrial
 from labkit.record.recorder import TrialRecorder
+from labkit.record.study_folder import create_study, open_study
 from labkit.spec import channels as ch
 
 RATE_HZ = 1000.0

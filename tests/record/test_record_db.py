@@ -8,31 +8,25 @@ from pathlib import Path
 
 import pytest
 from alembic.autogenerate import compare_metadata
+from alembic.config import Config
 from alembic.migration import MigrationContext
+from alembic.script import ScriptDirectory
 from sqlalchemy import text
 
 from labkit.errors import RecordError, StudyError, TrialStateError
-from labkit.record.db import (
-    FOLDERS,
-    LedgerError,
-    PlannedTrial,
-    create_study,
-    file_sha256,
-    open_study,
-)
+from labkit.record.database import MIGRATIONS, make_engine, upgrade
+from labkit.record.ledger import LedgerError
 from labkit.record.models import Base, ParticipantStatus, TrialState
+from labkit.record.paths import file_sha256
+from labkit.record.planned_trial import PlannedTrial
 from labkit.record.recorder import TrialRecorder
+from labkit.record.study_folder import FOLDERS, create_study, open_study
 from labkit.spec.channels import BELIEF
 
 
 def _script():
-    from alembic.config import Config
-    from alembic.script import ScriptDirectory
-
-    import labkit.record.db as db
-
     config = Config()
-    config.set_main_option("script_location", str(Path(db.__file__).parent / "migrations"))
+    config.set_main_option("script_location", str(MIGRATIONS))
     return ScriptDirectory.from_config(config)
 
 
@@ -199,8 +193,6 @@ def test_migration_0002_fills_end_reason_from_the_abort_text(tmp_path: Path,
                                                              protocol_path: Path) -> None:
     """A study made before ``trial.end_reason`` existed gets it from what its rows say (and
     the later migrations run on a ledger with data, foreign keys on)."""
-    from labkit.record.db import make_engine, upgrade
-
     # A ledger at revision 0001 (before end_reason), with five trials.
     engine = make_engine(f"sqlite:///{tmp_path / 'old.db'}")
     upgrade(engine, "0001")
@@ -239,8 +231,6 @@ def test_migration_0007_gives_old_sessions_the_twin_and_old_trials_no_fault(
         tmp_path: Path, protocol_path: Path) -> None:
     """A study made before ``session.wristband`` and ``trial.degraded`` gets ``sim`` and
     ``false``; the ledger then stores a port and marks a degraded trial."""
-    from labkit.record.db import make_engine, upgrade
-
     ledger = create_study(tmp_path / "study", protocol_path)
     ledger.add_participant("P01", consent=True, condition_order=["gui"])
     session = ledger.start_session("P01", seed=1, clock_kind="virtual", robot_backend="sim")

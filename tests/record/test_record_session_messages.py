@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from labkit.record.audit import audit_study
-from labkit.record.db import create_study
 from labkit.record.recorder import TrialRecorder
+from labkit.record.study_folder import create_study
 
 
 @pytest.mark.slow

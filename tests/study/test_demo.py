@@ -9,8 +9,8 @@ import sys
 import pytest
 
 from labkit.record.audit import audit_study
-from labkit.record.db import open_study
 from labkit.record.models import TrialState
+from labkit.record.study_folder import open_study
 from labkit.study.demo import default_out
 
 

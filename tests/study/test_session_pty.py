@@ -21,8 +21,8 @@ import pytest
 from typer.testing import CliRunner
 
 from labkit.cli import app
-from labkit.record.db import open_study
 from labkit.record.models import TrialState
+from labkit.record.study_folder import open_study
 
 pexpect = pytest.importorskip("pexpect")
 

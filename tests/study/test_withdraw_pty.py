@@ -37,8 +37,8 @@ import orjson
 import pytest
 from mcap.reader import make_reader
 
-from labkit.record.db import open_study
 from labkit.record.models import TrialState
+from labkit.record.study_folder import open_study
 from labkit.spec.channels import (
     ASSISTANCE,
     DISTRACTOR_FRAME,

@@ -568,7 +568,8 @@ def import_mullen2021(
 def _import_into(staging: Path, target: Path, users: Path, protocol_file: Path,
                  folders: list[Path], skipped: dict[str, str],
                  progress: Callable[[str], None] | None) -> ImportReport:
-    from labkit.record.db import PlannedTrial, create_study
+    from labkit.record.planned_trial import PlannedTrial
+    from labkit.record.study_folder import create_study
 
     ledger = create_study(staging, protocol_file, name=target.resolve().name)
     report = ImportReport(study=target, skipped=skipped)
