@@ -417,7 +417,7 @@ def audit_study(
     Parameters
     ----------
     folder : path-like
-        A study folder (see :func:`labkit.record.db.create_study`).
+        A study folder (see :func:`labkit.record.study_folder.create_study`).
     trial_id : int, optional
         Audit only this trial.
     watchdog_periods : int

@@ -2,7 +2,7 @@
 
 Each importer writes through labkit's own parts: the protocol loader validates the study's
 protocol, :class:`~labkit.record.recorder.TrialRecorder` writes one MCAP file per trial on
-labkit's channels, and the :class:`~labkit.record.db.Ledger` records participants, trials and
+labkit's channels, and the :class:`~labkit.record.ledger.Ledger` records participants, trials and
 metrics, so an imported study is read, exported and analysed like a recorded one.
 """
 

@@ -1,1 +1,1 @@
-"""Alembic migrations of the study database (run by :func:`labkit.record.db.upgrade`)."""
+"""Alembic migrations of the study database (run by :func:`labkit.record.database.upgrade`)."""

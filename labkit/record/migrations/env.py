@@ -1,6 +1,6 @@
 """Alembic's environment: migrate the connection labkit hands over (or ``sqlalchemy.url``).
 
-labkit runs the migrations itself (:func:`labkit.record.db.upgrade`); this file also lets a
+labkit runs the migrations itself (:func:`labkit.record.database.upgrade`); this file also lets a
 developer run ``alembic`` with a config whose ``script_location`` points here.
 """
 
