@@ -2,9 +2,10 @@
 
 An :class:`ARSink` receives each AR frame (a ``foxglove.SceneUpdate`` as a JSON-ready dict: per
 goal, a marker and waypoint spheres/arrows whose opacity is the belief) and shows it to the
-participant. The real headset client (``hololens/``) will connect over a WebSocket; until then,
-:class:`SimulatedHeadset` keeps the latest frame, and the simulated participant "sees" the
-belief through it while it looks at the robot.
+participant. :class:`SimulatedHeadset` keeps the latest frame, and the simulated participant
+"sees" the belief through it while it looks at the robot. A real headset needs no sink in the
+loop: the headset page (``hololens/``) gets the same frames, as they are recorded, from the
+live server (:mod:`labkit.live`, ``session run --live``).
 
 Examples
 --------
@@ -19,16 +20,13 @@ Examples
 from __future__ import annotations
 
 import abc
-import threading
 from collections.abc import Mapping
 from typing import Any
-
-import orjson
 
 from labkit.devices._link import Link
 from labkit.errors import DeviceError
 
-__all__ = ["ARSink", "ARSinkError", "SimulatedHeadset", "WebSocketSink"]
+__all__ = ["ARSink", "ARSinkError", "SimulatedHeadset"]
 
 
 class ARSinkError(DeviceError):
@@ -105,101 +103,3 @@ class SimulatedHeadset(ARSink):
                     break
         self._seen = tuple(out)
         return self._seen
-
-
-class WebSocketSink(ARSink):
-    """Serves AR frames over a WebSocket to the headset client (``hololens/``).
-
-    The sink listens on ``host:port``; every client that connects receives each frame pushed
-    after it connected, as one JSON text message (the ``foxglove.SceneUpdate`` itself). The loop
-    thread's :meth:`push` only stores the frame and wakes the senders: a slow or stalled client
-    gets the latest frame when it is ready, never a backlog, and never delays the loop.
-
-    Parameters
-    ----------
-    host : str
-        Interface to listen on.
-    port : int
-        TCP port; 0 picks a free one (see :attr:`port` after :meth:`connect`).
-    """
-
-    def __init__(self, host: str = "127.0.0.1", port: int = 8765) -> None:
-        self.host = host
-        self._port = port
-        self._server: Any = None
-        self._thread: threading.Thread | None = None
-        self._cond = threading.Condition()
-        self._latest: Mapping[str, Any] | None = None
-        self._seq = 0
-        self._closing = False
-        #: Clients connected now.
-        self.clients = 0
-
-    @property
-    def port(self) -> int:
-        """The port listened on (the actual one once connected)."""
-        return self._port
-
-    @property
-    def connected(self) -> bool:
-        return self._server is not None
-
-    def connect(self) -> None:
-        if self._server is not None:
-            return
-        from websockets.sync.server import serve  # only the real sink needs the package
-
-        try:
-            self._server = serve(self._serve_client, self.host, self._port)
-        except OSError as error:
-            raise ARSinkError(
-                f"cannot listen for the headset on {self.host}:{self._port}: {error}; choose "
-                "another port"
-            ) from error
-        self._port = int(self._server.socket.getsockname()[1])
-        self._closing = False
-        self._thread = threading.Thread(target=self._server.serve_forever,
-                                        name="WebSocketSink", daemon=True)
-        self._thread.start()
-
-    def close(self) -> None:
-        server, self._server = self._server, None
-        if server is None:
-            return
-        with self._cond:
-            self._closing = True
-            self._cond.notify_all()
-        server.shutdown()
-        if self._thread is not None:
-            self._thread.join(timeout=5)
-
-    def push(self, frame: Mapping[str, Any]) -> None:
-        if self._server is None:
-            raise ARSinkError("AR sink is not connected; call connect() before push()")
-        with self._cond:
-            self._latest = frame
-            self._seq += 1
-            self._cond.notify_all()
-
-    def _serve_client(self, websocket: Any) -> None:
-        from websockets.exceptions import ConnectionClosed
-
-        with self._cond:
-            seen = self._seq
-            self.clients += 1
-        try:
-            while True:
-                with self._cond:
-                    while self._seq == seen and not self._closing:
-                        self._cond.wait()
-                    if self._closing:
-                        return
-                    frame, seen = self._latest, self._seq
-                try:
-                    websocket.send(orjson.dumps(frame, option=orjson.OPT_SERIALIZE_NUMPY)
-                                   .decode())
-                except ConnectionClosed:
-                    return
-        finally:
-            with self._cond:
-                self.clients -= 1

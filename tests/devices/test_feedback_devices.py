@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import json
-import time
-
 import numpy as np
 import pytest
 
 from labkit.clock import VirtualClock
-from labkit.devices.ar_sink import ARSink, ARSinkError, SimulatedHeadset, WebSocketSink
+from labkit.devices.ar_sink import ARSink, ARSinkError, SimulatedHeadset
 from labkit.devices.views import HapticCue
 from labkit.devices.wristband import SimulatedWristband, Wristband, WristbandError
 
@@ -29,7 +26,7 @@ def _drain(clock: VirtualClock, band: Wristband, seconds: float) -> list:
 
 
 WRISTBANDS = [lambda clock: SimulatedWristband(clock, seed=5)]
-SINKS = [SimulatedHeadset, lambda: WebSocketSink(port=0)]
+SINKS = [SimulatedHeadset]
 
 
 @pytest.mark.parametrize("make", WRISTBANDS)
@@ -111,28 +108,3 @@ def test_simulated_headset_shows_the_latest_frame() -> None:
                 {"id": "goal/x", "metadata": [{"key": "goal_id", "value": "x"},
                                               {"key": "belief", "value": str(b)}]}]})
         assert headset.seen_belief() == (0.9,) and headset.frames_received == 2
-
-
-def test_websocket_sink_serves_the_latest_frame_to_a_client() -> None:
-    from websockets.sync.client import connect
-
-    with WebSocketSink(port=0) as sink:
-        assert sink.connected and sink.port > 0
-        with connect(f"ws://127.0.0.1:{sink.port}", open_timeout=5) as client:
-            for _ in range(100):  # wait until the server registered the client
-                if sink.clients:
-                    break
-                time.sleep(0.01)
-            frame = {"deletions": [], "entities": [{"id": "goal/a", "metadata": [
-                {"key": "belief", "value": "0.5"}], "alpha": np.float64(0.5)}]}
-            sink.push(frame)
-            got = json.loads(client.recv(timeout=5))
-            assert got["entities"][0]["id"] == "goal/a" and got["entities"][0]["alpha"] == 0.5
-            for k in range(50):  # a burst: the client gets frames, ending with the latest
-                sink.push({"deletions": [], "entities": [], "k": k})
-            last = None
-            while last is None or last.get("k") != 49:
-                last = json.loads(client.recv(timeout=5))
-    assert not sink.connected
-    with pytest.raises(ARSinkError):
-        sink.push(frame)
