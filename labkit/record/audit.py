@@ -58,6 +58,7 @@ from typing import Any
 import numpy as np
 import orjson
 
+from labkit.errors import StudyError
 from labkit.record.ledger import Ledger
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.models import Trial, TrialState
@@ -72,6 +73,7 @@ from labkit.spec.channels import (
     WRISTBAND_FRAMES,
     required_topics,
 )
+from labkit.spec.protocol import parse_protocol
 
 __all__ = [
     "GAP_ERROR_FRACTION",
@@ -203,8 +205,6 @@ class _Auditor:
         )
         self.conditions: dict[str, tuple[str, ...]] | None = None
         try:
-            from labkit.spec.protocol import parse_protocol
-
             parsed = parse_protocol(protocol.content)
             self.conditions = {c.id: tuple(c.channels) for c in parsed.conditions}
         except Exception as error:  # a protocol that no longer parses is itself a finding
@@ -430,8 +430,6 @@ def audit_study(
         if trial_id is not None:
             trials = [t for t in trials if t.id == trial_id]
             if not trials:
-                from labkit.errors import StudyError
-
                 raise StudyError(f"no trial {trial_id} in {folder}; `labkit session status` "
                                  f"lists the trials")
         audits = [auditor.trial(t) for t in trials]

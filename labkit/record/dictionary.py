@@ -15,6 +15,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from labkit.record.measures import MEASURES
 from labkit.record.models import EndReason
 
 __all__ = [
@@ -125,8 +126,6 @@ FIELDS: dict[str, Field] = _fields(
 def measure_fields(units: Mapping[str, str]) -> dict[str, Field]:
     """One numeric column per measure of ``units`` (measure → unit, the registry's unless a
     protocol names another), defined by :data:`labkit.record.measures.MEASURES`."""
-    from labkit.record.measures import MEASURES
-
     fields = {}
     for name, unit in units.items():
         measure = MEASURES[name]

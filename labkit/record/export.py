@@ -40,7 +40,9 @@ import pandas as pd
 from labkit.clock import utc_iso
 from labkit.errors import RecordError
 from labkit.record.dictionary import Field, markdown_dictionary, measure_fields, table_schema
+from labkit.record.measures import MEASURES, trial_metrics
 from labkit.record.paths import output_folder
+from labkit.record.tables import TrialFileError, read_samples, read_study, read_trial_samples
 
 __all__ = ["FORMATS", "TRIAL_COLUMNS", "export_study"]
 
@@ -66,8 +68,6 @@ def _write(frame: pd.DataFrame, path: Path, fmt: str) -> Path:
 def _units(study: Any) -> dict[str, str]:
     """Each measure's unit: the registry's, or the one the protocol's axis label names (a
     measure an imported study keeps in its source's unit)."""
-    from labkit.record.measures import MEASURES
-
     units = {name: m.unit for name, m in MEASURES.items()}
     for measure, label in study.protocol.analysis.measure_labels.items():
         found = re.search(r"\(([^)]*)\)\s*$", label)
@@ -79,9 +79,6 @@ def _units(study: Any) -> dict[str, str]:
 def _measures(study: Any, chosen: pd.DataFrame, *, samples: bool) -> tuple[pd.DataFrame, Any]:
     """Per-trial measures of every chosen attempt whose recording can be read (wide), and the
     samples of the complete ones."""
-    from labkit.record.measures import trial_metrics
-    from labkit.record.tables import TrialFileError, read_samples, read_trial_samples
-
     complete = chosen[chosen["state"] == "complete"]
     data = read_samples(study, complete, robot_state=samples)
     parts = [data]
@@ -188,8 +185,6 @@ def export_study(
         Drop notes and comments, and every exact timestamp (``start_time_utc`` becomes
         ``start_min``; the streams lose ``log_time_ns``).
     """
-    from labkit.record.tables import read_study
-
     if fmt not in FORMATS:
         raise RecordError(f"export format must be one of {FORMATS}; got {fmt!r}")
     study = read_study(folder)

@@ -32,6 +32,9 @@ import zlib
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+import lz4.frame
+import zstandard
+
 from labkit.record.mcap_writer import MAGIC, Op
 
 __all__ = [
@@ -151,12 +154,8 @@ def _decompress(compression: str, data: bytes, size: int) -> bytes:
     if compression == "":
         return data
     if compression == "zstd":
-        import zstandard
-
         return zstandard.ZstdDecompressor().decompress(data, max_output_size=size)
     if compression == "lz4":
-        import lz4.frame
-
         return lz4.frame.decompress(data)
     raise ValueError(f"unknown compression {compression!r}")
 

@@ -36,6 +36,9 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import BinaryIO
 
+import lz4.frame
+import zstandard
+
 from labkit.errors import RecordError
 
 __all__ = [
@@ -99,12 +102,8 @@ def compressor(name: str, level: int | None = None) -> Callable[[bytes], bytes]:
     an LZ4 frame; ``""`` none.
     """
     if name == "zstd":
-        import zstandard
-
         return zstandard.ZstdCompressor(level=1 if level is None else level).compress
     if name == "lz4":
-        import lz4.frame
-
         lz4_level = 0 if level is None else level
         return lambda data: lz4.frame.compress(data, compression_level=lz4_level)
     if name == "":

@@ -12,6 +12,9 @@ raw ``log_time_ns`` on the session clock.
 
 from __future__ import annotations
 
+import concurrent.futures
+import functools
+import multiprocessing
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -23,6 +26,7 @@ import orjson
 import pandas as pd
 
 from labkit.errors import AnalysisInputError, RecordError
+from labkit.record.mcap_scan import scan_mcap
 from labkit.spec.channels import (
     BELIEF,
     CONTROL_TICK,
@@ -219,8 +223,6 @@ def read_trial_samples(
     ``/autonomy/criticality`` and ``/robot/state``; a tick's time is its ``/control/tick``
     log time, else its belief's.
     """
-    from labkit.record.mcap_scan import scan_mcap
-
     path = Path(path)
     if not path.is_file():
         raise TrialFileError(f"trial {trial}: recording {path} does not exist")
@@ -334,10 +336,6 @@ def read_samples(
     workers = min(os.cpu_count() or 1, len(jobs) // _TRIALS_PER_WORKER)
     if workers > 1:
         # Parsing JSON samples is CPU-bound Python: spread the trials over the cores.
-        import concurrent.futures
-        import functools
-        import multiprocessing
-
         read = functools.partial(_read_job, robot_state=robot_state)
         with concurrent.futures.ProcessPoolExecutor(
                 workers, mp_context=multiprocessing.get_context("spawn")) as pool:
@@ -378,6 +376,8 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         condition, scale, item, reverse, raw, scored`` (scored = reverse-coded with the
         protocol's flags). ``demographics``: one row per participant who gave any.
     """
+    # Imported here: the sample-reading workers (spawned processes) import this module, and
+    # SQLAlchemy, Alembic and the protocol parser would only slow each one's start.
     from labkit.record.study_folder import open_study
     from labkit.spec.protocol import parse_protocol
 

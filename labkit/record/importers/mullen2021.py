@@ -65,7 +65,11 @@ import pandas as pd
 
 from labkit.clock import VIRTUAL_EPOCH_NS
 from labkit.errors import RecordError
+from labkit.record.measures import trial_metrics
 from labkit.record.paths import inside
+from labkit.record.planned_trial import PlannedTrial
+from labkit.record.recorder import TrialRecorder
+from labkit.record.study_folder import create_study
 from labkit.spec.channels import (
     ASSISTANCE,
     BELIEF,
@@ -78,6 +82,8 @@ from labkit.spec.channels import (
     ROBOT_STATE,
     TRIAL_EVENTS,
 )
+from labkit.spec.protocol import bundled_protocol, parse_protocol
+from labkit.spec.tasks import rotvec_from_rpy
 
 __all__ = [
     "CONDITIONS",
@@ -254,8 +260,6 @@ class ImportReport:
 
 def default_protocol_path() -> Path:
     """The bundled ``mullen2021-original.yaml``."""
-    from labkit.spec.protocol import bundled_protocol
-
     return bundled_protocol(PROTOCOL_ID)
 
 
@@ -306,8 +310,6 @@ def _rows_to_ticks(rows: list, task: Any, flags: tuple[str, ...]) -> dict[str, A
     pose = np.array([np.asarray(r[2], dtype=float) for r in rows])
     goals = np.array([np.asarray(r[3], dtype=float) for r in rows])  # (T, G, pose dim)
     if pose.shape[1] == 6:  # x, y, z, roll, pitch, yaw -> position + weighted rotation vector
-        from labkit.spec.tasks import rotvec_from_rpy
-
         state = np.hstack([pose[:, :3], rotvec_from_rpy(pose[:, 3:]) * task.orientation_weight])
         flat = goals.reshape(-1, 6)
         targets = np.hstack([flat[:, :3], rotvec_from_rpy(flat[:, 3:]) * task.orientation_weight])
@@ -443,8 +445,6 @@ def _write_trial(recorder: Any, ticks: dict[str, Any], task: Any, condition: Any
 
 def _metrics(ticks: dict[str, Any], task: Any, condition: str, code: str, protocol: Any,
              distractor: float) -> dict[str, float | None]:
-    from labkit.record.measures import trial_metrics
-
     n = len(ticks["t"])
     table = pd.DataFrame({"trial": 0, "t_s": ticks["t"] - ticks["t"][0],
                           "a_h_norm": np.linalg.norm(ticks["a_h"], axis=1),
@@ -476,8 +476,6 @@ def _first_true_rows(triggered: np.ndarray) -> list[int]:
 def _import_trial(ledger: Any, spec: Any, users: Path, code: str, session_id: int, row: Any,
                   data_path: Path, game_path: Path) -> Any:
     """One planned trial: load and check its two pickles, record its MCAP, complete it."""
-    from labkit.record.recorder import TrialRecorder
-
     task = spec.task(row.task)
     flags = PROMPT_FLAGS[data_path.parent.name]
     rows = load_pickle(data_path)
@@ -568,14 +566,9 @@ def import_mullen2021(
 def _import_into(staging: Path, target: Path, users: Path, protocol_file: Path,
                  folders: list[Path], skipped: dict[str, str],
                  progress: Callable[[str], None] | None) -> ImportReport:
-    from labkit.record.planned_trial import PlannedTrial
-    from labkit.record.study_folder import create_study
-
     ledger = create_study(staging, protocol_file, name=target.resolve().name)
     report = ImportReport(study=target, skipped=skipped)
     try:
-        from labkit.spec.protocol import parse_protocol
-
         spec = parse_protocol(ledger.protocol().content, str(protocol_file))
         order = list(spec.condition_ids)
         for name, reason in skipped.items():
