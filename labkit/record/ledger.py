@@ -36,6 +36,7 @@ import os
 import platform
 import sys
 import time
+import typing
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
@@ -71,13 +72,28 @@ from labkit.record.planned_trial import PlannedTrial
 from labkit.record.provenance import git_commit, package_versions
 from labkit.spec.participant_id import SAFE_ID, check_participant_id
 
-__all__ = ["Ledger", "LedgerError", "PlannedTrial"]
+__all__ = ["Ledger", "LedgerError", "PlannedTrial", "RecordedFile"]
 
 T = TypeVar("T")
 
 
 class LedgerError(RecordError):
     """The study database refused a change (a duplicate id, a missing row)."""
+
+
+class RecordedFile(typing.Protocol):  # typing's: the name Protocol is the protocol table's
+    """What the ledger keeps of a trial's file (hash, counts, time span), from whichever made it:
+    closing the recorder (:class:`~labkit.record.recorder.RecordingSummary`) or recovering a
+    killed trial's file (:class:`~labkit.record.recover.RecoveryReport`)."""
+
+    @property
+    def sha256(self) -> str: ...
+    @property
+    def message_counts(self) -> Mapping[str, int]: ...
+    @property
+    def first_log_time_ns(self) -> int | None: ...
+    @property
+    def last_log_time_ns(self) -> int | None: ...
 
 
 def _now_ns() -> int:
@@ -395,8 +411,8 @@ class Ledger:
             return row
 
     def trial_complete(
-        self, trial_id: int, summary: Any, metrics: Mapping[str, float | None] | None = None,
-        *, end_reason: EndReason | str,
+        self, trial_id: int, summary: RecordedFile,
+        metrics: Mapping[str, float | None] | None = None, *, end_reason: EndReason | str,
     ) -> Trial:
         """Mark a running trial complete with its file's summary, its metrics and how it ended.
 
@@ -432,14 +448,15 @@ class Ledger:
             return row
 
     @staticmethod
-    def _store_summary(row: Trial, summary: Any) -> None:
+    def _store_summary(row: Trial, summary: RecordedFile) -> None:
         row.sha256 = summary.sha256
         row.message_counts = dict(summary.message_counts)
         row.first_log_time_ns = summary.first_log_time_ns
         row.last_log_time_ns = summary.last_log_time_ns
 
     def trial_aborted(
-        self, trial_id: int, reason: str, *, end_reason: EndReason | str, summary: Any = None,
+        self, trial_id: int, reason: str, *, end_reason: EndReason | str,
+        summary: RecordedFile | None = None,
         retry: bool = True, file_written: bool = True,
     ) -> Trial | None:
         """Mark a planned or running trial aborted; plan its rerun (returned) unless ``retry``
