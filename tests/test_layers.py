@@ -29,6 +29,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("labkit.live",),
     ("labkit.sim",),
     ("labkit.study",),
+    ("labkit.preflight",),
     ("labkit.design",),
     ("labkit.bench",),
     ("labkit.cli",),
@@ -238,6 +239,20 @@ def test_an_upward_import_is_caught_and_type_checking_is_exempt(tmp_path: Path) 
                for p in problems)  # below, but forbidden
     assert any(p.startswith("analysis.metrics:1") for p in problems)
     assert not any("labkit.devices.screen" in p for p in problems)
+
+
+def test_preflight_sits_above_study_and_below_the_cli(tmp_path: Path) -> None:
+    root = _tree(tmp_path, {
+        "labkit/study/session.py": "def run():\n    from labkit.preflight.run import run\n",
+        "labkit/study/clearance.py": "class PreflightError(Exception): ...\n",
+        "labkit/preflight/run.py": "from labkit.study.clearance import PreflightError\n"
+                                   "def run(): ...\n",
+        "labkit/cli/session.py": "from labkit.preflight.run import run\n",
+        "labkit/bench/loop.py": "from labkit.preflight.run import run\n",
+    })
+    problems = layer_violations(import_graph(root))
+    assert problems == ["labkit.study.session:2 imports labkit.preflight.run: labkit.preflight "
+                        "is not below labkit.study"], problems
 
 
 def test_a_lazy_circle_is_caught(tmp_path: Path) -> None:

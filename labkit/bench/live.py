@@ -106,15 +106,15 @@ def offer_cost(ticks: int) -> dict[str, float]:
 
 def loop_lateness(duration_s: float) -> dict[str, dict[str, Any]]:
     """The bench loop's lateness without and with a live server and a subscribed client."""
-    from labkit.bench.loop import run_loop
     from labkit.live.server import LiveServer
+    from labkit.preflight.loop_run import run_loop
 
-    out = {"without": run_loop(duration_s)["result"].lateness}
+    out = {"without": run_loop(duration_s).result.lateness}
     stop = threading.Event()
     with LiveServer(port=0) as live:
         viewer = _viewer(live.ws_url, stop)
         time.sleep(0.5)
-        out["with"] = run_loop(duration_s, wrap_recorder=live.tap)["result"].lateness
+        out["with"] = run_loop(duration_s, wrap_recorder=live.tap).result.lateness
         published = dict(live._publisher.published)
         stop.set()
         viewer.join(timeout=5)

@@ -56,10 +56,11 @@ def register(app: typer.Typer) -> None:
         control loop for a few seconds against the protocol's deadline rule.
         """
         from labkit.cli.session import _print_checks
+        from labkit.preflight.devices import check_devices
+        from labkit.preflight.result import PreflightResult
         from labkit.record.db import open_study
         from labkit.spec.protocol import load_protocol
         from labkit.study.enrolment import study_protocol
-        from labkit.study.session_devices import check_devices
 
         if study is not None:
             with open_study(study) as ledger:
@@ -82,17 +83,15 @@ def register(app: typer.Typer) -> None:
                 server.stop()
         measured = None
         if timing and participant is ParticipantChoice.HUMAN:
-            from labkit.bench.loop import check_timing
+            from labkit.preflight.timing import check_timing
 
             if not as_json:
                 console.print(f"Measuring this PC's control loop for "
                               f"{protocol.timing.check_s:g} s ...")
             measured = check_timing(protocol)
-        ready = all(c.ready for c in checks) and (measured is None or measured.ok)
+        result = PreflightResult(tuple(checks), measured)
         if as_json:
-            typer.echo(json.dumps({
-                "ready": ready, "devices": [c.as_dict() for c in checks],
-                "timing": None if measured is None else measured.as_dict()}, indent=2))
+            typer.echo(json.dumps(result.as_dict(), indent=2))
         else:
             _print_checks(checks)
             if measured is not None:
@@ -104,5 +103,5 @@ def register(app: typer.Typer) -> None:
             elif participant is ParticipantChoice.SIM:
                 console.print("Simulated participant: runs headless on the virtual clock "
                               "(no display, no timing check needed).")
-        if not ready:
+        if not result.ready:
             raise typer.Exit(EXIT_ERROR)

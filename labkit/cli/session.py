@@ -3,14 +3,19 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING
 
 import typer
 
 from labkit.cli._choices import ClockChoice, JoystickChoice, ParticipantChoice, RobotChoice
-from labkit.cli._common import EXIT_ERROR, console, handle_errors
+from labkit.cli._common import console, handle_errors
+
+if TYPE_CHECKING:
+    from labkit.preflight.devices import DeviceCheck
+    from labkit.preflight.timing import TimingCheck
 
 __all__ = ["register"]
 
@@ -73,10 +78,10 @@ def register(app: typer.Typer) -> None:
         it is refused unless --accept-timing.
         """
         from labkit.cli._session_ui import ConsoleUI
+        from labkit.preflight.run import run_preflight
         from labkit.record.db import open_study
         from labkit.study.enrolment import study_protocol
         from labkit.study.session import SessionInterruptedError, SessionOptions, run_session
-        from labkit.study.session_devices import check_devices
 
         simulated, params_sha = None, None
         if participant == "sim":
@@ -101,27 +106,15 @@ def register(app: typer.Typer) -> None:
         server = None
         if live is not None:
             from labkit.cli.live import start_live
-            from labkit.errors import StudyError
+            from labkit.study.session_options import refuse_live_off_the_wall_clock
 
-            if options.clock_kind != "wall":
-                raise StudyError("--live needs a wall-clock session (a virtual clock runs "
-                                 "faster than anyone could watch); add --clock wall")
+            refuse_live_off_the_wall_clock(options.clock_kind)  # before a server starts
             server = start_live(live, study, tls_cert, tls_key)
             options = replace(options, live=server)
         try:
             with open_study(study) as ledger:
-                protocol = study_protocol(ledger)
-                checks = check_devices(protocol, robot=robot.value,
-                                       participant=participant.value, joystick=joystick.value,
-                                       window=window, live=server, wristband=wristband,
-                                       familiarisation=familiarisation)
-                _print_checks(checks)
-                if not all(c.ready for c in checks):
-                    console.print("[red]Not every device is ready; fix the ones marked, or run "
-                                  "with --participant sim for a dry run.[/]")
-                    raise typer.Exit(EXIT_ERROR)
-                if options.clock_kind == "wall":
-                    options = replace(options, timing=_timing(protocol, accept_timing))
+                # The devices, then this PC's timing (wall clock); run_session refuses by them.
+                checked = run_preflight(study_protocol(ledger), options, ui=_PreflightConsole())
 
                 def note(text: str, trial_id: int | None) -> None:
                     ledger.add_note(f"[{participant_id}] {text}", trial_id=trial_id)
@@ -129,7 +122,7 @@ def register(app: typer.Typer) -> None:
                 ui = ConsoleUI(console, note, yes=yes,
                                listen_keys=options.clock_kind == "wall")
             try:
-                outcome = run_session(study, participant_id, options, ui)
+                outcome = run_session(study, participant_id, options, ui, preflight=checked)
             except SessionInterruptedError as interrupted:
                 console.print(f"\n[yellow]{interrupted}[/]")
                 raise typer.Exit(130) from None
@@ -164,19 +157,22 @@ def register(app: typer.Typer) -> None:
         _print_status(data)
 
 
-def _timing(protocol: Any, accept: bool) -> Any:
-    """Measure the PC's loop (``timing.check_s``), say the verdict, refuse unless accepted."""
-    from labkit.bench.loop import check_timing
+class _PreflightConsole:
+    """The checks before a session as they run (a ``labkit.preflight.PreflightUI``)."""
 
-    console.print(f"Measuring this PC's control loop for {protocol.timing.check_s:g} s "
-                  "(the protocol's deadline rule) ...")
-    check = check_timing(protocol)
-    colour = "green" if check.ok else ("yellow" if accept else "red")
-    console.print(f"[{colour}]{check.summary()}[/]", soft_wrap=True)
-    return check.require(accept)
+    def devices_checked(self, checks: Sequence[DeviceCheck]) -> None:
+        _print_checks(checks)
+
+    def measuring_timing(self, seconds: float) -> None:
+        console.print(f"Measuring this PC's control loop for {seconds:g} s "
+                      "(the protocol's deadline rule) ...")
+
+    def timing_measured(self, check: TimingCheck, accept: bool) -> None:
+        colour = "green" if check.ok else ("yellow" if accept else "red")
+        console.print(f"[{colour}]{check.summary()}[/]", soft_wrap=True)
 
 
-def _print_checks(checks: list) -> None:
+def _print_checks(checks: Sequence[DeviceCheck]) -> None:
     from rich.table import Table
 
     table = Table(title="Devices")

@@ -11,212 +11,41 @@ The wristband is chosen per session (``--wristband``): ``sim``, the twin on the 
 ``firmware/`` (:class:`~labkit.devices.wristband_serial.SerialWristband`, wall clock only), opened
 once for the session. The headset client is not yet part of labkit, so the AR channel drives
 its twin (:class:`~labkit.devices.ar_sink.SimulatedHeadset`); ``labkit devices check`` says so.
+
+Whether the devices are ready is checked before a session, by :mod:`labkit.preflight` (a
+person's session may not start without a real display); this module only opens them.
 """
 
 from __future__ import annotations
 
 import contextlib
-from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Protocol
 
 from labkit.clock import Clock
+from labkit.devices.ar_sink import ARSink
+from labkit.devices.inputs import JoystickDevice
+from labkit.devices.robot.base import Robot
+from labkit.devices.wristband import Wristband
 from labkit.errors import DeviceError
-from labkit.spec.protocol import Protocol
+from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.study.distractor_drivers import distractor_config
+from labkit.study.participant import SimulatedSubject
+from labkit.study.session_options import SessionOptions
 from labkit.study.trial import TrialDevices
 
-__all__ = ["DeviceCheck", "SessionDevices", "check_devices", "check_robot_pose"]
+if TYPE_CHECKING:  # pygame is imported only when a person's window opens
+    from labkit.devices.distractor.process import ScreenProcess
+
+__all__ = ["Enrolled", "SessionDevices"]
 
 
-@dataclass(frozen=True)
-class DeviceCheck:
-    """One device's readiness, as ``labkit devices check`` reports it.
-
-    ``backend`` names what answered (``sim``, ``franka``, ``keyboard``, ``x11``...);
-    :meth:`as_dict` is the ``--json`` form.
-    """
-
-    device: str
-    ready: bool
-    simulated: bool
-    detail: str
-    backend: str = ""
+class Enrolled(Protocol):
+    """The part of a participant's ledger row the session's devices read."""
 
     @property
-    def status(self) -> str:
-        """``ready`` or ``not ready``."""
-        return "ready" if self.ready else "not ready"
-
-    def as_dict(self) -> dict[str, Any]:
-        """``{"device", "status", "backend", "detail", "ready", "simulated"}``."""
-        return {"device": self.device, "status": self.status, "backend": self.backend,
-                "detail": self.detail, "ready": self.ready, "simulated": self.simulated}
-
-
-def _pose_offset(protocol: Protocol, pose: Any, *,
-                 familiarisation: bool = True) -> tuple[float, float, str]:
-    """(metres, degrees, which task) from ``pose`` to the start pose of a session's first trial.
-
-    The first trial is the session plan's (:func:`labkit.study.plan.plan_session`): the
-    familiarisation task when the session has a familiarisation, else the first task.
-    """
-    import numpy as np
-    from scipy.spatial.transform import Rotation
-
-    from labkit.spec.tasks import rotvec_from_rpy
-    from labkit.study.plan import plan_session
-
-    first = plan_session(protocol, [protocol.condition_ids[0]],
-                         familiarisation=familiarisation)[0]
-    task = protocol.task(first.task)
-    metres = float(np.linalg.norm(np.asarray(pose.position) - task.start_position))
-    turn = (Rotation.from_rotvec(np.array(rotvec_from_rpy(task.start_rpy), dtype=float)).inv()
-            * Rotation.from_rotvec(np.array(pose.orientation, dtype=float)))
-    which = f"the first trial ({task.name}{', the familiarisation' if first.practice else ''})"
-    return metres, float(np.degrees(turn.magnitude())), which
-
-
-def _check_robot(protocol: Protocol, robot: str, familiarisation: bool) -> DeviceCheck:
-    from labkit.devices.robot import make_robot
-
-    try:
-        with make_robot(robot) as arm:
-            return check_robot_pose(protocol, arm, familiarisation=familiarisation)
-    except DeviceError as error:
-        return DeviceCheck("robot", False, robot != "franka", str(error), robot)
-
-
-def check_robot_pose(protocol: Protocol, arm: Any, *,
-                     familiarisation: bool = True) -> DeviceCheck:
-    """The robot check of a connected ``arm``: how far its end effector is from the start pose.
-
-    The distance is the Euclidean distance of the end effector's position from the start
-    position of a session's first trial, in metres, and the angle of the rotation between their
-    orientations, in degrees. A real robot (``franka``) drives itself to the start pose when a
-    trial starts, so the message asks to clear its path; a simulated one (``sim``,
-    ``pybullet``) is put there, so there is nothing to do.
-    """
-    kind = arm.kind
-    metres, degrees, task = _pose_offset(protocol, arm.state().pose,
-                                         familiarisation=familiarisation)
-    where = f"end effector {metres:.3f} m and {degrees:.0f}° from the start pose of {task}"
-    if kind != "franka":
-        return DeviceCheck("robot", True, True, f"{kind} backend answered: {where}; the "
-                           "simulated robot resets itself to each trial's start pose", kind)
-    return DeviceCheck("robot", True, False, f"{kind} answered: {where}; it drives itself "
-                       "there when a trial starts, so clear its path first", kind)
-
-
-def _needs(protocol: Protocol, channel: str) -> bool:
-    return any(c.has(channel) for c in protocol.conditions)
-
-
-def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = "human",
-                  joystick: str = "pygame", window: bool = True, live: Any = None,
-                  wristband: str = "sim", play_test: bool = False,
-                  familiarisation: bool = True) -> list[DeviceCheck]:
-    """Check every device the protocol needs, opening and closing each one.
-
-    ``wristband`` is ``sim`` or a serial ``PORT[@BAUD]``; with ``play_test`` a serial wristband
-    also plays its ``test`` pattern (every vibrotactor in turn, a short squeeze).
-    ``familiarisation`` says whether the session starts with one (the robot's start pose is
-    then the familiarisation task's).
-
-    Returns
-    -------
-    list of DeviceCheck
-        robot, joystick, distractor screen, wristband (if a condition has the haptic channel)
-        and AR sink (if a condition has the AR channel): with ``live`` (a started
-        ``labkit.live.LiveServer``) the headset page's URL, whether a headset is connected
-        and whether it is calibrated.
-    """
-    checks = [_check_robot(protocol, robot, familiarisation)]
-    if participant == "sim":
-        checks.append(DeviceCheck("joystick", True, True, "the simulated participant's hand",
-                                  "sim"))
-        checks.append(DeviceCheck("distractor screen", True, True,
-                                  "headless: a simulated participant needs no display (the "
-                                  "game runs as a model, without a window)", "model"))
-    else:
-        checks.append(_check_joystick(joystick))
-        checks.append(_check_screen(window))
-    if _needs(protocol, "haptic"):
-        checks.append(_check_wristband(wristband, play_test))
-    if _needs(protocol, "ar"):
-        checks.append(_check_headset(live))
-    return checks
-
-
-def _check_headset(live: Any) -> DeviceCheck:
-    if live is None:
-        return DeviceCheck("AR headset", True, True,
-                           "simulated headset only (add --live [HOST:]PORT to serve the "
-                           "headset page)", "sim")
-    status = live.status()
-    calibration = (f"calibrated (RMS {status.calibration_rms_m * 1000:.1f} mm)"
-                   if status.calibrated else "not calibrated")
-    link = "connected" if status.headset_connected else "not connected yet"
-    return DeviceCheck("AR headset", True, not status.headset_connected,
-                       f"{link}, {calibration}; page {status.page_url}", "live")
-
-
-def _check_screen(window: bool) -> DeviceCheck:
-    from labkit.devices.display import find_display
-
-    if not window:
-        return DeviceCheck("distractor screen", False, False,
-                           "--no-window: a person would have no game to play and no GUI "
-                           "condition to see; only --participant sim runs without a window",
-                           "none")
-    display = find_display()
-    if not display.ready:
-        return DeviceCheck("distractor screen", False, False, display.detail, display.kind)
-    return DeviceCheck("distractor screen", True, False,
-                       f"pygame window in its own process on {display.detail}", display.kind)
-
-
-def _check_wristband(spec: str, play_test: bool) -> DeviceCheck:
-    if spec == "sim":
-        return DeviceCheck("wristband", True, True,
-                           "simulated wristband (the twin; --wristband PORT for the device)",
-                           "sim")
-    from labkit.devices.wristband_serial import ping_wristband
-
-    try:
-        r = ping_wristband(spec, pattern="test" if play_test else None)
-    except DeviceError as error:
-        return DeviceCheck("wristband", False, False, str(error), "serial")
-    detail = (f"firmware {r['firmware']} ({r['target']}) on {r['port']}, protocol "
-              f"{r['protocol']}, {r['motors']} motors"
-              + (f", PING {r['ping_ms']:.1f} ms" if r["ping_ms"] is not None else "")
-              + ("" if r["table_matches"] else
-                 f"; its pattern table {r['table_crc']} differs from labkit's"))
-    if play_test:
-        if not r["done"]:
-            return DeviceCheck("wristband", False, False,
-                               f"{detail}; the test pattern did not finish: {r['detail']}",
-                               "serial")
-        detail += f"; test pattern played (ACK {r['ack_latency_ms']:.1f} ms, DONE)"
-    return DeviceCheck("wristband", True, False, detail, "serial")
-
-
-def _check_joystick(kind: str) -> DeviceCheck:
-    if kind == "keyboard":
-        return DeviceCheck("joystick", True, False,
-                           "keyboard fallback in the distractor window (arrows/WASD; Esc is "
-                           "the stop button)", "keyboard")
-    from labkit.devices.joystick import PygameJoystick
-
-    device = PygameJoystick()
-    try:
-        device.connect()
-    except DeviceError as error:
-        return DeviceCheck("joystick", False, False, f"{error} (--joystick keyboard)",
-                           "pygame")
-    try:
-        return DeviceCheck("joystick", True, False, f"gamepad {device.name!r}", "pygame")
-    finally:
-        device.close()
+    def enrolment_index(self) -> int:
+        """The participant's place in enrolment order (seeds a simulated one's traits)."""
+        ...
 
 
 class SessionDevices:
@@ -228,46 +57,50 @@ class SessionDevices:
         The study's protocol.
     options : SessionOptions
         The session's options (robot backend, participant kind, joystick, window).
-    participant : Participant
+    participant : Enrolled
         The ledger row (its enrolment index seeds the simulated participant's traits).
     seed : int
         The session's seed.
     """
 
-    def __init__(self, protocol: Protocol, options: Any, participant: Any, seed: int) -> None:
+    def __init__(self, protocol: StudyProtocol, options: SessionOptions, participant: Enrolled,
+                 seed: int) -> None:
         self.protocol = protocol
         self.options = options
         self.participant_row = participant
         self.seed = seed
         #: The simulated participant, or ``None`` for a person.
-        self.simulated: Any = None
-        self._robot: Any = None
-        self._screen: Any = None
-        self._joystick: Any = None
+        self.simulated: SimulatedSubject | None = None
+        self._robot: Robot | None = None
+        self._screen: ScreenProcess | None = None
+        self._joystick: JoystickDevice | None = None
         self._clock: Clock | None = None
-        self._wristband: Any = None
-        self._headset: Any = None
+        self._wristband: Wristband | None = None
+        self._headset: ARSink | None = None
 
     def __enter__(self) -> SessionDevices:
         from labkit.devices.robot import make_robot
 
-        if self.options.simulated is None:
-            screen = _check_screen(self.options.window)
-            if not screen.ready:
-                raise DeviceError(f"cannot run a session with a person: {screen.detail}")
-
         box = self.protocol.workspace  # the protocol's box is the safety stage's too
-        self._robot = make_robot(self.options.robot, limits={
+        robot = make_robot(self.options.robot, limits={
             "workspace_min": box.min, "workspace_max": box.max})
-        self._robot.connect()
+        robot.connect()
+        self._robot = robot
         try:
             if self.options.simulated is not None:
                 self.simulated = self.options.simulated(
                     self.protocol, self.participant_row.enrolment_index, self.seed)
         except BaseException:
-            self._robot.close()
+            robot.close()
             raise
         return self
+
+    @property
+    def robot(self) -> Robot:
+        """The connected robot (from entry to exit)."""
+        if self._robot is None:
+            raise DeviceError("the session's devices are not open (use them in a `with` block)")
+        return self._robot
 
     def for_trial(self, clock: Clock, condition: str) -> TrialDevices:
         """The trial's devices on the session ``clock`` (twins are made on first use).
@@ -282,25 +115,26 @@ class SessionDevices:
             if self._wristband is not None:
                 self._wristband.close()
             self._wristband = self._open_wristband(clock)
-            self._headset = SimulatedHeadset()
-            self._headset.connect()
+            headset = self._headset = SimulatedHeadset()
+            headset.connect()
         if self.simulated is None:
             self._open_person_devices(clock, self.protocol.condition(condition).has("gui"))
         if self.simulated is not None:
-            return TrialDevices(robot=self._robot, participant=self.simulated,
+            return TrialDevices(robot=self.robot, participant=self.simulated,
                                 wristband=self._wristband, ar_sink=self._headset)
         gui = self._screen.show_gui if (
             self._screen is not None and self.protocol.condition(condition).has("gui")) else None
-        return TrialDevices(robot=self._robot, joystick=self._joystick,
+        return TrialDevices(robot=self.robot, joystick=self._joystick,
                             wristband=self._wristband, ar_sink=self._headset,
                             screen=self._screen, gui_screen=gui)
 
-    def _open_wristband(self, clock: Clock) -> Any:
+    def _open_wristband(self, clock: Clock) -> Wristband:
         """The twin, or the serial wristband (wall clock only), stamping events on ``clock``."""
+        band: Wristband
         if self.options.wristband == "sim":
             from labkit.devices.wristband import SimulatedWristband
 
-            band: Any = SimulatedWristband(clock, seed=self.seed)
+            band = SimulatedWristband(clock, seed=self.seed)
         else:
             from labkit.devices.wristband_serial import SerialWristband, parse_port_spec
 
@@ -325,22 +159,25 @@ class SessionDevices:
                               config=distractor_config(self.protocol.distractor),
                               fullscreen=self.options.fullscreen,
                               keyboard=self.options.joystick == "keyboard")
-            self._screen = ScreenProcess(spec, clock)
-            self._screen.connect()
+            screen = self._screen = ScreenProcess(spec, clock)
+            screen.connect()
+        joystick: JoystickDevice
         if self.options.joystick == "keyboard":
             if self._screen is None:
                 raise DeviceError("the keyboard fallback reads keys in the distractor window; "
                                   "it needs the window (drop --no-window)")
-            self._joystick = self._screen.keyboard
+            joystick = self._screen.keyboard
         else:
             from labkit.devices.joystick import PygameJoystick
 
-            self._joystick = PygameJoystick()
-        self._joystick.connect()
+            joystick = PygameJoystick()
+        self._joystick = joystick
+        joystick.connect()
 
     def __exit__(self, *exc: object) -> None:
-        for device in (self._joystick, self._screen, self._wristband, self._headset,
-                       self._robot):
+        devices: tuple[JoystickDevice | ScreenProcess | Wristband | ARSink | Robot | None, ...] = (
+            self._joystick, self._screen, self._wristband, self._headset, self._robot)
+        for device in devices:
             if device is not None:
                 with contextlib.suppress(DeviceError):
                     device.close()

@@ -3,9 +3,10 @@
 :func:`run_simulated_session` is what :func:`~labkit.study.session.run_session` does for a
 simulated participant — the same plan (:func:`~labkit.study.plan.plan_session`), the same
 devices (:class:`~labkit.study.session_devices.SessionDevices`), one virtual clock for the
-session, the same trial specs and seeds (:func:`~labkit.study.session.session_trial_spec`), the
-real trial loop, the questionnaire after each block
-(:func:`~labkit.study.session.simulated_answers`) — without a study folder. Each trial
+session, the same trial specs and seeds (:func:`~labkit.study.session_trials.session_trial_spec`),
+the real trial loop, the questionnaire after each block
+(:func:`~labkit.study.questionnaire_phase.simulated_answers`) — without a study folder, and
+without the interactive runner (:mod:`labkit.study.session`), which it never imports. Each trial
 records into whatever ``recorder_for`` returns (a null recorder for a power analysis, a
 ``TrialRecorder`` for the few participants kept as files). With the same seed and enrolment
 index, every trial's metrics equal those the ledger records for ``run_session``.
@@ -23,13 +24,11 @@ from labkit.errors import StudyError
 from labkit.record.db import PlannedTrial
 from labkit.spec.protocol import Protocol
 from labkit.study.participant import ParticipantFactory
-from labkit.study.session import (
-    SessionOptions,
-    plan_session,
-    session_trial_spec,
-    simulated_answers,
-)
+from labkit.study.plan import plan_session
+from labkit.study.questionnaire_phase import simulated_answers
 from labkit.study.session_devices import SessionDevices
+from labkit.study.session_options import SessionOptions
+from labkit.study.session_trials import session_trial_spec
 from labkit.study.trial import Recorder, TrialResult
 from labkit.study.trial_loop import TrialLoop
 
@@ -130,6 +129,9 @@ def run_simulated_session(
     plan = plan_session(protocol, list(order), familiarisation=familiarisation)
     clock = VirtualClock()
     with SessionDevices(protocol, options, _Enrolled(enrolment_index), seed) as devices:
+        respondent = devices.simulated
+        if respondent is None:  # options with participant="sim" always make one
+            raise StudyError(f"the simulated participant of {code} was not made")
         for position, planned in enumerate(plan):
             spec = session_trial_spec(protocol, planned, seed=seed, names=(code, position, 1))
             recorder = recorder_for(position, planned)
@@ -152,6 +154,6 @@ def run_simulated_session(
             last_of_block = position + 1 == len(plan) or plan[position + 1].block != planned.block
             if last_of_block:
                 session.answers[planned.condition] = simulated_answers(
-                    protocol, devices.simulated, planned.condition)
+                    protocol, respondent, planned.condition)
     return session
 

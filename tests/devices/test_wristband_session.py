@@ -30,7 +30,7 @@ from labkit.devices.wristband_twin import PtyTwin
 from labkit.record.db import open_study
 from labkit.record.export import export_study
 from labkit.spec.protocol import load_protocol
-from labkit.study.session_devices import check_devices
+from labkit.preflight.devices import check_devices
 
 PROTOCOL = Path(__file__).with_name("wristband_haptic.yaml")
 runner = CliRunner()

@@ -19,13 +19,13 @@ def test_a_simulated_session_records_only_schema_valid_messages(
 ) -> None:
     from labkit.sim import SimulatedParticipant
     from labkit.spec.protocol import bundled_protocol
-    from labkit.study import session
+    from labkit.study import session, trial_attempt
     from labkit.study.enrolment import enrol
 
     # The session's recorders validate every payload on the writer thread; a payload that
     # breaks its schema fails the recorder's close and so the session.
-    monkeypatch.setattr(session, "TrialRecorder", functools.partial(TrialRecorder,
-                                                                    validate=True))
+    monkeypatch.setattr(trial_attempt, "TrialRecorder", functools.partial(TrialRecorder,
+                                                                          validate=True))
     folder = tmp_path / "study"
     with create_study(folder, bundled_protocol("demo-quick")) as ledger:
         enrol(ledger, "P01", consent=True, demographics={"age": 30})

@@ -2,15 +2,13 @@
 
 Before a person's first trial, ``labkit session run`` (and ``labkit devices check``) run the real
 trial loop on this machine for a few seconds (``timing.check_s`` of the protocol, default 3) with
-a simulated participant and recording on, and replay each tick's lateness through the protocol's
-deadline rule (``timing.deadline``, :class:`~labkit.study.scheduler.DeadlineRule`). A machine
-whose loop would have tripped the rule would abort trials with ``deadline_missed`` in front of a
-participant, so the session refuses to start unless the experimenter accepts it
-(``--accept-timing``), which is recorded in the ledger (a deviation note) and in every trial's
-start event. Virtual-clock (simulated) runs are exempt: their timing is exact by construction.
-
-The measurement itself is :func:`labkit.bench.loop.check_timing` (the benchmark's loop, for a
-short run); this module holds the verdict and the rule it applies.
+a simulated participant and recording on (:func:`~labkit.preflight.loop_run.run_loop`), and
+replay each tick's lateness through the protocol's deadline rule (``timing.deadline``,
+:class:`~labkit.study.scheduler.DeadlineRule`). A machine whose loop would have tripped the rule
+would abort trials with ``deadline_missed`` in front of a participant, so the session refuses to
+start unless the experimenter accepts it (``--accept-timing``), which is recorded in the ledger
+(a deviation note) and in every trial's start event. Virtual-clock (simulated) runs are exempt:
+their timing is exact by construction.
 """
 
 from __future__ import annotations
@@ -18,13 +16,16 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any
 
-from labkit.errors import StudyError
+import numpy as np
+
+from labkit.spec.protocol import Protocol, Timing
+from labkit.study.clearance import PreflightError
 from labkit.study.scheduler import DeadlineRule, lateness_summary
 
-__all__ = ["TimingCheck", "TimingError", "judge_timing"]
+__all__ = ["TimingCheck", "TimingError", "check_timing", "judge_timing"]
 
 
-class TimingError(StudyError):
+class TimingError(PreflightError):
     """This PC misses the protocol's deadline rule and the session was not told to accept it."""
 
 
@@ -91,7 +92,7 @@ class TimingCheck:
         return TimingCheck(**{**self.as_dict(), "accepted": True})
 
 
-def judge_timing(lateness_ns: Any, rate_hz: float, timing: Any, *,
+def judge_timing(lateness_ns: np.ndarray, rate_hz: float, timing: Timing, *,
                  realtime: bool) -> TimingCheck:
     """The verdict on per-tick lateness (ns) of a run at ``rate_hz`` under the protocol's
     ``timing`` (:class:`labkit.spec.protocol.Timing`)."""
@@ -103,3 +104,20 @@ def judge_timing(lateness_ns: Any, rate_hz: float, timing: Any, *,
     return TimingCheck(ok=tripped is None, seconds=stats.ticks / rate_hz, ticks=stats.ticks,
                        late=late, p99_ms=stats.p99_ns / 1e6, max_ms=stats.max_ns / 1e6,
                        rule=timing.describe(), reason=reason, realtime=realtime)
+
+
+def check_timing(protocol: Protocol, duration_s: float | None = None) -> TimingCheck:
+    """Measure this PC's loop briefly under ``protocol`` and judge it by its deadline rule.
+
+    Runs :func:`~labkit.preflight.loop_run.run_loop` for ``duration_s`` seconds (default: the
+    protocol's ``timing.check_s``) on the protocol's heaviest task and condition (most state
+    dimensions and goals; most channels).
+    """
+    from labkit.preflight.loop_run import run_loop
+
+    task = max(protocol.tasks, key=lambda t: (t.dim, len(t.goal_ids)))
+    condition = max(protocol.conditions, key=lambda c: len(c.channels))
+    run = run_loop(protocol.timing.check_s if duration_s is None else duration_s,
+                   task_id=task.id, condition_id=condition.id, protocol=protocol)
+    return judge_timing(run.lateness_ns, protocol.control_rate_hz, protocol.timing,
+                        realtime=run.realtime)

@@ -1,0 +1,33 @@
+"""The checks before a person's session: are its devices ready, does this PC keep the timing?
+
+A layer above :mod:`labkit.study` (the checks open the session's devices and run the real trial
+loop) and below the command line, which only prints them:
+
+* :mod:`~labkit.preflight.devices` — one readiness check per device (:class:`DeviceCheck`);
+* :mod:`~labkit.preflight.loop_run` — a short wall-clock run of the trial loop (:class:`LoopRun`),
+  which ``labkit bench loop`` also measures with;
+* :mod:`~labkit.preflight.timing` — its verdict under the protocol's deadline rule
+  (:class:`TimingCheck`);
+* :mod:`~labkit.preflight.run` — :func:`run_preflight`, the checks in order, whose
+  :class:`PreflightResult` (:mod:`~labkit.preflight.result`)
+  :func:`~labkit.study.session.run_session` requires of a wall-clock session and refuses by.
+
+The rule that a live server needs the wall clock is a property of the session's options
+(:mod:`labkit.study.session_options`), checked when they are made.
+"""
+
+from __future__ import annotations
+
+from labkit._lazy import lazy_exports
+
+_SOURCES = {name: f"labkit.preflight.{module}" for name, module in {
+    "DeviceCheck": "devices", "check_devices": "devices", "check_robot_pose": "devices",
+    "LoopRun": "loop_run", "run_loop": "loop_run",
+    "TimingCheck": "timing", "TimingError": "timing", "check_timing": "timing",
+    "judge_timing": "timing",
+    "DEVICES_NOT_READY": "result", "PreflightResult": "result",
+    "PreflightUI": "run", "run_preflight": "run",
+}.items()} | {"PreflightError": "labkit.study.clearance"}
+__getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
+
+__all__ = sorted(_SOURCES)
