@@ -10,7 +10,6 @@ session would really drive.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 from labkit.devices.robot.base import Robot
 from labkit.devices.robot.pose import Pose
@@ -40,7 +39,7 @@ class DeviceCheck:
         """``ready`` or ``not ready``."""
         return "ready" if self.ready else "not ready"
 
-    def as_dict(self) -> dict[str, Any]:
+    def as_dict(self) -> dict[str, str | bool]:
         """``{"device", "status", "backend", "detail", "ready", "simulated"}``."""
         return {"device": self.device, "status": self.status, "backend": self.backend,
                 "detail": self.detail, "ready": self.ready, "simulated": self.simulated}

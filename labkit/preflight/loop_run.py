@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 
 from labkit.spec.protocol import Protocol
 from labkit.study.trial import Recorder, TrialResult
@@ -51,7 +52,7 @@ class LoopRun:
     result: TrialResult
     cpu_s: float
     file_bytes: int
-    lateness_ns: np.ndarray
+    lateness_ns: npt.NDArray[np.int64]
     realtime: bool
     rule_tripped_at: int | None
     rule_reason: str

@@ -9,7 +9,6 @@ check`` reports :attr:`PreflightResult.ready` and :meth:`PreflightResult.as_dict
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 from labkit.preflight.devices import DeviceCheck
 from labkit.preflight.timing import TimingCheck
@@ -70,7 +69,7 @@ class PreflightResult:
             return None
         return self.timing.require(self.accept_timing)
 
-    def as_dict(self) -> dict[str, Any]:
+    def as_dict(self) -> dict[str, object]:
         """``{"ready": bool, "devices": [...], "timing": {...} or None}`` (the ``--json`` form)."""
         return {"ready": self.ready, "devices": [c.as_dict() for c in self.devices],
                 "timing": None if self.timing is None else self.timing.as_dict()}

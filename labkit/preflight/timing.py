@@ -13,10 +13,10 @@ their timing is exact by construction.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
-from typing import Any
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
+import numpy.typing as npt
 
 from labkit.spec.protocol import Protocol, Timing
 from labkit.study.clearance import PreflightError
@@ -75,7 +75,7 @@ class TimingCheck:
         return (f"Timing NOT OK: {measured}; the protocol's rule ({self.rule}) would have "
                 f"stopped the robot: {self.reason}.")
 
-    def as_dict(self) -> dict[str, Any]:
+    def as_dict(self) -> dict[str, object]:
         """For the ledger and the trial's start event."""
         return asdict(self)
 
@@ -89,10 +89,10 @@ class TimingCheck:
                 f"{self.summary()} Trials would abort with deadline_missed in front of the "
                 "participant. Close other programs (or allow SCHED_FIFO) and try again, or "
                 "start anyway with --accept-timing (recorded in the ledger and every trial)")
-        return TimingCheck(**{**self.as_dict(), "accepted": True})
+        return replace(self, accepted=True)
 
 
-def judge_timing(lateness_ns: np.ndarray, rate_hz: float, timing: Timing, *,
+def judge_timing(lateness_ns: npt.NDArray[np.int64], rate_hz: float, timing: Timing, *,
                  realtime: bool) -> TimingCheck:
     """The verdict on per-tick lateness (ns) of a run at ``rate_hz`` under the protocol's
     ``timing`` (:class:`labkit.spec.protocol.Timing`)."""

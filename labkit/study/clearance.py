@@ -9,7 +9,7 @@ refuse, so a script is refused what ``labkit session run`` is refused, with the 
 
 from __future__ import annotations
 
-from typing import Any, Protocol
+from typing import Protocol
 
 from labkit.errors import StudyError
 from labkit.study.session_context import SessionContext
@@ -36,7 +36,7 @@ class TimingNote(Protocol):
         """One sentence for the ledger's note."""
         ...
 
-    def as_dict(self) -> dict[str, Any]:
+    def as_dict(self) -> dict[str, object]:
         """For each trial's start event."""
         ...
 

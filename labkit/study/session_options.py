@@ -9,9 +9,9 @@ interactive runner.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Protocol
 
 from labkit.errors import StudyError
 from labkit.study.participant import ParticipantFactory
@@ -51,7 +51,7 @@ class LiveLink(Protocol):
     """What a session needs from the live server (``labkit.live.LiveServer``; the CLI makes it,
     so the study layer does not depend on the live package)."""
 
-    def begin_trial(self, write: Callable[[str, int, Any], None],
+    def begin_trial(self, write: Callable[[str, int, Mapping[str, object] | bytes], None],
                     clock_ns: Callable[[], int]) -> None:
         """Record the clients' echoes and calibration with ``write``, stamped on ``clock_ns``."""
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import contextlib
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Protocol
 
 from labkit.errors import StudyError
 from labkit.record.models import Trial
@@ -79,7 +79,8 @@ class SessionUI(Protocol):
         """The trial aborted (``trial.end_reason``): retry it, skip it with a reason, or end."""
         ...
 
-    def watch_trial(self, trial: Trial, loop: TrialLoop) -> contextlib.AbstractContextManager[Any]:
+    def watch_trial(self, trial: Trial,
+                    loop: TrialLoop) -> contextlib.AbstractContextManager[object]:
         """Show progress while ``loop`` runs, and let the experimenter end it (``loop.stop``)."""
         ...
 
@@ -129,7 +130,8 @@ class QuietUI:
         """Always run it again (a dry run's reruns)."""
         return AbortChoice("retry")
 
-    def watch_trial(self, trial: Trial, loop: TrialLoop) -> contextlib.AbstractContextManager[Any]:
+    def watch_trial(self, trial: Trial,
+                    loop: TrialLoop) -> contextlib.AbstractContextManager[object]:
         """No display."""
         return contextlib.nullcontext()
 

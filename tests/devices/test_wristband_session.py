@@ -27,10 +27,10 @@ from wristband_rig import Emulator, emulator_fixture
 
 from labkit.cli import app
 from labkit.devices.wristband_twin import PtyTwin
+from labkit.preflight.devices import check_devices
 from labkit.record.db import open_study
 from labkit.record.export import export_study
 from labkit.spec.protocol import load_protocol
-from labkit.preflight.devices import check_devices
 
 PROTOCOL = Path(__file__).with_name("wristband_haptic.yaml")
 runner = CliRunner()
