@@ -1,10 +1,11 @@
 """Is every device a session needs ready? One check per device, opening and closing each.
 
-``labkit devices check`` prints these checks, and :func:`~labkit.preflight.session.run_preflight`
-refuses a session when one is not ready (a person with no real display, a robot that does not
-answer, a wristband whose firmware does not reply). Each check says what answered
-(``backend``) and whether it is a simulated twin, so an experimenter sees at a glance what a
-session would really drive.
+``labkit devices check`` prints these checks; :func:`~labkit.preflight.run.run_preflight` runs
+them before a session, which is refused when one is not ready
+(:meth:`~labkit.preflight.result.PreflightResult.require`: a person with no real display, a
+robot that does not answer, a wristband whose firmware does not reply). Each check says what
+answered (``backend``) and whether it is a simulated twin, so an experimenter sees at a glance
+what a session would really drive.
 """
 
 from __future__ import annotations
