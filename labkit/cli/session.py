@@ -106,7 +106,7 @@ def register(app: typer.Typer) -> None:
         server = None
         if live is not None:
             from labkit.cli.live import start_live
-            from labkit.study.session_options import refuse_live_off_the_wall_clock
+            from labkit.preflight import refuse_live_off_the_wall_clock
 
             refuse_live_off_the_wall_clock(options.clock_kind)  # before a server starts
             server = start_live(live, study, tls_cert, tls_key)

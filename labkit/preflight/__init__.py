@@ -12,8 +12,10 @@ loop) and below the command line, which only prints them:
   :class:`PreflightResult` (:mod:`~labkit.preflight.result`)
   :func:`~labkit.study.session.run_session` requires of a wall-clock session and refuses by.
 
-The rule that a live server needs the wall clock is a property of the session's options
-(:mod:`labkit.study.session_options`), checked when they are made.
+The rule that a live server needs the wall clock (:func:`refuse_live_off_the_wall_clock`) is
+stated once, with the session's options (:mod:`labkit.study.session_options`), because the
+options apply it when a script makes them with a live link; ``session run --live`` applies the
+same function before it starts a server.
 """
 
 from __future__ import annotations
@@ -27,7 +29,8 @@ _SOURCES = {name: f"labkit.preflight.{module}" for name, module in {
     "judge_timing": "timing",
     "DEVICES_NOT_READY": "result", "PreflightResult": "result",
     "PreflightUI": "run", "run_preflight": "run",
-}.items()} | {"PreflightError": "labkit.study.clearance"}
+}.items()} | {"PreflightError": "labkit.study.clearance",
+               "refuse_live_off_the_wall_clock": "labkit.study.session_options"}
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
 __all__ = sorted(_SOURCES)

@@ -17,7 +17,8 @@ from labkit.errors import StudyError
 from labkit.study.participant import ParticipantFactory
 from labkit.study.trial import Recorder
 
-__all__ = ["CLOCKS", "PARTICIPANT_KINDS", "HeadsetStatus", "LiveLink", "SessionOptions"]
+__all__ = ["CLOCKS", "PARTICIPANT_KINDS", "HeadsetStatus", "LiveLink", "SessionOptions",
+           "refuse_live_off_the_wall_clock"]
 
 CLOCKS = ("wall", "virtual")
 PARTICIPANT_KINDS = ("human", "sim")

@@ -8,6 +8,7 @@ import pytest
 from typer.testing import CliRunner
 
 from labkit.cli import app
+from labkit.errors import StudyError
 from labkit.preflight import (
     DEVICES_NOT_READY,
     DeviceCheck,
@@ -87,3 +88,14 @@ def test_a_checked_simulated_session_runs_and_the_json_keeps_its_keys(enrolled_s
     assert set(checked.as_dict()) == {"ready", "devices", "timing"}
     outcome = run_session(study, "P01", SIM, preflight=checked)
     assert outcome.finished and outcome.trials_aborted == 0
+
+
+def test_the_live_rule_is_stated_once(enrolled_study):
+    study = enrolled_study("P01")
+    with pytest.raises(StudyError) as by_options:
+        SessionOptions(participant="sim", simulated=SimulatedParticipant.from_protocol,
+                       live=object())  # any live link: the clock alone decides
+    result = CliRunner().invoke(app, ["session", "run", str(study), "P01", "--participant",
+                                      "sim", "--live", "0"])
+    assert result.exit_code == 2 and str(by_options.value) in " ".join(result.output.split())
+    assert "Devices" not in result.output  # refused before a server or a device was opened
