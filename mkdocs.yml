@@ -109,7 +109,7 @@ nav:
       - Data format: reference/data-format.md
       - API:
           - labkit.autonomy: reference/api/autonomy.md
-          - labkit.spec: reference/api/spec.md
+          - labkit.protocol: reference/api/spec.md
           - labkit.study: reference/api/study.md
           - labkit.design: reference/api/design.md
           - labkit.sim: reference/api/sim.md

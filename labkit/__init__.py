@@ -5,7 +5,7 @@ The packages, from the ground up (each imports only those above it in this list;
 
 * :mod:`labkit.autonomy` — the paper's equations (goal inference, blending, prompts) and
   :mod:`labkit.autonomy.kernel`, their one compiled implementation (the same bits on every CPU).
-* :mod:`labkit.spec` — the protocol model and schema, tasks, questionnaires, the MCAP channels.
+* :mod:`labkit.protocol` — the protocol model and schema, tasks, questionnaires, the MCAP channels.
 * :mod:`labkit.devices` — robot, joystick, wristband, AR sink, distractor; each with a twin.
 * :mod:`labkit.feedback` — what each feedback channel (GUI, AR, haptic) shows.
 * :mod:`labkit.record` — MCAP recordings, the study database, recovery, audit, export, import.

@@ -1,6 +1,6 @@
 """Lazy public names for a package's ``__init__``: a submodule loads when a name is first used.
 
-Importing one submodule of a package (say, ``labkit.spec.channels`` in a device's tests) then
+Importing one submodule of a package (say, ``labkit.channels`` in a device's tests) then
 does not import the rest (SQLAlchemy, pingouin, pybullet), yet ``from labkit.record import
 open_study`` still works.
 

@@ -39,7 +39,7 @@ in the goldens), a protocol's sha256 is recorded with each study, and the firmwa
 pattern table's CRC-16; ``.gitattributes`` keeps them LF on every checkout.
 
 This module names files only; reading and checking them stays with their users
-(:mod:`labkit.spec.protocol`, :mod:`labkit.spec.channels`,
+(:mod:`labkit.protocol.model`, :mod:`labkit.channels`,
 :mod:`labkit.devices.wristband_patterns`). ``setup.py`` reads :data:`SOURCES` and
 :data:`INSTALLED_DIR` from this file's text, so they stay plain literals.
 

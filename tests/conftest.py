@@ -194,7 +194,7 @@ def enrolled_study(tmp_path: Path):
     from typer.testing import CliRunner
 
     from labkit.cli import app
-    from labkit.spec.protocol import bundled_protocol
+    from labkit.protocol.model import bundled_protocol
 
     def make(*codes: str, protocol: str | Path = "demo-quick") -> Path:
         study = tmp_path / "study"

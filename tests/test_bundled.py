@@ -29,9 +29,9 @@ import pytest
 
 import labkit
 from labkit import bundled
+from labkit.channels import CHANNELS, schema_bytes
 from labkit.devices.wristband_patterns import PatternTable
-from labkit.spec.channels import CHANNELS, schema_bytes
-from labkit.spec.protocol import bundled_protocol, bundled_protocol_names
+from labkit.protocol.model import bundled_protocol, bundled_protocol_names
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -42,8 +42,8 @@ import hashlib, json, sys
 import labkit
 from labkit import bundled
 from labkit.devices.wristband_patterns import PatternTable
-from labkit.spec.channels import CHANNELS, schema_bytes
-from labkit.spec.protocol import bundled_protocol, bundled_protocol_names, load_protocol
+from labkit.channels import CHANNELS, schema_bytes
+from labkit.protocol.model import bundled_protocol, bundled_protocol_names, load_protocol
 
 root = bundled.data_root()
 seen = {}
@@ -195,7 +195,7 @@ def assert_wheel_carries_the_sources(wheel: Path) -> None:
                    for name in z.namelist() if name.startswith(prefix)}
         names = z.namelist()
     assert carried == source_digests()
-    assert not [n for n in names if n.startswith(("labkit/protocols/", "labkit/spec/schemas/"))
+    assert not [n for n in names if n.startswith(("labkit/protocols/", "labkit/protocol/schemas/"))
                 or n.endswith("wristband_patterns.json")]
 
 

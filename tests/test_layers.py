@@ -3,7 +3,7 @@
 An AST walk over ``labkit/`` and ``analysis/`` collects every import a module runs — at module
 level or inside a function — and skips those under ``if TYPE_CHECKING:``, which never run. Each
 import must point to the same package or to a layer below; ``analysis`` may use only the base,
-the protocol package (:mod:`labkit.spec`) and record's readers; and no two modules may import
+the protocol package (:mod:`labkit.protocol`) and record's readers; and no two modules may import
 each other through a chain (a circle, which a lazy import inside a function only hides).
 """
 
@@ -24,7 +24,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("labkit", "labkit.errors", "labkit.clock", "labkit.seeding", "labkit._lazy",
      "labkit.numeric_environment", "labkit.bundled"),
     ("labkit.autonomy",),
-    ("labkit.spec",),
+    ("labkit.protocol", "labkit.channels"),
     ("labkit.devices",),
     ("labkit.feedback",),
     ("labkit.record",),
@@ -38,7 +38,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("labkit.__main__",),
 )
 #: What ``analysis`` may import besides itself: the base and the protocol package...
-ANALYSIS_MAY_USE = (*LAYERS[0], "labkit.spec")
+ANALYSIS_MAY_USE = (*LAYERS[0], "labkit.protocol", "labkit.channels")
 #: ... and record's readers (the tidy tables of a study and the per-trial measures).
 RECORD_READERS = ("labkit.record.tables", "labkit.record.measures")
 #: Who may import ``analysis``: the top layers (the CLI glues analysis to the study; design
@@ -133,7 +133,7 @@ def layer_violations(graph: dict[str, dict[str, int]]) -> list[str]:
             where = f"{module}:{line} imports {target}"
             if src == "analysis":
                 if dst not in ANALYSIS_MAY_USE and not _within(target, RECORD_READERS):
-                    problems.append(f"{where}: analysis uses only base, labkit.spec and "
+                    problems.append(f"{where}: analysis uses only base, labkit.protocol and "
                                     f"record's readers ({', '.join(RECORD_READERS)})")
             elif dst == "analysis":
                 if not _within(module, ANALYSIS_USERS):

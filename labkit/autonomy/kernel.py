@@ -12,7 +12,7 @@ SkylakeX; numpy's float64 ``exp``/``tanh`` have AVX2 and AVX-512 versions). What
 guaranteed is written down in ``docs/numerics.md``; ``tests/test_goldens.py`` runs a seeded
 study under a second BLAS kernel, SIMD level and numba target and compares the bytes.
 
-The trial loop (:class:`~labkit.autonomy.SharedAutonomy`, :class:`~labkit.spec.tasks.Task`,
+The trial loop (:class:`~labkit.autonomy.SharedAutonomy`, :class:`~labkit.protocol.tasks.Task`,
 the trial controller) calls these functions once a tick, and the design runs' fast path
 (:mod:`labkit.design._quiet_kernel`) calls the very same functions from its compiled loop, so
 the two agree bit for bit by construction.

@@ -96,7 +96,7 @@ def _answer_run(protocol: Any, task: Any, condition: Any,
 
 def main(quick: bool) -> None:
     """Print the calibration tables (see the module docstring)."""
-    from labkit.spec.protocol import bundled_protocol, load_protocol
+    from labkit.protocol.model import bundled_protocol, load_protocol
 
     name = "demo-quick" if quick else "mullen2021"
     base = load_protocol(bundled_protocol(name))
@@ -161,7 +161,7 @@ def main(quick: bool) -> None:
               f"   (prompt speed {speed:.3g} m/s)")
     placing = next((t for t in base.tasks if t.has_orientation), None)
     if placing is not None:
-        from labkit.spec.tasks import rotvec_from_rpy
+        from labkit.protocol.tasks import rotvec_from_rpy
 
         upright = rotvec_from_rpy(np.array([1.59, 0.766, 0.058]))
         side = rotvec_from_rpy(np.array([1.59, -0.795, 0.027]))

@@ -52,8 +52,8 @@ def _timed_methods() -> list[tuple[str, type, str]]:
     from labkit.feedback.ar import ARChannel
     from labkit.feedback.gui import GuiChannel
     from labkit.feedback.haptic import HapticChannel
+    from labkit.protocol.tasks import Task
     from labkit.sim import SimulatedParticipant
-    from labkit.spec.tasks import Task
     from labkit.study.distractor_drivers import ModelDistractor
     from labkit.study.scheduler import FixedRateScheduler
 
@@ -87,8 +87,8 @@ def _stage_timers(timer: _Timer) -> Iterator[None]:
 def main(quick: bool) -> None:
     """Print the CPU of one simulated participant and its split by stage."""
     from labkit.design.task import ParticipantTask, run_participant_task
+    from labkit.protocol.model import bundled_protocol
     from labkit.sim import SimulatedParticipant
-    from labkit.spec.protocol import bundled_protocol
 
     name = "demo-quick" if quick else "mullen2021"
     task = ParticipantTask(bundled_protocol(name).read_text(),

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from labkit.channels import BELIEF, CRITICALITY, PROMPT, ROBOT_STATE, TRIAL_EVENTS
 from labkit.clock import VirtualClock
 from labkit.devices.ar_sink import SimulatedHeadset
 from labkit.devices.robot.factory import make_robot
@@ -29,13 +30,12 @@ from labkit.devices.wristband import SimulatedWristband
 from labkit.errors import SimError
 from labkit.sim.participant import SimulatedParticipant
 from labkit.sim.scripted import STATE_STICK, ScriptedHands, ScriptedInput
-from labkit.spec.channels import BELIEF, CRITICALITY, PROMPT, ROBOT_STATE, TRIAL_EVENTS
 from labkit.study.trial import TrialDevices, TrialResult, TrialSpec
 from labkit.study.trial_loop import run_trial
 
 if TYPE_CHECKING:
-    from labkit.spec.protocol import Condition, Protocol
-    from labkit.spec.tasks import Task
+    from labkit.protocol.model import Condition, Protocol
+    from labkit.protocol.tasks import Task
 
 __all__ = ["DryRunResult", "MemoryRecorder", "dry_run"]
 

@@ -37,7 +37,7 @@ def _payload(tick: int) -> dict:
 
 
 def _tick_messages(tick: int) -> list[tuple[str, dict]]:
-    from labkit.spec import channels as ch
+    from labkit import channels as ch
 
     a = [0.1, 0.0, -0.02]
     topics = [ch.ROBOT_STATE, ch.JOYSTICK, ch.BELIEF, ch.ASSISTANCE, ch.CRITICALITY,
@@ -52,8 +52,8 @@ def _pct(values_ns: list[int] | np.ndarray) -> str:
 
 
 def _enqueue_and_throughput(folder: Path, n: int) -> None:
+    from labkit.channels import BELIEF
     from labkit.record.recorder import TrialRecorder
-    from labkit.spec.channels import BELIEF
 
     payload = _payload(1)
     size = len(orjson.dumps(payload))
@@ -178,8 +178,8 @@ def _fsync_cost(folder: Path, chunks: int) -> None:
 
 
 def _sqlite_synchronous(folder: Path, commits: int) -> None:
+    from labkit.protocol.model import bundled_protocol
     from labkit.record.study_folder import create_study, open_study
-    from labkit.spec.protocol import bundled_protocol
 
     study = folder / "study"
     create_study(study, bundled_protocol("demo-quick")).close()

@@ -131,15 +131,15 @@ def run_segment(
     ``none``: stepped by the loop), ``recorded_frames`` (in the recording) and, for ``thread``,
     ``frame_cpu_ns`` (the render thread's CPU per frame).
     """
+    from labkit.channels import DISTRACTOR_FRAME
     from labkit.clock import WallClock
     from labkit.devices.ar_sink import SimulatedHeadset
     from labkit.devices.distractor import ScreenProcess, ScreenSpec
     from labkit.devices.joystick_mapping import JoystickMapping
     from labkit.devices.robot.factory import make_robot
     from labkit.devices.wristband import SimulatedWristband
+    from labkit.protocol.model import bundled_protocol, load_protocol
     from labkit.record.recorder import METADATA_KEYS, TrialRecorder
-    from labkit.spec.channels import DISTRACTOR_FRAME
-    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.distractor_drivers import distractor_config
     from labkit.study.scheduler import DeadlineRule
     from labkit.study.trial import TrialDevices, TrialSpec

@@ -10,8 +10,8 @@ __all__ = ["main"]
 def main(quick: bool) -> None:
     """Print the per-call cost of ``SimulatedParticipant.act`` and dry-run throughput."""
     from labkit.bench.dry_run import dry_run
+    from labkit.protocol.model import bundled_protocol, load_protocol
     from labkit.sim import SimulatedParticipant
-    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.participant import ParticipantView
 
     protocol = load_protocol(bundled_protocol("mullen2021"))

@@ -35,7 +35,7 @@ __all__ = ["main", "run_trials"]
 
 _STAGES = ("inference", "participant", "robot", "task", "feedback", "record_queue",
            "record_writer", "loop")
-# The task geometry the loop calls each tick (labkit.spec.tasks.Task).
+# The task geometry the loop calls each tick (labkit.protocol.tasks.Task).
 _TASK_METHODS = ("goals_at", "forgetting_due", "state_from_pose", "command_from_action")
 
 
@@ -121,9 +121,9 @@ def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
     from labkit.devices.ar_sink import SimulatedHeadset
     from labkit.devices.robot.factory import make_robot
     from labkit.devices.wristband import SimulatedWristband
+    from labkit.protocol.model import bundled_protocol, load_protocol
     from labkit.record.recorder import TrialRecorder
     from labkit.sim.participant import SimulatedParticipant
-    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.trial import TrialDevices, TrialSpec
     from labkit.study.trial_loop import TrialLoop
 

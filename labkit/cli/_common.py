@@ -42,7 +42,7 @@ def handle_errors(func: Callable[P, R]) -> Callable[P, R]:
 
 def protocol_file(name: str) -> Path:
     """A protocol argument: a file (a name with a suffix, or an existing path) or a bundled id."""
-    from labkit.spec.protocol import bundled_protocol
+    from labkit.protocol.model import bundled_protocol
 
     path = Path(name)
     return path if path.suffix or path.exists() else bundled_protocol(name)

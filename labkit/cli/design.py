@@ -107,7 +107,7 @@ def register(app: typer.Typer) -> None:
         from labkit.cli._progress import counted_progress
         from labkit.design.fit import fit_model as run
         from labkit.design.fit_report import write_fit_report
-        from labkit.spec.protocol import load_protocol
+        from labkit.protocol.model import load_protocol
 
         simulated = None if protocol is None else load_protocol(protocol_file(protocol))
         started = time.perf_counter()

@@ -58,8 +58,8 @@ def register(app: typer.Typer) -> None:
         from labkit.cli.session import _print_checks
         from labkit.preflight.devices import check_devices
         from labkit.preflight.result import PreflightResult
+        from labkit.protocol.model import load_protocol
         from labkit.record.study_folder import open_study
-        from labkit.spec.protocol import load_protocol
         from labkit.study.enrolment import study_protocol
 
         if study is not None:

@@ -32,7 +32,7 @@ def register(app: typer.Typer) -> None:
                                   '"expected", "found", "message"}]}.'),
     ) -> None:
         """Check a protocol file; print each located problem and exit 2 if there are any."""
-        from labkit.spec.protocol import validate_protocol
+        from labkit.protocol.model import validate_protocol
 
         path = protocol_file(file)
         problems = validate_protocol(path)
@@ -58,7 +58,7 @@ def register(app: typer.Typer) -> None:
                       "demo-quick)."),
     ) -> None:
         """Summarise a protocol: conditions, tasks, autonomy parameters and its hash."""
-        from labkit.spec.protocol import load_protocol
+        from labkit.protocol.model import load_protocol
 
         p = load_protocol(protocol_file(file))
         a = p.autonomy

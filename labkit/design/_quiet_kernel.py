@@ -6,7 +6,7 @@ restricted to what such a tick does — robot state, task state, moving goals, t
 command through the safety stage and the kinematic robot's integration. The arithmetic is the
 loop objects' own: the inference, goal distance, forgetting progress and moving goals' targets
 are :mod:`labkit.autonomy.kernel`'s functions, which :class:`~labkit.autonomy.SharedAutonomy`
-and :class:`~labkit.spec.tasks.Task` call, and the orientation is
+and :class:`~labkit.protocol.tasks.Task` call, and the orientation is
 :mod:`labkit.devices.robot.pose`'s compiled :func:`~labkit.devices.robot.pose.quat_to_rotvec`
 and :func:`~labkit.devices.robot.pose.turned`, which the kinematic robot calls; the few sums
 written here (the speed limits, the workspace walls) are the safety stage's, in its order.

@@ -61,9 +61,9 @@ import pandas as pd
 from labkit.design.executor import open_executor, run_tasks
 from labkit.design.task import ParticipantTask, run_participant_task
 from labkit.errors import SimError
+from labkit.protocol.model import Protocol, SpreadParam
 from labkit.seeding import component_rng
 from labkit.sim.params_file import FittedParticipants, write_sim_params
-from labkit.spec.protocol import Protocol, SpreadParam
 
 __all__ = ["FITTED", "FIT_MEASURES", "FitResult", "fit_model", "observed_values",
            "simulated_values"]

@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from labkit.spec.protocol import Protocol
+from labkit.protocol.model import Protocol
 
 __all__ = ["analyze_replicate", "power_table", "study_tables", "wilson_interval"]
 

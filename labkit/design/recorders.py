@@ -16,7 +16,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
-from labkit.spec.channels import CRITICALITY
+from labkit.channels import CRITICALITY
 from labkit.study.trial_messages import CriticalTickCounter
 
 __all__ = ["CountingRecorder"]

@@ -11,7 +11,7 @@ from typing import Any
 
 import pandas as pd
 
-from labkit.spec.protocol import Protocol
+from labkit.protocol.model import Protocol
 
 __all__ = ["balance_table", "direction_table", "write_report"]
 

@@ -33,8 +33,8 @@ from labkit.design.results import JsonLines, check_manifest, require_folder
 from labkit.design.task import ParticipantTask, run_participant_task
 from labkit.errors import SimError
 from labkit.numeric_environment import numeric_environment
+from labkit.protocol.model import Protocol, parse_protocol
 from labkit.seeding import component_rng
-from labkit.spec.protocol import Protocol, parse_protocol
 from labkit.study.counterbalance import cycle_length
 from labkit.study.participant import ParticipantFactory
 

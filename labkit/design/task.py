@@ -20,9 +20,9 @@ from typing import Any
 
 from labkit.design.quiet_ticks import QuietTicks
 from labkit.design.recorders import CountingRecorder
+from labkit.protocol.model import Protocol, parse_protocol
 from labkit.record.planned_trial import PlannedTrial
 from labkit.seeding import component_rng
-from labkit.spec.protocol import Protocol, parse_protocol
 from labkit.study.counterbalance import condition_order
 from labkit.study.participant import ParticipantFactory
 from labkit.study.simulated_session import run_simulated_session

@@ -37,7 +37,7 @@ MODES = ("translation", "rotation")
 
 
 class AxisSpec(Protocol):
-    """One axis map as the protocol gives it (``labkit.spec.protocol.AxisMap`` fits)."""
+    """One axis map as the protocol gives it (``labkit.protocol.model.AxisMap`` fits)."""
 
     @property
     def axis(self) -> int: ...
@@ -50,7 +50,7 @@ class AxisSpec(Protocol):
 
 
 class JoystickSpec(Protocol):
-    """The protocol's joystick section (``labkit.spec.protocol.JoystickConfig`` fits)."""
+    """The protocol's joystick section (``labkit.protocol.model.JoystickConfig`` fits)."""
 
     @property
     def axis_deadband(self) -> float: ...
@@ -101,7 +101,7 @@ class JoystickMapping:
     axis_deadband : float
         Raw-axis deadband in [0, 1).
     translation, rotation : tuple of (axis, component, sign, scale)
-        The protocol's axis maps of each mode (``labkit.spec.protocol.AxisMap`` fits).
+        The protocol's axis maps of each mode (``labkit.protocol.model.AxisMap`` fits).
     mode_button : int or None
         Index of the button that toggles the mode (None: no rotation mode).
     stop_button : int
@@ -109,7 +109,7 @@ class JoystickMapping:
 
     Examples
     --------
-    >>> from labkit.spec.protocol import AxisMap
+    >>> from labkit.protocol.model import AxisMap
     >>> m = JoystickMapping(("x", "y", "z"), 0.1, 0.1,
     ...                     (AxisMap(1, "x", -1), AxisMap(0, "y", -1), AxisMap(4, "z", -1)),
     ...                     (), None, 1)
@@ -235,7 +235,7 @@ class ModeSwitch:
 
     Examples
     --------
-    >>> from labkit.spec.protocol import AxisMap
+    >>> from labkit.protocol.model import AxisMap
     >>> m = JoystickMapping(("x", "rx"), 0.1, 0.1, (AxisMap(0, "x", 1),),
     ...                     (AxisMap(0, "rx", 1),), 0, 1)
     >>> switch = ModeSwitch(m)

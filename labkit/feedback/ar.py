@@ -31,13 +31,13 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from labkit.autonomy import kernel
+from labkit.channels import AR_SCENE, TF
 from labkit.feedback.channel import (
     FeedbackChannel,
     FeedbackContext,
     FeedbackError,
     Pacer,
 )
-from labkit.spec.channels import AR_SCENE, TF
 
 if TYPE_CHECKING:
     from labkit.autonomy import Tick

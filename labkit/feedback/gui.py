@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from labkit.channels import GUI_STATE
 from labkit.devices.views import GuiView
 from labkit.feedback.channel import (
     FeedbackChannel,
@@ -27,7 +28,6 @@ from labkit.feedback.channel import (
     FeedbackError,
     Pacer,
 )
-from labkit.spec.channels import GUI_STATE
 
 if TYPE_CHECKING:
     from labkit.autonomy import Tick

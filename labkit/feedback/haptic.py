@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from labkit.channels import DEVICE_STATUS, PROMPT, WRISTBAND_FRAMES
 from labkit.devices.views import HapticCue
 from labkit.errors import DeviceError
 from labkit.feedback.channel import (
@@ -30,7 +31,6 @@ from labkit.feedback.channel import (
     FeedbackError,
 )
 from labkit.feedback.prompts import pattern_sent
-from labkit.spec.channels import DEVICE_STATUS, PROMPT, WRISTBAND_FRAMES
 
 if TYPE_CHECKING:
     from labkit.autonomy import Tick

@@ -33,7 +33,7 @@ from collections.abc import Callable, Iterable, Mapping
 
 import orjson
 
-from labkit.spec.channels import AR_SCENE, CHANNELS, CONTROL_TICK, TF
+from labkit.channels import AR_SCENE, CHANNELS, CONTROL_TICK, TF
 
 __all__ = ["POLICIES", "Payload", "Publisher", "default_pacing"]
 

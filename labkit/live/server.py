@@ -35,6 +35,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from labkit.channels import AR_CALIBRATION, AR_RENDERED, TF
 from labkit.live.calibration import (
     MAX_RMS_RESIDUAL_M,
     CalibrationVerdict,
@@ -45,7 +46,6 @@ from labkit.live.publisher import Payload, Publisher, default_pacing
 from labkit.live.tap import LiveTap, TrialLink, TrialWriter, Write
 from labkit.live.tls import TlsFiles
 from labkit.live.transport import Transport
-from labkit.spec.channels import AR_CALIBRATION, AR_RENDERED, TF
 
 __all__ = ["LiveServer", "LiveStatus"]
 

@@ -37,9 +37,7 @@ from foxglove.websocket import (
     WebSocketServer,
 )
 
-from labkit.live.proxy import AuthProxy, LiveServerError, ProxyStats
-from labkit.live.tls import TlsFiles, is_loopback, lan_address, ssl_context, study_certificate
-from labkit.spec.channels import (
+from labkit.channels import (
     AR_CALIBRATION,
     AR_RENDERED,
     AR_SCENE,
@@ -48,6 +46,8 @@ from labkit.spec.channels import (
     TRIAL_EVENTS,
     schema_bytes,
 )
+from labkit.live.proxy import AuthProxy, LiveServerError, ProxyStats
+from labkit.live.tls import TlsFiles, is_loopback, lan_address, ssl_context, study_certificate
 
 __all__ = [
     "CLIENT_TOPICS",

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from labkit.devices.robot.base import Robot
 from labkit.devices.robot.pose import Pose
 from labkit.errors import DeviceError
-from labkit.spec.protocol import Protocol
+from labkit.protocol.model import Protocol
 from labkit.study.session_options import LiveLink
 
 __all__ = ["DeviceCheck", "check_devices", "check_robot_pose"]
@@ -56,7 +56,7 @@ def _pose_offset(protocol: Protocol, pose: Pose, *,
     import numpy as np
     from scipy.spatial.transform import Rotation
 
-    from labkit.spec.tasks import rotvec_from_rpy
+    from labkit.protocol.tasks import rotvec_from_rpy
     from labkit.study.plan import plan_session
 
     first = plan_session(protocol, [protocol.condition_ids[0]],

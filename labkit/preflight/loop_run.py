@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
-from labkit.spec.protocol import Protocol
+from labkit.protocol.model import Protocol
 from labkit.study.trial import Recorder, TrialResult
 
 __all__ = ["LoopRun", "run_loop"]
@@ -72,9 +72,9 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
     from labkit.devices.ar_sink import SimulatedHeadset
     from labkit.devices.robot.factory import make_robot
     from labkit.devices.wristband import SimulatedWristband
+    from labkit.protocol.model import bundled_protocol, load_protocol
     from labkit.record.recorder import TrialRecorder
     from labkit.sim.participant import SimulatedParticipant
-    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.scheduler import DeadlineRule
     from labkit.study.trial import TrialDevices, TrialSpec
     from labkit.study.trial_loop import TrialLoop

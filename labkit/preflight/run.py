@@ -15,7 +15,7 @@ from typing import Protocol
 from labkit.preflight.devices import DeviceCheck, check_devices
 from labkit.preflight.result import PreflightResult
 from labkit.preflight.timing import TimingCheck, check_timing
-from labkit.spec.protocol import Protocol as StudyProtocol
+from labkit.protocol.model import Protocol as StudyProtocol
 from labkit.study.session_options import SessionOptions
 
 __all__ = ["PreflightUI", "run_preflight"]

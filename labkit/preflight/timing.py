@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 import numpy.typing as npt
 
-from labkit.spec.protocol import Protocol, Timing
+from labkit.protocol.model import Protocol, Timing
 from labkit.study.clearance import PreflightError
 from labkit.study.scheduler import DeadlineRule, lateness_summary
 
@@ -95,7 +95,7 @@ class TimingCheck:
 def judge_timing(lateness_ns: npt.NDArray[np.int64], rate_hz: float, timing: Timing, *,
                  realtime: bool) -> TimingCheck:
     """The verdict on per-tick lateness (ns) of a run at ``rate_hz`` under the protocol's
-    ``timing`` (:class:`labkit.spec.protocol.Timing`)."""
+    ``timing`` (:class:`labkit.protocol.model.Timing`)."""
     rule = DeadlineRule.from_timing(timing)
     period_ns = round(1e9 / rate_hz)
     tripped, reason = rule.first_trip(lateness_ns, period_ns)

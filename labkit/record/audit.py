@@ -58,14 +58,7 @@ from typing import Any
 import numpy as np
 import orjson
 
-from labkit.errors import StudyError
-from labkit.record.ledger import Ledger
-from labkit.record.mcap_scan import scan_mcap
-from labkit.record.models import Trial, TrialState
-from labkit.record.recorder import METADATA_NAME
-from labkit.record.recover import recovered_copies, recovered_from
-from labkit.record.study_folder import open_study
-from labkit.spec.channels import (
+from labkit.channels import (
     CHANNELS,
     CONTROL_TICK,
     CORE_TOPICS,
@@ -73,7 +66,14 @@ from labkit.spec.channels import (
     WRISTBAND_FRAMES,
     required_topics,
 )
-from labkit.spec.protocol import parse_protocol
+from labkit.errors import StudyError
+from labkit.protocol.model import parse_protocol
+from labkit.record.ledger import Ledger
+from labkit.record.mcap_scan import scan_mcap
+from labkit.record.models import Trial, TrialState
+from labkit.record.recorder import METADATA_NAME
+from labkit.record.recover import recovered_copies, recovered_from
+from labkit.record.study_folder import open_study
 
 __all__ = [
     "GAP_ERROR_FRACTION",

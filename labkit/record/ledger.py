@@ -13,7 +13,7 @@ Examples
 --------
 >>> import tempfile, pathlib
 >>> from labkit.record.study_folder import create_study
->>> from labkit.spec.protocol import bundled_protocol
+>>> from labkit.protocol.model import bundled_protocol
 >>> folder = pathlib.Path(tempfile.mkdtemp()) / "study"
 >>> ledger = create_study(folder, bundled_protocol("demo-quick"))
 >>> p = ledger.add_participant("P01", consent=True, condition_order=["gui", "ar"])
@@ -49,6 +49,7 @@ from sqlalchemy.orm import sessionmaker
 
 import labkit
 from labkit.errors import RecordError, StudyError, TrialStateError
+from labkit.protocol.participant_id import SAFE_ID, check_participant_id
 from labkit.record.disk import disk_full_error, is_disk_full
 from labkit.record.models import (
     Answer,
@@ -70,7 +71,6 @@ from labkit.record.models import (
 )
 from labkit.record.planned_trial import PlannedTrial
 from labkit.record.provenance import git_commit, package_versions
-from labkit.spec.participant_id import SAFE_ID, check_participant_id
 
 __all__ = ["Ledger", "LedgerError", "PlannedTrial", "RecordedFile"]
 

@@ -3,7 +3,7 @@
 A file name that labkit builds from data (a participant id, a condition, a task) goes through
 :func:`inside`, which joins the parts, resolves the result (following ``..`` and symbolic
 links) and refuses anything that would land outside the study folder. The parts themselves
-are validated where they come from (:mod:`labkit.spec.participant_id`, the protocol's ids);
+are validated where they come from (:mod:`labkit.protocol.participant_id`, the protocol's ids);
 this is the check that does not depend on every caller having done so.
 
 Examples

@@ -33,7 +33,7 @@ Extra keys (``attempt``, ``practice``, ``clock``...) are kept as given.
 Examples
 --------
 >>> import tempfile, pathlib
->>> from labkit.spec.channels import CRITICALITY
+>>> from labkit.channels import CRITICALITY
 >>> folder = pathlib.Path(tempfile.mkdtemp())
 >>> meta = dict(study="s", participant="P01", session=1, condition="ar", task="placing",
 ...             trial=1, protocol_sha256="0" * 64, seed=7)
@@ -62,12 +62,12 @@ from typing import Any
 import orjson
 
 import labkit
+from labkit.channels import CHANNELS, channel, schema_bytes, validate_message
 from labkit.errors import RecordError
 from labkit.numeric_environment import numeric_environment
 from labkit.record.atomic import fsync_folder, publish_new, temporary_name
 from labkit.record.disk import disk_full_error, is_disk_full
 from labkit.record.mcap_writer import McapWriter
-from labkit.spec.channels import CHANNELS, channel, schema_bytes, validate_message
 
 __all__ = [
     "METADATA_KEYS",
@@ -151,7 +151,7 @@ class TrialRecorder:
         The trial's metadata record; needs every key of :data:`METADATA_KEYS` (values are
         stored as strings; ``labkit_version`` defaults to this labkit's version).
     topics : iterable of str, optional
-        Channels to declare; default every channel of :data:`~labkit.spec.channels.CHANNELS`
+        Channels to declare; default every channel of :data:`~labkit.channels.CHANNELS`
         (a declared channel with no message still shows in the file, with count 0).
     chunk_max_age_s : float
         Close the open chunk once it has been open this long (wall time, seconds). This is the

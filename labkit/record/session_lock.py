@@ -58,9 +58,9 @@ from pathlib import Path
 from typing import NamedTuple
 
 from labkit.errors import StudyError
+from labkit.protocol.participant_id import SAFE_ID, check_participant_id, id_key
 from labkit.record.atomic import write_atomic
 from labkit.record.paths import inside
-from labkit.spec.participant_id import SAFE_ID, check_participant_id, id_key
 
 __all__ = [
     "LOCK_FOLDER",

@@ -19,7 +19,7 @@ return the :class:`~labkit.record.ledger.Ledger`; the database underneath is
 Examples
 --------
 >>> import tempfile, pathlib
->>> from labkit.spec.protocol import bundled_protocol
+>>> from labkit.protocol.model import bundled_protocol
 >>> folder = pathlib.Path(tempfile.mkdtemp()) / "study"
 >>> create_study(folder, bundled_protocol("demo-quick")).close()
 >>> sorted(p.name for p in folder.iterdir())
@@ -45,11 +45,11 @@ from sqlalchemy.orm import sessionmaker
 
 import labkit
 from labkit.errors import RecordError, StudyError
+from labkit.protocol.model import load_protocol
 from labkit.record.atomic import fsync_folder, write_atomic
 from labkit.record.database import make_engine, require_current_schema, upgrade
 from labkit.record.ledger import Ledger, LedgerError
 from labkit.record.models import Protocol, Study
-from labkit.spec.protocol import load_protocol
 
 __all__ = ["DB_FILE", "FOLDERS", "STUDY_FILE", "create_study", "open_study"]
 

@@ -26,9 +26,7 @@ import orjson
 import pandas as pd
 
 from labkit.autonomy import kernel
-from labkit.errors import AnalysisInputError, RecordError
-from labkit.record.mcap_scan import scan_mcap
-from labkit.spec.channels import (
+from labkit.channels import (
     BELIEF,
     CONTROL_TICK,
     CRITICALITY,
@@ -38,6 +36,8 @@ from labkit.spec.channels import (
     ROBOT_STATE,
     TRIAL_EVENTS,
 )
+from labkit.errors import AnalysisInputError, RecordError
+from labkit.record.mcap_scan import scan_mcap
 
 __all__ = [
     "Samples",
@@ -380,8 +380,8 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
     """
     # Imported here: the sample-reading workers (spawned processes) import this module, and
     # SQLAlchemy, Alembic and the protocol parser would only slow each one's start.
+    from labkit.protocol.model import parse_protocol
     from labkit.record.study_folder import open_study
-    from labkit.spec.protocol import parse_protocol
 
     folder = Path(folder)
     with open_study(folder, read_only=True) as ledger:

@@ -69,7 +69,7 @@ class ParticipantParams:
     def draw(cls, spread: Mapping[str, Any], rng: np.random.Generator) -> ParticipantParams:
         """Draw one participant from the protocol's ``simulated_participant`` section.
 
-        Each entry has ``draw(rng)`` (``labkit.spec.protocol.SpreadParam``); they are drawn in
+        Each entry has ``draw(rng)`` (``labkit.protocol.model.SpreadParam``); they are drawn in
         this class's field order, so a participant's values depend only on the generator. A
         parameter with a default (``teach_effort_s``) may be left out; it then keeps its
         default and draws nothing, so the others are drawn as before.

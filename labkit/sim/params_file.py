@@ -26,12 +26,12 @@ from typing import TYPE_CHECKING, Any
 import yaml
 
 from labkit.errors import SimError
+from labkit.protocol.model import SpreadParam
 from labkit.sim.params import ParticipantParams
 from labkit.sim.participant import SimulatedParticipant
-from labkit.spec.protocol import SpreadParam
 
 if TYPE_CHECKING:
-    from labkit.spec.protocol import Protocol
+    from labkit.protocol.model import Protocol
 
 __all__ = ["FORMAT", "FittedParticipants", "load_sim_params", "sim_params_factory",
            "write_sim_params"]

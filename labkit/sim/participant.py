@@ -71,9 +71,9 @@ from labkit.sim.answers import Experience, answer_item, scale_latent
 from labkit.sim.params import ParticipantParams
 
 if TYPE_CHECKING:  # sim implements the study's participant contract without importing study
-    from labkit.spec.protocol import Condition, Protocol
-    from labkit.spec.questionnaire import Item
-    from labkit.spec.tasks import Task
+    from labkit.protocol.model import Condition, Protocol
+    from labkit.protocol.questionnaire import Item
+    from labkit.protocol.tasks import Task
     from labkit.study.participant import ParticipantView
 
 __all__ = ["SimJoystick", "SimPointer", "SimulatedParticipant"]
@@ -149,7 +149,7 @@ class SimulatedParticipant:
 
     Examples
     --------
-    >>> from labkit.spec.protocol import bundled_protocol, load_protocol
+    >>> from labkit.protocol.model import bundled_protocol, load_protocol
     >>> from labkit.study.participant import ParticipantView
     >>> protocol = load_protocol(bundled_protocol("demo-quick"))
     >>> sim = SimulatedParticipant.from_protocol(protocol, participant_index=0, seed=1)

@@ -15,12 +15,12 @@ import numpy as np
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping
 from labkit.errors import SimError
+from labkit.protocol.model import AxisMap, JoystickConfig
 from labkit.sim.action import SimAction
-from labkit.spec.protocol import AxisMap, JoystickConfig
 
 if TYPE_CHECKING:
-    from labkit.spec.protocol import Condition
-    from labkit.spec.tasks import Task
+    from labkit.protocol.model import Condition
+    from labkit.protocol.tasks import Task
     from labkit.study.participant import ParticipantView
 
 __all__ = ["STATE_STICK", "ScriptedHands", "ScriptedInput"]

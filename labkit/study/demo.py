@@ -21,10 +21,10 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from labkit.errors import StudyError
+from labkit.protocol.model import bundled_protocol
 from labkit.record.models import TrialState
 from labkit.record.study_folder import create_study, open_study
 from labkit.seeding import check_seed, component_rng
-from labkit.spec.protocol import bundled_protocol
 from labkit.study.enrolment import enrol, study_protocol
 from labkit.study.participant import ParticipantFactory
 from labkit.study.plan import plan_session
@@ -64,7 +64,7 @@ def simulated_demographics(seed: int, code: str) -> dict[str, object]:
         "age": int(min(40, max(18, round(rng.normal(24.3, 3.0))))),
         "gender": str(rng.choice(["female", "male"], p=[0.4, 0.6])),
         "handedness": str(rng.choice(["right", "left"], p=[0.9, 0.1])),
-        # The default protocol's choices (labkit.spec.protocol.DEFAULT_DEMOGRAPHICS), which
+        # The default protocol's choices (labkit.protocol.model.DEFAULT_DEMOGRAPHICS), which
         # enrolment validates.
         "robot_experience": str(rng.choice(["none", "some", "regular"], p=[0.5, 0.35, 0.15])),
         "ar_experience": str(rng.choice(["none", "some", "regular"], p=[0.8, 0.15, 0.05])),

@@ -10,9 +10,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+from labkit.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE
 from labkit.devices.distractor import DistractorConfig, DistractorGame
 from labkit.feedback import Pacer
-from labkit.spec.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE
 from labkit.study.trial import ExternalScreen, TrialDevices, TrialSpec
 
 __all__ = ["SCREEN_POLL_HZ", "DistractorDriver", "ModelDistractor", "ScreenDistractor",

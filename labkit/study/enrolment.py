@@ -17,10 +17,10 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from labkit.errors import ProtocolError, StudyError
+from labkit.protocol.model import Protocol, parse_protocol
+from labkit.protocol.participant_id import check_participant_id
 from labkit.record.ledger import Ledger
 from labkit.record.models import Note, Participant, ParticipantStatus, TrialState
-from labkit.spec.participant_id import check_participant_id
-from labkit.spec.protocol import Protocol, parse_protocol
 from labkit.study.counterbalance import condition_order
 
 __all__ = ["DEMOGRAPHIC_FIELDS", "add_note", "check_demographics", "enrol", "open_order",

@@ -18,10 +18,10 @@ from labkit.devices.views import GuiView, HapticCue
 
 if TYPE_CHECKING:
     from labkit.devices.inputs import JoystickReading
-    from labkit.spec.protocol import Condition
-    from labkit.spec.protocol import Protocol as StudyProtocol
-    from labkit.spec.questionnaire import Item
-    from labkit.spec.tasks import Task
+    from labkit.protocol.model import Condition
+    from labkit.protocol.model import Protocol as StudyProtocol
+    from labkit.protocol.questionnaire import Item
+    from labkit.protocol.tasks import Task
 
 __all__ = ["Participant", "ParticipantAction", "ParticipantFactory", "ParticipantView",
            "Respondent", "SimulatedSubject"]

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
+from labkit.protocol.model import Protocol
 from labkit.record.planned_trial import PlannedTrial
-from labkit.spec.protocol import Protocol
 
 __all__ = ["plan_session"]
 

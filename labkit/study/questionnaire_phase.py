@@ -9,8 +9,8 @@ stored raw with the optional comment.
 
 from __future__ import annotations
 
+from labkit.protocol.model import Protocol
 from labkit.record.models import Block
-from labkit.spec.protocol import Protocol
 from labkit.study.participant import Respondent
 from labkit.study.session_context import SessionContext
 from labkit.study.session_ui import BACK, SessionUI

@@ -90,7 +90,7 @@ class DeadlineRule:
 
     @classmethod
     def from_timing(cls, timing: Any) -> DeadlineRule:
-        """The rule of a protocol's ``timing.deadline`` (:class:`labkit.spec.protocol.Timing`)."""
+        """The rule of a protocol's ``timing.deadline`` (:class:`labkit.protocol.model.Timing`)."""
         return cls(margin_ns=round(timing.margin_ms * 1e6), max_late=int(timing.max_late),
                    window_ns=round(timing.window_ms * 1e6),
                    hard_limit_ns=round(timing.hard_limit_ms * 1e6))

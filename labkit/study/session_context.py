@@ -11,10 +11,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from labkit.protocol.model import Protocol
 from labkit.record.ledger import Ledger
 from labkit.record.models import Participant, Trial
 from labkit.record.numbering import TrialNumber, trial_numbers
-from labkit.spec.protocol import Protocol
 from labkit.study.enrolment import study_protocol
 from labkit.study.session_options import SessionOptions
 from labkit.study.session_ui import SessionUI

@@ -27,7 +27,7 @@ from labkit.devices.inputs import JoystickDevice
 from labkit.devices.robot.base import Robot
 from labkit.devices.wristband import Wristband
 from labkit.errors import DeviceError
-from labkit.spec.protocol import Protocol as StudyProtocol
+from labkit.protocol.model import Protocol as StudyProtocol
 from labkit.study.distractor_drivers import distractor_config
 from labkit.study.participant import SimulatedSubject
 from labkit.study.session_options import SessionOptions

@@ -12,9 +12,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Protocol
 
+from labkit.protocol.model import Protocol as StudyProtocol
 from labkit.record.models import Trial
 from labkit.record.paths import inside
-from labkit.spec.protocol import Protocol as StudyProtocol
 from labkit.study.trial import TrialSpec
 
 __all__ = ["PlannedTrialLike", "memory_path", "recording_path", "session_trial_spec"]

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from labkit.errors import StudyError
+from labkit.protocol.questionnaire import Item
 from labkit.record.models import Trial
 from labkit.record.numbering import TrialNumber
-from labkit.spec.questionnaire import Item
 from labkit.study.session_outcome import SessionOutcome
 from labkit.study.trial import TrialResult
 from labkit.study.trial_loop import TrialLoop

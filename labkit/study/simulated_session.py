@@ -21,8 +21,8 @@ from typing import Any
 from labkit.autonomy import SharedAutonomy
 from labkit.clock import VirtualClock
 from labkit.errors import StudyError
+from labkit.protocol.model import Protocol
 from labkit.record.planned_trial import PlannedTrial
-from labkit.spec.protocol import Protocol
 from labkit.study.fast_path import FastPathFactory
 from labkit.study.participant import ParticipantFactory
 from labkit.study.plan import plan_session

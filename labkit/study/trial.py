@@ -20,7 +20,7 @@ from labkit.devices.robot.base import Robot
 from labkit.devices.views import GuiView
 from labkit.devices.wristband import Wristband
 from labkit.errors import StudyError
-from labkit.spec.protocol import Protocol as StudyProtocol
+from labkit.protocol.model import Protocol as StudyProtocol
 from labkit.study.participant import Participant
 
 __all__ = [
@@ -123,7 +123,7 @@ class TrialSpec:
     Attributes
     ----------
     protocol : Protocol
-        The loaded protocol (``labkit.spec.protocol.load_protocol``).
+        The loaded protocol (``labkit.protocol.model.load_protocol``).
     task_id, condition_id : str
         The task and the condition.
     seed : int

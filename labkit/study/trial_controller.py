@@ -38,13 +38,13 @@ from typing import Any
 import numpy as np
 
 from labkit.autonomy import SharedAutonomy, kernel
+from labkit.channels import PROMPT, TRIAL_EVENTS
 from labkit.clock import Clock
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
 from labkit.devices.robot.pose import Pose
 from labkit.feedback import FeedbackContext, FeedbackStack, PromptLog
 from labkit.record.measures import interaction_time_s, teaching_efficiency
-from labkit.spec.channels import PROMPT, TRIAL_EVENTS
 from labkit.study.distractor_drivers import make_distractor
 from labkit.study.fast_path import FastPathFactory
 from labkit.study.participant import ParticipantAction

@@ -3,7 +3,7 @@
 :class:`TrialMessages` builds every payload the trial controller writes: the start (clock
 anchor, start event, device states), the six per-tick messages in one queue entry, the events
 of a tick (forgetting, a lost or returned joystick, safety events, missed deadlines) and the
-end. Payload keys are the JSON Schemas' in ``labkit/spec/schemas``.
+end. Payload keys are the JSON Schemas' in ``labkit/protocol/schemas``.
 
 A recorder that keeps none of the per-tick messages (a power analysis's counting null recorder,
 :class:`~labkit.design.recorders.CountingRecorder` without a file) is a
@@ -23,9 +23,7 @@ from typing import Any
 import numpy as np
 
 from labkit.autonomy import Tick
-from labkit.clock import Clock
-from labkit.devices.inputs import JoystickReading
-from labkit.spec.channels import (
+from labkit.channels import (
     ASSISTANCE,
     BELIEF,
     CLOCK_ANCHOR,
@@ -36,6 +34,8 @@ from labkit.spec.channels import (
     ROBOT_STATE,
     TRIAL_EVENTS,
 )
+from labkit.clock import Clock
+from labkit.devices.inputs import JoystickReading
 from labkit.study.trial import Recorder
 
 __all__ = ["SAFETY_OUTCOME", "CriticalTickCounter", "TickRecord", "TrialMessages"]

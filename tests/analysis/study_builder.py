@@ -15,11 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from labkit.clock import VIRTUAL_EPOCH_NS
-from labkit.record.planned_trial import PlannedTrial
-from labkit.record.recorder import TrialRecorder
-from labkit.record.study_folder import create_study
-from labkit.spec.channels import (
+from labkit.channels import (
     BELIEF,
     CONTROL_TICK,
     CRITICALITY,
@@ -27,7 +23,11 @@ from labkit.spec.channels import (
     JOYSTICK,
     PROMPT,
 )
-from labkit.spec.protocol import bundled_protocol, load_protocol
+from labkit.clock import VIRTUAL_EPOCH_NS
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.record.planned_trial import PlannedTrial
+from labkit.record.recorder import TrialRecorder
+from labkit.record.study_folder import create_study
 
 __all__ = ["build_study"]
 

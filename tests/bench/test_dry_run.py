@@ -9,8 +9,8 @@ import numpy as np
 
 from labkit.bench.dry_run import dry_run
 from labkit.devices.joystick_mapping import JoystickMapping
+from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.sim.scripted import STATE_STICK, ScriptedHands
-from labkit.spec.protocol import bundled_protocol, load_protocol
 from labkit.study.participant import ParticipantView
 
 DEMO = load_protocol(bundled_protocol("demo-quick"))

@@ -11,9 +11,9 @@ import pytest
 from typer.testing import CliRunner
 
 from labkit.cli import app
+from labkit.protocol.model import SpreadParam, bundled_protocol, load_protocol
 from labkit.record.study_folder import create_study, open_study
 from labkit.sim import FittedParticipants, load_sim_params, sim_params_factory, write_sim_params
-from labkit.spec.protocol import SpreadParam, bundled_protocol, load_protocol
 from labkit.study.enrolment import enrol
 
 QUICK = bundled_protocol("demo-quick")

@@ -17,11 +17,11 @@ from typing import Any
 import pytest
 
 from labkit.autonomy import SharedAutonomy
+from labkit.channels import CRITICALITY
 from labkit.design.recorders import CountingRecorder
 from labkit.design.task import participant_code, task_seed
+from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.sim import SimulatedParticipant
-from labkit.spec.channels import CRITICALITY
-from labkit.spec.protocol import bundled_protocol, load_protocol
 from labkit.study.counterbalance import condition_order
 from labkit.study.simulated_session import run_simulated_session
 from labkit.study.trial_controller import TrialController

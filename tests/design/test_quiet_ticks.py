@@ -32,8 +32,8 @@ from labkit.design.recorders import CountingRecorder
 from labkit.design.task import ParticipantTask, participant_code, run_participant_task, task_seed
 from labkit.devices.robot.factory import make_robot
 from labkit.devices.wristband import SimulatedWristband
+from labkit.protocol.model import Protocol, bundled_protocol, load_protocol, parse_protocol
 from labkit.sim import SimulatedParticipant
-from labkit.spec.protocol import Protocol, bundled_protocol, load_protocol, parse_protocol
 from labkit.study.counterbalance import condition_order
 from labkit.study.scheduler import FixedRateScheduler, SchedulerError
 from labkit.study.simulated_session import run_simulated_session

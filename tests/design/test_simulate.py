@@ -23,9 +23,9 @@ from labkit.design.results import JsonLines
 from labkit.design.simulate import simulate
 from labkit.design.task import ParticipantTask, run_participant_task, task_seed
 from labkit.errors import SimError
+from labkit.protocol.model import bundled_protocol
 from labkit.record.study_folder import create_study, open_study
 from labkit.sim import SimulatedParticipant
-from labkit.spec.protocol import bundled_protocol
 from labkit.study.enrolment import enrol
 from labkit.study.session import SessionOptions, run_session
 

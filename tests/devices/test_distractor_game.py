@@ -10,13 +10,13 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
+from labkit.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE, validate_message
 from labkit.devices.distractor import (
     DistractorConfig,
     DistractorError,
     DistractorGame,
 )
 from labkit.devices.distractor.layout import GUI_PANEL, Rect
-from labkit.spec.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE, validate_message
 
 FRAME_NS = 1e9 / 60
 

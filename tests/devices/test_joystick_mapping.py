@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch, apply_deadband
 from labkit.errors import DeviceError
-from labkit.spec.protocol import bundled_protocol, load_protocol
+from labkit.protocol.model import bundled_protocol, load_protocol
 
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))
 PLACING = PROTOCOL.task("placing")

@@ -28,9 +28,9 @@ from wristband_rig import Emulator, emulator_fixture
 from labkit.cli import app
 from labkit.devices.wristband_twin import PtyTwin
 from labkit.preflight.devices import check_devices
+from labkit.protocol.model import load_protocol
 from labkit.record.export import export_study
 from labkit.record.study_folder import open_study
-from labkit.spec.protocol import load_protocol
 
 PROTOCOL = Path(__file__).with_name("wristband_haptic.yaml")
 runner = CliRunner()

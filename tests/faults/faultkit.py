@@ -11,7 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from labkit.spec.protocol import bundled_protocol
+from labkit.protocol.model import bundled_protocol
 
 ENV = dict(os.environ, SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy", MPLBACKEND="Agg",
            PYTHONUNBUFFERED="1")

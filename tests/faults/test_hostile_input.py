@@ -19,8 +19,8 @@ import numpy as np
 import pytest
 from faultkit import assert_one_line_error, labkit, new_quick_study
 
+from labkit.protocol.model import bundled_protocol, validate_protocol
 from labkit.record.importers.mullen2021 import CONDITIONS, TASKS
-from labkit.spec.protocol import bundled_protocol, validate_protocol
 
 pytestmark = pytest.mark.slow  # many labkit processes
 

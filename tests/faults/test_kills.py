@@ -25,9 +25,9 @@ from pathlib import Path
 import pytest
 from faultkit import ENV, labkit, labkit_popen, new_quick_study
 
+from labkit.protocol.model import bundled_protocol
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.study_folder import open_study
-from labkit.spec.protocol import bundled_protocol
 
 pytestmark = pytest.mark.slow  # every test runs and kills several labkit processes
 
@@ -215,7 +215,7 @@ def test_a_kill_between_a_conditions_last_trial_and_its_questionnaire_resumes(tm
 
 
 def bundled_protocol_last_task() -> str:
-    from labkit.spec.protocol import load_protocol
+    from labkit.protocol.model import load_protocol
 
     return load_protocol(bundled_protocol("demo-quick")).task_ids[-1]
 

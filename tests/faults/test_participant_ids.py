@@ -15,10 +15,10 @@ import pytest
 from faultkit import assert_one_line_error, labkit, new_quick_study
 
 from labkit.errors import RecordError, StudyError
+from labkit.protocol.model import bundled_protocol, validate_protocol
+from labkit.protocol.participant_id import ParticipantIdError, check_participant_id
 from labkit.record.paths import inside
 from labkit.record.study_folder import open_study
-from labkit.spec.participant_id import ParticipantIdError, check_participant_id
-from labkit.spec.protocol import bundled_protocol, validate_protocol
 
 # The ids (through the CLI), then more for the library's check.
 HOSTILE = ["../evil", "../../x/P9", "a/b", "P" * 10_000, "P0\n1", "P\x01", "P\u202e1", ".",

@@ -9,6 +9,15 @@ import numpy as np
 import pytest
 
 from labkit.autonomy import SharedAutonomy
+from labkit.channels import (
+    AR_SCENE,
+    CHANNELS,
+    CONDITION_TOPICS,
+    DEVICE_STATUS,
+    GUI_STATE,
+    PROMPT,
+    validate_message,
+)
 from labkit.clock import VirtualClock
 from labkit.devices.ar_sink import SimulatedHeadset
 from labkit.devices.wristband import SimulatedWristband
@@ -21,16 +30,7 @@ from labkit.feedback import (
     build_scene_update,
 )
 from labkit.feedback.ar import belief_colour
-from labkit.spec.channels import (
-    AR_SCENE,
-    CHANNELS,
-    CONDITION_TOPICS,
-    DEVICE_STATUS,
-    GUI_STATE,
-    PROMPT,
-    validate_message,
-)
-from labkit.spec.protocol import bundled_protocol, load_protocol
+from labkit.protocol.model import bundled_protocol, load_protocol
 
 MS = 1_000_000
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))

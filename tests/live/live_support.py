@@ -123,9 +123,9 @@ def record_phases(path: Path, start_ns: int = 1_800_000_000_000_000_000) -> dict
     """
     import numpy as np
 
+    from labkit.channels import AR_SCENE, TF, TRIAL_EVENTS
     from labkit.feedback.ar import build_scene_update
     from labkit.record.recorder import TrialRecorder
-    from labkit.spec.channels import AR_SCENE, TF, TRIAL_EVENTS
 
     phase_of: dict[int, int] = {}
     meta = {"study": "live-test", "participant": "P01", "session": 1, "condition": "ar",

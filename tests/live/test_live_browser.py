@@ -31,10 +31,10 @@ from live_support import (
 )
 from mcap.reader import make_reader
 
+from labkit.channels import AR_SCENE, TF, TRIAL_EVENTS
 from labkit.feedback.ar import belief_colour
 from labkit.live.replay import serve_recording
 from labkit.live.server import LiveServer
-from labkit.spec.channels import AR_SCENE, TF, TRIAL_EVENTS
 
 pytestmark = [pytest.mark.external, pytest.mark.slow]
 

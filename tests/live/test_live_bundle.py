@@ -43,8 +43,7 @@ def test_the_bundle_is_package_data_and_needs_no_network() -> None:
 def test_the_page_takes_its_channel_names_from_the_server_not_a_copy() -> None:
     import orjson
 
-    from labkit.live.transport import PAGE_CHANNELS_PATH, TRIAL_OVER_EVENTS, web_file
-    from labkit.spec.channels import (
+    from labkit.channels import (
         AR_CALIBRATION,
         AR_RENDERED,
         AR_SCENE,
@@ -52,6 +51,7 @@ def test_the_page_takes_its_channel_names_from_the_server_not_a_copy() -> None:
         TF,
         TRIAL_EVENTS,
     )
+    from labkit.live.transport import PAGE_CHANNELS_PATH, TRIAL_OVER_EVENTS, web_file
 
     served = web_file(PAGE_CHANNELS_PATH)
     assert served is not None and served[1] == "application/json"

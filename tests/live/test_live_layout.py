@@ -12,7 +12,7 @@ import pytest
 from live_support import HOLOLENS
 from mcap.reader import make_reader
 
-from labkit.spec.channels import CHANNELS
+from labkit.channels import CHANNELS
 
 LAYOUT = HOLOLENS / "labkit.foxglove-layout.json"
 
@@ -25,9 +25,9 @@ def placing_trial(tmp_path_factory: pytest.TempPathFactory) -> Path:
     from labkit.devices.ar_sink import SimulatedHeadset
     from labkit.devices.robot.factory import make_robot
     from labkit.devices.wristband import SimulatedWristband
+    from labkit.protocol.model import bundled_protocol, load_protocol
     from labkit.record.recorder import TrialRecorder
     from labkit.sim.participant import SimulatedParticipant
-    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.trial_loop import TrialDevices, TrialLoop, TrialSpec
 
     protocol = load_protocol(bundled_protocol("mullen2021"))

@@ -13,8 +13,8 @@ import pytest
 from live_support import DEADLINE_S
 from mcap.reader import make_reader
 
+from labkit.channels import AR_SCENE, TRIAL_EVENTS
 from labkit.live.replay import replay_trial
-from labkit.spec.channels import AR_SCENE, TRIAL_EVENTS
 
 
 def _recorded(path: Path, topic: str) -> list[tuple[int, bytes]]:

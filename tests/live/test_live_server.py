@@ -16,12 +16,12 @@ import orjson
 import pytest
 from live_support import DEADLINE_S, wait_until
 
+from labkit.channels import AR_CALIBRATION, AR_RENDERED, AR_SCENE, TF, validate_message
 from labkit.live.proxy import LiveServerError
 from labkit.live.publisher import Publisher
 from labkit.live.server import LiveServer
 from labkit.live.tls import TlsFiles, study_certificate
 from labkit.live.transport import parse_address
-from labkit.spec.channels import AR_CALIBRATION, AR_RENDERED, AR_SCENE, TF, validate_message
 
 
 @pytest.fixture
@@ -72,7 +72,7 @@ def test_lichtblick_subprotocol_is_accepted_too(live, foxglove_client) -> None:
 
 
 def test_channels_carry_the_recorded_schemas_and_payloads(live, foxglove_client) -> None:
-    from labkit.spec.channels import schema_bytes
+    from labkit.channels import schema_bytes
 
     client = foxglove_client(live.ws_url)
     client.subscribe(AR_SCENE)

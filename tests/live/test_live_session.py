@@ -18,7 +18,7 @@ from mcap.reader import make_reader
 from typer.testing import CliRunner
 
 from labkit.cli import app
-from labkit.spec.protocol import bundled_protocol
+from labkit.protocol.model import bundled_protocol
 
 pytestmark = [pytest.mark.external, pytest.mark.slow]
 

@@ -33,7 +33,7 @@ def db_url(request: pytest.FixtureRequest) -> Iterator[str | None]:
 
 @pytest.fixture
 def protocol_path() -> Path:
-    from labkit.spec.protocol import bundled_protocol
+    from labkit.protocol.model import bundled_protocol
 
     return bundled_protocol("demo-quick")
 

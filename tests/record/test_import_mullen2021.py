@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 from mcap.reader import make_reader
 
+from labkit.channels import BELIEF, CONTROL_TICK, JOYSTICK, PROMPT, TRIAL_EVENTS
 from labkit.errors import RecordError
 from labkit.record.importers import UnsafePickleError, import_mullen2021, load_pickle
 from labkit.record.importers.mullen2021 import CONDITIONS, TASKS
 from labkit.record.study_folder import open_study
-from labkit.spec.channels import BELIEF, CONTROL_TICK, JOYSTICK, PROMPT, TRIAL_EVENTS
 
 REPO = Path(__file__).resolve().parents[2]
 USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"

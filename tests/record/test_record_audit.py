@@ -10,6 +10,7 @@ import pytest
 from sqlalchemy import text
 from typer.testing import CliRunner
 
+from labkit import channels as ch
 from labkit.cli import app
 from labkit.record.audit import PROBLEM_CODES, audit_study
 from labkit.record.ledger import Ledger
@@ -18,7 +19,6 @@ from labkit.record.models import Trial
 from labkit.record.planned_trial import PlannedTrial
 from labkit.record.recorder import TrialRecorder
 from labkit.record.study_folder import create_study, open_study
-from labkit.spec import channels as ch
 
 RATE_HZ = 1000.0
 PERIOD_NS = 1_000_000

@@ -13,6 +13,7 @@ from alembic.migration import MigrationContext
 from alembic.script import ScriptDirectory
 from sqlalchemy import text
 
+from labkit.channels import BELIEF
 from labkit.errors import RecordError, StudyError, TrialStateError
 from labkit.record.database import MIGRATIONS, make_engine, upgrade
 from labkit.record.ledger import LedgerError
@@ -21,7 +22,6 @@ from labkit.record.paths import file_sha256
 from labkit.record.planned_trial import PlannedTrial
 from labkit.record.recorder import TrialRecorder
 from labkit.record.study_folder import FOLDERS, create_study, open_study
-from labkit.spec.channels import BELIEF
 
 
 def _script():

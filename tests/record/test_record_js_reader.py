@@ -10,8 +10,8 @@ import orjson
 import pytest
 from mcap.reader import make_reader
 
+from labkit import channels as ch
 from labkit.record.recorder import METADATA_NAME, TrialRecorder
-from labkit.spec import channels as ch
 
 REPO = Path(__file__).resolve().parents[2]
 SCRIPT = REPO / "tests" / "js" / "read_mcap.js"

@@ -17,6 +17,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from mcap.reader import make_reader
 
+from labkit import channels as ch
 from labkit.errors import RecordError
 from labkit.numeric_environment import numeric_environment
 from labkit.record.mcap_scan import scan_mcap
@@ -28,7 +29,6 @@ from labkit.record.recorder import (
     TrialRecorder,
 )
 from labkit.record.recover import recover
-from labkit.spec import channels as ch
 
 
 def _tick_messages(tick: int) -> list[tuple[str, dict]]:

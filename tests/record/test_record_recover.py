@@ -13,11 +13,11 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from mcap.reader import make_reader
 
+from labkit.channels import BELIEF, TRIAL_EVENTS
 from labkit.errors import RecordError
 from labkit.record.mcap_scan import scan_mcap, scan_mcap_bytes
 from labkit.record.recorder import TrialRecorder
 from labkit.record.recover import recover
-from labkit.spec.channels import BELIEF, TRIAL_EVENTS
 
 META = dict(study="s", participant="P01", session=1, condition="gui", task="placing", trial=1,
             protocol_sha256="0" * 64, seed=7)

@@ -17,8 +17,8 @@ from labkit.record.study_folder import create_study
 def test_a_simulated_session_records_only_schema_valid_messages(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    from labkit.protocol.model import bundled_protocol
     from labkit.sim import SimulatedParticipant
-    from labkit.spec.protocol import bundled_protocol
     from labkit.study import session, trial_attempt
     from labkit.study.enrolment import enrol
 

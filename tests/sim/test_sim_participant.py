@@ -13,8 +13,8 @@ from labkit.devices.inputs import JoystickDevice, PointerDevice
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
 from labkit.devices.views import GuiView, HapticCue
 from labkit.errors import SimError
+from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.sim import SimulatedParticipant
-from labkit.spec.protocol import bundled_protocol, load_protocol
 from labkit.study.participant import ParticipantView
 
 MULLEN = load_protocol(bundled_protocol("mullen2021"))

@@ -24,8 +24,8 @@ from labkit.clock import VirtualClock
 from labkit.devices.robot import Pose, make_robot
 from labkit.devices.robot.franka_twin import PandaPyTwin
 from labkit.preflight.devices import check_robot_pose
-from labkit.spec.protocol import bundled_protocol, load_protocol
-from labkit.spec.tasks import rotvec_from_rpy
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.protocol.tasks import rotvec_from_rpy
 
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))
 # A session's first trial is the familiarisation (Sorting), not the first listed task (Placing).

@@ -8,8 +8,8 @@ import pytest
 from typer.testing import CliRunner
 
 from labkit.cli import app
+from labkit.protocol.model import bundled_protocol
 from labkit.record.study_folder import open_study
-from labkit.spec.protocol import bundled_protocol
 from labkit.study.counterbalance import williams_square
 
 runner = CliRunner()

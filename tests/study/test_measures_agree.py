@@ -17,11 +17,11 @@ from labkit.clock import VirtualClock, WallClock
 from labkit.devices.ar_sink import SimulatedHeadset
 from labkit.devices.robot.factory import make_robot
 from labkit.devices.wristband import SimulatedWristband
+from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.record.measures import MEASURES, trial_metrics
 from labkit.record.recorder import TrialRecorder
 from labkit.record.tables import read_trial_samples
 from labkit.sim.participant import SimulatedParticipant
-from labkit.spec.protocol import bundled_protocol, load_protocol
 from labkit.study.scheduler import DeadlineRule
 from labkit.study.trial import TrialDevices, TrialSpec
 from labkit.study.trial_loop import run_trial

@@ -32,15 +32,15 @@ def test_enabled_runs_the_block_under_fifo_and_restores_the_policy():
 def test_a_wall_clock_trial_records_whether_it_ran_realtime(tmp_path):
     import orjson
 
+    from labkit.channels import TRIAL_EVENTS
     from labkit.clock import WallClock
     from labkit.devices.ar_sink import SimulatedHeadset
     from labkit.devices.robot import make_robot
     from labkit.devices.wristband import SimulatedWristband
+    from labkit.protocol.model import bundled_protocol, load_protocol
     from labkit.record.mcap_scan import scan_mcap
     from labkit.record.recorder import METADATA_KEYS, TrialRecorder
     from labkit.sim import SimulatedParticipant
-    from labkit.spec.channels import TRIAL_EVENTS
-    from labkit.spec.protocol import bundled_protocol, load_protocol
     from labkit.study.scheduler import DeadlineRule
     from labkit.study.trial import TrialDevices, TrialSpec
     from labkit.study.trial_loop import TrialLoop

@@ -20,7 +20,7 @@ from labkit.cli import app
 from labkit.devices.display import find_display
 from labkit.devices.robot.factory import ROBOT_KINDS
 from labkit.preflight.timing import TimingError, judge_timing
-from labkit.spec.protocol import bundled_protocol, load_protocol
+from labkit.protocol.model import bundled_protocol, load_protocol
 
 runner = CliRunner()
 

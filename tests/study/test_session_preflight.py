@@ -18,9 +18,9 @@ from labkit.preflight import (
     judge_timing,
     run_preflight,
 )
+from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.record.study_folder import open_study
 from labkit.sim import SimulatedParticipant
-from labkit.spec.protocol import bundled_protocol, load_protocol
 from labkit.study.session import SessionOptions, run_session
 
 PROTOCOL = load_protocol(bundled_protocol("demo-quick"))

@@ -15,9 +15,9 @@ import orjson
 import pytest
 from mcap.reader import make_reader
 
+from labkit.channels import ROBOT_STATE, TRIAL_EVENTS
 from labkit.record.models import TrialState
 from labkit.record.study_folder import open_study
-from labkit.spec.channels import ROBOT_STATE, TRIAL_EVENTS
 
 pexpect = pytest.importorskip("pexpect")
 

@@ -7,9 +7,9 @@ from pathlib import Path
 import pytest
 
 from labkit.errors import StudyError
+from labkit.protocol.model import bundled_protocol
 from labkit.record.planned_trial import PlannedTrial
 from labkit.record.study_folder import create_study
-from labkit.spec.protocol import bundled_protocol
 from labkit.study.enrolment import add_note, enrol, set_status
 
 

@@ -17,14 +17,7 @@ import orjson
 import pytest
 from mcap.reader import make_reader
 
-from labkit.clock import VirtualClock, WallClock
-from labkit.devices.ar_sink import SimulatedHeadset
-from labkit.devices.inputs import JoystickReading
-from labkit.devices.joystick_mapping import JoystickMapping
-from labkit.devices.robot.factory import make_robot
-from labkit.devices.wristband import SimulatedWristband
-from labkit.record.recorder import TrialRecorder
-from labkit.spec.channels import (
+from labkit.channels import (
     AR_SCENE,
     BELIEF,
     CHANNELS,
@@ -39,7 +32,14 @@ from labkit.spec.channels import (
     required_topics,
     validate_message,
 )
-from labkit.spec.protocol import bundled_protocol, load_protocol
+from labkit.clock import VirtualClock, WallClock
+from labkit.devices.ar_sink import SimulatedHeadset
+from labkit.devices.inputs import JoystickReading
+from labkit.devices.joystick_mapping import JoystickMapping
+from labkit.devices.robot.factory import make_robot
+from labkit.devices.wristband import SimulatedWristband
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.record.recorder import TrialRecorder
 from labkit.study.scheduler import DeadlineRule
 from labkit.study.trial import StopRequest, TrialDevices, TrialError, TrialSpec
 from labkit.study.trial_loop import run_trial

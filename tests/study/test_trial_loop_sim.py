@@ -9,14 +9,14 @@ import orjson
 import pytest
 from mcap.reader import make_reader
 
+from labkit.channels import PROMPT
 from labkit.clock import VirtualClock
 from labkit.devices.ar_sink import SimulatedHeadset
 from labkit.devices.robot.factory import make_robot
 from labkit.devices.wristband import SimulatedWristband
+from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.record.recorder import TrialRecorder
 from labkit.sim.participant import SimulatedParticipant
-from labkit.spec.channels import PROMPT
-from labkit.spec.protocol import bundled_protocol, load_protocol
 from labkit.study.trial import TrialDevices, TrialSpec
 from labkit.study.trial_loop import run_trial
 

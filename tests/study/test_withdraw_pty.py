@@ -37,15 +37,15 @@ import orjson
 import pytest
 from mcap.reader import make_reader
 
-from labkit.record.models import TrialState
-from labkit.record.study_folder import open_study
-from labkit.spec.channels import (
+from labkit.channels import (
     ASSISTANCE,
     DISTRACTOR_FRAME,
     DISTRACTOR_SCORE,
     ROBOT_STATE,
     TRIAL_EVENTS,
 )
+from labkit.record.models import TrialState
+from labkit.record.study_folder import open_study
 
 pexpect = pytest.importorskip("pexpect")
 
@@ -89,7 +89,7 @@ def _lenient_protocol(folder: Path) -> Path:
     leave the session waiting for a choice, with no trial to stop)."""
     import yaml
 
-    from labkit.spec.protocol import bundled_protocol
+    from labkit.protocol.model import bundled_protocol
 
     data = yaml.safe_load(bundled_protocol("demo-quick").read_text("utf-8"))
     data.setdefault("timing", {})["deadline"] = {"max_late": 100000, "hard_limit_ms": 10000}

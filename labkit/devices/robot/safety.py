@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from labkit.devices.robot.errors import CommandError
-from labkit.spec.workspace import DEFAULT_WORKSPACE_MAX, DEFAULT_WORKSPACE_MIN
+from labkit.protocol.workspace import DEFAULT_WORKSPACE_MAX, DEFAULT_WORKSPACE_MIN
 
 __all__ = [
     "DEFAULT_LIMITS",

@@ -63,14 +63,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from labkit.clock import VIRTUAL_EPOCH_NS
-from labkit.errors import RecordError
-from labkit.record.measures import trial_metrics
-from labkit.record.paths import inside
-from labkit.record.planned_trial import PlannedTrial
-from labkit.record.recorder import TrialRecorder
-from labkit.record.study_folder import create_study
-from labkit.spec.channels import (
+from labkit.channels import (
     ASSISTANCE,
     BELIEF,
     CLOCK_ANCHOR,
@@ -82,8 +75,15 @@ from labkit.spec.channels import (
     ROBOT_STATE,
     TRIAL_EVENTS,
 )
-from labkit.spec.protocol import bundled_protocol, parse_protocol
-from labkit.spec.tasks import rotvec_from_rpy
+from labkit.clock import VIRTUAL_EPOCH_NS
+from labkit.errors import RecordError
+from labkit.protocol.model import bundled_protocol, parse_protocol
+from labkit.protocol.tasks import rotvec_from_rpy
+from labkit.record.measures import trial_metrics
+from labkit.record.paths import inside
+from labkit.record.planned_trial import PlannedTrial
+from labkit.record.recorder import TrialRecorder
+from labkit.record.study_folder import create_study
 
 __all__ = [
     "CONDITIONS",

@@ -32,7 +32,7 @@ import yaml
 
 from labkit import bundled
 from labkit.errors import ProtocolError
-from labkit.spec.workspace import Workspace
+from labkit.protocol.workspace import Workspace
 
 __all__ = [
     "KNOWN_PROMPTS",
@@ -551,7 +551,7 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
 
 def _geometry_problems(data: dict[str, Any], marked: _Marked) -> None:
     """Start poses and goals inside the workspace; goals apart from each other and the start."""
-    from labkit.spec.tasks import state_point
+    from labkit.protocol.tasks import state_point
 
     box = Workspace.from_section(data.get("robot"))
     if not all(a < b for a, b in zip(box.min, box.max, strict=True)):

@@ -9,8 +9,8 @@ import jsonschema
 import numpy as np
 import pytest
 
+from labkit import channels as ch
 from labkit.errors import RecordError
-from labkit.spec import channels as ch
 
 REPO = Path(__file__).resolve().parents[2]
 

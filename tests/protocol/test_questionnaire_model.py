@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from labkit.errors import StudyError
-from labkit.spec.protocol import bundled_protocol, load_protocol
+from labkit.protocol.model import bundled_protocol, load_protocol
 
 Q = load_protocol(bundled_protocol("mullen2021")).questionnaire
 

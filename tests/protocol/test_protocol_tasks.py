@@ -7,8 +7,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from labkit.spec.protocol import bundled_protocol, load_protocol
-from labkit.spec.tasks import rotvec_from_rpy
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.protocol.tasks import rotvec_from_rpy
 
 MULLEN = load_protocol(bundled_protocol("mullen2021"))
 PLACING = MULLEN.task("placing")

@@ -204,7 +204,7 @@ def channel(topic: str) -> Channel:
     except KeyError:
         known = ", ".join(sorted(CHANNELS))
         raise UnknownTopicError(
-            f"no channel {topic!r} in labkit.spec.channels; known topics: {known}"
+            f"no channel {topic!r} in labkit.channels; known topics: {known}"
         ) from None
 
 

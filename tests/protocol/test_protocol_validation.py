@@ -10,13 +10,13 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from labkit.spec.protocol import (
+from labkit.protocol.model import (
     ProtocolValidationError,
     bundled_protocol,
     load_protocol,
     validate_protocol,
 )
-from labkit.spec.protocol_schema import ProtocolProblem, check_protocol_text
+from labkit.protocol.schema import ProtocolProblem, check_protocol_text
 
 REPO = Path(__file__).resolve().parents[2]
 DEMO = REPO / "protocols" / "demo-quick.yaml"

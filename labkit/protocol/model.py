@@ -1,6 +1,6 @@
 """The study protocol: a YAML file, validated, loaded into frozen dataclasses.
 
-:func:`load_protocol` reads a protocol file, checks it (see :mod:`labkit.spec.protocol_schema`)
+:func:`load_protocol` reads a protocol file, checks it (see :mod:`labkit.protocol.schema`)
 and returns a :class:`Protocol`, or raises :class:`ProtocolValidationError` listing every located
 problem. :func:`validate_protocol` returns the problems instead.
 
@@ -23,16 +23,16 @@ import numpy as np
 
 from labkit import bundled
 from labkit.errors import ProtocolError
-from labkit.spec.participant_id import DEFAULT_ID_PATTERN
-from labkit.spec.protocol_schema import (
+from labkit.protocol.participant_id import DEFAULT_ID_PATTERN
+from labkit.protocol.questionnaire import Item, Questionnaire, Scale
+from labkit.protocol.schema import (
     ProtocolProblem,
     ProtocolValidationError,
     check_protocol_text,
     read_protocol_text,
 )
-from labkit.spec.questionnaire import Item, Questionnaire, Scale
-from labkit.spec.tasks import Forgetting, Goal, Obstacle, Prompt, Task, state_point
-from labkit.spec.workspace import Workspace
+from labkit.protocol.tasks import Forgetting, Goal, Obstacle, Prompt, Task, state_point
+from labkit.protocol.workspace import Workspace
 
 __all__ = [
     "DEFAULT_DEMOGRAPHICS",
@@ -225,7 +225,7 @@ class Enrolment:
     ----------
     id_pattern : str
         Regular expression every participant id matches in full
-        (:func:`labkit.spec.participant_id.check_participant_id`).
+        (:func:`labkit.protocol.participant_id.check_participant_id`).
     """
 
     id_pattern: str = DEFAULT_ID_PATTERN
