@@ -291,44 +291,48 @@ def row_dots(rows, v):  # type: ignore[no-untyped-def]
     return out
 
 
+_EXP, _LOG2, _SIN, _COS = 0, 1, 2, 3
+
+
 @compiled
+def _from_libm(x, which):  # type: ignore[no-untyped-def]
+    """``exp``, ``log2``, ``sin`` or ``cos`` (``which``) of a 1-D array, from the C library."""
+    out = np.empty(x.shape[0])
+    for i in range(x.shape[0]):
+        v = x[i]
+        if which == _EXP:
+            out[i] = math.exp(v)
+        elif which == _LOG2:
+            out[i] = math.log2(v)
+        elif which == _SIN:
+            out[i] = math.sin(v)
+        else:
+            out[i] = math.cos(v)
+    return out
+
+
 def exp_of(x):  # type: ignore[no-untyped-def]
-    """``exp`` of a 1-D array, elementwise, from the C library.
+    """``exp`` of a 1-D float64 array, elementwise, from the C library.
 
     numpy's own float64 ``exp``, ``log``, ``sin``, ``cos`` and ``tanh`` have AVX2 and AVX-512
     versions that it picks by CPU, which need not round alike; these do not.
     """
-    out = np.empty(x.shape[0])
-    for i in range(x.shape[0]):
-        out[i] = math.exp(x[i])
-    return out
+    return _from_libm(x, _EXP)
 
 
-@compiled
 def log2_of(x):  # type: ignore[no-untyped-def]
-    """``log2`` of a 1-D array of positive numbers, elementwise, from the C library."""
-    out = np.empty(x.shape[0])
-    for i in range(x.shape[0]):
-        out[i] = math.log2(x[i])
-    return out
+    """``log2`` of a 1-D float64 array of positive numbers, elementwise, from the C library."""
+    return _from_libm(x, _LOG2)
 
 
-@compiled
 def sin_of(x):  # type: ignore[no-untyped-def]
-    """``sin`` of a 1-D array, elementwise, from the C library."""
-    out = np.empty(x.shape[0])
-    for i in range(x.shape[0]):
-        out[i] = math.sin(x[i])
-    return out
+    """``sin`` of a 1-D float64 array, elementwise, from the C library."""
+    return _from_libm(x, _SIN)
 
 
-@compiled
 def cos_of(x):  # type: ignore[no-untyped-def]
-    """``cos`` of a 1-D array, elementwise, from the C library."""
-    out = np.empty(x.shape[0])
-    for i in range(x.shape[0]):
-        out[i] = math.cos(x[i])
-    return out
+    """``cos`` of a 1-D float64 array, elementwise, from the C library."""
+    return _from_libm(x, _COS)
 
 
 def norm(v) -> float:  # type: ignore[no-untyped-def]

@@ -52,6 +52,11 @@ def test_the_tick_equals_its_own_source_bit_for_bit(seed: int) -> None:
         assert kernel.sq_distance(goals[0], s) == kernel.sq_distance.py_func(goals[0], s)
         assert _same(kernel.row_sq_norms(goals), kernel.row_sq_norms.py_func(goals))
         assert _same(kernel.log_of(belief), kernel.log_of.py_func(belief))
+        angles = goals.reshape(-1) * 10.0
+        for which in range(4):
+            values = np.abs(angles) + 1e-3 if which == 1 else angles
+            assert _same(kernel._from_libm(values, which),
+                         kernel._from_libm.py_func(values, which))
 
 
 @pytest.mark.parametrize("seed", range(2))
