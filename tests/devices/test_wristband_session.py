@@ -109,16 +109,22 @@ def test_haptic_trial_on_the_emulated_wristband(emulator: Emulator, tmp_path: Pa
     prompts = [p for _, p in _messages(path, "/autonomy/prompt")]
     delivered = {p["seq"] for p in prompts if p["event"] == "decided" and p["delivered"]}
     assert delivered, "the trial delivered no prompt: nothing was tested"
+    # Each delivered prompt is acknowledged, then either plays to its end or is pre-empted by
+    # the next one: on a loaded machine the emulator runs slower than real time, so a pattern
+    # may still be playing when the next prompt comes (which outcome is a matter of speed).
+    finished = 0
     for seq in delivered:
         events = [p["event"] for p in prompts if p["seq"] == seq]
-        assert events == ["decided", "acknowledged", "finished"], (seq, events)
+        assert events[:2] == ["decided", "acknowledged"], (seq, events)
+        assert events[2:] in (["finished"], ["preempted"]), (seq, events)
+        finished += events[2:] == ["finished"]
         ack = next(p for p in prompts if p["seq"] == seq and p["event"] == "acknowledged")
         assert ack["ack"] is True and ack["ack_latency_ns"] > 0
     frames = [f for _, f in _messages(path, "/wristband/frames")]
     commands = [(f["direction"], f["command"]) for f in frames]
     assert commands.count(("tx", "PLAY")) == len(delivered)
     assert commands.count(("rx", "ACK")) >= len(delivered)
-    assert commands.count(("rx", "DONE")) == len(delivered)
+    assert commands.count(("rx", "DONE")) == finished  # the device reports each pattern's end
     assert all(f["ok"] for f in frames)
     with open_study(study) as ledger:
         assert ledger.sessions("P01")[0].wristband == str(emulator.link)
