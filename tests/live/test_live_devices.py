@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 import time
@@ -22,7 +23,10 @@ def test_devices_check_prints_the_page_url_and_a_qr_code() -> None:
     url = line.split()[-1]
     assert url.startswith("http://127.0.0.1:") and "?token=" in url
     assert sum("█" in x for x in result.output.splitlines()) > 10  # the QR code
-    assert "AR headset" in result.output and "not connected yet, not calibrated" in result.output
+    # The table wraps a long cell at the console's width (which an earlier test in the same
+    # process may have set): read the cells' words without the borders and line breaks.
+    words = " ".join(re.sub(r"[│┃]", " ", result.output).split())
+    assert "AR headset" in words and "not connected yet, not calibrated" in words
 
 
 def test_devices_check_waits_for_a_headset_and_reports_its_calibration() -> None:
