@@ -15,7 +15,10 @@ SDL's dummy video driver unless ``SDL_VIDEODRIVER`` says otherwise) is:
 
 The modes run interleaved, round after round, so a change in the machine's other load affects
 all of them alike; the load average is printed before and after. Lateness is the tick's start
-minus its deadline (the loop's scheduler). Goal: p99 <= 0.5 ms and p99.9 <= 2 ms.
+minus its deadline (the loop's scheduler). Goal: p99 <= 0.5 ms and p99.9 <= 2 ms. The last
+column is the window's frame rate (frames over the seconds it drew them; goal: the protocol's
+60 Hz), which a loaded machine lowers: the test suite checks only that frames arrive, this
+benchmark says how many.
 """
 
 from __future__ import annotations
@@ -78,6 +81,8 @@ class _ThreadedScreen:
         self._stop = threading.Event()
         self._ready = threading.Event()
         self.frames = 0
+        #: Seconds from the first frame to the last (the render thread's life).
+        self.render_s = 0.0
         #: CPU time of each frame on the render thread (it holds the interpreter lock for
         #: most of it), nanoseconds.
         self.frame_cpu_ns: list[int] = []
@@ -114,6 +119,7 @@ class _ThreadedScreen:
                 next_ns = start_ns + round(self.frames * period_ns)
                 time.sleep(max(0.0, (next_ns - time.monotonic_ns()) / 1e9))
         finally:
+            self.render_s = (time.monotonic_ns() - start_ns) / 1e9
             screen.close()
 
 
@@ -128,8 +134,9 @@ def run_segment(
     core or a thread holding the interpreter lock, and what remains is what the design costs.
 
     Returns a dict: ``lateness_ns`` (array), ``skipped``, ``frames`` (drawn by the window;
-    ``none``: stepped by the loop), ``recorded_frames`` (in the recording) and, for ``thread``,
-    ``frame_cpu_ns`` (the render thread's CPU per frame).
+    ``none``: stepped by the loop), ``frame_s`` (the wall seconds those frames span: the
+    render thread's life, or the trial's), ``recorded_frames`` (in the recording) and, for
+    ``thread``, ``frame_cpu_ns`` (the render thread's CPU per frame).
     """
     from labkit.clock import WallClock
     from labkit.devices.ar_sink import SimulatedHeadset
@@ -184,7 +191,9 @@ def run_segment(
             try:
                 loop = TrialLoop(spec, devices, recorder, clock, deadline_rule=never,
                                  realtime=realtime)
+                trial_started = time.monotonic()
                 loop.run()
+                trial_s = time.monotonic() - trial_started
             finally:
                 summary = recorder.close()
         finally:
@@ -196,6 +205,7 @@ def run_segment(
     recorded = summary.message_counts.get(DISTRACTOR_FRAME, 0)
     return {"lateness_ns": scheduler.lateness_ns.copy(), "skipped": scheduler.skipped,
             "frames": threaded.frames if threaded is not None else recorded,
+            "frame_s": threaded.render_s if threaded is not None else trial_s,
             "recorded_frames": recorded,
             "frame_cpu_ns": threaded.frame_cpu_ns if threaded is not None else []}
 
@@ -227,16 +237,18 @@ def main(quick: bool) -> None:
                     mode, segment_s, Path(tmp) / str(r), realtime=priority == "fifo"
                 ))
     print(f"{'window':<8} {'loop':<7} {'ticks':>6} {'p50 us':>7} {'p99 us':>7} {'p99.9 us':>9} "
-          f"{'max us':>8} {'>5ms':>5} {'skipped':>7} {'frames':>6}")
+          f"{'max us':>8} {'>5ms':>5} {'skipped':>7} {'frames':>6} {'fps':>5}")
     for (mode, priority), runs in results.items():
         stats = lateness_summary(
             np.concatenate([run["lateness_ns"] for run in runs]),
             skipped=sum(run["skipped"] for run in runs),
         )
         frames = sum(run["frames"] for run in runs)
+        fps = frames / max(sum(run["frame_s"] for run in runs), 1e-9)
         print(f"{mode:<8} {priority:<7} {stats.ticks:>6} {stats.p50_ns / 1e3:>7.1f} "
               f"{stats.p99_ns / 1e3:>7.1f} {stats.p999_ns / 1e3:>9.1f} "
-              f"{stats.max_ns / 1e3:>8.1f} {stats.over_5ms:>5} {stats.skipped:>7} {frames:>6}")
+              f"{stats.max_ns / 1e3:>8.1f} {stats.over_5ms:>5} {stats.skipped:>7} {frames:>6} "
+              f"{fps:>5.1f}")
     cpu = np.concatenate([
         np.asarray(run["frame_cpu_ns"], float)
         for (mode, _), runs in results.items() if mode == "thread" for run in runs
