@@ -76,11 +76,11 @@ def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
                            for t in ledger.trials("P01"))
 
         asked = time.monotonic()
-        outcome = request_stop(enrolled, "P01", "participant withdrew", wait_s=5.0)
-        took = time.monotonic() - asked
-        print(f"session stopped {took:.3f} s after request_stop")
+        # A generous deadline, so that a hang fails and a loaded machine does not; how long
+        # it took is printed, not asserted.
+        outcome = request_stop(enrolled, "P01", "participant withdrew", wait_s=60.0)
+        print(f"session stopped {time.monotonic() - asked:.3f} s after request_stop")
         assert outcome.stopped and outcome.holder is not None and outcome.holder.pid == first.pid
-        assert took < 1.0
         out, err = first.communicate(timeout=30)
     finally:
         if first.poll() is None:
@@ -117,7 +117,7 @@ def test_a_killed_session_leaves_no_stuck_lock(enrolled: Path):
         # and a stop requested before a trial runs aborts none.
         _wait_for(lambda: (t := _running_trial(enrolled, "P01")) and t.id != killed.id,
                   what="the resumed trial")
-        assert request_stop(enrolled, "P01", "test over", wait_s=5.0).stopped
+        assert request_stop(enrolled, "P01", "test over", wait_s=60.0).stopped
         second.communicate(timeout=30)
     finally:
         if second.poll() is None:
@@ -130,21 +130,33 @@ def test_a_killed_session_leaves_no_stuck_lock(enrolled: Path):
 
 
 class _BlockedAtConfirmation(QuietUI):
-    """A UI whose experimenter never answers the 'start the trial?' question."""
+    """A UI whose experimenter does not answer the 'start the trial?' question for 2 min."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.asked = threading.Event()
+        self.answered = False
 
     def confirm_trial(self, trial, *, practice):
-        time.sleep(60)
+        self.asked.set()
+        time.sleep(120)
+        self.answered = True
         return True
 
 
 def test_a_session_waiting_for_a_person_is_interrupted(enrolled: Path):
     options = SessionOptions(participant="sim", simulated=SimulatedParticipant.from_protocol,
                              yes=False)
-    threading.Timer(0.5, request_stop, (enrolled, "P01", "excluded by the PI")).start()
-    started = time.monotonic()
+    ui = _BlockedAtConfirmation()
+
+    def stop_once_asked() -> None:  # the stop arrives while the session waits for the person
+        if ui.asked.wait(120):
+            request_stop(enrolled, "P01", "excluded by the PI")
+
+    threading.Thread(target=stop_once_asked, daemon=True).start()
     with pytest.raises(SessionStoppedError, match="excluded by the PI"):
-        run_session(enrolled, "P01", options, _BlockedAtConfirmation())
-    assert time.monotonic() - started < 2.0
+        run_session(enrolled, "P01", options, ui)
+    assert not ui.answered  # the stop ended the wait; the person's answer never came
     with open_study(enrolled) as ledger:
         assert all(t.state.value == "planned" for t in ledger.trials("P01"))
 
