@@ -8,6 +8,9 @@ Prints what the recording contract asks to measure (issue 3; quoted in data_sche
   the writer thread closes chunks every 0.1 s — and, for contrast, the stall of finishing a
   chunk with the ``mcap`` package's ``Writer`` on the calling thread;
 * the cost of ``fsync`` on chunk close, and of SQLite ``synchronous=FULL`` vs ``NORMAL``;
+* what a real SIGKILL of a 1 kHz writer loses (its last wall-clock stamp minus the last one
+  that survives :func:`~labkit.record.recover.recover`; the recorder's design bound is about
+  ``chunk_max_age_s`` = 0.1 s plus a wake-up, and a loaded machine's stalls add to it);
 * zstd vs lz4 on a chunk of recorded messages: ratio and MB/s.
 """
 
@@ -15,8 +18,13 @@ from __future__ import annotations
 
 import io
 import os
+import random
+import signal
 import struct
+import subprocess
+import sys
 import tempfile
+import textwrap
 import time
 from pathlib import Path
 
@@ -194,6 +202,53 @@ def _sqlite_synchronous(folder: Path, commits: int) -> None:
               f"{_pct(costs)}")
 
 
+_KILLED_WRITER = textwrap.dedent("""
+    import sys, time
+    from labkit.record.recorder import TrialRecorder
+    meta = dict(study="bench", participant="P00", session=1, condition="gui", task="placing",
+                trial=1, protocol_sha256="0" * 64, seed=0)
+    rec = TrialRecorder(sys.argv[1], metadata=meta, chunk_max_age_s=0.1)
+    next_ns, tick = time.time_ns(), 0
+    while True:  # a 1 kHz loop writing a tick's messages, stamped with the wall clock
+        rec.write_many(time.time_ns(), [
+            ("/control/tick", {"tick": tick, "scheduled_ns": next_ns, "actual_ns": next_ns,
+                               "lateness_ns": 0}),
+            ("/autonomy/belief", {"tick": tick, "belief": [0.25] * 4, "updated": True}),
+            ("/robot/state", {"tick": tick, "state": [0.1, 0.2], "position_m": [0.1, 0.2, 0]}),
+        ])
+        tick += 1
+        next_ns += 1_000_000
+        while time.time_ns() < next_ns:
+            time.sleep(0.0002)
+""")
+
+
+def _sigkill_loss(folder: Path, kills: int) -> None:
+    from labkit.record.recover import recover
+
+    rng = random.Random(0)
+    lost_ms = []
+    for k in range(kills):
+        path = folder / f"killed-{k}.mcap"
+        child = subprocess.Popen([sys.executable, "-c", _KILLED_WRITER, str(path)])
+        try:
+            deadline = time.monotonic() + 60
+            while (not path.exists() or path.stat().st_size < 40_000) \
+                    and time.monotonic() < deadline:
+                time.sleep(0.05)
+            time.sleep(rng.uniform(0.2, 1.0))  # an arbitrary moment between chunk closes
+            killed_ns = time.time_ns()
+            os.kill(child.pid, signal.SIGKILL)
+        finally:
+            child.wait(timeout=60)
+        report = recover(path)
+        last_ns = report.last_log_time_ns
+        lost_ms.append(float("inf") if last_ns is None else (killed_ns - last_ns) / 1e6)
+    print(f"  SIGKILL of a 1 kHz writer (chunk_max_age_s 0.1), {kills} kills: lost "
+          f"min {min(lost_ms):.0f}, median {float(np.median(lost_ms)):.0f}, "
+          f"max {max(lost_ms):.0f} ms of messages")
+
+
 def _compression(n: int) -> None:
     from labkit.record.mcap_writer import Op, compressor
 
@@ -233,5 +288,6 @@ def main(quick: bool) -> None:
         print("durability:")
         _fsync_cost(folder, 5 if quick else 50)
         _sqlite_synchronous(folder, 20 if quick else 300)
+        _sigkill_loss(folder, 2 if quick else 12)
         print("compression:")
         _compression(1 << 18 if quick else 1 << 20)

@@ -12,5 +12,6 @@ def test_recorder_benchmark_prints_its_table(capsys: pytest.CaptureFixture[str])
     recorder.main(quick=True)
     out = capsys.readouterr().out
     for needle in ("write(),", "sustained", "write_many()", "mcap.Writer", "fsync on",
-                   "synchronous=FULL", "zstd level 1", "lz4 level 0"):
+                   "synchronous=FULL", "SIGKILL of a 1 kHz writer", "zstd level 1",
+                   "lz4 level 0"):
         assert needle in out, needle

@@ -206,10 +206,14 @@ _KILLED_WRITER = textwrap.dedent("""
     meta = dict(study="s", participant="P01", session=1, condition="gui", task="placing",
                 trial=1, protocol_sha256="0" * 64, seed=7)
     rec = TrialRecorder(sys.argv[1], metadata=meta, chunk_max_age_s=float(sys.argv[2]))
+    pause_after = int(sys.argv[3]) if len(sys.argv) > 3 else -1
     period_ns = 1_000_000
     next_ns = time.time_ns()
     tick = 0
     while True:  # a 1 kHz loop writing 5 messages a tick, stamped with the wall clock
+        if tick == pause_after:  # then it stops writing, as a trial waiting for a person
+            print("paused", flush=True)
+            time.sleep(3600)
         now = time.time_ns()
         rec.write_many(now, [
             ("/control/tick", {"tick": tick, "scheduled_ns": next_ns, "actual_ns": now,
@@ -228,9 +232,11 @@ _KILLED_WRITER = textwrap.dedent("""
 
 
 @pytest.mark.slow
-def test_sigkill_loses_at_most_a_quarter_second_and_recover_keeps_the_rest(
+def test_sigkill_mid_write_loses_only_the_open_chunk_and_recover_keeps_the_rest(
     tmp_path: Path,
 ) -> None:
+    """A kill at an arbitrary moment of a 1 kHz writer; how much it loses in wall time (the
+    design's ~0.1 s, more on a loaded machine) is measured by ``labkit bench recorder``."""
     path = tmp_path / "killed.mcap"
     child = subprocess.Popen([sys.executable, "-c", _KILLED_WRITER, str(path), "0.1"])
     try:
@@ -241,7 +247,7 @@ def test_sigkill_loses_at_most_a_quarter_second_and_recover_keeps_the_rest(
         killed_at_ns = time.time_ns()
         os.kill(child.pid, signal.SIGKILL)
     finally:
-        child.wait(timeout=10)
+        child.wait(timeout=60)
     assert child.returncode == -signal.SIGKILL
     before = hashlib.sha256(path.read_bytes()).hexdigest()
 
@@ -251,10 +257,34 @@ def test_sigkill_loses_at_most_a_quarter_second_and_recover_keeps_the_rest(
     lost_window_s = (killed_at_ns - report.last_log_time_ns) / 1e9
     print(f"SIGKILL lost window: {lost_window_s * 1000:.0f} ms "
           f"({report.message_count} messages kept)")
-    assert 0 <= lost_window_s <= 0.25
+    assert lost_window_s >= 0
     counts = report.message_counts
     assert len({counts[t] for t in (ch.CONTROL_TICK, ch.BELIEF, ch.ROBOT_STATE)}) == 1
     # The rebuilt file is complete and indexed: the mcap package's seeking reader reads it.
     rebuilt = scan_mcap(report.output)
     assert rebuilt.complete, rebuilt.problems
     assert len(_read_back(report.output)) == report.message_count
+
+
+@pytest.mark.slow
+def test_a_writer_that_goes_quiet_closes_its_chunk_by_age_so_a_kill_loses_nothing(
+    tmp_path: Path,
+) -> None:
+    """The bound on a SIGKILL's loss, without timing: once the loop stops writing, the open
+    chunk (far below ``chunk_max_bytes``) reaches the file by its age alone."""
+    path = tmp_path / "quiet.mcap"
+    ticks = 300  # 1,500 messages: a fraction of a 1 MiB chunk
+    child = subprocess.Popen([sys.executable, "-c", _KILLED_WRITER, str(path), "0.1",
+                              str(ticks)], stdout=subprocess.PIPE, text=True)
+    try:
+        assert child.stdout is not None and child.stdout.readline() == "paused\n"
+        deadline = time.monotonic() + 60  # generous: a hang fails, a loaded machine does not
+        while sum(scan_mcap(path).counts.values()) < 5 * ticks:
+            assert time.monotonic() < deadline, "the quiet writer never closed its chunk"
+            time.sleep(0.05)
+        os.kill(child.pid, signal.SIGKILL)
+    finally:
+        child.kill()
+        child.wait(timeout=60)
+    report = recover(path)
+    assert not report.complete_before and report.message_count == 5 * ticks
