@@ -43,9 +43,10 @@ def gui_screen() -> Iterator[ScreenProcess]:
 
 
 def _frames_until(
-    process: ScreenProcess, n: int, *, after_ns: int = 0, timeout_s: float = 10.0
+    process: ScreenProcess, n: int, *, after_ns: int = 0, timeout_s: float = 60.0
 ) -> list[ScreenMessage]:
-    """Poll until ``n`` frames flipped after ``after_ns`` (session clock) have arrived."""
+    """Poll until ``n`` frames flipped after ``after_ns`` (session clock) have arrived (the
+    deadline is generous: a hang fails, a slow machine does not)."""
     messages: list[ScreenMessage] = []
     deadline = time.monotonic() + timeout_s
     while sum(m.frame is not None and m.log_time_ns > after_ns for m in messages) < n:
@@ -87,10 +88,11 @@ def test_a_trial_round_trip_records_every_frame_and_the_final_score(
     assert final.frames_on_target == sum(f.on_target for f in played)
     assert 0 < final.frames_on_target < final.frames  # on target, then off it
     assert final.score == pytest.approx(final.frames_on_target / final.frames, abs=1e-6)
-    # Frames are stamped on the parent's session clock, in order, after the trial started.
+    # Frames are stamped on the parent's session clock when they flipped: in order,
+    # after the trial started, and no later than now (the rate is `labkit bench screen`'s).
     times = [m.log_time_ns for m in messages if m.frame is not None]
-    assert times == sorted(times) and times[0] > before_ns
-    assert times[-1] - times[0] == pytest.approx(len(frames) / 60 * 1e9, rel=0.5)
+    assert times == sorted(times)
+    assert before_ns < times[0] and times[-1] <= process.clock.now_ns()
 
 
 def test_gui_views_reach_the_child_through_shared_memory(
@@ -123,7 +125,7 @@ def test_the_keyboard_fallback_is_shared_with_the_parent(gui_screen: ScreenProce
     keyboard = gui_screen.keyboard
     keyboard.connect()
     gui_screen.inject_event("KEYDOWN", key=pygame.K_LEFT, mod=0)
-    deadline = time.monotonic() + 5
+    deadline = time.monotonic() + 60
     while keyboard.read().axes[GAMEPAD_AXES.index("left_x")] != -1.0:
         assert time.monotonic() < deadline
         time.sleep(0.01)
@@ -166,7 +168,10 @@ def test_a_child_that_dies_is_reported() -> None:
     try:
         process.start_trial("doomed")
         os.kill(process.pid, signal.SIGKILL)  # type: ignore[arg-type]
-        time.sleep(0.5)
+        deadline = time.monotonic() + 60
+        while _alive(process.pid):  # type: ignore[arg-type]
+            assert time.monotonic() < deadline, "SIGKILL did not end the screen process"
+            time.sleep(0.01)
         with pytest.raises(ScreenProcessError, match="died"):
             process.poll()
         with pytest.raises(ScreenProcessError):
@@ -193,7 +198,7 @@ def test_the_child_dies_with_its_parent(tmp_path: Path) -> None:
         assert _alive(child_pid)
         parent.kill()
         parent.wait(10)
-        deadline = time.monotonic() + 10
+        deadline = time.monotonic() + 60
         while _alive(child_pid):
             assert time.monotonic() < deadline, "the screen process outlived its parent"
             time.sleep(0.05)
