@@ -401,6 +401,36 @@ def test_core_topics_are_present_in_every_condition(tmp_path: Path) -> None:
         assert (AR_SCENE in topics) == condition.has("ar")
 
 
+class _StopAfterFrames:
+    """A screen process, seen by the loop, that asks for the trial's end once ``n`` frames
+    and ``n`` GUI views have passed (events, not a duration: a loaded machine is slower)."""
+
+    def __init__(self, screen, stop: StopRequest, n: int) -> None:
+        self._screen, self._stop, self._n = screen, stop, n
+        self.frames = self.views = 0
+
+    def start_trial(self, *names) -> None:
+        self._screen.start_trial(*names)
+
+    def poll(self):
+        messages = self._screen.poll()
+        self.frames += sum(m.frame is not None for m in messages)
+        self._check()
+        return messages
+
+    def show_gui(self, view) -> None:
+        self._screen.show_gui(view)
+        self.views += 1
+        self._check()
+
+    def stop(self):
+        return self._screen.stop()
+
+    def _check(self) -> None:
+        if self.frames >= self._n and self.views >= self._n:
+            self._stop.set("enough frames")
+
+
 @pytest.mark.slow
 def test_an_external_screen_process_is_started_polled_and_recorded(tmp_path: Path) -> None:
     from labkit.devices.distractor.process import ScreenProcess, ScreenSpec
@@ -412,18 +442,22 @@ def test_an_external_screen_process_is_started_polled_and_recorded(tmp_path: Pat
     meta = dict(study="s", participant="P01", session=1, condition="gui", task="sorting",
                 trial=1, protocol_sha256="0" * 64, seed=1)
     lenient = DeadlineRule(max_late=10**6, hard_limit_ns=10**10)
-    with ScreenProcess(spec, clock) as screen, make_robot("sim", clock=clock) as robot, \
+    stop = StopRequest()
+    with ScreenProcess(spec, clock) as process, make_robot("sim", clock=clock) as robot, \
             TrialRecorder(tmp_path / "s.mcap", metadata=meta) as recorder:
         hand = SteeringHand(robot, PROTOCOL.task("sorting"))
+        screen = _StopAfterFrames(process, stop, 5)
+        # The time limit is only a generous deadline: the trial ends once 5 frames came back.
         result = run_trial(
-            TrialSpec(PROTOCOL, "sorting", "gui", seed=1, time_limit_s=1.5, end_at_goal=False),
+            TrialSpec(PROTOCOL, "sorting", "gui", seed=1, time_limit_s=120, end_at_goal=False),
             TrialDevices(robot, joystick=hand, screen=screen, gui_screen=screen.show_gui),
-            recorder, clock, deadline_rule=lenient, close_recorder=True)
+            recorder, clock, deadline_rule=lenient, close_recorder=True, stop=stop)
     counts = Counter(t for t, _, _ in _messages(tmp_path / "s.mcap"))
-    assert result.end_reason == "time_limit"
-    # The screen paces itself at 60 Hz (fewer frames when a loaded machine starves it).
-    assert 5 <= counts[DISTRACTOR_FRAME] <= 100, counts
-    assert counts[GUI_STATE] >= 5, counts
+    assert result.end_reason == "experimenter", result.end_reason
+    # Every frame the loop polled is recorded, and every GUI view it drew (how many a
+    # second the screen draws is `labkit bench screen`'s).
+    assert counts[DISTRACTOR_FRAME] >= screen.frames >= 5, counts
+    assert counts[GUI_STATE] == screen.views >= 5, counts
     scores = [orjson.loads(d) for t, _, d in _messages(tmp_path / "s.mcap")
               if t == "/distractor/score"]
     assert scores and scores[-1]["final"] is True
