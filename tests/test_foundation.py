@@ -77,7 +77,12 @@ def test_wall_clock_is_anchored_to_utc():
     import time
 
     clock = WallClock()
-    assert abs(clock.now_ns() - time.time_ns()) < 50_000_000  # within 50 ms of the system clock
+    # Between two readings of the system clock, however long a loaded machine takes between
+    # them (the 50 ms allow for the system clock being slewed against the monotonic one).
+    before = time.time_ns()
+    now = clock.now_ns()
+    after = time.time_ns()
+    assert before - 50_000_000 <= now <= after + 50_000_000
     start = clock.now_ns()
     clock.sleep_until(start + 2_000_000)
     assert clock.now_ns() - start >= 2_000_000

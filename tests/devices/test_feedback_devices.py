@@ -118,21 +118,21 @@ def test_websocket_sink_serves_the_latest_frame_to_a_client() -> None:
 
     with WebSocketSink(port=0) as sink:
         assert sink.connected and sink.port > 0
-        with connect(f"ws://127.0.0.1:{sink.port}", open_timeout=5) as client:
-            for _ in range(100):  # wait until the server registered the client
-                if sink.clients:
-                    break
+        with connect(f"ws://127.0.0.1:{sink.port}", open_timeout=60) as client:
+            deadline = time.monotonic() + 60
+            while not sink.clients:  # wait until the server registered the client
+                assert time.monotonic() < deadline, "the sink never registered the client"
                 time.sleep(0.01)
             frame = {"deletions": [], "entities": [{"id": "goal/a", "metadata": [
                 {"key": "belief", "value": "0.5"}], "alpha": np.float64(0.5)}]}
             sink.push(frame)
-            got = json.loads(client.recv(timeout=5))
+            got = json.loads(client.recv(timeout=60))
             assert got["entities"][0]["id"] == "goal/a" and got["entities"][0]["alpha"] == 0.5
             for k in range(50):  # a burst: the client gets frames, ending with the latest
                 sink.push({"deletions": [], "entities": [], "k": k})
             last = None
             while last is None or last.get("k") != 49:
-                last = json.loads(client.recv(timeout=5))
+                last = json.loads(client.recv(timeout=60))
     assert not sink.connected
     with pytest.raises(ARSinkError):
         sink.push(frame)

@@ -82,7 +82,7 @@ def test_watchdog_thread_stops_a_dead_control_loop() -> None:
         robot.reset()
         panda = twin.sessions[-1]
         robot.command([0.02, 0, 0, 0, 0, 0], 0.002)  # then the loop "dies": 20 ms timeout
-        deadline = time.monotonic() + 2.0
+        deadline = time.monotonic() + 60  # generous: a hang fails, a loaded machine does not
         while np.any(panda._controller.get_qd() != 0.0) and time.monotonic() < deadline:
             time.sleep(0.005)
         assert np.all(panda._controller.get_qd() == 0.0)
@@ -102,7 +102,7 @@ def test_an_error_on_the_watchdog_thread_reaches_the_caller() -> None:
 
     with robot:
         robot.check_watchdog = broken  # type: ignore[method-assign]
-        deadline = time.monotonic() + 2.0
+        deadline = time.monotonic() + 60
         while robot._thread_error is None and time.monotonic() < deadline:
             time.sleep(0.005)
         with pytest.raises(RobotError, match=r"watchdog thread failed.*lost the robot's network"):

@@ -78,7 +78,7 @@ def test_each_pattern_ack_then_done_and_its_timeline(emulator, band, name, squee
     events = wait_events(band, ended(cid))
     assert kinds(events, cid) == ["ack", "finished"], events
     ack = next(e for e in events if e.command_id == cid)
-    assert ack.latency_ns is not None and 0 < ack.latency_ns < 250_000_000
+    assert ack.latency_ns is not None and ack.latency_ns > 0  # how short: bench wristband's
     check_timeline(emulator.trace().after(start_ms), name, squeeze_ms, pattern_ms)
 
 

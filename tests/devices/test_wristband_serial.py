@@ -59,9 +59,11 @@ def test_ack_then_done_and_preemption(twin: PtyTwin):
 
 def test_heartbeat_keeps_the_failsafe_away(twin: PtyTwin):
     with SerialWristband(twin.path, heartbeat_s=0.2) as band:
-        time.sleep(2.5)
-        pings = [f for _, f in band.take_frames() if f.get("command") == "PING"]
-        assert len(pings) >= 8
+        pings, deadline = [], time.monotonic() + 60  # 8 heartbeats, however slow the machine
+        while len(pings) < 8:
+            assert time.monotonic() < deadline, pings
+            time.sleep(0.1)
+            pings += [f for _, f in band.take_frames() if f.get("command") == "PING"]
         assert band.latency_ns is not None
     assert twin.twin is not None and twin.twin.safe_events == []
 
