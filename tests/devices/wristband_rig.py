@@ -8,6 +8,7 @@ simulated milliseconds.
 
 from __future__ import annotations
 
+import fcntl
 import importlib.util
 import os
 import shutil
@@ -48,8 +49,13 @@ def require_firmware_builds() -> None:
             _built["ok"] = False
             _built["why"] = f"firmware toolchain missing: {', '.join(missing)} (see .ci/run)"  # type: ignore[assignment]
         else:
-            run = subprocess.run(["make", "-s", "-C", str(FIRMWARE), "avr", "native", "emu-build"],
-                                 capture_output=True, text=True, check=False)
+            # One build at a time into firmware/build: pytest-xdist's workers each get here,
+            # and the second finds the first's build up to date.
+            (FIRMWARE / "build").mkdir(exist_ok=True)
+            with open(FIRMWARE / "build" / ".tests-make.lock", "w") as lock:
+                fcntl.flock(lock, fcntl.LOCK_EX)
+                run = subprocess.run(["make", "-s", "-C", str(FIRMWARE), "avr", "native",
+                                      "emu-build"], capture_output=True, text=True, check=False)
             _built["ok"] = run.returncode == 0
             _built["why"] = f"make -C firmware failed:\n{run.stdout}{run.stderr}"  # type: ignore[assignment]
     require_external(_built["ok"], str(_built.get("why", "")))
