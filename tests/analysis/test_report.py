@@ -21,8 +21,15 @@ def study(tmp_path_factory) -> Path:
     return build_study(tmp_path_factory.mktemp("synthetic") / "study")
 
 
-def test_plan_runs_on_the_study_and_finds_the_built_in_effect(study: Path) -> None:
-    result = analyse_study(study)
+@pytest.fixture(scope="module")
+def analysed(study: Path):
+    """The plan's analysis of the study, once per module (tests only read it)."""
+    return analyse_study(study)
+
+
+@pytest.mark.slow
+def test_plan_runs_on_the_study_and_finds_the_built_in_effect(analysed) -> None:
+    result = analysed
     assert result.context["participants"] == ["P01", "P02", "P03", "P04", "P05"]  # P06 excluded
     assert result.context["trials_analysed"] == 20 and result.context["practice_trials"] == 5
     # P02's aborted attempt and everything of the excluded P06 are counted as left out
@@ -40,8 +47,9 @@ def test_plan_runs_on_the_study_and_finds_the_built_in_effect(study: Path) -> No
     assert result.reliability.query("condition == 'all'")["alpha"].min() > 0.7
 
 
-def test_report_is_self_contained_and_has_every_section(study: Path, tmp_path: Path) -> None:
-    result = analyse_study(study)
+@pytest.mark.slow
+def test_report_is_self_contained_and_has_every_section(analysed, tmp_path: Path) -> None:
+    result = analysed
     files = write_report(result, tmp_path / "report")
     page = files.html.read_text()
     assert page.count("data:image/png;base64,") == 2
@@ -75,6 +83,7 @@ def test_report_is_self_contained_and_has_every_section(study: Path, tmp_path: P
     assert all(f.exists() for f in files.figures) and len(files.figures) == 4
 
 
+@pytest.mark.slow
 def test_notes_only_with_the_flag(study: Path, tmp_path: Path) -> None:
     files = write_report(analyse_study(study, include_notes=True, min_cell=1), tmp_path / "n")
     text = files.markdown.read_text()
@@ -83,6 +92,7 @@ def test_notes_only_with_the_flag(study: Path, tmp_path: Path) -> None:
     assert "job 1" in text  # ...and with cells of one, free text is a cell like any other
 
 
+@pytest.mark.slow
 def test_simulated_study_is_labelled_in_title_figures_and_json(tmp_path: Path) -> None:
     folder = build_study(tmp_path / "sim", simulated=True)
     result = analyse_study(folder)
@@ -94,6 +104,7 @@ def test_simulated_study_is_labelled_in_title_figures_and_json(tmp_path: Path) -
     assert json.loads(files.json.read_text())["simulated"] is True
 
 
+@pytest.mark.slow
 def test_analyze_command_prints_the_main_table_and_json(study: Path, tmp_path: Path) -> None:
     runner = CliRunner()
     result = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "r")])
