@@ -86,6 +86,7 @@ def _no_overlap(figure) -> None:
                     assert not text_box.overlaps(line_box), "stars cross another bracket"
 
 
+@pytest.mark.slow
 def test_objective_figure_axes_units_order_legend_and_brackets(tmp_path, artifacts_dir) -> None:
     data = _study()
     tables = _pairs(data, "measure", "value")
