@@ -11,6 +11,26 @@ import pytest
 
 
 @pytest.fixture
+def lenient_protocol(tmp_path: Path) -> Path:
+    """demo-quick with a deadline rule no stall of a shared CI machine trips and a time limit
+    (120 s) no slow start of a window, a key press or a stopping command reaches: a test that
+    stops a person's running trial must find it still running (a deadline_missed abort or the
+    9.5 s limit just before the stop would leave the session waiting for a choice, with no
+    trial to stop)."""
+    import yaml
+
+    from labkit.spec.protocol import bundled_protocol
+
+    data = yaml.safe_load(bundled_protocol("demo-quick").read_text("utf-8"))
+    data.setdefault("timing", {})["deadline"] = {"max_late": 100000, "hard_limit_ms": 10000}
+    for task in data["tasks"]:
+        task["end"]["time_limit_s"] = 120
+    path = tmp_path / "demo-quick-lenient.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False), "utf-8")
+    return path
+
+
+@pytest.fixture
 def person_session(x_display) -> Callable[[Path], tuple[Any, dict[str, str]]]:
     """``person_session(study)``: P01's ``labkit session run`` in a pseudo-terminal (pexpect),
     the keyboard fallback in its window on the private X server, the wall clock with

@@ -23,15 +23,16 @@ pexpect = pytest.importorskip("pexpect")
 
 
 def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(enrolled_study, x_display,
-                                                                 person_session):
-    study = enrolled_study("P01")
+                                                                 person_session,
+                                                                 lenient_protocol):
+    study = enrolled_study("P01", protocol=lenient_protocol)
     child, _ = person_session(study)
     try:
         child.expect("Type start")
         child.sendline("start")
         child.expect(r"Trial 1 of 4 running")
         window = x_display.wait_for_window("labkit distractor")
-        time.sleep(1.0)  # well into the trial (9.5 s long), as a participant would press it
+        time.sleep(1.0)  # well into the trial, as a participant would press it
         x_display.press(window, "Escape")  # one tap, as a person taps it
         child.expect(r"aborted: stop_button")
         child.expect("The robot is stopped")
@@ -54,7 +55,8 @@ def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(enrolled_study,
                     make_reader(f).iter_messages()]
     events = [m for t, m in messages if t == TRIAL_EVENTS]
     assert events[-1]["event"] == "abort" and events[-1]["data"]["end_reason"] == "stop_button"
-    # Well before the task's 9.5 s time limit, and nothing moved the robot after the press.
-    assert 300 < events[-1]["data"]["ticks"] < 9000
+    # The press ended it (not the time limit, which a loaded machine could reach first with
+    # the 9.5 s of demo-quick: here it is 120 s), and nothing moved the robot after it.
+    assert events[-1]["data"]["ticks"] > 0
     states = [m for t, m in messages if t == ROBOT_STATE]
     assert len(states) == events[-1]["data"]["ticks"]

@@ -83,30 +83,12 @@ def _messages(path: Path) -> list[tuple[str, int, dict]]:
                 for _, c, m in make_reader(f).iter_messages()]
 
 
-def _lenient_protocol(folder: Path) -> Path:
-    """demo-quick with a deadline rule no stall of a shared CI machine trips and a time limit
-    no slow start of the stopping command reaches: the trial must still be running when the
-    stop arrives (a deadline_missed abort or the 9.5 s limit just before it would leave the
-    session waiting for a choice, with no trial to stop)."""
-    import yaml
-
-    from labkit.spec.protocol import bundled_protocol
-
-    data = yaml.safe_load(bundled_protocol("demo-quick").read_text("utf-8"))
-    data.setdefault("timing", {})["deadline"] = {"max_late": 100000, "hard_limit_ms": 10000}
-    for task in data["tasks"]:
-        task["end"]["time_limit_s"] = 120
-    path = folder / "demo-quick-lenient.yaml"
-    path.write_text(yaml.safe_dump(data, sort_keys=False), "utf-8")
-    return path
-
-
 @pytest.mark.parametrize(("verb", "status"), [("withdraw", "withdrawn"),
                                               ("exclude", "excluded")])
 def test_a_withdrawal_stops_the_running_trial_and_the_session(
-    enrolled_study, person_session, x_display, tmp_path: Path, verb: str, status: str
+    enrolled_study, person_session, x_display, lenient_protocol: Path, verb: str, status: str
 ) -> None:
-    study = enrolled_study("P01", protocol=_lenient_protocol(tmp_path))
+    study = enrolled_study("P01", protocol=lenient_protocol)
     child, env = person_session(study)
     try:
         child.expect("Type start")
