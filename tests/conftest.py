@@ -120,8 +120,9 @@ class XDisplay(NamedTuple):
         subprocess.run(["xdotool", *args], env=self.env(), check=True, timeout=10,
                        capture_output=True)
 
-    def wait_for_window(self, name: str, timeout_s: float = 30.0) -> str:
-        """The id of the first window whose title contains ``name``, once it is mapped."""
+    def wait_for_window(self, name: str, timeout_s: float = 120.0) -> str:
+        """The id of the first window whose title contains ``name``, once it is mapped (a
+        generous deadline: a loaded machine starts a window slowly)."""
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
             # (`search --name` misses SDL's windows, whose name is UTF-8 only: match it here.)
