@@ -169,11 +169,10 @@ def test_a_child_that_dies_is_reported() -> None:
         process.start_trial("doomed")
         os.kill(process.pid, signal.SIGKILL)  # type: ignore[arg-type]
         deadline = time.monotonic() + 60
-        while _alive(process.pid):  # type: ignore[arg-type]
-            assert time.monotonic() < deadline, "SIGKILL did not end the screen process"
-            time.sleep(0.01)
         with pytest.raises(ScreenProcessError, match="died"):
-            process.poll()
+            while time.monotonic() < deadline:  # the frames it sent before it died come first
+                process.poll()
+                time.sleep(0.01)
         with pytest.raises(ScreenProcessError):
             process.stop(timeout_s=0.5)
     finally:

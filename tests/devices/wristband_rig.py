@@ -165,7 +165,7 @@ def emulator_fixture(tmp_path: Path) -> Iterator[Emulator]:
         emu.stop()
 
 
-def wait_events(band: object, done: Callable[[list], bool], timeout_s: float = 40.0) -> list:
+def wait_events(band: object, done: Callable[[list], bool], timeout_s: float = 120.0) -> list:
     """Poll ``band`` every 2 ms until ``done(events so far)``; return every event seen.
 
     The timeout is generous: on a loaded machine simavr runs slower than real time (its
