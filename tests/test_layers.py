@@ -191,17 +191,20 @@ def package_circles(graph: dict[str, dict[str, int]]) -> list[list[str]]:
     return circles(packages)
 
 
+@pytest.mark.slow
 def test_no_import_runs_up_a_layer() -> None:
     problems = layer_violations(import_graph())
     assert not problems, "imports against docs/architecture.md:\n" + "\n".join(problems)
 
 
+@pytest.mark.slow
 def test_no_circles_between_packages_or_modules() -> None:
     graph = import_graph()
     found = package_circles(graph) + circles(graph)
     assert not found, "import circles:\n" + "\n".join(" ↔ ".join(g) for g in found)
 
 
+@pytest.mark.slow
 def test_every_package_has_a_layer() -> None:
     graph = import_graph()
     owners = {_owner(m) for m in graph}

@@ -40,6 +40,7 @@ def test_same_seed_same_path_and_other_names_another() -> None:
     height=st.integers(200, 1200),
     mean_speed=st.floats(0.05, 3.0),
 )
+@pytest.mark.slow
 def test_target_stays_on_screen_and_moves_smoothly(
     seed: int, width: int, height: int, mean_speed: float
 ) -> None:
@@ -104,6 +105,7 @@ def _gap_px(target_xy: tuple[float, float], radius_px: float, size_px: tuple[int
     radius_frac=st.floats(0.02, 0.12),
     mean_speed=st.floats(0.05, 1.0),
 )
+@pytest.mark.slow
 def test_no_target_ever_overlaps_the_gui_panel(
     seed: int, width: int, height: int, radius_frac: float, mean_speed: float
 ) -> None:
@@ -120,6 +122,7 @@ def test_no_target_ever_overlaps_the_gui_panel(
     assert min(gaps) >= -1e-6
 
 
+@pytest.mark.slow
 def test_the_target_comes_close_to_the_panel_and_roams_under_it() -> None:
     """The keep-out is not bought by shrinking the game: over ten minutes the target passes
     close by the panel and roams from the left fifth to the right fifth, top to bottom."""

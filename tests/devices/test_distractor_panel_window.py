@@ -75,6 +75,7 @@ _SCRIPT = textwrap.dedent('''
 
 
 @pytest.mark.parametrize("seed", [0, 100, 200])
+@pytest.mark.slow
 def test_the_target_is_never_drawn_over_the_belief_panel(
     seed: int, x_display, tmp_path: Path, artifacts_dir: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

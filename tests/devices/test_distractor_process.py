@@ -180,6 +180,7 @@ def test_a_child_that_dies_is_reported() -> None:
     assert not process.alive
 
 
+@pytest.mark.slow
 def test_the_child_dies_with_its_parent(tmp_path: Path) -> None:
     script = tmp_path / "parent.py"
     script.write_text(textwrap.dedent("""

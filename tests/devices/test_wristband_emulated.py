@@ -57,6 +57,7 @@ def check_timeline(trace, name: str, squeeze_ms: int, pattern_ms: int, *, tol_ms
             assert abs(y - offset - b) <= tol_ms, (name, output, "off", b, y - offset)
 
 
+@pytest.mark.slow
 def test_hello_reports_the_avr_image(band: SerialWristband):
     assert band.info is not None
     assert band.info.target == "avr"
@@ -70,6 +71,7 @@ def test_hello_reports_the_avr_image(band: SerialWristband):
     ("up_down", 1000, 2000),  # the protocol's haptic: {squeeze_s: 1.0, pattern_s: 2.0}
     ("squeeze", 300, 200), ("all_on", 0, 300), ("test", 200, 0), ("off", 0, 0),
 ])
+@pytest.mark.slow
 def test_each_pattern_ack_then_done_and_its_timeline(emulator, band, name, squeeze_ms,
                                                      pattern_ms):
     time.sleep(0.05)
@@ -92,6 +94,7 @@ def test_duty_is_power_over_nine_in_the_compare_registers(emulator, band):
     assert max(v for _, v in values["m5"]) == round(333 * 255 / 1000)
 
 
+@pytest.mark.slow
 def test_preemption_releases_the_squeeze_first(emulator, band):
     # The longest squeeze the firmware allows (1500 ms), so that the second pattern still finds
     # it tightening when this shared machine stalls the test between the two (800 ms was seen
@@ -163,6 +166,7 @@ HOST = textwrap.dedent("""
 """)
 
 
+@pytest.mark.slow
 def test_silent_host_turns_every_motor_off_in_simulated_time(emulator):
     # A real frozen host: the driver's process is stopped with SIGSTOP, so nothing is sent.
     host = subprocess.Popen([sys.executable, "-c", HOST, str(emulator.link)],
@@ -203,6 +207,7 @@ def test_silent_host_turns_every_motor_off_in_simulated_time(emulator):
     assert trace.all_off_at(off + 1.0) and trace.all_off_at(trace.end_ms)
 
 
+@pytest.mark.slow
 def test_device_reset_mid_session_the_driver_reconnects(emulator, band):
     cid = band.play_pattern("up_down", power=9, squeeze_ms=500, pattern_ms=0)
     wait_events(band, lambda ev: "ack" in kinds(ev, cid))
@@ -218,6 +223,7 @@ def test_device_reset_mid_session_the_driver_reconnects(emulator, band):
     assert band.reconnects == 1
 
 
+@pytest.mark.slow
 def test_device_vanishes_and_comes_back_at_the_same_path(emulator, band):
     emulator.stop()
     wait_events(band, lambda ev: any(e.kind == "fault" and e.detail.startswith("link_lost")

@@ -101,6 +101,7 @@ def _strip_frames(src: Path, dst: Path) -> None:
         writer.finish()
 
 
+@pytest.mark.slow
 def test_haptic_trial_on_the_emulated_wristband(emulator: Emulator, tmp_path: Path):
     study = _study(tmp_path)
     run = _run_session(study, emulator.link)
@@ -146,6 +147,7 @@ def test_haptic_trial_on_the_emulated_wristband(emulator: Emulator, tmp_path: Pa
                for p in problems), problems
 
 
+@pytest.mark.slow
 def test_a_device_reset_mid_trial_degrades_the_trial_but_never_stops_it(
         emulator: Emulator, tmp_path: Path):
     study = _study(tmp_path)
@@ -182,6 +184,7 @@ def test_a_device_reset_mid_trial_degrades_the_trial_but_never_stops_it(
     assert all(by_id[t.id] for t in degraded if t.id in by_id)
 
 
+@pytest.mark.slow
 def test_wristband_ping_cli_against_the_twin(tmp_path: Path):
     with PtyTwin() as twin:
         result = runner.invoke(app, ["wristband", "ping", twin.path, "--json"])
@@ -204,6 +207,7 @@ def test_wristband_ping_cli_against_the_twin(tmp_path: Path):
     assert "Traceback" not in absent.output
 
 
+@pytest.mark.slow
 def test_devices_check_names_the_firmware_and_plays_test(tmp_path: Path):
     with PtyTwin() as twin:
         result = runner.invoke(app, ["devices", "check", "--protocol", str(PROTOCOL),

@@ -75,6 +75,7 @@ def test_protocol_id_pattern_is_enforced(tmp_path: Path):
     assert not (tmp_path / "T").exists()
 
 
+@pytest.mark.slow
 def test_file_names_are_checked_inside_the_library_too(quick_study: Path):
     """A caller that skips enrolment (a script, an importer) is stopped by the ledger."""
     with open_study(quick_study) as ledger:

@@ -38,6 +38,7 @@ def _all_text(folder: Path) -> str:
     return "\n".join(p.read_text(errors="replace") for p in sorted(folder.iterdir()))
 
 
+@pytest.mark.slow
 def test_trials_are_one_row_per_attempt_with_the_analysts_columns(study: Path,
                                                                   tmp_path: Path) -> None:
     out = tmp_path / "csv"
@@ -76,6 +77,7 @@ def test_trials_are_one_row_per_attempt_with_the_analysts_columns(study: Path,
     assert (reversed_rows.scored == 8 - reversed_rows.raw).all()
 
 
+@pytest.mark.slow
 def test_the_export_is_a_valid_frictionless_data_package(study: Path, tmp_path: Path) -> None:
     frictionless = pytest.importorskip("frictionless")
     out = tmp_path / "pkg"
@@ -106,6 +108,7 @@ def test_the_export_is_a_valid_frictionless_data_package(study: Path, tmp_path: 
            "without one) | no prompt was given in the trial |" in dictionary
 
 
+@pytest.mark.slow
 def test_notes_on_request_and_anonymise_drops_them_and_exact_times(study: Path,
                                                                    tmp_path: Path) -> None:
     notes = tmp_path / "notes"
@@ -126,6 +129,7 @@ def test_notes_on_request_and_anonymise_drops_them_and_exact_times(study: Path,
     assert "Anonymised" in (anonymous / "data_dictionary.md").read_text()
 
 
+@pytest.mark.slow
 def test_parquet_per_condition_with_samples_and_demographics(study: Path, tmp_path: Path) -> None:
     out = tmp_path / "pq"
     export_study(study, out, fmt="parquet", per_condition=True, samples=True,
@@ -146,6 +150,7 @@ def test_parquet_per_condition_with_samples_and_demographics(study: Path, tmp_pa
     assert "`belief_3`" in dictionary and "probability" in dictionary
 
 
+@pytest.mark.slow
 def test_a_simulated_study_says_so_in_its_data_dictionary(tmp_path: Path) -> None:
     folder = _builder()(tmp_path / "sim", simulated=True)
     export_study(folder, tmp_path / "out")

@@ -84,6 +84,7 @@ def _codes_by_trial(folder: Path) -> dict[int | None, set[str]]:
     return found
 
 
+@pytest.mark.slow
 def test_a_clean_study_passes(study: Path) -> None:
     report = audit_study(study)
     assert report.ok, report.as_dict()
@@ -92,6 +93,7 @@ def test_a_clean_study_passes(study: Path) -> None:
     assert report.trials[0].channels[ch.CONTROL_TICK] == 300
 
 
+@pytest.mark.slow
 def test_audit_names_each_kind_of_damage(study: Path, tmp_path: Path) -> None:
     ledger = open_study(study)
     trials = ledger.trials()
@@ -169,6 +171,7 @@ def _drop_topic(path: Path, topic: str) -> None:
         w.finish()
 
 
+@pytest.mark.slow
 def test_gaps_backward_time_and_protocol_of_a_file(tmp_path: Path, protocol_path: Path) -> None:
     folder = tmp_path / "study"
     with create_study(folder, protocol_path) as ledger:
@@ -197,6 +200,7 @@ def test_gaps_backward_time_and_protocol_of_a_file(tmp_path: Path, protocol_path
     assert ended.code == "state_inconsistent" and "no end event" in ended.detail
 
 
+@pytest.mark.slow
 def test_recover_and_study_init_commands(study: Path, tmp_path: Path,
                                          protocol_path: Path) -> None:
     ledger = open_study(study)

@@ -51,6 +51,7 @@ def _read_back(path: Path) -> list[tuple[str, int, dict]]:
                 for _, c, m in reader.iter_messages(log_time_order=False)]
 
 
+@pytest.mark.slow
 def test_round_trip_embeds_schemas_metadata_and_every_message(
     tmp_path: Path, trial_metadata: dict
 ) -> None:

@@ -75,6 +75,7 @@ def test_a_cut_keeps_exactly_the_chunks_before_it(tmp_path: Path, cut: float) ->
 @settings(max_examples=30, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(where=st.floats(0.05, 0.95), garbage=st.binary(min_size=1, max_size=64))
+@pytest.mark.slow
 def test_damage_in_the_middle_loses_one_chunk_at_most_and_never_keeps_a_bad_message(
     tmp_path: Path, where: float, garbage: bytes
 ) -> None:

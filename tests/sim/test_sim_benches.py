@@ -7,6 +7,7 @@ import pytest
 from labkit.bench import calibration, sim
 
 
+@pytest.mark.slow
 def test_calibration_quick_prints_its_tables(capsys: pytest.CaptureFixture[str]) -> None:
     calibration.main(quick=True)
     out = capsys.readouterr().out

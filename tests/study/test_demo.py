@@ -59,6 +59,7 @@ def test_default_out_is_a_new_timestamped_folder_name():
         "labkit-demo-20260102-030405"
 
 
+@pytest.mark.slow
 def test_demo_progress_counts_every_sessions_trials_from_the_start(tmp_path):
     # Sessions plan their trials in the ledger only as they begin; the progress total is the
     # whole demo's from the first report (2 participants x 4 trials of demo-quick).

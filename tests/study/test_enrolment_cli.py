@@ -30,6 +30,7 @@ def status(folder, *args):
     return json.loads(result.output)
 
 
+@pytest.mark.slow
 def test_enrolment_assigns_williams_rows_in_order(study):
     for i in range(5):
         result = runner.invoke(app, ["participant", "add", str(study), f"P{i + 1:02d}",
@@ -45,6 +46,7 @@ def test_enrolment_assigns_williams_rows_in_order(study):
         assert ledger.demographics("P01") == {"age": 25, "handedness": "right"}
 
 
+@pytest.mark.slow
 def test_four_participants_are_balanced(study):
     for i in range(4):
         runner.invoke(app, ["participant", "add", str(study), f"P{i}", "--consent"])

@@ -32,6 +32,7 @@ SHARED = ("interaction_time_s", "final_belief_true_goal", "teaching_efficiency",
 
 
 @pytest.mark.parametrize("clock_kind, limit_s", [("virtual", None), ("wall", 0.6)])
+@pytest.mark.slow
 def test_the_ledger_and_the_analysis_compute_the_same_measures(
         tmp_path: Path, clock_kind: str, limit_s: float | None) -> None:
     clock = VirtualClock() if clock_kind == "virtual" else WallClock()

@@ -118,6 +118,7 @@ def test_no_message_points_at_an_option_that_does_not_exist():
     assert "--joystick-index" not in source and "--joystick-name" not in source
 
 
+@pytest.mark.slow
 def test_withdrawn_orders_are_refilled_and_the_balance_counts_who_counts(enrolled_study):
     study = enrolled_study("P01", "P02", "P03")
     assert runner.invoke(app, ["participant", "withdraw", str(study), "P01", "--reason",
@@ -142,6 +143,7 @@ def test_withdrawn_orders_are_refilled_and_the_balance_counts_who_counts(enrolle
     ("--handedness", "ambi", "--handedness must be one of left, right, both; got 'ambi'"),
     ("--robot-experience", "maybe", "--robot-experience must be one of none, some, regular"),
 ])
+@pytest.mark.slow
 def test_demographics_off_the_protocol_list_are_refused(enrolled_study, option, value,
                                                         message):
     study = enrolled_study("P01")

@@ -19,6 +19,7 @@ BAR = re.compile(r"trial (\d+) of \d+ \w+ \S+ t=\s*([\d.]+) s\s+max b=([\d.]+)")
 DONE = re.compile(r"Trial (\d+) of \d+ done: \w+ after ([\d.]+) s; b\(true goal\)=([\d.]+)")
 
 
+@pytest.mark.slow
 def test_the_bar_ends_on_the_trials_end_state(tmp_path: Path) -> None:
     study = tmp_path / "study"
     runner = CliRunner()

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import json
 
+import pytest
 from typer.testing import CliRunner
 
 from labkit.cli import app
 
 
+@pytest.mark.slow
 def test_status_counts_and_numbers_trials_like_the_session_screen(enrolled_study) -> None:
     study = enrolled_study("P01")
     runner = CliRunner()

@@ -22,6 +22,7 @@ from labkit.spec.channels import ROBOT_STATE, TRIAL_EVENTS
 pexpect = pytest.importorskip("pexpect")
 
 
+@pytest.mark.slow
 def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(enrolled_study, x_display,
                                                                  person_session,
                                                                  lenient_protocol):

@@ -116,6 +116,7 @@ def _messages(path: Path) -> list[tuple[str, int, bytes]]:
                 make_reader(f).iter_messages(log_time_order=False)]
 
 
+@pytest.mark.slow
 def test_a_trial_reaches_its_goal_and_records_every_tick(tmp_path: Path) -> None:
     result, path, stopped = _trial(tmp_path)
     assert result.end_reason == "goal_reached" and not result.aborted
@@ -150,6 +151,7 @@ def test_a_trial_reaches_its_goal_and_records_every_tick(tmp_path: Path) -> None
     assert robot["stopped"] is True and robot["stop_time_ns"] >= ticks[-1]
 
 
+@pytest.mark.slow
 def test_the_next_trial_on_the_same_robot_starts_without_the_last_ones_stop(
         tmp_path: Path) -> None:
     # A session runs its trials on one robot: the stop that ended a trial belongs to that
@@ -174,6 +176,7 @@ def test_the_next_trial_on_the_same_robot_starts_without_the_last_ones_stop(
         assert end["event"] == "end" and end["data"]["robot"]["stopped"] is True
 
 
+@pytest.mark.slow
 def test_every_recorded_payload_validates(tmp_path: Path) -> None:
     result, path, _ = _trial(tmp_path, "avoiding", "ar_haptic", time_limit_s=1.5)
     seen: Counter = Counter()
@@ -185,6 +188,7 @@ def test_every_recorded_payload_validates(tmp_path: Path) -> None:
     assert seen[CONTROL_TICK] == result.ticks
 
 
+@pytest.mark.slow
 def test_a_seeded_virtual_run_reproduces_its_stream_exactly(tmp_path: Path) -> None:
     a, path_a, _ = _trial(tmp_path, "forgetting", "ar_haptic", name="a.mcap", time_limit_s=4)
     b, path_b, _ = _trial(tmp_path, "forgetting", "ar_haptic", name="b.mcap", time_limit_s=4)
@@ -195,6 +199,7 @@ def test_a_seeded_virtual_run_reproduces_its_stream_exactly(tmp_path: Path) -> N
     assert _messages(path_c) != _messages(path_a)  # the seed reaches the distractor and band
 
 
+@pytest.mark.slow
 def test_forgetting_resets_the_belief_and_is_recorded(tmp_path: Path) -> None:
     result, path, _ = _trial(tmp_path, "forgetting", "haptic")
     assert result.metrics["forgetting_applied"]
@@ -210,6 +215,7 @@ def test_forgetting_resets_the_belief_and_is_recorded(tmp_path: Path) -> None:
     assert np.allclose(beliefs[at]["belief"], prior, atol=0.05)
 
 
+@pytest.mark.slow
 def test_moving_goals_follow_the_robot(tmp_path: Path) -> None:
     _, path, _ = _trial(tmp_path, "avoiding", "ar", time_limit_s=3)
     beliefs = [orjson.loads(d) for t, _, d in _messages(path) if t == BELIEF]
@@ -217,6 +223,7 @@ def test_moving_goals_follow_the_robot(tmp_path: Path) -> None:
     assert first.shape == (4, 3) and not np.allclose(first, last)
 
 
+@pytest.mark.slow
 def test_prompt_decisions_are_recorded_without_a_haptic_channel(tmp_path: Path) -> None:
     result, path, _ = _trial(tmp_path, "placing", "gui", time_limit_s=20)
     prompts = [orjson.loads(d) for t, _, d in _messages(path) if t == PROMPT]
@@ -302,6 +309,7 @@ def test_lost_joystick_stops_the_robot_and_records_a_fault(tmp_path: Path) -> No
     assert {s["safety"] for s in states[250:]} == {"stopped"}
 
 
+@pytest.mark.slow
 def test_a_reconnected_joystick_resumes_the_trial(tmp_path: Path) -> None:
     result, path, _ = _trial(tmp_path, "sorting", "ar",
                              hand_kwargs={"unplug_at": 250, "unplug_for": 300})
@@ -316,6 +324,7 @@ def test_a_reconnected_joystick_resumes_the_trial(tmp_path: Path) -> None:
     assert len(joystick) == result.ticks  # every tick recorded through the pause
 
 
+@pytest.mark.slow
 def test_an_exception_stops_the_robot_and_reaches_the_caller(tmp_path: Path) -> None:
     clock = VirtualClock()
     task = PROTOCOL.task("sorting")
@@ -373,6 +382,7 @@ def test_persistent_deadline_misses_stop_the_robot(tmp_path: Path) -> None:
     assert any(f["device"] == "controller" and f["status"] == "fault" for f in faults)
 
 
+@pytest.mark.slow
 def test_isolated_stalls_do_not_end_a_trial(tmp_path: Path) -> None:
     clock = StallingClock(stall_every=1500, stall_ns=15 * MS)
     result, _, _ = _trial(tmp_path, "sorting", "ar", clock=clock, time_limit_s=4)

@@ -15,6 +15,7 @@ def test_bench_trial_prints_its_stage_table(capsys) -> None:
         assert stage in out
 
 
+@pytest.mark.slow
 def test_bench_loop_prints_lateness_percentiles(capsys) -> None:
     loop.main(quick=True, duration_s=1.0)
     out = capsys.readouterr().out

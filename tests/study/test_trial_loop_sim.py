@@ -66,6 +66,7 @@ def _run(tmp_path: Path, task_id: str, condition_id: str, seed: int = 3,
 
 
 @pytest.mark.parametrize("condition_id", ["gui", "ar", "haptic", "ar_haptic"])
+@pytest.mark.slow
 def test_the_participant_perceives_only_its_conditions_channels(tmp_path, condition_id) -> None:
     result, sim, _ = _run(tmp_path, "sorting", condition_id)
     condition = PROTOCOL.condition(condition_id)
@@ -81,6 +82,7 @@ def test_the_participant_perceives_only_its_conditions_channels(tmp_path, condit
         assert all(v.haptic is None for v in sim.views)
 
 
+@pytest.mark.slow
 def test_the_participant_feels_and_answers_prompts(tmp_path) -> None:
     result, sim, path = _run(tmp_path, "placing", "haptic", time_limit_s=25)
     with open(path, "rb") as f:
@@ -93,6 +95,7 @@ def test_the_participant_feels_and_answers_prompts(tmp_path) -> None:
     assert result.metrics["prompt_count"] == sum(p["event"] == "decided" for p in prompts)
 
 
+@pytest.mark.slow
 def test_a_seeded_simulated_trial_reproduces_its_file_exactly(tmp_path) -> None:
     def stream(folder: Path) -> list[tuple[str, int, bytes]]:
         folder.mkdir()
