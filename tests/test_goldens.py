@@ -135,6 +135,7 @@ def _diff(name: str, found: str) -> str:
                                         f"golden {name}", f"this run's {name}", n=0))
 
 
+@pytest.mark.slow
 def test_seeded_quick_demo_reproduces_the_golden_digests(quick_demo) -> None:
     assert quick_demo.proc.returncode == 0, quick_demo.proc.stdout + quick_demo.proc.stderr
     golden = json.loads((GOLDENS / "quick_demo.json").read_text())

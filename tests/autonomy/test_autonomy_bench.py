@@ -7,6 +7,7 @@ import pytest
 from labkit.bench import autonomy as bench
 
 
+@pytest.mark.slow
 def test_bench_autonomy_quick_prints_every_shape(capsys):
     bench.main(quick=True)
     out = capsys.readouterr().out

@@ -50,6 +50,7 @@ def test_a_bad_params_file_is_one_line(tmp_path: Path) -> None:
         load_sim_params(bad)
 
 
+@pytest.mark.slow
 def test_session_run_records_the_params_sha256(tmp_path: Path) -> None:
     path = _params_file(tmp_path)
     folder = tmp_path / "study"
@@ -103,6 +104,7 @@ def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
     assert manifest["sim_params_sha256"] == hashlib.sha256(out.read_bytes()).hexdigest()
 
 
+@pytest.mark.slow
 def test_fit_model_simulates_the_protocol_it_is_given(quick_demo, tmp_path: Path) -> None:
     # --protocol: simulate another version of the study's protocol (here demo-quick with the
     # optional bounded-effort parameter), so its parameter is fitted too.

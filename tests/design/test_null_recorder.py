@@ -82,6 +82,7 @@ def _run(index: int, seed: int, keep: bool, monkeypatch: pytest.MonkeyPatch) -> 
             "inners": inners}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("index", "seed"), [(0, 3), (1, 11)])
 def test_the_null_recorder_runs_the_recorded_loop_tick_by_tick(
         index: int, seed: int, monkeypatch: pytest.MonkeyPatch) -> None:

@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from rich.console import Console
 
 from labkit.cli import _progress
@@ -56,6 +57,7 @@ def test_a_resumed_run_estimates_the_time_left_from_its_own_work(monkeypatch) ->
     ]
 
 
+@pytest.mark.slow
 def test_a_simulate_run_into_a_log_file_shows_its_progress(tmp_path: Path) -> None:
     log = tmp_path / "run.log"
     with open(log, "w") as handle:

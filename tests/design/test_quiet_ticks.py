@@ -204,6 +204,7 @@ def _assert_same_trials(task_id: str, limits: dict[str, Any], condition: str,
     ("placing", "haptic", {"max_linear_speed_mps": 0.07}, "speed_clip"),
     ("placing", "ar", {"max_angular_speed_radps": 0.05}, "speed_clip"),
 ])
+@pytest.mark.slow
 def test_the_stretch_stops_at_every_clip(
         task_id: str, condition: str, limits: dict[str, Any], clip: str, trace: Trace,
         quiet_count: Callable[[], int]) -> None:
@@ -214,6 +215,7 @@ def test_the_stretch_stops_at_every_clip(
     assert clips  # each clip episode's start was recorded, at the same ticks
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("condition", ["gui", "ar", "haptic", "ar_haptic"])
 def test_each_channel_ends_a_stretch_on_its_own(
         condition: str, trace: Trace, quiet_count: Callable[[], int]) -> None:
@@ -232,6 +234,7 @@ def test_each_channel_ends_a_stretch_on_its_own(
     assert any(topic == frames for topic, _, _ in slow[3])
 
 
+@pytest.mark.slow
 def test_a_task_of_some_pose_components_runs_as_the_loop_does(
         trace: Trace, quiet_count: Callable[[], int]) -> None:
     # demo-quick's Placing with the state x, y, z, rz: the "selected" layout, and a twist
@@ -251,6 +254,7 @@ def test_a_task_of_some_pose_components_runs_as_the_loop_does(
     assert abs(slow[2][3:] - np.asarray(protocol.task("placing").start_rotvec)).max() > 1e-3
 
 
+@pytest.mark.slow
 def test_a_stretch_longer_than_its_buffer_is_several_calls(
         monkeypatch: pytest.MonkeyPatch, trace: Trace, quiet_count: Callable[[], int]) -> None:
     monkeypatch.setattr(labkit.design.quiet_ticks, "_MAX_TICKS", 3)
@@ -258,6 +262,7 @@ def test_a_stretch_longer_than_its_buffer_is_several_calls(
     assert quiet_count() > 1000
 
 
+@pytest.mark.slow
 def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: Callable[[], int]) -> None:
     # Every tick with C > 0 is critical and prompts come every 0.255 s: on the 1 kHz grid the
     # gate t - t_last >= refractory opens exactly on a tick, between the frames.
@@ -276,6 +281,7 @@ def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: Callable[[
     assert fast == slow
 
 
+@pytest.mark.slow
 def test_the_stretch_stops_at_forgetting_by_the_clock(
         trace: Trace, quiet_count: Callable[[], int]) -> None:
     # The shipped protocols forget at a fraction of the way; this one at 3.005 s, a tick on

@@ -46,6 +46,7 @@ def _deterministic(folder: Path) -> dict[str, object]:
             "dry_run": (folder / "dry_run.csv").read_text()}
 
 
+@pytest.mark.slow
 def test_a_task_is_the_session_runner_without_a_ledger(tmp_path: Path) -> None:
     # The same participant through run_session (ledger, MCAP files) and through a design task
     # (null recorder): every trial's metrics and every answer are the same.
@@ -72,6 +73,7 @@ def test_a_task_is_the_session_runner_without_a_ledger(tmp_path: Path) -> None:
     assert answers == [record["answers"][c] for c in record["order"]]
 
 
+@pytest.mark.slow
 def test_power_csv_and_report(tmp_path: Path) -> None:
     out = tmp_path / "run"
     result = simulate(QUICK, participants=[2, 3], replicates=2, simulated=FACTORY, seed=2,
@@ -105,6 +107,7 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
     assert result.tasks_run == 6 and result.cpu_s_per_participant > 0
 
 
+@pytest.mark.slow
 def test_resume_and_refuse(tmp_path: Path) -> None:
     out = tmp_path / "run"
     full = tmp_path / "full"

@@ -5,11 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 
 import pandas as pd
+import pytest
 from typer.testing import CliRunner
 
 from labkit.cli import app
 
 
+@pytest.mark.slow
 def test_a_dry_run_reports_durations_prompts_and_critical_states(tmp_path: Path) -> None:
     out = tmp_path / "dry"
     result = CliRunner().invoke(app, ["simulate", "demo-quick", "--participants", "2",
@@ -47,6 +49,7 @@ def test_bad_arguments_exit_two_with_one_line(tmp_path: Path) -> None:
         result.output
 
 
+@pytest.mark.slow
 def test_the_design_benchmark_prints_cpu_per_participant() -> None:
     result = CliRunner().invoke(app, ["bench", "design", "--quick"])
     assert result.exit_code == 0, result.output
