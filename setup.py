@@ -49,8 +49,12 @@ def declared(name: str, kind: type[T]) -> T:
 def bundled_sources() -> list[str]:
     """The top-level data files to bundle, relative to the project (posix paths, sorted)."""
     patterns = declared("SOURCES", tuple)
-    found = {path.relative_to(HERE).as_posix()
-             for pattern in patterns for path in HERE.glob(pattern) if path.is_file()}
+    found = {
+        path.relative_to(HERE).as_posix()
+        for pattern in patterns
+        for path in HERE.glob(pattern)
+        if path.is_file()
+    }
     if not found:
         raise RuntimeError(f"none of {patterns} exists under {HERE}; the data files are missing")
     return sorted(found)
@@ -62,8 +66,10 @@ class BuildPyWithData(build_py):
     def _data_mapping(self) -> dict[str, str]:
         """Output path in the build tree → source file, for every bundled data file."""
         target = os.path.join(self.build_lib, "labkit", declared("INSTALLED_DIR", str))
-        return {os.path.join(target, *source.split("/")): str(HERE / source)
-                for source in bundled_sources()}
+        return {
+            os.path.join(target, *source.split("/")): str(HERE / source)
+            for source in bundled_sources()
+        }
 
     def run(self) -> None:
         super().run()

@@ -126,8 +126,7 @@ def rm_anova(
             f"levels and {n} complete subjects (dropped {n_dropped} incomplete)"
         )
     values = wide.to_numpy(dtype=float)
-    residual = (values - values.mean(axis=1, keepdims=True) - values.mean(axis=0)
-                + values.mean())
+    residual = values - values.mean(axis=1, keepdims=True) - values.mean(axis=0) + values.mean()
     if not np.any(np.abs(residual) > 1e-12 * max(1.0, float(np.abs(values).max()))):
         # No error variance (e.g. every answer the same): F is undefined or infinite, and
         # pingouin's sphericity test divides by zero. Report what is defined.
@@ -166,17 +165,34 @@ def rm_anova(
     return table
 
 
-def _degenerate_anova(values: np.ndarray, within: str, n: int, k: int, n_dropped: int,
-                      n_averaged: int) -> pd.DataFrame:
+def _degenerate_anova(
+    values: np.ndarray, within: str, n: int, k: int, n_dropped: int, n_averaged: int
+) -> pd.DataFrame:
     """The ANOVA row of data without error variance: F = inf (p = 0) if the levels differ."""
     effect = float(n * ((values.mean(axis=0) - values.mean()) ** 2).sum())
     F, p = (math.inf, 0.0) if effect > 0 else (math.nan, math.nan)
     nan = math.nan
-    table = pd.DataFrame([{
-        "Source": within, "F": F, "ddof1": k - 1, "ddof2": (k - 1) * (n - 1), "p_unc": p,
-        "np2": 1.0 if effect > 0 else nan, "ng2": nan, "W_mauchly": nan, "p_mauchly": nan,
-        "eps_gg": nan, "p_gg": p, "eps_hf": nan, "p_hf": p, "n": n, "n_dropped": n_dropped,
-    }])
+    table = pd.DataFrame(
+        [
+            {
+                "Source": within,
+                "F": F,
+                "ddof1": k - 1,
+                "ddof2": (k - 1) * (n - 1),
+                "p_unc": p,
+                "np2": 1.0 if effect > 0 else nan,
+                "ng2": nan,
+                "W_mauchly": nan,
+                "p_mauchly": nan,
+                "eps_gg": nan,
+                "p_gg": p,
+                "eps_hf": nan,
+                "p_hf": p,
+                "n": n,
+                "n_dropped": n_dropped,
+            }
+        ]
+    )
     table.attrs["n_averaged"] = n_averaged
     return table
 
@@ -306,8 +322,19 @@ def posthoc(
         table["p_corr"] = pg.multicomp(table["p_unc"].to_numpy(), method=padjust)[1]
     table["padjust"] = padjust
     stat_cols = ["T", "dof"] if parametric else ["W"]
-    columns = ["A", "B", *stat_cols, "p_unc", "p_corr", "padjust", "mean_diff", "ci_low",
-               "ci_high", "hedges", "n"]
+    columns = [
+        "A",
+        "B",
+        *stat_cols,
+        "p_unc",
+        "p_corr",
+        "padjust",
+        "mean_diff",
+        "ci_low",
+        "ci_high",
+        "hedges",
+        "n",
+    ]
     return table[columns]
 
 
@@ -366,6 +393,14 @@ def friedman(
     result = pg.friedman(long, dv=dv, within=within, subject=subject, method="chisq")
     q = float(result["Q"].iloc[0])
     return pd.DataFrame(
-        [{"Source": within, "Q": q, "dof": k - 1, "p": float(stats.chi2.sf(q, k - 1)),
-          "W": q / (n * (k - 1)), "n": n}]
+        [
+            {
+                "Source": within,
+                "Q": q,
+                "dof": k - 1,
+                "p": float(stats.chi2.sf(q, k - 1)),
+                "W": q / (n * (k - 1)),
+                "n": n,
+            }
+        ]
     )

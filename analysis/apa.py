@@ -26,8 +26,14 @@ __all__ = [
 
 #: How the report names each post-hoc test and correction.
 TEST_NAMES = {"paired_t": "paired t-tests", "wilcoxon": "Wilcoxon signed-rank tests"}
-CORRECTION_NAMES = {"holm": "Holm", "bonferroni": "Bonferroni", "bonf": "Bonferroni",
-                    "fdr_bh": "Benjamini–Hochberg", "sidak": "Šidák", "none": "uncorrected"}
+CORRECTION_NAMES = {
+    "holm": "Holm",
+    "bonferroni": "Bonferroni",
+    "bonf": "Bonferroni",
+    "fdr_bh": "Benjamini–Hochberg",
+    "sidak": "Šidák",
+    "none": "uncorrected",
+}
 
 
 def _num(value: float, decimals: int = 2) -> str:
@@ -55,8 +61,9 @@ def format_p(p: float) -> str:
     return f"p = {p:.3f}".replace("0.", ".", 1)
 
 
-def partial_eta_squared_ci(f: float, df1: float, df2: float, *,
-                           level: float = 0.90) -> tuple[float, float]:
+def partial_eta_squared_ci(
+    f: float, df1: float, df2: float, *, level: float = 0.90
+) -> tuple[float, float]:
     """Confidence interval of partial eta squared from an F statistic.
 
     Parameters
@@ -134,13 +141,16 @@ def anova_sentence(row: Mapping[str, float], *, significance: float = 0.05) -> s
     else:
         p, dfs, note = float(row["p_unc"]), f"{df1:g}, {df2:g}", ""
     verdict = "significant" if p < significance else "not significant"
-    return (f"One-way repeated-measures ANOVA: F({dfs}) = {_num(f)}, {format_p(p)}{note}, "
-            f"ηp² = {_bounded(float(row['np2']))}, 90% CI [{_bounded(low)}, {_bounded(high)}], "
-            f"{verdict} at α = {str(significance).lstrip('0')}.")
+    return (
+        f"One-way repeated-measures ANOVA: F({dfs}) = {_num(f)}, {format_p(p)}{note}, "
+        f"ηp² = {_bounded(float(row['np2']))}, 90% CI [{_bounded(low)}, {_bounded(high)}], "
+        f"{verdict} at α = {str(significance).lstrip('0')}."
+    )
 
 
-def posthoc_sentences(pairs: pd.DataFrame, *, names: Mapping[str, str],
-                      decimals: int = 2) -> list[str]:
+def posthoc_sentences(
+    pairs: pd.DataFrame, *, names: Mapping[str, str], decimals: int = 2
+) -> list[str]:
     """One clause per pair: statistic with df, corrected p, mean difference with its 95% CI,
     Hedges' g."""
     clauses = []
@@ -154,7 +164,8 @@ def posthoc_sentences(pairs: pd.DataFrame, *, names: Mapping[str, str],
             f"{statistic}, {format_p(float(pair['p_corr']))}, M<sub>diff</sub> = "
             f"{_num(float(pair['mean_diff']), decimals)}, 95% CI "
             f"[{_num(float(pair['ci_low']), decimals)}, {_num(float(pair['ci_high']), decimals)}]"
-            f", Hedges' g = {_num(float(pair['hedges']))}")
+            f", Hedges' g = {_num(float(pair['hedges']))}"
+        )
     return clauses
 
 
@@ -202,8 +213,12 @@ def results_text(
     """
     rows = descriptives.set_index(descriptives["condition"].astype(str))
     decimals = _decimals(rows["mean"].tolist())
-    parts = [f"{names.get(c, c)}: M = {_num(float(rows.loc[c, 'mean']), decimals)}, "
-             f"SD = {_num(float(rows.loc[c, 'sd']), decimals)}" for c in order if c in rows.index]
+    parts = [
+        f"{names.get(c, c)}: M = {_num(float(rows.loc[c, 'mean']), decimals)}, "
+        f"SD = {_num(float(rows.loc[c, 'sd']), decimals)}"
+        for c in order
+        if c in rows.index
+    ]
     n = int(rows["n"].max()) if len(rows) else 0
     text = f"**{label}.** " + "; ".join(parts) + f" (n = {n} participants)."
     if anova is None:
@@ -213,6 +228,9 @@ def results_text(
         test = TEST_NAMES.get(posthoc_test, posthoc_test)
         how = CORRECTION_NAMES.get(correction, correction)
         adjusted = "uncorrected p" if correction == "none" else f"{how}-corrected p"
-        text += (f" Post-hoc {test} ({adjusted}): "
-                 + "; ".join(posthoc_sentences(pairs, names=names, decimals=decimals)) + ".")
+        text += (
+            f" Post-hoc {test} ({adjusted}): "
+            + "; ".join(posthoc_sentences(pairs, names=names, decimals=decimals))
+            + "."
+        )
     return text

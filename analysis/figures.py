@@ -65,7 +65,10 @@ def significance_label(p: float) -> str:
 
 
 def condition_summary(
-    data: pd.DataFrame, *, value: str, within: str = "condition",
+    data: pd.DataFrame,
+    *,
+    value: str,
+    within: str = "condition",
     order: Sequence[str] | None = None,
 ) -> pd.DataFrame:
     """Mean, standard error and n of ``value`` per level of ``within``, in ``order``.
@@ -103,8 +106,9 @@ def star_key(significance: float = 0.05) -> str:
     '** p < .01, *** p < .001'
     """
     levels = [(0.05, "*"), (0.01, "**"), (0.001, "***")]
-    return ", ".join(f"{stars} p < {str(cut).lstrip('0')}" for cut, stars in levels
-                     if cut <= significance)
+    return ", ".join(
+        f"{stars} p < {str(cut).lstrip('0')}" for cut, stars in levels if cut <= significance
+    )
 
 
 def bracket_levels(spans: Sequence[tuple[float, float]], *, gap: float = 0.15) -> list[int]:
@@ -139,27 +143,49 @@ def _above_axes(ax: Axes) -> Transform:
     figure = ax.get_figure(root=True)
     if figure is None:
         raise AnalysisInputError("brackets need axes that belong to a figure")
-    y = (Affine2D().scale(1, 1 / 72) + figure.dpi_scale_trans
-         + ScaledTranslation(0, 1, cast(Affine2DBase, ax.transAxes)))  # a BboxTransformTo
+    y = (
+        Affine2D().scale(1, 1 / 72)
+        + figure.dpi_scale_trans
+        + ScaledTranslation(0, 1, cast(Affine2DBase, ax.transAxes))
+    )  # a BboxTransformTo
     return blended_transform_factory(ax.transData, y)
 
 
-def _brackets(ax: Axes, positions: Mapping[str, float], pairs: pd.DataFrame | None,
-              significance: float) -> None:
+def _brackets(
+    ax: Axes, positions: Mapping[str, float], pairs: pd.DataFrame | None, significance: float
+) -> None:
     """Draw a bracket with stars over each pair with ``p_corr < significance``."""
     if pairs is None or pairs.empty:
         return
-    chosen = [p for p in pairs.itertuples(index=False)
-              if p.p_corr < significance and p.A in positions and p.B in positions]
+    chosen = [
+        p
+        for p in pairs.itertuples(index=False)
+        if p.p_corr < significance and p.A in positions and p.B in positions
+    ]
     spans = [(positions[p.A], positions[p.B]) for p in chosen]
     transform = _above_axes(ax)
     for pair, (xa, xb), level in zip(chosen, spans, bracket_levels(spans), strict=True):
         top = _BASE_PT + level * _LEVEL_PT + _LEG_PT
-        ax.plot([xa, xa, xb, xb], [top - _LEG_PT, top, top, top - _LEG_PT], color="black",
-                linewidth=0.8, gid="significance", transform=transform, clip_on=False)
-        ax.text((xa + xb) / 2, top - 1.5, significance_label(pair.p_corr), ha="center",
-                va="bottom", fontsize=8, gid="significance", transform=transform,
-                clip_on=False)
+        ax.plot(
+            [xa, xa, xb, xb],
+            [top - _LEG_PT, top, top, top - _LEG_PT],
+            color="black",
+            linewidth=0.8,
+            gid="significance",
+            transform=transform,
+            clip_on=False,
+        )
+        ax.text(
+            (xa + xb) / 2,
+            top - 1.5,
+            significance_label(pair.p_corr),
+            ha="center",
+            va="bottom",
+            fontsize=8,
+            gid="significance",
+            transform=transform,
+            clip_on=False,
+        )
 
 
 def _value_axis(ax: Axes, unit: str | None, *, scale: tuple[int, int] | None = None) -> None:
@@ -175,18 +201,23 @@ def _value_axis(ax: Axes, unit: str | None, *, scale: tuple[int, int] | None = N
 
 
 def _legend(figure: Figure, handles: list, *, ncols: int) -> None:
-    figure.legend(handles=handles, loc="outside lower center", ncols=ncols, fontsize=7,
-                  frameon=False)
+    figure.legend(
+        handles=handles, loc="outside lower center", ncols=ncols, fontsize=7, frameon=False
+    )
 
 
 def _key_handles(error_label: str, significance: float, posthoc_label: str | None) -> list:
     from matplotlib.lines import Line2D
 
-    handles = [Line2D([], [], color="black", marker="|", markersize=9, linestyle="none",
-                      label=error_label)]
+    handles = [
+        Line2D([], [], color="black", marker="|", markersize=9, linestyle="none", label=error_label)
+    ]
     if posthoc_label:
-        handles.append(Line2D([], [], color="none",
-                              label=f"brackets: {posthoc_label}; {star_key(significance)}"))
+        handles.append(
+            Line2D(
+                [], [], color="none", label=f"brackets: {posthoc_label}; {star_key(significance)}"
+            )
+        )
     return handles
 
 
@@ -261,17 +292,36 @@ def objective_figure(
         n_max = max(n_max, int(summary["n"].max()))
         levels = list(summary.index)
         x = np.arange(len(levels))
-        ax.bar(x, summary["mean"], yerr=summary["se"], color=_colours(levels), capsize=4,
-               edgecolor="black", linewidth=0.6)
-        ax.set_xticks(x, [names.get(level, level) for level in levels], rotation=30, ha="right",
-                      rotation_mode="anchor")
+        ax.bar(
+            x,
+            summary["mean"],
+            yerr=summary["se"],
+            color=_colours(levels),
+            capsize=4,
+            edgecolor="black",
+            linewidth=0.6,
+        )
+        ax.set_xticks(
+            x,
+            [names.get(level, level) for level in levels],
+            rotation=30,
+            ha="right",
+            rotation_mode="anchor",
+        )
         ax.set_ylabel((labels or {}).get(measure) or LABELS.get(measure, measure))
         ax.spines[["top", "right"]].set_visible(False)
         _value_axis(ax, (units or {}).get(measure))
-        _brackets(ax, {level: float(i) for i, level in enumerate(levels)},
-                  (posthoc or {}).get(measure), significance)
-    handles = _key_handles(f"error bars: ±1 SE of the participant means (n = {n_max})",
-                           significance, posthoc_label if posthoc else None)
+        _brackets(
+            ax,
+            {level: float(i) for i, level in enumerate(levels)},
+            (posthoc or {}).get(measure),
+            significance,
+        )
+    handles = _key_handles(
+        f"error bars: ±1 SE of the participant means (n = {n_max})",
+        significance,
+        posthoc_label if posthoc else None,
+    )
     _legend(figure, handles, ncols=len(handles))
     if title:
         figure.suptitle(title)
@@ -352,22 +402,57 @@ def subjective_figure(
             summary = condition_summary(rows, value="score", within="scale", order=scales)
             summary = summary.reindex(scales)
             n_max = max(n_max, int(summary["n"].max()) if summary["n"].notna().any() else 0)
-            ax.bar(offsets, summary["mean"] - 1, width * 0.95, bottom=1, yerr=summary["se"],
-                   capsize=2, color=colours[j], edgecolor="black", linewidth=0.5)
+            ax.bar(
+                offsets,
+                summary["mean"] - 1,
+                width * 0.95,
+                bottom=1,
+                yerr=summary["se"],
+                capsize=2,
+                color=colours[j],
+                edgecolor="black",
+                linewidth=0.5,
+            )
             handles.append(Patch(facecolor=colours[j], edgecolor="black", label=label))
         if reference is not None:
             ref = reference[reference["condition"] == condition].set_index("scale")
             ref = ref.reindex(scales)
             if published_only:
                 # nothing recomputed: the published values are the bars, hatched to say so
-                ax.bar(offsets, ref["mean"] - 1, width * 0.95, bottom=1, yerr=ref["sd"],
-                       capsize=2, color=colours[j], alpha=0.55, hatch="//", edgecolor="black",
-                       linewidth=0.5)
-                handles.append(Patch(facecolor=colours[j], alpha=0.55, hatch="//",
-                                     edgecolor="black", label=f"{label} (published)"))
+                ax.bar(
+                    offsets,
+                    ref["mean"] - 1,
+                    width * 0.95,
+                    bottom=1,
+                    yerr=ref["sd"],
+                    capsize=2,
+                    color=colours[j],
+                    alpha=0.55,
+                    hatch="//",
+                    edgecolor="black",
+                    linewidth=0.5,
+                )
+                handles.append(
+                    Patch(
+                        facecolor=colours[j],
+                        alpha=0.55,
+                        hatch="//",
+                        edgecolor="black",
+                        label=f"{label} (published)",
+                    )
+                )
             else:
-                ax.errorbar(offsets, ref["mean"], yerr=ref["sd"], fmt="D", mfc="none",
-                            mec="black", ecolor="black", elinewidth=0.6, markersize=4)
+                ax.errorbar(
+                    offsets,
+                    ref["mean"],
+                    yerr=ref["sd"],
+                    fmt="D",
+                    mfc="none",
+                    mec="black",
+                    ecolor="black",
+                    elinewidth=0.6,
+                    markersize=4,
+                )
     ax.set_xticks(np.arange(len(scales)), scales)
     _value_axis(ax, None, scale=(1, scale_max))
     ax.set_ylabel(f"Rating (1–{scale_max}, Likert points)")
@@ -377,14 +462,36 @@ def subjective_figure(
     from matplotlib.lines import Line2D
 
     if published_only:
-        key = [Line2D([], [], color="black", marker="|", markersize=9, linestyle="none",
-                      label="error bars: ±1 SD as published (not recomputed)")]
+        key = [
+            Line2D(
+                [],
+                [],
+                color="black",
+                marker="|",
+                markersize=9,
+                linestyle="none",
+                label="error bars: ±1 SD as published (not recomputed)",
+            )
+        ]
     else:
-        key = _key_handles(f"error bars: ±1 SE of the participant scores (n = {n_max})",
-                           significance, posthoc_label if posthoc else None)
+        key = _key_handles(
+            f"error bars: ±1 SE of the participant scores (n = {n_max})",
+            significance,
+            posthoc_label if posthoc else None,
+        )
         if reference is not None:
-            key.append(Line2D([], [], color="black", marker="D", mfc="none", markersize=4,
-                              linestyle="none", label="published mean ± SD"))
+            key.append(
+                Line2D(
+                    [],
+                    [],
+                    color="black",
+                    marker="D",
+                    mfc="none",
+                    markersize=4,
+                    linestyle="none",
+                    label="published mean ± SD",
+                )
+            )
     _legend(figure, handles + key, ncols=min(4, len(handles) + len(key)))
     if title:
         figure.suptitle(title)

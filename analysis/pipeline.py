@@ -39,12 +39,19 @@ __all__ = [
 ]
 
 #: Which trials every plan uses (:meth:`labkit.record.tables.StudyData.trial_selection`).
-TRIALS_USED = ("complete trials, not practice, the last attempt at each planned trial, of "
-               "active participants")
+TRIALS_USED = (
+    "complete trials, not practice, the last attempt at each planned trial, of active participants"
+)
 
 #: The protocol's correction names → pingouin's.
-PADJUST = {"holm": "holm", "bonferroni": "bonf", "bonf": "bonf", "fdr_bh": "fdr_bh",
-           "none": "none", "sidak": "sidak"}
+PADJUST = {
+    "holm": "holm",
+    "bonferroni": "bonf",
+    "bonf": "bonf",
+    "fdr_bh": "fdr_bh",
+    "none": "none",
+    "sidak": "sidak",
+}
 
 
 @dataclass
@@ -115,14 +122,16 @@ def aggregate(trial_measures: pd.DataFrame, *, statistic: str = "mean") -> pd.Da
     """
     check_columns(trial_measures, ["participant", "condition", "measure", "value"])
     if statistic not in ("mean", "median"):
-        raise AnalysisInputError(f"aggregation statistic must be mean or median; found "
-                                 f"{statistic!r}")
+        raise AnalysisInputError(
+            f"aggregation statistic must be mean or median; found {statistic!r}"
+        )
     grouped = trial_measures.groupby(["participant", "condition", "measure"], observed=True)
     return grouped["value"].agg(statistic).reset_index()
 
 
-def describe(aggregated: pd.DataFrame, *, order: Sequence[str], by: str = "measure",
-             value: str = "value") -> pd.DataFrame:
+def describe(
+    aggregated: pd.DataFrame, *, order: Sequence[str], by: str = "measure", value: str = "value"
+) -> pd.DataFrame:
     """Mean, SD, SE and n per ``by`` × condition (conditions in ``order``)."""
     grouped = aggregated.groupby([by, "condition"], observed=True)[value]
     table = grouped.agg(mean="mean", sd="std", se="sem", n="count").reset_index()
@@ -139,30 +148,31 @@ def scale_scores(questionnaire: pd.DataFrame) -> pd.DataFrame:
     missing item ("prefer not to answer", NaN) has no score on that scale (NaN): the scale's
     tests use its complete cases only, never a mean of the items that happen to be there.
     """
-    check_columns(questionnaire, ["participant", "condition", "scale", "item", "reverse",
-                                  "raw"])
+    check_columns(questionnaire, ["participant", "condition", "scale", "item", "reverse", "raw"])
     frame = questionnaire.copy()
     frame["scored"] = score_items(frame["raw"], reverse=frame["reverse"].to_numpy(dtype=bool))
     grouped = frame.groupby(["participant", "condition", "scale"], observed=True)["scored"]
     return grouped.agg(lambda s: s.mean(skipna=False)).rename("score").reset_index()
 
 
-def reliability_table(questionnaire: pd.DataFrame, *, order: Sequence[str],
-                      minimum: float = 0.7) -> pd.DataFrame:
+def reliability_table(
+    questionnaire: pd.DataFrame, *, order: Sequence[str], minimum: float = 0.7
+) -> pd.DataFrame:
     """Cronbach's alpha per scale: over all participant × condition responses, and per condition.
 
     Scales with a single item have no alpha (NaN, ``k = 1``).
     """
-    check_columns(questionnaire, ["participant", "condition", "scale", "item", "reverse",
-                                  "raw"])
+    check_columns(questionnaire, ["participant", "condition", "scale", "item", "reverse", "raw"])
     frame = questionnaire.copy()
     frame["scored"] = score_items(frame["raw"], reverse=frame["reverse"].to_numpy(dtype=bool))
     rows = []
     for scale, items in frame.groupby("scale", sort=False):
-        wide_all = items.pivot_table(index=["participant", "condition"], columns="item",
-                                     values="scored")
+        wide_all = items.pivot_table(
+            index=["participant", "condition"], columns="item", values="scored"
+        )
         groups = [("all", wide_all)] + [
-            (c, wide_all.xs(c, level="condition")) for c in order
+            (c, wide_all.xs(c, level="condition"))
+            for c in order
             if c in wide_all.index.get_level_values("condition")
         ]
         for condition, wide in groups:
@@ -170,17 +180,42 @@ def reliability_table(questionnaire: pd.DataFrame, *, order: Sequence[str],
             if wide.shape[1] >= 2 and len(wide.dropna()) >= 2:
                 row.update(cronbach_alpha(wide))
             else:
-                row.update(alpha=np.nan, ci_low=np.nan, ci_high=np.nan,
-                           alpha_standardized=np.nan, n=float(len(wide)),
-                           k=float(wide.shape[1]))
+                row.update(
+                    alpha=np.nan,
+                    ci_low=np.nan,
+                    ci_high=np.nan,
+                    alpha_standardized=np.nan,
+                    n=float(len(wide)),
+                    k=float(wide.shape[1]),
+                )
             row["reliable"] = bool(row["alpha"] >= minimum) if np.isfinite(row["alpha"]) else None
             rows.append(row)
-    return pd.DataFrame(rows, columns=["scale", "condition", "alpha", "ci_low", "ci_high",
-                                       "alpha_standardized", "n", "k", "reliable"])
+    return pd.DataFrame(
+        rows,
+        columns=[
+            "scale",
+            "condition",
+            "alpha",
+            "ci_low",
+            "ci_high",
+            "alpha_standardized",
+            "n",
+            "k",
+            "reliable",
+        ],
+    )
 
 
-def _tests(data: pd.DataFrame, *, key: str, value: str, order: Sequence[str], padjust: str,
-           parametric: bool, messages: list[str]) -> tuple[pd.DataFrame, dict, pd.DataFrame]:
+def _tests(
+    data: pd.DataFrame,
+    *,
+    key: str,
+    value: str,
+    order: Sequence[str],
+    padjust: str,
+    parametric: bool,
+    messages: list[str],
+) -> tuple[pd.DataFrame, dict, pd.DataFrame]:
     anova_rows, fried_rows, pairs = [], [], {}
     for name, rows in data.groupby(key, sort=False):
         rows = rows.dropna(subset=[value])
@@ -189,13 +224,22 @@ def _tests(data: pd.DataFrame, *, key: str, value: str, order: Sequence[str], pa
             continue
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", DuplicatesAveragedWarning)
-            table = rm_anova(rows, dv=value, within="condition", subject="participant",
-                             order=order)
-            pairs[name] = posthoc(rows, dv=value, within="condition", subject="participant",
-                                  padjust=padjust, parametric=parametric, order=order)
+            table = rm_anova(rows, dv=value, within="condition", subject="participant", order=order)
+            pairs[name] = posthoc(
+                rows,
+                dv=value,
+                within="condition",
+                subject="participant",
+                padjust=padjust,
+                parametric=parametric,
+                order=order,
+            )
             fr = friedman(rows, dv=value, within="condition", subject="participant")
-        messages.extend(f"{name}: {w.message}" for w in caught
-                        if issubclass(w.category, DuplicatesAveragedWarning))
+        messages.extend(
+            f"{name}: {w.message}"
+            for w in caught
+            if issubclass(w.category, DuplicatesAveragedWarning)
+        )
         anova_rows.append(table.assign(**{key: name}))
         fried_rows.append(fr.assign(**{key: name}))
     anova = pd.concat(anova_rows, ignore_index=True) if anova_rows else pd.DataFrame()
@@ -244,23 +288,34 @@ def analyze(
     AnalysisResult
     """
     if posthoc_test not in ("paired_t", "wilcoxon"):
-        raise AnalysisInputError(f"post-hoc test must be paired_t or wilcoxon; found "
-                                 f"{posthoc_test!r}")
+        raise AnalysisInputError(
+            f"post-hoc test must be paired_t or wilcoxon; found {posthoc_test!r}"
+        )
     if correction not in PADJUST:
-        raise AnalysisInputError(f"correction must be one of {sorted(PADJUST)}; found "
-                                 f"{correction!r}")
+        raise AnalysisInputError(
+            f"correction must be one of {sorted(PADJUST)}; found {correction!r}"
+        )
     missing = sorted(set(measures) - set(trial_measures["measure"]))
     if missing:
-        raise AnalysisInputError(f"the plan's measures {missing} are not in the data (have "
-                                 f"{sorted(set(trial_measures['measure']))})")
+        raise AnalysisInputError(
+            f"the plan's measures {missing} are not in the data (have "
+            f"{sorted(set(trial_measures['measure']))})"
+        )
     messages: list[str] = []
     chosen = trial_measures[trial_measures["measure"].isin(measures)]
     aggregated = aggregate(chosen, statistic=statistic)
     aggregated["measure"] = pd.Categorical(aggregated["measure"], categories=list(measures))
     aggregated = aggregated.sort_values("measure").reset_index(drop=True)
     padjust, parametric = PADJUST[correction], posthoc_test == "paired_t"
-    anova, pairs, fried = _tests(aggregated, key="measure", value="value", order=order,
-                                 padjust=padjust, parametric=parametric, messages=messages)
+    anova, pairs, fried = _tests(
+        aggregated,
+        key="measure",
+        value="value",
+        order=order,
+        padjust=padjust,
+        parametric=parametric,
+        messages=messages,
+    )
     empty_scores = pd.DataFrame(columns=["participant", "condition", "scale", "score"])
     scores, reliability = empty_scores, pd.DataFrame()
     scale_anova = pd.DataFrame()
@@ -268,18 +323,39 @@ def analyze(
     if questionnaire is not None and len(questionnaire):
         scores = scale_scores(questionnaire)
         reliability = reliability_table(questionnaire, order=order, minimum=reliability_min)
-        scale_anova, scale_pairs, _ = _tests(scores, key="scale", value="score", order=order,
-                                             padjust=padjust, parametric=parametric,
-                                             messages=messages)
-    plan = {"measures": list(measures), "aggregation": f"{statistic} over each participant's "
-            f"trials of a condition", "test": "one-way repeated-measures ANOVA (GG and HF "
-            "corrections reported)", "posthoc": posthoc_test, "correction": correction,
-            "significance": significance, "reliability_min": reliability_min}
+        scale_anova, scale_pairs, _ = _tests(
+            scores,
+            key="scale",
+            value="score",
+            order=order,
+            padjust=padjust,
+            parametric=parametric,
+            messages=messages,
+        )
+    plan = {
+        "measures": list(measures),
+        "aggregation": f"{statistic} over each participant's trials of a condition",
+        "test": "one-way repeated-measures ANOVA (GG and HF corrections reported)",
+        "posthoc": posthoc_test,
+        "correction": correction,
+        "significance": significance,
+        "reliability_min": reliability_min,
+    }
     return AnalysisResult(
-        order=list(order), measures=list(measures), trial_measures=trial_measures,
-        aggregated=aggregated, descriptives=describe(aggregated, order=order), anova=anova,
-        posthoc=pairs, friedman=fried, scale_scores=scores, reliability=reliability,
-        scale_anova=scale_anova, scale_posthoc=scale_pairs, plan=plan, messages=messages,
+        order=list(order),
+        measures=list(measures),
+        trial_measures=trial_measures,
+        aggregated=aggregated,
+        descriptives=describe(aggregated, order=order),
+        anova=anova,
+        posthoc=pairs,
+        friedman=fried,
+        scale_scores=scores,
+        reliability=reliability,
+        scale_anova=scale_anova,
+        scale_posthoc=scale_pairs,
+        plan=plan,
+        messages=messages,
     )
 
 
@@ -312,18 +388,34 @@ def sensitivity(
         levels = {
             "participant_mean": aggregate(data, statistic="mean"),
             "participant_median": aggregate(data, statistic="median"),
-            "trial": data.assign(participant=data["participant"].astype(str) + "/" +
-                                 data["task"].astype(str)),
+            "trial": data.assign(
+                participant=data["participant"].astype(str) + "/" + data["task"].astype(str)
+            ),
         }
         for level, table in levels.items():
             for correction in corrections:
-                pairs = posthoc(table, dv="value", within="condition", subject="participant",
-                                padjust=PADJUST[correction], order=order)
+                pairs = posthoc(
+                    table,
+                    dv="value",
+                    within="condition",
+                    subject="participant",
+                    padjust=PADJUST[correction],
+                    order=order,
+                )
                 for pair in pairs.itertuples(index=False):
-                    rows.append({"measure": measure, "aggregation": level,
-                                 "correction": correction, "A": pair.A, "B": pair.B,
-                                 "mean_diff": pair.mean_diff, "T": pair.T, "dof": pair.dof,
-                                 "p": pair.p_corr})
+                    rows.append(
+                        {
+                            "measure": measure,
+                            "aggregation": level,
+                            "correction": correction,
+                            "A": pair.A,
+                            "B": pair.B,
+                            "mean_diff": pair.mean_diff,
+                            "T": pair.T,
+                            "dof": pair.dof,
+                            "p": pair.p_corr,
+                        }
+                    )
     return pd.DataFrame(rows)
 
 
@@ -368,9 +460,12 @@ def demographics_summary(demographics: pd.DataFrame, *, min_cell: int = 5) -> pd
         n = len(values)
         numeric = pd.to_numeric(values, errors="coerce")
         if n and numeric.notna().all():
-            summary = (f"{numeric.mean():.1f} ± {numeric.std(ddof=1):.1f} (mean ± SD), range "
-                       f"{numeric.min():g}–{numeric.max():g}" if n >= min_cell else
-                       f"not shown: fewer than {min_cell} answers")
+            summary = (
+                f"{numeric.mean():.1f} ± {numeric.std(ddof=1):.1f} (mean ± SD), range "
+                f"{numeric.min():g}–{numeric.max():g}"
+                if n >= min_cell
+                else f"not shown: fewer than {min_cell} answers"
+            )
         else:
             counts = values.astype(str).str.strip().str.lower().value_counts()
             shown = [f"{value}: {count}" for value, count in counts.items() if count >= min_cell]
@@ -412,12 +507,13 @@ def analyze_study(
     selection = study.trial_selection()
     trials = study.analysed_trials()
     if trials.empty:
-        raise AnalysisInputError(f"{folder}: no complete trials of active participants to "
-                                 f"analyze")
+        raise AnalysisInputError(f"{folder}: no complete trials of active participants to analyze")
     samples = read_samples(study, trials, robot_state=False)
     trials = trials.assign(end_s=trials["trial"].map(samples.end_s))
     per_trial = trial_metrics(
-        trials, samples.ticks, input_deadband=protocol.autonomy.input_deadband,
+        trials,
+        samples.ticks,
+        input_deadband=protocol.autonomy.input_deadband,
         prompts=samples.prompts,
         nominal_period_s=1.0 / protocol.control_rate_hz,
     )
@@ -427,20 +523,31 @@ def analyze_study(
         # the protocol's published questionnaire summary, shown beside Fig. 5 (labelled so)
         reference = published_reference(plan.published_likert)
     result = analyze(
-        per_trial, order=list(protocol.condition_ids),
-        measures=list(measures or plan.measures), statistic=plan.aggregate_statistic,
-        posthoc_test=plan.posthoc_test, correction=plan.correction,
+        per_trial,
+        order=list(protocol.condition_ids),
+        measures=list(measures or plan.measures),
+        statistic=plan.aggregate_statistic,
+        posthoc_test=plan.posthoc_test,
+        correction=plan.correction,
         significance=plan.significance,
         questionnaire=study.questionnaire if len(study.questionnaire) else None,
         reliability_min=plan.reliability_min,
     )
-    result.plan["aggregation"] = (f"{plan.aggregate_statistic} over {plan.aggregate_over} "
-                                  f"(each participant's trials of a condition)")
+    result.plan["aggregation"] = (
+        f"{plan.aggregate_statistic} over {plan.aggregate_over} "
+        f"(each participant's trials of a condition)"
+    )
     result.plan["trials"] = TRIALS_USED
     left_out = selection[selection["left_out"] != ""]
-    counts = (left_out.groupby("left_out").size().rename("trials").reset_index()
-              .rename(columns={"left_out": "reason"}).sort_values("trials", ascending=False)
-              .reset_index(drop=True))
+    counts = (
+        left_out.groupby("left_out")
+        .size()
+        .rename("trials")
+        .reset_index()
+        .rename(columns={"left_out": "reason"})
+        .sort_values("trials", ascending=False)
+        .reset_index(drop=True)
+    )
     demographics = study.demographics
     if len(demographics):
         demographics = demographics[demographics["participant"].isin(trials["participant"])]
@@ -469,14 +576,19 @@ def analyze_study(
         "reference": reference,
         "measure_labels": labels,
         "units": {m: MEASURES[m].unit if m in MEASURES else "" for m in result.measures},
-        "sensitivity": sensitivity(per_trial, order=list(protocol.condition_ids),
-                                   measures=list(result.measures)),
+        "sensitivity": sensitivity(
+            per_trial, order=list(protocol.condition_ids), measures=list(result.measures)
+        ),
     }
     return result
 
 
 def published_reference(rows: Mapping[str, Mapping[str, tuple[float, float]]]) -> pd.DataFrame:
     """``{scale: {condition: (mean, sd)}}`` → the ``reference`` table of the subjective figure."""
-    return pd.DataFrame([{"scale": s, "condition": c, "mean": m, "sd": sd}
-                         for s, per in rows.items() for c, (m, sd) in per.items()])
-
+    return pd.DataFrame(
+        [
+            {"scale": s, "condition": c, "mean": m, "sd": sd}
+            for s, per in rows.items()
+            for c, (m, sd) in per.items()
+        ]
+    )

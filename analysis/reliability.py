@@ -63,9 +63,7 @@ def score_items(
     [1.0, 4.0, 1.0]
     """
     if scale_max <= scale_min:
-        raise AnalysisInputError(
-            f"scale_max ({scale_max}) must exceed scale_min ({scale_min})"
-        )
+        raise AnalysisInputError(f"scale_max ({scale_max}) must exceed scale_min ({scale_min})")
     values = answers.astype(float)
     bad = values.notna() & ((values < scale_min) | (values > scale_max))
     if bool(np.asarray(bad).any()):

@@ -56,18 +56,47 @@ class ReportFiles:
 
 
 #: Columns that hold counts (printed as integers).
-COUNT_COLUMNS = frozenset({"n", "k", "n_dropped", "trials", "sessions", "records",
-                           "participants",
-                           "ddof1", "ddof2", "dof", "notes", "deviations"})
+COUNT_COLUMNS = frozenset(
+    {
+        "n",
+        "k",
+        "n_dropped",
+        "trials",
+        "sessions",
+        "records",
+        "participants",
+        "ddof1",
+        "ddof2",
+        "dof",
+        "notes",
+        "deviations",
+    }
+)
 #: Columns that hold p-values.
 P_COLUMNS = re.compile(r"^(p|p_.*|p \(.*\)|.* / (none|holm|bonferroni|fdr_bh|sidak))$")
 #: Display names of the tables' columns.
-HEADERS = {"p_unc": "p", "p_corr": "p (corrected)", "p_gg": "p (GG)", "p_hf": "p (HF)",
-           "eps_gg": "ε (GG)", "eps_hf": "ε (HF)", "np2": "ηp²", "ng2": "ηG²",
-           "W_mauchly": "Mauchly's W", "p_mauchly": "p (Mauchly)", "ddof1": "df1",
-           "ddof2": "df2", "dof": "df", "mean_diff": "mean diff (A − B)",
-           "ci_low": "95% CI low", "ci_high": "95% CI high", "hedges": "Hedges' g",
-           "padjust": "correction", "alpha_standardized": "standardized α", "alpha": "α"}
+HEADERS = {
+    "p_unc": "p",
+    "p_corr": "p (corrected)",
+    "p_gg": "p (GG)",
+    "p_hf": "p (HF)",
+    "eps_gg": "ε (GG)",
+    "eps_hf": "ε (HF)",
+    "np2": "ηp²",
+    "ng2": "ηG²",
+    "W_mauchly": "Mauchly's W",
+    "p_mauchly": "p (Mauchly)",
+    "ddof1": "df1",
+    "ddof2": "df2",
+    "dof": "df",
+    "mean_diff": "mean diff (A − B)",
+    "ci_low": "95% CI low",
+    "ci_high": "95% CI high",
+    "hedges": "Hedges' g",
+    "padjust": "correction",
+    "alpha_standardized": "standardized α",
+    "alpha": "α",
+}
 
 
 def format_cell(value: Any, column: str = "") -> str:
@@ -94,8 +123,7 @@ def format_cell(value: Any, column: str = "") -> str:
             return "< .001" if value < 0.001 else f"{value:.3f}".replace("0.", ".", 1)
         if value != 0 and (abs(value) < 0.001 or abs(value) >= 1e5):
             mantissa, exponent = f"{value:.2e}".split("e")
-            superscript = str(int(exponent)).translate(str.maketrans("-0123456789",
-                                                                     "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"))
+            superscript = str(int(exponent)).translate(str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"))
             return f"{mantissa}×10{superscript}"
         return f"{value:.3f}"
     if column.endswith("_utc_ns"):
@@ -120,9 +148,15 @@ def markdown_table(frame: pd.DataFrame) -> str:
         return "_(none)_"
     header = "| " + " | ".join(_display(frame)) + " |"
     rule = "|" + "---|" * len(frame.columns)
-    body = ["| " + " | ".join(format_cell(v, str(c)).replace("|", "\\|")
-                              for c, v in zip(frame.columns, row, strict=True)) + " |"
-            for row in frame.itertuples(index=False)]
+    body = [
+        "| "
+        + " | ".join(
+            format_cell(v, str(c)).replace("|", "\\|")
+            for c, v in zip(frame.columns, row, strict=True)
+        )
+        + " |"
+        for row in frame.itertuples(index=False)
+    ]
     return "\n".join([header, rule, *body])
 
 
@@ -134,8 +168,10 @@ def _unbroken(text: str) -> bool:
 def _html_table(frame: pd.DataFrame) -> str:
     if frame.empty:
         return "<p><em>(none)</em></p>"
-    numeric = [pd.api.types.is_numeric_dtype(frame[c]) and not pd.api.types.is_bool_dtype(
-        frame[c]) for c in frame.columns]
+    numeric = [
+        pd.api.types.is_numeric_dtype(frame[c]) and not pd.api.types.is_bool_dtype(frame[c])
+        for c in frame.columns
+    ]
     head = "".join(f"<th>{html.escape(c)}</th>" for c in _display(frame))
     rows = []
     for row in frame.itertuples(index=False):
@@ -143,7 +179,9 @@ def _html_table(frame: pd.DataFrame) -> str:
         # numbers, identifiers and timestamps never break inside a cell; prose may
         cells = "".join(
             f'<td class="{"num" if num else "id" if _unbroken(text) else "text"}">'
-            f"{html.escape(text)}</td>" for text, num in zip(texts, numeric, strict=True))
+            f"{html.escape(text)}</td>"
+            for text, num in zip(texts, numeric, strict=True)
+        )
         rows.append(f"<tr>{cells}</tr>")
     return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(rows)}</tbody></table>"
 
@@ -156,8 +194,9 @@ def measure_label(measure: str, labels: Mapping[str, str] | None = None) -> str:
 def _posthoc_frame(pairs: dict[str, pd.DataFrame], key: str) -> pd.DataFrame:
     if not pairs:
         return pd.DataFrame()
-    return pd.concat([table.assign(**{key: name}) for name, table in pairs.items()],
-                     ignore_index=True).pipe(lambda f: f[[key, *f.columns[:-1]]])
+    return pd.concat(
+        [table.assign(**{key: name}) for name, table in pairs.items()], ignore_index=True
+    ).pipe(lambda f: f[[key, *f.columns[:-1]]])
 
 
 def main_table(result: AnalysisResult) -> pd.DataFrame:
@@ -168,14 +207,22 @@ def main_table(result: AnalysisResult) -> pd.DataFrame:
     :func:`result_tables` and the report.
     """
     rows = []
-    means = result.descriptives.pivot_table(index="measure", columns="condition", values="mean",
-                                            observed=False)
+    means = result.descriptives.pivot_table(
+        index="measure", columns="condition", values="mean", observed=False
+    )
     for record in result.anova.to_dict("records"):
         row: dict[str, Any] = {"measure": record["measure"]}
         for condition in result.order:
             row[condition] = means.loc[record["measure"], condition]
-        row.update({"F": record["F"], "df": f"{record['ddof1']:g}, {record['ddof2']:g}",
-                    "p (GG)": record["p_gg"], "ηp²": record["np2"], "n": int(record["n"])})
+        row.update(
+            {
+                "F": record["F"],
+                "df": f"{record['ddof1']:g}, {record['ddof2']:g}",
+                "p (GG)": record["p_gg"],
+                "ηp²": record["np2"],
+                "n": int(record["n"]),
+            }
+        )
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -188,7 +235,8 @@ def posthoc_console_table(result: AnalysisResult) -> pd.DataFrame:
     stat = "T" if "T" in pairs else "W"
     label = f"p ({result.plan.get('correction')})"
     return pairs.assign(**{label: pairs["p_corr"]})[
-        ["measure", "A", "B", stat, *(["dof"] if "dof" in pairs else []), "mean_diff", label]]
+        ["measure", "A", "B", stat, *(["dof"] if "dof" in pairs else []), "mean_diff", label]
+    ]
 
 
 def result_tables(result: AnalysisResult) -> dict[str, pd.DataFrame]:
@@ -235,53 +283,81 @@ def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, _Figure]]:
     aggregated = result.aggregated.assign(measure=lambda f: f.measure.astype(str))
     n = int(aggregated["participant"].nunique())
     fig4 = objective_figure(
-        aggregated, measures=result.measures, order=result.order, posthoc=result.posthoc,
-        significance=significance, condition_names=names,
+        aggregated,
+        measures=result.measures,
+        order=result.order,
+        posthoc=result.posthoc,
+        significance=significance,
+        condition_names=names,
         title=f"{heading}Objective measures ({ctx.get('study', '')})",
         labels={m: measure_label(m, ctx.get("measure_labels")) for m in result.measures},
-        units=ctx.get("units"), posthoc_label=how,
+        units=ctx.get("units"),
+        posthoc_label=how,
     )
-    caption = (f"{tag}Fig. 4. Objective measures by condition (protocol order). Bars: mean over "
-               f"the {n} participants of each participant's {ctx.get('statistic', 'mean')} over "
-               f"the trials of a condition; error bars: ±1 standard error (SE) of those "
-               f"participant values. Brackets: pairs whose post-hoc test ({how}) is below "
-               f"α = {significance}; * p < .05, ** p < .01, *** p < .001.")
-    figures.append(("Fig. 4: objective measures",
-                    _Figure(save_figure(fig4, out / "fig4_objective")[0], caption)))
+    caption = (
+        f"{tag}Fig. 4. Objective measures by condition (protocol order). Bars: mean over "
+        f"the {n} participants of each participant's {ctx.get('statistic', 'mean')} over "
+        f"the trials of a condition; error bars: ±1 standard error (SE) of those "
+        f"participant values. Brackets: pairs whose post-hoc test ({how}) is below "
+        f"α = {significance}; * p < .05, ** p < .01, *** p < .001."
+    )
+    figures.append(
+        (
+            "Fig. 4: objective measures",
+            _Figure(save_figure(fig4, out / "fig4_objective")[0], caption),
+        )
+    )
     scales: Sequence[str] = ctx.get("scales", [])
     reference = ctx.get("reference")
     if scales and (len(result.scale_scores) or reference is not None):
         published_only = not len(result.scale_scores)
         fig5 = subjective_figure(
-            result.scale_scores, scales=scales, order=result.order,
-            posthoc=result.scale_posthoc, significance=significance,
-            scale_max=ctx.get("scale_max", 7), reference=reference, condition_names=names,
-            title=f"{heading}Subjective scales" + (" (published values only, not recomputed)"
-                                                   if published_only else ""),
+            result.scale_scores,
+            scales=scales,
+            order=result.order,
+            posthoc=result.scale_posthoc,
+            significance=significance,
+            scale_max=ctx.get("scale_max", 7),
+            reference=reference,
+            condition_names=names,
+            title=f"{heading}Subjective scales"
+            + (" (published values only, not recomputed)" if published_only else ""),
             posthoc_label=how,
         )
         points = ctx.get("scale_max", 7)
         if published_only:
-            caption = (f"{tag}Fig. 5. Subjective scales (1–{points} Likert points) as published "
-                       f"by the source study: hatched bars are the published means and the "
-                       f"error bars the published standard deviations (SD) across "
-                       f"participants, not recomputed (the answers were not published item by "
-                       f"item, so no test could be run).")
+            caption = (
+                f"{tag}Fig. 5. Subjective scales (1–{points} Likert points) as published "
+                f"by the source study: hatched bars are the published means and the "
+                f"error bars the published standard deviations (SD) across "
+                f"participants, not recomputed (the answers were not published item by "
+                f"item, so no test could be run)."
+            )
         else:
-            caption = (f"{tag}Fig. 5. Subjective scales by condition (protocol order), on the "
-                       f"1–{points} answer scale. Bars: mean over participants of each "
-                       f"participant's scale score (the mean of the scale's scored items); "
-                       f"error bars: ±1 SE. Brackets: pairs whose post-hoc test ({how}) is "
-                       f"below α = {significance}; * p < .05, ** p < .01, *** p < .001."
-                       + (" Diamonds: published mean ± SD of the source study."
-                          if reference is not None else ""))
-        figures.append(("Fig. 5: subjective scales",
-                        _Figure(save_figure(fig5, out / "fig5_subjective")[0], caption)))
+            caption = (
+                f"{tag}Fig. 5. Subjective scales by condition (protocol order), on the "
+                f"1–{points} answer scale. Bars: mean over participants of each "
+                f"participant's scale score (the mean of the scale's scored items); "
+                f"error bars: ±1 SE. Brackets: pairs whose post-hoc test ({how}) is "
+                f"below α = {significance}; * p < .05, ** p < .01, *** p < .001."
+                + (
+                    " Diamonds: published mean ± SD of the source study."
+                    if reference is not None
+                    else ""
+                )
+            )
+        figures.append(
+            (
+                "Fig. 5: subjective scales",
+                _Figure(save_figure(fig5, out / "fig5_subjective")[0], caption),
+            )
+        )
     return figures
 
 
-def _by_name(frame: pd.DataFrame, names: Mapping[str, str],
-             columns: Sequence[str] = ("condition", "A", "B")) -> pd.DataFrame:
+def _by_name(
+    frame: pd.DataFrame, names: Mapping[str, str], columns: Sequence[str] = ("condition", "A", "B")
+) -> pd.DataFrame:
     """Conditions by display name (the order of the rows is kept)."""
     frame = frame.copy()
     for column in columns:
@@ -295,8 +371,9 @@ def _in_order(frame: pd.DataFrame, column: str, order: Sequence[str]) -> pd.Data
     if frame.empty or column not in frame:
         return frame
     rank = {value: i for i, value in enumerate(order)}
-    return frame.sort_values(column, key=lambda c: c.map(lambda v: rank.get(v, len(rank))),
-                             kind="stable").reset_index(drop=True)
+    return frame.sort_values(
+        column, key=lambda c: c.map(lambda v: rank.get(v, len(rank))), kind="stable"
+    ).reset_index(drop=True)
 
 
 def _provenance_table(provenance: Sequence[Mapping[str, Any]]) -> pd.DataFrame:
@@ -305,40 +382,63 @@ def _provenance_table(provenance: Sequence[Mapping[str, Any]]) -> pd.DataFrame:
         return pd.DataFrame()
     frame = pd.DataFrame(provenance)
     frame["packages"] = frame["packages"].map(
-        lambda p: ", ".join(f"{k} {v}" for k, v in sorted(dict(p).items())))
+        lambda p: ", ".join(f"{k} {v}" for k, v in sorted(dict(p).items()))
+    )
     frame["git_commit"] = frame["git_commit"].fillna("").str[:12]
     key = ["labkit_version", "git_commit", "python_version", "platform", "packages"]
     grouped = frame.groupby(key, sort=False, dropna=False)
-    table = grouped.agg(records=("created_utc_ns", "size"),
-                        sessions=("session", lambda s: int(s.notna().sum())),
-                        first_utc_ns=("created_utc_ns", "min"),
-                        last_utc_ns=("created_utc_ns", "max")).reset_index()
-    table = table.rename(columns={"labkit_version": "labkit", "git_commit": "git commit",
-                                  "python_version": "Python", "first_utc_ns": "first (UTC)",
-                                  "last_utc_ns": "last (UTC)"})
+    table = grouped.agg(
+        records=("created_utc_ns", "size"),
+        sessions=("session", lambda s: int(s.notna().sum())),
+        first_utc_ns=("created_utc_ns", "min"),
+        last_utc_ns=("created_utc_ns", "max"),
+    ).reset_index()
+    table = table.rename(
+        columns={
+            "labkit_version": "labkit",
+            "git_commit": "git commit",
+            "python_version": "Python",
+            "first_utc_ns": "first (UTC)",
+            "last_utc_ns": "last (UTC)",
+        }
+    )
     for column in ("first (UTC)", "last (UTC)"):
         table[column] = table[column].map(lambda ns: utc_iso(ns) or "")
     # the package list is long: one label per distinct set, spelled out under the table
     sets = list(dict.fromkeys(table["packages"]))
     table["package set"] = table["packages"].map(lambda p: chr(ord("A") + sets.index(p)))
     table.attrs["package_sets"] = sets
-    return table[["records", "sessions", "labkit", "git commit", "Python", "platform",
-                  "first (UTC)", "last (UTC)", "package set"]]
+    return table[
+        [
+            "records",
+            "sessions",
+            "labkit",
+            "git commit",
+            "Python",
+            "platform",
+            "first (UTC)",
+            "last (UTC)",
+            "package set",
+        ]
+    ]
 
 
 def _study_paragraph(result: AnalysisResult) -> str:
     ctx = result.context
     selection = ctx.get("trial_selection")
     left_out = int(selection["trials"].sum()) if selection is not None and len(selection) else 0
-    text = (f"Study **{ctx.get('study', '?')}**, protocol `{ctx.get('protocol_id', '?')}` "
-            f"({ctx.get('protocol_name', '')}), protocol SHA-256 "
-            f"`{ctx.get('protocol_sha256', '?')}`. {len(ctx.get('participants', []))} "
-            f"participants analysed, {ctx.get('trials_analysed', '?')} trials analysed; "
-            f"{left_out} recorded trials left out by the plan (see below).")
+    text = (
+        f"Study **{ctx.get('study', '?')}**, protocol `{ctx.get('protocol_id', '?')}` "
+        f"({ctx.get('protocol_name', '')}), protocol SHA-256 "
+        f"`{ctx.get('protocol_sha256', '?')}`. {len(ctx.get('participants', []))} "
+        f"participants analysed, {ctx.get('trials_analysed', '?')} trials analysed; "
+        f"{left_out} recorded trials left out by the plan (see below)."
+    )
     if ctx.get("simulated"):
-        text = ("**Simulated data.** Every analysed session was run by simulated participants "
-                "(`labkit.sim`) on a simulated robot; nothing here was measured on people. "
-                + text)
+        text = (
+            "**Simulated data.** Every analysed session was run by simulated participants "
+            "(`labkit.sim`) on a simulated robot; nothing here was measured on people. " + text
+        )
     return text
 
 
@@ -352,35 +452,58 @@ def _results_prose(result: AnalysisResult) -> str:
     for measure in result.measures:
         rows = result.descriptives[result.descriptives["measure"] == measure]
         row = anova.loc[measure].to_dict() if measure in anova.index else None
-        paragraphs.append(results_text(
-            measure_label(measure, labels), rows, row, result.posthoc.get(measure),
-            order=result.order, names=names, posthoc_test=str(result.plan.get("posthoc")),
-            correction=str(result.plan.get("correction")), significance=significance))
+        paragraphs.append(
+            results_text(
+                measure_label(measure, labels),
+                rows,
+                row,
+                result.posthoc.get(measure),
+                order=result.order,
+                names=names,
+                posthoc_test=str(result.plan.get("posthoc")),
+                correction=str(result.plan.get("correction")),
+                significance=significance,
+            )
+        )
     if len(result.scale_anova):
         scale_rows = result.scale_anova.set_index("scale")
         descriptives = result.scale_scores.pipe(
-            lambda f: f.groupby(["scale", "condition"], observed=True)["score"]
-            .agg(mean="mean", sd="std", n="count").reset_index())
+            lambda f: (
+                f.groupby(["scale", "condition"], observed=True)["score"]
+                .agg(mean="mean", sd="std", n="count")
+                .reset_index()
+            )
+        )
         for scale in ctx.get("scales", []):
             if scale not in scale_rows.index:
                 continue
-            paragraphs.append(results_text(
-                f"Scale {scale} (1–{ctx.get('scale_max', 7)})",
-                descriptives[descriptives["scale"] == scale], scale_rows.loc[scale].to_dict(),
-                result.scale_posthoc.get(scale), order=result.order, names=names,
-                posthoc_test=str(result.plan.get("posthoc")),
-                correction=str(result.plan.get("correction")), significance=significance))
+            paragraphs.append(
+                results_text(
+                    f"Scale {scale} (1–{ctx.get('scale_max', 7)})",
+                    descriptives[descriptives["scale"] == scale],
+                    scale_rows.loc[scale].to_dict(),
+                    result.scale_posthoc.get(scale),
+                    order=result.order,
+                    names=names,
+                    posthoc_test=str(result.plan.get("posthoc")),
+                    correction=str(result.plan.get("correction")),
+                    significance=significance,
+                )
+            )
     return "\n\n".join(paragraphs)
 
 
-def _sections(result: AnalysisResult,
-              figures: list[tuple[str, _Figure]]) -> list[tuple[str, Any]]:
+def _sections(result: AnalysisResult, figures: list[tuple[str, _Figure]]) -> list[tuple[str, Any]]:
     """(heading, content) pairs; content is Markdown text, a DataFrame, or a :class:`_Figure`."""
     ctx = result.context
     names = ctx.get("condition_names", {})
     tables = result_tables(result)
-    plan = pd.DataFrame([{"setting": k, "value": ", ".join(map(str, v)) if isinstance(v, list)
-                          else str(v)} for k, v in result.plan.items()])
+    plan = pd.DataFrame(
+        [
+            {"setting": k, "value": ", ".join(map(str, v)) if isinstance(v, list) else str(v)}
+            for k, v in result.plan.items()
+        ]
+    )
     excluded = ctx.get("excluded", pd.DataFrame())
     demographics = ctx.get("demographics", pd.DataFrame())
     selection = ctx.get("trial_selection", pd.DataFrame())
@@ -388,96 +511,157 @@ def _sections(result: AnalysisResult,
     sections: list[tuple[str, Any]] = [
         ("Study", _study_paragraph(result)),
         ("Analysis plan", plan),
-        ("Trials left out by the plan", selection if len(selection) else
-         "None: every recorded trial is analysed."),
-        ("Excluded or withdrawn participants",
-         excluded if len(excluded) else "None: every enrolled participant is analysed."),
-        (f"Demographics (aggregate only; no cell below {ctx.get('min_cell', 5)})",
-         demographics if len(demographics) else
-         "No demographics recorded per participant for the analysed participants."),
+        (
+            "Trials left out by the plan",
+            selection if len(selection) else "None: every recorded trial is analysed.",
+        ),
+        (
+            "Excluded or withdrawn participants",
+            excluded if len(excluded) else "None: every enrolled participant is analysed.",
+        ),
+        (
+            f"Demographics (aggregate only; no cell below {ctx.get('min_cell', 5)})",
+            demographics
+            if len(demographics)
+            else "No demographics recorded per participant for the analysed participants.",
+        ),
         ("Results", _results_prose(result)),
     ]
     sections += [(title, figure) for title, figure in figures]
     sections += [
-        ("Descriptives (one value per participant and condition)",
-         _by_name(tables["descriptives"], names)),
+        (
+            "Descriptives (one value per participant and condition)",
+            _by_name(tables["descriptives"], names),
+        ),
         ("Repeated-measures ANOVA", tables["anova"]),
-        (f"Post-hoc tests ({result.plan.get('posthoc')}, {result.plan.get('correction')} "
-         f"correction)", _by_name(tables["posthoc"], names)),
+        (
+            f"Post-hoc tests ({result.plan.get('posthoc')}, {result.plan.get('correction')} "
+            f"correction)",
+            _by_name(tables["posthoc"], names),
+        ),
         ("Friedman test (rank-based check)", tables["friedman"]),
-        ("Reliability (Cronbach's alpha per scale; overall and per condition)",
-         _by_name(_in_order(tables["reliability"], "scale", scales), names)
-         if len(tables["reliability"]) else
-         "No item-level questionnaire answers in this study."),
-        ("Subjective scales: ANOVA", _in_order(tables["scale_anova"], "scale", scales)
-         if len(tables["scale_anova"]) else "No item-level questionnaire answers to test."),
-        ("Subjective scales: post-hoc",
-         _by_name(_in_order(tables["scale_posthoc"], "scale", scales), names)
-         if len(tables["scale_posthoc"]) else "No item-level questionnaire answers to test."),
+        (
+            "Reliability (Cronbach's alpha per scale; overall and per condition)",
+            _by_name(_in_order(tables["reliability"], "scale", scales), names)
+            if len(tables["reliability"])
+            else "No item-level questionnaire answers in this study.",
+        ),
+        (
+            "Subjective scales: ANOVA",
+            _in_order(tables["scale_anova"], "scale", scales)
+            if len(tables["scale_anova"])
+            else "No item-level questionnaire answers to test.",
+        ),
+        (
+            "Subjective scales: post-hoc",
+            _by_name(_in_order(tables["scale_posthoc"], "scale", scales), names)
+            if len(tables["scale_posthoc"])
+            else "No item-level questionnaire answers to test.",
+        ),
     ]
     robustness = ctx.get("sensitivity")
     if robustness is not None and len(robustness):
         named = _by_name(robustness, names, ("A", "B"))
         wide = named.assign(pair=named["A"] + " vs " + named["B"])
-        wide = wide.pivot_table(index=["measure", "pair", "aggregation"], columns="correction",
-                                values="p", aggfunc="first", sort=False).reset_index()
+        wide = wide.pivot_table(
+            index=["measure", "pair", "aggregation"],
+            columns="correction",
+            values="p",
+            aggfunc="first",
+            sort=False,
+        ).reset_index()
         wide.columns.name = None
         wide = wide.rename(columns={c: f"p ({c})" for c in ("none", "holm", "bonferroni")})
-        sections.append(("Sensitivity: post-hoc p under other aggregations and corrections "
-                         "(paired t; 'trial' pairs trials by participant × task, treating "
-                         "them as independent)", wide))
+        sections.append(
+            (
+                "Sensitivity: post-hoc p under other aggregations and corrections "
+                "(paired t; 'trial' pairs trials by participant × task, treating "
+                "them as independent)",
+                wide,
+            )
+        )
     reference = ctx.get("reference")
     if reference is not None:
-        cells = reference.assign(value=[f"{m:.2f} ({sd:.2f})" for m, sd in
-                                        zip(reference["mean"], reference["sd"], strict=True)])
-        published = cells.pivot_table(index="scale", columns="condition", values="value",
-                                      aggfunc="first", sort=False)
-        published = published.reindex(index=[s for s in scales if s in published.index],
-                                      columns=[c for c in result.order if c in published])
+        cells = reference.assign(
+            value=[
+                f"{m:.2f} ({sd:.2f})"
+                for m, sd in zip(reference["mean"], reference["sd"], strict=True)
+            ]
+        )
+        published = cells.pivot_table(
+            index="scale", columns="condition", values="value", aggfunc="first", sort=False
+        )
+        published = published.reindex(
+            index=[s for s in scales if s in published.index],
+            columns=[c for c in result.order if c in published],
+        )
         published = published.rename(columns=names).reset_index()
         published.columns.name = None
-        sections.append(("Published questionnaire summary: mean (SD) per scale, typed in by the "
-                         "original authors, NOT recomputed from answers", published))
+        sections.append(
+            (
+                "Published questionnaire summary: mean (SD) per scale, typed in by the "
+                "original authors, NOT recomputed from answers",
+                published,
+            )
+        )
     if result.messages:
         sections.append(("Messages", "\n".join(f"- {m}" for m in result.messages)))
     notes = ctx.get("notes", pd.DataFrame())
     if ctx.get("include_notes"):
-        sections.append(("Notes and deviations (shown because notes were asked for)",
-                         notes.rename(columns={"created_utc_ns": "created_utc_ns"})))
+        sections.append(
+            (
+                "Notes and deviations (shown because notes were asked for)",
+                notes.rename(columns={"created_utc_ns": "created_utc_ns"}),
+            )
+        )
     else:
         counts = notes["kind"].value_counts() if len(notes) else pd.Series(dtype=int)
         n_notes, n_deviations = int(counts.get("note", 0)), int(counts.get("deviation", 0))
-        sections.append(("Notes and deviations",
-                         f"{n_notes} experimenter note{'' if n_notes == 1 else 's'} and "
-                         f"{n_deviations} protocol deviation{'' if n_deviations == 1 else 's'} "
-                         f"recorded; "
-                         f"their text is not shown (it may identify a participant). "
-                         f"`labkit analyze --include-notes` shows them."))
+        sections.append(
+            (
+                "Notes and deviations",
+                f"{n_notes} experimenter note{'' if n_notes == 1 else 's'} and "
+                f"{n_deviations} protocol deviation{'' if n_deviations == 1 else 's'} "
+                f"recorded; "
+                f"their text is not shown (it may identify a participant). "
+                f"`labkit analyze --include-notes` shows them.",
+            )
+        )
     provenance = _provenance_table(ctx.get("provenance", []))
     sections.append(("Provenance (one row per distinct set of versions)", provenance))
     if len(provenance):
-        lines = [f"Package set {chr(ord('A') + i)}: {packages}."
-                 for i, packages in enumerate(provenance.attrs["package_sets"])]
-        seeds = [(f"session {p['session']}" if p.get("session") else "study") + ": "
-                 + ", ".join(str(v) if k == "session" else f"{k} {v}"
-                             for k, v in sorted(dict(p["seeds"]).items()))
-                 for p in ctx.get("provenance", []) if p.get("seeds")]
+        lines = [
+            f"Package set {chr(ord('A') + i)}: {packages}."
+            for i, packages in enumerate(provenance.attrs["package_sets"])
+        ]
+        seeds = [
+            (f"session {p['session']}" if p.get("session") else "study")
+            + ": "
+            + ", ".join(
+                str(v) if k == "session" else f"{k} {v}"
+                for k, v in sorted(dict(p["seeds"]).items())
+            )
+            for p in ctx.get("provenance", [])
+            if p.get("seeds")
+        ]
         if seeds:
             lines.append("Seeds by session: " + "; ".join(seeds) + ".")
         sections.append(("Package versions and seeds", "\n\n".join(lines)))
     return sections
 
 
-_STYLE = ("body{font-family:sans-serif;max-width:75em;margin:2em auto;padding:0 1em;"
-          "line-height:1.45}"
-          "table{border-collapse:collapse;margin:0.5em 0;font-size:0.85em}"
-          "td,th{border:1px solid #bbb;padding:2px 6px;vertical-align:top}"
-          "th{background:#eee;text-align:left}td.num{text-align:right;white-space:nowrap}"
-          "td.text{text-align:left}td.id{text-align:left;white-space:nowrap}"
-          "img{max-width:100%}figure{margin:1em 0}"
-          "figcaption{font-size:0.9em;color:#333;max-width:60em}"
-          ".simulated{background:#fff3cd;border:1px solid #d39e00;padding:0.5em 1em}"
-          ".table-wrap{overflow-x:auto}")
+_STYLE = (
+    "body{font-family:sans-serif;max-width:75em;margin:2em auto;padding:0 1em;"
+    "line-height:1.45}"
+    "table{border-collapse:collapse;margin:0.5em 0;font-size:0.85em}"
+    "td,th{border:1px solid #bbb;padding:2px 6px;vertical-align:top}"
+    "th{background:#eee;text-align:left}td.num{text-align:right;white-space:nowrap}"
+    "td.text{text-align:left}td.id{text-align:left;white-space:nowrap}"
+    "img{max-width:100%}figure{margin:1em 0}"
+    "figcaption{font-size:0.9em;color:#333;max-width:60em}"
+    ".simulated{background:#fff3cd;border:1px solid #d39e00;padding:0.5em 1em}"
+    ".table-wrap{overflow-x:auto}"
+)
 
 
 def _prose_html(text: str) -> str:
@@ -504,12 +688,17 @@ def write_report(result: AnalysisResult, out: str | Path) -> ReportFiles:
             body.append(f'<div class="table-wrap">{_html_table(content)}</div>')
         elif isinstance(content, _Figure):
             path = content.path
-            md += [f"![{heading}]({path.name}) ([PDF]({path.with_suffix('.pdf').name}))", "",
-                   f"*{content.caption.replace('*', chr(92) + '*')}*"]
+            md += [
+                f"![{heading}]({path.name}) ([PDF]({path.with_suffix('.pdf').name}))",
+                "",
+                f"*{content.caption.replace('*', chr(92) + '*')}*",
+            ]
             encoded = base64.b64encode(path.read_bytes()).decode("ascii")
-            body.append(f'<figure><img alt="{html.escape(heading)}" '
-                        f'src="data:image/png;base64,{encoded}"><figcaption>'
-                        f"{html.escape(content.caption)}</figcaption></figure>")
+            body.append(
+                f'<figure><img alt="{html.escape(heading)}" '
+                f'src="data:image/png;base64,{encoded}"><figcaption>'
+                f"{html.escape(content.caption)}</figcaption></figure>"
+            )
         else:
             md.append(str(content))
             prose = _prose_html(str(content))
@@ -517,9 +706,11 @@ def write_report(result: AnalysisResult, out: str | Path) -> ReportFiles:
                 prose = f'<div class="simulated">{prose}</div>'
             body.append(prose)
         md.append("")
-    document = (f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
-                f"<title>{html.escape(title)}</title><style>{_STYLE}</style></head>"
-                f"<body>{''.join(body)}</body></html>")
+    document = (
+        f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+        f"<title>{html.escape(title)}</title><style>{_STYLE}</style></head>"
+        f"<body>{''.join(body)}</body></html>"
+    )
     html_path, md_path, json_path = out / "report.html", out / "report.md", out / "results.json"
     html_path.write_text(document, encoding="utf-8")
     md_path.write_text("\n".join(md), encoding="utf-8")
@@ -531,8 +722,10 @@ def write_report(result: AnalysisResult, out: str | Path) -> ReportFiles:
 def tables_json(result: AnalysisResult) -> str:
     """Every table of :func:`result_tables` as one JSON document (NaN → null), with the plan,
     the messages, the written results and whether the data are simulated."""
-    payload: dict[str, Any] = {name: json.loads(table.to_json(orient="records"))
-                               for name, table in result_tables(result).items()}
+    payload: dict[str, Any] = {
+        name: json.loads(table.to_json(orient="records"))
+        for name, table in result_tables(result).items()
+    }
     payload["plan"] = result.plan
     payload["messages"] = result.messages
     payload["simulated"] = bool(result.context.get("simulated", False))

@@ -57,16 +57,41 @@ _IT, _TE, _DS = "interaction_time_nominal_s", "teaching_efficiency_nominal", "di
 MULLEN2021_CLAIMS: tuple[Claim, ...] = (
     _mullen(_IT, "ar", "gui", "no_difference", 0.55, "no difference AR vs GUI (p=.55)"),
     _mullen(_IT, "ar", "haptic", "no_difference", 0.93, "no difference AR vs Haptic (p=.93)"),
-    _mullen(_DS, "ar_haptic", "haptic", "no_difference", 0.65,
-            "no difference in distractor score AR+Haptic vs Haptic (p=0.65)"),
-    *(_mullen(_IT, "ar_haptic", other, "lower", 0.01,
-              f"AR+Haptic lower interaction time than {other} (p<.01)")
-      for other in ("gui", "haptic", "ar")),
-    *(_mullen(_TE, "ar_haptic", other, "higher", 0.01,
-              f"AR+Haptic higher teaching efficiency than {other} (p<.01)")
-      for other in ("gui", "haptic", "ar")),
-    *(_mullen(_DS, a, b, "higher", 0.01, f"{a} higher distractor score than {b} (p<.01)")
-      for a in ("haptic", "ar_haptic") for b in ("gui", "ar")),
+    _mullen(
+        _DS,
+        "ar_haptic",
+        "haptic",
+        "no_difference",
+        0.65,
+        "no difference in distractor score AR+Haptic vs Haptic (p=0.65)",
+    ),
+    *(
+        _mullen(
+            _IT,
+            "ar_haptic",
+            other,
+            "lower",
+            0.01,
+            f"AR+Haptic lower interaction time than {other} (p<.01)",
+        )
+        for other in ("gui", "haptic", "ar")
+    ),
+    *(
+        _mullen(
+            _TE,
+            "ar_haptic",
+            other,
+            "higher",
+            0.01,
+            f"AR+Haptic higher teaching efficiency than {other} (p<.01)",
+        )
+        for other in ("gui", "haptic", "ar")
+    ),
+    *(
+        _mullen(_DS, a, b, "higher", 0.01, f"{a} higher distractor score than {b} (p<.01)")
+        for a in ("haptic", "ar_haptic")
+        for b in ("gui", "ar")
+    ),
 )
 
 
@@ -106,9 +131,20 @@ def check_claims(
                 holds = bool(test.p >= 0.05)
             else:
                 holds = bool(direction and test.p < claim.p)
-            rows.append({"claim": claim.text, "measure": claim.measure, "A": claim.a,
-                         "B": claim.b, "relation": claim.relation, "quoted_p": claim.p,
-                         "aggregation": test.aggregation, "correction": test.correction,
-                         "mean_diff": diff, "direction_ok": bool(direction), "p": test.p,
-                         "holds": holds})
+            rows.append(
+                {
+                    "claim": claim.text,
+                    "measure": claim.measure,
+                    "A": claim.a,
+                    "B": claim.b,
+                    "relation": claim.relation,
+                    "quoted_p": claim.p,
+                    "aggregation": test.aggregation,
+                    "correction": test.correction,
+                    "mean_diff": diff,
+                    "direction_ok": bool(direction),
+                    "p": test.p,
+                    "holds": holds,
+                }
+            )
     return pd.DataFrame(rows)

@@ -25,8 +25,9 @@ COMMAND = "python docs/gen_cli.py"
 WIDTH = 80  # click's own default maximum: what an 80-column terminal shows
 
 # Before typer is imported: its rich formatting is chosen at import time.
-os.environ.update({"TYPER_USE_RICH": "0", "NO_COLOR": "1", "TERM": "dumb", "COLUMNS": "80",
-                   "LINES": "50"})
+os.environ.update(
+    {"TYPER_USE_RICH": "0", "NO_COLOR": "1", "TERM": "dumb", "COLUMNS": "80", "LINES": "50"}
+)
 for variable in ("FORCE_COLOR", "PY_COLORS", "GITHUB_ACTIONS", "TERMINAL_WIDTH"):
     os.environ.pop(variable, None)
 sys.path.insert(0, str(ROOT))  # this checkout's labkit, whichever one is installed
@@ -67,8 +68,13 @@ def _commands() -> list[tuple[list[str], str]]:
 def _help(root: object, path: list[str]) -> str:
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
-        code = root.main([*path, "--help"], prog_name="labkit",  # type: ignore[attr-defined]
-                         standalone_mode=False, terminal_width=WIDTH, max_content_width=WIDTH)
+        code = root.main(
+            [*path, "--help"],
+            prog_name="labkit",  # type: ignore[attr-defined]
+            standalone_mode=False,
+            terminal_width=WIDTH,
+            max_content_width=WIDTH,
+        )
     if code not in (0, None):
         raise SystemExit(f"labkit {' '.join(path)} --help exited {code}")
     return "\n".join(line.rstrip() for line in out.getvalue().strip("\n").splitlines())
@@ -86,8 +92,9 @@ def render() -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true",
-                        help="exit 1 if the committed page differs from a fresh one")
+    parser.add_argument(
+        "--check", action="store_true", help="exit 1 if the committed page differs from a fresh one"
+    )
     args = parser.parse_args(argv)
     page = render()
     if not args.check:
@@ -98,12 +105,19 @@ def main(argv: list[str] | None = None) -> int:
     committed = PAGE.read_text(encoding="utf-8") if PAGE.exists() else ""
     if committed == page:
         return 0
-    diff = difflib.unified_diff(committed.splitlines(), page.splitlines(),
-                                "docs/reference/cli.md (committed)",
-                                "docs/reference/cli.md (labkit --help now)", lineterm="")
+    diff = difflib.unified_diff(
+        committed.splitlines(),
+        page.splitlines(),
+        "docs/reference/cli.md (committed)",
+        "docs/reference/cli.md (labkit --help now)",
+        lineterm="",
+    )
     print("\n".join(diff))
-    print(f"\ndocs/reference/cli.md is out of date with `labkit --help`: run `{COMMAND}` "
-          "and commit the page.", file=sys.stderr)
+    print(
+        f"\ndocs/reference/cli.md is out of date with `labkit --help`: run `{COMMAND}` "
+        "and commit the page.",
+        file=sys.stderr,
+    )
     return 1
 
 

@@ -55,12 +55,13 @@ def _math_blocks(text: str) -> str:
         if stripped.startswith(".. math::"):
             indent = line[: len(line) - len(stripped)]
             body: list[str] = []
-            first = stripped[len(".. math::"):].strip()
+            first = stripped[len(".. math::") :].strip()
             if first:
                 body.append(first)
             i += 1
-            while i < len(lines) and (not lines[i].strip()
-                                      or len(lines[i]) - len(lines[i].lstrip()) > len(indent)):
+            while i < len(lines) and (
+                not lines[i].strip() or len(lines[i]) - len(lines[i].lstrip()) > len(indent)
+            ):
                 body.append(lines[i].strip())
                 i += 1
             while body and not body[-1]:
@@ -77,8 +78,11 @@ def _math_blocks(text: str) -> str:
 
 def _is_heading(lines: list[str], i: int) -> bool:
     """Line ``i`` is a NumPy section title (underlined by dashes on the next line)."""
-    return (i + 1 < len(lines) and bool(lines[i].strip())
-            and re.fullmatch(r"\s*-{3,}\s*", lines[i + 1]) is not None)
+    return (
+        i + 1 < len(lines)
+        and bool(lines[i].strip())
+        and re.fullmatch(r"\s*-{3,}\s*", lines[i + 1]) is not None
+    )
 
 
 def _fence_doctests(text: str) -> str:
@@ -124,8 +128,10 @@ def _cells(line: str, starts: list[int]) -> list[str]:
 def _table(rows: list[list[str]], header: list[str] | None, indent: str) -> list[str]:
     width = len(rows[0]) if rows else len(header or [])
     head = header or [""] * width
+
     def row(cells: list[str]) -> str:
         return indent + "| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |"
+
     return ["", row(head), indent + "|" + "---|" * width, *(row(r) for r in rows), ""]
 
 
@@ -155,10 +161,10 @@ def _simple_tables(text: str) -> str:
         header: list[str] | None = None
         body_from = borders[0] + 1
         if len(borders) >= 3:
-            header = _cells(" ".join(lines[borders[0] + 1:borders[1]]), starts)
+            header = _cells(" ".join(lines[borders[0] + 1 : borders[1]]), starts)
             body_from = borders[1] + 1
         rows: list[list[str]] = []
-        for line in lines[body_from:borders[-1]]:
+        for line in lines[body_from : borders[-1]]:
             if _BORDER.fullmatch(line):
                 continue
             cells = _cells(line, starts)
@@ -182,9 +188,15 @@ def _prose_after_parameters(text: str) -> str:
     for i, line in enumerate(lines):
         if _is_heading(lines, i):
             section = line.strip()
-        elif (section in _PARAM_SECTIONS and i > 0 and not lines[i - 1].strip() and line.strip()
-              and line == line.lstrip() and not _PARAM_LINE.fullmatch(line.strip())
-              and not re.fullmatch(r"-{3,}", line.strip())):
+        elif (
+            section in _PARAM_SECTIONS
+            and i > 0
+            and not lines[i - 1].strip()
+            and line.strip()
+            and line == line.lstrip()
+            and not _PARAM_LINE.fullmatch(line.strip())
+            and not re.fullmatch(r"-{3,}", line.strip())
+        ):
             out.extend(["Notes", "-----"])
             section = "Notes"
         out.append(line)
@@ -281,8 +293,10 @@ class PublicNames(griffe.Extension):
                     pkg.set_member(name, griffe.Alias(name, f"{source}.{name}", parent=pkg))
                 shown[name] = pkg.path
         rows = "\n".join(f"| `{name}` | `{where}` |" for name, where in sorted(shown.items()))
-        table = (f"**Public names** (`from {pkg.path} import NAME`):\n\n"
-                 f"| name | documented in |\n|---|---|\n{rows}\n")
+        table = (
+            f"**Public names** (`from {pkg.path} import NAME`):\n\n"
+            f"| name | documented in |\n|---|---|\n{rows}\n"
+        )
         if pkg.docstring is None:
             pkg.docstring = griffe.Docstring(table, parent=pkg)
         else:

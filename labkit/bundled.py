@@ -107,7 +107,8 @@ def data_root() -> Path:
     raise BundledDataError(
         f"labkit's data files (protocols, schemas, the wristband's pattern table) are neither in "
         f"{installed} (an installed wheel) nor in {checkout} (a source checkout); reinstall "
-        f"labkit (pip install labkit, or pip install -e . in a checkout)")
+        f"labkit (pip install labkit, or pip install -e . in a checkout)"
+    )
 
 
 def protocols_dir() -> Path:
@@ -132,5 +133,7 @@ def bundled_files(root: Path | None = None) -> list[Path]:
     """Every bundled file under ``root`` (default :func:`data_root`), as :data:`SOURCES` names
     them, sorted by relative path."""
     base = data_root() if root is None else root
-    return sorted({path for pattern in SOURCES for path in base.glob(pattern) if path.is_file()},
-                  key=lambda p: p.relative_to(base).as_posix())
+    return sorted(
+        {path for pattern in SOURCES for path in base.glob(pattern) if path.is_file()},
+        key=lambda p: p.relative_to(base).as_posix(),
+    )

@@ -140,30 +140,49 @@ CHANNELS: dict[str, Channel] = {
         Channel(CRITICALITY, "labkit.Criticality", "control", "labkit.autonomy via labkit.study"),
         Channel(PROMPT, "labkit.Prompt", "event", "labkit.feedback (haptic decision)", True),
         Channel(AR_SCENE, "foxglove.SceneUpdate", "control", "labkit.feedback (AR channel)"),
-        Channel(TF, "foxglove.FrameTransform", "frame",
-                "labkit.feedback (AR channel); labkit.live (calibration)"),
+        Channel(
+            TF,
+            "foxglove.FrameTransform",
+            "frame",
+            "labkit.feedback (AR channel); labkit.live (calibration)",
+        ),
         Channel(AR_RENDERED, "labkit.ARRendered", "event", "labkit.live (headset echo)", True),
-        Channel(AR_CALIBRATION, "labkit.ARCalibration", "event", "labkit.live (calibration)",
-                True),
+        Channel(AR_CALIBRATION, "labkit.ARCalibration", "event", "labkit.live (calibration)", True),
         Channel(GUI_STATE, "labkit.GuiState", "control", "labkit.feedback (GUI channel)"),
         Channel(DISTRACTOR_FRAME, "labkit.DistractorFrame", "frame", "labkit.devices.distractor"),
-        Channel(DISTRACTOR_SCORE, "labkit.DistractorScore", "event", "labkit.devices.distractor",
-                True),
+        Channel(
+            DISTRACTOR_SCORE, "labkit.DistractorScore", "event", "labkit.devices.distractor", True
+        ),
         Channel(TRIAL_EVENTS, "labkit.TrialEvent", "event", "labkit.study (trial runner)"),
-        Channel(DEVICE_STATUS, "labkit.DeviceStatus", "event", "labkit.devices (every driver)",
-                True),
+        Channel(
+            DEVICE_STATUS, "labkit.DeviceStatus", "event", "labkit.devices (every driver)", True
+        ),
         Channel(CLOCK_ANCHOR, "labkit.ClockAnchor", "event", "labkit.study (session clock)"),
         Channel(CONTROL_TICK, "labkit.ControlTick", "control", "labkit.study (scheduler)"),
-        Channel(WRISTBAND_FRAMES, "labkit.WristbandFrame", "event",
-                "labkit.devices.wristband_serial", True),
+        Channel(
+            WRISTBAND_FRAMES,
+            "labkit.WristbandFrame",
+            "event",
+            "labkit.devices.wristband_serial",
+            True,
+        ),
     )
 }
 
 #: Topics every trial must contain, whatever its condition. The prompt decisions are among them
 #: because they are recorded in every condition (``delivered: false`` without a haptic channel).
 CORE_TOPICS: frozenset[str] = frozenset(
-    {ROBOT_STATE, JOYSTICK, BELIEF, ASSISTANCE, CRITICALITY, PROMPT, TRIAL_EVENTS, CLOCK_ANCHOR,
-     CONTROL_TICK}
+    {
+        ROBOT_STATE,
+        JOYSTICK,
+        BELIEF,
+        ASSISTANCE,
+        CRITICALITY,
+        PROMPT,
+        TRIAL_EVENTS,
+        CLOCK_ANCHOR,
+        CONTROL_TICK,
+    }
 )
 
 #: Extra topics a protocol feedback channel (``conditions[].channels``) requires. The haptic

@@ -47,13 +47,22 @@ def numeric_environment() -> dict[str, str]:
         "numpy_simd": _numpy_simd(),
         "blas": _blas(),
         "numeric_env_vars": " ".join(
-            f"{name}={os.environ[name]}" for name in _ENV_VARS if name in os.environ) or "none",
+            f"{name}={os.environ[name]}" for name in _ENV_VARS if name in os.environ
+        )
+        or "none",
     }
 
 
 #: Environment variables that change which kernels the numeric libraries pick.
-_ENV_VARS = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE", "NPY_DISABLE_CPU_FEATURES",
-             "NPY_ENABLE_CPU_FEATURES", "NUMBA_CPU_NAME", "NUMBA_CPU_FEATURES", "GLIBC_TUNABLES")
+_ENV_VARS = (
+    "OPENBLAS_CORETYPE",
+    "OPENBLAS_L2_SIZE",
+    "NPY_DISABLE_CPU_FEATURES",
+    "NPY_ENABLE_CPU_FEATURES",
+    "NUMBA_CPU_NAME",
+    "NUMBA_CPU_FEATURES",
+    "GLIBC_TUNABLES",
+)
 
 
 def _cpu_model() -> str:
@@ -105,7 +114,10 @@ def _blas() -> str:
         return "unknown (threadpoolctl is not installed)"
     import numpy  # noqa: F401  (loads numpy's BLAS, so threadpoolctl sees it)
 
-    found = [f"{info.get('internal_api', '?')} {info.get('version', '?')} "
-             f"kernel {info.get('architecture', '?')}"
-             for info in threadpool_info() if info.get("user_api") == "blas"]
+    found = [
+        f"{info.get('internal_api', '?')} {info.get('version', '?')} "
+        f"kernel {info.get('architecture', '?')}"
+        for info in threadpool_info()
+        if info.get("user_api") == "blas"
+    ]
     return "; ".join(found) or "none loaded"

@@ -59,6 +59,8 @@ def check_seed(seed: int, what: str = "--seed") -> int:
 
     if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
         shown = str(seed) if len(str(seed)) <= 30 else f"{str(seed)[:27]}..."
-        raise LabkitError(f"{what} must be an integer from 0 to {MAX_SEED} (2^63 - 1: seeds are "
-                          f"stored as 64-bit integers); got {shown}")
+        raise LabkitError(
+            f"{what} must be an integer from 0 to {MAX_SEED} (2^63 - 1: seeds are "
+            f"stored as 64-bit integers); got {shown}"
+        )
     return seed

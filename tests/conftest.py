@@ -70,7 +70,11 @@ def run_node(script: Path, *args: str, timeout: float = 120) -> subprocess.Compl
     """Run ``node script args...`` with ``tests/js/node_modules`` on the module path."""
     env = dict(os.environ, NODE_PATH=str(REPO / "tests" / "js" / "node_modules"))
     return subprocess.run(
-        ["node", str(script), *args], capture_output=True, text=True, timeout=timeout, env=env,
+        ["node", str(script), *args],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=env,
         check=False,
     )
 
@@ -95,9 +99,23 @@ def quick_demo() -> Iterator[DemoRun]:
     out = home / "demo"
     try:
         proc = subprocess.run(
-            [sys.executable, "-m", "labkit", "demo", "--quick", "--participants", "4", "--out",
-             str(out), "--seed", "3"],
-            capture_output=True, text=True, timeout=600, check=False,
+            [
+                sys.executable,
+                "-m",
+                "labkit",
+                "demo",
+                "--quick",
+                "--participants",
+                "4",
+                "--out",
+                str(out),
+                "--seed",
+                "3",
+            ],
+            capture_output=True,
+            text=True,
+            timeout=600,
+            check=False,
             env={"COLUMNS": "160", "PATH": "/usr/bin:/bin", "HOME": str(home)},
         )
         yield DemoRun(out, proc)
@@ -116,15 +134,20 @@ class XDisplay(NamedTuple):
         on its X11 driver (never the dummy one)."""
         env = dict(os.environ if base is None else base)
         env.pop("SDL_VIDEODRIVER", None)
-        env.update(DISPLAY=self.display, XAUTHORITY=str(self.xauthority),
-                   SDL_VIDEODRIVER="x11", SDL_AUDIODRIVER="dummy",
-                   PYGAME_HIDE_SUPPORT_PROMPT="1")
+        env.update(
+            DISPLAY=self.display,
+            XAUTHORITY=str(self.xauthority),
+            SDL_VIDEODRIVER="x11",
+            SDL_AUDIODRIVER="dummy",
+            PYGAME_HIDE_SUPPORT_PROMPT="1",
+        )
         return env
 
     def xdotool(self, *args: str) -> None:
         """Run ``xdotool args`` on this display: real key and pointer events (XTEST)."""
-        subprocess.run(["xdotool", *args], env=self.env(), check=True, timeout=10,
-                       capture_output=True)
+        subprocess.run(
+            ["xdotool", *args], env=self.env(), check=True, timeout=10, capture_output=True
+        )
 
     def wait_for_window(self, name: str, timeout_s: float = 120.0) -> str:
         """The id of the first window whose title contains ``name``, once it is mapped (a
@@ -132,11 +155,21 @@ class XDisplay(NamedTuple):
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
             # (`search --name` misses SDL's windows, whose name is UTF-8 only: match it here.)
-            found = subprocess.run(["xdotool", "search", "--onlyvisible", "--class", "."],
-                                   env=self.env(), capture_output=True, text=True, timeout=10)
+            found = subprocess.run(
+                ["xdotool", "search", "--onlyvisible", "--class", "."],
+                env=self.env(),
+                capture_output=True,
+                text=True,
+                timeout=10,
+            )
             for window in found.stdout.split():
-                title = subprocess.run(["xdotool", "getwindowname", window], env=self.env(),
-                                       capture_output=True, text=True, timeout=10).stdout
+                title = subprocess.run(
+                    ["xdotool", "getwindowname", window],
+                    env=self.env(),
+                    capture_output=True,
+                    text=True,
+                    timeout=10,
+                ).stdout
                 if name in title:
                     return window
             time.sleep(0.1)
@@ -155,27 +188,48 @@ def x_display() -> Iterator[XDisplay]:
     Missing Xvfb, xauth or xdotool skips (outside CI) or fails (under ``CI=true``).
     """
     for tool in ("Xvfb", "xauth", "xdotool"):
-        require_external(shutil.which(tool) is not None,
-                         f"{tool} is not installed (apt-get install xvfb xauth xdotool)")
+        require_external(
+            shutil.which(tool) is not None,
+            f"{tool} is not installed (apt-get install xvfb xauth xdotool)",
+        )
     home = Path(tempfile.mkdtemp(prefix="labkit-xvfb-"))
     cookie = secrets.token_hex(16)
     server_auth = home / "server.xauth"
-    subprocess.run(["xauth", "-f", str(server_auth), "add", ":0", "MIT-MAGIC-COOKIE-1", cookie],
-                   check=True, capture_output=True)
+    subprocess.run(
+        ["xauth", "-f", str(server_auth), "add", ":0", "MIT-MAGIC-COOKIE-1", cookie],
+        check=True,
+        capture_output=True,
+    )
     read_fd, write_fd = os.pipe()
     # -displayfd: the server picks a free display number and writes it to the pipe.
     server = subprocess.Popen(
-        ["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten", "tcp",
-         "-auth", str(server_auth)],
-        pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        [
+            "Xvfb",
+            "-displayfd",
+            str(write_fd),
+            "-screen",
+            "0",
+            "1280x800x24",
+            "-nolisten",
+            "tcp",
+            "-auth",
+            str(server_auth),
+        ],
+        pass_fds=(write_fd,),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     os.close(write_fd)
     try:
         with os.fdopen(read_fd) as pipe:
             number = pipe.readline().strip()
         require_external(number.isdigit(), "Xvfb did not start")
         client_auth = home / "client.xauth"
-        subprocess.run(["xauth", "-f", str(client_auth), "add", f":{number}",
-                        "MIT-MAGIC-COOKIE-1", cookie], check=True, capture_output=True)
+        subprocess.run(
+            ["xauth", "-f", str(client_auth), "add", f":{number}", "MIT-MAGIC-COOKIE-1", cookie],
+            check=True,
+            capture_output=True,
+        )
         yield XDisplay(f":{number}", client_auth)
     finally:
         server.terminate()

@@ -66,8 +66,10 @@ print(json.dumps({"labkit": labkit.__file__, "root": str(root), "seen": seen,
 
 def source_digests() -> dict[str, str]:
     """Relative path → sha256 of every top-level data file that :data:`bundled.SOURCES` names."""
-    return {p.relative_to(REPO).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in bundled.bundled_files(REPO)}
+    return {
+        p.relative_to(REPO).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in bundled.bundled_files(REPO)
+    }
 
 
 def test_sources_are_the_three_kinds_labkit_reads() -> None:
@@ -77,12 +79,17 @@ def test_sources_are_the_three_kinds_labkit_reads() -> None:
     read |= {f"data_schema/{c.schema_name}.json" for c in CHANNELS.values()}
     read |= {"data_schema/protocol.schema.json", "firmware/patterns.json"}
     assert set(source_digests()) == read
-    assert {"protocols/mullen2021.yaml", "protocols/demo-quick.yaml",
-            "protocols/mullen2021-original.yaml"} <= read
+    assert {
+        "protocols/mullen2021.yaml",
+        "protocols/demo-quick.yaml",
+        "protocols/mullen2021-original.yaml",
+    } <= read
 
 
-@pytest.mark.skipif(Path(labkit.__file__).resolve().parents[1] != REPO,
-                    reason="labkit is not imported from this checkout")
+@pytest.mark.skipif(
+    Path(labkit.__file__).resolve().parents[1] != REPO,
+    reason="labkit is not imported from this checkout",
+)
 def test_a_checkout_reads_the_top_level_files_themselves() -> None:
     assert bundled.data_root() == REPO
     assert bundled.protocols_dir() == REPO / "protocols"
@@ -94,16 +101,21 @@ def test_a_checkout_reads_the_top_level_files_themselves() -> None:
     assert bundled.pattern_table_file() == REPO / "firmware" / "patterns.json"
     assert PatternTable.load().source == str(REPO / "firmware" / "patterns.json")
     assert [p.relative_to(REPO).as_posix() for p in bundled.bundled_files()] == sorted(
-        source_digests())
+        source_digests()
+    )
 
 
 def test_no_copy_of_a_data_file_inside_the_packages() -> None:
     digests = set(source_digests().values())
     names = {Path(rel).name for rel in source_digests()} | {"wristband_patterns.json"}
-    copies = [p.relative_to(REPO).as_posix()
-              for top in ("labkit", "analysis") for p in (REPO / top).rglob("*")
-              if p.is_file() and "__pycache__" not in p.parts
-              and (p.name in names or hashlib.sha256(p.read_bytes()).hexdigest() in digests)]
+    copies = [
+        p.relative_to(REPO).as_posix()
+        for top in ("labkit", "analysis")
+        for p in (REPO / top).rglob("*")
+        if p.is_file()
+        and "__pycache__" not in p.parts
+        and (p.name in names or hashlib.sha256(p.read_bytes()).hexdigest() in digests)
+    ]
     assert copies == [], "the one source of these is the top-level folder (labkit/bundled.py)"
 
 
@@ -115,7 +127,10 @@ def test_data_files_are_real_files_with_lf_line_ends() -> None:
         assert b"\r\n" not in path.read_bytes(), path
     attributes = subprocess.run(
         ["git", "-C", str(REPO), "check-attr", "eol", "--", *source_digests()],
-        capture_output=True, text=True, check=True).stdout.splitlines()
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.splitlines()
     assert attributes and all(line.endswith(": eol: lf") for line in attributes), attributes
 
 
@@ -131,19 +146,30 @@ def test_an_installation_without_its_data_is_one_clear_error(tmp_path: Path) -> 
     package.mkdir()
     for name in ("__init__.py", "errors.py", "bundled.py"):
         shutil.copy(REPO / "labkit" / name, package / name)
-    script = ("from labkit import bundled\n"
-              "try:\n    bundled.schema_file('labkit.Belief')\n"
-              "except bundled.BundledDataError as e:\n    print(e)\n")
-    out = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, capture_output=True,
-                         text=True, check=True, env={**os.environ, "PYTHONPATH": str(tmp_path)})
+    script = (
+        "from labkit import bundled\n"
+        "try:\n    bundled.schema_file('labkit.Belief')\n"
+        "except bundled.BundledDataError as e:\n    print(e)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", script],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        check=True,
+        env={**os.environ, "PYTHONPATH": str(tmp_path)},
+    )
     assert "labkit's data files" in out.stdout and "reinstall labkit" in out.stdout, out
 
 
 # --------------------------------------------------------------------------- real builds
 def copy_checkout(dest: Path) -> Path:
     """The checkout's tracked and new (not ignored) files, copied to ``dest``."""
-    listed = subprocess.run(["git", "-C", str(REPO), "ls-files", "-z", "--cached", "--others",
-                             "--exclude-standard"], capture_output=True, check=True).stdout
+    listed = subprocess.run(
+        ["git", "-C", str(REPO), "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+        capture_output=True,
+        check=True,
+    ).stdout
     for rel in sorted(set(listed.decode().split("\0")) - {""}):
         source = REPO / rel
         if source.is_file():
@@ -160,30 +186,40 @@ def fresh_venv(path: Path) -> Path:
 
 def pip_install(python: Path, *what: str) -> None:
     """This environment's pip installs ``what`` (no dependencies) into ``python``'s venv."""
-    subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "-q",
-                    "--no-deps", *what], check=True)
+    subprocess.run(
+        [sys.executable, "-m", "pip", "--python", str(python), "install", "-q", "--no-deps", *what],
+        check=True,
+    )
 
 
 def check_installed(python: Path, cwd: Path) -> dict:
     """Run :data:`CHECK_SCRIPT` in ``python``'s venv, whose labkit is its own, with this
     environment's third-party packages added after it (a .pth line, so that none of this
     environment's own .pth files, among them its editable labkit's finder, is run)."""
-    purelib = Path(subprocess.run([str(python), "-c", "import sysconfig; print("
-                                   "sysconfig.get_paths()['purelib'])"], capture_output=True,
-                                  text=True, check=True).stdout.strip())
+    purelib = Path(
+        subprocess.run(
+            [str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+    )
     ours = {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]}
     (purelib / "zz_test_dependencies.pth").write_text("\n".join(sorted(ours)) + "\n")
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
-    out = subprocess.run([str(python), "-c", CHECK_SCRIPT], cwd=cwd, env=env,
-                         capture_output=True, text=True)
+    out = subprocess.run(
+        [str(python), "-c", CHECK_SCRIPT], cwd=cwd, env=env, capture_output=True, text=True
+    )
     assert out.returncode == 0, out.stderr
     return json.loads(out.stdout.splitlines()[-1])
 
 
 def build_wheel(source: Path, out: Path) -> Path:
     """``pip wheel SOURCE``: the wheel that ``pip install SOURCE`` builds and installs."""
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(out),
-                    str(source)], check=True)
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(out), str(source)],
+        check=True,
+    )
     [wheel] = out.glob("labkit-*.whl")
     return wheel
 
@@ -191,24 +227,41 @@ def build_wheel(source: Path, out: Path) -> Path:
 def assert_wheel_carries_the_sources(wheel: Path) -> None:
     prefix = f"labkit/{bundled.INSTALLED_DIR}/"
     with zipfile.ZipFile(wheel) as z:
-        carried = {name.removeprefix(prefix): hashlib.sha256(z.read(name)).hexdigest()
-                   for name in z.namelist() if name.startswith(prefix)}
+        carried = {
+            name.removeprefix(prefix): hashlib.sha256(z.read(name)).hexdigest()
+            for name in z.namelist()
+            if name.startswith(prefix)
+        }
         names = z.namelist()
     assert carried == source_digests()
-    assert not [n for n in names if n.startswith(("labkit/protocols/", "labkit/protocol/schemas/"))
-                or n.endswith("wristband_patterns.json")]
+    assert not [
+        n
+        for n in names
+        if n.startswith(("labkit/protocols/", "labkit/protocol/schemas/"))
+        or n.endswith("wristband_patterns.json")
+    ]
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("route", ["tree", "sdist"])
-def test_a_wheel_carries_every_data_file_and_its_labkit_finds_them(tmp_path: Path,
-                                                                    route: str) -> None:
+def test_a_wheel_carries_every_data_file_and_its_labkit_finds_them(
+    tmp_path: Path, route: str
+) -> None:
     source = copy_checkout(tmp_path / "src")
     if route == "sdist":  # as `python -m build` does: the sdist, then the wheel from it
         out = subprocess.run(
-            [sys.executable, "-c", "import sys; from setuptools import build_meta as b; "
-             "print(b.build_sdist(sys.argv[1]))", str(tmp_path / "sdist")],
-            cwd=source, capture_output=True, text=True, check=True).stdout.splitlines()[-1]
+            [
+                sys.executable,
+                "-c",
+                "import sys; from setuptools import build_meta as b; "
+                "print(b.build_sdist(sys.argv[1]))",
+                str(tmp_path / "sdist"),
+            ],
+            cwd=source,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.splitlines()[-1]
         with tarfile.open(tmp_path / "sdist" / out) as tar:
             top = out.removesuffix(".tar.gz")
             members = {m.name.removeprefix(f"{top}/") for m in tar.getmembers()}
@@ -231,14 +284,16 @@ def test_a_wheel_carries_every_data_file_and_its_labkit_finds_them(tmp_path: Pat
 
 @pytest.mark.slow
 @pytest.mark.parametrize("mode", ["lenient", "strict"])
-def test_an_editable_install_reads_the_checkouts_top_level_files(tmp_path: Path,
-                                                                 mode: str) -> None:
+def test_an_editable_install_reads_the_checkouts_top_level_files(tmp_path: Path, mode: str) -> None:
     source = copy_checkout(tmp_path / "src")
     python = fresh_venv(tmp_path / "venv")
     pip_install(python, "--config-settings", f"editable_mode={mode}", "-e", str(source))
     site = python.parents[1] / "lib" / f"python{sys.version_info[0]}.{sys.version_info[1]}"
-    assert not [p for p in (site / "site-packages").rglob("*")  # no copy of the data
-                if p.name.endswith((".yaml", "patterns.json")) or p.name in {"data_schema"}]
+    assert not [
+        p
+        for p in (site / "site-packages").rglob("*")  # no copy of the data
+        if p.name.endswith((".yaml", "patterns.json")) or p.name in {"data_schema"}
+    ]
 
     found = check_installed(python, tmp_path)
     assert found["seen"] == source_digests() and found["listed"] == sorted(source_digests())
@@ -254,5 +309,7 @@ def test_an_editable_install_reads_the_checkouts_top_level_files(tmp_path: Path,
     edited = source / "protocols" / "demo-quick.yaml"
     edited.write_bytes(edited.read_bytes() + b"# edited\n")
     again = check_installed(python, tmp_path)
-    assert again["seen"]["protocols/demo-quick.yaml"] == hashlib.sha256(
-        edited.read_bytes()).hexdigest()
+    assert (
+        again["seen"]["protocols/demo-quick.yaml"]
+        == hashlib.sha256(edited.read_bytes()).hexdigest()
+    )

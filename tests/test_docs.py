@@ -30,18 +30,32 @@ def _env() -> dict[str, str]:
 
 
 def test_cli_reference_is_current() -> None:
-    check = subprocess.run([sys.executable, "docs/gen_cli.py", "--check"], cwd=ROOT,
-                           env=_env(), capture_output=True, text=True, timeout=120)
+    check = subprocess.run(
+        [sys.executable, "docs/gen_cli.py", "--check"],
+        cwd=ROOT,
+        env=_env(),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert check.returncode == 0, (
         "docs/reference/cli.md differs from what `labkit ... --help` prints now: run "
-        "`python docs/gen_cli.py` and commit the page.\n" + check.stdout[-4000:]
-        + check.stderr[-2000:])
+        "`python docs/gen_cli.py` and commit the page.\n"
+        + check.stdout[-4000:]
+        + check.stderr[-2000:]
+    )
 
 
 def test_cli_reference_covers_every_command() -> None:
     page = (ROOT / "docs" / "reference" / "cli.md").read_text(encoding="utf-8")
-    for command in ("labkit session run", "labkit participant withdraw", "labkit bench",
-                    "labkit import mullen2021", "labkit live replay", "labkit wristband ping"):
+    for command in (
+        "labkit session run",
+        "labkit participant withdraw",
+        "labkit bench",
+        "labkit import mullen2021",
+        "labkit live replay",
+        "labkit wristband ping",
+    ):
         assert f"`{command}`" in page, command
     # Deterministic: no colour escapes, no trailing spaces, no rich panels.
     assert "\x1b[" not in page
@@ -74,19 +88,32 @@ def _have(*modules: str) -> bool:
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not _have("mkdocs", "material", "mkdocstrings", "mkdocstrings_handlers"),
-                    reason='the docs extra is not installed: pip install -e ".[docs]"')
+@pytest.mark.skipif(
+    not _have("mkdocs", "material", "mkdocstrings", "mkdocstrings_handlers"),
+    reason='the docs extra is not installed: pip install -e ".[docs]"',
+)
 def test_site_builds_strictly(tmp_path: Path) -> None:
     env = _env()
     env["NO_MKDOCS_2_WARNING"] = "1"
     build = subprocess.run(
         [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(tmp_path / "site")],
-        cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert build.returncode == 0, (
-        "`mkdocs build --strict` failed (a warning is an error):\n" + build.stderr[-6000:])
+        "`mkdocs build --strict` failed (a warning is an error):\n" + build.stderr[-6000:]
+    )
     site = tmp_path / "site"
-    for page in ("index.html", "guide/experimenter/index.html", "reference/cli/index.html",
-                 "reference/api/record/index.html", "measurements/index.html"):
+    for page in (
+        "index.html",
+        "guide/experimenter/index.html",
+        "reference/cli/index.html",
+        "reference/api/record/index.html",
+        "measurements/index.html",
+    ):
         assert (site / page).is_file(), page
     api = (site / "reference/api/autonomy/index.html").read_text(encoding="utf-8")
     # Rendered from its module, whatever the module is called.

@@ -69,16 +69,21 @@ def mcap_records_sha256(path: Path) -> str:
             h.update(f"schema {sid} {sch.name} {sch.encoding}\n".encode() + sch.data)
         for cid in sorted(summary.channels):
             ch = summary.channels[cid]
-            h.update(f"channel {cid} {ch.topic} {ch.schema_id} {ch.message_encoding} "
-                     f"{sorted(ch.metadata.items())}\n".encode())
+            h.update(
+                f"channel {cid} {ch.topic} {ch.schema_id} {ch.message_encoding} "
+                f"{sorted(ch.metadata.items())}\n".encode()
+            )
         for meta in reader.iter_metadata():
             if meta.name in MACHINE_RECORDS:
                 continue
             kept = sorted((k, v) for k, v in meta.metadata.items() if k not in ROW_ID_KEYS)
             h.update(f"metadata {meta.name} {kept}\n".encode())
         for _, channel, msg in reader.iter_messages(log_time_order=False):
-            h.update(f"message {channel.topic} {msg.sequence} {msg.log_time} "
-                     f"{msg.publish_time} {len(msg.data)}\n".encode() + msg.data)
+            h.update(
+                f"message {channel.topic} {msg.sequence} {msg.log_time} "
+                f"{msg.publish_time} {len(msg.data)}\n".encode()
+                + msg.data
+            )
     return h.hexdigest()
 
 
@@ -111,7 +116,9 @@ def golden_mcap(folder: Path) -> Path:
         [(path,)] = con.execute(
             "SELECT t.mcap_path FROM trial t JOIN session s ON s.id = t.session_id "
             "JOIN participant p ON p.id = s.participant_id "
-            "WHERE p.code = ? AND t.position = ? AND t.attempt = 1", GOLDEN_TRIAL).fetchall()
+            "WHERE p.code = ? AND t.position = ? AND t.attempt = 1",
+            GOLDEN_TRIAL,
+        ).fetchall()
     return folder / path
 
 
@@ -131,8 +138,15 @@ def digests(folder: Path) -> dict[str, str]:
 
 def _diff(name: str, found: str) -> str:
     expected = (GOLDENS / f"quick_demo_{name}.tsv").read_text()
-    return "".join(difflib.unified_diff(expected.splitlines(True), found.splitlines(True),
-                                        f"golden {name}", f"this run's {name}", n=0))
+    return "".join(
+        difflib.unified_diff(
+            expected.splitlines(True),
+            found.splitlines(True),
+            f"golden {name}",
+            f"this run's {name}",
+            n=0,
+        )
+    )
 
 
 @pytest.mark.slow
@@ -162,28 +176,55 @@ def test_canonical_tables_ignore_row_order_and_float_noise(tmp_path) -> None:
 #: its AVX2/AVX-512 loops, numba compiling for a generic x86-64 instead of this CPU. If any
 #: number a trial records went through BLAS or a CPU-dispatched numpy loop, or through code
 #: numba compiles differently per CPU, the two runs' recordings differ.
-OTHER_CPU_ENV = {"OPENBLAS_CORETYPE": "Prescott", "NPY_DISABLE_CPU_FEATURES": "X86_V3 X86_V4",
-                 "NUMBA_CPU_NAME": "generic"}
+OTHER_CPU_ENV = {
+    "OPENBLAS_CORETYPE": "Prescott",
+    "NPY_DISABLE_CPU_FEATURES": "X86_V3 X86_V4",
+    "NUMBA_CPU_NAME": "generic",
+}
 
 
 def _quick_demo_digests(home: Path, extra_env: dict[str, str]) -> dict[str, str]:
     """Run a two-participant seeded quick demo; each trial's record digest, by position."""
     out = home / "demo"
-    env = {"COLUMNS": "160", "PATH": "/usr/bin:/bin", "HOME": str(home),
-           "NUMBA_CACHE_DIR": str(home / "numba-cache"), **extra_env}
+    env = {
+        "COLUMNS": "160",
+        "PATH": "/usr/bin:/bin",
+        "HOME": str(home),
+        "NUMBA_CACHE_DIR": str(home / "numba-cache"),
+        **extra_env,
+    }
     proc = subprocess.run(
-        [sys.executable, "-m", "labkit", "demo", "--quick", "--participants", "2", "--out",
-         str(out), "--seed", "3"],
-        capture_output=True, text=True, timeout=900, check=False, env=env)
+        [
+            sys.executable,
+            "-m",
+            "labkit",
+            "demo",
+            "--quick",
+            "--participants",
+            "2",
+            "--out",
+            str(out),
+            "--seed",
+            "3",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        check=False,
+        env=env,
+    )
     assert proc.returncode == 0, proc.stdout + proc.stderr
     with sqlite3.connect(f"file:{out / 'study.db'}?mode=ro", uri=True) as con:
         rows = con.execute(
             "SELECT p.code, t.position, t.attempt, t.mcap_path FROM trial t "
             "JOIN session s ON s.id = t.session_id "
-            "JOIN participant p ON p.id = s.participant_id").fetchall()
+            "JOIN participant p ON p.id = s.participant_id"
+        ).fetchall()
     assert rows, "the demo recorded no trial"
-    return {f"{code} trial {position}.{attempt}": mcap_records_sha256(out / path)
-            for code, position, attempt, path in rows}
+    return {
+        f"{code} trial {position}.{attempt}": mcap_records_sha256(out / path)
+        for code, position, attempt, path in rows
+    }
 
 
 @pytest.mark.slow
@@ -195,12 +236,14 @@ def test_another_blas_kernel_and_simd_level_record_the_same_bytes(tmp_path) -> N
     assert not differing, (
         f"trials {differing} of {len(this_cpu)} recorded other bytes under {OTHER_CPU_ENV}: "
         "some recorded number depends on the BLAS kernel, numpy's SIMD level or numba's "
-        "target CPU (see docs/numerics.md)")
+        "target CPU (see docs/numerics.md)"
+    )
 
 
 if __name__ == "__main__":  # regenerate: python tests/test_goldens.py <quick-demo study folder>
     found = digests(Path(sys.argv[1]))
     for name in ("trials", "metrics"):
         (GOLDENS / f"quick_demo_{name}.tsv").write_text(found.pop(name))
-    (GOLDENS / "quick_demo.json").write_text(json.dumps(
-        dict(found, trial=list(GOLDEN_TRIAL)), indent=2, sort_keys=True) + "\n")
+    (GOLDENS / "quick_demo.json").write_text(
+        json.dumps(dict(found, trial=list(GOLDEN_TRIAL)), indent=2, sort_keys=True) + "\n"
+    )

@@ -21,8 +21,15 @@ REPO = Path(__file__).resolve().parents[1]
 #: Layers from the ground up (docs/architecture.md). A module imports only its own package and
 #: packages of lower layers.
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("labkit", "labkit.errors", "labkit.clock", "labkit.seeding", "labkit._lazy",
-     "labkit.numeric_environment", "labkit.bundled"),
+    (
+        "labkit",
+        "labkit.errors",
+        "labkit.clock",
+        "labkit.seeding",
+        "labkit._lazy",
+        "labkit.numeric_environment",
+        "labkit.bundled",
+    ),
     ("labkit.autonomy",),
     ("labkit.protocol", "labkit.channels"),
     ("labkit.devices",),
@@ -45,8 +52,10 @@ RECORD_READERS = ("labkit.record.tables", "labkit.record.measures")
 #: analyses the studies it simulates with the protocol's plan).
 ANALYSIS_USERS = ("labkit.design", "labkit.bench", "labkit.cli")
 #: Downward imports that are still not allowed, and why.
-FORBIDDEN = {("labkit.study", "labkit.sim"): "the study layer drives a participant through its "
-             "contract (labkit.study.participant); the caller hands the simulated one down"}
+FORBIDDEN = {
+    ("labkit.study", "labkit.sim"): "the study layer drives a participant through its "
+    "contract (labkit.study.participant); the caller hands the simulated one down"
+}
 
 
 def _module_name(path: Path, root: Path) -> str:
@@ -58,7 +67,8 @@ def _module_name(path: Path, root: Path) -> str:
 
 def _is_type_checking(test: ast.expr) -> bool:
     return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
-        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"
+    )
 
 
 def _runtime_imports(tree: ast.AST, module: str, is_package: bool) -> Iterator[tuple[str, int]]:
@@ -133,12 +143,15 @@ def layer_violations(graph: dict[str, dict[str, int]]) -> list[str]:
             where = f"{module}:{line} imports {target}"
             if src == "analysis":
                 if dst not in ANALYSIS_MAY_USE and not _within(target, RECORD_READERS):
-                    problems.append(f"{where}: analysis uses only base, labkit.protocol and "
-                                    f"record's readers ({', '.join(RECORD_READERS)})")
+                    problems.append(
+                        f"{where}: analysis uses only base, labkit.protocol and "
+                        f"record's readers ({', '.join(RECORD_READERS)})"
+                    )
             elif dst == "analysis":
                 if not _within(module, ANALYSIS_USERS):
-                    problems.append(f"{where}: only {', '.join(ANALYSIS_USERS)} may import "
-                                    f"analysis")
+                    problems.append(
+                        f"{where}: only {', '.join(ANALYSIS_USERS)} may import analysis"
+                    )
             elif _level(dst) >= _level(src):
                 problems.append(f"{where}: {dst} is not below {src}")
             elif (src, dst) in FORBIDDEN:
@@ -213,8 +226,9 @@ def test_every_package_has_a_layer() -> None:
     owners = {_owner(m) for m in graph}
     assert "labkit" in owners and "analysis" in owners
     base_modules = LAYERS[0][1:]
-    unplaced = sorted(m for m in graph if _owner(m) == "labkit" and m != "labkit"
-                      and not _within(m, base_modules))
+    unplaced = sorted(
+        m for m in graph if _owner(m) == "labkit" and m != "labkit" and not _within(m, base_modules)
+    )
     assert not unplaced, f"add these to LAYERS in tests/test_layers.py and docs: {unplaced}"
 
 
@@ -230,58 +244,83 @@ def _tree(tmp_path: Path, files: dict[str, str]) -> Path:
 
 
 def test_an_upward_import_is_caught_and_type_checking_is_exempt(tmp_path: Path) -> None:
-    root = _tree(tmp_path, {
-        "labkit/record/db.py": "from labkit.study.protocol import load\n",
-        "labkit/devices/screen.py": "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n"
-                                    "    from labkit.feedback.views import GuiView\n",
-        "labkit/study/protocol.py": "def load():\n    from labkit.sim import x\n",
-        "labkit/sim/__init__.py": "x = 1\n",
-        "analysis/metrics.py": "import labkit.study.protocol\n",
-    })
+    root = _tree(
+        tmp_path,
+        {
+            "labkit/record/db.py": "from labkit.study.protocol import load\n",
+            "labkit/devices/screen.py": "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n"
+            "    from labkit.feedback.views import GuiView\n",
+            "labkit/study/protocol.py": "def load():\n    from labkit.sim import x\n",
+            "labkit/sim/__init__.py": "x = 1\n",
+            "analysis/metrics.py": "import labkit.study.protocol\n",
+        },
+    )
     problems = layer_violations(import_graph(root))
     assert any(p.startswith("labkit.record.db:1 imports labkit.study.protocol") for p in problems)
-    assert any(p.startswith("labkit.study.protocol:2 imports labkit.sim: the study layer")
-               for p in problems)  # below, but forbidden
+    assert any(
+        p.startswith("labkit.study.protocol:2 imports labkit.sim: the study layer")
+        for p in problems
+    )  # below, but forbidden
     assert any(p.startswith("analysis.metrics:1") for p in problems)
     assert not any("labkit.devices.screen" in p for p in problems)
 
 
 def test_preflight_sits_above_study_and_below_the_cli(tmp_path: Path) -> None:
-    root = _tree(tmp_path, {
-        "labkit/study/session.py": "def run():\n    from labkit.preflight.run import run\n",
-        "labkit/study/clearance.py": "class PreflightError(Exception): ...\n",
-        "labkit/preflight/run.py": "from labkit.study.clearance import PreflightError\n"
-                                   "def run(): ...\n",
-        "labkit/cli/session.py": "from labkit.preflight.run import run\n",
-        "labkit/bench/loop.py": "from labkit.preflight.run import run\n",
-    })
+    root = _tree(
+        tmp_path,
+        {
+            "labkit/study/session.py": "def run():\n    from labkit.preflight.run import run\n",
+            "labkit/study/clearance.py": "class PreflightError(Exception): ...\n",
+            "labkit/preflight/run.py": "from labkit.study.clearance import PreflightError\n"
+            "def run(): ...\n",
+            "labkit/cli/session.py": "from labkit.preflight.run import run\n",
+            "labkit/bench/loop.py": "from labkit.preflight.run import run\n",
+        },
+    )
     problems = layer_violations(import_graph(root))
-    assert problems == ["labkit.study.session:2 imports labkit.preflight.run: labkit.preflight "
-                        "is not below labkit.study"], problems
+    assert problems == [
+        "labkit.study.session:2 imports labkit.preflight.run: labkit.preflight "
+        "is not below labkit.study"
+    ], problems
 
 
 def test_a_lazy_circle_is_caught(tmp_path: Path) -> None:
-    root = _tree(tmp_path, {
-        "labkit/feedback/channel.py": "def ensure():\n    import labkit.feedback.ar\n",
-        "labkit/feedback/ar.py": "from labkit.feedback.channel import ensure\n",
-        "labkit/record/export.py": "def f():\n    from analysis.metrics import m\n",
-        "analysis/metrics.py": "m = 1\n",
-        "analysis/pipeline.py": "from labkit.record.tables import t\n",
-        "labkit/record/tables.py": "from labkit.record.export import f\n",
-    })
+    root = _tree(
+        tmp_path,
+        {
+            "labkit/feedback/channel.py": "def ensure():\n    import labkit.feedback.ar\n",
+            "labkit/feedback/ar.py": "from labkit.feedback.channel import ensure\n",
+            "labkit/record/export.py": "def f():\n    from analysis.metrics import m\n",
+            "analysis/metrics.py": "m = 1\n",
+            "analysis/pipeline.py": "from labkit.record.tables import t\n",
+            "labkit/record/tables.py": "from labkit.record.export import f\n",
+        },
+    )
     graph = import_graph(root)
     assert ["labkit.feedback.ar", "labkit.feedback.channel"] in circles(graph)
     assert ["analysis", "labkit.record"] in package_circles(graph)
-    assert any("only labkit.design, labkit.bench, labkit.cli may import analysis" in p
-               for p in layer_violations(graph))
+    assert any(
+        "only labkit.design, labkit.bench, labkit.cli may import analysis" in p
+        for p in layer_violations(graph)
+    )
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("from . import sibling\n", "labkit.devices.sibling"),
-    ("from .robot import base\n", "labkit.devices.robot.base"),
-    ("from ..errors import X\n", "labkit.errors"),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("from . import sibling\n", "labkit.devices.sibling"),
+        ("from .robot import base\n", "labkit.devices.robot.base"),
+        ("from ..errors import X\n", "labkit.errors"),
+    ],
+)
 def test_relative_imports_resolve(tmp_path: Path, text: str, expected: str) -> None:
-    root = _tree(tmp_path, {"labkit/devices/mod.py": text, "labkit/devices/sibling.py": "",
-                            "labkit/devices/robot/base.py": "", "labkit/errors.py": "X = 1\n"})
+    root = _tree(
+        tmp_path,
+        {
+            "labkit/devices/mod.py": text,
+            "labkit/devices/sibling.py": "",
+            "labkit/devices/robot/base.py": "",
+            "labkit/errors.py": "X = 1\n",
+        },
+    )
     assert expected in import_graph(root)["labkit.devices.mod"]

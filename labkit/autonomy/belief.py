@@ -100,6 +100,17 @@ def update_belief(
     reach = horizon * max_speed
     # Always an update (a deadband of -1): ignoring commands is SharedAutonomy's job.
     _, _, posterior, _, _, _, _ = kernel.infer(
-        kernel.log_of(belief), belief, goals, s, a_h, beta, horizon, max_speed, reach, -1.0,
-        1.0, 0.0)
+        kernel.log_of(belief),
+        belief,
+        goals,
+        s,
+        a_h,
+        beta,
+        horizon,
+        max_speed,
+        reach,
+        -1.0,
+        1.0,
+        0.0,
+    )
     return posterior  # type: ignore[no-any-return]

@@ -111,8 +111,20 @@ def path_targets(dense, dense_flat, dense_sq, dense_last, lookahead, s, out):  #
 
 
 @compiled
-def infer(log_belief, belief, goals, s, a_h, beta, horizon, max_speed, reach,  # type: ignore[no-untyped-def]
-          deadband_sq, human_weight, robot_weight):
+def infer(
+    log_belief,
+    belief,
+    goals,
+    s,
+    a_h,
+    beta,
+    horizon,
+    max_speed,
+    reach,  # type: ignore[no-untyped-def]
+    deadband_sq,
+    human_weight,
+    robot_weight,
+):
     """Eqs. 1-5 for one tick; ``(updated, log_belief', belief', a_r, a, C, |a_h|^2)``.
 
     With :math:`d_g = g - s`, :math:`r_g = \\lVert d_g \\rVert`, :math:`R = \\Delta v_{max}`
@@ -165,8 +177,7 @@ def infer(log_belief, belief, goals, s, a_h, beta, horizon, max_speed, reach,  #
             for k in range(dim):
                 along += diff[g, k] * a_h[k]
             log_post[g] = along * scale - beta * regret[g] + log_belief[g]
-        safe = (speed_sq <= max_speed * max_speed
-                and beta * horizon * horizon * speed_sq <= EXP_CAP)
+        safe = speed_sq <= max_speed * max_speed and beta * horizon * horizon * speed_sq <= EXP_CAP
         total = 0.0
         if safe:
             for g in range(n_goals):
@@ -238,10 +249,13 @@ def information_gain(belief, goals, s, weights, offsets):  # type: ignore[no-unt
             b = belief[g]
             answer_first += first * b
             answer_second += second * b
-            expected_p_log_p += (first * math.log(first + TINY)
-                                 + second * math.log(second + TINY)) * b
-        entropy = -(answer_first * math.log(answer_first + TINY)
-                    + answer_second * math.log(answer_second + TINY))
+            expected_p_log_p += (
+                first * math.log(first + TINY) + second * math.log(second + TINY)
+            ) * b
+        entropy = -(
+            answer_first * math.log(answer_first + TINY)
+            + answer_second * math.log(answer_second + TINY)
+        )
         gain = (expected_p_log_p + entropy) / _LN2
         bits[u] = min(max(gain, 0.0), 1.0)
     return bits
@@ -265,8 +279,20 @@ def at_rest(belief, s, goals, horizon, reach):  # type: ignore[no-untyped-def]
     The public functions :func:`~labkit.autonomy.assistive_action` and
     :func:`~labkit.autonomy.criticality` take it, so they compute what a tick computes.
     """
-    _, _, _, a_r, _, crit, _ = infer(log_of(belief), belief, goals, s, np.zeros(s.shape[0]),
-                                     0.0, horizon, reach / horizon, reach, np.inf, 0.0, 1.0)
+    _, _, _, a_r, _, crit, _ = infer(
+        log_of(belief),
+        belief,
+        goals,
+        s,
+        np.zeros(s.shape[0]),
+        0.0,
+        horizon,
+        reach / horizon,
+        reach,
+        np.inf,
+        0.0,
+        1.0,
+    )
     return a_r, crit
 
 

@@ -24,7 +24,6 @@ FloatArray = NDArray[np.float64]
 TIE_TOLERANCE_BITS = 1e-13
 
 
-
 def information_gain(
     belief: ArrayLike,
     s: ArrayLike,
@@ -167,8 +166,9 @@ def _prompt_coefficients(
     """
     first, second = prompts[:, 0, :], prompts[:, 1, :]
     weights = beta * horizon * (first - second)
-    offsets = 0.5 * beta * horizon * horizon * (kernel.row_sq_norms(first)
-                                                - kernel.row_sq_norms(second))
+    offsets = (
+        0.5 * beta * horizon * horizon * (kernel.row_sq_norms(first) - kernel.row_sq_norms(second))
+    )
     return np.ascontiguousarray(weights), offsets
 
 

@@ -221,12 +221,20 @@ class SharedAutonomy:
     @property
     def parameters(self) -> AutonomyParameters:
         """The parameters, checked, in the forms the tick uses."""
-        return AutonomyParameters(self._alpha, self._beta, self._horizon, self._max_speed,
-                                  self._reach, self._deadband_sq, self._sigma,
-                                  self._refractory_s)
+        return AutonomyParameters(
+            self._alpha,
+            self._beta,
+            self._horizon,
+            self._max_speed,
+            self._reach,
+            self._deadband_sq,
+            self._sigma,
+            self._refractory_s,
+        )
 
-    def restore(self, log_belief: FloatArray, belief: FloatArray,
-                goals: FloatArray | None = None) -> None:
+    def restore(
+        self, log_belief: FloatArray, belief: FloatArray, goals: FloatArray | None = None
+    ) -> None:
         """Take the state that ticks run elsewhere left: the belief, its logarithm, the goals.
 
         For a fast path that ran this autonomy's own ticks (with
@@ -301,8 +309,19 @@ class SharedAutonomy:
             bad, arg = (s, "s") if s.shape != self._vector_shape else (a_h, "a_h")
             raise ShapeError(arg, f"(D,) = {self._vector_shape}", bad.shape)
         updated, log_belief, belief, a_r, a, crit, speed_sq = kernel.infer(
-            self._log_belief, self._belief, self._goals, s, a_h, self._beta, self._horizon,
-            self._max_speed, self._reach, self._deadband_sq, 1.0 - self._alpha, self._alpha)
+            self._log_belief,
+            self._belief,
+            self._goals,
+            s,
+            a_h,
+            self._beta,
+            self._horizon,
+            self._max_speed,
+            self._reach,
+            self._deadband_sq,
+            1.0 - self._alpha,
+            self._alpha,
+        )
         # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
         if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):
             raise NonFiniteError(_first_non_finite(s=s, a_h=a_h, t=t))
@@ -312,8 +331,9 @@ class SharedAutonomy:
         prompt = None
         gain = None
         if critical and t - self._last_prompt_t >= self._refractory_s:
-            gain = kernel.information_gain(belief, self._goals, s, self._prompt_weights,
-                                           self._prompt_offsets)
+            gain = kernel.information_gain(
+                belief, self._goals, s, self._prompt_weights, self._prompt_offsets
+            )
             prompt = _best_prompt(gain)
             self._last_prompt_t = t
         if updated:

@@ -41,15 +41,15 @@ def _toward_true(task: Any, max_speed: float) -> Callable[[np.ndarray, np.ndarra
     def direction(s: np.ndarray, goals: np.ndarray) -> np.ndarray:
         way = goals[true] - s
         d = float(np.linalg.norm(way))
-        return np.zeros_like(way) if d < 1e-9 else way / d * max_speed * min(
-            1.0, d / SLOW_RADIUS_M)
+        return np.zeros_like(way) if d < 1e-9 else way / d * max_speed * min(1.0, d / SLOW_RADIUS_M)
 
     return direction
 
 
 def _with(protocol: Any, **autonomy: float) -> Any:
-    return dataclasses.replace(protocol, autonomy=dataclasses.replace(protocol.autonomy,
-                                                                      **autonomy))
+    return dataclasses.replace(
+        protocol, autonomy=dataclasses.replace(protocol.autonomy, **autonomy)
+    )
 
 
 def _first(times: np.ndarray, mask: np.ndarray) -> float:
@@ -62,22 +62,40 @@ def _scenarios(protocol: Any, task: Any, condition: Any) -> dict[str, Any]:
     v = protocol.autonomy.max_speed
     toward = _toward_true(task, v)
     true = task.true_goal_index
-    directed = dry_run(protocol, task, condition, lambda t, s, g: toward(s, g),
-                         sample_every=10, time_limit_s=LIMIT_S)
-    brief = dry_run(protocol, task, condition,
-                      lambda t, s, g: toward(s, g) if t < TEACH_S else np.zeros_like(s),
-                      sample_every=10, time_limit_s=LIMIT_S)
+    directed = dry_run(
+        protocol,
+        task,
+        condition,
+        lambda t, s, g: toward(s, g),
+        sample_every=10,
+        time_limit_s=LIMIT_S,
+    )
+    brief = dry_run(
+        protocol,
+        task,
+        condition,
+        lambda t, s, g: toward(s, g) if t < TEACH_S else np.zeros_like(s),
+        sample_every=10,
+        time_limit_s=LIMIT_S,
+    )
     return {"directed": directed, "brief": brief, "true": true}
 
 
-def _answer_run(protocol: Any, task: Any, condition: Any,
-                speed_factor: float = 1.0) -> tuple[Any, float, str]:
+def _answer_run(
+    protocol: Any, task: Any, condition: Any, speed_factor: float = 1.0
+) -> tuple[Any, float, str]:
     """Hands off; answer the first prompt after 1 s correctly for ANSWER_S; hands off."""
     from labkit.bench.dry_run import dry_run
 
     # Find the first prompt after 1 s of the hands-off run, then replay with the answer.
-    idle = dry_run(protocol, task, condition, lambda t, s, g: np.zeros_like(s),
-                     sample_every=10, time_limit_s=LIMIT_S)
+    idle = dry_run(
+        protocol,
+        task,
+        condition,
+        lambda t, s, g: np.zeros_like(s),
+        sample_every=10,
+        time_limit_s=LIMIT_S,
+    )
     later = [(t, pid) for t, pid in idle.prompts if t >= 1.0]
     if not later:
         return idle, float("nan"), "-"
@@ -103,16 +121,22 @@ def main(quick: bool) -> None:
     condition = base.conditions[-1]
     horizons = (base.autonomy.horizon_s,) if quick else HORIZONS_S
     a = base.autonomy
-    print(f"protocol {name}: alpha {a.alpha}, beta {a.beta} per update at "
-          f"{base.control_rate_hz:g} Hz = {a.evidence_rate_per_s:g} per s, max speed "
-          f"{a.max_speed} m/s; chosen horizon {a.horizon_s} s, sigma {a.sigma} m^2, "
-          f"refractory {a.refractory_s} s")
+    print(
+        f"protocol {name}: alpha {a.alpha}, beta {a.beta} per update at "
+        f"{base.control_rate_hz:g} Hz = {a.evidence_rate_per_s:g} per s, max speed "
+        f"{a.max_speed} m/s; chosen horizon {a.horizon_s} s, sigma {a.sigma} m^2, "
+        f"refractory {a.refractory_s} s"
+    )
     print()
-    print("directed / brief: full-speed input toward the true goal (whole trial / first "
-          f"{TEACH_S:g} s)")
-    header = (f"{'task':<11}{'H s':>5}  {'dir t50':>7} {'t90':>5} {'end':>5} {'b_end':>5}  "
-              f"{'brief end':>9} {'b_end':>5} {'reached':>7}  critical % (directed | brief) "
-              "at sigma " + " ".join(f"{s:g}" for s in SIGMAS))
+    print(
+        "directed / brief: full-speed input toward the true goal (whole trial / first "
+        f"{TEACH_S:g} s)"
+    )
+    header = (
+        f"{'task':<11}{'H s':>5}  {'dir t50':>7} {'t90':>5} {'end':>5} {'b_end':>5}  "
+        f"{'brief end':>9} {'b_end':>5} {'reached':>7}  critical % (directed | brief) "
+        "at sigma " + " ".join(f"{s:g}" for s in SIGMAS)
+    )
     print(header)
     for H in horizons:
         protocol = _with(base, horizon_s=H)
@@ -123,42 +147,57 @@ def main(quick: bool) -> None:
             t90 = _first(d.times_s, d.beliefs[:, true] >= 0.9)
             crit = " ".join(
                 f"{100 * np.mean(d.criticality > s):3.0f}|{100 * np.mean(b.criticality > s):<3.0f}"
-                for s in SIGMAS)
-            print(f"{task.id:<11}{H:>5g}  {t50:>7.2f} {t90:>5.2f} {d.duration_s:>5.1f} "
-                  f"{d.final_belief[true]:>5.2f}  {b.duration_s:>9.1f} "
-                  f"{b.final_belief[true]:>5.2f} {b.reached_goal!s:>7}  {crit}")
+                for s in SIGMAS
+            )
+            print(
+                f"{task.id:<11}{H:>5g}  {t50:>7.2f} {t90:>5.2f} {d.duration_s:>5.1f} "
+                f"{d.final_belief[true]:>5.2f}  {b.duration_s:>9.1f} "
+                f"{b.final_belief[true]:>5.2f} {b.reached_goal!s:>7}  {crit}"
+            )
     print()
-    print(f"when and where the directed run is critical at the chosen sigma {a.sigma}: "
-          "intervals (start-end s, distance to the true goal at their start, m)")
+    print(
+        f"when and where the directed run is critical at the chosen sigma {a.sigma}: "
+        "intervals (start-end s, distance to the true goal at their start, m)"
+    )
     protocol = base
     for task in protocol.tasks:
         d = _scenarios(protocol, task, condition)["directed"]
         dist = np.linalg.norm(d.states - task.final_target(), axis=1)
         mask = np.r_[0, (d.criticality > a.sigma).astype(int), 0]
         edges = np.flatnonzero(np.diff(mask))
-        spans = [f"{d.times_s[i]:.2f}-{d.times_s[j - 1]:.2f} s at {dist[i]:.2f} m"
-                 for i, j in zip(edges[::2], edges[1::2], strict=True)]
-        print(f"  {task.id:<11} trial {d.duration_s:.1f} s, start {dist[0]:.2f} m: "
-              + ("; ".join(spans) or "never critical"))
+        spans = [
+            f"{d.times_s[i]:.2f}-{d.times_s[j - 1]:.2f} s at {dist[i]:.2f} m"
+            for i, j in zip(edges[::2], edges[1::2], strict=True)
+        ]
+        print(
+            f"  {task.id:<11} trial {d.duration_s:.1f} s, start {dist[0]:.2f} m: "
+            + ("; ".join(spans) or "never critical")
+        )
     print()
-    print(f"answer: hands off; the first prompt after 1 s answered toward the true goal for "
-          f"{ANSWER_S:g} s at the prompt speed (H {a.horizon_s} s, sigma {a.sigma})")
-    print(f"  {'task':<11}{'prompt':>11} {'at s':>6} {'b before':>8} {'b after':>8} "
-          f"{'end s':>6} {'reached':>7} {'prompts':>7}")
-    for task, factor in [(t, 1.0) for t in protocol.tasks] + [(t, 0.5) for t in
-                                                              protocol.tasks[:2]]:
+    print(
+        f"answer: hands off; the first prompt after 1 s answered toward the true goal for "
+        f"{ANSWER_S:g} s at the prompt speed (H {a.horizon_s} s, sigma {a.sigma})"
+    )
+    print(
+        f"  {'task':<11}{'prompt':>11} {'at s':>6} {'b before':>8} {'b after':>8} "
+        f"{'end s':>6} {'reached':>7} {'prompts':>7}"
+    )
+    for task, factor in [(t, 1.0) for t in protocol.tasks] + [(t, 0.5) for t in protocol.tasks[:2]]:
         run, t_prompt, pid = _answer_run(protocol, task, condition, factor)
         true = task.true_goal_index
         if np.isnan(t_prompt):
             print(f"  {task.id:<11}{'none':>11}")
             continue
         before = run.beliefs[np.searchsorted(run.times_s, t_prompt), true]
-        after = run.beliefs[min(np.searchsorted(run.times_s, t_prompt + ANSWER_S),
-                                len(run.times_s) - 1), true]
+        after = run.beliefs[
+            min(np.searchsorted(run.times_s, t_prompt + ANSWER_S), len(run.times_s) - 1), true
+        ]
         speed = factor * float(np.linalg.norm(task.prompt(pid).responses[0]))
-        print(f"  {task.id:<11}{pid:>11} {t_prompt:>6.2f} {before:>8.2f} {after:>8.2f} "
-              f"{run.duration_s:>6.1f} {run.reached_goal!s:>7} {len(run.prompts):>7}"
-              f"   (prompt speed {speed:.3g} m/s)")
+        print(
+            f"  {task.id:<11}{pid:>11} {t_prompt:>6.2f} {before:>8.2f} {after:>8.2f} "
+            f"{run.duration_s:>6.1f} {run.reached_goal!s:>7} {len(run.prompts):>7}"
+            f"   (prompt speed {speed:.3g} m/s)"
+        )
     placing = next((t for t in base.tasks if t.has_orientation), None)
     if placing is not None:
         from labkit.protocol.tasks import rotvec_from_rpy
@@ -167,5 +206,7 @@ def main(quick: bool) -> None:
         side = rotvec_from_rpy(np.array([1.59, -0.795, 0.027]))
         unit = (side - upright) / np.linalg.norm(side - upright)
         print()
-        print(f"circular prompt response direction (rotation-vector space, upright -> side): "
-              f"{np.round(unit * a.max_speed, 4).tolist()} at {a.max_speed} m/s")
+        print(
+            f"circular prompt response direction (rotation-vector space, upright -> side): "
+            f"{np.round(unit * a.max_speed, 4).tolist()} at {a.max_speed} m/s"
+        )

@@ -41,8 +41,16 @@ from labkit.bench.trial import _Timer
 __all__ = ["main"]
 
 #: The stages, in the order printed, with what each times (class, method names).
-_STAGES = ("inference", "robot twin", "task geometry", "feedback", "distractor", "participant",
-           "scheduler", "loop")
+_STAGES = (
+    "inference",
+    "robot twin",
+    "task geometry",
+    "feedback",
+    "distractor",
+    "participant",
+    "scheduler",
+    "loop",
+)
 
 
 def _timed_methods() -> list[tuple[str, type, str]]:
@@ -60,8 +68,10 @@ def _timed_methods() -> list[tuple[str, type, str]]:
     return [
         ("inference", SharedAutonomy, "step"),
         *(("robot twin", RobotBase, m) for m in ("state", "command", "pop_events")),
-        *(("task geometry", Task, m) for m in ("state_from_pose", "command_from_action",
-                                               "goals_at", "forgetting_due")),
+        *(
+            ("task geometry", Task, m)
+            for m in ("state_from_pose", "command_from_action", "goals_at", "forgetting_due")
+        ),
         *(("feedback", c, "on_tick") for c in (ARChannel, GuiChannel, HapticChannel)),
         ("distractor", ModelDistractor, "on_tick"),
         ("participant", SimulatedParticipant, "act"),
@@ -91,13 +101,19 @@ def main(quick: bool) -> None:
     from labkit.sim import SimulatedParticipant
 
     name = "demo-quick" if quick else "mullen2021"
-    task = ParticipantTask(bundled_protocol(name).read_text(),
-                           SimulatedParticipant.from_protocol, seed=1, replicate=0, index=0)
+    task = ParticipantTask(
+        bundled_protocol(name).read_text(),
+        SimulatedParticipant.from_protocol,
+        seed=1,
+        replicate=0,
+        index=0,
+    )
     per_tick = dataclasses.replace(task, quiet_ticks=False)
     # Warm the imports and numba's load (or compile) of the kernels, ~1 s that a design run
     # pays once per worker process, not per participant.
-    warm = ParticipantTask(bundled_protocol("demo-quick").read_text(), task.simulated, seed=1,
-                           replicate=0, index=0)
+    warm = ParticipantTask(
+        bundled_protocol("demo-quick").read_text(), task.simulated, seed=1, replicate=0, index=0
+    )
     for variant in (warm, dataclasses.replace(warm, quiet_ticks=False)):
         run_participant_task(variant)
     per_tick_cpu, per_tick_record = _cpu(per_tick)
@@ -148,8 +164,10 @@ def _print_stages(task: Any, cpu_s: float, ticks: int) -> None:
     stages = timer.corrected()
     stages["loop"] = max(cpu_s * 1e9 - sum(stages.values()), 0.0)
     total = sum(stages.values()) or 1.0
-    print("CPU per tick by stage, kernel on every tick (us; the timed run, calibrated; "
-          "loop = the rest):")
+    print(
+        "CPU per tick by stage, kernel on every tick (us; the timed run, calibrated; "
+        "loop = the rest):"
+    )
     for stage in _STAGES:
         ns = stages[stage]
         print(f"  {stage:<50}{ns / max(ticks, 1) / 1e3:>11.1f}{ns / total:>8.0%}")

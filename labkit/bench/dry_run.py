@@ -78,8 +78,7 @@ class MemoryRecorder:
     (5, 2, [5, 7])
     """
 
-    def __init__(self, sample_every: int = 1, *,
-                 activity: Callable[[], str] | None = None) -> None:
+    def __init__(self, sample_every: int = 1, *, activity: Callable[[], str] | None = None) -> None:
         if sample_every < 1:
             raise SimError(f"sample_every must be a positive tick count; got {sample_every}")
         self.sample_every = sample_every
@@ -152,9 +151,16 @@ class DryRunResult:
     trial: TrialResult | None = None
 
 
-def dry_run(protocol: Protocol, task: Task, condition: Condition,
-            participant: SimulatedParticipant | ScriptedInput, *, sample_every: int = 100,
-            time_limit_s: float | None = None, seed: int = 0) -> DryRunResult:
+def dry_run(
+    protocol: Protocol,
+    task: Task,
+    condition: Condition,
+    participant: SimulatedParticipant | ScriptedInput,
+    *,
+    sample_every: int = 100,
+    time_limit_s: float | None = None,
+    seed: int = 0,
+) -> DryRunResult:
     """Run one trial of ``task`` under ``condition`` in the real trial loop, to its end.
 
     Parameters
@@ -190,8 +196,11 @@ def dry_run(protocol: Protocol, task: Task, condition: Condition,
     clock = VirtualClock()
     recorder = MemoryRecorder(sample_every, activity=activity)
     spec = TrialSpec(protocol, task.id, condition.id, seed=seed, time_limit_s=limit_s)
-    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock, seed=seed) as band, \
-            SimulatedHeadset() as headset:
+    with (
+        make_robot("sim", clock=clock) as robot,
+        SimulatedWristband(clock, seed=seed) as band,
+        SimulatedHeadset() as headset,
+    ):
         devices = TrialDevices(robot, participant=hands, wristband=band, ar_sink=headset)
         result = run_trial(spec, devices, recorder, clock)
     return _result(result, recorder)
@@ -204,14 +213,23 @@ def _result(trial: TrialResult, recorder: MemoryRecorder) -> DryRunResult:
     def column(topic: str, key: str) -> np.ndarray:
         return np.array([payload[key] for _, payload in messages[topic]], dtype=float)
 
-    prompts = [((t_ns - start_ns) / 1e9, p["prompt_id"]) for t_ns, p in messages[PROMPT]
-               if p["event"] == "decided"]
+    prompts = [
+        ((t_ns - start_ns) / 1e9, p["prompt_id"])
+        for t_ns, p in messages[PROMPT]
+        if p["event"] == "decided"
+    ]
     return DryRunResult(
-        duration_s=trial.duration_s, reached_goal=trial.end_reason == "goal_reached",
+        duration_s=trial.duration_s,
+        reached_goal=trial.end_reason == "goal_reached",
         interaction_time_s=float(trial.metrics["interaction_time_s"] or 0.0),
-        final_belief=np.array(trial.final_belief), prompts=prompts,
+        final_belief=np.array(trial.final_belief),
+        prompts=prompts,
         critical_fraction=recorder.critical_ticks / max(trial.ticks, 1),
         distractor_score=float(trial.metrics["distractor_score"] or 0.0),
         times_s=np.array([(t_ns - start_ns) / 1e9 for t_ns, _ in messages[ROBOT_STATE]]),
-        beliefs=column(BELIEF, "belief"), states=column(ROBOT_STATE, "state"),
-        criticality=column(CRITICALITY, "C"), activities=recorder.activities, trial=trial)
+        beliefs=column(BELIEF, "belief"),
+        states=column(ROBOT_STATE, "state"),
+        criticality=column(CRITICALITY, "C"),
+        activities=recorder.activities,
+        trial=trial,
+    )

@@ -34,8 +34,16 @@ import numpy as np
 __all__ = ["main"]
 
 _CHROMIUM = "/usr/bin/chromium"
-_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 
 
 class _NullRecorder:
@@ -63,8 +71,9 @@ def _viewer(url: str, stop: threading.Event) -> threading.Thread:
                 if isinstance(msg, str) and not subscribed:
                     obj = orjson.loads(msg)
                     if obj.get("op") == "advertise":
-                        subs = [{"id": k, "channelId": c["id"]}
-                                for k, c in enumerate(obj["channels"])]
+                        subs = [
+                            {"id": k, "channelId": c["id"]} for k, c in enumerate(obj["channels"])
+                        ]
                         ws.send(orjson.dumps({"op": "subscribe", "subscriptions": subs}).decode())
                         subscribed = True
 
@@ -75,12 +84,14 @@ def _viewer(url: str, stop: threading.Event) -> threading.Thread:
 
 def _tick(i: int) -> tuple[tuple[str, dict[str, Any]], ...]:
     s = np.zeros(6)
-    return (("/joystick", {"tick": i, "axes": [0.0, 1.0], "buttons": [0], "a_h": s}),
-            ("/robot/state", {"tick": i, "state": s, "position_m": s[:3]}),
-            ("/autonomy/belief", {"tick": i, "belief": np.full(8, 0.125), "updated": True}),
-            ("/autonomy/assistance", {"tick": i, "a_h": s, "a_r": s, "a": s, "alpha": 0.4}),
-            ("/autonomy/criticality", {"tick": i, "C": 0.01, "sigma": 0.02, "critical": False}),
-            ("/control/tick", {"tick": i, "scheduled_ns": i, "actual_ns": i, "lateness_ns": 0}))
+    return (
+        ("/joystick", {"tick": i, "axes": [0.0, 1.0], "buttons": [0], "a_h": s}),
+        ("/robot/state", {"tick": i, "state": s, "position_m": s[:3]}),
+        ("/autonomy/belief", {"tick": i, "belief": np.full(8, 0.125), "updated": True}),
+        ("/autonomy/assistance", {"tick": i, "a_h": s, "a_r": s, "a": s, "alpha": 0.4}),
+        ("/autonomy/criticality", {"tick": i, "C": 0.01, "sigma": 0.02, "critical": False}),
+        ("/control/tick", {"tick": i, "scheduled_ns": i, "actual_ns": i, "lateness_ns": 0}),
+    )
 
 
 def offer_cost(ticks: int) -> dict[str, float]:
@@ -148,13 +159,19 @@ def _headset_page(url: str) -> Iterator[Any]:
     try:
         with sync_playwright() as p:
             context = p.chromium.launch_persistent_context(
-                profile, executable_path=_CHROMIUM, args=_ARGS, headless=True,
-                viewport={"width": 800, "height": 600}, timeout=120_000)
+                profile,
+                executable_path=_CHROMIUM,
+                args=_ARGS,
+                headless=True,
+                viewport={"width": 800, "height": 600},
+                timeout=120_000,
+            )
             try:
                 page = context.pages[0] if context.pages else context.new_page()
                 page.goto(url, timeout=120_000)
-                page.wait_for_function("window.labkitAR && window.labkitAR.connected",
-                                       timeout=120_000)
+                page.wait_for_function(
+                    "window.labkitAR && window.labkitAR.connected", timeout=120_000
+                )
                 yield page
             finally:
                 context.close()
@@ -162,8 +179,14 @@ def _headset_page(url: str) -> Iterator[Any]:
         shutil.rmtree(profile, ignore_errors=True)
 
 
-_GOALS = np.array([[0.55, -0.35, 0.55, 0, 0, 0], [0.55, 0.35, 0.55, 0, 0, 0],
-                   [0.35, 0.0, 0.15, 0, 0, 0], [0.6, 0.0, 0.3, 0, 0, 0]])
+_GOALS = np.array(
+    [
+        [0.55, -0.35, 0.55, 0, 0, 0],
+        [0.55, 0.35, 0.55, 0, 0, 0],
+        [0.35, 0.0, 0.15, 0, 0, 0],
+        [0.6, 0.0, 0.3, 0, 0, 0],
+    ]
+)
 
 
 def _stream(live: Any, duration_s: float) -> tuple[int, int]:
@@ -175,9 +198,18 @@ def _stream(live: Any, duration_s: float) -> tuple[int, int]:
     while time.monotonic() < end:
         t = time.time_ns()
         belief = np.random.default_rng(frames).dirichlet(np.ones(4))
-        live.offer("/ar/scene", t, build_scene_update(
-            t, np.array([0.3, 0, 0.45, 0, 0, 0]), _GOALS, belief, ("a", "b", "c", "d"),
-            orientation=False))
+        live.offer(
+            "/ar/scene",
+            t,
+            build_scene_update(
+                t,
+                np.array([0.3, 0, 0.45, 0, 0, 0]),
+                _GOALS,
+                belief,
+                ("a", "b", "c", "d"),
+                orientation=False,
+            ),
+        )
         frames += 1
         time.sleep(1 / 30)
     return frames, t
@@ -198,8 +230,13 @@ def render_latency(duration_s: float) -> dict[str, float] | str:
     if trips.size == 0:
         return "no frame was echoed"
     p50, p99 = np.percentile(trips, [50, 99])
-    return {"frames": frames, "echoed": int(trips.size), "p50": p50, "p99": p99,
-            "max": float(trips.max())}
+    return {
+        "frames": frames,
+        "echoed": int(trips.size),
+        "p50": p50,
+        "p99": p99,
+        "max": float(trips.max()),
+    }
 
 
 def stalled_client(duration_s: float) -> dict[str, float] | str:
@@ -214,14 +251,19 @@ def stalled_client(duration_s: float) -> dict[str, float] | str:
     from labkit.live.server import LiveServer
 
     counts = "[window.labkitAR.framesReceived, window.labkitAR.framesRendered]"
-    with LiveServer(port=0) as live, connect(
-            live.ws_url, subprotocols=[Subprotocol("foxglove.sdk.v1")], max_size=None) as ws:
+    with (
+        LiveServer(port=0) as live,
+        connect(live.ws_url, subprotocols=[Subprotocol("foxglove.sdk.v1")], max_size=None) as ws,
+    ):
         while True:  # subscribe to the scene, then never read again
             obj = orjson.loads(ws.recv(timeout=60))
             if obj.get("op") == "advertise":
                 scene = next(c for c in obj["channels"] if c["topic"] == "/ar/scene")
-                ws.send(orjson.dumps({"op": "subscribe", "subscriptions": [
-                    {"id": 1, "channelId": scene["id"]}]}).decode())
+                ws.send(
+                    orjson.dumps(
+                        {"op": "subscribe", "subscriptions": [{"id": 1, "channelId": scene["id"]}]}
+                    ).decode()
+                )
                 break
         with _headset_page(live.page_url) as page:
             deadline = time.monotonic() + 60
@@ -230,14 +272,20 @@ def stalled_client(duration_s: float) -> dict[str, float] | str:
             start = page.evaluate(counts)
             began = time.monotonic()
             frames, last = _stream(live, duration_s)
-            page.wait_for_function("(t) => window.labkitAR.lastLogTimeNs === t", arg=str(last),
-                                   timeout=120_000)
+            page.wait_for_function(
+                "(t) => window.labkitAR.lastLogTimeNs === t", arg=str(last), timeout=120_000
+            )
             took = time.monotonic() - began
             end = page.evaluate(counts)
         dropped = live.status().dropped
     received, rendered = end[0] - start[0], end[1] - start[1]
-    return {"frames": frames, "received": received, "rendered": rendered,
-            "fps": rendered / took, "dropped": dropped}
+    return {
+        "frames": frames,
+        "received": received,
+        "rendered": rendered,
+        "fps": rendered / took,
+        "dropped": dropped,
+    }
 
 
 def main(quick: bool) -> None:
@@ -246,37 +294,49 @@ def main(quick: bool) -> None:
     loop_s = 5.0 if quick else 60.0
     latency_s = 5.0 if quick else 30.0
     stalled_s = 3.0 if quick else 10.0
-    print("labkit bench live — the live server beside the 1 kHz loop (loopback, one "
-          "Foxglove client subscribed to every channel)")
+    print(
+        "labkit bench live — the live server beside the 1 kHz loop (loopback, one "
+        "Foxglove client subscribed to every channel)"
+    )
     cost = offer_cost(ticks)
-    print(f"offer    write_many of one tick (6 messages), ns: recorder alone p50 "
-          f"{cost['recorder_p50']:.0f} p99 {cost['recorder_p99']:.0f}; through the tap p50 "
-          f"{cost['tap_p50']:.0f} p99 {cost['tap_p99']:.0f} max {cost['tap_max']:.0f} "
-          f"({ticks} ticks; {cost['published']:.0f} messages published off the loop thread)")
+    print(
+        f"offer    write_many of one tick (6 messages), ns: recorder alone p50 "
+        f"{cost['recorder_p50']:.0f} p99 {cost['recorder_p99']:.0f}; through the tap p50 "
+        f"{cost['tap_p50']:.0f} p99 {cost['tap_p99']:.0f} max {cost['tap_max']:.0f} "
+        f"({ticks} ticks; {cost['published']:.0f} messages published off the loop thread)"
+    )
     lat = loop_lateness(loop_s)
     for name in ("without", "with"):
         row = lat[name]
-        print(f"loop     {name:<8} live: lateness ms p50 {row['p50_ns'] / 1e6:.3f}  p99 "
-              f"{row['p99_ns'] / 1e6:.3f}  p99.9 {row['p999_ns'] / 1e6:.3f}  max "
-              f"{row['max_ns'] / 1e6:.3f}  > 5 ms {row['over_5ms']}  ({row['ticks']} ticks, "
-              f"{loop_s:.0f} s)")
+        print(
+            f"loop     {name:<8} live: lateness ms p50 {row['p50_ns'] / 1e6:.3f}  p99 "
+            f"{row['p99_ns'] / 1e6:.3f}  p99.9 {row['p999_ns'] / 1e6:.3f}  max "
+            f"{row['max_ns'] / 1e6:.3f}  > 5 ms {row['over_5ms']}  ({row['ticks']} ticks, "
+            f"{loop_s:.0f} s)"
+        )
     published = lat["published"]
-    print(f"         published live during the trial: {published.get('/ar/scene', 0)} scene "
-          f"frames, {published.get('/autonomy/belief', 0)} belief samples, "
-          f"{sum(published.values())} messages in all")
+    print(
+        f"         published live during the trial: {published.get('/ar/scene', 0)} scene "
+        f"frames, {published.get('/autonomy/belief', 0)} belief samples, "
+        f"{sum(published.values())} messages in all"
+    )
     trips = render_latency(latency_s)
     if isinstance(trips, str):
         print(f"latency  not measured: {trips}")
     else:
-        print(f"latency  publish → render (Chromium, SwiftShader) → echo, ms: p50 "
-              f"{trips['p50']:.1f}  p99 {trips['p99']:.1f}  max {trips['max']:.1f}  "
-              f"({trips['echoed']} of {trips['frames']} frames echoed at 30 Hz)")
+        print(
+            f"latency  publish → render (Chromium, SwiftShader) → echo, ms: p50 "
+            f"{trips['p50']:.1f}  p99 {trips['p99']:.1f}  max {trips['max']:.1f}  "
+            f"({trips['echoed']} of {trips['frames']} frames echoed at 30 Hz)"
+        )
     stalled = stalled_client(stalled_s)
     if isinstance(stalled, str):
         print(f"stalled  not measured: {stalled}")
     else:
         sent, got, drew = stalled["frames"], stalled["received"], stalled["rendered"]
-        print(f"stalled  with a second client subscribed and never reading: the page received "
-              f"{got:.0f} of {sent:.0f} frames ({100 * got / sent:.0f} %) and drew {drew:.0f} "
-              f"({100 * drew / sent:.0f} %, {stalled['fps']:.1f} frames/s); "
-              f"{stalled['dropped']:.0f} frames dropped for the stalled client")
+        print(
+            f"stalled  with a second client subscribed and never reading: the page received "
+            f"{got:.0f} of {sent:.0f} frames ({100 * got / sent:.0f} %) and drew {drew:.0f} "
+            f"({100 * drew / sent:.0f} %, {stalled['fps']:.1f} frames/s); "
+            f"{stalled['dropped']:.0f} frames dropped for the stalled client"
+        )

@@ -34,8 +34,10 @@ def baseline(duration_s: float) -> dict[str, int]:
 
 
 def _row(name: str, lat: dict[str, int]) -> str:
-    return (f"{name:<10}{lat['p50_ns'] / 1e6:>10.3f}{lat['p99_ns'] / 1e6:>10.3f}"
-            f"{lat['p999_ns'] / 1e6:>10.3f}{lat['max_ns'] / 1e6:>10.3f}{lat['over_5ms']:>8}")
+    return (
+        f"{name:<10}{lat['p50_ns'] / 1e6:>10.3f}{lat['p99_ns'] / 1e6:>10.3f}"
+        f"{lat['p999_ns'] / 1e6:>10.3f}{lat['max_ns'] / 1e6:>10.3f}{lat['over_5ms']:>8}"
+    )
 
 
 def main(quick: bool, duration_s: float | None = None) -> None:
@@ -48,18 +50,29 @@ def main(quick: bool, duration_s: float | None = None) -> None:
     out = run_loop(duration_s)
     lat = out.result.lateness
     ticks = lat["ticks"]
-    print(f"labkit bench loop — wall clock, 1 kHz, {duration_s:.0f} s, Placing in AR+Haptic, "
-          f"simulated participant, recording on ({out.file_bytes / 1e6:.0f} MB), "
-          f"{'SCHED_FIFO' if out.realtime else 'normal scheduling (SCHED_FIFO not permitted)'}")
-    print(f"ticks {ticks}  skipped {lat['skipped']}  CPU {out.cpu_s:.1f} s (including the "
-          f"scheduler's spin before each deadline)")
+    print(
+        f"labkit bench loop — wall clock, 1 kHz, {duration_s:.0f} s, Placing in AR+Haptic, "
+        f"simulated participant, recording on ({out.file_bytes / 1e6:.0f} MB), "
+        f"{'SCHED_FIFO' if out.realtime else 'normal scheduling (SCHED_FIFO not permitted)'}"
+    )
+    print(
+        f"ticks {ticks}  skipped {lat['skipped']}  CPU {out.cpu_s:.1f} s (including the "
+        f"scheduler's spin before each deadline)"
+    )
     print(f"{'lateness ms':<10}{'p50':>10}{'p99':>10}{'p99.9':>10}{'max':>10}{'> 5 ms':>8}")
     print(_row("trial", lat))
-    print(_row("empty", empty) + f"   (an empty sleep-and-spin loop just before, "
-          f"{empty['ticks'] / 1000:.0f} s: the machine's own noise)")
+    print(
+        _row("empty", empty) + f"   (an empty sleep-and-spin loop just before, "
+        f"{empty['ticks'] / 1000:.0f} s: the machine's own noise)"
+    )
     goal = lat["p99_ns"] <= 500_000 and lat["p999_ns"] <= 2_000_000
     print(f"goal p99 ≤ 0.5 ms and p99.9 ≤ 2 ms: {'met' if goal else 'NOT met'}")
     tripped = out.rule_tripped_at
-    print("default deadline rule (> 10 ticks later than 2 ms within 1 s, or one > 50 ms): "
-          + ("never tripped" if tripped is None else
-             f"would have stopped the robot at tick {tripped}: {out.rule_reason}"))
+    print(
+        "default deadline rule (> 10 ticks later than 2 ms within 1 s, or one > 50 ms): "
+        + (
+            "never tripped"
+            if tripped is None
+            else f"would have stopped the robot at tick {tripped}: {out.rule_reason}"
+        )
+    )

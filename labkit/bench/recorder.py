@@ -33,30 +33,54 @@ import orjson
 
 __all__ = ["main"]
 
-_META = dict(study="bench", participant="P00", session=1, condition="ar_haptic",
-             task="placing", trial=1, protocol_sha256="0" * 64, seed=0)
+_META = dict(
+    study="bench",
+    participant="P00",
+    session=1,
+    condition="ar_haptic",
+    task="placing",
+    trial=1,
+    protocol_sha256="0" * 64,
+    seed=0,
+)
 
 
 def _payload(tick: int) -> dict:
     """A ~200-byte message, like one control tick's belief."""
-    return {"tick": tick, "belief": [0.125, 0.125, 0.125, 0.125, 0.125, 0.125, 0.125, 0.125],
-            "updated": True, "goal_ids": ["front_top_upright", "back_top_upright", "front_low_side",
-                                          "back_low_side"], "reset": False}
+    return {
+        "tick": tick,
+        "belief": [0.125, 0.125, 0.125, 0.125, 0.125, 0.125, 0.125, 0.125],
+        "updated": True,
+        "goal_ids": ["front_top_upright", "back_top_upright", "front_low_side", "back_low_side"],
+        "reset": False,
+    }
 
 
 def _tick_messages(tick: int) -> list[tuple[str, dict]]:
     from labkit import channels as ch
 
     a = [0.1, 0.0, -0.02]
-    topics = [ch.ROBOT_STATE, ch.JOYSTICK, ch.BELIEF, ch.ASSISTANCE, ch.CRITICALITY,
-              ch.CONTROL_TICK, ch.GUI_STATE, ch.AR_SCENE, ch.DISTRACTOR_FRAME, ch.TRIAL_EVENTS]
+    topics = [
+        ch.ROBOT_STATE,
+        ch.JOYSTICK,
+        ch.BELIEF,
+        ch.ASSISTANCE,
+        ch.CRITICALITY,
+        ch.CONTROL_TICK,
+        ch.GUI_STATE,
+        ch.AR_SCENE,
+        ch.DISTRACTOR_FRAME,
+        ch.TRIAL_EVENTS,
+    ]
     return [(t, {"tick": tick, "v": a, "b": [0.25] * 4}) for t in topics]
 
 
 def _pct(values_ns: list[int] | np.ndarray) -> str:
     v = np.asarray(values_ns, dtype=np.float64) / 1000
-    return (f"p50 {np.percentile(v, 50):6.2f}  p99 {np.percentile(v, 99):6.2f}  "
-            f"p99.9 {np.percentile(v, 99.9):7.2f}  max {v.max():8.1f} µs")
+    return (
+        f"p50 {np.percentile(v, 50):6.2f}  p99 {np.percentile(v, 99):6.2f}  "
+        f"p99.9 {np.percentile(v, 99.9):7.2f}  max {v.max():8.1f} µs"
+    )
 
 
 def _enqueue_and_throughput(folder: Path, n: int) -> None:
@@ -78,9 +102,11 @@ def _enqueue_and_throughput(folder: Path, n: int) -> None:
         summary = rec.close()
         total = time.perf_counter() - start
         print(f"  write(), {size}-byte JSON, flat out, {label}: {_pct(costs)}")
-        print(f"    sustained {n / total:,.0f} msg/s end to end ({n / enqueued:,.0f} msg/s "
-              f"enqueued); {summary.chunk_count} chunks, {summary.size_bytes / n:.1f} B/msg; "
-              f"writer thread {summary.writer_cpu_s / n * 1e6:.2f} µs CPU/msg")
+        print(
+            f"    sustained {n / total:,.0f} msg/s end to end ({n / enqueued:,.0f} msg/s "
+            f"enqueued); {summary.chunk_count} chunks, {summary.size_bytes / n:.1f} B/msg; "
+            f"writer thread {summary.writer_cpu_s / n * 1e6:.2f} µs CPU/msg"
+        )
     # The alternative: encode on the loop thread and hand the recorder bytes.
     rec = TrialRecorder(folder / "bytes.mcap", metadata=_META)
     costs = np.empty(n, dtype=np.int64)
@@ -93,8 +119,10 @@ def _enqueue_and_throughput(folder: Path, n: int) -> None:
     summary = rec.close()
     total = time.perf_counter() - start
     print(f"  write(orjson.dumps(payload)) — encoding on the loop thread: {_pct(costs)}")
-    print(f"    sustained {n / total:,.0f} msg/s end to end; writer thread "
-          f"{summary.writer_cpu_s / n * 1e6:.2f} µs CPU/msg")
+    print(
+        f"    sustained {n / total:,.0f} msg/s end to end; writer thread "
+        f"{summary.writer_cpu_s / n * 1e6:.2f} µs CPU/msg"
+    )
 
 
 def _paced_loop(folder: Path, seconds: float) -> None:
@@ -114,8 +142,10 @@ def _paced_loop(folder: Path, seconds: float) -> None:
         while time.monotonic_ns() < next_ns:
             time.sleep(0.0002)
     summary = rec.close()
-    print(f"  write_many() of 10 messages per tick, paced 1 kHz for {seconds:g} s "
-          f"({summary.chunk_count} chunks closed by age): {_pct(costs)}")
+    print(
+        f"  write_many() of 10 messages per tick, paced 1 kHz for {seconds:g} s "
+        f"({summary.chunk_count} chunks closed by age): {_pct(costs)}"
+    )
 
 
 def _mcap_package_stall(n: int) -> None:
@@ -136,8 +166,10 @@ def _mcap_package_stall(n: int) -> None:
         costs[i] = clock() - a
     elapsed = time.perf_counter() - start
     writer.finish()
-    print(f"  contrast: mcap.Writer.add_message on the calling thread (1 MiB zstd chunks): "
-          f"{n / elapsed:,.0f} msg/s; worst call {costs.max() / 1e6:.2f} ms (a chunk finish)")
+    print(
+        f"  contrast: mcap.Writer.add_message on the calling thread (1 MiB zstd chunks): "
+        f"{n / elapsed:,.0f} msg/s; worst call {costs.max() / 1e6:.2f} ms (a chunk finish)"
+    )
 
 
 def _lean_writer(n: int) -> None:
@@ -159,8 +191,10 @@ def _lean_writer(n: int) -> None:
     writer.add_messages(batch)
     writer.finish()
     elapsed = time.perf_counter() - start
-    print(f"  labkit McapWriter (encode + pack + zstd, one thread): {n / elapsed:,.0f} msg/s "
-          f"= {elapsed / n * 1e6:.2f} µs/msg")
+    print(
+        f"  labkit McapWriter (encode + pack + zstd, one thread): {n / elapsed:,.0f} msg/s "
+        f"= {elapsed / n * 1e6:.2f} µs/msg"
+    )
 
 
 def _fsync_cost(folder: Path, chunks: int) -> None:
@@ -181,8 +215,10 @@ def _fsync_cost(folder: Path, chunks: int) -> None:
                     os.fsync(f.fileno())
                 costs.append(time.perf_counter_ns() - a)
             writer.finish()
-        print(f"  chunk close (1000 msgs, ~{len(data) * 1000 // 1024} KiB) on the writer thread, "
-              f"fsync {'on ' if fsync else 'off'}: {_pct(costs)}")
+        print(
+            f"  chunk close (1000 msgs, ~{len(data) * 1000 // 1024} KiB) on the writer thread, "
+            f"fsync {'on ' if fsync else 'off'}: {_pct(costs)}"
+        )
 
 
 def _sqlite_synchronous(folder: Path, commits: int) -> None:
@@ -198,8 +234,7 @@ def _sqlite_synchronous(folder: Path, commits: int) -> None:
                 a = time.perf_counter_ns()
                 ledger.add_note(f"note {i}")
                 costs.append(time.perf_counter_ns() - a)
-        print(f"  SQLite WAL synchronous={setting:<6} one committed ledger change: "
-              f"{_pct(costs)}")
+        print(f"  SQLite WAL synchronous={setting:<6} one committed ledger change: {_pct(costs)}")
 
 
 _KILLED_WRITER = textwrap.dedent("""
@@ -233,8 +268,9 @@ def _sigkill_loss(folder: Path, kills: int) -> None:
         child = subprocess.Popen([sys.executable, "-c", _KILLED_WRITER, str(path)])
         try:
             deadline = time.monotonic() + 60
-            while (not path.exists() or path.stat().st_size < 40_000) \
-                    and time.monotonic() < deadline:
+            while (
+                not path.exists() or path.stat().st_size < 40_000
+            ) and time.monotonic() < deadline:
                 time.sleep(0.05)
             time.sleep(rng.uniform(0.2, 1.0))  # an arbitrary moment between chunk closes
             killed_ns = time.time_ns()
@@ -244,9 +280,11 @@ def _sigkill_loss(folder: Path, kills: int) -> None:
         report = recover(path)
         last_ns = report.last_log_time_ns
         lost_ms.append(float("inf") if last_ns is None else (killed_ns - last_ns) / 1e6)
-    print(f"  SIGKILL of a 1 kHz writer (chunk_max_age_s 0.1), {kills} kills: lost "
-          f"min {min(lost_ms):.0f}, median {float(np.median(lost_ms)):.0f}, "
-          f"max {max(lost_ms):.0f} ms of messages")
+    print(
+        f"  SIGKILL of a 1 kHz writer (chunk_max_age_s 0.1), {kills} kills: lost "
+        f"min {min(lost_ms):.0f}, median {float(np.median(lost_ms)):.0f}, "
+        f"max {max(lost_ms):.0f} ms of messages"
+    )
 
 
 def _compression(n: int) -> None:
@@ -270,8 +308,10 @@ def _compression(n: int) -> None:
         for _ in range(repeats):
             out = compress(raw)
         elapsed = (time.perf_counter() - start) / repeats
-        print(f"  {name} level {level}: ratio {len(raw) / len(out):5.2f}, "
-              f"{len(raw) / elapsed / 1e6:7.0f} MB/s compressing a {len(raw) >> 10} KiB chunk")
+        print(
+            f"  {name} level {level}: ratio {len(raw) / len(out):5.2f}, "
+            f"{len(raw) / elapsed / 1e6:7.0f} MB/s compressing a {len(raw) >> 10} KiB chunk"
+        )
 
 
 def main(quick: bool) -> None:

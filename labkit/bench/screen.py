@@ -162,13 +162,18 @@ def run_segment(
     # The bench measures lateness; it must not end the trial on missed deadlines.
     never = DeadlineRule(max_late=10**9, hard_limit_ns=10**15)
     threaded = process = None
-    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock) as band, \
-            SimulatedHeadset() as headset:
-        mapping = JoystickMapping.from_protocol(protocol.joystick, task.state,
-                                                protocol.autonomy.max_speed)
+    with (
+        make_robot("sim", clock=clock) as robot,
+        SimulatedWristband(clock) as band,
+        SimulatedHeadset() as headset,
+    ):
+        mapping = JoystickMapping.from_protocol(
+            protocol.joystick, task.state, protocol.autonomy.max_speed
+        )
         hand = _SteeringHand(robot, task, mapping, protocol.autonomy.max_speed)
-        devices = TrialDevices(robot, joystick=hand, pointer=_CentrePointer(), wristband=band,
-                               ar_sink=headset)
+        devices = TrialDevices(
+            robot, joystick=hand, pointer=_CentrePointer(), wristband=band, ar_sink=headset
+        )
         if mode == "thread":
             threaded = _ThreadedScreen(config)
             threaded.start()
@@ -183,14 +188,16 @@ def run_segment(
             devices.screen, devices.gui_screen = process, process.show_gui
         try:
             time.sleep(0.2)  # let the window settle
-            spec = TrialSpec(protocol, _TASK, _CONDITION, time_limit_s=duration_s,
-                             end_at_goal=False)
+            spec = TrialSpec(
+                protocol, _TASK, _CONDITION, time_limit_s=duration_s, end_at_goal=False
+            )
             metadata = dict.fromkeys(METADATA_KEYS, "bench")
             path = folder / f"{mode}-{'fifo' if realtime else 'normal'}.mcap"
             recorder = TrialRecorder(path, metadata=metadata)
             try:
-                loop = TrialLoop(spec, devices, recorder, clock, deadline_rule=never,
-                                 realtime=realtime)
+                loop = TrialLoop(
+                    spec, devices, recorder, clock, deadline_rule=never, realtime=realtime
+                )
                 trial_started = time.monotonic()
                 loop.run()
                 trial_s = time.monotonic() - trial_started
@@ -203,11 +210,14 @@ def run_segment(
                 process.close()
     scheduler = loop.scheduler
     recorded = summary.message_counts.get(DISTRACTOR_FRAME, 0)
-    return {"lateness_ns": scheduler.lateness_ns.copy(), "skipped": scheduler.skipped,
-            "frames": threaded.frames if threaded is not None else recorded,
-            "frame_s": threaded.render_s if threaded is not None else trial_s,
-            "recorded_frames": recorded,
-            "frame_cpu_ns": threaded.frame_cpu_ns if threaded is not None else []}
+    return {
+        "lateness_ns": scheduler.lateness_ns.copy(),
+        "skipped": scheduler.skipped,
+        "frames": threaded.frames if threaded is not None else recorded,
+        "frame_s": threaded.render_s if threaded is not None else trial_s,
+        "recorded_frames": recorded,
+        "frame_cpu_ns": threaded.frame_cpu_ns if threaded is not None else [],
+    }
 
 
 def main(quick: bool) -> None:
@@ -225,19 +235,23 @@ def main(quick: bool) -> None:
 
     priorities = ["normal"] + (["fifo"] if not quick and realtime_available() else [])
     load_before = os.getloadavg()[0]
-    print(f"trial-loop tick lateness at 1 kHz, {rounds} x {segment_s:.0f} s per row "
-          f"(interleaved), SDL_VIDEODRIVER={os.environ['SDL_VIDEODRIVER']}, {os.cpu_count()} "
-          f"CPUs, load {load_before:.2f}; goal p99 <= 500 us, p99.9 <= 2000 us")
+    print(
+        f"trial-loop tick lateness at 1 kHz, {rounds} x {segment_s:.0f} s per row "
+        f"(interleaved), SDL_VIDEODRIVER={os.environ['SDL_VIDEODRIVER']}, {os.cpu_count()} "
+        f"CPUs, load {load_before:.2f}; goal p99 <= 500 us, p99.9 <= 2000 us"
+    )
     rows = [(mode, priority) for priority in priorities for mode in MODES]
     results: dict[tuple[str, str], list[dict[str, Any]]] = {row: [] for row in rows}
     with tempfile.TemporaryDirectory(prefix="labkit-bench-screen-") as tmp:
         for r in range(rounds):
             for mode, priority in rows:
-                results[mode, priority].append(run_segment(
-                    mode, segment_s, Path(tmp) / str(r), realtime=priority == "fifo"
-                ))
-    print(f"{'window':<8} {'loop':<7} {'ticks':>6} {'p50 us':>7} {'p99 us':>7} {'p99.9 us':>9} "
-          f"{'max us':>8} {'>5ms':>5} {'skipped':>7} {'frames':>6} {'fps':>5}")
+                results[mode, priority].append(
+                    run_segment(mode, segment_s, Path(tmp) / str(r), realtime=priority == "fifo")
+                )
+    print(
+        f"{'window':<8} {'loop':<7} {'ticks':>6} {'p50 us':>7} {'p99 us':>7} {'p99.9 us':>9} "
+        f"{'max us':>8} {'>5ms':>5} {'skipped':>7} {'frames':>6} {'fps':>5}"
+    )
     for (mode, priority), runs in results.items():
         stats = lateness_summary(
             np.concatenate([run["lateness_ns"] for run in runs]),
@@ -245,15 +259,23 @@ def main(quick: bool) -> None:
         )
         frames = sum(run["frames"] for run in runs)
         fps = frames / max(sum(run["frame_s"] for run in runs), 1e-9)
-        print(f"{mode:<8} {priority:<7} {stats.ticks:>6} {stats.p50_ns / 1e3:>7.1f} "
-              f"{stats.p99_ns / 1e3:>7.1f} {stats.p999_ns / 1e3:>9.1f} "
-              f"{stats.max_ns / 1e3:>8.1f} {stats.over_5ms:>5} {stats.skipped:>7} {frames:>6} "
-              f"{fps:>5.1f}")
-    cpu = np.concatenate([
-        np.asarray(run["frame_cpu_ns"], float)
-        for (mode, _), runs in results.items() if mode == "thread" for run in runs
-    ])
+        print(
+            f"{mode:<8} {priority:<7} {stats.ticks:>6} {stats.p50_ns / 1e3:>7.1f} "
+            f"{stats.p99_ns / 1e3:>7.1f} {stats.p999_ns / 1e3:>9.1f} "
+            f"{stats.max_ns / 1e3:>8.1f} {stats.over_5ms:>5} {stats.skipped:>7} {frames:>6} "
+            f"{fps:>5.1f}"
+        )
+    cpu = np.concatenate(
+        [
+            np.asarray(run["frame_cpu_ns"], float)
+            for (mode, _), runs in results.items()
+            if mode == "thread"
+            for run in runs
+        ]
+    )
     if cpu.size:
-        print(f"render thread CPU per frame (ms): p50 {np.percentile(cpu, 50) / 1e6:.2f}, "
-              f"p99 {np.percentile(cpu, 99) / 1e6:.2f}, max {cpu.max() / 1e6:.2f}")
+        print(
+            f"render thread CPU per frame (ms): p50 {np.percentile(cpu, 50) / 1e6:.2f}, "
+            f"p99 {np.percentile(cpu, 99) / 1e6:.2f}, max {cpu.max() / 1e6:.2f}"
+        )
     print(f"load average after: {os.getloadavg()[0]:.2f}")

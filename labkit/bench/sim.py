@@ -19,8 +19,9 @@ def main(quick: bool) -> None:
     condition = protocol.condition("ar_haptic")
     sim = SimulatedParticipant.from_protocol(protocol, 0, 1)
     sim.begin_trial(task, condition)
-    view = ParticipantView(task.start_state, task.goals_at(0.0, task.start_state),
-                           ar_belief=task.prior)
+    view = ParticipantView(
+        task.start_state, task.goals_at(0.0, task.start_state), ar_belief=task.prior
+    )
     sim.act(0.0, view)
     n = 20_000 if quick else 1_000_000
     t_held = sim.next_decision_s * 0.5
@@ -46,6 +47,7 @@ def main(quick: bool) -> None:
         result = dry_run(demo, task, demo.conditions[-1], sim)
         wall = time.perf_counter() - began
         ticks = result.trial.ticks if result.trial is not None else 0
-        print(f"{'dry run ' + task.id + ' (' + demo.conditions[-1].id + '), us/tick':<44}"
-              f"{1e6 * wall / max(ticks, 1):>12.1f}")
-
+        print(
+            f"{'dry run ' + task.id + ' (' + demo.conditions[-1].id + '), us/tick':<44}"
+            f"{1e6 * wall / max(ticks, 1):>12.1f}"
+        )

@@ -33,8 +33,16 @@ from labkit.autonomy import SharedAutonomy
 
 __all__ = ["main", "run_trials"]
 
-_STAGES = ("inference", "participant", "robot", "task", "feedback", "record_queue",
-           "record_writer", "loop")
+_STAGES = (
+    "inference",
+    "participant",
+    "robot",
+    "task",
+    "feedback",
+    "record_queue",
+    "record_writer",
+    "loop",
+)
 # The task geometry the loop calls each tick (labkit.protocol.tasks.Task).
 _TASK_METHODS = ("goals_at", "forgetting_due", "state_from_pose", "command_from_action")
 
@@ -76,7 +84,6 @@ class _Timer:
         return {k: max(v - self.calls[k] * self.inside_ns, 0.0) for k, v in self.ns.items()}
 
 
-
 class _TimedRobot:
     def __init__(self, robot: Any, timer: _Timer) -> None:
         self._robot = robot
@@ -114,8 +121,9 @@ class _TimedRecorder:
         return self._rec.close()
 
 
-def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
-               max_trial_s: float | None = None) -> dict[str, Any]:
+def run_trials(
+    protocol_name: str, *, instrument: bool, seed: int = 1, max_trial_s: float | None = None
+) -> dict[str, Any]:
     """Run every task × condition of a bundled protocol once; return ticks, times and stages."""
     from labkit.clock import VirtualClock
     from labkit.devices.ar_sink import SimulatedHeadset
@@ -142,12 +150,21 @@ def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
             for task in protocol.tasks:
                 n += 1
                 clock = VirtualClock()
-                meta = dict(study="bench", participant="P00", session=1,
-                            condition=condition.id, task=task.id, trial=n,
-                            protocol_sha256="0" * 64, seed=seed)
-                with make_robot("sim", clock=clock) as robot, \
-                        SimulatedWristband(clock, seed=seed) as band, \
-                        SimulatedHeadset() as headset:
+                meta = dict(
+                    study="bench",
+                    participant="P00",
+                    session=1,
+                    condition=condition.id,
+                    task=task.id,
+                    trial=n,
+                    protocol_sha256="0" * 64,
+                    seed=seed,
+                )
+                with (
+                    make_robot("sim", clock=clock) as robot,
+                    SimulatedWristband(clock, seed=seed) as band,
+                    SimulatedHeadset() as headset,
+                ):
                     recorder: Any = TrialRecorder(Path(folder) / f"t{n}.mcap", metadata=meta)
                     hands: Any = participant
                     arm: Any = robot
@@ -155,11 +172,21 @@ def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
                         recorder = _TimedRecorder(recorder, timer)
                         hands = _TimedParticipant(participant, timer)
                         arm = _TimedRobot(robot, timer)
-                    spec = TrialSpec(protocol, task.id, condition.id, seed=seed, names=(n,),
-                                     time_limit_s=max_trial_s)
-                    loop = TrialLoop(spec, TrialDevices(arm, participant=hands, wristband=band,
-                                                        ar_sink=headset),
-                                     recorder, clock, close_recorder=True)
+                    spec = TrialSpec(
+                        protocol,
+                        task.id,
+                        condition.id,
+                        seed=seed,
+                        names=(n,),
+                        time_limit_s=max_trial_s,
+                    )
+                    loop = TrialLoop(
+                        spec,
+                        TrialDevices(arm, participant=hands, wristband=band, ar_sink=headset),
+                        recorder,
+                        clock,
+                        close_recorder=True,
+                    )
                     if instrument:
                         loop.autonomy_factory = TimedAutonomy
                         for method in _TASK_METHODS:  # Task is frozen: set on the instance
@@ -167,17 +194,27 @@ def run_trials(protocol_name: str, *, instrument: bool, seed: int = 1,
                             object.__setattr__(task, method, timer.wrap("task", original))
                         for channel in loop.stack:
                             channel.on_tick = timer.wrap(  # type: ignore[method-assign]
-                                "feedback", channel.on_tick)
-                    w0, c0, l0 = time.perf_counter_ns(), time.process_time_ns(), \
-                        time.thread_time_ns()
+                                "feedback", channel.on_tick
+                            )
+                    w0, c0, l0 = (
+                        time.perf_counter_ns(),
+                        time.process_time_ns(),
+                        time.thread_time_ns(),
+                    )
                     result = loop.run()  # closes the recorder: the writer thread's work is in
                     wall_ns += time.perf_counter_ns() - w0
                     cpu_ns += time.process_time_ns() - c0
                     loop_cpu_ns += time.thread_time_ns() - l0
                     ticks += result.ticks
     stages = timer.corrected()
-    return {"ticks": ticks, "trials": n, "wall_ns": wall_ns, "cpu_ns": cpu_ns,
-            "loop_cpu_ns": loop_cpu_ns, "stages": stages}
+    return {
+        "ticks": ticks,
+        "trials": n,
+        "wall_ns": wall_ns,
+        "cpu_ns": cpu_ns,
+        "loop_cpu_ns": loop_cpu_ns,
+        "stages": stages,
+    }
 
 
 def main(quick: bool) -> None:
@@ -187,18 +224,26 @@ def main(quick: bool) -> None:
     limit = 5.0 if quick else None
     # This machine is shared: repeat each pass and keep its quietest run (least CPU).
     repeats = 3 if quick else 1
-    plain = min((run_trials(name, instrument=False, max_trial_s=limit) for _ in range(repeats)),
-                key=lambda r: r["cpu_ns"])
-    timed = min((run_trials(name, instrument=True, max_trial_s=limit) for _ in range(repeats)),
-                key=lambda r: sum(r["stages"].values()))
+    plain = min(
+        (run_trials(name, instrument=False, max_trial_s=limit) for _ in range(repeats)),
+        key=lambda r: r["cpu_ns"],
+    )
+    timed = min(
+        (run_trials(name, instrument=True, max_trial_s=limit) for _ in range(repeats)),
+        key=lambda r: sum(r["stages"].values()),
+    )
     t = plain["ticks"]
     length = f"each ≤ {limit:.0f} s of trial time" if limit else "each to its end"
-    print(f"labkit bench trial — protocol {name}, {plain['trials']} trials ({length}), {t} "
-          "ticks, one simulated participant, virtual clock, recording on")
-    print(f"plain:  {t / (plain['wall_ns'] / 1e9):,.0f} ticks/s wall; "
-          f"CPU {plain['cpu_ns'] / t / 1e3:.1f} µs/tick (loop thread "
-          f"{plain['loop_cpu_ns'] / t / 1e3:.1f}, writer thread "
-          f"{(plain['cpu_ns'] - plain['loop_cpu_ns']) / t / 1e3:.1f})")
+    print(
+        f"labkit bench trial — protocol {name}, {plain['trials']} trials ({length}), {t} "
+        "ticks, one simulated participant, virtual clock, recording on"
+    )
+    print(
+        f"plain:  {t / (plain['wall_ns'] / 1e9):,.0f} ticks/s wall; "
+        f"CPU {plain['cpu_ns'] / t / 1e3:.1f} µs/tick (loop thread "
+        f"{plain['loop_cpu_ns'] / t / 1e3:.1f}, writer thread "
+        f"{(plain['cpu_ns'] - plain['loop_cpu_ns']) / t / 1e3:.1f})"
+    )
     if timed["ticks"] != t:
         raise RuntimeError(f"the two passes ran {t} and {timed['ticks']} ticks; they must match")
     # Both passes run the same seeded trials, tick for tick: the wrapped stages come from the
@@ -216,5 +261,7 @@ def main(quick: bool) -> None:
     per_tick_s = plain["cpu_ns"] / t / 1e9
     demo = [7_000_000] if quick else [10 * t, 7_000_000]  # 10 participants like this one
     for ticks in demo:
-        print(f"estimate for labkit demo at {ticks / 1e6:.1f} M ticks on 2 cores (2 processes): "
-              f"{ticks * per_tick_s / 2:.0f} s of CPU per core (budget 300 s)")
+        print(
+            f"estimate for labkit demo at {ticks / 1e6:.1f} M ticks on 2 cores (2 processes): "
+            f"{ticks * per_tick_s / 2:.0f} s of CPU per core (budget 300 s)"
+        )

@@ -54,15 +54,19 @@ def _ends() -> list[tuple[str, Callable[[], AbstractContextManager[str]] | None]
     return [
         ("python twin", _twin),
         ("native C core", (lambda: _process([str(native)])) if native.exists() else None),
-        ("emulated AVR", (lambda: _process([str(emu), str(elf)]))
-         if emu.exists() and elf.exists() else None),
+        (
+            "emulated AVR",
+            (lambda: _process([str(emu), str(elf)])) if emu.exists() and elf.exists() else None,
+        ),
     ]
 
 
 def _pct(values: np.ndarray, scale: float, unit: str) -> str:
     v = values / scale
-    return (f"p50 {np.percentile(v, 50):7.2f}  p99 {np.percentile(v, 99):7.2f}  "
-            f"max {v.max():7.2f} {unit}")
+    return (
+        f"p50 {np.percentile(v, 50):7.2f}  p99 {np.percentile(v, 99):7.2f}  "
+        f"max {v.max():7.2f} {unit}"
+    )
 
 
 def main(quick: bool) -> None:
@@ -99,8 +103,10 @@ def main(quick: bool) -> None:
             if not latencies:
                 print(f"{name:<14} no ACK within 5 s for any of {n} commands")
                 continue
-            print(f"{name:<14} {_pct(np.array(latencies, float), 1e6, 'ms')}"
-                  + (f"  ({lost} not acknowledged)" if lost else ""))
+            print(
+                f"{name:<14} {_pct(np.array(latencies, float), 1e6, 'ms')}"
+                + (f"  ({lost} not acknowledged)" if lost else "")
+            )
             print(f"{'  play->write':<14} {_pct(np.array(queued, float), 1e6, 'ms')}")
     print(f"play() on the loop thread, {len(play_wall)} calls:")
     print(f"  wall {_pct(np.array(play_wall, float), 1e3, 'µs')}")

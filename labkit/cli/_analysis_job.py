@@ -10,8 +10,14 @@ from labkit.cli._common import console
 __all__ = ["analyze_and_report"]
 
 
-def analyze_and_report(study: Path, out: Path | None, *, as_json: bool = False,
-                       include_notes: bool = False, min_cell: int = 5) -> Any:
+def analyze_and_report(
+    study: Path,
+    out: Path | None,
+    *,
+    as_json: bool = False,
+    include_notes: bool = False,
+    min_cell: int = 5,
+) -> Any:
     """Run the study's analysis plan, write its report and figures, print the main tables.
 
     The console shows, per measure, the condition means, F with its df and the

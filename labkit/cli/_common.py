@@ -33,8 +33,9 @@ def handle_errors(func: Callable[P, R]) -> Callable[P, R]:
             return func(*args, **kwargs)
         except LabkitError as error:
             # soft_wrap: a message is one line, whatever the terminal width (scripts grep it).
-            err_console.print(f"[bold red]error:[/] {error}", markup=True, highlight=False,
-                              soft_wrap=True)
+            err_console.print(
+                f"[bold red]error:[/] {error}", markup=True, highlight=False, soft_wrap=True
+            )
             raise typer.Exit(EXIT_ERROR) from None
 
     return wrapper

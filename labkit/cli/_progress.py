@@ -37,9 +37,14 @@ def _duration(seconds: float) -> str:
 
 
 @contextlib.contextmanager
-def counted_progress(console: Console, description: str, *, total: int | None = None,
-                     eta: bool = True,
-                     interval_s: float = 30.0) -> Iterator[ProgressUpdate]:
+def counted_progress(
+    console: Console,
+    description: str,
+    *,
+    total: int | None = None,
+    eta: bool = True,
+    interval_s: float = 30.0,
+) -> Iterator[ProgressUpdate]:
     """Yield ``update(done, total)``; shows a bar on a terminal, lines in a log."""
     if console.is_terminal:
         from rich.progress import (
@@ -50,8 +55,12 @@ def counted_progress(console: Console, description: str, *, total: int | None = 
             TimeRemainingColumn,
         )
 
-        columns: list[Any] = ["[bold]{task.description}", BarColumn(), MofNCompleteColumn(),
-                         TimeElapsedColumn()]
+        columns: list[Any] = [
+            "[bold]{task.description}",
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeElapsedColumn(),
+        ]
         if eta:
             columns += ["ETA", TimeRemainingColumn()]
         with Progress(*columns, console=console) as bar:
@@ -72,15 +81,16 @@ def counted_progress(console: Console, description: str, *, total: int | None = 
 class _LogLines:
     """The plain-line form of :func:`counted_progress`."""
 
-    def __init__(self, console: Console, description: str, total: int | None, eta: bool,
-                 interval_s: float) -> None:
+    def __init__(
+        self, console: Console, description: str, total: int | None, eta: bool, interval_s: float
+    ) -> None:
         self.console, self.description, self.total = console, description, total
         self.eta, self.interval_s = eta, interval_s
         self.started = time.monotonic()
         self.shown_at = -interval_s
         self.finished = False
         self.first: int | None = None  # the count at the first update (a resumed run's start)
-        self.first_at = 0.0             # ... and when it came
+        self.first_at = 0.0  # ... and when it came
 
     def update(self, done: int, total: int | None = None) -> None:
         """Print a line when ``interval_s`` has passed since the last, and once at the end."""
@@ -94,8 +104,7 @@ class _LogLines:
             return
         self.shown_at, self.finished = elapsed, complete
         # soft_wrap: one line per update in the log, however narrow the console thinks it is
-        self.console.print(self.line(done, elapsed), markup=False, highlight=False,
-                           soft_wrap=True)
+        self.console.print(self.line(done, elapsed), markup=False, highlight=False, soft_wrap=True)
 
     def line(self, done: int, elapsed: float) -> str:
         """``description: done/total (p %), elapsed, about … left``.
@@ -104,8 +113,9 @@ class _LogLines:
         found some done already), and the percentage is rounded down (99 % until the end).
         """
         total = self.total
-        text = f"{self.description}: {done}" + (f"/{total} ({100 * done // total} %)"
-                                                 if total else "")
+        text = f"{self.description}: {done}" + (
+            f"/{total} ({100 * done // total} %)" if total else ""
+        )
         text += f", {_duration(elapsed)} elapsed"
         here = done - (self.first or 0)
         if self.eta and total and here > 0 and done < total:

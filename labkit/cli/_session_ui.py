@@ -42,8 +42,9 @@ class ConsoleUI:
     (``termios.tcflush``): a key pressed during a trial cannot answer the next question.
     """
 
-    def __init__(self, console: Console, ledger_note: Any, *, yes: bool = False,
-                 listen_keys: bool = True) -> None:
+    def __init__(
+        self, console: Console, ledger_note: Any, *, yes: bool = False, listen_keys: bool = True
+    ) -> None:
         self.console = console
         self.note = ledger_note
         self.yes = yes
@@ -56,21 +57,26 @@ class ConsoleUI:
         return self.console.input(prompt).strip()
 
     # -- session ------------------------------------------------------------------------
-    def session_started(self, code: str, order: list[str], resumed: bool,
-                        trials: list[Any]) -> None:
+    def session_started(
+        self, code: str, order: list[str], resumed: bool, trials: list[Any]
+    ) -> None:
         counted = [t for t in trials if not t.practice]
         done = sum(t.state.value == "complete" for t in counted)
         slots = len({(t.session_id, t.position) for t in counted})
         practice = len({(t.session_id, t.position) for t in trials if t.practice})
         title = "Resuming session" if resumed else "New session"
-        body = (f"Participant [bold]{code}[/]\nCondition order: [bold]{' → '.join(order)}[/]\n"
-                f"Trials complete: {done} of {slots}"
-                + (f" (and {practice} practice trials, not counted)" if practice else ""))
+        body = (
+            f"Participant [bold]{code}[/]\nCondition order: [bold]{' → '.join(order)}[/]\n"
+            f"Trials complete: {done} of {slots}"
+            + (f" (and {practice} practice trials, not counted)" if practice else "")
+        )
         self.console.print(Panel(body, title=title, expand=False))
 
     def trial_recovered(self, trial: Any, detail: str) -> None:
-        self.console.print(f"[yellow]Trial {trial.id} ({trial.condition}/{trial.task}) was "
-                           f"interrupted; marked aborted, it runs again. {detail}[/]")
+        self.console.print(
+            f"[yellow]Trial {trial.id} ({trial.condition}/{trial.task}) was "
+            f"interrupted; marked aborted, it runs again. {detail}[/]"
+        )
 
     def block_started(self, position: int, condition: str, name: str) -> None:
         self.console.rule(f"Condition {position + 1}: {name} ({condition})")
@@ -78,18 +84,24 @@ class ConsoleUI:
     def announce_trial(self, trial: Any, number: Any, robot_note: str) -> None:
         self._number = number
         attempt = f", attempt {trial.attempt}" if trial.attempt > 1 else ""
-        what = (f"practice ({trial.task}; not counted)" if number.practice
-                else f"{number} ({trial.task})")
-        self.console.print(f"Next: [bold]{what}[/] in condition {trial.condition}{attempt}. "
-                           f"{robot_note}")
+        what = (
+            f"practice ({trial.task}; not counted)"
+            if number.practice
+            else f"{number} ({trial.task})"
+        )
+        self.console.print(
+            f"Next: [bold]{what}[/] in condition {trial.condition}{attempt}. {robot_note}"
+        )
 
     def confirm_trial(self, trial: Any, *, practice: bool) -> bool:
         if self.yes:
             return True
         skip = ", [bold]skip[/] to skip the practice" if practice else ""
         while True:
-            answer = self._ask(f"Type [bold]start[/] and press Enter to begin{skip}, or "
-                               f"[bold]n TEXT[/] to add a note: ")
+            answer = self._ask(
+                f"Type [bold]start[/] and press Enter to begin{skip}, or "
+                f"[bold]n TEXT[/] to add a note: "
+            )
             if answer.lower() == "start":
                 return True
             if practice and answer.lower() == "skip":
@@ -99,23 +111,30 @@ class ConsoleUI:
                 self.console.print("Noted.")
                 continue
             if answer == "":
-                self.console.print("[yellow]Enter alone does not start a trial (it ends a "
-                                   "running one); type start.[/]")
+                self.console.print(
+                    "[yellow]Enter alone does not start a trial (it ends a "
+                    "running one); type start.[/]"
+                )
                 continue
-            self.console.print(f"[red]Expected start{', skip' if practice else ''} or "
-                               f"'n TEXT'; got {answer!r}[/]")
+            self.console.print(
+                f"[red]Expected start{', skip' if practice else ''} or 'n TEXT'; got {answer!r}[/]"
+            )
 
     def after_abort(self, trial: Any, number: Any) -> Any:
         from labkit.study.session import AbortChoice
 
         if self.yes:
             return AbortChoice("retry")
-        self.console.print(f"[red]{str(number).capitalize()} was aborted "
-                           f"({trial.end_reason}).[/] The robot is stopped.")
+        self.console.print(
+            f"[red]{str(number).capitalize()} was aborted "
+            f"({trial.end_reason}).[/] The robot is stopped."
+        )
         while True:
-            answer = self._ask("Type [bold]retry[/] to run it again now, [bold]skip REASON[/] "
-                               "to go on without it (recorded as a deviation), or [bold]end[/] "
-                               "to end the session here (the same command resumes it): ")
+            answer = self._ask(
+                "Type [bold]retry[/] to run it again now, [bold]skip REASON[/] "
+                "to go on without it (recorded as a deviation), or [bold]end[/] "
+                "to end the session here (the same command resumes it): "
+            )
             word, _, rest = answer.partition(" ")
             if word.lower() == "retry" and not rest:
                 return AbortChoice("retry")
@@ -132,12 +151,16 @@ class ConsoleUI:
     def watch_trial(self, trial: Any, loop: Any) -> Iterator[None]:
         limit = loop.task.time_limit_s if hasattr(loop, "task") else None
         done = threading.Event()
-        progress = Progress(TextColumn("[bold]{task.description}"), BarColumn(),
-                            TextColumn("{task.fields[status]}"), TimeElapsedColumn(),
-                            console=self.console, transient=False)
+        progress = Progress(
+            TextColumn("[bold]{task.description}"),
+            BarColumn(),
+            TextColumn("{task.fields[status]}"),
+            TimeElapsedColumn(),
+            console=self.console,
+            transient=False,
+        )
         label = str(self._number) if self._number is not None else f"trial {trial.id}"
-        job = progress.add_task(f"{label} {trial.task}", total=limit or None,
-                                status="starting")
+        job = progress.add_task(f"{label} {trial.task}", total=limit or None, status="starting")
         hint = " — press Enter to end it" if self.listen_keys else ""
         self.console.print(f"[green]{label.capitalize()} running[/]{hint}")
         _flush_typeahead()  # a key pressed before the trial started must not end it
@@ -145,9 +168,11 @@ class ConsoleUI:
         def show() -> None:
             live = loop.live
             belief = max(live.belief) if live.belief else float("nan")
-            progress.update(job, completed=live.t_s,
-                            status=f"t={live.t_s:6.1f} s  max b={belief:.2f}  "
-                                   f"prompts={live.prompts}")
+            progress.update(
+                job,
+                completed=live.t_s,
+                status=f"t={live.t_s:6.1f} s  max b={belief:.2f}  prompts={live.prompts}",
+            )
 
         def update() -> None:
             while not done.wait(0.2):
@@ -185,29 +210,37 @@ class ConsoleUI:
             f"[{colour}]{label.capitalize()} {verb}[/]: {result.end_reason} after "
             f"{result.duration_s:.1f} s; b(true goal)={_fmt(m.get('final_belief_true_goal'))}, "
             f"interaction {_fmt(m.get('interaction_time_s'))} s, prompts {m.get('prompt_count', 0)}"
-            + (f" — {result.detail}" if result.detail else ""))
+            + (f" — {result.detail}" if result.detail else "")
+        )
         faults = getattr(result, "device_faults", ())
         if faults:
             codes = ", ".join(sorted({f"{device} {code}" for device, code, _, _ in faults}))
-            self.console.print(f"[yellow]  degraded: {len(faults)} device fault(s) during the "
-                               f"trial ({codes}); recorded in the ledger[/]")
+            self.console.print(
+                f"[yellow]  degraded: {len(faults)} device fault(s) during the "
+                f"trial ({codes}); recorded in the ledger[/]"
+            )
 
     # -- questionnaire ------------------------------------------------------------------
-    def ask_answer(self, item: Any, points: int, condition_name: str, *,
-                   position: tuple[int, int], can_decline: bool = False,
-                   previous: str | None = None) -> int | str | None:
+    def ask_answer(
+        self,
+        item: Any,
+        points: int,
+        condition_name: str,
+        *,
+        position: tuple[int, int],
+        can_decline: bool = False,
+        previous: str | None = None,
+    ) -> int | str | None:
         from labkit.study.session import BACK
 
         k, n = position
         self.console.print(f"\n[bold]{condition_name}[/], item {k} of {n} — {item.text}")
         if previous is not None:
-            self.console.print(f"  (correcting: the answer given was {previous}; type the "
-                               f"new one)")
+            self.console.print(f"  (correcting: the answer given was {previous}; type the new one)")
         back = ", [bold]b[/] to correct the previous answer" if k > 1 else ""
         decline = ", [bold]x[/] prefer not to answer" if can_decline else ""
         while True:
-            raw = self._ask(f"  1 (strongly disagree) … {points} (strongly agree){decline}"
-                            f"{back}: ")
+            raw = self._ask(f"  1 (strongly disagree) … {points} (strongly agree){decline}{back}: ")
             if raw.isdigit() and 1 <= int(raw) <= points:
                 return int(raw)
             if raw.lower() == "b" and k > 1:
@@ -215,18 +248,23 @@ class ConsoleUI:
             if raw.lower() == "x" and can_decline:
                 return None
             extra = (" or x" if can_decline else "") + (" or b" if k > 1 else "")
-            self.console.print(f"  [red]expected a whole number from 1 to {points}{extra}; "
-                               f"got {raw!r}[/]")
+            self.console.print(
+                f"  [red]expected a whole number from 1 to {points}{extra}; got {raw!r}[/]"
+            )
 
     def ask_comment(self, condition_name: str) -> str | None:
-        text = self._ask(f"Any comment on {condition_name}? (Enter to skip; the answers are "
-                         f"saved then): ")
+        text = self._ask(
+            f"Any comment on {condition_name}? (Enter to skip; the answers are saved then): "
+        )
         return text or None
 
     def session_finished(self, outcome: Any) -> None:
-        title = (f"Session of {outcome.participant} ended by the experimenter; run the same "
-                 "command to resume" if outcome.ended_early
-                 else f"Session of {outcome.participant} complete")
+        title = (
+            f"Session of {outcome.participant} ended by the experimenter; run the same "
+            "command to resume"
+            if outcome.ended_early
+            else f"Session of {outcome.participant} complete"
+        )
         table = Table(title=title, show_header=False)
         table.add_row("trials run now", str(outcome.trials_run))
         table.add_row("trials aborted (rerun)", str(outcome.trials_aborted))

@@ -20,33 +20,50 @@ def register(app: typer.Typer) -> None:
         study: Path = typer.Argument(..., help="The study folder."),
         fmt: str = typer.Option("csv", "--format", help="File format: csv or parquet."),
         out: Path | None = typer.Option(
-            None, "--out", help="Output folder (default: the study's exports/)."),
+            None, "--out", help="Output folder (default: the study's exports/)."
+        ),
         per_condition: bool = typer.Option(
-            False, "--per-condition", help="Also write one file per condition."),
+            False, "--per-condition", help="Also write one file per condition."
+        ),
         samples: bool = typer.Option(
-            False, "--samples", help="Also write the per-tick, prompt and frame streams."),
+            False, "--samples", help="Also write the per-tick, prompt and frame streams."
+        ),
         include_demographics: bool = typer.Option(
-            False, "--include-demographics", help="Also write demographics (off by default)."),
+            False, "--include-demographics", help="Also write demographics (off by default)."
+        ),
         include_notes: bool = typer.Option(
-            False, "--include-notes",
+            False,
+            "--include-notes",
             help="Also write the questionnaires' free-text comments and the experimenter's "
-                 "notes, each to its own file (off by default; never with --anonymise)."),
+            "notes, each to its own file (off by default; never with --anonymise).",
+        ),
         anonymise: bool = typer.Option(
-            False, "--anonymise",
+            False,
+            "--anonymise",
             help="Leave out notes, comments and exact timestamps (start times become minutes "
-                 "from the participant's first trial)."),
+            "from the participant's first trial).",
+        ),
     ) -> None:
         """Export one row per trial attempt with its measures, the questionnaire answers, and
         a Frictionless Data Package (datapackage.json) with a Markdown data dictionary."""
         from labkit.record.export import export_study
 
-        paths = export_study(study, out or study / "exports", fmt=fmt,
-                             per_condition=per_condition, samples=samples,
-                             include_demographics=include_demographics,
-                             include_notes=include_notes, anonymise=anonymise)
+        paths = export_study(
+            study,
+            out or study / "exports",
+            fmt=fmt,
+            per_condition=per_condition,
+            samples=samples,
+            include_demographics=include_demographics,
+            include_notes=include_notes,
+            anonymise=anonymise,
+        )
         if include_notes and anonymise:
-            console.print("--anonymise leaves out notes and comments (asked for with "
-                          "--include-notes)", markup=False, highlight=False)
+            console.print(
+                "--anonymise leaves out notes and comments (asked for with --include-notes)",
+                markup=False,
+                highlight=False,
+            )
         for path in paths:
             console.print(str(path), markup=False, highlight=False)
 
@@ -55,24 +72,32 @@ def register(app: typer.Typer) -> None:
     def analyze(
         study: Path = typer.Argument(..., help="The study folder."),
         out: Path | None = typer.Option(
-            None, "--out", help="Report folder (default: the study's reports/analysis)."),
+            None, "--out", help="Report folder (default: the study's reports/analysis)."
+        ),
         as_json: bool = typer.Option(False, "--json", help="Print every table as JSON."),
         include_notes: bool = typer.Option(
-            False, "--include-notes",
+            False,
+            "--include-notes",
             help="Quote the experimenter's notes and deviations in the report (they may "
-                 "identify a participant; off by default)."),
+            "identify a participant; off by default).",
+        ),
         min_cell: int = typer.Option(
-            5, "--min-cell", min=1,
-            help="Smallest demographic count the report shows; smaller cells read '< N'."),
+            5,
+            "--min-cell",
+            min=1,
+            help="Smallest demographic count the report shows; smaller cells read '< N'.",
+        ),
     ) -> None:
         """Run the protocol's analysis plan; write the HTML/Markdown report and figures."""
         from labkit.cli._analysis_job import analyze_and_report
 
-        analyze_and_report(study, out, as_json=as_json, include_notes=include_notes,
-                           min_cell=min_cell)
+        analyze_and_report(
+            study, out, as_json=as_json, include_notes=include_notes, min_cell=min_cell
+        )
 
-    importers = typer.Typer(help="Import other studies' data as labkit studies.",
-                            no_args_is_help=True)
+    importers = typer.Typer(
+        help="Import other studies' data as labkit studies.", no_args_is_help=True
+    )
     app.add_typer(importers, name="import")
 
     @importers.command("mullen2021")
@@ -81,18 +106,27 @@ def register(app: typer.Typer) -> None:
         src: Path = typer.Argument(..., help="The original study's users/ folder."),
         study: Path = typer.Argument(..., help="The new (or empty) study folder."),
         protocol: Path | None = typer.Option(
-            None, "--protocol", help="Protocol (default: protocols/mullen2021-original.yaml)."),
+            None, "--protocol", help="Protocol (default: protocols/mullen2021-original.yaml)."
+        ),
         only: list[str] | None = typer.Option(
-            None, "--only", help="Import only this source folder (repeatable), e.g. user1."),
+            None, "--only", help="Import only this source folder (repeatable), e.g. user1."
+        ),
     ) -> None:
         """Import the raw logs of Mullen et al. (RA-L 2021) into a new labkit study."""
         from labkit.record.importers import import_mullen2021
 
-        report = import_mullen2021(src, study, protocol_path=protocol, participants=only or None,
-                                   progress=lambda line: console.print(line, markup=False,
-                                                                       highlight=False))
+        report = import_mullen2021(
+            src,
+            study,
+            protocol_path=protocol,
+            participants=only or None,
+            progress=lambda line: console.print(line, markup=False, highlight=False),
+        )
         for name, reason in report.skipped.items():
             console.print(f"skipped {name}: {reason}", markup=False, highlight=False)
-        console.print(f"imported {len(report.participants)} participants, {report.trials} "
-                      f"trials, {report.messages} messages into {report.study}",
-                      markup=False, highlight=False)
+        console.print(
+            f"imported {len(report.participants)} participants, {report.trials} "
+            f"trials, {report.messages} messages into {report.study}",
+            markup=False,
+            highlight=False,
+        )

@@ -15,21 +15,33 @@ def register(app: typer.Typer) -> None:
     @app.command("demo")
     @handle_errors
     def demo(
-        participants: int = typer.Option(10, "--participants", "-n", min=1,
-                                         help="Simulated participants (the paper had 10)."),
+        participants: int = typer.Option(
+            10, "--participants", "-n", min=1, help="Simulated participants (the paper had 10)."
+        ),
         out: Path | None = typer.Option(
-            None, "--out", help="A new or empty folder for the study (default: a new "
-                                "labkit-demo-<time> folder here)."),
+            None,
+            "--out",
+            help="A new or empty folder for the study (default: a new "
+            "labkit-demo-<time> folder here).",
+        ),
         seed: int = typer.Option(0, "--seed", min=0, help="The demo's seed (recorded)."),
         quick: bool = typer.Option(
-            False, "--quick", help="2 conditions, 2 short tasks (demo-quick) instead of the "
-                                   "full mullen2021 protocol."),
+            False,
+            "--quick",
+            help="2 conditions, 2 short tasks (demo-quick) instead of the "
+            "full mullen2021 protocol.",
+        ),
         workers: int | None = typer.Option(
-            None, "--workers", min=1, help="Worker processes (default: one per core)."),
+            None, "--workers", min=1, help="Worker processes (default: one per core)."
+        ),
         sim_params: Path | None = typer.Option(
-            None, "--sim-params", exists=True, dir_okay=False,
+            None,
+            "--sim-params",
+            exists=True,
+            dir_okay=False,
             help="Simulated-participant parameters (`labkit fit-model`'s file; its sha256 "
-                 "is recorded in the provenance)."),
+            "is recorded in the provenance).",
+        ),
     ) -> None:
         """Dry-run a whole study with simulated participants, then analyse it."""
         import time
@@ -42,17 +54,28 @@ def register(app: typer.Typer) -> None:
         simulated, params_sha = sim_params_factory(sim_params)
         started = time.perf_counter()
         with counted_progress(console, "simulated trials", eta=False) as on_progress:
-            result = run_demo(out, simulated=simulated, participants=participants, seed=seed,
-                              quick=quick, workers=workers, on_progress=on_progress,
-                              sim_params_sha256=params_sha)
+            result = run_demo(
+                out,
+                simulated=simulated,
+                participants=participants,
+                seed=seed,
+                quick=quick,
+                workers=workers,
+                on_progress=on_progress,
+                sim_params_sha256=params_sha,
+            )
         console.print(
             f"Ran {len(result.participants)} simulated participants: {result.trials} trials, "
             f"{result.ticks:,} control ticks in {result.sessions_s:.1f} s "
-            f"({result.ticks / max(result.sessions_s, 1e-9):,.0f} ticks/s).")
+            f"({result.ticks / max(result.sessions_s, 1e-9):,.0f} ticks/s)."
+        )
         console.print(f"Study folder: {result.folder}", markup=False, highlight=False)
         analyze_and_report(result.folder, None)
-        console.print(f"Done in {time.perf_counter() - started:.1f} s. Next: "
-                      f"`labkit session status {result.folder}`, "
-                      f"`labkit audit {result.folder}`, "
-                      f"`labkit export {result.folder} --format csv --out exports/`.",
-                      markup=False, highlight=False)
+        console.print(
+            f"Done in {time.perf_counter() - started:.1f} s. Next: "
+            f"`labkit session status {result.folder}`, "
+            f"`labkit audit {result.folder}`, "
+            f"`labkit export {result.folder} --format csv --out exports/`.",
+            markup=False,
+            highlight=False,
+        )

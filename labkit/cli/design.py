@@ -17,8 +17,9 @@ def _counts(text: str) -> list[int]:
     try:
         return [int(part) for part in text.split(",") if part.strip()]
     except ValueError:
-        raise SimError(f"--participants must be comma-separated whole numbers such as "
-                       f"8,12,16; got {text!r}") from None
+        raise SimError(
+            f"--participants must be comma-separated whole numbers such as 8,12,16; got {text!r}"
+        ) from None
 
 
 def register(app: typer.Typer) -> None:
@@ -26,30 +27,51 @@ def register(app: typer.Typer) -> None:
     @handle_errors
     def simulate(
         protocol: str = typer.Argument(
-            ..., help="A protocol YAML file, or a bundled protocol's name (mullen2021, "
-                      "demo-quick)."),
+            ..., help="A protocol YAML file, or a bundled protocol's name (mullen2021, demo-quick)."
+        ),
         participants: str = typer.Option(
-            "8,12,16,24,32", "--participants", "-n",
-            help="Study sizes N to evaluate, comma-separated."),
+            "8,12,16,24,32",
+            "--participants",
+            "-n",
+            help="Study sizes N to evaluate, comma-separated.",
+        ),
         replicates: int = typer.Option(
-            100, "--replicates", "-r", min=1,
+            100,
+            "--replicates",
+            "-r",
+            min=1,
             help="Simulated studies; 1 is a dry run (trial durations, prompts, critical "
-                 "states per task)."),
+            "states per task).",
+        ),
         params: Path | None = typer.Option(
-            None, "--params", "--sim-params", exists=True, dir_okay=False,
-            help="Fitted simulated-participant parameters (`labkit fit-model`'s file)."),
+            None,
+            "--params",
+            "--sim-params",
+            exists=True,
+            dir_okay=False,
+            help="Fitted simulated-participant parameters (`labkit fit-model`'s file).",
+        ),
         seed: int = typer.Option(0, "--seed", min=0, help="The design's seed."),
         out: Path | None = typer.Option(
-            None, "--out", help="The run's folder (default: <protocol>-power-<time>); an "
-                                "earlier run there with the same arguments is resumed."),
+            None,
+            "--out",
+            help="The run's folder (default: <protocol>-power-<time>); an "
+            "earlier run there with the same arguments is resumed.",
+        ),
         scheduler: str | None = typer.Option(
-            None, "--scheduler", help="A Dask scheduler, tcp://HOST:PORT (default: a local "
-                                      "process pool)."),
+            None,
+            "--scheduler",
+            help="A Dask scheduler, tcp://HOST:PORT (default: a local process pool).",
+        ),
         workers: int | None = typer.Option(
-            None, "--workers", min=1, help="Local worker processes (default: one per core)."),
+            None, "--workers", min=1, help="Local worker processes (default: one per core)."
+        ),
         record: int = typer.Option(
-            0, "--record", min=0, help="Keep this many sampled participants as MCAP files "
-                                       "under OUT/recordings/."),
+            0,
+            "--record",
+            min=0,
+            help="Keep this many sampled participants as MCAP files under OUT/recordings/.",
+        ),
     ) -> None:
         """Estimate the power of a protocol's planned contrasts by simulating whole studies."""
         from labkit.cli._progress import counted_progress
@@ -58,48 +80,85 @@ def register(app: typer.Typer) -> None:
 
         simulated, params_sha = sim_params_factory(params)
         with counted_progress(console, "simulated participants") as on_progress:
-            result = run(protocol_file(protocol), participants=_counts(participants),
-                         replicates=replicates, simulated=simulated, params_sha256=params_sha,
-                         seed=seed, out=out, scheduler=scheduler, workers=workers,
-                         record=record, on_progress=on_progress)
+            result = run(
+                protocol_file(protocol),
+                participants=_counts(participants),
+                replicates=replicates,
+                simulated=simulated,
+                params_sha256=params_sha,
+                seed=seed,
+                out=out,
+                scheduler=scheduler,
+                workers=workers,
+                record=record,
+                on_progress=on_progress,
+            )
         if replicates == 1:
             console.print("Dry run, per task and condition:")
-            console.print(result.dry_run.to_string(index=False, float_format="{:.3g}".format),
-                          markup=False, highlight=False)
+            console.print(
+                result.dry_run.to_string(index=False, float_format="{:.3g}".format),
+                markup=False,
+                highlight=False,
+            )
         else:
-            console.print(result.power.to_string(index=False, float_format="{:.3f}".format),
-                          markup=False, highlight=False)
+            console.print(
+                result.power.to_string(index=False, float_format="{:.3f}".format),
+                markup=False,
+                highlight=False,
+            )
         console.print(
             f"{result.tasks_run} participants simulated now, {result.tasks_resumed} found done; "
             f"{result.wall_s:.1f} s wall, {result.cpu_s_per_participant:.2f} s CPU per "
-            f"participant.", markup=False, highlight=False)
-        console.print(f"Results: {result.folder}/power.csv, report {result.report}",
-                      markup=False, highlight=False)
+            f"participant.",
+            markup=False,
+            highlight=False,
+        )
+        console.print(
+            f"Results: {result.folder}/power.csv, report {result.report}",
+            markup=False,
+            highlight=False,
+        )
 
     @app.command("fit-model")
     @handle_errors
     def fit_model(
-        study: Path = typer.Argument(..., exists=True, file_okay=False,
-                                     help="A study folder (e.g. `labkit import mullen2021`'s)."),
-        budget: int = typer.Option(40, "--budget", min=2,
-                                   help="Simulated studies the main fit may run."),
-        out: Path = typer.Option(Path("params.yaml"), "--out",
-                                 help="The parameters file to write."),
+        study: Path = typer.Argument(
+            ...,
+            exists=True,
+            file_okay=False,
+            help="A study folder (e.g. `labkit import mullen2021`'s).",
+        ),
+        budget: int = typer.Option(
+            40, "--budget", min=2, help="Simulated studies the main fit may run."
+        ),
+        out: Path = typer.Option(
+            Path("params.yaml"), "--out", help="The parameters file to write."
+        ),
         report: Path | None = typer.Option(
-            None, "--report", help="Folder for fit.md and fit.png (default: beside --out)."),
-        seed: int = typer.Option(0, "--seed", min=0, help="Seeds the optimiser and the "
-                                                          "simulated participants."),
+            None, "--report", help="Folder for fit.md and fit.png (default: beside --out)."
+        ),
+        seed: int = typer.Option(
+            0, "--seed", min=0, help="Seeds the optimiser and the simulated participants."
+        ),
         participants: int | None = typer.Option(
-            None, "--participants", min=2, help="Simulated participants per simulated study "
-                                                "(default: as many as the study has)."),
-        workers: int | None = typer.Option(None, "--workers", min=1,
-                                           help="Local worker processes."),
-        scheduler: str | None = typer.Option(None, "--scheduler",
-                                             help="A Dask scheduler, tcp://HOST:PORT."),
+            None,
+            "--participants",
+            min=2,
+            help="Simulated participants per simulated study (default: as many as the study has).",
+        ),
+        workers: int | None = typer.Option(
+            None, "--workers", min=1, help="Local worker processes."
+        ),
+        scheduler: str | None = typer.Option(
+            None, "--scheduler", help="A Dask scheduler, tcp://HOST:PORT."
+        ),
         protocol: str | None = typer.Option(
-            None, "--protocol", help="The protocol to simulate, a file or a bundled name "
-                                     "(default: the study's own, as recorded); it must have "
-                                     "the study's conditions."),
+            None,
+            "--protocol",
+            help="The protocol to simulate, a file or a bundled name "
+            "(default: the study's own, as recorded); it must have "
+            "the study's conditions.",
+        ),
     ) -> None:
         """Fit the simulated participant's parameters to a study's recorded trials."""
         import time
@@ -113,15 +172,30 @@ def register(app: typer.Typer) -> None:
         started = time.perf_counter()
         # All stages: the main fit's budget, the standard errors and the held-out check.
         with counted_progress(console, "simulated studies") as update:
-            result = run(study, budget=budget, seed=seed, participants=participants,
-                         workers=workers, scheduler=scheduler, out=out, protocol=simulated,
-                         on_progress=update)
+            result = run(
+                study,
+                budget=budget,
+                seed=seed,
+                participants=participants,
+                workers=workers,
+                scheduler=scheduler,
+                out=out,
+                protocol=simulated,
+                on_progress=update,
+            )
         wall = time.perf_counter() - started
-        path = write_fit_report(result, report or out.parent, study=str(study), budget=budget,
-                                wall_s=wall)
+        path = write_fit_report(
+            result, report or out.parent, study=str(study), budget=budget, wall_s=wall
+        )
         for name, value in result.estimate.items():
-            console.print(f"  {name:<28}{value:>10.4g}  ± {result.stderr.get(name, 0):.3g}",
-                          markup=False, highlight=False)
-        console.print(f"J = {result.objective:.1f} after {result.evaluations} simulated studies "
-                      f"in {wall:.0f} s. Parameters: {out}; report: {path}",
-                      markup=False, highlight=False)
+            console.print(
+                f"  {name:<28}{value:>10.4g}  ± {result.stderr.get(name, 0):.3g}",
+                markup=False,
+                highlight=False,
+            )
+        console.print(
+            f"J = {result.objective:.1f} after {result.evaluations} simulated studies "
+            f"in {wall:.0f} s. Parameters: {out}; report: {path}",
+            markup=False,
+            highlight=False,
+        )

@@ -21,34 +21,50 @@ def register(app: typer.Typer) -> None:
     @handle_errors
     def check(
         study: Path | None = typer.Argument(
-            None, help="A study folder (its protocol); default the bundled mullen2021."),
+            None, help="A study folder (its protocol); default the bundled mullen2021."
+        ),
         protocol_name: str | None = typer.Option(
-            None, "--protocol", help="Check for this protocol (a file or a bundled name)."),
+            None, "--protocol", help="Check for this protocol (a file or a bundled name)."
+        ),
         robot: RobotChoice = typer.Option(RobotChoice.SIM, "--robot", help="Robot backend."),
         participant: ParticipantChoice = typer.Option(
-            ParticipantChoice.HUMAN, "--participant", help="human, or sim (headless)."),
+            ParticipantChoice.HUMAN, "--participant", help="human, or sim (headless)."
+        ),
         joystick: JoystickChoice = typer.Option(
-            JoystickChoice.PYGAME, "--joystick",
-            help="pygame (a gamepad) or keyboard (the fallback)."),
+            JoystickChoice.PYGAME,
+            "--joystick",
+            help="pygame (a gamepad) or keyboard (the fallback).",
+        ),
         window: bool = typer.Option(
-            True, "--window/--no-window", help="Open the distractor window (a person)."),
+            True, "--window/--no-window", help="Open the distractor window (a person)."
+        ),
         timing: bool = typer.Option(
-            True, "--timing/--no-timing",
-            help="With a person: measure the PC's loop against the protocol's deadline rule."),
+            True,
+            "--timing/--no-timing",
+            help="With a person: measure the PC's loop against the protocol's deadline rule.",
+        ),
         as_json: bool = typer.Option(
-            False, "--json", help='Print {"ready": bool, "devices": [...], "timing": ...}.'),
+            False, "--json", help='Print {"ready": bool, "devices": [...], "timing": ...}.'
+        ),
         live: str | None = typer.Option(
-            None, "--live", metavar="[HOST:]PORT",
-            help="Serve the headset page (URL and QR code printed) and report the headset."),
+            None,
+            "--live",
+            metavar="[HOST:]PORT",
+            help="Serve the headset page (URL and QR code printed) and report the headset.",
+        ),
         wait: float = typer.Option(
-            0.0, "--wait", help="With --live: seconds to wait for the headset to connect and "
-                                "calibrate."),
+            0.0,
+            "--wait",
+            help="With --live: seconds to wait for the headset to connect and calibrate.",
+        ),
         tls_cert: Path | None = typer.Option(None, "--tls-cert", help="PEM certificate."),
         tls_key: Path | None = typer.Option(None, "--tls-key", help="PEM private key."),
         wristband: str = typer.Option(
-            "sim", "--wristband", help="sim, or the wristband's serial port PORT[@BAUD]."),
+            "sim", "--wristband", help="sim, or the wristband's serial port PORT[@BAUD]."
+        ),
         play_test: bool = typer.Option(
-            False, "--play-test", help="Also play the wristband's test pattern (each motor)."),
+            False, "--play-test", help="Also play the wristband's test pattern (each motor)."
+        ),
     ) -> None:
         """Report each device the protocol needs as ready or not (and whether it is a twin).
 
@@ -75,9 +91,16 @@ def register(app: typer.Typer) -> None:
         try:
             if server is not None and wait > 0:
                 server.wait_for_headset(wait)
-            checks = check_devices(protocol, robot=robot.value, participant=participant.value,
-                                   joystick=joystick.value, window=window, live=server,
-                                   wristband=wristband, play_test=play_test)
+            checks = check_devices(
+                protocol,
+                robot=robot.value,
+                participant=participant.value,
+                joystick=joystick.value,
+                window=window,
+                live=server,
+                wristband=wristband,
+                play_test=play_test,
+            )
         finally:
             if server is not None:
                 server.stop()
@@ -86,8 +109,9 @@ def register(app: typer.Typer) -> None:
             from labkit.preflight.timing import check_timing
 
             if not as_json:
-                console.print(f"Measuring this PC's control loop for "
-                              f"{protocol.timing.check_s:g} s ...")
+                console.print(
+                    f"Measuring this PC's control loop for {protocol.timing.check_s:g} s ..."
+                )
             measured = check_timing(protocol)
         result = PreflightResult(tuple(checks), measured)
         if as_json:
@@ -98,10 +122,14 @@ def register(app: typer.Typer) -> None:
                 colour = "green" if measured.ok else "red"
                 console.print(f"[{colour}]{measured.summary()}[/]", soft_wrap=True)
                 if not measured.ok:
-                    console.print("`session run` refuses to start on this PC unless given "
-                                  "--accept-timing.", soft_wrap=True)
+                    console.print(
+                        "`session run` refuses to start on this PC unless given --accept-timing.",
+                        soft_wrap=True,
+                    )
             elif participant is ParticipantChoice.SIM:
-                console.print("Simulated participant: runs headless on the virtual clock "
-                              "(no display, no timing check needed).")
+                console.print(
+                    "Simulated participant: runs headless on the virtual clock "
+                    "(no display, no timing check needed)."
+                )
         if not result.ready:
             raise typer.Exit(EXIT_ERROR)

@@ -30,8 +30,10 @@ def setup_live_logging() -> None:
 
 
 def register(app: typer.Typer) -> None:
-    live = typer.Typer(help="The live server (Foxglove WebSocket protocol) without a session.",
-                       no_args_is_help=True)
+    live = typer.Typer(
+        help="The live server (Foxglove WebSocket protocol) without a session.",
+        no_args_is_help=True,
+    )
     app.add_typer(live, name="live")
 
     @live.command("replay")
@@ -52,8 +54,15 @@ def register(app: typer.Typer) -> None:
         tls = _tls(tls_cert, tls_key, TlsFiles)
         folder = trial.resolve().parent.parent / "live-tls"
         try:
-            replay_trial(trial, host=host, port=port, loop=loop, tls=tls, tls_folder=folder,
-                         on_ready=lambda server: typer.echo(server.ready_line(), nl=True))
+            replay_trial(
+                trial,
+                host=host,
+                port=port,
+                loop=loop,
+                tls=tls,
+                tls_folder=folder,
+                on_ready=lambda server: typer.echo(server.ready_line(), nl=True),
+            )
         except KeyboardInterrupt:
             raise typer.Exit(130) from None
 
@@ -66,8 +75,9 @@ def _tls(cert: Path | None, key: Path | None, files: type[TlsFiles]) -> TlsFiles
     return None if cert is None or key is None else files(cert, key)
 
 
-def start_live(address: str, study: Path | None, tls_cert: Path | None,
-               tls_key: Path | None) -> LiveServer:
+def start_live(
+    address: str, study: Path | None, tls_cert: Path | None, tls_key: Path | None
+) -> LiveServer:
     """Start the study's live server at ``address`` and print its page URL and QR code."""
     from labkit.cli._common import console
     from labkit.live.qr import terminal_qr
@@ -80,9 +90,11 @@ def start_live(address: str, study: Path | None, tls_cert: Path | None,
     tls = _tls(tls_cert, tls_key, TlsFiles)
     server = LiveServer.for_study(study, host, port, tls=tls)
     server.start()
-    console.print(f"Live: headset page [bold]{server.page_url}[/]", soft_wrap=True,
-                  highlight=False)
-    console.print(f"      Foxglove/Lichtblick: open a WebSocket connection to {server.ws_url}",
-                  soft_wrap=True, highlight=False)
+    console.print(f"Live: headset page [bold]{server.page_url}[/]", soft_wrap=True, highlight=False)
+    console.print(
+        f"      Foxglove/Lichtblick: open a WebSocket connection to {server.ws_url}",
+        soft_wrap=True,
+        highlight=False,
+    )
     console.print(terminal_qr(server.page_url), highlight=False, markup=False)
     return server

@@ -15,8 +15,9 @@ _ID = typer.Argument(..., help="The participant's pseudonymous id, e.g. P07 (nev
 
 
 def register(app: typer.Typer) -> None:
-    participant = typer.Typer(help="Enrol participants and mark withdrawals and exclusions.",
-                              no_args_is_help=True)
+    participant = typer.Typer(
+        help="Enrol participants and mark withdrawals and exclusions.", no_args_is_help=True
+    )
     app.add_typer(participant, name="participant")
 
     @participant.command("add")
@@ -28,11 +29,14 @@ def register(app: typer.Typer) -> None:
         gender: str | None = typer.Option(None, "--gender", help="Gender, as self-described."),
         handedness: str | None = typer.Option(None, "--handedness", help="left, right or both."),
         robot_experience: str | None = typer.Option(
-            None, "--robot-experience", help="Previous experience with robot arms."),
+            None, "--robot-experience", help="Previous experience with robot arms."
+        ),
         ar_experience: str | None = typer.Option(
-            None, "--ar-experience", help="Previous experience with augmented reality."),
+            None, "--ar-experience", help="Previous experience with augmented reality."
+        ),
         consent: bool = typer.Option(
-            False, "--consent", help="Informed consent was given (asked for when absent)."),
+            False, "--consent", help="Informed consent was given (asked for when absent)."
+        ),
     ) -> None:
         """Enrol a participant; their condition order is assigned from the counterbalancing."""
         from labkit.record.study_folder import open_study
@@ -40,9 +44,15 @@ def register(app: typer.Typer) -> None:
 
         if not consent:
             consent = typer.confirm(
-                f"Has {participant_id} given informed consent to take part?", default=False)
-        demographics = {"age": age, "gender": gender, "handedness": handedness,
-                        "robot_experience": robot_experience, "ar_experience": ar_experience}
+                f"Has {participant_id} given informed consent to take part?", default=False
+            )
+        demographics = {
+            "age": age,
+            "gender": gender,
+            "handedness": handedness,
+            "robot_experience": robot_experience,
+            "ar_experience": ar_experience,
+        }
         with open_study(study) as ledger:
             row = enrol(ledger, participant_id, consent=consent, demographics=demographics)
         replacing = ""
@@ -50,8 +60,10 @@ def register(app: typer.Typer) -> None:
             with open_study(study) as ledger:
                 gone = next(p for p in ledger.participants() if p.id == row.replaces_id)
             replacing = f", replacing {gone.status.value} {gone.code}"
-        console.print(f"Enrolled [bold]{row.code}[/] (enrolment #{row.enrolment_index + 1}"
-                      f"{replacing}); condition order: {' → '.join(row.condition_order)}")
+        console.print(
+            f"Enrolled [bold]{row.code}[/] (enrolment #{row.enrolment_index + 1}"
+            f"{replacing}); condition order: {' → '.join(row.condition_order)}"
+        )
 
     def _mark(status: str, study: Path, participant_id: str, reason: str) -> None:
         from labkit.record.session_lock import request_stop
@@ -63,14 +75,22 @@ def register(app: typer.Typer) -> None:
             folder = ledger.folder
         # After the status is committed (see labkit.record.session_lock): a running session
         # of this participant stops its trial at once and records nothing more.
-        stop = request_stop(folder, participant_id, f"participant {status}: {reason}", wait_s=5,
-                            end_reason=status)
-        console.print(f"{participant_id} marked {status}; their data is kept, and analysis "
-                      f"leaves them out and says so.")
+        stop = request_stop(
+            folder, participant_id, f"participant {status}: {reason}", wait_s=5, end_reason=status
+        )
+        console.print(
+            f"{participant_id} marked {status}; their data is kept, and analysis "
+            f"leaves them out and says so."
+        )
         if stop.holder is not None:
-            console.print(f"Their running session ({stop.holder}) "
-                          + ("was stopped: its trial is aborted and nothing more was recorded."
-                             if stop.stopped else "was asked to stop but has not ended yet."))
+            console.print(
+                f"Their running session ({stop.holder}) "
+                + (
+                    "was stopped: its trial is aborted and nothing more was recorded."
+                    if stop.stopped
+                    else "was asked to stop but has not ended yet."
+                )
+            )
 
     @participant.command("withdraw")
     @handle_errors
@@ -99,7 +119,8 @@ def register(app: typer.Typer) -> None:
         participant_id: str = _ID,
         text: str = typer.Argument(..., help="The note's text."),
         deviation: bool = typer.Option(
-            False, "--deviation", help="Record it as a deviation from the protocol."),
+            False, "--deviation", help="Record it as a deviation from the protocol."
+        ),
     ) -> None:
         """Add an experimenter note (or a protocol deviation) to a participant's session."""
         from labkit.record.study_folder import open_study

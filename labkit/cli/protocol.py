@@ -26,10 +26,14 @@ def register(app: typer.Typer) -> None:
     @handle_errors
     def validate(
         file: str = typer.Argument(
-            ..., help="The protocol YAML file to check, or the name of a bundled one."),
+            ..., help="The protocol YAML file to check, or the name of a bundled one."
+        ),
         as_json: bool = typer.Option(
-            False, "--json", help='Print {"ok": bool, "file", "problems": [{"path", "line", '
-                                  '"expected", "found", "message"}]}.'),
+            False,
+            "--json",
+            help='Print {"ok": bool, "file", "problems": [{"path", "line", '
+            '"expected", "found", "message"}]}.',
+        ),
     ) -> None:
         """Check a protocol file; print each located problem and exit 2 if there are any."""
         from labkit.protocol.model import validate_protocol
@@ -37,9 +41,25 @@ def register(app: typer.Typer) -> None:
         path = protocol_file(file)
         problems = validate_protocol(path)
         if as_json:
-            typer.echo(json.dumps({"ok": not problems, "file": str(path), "problems": [
-                {"path": p.key_path, "line": p.line, "expected": p.expected, "found": p.found,
-                 "message": p.message} for p in problems]}, indent=2))
+            typer.echo(
+                json.dumps(
+                    {
+                        "ok": not problems,
+                        "file": str(path),
+                        "problems": [
+                            {
+                                "path": p.key_path,
+                                "line": p.line,
+                                "expected": p.expected,
+                                "found": p.found,
+                                "message": p.message,
+                            }
+                            for p in problems
+                        ],
+                    },
+                    indent=2,
+                )
+            )
             if problems:
                 raise typer.Exit(EXIT_ERROR)
             return
@@ -54,8 +74,8 @@ def register(app: typer.Typer) -> None:
     @handle_errors
     def show(
         file: str = typer.Argument(
-            ..., help="A protocol YAML file, or the name of a bundled one (mullen2021, "
-                      "demo-quick)."),
+            ..., help="A protocol YAML file, or the name of a bundled one (mullen2021, demo-quick)."
+        ),
     ) -> None:
         """Summarise a protocol: conditions, tasks, autonomy parameters and its hash."""
         from labkit.protocol.model import load_protocol
@@ -64,17 +84,24 @@ def register(app: typer.Typer) -> None:
         a = p.autonomy
         say(console, f"{p.id} v{p.version}: {p.name}")
         say(console, f"  sha256 {p.sha256}")
-        say(console,
+        say(
+            console,
             f"  control {p.control_rate_hz:g} Hz; alpha {a.alpha:g}, beta {a.beta:g} per "
             f"update = {a.evidence_rate_per_s:g} per s, horizon {a.horizon_s:g} s, max speed "
-            f"{a.max_speed:g} m/s, sigma {a.sigma:g}, refractory {a.refractory_s:g} s")
+            f"{a.max_speed:g} m/s, sigma {a.sigma:g}, refractory {a.refractory_s:g} s",
+        )
         for c in p.conditions:
             say(console, f"  condition {c.id} ({c.name}): {', '.join(c.channels) or 'none'}")
         for t in p.tasks:
-            say(console,
+            say(
+                console,
                 f"  task {t.id} ({t.name}): state {','.join(t.state)}; {len(t.goals)} "
                 f"{'moving ' if t.moving_goals else ''}goals, true {t.true_goal}; prompts "
-                f"{', '.join(t.prompt_ids)}; limit {t.time_limit_s:g} s")
+                f"{', '.join(t.prompt_ids)}; limit {t.time_limit_s:g} s",
+            )
         q = p.questionnaire
-        say(console, f"  questionnaire: {len(q.items)} items in {len(q.scales)} scales "
-                      f"({', '.join(s.id for s in q.scales)})")
+        say(
+            console,
+            f"  questionnaire: {len(q.items)} items in {len(q.scales)} scales "
+            f"({', '.join(s.id for s in q.scales)})",
+        )

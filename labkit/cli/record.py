@@ -26,7 +26,8 @@ def register(app: typer.Typer) -> None:
     def recover(
         file: Path = typer.Argument(..., help="A truncated or damaged MCAP file (not modified)."),
         out: Path | None = typer.Option(
-            None, "--out", help="Where to write the rebuilt file (default FILE.recovered.mcap)."),
+            None, "--out", help="Where to write the rebuilt file (default FILE.recovered.mcap)."
+        ),
     ) -> None:
         """Rebuild a complete, indexed MCAP from a damaged one, keeping every intact message."""
         from labkit.record.recover import recover as run
@@ -73,8 +74,13 @@ def register(app: typer.Typer) -> None:
                 table.add_row("study", "", "", "", f"{p.severity} {p.code}: {p.detail}")
             for t in report.trials:
                 findings = "\n".join(f"{p.severity} {p.code}: {p.detail}" for p in t.problems)
-                table.add_row(str(t.trial), t.state or "", t.file or "",
-                              str(sum(t.channels.values())), findings or "ok")
+                table.add_row(
+                    str(t.trial),
+                    t.state or "",
+                    t.file or "",
+                    str(sum(t.channels.values())),
+                    findings or "ok",
+                )
             console.print(table)
             console.print("OK: no errors" if report.ok else "ERRORS found", markup=False)
         if not report.ok:

@@ -23,8 +23,9 @@ _DIR = typer.Argument(..., help="The study folder (made by `labkit study init`).
 
 
 def register(app: typer.Typer) -> None:
-    session = typer.Typer(help="Run participants' sessions and read the session ledger.",
-                          no_args_is_help=True)
+    session = typer.Typer(
+        help="Run participants' sessions and read the session ledger.", no_args_is_help=True
+    )
     app.add_typer(session, name="session")
 
     @session.command("run")
@@ -34,42 +35,67 @@ def register(app: typer.Typer) -> None:
         participant_id: str = typer.Argument(..., help="The participant's pseudonymous id."),
         robot: RobotChoice = typer.Option(RobotChoice.SIM, "--robot", help="Robot backend."),
         participant: ParticipantChoice = typer.Option(
-            ParticipantChoice.HUMAN, "--participant",
-            help="human, or sim for the simulated participant."),
+            ParticipantChoice.HUMAN,
+            "--participant",
+            help="human, or sim for the simulated participant.",
+        ),
         clock: ClockChoice | None = typer.Option(
-            None, "--clock", help="wall (real time) or virtual (as fast as possible; the "
-                                  "default with --participant sim)."),
+            None,
+            "--clock",
+            help="wall (real time) or virtual (as fast as possible; the "
+            "default with --participant sim).",
+        ),
         yes: bool = typer.Option(False, "--yes", "-y", help="Skip the confirmations."),
         familiarisation: bool = typer.Option(
-            True, "--familiarisation/--no-familiarisation",
-            help="Run each condition's familiarisation first."),
+            True,
+            "--familiarisation/--no-familiarisation",
+            help="Run each condition's familiarisation first.",
+        ),
         seed: int | None = typer.Option(None, "--seed", help="The session's seed (recorded)."),
         joystick: JoystickChoice = typer.Option(
-            JoystickChoice.PYGAME, "--joystick",
-            help="pygame (a gamepad) or keyboard (the fallback)."),
+            JoystickChoice.PYGAME,
+            "--joystick",
+            help="pygame (a gamepad) or keyboard (the fallback).",
+        ),
         window: bool = typer.Option(
-            True, "--window/--no-window", help="Open the distractor window (a person)."),
+            True, "--window/--no-window", help="Open the distractor window (a person)."
+        ),
         fullscreen: bool = typer.Option(False, "--fullscreen", help="Distractor full screen."),
         realtime: bool = typer.Option(
-            True, "--realtime/--no-realtime",
-            help="Run wall-clock trials under SCHED_FIFO where permitted (recorded)."),
+            True,
+            "--realtime/--no-realtime",
+            help="Run wall-clock trials under SCHED_FIFO where permitted (recorded).",
+        ),
         accept_timing: bool = typer.Option(
-            False, "--accept-timing",
-            help="Start although this PC misses the protocol's deadline rule (recorded)."),
+            False,
+            "--accept-timing",
+            help="Start although this PC misses the protocol's deadline rule (recorded).",
+        ),
         live: str | None = typer.Option(
-            None, "--live", metavar="[HOST:]PORT",
+            None,
+            "--live",
+            metavar="[HOST:]PORT",
             help="Serve the session live (headset page, Foxglove); 0 picks a free port; "
-                 "wall clock only; off loopback with TLS."),
-        tls_cert: Path | None = typer.Option(None, "--tls-cert", help="The lab's PEM "
-                                             "certificate for --live (default: the study's)."),
+            "wall clock only; off loopback with TLS.",
+        ),
+        tls_cert: Path | None = typer.Option(
+            None, "--tls-cert", help="The lab's PEM certificate for --live (default: the study's)."
+        ),
         tls_key: Path | None = typer.Option(None, "--tls-key", help="Its PEM private key."),
         sim_params: Path | None = typer.Option(
-            None, "--sim-params", exists=True, dir_okay=False,
+            None,
+            "--sim-params",
+            exists=True,
+            dir_okay=False,
             help="With --participant sim: the simulated participant's parameters "
-                 "(`labkit fit-model`'s file; its sha256 is recorded in the provenance)."),
+            "(`labkit fit-model`'s file; its sha256 is recorded in the provenance).",
+        ),
         wristband: str = typer.Option(
-            "sim", "--wristband", help="sim (the twin), or the wristband's serial port "
-                                       "PORT[@BAUD], e.g. /dev/rfcomm0 (needs --clock wall)."),
+            "sim",
+            "--wristband",
+            help="sim (the twin), or the wristband's serial port "
+            "PORT[@BAUD], e.g. /dev/rfcomm0 (needs --clock wall).",
+        ),
     ) -> None:
         """Run (or resume) a session: devices, timing, each condition's trials, questionnaires.
 
@@ -91,15 +117,23 @@ def register(app: typer.Typer) -> None:
         elif sim_params is not None:
             from labkit.errors import StudyError
 
-            raise StudyError("--sim-params is for a simulated participant; add "
-                             "--participant sim")
-        options = SessionOptions(robot=robot.value, participant=participant.value,
-                                 clock=clock.value if clock else None, yes=yes,
-                                 familiarisation=familiarisation, seed=seed,
-                                 joystick=joystick.value, window=window, fullscreen=fullscreen,
-                                 realtime=realtime, simulated=simulated,
-                                 accept_timing=accept_timing, sim_params_sha256=params_sha,
-                                 wristband=wristband)
+            raise StudyError("--sim-params is for a simulated participant; add --participant sim")
+        options = SessionOptions(
+            robot=robot.value,
+            participant=participant.value,
+            clock=clock.value if clock else None,
+            yes=yes,
+            familiarisation=familiarisation,
+            seed=seed,
+            joystick=joystick.value,
+            window=window,
+            fullscreen=fullscreen,
+            realtime=realtime,
+            simulated=simulated,
+            accept_timing=accept_timing,
+            sim_params_sha256=params_sha,
+            wristband=wristband,
+        )
         with open_study(study) as ledger:
             # A clear error for an unknown, withdrawn or unconsented id, before any device.
             ledger.runnable_participant(participant_id)
@@ -119,21 +153,24 @@ def register(app: typer.Typer) -> None:
                 def note(text: str, trial_id: int | None) -> None:
                     ledger.add_note(f"[{participant_id}] {text}", trial_id=trial_id)
 
-                ui = ConsoleUI(console, note, yes=yes,
-                               listen_keys=options.clock_kind == "wall")
+                ui = ConsoleUI(console, note, yes=yes, listen_keys=options.clock_kind == "wall")
             try:
                 outcome = run_session(study, participant_id, options, ui, preflight=checked)
             except SessionInterruptedError as interrupted:
                 console.print(f"\n[yellow]{interrupted}[/]")
                 raise typer.Exit(130) from None
             except KeyboardInterrupt:  # before the session took its lock: nothing was opened
-                console.print("\n[yellow]Interrupted (Ctrl-C) before the session started: no "
-                              "trial was running and nothing was recorded.[/]")
+                console.print(
+                    "\n[yellow]Interrupted (Ctrl-C) before the session started: no "
+                    "trial was running and nothing was recorded.[/]"
+                )
                 raise typer.Exit(130) from None
             if outcome.ended_early:
-                console.print("[yellow]The session was ended after an aborted trial; its "
-                              "remaining trials stay planned. Run the same command to "
-                              "resume.[/]")
+                console.print(
+                    "[yellow]The session was ended after an aborted trial; its "
+                    "remaining trials stay planned. Run the same command to "
+                    "resume.[/]"
+                )
         finally:
             if server is not None:
                 server.stop()
@@ -164,8 +201,9 @@ class _PreflightConsole:
         _print_checks(checks)
 
     def measuring_timing(self, seconds: float) -> None:
-        console.print(f"Measuring this PC's control loop for {seconds:g} s "
-                      "(the protocol's deadline rule) ...")
+        console.print(
+            f"Measuring this PC's control loop for {seconds:g} s (the protocol's deadline rule) ..."
+        )
 
     def timing_measured(self, check: TimingCheck, accept: bool) -> None:
         colour = "green" if check.ok else ("yellow" if accept else "red")
@@ -179,8 +217,12 @@ def _print_checks(checks: Sequence[DeviceCheck]) -> None:
     for column in ("device", "ready", "kind", "detail"):
         table.add_column(column)
     for c in checks:
-        table.add_row(c.device, "[green]ready[/]" if c.ready else "[red]NOT READY[/]",
-                      "simulated twin" if c.simulated else "real", c.detail)
+        table.add_row(
+            c.device,
+            "[green]ready[/]" if c.ready else "[red]NOT READY[/]",
+            "simulated twin" if c.simulated else "real",
+            c.detail,
+        )
     console.print(table)
 
 
@@ -193,27 +235,51 @@ def _print_status(data: dict) -> None:
         # Counted as the session's screen counts them: the participant's own numbered trials
         # (every attempt keeps its number), practice apart.
         numbered = {t["number"] for t in p["trials"] if t["number"] is not None}
-        done = {t["number"] for t in p["trials"]
-                if t["number"] is not None and t["state"] == "complete"}
+        done = {
+            t["number"] for t in p["trials"] if t["number"] is not None and t["state"] == "complete"
+        }
         practice = {(t["condition"], t["task"]) for t in p["trials"] if t["practice"]}
-        practice_done = {(t["condition"], t["task"]) for t in p["trials"]
-                         if t["practice"] and t["state"] == "complete"}
+        practice_done = {
+            (t["condition"], t["task"])
+            for t in p["trials"]
+            if t["practice"] and t["state"] == "complete"
+        }
         reason = f" ({p['status_reason']})" if p["status_reason"] else ""
-        extra = (f" (and {len(practice_done)} of {len(practice)} practice trials, not counted)"
-                 if practice else "")
-        console.print(f"[bold]{p['id']}[/] — {p['status']}{reason} — order "
-                      f"{' → '.join(p['order'])} — {len(done)} of {len(numbered)} trials "
-                      f"complete{extra}", soft_wrap=True)
+        extra = (
+            f" (and {len(practice_done)} of {len(practice)} practice trials, not counted)"
+            if practice
+            else ""
+        )
+        console.print(
+            f"[bold]{p['id']}[/] — {p['status']}{reason} — order "
+            f"{' → '.join(p['order'])} — {len(done)} of {len(numbered)} trials "
+            f"complete{extra}",
+            soft_wrap=True,
+        )
         table = Table()
-        for column in ("trial", "condition", "task", "attempt", "state", "ended by",
-                       "duration (s)", "ledger id"):
+        for column in (
+            "trial",
+            "condition",
+            "task",
+            "attempt",
+            "state",
+            "ended by",
+            "duration (s)",
+            "ledger id",
+        ):
             table.add_column(column)
         total = len(numbered)
         for t in p["trials"]:
             state = t["state"] + (f": {t['abort_reason']}" if t["abort_reason"] else "")
             label = "practice" if t["number"] is None else f"{t['number']} of {total}"
-            table.add_row(label, t["condition"], t["task"], str(t["attempt"]), state,
-                          t["end_reason"] or "",
-                          "" if t["duration_s"] is None else f"{t['duration_s']:.1f}",
-                          str(t["trial"]))
+            table.add_row(
+                label,
+                t["condition"],
+                t["task"],
+                str(t["attempt"]),
+                state,
+                t["end_reason"] or "",
+                "" if t["duration_s"] is None else f"{t['duration_s']:.1f}",
+                str(t["trial"]),
+            )
         console.print(table)

@@ -21,11 +21,17 @@ def register(app: typer.Typer) -> None:
     def init(
         folder: Path = typer.Argument(..., help="The new (or empty) study folder."),
         protocol: str = typer.Option(
-            ..., "--protocol", help="The study's protocol: a YAML file, or the name of a "
-                                    "bundled one (mullen2021, demo-quick)."),
+            ...,
+            "--protocol",
+            help="The study's protocol: a YAML file, or the name of a "
+            "bundled one (mullen2021, demo-quick).",
+        ),
         db: str | None = typer.Option(
-            None, "--db", help="SQLAlchemy URL of the database (default: SQLite study.db in "
-                               "the folder), e.g. postgresql+psycopg://user@host/db."),
+            None,
+            "--db",
+            help="SQLAlchemy URL of the database (default: SQLite study.db in "
+            "the folder), e.g. postgresql+psycopg://user@host/db.",
+        ),
         name: str | None = typer.Option(None, "--name", help="Study name (default: folder's)."),
     ) -> None:
         """Create a study: study.db, recordings/, exports/, reports/, the protocol and its hash.
@@ -36,13 +42,15 @@ def register(app: typer.Typer) -> None:
         """
         from labkit.record.study_folder import create_study
 
-        with create_study(folder, protocol_file(protocol), db_url=db, name=name,
-                          exist_ok=True) as ledger:
+        with create_study(
+            folder, protocol_file(protocol), db_url=db, name=name, exist_ok=True
+        ) as ledger:
             stored = ledger.protocol()
             study = ledger.study()
             existed = ledger.existed
         what = "study already exists, unchanged:" if existed else "created study"
         console.print(f"{what} {study.name!r} in {folder}", markup=False, highlight=False)
-        console.print(f"  protocol {stored.name} sha256 {stored.sha256}", markup=False,
-                      highlight=False)
+        console.print(
+            f"  protocol {stored.name} sha256 {stored.sha256}", markup=False, highlight=False
+        )
         console.print(f"  database {db or folder / 'study.db'}", markup=False, highlight=False)

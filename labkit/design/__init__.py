@@ -19,13 +19,25 @@ from __future__ import annotations
 
 from labkit._lazy import lazy_exports
 
-_SOURCES = {name: f"labkit.design.{module}" for name, module in {
-    "ParticipantTask": "task", "run_participant_task": "task", "task_seed": "task",
-    "open_executor": "executor", "run_tasks": "executor", "SerialExecutor": "executor",
-    "analyze_replicate": "power", "power_table": "power", "wilson_interval": "power",
-    "SimulationResult": "simulate", "simulate": "simulate",
-    "FitResult": "fit", "fit_model": "fit", "write_fit_report": "fit_report",
-}.items()}
+_SOURCES = {
+    name: f"labkit.design.{module}"
+    for name, module in {
+        "ParticipantTask": "task",
+        "run_participant_task": "task",
+        "task_seed": "task",
+        "open_executor": "executor",
+        "run_tasks": "executor",
+        "SerialExecutor": "executor",
+        "analyze_replicate": "power",
+        "power_table": "power",
+        "wilson_interval": "power",
+        "SimulationResult": "simulate",
+        "simulate": "simulate",
+        "FitResult": "fit",
+        "fit_model": "fit",
+        "write_fit_report": "fit_report",
+    }.items()
+}
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
 __all__ = sorted(_SOURCES)

@@ -32,11 +32,23 @@ F_NEXT_DECISION_S, F_TIME_LIMIT_S, F_TOLERANCE_SQ, F_LAST_PROMPT_T, F_REFRACTORY
 F_SIGMA, F_BETA, F_HORIZON, F_MAX_SPEED, F_REACH, F_DEADBAND_SQ = 5, 6, 7, 8, 9, 10
 F_HUMAN_WEIGHT, F_ROBOT_WEIGHT, F_DT, F_MAX_LINEAR, F_MAX_ANGULAR = 11, 12, 13, 14, 15
 F_LO, F_HI, F_ORIENTATION_WEIGHT, F_FORGET_AT_S, F_FORGET_COVERED, F_START_DISTANCE = (
-    16, 19, 22, 23, 24, 25)
+    16,
+    19,
+    22,
+    23,
+    24,
+    25,
+)
 N_FLOAT = 26
 I_FIRST_NS, I_PERIOD_NS, I_START_NS, I_QUIET_UNTIL_NS, I_LAYOUT, I_MOVING = 0, 1, 2, 3, 4, 5
 I_FORGETTING, I_LOOKAHEAD, I_ROBOT_NS, I_LAST_COMMAND_NS, I_TIMEOUT_NS, I_ROBOT_DT_NS = (
-    6, 7, 8, 9, 10, 11)
+    6,
+    7,
+    8,
+    9,
+    10,
+    11,
+)
 I_END_AT_GOAL = 12
 N_INT = 13
 #: ``I_LAYOUT``: the task state is the position, the whole pose, or a selection of the pose.
@@ -46,9 +58,28 @@ FORGET_NONE, FORGET_AT_TIME, FORGET_AT_PROGRESS = 0, 1, 2
 
 
 @compiled
-def stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief, belief,  # type: ignore[no-untyped-def]
-             goals, dense, dense_flat, dense_sq, dense_last, velocity, out_s, out_belief,
-             out_taught, out_critical):
+def stretch(
+    fc,
+    ic,
+    select,
+    command_scale,
+    final_target,
+    a_h,
+    p,
+    q,
+    log_belief,
+    belief,  # type: ignore[no-untyped-def]
+    goals,
+    dense,
+    dense_flat,
+    dense_sq,
+    dense_last,
+    velocity,
+    out_s,
+    out_belief,
+    out_taught,
+    out_critical,
+):
     """Run quiet ticks from ``ic[I_FIRST_NS]`` on; ``(ticks run, critical ticks)``.
 
     State updated in place after each tick: the robot's position ``p`` (3,), orientation ``q``
@@ -98,8 +129,9 @@ def stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief, 
             return k, critical_ticks
         # 3. moving goals (Task.goals_at) and forgetting (Task.forgetting_due)
         if ic[I_MOVING]:
-            targets = path_targets(dense, dense_flat, dense_sq, dense_last, ic[I_LOOKAHEAD], s,
-                                   new_goals)
+            targets = path_targets(
+                dense, dense_flat, dense_sq, dense_last, ic[I_LOOKAHEAD], s, new_goals
+            )
         else:
             targets = goals
         if forgetting == FORGET_AT_TIME and t_s >= fc[F_FORGET_AT_S]:
@@ -110,8 +142,19 @@ def stretch(fc, ic, select, command_scale, final_target, a_h, p, q, log_belief, 
                 return k, critical_ticks
         # 4. inference (eqs. 1-5), then the prompt gate of SharedAutonomy.step
         updated, new_log, new_belief, _, a, crit, speed_sq = infer(
-            log_belief, belief, targets, s, a_h, fc[F_BETA], fc[F_HORIZON], fc[F_MAX_SPEED],
-            fc[F_REACH], fc[F_DEADBAND_SQ], fc[F_HUMAN_WEIGHT], fc[F_ROBOT_WEIGHT])
+            log_belief,
+            belief,
+            targets,
+            s,
+            a_h,
+            fc[F_BETA],
+            fc[F_HORIZON],
+            fc[F_MAX_SPEED],
+            fc[F_REACH],
+            fc[F_DEADBAND_SQ],
+            fc[F_HUMAN_WEIGHT],
+            fc[F_ROBOT_WEIGHT],
+        )
         if not (math.isfinite(crit) and math.isfinite(speed_sq)):
             return k, critical_ticks
         critical = crit > fc[F_SIGMA]

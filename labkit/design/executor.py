@@ -52,8 +52,9 @@ def _local_pool(workers: int | None) -> futures.Executor:
 
 
 @contextlib.contextmanager
-def open_executor(scheduler: str | None = None, *,
-                  workers: int | None = None) -> Iterator[Callable[[], futures.Executor]]:
+def open_executor(
+    scheduler: str | None = None, *, workers: int | None = None
+) -> Iterator[Callable[[], futures.Executor]]:
     """A factory of the run's executor (called again after a local pool broke).
 
     Parameters
@@ -81,13 +82,17 @@ def open_executor(scheduler: str | None = None, *,
     try:
         from distributed import Client
     except ImportError:
-        raise SimError("--scheduler needs Dask's distributed package; install labkit's extra: "
-                       "pip install 'labkit[dask]'") from None
+        raise SimError(
+            "--scheduler needs Dask's distributed package; install labkit's extra: "
+            "pip install 'labkit[dask]'"
+        ) from None
     try:
         client = Client(scheduler, timeout=30)
     except (OSError, TimeoutError) as error:
-        raise SimError(f"cannot reach the Dask scheduler at {scheduler}: {error}; start one "
-                       f"(dask scheduler, or LocalCluster) and pass its tcp:// address") from None
+        raise SimError(
+            f"cannot reach the Dask scheduler at {scheduler}: {error}; start one "
+            f"(dask scheduler, or LocalCluster) and pass its tcp:// address"
+        ) from None
     try:
         executor = client.get_executor()
         yield lambda: executor
@@ -136,8 +141,10 @@ def run_tasks(
                 broken = True
                 count = resubmits[id(task)] = resubmits.get(id(task), 0) + 1
                 if count > MAX_RESUBMITS:
-                    raise SimError(f"a task's worker died {count} times (out of memory?); "
-                                   f"rerun with fewer --workers") from None
+                    raise SimError(
+                        f"a task's worker died {count} times (out of memory?); "
+                        f"rerun with fewer --workers"
+                    ) from None
                 queue.append(task)
                 continue
             on_result(task, result)

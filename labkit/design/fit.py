@@ -65,16 +65,35 @@ from labkit.protocol.model import Protocol, SpreadParam
 from labkit.seeding import component_rng
 from labkit.sim.params_file import FittedParticipants, write_sim_params
 
-__all__ = ["FITTED", "FIT_MEASURES", "FitResult", "fit_model", "observed_values",
-           "simulated_values"]
+__all__ = [
+    "FITTED",
+    "FIT_MEASURES",
+    "FitResult",
+    "fit_model",
+    "observed_values",
+    "simulated_values",
+]
 
 #: Parameters whose population means are fitted (the others keep the protocol's values).
-FITTED = ("rationality", "teach_guess_s", "teach_effort_s", "confidence_threshold",
-          "glance_rate_hz", "glance_rate_with_alerts_hz", "prompt_answer_s", "distractor_skill")
+FITTED = (
+    "rationality",
+    "teach_guess_s",
+    "teach_effort_s",
+    "confidence_threshold",
+    "glance_rate_hz",
+    "glance_rate_with_alerts_hz",
+    "prompt_answer_s",
+    "distractor_skill",
+)
 #: The measures matched, as named in the fit report.
-FIT_MEASURES = ("interaction_time_s", "teaching_efficiency", "distractor_score",
-                "trial_time_s", "prompt_count")
-_SPREAD_RANGE = (0.25, 3.0)   # the factor on the protocol's between-participant SDs
+FIT_MEASURES = (
+    "interaction_time_s",
+    "teaching_efficiency",
+    "distractor_score",
+    "trial_time_s",
+    "prompt_count",
+)
+_SPREAD_RANGE = (0.25, 3.0)  # the factor on the protocol's between-participant SDs
 _NORMALISED = "distractor_score"
 
 
@@ -111,27 +130,32 @@ def observed_values(folder: str | Path) -> tuple[pd.DataFrame, Protocol]:
     trials = trials[~trials["practice"].astype(bool)]
     if trials.empty:
         raise SimError(f"{folder}: no complete trials of active participants to fit to")
-    columns = {"interaction_time_s": "recorded_interaction_time_s",
-               "teaching_efficiency": "recorded_teaching_efficiency",
-               "distractor_score": "recorded_distractor_score",
-               "trial_time_s": "recorded_trial_time_s",
-               "prompt_count": ("recorded_prompt_count", "recorded_prompts")}
-    frame = pd.DataFrame({"participant": trials["participant"],
-                          "condition": trials["condition"]})
+    columns = {
+        "interaction_time_s": "recorded_interaction_time_s",
+        "teaching_efficiency": "recorded_teaching_efficiency",
+        "distractor_score": "recorded_distractor_score",
+        "trial_time_s": "recorded_trial_time_s",
+        "prompt_count": ("recorded_prompt_count", "recorded_prompts"),
+    }
+    frame = pd.DataFrame({"participant": trials["participant"], "condition": trials["condition"]})
     if "recorded_trial_time_s" not in trials:
         # A labkit study's ledger has each trial's first and last log time (session clock).
         from labkit.record.study_folder import open_study
 
         with open_study(folder) as ledger:
-            spans = {t.id: ((t.last_log_time_ns or 0) - (t.first_log_time_ns or 0)) / 1e9
-                     for t in ledger.trials()}
+            spans = {
+                t.id: ((t.last_log_time_ns or 0) - (t.first_log_time_ns or 0)) / 1e9
+                for t in ledger.trials()
+            }
         trials = trials.assign(recorded_trial_time_s=trials["trial"].map(spans))
     for measure, source in columns.items():
         names = source if isinstance(source, tuple) else (source,)
         found = next((n for n in names if n in trials), None)
         if found is None:
-            raise SimError(f"{folder}: the trials have no {measure} ({' or '.join(names)}); "
-                           f"the fit needs {list(FIT_MEASURES)}")
+            raise SimError(
+                f"{folder}: the trials have no {measure} ({' or '.join(names)}); "
+                f"the fit needs {list(FIT_MEASURES)}"
+            )
         frame[measure] = pd.to_numeric(trials[found], errors="coerce").to_numpy()
     per = frame.groupby(["participant", "condition"], sort=False).mean().reset_index()
     return per, study.protocol
@@ -149,13 +173,17 @@ def simulated_values(records: Sequence[dict[str, Any]]) -> pd.DataFrame:
         for trial in record["trials"]:
             if trial["practice"]:
                 continue
-            rows.append({"participant": f"{record['replicate']}/{record['code']}",
-                         "condition": trial["condition"],
-                         "interaction_time_s": trial["interaction_time_s"],
-                         "teaching_efficiency": trial["teaching_efficiency"],
-                         "distractor_score": trial["distractor_score"],
-                         "trial_time_s": trial["duration_s"],
-                         "prompt_count": trial["prompt_count"]})
+            rows.append(
+                {
+                    "participant": f"{record['replicate']}/{record['code']}",
+                    "condition": trial["condition"],
+                    "interaction_time_s": trial["interaction_time_s"],
+                    "teaching_efficiency": trial["teaching_efficiency"],
+                    "distractor_score": trial["distractor_score"],
+                    "trial_time_s": trial["duration_s"],
+                    "prompt_count": trial["prompt_count"],
+                }
+            )
     frame = pd.DataFrame(rows).astype({m: float for m in FIT_MEASURES})
     return frame.groupby(["participant", "condition"], sort=False).mean().reset_index()
 
@@ -173,10 +201,17 @@ def moments(values: pd.DataFrame, order: Sequence[str]) -> pd.DataFrame:
             n = len(x)
             mean = float(x.mean()) if n else math.nan
             sd = float(x.std(ddof=1)) if n > 1 else math.nan
-            rows.append((condition, measure, "mean", mean, sd / math.sqrt(n) if n else math.nan,
-                         n))
-            rows.append((condition, measure, "sd", sd,
-                         sd / math.sqrt(2 * (n - 1)) if n > 1 else math.nan, n))
+            rows.append((condition, measure, "mean", mean, sd / math.sqrt(n) if n else math.nan, n))
+            rows.append(
+                (
+                    condition,
+                    measure,
+                    "sd",
+                    sd,
+                    sd / math.sqrt(2 * (n - 1)) if n > 1 else math.nan,
+                    n,
+                )
+            )
     return pd.DataFrame(rows, columns=["condition", "measure", "statistic", "value", "se", "n"])
 
 
@@ -207,20 +242,33 @@ class _Problem:
         return out
 
     def theta_dict(self, theta: np.ndarray) -> dict[str, float]:
-        return {**{n: float(theta[i]) for i, n in enumerate(self.names)},
-                "spread_factor": float(theta[-1])}
+        return {
+            **{n: float(theta[i]) for i, n in enumerate(self.names)},
+            "spread_factor": float(theta[-1]),
+        }
 
     def simulate(self, thetas: Sequence[np.ndarray]) -> list[pd.DataFrame]:
         """Simulated moments for each parameter vector (one simulated study each)."""
         # Common random numbers: participant i has the same seed under every theta.
-        pairs = [(j, ParticipantTask(self.protocol.text, FittedParticipants(self.spread(theta)),
-                                     self.seed, 0, i))
-                 for j, theta in enumerate(thetas) for i in range(self.participants)]
+        pairs = [
+            (
+                j,
+                ParticipantTask(
+                    self.protocol.text, FittedParticipants(self.spread(theta)), self.seed, 0, i
+                ),
+            )
+            for j, theta in enumerate(thetas)
+            for i in range(self.participants)
+        ]
         owner = {id(task): j for j, task in pairs}
         results: dict[int, list[dict[str, Any]]] = {j: [] for j in range(len(thetas))}
         with open_executor(self.scheduler, workers=self.workers) as factory:
-            run_tasks([task for _, task in pairs], run_participant_task, factory,
-                      lambda task, result: results[owner[id(task)]].append(result))
+            run_tasks(
+                [task for _, task in pairs],
+                run_participant_task,
+                factory,
+                lambda task, result: results[owner[id(task)]].append(result),
+            )
         self.evaluations += len(thetas)
         if self.on_simulated is not None:
             self.on_simulated(len(thetas))
@@ -264,9 +312,18 @@ def _fit(problem: _Problem, budget: int, seed: int) -> tuple[np.ndarray, float]:
         problem.history.append((problem.theta_dict(theta), score))
         return score
 
-    result = minimize(f, x0, method="Nelder-Mead", bounds=[(0.0, 1.0)] * dim,
-                      options={"maxfev": remaining, "initial_simplex": _simplex(x0),
-                               "xatol": 1e-3, "fatol": 1e-3})
+    result = minimize(
+        f,
+        x0,
+        method="Nelder-Mead",
+        bounds=[(0.0, 1.0)] * dim,
+        options={
+            "maxfev": remaining,
+            "initial_simplex": _simplex(x0),
+            "xatol": 1e-3,
+            "fatol": 1e-3,
+        },
+    )
     theta = lower + np.clip(result.x, 0.0, 1.0) * (upper - lower)
     if result.fun <= scores[best]:
         return theta, float(result.fun)
@@ -373,10 +430,12 @@ def fit_model(
     per, recorded = observed_values(study)
     protocol = recorded if protocol is None else protocol
     if set(protocol.condition_ids) != set(recorded.condition_ids):
-        raise SimError(f"--protocol {protocol.id} has conditions {list(protocol.condition_ids)}"
-                       f" but the study was run with {list(recorded.condition_ids)}; the fit "
-                       f"matches moments per condition, so give a protocol with the same "
-                       f"condition ids")
+        raise SimError(
+            f"--protocol {protocol.id} has conditions {list(protocol.condition_ids)}"
+            f" but the study was run with {list(recorded.condition_ids)}; the fit "
+            f"matches moments per condition, so give a protocol with the same "
+            f"condition ids"
+        )
     order = list(protocol.condition_ids)
     codes = sorted(per["participant"].unique())
     size = participants or len(codes)
@@ -397,8 +456,18 @@ def fit_model(
             on_progress(done[0], max(planned, done[0]))
 
     def problem_for(rows: pd.DataFrame) -> _Problem:
-        return _Problem(protocol, moments(rows, order), size, seed, workers, scheduler, lower,
-                        upper, names, on_simulated=simulated)
+        return _Problem(
+            protocol,
+            moments(rows, order),
+            size,
+            seed,
+            workers,
+            scheduler,
+            lower,
+            upper,
+            names,
+            on_simulated=simulated,
+        )
 
     main = problem_for(per)
     simulated(0)  # shown at once: the first batch (the Latin hypercube) takes a while
@@ -424,39 +493,59 @@ def fit_model(
         held["train_terms"] = part.terms(sim_train, part.observed)
         held["heldout_terms"] = part.terms(sim_train, test_obs)
         held.attrs.update(train=train, test=test)
-    messages = _unreproduced(table, order, _Reach(jacobian, theta, lower, upper,
-                                                  (*names, "spread_factor")))
-    result = FitResult(protocol.id, main.theta_dict(theta),
-                       dict(zip([*names, "spread_factor"], stderr.tolist(), strict=True)),
-                       score, main.evaluations, table, held, main.history,
-                       main.spread(theta), messages, protocol.sha256)
+    messages = _unreproduced(
+        table, order, _Reach(jacobian, theta, lower, upper, (*names, "spread_factor"))
+    )
+    result = FitResult(
+        protocol.id,
+        main.theta_dict(theta),
+        dict(zip([*names, "spread_factor"], stderr.tolist(), strict=True)),
+        score,
+        main.evaluations,
+        table,
+        held,
+        main.history,
+        main.spread(theta),
+        messages,
+        protocol.sha256,
+    )
     if out is not None:
-        write_sim_params(out, result.spread, protocol_id=protocol.id, fit={
-            "method": "simulated method of moments (see labkit.design.fit)",
-            "study": str(study), "protocol_sha256": protocol.sha256,
-            "protocol_path": str(protocol.path) if protocol.path else None,
-            "budget": budget, "seed": seed,
-            "simulated_participants_per_study": size, "objective": score,
-            "evaluations": main.evaluations, "estimate": result.estimate,
-            "stderr": result.stderr})
+        write_sim_params(
+            out,
+            result.spread,
+            protocol_id=protocol.id,
+            fit={
+                "method": "simulated method of moments (see labkit.design.fit)",
+                "study": str(study),
+                "protocol_sha256": protocol.sha256,
+                "protocol_path": str(protocol.path) if protocol.path else None,
+                "budget": budget,
+                "seed": seed,
+                "simulated_participants_per_study": size,
+                "objective": score,
+                "evaluations": main.evaluations,
+                "estimate": result.estimate,
+                "stderr": result.stderr,
+            },
+        )
     return result
 
 
 #: What moves each measure in the model, named when no fitted parameter can close a gap.
 MECHANISMS = {
     "interaction_time_s": "how long it teaches: until the AR overlay looks confident "
-                          "(confidence_threshold) or for its guess (teach_guess_s), stepping in "
-                          "after glances, answering prompts (prompt_answer_s), at most "
-                          "teach_effort_s a trial when the protocol bounds the effort",
+    "(confidence_threshold) or for its guess (teach_guess_s), stepping in "
+    "after glances, answering prompts (prompt_answer_s), at most "
+    "teach_effort_s a trial when the protocol bounds the effort",
     "teaching_efficiency": "belief gained per second of teaching: the robot's inference (the "
-                           "protocol's beta and alpha) and how well the input points at the "
-                           "goal (rationality)",
+    "protocol's beta and alpha) and how well the input points at the "
+    "goal (rationality)",
     "distractor_score": "time on the screen (glance rates and durations, time spent teaching) "
-                        "and distractor_skill",
+    "and distractor_skill",
     "trial_time_s": "the robot's speed and assistance (the protocol) and how soon the belief "
-                    "points at the true goal",
+    "points at the true goal",
     "prompt_count": "the robot's criticality and refractory period (the protocol); the "
-                    "participant only answers prompts",
+    "participant only answers prompts",
 }
 
 
@@ -494,17 +583,26 @@ class _Reach:
         able, moving = self.closers(gradient, gap)
         model = f"the model's mechanisms for {measure}: {MECHANISMS[measure]}"
         if able:
-            return (f"{', '.join(able)} could close it alone within range, so the fit traded "
-                    f"it for other moments")
+            return (
+                f"{', '.join(able)} could close it alone within range, so the fit traded "
+                f"it for other moments"
+            )
         if not moving:
-            return (f"no fitted parameter moves it, so a mechanism outside the fitted ones "
-                    f"is missing ({model})")
-        return (f"{', '.join(moving)} move it, but none far enough within its range, so a "
-                f"mechanism is missing ({model})")
+            return (
+                f"no fitted parameter moves it, so a mechanism outside the fitted ones "
+                f"is missing ({model})"
+            )
+        return (
+            f"{', '.join(moving)} move it, but none far enough within its range, so a "
+            f"mechanism is missing ({model})"
+        )
 
 
-def _unreproduced(table: pd.DataFrame, order: Sequence[str], reach: _Reach | None = None,
-                  ) -> list[str]:
+def _unreproduced(
+    table: pd.DataFrame,
+    order: Sequence[str],
+    reach: _Reach | None = None,
+) -> list[str]:
     """Effects of the study the fitted model does not reproduce, in words, each with why.
 
     With ``reach`` (the fit's Jacobian), each says whether some fitted parameter could close
@@ -512,8 +610,12 @@ def _unreproduced(table: pd.DataFrame, order: Sequence[str], reach: _Reach | Non
     mechanism is missing, and which measure's mechanisms it belongs to).
     """
     means = table[table["statistic"] == "mean"]
-    rows = {key: j for j, key in enumerate(zip(table["condition"], table["measure"],
-                                               table["statistic"], strict=True))}
+    rows = {
+        key: j
+        for j, key in enumerate(
+            zip(table["condition"], table["measure"], table["statistic"], strict=True)
+        )
+    }
     notes = []
     for measure in FIT_MEASURES:
         part = means[means["measure"] == measure].set_index("condition")
@@ -523,22 +625,28 @@ def _unreproduced(table: pd.DataFrame, order: Sequence[str], reach: _Reach | Non
         obs_best = part["observed"].idxmin() if lower_is_better else part["observed"].idxmax()
         sim_best = part["simulated"].idxmin() if lower_is_better else part["simulated"].idxmax()
         if obs_best != sim_best:
-            note = (f"{measure}: the study's best condition is {obs_best}, the fitted "
-                    f"model's is {sim_best}")
+            note = (
+                f"{measure}: the study's best condition is {obs_best}, the fitted "
+                f"model's is {sim_best}"
+            )
             if reach is not None:
                 a, b = rows[(obs_best, measure, "mean")], rows[(sim_best, measure, "mean")]
-                gap = float((part.loc[obs_best, "observed"] - part.loc[sim_best, "observed"])
-                            - (part.loc[obs_best, "simulated"] - part.loc[sim_best, "simulated"]))
-                note += " — " + reach.diagnosis(measure, reach.jacobian[a] - reach.jacobian[b],
-                                                gap)
+                gap = float(
+                    (part.loc[obs_best, "observed"] - part.loc[sim_best, "observed"])
+                    - (part.loc[obs_best, "simulated"] - part.loc[sim_best, "simulated"])
+                )
+                note += " — " + reach.diagnosis(measure, reach.jacobian[a] - reach.jacobian[b], gap)
             notes.append(note)
         off = part[part["z"].abs() > 3] if "z" in part else part.iloc[0:0]
         for condition, row in off.iterrows():
-            note = (f"{measure} in {condition}: observed {row['observed']:.3g}, "
-                    f"simulated {row['simulated']:.3g} (z = {row['z']:.1f})")
+            note = (
+                f"{measure} in {condition}: observed {row['observed']:.3g}, "
+                f"simulated {row['simulated']:.3g} (z = {row['z']:.1f})"
+            )
             if reach is not None:
                 j = rows[(condition, measure, "mean")]
-                note += " — " + reach.diagnosis(measure, reach.jacobian[j],
-                                                float(row["observed"] - row["simulated"]))
+                note += " — " + reach.diagnosis(
+                    measure, reach.jacobian[j], float(row["observed"] - row["simulated"])
+                )
             notes.append(note)
     return notes

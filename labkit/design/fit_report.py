@@ -19,15 +19,21 @@ def _figure(result: FitResult, folder: Path) -> Path:
     import matplotlib.pyplot as plt
 
     table = result.moments
-    fig, axes = plt.subplots(2, len(FIT_MEASURES), figsize=(3.2 * len(FIT_MEASURES), 5.6),
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        2, len(FIT_MEASURES), figsize=(3.2 * len(FIT_MEASURES), 5.6), squeeze=False
+    )
     for col, measure in enumerate(FIT_MEASURES):
         for row, statistic in enumerate(("mean", "sd")):
             ax = axes[row][col]
             part = table[(table["measure"] == measure) & (table["statistic"] == statistic)]
             x = np.arange(len(part))
-            ax.errorbar(x - 0.1, part["observed"], yerr=1.96 * part["observed_se"], fmt="o",
-                        label="observed ±1.96 SE")
+            ax.errorbar(
+                x - 0.1,
+                part["observed"],
+                yerr=1.96 * part["observed_se"],
+                fmt="o",
+                label="observed ±1.96 SE",
+            )
             ax.plot(x + 0.1, part["simulated"], "s", label="simulated (fit)")
             ax.set_xticks(x, part["condition"], rotation=30, fontsize=7)
             ax.set_title(f"{measure}: {statistic}", fontsize=8)
@@ -49,13 +55,18 @@ def _markdown(frame: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def write_fit_report(result: FitResult, folder: Path, *, study: str, budget: int,
-                     wall_s: float) -> Path:
+def write_fit_report(
+    result: FitResult, folder: Path, *, study: str, budget: int, wall_s: float
+) -> Path:
     """Write ``fit.md`` and ``fit.png`` into ``folder``; the Markdown file."""
     folder.mkdir(parents=True, exist_ok=True)
     figure = _figure(result, folder)
-    params = pd.DataFrame([{"parameter": k, "estimate": v, "se": result.stderr.get(k, np.nan)}
-                           for k, v in result.estimate.items()])
+    params = pd.DataFrame(
+        [
+            {"parameter": k, "estimate": v, "se": result.stderr.get(k, np.nan)}
+            for k, v in result.estimate.items()
+        ]
+    )
     parts = [
         f"# Fit of the simulated participant to {study}",
         "",
@@ -77,8 +88,11 @@ def write_fit_report(result: FitResult, folder: Path, *, study: str, budget: int
         "",
         f"![observed vs simulated]({figure.name})",
         "",
-        _markdown(result.moments[["condition", "measure", "statistic", "observed",
-                                  "observed_se", "simulated", "z"]]),
+        _markdown(
+            result.moments[
+                ["condition", "measure", "statistic", "observed", "observed_se", "simulated", "z"]
+            ]
+        ),
         "",
     ]
     if len(result.heldout):

@@ -38,8 +38,9 @@ __all__ = ["analyze_replicate", "power_table", "study_tables", "wilson_interval"
 POWER_COLUMNS = ["contrast", "measure", "n", "power", "power_lo", "power_hi"]
 
 
-def wilson_interval(successes: int, trials: int, *, z: float = 1.959963984540054
-                    ) -> tuple[float, float]:
+def wilson_interval(
+    successes: int, trials: int, *, z: float = 1.959963984540054
+) -> tuple[float, float]:
     """The Wilson score interval of a binomial proportion (95 % by default).
 
     Parameters
@@ -92,8 +93,9 @@ def wilson_interval(successes: int, trials: int, *, z: float = 1.959963984540054
     return lo, hi
 
 
-def study_tables(records: Sequence[Mapping[str, Any]], protocol: Protocol,
-                 measures: Sequence[str]) -> tuple[pd.DataFrame, pd.DataFrame]:
+def study_tables(
+    records: Sequence[Mapping[str, Any]], protocol: Protocol, measures: Sequence[str]
+) -> tuple[pd.DataFrame, pd.DataFrame]:
     """The long tables :func:`analysis.pipeline.analyze` takes, from participant records.
 
     Returns
@@ -111,16 +113,26 @@ def study_tables(records: Sequence[Mapping[str, Any]], protocol: Protocol,
                 continue
             for measure in measures:
                 value = trial.get(measure)
-                trial_rows.append((code, trial["condition"], trial["task"], trial["position"],
-                                   measure, math.nan if value is None else float(value)))
+                trial_rows.append(
+                    (
+                        code,
+                        trial["condition"],
+                        trial["task"],
+                        trial["position"],
+                        measure,
+                        math.nan if value is None else float(value),
+                    )
+                )
         for condition, answers in record["answers"].items():
             for item_id, raw in answers.items():
                 item = items[item_id]
                 answer_rows.append((code, condition, item.scale, item_id, item.reverse, raw))
-    trials = pd.DataFrame(trial_rows, columns=["participant", "condition", "task", "trial",
-                                               "measure", "value"])
-    answers = pd.DataFrame(answer_rows, columns=["participant", "condition", "scale", "item",
-                                                 "reverse", "raw"])
+    trials = pd.DataFrame(
+        trial_rows, columns=["participant", "condition", "task", "trial", "measure", "value"]
+    )
+    answers = pd.DataFrame(
+        answer_rows, columns=["participant", "condition", "scale", "item", "reverse", "raw"]
+    )
     return trials, answers
 
 
@@ -130,14 +142,21 @@ def _pair_rows(measure: str, table: pd.DataFrame | None, alpha: float) -> list[d
         return rows
     for pair in table.itertuples(index=False):
         # A precedes B in protocol order; the contrast names the later condition first.
-        rows.append({"measure": measure, "contrast": f"{pair.B}-{pair.A}",
-                     "p": float(pair.p_corr), "effect": -float(pair.hedges),
-                     "significant": bool(pair.p_corr < alpha)})
+        rows.append(
+            {
+                "measure": measure,
+                "contrast": f"{pair.B}-{pair.A}",
+                "p": float(pair.p_corr),
+                "effect": -float(pair.hedges),
+                "significant": bool(pair.p_corr < alpha),
+            }
+        )
     return rows
 
 
-def analyze_replicate(records: Sequence[Mapping[str, Any]], protocol: Protocol,
-                      n: int) -> list[dict[str, Any]]:
+def analyze_replicate(
+    records: Sequence[Mapping[str, Any]], protocol: Protocol, n: int
+) -> list[dict[str, Any]]:
     """Every planned contrast of the study made of the first ``n`` participants of a replicate.
 
     Returns
@@ -152,24 +171,38 @@ def analyze_replicate(records: Sequence[Mapping[str, Any]], protocol: Protocol,
     trials, answers = study_tables(chosen, protocol, plan.measures)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # pingouin's and numpy's notes on degenerate cells
-        result = analyze(trials, order=list(protocol.condition_ids),
-                         measures=list(plan.measures), statistic=plan.aggregate_statistic,
-                         posthoc_test=plan.posthoc_test, correction=plan.correction,
-                         significance=plan.significance,
-                         questionnaire=answers if len(answers) else None,
-                         reliability_min=plan.reliability_min)
+        result = analyze(
+            trials,
+            order=list(protocol.condition_ids),
+            measures=list(plan.measures),
+            statistic=plan.aggregate_statistic,
+            posthoc_test=plan.posthoc_test,
+            correction=plan.correction,
+            significance=plan.significance,
+            questionnaire=answers if len(answers) else None,
+            reliability_min=plan.reliability_min,
+        )
     alpha = plan.significance
     rows: list[dict[str, Any]] = []
-    for anova, pairs, prefix in ((result.anova, result.posthoc, ""),
-                                 (result.scale_anova, result.scale_posthoc, "scale:")):
+    for anova, pairs, prefix in (
+        (result.anova, result.posthoc, ""),
+        (result.scale_anova, result.scale_posthoc, "scale:"),
+    ):
         key = "measure" if prefix == "" else "scale"
         tested = set()
         for row in anova.to_dict("records") if len(anova) else []:
             name = f"{prefix}{row[key]}"
             tested.add(row[key])
             p = float(row["p_gg"]) if np.isfinite(row["p_gg"]) else math.nan
-            rows.append({"measure": name, "contrast": "omnibus", "p": p,
-                         "effect": float(row["np2"]), "significant": bool(p < alpha)})
+            rows.append(
+                {
+                    "measure": name,
+                    "contrast": "omnibus",
+                    "p": p,
+                    "effect": float(row["np2"]),
+                    "significant": bool(p < alpha),
+                }
+            )
         for name, table in pairs.items():
             rows.extend(_pair_rows(f"{prefix}{name}", table, alpha))
     return rows
@@ -185,10 +218,16 @@ def power_table(analyses: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
     rows = []
     for analysis_ in analyses:
         for c in analysis_["contrasts"]:
-            rows.append((c["contrast"], c["measure"], int(analysis_["n"]),
-                         int(analysis_["replicate"]), bool(c["significant"])))
-    frame = pd.DataFrame(rows, columns=["contrast", "measure", "n", "replicate",
-                                        "significant"])
+            rows.append(
+                (
+                    c["contrast"],
+                    c["measure"],
+                    int(analysis_["n"]),
+                    int(analysis_["replicate"]),
+                    bool(c["significant"]),
+                )
+            )
+    frame = pd.DataFrame(rows, columns=["contrast", "measure", "n", "replicate", "significant"])
     if frame.empty:
         return pd.DataFrame(columns=POWER_COLUMNS)
     replicates = frame.groupby("n")["replicate"].nunique()
@@ -197,8 +236,16 @@ def power_table(analyses: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
         total = int(replicates[n])
         k = int(group["significant"].sum())
         lo, hi = wilson_interval(k, total)
-        out.append({"contrast": contrast, "measure": measure, "n": n, "power": k / total,
-                    "power_lo": lo, "power_hi": hi})
+        out.append(
+            {
+                "contrast": contrast,
+                "measure": measure,
+                "n": n,
+                "power": k / total,
+                "power_lo": lo,
+                "power_hi": hi,
+            }
+        )
     table = pd.DataFrame(out, columns=POWER_COLUMNS)
     order = {c: i for i, c in enumerate(dict.fromkeys(table["measure"]))}
     table["_m"] = table["measure"].map(order)

@@ -67,28 +67,36 @@ class QuietTicks:
     ticks_run: ClassVar[int] = 0
 
     @classmethod
-    def for_trial(cls, controller: TrialController,
-                  trace: list[tuple[float, np.ndarray, np.ndarray, bool]] | None = None,
-                  ) -> QuietTicks | None:
+    def for_trial(
+        cls,
+        controller: TrialController,
+        trace: list[tuple[float, np.ndarray, np.ndarray, bool]] | None = None,
+    ) -> QuietTicks | None:
         """The fast path of a started trial, or ``None`` where it does not apply."""
         devices = controller.devices
         robot, participant = devices.robot, devices.participant
-        if not (isinstance(controller.clock, VirtualClock)
-                and not controller.messages.keeps_ticks
-                and participant is not None
-                and type(robot) is KinematicRobot and robot.on_own_time_base
-                and type(controller.sa) is SharedAutonomy):
+        if not (
+            isinstance(controller.clock, VirtualClock)
+            and not controller.messages.keeps_ticks
+            and participant is not None
+            and type(robot) is KinematicRobot
+            and robot.on_own_time_base
+            and type(controller.sa) is SharedAutonomy
+        ):
             return None
         return cls(controller, robot, trace)
 
     @classmethod
-    def tracing(cls, trace: list[tuple[float, np.ndarray, np.ndarray, bool]]
-                ) -> FastPathFactory:
+    def tracing(cls, trace: list[tuple[float, np.ndarray, np.ndarray, bool]]) -> FastPathFactory:
         """A factory like :meth:`for_trial` whose fast paths append their ticks to ``trace``."""
         return lambda controller: cls.for_trial(controller, trace)
 
-    def __init__(self, controller: TrialController, robot: KinematicRobot,
-                 trace: list[tuple[float, np.ndarray, np.ndarray, bool]] | None = None) -> None:
+    def __init__(
+        self,
+        controller: TrialController,
+        robot: KinematicRobot,
+        trace: list[tuple[float, np.ndarray, np.ndarray, bool]] | None = None,
+    ) -> None:
         self.controller = c = controller
         self._trace = trace
         task, sa = c.task, c.sa
@@ -111,14 +119,17 @@ class QuietTicks:
         fc[kernel.F_DT] = setting.dt_s
         fc[kernel.F_MAX_LINEAR] = limits.max_linear_speed_mps
         fc[kernel.F_MAX_ANGULAR] = limits.max_angular_speed_radps
-        fc[kernel.F_LO:kernel.F_LO + 3] = limits.workspace_min
-        fc[kernel.F_HI:kernel.F_HI + 3] = limits.workspace_max
+        fc[kernel.F_LO : kernel.F_LO + 3] = limits.workspace_min
+        fc[kernel.F_HI : kernel.F_HI + 3] = limits.workspace_max
         fc[kernel.F_ORIENTATION_WEIGHT] = geometry.orientation_weight
         fc[kernel.F_START_DISTANCE] = geometry.start_distance
         ic = self._ic = np.zeros(kernel.N_INT, dtype=np.int64)
         ic[kernel.I_PERIOD_NS], ic[kernel.I_START_NS] = setting.period_ns, c.start_ns
-        ic[kernel.I_LAYOUT] = {"position": kernel.LAYOUT_POSITION, "pose": kernel.LAYOUT_POSE,
-                               "selected": kernel.LAYOUT_SELECTED}[geometry.layout]
+        ic[kernel.I_LAYOUT] = {
+            "position": kernel.LAYOUT_POSITION,
+            "pose": kernel.LAYOUT_POSE,
+            "selected": kernel.LAYOUT_SELECTED,
+        }[geometry.layout]
         ic[kernel.I_MOVING] = task.moving_goals
         ic[kernel.I_LOOKAHEAD] = geometry.lookahead_steps
         ic[kernel.I_ROBOT_DT_NS] = round(setting.dt_s * 1e9)
@@ -132,8 +143,12 @@ class QuietTicks:
             fc[kernel.F_FORGET_COVERED] = geometry.forget_covered_m
         self._select, self._scale = geometry.select, geometry.command_scale
         self._final = geometry.final_target
-        if (geometry.dense is not None and geometry.dense_flat is not None
-                and geometry.dense_sq is not None and geometry.dense_last is not None):
+        if (
+            geometry.dense is not None
+            and geometry.dense_flat is not None
+            and geometry.dense_sq is not None
+            and geometry.dense_last is not None
+        ):
             self._dense, self._dense_flat = geometry.dense, geometry.dense_flat
             self._dense_sq, self._dense_last = geometry.dense_sq, geometry.dense_last
         else:
@@ -173,33 +188,61 @@ class QuietTicks:
         ic[kernel.I_FORGETTING] = kernel.FORGET_NONE if held.forgotten else self._forgetting
         p, q = self._p, self._q
         p[:], q[:] = state.position, state.orientation
-        self._log_belief[:], self._belief[:], self._goals[:] = (sa.log_belief, sa.belief,
-                                                                sa.goals)
+        self._log_belief[:], self._belief[:], self._goals[:] = (sa.log_belief, sa.belief, sa.goals)
         n, critical = kernel.stretch(
-            fc, ic, self._select, self._scale, self._final, held.a_h, p, q, self._log_belief,
-            self._belief, self._goals, self._dense, self._dense_flat, self._dense_sq,
-            self._dense_last, self._velocity, self._out_s, self._out_belief, self._out_taught,
-            self._out_critical)
+            fc,
+            ic,
+            self._select,
+            self._scale,
+            self._final,
+            held.a_h,
+            p,
+            q,
+            self._log_belief,
+            self._belief,
+            self._goals,
+            self._dense,
+            self._dense_flat,
+            self._dense_sq,
+            self._dense_last,
+            self._velocity,
+            self._out_s,
+            self._out_belief,
+            self._out_taught,
+            self._out_critical,
+        )
         if n:
             self._commit(scheduler, state, first_ns, n, critical)
         return n
 
-    def _commit(self, scheduler: FixedRateScheduler, state: KinematicState, first_ns: int,
-                n: int, critical: int) -> None:
+    def _commit(
+        self,
+        scheduler: FixedRateScheduler,
+        state: KinematicState,
+        first_ns: int,
+        n: int,
+        critical: int,
+    ) -> None:
         """Hand ``n`` quiet ticks' state back to the objects that own it."""
         c, ic = self.controller, self._ic
         x, y, z = self._p.tolist()
         qx, qy, qz, qw = self._q.tolist()
         vx, vy, vz, wx, wy, wz = self._velocity.tolist()
         orientation = (qx, qy, qz, qw)
-        self._robot.restore_kinematics(KinematicState(
-            (x, y, z), state.orientation if orientation == state.orientation else orientation,
-            int(ic[kernel.I_ROBOT_NS]), (vx, vy, vz, wx, wy, wz)))
+        self._robot.restore_kinematics(
+            KinematicState(
+                (x, y, z),
+                state.orientation if orientation == state.orientation else orientation,
+                int(ic[kernel.I_ROBOT_NS]),
+                (vx, vy, vz, wx, wy, wz),
+            )
+        )
         self._safety.note_command(int(ic[kernel.I_LAST_COMMAND_NS]), self._setting.dt_s)
         taught = self._out_taught[:n]
         if taught.any() or c.task.moving_goals:
-            self._sa.restore(self._log_belief, self._belief,
-                             self._goals if c.task.moving_goals else None)
+            self._sa.restore(
+                self._log_belief, self._belief, self._goals if c.task.moving_goals else None
+            )
         last_ns = scheduler.skip(n)
         for skipped in self._skipped:
             skipped(last_ns)
@@ -208,5 +251,11 @@ class QuietTicks:
         trace, period = self._trace, self._setting.period_ns
         if trace is not None:
             for k in range(n):
-                trace.append(((first_ns + k * period - c.start_ns) / 1e9, self._out_s[k].copy(),
-                              self._out_belief[k].copy(), bool(self._out_critical[k])))
+                trace.append(
+                    (
+                        (first_ns + k * period - c.start_ns) / 1e9,
+                        self._out_s[k].copy(),
+                        self._out_belief[k].copy(),
+                        bool(self._out_critical[k]),
+                    )
+                )

@@ -24,17 +24,30 @@ def direction_table(effects: pd.DataFrame) -> pd.DataFrame:
     significant_positive, significant_negative`` (fractions of replicates whose effect,
     X − Y, was significant and > 0, or < 0).
     """
-    columns = ["contrast", "measure", "n", "mean_effect", "significant_positive",
-               "significant_negative"]
+    columns = [
+        "contrast",
+        "measure",
+        "n",
+        "mean_effect",
+        "significant_positive",
+        "significant_negative",
+    ]
     pairs = effects[effects["contrast"] != "omnibus"] if not effects.empty else effects
     if pairs.empty:
         return pd.DataFrame(columns=columns)
     signed = pairs.assign(
         significant_positive=pairs["significant"].astype(bool) & (pairs["effect"] > 0),
-        significant_negative=pairs["significant"].astype(bool) & (pairs["effect"] < 0))
-    table = signed.groupby(["contrast", "measure", "n"], sort=False).agg(
-        mean_effect=("effect", "mean"), significant_positive=("significant_positive", "mean"),
-        significant_negative=("significant_negative", "mean")).reset_index()
+        significant_negative=pairs["significant"].astype(bool) & (pairs["effect"] < 0),
+    )
+    table = (
+        signed.groupby(["contrast", "measure", "n"], sort=False)
+        .agg(
+            mean_effect=("effect", "mean"),
+            significant_positive=("significant_positive", "mean"),
+            significant_negative=("significant_negative", "mean"),
+        )
+        .reset_index()
+    )
     return table[columns]
 
 
@@ -46,16 +59,31 @@ def balance_table(power: pd.DataFrame, cycle: int) -> pd.DataFrame:
     previous ``n``, per added participant).
     """
     if power.empty:
-        return pd.DataFrame(columns=["n", "balanced", "full_cycles", "extra_participants",
-                                     "mean_power", "power_gain_per_participant"])
+        return pd.DataFrame(
+            columns=[
+                "n",
+                "balanced",
+                "full_cycles",
+                "extra_participants",
+                "mean_power",
+                "power_gain_per_participant",
+            ]
+        )
     mean = power.groupby("n")["power"].mean()
     rows, previous = [], None
     for n, value in mean.items():
         n = int(n)
         gain: float | None = None if previous is None else (value - previous[1]) / (n - previous[0])
-        rows.append({"n": n, "balanced": n % cycle == 0, "full_cycles": n // cycle,
-                     "extra_participants": n % cycle, "mean_power": value,
-                     "power_gain_per_participant": gain})
+        rows.append(
+            {
+                "n": n,
+                "balanced": n % cycle == 0,
+                "full_cycles": n // cycle,
+                "extra_participants": n % cycle,
+                "mean_power": value,
+                "power_gain_per_participant": gain,
+            }
+        )
         previous = (n, value)
     return pd.DataFrame(rows)
 
@@ -78,16 +106,22 @@ def _power_figure(power: pd.DataFrame, folder: Path) -> Any:
         for contrast, g in part.groupby("contrast", sort=False):
             below = (g["power"] - g["power_lo"]).clip(lower=0.0)
             above = (g["power_hi"] - g["power"]).clip(lower=0.0)
-            ax.errorbar(g["n"], g["power"], yerr=[below, above],
-                        marker="o", capsize=2, label=contrast,
-                        linewidth=2.2 if contrast == "omnibus" else 1.0)
+            ax.errorbar(
+                g["n"],
+                g["power"],
+                yerr=[below, above],
+                marker="o",
+                capsize=2,
+                label=contrast,
+                linewidth=2.2 if contrast == "omnibus" else 1.0,
+            )
         ax.axhline(0.8, color="grey", linestyle=":", linewidth=1)
         ax.set_ylim(-0.02, 1.02)
         ax.set_title(measure, fontsize=9)
         ax.set_xlabel("participants (N)")
         ax.set_ylabel("power")
         ax.legend(fontsize=6)
-    for ax in list(axes.flat)[len(measures):]:
+    for ax in list(axes.flat)[len(measures) :]:
         ax.set_visible(False)
     fig.tight_layout()
     fig.savefig(folder / "power.png", dpi=110)
@@ -113,7 +147,7 @@ def _effects_figure(effects: pd.DataFrame, folder: Path) -> Any:
         ax.set_title(f"{measure} (N = {n})", fontsize=9)
         ax.set_xlabel("Hedges' g (X − Y)")
         ax.tick_params(axis="y", labelsize=7)
-    for ax in list(axes.flat)[len(measures):]:
+    for ax in list(axes.flat)[len(measures) :]:
         ax.set_visible(False)
     fig.tight_layout()
     fig.savefig(folder / "effects.png", dpi=110)
@@ -124,9 +158,17 @@ def _table(frame: pd.DataFrame) -> str:
     return frame.to_html(index=False, float_format=lambda x: f"{x:.3g}", border=0)
 
 
-def write_report(folder: Path, protocol: Protocol, power: pd.DataFrame, effects: pd.DataFrame,
-                 dry_run: pd.DataFrame, *, cycle: int, manifest: Mapping[str, Any],
-                 cpu_s_per_participant: float) -> Path:
+def write_report(
+    folder: Path,
+    protocol: Protocol,
+    power: pd.DataFrame,
+    effects: pd.DataFrame,
+    dry_run: pd.DataFrame,
+    *,
+    cycle: int,
+    manifest: Mapping[str, Any],
+    cpu_s_per_participant: float,
+) -> Path:
     """Write ``power.png``, ``effects.png`` and ``report.html`` into ``folder``; the report."""
     import matplotlib
 
@@ -164,22 +206,28 @@ def write_report(folder: Path, protocol: Protocol, power: pd.DataFrame, effects:
         parts.append(f"<img src='data:image/png;base64,{figures[0]}' style='max-width:100%'>")
         parts.append("<h2>Estimated effect sizes at the largest N</h2>")
         parts.append(f"<img src='data:image/png;base64,{figures[1]}' style='max-width:100%'>")
-    parts += ["<h2>Power table</h2>", _table(power),
-              "<h2>Which way the significant effects went</h2>",
-              "<p>Power counts p &lt; α in either direction. Here each pair contrast's "
-              "replicates are split by the sign of the estimated effect (X − Y, Hedges' g): a "
-              "contrast that is powered only in the direction opposite to the hypothesis "
-              "shows as <code>significant_negative</code> or <code>significant_positive"
-              "</code> where the other was expected.</p>", _table(direction_table(effects)),
-              f"<h2>Counterbalancing: N against a full cycle of {cycle} orders</h2>",
-              "<p>An N that is not a multiple of the cycle leaves some orders more frequent "
-              "than others. The simulated participant has no carry-over between conditions "
-              "(no learning or fatigue across blocks), so in simulation the extra "
-              "participants only add power (the gain per participant below); the cost of the "
-              "order confound an unbalanced N adds in real data is not in the model and is "
-              "not estimated here.</p>", _table(balance),
-              "<h2>Dry run: per task and condition</h2>", _table(dry_run),
-              "</body></html>"]
+    parts += [
+        "<h2>Power table</h2>",
+        _table(power),
+        "<h2>Which way the significant effects went</h2>",
+        "<p>Power counts p &lt; α in either direction. Here each pair contrast's "
+        "replicates are split by the sign of the estimated effect (X − Y, Hedges' g): a "
+        "contrast that is powered only in the direction opposite to the hypothesis "
+        "shows as <code>significant_negative</code> or <code>significant_positive"
+        "</code> where the other was expected.</p>",
+        _table(direction_table(effects)),
+        f"<h2>Counterbalancing: N against a full cycle of {cycle} orders</h2>",
+        "<p>An N that is not a multiple of the cycle leaves some orders more frequent "
+        "than others. The simulated participant has no carry-over between conditions "
+        "(no learning or fatigue across blocks), so in simulation the extra "
+        "participants only add power (the gain per participant below); the cost of the "
+        "order confound an unbalanced N adds in real data is not in the model and is "
+        "not estimated here.</p>",
+        _table(balance),
+        "<h2>Dry run: per task and condition</h2>",
+        _table(dry_run),
+        "</body></html>",
+    ]
     report = folder / "report.html"
     report.write_text("\n".join(parts), "utf-8")
     return report

@@ -48,17 +48,22 @@ def check_manifest(folder: Path, manifest: Mapping[str, Any]) -> bool:
     wanted = json.loads(json.dumps(dict(manifest)))
     if path.is_file():
         found = json.loads(path.read_text("utf-8"))
-        differ = sorted(k for k in (set(found) | set(wanted)) - DESCRIPTIVE_KEYS
-                        if found.get(k) != wanted.get(k))
+        differ = sorted(
+            k
+            for k in (set(found) | set(wanted)) - DESCRIPTIVE_KEYS
+            if found.get(k) != wanted.get(k)
+        )
         if differ:
-            shown = "; ".join(f"{k}: {found.get(k)!r} there, {wanted.get(k)!r} now"
-                              for k in differ)
-            raise SimError(f"{folder} holds a run with other arguments ({shown}); rerun with "
-                           f"the same arguments to resume it, or give a new --out")
+            shown = "; ".join(f"{k}: {found.get(k)!r} there, {wanted.get(k)!r} now" for k in differ)
+            raise SimError(
+                f"{folder} holds a run with other arguments ({shown}); rerun with "
+                f"the same arguments to resume it, or give a new --out"
+            )
         return True
     if any(folder.iterdir()):
-        raise SimError(f"{folder} is not empty and holds no {MANIFEST}; give a new or empty "
-                       f"--out folder")
+        raise SimError(
+            f"{folder} is not empty and holds no {MANIFEST}; give a new or empty --out folder"
+        )
     path.write_text(json.dumps(wanted, indent=2, sort_keys=True) + "\n", "utf-8")
     return False
 

@@ -80,54 +80,77 @@ def default_out(protocol_id: str, now: datetime | None = None) -> Path:
 def _participant_counts(participants: Sequence[int], protocol: Protocol) -> list[int]:
     counts = sorted(set(int(n) for n in participants))
     if not counts or counts[0] < 2:
-        raise SimError(f"--participants needs counts of at least 2 (a repeated-measures "
-                       f"ANOVA needs 2 participants); got {list(participants)}")
+        raise SimError(
+            f"--participants needs counts of at least 2 (a repeated-measures "
+            f"ANOVA needs 2 participants); got {list(participants)}"
+        )
     return counts
 
 
-def _recorded_keys(seed: int, replicates: int, participants: int, k: int
-                   ) -> set[tuple[int, int]]:
+def _recorded_keys(seed: int, replicates: int, participants: int, k: int) -> set[tuple[int, int]]:
     """The ``k`` participants kept as MCAP files, drawn from the design's seed."""
     if k <= 0:
         return set()
     keys = [(r, i) for r in range(replicates) for i in range(participants)]
-    chosen = component_rng(seed, "design", "record").choice(len(keys), min(k, len(keys)),
-                                                            replace=False)
+    chosen = component_rng(seed, "design", "record").choice(
+        len(keys), min(k, len(keys)), replace=False
+    )
     return {keys[int(j)] for j in chosen}
 
 
 def dry_run_table(records: Sequence[dict[str, Any]], protocol: Protocol) -> pd.DataFrame:
     """Per task and condition: trial durations, prompts and critical-state frequency."""
-    rows = [{**t, "participant": r["code"], "replicate": r["replicate"]}
-            for r in records for t in r["trials"] if not t["practice"]]
-    columns = ["task", "condition", "trials", "duration_mean_s", "duration_sd_s",
-               "duration_max_s", "time_limit_reached", "prompts_per_trial",
-               "critical_fraction"]
+    rows = [
+        {**t, "participant": r["code"], "replicate": r["replicate"]}
+        for r in records
+        for t in r["trials"]
+        if not t["practice"]
+    ]
+    columns = [
+        "task",
+        "condition",
+        "trials",
+        "duration_mean_s",
+        "duration_sd_s",
+        "duration_max_s",
+        "time_limit_reached",
+        "prompts_per_trial",
+        "critical_fraction",
+    ]
     if not rows:
         return pd.DataFrame(columns=columns)
     frame = pd.DataFrame(rows)
     out = []
     for (task, condition), g in frame.groupby(["task", "condition"], sort=False):
-        out.append({
-            "task": task, "condition": condition, "trials": len(g),
-            "duration_mean_s": g["duration_s"].mean(), "duration_sd_s": g["duration_s"].std(),
-            "duration_max_s": g["duration_s"].max(),
-            "time_limit_reached": int((g["end_reason"] == "time_limit").sum()),
-            "prompts_per_trial": g["prompt_count"].mean(),
-            "critical_fraction": g["critical_ticks"].sum() / max(int(g["ticks"].sum()), 1)})
+        out.append(
+            {
+                "task": task,
+                "condition": condition,
+                "trials": len(g),
+                "duration_mean_s": g["duration_s"].mean(),
+                "duration_sd_s": g["duration_s"].std(),
+                "duration_max_s": g["duration_s"].max(),
+                "time_limit_reached": int((g["end_reason"] == "time_limit").sum()),
+                "prompts_per_trial": g["prompt_count"].mean(),
+                "critical_fraction": g["critical_ticks"].sum() / max(int(g["ticks"].sum()), 1),
+            }
+        )
     table = pd.DataFrame(out, columns=columns)
     tasks = {t: i for i, t in enumerate(protocol.task_ids)}
     conditions = {c: i for i, c in enumerate(protocol.condition_ids)}
-    return table.sort_values(["task", "condition"], key=lambda s: s.map(
-        tasks if s.name == "task" else conditions)).reset_index(drop=True)
+    return table.sort_values(
+        ["task", "condition"], key=lambda s: s.map(tasks if s.name == "task" else conditions)
+    ).reset_index(drop=True)
 
 
 def effects_table(analyses: Sequence[dict[str, Any]]) -> pd.DataFrame:
     """Every replicate's estimated effect and p per contrast and ``n`` (``effects.csv``)."""
-    rows = [{"replicate": a["replicate"], "n": a["n"], **c} for a in analyses
-            for c in a["contrasts"]]
-    return pd.DataFrame(rows, columns=["replicate", "n", "measure", "contrast", "effect", "p",
-                                       "significant"])
+    rows = [
+        {"replicate": a["replicate"], "n": a["n"], **c} for a in analyses for c in a["contrasts"]
+    ]
+    return pd.DataFrame(
+        rows, columns=["replicate", "n", "measure", "contrast", "effect", "p", "significant"]
+    )
 
 
 def simulate(
@@ -189,9 +212,13 @@ def simulate(
     largest = counts[-1]
     folder = require_folder(Path(out) if out is not None else default_out(protocol.id))
     manifest = {
-        "protocol_id": protocol.id, "protocol_sha256": protocol.sha256,
-        "participants": counts, "replicates": replicates, "seed": seed,
-        "sim_params_sha256": params_sha256, "record": record,
+        "protocol_id": protocol.id,
+        "protocol_sha256": protocol.sha256,
+        "participants": counts,
+        "replicates": replicates,
+        "seed": seed,
+        "sim_params_sha256": params_sha256,
+        "record": record,
         "labkit_version": labkit.__version__,
         # Where the run started; each recorded trial file holds its own worker's.
         "numeric_environment": numeric_environment(),
@@ -201,13 +228,17 @@ def simulate(
     participants_log = JsonLines(folder / "participants.jsonl")
     analyses_log = JsonLines(folder / "analyses.jsonl")
     records: dict[tuple[int, int], dict[str, Any]] = {
-        (r["replicate"], r["index"]): r for r in participants_log}
+        (r["replicate"], r["index"]): r for r in participants_log
+    }
     analysed = {(a["replicate"], a["n"]) for a in analyses_log}
     recorded = _recorded_keys(seed, replicates, largest, record)
     recordings = str(folder / "recordings")
-    tasks = [ParticipantTask(text, simulated, seed, r, i,
-                             recordings if (r, i) in recorded else None)
-             for r in range(replicates) for i in range(largest) if (r, i) not in records]
+    tasks = [
+        ParticipantTask(text, simulated, seed, r, i, recordings if (r, i) in recorded else None)
+        for r in range(replicates)
+        for i in range(largest)
+        if (r, i) not in records
+    ]
     resumed = len(records)
     total = replicates * largest
 
@@ -217,8 +248,13 @@ def simulate(
             return
         for n in counts:
             if (replicate, n) not in analysed:
-                analyses_log.append({"replicate": replicate, "n": n,
-                                     "contrasts": analyze_replicate(batch, protocol, n)})
+                analyses_log.append(
+                    {
+                        "replicate": replicate,
+                        "n": n,
+                        "contrasts": analyze_replicate(batch, protocol, n),
+                    }
+                )
                 analysed.add((replicate, n))
 
     for replicate in range(replicates):  # finish what an interrupted run had simulated
@@ -245,15 +281,26 @@ def simulate(
     dry = dry_run_table(ordered, protocol)
     dry.to_csv(folder / "dry_run.csv", index=False)
     cpu = sum(float(r.get("cpu_s", 0.0)) for r in ordered) / max(len(ordered), 1)
-    result = SimulationResult(folder, power, dry, len(tasks), resumed,
-                              time.perf_counter() - started, cpu)
+    result = SimulationResult(
+        folder, power, dry, len(tasks), resumed, time.perf_counter() - started, cpu
+    )
     if report:
         from labkit.design.report import write_report
 
-        cycle = cycle_length(len(protocol.counterbalancing.conditions or protocol.condition_ids),
-                             protocol.counterbalancing.scheme)
-        result.report = write_report(folder, protocol, power, effects, dry, cycle=cycle,
-                                     manifest=manifest, cpu_s_per_participant=cpu)
+        cycle = cycle_length(
+            len(protocol.counterbalancing.conditions or protocol.condition_ids),
+            protocol.counterbalancing.scheme,
+        )
+        result.report = write_report(
+            folder,
+            protocol,
+            power,
+            effects,
+            dry,
+            cycle=cycle,
+            manifest=manifest,
+            cpu_s_per_participant=cpu,
+        )
     return result
 
 

@@ -30,8 +30,14 @@ from labkit.study.simulated_session import run_simulated_session
 __all__ = ["ParticipantTask", "participant_code", "run_participant_task", "task_seed"]
 
 #: The trial-loop measures a task keeps per trial (``TrialResult.metrics`` keys).
-TRIAL_MEASURES = ("interaction_time_s", "final_belief_true_goal", "teaching_efficiency",
-                  "distractor_score", "prompt_count", "distance_to_goal_m")
+TRIAL_MEASURES = (
+    "interaction_time_s",
+    "final_belief_true_goal",
+    "teaching_efficiency",
+    "distractor_score",
+    "prompt_count",
+    "distance_to_goal_m",
+)
 
 _PROTOCOLS: dict[str, Protocol] = {}
 
@@ -131,35 +137,66 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
 
             folder = Path(task.record_dir)
             folder.mkdir(parents=True, exist_ok=True)
-            name = (f"r{task.replicate:04d}_{code}_p{position:02d}_{planned.condition}_"
-                    f"{planned.task}.mcap")
+            name = (
+                f"r{task.replicate:04d}_{code}_p{position:02d}_{planned.condition}_"
+                f"{planned.task}.mcap"
+            )
             path = folder / name
             if path.exists():  # a rerun of a task killed mid-trial: its file starts afresh
                 os.remove(path)
-            inner = TrialRecorder(path, metadata={
-                "study": f"{protocol.id} design, replicate {task.replicate}",
-                "participant": code, "session": 1, "trial": position,
-                "protocol_sha256": protocol.sha256, "seed": seed,
-                "replicate": task.replicate, "condition": planned.condition,
-                "task": planned.task, "clock": "virtual", "practice": planned.practice})
+            inner = TrialRecorder(
+                path,
+                metadata={
+                    "study": f"{protocol.id} design, replicate {task.replicate}",
+                    "participant": code,
+                    "session": 1,
+                    "trial": position,
+                    "protocol_sha256": protocol.sha256,
+                    "seed": seed,
+                    "replicate": task.replicate,
+                    "condition": planned.condition,
+                    "task": planned.task,
+                    "clock": "virtual",
+                    "practice": planned.practice,
+                },
+            )
         counters[position] = recorder = CountingRecorder(inner)
         return recorder
 
     # Quiet ticks run compiled where they apply (not while recording every tick).
     session = run_simulated_session(
-        protocol, order, task.simulated, enrolment_index=task.index, seed=seed, code=code,
-        recorder_for=recorder_for, fast_path=QuietTicks.for_trial if task.quiet_ticks else None)
+        protocol,
+        order,
+        task.simulated,
+        enrolment_index=task.index,
+        seed=seed,
+        code=code,
+        recorder_for=recorder_for,
+        fast_path=QuietTicks.for_trial if task.quiet_ticks else None,
+    )
     trials = []
     for trial in session.trials:
         result = trial.result
         row: dict[str, Any] = {
-            "position": trial.position, "block": trial.block, "condition": trial.condition,
-            "task": trial.task, "practice": trial.practice, "end_reason": result.end_reason,
-            "ticks": result.ticks, "duration_s": result.duration_s,
+            "position": trial.position,
+            "block": trial.block,
+            "condition": trial.condition,
+            "task": trial.task,
+            "practice": trial.practice,
+            "end_reason": result.end_reason,
+            "ticks": result.ticks,
+            "duration_s": result.duration_s,
             "critical_ticks": counters[trial.position].critical_ticks,
         }
         row.update({m: result.metrics.get(m) for m in TRIAL_MEASURES})
         trials.append(row)
-    return {"replicate": task.replicate, "index": task.index, "code": code, "seed": seed,
-            "order": list(order), "trials": trials, "answers": session.answers,
-            "cpu_s": time.process_time() - cpu_start}
+    return {
+        "replicate": task.replicate,
+        "index": task.index,
+        "code": code,
+        "seed": seed,
+        "order": list(order),
+        "trials": trials,
+        "answers": session.answers,
+        "cpu_s": time.process_time() - cpu_start,
+    }

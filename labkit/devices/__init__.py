@@ -16,17 +16,31 @@ from __future__ import annotations
 
 from labkit._lazy import lazy_exports
 
-_SOURCES = {name: f"labkit.devices.{module}" for name, module in {
-    "make_robot": "robot", "Pose": "robot", "RobotState": "robot", "SafetyLimits": "robot",
-    "JoystickDevice": "inputs", "JoystickReading": "inputs", "PointerDevice": "inputs",
-    "JoystickMapping": "joystick_mapping", "PygameJoystick": "joystick",
-    "KeyboardJoystick": "keyboard", "PygameMouse": "mouse",
-    "DistractorGame": "distractor", "DistractorScreen": "distractor",
-    "ScreenProcess": "distractor",
-    "Wristband": "wristband", "SimulatedWristband": "wristband",
-    "ARSink": "ar_sink", "SimulatedHeadset": "ar_sink",
-    "GuiView": "views", "HapticCue": "views",
-}.items()}
+_SOURCES = {
+    name: f"labkit.devices.{module}"
+    for name, module in {
+        "make_robot": "robot",
+        "Pose": "robot",
+        "RobotState": "robot",
+        "SafetyLimits": "robot",
+        "JoystickDevice": "inputs",
+        "JoystickReading": "inputs",
+        "PointerDevice": "inputs",
+        "JoystickMapping": "joystick_mapping",
+        "PygameJoystick": "joystick",
+        "KeyboardJoystick": "keyboard",
+        "PygameMouse": "mouse",
+        "DistractorGame": "distractor",
+        "DistractorScreen": "distractor",
+        "ScreenProcess": "distractor",
+        "Wristband": "wristband",
+        "SimulatedWristband": "wristband",
+        "ARSink": "ar_sink",
+        "SimulatedHeadset": "ar_sink",
+        "GuiView": "views",
+        "HapticCue": "views",
+    }.items()
+}
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
 __all__ = sorted(_SOURCES)

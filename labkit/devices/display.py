@@ -33,9 +33,11 @@ __all__ = ["HEADLESS_DRIVERS", "DisplayCheck", "find_display"]
 
 #: SDL video drivers that open windows no one can see.
 HEADLESS_DRIVERS = frozenset({"dummy", "offscreen"})
-_HOW = ("a session with a person needs the distractor window on a real display (an X or "
-        "Wayland desktop, or Xvfb for a test); only simulated participants run without one "
-        "(--participant sim)")
+_HOW = (
+    "a session with a person needs the distractor window on a real display (an X or "
+    "Wayland desktop, or Xvfb for a test); only simulated participants run without one "
+    "(--participant sim)"
+)
 
 
 @dataclass(frozen=True)
@@ -60,27 +62,33 @@ def _answers(address: str | tuple[str, int], family: int) -> bool:
 def _x11(display: str) -> DisplayCheck:
     match = re.fullmatch(r"(?P<host>[^:]*):(?P<number>\d+)(\.\d+)?", display)
     if match is None:
-        return DisplayCheck(False, "x11", f"DISPLAY={display!r} is not an X display name "
-                                          f"(expected :N or host:N); {_HOW}")
+        return DisplayCheck(
+            False,
+            "x11",
+            f"DISPLAY={display!r} is not an X display name (expected :N or host:N); {_HOW}",
+        )
     host, number = match["host"], int(match["number"])
     if host in ("", "unix"):
         path = f"/tmp/.X11-unix/X{number}"
         if _answers(path, socket.AF_UNIX):
             return DisplayCheck(True, "x11", f"X display {display} ({path} answers)")
-        return DisplayCheck(False, "x11", f"DISPLAY={display} but no X server answers on "
-                                          f"{path}; {_HOW}")
+        return DisplayCheck(
+            False, "x11", f"DISPLAY={display} but no X server answers on {path}; {_HOW}"
+        )
     if _answers((host or "localhost", 6000 + number), socket.AF_INET):
         return DisplayCheck(True, "x11", f"X display {display} (TCP port {6000 + number})")
-    return DisplayCheck(False, "x11", f"DISPLAY={display} but no X server answers on "
-                                      f"{host}:{6000 + number}; {_HOW}")
+    return DisplayCheck(
+        False, "x11", f"DISPLAY={display} but no X server answers on {host}:{6000 + number}; {_HOW}"
+    )
 
 
 def _wayland(name: str, env: Mapping[str, str]) -> DisplayCheck:
     path = Path(name) if name.startswith("/") else Path(env.get("XDG_RUNTIME_DIR", "")) / name
     if _answers(str(path), socket.AF_UNIX):
         return DisplayCheck(True, "wayland", f"Wayland display {name} ({path} answers)")
-    return DisplayCheck(False, "wayland", f"WAYLAND_DISPLAY={name} but {path} does not "
-                                          f"answer; {_HOW}")
+    return DisplayCheck(
+        False, "wayland", f"WAYLAND_DISPLAY={name} but {path} does not answer; {_HOW}"
+    )
 
 
 def find_display(env: Mapping[str, str] | None = None) -> DisplayCheck:
@@ -88,8 +96,12 @@ def find_display(env: Mapping[str, str] | None = None) -> DisplayCheck:
     env = os.environ if env is None else env
     driver = env.get("SDL_VIDEODRIVER", "").strip().lower()
     if driver in HEADLESS_DRIVERS:
-        return DisplayCheck(False, driver, f"SDL_VIDEODRIVER={driver} draws into a window no one "
-                                           f"can see; unset it. {_HOW[0].upper()}{_HOW[1:]}")
+        return DisplayCheck(
+            False,
+            driver,
+            f"SDL_VIDEODRIVER={driver} draws into a window no one "
+            f"can see; unset it. {_HOW[0].upper()}{_HOW[1:]}",
+        )
     wayland = env.get("WAYLAND_DISPLAY", "")
     x_display = env.get("DISPLAY", "")
     if wayland and driver in ("", "wayland"):
@@ -98,5 +110,6 @@ def find_display(env: Mapping[str, str] | None = None) -> DisplayCheck:
             return found
     if x_display:
         return _x11(x_display)
-    return DisplayCheck(False, "none", f"no display: neither DISPLAY nor WAYLAND_DISPLAY is "
-                                       f"set; {_HOW}")
+    return DisplayCheck(
+        False, "none", f"no display: neither DISPLAY nor WAYLAND_DISPLAY is set; {_HOW}"
+    )

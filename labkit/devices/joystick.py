@@ -57,7 +57,11 @@ class PygameJoystick(EventDevice):
     """
 
     event_types: ClassVar[tuple[str, ...]] = (
-        "JOYAXISMOTION", "JOYBUTTONDOWN", "JOYBUTTONUP", "JOYDEVICEADDED", "JOYDEVICEREMOVED",
+        "JOYAXISMOTION",
+        "JOYBUTTONDOWN",
+        "JOYBUTTONUP",
+        "JOYDEVICEADDED",
+        "JOYDEVICEREMOVED",
     )
     #: What the trial loop records as the input's ``source``.
     source = "gamepad"
@@ -101,7 +105,8 @@ class PygameJoystick(EventDevice):
         pygame.joystick.init()
         found = [pygame.joystick.Joystick(i) for i in range(pygame.joystick.get_count())]
         wanted = [
-            j for j in found
+            j
+            for j in found
             if self.name_filter is None or self.name_filter.lower() in j.get_name().lower()
         ]
         if self.index >= len(wanted):

@@ -126,8 +126,7 @@ class JoystickMapping:
     rotation: tuple[AxisSpec, ...]
     mode_button: int | None
     stop_button: int
-    _tables: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = field(init=False,
-                                                                          repr=False)
+    _tables: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = field(init=False, repr=False)
     n_axes: int = field(init=False)
 
     def __post_init__(self) -> None:
@@ -148,12 +147,19 @@ class JoystickMapping:
         object.__setattr__(self, "n_axes", max(axes) + 1 if axes else 0)
 
     @classmethod
-    def from_protocol(cls, config: JoystickSpec, state: Sequence[str],
-                      max_speed: float) -> JoystickMapping:
+    def from_protocol(
+        cls, config: JoystickSpec, state: Sequence[str], max_speed: float
+    ) -> JoystickMapping:
         """Build from a protocol's ``JoystickConfig``, a task's state and ``max_speed``."""
-        return cls(tuple(state), float(max_speed), config.axis_deadband,
-                   tuple(config.translation), tuple(config.rotation), config.mode_button,
-                   config.stop_button)
+        return cls(
+            tuple(state),
+            float(max_speed),
+            config.axis_deadband,
+            tuple(config.translation),
+            tuple(config.rotation),
+            config.mode_button,
+            config.stop_button,
+        )
 
     @property
     def dim(self) -> int:
@@ -184,7 +190,8 @@ class JoystickMapping:
         if len(reading.axes) < self.n_axes:
             raise DeviceError(
                 f"the joystick reports {len(reading.axes)} axes but the protocol maps axis "
-                f"{self.n_axes - 1}; use a gamepad with more axes or change joystick.translation")
+                f"{self.n_axes - 1}; use a gamepad with more axes or change joystick.translation"
+            )
         raw = np.asarray(reading.axes, dtype=float)[axis]
         np.add.at(a, comp, gain * apply_deadband(raw, self.axis_deadband))
         norm = kernel.norm(a)
@@ -209,11 +216,11 @@ class JoystickMapping:
         axes[axis[first]] = np.where(r == 0.0, 0.0, np.sign(r) * (db + np.abs(r) * (1.0 - db)))
         return tuple(float(v) for v in axes)
 
-    def buttons_for(self, *, mode_pressed: bool = False, stop_pressed: bool = False
-                    ) -> tuple[bool, ...]:
+    def buttons_for(
+        self, *, mode_pressed: bool = False, stop_pressed: bool = False
+    ) -> tuple[bool, ...]:
         """A button tuple with the mode and/or stop button pressed."""
-        indices = [self.stop_button] + ([self.mode_button] if self.mode_button is not None
-                                        else [])
+        indices = [self.stop_button] + ([self.mode_button] if self.mode_button is not None else [])
         buttons = [False] * (max(indices) + 1)
         buttons[self.stop_button] = stop_pressed
         if self.mode_button is not None:

@@ -52,7 +52,16 @@ __all__ = ["GAMEPAD_AXES", "GAMEPAD_BUTTONS", "KeyboardJoystick"]
 GAMEPAD_AXES = ("left_x", "left_y", "right_x", "right_y", "left_trigger", "right_trigger")
 #: Button order of the same layout (``SDL_GameControllerButton``), the first eleven.
 GAMEPAD_BUTTONS = (
-    "a", "b", "x", "y", "back", "guide", "start", "left_stick", "right_stick", "left_shoulder",
+    "a",
+    "b",
+    "x",
+    "y",
+    "back",
+    "guide",
+    "start",
+    "left_stick",
+    "right_stick",
+    "left_shoulder",
     "right_shoulder",
 )
 

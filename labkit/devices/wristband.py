@@ -201,8 +201,9 @@ class SimulatedWristband(Wristband):
             due = now + self._timeout_ns
             self._push(due, WristbandEvent("timeout", cid, due))
             return cid
-        latency = round(self._latency_median_ns * float(
-            self._rng.lognormal(0.0, self._latency_spread)))
+        latency = round(
+            self._latency_median_ns * float(self._rng.lognormal(0.0, self._latency_spread))
+        )
         acked = now + latency
         if self._playing is not None:
             self._superseded.add(self._playing)

@@ -85,9 +85,15 @@ class SerialLink(Link):
 
     name = "wristband link"
 
-    def __init__(self, port: str, baud: int, handler: LinkHandler, *,
-                 reconnect_max_s: float = 2.0,
-                 refusals: tuple[type[Exception], ...] = ()) -> None:
+    def __init__(
+        self,
+        port: str,
+        baud: int,
+        handler: LinkHandler,
+        *,
+        reconnect_max_s: float = 2.0,
+        refusals: tuple[type[Exception], ...] = (),
+    ) -> None:
         self.port = port
         self.baud = baud
         self._handler = handler
@@ -213,13 +219,13 @@ class SerialLink(Link):
 
     def _open(self) -> serial.Serial:
         try:
-            port = serial.Serial(self.port, self.baud, timeout=0, write_timeout=1.0,
-                                 exclusive=True)
+            port = serial.Serial(self.port, self.baud, timeout=0, write_timeout=1.0, exclusive=True)
         except (serial.SerialException, OSError, ValueError) as error:
             raise WristbandError(
                 f"cannot open the wristband port {self.port}: {error}; check the path "
                 "(labkit wristband ping PORT), the cable or `rfcomm bind`, and that no other "
-                "program has it open") from None
+                "program has it open"
+            ) from None
         port.reset_input_buffer()
         return port
 

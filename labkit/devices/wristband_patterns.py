@@ -106,11 +106,14 @@ class PatternTable:
                 for step in p["steps"]:
                     steps.append((start, frozenset(int(m) for m in step["on"])))
                     start += int(step["ms"])
-                patterns[p["name"]] = Pattern(p["name"], bool(p["squeeze"]),
-                                              p.get("description", ""), tuple(steps), start)
+                patterns[p["name"]] = Pattern(
+                    p["name"], bool(p["squeeze"]), p.get("description", ""), tuple(steps), start
+                )
         except (ValueError, KeyError, TypeError) as error:
-            raise DeviceError(f"{source}: not a wristband pattern table ({error}); "
-                              "restore it from firmware/patterns.json") from error
+            raise DeviceError(
+                f"{source}: not a wristband pattern table ({error}); "
+                "restore it from firmware/patterns.json"
+            ) from error
         self.patterns = patterns
         self.source = source
         #: CRC-16/CCITT-FALSE of the file's bytes, as the firmware reports it in HELLO.
@@ -127,19 +130,23 @@ class PatternTable:
         try:
             return self.patterns[name]
         except KeyError:
-            raise DeviceError(f"no wristband pattern {name!r}; the table has "
-                              f"{', '.join(self.patterns)}") from None
+            raise DeviceError(
+                f"no wristband pattern {name!r}; the table has {', '.join(self.patterns)}"
+            ) from None
 
     def check_command(self, name: str, power: int, squeeze_ms: int, pattern_ms: int) -> None:
         """Raise a :class:`DeviceError` unless the firmware would accept this ``PLAY``."""
         self.pattern(name)
         duty_of_power(power, self.power_max)
         if not 0 <= squeeze_ms <= self.squeeze_max_on_ms:
-            raise DeviceError(f"squeeze must be 0..{self.squeeze_max_on_ms} ms (the squeeze "
-                              f"motor's hard maximum on-time), got {squeeze_ms} ms")
+            raise DeviceError(
+                f"squeeze must be 0..{self.squeeze_max_on_ms} ms (the squeeze "
+                f"motor's hard maximum on-time), got {squeeze_ms} ms"
+            )
         if not 0 <= pattern_ms <= self.pattern_max_ms:
-            raise DeviceError(f"a pattern lasts at most {self.pattern_max_ms} ms, "
-                              f"got {pattern_ms} ms")
+            raise DeviceError(
+                f"a pattern lasts at most {self.pattern_max_ms} ms, got {pattern_ms} ms"
+            )
 
     def timeline(self, name: str, *, squeeze_ms: int, pattern_ms: int) -> Timeline:
         """The outputs of ``PLAY name`` as the firmware's scheduler plays them (ms)."""
@@ -158,8 +165,9 @@ class PatternTable:
                 spans.append((start, end))
 
         add("tighten", 0, tight)
-        starts = [tight + s * length // p.nominal_ms if p.nominal_ms else tight
-                  for s, _ in p.steps] + [tight + length]
+        starts = [
+            tight + s * length // p.nominal_ms if p.nominal_ms else tight for s, _ in p.steps
+        ] + [tight + length]
         for k, (_, motors) in enumerate(p.steps):
             for m in sorted(motors):
                 add(f"m{m}", starts[k], starts[k + 1])

@@ -74,8 +74,10 @@ def parse_port_spec(spec: str) -> tuple[str, int]:
     if not at:
         return spec, DEFAULT_BAUD
     if not port or not baud.isdigit() or int(baud) <= 0:
-        raise WristbandError(f"wristband port {spec!r}: expected PORT or PORT@BAUD "
-                             "(e.g. /dev/rfcomm0 or /dev/ttyUSB0@115200)")
+        raise WristbandError(
+            f"wristband port {spec!r}: expected PORT or PORT@BAUD "
+            "(e.g. /dev/rfcomm0 or /dev/ttyUSB0@115200)"
+        )
     return port, int(baud)
 
 
@@ -143,8 +145,9 @@ class _Exchange:
             if cid < 0:
                 session.stop(now)
             else:
-                session.play(cid, pattern, power, squeeze_ms, pattern_ms, queued_ns=queued_ns,
-                             now_ns=now)
+                session.play(
+                    cid, pattern, power, squeeze_ms, pattern_ms, queued_ns=queued_ns, now_ns=now
+                )
 
     def _publish(self) -> None:
         session = self.session
@@ -211,8 +214,10 @@ class SerialWristband(Wristband):
         self.baud = baud
         self._clock: Clock = clock if clock is not None else WallClock()
         if self._clock.virtual:
-            raise WristbandError("a serial wristband plays in real time: its heartbeat and "
-                                 "timeouts need a wall clock (or use SimulatedWristband)")
+            raise WristbandError(
+                "a serial wristband plays in real time: its heartbeat and "
+                "timeouts need a wall clock (or use SimulatedWristband)"
+            )
         self.table = table if table is not None else PatternTable.load()
         self.squeeze_ms = round(squeeze_s * 1000)
         self.pattern_ms = round(pattern_s * 1000)
@@ -220,11 +225,22 @@ class SerialWristband(Wristband):
         # A bad setting is an error now, not a refused frame later.
         self.table.check_command("off", power, self.squeeze_ms, self.pattern_ms)
         self._session = WristbandSession(
-            self.table, port=port, baud=baud, connect_timeout_s=connect_timeout_s,
-            ack_timeout_s=ack_timeout_s, heartbeat_s=heartbeat_s, silence_s=silence_s)
+            self.table,
+            port=port,
+            baud=baud,
+            connect_timeout_s=connect_timeout_s,
+            ack_timeout_s=ack_timeout_s,
+            heartbeat_s=heartbeat_s,
+            silence_s=silence_s,
+        )
         self._exchange = _Exchange(self._session, self._clock)
-        self._link = SerialLink(port, baud, self._exchange, reconnect_max_s=reconnect_max_s,
-                                refusals=(WristbandVersionError,))
+        self._link = SerialLink(
+            port,
+            baud,
+            self._exchange,
+            reconnect_max_s=reconnect_max_s,
+            refusals=(WristbandVersionError,),
+        )
         self._next_id = 0
         self._opened = False
 
@@ -289,12 +305,20 @@ class SerialWristband(Wristband):
         """Queue ``cue``'s pattern (a squeeze, then the prompt's pattern); return its id."""
         pattern = cue.prompt_id
         if pattern not in self.table.patterns:
-            raise WristbandError(f"the wristband has no pattern {pattern!r}; "
-                                 f"it knows {', '.join(self.table.patterns)}")
+            raise WristbandError(
+                f"the wristband has no pattern {pattern!r}; "
+                f"it knows {', '.join(self.table.patterns)}"
+            )
         return self.play_pattern(pattern)
 
-    def play_pattern(self, pattern: str, *, power: int | None = None,
-                     squeeze_ms: int | None = None, pattern_ms: int | None = None) -> int:
+    def play_pattern(
+        self,
+        pattern: str,
+        *,
+        power: int | None = None,
+        squeeze_ms: int | None = None,
+        pattern_ms: int | None = None,
+    ) -> int:
         """Queue ``PLAY pattern`` (defaults: the driver's power and durations); return its id."""
         if not self._opened:
             raise WristbandError("wristband is not connected; call connect() before play()")
@@ -302,10 +326,16 @@ class SerialWristband(Wristband):
         self._next_id += 1
         # No wake-up call here: a write to the wake pipe releases the GIL to the I/O thread and
         # cost the loop thread 12-30 µs a call; the I/O thread looks at the queue every ms.
-        self._exchange.commands.append((
-            cid, pattern, self.power if power is None else power,
-            self.squeeze_ms if squeeze_ms is None else squeeze_ms,
-            self.pattern_ms if pattern_ms is None else pattern_ms, self._clock.now_ns()))
+        self._exchange.commands.append(
+            (
+                cid,
+                pattern,
+                self.power if power is None else power,
+                self.squeeze_ms if squeeze_ms is None else squeeze_ms,
+                self.pattern_ms if pattern_ms is None else pattern_ms,
+                self._clock.now_ns(),
+            )
+        )
         return cid
 
     def stop_all(self) -> None:
@@ -341,8 +371,13 @@ class SerialWristband(Wristband):
         return out
 
 
-def ping_wristband(spec: str, *, pattern: str | None = None, connect_timeout_s: float = 2.0,
-                   timeout_s: float = 30.0) -> dict[str, Any]:
+def ping_wristband(
+    spec: str,
+    *,
+    pattern: str | None = None,
+    connect_timeout_s: float = 2.0,
+    timeout_s: float = 30.0,
+) -> dict[str, Any]:
     """Connect to ``PORT[@BAUD]``, PING, optionally play ``pattern``; what happened, as a dict.
 
     Returns
@@ -354,8 +389,9 @@ def ping_wristband(spec: str, *, pattern: str | None = None, connect_timeout_s: 
         DONE came) and ``detail`` (why not).
     """
     port, baud = parse_port_spec(spec)
-    with SerialWristband(port, baud=baud, connect_timeout_s=connect_timeout_s,
-                         squeeze_s=0.2, ack_timeout_s=2.0) as band:
+    with SerialWristband(
+        port, baud=baud, connect_timeout_s=connect_timeout_s, squeeze_s=0.2, ack_timeout_s=2.0
+    ) as band:
         assert band.info is not None
         report: dict[str, Any] = {"port": port, "baud": baud, **band.info.as_dict()}
         deadline = time.monotonic() + timeout_s

@@ -105,10 +105,16 @@ class DeviceInfo:
     table_matches: bool
 
     def as_dict(self) -> dict[str, object]:
-        return {"firmware": self.firmware, "protocol": self.protocol, "motors": self.motors,
-                "capabilities": list(self.capabilities),
-                "heartbeat_timeout_ms": self.heartbeat_timeout_ms, "table_crc": self.table_crc,
-                "target": self.target, "table_matches": self.table_matches}
+        return {
+            "firmware": self.firmware,
+            "protocol": self.protocol,
+            "motors": self.motors,
+            "capabilities": list(self.capabilities),
+            "heartbeat_timeout_ms": self.heartbeat_timeout_ms,
+            "table_crc": self.table_crc,
+            "target": self.target,
+            "table_matches": self.table_matches,
+        }
 
 
 class FrameRecord(TypedDict, total=False):
@@ -190,7 +196,8 @@ class WristbandSession:
         if not 0 < heartbeat_s < table.heartbeat_timeout_ms / 1000:
             raise WristbandError(
                 f"heartbeat_s must be in (0, {table.heartbeat_timeout_ms / 1000}) s, the "
-                f"firmware's silence timeout; got {heartbeat_s}")
+                f"firmware's silence timeout; got {heartbeat_s}"
+            )
         self.table = table
         self.port = port
         self.baud = baud
@@ -199,14 +206,14 @@ class WristbandSession:
         self.heartbeat_ns = round(heartbeat_s * 1e9)
         self.silence_ns = round(silence_s * 1e9)
         self._open = False
-        self._hello_seq: int | None = None       # while handshaking: HELLO's seq
+        self._hello_seq: int | None = None  # while handshaking: HELLO's seq
         self._hello_deadline_ns = 0
-        self._connected_before = False            # "reconnected" rather than "connected"
+        self._connected_before = False  # "reconnected" rather than "connected"
         self._splitter = LineSplitter(DEVICE_LINE_MAX)
         self._seq = 0
-        self._sent: dict[int, _Sent] = {}         # by seq, until DONE / PRE / failure
-        self._unacked = 0                         # of _sent: an int, read from other threads
-        self._held: list[_Command] = []           # commands waiting for the handshake
+        self._sent: dict[int, _Sent] = {}  # by seq, until DONE / PRE / failure
+        self._unacked = 0  # of _sent: an int, read from other threads
+        self._held: list[_Command] = []  # commands waiting for the handshake
         self._held_raw: list[bytes] = []
         self._last_tx_ns = 0
         self._last_rx_ns = 0
@@ -247,9 +254,11 @@ class WristbandSession:
         i = self.info
         if i is None:
             return "no HELLO"
-        return (f"firmware {i.firmware} ({i.target}), protocol {i.protocol}, {i.motors} motors"
-                + ("" if i.table_matches else f", pattern table {i.table_crc} differs from "
-                   f"labkit's {self.table.crc_hex}"))
+        return f"firmware {i.firmware} ({i.target}), protocol {i.protocol}, {i.motors} motors" + (
+            ""
+            if i.table_matches
+            else f", pattern table {i.table_crc} differs from labkit's {self.table.crc_hex}"
+        )
 
     def next_deadline_ns(self) -> int:
         """When :meth:`tick` next has something to do (a HELLO, ACK or heartbeat deadline)."""
@@ -338,7 +347,8 @@ class WristbandSession:
                 raise WristbandError(
                     f"no HELLO reply from {self.port} within {self.connect_timeout_ns / 1e9:g} "
                     f"s{baud}; is it a labkit wristband (firmware/), powered, at this baud "
-                    "rate?")
+                    "rate?"
+                )
             return
         for sent in list(self._sent.values()):
             if not sent.acked and now_ns - sent.sent_ns > self.ack_timeout_ns:
@@ -348,11 +358,21 @@ class WristbandSession:
             self._send(self._next_seq(), "PING", now_ns=now_ns)
             self._ping_ns = now_ns
         if self._last_rx_ns and now_ns - self._last_rx_ns > self.silence_ns:
-            raise WristbandError(f"no reply from {self.port} for "
-                                 f"{(now_ns - self._last_rx_ns) / 1e9:.1f} s")
+            raise WristbandError(
+                f"no reply from {self.port} for {(now_ns - self._last_rx_ns) / 1e9:.1f} s"
+            )
 
-    def play(self, cid: int, pattern: str, power: int, squeeze_ms: int, pattern_ms: int, *,
-             queued_ns: int, now_ns: int) -> None:
+    def play(
+        self,
+        cid: int,
+        pattern: str,
+        power: int,
+        squeeze_ms: int,
+        pattern_ms: int,
+        *,
+        queued_ns: int,
+        now_ns: int,
+    ) -> None:
         """``PLAY`` for command ``cid`` (queued by the caller at ``queued_ns``): sent if ready,
         held while handshaking, failed at once while closed."""
         command = _Command(cid, pattern, power, squeeze_ms, pattern_ms, queued_ns)
@@ -422,9 +442,13 @@ class WristbandSession:
         if frame.command == "HELLO":
             self._accept_hello(frame, now_ns)
         elif frame.command == "ERR" and frame.args[:1] == ("VERSION",):
-            self._refuse(WristbandVersionError(
-                f"{self.port} refused protocol version {PROTOCOL_VERSION} (ERR VERSION); "
-                "flash it with labkit's firmware/ (make -C firmware avr)"), now_ns)
+            self._refuse(
+                WristbandVersionError(
+                    f"{self.port} refused protocol version {PROTOCOL_VERSION} (ERR VERSION); "
+                    "flash it with labkit's firmware/ (make -C firmware avr)"
+                ),
+                now_ns,
+            )
 
     def _accept_hello(self, frame: Frame, now_ns: int) -> None:
         f = frame.fields()
@@ -433,17 +457,25 @@ class WristbandSession:
         except ValueError:
             proto = 0
         if proto != PROTOCOL_VERSION:
-            self._refuse(WristbandVersionError(
-                f"{self.port} speaks wristband protocol version {f.get('proto', '?')} "
-                f"(firmware {f.get('fw', '?')}); labkit needs version {PROTOCOL_VERSION}: "
-                "flash it with labkit's firmware/ or use a matching labkit"), now_ns)
+            self._refuse(
+                WristbandVersionError(
+                    f"{self.port} speaks wristband protocol version {f.get('proto', '?')} "
+                    f"(firmware {f.get('fw', '?')}); labkit needs version {PROTOCOL_VERSION}: "
+                    "flash it with labkit's firmware/ or use a matching labkit"
+                ),
+                now_ns,
+            )
         try:
             self.info = DeviceInfo(
-                firmware=f.get("fw", "?"), protocol=proto, motors=int(f.get("motors", "0")),
+                firmware=f.get("fw", "?"),
+                protocol=proto,
+                motors=int(f.get("motors", "0")),
                 capabilities=tuple(c for c in f.get("caps", "").split(",") if c),
-                heartbeat_timeout_ms=int(f.get("hb", "0")), table_crc=f.get("table", ""),
+                heartbeat_timeout_ms=int(f.get("hb", "0")),
+                table_crc=f.get("table", ""),
                 target=f.get("target", "?"),
-                table_matches=f.get("table", "") == self.table.crc_hex)
+                table_matches=f.get("table", "") == self.table.crc_hex,
+            )
         except ValueError:
             raise WristbandError(f"{self.port}: malformed HELLO reply {frame.line!r}") from None
         if not self.info.table_matches:
@@ -451,8 +483,11 @@ class WristbandSession:
         self._hello_seq = None
         self.up = True
         self._last_rx_ns = now_ns
-        self._status("reconnected" if self._connected_before else "connected",
-                     f"{self.port}: {self.describe()}", now_ns)
+        self._status(
+            "reconnected" if self._connected_before else "connected",
+            f"{self.port}: {self.describe()}",
+            now_ns,
+        )
         self._connected_before = True
         held_raw, self._held_raw = self._held_raw, []
         for data in held_raw:
@@ -488,15 +523,17 @@ class WristbandSession:
             if sent is not None:
                 self._forget(sent)
                 self._event("failed", sent.cid, now_ns, detail=f"ERR {code}")
-            self._fault(f"device_err_{code.lower()}", f"the device refused seq {seq}: {code}",
-                        now_ns)
+            self._fault(
+                f"device_err_{code.lower()}", f"the device refused seq {seq}: {code}", now_ns
+            )
         elif cmd == "SAFE":
             reason = frame.args[0] if frame.args else "?"
             if sent is not None:
                 self._forget(sent)
                 self._event("failed", sent.cid, now_ns, detail=f"fail-safe: {reason}")
-            self._fault(f"failsafe_{reason}", "the device's fail-safe turned every motor off",
-                        now_ns)
+            self._fault(
+                f"failsafe_{reason}", "the device's fail-safe turned every motor off", now_ns
+            )
         elif cmd == "PONG":
             if self._ping_ns is not None:
                 self.latency_ns = now_ns - self._ping_ns
@@ -504,8 +541,7 @@ class WristbandSession:
             # The device restarted (power, watchdog, reset): what it was playing is gone.
             self.reconnects += 1
             self._fail_all("device reset", now_ns)
-            self._fault("device_reset", f"{self.port} restarted ({' '.join(frame.args)})",
-                        now_ns)
+            self._fault("device_reset", f"{self.port} restarted ({' '.join(frame.args)})", now_ns)
             self._start_handshake(now_ns)
 
     def _send_play(self, command: _Command, now_ns: int) -> None:
@@ -513,8 +549,15 @@ class WristbandSession:
         if command.cid < 0:
             self._send(seq, "STOP", now_ns=now_ns)
             return
-        self._send(seq, "PLAY", command.pattern, command.power, command.squeeze_ms,
-                   command.pattern_ms, now_ns=now_ns)
+        self._send(
+            seq,
+            "PLAY",
+            command.pattern,
+            command.power,
+            command.squeeze_ms,
+            command.pattern_ms,
+            now_ns=now_ns,
+        )
         self._sent[seq] = _Sent(command.cid, seq, now_ns)
         self._unacked += 1
         self.queue_delay_ns = now_ns - command.queued_ns
@@ -524,8 +567,12 @@ class WristbandSession:
         self._output.append(data)
         self._last_tx_ns = now_ns
         line = data[:-1].decode("ascii")
-        self._record(now_ns, "tx", line,
-                     Frame(PROTOCOL_VERSION, seq, command, tuple(str(a) for a in args), line))
+        self._record(
+            now_ns,
+            "tx",
+            line,
+            Frame(PROTOCOL_VERSION, seq, command, tuple(str(a) for a in args), line),
+        )
 
     def _next_seq(self) -> int:
         self._seq = self._seq % 65535 + 1
@@ -547,8 +594,14 @@ class WristbandSession:
                 self._event("failed", command.cid, now_ns, detail=reason)
 
     # -- the log ----------------------------------------------------------------------------
-    def _record(self, now_ns: int, direction: str, line: str, frame: Frame | None,
-                error: FrameError | None = None) -> None:
+    def _record(
+        self,
+        now_ns: int,
+        direction: str,
+        line: str,
+        frame: Frame | None,
+        error: FrameError | None = None,
+    ) -> None:
         record: FrameRecord = {"direction": direction, "line": line, "ok": frame is not None}
         if frame is not None:
             record["version"], record["seq"] = frame.version, frame.seq
@@ -557,10 +610,15 @@ class WristbandSession:
             record["error"] = error.code
         self._frames.append((now_ns, record))
 
-    def _event(self, kind: WristbandEventKind, cid: int, now_ns: int,
-               latency_ns: int | None = None, detail: str = "") -> None:
-        self._events.append(WristbandEvent(kind, cid, now_ns, latency_ns=latency_ns,
-                                           detail=detail))
+    def _event(
+        self,
+        kind: WristbandEventKind,
+        cid: int,
+        now_ns: int,
+        latency_ns: int | None = None,
+        detail: str = "",
+    ) -> None:
+        self._events.append(WristbandEvent(kind, cid, now_ns, latency_ns=latency_ns, detail=detail))
 
     def _status(self, status: str, detail: str, now_ns: int) -> None:
         self._event("status", -1, now_ns, detail=f"{status}: {detail}")

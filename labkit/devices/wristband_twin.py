@@ -46,8 +46,14 @@ class WireTwin:
         The firmware version to announce.
     """
 
-    def __init__(self, *, now_ms: int = 0, table: PatternTable | None = None,
-                 protocol: int = 1, firmware: str = "1.0.0-twin") -> None:
+    def __init__(
+        self,
+        *,
+        now_ms: int = 0,
+        table: PatternTable | None = None,
+        protocol: int = 1,
+        firmware: str = "1.0.0-twin",
+    ) -> None:
         self.table = table if table is not None else PatternTable.load()
         self.protocol = protocol
         self.firmware = firmware
@@ -59,7 +65,7 @@ class WireTwin:
         self._host_seen = False
         self._silence_tripped = False
         self._bad_run = 0
-        self._playing: int | None = None   # seq
+        self._playing: int | None = None  # seq
         self._ends_ms = 0
         #: Fail-safe reasons in the order they tripped (for tests).
         self.safe_events: list[str] = []
@@ -124,10 +130,17 @@ class WireTwin:
         if cmd == "PING" and not args:
             self._reply(seq, "PONG", now_ms - self._boot_ms)
         elif cmd == "HELLO" and not args:
-            self._reply(seq, "HELLO", f"fw={self.firmware}", f"proto={self.protocol}",
-                        f"motors={self.table.motors}", "caps=pwm,squeeze,stop",
-                        f"hb={self.table.heartbeat_timeout_ms}", f"table={self.table.crc_hex}",
-                        "target=twin")
+            self._reply(
+                seq,
+                "HELLO",
+                f"fw={self.firmware}",
+                f"proto={self.protocol}",
+                f"motors={self.table.motors}",
+                "caps=pwm,squeeze,stop",
+                f"hb={self.table.heartbeat_timeout_ms}",
+                f"table={self.table.crc_hex}",
+                "target=twin",
+            )
         elif cmd == "PLAY":
             try:
                 if len(args) != 4 or not all(a.isdigit() for a in args[1:]):
@@ -153,8 +166,11 @@ class WireTwin:
 
     def tick(self, now_ms: int) -> list[bytes]:
         """Advance to ``now_ms``; return the frames sent meanwhile (DONE, SAFE)."""
-        if (self._host_seen and not self._silence_tripped
-                and now_ms - self._last_rx_ms > self.table.heartbeat_timeout_ms):
+        if (
+            self._host_seen
+            and not self._silence_tripped
+            and now_ms - self._last_rx_ms > self.table.heartbeat_timeout_ms
+        ):
             self._silence_tripped = True
             self._failsafe("silence")
         if self._playing is not None and now_ms >= self._ends_ms:
@@ -209,8 +225,7 @@ class PtyTwin:
         while not self._stop.is_set():
             if self._reboot.is_set():
                 self._reboot.clear()
-                twin = self.twin = WireTwin(now_ms=self._now_ms(),
-                                            **self._options)  # type: ignore[arg-type]
+                twin = self.twin = WireTwin(now_ms=self._now_ms(), **self._options)  # type: ignore[arg-type]
                 out += twin.tick(self._now_ms())
             if out:
                 os.write(self._master, b"".join(out))

@@ -114,14 +114,16 @@ def decode(raw: bytes) -> Frame:
         raise FrameError(line, "CRC", "no '*XXXX' checksum at the end of the line")
     expected = crc16(body.encode("ascii", errors="replace"))
     if int(crc, 16) != expected:
-        raise FrameError(line, "CRC", f"checksum {crc} does not match the line "
-                                      f"(expected {expected:04X})")
+        raise FrameError(
+            line, "CRC", f"checksum {crc} does not match the line (expected {expected:04X})"
+        )
     tokens = body.split(" ")
     if len(tokens) < 3 or not all(_TOKEN.fullmatch(t) for t in tokens):
         raise FrameError(line, "SYNTAX", "expected '<version> <seq> <COMMAND> [args]'")
     version, seq, command = tokens[:3]
-    if not (version.isdigit() and seq.isdigit() and int(seq) <= 65535
-            and _COMMAND.fullmatch(command)):
+    if not (
+        version.isdigit() and seq.isdigit() and int(seq) <= 65535 and _COMMAND.fullmatch(command)
+    ):
         raise FrameError(line, "SYNTAX", "expected '<version> <seq> <COMMAND> [args]'")
     return Frame(int(version), int(seq), command, tuple(tokens[3:]), line)
 

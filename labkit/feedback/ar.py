@@ -73,8 +73,9 @@ _COMPONENTS = ("x", "y", "z", "rx", "ry", "rz")
 ROBOT_BASE = "robot_base"
 
 
-def effector_transform(t_ns: int, effector_pose: np.ndarray,
-                       orientation_weight: float = 1.0) -> dict[str, Any]:
+def effector_transform(
+    t_ns: int, effector_pose: np.ndarray, orientation_weight: float = 1.0
+) -> dict[str, Any]:
     """``foxglove.FrameTransform`` robot_base → end_effector for ``/tf`` (JSON-ready).
 
     Parameters
@@ -94,11 +95,15 @@ def effector_transform(t_ns: int, effector_pose: np.ndarray,
     """
     x, y, z = (float(v) for v in effector_pose[:3])
     qx, qy, qz, qw = quaternions_from_rotvecs(
-        np.asarray(effector_pose[3:6], dtype=float) / orientation_weight).tolist()
-    return {"timestamp": {"sec": t_ns // 1_000_000_000, "nsec": t_ns % 1_000_000_000},
-            "parent_frame_id": ROBOT_BASE, "child_frame_id": "end_effector",
-            "translation": {"x": x, "y": y, "z": z},
-            "rotation": {"x": qx, "y": qy, "z": qz, "w": qw}}
+        np.asarray(effector_pose[3:6], dtype=float) / orientation_weight
+    ).tolist()
+    return {
+        "timestamp": {"sec": t_ns // 1_000_000_000, "nsec": t_ns % 1_000_000_000},
+        "parent_frame_id": ROBOT_BASE,
+        "child_frame_id": "end_effector",
+        "translation": {"x": x, "y": y, "z": z},
+        "rotation": {"x": qx, "y": qy, "z": qz, "w": qw},
+    }
 
 
 def belief_colour(belief: np.ndarray) -> np.ndarray:
@@ -131,8 +136,9 @@ def quaternions_from_rotvecs(rotvecs: np.ndarray) -> np.ndarray:
     sin_half = kernel.sin_of(flat).reshape(half.shape)
     cos_half = kernel.cos_of(flat).reshape(half.shape)
     with np.errstate(invalid="ignore", divide="ignore"):
-        scale = np.where(angle > 1e-8, sin_half / np.where(angle > 0, angle, 1.0),
-                         0.5 - angle * angle / 48.0)
+        scale = np.where(
+            angle > 1e-8, sin_half / np.where(angle > 0, angle, 1.0), 0.5 - angle * angle / 48.0
+        )
     return np.concatenate((r * scale, cos_half), axis=-1)
 
 
@@ -178,8 +184,11 @@ def build_scene_update(
     frac = np.arange(waypoints + 1, dtype=float) / waypoints  # last one = the goal marker
     path = effector_pose + frac[None, :, None] * (goal_poses - effector_pose)[:, None, :]
     positions = path[:, :, :3].tolist()
-    quats = (quaternions_from_rotvecs(path[:, :, 3:] / orientation_weight).tolist()
-             if orientation else None)
+    quats = (
+        quaternions_from_rotvecs(path[:, :, 3:] / orientation_weight).tolist()
+        if orientation
+        else None
+    )
     sizes = [_WAYPOINT_SIZE] * waypoints + [_MARKER_SIZE]
     # Plain floats: eight goals are cheaper in Python than through numpy.
     grey_r, grey_g, grey_b = GREY_RGB
@@ -192,25 +201,50 @@ def build_scene_update(
         arrows = []
         for j, (x, y, z) in enumerate(positions[k]):
             position = {"x": x, "y": y, "z": z}
-            spheres.append({"pose": {"position": position, "orientation": _IDENTITY},
-                            "size": sizes[j], "color": colour})
+            spheres.append(
+                {
+                    "pose": {"position": position, "orientation": _IDENTITY},
+                    "size": sizes[j],
+                    "color": colour,
+                }
+            )
             if quats is not None:
                 qx, qy, qz, qw = quats[k][j]
-                arrows.append({
-                    "pose": {"position": position,
-                             "orientation": {"x": qx, "y": qy, "z": qz, "w": qw}},
-                    "shaft_length": _SHAFT_LENGTH_M, "shaft_diameter": _SHAFT_DIAMETER_M,
-                    "head_length": _HEAD_LENGTH_M, "head_diameter": _HEAD_DIAMETER_M,
-                    "color": colour})
+                arrows.append(
+                    {
+                        "pose": {
+                            "position": position,
+                            "orientation": {"x": qx, "y": qy, "z": qz, "w": qw},
+                        },
+                        "shaft_length": _SHAFT_LENGTH_M,
+                        "shaft_diameter": _SHAFT_DIAMETER_M,
+                        "head_length": _HEAD_LENGTH_M,
+                        "head_diameter": _HEAD_DIAMETER_M,
+                        "color": colour,
+                    }
+                )
         goal_id = goal_ids[k]
-        entities.append({
-            "timestamp": stamp, "frame_id": ROBOT_BASE, "id": f"goal/{goal_id}",
-            "lifetime": _FOREVER, "frame_locked": False,
-            "metadata": [{"key": "goal_id", "value": goal_id},
-                         {"key": "belief", "value": f"{a:.6f}"}],
-            "arrows": arrows, "cubes": [], "spheres": spheres, "cylinders": [], "lines": [],
-            "triangles": [], "texts": [], "models": [],
-        })
+        entities.append(
+            {
+                "timestamp": stamp,
+                "frame_id": ROBOT_BASE,
+                "id": f"goal/{goal_id}",
+                "lifetime": _FOREVER,
+                "frame_locked": False,
+                "metadata": [
+                    {"key": "goal_id", "value": goal_id},
+                    {"key": "belief", "value": f"{a:.6f}"},
+                ],
+                "arrows": arrows,
+                "cubes": [],
+                "spheres": spheres,
+                "cylinders": [],
+                "lines": [],
+                "triangles": [],
+                "texts": [],
+                "models": [],
+            }
+        )
     return {"deletions": [], "entities": entities}
 
 
@@ -256,7 +290,12 @@ class ARChannel(FeedbackChannel):
         goals = np.tile(self._base, (targets.shape[0], 1))
         goals[:, self._select] = targets
         frame = build_scene_update(
-            t_ns, effector, goals, tick.belief, ctx.goal_ids, orientation=self._orientation,
+            t_ns,
+            effector,
+            goals,
+            tick.belief,
+            ctx.goal_ids,
+            orientation=self._orientation,
             orientation_weight=ctx.orientation_weight,
         )
         ctx.write(AR_SCENE, t_ns, frame)

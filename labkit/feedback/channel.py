@@ -113,11 +113,16 @@ class FeedbackContext:
         w = float(task.orientation_weight)
         base = np.concatenate((task.start_position, np.asarray(task.start_rotvec) * w))
         values: dict[str, Any] = dict(
-            goal_ids=task.goal_ids, goal_names=task.goal_names,
-            state_components=tuple(task.state), orientation_weight=w, base_pose=base,
-            prompt_ids=task.prompt_ids, prompt_patterns=tuple(p.pattern for p in task.prompts),
+            goal_ids=task.goal_ids,
+            goal_names=task.goal_names,
+            state_components=tuple(task.state),
+            orientation_weight=w,
+            base_pose=base,
+            prompt_ids=task.prompt_ids,
+            prompt_patterns=tuple(p.pattern for p in task.prompts),
             prompt_responses=task.prompt_array,
-            ar_frame_rate_hz=feedback.ar_frame_rate_hz, gui_update_hz=feedback.gui_update_hz,
+            ar_frame_rate_hz=feedback.ar_frame_rate_hz,
+            gui_update_hz=feedback.gui_update_hz,
             haptic_squeeze_s=feedback.haptic_squeeze_s,
             haptic_pattern_s=feedback.haptic_pattern_s,
         )

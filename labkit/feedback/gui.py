@@ -38,8 +38,12 @@ __all__ = ["GuiChannel", "gui_payload"]
 def gui_payload(index: int, view: GuiView, goal_ids: tuple[str, ...]) -> dict[str, Any]:
     """The ``/gui/state`` message of ``view`` shown at control tick ``index``."""
     return {
-        "tick": index, "shown": True, "belief": view.belief, "goal_ids": goal_ids,
-        "alert": view.alert, "alert_text": view.alert_text if view.alert else None,
+        "tick": index,
+        "shown": True,
+        "belief": view.belief,
+        "goal_ids": goal_ids,
+        "alert": view.alert,
+        "alert_text": view.alert_text if view.alert else None,
     }
 
 

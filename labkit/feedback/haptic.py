@@ -119,20 +119,28 @@ class HapticChannel(FeedbackChannel):
             raise FeedbackError("the haptic channel got a tick before start(); start it first")
         seq = self._seq
         self._seq += 1
-        cue = HapticCue(ctx.prompt_ids[u], ctx.prompt_responses[u],
-                        onset_s=(t_ns - ctx.start_ns) / 1e9, duration_s=self._duration_s)
+        cue = HapticCue(
+            ctx.prompt_ids[u],
+            ctx.prompt_responses[u],
+            onset_s=(t_ns - ctx.start_ns) / 1e9,
+            duration_s=self._duration_s,
+        )
         try:
             cid = ctx.wristband.play(cue)
         except DeviceError as error:
-            ctx.write(PROMPT, t_ns, self._payload(ctx, index, seq, u, gain,
-                                                  "failed", False, None, detail=str(error)))
+            ctx.write(
+                PROMPT,
+                t_ns,
+                self._payload(ctx, index, seq, u, gain, "failed", False, None, detail=str(error)),
+            )
             self._fault(t_ns, "send_failed", str(error), "fault")
             return
         self.sent += 1
         self._pending[cid] = (seq, u, gain, cue, t_ns)
 
-    def _fault(self, t_ns: int, code: str, detail: str, status: str,
-               severity: str = "error") -> None:
+    def _fault(
+        self, t_ns: int, code: str, detail: str, status: str, severity: str = "error"
+    ) -> None:
         """Record a wristband fault: on /device/status now, and for the ledger at the end."""
         ctx = self._ctx
         if ctx is None or ctx.wristband is None:
@@ -140,8 +148,9 @@ class HapticChannel(FeedbackChannel):
         fault: dict[str, Any] = {"code": code, "severity": severity}
         if detail:
             fault["detail"] = detail
-        ctx.write(DEVICE_STATUS, t_ns, {"device": ctx.wristband.name, "status": status,
-                                        "faults": [fault]})
+        ctx.write(
+            DEVICE_STATUS, t_ns, {"device": ctx.wristband.name, "status": status, "faults": [fault]}
+        )
         self.faults.append((t_ns, code, detail))
 
     def _poll(self, index: int, t_ns: int) -> None:
@@ -159,18 +168,43 @@ class HapticChannel(FeedbackChannel):
                 seq, u, gain, cue, sent_ns = entry
                 since_ns = max(0, event.t_ns - sent_ns)
             if event.kind == "ack" and entry is not None:
-                ctx.write(PROMPT, t_ns, self._payload(
-                    ctx, index, seq, u, gain, "acknowledged", True, event.latency_ns,
-                    latency_ns=event.latency_ns))
+                ctx.write(
+                    PROMPT,
+                    t_ns,
+                    self._payload(
+                        ctx,
+                        index,
+                        seq,
+                        u,
+                        gain,
+                        "acknowledged",
+                        True,
+                        event.latency_ns,
+                        latency_ns=event.latency_ns,
+                    ),
+                )
                 self.acknowledged += 1
                 self._active_id = cid
                 self.active_cue = cue
                 self.last_cue = cue
             elif event.kind in ("finished", "preempted") and entry is not None:
                 del self._pending[cid]
-                ctx.write(PROMPT, t_ns, self._payload(
-                    ctx, index, seq, u, gain, event.kind, None, None, latency_ns=since_ns,
-                    detail=event.detail))
+                ctx.write(
+                    PROMPT,
+                    t_ns,
+                    self._payload(
+                        ctx,
+                        index,
+                        seq,
+                        u,
+                        gain,
+                        event.kind,
+                        None,
+                        None,
+                        latency_ns=since_ns,
+                        detail=event.detail,
+                    ),
+                )
                 if event.kind == "finished":
                     self.finished += 1
                 if cid == self._active_id:
@@ -179,9 +213,22 @@ class HapticChannel(FeedbackChannel):
             elif event.kind in ("timeout", "failed") and entry is not None:
                 del self._pending[cid]
                 detail = event.detail or f"prompt {seq} was not acknowledged"
-                ctx.write(PROMPT, t_ns, self._payload(
-                    ctx, index, seq, u, gain, "failed", False, None, latency_ns=since_ns,
-                    detail=detail))
+                ctx.write(
+                    PROMPT,
+                    t_ns,
+                    self._payload(
+                        ctx,
+                        index,
+                        seq,
+                        u,
+                        gain,
+                        "failed",
+                        False,
+                        None,
+                        latency_ns=since_ns,
+                        detail=detail,
+                    ),
+                )
                 if cid == self._active_id:
                     self._active_id = -1
                     self.active_cue = None
@@ -192,21 +239,42 @@ class HapticChannel(FeedbackChannel):
                 self._fault(t_ns, code, detail, "degraded" if band.connected else "fault")
             elif event.kind == "status":
                 state, _, detail = event.detail.partition(": ")
-                ctx.write(DEVICE_STATUS, t_ns, {
-                    "device": band.name, "detail": event.detail,
-                    "status": "reconnecting" if state == "reconnecting" else "connected"})
+                ctx.write(
+                    DEVICE_STATUS,
+                    t_ns,
+                    {
+                        "device": band.name,
+                        "detail": event.detail,
+                        "status": "reconnecting" if state == "reconnecting" else "connected",
+                    },
+                )
 
     @staticmethod
     def _payload(
-        ctx: FeedbackContext, index: int, seq: int, u: int, gain: Any, event: str, ack: bool | None,
-        ack_latency_ns: int | None, *, latency_ns: int | None = None, detail: str = "",
+        ctx: FeedbackContext,
+        index: int,
+        seq: int,
+        u: int,
+        gain: Any,
+        event: str,
+        ack: bool | None,
+        ack_latency_ns: int | None,
+        *,
+        latency_ns: int | None = None,
+        detail: str = "",
     ) -> dict[str, Any]:
         payload = {
-            "tick": index, "seq": seq, "event": event, "prompt_id": ctx.prompt_ids[u],
-            "prompt_index": u, "candidate_ids": ctx.prompt_ids,
+            "tick": index,
+            "seq": seq,
+            "event": event,
+            "prompt_id": ctx.prompt_ids[u],
+            "prompt_index": u,
+            "candidate_ids": ctx.prompt_ids,
             "info_gain_bits": gain if gain is not None else [],
-            "pattern": pattern_sent(ctx.prompt_patterns[u]), "delivered": True,
-            "ack": ack, "ack_latency_ns": ack_latency_ns,
+            "pattern": pattern_sent(ctx.prompt_patterns[u]),
+            "delivered": True,
+            "ack": ack,
+            "ack_latency_ns": ack_latency_ns,
         }
         if latency_ns is not None:
             payload["latency_ns"] = latency_ns

@@ -57,10 +57,15 @@ class PromptLog:
         seq = self.count
         self.count += 1
         return {
-            "tick": index, "seq": seq, "event": "decided",
-            "prompt_id": self.prompt_ids[prompt], "prompt_index": prompt,
+            "tick": index,
+            "seq": seq,
+            "event": "decided",
+            "prompt_id": self.prompt_ids[prompt],
+            "prompt_index": prompt,
             "candidate_ids": self.prompt_ids,
             "info_gain_bits": gain if gain is not None else [],
             "pattern": self._patterns[prompt] if self.delivered else None,
-            "delivered": self.delivered, "ack": None, "ack_latency_ns": None,
+            "delivered": self.delivered,
+            "ack": None,
+            "ack_latency_ns": None,
         }

@@ -34,7 +34,8 @@ __all__ = ["CHANNEL_TYPES", "FeedbackStack"]
 
 #: Every feedback channel: id → class (the ids a protocol's ``conditions[].channels`` may use).
 CHANNEL_TYPES: Mapping[str, type[FeedbackChannel]] = MappingProxyType(
-    {cls.id: cls for cls in (GuiChannel, ARChannel, HapticChannel)})
+    {cls.id: cls for cls in (GuiChannel, ARChannel, HapticChannel)}
+)
 
 
 class FeedbackStack:
@@ -107,5 +108,3 @@ class FeedbackStack:
                 first = first or error
         if first is not None:
             raise first
-
-

@@ -34,12 +34,23 @@ if TYPE_CHECKING:
     from labkit.live.tls import TlsFiles
     from labkit.live.transport import parse_address
 
-_SOURCES = {name: f"labkit.live.{module}" for name, module in {
-    "CalibrationError": "calibration", "RigidFit": "calibration", "check_fit": "calibration",
-    "fit_rigid": "calibration", "LiveServerError": "proxy", "replay_trial": "replay",
-    "LiveServer": "server", "LiveStatus": "server", "parse_address": "transport",
-    "LiveTap": "tap", "TlsFiles": "tls", "terminal_qr": "qr",
-}.items()}
+_SOURCES = {
+    name: f"labkit.live.{module}"
+    for name, module in {
+        "CalibrationError": "calibration",
+        "RigidFit": "calibration",
+        "check_fit": "calibration",
+        "fit_rigid": "calibration",
+        "LiveServerError": "proxy",
+        "replay_trial": "replay",
+        "LiveServer": "server",
+        "LiveStatus": "server",
+        "parse_address": "transport",
+        "LiveTap": "tap",
+        "TlsFiles": "tls",
+        "terminal_qr": "qr",
+    }.items()
+}
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
 __all__ = [

@@ -143,8 +143,12 @@ class RigidFit:
 
     def as_message(self) -> dict[str, Any]:
         """Rotation (quaternion x, y, z, w) and translation as JSON-ready dicts."""
-        return {"rotation": self.quaternion(), "translation": self.translation_m(),
-                "rms_residual_m": self.rms_residual_m, "max_residual_m": self.max_residual_m}
+        return {
+            "rotation": self.quaternion(),
+            "translation": self.translation_m(),
+            "rms_residual_m": self.rms_residual_m,
+            "max_residual_m": self.max_residual_m,
+        }
 
     def quaternion(self) -> Quaternion:
         """The rotation as a unit quaternion (w ≥ 0)."""
@@ -166,8 +170,8 @@ def _points(name: str, value: Any) -> np.ndarray:
         ) from None
     if pts.ndim != 2 or pts.shape[1] != 3:
         raise CalibrationError(
-            f"calibration: {name} must have shape (N, 3); got {pts.shape}; give [x, y, z] per "
-            "point")
+            f"calibration: {name} must have shape (N, 3); got {pts.shape}; give [x, y, z] per point"
+        )
     if not np.all(np.isfinite(pts)):
         raise CalibrationError(f"calibration: {name} holds a NaN or infinite coordinate")
     return pts
@@ -222,10 +226,12 @@ def fit_rigid(robot_points: Any, headset_points: Any) -> RigidFit:
     if x.shape[0] != y.shape[0]:
         raise CalibrationError(
             f"calibration: {x.shape[0]} robot points but {y.shape[0]} headset points; place one "
-            "headset point per robot position")
+            "headset point per robot position"
+        )
     if x.shape[0] < 3:
         raise CalibrationError(
-            f"calibration needs at least 3 points; got {x.shape[0]}; place more points")
+            f"calibration needs at least 3 points; got {x.shape[0]}; place more points"
+        )
     xc, yc = x.mean(axis=0), y.mean(axis=0)
     dx, dy = x - xc, y - yc
     # Points on (nearly) one line leave the rotation about it free: the second singular value
@@ -234,7 +240,8 @@ def fit_rigid(robot_points: Any, headset_points: Any) -> RigidFit:
     if spread.shape[0] < 2 or spread[1] < 0.01:
         raise CalibrationError(
             "calibration: the robot points lie on one line (less than 1 cm off it); place points "
-            "at robot positions that span a triangle of at least a few centimetres")
+            "at robot positions that span a triangle of at least a few centimetres"
+        )
     u, _, vt = np.linalg.svd(dx.T @ dy)
     d = np.sign(np.linalg.det(vt.T @ u.T)) or 1.0
     rotation = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
@@ -260,7 +267,8 @@ def check_fit(fit: RigidFit, max_rms_m: float = MAX_RMS_RESIDUAL_M) -> RigidFit:
         raise CalibrationError(
             f"calibration refused: RMS residual {fit.rms_residual_m:.3f} m exceeds "
             f"{max_rms_m:.3f} m (point {worst + 1} is off by {fit.max_residual_m:.3f} m); "
-            "place the points again, on the robot positions shown")
+            "place the points again, on the robot positions shown"
+        )
     return fit
 
 
@@ -318,8 +326,9 @@ class HeadsetCalibration:
     True
     """
 
-    def __init__(self, file: Path | None = None,
-                 max_rms_residual_m: float = MAX_RMS_RESIDUAL_M) -> None:
+    def __init__(
+        self, file: Path | None = None, max_rms_residual_m: float = MAX_RMS_RESIDUAL_M
+    ) -> None:
         self.file = file
         self.max_rms_residual_m = max_rms_residual_m
         #: The accepted verdict in use, or None (not calibrated).
@@ -331,10 +340,17 @@ class HeadsetCalibration:
         The verdict is returned either way (a refusal says why), for the caller to record.
         """
         verdict: CalibrationVerdict = {
-            "accepted": False, "reason": None, "rotation": None, "translation": None,
-            "rms_residual_m": None, "max_residual_m": None,
-            "max_rms_residual_m": self.max_rms_residual_m, "client": client,
-            "robot_points": [], "headset_points": []}
+            "accepted": False,
+            "reason": None,
+            "rotation": None,
+            "translation": None,
+            "rms_residual_m": None,
+            "max_residual_m": None,
+            "max_rms_residual_m": self.max_rms_residual_m,
+            "client": client,
+            "robot_points": [],
+            "headset_points": [],
+        }
         robot: object = []
         headset: object = []
         try:
@@ -348,8 +364,10 @@ class HeadsetCalibration:
         except CalibrationError as error:
             verdict["reason"] = str(error)
         except (orjson.JSONDecodeError, KeyError, TypeError):
-            verdict["reason"] = ("calibration: expected {robot_points: [[x, y, z], ...], "
-                                 "headset_points: [[x, y, z], ...]}; got a malformed message")
+            verdict["reason"] = (
+                "calibration: expected {robot_points: [[x, y, z], ...], "
+                "headset_points: [[x, y, z], ...]}; got a malformed message"
+            )
         else:
             verdict["accepted"] = True
         verdict["robot_points"] = _point_list(robot)
@@ -357,8 +375,9 @@ class HeadsetCalibration:
         if verdict["accepted"]:
             self.current = verdict
             self._store(verdict)
-            _log.info("live: calibration accepted from %s (RMS %.4f m)", client,
-                      verdict["rms_residual_m"])
+            _log.info(
+                "live: calibration accepted from %s (RMS %.4f m)", client, verdict["rms_residual_m"]
+            )
         else:
             _log.warning("live: %s", verdict["reason"])
         return verdict
@@ -368,9 +387,13 @@ class HeadsetCalibration:
         cal = self.current
         if cal is None or cal["rotation"] is None or cal["translation"] is None:
             raise CalibrationError("calibration: no accepted calibration to place the robot")
-        return {"timestamp": {"sec": t_ns // 1_000_000_000, "nsec": t_ns % 1_000_000_000},
-                "parent_frame_id": "headset", "child_frame_id": "robot_base",
-                "translation": cal["translation"], "rotation": cal["rotation"]}
+        return {
+            "timestamp": {"sec": t_ns // 1_000_000_000, "nsec": t_ns % 1_000_000_000},
+            "parent_frame_id": "headset",
+            "child_frame_id": "robot_base",
+            "translation": cal["translation"],
+            "rotation": cal["rotation"],
+        }
 
     def _store(self, verdict: CalibrationVerdict) -> None:
         path = self.file
@@ -389,11 +412,13 @@ class HeadsetCalibration:
             return
         try:
             stored = orjson.loads(path.read_bytes())
-            check_fit(fit_rigid(stored["robot_points"], stored["headset_points"]),
-                      self.max_rms_residual_m)
+            check_fit(
+                fit_rigid(stored["robot_points"], stored["headset_points"]), self.max_rms_residual_m
+            )
         except (CalibrationError, orjson.JSONDecodeError, KeyError, TypeError) as error:
-            _log.warning("live: ignored the stored calibration %s (%s); calibrate again", path,
-                         error)
+            _log.warning(
+                "live: ignored the stored calibration %s (%s); calibrate again", path, error
+            )
             return
         # The file was written by _store from an accepted verdict, and its points fit again.
         self.current = cast(CalibrationVerdict, {**stored, "client": None})

@@ -53,12 +53,16 @@ def parse_echo(client: str, data: bytes, received_ns: int) -> RenderEcho | None:
         client_ms = echo.get("client_time_ms")
         client_ms = float(client_ms) if client_ms is not None else None
     except (orjson.JSONDecodeError, KeyError, TypeError, ValueError):
-        _log.warning("live: ignored a malformed /ar/rendered message from %s: %.80r",
-                     client, data)
+        _log.warning("live: ignored a malformed /ar/rendered message from %s: %.80r", client, data)
         return None
-    return {"frame_log_time_ns": frame, "received_ns": received_ns,
-            "round_trip_ns": received_ns - frame, "entities": entities, "client": client,
-            "client_time_ms": client_ms}
+    return {
+        "frame_log_time_ns": frame,
+        "received_ns": received_ns,
+        "round_trip_ns": received_ns - frame,
+        "entities": entities,
+        "client": client,
+        "client_time_ms": client_ms,
+    }
 
 
 class RenderEchoes:

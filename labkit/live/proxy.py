@@ -127,10 +127,18 @@ class AuthProxy:
         Data frames queued per client before the oldest is dropped.
     """
 
-    def __init__(self, host: str, port: int, *, upstream_port: int, token: str,
-                 files: Callable[[str], tuple[bytes, str] | None],
-                 ssl_context: ssl.SSLContext | None, allowed_topics: Collection[str],
-                 client_backlog: int = 8) -> None:
+    def __init__(
+        self,
+        host: str,
+        port: int,
+        *,
+        upstream_port: int,
+        token: str,
+        files: Callable[[str], tuple[bytes, str] | None],
+        ssl_context: ssl.SSLContext | None,
+        allowed_topics: Collection[str],
+        client_backlog: int = 8,
+    ) -> None:
         self.host, self.port = host, port
         self.upstream_port = upstream_port
         self._token = token
@@ -149,8 +157,9 @@ class AuthProxy:
     def start(self) -> int:
         """Listen; return the port. Raises :class:`LiveServerError` if the port is taken."""
         ready: concurrent.futures.Future[int] = concurrent.futures.Future()
-        self._thread = threading.Thread(target=self._run, args=(ready,), name="LiveProxy",
-                                        daemon=True)
+        self._thread = threading.Thread(
+            target=self._run, args=(ready,), name="LiveProxy", daemon=True
+        )
         self._thread.start()
         try:
             self.port = ready.result(timeout=10)
@@ -159,7 +168,8 @@ class AuthProxy:
             raise LiveServerError(
                 f"cannot listen for live clients on {self.host}:{self.port}: "
                 f"{error.strerror or error}; choose another port with --live HOST:PORT "
-                "(0 picks a free one)") from None
+                "(0 picks a free one)"
+            ) from None
         return self.port
 
     def stop(self) -> None:
@@ -194,10 +204,18 @@ class AuthProxy:
         self._stopped = asyncio.Event()
         try:
             server = await serve(
-                self._relay, self.host, self.port, ssl=self._ssl,
-                process_request=self._check_request, select_subprotocol=self._subprotocol,
-                compression=None, max_size=1 << 20, ping_interval=5, ping_timeout=10,
-                close_timeout=2, logger=logging.getLogger("labkit.live.websockets"),
+                self._relay,
+                self.host,
+                self.port,
+                ssl=self._ssl,
+                process_request=self._check_request,
+                select_subprotocol=self._subprotocol,
+                compression=None,
+                max_size=1 << 20,
+                ping_interval=5,
+                ping_timeout=10,
+                close_timeout=2,
+                logger=logging.getLogger("labkit.live.websockets"),
             )
         except OSError as error:
             ready.set_exception(error)
@@ -225,17 +243,31 @@ class AuthProxy:
         if not hmac.compare_digest(given.encode(), self._token.encode()):
             self.stats.refused += 1
             what = "WebSocket" if upgrade else f"page {url.path}"
-            _log.warning("live: refused %s from %s: %s token", what,
-                         _peer(connection), "wrong" if given else "missing")
-            return _response(Response, Headers, http.HTTPStatus.UNAUTHORIZED,
-                             b"labkit live: missing or wrong ?token= in the URL; use the URL "
-                             b"labkit printed for this session\n", "text/plain; charset=utf-8")
+            _log.warning(
+                "live: refused %s from %s: %s token",
+                what,
+                _peer(connection),
+                "wrong" if given else "missing",
+            )
+            return _response(
+                Response,
+                Headers,
+                http.HTTPStatus.UNAUTHORIZED,
+                b"labkit live: missing or wrong ?token= in the URL; use the URL "
+                b"labkit printed for this session\n",
+                "text/plain; charset=utf-8",
+            )
         if upgrade:
             return None
         found = self._files(url.path)
         if found is None:
-            return _response(Response, Headers, http.HTTPStatus.NOT_FOUND, b"not found\n",
-                             "text/plain; charset=utf-8")
+            return _response(
+                Response,
+                Headers,
+                http.HTTPStatus.NOT_FOUND,
+                b"not found\n",
+                "text/plain; charset=utf-8",
+            )
         return _response(Response, Headers, http.HTTPStatus.OK, *found)
 
     def _subprotocol(self, connection: Any, offered: Any) -> Any:
@@ -245,8 +277,12 @@ class AuthProxy:
             if name in SUBPROTOCOLS:
                 return name
         self.stats.refused += 1
-        _log.warning("live: refused WebSocket from %s: subprotocols %s, expected %s",
-                     _peer(connection), list(offered) or "none", SUBPROTOCOLS[0])
+        _log.warning(
+            "live: refused WebSocket from %s: subprotocols %s, expected %s",
+            _peer(connection),
+            list(offered) or "none",
+            SUBPROTOCOLS[0],
+        )
         raise NegotiationError(f"expected subprotocol {SUBPROTOCOLS[0]}")
 
     # -- one connection ---------------------------------------------------------------------
@@ -259,12 +295,16 @@ class AuthProxy:
             upstream = await connect(
                 f"ws://127.0.0.1:{self.upstream_port}",
                 subprotocols=[Subprotocol(SUBPROTOCOLS[0])],
-                compression=None, max_size=None, open_timeout=5, ping_interval=None,
+                compression=None,
+                max_size=None,
+                open_timeout=5,
+                ping_interval=None,
                 proxy=None,
             )
         except Exception as error:  # refused, timed out, handshake failed: all one answer
-            _log.warning("live: SDK server on 127.0.0.1:%d unreachable: %s", self.upstream_port,
-                         error)
+            _log.warning(
+                "live: SDK server on 127.0.0.1:%d unreachable: %s", self.upstream_port, error
+            )
             await client.close(1011, "labkit live server not ready")
             return
         self.stats.clients += 1
@@ -299,18 +339,23 @@ class AuthProxy:
         while True:
             await client.send(await outbox.get())
 
-    async def _upstream(self, client: Any, upstream: Any, own: dict[int, str],
-                        headset: list[bool]) -> None:
+    async def _upstream(
+        self, client: Any, upstream: Any, own: dict[int, str], headset: list[bool]
+    ) -> None:
         async for message in client:
             forward = self._filter(message, own, client, headset)
             if forward is not None:
                 await upstream.send(forward)
 
-    def _filter(self, message: str | bytes, own: dict[int, str], client: Any,
-                headset: list[bool]) -> str | bytes | None:
+    def _filter(
+        self, message: str | bytes, own: dict[int, str], client: Any, headset: list[bool]
+    ) -> str | bytes | None:
         if isinstance(message, bytes):
-            if (len(message) >= 5 and message[0] == _MESSAGE_DATA
-                    and int.from_bytes(message[1:5], "little") in own):
+            if (
+                len(message) >= 5
+                and message[0] == _MESSAGE_DATA
+                and int.from_bytes(message[1:5], "little") in own
+            ):
                 return message
             self._block(client, f"binary opcode {message[:1].hex() or 'empty'}")
             return None
@@ -345,8 +390,12 @@ class AuthProxy:
 
     def _block(self, client: Any, what: str) -> None:
         self.stats.blocked += 1
-        _log.warning("live: blocked %s from client %s (clients may publish only %s)", what,
-                     _peer(client), ", ".join(sorted(self._allowed)))
+        _log.warning(
+            "live: blocked %s from client %s (clients may publish only %s)",
+            what,
+            _peer(client),
+            ", ".join(sorted(self._allowed)),
+        )
 
 
 def _peer(connection: Any) -> str:
@@ -357,9 +406,19 @@ def _peer(connection: Any) -> str:
     return f"{host}:{port}"
 
 
-def _response(response: Any, headers: Any, status: http.HTTPStatus, body: bytes,
-              content_type: str) -> Any:
-    return response(status.value, status.phrase, headers([
-        ("Content-Type", content_type), ("Content-Length", str(len(body))),
-        ("Cache-Control", "no-store"), ("X-Content-Type-Options", "nosniff"),
-    ]), body)
+def _response(
+    response: Any, headers: Any, status: http.HTTPStatus, body: bytes, content_type: str
+) -> Any:
+    return response(
+        status.value,
+        status.phrase,
+        headers(
+            [
+                ("Content-Type", content_type),
+                ("Content-Length", str(len(body))),
+                ("Cache-Control", "no-store"),
+                ("X-Content-Type-Options", "nosniff"),
+            ]
+        ),
+        body,
+    )

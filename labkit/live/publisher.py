@@ -90,13 +90,18 @@ class Publisher:
         slow machine cannot move a sample into the next slot).
     """
 
-    def __init__(self, send: Callable[[str, int, bytes], None],
-                 pacing: Mapping[str, tuple[str, float]],
-                 clock_ns: Callable[[], int] = time.monotonic_ns) -> None:
+    def __init__(
+        self,
+        send: Callable[[str, int, bytes], None],
+        pacing: Mapping[str, tuple[str, float]],
+        clock_ns: Callable[[], int] = time.monotonic_ns,
+    ) -> None:
         for topic, (policy, rate) in pacing.items():
             if policy not in POLICIES or (policy == "sampled" and rate <= 0):
-                raise ValueError(f"{topic}: pacing must be one of {POLICIES} (sampled with a "
-                                 f"rate > 0); got {policy!r} at {rate} Hz")
+                raise ValueError(
+                    f"{topic}: pacing must be one of {POLICIES} (sampled with a "
+                    f"rate > 0); got {policy!r} at {rate} Hz"
+                )
         self._send = send
         self._clock_ns = clock_ns
         self._every = {t for t, (p, _) in pacing.items() if p == "every"}
@@ -172,8 +177,11 @@ class Publisher:
             self._publish(topic, item[0], item[1])
 
     def _publish(self, topic: str, log_time_ns: int, payload: Payload) -> None:
-        data = payload if isinstance(payload, bytes | bytearray) else orjson.dumps(
-            payload, option=orjson.OPT_SERIALIZE_NUMPY)
+        data = (
+            payload
+            if isinstance(payload, bytes | bytearray)
+            else orjson.dumps(payload, option=orjson.OPT_SERIALIZE_NUMPY)
+        )
         try:
             self._send(topic, log_time_ns, bytes(data))
         except Exception as error:  # a viewer's problem must never stop the publisher

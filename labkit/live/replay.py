@@ -33,15 +33,22 @@ def _open(path: Path) -> Any:
         handle.close()
         raise RecordError(
             f"{path} is not a readable MCAP file ({error}); run `labkit recover {path}` "
-            "first if it was cut short") from None
+            "first if it was cut short"
+        ) from None
     if summary is None:
         handle.close()
         raise RecordError(f"{path} has no summary section; run `labkit recover {path}` first")
     return handle, reader, summary
 
 
-def serve_recording(live: LiveServer, path: Path, *, loop: bool = False,
-                    stop: threading.Event | None = None, speed: float = 1.0) -> int:
+def serve_recording(
+    live: LiveServer,
+    path: Path,
+    *,
+    loop: bool = False,
+    stop: threading.Event | None = None,
+    speed: float = 1.0,
+) -> int:
     """Publish ``path``'s messages on the running ``live`` server; return how many were sent.
 
     Parameters
@@ -68,8 +75,13 @@ def serve_recording(live: LiveServer, path: Path, *, loop: bool = False,
             for channel in summary.channels.values():
                 schema = summary.schemas.get(channel.schema_id)
                 if schema is not None:
-                    live.advertise(channel.topic, schema.name, schema.encoding, schema.data,
-                                   channel.message_encoding)
+                    live.advertise(
+                        channel.topic,
+                        schema.name,
+                        schema.encoding,
+                        schema.data,
+                        channel.message_encoding,
+                    )
             if not first_pass:
                 live.clear_session()
             start_wall = time.perf_counter()
@@ -89,10 +101,18 @@ def serve_recording(live: LiveServer, path: Path, *, loop: bool = False,
     return sent
 
 
-def replay_trial(path: Path, *, host: str = "127.0.0.1", port: int = 0, loop: bool = False,
-                 token: str | None = None, on_ready: Callable[[LiveServer], None] | None = None,
-                 stop: threading.Event | None = None, speed: float = 1.0,
-                 **server_options: Any) -> int:
+def replay_trial(
+    path: Path,
+    *,
+    host: str = "127.0.0.1",
+    port: int = 0,
+    loop: bool = False,
+    token: str | None = None,
+    on_ready: Callable[[LiveServer], None] | None = None,
+    stop: threading.Event | None = None,
+    speed: float = 1.0,
+    **server_options: Any,
+) -> int:
     """Start a live server for ``path``, call ``on_ready(server)``, replay, stop; messages sent.
 
     ``server_options`` go to :class:`LiveServer` (``tls``, ``tls_folder``, ...).

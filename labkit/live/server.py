@@ -98,18 +98,34 @@ class LiveServer:
         The server's name as a Foxglove client shows it.
     """
 
-    def __init__(self, host: str = "127.0.0.1", port: int = 0, *, token: str | None = None,
-                 tls: TlsFiles | None = None, tls_folder: Path | None = None,
-                 monitor_rate_hz: float = 30.0, client_backlog: int = 8,
-                 calibration_file: Path | None = None,
-                 max_rms_residual_m: float = MAX_RMS_RESIDUAL_M,
-                 topics: Iterable[str] | None = None, name: str = "labkit") -> None:
+    def __init__(
+        self,
+        host: str = "127.0.0.1",
+        port: int = 0,
+        *,
+        token: str | None = None,
+        tls: TlsFiles | None = None,
+        tls_folder: Path | None = None,
+        monitor_rate_hz: float = 30.0,
+        client_backlog: int = 8,
+        calibration_file: Path | None = None,
+        max_rms_residual_m: float = MAX_RMS_RESIDUAL_M,
+        topics: Iterable[str] | None = None,
+        name: str = "labkit",
+    ) -> None:
         pacing = default_pacing(monitor_rate_hz)
         self._pacing = pacing if topics is None else {t: pacing[t] for t in topics}
         self._transport = Transport(
-            host, port, on_message=self._from_client, on_subscribe=self._subscribed,
-            token=token, tls=tls, tls_folder=tls_folder, client_backlog=client_backlog,
-            name=name)
+            host,
+            port,
+            on_message=self._from_client,
+            on_subscribe=self._subscribed,
+            token=token,
+            tls=tls,
+            tls_folder=tls_folder,
+            client_backlog=client_backlog,
+            name=name,
+        )
         self._publisher = Publisher(self._transport.log, self._pacing)
         self._trial = TrialLink(self.offer)
         self._calibration = HeadsetCalibration(calibration_file, max_rms_residual_m)
@@ -118,22 +134,39 @@ class LiveServer:
         self.token = self._transport.token
 
     @classmethod
-    def for_study(cls, study: Path | None, host: str = "127.0.0.1", port: int = 0, *,
-                  tls: TlsFiles | None = None, token: str | None = None,
-                  monitor_rate_hz: float = 30.0, client_backlog: int = 8,
-                  max_rms_residual_m: float = MAX_RMS_RESIDUAL_M,
-                  topics: Iterable[str] | None = None, name: str = "labkit") -> LiveServer:
+    def for_study(
+        cls,
+        study: Path | None,
+        host: str = "127.0.0.1",
+        port: int = 0,
+        *,
+        tls: TlsFiles | None = None,
+        token: str | None = None,
+        monitor_rate_hz: float = 30.0,
+        client_backlog: int = 8,
+        max_rms_residual_m: float = MAX_RMS_RESIDUAL_M,
+        topics: Iterable[str] | None = None,
+        name: str = "labkit",
+    ) -> LiveServer:
         """A server for a study folder: its certificate in ``<study>/live/tls/`` (made when
         needed off loopback) and the headset's calibration stored in
         ``<study>/live/calibration.json``."""
         folder = None if study is None else Path(study) / "live"
         if folder is not None:
             folder.mkdir(exist_ok=True)
-        return cls(host, port, tls=tls, token=token, monitor_rate_hz=monitor_rate_hz,
-                   client_backlog=client_backlog, max_rms_residual_m=max_rms_residual_m,
-                   topics=topics, name=name,
-                   tls_folder=None if folder is None else folder / "tls",
-                   calibration_file=None if folder is None else folder / "calibration.json")
+        return cls(
+            host,
+            port,
+            tls=tls,
+            token=token,
+            monitor_rate_hz=monitor_rate_hz,
+            client_backlog=client_backlog,
+            max_rms_residual_m=max_rms_residual_m,
+            topics=topics,
+            name=name,
+            tls_folder=None if folder is None else folder / "tls",
+            calibration_file=None if folder is None else folder / "calibration.json",
+        )
 
     # -- lifecycle --------------------------------------------------------------------------
 
@@ -200,11 +233,16 @@ class LiveServer:
 
     # -- publishing -------------------------------------------------------------------------
 
-    def advertise(self, topic: str, schema_name: str, schema_encoding: str, schema: bytes,
-                  message_encoding: str = "json") -> None:
+    def advertise(
+        self,
+        topic: str,
+        schema_name: str,
+        schema_encoding: str,
+        schema: bytes,
+        message_encoding: str = "json",
+    ) -> None:
         """Advertise a channel (a replay advertises its file's channels this way)."""
-        self._transport.advertise(topic, schema_name, schema_encoding, schema,
-                                  message_encoding)
+        self._transport.advertise(topic, schema_name, schema_encoding, schema, message_encoding)
 
     def offer(self, topic: str, log_time_ns: int, payload: Payload) -> None:
         """Hand a message over for publishing (cheap; any thread; never blocks)."""
@@ -327,9 +365,14 @@ class LiveServer:
         stats = self._transport.stats
         cal = self._calibration.current
         return LiveStatus(
-            page_url=self.page_url, ws_url=self.ws_url, clients=stats.clients,
-            headset_connected=stats.headsets > 0, calibrated=cal is not None,
+            page_url=self.page_url,
+            ws_url=self.ws_url,
+            clients=stats.clients,
+            headset_connected=stats.headsets > 0,
+            calibrated=cal is not None,
             calibration_rms_m=cal["rms_residual_m"] if cal else None,
             frames_rendered=self._echoes.frames,
             last_round_trip_ms=self._echoes.last_round_trip_ms,
-            refused=stats.refused, dropped=stats.dropped + self._publisher.dropped)
+            refused=stats.refused,
+            dropped=stats.dropped + self._publisher.dropped,
+        )

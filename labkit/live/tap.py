@@ -47,8 +47,7 @@ class LiveSink(Protocol):
 
     def offer(self, topic: str, log_time_ns: int, payload: Payload) -> None: ...
 
-    def offer_many(self, log_time_ns: int,
-                   messages: Iterable[tuple[str, Payload]]) -> None: ...
+    def offer_many(self, log_time_ns: int, messages: Iterable[tuple[str, Payload]]) -> None: ...
 
 
 class TrialWriter(Protocol):
@@ -57,8 +56,7 @@ class TrialWriter(Protocol):
 
     def write(self, topic: str, log_time_ns: int, payload: Payload) -> None: ...
 
-    def write_many(self, log_time_ns: int,
-                   messages: Iterable[tuple[str, Payload]]) -> None: ...
+    def write_many(self, log_time_ns: int, messages: Iterable[tuple[str, Payload]]) -> None: ...
 
 
 class LiveTap:

@@ -62,7 +62,8 @@ def ssl_context(files: TlsFiles) -> ssl.SSLContext:
         if not path.is_file():
             raise LiveServerError(
                 f"TLS {what} missing: {path} does not exist; give the lab's certificate with "
-                "--tls-cert/--tls-key, or omit both to let labkit make one for the study")
+                "--tls-cert/--tls-key, or omit both to let labkit make one for the study"
+            )
     context = ssl.SSLContext(ssl.PROTOCOL_TLS_SERVER)
     context.minimum_version = ssl.TLSVersion.TLSv1_2
     try:
@@ -70,7 +71,8 @@ def ssl_context(files: TlsFiles) -> ssl.SSLContext:
     except (ssl.SSLError, OSError) as error:
         raise LiveServerError(
             f"TLS certificate {files.cert} and key {files.key} do not load: {error}; give a PEM "
-            "certificate and its matching private key") from None
+            "certificate and its matching private key"
+        ) from None
     return context
 
 
@@ -87,7 +89,8 @@ def study_certificate(folder: Path, host: str) -> TlsFiles:
     if openssl is None:
         raise LiveServerError(
             "TLS certificate missing and openssl is not installed to make one; install openssl "
-            "(apt-get install openssl) or give the lab's certificate with --tls-cert/--tls-key")
+            "(apt-get install openssl) or give the lab's certificate with --tls-cert/--tls-key"
+        )
     names = {"DNS:localhost", f"DNS:{socket.gethostname()}", "IP:127.0.0.1"}
     for candidate in (host, lan_address()):
         if candidate in ("", "0.0.0.0", "::"):
@@ -99,15 +102,37 @@ def study_certificate(folder: Path, host: str) -> TlsFiles:
             names.add(f"DNS:{candidate}")
     folder.mkdir(parents=True, exist_ok=True)
     result = subprocess.run(
-        [openssl, "req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1",
-         "-nodes", "-days", "730", "-subj", "/CN=labkit live server",
-         "-addext", "subjectAltName=" + ",".join(sorted(names)),
-         "-addext", "basicConstraints=critical,CA:TRUE",
-         "-keyout", str(files.key), "-out", str(files.cert)],
-        capture_output=True, text=True, check=False, timeout=60)
+        [
+            openssl,
+            "req",
+            "-x509",
+            "-newkey",
+            "ec",
+            "-pkeyopt",
+            "ec_paramgen_curve:prime256v1",
+            "-nodes",
+            "-days",
+            "730",
+            "-subj",
+            "/CN=labkit live server",
+            "-addext",
+            "subjectAltName=" + ",".join(sorted(names)),
+            "-addext",
+            "basicConstraints=critical,CA:TRUE",
+            "-keyout",
+            str(files.key),
+            "-out",
+            str(files.cert),
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=60,
+    )
     if result.returncode != 0:
         raise LiveServerError(
             f"openssl could not make the study's certificate in {folder}: "
-            f"{result.stderr.strip().splitlines()[-1] if result.stderr.strip() else 'failed'}")
+            f"{result.stderr.strip().splitlines()[-1] if result.stderr.strip() else 'failed'}"
+        )
     files.key.chmod(0o600)
     return files

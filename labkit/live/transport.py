@@ -66,9 +66,13 @@ CLIENT_TOPICS = (AR_RENDERED, AR_CALIBRATION)
 TRIAL_OVER_EVENTS = ("end", "abort")
 #: Where the page reads its channel names (served from :func:`page_channels`, not a file).
 PAGE_CHANNELS_PATH = "/assets/labkit-channels.json"
-_CONTENT_TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
-                  ".txt": "text/plain; charset=utf-8", ".css": "text/css; charset=utf-8",
-                  ".json": "application/json"}
+_CONTENT_TYPES = {
+    ".html": "text/html; charset=utf-8",
+    ".js": "text/javascript; charset=utf-8",
+    ".txt": "text/plain; charset=utf-8",
+    ".css": "text/css; charset=utf-8",
+    ".json": "application/json",
+}
 
 
 def parse_address(text: str) -> tuple[str, int]:
@@ -91,7 +95,8 @@ def parse_address(text: str) -> tuple[str, int]:
         number = -1
     if not 0 <= number <= 65535 or (sep and not host):
         raise LiveServerError(
-            f"--live expects [HOST:]PORT with PORT 0-65535 (0 picks a free one); got {text!r}")
+            f"--live expects [HOST:]PORT with PORT 0-65535 (0 picks a free one); got {text!r}"
+        )
     return host, number
 
 
@@ -107,9 +112,16 @@ def page_channels() -> bytes:
     >>> names["scene"], names["rendered"], names["trial_over"]
     ('/ar/scene', '/ar/rendered', ['end', 'abort'])
     """
-    return orjson.dumps({"scene": AR_SCENE, "tf": TF, "events": TRIAL_EVENTS,
-                         "calibration": AR_CALIBRATION, "rendered": AR_RENDERED,
-                         "trial_over": list(TRIAL_OVER_EVENTS)})
+    return orjson.dumps(
+        {
+            "scene": AR_SCENE,
+            "tf": TF,
+            "events": TRIAL_EVENTS,
+            "calibration": AR_CALIBRATION,
+            "rendered": AR_RENDERED,
+            "trial_over": list(TRIAL_OVER_EVENTS),
+        }
+    )
 
 
 def web_file(path: str) -> tuple[bytes, str] | None:
@@ -135,8 +147,9 @@ def web_file(path: str) -> tuple[bytes, str] | None:
 class _Listener(ServerListener):
     """The SDK's callbacks (they run on the SDK's threads): a client's channel id → its topic."""
 
-    def __init__(self, on_message: Callable[[str, str, bytes], None],
-                 on_subscribe: Callable[[str], None]) -> None:
+    def __init__(
+        self, on_message: Callable[[str, str, bytes], None], on_subscribe: Callable[[str], None]
+    ) -> None:
         self._on_message = on_message
         self._on_subscribe = on_subscribe
         self._topics: dict[tuple[int, int], str] = {}
@@ -193,11 +206,19 @@ class Transport:
         The server's name as a Foxglove client shows it.
     """
 
-    def __init__(self, host: str = "127.0.0.1", port: int = 0, *,
-                 on_message: Callable[[str, str, bytes], None],
-                 on_subscribe: Callable[[str], None], token: str | None = None,
-                 tls: TlsFiles | None = None, tls_folder: Path | None = None,
-                 client_backlog: int = 8, name: str = "labkit") -> None:
+    def __init__(
+        self,
+        host: str = "127.0.0.1",
+        port: int = 0,
+        *,
+        on_message: Callable[[str, str, bytes], None],
+        on_subscribe: Callable[[str], None],
+        token: str | None = None,
+        tls: TlsFiles | None = None,
+        tls_folder: Path | None = None,
+        client_backlog: int = 8,
+        name: str = "labkit",
+    ) -> None:
         self.host, self._port = host, port
         self.token = token or secrets.token_urlsafe(18)
         self._tls, self._tls_folder = tls, tls_folder
@@ -234,20 +255,31 @@ class Transport:
         self._context = foxglove.Context()
         try:
             self._sdk = foxglove.start_server(
-                name=self._name, host="127.0.0.1", port=0, context=self._context,
-                capabilities=[Capability.ClientPublish], supported_encodings=["json"],
+                name=self._name,
+                host="127.0.0.1",
+                port=0,
+                context=self._context,
+                capabilities=[Capability.ClientPublish],
+                supported_encodings=["json"],
                 server_listener=self._listener,
             )
         except Exception as error:  # the SDK raises RuntimeError for its own failures
             raise LiveServerError(
-                f"cannot start the Foxglove server on loopback: {error}") from None
+                f"cannot start the Foxglove server on loopback: {error}"
+            ) from None
         for topic in topics:
             name = CHANNELS[topic].schema_name
             self.advertise(topic, name, "jsonschema", schema_bytes(name))
         self._proxy = AuthProxy(
-            self.host, self._port, upstream_port=int(self._sdk.port), token=self.token,
-            files=web_file, ssl_context=context, allowed_topics=CLIENT_TOPICS,
-            client_backlog=self._backlog)
+            self.host,
+            self._port,
+            upstream_port=int(self._sdk.port),
+            token=self.token,
+            files=web_file,
+            ssl_context=context,
+            allowed_topics=CLIENT_TOPICS,
+            client_backlog=self._backlog,
+        )
         try:
             self._port = self._proxy.start()
         except LiveServerError:
@@ -281,7 +313,8 @@ class Transport:
                 raise LiveServerError(
                     f"TLS certificate missing: serving on {self.host} (not loopback) needs "
                     "HTTPS/WSS for WebXR; give --tls-cert/--tls-key, or run inside a study "
-                    "folder so labkit can make the study's certificate")
+                    "folder so labkit can make the study's certificate"
+                )
             files = study_certificate(self._tls_folder, self.host)
         if files is None:
             return None
@@ -308,20 +341,29 @@ class Transport:
 
     def ready_line(self) -> str:
         """The one JSON line ``labkit live replay`` prints: ``{"ws", "page", "token"}``."""
-        return orjson.dumps({"ws": self.ws_url, "page": self.page_url,
-                             "token": self.token}).decode()
+        return orjson.dumps(
+            {"ws": self.ws_url, "page": self.page_url, "token": self.token}
+        ).decode()
 
     # -- channels ---------------------------------------------------------------------------
 
-    def advertise(self, topic: str, schema_name: str, schema_encoding: str, schema: bytes,
-                  message_encoding: str = "json") -> None:
+    def advertise(
+        self,
+        topic: str,
+        schema_name: str,
+        schema_encoding: str,
+        schema: bytes,
+        message_encoding: str = "json",
+    ) -> None:
         """Advertise a channel (once per topic; a replay advertises its file's channels)."""
         if topic in self._channels:
             return
         self._channels[topic] = foxglove.Channel(
-            topic, schema=foxglove.Schema(name=schema_name, encoding=schema_encoding,
-                                          data=schema),
-            message_encoding=message_encoding, context=self._context)
+            topic,
+            schema=foxglove.Schema(name=schema_name, encoding=schema_encoding, data=schema),
+            message_encoding=message_encoding,
+            context=self._context,
+        )
 
     def log(self, topic: str, log_time_ns: int, data: bytes) -> None:
         """Send encoded bytes on ``topic`` now, on the caller's thread (unknown topics: none)."""

@@ -22,15 +22,27 @@ from __future__ import annotations
 
 from labkit._lazy import lazy_exports
 
-_SOURCES = {name: f"labkit.preflight.{module}" for name, module in {
-    "DeviceCheck": "devices", "check_devices": "devices", "check_robot_pose": "devices",
-    "LoopRun": "loop_run", "run_loop": "loop_run",
-    "TimingCheck": "timing", "TimingError": "timing", "check_timing": "timing",
-    "judge_timing": "timing",
-    "DEVICES_NOT_READY": "result", "PreflightResult": "result",
-    "PreflightUI": "run", "run_preflight": "run",
-}.items()} | {"PreflightError": "labkit.study.clearance",
-               "refuse_live_off_the_wall_clock": "labkit.study.session_options"}
+_SOURCES = {
+    name: f"labkit.preflight.{module}"
+    for name, module in {
+        "DeviceCheck": "devices",
+        "check_devices": "devices",
+        "check_robot_pose": "devices",
+        "LoopRun": "loop_run",
+        "run_loop": "loop_run",
+        "TimingCheck": "timing",
+        "TimingError": "timing",
+        "check_timing": "timing",
+        "judge_timing": "timing",
+        "DEVICES_NOT_READY": "result",
+        "PreflightResult": "result",
+        "PreflightUI": "run",
+        "run_preflight": "run",
+    }.items()
+} | {
+    "PreflightError": "labkit.study.clearance",
+    "refuse_live_off_the_wall_clock": "labkit.study.session_options",
+}
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
 __all__ = sorted(_SOURCES)

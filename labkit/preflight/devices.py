@@ -42,12 +42,19 @@ class DeviceCheck:
 
     def as_dict(self) -> dict[str, str | bool]:
         """``{"device", "status", "backend", "detail", "ready", "simulated"}``."""
-        return {"device": self.device, "status": self.status, "backend": self.backend,
-                "detail": self.detail, "ready": self.ready, "simulated": self.simulated}
+        return {
+            "device": self.device,
+            "status": self.status,
+            "backend": self.backend,
+            "detail": self.detail,
+            "ready": self.ready,
+            "simulated": self.simulated,
+        }
 
 
-def _pose_offset(protocol: Protocol, pose: Pose, *,
-                 familiarisation: bool = True) -> tuple[float, float, str]:
+def _pose_offset(
+    protocol: Protocol, pose: Pose, *, familiarisation: bool = True
+) -> tuple[float, float, str]:
     """(metres, degrees, which task) from ``pose`` to the start pose of a session's first trial.
 
     The first trial is the session plan's (:func:`labkit.study.plan.plan_session`): the
@@ -59,12 +66,12 @@ def _pose_offset(protocol: Protocol, pose: Pose, *,
     from labkit.protocol.tasks import rotvec_from_rpy
     from labkit.study.plan import plan_session
 
-    first = plan_session(protocol, [protocol.condition_ids[0]],
-                         familiarisation=familiarisation)[0]
+    first = plan_session(protocol, [protocol.condition_ids[0]], familiarisation=familiarisation)[0]
     task = protocol.task(first.task)
     metres = float(np.linalg.norm(np.asarray(pose.position) - task.start_position))
-    turn = (Rotation.from_rotvec(np.array(rotvec_from_rpy(task.start_rpy), dtype=float)).inv()
-            * Rotation.from_rotvec(np.array(pose.orientation, dtype=float)))
+    turn = Rotation.from_rotvec(
+        np.array(rotvec_from_rpy(task.start_rpy), dtype=float)
+    ).inv() * Rotation.from_rotvec(np.array(pose.orientation, dtype=float))
     which = f"the first trial ({task.name}{', the familiarisation' if first.practice else ''})"
     return metres, float(np.degrees(turn.magnitude())), which
 
@@ -79,8 +86,9 @@ def _check_robot(protocol: Protocol, robot: str, familiarisation: bool) -> Devic
         return DeviceCheck("robot", False, robot != "franka", str(error), robot)
 
 
-def check_robot_pose(protocol: Protocol, arm: Robot, *,
-                     familiarisation: bool = True) -> DeviceCheck:
+def check_robot_pose(
+    protocol: Protocol, arm: Robot, *, familiarisation: bool = True
+) -> DeviceCheck:
     """The robot check of a connected ``arm``: how far its end effector is from the start pose.
 
     The distance is the Euclidean distance of the end effector's position from the start
@@ -90,24 +98,45 @@ def check_robot_pose(protocol: Protocol, arm: Robot, *,
     ``pybullet``) is put there, so there is nothing to do.
     """
     kind = arm.kind
-    metres, degrees, task = _pose_offset(protocol, arm.state().pose,
-                                         familiarisation=familiarisation)
+    metres, degrees, task = _pose_offset(
+        protocol, arm.state().pose, familiarisation=familiarisation
+    )
     where = f"end effector {metres:.3f} m and {degrees:.0f}° from the start pose of {task}"
     if kind != "franka":
-        return DeviceCheck("robot", True, True, f"{kind} backend answered: {where}; the "
-                           "simulated robot resets itself to each trial's start pose", kind)
-    return DeviceCheck("robot", True, False, f"{kind} answered: {where}; it drives itself "
-                       "there when a trial starts, so clear its path first", kind)
+        return DeviceCheck(
+            "robot",
+            True,
+            True,
+            f"{kind} backend answered: {where}; the "
+            "simulated robot resets itself to each trial's start pose",
+            kind,
+        )
+    return DeviceCheck(
+        "robot",
+        True,
+        False,
+        f"{kind} answered: {where}; it drives itself "
+        "there when a trial starts, so clear its path first",
+        kind,
+    )
 
 
 def _needs(protocol: Protocol, channel: str) -> bool:
     return any(c.has(channel) for c in protocol.conditions)
 
 
-def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = "human",
-                  joystick: str = "pygame", window: bool = True, live: LiveLink | None = None,
-                  wristband: str = "sim", play_test: bool = False,
-                  familiarisation: bool = True) -> list[DeviceCheck]:
+def check_devices(
+    protocol: Protocol,
+    *,
+    robot: str = "sim",
+    participant: str = "human",
+    joystick: str = "pygame",
+    window: bool = True,
+    live: LiveLink | None = None,
+    wristband: str = "sim",
+    play_test: bool = False,
+    familiarisation: bool = True,
+) -> list[DeviceCheck]:
     """Check every device the protocol needs, opening and closing each one.
 
     ``wristband`` is ``sim`` or a serial ``PORT[@BAUD]``; with ``play_test`` a serial wristband
@@ -125,11 +154,19 @@ def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = 
     """
     checks = [_check_robot(protocol, robot, familiarisation)]
     if participant == "sim":
-        checks.append(DeviceCheck("joystick", True, True, "the simulated participant's hand",
-                                  "sim"))
-        checks.append(DeviceCheck("distractor screen", True, True,
-                                  "headless: a simulated participant needs no display (the "
-                                  "game runs as a model, without a window)", "model"))
+        checks.append(
+            DeviceCheck("joystick", True, True, "the simulated participant's hand", "sim")
+        )
+        checks.append(
+            DeviceCheck(
+                "distractor screen",
+                True,
+                True,
+                "headless: a simulated participant needs no display (the "
+                "game runs as a model, without a window)",
+                "model",
+            )
+        )
     else:
         checks.append(_check_joystick(joystick))
         checks.append(_check_screen(window))
@@ -142,70 +179,107 @@ def check_devices(protocol: Protocol, *, robot: str = "sim", participant: str = 
 
 def _check_headset(live: LiveLink | None) -> DeviceCheck:
     if live is None:
-        return DeviceCheck("AR headset", True, True,
-                           "simulated headset only (add --live [HOST:]PORT to serve the "
-                           "headset page)", "sim")
+        return DeviceCheck(
+            "AR headset",
+            True,
+            True,
+            "simulated headset only (add --live [HOST:]PORT to serve the headset page)",
+            "sim",
+        )
     status = live.status()
-    calibration = (f"calibrated (RMS {(status.calibration_rms_m or 0.0) * 1000:.1f} mm)"
-                   if status.calibrated else "not calibrated")
+    calibration = (
+        f"calibrated (RMS {(status.calibration_rms_m or 0.0) * 1000:.1f} mm)"
+        if status.calibrated
+        else "not calibrated"
+    )
     link = "connected" if status.headset_connected else "not connected yet"
-    return DeviceCheck("AR headset", True, not status.headset_connected,
-                       f"{link}, {calibration}; page {status.page_url}", "live")
+    return DeviceCheck(
+        "AR headset",
+        True,
+        not status.headset_connected,
+        f"{link}, {calibration}; page {status.page_url}",
+        "live",
+    )
 
 
 def _check_screen(window: bool) -> DeviceCheck:
     from labkit.devices.display import find_display
 
     if not window:
-        return DeviceCheck("distractor screen", False, False,
-                           "--no-window: a person would have no game to play and no GUI "
-                           "condition to see; only --participant sim runs without a window",
-                           "none")
+        return DeviceCheck(
+            "distractor screen",
+            False,
+            False,
+            "--no-window: a person would have no game to play and no GUI "
+            "condition to see; only --participant sim runs without a window",
+            "none",
+        )
     display = find_display()
     if not display.ready:
         return DeviceCheck("distractor screen", False, False, display.detail, display.kind)
-    return DeviceCheck("distractor screen", True, False,
-                       f"pygame window in its own process on {display.detail}", display.kind)
+    return DeviceCheck(
+        "distractor screen",
+        True,
+        False,
+        f"pygame window in its own process on {display.detail}",
+        display.kind,
+    )
 
 
 def _check_wristband(spec: str, play_test: bool) -> DeviceCheck:
     if spec == "sim":
-        return DeviceCheck("wristband", True, True,
-                           "simulated wristband (the twin; --wristband PORT for the device)",
-                           "sim")
+        return DeviceCheck(
+            "wristband",
+            True,
+            True,
+            "simulated wristband (the twin; --wristband PORT for the device)",
+            "sim",
+        )
     from labkit.devices.wristband_serial import ping_wristband
 
     try:
         r = ping_wristband(spec, pattern="test" if play_test else None)
     except DeviceError as error:
         return DeviceCheck("wristband", False, False, str(error), "serial")
-    detail = (f"firmware {r['firmware']} ({r['target']}) on {r['port']}, protocol "
-              f"{r['protocol']}, {r['motors']} motors"
-              + (f", PING {r['ping_ms']:.1f} ms" if r["ping_ms"] is not None else "")
-              + ("" if r["table_matches"] else
-                 f"; its pattern table {r['table_crc']} differs from labkit's"))
+    detail = (
+        f"firmware {r['firmware']} ({r['target']}) on {r['port']}, protocol "
+        f"{r['protocol']}, {r['motors']} motors"
+        + (f", PING {r['ping_ms']:.1f} ms" if r["ping_ms"] is not None else "")
+        + (
+            ""
+            if r["table_matches"]
+            else f"; its pattern table {r['table_crc']} differs from labkit's"
+        )
+    )
     if play_test:
         if not r["done"]:
-            return DeviceCheck("wristband", False, False,
-                               f"{detail}; the test pattern did not finish: {r['detail']}",
-                               "serial")
+            return DeviceCheck(
+                "wristband",
+                False,
+                False,
+                f"{detail}; the test pattern did not finish: {r['detail']}",
+                "serial",
+            )
         detail += f"; test pattern played (ACK {r['ack_latency_ms']:.1f} ms, DONE)"
     return DeviceCheck("wristband", True, False, detail, "serial")
 
 
 def _check_joystick(kind: str) -> DeviceCheck:
     if kind == "keyboard":
-        return DeviceCheck("joystick", True, False,
-                           "keyboard fallback in the distractor window (arrows/WASD; Esc is "
-                           "the stop button)", "keyboard")
+        return DeviceCheck(
+            "joystick",
+            True,
+            False,
+            "keyboard fallback in the distractor window (arrows/WASD; Esc is the stop button)",
+            "keyboard",
+        )
     from labkit.devices.joystick import PygameJoystick
 
     device = PygameJoystick()
     try:
         device.connect()
     except DeviceError as error:
-        return DeviceCheck("joystick", False, False, f"{error} (--joystick keyboard)",
-                           "pygame")
+        return DeviceCheck("joystick", False, False, f"{error} (--joystick keyboard)", "pygame")
     try:
         return DeviceCheck("joystick", True, False, f"gamepad {device.name!r}", "pygame")
     finally:

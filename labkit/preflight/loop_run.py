@@ -58,9 +58,15 @@ class LoopRun:
     rule_reason: str
 
 
-def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str = "ar_haptic",
-             seed: int = 1, wrap_recorder: Callable[[Recorder], Recorder] | None = None,
-             protocol: Protocol | None = None) -> LoopRun:
+def run_loop(
+    duration_s: float,
+    *,
+    task_id: str = "placing",
+    condition_id: str = "ar_haptic",
+    seed: int = 1,
+    wrap_recorder: Callable[[Recorder], Recorder] | None = None,
+    protocol: Protocol | None = None,
+) -> LoopRun:
     """Run the trial loop for ``duration_s`` of wall time; return lateness and the rule check.
 
     ``wrap_recorder`` wraps the trial's recorder before the loop gets it (``labkit bench live``
@@ -85,19 +91,41 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
     participant = SimulatedParticipant.from_protocol(protocol, 0, seed=seed)
     measure_only = DeadlineRule(max_late=10**9, hard_limit_ns=10**12)
     with tempfile.TemporaryDirectory(prefix="labkit-bench-loop-") as folder:
-        meta = dict(study="bench", participant="P00", session=1, condition=condition_id,
-                    task=task_id, trial=1, protocol_sha256="0" * 64, seed=seed)
-        with make_robot("sim", clock=clock) as robot, \
-                SimulatedWristband(clock, seed=seed) as band, SimulatedHeadset() as headset:
+        meta = dict(
+            study="bench",
+            participant="P00",
+            session=1,
+            condition=condition_id,
+            task=task_id,
+            trial=1,
+            protocol_sha256="0" * 64,
+            seed=seed,
+        )
+        with (
+            make_robot("sim", clock=clock) as robot,
+            SimulatedWristband(clock, seed=seed) as band,
+            SimulatedHeadset() as headset,
+        ):
             recorder: Recorder = TrialRecorder(Path(folder) / "loop.mcap", metadata=meta)
             if wrap_recorder is not None:
                 recorder = wrap_recorder(recorder)
-            spec = TrialSpec(protocol, task_id, condition_id, seed=seed, end_at_goal=False,
-                             time_limit_s=duration_s)
-            loop = TrialLoop(spec, TrialDevices(robot, participant=participant,
-                                                wristband=band, ar_sink=headset),
-                             recorder, clock, deadline_rule=measure_only, close_recorder=True,
-                             realtime=True)
+            spec = TrialSpec(
+                protocol,
+                task_id,
+                condition_id,
+                seed=seed,
+                end_at_goal=False,
+                time_limit_s=duration_s,
+            )
+            loop = TrialLoop(
+                spec,
+                TrialDevices(robot, participant=participant, wristband=band, ar_sink=headset),
+                recorder,
+                clock,
+                deadline_rule=measure_only,
+                close_recorder=True,
+                realtime=True,
+            )
             c0 = time.process_time()
             result = loop.run()
             cpu_s = time.process_time() - c0
@@ -105,6 +133,14 @@ def run_loop(duration_s: float, *, task_id: str = "placing", condition_id: str =
     # Replay the lateness through the protocol's rule: would it have stopped the robot?
     lateness = loop.scheduler.lateness_ns
     tripped_at, reason = DeadlineRule.from_timing(protocol.timing).first_trip(
-        lateness, round(1e9 / protocol.control_rate_hz))
-    return LoopRun(result=result, cpu_s=cpu_s, file_bytes=size, lateness_ns=lateness,
-                   realtime=loop.realtime_applied, rule_tripped_at=tripped_at, rule_reason=reason)
+        lateness, round(1e9 / protocol.control_rate_hz)
+    )
+    return LoopRun(
+        result=result,
+        cpu_s=cpu_s,
+        file_bytes=size,
+        lateness_ns=lateness,
+        realtime=loop.realtime_applied,
+        rule_tripped_at=tripped_at,
+        rule_reason=reason,
+    )

@@ -17,8 +17,9 @@ from labkit.study.clearance import PreflightError
 __all__ = ["DEVICES_NOT_READY", "PreflightResult"]
 
 #: The refusal when a device the session needs is not ready.
-DEVICES_NOT_READY = ("Not every device is ready; fix the ones marked, or run with "
-                     "--participant sim for a dry run.")
+DEVICES_NOT_READY = (
+    "Not every device is ready; fix the ones marked, or run with --participant sim for a dry run."
+)
 
 
 @dataclass(frozen=True)
@@ -63,13 +64,18 @@ class PreflightResult:
             raise PreflightError(DEVICES_NOT_READY)
         if self.timing is None:
             if self.timing_needed:
-                raise PreflightError("a wall-clock session needs this PC's timing check; "
-                                     "run labkit.preflight.run_preflight with the session's "
-                                     "options")
+                raise PreflightError(
+                    "a wall-clock session needs this PC's timing check; "
+                    "run labkit.preflight.run_preflight with the session's "
+                    "options"
+                )
             return None
         return self.timing.require(self.accept_timing)
 
     def as_dict(self) -> dict[str, object]:
         """``{"ready": bool, "devices": [...], "timing": {...} or None}`` (the ``--json`` form)."""
-        return {"ready": self.ready, "devices": [c.as_dict() for c in self.devices],
-                "timing": None if self.timing is None else self.timing.as_dict()}
+        return {
+            "ready": self.ready,
+            "devices": [c.as_dict() for c in self.devices],
+            "timing": None if self.timing is None else self.timing.as_dict(),
+        }

@@ -37,8 +37,13 @@ class PreflightUI(Protocol):
         ...
 
 
-def run_preflight(protocol: StudyProtocol, options: SessionOptions, *,
-                  ui: PreflightUI | None = None, play_test: bool = False) -> PreflightResult:
+def run_preflight(
+    protocol: StudyProtocol,
+    options: SessionOptions,
+    *,
+    ui: PreflightUI | None = None,
+    play_test: bool = False,
+) -> PreflightResult:
     """Check the devices of a session with ``options``, then (wall clock) this PC's timing.
 
     Parameters
@@ -57,15 +62,24 @@ def run_preflight(protocol: StudyProtocol, options: SessionOptions, *,
     PreflightResult
         Never refuses by itself: :meth:`PreflightResult.require` does (``run_session`` calls it).
     """
-    checks = tuple(check_devices(
-        protocol, robot=options.robot, participant=options.participant,
-        joystick=options.joystick, window=options.window, live=options.live,
-        wristband=options.wristband, play_test=play_test,
-        familiarisation=options.familiarisation))
+    checks = tuple(
+        check_devices(
+            protocol,
+            robot=options.robot,
+            participant=options.participant,
+            joystick=options.joystick,
+            window=options.window,
+            live=options.live,
+            wristband=options.wristband,
+            play_test=play_test,
+            familiarisation=options.familiarisation,
+        )
+    )
     if ui is not None:
         ui.devices_checked(checks)
-    result = PreflightResult(checks, timing_needed=options.clock_kind == "wall",
-                             accept_timing=options.accept_timing)
+    result = PreflightResult(
+        checks, timing_needed=options.clock_kind == "wall", accept_timing=options.accept_timing
+    )
     if not (result.timing_needed and result.devices_ready):
         return result
     if ui is not None:
@@ -73,5 +87,4 @@ def run_preflight(protocol: StudyProtocol, options: SessionOptions, *,
     timing = check_timing(protocol)
     if ui is not None:
         ui.timing_measured(timing, options.accept_timing)
-    return PreflightResult(checks, timing, timing_needed=True,
-                           accept_timing=options.accept_timing)
+    return PreflightResult(checks, timing, timing_needed=True, accept_timing=options.accept_timing)

@@ -68,12 +68,16 @@ class TimingCheck:
 
     def summary(self) -> str:
         """One plain sentence for the experimenter."""
-        measured = (f"{self.seconds:.0f} s of the 1 kHz loop on this PC: p99 lateness "
-                    f"{self.p99_ms:.2f} ms, worst {self.max_ms:.1f} ms, {self.late} late ticks")
+        measured = (
+            f"{self.seconds:.0f} s of the 1 kHz loop on this PC: p99 lateness "
+            f"{self.p99_ms:.2f} ms, worst {self.max_ms:.1f} ms, {self.late} late ticks"
+        )
         if self.ok:
             return f"Timing OK: {measured}; the protocol's rule ({self.rule}) holds."
-        return (f"Timing NOT OK: {measured}; the protocol's rule ({self.rule}) would have "
-                f"stopped the robot: {self.reason}.")
+        return (
+            f"Timing NOT OK: {measured}; the protocol's rule ({self.rule}) would have "
+            f"stopped the robot: {self.reason}."
+        )
 
     def as_dict(self) -> dict[str, object]:
         """For the ledger and the trial's start event."""
@@ -88,12 +92,14 @@ class TimingCheck:
             raise TimingError(
                 f"{self.summary()} Trials would abort with deadline_missed in front of the "
                 "participant. Close other programs (or allow SCHED_FIFO) and try again, or "
-                "start anyway with --accept-timing (recorded in the ledger and every trial)")
+                "start anyway with --accept-timing (recorded in the ledger and every trial)"
+            )
         return replace(self, accepted=True)
 
 
-def judge_timing(lateness_ns: npt.NDArray[np.int64], rate_hz: float, timing: Timing, *,
-                 realtime: bool) -> TimingCheck:
+def judge_timing(
+    lateness_ns: npt.NDArray[np.int64], rate_hz: float, timing: Timing, *, realtime: bool
+) -> TimingCheck:
     """The verdict on per-tick lateness (ns) of a run at ``rate_hz`` under the protocol's
     ``timing`` (:class:`labkit.protocol.model.Timing`)."""
     rule = DeadlineRule.from_timing(timing)
@@ -101,9 +107,17 @@ def judge_timing(lateness_ns: npt.NDArray[np.int64], rate_hz: float, timing: Tim
     tripped, reason = rule.first_trip(lateness_ns, period_ns)
     stats = lateness_summary(lateness_ns)
     late = sum(1 for v in lateness_ns if int(v) > rule.margin_ns)
-    return TimingCheck(ok=tripped is None, seconds=stats.ticks / rate_hz, ticks=stats.ticks,
-                       late=late, p99_ms=stats.p99_ns / 1e6, max_ms=stats.max_ns / 1e6,
-                       rule=timing.describe(), reason=reason, realtime=realtime)
+    return TimingCheck(
+        ok=tripped is None,
+        seconds=stats.ticks / rate_hz,
+        ticks=stats.ticks,
+        late=late,
+        p99_ms=stats.p99_ns / 1e6,
+        max_ms=stats.max_ns / 1e6,
+        rule=timing.describe(),
+        reason=reason,
+        realtime=realtime,
+    )
 
 
 def check_timing(protocol: Protocol, duration_s: float | None = None) -> TimingCheck:
@@ -117,7 +131,12 @@ def check_timing(protocol: Protocol, duration_s: float | None = None) -> TimingC
 
     task = max(protocol.tasks, key=lambda t: (t.dim, len(t.goal_ids)))
     condition = max(protocol.conditions, key=lambda c: len(c.channels))
-    run = run_loop(protocol.timing.check_s if duration_s is None else duration_s,
-                   task_id=task.id, condition_id=condition.id, protocol=protocol)
-    return judge_timing(run.lateness_ns, protocol.control_rate_hz, protocol.timing,
-                        realtime=run.realtime)
+    run = run_loop(
+        protocol.timing.check_s if duration_s is None else duration_s,
+        task_id=task.id,
+        condition_id=condition.id,
+        protocol=protocol,
+    )
+    return judge_timing(
+        run.lateness_ns, protocol.control_rate_hz, protocol.timing, realtime=run.realtime
+    )

@@ -17,12 +17,19 @@ from __future__ import annotations
 
 from labkit._lazy import lazy_exports
 
-_SOURCES = {name: f"labkit.protocol.{module}" for name, module in {
-    "Protocol": "model", "load_protocol": "model", "validate_protocol": "model",
-    "bundled_protocol": "model", "parse_protocol": "model",
-    "Task": "tasks", "Goal": "tasks",
-    "Questionnaire": "questionnaire",
-}.items()}
+_SOURCES = {
+    name: f"labkit.protocol.{module}"
+    for name, module in {
+        "Protocol": "model",
+        "load_protocol": "model",
+        "validate_protocol": "model",
+        "bundled_protocol": "model",
+        "parse_protocol": "model",
+        "Task": "tasks",
+        "Goal": "tasks",
+        "Questionnaire": "questionnaire",
+    }.items()
+}
 
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 __all__ = sorted(_SOURCES)

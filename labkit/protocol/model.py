@@ -118,8 +118,12 @@ class AutonomyParams:
     def shared_autonomy_kwargs(self) -> dict[str, float]:
         """Keyword arguments of ``labkit.autonomy.SharedAutonomy`` (besides goals/prompts)."""
         return {
-            "alpha": self.alpha, "beta": self.beta, "horizon": self.horizon_s,
-            "max_speed": self.max_speed, "deadband": self.input_deadband, "sigma": self.sigma,
+            "alpha": self.alpha,
+            "beta": self.beta,
+            "horizon": self.horizon_s,
+            "max_speed": self.max_speed,
+            "deadband": self.input_deadband,
+            "sigma": self.sigma,
             "refractory_s": self.refractory_s,
         }
 
@@ -194,8 +198,7 @@ class AnalysisPlan:
     reliability_statistic: str
     reliability_min: float
     significance: float
-    published_likert: Mapping[str, Mapping[str, tuple[float, float]]] = field(
-        default_factory=dict)
+    published_likert: Mapping[str, Mapping[str, tuple[float, float]]] = field(default_factory=dict)
     measure_labels: Mapping[str, str] = field(default_factory=dict)
 
 
@@ -231,7 +234,8 @@ class Enrolment:
     id_pattern: str = DEFAULT_ID_PATTERN
     replace_withdrawn: bool = True
     demographics: Mapping[str, DemographicField] = field(
-        default_factory=lambda: DEFAULT_DEMOGRAPHICS)
+        default_factory=lambda: DEFAULT_DEMOGRAPHICS
+    )
 
 
 @dataclass(frozen=True, slots=True)
@@ -255,8 +259,10 @@ class DemographicField:
             for choice in self.choices:
                 if str(value).strip().lower() == choice.lower():
                     return choice
-            raise ProtocolError(f"--{name.replace('_', '-')} must be one of "
-                                f"{', '.join(self.choices)}; got {value!r}")
+            raise ProtocolError(
+                f"--{name.replace('_', '-')} must be one of "
+                f"{', '.join(self.choices)}; got {value!r}"
+            )
         if self.integer is not None:
             low, high = self.integer
             try:
@@ -264,25 +270,31 @@ class DemographicField:
             except ValueError:
                 number = None
             if number is None or not low <= number <= high:
-                raise ProtocolError(f"--{name.replace('_', '-')} must be a whole number from "
-                                    f"{low} to {high}; got {value!r}")
+                raise ProtocolError(
+                    f"--{name.replace('_', '-')} must be a whole number from "
+                    f"{low} to {high}; got {value!r}"
+                )
             return number
         text = str(value).strip()
         if len(text) > 100 or not text.isprintable():
-            raise ProtocolError(f"--{name.replace('_', '-')} must be printable text of at most "
-                                f"100 characters; got {len(text)} characters")
+            raise ProtocolError(
+                f"--{name.replace('_', '-')} must be printable text of at most "
+                f"100 characters; got {len(text)} characters"
+            )
         return text
 
 
 _EXPERIENCE = ("none", "some", "regular")
 #: The demographics asked when a protocol does not list its own.
-DEFAULT_DEMOGRAPHICS: Mapping[str, DemographicField] = MappingProxyType({
-    "age": DemographicField(integer=(0, 130)),
-    "gender": DemographicField(),
-    "handedness": DemographicField(choices=("left", "right", "both")),
-    "robot_experience": DemographicField(choices=_EXPERIENCE),
-    "ar_experience": DemographicField(choices=_EXPERIENCE),
-})
+DEFAULT_DEMOGRAPHICS: Mapping[str, DemographicField] = MappingProxyType(
+    {
+        "age": DemographicField(integer=(0, 130)),
+        "gender": DemographicField(),
+        "handedness": DemographicField(choices=("left", "right", "both")),
+        "robot_experience": DemographicField(choices=_EXPERIENCE),
+        "ar_experience": DemographicField(choices=_EXPERIENCE),
+    }
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -302,8 +314,10 @@ class Timing:
 
     def describe(self) -> str:
         """The rule in words."""
-        return (f"at most {self.max_late} ticks later than {self.margin_ms:g} ms within "
-                f"{self.window_ms:g} ms, and none later than {self.hard_limit_ms:g} ms")
+        return (
+            f"at most {self.max_late} ticks later than {self.margin_ms:g} ms within "
+            f"{self.window_ms:g} ms, and none later than {self.hard_limit_ms:g} ms"
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -416,39 +430,64 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: fl
             path.setflags(write=False)
             goals.append(Goal(g["id"], g["name"], None, path=path))
         else:
-            goals.append(Goal(g["id"], g["name"], target(g["position"], g.get("rpy")),
-                              position=np.array(g["position"], float),
-                              rpy=np.array(g.get("rpy", zero), float)))
+            goals.append(
+                Goal(
+                    g["id"],
+                    g["name"],
+                    target(g["position"], g.get("rpy")),
+                    position=np.array(g["position"], float),
+                    rpy=np.array(g.get("rpy", zero), float),
+                )
+            )
     prior_raw = raw.get("prior", "uniform")
-    prior = (np.full(len(goals), 1.0 / len(goals)) if prior_raw == "uniform"
-             else np.array(prior_raw, dtype=float))
+    prior = (
+        np.full(len(goals), 1.0 / len(goals))
+        if prior_raw == "uniform"
+        else np.array(prior_raw, dtype=float)
+    )
     prior = prior / prior.sum()
     prior.setflags(write=False)
-    prompts = tuple(Prompt(pid, np.array(p["responses"], dtype=float), patterns[pid])
-                    for pid, p in raw["prompts"].items())
+    prompts = tuple(
+        Prompt(pid, np.array(p["responses"], dtype=float), patterns[pid])
+        for pid, p in raw["prompts"].items()
+    )
     for p in prompts:
         p.responses.setflags(write=False)
     forgetting = raw.get("forgetting")
     obstacle = raw.get("obstacle")
     return Task(
-        id=raw["id"], name=raw["name"], description=raw.get("description", ""), state=state,
+        id=raw["id"],
+        name=raw["name"],
+        description=raw.get("description", ""),
+        state=state,
         orientation_weight=weight,
         start_position=np.array(raw["start"]["position"], float),
         start_rpy=np.array(raw["start"].get("rpy", zero), float),
-        goals=tuple(goals), true_goal=raw["true_goal"], prior=prior,
-        tolerance=float(raw["end"]["tolerance"]), time_limit_s=float(raw["end"]["time_limit_s"]),
-        prompts=prompts, lookahead_m=raw.get("lookahead_m"),
+        goals=tuple(goals),
+        true_goal=raw["true_goal"],
+        prior=prior,
+        tolerance=float(raw["end"]["tolerance"]),
+        time_limit_s=float(raw["end"]["time_limit_s"]),
+        prompts=prompts,
+        lookahead_m=raw.get("lookahead_m"),
         forgetting=Forgetting(forgetting.get("at_s"), forgetting.get("progress_fraction"))
-        if forgetting else None,
-        obstacle=Obstacle(tuple(obstacle["center"]), tuple(obstacle["half_extents"]),
-                          float(obstacle.get("opening_radius", 0.0))) if obstacle else None,
+        if forgetting
+        else None,
+        obstacle=Obstacle(
+            tuple(obstacle["center"]),
+            tuple(obstacle["half_extents"]),
+            float(obstacle.get("opening_radius", 0.0)),
+        )
+        if obstacle
+        else None,
         command_unit_mps=command_unit_mps,
     )
 
 
 def _axes(raw: list[dict[str, Any]]) -> tuple[AxisMap, ...]:
-    return tuple(AxisMap(a["axis"], a["component"], a["sign"], float(a.get("scale", 1.0)))
-                 for a in raw)
+    return tuple(
+        AxisMap(a["axis"], a["component"], a["sign"], float(a.get("scale", 1.0))) for a in raw
+    )
 
 
 def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
@@ -461,63 +500,135 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
     q = data["questionnaire"]
     an = data["analysis"]
     cb = data["counterbalancing"]
-    conditions = tuple(Condition(c["id"], c["name"], tuple(c["channels"]),
-                                 c.get("description", "")) for c in data["conditions"])
-    scales = tuple(Scale(s["id"], s["name"], tuple(
-        Item(i["id"], s["id"], i["text"], bool(i.get("reverse", False)),
-             bool(i.get("prefer_not_to_answer", s.get("prefer_not_to_answer", False))))
-        for i in s["items"]), s.get("description", "")) for s in q["scales"])
+    conditions = tuple(
+        Condition(c["id"], c["name"], tuple(c["channels"]), c.get("description", ""))
+        for c in data["conditions"]
+    )
+    scales = tuple(
+        Scale(
+            s["id"],
+            s["name"],
+            tuple(
+                Item(
+                    i["id"],
+                    s["id"],
+                    i["text"],
+                    bool(i.get("reverse", False)),
+                    bool(i.get("prefer_not_to_answer", s.get("prefer_not_to_answer", False))),
+                )
+                for i in s["items"]
+            ),
+            s.get("description", ""),
+        )
+        for s in q["scales"]
+    )
     e = data.get("enrolment", {})
     deadline = data.get("timing", {}).get("deadline", {})
     comment = q.get("comment", {})
     return Protocol(
-        id=data["id"], name=data["name"], description=data.get("description", ""),
-        version=data["version"], control_rate_hz=rate, conditions=conditions,
-        tasks=tuple(_task(t, patterns, float(a.get("command_unit_mps", 1.0)))
-                    for t in data["tasks"]),
-        autonomy=AutonomyParams(a["alpha"], a["beta"], a["horizon_s"], a["max_speed"],
-                                a["input_deadband"], a["sigma"], a["refractory_s"], rate),
-        joystick=JoystickConfig(j["axis_deadband"], _axes(j["translation"]),
-                                _axes(j.get("rotation", [])), j.get("mode_button"),
-                                j["stop_button"]),
-        feedback=FeedbackSettings(f["ar_frame_rate_hz"], f["gui_update_hz"],
-                                  f["haptic"]["squeeze_s"], f["haptic"]["pattern_s"],
-                                  f["haptic"]["power"]),
-        distractor=DistractorSettings(d["frame_rate_hz"], d["target_radius"],
-                                      d["target_speed"], d["points_per_s"]),
+        id=data["id"],
+        name=data["name"],
+        description=data.get("description", ""),
+        version=data["version"],
+        control_rate_hz=rate,
+        conditions=conditions,
+        tasks=tuple(
+            _task(t, patterns, float(a.get("command_unit_mps", 1.0))) for t in data["tasks"]
+        ),
+        autonomy=AutonomyParams(
+            a["alpha"],
+            a["beta"],
+            a["horizon_s"],
+            a["max_speed"],
+            a["input_deadband"],
+            a["sigma"],
+            a["refractory_s"],
+            rate,
+        ),
+        joystick=JoystickConfig(
+            j["axis_deadband"],
+            _axes(j["translation"]),
+            _axes(j.get("rotation", [])),
+            j.get("mode_button"),
+            j["stop_button"],
+        ),
+        feedback=FeedbackSettings(
+            f["ar_frame_rate_hz"],
+            f["gui_update_hz"],
+            f["haptic"]["squeeze_s"],
+            f["haptic"]["pattern_s"],
+            f["haptic"]["power"],
+        ),
+        distractor=DistractorSettings(
+            d["frame_rate_hz"], d["target_radius"], d["target_speed"], d["points_per_s"]
+        ),
         familiarisation_max_s=float(data["familiarisation"]["max_s_per_condition"]),
         familiarisation_task=data["familiarisation"].get("task"),
-        counterbalancing=Counterbalancing(cb["scheme"], cb.get("seed"), tuple(
-            cb.get("conditions") or [c.id for c in conditions])),
-        questionnaire=Questionnaire(q["points"], (q["anchors"][0], q["anchors"][1]), scales,
-                                    comment.get("prompt") if comment.get("enabled") else None),
+        counterbalancing=Counterbalancing(
+            cb["scheme"], cb.get("seed"), tuple(cb.get("conditions") or [c.id for c in conditions])
+        ),
+        questionnaire=Questionnaire(
+            q["points"],
+            (q["anchors"][0], q["anchors"][1]),
+            scales,
+            comment.get("prompt") if comment.get("enabled") else None,
+        ),
         analysis=AnalysisPlan(
-            tuple(an["measures"]), an["aggregation"]["over"], an["aggregation"]["statistic"],
-            an["test"], an["posthoc"]["test"], an["posthoc"]["correction"],
-            an["reliability"]["statistic"], an["reliability"]["min"], an["significance"],
-            published_likert=MappingProxyType({
-                scale: MappingProxyType({c: (float(m), float(sd)) for c, (m, sd) in by.items()})
-                for scale, by in an.get("published", {}).get("likert", {}).items()}),
-            measure_labels=MappingProxyType(dict(an.get("measure_labels", {})))),
-        simulated_participant=MappingProxyType({
-            name: SpreadParam(p["mean"], p["sd"], p["min"], p["max"])
-            for name, p in data["simulated_participant"].items()}),
+            tuple(an["measures"]),
+            an["aggregation"]["over"],
+            an["aggregation"]["statistic"],
+            an["test"],
+            an["posthoc"]["test"],
+            an["posthoc"]["correction"],
+            an["reliability"]["statistic"],
+            an["reliability"]["min"],
+            an["significance"],
+            published_likert=MappingProxyType(
+                {
+                    scale: MappingProxyType({c: (float(m), float(sd)) for c, (m, sd) in by.items()})
+                    for scale, by in an.get("published", {}).get("likert", {}).items()
+                }
+            ),
+            measure_labels=MappingProxyType(dict(an.get("measure_labels", {}))),
+        ),
+        simulated_participant=MappingProxyType(
+            {
+                name: SpreadParam(p["mean"], p["sd"], p["min"], p["max"])
+                for name, p in data["simulated_participant"].items()
+            }
+        ),
         prompt_patterns=patterns,
-        text=text, sha256=hashlib.sha256(text.encode("utf-8")).hexdigest(), path=path,
+        text=text,
+        sha256=hashlib.sha256(text.encode("utf-8")).hexdigest(),
+        path=path,
         enrolment=Enrolment(
             id_pattern=e.get("id_pattern", DEFAULT_ID_PATTERN),
             replace_withdrawn=bool(e.get("replace_withdrawn", True)),
-            demographics=MappingProxyType({
-                name: DemographicField(
-                    tuple(f.get("choices", ())),
-                    (f["integer"]["min"], f["integer"]["max"]) if "integer" in f else None)
-                for name, f in e["demographics"].items()}) if "demographics" in e
-            else DEFAULT_DEMOGRAPHICS),
-        timing=Timing(**{k: v for k, v in {
-            "margin_ms": deadline.get("margin_ms"), "max_late": deadline.get("max_late"),
-            "window_ms": deadline.get("window_ms"),
-            "hard_limit_ms": deadline.get("hard_limit_ms"),
-            "check_s": data.get("timing", {}).get("check_s")}.items() if v is not None}),
+            demographics=MappingProxyType(
+                {
+                    name: DemographicField(
+                        tuple(f.get("choices", ())),
+                        (f["integer"]["min"], f["integer"]["max"]) if "integer" in f else None,
+                    )
+                    for name, f in e["demographics"].items()
+                }
+            )
+            if "demographics" in e
+            else DEFAULT_DEMOGRAPHICS,
+        ),
+        timing=Timing(
+            **{
+                k: v
+                for k, v in {
+                    "margin_ms": deadline.get("margin_ms"),
+                    "max_late": deadline.get("max_late"),
+                    "window_ms": deadline.get("window_ms"),
+                    "hard_limit_ms": deadline.get("hard_limit_ms"),
+                    "check_s": data.get("timing", {}).get("check_s"),
+                }.items()
+                if v is not None
+            }
+        ),
         workspace=Workspace.from_section(data.get("robot")),
     )
 
@@ -588,6 +699,7 @@ def bundled_protocol(name: str) -> Path:
     """The path of the bundled protocol ``name`` (e.g. ``mullen2021`` or ``demo-quick``)."""
     path = protocols_dir() / f"{name.removesuffix('.yaml')}.yaml"
     if not path.is_file():
-        raise ProtocolError(f"no bundled protocol {name!r}; there are: "
-                            f"{', '.join(bundled_protocol_names())}")
+        raise ProtocolError(
+            f"no bundled protocol {name!r}; there are: {', '.join(bundled_protocol_names())}"
+        )
     return path

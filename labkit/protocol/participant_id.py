@@ -63,8 +63,10 @@ class ParticipantIdError(StudyError):
         self.code = code
         self.pattern = pattern
         shown = repr(code) if len(code) <= _SHOWN else f"{code[:_SHOWN]!r}... ({len(code)} chars)"
-        super().__init__(f"participant id {shown} is not allowed: {why}; use a pseudonymous "
-                         f"code that matches {pattern} (for example P07), never a name")
+        super().__init__(
+            f"participant id {shown} is not allowed: {why}; use a pseudonymous "
+            f"code that matches {pattern} (for example P07), never a name"
+        )
 
 
 def check_participant_id(code: object, pattern: str = DEFAULT_ID_PATTERN) -> str:
@@ -84,8 +86,9 @@ def check_participant_id(code: object, pattern: str = DEFAULT_ID_PATTERN) -> str
     if SAFE_ID.fullmatch(code) is None:
         raise ParticipantIdError(code, pattern, _unsafe_reason(code))
     if re.fullmatch(pattern, code) is None:
-        raise ParticipantIdError(code, pattern, "it does not match the protocol's "
-                                                "enrolment.id_pattern")
+        raise ParticipantIdError(
+            code, pattern, "it does not match the protocol's enrolment.id_pattern"
+        )
     return code
 
 

@@ -100,11 +100,14 @@ class Questionnaire:
         item = self.item(item_id)
         if answer is None and item.can_decline:
             return None
-        if isinstance(answer, bool) or not isinstance(answer, int) or not (
-                1 <= answer <= self.points):
+        if (
+            isinstance(answer, bool)
+            or not isinstance(answer, int)
+            or not (1 <= answer <= self.points)
+        ):
             raise StudyError(
-                f"answer to {item_id!r} must be an integer from 1 to {self.points}; "
-                f"got {answer!r}")
+                f"answer to {item_id!r} must be an integer from 1 to {self.points}; got {answer!r}"
+            )
         return answer
 
     def score(self, item_id: str, answer: int | None) -> int | None:

@@ -120,8 +120,13 @@ def _format_path(path: Path_) -> str:
 def _describe(value: Any) -> str:
     """A short description of a found value: its YAML type and, if small, its value."""
     kind = {
-        bool: "boolean", int: "integer", float: "number", str: "string",
-        list: "list", dict: "mapping", type(None): "null",
+        bool: "boolean",
+        int: "integer",
+        float: "number",
+        str: "string",
+        list: "list",
+        dict: "mapping",
+        type(None): "null",
     }.get(type(value), type(value).__name__)
     if isinstance(value, list | dict):
         return f"a {kind} of {len(value)} entries"
@@ -146,15 +151,18 @@ class _Marked:
 
     def problem(self, path: Path_, expected: str, found: str, message: str) -> None:
         self.problems.append(
-            ProtocolProblem(self.file, self.line(path), _format_path(path), expected, found,
-                            message)
+            ProtocolProblem(
+                self.file, self.line(path), _format_path(path), expected, found, message
+            )
         )
 
     def build(self, loader: yaml.SafeLoader, node: yaml.Node, path: Path_) -> Any:
         self.built += 1
         if self.built > MAX_YAML_NODES:  # aliases expand: count what is built, not read
-            raise _YamlBoundError(f"more than {MAX_YAML_NODES} values once its aliases are "
-                                  f"expanded", node.start_mark.line + 1)
+            raise _YamlBoundError(
+                f"more than {MAX_YAML_NODES} values once its aliases are expanded",
+                node.start_mark.line + 1,
+            )
         self.lines[path] = node.start_mark.line + 1
         if isinstance(node, yaml.MappingNode):
             out: dict[Any, Any] = {}
@@ -162,13 +170,21 @@ class _Marked:
                 key = loader.construct_object(key_node, deep=True)
                 if not isinstance(key, str):
                     self.lines[(*path, str(key))] = key_node.start_mark.line + 1
-                    self.problem((*path, str(key)), "a string key", _describe(key),
-                                 "mapping keys must be strings")
+                    self.problem(
+                        (*path, str(key)),
+                        "a string key",
+                        _describe(key),
+                        "mapping keys must be strings",
+                    )
                     continue
                 if key in out:
                     self.lines[(*path, key)] = key_node.start_mark.line + 1
-                    self.problem((*path, key), "each key once", f"{key!r} again",
-                                 f"duplicate key {key!r}; remove one of them")
+                    self.problem(
+                        (*path, key),
+                        "each key once",
+                        f"{key!r} again",
+                        f"duplicate key {key!r}; remove one of them",
+                    )
                     continue
                 out[key] = self.build(loader, value_node, (*path, key))
                 # A key's own line is more useful than its value's (a nested mapping starts
@@ -180,8 +196,12 @@ class _Marked:
         value = loader.construct_object(node, deep=True)
         if isinstance(value, float) and not math.isfinite(value):
             # JSON Schema's range checks are all false for NaN, so catch it here.
-            self.problem(path, "a finite number", _describe(value),
-                         "numbers must be finite (no .nan or .inf)")
+            self.problem(
+                path,
+                "a finite number",
+                _describe(value),
+                "numbers must be finite (no .nan or .inf)",
+            )
         return value
 
 
@@ -215,12 +235,16 @@ class _BoundedLoader(yaml.SafeLoader):
         if self.check_event(yaml.AliasEvent):
             self._aliases += 1
             if self._aliases > MAX_YAML_ALIASES:
-                raise _YamlBoundError(f"more than {MAX_YAML_ALIASES} aliases (*name)",
-                                      self.peek_event().start_mark.line + 1)
+                raise _YamlBoundError(
+                    f"more than {MAX_YAML_ALIASES} aliases (*name)",
+                    self.peek_event().start_mark.line + 1,
+                )
         self._depth += 1
         if self._depth > MAX_YAML_DEPTH:
-            raise _YamlBoundError(f"nesting deeper than {MAX_YAML_DEPTH} levels",
-                                  self.peek_event().start_mark.line + 1)
+            raise _YamlBoundError(
+                f"nesting deeper than {MAX_YAML_DEPTH} levels",
+                self.peek_event().start_mark.line + 1,
+            )
         try:
             return super().compose_node(parent, index)
         finally:
@@ -230,50 +254,84 @@ class _BoundedLoader(yaml.SafeLoader):
 def _parse(text: str, file: str) -> tuple[Any, _Marked]:
     marked = _Marked(file)
     if len(text) > MAX_PROTOCOL_BYTES:
-        marked.problem((), f"a protocol file of at most {MAX_PROTOCOL_BYTES} characters",
-                       f"{len(text)} characters", "the file is far too large to be a protocol")
+        marked.problem(
+            (),
+            f"a protocol file of at most {MAX_PROTOCOL_BYTES} characters",
+            f"{len(text)} characters",
+            "the file is far too large to be a protocol",
+        )
         return None, marked
     if not text.strip():
-        marked.problem((), "a YAML mapping of protocol sections", "an empty file",
-                       "the file is empty; start from protocols/demo-quick.yaml")
+        marked.problem(
+            (),
+            "a YAML mapping of protocol sections",
+            "an empty file",
+            "the file is empty; start from protocols/demo-quick.yaml",
+        )
         return None, marked
     try:
         loader = _BoundedLoader(text)
         try:
             node = loader.get_single_node()
             if node is None:
-                marked.problem((), "a YAML mapping of protocol sections",
-                               "a document with no content",
-                               "the file holds no YAML content (only comments or '---')")
+                marked.problem(
+                    (),
+                    "a YAML mapping of protocol sections",
+                    "a document with no content",
+                    "the file holds no YAML content (only comments or '---')",
+                )
                 return None, marked
             data = marked.build(loader, node, ())
         finally:
             loader.dispose()
     except _YamlBoundError as error:
-        marked.problems.append(ProtocolProblem(
-            file, error.line, "", "a plain protocol file",
-            error.what, "the file is refused before it is read: a protocol needs no deep "
-            "nesting and few aliases (is it the file you meant?)"))
+        marked.problems.append(
+            ProtocolProblem(
+                file,
+                error.line,
+                "",
+                "a plain protocol file",
+                error.what,
+                "the file is refused before it is read: a protocol needs no deep "
+                "nesting and few aliases (is it the file you meant?)",
+            )
+        )
         return None, marked
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         line = mark.line + 1 if mark is not None else 0
         reason = getattr(error, "problem", None) or str(error).splitlines()[0]
-        marked.problems.append(ProtocolProblem(
-            file, line, "", "valid YAML", f"a YAML syntax error: {reason}",
-            "the file is not valid YAML; fix the syntax at this line"))
+        marked.problems.append(
+            ProtocolProblem(
+                file,
+                line,
+                "",
+                "valid YAML",
+                f"a YAML syntax error: {reason}",
+                "the file is not valid YAML; fix the syntax at this line",
+            )
+        )
         return None, marked
     if not isinstance(data, dict):
-        marked.problem((), "a YAML mapping of protocol sections", _describe(data),
-                       "the top level of a protocol must be a mapping (key: value lines)")
+        marked.problem(
+            (),
+            "a YAML mapping of protocol sections",
+            _describe(data),
+            "the top level of a protocol must be a mapping (key: value lines)",
+        )
         return None, marked
     return data, marked
 
 
 # --------------------------------------------------------------------------- schema pass
 _JSON_TYPES = {
-    "object": "a mapping", "array": "a list", "string": "a string", "integer": "an integer",
-    "number": "a number", "boolean": "true or false", "null": "null",
+    "object": "a mapping",
+    "array": "a list",
+    "string": "a string",
+    "integer": "an integer",
+    "number": "a number",
+    "boolean": "true or false",
+    "null": "null",
 }
 
 
@@ -281,8 +339,10 @@ def _schema_problems(data: dict[str, Any], marked: _Marked) -> None:
     import jsonschema
 
     validator = jsonschema.Draft202012Validator(protocol_schema())
-    errors = sorted(validator.iter_errors(data), key=lambda e: (marked.line(tuple(e.path)),
-                                                                 list(map(str, e.path))))
+    errors = sorted(
+        validator.iter_errors(data),
+        key=lambda e: (marked.line(tuple(e.path)), list(map(str, e.path))),
+    )
     required_seen: set[tuple[Any, ...]] = set()
     for error in errors:
         if error.validator == "required":
@@ -303,42 +363,60 @@ def _report_schema_error(error: Any, marked: _Marked) -> None:
     if kind == "additionalProperties":
         allowed = sorted(error.schema.get("properties", {}))
         for key in sorted(set(value) - set(allowed)):
-            marked.problem((*path, key), "one of: " + ", ".join(allowed), repr(key),
-                           f"unknown key {key!r}; remove it or fix its spelling")
+            marked.problem(
+                (*path, key),
+                "one of: " + ", ".join(allowed),
+                repr(key),
+                f"unknown key {key!r}; remove it or fix its spelling",
+            )
     elif kind == "required":
         missing = [k for k in spec if k not in value]
         for key in missing:
-            marked.problem(path, f"a key {key!r}", "no such key",
-                           f"missing required key {key!r}")
+            marked.problem(path, f"a key {key!r}", "no such key", f"missing required key {key!r}")
     elif kind == "type":
         types = spec if isinstance(spec, list) else [spec]
         expected = " or ".join(_JSON_TYPES.get(str(t), str(t)) for t in types)
         marked.problem(path, expected, _describe(value), f"wrong type: use {expected}")
     elif kind in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
-        relation = {"minimum": ">=", "maximum": "<=", "exclusiveMinimum": ">",
-                    "exclusiveMaximum": "<"}[kind]
-        marked.problem(path, f"a number {relation} {spec}", _describe(value),
-                       "number out of range")
+        relation = {
+            "minimum": ">=",
+            "maximum": "<=",
+            "exclusiveMinimum": ">",
+            "exclusiveMaximum": "<",
+        }[kind]
+        marked.problem(path, f"a number {relation} {spec}", _describe(value), "number out of range")
     elif kind in ("minItems", "maxItems"):
         relation = "at least" if kind == "minItems" else "at most"
-        marked.problem(path, f"{relation} {spec} entries", f"{len(value)} entries",
-                       f"the list needs {relation} {spec} entries")
+        marked.problem(
+            path,
+            f"{relation} {spec} entries",
+            f"{len(value)} entries",
+            f"the list needs {relation} {spec} entries",
+        )
     elif kind == "enum":
-        marked.problem(path, "one of: " + ", ".join(map(str, spec)), _describe(value),
-                       "not an allowed value")
+        marked.problem(
+            path, "one of: " + ", ".join(map(str, spec)), _describe(value), "not an allowed value"
+        )
     elif kind == "const":
         marked.problem(path, repr(spec), _describe(value), "the value is fixed")
     elif kind == "pattern":
-        marked.problem(path, f"a string matching {spec}", _describe(value),
-                       "ids are lower-case letters, digits and underscores")
+        marked.problem(
+            path,
+            f"a string matching {spec}",
+            _describe(value),
+            "ids are lower-case letters, digits and underscores",
+        )
     elif kind == "minLength":
         marked.problem(path, "a non-empty string", _describe(value), "the string is empty")
     elif kind == "uniqueItems":
-        marked.problem(path, "no repeated entries", _describe(value),
-                       "the list repeats an entry")
+        marked.problem(path, "no repeated entries", _describe(value), "the list repeats an entry")
     elif kind in ("oneOf", "anyOf"):
-        marked.problem(path, error.schema.get("description", "one of the allowed forms"),
-                       _describe(value), "does not match any allowed form")
+        marked.problem(
+            path,
+            error.schema.get("description", "one of the allowed forms"),
+            _describe(value),
+            "does not match any allowed form",
+        )
     else:  # Any other keyword: jsonschema's own message is specific enough.
         marked.problem(path, f"to satisfy '{kind}'", _describe(value), error.message)
 
@@ -349,96 +427,156 @@ def _unique_ids(items: list[dict[str, Any]], path: Path_, what: str, marked: _Ma
     for i, item in enumerate(items):
         ident = item["id"]
         if ident in seen:
-            marked.problem((*path, i, "id"), f"unique {what} ids",
-                           f"{ident!r} again (first at {_format_path((*path, seen[ident]))})",
-                           f"duplicate {what} id {ident!r}; give each {what} its own id")
+            marked.problem(
+                (*path, i, "id"),
+                f"unique {what} ids",
+                f"{ident!r} again (first at {_format_path((*path, seen[ident]))})",
+                f"duplicate {what} id {ident!r}; give each {what} its own id",
+            )
         else:
             seen[ident] = i
 
 
-def _check_vector(value: list[float], size: int, path: Path_, what: str,
-                  marked: _Marked) -> bool:
+def _check_vector(value: list[float], size: int, path: Path_, what: str, marked: _Marked) -> bool:
     if len(value) != size:
-        marked.problem(path, f"{size} numbers ({what})", f"{len(value)} numbers",
-                       f"wrong vector length: give one number per {what}")
+        marked.problem(
+            path,
+            f"{size} numbers ({what})",
+            f"{len(value)} numbers",
+            f"wrong vector length: give one number per {what}",
+        )
         return False
     return True
 
 
-def _check_task(task: dict[str, Any], path: Path_, prompt_ids: set[str],
-                marked: _Marked) -> None:
+def _check_task(task: dict[str, Any], path: Path_, prompt_ids: set[str], marked: _Marked) -> None:
     state: list[str] = task["state"]
     dim = len(state)
     if len(set(state)) != dim:
-        marked.problem((*path, "state"), "each component once", repr(state),
-                       "a state component is repeated")
+        marked.problem(
+            (*path, "state"), "each component once", repr(state), "a state component is repeated"
+        )
     if not set(state) & set(POSITION_COMPONENTS):
-        marked.problem((*path, "state"), "at least one of x, y, z", repr(state),
-                       "a task's state needs a position component")
+        marked.problem(
+            (*path, "state"),
+            "at least one of x, y, z",
+            repr(state),
+            "a task's state needs a position component",
+        )
     has_orientation = bool(set(state) & set(ORIENTATION_COMPONENTS))
     if has_orientation and "orientation_weight" not in task:
-        marked.problem(path, "a key 'orientation_weight' (metres per radian)", "no such key",
-                       "the task's state includes orientation, so it needs orientation_weight")
+        marked.problem(
+            path,
+            "a key 'orientation_weight' (metres per radian)",
+            "no such key",
+            "the task's state includes orientation, so it needs orientation_weight",
+        )
     goals: list[dict[str, Any]] = task["goals"]
     _unique_ids(goals, (*path, "goals"), "goal", marked)
     for j, goal in enumerate(goals):
         gpath = (*path, "goals", j)
         if "path" in goal:
             if has_orientation:
-                marked.problem((*gpath, "path"), "a static pose (position, rpy)",
-                               "a moving goal in a task with orientation",
-                               "moving goals are supported only for position-only states")
+                marked.problem(
+                    (*gpath, "path"),
+                    "a static pose (position, rpy)",
+                    "a moving goal in a task with orientation",
+                    "moving goals are supported only for position-only states",
+                )
             for k, point in enumerate(goal["path"]):
                 _check_vector(point, dim, (*gpath, "path", k), "state component", marked)
         elif has_orientation and "rpy" not in goal:
-            marked.problem(gpath, "a key 'rpy'", "no such key",
-                           "the task's state includes orientation, so each goal needs rpy")
+            marked.problem(
+                gpath,
+                "a key 'rpy'",
+                "no such key",
+                "the task's state includes orientation, so each goal needs rpy",
+            )
     moving = ["path" in goal for goal in goals]
     if any(moving) and not all(moving):
-        marked.problem((*path, "goals"), "all goals static or all moving", "a mixture",
-                       "mix of static and moving goals; use one kind per task")
+        marked.problem(
+            (*path, "goals"),
+            "all goals static or all moving",
+            "a mixture",
+            "mix of static and moving goals; use one kind per task",
+        )
     if any(moving) and "lookahead_m" not in task:
-        marked.problem(path, "a key 'lookahead_m'", "no such key",
-                       "moving goals need lookahead_m (metres along each path)")
+        marked.problem(
+            path,
+            "a key 'lookahead_m'",
+            "no such key",
+            "moving goals need lookahead_m (metres along each path)",
+        )
     if has_orientation and "rpy" not in task["start"]:
-        marked.problem((*path, "start"), "a key 'rpy'", "no such key",
-                       "the task's state includes orientation, so the start needs rpy")
+        marked.problem(
+            (*path, "start"),
+            "a key 'rpy'",
+            "no such key",
+            "the task's state includes orientation, so the start needs rpy",
+        )
     goal_ids = [goal["id"] for goal in goals]
     if task["true_goal"] not in goal_ids:
-        marked.problem((*path, "true_goal"), "one of: " + ", ".join(goal_ids),
-                       repr(task["true_goal"]), "true_goal names no goal of this task")
+        marked.problem(
+            (*path, "true_goal"),
+            "one of: " + ", ".join(goal_ids),
+            repr(task["true_goal"]),
+            "true_goal names no goal of this task",
+        )
     prior = task.get("prior", "uniform")
     if isinstance(prior, list):
         if len(prior) != len(goals):
-            marked.problem((*path, "prior"), f"{len(goals)} entries (one per goal)",
-                           f"{len(prior)} entries",
-                           f"tasks.{task['id']}.goals has {len(goals)} entries but prior has "
-                           f"{len(prior)}; give one prior per goal")
+            marked.problem(
+                (*path, "prior"),
+                f"{len(goals)} entries (one per goal)",
+                f"{len(prior)} entries",
+                f"tasks.{task['id']}.goals has {len(goals)} entries but prior has "
+                f"{len(prior)}; give one prior per goal",
+            )
         total = math.fsum(prior)
         if not math.isclose(total, 1.0, rel_tol=0, abs_tol=_SUM_TOLERANCE):
-            marked.problem((*path, "prior"), "entries summing to 1", f"a sum of {total:.6g}",
-                           "the prior must be a probability distribution")
+            marked.problem(
+                (*path, "prior"),
+                "entries summing to 1",
+                f"a sum of {total:.6g}",
+                "the prior must be a probability distribution",
+            )
     for pid, prompt in task.get("prompts", {}).items():
         ppath = (*path, "prompts", pid)
         if pid not in prompt_ids:
-            marked.problem(ppath, "a prompt id declared under 'prompts': "
-                           + ", ".join(sorted(prompt_ids)), repr(pid), "unknown prompt id")
+            marked.problem(
+                ppath,
+                "a prompt id declared under 'prompts': " + ", ".join(sorted(prompt_ids)),
+                repr(pid),
+                "unknown prompt id",
+            )
             continue
         if KNOWN_PROMPTS.get(pid) and not has_orientation:
-            marked.problem(ppath, "a task whose state includes orientation",
-                           f"state {state!r}",
-                           f"prompt {pid!r} answers with rotations; drop it from this task")
+            marked.problem(
+                ppath,
+                "a task whose state includes orientation",
+                f"state {state!r}",
+                f"prompt {pid!r} answers with rotations; drop it from this task",
+            )
         responses = prompt["responses"]
-        ok = all(_check_vector(r, dim, (*ppath, "responses", k), "state component", marked)
-                 for k, r in enumerate(responses))
+        ok = all(
+            _check_vector(r, dim, (*ppath, "responses", k), "state component", marked)
+            for k, r in enumerate(responses)
+        )
         if ok and all(v == 0 for r in responses for v in r):
-            marked.problem((*ppath, "responses"), "non-zero response vectors", "zeros",
-                           "a prompt's responses must be actions (state units per second)")
+            marked.problem(
+                (*ppath, "responses"),
+                "non-zero response vectors",
+                "zeros",
+                "a prompt's responses must be actions (state units per second)",
+            )
     forgetting = task.get("forgetting")
     if forgetting and forgetting.get("at_s", 0) >= task["end"]["time_limit_s"]:
-        marked.problem((*path, "forgetting", "at_s"),
-                       f"a time < the time limit {task['end']['time_limit_s']} s",
-                       _describe(forgetting["at_s"]), "the reset would never happen")
+        marked.problem(
+            (*path, "forgetting", "at_s"),
+            f"a time < the time limit {task['end']['time_limit_s']} s",
+            _describe(forgetting["at_s"]),
+            "the reset would never happen",
+        )
 
 
 def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
@@ -447,12 +585,20 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
     condition_ids = [c["id"] for c in data["conditions"]]
     for i, condition in enumerate(data["conditions"]):
         if len(set(condition["channels"])) != len(condition["channels"]):
-            marked.problem(("conditions", i, "channels"), "each channel once",
-                           repr(condition["channels"]), "a channel is repeated")
+            marked.problem(
+                ("conditions", i, "channels"),
+                "each channel once",
+                repr(condition["channels"]),
+                "a channel is repeated",
+            )
     prompt_ids = set(data["prompts"])
     for pid in prompt_ids - set(KNOWN_PROMPTS):
-        marked.problem(("prompts", pid), "one of: " + ", ".join(KNOWN_PROMPTS), repr(pid),
-                       "unknown prompt id; the wristband has no such pattern")
+        marked.problem(
+            ("prompts", pid),
+            "one of: " + ", ".join(KNOWN_PROMPTS),
+            repr(pid),
+            "unknown prompt id; the wristband has no such pattern",
+        )
     for i, task in enumerate(data["tasks"]):
         _check_task(task, ("tasks", i), prompt_ids & set(KNOWN_PROMPTS), marked)
 
@@ -460,73 +606,116 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
     implied = autonomy["beta"] * data["control_rate_hz"]
     stated = autonomy.get("evidence_rate_per_s")
     if stated is not None and not math.isclose(stated, implied, rel_tol=_SUM_TOLERANCE):
-        marked.problem(("autonomy", "evidence_rate_per_s"),
-                       f"beta x control_rate_hz = {implied:g}", _describe(stated),
-                       "the stated evidence rate per second disagrees with beta and the rate")
+        marked.problem(
+            ("autonomy", "evidence_rate_per_s"),
+            f"beta x control_rate_hz = {implied:g}",
+            _describe(stated),
+            "the stated evidence rate per second disagrees with beta and the rate",
+        )
 
     _geometry_problems(data, marked)
     familiarisation = data["familiarisation"].get("task")
     task_ids = [t["id"] for t in data["tasks"]]
     if familiarisation is not None and familiarisation not in task_ids:
-        marked.problem(("familiarisation", "task"), "one of: " + ", ".join(task_ids),
-                       repr(familiarisation), "the familiarisation task is not a task of this "
-                       "protocol")
+        marked.problem(
+            ("familiarisation", "task"),
+            "one of: " + ", ".join(task_ids),
+            repr(familiarisation),
+            "the familiarisation task is not a task of this protocol",
+        )
     joystick = data["joystick"]
-    if joystick.get("mode_button") is not None and \
-            joystick["mode_button"] == joystick["stop_button"]:
-        marked.problem(("joystick", "mode_button"), "a button other than the stop button",
-                       _describe(joystick["mode_button"]), "the mode and stop buttons are the "
-                       "same button: switching mode would stop the trial")
+    if (
+        joystick.get("mode_button") is not None
+        and joystick["mode_button"] == joystick["stop_button"]
+    ):
+        marked.problem(
+            ("joystick", "mode_button"),
+            "a button other than the stop button",
+            _describe(joystick["mode_button"]),
+            "the mode and stop buttons are the same button: switching mode would stop the trial",
+        )
 
     pattern = data.get("enrolment", {}).get("id_pattern")
     if pattern is not None:
         try:
             re.compile(pattern)
         except re.error as error:
-            marked.problem(("enrolment", "id_pattern"), "a regular expression",
-                           _describe(pattern), f"the pattern does not compile: {error}")
+            marked.problem(
+                ("enrolment", "id_pattern"),
+                "a regular expression",
+                _describe(pattern),
+                f"the pattern does not compile: {error}",
+            )
 
     deadline = data.get("timing", {}).get("deadline", {})
     margin, hard = deadline.get("margin_ms", 2.0), deadline.get("hard_limit_ms", 50.0)
     if hard < margin:
-        marked.problem(("timing", "deadline", "hard_limit_ms"), f"at least margin_ms ({margin:g})",
-                       _describe(hard), "a tick cannot be too late before it is late")
+        marked.problem(
+            ("timing", "deadline", "hard_limit_ms"),
+            f"at least margin_ms ({margin:g})",
+            _describe(hard),
+            "a tick cannot be too late before it is late",
+        )
 
     for name, spec in data.get("enrolment", {}).get("demographics", {}).items():
         kinds = [k for k in ("choices", "integer", "text") if k in spec]
         if len(kinds) != 1:
-            marked.problem(("enrolment", "demographics", name),
-                           "exactly one of choices, integer, text", ", ".join(kinds) or "none",
-                           "say what the field accepts")
+            marked.problem(
+                ("enrolment", "demographics", name),
+                "exactly one of choices, integer, text",
+                ", ".join(kinds) or "none",
+                "say what the field accepts",
+            )
         elif kinds == ["integer"] and spec["integer"]["min"] > spec["integer"]["max"]:
-            marked.problem(("enrolment", "demographics", name, "integer"), "min <= max",
-                           _describe(spec["integer"]), "an empty range")
+            marked.problem(
+                ("enrolment", "demographics", name, "integer"),
+                "min <= max",
+                _describe(spec["integer"]),
+                "an empty range",
+            )
 
     counterbalancing = data["counterbalancing"]
     if counterbalancing["scheme"] == "random" and counterbalancing.get("seed") is None:
-        marked.problem(("counterbalancing", "seed"), "an integer seed for scheme 'random'",
-                       "no seed", "a random order must be seeded to be reproducible")
+        marked.problem(
+            ("counterbalancing", "seed"),
+            "an integer seed for scheme 'random'",
+            "no seed",
+            "a random order must be seeded to be reproducible",
+        )
     order = counterbalancing.get("conditions")
     for k, cid in enumerate(order or []):
         if cid not in condition_ids:
-            marked.problem(("counterbalancing", "conditions", k),
-                           "one of: " + ", ".join(condition_ids), repr(cid),
-                           "unknown condition id")
+            marked.problem(
+                ("counterbalancing", "conditions", k),
+                "one of: " + ", ".join(condition_ids),
+                repr(cid),
+                "unknown condition id",
+            )
     if order is not None and len(set(order)) != len(order):
-        marked.problem(("counterbalancing", "conditions"), "each condition once", repr(order),
-                       "a condition is listed twice")
+        marked.problem(
+            ("counterbalancing", "conditions"),
+            "each condition once",
+            repr(order),
+            "a condition is listed twice",
+        )
 
     questionnaire = data["questionnaire"]
     _unique_ids(questionnaire["scales"], ("questionnaire", "scales"), "scale", marked)
-    items = [(i, j, item) for i, scale in enumerate(questionnaire["scales"])
-             for j, item in enumerate(scale["items"])]
+    items = [
+        (i, j, item)
+        for i, scale in enumerate(questionnaire["scales"])
+        for j, item in enumerate(scale["items"])
+    ]
     seen: dict[str, str] = {}
     for i, j, item in items:
         where = _format_path(("questionnaire", "scales", i, "items", j))
         if item["id"] in seen:
-            marked.problem(("questionnaire", "scales", i, "items", j, "id"), "unique item ids",
-                           f"{item['id']!r} again (first at {seen[item['id']]})",
-                           "duplicate questionnaire item id")
+            marked.problem(
+                ("questionnaire", "scales", i, "items", j, "id"),
+                "unique item ids",
+                f"{item['id']!r} again (first at {seen[item['id']]})",
+                "duplicate questionnaire item id",
+            )
         seen.setdefault(item["id"], where)
 
     scale_ids = [scale["id"] for scale in questionnaire["scales"]]
@@ -534,19 +723,30 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
     for scale, by_condition in published.items():
         likert_path: Path_ = ("analysis", "published", "likert", scale)
         if scale not in scale_ids:
-            marked.problem(likert_path,
-                           "one of the questionnaire's scales: " + ", ".join(scale_ids),
-                           repr(scale), "a published value for an unknown scale")
+            marked.problem(
+                likert_path,
+                "one of the questionnaire's scales: " + ", ".join(scale_ids),
+                repr(scale),
+                "a published value for an unknown scale",
+            )
         for cid in by_condition:
             if cid not in condition_ids:
-                marked.problem((*likert_path, cid), "one of: " + ", ".join(condition_ids),
-                               repr(cid), "a published value for an unknown condition")
+                marked.problem(
+                    (*likert_path, cid),
+                    "one of: " + ", ".join(condition_ids),
+                    repr(cid),
+                    "a published value for an unknown condition",
+                )
 
     for name, spec in data["simulated_participant"].items():
         path = ("simulated_participant", name)
         if isinstance(spec, Mapping) and not spec["min"] <= spec["mean"] <= spec["max"]:
-            marked.problem((*path, "mean"), f"min {spec['min']} <= mean <= max {spec['max']}",
-                           _describe(spec["mean"]), "the mean lies outside its bounds")
+            marked.problem(
+                (*path, "mean"),
+                f"min {spec['min']} <= mean <= max {spec['max']}",
+                _describe(spec["mean"]),
+                "the mean lies outside its bounds",
+            )
 
 
 def _geometry_problems(data: dict[str, Any], marked: _Marked) -> None:
@@ -555,8 +755,12 @@ def _geometry_problems(data: dict[str, Any], marked: _Marked) -> None:
 
     box = Workspace.from_section(data.get("robot"))
     if not all(a < b for a, b in zip(box.min, box.max, strict=True)):
-        marked.problem(("robot", "workspace"), "min below max on every axis",
-                       f"min {list(box.min)}, max {list(box.max)}", "the workspace box is empty")
+        marked.problem(
+            ("robot", "workspace"),
+            "min below max on every axis",
+            f"min {list(box.min)}, max {list(box.max)}",
+            "the workspace box is empty",
+        )
         return
     where = f"the workspace {list(box.min)}..{list(box.max)} m"
     for i, task in enumerate(data["tasks"]):
@@ -567,9 +771,12 @@ def _geometry_problems(data: dict[str, Any], marked: _Marked) -> None:
         def inside(position: list[float], at: Path_, what: str) -> bool:
             if len(position) == 3 and box.contains(position):
                 return True
-            marked.problem(at, f"a position inside {where}", _describe(position),
-                           f"{what} is outside the robot's workspace; move it or widen "
-                           f"robot.workspace")
+            marked.problem(
+                at,
+                f"a position inside {where}",
+                _describe(position),
+                f"{what} is outside the robot's workspace; move it or widen robot.workspace",
+            )
             return False
 
         start = task["start"]
@@ -581,31 +788,42 @@ def _geometry_problems(data: dict[str, Any], marked: _Marked) -> None:
                 for k, p in enumerate(goal["path"]):
                     full = dict(zip(state, p, strict=False))
                     if all(c in full for c in ("x", "y", "z")):
-                        inside([full["x"], full["y"], full["z"]], (*gpath, "path", k),
-                               f"goal {goal['id']!r}'s path point {k}")
+                        inside(
+                            [full["x"], full["y"], full["z"]],
+                            (*gpath, "path", k),
+                            f"goal {goal['id']!r}'s path point {k}",
+                        )
                 continue
             if inside(goal["position"], (*gpath, "position"), f"goal {goal['id']!r}"):
-                targets.append((goal["id"], state_point(state, weight, goal["position"],
-                                                        goal.get("rpy"))))
+                targets.append(
+                    (goal["id"], state_point(state, weight, goal["position"], goal.get("rpy")))
+                )
         minimum = box.min_goal_separation_m
         s0 = state_point(state, weight, start["position"], start.get("rpy"))
         for j, (gid, g) in enumerate(targets):
             near = float(np.linalg.norm(g - s0))
             if near < minimum:
-                marked.problem((*path, "goals", j), f"at least {minimum} m from the start",
-                               f"{near:.3f} m", f"goal {gid!r} is too close to the start pose "
-                               f"(robot.min_goal_separation_m)")
-            for hid, h in targets[j + 1:]:
+                marked.problem(
+                    (*path, "goals", j),
+                    f"at least {minimum} m from the start",
+                    f"{near:.3f} m",
+                    f"goal {gid!r} is too close to the start pose (robot.min_goal_separation_m)",
+                )
+            for hid, h in targets[j + 1 :]:
                 apart = float(np.linalg.norm(g - h))
                 if apart < minimum:
-                    marked.problem((*path, "goals", j), f"at least {minimum} m from every other "
-                                   f"goal", f"{apart:.3f} m from {hid!r}",
-                                   f"goals {gid!r} and {hid!r} are too close to tell apart "
-                                   f"(robot.min_goal_separation_m)")
+                    marked.problem(
+                        (*path, "goals", j),
+                        f"at least {minimum} m from every other goal",
+                        f"{apart:.3f} m from {hid!r}",
+                        f"goals {gid!r} and {hid!r} are too close to tell apart "
+                        f"(robot.min_goal_separation_m)",
+                    )
 
 
-def check_protocol_text(text: str, file: str) -> tuple[dict[str, Any] | None,
-                                                       list[ProtocolProblem]]:
+def check_protocol_text(
+    text: str, file: str
+) -> tuple[dict[str, Any] | None, list[ProtocolProblem]]:
     """Check a protocol's text; return the parsed document (when it parsed) and its problems.
 
     Parameters
@@ -642,10 +860,28 @@ def read_protocol_text(path: Path) -> str:
     try:
         return path.read_bytes().decode("utf-8")
     except OSError as error:
-        raise ProtocolValidationError([ProtocolProblem(
-            str(path), 0, "", "a readable file", error.strerror or str(error),
-            "cannot read the protocol file")]) from None
+        raise ProtocolValidationError(
+            [
+                ProtocolProblem(
+                    str(path),
+                    0,
+                    "",
+                    "a readable file",
+                    error.strerror or str(error),
+                    "cannot read the protocol file",
+                )
+            ]
+        ) from None
     except UnicodeDecodeError as error:
-        raise ProtocolValidationError([ProtocolProblem(
-            str(path), 0, "", "UTF-8 text", f"undecodable byte at offset {error.start}",
-            "the file is not UTF-8 text (is it a YAML file?)")]) from None
+        raise ProtocolValidationError(
+            [
+                ProtocolProblem(
+                    str(path),
+                    0,
+                    "",
+                    "UTF-8 text",
+                    f"undecodable byte at offset {error.start}",
+                    "the file is not UTF-8 text (is it a YAML file?)",
+                )
+            ]
+        ) from None

@@ -59,8 +59,12 @@ def rotvec_from_rpy(rpy: np.ndarray) -> np.ndarray:
     return np.asarray(Rotation.from_euler("xyz", np.asarray(rpy, dtype=float)).as_rotvec())
 
 
-def state_point(state: tuple[str, ...] | list[str], orientation_weight: float,
-                position: object, rpy: object | None = None) -> np.ndarray:
+def state_point(
+    state: tuple[str, ...] | list[str],
+    orientation_weight: float,
+    position: object,
+    rpy: object | None = None,
+) -> np.ndarray:
     """A pose as a point of a task's state space.
 
     .. math:: s = [p,\\; w \\cdot r(\\mathrm{rpy})]_{\text{state}}
@@ -281,8 +285,11 @@ class Task:
         # Per tick the Forgetting check needs the start's distance; the start state costs a
         # scipy rotation to build, so it is computed once here.
         put(self, "_start_distance", math.sqrt(kernel.sq_distance(self.start_state, final)))
-        arr = (np.stack([p.responses for p in self.prompts]) if self.prompts
-               else np.zeros((0, 2, self.dim)))
+        arr = (
+            np.stack([p.responses for p in self.prompts])
+            if self.prompts
+            else np.zeros((0, 2, self.dim))
+        )
         put(self, "_prompt_array", _frozen(arr))
 
     # ------------------------------------------------------------------ shape and names
@@ -409,8 +416,14 @@ class Task:
         if dense is None or last is None:  # unreachable: set together with _static_goals=None
             raise RuntimeError("moving goals without resampled paths")
         return kernel.path_targets(  # type: ignore[no-any-return]
-            dense, self._dense_flat, self._dense_sq, last, self._lookahead_steps,
-            np.asarray(s, dtype=np.float64), np.empty((dense.shape[0], dense.shape[2])))
+            dense,
+            self._dense_flat,
+            self._dense_sq,
+            last,
+            self._lookahead_steps,
+            np.asarray(s, dtype=np.float64),
+            np.empty((dense.shape[0], dense.shape[2])),
+        )
 
     def final_target(self) -> np.ndarray:
         """Where the true goal ends: its target, or the end of its path."""
@@ -445,11 +458,20 @@ class Task:
         at_s = None if f is None else f.at_s
         covered = None if f is None or at_s is not None else self._forget_covered_m()
         return TaskGeometry(
-            self._layout, self._select.astype(np.int64), self._command_scale,
-            self.orientation_weight, self._final_true, self._start_distance, self._dense,
-            self._dense_flat, self._dense_sq,
+            self._layout,
+            self._select.astype(np.int64),
+            self._command_scale,
+            self.orientation_weight,
+            self._final_true,
+            self._start_distance,
+            self._dense,
+            self._dense_flat,
+            self._dense_sq,
             None if self._dense_last is None else self._dense_last.astype(np.int64),
-            self._lookahead_steps, at_s, covered)
+            self._lookahead_steps,
+            at_s,
+            covered,
+        )
 
 
 def _resample(path: np.ndarray) -> np.ndarray:

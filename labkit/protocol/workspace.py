@@ -52,10 +52,11 @@ class Workspace:
         box = robot.get("workspace", {})
         lo = tuple(float(v) for v in box.get("min", DEFAULT_WORKSPACE_MIN))
         hi = tuple(float(v) for v in box.get("max", DEFAULT_WORKSPACE_MAX))
-        return cls(lo, hi, float(robot.get("min_goal_separation_m",  # type: ignore[arg-type]
-                                           DEFAULT_MIN_GOAL_SEPARATION_M)))
+        separation = robot.get("min_goal_separation_m", DEFAULT_MIN_GOAL_SEPARATION_M)
+        return cls(lo, hi, float(separation))  # type: ignore[arg-type]
 
     def contains(self, position: Sequence[float]) -> bool:
         """Whether ``position`` (x, y, z in metres) lies inside the box (edges included)."""
-        return all(lo <= float(v) <= hi for lo, v, hi in zip(self.min, position, self.max,
-                                                             strict=True))
+        return all(
+            lo <= float(v) <= hi for lo, v, hi in zip(self.min, position, self.max, strict=True)
+        )

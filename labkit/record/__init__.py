@@ -30,14 +30,24 @@ if TYPE_CHECKING:
 
 # Loaded on first use, so importing one submodule (say, the recorder in a device's tests) does
 # not pull in SQLAlchemy and the audit.
-_SOURCES = {name: f"labkit.record.{module}" for name, module in {
-    "PROBLEM_CODES": "audit", "AuditReport": "audit", "audit_study": "audit",
-    "Ledger": "ledger", "PlannedTrial": "planned_trial", "create_study": "study_folder",
-    "open_study": "study_folder",
-    "EndReason": "models", "ParticipantStatus": "models", "TrialState": "models",
-    "RecordingSummary": "recorder", "TrialRecorder": "recorder",
-    "RecoveryReport": "recover",
-}.items()}
+_SOURCES = {
+    name: f"labkit.record.{module}"
+    for name, module in {
+        "PROBLEM_CODES": "audit",
+        "AuditReport": "audit",
+        "audit_study": "audit",
+        "Ledger": "ledger",
+        "PlannedTrial": "planned_trial",
+        "create_study": "study_folder",
+        "open_study": "study_folder",
+        "EndReason": "models",
+        "ParticipantStatus": "models",
+        "TrialState": "models",
+        "RecordingSummary": "recorder",
+        "TrialRecorder": "recorder",
+        "RecoveryReport": "recover",
+    }.items()
+}
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
 __all__ = [

@@ -27,8 +27,14 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import BinaryIO
 
-__all__ = ["fsync_folder", "publish_new", "remove_stale_temporaries", "temporary_beside",
-           "temporary_name", "write_atomic"]
+__all__ = [
+    "fsync_folder",
+    "publish_new",
+    "remove_stale_temporaries",
+    "temporary_beside",
+    "temporary_name",
+    "write_atomic",
+]
 
 _SUFFIX = ".tmp"
 

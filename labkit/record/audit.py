@@ -137,8 +137,14 @@ class TrialAudit:
         self.problems.append(Problem(code, severity or PROBLEM_CODES[code], detail))
 
     def as_dict(self) -> dict[str, Any]:
-        return {"trial": self.trial, "file": self.file, "state": self.state, "ok": self.ok,
-                "problems": [p.as_dict() for p in self.problems], "channels": self.channels}
+        return {
+            "trial": self.trial,
+            "file": self.file,
+            "state": self.state,
+            "ok": self.ok,
+            "problems": [p.as_dict() for p in self.problems],
+            "channels": self.channels,
+        }
 
 
 @dataclass
@@ -153,23 +159,24 @@ class AuditReport:
     @property
     def ok(self) -> bool:
         return all(t.ok for t in self.trials) and not any(
-            p.severity == "error" for p in self.problems)
+            p.severity == "error" for p in self.problems
+        )
 
     def codes(self) -> set[str]:
         """Every problem code found, study-level and per trial."""
-        return {p.code for p in self.problems} | {
-            p.code for t in self.trials for p in t.problems}
+        return {p.code for p in self.problems} | {p.code for t in self.trials for p in t.problems}
 
     def as_dict(self) -> dict[str, Any]:
         """The ``--json`` document: ``{"ok", "study", "problems": [...], "trials": [...]}``."""
-        return {"ok": self.ok, "study": self.study,
-                "problems": [p.as_dict() for p in self.problems],
-                "trials": [t.as_dict() for t in self.trials]}
+        return {
+            "ok": self.ok,
+            "study": self.study,
+            "problems": [p.as_dict() for p in self.problems],
+            "trials": [t.as_dict() for t in self.trials],
+        }
 
 
-def control_tick_gaps(
-    log_times_ns: np.ndarray, nominal_rate_hz: float
-) -> tuple[int, float, float]:
+def control_tick_gaps(log_times_ns: np.ndarray, nominal_rate_hz: float) -> tuple[int, float, float]:
     """Gaps in a control-tick stream: (count, longest in periods, missing time in seconds).
 
     An interval counts as a gap when it is longer than 1.5 periods; the time a gap misses is
@@ -213,26 +220,35 @@ class _Auditor:
             self.protocol_error = ""
         self.participants = {p.id: p.code for p in ledger.participants()}
         self.session_participant = {
-            s.id: s.participant_id for code in self.participants.values()
+            s.id: s.participant_id
+            for code in self.participants.values()
             for s in ledger.sessions(code)
         }
 
     def study_level(self) -> TrialAudit:
         audit = TrialAudit(trial=None, file=None, state=None)
         if not self.protocol_hash_ok:
-            audit.add("protocol_mismatch", "the stored protocol text does not hash to the "
-                      "stored sha256 (the database was edited)")
+            audit.add(
+                "protocol_mismatch",
+                "the stored protocol text does not hash to the "
+                "stored sha256 (the database was edited)",
+            )
         if self.protocol_error:
-            audit.add("protocol_mismatch", f"the stored protocol does not validate any more: "
-                      f"{self.protocol_error}")
+            audit.add(
+                "protocol_mismatch",
+                f"the stored protocol does not validate any more: {self.protocol_error}",
+            )
         return audit
 
     def trial(self, trial: Trial) -> TrialAudit:
         audit = TrialAudit(trial=trial.id, file=trial.mcap_path, state=trial.state.value)
         state = trial.state
         if state is TrialState.RUNNING:
-            audit.add("trial_interrupted", "the trial is still running in the ledger (in "
-                      "progress, or the process ended during it)")
+            audit.add(
+                "trial_interrupted",
+                "the trial is still running in the ledger (in "
+                "progress, or the process ended during it)",
+            )
         if state is TrialState.PLANNED:
             if trial.mcap_path:
                 audit.add("state_inconsistent", "a planned trial already has a file path")
@@ -246,22 +262,30 @@ class _Auditor:
             audit.add("missing_file", f"{trial.mcap_path} does not exist")
             return audit
         if state is TrialState.COMPLETE:
-            missing = [name for name in ("sha256", "message_counts", "first_log_time_ns")
-                       if getattr(trial, name) is None]
+            missing = [
+                name
+                for name in ("sha256", "message_counts", "first_log_time_ns")
+                if getattr(trial, name) is None
+            ]
             if missing:
                 audit.add("state_inconsistent", f"a complete trial lacks {', '.join(missing)}")
         original = path
         if trial.sha256 is not None and _file_sha256(path) != trial.sha256:
-            recovered = next((copy for copy in recovered_copies(path)
-                              if _file_sha256(copy) == trial.sha256), None)
+            recovered = next(
+                (copy for copy in recovered_copies(path) if _file_sha256(copy) == trial.sha256),
+                None,
+            )
             if state is TrialState.ABORTED and recovered is not None:
                 # An interrupted trial: the ledger stored the summary of the file `labkit
                 # recover` rebuilt beside the killed one; that copy is what to check.
                 path = recovered
                 audit.file = recovered.relative_to(self.ledger.folder).as_posix()
             else:
-                audit.add("hash_mismatch", f"{trial.mcap_path} does not hash to the sha256 the "
-                          f"ledger stored when the trial ended")
+                audit.add(
+                    "hash_mismatch",
+                    f"{trial.mcap_path} does not hash to the sha256 the "
+                    f"ledger stored when the trial ended",
+                )
         self._ledger_behind(audit, trial, path, [original, *recovered_copies(original)])
         times: dict[int, list[np.ndarray]] = {}
         events: list[bytes] = []
@@ -283,7 +307,8 @@ class _Auditor:
         self._counts(audit, trial, audit.channels)
         topic_times = {
             scan.channels[cid].topic: np.concatenate(parts)
-            for cid, parts in times.items() if cid in scan.channels
+            for cid, parts in times.items()
+            if cid in scan.channels
         }
         for topic, values in sorted(topic_times.items()):
             backwards = int(np.sum(np.diff(values) < 0))
@@ -297,8 +322,7 @@ class _Auditor:
         return audit
 
     @staticmethod
-    def _ledger_behind(audit: TrialAudit, trial: Trial, checked: Path,
-                       files: list[Path]) -> None:
+    def _ledger_behind(audit: TrialAudit, trial: Trial, checked: Path, files: list[Path]) -> None:
         """A file of the same trial that holds more messages than the ledger says."""
         if trial.message_counts is None:
             return
@@ -310,10 +334,13 @@ class _Auditor:
             # Messages whose channel record was lost are not recoverable: not counted.
             held = sum(n for cid, n in scan.counts.items() if cid in scan.channels)
             if held > recorded:
-                audit.add("ledger_behind", f"{other.name} holds {held} messages but the ledger "
-                          f"records {recorded} for this trial (from {checked.name}): it was "
-                          f"written to after the trial was closed; was a second session of "
-                          f"this participant running?")
+                audit.add(
+                    "ledger_behind",
+                    f"{other.name} holds {held} messages but the ledger "
+                    f"records {recorded} for this trial (from {checked.name}): it was "
+                    f"written to after the trial was closed; was a second session of "
+                    f"this participant running?",
+                )
 
     @staticmethod
     def _events(audit: TrialAudit, events: list[bytes]) -> None:
@@ -325,11 +352,15 @@ class _Auditor:
                 audit.add("invalid_mcap", f"a {TRIAL_EVENTS} message is not a JSON object")
         missing = [k for k in ("start", "end") if k not in kinds]
         if missing:
-            audit.add("state_inconsistent", f"the trial is complete but its file has no "
-                      f"{' or '.join(missing)} event on {TRIAL_EVENTS}")
+            audit.add(
+                "state_inconsistent",
+                f"the trial is complete but its file has no "
+                f"{' or '.join(missing)} event on {TRIAL_EVENTS}",
+            )
         if "abort" in kinds:
-            audit.add("state_inconsistent", "the trial is complete but its file records an "
-                      "abort event")
+            audit.add(
+                "state_inconsistent", "the trial is complete but its file records an abort event"
+            )
 
     def _counts(self, audit: TrialAudit, trial: Trial, found: dict[str, int]) -> None:
         if trial.message_counts is None:
@@ -338,8 +369,9 @@ class _Auditor:
         for topic in sorted(set(stored) | set(found)):
             a, b = stored.get(topic, 0), found.get(topic, 0)
             if a != b:
-                audit.add("count_mismatch", f"{topic}: the ledger says {a} messages, the file "
-                          f"holds {b}")
+                audit.add(
+                    "count_mismatch", f"{topic}: the ledger says {a} messages, the file holds {b}"
+                )
 
     def _channels(self, audit: TrialAudit, trial: Trial, scan: Any) -> None:
         meta = dict(scan.metadata).get(METADATA_NAME) or {}
@@ -353,7 +385,8 @@ class _Auditor:
         else:
             required = CORE_TOPICS
         if meta.get("wristband", "sim") != "sim" and "haptic" in (
-                (self.conditions or {}).get(trial.condition, ())):
+            (self.conditions or {}).get(trial.condition, ())
+        ):
             # A serial wristband's frames are the evidence of what reached the device.
             required = required | {WRISTBAND_FRAMES}
         declared = {c.topic for c in scan.channels.values()}
@@ -361,16 +394,21 @@ class _Auditor:
         for topic in sorted(required):
             if topic == WRISTBAND_FRAMES:
                 if counts.get(topic, 0) == 0:
-                    audit.add("missing_channel", f"{topic} has no message; a haptic condition "
-                              f"run on a serial wristband ({meta.get('wristband')}) records "
-                              "every frame sent and received")
+                    audit.add(
+                        "missing_channel",
+                        f"{topic} has no message; a haptic condition "
+                        f"run on a serial wristband ({meta.get('wristband')}) records "
+                        "every frame sent and received",
+                    )
                 continue
             if CHANNELS[topic].event_driven:
                 if topic not in declared:
                     audit.add("missing_channel", f"{topic} is not declared in the file")
             elif counts.get(topic, 0) == 0:
-                audit.add("missing_channel", f"{topic} has no message; condition "
-                          f"{trial.condition!r} requires it")
+                audit.add(
+                    "missing_channel",
+                    f"{topic} has no message; condition {trial.condition!r} requires it",
+                )
 
     def _gaps(self, audit: TrialAudit, trial: Trial, ticks: np.ndarray | None) -> None:
         if ticks is None or ticks.size < 2 or not trial.nominal_rate_hz:
@@ -380,11 +418,18 @@ class _Auditor:
             return
         duration_s = (int(ticks[-1]) - int(ticks[0])) / 1e9
         fraction = missing_s / duration_s if duration_s > 0 else 1.0
-        severity = "error" if (longest >= self.watchdog_periods
-                               or fraction > GAP_ERROR_FRACTION) else "warning"
-        audit.add("gap", f"{count} gaps in {CONTROL_TICK} at {trial.nominal_rate_hz:g} Hz, "
-                  f"longest {longest:.1f} periods, {missing_s * 1000:.1f} ms missing "
-                  f"({fraction:.2%} of the trial)", severity)
+        severity = (
+            "error"
+            if (longest >= self.watchdog_periods or fraction > GAP_ERROR_FRACTION)
+            else "warning"
+        )
+        audit.add(
+            "gap",
+            f"{count} gaps in {CONTROL_TICK} at {trial.nominal_rate_hz:g} Hz, "
+            f"longest {longest:.1f} periods, {missing_s * 1000:.1f} ms missing "
+            f"({fraction:.2%} of the trial)",
+            severity,
+        )
 
     def _metadata(self, audit: TrialAudit, trial: Trial, meta: dict[str, str] | None) -> None:
         if meta is None:
@@ -394,19 +439,25 @@ class _Auditor:
             "trial": str(trial.id),
             "session": str(trial.session_id),
             "participant": self.participants.get(
-                self.session_participant.get(trial.session_id, -1), "?"),
+                self.session_participant.get(trial.session_id, -1), "?"
+            ),
             "condition": trial.condition,
             "task": trial.task,
         }
-        wrong = [f"{k} {meta.get(k)!r} (ledger: {v!r})" for k, v in expected.items()
-                 if meta.get(k) != v]
+        wrong = [
+            f"{k} {meta.get(k)!r} (ledger: {v!r})" for k, v in expected.items() if meta.get(k) != v
+        ]
         if wrong:
-            audit.add("metadata_mismatch", "the file was recorded for another trial: "
-                      + ", ".join(wrong))
+            audit.add(
+                "metadata_mismatch", "the file was recorded for another trial: " + ", ".join(wrong)
+            )
         if meta.get("protocol_sha256") != self.protocol_sha256:
-            audit.add("protocol_mismatch", "the file was recorded under protocol "
-                      f"{meta.get('protocol_sha256', '?')[:12]}…, the study's is "
-                      f"{self.protocol_sha256[:12]}…")
+            audit.add(
+                "protocol_mismatch",
+                "the file was recorded under protocol "
+                f"{meta.get('protocol_sha256', '?')[:12]}…, the study's is "
+                f"{self.protocol_sha256[:12]}…",
+            )
 
 
 def audit_study(
@@ -430,8 +481,9 @@ def audit_study(
         if trial_id is not None:
             trials = [t for t in trials if t.id == trial_id]
             if not trials:
-                raise StudyError(f"no trial {trial_id} in {folder}; `labkit session status` "
-                                 f"lists the trials")
+                raise StudyError(
+                    f"no trial {trial_id} in {folder}; `labkit session status` lists the trials"
+                )
         audits = [auditor.trial(t) for t in trials]
         study_level = auditor.study_level()
         if trial_id is None:
@@ -442,5 +494,4 @@ def audit_study(
                 if name in known or (recovered_from(name) or "") in known:
                     continue  # a recovered copy sits beside the file it was rebuilt from
                 study_level.add("orphan_file", f"{name} belongs to no trial")
-        return AuditReport(study=ledger.study().name, trials=audits,
-                           problems=study_level.problems)
+        return AuditReport(study=ledger.study().name, trials=audits, problems=study_level.problems)

@@ -69,8 +69,10 @@ def upgrade(engine: Engine, revision: str = "head") -> None:
             config.attributes["connection"] = connection
             command.upgrade(config, revision)
     except SQLAlchemyError as error:
-        raise RecordError(f"cannot migrate the study database at {engine.url!r}: "
-                          f"{error.__class__.__name__}: {getattr(error, 'orig', error)}") from error
+        raise RecordError(
+            f"cannot migrate the study database at {engine.url!r}: "
+            f"{error.__class__.__name__}: {getattr(error, 'orig', error)}"
+        ) from error
 
 
 def require_current_schema(engine: Engine, folder: Path) -> None:
@@ -87,10 +89,13 @@ def require_current_schema(engine: Engine, folder: Path) -> None:
         with engine.connect() as connection:
             current = set(MigrationContext.configure(connection).get_current_heads())
     except SQLAlchemyError as error:
-        raise StudyError(f"cannot read the study database of {folder}: "
-                         f"{getattr(error, 'orig', error)}") from None
+        raise StudyError(
+            f"cannot read the study database of {folder}: {getattr(error, 'orig', error)}"
+        ) from None
     if current != heads:
-        raise StudyError(f"the study database of {folder} is at schema revision "
-                         f"{sorted(current) or 'none'}, this labkit's is {sorted(heads)}; this "
-                         f"command only reads, so run one that writes (e.g. `labkit note`) "
-                         f"to upgrade it first")
+        raise StudyError(
+            f"the study database of {folder} is at schema revision "
+            f"{sorted(current) or 'none'}, this labkit's is {sorted(heads)}; this "
+            f"command only reads, so run one that writes (e.g. `labkit note`) "
+            f"to upgrade it first"
+        )

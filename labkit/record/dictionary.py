@@ -41,8 +41,11 @@ class Field:
     def schema(self) -> dict[str, Any]:
         """The Table Schema field descriptor (``unit`` and ``missing`` as custom properties,
         which the specification allows)."""
-        out: dict[str, Any] = {"name": self.name, "type": self.type,
-                               "description": self.description}
+        out: dict[str, Any] = {
+            "name": self.name,
+            "type": self.type,
+            "description": self.description,
+        }
         if self.type == "datetime":
             out["format"] = "%Y-%m-%dT%H:%M:%SZ"
         if self.unit:
@@ -59,42 +62,83 @@ def _fields(*fields: Field) -> dict[str, Field]:
 FIELDS: dict[str, Field] = _fields(
     Field("participant", "string", "pseudonymous participant code"),
     Field("session", "integer", "session id in the study database (one sitting)"),
-    Field("period", "integer", "the condition's place in this participant's counterbalanced "
-          "order, from 1"),
+    Field(
+        "period",
+        "integer",
+        "the condition's place in this participant's counterbalanced order, from 1",
+    ),
     Field("condition", "string", "feedback condition id (the protocol's)"),
     Field("task", "string", "task id (the protocol's)"),
-    Field("trial", "integer", "the participant's own trial number, from 1, in the order run; "
-          "practice trials are numbered apart (also from 1); the attempts at one planned "
-          "trial share it"),
+    Field(
+        "trial",
+        "integer",
+        "the participant's own trial number, from 1, in the order run; "
+        "practice trials are numbered apart (also from 1); the attempts at one planned "
+        "trial share it",
+    ),
     Field("trial_id", "integer", "trial id in the study database: one per attempt"),
-    Field("attempt", "integer", "attempt at this planned trial, from 1 (a rerun after an "
-          "aborted attempt is 2, ...)"),
+    Field(
+        "attempt",
+        "integer",
+        "attempt at this planned trial, from 1 (a rerun after an aborted attempt is 2, ...)",
+    ),
     Field("practice", "boolean", "a familiarisation (practice) trial, never analysed"),
-    Field("end_reason", "string", "how the trial ended: "
-          + ", ".join(e.value for e in EndReason if not e.aborts) + " (complete) or "
-          + ", ".join(e.value for e in EndReason if e.aborts) + " (aborted)",
-          missing="the trial was recorded before labkit stored how trials end, or never ran"),
-    Field("degraded", "boolean", "a device fault that did not stop the trial happened during "
-          "it (the wristband's: a refused or lost prompt, its fail-safe, a reset, a lost link; "
-          "see the ledger's device_fault table)"),
-    Field("start_time_utc", "datetime", "when the trial started (the study computer's clock "
-          "as the ledger recorded it), ISO 8601 UTC",
-          missing="the trial never started, or it was imported from a study that did not "
-                  "record when it ran"),
-    Field("start_min", "number", "minutes from the participant's first trial's start to this "
-          "trial's start (the anonymised export's replacement of start_time_utc)", "min",
-          missing="as start_time_utc"),
-    Field("analysed", "boolean", "the analysis plan uses this trial (complete, not practice, "
-          "the last attempt, of an active participant)"),
-    Field("left_out", "string", "why the analysis plan leaves the trial out (practice, "
-          "aborted: <end_reason>, superseded by a later attempt, not run)",
-          missing="the trial is analysed"),
+    Field(
+        "end_reason",
+        "string",
+        "how the trial ended: "
+        + ", ".join(e.value for e in EndReason if not e.aborts)
+        + " (complete) or "
+        + ", ".join(e.value for e in EndReason if e.aborts)
+        + " (aborted)",
+        missing="the trial was recorded before labkit stored how trials end, or never ran",
+    ),
+    Field(
+        "degraded",
+        "boolean",
+        "a device fault that did not stop the trial happened during "
+        "it (the wristband's: a refused or lost prompt, its fail-safe, a reset, a lost link; "
+        "see the ledger's device_fault table)",
+    ),
+    Field(
+        "start_time_utc",
+        "datetime",
+        "when the trial started (the study computer's clock "
+        "as the ledger recorded it), ISO 8601 UTC",
+        missing="the trial never started, or it was imported from a study that did not "
+        "record when it ran",
+    ),
+    Field(
+        "start_min",
+        "number",
+        "minutes from the participant's first trial's start to this "
+        "trial's start (the anonymised export's replacement of start_time_utc)",
+        "min",
+        missing="as start_time_utc",
+    ),
+    Field(
+        "analysed",
+        "boolean",
+        "the analysis plan uses this trial (complete, not practice, "
+        "the last attempt, of an active participant)",
+    ),
+    Field(
+        "left_out",
+        "string",
+        "why the analysis plan leaves the trial out (practice, "
+        "aborted: <end_reason>, superseded by a later attempt, not run)",
+        missing="the trial is analysed",
+    ),
     Field("scale", "string", "questionnaire scale id (the protocol's)"),
     Field("item", "string", "questionnaire item id (the protocol's)"),
     Field("reverse", "boolean", "the item is reverse-coded"),
     Field("raw", "integer", "the answer as given", "scale points (1 to the scale's points)"),
-    Field("scored", "integer", "the answer after reverse-coding (points + 1 - raw when "
-          "reverse)", "scale points"),
+    Field(
+        "scored",
+        "integer",
+        "the answer after reverse-coding (points + 1 - raw when reverse)",
+        "scale points",
+    ),
     Field("comment", "string", "the participant's free-text comment with a questionnaire"),
     Field("submitted_utc", "datetime", "when the questionnaire was submitted, ISO 8601 UTC"),
     Field("note_id", "integer", "note id in the study database"),
@@ -103,25 +147,49 @@ FIELDS: dict[str, Field] = _fields(
     Field("created_utc", "datetime", "when the note was written, ISO 8601 UTC"),
     Field("tick", "integer", "control-tick index within the trial, from 0"),
     Field("frame", "integer", "distractor frame index within the trial, from 0"),
-    Field("log_time_ns", "integer", "log time on the session clock (UTC-anchored)",
-          "ns since the Unix epoch"),
+    Field(
+        "log_time_ns",
+        "integer",
+        "log time on the session clock (UTC-anchored)",
+        "ns since the Unix epoch",
+    ),
     Field("t_s", "number", "time since the trial's first control tick", "s"),
-    Field("a_h_<i>", "number", "component i of the human command a_h (the task's state space)",
-          "m/s (imports: the source's units)", missing="the task has fewer dimensions"),
-    Field("a_h_norm", "number", "norm of a_h", "as a_h", missing="no joystick sample at the "
-          "tick"),
-    Field("C", "number", "criticality C(s) of the tick (eq. 5 of Mullen et al. 2021)", "m^2",
-          missing="no criticality message at the tick"),
+    Field(
+        "a_h_<i>",
+        "number",
+        "component i of the human command a_h (the task's state space)",
+        "m/s (imports: the source's units)",
+        missing="the task has fewer dimensions",
+    ),
+    Field("a_h_norm", "number", "norm of a_h", "as a_h", missing="no joystick sample at the tick"),
+    Field(
+        "C",
+        "number",
+        "criticality C(s) of the tick (eq. 5 of Mullen et al. 2021)",
+        "m^2",
+        missing="no criticality message at the tick",
+    ),
     Field("critical", "boolean", "C above the protocol's sigma"),
-    Field("belief_<g>", "number", "belief b(g) in goal g (the protocol's goal order) after the "
-          "tick's update", "probability", missing="the task has fewer goals"),
-    Field("state_<i>", "number", "component i of the task state s (position, weighted "
-          "rotation vector)", "m", missing="the task has fewer dimensions"),
+    Field(
+        "belief_<g>",
+        "number",
+        "belief b(g) in goal g (the protocol's goal order) after the tick's update",
+        "probability",
+        missing="the task has fewer goals",
+    ),
+    Field(
+        "state_<i>",
+        "number",
+        "component i of the task state s (position, weighted rotation vector)",
+        "m",
+        missing="the task has fewer dimensions",
+    ),
     Field("prompt_id", "string", "prompt chosen (up_down, left_right, circular)"),
     Field("delivered", "boolean", "the prompt was sent to the wristband"),
     Field("on_target", "boolean", "cursor inside the distractor target this frame"),
     Field("running", "boolean", "distractor game running (not paused)"),
 )
+
 
 def measure_fields(units: Mapping[str, str]) -> dict[str, Field]:
     """One numeric column per measure of ``units`` (measure → unit, the registry's unless a
@@ -143,37 +211,65 @@ def field_for(column: str, extra: Mapping[str, Field] | None = None) -> Field:
         pattern = re.sub(r"_\d+$", f"_{placeholder}", column)
         if pattern in known:
             template = known[pattern]
-            return Field(column, template.type, template.description, template.unit,
-                         template.missing)
-    return Field(column, "any", "a field as the participant gave it (demographics)",
-                 missing="not given")
+            return Field(
+                column, template.type, template.description, template.unit, template.missing
+            )
+    return Field(
+        column, "any", "a field as the participant gave it (demographics)", missing="not given"
+    )
 
 
-def table_schema(columns: Sequence[str], extra: Mapping[str, Field] | None = None,
-                 primary_key: Sequence[str] = ()) -> dict[str, Any]:
+def table_schema(
+    columns: Sequence[str],
+    extra: Mapping[str, Field] | None = None,
+    primary_key: Sequence[str] = (),
+) -> dict[str, Any]:
     """The Table Schema of a file with ``columns`` (missing values: the empty cell)."""
-    schema: dict[str, Any] = {"fields": [field_for(str(c), extra).schema() for c in columns],
-                              "missingValues": [""]}
+    schema: dict[str, Any] = {
+        "fields": [field_for(str(c), extra).schema() for c in columns],
+        "missingValues": [""],
+    }
     if primary_key:
         schema["primaryKey"] = list(primary_key)
     return schema
 
 
-def markdown_dictionary(files: Mapping[str, Sequence[str]], *, measures: Mapping[str, Field],
-                        title: str, preamble: Sequence[str] = (),
-                        notes: Mapping[str, str] | None = None) -> str:
+def markdown_dictionary(
+    files: Mapping[str, Sequence[str]],
+    *,
+    measures: Mapping[str, Field],
+    title: str,
+    preamble: Sequence[str] = (),
+    notes: Mapping[str, str] | None = None,
+) -> str:
     """The dictionary as Markdown: the files, then every column once (with the files that hold
     it), then every measure."""
-    lines = [f"# {title}", "", *preamble, "",
-             "The same definitions, machine-readable, are the Table Schemas in "
-             "`datapackage.json` (a Frictionless Data Package). An empty cell is a missing "
-             "value; the last column says what it means.", "", "## Files", "",
-             "| file | rows are | note |", "|---|---|---|"]
+    lines = [
+        f"# {title}",
+        "",
+        *preamble,
+        "",
+        "The same definitions, machine-readable, are the Table Schemas in "
+        "`datapackage.json` (a Frictionless Data Package). An empty cell is a missing "
+        "value; the last column says what it means.",
+        "",
+        "## Files",
+        "",
+        "| file | rows are | note |",
+        "|---|---|---|",
+    ]
     for name in files:
-        lines.append(f"| `{name}` | {_ROWS.get(name.split('.')[0].split('_')[0], '')} | "
-                     f"{(notes or {}).get(name, '')} |")
-    lines += ["", "## Columns", "", "| column | type | unit | meaning | empty means | files |",
-              "|---|---|---|---|---|---|"]
+        lines.append(
+            f"| `{name}` | {_ROWS.get(name.split('.')[0].split('_')[0], '')} | "
+            f"{(notes or {}).get(name, '')} |"
+        )
+    lines += [
+        "",
+        "## Columns",
+        "",
+        "| column | type | unit | meaning | empty means | files |",
+        "|---|---|---|---|---|---|",
+    ]
     seen: dict[str, list[str]] = {}
     for name, columns in files.items():
         for column in columns:
@@ -181,17 +277,30 @@ def markdown_dictionary(files: Mapping[str, Sequence[str]], *, measures: Mapping
                 seen.setdefault(str(column), []).append(name)
     for column, where in seen.items():
         f = field_for(column)
-        lines.append(f"| `{column}` | {f.type} | {f.unit} | {f.description} | {f.missing} | "
-                     f"{', '.join(f'`{w}`' for w in where)} |")
-    lines += ["", "## Measures (one column each in the trials files)", "",
-              "| measure | unit | definition | empty means |", "|---|---|---|---|"]
+        lines.append(
+            f"| `{column}` | {f.type} | {f.unit} | {f.description} | {f.missing} | "
+            f"{', '.join(f'`{w}`' for w in where)} |"
+        )
+    lines += [
+        "",
+        "## Measures (one column each in the trials files)",
+        "",
+        "| measure | unit | definition | empty means |",
+        "|---|---|---|---|",
+    ]
     for measure, f in measures.items():
         lines.append(f"| `{measure}` | {f.unit} | {f.description} | {f.missing} |")
     lines.append("")
     return "\n".join(lines)
 
 
-_ROWS = {"trials": "one per trial attempt", "questionnaire": "one per answered item",
-         "comments": "one per questionnaire comment", "notes": "one per note or deviation",
-         "demographics": "one per participant", "ticks": "one per control tick",
-         "prompts": "one per prompt decision", "frames": "one per distractor frame"}
+_ROWS = {
+    "trials": "one per trial attempt",
+    "questionnaire": "one per answered item",
+    "comments": "one per questionnaire comment",
+    "notes": "one per note or deviation",
+    "demographics": "one per participant",
+    "ticks": "one per control tick",
+    "prompts": "one per prompt decision",
+    "frames": "one per distractor frame",
+}

@@ -86,7 +86,8 @@ def disk_full_error(folder: str | os.PathLike[str], doing: str) -> DiskFullError
         f"the disk is full: {doing} failed with no space left on {mount} ({free}); what was "
         f"recorded before is intact. Free at least {2 * RESERVE_BYTES // (1 << 20)} MB on {mount} "
         f"(move old studies, exports/ or reports/ elsewhere, or empty the trash), then run the "
-        f"same command to resume")
+        f"same command to resume"
+    )
 
 
 class DiskReserve:

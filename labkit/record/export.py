@@ -49,9 +49,22 @@ __all__ = ["FORMATS", "TRIAL_COLUMNS", "export_study"]
 FORMATS = ("csv", "parquet")
 
 #: The per-trial columns of ``trials.<ext>`` before the measures, in order.
-TRIAL_COLUMNS = ("participant", "session", "period", "condition", "task", "trial", "trial_id",
-                 "attempt", "practice", "end_reason", "degraded", "start_time_utc", "analysed",
-                 "left_out")
+TRIAL_COLUMNS = (
+    "participant",
+    "session",
+    "period",
+    "condition",
+    "task",
+    "trial",
+    "trial_id",
+    "attempt",
+    "practice",
+    "end_reason",
+    "degraded",
+    "start_time_utc",
+    "analysed",
+    "left_out",
+)
 
 _MEDIA = {"csv": "text/csv", "parquet": "application/vnd.apache.parquet"}
 _STREAMS = ("ticks", "prompts", "frames")
@@ -86,35 +99,41 @@ def _measures(study: Any, chosen: pd.DataFrame, *, samples: bool) -> tuple[pd.Da
         if not isinstance(row.mcap_path, str):
             continue
         try:
-            parts.append(read_trial_samples(study.folder / row.mcap_path, int(row.trial),
-                                            robot_state=False))
+            parts.append(
+                read_trial_samples(study.folder / row.mcap_path, int(row.trial), robot_state=False)
+            )
         except TrialFileError:
             continue  # an aborted attempt whose file is gone or damaged: no measures
-    ticks = pd.concat([p.ticks for p in parts if len(p.ticks)] or [data.ticks],
-                      ignore_index=True)
-    prompts = pd.concat([p.prompts for p in parts if len(p.prompts)] or [data.prompts],
-                        ignore_index=True)
+    ticks = pd.concat([p.ticks for p in parts if len(p.ticks)] or [data.ticks], ignore_index=True)
+    prompts = pd.concat(
+        [p.prompts for p in parts if len(p.prompts)] or [data.prompts], ignore_index=True
+    )
     end = {k: v for p in parts for k, v in p.end_s.items()}
     recorded = chosen[chosen["trial"].isin(end)]
     if recorded.empty:
         return pd.DataFrame(columns=["trial"]), data
     long = trial_metrics(
-        recorded.assign(end_s=recorded["trial"].map(end)), ticks,
+        recorded.assign(end_s=recorded["trial"].map(end)),
+        ticks,
         input_deadband=study.protocol.autonomy.input_deadband,
         prompts=prompts if len(prompts) else None,
-        nominal_period_s=1.0 / study.protocol.control_rate_hz, include_practice=True,
+        nominal_period_s=1.0 / study.protocol.control_rate_hz,
+        include_practice=True,
     )
-    wide = long.pivot_table(index="trial", columns="measure", values="value", aggfunc="first",
-                            dropna=False)
+    wide = long.pivot_table(
+        index="trial", columns="measure", values="value", aggfunc="first", dropna=False
+    )
     wide.columns.name = None
     return wide.reset_index(), data
 
 
-def _trials_table(chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str], *,
-                  anonymise: bool) -> pd.DataFrame:
+def _trials_table(
+    chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str], *, anonymise: bool
+) -> pd.DataFrame:
     measures = list(units)
     table = chosen.sort_values(["participant", "session", "position", "attempt"]).rename(
-        columns={"trial": "trial_id", "trial_number": "trial"})
+        columns={"trial": "trial_id", "trial_number": "trial"}
+    )
     # an imported trial's start is the import's clock, not when it ran: unknown
     started = table["started_utc_ns"].where(table.get("end_reason") != "imported")
     table["start_time_utc"] = started.map(utc_iso)
@@ -122,8 +141,9 @@ def _trials_table(chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str
     table["left_out"] = table["left_out"].replace("", None)
     if "end_reason" not in table:
         table["end_reason"] = None
-    table["degraded"] = table["degraded"].fillna(False).astype(bool) if "degraded" in table \
-        else False
+    table["degraded"] = (
+        table["degraded"].fillna(False).astype(bool) if "degraded" in table else False
+    )
     columns = list(TRIAL_COLUMNS)
     if anonymise:
         first = started.groupby(table["participant"]).transform("min")
@@ -131,7 +151,8 @@ def _trials_table(chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str
         columns[columns.index("start_time_utc")] = "start_min"
     # the ledger's copy of a recorded measure (distractor_score) gives way to the recomputed one
     table = table.drop(columns=[m for m in measures if m in table]).merge(
-        wide.rename(columns={"trial": "trial_id"}), on="trial_id", how="left")
+        wide.rename(columns={"trial": "trial_id"}), on="trial_id", how="left"
+    )
     for measure in measures:
         if measure not in table:  # recorded by the trial loop only, or never
             recorded = f"recorded_{measure}"
@@ -143,13 +164,20 @@ def _trials_table(chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str
     return table[[*columns, *measures]].reset_index(drop=True)
 
 
-def _resource(name: str, path: Path, frame: pd.DataFrame, fmt: str,
-              extra: dict[str, Field], description: str) -> dict[str, Any]:
+def _resource(
+    name: str, path: Path, frame: pd.DataFrame, fmt: str, extra: dict[str, Field], description: str
+) -> dict[str, Any]:
     key = ["trial_id"] if name.startswith("trials") else []
-    return {"name": re.sub(r"[^a-z0-9._-]", "-", name.lower()), "path": path.name,
-            "profile": "tabular-data-resource", "format": fmt, "mediatype": _MEDIA[fmt],
-            "encoding": "utf-8", "description": description,
-            "schema": table_schema([str(c) for c in frame.columns], extra, key)}
+    return {
+        "name": re.sub(r"[^a-z0-9._-]", "-", name.lower()),
+        "path": path.name,
+        "profile": "tabular-data-resource",
+        "format": fmt,
+        "mediatype": _MEDIA[fmt],
+        "encoding": "utf-8",
+        "description": description,
+        "schema": table_schema([str(c) for c in frame.columns], extra, key),
+    }
 
 
 def export_study(
@@ -190,8 +218,11 @@ def export_study(
     study = read_study(folder)
     out = output_folder(out)
     selection = study.trial_selection()
-    chosen = selection[~selection["left_out"].str.startswith("participant ")] if len(
-        selection) else selection
+    chosen = (
+        selection[~selection["left_out"].str.startswith("participant ")]
+        if len(selection)
+        else selection
+    )
     units = _units(study)
     extra = measure_fields(units)
     if len(chosen):
@@ -202,11 +233,15 @@ def export_study(
     questionnaire = study.questionnaire[study.questionnaire.participant.isin(active)]
     published = bool(study.protocol.analysis.published_likert)
     notes_for: dict[str, str] = {
-        "questionnaire": "" if len(questionnaire) else (
+        "questionnaire": ""
+        if len(questionnaire)
+        else (
             "Empty on purpose: the source study published only each condition's mean and SD "
             "of the questionnaire (the protocol's analysis.published.likert), not the answers "
-            "item by item, so there is nothing to export." if published else
-            "Empty: no questionnaire answers are recorded in this study."),
+            "item by item, so there is nothing to export."
+            if published
+            else "Empty: no questionnaire answers are recorded in this study."
+        ),
     }
     tables: dict[str, pd.DataFrame] = {
         "trials": _trials_table(chosen, wide, units, anonymise=anonymise),
@@ -215,25 +250,37 @@ def export_study(
     if include_notes and not anonymise:
         comments = study.comments[study.comments.participant.isin(active)]
         tables["comments"] = comments.assign(
-            submitted_utc=comments["submitted_utc_ns"].map(utc_iso)).drop(
-            columns="submitted_utc_ns")
-        tables["notes"] = study.notes.rename(columns={"id": "note_id", "trial": "trial_id"}) \
-            .assign(created_utc=lambda f: f["created_utc_ns"].map(utc_iso)) \
+            submitted_utc=comments["submitted_utc_ns"].map(utc_iso)
+        ).drop(columns="submitted_utc_ns")
+        tables["notes"] = (
+            study.notes.rename(columns={"id": "note_id", "trial": "trial_id"})
+            .assign(created_utc=lambda f: f["created_utc_ns"].map(utc_iso))
             .drop(columns="created_utc_ns")
+        )
     if samples and data is not None:
         condition_of = chosen.set_index("trial")["condition"]
-        for name, frame in (("ticks", data.ticks), ("prompts", data.prompts),
-                            ("frames", data.frames)):
+        for name, frame in (
+            ("ticks", data.ticks),
+            ("prompts", data.prompts),
+            ("frames", data.frames),
+        ):
             if anonymise and "log_time_ns" in frame:
                 frame = frame.drop(columns="log_time_ns")
             if "trial" in frame:  # the ledger's id, as trials.<ext> calls it
                 frame = frame.rename(columns={"trial": "trial_id"})
-            tables[name] = frame.assign(condition=frame["trial_id"].map(condition_of)) \
-                if per_condition and "trial_id" in frame else frame
+            tables[name] = (
+                frame.assign(condition=frame["trial_id"].map(condition_of))
+                if per_condition and "trial_id" in frame
+                else frame
+            )
     if include_demographics:
-        tables["demographics"] = study.demographics[
-            study.demographics.get("participant", pd.Series(dtype=str)).isin(active)
-        ] if len(study.demographics) else study.demographics
+        tables["demographics"] = (
+            study.demographics[
+                study.demographics.get("participant", pd.Series(dtype=str)).isin(active)
+            ]
+            if len(study.demographics)
+            else study.demographics
+        )
     ext = "csv" if fmt == "csv" else "parquet"
     written: dict[str, tuple[pd.DataFrame, str]] = {}
     for name, frame in tables.items():
@@ -245,33 +292,48 @@ def export_study(
                 part = frame[frame["condition"] == condition]
                 if name in _STREAMS:
                     part = part.drop(columns="condition")
-                written[f"{name}_{condition}.{ext}"] = (part, f"the {condition} rows of "
-                                                              f"{name}.{ext}")
+                written[f"{name}_{condition}.{ext}"] = (
+                    part,
+                    f"the {condition} rows of {name}.{ext}",
+                )
     paths = [_write(frame, out / file, fmt) for file, (frame, _) in written.items()]
     simulated = study.simulated
     label = "SIMULATED DATA (simulated participants, labkit.sim): " if simulated else ""
     title = f"{label}labkit export of study {study.name}"
-    preamble = [f"Study `{study.name}`, protocol `{study.protocol.id}` (sha256 "
-                f"`{study.protocol_sha256}`)."]
+    preamble = [
+        f"Study `{study.name}`, protocol `{study.protocol.id}` (sha256 `{study.protocol_sha256}`)."
+    ]
     if simulated:
-        preamble.insert(0, "**Simulated data.** Every session was run by simulated "
-                           "participants; nothing here was measured on people.")
+        preamble.insert(
+            0,
+            "**Simulated data.** Every session was run by simulated "
+            "participants; nothing here was measured on people.",
+        )
     if anonymise:
         preamble.append("Anonymised: notes, comments and exact timestamps are left out.")
     package = {
         "profile": "tabular-data-package",
         "name": re.sub(r"[^a-z0-9._-]", "-", f"labkit-{study.name}".lower()),
-        "title": title, "description": " ".join(preamble).replace("**", "").replace("`", ""),
-        "created": utc_iso(time.time_ns()), "simulated": simulated,
-        "resources": [_resource(file.rsplit(".", 1)[0], out / file, frame, fmt, extra, note)
-                      for file, (frame, note) in written.items()],
+        "title": title,
+        "description": " ".join(preamble).replace("**", "").replace("`", ""),
+        "created": utc_iso(time.time_ns()),
+        "simulated": simulated,
+        "resources": [
+            _resource(file.rsplit(".", 1)[0], out / file, frame, fmt, extra, note)
+            for file, (frame, note) in written.items()
+        ],
     }
     package_path = out / "datapackage.json"
-    package_path.write_text(json.dumps(package, indent=1, ensure_ascii=False),
-                            encoding="utf-8")
+    package_path.write_text(json.dumps(package, indent=1, ensure_ascii=False), encoding="utf-8")
     dictionary = out / "data_dictionary.md"
-    dictionary.write_text(markdown_dictionary(
-        {file: [str(c) for c in frame.columns] for file, (frame, _) in written.items()},
-        measures=extra, title=f"Data dictionary: {title}", preamble=preamble,
-        notes={file: note for file, (_, note) in written.items()}), encoding="utf-8")
+    dictionary.write_text(
+        markdown_dictionary(
+            {file: [str(c) for c in frame.columns] for file, (frame, _) in written.items()},
+            measures=extra,
+            title=f"Data dictionary: {title}",
+            preamble=preamble,
+            notes={file: note for file, (_, note) in written.items()},
+        ),
+        encoding="utf-8",
+    )
     return [*paths, package_path, dictionary]

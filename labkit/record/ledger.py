@@ -138,8 +138,9 @@ class Ledger:
         except OperationalError as error:
             if is_disk_full(error):
                 raise disk_full_error(self.folder, "writing the study database") from error
-            raise LedgerError(f"the study database could not be read or written: "
-                              f"{error.orig}") from error
+            raise LedgerError(
+                f"the study database could not be read or written: {error.orig}"
+            ) from error
 
     @staticmethod
     def _get(db: OrmSession, model: type[T], ident: int, kind: str) -> T:
@@ -149,11 +150,15 @@ class Ledger:
         return row
 
     def _participant(self, db: OrmSession, code: str) -> Participant:
-        row = db.scalar(select(Participant).where(Participant.study_id == self.study_id,
-                                                  Participant.code == code))
+        row = db.scalar(
+            select(Participant).where(
+                Participant.study_id == self.study_id, Participant.code == code
+            )
+        )
         if row is None:
-            raise StudyError(f"no participant {code!r} in this study; add them first "
-                             f"(`labkit participant add`)")
+            raise StudyError(
+                f"no participant {code!r} in this study; add them first (`labkit participant add`)"
+            )
         return row
 
     # -- study and protocol ----------------------------------------------------------------
@@ -191,23 +196,35 @@ class Ledger:
         with self._transaction() as db:
             # Unique ignoring case: P01 and p01 would be one person in two rows. The rule
             # makes codes ASCII, so lower() is the case-folding.
-            existing = db.scalar(select(Participant).where(
-                Participant.study_id == self.study_id,
-                func.lower(Participant.code) == code.lower()))
+            existing = db.scalar(
+                select(Participant).where(
+                    Participant.study_id == self.study_id,
+                    func.lower(Participant.code) == code.lower(),
+                )
+            )
             if existing is not None:
                 same = "" if existing.code == code else f" as {existing.code!r} (ids ignore case)"
-                raise StudyError(f"participant {code!r} is already enrolled{same}; pick another "
-                                 f"code")
+                raise StudyError(
+                    f"participant {code!r} is already enrolled{same}; pick another code"
+                )
             if enrolment_index is None:
-                highest = db.scalar(select(func.max(Participant.enrolment_index)).where(
-                    Participant.study_id == self.study_id))
+                highest = db.scalar(
+                    select(func.max(Participant.enrolment_index)).where(
+                        Participant.study_id == self.study_id
+                    )
+                )
                 enrolment_index = 0 if highest is None else highest + 1
             now = _now_ns()
             row = Participant(
-                study_id=self.study_id, code=code, enrolment_index=enrolment_index,
-                status=ParticipantStatus.ACTIVE, consent=bool(consent),
-                consent_utc_ns=now if consent else None, condition_order=list(condition_order),
-                created_utc_ns=now, replaces_id=replaces_id,
+                study_id=self.study_id,
+                code=code,
+                enrolment_index=enrolment_index,
+                status=ParticipantStatus.ACTIVE,
+                consent=bool(consent),
+                consent_utc_ns=now if consent else None,
+                condition_order=list(condition_order),
+                created_utc_ns=now,
+                replaces_id=replaces_id,
             )
             db.add(row)
             db.flush()
@@ -226,8 +243,13 @@ class Ledger:
     def participants(self) -> list[Participant]:
         """Every participant, in enrolment order."""
         with self._transaction() as db:
-            return list(db.scalars(select(Participant).where(
-                Participant.study_id == self.study_id).order_by(Participant.enrolment_index)))
+            return list(
+                db.scalars(
+                    select(Participant)
+                    .where(Participant.study_id == self.study_id)
+                    .order_by(Participant.enrolment_index)
+                )
+            )
 
     def demographics(self, code: str) -> dict[str, Any] | None:
         """The participant's demographics, or ``None`` when none were given."""
@@ -283,10 +305,16 @@ class Ledger:
             raise LedgerError(f"participant_kind must be human or sim; got {participant_kind!r}")
         with self._transaction() as db:
             participant = _require_runnable(self._participant(db, code))
-            row = Session(participant_id=participant.id, seed=seed, clock_kind=clock_kind,
-                          robot_backend=robot_backend, clock_anchor_utc_ns=clock_anchor_utc_ns,
-                          participant_kind=participant_kind, wristband=wristband,
-                          started_utc_ns=_now_ns())
+            row = Session(
+                participant_id=participant.id,
+                seed=seed,
+                clock_kind=clock_kind,
+                robot_backend=robot_backend,
+                clock_anchor_utc_ns=clock_anchor_utc_ns,
+                participant_kind=participant_kind,
+                wristband=wristband,
+                started_utc_ns=_now_ns(),
+            )
             db.add(row)
             db.flush()
             return row
@@ -302,36 +330,53 @@ class Ledger:
         """The participant's sessions, oldest first."""
         with self._transaction() as db:
             participant = self._participant(db, code)
-            return list(db.scalars(select(Session).where(
-                Session.participant_id == participant.id).order_by(Session.id)))
+            return list(
+                db.scalars(
+                    select(Session)
+                    .where(Session.participant_id == participant.id)
+                    .order_by(Session.id)
+                )
+            )
 
     def plan_trials(self, session_id: int, plan: Iterable[PlannedTrial | tuple]) -> list[Trial]:
         """Add the session's blocks and planned trials, in order (positions continue)."""
         items = [PlannedTrial(*p) for p in plan]
         with self._transaction() as db:
             self._get(db, Session, session_id, "session")
-            blocks = {b.position: b for b in db.scalars(
-                select(Block).where(Block.session_id == session_id))}
-            highest = db.scalar(select(func.max(Trial.position)).where(
-                Trial.session_id == session_id))
+            blocks = {
+                b.position: b
+                for b in db.scalars(select(Block).where(Block.session_id == session_id))
+            }
+            highest = db.scalar(
+                select(func.max(Trial.position)).where(Trial.session_id == session_id)
+            )
             position = 0 if highest is None else highest + 1
             rows = []
             now = _now_ns()
             for item in items:
                 block = blocks.get(item.block)
                 if block is None:
-                    block = blocks[item.block] = Block(session_id=session_id,
-                                                       position=item.block,
-                                                       condition=item.condition)
+                    block = blocks[item.block] = Block(
+                        session_id=session_id, position=item.block, condition=item.condition
+                    )
                     db.add(block)
                     db.flush()
                 elif block.condition != item.condition:
-                    raise StudyError(f"block {item.block} is condition {block.condition!r}; "
-                                     f"a trial of {item.condition!r} cannot join it")
-                row = Trial(session_id=session_id, block_id=block.id, position=position,
-                            attempt=1, condition=item.condition, task=item.task,
-                            practice=item.practice, state=TrialState.PLANNED,
-                            planned_utc_ns=now)
+                    raise StudyError(
+                        f"block {item.block} is condition {block.condition!r}; "
+                        f"a trial of {item.condition!r} cannot join it"
+                    )
+                row = Trial(
+                    session_id=session_id,
+                    block_id=block.id,
+                    position=position,
+                    attempt=1,
+                    condition=item.condition,
+                    task=item.task,
+                    practice=item.practice,
+                    state=TrialState.PLANNED,
+                    planned_utc_ns=now,
+                )
                 db.add(row)
                 rows.append(row)
                 position += 1
@@ -341,21 +386,26 @@ class Ledger:
     def blocks(self, session_id: int) -> list[Block]:
         """The session's blocks in order (position -> condition)."""
         with self._transaction() as db:
-            return list(db.scalars(select(Block).where(Block.session_id == session_id)
-                                   .order_by(Block.position)))
+            return list(
+                db.scalars(
+                    select(Block).where(Block.session_id == session_id).order_by(Block.position)
+                )
+            )
 
     def trials(self, code: str | None = None, *, session_id: int | None = None) -> list[Trial]:
         """Trials (every attempt), by session then position then attempt."""
         with self._transaction() as db:
-            query = select(Trial).join(Session, Trial.session_id == Session.id).join(
-                Participant, Session.participant_id == Participant.id).where(
-                Participant.study_id == self.study_id)
+            query = (
+                select(Trial)
+                .join(Session, Trial.session_id == Session.id)
+                .join(Participant, Session.participant_id == Participant.id)
+                .where(Participant.study_id == self.study_id)
+            )
             if code is not None:
                 query = query.where(Participant.code == code)
             if session_id is not None:
                 query = query.where(Trial.session_id == session_id)
-            return list(db.scalars(query.order_by(Trial.session_id, Trial.position,
-                                                  Trial.attempt)))
+            return list(db.scalars(query.order_by(Trial.session_id, Trial.position, Trial.attempt)))
 
     def trial(self, trial_id: int) -> Trial:
         """One trial row."""
@@ -372,16 +422,21 @@ class Ledger:
         with self._transaction() as db:
             participant = self._participant(db, code)
             return db.scalar(
-                select(Trial).join(Session, Trial.session_id == Session.id)
-                .where(Session.participant_id == participant.id,
-                       Trial.state.in_([TrialState.PLANNED, TrialState.RUNNING]))
-                .order_by(Trial.session_id, Trial.position, Trial.attempt).limit(1)
+                select(Trial)
+                .join(Session, Trial.session_id == Session.id)
+                .where(
+                    Session.participant_id == participant.id,
+                    Trial.state.in_([TrialState.PLANNED, TrialState.RUNNING]),
+                )
+                .order_by(Trial.session_id, Trial.position, Trial.attempt)
+                .limit(1)
             )
 
     # -- trial transitions -----------------------------------------------------------------
 
-    def _transition(self, db: OrmSession, trial_id: int, allowed: tuple[TrialState, ...],
-                    to: TrialState) -> Trial:
+    def _transition(
+        self, db: OrmSession, trial_id: int, allowed: tuple[TrialState, ...], to: TrialState
+    ) -> Trial:
         row = self._get(db, Trial, trial_id, "trial")
         if row.state not in allowed:
             raise TrialStateError(
@@ -399,7 +454,10 @@ class Ledger:
             return str(path)
 
     def trial_running(
-        self, trial_id: int, mcap_path: str | os.PathLike[str], *,
+        self,
+        trial_id: int,
+        mcap_path: str | os.PathLike[str],
+        *,
         nominal_rate_hz: float | None = None,
     ) -> Trial:
         """Mark a planned trial running with its file; commit before its first message."""
@@ -411,8 +469,12 @@ class Ledger:
             return row
 
     def trial_complete(
-        self, trial_id: int, summary: RecordedFile,
-        metrics: Mapping[str, float | None] | None = None, *, end_reason: EndReason | str,
+        self,
+        trial_id: int,
+        summary: RecordedFile,
+        metrics: Mapping[str, float | None] | None = None,
+        *,
+        end_reason: EndReason | str,
     ) -> Trial:
         """Mark a running trial complete with its file's summary, its metrics and how it ended.
 
@@ -422,19 +484,28 @@ class Ledger:
         """
         reason = _end_reason(end_reason)
         if reason.aborts:
-            raise StudyError(f"a trial that ended by {reason.value!r} is aborted, not complete; "
-                             f"record it with trial_aborted()")
+            raise StudyError(
+                f"a trial that ended by {reason.value!r} is aborted, not complete; "
+                f"record it with trial_aborted()"
+            )
         if summary is None or not getattr(summary, "sha256", None):
-            raise StudyError(f"completing trial {trial_id} needs its file's summary (what "
-                             f"TrialRecorder.close() returned); got {summary!r}")
+            raise StudyError(
+                f"completing trial {trial_id} needs its file's summary (what "
+                f"TrialRecorder.close() returned); got {summary!r}"
+            )
         with self._transaction() as db:
             row = self._transition(db, trial_id, (TrialState.RUNNING,), TrialState.COMPLETE)
             row.end_reason = reason.value
             self._store_summary(row, summary)
             row.ended_utc_ns = _now_ns()
             for measure, value in (metrics or {}).items():
-                db.add(TrialMetric(trial_id=row.id, measure=measure,
-                                   value=None if value is None else float(value)))
+                db.add(
+                    TrialMetric(
+                        trial_id=row.id,
+                        measure=measure,
+                        value=None if value is None else float(value),
+                    )
+                )
             return row
 
     def mark_degraded(self, trial_id: int) -> Trial:
@@ -455,9 +526,14 @@ class Ledger:
         row.last_log_time_ns = summary.last_log_time_ns
 
     def trial_aborted(
-        self, trial_id: int, reason: str, *, end_reason: EndReason | str,
+        self,
+        trial_id: int,
+        reason: str,
+        *,
+        end_reason: EndReason | str,
         summary: RecordedFile | None = None,
-        retry: bool = True, file_written: bool = True,
+        retry: bool = True,
+        file_written: bool = True,
     ) -> Trial | None:
         """Mark a planned or running trial aborted; plan its rerun (returned) unless ``retry``
         is false.
@@ -471,11 +547,14 @@ class Ledger:
             raise StudyError("an aborted trial needs a reason")
         end = _end_reason(end_reason)
         if not end.aborts:
-            raise StudyError(f"a trial that ended by {end.value!r} is complete, not aborted; "
-                             f"record it with trial_complete()")
+            raise StudyError(
+                f"a trial that ended by {end.value!r} is complete, not aborted; "
+                f"record it with trial_complete()"
+            )
         with self._transaction() as db:
-            row = self._transition(db, trial_id, (TrialState.PLANNED, TrialState.RUNNING),
-                                   TrialState.ABORTED)
+            row = self._transition(
+                db, trial_id, (TrialState.PLANNED, TrialState.RUNNING), TrialState.ABORTED
+            )
             row.abort_reason = reason
             row.end_reason = end.value
             row.ended_utc_ns = _now_ns()
@@ -485,10 +564,18 @@ class Ledger:
                 self._store_summary(row, summary)
             if not retry:
                 return None
-            rerun = Trial(session_id=row.session_id, block_id=row.block_id,
-                          position=row.position, attempt=row.attempt + 1, retry_of_id=row.id,
-                          condition=row.condition, task=row.task, practice=row.practice,
-                          state=TrialState.PLANNED, planned_utc_ns=_now_ns())
+            rerun = Trial(
+                session_id=row.session_id,
+                block_id=row.block_id,
+                position=row.position,
+                attempt=row.attempt + 1,
+                retry_of_id=row.id,
+                condition=row.condition,
+                task=row.task,
+                practice=row.practice,
+                state=TrialState.PLANNED,
+                planned_utc_ns=_now_ns(),
+            )
             db.add(rerun)
             db.flush()
             return rerun
@@ -498,14 +585,21 @@ class Ledger:
         with self._transaction() as db:
             self._get(db, Trial, trial_id, "trial")
             for measure, value in metrics.items():
-                db.add(TrialMetric(trial_id=trial_id, measure=measure,
-                                   value=None if value is None else float(value)))
+                db.add(
+                    TrialMetric(
+                        trial_id=trial_id,
+                        measure=measure,
+                        value=None if value is None else float(value),
+                    )
+                )
 
     def metrics(self, trial_id: int) -> dict[str, float | None]:
         """The trial's metrics."""
         with self._transaction() as db:
-            return {m.measure: m.value for m in db.scalars(
-                select(TrialMetric).where(TrialMetric.trial_id == trial_id))}
+            return {
+                m.measure: m.value
+                for m in db.scalars(select(TrialMetric).where(TrialMetric.trial_id == trial_id))
+            }
 
     # -- questionnaires, notes, faults, provenance ----------------------------------------
 
@@ -528,41 +622,68 @@ class Ledger:
         for item, value in answers.items():
             if value is None and item in may_decline:
                 continue
-            if isinstance(value, bool) or not isinstance(value, int) or not (
-                    1 <= value <= scale_max):
-                raise StudyError(f"answer to {item!r} must be an integer 1-{scale_max}; "
-                                 f"got {value!r}")
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, int)
+                or not (1 <= value <= scale_max)
+            ):
+                raise StudyError(
+                    f"answer to {item!r} must be an integer 1-{scale_max}; got {value!r}"
+                )
         with self._transaction() as db:
             self._get(db, Session, session_id, "session")
             block_id = None
             if block_position is not None:
-                block = db.scalar(select(Block).where(Block.session_id == session_id,
-                                                      Block.position == block_position))
+                block = db.scalar(
+                    select(Block).where(
+                        Block.session_id == session_id, Block.position == block_position
+                    )
+                )
                 if block is None:
                     raise StudyError(f"session {session_id} has no block {block_position}")
                 block_id = block.id
             response = QuestionnaireResponse(
-                session_id=session_id, block_id=block_id, questionnaire=questionnaire,
-                comment=comment or None, submitted_utc_ns=_now_ns())
+                session_id=session_id,
+                block_id=block_id,
+                questionnaire=questionnaire,
+                comment=comment or None,
+                submitted_utc_ns=_now_ns(),
+            )
             db.add(response)
             db.flush()
             for item, value in answers.items():
                 db.add(Answer(response_id=response.id, item=item, value=value))
             return response
 
-    def answers(self, session_id: int
-                ) -> list[tuple[QuestionnaireResponse, dict[str, int | None]]]:
+    def answers(self, session_id: int) -> list[tuple[QuestionnaireResponse, dict[str, int | None]]]:
         """The session's questionnaire responses with their answers, in submission order."""
         with self._transaction() as db:
-            responses = list(db.scalars(select(QuestionnaireResponse).where(
-                QuestionnaireResponse.session_id == session_id)
-                .order_by(QuestionnaireResponse.id)))
-            return [(r, {a.item: a.value for a in db.scalars(
-                select(Answer).where(Answer.response_id == r.id).order_by(Answer.id))})
-                for r in responses]
+            responses = list(
+                db.scalars(
+                    select(QuestionnaireResponse)
+                    .where(QuestionnaireResponse.session_id == session_id)
+                    .order_by(QuestionnaireResponse.id)
+                )
+            )
+            return [
+                (
+                    r,
+                    {
+                        a.item: a.value
+                        for a in db.scalars(
+                            select(Answer).where(Answer.response_id == r.id).order_by(Answer.id)
+                        )
+                    },
+                )
+                for r in responses
+            ]
 
     def add_note(
-        self, text: str, *, kind: str = "note", session_id: int | None = None,
+        self,
+        text: str,
+        *,
+        kind: str = "note",
+        session_id: int | None = None,
         trial_id: int | None = None,
     ) -> Note:
         """An experimenter's note, or (``kind="deviation"``) a deviation from the protocol."""
@@ -570,8 +691,14 @@ class Ledger:
             raise StudyError(f"a note's kind is 'note' or 'deviation'; got {kind!r}")
         _check_text(text, "the note")
         with self._transaction() as db:
-            row = Note(study_id=self.study_id, session_id=session_id, trial_id=trial_id,
-                       kind=kind, text=text, created_utc_ns=_now_ns())
+            row = Note(
+                study_id=self.study_id,
+                session_id=session_id,
+                trial_id=trial_id,
+                kind=kind,
+                text=text,
+                created_utc_ns=_now_ns(),
+            )
             db.add(row)
             db.flush()
             return row
@@ -579,21 +706,35 @@ class Ledger:
     def notes(self) -> list[Note]:
         """Every note and deviation, oldest first."""
         with self._transaction() as db:
-            return list(db.scalars(select(Note).where(Note.study_id == self.study_id)
-                                   .order_by(Note.id)))
+            return list(
+                db.scalars(select(Note).where(Note.study_id == self.study_id).order_by(Note.id))
+            )
 
     def add_fault(
-        self, device: str, code: str, *, detail: str | None = None, severity: str = "error",
-        session_id: int | None = None, trial_id: int | None = None,
+        self,
+        device: str,
+        code: str,
+        *,
+        detail: str | None = None,
+        severity: str = "error",
+        session_id: int | None = None,
+        trial_id: int | None = None,
         log_time_ns: int | None = None,
     ) -> DeviceFault:
         """A device fault (``severity``: info, warning or error)."""
         if severity not in ("info", "warning", "error"):
             raise StudyError(f"severity is info, warning or error; got {severity!r}")
         with self._transaction() as db:
-            row = DeviceFault(session_id=session_id, trial_id=trial_id, device=device, code=code,
-                              severity=severity, detail=detail, log_time_ns=log_time_ns,
-                              created_utc_ns=_now_ns())
+            row = DeviceFault(
+                session_id=session_id,
+                trial_id=trial_id,
+                device=device,
+                code=code,
+                severity=severity,
+                detail=detail,
+                log_time_ns=log_time_ns,
+                created_utc_ns=_now_ns(),
+            )
             db.add(row)
             db.flush()
             return row
@@ -607,7 +748,10 @@ class Ledger:
             return list(db.scalars(query.order_by(DeviceFault.id)))
 
     def record_provenance(
-        self, *, session_id: int | None = None, seeds: Mapping[str, int] | None = None,
+        self,
+        *,
+        session_id: int | None = None,
+        seeds: Mapping[str, int] | None = None,
         sim_params_sha256: str | None = None,
     ) -> Provenance:
         """Store what is producing the data: labkit version, git commit, packages, seeds.
@@ -617,11 +761,16 @@ class Ledger:
         """
         with self._transaction() as db:
             row = Provenance(
-                study_id=self.study_id, session_id=session_id,
-                labkit_version=labkit.__version__, git_commit=git_commit(),
-                python_version=sys.version.split()[0], platform=platform.platform(),
-                packages=package_versions(), seeds=dict(seeds or {}),
-                created_utc_ns=_now_ns(), sim_params_sha256=sim_params_sha256,
+                study_id=self.study_id,
+                session_id=session_id,
+                labkit_version=labkit.__version__,
+                git_commit=git_commit(),
+                python_version=sys.version.split()[0],
+                platform=platform.platform(),
+                packages=package_versions(),
+                seeds=dict(seeds or {}),
+                created_utc_ns=_now_ns(),
+                sim_params_sha256=sim_params_sha256,
             )
             db.add(row)
             db.flush()
@@ -630,16 +779,22 @@ class Ledger:
     def provenance(self) -> list[Provenance]:
         """Every provenance record, oldest first."""
         with self._transaction() as db:
-            return list(db.scalars(select(Provenance).where(
-                Provenance.study_id == self.study_id).order_by(Provenance.id)))
+            return list(
+                db.scalars(
+                    select(Provenance)
+                    .where(Provenance.study_id == self.study_id)
+                    .order_by(Provenance.id)
+                )
+            )
 
 
 def _end_reason(value: EndReason | str) -> EndReason:
     try:
         return EndReason(value)
     except ValueError:
-        raise StudyError(f"end_reason must be one of {', '.join(e.value for e in EndReason)}; "
-                         f"got {value!r}") from None
+        raise StudyError(
+            f"end_reason must be one of {', '.join(e.value for e in EndReason)}; got {value!r}"
+        ) from None
 
 
 def _check_text(text: str, what: str) -> str:
@@ -652,20 +807,28 @@ def _check_text(text: str, what: str) -> str:
         text.encode("utf-8")
     except UnicodeEncodeError as error:
         bad = text[error.start]
-        byte = f"byte 0x{ord(bad) - 0xDC00:02x}" if 0xDC80 <= ord(bad) <= 0xDCFF else \
-            f"U+{ord(bad):04X}"
-        raise StudyError(f"{what} is not valid UTF-8 text ({byte} at character "
-                         f"{error.start + 1}); check the terminal's encoding (locale) and type "
-                         f"it again") from None
+        byte = (
+            f"byte 0x{ord(bad) - 0xDC00:02x}"
+            if 0xDC80 <= ord(bad) <= 0xDCFF
+            else f"U+{ord(bad):04X}"
+        )
+        raise StudyError(
+            f"{what} is not valid UTF-8 text ({byte} at character "
+            f"{error.start + 1}); check the terminal's encoding (locale) and type "
+            f"it again"
+        ) from None
     return text
 
 
 def _require_runnable(participant: Participant) -> Participant:
     code = participant.code
     if participant.status is not ParticipantStatus.ACTIVE:
-        raise StudyError(f"participant {code!r} is {participant.status.value} "
-                         f"({participant.status_reason}); no session runs")
+        raise StudyError(
+            f"participant {code!r} is {participant.status.value} "
+            f"({participant.status_reason}); no session runs"
+        )
     if not participant.consent:
-        raise StudyError(f"participant {code!r} has not consented; record consent "
-                         f"before starting a session")
+        raise StudyError(
+            f"participant {code!r} has not consented; record consent before starting a session"
+        )
     return participant

@@ -124,8 +124,11 @@ class McapScan:
         """Intact messages per topic (declared topics included, with 0)."""
         result = {c.topic: 0 for c in self.channels.values()}
         for channel_id, n in self.counts.items():
-            topic = self.channels[channel_id].topic if channel_id in self.channels \
+            topic = (
+                self.channels[channel_id].topic
+                if channel_id in self.channels
                 else f"<channel {channel_id}>"
+            )
             result[topic] = result.get(topic, 0) + n
         return result
 
@@ -135,7 +138,7 @@ def _string(buf: bytes | memoryview, pos: int) -> tuple[str, int]:
     pos += 4
     if pos + n > len(buf):
         raise ValueError("string runs past its record")
-    return bytes(buf[pos:pos + n]).decode(), pos + n
+    return bytes(buf[pos : pos + n]).decode(), pos + n
 
 
 def _string_map(buf: bytes | memoryview, pos: int) -> tuple[dict[str, str], int]:
@@ -161,8 +164,9 @@ def _decompress(compression: str, data: bytes, size: int) -> bytes:
 
 
 class _Scanner:
-    def __init__(self, buf: bytes, on_messages: MessageSink | None,
-                 keep_data: bool | frozenset[str]) -> None:
+    def __init__(
+        self, buf: bytes, on_messages: MessageSink | None, keep_data: bool | frozenset[str]
+    ) -> None:
         self.keep_data = keep_data
         self.buf = buf
         self.view = memoryview(buf)
@@ -179,7 +183,7 @@ class _Scanner:
             name, pos = _string(body, 2)
             encoding, pos = _string(body, pos)
             (n,) = _U32.unpack_from(body, pos)
-            scan.schemas.setdefault(sid, (name, encoding, bytes(body[pos + 4:pos + 4 + n])))
+            scan.schemas.setdefault(sid, (name, encoding, bytes(body[pos + 4 : pos + 4 + n])))
         elif op == Op.CHANNEL:
             cid, sid = struct.unpack_from("<HH", body, 0)
             topic, pos = _string(body, 4)
@@ -204,7 +208,7 @@ class _Scanner:
 
     def run(self) -> McapScan:
         buf, scan = self.buf, self.scan
-        if buf[:len(MAGIC)] != MAGIC:
+        if buf[: len(MAGIC)] != MAGIC:
             scan.problems.append("the file does not start with the MCAP magic")
             scan.truncated_at = 0
             return scan
@@ -226,16 +230,27 @@ class _Scanner:
                     if op == Op.CHUNK and pos + _COMPRESSION_AT <= size:
                         # The cut chunk's header still says which time span was lost.
                         start_ns, end_ns, _, _ = _CHUNK_FIXED.unpack_from(buf, pos + _HEAD.size)
-                        scan.chunks.append(ChunkScan(
-                            pos, size - pos, start_ns, end_ns, "", ok=False,
-                            problem=f"chunk at offset {pos} is cut short by the end of the file"))
+                        scan.chunks.append(
+                            ChunkScan(
+                                pos,
+                                size - pos,
+                                start_ns,
+                                end_ns,
+                                "",
+                                ok=False,
+                                problem=(
+                                    f"chunk at offset {pos} is cut short by the end of the file"
+                                ),
+                            )
+                        )
                     break
                 scan.problems.append(
-                    f"unreadable bytes at offsets {pos}-{resync} (a damaged record header)")
+                    f"unreadable bytes at offsets {pos}-{resync} (a damaged record header)"
+                )
                 scan.skipped_bytes += resync - pos
                 pos = resync
                 continue
-            body = self.view[pos + _HEAD.size:end]
+            body = self.view[pos + _HEAD.size : end]
             try:
                 if op == Op.CHUNK:
                     self._flush_loose()
@@ -243,7 +258,7 @@ class _Scanner:
                 elif op == Op.MESSAGE:
                     cid, _seq, log_time, _pub = _MSG.unpack_from(body, 0)
                     self._count(cid, log_time, scan.counts)
-                    self.loose.append((cid, log_time, bytes(body[_MSG.size:])))
+                    self.loose.append((cid, log_time, bytes(body[_MSG.size :])))
                 elif op == Op.MESSAGE_INDEX:
                     self._message_index(body)
                 elif op == Op.HEADER:
@@ -263,8 +278,9 @@ class _Scanner:
                 else:
                     self._definition(op, body)
             except (struct.error, ValueError, UnicodeDecodeError) as error:
-                scan.problems.append(f"a malformed record (opcode 0x{op:02x}) at offset {pos}: "
-                                     f"{error}")
+                scan.problems.append(
+                    f"a malformed record (opcode 0x{op:02x}) at offset {pos}: {error}"
+                )
             pos = end
         self._flush_loose()
         if scan.data_end is None and scan.truncated_at is None:
@@ -303,7 +319,7 @@ class _Scanner:
         chunk = ChunkScan(offset, length, start_ns, end_ns, compression, ok=False)
         self.scan.chunks.append(chunk)
         try:
-            records = _decompress(compression, bytes(body[pos + 8:pos + 8 + csize]), usize)
+            records = _decompress(compression, bytes(body[pos + 8 : pos + 8 + csize]), usize)
         except Exception as error:  # any codec failure means this chunk is lost
             chunk.problem = f"chunk at offset {offset} does not decompress: {error}"
             self.scan.problems.append(chunk.problem)
@@ -321,8 +337,9 @@ class _Scanner:
             keep_all, keep_ids = self.keep_data, frozenset[int]()
         else:
             keep_all = False
-            keep_ids = frozenset(c.id for c in self.scan.channels.values()
-                                 if c.topic in self.keep_data)
+            keep_ids = frozenset(
+                c.id for c in self.scan.channels.values() if c.topic in self.keep_data
+            )
         try:
             while p < usize:
                 op, n = head(records, p)
@@ -332,8 +349,15 @@ class _Scanner:
                     raise ValueError("a record runs past the chunk's end")
                 if op == Op.MESSAGE:
                     cid, _seq, log_time, _pub = msg(records, body_start)
-                    messages.append((cid, log_time, records[body_start + _MSG.size:p]
-                                     if keep_all or cid in keep_ids else b""))
+                    messages.append(
+                        (
+                            cid,
+                            log_time,
+                            records[body_start + _MSG.size : p]
+                            if keep_all or cid in keep_ids
+                            else b"",
+                        )
+                    )
                     counts[cid] = counts.get(cid, 0) + 1
                 else:
                     self._definition(op, view[body_start:p])
@@ -352,8 +376,10 @@ class _Scanner:
             scan.start_ns = lo if scan.start_ns is None else min(scan.start_ns, lo)
             scan.end_ns = hi if scan.end_ns is None else max(scan.end_ns, hi)
             if lo < start_ns or hi > end_ns:
-                scan.problems.append(f"chunk at offset {offset} holds messages outside the "
-                                     f"time range its header declares")
+                scan.problems.append(
+                    f"chunk at offset {offset} holds messages outside the "
+                    f"time range its header declares"
+                )
         if self.sink is not None:
             self.sink(messages)
 
@@ -368,7 +394,7 @@ class _Scanner:
     def _summary(self, pos: int) -> None:
         buf, scan, size = self.buf, self.scan, self.scan.size
         footer = size - len(MAGIC) - (_HEAD.size + 20)
-        if footer < pos or buf[size - len(MAGIC):] != MAGIC:
+        if footer < pos or buf[size - len(MAGIC) :] != MAGIC:
             scan.problems.append("the file has no valid footer and closing magic")
             return
         op, length = _HEAD.unpack_from(buf, footer)
@@ -379,7 +405,7 @@ class _Scanner:
         if summary_start == 0:
             scan.problems.append("the file has no summary section (no indexes)")
             return
-        if crc and zlib.crc32(self.view[summary_start:footer + _HEAD.size + 16]) != crc:
+        if crc and zlib.crc32(self.view[summary_start : footer + _HEAD.size + 16]) != crc:
             scan.problems.append("the summary section's CRC does not match")
             return
         chunk_indexes: list[tuple[int, int, dict[int, int]]] = []
@@ -387,7 +413,7 @@ class _Scanner:
         try:
             while p < footer:
                 op, length = _HEAD.unpack_from(buf, p)
-                body = self.view[p + _HEAD.size:p + _HEAD.size + length]
+                body = self.view[p + _HEAD.size : p + _HEAD.size + length]
                 if op == Op.STATISTICS:
                     (n,) = _U32.unpack_from(body, 42)  # after the fixed 42 bytes
                     entries = struct.unpack_from(f"<{n // 10 * 'HQ'}", body, 46) if n else ()
@@ -404,20 +430,25 @@ class _Scanner:
         if scan.statistics_counts is None:
             scan.problems.append("the summary has no statistics record")
         elif {k: v for k, v in scan.statistics_counts.items() if v} != {
-                k: v for k, v in scan.counts.items() if v}:
+            k: v for k, v in scan.counts.items() if v
+        }:
             scan.problems.append("the summary's message counts differ from the messages found")
         found = [(c.offset, c.length) for c in scan.chunks]
         if [(o, n) for o, n, _ in chunk_indexes] != found:
             scan.problems.append("the chunk indexes do not match the chunks in the file")
         for chunk in scan.chunks:
             if chunk.ok and {k: v for k, v in chunk.index_counts.items() if v} != chunk.counts:
-                scan.problems.append(f"the message indexes of the chunk at offset "
-                                     f"{chunk.offset} do not match its messages")
+                scan.problems.append(
+                    f"the message indexes of the chunk at offset "
+                    f"{chunk.offset} do not match its messages"
+                )
         scan.summary_ok = True
 
 
 def scan_mcap_bytes(
-    data: bytes, on_messages: MessageSink | None = None, *,
+    data: bytes,
+    on_messages: MessageSink | None = None,
+    *,
     keep_data: bool | frozenset[str] = True,
 ) -> McapScan:
     """Scan an MCAP file's bytes; ``on_messages`` receives every intact batch of messages.
@@ -430,7 +461,9 @@ def scan_mcap_bytes(
 
 
 def scan_mcap(
-    path: str | os.PathLike[str], on_messages: MessageSink | None = None, *,
+    path: str | os.PathLike[str],
+    on_messages: MessageSink | None = None,
+    *,
     keep_data: bool | frozenset[str] = True,
 ) -> McapScan:
     """Scan the MCAP file at ``path`` (read-only); see :func:`scan_mcap_bytes`."""

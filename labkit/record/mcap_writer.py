@@ -196,8 +196,11 @@ class McapWriter:
         schema_id = len(self._schemas) + 1
         rec = _record(
             Op.SCHEMA,
-            struct.pack("<H", schema_id) + _string(name) + _string(encoding)
-            + struct.pack("<I", len(data)) + data,
+            struct.pack("<H", schema_id)
+            + _string(name)
+            + _string(encoding)
+            + struct.pack("<I", len(data))
+            + data,
         )
         self._schemas.append(rec)
         self._emit(rec)
@@ -214,8 +217,10 @@ class McapWriter:
         channel_id = len(self._channels)
         rec = _record(
             Op.CHANNEL,
-            struct.pack("<HH", channel_id, schema_id) + _string(topic)
-            + _string(message_encoding) + _string_map(metadata or {}),
+            struct.pack("<HH", channel_id, schema_id)
+            + _string(topic)
+            + _string(message_encoding)
+            + _string_map(metadata or {}),
         )
         self._channels.append(rec)
         self._channel_seq.append(0)
@@ -269,7 +274,9 @@ class McapWriter:
         chunk = _record(
             Op.CHUNK,
             struct.pack("<QQQI", start_ns, end_ns, len(records), zlib.crc32(records))
-            + _string(self._compression) + struct.pack("<Q", len(compressed)) + compressed,
+            + _string(self._compression)
+            + struct.pack("<Q", len(compressed))
+            + compressed,
         )
         offset = self._position
         self._emit(chunk)
@@ -303,8 +310,15 @@ class McapWriter:
             stats.end_ns = max(stats.end_ns, end_ns)
         stats.message_count += count
         info = ChunkInfo(
-            start_ns, end_ns, offset, len(chunk), index_offsets, position - offset - len(chunk),
-            len(compressed), len(records), count,
+            start_ns,
+            end_ns,
+            offset,
+            len(chunk),
+            index_offsets,
+            position - offset - len(chunk),
+            len(compressed),
+            len(records),
+            count,
         )
         self._chunks.append(info)
         return info
@@ -350,18 +364,31 @@ class McapWriter:
     def _statistics_body(self) -> bytes:
         stats = self._stats
         counts = b"".join(struct.pack("<HQ", c, n) for c, n in sorted(stats.channel_counts.items()))
-        return struct.pack(
-            "<QHIIIIQQ", stats.message_count, len(self._schemas), len(self._channels), 0,
-            len(self._metadata_index), len(self._chunks), stats.start_ns, stats.end_ns,
-        ) + struct.pack("<I", len(counts)) + counts
+        return (
+            struct.pack(
+                "<QHIIIIQQ",
+                stats.message_count,
+                len(self._schemas),
+                len(self._channels),
+                0,
+                len(self._metadata_index),
+                len(self._chunks),
+                stats.start_ns,
+                stats.end_ns,
+            )
+            + struct.pack("<I", len(counts))
+            + counts
+        )
 
     def _chunk_index(self, c: ChunkInfo) -> bytes:
         offsets = b"".join(struct.pack("<HQ", k, v) for k, v in sorted(c.index_offsets.items()))
         return _record(
             Op.CHUNK_INDEX,
             struct.pack("<QQQQ", c.start_ns, c.end_ns, c.offset, c.length)
-            + struct.pack("<I", len(offsets)) + offsets
-            + struct.pack("<Q", c.index_length) + _string(self._compression)
+            + struct.pack("<I", len(offsets))
+            + offsets
+            + struct.pack("<Q", c.index_length)
+            + _string(self._compression)
             + struct.pack("<QQ", c.compressed_size, c.uncompressed_size),
         )
 

@@ -27,8 +27,16 @@ from labkit.autonomy import kernel
 from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
 
-__all__ = ["MEASURES", "TRIAL_COLUMNS", "Measure", "belief_columns", "interaction_time_s",
-           "teaching_efficiency", "tick_durations_s", "trial_metrics"]
+__all__ = [
+    "MEASURES",
+    "TRIAL_COLUMNS",
+    "Measure",
+    "belief_columns",
+    "interaction_time_s",
+    "teaching_efficiency",
+    "tick_durations_s",
+    "trial_metrics",
+]
 
 #: Columns of the long table :func:`trial_metrics` returns.
 TRIAL_COLUMNS = ("participant", "condition", "task", "trial", "measure", "value")
@@ -47,43 +55,95 @@ class Measure:
 
 
 #: Every per-trial measure labkit computes, by name.
-MEASURES: Mapping[str, Measure] = MappingProxyType({m.name: m for m in (
-    Measure("interaction_time_s", "s", "Interaction time (s)",
-            "time the joystick was used: the summed measured durations of the ticks with "
-            "‖a_h‖ above the input deadband (each tick lasts until the next; the last until "
-            "the trial's end)"),
-    Measure("interaction_time_nominal_s", "s", "Interaction time, 0.1 s/sample (s)",
-            "the protocol's tick period × the number of ticks above the deadband (the "
-            "original study's definition)"),
-    Measure("trial_time_s", "s", "Trial time (s)",
-            "time from the first tick to the trial's end"),
-    Measure("final_belief_true_goal", "probability",
-            "Final belief in the true goal (probability)", "b(true goal) after the last tick"),
-    Measure("teaching_efficiency", "1/s", "Teaching efficiency (1/s)",
-            "final belief in the true goal ÷ interaction time (none for 0 s)",
-            "no interaction in the trial (interaction time 0 s)"),
-    Measure("teaching_efficiency_nominal", "1/s", "Teaching efficiency, 0.1 s/sample (1/s)",
-            "final belief in the true goal ÷ nominal interaction time",
-            "no interaction in the trial (interaction time 0 s)"),
-    # an imported study keeps its source's unit, named by its protocol's analysis.measure_labels
-    Measure("distractor_score", "fraction of play time",
-            "Distractor score (fraction of play time)",
-            "the distractor game's final score: time on target ÷ play time, by the game's clock",
-            "no distractor score was recorded for the trial"),
-    Measure("prompt_count", "count", "Prompts per trial (count)",
-            "prompt decisions in the trial"),
-    Measure("time_to_first_prompt_s", "s", "Time to first prompt (s)",
-            "trial time of the first prompt decision (none without one)",
-            "no prompt was given in the trial"),
-    Measure("critical_time_s", "s", "Time in critical states (s)",
-            "summed durations of the ticks with C(s) > σ"),
-    Measure("mean_belief_entropy_bits", "bits", "Mean belief entropy (bits)",
-            "time-weighted mean entropy of the belief"),
-    Measure("distance_to_goal_m", "m", "Final distance to the true goal (m)",
-            "distance in the task's state space from the robot's last state to the true goal's "
-            "final target (recorded by the trial loop)",
-            "not recorded (the trial loop records it; imports and older studies may not)"),
-)})
+MEASURES: Mapping[str, Measure] = MappingProxyType(
+    {
+        m.name: m
+        for m in (
+            Measure(
+                "interaction_time_s",
+                "s",
+                "Interaction time (s)",
+                "time the joystick was used: the summed measured durations of the ticks with "
+                "‖a_h‖ above the input deadband (each tick lasts until the next; the last until "
+                "the trial's end)",
+            ),
+            Measure(
+                "interaction_time_nominal_s",
+                "s",
+                "Interaction time, 0.1 s/sample (s)",
+                "the protocol's tick period × the number of ticks above the deadband (the "
+                "original study's definition)",
+            ),
+            Measure(
+                "trial_time_s", "s", "Trial time (s)", "time from the first tick to the trial's end"
+            ),
+            Measure(
+                "final_belief_true_goal",
+                "probability",
+                "Final belief in the true goal (probability)",
+                "b(true goal) after the last tick",
+            ),
+            Measure(
+                "teaching_efficiency",
+                "1/s",
+                "Teaching efficiency (1/s)",
+                "final belief in the true goal ÷ interaction time (none for 0 s)",
+                "no interaction in the trial (interaction time 0 s)",
+            ),
+            Measure(
+                "teaching_efficiency_nominal",
+                "1/s",
+                "Teaching efficiency, 0.1 s/sample (1/s)",
+                "final belief in the true goal ÷ nominal interaction time",
+                "no interaction in the trial (interaction time 0 s)",
+            ),
+            # an imported study keeps its source's unit, named by its protocol's
+            # analysis.measure_labels
+            Measure(
+                "distractor_score",
+                "fraction of play time",
+                "Distractor score (fraction of play time)",
+                "the distractor game's final score: time on target ÷ play time, by the game's "
+                "clock",
+                "no distractor score was recorded for the trial",
+            ),
+            Measure(
+                "prompt_count",
+                "count",
+                "Prompts per trial (count)",
+                "prompt decisions in the trial",
+            ),
+            Measure(
+                "time_to_first_prompt_s",
+                "s",
+                "Time to first prompt (s)",
+                "trial time of the first prompt decision (none without one)",
+                "no prompt was given in the trial",
+            ),
+            Measure(
+                "critical_time_s",
+                "s",
+                "Time in critical states (s)",
+                "summed durations of the ticks with C(s) > σ",
+            ),
+            Measure(
+                "mean_belief_entropy_bits",
+                "bits",
+                "Mean belief entropy (bits)",
+                "time-weighted mean entropy of the belief",
+            ),
+            Measure(
+                "distance_to_goal_m",
+                "m",
+                "Final distance to the true goal (m)",
+                "distance in the task's state space from the robot's last state to the true goal's "
+                "final target (recorded by the trial loop)",
+                "not recorded (the trial loop records it; imports and older studies may not)",
+            ),
+        )
+    }
+)
+
 
 def belief_columns(ticks: pd.DataFrame) -> list[str]:
     """The ``belief_<i>`` columns of a tick table, in goal order."""
@@ -165,14 +225,20 @@ def _entropy_bits(beliefs: np.ndarray) -> np.ndarray:
 
 
 def _per_trial(
-    ticks: pd.DataFrame, end_s: float | None, true_goal: int, deadband: float,
+    ticks: pd.DataFrame,
+    end_s: float | None,
+    true_goal: int,
+    deadband: float,
     nominal_period_s: float | None,
 ) -> dict[str, float]:
     dt = tick_durations_s(ticks["t_s"], end_s)
     # The inference's own record of which ticks taught it (‖a_h‖ > deadband), where there is
     # one (labkit's recordings); imported ticks have only ‖a_h‖.
-    active = (ticks["updated"].to_numpy(dtype=bool) if "updated" in ticks
-              else ticks["a_h_norm"].to_numpy(dtype=float) > deadband)
+    active = (
+        ticks["updated"].to_numpy(dtype=bool)
+        if "updated" in ticks
+        else ticks["a_h_norm"].to_numpy(dtype=float) > deadband
+    )
     interaction = interaction_time_s(ticks["t_s"].to_numpy(dtype=float), active, end_s)
     total = float(dt.sum())
     beliefs = ticks[belief_columns(ticks)].to_numpy(dtype=float)
@@ -286,8 +352,9 @@ def trial_metrics(
     critical_time_s               0.2
     Name: value, dtype: float64
     """
-    check_columns(trials, ["trial", "participant", "condition", "task", "practice",
-                           "true_goal_index"])
+    check_columns(
+        trials, ["trial", "participant", "condition", "task", "practice", "true_goal_index"]
+    )
     check_columns(ticks, ["trial", "t_s", "a_h_norm", "critical"])
     if not belief_columns(ticks):
         raise AnalysisInputError("ticks has no belief_<i> columns (belief_0, belief_1, ...)")
@@ -296,8 +363,9 @@ def trial_metrics(
     kept = trials if include_practice else trials[~trials["practice"].astype(bool)]
     by_trial = dict(tuple(ticks.sort_values(["trial", "t_s"]).groupby("trial", sort=False)))
     prompt_times = (
-        prompts.groupby("trial")["t_s"].agg(["count", "min"]) if prompts is not None
-        and len(prompts) else pd.DataFrame(columns=["count", "min"])
+        prompts.groupby("trial")["t_s"].agg(["count", "min"])
+        if prompts is not None and len(prompts)
+        else pd.DataFrame(columns=["count", "min"])
     )
     # end_s and distractor_score are optional columns: a ledger row has them, a bare table of
     # trials need not (then the trial ends at its last tick and has no score).
@@ -311,8 +379,9 @@ def trial_metrics(
                 f"trials before computing metrics"
             )
         end_s = trial.end_s if has_end else None
-        values = _per_trial(trial_ticks, end_s, int(trial.true_goal_index), input_deadband,
-                            nominal_period_s)
+        values = _per_trial(
+            trial_ticks, end_s, int(trial.true_goal_index), input_deadband, nominal_period_s
+        )
         values["distractor_score"] = float(trial.distractor_score) if has_score else np.nan
         if trial.trial in prompt_times.index:
             values["prompt_count"] = float(prompt_times.loc[trial.trial, "count"])
@@ -320,6 +389,7 @@ def trial_metrics(
         else:
             values["prompt_count"], values["time_to_first_prompt_s"] = 0.0, np.nan
         for measure, value in values.items():
-            rows.append((trial.participant, trial.condition, trial.task, trial.trial, measure,
-                         value))
+            rows.append(
+                (trial.participant, trial.condition, trial.task, trial.trial, measure, value)
+            )
     return pd.DataFrame(rows, columns=list(TRIAL_COLUMNS))

@@ -97,19 +97,19 @@ class EndReason(enum.StrEnum):
     with). Every other reason marks the trial ``aborted``.
     """
 
-    GOAL_REACHED = "goal_reached"      #: the true goal within the task's tolerance
-    TIME_LIMIT = "time_limit"          #: the task's (or familiarisation's) time limit
-    EXPERIMENTER = "experimenter"      #: ended by the experimenter's key
-    STOP_BUTTON = "stop_button"        #: the participant's stop button (Esc on the keyboard)
+    GOAL_REACHED = "goal_reached"  #: the true goal within the task's tolerance
+    TIME_LIMIT = "time_limit"  #: the task's (or familiarisation's) time limit
+    EXPERIMENTER = "experimenter"  #: ended by the experimenter's key
+    STOP_BUTTON = "stop_button"  #: the participant's stop button (Esc on the keyboard)
     DEADLINE_MISSED = "deadline_missed"  #: the control loop broke the protocol's deadline rule
-    JOYSTICK_LOST = "joystick_lost"    #: the joystick stayed disconnected too long
-    CRASH = "crash"                    #: the process ended during the trial (found at resume)
-    INTERRUPTED = "interrupted"        #: Ctrl-C or SIGTERM during the trial
-    ERROR = "error"                    #: an exception in the loop or a device
-    SKIPPED = "skipped"                #: not run: the experimenter skipped it, with a reason
-    WITHDRAWN = "withdrawn"            #: the participant withdrew while it ran
-    EXCLUDED = "excluded"              #: the participant was excluded while it ran
-    IMPORTED = "imported"              #: imported from a study that did not record its end
+    JOYSTICK_LOST = "joystick_lost"  #: the joystick stayed disconnected too long
+    CRASH = "crash"  #: the process ended during the trial (found at resume)
+    INTERRUPTED = "interrupted"  #: Ctrl-C or SIGTERM during the trial
+    ERROR = "error"  #: an exception in the loop or a device
+    SKIPPED = "skipped"  #: not run: the experimenter skipped it, with a reason
+    WITHDRAWN = "withdrawn"  #: the participant withdrew while it ran
+    EXCLUDED = "excluded"  #: the participant was excluded while it ran
+    IMPORTED = "imported"  #: imported from a study that did not record its end
 
     @property
     def aborts(self) -> bool:
@@ -117,14 +117,22 @@ class EndReason(enum.StrEnum):
         return self not in _COMPLETE_ENDS
 
 
-_COMPLETE_ENDS = frozenset({EndReason.GOAL_REACHED, EndReason.TIME_LIMIT,
-                            EndReason.EXPERIMENTER, EndReason.IMPORTED})
+_COMPLETE_ENDS = frozenset(
+    {EndReason.GOAL_REACHED, EndReason.TIME_LIMIT, EndReason.EXPERIMENTER, EndReason.IMPORTED}
+)
 
 
 def _enum(cls: type[enum.Enum], name: str) -> Enum:
     # Stored as the values (lower-case strings), with a CHECK constraint on every backend.
-    return Enum(cls, name=name, values_callable=lambda e: [m.value for m in e],
-                native_enum=False, create_constraint=True, validate_strings=True, length=16)
+    return Enum(
+        cls,
+        name=name,
+        values_callable=lambda e: [m.value for m in e],
+        native_enum=False,
+        create_constraint=True,
+        validate_strings=True,
+        length=16,
+    )
 
 
 class Protocol(Base):
@@ -153,8 +161,10 @@ class Participant(Base):
     """A participant, by pseudonymous code only (no names anywhere in the database)."""
 
     __tablename__ = "participant"
-    __table_args__ = (UniqueConstraint("study_id", "code"),
-                      UniqueConstraint("study_id", "enrolment_index"))
+    __table_args__ = (
+        UniqueConstraint("study_id", "code"),
+        UniqueConstraint("study_id", "enrolment_index"),
+    )
     id: Mapped[int] = mapped_column(primary_key=True)
     study_id: Mapped[int] = mapped_column(ForeignKey("study.id"))
     code: Mapped[str] = mapped_column(String(64))

@@ -60,5 +60,7 @@ def trial_numbers(trials: Iterable[Any]) -> dict[int, TrialNumber]:
     slots = sorted({(r.session_id, r.position) for r in rows if not r.practice})
     index = {slot: k for k, slot in enumerate(slots, start=1)}
     total = len(slots)
-    return {r.id: TrialNumber(None if r.practice else index[(r.session_id, r.position)], total)
-            for r in rows}
+    return {
+        r.id: TrialNumber(None if r.practice else index[(r.session_id, r.position)], total)
+        for r in rows
+    }

@@ -52,12 +52,16 @@ def inside(folder: str | os.PathLike[str], *parts: str) -> Path:
     root = Path(folder).resolve()
     for part in parts:
         if not part or Path(part).is_absolute() or "\x00" in part:
-            raise RecordError(f"refusing to write outside the study folder: {part!r} is not a "
-                              f"relative name inside {root}")
+            raise RecordError(
+                f"refusing to write outside the study folder: {part!r} is not a "
+                f"relative name inside {root}"
+            )
     path = root.joinpath(*parts).resolve()
     if path == root or not path.is_relative_to(root):
-        raise RecordError(f"refusing to write outside the study folder: {'/'.join(parts)!r} "
-                          f"resolves to {path}, which is not inside {root}")
+        raise RecordError(
+            f"refusing to write outside the study folder: {'/'.join(parts)!r} "
+            f"resolves to {path}, which is not inside {root}"
+        )
     return path
 
 
@@ -80,11 +84,14 @@ def output_folder(path: str | os.PathLike[str], what: str = "--out") -> Path:
     """
     path = Path(path)
     if path.exists() and not path.is_dir():
-        raise RecordError(f"{what} {path} is a file, not a folder; give a folder to write into "
-                          f"(it is created when missing)")
+        raise RecordError(
+            f"{what} {path} is a file, not a folder; give a folder to write into "
+            f"(it is created when missing)"
+        )
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as error:
-        raise RecordError(f"cannot create the folder {what} {path}: "
-                          f"{error.strerror or error}") from None
+        raise RecordError(
+            f"cannot create the folder {what} {path}: {error.strerror or error}"
+        ) from None
     return path

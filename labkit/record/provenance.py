@@ -16,16 +16,35 @@ import labkit
 __all__ = ["PACKAGES", "git_commit", "package_versions"]
 
 #: The packages whose versions are recorded: those that shape what is computed or written.
-PACKAGES = ("numpy", "pandas", "scipy", "pingouin", "mcap", "zstandard", "lz4", "orjson",
-            "sqlalchemy", "alembic", "jsonschema", "pyyaml", "pybullet", "pygame")
+PACKAGES = (
+    "numpy",
+    "pandas",
+    "scipy",
+    "pingouin",
+    "mcap",
+    "zstandard",
+    "lz4",
+    "orjson",
+    "sqlalchemy",
+    "alembic",
+    "jsonschema",
+    "pyyaml",
+    "pybullet",
+    "pygame",
+)
 
 
 def git_commit() -> str | None:
     """The commit of the labkit source tree, when it is a git checkout; else ``None``."""
     source = Path(labkit.__file__).resolve().parents[1]
     try:
-        result = subprocess.run(["git", "-C", str(source), "rev-parse", "HEAD"],
-                                capture_output=True, text=True, timeout=5, check=False)
+        result = subprocess.run(
+            ["git", "-C", str(source), "rev-parse", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=5,
+            check=False,
+        )
     except (OSError, subprocess.SubprocessError):
         return None
     commit = result.stdout.strip()

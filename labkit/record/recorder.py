@@ -86,8 +86,15 @@ METADATA_NAME = "labkit.trial"
 NUMERIC_ENVIRONMENT_NAME = "labkit.numeric_environment"
 #: Keys the trial's metadata record must have (``labkit_version`` is filled in when absent).
 METADATA_KEYS = (
-    "study", "participant", "session", "condition", "task", "trial", "protocol_sha256",
-    "labkit_version", "seed",
+    "study",
+    "participant",
+    "session",
+    "condition",
+    "task",
+    "trial",
+    "protocol_sha256",
+    "labkit_version",
+    "seed",
 )
 
 _ENCODE_OPTIONS = orjson.OPT_SERIALIZE_NUMPY
@@ -201,7 +208,8 @@ class TrialRecorder:
         self._sha = hashlib.sha256()
         self._writer_cpu_s = 0.0
         exists = RecordError(
-            f"{self.path} exists; a recording is never overwritten: use a new trial file")
+            f"{self.path} exists; a recording is never overwritten: use a new trial file"
+        )
         if self.path.exists() or self.path.is_symlink():
             raise exists
         # The file's start (header, schemas, channels, the trial's metadata) is written under
@@ -216,7 +224,9 @@ class TrialRecorder:
         self._topics: list[str] = []
         try:
             self._writer = McapWriter(
-                self._file, compression=compression, library=f"labkit {labkit.__version__}",
+                self._file,
+                compression=compression,
+                library=f"labkit {labkit.__version__}",
                 on_bytes=self._sha.update,
             )
             self._declare(CHANNELS if topics is None else topics)
@@ -437,8 +447,11 @@ class TrialRecorder:
                     encoded.append((topic_id, log_time_ns, self._encode(topic, item, validate)))
             elif validate or type(payload) is not dict:
                 encoded.append(
-                    (channel_id, log_time_ns,
-                     self._encode(self._topics[channel_id], payload, validate))
+                    (
+                        channel_id,
+                        log_time_ns,
+                        self._encode(self._topics[channel_id], payload, validate),
+                    )
                 )
             else:
                 encoded.append((channel_id, log_time_ns, dumps(payload, option=_ENCODE_OPTIONS)))

@@ -49,8 +49,15 @@ from labkit.record.mcap_scan import McapScan, scan_mcap
 from labkit.record.mcap_writer import McapWriter
 from labkit.record.paths import file_sha256
 
-__all__ = ["RecoveryReport", "default_output", "recover", "recover_once", "recover_trial_file",
-           "recovered_copies", "recovered_from"]
+__all__ = [
+    "RecoveryReport",
+    "default_output",
+    "recover",
+    "recover_once",
+    "recover_trial_file",
+    "recovered_copies",
+    "recovered_from",
+]
 
 
 @dataclass(frozen=True)
@@ -120,16 +127,20 @@ def recover(
     if output.exists() or output.is_symlink():
         raise RecordError(f"{output} exists; recover never overwrites: pass another --out")
     if not output.parent.is_dir():
-        raise RecordError(f"cannot write {output}: the folder {output.parent} does not exist; "
-                          f"create it first or pass another --out")
+        raise RecordError(
+            f"cannot write {output}: the folder {output.parent} does not exist; "
+            f"create it first or pass another --out"
+        )
     if output.resolve() == source.resolve():
         raise RecordError(f"--out {output} is the damaged file itself; pass another path")
     digest = hashlib.sha256()
     batches: list[list[tuple[int, int, bytes]]] = []
     scan = scan_mcap(source, on_messages=batches.append)
     if scan.header is None and not scan.channels:
-        raise RecordError(f"{source} is not an MCAP file (or its start is destroyed): "
-                          f"{'; '.join(scan.problems) or 'no header'}")
+        raise RecordError(
+            f"{source} is not an MCAP file (or its start is destroyed): "
+            f"{'; '.join(scan.problems) or 'no header'}"
+        )
     try:
         kept, writer = _rewrite(scan, batches, output, digest, compression, chunk_max_bytes)
     except OSError as error:  # the temporary file is gone; nothing partial is left
@@ -139,18 +150,30 @@ def recover(
     return _report(scan, source, output, kept, digest.hexdigest(), writer.log_time_span_ns)
 
 
-def _rewrite(scan: McapScan, batches: list[list[tuple[int, int, bytes]]], output: Path,
-             digest: Any, compression: str, chunk_max_bytes: int) -> tuple[dict[int, int],
-                                                                            McapWriter]:
+def _rewrite(
+    scan: McapScan,
+    batches: list[list[tuple[int, int, bytes]]],
+    output: Path,
+    digest: Any,
+    compression: str,
+    chunk_max_bytes: int,
+) -> tuple[dict[int, int], McapWriter]:
     with temporary_beside(output) as (_, f):
-        writer = McapWriter(f, compression=compression,
-                            profile=scan.header[0] if scan.header else "",
-                            library="labkit recover", on_bytes=digest.update)
-        schema_ids = {old: writer.add_schema(name, encoding, data)
-                      for old, (name, encoding, data) in sorted(scan.schemas.items())}
+        writer = McapWriter(
+            f,
+            compression=compression,
+            profile=scan.header[0] if scan.header else "",
+            library="labkit recover",
+            on_bytes=digest.update,
+        )
+        schema_ids = {
+            old: writer.add_schema(name, encoding, data)
+            for old, (name, encoding, data) in sorted(scan.schemas.items())
+        }
         channel_ids = {
-            old: writer.add_channel(c.topic, schema_ids.get(c.schema_id, 0),
-                                    c.message_encoding, c.metadata)
+            old: writer.add_channel(
+                c.topic, schema_ids.get(c.schema_id, 0), c.message_encoding, c.metadata
+            )
             for old, c in sorted(scan.channels.items())
         }
         for name, values in scan.metadata:
@@ -174,18 +197,24 @@ def _check_source(source: Path) -> None:
     if not source.exists():
         raise RecordError(f"{source} does not exist")
     if source.is_dir():
-        raise RecordError(f"{source} is a directory, not an MCAP file; give one trial's file "
-                          f"(e.g. recordings/<name>.mcap)")
+        raise RecordError(
+            f"{source} is a directory, not an MCAP file; give one trial's file "
+            f"(e.g. recordings/<name>.mcap)"
+        )
     if not source.is_file():
-        raise RecordError(f"{source} is not a regular file (a FIFO, socket or device); recover "
-                          f"reads only MCAP files")
+        raise RecordError(
+            f"{source} is not a regular file (a FIFO, socket or device); recover "
+            f"reads only MCAP files"
+        )
 
 
 def recovered_copies(path: str | os.PathLike[str]) -> list[Path]:
     """The recoveries of ``path`` that exist beside it (``.recovered.mcap``, then numbered)."""
     path = Path(path)
-    numbered = sorted(path.parent.glob(f"{glob.escape(path.name)}.recovered-*.mcap"),
-                      key=lambda p: (len(p.name), p.name))
+    numbered = sorted(
+        path.parent.glob(f"{glob.escape(path.name)}.recovered-*.mcap"),
+        key=lambda p: (len(p.name), p.name),
+    )
     first = default_output(path)
     return ([first] if first.is_file() else []) + [p for p in numbered if p.is_file()]
 
@@ -218,9 +247,16 @@ def recover_once(path: str | os.PathLike[str]) -> RecoveryReport:
         with contextlib.suppress(RecordError, OSError):
             scan = scan_mcap(output)
             if scan.complete:
-                return _report(scan, source, output, dict(scan.counts), file_sha256(output),
-                               None if scan.start_ns is None else (scan.start_ns,
-                                                                   scan.end_ns or scan.start_ns))
+                return _report(
+                    scan,
+                    source,
+                    output,
+                    dict(scan.counts),
+                    file_sha256(output),
+                    None
+                    if scan.start_ns is None
+                    else (scan.start_ns, scan.end_ns or scan.start_ns),
+                )
         output = source.with_name(f"{source.name}.recovered-{n}.mcap")
     raise RecordError(f"{source} has 98 earlier recoveries beside it; remove the partial ones")
 
@@ -243,17 +279,28 @@ def recover_trial_file(path: str | os.PathLike[str]) -> RecoveryReport | None:
     return recover_once(source)
 
 
-def _report(scan: McapScan, source: Path, output: Path, kept: dict[int, int], sha256: str,
-            span: tuple[int, int] | None) -> RecoveryReport:
+def _report(
+    scan: McapScan,
+    source: Path,
+    output: Path,
+    kept: dict[int, int],
+    sha256: str,
+    span: tuple[int, int] | None,
+) -> RecoveryReport:
     counts = {c.topic: kept.get(cid, 0) for cid, c in sorted(scan.channels.items())}
     dropped = sum(n for cid, n in scan.counts.items() if cid not in scan.channels)
     problems = list(scan.problems)
     if dropped:
         problems.append(f"{dropped} messages on channels whose definition was lost")
     return RecoveryReport(
-        source=source, output=output, complete_before=scan.complete, message_counts=counts,
+        source=source,
+        output=output,
+        complete_before=scan.complete,
+        message_counts=counts,
         first_log_time_ns=None if span is None else span[0],
         last_log_time_ns=None if span is None else span[1],
         lost_chunks=[(c.start_ns, c.end_ns, c.problem or "") for c in scan.lost_chunks],
-        unreadable_bytes=scan.skipped_bytes, problems=problems, sha256=sha256,
+        unreadable_bytes=scan.skipped_bytes,
+        problems=problems,
+        sha256=sha256,
     )

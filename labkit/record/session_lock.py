@@ -115,7 +115,8 @@ class SessionLockedError(StudyError):
             f"participant {code!r} already has a session running{who}; a second session "
             f"would abort and recover the first one's trial. Wait for it to end, or stop it "
             f"(Ctrl-C in its terminal, or `kill {holder.pid if holder else '<pid>'}`: the "
-            f"running trial is kept as aborted), then run this command again")
+            f"running trial is kept as aborted), then run this command again"
+        )
 
 
 class SessionStoppedError(StudyError):
@@ -124,8 +125,7 @@ class SessionStoppedError(StudyError):
 
 def _paths(folder: str | os.PathLike[str], code: str) -> tuple[Path, Path]:
     key = id_key(check_participant_id(code, SAFE_ID.pattern))
-    return (inside(folder, LOCK_FOLDER, f"{key}.lock"),
-            inside(folder, LOCK_FOLDER, f"{key}.stop"))
+    return (inside(folder, LOCK_FOLDER, f"{key}.lock"), inside(folder, LOCK_FOLDER, f"{key}.stop"))
 
 
 def _read_holder(path: Path) -> LockHolder | None:
@@ -188,9 +188,12 @@ class SessionLock:
             if not _retry_flock(fd):
                 raise SessionLockedError(self.code, _read_holder(self.path))
             holder = LockHolder(
-                participant=self.code, pid=os.getpid(), host=socket.gethostname(),
+                participant=self.code,
+                pid=os.getpid(),
+                host=socket.gethostname(),
                 started_utc=datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
-                command=" ".join(sys.argv)[:300])
+                command=" ".join(sys.argv)[:300],
+            )
             os.ftruncate(fd, 0)
             os.pwrite(fd, (json.dumps(asdict(holder)) + "\n").encode(), 0)
             os.fsync(fd)
@@ -271,8 +274,14 @@ def session_holder(folder: str | os.PathLike[str], code: str) -> LockHolder | No
         os.close(fd)  # also releases the probe's own lock, when it got one
 
 
-def request_stop(folder: str | os.PathLike[str], code: str, reason: str, *,
-                 wait_s: float = 0.0, end_reason: str = "interrupted") -> StopOutcome:
+def request_stop(
+    folder: str | os.PathLike[str],
+    code: str,
+    reason: str,
+    *,
+    wait_s: float = 0.0,
+    end_reason: str = "interrupted",
+) -> StopOutcome:
     """Ask ``code``'s running session to stop; see the module docstring for the protocol.
 
     Parameters
@@ -297,14 +306,19 @@ def request_stop(folder: str | os.PathLike[str], code: str, reason: str, *,
     if not reason or not reason.strip():
         raise StudyError("a stop request needs a reason")
     if end_reason not in STOP_END_REASONS:
-        raise StudyError(f"a stop request's end_reason must be one of {STOP_END_REASONS}; "
-                         f"found {end_reason!r}")
+        raise StudyError(
+            f"a stop request's end_reason must be one of {STOP_END_REASONS}; found {end_reason!r}"
+        )
     _, stop_path = _paths(folder, code)
     holder = session_holder(folder, code)
     if holder is None:
         return StopOutcome(None, True)
-    payload = {"reason": reason, "end_reason": end_reason,
-               "requested_utc": datetime.now(UTC).isoformat(), "by_pid": os.getpid()}
+    payload = {
+        "reason": reason,
+        "end_reason": end_reason,
+        "requested_utc": datetime.now(UTC).isoformat(),
+        "by_pid": os.getpid(),
+    }
     write_atomic(stop_path, json.dumps(payload).encode())
     deadline = time.monotonic() + wait_s
     while True:

@@ -110,16 +110,16 @@ def create_study(
     staging = folder.parent / f".{folder.name}.init-{secrets.token_hex(4)}"
     staging.mkdir()
     try:
-        study_id = _lay_out(staging, text, sha256, protocol_name, db_url, study_name,
-                            synchronous)
+        study_id = _lay_out(staging, text, sha256, protocol_name, db_url, study_name, synchronous)
         fsync_folder(staging)
         os.replace(staging, folder)  # atomic; the target is absent or an empty folder
         fsync_folder(folder.parent)
     except BaseException as error:
         shutil.rmtree(staging, ignore_errors=True)
         if isinstance(error, OSError):
-            raise RecordError(f"cannot create the study in {folder}: "
-                              f"{error.strerror or error}") from None
+            raise RecordError(
+                f"cannot create the study in {folder}: {error.strerror or error}"
+            ) from None
         raise
     url = db_url or f"sqlite:///{(folder / DB_FILE).resolve()}"
     return Ledger(make_engine(url, synchronous=synchronous), folder=folder, study_id=study_id)
@@ -127,20 +127,27 @@ def create_study(
 
 def _existing_study(folder: Path, sha256: str, name: str, db_url: str | None) -> Ledger:
     ledger = open_study(folder)
-    same = (ledger.protocol().sha256 == sha256 and ledger.study().name == name
-            and _read_settings(folder)["db_url"] == db_url)
+    same = (
+        ledger.protocol().sha256 == sha256
+        and ledger.study().name == name
+        and _read_settings(folder)["db_url"] == db_url
+    )
     if not same:
         ledger.close()
-        raise StudyError(f"{folder} already holds another study (another protocol, name or "
-                         f"database); a study is created in a new or empty folder")
+        raise StudyError(
+            f"{folder} already holds another study (another protocol, name or "
+            f"database); a study is created in a new or empty folder"
+        )
     ledger.existed = True
     return ledger
 
 
 def _check_new_folder(folder: Path) -> None:
     if folder.is_file() or (folder.exists() and not folder.is_dir()):
-        raise StudyError(f"{folder} is a file, not a folder; a study is created in a new or "
-                         f"empty folder: pick another path")
+        raise StudyError(
+            f"{folder} is a file, not a folder; a study is created in a new or "
+            f"empty folder: pick another path"
+        )
     if folder.is_dir() and any(folder.iterdir()):
         raise StudyError(f"{folder} is not empty; a study is created in a new or empty folder")
 
@@ -152,26 +159,42 @@ def _check_db_url(db_url: str | None) -> str | None:
     try:
         url = make_url(db_url)
     except (SQLAlchemyError, ValueError) as error:
-        raise StudyError(f"--db {db_url!r} is not a database URL ({error}); e.g. "
-                         f"postgresql+psycopg://user@host/db, or leave --db out for SQLite "
-                         f"study.db in the folder") from None
+        raise StudyError(
+            f"--db {db_url!r} is not a database URL ({error}); e.g. "
+            f"postgresql+psycopg://user@host/db, or leave --db out for SQLite "
+            f"study.db in the folder"
+        ) from None
     if url.get_backend_name() == "sqlite":
         database = url.database or ""
-        if database in ("", ":memory:") or database.startswith("file::memory:") or \
-                url.query.get("mode") == "memory":
-            raise StudyError(f"--db {db_url!r} is an in-memory SQLite database, which is gone "
-                             f"when the command ends; leave --db out (study.db in the folder) "
-                             f"or give an absolute path, sqlite:////abs/path/study.db")
+        if (
+            database in ("", ":memory:")
+            or database.startswith("file::memory:")
+            or url.query.get("mode") == "memory"
+        ):
+            raise StudyError(
+                f"--db {db_url!r} is an in-memory SQLite database, which is gone "
+                f"when the command ends; leave --db out (study.db in the folder) "
+                f"or give an absolute path, sqlite:////abs/path/study.db"
+            )
         if not Path(database).is_absolute():
-            raise StudyError(f"--db {db_url!r} is a relative SQLite path, which would be "
-                             f"resolved against whatever folder a later command runs in; give "
-                             f"an absolute path (sqlite:////abs/path/study.db) or leave --db "
-                             f"out for study.db in the study folder")
+            raise StudyError(
+                f"--db {db_url!r} is a relative SQLite path, which would be "
+                f"resolved against whatever folder a later command runs in; give "
+                f"an absolute path (sqlite:////abs/path/study.db) or leave --db "
+                f"out for study.db in the study folder"
+            )
     return db_url
 
 
-def _lay_out(folder: Path, text: str, sha256: str, protocol_name: str, db_url: str | None,
-             study_name: str, synchronous: str) -> int:
+def _lay_out(
+    folder: Path,
+    text: str,
+    sha256: str,
+    protocol_name: str,
+    db_url: str | None,
+    study_name: str,
+    synchronous: str,
+) -> int:
     for sub in FOLDERS:
         (folder / sub).mkdir()
     url = db_url or f"sqlite:///{(folder / DB_FILE).resolve()}"
@@ -182,18 +205,24 @@ def _lay_out(folder: Path, text: str, sha256: str, protocol_name: str, db_url: s
         with factory.begin() as db:
             protocol = db.scalar(select(Protocol).where(Protocol.sha256 == sha256))
             if protocol is None:
-                protocol = Protocol(sha256=sha256, name=protocol_name, content=text,
-                                    created_utc_ns=time.time_ns())
+                protocol = Protocol(
+                    sha256=sha256, name=protocol_name, content=text, created_utc_ns=time.time_ns()
+                )
                 db.add(protocol)
                 db.flush()
-            study = Study(name=study_name, protocol_id=protocol.id, created_utc_ns=time.time_ns(),
-                          labkit_version=labkit.__version__)
+            study = Study(
+                name=study_name,
+                protocol_id=protocol.id,
+                created_utc_ns=time.time_ns(),
+                labkit_version=labkit.__version__,
+            )
             db.add(study)
             db.flush()
             study_id = study.id
     except IntegrityError as error:
-        raise LedgerError(f"the database already holds a study named {study_name!r}; pass "
-                          f"another name") from error
+        raise LedgerError(
+            f"the database already holds a study named {study_name!r}; pass another name"
+        ) from error
     finally:
         engine.dispose()  # SQLite checkpoints its WAL into study.db on the last close
     settings = {"format": 1, "study": study_name, "study_id": study_id, "db_url": db_url}
@@ -201,8 +230,9 @@ def _lay_out(folder: Path, text: str, sha256: str, protocol_name: str, db_url: s
     return study_id
 
 
-def open_study(folder: str | os.PathLike[str], *, synchronous: str = "NORMAL",
-               read_only: bool = False) -> Ledger:
+def open_study(
+    folder: str | os.PathLike[str], *, synchronous: str = "NORMAL", read_only: bool = False
+) -> Ledger:
     """Open the ledger of an existing study folder.
 
     Parameters
@@ -239,9 +269,11 @@ def open_study(folder: str | os.PathLike[str], *, synchronous: str = "NORMAL",
         ledger.study()
     except (LedgerError, SQLAlchemyError) as error:
         ledger.close()
-        raise StudyError(f"{folder}/{STUDY_FILE} names study {settings['study_id']}, which its "
-                         f"database does not hold ({error}); is study.json from another "
-                         f"study?") from None
+        raise StudyError(
+            f"{folder}/{STUDY_FILE} names study {settings['study_id']}, which its "
+            f"database does not hold ({error}); is study.json from another "
+            f"study?"
+        ) from None
     return ledger
 
 
@@ -250,35 +282,46 @@ def _read_settings(folder: Path) -> dict[str, Any]:
     path = folder / STUDY_FILE
     if not folder.is_dir():
         what = "does not exist" if not folder.exists() else "is a file"
-        raise StudyError(f"{folder} is not a study folder ({what}); give the folder that "
-                         f"`labkit study init` made")
+        raise StudyError(
+            f"{folder} is not a study folder ({what}); give the folder that "
+            f"`labkit study init` made"
+        )
     if not path.is_file():
-        raise StudyError(f"{folder} is not a study folder (no {STUDY_FILE}); create one with "
-                         f"`labkit study init {folder} --protocol FILE`")
-    fix = (f"restore {path} from a backup, or rewrite it as "
-           f'{{"format": 1, "study": NAME, "study_id": 1, "db_url": null}}')
+        raise StudyError(
+            f"{folder} is not a study folder (no {STUDY_FILE}); create one with "
+            f"`labkit study init {folder} --protocol FILE`"
+        )
+    fix = (
+        f"restore {path} from a backup, or rewrite it as "
+        f'{{"format": 1, "study": NAME, "study_id": 1, "db_url": null}}'
+    )
     try:
         settings = json.loads(path.read_bytes().decode("utf-8"))
     except (OSError, UnicodeDecodeError, ValueError) as error:
         raise StudyError(f"{path} is damaged (not JSON: {error}); {fix}") from None
     if not isinstance(settings, dict):
-        raise StudyError(f"{path} is damaged (a JSON {type(settings).__name__}, expected an "
-                         f"object); {fix}")
+        raise StudyError(
+            f"{path} is damaged (a JSON {type(settings).__name__}, expected an object); {fix}"
+        )
     study_id = settings.get("study_id")
     db_url = settings.get("db_url")
     if isinstance(study_id, bool) or not isinstance(study_id, int) or study_id < 1:
-        raise StudyError(f"{path} is damaged (study_id is {study_id!r}, expected a positive "
-                         f"integer); {fix}")
+        raise StudyError(
+            f"{path} is damaged (study_id is {study_id!r}, expected a positive integer); {fix}"
+        )
     if db_url is not None and not isinstance(db_url, str):
-        raise StudyError(f"{path} is damaged (db_url is {db_url!r}, expected a URL or "
-                         f"null); {fix}")
+        raise StudyError(f"{path} is damaged (db_url is {db_url!r}, expected a URL or null); {fix}")
     return {"study_id": study_id, "db_url": db_url or None}
 
 
 def _require_ledger_file(path: Path) -> None:
     if not path.is_file():
-        raise StudyError(f"{path} is missing: the study's ledger is gone. Restore it from a "
-                         f"backup; labkit never replaces a lost ledger with an empty one")
+        raise StudyError(
+            f"{path} is missing: the study's ledger is gone. Restore it from a "
+            f"backup; labkit never replaces a lost ledger with an empty one"
+        )
     if path.stat().st_size == 0:
-        raise StudyError(f"{path} is empty (0 bytes): the study's ledger is lost. Restore it "
-                         f"from a backup; labkit never replaces it with an empty one")
+        raise StudyError(
+            f"{path} is empty (0 bytes): the study's ledger is lost. Restore it "
+            f"from a backup; labkit never replaces it with an empty one"
+        )

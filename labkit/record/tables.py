@@ -125,8 +125,11 @@ class StudyData:
         if self.sessions.empty:
             return False
         kind = self.sessions["participant_kind"]
-        legacy = kind.isna() & (self.sessions["clock_kind"] == "virtual") & (
-            self.sessions["robot_backend"] != "franka")
+        legacy = (
+            kind.isna()
+            & (self.sessions["clock_kind"] == "virtual")
+            & (self.sessions["robot_backend"] != "franka")
+        )
         return bool(((kind == "sim") | legacy).any())
 
     def trial_selection(self) -> pd.DataFrame:
@@ -148,26 +151,29 @@ class StudyData:
         """
         trials = self.trials.copy()
         if trials.empty:
-            return trials.assign(period=pd.Series(dtype="Int64"),
-                                 trial_number=pd.Series(dtype="Int64"),
-                                 left_out=pd.Series(dtype=str))
+            return trials.assign(
+                period=pd.Series(dtype="Int64"),
+                trial_number=pd.Series(dtype="Int64"),
+                left_out=pd.Series(dtype=str),
+            )
         people = self.participants.set_index("participant")
         orders = people["condition_order"].to_dict()
         trials["period"] = [
             (list(orders.get(p) or []).index(c) + 1) if c in (orders.get(p) or []) else pd.NA
-            for p, c in zip(trials["participant"], trials["condition"], strict=True)]
+            for p, c in zip(trials["participant"], trials["condition"], strict=True)
+        ]
         trials["period"] = trials["period"].astype("Int64")
         planned = trials[["participant", "session", "position", "practice"]].drop_duplicates()
         planned = planned.sort_values(["participant", "session", "position"])
         planned["trial_number"] = planned.groupby(["participant", "practice"]).cumcount() + 1
-        trials = trials.merge(planned, on=["participant", "session", "position", "practice"],
-                              how="left")
+        trials = trials.merge(
+            planned, on=["participant", "session", "position", "practice"], how="left"
+        )
         trials["trial_number"] = trials["trial_number"].astype("Int64")
         last = trials.groupby(["session", "position"])["attempt"].transform("max")
         status = trials["participant"].map(people["status"])
         reasons = []
-        for row, person, latest in zip(trials.itertuples(index=False), status, last,
-                                       strict=True):
+        for row, person, latest in zip(trials.itertuples(index=False), status, last, strict=True):
             if person != "active":
                 reasons.append(f"participant {person}")
             elif row.state in ("planned", "running"):
@@ -207,8 +213,9 @@ def _spread(frame: pd.DataFrame, column: str, prefix: str) -> pd.DataFrame:
     for i, v in enumerate(values):
         if isinstance(v, list):
             matrix[i, : len(v)] = v
-    spread = pd.DataFrame(matrix, columns=[f"{prefix}_{j}" for j in range(width)],
-                          index=frame.index)
+    spread = pd.DataFrame(
+        matrix, columns=[f"{prefix}_{j}" for j in range(width)], index=frame.index
+    )
     return pd.concat([frame, spread], axis=1)
 
 
@@ -227,8 +234,11 @@ def read_trial_samples(
     path = Path(path)
     if not path.is_file():
         raise TrialFileError(f"trial {trial}: recording {path} does not exist")
-    topics = frozenset(t for t in (*_TICK_TOPICS, PROMPT, DISTRACTOR_FRAME, TRIAL_EVENTS)
-                       if robot_state or t != ROBOT_STATE)
+    topics = frozenset(
+        t
+        for t in (*_TICK_TOPICS, PROMPT, DISTRACTOR_FRAME, TRIAL_EVENTS)
+        if robot_state or t != ROBOT_STATE
+    )
     batches: list[list[tuple[int, int, bytes]]] = []
     try:
         # labkit's own scanner, not the mcap package's reader: ~1 µs a message instead of
@@ -237,8 +247,10 @@ def read_trial_samples(
     except OSError as error:
         raise TrialFileError(f"trial {trial}: cannot read {path}: {error}") from error
     if not scan.complete:
-        raise TrialFileError(f"trial {trial}: {path} is damaged ({'; '.join(scan.problems)}); "
-                             f"check it with `labkit audit` or rebuild it with `labkit recover`")
+        raise TrialFileError(
+            f"trial {trial}: {path} is damaged ({'; '.join(scan.problems)}); "
+            f"check it with `labkit audit` or rebuild it with `labkit recover`"
+        )
     wanted = {cid: c.topic for cid, c in scan.channels.items() if c.topic in topics}
     per_topic: dict[str, list[tuple[int, dict]]] = {topic: [] for topic in wanted.values()}
     loads = orjson.loads
@@ -250,54 +262,88 @@ def read_trial_samples(
     # The trial ends at its end (or abort) event, as the trial loop's measures say; a file
     # cut short by a crash ends at its last message.
     last_ns: int | None = next(
-        (t for t, p in reversed(per_topic.get(TRIAL_EVENTS, []))
-         if p.get("event") in ("end", "abort")), scan.end_ns)
+        (
+            t
+            for t, p in reversed(per_topic.get(TRIAL_EVENTS, []))
+            if p.get("event") in ("end", "abort")
+        ),
+        scan.end_ns,
+    )
     beliefs = per_topic.get(BELIEF, [])
     if not beliefs:
         raise TrialFileError(f"trial {trial}: {path} has no {BELIEF} messages")
-    ticks = pd.DataFrame({"tick": [p["tick"] for _, p in beliefs],
-                          "updated": [bool(p.get("updated", False)) for _, p in beliefs],
-                          "log_time_ns": [t for t, _ in beliefs],
-                          "belief": [p["belief"] for _, p in beliefs]})
+    ticks = pd.DataFrame(
+        {
+            "tick": [p["tick"] for _, p in beliefs],
+            "updated": [bool(p.get("updated", False)) for _, p in beliefs],
+            "log_time_ns": [t for t, _ in beliefs],
+            "belief": [p["belief"] for _, p in beliefs],
+        }
+    )
     timing = per_topic.get(CONTROL_TICK)
     if timing:
         times = pd.Series({p["tick"]: t for t, p in timing}, name="tick_ns")
-        ticks["log_time_ns"] = ticks["tick"].map(times).fillna(ticks["log_time_ns"]).astype(
-            "int64")
+        ticks["log_time_ns"] = ticks["tick"].map(times).fillna(ticks["log_time_ns"]).astype("int64")
     joystick = per_topic.get(JOYSTICK, [])
     a_h = pd.Series({p["tick"]: p["a_h"] for _, p in joystick}, dtype=object)
     ticks["a_h"] = ticks["tick"].map(a_h)
     crit = per_topic.get(CRITICALITY, [])
-    ticks["C"] = ticks["tick"].map(pd.Series({p["tick"]: p["C"] for _, p in crit},
-                                             dtype=float))
-    ticks["critical"] = ticks["tick"].map(
-        pd.Series({p["tick"]: p["critical"] for _, p in crit}, dtype=object)
-    ).fillna(False).astype(bool)
+    ticks["C"] = ticks["tick"].map(pd.Series({p["tick"]: p["C"] for _, p in crit}, dtype=float))
+    ticks["critical"] = (
+        ticks["tick"]
+        .map(pd.Series({p["tick"]: p["critical"] for _, p in crit}, dtype=object))
+        .fillna(False)
+        .astype(bool)
+    )
     if robot_state:
         robot = per_topic.get(ROBOT_STATE, [])
         ticks["state"] = ticks["tick"].map(
-            pd.Series({p["tick"]: p["state"] for _, p in robot}, dtype=object))
+            pd.Series({p["tick"]: p["state"] for _, p in robot}, dtype=object)
+        )
     ticks = ticks.sort_values("tick").reset_index(drop=True)
     t0 = int(ticks["log_time_ns"].iloc[0])
     ticks.insert(0, "trial", trial)
     ticks.insert(3, "t_s", (ticks["log_time_ns"] - t0) / 1e9)
-    norms = [kernel.norm(np.asarray(v, dtype=np.float64)) if isinstance(v, list) else np.nan
-             for v in ticks["a_h"]]
+    norms = [
+        kernel.norm(np.asarray(v, dtype=np.float64)) if isinstance(v, list) else np.nan
+        for v in ticks["a_h"]
+    ]
     ticks = _spread(ticks, "a_h", "a_h")
     ticks["a_h_norm"] = norms
     ticks = _spread(_spread(ticks, "belief", "belief"), "state", "state")
     prompts = pd.DataFrame(
-        [{"trial": trial, "tick": p["tick"], "log_time_ns": t, "t_s": (t - t0) / 1e9,
-          "prompt_id": p["prompt_id"], "delivered": bool(p["delivered"])}
-         for t, p in per_topic.get(PROMPT, []) if p.get("event", "decided") == "decided"],
+        [
+            {
+                "trial": trial,
+                "tick": p["tick"],
+                "log_time_ns": t,
+                "t_s": (t - t0) / 1e9,
+                "prompt_id": p["prompt_id"],
+                "delivered": bool(p["delivered"]),
+            }
+            for t, p in per_topic.get(PROMPT, [])
+            if p.get("event", "decided") == "decided"
+        ],
         columns=["trial", "tick", "log_time_ns", "t_s", "prompt_id", "delivered"],
     )
-    frames = pd.DataFrame(
-        [{"trial": trial, "frame": p["frame"], "log_time_ns": t, "t_s": (t - t0) / 1e9,
-          "on_target": bool(p["on_target"]), "running": bool(p.get("running", True))}
-         for t, p in per_topic.get(DISTRACTOR_FRAME, [])],
-        columns=["trial", "frame", "log_time_ns", "t_s", "on_target", "running"],
-    ).sort_values("log_time_ns", kind="stable").reset_index(drop=True)
+    frames = (
+        pd.DataFrame(
+            [
+                {
+                    "trial": trial,
+                    "frame": p["frame"],
+                    "log_time_ns": t,
+                    "t_s": (t - t0) / 1e9,
+                    "on_target": bool(p["on_target"]),
+                    "running": bool(p.get("running", True)),
+                }
+                for t, p in per_topic.get(DISTRACTOR_FRAME, [])
+            ],
+            columns=["trial", "frame", "log_time_ns", "t_s", "on_target", "running"],
+        )
+        .sort_values("log_time_ns", kind="stable")
+        .reset_index(drop=True)
+    )
     prompts = prompts.sort_values("log_time_ns", kind="stable").reset_index(drop=True)
     end = (last_ns - t0) / 1e9 if last_ns is not None else float(ticks["t_s"].iloc[-1])
     return Samples(ticks, prompts, frames, {trial: end})
@@ -314,7 +360,7 @@ def _column_rank(column: str) -> tuple[int, int]:
     for rank, prefix in enumerate(_GROUPS, start=len(_FIXED)):
         if column == prefix:
             return (rank, 0)
-        tail = column[len(prefix):]
+        tail = column[len(prefix) :]
         if prefix.endswith("_") and column.startswith(prefix) and tail.isdigit():
             return (rank, int(tail))
     return (len(_FIXED) + len(_GROUPS), 0)
@@ -333,14 +379,16 @@ def read_samples(
 ) -> Samples:
     """Read the samples of ``trials`` (default: :meth:`StudyData.analysed_trials`)."""
     chosen = study.analysed_trials() if trials is None else trials
-    jobs = [(study.folder / row.mcap_path, int(row.trial)) for row in
-            chosen.itertuples(index=False)]
+    jobs = [
+        (study.folder / row.mcap_path, int(row.trial)) for row in chosen.itertuples(index=False)
+    ]
     workers = min(os.cpu_count() or 1, len(jobs) // _TRIALS_PER_WORKER)
     if workers > 1:
         # Parsing JSON samples is CPU-bound Python: spread the trials over the cores.
         read = functools.partial(_read_job, robot_state=robot_state)
         with concurrent.futures.ProcessPoolExecutor(
-                workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            workers, mp_context=multiprocessing.get_context("spawn")
+        ) as pool:
             parts = list(pool.map(read, jobs, chunksize=4))
     else:
         parts = [_read_job(job, robot_state=robot_state) for job in jobs]
@@ -353,10 +401,12 @@ def read_samples(
     ticks = pd.concat([p.ticks for p in parts], ignore_index=True)
     return Samples(
         ticks[sorted(ticks.columns, key=_column_rank)],
-        pd.concat([p.prompts for p in parts if len(p.prompts)] or [parts[0].prompts],
-                  ignore_index=True),
-        pd.concat([p.frames for p in parts if len(p.frames)] or [parts[0].frames],
-                  ignore_index=True),
+        pd.concat(
+            [p.prompts for p in parts if len(p.prompts)] or [parts[0].prompts], ignore_index=True
+        ),
+        pd.concat(
+            [p.frames for p in parts if len(p.frames)] or [parts[0].frames], ignore_index=True
+        ),
         end,
     )
 
@@ -390,11 +440,23 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         protocol = parse_protocol(protocol_row.content, f"{folder.name}:protocol")
         people = ledger.participants()
         participants = pd.DataFrame(
-            [{"participant": p.code, "status": p.status.value, "status_reason": p.status_reason,
-              "enrolment_index": p.enrolment_index, "condition_order": list(p.condition_order)}
-             for p in people],
-            columns=["participant", "status", "status_reason", "enrolment_index",
-                     "condition_order"],
+            [
+                {
+                    "participant": p.code,
+                    "status": p.status.value,
+                    "status_reason": p.status_reason,
+                    "enrolment_index": p.enrolment_index,
+                    "condition_order": list(p.condition_order),
+                }
+                for p in people
+            ],
+            columns=[
+                "participant",
+                "status",
+                "status_reason",
+                "enrolment_index",
+                "condition_order",
+            ],
         )
         trial_rows: list[dict[str, Any]] = []
         answer_rows: list[dict[str, Any]] = []
@@ -407,25 +469,38 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
             if demographics:
                 demographic_rows.append({"participant": person.code, **demographics})
             for session in ledger.sessions(person.code):
-                session_rows.append({
-                    "session": session.id, "participant": person.code,
-                    "participant_kind": session.participant_kind,
-                    "clock_kind": session.clock_kind, "robot_backend": session.robot_backend,
-                    "started_utc_ns": session.started_utc_ns})
+                session_rows.append(
+                    {
+                        "session": session.id,
+                        "participant": person.code,
+                        "participant_kind": session.participant_kind,
+                        "clock_kind": session.clock_kind,
+                        "robot_backend": session.robot_backend,
+                        "started_utc_ns": session.started_utc_ns,
+                    }
+                )
                 blocks = {b.id: b for b in ledger.blocks(session.id)}
                 for trial in ledger.trials(person.code, session_id=session.id):
                     task = protocol.task(trial.task)
                     row = {
-                        "trial": trial.id, "participant": person.code, "session": session.id,
-                        "block": blocks[trial.block_id].position, "position": trial.position,
-                        "attempt": trial.attempt, "condition": trial.condition,
-                        "task": trial.task, "practice": bool(trial.practice),
-                        "state": trial.state.value, "end_reason": trial.end_reason,
+                        "trial": trial.id,
+                        "participant": person.code,
+                        "session": session.id,
+                        "block": blocks[trial.block_id].position,
+                        "position": trial.position,
+                        "attempt": trial.attempt,
+                        "condition": trial.condition,
+                        "task": trial.task,
+                        "practice": bool(trial.practice),
+                        "state": trial.state.value,
+                        "end_reason": trial.end_reason,
                         "abort_reason": trial.abort_reason,
                         "started_utc_ns": trial.started_utc_ns,
                         "degraded": bool(trial.degraded),
-                        "true_goal_index": task.true_goal_index, "mcap_path": trial.mcap_path,
-                        "sha256": trial.sha256, "nominal_rate_hz": trial.nominal_rate_hz,
+                        "true_goal_index": task.true_goal_index,
+                        "mcap_path": trial.mcap_path,
+                        "sha256": trial.sha256,
+                        "nominal_rate_hz": trial.nominal_rate_hz,
                     }
                     for measure, value in ledger.metrics(trial.id).items():
                         row[f"recorded_{measure}"] = np.nan if value is None else value
@@ -433,58 +508,119 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                 for response, answers in ledger.answers(session.id):
                     block = blocks.get(response.block_id) if response.block_id else None
                     if response.comment:
-                        comment_rows.append({
-                            "participant": person.code,
-                            "condition": block.condition if block else None,
-                            "comment": response.comment,
-                            "submitted_utc_ns": response.submitted_utc_ns})
+                        comment_rows.append(
+                            {
+                                "participant": person.code,
+                                "condition": block.condition if block else None,
+                                "comment": response.comment,
+                                "submitted_utc_ns": response.submitted_utc_ns,
+                            }
+                        )
                     for item_id, raw in answers.items():
                         item = items.get(item_id)
                         if item is None:
                             raise RecordError(
                                 f"participant {person.code}: answer to {item_id!r}, which the "
-                                f"study's protocol {protocol.id!r} does not define")
-                        answer_rows.append({
-                            "participant": person.code,
-                            "condition": block.condition if block else None,
-                            "scale": item.scale, "item": item_id, "reverse": item.reverse,
-                            "raw": np.nan if raw is None else raw,
-                            "scored": np.nan if raw is None
-                            else protocol.questionnaire.score(item_id, raw),
-                        })
+                                f"study's protocol {protocol.id!r} does not define"
+                            )
+                        answer_rows.append(
+                            {
+                                "participant": person.code,
+                                "condition": block.condition if block else None,
+                                "scale": item.scale,
+                                "item": item_id,
+                                "reverse": item.reverse,
+                                "raw": np.nan if raw is None else raw,
+                                "scored": np.nan
+                                if raw is None
+                                else protocol.questionnaire.score(item_id, raw),
+                            }
+                        )
         trials = pd.DataFrame(trial_rows)
         if trials.empty:
-            trials = pd.DataFrame(columns=["trial", "participant", "condition", "task",
-                                           "practice", "state", "true_goal_index", "mcap_path"])
+            trials = pd.DataFrame(
+                columns=[
+                    "trial",
+                    "participant",
+                    "condition",
+                    "task",
+                    "practice",
+                    "state",
+                    "true_goal_index",
+                    "mcap_path",
+                ]
+            )
         if "recorded_distractor_score" in trials:
             trials["distractor_score"] = trials["recorded_distractor_score"]
         notes = pd.DataFrame(
-            [{"id": n.id, "kind": n.kind, "session": n.session_id, "trial": n.trial_id,
-              "text": n.text, "created_utc_ns": n.created_utc_ns} for n in ledger.notes()],
+            [
+                {
+                    "id": n.id,
+                    "kind": n.kind,
+                    "session": n.session_id,
+                    "trial": n.trial_id,
+                    "text": n.text,
+                    "created_utc_ns": n.created_utc_ns,
+                }
+                for n in ledger.notes()
+            ],
             columns=["id", "kind", "session", "trial", "text", "created_utc_ns"],
         )
         faults = pd.DataFrame(
-            [{"device": f.device, "code": f.code, "severity": f.severity, "detail": f.detail,
-              "session": f.session_id, "trial": f.trial_id} for f in ledger.faults()],
+            [
+                {
+                    "device": f.device,
+                    "code": f.code,
+                    "severity": f.severity,
+                    "detail": f.detail,
+                    "session": f.session_id,
+                    "trial": f.trial_id,
+                }
+                for f in ledger.faults()
+            ],
             columns=["device", "code", "severity", "detail", "session", "trial"],
         )
         provenance = [
-            {"labkit_version": p.labkit_version, "git_commit": p.git_commit,
-             "python_version": p.python_version, "platform": p.platform,
-             "packages": dict(p.packages), "seeds": dict(p.seeds), "session": p.session_id,
-             "created_utc_ns": p.created_utc_ns, "sim_params_sha256": p.sim_params_sha256}
+            {
+                "labkit_version": p.labkit_version,
+                "git_commit": p.git_commit,
+                "python_version": p.python_version,
+                "platform": p.platform,
+                "packages": dict(p.packages),
+                "seeds": dict(p.seeds),
+                "session": p.session_id,
+                "created_utc_ns": p.created_utc_ns,
+                "sim_params_sha256": p.sim_params_sha256,
+            }
             for p in ledger.provenance()
         ]
     return StudyData(
-        folder=folder, name=study.name, protocol=protocol, protocol_sha256=protocol_row.sha256,
-        participants=participants, trials=trials,
-        questionnaire=pd.DataFrame(answer_rows, columns=[
-            "participant", "condition", "scale", "item", "reverse", "raw", "scored"]),
-        demographics=pd.DataFrame(demographic_rows), notes=notes, faults=faults,
+        folder=folder,
+        name=study.name,
+        protocol=protocol,
+        protocol_sha256=protocol_row.sha256,
+        participants=participants,
+        trials=trials,
+        questionnaire=pd.DataFrame(
+            answer_rows,
+            columns=["participant", "condition", "scale", "item", "reverse", "raw", "scored"],
+        ),
+        demographics=pd.DataFrame(demographic_rows),
+        notes=notes,
+        faults=faults,
         provenance=provenance,
-        sessions=pd.DataFrame(session_rows, columns=[
-            "session", "participant", "participant_kind", "clock_kind", "robot_backend",
-            "started_utc_ns"]),
-        comments=pd.DataFrame(comment_rows, columns=[
-            "participant", "condition", "comment", "submitted_utc_ns"]),
+        sessions=pd.DataFrame(
+            session_rows,
+            columns=[
+                "session",
+                "participant",
+                "participant_kind",
+                "clock_kind",
+                "robot_backend",
+                "started_utc_ns",
+            ],
+        ),
+        comments=pd.DataFrame(
+            comment_rows, columns=["participant", "condition", "comment", "submitted_utc_ns"]
+        ),
     )

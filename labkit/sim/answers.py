@@ -106,8 +106,7 @@ def scale_latent(scale_id: str, features: np.ndarray) -> float:
     return float(np.clip(value, 0.0, 1.0))
 
 
-def answer_item(latent: float, *, reverse: bool, points: int, bias: float,
-                noise: float) -> int:
+def answer_item(latent: float, *, reverse: bool, points: int, bias: float, noise: float) -> int:
     """One item's answer on ``1..points`` (see the module docstring).
 
     Parameters

@@ -77,7 +77,9 @@ class ParticipantParams:
         required = [f.name for f in fields(cls) if f.default is MISSING]
         missing = [n for n in required if n not in spread]
         if missing:
-            raise SimError(f"the protocol's simulated_participant lacks {missing}; "
-                           f"it must give {required}")
-        return cls(**{f.name: float(spread[f.name].draw(rng)) for f in fields(cls)
-                      if f.name in spread})
+            raise SimError(
+                f"the protocol's simulated_participant lacks {missing}; it must give {required}"
+            )
+        return cls(
+            **{f.name: float(spread[f.name].draw(rng)) for f in fields(cls) if f.name in spread}
+        )

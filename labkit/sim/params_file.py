@@ -33,8 +33,13 @@ from labkit.sim.participant import SimulatedParticipant
 if TYPE_CHECKING:
     from labkit.protocol.model import Protocol
 
-__all__ = ["FORMAT", "FittedParticipants", "load_sim_params", "sim_params_factory",
-           "write_sim_params"]
+__all__ = [
+    "FORMAT",
+    "FittedParticipants",
+    "load_sim_params",
+    "sim_params_factory",
+    "write_sim_params",
+]
 
 FORMAT = "labkit-sim-params/1"
 _NAMES = tuple(f.name for f in dataclasses.fields(ParticipantParams))
@@ -49,27 +54,31 @@ class FittedParticipants:
 
     spread: dict[str, SpreadParam]
 
-    def __call__(self, protocol: Protocol, participant_index: int,
-                 seed: int) -> SimulatedParticipant:
+    def __call__(
+        self, protocol: Protocol, participant_index: int, seed: int
+    ) -> SimulatedParticipant:
         """Participant ``participant_index`` under session seed ``seed``."""
         merged = {**protocol.simulated_participant, **self.spread}
         return SimulatedParticipant.from_protocol(
-            dataclasses.replace(protocol, simulated_participant=merged), participant_index,
-            seed)
+            dataclasses.replace(protocol, simulated_participant=merged), participant_index, seed
+        )
 
 
 def _spread(name: str, entry: Any, where: str) -> SpreadParam:
     if not isinstance(entry, Mapping) or set(entry) != {"mean", "sd", "min", "max"}:
-        raise SimError(f"{where}: simulated_participant.{name} must be "
-                       f"{{mean, sd, min, max}}; found {entry!r}")
+        raise SimError(
+            f"{where}: simulated_participant.{name} must be {{mean, sd, min, max}}; found {entry!r}"
+        )
     try:
         mean, sd, lo, hi = (float(entry[k]) for k in ("mean", "sd", "min", "max"))
     except (TypeError, ValueError):
-        raise SimError(f"{where}: simulated_participant.{name} must hold numbers; found "
-                       f"{entry!r}") from None
+        raise SimError(
+            f"{where}: simulated_participant.{name} must hold numbers; found {entry!r}"
+        ) from None
     if sd < 0 or lo > hi:
-        raise SimError(f"{where}: simulated_participant.{name} needs sd >= 0 and min <= max; "
-                       f"found {entry!r}")
+        raise SimError(
+            f"{where}: simulated_participant.{name} needs sd >= 0 and min <= max; found {entry!r}"
+        )
     return SpreadParam(mean, sd, lo, hi)
 
 
@@ -88,12 +97,15 @@ def load_sim_params(path: str | Path) -> tuple[dict[str, SpreadParam], str]:
     except (OSError, yaml.YAMLError) as error:
         raise SimError(f"{path}: cannot read the parameters file: {error}") from None
     if not isinstance(data, Mapping) or data.get("format") != FORMAT:
-        raise SimError(f"{path}: not a simulated-participant parameters file (expected "
-                       f"'format: {FORMAT}'); write one with `labkit fit-model`")
+        raise SimError(
+            f"{path}: not a simulated-participant parameters file (expected "
+            f"'format: {FORMAT}'); write one with `labkit fit-model`"
+        )
     section = data.get("simulated_participant")
     if not isinstance(section, Mapping) or not section:
-        raise SimError(f"{path}: simulated_participant must map parameter names to "
-                       f"{{mean, sd, min, max}}")
+        raise SimError(
+            f"{path}: simulated_participant must map parameter names to {{mean, sd, min, max}}"
+        )
     unknown = sorted(set(section) - set(_NAMES))
     if unknown:
         raise SimError(f"{path}: unknown parameters {unknown}; the model has {list(_NAMES)}")
@@ -109,14 +121,26 @@ def sim_params_factory(path: str | Path | None) -> tuple[Any, str | None]:
     return FittedParticipants(spread), digest
 
 
-def write_sim_params(path: str | Path, spread: Mapping[str, SpreadParam], *, protocol_id: str,
-                     fit: Mapping[str, Any] | None = None) -> str:
+def write_sim_params(
+    path: str | Path,
+    spread: Mapping[str, SpreadParam],
+    *,
+    protocol_id: str,
+    fit: Mapping[str, Any] | None = None,
+) -> str:
     """Write a parameters file; its sha256."""
     data = {
-        "format": FORMAT, "protocol": protocol_id,
-        "simulated_participant": {name: {"mean": float(p.mean), "sd": float(p.sd),
-                                         "min": float(p.min), "max": float(p.max)}
-                                  for name, p in spread.items()},
+        "format": FORMAT,
+        "protocol": protocol_id,
+        "simulated_participant": {
+            name: {
+                "mean": float(p.mean),
+                "sd": float(p.sd),
+                "min": float(p.min),
+                "max": float(p.max),
+            }
+            for name, p in spread.items()
+        },
         "fit": dict(fit or {}),
     }
     text = yaml.safe_dump(data, sort_keys=False)

@@ -78,13 +78,13 @@ if TYPE_CHECKING:  # sim implements the study's participant contract without imp
 
 __all__ = ["SimJoystick", "SimPointer", "SimulatedParticipant"]
 
-_SLOW_RADIUS_M = 0.05      # it eases off the stick this close to its goal
-_MODE_HYSTERESIS = 1.5     # switch mode only when the other part of the way is this much longer
-_MOTION_COS_OK = 0.7       # a glance accepts robot motion this well aligned with the goal
-_GLANCE_JUDGE_S = 0.5      # ... judged after watching this long
-_MIN_HEADWAY = 0.1         # ... and at least this fraction of max_speed toward it
-_MIN_TEACH_S = 1.0         # shortest bout of teaching once it has started
-_JITTER = 0.3              # decision interval varies by ±30 %
+_SLOW_RADIUS_M = 0.05  # it eases off the stick this close to its goal
+_MODE_HYSTERESIS = 1.5  # switch mode only when the other part of the way is this much longer
+_MOTION_COS_OK = 0.7  # a glance accepts robot motion this well aligned with the goal
+_GLANCE_JUDGE_S = 0.5  # ... judged after watching this long
+_MIN_HEADWAY = 0.1  # ... and at least this fraction of max_speed toward it
+_MIN_TEACH_S = 1.0  # shortest bout of teaching once it has started
+_JITTER = 0.3  # decision interval varies by ±30 %
 
 
 class SimJoystick:
@@ -162,8 +162,9 @@ class SimulatedParticipant:
     ('teach', True, 4)
     """
 
-    def __init__(self, protocol: Protocol, params: ParticipantParams, *, seed: int,
-                 participant_index: int) -> None:
+    def __init__(
+        self, protocol: Protocol, params: ParticipantParams, *, seed: int, participant_index: int
+    ) -> None:
         self.protocol = protocol
         self.params = params
         self.seed = int(seed)
@@ -181,8 +182,9 @@ class SimulatedParticipant:
         self.pointer = SimPointer(self)
 
     @classmethod
-    def from_protocol(cls, protocol: Protocol, participant_index: int,
-                      seed: int) -> SimulatedParticipant:
+    def from_protocol(
+        cls, protocol: Protocol, participant_index: int, seed: int
+    ) -> SimulatedParticipant:
         """Participant ``participant_index`` of a simulated study under session seed ``seed``.
 
         Its parameters are drawn from the protocol's ``simulated_participant`` spread.
@@ -211,8 +213,10 @@ class SimulatedParticipant:
         """What it experienced in ``condition_id`` (default: the current/last condition)."""
         cid = condition_id or (self._condition.id if self._condition else None)
         if cid is None or cid not in self._experience:
-            raise SimError(f"the participant has no experience of condition {cid!r} yet; "
-                           "run a trial with begin_trial() first")
+            raise SimError(
+                f"the participant has no experience of condition {cid!r} yet; "
+                "run a trial with begin_trial() first"
+            )
         return self._experience[cid]
 
     # ------------------------------------------------------------------ memory
@@ -223,9 +227,11 @@ class SimulatedParticipant:
         (after a kill) gives it back with :meth:`remember`: the questionnaire then asks about
         what it lived through, and later trials draw the random streams they would have.
         """
-        return {"trials": self._trial_count,
-                "condition": self._condition.id if self._condition else None,
-                "experience": {cid: dataclasses.asdict(e) for cid, e in self._experience.items()}}
+        return {
+            "trials": self._trial_count,
+            "condition": self._condition.id if self._condition else None,
+            "experience": {cid: dataclasses.asdict(e) for cid, e in self._experience.items()},
+        }
 
     def remember(self, memory: dict[str, Any]) -> None:
         """Take back what :meth:`memory` returned (before the first trial of a resumed session).
@@ -257,7 +263,8 @@ class SimulatedParticipant:
         self._trial_count += 1
         self._rng = component_rng(self.seed, "sim", self.index, "trial", self._trial_count)
         self._mapping = JoystickMapping.from_protocol(
-            self.protocol.joystick, task.state, self.protocol.autonomy.max_speed)
+            self.protocol.joystick, task.state, self.protocol.autonomy.max_speed
+        )
         self._max_speed = self.protocol.autonomy.max_speed  # action units (for its hand)
         # ... and what the robot's end effector then does, m/s (for judging its motion)
         self._max_speed_mps = self._max_speed * task.command_unit_mps
@@ -265,10 +272,12 @@ class SimulatedParticipant:
         self._has_ar = condition.has("ar")
         self._has_gui = condition.has("gui")
         self._has_alerts = condition.has("gui") or condition.has("haptic")
-        self._glance_rate = (self.params.glance_rate_with_alerts_hz if self._has_alerts
-                             else self.params.glance_rate_hz)
-        self._idle = JoystickReading((0.0,) * self._mapping.n_axes,
-                                     self._mapping.buttons_for())
+        self._glance_rate = (
+            self.params.glance_rate_with_alerts_hz
+            if self._has_alerts
+            else self.params.glance_rate_hz
+        )
+        self._idle = JoystickReading((0.0,) * self._mapping.n_axes, self._mapping.buttons_for())
         # Candidate directions per mode, embedded in the D-dimensional state.
         self._mode_index = {}
         self._candidates = {}
@@ -340,8 +349,9 @@ class SimulatedParticipant:
         looking = self._activity in ("teach", "answer", "glance")
         if not looking:
             self._track_target(view)
-        self._action = SimAction(JoystickReading(axes, buttons), self._pointer, looking,
-                                 self._activity)
+        self._action = SimAction(
+            JoystickReading(axes, buttons), self._pointer, looking, self._activity
+        )
         interval = p.decision_interval_s * (1.0 + _JITTER * (2.0 * self._rng.random() - 1.0))
         self._next_s = min(t + interval, self._pending_cue_t)
         return self._action
@@ -408,8 +418,11 @@ class SimulatedParticipant:
 
     def _on_answer(self, t: float, view: ParticipantView) -> None:
         if t >= self._answer_end:
-            if (self._has_ar and not self._believed_learned(view.ar_belief)
-                    and not self._effort_spent()):
+            if (
+                self._has_ar
+                and not self._believed_learned(view.ar_belief)
+                and not self._effort_spent()
+            ):
                 self._start_teach(t, intervention=False)
             else:  # it has turned to the robot anyway: watch where it goes now
                 self._start_glance(t, view)
@@ -446,9 +459,11 @@ class SimulatedParticipant:
             distance = kernel.norm(way)
             travelled = kernel.norm(moved)
             progress = kernel.dot(moved, way) / max(distance, 1e-12)
-            headway = (travelled > 0 and progress / travelled >= _MOTION_COS_OK
-                       and progress >= _MIN_HEADWAY * self._max_speed_mps
-                       * (t - self._glance_start))
+            headway = (
+                travelled > 0
+                and progress / travelled >= _MOTION_COS_OK
+                and progress >= _MIN_HEADWAY * self._max_speed_mps * (t - self._glance_start)
+            )
             if distance > self._task.tolerance and not headway:
                 self._start_teach(t, intervention=True)
                 return
@@ -482,8 +497,7 @@ class SimulatedParticipant:
         # math.fsum: a correctly rounded total, the same on every CPU (see labkit.autonomy.kernel)
         return int(self._rng.choice(len(candidates), p=weights / math.fsum(weights)))
 
-    def _hands(self, t: float, view: ParticipantView) -> tuple[tuple[float, ...],
-                                                             tuple[bool, ...]]:
+    def _hands(self, t: float, view: ParticipantView) -> tuple[tuple[float, ...], tuple[bool, ...]]:
         """Axes and buttons for the current activity (mode switches included)."""
         if self._activity == "teach":
             wanted = view.goals[self._true] - view.s
@@ -504,8 +518,9 @@ class SimulatedParticipant:
         """The mode for ``velocity``: the current one unless the other part is much longer."""
         if len(self._candidates) < 2:
             return "translation"
-        parts = {m: kernel.norm(np.ascontiguousarray(velocity[i]))
-                 for m, i in self._mode_index.items()}
+        parts = {
+            m: kernel.norm(np.ascontiguousarray(velocity[i])) for m, i in self._mode_index.items()
+        }
         other = "rotation" if self._mode == "translation" else "translation"
         return other if parts[other] > _MODE_HYSTERESIS * parts[self._mode] else self._mode
 
@@ -526,8 +541,9 @@ class SimulatedParticipant:
         skill = self.params.distractor_skill
         target = np.asarray(view.distractor_target)
         noise = self._rng.normal(0.0, (1.0 - skill) * 2.0 * view.distractor_radius, 2)
-        x, y = np.clip(np.asarray(self._pointer) + skill * (target - self._pointer) + noise,
-                       0.0, 1.0)
+        x, y = np.clip(
+            np.asarray(self._pointer) + skill * (target - self._pointer) + noise, 0.0, 1.0
+        )
         self._pointer = (float(x), float(y))
 
     # ------------------------------------------------------------------ questionnaire
@@ -540,9 +556,13 @@ class SimulatedParticipant:
         exp = self.experience(cid)
         rng = component_rng(self.seed, "sim", self.index, "answer", cid, item.id)
         latent = scale_latent(item.scale, exp.features())
-        return answer_item(latent, reverse=item.reverse, points=self._points,
-                           bias=self.params.answer_bias,
-                           noise=float(rng.normal(0.0, self.params.answer_noise_sd)))
+        return answer_item(
+            latent,
+            reverse=item.reverse,
+            points=self._points,
+            bias=self.params.answer_bias,
+            noise=float(rng.normal(0.0, self.params.answer_noise_sd)),
+        )
 
     def comment(self, condition_id: str | None = None) -> str:
         """A free-text comment about the condition, from what it experienced."""
@@ -553,8 +573,9 @@ class SimulatedParticipant:
         if exp.interventions:
             parts.append(f"I stepped in {exp.interventions} times on my own")
         if exp.trials and exp.reached_goal < exp.trials:
-            parts.append(f"{exp.trials - exp.reached_goal} of {exp.trials} trials did not "
-                         "reach my goal")
+            parts.append(
+                f"{exp.trials - exp.reached_goal} of {exp.trials} trials did not reach my goal"
+            )
         return ("; ".join(parts) + ".").capitalize() if parts else ""
 
     def _last_condition_id(self) -> str:

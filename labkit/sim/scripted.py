@@ -34,7 +34,10 @@ ScriptedInput = Callable[[float, np.ndarray, np.ndarray], np.ndarray]
 STATE_STICK = JoystickConfig(
     axis_deadband=0.0,
     translation=tuple(AxisMap(k, c) for k, c in enumerate(("x", "y", "z", "rx", "ry", "rz"))),
-    rotation=(), mode_button=None, stop_button=0)
+    rotation=(),
+    mode_button=None,
+    stop_button=0,
+)
 
 
 class ScriptedHands:
@@ -74,8 +77,10 @@ class ScriptedHands:
     def act(self, t_s: float, view: ParticipantView) -> SimAction:
         """The stick held at the script's a_h for trial time ``t_s``."""
         if self._mapping is None:
-            raise SimError("ScriptedHands.act was called before begin_trial; the trial loop "
-                           "calls begin_trial first: run it through dry_run or run_trial")
+            raise SimError(
+                "ScriptedHands.act was called before begin_trial; the trial loop "
+                "calls begin_trial first: run it through dry_run or run_trial"
+            )
         a_h = np.asarray(self._script(t_s, view.s, view.goals), dtype=float)
         reading = JoystickReading(self._mapping.axes_for(a_h), self._buttons)
         return SimAction(reading, (0.5, 0.5), True, self.activity)

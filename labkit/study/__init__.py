@@ -21,18 +21,30 @@ from __future__ import annotations
 
 from labkit._lazy import lazy_exports
 
-_SOURCES = {name: f"labkit.study.{module}" for name, module in {
-    "condition_order": "counterbalance", "williams_square": "counterbalance",
-    "is_balanced": "counterbalance",
-    "DeadlineRule": "scheduler", "FixedRateScheduler": "scheduler",
-    "TrialDevices": "trial", "TrialResult": "trial", "TrialSpec": "trial",
-    "StopRequest": "trial", "TrialController": "trial_controller",
-    "TrialLoop": "trial_loop", "run_trial": "trial_loop",
-    "Participant": "participant", "ParticipantView": "participant",
-    "SessionOptions": "session_options", "run_session": "session",
-    "enrol": "enrolment", "study_status": "status",
-    "run_demo": "demo",
-}.items()}
+_SOURCES = {
+    name: f"labkit.study.{module}"
+    for name, module in {
+        "condition_order": "counterbalance",
+        "williams_square": "counterbalance",
+        "is_balanced": "counterbalance",
+        "DeadlineRule": "scheduler",
+        "FixedRateScheduler": "scheduler",
+        "TrialDevices": "trial",
+        "TrialResult": "trial",
+        "TrialSpec": "trial",
+        "StopRequest": "trial",
+        "TrialController": "trial_controller",
+        "TrialLoop": "trial_loop",
+        "run_trial": "trial_loop",
+        "Participant": "participant",
+        "ParticipantView": "participant",
+        "SessionOptions": "session_options",
+        "run_session": "session",
+        "enrol": "enrolment",
+        "study_status": "status",
+        "run_demo": "demo",
+    }.items()
+}
 __getattr__, __dir__ = lazy_exports(__name__, _SOURCES)
 
 __all__ = sorted(_SOURCES)

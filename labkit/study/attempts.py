@@ -30,9 +30,16 @@ class EndSession(Exception):  # noqa: N818 - control flow, not an error
         self.outcome = outcome
 
 
-def run_until_done(ctx: SessionContext, stops: StopRequests, attempts: TrialAttempts,
-                   trial: Trial, seed: int, clock: Clock, devices: SessionDevices,
-                   outcome: SessionOutcome) -> None:
+def run_until_done(
+    ctx: SessionContext,
+    stops: StopRequests,
+    attempts: TrialAttempts,
+    trial: Trial,
+    seed: int,
+    clock: Clock,
+    devices: SessionDevices,
+    outcome: SessionOutcome,
+) -> None:
     """Run ``trial``; after an abort the experimenter retries it, skips it or ends."""
     ledger = ctx.ledger
     current: Trial | None = trial
@@ -44,8 +51,12 @@ def run_until_done(ctx: SessionContext, stops: StopRequests, attempts: TrialAtte
         if not confirmed:
             if not current.practice:
                 raise StudyError("only a familiarisation may be skipped")
-            ledger.trial_aborted(current.id, "familiarisation skipped by the "
-                                 "experimenter", end_reason=EndReason.SKIPPED, retry=False)
+            ledger.trial_aborted(
+                current.id,
+                "familiarisation skipped by the experimenter",
+                end_reason=EndReason.SKIPPED,
+                retry=False,
+            )
             return
         stops.running = f"{number} ({current.task} in {current.condition})"
         attempts.run(current, seed, clock, devices, outcome)
@@ -66,15 +77,28 @@ def run_until_done(ctx: SessionContext, stops: StopRequests, attempts: TrialAtte
         current = rerun
 
 
-def _skip(ctx: SessionContext, rerun: Trial, number: TrialNumber, aborted: Trial, reason: str,
-          outcome: SessionOutcome) -> None:
+def _skip(
+    ctx: SessionContext,
+    rerun: Trial,
+    number: TrialNumber,
+    aborted: Trial,
+    reason: str,
+    outcome: SessionOutcome,
+) -> None:
     """Go on without the trial: its planned rerun is aborted as skipped, a deviation noted."""
-    ctx.ledger.trial_aborted(rerun.id, f"skipped by the experimenter: {reason}",
-                             end_reason=EndReason.SKIPPED, retry=False)
+    ctx.ledger.trial_aborted(
+        rerun.id,
+        f"skipped by the experimenter: {reason}",
+        end_reason=EndReason.SKIPPED,
+        retry=False,
+    )
     ctx.ledger.add_note(
         f"[{ctx.code}] {number} ({aborted.task} in {aborted.condition}) skipped after "
         f"attempt {aborted.attempt} ended by {aborted.end_reason}: {reason}",
-        kind="deviation", session_id=aborted.session_id, trial_id=aborted.id)
+        kind="deviation",
+        session_id=aborted.session_id,
+        trial_id=aborted.id,
+    )
     outcome.skipped.append(f"{number}: {reason}")
 
 
@@ -82,7 +106,11 @@ def _robot_note(ctx: SessionContext, trial: Trial) -> str:
     """How the robot gets to the trial's start pose, for the experimenter."""
     task = ctx.protocol.task(trial.task)
     if ctx.options.robot == "franka":
-        return (f"The robot drives itself to the start pose of {task.name} when the trial "
-                "starts: make sure its workspace is clear and the object is in its gripper.")
-    return (f"The simulated robot ({ctx.options.robot}) resets itself to the start pose "
-            "automatically: nothing to do.")
+        return (
+            f"The robot drives itself to the start pose of {task.name} when the trial "
+            "starts: make sure its workspace is clear and the object is in its gripper."
+        )
+    return (
+        f"The simulated robot ({ctx.options.robot}) resets itself to the start pose "
+        "automatically: nothing to do."
+    )

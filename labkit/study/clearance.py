@@ -15,8 +15,14 @@ from labkit.errors import StudyError
 from labkit.study.session_context import SessionContext
 from labkit.study.session_options import SessionOptions
 
-__all__ = ["Clearance", "PreflightError", "TimingNote", "record_timing", "require_clearance",
-           "timing_start_data"]
+__all__ = [
+    "Clearance",
+    "PreflightError",
+    "TimingNote",
+    "record_timing",
+    "require_clearance",
+    "timing_start_data",
+]
 
 
 class PreflightError(StudyError):
@@ -59,9 +65,11 @@ def require_clearance(options: SessionOptions, clearance: Clearance | None) -> T
     if clearance is not None:
         return clearance.require()
     if options.clock_kind == "wall":
-        raise PreflightError("a wall-clock session needs the checks before a person's session "
-                             "first (labkit.preflight.run_preflight: the devices and this PC's "
-                             "timing); `labkit session run` runs them")
+        raise PreflightError(
+            "a wall-clock session needs the checks before a person's session "
+            "first (labkit.preflight.run_preflight: the devices and this PC's "
+            "timing); `labkit session run` runs them"
+        )
     return None
 
 
@@ -70,8 +78,11 @@ def record_timing(ctx: SessionContext, session_id: int, timing: TimingNote | Non
     if timing is None:
         return
     accepted = " Started anyway: --accept-timing." if timing.accepted else ""
-    ctx.ledger.add_note(f"[{ctx.code}] {timing.summary()}{accepted}",
-                        kind="deviation" if timing.accepted else "note", session_id=session_id)
+    ctx.ledger.add_note(
+        f"[{ctx.code}] {timing.summary()}{accepted}",
+        kind="deviation" if timing.accepted else "note",
+        session_id=session_id,
+    )
 
 
 def timing_start_data(timing: TimingNote | None) -> dict[str, object]:

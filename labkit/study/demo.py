@@ -75,12 +75,23 @@ def simulated_demographics(seed: int, code: str) -> dict[str, object]:
 _FAMILIARISATION = False
 
 
-def _session_worker(folder: str, code: str, seed: int, simulated: ParticipantFactory,
-                    sim_params_sha256: str | None = None) -> tuple[str, int]:
+def _session_worker(
+    folder: str,
+    code: str,
+    seed: int,
+    simulated: ParticipantFactory,
+    sim_params_sha256: str | None = None,
+) -> tuple[str, int]:
     """Run one simulated participant's session (in a worker process)."""
-    options = SessionOptions(participant="sim", clock="virtual", yes=True,
-                             familiarisation=_FAMILIARISATION, seed=seed, simulated=simulated,
-                             sim_params_sha256=sim_params_sha256)
+    options = SessionOptions(
+        participant="sim",
+        clock="virtual",
+        yes=True,
+        familiarisation=_FAMILIARISATION,
+        seed=seed,
+        simulated=simulated,
+        sim_params_sha256=sim_params_sha256,
+    )
     outcome = run_session(folder, code, options)
     return code, outcome.trials_run
 
@@ -107,14 +118,20 @@ def run_sessions(
     """
     workers = max(1, min(workers or os.cpu_count() or 1, len(codes)))
     context = mp.get_context("spawn")
-    with futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool, \
-            open_study(folder) as ledger:
+    with (
+        futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool,
+        open_study(folder) as ledger,
+    ):
         protocol = study_protocol(ledger)
-        expected = len(codes) * len(plan_session(protocol, list(protocol.condition_ids),
-                                                 familiarisation=_FAMILIARISATION))
-        running = {pool.submit(_session_worker, str(folder), code, seeds[code], simulated,
-                               sim_params_sha256): code
-                   for code in codes}
+        expected = len(codes) * len(
+            plan_session(protocol, list(protocol.condition_ids), familiarisation=_FAMILIARISATION)
+        )
+        running = {
+            pool.submit(
+                _session_worker, str(folder), code, seeds[code], simulated, sim_params_sha256
+            ): code
+            for code in codes
+        }
         pending = set(running)
         while pending:
             done, pending = futures.wait(pending, timeout=0.5)
@@ -173,11 +190,20 @@ def run_demo(
     with create_study(folder, protocol_path) as ledger:
         for code in codes:
             enrol(ledger, code, consent=True, demographics=simulated_demographics(seed, code))
-        ledger.add_note(f"labkit demo: {participants} simulated participants, seed {seed}, "
-                        f"protocol {protocol_path.name}")
+        ledger.add_note(
+            f"labkit demo: {participants} simulated participants, seed {seed}, "
+            f"protocol {protocol_path.name}"
+        )
     started = time.perf_counter()
-    run_sessions(folder, codes, seeds, simulated, workers=workers, on_progress=on_progress,
-                 sim_params_sha256=sim_params_sha256)
+    run_sessions(
+        folder,
+        codes,
+        seeds,
+        simulated,
+        workers=workers,
+        on_progress=on_progress,
+        sim_params_sha256=sim_params_sha256,
+    )
     sessions_s = time.perf_counter() - started
     with open_study(folder) as ledger:
         trials = [t for t in ledger.trials() if t.state is TrialState.COMPLETE]

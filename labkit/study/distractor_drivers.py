@@ -15,8 +15,14 @@ from labkit.devices.distractor import DistractorConfig, DistractorGame
 from labkit.feedback import Pacer
 from labkit.study.trial import ExternalScreen, TrialDevices, TrialSpec
 
-__all__ = ["SCREEN_POLL_HZ", "DistractorDriver", "ModelDistractor", "ScreenDistractor",
-           "distractor_config", "make_distractor"]
+__all__ = [
+    "SCREEN_POLL_HZ",
+    "DistractorDriver",
+    "ModelDistractor",
+    "ScreenDistractor",
+    "distractor_config",
+    "make_distractor",
+]
 
 #: How often an external screen's messages are collected, hertz (it paces itself).
 SCREEN_POLL_HZ = 62.5
@@ -30,8 +36,10 @@ def distractor_config(settings: Any, size_px: tuple[int, int] = (1280, 720)) -> 
     The protocol gives the target's radius and speed in screen heights (normalised units).
     """
     return DistractorConfig(
-        size_px=size_px, radius_px=float(settings.target_radius) * size_px[1],
-        frame_rate_hz=float(settings.frame_rate_hz), points_per_s=float(settings.points_per_s),
+        size_px=size_px,
+        radius_px=float(settings.target_radius) * size_px[1],
+        frame_rate_hz=float(settings.frame_rate_hz),
+        points_per_s=float(settings.points_per_s),
         mean_speed=float(settings.target_speed),
     )
 
@@ -63,15 +71,17 @@ class DistractorDriver:
         return None
 
 
-def make_distractor(spec: TrialSpec, devices: TrialDevices, protocol: Any,
-                    write: WriteFn) -> DistractorDriver:
+def make_distractor(
+    spec: TrialSpec, devices: TrialDevices, protocol: Any, write: WriteFn
+) -> DistractorDriver:
     """The trial's driver: the external screen if the devices have one, else the game model."""
     if devices.screen is not None:
         return ScreenDistractor(devices.screen, write, (*spec.names, spec.task_id))
     game = devices.distractor
     if game is None:
-        game = DistractorGame.from_seed(spec.seed, *spec.names, spec.task_id,
-                                        config=distractor_config(protocol.distractor))
+        game = DistractorGame.from_seed(
+            spec.seed, *spec.names, spec.task_id, config=distractor_config(protocol.distractor)
+        )
     return ModelDistractor(game, write)
 
 
@@ -116,8 +126,9 @@ class ModelDistractor(DistractorDriver):
 class ScreenDistractor(DistractorDriver):
     """An external screen (``ScreenProcess``): record what it reports; it paces itself."""
 
-    def __init__(self, screen: ExternalScreen, write: WriteFn,
-                 names: tuple[str | int, ...]) -> None:
+    def __init__(
+        self, screen: ExternalScreen, write: WriteFn, names: tuple[str | int, ...]
+    ) -> None:
         self._screen = screen
         self._write = write
         self._names = names

@@ -23,8 +23,15 @@ from labkit.record.ledger import Ledger
 from labkit.record.models import Note, Participant, ParticipantStatus, TrialState
 from labkit.study.counterbalance import condition_order
 
-__all__ = ["DEMOGRAPHIC_FIELDS", "add_note", "check_demographics", "enrol", "open_order",
-           "set_status", "study_protocol"]
+__all__ = [
+    "DEMOGRAPHIC_FIELDS",
+    "add_note",
+    "check_demographics",
+    "enrol",
+    "open_order",
+    "set_status",
+    "study_protocol",
+]
 
 #: Demographic fields the CLI asks for; kept in their own table, apart from the data.
 DEMOGRAPHIC_FIELDS = ("age", "gender", "handedness", "robot_experience", "ar_experience")
@@ -67,8 +74,10 @@ def enrol(
         The new row, with ``enrolment_index`` and ``condition_order``.
     """
     if not consent:
-        raise StudyError(f"{code} was not enrolled: no session may run without informed "
-                         f"consent (enrol again with --consent once given)")
+        raise StudyError(
+            f"{code} was not enrolled: no session may run without informed "
+            f"consent (enrol again with --consent once given)"
+        )
     protocol = protocol or study_protocol(ledger)
     check_participant_id(code, protocol.enrolment.id_pattern)
     kept = check_demographics(protocol, demographics)
@@ -83,21 +92,26 @@ def enrol(
         # Rows go to fresh orders only: a replacement reuses a row and takes none.
         row = sum(1 for p in people if p.replaces_id is None)
         order = condition_order(list(conditions), row, scheme.scheme, seed=scheme.seed or 0)
-    return ledger.add_participant(code, consent=consent, condition_order=order,
-                                  demographics=kept or None, enrolment_index=index,
-                                  replaces_id=None if replaced is None else replaced.id)
+    return ledger.add_participant(
+        code,
+        consent=consent,
+        condition_order=order,
+        demographics=kept or None,
+        enrolment_index=index,
+        replaces_id=None if replaced is None else replaced.id,
+    )
 
 
 def open_order(people: Sequence[Participant]) -> Participant | None:
     """The earliest withdrawn or excluded participant whose order nobody has taken over yet."""
     taken = {p.replaces_id for p in people if p.replaces_id is not None}
-    gone = [p for p in people
-            if p.status is not ParticipantStatus.ACTIVE and p.id not in taken]
+    gone = [p for p in people if p.status is not ParticipantStatus.ACTIVE and p.id not in taken]
     return min(gone, key=lambda p: p.enrolment_index) if gone else None
 
 
-def check_demographics(protocol: Protocol,
-                       demographics: Mapping[str, Any] | None) -> dict[str, Any]:
+def check_demographics(
+    protocol: Protocol, demographics: Mapping[str, Any] | None
+) -> dict[str, Any]:
     """The given demographics checked against the protocol's ``enrolment.demographics``;
     empty values are dropped."""
     fields = protocol.enrolment.demographics
@@ -106,8 +120,9 @@ def check_demographics(protocol: Protocol,
         if value in (None, ""):
             continue
         if name not in fields:
-            raise StudyError(f"the protocol asks no demographic {name!r}; it asks "
-                             f"{', '.join(fields)}")
+            raise StudyError(
+                f"the protocol asks no demographic {name!r}; it asks {', '.join(fields)}"
+            )
         try:
             out[name] = fields[name].check(name, value)
         except ProtocolError as error:
@@ -126,13 +141,13 @@ def set_status(ledger: Ledger, code: str, status: str, reason: str) -> Participa
     if not reason or not reason.strip():
         raise StudyError(f"marking {code!r} {status} needs a reason (--reason '...')")
     row = ledger.set_participant_status(code, status, reason)
-    add_note(ledger, code, f"participant {code} {status}: {reason}", deviation=True,
-             prefix=False)
+    add_note(ledger, code, f"participant {code} {status}: {reason}", deviation=True, prefix=False)
     return row
 
 
-def add_note(ledger: Ledger, code: str, text: str, *, deviation: bool = False,
-             prefix: bool = True) -> Note:
+def add_note(
+    ledger: Ledger, code: str, text: str, *, deviation: bool = False, prefix: bool = True
+) -> Note:
     """An experimenter's note (or a deviation) about participant ``code``.
 
     It attaches to the participant's latest session and, while one of their trials is
@@ -141,7 +156,9 @@ def add_note(ledger: Ledger, code: str, text: str, *, deviation: bool = False,
     ledger.participant(code)  # a clear error for an unknown id
     sessions = ledger.sessions(code)
     running = [t for t in ledger.trials(code) if t.state is TrialState.RUNNING]
-    return ledger.add_note(f"[{code}] {text}" if prefix else text,
-                           kind="deviation" if deviation else "note",
-                           session_id=sessions[-1].id if sessions else None,
-                           trial_id=running[-1].id if running else None)
+    return ledger.add_note(
+        f"[{code}] {text}" if prefix else text,
+        kind="deviation" if deviation else "note",
+        session_id=sessions[-1].id if sessions else None,
+        trial_id=running[-1].id if running else None,
+    )

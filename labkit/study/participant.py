@@ -23,8 +23,14 @@ if TYPE_CHECKING:
     from labkit.protocol.questionnaire import Item
     from labkit.protocol.tasks import Task
 
-__all__ = ["Participant", "ParticipantAction", "ParticipantFactory", "ParticipantView",
-           "Respondent", "SimulatedSubject"]
+__all__ = [
+    "Participant",
+    "ParticipantAction",
+    "ParticipantFactory",
+    "ParticipantView",
+    "Respondent",
+    "SimulatedSubject",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,7 +67,6 @@ class ParticipantView:
     haptic: HapticCue | None = None
     distractor_target: tuple[float, float] = (0.5, 0.5)
     distractor_radius: float = 0.05
-
 
 
 class ParticipantAction(Protocol):

@@ -8,8 +8,9 @@ from labkit.record.planned_trial import PlannedTrial
 __all__ = ["plan_session"]
 
 
-def plan_session(protocol: Protocol, order: list[str], *,
-                 familiarisation: bool) -> list[PlannedTrial]:
+def plan_session(
+    protocol: Protocol, order: list[str], *, familiarisation: bool
+) -> list[PlannedTrial]:
     """The trials of a session: per condition in ``order``, familiarisation then each task."""
     plan = []
     practice_task = protocol.familiarisation_task or protocol.task_ids[0]

@@ -20,12 +20,15 @@ __all__ = ["ask_person", "run_questionnaire", "simulated_answers"]
 _QUESTIONNAIRE = "post_condition"
 
 
-def simulated_answers(protocol: Protocol, respondent: Respondent,
-                      condition: str) -> dict[str, int | None]:
+def simulated_answers(
+    protocol: Protocol, respondent: Respondent, condition: str
+) -> dict[str, int | None]:
     """A simulated participant's questionnaire about ``condition``, every answer validated."""
     questionnaire = protocol.questionnaire
-    return {item.id: questionnaire.check_answer(item.id, respondent.answer(item, condition))
-            for item in questionnaire.items}
+    return {
+        item.id: questionnaire.check_answer(item.id, respondent.answer(item, condition))
+        for item in questionnaire.items
+    }
 
 
 def ask_person(protocol: Protocol, ui: SessionUI, condition_name: str) -> dict[str, int | None]:
@@ -41,20 +44,27 @@ def ask_person(protocol: Protocol, ui: SessionUI, condition_name: str) -> dict[s
         if item.id in answers:  # asked again after BACK: show what it was
             given = answers[item.id]
             previous = "prefer not to answer" if given is None else str(given)
-        value = ui.ask_answer(item, questionnaire.points, condition_name,
-                              position=(k + 1, len(items)),
-                              can_decline=item.can_decline, previous=previous)
+        value = ui.ask_answer(
+            item,
+            questionnaire.points,
+            condition_name,
+            position=(k + 1, len(items)),
+            can_decline=item.can_decline,
+            previous=previous,
+        )
         if value == BACK:
             k = max(k - 1, 0)
             continue
         answers[item.id] = questionnaire.check_answer(
-            item.id, value if isinstance(value, int) else None)
+            item.id, value if isinstance(value, int) else None
+        )
         k += 1
     return answers
 
 
-def run_questionnaire(ctx: SessionContext, session_id: int, block: Block,
-                      simulated: Respondent | None) -> None:
+def run_questionnaire(
+    ctx: SessionContext, session_id: int, block: Block, simulated: Respondent | None
+) -> None:
     """Ask ``block``'s questionnaire (of ``simulated``, or of the person) and store it."""
     protocol = ctx.protocol
     questionnaire = protocol.questionnaire
@@ -66,7 +76,12 @@ def run_questionnaire(ctx: SessionContext, session_id: int, block: Block,
     else:
         answers = ask_person(protocol, ctx.ui, condition.name)
         comment = ctx.ui.ask_comment(condition.name)
-    ctx.ledger.add_answers(session_id, _QUESTIONNAIRE, answers,
-                           block_position=block.position, comment=comment,
-                           scale_max=questionnaire.points,
-                           may_decline=questionnaire.may_decline)
+    ctx.ledger.add_answers(
+        session_id,
+        _QUESTIONNAIRE,
+        answers,
+        block_position=block.position,
+        comment=comment,
+        scale_max=questionnaire.points,
+        may_decline=questionnaire.may_decline,
+    )

@@ -52,8 +52,9 @@ def realtime_priority(enabled: bool = True) -> Iterator[bool]:
                 continue
             priority = LOOP_PRIORITY if tid == me else OTHER_PRIORITY
             with contextlib.suppress(OSError):  # a thread that ended meanwhile
-                os.sched_setscheduler(tid, os.SCHED_FIFO | os.SCHED_RESET_ON_FORK,
-                                      os.sched_param(priority))
+                os.sched_setscheduler(
+                    tid, os.SCHED_FIFO | os.SCHED_RESET_ON_FORK, os.sched_param(priority)
+                )
                 changed.append(tid)
         yield True
     finally:

@@ -26,8 +26,14 @@ from labkit.study.session_context import SessionContext
 from labkit.study.session_outcome import SessionOutcome
 from labkit.study.session_trials import memory_path
 
-__all__ = ["OpenSession", "open_session", "recover_interrupted", "restore_memory",
-           "session_clock", "session_seed"]
+__all__ = [
+    "OpenSession",
+    "open_session",
+    "recover_interrupted",
+    "restore_memory",
+    "session_clock",
+    "session_seed",
+]
 
 
 def session_seed(study_name: str, code: str, seed: int | None, *, simulated: bool) -> int:
@@ -66,19 +72,25 @@ def open_session(ctx: SessionContext) -> OpenSession:
         if session.clock_kind != options.clock_kind:
             raise StudyError(
                 f"session {session.id} of {code} ran on the {session.clock_kind} clock; "
-                f"resume it with --clock {session.clock_kind}")
+                f"resume it with --clock {session.clock_kind}"
+            )
         if not ledger.trials(code, session_id=session.id):
             _plan(ctx, session.id, session.seed, list(p.condition_order))
         return OpenSession(session.id, session.seed, True)
     if sessions:
-        raise StudyError(f"participant {code!r} has completed every planned trial; "
-                         f"see `labkit session status {ledger.folder} {code}`")
-    seed = session_seed(ctx.study_name, code, options.seed,
-                        simulated=options.participant == "sim")
-    session = ledger.start_session(code, seed=seed, clock_kind=options.clock_kind,
-                                   robot_backend=options.robot,
-                                   participant_kind=options.participant,
-                                   wristband=options.wristband)
+        raise StudyError(
+            f"participant {code!r} has completed every planned trial; "
+            f"see `labkit session status {ledger.folder} {code}`"
+        )
+    seed = session_seed(ctx.study_name, code, options.seed, simulated=options.participant == "sim")
+    session = ledger.start_session(
+        code,
+        seed=seed,
+        clock_kind=options.clock_kind,
+        robot_backend=options.robot,
+        participant_kind=options.participant,
+        wristband=options.wristband,
+    )
     _plan(ctx, session.id, seed, list(p.condition_order))
     return OpenSession(session.id, seed, False)
 
@@ -86,10 +98,14 @@ def open_session(ctx: SessionContext) -> OpenSession:
 def _plan(ctx: SessionContext, session_id: int, seed: int, order: list[str]) -> None:
     # One transaction for the plan, then the provenance; a kill between start_session
     # and here leaves a session without trials, which open_session plans again.
-    ctx.ledger.plan_trials(session_id, plan_session(
-        ctx.protocol, order, familiarisation=ctx.options.familiarisation))
-    ctx.ledger.record_provenance(session_id=session_id, seeds={"session": seed},
-                                 sim_params_sha256=ctx.options.sim_params_sha256)
+    ctx.ledger.plan_trials(
+        session_id, plan_session(ctx.protocol, order, familiarisation=ctx.options.familiarisation)
+    )
+    ctx.ledger.record_provenance(
+        session_id=session_id,
+        seeds={"session": seed},
+        sim_params_sha256=ctx.options.sim_params_sha256,
+    )
 
 
 def recover_interrupted(ctx: SessionContext, outcome: SessionOutcome) -> None:
@@ -100,17 +116,19 @@ def recover_interrupted(ctx: SessionContext, outcome: SessionOutcome) -> None:
     for trial in ledger.trials(ctx.code, session_id=outcome.session_id):
         if trial.state is not TrialState.RUNNING:
             continue
-        report = (recover_trial_file(ledger.folder / trial.mcap_path)
-                  if trial.mcap_path else None)
+        report = recover_trial_file(ledger.folder / trial.mcap_path) if trial.mcap_path else None
         detail = "no recording was written"
         if report is not None:
             span = ((report.last_log_time_ns or 0) - (report.first_log_time_ns or 0)) / 1e9
-            detail = (f"kept {report.message_count} messages ({span:.2f} s) in "
-                      f"{report.output.name}")
+            detail = f"kept {report.message_count} messages ({span:.2f} s) in {report.output.name}"
         ledger.trial_aborted(
-            trial.id, "interrupted: the session process ended during the trial "
-            f"(crash, SIGKILL or power loss); {detail}", end_reason=EndReason.CRASH,
-            summary=report, file_written=report is not None)
+            trial.id,
+            "interrupted: the session process ended during the trial "
+            f"(crash, SIGKILL or power loss); {detail}",
+            end_reason=EndReason.CRASH,
+            summary=report,
+            file_written=report is not None,
+        )
         outcome.recovered.append(f"trial {trial.id}: {detail}")
         ctx.ui.trial_recovered(trial, detail)
 
@@ -121,8 +139,10 @@ def session_clock(ctx: SessionContext, session_id: int) -> Clock:
         return WallClock()
     # Continue the virtual timeline after whatever this session already recorded, so
     # a resumed session's log times stay increasing.
-    last = max((t.last_log_time_ns or 0 for t in ctx.ledger.trials(
-        ctx.code, session_id=session_id)), default=0)
+    last = max(
+        (t.last_log_time_ns or 0 for t in ctx.ledger.trials(ctx.code, session_id=session_id)),
+        default=0,
+    )
     clock = VirtualClock()
     if last > clock.now_ns():
         clock.advance(last - clock.now_ns() + 1_000_000_000)
@@ -131,8 +151,11 @@ def session_clock(ctx: SessionContext, session_id: int) -> Clock:
 
 def restore_memory(ctx: SessionContext, session_id: int, simulated: Respondent) -> None:
     """Give a resumed simulated participant what it remembered after its last trial."""
-    done = [t for t in ctx.ledger.trials(ctx.code, session_id=session_id)
-            if t.state is TrialState.COMPLETE and t.mcap_path]
+    done = [
+        t
+        for t in ctx.ledger.trials(ctx.code, session_id=session_id)
+        if t.state is TrialState.COMPLETE and t.mcap_path
+    ]
     for trial in sorted(done, key=lambda t: t.id, reverse=True):
         path = memory_path(ctx.ledger.folder / str(trial.mcap_path))
         if path.is_file():

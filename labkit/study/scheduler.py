@@ -91,9 +91,12 @@ class DeadlineRule:
     @classmethod
     def from_timing(cls, timing: Any) -> DeadlineRule:
         """The rule of a protocol's ``timing.deadline`` (:class:`labkit.protocol.model.Timing`)."""
-        return cls(margin_ns=round(timing.margin_ms * 1e6), max_late=int(timing.max_late),
-                   window_ns=round(timing.window_ms * 1e6),
-                   hard_limit_ns=round(timing.hard_limit_ms * 1e6))
+        return cls(
+            margin_ns=round(timing.margin_ms * 1e6),
+            max_late=int(timing.max_late),
+            window_ns=round(timing.window_ms * 1e6),
+            hard_limit_ns=round(timing.hard_limit_ms * 1e6),
+        )
 
     def first_trip(self, lateness_ns: Any, period_ns: int) -> tuple[int | None, str]:
         """Replay per-tick lateness (tick k at ``k·period_ns``) through this rule: the tick at
@@ -150,8 +153,10 @@ class DeadlineMonitor:
             return False
         self.late_ticks += 1
         if lateness_ns > rule.hard_limit_ns:
-            self._trip(f"one tick {lateness_ns / 1e6:.1f} ms late "
-                       f"(hard limit {rule.hard_limit_ns / 1e6:.1f} ms)")
+            self._trip(
+                f"one tick {lateness_ns / 1e6:.1f} ms late "
+                f"(hard limit {rule.hard_limit_ns / 1e6:.1f} ms)"
+            )
             return True
         window = self._late_at
         window.append(t_ns)
@@ -186,8 +191,12 @@ class LatenessStats:
     def as_dict(self) -> dict[str, int]:
         """Plain ints, JSON-ready."""
         return {
-            "ticks": self.ticks, "p50_ns": self.p50_ns, "p99_ns": self.p99_ns,
-            "p999_ns": self.p999_ns, "max_ns": self.max_ns, "over_5ms": self.over_5ms,
+            "ticks": self.ticks,
+            "p50_ns": self.p50_ns,
+            "p99_ns": self.p99_ns,
+            "p999_ns": self.p999_ns,
+            "max_ns": self.max_ns,
+            "over_5ms": self.over_5ms,
             "skipped": self.skipped,
         }
 
@@ -213,9 +222,13 @@ def lateness_summary(lateness_ns: np.ndarray | array, *, skipped: int = 0) -> La
         return LatenessStats(0, 0, 0, 0, 0, 0, skipped)
     p50, p99, p999 = np.percentile(values, [50.0, 99.0, 99.9])
     return LatenessStats(
-        ticks=int(values.size), p50_ns=round(float(p50)), p99_ns=round(float(p99)),
-        p999_ns=round(float(p999)), max_ns=int(values.max()),
-        over_5ms=int(np.count_nonzero(values > 5_000_000)), skipped=skipped,
+        ticks=int(values.size),
+        p50_ns=round(float(p50)),
+        p99_ns=round(float(p99)),
+        p999_ns=round(float(p999)),
+        max_ns=int(values.max()),
+        over_5ms=int(np.count_nonzero(values > 5_000_000)),
+        skipped=skipped,
     )
 
 
@@ -239,8 +252,16 @@ class FixedRateScheduler:
     """
 
     __slots__ = (
-        "_clock", "_lateness", "_next_ns", "_virtual", "last_lateness_ns", "monitor",
-        "period_ns", "skipped", "start_ns", "ticks",
+        "_clock",
+        "_lateness",
+        "_next_ns",
+        "_virtual",
+        "last_lateness_ns",
+        "monitor",
+        "period_ns",
+        "skipped",
+        "start_ns",
+        "ticks",
     )
 
     def __init__(self, clock: Clock, rate_hz: float, *, rule: DeadlineRule | None = None) -> None:
@@ -333,8 +354,10 @@ class FixedRateScheduler:
     @property
     def lateness_ns(self) -> np.ndarray:
         """Lateness of every tick so far, nanoseconds (empty under a virtual clock)."""
-        return np.frombuffer(self._lateness, dtype=np.int64) if self._lateness else np.zeros(
-            0, dtype=np.int64
+        return (
+            np.frombuffer(self._lateness, dtype=np.int64)
+            if self._lateness
+            else np.zeros(0, dtype=np.int64)
         )
 
     def lateness_stats(self) -> dict[str, int]:

@@ -100,15 +100,13 @@ __all__ = [
 class _Session:
     """One call of :func:`run_session`: the steps in order, each done by its own module."""
 
-    def __init__(self, ctx: SessionContext, lock: SessionLock,
-                 preflight: Clearance | None) -> None:
+    def __init__(self, ctx: SessionContext, lock: SessionLock, preflight: Clearance | None) -> None:
         self.ctx = ctx
         self.stops = StopRequests(lock, ctx.code)
         #: Space held on the study's disk, given back to record a trial's end when it fills.
         self.reserve = DiskReserve(lock.path.with_suffix(".reserve"))
         self.timing = require_clearance(ctx.options, preflight)
-        self.attempts = TrialAttempts(ctx, self.stops, self.reserve,
-                                      timing_start_data(self.timing))
+        self.attempts = TrialAttempts(ctx, self.stops, self.reserve, timing_start_data(self.timing))
 
     def run(self) -> SessionOutcome:
         with self.stops.watch(), self.reserve:
@@ -122,8 +120,7 @@ class _Session:
                 return ended.outcome
             except OSError as error:  # a write outside the recorder and the ledger
                 if is_disk_full(error):
-                    raise disk_full_error(self.ctx.ledger.folder,
-                                          "writing the session") from None
+                    raise disk_full_error(self.ctx.ledger.folder, "writing the session") from None
                 raise RecordError(f"writing the session failed: {error}") from None
 
     def _run(self) -> SessionOutcome:
@@ -132,8 +129,12 @@ class _Session:
         session_id, seed = opened.session_id, opened.seed
         record_timing(ctx, session_id, self.timing)
         outcome = SessionOutcome(code, session_id, opened.resumed)
-        ctx.ui.session_started(code, list(ctx.participant.condition_order), opened.resumed,
-                               ledger.trials(code, session_id=session_id))
+        ctx.ui.session_started(
+            code,
+            list(ctx.participant.condition_order),
+            opened.resumed,
+            ledger.trials(code, session_id=session_id),
+        )
         recover_interrupted(ctx, outcome)
         clock = session_clock(ctx, session_id)
         answered = {r.block_id for r, _ in ledger.answers(session_id)}
@@ -142,20 +143,23 @@ class _Session:
             if opened.resumed and devices.simulated is not None:
                 restore_memory(ctx, session_id, devices.simulated)
             for block in blocks:
-                trials = [t for t in ledger.trials(code, session_id=session_id)
-                          if t.block_id == block.id]
+                trials = [
+                    t for t in ledger.trials(code, session_id=session_id) if t.block_id == block.id
+                ]
                 pending = [t for t in trials if t.state is TrialState.PLANNED]
                 if not pending and block.id in answered:
                     continue
                 name = ctx.protocol.condition(block.condition).name
                 ctx.ui.block_started(block.position, block.condition, name)
                 for trial in pending:
-                    run_until_done(ctx, self.stops, self.attempts, trial, seed, clock, devices,
-                                   outcome)
+                    run_until_done(
+                        ctx, self.stops, self.attempts, trial, seed, clock, devices, outcome
+                    )
                 if block.id not in answered:
                     with self.stops.asking_person(
-                            f"the questionnaire on {name} was asked (its answers are saved "
-                            "only once it is complete, so it is asked again)"):
+                        f"the questionnaire on {name} was asked (its answers are saved "
+                        "only once it is complete, so it is asked again)"
+                    ):
                         run_questionnaire(ctx, session_id, block, devices.simulated)
                     outcome.questionnaires += 1
         ledger.end_session(session_id)
@@ -165,7 +169,11 @@ class _Session:
 
 
 def run_session(
-    folder: str | Path, code: str, options: SessionOptions, ui: SessionUI | None = None, *,
+    folder: str | Path,
+    code: str,
+    options: SessionOptions,
+    ui: SessionUI | None = None,
+    *,
     preflight: Clearance | None = None,
 ) -> SessionOutcome:
     """Run (or resume) participant ``code``'s session in the study at ``folder``.

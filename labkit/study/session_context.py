@@ -50,11 +50,19 @@ class SessionContext:
     participant: Participant
 
     @classmethod
-    def open(cls, ledger: Ledger, code: str, options: SessionOptions,
-             ui: SessionUI) -> SessionContext:
+    def open(
+        cls, ledger: Ledger, code: str, options: SessionOptions, ui: SessionUI
+    ) -> SessionContext:
         """Read the protocol, the study's name and the participant's row from ``ledger``."""
-        return cls(ledger, code, options, ui, study_protocol(ledger), ledger.study().name,
-                   ledger.participant(code))
+        return cls(
+            ledger,
+            code,
+            options,
+            ui,
+            study_protocol(ledger),
+            ledger.study().name,
+            ledger.participant(code),
+        )
 
     def number(self, trial: Trial) -> TrialNumber:
         """``trial``'s place in the participant's plan (``trial 3 of 16``)."""

@@ -63,8 +63,9 @@ class SessionDevices:
         The session's seed.
     """
 
-    def __init__(self, protocol: StudyProtocol, options: SessionOptions, participant: Enrolled,
-                 seed: int) -> None:
+    def __init__(
+        self, protocol: StudyProtocol, options: SessionOptions, participant: Enrolled, seed: int
+    ) -> None:
         self.protocol = protocol
         self.options = options
         self.participant_row = participant
@@ -82,14 +83,16 @@ class SessionDevices:
         from labkit.devices.robot import make_robot
 
         box = self.protocol.workspace  # the protocol's box is the safety stage's too
-        robot = make_robot(self.options.robot, limits={
-            "workspace_min": box.min, "workspace_max": box.max})
+        robot = make_robot(
+            self.options.robot, limits={"workspace_min": box.min, "workspace_max": box.max}
+        )
         robot.connect()
         self._robot = robot
         try:
             if self.options.simulated is not None:
                 self.simulated = self.options.simulated(
-                    self.protocol, self.participant_row.enrolment_index, self.seed)
+                    self.protocol, self.participant_row.enrolment_index, self.seed
+                )
         except BaseException:
             robot.close()
             raise
@@ -120,13 +123,25 @@ class SessionDevices:
         if self.simulated is None:
             self._open_person_devices(clock, self.protocol.condition(condition).has("gui"))
         if self.simulated is not None:
-            return TrialDevices(robot=self.robot, participant=self.simulated,
-                                wristband=self._wristband, ar_sink=self._headset)
-        gui = self._screen.show_gui if (
-            self._screen is not None and self.protocol.condition(condition).has("gui")) else None
-        return TrialDevices(robot=self.robot, joystick=self._joystick,
-                            wristband=self._wristband, ar_sink=self._headset,
-                            screen=self._screen, gui_screen=gui)
+            return TrialDevices(
+                robot=self.robot,
+                participant=self.simulated,
+                wristband=self._wristband,
+                ar_sink=self._headset,
+            )
+        gui = (
+            self._screen.show_gui
+            if (self._screen is not None and self.protocol.condition(condition).has("gui"))
+            else None
+        )
+        return TrialDevices(
+            robot=self.robot,
+            joystick=self._joystick,
+            wristband=self._wristband,
+            ar_sink=self._headset,
+            screen=self._screen,
+            gui_screen=gui,
+        )
 
     def _open_wristband(self, clock: Clock) -> Wristband:
         """The twin, or the serial wristband (wall clock only), stamping events on ``clock``."""
@@ -140,8 +155,14 @@ class SessionDevices:
 
             port, baud = parse_port_spec(self.options.wristband)
             f = self.protocol.feedback
-            band = SerialWristband(port, clock=clock, baud=baud, squeeze_s=f.haptic_squeeze_s,
-                                   pattern_s=f.haptic_pattern_s, power=f.haptic_power)
+            band = SerialWristband(
+                port,
+                clock=clock,
+                baud=baud,
+                squeeze_s=f.haptic_squeeze_s,
+                pattern_s=f.haptic_pattern_s,
+                power=f.haptic_power,
+            )
         band.connect()
         return band
 
@@ -155,17 +176,22 @@ class SessionDevices:
                 device.close()
         self._screen = self._joystick = None
         if self.options.window:
-            spec = ScreenSpec(seed=self.seed, gui_channel=gui,
-                              config=distractor_config(self.protocol.distractor),
-                              fullscreen=self.options.fullscreen,
-                              keyboard=self.options.joystick == "keyboard")
+            spec = ScreenSpec(
+                seed=self.seed,
+                gui_channel=gui,
+                config=distractor_config(self.protocol.distractor),
+                fullscreen=self.options.fullscreen,
+                keyboard=self.options.joystick == "keyboard",
+            )
             screen = self._screen = ScreenProcess(spec, clock)
             screen.connect()
         joystick: JoystickDevice
         if self.options.joystick == "keyboard":
             if self._screen is None:
-                raise DeviceError("the keyboard fallback reads keys in the distractor window; "
-                                  "it needs the window (drop --no-window)")
+                raise DeviceError(
+                    "the keyboard fallback reads keys in the distractor window; "
+                    "it needs the window (drop --no-window)"
+                )
             joystick = self._screen.keyboard
         else:
             from labkit.devices.joystick import PygameJoystick
@@ -176,7 +202,12 @@ class SessionDevices:
 
     def __exit__(self, *exc: object) -> None:
         devices: tuple[JoystickDevice | ScreenProcess | Wristband | ARSink | Robot | None, ...] = (
-            self._joystick, self._screen, self._wristband, self._headset, self._robot)
+            self._joystick,
+            self._screen,
+            self._wristband,
+            self._headset,
+            self._robot,
+        )
         for device in devices:
             if device is not None:
                 with contextlib.suppress(DeviceError):

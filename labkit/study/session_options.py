@@ -17,8 +17,14 @@ from labkit.errors import StudyError
 from labkit.study.participant import ParticipantFactory
 from labkit.study.trial import Recorder
 
-__all__ = ["CLOCKS", "PARTICIPANT_KINDS", "HeadsetStatus", "LiveLink", "SessionOptions",
-           "refuse_live_off_the_wall_clock"]
+__all__ = [
+    "CLOCKS",
+    "PARTICIPANT_KINDS",
+    "HeadsetStatus",
+    "LiveLink",
+    "SessionOptions",
+    "refuse_live_off_the_wall_clock",
+]
 
 CLOCKS = ("wall", "virtual")
 PARTICIPANT_KINDS = ("human", "sim")
@@ -52,8 +58,11 @@ class LiveLink(Protocol):
     """What a session needs from the live server (``labkit.live.LiveServer``; the CLI makes it,
     so the study layer does not depend on the live package)."""
 
-    def begin_trial(self, write: Callable[[str, int, Mapping[str, object] | bytes], None],
-                    clock_ns: Callable[[], int]) -> None:
+    def begin_trial(
+        self,
+        write: Callable[[str, int, Mapping[str, object] | bytes], None],
+        clock_ns: Callable[[], int],
+    ) -> None:
         """Record the clients' echoes and calibration with ``write``, stamped on ``clock_ns``."""
 
     def tap(self, recorder: Recorder) -> Recorder:
@@ -75,8 +84,10 @@ def refuse_live_off_the_wall_clock(clock_kind: str) -> None:
     and ``session run --live`` before it starts the server.
     """
     if clock_kind != "wall":
-        raise StudyError("--live needs a wall-clock session (a virtual clock runs faster "
-                         "than anyone could watch); add --clock wall or drop --live")
+        raise StudyError(
+            "--live needs a wall-clock session (a virtual clock runs faster "
+            "than anyone could watch); add --clock wall or drop --live"
+        )
 
 
 @dataclass(frozen=True)
@@ -147,24 +158,32 @@ class SessionOptions:
 
     def __post_init__(self) -> None:
         if self.participant not in PARTICIPANT_KINDS:
-            raise StudyError(f"--participant must be one of {', '.join(PARTICIPANT_KINDS)}; "
-                             f"got {self.participant!r}")
+            raise StudyError(
+                f"--participant must be one of {', '.join(PARTICIPANT_KINDS)}; "
+                f"got {self.participant!r}"
+            )
         if self.clock is not None and self.clock not in CLOCKS:
             raise StudyError(f"--clock must be one of {', '.join(CLOCKS)}; got {self.clock!r}")
         if self.participant == "sim" and self.simulated is None:
-            raise StudyError("a simulated session needs the simulated participant's factory: "
-                             "SessionOptions(participant='sim', "
-                             "simulated=labkit.sim.SimulatedParticipant.from_protocol)")
+            raise StudyError(
+                "a simulated session needs the simulated participant's factory: "
+                "SessionOptions(participant='sim', "
+                "simulated=labkit.sim.SimulatedParticipant.from_protocol)"
+            )
         if self.wristband != "sim":
             from labkit.devices.wristband_serial import parse_port_spec
 
             parse_port_spec(self.wristband)  # a malformed PORT@BAUD: one clear error now
             if self.clock_kind != "wall":
-                raise StudyError(f"a serial wristband ({self.wristband}) plays in real time; "
-                                 "run the session with --clock wall (or --wristband sim)")
+                raise StudyError(
+                    f"a serial wristband ({self.wristband}) plays in real time; "
+                    "run the session with --clock wall (or --wristband sim)"
+                )
         if self.participant == "human" and self.clock_kind == "virtual":
-            raise StudyError("a person cannot take part on a virtual clock; use --clock wall "
-                             "or --participant sim")
+            raise StudyError(
+                "a person cannot take part on a virtual clock; use --clock wall "
+                "or --participant sim"
+            )
         if self.live is not None:
             refuse_live_off_the_wall_clock(self.clock_kind)
 

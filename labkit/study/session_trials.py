@@ -33,18 +33,23 @@ class PlannedTrialLike(Protocol):
     def practice(self) -> bool: ...
 
 
-def session_trial_spec(protocol: StudyProtocol, trial: PlannedTrialLike, *, seed: int,
-                       names: tuple[str | int, ...]) -> TrialSpec:
+def session_trial_spec(
+    protocol: StudyProtocol, trial: PlannedTrialLike, *, seed: int, names: tuple[str | int, ...]
+) -> TrialSpec:
     """The :class:`TrialSpec` of a planned session trial (``task``, ``condition``, ``practice``).
 
     A familiarisation runs for the protocol's maximum and does not end at the goal; ``names``
     (participant, position, attempt) seed the trial's own streams.
     """
     return TrialSpec(
-        protocol=protocol, task_id=trial.task, condition_id=trial.condition, seed=seed,
+        protocol=protocol,
+        task_id=trial.task,
+        condition_id=trial.condition,
+        seed=seed,
         practice=trial.practice,
         time_limit_s=protocol.familiarisation_max_s if trial.practice else None,
-        end_at_goal=not trial.practice, names=names,
+        end_at_goal=not trial.practice,
+        names=names,
     )
 
 
@@ -53,8 +58,10 @@ def recording_path(folder: Path, code: str, trial: Trial) -> Path:
     kind = "practice" if trial.practice else trial.task
     # Every part is validated (the participant id at enrolment and by the session lock,
     # the condition and task ids by the protocol's schema); inside() checks the result.
-    name = (f"{code}_s{trial.session_id}_p{trial.position:02d}_{trial.condition}_"
-            f"{kind}_t{trial.id}_a{trial.attempt}.mcap")
+    name = (
+        f"{code}_s{trial.session_id}_p{trial.position:02d}_{trial.condition}_"
+        f"{kind}_t{trial.id}_a{trial.attempt}.mcap"
+    )
     return inside(folder, "recordings", name)
 
 

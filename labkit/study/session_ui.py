@@ -45,8 +45,9 @@ class AbortChoice:
 
     def __post_init__(self) -> None:
         if self.action not in ("retry", "skip", "end"):
-            raise StudyError(f"after an abort the choice is retry, skip or end; "
-                             f"got {self.action!r}")
+            raise StudyError(
+                f"after an abort the choice is retry, skip or end; got {self.action!r}"
+            )
         if self.action == "skip" and not self.reason.strip():
             raise StudyError("skipping a trial needs a reason (it is recorded as a deviation)")
 
@@ -54,8 +55,9 @@ class AbortChoice:
 class SessionUI(Protocol):
     """The experimenter's side of a session."""
 
-    def session_started(self, code: str, order: list[str], resumed: bool,
-                        trials: list[Trial]) -> None:
+    def session_started(
+        self, code: str, order: list[str], resumed: bool, trials: list[Trial]
+    ) -> None:
         """Show the participant, their condition order and the plan."""
         ...
 
@@ -79,8 +81,9 @@ class SessionUI(Protocol):
         """The trial aborted (``trial.end_reason``): retry it, skip it with a reason, or end."""
         ...
 
-    def watch_trial(self, trial: Trial,
-                    loop: TrialLoop) -> contextlib.AbstractContextManager[object]:
+    def watch_trial(
+        self, trial: Trial, loop: TrialLoop
+    ) -> contextlib.AbstractContextManager[object]:
         """Show progress while ``loop`` runs, and let the experimenter end it (``loop.stop``)."""
         ...
 
@@ -88,9 +91,16 @@ class SessionUI(Protocol):
         """Show how the trial ended."""
         ...
 
-    def ask_answer(self, item: Item, points: int, condition_name: str, *,
-                   position: tuple[int, int], can_decline: bool = False,
-                   previous: str | None = None) -> int | str | None:
+    def ask_answer(
+        self,
+        item: Item,
+        points: int,
+        condition_name: str,
+        *,
+        position: tuple[int, int],
+        can_decline: bool = False,
+        previous: str | None = None,
+    ) -> int | str | None:
         """One questionnaire answer (item ``k`` of ``n`` = ``position``): an integer in
         1..``points``, ``None`` for "prefer not to answer" (only when ``can_decline``), or
         :data:`BACK` to correct the previous item's answer first. ``previous`` is the answer
@@ -109,8 +119,9 @@ class SessionUI(Protocol):
 class QuietUI:
     """A :class:`SessionUI` that confirms everything and shows nothing (the demo's workers)."""
 
-    def session_started(self, code: str, order: list[str], resumed: bool,
-                        trials: list[Trial]) -> None:
+    def session_started(
+        self, code: str, order: list[str], resumed: bool, trials: list[Trial]
+    ) -> None:
         """Nothing to show."""
 
     def trial_recovered(self, trial: Trial, detail: str) -> None:
@@ -130,17 +141,25 @@ class QuietUI:
         """Always run it again (a dry run's reruns)."""
         return AbortChoice("retry")
 
-    def watch_trial(self, trial: Trial,
-                    loop: TrialLoop) -> contextlib.AbstractContextManager[object]:
+    def watch_trial(
+        self, trial: Trial, loop: TrialLoop
+    ) -> contextlib.AbstractContextManager[object]:
         """No display."""
         return contextlib.nullcontext()
 
     def trial_finished(self, trial: Trial, result: TrialResult) -> None:
         """Nothing to show."""
 
-    def ask_answer(self, item: Item, points: int, condition_name: str, *,
-                   position: tuple[int, int], can_decline: bool = False,
-                   previous: str | None = None) -> int | str | None:
+    def ask_answer(
+        self,
+        item: Item,
+        points: int,
+        condition_name: str,
+        *,
+        position: tuple[int, int],
+        can_decline: bool = False,
+        previous: str | None = None,
+    ) -> int | str | None:
         """A quiet UI has nobody to ask."""
         raise StudyError("QuietUI cannot ask a person; run with --participant sim")
 

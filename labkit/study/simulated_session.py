@@ -124,8 +124,14 @@ def run_simulated_session(
     -------
     SimulatedSession
     """
-    options = SessionOptions(participant="sim", clock="virtual", yes=True,
-                             familiarisation=familiarisation, seed=seed, simulated=simulated)
+    options = SessionOptions(
+        participant="sim",
+        clock="virtual",
+        yes=True,
+        familiarisation=familiarisation,
+        seed=seed,
+        simulated=simulated,
+    )
     session = SimulatedSession(code, list(order))
     plan = plan_session(protocol, list(order), familiarisation=familiarisation)
     clock = VirtualClock()
@@ -137,8 +143,14 @@ def run_simulated_session(
             spec = session_trial_spec(protocol, planned, seed=seed, names=(code, position, 1))
             recorder = recorder_for(position, planned)
             try:
-                loop = TrialLoop(spec, devices.for_trial(clock, planned.condition), recorder,
-                                 clock, realtime=False, fast_path=fast_path)
+                loop = TrialLoop(
+                    spec,
+                    devices.for_trial(clock, planned.condition),
+                    recorder,
+                    clock,
+                    realtime=False,
+                    fast_path=fast_path,
+                )
                 if autonomy is not None:
                     loop.autonomy_factory = autonomy
                 result = loop.run()
@@ -147,14 +159,24 @@ def run_simulated_session(
                 if close is not None:
                     close()
             if result.aborted:
-                raise StudyError(f"simulated trial {position} ({planned.task} in "
-                                 f"{planned.condition}) of {code} aborted: {result.end_reason}: "
-                                 f"{result.detail}")
-            session.trials.append(SessionTrial(position, planned.block, planned.condition,
-                                               planned.task, planned.practice, result))
+                raise StudyError(
+                    f"simulated trial {position} ({planned.task} in "
+                    f"{planned.condition}) of {code} aborted: {result.end_reason}: "
+                    f"{result.detail}"
+                )
+            session.trials.append(
+                SessionTrial(
+                    position,
+                    planned.block,
+                    planned.condition,
+                    planned.task,
+                    planned.practice,
+                    result,
+                )
+            )
             last_of_block = position + 1 == len(plan) or plan[position + 1].block != planned.block
             if last_of_block:
                 session.answers[planned.condition] = simulated_answers(
-                    protocol, respondent, planned.condition)
+                    protocol, respondent, planned.condition
+                )
     return session
-

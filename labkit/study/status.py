@@ -71,17 +71,21 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
     apart = f" ({left} withdrawn or excluded not counted)" if left else ""
     balanced = _whole_cycles(counted, conditions, scheme)
     if balanced:
-        note = (f"{len(counted)} participants complete whole cycles of the {scheme} design"
-                f"{apart}")
+        note = f"{len(counted)} participants complete whole cycles of the {scheme} design{apart}"
     elif scheme == "random":
         note = "random orders are not balanced by construction"
     else:
         cycle = cycle_length(len(conditions), scheme)
         missing = cycle - len(counted) % cycle if len(counted) % cycle else 0
-        more = (f"enrol {missing} more for a balanced study" if missing else
-                "their orders are not whole cycles (refill the withdrawn orders)")
-        note = (f"{len(counted)} counted participant(s){apart} do not complete whole cycles of "
-                f"the {scheme} design's {cycle} orders: {more}")
+        more = (
+            f"enrol {missing} more for a balanced study"
+            if missing
+            else "their orders are not whole cycles (refill the withdrawn orders)"
+        )
+        note = (
+            f"{len(counted)} counted participant(s){apart} do not complete whole cycles of "
+            f"the {scheme} design's {cycle} orders: {more}"
+        )
     codes = {p.id: p.code for p in participants}
     rows = []
     for participant in participants:
@@ -104,14 +108,16 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
             }
             for t in rows_of
         ]
-        rows.append({
-            "id": participant.code,
-            "status": participant.status.value,
-            "status_reason": participant.status_reason,
-            "consent": bool(participant.consent),
-            "order": list(participant.condition_order),
-            "replaces": codes.get(participant.replaces_id) if participant.replaces_id else None,
-            "counted": participant.status is ParticipantStatus.ACTIVE,
-            "trials": trials,
-        })
+        rows.append(
+            {
+                "id": participant.code,
+                "status": participant.status.value,
+                "status_reason": participant.status_reason,
+                "consent": bool(participant.consent),
+                "order": list(participant.condition_order),
+                "replaces": codes.get(participant.replaces_id) if participant.replaces_id else None,
+                "counted": participant.status is ParticipantStatus.ACTIVE,
+                "trials": trials,
+            }
+        )
     return {"balanced": balanced, "balance_note": note, "participants": rows}

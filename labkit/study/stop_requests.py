@@ -51,8 +51,9 @@ class StopRequests:
         self._state = threading.Lock()
         self._loop: TrialLoop | None = None
         self._waiting = False
-        self._main = (threading.get_ident()
-                      if threading.current_thread() is threading.main_thread() else None)
+        self._main = (
+            threading.get_ident() if threading.current_thread() is threading.main_thread() else None
+        )
         if self._main is not None and signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
             # A process started in the background (nohup, `cmd &` in a script, a CI job)
             # inherits SIGINT ignored, and then a withdrawal could not interrupt a question
@@ -111,7 +112,8 @@ class StopRequests:
         """The error that ends a stopped session."""
         return SessionStoppedError(
             f"the session of {self._code!r} was stopped: {self.reason}; its running "
-            f"trial is kept as aborted and nothing more was recorded")
+            f"trial is kept as aborted and nothing more was recorded"
+        )
 
     def check(self) -> None:
         """Raise :class:`SessionStoppedError` once a stop was requested."""
@@ -127,7 +129,9 @@ class StopRequests:
             return SessionInterruptedError(
                 f"Interrupted (Ctrl-C) during {self.running}: the robot was stopped, the trial "
                 f"is marked aborted (interrupted) and its file kept. {resume}; it offers that "
-                "trial again.")
+                "trial again."
+            )
         return SessionInterruptedError(
             f"Interrupted (Ctrl-C) while {self.doing}: no trial was running and nothing "
-            f"recorded was lost. {resume}.")
+            f"recorded was lost. {resume}."
+        )

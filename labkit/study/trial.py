@@ -40,13 +40,21 @@ __all__ = [
 #: three come with a :class:`StopRequest` from another command (a withdrawal, an exclusion,
 #: any other request to stop the session).
 END_REASONS = (
-    "goal_reached", "time_limit", "experimenter", "stop_button", "joystick_lost",
-    "deadline_missed", "withdrawn", "excluded", "interrupted",
+    "goal_reached",
+    "time_limit",
+    "experimenter",
+    "stop_button",
+    "joystick_lost",
+    "deadline_missed",
+    "withdrawn",
+    "excluded",
+    "interrupted",
 )
 #: The end reasons the ledger marks as an aborted trial: the protocol says the stop button
 #: aborts the trial (the robot stops; the trial is run again).
-ABORTS = frozenset({"stop_button", "joystick_lost", "deadline_missed", "withdrawn", "excluded",
-                    "interrupted"})
+ABORTS = frozenset(
+    {"stop_button", "joystick_lost", "deadline_missed", "withdrawn", "excluded", "interrupted"}
+)
 
 
 class TrialError(StudyError):

@@ -45,28 +45,47 @@ class TrialAttempts:
         Added to every trial's start event (the session's timing check).
     """
 
-    def __init__(self, ctx: SessionContext, stops: StopRequests, reserve: DiskReserve,
-                 start_data: dict[str, object]) -> None:
+    def __init__(
+        self,
+        ctx: SessionContext,
+        stops: StopRequests,
+        reserve: DiskReserve,
+        start_data: dict[str, object],
+    ) -> None:
         self.ctx = ctx
         self.stops = stops
         self.reserve = reserve
         self.start_data = start_data
 
-    def run(self, trial: Trial, seed: int, clock: Clock, devices: SessionDevices,
-            outcome: SessionOutcome) -> None:
+    def run(
+        self,
+        trial: Trial,
+        seed: int,
+        clock: Clock,
+        devices: SessionDevices,
+        outcome: SessionOutcome,
+    ) -> None:
         """Run attempt ``trial`` and record how it ended (see the module doc)."""
         ctx, options = self.ctx, self.ctx.options
         path = recording_path(ctx.ledger.folder, ctx.code, trial)
         metadata = {
-            "study": ctx.study_name, "participant": ctx.code, "session": trial.session_id,
-            "condition": trial.condition, "task": trial.task, "trial": trial.id,
-            "protocol_sha256": ctx.protocol.sha256, "seed": seed,
-            "attempt": trial.attempt, "practice": trial.practice,
-            "clock": options.clock_kind, "robot": options.robot,
+            "study": ctx.study_name,
+            "participant": ctx.code,
+            "session": trial.session_id,
+            "condition": trial.condition,
+            "task": trial.task,
+            "trial": trial.id,
+            "protocol_sha256": ctx.protocol.sha256,
+            "seed": seed,
+            "attempt": trial.attempt,
+            "practice": trial.practice,
+            "clock": options.clock_kind,
+            "robot": options.robot,
             "wristband": options.wristband,
         }
-        spec = session_trial_spec(ctx.protocol, trial, seed=seed,
-                                  names=(ctx.code, trial.position, trial.attempt))
+        spec = session_trial_spec(
+            ctx.protocol, trial, seed=seed, names=(ctx.code, trial.position, trial.attempt)
+        )
         self.stops.check()
         ctx.ledger.trial_running(trial.id, path, nominal_rate_hz=ctx.protocol.control_rate_hz)
         recorder = TrialRecorder(path, metadata=metadata)
@@ -75,10 +94,15 @@ class TrialAttempts:
         if live is not None:
             live.begin_trial(recorder.write, clock.now_ns)
             sink = live.tap(recorder)
-        loop = TrialLoop(spec, devices.for_trial(clock, trial.condition), sink, clock,
-                         realtime=options.realtime,
-                         deadline_rule=DeadlineRule.from_timing(ctx.protocol.timing),
-                         start_data=self.start_data)
+        loop = TrialLoop(
+            spec,
+            devices.for_trial(clock, trial.condition),
+            sink,
+            clock,
+            realtime=options.realtime,
+            deadline_rule=DeadlineRule.from_timing(ctx.protocol.timing),
+            start_data=self.start_data,
+        )
         try:
             try:
                 with self.stops.running_trial(loop), ctx.ui.watch_trial(trial, loop):
@@ -99,8 +123,9 @@ class TrialAttempts:
             # it as aborted (its file is complete and kept), then stop.
             self.reserve.release()
             with contextlib.suppress(TrialStateError):
-                ctx.ledger.trial_aborted(trial.id, f"error: {error}", end_reason=EndReason.ERROR,
-                                         summary=summary)
+                ctx.ledger.trial_aborted(
+                    trial.id, f"error: {error}", end_reason=EndReason.ERROR, summary=summary
+                )
             raise
 
     def _abort_failed(self, trial: Trial, recorder: TrialRecorder, error: BaseException) -> None:
@@ -120,21 +145,33 @@ class TrialAttempts:
         if full and not isinstance(error, DiskFullError):
             raise disk_full_error(ledger.folder, f"recording trial {trial.id}") from error
 
-    def _end_trial(self, trial: Trial, result: TrialResult, summary: RecordingSummary,
-                   outcome: SessionOutcome) -> None:
+    def _end_trial(
+        self, trial: Trial, result: TrialResult, summary: RecordingSummary, outcome: SessionOutcome
+    ) -> None:
         ledger = self.ctx.ledger
         self._record_faults(trial, result)
         if self.stops.reason is not None:
-            ledger.trial_aborted(trial.id, f"session stopped: {self.stops.reason}",
-                                 end_reason=self.stops.end_reason, summary=summary)
+            ledger.trial_aborted(
+                trial.id,
+                f"session stopped: {self.stops.reason}",
+                end_reason=self.stops.end_reason,
+                summary=summary,
+            )
             self.stops.check()
         if result.aborted:
-            ledger.trial_aborted(trial.id, f"{result.end_reason}: {result.detail}",
-                                 end_reason=result.end_reason, summary=summary)
+            ledger.trial_aborted(
+                trial.id,
+                f"{result.end_reason}: {result.detail}",
+                end_reason=result.end_reason,
+                summary=summary,
+            )
             outcome.trials_aborted += 1
         else:
-            metrics = {k: float(v) for k, v in result.metrics.items()
-                       if isinstance(v, int | float) and not isinstance(v, bool)}
+            metrics = {
+                k: float(v)
+                for k, v in result.metrics.items()
+                if isinstance(v, int | float) and not isinstance(v, bool)
+            }
             ledger.trial_complete(trial.id, summary, metrics, end_reason=result.end_reason)
         outcome.trials_run += 1
         self.ctx.ui.trial_finished(trial, result)
@@ -142,15 +179,26 @@ class TrialAttempts:
     def _record_faults(self, trial: Trial, result: TrialResult) -> None:
         ledger = self.ctx.ledger
         if result.end_reason in ("joystick_lost", "deadline_missed", "safety_stop", "error"):
-            ledger.add_fault("controller", result.end_reason, detail=result.detail,
-                             session_id=trial.session_id, trial_id=trial.id,
-                             log_time_ns=result.end_ns)
+            ledger.add_fault(
+                "controller",
+                result.end_reason,
+                detail=result.detail,
+                session_id=trial.session_id,
+                trial_id=trial.id,
+                log_time_ns=result.end_ns,
+            )
         # Faults that did not stop the trial (the wristband's): recorded, and the trial is
         # marked degraded rather than aborted; the robot never stopped for them.
         for device, code, log_time_ns, detail in result.device_faults:
-            ledger.add_fault(device, code, detail=detail or None, severity="warning",
-                             session_id=trial.session_id, trial_id=trial.id,
-                             log_time_ns=log_time_ns)
+            ledger.add_fault(
+                device,
+                code,
+                detail=detail or None,
+                severity="warning",
+                session_id=trial.session_id,
+                trial_id=trial.id,
+                log_time_ns=log_time_ns,
+            )
         if result.device_faults:
             ledger.mark_degraded(trial.id)
 

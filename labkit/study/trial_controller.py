@@ -114,8 +114,15 @@ class TrialController:
     #: :class:`labkit.design.quiet_ticks.QuietTicks`; see :mod:`labkit.study.fast_path`).
     fast_path: FastPathFactory | None = None
 
-    def __init__(self, spec: TrialSpec, devices: TrialDevices, recorder: Recorder, clock: Clock,
-                 *, joystick_timeout_s: float = 10.0) -> None:
+    def __init__(
+        self,
+        spec: TrialSpec,
+        devices: TrialDevices,
+        recorder: Recorder,
+        clock: Clock,
+        *,
+        joystick_timeout_s: float = 10.0,
+    ) -> None:
         protocol = spec.protocol
         try:
             self.task = protocol.task(spec.task_id)
@@ -143,8 +150,9 @@ class TrialController:
         self.detail = ""
 
     # ------------------------------------------------------------------------------ start
-    def start(self, *, period_ns: int, realtime: bool = False,
-              start_data: dict[str, Any] | None = None) -> int:
+    def start(
+        self, *, period_ns: int, realtime: bool = False, start_data: dict[str, Any] | None = None
+    ) -> int:
         """Reset the robot, build the inference, record the start; return the start time (ns).
 
         ``period_ns`` is the runner's tick period; ``realtime`` whether the trial runs under
@@ -158,10 +166,14 @@ class TrialController:
         start_state = robot.reset(Pose.from_rpy(task.start_position, task.start_rpy))
         self.s = task.state_from_pose(start_state.pose.position, start_state.pose.orientation)
         sa = self.sa = self.autonomy_factory(
-            task.goals_at(0.0, self.s), prompts=task.prompt_array, prior=task.prior,
-            **params.shared_autonomy_kwargs())
-        self.mapping = JoystickMapping.from_protocol(protocol.joystick, task.state,
-                                                     params.max_speed)
+            task.goals_at(0.0, self.s),
+            prompts=task.prompt_array,
+            prior=task.prior,
+            **params.shared_autonomy_kwargs(),
+        )
+        self.mapping = JoystickMapping.from_protocol(
+            protocol.joystick, task.state, params.max_speed
+        )
         self._modes = ModeSwitch(self.mapping)
         self._single_mode = len(self.mapping.modes) == 1
         self.start_ns = start_ns = clock.now_ns()
@@ -169,26 +181,53 @@ class TrialController:
         self._period_ns, self._dt_s = period_ns, period_ns / 1e9
         write = self.recorder.write
         ctx = FeedbackContext.for_task(
-            task, protocol.feedback, write=write, clock=clock, targets=lambda: sa.goals,
-            start_ns=start_ns, ar_sink=devices.ar_sink, wristband=devices.wristband,
+            task,
+            protocol.feedback,
+            write=write,
+            clock=clock,
+            targets=lambda: sa.goals,
+            start_ns=start_ns,
+            ar_sink=devices.ar_sink,
+            wristband=devices.wristband,
             screen=devices.gui_screen,
         )
-        self.prompt_log = PromptLog(task.prompt_ids, ctx.prompt_patterns,
-                                    delivered=self.stack.delivers_prompts)
+        self.prompt_log = PromptLog(
+            task.prompt_ids, ctx.prompt_patterns, delivered=self.stack.delivers_prompts
+        )
         self.distractor = make_distractor(spec, devices, protocol, write)
-        source = "simulated" if devices.participant is not None else str(
-            getattr(devices.joystick, "source", "gamepad"))
-        self.messages = TrialMessages(self.recorder, clock, source=source, backend=robot.kind,
-                                      alpha=params.alpha, sigma=params.sigma,
-                                      period_ns=period_ns)
-        self.messages.start(start_ns, {
-            "task": task.id, "condition": self.condition.id,
-            "channels": list(self.condition.channels), "true_goal": task.true_goal,
-            "goal_ids": list(task.goal_ids), "practice": spec.practice,
-            "control_rate_hz": float(protocol.control_rate_hz), "seed": spec.seed,
-            "prior": [float(b) for b in sa.belief], "robot": robot.kind,
-            "input_source": source, "realtime": realtime, **(start_data or {}),
-        }, {"robot": robot, "wristband": devices.wristband, "ar": devices.ar_sink})
+        source = (
+            "simulated"
+            if devices.participant is not None
+            else str(getattr(devices.joystick, "source", "gamepad"))
+        )
+        self.messages = TrialMessages(
+            self.recorder,
+            clock,
+            source=source,
+            backend=robot.kind,
+            alpha=params.alpha,
+            sigma=params.sigma,
+            period_ns=period_ns,
+        )
+        self.messages.start(
+            start_ns,
+            {
+                "task": task.id,
+                "condition": self.condition.id,
+                "channels": list(self.condition.channels),
+                "true_goal": task.true_goal,
+                "goal_ids": list(task.goal_ids),
+                "practice": spec.practice,
+                "control_rate_hz": float(protocol.control_rate_hz),
+                "seed": spec.seed,
+                "prior": [float(b) for b in sa.belief],
+                "robot": robot.kind,
+                "input_source": source,
+                "realtime": realtime,
+                **(start_data or {}),
+            },
+            {"robot": robot, "wristband": devices.wristband, "ar": devices.ar_sink},
+        )
         self._bind()
         # A stop logged before this trial belongs to the trial it ended (whose end or abort
         # event reports it); anything else still pending (a watchdog between trials) is a
@@ -209,18 +248,26 @@ class TrialController:
         task, devices, sa, spec = self.task, self.devices, self.sa, self.spec
         robot = devices.robot
         self.time_limit_s = task.time_limit_s if spec.time_limit_s is None else spec.time_limit_s
-        self._end_at_goal, self._tolerance_sq = spec.end_at_goal, task.tolerance ** 2
+        self._end_at_goal, self._tolerance_sq = spec.end_at_goal, task.tolerance**2
         self._final_target = task.final_target()
         self._moving, self._has_forgetting = task.moving_goals, task.forgetting is not None
         self._goals_at, self._step_sa = task.goals_at, sa.step
-        self._state_from_pose, self._command_from_action = (task.state_from_pose,
-                                                            task.command_from_action)
-        self._robot_state, self._command, self._pop_events = (robot.state, robot.command,
-                                                              robot.pop_events)
+        self._state_from_pose, self._command_from_action = (
+            task.state_from_pose,
+            task.command_from_action,
+        )
+        self._robot_state, self._command, self._pop_events = (
+            robot.state,
+            robot.command,
+            robot.pop_events,
+        )
         self._on_ticks = [c.on_tick for c in self.stack]
         self._participant = devices.participant
-        self._view_of = (ViewBuilder(self.stack, devices, self.distractor)
-                         if devices.participant is not None else None)
+        self._view_of = (
+            ViewBuilder(self.stack, devices, self.distractor)
+            if devices.participant is not None
+            else None
+        )
         self._next_decision_s = -math.inf
         self._action: ParticipantAction  # set at the first tick (the first decision is due)
         self._cursor: tuple[float, float] = (0.5, 0.5)
@@ -236,22 +283,27 @@ class TrialController:
         self._tick_ns: list[int] = []
         self._taught: list[bool] = []
         self._virtual = self.clock.virtual
-        self._keeps_ticks, self._count_critical = (self.messages.keeps_ticks,
-                                                   self.messages.count_critical)
+        self._keeps_ticks, self._count_critical = (
+            self.messages.keeps_ticks,
+            self.messages.count_critical,
+        )
 
     # ---------------------------------------------------------- what a fast path may use
     def setting(self) -> TrialSetting:
         """The started trial's constants a fast path computes with."""
-        return TrialSetting(self._period_ns, self._dt_s, self._tolerance_sq, self._end_at_goal,
-                            self.time_limit_s)
+        return TrialSetting(
+            self._period_ns, self._dt_s, self._tolerance_sq, self._end_at_goal, self.time_limit_s
+        )
 
     def held_input(self) -> HeldInput:
         """What the next tick will act on, unless the participant decides anew at it."""
-        return HeldInput(self._a_h, self._next_decision_s, self._lost_at_s is not None,
-                         self._forgotten)
+        return HeldInput(
+            self._a_h, self._next_decision_s, self._lost_at_s is not None, self._forgotten
+        )
 
-    def account_ticks(self, first_ns: int, taught: list[bool], s: np.ndarray,
-                      critical: int) -> None:
+    def account_ticks(
+        self, first_ns: int, taught: list[bool], s: np.ndarray, critical: int
+    ) -> None:
         """Book ``len(taught)`` ticks run elsewhere from ``first_ns`` on, as :meth:`step` does.
 
         ``taught`` says per tick whether it updated the belief (for the interaction time),
@@ -303,17 +355,33 @@ class TrialController:
         if events:
             safety = messages.safety(events, t_ns)
         if tick.prompt is not None:  # 6. feedback
-            messages.write(PROMPT, t_ns, self.prompt_log.decision(
-                i, tick.prompt, tick.information_gain))
+            messages.write(
+                PROMPT, t_ns, self.prompt_log.decision(i, tick.prompt, tick.information_gain)
+            )
         for on_tick in self._on_ticks:
             on_tick(i, tick, s, t_ns)
         self._tick_ns.append(t_ns)
         self._taught.append(tick.updated)
         if self._keeps_ticks:  # 7. recording
-            messages.tick(TickRecord(
-                i, due_ns, t_ns, None if self._virtual else time.perf_counter_ns() - work_start_ns,
-                reading, self._buttons, a_h, mode, self._lost_at_s is None,
-                s, pose.position, safety, tick, reset, sa.goals if self._moving else None))
+            messages.tick(
+                TickRecord(
+                    i,
+                    due_ns,
+                    t_ns,
+                    None if self._virtual else time.perf_counter_ns() - work_start_ns,
+                    reading,
+                    self._buttons,
+                    a_h,
+                    mode,
+                    self._lost_at_s is None,
+                    s,
+                    pose.position,
+                    safety,
+                    tick,
+                    reset,
+                    sa.goals if self._moving else None,
+                )
+            )
         elif tick.critical:  # a null recorder: no payloads, only the count it keeps
             self._count_critical()
         self.distractor.on_tick(t_ns, self._cursor)  # 8. distractor
@@ -399,10 +467,16 @@ class TrialController:
         with contextlib.suppress(Exception):
             robot = self._robot_at_rest(self.clock.now_ns())
         with contextlib.suppress(Exception):
-            self.recorder.write(TRIAL_EVENTS, self.clock.now_ns(), {
-                "event": "abort", "tick": self.ticks,
-                "detail": f"{type(error).__name__}: {error}"[:500],
-                **({} if robot is None else {"data": {"robot": robot}})})
+            self.recorder.write(
+                TRIAL_EVENTS,
+                self.clock.now_ns(),
+                {
+                    "event": "abort",
+                    "tick": self.ticks,
+                    "detail": f"{type(error).__name__}: {error}"[:500],
+                    **({} if robot is None else {"data": {"robot": robot}}),
+                },
+            )
         with contextlib.suppress(Exception):
             self.stack.stop()
         with contextlib.suppress(Exception):
@@ -420,8 +494,9 @@ class TrialController:
         # Tick times from the first tick, the trial ending at the last one (its end event).
         first_ns = self._tick_ns[0] if self._tick_ns else t_ns
         times_s = (np.array(self._tick_ns, dtype=np.int64) - first_ns) / 1e9
-        interaction_s = interaction_time_s(times_s, np.array(self._taught, dtype=bool),
-                                           end_s=(t_ns - first_ns) / 1e9)
+        interaction_s = interaction_time_s(
+            times_s, np.array(self._taught, dtype=bool), end_s=(t_ns - first_ns) / 1e9
+        )
         efficiency = teaching_efficiency(b_true, interaction_s)
         distance = task.distance_to_true_goal(s)
         metrics: dict[str, float | int | bool | None] = {
@@ -434,15 +509,30 @@ class TrialController:
             "distance_to_goal_m": distance,
         }
         aborted = end_reason in ABORTS
-        self.messages.end(t_ns, max(i - 1, 0), aborted, end_reason, self.detail, i, metrics,
-                          robot=self._robot_at_rest(t_ns))
+        self.messages.end(
+            t_ns,
+            max(i - 1, 0),
+            aborted,
+            end_reason,
+            self.detail,
+            i,
+            metrics,
+            robot=self._robot_at_rest(t_ns),
+        )
         live = self.live
         live.tick, live.t_s = i, (t_ns - self.start_ns) / 1e9
         live.belief, live.distance_m, live.prompts = belief, distance, self.prompt_log.count
         return TrialResult(
-            end_reason=end_reason, aborted=aborted, detail=self.detail, ticks=i,
-            start_ns=self.start_ns, end_ns=t_ns, duration_s=(t_ns - self.start_ns) / 1e9,
-            lateness={}, metrics=metrics, final_belief=belief,
+            end_reason=end_reason,
+            aborted=aborted,
+            detail=self.detail,
+            ticks=i,
+            start_ns=self.start_ns,
+            end_ns=t_ns,
+            duration_s=(t_ns - self.start_ns) / 1e9,
+            lateness={},
+            metrics=metrics,
+            final_belief=belief,
             device_faults=self._device_faults(),
         )
 
@@ -473,5 +563,6 @@ class TrialController:
         band = self.devices.wristband
         if haptic is None or band is None:
             return ()
-        return tuple((band.name, code, t_ns, detail)
-                     for t_ns, code, detail in getattr(haptic, "faults", ()))
+        return tuple(
+            (band.name, code, t_ns, detail) for t_ns, code, detail in getattr(haptic, "faults", ())
+        )

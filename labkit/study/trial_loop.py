@@ -99,8 +99,9 @@ class TrialLoop:
         start_data: dict[str, Any] | None = None,
         fast_path: FastPathFactory | None = None,
     ) -> None:
-        self.controller = TrialController(spec, devices, recorder, clock,
-                                          joystick_timeout_s=joystick_timeout_s)
+        self.controller = TrialController(
+            spec, devices, recorder, clock, joystick_timeout_s=joystick_timeout_s
+        )
         self.controller.fast_path = fast_path
         self.spec, self.devices, self.recorder, self.clock = spec, devices, recorder, clock
         self.stop = stop if stop is not None else StopRequest()
@@ -111,8 +112,9 @@ class TrialLoop:
         #: Whether the trial ran under ``SCHED_FIFO`` (set by :meth:`run`).
         self.realtime_applied = False
         #: The trial's scheduler (per-tick lateness after the run, under the wall clock).
-        self.scheduler = FixedRateScheduler(clock, float(spec.protocol.control_rate_hz),
-                                            rule=deadline_rule)
+        self.scheduler = FixedRateScheduler(
+            clock, float(spec.protocol.control_rate_hz), rule=deadline_rule
+        )
         #: The condition's feedback channels, and the live progress for a display thread.
         self.stack, self.live = self.controller.stack, self.controller.live
 
@@ -150,8 +152,9 @@ class TrialLoop:
         controller, sched, stop = self.controller, self.scheduler, self.stop
         monitor, virtual, perf = sched.monitor, sched.virtual, time.perf_counter_ns
         step = controller.step
-        start_ns = controller.start(period_ns=sched.period_ns, realtime=self.realtime_applied,
-                                    start_data=self.start_data)
+        start_ns = controller.start(
+            period_ns=sched.period_ns, realtime=self.realtime_applied, start_data=self.start_data
+        )
         sched.start(start_ns)
         quiet = controller.quiet
         try:

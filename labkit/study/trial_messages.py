@@ -42,8 +42,11 @@ __all__ = ["SAFETY_OUTCOME", "CriticalTickCounter", "TickRecord", "TrialMessages
 
 #: The ``/robot/state`` safety field after the robot's last safety event of a tick.
 SAFETY_OUTCOME = {
-    "speed_clip": "speed_limited", "workspace_clip": "workspace_limited",
-    "watchdog_stop": "watchdog_stop", "stop": "stopped", "invalid_command": "stopped",
+    "speed_clip": "speed_limited",
+    "workspace_clip": "workspace_limited",
+    "watchdog_stop": "watchdog_stop",
+    "stop": "stopped",
+    "invalid_command": "stopped",
 }
 
 
@@ -114,11 +117,31 @@ class TrialMessages:
         The tick period (a tick whose compute time exceeds it is an ``overrun``).
     """
 
-    __slots__ = ("_alpha", "_backend", "_clock", "_period_ns", "_sigma", "_source", "_virtual",
-                 "count_critical", "keeps_ticks", "write", "write_many")
+    __slots__ = (
+        "_alpha",
+        "_backend",
+        "_clock",
+        "_period_ns",
+        "_sigma",
+        "_source",
+        "_virtual",
+        "count_critical",
+        "keeps_ticks",
+        "write",
+        "write_many",
+    )
 
-    def __init__(self, recorder: Recorder, clock: Clock, *, source: str, backend: str,
-                 alpha: float, sigma: float, period_ns: int) -> None:
+    def __init__(
+        self,
+        recorder: Recorder,
+        clock: Clock,
+        *,
+        source: str,
+        backend: str,
+        alpha: float,
+        sigma: float,
+        period_ns: int,
+    ) -> None:
         self.write = recorder.write
         self.write_many = recorder.write_many
         #: Whether :meth:`tick` is called (see the module docstring); otherwise the
@@ -126,7 +149,8 @@ class TrialMessages:
         counter = recorder if isinstance(recorder, CriticalTickCounter) else None
         self.keeps_ticks = counter is None or counter.tick_messages
         self.count_critical: Callable[..., None] = (
-            _nothing if counter is None else counter.count_critical)
+            _nothing if counter is None else counter.count_critical
+        )
         self._clock = clock
         self._virtual = clock.virtual
         self._source = source
@@ -138,51 +162,107 @@ class TrialMessages:
     def start(self, t_ns: int, data: dict[str, Any], devices: dict[str, Any]) -> None:
         """The clock anchor, the start event (``data``) and each given device's state."""
         clock, write = self._clock, self.write
-        write(CLOCK_ANCHOR, t_ns, {
-            "clock": "virtual" if clock.virtual else "wall", "source": "session",
-            "anchor_utc_ns": clock.anchor_utc_ns,
-            "utc_ns": None if clock.virtual else time.time_ns(),
-            "monotonic_ns": None if clock.virtual else time.monotonic_ns(),
-        })
-        write(TRIAL_EVENTS, t_ns, {
-            "event": "start", "tick": 0, "detail": f"{data['task']} in {data['condition']}",
-            "data": data})
+        write(
+            CLOCK_ANCHOR,
+            t_ns,
+            {
+                "clock": "virtual" if clock.virtual else "wall",
+                "source": "session",
+                "anchor_utc_ns": clock.anchor_utc_ns,
+                "utc_ns": None if clock.virtual else time.time_ns(),
+                "monotonic_ns": None if clock.virtual else time.monotonic_ns(),
+            },
+        )
+        write(
+            TRIAL_EVENTS,
+            t_ns,
+            {
+                "event": "start",
+                "tick": 0,
+                "detail": f"{data['task']} in {data['condition']}",
+                "data": data,
+            },
+        )
         for name, device in devices.items():
             if device is not None:
-                write(DEVICE_STATUS, t_ns, {
-                    "device": name,
-                    "status": "connected" if getattr(device, "connected", True) else
-                    "disconnected"})
+                write(
+                    DEVICE_STATUS,
+                    t_ns,
+                    {
+                        "device": name,
+                        "status": "connected"
+                        if getattr(device, "connected", True)
+                        else "disconnected",
+                    },
+                )
 
     def tick(self, record: TickRecord) -> None:
         """The six per-tick messages of ``record``, in one queue entry."""
-        i, t_ns, due_ns, tick, a_h = (record.index, record.t_ns, record.due_ns, record.tick,
-                                      record.a_h)
+        i, t_ns, due_ns, tick, a_h = (
+            record.index,
+            record.t_ns,
+            record.due_ns,
+            record.tick,
+            record.a_h,
+        )
         belief_msg: dict[str, Any] = {"tick": i, "belief": tick.belief, "updated": tick.updated}
         if record.reset:
             belief_msg["reset"] = True
         if record.targets is not None:
             belief_msg["targets"] = record.targets
-        control: dict[str, Any] = {"tick": i, "scheduled_ns": due_ns, "actual_ns": t_ns,
-                                   "lateness_ns": t_ns - due_ns}
+        control: dict[str, Any] = {
+            "tick": i,
+            "scheduled_ns": due_ns,
+            "actual_ns": t_ns,
+            "lateness_ns": t_ns - due_ns,
+        }
         if record.compute_ns is not None:
             # Wall-clock noise, so only under the wall clock (a virtual run stays reproducible
             # byte for byte); measured up to the hand-off to the recorder.
             control["compute_ns"] = record.compute_ns
             control["overrun"] = record.compute_ns > self._period_ns
-        self.write_many(t_ns, (
-            (CONTROL_TICK, control),
-            (JOYSTICK, {"tick": i, "axes": record.reading.axes, "buttons": record.buttons,
-                        "a_h": a_h, "mode": record.mode, "source": self._source,
-                        "connected": record.connected}),
-            (ROBOT_STATE, {"tick": i, "state": record.s, "position_m": record.position,
-                           "safety": record.safety, "backend": self._backend}),
-            (BELIEF, belief_msg),
-            (ASSISTANCE, {"tick": i, "a_h": a_h, "a_r": tick.a_r, "a": tick.a,
-                          "alpha": self._alpha}),
-            (CRITICALITY, {"tick": i, "C": tick.criticality, "sigma": self._sigma,
-                           "critical": tick.critical}),
-        ))
+        self.write_many(
+            t_ns,
+            (
+                (CONTROL_TICK, control),
+                (
+                    JOYSTICK,
+                    {
+                        "tick": i,
+                        "axes": record.reading.axes,
+                        "buttons": record.buttons,
+                        "a_h": a_h,
+                        "mode": record.mode,
+                        "source": self._source,
+                        "connected": record.connected,
+                    },
+                ),
+                (
+                    ROBOT_STATE,
+                    {
+                        "tick": i,
+                        "state": record.s,
+                        "position_m": record.position,
+                        "safety": record.safety,
+                        "backend": self._backend,
+                    },
+                ),
+                (BELIEF, belief_msg),
+                (
+                    ASSISTANCE,
+                    {"tick": i, "a_h": a_h, "a_r": tick.a_r, "a": tick.a, "alpha": self._alpha},
+                ),
+                (
+                    CRITICALITY,
+                    {
+                        "tick": i,
+                        "C": tick.criticality,
+                        "sigma": self._sigma,
+                        "critical": tick.critical,
+                    },
+                ),
+            ),
+        )
 
     def event(self, t_ns: int, event: str, i: int, detail: str) -> None:
         """A ``/trial/events`` message (``forgetting``, ``pause``, ``resume``...)."""
@@ -190,10 +270,21 @@ class TrialMessages:
 
     def joystick_lost(self, t_ns: int, i: int) -> None:
         """The joystick went away: a fault and the pause."""
-        self.write(DEVICE_STATUS, t_ns, {
-            "device": "joystick", "status": "disconnected",
-            "faults": [{"code": "unplugged", "severity": "error",
-                        "detail": "joystick lost mid-trial; robot stopped"}]})
+        self.write(
+            DEVICE_STATUS,
+            t_ns,
+            {
+                "device": "joystick",
+                "status": "disconnected",
+                "faults": [
+                    {
+                        "code": "unplugged",
+                        "severity": "error",
+                        "detail": "joystick lost mid-trial; robot stopped",
+                    }
+                ],
+            },
+        )
         self.event(t_ns, "pause", i, "joystick disconnected")
 
     def joystick_back(self, t_ns: int, i: int) -> None:
@@ -203,25 +294,59 @@ class TrialMessages:
 
     def safety(self, events: list[Any], t_ns: int) -> str:
         """The robot's safety events of a tick as a fault; returns the tick's safety field."""
-        faults = [{"code": e.kind, "detail": e.detail,
-                   "severity": "error" if e.kind == "watchdog_stop" else "warning"}
-                  for e in events]
+        faults = [
+            {
+                "code": e.kind,
+                "detail": e.detail,
+                "severity": "error" if e.kind == "watchdog_stop" else "warning",
+            }
+            for e in events
+        ]
         fault = any(e.kind == "watchdog_stop" for e in events)
-        self.write(DEVICE_STATUS, t_ns, {
-            "device": "robot", "status": "fault" if fault else "degraded", "faults": faults})
+        self.write(
+            DEVICE_STATUS,
+            t_ns,
+            {"device": "robot", "status": "fault" if fault else "degraded", "faults": faults},
+        )
         return SAFETY_OUTCOME.get(events[-1].kind, "ok")
 
     def deadline_missed(self, t_ns: int, reason: str) -> None:
         """The controller missed its deadlines persistently (the robot was stopped)."""
-        self.write(DEVICE_STATUS, t_ns, {
-            "device": "controller", "status": "fault",
-            "faults": [{"code": "deadline_missed", "severity": "error", "detail": reason}]})
+        self.write(
+            DEVICE_STATUS,
+            t_ns,
+            {
+                "device": "controller",
+                "status": "fault",
+                "faults": [{"code": "deadline_missed", "severity": "error", "detail": reason}],
+            },
+        )
 
-    def end(self, t_ns: int, i: int, aborted: bool, end_reason: str, detail: str,
-            ticks: int, metrics: dict[str, Any], *, robot: dict[str, Any] | None = None) -> None:
+    def end(
+        self,
+        t_ns: int,
+        i: int,
+        aborted: bool,
+        end_reason: str,
+        detail: str,
+        ticks: int,
+        metrics: dict[str, Any],
+        *,
+        robot: dict[str, Any] | None = None,
+    ) -> None:
         """The trial's end (or abort) event with its quick measures and the robot's stop."""
-        self.write(TRIAL_EVENTS, t_ns, {
-            "event": "abort" if aborted else "end", "tick": i,
-            "detail": end_reason + (f": {detail}" if detail else ""),
-            "data": {"end_reason": end_reason, "ticks": ticks, **metrics,
-                     **({} if robot is None else {"robot": robot})}})
+        self.write(
+            TRIAL_EVENTS,
+            t_ns,
+            {
+                "event": "abort" if aborted else "end",
+                "tick": i,
+                "detail": end_reason + (f": {detail}" if detail else ""),
+                "data": {
+                    "end_reason": end_reason,
+                    "ticks": ticks,
+                    **metrics,
+                    **({} if robot is None else {"robot": robot}),
+                },
+            },
+        )

@@ -21,8 +21,9 @@ class ViewBuilder:
     driver.
     """
 
-    def __init__(self, stack: FeedbackStack, devices: TrialDevices,
-                 distractor: DistractorDriver) -> None:
+    def __init__(
+        self, stack: FeedbackStack, devices: TrialDevices, distractor: DistractorDriver
+    ) -> None:
         ar, gui, haptic = stack.get("ar"), stack.get("gui"), stack.get("haptic")
         self._ar = ar if isinstance(ar, ARChannel) else None
         self._gui = gui if isinstance(gui, GuiChannel) else None
@@ -34,12 +35,16 @@ class ViewBuilder:
     def __call__(self, s: np.ndarray, goals: np.ndarray) -> ParticipantView:
         ar_belief = None
         if self._ar is not None:
-            shown = (self._headset.seen_belief() if self._headset is not None
-                     else self._ar.shown_belief)
+            shown = (
+                self._headset.seen_belief() if self._headset is not None else self._ar.shown_belief
+            )
             ar_belief = None if shown is None else np.asarray(shown)
         return ParticipantView(
-            s, goals, ar_belief,
+            s,
+            goals,
+            ar_belief,
             self._gui.view if self._gui is not None else None,
             self._haptic.last_cue if self._haptic is not None else None,
-            self._distractor.target_xy, self._distractor.radius,
+            self._distractor.target_xy,
+            self._distractor.radius,
         )

@@ -28,26 +28,66 @@ SLEEP = pd.DataFrame(
     {
         "ID": [str(i) for i in range(1, 11)] * 2,
         "group": ["1"] * 10 + ["2"] * 10,
-        "extra": [0.7, -1.6, -0.2, -1.2, -0.1, 3.4, 3.7, 0.8, 0.0, 2.0,
-                  1.9, 0.8, 1.1, 0.1, -0.1, 4.4, 5.5, 1.6, 4.6, 3.4],
+        "extra": [
+            0.7,
+            -1.6,
+            -0.2,
+            -1.2,
+            -0.1,
+            3.4,
+            3.7,
+            0.8,
+            0.0,
+            2.0,
+            1.9,
+            0.8,
+            1.1,
+            0.1,
+            -0.1,
+            4.4,
+            5.5,
+            1.6,
+            4.6,
+            3.4,
+        ],
     }
 )
 
 # R: example(friedman.test), RoundingTimes (Hollander & Wolfe 1973, p. 140): 22 players,
 # three methods of rounding first base.
 ROUNDING = np.array(
-    [[5.40, 5.50, 5.55], [5.85, 5.70, 5.75], [5.20, 5.60, 5.50], [5.55, 5.50, 5.40],
-     [5.90, 5.85, 5.70], [5.45, 5.55, 5.60], [5.40, 5.40, 5.35], [5.45, 5.50, 5.35],
-     [5.25, 5.15, 5.00], [5.85, 5.80, 5.70], [5.25, 5.20, 5.10], [5.65, 5.55, 5.45],
-     [5.60, 5.35, 5.45], [5.05, 5.00, 4.95], [5.50, 5.50, 5.40], [5.45, 5.55, 5.50],
-     [5.55, 5.55, 5.35], [5.45, 5.50, 5.55], [5.50, 5.45, 5.25], [5.65, 5.60, 5.40],
-     [5.70, 5.65, 5.55], [6.30, 6.30, 6.25]]
+    [
+        [5.40, 5.50, 5.55],
+        [5.85, 5.70, 5.75],
+        [5.20, 5.60, 5.50],
+        [5.55, 5.50, 5.40],
+        [5.90, 5.85, 5.70],
+        [5.45, 5.55, 5.60],
+        [5.40, 5.40, 5.35],
+        [5.45, 5.50, 5.35],
+        [5.25, 5.15, 5.00],
+        [5.85, 5.80, 5.70],
+        [5.25, 5.20, 5.10],
+        [5.65, 5.55, 5.45],
+        [5.60, 5.35, 5.45],
+        [5.05, 5.00, 4.95],
+        [5.50, 5.50, 5.40],
+        [5.45, 5.55, 5.50],
+        [5.55, 5.55, 5.35],
+        [5.45, 5.50, 5.55],
+        [5.50, 5.45, 5.25],
+        [5.65, 5.60, 5.40],
+        [5.70, 5.65, 5.55],
+        [6.30, 6.30, 6.25],
+    ]
 )
 
 
 def _long(wide: pd.DataFrame, within: str = "level", dv: str = "y") -> pd.DataFrame:
-    return wide.rename_axis("subject").reset_index().melt(
-        id_vars="subject", var_name=within, value_name=dv
+    return (
+        wide.rename_axis("subject")
+        .reset_index()
+        .melt(id_vars="subject", var_name=within, value_name=dv)
     )
 
 
@@ -57,8 +97,21 @@ def test_rm_anova_matches_spss_with_both_corrections() -> None:
     table = rm_anova(_long(BUSHTUCKER), dv="y", within="level", subject="subject")
     row = table.iloc[0]
     assert list(table.columns) == [
-        "Source", "F", "ddof1", "ddof2", "p_unc", "np2", "ng2", "W_mauchly", "p_mauchly",
-        "eps_gg", "p_gg", "eps_hf", "p_hf", "n", "n_dropped",
+        "Source",
+        "F",
+        "ddof1",
+        "ddof2",
+        "p_unc",
+        "np2",
+        "ng2",
+        "W_mauchly",
+        "p_mauchly",
+        "eps_gg",
+        "p_gg",
+        "eps_hf",
+        "p_hf",
+        "n",
+        "n_dropped",
     ]
     assert (row.ddof1, row.ddof2, row.n, row.n_dropped) == (3, 21, 8, 0)
     assert row["F"] == pytest.approx(3.79, abs=0.005)
@@ -134,7 +187,8 @@ def test_posthoc_order_and_holm_bonferroni() -> None:
     order = ["witchetty_grub", "fish_eye", "kangaroo_testicle", "stick_insect"]
     holm = posthoc(data, dv="y", within="level", subject="subject", order=order)
     assert list(zip(holm.A, holm.B, strict=True))[:3] == [
-        ("witchetty_grub", "fish_eye"), ("witchetty_grub", "kangaroo_testicle"),
+        ("witchetty_grub", "fish_eye"),
+        ("witchetty_grub", "kangaroo_testicle"),
         ("witchetty_grub", "stick_insect"),
     ]
     p = holm.p_unc.to_numpy()

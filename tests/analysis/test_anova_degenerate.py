@@ -11,8 +11,13 @@ from analysis.anova import rm_anova
 
 
 def _long(values: list[list[float]]) -> pd.DataFrame:
-    return pd.DataFrame([{"s": i, "c": c, "v": v} for i, row in enumerate(values)
-                         for c, v in zip("abc", row, strict=True)])
+    return pd.DataFrame(
+        [
+            {"s": i, "c": c, "v": v}
+            for i, row in enumerate(values)
+            for c, v in zip("abc", row, strict=True)
+        ]
+    )
 
 
 def test_constant_data_has_no_test() -> None:

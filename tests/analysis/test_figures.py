@@ -25,8 +25,11 @@ from analysis.figures import (
 ORDER = ["gui", "haptic", "ar", "ar_haptic"]
 NAMES = {"gui": "GUI", "haptic": "Haptic", "ar": "AR", "ar_haptic": "AR+Haptic"}
 MEASURES = ["interaction_time_s", "teaching_efficiency", "final_belief_true_goal"]
-UNITS = {"interaction_time_s": "s", "teaching_efficiency": "1/s",
-         "final_belief_true_goal": "probability"}
+UNITS = {
+    "interaction_time_s": "s",
+    "teaching_efficiency": "1/s",
+    "final_belief_true_goal": "probability",
+}
 
 
 def _study(seed: int = 3) -> pd.DataFrame:
@@ -48,14 +51,22 @@ def _study(seed: int = 3) -> pd.DataFrame:
 def _scores(seed: int = 4) -> pd.DataFrame:
     rng = np.random.default_rng(seed)
     shift = {"gui": 3.0, "haptic": 4.0, "ar": 5.0, "ar_haptic": 6.2}
-    return pd.DataFrame([(p, c, s, float(np.clip(shift[c] + rng.normal(0, 0.3), 1, 7)))
-                         for p in range(10) for c in ORDER for s in ("intent", "prefer")],
-                        columns=["participant", "condition", "scale", "score"])
+    return pd.DataFrame(
+        [
+            (p, c, s, float(np.clip(shift[c] + rng.normal(0, 0.3), 1, 7)))
+            for p in range(10)
+            for c in ORDER
+            for s in ("intent", "prefer")
+        ],
+        columns=["participant", "condition", "scale", "score"],
+    )
 
 
 def _pairs(data: pd.DataFrame, key: str, value: str) -> dict[str, pd.DataFrame]:
-    return {m: posthoc(g, dv=value, within="condition", subject="participant", order=ORDER)
-            for m, g in data.groupby(key)}
+    return {
+        m: posthoc(g, dv=value, within="condition", subject="participant", order=ORDER)
+        for m, g in data.groupby(key)
+    }
 
 
 def _legend_texts(figure) -> list[str]:
@@ -72,16 +83,17 @@ def _no_overlap(figure) -> None:
         for _, box in boxes:
             assert box.y0 >= top - 0.5, "a bracket dips into the bars"
         for (a, box_a), (b, box_b) in itertools.combinations(boxes, 2):
-            if a.get_gid() == b.get_gid() and hasattr(a, "get_text") and hasattr(b,
-                                                                                 "get_text"):
+            if a.get_gid() == b.get_gid() and hasattr(a, "get_text") and hasattr(b, "get_text"):
                 assert not box_a.overlaps(box_b), "two stars overlap"
             if hasattr(a, "get_text") != hasattr(b, "get_text"):
                 text, line = (a, b) if hasattr(a, "get_text") else (b, a)
                 text_box = text.get_window_extent(renderer)
                 line_box = line.get_window_extent(renderer)
                 # a star may rest on its own bracket, never on another one
-                same = abs(text.get_position()[0] - np.mean(line.get_xdata())) < 1e-9 and abs(
-                    line_box.y1 - text_box.y0) < 3
+                same = (
+                    abs(text.get_position()[0] - np.mean(line.get_xdata())) < 1e-9
+                    and abs(line_box.y1 - text_box.y0) < 3
+                )
                 if not same:
                     assert not text_box.overlaps(line_box), "stars cross another bracket"
 
@@ -90,13 +102,23 @@ def _no_overlap(figure) -> None:
 def test_objective_figure_axes_units_order_legend_and_brackets(tmp_path, artifacts_dir) -> None:
     data = _study()
     tables = _pairs(data, "measure", "value")
-    labels = {"interaction_time_s": "Interaction time (s)",
-              "teaching_efficiency": "Teaching efficiency (1/s)",
-              "final_belief_true_goal": "Final belief in the true goal (probability)"}
-    figure = objective_figure(data, measures=MEASURES, order=ORDER, posthoc=tables,
-                              condition_names=NAMES, labels=labels, units=UNITS,
-                              significance=0.05, title="SIMULATED DATA: objective measures",
-                              posthoc_label="paired t-tests, Holm-corrected p")
+    labels = {
+        "interaction_time_s": "Interaction time (s)",
+        "teaching_efficiency": "Teaching efficiency (1/s)",
+        "final_belief_true_goal": "Final belief in the true goal (probability)",
+    }
+    figure = objective_figure(
+        data,
+        measures=MEASURES,
+        order=ORDER,
+        posthoc=tables,
+        condition_names=NAMES,
+        labels=labels,
+        units=UNITS,
+        significance=0.05,
+        title="SIMULATED DATA: objective measures",
+        posthoc_label="paired t-tests, Holm-corrected p",
+    )
     figure.canvas.draw()
     assert figure.get_suptitle().startswith("SIMULATED DATA")
     for ax, measure in zip(figure.axes, MEASURES, strict=True):
@@ -128,11 +150,23 @@ def test_objective_figure_axes_units_order_legend_and_brackets(tmp_path, artifac
 def test_subjective_figure_on_the_answer_scale_with_brackets(artifacts_dir) -> None:
     scores = _scores()
     tables = _pairs(scores, "scale", "score")
-    reference = pd.DataFrame({"scale": "prefer", "condition": ORDER,
-                              "mean": [4.9, 5.6, 4.7, 6.7], "sd": [1.6, 1.35, 1.49, 0.48]})
-    figure = subjective_figure(scores, scales=["intent", "prefer"], order=ORDER,
-                               posthoc=tables, reference=reference, condition_names=NAMES,
-                               posthoc_label="paired t-tests, Holm-corrected p")
+    reference = pd.DataFrame(
+        {
+            "scale": "prefer",
+            "condition": ORDER,
+            "mean": [4.9, 5.6, 4.7, 6.7],
+            "sd": [1.6, 1.35, 1.49, 0.48],
+        }
+    )
+    figure = subjective_figure(
+        scores,
+        scales=["intent", "prefer"],
+        order=ORDER,
+        posthoc=tables,
+        reference=reference,
+        condition_names=NAMES,
+        posthoc_label="paired t-tests, Holm-corrected p",
+    )
     figure.canvas.draw()
     ax = figure.axes[0]
     assert ax.get_ylim() == (1, 7)
@@ -155,11 +189,18 @@ def test_subjective_figure_on_the_answer_scale_with_brackets(artifacts_dir) -> N
 
 
 def test_published_only_figure_labels_the_sds_as_published() -> None:
-    reference = pd.DataFrame({"scale": "prefer", "condition": ORDER,
-                              "mean": [4.9, 5.6, 4.7, 6.7], "sd": [1.6, 1.35, 1.49, 0.48]})
+    reference = pd.DataFrame(
+        {
+            "scale": "prefer",
+            "condition": ORDER,
+            "mean": [4.9, 5.6, 4.7, 6.7],
+            "sd": [1.6, 1.35, 1.49, 0.48],
+        }
+    )
     empty = pd.DataFrame(columns=["participant", "condition", "scale", "score"])
-    figure = subjective_figure(empty, scales=["prefer"], order=ORDER, reference=reference,
-                               condition_names=NAMES)
+    figure = subjective_figure(
+        empty, scales=["prefer"], order=ORDER, reference=reference, condition_names=NAMES
+    )
     legend = _legend_texts(figure)
     assert legend[:4] == [f"{NAMES[c]} (published)" for c in ORDER]
     assert "error bars: ±1 SD as published (not recomputed)" in legend

@@ -103,9 +103,7 @@ def test_alpha_rejects_too_few_items_or_rows() -> None:
 
 @settings(max_examples=40, deadline=None)
 @given(
-    st.lists(
-        st.lists(st.integers(1, 7), min_size=4, max_size=4), min_size=5, max_size=20
-    ),
+    st.lists(st.lists(st.integers(1, 7), min_size=4, max_size=4), min_size=5, max_size=20),
     st.permutations(range(4)),
 )
 def test_alpha_ignores_item_order_and_is_at_most_one(rows, permutation) -> None:

@@ -55,10 +55,21 @@ def test_report_is_self_contained_and_has_every_section(analysed, tmp_path: Path
     assert page.count("data:image/png;base64,") == 2
     assert not re.search(r"""(src|href)=["']https?:""", page)
     text = files.markdown.read_text()
-    for heading in ("Analysis plan", "Trials left out", "Excluded or withdrawn participants",
-                    "Demographics", "Results", "Descriptives", "Repeated-measures ANOVA",
-                    "Post-hoc tests", "Reliability", "Provenance", "Fig. 4", "Fig. 5",
-                    "Sensitivity"):
+    for heading in (
+        "Analysis plan",
+        "Trials left out",
+        "Excluded or withdrawn participants",
+        "Demographics",
+        "Results",
+        "Descriptives",
+        "Repeated-measures ANOVA",
+        "Post-hoc tests",
+        "Reliability",
+        "Provenance",
+        "Fig. 4",
+        "Fig. 5",
+        "Sensitivity",
+    ):
         assert f"## {heading}" in text, heading
     assert "did not follow instructions" in text
     assert result.context["protocol_sha256"] in text
@@ -71,11 +82,14 @@ def test_report_is_self_contained_and_has_every_section(analysed, tmp_path: Path
     provenance = text.split("## Provenance")[1]
     assert provenance.count("\n| ") == 2  # the header and one row
     # written results: per measure the test with df, p, effect size with CI
-    assert re.search(r"\*\*Interaction time \(s\)\.\*\* GUI: M = [\d.]+, SD = [\d.]+; "
-                     r"AR\+Haptic: M = [\d.]+, SD = [\d.]+ \(n = 5 participants\)\. One-way "
-                     r"repeated-measures ANOVA: F\(1, 4\) = [\d.]+, p [<=] \.\d{3}, "
-                     r"ηp² = (\.\d\d|1\.00), "
-                     r"90% CI \[(\.\d\d|1\.00), (\.\d\d|1\.00)\]", text)
+    assert re.search(
+        r"\*\*Interaction time \(s\)\.\*\* GUI: M = [\d.]+, SD = [\d.]+; "
+        r"AR\+Haptic: M = [\d.]+, SD = [\d.]+ \(n = 5 participants\)\. One-way "
+        r"repeated-measures ANOVA: F\(1, 4\) = [\d.]+, p [<=] \.\d{3}, "
+        r"ηp² = (\.\d\d|1\.00), "
+        r"90% CI \[(\.\d\d|1\.00), (\.\d\d|1\.00)\]",
+        text,
+    )
     assert "Post-hoc paired t-tests (Holm-corrected p): GUI vs AR+Haptic: t(4) = " in text
     assert "SIMULATED" not in text
     tables = json.loads(files.json.read_text())
@@ -113,8 +127,7 @@ def test_analyze_command_prints_the_main_table_and_json(study: Path, tmp_path: P
     header = result.output.splitlines()[0]
     assert "p (GG)" in header and not re.search(r" p(?! \()", header)  # no uncorrected p
     assert "p (holm)" in result.output  # the post-hoc pairs with the plan's correction
-    as_json = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "j"),
-                                  "--json"])
+    as_json = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "j"), "--json"])
     assert as_json.exit_code == 0
     assert json.loads(as_json.output)["plan"]["correction"] == "holm"
     missing = runner.invoke(app, ["analyze", str(tmp_path / "nope")])
@@ -128,8 +141,9 @@ def test_sensitivity_covers_aggregations_and_corrections() -> None:
         for c, shift in (("a", 0.0), ("b", 1.0)):
             for t in range(3):
                 rows.append((p, c, f"t{t}", len(rows), "m", shift + p * 0.1 + t * 0.5))
-    long = pd.DataFrame(rows, columns=["participant", "condition", "task", "trial", "measure",
-                                       "value"])
+    long = pd.DataFrame(
+        rows, columns=["participant", "condition", "task", "trial", "measure", "value"]
+    )
     table = sensitivity(long, order=["a", "b"], measures=["m"])
     assert set(table["aggregation"]) == {"participant_mean", "participant_median", "trial"}
     assert set(table["correction"]) == {"none", "holm", "bonferroni"}
@@ -141,8 +155,16 @@ def test_sensitivity_covers_aggregations_and_corrections() -> None:
 
 
 def test_metrics_and_plan_refuse_unknown_measures() -> None:
-    long = pd.DataFrame({"participant": [1], "condition": ["a"], "task": ["t"], "trial": [1],
-                         "measure": ["m"], "value": [1.0]})
+    long = pd.DataFrame(
+        {
+            "participant": [1],
+            "condition": ["a"],
+            "task": ["t"],
+            "trial": [1],
+            "measure": ["m"],
+            "value": [1.0],
+        }
+    )
     with pytest.raises(Exception, match="not in the data"):
         analyze(long, order=["a"], measures=["other"])
     assert markdown_table(pd.DataFrame()) == "_(none)_"

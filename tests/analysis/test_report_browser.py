@@ -29,8 +29,16 @@ def require_external(available: bool, reason: str) -> None:
 
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 
 #: What the page exposes to the checks (run in the page).
 PAGE_FACTS = """() => {
@@ -62,10 +70,13 @@ PAGE_FACTS = """() => {
 
 @pytest.mark.slow
 def test_demo_report_renders_in_chromium(quick_demo, artifacts_dir: Path) -> None:
-    require_external(importlib.util.find_spec("playwright") is not None,
-                     "the playwright package is missing: pip install -e '.[test]'")
-    require_external(Path(CHROMIUM).exists(), "chromium is not installed (apt-get install "
-                                              "chromium)")
+    require_external(
+        importlib.util.find_spec("playwright") is not None,
+        "the playwright package is missing: pip install -e '.[test]'",
+    )
+    require_external(
+        Path(CHROMIUM).exists(), "chromium is not installed (apt-get install chromium)"
+    )
     from playwright.sync_api import sync_playwright
 
     assert quick_demo.proc.returncode == 0, quick_demo.proc.stdout + quick_demo.proc.stderr
@@ -78,8 +89,9 @@ def test_demo_report_renders_in_chromium(quick_demo, artifacts_dir: Path) -> Non
             page.goto(report.as_uri())
             page.wait_for_load_state("load")
             facts = page.evaluate(PAGE_FACTS)
-            page.screenshot(path=str(artifacts_dir / "analysis" / "demo_report.png"),
-                            full_page=True)
+            page.screenshot(
+                path=str(artifacts_dir / "analysis" / "demo_report.png"), full_page=True
+            )
         finally:
             browser.close()
     text = facts["text"]
@@ -94,9 +106,12 @@ def test_demo_report_renders_in_chromium(quick_demo, artifacts_dir: Path) -> Non
     assert facts["title"].startswith("SIMULATED DATA")
     assert text.index("Simulated data.") < text.index("Analysis plan")
     assert len(facts["captions"]) == 2
-    assert all(c.startswith("SIMULATED DATA: Fig. ") and ("(SE)" in c or "±1 SE" in c)
-               for c in facts["captions"])  # labelled, and the error bars defined
+    assert all(
+        c.startswith("SIMULATED DATA: Fig. ") and ("(SE)" in c or "±1 SE" in c)
+        for c in facts["captions"]
+    )  # labelled, and the error bars defined
     assert not re.search(r"\b1\d{18}\b", text), "a raw nanosecond timestamp"
-    assert facts["counts"] and all(re.fullmatch(r"\d+|< \d+", c) for c in facts["counts"]), \
+    assert facts["counts"] and all(re.fullmatch(r"\d+|< \d+", c) for c in facts["counts"]), (
         "a count printed with decimals"
+    )
     assert re.search(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", text)  # ISO 8601 provenance times

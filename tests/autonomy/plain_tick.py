@@ -41,8 +41,20 @@ class PlainTick:
 class PlainAutonomy:
     """The oracle; the same keyword parameters as :class:`~labkit.autonomy.SharedAutonomy`."""
 
-    def __init__(self, goals, *, alpha, beta, horizon, max_speed, deadband, sigma, prompts,  # type: ignore[no-untyped-def]
-                 refractory_s, prior=None) -> None:
+    def __init__(
+        self,
+        goals,
+        *,
+        alpha,
+        beta,
+        horizon,
+        max_speed,
+        deadband,
+        sigma,
+        prompts,  # type: ignore[no-untyped-def]
+        refractory_s,
+        prior=None,
+    ) -> None:
         self.goals = np.array(goals, dtype=float)
         self.alpha, self.beta, self.horizon, self.max_speed = alpha, beta, horizon, max_speed
         self.deadband, self.sigma, self.refractory_s = deadband, sigma, refractory_s
@@ -69,8 +81,10 @@ class PlainAutonomy:
         h, v, beta = self.horizon, self.max_speed, self.beta
         updated = math.sqrt(sum(x * x for x in a_h)) > self.deadband
         if updated:
-            logs = [lb + beta * (ref_q(s, a_h, g, h) - ref_q(s, ref_a_g(s, g, h, v), g, h))
-                    for lb, g in zip(self._log_belief.tolist(), goals, strict=True)]
+            logs = [
+                lb + beta * (ref_q(s, a_h, g, h) - ref_q(s, ref_a_g(s, g, h, v), g, h))
+                for lb, g in zip(self._log_belief.tolist(), goals, strict=True)
+            ]
             top = max(logs)
             total = sum(math.exp(x - top) for x in logs)
             self._log_belief = np.array([x - top - math.log(total) for x in logs])
@@ -86,5 +100,6 @@ class PlainAutonomy:
             gain = np.array(gains)
             prompt = next(i for i, x in enumerate(gains) if x >= max(gains) - TIE_TOLERANCE_BITS)
             self._last_prompt_t = t
-        return PlainTick(self._belief.copy(), np.array(a_r), np.array(a), crit, critical, prompt,
-                         gain, updated)
+        return PlainTick(
+            self._belief.copy(), np.array(a_r), np.array(a), crit, critical, prompt, gain, updated
+        )

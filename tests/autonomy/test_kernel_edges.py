@@ -21,8 +21,16 @@ from labkit.autonomy import NonFiniteError, ShapeError, SharedAutonomy
 GOALS = np.array([[0.6, 0.0, 0.5], [0.6, 0.0, 0.2], [0.2, 0.3, 0.3]])
 PROMPTS = np.array([[[0, 0.1, 0], [0, -0.1, 0]], [[0, 0, 0.1], [0, 0, -0.1]]])
 S = np.array([0.55, 0.0, 0.35])
-PARAMS = dict(alpha=0.4, beta=0.1, horizon=1.0, max_speed=0.1, deadband=0.01, sigma=0.002,
-              prompts=PROMPTS, refractory_s=0.5)
+PARAMS = dict(
+    alpha=0.4,
+    beta=0.1,
+    horizon=1.0,
+    max_speed=0.1,
+    deadband=0.01,
+    sigma=0.002,
+    prompts=PROMPTS,
+    refractory_s=0.5,
+)
 
 
 def _pair(goals=GOALS, **overrides):
@@ -36,7 +44,10 @@ def _lockstep(pair, commands, s=S, dt=1e-3):
     for i, a_h in enumerate(commands):
         ours, theirs = compiled.step(i * dt, s, a_h), reference.step(i * dt, s, a_h)
         assert (ours.critical, ours.prompt, ours.updated) == (
-            theirs.critical, theirs.prompt, theirs.updated), i
+            theirs.critical,
+            theirs.prompt,
+            theirs.updated,
+        ), i
         np.testing.assert_allclose(ours.belief, theirs.belief, rtol=1e-9, atol=1e-12)
         np.testing.assert_allclose(ours.a, theirs.a, rtol=0, atol=1e-12)
         np.testing.assert_allclose(ours.a_r, theirs.a_r, rtol=0, atol=1e-12)
@@ -44,11 +55,13 @@ def _lockstep(pair, commands, s=S, dt=1e-3):
         if theirs.information_gain is None:
             assert ours.information_gain is None
         else:
-            np.testing.assert_allclose(ours.information_gain, theirs.information_gain,
-                                       rtol=0, atol=1e-9)
+            np.testing.assert_allclose(
+                ours.information_gain, theirs.information_gain, rtol=0, atol=1e-9
+            )
         # The logarithm is the state carried to the next tick (-inf where a goal is ruled out).
-        np.testing.assert_allclose(compiled._log_belief, reference._log_belief,
-                                   rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(
+            compiled._log_belief, reference._log_belief, rtol=1e-9, atol=1e-9
+        )
         s = s + theirs.a * dt
     return theirs
 
@@ -71,8 +84,9 @@ def test_inside_a_wide_speed_ball_a_large_exponent_is_shifted():
     # v_max = 100 m/s: a_h of 30 m/s is inside the ball, but beta Delta^2 |a_h|^2 = 900 > 700
     # (unshifted: exp(800) overflows).
     far = np.array([[20.0, 0.0, 0.0], [-20.0, 0.0, 0.0], [0.0, 20.0, 0.0]])
-    tick = _lockstep(_pair(goals=far, beta=1.0, max_speed=100.0), [np.array([30.0, 0.0, 0.0])],
-                     s=np.zeros(3))
+    tick = _lockstep(
+        _pair(goals=far, beta=1.0, max_speed=100.0), [np.array([30.0, 0.0, 0.0])], s=np.zeros(3)
+    )
     assert np.isfinite(tick.belief).all() and tick.belief[0] == pytest.approx(1.0)
 
 

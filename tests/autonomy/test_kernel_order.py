@@ -20,8 +20,10 @@ def _same(compiled: object, interpreted: object) -> bool:
     if isinstance(compiled, tuple):
         return all(_same(a, b) for a, b in zip(compiled, interpreted, strict=True))  # type: ignore[arg-type]
     if isinstance(compiled, np.ndarray):
-        return compiled.shape == np.shape(interpreted) and compiled.tobytes() == np.asarray(
-            interpreted, dtype=compiled.dtype).tobytes()
+        return (
+            compiled.shape == np.shape(interpreted)
+            and compiled.tobytes() == np.asarray(interpreted, dtype=compiled.dtype).tobytes()
+        )
     return bool(compiled == interpreted) or (compiled != compiled and interpreted != interpreted)
 
 
@@ -42,21 +44,34 @@ def test_the_tick_equals_its_own_source_bit_for_bit(seed: int) -> None:
     for rng, goals, s, belief, a_h in _cases(seed, 300):
         beta = float(10.0 ** rng.uniform(-2, 3))
         horizon, max_speed = float(rng.uniform(0.1, 2)), float(rng.uniform(0.01, 1))
-        args = (kernel.log_of(belief), belief, goals, s, a_h, beta, horizon, max_speed,
-                horizon * max_speed, float(rng.uniform(0, 1e-3)), 0.6, 0.4)
+        args = (
+            kernel.log_of(belief),
+            belief,
+            goals,
+            s,
+            a_h,
+            beta,
+            horizon,
+            max_speed,
+            horizon * max_speed,
+            float(rng.uniform(0, 1e-3)),
+            0.6,
+            0.4,
+        )
         assert _same(kernel.infer(*args), kernel.infer.py_func(*args))
         prompts = rng.standard_normal((int(rng.integers(1, 4)), goals.shape[1])) * 0.1
         offsets = rng.standard_normal(prompts.shape[0]) * 0.01
-        assert _same(kernel.information_gain(belief, goals, s, prompts, offsets),
-                     kernel.information_gain.py_func(belief, goals, s, prompts, offsets))
+        assert _same(
+            kernel.information_gain(belief, goals, s, prompts, offsets),
+            kernel.information_gain.py_func(belief, goals, s, prompts, offsets),
+        )
         assert kernel.sq_distance(goals[0], s) == kernel.sq_distance.py_func(goals[0], s)
         assert _same(kernel.row_sq_norms(goals), kernel.row_sq_norms.py_func(goals))
         assert _same(kernel.log_of(belief), kernel.log_of.py_func(belief))
         angles = goals.reshape(-1) * 10.0
         for which in range(4):
             values = np.abs(angles) + 1e-3 if which == 1 else angles
-            assert _same(kernel._from_libm(values, which),
-                         kernel._from_libm.py_func(values, which))
+            assert _same(kernel._from_libm(values, which), kernel._from_libm.py_func(values, which))
 
 
 @pytest.mark.parametrize("seed", range(2))
@@ -67,8 +82,10 @@ def test_the_path_targets_equal_their_own_source_bit_for_bit(seed: int) -> None:
         flat = np.ascontiguousarray(dense.reshape(-1, goals.shape[1]))
         last = rng.integers(0, n, goals.shape[0])
         args = (dense, flat, kernel.row_sq_norms(flat), last, int(rng.integers(0, 5)), s)
-        assert _same(kernel.path_targets(*args, np.empty_like(goals)),
-                     kernel.path_targets.py_func(*args, np.empty_like(goals)))
+        assert _same(
+            kernel.path_targets(*args, np.empty_like(goals)),
+            kernel.path_targets.py_func(*args, np.empty_like(goals)),
+        )
 
 
 def test_the_nearest_path_point_is_the_first_of_equal_minima() -> None:

@@ -65,8 +65,14 @@ def test_directed_scripted_input_reaches_the_goal_in_the_trial_loop() -> None:
 
 def test_hands_off_run_keeps_decimated_samples_and_every_prompt() -> None:
     sorting = DEMO.task("sorting")
-    run = dry_run(DEMO, sorting, AR_HAPTIC, lambda t, s, g: np.zeros_like(s), sample_every=10,
-                  time_limit_s=3.0)
+    run = dry_run(
+        DEMO,
+        sorting,
+        AR_HAPTIC,
+        lambda t, s, g: np.zeros_like(s),
+        sample_every=10,
+        time_limit_s=3.0,
+    )
     assert run.trial is not None and run.trial.end_reason == "time_limit"
     n = math.ceil(run.trial.ticks / 10)
     assert run.times_s.shape == (n,) and run.criticality.shape == (n,)

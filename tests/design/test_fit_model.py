@@ -21,9 +21,14 @@ QUICK = bundled_protocol("demo-quick")
 
 def _params_file(tmp_path: Path) -> Path:
     path = tmp_path / "params.yaml"
-    write_sim_params(path, {"distractor_skill": SpreadParam(0.55, 0.0, 0.4, 1.0),
-                            "rationality": SpreadParam(9.0, 0.0, 4.0, 25.0)},
-                     protocol_id="demo-quick")
+    write_sim_params(
+        path,
+        {
+            "distractor_skill": SpreadParam(0.55, 0.0, 0.4, 1.0),
+            "rationality": SpreadParam(9.0, 0.0, 4.0, 25.0),
+        },
+        protocol_id="demo-quick",
+    )
     return path
 
 
@@ -44,8 +49,10 @@ def test_a_params_file_sets_the_participants_parameters(tmp_path: Path) -> None:
 
 def test_a_bad_params_file_is_one_line(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
-    bad.write_text("format: labkit-sim-params/1\nsimulated_participant:\n  wisdom: "
-                   "{mean: 1, sd: 0, min: 0, max: 2}\n")
+    bad.write_text(
+        "format: labkit-sim-params/1\nsimulated_participant:\n  wisdom: "
+        "{mean: 1, sd: 0, min: 0, max: 2}\n"
+    )
     with pytest.raises(Exception, match=r"unknown parameters \['wisdom'\]"):
         load_sim_params(bad)
 
@@ -56,30 +63,61 @@ def test_session_run_records_the_params_sha256(tmp_path: Path) -> None:
     folder = tmp_path / "study"
     with create_study(folder, QUICK) as ledger:
         enrol(ledger, "P01", consent=True)
-    result = CliRunner().invoke(app, ["session", "run", str(folder), "P01", "--participant",
-                                      "sim", "--yes", "--no-familiarisation", "--sim-params",
-                                      str(path)])
+    result = CliRunner().invoke(
+        app,
+        [
+            "session",
+            "run",
+            str(folder),
+            "P01",
+            "--participant",
+            "sim",
+            "--yes",
+            "--no-familiarisation",
+            "--sim-params",
+            str(path),
+        ],
+    )
     assert result.exit_code == 0, result.output
     with open_study(folder) as ledger:
         rows = [p for p in ledger.provenance() if p.session_id is not None]
     assert [p.sim_params_sha256 for p in rows] == [hashlib.sha256(path.read_bytes()).hexdigest()]
-    person = CliRunner().invoke(app, ["session", "run", str(folder), "P01", "--sim-params",
-                                      str(path)])
+    person = CliRunner().invoke(
+        app, ["session", "run", str(folder), "P01", "--sim-params", str(path)]
+    )
     assert person.exit_code == 2 and "add --participant sim" in person.output
 
 
 @pytest.mark.slow
 def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
     out = tmp_path / "fit" / "params.yaml"
-    result = CliRunner().invoke(app, ["fit-model", str(quick_demo.folder), "--budget", "4",
-                                      "--participants", "2", "--workers", "1", "--seed", "2",
-                                      "--out", str(out)])
+    result = CliRunner().invoke(
+        app,
+        [
+            "fit-model",
+            str(quick_demo.folder),
+            "--budget",
+            "4",
+            "--participants",
+            "2",
+            "--workers",
+            "1",
+            "--seed",
+            "2",
+            "--out",
+            str(out),
+        ],
+    )
     assert result.exit_code == 0, result.output
     spread, _ = load_sim_params(out)
     assert {"rationality", "teach_guess_s", "distractor_skill"} <= set(spread)
     report = (out.parent / "fit.md").read_text()
-    for heading in ("## Parameters", "## Observed vs simulated", "## Held-out check",
-                    "## What the model does not reproduce"):
+    for heading in (
+        "## Parameters",
+        "## Observed vs simulated",
+        "## Held-out check",
+        "## What the model does not reproduce",
+    ):
         assert heading in report
     assert (out.parent / "fit.png").stat().st_size > 1000
     assert "J = " in result.output
@@ -94,9 +132,23 @@ def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
     fit = yaml.safe_load(out.read_text())["fit"]
     assert fit["protocol_sha256"] == load_protocol(QUICK).sha256
     # the fitted file drives a simulated study (simulate --params)
-    sim = CliRunner().invoke(app, ["simulate", "demo-quick", "--participants", "2",
-                                   "--replicates", "1", "--workers", "1", "--params", str(out),
-                                   "--out", str(tmp_path / "sim")])
+    sim = CliRunner().invoke(
+        app,
+        [
+            "simulate",
+            "demo-quick",
+            "--participants",
+            "2",
+            "--replicates",
+            "1",
+            "--workers",
+            "1",
+            "--params",
+            str(out),
+            "--out",
+            str(tmp_path / "sim"),
+        ],
+    )
     assert sim.exit_code == 0, sim.output
     import json
 
@@ -112,20 +164,49 @@ def test_fit_model_simulates_the_protocol_it_is_given(quick_demo, tmp_path: Path
     anchor = "simulated_participant:\n"
     assert anchor in text
     edited = tmp_path / "with-effort.yaml"
-    edited.write_text(text.replace(anchor, anchor + "  teach_effort_s: "
-                                   "{mean: 5.0, sd: 1.0, min: 1.0, max: 20.0}\n"))
+    edited.write_text(
+        text.replace(
+            anchor, anchor + "  teach_effort_s: {mean: 5.0, sd: 1.0, min: 1.0, max: 20.0}\n"
+        )
+    )
     out = tmp_path / "fit" / "params.yaml"
-    result = CliRunner().invoke(app, ["fit-model", str(quick_demo.folder), "--protocol",
-                                      str(edited), "--budget", "2", "--participants", "2",
-                                      "--workers", "1", "--seed", "2", "--out", str(out)])
+    result = CliRunner().invoke(
+        app,
+        [
+            "fit-model",
+            str(quick_demo.folder),
+            "--protocol",
+            str(edited),
+            "--budget",
+            "2",
+            "--participants",
+            "2",
+            "--workers",
+            "1",
+            "--seed",
+            "2",
+            "--out",
+            str(out),
+        ],
+    )
     assert result.exit_code == 0, result.output
     spread, _ = load_sim_params(out)
     assert "teach_effort_s" in spread and 1.0 <= spread["teach_effort_s"].mean <= 20.0
     assert "teach_effort_s" in result.output
     # A protocol with other conditions cannot be compared per condition: one line, exit 2.
-    other = CliRunner().invoke(app, ["fit-model", str(quick_demo.folder), "--protocol",
-                                     "mullen2021-original", "--budget", "2",
-                                     "--out", str(tmp_path / "x.yaml")])
+    other = CliRunner().invoke(
+        app,
+        [
+            "fit-model",
+            str(quick_demo.folder),
+            "--protocol",
+            "mullen2021-original",
+            "--budget",
+            "2",
+            "--out",
+            str(tmp_path / "x.yaml"),
+        ],
+    )
     assert other.exit_code == 2 and "same condition ids" in other.output, other.output
     assert "Traceback" not in other.output
 
@@ -135,12 +216,17 @@ def test_moments_of_a_table() -> None:
 
     from labkit.design.fit import moments
 
-    values = pd.DataFrame({"participant": ["a", "b", "a", "b"], "condition": ["x", "x", "y", "y"],
-                           "interaction_time_s": [1.0, 3.0, 2.0, 2.0],
-                           "teaching_efficiency": [0.1, 0.3, 0.2, 0.2],
-                           "distractor_score": [1.0, 1.0, 3.0, 3.0],
-                           "trial_time_s": [5.0, 7.0, 6.0, 6.0],
-                           "prompt_count": [1.0, 1.0, 2.0, 2.0]})
+    values = pd.DataFrame(
+        {
+            "participant": ["a", "b", "a", "b"],
+            "condition": ["x", "x", "y", "y"],
+            "interaction_time_s": [1.0, 3.0, 2.0, 2.0],
+            "teaching_efficiency": [0.1, 0.3, 0.2, 0.2],
+            "distractor_score": [1.0, 1.0, 3.0, 3.0],
+            "trial_time_s": [5.0, 7.0, 6.0, 6.0],
+            "prompt_count": [1.0, 1.0, 2.0, 2.0],
+        }
+    )
     table = moments(values, ["x", "y"]).set_index(["condition", "measure", "statistic"])
     assert table.loc[("x", "interaction_time_s", "mean"), "value"] == 2.0
     assert table.loc[("x", "interaction_time_s", "sd"), "value"] == pytest.approx(math.sqrt(2))
@@ -153,9 +239,19 @@ def _table(observed: dict[str, float], simulated: dict[str, float]):
     """A fit table of one measure's means (interaction time) in conditions x and y."""
     import pandas as pd
 
-    rows = [{"condition": c, "measure": "interaction_time_s", "statistic": "mean", "n": 10,
-             "observed": observed[c], "observed_se": 0.1, "simulated": simulated[c],
-             "z": (simulated[c] - observed[c]) / 0.1} for c in ("x", "y")]
+    rows = [
+        {
+            "condition": c,
+            "measure": "interaction_time_s",
+            "statistic": "mean",
+            "n": 10,
+            "observed": observed[c],
+            "observed_se": 0.1,
+            "simulated": simulated[c],
+            "z": (simulated[c] - observed[c]) / 0.1,
+        }
+        for c in ("x", "y")
+    ]
     return pd.DataFrame(rows)
 
 
@@ -180,8 +276,10 @@ def test_an_unreproduced_effect_says_whether_a_parameter_could_close_it() -> Non
     assert "no fitted parameter moves it" in off_y and MECHANISMS["interaction_time_s"] in off_y
     # The same gap with a parameter that is near its bound: a mechanism is missing.
     near = _Reach(jacobian, np.array([2.0, 1.0]), lower, upper, reach.names)
-    assert "none far enough within its range, so a mechanism is missing" in \
-        _unreproduced(table, ["x", "y"], near)[1]
+    assert (
+        "none far enough within its range, so a mechanism is missing"
+        in _unreproduced(table, ["x", "y"], near)[1]
+    )
     # A moment the Jacobian could not compute is not diagnosed, rather than blamed.
     blind = _Reach(np.full((2, 2), np.nan), theta, lower, upper, reach.names)
     assert "not diagnosed" in _unreproduced(table, ["x", "y"], blind)[1]
@@ -189,11 +287,15 @@ def test_an_unreproduced_effect_says_whether_a_parameter_could_close_it() -> Non
 
 def test_the_original_studys_fitted_file_in_docs_loads() -> None:
     # The README shows this run's report; its parameters file must be one the commands accept.
-    path = Path(__file__).resolve().parents[2] / "docs" / "design" / "mullen2021-fit" / \
-        "params.yaml"
+    path = (
+        Path(__file__).resolve().parents[2] / "docs" / "design" / "mullen2021-fit" / "params.yaml"
+    )
     spread, _ = load_sim_params(path)
-    assert spread["teach_effort_s"].min <= spread["teach_effort_s"].mean <= \
-        spread["teach_effort_s"].max
+    assert (
+        spread["teach_effort_s"].min
+        <= spread["teach_effort_s"].mean
+        <= spread["teach_effort_s"].max
+    )
     factory, _ = sim_params_factory(path)
     sim = factory(load_protocol(bundled_protocol("mullen2021")), 0, 1)
     assert math.isfinite(sim.params.teach_effort_s)
@@ -205,9 +307,15 @@ def test_simulated_moments_do_not_depend_on_the_order_tasks_finished() -> None:
     from labkit.design.fit import moments, simulated_values
 
     def record(index: int, value: float) -> dict[str, object]:
-        trial = {"practice": False, "condition": "gui", "interaction_time_s": value,
-                 "teaching_efficiency": 0.1, "distractor_score": 1.0, "duration_s": 10.0,
-                 "prompt_count": 1}
+        trial = {
+            "practice": False,
+            "condition": "gui",
+            "interaction_time_s": value,
+            "teaching_efficiency": 0.1,
+            "distractor_score": 1.0,
+            "duration_s": 10.0,
+            "prompt_count": 1,
+        }
         return {"replicate": 0, "index": index, "code": f"P{index + 1:02d}", "trials": [trial]}
 
     records = [record(0, 1e16), record(1, 1.0), record(2, -1e16)]

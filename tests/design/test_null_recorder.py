@@ -54,16 +54,31 @@ def _run(index: int, seed: int, keep: bool, monkeypatch: pytest.MonkeyPatch) -> 
     class Traced(SharedAutonomy):
         def step(self, t: float, s: Any, a_h: Any) -> Any:
             tick = super().step(t, s, a_h)
-            ticks.append((t, s.tobytes(), a_h.tobytes(), self.goals.tobytes(),
-                          tick.belief.tobytes(), tick.a.tobytes(), tick.criticality,
-                          tick.critical, tick.prompt, tick.updated))
+            ticks.append(
+                (
+                    t,
+                    s.tobytes(),
+                    a_h.tobytes(),
+                    self.goals.tobytes(),
+                    tick.belief.tobytes(),
+                    tick.a.tobytes(),
+                    tick.criticality,
+                    tick.critical,
+                    tick.prompt,
+                    tick.updated,
+                )
+            )
             return tick
 
     monkeypatch.setattr(TrialController, "autonomy_factory", Traced)
     protocol = load_protocol(bundled_protocol("demo-quick"))
     scheme = protocol.counterbalancing
-    order = condition_order(list(scheme.conditions or protocol.condition_ids), index,
-                            scheme.scheme, seed=scheme.seed or 0)
+    order = condition_order(
+        list(scheme.conditions or protocol.condition_ids),
+        index,
+        scheme.scheme,
+        seed=scheme.seed or 0,
+    )
     counters: list[CountingRecorder] = []
     inners: list[_Messages] = []
 
@@ -75,17 +90,28 @@ def _run(index: int, seed: int, keep: bool, monkeypatch: pytest.MonkeyPatch) -> 
         return counters[-1]
 
     session = run_simulated_session(
-        protocol, order, SimulatedParticipant.from_protocol, enrolment_index=index,
-        seed=task_seed(seed, 0, index), code=participant_code(index), recorder_for=recorder_for)
-    return {"ticks": ticks, "results": [t.result for t in session.trials],
-            "answers": session.answers, "critical": [c.critical_ticks for c in counters],
-            "inners": inners}
+        protocol,
+        order,
+        SimulatedParticipant.from_protocol,
+        enrolment_index=index,
+        seed=task_seed(seed, 0, index),
+        code=participant_code(index),
+        recorder_for=recorder_for,
+    )
+    return {
+        "ticks": ticks,
+        "results": [t.result for t in session.trials],
+        "answers": session.answers,
+        "critical": [c.critical_ticks for c in counters],
+        "inners": inners,
+    }
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize(("index", "seed"), [(0, 3), (1, 11)])
 def test_the_null_recorder_runs_the_recorded_loop_tick_by_tick(
-        index: int, seed: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    index: int, seed: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
     null = _run(index, seed, keep=False, monkeypatch=monkeypatch)
     kept = _run(index, seed, keep=True, monkeypatch=monkeypatch)
     assert len(null["ticks"]) > 1000  # whole trials ran, not a stub

@@ -47,7 +47,7 @@ def test_a_resumed_run_estimates_the_time_left_from_its_own_work(monkeypatch) ->
     with counted_progress(log.console, "simulated participants") as update:
         update(200, 240)  # found done on disk: no estimate yet
         log.now = 30.0
-        update(201)       # one in 30 s here: 39 more take 19.5 min
+        update(201)  # one in 30 s here: 39 more take 19.5 min
         log.now = 60.0
         update(239)
     assert log.lines() == [
@@ -62,9 +62,25 @@ def test_a_simulate_run_into_a_log_file_shows_its_progress(tmp_path: Path) -> No
     log = tmp_path / "run.log"
     with open(log, "w") as handle:
         done = subprocess.run(
-            [sys.executable, "-m", "labkit", "simulate", "demo-quick", "--participants", "2",
-             "--replicates", "2", "--workers", "1", "--out", str(tmp_path / "run")],
-            stdout=handle, stderr=subprocess.STDOUT, timeout=300)
+            [
+                sys.executable,
+                "-m",
+                "labkit",
+                "simulate",
+                "demo-quick",
+                "--participants",
+                "2",
+                "--replicates",
+                "2",
+                "--workers",
+                "1",
+                "--out",
+                str(tmp_path / "run"),
+            ],
+            stdout=handle,
+            stderr=subprocess.STDOUT,
+            timeout=300,
+        )
     text = log.read_text()
     assert done.returncode == 0, text
     assert "simulated participants: 0/4 (0 %)" in text
@@ -80,5 +96,6 @@ def test_the_pace_is_taken_from_the_first_update_on(monkeypatch) -> None:
         update(12, 47)
         log.now = 304.0
         update(14, 47)
-    assert log.lines()[-1] == ("simulated studies: 14/47 (29 %), 5 min 04 s elapsed, "
-                         "about 13 min 45 s left")
+    assert log.lines()[-1] == (
+        "simulated studies: 14/47 (29 %), 5 min 04 s elapsed, about 13 min 45 s left"
+    )

@@ -13,6 +13,7 @@ limits between frames, and a stretch longer than its buffer. The others start a 
 put it where the stretch must stop before a tick (a clip that would begin inside it, the goal
 reached exactly at its tolerance) or decide as the loop would (a tie between two path points).
 """
+
 from __future__ import annotations
 
 import re
@@ -73,7 +74,8 @@ def _assert_same_ticks(slow: Trace, fast: Trace) -> None:
         t, s, belief, critical, prompt = theirs
         t2, s2, belief2, critical2, prompt2 = ours if len(ours) == 5 else (*ours, None)
         assert (t2, critical2, prompt2) == (t, critical, prompt), (
-            f"tick {i}: time, criticality or prompt differs")
+            f"tick {i}: time, criticality or prompt differs"
+        )
         assert np.array_equal(s2, s), f"tick {i}: state {s2} != {s}"
         assert np.array_equal(belief2, belief), f"tick {i}: belief {belief2} != {belief}"
 
@@ -88,15 +90,20 @@ class KeepingCounter(CountingRecorder):
         self.messages: list[tuple[str, int, bytes]] = []
 
     def write(self, topic: str, log_time_ns: int, payload: Any) -> None:
-        self.messages.append((topic, log_time_ns,
-                              orjson.dumps(payload, option=orjson.OPT_SERIALIZE_NUMPY)))
+        self.messages.append(
+            (topic, log_time_ns, orjson.dumps(payload, option=orjson.OPT_SERIALIZE_NUMPY))
+        )
 
 
 def _session(protocol: Protocol, index: int, seed: int, quiet: bool, trace: Trace) -> dict:
     trace.clear()
     scheme = protocol.counterbalancing
-    order = condition_order(list(scheme.conditions or protocol.condition_ids), index,
-                            scheme.scheme, seed=scheme.seed or 0)
+    order = condition_order(
+        list(scheme.conditions or protocol.condition_ids),
+        index,
+        scheme.scheme,
+        seed=scheme.seed or 0,
+    )
     counters: list[KeepingCounter] = []
 
     def recorder_for(position: int, planned: Any) -> CountingRecorder:
@@ -104,16 +111,33 @@ def _session(protocol: Protocol, index: int, seed: int, quiet: bool, trace: Trac
         return counters[-1]
 
     session = run_simulated_session(
-        protocol, order, SimulatedParticipant.from_protocol, enrolment_index=index,
-        seed=task_seed(seed, 0, index), code=participant_code(index),
-        recorder_for=recorder_for, autonomy=SharedAutonomy,
-        fast_path=QuietTicks.tracing(trace) if quiet else None)
-    return {"ticks": list(trace), "answers": session.answers,
-            "critical": [c.critical_ticks for c in counters],
-            "messages": [c.messages for c in counters],
-            "results": [(t.result.end_reason, t.result.ticks, t.result.end_ns,
-                         t.result.duration_s, t.result.metrics, t.result.final_belief)
-                        for t in session.trials]}
+        protocol,
+        order,
+        SimulatedParticipant.from_protocol,
+        enrolment_index=index,
+        seed=task_seed(seed, 0, index),
+        code=participant_code(index),
+        recorder_for=recorder_for,
+        autonomy=SharedAutonomy,
+        fast_path=QuietTicks.tracing(trace) if quiet else None,
+    )
+    return {
+        "ticks": list(trace),
+        "answers": session.answers,
+        "critical": [c.critical_ticks for c in counters],
+        "messages": [c.messages for c in counters],
+        "results": [
+            (
+                t.result.end_reason,
+                t.result.ticks,
+                t.result.end_ns,
+                t.result.duration_s,
+                t.result.metrics,
+                t.result.final_belief,
+            )
+            for t in session.trials
+        ],
+    }
 
 
 def _assert_same_sessions(slow: dict, fast: dict) -> None:
@@ -130,7 +154,8 @@ def _assert_same_sessions(slow: dict, fast: dict) -> None:
 @pytest.mark.slow
 @pytest.mark.parametrize(("index", "seed"), [(0, 3), (1, 11)])
 def test_quiet_ticks_run_demo_quick_as_the_loop_does(
-        index: int, seed: int, trace: Trace, quiet_count: Callable[[], int]) -> None:
+    index: int, seed: int, trace: Trace, quiet_count: Callable[[], int]
+) -> None:
     protocol = load_protocol(bundled_protocol("demo-quick"))
     slow = _session(protocol, index, seed, False, trace)
     assert quiet_count() == 0
@@ -142,7 +167,8 @@ def test_quiet_ticks_run_demo_quick_as_the_loop_does(
 
 @pytest.mark.slow
 def test_quiet_ticks_run_every_mullen2021_task_as_the_loop_does(
-        trace: Trace, quiet_count: Callable[[], int]) -> None:
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
     text = bundled_protocol("mullen2021").read_text()
     short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
     assert count >= 4
@@ -157,8 +183,14 @@ def test_quiet_ticks_run_every_mullen2021_task_as_the_loop_does(
     _assert_same_sessions(slow, fast)
 
 
-def _trial(task_id: str, quiet: bool, limits: dict[str, Any], condition: str = "haptic",
-           protocol: Protocol | None = None, trace: Trace | None = None) -> tuple[Any, ...]:
+def _trial(
+    task_id: str,
+    quiet: bool,
+    limits: dict[str, Any],
+    condition: str = "haptic",
+    protocol: Protocol | None = None,
+    trace: Trace | None = None,
+) -> tuple[Any, ...]:
     """One mullen2021 trial on a robot with ``limits``: its result, the robot's safety counts
     and final pose, every message but the per-tick ones, the critical-tick count and the
     haptic channel's next poll.
@@ -171,23 +203,32 @@ def _trial(task_id: str, quiet: bool, limits: dict[str, Any], condition: str = "
     sim = SimulatedParticipant.from_protocol(protocol, 0, seed=4)
     recorder = KeepingCounter()
     with make_robot("sim", limits=limits) as robot, SimulatedWristband(clock, seed=4) as band:
-        loop = TrialLoop(TrialSpec(protocol, task_id, condition, seed=4, time_limit_s=12.005),
-                         TrialDevices(robot, participant=sim, wristband=band),
-                         recorder, clock,
-                         fast_path=(QuietTicks.tracing(trace) if trace is not None
-                                    else QuietTicks.for_trial) if quiet else None)
+        loop = TrialLoop(
+            TrialSpec(protocol, task_id, condition, seed=4, time_limit_s=12.005),
+            TrialDevices(robot, participant=sim, wristband=band),
+            recorder,
+            clock,
+            fast_path=(QuietTicks.tracing(trace) if trace is not None else QuietTicks.for_trial)
+            if quiet
+            else None,
+        )
         loop.autonomy_factory = SharedAutonomy
         result = loop.run()
         pose = robot.state().pose
         haptic = loop.stack.get("haptic")
-        return (result, robot.safety_counts, [*pose.position.tolist(),
-                                              *pose.orientation.tolist()],
-                recorder.messages, recorder.critical_ticks,
-                None if haptic is None else haptic._next_poll_ns)
+        return (
+            result,
+            robot.safety_counts,
+            [*pose.position.tolist(), *pose.orientation.tolist()],
+            recorder.messages,
+            recorder.critical_ticks,
+            None if haptic is None else haptic._next_poll_ns,
+        )
 
 
-def _assert_same_trials(task_id: str, limits: dict[str, Any], condition: str,
-                        protocol: Protocol | None, trace: Trace) -> tuple[Any, ...]:
+def _assert_same_trials(
+    task_id: str, limits: dict[str, Any], condition: str, protocol: Protocol | None, trace: Trace
+) -> tuple[Any, ...]:
     """The trial without and with quiet ticks: the same ticks and everything else."""
     slow = _trial(task_id, False, limits, condition, protocol)
     slow_ticks = list(trace)
@@ -198,16 +239,24 @@ def _assert_same_trials(task_id: str, limits: dict[str, Any], condition: str,
     return slow
 
 
-@pytest.mark.parametrize(("task_id", "condition", "limits", "clip"), [
-    ("sorting", "haptic", {"workspace_min": (0.20, -0.80, 0.30)}, "workspace_clip"),
-    ("sorting", "ar", {"workspace_max": (0.40, 0.20, 1.00)}, "workspace_clip"),
-    ("placing", "haptic", {"max_linear_speed_mps": 0.07}, "speed_clip"),
-    ("placing", "ar", {"max_angular_speed_radps": 0.05}, "speed_clip"),
-])
+@pytest.mark.parametrize(
+    ("task_id", "condition", "limits", "clip"),
+    [
+        ("sorting", "haptic", {"workspace_min": (0.20, -0.80, 0.30)}, "workspace_clip"),
+        ("sorting", "ar", {"workspace_max": (0.40, 0.20, 1.00)}, "workspace_clip"),
+        ("placing", "haptic", {"max_linear_speed_mps": 0.07}, "speed_clip"),
+        ("placing", "ar", {"max_angular_speed_radps": 0.05}, "speed_clip"),
+    ],
+)
 @pytest.mark.slow
 def test_the_stretch_stops_at_every_clip(
-        task_id: str, condition: str, limits: dict[str, Any], clip: str, trace: Trace,
-        quiet_count: Callable[[], int]) -> None:
+    task_id: str,
+    condition: str,
+    limits: dict[str, Any],
+    clip: str,
+    trace: Trace,
+    quiet_count: Callable[[], int],
+) -> None:
     slow = _assert_same_trials(task_id, limits, condition, None, trace)
     assert slow[1][clip] > 100  # the safety stage clipped many ticks
     assert quiet_count() > 1000  # and the stretch ran the others
@@ -218,7 +267,8 @@ def test_the_stretch_stops_at_every_clip(
 @pytest.mark.slow
 @pytest.mark.parametrize("condition", ["gui", "ar", "haptic", "ar_haptic"])
 def test_each_channel_ends_a_stretch_on_its_own(
-        condition: str, trace: Trace, quiet_count: Callable[[], int]) -> None:
+    condition: str, trace: Trace, quiet_count: Callable[[], int]
+) -> None:
     # A 31 Hz distractor, a 47 Hz AR view and a 23 Hz GUI: no grid hides another's frames
     # (at the shipped rates every AR, GUI and poll tick is also a distractor frame).
     text = bundled_protocol("mullen2021").read_text()
@@ -229,22 +279,30 @@ def test_each_channel_ends_a_stretch_on_its_own(
     protocol = parse_protocol(text, "<mullen2021, co-prime frame rates>")
     slow = _assert_same_trials("sorting", {}, condition, protocol, trace)
     assert quiet_count() > 1000
-    frames = {"gui": "/gui/state", "ar": "/ar/scene", "haptic": "/autonomy/prompt",
-              "ar_haptic": "/ar/scene"}[condition]
+    frames = {
+        "gui": "/gui/state",
+        "ar": "/ar/scene",
+        "haptic": "/autonomy/prompt",
+        "ar_haptic": "/ar/scene",
+    }[condition]
     assert any(topic == frames for topic, _, _ in slow[3])
 
 
 @pytest.mark.slow
 def test_a_task_of_some_pose_components_runs_as_the_loop_does(
-        trace: Trace, quiet_count: Callable[[], int]) -> None:
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
     # demo-quick's Placing with the state x, y, z, rz: the "selected" layout, and a twist
     # that turns the gripper about z alone.
     text = bundled_protocol("demo-quick").read_text()
     for old, new in [
-            ("state: [x, y, z, rx, ry, rz]", "state: [x, y, z, rz]"),
-            ("[[0, 0.1, 0, 0, 0, 0], [0, -0.1, 0, 0, 0, 0]]", "[[0, 0.1, 0, 0], [0, -0.1, 0, 0]]"),
-            ("[[0, 0, 0, 0.0015, -0.0714, 0.07], [0, 0, 0, -0.0015, 0.0714, -0.07]]",
-             "[[0, 0, 0, 0.07], [0, 0, 0, -0.07]]")]:
+        ("state: [x, y, z, rx, ry, rz]", "state: [x, y, z, rz]"),
+        ("[[0, 0.1, 0, 0, 0, 0], [0, -0.1, 0, 0, 0, 0]]", "[[0, 0.1, 0, 0], [0, -0.1, 0, 0]]"),
+        (
+            "[[0, 0, 0, 0.0015, -0.0714, 0.07], [0, 0, 0, -0.0015, 0.0714, -0.07]]",
+            "[[0, 0, 0, 0.07], [0, 0, 0, -0.07]]",
+        ),
+    ]:
         assert text.count(old) == 1
         text = text.replace(old, new)
     protocol = parse_protocol(text, "<demo-quick, Placing in x, y, z, rz>")
@@ -256,7 +314,8 @@ def test_a_task_of_some_pose_components_runs_as_the_loop_does(
 
 @pytest.mark.slow
 def test_a_stretch_longer_than_its_buffer_is_several_calls(
-        monkeypatch: pytest.MonkeyPatch, trace: Trace, quiet_count: Callable[[], int]) -> None:
+    monkeypatch: pytest.MonkeyPatch, trace: Trace, quiet_count: Callable[[], int]
+) -> None:
     monkeypatch.setattr(labkit.design.quiet_ticks, "_MAX_TICKS", 3)
     _assert_same_trials("placing", {}, "ar_haptic", None, trace)
     assert quiet_count() > 1000
@@ -283,7 +342,8 @@ def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: Callable[[
 
 @pytest.mark.slow
 def test_the_stretch_stops_at_forgetting_by_the_clock(
-        trace: Trace, quiet_count: Callable[[], int]) -> None:
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
     # The shipped protocols forget at a fraction of the way; this one at 3.005 s, a tick on
     # no frame's or decision's grid.
     text = bundled_protocol("mullen2021").read_text()
@@ -306,9 +366,15 @@ def test_the_fast_path_applies_only_where_it_is_exact() -> None:
     def quiet(recorder: Any, autonomy: type, clock: Any = None) -> QuietTicks | None:
         clock = clock or VirtualClock()
         with make_robot("sim") as robot:
-            loop = TrialLoop(spec, TrialDevices(robot, participant=SimulatedParticipant.
-                                                from_protocol(protocol, 0, seed=1)),
-                             recorder, clock, fast_path=QuietTicks.for_trial)
+            loop = TrialLoop(
+                spec,
+                TrialDevices(
+                    robot, participant=SimulatedParticipant.from_protocol(protocol, 0, seed=1)
+                ),
+                recorder,
+                clock,
+                fast_path=QuietTicks.for_trial,
+            )
             loop.autonomy_factory = autonomy
             loop.controller.start(period_ns=1_000_000)
             return loop.controller.quiet
@@ -329,10 +395,15 @@ def test_a_robot_on_the_session_clock_runs_every_tick() -> None:
     protocol = load_protocol(bundled_protocol("demo-quick"))
     clock = VirtualClock()
     with make_robot("sim", clock=clock) as robot:
-        loop = TrialLoop(TrialSpec(protocol, protocol.tasks[0].id, "gui", seed=1),
-                         TrialDevices(robot, participant=SimulatedParticipant.from_protocol(
-                             protocol, 0, seed=1)), CountingRecorder(), clock,
-                         fast_path=QuietTicks.for_trial)
+        loop = TrialLoop(
+            TrialSpec(protocol, protocol.tasks[0].id, "gui", seed=1),
+            TrialDevices(
+                robot, participant=SimulatedParticipant.from_protocol(protocol, 0, seed=1)
+            ),
+            CountingRecorder(),
+            clock,
+            fast_path=QuietTicks.for_trial,
+        )
         loop.autonomy_factory = SharedAutonomy
         loop.controller.start(period_ns=1_000_000)
         assert loop.controller.quiet is None
@@ -347,10 +418,16 @@ class _Dropping:
 
 
 @pytest.mark.slow
-def test_design_tasks_run_quiet_ticks(quiet_count: Callable[[], int],
-                                      monkeypatch: pytest.MonkeyPatch) -> None:
-    task = ParticipantTask(bundled_protocol("demo-quick").read_text(),
-                           SimulatedParticipant.from_protocol, seed=2, replicate=0, index=0)
+def test_design_tasks_run_quiet_ticks(
+    quiet_count: Callable[[], int], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    task = ParticipantTask(
+        bundled_protocol("demo-quick").read_text(),
+        SimulatedParticipant.from_protocol,
+        seed=2,
+        replicate=0,
+        index=0,
+    )
     fast = run_participant_task(task)
     ran = quiet_count()
     assert ran > sum(t["ticks"] for t in fast["trials"]) // 4
@@ -383,10 +460,13 @@ def _started(task_id: str) -> tuple[TrialLoop, Any]:
     protocol = load_protocol(bundled_protocol("mullen2021"))
     robot = make_robot("sim")
     robot.connect()
-    loop = TrialLoop(TrialSpec(protocol, task_id, "ar", seed=4),
-                     TrialDevices(robot, participant=SimulatedParticipant.from_protocol(
-                         protocol, 0, seed=4)), CountingRecorder(), VirtualClock(),
-                     fast_path=QuietTicks.for_trial)
+    loop = TrialLoop(
+        TrialSpec(protocol, task_id, "ar", seed=4),
+        TrialDevices(robot, participant=SimulatedParticipant.from_protocol(protocol, 0, seed=4)),
+        CountingRecorder(),
+        VirtualClock(),
+        fast_path=QuietTicks.for_trial,
+    )
     loop.autonomy_factory = SharedAutonomy
     controller, scheduler = loop.controller, loop.scheduler
     scheduler.start(controller.start(period_ns=scheduler.period_ns))
@@ -416,12 +496,16 @@ def test_exactly_at_the_goal_tolerance_the_stretch_stops_and_the_loop_ends_the_t
     robot.close()
 
 
-@pytest.mark.parametrize(("task_id", "a_h", "limit"), [
-    ("sorting", [2.0, 0.0, 0.0], "max_linear_speed_mps"),
-    ("placing", [0.0, 0.0, 0.0, 0.0, 0.0, 2.0], "max_angular_speed_radps"),
-])
+@pytest.mark.parametrize(
+    ("task_id", "a_h", "limit"),
+    [
+        ("sorting", [2.0, 0.0, 0.0], "max_linear_speed_mps"),
+        ("placing", [0.0, 0.0, 0.0, 0.0, 0.0, 2.0], "max_angular_speed_radps"),
+    ],
+)
 def test_a_clip_that_would_begin_inside_a_stretch_ends_it(
-        task_id: str, a_h: list[float], limit: str) -> None:
+    task_id: str, a_h: list[float], limit: str
+) -> None:
     loop, robot = _started(task_id)
     controller, quiet = loop.controller, loop.controller.quiet
     assert not robot._safety._active  # the ordinary tick was not clipped
@@ -449,8 +533,11 @@ def test_the_gripper_turns_by_one_compiled_implementation_exactly_as_written() -
         assert start == pose.quat_from_rotvec.py_func(*(axis * angle).tolist())
         if k % 2:  # the same rotation with w < 0
             start = tuple(-c for c in start)
-        step = (0.0, 0.0, 1e-4 * (k % 7 - 3)) if k % 3 == 0 else tuple(
-            (rng.normal(size=3) * [1e-9, 1e-3, 0.1][k % 3]).tolist())
+        step = (
+            (0.0, 0.0, 1e-4 * (k % 7 - 3))
+            if k % 3 == 0
+            else tuple((rng.normal(size=3) * [1e-9, 1e-3, 0.1][k % 3]).tolist())
+        )
         assert pose.quat_to_rotvec(start) == pose.quat_to_rotvec.py_func(start)
         assert pose.turned(start, *step) == pose.turned.py_func(start, *step), (start, step)
 

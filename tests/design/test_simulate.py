@@ -35,15 +35,21 @@ FACTORY = SimulatedParticipant.from_protocol
 
 def _deterministic(folder: Path) -> dict[str, object]:
     """Everything a run wrote that must not depend on where tasks ran (not cpu_s)."""
-    records = sorted(({k: v for k, v in r.items() if k != "cpu_s"}
-                      for r in JsonLines(folder / "participants.jsonl")),
-                     key=lambda r: (r["replicate"], r["index"]))
-    analyses = sorted(JsonLines(folder / "analyses.jsonl"),
-                      key=lambda a: (a["replicate"], a["n"]))
-    return {"records": records, "analyses": analyses,
-            "power": (folder / "power.csv").read_text(),
-            "effects": (folder / "effects.csv").read_text(),
-            "dry_run": (folder / "dry_run.csv").read_text()}
+    records = sorted(
+        (
+            {k: v for k, v in r.items() if k != "cpu_s"}
+            for r in JsonLines(folder / "participants.jsonl")
+        ),
+        key=lambda r: (r["replicate"], r["index"]),
+    )
+    analyses = sorted(JsonLines(folder / "analyses.jsonl"), key=lambda a: (a["replicate"], a["n"]))
+    return {
+        "records": records,
+        "analyses": analyses,
+        "power": (folder / "power.csv").read_text(),
+        "effects": (folder / "effects.csv").read_text(),
+        "dry_run": (folder / "dry_run.csv").read_text(),
+    }
 
 
 @pytest.mark.slow
@@ -57,9 +63,18 @@ def test_a_task_is_the_session_runner_without_a_ledger(tmp_path: Path) -> None:
         enrol(ledger, "P01", consent=True)
         enrol(ledger, "P02", consent=True)
     seed = task_seed(5, 1, 1)
-    run_session(folder, "P02", SessionOptions(participant="sim", clock="virtual", yes=True,
-                                              familiarisation=False, seed=seed,
-                                              simulated=FACTORY))
+    run_session(
+        folder,
+        "P02",
+        SessionOptions(
+            participant="sim",
+            clock="virtual",
+            yes=True,
+            familiarisation=False,
+            seed=seed,
+            simulated=FACTORY,
+        ),
+    )
     with open_study(folder) as ledger:
         trials = sorted(ledger.trials("P02"), key=lambda t: t.position)
         metrics = [(t.condition, t.task, ledger.metrics(t.id)) for t in trials]
@@ -76,12 +91,17 @@ def test_a_task_is_the_session_runner_without_a_ledger(tmp_path: Path) -> None:
 @pytest.mark.slow
 def test_power_csv_and_report(tmp_path: Path) -> None:
     out = tmp_path / "run"
-    result = simulate(QUICK, participants=[2, 3], replicates=2, simulated=FACTORY, seed=2,
-                      out=out, workers=1)
+    result = simulate(
+        QUICK, participants=[2, 3], replicates=2, simulated=FACTORY, seed=2, out=out, workers=1
+    )
     power = pd.read_csv(out / "power.csv")
     assert list(power.columns) == POWER_COLUMNS
-    measures = ["interaction_time_s", "distractor_score", "teaching_efficiency",
-                "final_belief_true_goal"]
+    measures = [
+        "interaction_time_s",
+        "distractor_score",
+        "teaching_efficiency",
+        "final_belief_true_goal",
+    ]
     assert set(measures) <= set(power["measure"])
     assert {"scale:prefer", "scale:intent"} <= set(power["measure"])
     # one row per contrast, measure and N: demo-quick has 2 conditions, so 1 pair + omnibus
@@ -92,8 +112,11 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
     # power is the fraction of replicates with a significant contrast
     effects = pd.read_csv(out / "effects.csv")
     for row in power.itertuples():
-        part = effects[(effects["measure"] == row.measure) & (effects["contrast"] == row.contrast)
-                       & (effects["n"] == row.n)]
+        part = effects[
+            (effects["measure"] == row.measure)
+            & (effects["contrast"] == row.contrast)
+            & (effects["n"] == row.n)
+        ]
         assert len(part) == 2
         assert row.power == pytest.approx(part["significant"].mean())
     html = (out / "report.html").read_text()
@@ -111,22 +134,48 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
 def test_resume_and_refuse(tmp_path: Path) -> None:
     out = tmp_path / "run"
     full = tmp_path / "full"
-    simulate(QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=4, out=full,
-             workers=1, report=False)
+    simulate(
+        QUICK,
+        participants=[2],
+        replicates=2,
+        simulated=FACTORY,
+        seed=4,
+        out=full,
+        workers=1,
+        report=False,
+    )
     # An interrupted run: one participant on disk plus a line torn by the crash.
     first = next(iter(JsonLines(full / "participants.jsonl")))
-    simulate(QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=4, out=out,
-             workers=1, report=False)
-    (out / "participants.jsonl").write_text(json.dumps(first, sort_keys=True) + "\n"
-                                            + '{"replicate": 1, "ind')
+    simulate(
+        QUICK,
+        participants=[2],
+        replicates=2,
+        simulated=FACTORY,
+        seed=4,
+        out=out,
+        workers=1,
+        report=False,
+    )
+    (out / "participants.jsonl").write_text(
+        json.dumps(first, sort_keys=True) + "\n" + '{"replicate": 1, "ind'
+    )
     (out / "analyses.jsonl").unlink()
-    resumed = simulate(QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=4,
-                       out=out, workers=1, report=False)
+    resumed = simulate(
+        QUICK,
+        participants=[2],
+        replicates=2,
+        simulated=FACTORY,
+        seed=4,
+        out=out,
+        workers=1,
+        report=False,
+    )
     assert (resumed.tasks_resumed, resumed.tasks_run) == (1, 3)
     assert _deterministic(out) == _deterministic(full)
     with pytest.raises(SimError, match=r"other arguments \(seed: 4 there, 5 now\)"):
-        simulate(QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=5, out=out,
-                 workers=1)
+        simulate(
+            QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=5, out=out, workers=1
+        )
     (tmp_path / "junk").mkdir()
     (tmp_path / "junk" / "x.txt").write_text("x")
     with pytest.raises(SimError, match="not empty"):
@@ -139,8 +188,9 @@ def test_identical_in_one_process_a_local_pool_and_dask(tmp_path: Path) -> None:
     args = dict(participants=[2], replicates=2, simulated=FACTORY, seed=11, report=False)
     simulate(QUICK, out=tmp_path / "serial", workers=1, **args)
     simulate(QUICK, out=tmp_path / "pool", workers=2, **args)
-    with distributed.LocalCluster(host="127.0.0.1", n_workers=2, threads_per_worker=1,
-                                  processes=True, dashboard_address=None) as cluster:
+    with distributed.LocalCluster(
+        host="127.0.0.1", n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
         assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
         simulate(QUICK, out=tmp_path / "dask", scheduler=cluster.scheduler_address, **args)
     serial = _deterministic(tmp_path / "serial")
@@ -158,6 +208,7 @@ def test_a_killed_worker_has_its_tasks_rerun_with_the_same_result(tmp_path: Path
     killed: list[int] = []
 
     with open_executor(workers=2) as factory:
+
         def tracking_factory():
             pools.append(factory())
             return pools[-1]
@@ -177,15 +228,20 @@ def test_a_killed_worker_has_its_tasks_rerun_with_the_same_result(tmp_path: Path
 
         thread = threading.Thread(target=killer)
         thread.start()
-        run_tasks(tasks, run_participant_task, tracking_factory,
-                  lambda task, result: results.__setitem__(task.key, result))
+        run_tasks(
+            tasks,
+            run_participant_task,
+            tracking_factory,
+            lambda task, result: results.__setitem__(task.key, result),
+        )
         thread.join()
     assert killed, "no worker was killed"
     assert len(pools) >= 2, "the broken pool was not replaced"
     assert set(results) == set(expected)
     for key, record in results.items():
-        assert {k: v for k, v in record.items() if k != "cpu_s"} == \
-            {k: v for k, v in expected[key].items() if k != "cpu_s"}
+        assert {k: v for k, v in record.items() if k != "cpu_s"} == {
+            k: v for k, v in expected[key].items() if k != "cpu_s"
+        }
 
 
 def test_serial_executor_reports_a_task_error() -> None:
@@ -219,13 +275,17 @@ def test_bad_arguments_are_one_line(tmp_path: Path) -> None:
 def test_the_direction_table_splits_power_by_the_effects_sign() -> None:
     from labkit.design.report import direction_table
 
-    effects = pd.DataFrame({
-        "replicate": [0, 1, 2, 3, 0, 1], "n": [8, 8, 8, 8, 8, 8],
-        "measure": ["interaction_time_s"] * 6,
-        "contrast": ["ar_haptic-gui"] * 4 + ["omnibus"] * 2,
-        "effect": [1.2, 0.9, -0.4, 0.1, 0.5, 0.6],
-        "p": [0.01, 0.02, 0.03, 0.4, 0.01, 0.01],
-        "significant": [True, True, True, False, True, True]})
+    effects = pd.DataFrame(
+        {
+            "replicate": [0, 1, 2, 3, 0, 1],
+            "n": [8, 8, 8, 8, 8, 8],
+            "measure": ["interaction_time_s"] * 6,
+            "contrast": ["ar_haptic-gui"] * 4 + ["omnibus"] * 2,
+            "effect": [1.2, 0.9, -0.4, 0.1, 0.5, 0.6],
+            "p": [0.01, 0.02, 0.03, 0.4, 0.01, 0.01],
+            "significant": [True, True, True, False, True, True],
+        }
+    )
     table = direction_table(effects)
     assert len(table) == 1  # the omnibus has no direction
     row = table.iloc[0]

@@ -57,10 +57,10 @@ def test_target_stays_on_screen_and_moves_smoothly(
     # speed_up times faster; the bend around the panel scales x by at most 1 and adds at most
     # max|c'(y)| x the vertical speed (see DistractorGame's Notes).
     aspect = width / height
-    bend_slope = 1.5 * (1 - GUI_PANEL.left) / (1 - radius / height - GUI_PANEL.bottom
-                                               - radius / height)
-    steps = [math.hypot((q[0] - p[0]) * aspect, q[1] - p[1])
-             for p, q in itertools.pairwise(path)]
+    bend_slope = (
+        1.5 * (1 - GUI_PANEL.left) / (1 - radius / height - GUI_PANEL.bottom - radius / height)
+    )
+    steps = [math.hypot((q[0] - p[0]) * aspect, q[1] - p[1]) for p, q in itertools.pairwise(path)]
     bound = math.sqrt(12) * mean_speed * game.speed_up * (1 + bend_slope * aspect)
     assert max(steps) * 60 <= bound * (1 + 1e-9)
     # And it does move: over two minutes the target visits a good part of the screen.
@@ -81,14 +81,17 @@ def test_rms_speed_matches_the_configured_mean_speed(seed: int) -> None:
         for p, q in itertools.pairwise(path)
     ]
     rms = math.sqrt(sum(speeds2) / len(speeds2))
-    print(f"seed {seed}: RMS speed {rms:.4f} screen heights/s for mean_speed 0.2, "
-          f"speed_up {game.speed_up:.3f}")
+    print(
+        f"seed {seed}: RMS speed {rms:.4f} screen heights/s for mean_speed 0.2, "
+        f"speed_up {game.speed_up:.3f}"
+    )
     assert 1.0 < game.speed_up < 1.5
     assert rms == pytest.approx(0.2, rel=0.1)
 
 
-def _gap_px(target_xy: tuple[float, float], radius_px: float, size_px: tuple[int, int],
-            rect: Rect) -> float:
+def _gap_px(
+    target_xy: tuple[float, float], radius_px: float, size_px: tuple[int, int], rect: Rect
+) -> float:
     """Distance in pixels from the target's circle to ``rect`` (negative: they overlap)."""
     width, height = size_px
     x, y = target_xy[0] * width, target_xy[1] * height
@@ -117,8 +120,10 @@ def test_no_target_ever_overlaps_the_gui_panel(
     assume(2 * radius / width < GUI_PANEL.left)
     config = DistractorConfig(size_px=(width, height), radius_px=radius, mean_speed=mean_speed)
     game = DistractorGame.from_seed(seed, "P01", 3, config=config)
-    gaps = [_gap_px(game.step((0.5, 0.5)).target_xy, radius, config.size_px, GUI_PANEL)
-            for _ in range(60 * 120)]
+    gaps = [
+        _gap_px(game.step((0.5, 0.5)).target_xy, radius, config.size_px, GUI_PANEL)
+        for _ in range(60 * 120)
+    ]
     assert min(gaps) >= -1e-6
 
 

@@ -27,7 +27,7 @@ from labkit.devices.distractor.screen import (
     TARGET_ON_COLOUR,
 )
 
-_SCRIPT = textwrap.dedent('''
+_SCRIPT = textwrap.dedent("""
     import json, math, select, sys
 
     import numpy as np
@@ -71,7 +71,7 @@ _SCRIPT = textwrap.dedent('''
                           "window": screen.surface.get_size()}), flush=True)
         while not select.select([sys.stdin], [], [], 1 / 30)[0]:
             screen.frame()
-''')
+""")
 
 
 @pytest.mark.parametrize("seed", [0, 100, 200])
@@ -85,15 +85,28 @@ def test_the_target_is_never_drawn_over_the_belief_panel(
 
     script = tmp_path / "panel_window.py"
     script.write_text(_SCRIPT)
-    child = subprocess.Popen([sys.executable, str(script), str(seed)], env=x_display.env(),
-                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    child = subprocess.Popen(
+        [sys.executable, str(script), str(seed)],
+        env=x_display.env(),
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+    )
     try:
         assert child.stdout is not None and child.stdin is not None
         info = json.loads(child.stdout.readline())
         window = x_display.wait_for_window("labkit panel test")
-        geometry = dict(line.split("=") for line in subprocess.run(
-            ["xdotool", "getwindowgeometry", "--shell", window], env=x_display.env(),
-            check=True, capture_output=True, text=True, timeout=10).stdout.split())
+        geometry = dict(
+            line.split("=")
+            for line in subprocess.run(
+                ["xdotool", "getwindowgeometry", "--shell", window],
+                env=x_display.env(),
+                check=True,
+                capture_output=True,
+                text=True,
+                timeout=10,
+            ).stdout.split()
+        )
         x, y = int(geometry["X"]), int(geometry["Y"])
         width, height = info["window"]
         screen = ImageGrab.grab(xdisplay=x_display.display)
@@ -111,13 +124,16 @@ def test_the_target_is_never_drawn_over_the_belief_panel(
 
     pixels = np.asarray(Image.open(shot).convert("RGB"))
     assert pixels.shape == (height, width, 3)
-    target = (np.all(pixels == np.array(TARGET_COLOUR), axis=-1)
-              | np.all(pixels == np.array(TARGET_ON_COLOUR), axis=-1))
+    target = np.all(pixels == np.array(TARGET_COLOUR), axis=-1) | np.all(
+        pixels == np.array(TARGET_ON_COLOUR), axis=-1
+    )
     left, top, panel_w, panel_h = info["panel"]
-    print(f"seed {info['seed']}: frame {info['frame']}, the target's circle "
-          f"{info['gap_px']:.1f} px from the panel rect {info['panel']}")
+    print(
+        f"seed {info['seed']}: frame {info['frame']}, the target's circle "
+        f"{info['gap_px']:.1f} px from the panel rect {info['panel']}"
+    )
     # The panel is drawn, with its bars, and the target is drawn in full beside it.
-    panel = pixels[top:top + panel_h, left:left + panel_w]
+    panel = pixels[top : top + panel_h, left : left + panel_w]
     assert np.any(np.all(panel == np.array(BAR_COLOUR), axis=-1))
     radius = info["radius_px"]
     assert target.sum() == pytest.approx(np.pi * radius**2, rel=0.15)
@@ -127,4 +143,4 @@ def test_the_target_is_never_drawn_over_the_belief_panel(
     dy = max(top - rows.max(), 0, rows.min() - (top + panel_h))
     assert np.hypot(dx, dy) <= info["gap_px"] + 3
     # And no pixel of the target is inside the panel.
-    assert not target[top:top + panel_h, left:left + panel_w].any()
+    assert not target[top : top + panel_h, left : left + panel_w].any()

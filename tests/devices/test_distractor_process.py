@@ -32,8 +32,9 @@ GOALS = ("left shelf", "right shelf", "top shelf")
 
 
 def _spec(gui_channel: bool, keyboard: bool = False) -> ScreenSpec:
-    return ScreenSpec(seed=5, gui_channel=gui_channel, config=STILL, keyboard=keyboard,
-                      video_driver="dummy")
+    return ScreenSpec(
+        seed=5, gui_channel=gui_channel, config=STILL, keyboard=keyboard, video_driver="dummy"
+    )
 
 
 @pytest.fixture
@@ -58,8 +59,9 @@ def _frames_until(
 
 def _mouse_to(process: ScreenProcess, xy: tuple[float, float]) -> None:
     w, h = STILL.size_px
-    process.inject_event("MOUSEMOTION", pos=(round(xy[0] * w), round(xy[1] * h)), rel=(0, 0),
-                         buttons=(0, 0, 0))
+    process.inject_event(
+        "MOUSEMOTION", pos=(round(xy[0] * w), round(xy[1] * h)), rel=(0, 0), buttons=(0, 0, 0)
+    )
 
 
 def test_a_trial_round_trip_records_every_frame_and_the_final_score(
@@ -183,7 +185,8 @@ def test_a_child_that_dies_is_reported() -> None:
 @pytest.mark.slow
 def test_the_child_dies_with_its_parent(tmp_path: Path) -> None:
     script = tmp_path / "parent.py"
-    script.write_text(textwrap.dedent("""
+    script.write_text(
+        textwrap.dedent("""
         import sys, time
         from labkit.devices.distractor import ScreenProcess, ScreenSpec
         if __name__ == "__main__":
@@ -191,7 +194,8 @@ def test_the_child_dies_with_its_parent(tmp_path: Path) -> None:
             process.connect()
             print(process.pid, flush=True)
             time.sleep(60)
-    """))
+    """)
+    )
     parent = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
     try:
         child_pid = int(parent.stdout.readline())  # type: ignore[union-attr]

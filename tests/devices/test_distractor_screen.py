@@ -29,8 +29,16 @@ from labkit.devices.mouse import PygameMouse
 from labkit.devices.views import GuiView
 from labkit.errors import DeviceError
 
-GOALS = ("front top upright", "front top side", "back top upright", "back top side",
-         "front bottom upright", "front bottom side", "back bottom upright", "back bottom side")
+GOALS = (
+    "front top upright",
+    "front top side",
+    "back top upright",
+    "back top side",
+    "front bottom upright",
+    "front bottom side",
+    "back bottom upright",
+    "back bottom side",
+)
 BELIEF = np.array([0.05, 0.1, 0.4, 0.2, 0.05, 0.1, 0.05, 0.05])
 SIZE = (960, 540)
 
@@ -51,8 +59,9 @@ def _screen(gui_channel: bool, seed: int = 1) -> DistractorScreen:
 
 def _move_mouse(pygame: Any, xy: tuple[float, float]) -> None:
     pos = (round(xy[0] * SIZE[0]), round(xy[1] * SIZE[1]))
-    pygame.event.post(pygame.event.Event(pygame.MOUSEMOTION, pos=pos, rel=(0, 0),
-                                         buttons=(0, 0, 0)))
+    pygame.event.post(
+        pygame.event.Event(pygame.MOUSEMOTION, pos=pos, rel=(0, 0), buttons=(0, 0, 0))
+    )
 
 
 def _pixels(path: Path) -> np.ndarray:
@@ -144,8 +153,9 @@ def test_attached_keyboard_gets_the_window_events(pygame_video: Any) -> None:
         keyboard.connect()
         screen.attach(keyboard)
         assert keyboard.pump_events is False
-        pygame_video.event.post(pygame_video.event.Event(pygame_video.KEYDOWN,
-                                                         key=pygame_video.K_RIGHT, mod=0))
+        pygame_video.event.post(
+            pygame_video.event.Event(pygame_video.KEYDOWN, key=pygame_video.K_RIGHT, mod=0)
+        )
         _move_mouse(pygame_video, (0.25, 0.5))
         frame = screen.frame()  # the screen pumps once and feeds the mouse and the keyboard
     assert keyboard.read().axes[0] == 1.0
@@ -160,13 +170,21 @@ def test_the_mouse_is_normalised_and_clipped_to_the_window(pygame_video: Any) ->
         mouse.connect()
     pygame_video.display.set_mode((400, 200))
     mouse.connect()
-    for pos, expected in [((0, 0), (0.0, 0.0)), ((400, 200), (1.0, 1.0)),
-                          ((-5, 250), (0.0, 1.0)), ((100, 50), (0.25, 0.25))]:
-        pygame_video.event.post(pygame_video.event.Event(pygame_video.MOUSEMOTION, pos=pos,
-                                                         rel=(0, 0), buttons=(0, 0, 0)))
+    for pos, expected in [
+        ((0, 0), (0.0, 0.0)),
+        ((400, 200), (1.0, 1.0)),
+        ((-5, 250), (0.0, 1.0)),
+        ((100, 50), (0.25, 0.25)),
+    ]:
+        pygame_video.event.post(
+            pygame_video.event.Event(
+                pygame_video.MOUSEMOTION, pos=pos, rel=(0, 0), buttons=(0, 0, 0)
+            )
+        )
         assert mouse.position() == expected
-    pygame_video.event.post(pygame_video.event.Event(pygame_video.WINDOWSIZECHANGED, x=200,
-                                                     y=100, window=None))
+    pygame_video.event.post(
+        pygame_video.event.Event(pygame_video.WINDOWSIZECHANGED, x=200, y=100, window=None)
+    )
     assert mouse.position() == (0.5, 0.5)
 
 
@@ -184,9 +202,14 @@ def test_fullscreen_takes_the_desktop_size_and_records_in_game_pixels(
     with DistractorScreen(game, gui_channel=False, fullscreen=True) as screen:
         desktop = pygame_video.display.get_desktop_sizes()[0]
         assert screen.surface.get_size() == desktop
-        pygame_video.event.post(pygame_video.event.Event(
-            pygame_video.MOUSEMOTION, pos=(desktop[0] // 2, desktop[1] // 4), rel=(0, 0),
-            buttons=(0, 0, 0)))
+        pygame_video.event.post(
+            pygame_video.event.Event(
+                pygame_video.MOUSEMOTION,
+                pos=(desktop[0] // 2, desktop[1] // 4),
+                rel=(0, 0),
+                buttons=(0, 0, 0),
+            )
+        )
         frame = screen.frame()
     assert frame.cursor_xy == (0.5, 0.25)  # normalised by the window, whatever its size
     assert frame.to_payload()["cursor_px"] == [SIZE[0] / 2, SIZE[1] / 4]

@@ -59,7 +59,10 @@ def test_new_cue_preempts_the_playing_one(make) -> None:
         second = band.play(_cue(1.0))
         events = _drain(clock, band, 4.0)
     assert [(e.kind, e.command_id) for e in events] == [
-        ("preempted", first), ("ack", second), ("finished", second)]
+        ("preempted", first),
+        ("ack", second),
+        ("finished", second),
+    ]
 
 
 @pytest.mark.parametrize("make", WRISTBANDS)
@@ -104,7 +107,18 @@ def test_simulated_headset_shows_the_latest_frame() -> None:
     with SimulatedHeadset() as headset:
         assert headset.seen_belief() is None
         for b in (0.2, 0.9):
-            headset.push({"deletions": [], "entities": [
-                {"id": "goal/x", "metadata": [{"key": "goal_id", "value": "x"},
-                                              {"key": "belief", "value": str(b)}]}]})
+            headset.push(
+                {
+                    "deletions": [],
+                    "entities": [
+                        {
+                            "id": "goal/x",
+                            "metadata": [
+                                {"key": "goal_id", "value": "x"},
+                                {"key": "belief", "value": str(b)},
+                            ],
+                        }
+                    ],
+                }
+            )
         assert headset.seen_belief() == (0.9,) and headset.frames_received == 2

@@ -30,7 +30,10 @@ class VirtualGamepad:
     """A gamepad plugged into SDL's virtual joystick driver (the hardware boundary's twin)."""
 
     def __init__(
-        self, sdl: ctypes.CDLL, n_axes: int = 6, n_buttons: int = 11,
+        self,
+        sdl: ctypes.CDLL,
+        n_axes: int = 6,
+        n_buttons: int = 11,
         kind: int = SDL_JOYSTICK_TYPE_GAMECONTROLLER,
     ) -> None:
         self._sdl = sdl
@@ -39,9 +42,7 @@ class VirtualGamepad:
         self._handle: int | None = None
 
     def plug(self) -> None:
-        self.index = self._sdl.SDL_JoystickAttachVirtual(
-            self.kind, self.n_axes, self.n_buttons, 0
-        )
+        self.index = self._sdl.SDL_JoystickAttachVirtual(self.kind, self.n_axes, self.n_buttons, 0)
         if self.index < 0:
             raise RuntimeError(self._sdl.SDL_GetError().decode())
         self._handle = self._sdl.SDL_JoystickOpen(self.index)
@@ -183,13 +184,17 @@ def test_events_fed_by_an_owner_of_the_queue_drive_the_same_logic(
     device = PygameJoystick(pump_events=False)
     device.connect()
     instance = pygame.joystick.Joystick(gamepad.index).get_instance_id()
-    pygame.event.post(pygame.event.Event(
-        pygame.JOYAXISMOTION, joy=0, instance_id=instance, axis=3, value=-1.00003
-    ))
-    pygame.event.post(pygame.event.Event(pygame.JOYBUTTONDOWN, joy=0, instance_id=instance,
-                                         button=7))
-    pygame.event.post(pygame.event.Event(pygame.JOYAXISMOTION, joy=0, instance_id=instance + 9,
-                                         axis=0, value=1.0))  # another device's event
+    pygame.event.post(
+        pygame.event.Event(
+            pygame.JOYAXISMOTION, joy=0, instance_id=instance, axis=3, value=-1.00003
+        )
+    )
+    pygame.event.post(
+        pygame.event.Event(pygame.JOYBUTTONDOWN, joy=0, instance_id=instance, button=7)
+    )
+    pygame.event.post(
+        pygame.event.Event(pygame.JOYAXISMOTION, joy=0, instance_id=instance + 9, axis=0, value=1.0)
+    )  # another device's event
     assert device.read().axes[3] == 0.0  # nothing is pumped by a device that does not own it
     for event in pygame.event.get():
         device.handle_event(event)
@@ -212,8 +217,9 @@ def test_in_a_process_without_a_window_unclaimed_events_do_not_pile_up(
     device = PygameJoystick()
     device.connect()
     for _ in range(100):
-        pygame.event.post(pygame.event.Event(pygame.JOYHATMOTION, joy=0, instance_id=0, hat=0,
-                                             value=(1, 0)))
+        pygame.event.post(
+            pygame.event.Event(pygame.JOYHATMOTION, joy=0, instance_id=0, hat=0, value=(1, 0))
+        )
     device.read()
     assert not pygame.event.peek(pygame.JOYHATMOTION)
     gamepad.set_axis(0, 1.0)
@@ -241,8 +247,9 @@ def test_every_joystick_device_reads_the_same_raw_layout(
     elif kind == "keyboard":
         device = KeyboardJoystick()
     else:
-        process = ScreenProcess(ScreenSpec(seed=0, gui_channel=False, keyboard=True,
-                                           video_driver="dummy"))
+        process = ScreenProcess(
+            ScreenSpec(seed=0, gui_channel=False, keyboard=True, video_driver="dummy")
+        )
         process.connect()
         request.addfinalizer(process.close)
         device = process.keyboard

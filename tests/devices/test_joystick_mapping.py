@@ -40,8 +40,7 @@ def test_deadband_is_odd_monotone_and_reaches_one(db: float, v: float) -> None:
     assert abs(out[0]) <= abs(v) + 1e-12 or abs(v) >= 1.0
 
 
-@given(st.lists(axis_value, min_size=6, max_size=6), st.sampled_from(["translation",
-                                                                      "rotation"]))
+@given(st.lists(axis_value, min_size=6, max_size=6), st.sampled_from(["translation", "rotation"]))
 def test_map_stays_inside_the_speed_ball(axes: list[float], mode: str) -> None:
     a = mapping().map(JoystickReading(tuple(axes)), mode)
     assert a.shape == (6,)
@@ -50,7 +49,7 @@ def test_map_stays_inside_the_speed_ball(axes: list[float], mode: str) -> None:
 
 def test_full_deflection_is_max_speed_along_the_mapped_component() -> None:
     m = mapping(SORTING)
-    a = m.map(JoystickReading((0.0, -1.0, 0.0, 0.0, 0.0, 0.0)))   # left stick forward
+    a = m.map(JoystickReading((0.0, -1.0, 0.0, 0.0, 0.0, 0.0)))  # left stick forward
     np.testing.assert_allclose(a, [MAX_SPEED, 0.0, 0.0])
     a = m.map(JoystickReading((0.0, 0.0, 0.0, 1.0, -1.0, -1.0)))  # right stick back: down
     np.testing.assert_allclose(a, [0.0, 0.0, -MAX_SPEED])
@@ -75,10 +74,14 @@ def test_axes_for_inverts_map_inside_the_ball(direction: list[float]) -> None:
 def test_axes_for_drops_components_of_the_other_mode() -> None:
     m = mapping()
     v = np.array([0.05, 0.0, 0.0, 0.0, 0.05, 0.0])
-    np.testing.assert_allclose(m.map(JoystickReading(m.axes_for(v, "translation"))),
-                               [0.05, 0, 0, 0, 0, 0], atol=1e-12)
-    np.testing.assert_allclose(m.map(JoystickReading(m.axes_for(v, "rotation")), "rotation"),
-                               [0, 0, 0, 0, 0.05, 0], atol=1e-12)
+    np.testing.assert_allclose(
+        m.map(JoystickReading(m.axes_for(v, "translation"))), [0.05, 0, 0, 0, 0, 0], atol=1e-12
+    )
+    np.testing.assert_allclose(
+        m.map(JoystickReading(m.axes_for(v, "rotation")), "rotation"),
+        [0, 0, 0, 0, 0.05, 0],
+        atol=1e-12,
+    )
 
 
 def test_mode_switch_toggles_on_press_edges_and_only_where_orientation_exists() -> None:
@@ -86,8 +89,14 @@ def test_mode_switch_toggles_on_press_edges_and_only_where_orientation_exists() 
     switch = ModeSwitch(m)
     presses = [m.buttons_for(mode_pressed=p) for p in (False, True, True, False, True, False)]
     modes = [switch.update(JoystickReading((0.0,) * 6, b)) for b in presses]
-    assert modes == ["translation", "rotation", "rotation", "rotation", "translation",
-                     "translation"]
+    assert modes == [
+        "translation",
+        "rotation",
+        "rotation",
+        "rotation",
+        "translation",
+        "translation",
+    ]
     position_only = ModeSwitch(mapping(SORTING))
     for b in presses:
         assert position_only.update(JoystickReading((0.0,) * 6, b)) == "translation"
@@ -117,7 +126,8 @@ def test_a_resting_gamepad_commands_nothing_with_the_shipped_protocols(name: str
     protocol = load_protocol(bundled_protocol(name))
     resting = JoystickReading((0.0, 0.0, 0.0, 0.0, -1.0, -1.0), (False,) * 11)
     for task in protocol.tasks:
-        m = JoystickMapping.from_protocol(protocol.joystick, task.state,
-                                          protocol.autonomy.max_speed)
+        m = JoystickMapping.from_protocol(
+            protocol.joystick, task.state, protocol.autonomy.max_speed
+        )
         for mode in ("translation", "rotation") if task.has_orientation else ("translation",):
             np.testing.assert_array_equal(m.map(resting, mode), np.zeros(len(task.state)))

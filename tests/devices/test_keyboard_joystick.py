@@ -34,8 +34,9 @@ def keyboard(pygame_video: Any) -> Iterator[KeyboardJoystick]:
 
 
 def _key(pygame: Any, down: bool, key: int, mod: int = 0) -> None:
-    pygame.event.post(pygame.event.Event(pygame.KEYDOWN if down else pygame.KEYUP, key=key,
-                                         mod=mod))
+    pygame.event.post(
+        pygame.event.Event(pygame.KEYDOWN if down else pygame.KEYUP, key=key, mod=mod)
+    )
 
 
 def test_at_rest_it_reads_like_a_gamepad_at_rest(keyboard: KeyboardJoystick) -> None:
@@ -50,8 +51,16 @@ def test_at_rest_it_reads_like_a_gamepad_at_rest(keyboard: KeyboardJoystick) -> 
 
 @pytest.mark.parametrize(
     ("key", "axis", "value"),
-    [("K_LEFT", LX, -1.0), ("K_a", LX, -1.0), ("K_RIGHT", LX, 1.0), ("K_d", LX, 1.0),
-     ("K_UP", LY, -1.0), ("K_w", LY, -1.0), ("K_DOWN", LY, 1.0), ("K_s", LY, 1.0)],
+    [
+        ("K_LEFT", LX, -1.0),
+        ("K_a", LX, -1.0),
+        ("K_RIGHT", LX, 1.0),
+        ("K_d", LX, 1.0),
+        ("K_UP", LY, -1.0),
+        ("K_w", LY, -1.0),
+        ("K_DOWN", LY, 1.0),
+        ("K_s", LY, 1.0),
+    ],
 )
 def test_arrows_and_wasd_drive_the_left_stick(
     pygame_video: Any, keyboard: KeyboardJoystick, key: str, axis: int, value: float
@@ -101,8 +110,9 @@ def test_triggers_and_buttons(pygame_video: Any, keyboard: KeyboardJoystick) -> 
     assert pressed == {"a", "b", "x", "start"}
 
 
-def test_a_tap_between_two_reads_is_read_once(pygame_video: Any,
-                                             keyboard: KeyboardJoystick) -> None:
+def test_a_tap_between_two_reads_is_read_once(
+    pygame_video: Any, keyboard: KeyboardJoystick
+) -> None:
     # The screen reads the keys once a frame: a quick tap of Esc (the stop button) pressed and
     # released within one frame must still reach the trial.
     pg = pygame_video

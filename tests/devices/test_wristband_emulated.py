@@ -36,8 +36,9 @@ def emulator(tmp_path: Path):
 def band(emulator: Emulator):
     # Generous timeouts: simavr on a loaded machine stalls now and then (what is tested
     # here is the protocol and the timelines in simulated time, not the link's latency).
-    with SerialWristband(str(emulator.link), clock=WallClock(), ack_timeout_s=3.0,
-                         silence_s=10.0) as band:
+    with SerialWristband(
+        str(emulator.link), clock=WallClock(), ack_timeout_s=3.0, silence_s=10.0
+    ) as band:
         yield band
 
 
@@ -66,14 +67,21 @@ def test_hello_reports_the_avr_image(band: SerialWristband):
     assert band.connected
 
 
-@pytest.mark.parametrize("name,squeeze_ms,pattern_ms", [
-    ("up_down", 1000, 0), ("left_right", 1000, 0), ("circular", 1000, 0),
-    ("up_down", 1000, 2000),  # the protocol's haptic: {squeeze_s: 1.0, pattern_s: 2.0}
-    ("squeeze", 300, 200), ("all_on", 0, 300), ("test", 200, 0), ("off", 0, 0),
-])
+@pytest.mark.parametrize(
+    "name,squeeze_ms,pattern_ms",
+    [
+        ("up_down", 1000, 0),
+        ("left_right", 1000, 0),
+        ("circular", 1000, 0),
+        ("up_down", 1000, 2000),  # the protocol's haptic: {squeeze_s: 1.0, pattern_s: 2.0}
+        ("squeeze", 300, 200),
+        ("all_on", 0, 300),
+        ("test", 200, 0),
+        ("off", 0, 0),
+    ],
+)
 @pytest.mark.slow
-def test_each_pattern_ack_then_done_and_its_timeline(emulator, band, name, squeeze_ms,
-                                                     pattern_ms):
+def test_each_pattern_ack_then_done_and_its_timeline(emulator, band, name, squeeze_ms, pattern_ms):
     time.sleep(0.05)
     start_ms = emulator.trace().end_ms
     cid = band.play_pattern(name, power=9, squeeze_ms=squeeze_ms, pattern_ms=pattern_ms)
@@ -128,8 +136,10 @@ def test_bad_checksum_is_refused_and_the_device_carries_on(band):
     assert any(e.detail.startswith("device_err_crc") for e in faults)
     frames = [payload for _, payload in band.take_frames()]
     assert any(f["direction"] == "tx" and not f["ok"] and f["error"] == "CRC" for f in frames)
-    assert any(f["direction"] == "rx" and f.get("command") == "ERR" and f["args"] == ["CRC"]
-               for f in frames)
+    assert any(
+        f["direction"] == "rx" and f.get("command") == "ERR" and f["args"] == ["CRC"]
+        for f in frames
+    )
     cid = band.play_pattern("test", squeeze_ms=100)
     assert kinds(wait_events(band, ended(cid)), cid) == ["ack", "finished"]
 
@@ -144,10 +154,12 @@ def test_oversized_line_trips_the_failsafe(emulator, band):
     assert failed and failed[0].detail == "fail-safe: oversize"
     assert any(e.kind == "fault" and e.detail.startswith("failsafe_oversize") for e in events)
     trace = emulator.trace()
-    (on, off), = trace.on["m0"]
+    ((on, off),) = trace.on["m0"]
     assert off - on < 1000  # cut long before its 5 s
-    assert all(spans and spans[-1][1] <= off + 1.0 for spans in
-               (trace.on[m] for m in ("m0", "m1", "m2", "m3", "m4", "m5")))
+    assert all(
+        spans and spans[-1][1] <= off + 1.0
+        for spans in (trace.on[m] for m in ("m0", "m1", "m2", "m3", "m4", "m5"))
+    )
     assert trace.all_off_at(off + 1.0)
     cid = band.play_pattern("test", squeeze_ms=0)  # it reads on
     assert kinds(wait_events(band, ended(cid)), cid) == ["ack", "finished"]
@@ -169,8 +181,9 @@ HOST = textwrap.dedent("""
 @pytest.mark.slow
 def test_silent_host_turns_every_motor_off_in_simulated_time(emulator):
     # A real frozen host: the driver's process is stopped with SIGSTOP, so nothing is sent.
-    host = subprocess.Popen([sys.executable, "-c", HOST, str(emulator.link)],
-                            stdout=subprocess.PIPE, text=True)
+    host = subprocess.Popen(
+        [sys.executable, "-c", HOST, str(emulator.link)], stdout=subprocess.PIPE, text=True
+    )
     try:
         assert host.stdout is not None
         line = ""
@@ -196,7 +209,7 @@ def test_silent_host_turns_every_motor_off_in_simulated_time(emulator):
     finally:
         host.kill()
         host.wait()
-    (_, off), = trace.on["m0"]
+    ((_, off),) = trace.on["m0"]
     last_rx = max(t for t in trace.rx_eol if t < off)
     # The fail-safe fires once the host has been silent for more than 1000 ms (simulated):
     # the firmware counts whole milliseconds, so 1001-1002 ms after the last frame arrived
@@ -212,8 +225,9 @@ def test_device_reset_mid_session_the_driver_reconnects(emulator, band):
     cid = band.play_pattern("up_down", power=9, squeeze_ms=500, pattern_ms=0)
     wait_events(band, lambda ev: "ack" in kinds(ev, cid))
     emulator.reset()
-    events = wait_events(band, lambda ev: any(
-        e.kind == "status" and e.detail.startswith("reconnected") for e in ev))
+    events = wait_events(
+        band, lambda ev: any(e.kind == "status" and e.detail.startswith("reconnected") for e in ev)
+    )
     assert kinds(events, cid)[-1] == "failed"
     assert any(e.kind == "fault" and e.detail.startswith("device_reset") for e in events)
     trace = emulator.trace()
@@ -226,12 +240,14 @@ def test_device_reset_mid_session_the_driver_reconnects(emulator, band):
 @pytest.mark.slow
 def test_device_vanishes_and_comes_back_at_the_same_path(emulator, band):
     emulator.stop()
-    wait_events(band, lambda ev: any(e.kind == "fault" and e.detail.startswith("link_lost")
-                                     for e in ev))
+    wait_events(
+        band, lambda ev: any(e.kind == "fault" and e.detail.startswith("link_lost") for e in ev)
+    )
     assert not band.connected
     emulator.start()  # a new pty, linked at the same path (as rfcomm keeps /dev/rfcomm0)
-    wait_events(band, lambda ev: any(e.kind == "status" and e.detail.startswith("reconnected")
-                                     for e in ev))
+    wait_events(
+        band, lambda ev: any(e.kind == "status" and e.detail.startswith("reconnected") for e in ev)
+    )
     assert band.connected
     cid = band.play_pattern("test", squeeze_ms=0)
     assert kinds(wait_events(band, ended(cid)), cid) == ["ack", "finished"]

@@ -61,8 +61,9 @@ class Recorder:
             error, self.raise_next = self.raise_next, None
             raise error
         self.received += received
-        return b"".join(b"<" + line[1:] + b"\n" for line in received.splitlines()
-                        if line.startswith(b">"))
+        return b"".join(
+            b"<" + line[1:] + b"\n" for line in received.splitlines() if line.startswith(b">")
+        )
 
     def lost(self, reason: str) -> None:
         self._note("lost", reason)

@@ -19,8 +19,15 @@ def test_generated_c_header_carries_the_same_table_crc(tmp_path):
     # The C build's generator, run as the Makefile runs it: the CRC the firmware reports in
     # HELLO is the CRC labkit computes for the table it loads (tests/test_bundled.py: the same
     # file in a checkout, its copy in a wheel).
-    subprocess.run([sys.executable, str(REPO / "firmware/tools/gen_patterns.py"),
-                    str(FIRMWARE_TABLE), str(tmp_path)], check=True)
+    subprocess.run(
+        [
+            sys.executable,
+            str(REPO / "firmware/tools/gen_patterns.py"),
+            str(FIRMWARE_TABLE),
+            str(tmp_path),
+        ],
+        check=True,
+    )
     header = (tmp_path / "wb_table.h").read_text()
     assert f'#define WB_TABLE_CRC_HEX "{PatternTable.load().crc_hex}"' in header
     body = (tmp_path / "wb_table.c").read_text()
@@ -62,10 +69,24 @@ def test_protocol_durations_rescale_the_timeline():
 def test_duty_and_command_limits():
     table = PatternTable.load()
     assert [round(1000 * duty_of_power(p)) for p in range(10)] == [
-        0, 111, 222, 333, 444, 556, 667, 778, 889, 1000]
+        0,
+        111,
+        222,
+        333,
+        444,
+        556,
+        667,
+        778,
+        889,
+        1000,
+    ]
     table.check_command("circular", 9, 1500, 60000)
-    for bad in (("spin", 5, 0, 0), ("up_down", 10, 0, 0), ("up_down", 5, 1501, 0),
-                ("up_down", 5, 0, 60001)):
+    for bad in (
+        ("spin", 5, 0, 0),
+        ("up_down", 10, 0, 0),
+        ("up_down", 5, 1501, 0),
+        ("up_down", 5, 0, 60001),
+    ):
         with pytest.raises(DeviceError):
             table.check_command(*bad)
 

@@ -23,8 +23,17 @@ MS = 1_000_000
 
 
 def hello(seq: int, *, proto: int = 1, table: str = TABLE.crc_hex, motors: str = "6") -> bytes:
-    return encode(seq, "HELLO", "fw=1.2.3", f"proto={proto}", f"motors={motors}",
-                  "caps=pwm,squeeze,stop", "hb=1000", f"table={table}", "target=avr")
+    return encode(
+        seq,
+        "HELLO",
+        "fw=1.2.3",
+        f"proto={proto}",
+        f"motors={motors}",
+        "caps=pwm,squeeze,stop",
+        "hb=1000",
+        f"table={table}",
+        "target=avr",
+    )
 
 
 def sent(session: WristbandSession) -> list[Frame]:
@@ -66,10 +75,13 @@ def test_hello_then_its_reply_makes_the_session_ready():
     assert session.info.capabilities == ("pwm", "squeeze", "stop")
     assert session.info.table_matches
     assert summary(session) == [
-        ("status", -1, "connected: /dev/band: firmware 1.2.3 (avr), protocol 1, 6 motors")]
+        ("status", -1, "connected: /dev/band: firmware 1.2.3 (avr), protocol 1, 6 motors")
+    ]
     frames = session.take_frames()
     assert [(t, f["direction"], f.get("command")) for t, f in frames] == [
-        (10 * MS, "tx", "HELLO"), (14 * MS, "rx", "HELLO")]
+        (10 * MS, "tx", "HELLO"),
+        (14 * MS, "rx", "HELLO"),
+    ]
 
 
 def test_the_handshake_ignores_boot_stale_replies_and_torn_lines():
@@ -78,13 +90,17 @@ def test_the_handshake_ignores_boot_stale_replies_and_torn_lines():
     sent(session)
     # The device's BOOT, the tail of a line from before the port opened, a reply to an older
     # seq: recorded, acted on by nobody, no fault.
-    session.receive(b"5 PONG 12*ABCD\n" + encode(0, "BOOT", "fw=1.2.3", "proto=1")
-                    + encode(7, "ACK"), 1 * MS)
+    session.receive(
+        b"5 PONG 12*ABCD\n" + encode(0, "BOOT", "fw=1.2.3", "proto=1") + encode(7, "ACK"), 1 * MS
+    )
     assert session.handshaking and summary(session) == []
     records = [f for _, f in session.take_frames()]
     assert [(f["direction"], f["ok"], f.get("command"), f.get("error")) for f in records] == [
-        ("tx", True, "HELLO", None), ("rx", False, None, "CRC"), ("rx", True, "BOOT", None),
-        ("rx", True, "ACK", None)]
+        ("tx", True, "HELLO", None),
+        ("rx", False, None, "CRC"),
+        ("rx", True, "BOOT", None),
+        ("rx", True, "ACK", None),
+    ]
     session.receive(hello(1), 2 * MS)
     assert session.ready and [k for k, _, _ in summary(session)] == ["status"]
     session.receive(b"garbage\n", 3 * MS)  # once ready, a bad line is a fault
@@ -105,7 +121,9 @@ def test_commands_wait_for_the_handshake_then_go_in_order():
     out = session.take_output()
     assert out.startswith(b"\n")
     assert [(f.command, f.args) for f in map(decode, out[1:].splitlines())] == [
-        ("PLAY", ("test", "9", "200", "0")), ("STOP", ())]
+        ("PLAY", ("test", "9", "200", "0")),
+        ("STOP", ()),
+    ]
     assert session.queue_delay_ns == 4 * MS and session.pending == 1
 
 
@@ -113,8 +131,11 @@ def test_no_reply_to_hello_within_the_timeout():
     session = make(connect_timeout_s=0.3)
     session.open(0)
     session.tick(299 * MS)
-    with pytest.raises(WristbandError, match=r"no HELLO reply from /dev/band within 0\.3 s at "
-                                             r"115200 baud"):
+    with pytest.raises(
+        WristbandError,
+        match=r"no HELLO reply from /dev/band within 0\.3 s at "
+        r"115200 baud",
+    ):
         session.tick(300 * MS)
 
 
@@ -171,8 +192,11 @@ def test_ack_done_and_preemption_with_latencies():
     session.receive(encode(second.seq, "DONE"), 600 * MS)
     events = session.take_events()
     assert [(e.kind, e.command_id, e.latency_ns, e.t_ns) for e in events] == [
-        ("ack", 0, 15 * MS, 25 * MS), ("preempted", 0, None, 40 * MS),
-        ("ack", 1, 10 * MS, 40 * MS), ("finished", 1, None, 600 * MS)]
+        ("ack", 0, 15 * MS, 25 * MS),
+        ("preempted", 0, None, 40 * MS),
+        ("ack", 1, 10 * MS, 40 * MS),
+        ("finished", 1, None, 600 * MS),
+    ]
     assert events[1].detail == str(second.seq)
     # Replies to nothing the session sent change nothing.
     session.receive(encode(999, "DONE") + encode(998, "ACK"), 601 * MS)
@@ -210,7 +234,8 @@ def test_refusals_and_failsafes_fail_their_command_and_log_a_fault():
         ("ack", 1, ""),
         ("failed", 1, "fail-safe: oversize"),
         ("fault", -1, "failsafe_oversize: the device's fail-safe turned every motor off"),
-        ("fault", -1, "failsafe_silence: the device's fail-safe turned every motor off")]
+        ("fault", -1, "failsafe_silence: the device's fail-safe turned every motor off"),
+    ]
 
 
 def test_raw_bytes_are_written_as_they_are_and_recorded_line_by_line():
@@ -219,7 +244,9 @@ def test_raw_bytes_are_written_as_they_are_and_recorded_line_by_line():
     assert session.take_output() == b"1 999 PING*0000\n" + encode(5, "PING")
     records = [f for _, f in session.take_frames()]
     assert [(f["direction"], f["ok"], f.get("error"), f.get("seq")) for f in records] == [
-        ("tx", False, "CRC", None), ("tx", True, None, 5)]
+        ("tx", False, "CRC", None),
+        ("tx", True, None, 5),
+    ]
 
 
 # -- time: the heartbeat, silence -----------------------------------------------------------
@@ -276,9 +303,10 @@ def test_a_device_reset_fails_what_played_and_shakes_hands_again():
     summary(session)
     session.receive(encode(0, "BOOT", "fw=1.2.3", "proto=1"), 100 * MS)
     assert session.up and session.handshaking and session.reconnects == 1
-    assert summary(session) == [("failed", 0, "device reset"),
-                                ("fault", -1, "device_reset: /dev/band restarted "
-                                              "(fw=1.2.3 proto=1)")]
+    assert summary(session) == [
+        ("failed", 0, "device reset"),
+        ("fault", -1, "device_reset: /dev/band restarted (fw=1.2.3 proto=1)"),
+    ]
     (again,) = sent(session)
     assert again.command == "HELLO"
     session.play(1, "test", 9, 0, 0, queued_ns=101 * MS, now_ns=101 * MS)  # held meanwhile
@@ -293,9 +321,11 @@ def test_a_lost_link_fails_everything_and_a_new_port_reconnects():
     session.play(0, "all_on", 9, 0, 5000, queued_ns=0, now_ns=10 * MS)
     session.link_lost("SerialException: gone", 20 * MS)
     assert not session.up and not session.ready and session.reconnects == 1
-    assert summary(session) == [("failed", 0, "link lost"),
-                                ("fault", -1, "link_lost: /dev/band: SerialException: gone"),
-                                ("status", -1, "reconnecting: /dev/band")]
+    assert summary(session) == [
+        ("failed", 0, "link lost"),
+        ("fault", -1, "link_lost: /dev/band: SerialException: gone"),
+        ("status", -1, "reconnecting: /dev/band"),
+    ]
     assert session.take_output() == b""  # what was never written is forgotten
     session.play(1, "test", 9, 0, 0, queued_ns=30 * MS, now_ns=30 * MS)
     session.stop(30 * MS)
@@ -309,7 +339,8 @@ def test_a_lost_link_fails_everything_and_a_new_port_reconnects():
     (frame,) = sent(session)
     session.receive(hello(frame.seq), 51 * MS)
     assert summary(session) == [
-        ("status", -1, "reconnected: /dev/band: firmware 1.2.3 (avr), protocol 1, 6 motors")]
+        ("status", -1, "reconnected: /dev/band: firmware 1.2.3 (avr), protocol 1, 6 motors")
+    ]
 
 
 # -- against the firmware's behaviour (the Python twin), bytes passed by hand ---------------
@@ -349,8 +380,9 @@ def test_a_host_that_stops_ticking_trips_the_twins_failsafe():
     converse(session, twin, 10, 20)
     out = b"".join(twin.tick(1500))  # the host froze: no PING for 1.5 s
     session.receive(out, 1500 * MS)
-    assert [(e.kind, e.command_id, e.detail) for e in session.take_events()
-            if e.command_id == 0][-1] == ("failed", 0, "fail-safe: silence")
+    assert [(e.kind, e.command_id, e.detail) for e in session.take_events() if e.command_id == 0][
+        -1
+    ] == ("failed", 0, "fail-safe: silence")
 
 
 @settings(max_examples=200, deadline=None)

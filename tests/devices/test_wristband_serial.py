@@ -53,8 +53,10 @@ def test_ack_then_done_and_preemption(twin: PtyTwin):
         assert kinds(events, b) == ["ack", "finished"]
         assert events[[e.command_id for e in events].index(b)].latency_ns > 0
     assert twin.twin is not None
-    assert [p[1:5] for p in twin.twin.played] == [("up_down", 5, 50, 200),
-                                                  ("left_right", 5, 50, 200)]
+    assert [p[1:5] for p in twin.twin.played] == [
+        ("up_down", 5, 50, 200),
+        ("left_right", 5, 50, 200),
+    ]
 
 
 def test_heartbeat_keeps_the_failsafe_away(twin: PtyTwin):
@@ -123,8 +125,10 @@ def test_device_vanishes_and_the_driver_reconnects(tmp_path: Path):
         lost = band.play_pattern("test")  # while down: fails at once, never waits for the link
         wait_events(band, lambda ev: kinds(ev, lost) == ["failed"])
         twin = PtyTwin(link=link).start()
-        wait_events(band, lambda ev: any(e.kind == "status" and e.detail.startswith("reconnected")
-                                         for e in ev))
+        wait_events(
+            band,
+            lambda ev: any(e.kind == "status" and e.detail.startswith("reconnected") for e in ev),
+        )
         cid = band.play_pattern("test", squeeze_ms=0)
         assert kinds(wait_events(band, ended(cid)), cid) == ["ack", "finished"]
         assert band.reconnects == 1
@@ -138,8 +142,10 @@ def test_device_reset_is_seen_as_boot_and_recovered(twin: PtyTwin):
         cid = band.play_pattern("all_on", squeeze_ms=0, pattern_ms=5000)
         wait_events(band, lambda ev: "ack" in kinds(ev, cid))
         twin.reboot()  # its state is lost and it says BOOT, as the firmware after a reset
-        events = wait_events(band, lambda ev: any(
-            e.kind == "status" and e.detail.startswith("reconnected") for e in ev))
+        events = wait_events(
+            band,
+            lambda ev: any(e.kind == "status" and e.detail.startswith("reconnected") for e in ev),
+        )
         assert kinds(events, cid) == ["failed"]
         assert any(e.detail.startswith("device_reset") for e in events)
 

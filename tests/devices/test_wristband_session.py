@@ -40,16 +40,23 @@ pytestmark = [pytest.mark.external, pytest.mark.timeout(300)]
 
 def _cli(*args: str, timeout: float = 240) -> subprocess.CompletedProcess[str]:
     env = dict(os.environ, SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy", COLUMNS="200")
-    return subprocess.run([sys.executable, "-m", "labkit", *args], capture_output=True,
-                          text=True, timeout=timeout, env=env, check=False)
+    return subprocess.run(
+        [sys.executable, "-m", "labkit", *args],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=env,
+        check=False,
+    )
 
 
 def _study(folder: Path) -> Path:
     study = folder / "study"
-    assert runner.invoke(app, ["study", "init", str(study), "--protocol", str(PROTOCOL)]
-                         ).exit_code == 0
-    assert runner.invoke(app, ["participant", "add", str(study), "P01", "--consent"]
-                         ).exit_code == 0
+    assert (
+        runner.invoke(app, ["study", "init", str(study), "--protocol", str(PROTOCOL)]).exit_code
+        == 0
+    )
+    assert runner.invoke(app, ["participant", "add", str(study), "P01", "--consent"]).exit_code == 0
     return study
 
 
@@ -57,14 +64,29 @@ def _run_session(study: Path, port: Path) -> subprocess.CompletedProcess[str]:
     # SCHED_FIFO (--realtime, the default) where permitted: the emulator takes most of a core.
     # --accept-timing: this shared machine may miss the deadline rule in the start-up timing
     # check, which is not what this test is about (the trial's own rule still applies).
-    return _cli("session", "run", str(study), "P01", "--participant", "sim", "--clock", "wall",
-                "--wristband", str(port), "--yes", "--no-familiarisation", "--accept-timing")
+    return _cli(
+        "session",
+        "run",
+        str(study),
+        "P01",
+        "--participant",
+        "sim",
+        "--clock",
+        "wall",
+        "--wristband",
+        str(port),
+        "--yes",
+        "--no-familiarisation",
+        "--accept-timing",
+    )
 
 
 def _messages(path: Path, topic: str) -> list[tuple[int, dict]]:
     with path.open("rb") as f:
-        return [(m.log_time, json.loads(m.data))
-                for _, _, m in make_reader(f).iter_messages(topics=[topic])]
+        return [
+            (m.log_time, json.loads(m.data))
+            for _, _, m in make_reader(f).iter_messages(topics=[topic])
+        ]
 
 
 def _complete_trial_file(study: Path) -> Path:
@@ -87,17 +109,27 @@ def _strip_frames(src: Path, dst: Path) -> None:
         assert summary is not None
         writer = Writer(f_out)
         writer.start(profile=reader.get_header().profile, library="test")
-        schema_ids = {sid: writer.register_schema(s.name, s.encoding, s.data)
-                      for sid, s in summary.schemas.items()}
-        channel_ids = {cid: writer.register_channel(c.topic, c.message_encoding,
-                                                    schema_ids[c.schema_id], c.metadata)
-                       for cid, c in summary.channels.items()}
+        schema_ids = {
+            sid: writer.register_schema(s.name, s.encoding, s.data)
+            for sid, s in summary.schemas.items()
+        }
+        channel_ids = {
+            cid: writer.register_channel(
+                c.topic, c.message_encoding, schema_ids[c.schema_id], c.metadata
+            )
+            for cid, c in summary.channels.items()
+        }
         for record in reader.iter_metadata():
             writer.add_metadata(record.name, record.metadata)
         for _, channel, message in reader.iter_messages():
             if channel.topic != "/wristband/frames":
-                writer.add_message(channel_ids[channel.id], message.log_time, message.data,
-                                   message.publish_time, message.sequence)
+                writer.add_message(
+                    channel_ids[channel.id],
+                    message.log_time,
+                    message.data,
+                    message.publish_time,
+                    message.sequence,
+                )
         writer.finish()
 
 
@@ -149,14 +181,17 @@ def test_haptic_trial_on_the_emulated_wristband(emulator: Emulator, tmp_path: Pa
     audit = _cli("audit", str(stripped), "--json")
     assert audit.returncode == 1
     problems = [p for t in json.loads(audit.stdout)["trials"] for p in t["problems"]]
-    assert any(p["code"] == "missing_channel" and "/wristband/frames" in p["detail"]
-               for p in problems), problems
+    assert any(
+        p["code"] == "missing_channel" and "/wristband/frames" in p["detail"] for p in problems
+    ), problems
 
 
 @pytest.mark.slow
 def test_a_device_reset_mid_trial_degrades_the_trial_but_never_stops_it(
-        emulator: Emulator, tmp_path: Path):
+    emulator: Emulator, tmp_path: Path
+):
     study = _study(tmp_path)
+
     # Reset the emulated device once the trial is under way (its first prompt sent).
     def reset_when_playing() -> None:
         deadline = time.monotonic() + 120
@@ -198,8 +233,9 @@ def test_wristband_ping_cli_against_the_twin(tmp_path: Path):
         report = json.loads(result.output)
         assert report["firmware"] == "1.0.0-twin" and report["protocol"] == 1
         assert report["motors"] == 6 and report["ping_ms"] > 0
-        played = runner.invoke(app, ["wristband", "ping", f"{twin.path}@115200",
-                                     "--pattern", "test", "--json"])
+        played = runner.invoke(
+            app, ["wristband", "ping", f"{twin.path}@115200", "--pattern", "test", "--json"]
+        )
         assert played.exit_code == 0, played.output
         report = json.loads(played.output)
         assert report["done"] is True and report["ack_latency_ms"] > 0
@@ -216,27 +252,65 @@ def test_wristband_ping_cli_against_the_twin(tmp_path: Path):
 @pytest.mark.slow
 def test_devices_check_names_the_firmware_and_plays_test(tmp_path: Path):
     with PtyTwin() as twin:
-        result = runner.invoke(app, ["devices", "check", "--protocol", str(PROTOCOL),
-                                     "--participant", "sim", "--wristband", twin.path,
-                                     "--play-test"])
+        result = runner.invoke(
+            app,
+            [
+                "devices",
+                "check",
+                "--protocol",
+                str(PROTOCOL),
+                "--participant",
+                "sim",
+                "--wristband",
+                twin.path,
+                "--play-test",
+            ],
+        )
         assert result.exit_code == 0, result.output
         assert twin.twin is not None and [p[1] for p in twin.twin.played] == ["test"]
         # The table wraps its cells; the same check from the library, unwrapped:
-        check = next(c for c in check_devices(load_protocol(PROTOCOL), participant="sim",
-                                              wristband=twin.path, play_test=True)
-                     if c.device == "wristband")
+        check = next(
+            c
+            for c in check_devices(
+                load_protocol(PROTOCOL), participant="sim", wristband=twin.path, play_test=True
+            )
+            if c.device == "wristband"
+        )
         assert check.ready and not check.simulated
         assert check.detail.startswith(f"firmware 1.0.0-twin (twin) on {twin.path}, protocol 1")
         assert "test pattern played" in check.detail
-    result = runner.invoke(app, ["devices", "check", "--protocol", str(PROTOCOL),
-                                 "--participant", "sim", "--wristband", str(tmp_path / "gone")])
+    result = runner.invoke(
+        app,
+        [
+            "devices",
+            "check",
+            "--protocol",
+            str(PROTOCOL),
+            "--participant",
+            "sim",
+            "--wristband",
+            str(tmp_path / "gone"),
+        ],
+    )
     assert result.exit_code == 2  # not ready: the CLI's error exit
     assert "Traceback" not in result.output
 
 
 def test_serial_wristband_needs_the_wall_clock(tmp_path: Path):
     study = _study(tmp_path)
-    result = runner.invoke(app, ["session", "run", str(study), "P01", "--participant", "sim",
-                                 "--wristband", "/dev/rfcomm0", "--yes"])
+    result = runner.invoke(
+        app,
+        [
+            "session",
+            "run",
+            str(study),
+            "P01",
+            "--participant",
+            "sim",
+            "--wristband",
+            "/dev/rfcomm0",
+            "--yes",
+        ],
+    )
     assert result.exit_code == 2
     assert "--clock wall" in result.output

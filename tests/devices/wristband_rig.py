@@ -54,8 +54,12 @@ def require_firmware_builds() -> None:
             (FIRMWARE / "build").mkdir(exist_ok=True)
             with open(FIRMWARE / "build" / ".tests-make.lock", "w") as lock:
                 fcntl.flock(lock, fcntl.LOCK_EX)
-                run = subprocess.run(["make", "-s", "-C", str(FIRMWARE), "avr", "native",
-                                      "emu-build"], capture_output=True, text=True, check=False)
+                run = subprocess.run(
+                    ["make", "-s", "-C", str(FIRMWARE), "avr", "native", "emu-build"],
+                    capture_output=True,
+                    text=True,
+                    check=False,
+                )
             _built["ok"] = run.returncode == 0
             _built["why"] = f"make -C firmware failed:\n{run.stdout}{run.stderr}"  # type: ignore[assignment]
     require_external(_built["ok"], str(_built.get("why", "")))
@@ -74,9 +78,14 @@ class Trace:
 
     def after(self, t_ms: float) -> Trace:
         """The intervals that start at or after ``t_ms``."""
-        return Trace({k: [iv for iv in v if iv[0] >= t_ms] for k, v in self.on.items()},
-                     self.values, [t for t in self.rx_eol if t >= t_ms],
-                     [t for t in self.tx_eol if t >= t_ms], self.resets, self.end_ms)
+        return Trace(
+            {k: [iv for iv in v if iv[0] >= t_ms] for k, v in self.on.items()},
+            self.values,
+            [t for t in self.rx_eol if t >= t_ms],
+            [t for t in self.tx_eol if t >= t_ms],
+            self.resets,
+            self.end_ms,
+        )
 
     def first_edge(self) -> float:
         return min((iv[0] for v in self.on.values() for iv in v), default=float("nan"))
@@ -128,9 +137,19 @@ class Emulator:
         # Half speed: on this shared machine a stall of the host process must not look like
         # a silent host to the firmware (its timing is checked in simulated time anyway).
         self.proc = subprocess.Popen(
-            [str(EMULATOR), "-s", os.environ.get("LABKIT_EMU_SPEED", "0.5"), "-t",
-             str(self.trace_path), "-l", str(self.link), str(AVR_ELF)],
-            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+            [
+                str(EMULATOR),
+                "-s",
+                os.environ.get("LABKIT_EMU_SPEED", "0.5"),
+                "-t",
+                str(self.trace_path),
+                "-l",
+                str(self.link),
+                str(AVR_ELF),
+            ],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.DEVNULL,
+        )
         assert self.proc.stdout is not None
         self.pty = self.proc.stdout.readline().decode().strip()
         assert self.pty.startswith("/dev/pts/"), f"emulator printed {self.pty!r} first"
@@ -182,8 +201,10 @@ def wait_events(band: object, done: Callable[[list], bool], timeout_s: float = 1
 
 def ended(cid: int) -> Callable[[list], bool]:
     """``done`` predicate: command ``cid`` finished, was pre-empted or failed."""
-    return lambda events: any(e.command_id == cid and e.kind in (
-        "finished", "preempted", "failed", "timeout") for e in events)
+    return lambda events: any(
+        e.command_id == cid and e.kind in ("finished", "preempted", "failed", "timeout")
+        for e in events
+    )
 
 
 def kinds(events: list, cid: int) -> list[str]:

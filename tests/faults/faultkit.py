@@ -13,23 +13,44 @@ from pathlib import Path
 
 from labkit.protocol.model import bundled_protocol
 
-ENV = dict(os.environ, SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy", MPLBACKEND="Agg",
-           PYTHONUNBUFFERED="1")
+ENV = dict(
+    os.environ,
+    SDL_VIDEODRIVER="dummy",
+    SDL_AUDIODRIVER="dummy",
+    MPLBACKEND="Agg",
+    PYTHONUNBUFFERED="1",
+)
 
 
-def labkit(*args: str | os.PathLike[str], timeout: float = 120, cwd: Path | None = None,
-           input: str | None = None) -> subprocess.CompletedProcess:
+def labkit(
+    *args: str | os.PathLike[str],
+    timeout: float = 120,
+    cwd: Path | None = None,
+    input: str | None = None,
+) -> subprocess.CompletedProcess:
     """Run ``labkit args...`` in a subprocess and return the finished process (text output)."""
-    return subprocess.run([sys.executable, "-m", "labkit", *map(str, args)],
-                          capture_output=True, text=True, timeout=timeout, env=ENV, cwd=cwd,
-                          input=input, check=False)
+    return subprocess.run(
+        [sys.executable, "-m", "labkit", *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=ENV,
+        cwd=cwd,
+        input=input,
+        check=False,
+    )
 
 
 def labkit_popen(*args: str | os.PathLike[str], **kwargs) -> subprocess.Popen:
     """Start ``labkit args...`` in a subprocess (stdout and stderr to pipes)."""
-    return subprocess.Popen([sys.executable, "-m", "labkit", *map(str, args)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV,
-                            **kwargs)
+    return subprocess.Popen(
+        [sys.executable, "-m", "labkit", *map(str, args)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=ENV,
+        **kwargs,
+    )
 
 
 def assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> str:

@@ -32,8 +32,11 @@ def small_disk(tmp_path: Path):
     require_root("mounting a small tmpfs needs root (CI runs as root)")
     mount = tmp_path / "disk"
     mount.mkdir()
-    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=24m,mode=0755", "tmpfs", str(mount)],
-                   check=True, capture_output=True)
+    subprocess.run(
+        ["mount", "-t", "tmpfs", "-o", "size=24m,mode=0755", "tmpfs", str(mount)],
+        check=True,
+        capture_output=True,
+    )
     try:
         yield mount
     finally:
@@ -51,8 +54,9 @@ def _fill(mount: Path, leave_bytes: int) -> Path:
 
 
 @pytest.mark.parametrize("room_kb", [300, 3400, 6500])
-def test_a_full_disk_aborts_the_trial_at_once_and_the_session_resumes(small_disk: Path,
-                                                                      room_kb: int):
+def test_a_full_disk_aborts_the_trial_at_once_and_the_session_resumes(
+    small_disk: Path, room_kb: int
+):
     study = new_quick_study(small_disk)
     assert labkit("participant", "add", study, "P01", "--consent").returncode == 0
     filler = _fill(small_disk, RESERVE_BYTES + room_kb * 1024)

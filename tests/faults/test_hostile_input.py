@@ -25,22 +25,33 @@ from labkit.record.importers.mullen2021 import CONDITIONS, TASKS
 pytestmark = pytest.mark.slow  # many labkit processes
 
 # The issue's 342-byte "billion laughs": 9 levels of 9 aliases, 9^9 strings once expanded.
-BOMB = "".join(f"{chr(97 + i)}: &{chr(97 + i)} [" + ",".join(
-    [f"*{chr(96 + i)}"] * 9 if i else ['"lol"'] * 9) + "]\n" for i in range(9))
+BOMB = "".join(
+    f"{chr(97 + i)}: &{chr(97 + i)} ["
+    + ",".join([f"*{chr(96 + i)}"] * 9 if i else ['"lol"'] * 9)
+    + "]\n"
+    for i in range(9)
+)
 
 
 def test_protocol_bombs_are_refused_before_they_are_built(tmp_path: Path):
     assert len(BOMB.encode()) == 342
-    cases = {"bomb.yaml": BOMB, "deep.yaml": "[" * 50_000,
-             "huge.yaml": "id: x\n" + "#" * (2 << 20)}
+    cases = {"bomb.yaml": BOMB, "deep.yaml": "[" * 50_000, "huge.yaml": "id: x\n" + "#" * (2 << 20)}
     for name, text in cases.items():
         path = tmp_path / name
         path.write_text(text)
         proc = labkit("protocol", "validate", path, timeout=60)
         assert proc.returncode == 2 and "Traceback" not in proc.stdout + proc.stderr, proc
         assert "refused" in proc.stdout + proc.stderr or "too large" in proc.stdout + proc.stderr
-        assert_one_line_error(labkit("study", "init", tmp_path / name.replace(".yaml", ""),
-                                     "--protocol", path, timeout=60))
+        assert_one_line_error(
+            labkit(
+                "study",
+                "init",
+                tmp_path / name.replace(".yaml", ""),
+                "--protocol",
+                path,
+                timeout=60,
+            )
+        )
         assert not (tmp_path / name.replace(".yaml", "")).exists()
 
 
@@ -54,18 +65,26 @@ def _edited(tmp_path: Path, name: str, old: str, new: str) -> Path:
 
 SEMANTIC = {
     # familiarisation task that does not exist
-    "familiarisation.task": ("familiarisation: {max_s_per_condition: 10, task: sorting}",
-                             "familiarisation: {max_s_per_condition: 10, task: sortin}"),
+    "familiarisation.task": (
+        "familiarisation: {max_s_per_condition: 10, task: sorting}",
+        "familiarisation: {max_s_per_condition: 10, task: sortin}",
+    ),
     # start pose outside the workspace (z = 1.5 m)
-    "tasks[0].start.position": ("start: {position: [0.45, -0.5, 0.436]}",
-                                "start: {position: [0.45, -0.5, 1.5]}"),
+    "tasks[0].start.position": (
+        "start: {position: [0.45, -0.5, 0.436]}",
+        "start: {position: [0.45, -0.5, 1.5]}",
+    ),
     # a workspace that leaves the goals outside it
-    "tasks[0].goals[0].position": ("control_rate_hz: 1000",
-                                   "control_rate_hz: 1000\nrobot: {workspace: "
-                                   "{min: [0.2, -0.8, 0.05], max: [0.75, 0.3, 0.4]}}"),
+    "tasks[0].goals[0].position": (
+        "control_rate_hz: 1000",
+        "control_rate_hz: 1000\nrobot: {workspace: "
+        "{min: [0.2, -0.8, 0.05], max: [0.75, 0.3, 0.4]}}",
+    ),
     # goals apart by less than the protocol's minimum
-    "tasks[0].goals[1]": ("control_rate_hz: 1000",
-                          "control_rate_hz: 1000\nrobot: {min_goal_separation_m: 0.18}"),
+    "tasks[0].goals[1]": (
+        "control_rate_hz: 1000",
+        "control_rate_hz: 1000\nrobot: {min_goal_separation_m: 0.18}",
+    ),
 }
 
 
@@ -79,8 +98,9 @@ def test_semantic_mistakes_are_found_by_validate_and_study_init(tmp_path: Path):
     stop = next(line for line in text.splitlines() if "stop_button:" in line)
     button = stop.split("stop_button:")[1].split()[0].strip(",}")
     mode = next(line for line in text.splitlines() if "mode_button:" in line)
-    same = _edited(tmp_path, "buttons.yaml", mode, mode.split("mode_button:")[0]
-                   + f"mode_button: {button}")
+    same = _edited(
+        tmp_path, "buttons.yaml", mode, mode.split("mode_button:")[0] + f"mode_button: {button}"
+    )
     assert [p.key_path for p in validate_protocol(same)] == ["joystick.mode_button"]
     line = assert_one_line_error(labkit("study", "init", tmp_path / "T", "--protocol", same))
     assert "mode and stop buttons" in line or "problem" in line
@@ -97,10 +117,20 @@ def _rows(folder: str, n: int = 12) -> list:
     rows = []
     for k in range(n):
         belief = np.full(goals, 1.0 / goals)
-        rows.append([0.1 * k, {"q": np.zeros(7)}, np.r_[0.45, -0.5, 0.4, np.zeros(dim - 3)],
-                     [list(np.r_[0.45, -0.6, 0.3, np.zeros(dim - 3)]) for _ in range(goals)],
-                     rng.normal(0, 0.01, dim), np.zeros((goals, dim)), np.zeros(dim), belief,
-                     np.float64(0.001), *([False] * flags)])
+        rows.append(
+            [
+                0.1 * k,
+                {"q": np.zeros(7)},
+                np.r_[0.45, -0.5, 0.4, np.zeros(dim - 3)],
+                [list(np.r_[0.45, -0.6, 0.3, np.zeros(dim - 3)]) for _ in range(goals)],
+                rng.normal(0, 0.01, dim),
+                np.zeros((goals, dim)),
+                np.zeros(dim),
+                belief,
+                np.float64(0.001),
+                *([False] * flags),
+            ]
+        )
     return rows
 
 
@@ -169,15 +199,29 @@ def test_the_issues_tracebacks_are_one_line_errors(tmp_path: Path):
     checks = [
         (("study", "init", a_file, "--protocol", protocol), "is a file"),
         (("export", study, "--out", a_file), "is a file"),
-        (("session", "run", study, "P01", "--participant", "sim", "--yes",
-          "--seed", str(2**64)), "--seed"),
+        (
+            ("session", "run", study, "P01", "--participant", "sim", "--yes", "--seed", str(2**64)),
+            "--seed",
+        ),
         (("session", "status", study, "PXX"), "no participant 'PXX'"),
         (("recover", study / "recordings"), "is a directory"),
         (("recover", a_file, "--out", tmp_path / "missing" / "x.mcap"), "does not exist"),
-        (("study", "init", tmp_path / "mem", "--protocol", protocol, "--db", "sqlite://"),
-         "in-memory"),
-        (("study", "init", tmp_path / "rel", "--protocol", protocol, "--db",
-          "sqlite:///relative.db"), "relative"),
+        (
+            ("study", "init", tmp_path / "mem", "--protocol", protocol, "--db", "sqlite://"),
+            "in-memory",
+        ),
+        (
+            (
+                "study",
+                "init",
+                tmp_path / "rel",
+                "--protocol",
+                protocol,
+                "--db",
+                "sqlite:///relative.db",
+            ),
+            "relative",
+        ),
     ]
     for args, needle in checks:
         assert_one_line_error(labkit(*args), needle)

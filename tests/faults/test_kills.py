@@ -49,8 +49,9 @@ def _states(study: Path) -> list[tuple[int, str, int]]:
         rows = db.execute("SELECT id, state, mcap_path FROM trial ORDER BY id").fetchall()
     finally:
         db.close()
-    return [(i, s, (study / p).stat().st_size if p and (study / p).exists() else 0)
-            for i, s, p in rows]
+    return [
+        (i, s, (study / p).stat().st_size if p and (study / p).exists() else 0) for i, s, p in rows
+    ]
 
 
 def _audit_ok(study: Path) -> None:
@@ -80,15 +81,20 @@ def test_killed_study_init_is_never_half_made_and_completes_when_run_again(tmp_p
             landed.append("after")
         else:
             landed.append("before")
-        assert not (folder.exists() and (folder / "study.db").exists()
-                    and not (folder / "study.json").exists())
+        assert not (
+            folder.exists()
+            and (folder / "study.db").exists()
+            and not (folder / "study.json").exists()
+        )
         again = labkit("study", "init", folder, "--protocol", protocol)
         assert again.returncode == 0, again.stdout + again.stderr
         assert not list(tmp_path.glob(f".S{k}.init-*"))  # the killed one's staging is gone
         with open_study(folder) as ledger:
             assert ledger.study().name == f"S{k}"
-    print(f"study init killed 5 times; the study existed after the kill {landed.count('after')}"
-          f" times, not at all {landed.count('before')} times; each rerun completed")
+    print(
+        f"study init killed 5 times; the study existed after the kill {landed.count('after')}"
+        f" times, not at all {landed.count('before')} times; each rerun completed"
+    )
 
 
 def _start_with_a_running_trial(study: Path, code: str = "P01") -> None:
@@ -132,13 +138,16 @@ def test_kills_during_the_resumes_recovery_never_block_the_next_resume(tmp_path:
     _recoveries_are_whole(study)
     assert not list(recordings.glob(".*.tmp"))
     _audit_ok(study)
-    print(f"resume killed 5 times, {during} of them while its recovery was writing; the sixth "
-          f"run completed the session")
+    print(
+        f"resume killed 5 times, {during} of them while its recovery was writing; the sixth "
+        f"run completed the session"
+    )
 
 
 @pytest.mark.parametrize("left", ["temporary start", "empty file"])
 def test_a_trial_killed_as_its_file_was_made_resumes_and_audits_clean(
-        tmp_path: Path, left: str) -> None:
+    tmp_path: Path, left: str
+) -> None:
     # What a kill, or a power cut, leaves at the very start of a trial's recording: only the
     # temporary start (the file never took its name) or an empty file under its name. The
     # resume records the trial aborted without a file and runs it again.
@@ -146,7 +155,8 @@ def test_a_trial_killed_as_its_file_was_made_resumes_and_audits_clean(
     _start_with_a_running_trial(study)
     db = sqlite3.connect(study / "study.db")
     ((trial_id, path),) = db.execute(
-        "SELECT id, mcap_path FROM trial WHERE state = 'running'").fetchall()
+        "SELECT id, mcap_path FROM trial WHERE state = 'running'"
+    ).fetchall()
     db.close()
     source = study / path
     if left == "temporary start":
@@ -184,8 +194,11 @@ _KILL_AFTER_BLOCKS_LAST_TRIAL = textwrap.dedent("""
 def _answers(study: Path) -> list[tuple[int, str, int]]:
     with open_study(study) as ledger:
         session = ledger.sessions("P01")[-1]
-        return sorted((r.block_id or 0, item, value) for r, answers in ledger.answers(session.id)
-                      for item, value in answers.items())
+        return sorted(
+            (r.block_id or 0, item, value)
+            for r, answers in ledger.answers(session.id)
+            for item, value in answers.items()
+        )
 
 
 def test_a_kill_between_a_conditions_last_trial_and_its_questionnaire_resumes(tmp_path: Path):
@@ -200,9 +213,14 @@ def test_a_kill_between_a_conditions_last_trial_and_its_questionnaire_resumes(tm
     with open_study(killed) as ledger:
         order = ledger.participant("P01").condition_order
     for block in range(1, len(order) + 1):
-        proc = subprocess.run([sys.executable, str(script), str(killed), "P01", str(block),
-                               last_task], env=ENV, capture_output=True, text=True, timeout=120,
-                              check=False)
+        proc = subprocess.run(
+            [sys.executable, str(script), str(killed), "P01", str(block), last_task],
+            env=ENV,
+            capture_output=True,
+            text=True,
+            timeout=120,
+            check=False,
+        )
         assert proc.returncode == -signal.SIGKILL, proc.stderr[-2000:]
         KILLS["before a questionnaire"] = KILLS.get("before a questionnaire", 0) + 1
     done = labkit("session", "run", killed, "P01", *SIM)

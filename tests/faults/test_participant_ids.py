@@ -21,8 +21,18 @@ from labkit.record.paths import inside
 from labkit.record.study_folder import open_study
 
 # The ids (through the CLI), then more for the library's check.
-HOSTILE = ["../evil", "../../x/P9", "a/b", "P" * 10_000, "P0\n1", "P\x01", "P\u202e1", ".",
-           " P01", "Jane Doe"]
+HOSTILE = [
+    "../evil",
+    "../../x/P9",
+    "a/b",
+    "P" * 10_000,
+    "P0\n1",
+    "P\x01",
+    "P\u202e1",
+    ".",
+    " P01",
+    "Jane Doe",
+]
 MORE = ["..", "P01.mcap", "ünï", "P01\\x", "", "1abc", "P" * 17, "P\t1", "P\x00"]
 
 
@@ -45,11 +55,13 @@ def test_hostile_ids_are_refused_by_participant_add_and_session_run(quick_study:
         assert "not allowed" in line or "empty" in line, line
         assert len(line) < 400, line  # a 10,000-character id is not echoed whole
     for code in HOSTILE[:3]:
-        assert_one_line_error(labkit("session", "run", quick_study, code, "--participant",
-                                     "sim", "--yes"))
+        assert_one_line_error(
+            labkit("session", "run", quick_study, code, "--participant", "sim", "--yes")
+        )
     # Unique ignoring case: p01 is P01.
-    assert_one_line_error(labkit("participant", "add", quick_study, "p01", "--consent"),
-                          "already enrolled as 'P01'")
+    assert_one_line_error(
+        labkit("participant", "add", quick_study, "p01", "--consent"), "already enrolled as 'P01'"
+    )
     with open_study(quick_study) as ledger:
         assert [p.code for p in ledger.participants()] == ["P01"]
     assert _tree(root) == before  # no recording, lock or folder appeared anywhere
@@ -63,8 +75,7 @@ def test_protocol_id_pattern_is_enforced(tmp_path: Path):
     assert validate_protocol(protocol) == []
     study = tmp_path / "S"
     assert labkit("study", "init", study, "--protocol", protocol).returncode == 0
-    assert_one_line_error(labkit("participant", "add", study, "P01", "--consent"),
-                          "^S[0-9]{3}$")
+    assert_one_line_error(labkit("participant", "add", study, "P01", "--consent"), "^S[0-9]{3}$")
     assert labkit("participant", "add", study, "S001", "--consent").returncode == 0
 
     broken = tmp_path / "broken.yaml"

@@ -72,8 +72,9 @@ def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
         assert holder.host in line
         assert first.poll() is None
         with open_study(enrolled) as ledger:  # the second aborted and recovered nothing
-            assert not any((t.abort_reason or "").startswith("interrupted")
-                           for t in ledger.trials("P01"))
+            assert not any(
+                (t.abort_reason or "").startswith("interrupted") for t in ledger.trials("P01")
+            )
 
         asked = time.monotonic()
         # A generous deadline, so that a hang fails and a loaded machine does not; how long
@@ -91,8 +92,11 @@ def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
     with open_study(enrolled) as ledger:
         # Whichever trial ran at that moment (under a loaded machine's wall clock, earlier
         # attempts may have ended as deadline_missed and been rerun).
-        stopped = [t for t in ledger.trials("P01")
-                   if t.abort_reason == "session stopped: participant withdrew"]
+        stopped = [
+            t
+            for t in ledger.trials("P01")
+            if t.abort_reason == "session stopped: participant withdrew"
+        ]
         assert len(stopped) == 1 and stopped[0].id >= trial.id
         assert stopped[0].sha256  # its file was closed properly and is in the ledger
         assert not any(t.state.value == "running" for t in ledger.trials("P01"))
@@ -111,12 +115,16 @@ def test_a_killed_session_leaves_no_stuck_lock(enrolled: Path):
     assert json.loads((enrolled / "locks" / "p01.lock").read_text())["pid"] == first.pid
     second = labkit_popen("session", "run", enrolled, "P01", *WALL_SIM)
     try:
-        _wait_for(lambda: (h := session_holder(enrolled, "P01")) and h.pid == second.pid,
-                  what="the second session's lock")
+        _wait_for(
+            lambda: (h := session_holder(enrolled, "P01")) and h.pid == second.pid,
+            what="the second session's lock",
+        )
         # A trial of the second session: the killed one stays `running` until it recovers it,
         # and a stop requested before a trial runs aborts none.
-        _wait_for(lambda: (t := _running_trial(enrolled, "P01")) and t.id != killed.id,
-                  what="the resumed trial")
+        _wait_for(
+            lambda: (t := _running_trial(enrolled, "P01")) and t.id != killed.id,
+            what="the resumed trial",
+        )
         assert request_stop(enrolled, "P01", "test over", wait_s=60.0).stopped
         second.communicate(timeout=30)
     finally:
@@ -145,8 +153,9 @@ class _BlockedAtConfirmation(QuietUI):
 
 
 def test_a_session_waiting_for_a_person_is_interrupted(enrolled: Path):
-    options = SessionOptions(participant="sim", simulated=SimulatedParticipant.from_protocol,
-                             yes=False)
+    options = SessionOptions(
+        participant="sim", simulated=SimulatedParticipant.from_protocol, yes=False
+    )
     ui = _BlockedAtConfirmation()
 
     def stop_once_asked() -> None:  # the stop arrives while the session waits for the person

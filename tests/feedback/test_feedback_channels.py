@@ -68,12 +68,20 @@ def _run(channel_ids, task_id="placing", seconds=3.0, *, wristband_kwargs=None):
     params = PROTOCOL.autonomy.shared_autonomy_kwargs()
     params["sigma"] = -np.inf  # every tick critical: prompts every refractory period
     params["refractory_s"] = 2.0
-    sa = SharedAutonomy(task.goals_at(0.0, task.start_state), prompts=task.prompt_array,
-                        prior=task.prior, **params)
+    sa = SharedAutonomy(
+        task.goals_at(0.0, task.start_state), prompts=task.prompt_array, prior=task.prior, **params
+    )
     stack = FeedbackStack.from_ids(channel_ids)
     ctx = FeedbackContext.for_task(
-        task, PROTOCOL.feedback, write=write, clock=clock, targets=lambda: sa.goals,
-        start_ns=clock.now_ns(), ar_sink=headset, wristband=band, screen=screen_views.append,
+        task,
+        PROTOCOL.feedback,
+        write=write,
+        clock=clock,
+        targets=lambda: sa.goals,
+        start_ns=clock.now_ns(),
+        ar_sink=headset,
+        wristband=band,
+        screen=screen_views.append,
     )
     log = PromptLog(task.prompt_ids, ctx.prompt_patterns, delivered=stack.delivers_prompts)
     stack.start(ctx)
@@ -140,8 +148,9 @@ def test_ar_frames_at_the_frame_rate_with_alpha_equal_to_belief() -> None:
     gaps = {b - a for (a, _), (b, _) in itertools.pairwise(live)}
     assert gaps <= {33 * MS, 34 * MS}
     last = live[-1][1]
-    assert [e["id"] for e in last["entities"]] == [f"goal/{g}" for g in
-                                                    PROTOCOL.task("placing").goal_ids]
+    assert [e["id"] for e in last["entities"]] == [
+        f"goal/{g}" for g in PROTOCOL.task("placing").goal_ids
+    ]
     beliefs = [float(e["metadata"][1]["value"]) for e in last["entities"]]
     assert sum(beliefs) == pytest.approx(1.0, abs=1e-4)
     for entity, b in zip(last["entities"], beliefs, strict=True):
@@ -153,8 +162,15 @@ def test_ar_frames_at_the_frame_rate_with_alpha_equal_to_belief() -> None:
 def test_ar_waypoints_start_at_the_end_effector_and_end_at_the_goal() -> None:
     effector = np.array([0.3, 0.1, 0.5, 0.0, 0.0, 0.0])
     goals = np.array([[0.45, -0.5, 0.65, 0.1, 0.0, 0.0], [0.45, -0.65, 0.19, 0.0, 0.2, 0.0]])
-    frame = build_scene_update(0, effector, goals, np.array([0.9, 0.1]), ("a", "b"),
-                               orientation=True, orientation_weight=0.1)
+    frame = build_scene_update(
+        0,
+        effector,
+        goals,
+        np.array([0.9, 0.1]),
+        ("a", "b"),
+        orientation=True,
+        orientation_weight=0.1,
+    )
     validate_message(AR_SCENE, frame)
     for entity, goal in zip(frame["entities"], goals, strict=True):
         first = entity["spheres"][0]["pose"]["position"]
@@ -165,8 +181,9 @@ def test_ar_waypoints_start_at_the_end_effector_and_end_at_the_goal() -> None:
         # The goal's rotation vector is goal[3:] / orientation_weight: angle 1 rad or 2 rad.
         angle = 2 * np.arccos(q["w"])
         assert angle == pytest.approx(np.linalg.norm(goal[3:]) / 0.1)
-    none = build_scene_update(0, effector[:6], goals, np.array([0.5, 0.5]), ("a", "b"),
-                              orientation=False)
+    none = build_scene_update(
+        0, effector[:6], goals, np.array([0.5, 0.5]), ("a", "b"), orientation=False
+    )
     assert all(e["arrows"] == [] for e in none["entities"])
 
 
@@ -201,27 +218,41 @@ def test_haptic_records_ack_and_latency_for_every_prompt() -> None:
         assert a["ack"] is True and 2 * MS < a["ack_latency_ns"] < 100 * MS
         assert a["tick"] - d["tick"] == pytest.approx(a["ack_latency_ns"] / MS, abs=1.01)
     assert len(band.played) == len(decided)
-    assert band.played[0].duration_s == PROTOCOL.feedback.haptic_squeeze_s + \
-        PROTOCOL.feedback.haptic_pattern_s
+    assert (
+        band.played[0].duration_s
+        == PROTOCOL.feedback.haptic_squeeze_s + PROTOCOL.feedback.haptic_pattern_s
+    )
 
 
 def test_haptic_latencies_are_seeded() -> None:
-    lat = [[p["ack_latency_ns"] for p in _run(["haptic"], seconds=5.0)[0].on(PROMPT)
-            if p["event"] == "acknowledged"] for _ in range(2)]
+    lat = [
+        [
+            p["ack_latency_ns"]
+            for p in _run(["haptic"], seconds=5.0)[0].on(PROMPT)
+            if p["event"] == "acknowledged"
+        ]
+        for _ in range(2)
+    ]
     assert lat[0] == lat[1] and len(set(lat[0])) > 1
 
 
 def test_lost_commands_are_recorded_as_failed() -> None:
     write, *_ = _run(["haptic"], seconds=4.0, wristband_kwargs={"drop_probability": 1.0})
     prompts = write.on(PROMPT)
-    assert [p["event"] for p in prompts if p["event"] != "decided"] == \
-        ["failed"] * sum(p["event"] == "decided" for p in prompts)
+    assert [p["event"] for p in prompts if p["event"] != "decided"] == ["failed"] * sum(
+        p["event"] == "decided" for p in prompts
+    )
     assert any(f["code"] == "ack_timeout" for s in write.on(DEVICE_STATUS) for f in s["faults"])
 
 
 def test_haptic_needs_a_wristband() -> None:
     task = PROTOCOL.task("sorting")
-    ctx = FeedbackContext.for_task(task, PROTOCOL.feedback, write=Collector(),
-                                   clock=VirtualClock(), targets=lambda: task.goals_at(0, None))
+    ctx = FeedbackContext.for_task(
+        task,
+        PROTOCOL.feedback,
+        write=Collector(),
+        clock=VirtualClock(),
+        targets=lambda: task.goals_at(0, None),
+    )
     with pytest.raises(FeedbackError, match="needs a wristband"):
         FeedbackStack.from_ids(["haptic"]).start(ctx)

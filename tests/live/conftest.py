@@ -25,9 +25,16 @@ require_external = _root.require_external
 
 CHROMIUM = Path("/usr/bin/chromium")
 #: The launch flags that work here (DEVICES.md): no GPU, no network chatter, no sandbox (root).
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync"]
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 
 
 @pytest.fixture
@@ -51,8 +58,10 @@ def hololens_modules() -> Path:
     """``hololens/node_modules`` (three, ws-protocol, esbuild, iwer), installed by ``npm ci``."""
     require_external(shutil.which("node") is not None, "node is not installed")
     modules = HOLOLENS / "node_modules"
-    require_external((modules / "esbuild").is_dir() and (modules / "iwer").is_dir(),
-                     "npm packages missing: run `npm ci --prefix hololens`")
+    require_external(
+        (modules / "esbuild").is_dir() and (modules / "iwer").is_dir(),
+        "npm packages missing: run `npm ci --prefix hololens`",
+    )
     return modules
 
 
@@ -61,9 +70,20 @@ def iwer_script(hololens_modules: Path, tmp_path_factory: pytest.TempPathFactory
     """iwer (Meta's WebXR emulator) bundled for injection before a page's scripts."""
     out = tmp_path_factory.mktemp("iwer") / "iwer.js"
     result = subprocess.run(
-        [str(hololens_modules / ".bin" / "esbuild"), str(HOLOLENS / "test" / "iwer-entry.js"),
-         "--bundle", "--format=iife", "--log-level=warning", f"--outfile={out}"],
-        capture_output=True, text=True, check=False, timeout=3 * DEADLINE_S, cwd=HOLOLENS)
+        [
+            str(hololens_modules / ".bin" / "esbuild"),
+            str(HOLOLENS / "test" / "iwer-entry.js"),
+            "--bundle",
+            "--format=iife",
+            "--log-level=warning",
+            f"--outfile={out}",
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=3 * DEADLINE_S,
+        cwd=HOLOLENS,
+    )
     assert result.returncode == 0, result.stderr
     return out.read_text()
 
@@ -98,9 +118,14 @@ def new_page(browser: Any) -> Iterator[Any]:
     def make(init_script: str | None = None, width: int = 800, height: int = 628) -> Any:
         profile = tempfile.mkdtemp(prefix="labkit-chromium-")
         context = browser.chromium.launch_persistent_context(
-            profile, executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, headless=True,
-            viewport={"width": width, "height": height}, env={**os.environ, "TZ": "UTC"},
-            timeout=DEADLINE_MS)
+            profile,
+            executable_path=str(CHROMIUM),
+            args=CHROMIUM_ARGS,
+            headless=True,
+            viewport={"width": width, "height": height},
+            env={**os.environ, "TZ": "UTC"},
+            timeout=DEADLINE_MS,
+        )
         context.set_default_timeout(DEADLINE_MS)
         context.set_default_navigation_timeout(DEADLINE_MS)
         contexts.append((context, profile))

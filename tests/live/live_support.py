@@ -44,8 +44,14 @@ class FoxgloveClient:
     def __init__(self, url: str, subprotocol: str = "foxglove.sdk.v1", **options: Any) -> None:
         from websockets.sync.client import connect
 
-        self._opened = connect(url, subprotocols=[subprotocol], compression=None,
-                               max_size=None, open_timeout=DEADLINE_S, **options)
+        self._opened = connect(
+            url,
+            subprotocols=[subprotocol],
+            compression=None,
+            max_size=None,
+            open_timeout=DEADLINE_S,
+            **options,
+        )
         self.ws = self._opened.__enter__()
         self.channels: dict[str, dict[str, Any]] = {}
         self.subs: dict[int, str] = {}
@@ -79,8 +85,10 @@ class FoxgloveClient:
             raise AssertionError(f"{what}: not within {DEADLINE_S:.0f} s")
 
     def subscribe(self, *topics: str) -> None:
-        self.pump_until(lambda: all(t in self.channels for t in topics),
-                        f"the server's advertisement of {topics}")
+        self.pump_until(
+            lambda: all(t in self.channels for t in topics),
+            f"the server's advertisement of {topics}",
+        )
         subs = []
         for topic in topics:
             self._next += 1
@@ -89,8 +97,16 @@ class FoxgloveClient:
         self.ws.send(orjson.dumps({"op": "subscribe", "subscriptions": subs}).decode())
 
     def advertise(self, channel_id: int, topic: str) -> None:
-        self.ws.send(orjson.dumps({"op": "advertise", "channels": [
-            {"id": channel_id, "topic": topic, "encoding": "json", "schemaName": topic}]}).decode())
+        self.ws.send(
+            orjson.dumps(
+                {
+                    "op": "advertise",
+                    "channels": [
+                        {"id": channel_id, "topic": topic, "encoding": "json", "schemaName": topic}
+                    ],
+                }
+            ).decode()
+        )
 
     def publish(self, channel_id: int, value: Any) -> None:
         self.ws.send(b"\x01" + channel_id.to_bytes(4, "little") + orjson.dumps(value))
@@ -128,8 +144,16 @@ def record_phases(path: Path, start_ns: int = 1_800_000_000_000_000_000) -> dict
     from labkit.record.recorder import TrialRecorder
 
     phase_of: dict[int, int] = {}
-    meta = {"study": "live-test", "participant": "P01", "session": 1, "condition": "ar",
-            "task": "placing", "trial": 1, "protocol_sha256": "0" * 64, "seed": 0}
+    meta = {
+        "study": "live-test",
+        "participant": "P01",
+        "session": 1,
+        "condition": "ar",
+        "task": "placing",
+        "trial": 1,
+        "protocol_sha256": "0" * 64,
+        "seed": 0,
+    }
     with TrialRecorder(path, metadata=meta) as rec:
         rec.write(TRIAL_EVENTS, start_ns, {"event": "start"})
         t = start_ns
@@ -137,20 +161,42 @@ def record_phases(path: Path, start_ns: int = 1_800_000_000_000_000_000) -> dict
         for phase, belief in enumerate(PHASES):
             for _ in range(int(PHASE_S * FRAME_HZ)):
                 t += step
-                frame = build_scene_update(t, np.array(EFFECTOR), np.array(GOALS),
-                                           np.array(belief), GOAL_IDS, orientation=False)
+                frame = build_scene_update(
+                    t,
+                    np.array(EFFECTOR),
+                    np.array(GOALS),
+                    np.array(belief),
+                    GOAL_IDS,
+                    orientation=False,
+                )
                 rec.write(AR_SCENE, t, frame)
-                rec.write(TF, t, {"timestamp": {"sec": t // 10**9, "nsec": t % 10**9},
-                                  "parent_frame_id": "robot_base",
-                                  "child_frame_id": "end_effector",
-                                  "translation": dict(zip("xyz", EFFECTOR[:3], strict=True)),
-                                  "rotation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}})
+                rec.write(
+                    TF,
+                    t,
+                    {
+                        "timestamp": {"sec": t // 10**9, "nsec": t % 10**9},
+                        "parent_frame_id": "robot_base",
+                        "child_frame_id": "end_effector",
+                        "translation": dict(zip("xyz", EFFECTOR[:3], strict=True)),
+                        "rotation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0},
+                    },
+                )
                 phase_of[t] = phase
         t += step
-        rec.write(AR_SCENE, t, {"deletions": [{"timestamp": {"sec": t // 10**9,
-                                                             "nsec": t % 10**9},
-                                               "type": 1, "id": ""}], "entities": []})
+        rec.write(
+            AR_SCENE,
+            t,
+            {
+                "deletions": [
+                    {"timestamp": {"sec": t // 10**9, "nsec": t % 10**9}, "type": 1, "id": ""}
+                ],
+                "entities": [],
+            },
+        )
         # As labkit.study.trial_messages writes a trial's end: how it ended in data.end_reason.
-        rec.write(TRIAL_EVENTS, t, {"event": "end", "detail": "goal_reached",
-                                    "data": {"end_reason": "goal_reached"}})
+        rec.write(
+            TRIAL_EVENTS,
+            t,
+            {"event": "end", "detail": "goal_reached", "data": {"end_reason": "goal_reached"}},
+        )
     return phase_of

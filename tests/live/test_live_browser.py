@@ -49,8 +49,12 @@ def _open(new_page, url: str, **options):
     page = new_page(**options)
     errors: list[str] = []
     page.on("pageerror", lambda error: errors.append(f"uncaught: {error}"))
-    page.on("console", lambda message: errors.append(f"console: {message.text}")
-            if message.type == "error" else None)
+    page.on(
+        "console",
+        lambda message: (
+            errors.append(f"console: {message.text}") if message.type == "error" else None
+        ),
+    )
     page.labkit_errors = errors
     page.goto(url)
     page.wait_for_function("window.labkitAR && window.labkitAR.connected")
@@ -59,9 +63,11 @@ def _open(new_page, url: str, **options):
 
 def _no_errors(page, *, network: bool = False) -> None:
     """No uncaught error on the page, and no console error (but network ones, if allowed)."""
-    errors = [e for e in page.labkit_errors
-              if not (network and e.startswith("console: ") and any(
-                  n in e for n in _NETWORK_ERRORS))]
+    errors = [
+        e
+        for e in page.labkit_errors
+        if not (network and e.startswith("console: ") and any(n in e for n in _NETWORK_ERRORS))
+    ]
     assert not errors, errors
 
 
@@ -78,10 +84,13 @@ def _advertise_recording(live: LiveServer, path: Path) -> list[tuple[str, int, b
         assert summary is not None
         for channel in summary.channels.values():
             schema = summary.schemas[channel.schema_id]
-            live.advertise(channel.topic, schema.name, schema.encoding, schema.data,
-                           channel.message_encoding)
-        return [(channel.topic, message.log_time, message.data)
-                for _, channel, message in reader.iter_messages(log_time_order=True)]
+            live.advertise(
+                channel.topic, schema.name, schema.encoding, schema.data, channel.message_encoding
+            )
+        return [
+            (channel.topic, message.log_time, message.data)
+            for _, channel, message in reader.iter_messages(log_time_order=True)
+        ]
 
 
 def _pixel(png: bytes, x: float, y: float) -> np.ndarray:
@@ -89,12 +98,13 @@ def _pixel(png: bytes, x: float, y: float) -> np.ndarray:
 
     image = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=float) / 255
     xi, yi = round(x), round(y)
-    patch = image[yi - 1:yi + 2, xi - 1:xi + 2].reshape(-1, 3)
+    patch = image[yi - 1 : yi + 2, xi - 1 : xi + 2].reshape(-1, 3)
     return np.median(patch, axis=0)
 
 
-def test_page_renders_a_recorded_trial_in_the_mappings_colours(new_page, phases_trial,
-                                                              artifacts_dir) -> None:
+def test_page_renders_a_recorded_trial_in_the_mappings_colours(
+    new_page, phases_trial, artifacts_dir
+) -> None:
     # The trial's recorded messages go out phase by phase, each phase only once the page has
     # drawn the last frame of the one before: what is on the screen is then known, however
     # slowly the page draws (replay at the recorded pace is test_live_replay's business).
@@ -104,8 +114,10 @@ def test_page_renders_a_recorded_trial_in_the_mappings_colours(new_page, phases_
         live.begin_trial(lambda topic, t, message: echoes.append(message), time.time_ns)
         messages = _advertise_recording(live, path)
         page = _open(new_page, live.page_url)
-        wait_until(lambda: all(live.subscribers(t) for t in (AR_SCENE, TF, TRIAL_EVENTS)),
-                   "the page's subscriptions")
+        wait_until(
+            lambda: all(live.subscribers(t) for t in (AR_SCENE, TF, TRIAL_EVENTS)),
+            "the page's subscriptions",
+        )
         sent = 0
         for phase, belief in enumerate(PHASES):
             last = max(t for t, p in phase_of.items() if p == phase)
@@ -113,12 +125,16 @@ def test_page_renders_a_recorded_trial_in_the_mappings_colours(new_page, phases_
                 topic, t, data = messages[sent]
                 live.log(topic, t, data)
                 sent += 1
-            wait_until(lambda: any(e["frame_log_time_ns"] == last for e in echoes),  # noqa: B023
-                       f"the echo of phase {phase}'s last frame")
+            wait_until(
+                lambda: any(e["frame_log_time_ns"] == last for e in echoes),  # noqa: B023
+                f"the echo of phase {phase}'s last frame",
+            )
             assert page.evaluate("window.labkitAR.lastLogTimeNs") == str(last)
             assert page.evaluate("window.labkitAR.entities") == len(GOAL_IDS)
-            spots = {g: page.evaluate("(id) => window.labkitAR.locate(id)", f"goal/{g}")
-                     for g in GOAL_IDS}
+            spots = {
+                g: page.evaluate("(id) => window.labkitAR.locate(id)", f"goal/{g}")
+                for g in GOAL_IDS
+            }
             png = page.screenshot()
             assert page.evaluate("window.labkitAR.lastLogTimeNs") == str(last)  # nothing new
             (artifacts_dir / f"live-phase{phase}.png").write_bytes(png)
@@ -135,7 +151,8 @@ def test_page_renders_a_recorded_trial_in_the_mappings_colours(new_page, phases_
             live.log(topic, t, data)
         page.wait_for_function("window.labkitAR.entities === 0")
         page.wait_for_function(
-            "document.getElementById('status').textContent.includes('trial end: goal_reached')")
+            "document.getElementById('status').textContent.includes('trial end: goal_reached')"
+        )
         _no_errors(page)
     # The page echoed frames it drew (as many as its animation frames allowed on this
     # machine), each with a recorded frame's own log_time.
@@ -149,8 +166,23 @@ def demo_trial(tmp_path_factory) -> Path:
     """An AR trial recorded by a real (simulated) session: ``labkit demo --quick``."""
     out = tmp_path_factory.mktemp("demo") / "study"
     result = subprocess.run(
-        [sys.executable, "-m", "labkit", "demo", "-n", "1", "--quick", "--out", str(out),
-         "--workers", "1"], capture_output=True, text=True, timeout=10 * DEADLINE_S)
+        [
+            sys.executable,
+            "-m",
+            "labkit",
+            "demo",
+            "-n",
+            "1",
+            "--quick",
+            "--out",
+            str(out),
+            "--workers",
+            "1",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=10 * DEADLINE_S,
+    )
     trials = sorted((out / "recordings").glob("*_ar_haptic_*.mcap"))
     assert trials, result.stderr
     return trials[0]
@@ -158,8 +190,10 @@ def demo_trial(tmp_path_factory) -> Path:
 
 def test_a_session_recorded_trial_renders_with_its_entity_count(new_page, demo_trial) -> None:
     with demo_trial.open("rb") as handle:
-        frames = {m.log_time: len(__import__("orjson").loads(m.data)["entities"])
-                  for _, _, m in make_reader(handle).iter_messages(topics=[AR_SCENE])}
+        frames = {
+            m.log_time: len(__import__("orjson").loads(m.data)["entities"])
+            for _, _, m in make_reader(handle).iter_messages(topics=[AR_SCENE])
+        }
     with LiveServer(port=0, topics=()) as live:
         page = _open(new_page, live.page_url)
         replay = threading.Thread(target=serve_recording, args=(live, demo_trial))
@@ -183,11 +217,14 @@ def test_a_wrong_token_is_refused_by_the_page_server_and_the_stream(new_page) ->
         response = page.goto(live.page_url.replace(live.token, "wrong"))
         assert response.status == 401
         page = _open(new_page, live.page_url)
-        outcome = page.evaluate("""(url) => new Promise((resolve) => {
+        outcome = page.evaluate(
+            """(url) => new Promise((resolve) => {
             const ws = new WebSocket(url, ['foxglove.sdk.v1']);
             ws.onopen = () => resolve('open');
             ws.onclose = (e) => resolve('closed ' + e.code);
-        })""", live.ws_url.replace(live.token, "wrong"))
+        })""",
+            live.ws_url.replace(live.token, "wrong"),
+        )
         assert outcome == "closed 1006"
         assert live.status().refused >= 2
         _no_errors(page, network=True)
@@ -199,9 +236,18 @@ def _publish_frames(live: LiveServer, belief, count: int = 1, hz: float = 30.0) 
     stamps = []
     for _ in range(count):
         t = time.time_ns()
-        live.offer(AR_SCENE, t, build_scene_update(t, np.array(EFFECTOR), np.array(GOALS),
-                                                   np.array(belief), GOAL_IDS,
-                                                   orientation=False))
+        live.offer(
+            AR_SCENE,
+            t,
+            build_scene_update(
+                t,
+                np.array(EFFECTOR),
+                np.array(GOALS),
+                np.array(belief),
+                GOAL_IDS,
+                orientation=False,
+            ),
+        )
         stamps.append(t)
         time.sleep(1 / hz)
     return stamps
@@ -225,7 +271,8 @@ def test_the_page_reconnects_after_a_server_restart_and_renders_again(new_page) 
         wait_until(lambda: second.subscribers(AR_SCENE), "the page's subscription again")
         stamps = _publish_frames(second, PHASES[1], 20)
         page.wait_for_function(
-            "(ts) => ts.includes(window.labkitAR.lastLogTimeNs)", arg=[str(t) for t in stamps])
+            "(ts) => ts.includes(window.labkitAR.lastLogTimeNs)", arg=[str(t) for t in stamps]
+        )
         page.wait_for_function(f"window.labkitAR.framesRendered > {rendered_before}")
         state = page.evaluate("window.labkitAR")
         assert state["entities"] == 3 and state["reconnects"] >= 1
@@ -247,8 +294,9 @@ def test_a_stalled_client_does_not_stop_the_page(new_page) -> None:
             counts = "[window.labkitAR.framesReceived, window.labkitAR.framesRendered]"
             start = page.evaluate(counts)
             stamps = _publish_frames(live, PHASES[1], 90)
-            page.wait_for_function("(t) => window.labkitAR.lastLogTimeNs === t",
-                                   arg=str(stamps[-1]))
+            page.wait_for_function(
+                "(t) => window.labkitAR.lastLogTimeNs === t", arg=str(stamps[-1])
+            )
             page.wait_for_function(f"window.labkitAR.framesRendered > {start[1]}")
             end = page.evaluate(counts)
         finally:
@@ -260,7 +308,8 @@ def test_a_stalled_client_does_not_stop_the_page(new_page) -> None:
 
 
 def test_calibration_fit_in_the_page_recovers_a_known_transform_and_refuses_bad_points(
-        new_page) -> None:
+    new_page,
+) -> None:
     from labkit.live.calibration import fit_rigid
 
     rng = np.random.default_rng(7)
@@ -273,19 +322,22 @@ def test_calibration_fit_in_the_page_recovers_a_known_transform_and_refuses_bad_
     noisy = headset + rng.normal(scale=0.003, size=headset.shape)
     with LiveServer(port=0) as live:
         page = _open(new_page, live.page_url)
-        fit = page.evaluate("([r, h]) => window.labkitAR.fitRigid(r, h)",
-                            [robot.tolist(), headset.tolist()])
+        fit = page.evaluate(
+            "([r, h]) => window.labkitAR.fitRigid(r, h)", [robot.tolist(), headset.tolist()]
+        )
         np.testing.assert_allclose(fit["rotation"], rotation, atol=1e-9)
         np.testing.assert_allclose(fit["translation"], translation, atol=1e-9)
         assert fit["rmsResidual"] < 1e-9
         # The page's fit and labkit's agree on noisy points too.
-        js = page.evaluate("([r, h]) => window.labkitAR.fitRigid(r, h)",
-                           [robot.tolist(), noisy.tolist()])
+        js = page.evaluate(
+            "([r, h]) => window.labkitAR.fitRigid(r, h)", [robot.tolist(), noisy.tolist()]
+        )
         py = fit_rigid(robot, noisy)
         np.testing.assert_allclose(js["rotation"], py.rotation, atol=1e-9)
         np.testing.assert_allclose(js["translation"], py.translation, atol=1e-9)
         assert js["rmsResidual"] == pytest.approx(py.rms_residual_m, abs=1e-12)
-        refusals = page.evaluate("""([r, h]) => {
+        refusals = page.evaluate(
+            """([r, h]) => {
             const tryFit = (a, b) => {
               try { window.labkitAR.checkFit(window.labkitAR.fitRigid(a, b)); return 'ok'; }
               catch (e) {
@@ -297,18 +349,22 @@ def test_calibration_fit_in_the_page_recovers_a_known_transform_and_refuses_bad_
                     tryFit([[0, 0, 0], [0.1, 0, 0], [0.2, 0, 0]],
                            [[0, 0, 0], [0.1, 0, 0], [0.2, 0, 0]]),
                     tryFit(r, off), tryFit(r, h.slice(1))];
-        }""", [robot.tolist(), headset.tolist()])
+        }""",
+            [robot.tolist(), headset.tolist()],
+        )
         assert refusals[0].startswith("true: calibration needs at least 3 points")
         assert "one line" in refusals[1]
         assert "calibration refused: RMS residual" in refusals[2]
         assert "5 robot points but 4 headset points" in refusals[3]
         # Sent from the page, labkit checks it again and the page shows the verdict.
-        page.evaluate("([r, h]) => { window.labkitAR.calibrate(r, h); }",
-                      [robot.tolist(), noisy.tolist()])
+        page.evaluate(
+            "([r, h]) => { window.labkitAR.calibrate(r, h); }", [robot.tolist(), noisy.tolist()]
+        )
         page.wait_for_function("window.labkitAR.calibrated")
         assert live.status().calibrated
         page.wait_for_function(
-            "document.getElementById('status').textContent.includes('calibrated (RMS')")
+            "document.getElementById('status').textContent.includes('calibrated (RMS')"
+        )
         _no_errors(page)
 
 
@@ -322,8 +378,7 @@ def test_immersive_ar_session_under_iwer_renders_the_stream(new_page, iwer_scrip
         start = _counter(page, "framesRendered")
         wait_until(lambda: live.subscribers(AR_SCENE), "the page's subscription")
         stamps = _publish_frames(live, PHASES[1], 30)
-        page.wait_for_function("(t) => window.labkitAR.lastLogTimeNs === t",
-                               arg=str(stamps[-1]))
+        page.wait_for_function("(t) => window.labkitAR.lastLogTimeNs === t", arg=str(stamps[-1]))
         # Drawn by the XR frame loop (iwer's), still in the session, and echoed to labkit.
         page.wait_for_function(f"window.labkitAR.framesRendered > {start}")
         assert page.evaluate("window.labkitAR.xr")

@@ -14,14 +14,20 @@ FILES = ("index.html", "assets/labkit-ar.js", "assets/LICENSES.txt")
 
 @pytest.mark.external
 def test_the_shipped_bundle_matches_a_fresh_build(hololens_modules: Path, tmp_path: Path) -> None:
-    result = subprocess.run(["node", str(HOLOLENS / "build.mjs"), str(tmp_path)],
-                            capture_output=True, text=True, timeout=180, cwd=HOLOLENS)
+    result = subprocess.run(
+        ["node", str(HOLOLENS / "build.mjs"), str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=180,
+        cwd=HOLOLENS,
+    )
     assert result.returncode == 0, result.stderr
     for name in FILES:
         fresh, shipped = (tmp_path / name).read_bytes(), (SHIPPED / name).read_bytes()
         assert fresh == shipped, f"{name} differs from a fresh build: `npm run build` in hololens/"
-    assert sorted(p.relative_to(SHIPPED).as_posix() for p in SHIPPED.rglob("*") if p.is_file()) \
-        == sorted(FILES)
+    assert sorted(
+        p.relative_to(SHIPPED).as_posix() for p in SHIPPED.rglob("*") if p.is_file()
+    ) == sorted(FILES)
 
 
 def test_the_bundle_is_package_data_and_needs_no_network() -> None:
@@ -56,9 +62,14 @@ def test_the_page_takes_its_channel_names_from_the_server_not_a_copy() -> None:
     served = web_file(PAGE_CHANNELS_PATH)
     assert served is not None and served[1] == "application/json"
     names = orjson.loads(served[0])
-    assert names == {"scene": AR_SCENE, "tf": TF, "events": TRIAL_EVENTS,
-                     "calibration": AR_CALIBRATION, "rendered": AR_RENDERED,
-                     "trial_over": list(TRIAL_OVER_EVENTS)}
+    assert names == {
+        "scene": AR_SCENE,
+        "tf": TF,
+        "events": TRIAL_EVENTS,
+        "calibration": AR_CALIBRATION,
+        "rendered": AR_RENDERED,
+        "trial_over": list(TRIAL_OVER_EVENTS),
+    }
     assert all(names[k] in CHANNELS for k in ("scene", "tf", "events", "calibration", "rendered"))
     # The page's URL for them is the server's path (relative to the page at /).
     assert f'"{PAGE_CHANNELS_PATH[1:]}"' in (HOLOLENS / "src" / "channels.js").read_text()

@@ -44,9 +44,11 @@ def test_noise_gives_the_residual_and_the_least_squares_optimum() -> None:
     headset = robot @ R.T + t + rng.normal(scale=0.004, size=(8, 3))
     fit = check_fit(fit_rigid(robot, headset))
     assert 0.001 < fit.rms_residual_m < MAX_RMS_RESIDUAL_M
+
     # No small rotation or shift of the optimum does better.
     def cost(Rm: np.ndarray, tv: np.ndarray) -> float:
         return float(np.sum((robot @ Rm.T + tv - headset) ** 2))
+
     best = cost(fit.rotation, fit.translation)
     for axis in np.eye(3):
         k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
@@ -64,15 +66,21 @@ def test_a_mirror_image_is_fitted_by_a_rotation_not_a_reflection() -> None:
         check_fit(fit)
 
 
-@pytest.mark.parametrize(("robot", "headset", "message"), [
-    ([[0, 0, 0], [1, 0, 0]], [[0, 0, 0], [1, 0, 0]], "at least 3 points; got 2"),
-    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 0], [1, 0, 0]], "3 robot points but 2 headset"),
-    ([[0, 0, 0], [0.1, 0, 0], [0.2, 0.001, 0]], [[0, 0, 0], [0.1, 0, 0], [0.2, 0, 0]],
-     "lie on one line"),
-    ([[0, 0, 0], [1, 0, 0], [0, 1, float("nan")]], [[0, 0, 0]] * 3, "NaN"),
-    ("abc", [[0, 0, 0]] * 3, r"must be a list of \[x, y, z\]"),
-    ([[0, 0], [1, 0], [0, 1]], [[0, 0, 0]] * 3, r"shape \(N, 3\); got \(3, 2\)"),
-])
+@pytest.mark.parametrize(
+    ("robot", "headset", "message"),
+    [
+        ([[0, 0, 0], [1, 0, 0]], [[0, 0, 0], [1, 0, 0]], "at least 3 points; got 2"),
+        ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 0], [1, 0, 0]], "3 robot points but 2 headset"),
+        (
+            [[0, 0, 0], [0.1, 0, 0], [0.2, 0.001, 0]],
+            [[0, 0, 0], [0.1, 0, 0], [0.2, 0, 0]],
+            "lie on one line",
+        ),
+        ([[0, 0, 0], [1, 0, 0], [0, 1, float("nan")]], [[0, 0, 0]] * 3, "NaN"),
+        ("abc", [[0, 0, 0]] * 3, r"must be a list of \[x, y, z\]"),
+        ([[0, 0], [1, 0], [0, 1]], [[0, 0, 0]] * 3, r"shape \(N, 3\); got \(3, 2\)"),
+    ],
+)
 def test_bad_points_are_refused_with_a_clear_line(robot, headset, message: str) -> None:
     with pytest.raises(CalibrationError, match=message) as info:
         fit_rigid(robot, headset)
@@ -84,8 +92,11 @@ def test_quaternion_round_trip() -> None:
         R = _rotation(seed)
         x, y, z, w = quaternion_from_matrix(R)
         assert w >= 0 and np.isclose(x * x + y * y + z * z + w * w, 1.0)
-        back = np.array([
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+        back = np.array(
+            [
+                [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+            ]
+        )
         np.testing.assert_allclose(back, R, atol=1e-12)

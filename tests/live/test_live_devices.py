@@ -16,8 +16,11 @@ from labkit.cli import app
 
 
 def test_devices_check_prints_the_page_url_and_a_qr_code() -> None:
-    result = CliRunner().invoke(app, ["devices", "check", "--participant", "sim", "--no-window",
-                                      "--live", "127.0.0.1:0"], env={"COLUMNS": "250"})
+    result = CliRunner().invoke(
+        app,
+        ["devices", "check", "--participant", "sim", "--no-window", "--live", "127.0.0.1:0"],
+        env={"COLUMNS": "250"},
+    )
     assert result.exit_code == 0, result.output
     [line] = [x for x in result.output.splitlines() if x.startswith("Live: headset page ")]
     url = line.split()[-1]
@@ -32,9 +35,25 @@ def test_devices_check_prints_the_page_url_and_a_qr_code() -> None:
 def test_devices_check_waits_for_a_headset_and_reports_its_calibration() -> None:
     env = dict(os.environ, COLUMNS="250")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "labkit", "devices", "check", "--participant", "sim",
-         "--no-window", "--live", "127.0.0.1:0", "--wait", str(int(DEADLINE_S))],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+        [
+            sys.executable,
+            "-m",
+            "labkit",
+            "devices",
+            "check",
+            "--participant",
+            "sim",
+            "--no-window",
+            "--live",
+            "127.0.0.1:0",
+            "--wait",
+            str(int(DEADLINE_S)),
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
     try:
         line = ""
         while not line.startswith("Live: headset page "):
@@ -47,8 +66,13 @@ def test_devices_check_waits_for_a_headset_and_reports_its_calibration() -> None
         headset.advertise(2, "/ar/calibration")
         time.sleep(0.3)
         robot = np.array([[0.3, -0.3, 0.2], [0.6, 0.2, 0.2], [0.4, 0.0, 0.7]])
-        headset.publish(2, {"robot_points": robot.tolist(),
-                            "headset_points": (robot + np.array([0.1, 1.0, -0.5])).tolist()})
+        headset.publish(
+            2,
+            {
+                "robot_points": robot.tolist(),
+                "headset_points": (robot + np.array([0.1, 1.0, -0.5])).tolist(),
+            },
+        )
         out, err = proc.communicate(timeout=3 * DEADLINE_S)
         headset.close()
     finally:

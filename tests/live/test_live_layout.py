@@ -33,16 +33,32 @@ def placing_trial(tmp_path_factory: pytest.TempPathFactory) -> Path:
     protocol = load_protocol(bundled_protocol("mullen2021"))
     clock = VirtualClock()
     path = tmp_path_factory.mktemp("layout") / "placing.mcap"
-    meta = dict(study="layout", participant="P01", session=1, condition="ar_haptic",
-                task="placing", trial=1, protocol_sha256=protocol.sha256, seed=2)
+    meta = dict(
+        study="layout",
+        participant="P01",
+        session=1,
+        condition="ar_haptic",
+        task="placing",
+        trial=1,
+        protocol_sha256=protocol.sha256,
+        seed=2,
+    )
     participant = SimulatedParticipant.from_protocol(protocol, 0, seed=2)
-    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock, seed=2) as band, \
-            SimulatedHeadset() as headset:
-        spec = TrialSpec(protocol, "placing", "ar_haptic", seed=2, end_at_goal=False,
-                         time_limit_s=2.0)
-        TrialLoop(spec, TrialDevices(robot, participant=participant, wristband=band,
-                                     ar_sink=headset),
-                  TrialRecorder(path, metadata=meta), clock, close_recorder=True).run()
+    with (
+        make_robot("sim", clock=clock) as robot,
+        SimulatedWristband(clock, seed=2) as band,
+        SimulatedHeadset() as headset,
+    ):
+        spec = TrialSpec(
+            protocol, "placing", "ar_haptic", seed=2, end_at_goal=False, time_limit_s=2.0
+        )
+        TrialLoop(
+            spec,
+            TrialDevices(robot, participant=participant, wristband=band, ar_sink=headset),
+            TrialRecorder(path, metadata=meta),
+            clock,
+            close_recorder=True,
+        ).run()
     return path
 
 
@@ -81,10 +97,13 @@ def _named_paths(layout: dict[str, Any]) -> list[str]:
 
 
 def _split(message_path: str) -> tuple[str, str]:
-    topic = max((t for t in CHANNELS if message_path == t or message_path.startswith(t + ".")),
-                key=len, default=None)
+    topic = max(
+        (t for t in CHANNELS if message_path == t or message_path.startswith(t + ".")),
+        key=len,
+        default=None,
+    )
     assert topic is not None, f"{message_path}: no recorded topic"
-    return topic, message_path[len(topic):]
+    return topic, message_path[len(topic) :]
 
 
 def test_every_topic_and_field_of_the_layout_is_in_a_recorded_trial(placing_trial) -> None:
@@ -95,11 +114,13 @@ def test_every_topic_and_field_of_the_layout_is_in_a_recorded_trial(placing_tria
     for message_path in paths:
         topic, fields = _split(message_path)
         assert recorded.get(topic), f"{topic} has no message in the trial"
-        assert any(_resolve(m, fields) for m in recorded[topic]), \
+        assert any(_resolve(m, fields) for m in recorded[topic]), (
             f"{message_path}: no {topic} message has {fields}"
+        )
     # The 3-D panel follows a frame that /tf carries, and the scene is drawn in it.
-    frames = {tf["parent_frame_id"] for tf in recorded["/tf"]} | \
-        {tf["child_frame_id"] for tf in recorded["/tf"]}
+    frames = {tf["parent_frame_id"] for tf in recorded["/tf"]} | {
+        tf["child_frame_id"] for tf in recorded["/tf"]
+    }
     config = layout["configById"]["3D!labkit-scene"]
     assert config["followTf"] in frames
     assert {e["frame_id"] for m in recorded["/ar/scene"] for e in m["entities"]} <= frames
@@ -107,8 +128,7 @@ def test_every_topic_and_field_of_the_layout_is_in_a_recorded_trial(placing_tria
 
 def test_the_layout_is_well_formed() -> None:
     layout = json.loads(LAYOUT.read_text())
-    assert set(layout) == {"configById", "layout", "globalVariables", "userNodes",
-                           "playbackConfig"}
+    assert set(layout) == {"configById", "layout", "globalVariables", "userNodes", "playbackConfig"}
 
     def leaves(node: Any) -> list[str]:
         if isinstance(node, str):

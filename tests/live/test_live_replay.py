@@ -19,8 +19,10 @@ from labkit.live.replay import replay_trial
 
 def _recorded(path: Path, topic: str) -> list[tuple[int, bytes]]:
     with path.open("rb") as handle:
-        return [(m.log_time, m.data) for _, c, m in make_reader(handle).iter_messages(
-            topics=[topic], log_time_order=True)]
+        return [
+            (m.log_time, m.data)
+            for _, c, m in make_reader(handle).iter_messages(topics=[topic], log_time_order=True)
+        ]
 
 
 @pytest.fixture
@@ -31,7 +33,10 @@ def replay_cli(phases_trial):
     def start(*extra: str) -> tuple[subprocess.Popen, dict]:
         proc = subprocess.Popen(
             [sys.executable, "-m", "labkit", "live", "replay", str(phases_trial[0]), *extra],
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
         procs.append(proc)
         line = proc.stdout.readline()
         assert line, proc.stderr.read()
@@ -44,7 +49,8 @@ def replay_cli(phases_trial):
 
 
 def test_replay_prints_one_ready_line_and_serves_the_recorded_frames(
-        replay_cli, phases_trial, foxglove_client) -> None:
+    replay_cli, phases_trial, foxglove_client
+) -> None:
     _proc, ready = replay_cli("--loop")
     assert set(ready) == {"ws", "page", "token"}
     assert ready["ws"].startswith("ws://127.0.0.1:") and f"token={ready['token']}" in ready["ws"]
@@ -86,15 +92,23 @@ def test_replay_loops_when_asked(phases_trial) -> None:
     assert len(sent) > total  # it started over
 
 
-@pytest.mark.parametrize(("content", "expected"), [
-    (None, "does not exist"), (b"not an mcap file", "labkit recover"),
-])
+@pytest.mark.parametrize(
+    ("content", "expected"),
+    [
+        (None, "does not exist"),
+        (b"not an mcap file", "labkit recover"),
+    ],
+)
 def test_replay_of_a_bad_file_is_one_clear_line(tmp_path: Path, content, expected) -> None:
     path = tmp_path / "trial.mcap"
     if content is not None:
         path.write_bytes(content)
-    result = subprocess.run([sys.executable, "-m", "labkit", "live", "replay", str(path)],
-                            capture_output=True, text=True, timeout=DEADLINE_S)
+    result = subprocess.run(
+        [sys.executable, "-m", "labkit", "live", "replay", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=DEADLINE_S,
+    )
     assert result.returncode == 2
     assert expected in result.stderr and "Traceback" not in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
@@ -102,6 +116,10 @@ def test_replay_of_a_bad_file_is_one_clear_line(tmp_path: Path, content, expecte
 
 
 def test_replay_help() -> None:
-    result = subprocess.run([sys.executable, "-m", "labkit", "live", "replay", "--help"],
-                            capture_output=True, text=True, timeout=DEADLINE_S)
+    result = subprocess.run(
+        [sys.executable, "-m", "labkit", "live", "replay", "--help"],
+        capture_output=True,
+        text=True,
+        timeout=DEADLINE_S,
+    )
     assert result.returncode == 0 and "recorded pace" in result.stdout

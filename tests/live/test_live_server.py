@@ -85,8 +85,7 @@ def test_channels_carry_the_recorded_schemas_and_payloads(live, foxglove_client)
     assert client.on(AR_SCENE) == [(123_456_789, frame)]
 
 
-def test_clients_may_publish_only_rendered_and_calibration(live, foxglove_client,
-                                                            caplog) -> None:
+def test_clients_may_publish_only_rendered_and_calibration(live, foxglove_client, caplog) -> None:
     caplog.set_level(logging.WARNING, logger="labkit.live")
     client = foxglove_client(live.ws_url)
     client.pump(0.5)
@@ -115,8 +114,10 @@ def test_render_echo_is_stamped_on_the_session_clock_and_recorded(live, foxglove
     client.pump(0.3)
     client.advertise(9, AR_RENDERED)
     time.sleep(0.2)
-    client.publish(9, {"log_time_ns": str(session_now[0] - 40_000_000), "entities": 8,
-                       "client_time_ms": 1234.5})
+    client.publish(
+        9,
+        {"log_time_ns": str(session_now[0] - 40_000_000), "entities": 8, "client_time_ms": 1234.5},
+    )
     wait_until(lambda: written, "the recorded echo")
     live.end_trial()
     [(topic, t, message)] = written
@@ -131,8 +132,9 @@ def _rotation(seed: int) -> np.ndarray:
     return q * np.linalg.det(q)
 
 
-def test_calibration_is_fitted_recorded_stored_and_published(tmp_path: Path,
-                                                             foxglove_client) -> None:
+def test_calibration_is_fitted_recorded_stored_and_published(
+    tmp_path: Path, foxglove_client
+) -> None:
     store = tmp_path / "calibration.json"
     robot = np.array([[0.3, -0.3, 0.2], [0.6, 0.2, 0.2], [0.4, 0.0, 0.7], [0.5, 0.3, 0.5]])
     R, t = _rotation(3), np.array([0.2, 1.1, -0.8])
@@ -146,10 +148,12 @@ def test_calibration_is_fitted_recorded_stored_and_published(tmp_path: Path,
         headset_page.pump(0.3)
         headset_page.advertise(4, AR_CALIBRATION)
         time.sleep(0.2)
-        headset_page.publish(4, {"robot_points": robot.tolist(),
-                                 "headset_points": headset.tolist()})
-        viewer.pump_until(lambda: viewer.on(AR_CALIBRATION) and viewer.on(TF),
-                          "the calibration and its /tf")
+        headset_page.publish(
+            4, {"robot_points": robot.tolist(), "headset_points": headset.tolist()}
+        )
+        viewer.pump_until(
+            lambda: viewer.on(AR_CALIBRATION) and viewer.on(TF), "the calibration and its /tf"
+        )
         assert live.status().calibrated
     topics = [w[0] for w in written]
     assert topics == [AR_CALIBRATION, TF]
@@ -174,8 +178,9 @@ def test_calibration_with_a_large_residual_is_refused(live, foxglove_client, cap
     caplog.set_level(logging.WARNING, logger="labkit.live")
     robot = [[0, 0, 0], [0.5, 0, 0], [0, 0.5, 0], [0, 0, 0.5]]
     headset = [[0, 0, 0], [0.5, 0, 0], [0, 0.5, 0], [0, 0, 0.62]]  # one point 12 cm off
-    verdict = live.on_calibration("test", orjson.dumps({"robot_points": robot,
-                                                        "headset_points": headset}))
+    verdict = live.on_calibration(
+        "test", orjson.dumps({"robot_points": robot, "headset_points": headset})
+    )
     assert not verdict["accepted"] and "calibration refused: RMS residual" in verdict["reason"]
     assert not live.status().calibrated
     validate_message(AR_CALIBRATION, verdict)
@@ -255,8 +260,10 @@ def test_a_stalled_client_drops_its_frames_and_delays_no_one(live, foxglove_clie
         # The healthy client gets the newest frame, in order after the others it got (how
         # many of them it keeps depends on how fast it reads: a slow reader's oldest are
         # dropped too).
-        wait_until(lambda: any(t == last for t, _ in healthy.on(AR_SCENE)),
-                   "the newest frame at the healthy client")
+        wait_until(
+            lambda: any(t == last for t, _ in healthy.on(AR_SCENE)),
+            "the newest frame at the healthy client",
+        )
     finally:
         done.set()
         reader.join()
@@ -268,9 +275,11 @@ def test_a_stalled_client_drops_its_frames_and_delays_no_one(live, foxglove_clie
 def test_publisher_paces_each_topic_by_its_policy() -> None:
     sent: list[tuple[str, int]] = []
     now = [10**12]  # the publisher's clock, ns: moved by the test alone
-    pub = Publisher(lambda topic, t, data: sent.append((topic, t)),
-                    {"/event": ("every", 0), "/scene": ("latest", 0), "/tick": ("sampled", 1.0)},
-                    clock_ns=lambda: now[0])
+    pub = Publisher(
+        lambda topic, t, data: sent.append((topic, t)),
+        {"/event": ("every", 0), "/scene": ("latest", 0), "/tick": ("sampled", 1.0)},
+        clock_ns=lambda: now[0],
+    )
     for t in range(5):
         pub.offer("/event", t, {})
         pub.offer("/scene", t, {})
@@ -287,10 +296,15 @@ def test_publisher_paces_each_topic_by_its_policy() -> None:
         Publisher(lambda *a: None, {"/x": ("sometimes", 0)})
 
 
-@pytest.mark.parametrize(("text", "expected"), [
-    ("0", ("127.0.0.1", 0)), ("9001", ("127.0.0.1", 9001)),
-    ("0.0.0.0:8765", ("0.0.0.0", 8765)), ("[::1]:0", ("::1", 0)),
-])
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("0", ("127.0.0.1", 0)),
+        ("9001", ("127.0.0.1", 9001)),
+        ("0.0.0.0:8765", ("0.0.0.0", 8765)),
+        ("[::1]:0", ("::1", 0)),
+    ],
+)
 def test_parse_address(text: str, expected: tuple[str, int]) -> None:
     assert parse_address(text) == expected
 

@@ -22,16 +22,23 @@ from labkit.protocol.model import bundled_protocol
 
 pytestmark = [pytest.mark.external, pytest.mark.slow]
 
-EXPERIMENTER = ("/autonomy/belief", "/autonomy/criticality", "/autonomy/prompt", "/joystick",
-                "/robot/state", "/distractor/score")
+EXPERIMENTER = (
+    "/autonomy/belief",
+    "/autonomy/criticality",
+    "/autonomy/prompt",
+    "/joystick",
+    "/robot/state",
+    "/distractor/score",
+)
 
 
 @pytest.fixture
 def study(tmp_path: Path) -> Path:
     folder = tmp_path / "study"
     runner = CliRunner()
-    made = runner.invoke(app, ["study", "init", str(folder), "--protocol",
-                               str(bundled_protocol("demo-quick"))])
+    made = runner.invoke(
+        app, ["study", "init", str(folder), "--protocol", str(bundled_protocol("demo-quick"))]
+    )
     assert made.exit_code == 0, made.output
     added = runner.invoke(app, ["participant", "add", str(folder), "P01", "--consent"])
     assert added.exit_code == 0, added.output
@@ -53,9 +60,29 @@ def _page_url(proc: subprocess.Popen, lines: list[str]) -> str:
 def test_a_live_session_is_seen_by_foxglove_clients_and_the_headset_page(study, new_page) -> None:
     env = dict(os.environ, COLUMNS="200", SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "labkit", "session", "run", str(study), "P01", "--participant",
-         "sim", "--clock", "wall", "--yes", "--no-familiarisation", "--accept-timing", "--live",
-         "127.0.0.1:0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+        [
+            sys.executable,
+            "-m",
+            "labkit",
+            "session",
+            "run",
+            str(study),
+            "P01",
+            "--participant",
+            "sim",
+            "--clock",
+            "wall",
+            "--yes",
+            "--no-familiarisation",
+            "--accept-timing",
+            "--live",
+            "127.0.0.1:0",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
     lines: list[str] = []
     try:
         page_url = _page_url(proc, lines)
@@ -112,7 +139,8 @@ def test_a_live_session_is_seen_by_foxglove_clients_and_the_headset_page(study, 
 
 
 def test_live_needs_the_wall_clock(study) -> None:
-    result = CliRunner().invoke(app, ["session", "run", str(study), "P01", "--participant", "sim",
-                                      "--yes", "--live", "0"])
+    result = CliRunner().invoke(
+        app, ["session", "run", str(study), "P01", "--participant", "sim", "--yes", "--live", "0"]
+    )
     assert result.exit_code == 2
     assert "--live needs a wall-clock session" in result.output

@@ -56,8 +56,13 @@ def test_required_topics_follow_the_condition_channels() -> None:
     assert ch.required_topics([]) == ch.CORE_TOPICS
     assert ch.PROMPT in ch.required_topics(["gui"])
     everything = ch.required_topics(["gui", "ar", "haptic"])
-    assert everything == ch.CORE_TOPICS | {ch.GUI_STATE, ch.AR_SCENE, ch.TF, ch.AR_RENDERED,
-                                           ch.AR_CALIBRATION}
+    assert everything == ch.CORE_TOPICS | {
+        ch.GUI_STATE,
+        ch.AR_SCENE,
+        ch.TF,
+        ch.AR_RENDERED,
+        ch.AR_CALIBRATION,
+    }
     with pytest.raises(RecordError, match="unknown feedback channel"):
         ch.required_topics(["smell"])
 
@@ -68,12 +73,26 @@ def test_scene_update_schema_accepts_a_goal_marker() -> None:
         "orientation": {"x": 0, "y": 0, "z": 0, "w": 1},
     }
     entity = {
-        "timestamp": {"sec": 1, "nsec": 5}, "frame_id": "world", "id": "goal/0",
-        "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": False,
-        "metadata": [{"key": "belief", "value": "0.5"}], "arrows": [], "cubes": [],
-        "spheres": [{"pose": pose, "size": {"x": 0.02, "y": 0.02, "z": 0.02},
-                     "color": {"r": 1, "g": 0.5, "b": 0, "a": 0.5}}],
-        "cylinders": [], "lines": [], "triangles": [], "texts": [], "models": [],
+        "timestamp": {"sec": 1, "nsec": 5},
+        "frame_id": "world",
+        "id": "goal/0",
+        "lifetime": {"sec": 0, "nsec": 0},
+        "frame_locked": False,
+        "metadata": [{"key": "belief", "value": "0.5"}],
+        "arrows": [],
+        "cubes": [],
+        "spheres": [
+            {
+                "pose": pose,
+                "size": {"x": 0.02, "y": 0.02, "z": 0.02},
+                "color": {"r": 1, "g": 0.5, "b": 0, "a": 0.5},
+            }
+        ],
+        "cylinders": [],
+        "lines": [],
+        "triangles": [],
+        "texts": [],
+        "models": [],
     }
     ch.validate_message(ch.AR_SCENE, {"deletions": [], "entities": [entity]})
     assert json.dumps(ch.schema_for(ch.AR_SCENE))  # serialisable

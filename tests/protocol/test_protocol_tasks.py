@@ -19,10 +19,14 @@ FORGETTING = MULLEN.task("forgetting")
 
 def test_rpy_convention_is_extrinsic_xyz() -> None:
     rpy = np.array([1.59, 0.766, 0.058])
-    expected = (Rotation.from_rotvec([0, 0, rpy[2]]) * Rotation.from_rotvec([0, rpy[1], 0])
-                * Rotation.from_rotvec([rpy[0], 0, 0]))
-    np.testing.assert_allclose(Rotation.from_rotvec(rotvec_from_rpy(rpy)).as_matrix(),
-                               expected.as_matrix(), atol=1e-12)
+    expected = (
+        Rotation.from_rotvec([0, 0, rpy[2]])
+        * Rotation.from_rotvec([0, rpy[1], 0])
+        * Rotation.from_rotvec([rpy[0], 0, 0])
+    )
+    np.testing.assert_allclose(
+        Rotation.from_rotvec(rotvec_from_rpy(rpy)).as_matrix(), expected.as_matrix(), atol=1e-12
+    )
 
 
 def test_placing_goals_are_the_original_poses_in_state_units() -> None:
@@ -55,8 +59,7 @@ def test_a_protocol_in_its_own_action_units_scales_commands_to_m_per_s() -> None
     a = np.array([1.0, -0.5, 0.25, 0.1, 0.0, -0.1])
     twist = placing.command_from_action(a)
     np.testing.assert_allclose(twist[:3], 0.035 * a[:3], rtol=1e-15)
-    np.testing.assert_allclose(twist[3:], 0.035 * a[3:] / placing.orientation_weight,
-                               rtol=1e-15)
+    np.testing.assert_allclose(twist[3:], 0.035 * a[3:] / placing.orientation_weight, rtol=1e-15)
 
 
 def test_static_goals_and_prompt_arrays() -> None:

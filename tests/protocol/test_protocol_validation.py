@@ -116,8 +116,11 @@ def test_prior_not_summing_to_one(tmp_path: Path) -> None:
 
 
 def test_unknown_prompt_id(tmp_path: Path) -> None:
-    path = edited(tmp_path, "      left_right:\n        responses: [[0, 0.1, 0, 0, 0, 0]",
-                  "      sideways:\n        responses: [[0, 0.1, 0, 0, 0, 0]")
+    path = edited(
+        tmp_path,
+        "      left_right:\n        responses: [[0, 0.1, 0, 0, 0, 0]",
+        "      sideways:\n        responses: [[0, 0.1, 0, 0, 0, 0]",
+    )
     [problem] = validate_protocol(path)
     assert problem.key_path == "tasks[1].prompts.sideways"
     assert problem.line == line_of(path, "sideways:")
@@ -144,8 +147,10 @@ def test_published_values_of_unknown_scales_and_conditions(tmp_path: Path) -> No
     source = REPO / "protocols" / "mullen2021-original.yaml"
     path = edited(tmp_path, "      prefer: {gui: [4.90", "      liking: {guii: [4.90", source)
     problems = validate_protocol(path)
-    assert [p.key_path for p in problems] == ["analysis.published.likert.liking",
-                                              "analysis.published.likert.liking.guii"]
+    assert [p.key_path for p in problems] == [
+        "analysis.published.likert.liking",
+        "analysis.published.likert.liking.guii",
+    ]
     assert all(p.line == line_of(path, "liking:") for p in problems)
 
 
@@ -195,16 +200,20 @@ def test_missing_file_is_a_problem_not_a_traceback(tmp_path: Path) -> None:
 
 
 def test_response_vector_length(tmp_path: Path) -> None:
-    path = edited(tmp_path, "responses: [[0, 0, 0.1], [0, 0, -0.1]]",
-                  "responses: [[0, 0, 0.1], [0, -0.1]]")
+    path = edited(
+        tmp_path, "responses: [[0, 0, 0.1], [0, 0, -0.1]]", "responses: [[0, 0, 0.1], [0, -0.1]]"
+    )
     [problem] = validate_protocol(path)
     assert problem.key_path == "tasks[0].prompts.up_down.responses[1]"
     assert problem.expected.startswith("3 numbers")
 
 
 def test_circular_prompt_needs_orientation(tmp_path: Path) -> None:
-    path = edited(tmp_path, "      left_right:\n        responses: [[0, 0.1, 0], [0, -0.1, 0]]\n",
-                  "      circular:\n        responses: [[0, 0.1, 0], [0, -0.1, 0]]\n")
+    path = edited(
+        tmp_path,
+        "      left_right:\n        responses: [[0, 0.1, 0], [0, -0.1, 0]]\n",
+        "      circular:\n        responses: [[0, 0.1, 0], [0, -0.1, 0]]\n",
+    )
     [problem] = validate_protocol(path)
     assert problem.key_path == "tasks[0].prompts.circular"
 
@@ -257,6 +266,6 @@ def test_a_mangled_protocol_gives_problems_not_tracebacks(data: st.DataObject) -
     lines = DEMO.read_text().splitlines()
     i = data.draw(st.integers(0, len(lines) - 1))
     replacement = data.draw(st.sampled_from(["", "  x: 1", "- 3", "  id: [", "prior: 7"]))
-    text = "\n".join([*lines[:i], replacement, *lines[i + 1:]])
+    text = "\n".join([*lines[:i], replacement, *lines[i + 1 :]])
     _, problems = check_protocol_text(text, "mangled.yaml")
     assert all(p.file == "mangled.yaml" for p in problems)

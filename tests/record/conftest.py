@@ -41,5 +41,13 @@ def protocol_path() -> Path:
 @pytest.fixture
 def trial_metadata() -> dict[str, object]:
     """A complete metadata record for a trial file."""
-    return dict(study="s", participant="P01", session=1, condition="gui", task="placing",
-                trial=1, protocol_sha256="0" * 64, seed=7)
+    return dict(
+        study="s",
+        participant="P01",
+        session=1,
+        condition="gui",
+        task="placing",
+        trial=1,
+        protocol_sha256="0" * 64,
+        seed=7,
+    )

@@ -23,7 +23,8 @@ ISO = re.compile(r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ$")
 def _builder():
     # the synthetic-study helper lives with the analysis tests (one copy, loaded by path)
     spec = importlib.util.spec_from_file_location(
-        "_study_builder", REPO / "tests" / "analysis" / "study_builder.py")
+        "_study_builder", REPO / "tests" / "analysis" / "study_builder.py"
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module.build_study
@@ -39,14 +40,19 @@ def _all_text(folder: Path) -> str:
 
 
 @pytest.mark.slow
-def test_trials_are_one_row_per_attempt_with_the_analysts_columns(study: Path,
-                                                                  tmp_path: Path) -> None:
+def test_trials_are_one_row_per_attempt_with_the_analysts_columns(
+    study: Path, tmp_path: Path
+) -> None:
     out = tmp_path / "csv"
     paths = export_study(study, out)
-    assert sorted(p.name for p in paths) == ["data_dictionary.md", "datapackage.json",
-                                              "questionnaire.csv", "trials.csv"]
+    assert sorted(p.name for p in paths) == [
+        "data_dictionary.md",
+        "datapackage.json",
+        "questionnaire.csv",
+        "trials.csv",
+    ]
     trials = pd.read_csv(out / "trials.csv")
-    assert list(trials.columns[:len(TRIAL_COLUMNS)]) == list(TRIAL_COLUMNS)
+    assert list(trials.columns[: len(TRIAL_COLUMNS)]) == list(TRIAL_COLUMNS)
     assert {"interaction_time_s", "time_to_first_prompt_s"} <= set(trials.columns)
     assert not trials.degraded.any()  # simulated wristband, no fault
     assert "P06" not in set(trials.participant)  # excluded participants are not exported
@@ -57,8 +63,9 @@ def test_trials_are_one_row_per_attempt_with_the_analysts_columns(study: Path,
     assert len(aborted) == 1 and aborted.participant.iloc[0] == "P02"
     assert not aborted.analysed.iloc[0] and aborted.left_out.iloc[0] == "aborted: stop_button"
     assert aborted.interaction_time_s.isna().all()  # its recording was never written
-    rerun = trials[(trials.participant == "P02") & (trials.trial == aborted.trial.iloc[0]) &
-                   ~trials.practice]
+    rerun = trials[
+        (trials.participant == "P02") & (trials.trial == aborted.trial.iloc[0]) & ~trials.practice
+    ]
     assert list(rerun.attempt) == [1, 2] and list(rerun.analysed) == [False, True]
     counted = trials[~trials.practice & trials.analysed]
     assert (counted.groupby("participant").trial.apply(sorted) == [[1, 2, 3, 4]] * 5).all()
@@ -87,14 +94,25 @@ def test_the_export_is_a_valid_frictionless_data_package(study: Path, tmp_path: 
     package = json.loads((out / "datapackage.json").read_text())
     assert not package["simulated"] and "SIMULATED" not in package["title"]
     by_name = {r["name"]: r for r in package["resources"]}
-    assert set(by_name) == {"trials", "questionnaire", "comments", "notes", "ticks", "prompts",
-                            "frames", "demographics"}
+    assert set(by_name) == {
+        "trials",
+        "questionnaire",
+        "comments",
+        "notes",
+        "ticks",
+        "prompts",
+        "frames",
+        "demographics",
+    }
     fields = {f["name"]: f for f in by_name["trials"]["schema"]["fields"]}
     assert fields["interaction_time_s"]["unit"] == "s"
     assert fields["start_time_utc"]["type"] == "datetime"
     assert "no prompt was given" in fields["time_to_first_prompt_s"]["missing"]
-    assert all(f["description"] and "missing" in f for r in package["resources"]
-               for f in r["schema"]["fields"])
+    assert all(
+        f["description"] and "missing" in f
+        for r in package["resources"]
+        for f in r["schema"]["fields"]
+    )
     # the validator is not a rubber stamp: a number in an integer column fails it
     trials = (out / "trials.csv").read_text().splitlines()
     cells = trials[1].split(",")
@@ -104,13 +122,16 @@ def test_the_export_is_a_valid_frictionless_data_package(study: Path, tmp_path: 
     # the dictionary for people: every column once, every measure with its definition
     dictionary = (out / "data_dictionary.md").read_text()
     assert dictionary.count("| `participant` |") == 1
-    assert "| `time_to_first_prompt_s` | s | trial time of the first prompt decision (none " \
-           "without one) | no prompt was given in the trial |" in dictionary
+    assert (
+        "| `time_to_first_prompt_s` | s | trial time of the first prompt decision (none "
+        "without one) | no prompt was given in the trial |" in dictionary
+    )
 
 
 @pytest.mark.slow
-def test_notes_on_request_and_anonymise_drops_them_and_exact_times(study: Path,
-                                                                   tmp_path: Path) -> None:
+def test_notes_on_request_and_anonymise_drops_them_and_exact_times(
+    study: Path, tmp_path: Path
+) -> None:
     notes = tmp_path / "notes"
     export_study(study, notes, include_notes=True)
     assert "felt dizzy, Jane" in (notes / "comments.csv").read_text()
@@ -132,8 +153,9 @@ def test_notes_on_request_and_anonymise_drops_them_and_exact_times(study: Path,
 @pytest.mark.slow
 def test_parquet_per_condition_with_samples_and_demographics(study: Path, tmp_path: Path) -> None:
     out = tmp_path / "pq"
-    export_study(study, out, fmt="parquet", per_condition=True, samples=True,
-                 include_demographics=True)
+    export_study(
+        study, out, fmt="parquet", per_condition=True, samples=True, include_demographics=True
+    )
     names = {p.name for p in out.iterdir()}
     for table in ("trials", "questionnaire", "ticks", "prompts", "frames"):
         assert {f"{table}.parquet", f"{table}_gui.parquet", f"{table}_ar_haptic.parquet"} <= names
@@ -156,14 +178,19 @@ def test_a_simulated_study_says_so_in_its_data_dictionary(tmp_path: Path) -> Non
     export_study(folder, tmp_path / "out")
     package = json.loads((tmp_path / "out" / "datapackage.json").read_text())
     assert package["simulated"] is True and package["title"].startswith("SIMULATED DATA")
-    assert (tmp_path / "out" / "data_dictionary.md").read_text().startswith(
-        "# Data dictionary: SIMULATED DATA")
+    assert (
+        (tmp_path / "out" / "data_dictionary.md")
+        .read_text()
+        .startswith("# Data dictionary: SIMULATED DATA")
+    )
 
 
 def test_export_command_flags_and_bad_input(study: Path, tmp_path: Path) -> None:
     runner = CliRunner()
-    result = runner.invoke(app, ["export", str(study), "--out", str(tmp_path / "cli"),
-                                 "--include-notes", "--anonymise"])
+    result = runner.invoke(
+        app,
+        ["export", str(study), "--out", str(tmp_path / "cli"), "--include-notes", "--anonymise"],
+    )
     assert result.exit_code == 0, result.output
     assert (tmp_path / "cli" / "trials.csv").exists()
     assert not (tmp_path / "cli" / "notes.csv").exists()

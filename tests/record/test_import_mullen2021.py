@@ -114,12 +114,14 @@ def _raw(users: Path, participant: str, condition: str, task: str) -> tuple[list
 
 def test_metrics_follow_the_authors_definitions(two_participants, users: Path) -> None:
     study, _ = two_participants
-    true_goal = {"placing": 5, "avoiding": 2, "sorting": 3, "sorting_certain": 3,
-                 "forgetting": 3}
+    true_goal = {"placing": 5, "avoiding": 2, "sorting": 3, "sorting_certain": 3, "forgetting": 3}
     with open_study(study) as ledger:
         for trial in ledger.trials():
-            participant = next(p.code for p in ledger.participants()
-                               if any(s.id == trial.session_id for s in ledger.sessions(p.code)))
+            participant = next(
+                p.code
+                for p in ledger.participants()
+                if any(s.id == trial.session_id for s in ledger.sessions(p.code))
+            )
             rows, game = _raw(users, participant, trial.condition, trial.task)
             metrics = ledger.metrics(trial.id)
             active = [np.linalg.norm(r[4]) > 0.01 for r in rows]
@@ -129,14 +131,16 @@ def test_metrics_follow_the_authors_definitions(two_participants, users: Path) -
             assert metrics["final_belief_true_goal"] == pytest.approx(final)
             if sum(active):
                 assert metrics["teaching_efficiency_nominal"] == pytest.approx(
-                    final / (0.1 * sum(active)))
+                    final / (0.1 * sum(active))
+                )
             assert metrics["distractor_score"] == pytest.approx(game)
             # the time-based value integrates the real spacing (0.100-0.120 s per row)
             t = np.array([r[0] for r in rows])
             spacing = np.append(np.diff(t), np.median(np.diff(t)))
             spacing[-1] = 0.0  # the last row ends the trial (its end_s)
             assert metrics["interaction_time_s"] == pytest.approx(
-                float(spacing[np.array(active)].sum()), abs=1e-6)
+                float(spacing[np.array(active)].sum()), abs=1e-6
+            )
 
 
 def test_mcap_files_hold_every_row_on_labkits_channels(two_participants, users: Path) -> None:
@@ -146,11 +150,17 @@ def test_mcap_files_hold_every_row_on_labkits_channels(two_participants, users: 
     with open(path, "rb") as stream:  # the mcap library's reader, not labkit's
         reader = make_reader(stream)
         summary = reader.get_summary()
-        counts = {summary.channels[cid].topic: n
-                  for cid, n in summary.statistics.channel_message_counts.items()}
+        counts = {
+            summary.channels[cid].topic: n
+            for cid, n in summary.statistics.channel_message_counts.items()
+        }
         metadata = {m.name: m.metadata for m in reader.iter_metadata()}
-        messages = [(c.topic, m.log_time, m.data) for _, c, m in reader.iter_messages(
-            topics=[CONTROL_TICK, BELIEF, JOYSTICK, PROMPT, TRIAL_EVENTS])]
+        messages = [
+            (c.topic, m.log_time, m.data)
+            for _, c, m in reader.iter_messages(
+                topics=[CONTROL_TICK, BELIEF, JOYSTICK, PROMPT, TRIAL_EVENTS]
+            )
+        ]
     assert counts[CONTROL_TICK] == counts[BELIEF] == counts[JOYSTICK] == len(rows)
     assert metadata["labkit.trial"]["source_method"] == "B"
     with open_study(study) as ledger:
@@ -173,8 +183,9 @@ def test_mcap_files_hold_every_row_on_labkits_channels(two_participants, users: 
     assert events == ["start", "end"]
 
 
-def test_import_refuses_unknown_participants_and_a_used_folder(two_participants, users,
-                                                               tmp_path) -> None:
+def test_import_refuses_unknown_participants_and_a_used_folder(
+    two_participants, users, tmp_path
+) -> None:
     study, _ = two_participants
     with pytest.raises(RecordError, match="user99"):
         import_mullen2021(users, tmp_path / "new", participants=["user99"])
@@ -188,8 +199,9 @@ def test_import_command(users: Path, tmp_path: Path) -> None:
     from labkit.cli import app
 
     runner = CliRunner()
-    result = runner.invoke(app, ["import", "mullen2021", str(users), str(tmp_path / "s"),
-                                 "--only", "user2"])
+    result = runner.invoke(
+        app, ["import", "mullen2021", str(users), str(tmp_path / "s"), "--only", "user2"]
+    )
     assert result.exit_code == 0, result.output
     assert "skipped userx" in result.output
     assert "imported 1 participants, 20 trials" in " ".join(result.output.split())
@@ -197,8 +209,9 @@ def test_import_command(users: Path, tmp_path: Path) -> None:
     assert again.exit_code == 2 and "not a new or empty folder" in again.output
 
 
-def test_imported_export_says_why_its_questionnaire_is_empty(two_participants,
-                                                             tmp_path: Path) -> None:
+def test_imported_export_says_why_its_questionnaire_is_empty(
+    two_participants, tmp_path: Path
+) -> None:
     import json
 
     import pandas as pd
@@ -212,8 +225,9 @@ def test_imported_export_says_why_its_questionnaire_is_empty(two_participants,
     assert frictionless.validate(out / "datapackage.json").valid
     package = json.loads((out / "datapackage.json").read_text())
     resources = {r["name"]: r for r in package["resources"]}
-    assert "published only each condition's mean and SD" in \
-        resources["questionnaire"]["description"]
+    assert (
+        "published only each condition's mean and SD" in resources["questionnaire"]["description"]
+    )
     assert "Empty on purpose" in (out / "data_dictionary.md").read_text()
     trials = pd.read_csv(out / "trials.csv")
     assert len(trials) == 40 and trials.analysed.all()

@@ -13,8 +13,14 @@ from labkit.record.measures import TRIAL_COLUMNS, trial_metrics
 
 
 def _trials(**extra) -> pd.DataFrame:
-    base = {"trial": [1, 2], "participant": ["P01", "P01"], "condition": ["gui", "gui"],
-            "task": ["placing", "placing"], "practice": [False, True], "true_goal_index": [0, 0]}
+    base = {
+        "trial": [1, 2],
+        "participant": ["P01", "P01"],
+        "condition": ["gui", "gui"],
+        "task": ["placing", "placing"],
+        "practice": [False, True],
+        "true_goal_index": [0, 0],
+    }
     base.update(extra)
     return pd.DataFrame(base)
 
@@ -22,11 +28,17 @@ def _trials(**extra) -> pd.DataFrame:
 def _ticks(trial: int, t_s, a_h, belief0, critical=None) -> pd.DataFrame:
     n = len(t_s)
     belief0 = np.asarray(belief0, dtype=float)
-    return pd.DataFrame({
-        "trial": trial, "t_s": t_s, "a_h_norm": a_h,
-        "critical": critical if critical is not None else [False] * n,
-        "belief_0": belief0, "belief_1": 1 - belief0, "belief_2": np.nan,
-    })
+    return pd.DataFrame(
+        {
+            "trial": trial,
+            "t_s": t_s,
+            "a_h_norm": a_h,
+            "critical": critical if critical is not None else [False] * n,
+            "belief_0": belief0,
+            "belief_1": 1 - belief0,
+            "belief_2": np.nan,
+        }
+    )
 
 
 def _values(long: pd.DataFrame, trial: int = 1) -> pd.Series:
@@ -34,11 +46,18 @@ def _values(long: pd.DataFrame, trial: int = 1) -> pd.Series:
 
 
 def test_measures_by_hand_and_practice_excluded() -> None:
-    ticks = pd.concat([
-        _ticks(1, [0.0, 0.1, 0.2, 0.5, 0.6], [0, 0.5, 0.5, 0, 0.2], [0.5, 0.6, 0.7, 0.7, 1.0],
-               critical=[False, True, True, False, False]),
-        _ticks(2, [0.0, 0.1], [1, 1], [0.5, 0.5]),
-    ])
+    ticks = pd.concat(
+        [
+            _ticks(
+                1,
+                [0.0, 0.1, 0.2, 0.5, 0.6],
+                [0, 0.5, 0.5, 0, 0.2],
+                [0.5, 0.6, 0.7, 0.7, 1.0],
+                critical=[False, True, True, False, False],
+            ),
+            _ticks(2, [0.0, 0.1], [1, 1], [0.5, 0.5]),
+        ]
+    )
     prompts = pd.DataFrame({"trial": [1, 1], "t_s": [0.2, 0.5]})
     long = trial_metrics(_trials(end_s=[0.8, 0.2]), ticks, input_deadband=0.01, prompts=prompts)
     assert list(long.columns) == list(TRIAL_COLUMNS)
@@ -62,8 +81,14 @@ def test_measures_by_hand_and_practice_excluded() -> None:
 
 def test_zero_interaction_gives_nan_efficiency_and_no_prompt_gives_nan_latency() -> None:
     ticks = _ticks(1, [0.0, 0.1, 0.2], [0.0, 0.01, 0.005], [0.5, 0.5, 0.5])
-    v = _values(trial_metrics(_trials(), pd.concat([ticks, _ticks(2, [0.0], [0], [1])]),
-                              input_deadband=0.01, nominal_period_s=0.1))
+    v = _values(
+        trial_metrics(
+            _trials(),
+            pd.concat([ticks, _ticks(2, [0.0], [0], [1])]),
+            input_deadband=0.01,
+            nominal_period_s=0.1,
+        )
+    )
     assert v["interaction_time_s"] == 0  # 0.01 is not above the deadband
     assert np.isnan(v["teaching_efficiency"]) and np.isnan(v["teaching_efficiency_nominal"])
     assert v["prompt_count"] == 0 and np.isnan(v["time_to_first_prompt_s"])
@@ -85,8 +110,9 @@ def test_interaction_time_does_not_depend_on_the_tick_rate(durations, split) -> 
     end = float(np.sum(durations))
     active = (np.arange(len(durations)) % 3 != 0).astype(float)
     coarse = _ticks(1, starts, active, np.full(len(starts), 0.5))
-    fine_t = np.concatenate([s + np.arange(split) * d / split
-                             for s, d in zip(starts, durations, strict=True)])
+    fine_t = np.concatenate(
+        [s + np.arange(split) * d / split for s, d in zip(starts, durations, strict=True)]
+    )
     fine = _ticks(1, fine_t, np.repeat(active, split), np.full(len(fine_t), 0.5))
     trials = _trials(end_s=[end, 0.0]).iloc[:1]
     a = _values(trial_metrics(trials, coarse, input_deadband=0.5))

@@ -25,15 +25,30 @@ PERIOD_NS = 1_000_000
 EMPTY_SCENE = {"deletions": [], "entities": []}
 
 
-def _record(ledger: Ledger, trial: Trial, *, ticks: int = 300, skip: range = range(0),
-            backwards_at: int | None = None, sha256: str = "", end_event: bool = True) -> None:
+def _record(
+    ledger: Ledger,
+    trial: Trial,
+    *,
+    ticks: int = 300,
+    skip: range = range(0),
+    backwards_at: int | None = None,
+    sha256: str = "",
+    end_event: bool = True,
+) -> None:
     """Run ``trial`` through the ledger, recording every required channel at 1 kHz."""
     path = ledger.folder / "recordings" / f"trial-{trial.id}.mcap"
     ledger.trial_running(trial.id, path, nominal_rate_hz=RATE_HZ)
     participant = next(p.code for p in ledger.participants())
-    meta = dict(study=ledger.study().name, participant=participant, session=trial.session_id,
-                condition=trial.condition, task=trial.task, trial=trial.id,
-                protocol_sha256=sha256 or ledger.protocol().sha256, seed=1)
+    meta = dict(
+        study=ledger.study().name,
+        participant=participant,
+        session=trial.session_id,
+        condition=trial.condition,
+        task=trial.task,
+        trial=trial.id,
+        protocol_sha256=sha256 or ledger.protocol().sha256,
+        seed=1,
+    )
     t0 = 1_609_459_200_000_000_000
     with TrialRecorder(path, metadata=meta, validate=True) as rec:
         rec.write(ch.CLOCK_ANCHOR, t0, {"clock": "virtual", "anchor_utc_ns": t0})
@@ -45,22 +60,35 @@ def _record(ledger: Ledger, trial: Trial, *, ticks: int = 300, skip: range = ran
             if tick == backwards_at:
                 t -= 5 * PERIOD_NS
             a = [0.1, 0.0, 0.0]
-            rec.write_many(t, [
-                (ch.CONTROL_TICK, {"tick": tick, "scheduled_ns": t, "actual_ns": t,
-                                   "lateness_ns": 0}),
-                (ch.ROBOT_STATE, {"tick": tick, "state": [0, 0, 0], "position_m": [0, 0, 0]}),
-                (ch.JOYSTICK, {"tick": tick, "axes": [1.0], "buttons": [0], "a_h": a}),
-                (ch.BELIEF, {"tick": tick, "belief": [0.5, 0.5], "updated": True}),
-                (ch.ASSISTANCE, {"tick": tick, "a_h": a, "a_r": a, "a": a, "alpha": 0.4}),
-                (ch.CRITICALITY, {"tick": tick, "C": 0.0, "sigma": 0.1, "critical": False}),
-                (ch.GUI_STATE, {"tick": tick, "shown": trial.condition == "gui",
-                                "belief": [0.5, 0.5], "alert": False}),
-                (ch.AR_SCENE, EMPTY_SCENE),
-            ])
+            rec.write_many(
+                t,
+                [
+                    (
+                        ch.CONTROL_TICK,
+                        {"tick": tick, "scheduled_ns": t, "actual_ns": t, "lateness_ns": 0},
+                    ),
+                    (ch.ROBOT_STATE, {"tick": tick, "state": [0, 0, 0], "position_m": [0, 0, 0]}),
+                    (ch.JOYSTICK, {"tick": tick, "axes": [1.0], "buttons": [0], "a_h": a}),
+                    (ch.BELIEF, {"tick": tick, "belief": [0.5, 0.5], "updated": True}),
+                    (ch.ASSISTANCE, {"tick": tick, "a_h": a, "a_r": a, "a": a, "alpha": 0.4}),
+                    (ch.CRITICALITY, {"tick": tick, "C": 0.0, "sigma": 0.1, "critical": False}),
+                    (
+                        ch.GUI_STATE,
+                        {
+                            "tick": tick,
+                            "shown": trial.condition == "gui",
+                            "belief": [0.5, 0.5],
+                            "alert": False,
+                        },
+                    ),
+                    (ch.AR_SCENE, EMPTY_SCENE),
+                ],
+            )
         if end_event:
             rec.write(ch.TRIAL_EVENTS, t0 + ticks * PERIOD_NS, {"event": "end"})
-    ledger.trial_complete(trial.id, rec.summary, {"interaction_time_s": 0.3},
-                          end_reason="goal_reached")
+    ledger.trial_complete(
+        trial.id, rec.summary, {"interaction_time_s": 0.3}, end_reason="goal_reached"
+    )
 
 
 @pytest.fixture
@@ -69,8 +97,9 @@ def study(tmp_path: Path, protocol_path: Path) -> Path:
     folder = tmp_path / "study"
     with create_study(folder, protocol_path) as ledger:
         ledger.add_participant("P01", consent=True, condition_order=["gui", "ar"])
-        session = ledger.start_session("P01", seed=1, clock_kind="virtual",
-                                       robot_backend="kinematic")
+        session = ledger.start_session(
+            "P01", seed=1, clock_kind="virtual", robot_backend="kinematic"
+        )
         plan = [PlannedTrial(0, "gui", "placing")] * 5 + [PlannedTrial(1, "ar", "sorting")] * 4
         trials = ledger.plan_trials(session.id, plan)
         for trial in trials[:8]:
@@ -80,8 +109,9 @@ def study(tmp_path: Path, protocol_path: Path) -> Path:
 
 def _codes_by_trial(folder: Path) -> dict[int | None, set[str]]:
     report = audit_study(folder)
-    found: dict[int | None, set[str]] = {t.trial: {p.code for p in t.problems}
-                                         for t in report.trials}
+    found: dict[int | None, set[str]] = {
+        t.trial: {p.code for p in t.problems} for t in report.trials
+    }
     found[None] = {p.code for p in report.problems}
     return found
 
@@ -121,8 +151,10 @@ def test_audit_names_each_kind_of_damage(study: Path, tmp_path: Path) -> None:
     with ledger.engine.begin() as connection:
         counts = dict(trials[6].message_counts)
         counts[ch.JOYSTICK] += 1
-        connection.execute(text("UPDATE trial SET message_counts = :c WHERE id = :i"),
-                           {"c": json.dumps(counts), "i": ids[6]})
+        connection.execute(
+            text("UPDATE trial SET message_counts = :c WHERE id = :i"),
+            {"c": json.dumps(counts), "i": ids[6]},
+        )
         # 7: a complete trial that lost its hash (state and ledger disagree).
         connection.execute(text("UPDATE trial SET sha256 = NULL WHERE id = :i"), {"i": ids[7]})
         # 8: edit the stored protocol.
@@ -168,8 +200,9 @@ def _drop_topic(path: Path, topic: str) -> None:
         for name, values in scan.metadata:
             w.add_metadata(name, values)
         for batch in batches:
-            w.add_messages([(cids[c], t, d) for c, t, d in batch
-                            if scan.channels[c].topic != topic])
+            w.add_messages(
+                [(cids[c], t, d) for c, t, d in batch if scan.channels[c].topic != topic]
+            )
         w.finish()
 
 
@@ -178,11 +211,10 @@ def test_gaps_backward_time_and_protocol_of_a_file(tmp_path: Path, protocol_path
     folder = tmp_path / "study"
     with create_study(folder, protocol_path) as ledger:
         ledger.add_participant("P01", consent=True, condition_order=["gui"])
-        session = ledger.start_session("P01", seed=1, clock_kind="wall",
-                                       robot_backend="kinematic")
+        session = ledger.start_session("P01", seed=1, clock_kind="wall", robot_backend="kinematic")
         trials = ledger.plan_trials(session.id, [PlannedTrial(0, "gui", "placing")] * 6)
-        _record(ledger, trials[0], ticks=1000, skip=range(100, 102))        # a 3-period gap
-        _record(ledger, trials[1], ticks=1000, skip=range(100, 130))        # past the watchdog
+        _record(ledger, trials[0], ticks=1000, skip=range(100, 102))  # a 3-period gap
+        _record(ledger, trials[1], ticks=1000, skip=range(100, 130))  # past the watchdog
         _record(ledger, trials[2], backwards_at=50)
         _record(ledger, trials[3], sha256="f" * 64)
         ledger.trial_running(trials[4].id, folder / "recordings" / "never-written.mcap")
@@ -196,15 +228,16 @@ def test_gaps_backward_time_and_protocol_of_a_file(tmp_path: Path, protocol_path
     assert (big.code, big.severity) == ("gap", "error")
     assert "non_monotonic" in {p.code for p in by_trial[trials[2].id].problems}
     assert {p.code for p in by_trial[trials[3].id].problems} == {"protocol_mismatch"}
-    assert {p.code for p in by_trial[trials[4].id].problems} == {"trial_interrupted",
-                                                                "missing_file"}
+    assert {p.code for p in by_trial[trials[4].id].problems} == {
+        "trial_interrupted",
+        "missing_file",
+    }
     [ended] = by_trial[trials[5].id].problems
     assert ended.code == "state_inconsistent" and "no end event" in ended.detail
 
 
 @pytest.mark.slow
-def test_recover_and_study_init_commands(study: Path, tmp_path: Path,
-                                         protocol_path: Path) -> None:
+def test_recover_and_study_init_commands(study: Path, tmp_path: Path, protocol_path: Path) -> None:
     ledger = open_study(study)
     trial = ledger.trials()[0]
     ledger.close()
@@ -218,29 +251,44 @@ def test_recover_and_study_init_commands(study: Path, tmp_path: Path,
     again = CliRunner().invoke(app, ["recover", str(cut)])
     assert again.exit_code == 2 and "never overwrites" in " ".join(again.output.split())
 
-    created = CliRunner().invoke(app, ["study", "init", str(tmp_path / "new"),
-                                       "--protocol", str(protocol_path)])
+    created = CliRunner().invoke(
+        app, ["study", "init", str(tmp_path / "new"), "--protocol", str(protocol_path)]
+    )
     assert created.exit_code == 0, created.output
     assert "sha256" in created.stdout
     assert {"study.db", "study.json", "recordings", "exports", "reports"} <= {
-        p.name for p in (tmp_path / "new").iterdir()}
+        p.name for p in (tmp_path / "new").iterdir()
+    }
     # The same init again (say, after it was interrupted) completes and changes nothing;
     # another study in that folder is refused.
-    again = CliRunner().invoke(app, ["study", "init", str(tmp_path / "new"),
-                                     "--protocol", str(protocol_path)])
+    again = CliRunner().invoke(
+        app, ["study", "init", str(tmp_path / "new"), "--protocol", str(protocol_path)]
+    )
     assert again.exit_code == 0 and "already exists, unchanged" in again.stdout
-    refused = CliRunner().invoke(app, ["study", "init", str(tmp_path / "new"),
-                                       "--protocol", str(protocol_path), "--name", "other"])
+    refused = CliRunner().invoke(
+        app,
+        [
+            "study",
+            "init",
+            str(tmp_path / "new"),
+            "--protocol",
+            str(protocol_path),
+            "--name",
+            "other",
+        ],
+    )
     assert refused.exit_code == 2 and "another study" in " ".join(refused.output.split())
 
 
-def test_audit_reads_a_study_on_any_backend(tmp_path: Path, protocol_path: Path,
-                                            db_url: str | None) -> None:
+def test_audit_reads_a_study_on_any_backend(
+    tmp_path: Path, protocol_path: Path, db_url: str | None
+) -> None:
     folder = tmp_path / "study"
     with create_study(folder, protocol_path, db_url=db_url) as ledger:
         ledger.add_participant("P01", consent=True, condition_order=["ar"])
-        session = ledger.start_session("P01", seed=1, clock_kind="virtual",
-                                       robot_backend="kinematic")
+        session = ledger.start_session(
+            "P01", seed=1, clock_kind="virtual", robot_backend="kinematic"
+        )
         [trial] = ledger.plan_trials(session.id, [PlannedTrial(0, "ar", "placing")])
         _record(ledger, trial, ticks=50)
     report = audit_study(folder)
@@ -255,21 +303,28 @@ def trial_path(folder: Path) -> str:
         return str(trial.mcap_path)
 
 
-def test_an_interrupted_trial_recovered_and_aborted_passes(tmp_path: Path,
-                                                           protocol_path: Path) -> None:
+def test_an_interrupted_trial_recovered_and_aborted_passes(
+    tmp_path: Path, protocol_path: Path
+) -> None:
     from labkit.record.recover import recover
 
     folder = tmp_path / "study"
     with create_study(folder, protocol_path) as ledger:
         ledger.add_participant("P01", consent=True, condition_order=["gui"])
-        session = ledger.start_session("P01", seed=1, clock_kind="virtual",
-                                       robot_backend="kinematic")
+        session = ledger.start_session(
+            "P01", seed=1, clock_kind="virtual", robot_backend="kinematic"
+        )
         [trial] = ledger.plan_trials(session.id, [PlannedTrial(0, "gui", "placing")])
         _record(ledger, trial, ticks=400)
     # Pretend the process was killed mid-trial: the file lost its tail, the ledger says running.
     with open_study(folder) as ledger, ledger.engine.begin() as connection:
-        connection.execute(text("UPDATE trial SET state = 'running', sha256 = NULL, "
-                                "message_counts = NULL WHERE id = :i"), {"i": trial.id})
+        connection.execute(
+            text(
+                "UPDATE trial SET state = 'running', sha256 = NULL, "
+                "message_counts = NULL WHERE id = :i"
+            ),
+            {"i": trial.id},
+        )
         path = folder / ledger.trial(trial.id).mcap_path
     path.write_bytes(path.read_bytes()[: path.stat().st_size * 2 // 3])
     assert "trial_interrupted" in audit_study(folder).codes()

@@ -42,8 +42,9 @@ def test_init_lays_out_the_folder_and_migrates_to_the_models(
         assert diff == []
         heads = _script().get_heads()
         assert len(heads) == 1, f"the migrations must have one head; found {heads}"
-        assert connection.execute(text("select version_num from alembic_version")).scalar() \
-            == heads[0]
+        assert (
+            connection.execute(text("select version_num from alembic_version")).scalar() == heads[0]
+        )
     protocol = ledger.protocol()
     raw = protocol_path.read_bytes()
     assert protocol.content == raw.decode() and protocol.sha256 == hashlib.sha256(raw).hexdigest()
@@ -70,8 +71,12 @@ def test_a_participants_trials_run_abort_retry_and_complete(
     # A second, independent connection sees every change as soon as the call returns.
     observer = open_study(folder)
 
-    p1 = ledger.add_participant("P01", consent=True, condition_order=["gui", "ar"],
-                                demographics={"age_years": 31, "handedness": "left"})
+    p1 = ledger.add_participant(
+        "P01",
+        consent=True,
+        condition_order=["gui", "ar"],
+        demographics={"age_years": 31, "handedness": "left"},
+    )
     p2 = ledger.add_participant("P02", consent=False, condition_order=["ar", "gui"])
     assert (p1.enrolment_index, p2.enrolment_index) == (0, 1)
     assert observer.demographics("P01") == {"age_years": 31, "handedness": "left"}
@@ -81,14 +86,24 @@ def test_a_participants_trials_run_abort_retry_and_complete(
     with pytest.raises(StudyError, match="not consented"):
         ledger.start_session("P02", seed=1, clock_kind="wall", robot_backend="kinematic")
 
-    session = ledger.start_session("P01", seed=2**40 + 3, clock_kind="virtual",
-                                   robot_backend="kinematic", clock_anchor_utc_ns=10**18)
-    plan = [PlannedTrial(0, "gui", "placing", True), PlannedTrial(0, "gui", "placing"),
-            PlannedTrial(1, "ar", "sorting")]
+    session = ledger.start_session(
+        "P01",
+        seed=2**40 + 3,
+        clock_kind="virtual",
+        robot_backend="kinematic",
+        clock_anchor_utc_ns=10**18,
+    )
+    plan = [
+        PlannedTrial(0, "gui", "placing", True),
+        PlannedTrial(0, "gui", "placing"),
+        PlannedTrial(1, "ar", "sorting"),
+    ]
     trials = ledger.plan_trials(session.id, plan)
     assert [t.position for t in trials] == [0, 1, 2]
-    assert [(b.position, b.condition) for b in observer.blocks(session.id)] == [(0, "gui"),
-                                                                                (1, "ar")]
+    assert [(b.position, b.condition) for b in observer.blocks(session.id)] == [
+        (0, "gui"),
+        (1, "ar"),
+    ]
     with pytest.raises(StudyError, match="cannot join"):
         ledger.plan_trials(session.id, [PlannedTrial(1, "gui", "placing")])
 
@@ -104,8 +119,9 @@ def test_a_participants_trials_run_abort_retry_and_complete(
 
     # The process "dies": the running trial is what is unfinished; abort it and rerun.
     assert observer.next_unfinished_trial("P01").id == first.id
-    rerun = ledger.trial_aborted(first.id, "interrupted: process ended during the trial",
-                                 end_reason="crash")
+    rerun = ledger.trial_aborted(
+        first.id, "interrupted: process ended during the trial", end_reason="crash"
+    )
     assert rerun is not None
     assert (rerun.attempt, rerun.retry_of_id, rerun.position) == (2, first.id, 0)
     aborted = observer.trial(first.id)
@@ -126,8 +142,9 @@ def test_a_participants_trials_run_abort_retry_and_complete(
         ledger.trial_complete(rerun.id, summary, end_reason="stop_button")
     with pytest.raises(StudyError, match="end_reason must be one of goal_reached"):
         ledger.trial_complete(rerun.id, summary, end_reason="finished")
-    ledger.trial_complete(rerun.id, summary, {"interaction_time_s": 1.5, "score": None},
-                          end_reason="time_limit")
+    ledger.trial_complete(
+        rerun.id, summary, {"interaction_time_s": 1.5, "score": None}, end_reason="time_limit"
+    )
     done = observer.trial(rerun.id)
     assert done.state is TrialState.COMPLETE and done.sha256 == file_sha256(mcap2)
     assert done.end_reason == "time_limit"
@@ -139,8 +156,13 @@ def test_a_participants_trials_run_abort_retry_and_complete(
     history = [(t.position, t.attempt, t.state) for t in observer.trials("P01")]
     assert history[:2] == [(0, 1, TrialState.ABORTED), (0, 2, TrialState.COMPLETE)]
 
-    ledger.add_answers(session.id, "post_condition", {"intent_1": 7, "prompt_1": 1},
-                       block_position=0, comment="the bars were easy to read")
+    ledger.add_answers(
+        session.id,
+        "post_condition",
+        {"intent_1": 7, "prompt_1": 1},
+        block_position=0,
+        comment="the bars were easy to read",
+    )
     for bad in (0, 8, 3.5, True):
         with pytest.raises(StudyError, match="integer 1-7"):
             ledger.add_answers(session.id, "post_condition", {"intent_1": bad})
@@ -151,10 +173,17 @@ def test_a_participants_trials_run_abort_retry_and_complete(
     ledger.add_note("participant sneezed", session_id=session.id, trial_id=rerun.id)
     ledger.add_note("familiarisation cut to 3 min", kind="deviation", session_id=session.id)
     assert [n.kind for n in observer.notes()] == ["note", "deviation"]
-    ledger.add_fault("wristband", "heartbeat_lost", detail="no heartbeat for 0.5 s",
-                     session_id=session.id, trial_id=rerun.id, log_time_ns=123)
+    ledger.add_fault(
+        "wristband",
+        "heartbeat_lost",
+        detail="no heartbeat for 0.5 s",
+        session_id=session.id,
+        trial_id=rerun.id,
+        log_time_ns=123,
+    )
     assert [(f.device, f.code) for f in observer.faults(session.id)] == [
-        ("wristband", "heartbeat_lost")]
+        ("wristband", "heartbeat_lost")
+    ]
 
     provenance = ledger.record_provenance(session_id=session.id, seeds={"session": 7})
     assert provenance.packages["sqlalchemy"] == importlib.metadata.version("sqlalchemy")
@@ -189,8 +218,9 @@ def test_an_unreachable_database_is_a_clean_error_that_leaves_no_half_study(
     create_study(folder, protocol_path).close()  # the folder is free for a real attempt
 
 
-def test_migration_0002_fills_end_reason_from_the_abort_text(tmp_path: Path,
-                                                             protocol_path: Path) -> None:
+def test_migration_0002_fills_end_reason_from_the_abort_text(
+    tmp_path: Path, protocol_path: Path
+) -> None:
     """A study made before ``trial.end_reason`` existed gets it from what its rows say (and
     the later migrations run on a ledger with data, foreign keys on)."""
     # A ledger at revision 0001 (before end_reason), with five trials.
@@ -198,28 +228,37 @@ def test_migration_0002_fills_end_reason_from_the_abort_text(tmp_path: Path,
     upgrade(engine, "0001")
     with engine.begin() as connection:
         for sql in (
-                "INSERT INTO protocol VALUES (1, '0', 'p', 'x', 0)",
-                "INSERT INTO study VALUES (1, 's', 1, 0, '0')",
-                "INSERT INTO participant (id, study_id, code, enrolment_index, status, consent, "
-                "condition_order, created_utc_ns) VALUES (1, 1, 'P01', 0, 'active', 1, '[]', 0)",
-                "INSERT INTO session (id, participant_id, seed, clock_kind, robot_backend, "
-                "started_utc_ns) VALUES (1, 1, 0, 'virtual', 'sim', 0)",
-                "INSERT INTO block VALUES (1, 1, 0, 'gui')"):
+            "INSERT INTO protocol VALUES (1, '0', 'p', 'x', 0)",
+            "INSERT INTO study VALUES (1, 's', 1, 0, '0')",
+            "INSERT INTO participant (id, study_id, code, enrolment_index, status, consent, "
+            "condition_order, created_utc_ns) VALUES (1, 1, 'P01', 0, 'active', 1, '[]', 0)",
+            "INSERT INTO session (id, participant_id, seed, clock_kind, robot_backend, "
+            "started_utc_ns) VALUES (1, 1, 0, 'virtual', 'sim', 0)",
+            "INSERT INTO block VALUES (1, 1, 0, 'gui')",
+        ):
             connection.execute(text(sql))
         for position in range(5):
-            connection.execute(text(
-                "INSERT INTO trial (session_id, block_id, position, attempt, condition, task, "
-                "practice, state, planned_utc_ns) VALUES (1, 1, :p, 1, 'gui', 'placing', 0, "
-                "'planned', 0)"), {"p": position})
-        reasons = ["interrupted: the session process ended during the trial (crash)",
-                   "interrupted by the experimenter (Ctrl-C)",
-                   "deadline_missed: 11 ticks later than 2.0 ms within 1000 ms",
-                   "robot fault", None]
+            connection.execute(
+                text(
+                    "INSERT INTO trial (session_id, block_id, position, attempt, condition, task, "
+                    "practice, state, planned_utc_ns) VALUES (1, 1, :p, 1, 'gui', 'placing', 0, "
+                    "'planned', 0)"
+                ),
+                {"p": position},
+            )
+        reasons = [
+            "interrupted: the session process ended during the trial (crash)",
+            "interrupted by the experimenter (Ctrl-C)",
+            "deadline_missed: 11 ticks later than 2.0 ms within 1000 ms",
+            "robot fault",
+            None,
+        ]
         for position, reason in enumerate(reasons):
             state = "aborted" if reason else "complete"
-            connection.execute(text("UPDATE trial SET state = :s, abort_reason = :r "
-                                    "WHERE position = :p"),
-                               {"s": state, "r": reason, "p": position})
+            connection.execute(
+                text("UPDATE trial SET state = :s, abort_reason = :r WHERE position = :p"),
+                {"s": state, "r": reason, "p": position},
+            )
     upgrade(engine)
     with engine.connect() as connection:
         got = connection.execute(text("SELECT end_reason FROM trial ORDER BY position")).all()
@@ -228,7 +267,8 @@ def test_migration_0002_fills_end_reason_from_the_abort_text(tmp_path: Path,
 
 
 def test_migration_0007_gives_old_sessions_the_twin_and_old_trials_no_fault(
-        tmp_path: Path, protocol_path: Path) -> None:
+    tmp_path: Path, protocol_path: Path
+) -> None:
     """A study made before ``session.wristband`` and ``trial.degraded`` gets ``sim`` and
     ``false``; the ledger then stores a port and marks a degraded trial."""
     ledger = create_study(tmp_path / "study", protocol_path)
@@ -249,8 +289,9 @@ def test_migration_0007_gives_old_sessions_the_twin_and_old_trials_no_fault(
     ledger = open_study(tmp_path / "study")
     try:
         ledger.add_participant("P02", consent=True, condition_order=["gui"])
-        second = ledger.start_session("P02", seed=2, clock_kind="wall", robot_backend="sim",
-                                      wristband="/dev/rfcomm0@115200")
+        second = ledger.start_session(
+            "P02", seed=2, clock_kind="wall", robot_backend="sim", wristband="/dev/rfcomm0@115200"
+        )
         assert ledger.sessions("P02")[0].wristband == "/dev/rfcomm0@115200"
         trial = ledger.plan_trials(second.id, [PlannedTrial(0, "gui", "sorting")])[0]
         assert not ledger.trial(trial.id).degraded

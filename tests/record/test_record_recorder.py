@@ -35,22 +35,34 @@ def _tick_messages(tick: int) -> list[tuple[str, dict]]:
     """One control tick's worth of schema-valid messages."""
     a_h = [0.1, 0.0, -0.05]
     return [
-        (ch.ROBOT_STATE, {"tick": tick, "state": [0.3, 0.0, 0.2], "position_m": [0.3, 0.0, 0.2],
-                          "orientation_xyzw": [0, 0, 0, 1], "safety": "ok"}),
+        (
+            ch.ROBOT_STATE,
+            {
+                "tick": tick,
+                "state": [0.3, 0.0, 0.2],
+                "position_m": [0.3, 0.0, 0.2],
+                "orientation_xyzw": [0, 0, 0, 1],
+                "safety": "ok",
+            },
+        ),
         (ch.JOYSTICK, {"tick": tick, "axes": [1.0, 0.0], "buttons": [0, 1], "a_h": a_h}),
         (ch.BELIEF, {"tick": tick, "belief": [0.25] * 4, "updated": True}),
         (ch.ASSISTANCE, {"tick": tick, "a_h": a_h, "a_r": a_h, "a": a_h, "alpha": 0.4}),
         (ch.CRITICALITY, {"tick": tick, "C": 0.01, "sigma": 0.02, "critical": False}),
-        (ch.CONTROL_TICK, {"tick": tick, "scheduled_ns": tick, "actual_ns": tick,
-                           "lateness_ns": 0}),
+        (
+            ch.CONTROL_TICK,
+            {"tick": tick, "scheduled_ns": tick, "actual_ns": tick, "lateness_ns": 0},
+        ),
     ]
 
 
 def _read_back(path: Path) -> list[tuple[str, int, dict]]:
     with open(path, "rb") as f:
         reader = make_reader(f, validate_crcs=True)
-        return [(c.topic, m.log_time, orjson.loads(m.data))
-                for _, c, m in reader.iter_messages(log_time_order=False)]
+        return [
+            (c.topic, m.log_time, orjson.loads(m.data))
+            for _, c, m in reader.iter_messages(log_time_order=False)
+        ]
 
 
 @pytest.mark.slow
@@ -101,13 +113,30 @@ def test_round_trip_embeds_schemas_metadata_and_every_message(
 
 
 @settings(max_examples=25, deadline=None)
-@given(st.lists(st.tuples(st.sampled_from([ch.BELIEF, ch.TRIAL_EVENTS]),
-                          st.integers(0, 2**62), st.text(max_size=30)), max_size=40))
-def test_any_sequence_round_trips(tmp_path_factory: pytest.TempPathFactory,
-                                  items: list[tuple[str, int, str]]) -> None:
+@given(
+    st.lists(
+        st.tuples(
+            st.sampled_from([ch.BELIEF, ch.TRIAL_EVENTS]),
+            st.integers(0, 2**62),
+            st.text(max_size=30),
+        ),
+        max_size=40,
+    )
+)
+def test_any_sequence_round_trips(
+    tmp_path_factory: pytest.TempPathFactory, items: list[tuple[str, int, str]]
+) -> None:
     path = tmp_path_factory.mktemp("rt") / "t.mcap"
-    meta = dict(study="s", participant="p", session=1, condition="gui", task="placing",
-                trial=1, protocol_sha256="0", seed=0)
+    meta = dict(
+        study="s",
+        participant="p",
+        session=1,
+        condition="gui",
+        task="placing",
+        trial=1,
+        protocol_sha256="0",
+        seed=0,
+    )
     with TrialRecorder(path, metadata=meta, chunk_max_bytes=256) as rec:
         for topic, t, text in items:
             rec.write(topic, t, {"note": text})
@@ -122,8 +151,10 @@ def test_refusals(tmp_path: Path, trial_metadata: dict) -> None:
         TrialRecorder(path, metadata=trial_metadata)
     assert path.read_bytes() == b"precious"
     with pytest.raises(RecordError, match="lacks participant"):
-        TrialRecorder(tmp_path / "u.mcap",
-                      metadata={k: v for k, v in trial_metadata.items() if k != "participant"})
+        TrialRecorder(
+            tmp_path / "u.mcap",
+            metadata={k: v for k, v in trial_metadata.items() if k != "participant"},
+        )
     with pytest.raises(ch.UnknownTopicError):
         TrialRecorder(tmp_path / "w.mcap", metadata=trial_metadata, topics=["/bogus"])
     assert not (tmp_path / "w.mcap").exists()
@@ -138,7 +169,8 @@ def test_refusals(tmp_path: Path, trial_metadata: dict) -> None:
 
 
 def test_a_recording_takes_its_name_only_once_its_start_is_written(
-        tmp_path: Path, trial_metadata: dict, monkeypatch: pytest.MonkeyPatch) -> None:
+    tmp_path: Path, trial_metadata: dict, monkeypatch: pytest.MonkeyPatch
+) -> None:
     import labkit.record.recorder as recorder_module
 
     path = tmp_path / "t.mcap"
@@ -147,8 +179,14 @@ def test_a_recording_takes_its_name_only_once_its_start_is_written(
 
     def watched(tmp: Path, final: Path) -> None:
         start = scan_mcap(tmp)  # what is on disk under the temporary name at that moment
-        seen.append((final.exists(), start.header is not None, len(start.channels),
-                     dict(start.metadata).get("labkit.trial", {}).get("participant")))
+        seen.append(
+            (
+                final.exists(),
+                start.header is not None,
+                len(start.channels),
+                dict(start.metadata).get("labkit.trial", {}).get("participant"),
+            )
+        )
         publish(tmp, final)
 
     monkeypatch.setattr(recorder_module, "publish_new", watched)
@@ -172,10 +210,12 @@ _KILLED_AT_THE_START = textwrap.dedent("""
 
 
 def test_a_kill_before_the_start_is_whole_leaves_no_file_under_the_trials_name(
-        tmp_path: Path) -> None:
+    tmp_path: Path,
+) -> None:
     path = tmp_path / "t.mcap"
-    child = subprocess.run([sys.executable, "-c", _KILLED_AT_THE_START, str(path)], timeout=60,
-                           check=False)
+    child = subprocess.run(
+        [sys.executable, "-c", _KILLED_AT_THE_START, str(path)], timeout=60, check=False
+    )
     assert child.returncode == -signal.SIGKILL
     assert not path.exists()
     (left,) = tmp_path.iterdir()  # only the temporary start, which resume clears
@@ -261,8 +301,9 @@ def test_sigkill_mid_write_loses_only_the_open_chunk_and_recover_keeps_the_rest(
     assert hashlib.sha256(path.read_bytes()).hexdigest() == before  # the original is untouched
     assert not report.complete_before and report.message_count > 0
     lost_window_s = (killed_at_ns - report.last_log_time_ns) / 1e9
-    print(f"SIGKILL lost window: {lost_window_s * 1000:.0f} ms "
-          f"({report.message_count} messages kept)")
+    print(
+        f"SIGKILL lost window: {lost_window_s * 1000:.0f} ms ({report.message_count} messages kept)"
+    )
     assert lost_window_s >= 0
     counts = report.message_counts
     assert len({counts[t] for t in (ch.CONTROL_TICK, ch.BELIEF, ch.ROBOT_STATE)}) == 1
@@ -280,8 +321,11 @@ def test_a_writer_that_goes_quiet_closes_its_chunk_by_age_so_a_kill_loses_nothin
     chunk (far below ``chunk_max_bytes``) reaches the file by its age alone."""
     path = tmp_path / "quiet.mcap"
     ticks = 300  # 1,500 messages: a fraction of a 1 MiB chunk
-    child = subprocess.Popen([sys.executable, "-c", _KILLED_WRITER, str(path), "0.1",
-                              str(ticks)], stdout=subprocess.PIPE, text=True)
+    child = subprocess.Popen(
+        [sys.executable, "-c", _KILLED_WRITER, str(path), "0.1", str(ticks)],
+        stdout=subprocess.PIPE,
+        text=True,
+    )
     try:
         assert child.stdout is not None and child.stdout.readline() == "paused\n"
         deadline = time.monotonic() + 60  # generous: a hang fails, a loaded machine does not

@@ -19,16 +19,25 @@ from labkit.record.mcap_scan import scan_mcap, scan_mcap_bytes
 from labkit.record.recorder import TrialRecorder
 from labkit.record.recover import recover
 
-META = dict(study="s", participant="P01", session=1, condition="gui", task="placing", trial=1,
-            protocol_sha256="0" * 64, seed=7)
+META = dict(
+    study="s",
+    participant="P01",
+    session=1,
+    condition="gui",
+    task="placing",
+    trial=1,
+    protocol_sha256="0" * 64,
+    seed=7,
+)
 
 
 @functools.cache
 def _original() -> bytes:
     """A complete trial file of 3000 messages in many small chunks."""
     path = Path(tempfile.mkdtemp()) / "t.mcap"
-    with TrialRecorder(path, metadata=META, chunk_max_bytes=2048, topics=[BELIEF, TRIAL_EVENTS]
-                       ) as rec:
+    with TrialRecorder(
+        path, metadata=META, chunk_max_bytes=2048, topics=[BELIEF, TRIAL_EVENTS]
+    ) as rec:
         for i in range(3000):
             rec.write(BELIEF, i * 1000, {"tick": i, "belief": [0.5, 0.5], "updated": True})
             if i % 512 == 511:  # let the writer thread take each slice as it comes
@@ -38,9 +47,11 @@ def _original() -> bytes:
 
 def _messages(path: Path) -> list[tuple[int, dict]]:
     with open(path, "rb") as f:
-        return [(m.log_time, orjson.loads(m.data))
-                for _, _, m in make_reader(f, validate_crcs=True).iter_messages()
-                if orjson.loads(m.data).get("tick") is not None]
+        return [
+            (m.log_time, orjson.loads(m.data))
+            for _, _, m in make_reader(f, validate_crcs=True).iter_messages()
+            if orjson.loads(m.data).get("tick") is not None
+        ]
 
 
 def test_an_intact_file_is_complete_and_copied_faithfully(tmp_path: Path) -> None:
@@ -52,8 +63,9 @@ def test_an_intact_file_is_complete_and_copied_faithfully(tmp_path: Path) -> Non
     assert _messages(report.output) == _messages(path)
 
 
-@settings(max_examples=30, deadline=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=30, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 @given(cut=st.floats(0.02, 0.999))
 def test_a_cut_keeps_exactly_the_chunks_before_it(tmp_path: Path, cut: float) -> None:
     original = _original()
@@ -72,8 +84,9 @@ def test_a_cut_keeps_exactly_the_chunks_before_it(tmp_path: Path, cut: float) ->
     assert path.read_bytes() == original[:at]  # never modified
 
 
-@settings(max_examples=30, deadline=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=30, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 @given(where=st.floats(0.05, 0.95), garbage=st.binary(min_size=1, max_size=64))
 @pytest.mark.slow
 def test_damage_in_the_middle_loses_one_chunk_at_most_and_never_keeps_a_bad_message(
@@ -82,7 +95,7 @@ def test_damage_in_the_middle_loses_one_chunk_at_most_and_never_keeps_a_bad_mess
     original = _original()
     at = int(len(original) * where)
     data = bytearray(original)
-    data[at:at + len(garbage)] = bytes(b ^ 0xA5 for b in garbage)
+    data[at : at + len(garbage)] = bytes(b ^ 0xA5 for b in garbage)
     path = tmp_path / f"d-{uuid.uuid4().hex}.mcap"
     path.write_bytes(bytes(data))
     report = recover(path)
@@ -100,8 +113,9 @@ def test_damage_in_the_middle_loses_one_chunk_at_most_and_never_keeps_a_bad_mess
 
 def _messages_of(data: bytes) -> list[tuple[int, dict]]:
     found: list[tuple[int, dict]] = []
-    scan_mcap_bytes(data, on_messages=lambda batch: found.extend(
-        (t, orjson.loads(d)) for _, t, d in batch))
+    scan_mcap_bytes(
+        data, on_messages=lambda batch: found.extend((t, orjson.loads(d)) for _, t, d in batch)
+    )
     return [(t, p) for t, p in found if p.get("tick") is not None]
 
 

@@ -24,14 +24,20 @@ def test_a_simulated_session_records_only_schema_valid_messages(
 
     # The session's recorders validate every payload on the writer thread; a payload that
     # breaks its schema fails the recorder's close and so the session.
-    monkeypatch.setattr(trial_attempt, "TrialRecorder", functools.partial(TrialRecorder,
-                                                                          validate=True))
+    monkeypatch.setattr(
+        trial_attempt, "TrialRecorder", functools.partial(TrialRecorder, validate=True)
+    )
     folder = tmp_path / "study"
     with create_study(folder, bundled_protocol("demo-quick")) as ledger:
         enrol(ledger, "P01", consent=True, demographics={"age": 30})
-    options = session.SessionOptions(participant="sim", clock="virtual", yes=True,
-                                     familiarisation=False, seed=3,
-                                     simulated=SimulatedParticipant.from_protocol)
+    options = session.SessionOptions(
+        participant="sim",
+        clock="virtual",
+        yes=True,
+        familiarisation=False,
+        seed=3,
+        simulated=SimulatedParticipant.from_protocol,
+    )
     outcome = session.run_session(folder, "P01", options)
     assert outcome.trials_run >= 4 and outcome.trials_aborted == 0
     report = audit_study(folder)

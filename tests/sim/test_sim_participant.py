@@ -78,8 +78,10 @@ def test_sim_devices_implement_the_input_interfaces_and_report_the_last_action()
 def test_between_decisions_act_returns_the_held_action_without_looking() -> None:
     sim = participant()
     sim.begin_trial(SORTING, MULLEN.condition("ar"))
-    first = sim.act(0.0, ParticipantView(SORTING.start_state, SORTING.goals_at(0, None),
-                                         ar_belief=SORTING.prior))
+    first = sim.act(
+        0.0,
+        ParticipantView(SORTING.start_state, SORTING.goals_at(0, None), ar_belief=SORTING.prior),
+    )
     assert 0.0 < sim.next_decision_s <= 0.15 * 1.3
     assert sim.act(sim.next_decision_s / 2, None) is first  # type: ignore[arg-type]
 
@@ -113,8 +115,11 @@ def test_it_answers_left_right_toward_its_goal() -> None:
     sim.begin_trial(SORTING, MULLEN.condition("haptic"))
     left_right = SORTING.prompt("left_right")
     cue = HapticCue("left_right", left_right.responses, onset_s=0.0, duration_s=3.0)
-    decisions = run(sim, 1.5, lambda t: ParticipantView(SORTING.start_state,
-                                                        SORTING.goals_at(0, None), haptic=cue))
+    decisions = run(
+        sim,
+        1.5,
+        lambda t: ParticipantView(SORTING.start_state, SORTING.goals_at(0, None), haptic=cue),
+    )
     answers = [a for _, a in decisions if a.activity == "answer"]
     a_h = mapping().map(answers[-1].joystick)
     np.testing.assert_allclose(a_h, left_right.responses[1], atol=1e-12)  # the goal is at -y
@@ -127,8 +132,11 @@ def test_with_ar_it_stops_teaching_once_it_sees_a_high_belief() -> None:
     high_from = 2.0
 
     def view(t: float) -> ParticipantView:
-        return ParticipantView(moving_state(t), SORTING.goals_at(t, None),
-                               ar_belief=belief(0.99 if t >= high_from else 0.3))
+        return ParticipantView(
+            moving_state(t),
+            SORTING.goals_at(t, None),
+            ar_belief=belief(0.99 if t >= high_from else 0.3),
+        )
 
     decisions = run(sim, 4.0, view)
     before = [a for t, a in decisions if t < high_from]
@@ -143,8 +151,7 @@ def test_with_ar_it_stops_teaching_once_it_sees_a_high_belief() -> None:
 def test_without_ar_it_teaches_for_its_own_guess_then_leaves() -> None:
     sim = participant(teach_guess_s=2.0)
     sim.begin_trial(SORTING, MULLEN.condition("haptic"))
-    decisions = run(sim, 3.0, lambda t: ParticipantView(moving_state(t),
-                                                        SORTING.goals_at(t, None)))
+    decisions = run(sim, 3.0, lambda t: ParticipantView(moving_state(t), SORTING.goals_at(t, None)))
     stop = next(t for t, a in decisions if a.activity != "teach")
     assert 2.0 <= stop <= 2.0 + 0.2
 
@@ -155,8 +162,13 @@ def test_bounded_effort_it_stops_teaching_though_the_overlay_looks_unsure() -> N
     def teaching_s(**params: float) -> tuple[float, list]:
         sim = participant(glance_rate_hz=0.5, **params)
         sim.begin_trial(SORTING, MULLEN.condition("ar"))
-        decisions = run(sim, 20.0, lambda t: ParticipantView(
-            SORTING.start_state, SORTING.goals_at(t, None), ar_belief=belief(0.3)))
+        decisions = run(
+            sim,
+            20.0,
+            lambda t: ParticipantView(
+                SORTING.start_state, SORTING.goals_at(t, None), ar_belief=belief(0.3)
+            ),
+        )
         return sim.experience().teaching_s, decisions
 
     unbounded, _ = teaching_s()
@@ -166,28 +178,36 @@ def test_bounded_effort_it_stops_teaching_though_the_overlay_looks_unsure() -> N
     # Afterwards it still glances at the unsure overlay, but no longer steps in.
     later = [a for t, a in decisions if t > 3.0]
     assert any(a.activity == "glance" for a in later)
-    assert all(a.activity in ("glance", "distractor") and not any(a.joystick.axes)
-               for a in later)
+    assert all(a.activity in ("glance", "distractor") and not any(a.joystick.axes) for a in later)
 
 
 def test_bounded_effort_still_answers_prompts_which_do_not_use_it_up() -> None:
     # A prompt at 0.5 s interrupts its teaching; answering it (prompt_answer_s) does not count
     # against the effort, so afterwards it teaches on (the overlay is unsure) until its own
     # teaching reaches teach_effort_s. Were answering counted, nothing would be left for it.
-    sim = participant(teach_effort_s=1.5, prompt_answer_s=1.5, reaction_time_s=0.4,
-                      glance_rate_hz=0.0)
+    sim = participant(
+        teach_effort_s=1.5, prompt_answer_s=1.5, reaction_time_s=0.4, glance_rate_hz=0.0
+    )
     sim.begin_trial(SORTING, MULLEN.condition("ar_haptic"))
     up_down = SORTING.prompt("up_down")
     cue = HapticCue("up_down", up_down.responses, onset_s=0.5, duration_s=3.0)
-    decisions = run(sim, 10.0, lambda t: ParticipantView(
-        SORTING.start_state, SORTING.goals_at(t, None), ar_belief=belief(0.3),
-        haptic=cue if t >= 0.5 else None))
+    decisions = run(
+        sim,
+        10.0,
+        lambda t: ParticipantView(
+            SORTING.start_state,
+            SORTING.goals_at(t, None),
+            ar_belief=belief(0.3),
+            haptic=cue if t >= 0.5 else None,
+        ),
+    )
     answering = [t for t, a in decisions if a.activity == "answer"]
     assert answering and all(any(a.joystick.axes) for t, a in decisions if t in answering)
     taught_after = [t for t, a in decisions if a.activity == "teach" and t > answering[-1]]
     assert taught_after, "it did not teach on after the answer"
-    teach_s = sum(b - t for (t, a), (b, _) in itertools.pairwise(decisions)
-                  if a.activity == "teach")
+    teach_s = sum(
+        b - t for (t, a), (b, _) in itertools.pairwise(decisions) if a.activity == "teach"
+    )
     assert 1.5 <= teach_s <= 1.5 + 0.2
     assert not any(a.activity == "teach" for t, a in decisions if t > taught_after[-1] + 0.2)
 
@@ -202,11 +222,20 @@ def test_a_glance_judges_the_robots_headway_in_metres_per_second() -> None:
 
     def interventions(speed_mps: float) -> int:
         sim = SimulatedParticipant.from_protocol(original, 0, 5)
-        sim.params = dataclasses.replace(sim.params, glance_rate_with_alerts_hz=1.0,
-                                         teach_guess_s=1.0, teach_effort_s=float("inf"))
+        sim.params = dataclasses.replace(
+            sim.params,
+            glance_rate_with_alerts_hz=1.0,
+            teach_guess_s=1.0,
+            teach_effort_s=float("inf"),
+        )
         sim.begin_trial(task, original.condition("haptic"))
-        run(sim, 20.0, lambda t: ParticipantView(task.start_state + unit * speed_mps * t,
-                                                 task.goals_at(t, None)))
+        run(
+            sim,
+            20.0,
+            lambda t: ParticipantView(
+                task.start_state + unit * speed_mps * t, task.goals_at(t, None)
+            ),
+        )
         return sim.experience().interventions
 
     assert interventions(0.8 * original.autonomy.max_speed * task.command_unit_mps) == 0
@@ -228,12 +257,14 @@ def test_it_does_not_see_the_ar_overlay_while_on_the_distractor() -> None:
 
     def view(t: float) -> ParticipantView:
         # High belief at first (it stops teaching), then the robot "forgets".
-        return ParticipantView(moving_state(t), SORTING.goals_at(t, None),
-                               ar_belief=belief(0.99 if t < 3.0 else 0.05))
+        return ParticipantView(
+            moving_state(t), SORTING.goals_at(t, None), ar_belief=belief(0.99 if t < 3.0 else 0.05)
+        )
 
     decisions = run(sim, 10.0, view)
     assert [a.activity for t, a in decisions if t >= 3.0] == ["distractor"] * len(
-        [1 for t, _ in decisions if t >= 3.0])
+        [1 for t, _ in decisions if t >= 3.0]
+    )
 
 
 def test_it_glances_without_alerts_and_glancing_costs_distractor_play() -> None:
@@ -242,13 +273,19 @@ def test_it_glances_without_alerts_and_glancing_costs_distractor_play() -> None:
         sim.begin_trial(SORTING, MULLEN.condition(condition))
 
         def view(t: float) -> ParticipantView:
-            return ParticipantView(moving_state(t), SORTING.goals_at(t, None),
-                                   ar_belief=belief(0.99) if condition == "ar" else None,
-                                   distractor_target=(0.5 + 0.3 * np.sin(t), 0.5))
+            return ParticipantView(
+                moving_state(t),
+                SORTING.goals_at(t, None),
+                ar_belief=belief(0.99) if condition == "ar" else None,
+                distractor_target=(0.5 + 0.3 * np.sin(t), 0.5),
+            )
 
         decisions = run(sim, 60.0, view)
-        starts = sum(1 for (_, a), (_, b) in itertools.pairwise(decisions)
-                     if b.activity == "glance" and a.activity != "glance")
+        starts = sum(
+            1
+            for (_, a), (_, b) in itertools.pairwise(decisions)
+            if b.activity == "glance" and a.activity != "glance"
+        )
         return starts, decisions
 
     n_ar, decisions = glances("ar")
@@ -257,8 +294,11 @@ def test_it_glances_without_alerts_and_glancing_costs_distractor_play() -> None:
     # While glancing it looks at the robot and its cursor stays put (no distractor points).
     glance = [a for _, a in decisions if a.activity == "glance"]
     assert all(a.looking_at_robot for a in glance)
-    runs = [[a.pointer for _, a in decisions[i:i + 3]] for i in range(len(decisions) - 3)
-            if all(a.activity == "glance" for _, a in decisions[i:i + 3])]
+    runs = [
+        [a.pointer for _, a in decisions[i : i + 3]]
+        for i in range(len(decisions) - 3)
+        if all(a.activity == "glance" for _, a in decisions[i : i + 3])
+    ]
     assert runs and all(len(set(r)) == 1 for r in runs)
 
 
@@ -273,8 +313,9 @@ def test_gui_alert_is_read_on_the_screen_after_the_reading_delay() -> None:
 
     decisions = run(sim, 8.0, view)
     acts = [(t, a.activity) for t, a in decisions]
-    assert ("check" in [a for _, a in acts]) and any(a == "distractor" for t, a in acts
-                                                    if t < alert_from)
+    assert ("check" in [a for _, a in acts]) and any(
+        a == "distractor" for t, a in acts if t < alert_from
+    )
     back = next(t for t, a in acts if t >= alert_from and a == "teach")
     assert back >= alert_from + sim.params.gui_reading_delay_s - 1e-9
     assert sim.experience().alerts_read >= 1
@@ -312,7 +353,8 @@ def test_deterministic_under_a_seed() -> None:
     np.testing.assert_array_equal(a.beliefs, b.beliefs)
     assert a.prompts == b.prompts and a.distractor_score == b.distractor_score
     assert (a.activities, a.duration_s) != (c.activities, c.duration_s) or not np.array_equal(
-        a.states, c.states)
+        a.states, c.states
+    )
 
 
 def test_questionnaire_answers_in_range_and_reverse_items_reversed() -> None:

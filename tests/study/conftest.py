@@ -40,10 +40,25 @@ def person_session(x_display) -> Callable[[Path], tuple[Any, dict[str, str]]]:
     def spawn(study: Path) -> tuple[Any, dict[str, str]]:
         env = x_display.env()
         env.update(TERM="dumb", COLUMNS="200")
-        child = pexpect.spawn(sys.executable, ["-m", "labkit", "session", "run", str(study),
-                                               "P01", "--joystick", "keyboard",
-                                               "--no-familiarisation", "--accept-timing"],
-                              env=env, encoding="utf-8", timeout=90, dimensions=(60, 200))
+        child = pexpect.spawn(
+            sys.executable,
+            [
+                "-m",
+                "labkit",
+                "session",
+                "run",
+                str(study),
+                "P01",
+                "--joystick",
+                "keyboard",
+                "--no-familiarisation",
+                "--accept-timing",
+            ],
+            env=env,
+            encoding="utf-8",
+            timeout=90,
+            dimensions=(60, 200),
+        )
         return child, env
 
     return spawn

@@ -38,15 +38,23 @@ def test_demo_quick_runs_a_whole_simulated_study(quick_demo):
     audit = audit_study(out)
     assert audit.ok, [p for t in audit.trials for p in t.problems]
 
-    status = subprocess.run([sys.executable, "-m", "labkit", "session", "status", str(out),
-                             "--json"], capture_output=True, text=True, check=True)
+    status = subprocess.run(
+        [sys.executable, "-m", "labkit", "session", "status", str(out), "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert json.loads(status.stdout)["balanced"] is True
 
 
 def test_demo_refuses_a_folder_that_is_not_empty(tmp_path):
     (tmp_path / "keep.txt").write_text("precious")
-    proc = subprocess.run([sys.executable, "-m", "labkit", "demo", "--quick", "--out",
-                           str(tmp_path)], capture_output=True, text=True, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-m", "labkit", "demo", "--quick", "--out", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert proc.returncode == 2
     assert "not empty" in proc.stderr
     assert (tmp_path / "keep.txt").read_text() == "precious"
@@ -55,8 +63,9 @@ def test_demo_refuses_a_folder_that_is_not_empty(tmp_path):
 def test_default_out_is_a_new_timestamped_folder_name():
     from datetime import UTC, datetime
 
-    assert default_out(datetime(2026, 1, 2, 3, 4, 5, tzinfo=UTC)).name == \
-        "labkit-demo-20260102-030405"
+    assert (
+        default_out(datetime(2026, 1, 2, 3, 4, 5, tzinfo=UTC)).name == "labkit-demo-20260102-030405"
+    )
 
 
 @pytest.mark.slow
@@ -67,8 +76,14 @@ def test_demo_progress_counts_every_sessions_trials_from_the_start(tmp_path):
     from labkit.study.demo import run_demo
 
     seen: list[tuple[int, int]] = []
-    run_demo(tmp_path / "demo", simulated=SimulatedParticipant.from_protocol, participants=2,
-             seed=1, quick=True, workers=1, on_progress=lambda done, total: seen.append(
-                 (done, total)))
+    run_demo(
+        tmp_path / "demo",
+        simulated=SimulatedParticipant.from_protocol,
+        participants=2,
+        seed=1,
+        quick=True,
+        workers=1,
+        on_progress=lambda done, total: seen.append((done, total)),
+    )
     assert seen and {total for _, total in seen} == {8}
     assert seen[-1] == (8, 8)

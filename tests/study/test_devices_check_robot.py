@@ -30,16 +30,19 @@ from labkit.protocol.tasks import rotvec_from_rpy
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))
 # A session's first trial is the familiarisation (Sorting), not the first listed task (Placing).
 TASK = PROTOCOL.task(PROTOCOL.familiarisation_task or "")
-START = Pose(np.array(TASK.start_position, dtype=float),
-             np.array(rotvec_from_rpy(TASK.start_rpy), dtype=float))
+START = Pose(
+    np.array(TASK.start_position, dtype=float),
+    np.array(rotvec_from_rpy(TASK.start_rpy), dtype=float),
+)
 WHERE = re.compile(r"end effector (\d+\.\d{3}) m and (\d+)° from the start pose of (.+?);")
 
 
 def _offset(pose) -> tuple[float, float]:
     """Distance (m) and angle (°) from the start pose, computed here independently."""
     metres = float(np.linalg.norm(np.asarray(pose.position) - TASK.start_position))
-    turn = (Rotation.from_rotvec(np.array(START.orientation)).inv()
-            * Rotation.from_rotvec(np.array(pose.orientation, dtype=float)))
+    turn = Rotation.from_rotvec(np.array(START.orientation)).inv() * Rotation.from_rotvec(
+        np.array(pose.orientation, dtype=float)
+    )
     return metres, float(np.degrees(turn.magnitude()))
 
 
@@ -73,8 +76,9 @@ def test_pybullet_driven_off_the_start_pose_is_reported_with_its_distance() -> N
 def test_devices_check_on_the_command_line_states_the_pybullet_arm_offset() -> None:
     with make_robot("pybullet") as arm:  # the arm `devices check` connects: its home pose
         metres, degrees = _offset(arm.state().pose)
-    result = CliRunner().invoke(app, ["devices", "check", "--robot", "pybullet",
-                                      "--participant", "sim", "--json"])
+    result = CliRunner().invoke(
+        app, ["devices", "check", "--robot", "pybullet", "--participant", "sim", "--json"]
+    )
     data = json.loads(result.output)
     robot = next(d for d in data["devices"] if d["device"] == "robot")
     assert robot["backend"] == "pybullet" and robot["status"] == "ready"

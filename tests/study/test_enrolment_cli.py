@@ -18,8 +18,9 @@ runner = CliRunner()
 @pytest.fixture()
 def study(tmp_path):
     folder = tmp_path / "study"
-    result = runner.invoke(app, ["study", "init", str(folder), "--protocol",
-                                 str(bundled_protocol("mullen2021"))])
+    result = runner.invoke(
+        app, ["study", "init", str(folder), "--protocol", str(bundled_protocol("mullen2021"))]
+    )
     assert result.exit_code == 0, result.output
     return folder
 
@@ -33,8 +34,20 @@ def status(folder, *args):
 @pytest.mark.slow
 def test_enrolment_assigns_williams_rows_in_order(study):
     for i in range(5):
-        result = runner.invoke(app, ["participant", "add", str(study), f"P{i + 1:02d}",
-                                     "--consent", "--age", "25", "--handedness", "right"])
+        result = runner.invoke(
+            app,
+            [
+                "participant",
+                "add",
+                str(study),
+                f"P{i + 1:02d}",
+                "--consent",
+                "--age",
+                "25",
+                "--handedness",
+                "right",
+            ],
+        )
         assert result.exit_code == 0, result.output
     data = status(study)
     conditions = ["gui", "ar", "haptic", "ar_haptic"]
@@ -74,24 +87,42 @@ def test_withdraw_and_exclude_keep_the_participant_and_need_a_reason(study):
     for code in ("P01", "P02"):
         runner.invoke(app, ["participant", "add", str(study), code, "--consent"])
     assert runner.invoke(app, ["participant", "withdraw", str(study), "P01"]).exit_code != 0
-    assert runner.invoke(app, ["participant", "withdraw", str(study), "P01",
-                               "--reason", "felt unwell"]).exit_code == 0
-    assert runner.invoke(app, ["participant", "exclude", str(study), "P02",
-                               "--reason", "did not follow instructions"]).exit_code == 0
+    assert (
+        runner.invoke(
+            app, ["participant", "withdraw", str(study), "P01", "--reason", "felt unwell"]
+        ).exit_code
+        == 0
+    )
+    assert (
+        runner.invoke(
+            app,
+            [
+                "participant",
+                "exclude",
+                str(study),
+                "P02",
+                "--reason",
+                "did not follow instructions",
+            ],
+        ).exit_code
+        == 0
+    )
     people = {p["id"]: p for p in status(study)["participants"]}
     assert people["P01"]["status"] == "withdrawn"
     assert people["P01"]["status_reason"] == "felt unwell"
     assert people["P02"]["status"] == "excluded"
-    result = runner.invoke(app, ["session", "run", str(study), "P01", "--participant", "sim",
-                                 "--yes"])
+    result = runner.invoke(
+        app, ["session", "run", str(study), "P01", "--participant", "sim", "--yes"]
+    )
     assert result.exit_code == 2 and "withdrawn" in result.output
 
 
 def test_note_for_unknown_participant_is_an_error_and_known_one_is_stored(study):
     assert runner.invoke(app, ["note", str(study), "P09", "hello"]).exit_code == 2
     runner.invoke(app, ["participant", "add", str(study), "P01", "--consent"])
-    assert runner.invoke(app, ["note", str(study), "P01", "fire alarm", "--deviation"]
-                         ).exit_code == 0
+    assert (
+        runner.invoke(app, ["note", str(study), "P01", "fire alarm", "--deviation"]).exit_code == 0
+    )
     with open_study(study) as ledger:
         notes = ledger.notes()
     assert [(n.kind, n.text) for n in notes] == [("deviation", "[P01] fire alarm")]

@@ -27,38 +27,70 @@ from labkit.study.trial import TrialDevices, TrialSpec
 from labkit.study.trial_loop import run_trial
 
 PROTOCOL = load_protocol(bundled_protocol("demo-quick"))
-SHARED = ("interaction_time_s", "final_belief_true_goal", "teaching_efficiency", "prompt_count",
-          "distractor_score")
+SHARED = (
+    "interaction_time_s",
+    "final_belief_true_goal",
+    "teaching_efficiency",
+    "prompt_count",
+    "distractor_score",
+)
 
 
 @pytest.mark.parametrize("clock_kind, limit_s", [("virtual", None), ("wall", 0.6)])
 @pytest.mark.slow
 def test_the_ledger_and_the_analysis_compute_the_same_measures(
-        tmp_path: Path, clock_kind: str, limit_s: float | None) -> None:
+    tmp_path: Path, clock_kind: str, limit_s: float | None
+) -> None:
     clock = VirtualClock() if clock_kind == "virtual" else WallClock()
     task, condition = PROTOCOL.task("sorting"), PROTOCOL.condition("ar_haptic")
     sim = SimulatedParticipant.from_protocol(PROTOCOL, 0, seed=4)
     path = tmp_path / "t.mcap"
-    meta = dict(study="s", participant="P01", session=1, condition=condition.id, task=task.id,
-                trial=1, protocol_sha256=PROTOCOL.sha256, seed=4)
-    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock, seed=4) as band, \
-            SimulatedHeadset() as headset, TrialRecorder(path, metadata=meta) as recorder:
-        result = run_trial(TrialSpec(PROTOCOL, task.id, condition.id, seed=4,
-                                     time_limit_s=limit_s),
-                           TrialDevices(robot, participant=sim, wristband=band, ar_sink=headset),
-                           recorder, clock,
-                           # this machine is shared: late ticks must not end the trial early
-                           deadline_rule=DeadlineRule(max_late=10**9, hard_limit_ns=10**12))
+    meta = dict(
+        study="s",
+        participant="P01",
+        session=1,
+        condition=condition.id,
+        task=task.id,
+        trial=1,
+        protocol_sha256=PROTOCOL.sha256,
+        seed=4,
+    )
+    with (
+        make_robot("sim", clock=clock) as robot,
+        SimulatedWristband(clock, seed=4) as band,
+        SimulatedHeadset() as headset,
+        TrialRecorder(path, metadata=meta) as recorder,
+    ):
+        result = run_trial(
+            TrialSpec(PROTOCOL, task.id, condition.id, seed=4, time_limit_s=limit_s),
+            TrialDevices(robot, participant=sim, wristband=band, ar_sink=headset),
+            recorder,
+            clock,
+            # this machine is shared: late ticks must not end the trial early
+            deadline_rule=DeadlineRule(max_late=10**9, hard_limit_ns=10**12),
+        )
     assert result.ticks > 100
 
     samples = read_trial_samples(path, trial=1, robot_state=False)
-    trials = pd.DataFrame({
-        "trial": [1], "participant": ["P01"], "condition": [condition.id], "task": [task.id],
-        "practice": [False], "true_goal_index": [task.true_goal_index],
-        "end_s": [samples.end_s[1]], "distractor_score": [result.metrics["distractor_score"]]})
-    analysed = trial_metrics(trials, samples.ticks, prompts=samples.prompts,
-                             input_deadband=PROTOCOL.autonomy.input_deadband,
-                             nominal_period_s=1 / PROTOCOL.control_rate_hz)
+    trials = pd.DataFrame(
+        {
+            "trial": [1],
+            "participant": ["P01"],
+            "condition": [condition.id],
+            "task": [task.id],
+            "practice": [False],
+            "true_goal_index": [task.true_goal_index],
+            "end_s": [samples.end_s[1]],
+            "distractor_score": [result.metrics["distractor_score"]],
+        }
+    )
+    analysed = trial_metrics(
+        trials,
+        samples.ticks,
+        prompts=samples.prompts,
+        input_deadband=PROTOCOL.autonomy.input_deadband,
+        nominal_period_s=1 / PROTOCOL.control_rate_hz,
+    )
     values = analysed.set_index("measure")["value"]
     assert result.metrics["interaction_time_s"] > 0
     for name in SHARED:

@@ -28,8 +28,9 @@ def test_validate_shipped_protocols_exit_zero(name: str) -> None:
         ("id: x\nname: y\n", "missing required key 'version'"),
     ],
 )
-def test_validate_bad_files_exit_two_with_located_message(tmp_path: Path, text: str,
-                                                          needle: str) -> None:
+def test_validate_bad_files_exit_two_with_located_message(
+    tmp_path: Path, text: str, needle: str
+) -> None:
     path = tmp_path / "p.yaml"
     path.write_text(text)
     result = CliRunner().invoke(app, ["protocol", "validate", str(path)])

@@ -49,15 +49,21 @@ def test_a_wall_clock_trial_records_whether_it_ran_realtime(tmp_path):
     clock = WallClock()
     participant = SimulatedParticipant.from_protocol(protocol, 0, seed=1)
     path = tmp_path / "t.mcap"
-    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock) as band, \
-            SimulatedHeadset() as headset:
+    with (
+        make_robot("sim", clock=clock) as robot,
+        SimulatedWristband(clock) as band,
+        SimulatedHeadset() as headset,
+    ):
         recorder = TrialRecorder(path, metadata=dict.fromkeys(METADATA_KEYS, "t"))
-        loop = TrialLoop(TrialSpec(protocol, "sorting", "gui", time_limit_s=0.2,
-                                   end_at_goal=False),
-                         TrialDevices(robot, participant=participant, wristband=band,
-                                      ar_sink=headset),
-                         recorder, clock, close_recorder=True, realtime=True,
-                         deadline_rule=DeadlineRule(max_late=10**9, hard_limit_ns=10**12))
+        loop = TrialLoop(
+            TrialSpec(protocol, "sorting", "gui", time_limit_s=0.2, end_at_goal=False),
+            TrialDevices(robot, participant=participant, wristband=band, ar_sink=headset),
+            recorder,
+            clock,
+            close_recorder=True,
+            realtime=True,
+            deadline_rule=DeadlineRule(max_late=10**9, hard_limit_ns=10**12),
+        )
         loop.run()
     assert _policy() == os.SCHED_OTHER  # the caller's thread is back to normal
     batches: list = []

@@ -54,8 +54,7 @@ def test_shell_completion_is_offered():
 
 def test_every_json_output_parses(enrolled_study):
     study = enrolled_study("P01")
-    checked = runner.invoke(app, ["devices", "check", str(study), "--participant", "sim",
-                                  "--json"])
+    checked = runner.invoke(app, ["devices", "check", str(study), "--participant", "sim", "--json"])
     data = json.loads(checked.output)
     assert data["ready"] is True and checked.exit_code == 0
     for device in data["devices"]:
@@ -78,11 +77,14 @@ def test_protocol_validate_json_locates_problems(tmp_path):
     assert {"expected", "found", "message"} <= set(problem)
 
 
-@pytest.mark.parametrize("args, choices", [
-    (["--robot", "ur5"], "'sim', 'pybullet', 'franka'"),
-    (["--joystick", "joy"], "'pygame', 'keyboard'"),
-    (["--participant", "robot"], "'human', 'sim'"),
-])
+@pytest.mark.parametrize(
+    "args, choices",
+    [
+        (["--robot", "ur5"], "'sim', 'pybullet', 'franka'"),
+        (["--joystick", "joy"], "'pygame', 'keyboard'"),
+        (["--participant", "robot"], "'human', 'sim'"),
+    ],
+)
 def test_unknown_values_are_argument_errors_listing_the_choices(enrolled_study, args, choices):
     study = enrolled_study("P01")
     result = runner.invoke(app, ["session", "run", str(study), "P01", *args])
@@ -97,8 +99,7 @@ def test_robot_choices_are_the_factory_backends():
 
 
 def test_study_init_takes_a_bundled_protocol_by_name(tmp_path):
-    result = runner.invoke(app, ["study", "init", str(tmp_path / "s"), "--protocol",
-                                 "mullen2021"])
+    result = runner.invoke(app, ["study", "init", str(tmp_path / "s"), "--protocol", "mullen2021"])
     assert result.exit_code == 0, result.output
     assert "protocol mullen2021" in result.output
 
@@ -121,8 +122,12 @@ def test_no_message_points_at_an_option_that_does_not_exist():
 @pytest.mark.slow
 def test_withdrawn_orders_are_refilled_and_the_balance_counts_who_counts(enrolled_study):
     study = enrolled_study("P01", "P02", "P03")
-    assert runner.invoke(app, ["participant", "withdraw", str(study), "P01", "--reason",
-                               "felt unwell"]).exit_code == 0
+    assert (
+        runner.invoke(
+            app, ["participant", "withdraw", str(study), "P01", "--reason", "felt unwell"]
+        ).exit_code
+        == 0
+    )
     added = runner.invoke(app, ["participant", "add", str(study), "P04", "--consent"])
     assert "replacing withdrawn P01" in added.output
     data = json.loads(runner.invoke(app, ["session", "status", str(study), "--json"]).output)
@@ -130,8 +135,9 @@ def test_withdrawn_orders_are_refilled_and_the_balance_counts_who_counts(enrolle
     assert people["P04"]["order"] == people["P01"]["order"]
     assert people["P04"]["replaces"] == "P01" and not people["P01"]["counted"]
     # P02, P03, P04 count: 3 of a 2-order design is not balanced; the note says who is out.
-    assert data["balanced"] is False and "1 withdrawn or excluded not counted" in \
-        data["balance_note"]
+    assert (
+        data["balanced"] is False and "1 withdrawn or excluded not counted" in data["balance_note"]
+    )
     runner.invoke(app, ["participant", "add", str(study), "P05", "--consent"])
     data = json.loads(runner.invoke(app, ["session", "status", str(study), "--json"]).output)
     assert data["balanced"] is True  # P02..P05: both orders twice
@@ -139,16 +145,19 @@ def test_withdrawn_orders_are_refilled_and_the_balance_counts_who_counts(enrolle
     assert fifth["replaces"] is None and fifth["order"] == people["P02"]["order"]
 
 
-@pytest.mark.parametrize("option, value, message", [
-    ("--handedness", "ambi", "--handedness must be one of left, right, both; got 'ambi'"),
-    ("--robot-experience", "maybe", "--robot-experience must be one of none, some, regular"),
-])
+@pytest.mark.parametrize(
+    "option, value, message",
+    [
+        ("--handedness", "ambi", "--handedness must be one of left, right, both; got 'ambi'"),
+        ("--robot-experience", "maybe", "--robot-experience must be one of none, some, regular"),
+    ],
+)
 @pytest.mark.slow
-def test_demographics_off_the_protocol_list_are_refused(enrolled_study, option, value,
-                                                        message):
+def test_demographics_off_the_protocol_list_are_refused(enrolled_study, option, value, message):
     study = enrolled_study("P01")
-    result = runner.invoke(app, ["participant", "add", str(study), "P02", "--consent", option,
-                                 value])
+    result = runner.invoke(
+        app, ["participant", "add", str(study), "P02", "--consent", option, value]
+    )
     assert result.exit_code == 2 and message in _flat(result.output)
     status = json.loads(runner.invoke(app, ["session", "status", str(study), "--json"]).output)
     assert [p["id"] for p in status["participants"]] == ["P01"]  # nothing half-enrolled
@@ -159,19 +168,24 @@ def test_a_person_needs_a_real_display(enrolled_study, monkeypatch):
     monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")
     result = runner.invoke(app, ["session", "run", str(study), "P01", "--joystick", "keyboard"])
     text = _flat(result.output)
-    assert result.exit_code == 2 and "SDL_VIDEODRIVER=dummy draws into a window no one can see" \
-        in text
+    assert (
+        result.exit_code == 2 and "SDL_VIDEODRIVER=dummy draws into a window no one can see" in text
+    )
     monkeypatch.delenv("SDL_VIDEODRIVER")
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
-    result = runner.invoke(app, ["devices", "check", str(study), "--joystick", "keyboard",
-                                 "--no-timing", "--json"])
+    result = runner.invoke(
+        app, ["devices", "check", str(study), "--joystick", "keyboard", "--no-timing", "--json"]
+    )
     data = json.loads(result.output)
     screen = next(d for d in data["devices"] if d["device"] == "distractor screen")
     assert data["ready"] is False and screen["status"] == "not ready"
     assert "neither DISPLAY nor WAYLAND_DISPLAY is set" in screen["detail"]
-    headless = json.loads(runner.invoke(app, ["devices", "check", str(study), "--participant",
-                                              "sim", "--json"]).output)
+    headless = json.loads(
+        runner.invoke(
+            app, ["devices", "check", str(study), "--participant", "sim", "--json"]
+        ).output
+    )
     assert headless["ready"] and "headless" in json.dumps(headless)
 
 

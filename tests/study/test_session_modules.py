@@ -6,15 +6,28 @@ from __future__ import annotations
 import subprocess
 import sys
 
-RUNNER_PARTS = ("labkit.study.session", "labkit.study.attempts", "labkit.study.trial_attempt",
-                "labkit.study.stop_requests", "labkit.study.resume", "labkit.preflight")
+RUNNER_PARTS = (
+    "labkit.study.session",
+    "labkit.study.attempts",
+    "labkit.study.trial_attempt",
+    "labkit.study.stop_requests",
+    "labkit.study.resume",
+    "labkit.preflight",
+)
 
 
 def test_a_design_run_does_not_import_the_interactive_runner():
     loaded = subprocess.run(
-        [sys.executable, "-c", "import sys, labkit.design.task, labkit.study.simulated_session;"
-         f"print([m for m in {RUNNER_PARTS!r} if m in sys.modules])"],
-        capture_output=True, text=True, check=True)
+        [
+            sys.executable,
+            "-c",
+            "import sys, labkit.design.task, labkit.study.simulated_session;"
+            f"print([m for m in {RUNNER_PARTS!r} if m in sys.modules])",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert loaded.stdout.strip() == "[]", loaded.stdout
 
 

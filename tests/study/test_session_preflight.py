@@ -24,10 +24,17 @@ from labkit.sim import SimulatedParticipant
 from labkit.study.session import SessionOptions, run_session
 
 PROTOCOL = load_protocol(bundled_protocol("demo-quick"))
-SIM = SessionOptions(participant="sim", simulated=SimulatedParticipant.from_protocol, yes=True,
-                     familiarisation=False)
-WALL_SIM = SessionOptions(participant="sim", simulated=SimulatedParticipant.from_protocol,
-                          yes=True, familiarisation=False, clock="wall", realtime=False)
+SIM = SessionOptions(
+    participant="sim", simulated=SimulatedParticipant.from_protocol, yes=True, familiarisation=False
+)
+WALL_SIM = SessionOptions(
+    participant="sim",
+    simulated=SimulatedParticipant.from_protocol,
+    yes=True,
+    familiarisation=False,
+    clock="wall",
+    realtime=False,
+)
 
 
 def _nothing_ran(study) -> bool:
@@ -57,8 +64,9 @@ def test_a_device_not_ready_refuses_the_session_as_the_cli_does(enrolled_study, 
     assert _nothing_ran(study)
     # The command line prints the same refusal (a person with no display the eye can see).
     monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")
-    result = CliRunner().invoke(app, ["session", "run", str(study), "P01", "--joystick",
-                                      "keyboard"])
+    result = CliRunner().invoke(
+        app, ["session", "run", str(study), "P01", "--joystick", "keyboard"]
+    )
     assert result.exit_code == 2 and DEVICES_NOT_READY in " ".join(result.output.split())
     assert "Measuring this PC" not in result.output  # no timing run on a PC that cannot start
     assert _nothing_ran(study)
@@ -73,8 +81,9 @@ def test_a_failing_timing_refuses_unless_accepted(enrolled_study):
     with pytest.raises(TimingError, match="--accept-timing"):
         run_session(study, "P01", WALL_SIM, preflight=slow)
     assert _nothing_ran(study)
-    accepted = PreflightResult(ready.devices, _failing_timing(), timing_needed=True,
-                               accept_timing=True)
+    accepted = PreflightResult(
+        ready.devices, _failing_timing(), timing_needed=True, accept_timing=True
+    )
     timing = accepted.require()
     assert timing is not None and timing.accepted and not accepted.ready
     missing = PreflightResult(ready.devices, timing_needed=True)
@@ -93,9 +102,11 @@ def test_a_checked_simulated_session_runs_and_the_json_keeps_its_keys(enrolled_s
 def test_the_live_rule_is_stated_once(enrolled_study):
     study = enrolled_study("P01")
     with pytest.raises(StudyError) as by_options:
-        SessionOptions(participant="sim", simulated=SimulatedParticipant.from_protocol,
-                       live=object())  # any live link: the clock alone decides
-    result = CliRunner().invoke(app, ["session", "run", str(study), "P01", "--participant",
-                                      "sim", "--live", "0"])
+        SessionOptions(
+            participant="sim", simulated=SimulatedParticipant.from_protocol, live=object()
+        )  # any live link: the clock alone decides
+    result = CliRunner().invoke(
+        app, ["session", "run", str(study), "P01", "--participant", "sim", "--live", "0"]
+    )
     assert result.exit_code == 2 and str(by_options.value) in " ".join(result.output.split())
     assert "Devices" not in result.output  # refused before a server or a device was opened

@@ -23,14 +23,44 @@ DONE = re.compile(r"Trial (\d+) of \d+ done: \w+ after ([\d.]+) s; b\(true goal\
 def test_the_bar_ends_on_the_trials_end_state(tmp_path: Path) -> None:
     study = tmp_path / "study"
     runner = CliRunner()
-    assert runner.invoke(app, ["study", "init", str(study), "--protocol",
-                               "demo-quick"]).exit_code == 0
-    assert runner.invoke(app, ["participant", "add", str(study), "P01", "--age", "30",
-                               "--handedness", "right", "--consent"]).exit_code == 0
-    child = pexpect.spawn(sys.executable, ["-m", "labkit", "session", "run", str(study), "P01",
-                                           "--participant", "sim", "--yes",
-                                           "--no-familiarisation"],
-                          encoding="utf-8", timeout=240, dimensions=(50, 160))
+    assert (
+        runner.invoke(app, ["study", "init", str(study), "--protocol", "demo-quick"]).exit_code == 0
+    )
+    assert (
+        runner.invoke(
+            app,
+            [
+                "participant",
+                "add",
+                str(study),
+                "P01",
+                "--age",
+                "30",
+                "--handedness",
+                "right",
+                "--consent",
+            ],
+        ).exit_code
+        == 0
+    )
+    child = pexpect.spawn(
+        sys.executable,
+        [
+            "-m",
+            "labkit",
+            "session",
+            "run",
+            str(study),
+            "P01",
+            "--participant",
+            "sim",
+            "--yes",
+            "--no-familiarisation",
+        ],
+        encoding="utf-8",
+        timeout=240,
+        dimensions=(50, 160),
+    )
     child.expect(pexpect.EOF)
     child.close()
     assert child.exitstatus == 0, child.before
@@ -43,8 +73,6 @@ def test_the_bar_ends_on_the_trials_end_state(tmp_path: Path) -> None:
         bars = [m for m in map(BAR.search, lines[:at]) if m and m.group(1) == number]
         assert bars, f"no progress bar for trial {number}"
         last = bars[-1]
-        assert abs(float(last.group(2)) - float(end.group(2))) <= 0.1, (last.group(0),
-                                                                           end.group(0))
+        assert abs(float(last.group(2)) - float(end.group(2))) <= 0.1, (last.group(0), end.group(0))
         # the bar shows the largest belief, the done line the true goal's: never more
-        assert float(last.group(3)) >= float(end.group(3)) - 0.005, (last.group(0),
-                                                                       end.group(0))
+        assert float(last.group(3)) >= float(end.group(3)) - 0.005, (last.group(0), end.group(0))

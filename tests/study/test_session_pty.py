@@ -36,14 +36,27 @@ RETRY = "Type retry"
 
 
 def _labkit(study: Path, env: dict[str, str]):
-    command = [sys.executable, "-m", "labkit", "session", "run", str(study), "P01",
-               "--joystick", "keyboard", "--no-familiarisation", "--accept-timing"]
-    return pexpect.spawn(command[0], command[1:], env=env, encoding="utf-8", timeout=90,
-                         dimensions=(60, 200))
+    command = [
+        sys.executable,
+        "-m",
+        "labkit",
+        "session",
+        "run",
+        str(study),
+        "P01",
+        "--joystick",
+        "keyboard",
+        "--no-familiarisation",
+        "--accept-timing",
+    ]
+    return pexpect.spawn(
+        command[0], command[1:], env=env, encoding="utf-8", timeout=90, dimensions=(60, 200)
+    )
 
 
-def _drive(child, *, kill_in_trial: int | None = None, answers: list[str] | None = None,
-           log: list[str]) -> str:
+def _drive(
+    child, *, kill_in_trial: int | None = None, answers: list[str] | None = None, log: list[str]
+) -> str:
     """Answer the session's prompts until it ends; SIGKILL it in its ``kill_in_trial``-th trial.
 
     Returns ``"killed"`` or ``"finished"``.
@@ -161,8 +174,11 @@ def test_interactive_session_with_sigkill_and_resume(enrolled_study, x_display):
     recovered = killed_file.with_name(killed_file.name + ".recovered.mcap")
     assert recovered.is_file()
     # Nothing recorded was overwritten: one file per attempt.
-    files = sorted(p.name for p in (study / "recordings").glob("*.mcap")
-                   if not p.name.endswith(".recovered.mcap"))
+    files = sorted(
+        p.name
+        for p in (study / "recordings").glob("*.mcap")
+        if not p.name.endswith(".recovered.mcap")
+    )
     assert len(files) == len([t for t in trials if t.mcap_path])
 
     status = runner.invoke(app, ["session", "status", str(study), "--json"])

@@ -21,8 +21,7 @@ from labkit.cli import app
 def test_status_counts_and_numbers_trials_like_the_session_screen(enrolled_study) -> None:
     study = enrolled_study("P01")
     runner = CliRunner()
-    ran = runner.invoke(app, ["session", "run", str(study), "P01", "--participant", "sim",
-                              "--yes"])
+    ran = runner.invoke(app, ["session", "run", str(study), "P01", "--participant", "sim", "--yes"])
     assert ran.exit_code == 0, ran.output
     data = json.loads(runner.invoke(app, ["session", "status", str(study), "--json"]).output)
     trials = data["participants"][0]["trials"]
@@ -34,6 +33,8 @@ def test_status_counts_and_numbers_trials_like_the_session_screen(enrolled_study
     assert all(isinstance(t["trial"], int) for t in trials)  # the ledger id stays
 
     text = runner.invoke(app, ["session", "status", str(study)], env={"COLUMNS": "200"}).output
-    assert f"{total} of {total} trials complete (and {len(practice)} of {len(practice)} " \
-           f"practice trials, not counted)" in text
+    assert (
+        f"{total} of {total} trials complete (and {len(practice)} of {len(practice)} "
+        f"practice trials, not counted)" in text
+    )
     assert f"{total} of {total} " in text and "practice" in text

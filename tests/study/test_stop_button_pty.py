@@ -23,9 +23,9 @@ pexpect = pytest.importorskip("pexpect")
 
 
 @pytest.mark.slow
-def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(enrolled_study, x_display,
-                                                                 person_session,
-                                                                 lenient_protocol):
+def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(
+    enrolled_study, x_display, person_session, lenient_protocol
+):
     study = enrolled_study("P01", protocol=lenient_protocol)
     child, _ = person_session(study)
     try:
@@ -52,8 +52,7 @@ def test_esc_in_the_window_aborts_the_trial_and_offers_the_retry(enrolled_study,
         assert rerun.state is TrialState.PLANNED and rerun.attempt == 2
         path = study / first.mcap_path
     with open(path, "rb") as f:
-        messages = [(c.topic, orjson.loads(m.data)) for _, c, m in
-                    make_reader(f).iter_messages()]
+        messages = [(c.topic, orjson.loads(m.data)) for _, c, m in make_reader(f).iter_messages()]
     events = [m for t, m in messages if t == TRIAL_EVENTS]
     assert events[-1]["event"] == "abort" and events[-1]["data"]["end_reason"] == "stop_button"
     # The press ended it (not the time limit, which a loaded machine could reach first with

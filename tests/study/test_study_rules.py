@@ -46,6 +46,9 @@ def test_a_note_attaches_to_the_latest_session_and_the_running_trial(ledger, tmp
     ledger.trial_running(trial.id, tmp_path / "t.mcap", nominal_rate_hz=1000)
     during = add_note(ledger, "P01", "the participant sneezed")
     assert (during.session_id, during.trial_id, during.text) == (
-        session.id, trial.id, "[P01] the participant sneezed")
+        session.id,
+        trial.id,
+        "[P01] the participant sneezed",
+    )
     with pytest.raises(StudyError):
         add_note(ledger, "P99", "nobody")

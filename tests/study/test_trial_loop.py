@@ -46,8 +46,14 @@ from labkit.study.trial_loop import run_trial
 
 PROTOCOL = load_protocol(bundled_protocol("mullen2021"))
 MS = 1_000_000
-PER_TICK = (CONTROL_TICK, JOYSTICK, "/robot/state", BELIEF, "/autonomy/assistance",
-            "/autonomy/criticality")
+PER_TICK = (
+    CONTROL_TICK,
+    JOYSTICK,
+    "/robot/state",
+    BELIEF,
+    "/autonomy/assistance",
+    "/autonomy/criticality",
+)
 
 
 class SteeringHand:
@@ -55,12 +61,21 @@ class SteeringHand:
 
     source = "simulated"
 
-    def __init__(self, robot, task, *, unplug_at: int | None = None,
-                 unplug_for: int | None = None, raise_at: int | None = None,
-                 on_read=None, stop_at: int | None = None) -> None:
+    def __init__(
+        self,
+        robot,
+        task,
+        *,
+        unplug_at: int | None = None,
+        unplug_for: int | None = None,
+        raise_at: int | None = None,
+        on_read=None,
+        stop_at: int | None = None,
+    ) -> None:
         self.robot, self.task = robot, task
-        self.map = JoystickMapping.from_protocol(PROTOCOL.joystick, task.state,
-                                                 PROTOCOL.autonomy.max_speed)
+        self.map = JoystickMapping.from_protocol(
+            PROTOCOL.joystick, task.state, PROTOCOL.autonomy.max_speed
+        )
         self.unplug_at, self.raise_at, self.on_read = unplug_at, raise_at, on_read
         self.unplug_for = unplug_for
         self.stop_at = stop_at
@@ -77,8 +92,11 @@ class SteeringHand:
             self.on_read(n)
         if n == self.raise_at:
             raise RuntimeError("the joystick driver crashed")
-        if self.unplug_at is not None and n >= self.unplug_at and (
-                self.unplug_for is None or n < self.unplug_at + self.unplug_for):
+        if (
+            self.unplug_at is not None
+            and n >= self.unplug_at
+            and (self.unplug_for is None or n < self.unplug_at + self.unplug_for)
+        ):
             return JoystickReading((0.0,) * self.map.n_axes, (), connected=False)
         st = self.robot.state()
         s = self.task.state_from_pose(st.pose.position, st.pose.orientation)
@@ -91,16 +109,36 @@ class SteeringHand:
         return JoystickReading(axes, self.map.buttons_for(stop_pressed=stop))
 
 
-def _trial(tmp_path: Path, task_id="sorting", condition_id="ar_haptic", *, seed=1,
-           clock=None, name="t.mcap", hand_kwargs=None, validate=False, **run_kwargs):
+def _trial(
+    tmp_path: Path,
+    task_id="sorting",
+    condition_id="ar_haptic",
+    *,
+    seed=1,
+    clock=None,
+    name="t.mcap",
+    hand_kwargs=None,
+    validate=False,
+    **run_kwargs,
+):
     clock = clock or VirtualClock()
-    meta = dict(study="s", participant="P01", session=1, condition=condition_id,
-                task=task_id, trial=1, protocol_sha256="0" * 64, seed=seed)
+    meta = dict(
+        study="s",
+        participant="P01",
+        session=1,
+        condition=condition_id,
+        task=task_id,
+        trial=1,
+        protocol_sha256="0" * 64,
+        seed=seed,
+    )
     task = PROTOCOL.task(task_id)
-    spec_kwargs = {k: run_kwargs.pop(k) for k in ("time_limit_s", "end_at_goal")
-                   if k in run_kwargs}
-    with make_robot("sim", clock=clock) as robot, \
-            SimulatedWristband(clock, seed=seed) as band, SimulatedHeadset() as headset:
+    spec_kwargs = {k: run_kwargs.pop(k) for k in ("time_limit_s", "end_at_goal") if k in run_kwargs}
+    with (
+        make_robot("sim", clock=clock) as robot,
+        SimulatedWristband(clock, seed=seed) as band,
+        SimulatedHeadset() as headset,
+    ):
         hand = SteeringHand(robot, task, **(hand_kwargs or {}))
         devices = TrialDevices(robot, joystick=hand, wristband=band, ar_sink=headset)
         spec = TrialSpec(PROTOCOL, task_id, condition_id, seed=seed, **spec_kwargs)
@@ -112,8 +150,10 @@ def _trial(tmp_path: Path, task_id="sorting", condition_id="ar_haptic", *, seed=
 
 def _messages(path: Path) -> list[tuple[str, int, bytes]]:
     with open(path, "rb") as f:
-        return [(c.topic, m.log_time, m.data) for _, c, m in
-                make_reader(f).iter_messages(log_time_order=False)]
+        return [
+            (c.topic, m.log_time, m.data)
+            for _, c, m in make_reader(f).iter_messages(log_time_order=False)
+        ]
 
 
 @pytest.mark.slow
@@ -129,14 +169,16 @@ def test_a_trial_reaches_its_goal_and_records_every_tick(tmp_path: Path) -> None
         assert counts[topic] == result.ticks, topic
     # Every required topic has messages, but the event-driven ones (the live headset's echoes
     # and calibration: no live server here) need only be declared.
-    assert {t for t in required_topics(["ar", "haptic"]) if not CHANNELS[t].event_driven} \
-        <= set(counts)
+    assert {t for t in required_topics(["ar", "haptic"]) if not CHANNELS[t].event_driven} <= set(
+        counts
+    )
     assert counts[GUI_STATE] == 0  # not this condition's channel
     # Frame-rate streams: AR at 30 Hz, the distractor at 60 Hz (±1 frame).
     assert abs(counts[AR_SCENE] - 1 - result.duration_s * 30) <= 2
     assert abs(counts[DISTRACTOR_FRAME] - result.duration_s * 60) <= 2
-    assert result.recording.message_counts == {t: counts.get(t, 0) for t in
-                                               result.recording.message_counts}
+    assert result.recording.message_counts == {
+        t: counts.get(t, 0) for t in result.recording.message_counts
+    }
     by_topic: dict[str, list[int]] = defaultdict(list)
     for topic, log_time, _ in messages:
         by_topic[topic].append(log_time)
@@ -152,8 +194,7 @@ def test_a_trial_reaches_its_goal_and_records_every_tick(tmp_path: Path) -> None
 
 
 @pytest.mark.slow
-def test_the_next_trial_on_the_same_robot_starts_without_the_last_ones_stop(
-        tmp_path: Path) -> None:
+def test_the_next_trial_on_the_same_robot_starts_without_the_last_ones_stop(tmp_path: Path) -> None:
     # A session runs its trials on one robot: the stop that ended a trial belongs to that
     # trial's end event, not to a fault at the start of the next one.
     clock = VirtualClock()
@@ -162,14 +203,26 @@ def test_the_next_trial_on_the_same_robot_starts_without_the_last_ones_stop(
         devices = TrialDevices(robot, joystick=SteeringHand(robot, task), wristband=band)
         for name in ("first.mcap", "second.mcap"):
             spec = TrialSpec(PROTOCOL, "sorting", "haptic", seed=1)
-            meta = dict(study="s", participant="P01", session=1, condition="haptic",
-                        task="sorting", trial=1, protocol_sha256="0" * 64, seed=1)
+            meta = dict(
+                study="s",
+                participant="P01",
+                session=1,
+                condition="haptic",
+                task="sorting",
+                trial=1,
+                protocol_sha256="0" * 64,
+                seed=1,
+            )
             with TrialRecorder(tmp_path / name, metadata=meta) as recorder:
                 run_trial(spec, devices, recorder, clock, close_recorder=True)
     files = {name: _messages(tmp_path / name) for name in ("first.mcap", "second.mcap")}
     for name, messages in files.items():
-        faults = [f["code"] for t, _, d in messages if t == DEVICE_STATUS
-                  for f in orjson.loads(d).get("faults", [])]
+        faults = [
+            f["code"]
+            for t, _, d in messages
+            if t == DEVICE_STATUS
+            for f in orjson.loads(d).get("faults", [])
+        ]
         assert "stop" not in faults, (name, faults)
     for messages in files.values():
         end = [orjson.loads(d) for t, _, d in messages if t == TRIAL_EVENTS][-1]
@@ -194,8 +247,9 @@ def test_a_seeded_virtual_run_reproduces_its_stream_exactly(tmp_path: Path) -> N
     b, path_b, _ = _trial(tmp_path, "forgetting", "ar_haptic", name="b.mcap", time_limit_s=4)
     assert _messages(path_a) == _messages(path_b)
     assert a.metrics == b.metrics
-    _, path_c, _ = _trial(tmp_path, "forgetting", "ar_haptic", name="c.mcap", seed=2,
-                          time_limit_s=4)
+    _, path_c, _ = _trial(
+        tmp_path, "forgetting", "ar_haptic", name="c.mcap", seed=2, time_limit_s=4
+    )
     assert _messages(path_c) != _messages(path_a)  # the seed reaches the distractor and band
 
 
@@ -228,8 +282,10 @@ def test_prompt_decisions_are_recorded_without_a_haptic_channel(tmp_path: Path) 
     result, path, _ = _trial(tmp_path, "placing", "gui", time_limit_s=20)
     prompts = [orjson.loads(d) for t, _, d in _messages(path) if t == PROMPT]
     assert prompts and result.metrics["prompt_count"] == len(prompts)
-    assert all(p["event"] == "decided" and p["delivered"] is False and p["pattern"] is None
-               for p in prompts)
+    assert all(
+        p["event"] == "decided" and p["delivered"] is False and p["pattern"] is None
+        for p in prompts
+    )
 
 
 def test_time_limit_and_experimenter_stop(tmp_path: Path) -> None:
@@ -237,20 +293,31 @@ def test_time_limit_and_experimenter_stop(tmp_path: Path) -> None:
     assert result.end_reason == "time_limit" and result.ticks == 501
     stop = StopRequest()
     result, _, stopped = _trial(
-        tmp_path, "sorting", "gui", name="b.mcap", stop=stop,
-        hand_kwargs={"on_read": lambda n: n == 300 and stop.set("experimenter pressed s")})
+        tmp_path,
+        "sorting",
+        "gui",
+        name="b.mcap",
+        stop=stop,
+        hand_kwargs={"on_read": lambda n: n == 300 and stop.set("experimenter pressed s")},
+    )
     assert result.end_reason == "experimenter" and result.ticks == 301
     assert result.detail == "experimenter pressed s" and stopped
 
 
 def test_a_withdrawal_stop_aborts_the_trial_stops_the_robot_and_says_so_in_the_file(
-        tmp_path: Path) -> None:
+    tmp_path: Path,
+) -> None:
     # A stop request from another command carries its end reason into the trial's end event.
     stop = StopRequest()
     result, path, stopped = _trial(
-        tmp_path, "sorting", "gui", stop=stop,
-        hand_kwargs={"on_read": lambda n: n == 300 and stop.set("participant withdrawn: x",
-                                                                 "withdrawn")})
+        tmp_path,
+        "sorting",
+        "gui",
+        stop=stop,
+        hand_kwargs={
+            "on_read": lambda n: n == 300 and stop.set("participant withdrawn: x", "withdrawn")
+        },
+    )
     assert result.end_reason == "withdrawn" and result.aborted and stopped
     events = [orjson.loads(d) for t, _, d in _messages(path) if t == TRIAL_EVENTS]
     assert events[-1]["event"] == "abort"
@@ -280,9 +347,16 @@ def test_stop_from_another_thread_under_the_wall_clock(tmp_path: Path) -> None:
     try:
         # This test is about the stop request: tolerate any stall of a loaded CI machine.
         lenient = DeadlineRule(max_late=10**6, hard_limit_ns=10**10)
-        result, path, stopped = _trial(tmp_path, "sorting", "ar", clock=WallClock(), stop=stop,
-                                       end_at_goal=False, deadline_rule=lenient,
-                                       hand_kwargs={"on_read": start_timer})
+        result, path, stopped = _trial(
+            tmp_path,
+            "sorting",
+            "ar",
+            clock=WallClock(),
+            stop=stop,
+            end_at_goal=False,
+            deadline_rule=lenient,
+            hand_kwargs={"on_read": start_timer},
+        )
     finally:
         timer.cancel()
     assert result.end_reason == "experimenter" and stopped
@@ -294,15 +368,19 @@ def test_stop_from_another_thread_under_the_wall_clock(tmp_path: Path) -> None:
 
 
 def test_lost_joystick_stops_the_robot_and_records_a_fault(tmp_path: Path) -> None:
-    result, path, stopped = _trial(tmp_path, "sorting", "ar", hand_kwargs={"unplug_at": 250},
-                                   joystick_timeout_s=2.0)
+    result, path, stopped = _trial(
+        tmp_path, "sorting", "ar", hand_kwargs={"unplug_at": 250}, joystick_timeout_s=2.0
+    )
     assert result.end_reason == "joystick_lost" and result.aborted and stopped
     assert result.ticks == 250 + 2000
     messages = _messages(path)
     faults = [orjson.loads(d) for t, _, d in messages if t == DEVICE_STATUS]
     assert any(f["device"] == "joystick" and f["status"] == "disconnected" for f in faults)
-    assert [orjson.loads(d)["event"] for t, _, d in messages if t == TRIAL_EVENTS] == \
-        ["start", "pause", "abort"]
+    assert [orjson.loads(d)["event"] for t, _, d in messages if t == TRIAL_EVENTS] == [
+        "start",
+        "pause",
+        "abort",
+    ]
     states = [orjson.loads(d) for t, _, d in messages if t == "/robot/state"]
     # Not one command reached the robot after the disconnect.
     assert all(s["position_m"] == states[250]["position_m"] for s in states[250:])
@@ -311,16 +389,27 @@ def test_lost_joystick_stops_the_robot_and_records_a_fault(tmp_path: Path) -> No
 
 @pytest.mark.slow
 def test_a_reconnected_joystick_resumes_the_trial(tmp_path: Path) -> None:
-    result, path, _ = _trial(tmp_path, "sorting", "ar",
-                             hand_kwargs={"unplug_at": 250, "unplug_for": 300})
+    result, path, _ = _trial(
+        tmp_path, "sorting", "ar", hand_kwargs={"unplug_at": 250, "unplug_for": 300}
+    )
     assert result.end_reason == "goal_reached" and not result.aborted
     messages = _messages(path)
     events = [orjson.loads(d) for t, _, d in messages if t == TRIAL_EVENTS]
-    assert [(e["event"], e.get("tick")) for e in events[:3]] == \
-        [("start", 0), ("pause", 250), ("resume", 550)]
+    assert [(e["event"], e.get("tick")) for e in events[:3]] == [
+        ("start", 0),
+        ("pause", 250),
+        ("resume", 550),
+    ]
     joystick = [orjson.loads(d) for t, _, d in messages if t == JOYSTICK]
-    assert [j.get("connected", True) for j in joystick[249:552:50]] == \
-        [True, False, False, False, False, False, False]
+    assert [j.get("connected", True) for j in joystick[249:552:50]] == [
+        True,
+        False,
+        False,
+        False,
+        False,
+        False,
+        False,
+    ]
     assert len(joystick) == result.ticks  # every tick recorded through the pause
 
 
@@ -328,27 +417,48 @@ def test_a_reconnected_joystick_resumes_the_trial(tmp_path: Path) -> None:
 def test_an_exception_stops_the_robot_and_reaches_the_caller(tmp_path: Path) -> None:
     clock = VirtualClock()
     task = PROTOCOL.task("sorting")
-    meta = dict(study="s", participant="P01", session=1, condition="haptic", task="sorting",
-                trial=1, protocol_sha256="0" * 64, seed=1)
+    meta = dict(
+        study="s",
+        participant="P01",
+        session=1,
+        condition="haptic",
+        task="sorting",
+        trial=1,
+        protocol_sha256="0" * 64,
+        seed=1,
+    )
     with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock) as band:
         hand = SteeringHand(robot, task, raise_at=400)
-        with pytest.raises(RuntimeError, match="joystick driver crashed"), \
-                TrialRecorder(tmp_path / "x.mcap", metadata=meta) as recorder:
-            run_trial(TrialSpec(PROTOCOL, "sorting", "haptic"),
-                      TrialDevices(robot, joystick=hand, wristband=band), recorder, clock)
+        with (
+            pytest.raises(RuntimeError, match="joystick driver crashed"),
+            TrialRecorder(tmp_path / "x.mcap", metadata=meta) as recorder,
+        ):
+            run_trial(
+                TrialSpec(PROTOCOL, "sorting", "haptic"),
+                TrialDevices(robot, joystick=hand, wristband=band),
+                recorder,
+                clock,
+            )
         assert robot.state().stopped
         # The retry on the same robot: its file starts without the crashed trial's stops.
         with TrialRecorder(tmp_path / "retry.mcap", metadata=meta) as recorder:
-            run_trial(TrialSpec(PROTOCOL, "sorting", "haptic"),
-                      TrialDevices(robot, joystick=SteeringHand(robot, task), wristband=band),
-                      recorder, clock)
+            run_trial(
+                TrialSpec(PROTOCOL, "sorting", "haptic"),
+                TrialDevices(robot, joystick=SteeringHand(robot, task), wristband=band),
+                recorder,
+                clock,
+            )
     events = [orjson.loads(d) for t, _, d in _messages(tmp_path / "x.mcap") if t == TRIAL_EVENTS]
     assert events[-1]["event"] == "abort" and "RuntimeError" in events[-1]["detail"]
     assert events[-1]["data"]["robot"]["stopped"] is True  # the file shows the stop
     counts = Counter(t for t, _, _ in _messages(tmp_path / "x.mcap"))
     assert counts[CONTROL_TICK] == 400  # everything before the failure is kept
-    retry = [f["code"] for t, _, d in _messages(tmp_path / "retry.mcap") if t == DEVICE_STATUS
-             for f in orjson.loads(d).get("faults", [])]
+    retry = [
+        f["code"]
+        for t, _, d in _messages(tmp_path / "retry.mcap")
+        if t == DEVICE_STATUS
+        for f in orjson.loads(d).get("faults", [])
+    ]
     assert "stop" not in retry, retry
 
 
@@ -373,8 +483,13 @@ class StallingClock:
 
 def test_persistent_deadline_misses_stop_the_robot(tmp_path: Path) -> None:
     clock = StallingClock(stall_every=40, stall_ns=4 * MS)
-    result, path, stopped = _trial(tmp_path, "sorting", "ar", clock=clock,
-                                   deadline_rule=DeadlineRule(margin_ns=2 * MS, max_late=5))
+    result, path, stopped = _trial(
+        tmp_path,
+        "sorting",
+        "ar",
+        clock=clock,
+        deadline_rule=DeadlineRule(margin_ns=2 * MS, max_late=5),
+    )
     assert result.end_reason == "deadline_missed" and result.aborted and stopped
     assert "within 1000 ms" in result.detail
     assert result.lateness["skipped"] > 0
@@ -395,16 +510,21 @@ def test_haptic_condition_without_wristband_is_refused(tmp_path: Path) -> None:
     with make_robot("sim", clock=clock) as robot:
         hand = SteeringHand(robot, PROTOCOL.task("sorting"))
         with pytest.raises(TrialError, match="no wristband"):
-            run_trial(TrialSpec(PROTOCOL, "sorting", "haptic"),
-                      TrialDevices(robot, joystick=hand), None, clock)  # type: ignore[arg-type]
+            run_trial(
+                TrialSpec(PROTOCOL, "sorting", "haptic"),
+                TrialDevices(robot, joystick=hand),
+                None,
+                clock,
+            )  # type: ignore[arg-type]
         with pytest.raises(TrialError, match="needs a participant"):
             run_trial(TrialSpec(PROTOCOL, "sorting", "ar"), TrialDevices(robot), None, clock)
 
 
 def test_core_topics_are_present_in_every_condition(tmp_path: Path) -> None:
     for condition in PROTOCOL.conditions:
-        _, path, _ = _trial(tmp_path, "sorting", condition.id, name=f"{condition.id}.mcap",
-                                 time_limit_s=0.3)
+        _, path, _ = _trial(
+            tmp_path, "sorting", condition.id, name=f"{condition.id}.mcap", time_limit_s=0.3
+        )
         topics = {t for t, _, _ in _messages(path)}
         assert CORE_TOPICS - {PROMPT} <= topics, condition.id
         assert (GUI_STATE in topics) == condition.has("gui")
@@ -447,27 +567,48 @@ def test_an_external_screen_process_is_started_polled_and_recorded(tmp_path: Pat
     from labkit.study.distractor_drivers import distractor_config
 
     clock = WallClock()
-    spec = ScreenSpec(seed=1, gui_channel=True, video_driver="dummy",
-                      config=distractor_config(PROTOCOL.distractor))
-    meta = dict(study="s", participant="P01", session=1, condition="gui", task="sorting",
-                trial=1, protocol_sha256="0" * 64, seed=1)
+    spec = ScreenSpec(
+        seed=1,
+        gui_channel=True,
+        video_driver="dummy",
+        config=distractor_config(PROTOCOL.distractor),
+    )
+    meta = dict(
+        study="s",
+        participant="P01",
+        session=1,
+        condition="gui",
+        task="sorting",
+        trial=1,
+        protocol_sha256="0" * 64,
+        seed=1,
+    )
     lenient = DeadlineRule(max_late=10**6, hard_limit_ns=10**10)
     stop = StopRequest()
-    with ScreenProcess(spec, clock) as process, make_robot("sim", clock=clock) as robot, \
-            TrialRecorder(tmp_path / "s.mcap", metadata=meta) as recorder:
+    with (
+        ScreenProcess(spec, clock) as process,
+        make_robot("sim", clock=clock) as robot,
+        TrialRecorder(tmp_path / "s.mcap", metadata=meta) as recorder,
+    ):
         hand = SteeringHand(robot, PROTOCOL.task("sorting"))
         screen = _StopAfterFrames(process, stop, 5)
         # The time limit is only a generous deadline: the trial ends once 5 frames came back.
         result = run_trial(
             TrialSpec(PROTOCOL, "sorting", "gui", seed=1, time_limit_s=120, end_at_goal=False),
             TrialDevices(robot, joystick=hand, screen=screen, gui_screen=screen.show_gui),
-            recorder, clock, deadline_rule=lenient, close_recorder=True, stop=stop)
+            recorder,
+            clock,
+            deadline_rule=lenient,
+            close_recorder=True,
+            stop=stop,
+        )
     counts = Counter(t for t, _, _ in _messages(tmp_path / "s.mcap"))
     assert result.end_reason == "experimenter", result.end_reason
     # Every frame the loop polled is recorded, and every GUI view it drew (how many a
     # second the screen draws is `labkit bench screen`'s).
     assert counts[DISTRACTOR_FRAME] >= screen.frames >= 5, counts
     assert counts[GUI_STATE] == screen.views >= 5, counts
-    scores = [orjson.loads(d) for t, _, d in _messages(tmp_path / "s.mcap")
-              if t == "/distractor/score"]
+    scores = [
+        orjson.loads(d) for t, _, d in _messages(tmp_path / "s.mcap") if t == "/distractor/score"
+    ]
     assert scores and scores[-1]["final"] is True

@@ -48,20 +48,39 @@ class Watched:
         return action
 
 
-def _run(tmp_path: Path, task_id: str, condition_id: str, seed: int = 3,
-         time_limit_s: float | None = None):
+def _run(
+    tmp_path: Path,
+    task_id: str,
+    condition_id: str,
+    seed: int = 3,
+    time_limit_s: float | None = None,
+):
     clock = VirtualClock()
     sim = Watched(SimulatedParticipant.from_protocol(PROTOCOL, 0, seed=seed))
-    meta = dict(study="s", participant="P01", session=1, condition=condition_id,
-                task=task_id, trial=1, protocol_sha256="0" * 64, seed=seed)
+    meta = dict(
+        study="s",
+        participant="P01",
+        session=1,
+        condition=condition_id,
+        task=task_id,
+        trial=1,
+        protocol_sha256="0" * 64,
+        seed=seed,
+    )
     path = tmp_path / f"{task_id}-{condition_id}.mcap"
-    with make_robot("sim", clock=clock) as robot, SimulatedWristband(clock, seed=seed) as band, \
-            SimulatedHeadset() as headset, TrialRecorder(path, metadata=meta) as recorder:
-        result = run_trial(TrialSpec(PROTOCOL, task_id, condition_id, seed=seed,
-                                     time_limit_s=time_limit_s),
-                           TrialDevices(robot, participant=sim, wristband=band,
-                                        ar_sink=headset),
-                           recorder, clock, close_recorder=True)
+    with (
+        make_robot("sim", clock=clock) as robot,
+        SimulatedWristband(clock, seed=seed) as band,
+        SimulatedHeadset() as headset,
+        TrialRecorder(path, metadata=meta) as recorder,
+    ):
+        result = run_trial(
+            TrialSpec(PROTOCOL, task_id, condition_id, seed=seed, time_limit_s=time_limit_s),
+            TrialDevices(robot, participant=sim, wristband=band, ar_sink=headset),
+            recorder,
+            clock,
+            close_recorder=True,
+        )
     return result, sim, path
 
 
@@ -73,7 +92,7 @@ def test_the_participant_perceives_only_its_conditions_channels(tmp_path, condit
     assert result.ticks > 0 and sim.views
     # Decisions happen at a human rate, not every tick.
     assert len(sim.views) < result.ticks / 20
-    late = sim.views[len(sim.views) // 2:]
+    late = sim.views[len(sim.views) // 2 :]
     assert any(v.ar_belief is not None for v in late) == condition.has("ar")
     assert all(v.ar_belief is None for v in sim.views) != condition.has("ar")
     assert any(v.gui is not None for v in late) == condition.has("gui")
@@ -86,8 +105,9 @@ def test_the_participant_perceives_only_its_conditions_channels(tmp_path, condit
 def test_the_participant_feels_and_answers_prompts(tmp_path) -> None:
     result, sim, path = _run(tmp_path, "placing", "haptic", time_limit_s=25)
     with open(path, "rb") as f:
-        prompts = [orjson.loads(m.data) for _, c, m in make_reader(f).iter_messages()
-                   if c.topic == PROMPT]
+        prompts = [
+            orjson.loads(m.data) for _, c, m in make_reader(f).iter_messages() if c.topic == PROMPT
+        ]
     acked = [p for p in prompts if p["event"] == "acknowledged"]
     assert acked, "the placing task has critical states near the shelves"
     assert any(v.haptic is not None for v in sim.views)
@@ -101,8 +121,10 @@ def test_a_seeded_simulated_trial_reproduces_its_file_exactly(tmp_path) -> None:
         folder.mkdir()
         _, _, path = _run(folder, "avoiding", "ar_haptic", seed=5, time_limit_s=6)
         with open(path, "rb") as f:
-            return [(c.topic, m.log_time, m.data) for _, c, m in
-                    make_reader(f).iter_messages(log_time_order=False)]
+            return [
+                (c.topic, m.log_time, m.data)
+                for _, c, m in make_reader(f).iter_messages(log_time_order=False)
+            ]
 
     first, second = stream(tmp_path / "a"), stream(tmp_path / "b")
     assert len(first) > 6 * 6000

@@ -58,9 +58,23 @@ RUNNING = r"Trial (\d+) of \d+ running"
 
 def _mark(study: Path, verb: str, reason: str, env: dict[str, str]) -> subprocess.Popen:
     """``labkit participant withdraw|exclude`` as a separate process (another terminal)."""
-    return subprocess.Popen([sys.executable, "-m", "labkit", "participant", verb, str(study),
-                             "P01", "--reason", reason], env=env, text=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    return subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "labkit",
+            "participant",
+            verb,
+            str(study),
+            "P01",
+            "--reason",
+            reason,
+        ],
+        env=env,
+        text=True,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
 
 
 def _requested_utc_ns(study: Path) -> int:
@@ -79,12 +93,13 @@ def _wait_for_eof(child) -> float:
 
 def _messages(path: Path) -> list[tuple[str, int, dict]]:
     with path.open("rb") as f:
-        return [(c.topic, m.log_time, orjson.loads(m.data))
-                for _, c, m in make_reader(f).iter_messages()]
+        return [
+            (c.topic, m.log_time, orjson.loads(m.data))
+            for _, c, m in make_reader(f).iter_messages()
+        ]
 
 
-@pytest.mark.parametrize(("verb", "status"), [("withdraw", "withdrawn"),
-                                              ("exclude", "excluded")])
+@pytest.mark.parametrize(("verb", "status"), [("withdraw", "withdrawn"), ("exclude", "excluded")])
 def test_a_withdrawal_stops_the_running_trial_and_the_session(
     enrolled_study, person_session, x_display, lenient_protocol: Path, verb: str, status: str
 ) -> None:
@@ -120,15 +135,15 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
         answers = [a for s in ledger.sessions("P01") for a in ledger.answers(s.id)]
     assert participant.status.value == status
     stopped_trials = [t for t in trials if t.end_reason == status]
-    assert len(stopped_trials) == 1, [(t.id, t.state, t.end_reason, t.abort_reason)
-                                      for t in trials]
+    assert len(stopped_trials) == 1, [(t.id, t.state, t.end_reason, t.abort_reason) for t in trials]
     [stopped] = stopped_trials
     assert stopped.state is TrialState.ABORTED and stopped.sha256
     assert stopped.abort_reason == f"session stopped: participant {status}: asked to stop"
     # Nothing more: the other trials were never started, no questionnaire, no other file.
     others = [t for t in trials if t.id != stopped.id]
-    assert all(t.state is TrialState.PLANNED or t.end_reason == "deadline_missed"
-               for t in others), [(t.id, t.state, t.end_reason) for t in others]
+    assert all(
+        t.state is TrialState.PLANNED or t.end_reason == "deadline_missed" for t in others
+    ), [(t.id, t.state, t.end_reason) for t in others]
     assert not any(t.state is TrialState.RUNNING for t in trials)
     assert answers == []
     recorded = {p.name for p in (study / "recordings").glob("*.mcap")}
@@ -157,8 +172,10 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
     assert end_ns >= requested
     trial_latency = (end_ns - requested) / 1e9
     exit_latency = ended_utc - requested / 1e9
-    print(f"{verb}: the trial ended {trial_latency:.3f} s and the session process "
-          f"{exit_latency:.3f} s after the stop request")
+    print(
+        f"{verb}: the trial ended {trial_latency:.3f} s and the session process "
+        f"{exit_latency:.3f} s after the stop request"
+    )
 
 
 def test_a_withdrawal_while_answering_the_questionnaire_stores_nothing_half_done(
@@ -174,8 +191,10 @@ def test_a_withdrawal_while_answering_the_questionnaire_stores_nothing_half_done
             if index == 0:
                 child.sendline("start")
             elif index == 1:
-                if child.expect([r"Trial \d+ of \d+ (done|aborted)", pexpect.TIMEOUT],
-                                timeout=0.8) == 1:
+                if (
+                    child.expect([r"Trial \d+ of \d+ (done|aborted)", pexpect.TIMEOUT], timeout=0.8)
+                    == 1
+                ):
                     child.sendline("")
                     child.expect(r"Trial \d+ of \d+ (done|aborted)")
             elif index == 2:
@@ -194,8 +213,10 @@ def test_a_withdrawal_while_answering_the_questionnaire_stores_nothing_half_done
         child.close(force=True)
     session_text = child.before or ""
     requested = _requested_utc_ns(study)
-    print(f"withdraw at a questionnaire item: the session process ended "
-          f"{ended_utc - requested / 1e9:.3f} s after the stop request")
+    print(
+        f"withdraw at a questionnaire item: the session process ended "
+        f"{ended_utc - requested / 1e9:.3f} s after the stop request"
+    )
 
     assert marker.returncode == 0 and "was stopped" in out
     assert child.exitstatus == 2

@@ -391,7 +391,13 @@ class DistractorGame:
         self._frame = index + 1
         if self._paused:
             return DistractorFrame(
-                index, self._elapsed_ns, (tx, ty), self._radius_px, (cx, cy), False, False,
+                index,
+                self._elapsed_ns,
+                (tx, ty),
+                self._radius_px,
+                (cx, cy),
+                False,
+                False,
                 self._size_px,
             )
         width, height = self._size_px
@@ -458,8 +464,9 @@ class _Bend:
         """
         t = np.linspace(0.0, 1200.0, 24_000)
         half_ms = 5e-4
-        before = [(_path_array(path, t - half_ms), _path_array(path, t + half_ms))
-                  for path in paths]
+        before = [
+            (_path_array(path, t - half_ms), _path_array(path, t + half_ms)) for path in paths
+        ]
         (x0, x1), (y0, y1) = before
         bent0 = self._bent_x(x0, np.clip((y0 - self.y_start) / self.y_span, 0.0, 1.0))
         bent1 = self._bent_x(x1, np.clip((y1 - self.y_start) / self.y_span, 0.0, 1.0))

@@ -86,6 +86,8 @@ def _ceil(value: float) -> int:
 #: Where the GUI condition's belief panel may be drawn (top right), and where the distractor
 #: target never goes in any condition.
 GUI_PANEL = Rect(
-    left=0.66, top=0.03, width=0.32,
+    left=0.66,
+    top=0.03,
+    width=0.32,
     height=PANEL_HEADER_HEIGHT + PANEL_ROW_HEIGHT * (PANEL_ROWS + _PANEL_FOOT_ROWS),
 )

@@ -499,7 +499,9 @@ class _ScreenChild:
         game = DistractorGame.from_seed(self.spec.seed, "idle", config=self.spec.config)
         game.stop()
         screen = DistractorScreen(
-            game, gui_channel=self.spec.gui_channel, window_px=self.spec.window_px,
+            game,
+            gui_channel=self.spec.gui_channel,
+            window_px=self.spec.window_px,
             fullscreen=self.spec.fullscreen,
         )
         keyboard = KeyboardJoystick() if self.spec.keyboard else None

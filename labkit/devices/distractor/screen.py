@@ -234,7 +234,9 @@ class DistractorScreen:
         tx, ty = frame.target_xy
         colour = TARGET_ON_COLOUR if frame.on_target else TARGET_COLOUR
         pygame.draw.circle(
-            surface, colour, (round(tx * width), round(ty * height)),
+            surface,
+            colour,
+            (round(tx * width), round(ty * height)),
             max(1, round(frame.radius_px * scale)),
         )
         cx, cy = round(frame.cursor_xy[0] * width), round(frame.cursor_xy[1] * height)
@@ -242,8 +244,10 @@ class DistractorScreen:
         pygame.draw.line(surface, CURSOR_COLOUR, (cx - arm, cy), (cx + arm, cy), 2)
         pygame.draw.line(surface, CURSOR_COLOUR, (cx, cy - arm), (cx, cy + arm), 2)
         score = self.game.score()
-        text = (f"Points {score.points:.0f}    on target {score.on_target_s:.1f} s "
-                f"({100 * score.score:.0f}%)")
+        text = (
+            f"Points {score.points:.0f}    on target {score.on_target_s:.1f} s "
+            f"({100 * score.score:.0f}%)"
+        )
         if not frame.running:
             text += "   (paused)"
         surface.blit(self._text(text, self._font, TEXT_COLOUR), (width // 60, height // 60))
@@ -276,8 +280,12 @@ class DistractorScreen:
         row_h = GUI_PANEL.row_height(rows) * height
         top = (GUI_PANEL.top + PANEL_HEADER_HEIGHT) * height + row_h * goal + 0.2 * row_h
         left = panel_left + _LABEL_WIDTH * panel_w
-        return (round(left), round(top), round(panel_w * (1 - _LABEL_WIDTH) - 0.04 * panel_w),
-                max(1, round(0.6 * row_h)))
+        return (
+            round(left),
+            round(top),
+            round(panel_w * (1 - _LABEL_WIDTH) - 0.04 * panel_w),
+            max(1, round(0.6 * row_h)),
+        )
 
     def screenshot(self, path: str | os.PathLike[str]) -> Path:
         """Save what the window shows now as a PNG."""

@@ -97,8 +97,7 @@ class KinematicRobot(RobotBase):
         """The integrated state, for a fast path that runs this robot's ticks itself."""
         p = self._p
         vx, vy, vz, wx, wy, wz = self._velocity
-        return KinematicState((p[0], p[1], p[2]), self._q, self._time_ns,
-                              (vx, vy, vz, wx, wy, wz))
+        return KinematicState((p[0], p[1], p[2]), self._q, self._time_ns, (vx, vy, vz, wx, wy, wz))
 
     def restore_kinematics(self, state: KinematicState) -> None:
         """Take the state that commands run elsewhere left (the robot is moving, not stopped).

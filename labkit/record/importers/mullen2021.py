@@ -110,9 +110,9 @@ TASKS = {
 
 #: Per source task: the labkit prompt id of each trailing trigger flag, in row order.
 PROMPT_FLAGS = {
-    "task1": ("up_down", "circular", "left_right"),   # z_triggered, rot_triggered, x_triggered
-    "task2": ("left_right",),                         # y_triggered
-    "task3": ("up_down", "left_right"),               # z_triggered, y_triggered
+    "task1": ("up_down", "circular", "left_right"),  # z_triggered, rot_triggered, x_triggered
+    "task2": ("left_right",),  # y_triggered
+    "task3": ("up_down", "left_right"),  # z_triggered, y_triggered
 }
 
 ROW_PERIOD_S = 0.1
@@ -178,8 +178,10 @@ def load_pickle(path: str | os.PathLike[str]) -> Any:
     try:
         size = path.stat().st_size
         if size > MAX_PICKLE_BYTES:
-            raise RecordError(f"{path} is {size} bytes; the original study's pickles are at most "
-                              f"a few MB (limit {MAX_PICKLE_BYTES}): not one of its logs")
+            raise RecordError(
+                f"{path} is {size} bytes; the original study's pickles are at most "
+                f"a few MB (limit {MAX_PICKLE_BYTES}): not one of its logs"
+            )
         data = path.read_bytes()
     except OSError as error:
         raise RecordError(f"cannot read {path}: {error.strerror or error}") from None
@@ -213,12 +215,15 @@ def _bounded(value: Any, path: Path) -> None:
     while stack:
         item, depth = stack.pop()
         if depth > MAX_PICKLE_DEPTH:
-            raise RecordError(f"{path}: values nested deeper than {MAX_PICKLE_DEPTH} levels; the "
-                              f"original study's rows are lists of arrays (users/README.md)")
+            raise RecordError(
+                f"{path}: values nested deeper than {MAX_PICKLE_DEPTH} levels; the "
+                f"original study's rows are lists of arrays (users/README.md)"
+            )
         if isinstance(item, np.ndarray):
             if item.dtype.kind == "O":
-                raise RecordError(f"{path}: an array of Python objects; the original study's "
-                                  f"arrays hold numbers")
+                raise RecordError(
+                    f"{path}: an array of Python objects; the original study's arrays hold numbers"
+                )
             budget -= item.size
         elif isinstance(item, list | tuple | dict):
             children = item.values() if isinstance(item, dict) else item
@@ -228,9 +233,11 @@ def _bounded(value: Any, path: Path) -> None:
         else:
             budget -= 1
         if budget < 0:
-            raise RecordError(f"{path} holds more than {MAX_PICKLE_ITEMS} values (shared values "
-                              f"counted each time they are used): not one of the original "
-                              f"study's logs")
+            raise RecordError(
+                f"{path} holds more than {MAX_PICKLE_ITEMS} values (shared values "
+                f"counted each time they are used): not one of the original "
+                f"study's logs"
+            )
 
 
 @dataclass
@@ -267,23 +274,30 @@ def _users_folder(src: Path) -> Path:
     for candidate in (src, src / "users"):
         if candidate.is_dir() and any(candidate.glob("user*")):
             return candidate
-    raise RecordError(f"{src} holds no user* folders; pass the dataset's users/ folder "
-                      f"(../shared/datasets/mullen2021/users)")
+    raise RecordError(
+        f"{src} holds no user* folders; pass the dataset's users/ folder "
+        f"(../shared/datasets/mullen2021/users)"
+    )
 
 
 def _trial_files(user: Path, method: str) -> list[tuple[str, Path, Path]]:
     files = []
     for (folder, prior), task in TASKS.items():
         suffix = f"method_{method}" + (f"_prior_{prior}" if prior else "")
-        files.append((task, user / folder / f"data_{suffix}.pkl",
-                      user / folder / f"game_{suffix}.pkl"))
+        files.append(
+            (task, user / folder / f"data_{suffix}.pkl", user / folder / f"game_{suffix}.pkl")
+        )
     return files
 
 
 def _missing(user: Path) -> list[str]:
-    return [str(p.relative_to(user)) for method in CONDITIONS
-            for _, data, game in _trial_files(user, method) for p in (data, game)
-            if not p.is_file()]
+    return [
+        str(p.relative_to(user))
+        for method in CONDITIONS
+        for _, data, game in _trial_files(user, method)
+        for p in (data, game)
+        if not p.is_file()
+    ]
 
 
 def _participants(users: Path) -> tuple[list[Path], dict[str, str]]:
@@ -293,8 +307,11 @@ def _participants(users: Path) -> tuple[list[Path], dict[str, str]]:
         missing = _missing(folder)
         if match is None or missing:
             total = len(CONDITIONS) * len(TASKS) * 2
-            reasons = [f"incomplete: {total - len(missing)} of {total} trial files present"
-                       ] if missing else []
+            reasons = (
+                [f"incomplete: {total - len(missing)} of {total} trial files present"]
+                if missing
+                else []
+            )
             if match is None:
                 reasons.append("not a numbered participant folder (user<N>)")
             skipped[folder.name] = "; ".join(reasons)
@@ -316,9 +333,12 @@ def _rows_to_ticks(rows: list, task: Any, flags: tuple[str, ...]) -> dict[str, A
         targets = targets.reshape(goals.shape)
     else:
         state, targets = pose, goals
-    triggered = np.array([[bool(x) for x in r[9:9 + len(flags)]] for r in rows])
+    triggered = np.array([[bool(x) for x in r[9 : 9 + len(flags)]] for r in rows])
     return {
-        "t": t, "state": state, "position": pose[:, :3], "targets": targets,
+        "t": t,
+        "state": state,
+        "position": pose[:, :3],
+        "targets": targets,
         "a_h": np.array([np.asarray(r[4], dtype=float) for r in rows]),
         "a_r": np.array([np.asarray(r[6], dtype=float) for r in rows]),
         "belief": np.array([np.asarray(r[7], dtype=float) for r in rows]),
@@ -330,25 +350,29 @@ def _rows_to_ticks(rows: list, task: Any, flags: tuple[str, ...]) -> dict[str, A
 def _check_rows(rows: Any, path: Path, task: Any, n_flags: int) -> None:
     """Every field the importer uses: its type, shape and range (users/README.md's format)."""
     if not isinstance(rows, list) or not rows:
-        raise RecordError(f"{path}: expected a non-empty list of rows; found "
-                          f"{type(rows).__name__}")
+        raise RecordError(f"{path}: expected a non-empty list of rows; found {type(rows).__name__}")
     width = 9 + n_flags
     n_goals = len(task.goals)
     dim = 6 if set(task.state) & {"rx", "ry", "rz"} else 3
     previous = -math.inf
     for i, row in enumerate(rows):
         if not isinstance(row, list | tuple) or len(row) != width:
-            raise RecordError(f"{path}: row {i} has {len(row) if hasattr(row, '__len__') else '?'}"
-                              f" fields; the format (users/README.md) has {width}")
+            raise RecordError(
+                f"{path}: row {i} has {len(row) if hasattr(row, '__len__') else '?'}"
+                f" fields; the format (users/README.md) has {width}"
+            )
 
-        def real(k: int, shape: tuple[int, ...], what: str, row: Any = row,
-                 i: int = i) -> np.ndarray:
+        def real(
+            k: int, shape: tuple[int, ...], what: str, row: Any = row, i: int = i
+        ) -> np.ndarray:
             return _real_field(row[k], shape, f"{path}: row {i}'s {what} (field {k})")
 
         t = float(real(0, (), "time"))
         if t < previous:
-            raise RecordError(f"{path}: row {i}'s time {t} s is before row {i - 1}'s "
-                              f"{previous} s; the rows must be in time order")
+            raise RecordError(
+                f"{path}: row {i}'s time {t} s is before row {i - 1}'s "
+                f"{previous} s; the rows must be in time order"
+            )
         previous = t
         real(2, (dim,), "pose")
         real(3, (n_goals, dim), "goals")
@@ -358,13 +382,16 @@ def _check_rows(rows: Any, path: Path, task: Any, n_flags: int) -> None:
         # Not checked to sum to 1: the authors' Forgetting manipulation logs beliefs that do
         # not (user8, task3 prior C, sums up to 1.75).
         if np.any(belief < 0) or np.any(belief > 1):
-            raise RecordError(f"{path}: row {i}'s belief {belief.tolist()} has entries outside "
-                              f"[0, 1]; a belief is a probability per goal")
+            raise RecordError(
+                f"{path}: row {i}'s belief {belief.tolist()} has entries outside "
+                f"[0, 1]; a belief is a probability per goal"
+            )
         real(8, (), "cost")
         for k in range(9, width):
             if not isinstance(row[k], bool | np.bool_) and row[k] not in (0, 1):
-                raise RecordError(f"{path}: row {i}'s field {k} is {row[k]!r}; a trigger flag "
-                                  f"is true or false")
+                raise RecordError(
+                    f"{path}: row {i}'s field {k} is {row[k]!r}; a trigger flag is true or false"
+                )
 
 
 def _real_field(value: Any, shape: tuple[int, ...], where: str) -> np.ndarray:
@@ -385,8 +412,16 @@ def _real_field(value: Any, shape: tuple[int, ...], where: str) -> np.ndarray:
     return array.astype(float)
 
 
-def _write_trial(recorder: Any, ticks: dict[str, Any], task: Any, condition: Any,
-                 protocol: Any, source: Path, source_sha256: str, flags: tuple[str, ...]) -> None:
+def _write_trial(
+    recorder: Any,
+    ticks: dict[str, Any],
+    task: Any,
+    condition: Any,
+    protocol: Any,
+    source: Path,
+    source_sha256: str,
+    flags: tuple[str, ...],
+) -> None:
     t0 = ticks["t"][0]
     log_ns = VIRTUAL_EPOCH_NS + np.round((ticks["t"] - t0) * _NS).astype(np.int64)
     period_ns = round(ROW_PERIOD_S * _NS)
@@ -396,13 +431,32 @@ def _write_trial(recorder: Any, ticks: dict[str, Any], task: Any, condition: Any
     goal_ids = list(task.goal_ids)
     candidates = list(task.prompt_ids)
     shown_gui = condition.has("gui")
-    recorder.write(CLOCK_ANCHOR, int(log_ns[0]), {
-        "clock": "virtual", "anchor_utc_ns": VIRTUAL_EPOCH_NS, "utc_ns": None,
-        "monotonic_ns": None, "source": "session"})
-    recorder.write(TRIAL_EVENTS, int(log_ns[0]), {
-        "event": "start", "tick": 0, "detail": f"imported from {source.name}",
-        "data": {"source_file": source.as_posix(), "source_sha256": source_sha256,
-                 "true_goal": task.true_goal, "rows": len(log_ns)}})
+    recorder.write(
+        CLOCK_ANCHOR,
+        int(log_ns[0]),
+        {
+            "clock": "virtual",
+            "anchor_utc_ns": VIRTUAL_EPOCH_NS,
+            "utc_ns": None,
+            "monotonic_ns": None,
+            "source": "session",
+        },
+    )
+    recorder.write(
+        TRIAL_EVENTS,
+        int(log_ns[0]),
+        {
+            "event": "start",
+            "tick": 0,
+            "detail": f"imported from {source.name}",
+            "data": {
+                "source_file": source.as_posix(),
+                "source_sha256": source_sha256,
+                "true_goal": task.true_goal,
+                "rows": len(log_ns),
+            },
+        },
+    )
     fired = np.zeros(ticks["triggered"].shape[1], dtype=bool)
     seq = 0
     for k, now in enumerate(log_ns.tolist()):
@@ -411,57 +465,136 @@ def _write_trial(recorder: Any, ticks: dict[str, Any], task: Any, condition: Any
         cost = float(ticks["cost"][k])
         critical = cost > sigma
         messages: list[tuple[str, dict[str, Any]]] = [
-            (CONTROL_TICK, {"tick": k, "scheduled_ns": int(log_ns[0]) + k * period_ns,
-                            "actual_ns": now, "lateness_ns": now - int(log_ns[0]) - k * period_ns}),
+            (
+                CONTROL_TICK,
+                {
+                    "tick": k,
+                    "scheduled_ns": int(log_ns[0]) + k * period_ns,
+                    "actual_ns": now,
+                    "lateness_ns": now - int(log_ns[0]) - k * period_ns,
+                },
+            ),
             (JOYSTICK, {"tick": k, "axes": [], "buttons": [], "a_h": a_h, "source": "gamepad"}),
-            (BELIEF, {"tick": k, "belief": belief, "goal_ids": goal_ids,
-                      "updated": bool(np.linalg.norm(a_h) > deadband),
-                      "targets": ticks["targets"][k]}),
-            (ASSISTANCE, {"tick": k, "a_h": a_h, "a_r": a_r, "a": (1 - alpha) * a_h + alpha * a_r,
-                          "alpha": alpha}),
-            (CRITICALITY, {"tick": k, "C": max(cost, 0.0), "sigma": sigma,
-                           "critical": bool(critical)}),
-            (ROBOT_STATE, {"tick": k, "state": ticks["state"][k],
-                           "position_m": ticks["position"][k], "backend": "franka"}),
+            (
+                BELIEF,
+                {
+                    "tick": k,
+                    "belief": belief,
+                    "goal_ids": goal_ids,
+                    "updated": bool(np.linalg.norm(a_h) > deadband),
+                    "targets": ticks["targets"][k],
+                },
+            ),
+            (
+                ASSISTANCE,
+                {
+                    "tick": k,
+                    "a_h": a_h,
+                    "a_r": a_r,
+                    "a": (1 - alpha) * a_h + alpha * a_r,
+                    "alpha": alpha,
+                },
+            ),
+            (
+                CRITICALITY,
+                {"tick": k, "C": max(cost, 0.0), "sigma": sigma, "critical": bool(critical)},
+            ),
+            (
+                ROBOT_STATE,
+                {
+                    "tick": k,
+                    "state": ticks["state"][k],
+                    "position_m": ticks["position"][k],
+                    "backend": "franka",
+                },
+            ),
         ]
         if shown_gui:
-            messages.append((GUI_STATE, {"tick": k, "shown": True, "belief": belief,
-                                         "goal_ids": goal_ids, "alert": bool(critical),
-                                         "alert_text": None}))
+            messages.append(
+                (
+                    GUI_STATE,
+                    {
+                        "tick": k,
+                        "shown": True,
+                        "belief": belief,
+                        "goal_ids": goal_ids,
+                        "alert": bool(critical),
+                        "alert_text": None,
+                    },
+                )
+            )
         for j in np.flatnonzero(ticks["triggered"][k] & ~fired):
             prompt_id = flags[j]
-            messages.append((PROMPT, {
-                "tick": k, "seq": seq, "event": "decided", "prompt_id": prompt_id,
-                "prompt_index": candidates.index(prompt_id) if prompt_id in candidates else 0,
-                "candidate_ids": candidates, "info_gain_bits": [],
-                "pattern": protocol.prompt_patterns.get(prompt_id), "delivered": True,
-                "ack": None, "ack_latency_ns": None}))
+            messages.append(
+                (
+                    PROMPT,
+                    {
+                        "tick": k,
+                        "seq": seq,
+                        "event": "decided",
+                        "prompt_id": prompt_id,
+                        "prompt_index": candidates.index(prompt_id)
+                        if prompt_id in candidates
+                        else 0,
+                        "candidate_ids": candidates,
+                        "info_gain_bits": [],
+                        "pattern": protocol.prompt_patterns.get(prompt_id),
+                        "delivered": True,
+                        "ack": None,
+                        "ack_latency_ns": None,
+                    },
+                )
+            )
             fired[j] = True
             seq += 1
         recorder.write_many(now, messages)
-    recorder.write(TRIAL_EVENTS, int(log_ns[-1]), {
-        "event": "end", "tick": len(log_ns) - 1, "detail": "end of the logged rows"})
+    recorder.write(
+        TRIAL_EVENTS,
+        int(log_ns[-1]),
+        {"event": "end", "tick": len(log_ns) - 1, "detail": "end of the logged rows"},
+    )
 
 
-def _metrics(ticks: dict[str, Any], task: Any, condition: str, code: str, protocol: Any,
-             distractor: float) -> dict[str, float | None]:
+def _metrics(
+    ticks: dict[str, Any], task: Any, condition: str, code: str, protocol: Any, distractor: float
+) -> dict[str, float | None]:
     n = len(ticks["t"])
-    table = pd.DataFrame({"trial": 0, "t_s": ticks["t"] - ticks["t"][0],
-                          "a_h_norm": np.linalg.norm(ticks["a_h"], axis=1),
-                          "critical": ticks["cost"] > protocol.autonomy.sigma})
+    table = pd.DataFrame(
+        {
+            "trial": 0,
+            "t_s": ticks["t"] - ticks["t"][0],
+            "a_h_norm": np.linalg.norm(ticks["a_h"], axis=1),
+            "critical": ticks["cost"] > protocol.autonomy.sigma,
+        }
+    )
     for g in range(ticks["belief"].shape[1]):
         table[f"belief_{g}"] = ticks["belief"][:, g]
-    prompts = pd.DataFrame({"trial": 0, "t_s": [table["t_s"].iloc[i] for i in
-                            _first_true_rows(ticks["triggered"])]})
-    trials = pd.DataFrame({"trial": [0], "participant": [code], "condition": [condition],
-                           "task": [task.id], "practice": [False],
-                           "true_goal_index": [task.true_goal_index],
-                           "end_s": [float(table["t_s"].iloc[n - 1])],
-                           "distractor_score": [distractor]})
-    long = trial_metrics(trials, table, input_deadband=protocol.autonomy.input_deadband,
-                         prompts=prompts, nominal_period_s=ROW_PERIOD_S)
-    return {m: (None if not np.isfinite(v) else float(v))
-            for m, v in zip(long["measure"], long["value"], strict=True)}
+    prompts = pd.DataFrame(
+        {"trial": 0, "t_s": [table["t_s"].iloc[i] for i in _first_true_rows(ticks["triggered"])]}
+    )
+    trials = pd.DataFrame(
+        {
+            "trial": [0],
+            "participant": [code],
+            "condition": [condition],
+            "task": [task.id],
+            "practice": [False],
+            "true_goal_index": [task.true_goal_index],
+            "end_s": [float(table["t_s"].iloc[n - 1])],
+            "distractor_score": [distractor],
+        }
+    )
+    long = trial_metrics(
+        trials,
+        table,
+        input_deadband=protocol.autonomy.input_deadband,
+        prompts=prompts,
+        nominal_period_s=ROW_PERIOD_S,
+    )
+    return {
+        m: (None if not np.isfinite(v) else float(v))
+        for m, v in zip(long["measure"], long["value"], strict=True)
+    }
 
 
 def _first_true_rows(triggered: np.ndarray) -> list[int]:
@@ -473,8 +606,16 @@ def _first_true_rows(triggered: np.ndarray) -> list[int]:
     return sorted(rows)
 
 
-def _import_trial(ledger: Any, spec: Any, users: Path, code: str, session_id: int, row: Any,
-                  data_path: Path, game_path: Path) -> Any:
+def _import_trial(
+    ledger: Any,
+    spec: Any,
+    users: Path,
+    code: str,
+    session_id: int,
+    row: Any,
+    data_path: Path,
+    game_path: Path,
+) -> Any:
     """One planned trial: load and check its two pickles, record its MCAP, complete it."""
     task = spec.task(row.task)
     flags = PROMPT_FLAGS[data_path.parent.name]
@@ -482,24 +623,37 @@ def _import_trial(ledger: Any, spec: Any, users: Path, code: str, session_id: in
     _check_rows(rows, data_path, task, len(flags))
     distractor = load_pickle(game_path)
     if isinstance(distractor, bool) or not isinstance(distractor, float | int | np.floating):
-        raise RecordError(f"{game_path}: expected a number (the distractor score); found "
-                          f"{type(distractor).__name__}")
+        raise RecordError(
+            f"{game_path}: expected a number (the distractor score); found "
+            f"{type(distractor).__name__}"
+        )
     if not math.isfinite(float(distractor)) or distractor < 0:
-        raise RecordError(f"{game_path}: the distractor score is {distractor}; expected a "
-                          f"finite number >= 0")
+        raise RecordError(
+            f"{game_path}: the distractor score is {distractor}; expected a finite number >= 0"
+        )
     ticks = _rows_to_ticks(rows, task, flags)
     mcap_path = inside(ledger.folder, "recordings", f"{code}_{row.condition}_{row.task}.mcap")
     ledger.trial_running(row.id, mcap_path, nominal_rate_hz=spec.control_rate_hz)
     relative = data_path.relative_to(users)
     method = {c: m for m, c in CONDITIONS.items()}[row.condition]
-    metadata = {"study": ledger.study().name, "participant": code, "session": session_id,
-                "condition": row.condition, "task": row.task, "trial": row.id,
-                "protocol_sha256": spec.sha256, "seed": 0, "source": "mullen2021",
-                "source_method": method, "source_file": relative.as_posix()}
+    metadata = {
+        "study": ledger.study().name,
+        "participant": code,
+        "session": session_id,
+        "condition": row.condition,
+        "task": row.task,
+        "trial": row.id,
+        "protocol_sha256": spec.sha256,
+        "seed": 0,
+        "source": "mullen2021",
+        "source_method": method,
+        "source_file": relative.as_posix(),
+    }
     sha = hashlib.sha256(data_path.read_bytes()).hexdigest()
     with TrialRecorder(mcap_path, metadata=metadata) as recorder:
-        _write_trial(recorder, ticks, task, spec.condition(row.condition), spec, relative, sha,
-                     flags)
+        _write_trial(
+            recorder, ticks, task, spec.condition(row.condition), spec, relative, sha, flags
+        )
     summary = recorder.close()
     metrics = _metrics(ticks, task, row.condition, code, spec, float(distractor))
     # The original logs do not say how a trial ended (goal, time limit or the experimenter).
@@ -546,8 +700,10 @@ def import_mullen2021(
         folders = [f for f in folders if f.name in participants]
     target = Path(study)
     if target.exists() and (not target.is_dir() or any(target.iterdir())):
-        raise RecordError(f"{target} is not a new or empty folder; an import creates a study "
-                          "of its own: name a folder that does not exist yet")
+        raise RecordError(
+            f"{target} is not a new or empty folder; an import creates a study "
+            "of its own: name a folder that does not exist yet"
+        )
     # The study is built in a hidden folder beside the target and renamed into place only
     # when every trial imported: a refused (or killed) import leaves no half-made study.
     target.parent.mkdir(parents=True, exist_ok=True)
@@ -563,9 +719,15 @@ def import_mullen2021(
     return report
 
 
-def _import_into(staging: Path, target: Path, users: Path, protocol_file: Path,
-                 folders: list[Path], skipped: dict[str, str],
-                 progress: Callable[[str], None] | None) -> ImportReport:
+def _import_into(
+    staging: Path,
+    target: Path,
+    users: Path,
+    protocol_file: Path,
+    folders: list[Path],
+    skipped: dict[str, str],
+    progress: Callable[[str], None] | None,
+) -> ImportReport:
     ledger = create_study(staging, protocol_file, name=target.resolve().name)
     report = ImportReport(study=target, skipped=skipped)
     try:
@@ -588,17 +750,28 @@ def _import_into(staging: Path, target: Path, users: Path, protocol_file: Path,
         for folder in folders:
             code = folder.name
             ledger.add_participant(code, consent=True, condition_order=order)
-            session = ledger.start_session(code, seed=0, clock_kind="virtual",
-                                           robot_backend="franka",
-                                           clock_anchor_utc_ns=VIRTUAL_EPOCH_NS)
-            plan = [PlannedTrial(b, cond, task) for b, cond in enumerate(order)
-                    for task in TASKS.values()]
+            session = ledger.start_session(
+                code,
+                seed=0,
+                clock_kind="virtual",
+                robot_backend="franka",
+                clock_anchor_utc_ns=VIRTUAL_EPOCH_NS,
+            )
+            plan = [
+                PlannedTrial(b, cond, task)
+                for b, cond in enumerate(order)
+                for task in TASKS.values()
+            ]
             planned = ledger.plan_trials(session.id, plan)
-            files = {(CONDITIONS[m], task): (data, game) for m in CONDITIONS
-                     for task, data, game in _trial_files(folder, m)}
+            files = {
+                (CONDITIONS[m], task): (data, game)
+                for m in CONDITIONS
+                for task, data, game in _trial_files(folder, m)
+            }
             for row in planned:
-                summary = _import_trial(ledger, spec, users, code, session.id, row,
-                                        *files[(row.condition, row.task)])
+                summary = _import_trial(
+                    ledger, spec, users, code, session.id, row, *files[(row.condition, row.task)]
+                )
                 report.trials += 1
                 report.messages += summary.message_count
             ledger.end_session(session.id)

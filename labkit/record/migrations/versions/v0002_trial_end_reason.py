@@ -35,16 +35,27 @@ _BACKFILL = (
 def upgrade() -> None:
     with op.batch_alter_table("trial") as batch:
         batch.add_column(sa.Column("end_reason", sa.String(length=32), nullable=True))
-    trial = sa.table("trial", sa.column("state", sa.String), sa.column("abort_reason", sa.Text),
-                     sa.column("end_reason", sa.String))
+    trial = sa.table(
+        "trial",
+        sa.column("state", sa.String),
+        sa.column("abort_reason", sa.Text),
+        sa.column("end_reason", sa.String),
+    )
     for pattern, reason in _BACKFILL:
-        op.execute(trial.update()
-                   .where(trial.c.state == "aborted", trial.c.end_reason.is_(None),
-                          trial.c.abort_reason.like(pattern))
-                   .values(end_reason=reason))
-    op.execute(trial.update()
-               .where(trial.c.state == "aborted", trial.c.end_reason.is_(None))
-               .values(end_reason="error"))
+        op.execute(
+            trial.update()
+            .where(
+                trial.c.state == "aborted",
+                trial.c.end_reason.is_(None),
+                trial.c.abort_reason.like(pattern),
+            )
+            .values(end_reason=reason)
+        )
+    op.execute(
+        trial.update()
+        .where(trial.c.state == "aborted", trial.c.end_reason.is_(None))
+        .values(end_reason="error")
+    )
 
 
 def downgrade() -> None:

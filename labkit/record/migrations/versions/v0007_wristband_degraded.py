@@ -24,11 +24,13 @@ depends_on = None
 
 def upgrade() -> None:
     with op.batch_alter_table("session") as batch:
-        batch.add_column(sa.Column("wristband", sa.String(length=200), nullable=False,
-                                   server_default="sim"))
+        batch.add_column(
+            sa.Column("wristband", sa.String(length=200), nullable=False, server_default="sim")
+        )
     with op.batch_alter_table("trial") as batch:
-        batch.add_column(sa.Column("degraded", sa.Boolean(), nullable=False,
-                                   server_default=sa.false()))
+        batch.add_column(
+            sa.Column("degraded", sa.Boolean(), nullable=False, server_default=sa.false())
+        )
 
 
 def downgrade() -> None:
