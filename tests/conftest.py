@@ -31,6 +31,12 @@ settings.load_profile("labkit")
 IN_CI = os.environ.get("CI", "").lower() == "true"
 
 
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Run the fast tests first and the tests marked slow after them (each group in collection
+    order), so the whole suite reports a cheap failure within minutes."""
+    items.sort(key=lambda item: item.get_closest_marker("slow") is not None)
+
+
 def require_external(available: bool, reason: str) -> None:
     """Skip (outside CI) or fail (under ``CI=true``) when an external part is missing."""
     if available:
