@@ -11,7 +11,7 @@ import pytest
 from mcap.reader import make_reader
 
 from labkit import channels as ch
-from labkit.record.recorder import METADATA_NAME, TrialRecorder
+from labkit.record.recorder import METADATA_NAME, NUMERIC_ENVIRONMENT_NAME, TrialRecorder
 
 REPO = Path(__file__).resolve().parents[2]
 SCRIPT = REPO / "tests" / "js" / "read_mcap.js"
@@ -83,6 +83,7 @@ def test_mcap_core_reads_what_labkit_wrote(
     assert seen["messageCount"] == str(len(ours)) and seen["chunkCount"] > 1
     assert seen["profile"] == "labkit"
     assert [ch.CHANNELS[ch.BELIEF].schema_name, "jsonschema"] in seen["schemas"]
-    [meta] = seen["metadata"]
+    meta, machine = seen["metadata"]
     assert meta["name"] == METADATA_NAME and meta["metadata"]["participant"] == "P01"
+    assert machine["name"] == NUMERIC_ENVIRONMENT_NAME and machine["metadata"]["blas"]
     assert orjson.loads(seen["messages"][0][2])["tick"] == 0
