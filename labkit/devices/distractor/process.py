@@ -235,6 +235,11 @@ class ScreenProcess:
     def pid(self) -> int | None:
         return None if self._process is None else self._process.pid
 
+    @property
+    def key_state(self) -> ctypes.Array[ctypes.c_double]:
+        """The shared array the child writes the keyboard into (seqlock header, axes, buttons)."""
+        return self._keys
+
     # --- what the session runner and the controller call ----------------------------------
     def start_trial(self, *names: str | int) -> None:
         """Start the trial's game, its path seeded by ``(seed, "distractor", *names)``.
@@ -428,7 +433,7 @@ class SharedKeyboard:
         self.close()
 
     def read(self) -> JoystickReading:
-        keys = self._owner._keys
+        keys = self._owner.key_state
         for _ in range(8):  # a write takes microseconds; retry a torn read
             seq = keys[0]
             if int(seq) % 2:

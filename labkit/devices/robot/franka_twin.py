@@ -52,11 +52,15 @@ class _IntegratedVelocity:
         if qd.shape != (7,) or not np.all(np.isfinite(qd)):
             raise ValueError(f"IntegratedVelocity.set_control takes 7 finite numbers, got {qd}")
         if self._arm is not None:
-            self._arm._advance()  # the old velocity acted until now
+            self._arm.advance()  # the old velocity acted until now
         self._qd = qd
 
     def get_qd(self) -> np.ndarray:
         return self._qd.copy()
+
+    def bind(self, arm: _TwinPanda | None) -> None:
+        """Attach the controller to the arm it drives (``None`` detaches it)."""
+        self._arm = arm
 
 
 class _TwinState:
@@ -98,21 +102,22 @@ class _TwinPanda:
         self._lock = threading.Lock()
         twin.sessions.append(self)
 
-    def _advance(self) -> None:
+    def advance(self) -> None:
+        """Integrate the running controller's joint velocity up to the twin clock's now."""
         with self._lock:
             now = self._twin.clock.now_ns()
             dt = (now - self._t_ns) * 1e-9
             self._t_ns = now
             if self._controller is not None and dt > 0:
                 self.q = np.clip(
-                    self.q + self._controller._qd * dt, self.model.lower, self.model.upper
+                    self.q + self._controller.get_qd() * dt, self.model.lower, self.model.upper
                 )
 
     def _dq(self) -> np.ndarray:
-        return np.zeros(7) if self._controller is None else self._controller._qd.copy()
+        return np.zeros(7) if self._controller is None else self._controller.get_qd()
 
     def get_state(self) -> _TwinState:
-        self._advance()
+        self.advance()
         self.model.set_joints(self.q)
         matrix = self.model.ee_pose().to_matrix()
         return _TwinState(self.q, self._dq(), matrix.T.reshape(-1).tolist())
@@ -121,14 +126,14 @@ class _TwinPanda:
         return _TwinModel(self)
 
     def start_controller(self, controller: _IntegratedVelocity) -> None:
-        self._advance()
-        controller._arm = self
+        self.advance()
+        controller.bind(self)
         self._controller = controller
 
     def stop_controller(self) -> None:
-        self._advance()
+        self.advance()
         if self._controller is not None:
-            self._controller._arm = None
+            self._controller.bind(None)
         self._controller = None
 
     def move_to_pose(

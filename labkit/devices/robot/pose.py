@@ -82,7 +82,7 @@ class Pose:
         object.__setattr__(self, "orientation", _vector3(self.orientation, "orientation"))
 
     @classmethod
-    def _trusted(cls, position: NDArray[np.float64], orientation: NDArray[np.float64]) -> Pose:
+    def trusted(cls, position: NDArray[np.float64], orientation: NDArray[np.float64]) -> Pose:
         """A pose from arrays already known to be finite float (3,): skips validation (hot path)."""
         pose = object.__new__(cls)
         position.setflags(write=False)  # half the cost of `.flags.writeable = False`

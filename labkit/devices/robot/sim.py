@@ -129,7 +129,7 @@ class KinematicRobot(RobotBase):
             self._rotvec = np.array(quat_to_rotvec(self._q))
             self._rotvec_of = self._q
         return RobotState(
-            Pose._trusted(position, self._rotvec),
+            Pose.trusted(position, self._rotvec),
             self._time_ns,
             np.array(self._velocity),
             None,
