@@ -29,6 +29,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "labkit._lazy",
         "labkit.numeric_environment",
         "labkit.bundled",
+        "labkit.json_value",
     ),
     ("labkit.autonomy",),
     ("labkit.protocol", "labkit.channels"),
