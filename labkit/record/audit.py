@@ -53,10 +53,11 @@ import hashlib
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TypedDict
 
 import numpy as np
 import orjson
+from numpy.typing import NDArray
 
 from labkit.channels import (
     CHANNELS,
@@ -69,7 +70,7 @@ from labkit.channels import (
 from labkit.errors import StudyError
 from labkit.protocol.model import parse_protocol
 from labkit.record.ledger import Ledger
-from labkit.record.mcap_scan import scan_mcap
+from labkit.record.mcap_scan import McapScan, scan_mcap
 from labkit.record.models import Trial, TrialState
 from labkit.record.recorder import METADATA_NAME
 from labkit.record.recover import recovered_copies, recovered_from
@@ -79,8 +80,10 @@ __all__ = [
     "GAP_ERROR_FRACTION",
     "PROBLEM_CODES",
     "AuditReport",
+    "AuditReportDict",
     "Problem",
     "TrialAudit",
+    "TrialAuditDict",
     "audit_study",
     "control_tick_gaps",
 ]
@@ -119,6 +122,26 @@ class Problem:
         return {"code": self.code, "severity": self.severity, "detail": self.detail}
 
 
+class TrialAuditDict(TypedDict):
+    """:meth:`TrialAudit.as_dict`: one trial of the ``--json`` document."""
+
+    trial: int | None
+    file: str | None
+    state: str | None
+    ok: bool
+    problems: list[dict[str, str]]
+    channels: dict[str, int]
+
+
+class AuditReportDict(TypedDict):
+    """:meth:`AuditReport.as_dict`: the ``--json`` document."""
+
+    ok: bool
+    study: str
+    problems: list[dict[str, str]]
+    trials: list[TrialAuditDict]
+
+
 @dataclass
 class TrialAudit:
     """The audit of one trial (``trial`` is ``None`` for a study-level finding)."""
@@ -136,7 +159,7 @@ class TrialAudit:
     def add(self, code: str, detail: str, severity: str | None = None) -> None:
         self.problems.append(Problem(code, severity or PROBLEM_CODES[code], detail))
 
-    def as_dict(self) -> dict[str, Any]:
+    def as_dict(self) -> TrialAuditDict:
         return {
             "trial": self.trial,
             "file": self.file,
@@ -166,7 +189,7 @@ class AuditReport:
         """Every problem code found, study-level and per trial."""
         return {p.code for p in self.problems} | {p.code for t in self.trials for p in t.problems}
 
-    def as_dict(self) -> dict[str, Any]:
+    def as_dict(self) -> AuditReportDict:
         """The ``--json`` document: ``{"ok", "study", "problems": [...], "trials": [...]}``."""
         return {
             "ok": self.ok,
@@ -176,7 +199,9 @@ class AuditReport:
         }
 
 
-def control_tick_gaps(log_times_ns: np.ndarray, nominal_rate_hz: float) -> tuple[int, float, float]:
+def control_tick_gaps(
+    log_times_ns: NDArray[np.int64], nominal_rate_hz: float
+) -> tuple[int, float, float]:
     """Gaps in a control-tick stream: (count, longest in periods, missing time in seconds).
 
     An interval counts as a gap when it is longer than 1.5 periods; the time a gap misses is
@@ -287,7 +312,7 @@ class _Auditor:
                     f"ledger stored when the trial ended",
                 )
         self._ledger_behind(audit, trial, path, [original, *recovered_copies(original)])
-        times: dict[int, list[np.ndarray]] = {}
+        times: dict[int, list[NDArray[np.int64]]] = {}
         events: list[bytes] = []
 
         def collect(batch: list[tuple[int, int, bytes]]) -> None:
@@ -373,7 +398,7 @@ class _Auditor:
                     "count_mismatch", f"{topic}: the ledger says {a} messages, the file holds {b}"
                 )
 
-    def _channels(self, audit: TrialAudit, trial: Trial, scan: Any) -> None:
+    def _channels(self, audit: TrialAudit, trial: Trial, scan: McapScan) -> None:
         meta = dict(scan.metadata).get(METADATA_NAME) or {}
         if meta.get("source"):
             # Imported from another study's logs (``labkit import``): that study recorded no
@@ -410,7 +435,7 @@ class _Auditor:
                     f"{topic} has no message; condition {trial.condition!r} requires it",
                 )
 
-    def _gaps(self, audit: TrialAudit, trial: Trial, ticks: np.ndarray | None) -> None:
+    def _gaps(self, audit: TrialAudit, trial: Trial, ticks: NDArray[np.int64] | None) -> None:
         if ticks is None or ticks.size < 2 or not trial.nominal_rate_hz:
             return
         count, longest, missing_s = control_tick_gaps(ticks, trial.nominal_rate_hz)

@@ -13,7 +13,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import NotRequired, TypedDict
 
 from labkit.record.measures import MEASURES
 from labkit.record.models import EndReason
@@ -21,11 +21,33 @@ from labkit.record.models import EndReason
 __all__ = [
     "FIELDS",
     "Field",
+    "FieldDescriptor",
+    "TableSchema",
     "field_for",
     "markdown_dictionary",
     "measure_fields",
     "table_schema",
 ]
+
+
+class FieldDescriptor(TypedDict):
+    """A Table Schema field descriptor (:meth:`Field.schema`). ``missing`` is always given, as
+    the last key (it is not required only so the descriptor can be built in key order)."""
+
+    name: str
+    type: str
+    description: str
+    format: NotRequired[str]
+    unit: NotRequired[str]
+    missing: NotRequired[str]
+
+
+class TableSchema(TypedDict):
+    """A Table Schema (:func:`table_schema`)."""
+
+    fields: list[FieldDescriptor]
+    missingValues: list[str]
+    primaryKey: NotRequired[list[str]]
 
 
 @dataclass(frozen=True)
@@ -38,10 +60,10 @@ class Field:
     unit: str = ""
     missing: str = "never missing"
 
-    def schema(self) -> dict[str, Any]:
+    def schema(self) -> FieldDescriptor:
         """The Table Schema field descriptor (``unit`` and ``missing`` as custom properties,
         which the specification allows)."""
-        out: dict[str, Any] = {
+        out: FieldDescriptor = {
             "name": self.name,
             "type": self.type,
             "description": self.description,
@@ -223,9 +245,9 @@ def table_schema(
     columns: Sequence[str],
     extra: Mapping[str, Field] | None = None,
     primary_key: Sequence[str] = (),
-) -> dict[str, Any]:
+) -> TableSchema:
     """The Table Schema of a file with ``columns`` (missing values: the empty cell)."""
-    schema: dict[str, Any] = {
+    schema: TableSchema = {
         "fields": [field_for(str(c), extra).schema() for c in columns],
         "missingValues": [""],
     }

@@ -32,17 +32,30 @@ import os
 import re
 import time
 from pathlib import Path
-from typing import Any
+from typing import TypedDict
 
 import numpy as np
 import pandas as pd
 
 from labkit.clock import utc_iso
 from labkit.errors import RecordError
-from labkit.record.dictionary import Field, markdown_dictionary, measure_fields, table_schema
+from labkit.record.dictionary import (
+    Field,
+    TableSchema,
+    markdown_dictionary,
+    measure_fields,
+    table_schema,
+)
 from labkit.record.measures import MEASURES, trial_metrics
 from labkit.record.paths import output_folder
-from labkit.record.tables import TrialFileError, read_samples, read_study, read_trial_samples
+from labkit.record.tables import (
+    Samples,
+    StudyData,
+    TrialFileError,
+    read_samples,
+    read_study,
+    read_trial_samples,
+)
 
 __all__ = ["FORMATS", "TRIAL_COLUMNS", "export_study"]
 
@@ -78,7 +91,7 @@ def _write(frame: pd.DataFrame, path: Path, fmt: str) -> Path:
     return path
 
 
-def _units(study: Any) -> dict[str, str]:
+def _units(study: StudyData) -> dict[str, str]:
     """Each measure's unit: the registry's, or the one the protocol's axis label names (a
     measure an imported study keeps in its source's unit)."""
     units = {name: m.unit for name, m in MEASURES.items()}
@@ -89,7 +102,9 @@ def _units(study: Any) -> dict[str, str]:
     return units
 
 
-def _measures(study: Any, chosen: pd.DataFrame, *, samples: bool) -> tuple[pd.DataFrame, Any]:
+def _measures(
+    study: StudyData, chosen: pd.DataFrame, *, samples: bool
+) -> tuple[pd.DataFrame, Samples]:
     """Per-trial measures of every chosen attempt whose recording can be read (wide), and the
     samples of the complete ones."""
     complete = chosen[chosen["state"] == "complete"]
@@ -164,9 +179,22 @@ def _trials_table(
     return table[[*columns, *measures]].reset_index(drop=True)
 
 
+class DataResource(TypedDict):
+    """One file of the Data Package (``datapackage.json``'s ``resources``)."""
+
+    name: str
+    path: str
+    profile: str
+    format: str
+    mediatype: str
+    encoding: str
+    description: str
+    schema: TableSchema
+
+
 def _resource(
     name: str, path: Path, frame: pd.DataFrame, fmt: str, extra: dict[str, Field], description: str
-) -> dict[str, Any]:
+) -> DataResource:
     key = ["trial_id"] if name.startswith("trials") else []
     return {
         "name": re.sub(r"[^a-z0-9._-]", "-", name.lower()),

@@ -40,7 +40,7 @@ import typing
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import TypeVar
 
 from sqlalchemy import Engine, func, select
 from sqlalchemy.exc import IntegrityError, OperationalError
@@ -49,6 +49,7 @@ from sqlalchemy.orm import sessionmaker
 
 import labkit
 from labkit.errors import RecordError, StudyError, TrialStateError
+from labkit.json_value import JsonValue
 from labkit.protocol.participant_id import SAFE_ID, check_participant_id
 from labkit.record.disk import disk_full_error, is_disk_full
 from labkit.record.models import (
@@ -182,7 +183,7 @@ class Ledger:
         *,
         consent: bool,
         condition_order: Sequence[str],
-        demographics: Mapping[str, Any] | None = None,
+        demographics: Mapping[str, JsonValue] | None = None,
         enrolment_index: int | None = None,
         replaces_id: int | None = None,
     ) -> Participant:
@@ -251,7 +252,7 @@ class Ledger:
                 )
             )
 
-    def demographics(self, code: str) -> dict[str, Any] | None:
+    def demographics(self, code: str) -> dict[str, JsonValue] | None:
         """The participant's demographics, or ``None`` when none were given."""
         with self._transaction() as db:
             row = db.get(Demographics, self._participant(db, code).id)

@@ -159,7 +159,8 @@ def _decompress(compression: str, data: bytes, size: int) -> bytes:
     if compression == "zstd":
         return zstandard.ZstdDecompressor().decompress(data, max_output_size=size)
     if compression == "lz4":
-        return lz4.frame.decompress(data)
+        out: bytes = lz4.frame.decompress(data)  # lz4 has no type hints
+        return out
     raise ValueError(f"unknown compression {compression!r}")
 
 

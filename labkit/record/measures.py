@@ -22,6 +22,7 @@ from types import MappingProxyType
 
 import numpy as np
 import pandas as pd
+from numpy.typing import NDArray
 
 from labkit.autonomy import kernel
 from labkit.errors import AnalysisInputError
@@ -151,7 +152,7 @@ def belief_columns(ticks: pd.DataFrame) -> list[str]:
     return sorted(columns, key=lambda c: int(c[7:]))
 
 
-def tick_durations_s(t_s: pd.Series, end_s: float | None = None) -> np.ndarray:
+def tick_durations_s(t_s: pd.Series, end_s: float | None = None) -> NDArray[np.float64]:
     """How long each tick lasted: the time to the next tick, seconds.
 
     The last tick lasts until ``end_s`` (the trial's end) when given and later than it, else
@@ -178,7 +179,9 @@ def tick_durations_s(t_s: pd.Series, end_s: float | None = None) -> np.ndarray:
     return np.append(durations, last)
 
 
-def interaction_time_s(t_s: np.ndarray, active: np.ndarray, end_s: float | None) -> float:
+def interaction_time_s(
+    t_s: NDArray[np.float64], active: NDArray[np.bool_], end_s: float | None
+) -> float:
     """Time the joystick was used: ``interaction_time_s`` of :data:`MEASURES`, seconds.
 
     Parameters
@@ -217,11 +220,12 @@ def teaching_efficiency(final_belief: float, interaction_s: float) -> float:
     return final_belief / interaction_s if interaction_s > 0 else float("nan")
 
 
-def _entropy_bits(beliefs: np.ndarray) -> np.ndarray:
+def _entropy_bits(beliefs: NDArray[np.float64]) -> NDArray[np.float64]:
     flat = np.ascontiguousarray(beliefs, dtype=np.float64).reshape(-1)
     logs = kernel.log2_of(np.where(flat > 0, flat, 1.0)).reshape(beliefs.shape)
     terms = np.where(beliefs > 0, -beliefs * logs, 0.0)
-    return np.nansum(terms, axis=1)
+    bits: NDArray[np.float64] = np.nansum(terms, axis=1)
+    return bits
 
 
 def _per_trial(

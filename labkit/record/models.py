@@ -30,7 +30,6 @@ Tables
 from __future__ import annotations
 
 import enum
-from typing import Any
 
 from sqlalchemy import (
     JSON,
@@ -46,6 +45,8 @@ from sqlalchemy import (
     false,
 )
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
+
+from labkit.json_value import JsonValue
 
 __all__ = [
     "Answer",
@@ -176,7 +177,7 @@ class Participant(Base):
     consent: Mapped[bool] = mapped_column(Boolean)
     consent_utc_ns: Mapped[int | None] = mapped_column(BigInteger)
     #: Conditions in the order this participant runs them (the counterbalancing's row).
-    condition_order: Mapped[list[Any]] = mapped_column(JSON)
+    condition_order: Mapped[list[str]] = mapped_column(JSON)
     #: The ``participant.id`` of the withdrawn or excluded participant whose condition order
     #: this one took over (a plain column: see the migration that added it).
     replaces_id: Mapped[int | None] = mapped_column(Integer)
@@ -189,7 +190,7 @@ class Demographics(Base):
     __tablename__ = "demographics"
     participant_id: Mapped[int] = mapped_column(ForeignKey("participant.id"), primary_key=True)
     #: Answers as given (e.g. ``{"age_years": 27, "gender": "f", "handedness": "right"}``).
-    data: Mapped[dict[str, Any]] = mapped_column(JSON)
+    data: Mapped[dict[str, JsonValue]] = mapped_column(JSON)
 
 
 class Session(Base):
@@ -259,7 +260,7 @@ class Trial(Base):
     mcap_path: Mapped[str | None] = mapped_column(String(500))
     sha256: Mapped[str | None] = mapped_column(String(64))
     #: Messages per topic in the file (``{"/robot/state": 12000, ...}``).
-    message_counts: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+    message_counts: Mapped[dict[str, int] | None] = mapped_column(JSON)
     first_log_time_ns: Mapped[int | None] = mapped_column(BigInteger)
     last_log_time_ns: Mapped[int | None] = mapped_column(BigInteger)
     #: Nominal control rate of the trial, hertz (the audit's gap check uses it).
@@ -342,9 +343,9 @@ class Provenance(Base):
     python_version: Mapped[str] = mapped_column(String(100))
     platform: Mapped[str] = mapped_column(String(200))
     #: Installed versions of the packages labkit depends on.
-    packages: Mapped[dict[str, Any]] = mapped_column(JSON)
+    packages: Mapped[dict[str, str]] = mapped_column(JSON)
     #: Seeds in use (``{"session": 7, ...}``).
-    seeds: Mapped[dict[str, Any]] = mapped_column(JSON)
+    seeds: Mapped[dict[str, int]] = mapped_column(JSON)
     created_utc_ns: Mapped[int] = mapped_column(BigInteger)
     #: sha256 of the simulated participant's parameters file (``--sim-params``), if one was
     #: used (migration 0006).

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import Protocol
 
 __all__ = ["TrialNumber", "trial_numbers"]
 
@@ -50,7 +50,23 @@ class TrialNumber:
         return "practice" if self.number is None else f"trial {self.number} of {self.total}"
 
 
-def trial_numbers(trials: Iterable[Any]) -> dict[int, TrialNumber]:
+class TrialSlot(Protocol):
+    """What numbering reads of a trial row (:class:`labkit.record.models.Trial` has it)."""
+
+    @property
+    def id(self) -> int: ...
+
+    @property
+    def session_id(self) -> int: ...
+
+    @property
+    def position(self) -> int: ...
+
+    @property
+    def practice(self) -> bool: ...
+
+
+def trial_numbers(trials: Iterable[TrialSlot]) -> dict[int, TrialNumber]:
     """Number one participant's trial rows (every attempt); keyed by the ledger's trial id.
 
     ``trials`` are ledger rows (or anything with ``id``, ``session_id``, ``position`` and

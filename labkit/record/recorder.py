@@ -57,7 +57,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
-from typing import Any
+from typing import TypeAlias
 
 import orjson
 
@@ -73,6 +73,7 @@ __all__ = [
     "METADATA_KEYS",
     "METADATA_NAME",
     "NUMERIC_ENVIRONMENT_NAME",
+    "Payload",
     "RecorderClosedError",
     "RecorderFailedError",
     "RecordingSummary",
@@ -96,6 +97,12 @@ METADATA_KEYS = (
     "labkit_version",
     "seed",
 )
+
+#: A message as written: a JSON-able mapping (numpy arrays allowed; orjson encodes it on the
+#: writer thread) or JSON already encoded.
+Payload: TypeAlias = Mapping[str, object] | bytes
+#: A queue entry: one message on its channel, or a tick's messages by topic (channel ``None``).
+_Pending: TypeAlias = tuple[int, int, Payload] | tuple[None, int, Iterable[tuple[str, Payload]]]
 
 _ENCODE_OPTIONS = orjson.OPT_SERIALIZE_NUMPY
 # Messages the writer thread handles before it lets the loop thread have the GIL.
@@ -199,7 +206,7 @@ class TrialRecorder:
         self._fsync = fsync
         self._validate = validate
         self._max_pending = max_pending
-        self._pending: collections.deque[tuple[Any, ...]] = collections.deque()
+        self._pending: collections.deque[_Pending] = collections.deque()
         self._wake = threading.Event()
         self._drained = threading.Condition()
         self._stopping = False
@@ -264,7 +271,7 @@ class TrialRecorder:
 
     # -- the loop thread's side ------------------------------------------------------------
 
-    def write(self, topic: str, log_time_ns: int, payload: Mapping[str, Any] | bytes) -> None:
+    def write(self, topic: str, log_time_ns: int, payload: Payload) -> None:
         """Queue one message. ``payload``: a JSON-able dict (numpy allowed) or encoded JSON bytes.
 
         ``log_time_ns`` is the session clock's time, integer nanoseconds.
@@ -279,9 +286,7 @@ class TrialRecorder:
         if len(self._pending) > self._max_pending:
             self._throttle()
 
-    def write_many(
-        self, log_time_ns: int, messages: Iterable[tuple[str, Mapping[str, Any] | bytes]]
-    ) -> None:
+    def write_many(self, log_time_ns: int, messages: Iterable[tuple[str, Payload]]) -> None:
         """Queue several ``(topic, payload)`` messages with one log time (one control tick).
 
         The cheapest way to record a tick: one queue entry for all of them. Topics are checked
@@ -438,14 +443,17 @@ class TrialRecorder:
         validate = self._validate
         encoded: list[tuple[int, int, bytes]] = []
         for _ in range(min(_SLICE, len(pending))):
-            channel_id, log_time_ns, payload = pending.popleft()
-            if channel_id is None:
-                for topic, item in payload:
+            entry = pending.popleft()
+            if entry[0] is None:
+                _, log_time_ns, messages = entry
+                for topic, item in messages:
                     topic_id = ids.get(topic)
                     if topic_id is None:
                         raise self._unknown(topic)
                     encoded.append((topic_id, log_time_ns, self._encode(topic, item, validate)))
-            elif validate or type(payload) is not dict:
+                continue
+            channel_id, log_time_ns, payload = entry
+            if validate or type(payload) is not dict:
                 encoded.append(
                     (
                         channel_id,
@@ -458,7 +466,7 @@ class TrialRecorder:
         self._writer.add_messages(encoded)
 
     @staticmethod
-    def _encode(topic: str, payload: Any, validate: bool) -> bytes:
+    def _encode(topic: str, payload: Payload, validate: bool) -> bytes:
         if isinstance(payload, bytes | bytearray | memoryview):
             data = bytes(payload)
             if validate:

@@ -40,7 +40,7 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Protocol
 
 from labkit.errors import RecordError
 from labkit.record.atomic import remove_stale_temporaries, temporary_beside
@@ -150,11 +150,17 @@ def recover(
     return _report(scan, source, output, kept, digest.hexdigest(), writer.log_time_span_ns)
 
 
+class _Digest(Protocol):
+    """What the rewrite feeds the recovered file's bytes to (a :mod:`hashlib` hash)."""
+
+    def update(self, data: bytes, /) -> None: ...
+
+
 def _rewrite(
     scan: McapScan,
     batches: list[list[tuple[int, int, bytes]]],
     output: Path,
-    digest: Any,
+    digest: _Digest,
     compression: str,
     chunk_max_bytes: int,
 ) -> tuple[dict[int, int], McapWriter]:

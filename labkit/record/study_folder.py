@@ -37,7 +37,7 @@ import secrets
 import shutil
 import time
 from pathlib import Path
-from typing import Any
+from typing import TypedDict
 
 from sqlalchemy import make_url, select
 from sqlalchemy.exc import IntegrityError, SQLAlchemyError
@@ -277,7 +277,15 @@ def open_study(
     return ledger
 
 
-def _read_settings(folder: Path) -> dict[str, Any]:
+class _Settings(TypedDict):
+    """What the ledger is opened with from ``study.json``: the study's id in its database and
+    the database's URL (``None``: the folder's own SQLite file)."""
+
+    study_id: int
+    db_url: str | None
+
+
+def _read_settings(folder: Path) -> _Settings:
     """``study.json``, checked: a clear error for every way it can be missing or damaged."""
     path = folder / STUDY_FILE
     if not folder.is_dir():

@@ -19,7 +19,7 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, TypedDict
 
 import numpy as np
 import orjson
@@ -39,7 +39,11 @@ from labkit.channels import (
 from labkit.errors import AnalysisInputError, RecordError
 from labkit.record.mcap_scan import scan_mcap
 
+if TYPE_CHECKING:  # read_study imports it when called (see there)
+    from labkit.protocol.model import Protocol
+
 __all__ = [
+    "ProvenanceRow",
     "Samples",
     "StudyData",
     "TrialFileError",
@@ -94,13 +98,27 @@ class Samples:
     end_s: dict[int, float] = field(default_factory=dict)
 
 
+class ProvenanceRow(TypedDict):
+    """One provenance record of :attr:`StudyData.provenance` (the ledger's ``provenance``)."""
+
+    labkit_version: str
+    git_commit: str | None
+    python_version: str
+    platform: str
+    packages: dict[str, str]
+    seeds: dict[str, int]
+    session: int | None
+    created_utc_ns: int
+    sim_params_sha256: str | None
+
+
 @dataclass(frozen=True)
 class StudyData:
     """A study's ledger as DataFrames (see :func:`read_study`)."""
 
     folder: Path
     name: str
-    protocol: Any
+    protocol: Protocol
     protocol_sha256: str
     participants: pd.DataFrame
     trials: pd.DataFrame
@@ -108,7 +126,7 @@ class StudyData:
     demographics: pd.DataFrame
     notes: pd.DataFrame
     faults: pd.DataFrame
-    provenance: list[dict[str, Any]]
+    provenance: list[ProvenanceRow]
     #: ``session, participant, participant_kind, clock_kind, robot_backend, started_utc_ns``.
     sessions: pd.DataFrame = field(default_factory=pd.DataFrame)
     #: Free-text comments given with the questionnaires: ``participant, condition, comment``.
@@ -458,11 +476,12 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                 "condition_order",
             ],
         )
-        trial_rows: list[dict[str, Any]] = []
-        answer_rows: list[dict[str, Any]] = []
-        session_rows: list[dict[str, Any]] = []
-        comment_rows: list[dict[str, Any]] = []
-        demographic_rows: list[dict[str, Any]] = []
+        # Rows of DataFrames: each value is passed on to pandas as it is.
+        trial_rows: list[dict[str, object]] = []
+        answer_rows: list[dict[str, object]] = []
+        session_rows: list[dict[str, object]] = []
+        comment_rows: list[dict[str, object]] = []
+        demographic_rows: list[dict[str, object]] = []
         items = {item.id: item for item in protocol.questionnaire.items}
         for person in people:
             demographics = ledger.demographics(person.code)
@@ -580,7 +599,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
             ],
             columns=["device", "code", "severity", "detail", "session", "trial"],
         )
-        provenance = [
+        provenance: list[ProvenanceRow] = [
             {
                 "labkit_version": p.labkit_version,
                 "git_commit": p.git_commit,

@@ -55,13 +55,14 @@ import pickle
 import re
 import secrets
 import shutil
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TypeAlias, TypedDict
 
 import numpy as np
 import pandas as pd
+from numpy.typing import NDArray
 
 from labkit.channels import (
     ASSISTANCE,
@@ -77,12 +78,14 @@ from labkit.channels import (
 )
 from labkit.clock import VIRTUAL_EPOCH_NS
 from labkit.errors import RecordError
-from labkit.protocol.model import bundled_protocol, parse_protocol
-from labkit.protocol.tasks import rotvec_from_rpy
+from labkit.protocol.model import Condition, Protocol, bundled_protocol, parse_protocol
+from labkit.protocol.tasks import Task, rotvec_from_rpy
+from labkit.record.ledger import Ledger
 from labkit.record.measures import trial_metrics
+from labkit.record.models import Trial
 from labkit.record.paths import inside
 from labkit.record.planned_trial import PlannedTrial
-from labkit.record.recorder import TrialRecorder
+from labkit.record.recorder import RecordingSummary, TrialRecorder
 from labkit.record.study_folder import create_study
 
 __all__ = [
@@ -141,7 +144,7 @@ class UnsafePickleError(RecordError):
 class _RestrictedUnpickler(pickle.Unpickler):
     """An unpickler that resolves only :data:`_ALLOWED_GLOBALS`."""
 
-    def find_class(self, module: str, name: str) -> Any:
+    def find_class(self, module: str, name: str) -> object:
         if (module, name) not in _ALLOWED_GLOBALS:
             raise UnsafePickleError(
                 f"{self.source}: the pickle asks for {module}.{name}, which the mullen2021 "
@@ -155,7 +158,7 @@ class _RestrictedUnpickler(pickle.Unpickler):
     source = "<pickle>"
 
 
-def load_pickle(path: str | os.PathLike[str]) -> Any:
+def load_pickle(path: str | os.PathLike[str]) -> object:
     """Load one of the original study's pickles, admitting only numpy arrays and scalars.
 
     Raises
@@ -204,14 +207,14 @@ MAX_PICKLE_ITEMS = 20_000_000
 MAX_PICKLE_DEPTH = 8
 
 
-def _bounded(value: Any, path: Path) -> None:
+def _bounded(value: object, path: Path) -> None:
     """Refuse a pickle whose content is too big or too deep before anything walks it.
 
     A few hundred bytes of pickle can describe a list that holds one shared list a million
     times, each holding it again: reading it is cheap, turning it into arrays is not.
     """
     budget = MAX_PICKLE_ITEMS
-    stack: list[tuple[Any, int]] = [(value, 0)]
+    stack: list[tuple[object, int]] = [(value, 0)]
     while stack:
         item, depth = stack.pop()
         if depth > MAX_PICKLE_DEPTH:
@@ -321,7 +324,26 @@ def _participants(users: Path) -> tuple[list[Path], dict[str, str]]:
     return found, skipped
 
 
-def _rows_to_ticks(rows: list, task: Any, flags: tuple[str, ...]) -> dict[str, Any]:
+#: One logged row's field once :func:`_check_rows` passed it: a real number (time, cost, a
+#: trigger flag) or a real array (pose, goals, commands, belief; a list reads as one).
+_Field: TypeAlias = float | NDArray[np.float64]
+
+
+class _Ticks(TypedDict):
+    """A trial's logged rows as arrays (:func:`_rows_to_ticks`), one row per tick."""
+
+    t: NDArray[np.float64]
+    state: NDArray[np.float64]
+    position: NDArray[np.float64]
+    targets: NDArray[np.float64]
+    a_h: NDArray[np.float64]
+    a_r: NDArray[np.float64]
+    belief: NDArray[np.float64]
+    cost: NDArray[np.float64]
+    triggered: NDArray[np.bool_]
+
+
+def _rows_to_ticks(rows: Sequence[Sequence[_Field]], task: Task, flags: tuple[str, ...]) -> _Ticks:
     """The logged rows as arrays, in labkit's state space where poses are involved."""
     t = np.array([float(r[0]) for r in rows])
     pose = np.array([np.asarray(r[2], dtype=float) for r in rows])
@@ -347,8 +369,9 @@ def _rows_to_ticks(rows: list, task: Any, flags: tuple[str, ...]) -> dict[str, A
     }
 
 
-def _check_rows(rows: Any, path: Path, task: Any, n_flags: int) -> None:
-    """Every field the importer uses: its type, shape and range (users/README.md's format)."""
+def _check_rows(rows: object, path: Path, task: Task, n_flags: int) -> list[Sequence[_Field]]:
+    """Every field the importer uses: its type, shape and range (users/README.md's format);
+    returns the rows as checked."""
     if not isinstance(rows, list) or not rows:
         raise RecordError(f"{path}: expected a non-empty list of rows; found {type(rows).__name__}")
     width = 9 + n_flags
@@ -363,8 +386,8 @@ def _check_rows(rows: Any, path: Path, task: Any, n_flags: int) -> None:
             )
 
         def real(
-            k: int, shape: tuple[int, ...], what: str, row: Any = row, i: int = i
-        ) -> np.ndarray:
+            k: int, shape: tuple[int, ...], what: str, row: Sequence[object] = row, i: int = i
+        ) -> NDArray[np.float64]:
             return _real_field(row[k], shape, f"{path}: row {i}'s {what} (field {k})")
 
         t = float(real(0, (), "time"))
@@ -392,9 +415,10 @@ def _check_rows(rows: Any, path: Path, task: Any, n_flags: int) -> None:
                 raise RecordError(
                     f"{path}: row {i}'s field {k} is {row[k]!r}; a trigger flag is true or false"
                 )
+    return rows
 
 
-def _real_field(value: Any, shape: tuple[int, ...], where: str) -> np.ndarray:
+def _real_field(value: object, shape: tuple[int, ...], where: str) -> NDArray[np.float64]:
     """``value`` as a finite real array of ``shape``, or a :class:`RecordError` naming it."""
     if isinstance(value, str | bytes):
         raise RecordError(f"{where} is the text {value!r:.40}; expected a number")
@@ -413,11 +437,11 @@ def _real_field(value: Any, shape: tuple[int, ...], where: str) -> np.ndarray:
 
 
 def _write_trial(
-    recorder: Any,
-    ticks: dict[str, Any],
-    task: Any,
-    condition: Any,
-    protocol: Any,
+    recorder: TrialRecorder,
+    ticks: _Ticks,
+    task: Task,
+    condition: Condition,
+    protocol: Protocol,
     source: Path,
     source_sha256: str,
     flags: tuple[str, ...],
@@ -464,7 +488,7 @@ def _write_trial(
         belief = ticks["belief"][k]
         cost = float(ticks["cost"][k])
         critical = cost > sigma
-        messages: list[tuple[str, dict[str, Any]]] = [
+        messages: list[tuple[str, dict[str, object]]] = [
             (
                 CONTROL_TICK,
                 {
@@ -556,7 +580,7 @@ def _write_trial(
 
 
 def _metrics(
-    ticks: dict[str, Any], task: Any, condition: str, code: str, protocol: Any, distractor: float
+    ticks: _Ticks, task: Task, condition: str, code: str, protocol: Protocol, distractor: float
 ) -> dict[str, float | None]:
     n = len(ticks["t"])
     table = pd.DataFrame(
@@ -597,7 +621,7 @@ def _metrics(
     }
 
 
-def _first_true_rows(triggered: np.ndarray) -> list[int]:
+def _first_true_rows(triggered: NDArray[np.bool_]) -> list[int]:
     rows = []
     for j in range(triggered.shape[1]):
         hits = np.flatnonzero(triggered[:, j])
@@ -607,20 +631,19 @@ def _first_true_rows(triggered: np.ndarray) -> list[int]:
 
 
 def _import_trial(
-    ledger: Any,
-    spec: Any,
+    ledger: Ledger,
+    spec: Protocol,
     users: Path,
     code: str,
     session_id: int,
-    row: Any,
+    row: Trial,
     data_path: Path,
     game_path: Path,
-) -> Any:
+) -> RecordingSummary:
     """One planned trial: load and check its two pickles, record its MCAP, complete it."""
     task = spec.task(row.task)
     flags = PROMPT_FLAGS[data_path.parent.name]
-    rows = load_pickle(data_path)
-    _check_rows(rows, data_path, task, len(flags))
+    rows = _check_rows(load_pickle(data_path), data_path, task, len(flags))
     distractor = load_pickle(game_path)
     if isinstance(distractor, bool) or not isinstance(distractor, float | int | np.floating):
         raise RecordError(
