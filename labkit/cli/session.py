@@ -16,6 +16,7 @@ from labkit.cli._common import console, handle_errors
 if TYPE_CHECKING:
     from labkit.preflight.devices import DeviceCheck
     from labkit.preflight.timing import TimingCheck
+    from labkit.study.status import StudyStatus
 
 __all__ = ["register"]
 
@@ -226,7 +227,7 @@ def _print_checks(checks: Sequence[DeviceCheck]) -> None:
     console.print(table)
 
 
-def _print_status(data: dict) -> None:
+def _print_status(data: StudyStatus) -> None:
     from rich.table import Table
 
     colour = "green" if data["balanced"] else "yellow"

@@ -129,7 +129,7 @@ def run_loop(
             c0 = time.process_time()
             result = loop.run()
             cpu_s = time.process_time() - c0
-        size = result.recording.size_bytes
+        size = result.recording.size_bytes if result.recording is not None else 0
     # Replay the lateness through the protocol's rule: would it have stopped the robot?
     lateness = loop.scheduler.lateness_ns
     tripped_at, reason = DeadlineRule.from_timing(protocol.timing).first_trip(

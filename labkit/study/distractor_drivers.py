@@ -8,11 +8,13 @@ game's frame rate, the screen is polled for what it drew at ``SCREEN_POLL_HZ``.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
 
 from labkit.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE
 from labkit.devices.distractor import DistractorConfig, DistractorGame
 from labkit.feedback import Pacer
+from labkit.protocol.model import DistractorSettings
+from labkit.protocol.model import Protocol as StudyProtocol
+from labkit.record.recorder import Payload
 from labkit.study.trial import ExternalScreen, TrialDevices, TrialSpec
 
 __all__ = [
@@ -27,10 +29,12 @@ __all__ = [
 #: How often an external screen's messages are collected, hertz (it paces itself).
 SCREEN_POLL_HZ = 62.5
 
-WriteFn = Callable[[str, int, Any], None]
+WriteFn = Callable[[str, int, Payload], None]
 
 
-def distractor_config(settings: Any, size_px: tuple[int, int] = (1280, 720)) -> DistractorConfig:
+def distractor_config(
+    settings: DistractorSettings, size_px: tuple[int, int] = (1280, 720)
+) -> DistractorConfig:
     """The :class:`DistractorConfig` of a protocol's ``distractor`` section.
 
     The protocol gives the target's radius and speed in screen heights (normalised units).
@@ -72,7 +76,7 @@ class DistractorDriver:
 
 
 def make_distractor(
-    spec: TrialSpec, devices: TrialDevices, protocol: Any, write: WriteFn
+    spec: TrialSpec, devices: TrialDevices, protocol: StudyProtocol, write: WriteFn
 ) -> DistractorDriver:
     """The trial's driver: the external screen if the devices have one, else the game model."""
     if devices.screen is not None:

@@ -14,7 +14,6 @@ protocol's ``enrolment.demographics`` choices.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any
 
 from labkit.errors import ProtocolError, StudyError
 from labkit.protocol.model import Protocol, parse_protocol
@@ -48,7 +47,7 @@ def enrol(
     code: str,
     *,
     consent: bool,
-    demographics: Mapping[str, Any] | None = None,
+    demographics: Mapping[str, object] | None = None,
     protocol: Protocol | None = None,
 ) -> Participant:
     """Enrol participant ``code`` with the next counterbalanced condition order.
@@ -110,12 +109,12 @@ def open_order(people: Sequence[Participant]) -> Participant | None:
 
 
 def check_demographics(
-    protocol: Protocol, demographics: Mapping[str, Any] | None
-) -> dict[str, Any]:
+    protocol: Protocol, demographics: Mapping[str, object] | None
+) -> dict[str, str | int]:
     """The given demographics checked against the protocol's ``enrolment.demographics``;
     empty values are dropped."""
     fields = protocol.enrolment.demographics
-    out: dict[str, Any] = {}
+    out: dict[str, str | int] = {}
     for name, value in (demographics or {}).items():
         if value in (None, ""):
             continue

@@ -10,11 +10,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
+from numpy.typing import NDArray
 
 from labkit.devices.views import GuiView, HapticCue
+from labkit.json_value import JsonObject
 
 if TYPE_CHECKING:
     from labkit.devices.inputs import JoystickReading
@@ -60,9 +62,9 @@ class ParticipantView:
         Its radius, normalised screen units.
     """
 
-    s: np.ndarray
-    goals: np.ndarray
-    ar_belief: np.ndarray | None = None
+    s: NDArray[np.float64]
+    goals: NDArray[np.float64]
+    ar_belief: NDArray[np.float64] | None = None
     gui: GuiView | None = None
     haptic: HapticCue | None = None
     distractor_target: tuple[float, float] = (0.5, 0.5)
@@ -109,7 +111,7 @@ class Participant(Protocol):
         """Decide, at trial time ``t_s`` seconds, from what it could perceive (``view``)."""
         ...
 
-    def end_trial(self, final_state: np.ndarray | None = None) -> None:
+    def end_trial(self, final_state: NDArray[np.float64] | None = None) -> None:
         """Close the trial; ``final_state`` is where the robot ended."""
         ...
 
@@ -125,11 +127,11 @@ class Respondent(Protocol):
         """A free-text comment about the condition."""
         ...
 
-    def memory(self) -> dict[str, Any]:
+    def memory(self) -> JsonObject:
         """What it remembers of the session so far (JSON-able), stored after every trial."""
         ...
 
-    def remember(self, memory: dict[str, Any]) -> None:
+    def remember(self, memory: JsonObject) -> None:
         """Take back a stored :meth:`memory` when a session resumes in a new process."""
         ...
 

@@ -45,13 +45,18 @@ from __future__ import annotations
 
 from array import array
 from collections import deque
+from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import NDArray
 
 from labkit.clock import Clock, VirtualClock
 from labkit.errors import StudyError
+
+if TYPE_CHECKING:
+    from labkit.protocol.model import Timing
 
 __all__ = [
     "DeadlineMonitor",
@@ -89,7 +94,7 @@ class DeadlineRule:
     hard_limit_ns: int = 50_000_000
 
     @classmethod
-    def from_timing(cls, timing: Any) -> DeadlineRule:
+    def from_timing(cls, timing: Timing) -> DeadlineRule:
         """The rule of a protocol's ``timing.deadline`` (:class:`labkit.protocol.model.Timing`)."""
         return cls(
             margin_ns=round(timing.margin_ms * 1e6),
@@ -98,7 +103,9 @@ class DeadlineRule:
             hard_limit_ns=round(timing.hard_limit_ms * 1e6),
         )
 
-    def first_trip(self, lateness_ns: Any, period_ns: int) -> tuple[int | None, str]:
+    def first_trip(
+        self, lateness_ns: Iterable[int] | NDArray[np.int64], period_ns: int
+    ) -> tuple[int | None, str]:
         """Replay per-tick lateness (tick k at ``k·period_ns``) through this rule: the tick at
         which it would have stopped the robot (``None``: never) and why."""
         monitor = DeadlineMonitor(self)
@@ -201,7 +208,9 @@ class LatenessStats:
         }
 
 
-def lateness_summary(lateness_ns: np.ndarray | array, *, skipped: int = 0) -> LatenessStats:
+def lateness_summary(
+    lateness_ns: NDArray[np.int64] | array[int], *, skipped: int = 0
+) -> LatenessStats:
     """p50 / p99 / p99.9 / max of tick lateness and the count of ticks later than 5 ms.
 
     Parameters
@@ -352,7 +361,7 @@ class FixedRateScheduler:
         return last
 
     @property
-    def lateness_ns(self) -> np.ndarray:
+    def lateness_ns(self) -> NDArray[np.int64]:
         """Lateness of every tick so far, nanoseconds (empty under a virtual clock)."""
         return (
             np.frombuffer(self._lateness, dtype=np.int64)

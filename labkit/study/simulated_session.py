@@ -16,9 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
 
-from labkit.autonomy import SharedAutonomy
 from labkit.clock import VirtualClock
 from labkit.errors import StudyError
 from labkit.protocol.model import Protocol
@@ -31,6 +29,7 @@ from labkit.study.session_devices import SessionDevices
 from labkit.study.session_options import SessionOptions
 from labkit.study.session_trials import session_trial_spec
 from labkit.study.trial import Recorder, TrialResult
+from labkit.study.trial_controller import AutonomyFactory
 from labkit.study.trial_loop import TrialLoop
 
 __all__ = ["SessionTrial", "SimulatedSession", "run_simulated_session"]
@@ -90,7 +89,7 @@ def run_simulated_session(
     code: str,
     recorder_for: RecorderFactory,
     familiarisation: bool = False,
-    autonomy: Callable[..., SharedAutonomy] | None = None,
+    autonomy: AutonomyFactory | None = None,
     fast_path: FastPathFactory | None = None,
 ) -> SimulatedSession:
     """Run one simulated participant's session on the virtual clock (see the module doc).
@@ -155,7 +154,7 @@ def run_simulated_session(
                     loop.autonomy_factory = autonomy
                 result = loop.run()
             finally:
-                close: Any = getattr(recorder, "close", None)
+                close: Callable[[], object] | None = getattr(recorder, "close", None)
                 if close is not None:
                     close()
             if result.aborted:

@@ -7,18 +7,55 @@ data as rich tables.
 from __future__ import annotations
 
 from collections import Counter
-from typing import Any
+from collections.abc import Sequence
+from typing import TypedDict
 
 from labkit.record.ledger import Ledger
-from labkit.record.models import ParticipantStatus
+from labkit.record.models import Participant, ParticipantStatus, Trial
 from labkit.record.numbering import trial_numbers
 from labkit.study.counterbalance import cycle_length, order_rows
 from labkit.study.enrolment import study_protocol
 
-__all__ = ["study_status"]
+__all__ = ["ParticipantRow", "StudyStatus", "TrialRow", "study_status"]
 
 
-def _duration_s(trial: Any) -> float | None:
+class TrialRow(TypedDict):
+    """One trial of a participant in :func:`study_status`."""
+
+    trial: int
+    number: int | None
+    condition: str
+    task: str
+    practice: bool
+    attempt: int
+    state: str
+    end_reason: str | None
+    abort_reason: str | None
+    duration_s: float | None
+
+
+class ParticipantRow(TypedDict):
+    """One participant in :func:`study_status`."""
+
+    id: str
+    status: str
+    status_reason: str | None
+    consent: bool
+    order: list[str]
+    replaces: str | None
+    counted: bool
+    trials: list[TrialRow]
+
+
+class StudyStatus(TypedDict):
+    """What :func:`study_status` returns (``labkit session status --json``)."""
+
+    balanced: bool
+    balance_note: str
+    participants: list[ParticipantRow]
+
+
+def _duration_s(trial: Trial) -> float | None:
     """Recorded span of the trial's file (log times), else its wall-clock span, in seconds."""
     if trial.first_log_time_ns is not None and trial.last_log_time_ns is not None:
         return (trial.last_log_time_ns - trial.first_log_time_ns) / 1e9
@@ -27,7 +64,7 @@ def _duration_s(trial: Any) -> float | None:
     return None
 
 
-def _whole_cycles(counted: list[Any], conditions: list[str], scheme: str) -> bool:
+def _whole_cycles(counted: Sequence[Participant], conditions: list[str], scheme: str) -> bool:
     """Whether the counted participants' orders are whole cycles: each row equally often."""
     if not counted or len(conditions) == 1:
         return True
@@ -41,7 +78,7 @@ def _whole_cycles(counted: list[Any], conditions: list[str], scheme: str) -> boo
     return all(seen[row] == per_row for row in rows)
 
 
-def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
+def study_status(ledger: Ledger, code: str | None = None) -> StudyStatus:
     """The ledger of the study (or of one participant) as plain JSON-ready values.
 
     Returns
@@ -87,13 +124,13 @@ def study_status(ledger: Ledger, code: str | None = None) -> dict[str, Any]:
             f"the {scheme} design's {cycle} orders: {more}"
         )
     codes = {p.id: p.code for p in participants}
-    rows = []
+    rows: list[ParticipantRow] = []
     for participant in participants:
         if code is not None and participant.code != code:
             continue
         rows_of = ledger.trials(participant.code)
         numbers = trial_numbers(rows_of)
-        trials = [
+        trials: list[TrialRow] = [
             {
                 "trial": t.id,
                 "number": numbers[t.id].number,

@@ -7,9 +7,9 @@ The value types of :mod:`labkit.study.trial_loop` and :mod:`labkit.study.trial_c
 from __future__ import annotations
 
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Protocol
 
 from labkit.devices.ar_sink import ARSink
 from labkit.devices.distractor import DistractorGame
@@ -21,11 +21,13 @@ from labkit.devices.views import GuiView
 from labkit.devices.wristband import Wristband
 from labkit.errors import StudyError
 from labkit.protocol.model import Protocol as StudyProtocol
+from labkit.record.recorder import Payload, RecordingSummary
 from labkit.study.participant import Participant
 
 __all__ = [
     "ABORTS",
     "END_REASONS",
+    "ClosingRecorder",
     "ExternalScreen",
     "Recorder",
     "StopRequest",
@@ -64,9 +66,17 @@ class TrialError(StudyError):
 class Recorder(Protocol):
     """What the loop needs from :class:`~labkit.record.recorder.TrialRecorder`."""
 
-    def write(self, topic: str, log_time_ns: int, payload: Any) -> None: ...
+    def write(self, topic: str, log_time_ns: int, payload: Payload) -> None: ...
 
-    def write_many(self, log_time_ns: int, messages: Any) -> None: ...
+    def write_many(self, log_time_ns: int, messages: Iterable[tuple[str, Payload]]) -> None: ...
+
+
+class ClosingRecorder(Recorder, Protocol):
+    """A :class:`Recorder` the loop closes at the trial's end (``close_recorder=True``)."""
+
+    def close(self) -> RecordingSummary | None:
+        """Finish the recording; its summary (``None``: nothing was written to a file)."""
+        ...
 
 
 class ExternalScreen(Protocol):
@@ -226,7 +236,7 @@ class TrialResult:
         ``prompt_count``, ``distance_to_goal_m``; and ``forgetting_applied``.
     final_belief : tuple of float
         The belief at the end.
-    recording : object or None
+    recording : RecordingSummary or None
         The recorder's summary when the loop closed it (``close_recorder=True``).
     device_faults : tuple of (str, str, int, str)
         Faults of devices that did not stop the trial (``(device, code, log_time_ns,
@@ -243,5 +253,5 @@ class TrialResult:
     lateness: dict[str, int]
     metrics: dict[str, float | int | bool | None]
     final_belief: tuple[float, ...]
-    recording: Any = None
+    recording: RecordingSummary | None = None
     device_faults: tuple[tuple[str, str, int, str], ...] = ()

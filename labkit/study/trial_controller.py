@@ -31,11 +31,12 @@ from __future__ import annotations
 import contextlib
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Protocol
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from labkit.autonomy import SharedAutonomy, kernel
 from labkit.channels import PROMPT, TRIAL_EVENTS
@@ -49,10 +50,30 @@ from labkit.study.distractor_drivers import make_distractor
 from labkit.study.fast_path import FastPathFactory
 from labkit.study.participant import ParticipantAction
 from labkit.study.trial import ABORTS, Recorder, TrialDevices, TrialError, TrialResult, TrialSpec
-from labkit.study.trial_messages import TickRecord, TrialMessages
+from labkit.study.trial_messages import RobotAtRest, TickRecord, TrialMessages
 from labkit.study.view_builder import ViewBuilder
 
-__all__ = ["LiveState", "TrialController"]
+__all__ = ["AutonomyFactory", "LiveState", "TrialController"]
+
+
+class AutonomyFactory(Protocol):
+    """Builds a trial's inference: :class:`~labkit.autonomy.SharedAutonomy` (the class itself)
+    or an instrumented subclass, called with its constructor's arguments."""
+
+    def __call__(
+        self,
+        goals: ArrayLike,
+        *,
+        alpha: float,
+        beta: float,
+        horizon: float,
+        max_speed: float,
+        deadband: float,
+        sigma: float,
+        prompts: ArrayLike,
+        refractory_s: float,
+        prior: ArrayLike | None = None,
+    ) -> SharedAutonomy: ...
 
 
 class LiveState:
@@ -85,7 +106,7 @@ class HeldInput:
     """The human command ``a_h`` the next tick acts on, when the participant next decides
     (trial seconds), whether the joystick is away and whether forgetting was applied."""
 
-    a_h: np.ndarray
+    a_h: NDArray[np.float64]
     next_decision_s: float
     joystick_lost: bool
     forgotten: bool
@@ -109,7 +130,7 @@ class TrialController:
     """
 
     #: Builds the trial's inference (a benchmark may substitute an instrumented subclass).
-    autonomy_factory: Callable[..., SharedAutonomy] = SharedAutonomy
+    autonomy_factory: AutonomyFactory = SharedAutonomy
     #: Builds the trial's fast path, if any (design runs inject
     #: :class:`labkit.design.quiet_ticks.QuietTicks`; see :mod:`labkit.study.fast_path`).
     fast_path: FastPathFactory | None = None
@@ -151,7 +172,11 @@ class TrialController:
 
     # ------------------------------------------------------------------------------ start
     def start(
-        self, *, period_ns: int, realtime: bool = False, start_data: dict[str, Any] | None = None
+        self,
+        *,
+        period_ns: int,
+        realtime: bool = False,
+        start_data: Mapping[str, object] | None = None,
     ) -> int:
         """Reset the robot, build the inference, record the start; return the start time (ns).
 
@@ -302,7 +327,7 @@ class TrialController:
         )
 
     def account_ticks(
-        self, first_ns: int, taught: list[bool], s: np.ndarray, critical: int
+        self, first_ns: int, taught: list[bool], s: NDArray[np.float64], critical: int
     ) -> None:
         """Book ``len(taught)`` ticks run elsewhere from ``first_ns`` on, as :meth:`step` does.
 
@@ -439,7 +464,7 @@ class TrialController:
             return True
         return False
 
-    def _forget(self, s: np.ndarray, t_s: float, t_ns: int, i: int) -> bool:
+    def _forget(self, s: NDArray[np.float64], t_s: float, t_ns: int, i: int) -> bool:
         if not self.task.forgetting_due(s, t_s):
             return False
         self.sa.reset()
@@ -463,7 +488,7 @@ class TrialController:
         """Something raised: stop the robot, record the abort, stop feedback and distractor."""
         with contextlib.suppress(Exception):
             self.devices.robot.stop()
-        robot: dict[str, Any] | None = None
+        robot: RobotAtRest | None = None
         with contextlib.suppress(Exception):
             robot = self._robot_at_rest(self.clock.now_ns())
         with contextlib.suppress(Exception):
@@ -536,7 +561,7 @@ class TrialController:
             device_faults=self._device_faults(),
         )
 
-    def _robot_at_rest(self, t_ns: int) -> dict[str, Any]:
+    def _robot_at_rest(self, t_ns: int) -> RobotAtRest:
         """The runner's stop as the robot reports it, for the end or abort event.
 
         The runner stops the robot after the last tick, so no tick shows it; this does:

@@ -25,27 +25,39 @@ import dataclasses
 import gc
 import sys
 import time
-from collections.abc import Callable
-from typing import Any
+from collections.abc import Mapping
+from typing import TypedDict, Unpack, cast
 
-from labkit.autonomy import SharedAutonomy
 from labkit.clock import Clock
 from labkit.study.fast_path import FastPathFactory
 from labkit.study.realtime import realtime_priority
 from labkit.study.scheduler import DeadlineRule, FixedRateScheduler
 from labkit.study.trial import (
+    ClosingRecorder,
     Recorder,
     StopRequest,
     TrialDevices,
     TrialResult,
     TrialSpec,
 )
-from labkit.study.trial_controller import TrialController
+from labkit.study.trial_controller import AutonomyFactory, TrialController
 
-__all__ = ["TrialLoop", "run_trial"]
+__all__ = ["TrialLoop", "TrialOptions", "run_trial"]
 
 # Interpreter-lock switch interval during a wall-clock trial, seconds (see TrialLoop.run).
 _SWITCH_INTERVAL_S = 0.00025
+
+
+class TrialOptions(TypedDict, total=False):
+    """:class:`TrialLoop`'s keyword arguments, for :func:`run_trial`."""
+
+    stop: StopRequest | None
+    deadline_rule: DeadlineRule | None
+    close_recorder: bool
+    joystick_timeout_s: float
+    realtime: bool
+    start_data: Mapping[str, object] | None
+    fast_path: FastPathFactory | None
 
 
 class TrialLoop:
@@ -96,7 +108,7 @@ class TrialLoop:
         close_recorder: bool = False,
         joystick_timeout_s: float = 10.0,
         realtime: bool = False,
-        start_data: dict[str, Any] | None = None,
+        start_data: Mapping[str, object] | None = None,
         fast_path: FastPathFactory | None = None,
     ) -> None:
         self.controller = TrialController(
@@ -119,12 +131,12 @@ class TrialLoop:
         self.stack, self.live = self.controller.stack, self.controller.live
 
     @property
-    def autonomy_factory(self) -> Callable[..., SharedAutonomy]:
+    def autonomy_factory(self) -> AutonomyFactory:
         """Builds the trial's inference (a benchmark may substitute an instrumented subclass)."""
         return self.controller.autonomy_factory
 
     @autonomy_factory.setter
-    def autonomy_factory(self, factory: Callable[..., SharedAutonomy]) -> None:
+    def autonomy_factory(self, factory: AutonomyFactory) -> None:
         self.controller.autonomy_factory = factory
 
     def run(self) -> TrialResult:
@@ -180,12 +192,17 @@ class TrialLoop:
             with contextlib.suppress(Exception):
                 self.devices.robot.stop()
         result = controller.stop(end)
-        summary = self.recorder.close() if self.close_recorder else None  # type: ignore[attr-defined]
+        # close_recorder=True is the caller's word that its recorder has a close().
+        summary = cast(ClosingRecorder, self.recorder).close() if self.close_recorder else None
         return dataclasses.replace(result, lateness=sched.lateness_stats(), recording=summary)
 
 
 def run_trial(
-    spec: TrialSpec, devices: TrialDevices, recorder: Recorder, clock: Clock, **options: Any
+    spec: TrialSpec,
+    devices: TrialDevices,
+    recorder: Recorder,
+    clock: Clock,
+    **options: Unpack[TrialOptions],
 ) -> TrialResult:
     """Run one trial and return its :class:`~labkit.study.trial.TrialResult`.
 

@@ -16,11 +16,12 @@ from __future__ import annotations
 
 import abc
 import time
-from collections.abc import Callable
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Protocol, TypedDict
 
 import numpy as np
+from numpy.typing import NDArray
 
 from labkit.autonomy import Tick
 from labkit.channels import (
@@ -36,9 +37,31 @@ from labkit.channels import (
 )
 from labkit.clock import Clock
 from labkit.devices.inputs import JoystickReading
+from labkit.devices.robot.safety import SafetyEvent
 from labkit.study.trial import Recorder
 
-__all__ = ["SAFETY_OUTCOME", "CriticalTickCounter", "TickRecord", "TrialMessages"]
+__all__ = [
+    "SAFETY_OUTCOME",
+    "CountCritical",
+    "CriticalTickCounter",
+    "RobotAtRest",
+    "TickRecord",
+    "TrialMessages",
+    "TrialMetrics",
+]
+
+#: A trial's quick measures, by name (:attr:`labkit.study.trial.TrialResult.metrics`).
+TrialMetrics = Mapping[str, float | int | bool | None]
+
+
+class RobotAtRest(TypedDict):
+    """The robot's stop after the last tick, as the end or abort event reports it: whether it
+    says it is at rest (None: unreadable) and when it logged the stop (its own time base, ns;
+    None: it logged none)."""
+
+    stopped: bool | None
+    stop_time_ns: int | None
+
 
 #: The ``/robot/state`` safety field after the robot's last safety event of a tick.
 SAFETY_OUTCOME = {
@@ -83,15 +106,21 @@ class TickRecord:
     compute_ns: int | None
     reading: JoystickReading
     buttons: list[int]
-    a_h: np.ndarray
+    a_h: NDArray[np.float64]
     mode: str
     connected: bool
-    s: np.ndarray
-    position: np.ndarray
+    s: NDArray[np.float64]
+    position: NDArray[np.float64]
     safety: str
     tick: Tick
     reset: bool
-    targets: np.ndarray | None
+    targets: NDArray[np.float64] | None
+
+
+class CountCritical(Protocol):
+    """:meth:`CriticalTickCounter.count_critical`, or nothing for a recorder that keeps ticks."""
+
+    def __call__(self, ticks: int = 1) -> None: ...
 
 
 def _nothing(ticks: int = 1) -> None:
@@ -148,9 +177,7 @@ class TrialMessages:
         #: recorder's ``count_critical`` is, on each critical tick.
         counter = recorder if isinstance(recorder, CriticalTickCounter) else None
         self.keeps_ticks = counter is None or counter.tick_messages
-        self.count_critical: Callable[..., None] = (
-            _nothing if counter is None else counter.count_critical
-        )
+        self.count_critical: CountCritical = _nothing if counter is None else counter.count_critical
         self._clock = clock
         self._virtual = clock.virtual
         self._source = source
@@ -159,7 +186,7 @@ class TrialMessages:
         self._sigma = sigma
         self._period_ns = period_ns
 
-    def start(self, t_ns: int, data: dict[str, Any], devices: dict[str, Any]) -> None:
+    def start(self, t_ns: int, data: Mapping[str, object], devices: Mapping[str, object]) -> None:
         """The clock anchor, the start event (``data``) and each given device's state."""
         clock, write = self._clock, self.write
         write(
@@ -205,12 +232,12 @@ class TrialMessages:
             record.tick,
             record.a_h,
         )
-        belief_msg: dict[str, Any] = {"tick": i, "belief": tick.belief, "updated": tick.updated}
+        belief_msg: dict[str, object] = {"tick": i, "belief": tick.belief, "updated": tick.updated}
         if record.reset:
             belief_msg["reset"] = True
         if record.targets is not None:
             belief_msg["targets"] = record.targets
-        control: dict[str, Any] = {
+        control: dict[str, object] = {
             "tick": i,
             "scheduled_ns": due_ns,
             "actual_ns": t_ns,
@@ -292,7 +319,7 @@ class TrialMessages:
         self.write(DEVICE_STATUS, t_ns, {"device": "joystick", "status": "connected"})
         self.event(t_ns, "resume", i, "joystick reconnected")
 
-    def safety(self, events: list[Any], t_ns: int) -> str:
+    def safety(self, events: Sequence[SafetyEvent], t_ns: int) -> str:
         """The robot's safety events of a tick as a fault; returns the tick's safety field."""
         faults = [
             {
@@ -330,9 +357,9 @@ class TrialMessages:
         end_reason: str,
         detail: str,
         ticks: int,
-        metrics: dict[str, Any],
+        metrics: TrialMetrics,
         *,
-        robot: dict[str, Any] | None = None,
+        robot: RobotAtRest | None = None,
     ) -> None:
         """The trial's end (or abort) event with its quick measures and the robot's stop."""
         self.write(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import NDArray
 
 from labkit.feedback import ARChannel, FeedbackStack, GuiChannel, HapticChannel
 from labkit.study.distractor_drivers import DistractorDriver
@@ -32,7 +33,7 @@ class ViewBuilder:
         self._headset = sink if sink is not None and sink.reports_seen else None
         self._distractor = distractor
 
-    def __call__(self, s: np.ndarray, goals: np.ndarray) -> ParticipantView:
+    def __call__(self, s: NDArray[np.float64], goals: NDArray[np.float64]) -> ParticipantView:
         ar_belief = None
         if self._ar is not None:
             shown = (
