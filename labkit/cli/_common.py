@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import functools
+import os
+import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import ParamSpec, TypeVar
@@ -12,13 +14,33 @@ from rich.console import Console
 
 from labkit.errors import LabkitError
 
-__all__ = ["EXIT_ERROR", "console", "err_console", "handle_errors", "protocol_file"]
+__all__ = [
+    "EXIT_ERROR",
+    "PIPE_WIDTH",
+    "console",
+    "err_console",
+    "handle_errors",
+    "protocol_file",
+]
 
 #: Exit status of a command stopped by a :class:`~labkit.errors.LabkitError`.
 EXIT_ERROR = 2
 
-console = Console()
-err_console = Console(stderr=True)
+#: The width of output that goes to a file or a pipe, unless ``COLUMNS`` says otherwise: wide
+#: enough that no table cell is cut and no line is wrapped (as git and kubectl print to a pipe),
+#: so a log or a ``grep`` sees each value and each message whole.
+PIPE_WIDTH = 1000
+
+
+def _console(*, stderr: bool) -> Console:
+    """A terminal's console at the terminal's width; a pipe's at :data:`PIPE_WIDTH`, unwrapped."""
+    stream = sys.stderr if stderr else sys.stdout
+    piped = not stream.isatty() and "COLUMNS" not in os.environ
+    return Console(stderr=stderr, width=PIPE_WIDTH if piped else None, soft_wrap=piped)
+
+
+console = _console(stderr=False)
+err_console = _console(stderr=True)
 
 P = ParamSpec("P")
 R = TypeVar("R")

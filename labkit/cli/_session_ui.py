@@ -18,9 +18,13 @@ from typing import Any
 from rich.console import Console
 from rich.panel import Panel
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.rule import Rule
 from rich.table import Table
 
 __all__ = ["ConsoleUI"]
+
+#: The widest a condition's rule is drawn, in columns (a terminal's usual width and more).
+RULE_WIDTH = 100
 
 
 class ConsoleUI:
@@ -79,7 +83,9 @@ class ConsoleUI:
         )
 
     def block_started(self, position: int, condition: str, name: str) -> None:
-        self.console.rule(f"Condition {position + 1}: {name} ({condition})")
+        # A rule as wide as a terminal, not as a pipe's console (which is 1,000 columns).
+        rule = Rule(f"Condition {position + 1}: {name} ({condition})")
+        self.console.print(rule, width=min(self.console.width, RULE_WIDTH))
 
     def announce_trial(self, trial: Any, number: Any, robot_note: str) -> None:
         self._number = number
