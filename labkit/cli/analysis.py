@@ -104,7 +104,10 @@ def register(app: typer.Typer) -> None:
     @handle_errors
     def mullen2021(
         src: Path = typer.Argument(..., help="The original study's users/ folder."),
-        study: Path = typer.Argument(..., help="The new (or empty) study folder."),
+        study: Path = typer.Argument(
+            ...,
+            help="The new (or empty) study folder, e.g. studies/mullen2021 (git ignores studies/).",
+        ),
         protocol: Path | None = typer.Option(
             None, "--protocol", help="Protocol (default: protocols/mullen2021-original.yaml)."
         ),
