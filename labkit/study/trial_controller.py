@@ -33,10 +33,9 @@ import math
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Protocol
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
 from labkit.autonomy import SharedAutonomy, kernel
 from labkit.channels import PROMPT, TRIAL_EVENTS
@@ -56,24 +55,10 @@ from labkit.study.view_builder import ViewBuilder
 __all__ = ["AutonomyFactory", "LiveState", "TrialController"]
 
 
-class AutonomyFactory(Protocol):
-    """Builds a trial's inference: :class:`~labkit.autonomy.SharedAutonomy` (the class itself)
-    or an instrumented subclass, called with its constructor's arguments."""
-
-    def __call__(
-        self,
-        goals: ArrayLike,
-        *,
-        alpha: float,
-        beta: float,
-        horizon: float,
-        max_speed: float,
-        deadband: float,
-        sigma: float,
-        prompts: ArrayLike,
-        refractory_s: float,
-        prior: ArrayLike | None = None,
-    ) -> SharedAutonomy: ...
+#: Builds a trial's inference: :class:`~labkit.autonomy.SharedAutonomy` itself or an
+#: instrumented subclass (the benchmarks' timers, the tests' tracers), called with the
+#: constructor's arguments.
+AutonomyFactory = type[SharedAutonomy]
 
 
 class LiveState:
