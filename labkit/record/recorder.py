@@ -7,8 +7,11 @@ thread encodes the payloads with orjson, packs them into the open chunk
 handed to the operating system — when it reaches ``chunk_max_bytes`` *or* when it has been open
 ``chunk_max_age_s`` of wall time. So a SIGKILL loses at most about ``chunk_max_age_s`` plus one
 wake-up interval of data; with ``fsync=True`` each chunk is also forced to disk, which bounds a
-power cut's loss the same way. An exception on the writer thread is re-raised by the next
-``write``/``close``, never swallowed.
+power cut's loss the same way. A message orjson cannot encode (an integer beyond 64 bits, a
+value that is not JSON) is dropped, counted (:attr:`RecordingSummary.dropped_counts`) and
+recorded as a ``recorder`` fault on ``/device/status``, and the trial goes on. Any other
+exception on the writer thread (the file cannot be written) is re-raised by the next
+``write``/``close``, never swallowed; the file keeps what was written before it.
 
 Payload ownership passes to the recorder: do not mutate a payload (or a numpy array in it)
 after writing it, since it is encoded later, on the writer thread.
@@ -54,7 +57,7 @@ import os
 import threading
 import time
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -62,7 +65,7 @@ from typing import Any
 import orjson
 
 import labkit
-from labkit.channels import CHANNELS, channel, schema_bytes, validate_message
+from labkit.channels import CHANNELS, DEVICE_STATUS, channel, schema_bytes, validate_message
 from labkit.errors import RecordError
 from labkit.numeric_environment import numeric_environment
 from labkit.record.atomic import fsync_folder, publish_new, temporary_name
@@ -130,6 +133,8 @@ class RecordingSummary:
         Chunks written.
     writer_cpu_s : float
         CPU time the writer thread spent (encoding, packing, compressing, writing), seconds.
+    dropped_counts : dict of str to int
+        Messages dropped because they could not be encoded, per topic (empty when none).
     """
 
     path: Path
@@ -140,6 +145,7 @@ class RecordingSummary:
     size_bytes: int
     chunk_count: int
     writer_cpu_s: float = 0.0
+    dropped_counts: dict[str, int] = field(default_factory=dict)
 
     @property
     def message_count(self) -> int:
@@ -207,6 +213,7 @@ class TrialRecorder:
         self._summary: RecordingSummary | None = None
         self._sha = hashlib.sha256()
         self._writer_cpu_s = 0.0
+        self._dropped: collections.Counter[str] = collections.Counter()
         exists = RecordError(
             f"{self.path} exists; a recording is never overwritten: use a new trial file"
         )
@@ -318,6 +325,7 @@ class TrialRecorder:
             size_bytes=self.path.stat().st_size,
             chunk_count=self._writer.chunk_count,
             writer_cpu_s=self._writer_cpu_s,
+            dropped_counts=dict(self._dropped),
         )
         self._error = RecorderClosedError(f"{self.path} is closed; start a new recorder")
         return self._summary
@@ -437,25 +445,63 @@ class TrialRecorder:
         dumps = orjson.dumps
         validate = self._validate
         encoded: list[tuple[int, int, bytes]] = []
-        for _ in range(min(_SLICE, len(pending))):
-            channel_id, log_time_ns, payload = pending.popleft()
-            if channel_id is None:
-                for topic, item in payload:
-                    topic_id = ids.get(topic)
-                    if topic_id is None:
-                        raise self._unknown(topic)
-                    encoded.append((topic_id, log_time_ns, self._encode(topic, item, validate)))
-            elif validate or type(payload) is not dict:
-                encoded.append(
-                    (
-                        channel_id,
-                        log_time_ns,
-                        self._encode(self._topics[channel_id], payload, validate),
-                    )
-                )
-            else:
-                encoded.append((channel_id, log_time_ns, dumps(payload, option=_ENCODE_OPTIONS)))
-        self._writer.add_messages(encoded)
+        try:
+            for _ in range(min(_SLICE, len(pending))):
+                channel_id, log_time_ns, payload = pending.popleft()
+                if channel_id is None:
+                    for topic, item in payload:
+                        topic_id = ids.get(topic)
+                        if topic_id is None:
+                            raise self._unknown(topic)
+                        try:
+                            data = self._encode(topic, item, validate)
+                        except orjson.JSONEncodeError as error:
+                            self._drop(topic_id, log_time_ns, error, encoded)
+                            continue
+                        encoded.append((topic_id, log_time_ns, data))
+                    continue
+                try:
+                    if validate or type(payload) is not dict:
+                        data = self._encode(self._topics[channel_id], payload, validate)
+                    else:
+                        data = dumps(payload, option=_ENCODE_OPTIONS)
+                except orjson.JSONEncodeError as error:
+                    self._drop(channel_id, log_time_ns, error, encoded)
+                    continue
+                encoded.append((channel_id, log_time_ns, data))
+        finally:
+            # Also when the slice failed: what was encoded before the failure is kept.
+            self._writer.add_messages(encoded)
+
+    def _drop(
+        self,
+        channel_id: int,
+        log_time_ns: int,
+        error: Exception,
+        encoded: list[tuple[int, int, bytes]],
+    ) -> None:
+        """A message orjson cannot encode (an integer beyond 64 bits, a non-JSON value): drop
+        it, count it, and record the fault in the file (``/device/status``, on the 1st, 2nd,
+        4th, 8th... drop of each topic) rather than lose the trial."""
+        topic = self._topics[channel_id]
+        self._dropped[topic] += 1
+        n = self._dropped[topic]
+        status_id = self._ids.get(DEVICE_STATUS)
+        if status_id is None or n & (n - 1):
+            return
+        status = {
+            "device": "recorder",
+            "status": "degraded",
+            "faults": [
+                {
+                    "code": "unencodable_message",
+                    "severity": "error",
+                    "detail": f"dropped a {topic} message it cannot encode ({error}); "
+                    f"{n} dropped on {topic} so far",
+                }
+            ],
+        }
+        encoded.append((status_id, log_time_ns, orjson.dumps(status)))
 
     @staticmethod
     def _encode(topic: str, payload: Any, validate: bool) -> bytes:

@@ -25,7 +25,6 @@ from labkit.record.recorder import (
     METADATA_NAME,
     NUMERIC_ENVIRONMENT_NAME,
     RecorderClosedError,
-    RecorderFailedError,
     TrialRecorder,
 )
 from labkit.record.recover import recover
@@ -222,19 +221,81 @@ def test_a_kill_before_the_start_is_whole_leaves_no_file_under_the_trials_name(
     assert left.name.startswith(".t.mcap.") and left.name.endswith(".tmp")
 
 
-def test_a_writer_thread_failure_is_raised_not_swallowed(
+def test_a_message_it_cannot_encode_is_dropped_counted_and_recorded_not_fatal(
     tmp_path: Path, trial_metadata: dict
 ) -> None:
-    rec = TrialRecorder(tmp_path / "t.mcap", metadata=trial_metadata, chunk_max_age_s=0.01)
+    path = tmp_path / "t.mcap"
+    rec = TrialRecorder(path, metadata=trial_metadata, chunk_max_age_s=0.01)
     rec.write(ch.TRIAL_EVENTS, 0, {"event": "start"})
-    rec.write(ch.TRIAL_EVENTS, 1, {"event": object()})  # orjson cannot encode this
-    deadline = time.monotonic() + 5
-    with pytest.raises(RecorderFailedError, match="writer thread"):
-        while time.monotonic() < deadline:
-            rec.write(ch.TRIAL_EVENTS, 2, {"event": "note"})
-            time.sleep(0.01)
-    with pytest.raises(RecorderFailedError):
+    # An integer beyond 64 bits (a hostile client's 1e20 as an int), and a value not JSON.
+    rec.write(ch.AR_RENDERED, 1, {"frame_log_time_ns": 10**20, "received_ns": 1})
+    rec.write_many(2, [(ch.BELIEF, {"tick": 1, "belief": [2**64], "updated": True})])
+    rec.write(ch.TRIAL_EVENTS, 3, {"event": object()})
+    for tick in range(4, 200):
+        rec.write_many(tick, _tick_messages(tick))
+    rec.write(ch.TRIAL_EVENTS, 200, {"event": "end"})
+    summary = rec.close()
+    assert summary.dropped_counts == {ch.AR_RENDERED: 1, ch.BELIEF: 1, ch.TRIAL_EVENTS: 1}
+    back = _read_back(path)
+    kept = [m for m in back if m[0] != ch.DEVICE_STATUS]
+    assert len(kept) == 2 + 196 * len(_tick_messages(0))
+    assert [m[2]["event"] for m in kept if m[0] == ch.TRIAL_EVENTS] == ["start", "end"]
+    faults = [m[2] for m in back if m[0] == ch.DEVICE_STATUS]
+    assert sorted(f["faults"][0]["detail"].split(" message")[0] for f in faults) == [
+        f"dropped a {topic}" for topic in sorted((ch.AR_RENDERED, ch.BELIEF, ch.TRIAL_EVENTS))
+    ]
+    for fault in faults:
+        ch.validate_message(ch.DEVICE_STATUS, fault)
+        assert fault["device"] == "recorder" and fault["faults"][0]["code"] == "unencodable_message"
+
+
+_UNWRITABLE = textwrap.dedent("""
+    import resource, signal, sys
+    from labkit.record.recorder import RecorderFailedError, TrialRecorder
+    # A file that may not grow past 256 KiB: the writer's next write fails (EFBIG), as on a
+    # full or failing disk. SIGXFSZ would kill the process instead: ignored here.
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (256 * 1024, 256 * 1024))
+    meta = dict(study="s", participant="P01", session=1, condition="gui", task="placing",
+                trial=1, protocol_sha256="0" * 64, seed=7)
+    rec = TrialRecorder(sys.argv[1], metadata=meta, chunk_max_age_s=0.01, compression="")
+    tick = 0
+    try:
+        while tick < 10_000_000:
+            rec.write("/autonomy/criticality",
+                      tick, {"tick": tick, "C": 0.0, "sigma": 0.1, "critical": False})
+            tick += 1
+        print("never failed", flush=True)
+    except RecorderFailedError as error:
+        print("failed", tick, error, flush=True)
+    try:
         rec.close()
+    except RecorderFailedError as error:
+        print("close failed", error, flush=True)
+""")
+
+
+def test_a_writer_that_cannot_write_fails_the_trial_and_keeps_what_came_before(
+    tmp_path: Path,
+) -> None:
+    path = tmp_path / "t.mcap"
+    run = subprocess.run(
+        [sys.executable, "-c", _UNWRITABLE, str(path)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.startswith("failed "), run.stdout + run.stderr
+    assert "close failed" in run.stdout and "recover" in run.stdout
+    written = int(run.stdout.split()[1])
+    assert path.stat().st_size <= 256 * 1024
+    kept = recover(path, tmp_path / "recovered.mcap")
+    ticks = [m[2]["tick"] for m in _read_back(tmp_path / "recovered.mcap")]
+    # What reached the file is whole and in order, from the first tick on.
+    assert ticks == list(range(len(ticks))) and 0 < len(ticks) <= written
+    assert sum(kept.message_counts.values()) == len(ticks)
 
 
 def test_validate_reports_a_payload_that_breaks_its_schema(
