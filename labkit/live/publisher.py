@@ -113,8 +113,12 @@ class Publisher:
         self._wake = threading.Event()
         self._stop = False
         self._thread: threading.Thread | None = None
-        #: Messages dropped because the publisher fell behind (events only; see module doc).
+        #: Messages dropped because the publisher fell behind (events only; see module doc) or
+        #: could not encode or send them.
         self.dropped = 0
+        #: Messages that could not be encoded or sent, per topic (each warned of on the 1st,
+        #: 2nd, 4th, 8th... time, so a stream of them costs the terminal a few lines).
+        self.failed: collections.Counter[str] = collections.Counter()
         #: Messages published, per topic.
         self.published: collections.Counter[str] = collections.Counter()
         self._tick_s = min((1.0 / r for p, r in pacing.values() if p == "sampled"), default=0.1)
@@ -177,15 +181,25 @@ class Publisher:
             self._publish(topic, item[0], item[1])
 
     def _publish(self, topic: str, log_time_ns: int, payload: Payload) -> None:
-        data = (
-            payload
-            if isinstance(payload, bytes | bytearray)
-            else orjson.dumps(payload, option=orjson.OPT_SERIALIZE_NUMPY)
-        )
+        # Encoding is inside the guard too: a message orjson cannot encode (an integer beyond
+        # 64 bits, say) is dropped and counted, and the thread goes on with the next.
         try:
+            data = (
+                payload
+                if isinstance(payload, bytes | bytearray)
+                else orjson.dumps(payload, option=orjson.OPT_SERIALIZE_NUMPY)
+            )
             self._send(topic, log_time_ns, bytes(data))
         except Exception as error:  # a viewer's problem must never stop the publisher
-            _log.warning("live: could not publish %s: %s", topic, error)
+            self.dropped += 1
+            self.failed[topic] += 1
+            if self.failed[topic] & (self.failed[topic] - 1) == 0:  # 1st, 2nd, 4th, 8th, ...
+                _log.warning(
+                    "live: could not publish %s (%d so far, dropped): %s",
+                    topic,
+                    self.failed[topic],
+                    error,
+                )
             return
         self.published[topic] += 1
 

@@ -30,24 +30,29 @@ True
 
 from __future__ import annotations
 
+import logging
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from labkit.channels import AR_CALIBRATION, AR_RENDERED, TF
+from labkit.channels import AR_CALIBRATION, AR_RENDERED, DEVICE_STATUS, TF
 from labkit.live.calibration import (
     MAX_RMS_RESIDUAL_M,
     CalibrationVerdict,
     HeadsetCalibration,
 )
+from labkit.live.client_input import ClientInputError
 from labkit.live.echo import RenderEchoes, parse_echo
+from labkit.live.faults import ClientFaults, device_status
 from labkit.live.publisher import Payload, Publisher, default_pacing
 from labkit.live.tap import LiveTap, TrialLink, TrialWriter, Write
 from labkit.live.tls import TlsFiles
 from labkit.live.transport import Transport
 
 __all__ = ["LiveServer", "LiveStatus"]
+
+_log = logging.getLogger("labkit.live")
 
 
 @dataclass(frozen=True)
@@ -64,6 +69,8 @@ class LiveStatus:
     last_round_trip_ms: float | None
     refused: int
     dropped: int
+    #: Client messages refused for a field of the wrong type or out of range.
+    refused_messages: int = 0
 
 
 class LiveServer:
@@ -130,6 +137,7 @@ class LiveServer:
         self._trial = TrialLink(self.offer)
         self._calibration = HeadsetCalibration(calibration_file, max_rms_residual_m)
         self._echoes = RenderEchoes()
+        self._faults = ClientFaults()
         self.host = host
         self.token = self._transport.token
 
@@ -318,9 +326,12 @@ class LiveServer:
             self.republish_calibration()
 
     def on_rendered(self, client: str, data: bytes) -> None:
-        """A headset's echo of a rendered frame: stamp, record, keep the round trip."""
-        echo = parse_echo(client, data, received_ns=self._trial.now_ns())
-        if echo is None:
+        """A headset's echo of a rendered frame: stamp, record, keep the round trip; an echo
+        with a field of the wrong type or out of range is refused (:meth:`refuse`)."""
+        try:
+            echo = parse_echo(client, data, received_ns=self._trial.now_ns())
+        except ClientInputError as error:
+            self.refuse(client, AR_RENDERED, str(error))
             return
         self._echoes.add(echo)
         self._trial.record(AR_RENDERED, echo["received_ns"], echo)
@@ -333,6 +344,16 @@ class LiveServer:
         if verdict["accepted"]:
             self._trial.record(TF, t, self._calibration.transform(t))
         return verdict
+
+    def refuse(self, client: str, topic: str, detail: str) -> None:
+        """Count a refused client message; report it (a warning line, and a ``/device/status``
+        fault in the running trial's file) for the first of each client and topic, then at
+        most once a second with the count since."""
+        line = self._faults.note(client, topic, detail)
+        if line is None:
+            return
+        _log.warning("live: %s", line)
+        self._trial.record(DEVICE_STATUS, self._trial.now_ns(), device_status(line))
 
     def republish_calibration(self) -> None:
         """Publish the calibration in use again (a client that joined late gets it)."""
@@ -375,4 +396,5 @@ class LiveServer:
             last_round_trip_ms=self._echoes.last_round_trip_ms,
             refused=stats.refused,
             dropped=stats.dropped + self._publisher.dropped,
+            refused_messages=self._faults.total,
         )
