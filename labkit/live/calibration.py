@@ -27,6 +27,7 @@ True
 from __future__ import annotations
 
 import logging
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypedDict, cast
@@ -37,6 +38,8 @@ import orjson
 from labkit.errors import DeviceError
 
 __all__ = [
+    "MAX_COORDINATE_M",
+    "MAX_POINTS",
     "MAX_RMS_RESIDUAL_M",
     "CalibrationError",
     "CalibrationVerdict",
@@ -56,6 +59,11 @@ _log = logging.getLogger("labkit.live")
 #: Largest RMS residual accepted, metres: a hand-placed point is good to about a centimetre,
 #: and the overlay's waypoints are 2 cm spheres, so 2 cm RMS still draws them on their targets.
 MAX_RMS_RESIDUAL_M = 0.02
+#: Largest coordinate accepted, metres: a lab room is a few metres across, so a point beyond
+#: 100 m was not placed in it (and 1e308 would overflow the fit's sums to infinity).
+MAX_COORDINATE_M = 100.0
+#: Most points a calibration may have: one per robot position, a handful in practice.
+MAX_POINTS = 64
 
 
 class CalibrationError(DeviceError):
@@ -172,8 +180,19 @@ def _points(name: str, value: Any) -> np.ndarray:
         raise CalibrationError(
             f"calibration: {name} must have shape (N, 3); got {pts.shape}; give [x, y, z] per point"
         )
+    if pts.shape[0] > MAX_POINTS:
+        raise CalibrationError(
+            f"calibration: {name} has {pts.shape[0]} points; give at most {MAX_POINTS} points "
+            "(a calibration needs 3 or more)"
+        )
     if not np.all(np.isfinite(pts)):
         raise CalibrationError(f"calibration: {name} holds a NaN or infinite coordinate")
+    worst = float(np.max(np.abs(pts), initial=0.0))
+    if worst > MAX_COORDINATE_M:
+        raise CalibrationError(
+            f"calibration: {name} must be within ±{MAX_COORDINATE_M:g} m of their origin; got a "
+            f"coordinate of {worst:.3g} m; place the points in the room, in metres"
+        )
     return pts
 
 
@@ -363,6 +382,8 @@ class HeadsetCalibration:
             check_fit(fit, self.max_rms_residual_m)
         except CalibrationError as error:
             verdict["reason"] = str(error)
+        except np.linalg.LinAlgError as error:  # the checks above should leave none
+            verdict["reason"] = f"calibration: the fit failed ({error}); place the points again"
         except (orjson.JSONDecodeError, KeyError, TypeError):
             verdict["reason"] = (
                 "calibration: expected {robot_points: [[x, y, z], ...], "
@@ -429,6 +450,12 @@ def _point_list(points: object) -> list[list[float]]:
     if not isinstance(points, list):
         return []
     try:
-        return [[float(v) for v in p] for p in points if isinstance(p, list) and len(p) == 3]
-    except (TypeError, ValueError):
+        kept = [
+            [float(v) for v in p]
+            for p in points[:MAX_POINTS]
+            if isinstance(p, list) and len(p) == 3
+        ]
+    except (TypeError, ValueError, OverflowError):
         return []
+    # What a JSON number cannot hold is not recorded as one.
+    return kept if all(math.isfinite(v) for p in kept for v in p) else []
