@@ -37,13 +37,16 @@ import orjson
 
 from labkit.errors import DeviceError
 
-__all__ = ["SUBPROTOCOLS", "AuthProxy", "LiveServerError", "ProxyStats"]
+__all__ = ["MAX_CLIENT_CHANNELS", "SUBPROTOCOLS", "AuthProxy", "LiveServerError", "ProxyStats"]
 
 #: Subprotocols a client may offer; the SDK upstream always gets the first.
 SUBPROTOCOLS = ("foxglove.sdk.v1", "foxglove.websocket.v1")
 _CLIENT_OPS = frozenset({"subscribe", "unsubscribe", "unadvertise"})
 _MESSAGE_DATA = 0x01  # opcode of a data message, both directions
 _CONTROL_BACKLOG = 2048
+#: Channels one client may advertise: the page advertises one per topic it publishes on (two),
+#: a reconnecting page a few more; beyond this a client is not a headset page.
+MAX_CLIENT_CHANNELS = 16
 
 _log = logging.getLogger("labkit.live")
 
@@ -64,7 +67,7 @@ class ProxyStats:
     refused: int = 0
     #: Data frames dropped for slow clients.
     dropped: int = 0
-    #: Client messages or advertisements blocked by the allow-list.
+    #: Client messages and advertised channels blocked by the allow-list or the channel cap.
     blocked: int = 0
 
 
@@ -125,6 +128,8 @@ class AuthProxy:
         Topics a client may advertise and publish on.
     client_backlog : int
         Data frames queued per client before the oldest is dropped.
+    max_channels : int
+        Channels one client may advertise (a headset needs two); more are refused.
     """
 
     def __init__(
@@ -138,6 +143,7 @@ class AuthProxy:
         ssl_context: ssl.SSLContext | None,
         allowed_topics: Collection[str],
         client_backlog: int = 8,
+        max_channels: int = MAX_CLIENT_CHANNELS,
     ) -> None:
         self.host, self.port = host, port
         self.upstream_port = upstream_port
@@ -146,6 +152,7 @@ class AuthProxy:
         self._ssl = ssl_context
         self._allowed = frozenset(allowed_topics)
         self._backlog = client_backlog
+        self._max_channels = max_channels
         self.stats = ProxyStats()
         self._loop: asyncio.AbstractEventLoop | None = None
         self._thread: threading.Thread | None = None
@@ -236,9 +243,11 @@ class AuthProxy:
         url = urlsplit(request.path)
         upgrade = "websocket" in request.headers.get("Upgrade", "").lower()
         if not upgrade and url.path.startswith("/assets/"):
+            # The bundle is public: no token, and a path no file has is a quiet 404.
             found = self._files(url.path)
-            if found is not None:
-                return _response(Response, Headers, http.HTTPStatus.OK, *found)
+            if found is None:
+                return _not_found(Response, Headers)
+            return _response(Response, Headers, http.HTTPStatus.OK, *found)
         given = parse_qs(url.query).get("token", [""])[0]
         if not hmac.compare_digest(given.encode(), self._token.encode()):
             self.stats.refused += 1
@@ -261,13 +270,7 @@ class AuthProxy:
             return None
         found = self._files(url.path)
         if found is None:
-            return _response(
-                Response,
-                Headers,
-                http.HTTPStatus.NOT_FOUND,
-                b"not found\n",
-                "text/plain; charset=utf-8",
-            )
+            return _not_found(Response, Headers)
         return _response(Response, Headers, http.HTTPStatus.OK, *found)
 
     def _subprotocol(self, connection: Any, offered: Any) -> Any:
@@ -367,29 +370,53 @@ class AuthProxy:
             return None
         if op in _CLIENT_OPS:
             if op == "unadvertise":
-                for cid in request.get("channelIds", ()):
-                    own.pop(cid, None)
+                ids = request.get("channelIds")
+                for cid in ids if isinstance(ids, list) else ():
+                    if isinstance(cid, int):
+                        own.pop(cid, None)
             return message
         if op != "advertise":
             self._block(client, f"op {op!r}")
             return None
-        keep = []
-        for chan in request.get("channels", ()):
+        channels = request.get("channels")
+        if not isinstance(channels, list):
+            self._block(client, "an advertisement without a list of channels")
+            return None
+        keep, forbidden, over_cap = [], [], 0
+        for chan in channels:
             topic = chan.get("topic") if isinstance(chan, Mapping) else None
-            if topic in self._allowed and isinstance(chan.get("id"), int):
+            if topic not in self._allowed or not isinstance(chan.get("id"), int):
+                forbidden.append(topic)
+            elif chan["id"] not in own and len(own) >= self._max_channels:
+                over_cap += 1
+            else:
                 keep.append(chan)
                 own[chan["id"]] = topic
                 if topic == "/ar/rendered" and not headset[0]:
                     headset[0] = True
                     self.stats.headsets += 1
-            else:
-                self._block(client, f"advertising topic {topic!r}")
+        # One line per message, whatever it holds: 10,000 refused topics are one warning.
+        if forbidden:
+            shown = ", ".join(repr(t)[:60] for t in forbidden[:3])
+            more = f" and {len(forbidden) - 3} more" if len(forbidden) > 3 else ""
+            self._block(
+                client,
+                f"advertising {len(forbidden)} channels of topics not allowed ({shown}{more})",
+                len(forbidden),
+            )
+        if over_cap:
+            self._block(
+                client,
+                f"advertising {over_cap} channels over the cap of {self._max_channels} a client "
+                "may advertise",
+                over_cap,
+            )
         if not keep:
             return None
         return orjson.dumps({**request, "channels": keep}).decode()
 
-    def _block(self, client: Any, what: str) -> None:
-        self.stats.blocked += 1
+    def _block(self, client: Any, what: str, count: int = 1) -> None:
+        self.stats.blocked += count
         _log.warning(
             "live: blocked %s from client %s (clients may publish only %s)",
             what,
@@ -404,6 +431,12 @@ def _peer(connection: Any) -> str:
     except (AttributeError, TypeError, ValueError):
         return "?"
     return f"{host}:{port}"
+
+
+def _not_found(response: Any, headers: Any) -> Any:
+    return _response(
+        response, headers, http.HTTPStatus.NOT_FOUND, b"not found\n", "text/plain; charset=utf-8"
+    )
 
 
 def _response(

@@ -19,6 +19,7 @@ True
 from __future__ import annotations
 
 import collections
+import re
 import secrets
 import ssl
 import threading
@@ -66,6 +67,8 @@ CLIENT_TOPICS = (AR_RENDERED, AR_CALIBRATION)
 TRIAL_OVER_EVENTS = ("end", "abort")
 #: Where the page reads its channel names (served from :func:`page_channels`, not a file).
 PAGE_CHANNELS_PATH = "/assets/labkit-channels.json"
+#: What a file of the page's bundle may be called: no folders, no dot files, a short name.
+_ASSET_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}")
 _CONTENT_TYPES = {
     ".html": "text/html; charset=utf-8",
     ".js": "text/javascript; charset=utf-8",
@@ -131,14 +134,14 @@ def web_file(path: str) -> tuple[bytes, str] | None:
         return page_channels(), _CONTENT_TYPES[".json"]
     if path in ("/", "/index.html"):
         name = "index.html"
-    elif path.startswith("/assets/") and "/" not in path[8:] and ".." not in path:
+    elif path.startswith("/assets/") and _ASSET_NAME.fullmatch(path[8:]):
         name = path[1:]
-    else:
+    else:  # no file has such a name (too long, a NUL, a folder, ..): none is opened
         return None
     file = resources.files("labkit.live").joinpath("web", *name.split("/"))
     try:
         data = file.read_bytes()
-    except (FileNotFoundError, IsADirectoryError):
+    except OSError:  # not there, a folder, or unreadable: the page has no such file
         return None
     suffix = "." + name.rsplit(".", 1)[-1]
     return data, _CONTENT_TYPES.get(suffix, "application/octet-stream")
