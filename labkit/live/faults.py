@@ -1,4 +1,4 @@
-"""What the live server refused from its clients: counted always, reported at a bounded rate.
+"""What the live server refused (or failed at): counted always, reported at a bounded rate.
 
 A client may send the same bad message a thousand times a second. Each one is counted, but a
 report — a warning line on the terminal and a ``/device/status`` fault in the running trial's
@@ -25,17 +25,51 @@ from __future__ import annotations
 
 import collections
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
 from typing import Any
 
-__all__ = ["ClientFaults", "device_status"]
+__all__ = ["ClientFaults", "Throttle", "device_status"]
 
 #: The fault code of a refused client message on ``/device/status``.
 REFUSED_CODE = "refused_client_message"
 
 
+class Throttle:
+    """Counts per key, and whether a report is due: the first, then one per ``interval_ns``.
+
+    Parameters
+    ----------
+    interval_ns : int
+        At most one report per key in this interval, nanoseconds (after the first).
+    clock_ns : callable
+        Monotonic clock, nanoseconds.
+    """
+
+    def __init__(
+        self, interval_ns: int = 1_000_000_000, clock_ns: Callable[[], int] = time.monotonic_ns
+    ) -> None:
+        self._interval_ns = interval_ns
+        self._clock_ns = clock_ns
+        #: Occurrences per key, in all.
+        self.counts: collections.Counter[Hashable] = collections.Counter()
+        self._unreported: collections.Counter[Hashable] = collections.Counter()
+        self._reported_ns: dict[Hashable, int] = {}
+
+    def due(self, key: Hashable) -> int | None:
+        """Count one occurrence of ``key``; how many since the last report when one is due
+        now, else None."""
+        self.counts[key] += 1
+        self._unreported[key] += 1
+        now = self._clock_ns()
+        last = self._reported_ns.get(key)
+        if last is not None and now - last < self._interval_ns:
+            return None
+        self._reported_ns[key] = now
+        return self._unreported.pop(key)
+
+
 class ClientFaults:
-    """Refusals per (client, kind): counted; a report line when one is due.
+    """Refusals per (client, kind): counted; a report line when one is due (:class:`Throttle`).
 
     Parameters
     ----------
@@ -48,33 +82,24 @@ class ClientFaults:
     def __init__(
         self, interval_ns: int = 1_000_000_000, clock_ns: Callable[[], int] = time.monotonic_ns
     ) -> None:
-        self._interval_ns = interval_ns
-        self._clock_ns = clock_ns
-        #: Refusals per (client, kind), since the server started.
-        self.counts: collections.Counter[tuple[str, str]] = collections.Counter()
-        self._unreported: collections.Counter[tuple[str, str]] = collections.Counter()
-        self._reported_ns: dict[tuple[str, str], int] = {}
+        self._throttle = Throttle(interval_ns, clock_ns)
 
     def note(self, client: str, kind: str, detail: str) -> str | None:
         """Count one refusal; the line to report now, or None when one was reported lately."""
         key = (client, kind)
-        self.counts[key] += 1
-        self._unreported[key] += 1
-        now = self._clock_ns()
-        last = self._reported_ns.get(key)
-        if last is not None and now - last < self._interval_ns:
+        since = self._throttle.due(key)
+        if since is None:
             return None
-        self._reported_ns[key] = now
-        since = self._unreported.pop(key)
         line = f"refused {kind} from {client}: {detail}"
         if since > 1:
-            line += f" ({since} refused since the last report, {self.counts[key]} in all)"
+            total = self._throttle.counts[key]
+            line += f" ({since} refused since the last report, {total} in all)"
         return line
 
     @property
     def total(self) -> int:
         """Refusals from every client, of every kind."""
-        return sum(self.counts.values())
+        return sum(self._throttle.counts.values())
 
 
 def device_status(line: str) -> dict[str, Any]:

@@ -36,6 +36,8 @@ from urllib.parse import parse_qs, urlsplit
 import orjson
 
 from labkit.errors import DeviceError
+from labkit.live.faults import Throttle
+from labkit.live.gate import ConnectionGate, fd_budget, gated_connection
 
 __all__ = ["MAX_CLIENT_CHANNELS", "SUBPROTOCOLS", "AuthProxy", "LiveServerError", "ProxyStats"]
 
@@ -44,6 +46,8 @@ SUBPROTOCOLS = ("foxglove.sdk.v1", "foxglove.websocket.v1")
 _CLIENT_OPS = frozenset({"subscribe", "unsubscribe", "unadvertise"})
 _MESSAGE_DATA = 0x01  # opcode of a data message, both directions
 _CONTROL_BACKLOG = 2048
+#: Seconds a connection has to complete its request and WebSocket handshake (TLS included).
+HANDSHAKE_TIMEOUT_S = 5.0
 #: Channels one client may advertise: the page advertises one per topic it publishes on (two),
 #: a reconnecting page a few more; beyond this a client is not a headset page.
 MAX_CLIENT_CHANNELS = 16
@@ -69,6 +73,8 @@ class ProxyStats:
     dropped: int = 0
     #: Client messages and advertised channels blocked by the allow-list or the channel cap.
     blocked: int = 0
+    #: Connections closed before their request came, to make room (see :mod:`labkit.live.gate`).
+    evicted: int = 0
 
 
 class _Outbox:
@@ -130,6 +136,10 @@ class AuthProxy:
         Data frames queued per client before the oldest is dropped.
     max_channels : int
         Channels one client may advertise (a headset needs two); more are refused.
+    max_pending, max_clients : int, optional
+        Connections held before their request arrives (the oldest is closed for a new one) and
+        clients connected at once (more get HTTP 503); default :func:`~labkit.live.gate.
+        fd_budget`, far below the process's file-descriptor limit.
     """
 
     def __init__(
@@ -144,6 +154,8 @@ class AuthProxy:
         allowed_topics: Collection[str],
         client_backlog: int = 8,
         max_channels: int = MAX_CLIENT_CHANNELS,
+        max_pending: int | None = None,
+        max_clients: int | None = None,
     ) -> None:
         self.host, self.port = host, port
         self.upstream_port = upstream_port
@@ -153,7 +165,12 @@ class AuthProxy:
         self._allowed = frozenset(allowed_topics)
         self._backlog = client_backlog
         self._max_channels = max_channels
+        pending, clients = fd_budget()
+        self._max_clients = clients if max_clients is None else max_clients
         self.stats = ProxyStats()
+        self._gate = ConnectionGate(pending if max_pending is None else max_pending, self._evicted)
+        # Reports of what happens in bulk (evictions, accept errors): once, then every 5 s.
+        self._throttle = Throttle(5_000_000_000)
         self._loop: asyncio.AbstractEventLoop | None = None
         self._thread: threading.Thread | None = None
         self._server: Any = None
@@ -188,6 +205,11 @@ class AuthProxy:
             loop.call_soon_threadsafe(self._stopped.set)
         thread.join(timeout=10)
         self._thread = None
+        if self.stats.evicted:  # the running reports are throttled: the total, once
+            _log.warning(
+                "live: %d connection(s) in all were closed for sending no request",
+                self.stats.evicted,
+            )
 
     def _run(self, ready: concurrent.futures.Future[int]) -> None:
         loop = asyncio.new_event_loop()
@@ -209,6 +231,7 @@ class AuthProxy:
         from websockets.asyncio.server import serve
 
         self._stopped = asyncio.Event()
+        asyncio.get_running_loop().set_exception_handler(self._loop_error)
         try:
             server = await serve(
                 self._relay,
@@ -217,6 +240,8 @@ class AuthProxy:
                 ssl=self._ssl,
                 process_request=self._check_request,
                 select_subprotocol=self._subprotocol,
+                create_connection=gated_connection(self._gate),
+                open_timeout=HANDSHAKE_TIMEOUT_S,
                 compression=None,
                 max_size=1 << 20,
                 ping_interval=5,
@@ -240,6 +265,7 @@ class AuthProxy:
         from websockets.datastructures import Headers
         from websockets.http11 import Response
 
+        self._gate.arrived(connection)  # its request is here: no longer half-open
         url = urlsplit(request.path)
         upgrade = "websocket" in request.headers.get("Upgrade", "").lower()
         if not upgrade and url.path.startswith("/assets/"):
@@ -267,11 +293,51 @@ class AuthProxy:
                 "text/plain; charset=utf-8",
             )
         if upgrade:
+            if self.stats.clients >= self._max_clients:
+                self.stats.refused += 1
+                _log.warning(
+                    "live: refused WebSocket from %s: %d clients connected, the most at once",
+                    _peer(connection),
+                    self.stats.clients,
+                )
+                return _response(
+                    Response,
+                    Headers,
+                    http.HTTPStatus.SERVICE_UNAVAILABLE,
+                    b"labkit live: too many clients connected; close one and retry\n",
+                    "text/plain; charset=utf-8",
+                )
             return None
         found = self._files(url.path)
         if found is None:
             return _not_found(Response, Headers)
         return _response(Response, Headers, http.HTTPStatus.OK, *found)
+
+    # -- what happens in bulk ---------------------------------------------------------------
+
+    def _evicted(self) -> None:
+        self.stats.evicted += 1
+        since = self._throttle.due("evicted")
+        if since is not None:
+            _log.warning(
+                "live: closed %d connection(s) that sent no request (%d waiting at most; "
+                "%d closed in all)",
+                since,
+                self._gate.max_pending,
+                self.stats.evicted,
+            )
+
+    def _loop_error(self, loop: asyncio.AbstractEventLoop, context: dict[str, Any]) -> None:
+        """The proxy loop's errors (``accept()`` out of file descriptors, say): one line, then
+        at most one every 5 s with how many since, never a traceback per occurrence."""
+        error = context.get("exception")
+        what = str(context.get("message") or "error")
+        since = self._throttle.due((what, type(error).__name__))
+        if since is None:
+            return
+        detail = f"{what}: {error}" if error is not None else what
+        more = f" ({since} times since the last report)" if since > 1 else ""
+        _log.warning("live: %s%s", detail, more)
 
     def _subprotocol(self, connection: Any, offered: Any) -> Any:
         from websockets.exceptions import NegotiationError

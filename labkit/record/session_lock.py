@@ -46,6 +46,8 @@ import contextlib
 import errno
 import fcntl
 import json
+import logging
+import math
 import os
 import socket
 import sys
@@ -77,6 +79,10 @@ __all__ = [
 
 #: The study folder's sub-folder of lock and stop-request files.
 LOCK_FOLDER = "locks"
+_log = logging.getLogger("labkit.record")
+
+#: A stop file that cannot be read is warned of at most this often, seconds.
+UNREADABLE_WARN_S = 10.0
 #: How often a running session looks for a stop request, seconds.
 POLL_S = 0.1
 #: How a stop request may say the running trial ended (the ledger's ``EndReason`` values).
@@ -177,6 +183,9 @@ class SessionLock:
         self.code = code
         self.path, self.stop_path = _paths(folder, code)
         self._fd: int | None = None
+        # Polls that could not read the stop file: how many since the last warning, and when.
+        self._unreadable = 0
+        self._unreadable_warned = -math.inf
         #: This process's entry, once acquired.
         self.holder: LockHolder | None = None
 
@@ -229,14 +238,45 @@ class SessionLock:
         return end if end in STOP_END_REASONS else "interrupted"
 
     def stop_requested(self) -> str | None:
-        """The reason of a pending stop request, or ``None``."""
+        """The reason of a pending stop request, or ``None``.
+
+        Only a stop file that is there is a request (:func:`request_stop` writes it whole, so
+        one that does not parse is still someone's request). An error *reading* it — the
+        process out of file descriptors (EMFILE), say, which a flood of network connections
+        can cause — is not: it is reported (one warning, then at most one every
+        :data:`UNREADABLE_WARN_S` with a count) and the next poll tries again.
+        """
         try:
-            data = json.loads(self.stop_path.read_text("utf-8"))
+            text = self.stop_path.read_text("utf-8")
         except FileNotFoundError:
             return None
-        except (OSError, ValueError):
+        except OSError as error:
+            self._report_unreadable(error)
+            return None
+        try:
+            data = json.loads(text)
+        except ValueError:
             return "a stop was requested"
-        return str(data.get("reason") or "a stop was requested")
+        reason = data.get("reason") if isinstance(data, dict) else None
+        return str(reason or "a stop was requested")
+
+    def _report_unreadable(self, error: OSError) -> None:
+        """One warning for the first unreadable poll, then at most one every
+        :data:`UNREADABLE_WARN_S` with how many failed since."""
+        self._unreadable += 1
+        now = time.monotonic()
+        if now - self._unreadable_warned < UNREADABLE_WARN_S:
+            return
+        since = f" ({self._unreadable} polls failed)" if self._unreadable > 1 else ""
+        _log.warning(
+            "session of %s: cannot read %s to look for a stop request (%s)%s; not a stop "
+            "request: trying again every poll",
+            self.code,
+            self.stop_path,
+            error.strerror or error,
+            since,
+        )
+        self._unreadable, self._unreadable_warned = 0, now
 
     @contextlib.contextmanager
     def watch(self, on_stop: Callable[[str], None], poll_s: float = POLL_S) -> Iterator[None]:
