@@ -295,7 +295,7 @@ class LiveServer:
 
     def tap(self, recorder: TrialWriter) -> LiveTap:
         """``recorder`` wrapped so that every message written to it is also offered here."""
-        return LiveTap(recorder, self)
+        return LiveTap(recorder, self, self._trial.queued)
 
     def end_trial(self) -> None:
         """Stop recording echoes (the trial's recorder is about to close)."""
@@ -347,13 +347,13 @@ class LiveServer:
 
     def refuse(self, client: str, topic: str, detail: str) -> None:
         """Count a refused client message; report it (a warning line, and a ``/device/status``
-        fault in the running trial's file) for the first of each client and topic, then at
-        most once a second with the count since."""
+        fault in the running trial's file, written by its tap at the loop's log time) for the
+        first of each client and topic, then at most once a second with the count since."""
         line = self._faults.note(client, topic, detail)
         if line is None:
             return
         _log.warning("live: %s", line)
-        self._trial.record(DEVICE_STATUS, self._trial.now_ns(), device_status(line))
+        self._trial.queue(DEVICE_STATUS, device_status(line))
 
     def republish_calibration(self) -> None:
         """Publish the calibration in use again (a client that joined late gets it)."""

@@ -26,6 +26,7 @@ True
 
 from __future__ import annotations
 
+import collections
 import logging
 import threading
 import time
@@ -37,6 +38,8 @@ from labkit.live.publisher import Payload
 __all__ = ["LiveSink", "LiveTap", "TrialLink", "TrialWriter", "Write"]
 
 _log = logging.getLogger("labkit.live")
+# Messages queued for the running trial's tap at most (reports are throttled: a few a second).
+_QUEUED = 1024
 
 #: A trial recorder's ``write(topic, log_time_ns, payload)``.
 Write = Callable[[str, int, Payload], None]
@@ -65,16 +68,24 @@ class LiveTap:
     Any other attribute (``close``, ``summary``, ``path``) is the recorder's.
     """
 
-    def __init__(self, recorder: TrialWriter, live: LiveSink) -> None:
+    def __init__(
+        self,
+        recorder: TrialWriter,
+        live: LiveSink,
+        queued: collections.deque[tuple[str, Payload]] | None = None,
+    ) -> None:
         self.recorder = recorder
         self._write = recorder.write
         self._write_many = recorder.write_many
         self._offer = live.offer
         self._offer_many = live.offer_many
+        self._queued = queued if queued is not None else collections.deque()
 
     def write(self, topic: str, log_time_ns: int, payload: Payload) -> None:
         self._write(topic, log_time_ns, payload)
         self._offer(topic, log_time_ns, payload)
+        if self._queued:
+            self._write_queued(log_time_ns)
 
     def write_many(self, log_time_ns: int, messages: Iterable[tuple[str, Payload]]) -> None:
         # A generator would be consumed by the recorder: keep one sequence for both.
@@ -82,6 +93,16 @@ class LiveTap:
             messages = tuple(messages)
         self._write_many(log_time_ns, messages)
         self._offer_many(log_time_ns, messages)
+        if self._queued:
+            self._write_queued(log_time_ns)
+
+    def _write_queued(self, log_time_ns: int) -> None:
+        """Record what the live server queued (:meth:`TrialLink.queue`) at the loop's own log
+        time, on the loop's thread: on a topic the loop writes too, the times stay in order."""
+        queued = self._queued
+        while queued:
+            topic, payload = queued.popleft()
+            self._write(topic, log_time_ns, payload)
 
     def __getattr__(self, name: str) -> Any:
         return getattr(self.recorder, name)
@@ -106,16 +127,31 @@ class TrialLink:
         self._lock = threading.Lock()
         self._write: Write | None = None
         self._clock_ns: Callable[[], int] = time.time_ns
+        #: What :meth:`queue` left for the running trial's tap to record.
+        self.queued: collections.deque[tuple[str, Payload]] = collections.deque(maxlen=_QUEUED)
 
     def begin(self, write: Write, clock_ns: Callable[[], int]) -> None:
         """Record with this trial's ``write``, stamped on ``clock_ns``, until :meth:`end`."""
         with self._lock:
             self._write, self._clock_ns = write, clock_ns
+            self.queued.clear()
 
     def end(self) -> None:
         """Stop recording (the trial's recorder is about to close); stamp on the wall clock."""
         with self._lock:
             self._write, self._clock_ns = None, time.time_ns
+            self.queued.clear()
+
+    def queue(self, topic: str, payload: Payload) -> None:
+        """Offer ``payload`` live now, and have the running trial's :class:`LiveTap` record it
+        with the loop's next message, at that message's log time (for a topic the control loop
+        writes too, ``/device/status``: written from this thread at the session clock's now,
+        it could land before a tick stamped earlier and turn the channel's times backwards).
+        Between trials it is only offered; at most ``maxlen`` wait (the oldest go)."""
+        with self._lock:
+            if self._write is not None:
+                self.queued.append((topic, payload))
+        self._offer(topic, self._clock_ns(), payload)
 
     def now_ns(self) -> int:
         """The running trial's session clock (the wall clock between trials), nanoseconds."""

@@ -144,3 +144,78 @@ def test_live_needs_the_wall_clock(study) -> None:
     )
     assert result.exit_code == 2
     assert "--live needs a wall-clock session" in result.output
+
+
+def test_a_hostile_client_with_the_token_loses_no_trial(study) -> None:
+    """Issue 27, item 1: a client holding the token sends echoes beyond 64 bits through a
+    whole session; the session records every trial, the refusals are in the files."""
+    env = dict(os.environ, COLUMNS="200", SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy")
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "labkit",
+            "session",
+            "run",
+            str(study),
+            "P01",
+            "--participant",
+            "sim",
+            "--clock",
+            "wall",
+            "--yes",
+            "--no-familiarisation",
+            "--accept-timing",
+            "--live",
+            "127.0.0.1:0",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
+    lines: list[str] = []
+    sent = 0
+    try:
+        page_url = _page_url(proc, lines)
+        ws_url = page_url.replace("http://", "ws://").replace("/?token=", "/ws?token=")
+        attacker = FoxgloveClient(ws_url)
+        attacker.pump(0.3)
+        attacker.advertise(7, "/ar/rendered")
+        from websockets.exceptions import ConnectionClosed
+
+        with contextlib.suppress(ConnectionClosed):
+            while proc.poll() is None:
+                for value in ("1e20", str(2**64 - 1), str(10**30)):
+                    attacker.ws.send(
+                        b"\x01"
+                        + (7).to_bytes(4, "little")
+                        + f'{{"log_time_ns": {value}, "entities": 1}}'.encode()
+                    )
+                    sent += 1
+                attacker.pump(0.05)
+        out, err = proc.communicate(timeout=3 * DEADLINE_S)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 0, "".join(lines) + out + err
+    assert sent > 0
+    assert "Traceback" not in err, err[:3000]
+    # The refusals are summarised (a line a second at most per client), not one per message.
+    refused_lines = [line for line in err.splitlines() if "refused /ar/rendered" in line]
+    assert 0 < len(refused_lines) < sent, (len(refused_lines), sent)
+    from labkit.record.audit import audit_study
+
+    codes = audit_study(study).codes() - {"gap"}
+    assert not codes, codes
+    faults = 0
+    for path in sorted((study / "recordings").glob("*.mcap")):
+        with path.open("rb") as handle:
+            read = [(c.topic, m.data) for _, c, m in make_reader(handle).iter_messages()]
+        topics = {topic for topic, _ in read}
+        assert {"/robot/state", "/trial/events"} <= topics, path.name
+        assert "/ar/rendered" not in topics  # no hostile echo reached a file
+        statuses = [orjson.loads(data) for topic, data in read if topic == "/device/status"]
+        faults += sum(s["device"] == "live" for s in statuses)
+    assert faults > 0
