@@ -258,7 +258,7 @@ _UNWRITABLE = textwrap.dedent("""
     resource.setrlimit(resource.RLIMIT_FSIZE, (256 * 1024, 256 * 1024))
     meta = dict(study="s", participant="P01", session=1, condition="gui", task="placing",
                 trial=1, protocol_sha256="0" * 64, seed=7)
-    rec = TrialRecorder(sys.argv[1], metadata=meta, chunk_max_age_s=0.01, compression="")
+    rec = TrialRecorder(sys.argv[1], metadata=meta, chunk_max_bytes=16 * 1024, compression="")
     tick = 0
     try:
         while tick < 10_000_000:
@@ -294,7 +294,10 @@ def test_a_writer_that_cannot_write_fails_the_trial_and_keeps_what_came_before(
     kept = recover(path, tmp_path / "recovered.mcap")
     ticks = [m[2]["tick"] for m in _read_back(tmp_path / "recovered.mcap")]
     # What reached the file is whole and in order, from the first tick on.
-    assert ticks == list(range(len(ticks))) and 0 < len(ticks) <= written
+    assert ticks == list(range(len(ticks))) and len(ticks) <= written
+    # Every chunk closed before the limit is kept: 256 KiB hold about 2,000 of these messages
+    # (with their indexes), and at most the last 16 KiB chunk is lost.
+    assert len(ticks) >= 1_500, len(ticks)
     assert sum(kept.message_counts.values()) == len(ticks)
 
 
