@@ -28,7 +28,7 @@ import http
 import logging
 import ssl
 import threading
-from collections.abc import Callable, Collection, Mapping
+from collections.abc import Callable, Collection, Hashable, Mapping
 from dataclasses import dataclass
 from typing import Any
 from urllib.parse import parse_qs, urlsplit
@@ -171,6 +171,7 @@ class AuthProxy:
         self._gate = ConnectionGate(pending if max_pending is None else max_pending, self._evicted)
         # Reports of what happens in bulk (evictions, accept errors): once, then every 5 s.
         self._throttle = Throttle(5_000_000_000)
+        self._warnings = Throttle(1_000_000_000)
         self._loop: asyncio.AbstractEventLoop | None = None
         self._thread: threading.Thread | None = None
         self._server: Any = None
@@ -277,12 +278,11 @@ class AuthProxy:
         given = parse_qs(url.query).get("token", [""])[0]
         if not hmac.compare_digest(given.encode(), self._token.encode()):
             self.stats.refused += 1
-            what = "WebSocket" if upgrade else f"page {url.path}"
-            _log.warning(
-                "live: refused %s from %s: %s token",
-                what,
-                _peer(connection),
-                "wrong" if given else "missing",
+            what = "WebSocket" if upgrade else f"page {url.path[:80]}"
+            verdict = "wrong" if given else "missing"
+            self._warn(
+                (_host(connection), upgrade, verdict),
+                f"refused {what} from {_peer(connection)}: {verdict} token",
             )
             return _response(
                 Response,
@@ -295,10 +295,10 @@ class AuthProxy:
         if upgrade:
             if self.stats.clients >= self._max_clients:
                 self.stats.refused += 1
-                _log.warning(
-                    "live: refused WebSocket from %s: %d clients connected, the most at once",
-                    _peer(connection),
-                    self.stats.clients,
+                self._warn(
+                    (_host(connection), "full"),
+                    f"refused WebSocket from {_peer(connection)}: {self.stats.clients} clients "
+                    "connected, the most at once",
                 )
                 return _response(
                     Response,
@@ -346,11 +346,10 @@ class AuthProxy:
             if name in SUBPROTOCOLS:
                 return name
         self.stats.refused += 1
-        _log.warning(
-            "live: refused WebSocket from %s: subprotocols %s, expected %s",
-            _peer(connection),
-            list(offered) or "none",
-            SUBPROTOCOLS[0],
+        self._warn(
+            (_host(connection), "subprotocol"),
+            f"refused WebSocket from {_peer(connection)}: subprotocols "
+            f"{list(offered)[:5] or 'none'}, expected {SUBPROTOCOLS[0]}",
         )
         raise NegotiationError(f"expected subprotocol {SUBPROTOCOLS[0]}")
 
@@ -426,13 +425,13 @@ class AuthProxy:
                 and int.from_bytes(message[1:5], "little") in own
             ):
                 return message
-            self._block(client, f"binary opcode {message[:1].hex() or 'empty'}")
+            self._block(client, "binary", f"binary opcode {message[:1].hex() or 'empty'}")
             return None
         try:
             request = orjson.loads(message)
             op = request.get("op")
         except (orjson.JSONDecodeError, AttributeError):
-            self._block(client, "a text message that is not a JSON object")
+            self._block(client, "text", "a text message that is not a JSON object")
             return None
         if op in _CLIENT_OPS:
             if op == "unadvertise":
@@ -442,11 +441,11 @@ class AuthProxy:
                         own.pop(cid, None)
             return message
         if op != "advertise":
-            self._block(client, f"op {op!r}")
+            self._block(client, "op", f"op {op!r:.60}")
             return None
         channels = request.get("channels")
         if not isinstance(channels, list):
-            self._block(client, "an advertisement without a list of channels")
+            self._block(client, "advertise", "an advertisement without a list of channels")
             return None
         keep, forbidden, over_cap = [], [], 0
         for chan in channels:
@@ -467,12 +466,14 @@ class AuthProxy:
             more = f" and {len(forbidden) - 3} more" if len(forbidden) > 3 else ""
             self._block(
                 client,
+                "advertise",
                 f"advertising {len(forbidden)} channels of topics not allowed ({shown}{more})",
                 len(forbidden),
             )
         if over_cap:
             self._block(
                 client,
+                "over_cap",
                 f"advertising {over_cap} channels over the cap of {self._max_channels} a client "
                 "may advertise",
                 over_cap,
@@ -481,14 +482,27 @@ class AuthProxy:
             return None
         return orjson.dumps({**request, "channels": keep}).decode()
 
-    def _block(self, client: Any, what: str, count: int = 1) -> None:
+    def _block(self, client: Any, kind: str, what: str, count: int = 1) -> None:
         self.stats.blocked += count
-        _log.warning(
-            "live: blocked %s from client %s (clients may publish only %s)",
-            what,
-            _peer(client),
-            ", ".join(sorted(self._allowed)),
+        self._warn(
+            (_peer(client), kind),
+            f"blocked {what} from client {_peer(client)} (clients may publish only "
+            f"{', '.join(sorted(self._allowed))})",
         )
+
+    def _warn(self, key: Hashable, line: str) -> None:
+        """Warn ``line``; of one kind (``key``) at most once a second, with how many more came
+        since, so a client repeating itself costs the terminal a line a second."""
+        since = self._warnings.due(key)
+        if since is None:
+            return
+        more = f" ({since - 1} more like it in the last second)" if since > 1 else ""
+        _log.warning("live: %s%s", line, more)
+
+
+def _host(connection: Any) -> str:
+    """The peer's address without its port: a refused host's connections are one kind."""
+    return _peer(connection).rsplit(":", 1)[0]
 
 
 def _peer(connection: Any) -> str:

@@ -253,7 +253,28 @@ def test_thousands_of_forbidden_topics_are_one_line_and_channels_are_capped(
     wait_until(lambda: live.rendered, "the echo on a kept channel")
     _served(viewer, live)
     blocked = [r.getMessage() for r in caplog.records if "blocked" in r.getMessage()]
-    assert len(blocked) == 3, blocked
+    # One line for the 10,000 refused topics, one for the channels over the cap (the second
+    # advertisement over it, within the second, is counted, not printed again).
+    assert len(blocked) == 2, blocked
     assert "10000 channels" in blocked[0] and "/robot/cmd0" in blocked[0]
-    assert "over the cap" in blocked[1] and "over the cap" in blocked[2]
+    assert "984 channels over the cap of 16" in blocked[1]
     assert live.status().refused == 0
+
+
+def test_a_stream_of_bad_frames_is_a_line_a_second_not_a_line_a_frame(
+    live, foxglove_client, caplog
+) -> None:
+    caplog.set_level(logging.WARNING, logger="labkit.live")
+    viewer = foxglove_client(live.ws_url)
+    viewer.subscribe(TRIAL_EVENTS)
+    wait_until(lambda: live.subscribers(TRIAL_EVENTS), "the viewer's subscription")
+    attacker = foxglove_client(live.ws_url)
+    attacker.pump(0.3)
+    for k in range(2_000):  # data on a channel it never advertised
+        attacker.publish(5, {"k": k})
+    attacker.advertise(6, AR_RENDERED)
+    attacker.publish(6, {"log_time_ns": "1", "entities": 1})
+    wait_until(lambda: live.rendered, "the echo after the stream")
+    _served(viewer, live)
+    blocked = [r.getMessage() for r in caplog.records if "blocked binary" in r.getMessage()]
+    assert 1 <= len(blocked) < 2_000 / 10, len(blocked)
