@@ -12,7 +12,12 @@ only, and this proxy listens on the public one. For each connection it
   the same), letting through from the client only subscriptions and advertisements of the
   allowed topics (``/ar/rendered``, ``/ar/calibration``) and their messages;
 * gives each client a small outgoing queue: when a client is slow or stalled, its oldest data
-  frames are dropped, never anyone else's, and never back into the SDK or the control loop.
+  frames are dropped, never anyone else's, and never back into the SDK or the control loop;
+* bounds what a hostile client can cost: connections without a request yet are capped (the
+  oldest closed for a new one, :mod:`labkit.live.gate`) and get :data:`HANDSHAKE_TIMEOUT_S`,
+  clients and the channels each may advertise are capped, an unknown ``/assets/`` path is a
+  quiet 404, and every refusal, block or loop error is a warning line at most once a second
+  (or five) per kind, with a count, never a traceback per occurrence.
 
 The proxy runs its own asyncio loop on its own thread.
 """
