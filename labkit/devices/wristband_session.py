@@ -45,6 +45,7 @@ from dataclasses import dataclass
 from typing import TypedDict
 
 from labkit.devices.wristband import WristbandError, WristbandEvent, WristbandEventKind
+from labkit.devices.wristband_hello import DeviceInfo, HelloError, parse_hello
 from labkit.devices.wristband_patterns import PatternTable
 from labkit.devices.wristband_wire import (
     DEVICE_LINE_MAX,
@@ -69,52 +70,6 @@ _NEVER_NS = 2**63 - 1
 
 class WristbandVersionError(WristbandError):
     """The device answered HELLO with a protocol version this labkit does not speak."""
-
-
-@dataclass(frozen=True, slots=True)
-class DeviceInfo:
-    """What the device said in HELLO.
-
-    Attributes
-    ----------
-    firmware : str
-        Firmware version (``fw=``).
-    protocol : int
-        Wire protocol version (``proto=``).
-    motors : int
-        Vibrotactors.
-    capabilities : tuple of str
-        ``caps=`` (``pwm``, ``squeeze``, ``stop``).
-    heartbeat_timeout_ms : int
-        The device's fail-safe timeout for host silence, ms.
-    table_crc : str
-        CRC-16 of the pattern table the image was built from.
-    target : str
-        ``avr``, ``esp32``, ``native``, ``twin``.
-    table_matches : bool
-        Whether ``table_crc`` equals labkit's own copy's.
-    """
-
-    firmware: str
-    protocol: int
-    motors: int
-    capabilities: tuple[str, ...]
-    heartbeat_timeout_ms: int
-    table_crc: str
-    target: str
-    table_matches: bool
-
-    def as_dict(self) -> dict[str, object]:
-        return {
-            "firmware": self.firmware,
-            "protocol": self.protocol,
-            "motors": self.motors,
-            "capabilities": list(self.capabilities),
-            "heartbeat_timeout_ms": self.heartbeat_timeout_ms,
-            "table_crc": self.table_crc,
-            "target": self.target,
-            "table_matches": self.table_matches,
-        }
 
 
 class FrameRecord(TypedDict, total=False):
@@ -466,18 +421,16 @@ class WristbandSession:
                 now_ns,
             )
         try:
-            self.info = DeviceInfo(
-                firmware=f.get("fw", "?"),
-                protocol=proto,
-                motors=int(f.get("motors", "0")),
-                capabilities=tuple(c for c in f.get("caps", "").split(",") if c),
-                heartbeat_timeout_ms=int(f.get("hb", "0")),
-                table_crc=f.get("table", ""),
-                target=f.get("target", "?"),
-                table_matches=f.get("table", "") == self.table.crc_hex,
+            self.info = parse_hello(
+                f,
+                table_crc=self.table.crc_hex,
+                heartbeat_ms=self.heartbeat_ns // 1_000_000,
+                port=self.port,
             )
-        except ValueError:
-            raise WristbandError(f"{self.port}: malformed HELLO reply {frame.line!r}") from None
+        except HelloError as error:
+            if self._connected_before:  # on the I/O thread: the fault is how anyone hears
+                self._fault("bad_hello", str(error), now_ns)
+            raise
         if not self.info.table_matches:
             self._fault("table_mismatch", self.describe(), now_ns)
         self._hello_seq = None

@@ -44,6 +44,9 @@ class WireTwin:
         The protocol version to announce (another value lets tests see a refusal).
     firmware : str
         The firmware version to announce.
+    hello : dict, optional
+        ``HELLO`` reply fields to announce instead of the twin's own (``{"hb": "-5"}``: lets
+        tests see a malformed reply refused).
     """
 
     def __init__(
@@ -53,10 +56,12 @@ class WireTwin:
         table: PatternTable | None = None,
         protocol: int = 1,
         firmware: str = "1.0.0-twin",
+        hello: dict[str, str] | None = None,
     ) -> None:
         self.table = table if table is not None else PatternTable.load()
         self.protocol = protocol
         self.firmware = firmware
+        self._hello_overrides = dict(hello or {})
         self._boot_ms = now_ms
         self._line = bytearray()
         self._discarding = False
@@ -130,17 +135,17 @@ class WireTwin:
         if cmd == "PING" and not args:
             self._reply(seq, "PONG", now_ms - self._boot_ms)
         elif cmd == "HELLO" and not args:
-            self._reply(
-                seq,
-                "HELLO",
-                f"fw={self.firmware}",
-                f"proto={self.protocol}",
-                f"motors={self.table.motors}",
-                "caps=pwm,squeeze,stop",
-                f"hb={self.table.heartbeat_timeout_ms}",
-                f"table={self.table.crc_hex}",
-                "target=twin",
-            )
+            fields = {
+                "fw": self.firmware,
+                "proto": str(self.protocol),
+                "motors": str(self.table.motors),
+                "caps": "pwm,squeeze,stop",
+                "hb": str(self.table.heartbeat_timeout_ms),
+                "table": self.table.crc_hex,
+                "target": "twin",
+                **self._hello_overrides,
+            }
+            self._reply(seq, "HELLO", *(f"{k}={v}" for k, v in fields.items()))
         elif cmd == "PLAY":
             try:
                 if len(args) != 4 or not all(a.isdigit() for a in args[1:]):

@@ -22,18 +22,25 @@ TABLE = PatternTable.load()
 MS = 1_000_000
 
 
-def hello(seq: int, *, proto: int = 1, table: str = TABLE.crc_hex, motors: str = "6") -> bytes:
-    return encode(
-        seq,
-        "HELLO",
-        "fw=1.2.3",
-        f"proto={proto}",
-        f"motors={motors}",
-        "caps=pwm,squeeze,stop",
-        "hb=1000",
-        f"table={table}",
-        "target=avr",
-    )
+def hello(
+    seq: int,
+    *,
+    proto: int = 1,
+    table: str = TABLE.crc_hex,
+    motors: str = "6",
+    **fields: str,
+) -> bytes:
+    values = {
+        "fw": "1.2.3",
+        "proto": str(proto),
+        "motors": motors,
+        "caps": "pwm,squeeze,stop",
+        "hb": "1000",
+        "table": table,
+        "target": "avr",
+        **fields,
+    }
+    return encode(seq, "HELLO", *(f"{k}={v}" for k, v in values.items() if v != "<absent>"))
 
 
 def sent(session: WristbandSession) -> list[Frame]:
@@ -153,6 +160,46 @@ def test_another_protocol_version_is_refused():
     third.open(0)
     with pytest.raises(WristbandError, match="malformed HELLO reply"):
         third.receive(hello(1, motors="six"), 1 * MS)
+
+
+@pytest.mark.parametrize(
+    "field,value",
+    [
+        ("motors", "99999999999999999999"),
+        ("motors", "0"),
+        ("motors", "-6"),
+        ("hb", "-5"),
+        ("hb", "0"),
+        ("hb", "200"),  # shorter than labkit's 250 ms heartbeat: the fail-safe would trip
+        ("hb", "99999999999999999999"),
+        ("table", "ZZZZ"),
+        ("table", "12345"),
+        ("fw", "latest"),
+        ("fw", "1.0.0;rm"),
+        ("target", "AVR!"),
+        ("caps", "pwm,SQUEEZE"),
+        ("target", "<absent>"),
+    ],
+)
+def test_every_hello_field_is_bounded_and_named_when_wrong(field: str, value: str):
+    session = make()
+    session.open(0)
+    with pytest.raises(WristbandError, match="malformed HELLO reply") as info:
+        session.receive(hello(1, **{field: value}), 1 * MS)
+    message = str(info.value)
+    assert f" {field}=" in message and "expected" in message and "\n" not in message
+    assert not session.up and session.info is None
+
+
+def test_a_malformed_hello_after_a_reset_is_a_fault():
+    session = ready()
+    session.receive(encode(0, "BOOT", "fw=1.2.3", "proto=1"), 10 * MS)
+    (frame,) = sent(session)
+    summary(session)
+    with pytest.raises(WristbandError, match="hb="):
+        session.receive(hello(frame.seq, hb="-5"), 11 * MS)
+    ((kind, _, detail),) = summary(session)
+    assert kind == "fault" and detail.startswith("bad_hello: ")
 
 
 def test_a_refusal_after_a_reset_is_a_fault_too():

@@ -175,3 +175,22 @@ def test_twin_failsafes_on_oversize_and_silence():
     assert _commands(twin.tick(1021)) == ["SAFE silence"]
     assert twin.tick(5000) == []
     assert twin.safe_events == ["oversize", "silence"]
+
+
+def test_wristband_ping_refuses_a_hello_with_fields_out_of_bounds():
+    from typer.testing import CliRunner
+
+    from labkit.cli import app
+
+    hostile = {"motors": "99999999999999999999", "hb": "-5", "table": "ZZZZ"}
+    # fw=1.0.0 (the AVR image's): the whole reply then fits a device line (112 bytes).
+    with PtyTwin(hello={**hostile, "fw": "1.0.0"}) as twin:
+        result = CliRunner().invoke(app, ["wristband", "ping", twin.path])
+    assert result.exit_code == 2, result.output
+    assert "malformed HELLO reply: motors='99999999999999999999'" in result.output
+    assert "Traceback" not in result.output
+    # Each field on its own is refused too, and named.
+    for field, value in hostile.items():
+        with PtyTwin(hello={field: value, "fw": "1.0.0"}) as twin:
+            result = CliRunner().invoke(app, ["wristband", "ping", twin.path])
+        assert result.exit_code == 2 and f"{field}={value!r}" in result.output, result.output
