@@ -22,7 +22,7 @@ Examples
 ...                 port="/dev/rfcomm0")
 ... except HelloError as error:
 ...     print(str(error)[:56])
-/dev/rfcomm0: malformed HELLO reply: hb='-5', expected th
+/dev/rfcomm0: malformed HELLO reply: hb='-5', expected t
 """
 
 from __future__ import annotations
