@@ -14,6 +14,7 @@ would only be refused again).
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import select
 import threading
@@ -24,10 +25,59 @@ import serial
 from labkit.devices._link import Link
 from labkit.devices.wristband import WristbandError
 
-__all__ = ["LinkHandler", "SerialLink"]
+__all__ = ["LinkHandler", "SerialLink", "open_error"]
 
 #: The first wait before opening a failed port again, seconds (it doubles while attempts fail).
 FIRST_BACKOFF_S = 0.1
+
+#: Errors of opening a port that mean the device is not there (unplugged, switched off, out of
+#: Bluetooth range, its pseudo-terminal closed), as opposed to a port that is busy or forbidden.
+_GONE = frozenset(
+    {
+        errno.ENOENT,
+        errno.ENODEV,
+        errno.ENXIO,
+        errno.EIO,
+        errno.EHOSTDOWN,
+        errno.EHOSTUNREACH,
+        errno.ECONNREFUSED,
+        errno.ETIMEDOUT,
+    }
+)
+_BUSY = frozenset({errno.EAGAIN, errno.EWOULDBLOCK, errno.EBUSY})
+
+
+def open_error(port: str, error: BaseException) -> WristbandError:
+    """The one-line error for a port that could not be opened, by what the system said.
+
+    A device that is gone is said to be gone (not "locked"); a port another program holds is
+    said to be held; a port this user may not open, to be forbidden.
+
+    >>> import errno, serial
+    >>> print(open_error("/dev/rfcomm0", serial.SerialException(errno.ENOENT, "no such file")))
+    cannot open the wristband port /dev/rfcomm0: the device is gone ([Errno 2] no such file); ...
+    """
+    code = getattr(error, "errno", None)
+    if code in _GONE:
+        return WristbandError(
+            f"cannot open the wristband port {port}: the device is gone ({error}); check the "
+            "path, switch it on, check its cable or `rfcomm bind`, confirm with `labkit "
+            "wristband ping PORT`, then run the same command again (it resumes)"
+        )
+    if code in _BUSY:
+        return WristbandError(
+            f"cannot open the wristband port {port}: another program holds it ({error}); close "
+            "that program (a serial monitor, another labkit session) and try again"
+        )
+    if code in (errno.EACCES, errno.EPERM):
+        return WristbandError(
+            f"cannot open the wristband port {port}: not allowed ({error}); add this user to "
+            "the port's group (usually dialout) and log in again"
+        )
+    return WristbandError(
+        f"cannot open the wristband port {port}: {error}; check the path "
+        "(labkit wristband ping PORT), the cable or `rfcomm bind`"
+    )
 
 
 class LinkHandler(Protocol):
@@ -221,11 +271,7 @@ class SerialLink(Link):
         try:
             port = serial.Serial(self.port, self.baud, timeout=0, write_timeout=1.0, exclusive=True)
         except (serial.SerialException, OSError, ValueError) as error:
-            raise WristbandError(
-                f"cannot open the wristband port {self.port}: {error}; check the path "
-                "(labkit wristband ping PORT), the cable or `rfcomm bind`, and that no other "
-                "program has it open"
-            ) from None
+            raise open_error(self.port, error) from None
         port.reset_input_buffer()
         return port
 

@@ -2,10 +2,12 @@
 
 The trial is marked ``running`` (with its file's name) before its recorder writes anything, the
 trial loop runs it, and its end is committed: complete (the file's hash, counts, metrics), or
-aborted with its reason (which plans its rerun). A trial that raises — Ctrl-C, a full disk, a
-device error — is closed as far as possible and recorded aborted before the error goes on, so
-nothing recorded is lost and the same command resumes at its rerun. A session stopped from
-outside ends the trial as ``aborted`` with the stop's reason and end reason.
+aborted with its reason (which plans its rerun). Its devices are opened before it is marked
+running: one that cannot be (a device gone) leaves the trial planned, without a file, and the
+same command resumes at it. A trial that raises — Ctrl-C, a full disk, a device error — is
+closed as far as possible and recorded aborted before the error goes on, so nothing recorded is
+lost and the same command resumes at its rerun. A session stopped from outside ends the trial
+as ``aborted`` with the stop's reason and end reason.
 """
 
 from __future__ import annotations
@@ -87,6 +89,9 @@ class TrialAttempts:
             ctx.protocol, trial, seed=seed, names=(ctx.code, trial.position, trial.attempt)
         )
         self.stops.check()
+        # The devices first: one that cannot be opened (a wristband gone just before the trial)
+        # raises while the trial is still planned, with no file, and the same command resumes.
+        trial_devices = devices.for_trial(clock, trial.condition)
         ctx.ledger.trial_running(trial.id, path, nominal_rate_hz=ctx.protocol.control_rate_hz)
         recorder = TrialRecorder(path, metadata=metadata)
         live = options.live
@@ -96,7 +101,7 @@ class TrialAttempts:
             sink = live.tap(recorder)
         loop = TrialLoop(
             spec,
-            devices.for_trial(clock, trial.condition),
+            trial_devices,
             sink,
             clock,
             realtime=options.realtime,
