@@ -39,6 +39,7 @@ from labkit.errors import DeviceError
 from labkit.seeding import component_rng
 
 __all__ = [
+    "LINK_DOWN_FAULTS",
     "NEVER_NS",
     "SimulatedWristband",
     "Wristband",
@@ -48,6 +49,10 @@ __all__ = [
 ]
 
 WristbandEventKind = Literal["ack", "finished", "preempted", "failed", "timeout", "fault", "status"]
+
+#: Fault codes that say the wristband's link was down during a trial (lost, or not up when the
+#: trial started): nothing could go over it, so its ``/wristband/frames`` may be empty.
+LINK_DOWN_FAULTS = frozenset({"link_lost", "link_down"})
 
 #: :meth:`Wristband.next_event_ns` of a twin with nothing scheduled (the largest int64).
 NEVER_NS = 2**63 - 1

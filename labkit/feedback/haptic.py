@@ -89,6 +89,16 @@ class HapticChannel(FeedbackChannel):
         self._take_frames = getattr(ctx.wristband, "take_frames", None)
         if self._take_frames is not None:
             self._take_frames()
+        if not ctx.wristband.connected:
+            # Down before the trial began (lost between trials, still reconnecting): the
+            # record says so, since nothing will go over the link until it is back.
+            self._fault(
+                ctx.start_ns,
+                "link_down",
+                "the wristband's link was down when the trial started",
+                "reconnecting",
+                "warning",
+            )
 
     def idle_until_ns(self) -> int:
         # Without a prompt, on_tick polls the wristband: every tick while a cue is pending or

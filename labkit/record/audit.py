@@ -24,7 +24,9 @@ gap                  warning  the control-tick stream (``/control/tick``) skips 
 missing_channel      error    a topic the trial's condition requires has no message (or, for an
                               event-driven topic, is not declared); a haptic condition run on a
                               serial wristband (metadata ``wristband`` not ``sim``) requires
-                              messages on ``/wristband/frames``
+                              messages on ``/wristband/frames``, unless the ledger records
+                              that its link was down (a ``link_lost`` or ``link_down`` fault
+                              of the trial): then a warning
 metadata_mismatch    error    the file's ``labkit.trial`` metadata names another trial,
                               participant, condition or task than the ledger (a swapped file)
 state_inconsistent   error    the trial's state disagrees with its file or its ledger fields
@@ -66,6 +68,7 @@ from labkit.channels import (
     WRISTBAND_FRAMES,
     required_topics,
 )
+from labkit.devices.wristband import LINK_DOWN_FAULTS
 from labkit.errors import StudyError
 from labkit.protocol.model import parse_protocol
 from labkit.record.ledger import Ledger
@@ -219,6 +222,12 @@ class _Auditor:
         else:
             self.protocol_error = ""
         self.participants = {p.id: p.code for p in ledger.participants()}
+        #: Trials whose wristband link the ledger records as down: trial id → fault code.
+        self.link_down = {
+            f.trial_id: f.code
+            for f in ledger.faults()
+            if f.trial_id is not None and f.device == "wristband" and f.code in LINK_DOWN_FAULTS
+        }
         self.session_participant = {
             s.id: s.participant_id
             for code in self.participants.values()
@@ -393,7 +402,15 @@ class _Auditor:
         counts = audit.channels
         for topic in sorted(required):
             if topic == WRISTBAND_FRAMES:
-                if counts.get(topic, 0) == 0:
+                if counts.get(topic, 0) == 0 and trial.id in self.link_down:
+                    # Nothing could go over a link that was down; the fault record says so.
+                    audit.add(
+                        "missing_channel",
+                        f"{topic} has no message: the wristband's link was down (fault "
+                        f"{self.link_down[trial.id]} recorded; the trial is degraded)",
+                        "warning",
+                    )
+                elif counts.get(topic, 0) == 0:
                     audit.add(
                         "missing_channel",
                         f"{topic} has no message; a haptic condition "
