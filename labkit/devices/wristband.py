@@ -82,6 +82,9 @@ class WristbandEvent:
         For ``ack``: from sending the command to its acknowledgement, nanoseconds.
     detail : str
         Free text (the fault's code, for example ``"heartbeat_lost"``).
+    count : int
+        How many faults a ``fault`` event stands for: more than 1 when the driver counted a
+        burst of one kind into one event (its detail then says how many, over how long).
     """
 
     kind: WristbandEventKind
@@ -89,6 +92,7 @@ class WristbandEvent:
     t_ns: int
     latency_ns: int | None = None
     detail: str = ""
+    count: int = 1
 
 
 class Wristband(Link):

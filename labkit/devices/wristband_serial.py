@@ -31,6 +31,7 @@ the I/O thread.
 
 from __future__ import annotations
 
+import threading
 import time
 from collections import deque
 from typing import Any
@@ -58,6 +59,14 @@ __all__ = [
 DEFAULT_BAUD = 115200
 # How often the I/O thread looks at the queue of commands play() fills, seconds.
 _POLL_S = 0.001
+
+#: The most events and frames the I/O thread keeps for the loop thread to take. Faults are
+#: rate-limited at the source (one event per kind and second), so events reach this only when
+#: nothing polls for a long time; frames (every line, a flooding device's too) are taken on
+#: every control tick during a trial, and the oldest are dropped between trials (a trial
+#: records only its own).
+EVENT_QUEUE_MAX = 4_096
+FRAME_QUEUE_MAX = 20_000
 
 #: A command play() or stop_all() queued: (id, pattern, power, squeeze_ms, pattern_ms,
 #: queued_ns); id -1 is STOP. A tuple: building it is the cheapest thing the loop thread can do.
@@ -87,7 +96,9 @@ class _Exchange:
     session the bytes read and the commands the loop thread queued, with the session clock's
     time, and hands back the bytes to write and the events and frames to poll.
 
-    The deques are the only state both threads touch (``append`` and ``popleft`` are atomic).
+    The deques are the only state both threads touch (``append`` and ``popleft`` are atomic);
+    those the device fills are bounded (:data:`EVENT_QUEUE_MAX`, :data:`FRAME_QUEUE_MAX`), and
+    the events dropped from a full one are counted (under a lock) for :meth:`take_dropped`.
     """
 
     def __init__(self, session: WristbandSession, clock: Clock) -> None:
@@ -95,8 +106,16 @@ class _Exchange:
         self.clock = clock
         self.commands: deque[_Command] = deque()
         self.raw: deque[bytes] = deque()
-        self.events: deque[WristbandEvent] = deque()
-        self.frames: deque[tuple[int, FrameRecord]] = deque(maxlen=50_000)
+        self.events: deque[WristbandEvent] = deque(maxlen=EVENT_QUEUE_MAX)
+        self.frames: deque[tuple[int, FrameRecord]] = deque(maxlen=FRAME_QUEUE_MAX)
+        self._dropped = 0
+        self._dropped_lock = threading.Lock()
+
+    def take_dropped(self) -> int:
+        """Events dropped from the full queue since the last call (oldest first)."""
+        with self._dropped_lock:
+            dropped, self._dropped = self._dropped, 0
+        return dropped
 
     @property
     def connected(self) -> bool:
@@ -153,6 +172,10 @@ class _Exchange:
         session = self.session
         events = session.take_events()
         if events:
+            overflow = len(self.events) + len(events) - EVENT_QUEUE_MAX
+            if overflow > 0:
+                with self._dropped_lock:
+                    self._dropped += overflow
             self.events.extend(events)
         frames = session.take_frames()
         if frames:
@@ -351,6 +374,19 @@ class SerialWristband(Wristband):
         out = []
         while events:
             out.append(events.popleft())
+        dropped = self._exchange.take_dropped()
+        if dropped:
+            out.insert(
+                0,
+                WristbandEvent(
+                    "fault",
+                    -1,
+                    out[0].t_ns,
+                    detail=f"events_dropped: {dropped} older wristband events were dropped "
+                    f"(the driver keeps {EVENT_QUEUE_MAX} until polled)",
+                    count=dropped,
+                ),
+            )
         return out
 
     def send_raw(self, data: bytes) -> None:

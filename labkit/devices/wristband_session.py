@@ -44,6 +44,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TypedDict
 
+from labkit.devices.fault_limiter import FaultLimiter, FaultReport
 from labkit.devices.wristband import WristbandError, WristbandEvent, WristbandEventKind
 from labkit.devices.wristband_hello import DeviceInfo, HelloError, parse_hello
 from labkit.devices.wristband_patterns import PatternTable
@@ -66,6 +67,10 @@ __all__ = [
 
 #: A session that is not open has nothing due before this time (the largest int64).
 _NEVER_NS = 2**63 - 1
+#: The ``ERR`` codes and ``SAFE`` reasons of protocol v1 (firmware/PROTOCOL.md); any other a
+#: device sends is reported as ``other``, so that a device cannot invent fault kinds.
+_ERR_CODES = frozenset({"CRC", "SYNTAX", "VERSION", "UNKNOWN", "ARG", "OVERSIZE"})
+_SAFE_REASONS = frozenset({"silence", "burst", "oversize"})
 
 
 class WristbandVersionError(WristbandError):
@@ -135,6 +140,10 @@ class WristbandSession:
     silence_s : float
         Nothing received for this long while ready: :meth:`tick` raises (the link is lost),
         seconds.
+    fault_interval_s : float
+        Faults are rate-limited (:class:`~labkit.devices.fault_limiter.FaultLimiter`): the
+        first of a kind is reported at once, the next ones of that kind as one ``fault``
+        event per this interval with their count, seconds.
     """
 
     def __init__(
@@ -147,6 +156,7 @@ class WristbandSession:
         ack_timeout_s: float = 0.5,
         heartbeat_s: float = 0.25,
         silence_s: float = 3.0,
+        fault_interval_s: float = 1.0,
     ) -> None:
         if not 0 < heartbeat_s < table.heartbeat_timeout_ms / 1000:
             raise WristbandError(
@@ -160,6 +170,7 @@ class WristbandSession:
         self.ack_timeout_ns = round(ack_timeout_s * 1e9)
         self.heartbeat_ns = round(heartbeat_s * 1e9)
         self.silence_ns = round(silence_s * 1e9)
+        self._faults = FaultLimiter(max(1, round(fault_interval_s * 1e9)))
         self._open = False
         self._hello_seq: int | None = None  # while handshaking: HELLO's seq
         self._hello_deadline_ns = 0
@@ -222,6 +233,9 @@ class WristbandSession:
         if self._hello_seq is not None:
             return self._hello_deadline_ns
         deadline = self._last_tx_ns + self.heartbeat_ns
+        faults_due = self._faults.next_due_ns()
+        if faults_due is not None:
+            deadline = min(deadline, faults_due)
         for sent in self._sent.values():
             if not sent.acked:
                 deadline = min(deadline, sent.sent_ns + self.ack_timeout_ns)
@@ -253,6 +267,7 @@ class WristbandSession:
         self._hello_seq = None
         self._output.clear()  # never written
         self._fail_all("link lost", now_ns)
+        self._report_faults(self._faults.due(now_ns, everything=True))
         if was_up:
             self.reconnects += 1
             self._fault("link_lost", f"{self.port}: {reason}", now_ns)
@@ -296,6 +311,7 @@ class WristbandSession:
         """
         if not self._open:
             return
+        self._report_faults(self._faults.due(now_ns))
         if self._hello_seq is not None:
             if now_ns >= self._hello_deadline_ns:
                 baud = "" if self.baud is None else f" at {self.baud} baud"
@@ -476,16 +492,18 @@ class WristbandSession:
             if sent is not None:
                 self._forget(sent)
                 self._event("failed", sent.cid, now_ns, detail=f"ERR {code}")
-            self._fault(
-                f"device_err_{code.lower()}", f"the device refused seq {seq}: {code}", now_ns
-            )
+            kind = code.lower() if code in _ERR_CODES else "other"
+            self._fault(f"device_err_{kind}", f"the device refused seq {seq}: {code}", now_ns)
         elif cmd == "SAFE":
             reason = frame.args[0] if frame.args else "?"
             if sent is not None:
                 self._forget(sent)
                 self._event("failed", sent.cid, now_ns, detail=f"fail-safe: {reason}")
+            known = reason in _SAFE_REASONS
             self._fault(
-                f"failsafe_{reason}", "the device's fail-safe turned every motor off", now_ns
+                f"failsafe_{reason if known else 'other'}",
+                "the device's fail-safe turned every motor off" + ("" if known else f" ({reason})"),
+                now_ns,
             )
         elif cmd == "PONG":
             if self._ping_ns is not None:
@@ -577,4 +595,21 @@ class WristbandSession:
         self._event("status", -1, now_ns, detail=f"{status}: {detail}")
 
     def _fault(self, code: str, detail: str, now_ns: int) -> None:
-        self._event("fault", -1, now_ns, detail=f"{code}: {detail}" if detail else code)
+        """A fault: reported now if it is the first of its kind in the interval, else
+        counted into the next report of its kind (:class:`FaultLimiter`)."""
+        report = self._faults.add(code, detail, now_ns)
+        if report is not None:
+            self._report_faults([report])
+
+    def _report_faults(self, reports: list[FaultReport]) -> None:
+        for r in reports:
+            text = r.text()
+            self._events.append(
+                WristbandEvent(
+                    "fault",
+                    -1,
+                    r.t_ns,
+                    detail=f"{r.code}: {text}" if text else r.code,
+                    count=r.count,
+                )
+            )

@@ -51,7 +51,9 @@ def _options(port: Path) -> SessionOptions:
         yes=True,
         familiarisation=False,
         clock="wall",
-        realtime=False,
+        # SCHED_FIFO where permitted, as `labkit session run` does: this shared machine may
+        # otherwise miss the trial's deadline rule, which is not what these tests are about.
+        realtime=True,
         wristband=str(port),
     )
 

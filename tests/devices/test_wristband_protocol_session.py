@@ -439,10 +439,14 @@ def test_any_bytes_from_a_ready_device_are_recorded_never_raised(chunks: list[by
     for i, chunk in enumerate(chunks):
         session.receive(chunk, (10 + i) * MS)
     # Nothing valid can come of random bytes (the CRC): each complete line of at most 112
-    # bytes is recorded as a bad frame and logged as one fault, and the session stays ready.
-    records = [record for _, record in session.take_frames()]
+    # bytes is recorded as a bad frame and counted as a fault: the first reported at once,
+    # the rest within the interval (1 s) as one more report with their count. The session
+    # stays ready.
+    session.tick((10 + len(chunks)) * MS + 1_000 * MS)  # the interval has ended
+    records = [record for t, record in session.take_frames() if record["direction"] == "rx"]
     faults = session.take_events()
-    assert all(r["direction"] == "rx" and not r["ok"] and "error" in r for r in records)
-    assert len(faults) == len(records)
+    assert all(not r["ok"] and "error" in r for r in records)
+    assert sum(e.count for e in faults) == len(records)
+    assert len(faults) == min(len(records), 2)
     assert all(e.kind == "fault" and e.detail.startswith("bad_frame: ") for e in faults)
     assert session.ready

@@ -8,16 +8,21 @@ simulated milliseconds.
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
 import importlib.util
 import os
+import select
 import shutil
 import signal
 import subprocess
+import threading
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from labkit.devices.wristband_twin import PtyTwin
 
 REPO = Path(__file__).resolve().parents[2]
 FIRMWARE = REPO / "firmware"
@@ -213,3 +218,51 @@ def kinds(events: list, cid: int) -> list[str]:
 
 def env_without_ci() -> dict[str, str]:
     return {k: v for k, v in os.environ.items() if k != "CI"}
+
+
+class FloodingTwin(PtyTwin):
+    """labkit's wire twin on a pty that, once it has answered HELLO, also floods the host with
+    malformed lines (a bad checksum, then a line that is no frame at all, in turn), between its
+    own replies (whole lines, never interleaved): ``rate_per_s`` lines a second (a real device
+    at 115200 baud manages about 1,600), or as fast as the pty takes them (``None``).
+
+    ``sent`` counts the malformed lines written; ``flooding`` is set once the flood began.
+    """
+
+    BAD_LINES = (b"1 0 ACK*0000\n", b"\x00garbage\n")
+
+    def __init__(self, *, rate_per_s: float | None = None, **options: object) -> None:
+        super().__init__(**options)  # type: ignore[arg-type]
+        self.rate_per_s = rate_per_s
+        self.sent = 0
+        self.flooding = threading.Event()
+        self._began_ms = 0
+
+    def _serve(self) -> None:
+        twin = self.twin
+        assert twin is not None
+        os.set_blocking(self._master, False)
+        pending = bytearray(b"".join(twin.tick(self._now_ms())))
+        while not self._stop.is_set():
+            if self.flooding.is_set() and len(pending) < 2048:
+                due = 32
+                if self.rate_per_s is not None:
+                    elapsed_s = (self._now_ms() - self._began_ms) / 1000
+                    due = min(due, int(elapsed_s * self.rate_per_s) - self.sent)
+                for _ in range(due):
+                    pending += self.BAD_LINES[self.sent % 2]
+                    self.sent += 1
+            if pending:
+                with contextlib.suppress(BlockingIOError):
+                    del pending[: os.write(self._master, pending)]
+            ready, _, _ = select.select([self._master], [], [], 0.0005)
+            now = self._now_ms()
+            data = b""
+            if ready:
+                with contextlib.suppress(BlockingIOError):
+                    data = os.read(self._master, 4096)
+            replies = twin.feed(data, now) + twin.tick(now)
+            if not self.flooding.is_set() and any(b" HELLO " in r for r in replies):
+                self._began_ms = now
+                self.flooding.set()
+            pending += b"".join(replies)
