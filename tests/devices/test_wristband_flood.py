@@ -104,7 +104,13 @@ def test_a_flooding_device_on_a_pty_leaves_the_driver_bounded_and_working(tmp_pa
             assert len(exchange.events) <= EVENT_QUEUE_MAX
             frames = band.take_frames()
             assert len(frames) <= FRAME_QUEUE_MAX < twin.sent
+            # The faults: the first at once, then (once its interval has ended) the count.
             events = band.poll()
+            deadline = time.monotonic() + 60
+            while not any(e.kind == "fault" and e.count > 1 for e in events):
+                assert time.monotonic() < deadline, "no counted fault came"
+                time.sleep(0.05)
+                events += band.poll()
             bad = [e for e in events if e.kind == "fault" and e.detail.startswith("bad_frame")]
             counted = sum(e.count for e in bad)
             assert bad and counted > 10 * len(bad), (len(bad), counted)
