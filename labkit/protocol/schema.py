@@ -32,6 +32,7 @@ import yaml
 
 from labkit import bundled
 from labkit.errors import ProtocolError
+from labkit.protocol.sim_domains import spread_problem
 from labkit.protocol.workspace import Workspace
 
 __all__ = [
@@ -739,13 +740,13 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
                 )
 
     for name, spec in data["simulated_participant"].items():
-        path = ("simulated_participant", name)
-        if isinstance(spec, Mapping) and not spec["min"] <= spec["mean"] <= spec["max"]:
+        problem = spread_problem(name, spec) if isinstance(spec, Mapping) else None
+        if problem is not None:
             marked.problem(
-                (*path, "mean"),
-                f"min {spec['min']} <= mean <= max {spec['max']}",
-                _describe(spec["mean"]),
-                "the mean lies outside its bounds",
+                ("simulated_participant", name, problem.field),
+                problem.expected,
+                _describe(problem.value),
+                "the simulated participant cannot take this value (see the designer guide)",
             )
 
 

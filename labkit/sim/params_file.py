@@ -27,6 +27,7 @@ import yaml
 
 from labkit.errors import SimError
 from labkit.protocol.model import SpreadParam
+from labkit.protocol.sim_domains import spread_problem
 from labkit.sim.params import ParticipantParams
 from labkit.sim.participant import SimulatedParticipant
 
@@ -69,17 +70,10 @@ def _spread(name: str, entry: Any, where: str) -> SpreadParam:
         raise SimError(
             f"{where}: simulated_participant.{name} must be {{mean, sd, min, max}}; found {entry!r}"
         )
-    try:
-        mean, sd, lo, hi = (float(entry[k]) for k in ("mean", "sd", "min", "max"))
-    except (TypeError, ValueError):
-        raise SimError(
-            f"{where}: simulated_participant.{name} must hold numbers; found {entry!r}"
-        ) from None
-    if sd < 0 or lo > hi:
-        raise SimError(
-            f"{where}: simulated_participant.{name} needs sd >= 0 and min <= max; found {entry!r}"
-        )
-    return SpreadParam(mean, sd, lo, hi)
+    problem = spread_problem(name, entry)
+    if problem is not None:
+        raise SimError(f"{where}: {problem.message(name)}")
+    return SpreadParam(*(float(entry[k]) for k in ("mean", "sd", "min", "max")))
 
 
 def load_sim_params(path: str | Path) -> tuple[dict[str, SpreadParam], str]:
