@@ -37,12 +37,12 @@ import platform
 import sys
 import time
 import typing
-from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, TypeVar
 
-from sqlalchemy import Engine, func, select
+from sqlalchemy import Engine, func, select, update
 from sqlalchemy.exc import IntegrityError, OperationalError
 from sqlalchemy.orm import Session as OrmSession
 from sqlalchemy.orm import sessionmaker
@@ -176,6 +176,25 @@ class Ledger:
 
     # -- participants ----------------------------------------------------------------------
 
+    @contextmanager
+    def _study_write_lock(self) -> Iterator[OrmSession]:
+        """A transaction that holds the study's write lock from its first statement.
+
+        Its first statement writes the study row (a no-op update), which SQLite serialises
+        with every other writer of the file (the ``busy_timeout`` waits for it) and PostgreSQL
+        with every other writer of that row; the reads after it therefore see every change
+        committed before, and nothing can be committed between them and this transaction's
+        own writes. For read-decide-write changes such as an enrolment.
+        """
+        with self._transaction() as db:
+            db.execute(
+                update(Study)
+                .where(Study.id == self.study_id)
+                .values(name=Study.name)
+                .execution_options(synchronize_session=False)
+            )
+            yield db
+
     def add_participant(
         self,
         code: str,
@@ -191,29 +210,53 @@ class Ledger:
         ``enrolment_index`` defaults to the next free index (0 for the first participant); it
         is what counterbalancing uses to pick the participant's order.
         """
+        return self.enrol_participant(
+            code,
+            consent=consent,
+            assign=lambda _people: (condition_order, replaces_id),
+            demographics=demographics,
+            enrolment_index=enrolment_index,
+        )
+
+    def enrol_participant(
+        self,
+        code: str,
+        *,
+        consent: bool,
+        assign: Callable[[Sequence[Participant]], tuple[Sequence[str], int | None]],
+        demographics: Mapping[str, Any] | None = None,
+        enrolment_index: int | None = None,
+    ) -> Participant:
+        """Enrol ``code`` with the condition order ``assign`` picks from those enrolled before.
+
+        ``assign(participants)`` gets every participant already enrolled (in enrolment order)
+        and returns ``(condition_order, replaces_id)``. The read, ``assign`` and the insert are
+        one transaction under the study's write lock, so two enrolments at once (two
+        processes) are serialised: the second sees the first's row, takes the next index and
+        the next counterbalanced order, and an id that differs from the other's only in case
+        is refused as such.
+        """
         # The file-name safety rule (the protocol's own pattern is checked by enrolment).
         check_participant_id(code, SAFE_ID.pattern)
-        with self._transaction() as db:
-            # Unique ignoring case: P01 and p01 would be one person in two rows. The rule
-            # makes codes ASCII, so lower() is the case-folding.
-            existing = db.scalar(
-                select(Participant).where(
-                    Participant.study_id == self.study_id,
-                    func.lower(Participant.code) == code.lower(),
+        with self._study_write_lock() as db:
+            people = list(
+                db.scalars(
+                    select(Participant)
+                    .where(Participant.study_id == self.study_id)
+                    .order_by(Participant.enrolment_index)
                 )
             )
+            # Unique ignoring case: P01 and p01 would be one person in two rows. The rule
+            # makes codes ASCII, so lower() is the case-folding.
+            existing = next((p for p in people if p.code.lower() == code.lower()), None)
             if existing is not None:
                 same = "" if existing.code == code else f" as {existing.code!r} (ids ignore case)"
                 raise StudyError(
                     f"participant {code!r} is already enrolled{same}; pick another code"
                 )
             if enrolment_index is None:
-                highest = db.scalar(
-                    select(func.max(Participant.enrolment_index)).where(
-                        Participant.study_id == self.study_id
-                    )
-                )
-                enrolment_index = 0 if highest is None else highest + 1
+                enrolment_index = max((p.enrolment_index for p in people), default=-1) + 1
+            condition_order, replaces_id = assign(people)
             now = _now_ns()
             row = Participant(
                 study_id=self.study_id,

@@ -81,25 +81,20 @@ def enrol(
     protocol = protocol or study_protocol(ledger)
     check_participant_id(code, protocol.enrolment.id_pattern)
     kept = check_demographics(protocol, demographics)
-    people = ledger.participants()
-    index = max((p.enrolment_index for p in people), default=-1) + 1
-    replaced = open_order(people) if protocol.enrolment.replace_withdrawn else None
-    if replaced is not None:
-        order = list(replaced.condition_order)
-    else:
+
+    def assign(people: Sequence[Participant]) -> tuple[list[str], int | None]:
+        """The order of the next participant, given everyone enrolled before (read under the
+        study's write lock, so two enrolments at once never take the same order)."""
+        replaced = open_order(people) if protocol.enrolment.replace_withdrawn else None
+        if replaced is not None:
+            return list(replaced.condition_order), replaced.id
         scheme = protocol.counterbalancing
         conditions = scheme.conditions or protocol.condition_ids
         # Rows go to fresh orders only: a replacement reuses a row and takes none.
         row = sum(1 for p in people if p.replaces_id is None)
-        order = condition_order(list(conditions), row, scheme.scheme, seed=scheme.seed or 0)
-    return ledger.add_participant(
-        code,
-        consent=consent,
-        condition_order=order,
-        demographics=kept or None,
-        enrolment_index=index,
-        replaces_id=None if replaced is None else replaced.id,
-    )
+        return condition_order(list(conditions), row, scheme.scheme, seed=scheme.seed or 0), None
+
+    return ledger.enrol_participant(code, consent=consent, assign=assign, demographics=kept or None)
 
 
 def open_order(people: Sequence[Participant]) -> Participant | None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 from labkit.protocol.model import bundled_protocol
@@ -51,6 +52,58 @@ def labkit_popen(*args: str | os.PathLike[str], **kwargs) -> subprocess.Popen:
         env=ENV,
         **kwargs,
     )
+
+
+#: A ``labkit`` command that waits at a start line: it imports the command line and the
+#: modules the command needs first, says it is ready, and runs only once the line is drawn,
+#: so commands started together really race in their own work, not in Python's start-up.
+_AT_THE_LINE = """
+import sys, time
+from pathlib import Path
+import labkit.cli, labkit.record.study_folder, labkit.study.enrolment, labkit.record.database
+go, ready = Path(sys.argv[1]), Path(sys.argv[2])
+ready.touch()
+deadline = time.monotonic() + 120
+while not go.exists() and time.monotonic() < deadline:
+    time.sleep(0.001)
+sys.argv = ["labkit", *sys.argv[3:]]
+labkit.cli.main()
+"""
+
+
+def labkit_at_once(
+    commands: list[list[str | os.PathLike[str]]], folder: Path, timeout: float = 120
+) -> list[subprocess.CompletedProcess]:
+    """Run several ``labkit`` commands in their own processes, started at the same instant
+    (each waits at a start line until all are ready); their finished processes, in order."""
+    folder.mkdir(parents=True, exist_ok=True)
+    go = folder / "go"
+    go.unlink(missing_ok=True)
+    procs, ready = [], []
+    for i, args in enumerate(commands):
+        flag = folder / f"ready-{i}"
+        flag.unlink(missing_ok=True)
+        ready.append(flag)
+        procs.append(
+            subprocess.Popen(
+                [sys.executable, "-c", _AT_THE_LINE, str(go), str(flag), *map(str, args)],
+                stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE,
+                text=True,
+                env=ENV,
+            )
+        )
+    deadline = time.monotonic() + timeout
+    while not all(f.exists() for f in ready):
+        if time.monotonic() > deadline or any(p.poll() is not None for p in procs):
+            break
+        time.sleep(0.01)
+    go.touch()
+    done = []
+    for proc, args in zip(procs, commands, strict=True):
+        out, err = proc.communicate(timeout=timeout)
+        done.append(subprocess.CompletedProcess(args, proc.returncode, out, err))
+    return done
 
 
 def assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> str:
