@@ -48,6 +48,7 @@ from labkit.errors import RecordError, StudyError
 from labkit.protocol.model import load_protocol
 from labkit.record.atomic import fsync_folder, write_atomic
 from labkit.record.database import make_engine, require_current_schema, upgrade
+from labkit.record.init_lock import creating_study
 from labkit.record.ledger import Ledger, LedgerError
 from labkit.record.models import Protocol, Study
 
@@ -102,6 +103,30 @@ def create_study(
         folder.parent.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise StudyError(f"cannot create {folder.parent}: {error.strerror or error}") from None
+    # One init of this folder at a time: a second one at once is refused (it would clear the
+    # first's half-made folder below). The checks are made again under the lock, since the
+    # first may have finished in the meantime.
+    with creating_study(folder):
+        if exist_ok and (folder / STUDY_FILE).is_file():
+            return _existing_study(folder, sha256, study_name, db_url)
+        _check_new_folder(folder)
+        study_id = _build_and_rename(
+            folder, text, sha256, protocol_name, db_url, study_name, synchronous
+        )
+    url = db_url or f"sqlite:///{(folder / DB_FILE).resolve()}"
+    return Ledger(make_engine(url, synchronous=synchronous), folder=folder, study_id=study_id)
+
+
+def _build_and_rename(
+    folder: Path,
+    text: str,
+    sha256: str,
+    protocol_name: str,
+    db_url: str | None,
+    study_name: str,
+    synchronous: str,
+) -> int:
+    """Build the study beside ``folder`` and rename it into place; the study's id."""
     # Built in a hidden folder beside the target and renamed into place only when complete,
     # so a kill at any point leaves either no study or a whole one (never a study.db without
     # its study.json); a rerun of the same command clears what a killed one left.
@@ -121,8 +146,7 @@ def create_study(
                 f"cannot create the study in {folder}: {error.strerror or error}"
             ) from None
         raise
-    url = db_url or f"sqlite:///{(folder / DB_FILE).resolve()}"
-    return Ledger(make_engine(url, synchronous=synchronous), folder=folder, study_id=study_id)
+    return study_id
 
 
 def _existing_study(folder: Path, sha256: str, name: str, db_url: str | None) -> Ledger:
