@@ -39,8 +39,9 @@ def register(app: typer.Typer) -> None:
         ),
     ) -> None:
         """Enrol a participant; their condition order is assigned from the counterbalancing."""
+        from labkit.cli._common import err_console
         from labkit.record.study_folder import open_study
-        from labkit.study.enrolment import enrol
+        from labkit.study.enrolment import enrol, name_warning
 
         if not consent:
             consent = typer.confirm(
@@ -64,6 +65,9 @@ def register(app: typer.Typer) -> None:
             f"Enrolled [bold]{row.code}[/] (enrolment #{row.enrolment_index + 1}"
             f"{replacing}); condition order: {' → '.join(row.condition_order)}"
         )
+        warning = name_warning(row.code)
+        if warning is not None:
+            err_console.print(f"warning: {warning}", markup=False, highlight=False, soft_wrap=True)
 
     def _mark(status: str, study: Path, participant_id: str, reason: str) -> None:
         from labkit.record.session_lock import request_stop

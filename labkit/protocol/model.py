@@ -229,10 +229,14 @@ class Enrolment:
     id_pattern : str
         Regular expression every participant id matches in full
         (:func:`labkit.protocol.participant_id.check_participant_id`).
+    name_like_ids : {"warn", "refuse"}
+        What enrolment does with an id that looks like a person's name
+        (:func:`labkit.protocol.participant_id.name_likeness`).
     """
 
     id_pattern: str = DEFAULT_ID_PATTERN
     replace_withdrawn: bool = True
+    name_like_ids: str = "warn"
     demographics: Mapping[str, DemographicField] = field(
         default_factory=lambda: DEFAULT_DEMOGRAPHICS
     )
@@ -604,6 +608,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
         enrolment=Enrolment(
             id_pattern=e.get("id_pattern", DEFAULT_ID_PATTERN),
             replace_withdrawn=bool(e.get("replace_withdrawn", True)),
+            name_like_ids=str(e.get("name_like_ids", "warn")),
             demographics=MappingProxyType(
                 {
                     name: DemographicField(

@@ -18,7 +18,11 @@ from typing import Any
 
 from labkit.errors import ProtocolError, StudyError
 from labkit.protocol.model import Protocol, parse_protocol
-from labkit.protocol.participant_id import check_participant_id
+from labkit.protocol.participant_id import (
+    ParticipantIdError,
+    check_participant_id,
+    name_likeness,
+)
 from labkit.record.ledger import Ledger
 from labkit.record.models import Note, Participant, ParticipantStatus, TrialState
 from labkit.study.counterbalance import condition_order
@@ -28,6 +32,7 @@ __all__ = [
     "add_note",
     "check_demographics",
     "enrol",
+    "name_warning",
     "open_order",
     "set_status",
     "study_protocol",
@@ -80,6 +85,13 @@ def enrol(
         )
     protocol = protocol or study_protocol(ledger)
     check_participant_id(code, protocol.enrolment.id_pattern)
+    looks = name_likeness(code)
+    if looks is not None and protocol.enrolment.name_like_ids == "refuse":
+        raise ParticipantIdError(
+            code,
+            protocol.enrolment.id_pattern,
+            f"{looks}, and the protocol's enrolment.name_like_ids is refuse",
+        )
     kept = check_demographics(protocol, demographics)
 
     def assign(people: Sequence[Participant]) -> tuple[list[str], int | None]:
@@ -95,6 +107,19 @@ def enrol(
         return condition_order(list(conditions), row, scheme.scheme, seed=scheme.seed or 0), None
 
     return ledger.enrol_participant(code, consent=consent, assign=assign, demographics=kept or None)
+
+
+def name_warning(code: str) -> str | None:
+    """The warning ``participant add`` prints for an id that looks like a person's name
+    (enrolled, since the protocol's ``enrolment.name_like_ids`` is ``warn``), or ``None``."""
+    looks = name_likeness(code)
+    if looks is None:
+        return None
+    return (
+        f"participant id {code!r} looks like a person's name ({looks}); ids are pseudonymous "
+        f"codes such as P07. It is enrolled; `labkit participant withdraw` it and enrol a code "
+        f"if it is a name (a protocol with enrolment.name_like_ids: refuse refuses such ids)"
+    )
 
 
 def open_order(people: Sequence[Participant]) -> Participant | None:
