@@ -106,6 +106,8 @@ def format_cell(value: Any, column: str = "") -> str:
     ('40', '< .001', '.033')
     >>> format_cell(2.71828), format_cell(0.000173), format_cell(float("nan"))
     ('2.718', '1.73×10⁻⁴', '')
+    >>> format_cell(float("inf"), "F"), format_cell(float("-inf"), "hedges")
+    ('∞', '−∞')
     """
     if value is None or value is pd.NA:
         return ""
@@ -117,6 +119,8 @@ def format_cell(value: Any, column: str = "") -> str:
         value = float(value)
         if math.isnan(value):
             return ""
+        if math.isinf(value):  # F of a scale whose error variance is 0 (two participants)
+            return "∞" if value > 0 else "−∞"
         if column in COUNT_COLUMNS and value.is_integer():
             return str(int(value))
         if P_COLUMNS.match(column):
