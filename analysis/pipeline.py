@@ -484,6 +484,7 @@ def analyze_study(
     reference: pd.DataFrame | None = None,
     min_cell: int = 5,
     include_notes: bool = False,
+    pseudonyms: Mapping[str, str] | None = None,
 ) -> AnalysisResult:
     """Read a study folder and run its protocol's analysis plan.
 
@@ -497,12 +498,16 @@ def analyze_study(
     participants, the trial selection, notes (shown only with ``include_notes``), the
     demographics summary (aggregate, no cell below ``min_cell``; see
     :func:`demographics_summary`), provenance and ``reference`` (published values to show
-    beside Fig. 5, or ``None``).
+    beside Fig. 5, or ``None``). With ``pseudonyms`` (code → pseudonym for every participant,
+    :func:`labkit.record.pseudonyms.study_pseudonyms`: those of the anonymised export) no
+    participant code appears anywhere in the result, the notes' text included.
     """
     from labkit.record.measures import MEASURES, trial_metrics
     from labkit.record.tables import read_samples, read_study
 
     study = read_study(folder)
+    if pseudonyms is not None:
+        study = study.with_pseudonyms(pseudonyms)
     protocol = study.protocol
     selection = study.trial_selection()
     trials = study.analysed_trials()

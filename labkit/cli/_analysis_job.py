@@ -17,19 +17,28 @@ def analyze_and_report(
     as_json: bool = False,
     include_notes: bool = False,
     min_cell: int = 5,
+    anonymise: bool = False,
 ) -> Any:
     """Run the study's analysis plan, write its report and figures, print the main tables.
 
     The console shows, per measure, the condition means, F with its df and the
     Greenhouse–Geisser corrected p, then the post-hoc pairs with the plan's corrected p.
-    Returns the report's files (``analysis.report.ReportFiles``).
+    Returns the report's files (``analysis.report.ReportFiles``). ``anonymise`` shows every
+    participant by the pseudonym the anonymised export gives them.
     """
     import typer
 
     from analysis.pipeline import analyze_study
     from analysis.report import main_table, posthoc_console_table, tables_json, write_report
 
-    result = analyze_study(study, include_notes=include_notes, min_cell=min_cell)
+    pseudonyms = None
+    if anonymise:
+        from labkit.record.pseudonyms import study_pseudonyms
+
+        pseudonyms = study_pseudonyms(study)
+    result = analyze_study(
+        study, include_notes=include_notes, min_cell=min_cell, pseudonyms=pseudonyms
+    )
     files = write_report(result, out or Path(study) / "reports" / "analysis")
     if as_json:
         typer.echo(tables_json(result))

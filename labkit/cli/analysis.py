@@ -40,8 +40,9 @@ def register(app: typer.Typer) -> None:
         anonymise: bool = typer.Option(
             False,
             "--anonymise",
-            help="Leave out notes, comments and exact timestamps (start times become minutes "
-            "from the participant's first trial).",
+            help="Replace participant codes by pseudonyms (the key stays in the study "
+            "folder's pseudonyms.json), and leave out notes, comments and exact timestamps "
+            "(start times become minutes from the participant's first trial).",
         ),
     ) -> None:
         """Export one row per trial attempt with its measures, the questionnaire answers, and
@@ -87,12 +88,23 @@ def register(app: typer.Typer) -> None:
             min=1,
             help="Smallest demographic count the report shows; smaller cells read '< N'.",
         ),
+        anonymise: bool = typer.Option(
+            False,
+            "--anonymise",
+            help="Show participants by the pseudonyms of `labkit export --anonymise`, "
+            "in the notes' text too.",
+        ),
     ) -> None:
         """Run the protocol's analysis plan; write the HTML/Markdown report and figures."""
         from labkit.cli._analysis_job import analyze_and_report
 
         analyze_and_report(
-            study, out, as_json=as_json, include_notes=include_notes, min_cell=min_cell
+            study,
+            out,
+            as_json=as_json,
+            include_notes=include_notes,
+            min_cell=min_cell,
+            anonymise=anonymise,
         )
 
     importers = typer.Typer(

@@ -241,9 +241,11 @@ def markdown_dictionary(
     title: str,
     preamble: Sequence[str] = (),
     notes: Mapping[str, str] | None = None,
+    column_fields: Mapping[str, Field] | None = None,
 ) -> str:
     """The dictionary as Markdown: the files, then every column once (with the files that hold
-    it), then every measure."""
+    it), then every measure. ``column_fields`` defines columns beyond :data:`FIELDS` (the
+    protocol's demographics)."""
     lines = [
         f"# {title}",
         "",
@@ -276,7 +278,7 @@ def markdown_dictionary(
             if str(column) not in measures:
                 seen.setdefault(str(column), []).append(name)
     for column, where in seen.items():
-        f = field_for(column)
+        f = field_for(column, column_fields)
         lines.append(
             f"| `{column}` | {f.type} | {f.unit} | {f.description} | {f.missing} | "
             f"{', '.join(f'`{w}`' for w in where)} |"

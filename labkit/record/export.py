@@ -20,9 +20,15 @@
   Schema (types, units, descriptions, missing values), and ``data_dictionary.md``, the same
   definitions (:mod:`labkit.record.dictionary`) for people.
 
-``anonymise=True`` drops notes and comments whatever else is asked, replaces
-``start_time_utc`` by ``start_min`` (minutes from the participant's first trial) and drops the
-sample streams' ``log_time_ns``. Withdrawn and excluded participants are never exported.
+``anonymise=True`` replaces every participant code by its pseudonym
+(:mod:`labkit.record.pseudonyms`; the key stays in the study folder), drops notes and comments
+whatever else is asked, replaces ``start_time_utc`` by ``start_min`` (minutes from the
+participant's first trial) and drops the sample streams' ``log_time_ns``. Withdrawn and
+excluded participants are never exported. Every column the dictionary calls an integer is
+written as one (an empty cell stays empty, never turning the others into ``1.0``), and in CSV
+files a text cell a spreadsheet would run as a formula is defused
+(:mod:`labkit.record.spreadsheet_safety`). A study with no trials yet gives the same files
+with their headers only.
 """
 
 from __future__ import annotations
@@ -39,9 +45,17 @@ import pandas as pd
 
 from labkit.clock import utc_iso
 from labkit.errors import RecordError
-from labkit.record.dictionary import Field, markdown_dictionary, measure_fields, table_schema
+from labkit.record.dictionary import (
+    Field,
+    field_for,
+    markdown_dictionary,
+    measure_fields,
+    table_schema,
+)
 from labkit.record.measures import MEASURES, trial_metrics
 from labkit.record.paths import output_folder
+from labkit.record.pseudonyms import PSEUDONYM_FILE, study_pseudonyms
+from labkit.record.spreadsheet_safety import DICTIONARY_NOTE, defuse_formulas
 from labkit.record.tables import TrialFileError, read_samples, read_study, read_trial_samples
 
 __all__ = ["FORMATS", "TRIAL_COLUMNS", "export_study"]
@@ -72,7 +86,7 @@ _STREAMS = ("ticks", "prompts", "frames")
 
 def _write(frame: pd.DataFrame, path: Path, fmt: str) -> Path:
     if fmt == "csv":
-        frame.to_csv(path, index=False)
+        defuse_formulas(frame).to_csv(path, index=False)
     else:
         frame.to_parquet(path, index=False)
     return path
@@ -87,6 +101,44 @@ def _units(study: Any) -> dict[str, str]:
         if found and measure in units:
             units[measure] = found.group(1)
     return units
+
+
+def _demographic_fields(study: Any) -> dict[str, Field]:
+    """The Table Schema field of each demographic the protocol asks (an integer range is an
+    integer column; choices and free text are strings)."""
+    return {
+        name: Field(
+            name,
+            "integer" if f.integer is not None else "string",
+            f"demographic {name!r} as the participant gave it"
+            + (f" ({f.integer[0]} to {f.integer[1]})" if f.integer is not None else "")
+            + (f" (one of {', '.join(f.choices)})" if f.choices else ""),
+            missing="not given",
+        )
+        for name, f in study.protocol.enrolment.demographics.items()
+    }
+
+
+def _integers_stay_integers(frame: pd.DataFrame, fields: dict[str, Field]) -> pd.DataFrame:
+    """Every column the dictionary calls an integer as pandas' nullable ``Int64``: a column
+    with an empty cell would otherwise be written as floats (``1.0``), which is not an
+    integer to a Table Schema validator."""
+    typed = {}
+    for column in frame.columns:
+        if field_for(str(column), fields).type == "integer":
+            try:
+                typed[str(column)] = frame[column].astype("Int64")
+            except (TypeError, ValueError):  # not whole numbers after all: written as they are
+                continue
+    return frame.assign(**typed) if typed else frame
+
+
+def _empty_table(columns: list[str], fields: dict[str, Field]) -> pd.DataFrame:
+    """No rows, ``columns`` typed as the dictionary defines them."""
+    dtypes = {"integer": "Int64", "number": "float64", "boolean": "boolean"}
+    return pd.DataFrame(
+        {c: pd.Series(dtype=dtypes.get(field_for(c, fields).type, "object")) for c in columns}
+    )
 
 
 def _measures(study: Any, chosen: pd.DataFrame, *, samples: bool) -> tuple[pd.DataFrame, Any]:
@@ -131,6 +183,11 @@ def _trials_table(
     chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str], *, anonymise: bool
 ) -> pd.DataFrame:
     measures = list(units)
+    if chosen.empty:  # a study with no trials yet: the file with its header only
+        columns = list(TRIAL_COLUMNS)
+        if anonymise:
+            columns[columns.index("start_time_utc")] = "start_min"
+        return _empty_table([*columns, *measures], measure_fields(units))
     table = chosen.sort_values(["participant", "session", "position", "attempt"]).rename(
         columns={"trial": "trial_id", "trial_number": "trial"}
     )
@@ -210,13 +267,22 @@ def export_study(
         Write ``comments.<ext>`` and ``notes.<ext>`` (free text that may identify someone;
         never written otherwise, and never with ``anonymise``).
     anonymise : bool
-        Drop notes and comments, and every exact timestamp (``start_time_utc`` becomes
-        ``start_min``; the streams lose ``log_time_ns``).
+        Replace participant codes by pseudonyms; drop notes and comments, and every exact
+        timestamp (``start_time_utc`` becomes ``start_min``; the streams lose
+        ``log_time_ns``).
     """
     if fmt not in FORMATS:
         raise RecordError(f"export format must be one of {FORMATS}; got {fmt!r}")
     study = read_study(folder)
+    if anonymise and Path(out).resolve() == study.folder.resolve():
+        raise RecordError(
+            f"--anonymise would write into the study folder {study.folder}, which keeps the "
+            f"key to the pseudonyms ({PSEUDONYM_FILE}); export into its exports/ folder or "
+            f"another one"
+        )
     out = output_folder(out)
+    if anonymise:
+        study = study.with_pseudonyms(study_pseudonyms(study.folder))
     selection = study.trial_selection()
     chosen = (
         selection[~selection["left_out"].str.startswith("participant ")]
@@ -224,7 +290,7 @@ def export_study(
         else selection
     )
     units = _units(study)
-    extra = measure_fields(units)
+    extra = {**_demographic_fields(study), **measure_fields(units)}
     if len(chosen):
         wide, data = _measures(study, chosen, samples=samples)
     else:
@@ -275,15 +341,14 @@ def export_study(
             )
     if include_demographics:
         tables["demographics"] = (
-            study.demographics[
-                study.demographics.get("participant", pd.Series(dtype=str)).isin(active)
-            ]
+            study.demographics[study.demographics["participant"].isin(active)]
             if len(study.demographics)
-            else study.demographics
+            else _empty_table(["participant", *study.protocol.enrolment.demographics], extra)
         )
     ext = "csv" if fmt == "csv" else "parquet"
     written: dict[str, tuple[pd.DataFrame, str]] = {}
     for name, frame in tables.items():
+        frame = _integers_stay_integers(frame, extra)
         split = per_condition and "condition" in frame and name != "demographics"
         whole = frame.drop(columns="condition") if split and name in _STREAMS else frame
         written[f"{name}.{ext}"] = (whole, notes_for.get(name, ""))
@@ -310,7 +375,13 @@ def export_study(
             "participants; nothing here was measured on people.",
         )
     if anonymise:
-        preamble.append("Anonymised: notes, comments and exact timestamps are left out.")
+        preamble.append(
+            "Anonymised: participant codes are replaced by pseudonyms drawn for exports "
+            f"(the key stays in the study folder's {PSEUDONYM_FILE}, never in an export); "
+            "notes, comments and exact timestamps are left out."
+        )
+    if fmt == "csv":
+        preamble.append(DICTIONARY_NOTE)
     package = {
         "profile": "tabular-data-package",
         "name": re.sub(r"[^a-z0-9._-]", "-", f"labkit-{study.name}".lower()),
@@ -329,7 +400,8 @@ def export_study(
     dictionary.write_text(
         markdown_dictionary(
             {file: [str(c) for c in frame.columns] for file, (frame, _) in written.items()},
-            measures=extra,
+            measures=measure_fields(units),
+            column_fields=extra,
             title=f"Data dictionary: {title}",
             preamble=preamble,
             notes={file: note for file, (_, note) in written.items()},

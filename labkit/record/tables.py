@@ -16,8 +16,8 @@ import concurrent.futures
 import functools
 import multiprocessing
 import os
-from collections.abc import Sequence
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -196,6 +196,48 @@ class StudyData:
         selection = self.trial_selection()
         chosen = selection[selection["left_out"] == ""] if len(selection) else selection
         return chosen.reset_index(drop=True)
+
+    def with_pseudonyms(self, pseudonyms: Mapping[str, str]) -> StudyData:
+        """The same study with every participant code replaced by its pseudonym.
+
+        ``pseudonyms`` maps every participant's code to a pseudonym
+        (:func:`labkit.record.pseudonyms.study_pseudonyms`). The ``participant`` column of
+        every table is replaced, and so is every whole-word mention of a code in the free
+        text that names participants (notes, comments, status reasons, fault details).
+
+        Raises
+        ------
+        RecordError
+            When a participant of the study has no pseudonym (nothing is left unreplaced).
+        """
+        from labkit.record.pseudonyms import pseudonymise_text
+
+        missing = sorted(set(self.participants["participant"]) - set(pseudonyms))
+        if missing:
+            raise RecordError(f"no pseudonym for {len(missing)} participant(s) of the study")
+
+        def recode(frame: pd.DataFrame, *texts: str) -> pd.DataFrame:
+            changed = {}
+            if "participant" in frame:
+                changed["participant"] = frame["participant"].map(lambda c: pseudonyms.get(c, c))
+            for column in texts:
+                if column in frame:
+                    changed[column] = frame[column].map(
+                        lambda t: pseudonymise_text(t, pseudonyms) if isinstance(t, str) else t
+                    )
+            return frame.assign(**changed) if changed else frame
+
+        return replace(
+            self,
+            participants=recode(self.participants, "status_reason"),
+            trials=recode(self.trials),
+            questionnaire=recode(self.questionnaire),
+            demographics=recode(self.demographics),
+            notes=recode(self.notes, "text"),
+            faults=recode(self.faults, "detail"),
+            sessions=recode(self.sessions),
+            comments=recode(self.comments, "comment"),
+        )
 
     def excluded(self) -> pd.DataFrame:
         """Participants not analysed (withdrawn or excluded), with the recorded reason."""
@@ -565,7 +607,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                 for n in ledger.notes()
             ],
             columns=["id", "kind", "session", "trial", "text", "created_utc_ns"],
-        )
+        ).astype({"session": "Int64", "trial": "Int64"})  # a note without one: empty, not 1.0
         faults = pd.DataFrame(
             [
                 {
@@ -579,7 +621,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                 for f in ledger.faults()
             ],
             columns=["device", "code", "severity", "detail", "session", "trial"],
-        )
+        ).astype({"session": "Int64", "trial": "Int64"})
         provenance = [
             {
                 "labkit_version": p.labkit_version,
