@@ -179,7 +179,13 @@ VARIANTS = {
 }
 
 
-@pytest.mark.parametrize("flags", list(VARIANTS.values()), ids=list(VARIANTS))
+@pytest.mark.parametrize(
+    "flags",
+    [
+        pytest.param(flags, id=name, marks=[pytest.mark.slow] if "--samples" in flags else [])
+        for name, flags in VARIANTS.items()
+    ],
+)
 def test_every_export_variant_is_a_valid_data_package(
     study: Path, tmp_path: Path, flags: list[str]
 ) -> None:
@@ -228,6 +234,7 @@ def test_a_study_with_no_trials_exports_an_empty_valid_package(
 
 
 # ------------------------------------------------------------------------------ item 16
+@pytest.mark.slow
 def test_the_anonymised_report_shows_the_exports_pseudonyms(study: Path, tmp_path: Path) -> None:
     plain, anonymous, report = tmp_path / "plain", tmp_path / "anon", tmp_path / "report"
     _run("export", study, "--out", plain)
