@@ -17,7 +17,11 @@ from collections.abc import Mapping, Sequence
 
 from labkit.errors import ProtocolError, StudyError
 from labkit.protocol.model import Protocol, parse_protocol
-from labkit.protocol.participant_id import check_participant_id
+from labkit.protocol.participant_id import (
+    ParticipantIdError,
+    check_participant_id,
+    name_likeness,
+)
 from labkit.record.ledger import Ledger
 from labkit.record.models import Note, Participant, ParticipantStatus, TrialState
 from labkit.study.counterbalance import condition_order
@@ -27,6 +31,7 @@ __all__ = [
     "add_note",
     "check_demographics",
     "enrol",
+    "name_warning",
     "open_order",
     "set_status",
     "study_protocol",
@@ -79,25 +84,40 @@ def enrol(
         )
     protocol = protocol or study_protocol(ledger)
     check_participant_id(code, protocol.enrolment.id_pattern)
+    looks = name_likeness(code)
+    if looks is not None and protocol.enrolment.name_like_ids == "refuse":
+        raise ParticipantIdError(
+            code,
+            protocol.enrolment.id_pattern,
+            f"{looks}, and the protocol's enrolment.name_like_ids is refuse",
+        )
     kept = check_demographics(protocol, demographics)
-    people = ledger.participants()
-    index = max((p.enrolment_index for p in people), default=-1) + 1
-    replaced = open_order(people) if protocol.enrolment.replace_withdrawn else None
-    if replaced is not None:
-        order = list(replaced.condition_order)
-    else:
+
+    def assign(people: Sequence[Participant]) -> tuple[list[str], int | None]:
+        """The order of the next participant, given everyone enrolled before (read under the
+        study's write lock, so two enrolments at once never take the same order)."""
+        replaced = open_order(people) if protocol.enrolment.replace_withdrawn else None
+        if replaced is not None:
+            return list(replaced.condition_order), replaced.id
         scheme = protocol.counterbalancing
         conditions = scheme.conditions or protocol.condition_ids
         # Rows go to fresh orders only: a replacement reuses a row and takes none.
         row = sum(1 for p in people if p.replaces_id is None)
-        order = condition_order(list(conditions), row, scheme.scheme, seed=scheme.seed or 0)
-    return ledger.add_participant(
-        code,
-        consent=consent,
-        condition_order=order,
-        demographics=kept or None,
-        enrolment_index=index,
-        replaces_id=None if replaced is None else replaced.id,
+        return condition_order(list(conditions), row, scheme.scheme, seed=scheme.seed or 0), None
+
+    return ledger.enrol_participant(code, consent=consent, assign=assign, demographics=kept or None)
+
+
+def name_warning(code: str) -> str | None:
+    """The warning ``participant add`` prints for an id that looks like a person's name
+    (enrolled, since the protocol's ``enrolment.name_like_ids`` is ``warn``), or ``None``."""
+    looks = name_likeness(code)
+    if looks is None:
+        return None
+    return (
+        f"participant id {code!r} looks like a person's name ({looks}); ids are pseudonymous "
+        f"codes such as P07. It is enrolled; `labkit participant withdraw` it and enrol a code "
+        f"if it is a name (a protocol with enrolment.name_like_ids: refuse refuses such ids)"
     )
 
 
