@@ -13,6 +13,7 @@ nanoseconds since the Unix epoch (UTC):
 from __future__ import annotations
 
 import time
+from datetime import UTC, datetime
 from typing import Protocol, runtime_checkable
 
 __all__ = ["VIRTUAL_EPOCH_NS", "Clock", "VirtualClock", "WallClock", "utc_iso"]
@@ -28,7 +29,6 @@ def utc_iso(ns: int | float | None) -> str | None:
     >>> utc_iso(VIRTUAL_EPOCH_NS), utc_iso(None)
     ('2021-01-01T00:00:00Z', None)
     """
-    from datetime import UTC, datetime
 
     if ns is None or ns != ns:  # None or NaN
         return None

@@ -12,6 +12,8 @@ import hashlib
 
 import numpy as np
 
+from labkit.errors import LabkitError
+
 __all__ = ["MAX_SEED", "check_seed", "component_rng"]
 
 #: The largest seed: seeds are stored as signed 64-bit integers (SQL BIGINT).
@@ -55,7 +57,6 @@ def check_seed(seed: int, what: str = "--seed") -> int:
     >>> check_seed(7)
     7
     """
-    from labkit.errors import LabkitError
 
     if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
         shown = str(seed) if len(str(seed)) <= 30 else f"{str(seed)[:27]}..."

@@ -25,6 +25,10 @@ from typing import Any
 
 import numpy as np
 
+from labkit.bench.dry_run import dry_run
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.protocol.tasks import rotvec_from_rpy
+
 __all__ = ["main"]
 
 HORIZONS_S = (0.5, 1.0, 2.0)
@@ -57,7 +61,6 @@ def _first(times: np.ndarray, mask: np.ndarray) -> float:
 
 
 def _scenarios(protocol: Any, task: Any, condition: Any) -> dict[str, Any]:
-    from labkit.bench.dry_run import dry_run
 
     v = protocol.autonomy.max_speed
     toward = _toward_true(task, v)
@@ -85,7 +88,6 @@ def _answer_run(
     protocol: Any, task: Any, condition: Any, speed_factor: float = 1.0
 ) -> tuple[Any, float, str]:
     """Hands off; answer the first prompt after 1 s correctly for ANSWER_S; hands off."""
-    from labkit.bench.dry_run import dry_run
 
     # Find the first prompt after 1 s of the hands-off run, then replay with the answer.
     idle = dry_run(
@@ -114,7 +116,6 @@ def _answer_run(
 
 def main(quick: bool) -> None:
     """Print the calibration tables (see the module docstring)."""
-    from labkit.protocol.model import bundled_protocol, load_protocol
 
     name = "demo-quick" if quick else "mullen2021"
     base = load_protocol(bundled_protocol(name))
@@ -200,8 +201,6 @@ def main(quick: bool) -> None:
         )
     placing = next((t for t in base.tasks if t.has_orientation), None)
     if placing is not None:
-        from labkit.protocol.tasks import rotvec_from_rpy
-
         upright = rotvec_from_rpy(np.array([1.59, 0.766, 0.058]))
         side = rotvec_from_rpy(np.array([1.59, -0.795, 0.027]))
         unit = (side - upright) / np.linalg.norm(side - upright)

@@ -36,7 +36,19 @@ import time
 from collections.abc import Iterator
 from typing import Any
 
+from labkit.autonomy import SharedAutonomy
 from labkit.bench.trial import _Timer
+from labkit.design.quiet_ticks import QuietTicks
+from labkit.design.task import ParticipantTask, run_participant_task
+from labkit.devices.robot.base import RobotBase
+from labkit.feedback.ar import ARChannel
+from labkit.feedback.gui import GuiChannel
+from labkit.feedback.haptic import HapticChannel
+from labkit.protocol.model import bundled_protocol
+from labkit.protocol.tasks import Task
+from labkit.sim import SimulatedParticipant
+from labkit.study.distractor_drivers import ModelDistractor
+from labkit.study.scheduler import FixedRateScheduler
 
 __all__ = ["main"]
 
@@ -55,15 +67,6 @@ _STAGES = (
 
 def _timed_methods() -> list[tuple[str, type, str]]:
     """(stage, class, method) for every call the stage split times."""
-    from labkit.autonomy import SharedAutonomy
-    from labkit.devices.robot.base import RobotBase
-    from labkit.feedback.ar import ARChannel
-    from labkit.feedback.gui import GuiChannel
-    from labkit.feedback.haptic import HapticChannel
-    from labkit.protocol.tasks import Task
-    from labkit.sim import SimulatedParticipant
-    from labkit.study.distractor_drivers import ModelDistractor
-    from labkit.study.scheduler import FixedRateScheduler
 
     return [
         ("inference", SharedAutonomy, "step"),
@@ -96,9 +99,6 @@ def _stage_timers(timer: _Timer) -> Iterator[None]:
 
 def main(quick: bool) -> None:
     """Print the CPU of one simulated participant and its split by stage."""
-    from labkit.design.task import ParticipantTask, run_participant_task
-    from labkit.protocol.model import bundled_protocol
-    from labkit.sim import SimulatedParticipant
 
     name = "demo-quick" if quick else "mullen2021"
     task = ParticipantTask(
@@ -117,7 +117,6 @@ def main(quick: bool) -> None:
     for variant in (warm, dataclasses.replace(warm, quiet_ticks=False)):
         run_participant_task(variant)
     per_tick_cpu, per_tick_record = _cpu(per_tick)
-    from labkit.design.quiet_ticks import QuietTicks
 
     quiet_before = QuietTicks.ticks_run
     cpu, record = _cpu(task)
@@ -138,7 +137,6 @@ def main(quick: bool) -> None:
 
 def _cpu(task: Any) -> tuple[float, dict[str, Any]]:
     """One task's CPU seconds (this process) and its record."""
-    from labkit.design.task import run_participant_task
 
     started = time.process_time()
     record = run_participant_task(task)
@@ -152,7 +150,6 @@ def _print_trials(trials: list[dict[str, Any]]) -> None:
 
 
 def _print_stages(task: Any, cpu_s: float, ticks: int) -> None:
-    from labkit.design.task import run_participant_task
 
     timer = _Timer()
     timer.ns = dict.fromkeys(_STAGES, 0)

@@ -31,6 +31,10 @@ from typing import Any
 
 import numpy as np
 
+from labkit.feedback.ar import build_scene_update
+from labkit.live.server import LiveServer
+from labkit.preflight.loop_run import run_loop
+
 __all__ = ["main"]
 
 _CHROMIUM = "/usr/bin/chromium"
@@ -96,7 +100,6 @@ def _tick(i: int) -> tuple[tuple[str, dict[str, Any]], ...]:
 
 def offer_cost(ticks: int) -> dict[str, float]:
     """ns per tick on the loop thread: recorder alone vs through the tap to a live server."""
-    from labkit.live.server import LiveServer
 
     stop = threading.Event()
     with LiveServer(port=0) as live:
@@ -124,8 +127,6 @@ def offer_cost(ticks: int) -> dict[str, float]:
 
 def loop_lateness(duration_s: float) -> dict[str, dict[str, Any]]:
     """The bench loop's lateness without and with a live server and a subscribed client."""
-    from labkit.live.server import LiveServer
-    from labkit.preflight.loop_run import run_loop
 
     out = {"without": run_loop(duration_s).result.lateness}
     stop = threading.Event()
@@ -191,7 +192,6 @@ _GOALS = np.array(
 
 def _stream(live: Any, duration_s: float) -> tuple[int, int]:
     """AR frames at 30 Hz for ``duration_s``; (frames offered, log time of the last)."""
-    from labkit.feedback.ar import build_scene_update
 
     end = time.monotonic() + duration_s
     frames, t = 0, 0
@@ -220,7 +220,6 @@ def render_latency(duration_s: float) -> dict[str, float] | str:
     missing = _browser_missing()
     if missing:
         return missing
-    from labkit.live.server import LiveServer
 
     with LiveServer(port=0) as live:
         with _headset_page(live.page_url):
@@ -247,8 +246,6 @@ def stalled_client(duration_s: float) -> dict[str, float] | str:
     import orjson
     from websockets.sync.client import connect
     from websockets.typing import Subprotocol
-
-    from labkit.live.server import LiveServer
 
     counts = "[window.labkitAR.framesReceived, window.labkitAR.framesRendered]"
     with (

@@ -18,13 +18,15 @@ from __future__ import annotations
 
 import os
 
+from labkit.clock import WallClock
+from labkit.preflight.loop_run import run_loop
+from labkit.study.scheduler import FixedRateScheduler
+
 __all__ = ["baseline", "main"]
 
 
 def baseline(duration_s: float) -> dict[str, int]:
     """Lateness of an empty 1 kHz sleep-and-spin loop now: how quiet the machine is."""
-    from labkit.clock import WallClock
-    from labkit.study.scheduler import FixedRateScheduler
 
     sched = FixedRateScheduler(WallClock(), 1000.0)
     sched.start()
@@ -44,7 +46,6 @@ def main(quick: bool, duration_s: float | None = None) -> None:
     """Print the lateness table."""
     if duration_s is None:
         duration_s = 10.0 if quick else float(os.environ.get("LABKIT_BENCH_LOOP_S", "600"))
-    from labkit.preflight.loop_run import run_loop
 
     empty = baseline(min(10.0, max(1.0, duration_s / 10)))
     out = run_loop(duration_s)

@@ -31,6 +31,14 @@ from pathlib import Path
 import numpy as np
 import orjson
 
+from labkit import channels as ch
+from labkit.channels import BELIEF
+from labkit.protocol.model import bundled_protocol
+from labkit.record.mcap_writer import McapWriter, Op, compressor
+from labkit.record.recorder import TrialRecorder
+from labkit.record.recover import recover
+from labkit.record.study_folder import create_study, open_study
+
 __all__ = ["main"]
 
 _META = dict(
@@ -57,7 +65,6 @@ def _payload(tick: int) -> dict:
 
 
 def _tick_messages(tick: int) -> list[tuple[str, dict]]:
-    from labkit import channels as ch
 
     a = [0.1, 0.0, -0.02]
     topics = [
@@ -84,8 +91,6 @@ def _pct(values_ns: list[int] | np.ndarray) -> str:
 
 
 def _enqueue_and_throughput(folder: Path, n: int) -> None:
-    from labkit.channels import BELIEF
-    from labkit.record.recorder import TrialRecorder
 
     payload = _payload(1)
     size = len(orjson.dumps(payload))
@@ -126,7 +131,6 @@ def _enqueue_and_throughput(folder: Path, n: int) -> None:
 
 
 def _paced_loop(folder: Path, seconds: float) -> None:
-    from labkit.record.recorder import TrialRecorder
 
     ticks = int(seconds * 1000)
     rec = TrialRecorder(folder / "paced.mcap", metadata=_META)
@@ -173,7 +177,6 @@ def _mcap_package_stall(n: int) -> None:
 
 
 def _lean_writer(n: int) -> None:
-    from labkit.record.mcap_writer import McapWriter
 
     writer = McapWriter(io.BytesIO())
     cid = writer.add_channel("/x", writer.add_schema("s", "jsonschema", b"{}"))
@@ -198,7 +201,6 @@ def _lean_writer(n: int) -> None:
 
 
 def _fsync_cost(folder: Path, chunks: int) -> None:
-    from labkit.record.mcap_writer import McapWriter
 
     data = orjson.dumps(_payload(1))
     for fsync in (False, True):
@@ -222,8 +224,6 @@ def _fsync_cost(folder: Path, chunks: int) -> None:
 
 
 def _sqlite_synchronous(folder: Path, commits: int) -> None:
-    from labkit.protocol.model import bundled_protocol
-    from labkit.record.study_folder import create_study, open_study
 
     study = folder / "study"
     create_study(study, bundled_protocol("demo-quick")).close()
@@ -259,7 +259,6 @@ _KILLED_WRITER = textwrap.dedent("""
 
 
 def _sigkill_loss(folder: Path, kills: int) -> None:
-    from labkit.record.recover import recover
 
     rng = random.Random(0)
     lost_ms = []
@@ -288,7 +287,6 @@ def _sigkill_loss(folder: Path, kills: int) -> None:
 
 
 def _compression(n: int) -> None:
-    from labkit.record.mcap_writer import Op, compressor
 
     records = bytearray()
     tick = 0

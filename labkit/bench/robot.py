@@ -14,6 +14,10 @@ from functools import partial
 
 import numpy as np
 
+from labkit.clock import VirtualClock
+from labkit.devices.robot import make_robot
+from labkit.devices.robot.franka_twin import PandaPyTwin
+
 __all__ = ["main"]
 
 
@@ -26,10 +30,6 @@ def _per_call_us(call: Callable[[], object], n: int) -> float:
 
 def main(quick: bool) -> None:
     from scipy.spatial.transform import Rotation
-
-    from labkit.clock import VirtualClock
-    from labkit.devices.robot import make_robot
-    from labkit.devices.robot.franka_twin import PandaPyTwin
 
     sizes = {"sim": 2_000 if quick else 200_000, "pybullet": 200 if quick else 5_000}
     sizes["franka"] = sizes["pybullet"]

@@ -32,6 +32,22 @@ from typing import Any
 
 import numpy as np
 
+from labkit.channels import DISTRACTOR_FRAME
+from labkit.clock import WallClock
+from labkit.devices.ar_sink import SimulatedHeadset
+from labkit.devices.distractor import DistractorGame, DistractorScreen, ScreenProcess, ScreenSpec
+from labkit.devices.inputs import JoystickReading
+from labkit.devices.joystick_mapping import JoystickMapping
+from labkit.devices.robot.factory import make_robot
+from labkit.devices.wristband import SimulatedWristband
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.record.recorder import METADATA_KEYS, TrialRecorder
+from labkit.study.distractor_drivers import distractor_config
+from labkit.study.realtime import realtime_available
+from labkit.study.scheduler import DeadlineRule, lateness_summary
+from labkit.study.trial import TrialDevices, TrialSpec
+from labkit.study.trial_loop import TrialLoop
+
 __all__ = ["MODES", "main", "run_segment"]
 
 MODES = ("none", "thread", "process")
@@ -52,7 +68,6 @@ class _SteeringHand:
     def close(self) -> None: ...
 
     def read(self) -> Any:
-        from labkit.devices.inputs import JoystickReading
 
         pose = self._robot.state().pose
         offset = self._task.final_target() - self._task.state_from_pose(
@@ -100,7 +115,6 @@ class _ThreadedScreen:
         self._thread.join(10)
 
     def _render(self) -> None:
-        from labkit.devices.distractor import DistractorGame, DistractorScreen
 
         screen = DistractorScreen(
             DistractorGame.from_seed(0, "bench", config=self._config), gui_channel=True
@@ -138,19 +152,6 @@ def run_segment(
     render thread's life, or the trial's), ``recorded_frames`` (in the recording) and, for
     ``thread``, ``frame_cpu_ns`` (the render thread's CPU per frame).
     """
-    from labkit.channels import DISTRACTOR_FRAME
-    from labkit.clock import WallClock
-    from labkit.devices.ar_sink import SimulatedHeadset
-    from labkit.devices.distractor import ScreenProcess, ScreenSpec
-    from labkit.devices.joystick_mapping import JoystickMapping
-    from labkit.devices.robot.factory import make_robot
-    from labkit.devices.wristband import SimulatedWristband
-    from labkit.protocol.model import bundled_protocol, load_protocol
-    from labkit.record.recorder import METADATA_KEYS, TrialRecorder
-    from labkit.study.distractor_drivers import distractor_config
-    from labkit.study.scheduler import DeadlineRule
-    from labkit.study.trial import TrialDevices, TrialSpec
-    from labkit.study.trial_loop import TrialLoop
 
     if mode not in MODES:
         raise ValueError(f"mode must be one of {MODES}; got {mode!r}")
@@ -226,12 +227,10 @@ def main(quick: bool) -> None:
     The full run measures each mode twice: with the loop at normal priority, and (where the
     process may) under ``SCHED_FIFO``, which takes the machine's other load out of the picture.
     """
-    from labkit.study.scheduler import lateness_summary
 
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     rounds, segment_s = (1, 1.0) if quick else (10, 3.0)
-    from labkit.study.realtime import realtime_available
 
     priorities = ["normal"] + (["fifo"] if not quick and realtime_available() else [])
     load_before = os.getloadavg()[0]

@@ -4,15 +4,16 @@ from __future__ import annotations
 
 import time
 
+from labkit.bench.dry_run import dry_run
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.sim import SimulatedParticipant
+from labkit.study.participant import ParticipantView
+
 __all__ = ["main"]
 
 
 def main(quick: bool) -> None:
     """Print the per-call cost of ``SimulatedParticipant.act`` and dry-run throughput."""
-    from labkit.bench.dry_run import dry_run
-    from labkit.protocol.model import bundled_protocol, load_protocol
-    from labkit.sim import SimulatedParticipant
-    from labkit.study.participant import ParticipantView
 
     protocol = load_protocol(bundled_protocol("mullen2021"))
     task = protocol.task("sorting")

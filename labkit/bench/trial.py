@@ -30,6 +30,15 @@ from pathlib import Path
 from typing import Any
 
 from labkit.autonomy import SharedAutonomy
+from labkit.clock import VirtualClock
+from labkit.devices.ar_sink import SimulatedHeadset
+from labkit.devices.robot.factory import make_robot
+from labkit.devices.wristband import SimulatedWristband
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.record.recorder import TrialRecorder
+from labkit.sim.participant import SimulatedParticipant
+from labkit.study.trial import TrialDevices, TrialSpec
+from labkit.study.trial_loop import TrialLoop
 
 __all__ = ["main", "run_trials"]
 
@@ -125,15 +134,6 @@ def run_trials(
     protocol_name: str, *, instrument: bool, seed: int = 1, max_trial_s: float | None = None
 ) -> dict[str, Any]:
     """Run every task × condition of a bundled protocol once; return ticks, times and stages."""
-    from labkit.clock import VirtualClock
-    from labkit.devices.ar_sink import SimulatedHeadset
-    from labkit.devices.robot.factory import make_robot
-    from labkit.devices.wristband import SimulatedWristband
-    from labkit.protocol.model import bundled_protocol, load_protocol
-    from labkit.record.recorder import TrialRecorder
-    from labkit.sim.participant import SimulatedParticipant
-    from labkit.study.trial import TrialDevices, TrialSpec
-    from labkit.study.trial_loop import TrialLoop
 
     protocol = load_protocol(bundled_protocol(protocol_name))
     timer = _Timer()

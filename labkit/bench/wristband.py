@@ -20,6 +20,9 @@ from pathlib import Path
 
 import numpy as np
 
+from labkit.devices.wristband_serial import SerialWristband
+from labkit.devices.wristband_twin import PtyTwin
+
 __all__ = ["main"]
 
 _FIRMWARE = Path(__file__).resolve().parents[2] / "firmware" / "build"
@@ -42,7 +45,6 @@ def _process(argv: list[str]) -> Iterator[str]:
 
 @contextmanager
 def _twin() -> Iterator[str]:
-    from labkit.devices.wristband_twin import PtyTwin
 
     with PtyTwin() as twin:
         yield twin.path
@@ -70,7 +72,6 @@ def _pct(values: np.ndarray, scale: float, unit: str) -> str:
 
 
 def main(quick: bool) -> None:
-    from labkit.devices.wristband_serial import SerialWristband
 
     n = 20 if quick else 300
     play_wall: list[int] = []

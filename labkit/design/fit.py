@@ -62,6 +62,8 @@ from labkit.design.executor import open_executor, run_tasks
 from labkit.design.task import ParticipantTask, run_participant_task
 from labkit.errors import SimError
 from labkit.protocol.model import Protocol, SpreadParam
+from labkit.record.study_folder import open_study
+from labkit.record.tables import read_study
 from labkit.seeding import component_rng
 from labkit.sim.params_file import FittedParticipants, write_sim_params
 
@@ -123,7 +125,6 @@ def observed_values(folder: str | Path) -> tuple[pd.DataFrame, Protocol]:
     duration is the recorded ``trial_time_s`` (an import's) or the span of the trial's log
     times (a labkit study's), prompts the recorded prompt count.
     """
-    from labkit.record.tables import read_study
 
     study = read_study(folder)
     trials = study.analysed_trials()
@@ -140,7 +141,6 @@ def observed_values(folder: str | Path) -> tuple[pd.DataFrame, Protocol]:
     frame = pd.DataFrame({"participant": trials["participant"], "condition": trials["condition"]})
     if "recorded_trial_time_s" not in trials:
         # A labkit study's ledger has each trial's first and last log time (session clock).
-        from labkit.record.study_folder import open_study
 
         with open_study(folder) as ledger:
             spans = {

@@ -29,6 +29,7 @@ import pandas as pd
 import labkit
 from labkit.design.executor import open_executor, run_tasks
 from labkit.design.power import analyze_replicate, power_table
+from labkit.design.report import write_report
 from labkit.design.results import JsonLines, check_manifest, require_folder
 from labkit.design.task import ParticipantTask, run_participant_task
 from labkit.errors import SimError
@@ -285,8 +286,6 @@ def simulate(
         folder, power, dry, len(tasks), resumed, time.perf_counter() - started, cpu
     )
     if report:
-        from labkit.design.report import write_report
-
         cycle = cycle_length(
             len(protocol.counterbalancing.conditions or protocol.condition_ids),
             protocol.counterbalancing.scheme,

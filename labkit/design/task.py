@@ -12,6 +12,7 @@ virtual clock) and returns a JSON-ready record of every trial's measures and eve
 
 from __future__ import annotations
 
+import hashlib
 import os
 import time
 from dataclasses import dataclass
@@ -22,6 +23,7 @@ from labkit.design.quiet_ticks import QuietTicks
 from labkit.design.recorders import CountingRecorder
 from labkit.protocol.model import Protocol, parse_protocol
 from labkit.record.planned_trial import PlannedTrial
+from labkit.record.recorder import TrialRecorder
 from labkit.seeding import component_rng
 from labkit.study.counterbalance import condition_order
 from labkit.study.participant import ParticipantFactory
@@ -100,7 +102,6 @@ def participant_code(index: int) -> str:
 
 def _protocol(text: str) -> Protocol:
     """The parsed protocol, once per process."""
-    import hashlib
 
     digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
     protocol = _PROTOCOLS.get(digest)
@@ -133,8 +134,6 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
     def recorder_for(position: int, planned: PlannedTrial) -> CountingRecorder:
         inner = None
         if task.record_dir is not None:
-            from labkit.record.recorder import TrialRecorder
-
             folder = Path(task.record_dir)
             folder.mkdir(parents=True, exist_ok=True)
             name = (

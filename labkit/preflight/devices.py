@@ -12,10 +12,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from labkit.devices.display import find_display
+from labkit.devices.joystick import PygameJoystick
+from labkit.devices.robot import make_robot
 from labkit.devices.robot.base import Robot
 from labkit.devices.robot.pose import Pose
+from labkit.devices.wristband_serial import ping_wristband
 from labkit.errors import DeviceError
 from labkit.protocol.model import Protocol
+from labkit.protocol.tasks import rotvec_from_rpy
+from labkit.study.plan import plan_session
 from labkit.study.session_options import LiveLink
 
 __all__ = ["DeviceCheck", "check_devices", "check_robot_pose"]
@@ -63,9 +69,6 @@ def _pose_offset(
     import numpy as np
     from scipy.spatial.transform import Rotation
 
-    from labkit.protocol.tasks import rotvec_from_rpy
-    from labkit.study.plan import plan_session
-
     first = plan_session(protocol, [protocol.condition_ids[0]], familiarisation=familiarisation)[0]
     task = protocol.task(first.task)
     metres = float(np.linalg.norm(np.asarray(pose.position) - task.start_position))
@@ -77,7 +80,6 @@ def _pose_offset(
 
 
 def _check_robot(protocol: Protocol, robot: str, familiarisation: bool) -> DeviceCheck:
-    from labkit.devices.robot import make_robot
 
     try:
         with make_robot(robot) as arm:
@@ -203,7 +205,6 @@ def _check_headset(live: LiveLink | None) -> DeviceCheck:
 
 
 def _check_screen(window: bool) -> DeviceCheck:
-    from labkit.devices.display import find_display
 
     if not window:
         return DeviceCheck(
@@ -235,7 +236,6 @@ def _check_wristband(spec: str, play_test: bool) -> DeviceCheck:
             "simulated wristband (the twin; --wristband PORT for the device)",
             "sim",
         )
-    from labkit.devices.wristband_serial import ping_wristband
 
     try:
         r = ping_wristband(spec, pattern="test" if play_test else None)
@@ -273,7 +273,6 @@ def _check_joystick(kind: str) -> DeviceCheck:
             "keyboard fallback in the distractor window (arrows/WASD; Esc is the stop button)",
             "keyboard",
         )
-    from labkit.devices.joystick import PygameJoystick
 
     device = PygameJoystick()
     try:

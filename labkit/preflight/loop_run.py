@@ -19,8 +19,16 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
-from labkit.protocol.model import Protocol
-from labkit.study.trial import Recorder, TrialResult
+from labkit.clock import WallClock
+from labkit.devices.ar_sink import SimulatedHeadset
+from labkit.devices.robot.factory import make_robot
+from labkit.devices.wristband import SimulatedWristband
+from labkit.protocol.model import Protocol, bundled_protocol, load_protocol
+from labkit.record.recorder import TrialRecorder
+from labkit.sim.participant import SimulatedParticipant
+from labkit.study.scheduler import DeadlineRule
+from labkit.study.trial import Recorder, TrialDevices, TrialResult, TrialSpec
+from labkit.study.trial_loop import TrialLoop
 
 __all__ = ["LoopRun", "run_loop"]
 
@@ -74,16 +82,6 @@ def run_loop(
     ``protocol``: a loaded protocol (default: the bundled mullen2021), whose deadline rule the
     lateness is replayed through.
     """
-    from labkit.clock import WallClock
-    from labkit.devices.ar_sink import SimulatedHeadset
-    from labkit.devices.robot.factory import make_robot
-    from labkit.devices.wristband import SimulatedWristband
-    from labkit.protocol.model import bundled_protocol, load_protocol
-    from labkit.record.recorder import TrialRecorder
-    from labkit.sim.participant import SimulatedParticipant
-    from labkit.study.scheduler import DeadlineRule
-    from labkit.study.trial import TrialDevices, TrialSpec
-    from labkit.study.trial_loop import TrialLoop
 
     if protocol is None:
         protocol = load_protocol(bundled_protocol("mullen2021"))

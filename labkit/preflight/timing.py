@@ -18,6 +18,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 import numpy.typing as npt
 
+from labkit.preflight.loop_run import run_loop
 from labkit.protocol.model import Protocol, Timing
 from labkit.study.clearance import PreflightError
 from labkit.study.scheduler import DeadlineRule, lateness_summary
@@ -127,7 +128,6 @@ def check_timing(protocol: Protocol, duration_s: float | None = None) -> TimingC
     protocol's ``timing.check_s``) on the protocol's heaviest task and condition (most state
     dimensions and goals; most channels).
     """
-    from labkit.preflight.loop_run import run_loop
 
     task = max(protocol.tasks, key=lambda t: (t.dim, len(t.goal_ids)))
     condition = max(protocol.conditions, key=lambda c: len(c.channels))

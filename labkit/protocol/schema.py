@@ -33,6 +33,7 @@ import yaml
 from labkit import bundled
 from labkit.errors import ProtocolError
 from labkit.protocol.sim_domains import spread_problem
+from labkit.protocol.tasks import state_point
 from labkit.protocol.workspace import Workspace
 
 __all__ = [
@@ -752,7 +753,6 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
 
 def _geometry_problems(data: dict[str, Any], marked: _Marked) -> None:
     """Start poses and goals inside the workspace; goals apart from each other and the start."""
-    from labkit.protocol.tasks import state_point
 
     box = Workspace.from_section(data.get("robot"))
     if not all(a < b for a, b in zip(box.min, box.max, strict=True)):

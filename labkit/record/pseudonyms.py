@@ -39,6 +39,7 @@ from pathlib import Path
 from labkit.errors import RecordError
 from labkit.protocol.participant_id import id_key
 from labkit.record.atomic import write_atomic
+from labkit.record.study_folder import open_study
 
 __all__ = ["PSEUDONYM_FILE", "PSEUDONYM_PREFIX", "pseudonymise_text", "study_pseudonyms"]
 
@@ -88,8 +89,6 @@ def study_pseudonyms(
     """
     folder = Path(folder)
     if codes is None:
-        from labkit.record.study_folder import open_study
-
         with open_study(folder, read_only=True) as ledger:
             codes = [p.code for p in ledger.participants()]
     codes = list(codes)

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from labkit.clock import Clock, VirtualClock, WallClock
 from labkit.errors import StudyError
 from labkit.record.models import EndReason, TrialState
+from labkit.record.recover import recover_trial_file
 from labkit.seeding import check_seed
 from labkit.study.participant import Respondent
 from labkit.study.plan import plan_session
@@ -110,7 +111,6 @@ def _plan(ctx: SessionContext, session_id: int, seed: int, order: list[str]) -> 
 
 def recover_interrupted(ctx: SessionContext, outcome: SessionOutcome) -> None:
     """Mark every trial left ``running`` aborted (a crash) and recover its file beside it."""
-    from labkit.record.recover import recover_trial_file
 
     ledger = ctx.ledger
     for trial in ledger.trials(ctx.code, session_id=outcome.session_id):

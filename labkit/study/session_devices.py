@@ -22,10 +22,14 @@ import contextlib
 from typing import TYPE_CHECKING, Protocol
 
 from labkit.clock import Clock
-from labkit.devices.ar_sink import ARSink
+from labkit.devices.ar_sink import ARSink, SimulatedHeadset
+from labkit.devices.distractor import ScreenProcess, ScreenSpec
 from labkit.devices.inputs import JoystickDevice
+from labkit.devices.joystick import PygameJoystick
+from labkit.devices.robot import make_robot
 from labkit.devices.robot.base import Robot
-from labkit.devices.wristband import Wristband
+from labkit.devices.wristband import SimulatedWristband, Wristband
+from labkit.devices.wristband_serial import SerialWristband, parse_port_spec
 from labkit.errors import DeviceError
 from labkit.protocol.model import Protocol as StudyProtocol
 from labkit.study.distractor_drivers import distractor_config
@@ -80,7 +84,6 @@ class SessionDevices:
         self._headset: ARSink | None = None
 
     def __enter__(self) -> SessionDevices:
-        from labkit.devices.robot import make_robot
 
         box = self.protocol.workspace  # the protocol's box is the safety stage's too
         robot = make_robot(
@@ -111,7 +114,6 @@ class SessionDevices:
         A person's distractor window is reopened when the GUI channel comes or goes with the
         condition, so that outside the GUI condition the screen cannot show any inference.
         """
-        from labkit.devices.ar_sink import SimulatedHeadset
 
         if self._clock is not clock:
             self._clock = clock
@@ -147,12 +149,8 @@ class SessionDevices:
         """The twin, or the serial wristband (wall clock only), stamping events on ``clock``."""
         band: Wristband
         if self.options.wristband == "sim":
-            from labkit.devices.wristband import SimulatedWristband
-
             band = SimulatedWristband(clock, seed=self.seed)
         else:
-            from labkit.devices.wristband_serial import SerialWristband, parse_port_spec
-
             port, baud = parse_port_spec(self.options.wristband)
             f = self.protocol.feedback
             band = SerialWristband(
@@ -167,7 +165,6 @@ class SessionDevices:
         return band
 
     def _open_person_devices(self, clock: Clock, gui: bool) -> None:
-        from labkit.devices.distractor import ScreenProcess, ScreenSpec
 
         if self._screen is not None and self._screen.spec.gui_channel == gui:
             return
@@ -194,8 +191,6 @@ class SessionDevices:
                 )
             joystick = self._screen.keyboard
         else:
-            from labkit.devices.joystick import PygameJoystick
-
             joystick = PygameJoystick()
         self._joystick = joystick
         joystick.connect()

@@ -13,6 +13,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Protocol
 
+from labkit.devices.wristband_serial import parse_port_spec
 from labkit.errors import StudyError
 from labkit.study.participant import ParticipantFactory
 from labkit.study.trial import Recorder
@@ -171,8 +172,6 @@ class SessionOptions:
                 "simulated=labkit.sim.SimulatedParticipant.from_protocol)"
             )
         if self.wristband != "sim":
-            from labkit.devices.wristband_serial import parse_port_spec
-
             parse_port_spec(self.wristband)  # a malformed PORT@BAUD: one clear error now
             if self.clock_kind != "wall":
                 raise StudyError(

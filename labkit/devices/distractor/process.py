@@ -49,9 +49,9 @@ from labkit.devices.distractor.game import (
     DistractorGame,
     DistractorScore,
 )
-from labkit.devices.distractor.screen import GuiChannelOffError
+from labkit.devices.distractor.screen import DistractorScreen, GuiChannelOffError
 from labkit.devices.inputs import JoystickReading
-from labkit.devices.keyboard import GAMEPAD_AXES, GAMEPAD_BUTTONS
+from labkit.devices.keyboard import GAMEPAD_AXES, GAMEPAD_BUTTONS, KeyboardJoystick
 from labkit.devices.views import GuiView
 from labkit.errors import DeviceError
 
@@ -496,9 +496,6 @@ class _ScreenChild:
 
     def run(self) -> None:
         import pygame
-
-        from labkit.devices.distractor.screen import DistractorScreen
-        from labkit.devices.keyboard import KeyboardJoystick
 
         # Until the first start_trial the screen shows a placeholder game it never plays.
         game = DistractorGame.from_seed(self.spec.seed, "idle", config=self.spec.config)
