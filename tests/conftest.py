@@ -30,6 +30,12 @@ settings.register_profile("labkit", deadline=None)
 settings.load_profile("labkit")
 IN_CI = os.environ.get("CI", "").lower() == "true"
 
+# The doctests are labkit's and analysis's (``--doctest-modules``); no conftest.py holds any.
+# Collected as a doctest module, a test folder's conftest.py is imported a second time under the
+# bare name ``conftest``, which fails as soon as two folders that have one are collected
+# together (``pytest tests/record tests/live``). They still load as conftest files.
+collect_ignore_glob = ["*/conftest.py"]
+
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     """Run the fast tests first and the tests marked slow after them (each group in collection
