@@ -1,14 +1,23 @@
 """What the fault tests share: the CLI as a subprocess and the one-line error check.
 
 Every fault is reproduced through the route a person takes where the issue found it: the
-``labkit`` command in its own process (so tracebacks, exit statuses and signals are real).
+``labkit`` command in its own process (so tracebacks, exit statuses and signals are real). A
+test that gives one command many inputs runs one or two of them so and the rest through the
+same command tree in its own process (:func:`labkit_in_process`), and a test's starting study
+is a copy of one made by the commands once per process (:func:`new_quick_study`): a labkit
+process takes about 3 s to start, most of these tests' time before.
 """
 
 from __future__ import annotations
 
+import atexit
+import functools
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
+import traceback
 from pathlib import Path
 
 from labkit.protocol.model import bundled_protocol
@@ -41,6 +50,25 @@ def labkit(
     )
 
 
+def labkit_in_process(*args: str | os.PathLike[str]) -> subprocess.CompletedProcess:
+    """Run ``labkit args...`` in this process (click's ``CliRunner``), as a finished process.
+
+    The same command tree and error handling as the ``labkit`` subprocess without its ~3 s of
+    interpreter start and imports, for a test that checks many inputs of one command: keep at
+    least one real subprocess case beside it. An exception that escaped the command is put in
+    ``stderr`` as the traceback a subprocess would have printed.
+    """
+    from typer.testing import CliRunner
+
+    from labkit.cli import app
+
+    result = CliRunner().invoke(app, [str(a) for a in args])
+    stderr = result.stderr
+    if result.exc_info is not None and not isinstance(result.exception, SystemExit):
+        stderr += "".join(traceback.format_exception(*result.exc_info))
+    return subprocess.CompletedProcess(list(args), result.exit_code, result.stdout, stderr)
+
+
 def labkit_popen(*args: str | os.PathLike[str], **kwargs) -> subprocess.Popen:
     """Start ``labkit args...`` in a subprocess (stdout and stderr to pipes)."""
     return subprocess.Popen(
@@ -66,12 +94,51 @@ def assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> s
     return errors[0]
 
 
-def new_quick_study(tmp_path: Path, name: str = "S") -> Path:
-    """A new study of the bundled quick demo protocol, made by ``labkit study init``."""
+def new_quick_study(tmp_path: Path, name: str = "S", enrolled: tuple[str, ...] = ()) -> Path:
+    """A new study of the bundled quick demo protocol, made by ``labkit study init`` (and
+    ``labkit participant add CODE --consent`` for each of ``enrolled``), at ``tmp_path/name``.
+
+    The commands run once per test process for each ``(name, enrolled)``; every later call
+    copies that pristine folder (``shutil.copytree``), which is what the commands would write
+    again: a study folder holds no absolute path (``study.json``'s ``db_url`` is null, the
+    ledger names files relative to the folder), so a copy is that study, elsewhere. A test of
+    ``study init`` or ``participant add`` themselves runs the command, not this.
+    """
     folder = tmp_path / name
+    shutil.copytree(_pristine_study(name, tuple(enrolled)), folder, symlinks=True)
+    return folder
+
+
+@functools.cache
+def _pristine_study(name: str, enrolled: tuple[str, ...]) -> Path:
+    home = Path(tempfile.mkdtemp(prefix="labkit-faults-study-"))
+    atexit.register(shutil.rmtree, home, ignore_errors=True)
+    folder = home / name
     proc = labkit("study", "init", folder, "--protocol", bundled_protocol("demo-quick"))
     assert proc.returncode == 0, proc.stdout + proc.stderr
+    for code in enrolled:
+        added = labkit("participant", "add", folder, code, "--consent")
+        assert added.returncode == 0, added.stdout + added.stderr
     return folder
+
+
+#: ``LABKIT_FAULT_POINTS=full`` runs every seeded kill campaign at its full number of points
+#: (the numbers in docs/measurements.md's "Fault injection" table); a number runs each at that
+#: many; unset, each tries its first few points (the same seeded draws, fewer of them).
+FAULT_POINTS_ENV = "LABKIT_FAULT_POINTS"
+
+
+def fault_points(default: int, full: int) -> int:
+    """How many seeded points a kill campaign tries: ``default`` in an ordinary run, ``full``
+    under ``LABKIT_FAULT_POINTS=full``, or the number that variable names."""
+    value = os.environ.get(FAULT_POINTS_ENV, "").strip().lower()
+    if not value:
+        return default
+    if value == "full":
+        return full
+    if value.isdigit() and int(value) > 0:
+        return int(value)
+    raise ValueError(f"{FAULT_POINTS_ENV} must be 'full' or a positive number, not {value!r}")
 
 
 def require_root(reason: str) -> None:

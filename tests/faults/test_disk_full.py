@@ -57,8 +57,7 @@ def _fill(mount: Path, leave_bytes: int) -> Path:
 def test_a_full_disk_aborts_the_trial_at_once_and_the_session_resumes(
     small_disk: Path, room_kb: int
 ):
-    study = new_quick_study(small_disk)
-    assert labkit("participant", "add", study, "P01", "--consent").returncode == 0
+    study = new_quick_study(small_disk, enrolled=("P01",))
     filler = _fill(small_disk, RESERVE_BYTES + room_kb * 1024)
 
     full = labkit("session", "run", study, "P01", *SIM)

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from faultkit import assert_one_line_error, labkit, new_quick_study
+from faultkit import assert_one_line_error, labkit, labkit_in_process, new_quick_study
 
 from labkit.protocol.model import bundled_protocol, validate_protocol
 from labkit.record.importers.mullen2021 import CONDITIONS, TASKS
@@ -176,23 +176,25 @@ def test_the_importer_refuses_broken_pickles_and_leaves_no_half_made_study(tmp_p
     out = tmp_path / "imported"
     for what, data in BROKEN.items():
         first.write_bytes(data)
-        line = assert_one_line_error(labkit("import", "mullen2021", users, out, timeout=120))
+        # The first (the pickle bomb) through a real `labkit` process, which a hang or a
+        # runaway walk would time out; the others through the same command in this process.
+        run = labkit if what == next(iter(BROKEN)) else labkit_in_process
+        line = assert_one_line_error(run("import", "mullen2021", users, out))
         assert "data_method_A.pkl" in line, (what, line)
         assert not out.exists() and not list(tmp_path.glob(".imported.*")), what
     first.write_bytes(good)
     (users / "user1" / "task1" / "game_method_A.pkl").write_bytes(pickle.dumps(float("nan")))
-    line = assert_one_line_error(labkit("import", "mullen2021", users, out, timeout=120))
+    line = assert_one_line_error(labkit_in_process("import", "mullen2021", users, out))
     assert "distractor score" in line and not out.exists()
     (users / "user1" / "task1" / "game_method_A.pkl").write_bytes(pickle.dumps(3.5))
-    done = labkit("import", "mullen2021", users, out, timeout=300)
+    done = labkit_in_process("import", "mullen2021", users, out)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr
-    assert labkit("audit", out).returncode == 0
+    assert labkit_in_process("audit", out).returncode == 0
 
 
 # --------------------------------------------------------------------------- the commands
 def test_the_issues_tracebacks_are_one_line_errors(tmp_path: Path):
-    study = new_quick_study(tmp_path)
-    assert labkit("participant", "add", study, "P01", "--consent").returncode == 0
+    study = new_quick_study(tmp_path, enrolled=("P01",))
     a_file = tmp_path / "a_file"
     a_file.write_text("x")
     protocol = bundled_protocol("demo-quick")
@@ -223,10 +225,14 @@ def test_the_issues_tracebacks_are_one_line_errors(tmp_path: Path):
             "relative",
         ),
     ]
+    # The first through a real `labkit` process (exit status, stderr, no traceback as a person
+    # sees them), every one through the same commands in this process.
+    assert_one_line_error(labkit(*checks[0][0]), checks[0][1])
     for args, needle in checks:
-        assert_one_line_error(labkit(*args), needle)
+        assert_one_line_error(labkit_in_process(*args), needle)
     assert not (tmp_path / "mem").exists() and not (tmp_path / "rel").exists()
-    # A note that is not UTF-8 (as bytes from a terminal with another encoding).
+    # A note that is not UTF-8 (as bytes from a terminal with another encoding): a real
+    # process, whose argv Python decodes from those bytes.
     proc = labkit("note", study, "P01", os.fsdecode(b"named \xff\xfe here"))
     assert_one_line_error(proc, "not valid UTF-8")
     fifo = tmp_path / "fifo"
@@ -239,12 +245,12 @@ def test_the_issues_tracebacks_are_one_line_errors(tmp_path: Path):
     for content in ("{not json", "[]", json.dumps({"study_id": "one"})):
         (broken / "study.json").write_text(content)
         for args in (("audit", broken), ("session", "status", broken)):
-            assert_one_line_error(labkit(*args), "study.json is damaged")
+            assert_one_line_error(labkit_in_process(*args), "study.json is damaged")
     shutil.copy(study / "study.json", broken / "study.json")
     (broken / "study.db").unlink()
     for args in (("audit", broken), ("session", "status", broken), ("note", broken, "P01", "x")):
-        assert_one_line_error(labkit(*args), "study.db is missing")
+        assert_one_line_error(labkit_in_process(*args), "study.db is missing")
     assert not (broken / "study.db").exists()  # never replaced by a new empty ledger
     (broken / "study.db").write_bytes(b"")
-    assert_one_line_error(labkit("audit", broken), "is empty")
+    assert_one_line_error(labkit_in_process("audit", broken), "is empty")
     assert (broken / "study.db").stat().st_size == 0

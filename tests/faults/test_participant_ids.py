@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 
 import pytest
-from faultkit import assert_one_line_error, labkit, new_quick_study
+from faultkit import assert_one_line_error, labkit, labkit_in_process, new_quick_study
 
 from labkit.errors import RecordError, StudyError
 from labkit.protocol.model import bundled_protocol, validate_protocol
@@ -46,21 +46,26 @@ def _tree(root: Path) -> set[str]:
 
 
 @pytest.mark.slow
-def test_hostile_ids_are_refused_by_participant_add_and_session_run(quick_study: Path):
+def test_hostile_ids_are_refused_by_participant_add_and_session_run(tmp_path: Path):
+    quick_study = new_quick_study(tmp_path, enrolled=("P01",))
     root = quick_study.parent
-    assert labkit("participant", "add", quick_study, "P01", "--consent").returncode == 0
     before = _tree(root)
-    for code in HOSTILE:
-        line = assert_one_line_error(labkit("participant", "add", quick_study, code, "--consent"))
-        assert "not allowed" in line or "empty" in line, line
-        assert len(line) < 400, line  # a 10,000-character id is not echoed whole
-    for code in HOSTILE[:3]:
-        assert_one_line_error(
-            labkit("session", "run", quick_study, code, "--participant", "sim", "--yes")
-        )
+    # One id of each command through a real `labkit` process (its exit status, its stderr, no
+    # traceback, as a person meets them); every id through the same commands in this process.
+    for run, ids in ((labkit, HOSTILE[:1]), (labkit_in_process, HOSTILE)):
+        for code in ids:
+            line = assert_one_line_error(run("participant", "add", quick_study, code, "--consent"))
+            assert "not allowed" in line or "empty" in line, line
+            assert len(line) < 400, line  # a 10,000-character id is not echoed whole
+    for run, ids in ((labkit, HOSTILE[1:2]), (labkit_in_process, HOSTILE[:3])):
+        for code in ids:
+            assert_one_line_error(
+                run("session", "run", quick_study, code, "--participant", "sim", "--yes")
+            )
     # Unique ignoring case: p01 is P01.
     assert_one_line_error(
-        labkit("participant", "add", quick_study, "p01", "--consent"), "already enrolled as 'P01'"
+        labkit_in_process("participant", "add", quick_study, "p01", "--consent"),
+        "already enrolled as 'P01'",
     )
     with open_study(quick_study) as ledger:
         assert [p.code for p in ledger.participants()] == ["P01"]
@@ -75,14 +80,17 @@ def test_protocol_id_pattern_is_enforced(tmp_path: Path):
     assert validate_protocol(protocol) == []
     study = tmp_path / "S"
     assert labkit("study", "init", study, "--protocol", protocol).returncode == 0
-    assert_one_line_error(labkit("participant", "add", study, "P01", "--consent"), "^S[0-9]{3}$")
-    assert labkit("participant", "add", study, "S001", "--consent").returncode == 0
+    # The study through a real `labkit` process, the ids through the same commands in this one.
+    assert_one_line_error(
+        labkit_in_process("participant", "add", study, "P01", "--consent"), "^S[0-9]{3}$"
+    )
+    assert labkit_in_process("participant", "add", study, "S001", "--consent").returncode == 0
 
     broken = tmp_path / "broken.yaml"
     broken.write_text(text + "\nenrolment:\n  id_pattern: '^S[0-9'\n")
     problems = validate_protocol(broken)
     assert len(problems) == 1 and problems[0].key_path == "enrolment.id_pattern"
-    assert_one_line_error(labkit("study", "init", tmp_path / "T", "--protocol", broken))
+    assert_one_line_error(labkit_in_process("study", "init", tmp_path / "T", "--protocol", broken))
     assert not (tmp_path / "T").exists()
 
 

@@ -34,11 +34,6 @@ pytestmark = pytest.mark.slow  # sessions in subprocesses, on the wall clock
 WALL_SIM = ("--participant", "sim", "--clock", "wall", "--yes", "--no-realtime", "--accept-timing")
 
 
-@pytest.fixture()
-def quick_study(tmp_path: Path) -> Path:
-    return new_quick_study(tmp_path)
-
-
 def _wait_for(predicate, timeout_s: float = 60.0, what: str = "condition"):
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
@@ -55,9 +50,8 @@ def _running_trial(study: Path, code: str):
 
 
 @pytest.fixture()
-def enrolled(quick_study: Path) -> Path:
-    assert labkit("participant", "add", quick_study, "P01", "--consent").returncode == 0
-    return quick_study
+def enrolled(tmp_path: Path) -> Path:
+    return new_quick_study(tmp_path, enrolled=("P01",))
 
 
 def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
