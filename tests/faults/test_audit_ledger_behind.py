@@ -21,6 +21,9 @@ import pytest
 from faultkit import labkit, labkit_popen, new_quick_study
 
 pytestmark = pytest.mark.slow
+#: A simulated session without the familiarisations (practice trials): the trial killed here
+#: is whichever is running.
+SIM = ("--participant", "sim", "--yes", "--no-familiarisation")
 
 
 def _running(study: Path) -> tuple[int, Path] | None:
@@ -35,9 +38,8 @@ def _running(study: Path) -> tuple[int, Path] | None:
 
 
 def test_audit_reports_a_file_that_outgrew_the_ledger(tmp_path: Path):
-    study = new_quick_study(tmp_path)
-    assert labkit("participant", "add", study, "P01", "--consent").returncode == 0
-    proc = labkit_popen("session", "run", study, "P01", "--participant", "sim", "--yes")
+    study = new_quick_study(tmp_path, enrolled=("P01",))
+    proc = labkit_popen("session", "run", study, "P01", *SIM)
     deadline = time.monotonic() + 60
     while (found := _running(study)) is None and time.monotonic() < deadline:
         time.sleep(0.005)
@@ -47,7 +49,7 @@ def test_audit_reports_a_file_that_outgrew_the_ledger(tmp_path: Path):
     trial_id, original = found
     full = original.read_bytes()
     original.write_bytes(full[: len(full) // 2])  # what the resume sees and recovers
-    stopper = labkit_popen("session", "run", study, "P01", "--participant", "sim", "--yes")
+    stopper = labkit_popen("session", "run", study, "P01", *SIM)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:
         db = sqlite3.connect(f"file:{study / 'study.db'}?mode=ro", uri=True, timeout=10)

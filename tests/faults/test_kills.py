@@ -8,6 +8,10 @@ then failed with "the participant has no experience of condition ..."; (c) ``stu
 which left a ``study.db`` without ``study.json``. Each step is killed here with SIGKILL in a
 subprocess (the random points come from a seeded generator, printed), then the same command
 is run again and must complete, and ``labkit audit`` must find no error.
+
+An ordinary run tries the first three points of each seeded campaign; ``LABKIT_FAULT_POINTS=full``
+tries every point (5 kills of ``study init``, 5 of the recovery, 6 of a session), and a number
+tries that many (see ``faultkit.fault_points`` and docs/measurements.md).
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ import time
 from pathlib import Path
 
 import pytest
-from faultkit import ENV, labkit, labkit_popen, new_quick_study
+from faultkit import ENV, fault_points, labkit, labkit_popen, new_quick_study
 
 from labkit.protocol.model import bundled_protocol
 from labkit.record.mcap_scan import scan_mcap
@@ -31,7 +35,11 @@ from labkit.record.study_folder import open_study
 
 pytestmark = pytest.mark.slow  # every test runs and kills several labkit processes
 
-SIM = ("--participant", "sim", "--yes")
+#: A whole simulated session, each condition's familiarisation (its 10 s practice trial) first.
+WHOLE_SIM = ("--participant", "sim", "--yes")
+#: The same session without the familiarisations, where a test's kill concerns a trial, a
+#: resume or a questionnaire, not the practice trials (which are recorded like any other).
+SIM = (*WHOLE_SIM, "--no-familiarisation")
 KILLS: dict[str, int] = {}
 
 
@@ -69,7 +77,8 @@ def test_killed_study_init_is_never_half_made_and_completes_when_run_again(tmp_p
     rng = random.Random(20261215)
     protocol = bundled_protocol("demo-quick")
     landed = []
-    for k in range(5):
+    points = fault_points(default=3, full=5)
+    for k in range(points):
         folder = tmp_path / f"S{k}"
         proc = labkit_popen("study", "init", folder, "--protocol", protocol)
         time.sleep(rng.uniform(0.3, 2.5))
@@ -92,14 +101,17 @@ def test_killed_study_init_is_never_half_made_and_completes_when_run_again(tmp_p
         with open_study(folder) as ledger:
             assert ledger.study().name == f"S{k}"
     print(
-        f"study init killed 5 times; the study existed after the kill {landed.count('after')}"
-        f" times, not at all {landed.count('before')} times; each rerun completed"
+        f"study init killed {points} times; the study existed after the kill"
+        f" {landed.count('after')} times, not at all {landed.count('before')} times; each rerun"
+        " completed"
     )
 
 
-def _start_with_a_running_trial(study: Path, code: str = "P01") -> None:
-    """Enrol ``code`` and SIGKILL their simulated session while a trial is being recorded."""
-    assert labkit("participant", "add", study, code, "--consent").returncode == 0
+def _start_with_a_running_trial(study: Path, code: str = "P01", enrol: bool = False) -> None:
+    """SIGKILL ``code``'s simulated session (enrolling them first if ``enrol``) while a trial
+    is being recorded."""
+    if enrol:
+        assert labkit("participant", "add", study, code, "--consent").returncode == 0
     proc = labkit_popen("session", "run", study, code, *SIM)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:
@@ -112,12 +124,13 @@ def _start_with_a_running_trial(study: Path, code: str = "P01") -> None:
 
 def test_kills_during_the_resumes_recovery_never_block_the_next_resume(tmp_path: Path):
     rng = random.Random(7)
-    study = new_quick_study(tmp_path)
+    study = new_quick_study(tmp_path, enrolled=("P01",))
     code = "P01"
     _start_with_a_running_trial(study, code)
     recordings = study / "recordings"
     during = 0
-    for k in range(5):
+    points = fault_points(default=3, full=5)
+    for k in range(points):
         proc = labkit_popen("session", "run", study, code, *SIM)
         deadline = time.monotonic() + 30
         seen = False
@@ -132,15 +145,15 @@ def test_kills_during_the_resumes_recovery_never_block_the_next_resume(tmp_path:
         _recoveries_are_whole(study)
         if not any(s == "running" for _, s, _ in _states(study)):
             code = f"P{10 + k}"  # the kill came after the session ended: start another
-            _start_with_a_running_trial(study, code)
+            _start_with_a_running_trial(study, code, enrol=True)
     done = labkit("session", "run", study, code, *SIM)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr
     _recoveries_are_whole(study)
     assert not list(recordings.glob(".*.tmp"))
     _audit_ok(study)
     print(
-        f"resume killed 5 times, {during} of them while its recovery was writing; the sixth "
-        f"run completed the session"
+        f"resume killed {points} times, {during} of them while its recovery was writing; the "
+        f"next run completed the session"
     )
 
 
@@ -151,7 +164,7 @@ def test_a_trial_killed_as_its_file_was_made_resumes_and_audits_clean(
     # What a kill, or a power cut, leaves at the very start of a trial's recording: only the
     # temporary start (the file never took its name) or an empty file under its name. The
     # resume records the trial aborted without a file and runs it again.
-    study = new_quick_study(tmp_path)
+    study = new_quick_study(tmp_path, enrolled=("P01",))
     _start_with_a_running_trial(study)
     db = sqlite3.connect(study / "study.db")
     ((trial_id, path),) = db.execute(
@@ -186,7 +199,8 @@ _KILL_AFTER_BLOCKS_LAST_TRIAL = textwrap.dedent("""
                 os.kill(os.getpid(), signal.SIGKILL)
 
     run_session(sys.argv[1], sys.argv[2], SessionOptions(
-        participant="sim", simulated=SimulatedParticipant.from_protocol, yes=True),
+        participant="sim", simulated=SimulatedParticipant.from_protocol, yes=True,
+        familiarisation=False),
         KillBeforeQuestionnaire())
 """)
 
@@ -202,10 +216,8 @@ def _answers(study: Path) -> list[tuple[int, str, int]]:
 
 
 def test_a_kill_between_a_conditions_last_trial_and_its_questionnaire_resumes(tmp_path: Path):
-    killed = new_quick_study(tmp_path / "killed")
-    uninterrupted = new_quick_study(tmp_path / "uninterrupted")
-    for study in (killed, uninterrupted):
-        assert labkit("participant", "add", study, "P01", "--consent").returncode == 0
+    killed = new_quick_study(tmp_path / "killed", enrolled=("P01",))
+    uninterrupted = new_quick_study(tmp_path / "uninterrupted", enrolled=("P01",))
     assert labkit("session", "run", uninterrupted, "P01", *SIM).returncode == 0
     script = tmp_path / "kill_before_questionnaire.py"
     script.write_text(_KILL_AFTER_BLOCKS_LAST_TRIAL)
@@ -240,14 +252,13 @@ def bundled_protocol_last_task() -> str:
 
 def test_random_kills_through_a_whole_session(tmp_path: Path):
     rng = random.Random(3)
-    study = new_quick_study(tmp_path)
-    assert labkit("participant", "add", study, "P01", "--consent").returncode == 0
-    for _ in range(6):
-        proc = labkit_popen("session", "run", study, "P01", *SIM)
+    study = new_quick_study(tmp_path, enrolled=("P01",))
+    for _ in range(fault_points(default=3, full=6)):
+        proc = labkit_popen("session", "run", study, "P01", *WHOLE_SIM)
         time.sleep(rng.uniform(1.0, 4.0))
         _kill(proc, "session at random")
         _recoveries_are_whole(study)
-    done = labkit("session", "run", study, "P01", *SIM)
+    done = labkit("session", "run", study, "P01", *WHOLE_SIM)
     if "completed every planned trial" not in done.stderr:
         assert done.returncode == 0, done.stdout[-2000:] + done.stderr
     with open_study(study) as ledger:
