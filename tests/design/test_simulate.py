@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import threading
 import time
@@ -144,18 +145,13 @@ def test_resume_and_refuse(tmp_path: Path) -> None:
         workers=1,
         report=False,
     )
-    # An interrupted run: one participant on disk plus a line torn by the crash.
+    # An interrupted run: its manifest, one participant on disk plus a line torn by the crash,
+    # none of the tables written at the end (a copy of the finished run, cut back, rather than
+    # the same run again: its folder holds no path of its own).
     first = next(iter(JsonLines(full / "participants.jsonl")))
-    simulate(
-        QUICK,
-        participants=[2],
-        replicates=2,
-        simulated=FACTORY,
-        seed=4,
-        out=out,
-        workers=1,
-        report=False,
-    )
+    shutil.copytree(full, out)
+    for table in ("power.csv", "effects.csv", "dry_run.csv"):
+        (out / table).unlink()
     (out / "participants.jsonl").write_text(
         json.dumps(first, sort_keys=True) + "\n" + '{"replicate": 1, "ind'
     )
