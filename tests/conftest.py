@@ -8,6 +8,9 @@ instead, because CI installs every part and a skip there would hide a broken ins
 
 from __future__ import annotations
 
+import fcntl
+import json
+import math
 import os
 import secrets
 import shutil
@@ -15,6 +18,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import uuid
 from collections.abc import Iterator
 from pathlib import Path
 from typing import NamedTuple
@@ -31,10 +35,71 @@ settings.load_profile("labkit")
 IN_CI = os.environ.get("CI", "").lower() == "true"
 
 
+#: Seconds each slow test took in a timed run (``tests/slow_durations.json``), only to order them.
+SLOW_DURATIONS = Path(__file__).with_name("slow_durations.json")
+
+
+def _slow_seconds() -> dict[str, float]:
+    try:
+        return {k: float(v) for k, v in json.loads(SLOW_DURATIONS.read_text("utf-8")).items()}
+    except (OSError, ValueError):
+        return {}
+
+
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """Run the fast tests first and the tests marked slow after them (each group in collection
-    order), so the whole suite reports a cheap failure within minutes."""
-    items.sort(key=lambda item: item.get_closest_marker("slow") is not None)
+    """Run the fast tests first (in collection order), then the tests marked slow, the longest
+    first (by ``tests/slow_durations.json``; a slow test not in it yet first of all, since it
+    may be long, in collection order).
+
+    So the whole suite reports a cheap failure within minutes, and under pytest-xdist the long
+    tests start early: a worker that runs out of tests steals the *last* ones of another's
+    queue (``--dist worksteal``), which are then the short ones, and no long test is left to
+    finish alone at the end. Every worker computes the same order (xdist requires it).
+    Refresh the file with ``LABKIT_RECORD_DURATIONS=tests/slow_durations.json python -m pytest
+    -n auto -m slow``.
+    """
+    seconds = _slow_seconds()
+
+    def key(item: pytest.Item) -> tuple[bool, float]:
+        slow = item.get_closest_marker("slow") is not None
+        return (slow, -seconds.get(item.nodeid, math.inf) if slow else 0.0)
+
+    items.sort(key=key)  # stable: ties keep collection order
+
+
+class _DurationRecorder:
+    """Adds up setup, call and teardown seconds of each slow test and writes them (rounded) to
+    the file ``LABKIT_RECORD_DURATIONS`` names, merged into what it held."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.seconds: dict[str, float] = {}
+
+    def pytest_runtest_logreport(self, report: pytest.TestReport) -> None:
+        # (Under xdist the controller sees the workers' reports; their keywords name markers.)
+        if "slow" in report.keywords:
+            self.seconds[report.nodeid] = self.seconds.get(report.nodeid, 0.0) + report.duration
+
+    def pytest_sessionfinish(self, session: pytest.Session) -> None:
+        if hasattr(session.config, "workerinput"):
+            return  # an xdist worker: the controller writes the file
+        try:
+            merged = json.loads(self.path.read_text("utf-8"))
+        except (OSError, ValueError):
+            merged = {}
+        merged.update({k: round(v, 1) for k, v in self.seconds.items()})
+        ordered = dict(sorted(merged.items(), key=lambda kv: (-kv[1], kv[0])))
+        self.path.write_text(json.dumps(ordered, indent=1) + "\n", "utf-8")
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    if hasattr(config.option, "testrunuid") and not hasattr(config, "workerinput"):
+        # The xdist controller names the run (its workers get the name as
+        # PYTEST_XDIST_TESTRUNUID), so that it knows which shared quick demo to delete.
+        config.option.testrunuid = config.option.testrunuid or uuid.uuid4().hex
+    target = os.environ.get("LABKIT_RECORD_DURATIONS", "")
+    if target:
+        config.pluginmanager.register(_DurationRecorder(Path(target)), "labkit-durations")
 
 
 def require_external(available: bool, reason: str) -> None:
@@ -92,41 +157,64 @@ class DemoRun(NamedTuple):
     proc: subprocess.CompletedProcess
 
 
+QUICK_DEMO_ARGS = ("demo", "--quick", "--participants", "4", "--seed", "3")
+
+
+def _run_quick_demo(home: Path) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "labkit", *QUICK_DEMO_ARGS, "--out", str(home / "demo")],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+        env={"COLUMNS": "160", "PATH": "/usr/bin:/bin", "HOME": str(home)},
+    )
+
+
+def _shared_home(run_uid: str) -> Path:
+    """The folder of the quick demo that every pytest-xdist worker of one run shares."""
+    return Path(tempfile.gettempdir()) / f"labkit-quick-demo-{run_uid}"
+
+
 @pytest.fixture(scope="session")
 def quick_demo() -> Iterator[DemoRun]:
-    """The seeded quick demo, run once per test session as a new user runs it (a subprocess).
+    """The seeded quick demo, run once per test run as a new user runs it (a subprocess).
 
-    Several tests read its study folder (the demo test, the golden digests), so the ~15 s run is
-    paid once. The folder is a private temporary directory, not pytest's ``tmp_path_factory``:
-    pytest keeps only the three newest base directories, so on a machine where other pytest
-    sessions run in parallel a long session's early directories can vanish under it.
+    Several tests read its study folder (the demo test, the golden digests, the fitted model,
+    the report in Chromium), so the ~15 s run is paid once: under pytest-xdist the first
+    worker that needs it runs it while the others wait on a file lock, and they all read the
+    same folder (the controller deletes it at the end, see :func:`pytest_unconfigure`). The
+    folder is a private temporary directory, not pytest's ``tmp_path_factory``: pytest keeps
+    only the three newest base directories, so on a machine where other pytest sessions run in
+    parallel a long session's early directories can vanish under it.
     """
-    home = Path(tempfile.mkdtemp(prefix="labkit-quick-demo-"))
-    out = home / "demo"
-    try:
-        proc = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "labkit",
-                "demo",
-                "--quick",
-                "--participants",
-                "4",
-                "--out",
-                str(out),
-                "--seed",
-                "3",
-            ],
-            capture_output=True,
-            text=True,
-            timeout=600,
-            check=False,
-            env={"COLUMNS": "160", "PATH": "/usr/bin:/bin", "HOME": str(home)},
-        )
-        yield DemoRun(out, proc)
-    finally:
+    run_uid = os.environ.get("PYTEST_XDIST_TESTRUNUID", "")
+    if not run_uid:  # one process: a folder of its own, removed at the end
+        home = Path(tempfile.mkdtemp(prefix="labkit-quick-demo-"))
+        try:
+            yield DemoRun(home / "demo", _run_quick_demo(home))
+        finally:
+            shutil.rmtree(home, ignore_errors=True)
+        return
+    home = _shared_home(run_uid)
+    home.mkdir(exist_ok=True)
+    result = home / "result.json"
+    with open(home.with_suffix(".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+        if not result.exists():
+            proc = _run_quick_demo(home)
+            result.write_text(json.dumps([proc.returncode, proc.stdout, proc.stderr]))
+    code, out, err = json.loads(result.read_text())
+    yield DemoRun(home / "demo", subprocess.CompletedProcess(["labkit"], code, out, err))
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    """The xdist controller deletes the run's shared quick demo (:func:`quick_demo`)."""
+    run_uid = getattr(config.option, "testrunuid", None)
+    if run_uid and not hasattr(config, "workerinput"):
+        home = _shared_home(run_uid)
         shutil.rmtree(home, ignore_errors=True)
+        home.with_suffix(".lock").unlink(missing_ok=True)
 
 
 class XDisplay(NamedTuple):
