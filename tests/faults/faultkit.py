@@ -122,25 +122,6 @@ def _pristine_study(name: str, enrolled: tuple[str, ...]) -> Path:
     return folder
 
 
-#: ``LABKIT_FAULT_POINTS=full`` runs every seeded kill campaign at its full number of points
-#: (the numbers in docs/measurements.md's "Fault injection" table); a number runs each at that
-#: many; unset, each tries its first few points (the same seeded draws, fewer of them).
-FAULT_POINTS_ENV = "LABKIT_FAULT_POINTS"
-
-
-def fault_points(default: int, full: int) -> int:
-    """How many seeded points a kill campaign tries: ``default`` in an ordinary run, ``full``
-    under ``LABKIT_FAULT_POINTS=full``, or the number that variable names."""
-    value = os.environ.get(FAULT_POINTS_ENV, "").strip().lower()
-    if not value:
-        return default
-    if value == "full":
-        return full
-    if value.isdigit() and int(value) > 0:
-        return int(value)
-    raise ValueError(f"{FAULT_POINTS_ENV} must be 'full' or a positive number, not {value!r}")
-
-
 def require_root(reason: str) -> None:
     """Skip (outside CI) or fail (under ``CI=true``) when not root, as tests/conftest.py's
     ``require_external`` does for other external parts (imported here it would clash with the

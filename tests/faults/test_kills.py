@@ -8,10 +8,6 @@ then failed with "the participant has no experience of condition ..."; (c) ``stu
 which left a ``study.db`` without ``study.json``. Each step is killed here with SIGKILL in a
 subprocess (the random points come from a seeded generator, printed), then the same command
 is run again and must complete, and ``labkit audit`` must find no error.
-
-An ordinary run tries the first three points of each seeded campaign; ``LABKIT_FAULT_POINTS=full``
-tries every point (5 kills of ``study init``, 5 of the recovery, 6 of a session), and a number
-tries that many (see ``faultkit.fault_points`` and docs/measurements.md).
 """
 
 from __future__ import annotations
@@ -27,7 +23,7 @@ import time
 from pathlib import Path
 
 import pytest
-from faultkit import ENV, fault_points, labkit, labkit_popen, new_quick_study
+from faultkit import ENV, labkit, labkit_popen, new_quick_study
 
 from labkit.protocol.model import bundled_protocol
 from labkit.record.mcap_scan import scan_mcap
@@ -77,7 +73,7 @@ def test_killed_study_init_is_never_half_made_and_completes_when_run_again(tmp_p
     rng = random.Random(20261215)
     protocol = bundled_protocol("demo-quick")
     landed = []
-    points = fault_points(default=3, full=5)
+    points = 5
     for k in range(points):
         folder = tmp_path / f"S{k}"
         proc = labkit_popen("study", "init", folder, "--protocol", protocol)
@@ -129,7 +125,7 @@ def test_kills_during_the_resumes_recovery_never_block_the_next_resume(tmp_path:
     _start_with_a_running_trial(study, code)
     recordings = study / "recordings"
     during = 0
-    points = fault_points(default=3, full=5)
+    points = 5
     for k in range(points):
         proc = labkit_popen("session", "run", study, code, *SIM)
         deadline = time.monotonic() + 30
@@ -253,7 +249,7 @@ def bundled_protocol_last_task() -> str:
 def test_random_kills_through_a_whole_session(tmp_path: Path):
     rng = random.Random(3)
     study = new_quick_study(tmp_path, enrolled=("P01",))
-    for _ in range(fault_points(default=3, full=6)):
+    for _ in range(6):
         proc = labkit_popen("session", "run", study, "P01", *WHOLE_SIM)
         time.sleep(rng.uniform(1.0, 4.0))
         _kill(proc, "session at random")
