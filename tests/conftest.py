@@ -108,6 +108,21 @@ def pytest_configure(config: pytest.Config) -> None:
         config.pluginmanager.register(_DurationRecorder(Path(target)), "labkit-durations")
 
 
+#: Debian's Chromium, driven by Playwright's Python package (no browser download).
+CHROMIUM = Path("/usr/bin/chromium")
+#: The launch flags that work here (DEVICES.md): no GPU, no network chatter, no sandbox (root).
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+
+
 def require_external(available: bool, reason: str) -> None:
     """Skip (outside CI) or fail (under ``CI=true``) when an external part is missing."""
     if available:
@@ -115,6 +130,25 @@ def require_external(available: bool, reason: str) -> None:
     if IN_CI:
         pytest.fail(f"CI=true but an external part is missing: {reason}", pytrace=False)
     pytest.skip(reason)
+
+
+@pytest.fixture(scope="session")
+def browser() -> Iterator[object]:
+    """Playwright (sync API) for Debian's Chromium, one per test process: the sync API cannot
+    be started twice in one thread, so every test that opens a page shares this one."""
+    require_external(CHROMIUM.exists(), f"{CHROMIUM} missing: apt-get install chromium")
+    # Import hypothesis now: under CPython 3.11.7, modules whose asserts pytest rewrites after
+    # playwright's greenlets ran fail to parse ("AST constructor recursion depth mismatch"),
+    # and hypothesis's pytest plugin imports it lazily at the end of the run.
+    import hypothesis  # noqa: F401
+
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        require_external(False, "the playwright package is missing: pip install -e '.[test]'")
+        raise
+    with sync_playwright() as playwright:
+        yield playwright
 
 
 @pytest.fixture(scope="session")

@@ -10,35 +10,19 @@ from __future__ import annotations
 
 import importlib.util
 import re
-import shutil
 from pathlib import Path
 
 import pytest
 
 _ROOT = Path(__file__).resolve().parents[1] / "conftest.py"
+# The root conftest's Chromium and its flags, loaded by path: another folder's conftest.py may
+# hold the name ``conftest`` first. Its ``browser`` fixture is the process's one Playwright.
+_spec = importlib.util.spec_from_file_location("_root_conftest", _ROOT)
+assert _spec is not None and _spec.loader is not None
+_root = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_root)
+CHROMIUM, CHROMIUM_ARGS = _root.CHROMIUM, _root.CHROMIUM_ARGS
 
-
-def require_external(available: bool, reason: str) -> None:
-    """The root conftest's rule (skip here, fail under CI=true), loaded by path: another
-    folder's conftest.py may hold the name ``conftest`` first."""
-    spec = importlib.util.spec_from_file_location("_root_conftest", _ROOT)
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    module.require_external(available, reason)
-
-
-CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
 
 #: What the page exposes to the checks (run in the page).
 PAGE_FACTS = """() => {
@@ -69,31 +53,19 @@ PAGE_FACTS = """() => {
 
 
 @pytest.mark.slow
-def test_demo_report_renders_in_chromium(quick_demo, artifacts_dir: Path) -> None:
-    require_external(
-        importlib.util.find_spec("playwright") is not None,
-        "the playwright package is missing: pip install -e '.[test]'",
-    )
-    require_external(
-        Path(CHROMIUM).exists(), "chromium is not installed (apt-get install chromium)"
-    )
-    from playwright.sync_api import sync_playwright
-
+def test_demo_report_renders_in_chromium(quick_demo, browser, artifacts_dir: Path) -> None:
     assert quick_demo.proc.returncode == 0, quick_demo.proc.stdout + quick_demo.proc.stderr
     report = quick_demo.folder / "reports" / "analysis" / "report.html"
-    with sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
-        try:
-            # a narrow window: wide tables must scroll, not break numbers
-            page = browser.new_page(viewport={"width": 900, "height": 1000})
-            page.goto(report.as_uri())
-            page.wait_for_load_state("load")
-            facts = page.evaluate(PAGE_FACTS)
-            page.screenshot(
-                path=str(artifacts_dir / "analysis" / "demo_report.png"), full_page=True
-            )
-        finally:
-            browser.close()
+    chromium = browser.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+    try:
+        # a narrow window: wide tables must scroll, not break numbers
+        page = chromium.new_page(viewport={"width": 900, "height": 1000})
+        page.goto(report.as_uri())
+        page.wait_for_load_state("load")
+        facts = page.evaluate(PAGE_FACTS)
+        page.screenshot(path=str(artifacts_dir / "analysis" / "demo_report.png"), full_page=True)
+    finally:
+        chromium.close()
     text = facts["text"]
     # Markdown left unrendered: **bold**, `code`, [links](...), _(emphasis)_ (the stars of
     # the significance key, "** p < .01", are meant)

@@ -23,18 +23,8 @@ _root = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(_root)
 require_external = _root.require_external
 
-CHROMIUM = Path("/usr/bin/chromium")
-#: The launch flags that work here (DEVICES.md): no GPU, no network chatter, no sandbox (root).
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
+CHROMIUM = _root.CHROMIUM
+CHROMIUM_ARGS = _root.CHROMIUM_ARGS
 
 
 @pytest.fixture
@@ -86,24 +76,6 @@ def iwer_script(hololens_modules: Path, tmp_path_factory: pytest.TempPathFactory
     )
     assert result.returncode == 0, result.stderr
     return out.read_text()
-
-
-@pytest.fixture(scope="session")
-def browser() -> Iterator[Any]:
-    """Debian's Chromium driven by Playwright's Python package (no browser download)."""
-    require_external(CHROMIUM.exists(), f"{CHROMIUM} missing: apt-get install chromium")
-    # Import hypothesis now: under CPython 3.11.7, modules whose asserts pytest rewrites after
-    # playwright's greenlets ran fail to parse ("AST constructor recursion depth mismatch"),
-    # and hypothesis's pytest plugin imports it lazily at the end of the run.
-    import hypothesis  # noqa: F401
-
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        require_external(False, "the playwright package is missing: pip install -e '.[test]'")
-        raise
-    with sync_playwright() as p:
-        yield p
 
 
 @pytest.fixture
