@@ -26,6 +26,8 @@ from typing import NamedTuple
 import pytest
 from hypothesis import settings
 
+from labkit.bench import live as bench_live
+
 REPO = Path(__file__).resolve().parents[1]
 
 # No property test has a deadline: hypothesis's default (200 ms an example) is a timed assertion,
@@ -108,19 +110,9 @@ def pytest_configure(config: pytest.Config) -> None:
         config.pluginmanager.register(_DurationRecorder(Path(target)), "labkit-durations")
 
 
-#: Debian's Chromium, driven by Playwright's Python package (no browser download).
-CHROMIUM = Path("/usr/bin/chromium")
-#: The launch flags that work here (DEVICES.md): no GPU, no network chatter, no sandbox (root).
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
+#: Debian's Chromium and the flags it runs with here: the benchmark's (labkit bench live).
+CHROMIUM = Path(bench_live.CHROMIUM)
+CHROMIUM_ARGS = bench_live.CHROMIUM_ARGS
 
 
 def require_external(available: bool, reason: str) -> None:

@@ -35,10 +35,12 @@ from labkit.feedback.ar import build_scene_update
 from labkit.live.server import LiveServer
 from labkit.preflight.loop_run import run_loop
 
-__all__ = ["main"]
+__all__ = ["CHROMIUM", "CHROMIUM_ARGS", "main"]
 
-_CHROMIUM = "/usr/bin/chromium"
-_ARGS = [
+#: Debian's Chromium, driven by Playwright's Python package (no browser download).
+CHROMIUM = "/usr/bin/chromium"
+#: The launch flags that work here (DEVICES.md): no GPU, no network chatter, no sandbox (root).
+CHROMIUM_ARGS = [
     "--headless",
     "--no-sandbox",
     "--disable-gpu",
@@ -142,8 +144,8 @@ def loop_lateness(duration_s: float) -> dict[str, dict[str, Any]]:
 
 
 def _browser_missing() -> str | None:
-    if not os.path.exists(_CHROMIUM):
-        return f"{_CHROMIUM} missing (apt-get install chromium)"
+    if not os.path.exists(CHROMIUM):
+        return f"{CHROMIUM} missing (apt-get install chromium)"
     try:
         import playwright.sync_api  # noqa: F401
     except ImportError:
@@ -161,8 +163,8 @@ def _headset_page(url: str) -> Iterator[Any]:
         with sync_playwright() as p:
             context = p.chromium.launch_persistent_context(
                 profile,
-                executable_path=_CHROMIUM,
-                args=_ARGS,
+                executable_path=CHROMIUM,
+                args=CHROMIUM_ARGS,
                 headless=True,
                 viewport={"width": 800, "height": 600},
                 timeout=120_000,
