@@ -69,7 +69,10 @@ def test_the_ledger_and_the_analysis_compute_the_same_measures(
             # this machine is shared: late ticks must not end the trial early
             deadline_rule=DeadlineRule(max_late=10**9, hard_limit_ns=10**12),
         )
-    assert result.ticks > 100
+    # On the virtual clock the trial's length is exact; on the wall clock it is 0.6 s, and how
+    # many ticks a loaded machine runs in that time varies (34 seen beside two more suites): the
+    # comparison needs ticks, not a rate.
+    assert result.ticks > (100 if clock_kind == "virtual" else 2)
 
     samples = read_trial_samples(path, trial=1, robot_state=False)
     trials = pd.DataFrame(
