@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -242,10 +243,8 @@ class Task:
     _dense_last: np.ndarray | None = field(init=False, repr=False)
     _lookahead_steps: int = field(init=False, repr=False)
     _dense_flat: np.ndarray | None = field(init=False, repr=False)
-    _dense_sq: np.ndarray | None = field(init=False, repr=False)
     _prompt_array: np.ndarray = field(init=False, repr=False)
     _final_true: np.ndarray = field(init=False, repr=False)
-    _start_distance: float = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         put = object.__setattr__
@@ -263,7 +262,6 @@ class Task:
             put(self, "_dense", None)
             put(self, "_dense_last", None)
             put(self, "_dense_flat", None)
-            put(self, "_dense_sq", None)
             put(self, "_lookahead_steps", 0)
             final = static[self.true_goal_index]
         else:
@@ -277,20 +275,33 @@ class Task:
             # term is the same for every p, so one matrix-vector product finds the minimum.
             flat = padded.reshape(-1, padded.shape[2])
             put(self, "_dense_flat", _frozen(flat))
-            put(self, "_dense_sq", _frozen(kernel.row_sq_norms(flat)))
             put(self, "_dense_last", np.array([len(d) - 1 for d in dense], dtype=np.intp))
             put(self, "_lookahead_steps", round((self.lookahead_m or 0.0) / _PATH_STEP_M))
             final = dense[self.true_goal_index][-1]
         put(self, "_final_true", _frozen(final))
-        # Per tick the Forgetting check needs the start's distance; the start state costs a
-        # scipy rotation to build, so it is computed once here.
-        put(self, "_start_distance", math.sqrt(kernel.sq_distance(self.start_state, final)))
         arr = (
             np.stack([p.responses for p in self.prompts])
             if self.prompts
             else np.zeros((0, 2, self.dim))
         )
         put(self, "_prompt_array", _frozen(arr))
+
+    # The two values that need the compiled kernel are computed when first used, not at
+    # load time: loading the kernel's compiled code costs about half a second, which every
+    # command that only reads a protocol (``participant add``, ``session status``) would pay.
+    @cached_property
+    def _dense_sq(self) -> np.ndarray | None:
+        """||s||² of every dense path point (moving goals), for the nearest-point search."""
+        return None if self._dense_flat is None else _frozen(kernel.row_sq_norms(self._dense_flat))
+
+    @cached_property
+    def _start_distance(self) -> float:
+        """The start state's distance from the true goal's final target (metres).
+
+        Per tick the Forgetting check needs it; the start state costs a scipy rotation to
+        build, so it is computed once.
+        """
+        return math.sqrt(kernel.sq_distance(self.start_state, self._final_true))
 
     # ------------------------------------------------------------------ shape and names
     @property
