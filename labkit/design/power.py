@@ -17,7 +17,23 @@ later condition in protocol order (``ar_haptic-gui``); its effect is X − Y. Si
   below α; its effect size is Hedges' g of X vs Y.
 
 Power at ``n`` is the fraction :math:`\\hat p = k/R` of the ``R`` replicates with a significant
-contrast, with the Wilson score interval (:func:`wilson_interval`).
+contrast, with the Wilson score interval (:func:`wilson_interval`). For the omnibus and the pairs
+that counts a significant result in either direction (``kind`` ``two-sided``).
+
+A *hypothesis* of the plan (``analysis.hypotheses``: ``ar_haptic < gui`` on a measure) is a
+contrast of its own (``kind`` ``hypothesis``, named by its text), counted only in its direction
+(:func:`hypothesis_rows`). With :math:`d_i = x_{i,B} - x_{i,A}` the per-participant difference of
+the condition means for ``A < B`` (positive when the hypothesis holds), its effect is the
+within-subject standardised mean difference that drives a paired test's power,
+
+.. math:: d_z = \\bar d / s_d,
+
+its p the plan's paired test (two-sided), corrected over the plan's whole family of hypotheses
+(``family_correction``); it is *supported* when that p is below α with :math:`\\bar d > 0` (and,
+with ``gate_by_omnibus``, the measure's omnibus p below α too), and *significant the wrong way*
+when p is below α with :math:`\\bar d < 0`. Its power is the rate of support, beside the
+wrong-sign rate (``wrong_sign``). Two-sided p below α with the right sign is a one-sided test at
+α/2: the directional power reported is conservative by that much.
 """
 
 from __future__ import annotations
@@ -25,17 +41,26 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Iterable, Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
 
-from labkit.protocol.model import Protocol
+from labkit.protocol.model import AnalysisPlan, Hypothesis, Protocol
 
-__all__ = ["analyze_replicate", "power_table", "study_tables", "wilson_interval"]
+if TYPE_CHECKING:
+    from analysis.pipeline import AnalysisResult
+
+__all__ = [
+    "analyze_replicate",
+    "hypothesis_rows",
+    "power_table",
+    "study_tables",
+    "wilson_interval",
+]
 
 #: Columns of ``power.csv``.
-POWER_COLUMNS = ["contrast", "measure", "n", "power", "power_lo", "power_hi"]
+POWER_COLUMNS = ["kind", "contrast", "measure", "n", "power", "power_lo", "power_hi", "wrong_sign"]
 
 
 def wilson_interval(
@@ -144,11 +169,104 @@ def _pair_rows(measure: str, table: pd.DataFrame | None, alpha: float) -> list[d
         # A precedes B in protocol order; the contrast names the later condition first.
         rows.append(
             {
+                "kind": "two-sided",
                 "measure": measure,
                 "contrast": f"{pair.B}-{pair.A}",
                 "p": float(pair.p_corr),
                 "effect": -float(pair.hedges),
                 "significant": bool(pair.p_corr < alpha),
+            }
+        )
+    return rows
+
+
+def _paired_values(result: AnalysisResult, measure: str) -> pd.DataFrame:
+    """Participant × condition values of a plan measure or a ``scale:<id>`` score."""
+    if measure.startswith("scale:"):
+        scores = result.scale_scores
+        part = scores[scores["scale"] == measure.removeprefix("scale:")]
+        return part.pivot_table(index="participant", columns="condition", values="score")
+    agg = result.aggregated
+    part = agg[agg["measure"].astype(str) == measure]
+    return part.pivot_table(index="participant", columns="condition", values="value")
+
+
+def _paired_p(differences: np.ndarray, test: str) -> float:
+    """The two-sided p of the plan's paired test on ``differences`` (NaN when untestable)."""
+    from scipy import stats
+
+    if len(differences) < 2 or not np.any(differences):
+        return math.nan
+    if test == "wilcoxon":
+        return float(stats.wilcoxon(differences).pvalue)
+    if np.ptp(differences) == 0:  # every participant moved by the same non-zero amount
+        return 0.0
+    return float(stats.ttest_1samp(differences, 0.0).pvalue)
+
+
+def _family_adjusted(p_values: Sequence[float], method: str) -> list[float]:
+    """``p_values`` corrected as one family: Holm's step-down, Bonferroni, or none.
+
+    An untestable hypothesis (NaN) counts in the family's size as p = 1. Holm, with the m
+    p values sorted :math:`p_{(1)} \\le … \\le p_{(m)}`:
+    :math:`\\tilde p_{(i)} = \\max_{j \\le i} \\min(1, (m - j + 1)\\, p_{(j)})`.
+
+    >>> _family_adjusted([0.01, 0.04, 0.03], "holm")
+    [0.03, 0.06, 0.06]
+    """
+    ps = [1.0 if not np.isfinite(p) else float(p) for p in p_values]
+    m = len(ps)
+    if method == "none" or m == 0:
+        return ps
+    if method == "bonferroni":
+        return [min(1.0, p * m) for p in ps]
+    adjusted = [0.0] * m
+    running = 0.0
+    for rank, i in enumerate(sorted(range(m), key=lambda k: ps[k])):
+        running = max(running, min(1.0, (m - rank) * ps[i]))
+        adjusted[i] = running
+    return [round(p, 15) for p in adjusted]
+
+
+def hypothesis_rows(
+    result: AnalysisResult, plan: AnalysisPlan, omnibus_p: Mapping[str, float]
+) -> list[dict[str, Any]]:
+    """Each hypothesis of ``plan`` tested in one analysed study (see the module docstring).
+
+    Returns
+    -------
+    list of dict
+        ``kind`` ("hypothesis"), ``measure``, ``contrast`` (the hypothesis's text), ``p``
+        (corrected over the family), ``effect`` (:math:`d_z`), ``significant`` (supported:
+        p < α in the stated direction, gated by the omnibus when the plan says so) and
+        ``wrong_sign`` (p < α the other way).
+    """
+    tested: list[tuple[Hypothesis, float, float, float]] = []  # h, p, mean d, d_z
+    for h in plan.hypotheses:
+        values = _paired_values(result, h.measure)
+        d = np.zeros(0)
+        if h.lower in values and h.higher in values:
+            pairs = values[[h.lower, h.higher]].dropna()
+            d = (pairs[h.higher] - pairs[h.lower]).to_numpy(dtype=float)
+        mean = float(d.mean()) if len(d) else math.nan
+        sd = float(d.std(ddof=1)) if len(d) > 1 else math.nan
+        d_z = mean / sd if sd > 0 else math.nan
+        tested.append((h, _paired_p(d, plan.posthoc_test), mean, d_z))
+    adjusted = _family_adjusted([p for _, p, _, _ in tested], plan.family_correction)
+    alpha = plan.significance
+    rows = []
+    for (h, _, mean, d_z), p in zip(tested, adjusted, strict=True):
+        gate = omnibus_p.get(h.measure, math.nan) < alpha if plan.gate_by_omnibus else True
+        significant = p < alpha
+        rows.append(
+            {
+                "kind": "hypothesis",
+                "measure": h.measure,
+                "contrast": h.text,
+                "p": p,
+                "effect": d_z,
+                "significant": bool(significant and mean > 0 and gate),
+                "wrong_sign": bool(significant and mean < 0),
             }
         )
     return rows
@@ -162,7 +280,8 @@ def analyze_replicate(
     Returns
     -------
     list of dict
-        ``measure, contrast, p, effect, significant`` per contrast (see the module docstring).
+        ``kind, measure, contrast, p, effect, significant`` per contrast, the plan's
+        hypotheses first, with ``wrong_sign`` too (see the module docstring).
     """
     from analysis.pipeline import analyze
 
@@ -184,6 +303,7 @@ def analyze_replicate(
         )
     alpha = plan.significance
     rows: list[dict[str, Any]] = []
+    omnibus_p: dict[str, float] = {}
     for anova, pairs, prefix in (
         (result.anova, result.posthoc, ""),
         (result.scale_anova, result.scale_posthoc, "scale:"),
@@ -194,8 +314,10 @@ def analyze_replicate(
             name = f"{prefix}{row[key]}"
             tested.add(row[key])
             p = float(row["p_gg"]) if np.isfinite(row["p_gg"]) else math.nan
+            omnibus_p[name] = p
             rows.append(
                 {
+                    "kind": "two-sided",
                     "measure": name,
                     "contrast": "omnibus",
                     "p": p,
@@ -205,7 +327,7 @@ def analyze_replicate(
             )
         for name, table in pairs.items():
             rows.extend(_pair_rows(f"{prefix}{name}", table, alpha))
-    return rows
+    return hypothesis_rows(result, plan, omnibus_p) + rows
 
 
 def power_table(analyses: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
@@ -213,42 +335,56 @@ def power_table(analyses: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
 
     ``analyses`` are records ``{"replicate", "n", "contrasts": [...]}`` (one per replicate
     and ``n``, each with :func:`analyze_replicate`'s rows). A contrast that could not be
-    tested in a replicate (too few participants) counts as not significant there.
+    tested in a replicate (too few participants) counts as not significant there. A
+    hypothesis's ``wrong_sign`` is the fraction of replicates significant against its
+    direction (empty for two-sided contrasts, whose power already counts either sign). The
+    hypotheses come first, then each measure's omnibus and pairs.
     """
     rows = []
     for analysis_ in analyses:
         for c in analysis_["contrasts"]:
+            kind = c.get("kind", "two-sided")  # analyses.jsonl of an older run has none
             rows.append(
                 (
+                    kind,
                     c["contrast"],
                     c["measure"],
                     int(analysis_["n"]),
                     int(analysis_["replicate"]),
                     bool(c["significant"]),
+                    bool(c.get("wrong_sign", False)),
                 )
             )
-    frame = pd.DataFrame(rows, columns=["contrast", "measure", "n", "replicate", "significant"])
+    frame = pd.DataFrame(
+        rows,
+        columns=["kind", "contrast", "measure", "n", "replicate", "significant", "wrong_sign"],
+    )
     if frame.empty:
         return pd.DataFrame(columns=POWER_COLUMNS)
     replicates = frame.groupby("n")["replicate"].nunique()
     out = []
-    for (contrast, measure, n), group in frame.groupby(["contrast", "measure", "n"], sort=False):
+    groups = frame.groupby(["kind", "contrast", "measure", "n"], sort=False)
+    for (kind, contrast, measure, n), group in groups:
         total = int(replicates[n])
         k = int(group["significant"].sum())
         lo, hi = wilson_interval(k, total)
+        wrong = int(group["wrong_sign"].sum()) / total if kind == "hypothesis" else math.nan
         out.append(
             {
+                "kind": kind,
                 "contrast": contrast,
                 "measure": measure,
                 "n": n,
                 "power": k / total,
                 "power_lo": lo,
                 "power_hi": hi,
+                "wrong_sign": wrong,
             }
         )
     table = pd.DataFrame(out, columns=POWER_COLUMNS)
     order = {c: i for i, c in enumerate(dict.fromkeys(table["measure"]))}
+    table["_h"] = table["kind"].ne("hypothesis")
     table["_m"] = table["measure"].map(order)
     table["_c"] = table["contrast"].ne("omnibus")
-    table = table.sort_values(["_m", "_c", "contrast", "n"], kind="stable")
-    return table.drop(columns=["_m", "_c"]).reset_index(drop=True)
+    table = table.sort_values(["_h", "_m", "_c", "contrast", "n"], kind="stable")
+    return table.drop(columns=["_h", "_m", "_c"]).reset_index(drop=True)

@@ -32,7 +32,12 @@ def direction_table(effects: pd.DataFrame) -> pd.DataFrame:
         "significant_positive",
         "significant_negative",
     ]
-    pairs = effects[effects["contrast"] != "omnibus"] if not effects.empty else effects
+    if not effects.empty:
+        # effects.csv of a run before hypotheses had no kind: all its contrasts are two-sided.
+        kind = effects["kind"].fillna("two-sided") if "kind" in effects else "two-sided"
+        two_sided = pd.Series(kind, index=effects.index) == "two-sided"
+        effects = effects[two_sided & (effects["contrast"] != "omnibus")]
+    pairs = effects
     if pairs.empty:
         return pd.DataFrame(columns=columns)
     signed = pairs.assign(
@@ -95,8 +100,11 @@ def _png(fig: Any) -> str:
 
 
 def _power_figure(power: pd.DataFrame, folder: Path) -> Any:
+    """Power against N per measure: the plan's hypotheses when it has any, else every contrast."""
     import matplotlib.pyplot as plt
 
+    hypotheses = power[power["kind"] == "hypothesis"]
+    power = hypotheses if len(hypotheses) else power
     measures = list(dict.fromkeys(power["measure"]))
     cols = min(3, max(1, len(measures)))
     rows = -(-len(measures) // cols)
@@ -206,8 +214,21 @@ def write_report(
         parts.append(f"<img src='data:image/png;base64,{figures[0]}' style='max-width:100%'>")
         parts.append("<h2>Estimated effect sizes at the largest N</h2>")
         parts.append(f"<img src='data:image/png;base64,{figures[1]}' style='max-width:100%'>")
+    hypotheses = power[power["kind"] == "hypothesis"]
+    if len(hypotheses):
+        parts += [
+            "<h2>The plan's hypotheses: power in the stated direction</h2>",
+            f"<p>Each hypothesis counts as supported in a replicate when its paired "
+            f"{html.escape(plan.posthoc_test)} test, corrected over the family of "
+            f"{len(plan.hypotheses)} hypotheses ({html.escape(plan.family_correction)}), "
+            f"has p &lt; α with the mean difference in the stated direction"
+            f"{' and its measure’s omnibus test is significant' if plan.gate_by_omnibus else ''}"
+            ". <code>wrong_sign</code> is the fraction significant the other way: a design "
+            "powered in the wrong direction shows there, not as power.</p>",
+            _table(hypotheses.drop(columns=["kind"])),
+        ]
     parts += [
-        "<h2>Power table</h2>",
+        "<h2>Power table (every contrast; the omnibus and pairs count either direction)</h2>",
         _table(power),
         "<h2>Which way the significant effects went</h2>",
         "<p>Power counts p &lt; α in either direction. Here each pair contrast's "

@@ -145,13 +145,18 @@ def dry_run_table(records: Sequence[dict[str, Any]], protocol: Protocol) -> pd.D
 
 
 def effects_table(analyses: Sequence[dict[str, Any]]) -> pd.DataFrame:
-    """Every replicate's estimated effect and p per contrast and ``n`` (``effects.csv``)."""
+    """Every replicate's estimated effect and p per contrast and ``n`` (``effects.csv``).
+
+    ``effect`` is a hypothesis's :math:`d_z`, a pair's Hedges' g and the omnibus's partial
+    η² (:mod:`labkit.design.power`); ``wrong_sign`` is set for hypotheses only.
+    """
     rows = [
-        {"replicate": a["replicate"], "n": a["n"], **c} for a in analyses for c in a["contrasts"]
+        {"replicate": a["replicate"], "n": a["n"], "kind": "two-sided", **c}
+        for a in analyses
+        for c in a["contrasts"]
     ]
-    return pd.DataFrame(
-        rows, columns=["replicate", "n", "measure", "contrast", "effect", "p", "significant"]
-    )
+    columns = ["replicate", "n", "kind", "measure", "contrast", "effect", "p", "significant"]
+    return pd.DataFrame(rows, columns=[*columns, "wrong_sign"])
 
 
 def simulate(

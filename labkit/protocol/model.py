@@ -29,6 +29,7 @@ from labkit.protocol.schema import (
     ProtocolProblem,
     ProtocolValidationError,
     check_protocol_text,
+    hypothesis_conditions,
     read_protocol_text,
 )
 from labkit.protocol.tasks import Forgetting, Goal, Obstacle, Prompt, Task, state_point
@@ -45,6 +46,7 @@ __all__ = [
     "DistractorSettings",
     "Enrolment",
     "FeedbackSettings",
+    "Hypothesis",
     "JoystickConfig",
     "Protocol",
     "ProtocolError",
@@ -186,7 +188,9 @@ class AnalysisPlan:
     ``published_likert`` holds what a source publication reports of the questionnaire
     (``{scale: {condition: (mean, sd)}}``), shown beside the figures and never analysed;
     ``measure_labels`` replaces labkit's axis label of some measures (a measure kept in an
-    imported study's unit).
+    imported study's unit). ``hypotheses`` are the directional predictions a power analysis
+    counts (:mod:`labkit.design.power`), corrected as one family by ``family_correction``
+    and, with ``gate_by_omnibus``, supported only when their measure's omnibus test is.
     """
 
     measures: tuple[str, ...]
@@ -200,6 +204,23 @@ class AnalysisPlan:
     significance: float
     published_likert: Mapping[str, Mapping[str, tuple[float, float]]] = field(default_factory=dict)
     measure_labels: Mapping[str, str] = field(default_factory=dict)
+    hypotheses: tuple[Hypothesis, ...] = ()
+    family_correction: str = "holm"
+    gate_by_omnibus: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class Hypothesis:
+    """A directional prediction: ``measure``'s mean is lower in ``lower`` than in ``higher``.
+
+    ``measure`` is a plan measure or ``scale:<id>``; ``text`` is the protocol's own words
+    (``ar_haptic < gui``).
+    """
+
+    measure: str
+    lower: str
+    higher: str
+    text: str
 
 
 @dataclass(frozen=True, slots=True)
@@ -419,6 +440,11 @@ class Protocol:
 
 
 # --------------------------------------------------------------------------- building
+def _hypothesis(raw: Mapping[str, str]) -> Hypothesis:
+    lower, _, higher = hypothesis_conditions(raw["expect"])
+    return Hypothesis(raw["measure"], lower, higher, raw["expect"])
+
+
 def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: float) -> Task:
     state = tuple(raw["state"])
     weight = float(raw.get("orientation_weight", 1.0))
@@ -594,6 +620,9 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
                 }
             ),
             measure_labels=MappingProxyType(dict(an.get("measure_labels", {}))),
+            hypotheses=tuple(_hypothesis(h) for h in an.get("hypotheses", [])),
+            family_correction=an.get("family_correction", "holm"),
+            gate_by_omnibus=bool(an.get("gate_by_omnibus", False)),
         ),
         simulated_participant=MappingProxyType(
             {

@@ -43,6 +43,7 @@ __all__ = [
     "ProtocolProblem",
     "ProtocolValidationError",
     "check_protocol_text",
+    "hypothesis_conditions",
     "protocol_schema",
     "read_protocol_text",
 ]
@@ -581,6 +582,16 @@ def _check_task(task: dict[str, Any], path: Path_, prompt_ids: set[str], marked:
         )
 
 
+def hypothesis_conditions(expect: str) -> tuple[str, str, str]:
+    """``(lower, "<", higher)`` of a hypothesis's ``expect`` (``"A < B"`` or ``"A > B"``).
+
+    >>> hypothesis_conditions("gui > ar_haptic")
+    ('ar_haptic', '<', 'gui')
+    """
+    a, relation, b = expect.split()
+    return (a, "<", b) if relation == "<" else (b, "<", a)
+
+
 def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
     _unique_ids(data["conditions"], ("conditions",), "condition", marked)
     _unique_ids(data["tasks"], ("tasks",), "task", marked)
@@ -739,6 +750,39 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
                     repr(cid),
                     "a published value for an unknown condition",
                 )
+
+    plan_measures = data["analysis"]["measures"]
+    for i, hypothesis in enumerate(data["analysis"].get("hypotheses", [])):
+        h_path: Path_ = ("analysis", "hypotheses", i)
+        measure = hypothesis["measure"]
+        scale = measure.removeprefix("scale:")
+        if measure not in plan_measures and not (measure != scale and scale in scale_ids):
+            marked.problem(
+                (*h_path, "measure"),
+                "one of the plan's measures ("
+                + ", ".join(plan_measures)
+                + ") or scale:<id> of a questionnaire scale ("
+                + ", ".join(scale_ids)
+                + ")",
+                repr(measure),
+                "a hypothesis on a measure the plan does not analyse",
+            )
+        low, _, high = hypothesis_conditions(hypothesis["expect"])
+        for cid in (low, high):
+            if cid not in condition_ids:
+                marked.problem(
+                    (*h_path, "expect"),
+                    "two of the conditions: " + ", ".join(condition_ids),
+                    repr(cid),
+                    "a hypothesis on an unknown condition",
+                )
+        if low == high:
+            marked.problem(
+                (*h_path, "expect"),
+                "two different conditions",
+                repr(hypothesis["expect"]),
+                "a hypothesis compares a condition with itself",
+            )
 
     for name, spec in data["simulated_participant"].items():
         problem = spread_problem(name, spec) if isinstance(spec, Mapping) else None
