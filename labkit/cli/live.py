@@ -46,13 +46,19 @@ def register(app: typer.Typer) -> None:
         tls_cert: Path | None = typer.Option(None, "--tls-cert", help="PEM certificate."),
         tls_key: Path | None = typer.Option(None, "--tls-key", help="PEM private key."),
     ) -> None:
-        """Serve TRIAL's channels at their recorded pace; print {"ws", "page", "token"}."""
+        """Serve TRIAL's channels at their recorded pace; print {"ws", "page", "token"}.
+
+        Off loopback without --tls-cert/--tls-key it serves the certificate of the study that
+        holds TRIAL (<study>/live/tls/, the one its sessions use), made once if absent.
+        """
         from labkit.live.replay import replay_trial
         from labkit.live.tls import TlsFiles
+        from labkit.record.paths import live_files, study_containing
 
         setup_live_logging()
         tls = _tls(tls_cert, tls_key, TlsFiles)
-        folder = trial.resolve().parent.parent / "live-tls"
+        study = study_containing(trial)
+        folder = None if study is None else live_files(study).tls
         try:
             replay_trial(
                 trial,

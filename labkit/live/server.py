@@ -49,6 +49,7 @@ from labkit.live.publisher import Payload, Publisher, default_pacing
 from labkit.live.tap import LiveTap, TrialLink, TrialWriter, Write
 from labkit.live.tls import TlsFiles
 from labkit.live.transport import Transport
+from labkit.record.paths import live_files
 
 __all__ = ["LiveServer", "LiveStatus"]
 
@@ -156,12 +157,13 @@ class LiveServer:
         topics: Iterable[str] | None = None,
         name: str = "labkit",
     ) -> LiveServer:
-        """A server for a study folder: its certificate in ``<study>/live/tls/`` (made when
-        needed off loopback) and the headset's calibration stored in
+        """A server for a study folder: the study's headset files
+        (:func:`~labkit.record.paths.live_files`), its certificate in ``<study>/live/tls/``
+        (made when needed off loopback) and the headset's calibration stored in
         ``<study>/live/calibration.json``."""
-        folder = None if study is None else Path(study) / "live"
-        if folder is not None:
-            folder.mkdir(exist_ok=True)
+        files = None if study is None else live_files(study)
+        if files is not None:
+            files.folder.mkdir(exist_ok=True)
         return cls(
             host,
             port,
@@ -172,8 +174,8 @@ class LiveServer:
             max_rms_residual_m=max_rms_residual_m,
             topics=topics,
             name=name,
-            tls_folder=None if folder is None else folder / "tls",
-            calibration_file=None if folder is None else folder / "calibration.json",
+            tls_folder=None if files is None else files.tls,
+            calibration_file=None if files is None else files.calibration,
         )
 
     # -- lifecycle --------------------------------------------------------------------------

@@ -3,8 +3,9 @@
 WebXR needs a secure context, so a headset that is not on the lab PC itself must load the page
 over ``https://`` and the stream over ``wss://``. A lab with its own certificate authority
 passes its certificate and key; otherwise :func:`study_certificate` makes a self-signed
-certificate once per study (``<study>/live-tls/``, valid for the PC's names and addresses) that
-the experimenter installs once on the headset (see ``hololens/README.md``).
+certificate once per study (``<study>/live/tls/``, :func:`labkit.record.paths.live_files`; valid
+for the PC's names and addresses) that the experimenter installs once on the headset (see
+``hololens/README.md``). Sessions, ``devices check`` and ``live replay`` all use that one.
 """
 
 from __future__ import annotations

@@ -315,8 +315,9 @@ class Transport:
             if self._tls_folder is None:
                 raise LiveServerError(
                     f"TLS certificate missing: serving on {self.host} (not loopback) needs "
-                    "HTTPS/WSS for WebXR; give --tls-cert/--tls-key, or run inside a study "
-                    "folder so labkit can make the study's certificate"
+                    "HTTPS/WSS for WebXR; give --tls-cert/--tls-key, or use a study folder "
+                    "(a trial inside one, for replay) so labkit can make the study's "
+                    "certificate in <study>/live/tls/"
                 )
             files = study_certificate(self._tls_folder, self.host)
         if files is None:

@@ -6,6 +6,10 @@ links) and refuses anything that would land outside the study folder. The parts 
 are validated where they come from (:mod:`labkit.protocol.participant_id`, the protocol's ids);
 this is the check that does not depend on every caller having done so.
 
+The headset's files have one place, :func:`live_files` (``<study>/live/``): every command that
+serves the live page (a session, ``devices check``, ``live replay``) takes its certificate and
+calibration from there, so the headset trusts one certificate per study.
+
 Examples
 --------
 >>> import tempfile, pathlib
@@ -22,11 +26,26 @@ from __future__ import annotations
 
 import hashlib
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 from labkit.errors import RecordError
 
-__all__ = ["file_sha256", "inside", "output_folder"]
+__all__ = [
+    "LIVE_FOLDER",
+    "STUDY_FILE",
+    "LiveFiles",
+    "file_sha256",
+    "inside",
+    "live_files",
+    "output_folder",
+    "study_containing",
+]
+
+#: The study's settings file; a folder holding it is a study folder.
+STUDY_FILE = "study.json"
+#: The sub-folder of a study holding the headset's files.
+LIVE_FOLDER = "live"
 
 
 def inside(folder: str | os.PathLike[str], *parts: str) -> Path:
@@ -95,3 +114,46 @@ def output_folder(path: str | os.PathLike[str], what: str = "--out") -> Path:
             f"cannot create the folder {what} {path}: {error.strerror or error}"
         ) from None
     return path
+
+
+@dataclass(frozen=True)
+class LiveFiles:
+    """The headset's files of one study, all under ``<study>/live/``.
+
+    Examples
+    --------
+    >>> files = live_files("study1")
+    >>> files.tls.as_posix(), files.calibration.as_posix()
+    ('study1/live/tls', 'study1/live/calibration.json')
+    """
+
+    #: ``<study>/live/``.
+    folder: Path
+
+    @property
+    def tls(self) -> Path:
+        """The folder of the study's self-signed certificate (``cert.pem``, ``key.pem``)."""
+        return self.folder / "tls"
+
+    @property
+    def calibration(self) -> Path:
+        """The headset's accepted calibration (robot base in headset space), JSON."""
+        return self.folder / "calibration.json"
+
+
+def live_files(study: str | os.PathLike[str]) -> LiveFiles:
+    """The headset's files of the study folder ``study`` (nothing is created)."""
+    return LiveFiles(Path(study) / LIVE_FOLDER)
+
+
+def study_containing(path: str | os.PathLike[str]) -> Path | None:
+    """The nearest folder at or above ``path`` that holds a ``study.json``, or None.
+
+    A trial's file ``<study>/recordings/<trial>.mcap`` gives ``<study>``; a file outside any
+    study gives None.
+    """
+    start = Path(path).resolve()
+    for folder in (start, *start.parents):
+        if (folder / STUDY_FILE).is_file():
+            return folder
+    return None

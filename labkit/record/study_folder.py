@@ -51,10 +51,10 @@ from labkit.record.database import make_engine, require_current_schema, upgrade
 from labkit.record.init_lock import creating_study
 from labkit.record.ledger import Ledger, LedgerError
 from labkit.record.models import Protocol, Study
+from labkit.record.paths import STUDY_FILE
 
 __all__ = ["DB_FILE", "FOLDERS", "STUDY_FILE", "create_study", "open_study"]
 
-STUDY_FILE = "study.json"
 DB_FILE = "study.db"
 #: The study folder's sub-folders.
 FOLDERS = ("recordings", "exports", "reports")

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import shutil
+import ssl
 import subprocess
 import sys
 import threading
 import time
+import urllib.parse
 from pathlib import Path
 
 import orjson
@@ -15,6 +18,10 @@ from mcap.reader import make_reader
 
 from labkit.channels import AR_SCENE, TRIAL_EVENTS
 from labkit.live.replay import replay_trial
+from labkit.live.server import LiveServer
+from labkit.protocol.model import bundled_protocol
+from labkit.record.paths import live_files
+from labkit.record.study_folder import create_study
 
 
 def _recorded(path: Path, topic: str) -> list[tuple[int, bytes]]:
@@ -123,3 +130,69 @@ def test_replay_help() -> None:
         timeout=DEADLINE_S,
     )
     assert result.returncode == 0 and "recorded pace" in result.stdout
+
+
+def _served_certificate(url: str) -> str:
+    """The PEM certificate the server at ``url`` presents (reached over loopback)."""
+    port = urllib.parse.urlsplit(url).port
+    assert port is not None, url
+    return ssl.get_server_certificate(("127.0.0.1", port), timeout=DEADLINE_S)
+
+
+def _pem(text: str) -> bytes:
+    return ssl.PEM_cert_to_DER_cert(text)
+
+
+def test_replay_and_a_session_serve_the_same_study_certificate(
+    tmp_path: Path, phases_trial
+) -> None:
+    # The headset trusts one certificate per study: a replay off loopback of one of the
+    # study's trials must present the certificate its sessions present (<study>/live/tls/),
+    # not make a second one.
+    study = tmp_path / "study1"
+    create_study(study, bundled_protocol("demo-quick")).close()
+    trial = study / "recordings" / "P01_t1.mcap"
+    shutil.copy(phases_trial[0], trial)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "labkit", "live", "replay", str(trial), "--host", "0.0.0.0"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        line = proc.stdout.readline() if proc.stdout else ""
+        assert line, proc.stderr.read() if proc.stderr else ""
+        ready = orjson.loads(line)
+        assert ready["page"].startswith("https://")
+        by_replay = _served_certificate(ready["page"])
+    finally:
+        proc.terminate()
+        proc.wait(timeout=DEADLINE_S)
+    files = live_files(study)
+    made = (files.tls / "cert.pem").read_bytes()
+    assert _pem(by_replay) == _pem(made.decode())
+    with LiveServer.for_study(study, "0.0.0.0", 0) as live:
+        assert live.page_url.startswith("https://")
+        by_session = _served_certificate(live.page_url)
+    assert _pem(by_session) == _pem(by_replay)
+    assert (files.tls / "cert.pem").read_bytes() == made  # not made again
+    assert sorted(p.name for p in files.folder.iterdir()) == ["tls"]
+    assert not (study / "live-tls").exists()
+
+
+def test_a_replay_outside_a_study_off_loopback_asks_for_a_certificate(
+    tmp_path: Path, phases_trial
+) -> None:
+    loose = tmp_path / "loose" / "trial.mcap"
+    loose.parent.mkdir()
+    shutil.copy(phases_trial[0], loose)
+    result = subprocess.run(
+        [sys.executable, "-m", "labkit", "live", "replay", str(loose), "--host", "0.0.0.0"],
+        capture_output=True,
+        text=True,
+        timeout=DEADLINE_S,
+    )
+    assert result.returncode == 2, result.stderr
+    assert "TLS certificate missing" in result.stderr and "<study>/live/tls/" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert not any(p.name.endswith("tls") for p in tmp_path.rglob("*"))
