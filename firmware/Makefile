@@ -86,8 +86,10 @@ $(BUILD)/emu/wristband_emu: emu/wristband_emu.c
 
 emu-build: $(BUILD)/emu/wristband_emu $(AVR_ELF)
 
-# Prints the pty's path as the first line, then runs until stopped (Ctrl-C).
-# EMU_ARGS: e.g. "-t build/emu/trace.txt -l /tmp/wristband".
+# Prints the pty's path as the first line (before simavr's messages, which go to stderr), then
+# runs until stopped (Ctrl-C). It makes no machine-global link: each run has its own pty, so two
+# emulators can run at once. EMU_ARGS: e.g. "-t build/emu/trace.txt -l $XDG_RUNTIME_DIR/wristband"
+# (-l: a stable path of your choosing, linked to this run's pty).
 # Any build output goes to stderr, so that stdout's first line is the path.
 emulate:
 	@$(MAKE) --no-print-directory emu-build >&2

@@ -2,8 +2,13 @@
  *
  * usage: wristband_emu [-t TRACE] [-l LINK] [-f | -s SPEED] wristband.elf
  *
- * The first line on stdout is the pty's path (simavr's own messages go to stderr). -l also
- * makes LINK a symlink to it, so a host can reopen the same path after the emulator restarts.
+ * The first line on stdout is the pty's path, printed and flushed before anything else is
+ * written to either stream: simavr's loading messages are held back and go to stderr after it,
+ * so a terminal shows the path first too. No link is made by default (simavr's own
+ * uart_pty_connect() links the machine-global /tmp/simavr-uart0, which two emulators would
+ * fight over; the harness wires the UART itself instead). -l makes LINK, a path of the
+ * caller's, a symlink to the pty, so a host can reopen the same path after the emulator
+ * restarts; it is removed on exit if it still points to this emulator's pty.
  * The harness paces the simulated CPU to the wall clock (-f: as fast as it can), because the
  * firmware's heartbeat timeout must mean the same on both sides of the link; -s SPEED runs it
  * at SPEED simulated seconds per wall second (tests use 0.5, so that a stall of a loaded
@@ -32,6 +37,9 @@
 
 #define F_CPU_HZ 16000000u
 
+/* The accessors of uart_pty's fifos (static inline functions, defined per file). */
+DEFINE_FIFO(uint8_t, uart_pty_fifo);
+
 /* ATmega328P data-space addresses of the registers the firmware drives the motors with. */
 enum {
     A_OCR0A = 0x47, A_OCR0B = 0x48,
@@ -50,6 +58,77 @@ static void on_uart(struct avr_irq_t *irq, uint32_t value, void *param)
         fprintf(g_trace, "%llu %s 1\n", (unsigned long long)((avr_t *)param)->cycle,
                 irq->irq == UART_IRQ_INPUT ? "rx_eol" : "tx_eol");
     }
+}
+
+/* The UART's flow control, as simavr 1.6's uart_pty_connect() sets it up: bytes from the pty
+ * wait in the part's fifo; while the UART has room (xon) they are handed over at once and then
+ * every simulated millisecond, until the UART says it is full (xoff). */
+static void hand_over(uart_pty_t *p)
+{
+    while (p->xon && !uart_pty_fifo_isempty(&p->pty.out)) {
+        avr_raise_irq(p->irq + IRQ_UART_PTY_BYTE_OUT, uart_pty_fifo_read(&p->pty.out));
+    }
+}
+
+static avr_cycle_count_t hand_over_timer(avr_t *avr, avr_cycle_count_t when, void *param)
+{
+    uart_pty_t *p = (uart_pty_t *)param;
+    hand_over(p);
+    return p->xon ? when + avr->frequency / 1000u : 0;
+}
+
+static void on_xon(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+    uart_pty_t *p = (uart_pty_t *)param;
+    (void)irq;
+    (void)value;
+    p->xon = 1;
+    hand_over(p);
+    if (p->xon) {
+        avr_cycle_timer_register(p->avr, p->avr->frequency / 1000u, hand_over_timer, p);
+    }
+}
+
+static void on_xoff(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+    uart_pty_t *p = (uart_pty_t *)param;
+    (void)irq;
+    (void)value;
+    p->xon = 0;
+    avr_cycle_timer_cancel(p->avr, hand_over_timer, p);
+}
+
+/* USART0 <-> the pty: what uart_pty_connect(p, '0') does, without its /tmp/simavr-uart0 link
+ * and without its note on stdout. */
+static void connect_uart0(uart_pty_t *p)
+{
+    uint32_t flags = 0;
+    avr_irq_t *src = avr_io_getirq(p->avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT);
+    avr_irq_t *dst = avr_io_getirq(p->avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+    avr_irq_t *xon = avr_io_getirq(p->avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XON);
+    avr_irq_t *xoff = avr_io_getirq(p->avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF);
+
+    /* The UART must not also echo the binary stream on simavr's stdout. */
+    avr_ioctl(p->avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
+    flags &= ~(uint32_t)AVR_UART_FLAG_STDIO;
+    avr_ioctl(p->avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
+    avr_connect_irq(src, p->irq + IRQ_UART_PTY_BYTE_IN);
+    avr_connect_irq(p->irq + IRQ_UART_PTY_BYTE_OUT, dst);
+    avr_irq_register_notify(xon, on_xon, p);
+    avr_irq_register_notify(xoff, on_xoff, p);
+}
+
+/* Copy what simavr printed while loading (held in `held`) to stderr, after the path. */
+static void release_held(FILE *held)
+{
+    char buffer[512];
+    size_t n;
+    if (held == NULL) return;
+    fflush(held);
+    rewind(held);
+    while ((n = fread(buffer, 1, sizeof buffer, held)) > 0) fwrite(buffer, 1, n, stderr);
+    fclose(held);
+    fflush(stderr);
 }
 
 static void on_stop(int sig) { (void)sig; g_stop = 1; }
@@ -88,12 +167,12 @@ int main(int argc, char **argv)
 {
     static const char *names[8] = {"m0", "m1", "m2", "m3", "m4", "m5", "tighten", "loosen"};
     const char *trace_path = NULL, *link_path = NULL;
-    int fast = 0, opt, saved_stdout;
+    int fast = 0, opt, saved_stdout, linked = 0;
     double speed = 1.0;
     elf_firmware_t fw;
     avr_t *avr;
     uart_pty_t pty;
-    FILE *trace = NULL;
+    FILE *trace = NULL, *held;
     unsigned last[8], now_v[8];
     uint64_t start_ns, next_pace = 0;
     unsigned steps = 0;
@@ -116,12 +195,16 @@ int main(int argc, char **argv)
                         "(SPEED > 0)\n", argv[0]);
         return 2;
     }
-    /* simavr prints to stdout while loading; keep stdout's first line for the pty's path. */
+    /* simavr prints to stdout while loading: hold that back in a temporary file until the
+     * pty's path is out (or, on a failure, until the error), so the path comes first. */
     fflush(stdout);
     saved_stdout = dup(STDOUT_FILENO);
-    dup2(STDERR_FILENO, STDOUT_FILENO);
+    held = tmpfile();
+    dup2(held != NULL ? fileno(held) : STDERR_FILENO, STDOUT_FILENO);
     memset(&fw, 0, sizeof fw);
     if (elf_read_firmware(argv[optind], &fw) != 0) {
+        fflush(stdout);
+        release_held(held);
         fprintf(stderr, "wristband_emu: cannot read the firmware %s; build it with "
                         "`make -C firmware avr`\n", argv[optind]);
         return 1;
@@ -130,6 +213,8 @@ int main(int argc, char **argv)
     fw.frequency = F_CPU_HZ;
     avr = avr_make_mcu_by_name(fw.mmcu);
     if (avr == NULL) {
+        fflush(stdout);
+        release_held(held);
         fprintf(stderr, "wristband_emu: this simavr has no atmega328p core\n");
         return 1;
     }
@@ -139,6 +224,8 @@ int main(int argc, char **argv)
     if (trace_path != NULL) {
         trace = fopen(trace_path, "w");
         if (trace == NULL) {
+            fflush(stdout);
+            release_held(held);
             fprintf(stderr, "wristband_emu: cannot write the trace %s: %s\n", trace_path,
                     strerror(errno));
             return 1;
@@ -152,19 +239,28 @@ int main(int argc, char **argv)
                                 on_uart, avr);
     }
     uart_pty_init(avr, &pty);
-    uart_pty_connect(&pty, '0');
+    connect_uart0(&pty);
     fflush(stdout);
     dup2(saved_stdout, STDOUT_FILENO);
     close(saved_stdout);
+    if (pty.pty.slavename[0] == '\0') {
+        release_held(held);
+        fprintf(stderr, "wristband_emu: simavr could not open a pseudo-terminal\n");
+        return 1;
+    }
     if (link_path != NULL) {
         unlink(link_path);
         if (symlink(pty.pty.slavename, link_path) != 0) {
-            fprintf(stderr, "wristband_emu: cannot link %s: %s\n", link_path, strerror(errno));
+            release_held(held);
+            fprintf(stderr, "wristband_emu: cannot link %s: %s; give -l a path in a folder "
+                            "you can write\n", link_path, strerror(errno));
             return 1;
         }
+        linked = 1;
     }
     printf("%s\n", pty.pty.slavename);
     fflush(stdout);
+    release_held(held);
 
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_stop;
@@ -223,7 +319,15 @@ int main(int argc, char **argv)
             (double)avr->cycle / (F_CPU_HZ / 1000u), (double)(wall_ns() - start_ns) / 1e6);
     /* No uart_pty_stop(): it stops its thread with SIGINT, which this harness catches, and
      * would then wait for it forever. Exiting ends the thread; the kernel closes the pty. */
-    if (link_path != NULL) unlink(link_path);
+    if (linked) {
+        /* Only our own link: a newer emulator may have taken the path over since. */
+        char target[sizeof pty.pty.slavename];
+        ssize_t n = readlink(link_path, target, sizeof target - 1);
+        if (n >= 0) {
+            target[n] = '\0';
+            if (strcmp(target, pty.pty.slavename) == 0) unlink(link_path);
+        }
+    }
     fflush(NULL);
     _exit(0);
 }

@@ -7,6 +7,8 @@ elsewhere they skip with the reason.
 
 from __future__ import annotations
 
+import contextlib
+import os
 import select
 import signal
 import subprocess
@@ -16,7 +18,15 @@ import time
 from pathlib import Path
 
 import pytest
-from wristband_rig import Emulator, emulator_fixture, ended, kinds, wait_events
+from wristband_rig import (
+    FIRMWARE,
+    Emulator,
+    emulator_fixture,
+    ended,
+    kinds,
+    require_firmware_builds,
+    wait_events,
+)
 
 from labkit.clock import WallClock
 from labkit.devices.wristband_patterns import PatternTable
@@ -251,3 +261,63 @@ def test_device_vanishes_and_comes_back_at_the_same_path(emulator, band):
     assert band.connected
     cid = band.play_pattern("test", squeeze_ms=0)
     assert kinds(wait_events(band, ended(cid)), cid) == ["ack", "finished"]
+
+
+#: The link simavr's own uart_pty_connect() makes, one for the whole machine.
+GLOBAL_LINK = Path("/tmp/simavr-uart0")
+
+
+def _link_state(path: Path) -> tuple[int, int, str] | None:
+    """``(inode, mtime ns, target)`` of the symbolic link ``path``, or None when there is none."""
+    try:
+        stat = path.lstat()
+        return stat.st_ino, stat.st_mtime_ns, os.readlink(path)
+    except OSError:
+        return None
+
+
+def test_two_emulators_at_once_each_print_their_own_pty_first(tmp_path: Path):
+    # `make -s -C firmware emulate`, twice at once, stdout and stderr on one pipe as in a
+    # terminal: each prints its pty's path before simavr's lines, the two ptys differ, each
+    # links only the path it was given, and neither takes over simavr's machine-global
+    # /tmp/simavr-uart0 (which the second would have pointed to its own pty).
+    require_firmware_builds()
+    procs: list[subprocess.Popen[bytes]] = []
+    links = [tmp_path / f"band{i}" for i in range(2)]
+    before = _link_state(GLOBAL_LINK)
+    try:
+        for link in links:
+            procs.append(
+                subprocess.Popen(
+                    ["make", "-s", "-C", str(FIRMWARE), "emulate", f"EMU_ARGS=-s 0.5 -l {link}"],
+                    stdout=subprocess.PIPE,
+                    stderr=subprocess.STDOUT,
+                    start_new_session=True,  # make and the emulator it execs: one group
+                )
+            )
+        firsts = []
+        for proc in procs:
+            assert proc.stdout is not None
+            firsts.append(proc.stdout.readline().decode().strip())
+        assert all(first.startswith("/dev/pts/") for first in firsts), firsts
+        assert firsts[0] != firsts[1]
+        for proc in procs:
+            assert proc.stdout is not None
+            rest = proc.stdout.readline().decode()
+            assert rest.startswith("Loaded "), rest  # simavr's own lines follow the path
+        assert [os.readlink(link) for link in links] == firsts
+        for link in links:
+            with SerialWristband(
+                str(link), clock=WallClock(), ack_timeout_s=3.0, silence_s=10.0
+            ) as band:
+                assert band.info is not None and band.info.target == "avr"
+        # A link left by another program (pty numbers are reused) may stay as it was; a link
+        # made since to one of these ptys can only be theirs.
+        after = _link_state(GLOBAL_LINK)
+        assert after == before or after is None or after[2] not in firsts, (before, after)
+    finally:
+        for proc in procs:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, signal.SIGTERM)
+            proc.wait(timeout=60)
+    assert not any(link.is_symlink() for link in links)  # each removed its own on exit
