@@ -72,6 +72,31 @@ def register(app: typer.Typer) -> None:
         except KeyboardInterrupt:
             raise typer.Exit(130) from None
 
+    @live.command("layout")
+    @handle_errors
+    def layout(
+        protocol: str = typer.Argument(
+            ..., help="A protocol file, or a bundled protocol's id (e.g. mullen2021)."
+        ),
+        out: Path = typer.Option(..., "--out", help="Folder to write the layouts into."),
+        task: str | None = typer.Option(None, "--task", help="Only this task (default: all)."),
+    ) -> None:
+        """Write a Foxglove/Lichtblick layout per task: the belief plot names the task's goals.
+
+        One file per task, labkit-<task>.foxglove-layout.json (Layouts -> Import from file in
+        Foxglove or Lichtblick); each path written is printed on a line of its own.
+        """
+        from labkit.cli._common import protocol_file
+        from labkit.live.layout import write_layouts
+        from labkit.protocol.model import load_protocol
+        from labkit.record.paths import output_folder
+
+        loaded = load_protocol(protocol_file(protocol))
+        if task is not None:
+            loaded.task(task)  # an unknown task fails before anything is written
+        for path in write_layouts(loaded, output_folder(out), task):
+            typer.echo(str(path))
+
 
 def _tls(cert: Path | None, key: Path | None, files: type[TlsFiles]) -> TlsFiles | None:
     from labkit.live.proxy import LiveServerError

@@ -8,6 +8,8 @@
   its calibration (:mod:`labkit.live.calibration`).
 * :mod:`labkit.live.replay` — serve a recorded trial at its recorded pace (``labkit live
   replay``).
+* :mod:`labkit.live.layout` — the Foxglove/Lichtblick layout per task, its goals by name
+  (``labkit live layout``).
 * :mod:`labkit.live.calibration` — the robot base frame in the headset's space (Kabsch fit),
   judged, stored with the session and restored.
 * :mod:`labkit.live.tap` — :class:`LiveTap`, a trial recorder that also offers every message to

@@ -1,20 +1,25 @@
-"""The Foxglove layout names only topics and fields that a recorded trial holds."""
+"""The Foxglove layouts, one per task: only topics and fields that a recorded trial holds, and
+the belief plot's series are the task's goals, named, in the order the trial records them."""
 
 from __future__ import annotations
 
 import json
 import re
+import subprocess
+import sys
 from pathlib import Path
 from typing import Any
 
 import orjson
 import pytest
-from live_support import HOLOLENS
+from live_support import DEADLINE_S
 from mcap.reader import make_reader
 
-from labkit.channels import CHANNELS
+from labkit.channels import BELIEF, CHANNELS, TRIAL_EVENTS
+from labkit.live.layout import BELIEF_PANEL, SCENE_PANEL, foxglove_layout
+from labkit.protocol.model import bundled_protocol, load_protocol
 
-LAYOUT = HOLOLENS / "labkit.foxglove-layout.json"
+PROTOCOL = load_protocol(bundled_protocol("mullen2021"))
 
 
 @pytest.fixture(scope="module")
@@ -107,7 +112,7 @@ def _split(message_path: str) -> tuple[str, str]:
 
 
 def test_every_topic_and_field_of_the_layout_is_in_a_recorded_trial(placing_trial) -> None:
-    layout = json.loads(LAYOUT.read_text())
+    layout = foxglove_layout(PROTOCOL.task("placing"))
     recorded = _messages(placing_trial)
     paths = _named_paths(layout)
     assert len(paths) >= 14
@@ -121,13 +126,77 @@ def test_every_topic_and_field_of_the_layout_is_in_a_recorded_trial(placing_tria
     frames = {tf["parent_frame_id"] for tf in recorded["/tf"]} | {
         tf["child_frame_id"] for tf in recorded["/tf"]
     }
-    config = layout["configById"]["3D!labkit-scene"]
+    config = layout["configById"][SCENE_PANEL]
     assert config["followTf"] in frames
     assert {e["frame_id"] for m in recorded["/ar/scene"] for e in m["entities"]} <= frames
 
 
-def test_the_layout_is_well_formed() -> None:
-    layout = json.loads(LAYOUT.read_text())
+def test_the_belief_series_are_the_trials_goals_by_name_in_its_order(placing_trial) -> None:
+    # The trial's start event names the goals in the belief's order (goal_ids); series i of
+    # the plot must be goal i.
+    task = PROTOCOL.task("placing")
+    events = _messages(placing_trial)[TRIAL_EVENTS]
+    recorded_ids = next(e["data"]["goal_ids"] for e in events if "goal_ids" in e.get("data", {}))
+    assert len(recorded_ids) == 8
+    paths = foxglove_layout(task)["configById"][BELIEF_PANEL]["paths"]
+    names = {goal.id: goal.name for goal in task.goals}
+    assert [p["value"] for p in paths] == [f"{BELIEF}.belief[{i}]" for i in range(8)]
+    assert [p["label"].removesuffix(" (true goal)") for p in paths] == [
+        names[i] for i in recorded_ids
+    ]
+    assert [p["label"] for p in paths if p["label"].endswith(" (true goal)")] == [
+        names[task.true_goal] + " (true goal)"
+    ]
+
+
+@pytest.mark.parametrize("task_id", PROTOCOL.task_ids)
+def test_each_task_gets_one_series_per_goal_and_no_empty_ones(task_id: str) -> None:
+    task = PROTOCOL.task(task_id)
+    plot = foxglove_layout(task)["configById"][BELIEF_PANEL]
+    assert len(plot["paths"]) == len(task.goals)  # Avoiding: 4, not 8 with 4 empty
+    assert [p["label"].removesuffix(" (true goal)") for p in plot["paths"]] == [
+        g.name for g in task.goals
+    ]
+    assert len({p["color"] for p in plot["paths"]}) == len(task.goals)
+    assert task.name in plot["title"]
+    assert not any(re.fullmatch(r"goal \d+", p["label"]) for p in plot["paths"])
+
+
+def test_live_layout_writes_one_file_per_task(tmp_path: Path) -> None:
+    out = tmp_path / "layouts"
+    result = subprocess.run(
+        [sys.executable, "-m", "labkit", "live", "layout", "demo-quick", "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=DEADLINE_S,
+    )
+    assert result.returncode == 0, result.stderr
+    quick = load_protocol(bundled_protocol("demo-quick"))
+    expected = [out / f"labkit-{t}.foxglove-layout.json" for t in quick.task_ids]
+    assert result.stdout.split() == [str(p) for p in expected]
+    for path, task in zip(expected, quick.tasks, strict=True):
+        assert json.loads(path.read_text()) == foxglove_layout(task)
+
+
+def test_live_layout_of_an_unknown_task_is_one_line_and_writes_nothing(tmp_path: Path) -> None:
+    out = tmp_path / "layouts"
+    command = [sys.executable, "-m", "labkit", "live", "layout", "demo-quick", "--out", str(out)]
+    result = subprocess.run(
+        [*command, "--task", "avoiding"],
+        capture_output=True,
+        text=True,
+        timeout=DEADLINE_S,
+    )
+    assert result.returncode == 2
+    assert "has no task 'avoiding'" in result.stderr and "sorting" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("task_id", PROTOCOL.task_ids)
+def test_the_layout_is_well_formed(task_id: str) -> None:
+    # What the Foxglove app imports: JSON, every panel of the split tree configured.
+    layout = json.loads(json.dumps(foxglove_layout(PROTOCOL.task(task_id))))
     assert set(layout) == {"configById", "layout", "globalVariables", "userNodes", "playbackConfig"}
 
     def leaves(node: Any) -> list[str]:
