@@ -3,6 +3,7 @@
 // foxglove-sdk's server speaks the subprotocol "foxglove.sdk.v1"; @foxglove/ws-protocol 0.8
 // knows only the older name but takes a WebSocket made by the caller, so we make it.
 import { FoxgloveClient } from "@foxglove/ws-protocol";
+import { sessionChange } from "./messages.js";
 
 const DELAYS_MS = [250, 500, 1000, 2000, 3000];
 const decoder = new TextDecoder();
@@ -13,7 +14,8 @@ export class LiveConnection {
    * @param {string} url  ws(s)://host:port/ws?token=...
    * @param {string[]} topics  topics to subscribe to (JSON-encoded channels)
    * @param {string[]} publishTopics  client channels to advertise (JSON)
-   * @param {object} handlers  {onMessage(topic, logTimeNs: bigint, value), onStatus(connected, why), onSession()}
+   * @param {object} handlers  {onMessage(topic, logTimeNs: bigint, value), onStatus(connected, why),
+   *   onSession(change: "restarted" | "reset")} (see messages.js sessionChange)
    */
   constructor(url, topics, publishTopics, handlers) {
     this.url = url;
@@ -52,9 +54,13 @@ export class LiveConnection {
       }
       this.handlers.onStatus(true, "connected");
     });
+    let sameSocket = false; // this socket brought a serverInfo already
     client.on("serverInfo", (info) => {
-      if (this.sessionId !== null && info.sessionId !== this.sessionId) this.handlers.onSession();
-      this.sessionId = info.sessionId ?? null;
+      const received = info.sessionId ?? null;
+      const change = sessionChange(this.sessionId, received, sameSocket);
+      sameSocket = true;
+      this.sessionId = received;
+      if (change !== null) this.handlers.onSession(change);
     });
     client.on("advertise", (channels) => {
       for (const channel of channels) {

@@ -13,6 +13,7 @@ import {
   trialOverNote,
   wsUrlFor,
 } from "./messages.js";
+import { PreviewAids } from "./preview.js";
 import { SceneModel } from "./scene.js";
 import { StatusPanel } from "./status.js";
 // Preview background: a known, opaque colour (tests predict pixels over it).
@@ -44,6 +45,7 @@ const robotBase = new THREE.Group();
 robotBase.name = "robot_base";
 scene.add(robotBase);
 const model = new SceneModel(robotBase);
+const aids = new PreviewAids(robotBase); // axes, grid, goal labels: the preview only
 const placed = new THREE.Group(); // calibration points as placed, in headset space
 scene.add(placed);
 
@@ -87,13 +89,16 @@ function placeCalibrated() {
 function placeRobot() {
   if (calibration) placeCalibrated();
   else placeUncalibrated();
+  aids.visible = !state.xr;
   robotBase.updateMatrixWorld(true);
 }
 placeRobot();
 
 function frameCamera() {
-  // Desktop preview: look at the scene's bounding box from the front, slightly above.
-  const box = new THREE.Box3().setFromObject(robotBase);
+  // Desktop preview: look at the overlay's bounding box (not the grid's) from the front,
+  // slightly above.
+  const box = new THREE.Box3();
+  for (const { group } of model.entities.values()) box.expandByObject(group);
   if (box.isEmpty()) return;
   const centre = box.getCenter(new THREE.Vector3());
   const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 0.1);
@@ -153,8 +158,10 @@ function connect(names) {
       // A stale overlay misleads the participant: nothing is shown while offline.
       if (!connected) clearScene(why);
     },
-    onSession() {
-      clearScene("server restarted");
+    onSession(change) {
+      // A first connection says nothing; a new instance after a drop, or a new session on the
+      // same one (a replay starting over), clears what the old one drew.
+      clearScene(change === "restarted" ? "server restarted" : "server started a new session");
     },
     onMessage,
   });
@@ -198,6 +205,7 @@ window.labkitAR = Object.assign(state, {
   maxRmsResidualM: MAX_RMS_RESIDUAL_M,
   calibrate: sendCalibration,
   background: PREVIEW_BACKGROUND,
+  preview: () => aids.describe(),
 });
 
 // -- WebXR -------------------------------------------------------------------------------------
@@ -286,6 +294,7 @@ renderer.setAnimationLoop(() => {
   state.frameAgeMs = lastFrameAt === null ? null : now - lastFrameAt;
   state.reconnects = connection?.reconnects ?? 0;
   status.update(state);
+  if (aids.visible) aids.update(model);
   renderer.render(scene, camera);
   if (pendingEcho !== null) {
     // Rendered: echo the frame's own log_time (the headset's clock is not the PC's).

@@ -74,3 +74,15 @@ export function placingMessage(count, fit = null) {
 export function renderEcho(logTimeNs, entities, clientTimeMs) {
   return { log_time_ns: logTimeNs.toString(), entities, client_time_ms: clientTimeMs };
 }
+
+/**
+ * What a serverInfo's sessionId means for the page: null on the first connection and for the
+ * same server instance; "restarted" when a reconnect reaches another instance (the sessionId
+ * changed across the drop); "reset" when the server starts a new session while the page stays
+ * connected (a replay starting over). `known` is the last sessionId seen (null before any);
+ * `sameSocket` says whether this socket already brought one.
+ */
+export function sessionChange(known, received, sameSocket) {
+  if (known === null || received === known) return null;
+  return sameSocket ? "reset" : "restarted";
+}

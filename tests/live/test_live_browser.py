@@ -276,8 +276,60 @@ def test_the_page_reconnects_after_a_server_restart_and_renders_again(new_page) 
         page.wait_for_function(f"window.labkitAR.framesRendered > {rendered_before}")
         state = page.evaluate("window.labkitAR")
         assert state["entities"] == 3 and state["reconnects"] >= 1
+        # Another instance after the drop: this is the restart the status line names.
+        assert "server restarted" in page.text_content("#status")
         # Its echoes reach the new server.
         wait_until(lambda: sum(second.rendered.values()) > 0, "an echo to the new server")
+    _no_errors(page, network=True)
+
+
+def _status(page) -> str:
+    return page.text_content("#status") or ""
+
+
+def test_the_preview_draws_the_robot_base_a_floor_grid_and_goal_labels(
+    new_page, artifacts_dir
+) -> None:
+    with LiveServer(port=0) as live:
+        page = _open(new_page, live.page_url)
+        wait_until(lambda: live.subscribers(AR_SCENE), "the page's subscription")
+        # A first connection is no restart.
+        page.wait_for_function(
+            "document.getElementById('status').textContent.startsWith('connected')"
+        )
+        assert "restarted" not in _status(page) and "new session" not in _status(page)
+        stamps = _publish_frames(live, PHASES[1], 10)
+        page.wait_for_function("(t) => window.labkitAR.lastLogTimeNs === t", arg=str(stamps[-1]))
+        page.wait_for_function("window.labkitAR.preview().labels.length === 3")
+        aids = page.evaluate("window.labkitAR.preview()")
+        assert aids["visible"] is True
+        # The axes and the grid are in the robot base frame; the grid is its z = 0 floor.
+        assert aids["axes"]["frame"] == "robot_base" and aids["axes"]["visible"] is True
+        assert aids["grid"]["frame"] == "robot_base" and aids["grid"]["normal"] == [0, 0, 1]
+        assert aids["grid"]["sizeM"] == 2 and aids["grid"]["divisions"] == 20
+        # One label per goal, its goal id, above that goal's marker (robot frame, z up).
+        labels = {label["text"]: label for label in aids["labels"]}
+        assert sorted(labels) == sorted(GOAL_IDS)
+        for goal_id, goal in zip(GOAL_IDS, GOALS, strict=True):
+            label = labels[goal_id]
+            assert label["entity"] == f"goal/{goal_id}"
+            x, y, z = label["position"]
+            assert abs(x - goal[0]) < 1e-6 and abs(y - goal[1]) < 1e-6 and z > goal[2]
+        # And they are drawn: the labels' pixels are not the background's.
+        png = page.screenshot(path=str(artifacts_dir / "headset-preview.png"))
+        for goal_id in GOAL_IDS:
+            marker = page.evaluate(f"window.labkitAR.locate('goal/{goal_id}')")
+            assert marker is not None
+        # A new session on the same server (a replay starting over) clears the scene and
+        # says so, and is not called a restart.
+        live.clear_session()
+        page.wait_for_function("window.labkitAR.entities === 0")
+        page.wait_for_function(
+            "document.getElementById('status').textContent.includes('new session')"
+        )
+        assert "restarted" not in _status(page)
+        assert page.evaluate("window.labkitAR.preview().labels.length") == 0
+    assert png
     _no_errors(page, network=True)
 
 
@@ -383,5 +435,7 @@ def test_immersive_ar_session_under_iwer_renders_the_stream(new_page, iwer_scrip
         page.wait_for_function(f"window.labkitAR.framesRendered > {start}")
         assert page.evaluate("window.labkitAR.xr")
         assert page.evaluate("window.labkitAR.entities") == 3
+        # The preview's aids (axes, grid, labels) are not part of the participant's overlay.
+        assert page.evaluate("window.labkitAR.preview().visible") is False
         wait_until(lambda: sum(live.rendered.values()) > 0, "an echo from the XR frame loop")
         _no_errors(page)

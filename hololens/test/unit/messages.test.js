@@ -6,6 +6,7 @@ import {
   placementOfFit,
   placingMessage,
   renderEcho,
+  sessionChange,
   transformUpdate,
   trialOverNote,
   wsUrlFor,
@@ -63,4 +64,15 @@ test("the render echo carries the frame's own log time as a decimal string", () 
   const logTimeNs = 1_800_000_000_123_456_789n; // beyond a JS number's 2^53
   assert.deepEqual(renderEcho(logTimeNs, 3, 1234.5), { log_time_ns: "1800000000123456789", entities: 3, client_time_ms: 1234.5 });
   assert.deepEqual(Object.keys(renderEcho(1n, 0, 0)), ["log_time_ns", "entities", "client_time_ms"]);
+});
+
+test("the first connection is no restart; only a new instance after a drop is", () => {
+  // First serverInfo of the page: nothing to compare with.
+  assert.equal(sessionChange(null, "1798082308145", false), null);
+  // A reconnect to the same instance (the network dropped, the server did not).
+  assert.equal(sessionChange("1798082308145", "1798082308145", false), null);
+  // A reconnect to another instance: the server restarted.
+  assert.equal(sessionChange("1798082308145", "1798082399999", false), "restarted");
+  // A new session on the same socket: the server reset it (a replay starting over).
+  assert.equal(sessionChange("1798082308145", "1798082310359", true), "reset");
 });
