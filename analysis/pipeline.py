@@ -20,12 +20,13 @@ import pandas as pd
 
 from analysis._data import DuplicatesAveragedWarning
 from analysis.anova import friedman, posthoc, rm_anova
-from analysis.reliability import cronbach_alpha, score_items
+from analysis.reliability import cronbach_alpha, person_means, score_items
 from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
 
 __all__ = [
     "PADJUST",
+    "PERSON_MEANS",
     "AnalysisResult",
     "aggregate",
     "analyze",
@@ -79,8 +80,8 @@ class AnalysisResult:
     scale_scores : DataFrame
         ``participant, condition, scale, score`` (empty without answers).
     reliability : DataFrame
-        ``scale, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable``;
-        ``condition`` is ``"all"`` for the scale over every response.
+        ``scale, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable``:
+        per condition, then on person means (:func:`reliability_table`).
     scale_anova, scale_posthoc :
         As ``anova`` / ``posthoc`` for the scale scores.
     plan : dict
@@ -155,12 +156,58 @@ def scale_scores(questionnaire: pd.DataFrame) -> pd.DataFrame:
     return grouped.agg(lambda s: s.mean(skipna=False)).rename("score").reset_index()
 
 
+#: The ``condition`` of the between-person row of :func:`reliability_table`.
+PERSON_MEANS = "person means"
+
+
 def reliability_table(
     questionnaire: pd.DataFrame, *, order: Sequence[str], minimum: float = 0.7
 ) -> pd.DataFrame:
-    """Cronbach's alpha per scale: over all participant × condition responses, and per condition.
+    """Cronbach's alpha per scale: first per condition, then on each participant's means.
 
-    Scales with a single item have no alpha (NaN, ``k = 1``).
+    Parameters
+    ----------
+    questionnaire : DataFrame
+        Long answers (``participant, condition, scale, item, reverse, raw``), scored here with
+        :func:`analysis.reliability.score_items`.
+    order : sequence of str
+        The protocol's condition order (the rows follow it).
+    minimum : float
+        Alpha at which a scale counts as reliable (the plan's ``reliability.min``).
+
+    Returns
+    -------
+    DataFrame
+        ``scale, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable``: per
+        scale one row per condition (``n`` participants, one response each), then one row
+        whose ``condition`` is :data:`PERSON_MEANS` (``n`` participants, each the mean of
+        their condition-centred responses, :func:`analysis.reliability.person_means`). A scale
+        with a single item has no alpha (NaN, ``k = 1``).
+
+    Notes
+    -----
+    In a within-subjects study each participant answers the questionnaire once per condition.
+    Each condition's responses are independent (one per person), so the per-condition alphas
+    lead. Pooling the responses of every condition into one alpha (10 people × 4 conditions
+    as 40 respondents) is deliberately not reported: the 40 rows are not independent, so the
+    items' covariance also holds the condition effects (a condition that raises every item
+    raises their covariance) and each person's repeated answers, and Feldt's interval counts
+    39 degrees of freedom where there are 9. Such a pooled alpha can exceed .9 while every
+    condition's is below .5 (``tests/analysis/test_reliability.py`` builds such data).
+
+    The summary over conditions is instead the between-person alpha: alpha of one row per
+    participant, the mean of their responses with each condition's mean removed, which keeps
+    the observations independent and leaves the condition effects out; it is the
+    reliability of a participant's average score as a between-person measure (the between
+    level of Geldhof et al., 2014, estimated from person means). Their multilevel omega
+    (between and within) needs a two-level factor model, which a study of 10-30 people
+    cannot fit stably, so it is not offered.
+
+    References
+    ----------
+    .. [1] Geldhof, G. J., Preacher, K. J., & Zyphur, M. J. (2014). Reliability estimation in
+       a multilevel confirmatory factor analysis framework. Psychological Methods, 19(1),
+       72-91.
     """
     check_columns(questionnaire, ["participant", "condition", "scale", "item", "reverse", "raw"])
     frame = questionnaire.copy()
@@ -170,11 +217,9 @@ def reliability_table(
         wide_all = items.pivot_table(
             index=["participant", "condition"], columns="item", values="scored"
         )
-        groups = [("all", wide_all)] + [
-            (c, wide_all.xs(c, level="condition"))
-            for c in order
-            if c in wide_all.index.get_level_values("condition")
-        ]
+        answered = wide_all.index.get_level_values("condition")
+        groups = [(c, wide_all.xs(c, level="condition")) for c in order if c in answered]
+        groups.append((PERSON_MEANS, person_means(wide_all)))
         for condition, wide in groups:
             row: dict[str, Any] = {"scale": scale, "condition": condition}
             if wide.shape[1] >= 2 and len(wide.dropna()) >= 2:
@@ -185,7 +230,7 @@ def reliability_table(
                     ci_low=np.nan,
                     ci_high=np.nan,
                     alpha_standardized=np.nan,
-                    n=float(len(wide)),
+                    n=float(len(wide.dropna())),
                     k=float(wide.shape[1]),
                 )
             row["reliable"] = bool(row["alpha"] >= minimum) if np.isfinite(row["alpha"]) else None

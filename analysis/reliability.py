@@ -1,4 +1,10 @@
-"""Internal consistency of questionnaire scales: reverse-coding and Cronbach's alpha."""
+"""Internal consistency of questionnaire scales: reverse-coding and Cronbach's alpha.
+
+:func:`cronbach_alpha` is the alpha of one set of independent responses (one condition of a
+within-subjects study: one response per participant); :func:`person_means` turns the repeated
+responses of a within-subjects study into one independent row per participant, for the
+between-person alpha that :func:`analysis.pipeline.reliability_table` reports beside them.
+"""
 
 from __future__ import annotations
 
@@ -10,7 +16,7 @@ from scipy import stats
 
 from labkit.errors import AnalysisInputError
 
-__all__ = ["alpha_if_deleted", "cronbach_alpha", "score_items"]
+__all__ = ["alpha_if_deleted", "cronbach_alpha", "person_means", "score_items"]
 
 
 def score_items(
@@ -238,3 +244,62 @@ def alpha_if_deleted(items: pd.DataFrame) -> pd.Series:
         keep = [i for i in range(covariance.shape[0]) if i != j]
         values.append(_alpha(covariance[np.ix_(keep, keep)]))
     return pd.Series(values, index=complete.columns, name="alpha_if_deleted")
+
+
+def person_means(
+    items: pd.DataFrame, *, person: str = "participant", condition: str = "condition"
+) -> pd.DataFrame:
+    """Each person's item scores averaged over their conditions, condition effects removed.
+
+    Parameters
+    ----------
+    items : :py:class:`pandas.DataFrame`
+        Scored items, one column per item, indexed by ``(person, condition)``: one row per
+        questionnaire a person filled in (a within-subjects study's repeated responses). Rows
+        with a missing item are dropped first (listwise, as in :func:`cronbach_alpha`).
+    person, condition : str
+        The index levels naming the person and the condition.
+
+    Returns
+    -------
+    means : :py:class:`pandas.DataFrame`
+        One row per person (indexed by ``person``), one column per item: the person's mean of
+        the condition-centred item scores, plus the item's grand mean. These rows are
+        independent, so :func:`cronbach_alpha` of them is the scale's between-person alpha.
+
+    Notes
+    -----
+    With :math:`x_{pci}` person :math:`p`'s score on item :math:`i` in condition :math:`c`,
+    :math:`\\bar x_{\\cdot ci}` the item's mean in condition :math:`c` and :math:`C_p` the
+    conditions in which :math:`p` answered every item,
+
+    .. math:: m_{pi} = \\bar x_{\\cdot\\cdot i} + \\frac{1}{|C_p|}
+        \\sum_{c \\in C_p} \\left(x_{pci} - \\bar x_{\\cdot ci}\\right)
+
+    When every person answered in every condition the centring only shifts each item by a
+    constant and leaves alpha unchanged; it matters when someone missed a condition, whose
+    effect would otherwise move that person's means.
+
+    Examples
+    --------
+    Two people, two conditions; condition ``b`` raises both items by 2 for everyone:
+
+    >>> import pandas as pd
+    >>> from analysis.reliability import person_means
+    >>> index = pd.MultiIndex.from_tuples(
+    ...     [("p1", "a"), ("p1", "b"), ("p2", "a"), ("p2", "b")],
+    ...     names=["participant", "condition"])
+    >>> items = pd.DataFrame({"q1": [1, 3, 2, 4], "q2": [2, 4, 4, 6]}, index=index)
+    >>> person_means(items).to_dict("index")
+    {'p1': {'q1': 2.0, 'q2': 3.0}, 'p2': {'q1': 3.0, 'q2': 5.0}}
+    """
+    missing = [name for name in (person, condition) if name not in items.index.names]
+    if missing:
+        raise AnalysisInputError(
+            f"person means need items indexed by ({person}, {condition}); the index has "
+            f"levels {list(items.index.names)}; index the wide table by both"
+        )
+    complete = items.astype(float).dropna()
+    by_condition = complete.groupby(level=condition, observed=True)
+    centred = complete - by_condition.transform("mean")
+    return centred.groupby(level=person, observed=True).mean() + complete.mean()

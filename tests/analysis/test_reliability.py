@@ -115,3 +115,78 @@ def test_alpha_ignores_item_order_and_is_at_most_one(rows, permutation) -> None:
     else:
         assert first == pytest.approx(second)
         assert first <= 1 + 1e-12
+
+
+def _condition_driven_answers(seed: int = 0) -> pd.DataFrame:
+    """Ten people, four conditions, four 7-point items: every condition shifts all four items
+    alike (by -2 to +2 points), people differ a little (SD 0.4) and each answer has its own
+    noise (SD 0.9).
+
+    Within a condition the items share only the small person effect, so each condition's
+    alpha is low; over all 40 questionnaires the shared condition shifts make them covary."""
+    rng = np.random.default_rng(seed)
+    shifts = {"gui": -2.0, "haptic": -0.7, "ar": 0.7, "ar_haptic": 2.0}
+    rows = []
+    for p in range(1, 11):
+        person = rng.normal(0, 0.4)
+        for condition, shift in shifts.items():
+            for i in range(1, 5):
+                answer = np.clip(np.rint(4 + person + shift + rng.normal(0, 0.9)), 1, 7)
+                rows.append(
+                    {
+                        "participant": f"P{p:02d}",
+                        "condition": condition,
+                        "scale": "intent",
+                        "item": f"q{i}",
+                        "reverse": False,
+                        "raw": int(answer),
+                    }
+                )
+    return pd.DataFrame(rows)
+
+
+def test_reliability_leads_with_conditions_and_never_pools_repeated_responses() -> None:
+    from analysis.pipeline import PERSON_MEANS, reliability_table
+
+    answers = _condition_driven_answers()
+    order = ["gui", "haptic", "ar", "ar_haptic"]
+    # the trap: the 40 questionnaires of 10 people pooled as if independent look reliable
+    pooled = answers.pivot_table(
+        index=["participant", "condition"], columns="item", values="raw"
+    ).astype(float)
+    assert cronbach_alpha(pooled)["alpha"] > 0.9
+    table = reliability_table(answers, order=order)
+    assert table["condition"].tolist() == [*order, PERSON_MEANS]  # conditions first
+    per_condition = table[table["condition"].isin(order)]
+    assert (per_condition["alpha"] < 0.6).all() and (per_condition["n"] == 10).all()
+    # one independent row per person: n is the number of people, not of questionnaires
+    summary = table.set_index("condition").loc[PERSON_MEANS]
+    assert summary["n"] == 10 and summary["alpha"] < 0.6
+    assert summary["ci_high"] - summary["ci_low"] > 0.5  # Feldt's interval with 9 df, wide
+    assert not table["reliable"].any()
+
+
+def test_person_means_keep_a_missed_condition_out_of_the_mean() -> None:
+    from analysis.reliability import person_means
+
+    # condition b raises both items by 2; P3 answered only in a
+    index = pd.MultiIndex.from_tuples(
+        [("P1", "a"), ("P1", "b"), ("P2", "a"), ("P2", "b"), ("P3", "a")],
+        names=["participant", "condition"],
+    )
+    items = pd.DataFrame({"q1": [2, 4, 4, 6, 3], "q2": [3, 5, 5, 7, 3]}, index=index)
+    means = person_means(items)
+    assert list(means.index) == ["P1", "P2", "P3"]
+    # P1 and P2 keep their order and spacing; P3 sits between them on q1, as in condition a,
+    # not 1 point low because it lacks the +2 of condition b
+    assert means.loc["P2", "q1"] - means.loc["P1", "q1"] == pytest.approx(2.0)
+    a_means = items.xs("a", level="condition").mean()
+    b_means = items.drop(index=("P3", "a")).xs("b", level="condition").mean()
+    grand = items.mean()
+    assert means.loc["P3", "q1"] == pytest.approx(3 - a_means["q1"] + grand["q1"])
+    assert means.loc["P1", "q1"] == pytest.approx(
+        (2 - a_means["q1"] + 4 - b_means["q1"]) / 2 + grand["q1"]
+    )
+    assert means.loc["P3", "q1"] > means.loc["P1", "q1"]
+    with pytest.raises(AnalysisInputError, match="indexed by"):
+        person_means(items.reset_index(drop=True))

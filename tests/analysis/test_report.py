@@ -11,7 +11,7 @@ import pytest
 from study_builder import build_study
 from typer.testing import CliRunner
 
-from analysis.pipeline import aggregate, analyze, analyze_study, sensitivity
+from analysis.pipeline import PERSON_MEANS, aggregate, analyze, analyze_study, sensitivity
 from analysis.report import markdown_table, write_report
 from labkit.cli import app
 
@@ -41,10 +41,11 @@ def test_plan_runs_on_the_study_and_finds_the_built_in_effect(analysed) -> None:
     assert means[("interaction_time_s", "ar_haptic")] < means[("interaction_time_s", "gui")]
     pair = result.posthoc["interaction_time_s"].iloc[0]
     assert (pair.A, pair.B) == ("gui", "ar_haptic") and pair.mean_diff > 0 and pair.p_corr < 0.01
-    # alpha over all 10 responses and per condition, for each of the five scales
-    assert set(result.reliability["condition"]) == {"all", "gui", "ar_haptic"}
-    assert len(result.reliability) == 15
-    assert result.reliability.query("condition == 'all'")["alpha"].min() > 0.7
+    # alpha per condition, then on the 5 participants' means, for each of the five scales;
+    # never over the 10 questionnaires pooled as if from 10 people
+    assert result.reliability["condition"].tolist() == ["gui", "ar_haptic", PERSON_MEANS] * 5
+    # n counts people (the 6 who answered; P06's answers are still read), not questionnaires
+    assert (result.reliability["n"] == 6).all()
 
 
 @pytest.mark.slow
