@@ -20,7 +20,7 @@ import pandas as pd
 
 from analysis._data import DuplicatesAveragedWarning
 from analysis.anova import friedman, posthoc, rm_anova
-from analysis.reliability import cronbach_alpha, person_means, score_items
+from analysis.reliability import cronbach_alpha, person_means, score_items, undefined_alpha
 from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
 
@@ -80,8 +80,8 @@ class AnalysisResult:
     scale_scores : DataFrame
         ``participant, condition, scale, score`` (empty without answers).
     reliability : DataFrame
-        ``scale, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable``:
-        per condition, then on person means (:func:`reliability_table`).
+        ``scale, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable,
+        note``: per condition, then on person means (:func:`reliability_table`).
     scale_anova, scale_posthoc :
         As ``anova`` / ``posthoc`` for the scale scores.
     plan : dict
@@ -178,11 +178,13 @@ def reliability_table(
     Returns
     -------
     DataFrame
-        ``scale, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable``: per
-        scale one row per condition (``n`` participants, one response each), then one row
-        whose ``condition`` is :data:`PERSON_MEANS` (``n`` participants, each the mean of
+        ``scale, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable,
+        note``: per scale one row per condition (``n`` participants, one response each), then
+        one row whose ``condition`` is :data:`PERSON_MEANS` (``n`` participants, each the mean of
         their condition-centred responses, :func:`analysis.reliability.person_means`). A scale
-        with a single item has no alpha (NaN, ``k = 1``).
+        with a single item has no alpha (NaN, ``k = 1``); ``note`` says why an alpha or
+        standardized alpha is undefined (:func:`analysis.reliability.undefined_alpha`), else
+        is empty.
 
     Notes
     -----
@@ -234,6 +236,7 @@ def reliability_table(
                     k=float(wide.shape[1]),
                 )
             row["reliable"] = bool(row["alpha"] >= minimum) if np.isfinite(row["alpha"]) else None
+            row["note"] = undefined_alpha(wide)
             rows.append(row)
     return pd.DataFrame(
         rows,
@@ -247,6 +250,7 @@ def reliability_table(
             "n",
             "k",
             "reliable",
+            "note",
         ],
     )
 

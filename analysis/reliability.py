@@ -16,7 +16,7 @@ from scipy import stats
 
 from labkit.errors import AnalysisInputError
 
-__all__ = ["alpha_if_deleted", "cronbach_alpha", "person_means", "score_items"]
+__all__ = ["alpha_if_deleted", "cronbach_alpha", "person_means", "score_items", "undefined_alpha"]
 
 
 def score_items(
@@ -303,3 +303,47 @@ def person_means(
     by_condition = complete.groupby(level=condition, observed=True)
     centred = complete - by_condition.transform("mean")
     return centred.groupby(level=person, observed=True).mean() + complete.mean()
+
+
+def undefined_alpha(items: pd.DataFrame) -> str:
+    """Why :func:`cronbach_alpha` of ``items`` leaves alpha or standardized alpha undefined.
+
+    Parameters
+    ----------
+    items : :py:class:`pandas.DataFrame`
+        Scored items, one column per item, one row per response (as :func:`cronbach_alpha`).
+
+    Returns
+    -------
+    reason : str
+        ``""`` when both are defined; else one sentence for a reader of the report: too few
+        items or complete responses, a total score that never varies (alpha is 0/0), or the
+        items answered alike by everyone (their correlations, and so the standardized alpha,
+        are 0/0 while alpha, from covariances, is defined).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from analysis.reliability import undefined_alpha
+    >>> undefined_alpha(pd.DataFrame({"q1": [7, 7, 7], "q2": [5, 6, 7]}))
+    'standardized α undefined: q1 has the same answer in every response, so its correlations are 0/0 (α, from covariances, is defined)'
+    >>> undefined_alpha(pd.DataFrame({"q1": [1, 2, 3], "q2": [2, 1, 3]}))
+    ''
+    """  # noqa: E501
+    complete = items.astype(float).dropna()
+    n, k = complete.shape
+    if k < 2:
+        return f"α undefined: a scale of {k} item (alpha needs at least 2)"
+    if n < 2:
+        return f"α undefined: {n} complete response (alpha needs at least 2)"
+    if complete.sum(axis=1).var() <= 0:
+        return "α undefined: every response has the same total score (no variance)"
+    constant = [str(c) for c in complete.columns if complete[c].var() <= 0]
+    if not constant:
+        return ""
+    names = ", ".join(constant)
+    verb, pronoun = ("has", "its") if len(constant) == 1 else ("have", "their")
+    return (
+        f"standardized α undefined: {names} {verb} the same answer in every response, so "
+        f"{pronoun} correlations are 0/0 (α, from covariances, is defined)"
+    )

@@ -6,9 +6,11 @@ whose prose goes through a Markdown renderer and whose tables and figures are wr
 directly. The HTML file is self-contained (figures embedded as base64 PNG, no external CSS or
 script), so it can be mailed or archived as one file.
 
-What a reader sees is formatted for reading: counts as integers, p-values to three decimals
-(``< .001`` below), timestamps as ISO 8601 UTC, numbers never broken inside a cell, conditions
-in the protocol's order and by their names, provenance one row per distinct set of values.
+What a reader sees is formatted for reading (:mod:`analysis.table_format`, which the console of
+``labkit analyze`` shares): one number format per column, counts as integers, p-values in APA
+style (``< .001``, else ``.027``), timestamps as ISO 8601 UTC, numbers never broken inside a
+cell; conditions in the protocol's order and by their names, provenance one row per distinct
+set of values.
 """
 
 from __future__ import annotations
@@ -16,27 +18,23 @@ from __future__ import annotations
 import base64
 import html
 import json
-import math
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import markdown as markdown_lib
-import numpy as np
 import pandas as pd
 
 from analysis.apa import CORRECTION_NAMES, TEST_NAMES, results_text
 from analysis.figures import LABELS, objective_figure, save_figure, subjective_figure
 from analysis.pipeline import AnalysisResult
+from analysis.table_format import html_table, markdown_table
 from labkit.clock import utc_iso
 
 __all__ = [
     "ReportFiles",
-    "format_cell",
     "main_table",
-    "markdown_table",
     "measure_label",
     "posthoc_console_table",
     "result_tables",
@@ -53,141 +51,6 @@ class ReportFiles:
     markdown: Path
     json: Path
     figures: list[Path]
-
-
-#: Columns that hold counts (printed as integers).
-COUNT_COLUMNS = frozenset(
-    {
-        "n",
-        "k",
-        "n_dropped",
-        "trials",
-        "sessions",
-        "records",
-        "participants",
-        "ddof1",
-        "ddof2",
-        "dof",
-        "notes",
-        "deviations",
-    }
-)
-#: Columns that hold p-values.
-P_COLUMNS = re.compile(r"^(p|p_.*|p \(.*\)|.* / (none|holm|bonferroni|fdr_bh|sidak))$")
-#: Display names of the tables' columns.
-HEADERS = {
-    "p_unc": "p",
-    "p_corr": "p (corrected)",
-    "p_gg": "p (GG)",
-    "p_hf": "p (HF)",
-    "eps_gg": "ε (GG)",
-    "eps_hf": "ε (HF)",
-    "np2": "ηp²",
-    "ng2": "ηG²",
-    "W_mauchly": "Mauchly's W",
-    "p_mauchly": "p (Mauchly)",
-    "ddof1": "df1",
-    "ddof2": "df2",
-    "dof": "df",
-    "mean_diff": "mean diff (A − B)",
-    "ci_low": "95% CI low",
-    "ci_high": "95% CI high",
-    "hedges": "Hedges' g",
-    "padjust": "correction",
-    "alpha_standardized": "standardized α",
-    "alpha": "α",
-}
-
-
-def format_cell(value: Any, column: str = "") -> str:
-    """One table cell as text: counts as integers, p-values APA-style, floats to 3 decimals.
-
-    >>> format_cell(40.0, "n"), format_cell(0.00017, "p_gg"), format_cell(0.0326, "p")
-    ('40', '< .001', '.033')
-    >>> format_cell(2.71828), format_cell(0.000173), format_cell(float("nan"))
-    ('2.718', '1.73×10⁻⁴', '')
-    >>> format_cell(float("inf"), "F"), format_cell(float("-inf"), "hedges")
-    ('∞', '−∞')
-    """
-    if value is None or value is pd.NA:
-        return ""
-    if isinstance(value, bool | np.bool_):
-        return "yes" if value else "no"
-    if isinstance(value, int | np.integer):
-        return str(int(value))
-    if isinstance(value, float | np.floating):
-        value = float(value)
-        if math.isnan(value):
-            return ""
-        if math.isinf(value):  # F of a scale whose error variance is 0 (two participants)
-            return "∞" if value > 0 else "−∞"
-        if column in COUNT_COLUMNS and value.is_integer():
-            return str(int(value))
-        if P_COLUMNS.match(column):
-            return "< .001" if value < 0.001 else f"{value:.3f}".replace("0.", ".", 1)
-        if value != 0 and (abs(value) < 0.001 or abs(value) >= 1e5):
-            mantissa, exponent = f"{value:.2e}".split("e")
-            superscript = str(int(exponent)).translate(str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"))
-            return f"{mantissa}×10{superscript}"
-        return f"{value:.3f}"
-    if column.endswith("_utc_ns"):
-        return utc_iso(value) or ""
-    return str(value)
-
-
-def _display(frame: pd.DataFrame) -> list[str]:
-    return [HEADERS.get(str(c), str(c)) for c in frame.columns]
-
-
-def markdown_table(frame: pd.DataFrame) -> str:
-    """A GitHub-flavoured Markdown table of ``frame`` (cells by :func:`format_cell`).
-
-    >>> import pandas as pd
-    >>> print(markdown_table(pd.DataFrame({"a": [1.23456], "n": [40.0]})))
-    | a | n |
-    |---|---|
-    | 1.235 | 40 |
-    """
-    if frame.empty:
-        return "_(none)_"
-    header = "| " + " | ".join(_display(frame)) + " |"
-    rule = "|" + "---|" * len(frame.columns)
-    body = [
-        "| "
-        + " | ".join(
-            format_cell(v, str(c)).replace("|", "\\|")
-            for c, v in zip(frame.columns, row, strict=True)
-        )
-        + " |"
-        for row in frame.itertuples(index=False)
-    ]
-    return "\n".join([header, rule, *body])
-
-
-def _unbroken(text: str) -> bool:
-    """Short cells and identifiers (timestamps, hashes, platform strings) never wrap."""
-    return len(text) <= 24 or (" " not in text and len(text) <= 60)
-
-
-def _html_table(frame: pd.DataFrame) -> str:
-    if frame.empty:
-        return "<p><em>(none)</em></p>"
-    numeric = [
-        pd.api.types.is_numeric_dtype(frame[c]) and not pd.api.types.is_bool_dtype(frame[c])
-        for c in frame.columns
-    ]
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in _display(frame))
-    rows = []
-    for row in frame.itertuples(index=False):
-        texts = [format_cell(v, str(c)) for c, v in zip(frame.columns, row, strict=True)]
-        # numbers, identifiers and timestamps never break inside a cell; prose may
-        cells = "".join(
-            f'<td class="{"num" if num else "id" if _unbroken(text) else "text"}">'
-            f"{html.escape(text)}</td>"
-            for text, num in zip(texts, numeric, strict=True)
-        )
-        rows.append(f"<tr>{cells}</tr>")
-    return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(rows)}</tbody></table>"
 
 
 def measure_label(measure: str, labels: Mapping[str, str] | None = None) -> str:
@@ -264,6 +127,39 @@ def result_tables(result: AnalysisResult) -> dict[str, pd.DataFrame]:
 class _Figure:
     path: Path
     caption: str
+
+
+@dataclass(frozen=True)
+class _Table:
+    """A table with the notes printed under it (what its empty cells and its rows mean)."""
+
+    frame: pd.DataFrame
+    notes: list[str]
+
+
+def _reliability_section(result: AnalysisResult, names: Mapping[str, str]) -> _Table | str:
+    """The reliability table, with a note for each empty cell and one on the person means."""
+    from analysis.pipeline import PERSON_MEANS
+
+    table = result.reliability
+    if not len(table):
+        return "No item-level questionnaire answers in this study."
+    table = _by_name(_in_order(table, "scale", result.context.get("scales", [])), names)
+    notes = [
+        f"Each condition's α is over its n questionnaires, one per participant. "
+        f"“{PERSON_MEANS}”: α over one row per participant, the mean of their "
+        f"questionnaires with each condition's mean removed (the between-person "
+        f"reliability); no α pools every questionnaire as if each came from a different "
+        f"person, which overstates it."
+    ]
+    if "note" in table:
+        notes += [
+            f"{row.scale}, {row.condition}: {row.note}."
+            for row in table.itertuples(index=False)
+            if row.note
+        ]
+        table = table.drop(columns="note")
+    return _Table(table, notes)
 
 
 def _posthoc_label(plan: Mapping[str, Any]) -> str:
@@ -498,7 +394,8 @@ def _results_prose(result: AnalysisResult) -> str:
 
 
 def _sections(result: AnalysisResult, figures: list[tuple[str, _Figure]]) -> list[tuple[str, Any]]:
-    """(heading, content) pairs; content is Markdown text, a DataFrame, or a :class:`_Figure`."""
+    """(heading, content) pairs; content is Markdown text, a DataFrame, a :class:`_Table` or a
+    :class:`_Figure`."""
     ctx = result.context
     names = ctx.get("condition_names", {})
     tables = result_tables(result)
@@ -545,10 +442,8 @@ def _sections(result: AnalysisResult, figures: list[tuple[str, _Figure]]) -> lis
         ),
         ("Friedman test (rank-based check)", tables["friedman"]),
         (
-            "Reliability (Cronbach's alpha per scale; overall and per condition)",
-            _by_name(_in_order(tables["reliability"], "scale", scales), names)
-            if len(tables["reliability"])
-            else "No item-level questionnaire answers in this study.",
+            "Reliability (Cronbach's alpha per scale: per condition, then on person means)",
+            _reliability_section(result, names),
         ),
         (
             "Subjective scales: ANOVA",
@@ -665,6 +560,7 @@ _STYLE = (
     "figcaption{font-size:0.9em;color:#333;max-width:60em}"
     ".simulated{background:#fff3cd;border:1px solid #d39e00;padding:0.5em 1em}"
     ".table-wrap{overflow-x:auto}"
+    ".table-note{font-size:0.85em;color:#333;margin:0.2em 0}"
 )
 
 
@@ -687,9 +583,15 @@ def write_report(result: AnalysisResult, out: str | Path) -> ReportFiles:
     for heading, content in sections:
         md += [f"## {heading}", ""]
         body.append(f"<h2>{html.escape(heading)}</h2>")
-        if isinstance(content, pd.DataFrame):
-            md.append(markdown_table(content))
-            body.append(f'<div class="table-wrap">{_html_table(content)}</div>')
+        if isinstance(content, _Table | pd.DataFrame):
+            frame, notes = (
+                (content.frame, content.notes) if isinstance(content, _Table) else (content, [])
+            )
+            md.append(markdown_table(frame))
+            body.append(f'<div class="table-wrap">{html_table(frame)}</div>')
+            for note in notes:
+                md += ["", note]
+                body.append(f'<p class="table-note">{html.escape(note)}</p>')
         elif isinstance(content, _Figure):
             path = content.path
             md += [

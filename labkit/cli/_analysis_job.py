@@ -30,6 +30,7 @@ def analyze_and_report(
 
     from analysis.pipeline import analyze_study
     from analysis.report import main_table, posthoc_console_table, tables_json, write_report
+    from analysis.table_format import console_table
 
     pseudonyms = None
     if anonymise:
@@ -45,11 +46,12 @@ def analyze_and_report(
         return files
     if result.context.get("simulated"):
         typer.echo("SIMULATED DATA (simulated participants): not measured on people.")
-    # typer.echo, not rich: the table is wider than rich's default 80 columns would wrap.
-    typer.echo(main_table(result).round(4).to_string(index=False))
+    # typer.echo, not rich: the table is wider than rich's default 80 columns would wrap. The
+    # cells are the report's (console_table formats them as the HTML and Markdown do).
+    typer.echo(console_table(main_table(result)))
     pairs = posthoc_console_table(result)
     if len(pairs):
         typer.echo("")
-        typer.echo(pairs.round(4).to_string(index=False))
+        typer.echo(console_table(pairs))
     console.print(f"report: {files.html}", markup=False, highlight=False)
     return files

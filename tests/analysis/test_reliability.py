@@ -190,3 +190,16 @@ def test_person_means_keep_a_missed_condition_out_of_the_mean() -> None:
     assert means.loc["P3", "q1"] > means.loc["P1", "q1"]
     with pytest.raises(AnalysisInputError, match="indexed by"):
         person_means(items.reset_index(drop=True))
+
+
+def test_undefined_alpha_names_the_reason() -> None:
+    from analysis.reliability import undefined_alpha
+
+    assert undefined_alpha(DENIS) == ""
+    assert "a scale of 1 item" in undefined_alpha(DENIS[["Item_1"]])
+    assert "1 complete response" in undefined_alpha(DENIS.iloc[:1])
+    # q1 rises as q2 falls: the total never varies, alpha is 0/0
+    assert "same total score" in undefined_alpha(pd.DataFrame({"q1": [1, 2, 3], "q2": [3, 2, 1]}))
+    both = pd.DataFrame({"q1": [7, 7, 7], "q2": [4, 4, 4], "q3": [1, 2, 3]})
+    assert "q1, q2 have the same answer" in undefined_alpha(both)
+    assert np.isnan(cronbach_alpha(both)["alpha_standardized"])

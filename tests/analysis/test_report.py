@@ -6,13 +6,15 @@ import json
 import re
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 from study_builder import build_study
 from typer.testing import CliRunner
 
 from analysis.pipeline import PERSON_MEANS, aggregate, analyze, analyze_study, sensitivity
-from analysis.report import markdown_table, write_report
+from analysis.report import write_report
+from analysis.table_format import markdown_table
 from labkit.cli import app
 
 
@@ -128,6 +130,9 @@ def test_analyze_command_prints_the_main_table_and_json(study: Path, tmp_path: P
     header = result.output.splitlines()[0]
     assert "p (GG)" in header and not re.search(r" p(?! \()", header)  # no uncorrected p
     assert "p (holm)" in result.output  # the post-hoc pairs with the plan's correction
+    # the report's formats: APA p-values, three decimals, no pandas rounding to 4 places
+    assert not re.search(r"\b\d+\.\d{4}\b", result.output)
+    assert re.search(r"(< \.001|  \.\d{3})\s+\S+\s+\d+$", result.output.splitlines()[1])
     as_json = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "j"), "--json"])
     assert as_json.exit_code == 0
     assert json.loads(as_json.output)["plan"]["correction"] == "holm"
@@ -169,3 +174,41 @@ def test_metrics_and_plan_refuse_unknown_measures() -> None:
     with pytest.raises(Exception, match="not in the data"):
         analyze(long, order=["a"], measures=["other"])
     assert markdown_table(pd.DataFrame()) == "_(none)_"
+
+
+def test_an_empty_standardized_alpha_is_explained_under_the_table(tmp_path: Path) -> None:
+    rng = np.random.default_rng(5)
+    trials = pd.DataFrame(
+        [
+            (p, c, "t", f"{p}{c}", "interaction_time_s", 10 - 2 * (c == "ar") + rng.normal())
+            for p in range(6)
+            for c in ("gui", "ar")
+        ],
+        columns=["participant", "condition", "task", "trial", "measure", "value"],
+    )
+    answers = []
+    for p in range(6):
+        for c in ("gui", "ar"):
+            base = int(rng.integers(2, 6))
+            for item in ("q1", "q2", "q3"):
+                # in AR everyone answers q3 with 7: its correlations are 0/0
+                raw = 7 if (c == "ar" and item == "q3") else base + int(rng.integers(0, 2))
+                answers.append((p, c, "intent", item, False, raw))
+    questionnaire = pd.DataFrame(
+        answers, columns=["participant", "condition", "scale", "item", "reverse", "raw"]
+    )
+    result = analyze(
+        trials, order=["gui", "ar"], measures=["interaction_time_s"], questionnaire=questionnaire
+    )
+    result.context["condition_names"] = {"gui": "GUI", "ar": "AR"}
+    row = result.reliability.set_index("condition").loc["ar"]
+    assert np.isfinite(row["alpha"]) and np.isnan(row["alpha_standardized"])
+    assert "q3 has the same answer in every response" in row["note"]
+    files = write_report(result, tmp_path / "report")
+    text = files.markdown.read_text()
+    section = text.split("## Reliability")[1].split("\n## ")[0]
+    assert "| intent | AR | " in section and " |  | 6 | 3 |" in section  # the empty cell
+    assert "intent, AR: standardized α undefined: q3 has the same answer" in section
+    assert "person means" in section and "between-person" in section
+    page = files.html.read_text()
+    assert '<p class="table-note">intent, AR: standardized α undefined: q3 has' in page
