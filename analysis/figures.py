@@ -1,42 +1,37 @@
-"""The paper's figures for any study: bars per condition with SE and significance markers.
+"""The paper's figures for any study: bars per condition with SE and which conditions differ.
 
 Fig. 4 of Mullen et al. (2021) shows the objective measures (interaction time, teaching
 efficiency, distractor score), Fig. 5 the five subjective scales; :func:`objective_figure` and
-:func:`subjective_figure` draw them from tidy tables, and :func:`save_figure` writes PNG and PDF.
-Only the non-interactive Agg canvas is used, so this runs on a headless machine.
+:func:`subjective_figure` draw them from tidy tables, and :func:`save_figure` writes a 300 dpi PNG
+beside the vector PDF. The post-hoc results are a compact letter display over the bars
+(:func:`analysis.letters.compact_letters`: conditions sharing a letter do not differ), one line
+high however many pairs differ; the value axis always reaches the top of every whisker; the
+legend is one row. Only the non-interactive Agg canvas is used, so this runs on a headless
+machine.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import cast
 
 import numpy as np
 import pandas as pd
+from matplotlib.artist import Artist
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from matplotlib.transforms import (
-    Affine2D,
-    Affine2DBase,
-    ScaledTranslation,
-    Transform,
-    blended_transform_factory,
-)
 
+from analysis.letters import compact_letters
 from labkit.errors import AnalysisInputError
 from labkit.record.measures import MEASURES
 from labkit.record.tables import check_columns
 
 __all__ = [
     "CONDITION_COLOURS",
-    "bracket_levels",
     "condition_summary",
     "objective_figure",
     "save_figure",
-    "significance_label",
-    "star_key",
     "subjective_figure",
 ]
 
@@ -51,17 +46,6 @@ _FALLBACK = ("#c44e52", "#8172b3", "#937860", "#da8bc3", "#ccb974", "#64b5cd")
 
 #: Axis labels of the measures (from the one registry, :data:`labkit.record.measures.MEASURES`).
 LABELS = {name: m.label for name, m in MEASURES.items()}
-
-
-def significance_label(p: float) -> str:
-    """Stars for a p-value: ``***`` < .001, ``**`` < .01, ``*`` < .05, else ``''``.
-
-    >>> [significance_label(p) for p in (0.0004, 0.004, 0.04, 0.4)]
-    ['***', '**', '*', '']
-    """
-    if not np.isfinite(p):
-        return ""
-    return "***" if p < 0.001 else "**" if p < 0.01 else "*" if p < 0.05 else ""
 
 
 def condition_summary(
@@ -97,113 +81,89 @@ def _colours(levels: Sequence[str]) -> list[str]:
     return [CONDITION_COLOURS.get(level) or next(spare) for level in levels]
 
 
-def star_key(significance: float = 0.05) -> str:
-    """What the stars over a bracket mean, for a legend (only the levels below ``significance``).
-
-    >>> star_key(0.05)
-    '* p < .05, ** p < .01, *** p < .001'
-    >>> star_key(0.01)
-    '** p < .01, *** p < .001'
-    """
-    levels = [(0.05, "*"), (0.01, "**"), (0.001, "***")]
-    return ", ".join(
-        f"{stars} p < {str(cut).lstrip('0')}" for cut, stars in levels if cut <= significance
-    )
-
-
-def bracket_levels(spans: Sequence[tuple[float, float]], *, gap: float = 0.15) -> list[int]:
-    """Stack brackets: each span gets the lowest level free of every overlapping span.
-
-    Spans are ``(x_start, x_end)`` in data units; two spans share a level only when they are at
-    least ``gap`` apart, so neither their lines nor their stars touch. Shorter spans are placed
-    first (they sit nearest the bars).
-
-    >>> bracket_levels([(0, 1), (1, 2), (0, 2), (2, 3)])
-    [0, 1, 2, 0]
-    """
-    order = sorted(range(len(spans)), key=lambda i: (abs(spans[i][1] - spans[i][0]), spans[i]))
-    placed: list[tuple[float, float, int]] = []
-    levels = [0] * len(spans)
-    for i in order:
-        lo, hi = sorted(spans[i])
-        level = 0
-        while any(level == lv and lo < b + gap and a < hi + gap for a, b, lv in placed):
-            level += 1
-        placed.append((lo, hi, level))
-        levels[i] = level
-    return levels
-
-
-#: Height of one bracket level and of a bracket's legs, points.
-_LEVEL_PT, _LEG_PT, _BASE_PT = 15.0, 3.0, 4.0
-
-
-def _above_axes(ax: Axes) -> Transform:
-    """x in data units, y in points above the top of ``ax`` (so brackets never meet the bars)."""
-    figure = ax.get_figure(root=True)
-    if figure is None:
-        raise AnalysisInputError("brackets need axes that belong to a figure")
-    y = (
-        Affine2D().scale(1, 1 / 72)
-        + figure.dpi_scale_trans
-        + ScaledTranslation(0, 1, cast(Affine2DBase, ax.transAxes))
-    )  # a BboxTransformTo
-    return blended_transform_factory(ax.transData, y)
-
-
-def _brackets(
-    ax: Axes, positions: Mapping[str, float], pairs: pd.DataFrame | None, significance: float
-) -> None:
-    """Draw a bracket with stars over each pair with ``p_corr < significance``."""
+def _different(
+    pairs: pd.DataFrame | None, significance: float, levels: Sequence[str]
+) -> list[tuple[str, str]]:
+    """The pairs of a post-hoc table among ``levels`` whose corrected p is below
+    ``significance``."""
     if pairs is None or pairs.empty:
-        return
-    chosen = [
-        p
+        return []
+    return [
+        (str(p.A), str(p.B))
         for p in pairs.itertuples(index=False)
-        if p.p_corr < significance and p.A in positions and p.B in positions
+        if p.p_corr < significance and p.A in levels and p.B in levels
     ]
-    spans = [(positions[p.A], positions[p.B]) for p in chosen]
-    transform = _above_axes(ax)
-    for pair, (xa, xb), level in zip(chosen, spans, bracket_levels(spans), strict=True):
-        top = _BASE_PT + level * _LEVEL_PT + _LEG_PT
-        ax.plot(
-            [xa, xa, xb, xb],
-            [top - _LEG_PT, top, top, top - _LEG_PT],
-            color="black",
-            linewidth=0.8,
-            gid="significance",
-            transform=transform,
-            clip_on=False,
-        )
-        ax.text(
-            (xa + xb) / 2,
-            top - 1.5,
-            significance_label(pair.p_corr),
-            ha="center",
-            va="bottom",
-            fontsize=8,
-            gid="significance",
-            transform=transform,
-            clip_on=False,
-        )
 
 
-def _value_axis(ax: Axes, unit: str | None, *, scale: tuple[int, int] | None = None) -> None:
-    """Limits that fit the quantity: a probability ends at 1, a rating scale is its points."""
+def _letters(ax: Axes, xs: Sequence[float], tops: Sequence[float], labels: Sequence[str]) -> None:
+    """Each bar's letters just above the top of its whisker."""
+    for x, top, label in zip(xs, tops, labels, strict=True):
+        if np.isfinite(top):
+            ax.annotate(
+                label,
+                (x, top),
+                xytext=(0, 2),
+                textcoords="offset points",
+                ha="center",
+                va="bottom",
+                fontsize=7,
+                gid="letters",
+            )
+
+
+#: Room above the highest whisker for a line of letters, as a fraction of the axis range.
+_LETTER_ROOM = 0.12
+
+
+def _value_axis(
+    ax: Axes,
+    unit: str | None,
+    tops: Sequence[float],
+    *,
+    scale: tuple[int, int] | None = None,
+    letters: bool = False,
+) -> None:
+    """Limits that fit the quantity and show every whisker whole.
+
+    A rating scale's ticks are its answers and a probability's run to 1; the axis itself goes
+    on to the highest whisker (``tops``, a mean plus its SE or SD, can pass the scale's top
+    answer) and, with ``letters``, a line above it. Where it passes the quantity's end, the
+    spine stops at that end, so the reader still sees where the scale ends.
+    """
+    finite = [float(t) for t in tops if np.isfinite(t)]
+    whisker = max(finite) if finite else 0.0
     if scale is not None:
-        low, high = scale
-        ax.set_ylim(low, high)
-        ax.set_yticks(range(low, high + 1))
+        low, end = float(scale[0]), float(scale[1])
+        ax.set_yticks(range(scale[0], scale[1] + 1))
     elif unit == "probability":
-        ax.set_ylim(0, 1)
+        low, end = 0.0, 1.0
     else:
-        ax.set_ylim(bottom=0)
+        low = 0.0
+        end = max(whisker * 1.05, np.finfo(float).tiny)
+    top = max(end, whisker)
+    if letters:  # a line of letters above the highest whisker, inside the axes
+        top = max(end, whisker + _LETTER_ROOM * (top - low))
+    ax.set_ylim(low, top)
+    if top > end and (scale is not None or unit == "probability"):
+        ax.spines["left"].set_bounds(low, end)
+        if scale is None:
+            ax.set_yticks([t for t in ax.get_yticks() if low <= t <= end])
 
 
-def _legend(figure: Figure, handles: list, *, ncols: int) -> None:
-    figure.legend(
-        handles=handles, loc="outside lower center", ncols=ncols, fontsize=7, frameon=False
+def _legend(figure: Figure, handles: Sequence[Artist]) -> None:
+    """One row under the axes; the figure widens when the row is wider than it."""
+    legend = figure.legend(
+        handles=list(handles),
+        loc="outside lower center",
+        ncols=len(handles),
+        fontsize=7,
+        frameon=False,
     )
+    figure.canvas.draw()
+    needed = legend.get_window_extent().width / figure.dpi + 0.3
+    width, height = figure.get_size_inches()
+    if needed > width:
+        figure.set_size_inches(needed, height)
 
 
 def _key_handles(error_label: str, significance: float, posthoc_label: str | None) -> list:
@@ -213,9 +173,13 @@ def _key_handles(error_label: str, significance: float, posthoc_label: str | Non
         Line2D([], [], color="black", marker="|", markersize=9, linestyle="none", label=error_label)
     ]
     if posthoc_label:
+        alpha = str(significance).lstrip("0")
         handles.append(
             Line2D(
-                [], [], color="none", label=f"brackets: {posthoc_label}; {star_key(significance)}"
+                [],
+                [],
+                color="none",
+                label=f"shared letter: no difference ({posthoc_label} ≥ {alpha})",
             )
         )
     return handles
@@ -246,11 +210,11 @@ def objective_figure(
     order : sequence of str
         Condition order (the protocol's); bars follow it.
     posthoc : mapping of measure to DataFrame, optional
-        :func:`analysis.anova.posthoc` tables; pairs with ``p_corr < significance`` get a
-        bracket with stars (``*`` < .05, ``**`` < .01, ``***`` < .001) above the panel, stacked
-        so that no two brackets overlap.
+        :func:`analysis.anova.posthoc` tables; a measure with one gets a compact letter
+        display over its bars (:func:`analysis.letters.compact_letters`): two conditions that
+        share a letter do not differ (``p_corr >= significance``), two that share none do.
     significance : float
-        Threshold for drawing a bracket.
+        The corrected p below which a pair differs.
     condition_names : mapping, optional
         Display names of the conditions.
     title : str, optional
@@ -259,13 +223,13 @@ def objective_figure(
     units : mapping, optional
         Unit by measure; ``"probability"`` makes the axis end at 1.
     posthoc_label : str
-        How the brackets were tested, for the legend (e.g. "paired t, Holm-corrected p").
+        How the pairs were tested, for the legend (e.g. "paired t, Holm-corrected p").
 
     Returns
     -------
     figure : :py:class:`matplotlib.figure.Figure`
-        Drawn on an Agg canvas; write it with :func:`save_figure`. Its legend says what the
-        error bars are and what the stars mean.
+        Drawn on an Agg canvas; write it with :func:`save_figure`. Its one-row legend says
+        what the error bars are and what the letters mean.
 
     Examples
     --------
@@ -310,21 +274,20 @@ def objective_figure(
         )
         ax.set_ylabel((labels or {}).get(measure) or LABELS.get(measure, measure))
         ax.spines[["top", "right"]].set_visible(False)
-        _value_axis(ax, (units or {}).get(measure))
-        _brackets(
-            ax,
-            {level: float(i) for i, level in enumerate(levels)},
-            (posthoc or {}).get(measure),
-            significance,
-        )
+        tops = (summary["mean"] + summary["se"].fillna(0)).tolist()
+        pairs = (posthoc or {}).get(measure)
+        _value_axis(ax, (units or {}).get(measure), tops, letters=pairs is not None)
+        if pairs is not None:
+            letters = compact_letters(levels, _different(pairs, significance, levels))
+            _letters(ax, x.tolist(), tops, [letters[level] for level in levels])
     handles = _key_handles(
         f"error bars: ±1 SE of the participant means (n = {n_max})",
         significance,
         posthoc_label if posthoc else None,
     )
-    _legend(figure, handles, ncols=len(handles))
     if title:
         figure.suptitle(title)
+    _legend(figure, handles)
     return figure
 
 
@@ -353,10 +316,11 @@ def subjective_figure(
     order : sequence of str
         Condition order (the protocol's).
     posthoc : mapping of scale to DataFrame, optional
-        Post-hoc tables per scale; significant pairs get non-overlapping brackets above the
-        group, as in :func:`objective_figure`.
+        Post-hoc tables per scale; a scale with one gets a compact letter display over its
+        bars, as in :func:`objective_figure`.
     scale_max : int
-        Top answer of the scale: the bars rise from 1 and the axis runs 1 .. ``scale_max``.
+        Top answer of the scale: the bars rise from 1 and the ticks run 1 .. ``scale_max``
+        (the axis goes higher only to show a whisker whole, and the letters above it).
     reference : :py:class:`pandas.DataFrame`, optional
         Published values for comparison: ``scale, condition, mean, sd``. Drawn as hollow black
         diamonds (± SD) over the recomputed bars, or, when ``scores`` is empty, as hatched
@@ -364,11 +328,13 @@ def subjective_figure(
     condition_names : mapping, optional
     title : str, optional
     posthoc_label : str
-        How the brackets were tested, for the legend.
+        How the pairs were tested, for the legend.
 
     Returns
     -------
     figure : :py:class:`matplotlib.figure.Figure`
+        With a one-row legend: the conditions, what the error bars are, what the letters
+        mean and, with ``reference``, the published values.
 
     Examples
     --------
@@ -391,6 +357,8 @@ def subjective_figure(
     published_only = scores.empty and reference is not None
     handles: list = []
     positions: dict[str, dict[str, float]] = {scale: {} for scale in scales}
+    # the highest whisker at each bar (its SE, or a published SD drawn there)
+    tops: dict[str, dict[str, float]] = {scale: {} for scale in scales}
     n_max = 0
     for j, condition in enumerate(order):
         offsets = np.arange(len(scales)) + (j - (len(order) - 1) / 2) * width
@@ -402,6 +370,8 @@ def subjective_figure(
             summary = condition_summary(rows, value="score", within="scale", order=scales)
             summary = summary.reindex(scales)
             n_max = max(n_max, int(summary["n"].max()) if summary["n"].notna().any() else 0)
+            for scale, top in (summary["mean"] + summary["se"].fillna(0)).items():
+                tops[scale][condition] = float(top)
             ax.bar(
                 offsets,
                 summary["mean"] - 1,
@@ -417,6 +387,8 @@ def subjective_figure(
         if reference is not None:
             ref = reference[reference["condition"] == condition].set_index("scale")
             ref = ref.reindex(scales)
+            for scale, top in (ref["mean"] + ref["sd"].fillna(0)).items():
+                tops[scale][condition] = np.fmax(tops[scale].get(condition, np.nan), float(top))
             if published_only:
                 # nothing recomputed: the published values are the bars, hatched to say so
                 ax.bar(
@@ -454,11 +426,25 @@ def subjective_figure(
                     markersize=4,
                 )
     ax.set_xticks(np.arange(len(scales)), scales)
-    _value_axis(ax, None, scale=(1, scale_max))
+    lettered = [scale for scale in scales if (posthoc or {}).get(scale) is not None]
+    _value_axis(
+        ax,
+        None,
+        [top for per in tops.values() for top in per.values()],
+        scale=(1, scale_max),
+        letters=bool(lettered),
+    )
     ax.set_ylabel(f"Rating (1–{scale_max}, Likert points)")
     ax.spines[["top", "right"]].set_visible(False)
-    for scale in scales:
-        _brackets(ax, positions[scale], (posthoc or {}).get(scale), significance)
+    for scale in lettered:
+        levels = [c for c in order if np.isfinite(tops[scale].get(c, np.nan))]
+        letters = compact_letters(levels, _different((posthoc or {})[scale], significance, levels))
+        _letters(
+            ax,
+            [positions[scale][c] for c in levels],
+            [tops[scale][c] for c in levels],
+            [letters[c] for c in levels],
+        )
     from matplotlib.lines import Line2D
 
     if published_only:
@@ -492,14 +478,15 @@ def subjective_figure(
                     label="published mean ± SD",
                 )
             )
-    _legend(figure, handles + key, ncols=min(4, len(handles) + len(key)))
     if title:
         figure.suptitle(title)
+    _legend(figure, handles + key)
     return figure
 
 
-def save_figure(figure: Figure, stem: str | Path, *, dpi: int = 150) -> list[Path]:
-    """Write ``stem.png`` and ``stem.pdf``; returns both paths."""
+def save_figure(figure: Figure, stem: str | Path, *, dpi: int = 300) -> list[Path]:
+    """Write ``stem.png`` (raster at ``dpi``, 300 by default: print resolution) and
+    ``stem.pdf`` (vector); returns both paths."""
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
     paths = [stem.with_suffix(".png"), stem.with_suffix(".pdf")]

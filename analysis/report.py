@@ -25,6 +25,7 @@ from typing import Any
 
 import markdown as markdown_lib
 import pandas as pd
+from matplotlib.figure import Figure
 
 from analysis.apa import CORRECTION_NAMES, TEST_NAMES, results_text
 from analysis.figures import LABELS, objective_figure, save_figure, subjective_figure
@@ -33,10 +34,12 @@ from analysis.table_format import html_table, markdown_table
 from labkit.clock import utc_iso
 
 __all__ = [
+    "ReportFigure",
     "ReportFiles",
     "main_table",
     "measure_label",
     "posthoc_console_table",
+    "report_figures",
     "result_tables",
     "tables_json",
     "write_report",
@@ -172,14 +175,30 @@ def _simulated_tag(ctx: Mapping[str, Any]) -> str:
     return "SIMULATED DATA: " if ctx.get("simulated") else ""
 
 
-def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, _Figure]]:
+@dataclass(frozen=True)
+class ReportFigure:
+    """A figure of the report before it is written: what :func:`report_figures` draws."""
+
+    heading: str
+    figure: Figure
+    caption: str
+    stem: str
+
+
+def report_figures(result: AnalysisResult) -> list[ReportFigure]:
+    """Fig. 4 (objective measures) and, with questionnaire answers or published values, Fig. 5,
+    as the report draws them: titles without the study's folder name, captions that say what
+    the bars, error bars and letters are."""
     ctx = result.context
     names = ctx.get("condition_names", {})
     significance = result.plan.get("significance", 0.05)
     tag = _simulated_tag(ctx)
     heading = "SIMULATED DATA — " if tag else ""
     how = _posthoc_label(result.plan)
-    figures = []
+    letters = (
+        f"Letters: conditions that share a letter do not differ by the post-hoc test "
+        f"({how} ≥ {str(significance).lstrip('0')}); conditions with no letter in common do."
+    )
     aggregated = result.aggregated.assign(measure=lambda f: f.measure.astype(str))
     n = int(aggregated["participant"].nunique())
     fig4 = objective_figure(
@@ -189,7 +208,7 @@ def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, _Figure]]:
         posthoc=result.posthoc,
         significance=significance,
         condition_names=names,
-        title=f"{heading}Objective measures ({ctx.get('study', '')})",
+        title=f"{heading}Objective measures",
         labels={m: measure_label(m, ctx.get("measure_labels")) for m in result.measures},
         units=ctx.get("units"),
         posthoc_label=how,
@@ -198,15 +217,9 @@ def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, _Figure]]:
         f"{tag}Fig. 4. Objective measures by condition (protocol order). Bars: mean over "
         f"the {n} participants of each participant's {ctx.get('statistic', 'mean')} over "
         f"the trials of a condition; error bars: ±1 standard error (SE) of those "
-        f"participant values. Brackets: pairs whose post-hoc test ({how}) is below "
-        f"α = {significance}; * p < .05, ** p < .01, *** p < .001."
+        f"participant values. {letters}"
     )
-    figures.append(
-        (
-            "Fig. 4: objective measures",
-            _Figure(save_figure(fig4, out / "fig4_objective")[0], caption),
-        )
-    )
+    figures = [ReportFigure("Fig. 4: objective measures", fig4, caption, "fig4_objective")]
     scales: Sequence[str] = ctx.get("scales", [])
     reference = ctx.get("reference")
     if scales and (len(result.scale_scores) or reference is not None):
@@ -238,21 +251,23 @@ def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, _Figure]]:
                 f"{tag}Fig. 5. Subjective scales by condition (protocol order), on the "
                 f"1–{points} answer scale. Bars: mean over participants of each "
                 f"participant's scale score (the mean of the scale's scored items); "
-                f"error bars: ±1 SE. Brackets: pairs whose post-hoc test ({how}) is "
-                f"below α = {significance}; * p < .05, ** p < .01, *** p < .001."
+                f"error bars: ±1 SE. {letters}"
                 + (
                     " Diamonds: published mean ± SD of the source study."
                     if reference is not None
                     else ""
                 )
             )
-        figures.append(
-            (
-                "Fig. 5: subjective scales",
-                _Figure(save_figure(fig5, out / "fig5_subjective")[0], caption),
-            )
-        )
+        figures.append(ReportFigure("Fig. 5: subjective scales", fig5, caption, "fig5_subjective"))
     return figures
+
+
+def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, _Figure]]:
+    """Draw and write the report's figures (PNG and PDF) into ``out``."""
+    return [
+        (item.heading, _Figure(save_figure(item.figure, out / item.stem)[0], item.caption))
+        for item in report_figures(result)
+    ]
 
 
 def _by_name(

@@ -1,8 +1,9 @@
 """Fig. 4 and Fig. 5 rendered and checked from the figure objects, as a reader would check them.
 
 Every figure is drawn: bars in the protocol's order, axes that fit the quantity (a probability
-ends at 1, ratings run 1-7), a unit on every measure, error bars named in the legend, stars
-explained, brackets that never overlap each other or the bars.
+ends at 1, ratings run 1-7) yet show every whisker whole, a unit on every measure, error bars
+named in a one-row legend inside the figure, and a compact letter display that says which
+conditions differ, one line high, inside the axes.
 """
 
 from __future__ import annotations
@@ -12,15 +13,15 @@ import itertools
 import numpy as np
 import pandas as pd
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from matplotlib.collections import LineCollection
+from PIL import Image
 
 from analysis.anova import posthoc
-from analysis.figures import (
-    bracket_levels,
-    objective_figure,
-    save_figure,
-    star_key,
-    subjective_figure,
-)
+from analysis.figures import objective_figure, save_figure, subjective_figure
+from analysis.letters import compact_letters
+from labkit.errors import AnalysisInputError
 
 ORDER = ["gui", "haptic", "ar", "ar_haptic"]
 NAMES = {"gui": "GUI", "haptic": "Haptic", "ar": "AR", "ar_haptic": "AR+Haptic"}
@@ -73,33 +74,59 @@ def _legend_texts(figure) -> list[str]:
     return [t.get_text() for legend in figure.legends for t in legend.get_texts()]
 
 
-def _no_overlap(figure) -> None:
-    """Brackets and stars sit above their axes and never overlap one another."""
+def _one_row_legend_inside(figure) -> None:
+    """One legend, all its entries in one row, wholly inside the figure (not cut at an edge)."""
+    figure.canvas.draw()
     renderer = figure.canvas.get_renderer()
+    [legend] = figure.legends
+    texts = legend.get_texts()
+    assert legend._ncols == len(texts)
+    rows = {round(t.get_window_extent(renderer).y0) for t in texts}
+    assert len(rows) == 1, "legend entries on more than one row"
+    box, page = legend.get_window_extent(renderer), figure.bbox
+    assert box.x0 >= page.x0 and box.x1 <= page.x1 and box.y0 >= page.y0 and box.y1 <= page.y1
+
+
+def _whisker_tops(ax, x: float | None = None) -> list[float]:
+    """The top of every error bar drawn on ``ax`` (its vertical line segments), data units;
+    only those at ``x`` when given."""
+    segments = [
+        np.asarray(segment).reshape(-1, 2)
+        for collection in ax.collections
+        if isinstance(collection, LineCollection)
+        for segment in collection.get_segments()
+    ]
+    return [
+        float(segment[:, 1].max())
+        for segment in segments
+        if len(segment) and (x is None or abs(segment[0, 0] - x) < 1e-9)
+    ]
+
+
+def _letters_inside_and_above(figure) -> list[list[str]]:
+    """Each axes' letters: inside the axes (never above the plot, however many pairs differ)
+    and resting on the highest whisker of their own bar."""
+    figure.canvas.draw()
+    renderer = figure.canvas.get_renderer()
+    found = []
     for ax in figure.axes:
-        marks = [a for a in [*ax.lines, *ax.texts] if a.get_gid() == "significance"]
-        boxes = [(a, a.get_window_extent(renderer)) for a in marks]
-        top = ax.get_window_extent(renderer).y1
-        for _, box in boxes:
-            assert box.y0 >= top - 0.5, "a bracket dips into the bars"
-        for (a, box_a), (b, box_b) in itertools.combinations(boxes, 2):
-            if a.get_gid() == b.get_gid() and hasattr(a, "get_text") and hasattr(b, "get_text"):
-                assert not box_a.overlaps(box_b), "two stars overlap"
-            if hasattr(a, "get_text") != hasattr(b, "get_text"):
-                text, line = (a, b) if hasattr(a, "get_text") else (b, a)
-                text_box = text.get_window_extent(renderer)
-                line_box = line.get_window_extent(renderer)
-                # a star may rest on its own bracket, never on another one
-                same = (
-                    abs(text.get_position()[0] - np.mean(line.get_xdata())) < 1e-9
-                    and abs(line_box.y1 - text_box.y0) < 3
-                )
-                if not same:
-                    assert not text_box.overlaps(line_box), "stars cross another bracket"
+        letters = [t for t in ax.texts if t.get_gid() == "letters"]
+        frame = ax.get_window_extent(renderer)
+        for text in letters:
+            box = text.get_window_extent(renderer)
+            assert frame.y0 <= box.y0 and box.y1 <= frame.y1 + 0.5, "a letter leaves its axes"
+            x, y = text.xy
+            assert y == pytest.approx(max(_whisker_tops(ax, x)))
+            assert box.y0 >= ax.transData.transform((x, y))[1]  # above, not across, it
+        found.append([t.get_text() for t in letters])
+    return found
 
 
-@pytest.mark.slow
-def test_objective_figure_axes_units_order_legend_and_brackets(tmp_path, artifacts_dir) -> None:
+def _share(letters: dict[str, str], a: str, b: str) -> bool:
+    return bool(set(letters[a]) & set(letters[b]))
+
+
+def test_objective_figure_letters_axes_and_one_row_legend(tmp_path) -> None:
     data = _study()
     tables = _pairs(data, "measure", "value")
     labels = {
@@ -116,40 +143,43 @@ def test_objective_figure_axes_units_order_legend_and_brackets(tmp_path, artifac
         labels=labels,
         units=UNITS,
         significance=0.05,
-        title="SIMULATED DATA: objective measures",
+        title="SIMULATED DATA — Objective measures",
         posthoc_label="paired t-tests, Holm-corrected p",
     )
-    figure.canvas.draw()
-    assert figure.get_suptitle().startswith("SIMULATED DATA")
-    for ax, measure in zip(figure.axes, MEASURES, strict=True):
+    assert figure.get_suptitle() == "SIMULATED DATA — Objective measures"
+    for ax, measure, letters in zip(
+        figure.axes, MEASURES, _letters_inside_and_above(figure), strict=True
+    ):
         assert [t.get_text() for t in ax.get_xticklabels()] == [NAMES[c] for c in ORDER]
         heights = [bar.get_height() for bar in ax.patches]
         means = data[data.measure == measure].groupby("condition")["value"].mean()
         assert heights == pytest.approx(means.reindex(ORDER).tolist())
         assert ax.get_ylabel().endswith(")") and "(" in ax.get_ylabel()  # a unit on every axis
         low, high = ax.get_ylim()
-        assert low == 0
+        assert low == 0 and high >= max(_whisker_tops(ax))  # every whisker whole
         if UNITS[measure] == "probability":
-            assert high == 1
-        brackets = [line for line in ax.lines if line.get_gid() == "significance"]
-        stars = [text.get_text() for text in ax.texts if text.get_gid() == "significance"]
-        expected = tables[measure][tables[measure].p_corr < 0.05]
-        assert len(brackets) == len(stars) == len(expected) == 6
-        assert all(s in ("*", "**", "***") for s in stars)
+            assert max(ax.get_yticks()) <= 1
+        # all six pairs differ: four letters, none shared; one line of them, one per bar
+        assert letters == ["a", "b", "c", "d"]
+        for pair in tables[measure].itertuples():
+            assert pair.p_corr < 0.05
     legend = " | ".join(_legend_texts(figure))
     assert "error bars: ±1 SE of the participant means (n = 10)" in legend
-    assert "* p < .05, ** p < .01, *** p < .001" in legend and "Holm" in legend
-    _no_overlap(figure)
-    paths = save_figure(figure, tmp_path / "fig4")
-    assert [p.suffix for p in paths] == [".png", ".pdf"]
-    assert paths[0].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert paths[1].read_bytes()[:5] == b"%PDF-"
-    save_figure(figure, artifacts_dir / "analysis" / "synthetic_fig4")
+    assert "shared letter: no difference (paired t-tests, Holm-corrected p ≥ .05)" in legend
+    _one_row_legend_inside(figure)
+    png, pdf = save_figure(figure, tmp_path / "fig4")
+    assert [png.suffix, pdf.suffix] == [".png", ".pdf"]
+    with Image.open(png) as image:
+        assert image.info["dpi"] == pytest.approx((300, 300), abs=0.01)
+        width, height = figure.get_size_inches()
+        assert image.size == (round(width * 300), round(height * 300))
+    assert pdf.read_bytes()[:5] == b"%PDF-"
 
 
-def test_subjective_figure_on_the_answer_scale_with_brackets(artifacts_dir) -> None:
+def test_subjective_figure_shows_sd_whiskers_above_the_scale_and_shared_letters() -> None:
     scores = _scores()
     tables = _pairs(scores, "scale", "score")
+    # AR+Haptic's published SD reaches 6.7 + 0.48 = 7.18, past the scale's top answer
     reference = pd.DataFrame(
         {
             "scale": "prefer",
@@ -167,28 +197,32 @@ def test_subjective_figure_on_the_answer_scale_with_brackets(artifacts_dir) -> N
         condition_names=NAMES,
         posthoc_label="paired t-tests, Holm-corrected p",
     )
-    figure.canvas.draw()
+    [letters] = _letters_inside_and_above(figure)
     ax = figure.axes[0]
-    assert ax.get_ylim() == (1, 7)
-    assert list(ax.get_yticks()) == [1, 2, 3, 4, 5, 6, 7]
+    low, high = ax.get_ylim()
+    assert low == 1 and high >= 7.18 and high >= max(_whisker_tops(ax))
+    assert list(ax.get_yticks()) == [1, 2, 3, 4, 5, 6, 7]  # the ticks are the answers
+    assert ax.spines["left"].get_bounds() == (1, 7)  # the scale visibly ends at 7
     assert "1–7" in ax.get_ylabel()
     bars = [p for p in ax.patches if p.get_height() > 0]
     assert all(bar.get_y() == 1 for bar in bars)  # bars rise from the scale's bottom answer
-    # bars in protocol order within each scale: x positions grow with the condition's rank
     xs = [bar.get_x() for bar in bars[::2]]  # first scale of each condition
     assert xs == sorted(xs)
+    # the letters agree with the post-hoc tables, pair by pair
+    assert len(letters) == 2 * len(ORDER)
+    for k, scale in enumerate(["intent", "prefer"]):
+        # drawn scale by scale, in protocol order within each
+        by_condition = dict(zip(ORDER, letters[k * len(ORDER) : (k + 1) * len(ORDER)], strict=True))
+        for pair in tables[scale].itertuples():
+            assert _share(by_condition, pair.A, pair.B) == (pair.p_corr >= 0.05)
     legend = _legend_texts(figure)
     assert legend[:4] == [NAMES[c] for c in ORDER]
     assert "error bars: ±1 SE of the participant scores (n = 10)" in legend
     assert "published mean ± SD" in legend
-    assert any(star_key() in text for text in legend)
-    stars = [t for t in ax.texts if t.get_gid() == "significance"]
-    assert len(stars) == sum(int((t.p_corr < 0.05).sum()) for t in tables.values()) > 0
-    _no_overlap(figure)
-    save_figure(figure, artifacts_dir / "analysis" / "synthetic_fig5")
+    _one_row_legend_inside(figure)
 
 
-def test_published_only_figure_labels_the_sds_as_published() -> None:
+def test_published_only_figure_labels_the_sds_as_published_and_shows_them_whole() -> None:
     reference = pd.DataFrame(
         {
             "scale": "prefer",
@@ -205,13 +239,41 @@ def test_published_only_figure_labels_the_sds_as_published() -> None:
     assert legend[:4] == [f"{NAMES[c]} (published)" for c in ORDER]
     assert "error bars: ±1 SD as published (not recomputed)" in legend
     assert not any("SE" in text for text in legend)
-    assert figure.axes[0].get_ylim() == (1, 7)
+    ax = figure.axes[0]
+    assert ax.get_ylim()[0] == 1 and ax.get_ylim()[1] >= 6.7 + 0.48
+    assert max(_whisker_tops(ax)) == pytest.approx(6.7 + 0.48)
+    assert not [t for t in ax.texts if t.get_gid() == "letters"]  # nothing was tested
+    _one_row_legend_inside(figure)
 
 
-def test_bracket_levels_never_share_a_level_when_spans_touch() -> None:
-    spans = list(itertools.combinations(range(4), 2))
-    levels = bracket_levels(spans)
-    for (a, la), (b, lb) in itertools.combinations(zip(spans, levels, strict=True), 2):
-        if la == lb:
-            assert max(a) < min(b) or max(b) < min(a)
-    assert star_key(0.01) == "** p < .01, *** p < .001"
+@settings(max_examples=60, deadline=None)
+@given(
+    st.integers(2, 6).flatmap(
+        lambda n: st.tuples(
+            st.just(n),
+            st.sets(
+                st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)).filter(
+                    lambda p: p[0] < p[1]
+                )
+            ),
+        )
+    )
+)
+def test_compact_letters_share_a_letter_exactly_when_a_pair_does_not_differ(case) -> None:
+    n, pairs = case
+    levels = [f"c{i}" for i in range(n)]
+    different = {(levels[a], levels[b]) for a, b in pairs}
+    letters = compact_letters(levels, different)
+    assert list(letters) == levels and all(letters.values())
+    for a, b in itertools.combinations(levels, 2):
+        assert _share(letters, a, b) == ((a, b) not in different)
+    # no redundant letter: none holds a subset of another's conditions
+    holders = {ch: {c for c in levels if ch in letters[c]} for ch in set("".join(letters.values()))}
+    for x, y in itertools.permutations(holders, 2):
+        assert not holders[x] <= holders[y]
+    assert letters[levels[0]].startswith("a")
+
+
+def test_compact_letters_refuse_a_pair_outside_the_levels() -> None:
+    with pytest.raises(AnalysisInputError, match="two of the levels"):
+        compact_letters(["gui", "ar"], [("gui", "haptic")])

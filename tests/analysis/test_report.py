@@ -212,3 +212,24 @@ def test_an_empty_standardized_alpha_is_explained_under_the_table(tmp_path: Path
     assert "person means" in section and "between-person" in section
     page = files.html.read_text()
     assert '<p class="table-note">intent, AR: standardized α undefined: q3 has' in page
+
+
+def test_report_figures_are_titled_without_the_study_folder() -> None:
+    from analysis.report import report_figures
+
+    rng = np.random.default_rng(8)
+    trials = pd.DataFrame(
+        [
+            (p, c, "t", f"{p}{c}", "interaction_time_s", 10 - 2 * (c == "ar") + rng.normal())
+            for p in range(6)
+            for c in ("gui", "ar")
+        ],
+        columns=["participant", "condition", "task", "trial", "measure", "value"],
+    )
+    result = analyze(trials, order=["gui", "ar"], measures=["interaction_time_s"])
+    result.context.update(study="labkit-demo-20261224-030000", simulated=True)
+    [fig4] = report_figures(result)
+    assert fig4.figure.get_suptitle() == "SIMULATED DATA — Objective measures"
+    assert "labkit-demo" not in fig4.caption
+    assert "Letters: conditions that share a letter do not differ" in fig4.caption
+    assert "Holm-corrected p ≥ .05" in fig4.caption
