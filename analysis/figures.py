@@ -113,6 +113,8 @@ def _letters(ax: Axes, xs: Sequence[float], tops: Sequence[float], labels: Seque
 
 #: Room above the highest whisker for a line of letters, as a fraction of the axis range.
 _LETTER_ROOM = 0.12
+#: Room above a whisker that passes the quantity's end, so its cap is not cut.
+_CAP_ROOM = 0.02
 
 
 def _value_axis(
@@ -143,6 +145,8 @@ def _value_axis(
     top = max(end, whisker)
     if letters:  # a line of letters above the highest whisker, inside the axes
         top = max(end, whisker + _LETTER_ROOM * (top - low))
+    elif whisker > end:  # the whisker's cap whole, not cut by the axes' edge
+        top = whisker + _CAP_ROOM * (whisker - low)
     ax.set_ylim(low, top)
     if top > end and (scale is not None or unit == "probability"):
         ax.spines["left"].set_bounds(low, end)

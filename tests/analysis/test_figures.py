@@ -240,7 +240,7 @@ def test_published_only_figure_labels_the_sds_as_published_and_shows_them_whole(
     assert "error bars: ±1 SD as published (not recomputed)" in legend
     assert not any("SE" in text for text in legend)
     ax = figure.axes[0]
-    assert ax.get_ylim()[0] == 1 and ax.get_ylim()[1] >= 6.7 + 0.48
+    assert ax.get_ylim()[0] == 1 and ax.get_ylim()[1] > 6.7 + 0.48  # the cap whole, not cut
     assert max(_whisker_tops(ax)) == pytest.approx(6.7 + 0.48)
     assert not [t for t in ax.texts if t.get_gid() == "letters"]  # nothing was tested
     _one_row_legend_inside(figure)
