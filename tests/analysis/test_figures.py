@@ -126,7 +126,7 @@ def _share(letters: dict[str, str], a: str, b: str) -> bool:
     return bool(set(letters[a]) & set(letters[b]))
 
 
-def test_objective_figure_letters_axes_and_one_row_legend(tmp_path) -> None:
+def test_objective_figure_letters_axes_and_one_row_legend() -> None:
     data = _study()
     tables = _pairs(data, "measure", "value")
     labels = {
@@ -167,6 +167,12 @@ def test_objective_figure_letters_axes_and_one_row_legend(tmp_path) -> None:
     assert "error bars: ±1 SE of the participant means (n = 10)" in legend
     assert "shared letter: no difference (paired t-tests, Holm-corrected p ≥ .05)" in legend
     _one_row_legend_inside(figure)
+
+
+def test_saved_figure_is_a_300_dpi_png_beside_a_vector_pdf(tmp_path) -> None:
+    data = _study()
+    measure = data[data.measure == "interaction_time_s"]
+    figure = objective_figure(measure, measures=["interaction_time_s"], order=ORDER)
     png, pdf = save_figure(figure, tmp_path / "fig4")
     assert [png.suffix, pdf.suffix] == [".png", ".pdf"]
     with Image.open(png) as image:
@@ -174,6 +180,7 @@ def test_objective_figure_letters_axes_and_one_row_legend(tmp_path) -> None:
         width, height = figure.get_size_inches()
         assert image.size == (round(width * 300), round(height * 300))
     assert pdf.read_bytes()[:5] == b"%PDF-"
+    assert b"/Subtype /Image" not in pdf.read_bytes()  # drawn as vectors, no bitmap inside
 
 
 def test_subjective_figure_shows_sd_whiskers_above_the_scale_and_shared_letters() -> None:
