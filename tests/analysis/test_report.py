@@ -46,8 +46,10 @@ def test_plan_runs_on_the_study_and_finds_the_built_in_effect(analysed) -> None:
     # alpha per condition, then on the 5 participants' means, for each of the five scales;
     # never over the 10 questionnaires pooled as if from 10 people
     assert result.reliability["condition"].tolist() == ["gui", "ar_haptic", PERSON_MEANS] * 5
-    # n counts people (the 6 who answered; P06's answers are still read), not questionnaires
-    assert (result.reliability["n"] == 6).all()
+    # n counts the people whose answers are analysed, not their questionnaires (two each)
+    people = result.scale_scores["participant"].nunique()
+    assert (result.reliability["n"] == people).all()
+    assert len(result.scale_scores.query("scale == 'intent'")) == 2 * people
 
 
 @pytest.mark.slow
