@@ -6,13 +6,15 @@ import json
 import re
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 from study_builder import build_study
 from typer.testing import CliRunner
 
-from analysis.pipeline import aggregate, analyze, analyze_study, sensitivity
-from analysis.report import markdown_table, write_report
+from analysis.pipeline import PERSON_MEANS, aggregate, analyze, analyze_study, sensitivity
+from analysis.report import write_report
+from analysis.table_format import markdown_table
 from labkit.cli import app
 
 
@@ -41,10 +43,13 @@ def test_plan_runs_on_the_study_and_finds_the_built_in_effect(analysed) -> None:
     assert means[("interaction_time_s", "ar_haptic")] < means[("interaction_time_s", "gui")]
     pair = result.posthoc["interaction_time_s"].iloc[0]
     assert (pair.A, pair.B) == ("gui", "ar_haptic") and pair.mean_diff > 0 and pair.p_corr < 0.01
-    # alpha over all 10 responses and per condition, for each of the five scales
-    assert set(result.reliability["condition"]) == {"all", "gui", "ar_haptic"}
-    assert len(result.reliability) == 15
-    assert result.reliability.query("condition == 'all'")["alpha"].min() > 0.7
+    # alpha per condition, then on the 5 participants' means, for each of the five scales;
+    # never over the 10 questionnaires pooled as if from 10 people
+    assert result.reliability["condition"].tolist() == ["gui", "ar_haptic", PERSON_MEANS] * 5
+    # n counts the people whose answers are analysed, not their questionnaires (two each)
+    people = result.scale_scores["participant"].nunique()
+    assert (result.reliability["n"] == people).all()
+    assert len(result.scale_scores.query("scale == 'intent'")) == 2 * people
 
 
 @pytest.mark.slow
@@ -127,6 +132,9 @@ def test_analyze_command_prints_the_main_table_and_json(study: Path, tmp_path: P
     header = result.output.splitlines()[0]
     assert "p (GG)" in header and not re.search(r" p(?! \()", header)  # no uncorrected p
     assert "p (holm)" in result.output  # the post-hoc pairs with the plan's correction
+    # the report's formats: APA p-values, three decimals, no pandas rounding to 4 places
+    assert not re.search(r"\b\d+\.\d{4}\b", result.output)
+    assert re.search(r"(< \.001|  \.\d{3})\s+\S+\s+\d+$", result.output.splitlines()[1])
     as_json = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "j"), "--json"])
     assert as_json.exit_code == 0
     assert json.loads(as_json.output)["plan"]["correction"] == "holm"
@@ -168,3 +176,62 @@ def test_metrics_and_plan_refuse_unknown_measures() -> None:
     with pytest.raises(Exception, match="not in the data"):
         analyze(long, order=["a"], measures=["other"])
     assert markdown_table(pd.DataFrame()) == "_(none)_"
+
+
+def test_an_empty_standardized_alpha_is_explained_under_the_table(tmp_path: Path) -> None:
+    rng = np.random.default_rng(5)
+    trials = pd.DataFrame(
+        [
+            (p, c, "t", f"{p}{c}", "interaction_time_s", 10 - 2 * (c == "ar") + rng.normal())
+            for p in range(6)
+            for c in ("gui", "ar")
+        ],
+        columns=["participant", "condition", "task", "trial", "measure", "value"],
+    )
+    answers = []
+    for p in range(6):
+        for c in ("gui", "ar"):
+            base = int(rng.integers(2, 6))
+            for item in ("q1", "q2", "q3"):
+                # in AR everyone answers q3 with 7: its correlations are 0/0
+                raw = 7 if (c == "ar" and item == "q3") else base + int(rng.integers(0, 2))
+                answers.append((p, c, "intent", item, False, raw))
+    questionnaire = pd.DataFrame(
+        answers, columns=["participant", "condition", "scale", "item", "reverse", "raw"]
+    )
+    result = analyze(
+        trials, order=["gui", "ar"], measures=["interaction_time_s"], questionnaire=questionnaire
+    )
+    result.context["condition_names"] = {"gui": "GUI", "ar": "AR"}
+    row = result.reliability.set_index("condition").loc["ar"]
+    assert np.isfinite(row["alpha"]) and np.isnan(row["alpha_standardized"])
+    assert "q3 has the same answer in every response" in row["note"]
+    files = write_report(result, tmp_path / "report")
+    text = files.markdown.read_text()
+    section = text.split("## Reliability")[1].split("\n## ")[0]
+    assert "| intent | AR | " in section and " |  | 6 | 3 |" in section  # the empty cell
+    assert "intent, AR: standardized α undefined: q3 has the same answer" in section
+    assert "person means" in section and "between-person" in section
+    page = files.html.read_text()
+    assert '<p class="table-note">intent, AR: standardized α undefined: q3 has' in page
+
+
+def test_report_figures_are_titled_without_the_study_folder() -> None:
+    from analysis.report import report_figures
+
+    rng = np.random.default_rng(8)
+    trials = pd.DataFrame(
+        [
+            (p, c, "t", f"{p}{c}", "interaction_time_s", 10 - 2 * (c == "ar") + rng.normal())
+            for p in range(6)
+            for c in ("gui", "ar")
+        ],
+        columns=["participant", "condition", "task", "trial", "measure", "value"],
+    )
+    result = analyze(trials, order=["gui", "ar"], measures=["interaction_time_s"])
+    result.context.update(study="labkit-demo-20261224-030000", simulated=True)
+    [fig4] = report_figures(result)
+    assert fig4.figure.get_suptitle() == "SIMULATED DATA — Objective measures"
+    assert "labkit-demo" not in fig4.caption
+    assert "Letters: conditions that share a letter do not differ" in fig4.caption
+    assert "Holm-corrected p ≥ .05" in fig4.caption
