@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from labkit.cli._choices import JoystickChoice, ParticipantChoice, RobotChoice
+from labkit.cli._choices import JoystickChoice, ParticipantChoice, robot_option
 from labkit.cli._common import EXIT_ERROR, console, handle_errors, protocol_file
 
 __all__ = ["register"]
@@ -26,7 +26,7 @@ def register(app: typer.Typer) -> None:
         protocol_name: str | None = typer.Option(
             None, "--protocol", help="Check for this protocol (a file or a bundled name)."
         ),
-        robot: RobotChoice = typer.Option(RobotChoice.SIM, "--robot", help="Robot backend."),
+        robot: str = robot_option(),
         participant: ParticipantChoice = typer.Option(
             ParticipantChoice.HUMAN, "--participant", help="human, or sim (headless)."
         ),
@@ -93,7 +93,7 @@ def register(app: typer.Typer) -> None:
                 server.wait_for_headset(wait)
             checks = check_devices(
                 protocol,
-                robot=robot.value,
+                robot=robot,
                 participant=participant.value,
                 joystick=joystick.value,
                 window=window,

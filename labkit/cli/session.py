@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 
 import typer
 
-from labkit.cli._choices import ClockChoice, JoystickChoice, ParticipantChoice, RobotChoice
+from labkit.cli._choices import ClockChoice, JoystickChoice, ParticipantChoice, robot_option
 from labkit.cli._common import console, handle_errors
 
 if TYPE_CHECKING:
@@ -34,7 +34,7 @@ def register(app: typer.Typer) -> None:
     def run(
         study: Path = _DIR,
         participant_id: str = typer.Argument(..., help="The participant's pseudonymous id."),
-        robot: RobotChoice = typer.Option(RobotChoice.SIM, "--robot", help="Robot backend."),
+        robot: str = robot_option(),
         participant: ParticipantChoice = typer.Option(
             ParticipantChoice.HUMAN,
             "--participant",
@@ -120,7 +120,7 @@ def register(app: typer.Typer) -> None:
 
             raise StudyError("--sim-params is for a simulated participant; add --participant sim")
         options = SessionOptions(
-            robot=robot.value,
+            robot=robot,
             participant=participant.value,
             clock=clock.value if clock else None,
             yes=yes,

@@ -14,15 +14,17 @@ from scipy.spatial.transform import Rotation
 from labkit.clock import VirtualClock
 from labkit.devices.robot import (
     DEFAULT_START_POSE,
-    ROBOT_KINDS,
     BackendUnavailableError,
     CommandError,
     KinematicRobot,
     Pose,
+    PyBulletPanda,
     RobotError,
     SafetyLimits,
     SafetyStage,
     make_robot,
+    robot_class,
+    robot_kinds,
 )
 from labkit.devices.robot.pose import quat_from_rotvec, quat_to_rotvec
 from labkit.errors import DeviceError
@@ -202,7 +204,10 @@ def test_the_reported_orientation_follows_every_rotation() -> None:
 
 
 def test_factory_knows_the_kinds_and_rejects_others() -> None:
-    assert ROBOT_KINDS == ("sim", "pybullet", "franka")
+    # The built-ins are entry points of labkit itself (labkit.robots); the default comes first.
+    kinds = robot_kinds()
+    assert kinds[0] == "sim" and {"pybullet", "franka"} <= set(kinds)
+    assert robot_class("pybullet") is PyBulletPanda
     assert isinstance(make_robot(), KinematicRobot)
     with pytest.raises(RobotError, match="unknown robot kind 'ur5'"):
         make_robot("ur5")

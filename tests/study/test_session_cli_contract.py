@@ -18,7 +18,7 @@ from typer.testing import CliRunner
 
 from labkit.cli import app
 from labkit.devices.display import find_display
-from labkit.devices.robot.factory import ROBOT_KINDS
+from labkit.devices.robot.factory import robot_kinds
 from labkit.preflight.timing import TimingError, judge_timing
 from labkit.protocol.model import bundled_protocol, load_protocol
 
@@ -80,7 +80,7 @@ def test_protocol_validate_json_locates_problems(tmp_path):
 @pytest.mark.parametrize(
     "args, choices",
     [
-        (["--robot", "ur5"], "'sim', 'pybullet', 'franka'"),
+        (["--robot", "ur5"], "'sim', 'franka', 'pybullet'"),
         (["--joystick", "joy"], "'pygame', 'keyboard'"),
         (["--participant", "robot"], "'human', 'sim'"),
     ],
@@ -92,10 +92,10 @@ def test_unknown_values_are_argument_errors_listing_the_choices(enrolled_study, 
     assert "Devices" not in result.output  # refused before anything was opened
 
 
-def test_robot_choices_are_the_factory_backends():
-    from labkit.cli._choices import RobotChoice
+def test_robot_choices_are_the_installed_backends():
+    from labkit.cli._choices import _complete_robot
 
-    assert tuple(c.value for c in RobotChoice) == ROBOT_KINDS
+    assert tuple(_complete_robot("")) == robot_kinds()
 
 
 def test_study_init_takes_a_bundled_protocol_by_name(tmp_path):

@@ -1,4 +1,4 @@
-"""Robot backends driven by end-effector velocity: ``sim``, ``pybullet``, ``franka``.
+"""Robot backends driven by end-effector velocity: ``sim``, ``pybullet``, ``franka``, plugins.
 
 >>> from labkit.devices.robot import make_robot, Pose
 >>> with make_robot("sim") as robot:
@@ -16,7 +16,7 @@ from labkit.devices.robot.errors import (
     RobotError,
     UnsafeCommandError,
 )
-from labkit.devices.robot.factory import ROBOT_KINDS, make_robot
+from labkit.devices.robot.factory import make_robot, robot_class, robot_kinds
 from labkit.devices.robot.franka import FrankaRobot, twist_to_joint_velocity
 from labkit.devices.robot.franka_twin import PandaPyTwin
 from labkit.devices.robot.kinematics import resolved_rate
@@ -28,7 +28,6 @@ from labkit.devices.robot.sim import KinematicRobot
 __all__ = [
     "DEFAULT_LIMITS",
     "DEFAULT_START_POSE",
-    "ROBOT_KINDS",
     "BackendUnavailableError",
     "CommandError",
     "FrankaRobot",
@@ -47,5 +46,7 @@ __all__ = [
     "UnsafeCommandError",
     "make_robot",
     "resolved_rate",
+    "robot_class",
+    "robot_kinds",
     "twist_to_joint_velocity",
 ]

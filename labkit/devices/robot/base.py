@@ -129,6 +129,9 @@ class RobotBase(Link):
     """
 
     kind: ClassVar[str] = "base"
+    #: ``(module, how to install it)`` when the backend needs an optional package that
+    #: :func:`~labkit.devices.robot.make_robot` checks for before building it; else None.
+    requires: ClassVar[tuple[str, str] | None] = None
 
     def __init__(
         self,

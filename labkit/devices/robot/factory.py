@@ -1,32 +1,64 @@
-"""``make_robot(kind, **options)``: a robot backend by name."""
+"""``make_robot(kind, **options)``: a robot backend by name, from the ``labkit.robots`` plugins.
+
+Every backend, labkit's own (``sim``, ``pybullet``, ``franka``) and a plugin package's alike, is
+an entry point of the group ``labkit.robots`` naming a :class:`~labkit.devices.robot.base.RobotBase`
+subclass whose ``kind`` is the entry point's name (:mod:`labkit.plugins`; docs/plugins.md).
+"""
 
 from __future__ import annotations
 
-import importlib
 import importlib.util
 import inspect
 from typing import Any
 
+from labkit import plugins
 from labkit.devices.robot.base import Robot, RobotBase
 from labkit.devices.robot.errors import BackendUnavailableError, RobotError
 from labkit.devices.robot.safety import SafetyLimits
 
-__all__ = ["ROBOT_KINDS", "make_robot"]
+__all__ = ["DEFAULT_KIND", "make_robot", "robot_class", "robot_kinds"]
 
-#: kind -> (module, class, the optional package it needs or None, how to install it)
-_BACKENDS: dict[str, tuple[str, str, str | None, str]] = {
-    "sim": ("labkit.devices.robot.sim", "KinematicRobot", None, ""),
-    "pybullet": (
-        "labkit.devices.robot.pybullet_panda",
-        "PyBulletPanda",
-        "pybullet",
-        "pip install pybullet",
-    ),
-    "franka": ("labkit.devices.robot.franka", "FrankaRobot", None, ""),
-}
+#: The default kind, listed first by :func:`robot_kinds`.
+DEFAULT_KIND = "sim"
 
-#: The kinds :func:`make_robot` knows, the default first.
-ROBOT_KINDS: tuple[str, ...] = tuple(_BACKENDS)
+
+def robot_kinds() -> tuple[str, ...]:
+    """The installed robot backends (entry points ``labkit.robots``), the default first.
+
+    >>> robot_kinds()[0], {"sim", "pybullet", "franka"} <= set(robot_kinds())
+    ('sim', True)
+    """
+    found = plugins.names("robots")
+    return tuple(sorted(found, key=lambda k: (k != DEFAULT_KIND, k)))
+
+
+def robot_class(kind: str) -> type[RobotBase]:
+    """The backend class of ``kind`` from the ``labkit.robots`` entry points.
+
+    Raises
+    ------
+    RobotError
+        No installed package provides ``kind``, or its entry point is not a robot class whose
+        ``kind`` is the entry point's name.
+    BackendUnavailableError
+        The backend needs a package that is not installed (its ``requires``).
+    """
+    try:
+        cls = plugins.load("robots", kind)
+    except plugins.MissingPluginError:
+        known = ", ".join(repr(k) for k in robot_kinds())
+        raise RobotError(
+            f"unknown robot kind {kind!r}; expected one of {known} "
+            f"({plugins.install_hint('robots', kind)})"
+        ) from None
+    except plugins.PluginLoadError as error:
+        raise RobotError(str(error)) from None
+    if not (isinstance(cls, type) and issubclass(cls, RobotBase)) or cls.kind != kind:
+        raise RobotError(
+            f"the labkit.robots entry point {kind!r} names {cls!r}; expected a RobotBase "
+            f"subclass with kind = {kind!r}; fix the plugin's entry point"
+        )
+    return cls
 
 
 def make_robot(kind: str = "sim", **options: Any) -> Robot:
@@ -36,7 +68,7 @@ def make_robot(kind: str = "sim", **options: Any) -> Robot:
     ----------
     kind : str
         ``"sim"`` (kinematic end effector, the default), ``"pybullet"`` (7-DoF Panda in
-        pybullet) or ``"franka"`` (a real Panda through panda-py).
+        pybullet), ``"franka"`` (a real Panda through panda-py) or a plugin's kind.
     **options
         The backend's keyword arguments. ``limits`` may be a
         :class:`~labkit.devices.robot.safety.SafetyLimits` or a mapping of its fields (as a
@@ -59,16 +91,13 @@ def make_robot(kind: str = "sim", **options: Any) -> Robot:
     ...
     labkit.devices.robot.errors.RobotError: unknown robot kind 'ur5'; expected one of 'sim', ...
     """
-    if kind not in _BACKENDS:
-        known = ", ".join(repr(k) for k in _BACKENDS)
-        raise RobotError(f"unknown robot kind {kind!r}; expected one of {known}")
-    module_name, class_name, needs, install = _BACKENDS[kind]
-    if needs is not None and importlib.util.find_spec(needs) is None:
+    cls = robot_class(kind)
+    if cls.requires is not None and importlib.util.find_spec(cls.requires[0]) is None:
+        needs, install = cls.requires
         raise BackendUnavailableError(
             f"the {kind!r} robot needs the package {needs!r}, which is not installed; "
             f"run `{install}`"
         )
-    cls: type[RobotBase] = getattr(importlib.import_module(module_name), class_name)
     # A backend passes **base on to RobotBase: accept the named parameters of the chain.
     accepted = [
         name

@@ -48,6 +48,7 @@ class PyBulletPanda(RobotBase):
     """
 
     kind = "pybullet"
+    requires = ("pybullet", "pip install pybullet")
 
     def __init__(
         self,
