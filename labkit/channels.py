@@ -56,6 +56,8 @@ __all__ = [
     "MessageValidationError",
     "UnknownTopicError",
     "channel",
+    "plugin_topics",
+    "register_plugin_topics",
     "required_topics",
     "schema_bytes",
     "schema_for",
@@ -111,6 +113,9 @@ class Channel:
     event_driven : bool
         True when a trial may legitimately hold no message on it (the audit then only checks
         the channel is declared).
+    schema_package : str
+        For a plugin's topic: the importable package whose folder holds ``SCHEMA_NAME.json``
+        (``"labkit_plugin_audio"``). Empty for labkit's own topics (``data_schema/``).
     """
 
     topic: str
@@ -118,16 +123,17 @@ class Channel:
     rate: str
     producer: str
     event_driven: bool = False
+    schema_package: str = ""
 
     @property
     def schema(self) -> dict[str, Any]:
         """The JSON Schema as a dict (a fresh copy; mutate freely)."""
-        return json.loads(schema_bytes(self.schema_name))
+        return json.loads(schema_bytes(self.schema_name, self.schema_package))
 
     @property
     def schema_version(self) -> int:
         """The schema's ``version``."""
-        return int(_schema_dict(self.schema_name)["version"])
+        return int(_schema_dict(self.schema_name, self.schema_package)["version"])
 
 
 CHANNELS: dict[str, Channel] = {
@@ -194,42 +200,105 @@ CONDITION_TOPICS: dict[str, frozenset[str]] = {
 }
 
 
+# The topics of the plugin feedback channels loaded in this process (topic → Channel), and each
+# plugin channel's topics (channel id → topics), filled by register_plugin_topics.
+_PLUGIN_CHANNELS: dict[str, Channel] = {}
+_PLUGIN_CONDITION_TOPICS: dict[str, frozenset[str]] = {}
+
+
+def register_plugin_topics(channel_id: str, channels: Iterable[Channel]) -> None:
+    """Add a plugin feedback channel's own topics to the registry (idempotent).
+
+    :func:`labkit.feedback.stack.channel_type` calls this when it loads a plugin channel, so
+    the recorder can declare its topics, :func:`validate_message` check them and the audit
+    require the non-event-driven ones of a condition that enables the channel.
+
+    Raises
+    ------
+    RecordError
+        A topic that is one of labkit's own, or that another plugin channel already declared
+        differently.
+    """
+    specs = tuple(channels)
+    for spec in specs:
+        if spec.topic in CHANNELS:
+            raise RecordError(
+                f"the plugin channel {channel_id!r} declares {spec.topic}, one of labkit's own "
+                f"topics; give it a topic of its own (e.g. /{channel_id}/...)"
+            )
+        known = _PLUGIN_CHANNELS.get(spec.topic)
+        if known is not None and known != spec:
+            raise RecordError(
+                f"the plugin channel {channel_id!r} declares {spec.topic} as {spec}, but it is "
+                f"already declared as {known}; two plugins cannot share a topic"
+            )
+    for spec in specs:
+        _PLUGIN_CHANNELS[spec.topic] = spec
+    _PLUGIN_CONDITION_TOPICS[channel_id] = frozenset(spec.topic for spec in specs)
+
+
+def plugin_topics(feedback_channels: Iterable[str]) -> tuple[str, ...]:
+    """The registered plugin topics of these feedback channels, in declaration order."""
+    return tuple(
+        topic
+        for name in feedback_channels
+        for topic in sorted(_PLUGIN_CONDITION_TOPICS.get(name, ()))
+    )
+
+
 def required_topics(feedback_channels: Iterable[str]) -> frozenset[str]:
     """Topics a trial of a condition with these feedback channels must contain.
 
     Parameters
     ----------
     feedback_channels : iterable of str
-        The condition's channels from the protocol, e.g. ``["ar", "haptic"]``.
+        The condition's channels from the protocol, e.g. ``["ar", "haptic"]``; a plugin
+        channel's topics count once :func:`register_plugin_topics` has been called for it.
 
     Raises
     ------
     RecordError
-        For a feedback channel this mapping does not know.
+        For a feedback channel this registry does not know.
     """
     topics = set(CORE_TOPICS)
     for name in feedback_channels:
-        if name not in CONDITION_TOPICS:
-            known = ", ".join(sorted(CONDITION_TOPICS))
-            raise RecordError(f"unknown feedback channel {name!r}; expected one of {known}")
-        topics |= CONDITION_TOPICS[name]
+        extra = CONDITION_TOPICS.get(name, _PLUGIN_CONDITION_TOPICS.get(name))
+        if extra is None:
+            known = ", ".join(sorted({*CONDITION_TOPICS, *_PLUGIN_CONDITION_TOPICS}))
+            raise RecordError(
+                f"unknown feedback channel {name!r}; expected one of {known} (a plugin "
+                f"channel's topics are known once labkit.feedback.channel_type loads it)"
+            )
+        topics |= extra
     return frozenset(topics)
 
 
 def channel(topic: str) -> Channel:
     """The :class:`Channel` of ``topic``; :class:`UnknownTopicError` when there is none."""
-    try:
-        return CHANNELS[topic]
-    except KeyError:
-        known = ", ".join(sorted(CHANNELS))
-        raise UnknownTopicError(
-            f"no channel {topic!r} in labkit.channels; known topics: {known}"
-        ) from None
+    found = CHANNELS.get(topic) or _PLUGIN_CHANNELS.get(topic)
+    if found is None:
+        known = ", ".join(sorted({*CHANNELS, *_PLUGIN_CHANNELS}))
+        raise UnknownTopicError(f"no channel {topic!r} in labkit.channels; known topics: {known}")
+    return found
 
 
 @functools.cache
-def schema_bytes(schema_name: str) -> bytes:
-    """The schema's JSON text as embedded in MCAP files (``data_schema/NAME.json``)."""
+def schema_bytes(schema_name: str, package: str = "") -> bytes:
+    """The schema's JSON text as embedded in MCAP files.
+
+    ``data_schema/NAME.json`` for labkit's own schemas; ``NAME.json`` in the folder of the
+    importable ``package`` for a plugin's (see :attr:`Channel.schema_package`).
+    """
+    if package:
+        import importlib.resources
+
+        try:
+            return (importlib.resources.files(package) / f"{schema_name}.json").read_bytes()
+        except (ModuleNotFoundError, FileNotFoundError) as error:
+            raise RecordError(
+                f"schema {schema_name!r} of the plugin package {package!r} not found "
+                f"({error}); the plugin must ship {schema_name}.json inside its package"
+            ) from None
     path = bundled.schema_file(schema_name)
     try:
         return path.read_bytes()
@@ -240,8 +309,8 @@ def schema_bytes(schema_name: str) -> bytes:
 
 
 @functools.cache
-def _schema_dict(schema_name: str) -> dict[str, Any]:
-    return json.loads(schema_bytes(schema_name))
+def _schema_dict(schema_name: str, package: str = "") -> dict[str, Any]:
+    return json.loads(schema_bytes(schema_name, package))
 
 
 def schema_for(topic: str) -> dict[str, Any]:
@@ -250,10 +319,10 @@ def schema_for(topic: str) -> dict[str, Any]:
 
 
 @functools.cache
-def _validator(schema_name: str) -> Any:
+def _validator(schema_name: str, package: str = "") -> Any:
     import jsonschema  # only tests and audits validate; keep recording imports light
 
-    schema = _schema_dict(schema_name)
+    schema = _schema_dict(schema_name, package)
     jsonschema.Draft202012Validator.check_schema(schema)
     return jsonschema.Draft202012Validator(schema)
 
@@ -273,12 +342,13 @@ def validate_message(topic: str, payload: Mapping[str, Any]) -> None:
     """
     ch = channel(topic)
     as_recorded = orjson.loads(orjson.dumps(payload, option=orjson.OPT_SERIALIZE_NUMPY))
-    errors = sorted(_validator(ch.schema_name).iter_errors(as_recorded), key=lambda e: e.path)
+    validator = _validator(ch.schema_name, ch.schema_package)
+    errors = sorted(validator.iter_errors(as_recorded), key=lambda e: e.path)
     if errors:
         lines = "; ".join(
             f"{'/'.join(map(str, e.path)) or '(root)'}: {e.message}" for e in errors[:10]
         )
         raise MessageValidationError(
             f"{topic} payload does not match {ch.schema_name} v{ch.schema_version}: {lines}; "
-            f"see data_schema/{ch.schema_name}.json"
+            f"see {ch.schema_package or 'data_schema'}/{ch.schema_name}.json"
         )

@@ -21,6 +21,7 @@ from typing import Any
 
 from labkit.design.quiet_ticks import QuietTicks
 from labkit.design.recorders import CountingRecorder
+from labkit.feedback.stack import recorded_topics
 from labkit.protocol.model import Protocol, parse_protocol
 from labkit.record.planned_trial import PlannedTrial
 from labkit.record.recorder import TrialRecorder
@@ -145,6 +146,7 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
                 os.remove(path)
             inner = TrialRecorder(
                 path,
+                topics=recorded_topics(protocol.condition(planned.condition).channels),
                 metadata={
                     "study": f"{protocol.id} design, replicate {task.replicate}",
                     "participant": code,

@@ -1,8 +1,9 @@
 """Feedback channels (GUI, AR, haptic) composed per condition.
 
 A condition is a :class:`FeedbackStack` of channels built from the protocol's channel ids
-through the explicit list :data:`CHANNEL_TYPES`; the prompt decisions are recorded in every
-condition by a :class:`PromptLog`, which is not a channel.
+through the ``labkit.channels`` plugins (:func:`channel_type`, :data:`CHANNEL_TYPES`; labkit's
+own channels are plugins too); the prompt decisions are recorded in every condition by a
+:class:`PromptLog`, which is not a channel.
 """
 
 from labkit.feedback.ar import ARChannel, build_scene_update
@@ -10,7 +11,7 @@ from labkit.feedback.channel import FeedbackChannel, FeedbackContext, FeedbackEr
 from labkit.feedback.gui import GuiChannel
 from labkit.feedback.haptic import HapticChannel
 from labkit.feedback.prompts import PromptLog
-from labkit.feedback.stack import CHANNEL_TYPES, FeedbackStack
+from labkit.feedback.stack import CHANNEL_TYPES, FeedbackStack, channel_type, recorded_topics
 
 __all__ = [
     "CHANNEL_TYPES",
@@ -24,4 +25,6 @@ __all__ = [
     "Pacer",
     "PromptLog",
     "build_scene_update",
+    "channel_type",
+    "recorded_topics",
 ]

@@ -10,6 +10,11 @@ same small life cycle over a trial:
   channel keeps its own rate (AR at its frame rate, the GUI at the screen's rate) and returns at
   once on the ticks in between, so a tick costs one call per enabled channel;
 * :meth:`FeedbackChannel.stop` at the trial's end.
+
+A channel is a plugin like any other (:mod:`labkit.plugins`): an entry point of the group
+``labkit.channels`` whose name is the channel's :attr:`~FeedbackChannel.id`, labkit's own
+``gui``, ``ar`` and ``haptic`` included. :class:`FeedbackChannel` is the whole interface a plugin
+implements; docs/plugins.md walks through the template plugin ``examples/labkit-plugin-audio``.
 """
 
 from __future__ import annotations
@@ -25,9 +30,10 @@ from labkit.errors import LabkitError
 
 if TYPE_CHECKING:
     from labkit.autonomy import Tick
+    from labkit.channels import Channel
     from labkit.clock import Clock
     from labkit.devices.ar_sink import ARSink
-    from labkit.devices.views import GuiView
+    from labkit.devices.views import GuiView, HapticCue
     from labkit.devices.wristband import Wristband
 
 __all__ = [
@@ -172,12 +178,46 @@ class Pacer:
 
 
 class FeedbackChannel(abc.ABC):
-    """One feedback modality over one trial (see the module docstring for the life cycle)."""
+    """One feedback modality over one trial (see the module docstring for the life cycle).
 
-    #: The protocol's id of the channel (``"gui"``, ``"ar"``, ``"haptic"``).
+    The interface a channel plugin implements:
+
+    * **What it is given.** The class is built with no arguments, once per trial
+      (:meth:`~labkit.feedback.stack.FeedbackStack.from_ids`). :meth:`start` gets the trial's
+      :class:`FeedbackContext` (the task's goals and prompts, the recorder's ``write``, the
+      session clock, the channel rates); :meth:`on_tick` gets every control tick's inference
+      (:class:`~labkit.autonomy.Tick`: the belief, the criticality, ``prompt`` — the index of
+      the prompt chosen on this tick, or None) with the state and the session time in ns.
+    * **What it must record.** Everything it shows or plays, through ``ctx.write(topic,
+      log_time_ns, payload)``, on its own topics, declared in :attr:`topics`; every payload
+      validates against its topic's JSON Schema. A condition's trials must hold at least one
+      message on each of its channels' topics that are not ``event_driven`` (the audit checks).
+    * **Its schema.** Each entry of :attr:`topics` is a :class:`labkit.channels.Channel` naming
+      the schema (``schema_name``) and the package whose folder holds ``SCHEMA_NAME.json``
+      (``schema_package``); the recorder embeds it in every trial file.
+    * **How the simulated participant perceives it** (:mod:`labkit.sim.participant`): through
+      :attr:`delivers_prompts` with :attr:`last_cue` (a prompt cue, perceived wherever the
+      participant looks, answered after its reaction time) and :attr:`alerts` (the participant
+      then glances at the robot at ``glance_rate_with_alerts_hz`` instead of
+      ``glance_rate_hz``: the attention an alerting channel costs). Of the built-ins, the AR
+      overlay and the GUI also show the belief (read through their own views); a plugin
+      channel's display of the belief is not perceived by the simulated participant.
+    """
+
+    #: The protocol's id of the channel (``"gui"``, ``"ar"``, ``"haptic"``, a plugin's id): the
+    #: name of its ``labkit.channels`` entry point.
     id: ClassVar[str]
     #: Whether the channel delivers prompts to the participant (the prompt log records it).
     delivers_prompts: ClassVar[bool] = False
+    #: Whether the channel alerts the participant at critical states (GUI text, a haptic or
+    #: audio cue); the simulated participant then glances at the robot more often.
+    alerts: ClassVar[bool] = False
+    #: The topics the channel records beyond labkit's own (a plugin's; built-ins leave it
+    #: empty, their topics are in :data:`labkit.channels.CONDITION_TOPICS`).
+    topics: ClassVar[tuple[Channel, ...]] = ()
+    #: The latest prompt cue the channel played this trial (it stays after it ended), or None;
+    #: what the simulated participant answers. Only a channel that delivers prompts sets it.
+    last_cue: HapticCue | None = None
 
     @abc.abstractmethod
     def start(self, ctx: FeedbackContext) -> None:

@@ -51,6 +51,7 @@ class GuiChannel(FeedbackChannel):
     """Computes, records and shows the GUI view at the screen's rate."""
 
     id = "gui"
+    alerts = True  # the text alert at critical states
 
     def __init__(self) -> None:
         self._ctx: FeedbackContext | None = None

@@ -46,6 +46,7 @@ class HapticChannel(FeedbackChannel):
 
     id = "haptic"
     delivers_prompts = True
+    alerts = True
 
     def __init__(self) -> None:
         self._ctx: FeedbackContext | None = None

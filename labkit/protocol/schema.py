@@ -11,9 +11,12 @@ key path, what was expected, what was found) instead of raising on the first one
    2020-12; the file is ``data_schema/protocol.schema.json``): unknown keys, missing sections,
    wrong types and out-of-range numbers.
 3. **Semantics.** Rules a schema cannot express: a prior has one entry per goal and sums to 1,
-   ids are unique, references (true goal, prompt ids, condition ids) resolve, vectors have one
-   entry per state component, the stated evidence rate equals β × control rate, and so on. This
-   pass runs only on a document that passed the schema, so it can rely on the types.
+   ids are unique, references (true goal, prompt ids, condition ids) resolve, every condition's
+   feedback channel is installed (a ``labkit.channels`` plugin; :mod:`labkit.plugins`; the
+   message names the package to install, from ``feedback.plugin_packages`` when given),
+   vectors have one entry per state component, the stated evidence rate equals β × control
+   rate, and so on. This pass runs only on a document that passed the schema, so it can rely
+   on the types.
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from labkit import bundled
+from labkit import bundled, plugins
 from labkit.errors import ProtocolError
 from labkit.protocol.sim_domains import spread_problem
 from labkit.protocol.tasks import state_point
@@ -585,6 +588,8 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
     _unique_ids(data["conditions"], ("conditions",), "condition", marked)
     _unique_ids(data["tasks"], ("tasks",), "task", marked)
     condition_ids = [c["id"] for c in data["conditions"]]
+    installed = plugins.names("channels")
+    packages: dict[str, str] = data["feedback"].get("plugin_packages", {})
     for i, condition in enumerate(data["conditions"]):
         if len(set(condition["channels"])) != len(condition["channels"]):
             marked.problem(
@@ -593,6 +598,15 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
                 repr(condition["channels"]),
                 "a channel is repeated",
             )
+        for j, cid in enumerate(condition["channels"]):
+            if cid not in installed:
+                marked.problem(
+                    ("conditions", i, "channels", j),
+                    "an installed feedback channel: " + ", ".join(installed),
+                    repr(cid),
+                    f"no installed package provides the feedback channel {cid!r}; "
+                    + plugins.install_hint("channels", cid, packages.get(cid)),
+                )
     prompt_ids = set(data["prompts"])
     for pid in prompt_ids - set(KNOWN_PROMPTS):
         marked.problem(

@@ -62,11 +62,11 @@ import orjson
 from numpy.typing import NDArray
 
 from labkit.channels import (
-    CHANNELS,
     CONTROL_TICK,
     CORE_TOPICS,
     TRIAL_EVENTS,
     WRISTBAND_FRAMES,
+    channel,
     required_topics,
 )
 from labkit.devices.wristband import LINK_DOWN_FAULTS
@@ -443,7 +443,7 @@ class _Auditor:
                         "every frame sent and received",
                     )
                 continue
-            if CHANNELS[topic].event_driven:
+            if channel(topic).event_driven:
                 if topic not in declared:
                     audit.add("missing_channel", f"{topic} is not declared in the file")
             elif counts.get(topic, 0) == 0:

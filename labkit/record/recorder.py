@@ -267,9 +267,11 @@ class TrialRecorder:
     def _declare(self, topics: Iterable[str]) -> None:
         schema_ids: dict[str, int] = {}
         for topic in topics:
-            name = channel(topic).schema_name
+            spec = channel(topic)
+            name = spec.schema_name
             if name not in schema_ids:
-                schema_ids[name] = self._writer.add_schema(name, "jsonschema", schema_bytes(name))
+                text = schema_bytes(name, spec.schema_package)
+                schema_ids[name] = self._writer.add_schema(name, "jsonschema", text)
             self._ids[topic] = self._writer.add_channel(topic, schema_ids[name], "json")
             self._topics.append(topic)
         self._writer.add_metadata(METADATA_NAME, self._metadata)

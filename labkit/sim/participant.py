@@ -14,8 +14,8 @@ Timing
 Attention and perception
     Its eyes are on the robot (teaching, answering, glancing) or on the distractor screen.
     It sees the AR overlay only while looking at the robot, the GUI (belief bars, alert) only
-    while looking at the screen and only ``gui_reading_delay_s`` after a change, and feels a
-    haptic cue wherever it looks.
+    while looking at the screen and only ``gui_reading_delay_s`` after a change, and perceives a
+    prompt cue (haptic, or a plugin channel's such as an audio cue) wherever it looks.
 
 Activities (a small state machine)
     ``teach``: it looks at the robot and steers toward its true goal with Boltzmann-noisy input:
@@ -35,9 +35,10 @@ Activities (a small state machine)
     (Boltzmann choice with the same rationality); then it teaches on if it sees the AR overlay,
     else it trusts the robot and returns to the distractor.
     ``glance``: on the distractor it glances at the robot at random (Poisson rate
-    ``glance_rate_hz`` in a condition without alerts, ``glance_rate_with_alerts_hz`` with GUI
-    or haptic alerts). A glance lasts ``glance_duration_s``; it intervenes (teaches) when it sees
-    a low belief (AR) or, without AR, when the robot does not move toward its goal.
+    ``glance_rate_hz`` in a condition without alerts, ``glance_rate_with_alerts_hz`` with GUI,
+    haptic or another alerting channel's alerts, ``FeedbackChannel.alerts``). A glance lasts
+    ``glance_duration_s``; it intervenes (teaches) when it sees a low belief (AR) or, without
+    AR, when the robot does not move toward its goal.
     ``distractor``: it tracks the target with the mouse: each decision the cursor moves by
     ``distractor_skill`` of the way to the target plus noise that shrinks with skill; away from
     the screen the cursor stays where it was, so points accrue (practically) only while it
@@ -65,6 +66,7 @@ from labkit.autonomy import kernel
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping
 from labkit.errors import LabkitError, SimError
+from labkit.feedback.stack import channel_type
 from labkit.seeding import component_rng
 from labkit.sim.action import SimAction
 from labkit.sim.answers import Experience, answer_item, scale_latent
@@ -271,7 +273,8 @@ class SimulatedParticipant:
         self._true = task.true_goal_index
         self._has_ar = condition.has("ar")
         self._has_gui = condition.has("gui")
-        self._has_alerts = condition.has("gui") or condition.has("haptic")
+        # An alerting channel (the GUI's text, a haptic or a plugin's cue) draws more glances.
+        self._has_alerts = any(channel_type(c).alerts for c in condition.channels)
         self._glance_rate = (
             self.params.glance_rate_with_alerts_hz
             if self._has_alerts

@@ -17,6 +17,7 @@ import json
 
 from labkit.clock import Clock
 from labkit.errors import TrialStateError
+from labkit.feedback.stack import recorded_topics
 from labkit.record.atomic import write_atomic
 from labkit.record.disk import DiskFullError, DiskReserve, disk_full_error, is_disk_full
 from labkit.record.models import EndReason, Trial
@@ -88,12 +89,14 @@ class TrialAttempts:
         spec = session_trial_spec(
             ctx.protocol, trial, seed=seed, names=(ctx.code, trial.position, trial.attempt)
         )
+        # The channels' topics (a plugin channel that no longer loads fails here, still planned).
+        topics = recorded_topics(ctx.protocol.condition(trial.condition).channels)
         self.stops.check()
         # The devices first: one that cannot be opened (a wristband gone just before the trial)
         # raises while the trial is still planned, with no file, and the same command resumes.
         trial_devices = devices.for_trial(clock, trial.condition)
         ctx.ledger.trial_running(trial.id, path, nominal_rate_hz=ctx.protocol.control_rate_hz)
-        recorder = TrialRecorder(path, metadata=metadata)
+        recorder = TrialRecorder(path, metadata=metadata, topics=topics)
         live = options.live
         sink: Recorder = recorder
         if live is not None:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from labkit.feedback import ARChannel, FeedbackStack, GuiChannel, HapticChannel
+from labkit.feedback import ARChannel, FeedbackStack, GuiChannel
 from labkit.study.distractor_drivers import DistractorDriver
 from labkit.study.participant import ParticipantView
 from labkit.study.trial import TrialDevices
@@ -18,17 +18,18 @@ class ViewBuilder:
 
     The AR overlay's belief comes from the headset when it reports what it showed
     (:attr:`~labkit.devices.ar_sink.ARSink.reports_seen`), else from the AR channel; the
-    GUI's view and the haptic cue from their channels; the distractor's target from its
-    driver.
+    GUI's view from its channel; the prompt cue from the channels that deliver prompts (the
+    haptic channel, a plugin's audio channel: :meth:`FeedbackStack.last_cue`); the
+    distractor's target from its driver.
     """
 
     def __init__(
         self, stack: FeedbackStack, devices: TrialDevices, distractor: DistractorDriver
     ) -> None:
-        ar, gui, haptic = stack.get("ar"), stack.get("gui"), stack.get("haptic")
+        ar, gui = stack.get("ar"), stack.get("gui")
         self._ar = ar if isinstance(ar, ARChannel) else None
         self._gui = gui if isinstance(gui, GuiChannel) else None
-        self._haptic = haptic if isinstance(haptic, HapticChannel) else None
+        self._stack = stack if stack.delivers_prompts else None
         sink = devices.ar_sink if self._ar is not None else None
         self._headset = sink if sink is not None and sink.reports_seen else None
         self._distractor = distractor
@@ -45,7 +46,7 @@ class ViewBuilder:
             goals,
             ar_belief,
             self._gui.view if self._gui is not None else None,
-            self._haptic.last_cue if self._haptic is not None else None,
+            self._stack.last_cue() if self._stack is not None else None,
             self._distractor.target_xy,
             self._distractor.radius,
         )
