@@ -54,6 +54,7 @@ __all__ = [
     "PluginInfo",
     "PluginKind",
     "PluginLoadError",
+    "PluginRow",
     "describe",
     "install_hint",
     "load",

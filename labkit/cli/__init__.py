@@ -35,6 +35,7 @@ COMMAND_MODULES = (
     "wristband",
     "live",
     "protocol",
+    "plugins",
     "record",
     "analysis",
     "bench",

@@ -655,9 +655,15 @@ def validate_protocol(path: str | Path) -> list[ProtocolProblem]:
     return check_protocol_text(text, str(path))[1]
 
 
-def parse_protocol(text: str, path: str = "<protocol>") -> Protocol:
-    """Validate protocol ``text`` and build the :class:`Protocol`; raise on any problem."""
-    data, problems = check_protocol_text(text, path)
+def parse_protocol(
+    text: str, path: str = "<protocol>", *, require_plugins: bool = True
+) -> Protocol:
+    """Validate protocol ``text`` and build the :class:`Protocol`; raise on any problem.
+
+    ``require_plugins=False`` accepts a feedback channel no installed package provides (the
+    audit reads a study's stored protocol so, and reports the missing plugin itself).
+    """
+    data, problems = check_protocol_text(text, path, require_plugins=require_plugins)
     if problems or data is None:
         raise ProtocolValidationError(problems)
     return _build(data, text, path)

@@ -584,7 +584,7 @@ def _check_task(task: dict[str, Any], path: Path_, prompt_ids: set[str], marked:
         )
 
 
-def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
+def _semantic_problems(data: dict[str, Any], marked: _Marked, require_plugins: bool) -> None:
     _unique_ids(data["conditions"], ("conditions",), "condition", marked)
     _unique_ids(data["tasks"], ("tasks",), "task", marked)
     condition_ids = [c["id"] for c in data["conditions"]]
@@ -599,7 +599,7 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked) -> None:
                 "a channel is repeated",
             )
         for j, cid in enumerate(condition["channels"]):
-            if cid not in installed:
+            if require_plugins and cid not in installed:
                 marked.problem(
                     ("conditions", i, "channels", j),
                     "an installed feedback channel: " + ", ".join(installed),
@@ -837,7 +837,7 @@ def _geometry_problems(data: dict[str, Any], marked: _Marked) -> None:
 
 
 def check_protocol_text(
-    text: str, file: str
+    text: str, file: str, *, require_plugins: bool = True
 ) -> tuple[dict[str, Any] | None, list[ProtocolProblem]]:
     """Check a protocol's text; return the parsed document (when it parsed) and its problems.
 
@@ -847,6 +847,8 @@ def check_protocol_text(
         The file's content.
     file : str
         The name to put in each problem.
+    require_plugins : bool
+        Whether a feedback channel that no installed package provides is a problem.
 
     Returns
     -------
@@ -866,7 +868,7 @@ def check_protocol_text(
         return data, marked.problems
     _schema_problems(data, marked)
     if not marked.problems:
-        _semantic_problems(data, marked)
+        _semantic_problems(data, marked, require_plugins)
     return data, marked.problems
 
 

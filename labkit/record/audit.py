@@ -41,6 +41,10 @@ ledger_behind        error    a file of the trial (the one it was recovered from
                               recovery) holds more messages than the ledger records: something
                               went on writing after the ledger was closed on it (two sessions
                               of one participant at once)
+plugin_changed       warning  a plugin the study's provenance records (a channel, a robot, ...)
+                              is not installed now, or is another version than recorded, or
+                              changed between the study's sessions (labkit's own plugins
+                              change with labkit's version and are not compared)
 ==================== ======== ==================================================================
 
 Examples
@@ -52,6 +56,7 @@ Examples
 from __future__ import annotations
 
 import hashlib
+import itertools
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -71,10 +76,13 @@ from labkit.channels import (
 )
 from labkit.devices.wristband import LINK_DOWN_FAULTS
 from labkit.errors import StudyError
+from labkit.feedback.channel import FeedbackError
+from labkit.feedback.stack import channel_type
 from labkit.protocol.model import parse_protocol
 from labkit.record.ledger import Ledger
 from labkit.record.mcap_scan import McapScan, scan_mcap
 from labkit.record.models import Trial, TrialState
+from labkit.record.provenance import plugin_changes, plugin_versions, recorded_plugins
 from labkit.record.recorder import METADATA_NAME
 from labkit.record.recover import recovered_copies, recovered_from
 from labkit.record.study_folder import open_study
@@ -106,6 +114,7 @@ PROBLEM_CODES: dict[str, str] = {
     "trial_interrupted": "warning",
     "orphan_file": "warning",
     "ledger_behind": "error",
+    "plugin_changed": "warning",
 }
 #: Gaps adding up to more than this fraction of a trial are an error.
 GAP_ERROR_FRACTION = 0.01
@@ -240,12 +249,20 @@ class _Auditor:
         )
         self.conditions: dict[str, tuple[str, ...]] | None = None
         try:
-            parsed = parse_protocol(protocol.content)
+            parsed = parse_protocol(protocol.content, require_plugins=False)
             self.conditions = {c.id: tuple(c.channels) for c in parsed.conditions}
         except Exception as error:  # a protocol that no longer parses is itself a finding
             self.protocol_error = str(error)
         else:
             self.protocol_error = ""
+        #: Plugin feedback channels of the protocol that do not load here: id → why. Loading
+        #: the others registers their topics, which their conditions' trials must hold.
+        self.unloadable: dict[str, str] = {}
+        for cid in sorted({c for chans in (self.conditions or {}).values() for c in chans}):
+            try:
+                channel_type(cid)
+            except FeedbackError as error:
+                self.unloadable[cid] = str(error)
         self.participants = {p.id: p.code for p in ledger.participants()}
         #: Trials whose wristband link the ledger records as down: trial id → fault code.
         self.link_down = {
@@ -272,7 +289,31 @@ class _Auditor:
                 "protocol_mismatch",
                 f"the stored protocol does not validate any more: {self.protocol_error}",
             )
+        for detail in self._plugin_changes():
+            audit.add("plugin_changed", detail)
+        for cid, why in self.unloadable.items():
+            audit.add(
+                "plugin_changed",
+                f"the protocol's feedback channel {cid!r} does not load, so its trials' own "
+                f"topics are not checked: {why}",
+            )
         return audit
+
+    def _plugin_changes(self) -> list[str]:
+        """The plugins recorded in the provenance against each other and against now."""
+        records = [recorded_plugins(p.packages) for p in self.ledger.provenance()]
+        if not records:
+            return []
+        details: list[str] = []
+        for before, after in itertools.pairwise(records):
+            for change in plugin_changes(before, after):
+                detail = f"between the study's sessions: {change}"
+                if detail not in details:
+                    details.append(detail)
+        installed = plugin_versions()
+        for change in plugin_changes(records[-1], installed):
+            details.append(f"since the last session: {change} (resume and reanalysis use it)")
+        return details
 
     def trial(self, trial: Trial) -> TrialAudit:
         audit = TrialAudit(trial=trial.id, file=trial.mcap_path, state=trial.state.value)
@@ -415,7 +456,8 @@ class _Auditor:
             # the core streams are required of it.
             required = CORE_TOPICS
         elif self.conditions is not None and trial.condition in self.conditions:
-            required = required_topics(self.conditions[trial.condition])
+            loaded = [c for c in self.conditions[trial.condition] if c not in self.unloadable]
+            required = required_topics(loaded)
         else:
             required = CORE_TOPICS
         if meta.get("wristband", "sim") != "sim" and "haptic" in (

@@ -71,7 +71,7 @@ from labkit.record.models import (
     TrialState,
 )
 from labkit.record.planned_trial import PlannedTrial
-from labkit.record.provenance import git_commit, package_versions
+from labkit.record.provenance import git_commit, package_versions, plugin_versions
 
 __all__ = ["Ledger", "LedgerError", "PlannedTrial", "RecordedFile"]
 
@@ -798,7 +798,8 @@ class Ledger:
         seeds: Mapping[str, int] | None = None,
         sim_params_sha256: str | None = None,
     ) -> Provenance:
-        """Store what is producing the data: labkit version, git commit, packages, seeds.
+        """Store what is producing the data: labkit version, git commit, packages, the installed
+        plugins (:mod:`labkit.record.provenance`), seeds.
 
         ``sim_params_sha256`` is the hash of the simulated participant's parameters file
         (``--sim-params``), when a session's simulated participant drew from one.
@@ -811,7 +812,7 @@ class Ledger:
                 git_commit=git_commit(),
                 python_version=sys.version.split()[0],
                 platform=platform.platform(),
-                packages=package_versions(),
+                packages={**package_versions(), **plugin_versions()},
                 seeds=dict(seeds or {}),
                 created_utc_ns=_now_ns(),
                 sim_params_sha256=sim_params_sha256,

@@ -342,7 +342,8 @@ class Provenance(Base):
     git_commit: Mapped[str | None] = mapped_column(String(64))
     python_version: Mapped[str] = mapped_column(String(100))
     platform: Mapped[str] = mapped_column(String(200))
-    #: Installed versions of the packages labkit depends on.
+    #: Installed versions of the packages labkit depends on, and the installed plugins
+    #: (``"labkit.channels:audio": "labkit-plugin-audio 0.1.0"``; labkit.record.provenance).
     packages: Mapped[dict[str, str]] = mapped_column(JSON)
     #: Seeds in use (``{"session": 7, ...}``).
     seeds: Mapped[dict[str, int]] = mapped_column(JSON)

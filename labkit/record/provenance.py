@@ -1,8 +1,15 @@
-"""What is producing a study's data: the labkit source's git commit and the package versions.
+"""What is producing a study's data: the labkit source's git commit, the package versions and
+the installed plugins.
 
 :meth:`labkit.record.ledger.Ledger.record_provenance` stores these with the seeds, so every
 session can be traced to the code that ran it. Finding the commit runs ``git`` (a subprocess
 with a timeout); a labkit installed from a wheel, or a machine without git, gives ``None``.
+
+The plugins (:mod:`labkit.plugins`) are stored beside the packages, one entry each,
+``"labkit.channels:audio": "labkit-plugin-audio 0.1.0"`` (group and name → the distribution
+that provides it and its version); a colon never occurs in a package name, so
+:func:`recorded_plugins` reads them back apart. ``labkit audit`` compares them with what is
+installed now (:func:`plugin_changes`).
 """
 
 from __future__ import annotations
@@ -12,8 +19,16 @@ import subprocess
 from pathlib import Path
 
 import labkit
+from labkit import plugins
 
-__all__ = ["PACKAGES", "git_commit", "package_versions"]
+__all__ = [
+    "PACKAGES",
+    "git_commit",
+    "package_versions",
+    "plugin_changes",
+    "plugin_versions",
+    "recorded_plugins",
+]
 
 #: The packages whose versions are recorded: those that shape what is computed or written.
 PACKAGES = (
@@ -60,3 +75,37 @@ def package_versions() -> dict[str, str]:
         except importlib.metadata.PackageNotFoundError:
             continue
     return versions
+
+
+def plugin_versions() -> dict[str, str]:
+    """Every installed plugin: ``"group:name"`` → ``"package version"`` (nothing imported)."""
+    return plugins.provenance_entries()
+
+
+def recorded_plugins(packages: dict[str, str]) -> dict[str, str]:
+    """The plugin entries of a provenance record's ``packages`` (see the module docstring)."""
+    return {key: value for key, value in packages.items() if ":" in key}
+
+
+def plugin_changes(recorded: dict[str, str], installed: dict[str, str]) -> list[str]:
+    """How the installed plugins differ from those a study recorded, one sentence each.
+
+    Only plugins of other packages than labkit count (labkit's own change with its version,
+    which the provenance records apart).
+
+    >>> plugin_changes({"labkit.channels:audio": "labkit-plugin-audio 0.1.0"}, {})
+    ['plugin labkit.channels:audio (labkit-plugin-audio 0.1.0) is recorded but not installed']
+    >>> plugin_changes({"labkit.channels:audio": "labkit-plugin-audio 0.1.0"},
+    ...                {"labkit.channels:audio": "labkit-plugin-audio 0.2.0"})
+    ['plugin labkit.channels:audio was labkit-plugin-audio 0.1.0, is labkit-plugin-audio 0.2.0']
+    """
+    changes = []
+    for key, then in sorted(recorded.items()):
+        if then.split(" ", 1)[0] == "labkit":
+            continue
+        now = installed.get(key)
+        if now is None:
+            changes.append(f"plugin {key} ({then}) is recorded but not installed")
+        elif now != then:
+            changes.append(f"plugin {key} was {then}, is {now}")
+    return changes
