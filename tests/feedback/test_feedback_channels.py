@@ -103,7 +103,8 @@ def _run(channel_ids, task_id="placing", seconds=3.0, *, wristband_kwargs=None):
 CONDITIONS = [c.channels for c in PROTOCOL.conditions]
 
 
-ALL_SUBSETS = [c for k in range(4) for c in itertools.combinations(sorted(CHANNEL_TYPES), k)]
+# labkit's own channels (a plugin channel installed beside them has tests of its own).
+ALL_SUBSETS = [c for k in range(4) for c in itertools.combinations(sorted(CONDITION_TOPICS), k)]
 
 
 @pytest.mark.parametrize("ids", ALL_SUBSETS, ids=lambda c: "+".join(c) or "none")
