@@ -97,6 +97,7 @@ nav:
           - guide/designer.md
           - Protocol calibration: guide/calibration.md
           - Fit of the original study: design/mullen2021-fit/fit.md
+      - Plugins: plugins.md
       - Device builder:
           - guide/devices.md
           - Wristband firmware: devices/firmware/overview.md

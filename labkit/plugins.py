@@ -1,10 +1,9 @@
-"""The plugin registry: feedback channels, robot backends, instruments and measures by name.
+"""The plugin registry: feedback channels and robot backends by name, from entry points.
 
 A plugin is an ordinary installed package that declares entry points in one of the groups of
-:data:`GROUPS` (``labkit.channels``, ``labkit.robots``, ``labkit.instruments``,
-``labkit.measures``), as PsychoPy's plugins and pytest's plugin discovery do. labkit's own
-channels (gui, ar, haptic), robots (sim, pybullet, franka), its Likert instrument and its trial
-measures are declared the same way in labkit's ``pyproject.toml``: there is one path for all.
+:data:`GROUPS` (``labkit.channels``, ``labkit.robots``), as PsychoPy's plugins and pytest's
+plugin discovery do. labkit's own channels (gui, ar, haptic) and robots (sim, pybullet, franka)
+are declared the same way in labkit's ``pyproject.toml``: there is one path for all.
 
 What each kind must be (the typed interfaces the house already has):
 
@@ -13,11 +12,12 @@ kind         the object an entry point names
 ============ =========================================================================
 channels     a subclass of :class:`labkit.feedback.channel.FeedbackChannel` whose ``id`` is
              the entry point's name (see :mod:`labkit.feedback.stack` and docs/plugins.md)
-robots       a class implementing :class:`labkit.devices.robot.base.Robot` (in practice a
-             :class:`~labkit.devices.robot.base.RobotBase` subclass) whose ``kind`` is the name
-instruments  a :class:`~labkit.protocol.questionnaire.Instrument` (a questionnaire's scoring)
-measures     a :class:`~labkit.record.measures.Measure` (a per-trial measure's definition)
+robots       a :class:`~labkit.devices.robot.base.RobotBase` subclass (which implements the
+             :class:`labkit.devices.robot.base.Robot` protocol) whose ``kind`` is the name
 ============ =========================================================================
+
+Questionnaire instruments and trial measures (``labkit.instruments``, ``labkit.measures``) are
+not plugin kinds yet: their built-ins are still fixed lists (docs/plugins.md says so).
 
 Entry points are *listed* cheaply (the installed distributions' metadata, read once and cached)
 and *loaded* lazily, by name: importing this module imports no plugin, and looking up one
@@ -65,8 +65,8 @@ __all__ = [
 ]
 
 #: The kinds of plugin, each with the entry-point group that holds it.
-PluginKind = Literal["channels", "robots", "instruments", "measures"]
-KINDS: tuple[PluginKind, ...] = ("channels", "robots", "instruments", "measures")
+PluginKind = Literal["channels", "robots"]
+KINDS: tuple[PluginKind, ...] = ("channels", "robots")
 GROUPS: Mapping[PluginKind, str] = {kind: f"labkit.{kind}" for kind in KINDS}
 
 #: The distribution that provides labkit's built-in plugins.

@@ -1,4 +1,4 @@
-"""``labkit plugins list``: the installed channels, robots, instruments and measures."""
+"""``labkit plugins list``: the installed feedback channels and robot backends."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ __all__ = ["register"]
 def register(app: typer.Typer) -> None:
     """Add the ``plugins`` commands to ``app``."""
     sub = typer.Typer(
-        help="The installed plugins (entry points labkit.channels, labkit.robots, ...).",
+        help="The installed plugins (entry points labkit.channels, labkit.robots).",
         no_args_is_help=True,
     )
     app.add_typer(sub, name="plugins")
@@ -39,11 +39,13 @@ def register(app: typer.Typer) -> None:
         if as_json:
             typer.echo(json.dumps([row.as_dict() for row in rows], indent=2))
         else:
-            for row in rows:
-                info = row.info
-                line = (
-                    f"{info.kind:<12} {info.name:<12} {info.package} {info.version}  {info.target}"
-                )
+            cells = [
+                (r.info.kind, r.info.name, f"{r.info.package} {r.info.version}", r.info.target)
+                for r in rows
+            ]
+            widths = [max(len(c[i]) for c in cells) for i in range(3)] if cells else [0, 0, 0]
+            for kind, name, package, target in cells:
+                line = f"{kind:<{widths[0]}}  {name:<{widths[1]}}  {package:<{widths[2]}}  {target}"
                 console.print(line, markup=False, highlight=False, soft_wrap=True)
             for row in rows:
                 if row.error:
