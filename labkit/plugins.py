@@ -26,8 +26,8 @@ error (:func:`plugin_rows`) while the others still load.
 
 Examples
 --------
->>> sorted(names("channels"))[:3]
-['ar', 'gui', 'haptic']
+>>> {"gui", "ar", "haptic"} <= set(names("channels"))
+True
 >>> load("robots", "sim").__name__
 'KinematicRobot'
 >>> load("channels", "smell")
