@@ -257,3 +257,36 @@ def test_haptic_needs_a_wristband() -> None:
     )
     with pytest.raises(FeedbackError, match="needs a wristband"):
         FeedbackStack.from_ids(["haptic"]).start(ctx)
+
+
+def test_the_participant_is_given_the_newest_cue_of_any_prompting_channel() -> None:
+    from labkit.devices.views import HapticCue
+    from labkit.feedback import FeedbackChannel
+
+    class Cueing(FeedbackChannel):
+        id = "cueing"
+        delivers_prompts = True
+
+        def start(self, ctx: FeedbackContext) -> None: ...
+
+        def on_tick(self, index, tick, state, t_ns) -> None: ...
+
+        def stop(self) -> None: ...
+
+    class Showing(Cueing):
+        id = "showing"
+        delivers_prompts = False  # a cue of a channel that does not prompt is not a prompt
+
+    def cue(onset_s: float) -> HapticCue:
+        return HapticCue("up_down", np.zeros((2, 3)), onset_s=onset_s, duration_s=1.0)
+
+    cueing, showing, haptic = Cueing(), Showing(), CHANNEL_TYPES["haptic"]()
+    stack = FeedbackStack([cueing, showing, haptic])
+    assert stack.delivers_prompts and stack.alerts and stack.last_cue() is None
+    showing.last_cue = cue(9.0)
+    assert stack.last_cue() is None
+    cueing.last_cue, haptic.last_cue = cue(2.0), cue(1.0)
+    assert stack.last_cue() is cueing.last_cue
+    haptic.last_cue = cue(3.0)
+    assert stack.last_cue() is haptic.last_cue
+    assert not FeedbackStack([CHANNEL_TYPES["ar"]()]).alerts
