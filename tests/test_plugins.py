@@ -294,12 +294,36 @@ def test_audit_warns_when_a_recorded_plugin_changed_or_went_missing(
     assert finding.severity == "warning" and report.ok
     assert "was labkit-plugin-chime 1.2.3, is labkit-plugin-chime 2.0" in finding.detail
     # Uninstalled: the stored protocol still reads, the plugin's absence is named.
-    for path in sorted(dist.iterdir()):
-        path.unlink()
-    dist.rmdir()
-    plugins.refresh()
+    _uninstall(chime, "labkit-plugin-chime")
     report = audit_study(study)
     details = [p.detail for p in report.problems if p.code == "plugin_changed"]
     assert any("labkit-plugin-chime 1.2.3) is recorded but not installed" in d for d in details)
     assert any("feedback channel 'chime' does not load" in d for d in details)
     assert "protocol_mismatch" not in report.codes() and report.ok
+
+
+def _uninstall(site: Site, distribution: str) -> None:
+    dist = next(site.root.glob(f"{distribution.replace('-', '_')}-*.dist-info"))
+    for path in sorted(dist.iterdir()):
+        path.unlink()
+    dist.rmdir()
+    plugins.refresh()
+
+
+def test_a_session_whose_plugin_went_missing_is_refused_before_it_runs(
+    tmp_path: Path, chime: Site
+) -> None:
+    study = tmp_path / "study"
+    protocol = _protocol_with(tmp_path, "chime", "labkit-plugin-chime")
+    assert (
+        runner.invoke(app, ["study", "init", str(study), "--protocol", str(protocol)]).exit_code
+        == 0
+    )
+    assert runner.invoke(app, ["participant", "add", str(study), "P01", "--consent"]).exit_code == 0
+    _uninstall(chime, "labkit-plugin-chime")
+    args = ["session", "run", str(study), "P01", "--participant", "sim", "--clock", "virtual"]
+    result = runner.invoke(app, [*args, "--yes"])
+    assert result.exit_code == 2, result.output
+    assert "install it with `pip install labkit-plugin-chime`" in " ".join(result.output.split())
+    assert "Traceback" not in result.output
+    assert not list((study / "recordings").iterdir())
