@@ -292,12 +292,21 @@ def test_audit_warns_when_a_recorded_plugin_changed_or_went_missing(
     report = audit_study(study)
     [finding] = [p for p in report.problems if p.code == "plugin_changed"]
     assert finding.severity == "warning" and report.ok
+    assert finding.detail.startswith("since the last session: plugin labkit.channels:chime")
     assert "was labkit-plugin-chime 1.2.3, is labkit-plugin-chime 2.0" in finding.detail
+    # A second session under 2.0: the change is now between the study's sessions.
+    with open_study(study) as ledger:
+        ledger.record_provenance(seeds={"session": 2})
+    [finding] = [p for p in audit_study(study).problems if p.code == "plugin_changed"]
+    assert finding.detail == (
+        "between the study's sessions: plugin labkit.channels:chime was "
+        "labkit-plugin-chime 1.2.3, is labkit-plugin-chime 2.0"
+    )
     # Uninstalled: the stored protocol still reads, the plugin's absence is named.
     _uninstall(chime, "labkit-plugin-chime")
     report = audit_study(study)
     details = [p.detail for p in report.problems if p.code == "plugin_changed"]
-    assert any("labkit-plugin-chime 1.2.3) is recorded but not installed" in d for d in details)
+    assert any("labkit-plugin-chime 2.0) is recorded but not installed" in d for d in details)
     assert any("feedback channel 'chime' does not load" in d for d in details)
     assert "protocol_mismatch" not in report.codes() and report.ok
 

@@ -306,7 +306,7 @@ class _Auditor:
             return []
         details: list[str] = []
         for before, after in itertools.pairwise(records):
-            for change in plugin_changes(before, after):
+            for change in plugin_changes(before, after, gone="not in a later session's record"):
                 detail = f"between the study's sessions: {change}"
                 if detail not in details:
                     details.append(detail)

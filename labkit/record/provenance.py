@@ -87,11 +87,14 @@ def recorded_plugins(packages: dict[str, str]) -> dict[str, str]:
     return {key: value for key, value in packages.items() if ":" in key}
 
 
-def plugin_changes(recorded: dict[str, str], installed: dict[str, str]) -> list[str]:
+def plugin_changes(
+    recorded: dict[str, str], installed: dict[str, str], *, gone: str = "not installed"
+) -> list[str]:
     """How the installed plugins differ from those a study recorded, one sentence each.
 
     Only plugins of other packages than labkit count (labkit's own change with its version,
-    which the provenance records apart).
+    which the provenance records apart). ``gone`` says where a recorded plugin is missing
+    (comparing two records: ``"not in the later record"``).
 
     >>> plugin_changes({"labkit.channels:audio": "labkit-plugin-audio 0.1.0"}, {})
     ['plugin labkit.channels:audio (labkit-plugin-audio 0.1.0) is recorded but not installed']
@@ -105,7 +108,7 @@ def plugin_changes(recorded: dict[str, str], installed: dict[str, str]) -> list[
             continue
         now = installed.get(key)
         if now is None:
-            changes.append(f"plugin {key} ({then}) is recorded but not installed")
+            changes.append(f"plugin {key} ({then}) is recorded but {gone}")
         elif now != then:
             changes.append(f"plugin {key} was {then}, is {now}")
     return changes
