@@ -238,7 +238,8 @@ def register_plugin_topics(channel_id: str, channels: Iterable[Channel]) -> None
 
 
 def plugin_topics(feedback_channels: Iterable[str]) -> tuple[str, ...]:
-    """The registered plugin topics of these feedback channels, in declaration order."""
+    """The registered plugin topics of these feedback channels: channel by channel, each
+    channel's sorted by topic."""
     return tuple(
         topic
         for name in feedback_channels

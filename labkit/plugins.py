@@ -126,18 +126,27 @@ class PluginInfo:
 
 
 @functools.cache
-def _entry_points(kind: PluginKind) -> dict[str, importlib.metadata.EntryPoint]:
-    found: dict[str, importlib.metadata.EntryPoint] = {}
-    for ep in importlib.metadata.entry_points(group=GROUPS[kind]):
-        # Two distributions may declare one name (an old copy on sys.path): the first on the
-        # path wins, as import does.
-        found.setdefault(ep.name, ep)
+def _scan() -> dict[str, dict[str, importlib.metadata.EntryPoint]]:
+    # One pass over the installed distributions for every group: a pass reads every
+    # distribution's entry points (about 0.2 s with this venv's few hundred packages).
+    everything = importlib.metadata.entry_points()  # every group; selecting reads no more
+    found: dict[str, dict[str, importlib.metadata.EntryPoint]] = {}
+    for group in GROUPS.values():
+        found[group] = {}
+        for ep in everything.select(group=group):
+            # Two distributions may declare one name (an old copy on sys.path): the first on
+            # the path wins, as import does.
+            found[group].setdefault(ep.name, ep)
     return found
+
+
+def _entry_points(kind: PluginKind) -> dict[str, importlib.metadata.EntryPoint]:
+    return _scan()[GROUPS[kind]]
 
 
 def refresh() -> None:
     """Forget the cached entry points and loaded plugins (after installing a package)."""
-    _entry_points.cache_clear()
+    _scan.cache_clear()
     _load.cache_clear()
 
 
