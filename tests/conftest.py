@@ -19,7 +19,7 @@ import sys
 import tempfile
 import time
 import uuid
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import NamedTuple
 
@@ -122,6 +122,12 @@ def require_external(available: bool, reason: str) -> None:
     if IN_CI:
         pytest.fail(f"CI=true but an external part is missing: {reason}", pytrace=False)
     pytest.skip(reason)
+
+
+@pytest.fixture(scope="session")
+def external_part() -> Callable[[bool, str], None]:
+    """:func:`require_external`, for a test module that cannot import this conftest by name."""
+    return require_external
 
 
 @pytest.fixture(scope="session")
