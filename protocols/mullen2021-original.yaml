@@ -12,12 +12,17 @@
 # - Goals, priors and start poses are the values in the logs (identical for every participant,
 #   except Avoiding's moving look-ahead points; its paths below are user1's method-A look-ahead
 #   points, sub-sampled: an approximation, the real trajectories were not published).
-# - Units are the authors': poses in metres and roll/pitch/yaw radians; a_h, the logged human
-#   action, is in the authors' command units (|a_h| <= about 1.1, not m/s). Their test for
-#   "the joystick was used" is |a_h| > 0.01, which is input_deadband below.
-# - alpha, beta, horizon_s and sigma are the paper's (alpha, beta) or placeholders: the
-#   original code used other values per task (ARCHITECTURE.md), and none affect an import,
-#   which records the logged belief, assistance and criticality as they were.
+# - Units are physical, like every labkit protocol's: poses in metres and roll/pitch/yaw
+#   radians, speeds in m/s. The logged a_h is in the authors' joystick units (|a_h| <= about
+#   1.1); the importer records it times the original code's action_scale, 0.05 m/s per unit
+#   (labkit.record.importers.mullen2021.LOGGED_ACTION_UNIT_MPS). Their test for "the joystick
+#   was used", |a_h| > 0.01, is input_deadband below (0.01 x 0.05 m/s).
+# - The physics (the robot's speed law, full deflection, the tolerance, beta, the scripted
+#   certainty) is measured from the logs: protocols/CALIBRATION.md, "The original protocol's
+#   physics" (python -m labkit.design.calibrate_original). The original code varied alpha,
+#   beta and the speeds by task (task 2: alpha 0.6, action_scale 0.04); one protocol holds one
+#   value each, that of tasks 1 and 3 (three of the five trials) or a least-squares fit over the
+#   tasks. None affect an import, which records the logged belief, assistance and criticality.
 # - Facts the logs do not hold (joystick axes, feedback rates, distractor geometry, the order of
 #   conditions per participant, the questionnaire items) are given the schema's required values
 #   and marked "not recorded".
@@ -60,20 +65,16 @@ prompts:
     description: the logs' rot_triggered flag (task 1)
 
 autonomy:
-  alpha: 0.4                 # the paper's; the original code varied it by task
-  beta: 0.1                  # the paper's, per logged row
-  evidence_rate_per_s: 1.0   # beta x 10 Hz
-  horizon_s: 1.0             # not recorded
-  max_speed: 1.0             # the authors' action units: |a_h| reached 1.0 (1.12 in Avoiding)
-  input_deadband: 0.01       # the authors' interaction threshold, |a_h| > 0.01
-  sigma: 0.01                # not recorded; the logged criticality ranged 0-0.04
+  alpha: 0.4                 # the paper's and the code's (tasks 1 and 3; the logs: 0.401)
+  beta: 2.5                  # per row, least squares on the logged belief changes (2.53)
+  evidence_rate_per_s: 25.0  # beta x 10 Hz
+  horizon_s: 1.0             # the code's a* = clip(g - s, cap) is eq. 2's with horizon 1 s
+  max_speed: 0.05            # m/s: the robot's per-goal cap (max |a*| logged: 0.0500) and
+                             # full joystick deflection (action_scale), before the blend
+  input_deadband: 0.0005     # m/s: the authors' interaction threshold, |a_h| > 0.01 units
+  sigma: 0.01                # not recorded in labkit's units (m^2); the code's 0.011-0.04
+                             # were thresholds on its own cost, logged 0-0.04
   refractory_s: 5.5          # each haptic prompt blocked the loop for about 5.5 s
-  # max_speed, input_deadband, sigma and the reach horizon_s x max_speed are all in these
-  # action units (a reach of 1 unit is 0.035 m of the end effector's travel).
-  # For simulating this protocol (labkit fit-model): the end effector's speed per action unit,
-  # measured in the logs as the median speed / |a_h| over the 7,025 rows with |a_h| > 0.9
-  # (p10-p90 0.021-0.043 m/s). An import does not use it.
-  command_unit_mps: 0.035
 
 tasks:
   - id: placing
@@ -98,14 +99,14 @@ tasks:
       - {id: back_bottom_side, name: Back bottom (side), position: [0.45, -0.65, 0.19], rpy: [1.59, -0.795, 0.027]}
     true_goal: back_bottom_upright   # index 5 (the authors' analysis script)
     prior: uniform
-    end: {tolerance: 0.02, time_limit_s: 120}
+    end: {tolerance: 0.03, time_limit_s: 120}
     prompts:
       up_down:
-        responses: [[0, 0, 1, 0, 0, 0], [0, 0, -1, 0, 0, 0]]
+        responses: [[0, 0, 0.05, 0, 0, 0], [0, 0, -0.05, 0, 0, 0]]
       left_right:
-        responses: [[0, 1, 0, 0, 0, 0], [0, -1, 0, 0, 0, 0]]
+        responses: [[0, 0.05, 0, 0, 0, 0], [0, -0.05, 0, 0, 0, 0]]
       circular:
-        responses: [[0, 0, 0, 0, 0, 1], [0, 0, 0, 0, 0, -1]]
+        responses: [[0, 0, 0, 0, 0, 0.05], [0, 0, 0, 0, 0, -0.05]]
 
   - id: avoiding
     name: Avoiding (task 2)
@@ -131,10 +132,10 @@ tasks:
         path: [[0.387, 0.004, 0.418], [0.423, 0.021, 0.377], [0.474, 0.162, 0.302], [0.468, 0.118, 0.313], [0.774, 0.223, 0.058]]
     true_goal: right   # index 2 (the authors' analysis script)
     prior: [0.4, 0.2, 0.2, 0.2]   # as logged: the robot starts biased toward moving through
-    end: {tolerance: 0.02, time_limit_s: 120}
+    end: {tolerance: 0.03, time_limit_s: 120}
     prompts:
       left_right:
-        responses: [[0, 1, 0], [0, -1, 0]]
+        responses: [[0, 0.05, 0], [0, -0.05, 0]]
 
   - id: sorting
     name: Sorting (task 3, prior A)
@@ -148,24 +149,29 @@ tasks:
       - {id: back_bottom, name: Back bottom, position: [0.45, -0.65, 0.222]}
     true_goal: back_bottom   # index 3 (the authors' analysis script)
     prior: uniform
-    end: {tolerance: 0.02, time_limit_s: 120}
+    end: {tolerance: 0.03, time_limit_s: 120}
     prompts: &shelf_prompts
       up_down:
-        responses: [[0, 0, 1], [0, 0, -1]]
+        responses: [[0, 0, 0.05], [0, 0, -0.05]]
       left_right:
-        responses: [[0, 1, 0], [0, -1, 0]]
+        responses: [[0, 0.05, 0], [0, -0.05, 0]]
 
   - id: sorting_certain
-    name: Sorting, certain after 1.5 s (task 3, prior B)
+    name: Sorting, certain after effort (task 3, prior B)
     description: >-
-      as Sorting, but the script set the belief to certainty after 1.5 s of the participant's
-      effort (not one of the paper's four named tasks; the authors' task 4)
+      as Sorting, but the script set the belief to certainty after 3 s (the first ten trials:
+      1.5 s) of the participant's effort, and its belief did not learn from input (beta 0 in
+      teleop_task3.py); not one of the paper's four named tasks (the authors' task 4)
     state: [x, y, z]
     start: {position: [0.307, 0.001, 0.478]}
     goals: *shelf
     true_goal: back_bottom
     prior: uniform
-    end: {tolerance: 0.02, time_limit_s: 120}
+    # After 3 s of input (30 of the 40 logged trials: 3.03-3.27 s of rows with input before
+    # b = 1; teleop_task3.py: time_controlled > 3). The first ten (user1, user2, user3's GUI and
+    # Haptic) were run with 1.5 s (0.44-1.62 s logged), the value users/README.md states.
+    scripted_certainty: {after_effort_s: 3.0}
+    end: {tolerance: 0.03, time_limit_s: 120}
     prompts: *shelf_prompts
 
   - id: forgetting
@@ -179,7 +185,7 @@ tasks:
     true_goal: back_bottom
     prior: uniform
     forgetting: {progress_fraction: 0.5}
-    end: {tolerance: 0.02, time_limit_s: 120}
+    end: {tolerance: 0.03, time_limit_s: 120}
     prompts: *shelf_prompts
 
 joystick:                    # not recorded beyond the deadband (the original's gamepad: 0.1)

@@ -36,6 +36,7 @@ from typing import TYPE_CHECKING, ClassVar
 import numpy as np
 
 from labkit.autonomy import SharedAutonomy
+from labkit.autonomy.kernel import dot
 from labkit.clock import VirtualClock
 from labkit.design import _quiet_kernel as kernel
 from labkit.devices.robot.sim import KinematicRobot, KinematicState
@@ -176,6 +177,8 @@ class QuietTicks:
             return 0
         if (first_ns - c.start_ns) / 1e9 >= held.next_decision_s:
             return 0  # the participant decides at the next tick (the stretch would stop there)
+        if held.certainty_pending and dot(held.a_h, held.a_h) > self._sa.parameters.deadband_sq:
+            return 0  # teaching toward a scripted certainty: the controller counts each tick
         robot, sa, fc, ic = self._robot, self._sa, self._fc, self._ic
         state = robot.kinematic_state()
         fc[kernel.F_NEXT_DECISION_S] = held.next_decision_s

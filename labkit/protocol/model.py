@@ -31,7 +31,15 @@ from labkit.protocol.schema import (
     check_protocol_text,
     read_protocol_text,
 )
-from labkit.protocol.tasks import Forgetting, Goal, Obstacle, Prompt, Task, state_point
+from labkit.protocol.tasks import (
+    Forgetting,
+    Goal,
+    Obstacle,
+    Prompt,
+    ScriptedCertainty,
+    Task,
+    state_point,
+)
 from labkit.protocol.workspace import Workspace
 
 __all__ = [
@@ -419,7 +427,7 @@ class Protocol:
 
 
 # --------------------------------------------------------------------------- building
-def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: float) -> Task:
+def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
     state = tuple(raw["state"])
     weight = float(raw.get("orientation_weight", 1.0))
     zero = [0.0, 0.0, 0.0]
@@ -459,6 +467,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: fl
         p.responses.setflags(write=False)
     forgetting = raw.get("forgetting")
     obstacle = raw.get("obstacle")
+    certain = raw.get("scripted_certainty")
     return Task(
         id=raw["id"],
         name=raw["name"],
@@ -484,7 +493,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: fl
         )
         if obstacle
         else None,
-        command_unit_mps=command_unit_mps,
+        scripted_certainty=ScriptedCertainty(float(certain["after_effort_s"])) if certain else None,
     )
 
 
@@ -536,9 +545,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
         version=data["version"],
         control_rate_hz=rate,
         conditions=conditions,
-        tasks=tuple(
-            _task(t, patterns, float(a.get("command_unit_mps", 1.0))) for t in data["tasks"]
-        ),
+        tasks=tuple(_task(t, patterns) for t in data["tasks"]),
         autonomy=AutonomyParams(
             a["alpha"],
             a["beta"],

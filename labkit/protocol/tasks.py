@@ -25,6 +25,7 @@ __all__ = [
     "Goal",
     "Obstacle",
     "Prompt",
+    "ScriptedCertainty",
     "Task",
     "TaskGeometry",
     "rotvec_from_rpy",
@@ -145,6 +146,19 @@ class Forgetting:
 
 
 @dataclass(frozen=True, slots=True)
+class ScriptedCertainty:
+    """The belief is set to certainty on the true goal once the participant has taught this long.
+
+    ``after_effort_s`` counts the trial seconds of ticks whose input taught the inference
+    (‖a_h‖ above the input deadband), as the interaction time does. Applied once; the goals
+    then ruled out stay at 0. The original study's task 3 prior B (``sorting_certain``) did
+    this (protocols/CALIBRATION.md, "The original protocol's physics").
+    """
+
+    after_effort_s: float
+
+
+@dataclass(frozen=True, slots=True)
 class Obstacle:
     """An axis-aligned box in the workspace (metres), drawn by the AR and pybullet scenes."""
 
@@ -210,10 +224,8 @@ class Task:
         For moving goals: how far ahead of the robot's projection onto each path its target is.
     forgetting : Forgetting or None
     obstacle : Obstacle or None
-    command_unit_mps : float
-        The end-effector speed of one unit of action (the protocol's
-        ``autonomy.command_unit_mps``): 1 when actions are in m/s, as in labkit's protocols;
-        a source's own unit for a protocol that reproduces it (mullen2021-original).
+    scripted_certainty : ScriptedCertainty or None
+        A scripted manipulation of the belief: certainty on the true goal after some effort.
     """
 
     id: str
@@ -232,7 +244,7 @@ class Task:
     lookahead_m: float | None = None
     forgetting: Forgetting | None = None
     obstacle: Obstacle | None = None
-    command_unit_mps: float = 1.0
+    scripted_certainty: ScriptedCertainty | None = None
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
     _layout: str = field(init=False, repr=False)
@@ -254,7 +266,7 @@ class Task:
         # The two layouts of labkit's protocols skip the selection (the loop's 1 kHz path).
         layout = {3: "position", 6: "pose"}.get(len(select), "selected")
         put(self, "_layout", layout if select.tolist() == list(range(len(select))) else "selected")
-        scale = np.where(select >= 3, 1.0 / self.orientation_weight, 1.0) * self.command_unit_mps
+        scale = np.where(select >= 3, 1.0 / self.orientation_weight, 1.0)
         put(self, "_command_scale", scale)
         targets = [g.target for g in self.goals if g.target is not None]
         if len(targets) == len(self.goals):
@@ -378,9 +390,9 @@ class Task:
         Parameters
         ----------
         a : array_like, shape (D,)
-            Action, in the protocol's action units: state units per second when
-            ``command_unit_mps`` is 1 (labkit's protocols), else units of which one moves the
-            end effector ``command_unit_mps`` m/s.
+            Action in state units per second (m/s; orientation components scaled by
+            ``orientation_weight``). Every protocol states its speeds in these physical
+            units, so the assistance's offsets (metres) and its speed cap (m/s) agree.
 
         Returns
         -------
@@ -390,9 +402,8 @@ class Task:
 
         Notes
         -----
-        :math:`\\text{twist} = a \\cdot u \\cdot w`, with :math:`u` = ``command_unit_mps``
-        and :math:`w` = 1 for position components, 1 / ``orientation_weight`` for orientation.
-        The orientation part is divided by ``orientation_weight``. It is the rate of change of
+        :math:`\\text{twist} = a \\cdot w`, with :math:`w` = 1 for position components and
+        1 / ``orientation_weight`` for orientation. It is the rate of change of
         the rotation vector, which equals the angular velocity for small rotations about the
         current orientation; the robot backends integrate it as an angular velocity.
         """

@@ -265,9 +265,8 @@ class SimulatedParticipant:
         self._mapping = JoystickMapping.from_protocol(
             self.protocol.joystick, task.state, self.protocol.autonomy.max_speed
         )
-        self._max_speed = self.protocol.autonomy.max_speed  # action units (for its hand)
-        # ... and what the robot's end effector then does, m/s (for judging its motion)
-        self._max_speed_mps = self._max_speed * task.command_unit_mps
+        self._max_speed = self.protocol.autonomy.max_speed  # m/s at full deflection
+        self._max_speed_mps = self._max_speed  # (for judging the robot's motion)
         self._true = task.true_goal_index
         self._has_ar = condition.has("ar")
         self._has_gui = condition.has("gui")

@@ -89,12 +89,14 @@ class TrialSetting:
 @dataclass(frozen=True, slots=True)
 class HeldInput:
     """The human command ``a_h`` the next tick acts on, when the participant next decides
-    (trial seconds), whether the joystick is away and whether forgetting was applied."""
+    (trial seconds), whether the joystick is away, whether forgetting was applied and whether
+    a scripted certainty is still to come (it counts the effort tick by tick)."""
 
     a_h: NDArray[np.float64]
     next_decision_s: float
     joystick_lost: bool
     forgotten: bool
+    certainty_pending: bool = False
 
 
 class TrialController:
@@ -288,6 +290,13 @@ class TrialController:
         self._a_h = np.zeros(task.dim)
         self._lost_at_s: float | None = None
         self._forgotten = False
+        # A scripted certainty (Task.scripted_certainty) is due once this many ticks have
+        # taught the inference; -1 when the task has none or it was applied.
+        certain = task.scripted_certainty
+        self._certain_after_ticks = (
+            -1 if certain is None else max(0, math.ceil(certain.after_effort_s / self._dt_s - 1e-9))
+        )
+        self._taught_ticks = 0
         # Each tick's time and whether it taught the inference (‖a_h‖ > deadband): the
         # interaction time is computed from them at the end, by the measures' one definition.
         self._tick_ns: list[int] = []
@@ -308,7 +317,11 @@ class TrialController:
     def held_input(self) -> HeldInput:
         """What the next tick will act on, unless the participant decides anew at it."""
         return HeldInput(
-            self._a_h, self._next_decision_s, self._lost_at_s is not None, self._forgotten
+            self._a_h,
+            self._next_decision_s,
+            self._lost_at_s is not None,
+            self._forgotten,
+            self._certain_after_ticks >= 0,
         )
 
     def account_ticks(
@@ -324,6 +337,7 @@ class TrialController:
         last_ns = first_ns + (n - 1) * self._period_ns
         self._tick_ns.extend(range(first_ns, last_ns + 1, self._period_ns))
         self._taught.extend(taught)
+        self._taught_ticks += sum(taught)
         if critical:
             self._count_critical(critical)
         self.s, self.t_ns = s, last_ns
@@ -357,7 +371,10 @@ class TrialController:
         if self._moving:  # 3. goals and forgetting
             sa.set_goals(self._goals_at(t_s, s))
         reset = self._has_forgetting and not self._forgotten and self._forget(s, t_s, t_ns, i)
+        if 0 <= self._certain_after_ticks <= self._taught_ticks:
+            reset = self._make_certain() or reset
         tick = self._step_sa(t_s, s, a_h)  # 4. inference
+        self._taught_ticks += tick.updated
         safety = "ok" if self._lost_at_s is None else "stopped"
         if safety == "ok":  # 5. command (none while the joystick is away: the robot stays put)
             self._command(self._command_from_action(tick.a), self._dt_s)
@@ -455,6 +472,18 @@ class TrialController:
         self.sa.reset()
         self._forgotten = True
         self.messages.event(t_ns, "forgetting", i, "belief reset to the prior")
+        return True
+
+    def _make_certain(self) -> bool:
+        """The scripted certainty: the belief becomes certain of the true goal, once.
+
+        Recorded as the tick's belief reset (``/autonomy/belief`` ``reset``); the trial-event
+        schema has no kind for it yet (adding one changes every recording's schema bytes).
+        """
+        certain = np.zeros(len(self.task.goals))
+        certain[self.task.true_goal_index] = 1.0
+        self.sa.reset(certain)
+        self._certain_after_ticks = -1
         return True
 
     def _show_live(self, t_s: float) -> None:

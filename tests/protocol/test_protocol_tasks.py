@@ -49,17 +49,17 @@ def test_state_and_command_round_trip(values: list[float]) -> None:
     np.testing.assert_allclose(SORTING.command_from_action(s3), np.r_[position, 0, 0, 0])
 
 
-def test_a_protocol_in_its_own_action_units_scales_commands_to_m_per_s() -> None:
-    # labkit's protocols act in m/s; mullen2021-original acts in the authors' units, one of
-    # which moved the original robot about 0.035 m/s.
-    assert SORTING.command_unit_mps == 1.0
+def test_every_protocol_acts_in_m_per_s_and_the_original_robot_at_its_logged_speed() -> None:
+    # One unit system: actions are m/s (state units/s), so the assistance's offsets (m) and
+    # its cap max_speed (m/s) agree. mullen2021-original states the original robot's cap,
+    # the code's action_scale of 0.05 m/s (CALIBRATION.md), not the authors' joystick units.
     original = load_protocol(bundled_protocol("mullen2021-original"))
+    assert original.autonomy.max_speed == 0.05
     placing = original.task("placing")
-    assert placing.command_unit_mps == 0.035
-    a = np.array([1.0, -0.5, 0.25, 0.1, 0.0, -0.1])
+    a = np.array([0.05, -0.025, 0.0125, 0.1, 0.0, -0.1])
     twist = placing.command_from_action(a)
-    np.testing.assert_allclose(twist[:3], 0.035 * a[:3], rtol=1e-15)
-    np.testing.assert_allclose(twist[3:], 0.035 * a[3:] / placing.orientation_weight, rtol=1e-15)
+    np.testing.assert_array_equal(twist[:3], a[:3])
+    np.testing.assert_allclose(twist[3:], a[3:] / placing.orientation_weight, rtol=1e-15)
 
 
 def test_static_goals_and_prompt_arrays() -> None:

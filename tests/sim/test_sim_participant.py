@@ -213,8 +213,9 @@ def test_bounded_effort_still_answers_prompts_which_do_not_use_it_up() -> None:
 
 
 def test_a_glance_judges_the_robots_headway_in_metres_per_second() -> None:
-    # mullen2021-original acts in the authors' units (one = 0.035 m/s): a robot heading
-    # straight for the goal at its usual speed is making headway, a stalled one is not.
+    # mullen2021-original's robot moved on its own at about 0.018 m/s (CALIBRATION.md, the
+    # original protocol's physics): heading straight for the goal at that speed is making
+    # headway, a stalled robot is not.
     original = load_protocol(bundled_protocol("mullen2021-original"))
     task = original.task("sorting")
     way = task.final_target() - task.start_state
@@ -238,7 +239,7 @@ def test_a_glance_judges_the_robots_headway_in_metres_per_second() -> None:
         )
         return sim.experience().interventions
 
-    assert interventions(0.8 * original.autonomy.max_speed * task.command_unit_mps) == 0
+    assert interventions(0.018) == 0
     assert interventions(0.0) >= 3
 
 

@@ -23,8 +23,9 @@ Method letters map to conditions: A → ``gui``, B → ``haptic``, C → ``ar``,
 Each logged row becomes one control tick, written at its logged time (seconds since the
 authors' start, on labkit's virtual epoch: the wall-clock date was not logged) on
 ``/control/tick`` (scheduled on the nominal 10 Hz grid, so ``lateness_ns`` shows the real
-0.100-0.120 s spacing), ``/joystick`` (a_h as logged, the authors' action units; raw axes were
-not logged), ``/autonomy/belief``, ``/autonomy/assistance`` (a_r as logged; the blended ``a``
+0.100-0.120 s spacing), ``/joystick`` (a_h in m/s: the logged joystick value times the
+original code's ``action_scale``, :data:`LOGGED_ACTION_UNIT_MPS`; raw axes were not logged),
+``/autonomy/belief``, ``/autonomy/assistance`` (a_r as logged, m/s; the blended ``a``
 recomputed with the protocol's alpha, since the logs do not hold it), ``/autonomy/criticality``
 (the logged cost; ``critical`` against the protocol's sigma, a placeholder), ``/robot/state``
 (position and state; joint states are not imported), ``/gui/state`` in the GUI condition, a
@@ -35,7 +36,8 @@ HoloLens frames were not logged.
 Metrics stored with each trial (ledger ``trial_metric``): every measure of
 :func:`labkit.record.measures.trial_metrics` from the same ticks, so ``interaction_time_nominal_s``
 and ``teaching_efficiency_nominal`` are the authors' definitions (0.1 s per row with
-‖a_h‖ > 0.01) and ``interaction_time_s`` the time-based one; ``distractor_score`` is the game
+‖a_h‖ > 0.01 authors' units, the protocol's input_deadband of 0.0005 m/s) and
+``interaction_time_s`` the time-based one; ``distractor_score`` is the game
 pickle's value: the original game's count of events with the cursor on the target per second
 of play ("points per second"), not labkit's fraction of time.
 
@@ -90,6 +92,7 @@ from labkit.record.study_folder import create_study
 
 __all__ = [
     "CONDITIONS",
+    "LOGGED_ACTION_UNIT_MPS",
     "PROTOCOL_ID",
     "TASKS",
     "ImportReport",
@@ -119,6 +122,11 @@ PROMPT_FLAGS = {
 }
 
 ROW_PERIOD_S = 0.1
+
+#: m/s per unit of the logged a_h: the original code's ``action_scale`` (teleop_task1.py,
+#: teleop_task3.py: ``a = (1 - alpha) * action_scale * a_h + alpha * a_r``), the speed of full
+#: joystick deflection before the blend. Task 2 used 0.04; one protocol holds one unit.
+LOGGED_ACTION_UNIT_MPS = 0.05
 
 #: The id of ``protocols/mullen2021-original.yaml``: a study with it is an import of these logs.
 PROTOCOL_ID = "mullen2021-original"
@@ -361,7 +369,8 @@ def _rows_to_ticks(rows: Sequence[Sequence[_Field]], task: Task, flags: tuple[st
         "state": state,
         "position": pose[:, :3],
         "targets": targets,
-        "a_h": np.array([np.asarray(r[4], dtype=float) for r in rows]),
+        # The authors' joystick units (|a_h| <= 1) in m/s, the unit of the protocol.
+        "a_h": np.array([np.asarray(r[4], dtype=float) for r in rows]) * LOGGED_ACTION_UNIT_MPS,
         "a_r": np.array([np.asarray(r[6], dtype=float) for r in rows]),
         "belief": np.array([np.asarray(r[7], dtype=float) for r in rows]),
         "cost": np.array([float(r[8]) for r in rows]),

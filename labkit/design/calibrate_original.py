@@ -1,0 +1,381 @@
+"""The original study's physics, measured from its raw logs (``protocols/CALIBRATION-original.md``).
+
+``protocols/mullen2021-original.yaml`` states the robot's speed law, the human's
+full-deflection speed, the goal tolerance, the belief's rationality β and the scripted
+certainty of ``sorting_certain``. This module measures each of them from the authors' logged
+rows (``../shared/datasets/mullen2021/users``), so the protocol's numbers can be reproduced::
+
+    python -m labkit.design.calibrate_original /work/shared/datasets/mullen2021/users
+
+Every measurement reads the rows as the authors' loop wrote them (one row per 0.1 s:
+``[t, joints, pose, goals, a_h, a_star, a_r, belief, cost, flags...]``, ``users/README.md``);
+a_h is in the authors' joystick units (each axis in [-1, 1]) and is converted to m/s with the
+original code's ``action_scale`` of 0.05 m/s (tasks 1 and 3), the unit
+:data:`LOGGED_ACTION_UNIT_MPS` the importer records it in.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from labkit.record.importers.mullen2021 import (
+    CONDITIONS,
+    LOGGED_ACTION_UNIT_MPS,
+    TASKS,
+    load_pickle,
+)
+
+__all__ = [
+    "Calibration",
+    "LoggedTrial",
+    "calibrate",
+    "fit_beta",
+    "logged_trials",
+    "main",
+]
+
+FloatArray = NDArray[np.float64]
+
+#: The authors' test for "the joystick was used" (their analysis script), authors' units.
+USED = 0.01
+#: The tasks whose logged belief is a Bayesian update of position input, which β is fitted
+#: to. Placing's is not: teleop_task1.py adds a position posterior and an orientation
+#: posterior and normalises the sum, so no single update of labkit's form reproduces it.
+BETA_TASKS = ("avoiding", "sorting", "forgetting")
+#: The true goal's index per source folder (the authors' analysis script).
+TRUE_GOAL = {"task1": 5, "task2": 2, "task3": 3}
+
+
+@dataclass(frozen=True)
+class LoggedTrial:
+    """One logged trial as arrays (positions only: the first three pose components)."""
+
+    user: str
+    condition: str
+    task: str
+    t: FloatArray  # (T,) s
+    position: FloatArray  # (T, 3) m
+    goals: FloatArray  # (T, G, 3) m, each goal's logged target position
+    a_h: FloatArray  # (T, D) authors' units
+    a_star: FloatArray  # (T, G, D) the robot's per-goal action, m/s
+    a_r: FloatArray  # (T, D) m/s
+    belief: FloatArray  # (T, G)
+
+    @property
+    def true_goal(self) -> int:
+        """Index of the true goal."""
+        folder = next(f for (f, _), task in TASKS.items() if task == self.task)
+        return TRUE_GOAL[folder]
+
+
+def logged_trials(
+    users: Path, *, participants: Sequence[str] | None = None, tasks: Sequence[str] | None = None
+) -> Iterator[LoggedTrial]:
+    """The logged trials of the numbered participants (``userN``), optionally a subset."""
+    folders = sorted(
+        (p for p in users.iterdir() if p.is_dir() and p.name[4:].isdigit()),
+        key=lambda p: int(p.name[4:]),
+    )
+    for folder in folders:
+        if participants is not None and folder.name not in participants:
+            continue
+        for method, condition in CONDITIONS.items():
+            for (source, prior), task in TASKS.items():
+                if tasks is not None and task not in tasks:
+                    continue
+                name = f"data_method_{method}" + (f"_prior_{prior}" if prior else "") + ".pkl"
+                rows = load_pickle(folder / source / name)
+                if not isinstance(rows, list):
+                    raise ValueError(f"{folder / source / name}: expected a list of rows")
+                yield LoggedTrial(
+                    folder.name,
+                    condition,
+                    task,
+                    np.array([float(r[0]) for r in rows]),
+                    np.array([np.asarray(r[2], float)[:3] for r in rows]),
+                    np.array([[np.asarray(g, float)[:3] for g in r[3]] for r in rows]),
+                    np.array([np.asarray(r[4], float) for r in rows]),
+                    np.array([np.asarray(r[5], float) for r in rows]),
+                    np.array([np.asarray(r[6], float) for r in rows]),
+                    np.array([np.asarray(r[7], float) for r in rows]),
+                )
+
+
+def _velocities(trial: LoggedTrial) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """The realised end-effector velocity between consecutive rows (m/s), and its row mask."""
+    dt = np.diff(trial.t)
+    v = np.diff(trial.position, axis=0) / dt[:, None]
+    return v, dt > 0
+
+
+def _evidence_per_beta(
+    s: FloatArray, goals: FloatArray, a_h_mps: FloatArray, horizon: float, max_speed: float
+) -> FloatArray:
+    """labkit's log-likelihood of ``a_h`` per unit β, per goal (kernel.infer's update).
+
+    :math:`L_g = 2\\Delta\\, d_g \\cdot a_h - \\rho_g`, with :math:`d_g = g - s`,
+    :math:`\\rho_g = m_g (2 r_g - m_g)`, :math:`m_g = \\min(r_g, \\Delta v_{max})`: so
+    :math:`\\log b'(g) = \\log b(g) + \\beta L_g - \\log Z`.
+    """
+    d = goals - s
+    r = np.linalg.norm(d, axis=1)
+    m = np.minimum(r, horizon * max_speed)
+    return 2.0 * horizon * (d @ a_h_mps) - m * (2.0 * r - m)  # type: ignore[no-any-return]
+
+
+@dataclass(frozen=True)
+class BetaFit:
+    """β per logged row fitted by least squares to the logged belief changes."""
+
+    beta: float
+    rows: int
+    correlation: float
+    rms_log_error: float
+
+    def __str__(self) -> str:
+        return (
+            f"beta {self.beta:.4g} per row over {self.rows} rows "
+            f"(correlation {self.correlation:.2f}, rms log-belief error {self.rms_log_error:.3f})"
+        )
+
+
+def belief_change_rows(
+    trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float
+) -> tuple[FloatArray, FloatArray]:
+    """Centred logged log-belief changes and labkit's evidence per β, stacked over goals.
+
+    A row counts when its a_h is used (‖a_h‖ > 0.01 authors' units), the goals it has not
+    ruled out are the same before and after (a scripted reset — a prior set, certainty, the
+    Forgetting manipulation — changes which goals are at 0 or moves the belief without
+    input, and is excluded), and both beliefs sum to 1 (the Forgetting manipulation's rows do
+    not). Entries at 0 take no part.
+    """
+    changes, evidence = [], []
+    for trial in trials:
+        for k in range(1, len(trial.t)):
+            b0, b1 = trial.belief[k - 1], trial.belief[k]
+            a_h = trial.a_h[k]
+            if np.linalg.norm(a_h) <= USED:
+                continue
+            alive = b0 > 1e-12
+            if not np.array_equal(alive, b1 > 1e-12) or alive.sum() < 2:
+                continue
+            if abs(b0.sum() - 1.0) > 1e-6 or abs(b1.sum() - 1.0) > 1e-6:
+                continue
+            # Placing's belief mixes position and orientation; the position evidence only.
+            s = trial.position[k]
+            lik = _evidence_per_beta(
+                s, trial.goals[k], a_h[:3] * LOGGED_ACTION_UNIT_MPS, horizon, max_speed
+            )[alive]
+            dl = np.log(b1[alive]) - np.log(b0[alive])
+            changes.append(dl - dl.mean())
+            evidence.append(lik - lik.mean())
+    if not changes:
+        return np.zeros(0), np.zeros(0)
+    return np.concatenate(changes), np.concatenate(evidence)
+
+
+def fit_beta(trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float) -> BetaFit:
+    """β of labkit's belief update per logged row, by least squares on the logged changes.
+
+    With :math:`y` the centred logged change of :math:`\\log b` and :math:`x` labkit's
+    centred log-likelihood per unit β (:func:`belief_change_rows`), stacked over rows and
+    goals, :math:`\\hat\\beta = \\sum x y / \\sum x^2` (the centring removes the normaliser).
+    """
+    y, x = belief_change_rows(trials, horizon=horizon, max_speed=max_speed)
+    if x.size == 0 or not np.any(x):
+        return BetaFit(math.nan, 0, math.nan, math.nan)
+    beta = float(x @ y / (x @ x))
+    corr = float(np.corrcoef(x, y)[0, 1])
+    rms = float(np.sqrt(np.mean((y - beta * x) ** 2)))
+    return BetaFit(beta, int(np.count_nonzero(x)), corr, rms)
+
+
+def loop_iterations_per_row(trials: Sequence[LoggedTrial]) -> FloatArray:
+    """How many of the original loop's own belief updates each logged row holds.
+
+    The original update (teleop_task3.py, task 3 priors A and C: β = 0.05, a_h scaled by 0.4
+    in the cost, a Euclidean cost-to-go) is :math:`\\log b'(g) = \\log b(g) - \\beta
+    (\\lVert s + 0.4 a_h - g \\rVert - \\lVert s - g \\rVert)` per iteration; the logged change
+    over one row, regressed on one iteration's, gives the number of iterations per row.
+    """
+    counts = []
+    for trial in trials:
+        for k in range(1, len(trial.t)):
+            b0, b1, a_h = trial.belief[k - 1], trial.belief[k], trial.a_h[k]
+            if np.linalg.norm(a_h) <= USED or b0.min() < 1e-6 or b1.min() < 1e-6:
+                continue
+            s, goals = trial.position[k], trial.goals[k]
+            step = -0.05 * (
+                np.linalg.norm(s + 0.4 * a_h - goals, axis=1) - np.linalg.norm(s - goals, axis=1)
+            )
+            dl = np.log(b1) - np.log(b0)
+            step, dl = step - step.mean(), dl - dl.mean()
+            if step @ step > 1e-12:
+                counts.append(float(dl @ step / (step @ step)))
+    return np.array(counts)
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """What :func:`calibrate` measured (see :func:`report` for the text)."""
+
+    trials: int
+    per_goal_cap_mps: dict[str, float]
+    free_speed_mps: list[tuple[float, float, float, int]]  # (from m, to m, median m/s, rows)
+    assistance_norm_mps: tuple[float, float]  # median, p90 of logged ||a_r|| when far
+    gains: dict[str, tuple[float, float]]  # task -> (m/s per a_h unit, share of a_r realised)
+    final_distance_m: tuple[float, float, float]  # min, median, max
+    beta: BetaFit
+    beta_by_task: dict[str, BetaFit]
+    iterations_per_row: tuple[float, float, float]  # p25, median, p75
+    certainty_effort_s: tuple[float, float, float, int]  # min, median, max, trials
+
+    def report(self) -> str:
+        """The numbers as text."""
+        lines = [f"{self.trials} logged trials"]
+        caps = ", ".join(f"{k} {v:.4f}" for k, v in self.per_goal_cap_mps.items())
+        lines.append(f"robot's per-goal action a* = clip(g - s, cap): cap (max ||a*||) m/s: {caps}")
+        med, p90 = self.assistance_norm_mps
+        lines.append(
+            f"robot's own command ||a_r|| >= 0.1 m from every goal: "
+            f"median {med:.4f}, p90 {p90:.4f} m/s"
+        )
+        lines.append("free speed (no input, robot moving) by distance to the true goal:")
+        for lo, hi, speed, n in self.free_speed_mps:
+            lines.append(f"  {lo:.1f}-{hi:.1f} m: median {speed:.4f} m/s over {n} rows")
+        for task, (k_h, k_r) in self.gains.items():
+            lines.append(
+                f"realised velocity = k_h a_h + k_r a_r ({task}): "
+                f"k_h {k_h:.4f} m/s per unit, k_r {k_r:.3f}"
+            )
+        lo, mid, hi = self.final_distance_m
+        lines.append(
+            f"final distance to the true goal: min {lo:.4f}, median {mid:.4f}, max {hi:.4f} m"
+        )
+        p25, p50, p75 = self.iterations_per_row
+        lines.append(
+            f"original loop iterations per logged row: "
+            f"p25 {p25:.1f}, median {p50:.1f}, p75 {p75:.1f}"
+        )
+        lines.append(
+            f"labkit beta (horizon 1 s, max_speed 0.05 m/s), {', '.join(BETA_TASKS)}: {self.beta}"
+        )
+        for task, fit in self.beta_by_task.items():
+            lines.append(f"  {task}: {fit}")
+        lo, mid, hi, n = self.certainty_effort_s
+        lines.append(
+            f"sorting_certain: logged effort (s of rows with a_h != 0) before the belief is "
+            f"certain: min {lo:.2f}, median {mid:.2f}, max {hi:.2f} over {n} trials"
+        )
+        return "\n".join(lines)
+
+
+def certainty_effort(trial: LoggedTrial) -> float | None:
+    """Seconds of input (rows with a_h ≠ 0, each its time step) before b(true) first hits 1.
+
+    The original script (teleop_task3.py, prior B) accumulated wall-clock time over its loop
+    iterations with a_h ≠ 0 and set the belief to certainty once that exceeded its threshold.
+    """
+    hit = np.flatnonzero(trial.belief[:, trial.true_goal] >= 1.0 - 1e-12)
+    if hit.size == 0:
+        return None
+    k = int(hit[0])
+    dt = np.diff(trial.t[: k + 1])
+    used = np.linalg.norm(trial.a_h[1 : k + 1], axis=1) > 0
+    return float(dt[used].sum())
+
+
+def calibrate(users: Path) -> Calibration:
+    """Measure the original protocol's physics from the logs in ``users``."""
+    trials = list(logged_trials(users))
+    caps: dict[str, float] = {}
+    for t in trials:
+        caps[t.task] = max(
+            caps.get(t.task, 0.0), float(np.linalg.norm(t.a_star[..., :3], axis=2).max())
+        )
+    bins = [(0.8, 0.6), (0.6, 0.4), (0.4, 0.2), (0.2, 0.1)]
+    speeds: dict[int, list[float]] = {i: [] for i in range(len(bins))}
+    far_norms: list[float] = []
+    design: dict[str, tuple[list[FloatArray], list[FloatArray]]] = {}
+    finals: list[float] = []
+    for t in trials:
+        v, ok = _velocities(t)
+        dist = np.linalg.norm(t.position - t.goals[:, t.true_goal], axis=1)
+        finals.append(float(dist[-1]))
+        nearest = np.linalg.norm(t.position[:, None, :] - t.goals, axis=2).min(axis=1)
+        far_norms.extend(np.linalg.norm(t.a_r[:, :3], axis=1)[nearest >= 0.1].tolist())
+        quiet = np.linalg.norm(t.a_h[1:], axis=1) <= USED
+        moving = np.linalg.norm(v, axis=1) > 0.002
+        for i, (hi, lo) in enumerate(bins):
+            sel = ok & quiet & moving & (dist[1:] <= hi) & (dist[1:] > lo)
+            speeds[i].extend(np.linalg.norm(v[sel], axis=1).tolist())
+        if t.task in ("placing",):
+            continue  # rotation mode moves no position; its gains are not those of position
+        xs, ys = design.setdefault(t.task if t.task == "avoiding" else "task3", ([], []))
+        sel = ok & moving
+        ah, ar = t.a_h[1:, :3][sel], t.a_r[1:, :3][sel]
+        # Per component: v_k = k_h a_h,k + k_r a_r,k, stacked over components.
+        xs.append(np.column_stack([ah.ravel(), ar.ravel()]))
+        ys.append(v[sel].ravel())
+    gains = {}
+    for task, (xs, ys) in design.items():
+        coef, *_ = np.linalg.lstsq(np.vstack(xs), np.concatenate(ys), rcond=None)
+        gains[task] = (float(coef[0]), float(coef[1]))
+    free = [
+        (lo, hi, float(np.median(speeds[i])) if speeds[i] else math.nan, len(speeds[i]))
+        for i, (hi, lo) in enumerate(bins)
+    ]
+    learning = [t for t in trials if t.task != "sorting_certain"]
+    by_task = {
+        task: fit_beta([t for t in learning if t.task == task], horizon=1.0, max_speed=0.05)
+        for task in ("placing", "avoiding", "sorting", "forgetting")
+    }
+    iters = loop_iterations_per_row([t for t in trials if t.task in ("sorting", "forgetting")])
+    efforts = [
+        e for t in trials if t.task == "sorting_certain" and (e := certainty_effort(t)) is not None
+    ]
+    return Calibration(
+        trials=len(trials),
+        per_goal_cap_mps=caps,
+        free_speed_mps=free,
+        assistance_norm_mps=(float(np.median(far_norms)), float(np.percentile(far_norms, 90))),
+        gains=gains,
+        final_distance_m=(float(np.min(finals)), float(np.median(finals)), float(np.max(finals))),
+        beta=fit_beta([t for t in learning if t.task in BETA_TASKS], horizon=1.0, max_speed=0.05),
+        beta_by_task=by_task,
+        iterations_per_row=tuple(float(x) for x in np.percentile(iters, [25, 50, 75])),  # type: ignore[arg-type]
+        certainty_effort_s=(
+            float(np.min(efforts)),
+            float(np.median(efforts)),
+            float(np.max(efforts)),
+            len(efforts),
+        ),
+    )
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Print the measurements; ``users`` is the dataset's ``users/`` folder."""
+    parser = argparse.ArgumentParser(prog="python -m labkit.design.calibrate_original")
+    parser.add_argument("users", type=Path, help="the original study's users/ folder")
+    args = parser.parse_args(argv)
+    if not args.users.is_dir():
+        print(
+            f"error: {args.users} is not a folder; pass the dataset's users/ folder",
+            file=sys.stderr,
+        )
+        return 2
+    print(calibrate(args.users).report())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,117 @@
+"""The original study's logged rows replayed through labkit's autonomy, with its protocol.
+
+``protocols/mullen2021-original.yaml`` states the original robot's physics in m/s, measured
+from the logs (``python -m labkit.design.calibrate_original``, protocols/CALIBRATION.md). Here
+the logged rows of Sorting (task 3, prior A) of user1 and user2 (8 trials, 3,033 rows)
+go through labkit's own functions with that protocol's parameters:
+
+* **belief**: from each row's logged belief, state and input (a_h in the authors' units times
+  the importer's 0.05 m/s), one :func:`labkit.autonomy.update_belief` with the protocol's β
+  (2.5 per row) predicts the next row's logged belief. Measured on these 203 rows with input:
+  the largest entry's error has median 0.0069 and p95 0.019 (max 0.026), against 0.0145 and
+  0.043 for no update at all. Rows the authors' script reset (the prior set, the goals it
+  ruled out) are left out, as :func:`~labkit.design.calibrate_original.belief_change_rows` does.
+* **assistance**: :func:`labkit.autonomy.assistive_action` at each row's logged belief and
+  state against the logged a_r. The original summed per-goal actions each clipped at 0.05 m/s,
+  labkit clips the belief's mean (eq. 2), so they differ where goals lie in different
+  directions: measured error ‖Δa_r‖ median 0.0041 m/s (8 % of the cap), p95 0.021 m/s (max
+  0.061), and the direction's cosine at p5 0.895.
+* **β** refitted by least squares on these rows alone: 2.91 (correlation 0.85).
+
+The bounds below sit a little above these measurements: a change of the protocol's physics or
+of the autonomy's equations that moves the replay off the logs fails here.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from labkit.autonomy import assistive_action, update_belief
+from labkit.design.calibrate_original import LoggedTrial, fit_beta, logged_trials
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
+
+REPO = Path(__file__).resolve().parents[2]
+USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"
+PROTOCOL = load_protocol(bundled_protocol("mullen2021-original"))
+AUTONOMY = PROTOCOL.autonomy
+USED = 0.01  # the authors' test for input, their units
+
+
+def _require_external(available: bool, reason: str) -> None:
+    """The root conftest's rule (skip here, fail under CI=true), loaded by path."""
+    spec = importlib.util.spec_from_file_location("_root_conftest", REPO / "tests" / "conftest.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    module.require_external(available, reason)
+
+
+@pytest.fixture(scope="module")
+def sorting() -> list[LoggedTrial]:
+    _require_external(USERS.is_dir(), f"the original study's data is not at {USERS}")
+    return list(logged_trials(USERS, participants=["user1", "user2"], tasks=["sorting"]))
+
+
+def test_the_protocol_beta_predicts_the_logged_belief_rows(sorting: list[LoggedTrial]) -> None:
+    errors, unchanged = [], []
+    for trial in sorting:
+        for k in range(1, len(trial.t)):
+            before, after = trial.belief[k - 1], trial.belief[k]
+            if np.linalg.norm(trial.a_h[k]) <= USED:
+                continue
+            alive = before > 1e-12
+            if not np.array_equal(alive, after > 1e-12) or alive.sum() < 2:
+                continue  # the script set the belief on this row
+            predicted = update_belief(
+                before,
+                trial.position[k],
+                trial.a_h[k] * LOGGED_ACTION_UNIT_MPS,
+                trial.goals[k],
+                beta=AUTONOMY.beta,
+                horizon=AUTONOMY.horizon_s,
+                max_speed=AUTONOMY.max_speed,
+            )
+            errors.append(np.abs(predicted - after).max())
+            unchanged.append(np.abs(before - after).max())
+    assert len(errors) > 150
+    p50, p95 = np.percentile(errors, [50, 95])
+    assert p50 <= 0.008 and p95 <= 0.022, (p50, p95)
+    # ... and the update explains the logged change: far better than no update at all.
+    assert p50 <= 0.6 * np.median(unchanged), (p50, np.median(unchanged))
+
+
+def test_the_logged_assistance_is_labkits_within_its_clipping(sorting: list[LoggedTrial]) -> None:
+    errors, cosines = [], []
+    for trial in sorting:
+        for k in range(len(trial.t)):
+            belief = trial.belief[k]
+            if abs(belief.sum() - 1.0) > 1e-6:
+                continue
+            a_r = assistive_action(
+                belief,
+                trial.position[k],
+                trial.goals[k],
+                horizon=AUTONOMY.horizon_s,
+                max_speed=AUTONOMY.max_speed,
+            )
+            logged = trial.a_r[k]
+            errors.append(np.linalg.norm(a_r - logged))
+            if np.linalg.norm(logged) > 0.01:
+                cosines.append(a_r @ logged / (np.linalg.norm(a_r) * np.linalg.norm(logged)))
+    assert len(errors) > 2000
+    p50, p95 = np.percentile(errors, [50, 95])
+    assert p50 <= 0.005 and p95 <= 0.025, (p50, p95)
+    assert np.percentile(cosines, 5) >= 0.85
+
+
+def test_beta_refitted_on_these_rows_is_near_the_protocols(sorting: list[LoggedTrial]) -> None:
+    # The protocol's beta is the least-squares fit over three tasks (2.53); Sorting's own rows
+    # give 3.2 over all ten participants, 2.91 over these two. Far from it: the units moved.
+    fit = fit_beta(sorting, horizon=AUTONOMY.horizon_s, max_speed=AUTONOMY.max_speed)
+    assert 1.5 <= fit.beta <= 5.0, fit
+    assert fit.correlation >= 0.75, fit
