@@ -36,10 +36,12 @@ from labkit.record.importers.mullen2021 import (
 __all__ = [
     "Calibration",
     "LoggedTrial",
+    "PeopleMeasures",
     "calibrate",
     "fit_beta",
     "logged_trials",
     "main",
+    "people_measures",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -68,6 +70,7 @@ class LoggedTrial:
     a_star: FloatArray  # (T, G, D) the robot's per-goal action, m/s
     a_r: FloatArray  # (T, D) m/s
     belief: FloatArray  # (T, G)
+    flags: NDArray[np.bool_]  # (T, F) the haptic prompts' trigger flags (users/README.md)
 
     @property
     def true_goal(self) -> int:
@@ -106,6 +109,7 @@ def logged_trials(
                     np.array([np.asarray(r[5], float) for r in rows]),
                     np.array([np.asarray(r[6], float) for r in rows]),
                     np.array([np.asarray(r[7], float) for r in rows]),
+                    np.array([[bool(x) for x in r[9:]] for r in rows], dtype=bool),
                 )
 
 
@@ -238,6 +242,7 @@ class Calibration:
     beta_by_task: dict[str, BetaFit]
     iterations_per_row: tuple[float, float, float]  # p25, median, p75
     certainty_effort_s: tuple[float, float, float, int]  # min, median, max, trials
+    people: PeopleMeasures
 
     def report(self) -> str:
         """The numbers as text."""
@@ -292,6 +297,133 @@ def certainty_effort(trial: LoggedTrial) -> float | None:
     dt = np.diff(trial.t[: k + 1])
     used = np.linalg.norm(trial.a_h[1 : k + 1], axis=1) > 0
     return float(dt[used].sum())
+
+
+#: Two rows of input this far apart (s) belong to two bouts of teaching.
+BOUT_GAP_S = 0.3
+
+
+def _bouts(trial: LoggedTrial) -> list[tuple[float, float]]:
+    """The trial's bouts of input: (start, duration) s, rows with input closer than
+    :data:`BOUT_GAP_S` joined, each row counting its 0.1 s."""
+    rows = np.flatnonzero(np.linalg.norm(trial.a_h, axis=1) > USED)
+    if rows.size == 0:
+        return []
+    bouts, first, last = [], rows[0], rows[0]
+    for k in rows[1:]:
+        if trial.t[k] - trial.t[last] > BOUT_GAP_S:
+            bouts.append((float(trial.t[first]), float(trial.t[last] - trial.t[first]) + 0.1))
+            first = k
+        last = k
+    bouts.append((float(trial.t[first]), float(trial.t[last] - trial.t[first]) + 0.1))
+    return bouts
+
+
+@dataclass(frozen=True)
+class PeopleMeasures:
+    """How the original participants taught, per condition (the need-driven participant's
+    parameters, measured directly; times from the trial's first logged row)."""
+
+    first_input_s: dict[str, tuple[float, float, float]]  # p25, median, p75
+    bouts_per_trial: dict[str, tuple[float, float]]  # median, mean
+    bout_s: dict[str, tuple[float, float, float]]  # p25, median, p75
+    answer_s: dict[str, tuple[float, float, float, int]]  # p25, median, p75, prompts
+    cosine_to_goal: dict[str, tuple[float, float]]  # p10, median of a_h . (g* - s) direction
+    deflection: dict[str, float]  # median |a_h| of the rows with input, authors' units
+    spread_first_input_s: float  # SD over participants of their median first-input latency
+    spread_bout_s: float  # SD over participants of their median bout length
+
+    def report(self) -> str:
+        """The numbers as text."""
+        lines = ["the participants' teaching (per condition):"]
+        for c in self.first_input_s:
+            f, b, d = self.first_input_s[c], self.bout_s[c], self.cosine_to_goal[c]
+            a = self.answer_s.get(c)
+            answer = (
+                f", prompt answered after p25 {a[0]:.2f} / median {a[1]:.2f} / p75 {a[2]:.2f} s"
+                f" ({a[3]} prompts)"
+                if a
+                else ""
+            )
+            lines.append(
+                f"  {c}: first input p25 {f[0]:.1f} / median {f[1]:.1f} / p75 {f[2]:.1f} s; "
+                f"bouts per trial median {self.bouts_per_trial[c][0]:.1f}, mean "
+                f"{self.bouts_per_trial[c][1]:.2f}; bout p25 {b[0]:.2f} / median {b[1]:.2f} / "
+                f"p75 {b[2]:.2f} s; cosine to the true goal p10 {d[0]:.2f} / median {d[1]:.2f}; "
+                f"|a_h| median {self.deflection[c]:.2f}{answer}"
+            )
+        lines.append(
+            f"  spread over participants (SD of their medians): first input "
+            f"{self.spread_first_input_s:.2f} s, bout length {self.spread_bout_s:.2f} s"
+        )
+        return "\n".join(lines)
+
+
+def _spread(by_user: dict[str, list[float]]) -> float:
+    """The SD over participants of each one's median (NaN with fewer than two)."""
+    medians = [float(np.median(v)) for v in by_user.values() if v]
+    return float(np.std(medians, ddof=1)) if len(medians) >= 2 else math.nan
+
+
+def people_measures(trials: Sequence[LoggedTrial]) -> PeopleMeasures:
+    """First-input latency, bouts, prompt-answer latency, direction and deflection of input.
+
+    A prompt's answer latency is the time from the row where its trigger flag turns true to
+    the next row with input (the original wristband's pattern blocked the loop meanwhile).
+    """
+    conditions = list(dict.fromkeys(t.condition for t in trials))
+    first: dict[str, list[float]] = {c: [] for c in conditions}
+    counts: dict[str, list[int]] = {c: [] for c in conditions}
+    lengths: dict[str, list[float]] = {c: [] for c in conditions}
+    answers: dict[str, list[float]] = {c: [] for c in conditions}
+    cosines: dict[str, list[float]] = {c: [] for c in conditions}
+    deflections: dict[str, list[float]] = {c: [] for c in conditions}
+    by_user_first: dict[str, list[float]] = {}
+    by_user_bout: dict[str, list[float]] = {}
+    for t in trials:
+        c = t.condition
+        bouts = _bouts(t)
+        counts[c].append(len(bouts))
+        if bouts:
+            first[c].append(bouts[0][0] - float(t.t[0]))
+            by_user_first.setdefault(t.user, []).append(bouts[0][0] - float(t.t[0]))
+        lengths[c].extend(d for _, d in bouts)
+        by_user_bout.setdefault(t.user, []).extend(d for _, d in bouts)
+        used = np.linalg.norm(t.a_h, axis=1) > USED
+        way = t.goals[:, t.true_goal] - t.position
+        a = t.a_h[:, :3]
+        ok = used & (np.linalg.norm(a, axis=1) > 0) & (np.linalg.norm(way, axis=1) > 0.05)
+        cos = (a[ok] * way[ok]).sum(axis=1) / (
+            np.linalg.norm(a[ok], axis=1) * np.linalg.norm(way[ok], axis=1)
+        )
+        cosines[c].extend(cos.tolist())
+        deflections[c].extend(np.linalg.norm(t.a_h[used], axis=1).tolist())
+        for f in range(t.flags.shape[1]):
+            on = np.flatnonzero(t.flags[:, f])
+            if on.size:
+                after = np.flatnonzero(used[on[0] :])
+                if after.size:
+                    answers[c].append(float(t.t[on[0] + after[0]] - t.t[on[0]]))
+
+    def q3(x: list[float]) -> tuple[float, float, float]:
+        p = np.percentile(x, [25, 50, 75])
+        return float(p[0]), float(p[1]), float(p[2])
+
+    return PeopleMeasures(
+        first_input_s={c: q3(first[c]) for c in conditions},
+        bouts_per_trial={
+            c: (float(np.median(counts[c])), float(np.mean(counts[c]))) for c in conditions
+        },
+        bout_s={c: q3(lengths[c]) for c in conditions},
+        answer_s={c: (*q3(answers[c]), len(answers[c])) for c in conditions if answers[c]},
+        cosine_to_goal={
+            c: (float(np.percentile(cosines[c], 10)), float(np.median(cosines[c])))
+            for c in conditions
+        },
+        deflection={c: float(np.median(deflections[c])) for c in conditions},
+        spread_first_input_s=_spread(by_user_first),
+        spread_bout_s=_spread(by_user_bout),
+    )
 
 
 def calibrate(users: Path) -> Calibration:
@@ -359,6 +491,7 @@ def calibrate(users: Path) -> Calibration:
             float(np.max(efforts)),
             len(efforts),
         ),
+        people=people_measures(trials),
     )
 
 
@@ -373,7 +506,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
-    print(calibrate(args.users).report())
+    calibration = calibrate(args.users)
+    print(calibration.report())
+    print(calibration.people.report())
     return 0
 
 
