@@ -5,8 +5,9 @@ values), the importer, the export and the analysis all compute a trial's measure
 
 * :data:`MEASURES` — every measure's unit, axis label and definition (the export's data
   dictionary and the figures' labels read it);
-* :func:`tick_durations_s`, :func:`interaction_time_s`, :func:`teaching_efficiency` — the
-  definitions on plain arrays, which the trial loop calls on its own ticks at a trial's end;
+* :func:`tick_durations_s`, :func:`interaction_time_s`, :func:`teaching_efficiency`,
+  :func:`prompts_delivered` — the definitions on plain arrays, which the trial loop calls on
+  its own ticks at a trial's end;
 * :func:`trial_metrics` — the same on the tidy per-tick tables of
   :mod:`labkit.record.tables` (one row per control tick, per prompt), for whole studies.
 
@@ -22,7 +23,7 @@ from types import MappingProxyType
 
 import numpy as np
 import pandas as pd
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from labkit.autonomy import kernel
 from labkit.errors import AnalysisInputError
@@ -34,6 +35,7 @@ __all__ = [
     "Measure",
     "belief_columns",
     "interaction_time_s",
+    "prompts_delivered",
     "teaching_efficiency",
     "tick_durations_s",
     "trial_metrics",
@@ -112,14 +114,15 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "prompt_count",
                 "count",
                 "Prompts per trial (count)",
-                "prompt decisions in the trial",
+                "prompts delivered to the participant in the trial (a decision in a condition "
+                "without haptic feedback reaches no one and is not counted)",
             ),
             Measure(
                 "time_to_first_prompt_s",
                 "s",
                 "Time to first prompt (s)",
-                "trial time of the first prompt decision (none without one)",
-                "no prompt was given in the trial",
+                "trial time of the first prompt delivered (none without one)",
+                "no prompt was delivered in the trial",
             ),
             Measure(
                 "critical_time_s",
@@ -264,6 +267,19 @@ def _per_trial(
     return out
 
 
+def prompts_delivered(delivered: ArrayLike) -> int:
+    """Prompts per trial: the prompt decisions that reached the participant.
+
+    ``delivered`` holds one flag per decision (``/autonomy/prompt``'s ``delivered``): a
+    decision in a condition without a haptic channel reaches no one and is no prompt, as in
+    the original study's data, whose trigger flags record only prompts the wristband played.
+
+    >>> prompts_delivered([True, False, True])
+    2
+    """
+    return int(np.count_nonzero(np.asarray(delivered, dtype=bool)))
+
+
 def trial_metrics(
     trials: pd.DataFrame,
     ticks: pd.DataFrame,
@@ -292,7 +308,8 @@ def trial_metrics(
     input_deadband : float
         ‖a_h‖ at or below which a tick is not interaction (the protocol's ``input_deadband``).
     prompts : :py:class:`pandas.DataFrame`, optional
-        One row per prompt decision: ``trial``, ``t_s``.
+        One row per prompt decision: ``trial``, ``t_s``, ``delivered`` (bool); only delivered
+        ones count (:func:`prompts_delivered`).
     nominal_period_s : float, optional
         Also return ``interaction_time_nominal_s`` (this period × the number of ticks above the
         deadband: the original study's definition, 0.1 s per sample) and
@@ -312,7 +329,8 @@ def trial_metrics(
         * ``teaching_efficiency``: final belief ÷ interaction time, 1/s (NaN for 0 s)
         * ``distractor_score``: the trial's recorded ``distractor_score`` (the game's fraction
           of play time on target)
-        * ``prompt_count``; ``time_to_first_prompt_s`` (NaN without a prompt)
+        * ``prompt_count``: prompts delivered; ``time_to_first_prompt_s``: the first
+          delivered one's time (NaN without one)
         * ``critical_time_s``: time in critical states, s
         * ``mean_belief_entropy_bits``: time-weighted mean entropy of the belief, bits
 
@@ -366,11 +384,15 @@ def trial_metrics(
         raise AnalysisInputError(f"input_deadband must be >= 0; found {input_deadband}")
     kept = trials if include_practice else trials[~trials["practice"].astype(bool)]
     by_trial = dict(tuple(ticks.sort_values(["trial", "t_s"]).groupby("trial", sort=False)))
-    prompt_times = (
-        prompts.groupby("trial")["t_s"].agg(["count", "min"])
-        if prompts is not None and len(prompts)
-        else pd.DataFrame(columns=["count", "min"])
-    )
+    # Per trial: (prompts delivered, the first one's time).
+    prompt_stats: dict[object, tuple[int, float]] = {}
+    if prompts is not None:
+        check_columns(prompts, ["trial", "t_s", "delivered"])
+        for trial_id, group in prompts.groupby("trial", sort=False):
+            delivered = group["delivered"].astype(bool).to_numpy()
+            count = prompts_delivered(delivered)
+            first = float(group["t_s"].to_numpy()[delivered].min()) if count else np.nan
+            prompt_stats[trial_id] = (count, first)
     # end_s and distractor_score are optional columns: a ledger row has them, a bare table of
     # trials need not (then the trial ends at its last tick and has no score).
     has_end, has_score = "end_s" in kept.columns, "distractor_score" in kept.columns
@@ -387,11 +409,8 @@ def trial_metrics(
             trial_ticks, end_s, int(trial.true_goal_index), input_deadband, nominal_period_s
         )
         values["distractor_score"] = float(trial.distractor_score) if has_score else np.nan
-        if trial.trial in prompt_times.index:
-            values["prompt_count"] = float(prompt_times.loc[trial.trial, "count"])
-            values["time_to_first_prompt_s"] = float(prompt_times.loc[trial.trial, "min"])
-        else:
-            values["prompt_count"], values["time_to_first_prompt_s"] = 0.0, np.nan
+        count, first = prompt_stats.get(trial.trial, (0, np.nan))
+        values["prompt_count"], values["time_to_first_prompt_s"] = float(count), first
         for measure, value in values.items():
             rows.append(
                 (trial.participant, trial.condition, trial.task, trial.trial, measure, value)

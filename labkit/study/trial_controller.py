@@ -44,7 +44,7 @@ from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
 from labkit.devices.robot.pose import Pose
 from labkit.feedback import FeedbackContext, FeedbackStack, PromptLog
-from labkit.record.measures import interaction_time_s, teaching_efficiency
+from labkit.record.measures import interaction_time_s, prompts_delivered, teaching_efficiency
 from labkit.study.distractor_drivers import make_distractor
 from labkit.study.fast_path import FastPathFactory
 from labkit.study.participant import ParticipantAction
@@ -543,7 +543,9 @@ class TrialController:
             "final_belief_true_goal": b_true,
             "teaching_efficiency": None if math.isnan(efficiency) else efficiency,
             "distractor_score": score,
-            "prompt_count": self.prompt_log.count,
+            "prompt_count": prompts_delivered(
+                np.full(self.prompt_log.count, self.prompt_log.delivered)
+            ),
             "forgetting_applied": self._forgotten,
             "distance_to_goal_m": distance,
         }

@@ -27,6 +27,7 @@ import pytest
 import labkit.design._quiet_kernel
 import labkit.design.quiet_ticks
 from labkit.autonomy import SharedAutonomy, kernel
+from labkit.channels import PROMPT
 from labkit.clock import VirtualClock
 from labkit.design.quiet_ticks import QuietTicks
 from labkit.design.recorders import CountingRecorder
@@ -334,7 +335,9 @@ def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: Callable[[
     slow_ticks = list(trace)
     trace.clear()
     fast = _trial("sorting", True, {}, "ar", protocol, trace)
-    assert slow[0].metrics["prompt_count"] > 20
+    # Decided on the loop (the AR condition delivers none, so its prompt count is 0).
+    decided = [m for t, _, m in slow[3] if t == PROMPT and orjson.loads(m)["event"] == "decided"]
+    assert len(decided) > 20 and slow[0].metrics["prompt_count"] == 0
     assert quiet_count() > 1000
     _assert_same_ticks(slow_ticks, trace)
     assert fast == slow

@@ -58,7 +58,10 @@ def test_measures_by_hand_and_practice_excluded() -> None:
             _ticks(2, [0.0, 0.1], [1, 1], [0.5, 0.5]),
         ]
     )
-    prompts = pd.DataFrame({"trial": [1, 1], "t_s": [0.2, 0.5]})
+    # Three decisions, two delivered: a prompt is what reaches the participant.
+    prompts = pd.DataFrame(
+        {"trial": [1, 1, 1], "t_s": [0.1, 0.2, 0.5], "delivered": [False, True, True]}
+    )
     long = trial_metrics(_trials(end_s=[0.8, 0.2]), ticks, input_deadband=0.01, prompts=prompts)
     assert list(long.columns) == list(TRIAL_COLUMNS)
     assert set(long.trial) == {1}  # the practice trial is dropped

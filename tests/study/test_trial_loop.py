@@ -281,7 +281,8 @@ def test_moving_goals_follow_the_robot(tmp_path: Path) -> None:
 def test_prompt_decisions_are_recorded_without_a_haptic_channel(tmp_path: Path) -> None:
     result, path, _ = _trial(tmp_path, "placing", "gui", time_limit_s=20)
     prompts = [orjson.loads(d) for t, _, d in _messages(path) if t == PROMPT]
-    assert prompts and result.metrics["prompt_count"] == len(prompts)
+    # Decided and recorded, but no prompt reached the participant: none is counted.
+    assert prompts and result.metrics["prompt_count"] == 0
     assert all(
         p["event"] == "decided" and p["delivered"] is False and p["pattern"] is None
         for p in prompts

@@ -112,7 +112,9 @@ def test_the_participant_feels_and_answers_prompts(tmp_path) -> None:
     assert acked, "the placing task has critical states near the shelves"
     assert any(v.haptic is not None for v in sim.views)
     assert sim.activities["answer"] > 0
-    assert result.metrics["prompt_count"] == sum(p["event"] == "decided" for p in prompts)
+    assert result.metrics["prompt_count"] == sum(
+        p["event"] == "decided" and p["delivered"] for p in prompts
+    )
 
 
 @pytest.mark.slow

@@ -602,8 +602,10 @@ def _metrics(
     )
     for g in range(ticks["belief"].shape[1]):
         table[f"belief_{g}"] = ticks["belief"][:, g]
+    # A trigger flag turns true when the wristband played the prompt: each one delivered.
+    rows = _first_true_rows(ticks["triggered"])
     prompts = pd.DataFrame(
-        {"trial": 0, "t_s": [table["t_s"].iloc[i] for i in _first_true_rows(ticks["triggered"])]}
+        {"trial": 0, "t_s": [table["t_s"].iloc[i] for i in rows], "delivered": True}
     )
     trials = pd.DataFrame(
         {
