@@ -32,7 +32,15 @@ from labkit.protocol.schema import (
     hypothesis_conditions,
     read_protocol_text,
 )
-from labkit.protocol.tasks import Forgetting, Goal, Obstacle, Prompt, Task, state_point
+from labkit.protocol.tasks import (
+    Forgetting,
+    Goal,
+    Obstacle,
+    Prompt,
+    ScriptedCertainty,
+    Task,
+    state_point,
+)
 from labkit.protocol.workspace import Workspace
 
 __all__ = [
@@ -445,7 +453,7 @@ def _hypothesis(raw: Mapping[str, str]) -> Hypothesis:
     return Hypothesis(raw["measure"], lower, higher, raw["expect"])
 
 
-def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: float) -> Task:
+def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
     state = tuple(raw["state"])
     weight = float(raw.get("orientation_weight", 1.0))
     zero = [0.0, 0.0, 0.0]
@@ -485,6 +493,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: fl
         p.responses.setflags(write=False)
     forgetting = raw.get("forgetting")
     obstacle = raw.get("obstacle")
+    certain = raw.get("scripted_certainty")
     return Task(
         id=raw["id"],
         name=raw["name"],
@@ -510,7 +519,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: fl
         )
         if obstacle
         else None,
-        command_unit_mps=command_unit_mps,
+        scripted_certainty=ScriptedCertainty(float(certain["after_effort_s"])) if certain else None,
     )
 
 
@@ -562,9 +571,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
         version=data["version"],
         control_rate_hz=rate,
         conditions=conditions,
-        tasks=tuple(
-            _task(t, patterns, float(a.get("command_unit_mps", 1.0))) for t in data["tasks"]
-        ),
+        tasks=tuple(_task(t, patterns) for t in data["tasks"]),
         autonomy=AutonomyParams(
             a["alpha"],
             a["beta"],
