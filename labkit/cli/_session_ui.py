@@ -21,6 +21,8 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.rule import Rule
 from rich.table import Table
 
+from labkit.record.numbering import plan_progress
+
 __all__ = ["ConsoleUI"]
 
 #: The widest a condition's rule is drawn, in columns (a terminal's usual width and more).
@@ -64,15 +66,10 @@ class ConsoleUI:
     def session_started(
         self, code: str, order: list[str], resumed: bool, trials: list[Any]
     ) -> None:
-        counted = [t for t in trials if not t.practice]
-        done = sum(t.state.value == "complete" for t in counted)
-        slots = len({(t.session_id, t.position) for t in counted})
-        practice = len({(t.session_id, t.position) for t in trials if t.practice})
         title = "Resuming session" if resumed else "New session"
         body = (
             f"Participant [bold]{code}[/]\nCondition order: [bold]{' → '.join(order)}[/]\n"
-            f"Trials complete: {done} of {slots}"
-            + (f" (and {practice} practice trials, not counted)" if practice else "")
+            f"{plan_progress(trials)}"
         )
         self.console.print(Panel(body, title=title, expand=False))
 

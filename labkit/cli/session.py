@@ -233,30 +233,28 @@ def _print_status(data: StudyStatus) -> None:
     colour = "green" if data["balanced"] else "yellow"
     console.print(f"[{colour}]Counterbalancing: {data['balance_note']}[/]")
     for p in data["participants"]:
-        # Counted as the session's screen counts them: the participant's own numbered trials
-        # (every attempt keeps its number), practice apart.
-        numbered = {t["number"] for t in p["trials"] if t["number"] is not None}
-        done = {
-            t["number"] for t in p["trials"] if t["number"] is not None and t["state"] == "complete"
-        }
-        practice = {(t["condition"], t["task"]) for t in p["trials"] if t["practice"]}
-        practice_done = {
-            (t["condition"], t["task"])
-            for t in p["trials"]
-            if t["practice"] and t["state"] == "complete"
-        }
+        # Counted as the session's banner counts them: the participant's own numbered trials
+        # (every attempt keeps its number), practice apart, in the same words.
+        from labkit.record.numbering import PlanProgress
+
+        progress = PlanProgress(**p["progress"])
         reason = f" ({p['status_reason']})" if p["status_reason"] else ""
-        extra = (
-            f" (and {len(practice_done)} of {len(practice)} practice trials, not counted)"
-            if practice
-            else ""
-        )
         console.print(
             f"[bold]{p['id']}[/] — {p['status']}{reason} — order "
-            f"{' → '.join(p['order'])} — {len(done)} of {len(numbered)} trials "
-            f"complete{extra}",
+            f"{' → '.join(p['order'])} — {progress}",
             soft_wrap=True,
         )
+        console.print(f"Notes: {p['notes']}, deviations: {p['deviations']}", soft_wrap=True)
+        conditions = Table()
+        for column in ("condition", "trials complete", "questionnaire"):
+            conditions.add_column(column)
+        for c in p["conditions"]:
+            conditions.add_row(
+                c["condition"],
+                f"{c['trials_done']} of {c['trials_total']}",
+                f"answered ({c['answers']} items)" if c["questionnaire_answered"] else "not yet",
+            )
+        console.print(conditions)
         table = Table()
         for column in (
             "trial",
@@ -269,7 +267,7 @@ def _print_status(data: StudyStatus) -> None:
             "ledger id",
         ):
             table.add_column(column)
-        total = len(numbered)
+        total = progress.total
         for t in p["trials"]:
             state = t["state"] + (f": {t['abort_reason']}" if t["abort_reason"] else "")
             label = "practice" if t["number"] is None else f"{t['number']} of {total}"

@@ -266,6 +266,11 @@ class Trial(Base):
     #: Nominal control rate of the trial, hertz (the audit's gap check uses it).
     nominal_rate_hz: Mapped[float | None] = mapped_column(Float)
 
+    @property
+    def complete(self) -> bool:
+        """Whether this attempt completed (``state`` is ``complete``)."""
+        return self.state is TrialState.COMPLETE
+
 
 class TrialMetric(Base):
     """One per-trial measure (``interaction_time_s``, ``distractor_score``, ...)."""

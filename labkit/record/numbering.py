@@ -15,6 +15,15 @@ Examples
 >>> numbers = trial_numbers(rows)
 >>> [str(numbers[i]) for i in (10, 11, 15, 12)]
 ['practice', 'trial 1 of 2', 'trial 1 of 2', 'trial 2 of 2']
+
+How far a participant is, in the one phrase the session's banner and ``session status`` share:
+
+>>> done = [Row(id=10, session_id=1, position=0, practice=True, complete=False),
+...         Row(id=11, session_id=1, position=1, practice=False, complete=False),
+...         Row(id=15, session_id=1, position=1, practice=False, complete=True),
+...         Row(id=12, session_id=1, position=2, practice=False, complete=False)]
+>>> str(plan_progress(done))
+'1 of 2 trials complete (and 0 of 1 practice trials, not counted)'
 """
 
 from __future__ import annotations
@@ -23,7 +32,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Protocol
 
-__all__ = ["TrialNumber", "trial_numbers"]
+__all__ = ["PlanProgress", "TrialNumber", "plan_progress", "trial_numbers"]
 
 
 @dataclass(frozen=True)
@@ -80,3 +89,41 @@ def trial_numbers(trials: Iterable[TrialSlot]) -> dict[int, TrialNumber]:
         r.id: TrialNumber(None if r.practice else index[(r.session_id, r.position)], total)
         for r in rows
     }
+
+
+class ProgressSlot(TrialSlot, Protocol):
+    """What :func:`plan_progress` reads of a trial row (:class:`labkit.record.models.Trial`)."""
+
+    @property
+    def complete(self) -> bool: ...
+
+
+@dataclass(frozen=True)
+class PlanProgress:
+    """How many of a participant's planned trials are complete, practice apart.
+
+    A planned trial (one ``(session, position)``) is complete when any attempt at it is; the
+    counts are of planned trials, never of attempts, so a rerun does not add one.
+    """
+
+    done: int
+    total: int
+    practice_done: int
+    practice_total: int
+
+    def __str__(self) -> str:
+        practice = (
+            f" (and {self.practice_done} of {self.practice_total} practice trials, not counted)"
+            if self.practice_total
+            else ""
+        )
+        return f"{self.done} of {self.total} trials complete{practice}"
+
+
+def plan_progress(trials: Iterable[ProgressSlot]) -> PlanProgress:
+    """The progress of one participant's trial rows (every attempt, as :func:`trial_numbers`)."""
+    rows = list(trials)
+    slots = {(r.session_id, r.position) for r in rows if not r.practice}
+    practice = {(r.session_id, r.position) for r in rows if r.practice}
+    done = {(r.session_id, r.position) for r in rows if r.complete}
+    return PlanProgress(len(slots & done), len(slots), len(practice & done), len(practice))

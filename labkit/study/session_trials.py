@@ -14,6 +14,7 @@ from typing import Protocol
 
 from labkit.protocol.model import Protocol as StudyProtocol
 from labkit.record.models import Trial
+from labkit.record.numbering import TrialNumber
 from labkit.record.paths import inside
 from labkit.study.trial import TrialSpec
 
@@ -53,14 +54,22 @@ def session_trial_spec(
     )
 
 
-def recording_path(folder: Path, code: str, trial: Trial) -> Path:
-    """Where attempt ``trial`` of participant ``code`` is recorded in the study at ``folder``."""
-    kind = "practice" if trial.practice else trial.task
+def recording_path(folder: Path, code: str, trial: Trial, number: TrialNumber) -> Path:
+    """Where attempt ``trial`` of participant ``code`` is recorded in the study at ``folder``.
+
+    The name carries the participant's own trial number (``number``, as every screen says
+    "trial 3 of 16"), not the study-wide ledger id: ``P01_s1_p04_gui_placing_trial03_a2.mcap``
+    is the second attempt at P01's third trial; a familiarisation is ``..._practice_a1.mcap``.
+    Files of the older naming (``..._t8_a3.mcap``, the ledger id) stay readable: every reader
+    finds a trial's file through the ledger's ``mcap_path``, never by its name.
+    """
+    kind = "practice" if number.practice else f"{trial.task}_trial{number.number:02d}"
     # Every part is validated (the participant id at enrolment and by the session lock,
     # the condition and task ids by the protocol's schema); inside() checks the result.
+    # (session, position, attempt) is unique per participant, so the name is too.
     name = (
         f"{code}_s{trial.session_id}_p{trial.position:02d}_{trial.condition}_"
-        f"{kind}_t{trial.id}_a{trial.attempt}.mcap"
+        f"{kind}_a{trial.attempt}.mcap"
     )
     return inside(folder, "recordings", name)
 

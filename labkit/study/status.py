@@ -11,12 +11,19 @@ from collections.abc import Sequence
 from typing import TypedDict
 
 from labkit.record.ledger import Ledger
-from labkit.record.models import Participant, ParticipantStatus, Trial
-from labkit.record.numbering import trial_numbers
+from labkit.record.models import Note, Participant, ParticipantStatus, Trial
+from labkit.record.numbering import plan_progress, trial_numbers
 from labkit.study.counterbalance import cycle_length, order_rows
 from labkit.study.enrolment import study_protocol
 
-__all__ = ["ParticipantRow", "StudyStatus", "TrialRow", "study_status"]
+__all__ = [
+    "ConditionRow",
+    "ParticipantRow",
+    "ProgressRow",
+    "StudyStatus",
+    "TrialRow",
+    "study_status",
+]
 
 
 class TrialRow(TypedDict):
@@ -34,6 +41,25 @@ class TrialRow(TypedDict):
     duration_s: float | None
 
 
+class ProgressRow(TypedDict):
+    """How far a participant is (:class:`labkit.record.numbering.PlanProgress`'s fields)."""
+
+    done: int
+    total: int
+    practice_done: int
+    practice_total: int
+
+
+class ConditionRow(TypedDict):
+    """One condition of a participant's order in :func:`study_status`."""
+
+    condition: str
+    trials_done: int
+    trials_total: int
+    questionnaire_answered: bool
+    answers: int
+
+
 class ParticipantRow(TypedDict):
     """One participant in :func:`study_status`."""
 
@@ -44,6 +70,10 @@ class ParticipantRow(TypedDict):
     order: list[str]
     replaces: str | None
     counted: bool
+    progress: ProgressRow
+    conditions: list[ConditionRow]
+    notes: int
+    deviations: int
     trials: list[TrialRow]
 
 
@@ -62,6 +92,46 @@ def _duration_s(trial: Trial) -> float | None:
     if trial.started_utc_ns is not None and trial.ended_utc_ns is not None:
         return (trial.ended_utc_ns - trial.started_utc_ns) / 1e9
     return None
+
+
+def _conditions(
+    ledger: Ledger, participant: Participant, trials: list[Trial]
+) -> list[ConditionRow]:
+    """Per condition of the participant's order: its trials complete and its questionnaire.
+
+    A condition's questionnaire counts as answered once a response for one of its blocks is
+    stored (a half-answered one is never stored); ``answers`` counts the answers given in it,
+    "prefer not to answer" included.
+    """
+    answered: dict[int, int] = {}
+    blocks: dict[int, str] = {}
+    for session in ledger.sessions(participant.code):
+        blocks.update({b.id: b.condition for b in ledger.blocks(session.id)})
+        for response, answers in ledger.answers(session.id):
+            if response.block_id is not None:
+                answered[response.block_id] = answered.get(response.block_id, 0) + len(answers)
+    rows: list[ConditionRow] = []
+    for condition in participant.condition_order:
+        own = [t for t in trials if t.condition == condition]
+        progress = plan_progress(own)
+        given = [n for block, n in answered.items() if blocks.get(block) == condition]
+        rows.append(
+            {
+                "condition": condition,
+                "trials_done": progress.done,
+                "trials_total": progress.total,
+                "questionnaire_answered": bool(given),
+                "answers": sum(given),
+            }
+        )
+    return rows
+
+
+def _own_notes(notes: Sequence[Note], participant: Participant, sessions: set[int]) -> list[Note]:
+    """The notes and deviations about a participant: attached to one of their sessions, or
+    written as ``[code] ...`` (as ``labkit note`` and the session's prompt write them)."""
+    tag = f"[{participant.code}]"
+    return [n for n in notes if n.session_id in sessions or n.text.startswith(tag)]
 
 
 def _whole_cycles(counted: Sequence[Participant], conditions: list[str], scheme: str) -> bool:
@@ -85,9 +155,15 @@ def study_status(ledger: Ledger, code: str | None = None) -> StudyStatus:
     -------
     dict
         ``{"balanced": bool, "balance_note": str, "participants": [{"id", "status",
-        "status_reason", "consent", "order", "replaces", "counted", "trials": [{"trial",
-        "number", "condition", "task", "practice", "attempt", "state", "end_reason",
-        "abort_reason", "duration_s"}]}]}``.
+        "status_reason", "consent", "order", "replaces", "counted", "progress": {"done",
+        "total", "practice_done", "practice_total"}, "conditions": [{"condition",
+        "trials_done", "trials_total", "questionnaire_answered", "answers"}], "notes",
+        "deviations", "trials": [{"trial", "number", "condition", "task", "practice",
+        "attempt", "state", "end_reason", "abort_reason", "duration_s"}]}]}``.
+        ``progress`` counts planned trials (not attempts), practice apart, as the session's
+        banner does; ``conditions`` follows the participant's order, saying of each whether
+        its questionnaire was answered; ``notes`` and ``deviations`` count the experimenter's
+        notes and the recorded deviations about the participant.
         ``trial`` is the ledger's trial id; ``number`` the participant's own trial number
         (1 to n in plan order, as the session's screen says "trial 3 of 16"; every attempt
         keeps it), ``None`` for a practice trial.
@@ -124,6 +200,7 @@ def study_status(ledger: Ledger, code: str | None = None) -> StudyStatus:
             f"the {scheme} design's {cycle} orders: {more}"
         )
     codes = {p.id: p.code for p in participants}
+    notes = ledger.notes()
     rows: list[ParticipantRow] = []
     for participant in participants:
         if code is not None and participant.code != code:
@@ -145,6 +222,9 @@ def study_status(ledger: Ledger, code: str | None = None) -> StudyStatus:
             }
             for t in rows_of
         ]
+        progress = plan_progress(rows_of)
+        sessions = {session.id for session in ledger.sessions(participant.code)}
+        own_notes = _own_notes(notes, participant, sessions)
         rows.append(
             {
                 "id": participant.code,
@@ -154,6 +234,15 @@ def study_status(ledger: Ledger, code: str | None = None) -> StudyStatus:
                 "order": list(participant.condition_order),
                 "replaces": codes.get(participant.replaces_id) if participant.replaces_id else None,
                 "counted": participant.status is ParticipantStatus.ACTIVE,
+                "progress": {
+                    "done": progress.done,
+                    "total": progress.total,
+                    "practice_done": progress.practice_done,
+                    "practice_total": progress.practice_total,
+                },
+                "conditions": _conditions(ledger, participant, rows_of),
+                "notes": sum(n.kind == "note" for n in own_notes),
+                "deviations": sum(n.kind == "deviation" for n in own_notes),
                 "trials": trials,
             }
         )

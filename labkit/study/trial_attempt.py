@@ -69,7 +69,7 @@ class TrialAttempts:
     ) -> None:
         """Run attempt ``trial`` and record how it ended (see the module doc)."""
         ctx, options = self.ctx, self.ctx.options
-        path = recording_path(ctx.ledger.folder, ctx.code, trial)
+        path = recording_path(ctx.ledger.folder, ctx.code, trial, ctx.number(trial))
         metadata = {
             "study": ctx.study_name,
             "participant": ctx.code,
