@@ -16,6 +16,8 @@ from labkit.errors import LabkitError
 
 __all__ = [
     "EXIT_ERROR",
+    "EXIT_INTERRUPTED",
+    "EXIT_STOPPED",
     "PIPE_WIDTH",
     "console",
     "err_console",
@@ -25,6 +27,11 @@ __all__ = [
 
 #: Exit status of a command stopped by a :class:`~labkit.errors.LabkitError`.
 EXIT_ERROR = 2
+#: Exit status of ``session run`` stopped by another command (``participant withdraw`` or
+#: ``exclude``): not an error, and not Ctrl-C's 130.
+EXIT_STOPPED = 3
+#: Exit status of a command interrupted by Ctrl-C (128 + SIGINT, as shells report it).
+EXIT_INTERRUPTED = 130
 
 #: The width of output that goes to a file or a pipe, unless ``COLUMNS`` says otherwise: wide
 #: enough that no table cell is cut and no line is wrapped (as git and kubectl print to a pipe),

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
@@ -11,6 +12,9 @@ from labkit.cli._choices import JoystickChoice, ParticipantChoice, RobotChoice
 from labkit.cli._common import EXIT_ERROR, console, handle_errors, protocol_file
 
 __all__ = ["register"]
+
+if TYPE_CHECKING:
+    from labkit.protocol.model import Protocol
 
 
 def register(app: typer.Typer) -> None:
@@ -74,15 +78,8 @@ def register(app: typer.Typer) -> None:
         from labkit.cli.session import _print_checks
         from labkit.preflight.devices import check_devices
         from labkit.preflight.result import PreflightResult
-        from labkit.protocol.model import load_protocol
-        from labkit.record.study_folder import open_study
-        from labkit.study.enrolment import study_protocol
 
-        if study is not None:
-            with open_study(study) as ledger:
-                protocol = study_protocol(ledger)
-        else:
-            protocol = load_protocol(protocol_file(protocol_name or "mullen2021"))
+        protocol = _protocol(study, protocol_name)
         server = None
         if live is not None:
             from labkit.cli.live import start_live
@@ -114,10 +111,20 @@ def register(app: typer.Typer) -> None:
                 )
             measured = check_timing(protocol)
         result = PreflightResult(tuple(checks), measured)
+        person = participant is ParticipantChoice.HUMAN
         if as_json:
-            typer.echo(json.dumps(result.as_dict(), indent=2))
+            data = result.as_dict()
+            if person:
+                from dataclasses import asdict
+
+                from labkit.devices.keyboard import key_bindings
+
+                data["keys"] = [asdict(b) for b in key_bindings(protocol.joystick)]
+            typer.echo(json.dumps(data, indent=2))
         else:
             _print_checks(checks)
+            if person:
+                _print_keys(protocol)
             if measured is not None:
                 colour = "green" if measured.ok else "red"
                 console.print(f"[{colour}]{measured.summary()}[/]", soft_wrap=True)
@@ -133,3 +140,52 @@ def register(app: typer.Typer) -> None:
                 )
         if not result.ready:
             raise typer.Exit(EXIT_ERROR)
+
+    @devices.command("keys")
+    @handle_errors
+    def keys(
+        study: Path | None = typer.Argument(
+            None, help="A study folder (its protocol); default the bundled mullen2021."
+        ),
+        protocol_name: str | None = typer.Option(
+            None, "--protocol", help="For this protocol (a file or a bundled name)."
+        ),
+        markdown: bool = typer.Option(
+            False, "--markdown", help="Print a Markdown table (the README's is this one)."
+        ),
+    ) -> None:
+        """Show every joystick control, its key on the keyboard fallback, and what it does."""
+        from labkit.devices.keyboard import key_bindings, markdown_table
+
+        protocol = _protocol(study, protocol_name)
+        if markdown:
+            typer.echo(markdown_table(key_bindings(protocol.joystick)), nl=False)
+        else:
+            _print_keys(protocol)
+
+
+def _print_keys(protocol: Protocol) -> None:
+    """Every control of the joystick and its key on the keyboard fallback, with what it does."""
+    from rich.table import Table
+
+    from labkit.devices.keyboard import key_bindings
+
+    table = Table(title="Controls (gamepad, and its key on the keyboard fallback)")
+    for column in ("control", "key", "what it does in this protocol"):
+        table.add_column(column)
+    for b in key_bindings(protocol.joystick):
+        table.add_row(b.name, b.key, b.action)
+    console.print(table)
+
+
+def _protocol(study: Path | None, protocol_name: str | None) -> Protocol:
+    """The study's protocol, else the named one (default the bundled mullen2021)."""
+    from labkit.protocol.model import load_protocol
+
+    if study is not None:
+        from labkit.record.study_folder import open_study
+        from labkit.study.enrolment import study_protocol
+
+        with open_study(study) as ledger:
+            return study_protocol(ledger)
+    return load_protocol(protocol_file(protocol_name or "mullen2021"))

@@ -71,24 +71,32 @@ def register(app: typer.Typer) -> None:
 
     def _mark(status: str, study: Path, participant_id: str, reason: str) -> None:
         from labkit.record.session_lock import request_stop
+
+        why = f"participant {status}: {reason}"
+        # A running session is stopped first, before this command loads the ledger (its
+        # imports alone take seconds on a loaded PC, which a participant who asked to stop
+        # must not wait for): the stop file and a wake-up signal reach it within a tick.
+        early = None
+        if _storable(reason) and reason.strip():
+            early = request_stop(study, participant_id, why, end_reason=status)
+
         from labkit.record.study_folder import open_study
         from labkit.study.enrolment import set_status
 
         with open_study(study) as ledger:
             set_status(ledger, participant_id, status, reason)
             folder = ledger.folder
-        # After the status is committed (see labkit.record.session_lock): a running session
-        # of this participant stops its trial at once and records nothing more.
-        stop = request_stop(
-            folder, participant_id, f"participant {status}: {reason}", wait_s=5, end_reason=status
-        )
+        # Again after the status is committed (see labkit.record.session_lock): a session that
+        # started in between either saw the new status and refused to run, or is stopped now.
+        stop = request_stop(folder, participant_id, why, wait_s=5, end_reason=status)
+        holder = stop.holder or (early.holder if early is not None else None)
         console.print(
             f"{participant_id} marked {status}; their data is kept, and analysis "
             f"leaves them out and says so."
         )
-        if stop.holder is not None:
+        if holder is not None:
             console.print(
-                f"Their running session ({stop.holder}) "
+                f"Their running session ({holder}) "
                 + (
                     "was stopped: its trial is aborted and nothing more was recorded."
                     if stop.stopped
@@ -133,3 +141,13 @@ def register(app: typer.Typer) -> None:
         with open_study(study) as ledger:
             row = add_note(ledger, participant_id, text, deviation=deviation)
         console.print(f"Noted (#{row.id}).")
+
+
+def _storable(text: str) -> bool:
+    """Whether ``text`` is UTF-8 text the ledger can store (else its own clear error comes
+    first, and no session is stopped by a command that then fails)."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 import typer
 
 from labkit.cli._choices import ClockChoice, JoystickChoice, ParticipantChoice, RobotChoice
-from labkit.cli._common import console, handle_errors
+from labkit.cli._common import EXIT_INTERRUPTED, EXIT_STOPPED, console, handle_errors
 
 if TYPE_CHECKING:
     from labkit.preflight.devices import DeviceCheck
@@ -103,12 +103,23 @@ def register(app: typer.Typer) -> None:
         Before the first trial of a wall-clock session the PC's control loop is measured for
         a few seconds against the protocol's deadline rule (timing.deadline); a PC that misses
         it is refused unless --accept-timing.
+
+        Exit status: 0 the session ran (complete, or ended by the experimenter after an
+        aborted trial; the same command resumes it); 2 refused or failed with a one-line error
+        (an option, a device not ready, this PC's timing, the disk); 3 stopped by another
+        command (`labkit participant withdraw` or `exclude`): the robot was stopped and the
+        running trial kept as aborted; 130 interrupted by Ctrl-C (the same command resumes).
         """
         from labkit.cli._session_ui import ConsoleUI
         from labkit.preflight.run import run_preflight
         from labkit.record.study_folder import open_study
         from labkit.study.enrolment import study_protocol
-        from labkit.study.session import SessionInterruptedError, SessionOptions, run_session
+        from labkit.study.session import (
+            SessionInterruptedError,
+            SessionOptions,
+            SessionStoppedError,
+            run_session,
+        )
 
         simulated, params_sha = None, None
         if participant == "sim":
@@ -157,15 +168,18 @@ def register(app: typer.Typer) -> None:
                 ui = ConsoleUI(console, note, yes=yes, listen_keys=options.clock_kind == "wall")
             try:
                 outcome = run_session(study, participant_id, options, ui, preflight=checked)
+            except SessionStoppedError as stopped:  # a withdrawal: not an error
+                console.print(f"\n[yellow]{stopped}[/]", soft_wrap=True)
+                raise typer.Exit(EXIT_STOPPED) from None
             except SessionInterruptedError as interrupted:
                 console.print(f"\n[yellow]{interrupted}[/]")
-                raise typer.Exit(130) from None
+                raise typer.Exit(EXIT_INTERRUPTED) from None
             except KeyboardInterrupt:  # before the session took its lock: nothing was opened
                 console.print(
                     "\n[yellow]Interrupted (Ctrl-C) before the session started: no "
                     "trial was running and nothing was recorded.[/]"
                 )
-                raise typer.Exit(130) from None
+                raise typer.Exit(EXIT_INTERRUPTED) from None
             if outcome.ended_early:
                 console.print(
                     "[yellow]The session was ended after an aborted trial; its "

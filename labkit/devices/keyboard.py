@@ -40,12 +40,21 @@ Examples
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from labkit.devices._pygame import EventDevice, ensure_video
 from labkit.devices.inputs import JoystickReading
+from labkit.devices.joystick_mapping import JoystickSpec
 
-__all__ = ["GAMEPAD_AXES", "GAMEPAD_BUTTONS", "KeyboardJoystick"]
+__all__ = [
+    "GAMEPAD_AXES",
+    "GAMEPAD_BUTTONS",
+    "KeyBinding",
+    "KeyboardJoystick",
+    "key_bindings",
+    "markdown_table",
+]
 
 #: Axis order of SDL's standard gamepad (``SDL_GameControllerAxis``), as SDL reports the pads it
 #: recognises (XInput, its HIDAPI drivers) and its virtual gamepad: triggers rest at -1.
@@ -78,6 +87,148 @@ _STICK_KEYS = (
 )
 _TRIGGER_KEYS = (("K_q", "left_trigger"), ("K_e", "right_trigger"))
 _BUTTON_KEYS = (("K_SPACE", "a"), ("K_ESCAPE", "b"), ("K_TAB", "x"), ("K_RETURN", "start"))
+
+
+#: How each key is written for a person (the pygame names of the tables above).
+_KEY_LABELS = {
+    "K_LEFT": "←",
+    "K_RIGHT": "→",
+    "K_UP": "↑",
+    "K_DOWN": "↓",
+    "K_a": "A",
+    "K_d": "D",
+    "K_w": "W",
+    "K_s": "S",
+    "K_q": "Q",
+    "K_e": "E",
+    "K_SPACE": "Space",
+    "K_ESCAPE": "Esc",
+    "K_TAB": "Tab",
+    "K_RETURN": "Enter",
+}
+#: How each state component reads for a person: (the + direction, the − direction), in the
+#: robot's base frame (x away from the base, y to its left, z up).
+_COMPONENT_WORDS = {
+    "x": ("forward, away from the robot's base", "back, toward the robot's base"),
+    "y": ("left", "right"),
+    "z": ("up", "down"),
+    "rx": ("roll +", "roll −"),
+    "ry": ("pitch +", "pitch −"),
+    "rz": ("yaw +", "yaw −"),
+}
+
+
+@dataclass(frozen=True)
+class KeyBinding:
+    """One control of the keyboard fallback, and what the protocol's joystick makes of it.
+
+    Attributes
+    ----------
+    name : str
+        The gamepad control the key stands for (``left stick ↑``, ``button b``): the same
+        row tells a gamepad's user what that control does.
+    key : str
+        The key(s) on the keyboard fallback (``↑ or W``, ``Shift + ↑ or W``, ``Esc``).
+    action : str
+        What it does under the protocol's ``joystick`` section, per mode where the two modes
+        differ (``translation: up; rotation: yaw +``), or ``not used by this protocol``.
+    """
+
+    name: str
+    key: str
+    action: str
+
+
+def _axis_action(joystick: JoystickSpec, axis: int, value: float) -> str:
+    """What raw ``value`` on ``axis`` does in each mode: component = sign × value."""
+    modes = [("translation", joystick.translation)]
+    if joystick.rotation and joystick.mode_button is not None:
+        modes.append(("rotation", joystick.rotation))
+    said = []
+    for mode, maps in modes:
+        moves = [
+            _COMPONENT_WORDS[m.component][0 if m.sign * value > 0 else 1]
+            for m in maps
+            if m.axis == axis
+        ]
+        if moves:
+            said.append((mode, " and ".join(moves)))
+    if not said:
+        return "not used by this protocol"
+    if len(said) == 1 and len(modes) == 1:
+        return said[0][1]
+    return "; ".join(f"{mode}: {words}" for mode, words in said)
+
+
+def _button_action(joystick: JoystickSpec, button: int) -> str:
+    if button == joystick.stop_button:
+        return "stop button: stops the robot and ends the trial (aborted)"
+    if joystick.mode_button is not None and button == joystick.mode_button:
+        return "switches between moving (translation) and turning (rotation)"
+    return "not used by this protocol"
+
+
+def _keys(names: tuple[str, ...]) -> str:
+    return " or ".join(_KEY_LABELS[n] for n in names)
+
+
+def key_bindings(joystick: JoystickSpec) -> tuple[KeyBinding, ...]:
+    """Every key of the keyboard fallback with what it does under the protocol's ``joystick``.
+
+    The one source of the key table that ``labkit devices check``, the README and the
+    participant's screen show. Built from the keyboard's own key tables and the protocol's
+    axis maps, mode button and stop button: an axis reading ``v`` moves component ``c`` of a
+    map ``(axis, c, sign)`` in its mode by ``sign × v``.
+
+    Examples
+    --------
+    >>> from labkit.protocol.model import bundled_protocol, load_protocol
+    >>> rows = key_bindings(load_protocol(bundled_protocol("mullen2021")).joystick)
+    >>> for row in rows[-4:-2]:
+    ...     print(row.key, "-", row.action)
+    Space - switches between moving (translation) and turning (rotation)
+    Esc - stop button: stops the robot and ends the trial (aborted)
+    """
+    rows: list[KeyBinding] = []
+    # The stick keys, grouped by the reading they give (arrows and WASD are the same control).
+    for shifted in (False, True):
+        readings: dict[tuple[str, float], list[str]] = {}
+        for key, plain, shift_axis, sign in _STICK_KEYS:
+            readings.setdefault((shift_axis if shifted else plain, sign), []).append(key)
+        for (axis_name, sign), keys in readings.items():
+            stick, direction = axis_name.split("_")
+            arrow = {("x", -1.0): "←", ("x", 1.0): "→", ("y", -1.0): "↑", ("y", 1.0): "↓"}
+            rows.append(
+                KeyBinding(
+                    f"{stick} stick {arrow[(direction, sign)]}",
+                    ("Shift + " if shifted else "") + _keys(tuple(keys)),
+                    _axis_action(joystick, GAMEPAD_AXES.index(axis_name), sign),
+                )
+            )
+    for key, axis_name in _TRIGGER_KEYS:
+        rows.append(
+            KeyBinding(
+                axis_name.replace("_", " "),
+                _keys((key,)),
+                _axis_action(joystick, GAMEPAD_AXES.index(axis_name), 1.0),
+            )
+        )
+    for key, button in _BUTTON_KEYS:
+        rows.append(
+            KeyBinding(
+                f"button {button}",
+                _keys((key,)),
+                _button_action(joystick, GAMEPAD_BUTTONS.index(button)),
+            )
+        )
+    return tuple(rows)
+
+
+def markdown_table(bindings: tuple[KeyBinding, ...]) -> str:
+    """``bindings`` as a Markdown table (the README's, from ``labkit devices keys --markdown``)."""
+    lines = ["| control | key | what it does in this protocol |", "|---|---|---|"]
+    lines += [f"| {b.name} | {b.key} | {b.action} |" for b in bindings]
+    return "\n".join(lines) + "\n"
 
 
 class KeyboardJoystick(EventDevice):

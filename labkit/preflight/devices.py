@@ -270,7 +270,8 @@ def _check_joystick(kind: str) -> DeviceCheck:
             "joystick",
             True,
             False,
-            "keyboard fallback in the distractor window (arrows/WASD; Esc is the stop button)",
+            "keyboard fallback in the distractor window (the controls table says what "
+            "each key does)",
             "keyboard",
         )
 

@@ -15,14 +15,17 @@ API for other commands (a withdrawal or an exclusion stopping the running sessio
     never mistaken for a running session.
 ``request_stop(folder, code, reason, wait_s=0, end_reason="interrupted") -> StopOutcome``
     Ask the running session to stop: writes ``locks/<id>.stop`` atomically (with ``reason``
-    and ``end_reason``, how the running trial's file and ledger row say it ended),
-    which the session polls every :data:`POLL_S` (0.1 s). The session then ends its running
-    trial at once (robot stopped, the trial marked ``aborted`` with the reason, its rerun
-    planned), stores nothing more, and exits with the reason; a session waiting for a person
-    (a confirmation, a questionnaire answer) is interrupted as by Ctrl-C, storing nothing
-    half-done. With ``wait_s`` > 0 the call waits up to that long for the lock to be released
-    and says whether it was (``StopOutcome.stopped``). Measured: the session ends within
-    0.3 s of the request (tests/faults/test_session_lock.py).
+    and ``end_reason``, how the running trial's file and ledger row say it ended; the file
+    stays, the durable record of the request), then wakes the session at once with
+    :data:`WAKE_SIGNAL` (``SIGUSR1``) sent to the pid its lock file names, when the holder is
+    on this host and said it listens for it. The signal is the event; the file is also polled
+    every :data:`POLL_S` (0.1 s), for a holder that cannot be signalled (another host on a
+    shared folder, a session not in its process's main thread). The session then ends its
+    running trial at once (robot stopped, the trial marked ``aborted`` with the reason, its
+    rerun planned), stores nothing more, and exits with the reason; a session waiting for a
+    person (a confirmation, a questionnaire answer) is interrupted as by Ctrl-C, storing
+    nothing half-done. With ``wait_s`` > 0 the call waits up to that long for the lock to be
+    released and says whether it was (``StopOutcome.stopped``).
 
 Order for a withdrawal: **commit the participant's new status first, then call**
 ``request_stop``. A session checks the status only after it holds the lock and has cleared any
@@ -49,6 +52,8 @@ import json
 import logging
 import math
 import os
+import select
+import signal
 import socket
 import sys
 import threading
@@ -57,6 +62,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
 from datetime import UTC, datetime
 from pathlib import Path
+from types import FrameType
 from typing import NamedTuple
 
 from labkit.errors import StudyError
@@ -68,6 +74,7 @@ __all__ = [
     "LOCK_FOLDER",
     "POLL_S",
     "STOP_END_REASONS",
+    "WAKE_SIGNAL",
     "LockHolder",
     "SessionLock",
     "SessionLockedError",
@@ -87,6 +94,8 @@ UNREADABLE_WARN_S = 10.0
 POLL_S = 0.1
 #: How a stop request may say the running trial ended (the ledger's ``EndReason`` values).
 STOP_END_REASONS = ("withdrawn", "excluded", "interrupted")
+#: The signal :func:`request_stop` wakes a session's stop watcher with (an event, not a poll).
+WAKE_SIGNAL = signal.SIGUSR1
 
 
 @dataclass(frozen=True)
@@ -98,6 +107,9 @@ class LockHolder:
     host: str
     started_utc: str
     command: str = ""
+    #: The signal the holder wakes its stop watcher on (:data:`WAKE_SIGNAL`), or ``None`` when
+    #: it only polls (a lock taken outside the main thread, or an older labkit's).
+    wake_signal: int | None = None
 
     def __str__(self) -> str:
         return f"pid {self.pid} on {self.host}, since {self.started_utc}"
@@ -137,8 +149,9 @@ def _paths(folder: str | os.PathLike[str], code: str) -> tuple[Path, Path]:
 def _read_holder(path: Path) -> LockHolder | None:
     try:
         data = json.loads(path.read_text("utf-8"))
-        return LockHolder(**data)
-    except (OSError, ValueError, TypeError):
+        known = {k: v for k, v in data.items() if k in LockHolder.__dataclass_fields__}
+        return LockHolder(**known)
+    except (OSError, ValueError, TypeError, AttributeError):
         return None  # being written, or not labkit's: the message names no holder
 
 
@@ -188,6 +201,43 @@ class SessionLock:
         self._unreadable_warned = -math.inf
         #: This process's entry, once acquired.
         self.holder: LockHolder | None = None
+        # The wake-up pipe: WAKE_SIGNAL's handler writes a byte, the stop watcher selects on
+        # it (a write to a pipe is safe in a signal handler; taking a lock is not).
+        self._wake_r: int | None = None
+        self._wake_w: int | None = None
+        self._previous_handler: Callable[[int, FrameType | None], object] | int | None = None
+        self._handling = False
+
+    def _listen_for_wake(self) -> bool:
+        """Install :data:`WAKE_SIGNAL`'s handler (main thread only); whether it was."""
+        self._wake_r, self._wake_w = os.pipe2(os.O_NONBLOCK | os.O_CLOEXEC)
+        if threading.current_thread() is not threading.main_thread():
+            return False  # signal handlers belong to the main thread: this lock polls only
+
+        def wake(signum: int, frame: FrameType | None) -> None:
+            fd = self._wake_w  # None once the lock stopped listening: never a reused fd
+            if fd is not None:
+                with contextlib.suppress(OSError):  # a full pipe is already awake
+                    os.write(fd, b"!")
+
+        self._previous_handler = signal.signal(WAKE_SIGNAL, wake)
+        self._handling = True
+        return True
+
+    def _stop_listening(self) -> None:
+        if self._handling:
+            # A wake-up sent just before the lock was released may still arrive: it must not
+            # end the process (SIGUSR1's default action), so the default becomes "ignore".
+            previous = self._previous_handler
+            if previous is None or previous == signal.SIG_DFL:
+                previous = signal.SIG_IGN
+            with contextlib.suppress(ValueError):  # not the main thread now
+                signal.signal(WAKE_SIGNAL, previous)
+            self._handling = False
+        fds, self._wake_r, self._wake_w = (self._wake_r, self._wake_w), None, None
+        for fd in fds:
+            if fd is not None:
+                os.close(fd)
 
     def acquire(self) -> SessionLock:
         """Take the lock (non-blocking), write this process's entry, clear a stale stop file."""
@@ -196,12 +246,16 @@ class SessionLock:
         try:
             if not _retry_flock(fd):
                 raise SessionLockedError(self.code, _read_holder(self.path))
+            # The handler before the entry that says so: a signal never finds it missing
+            # (the default action of SIGUSR1 would end the session).
+            listening = self._listen_for_wake()
             holder = LockHolder(
                 participant=self.code,
                 pid=os.getpid(),
                 host=socket.gethostname(),
                 started_utc=datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
                 command=" ".join(sys.argv)[:300],
+                wake_signal=int(WAKE_SIGNAL) if listening else None,
             )
             os.ftruncate(fd, 0)
             os.pwrite(fd, (json.dumps(asdict(holder)) + "\n").encode(), 0)
@@ -211,15 +265,18 @@ class SessionLock:
                 self.stop_path.unlink()
         except BaseException:
             os.close(fd)
+            self._stop_listening()
             raise
         self._fd, self.holder = fd, holder
         return self
 
     def release(self) -> None:
-        """Drop the lock (closing the file releases the ``flock``)."""
+        """Drop the lock (closing the file releases the ``flock``), then stop listening for
+        :data:`WAKE_SIGNAL` (in that order: no holder entry names a handler that is gone)."""
         if self._fd is not None:
             os.close(self._fd)
             self._fd = None
+        self._stop_listening()
 
     def __enter__(self) -> SessionLock:
         return self.acquire()
@@ -280,11 +337,24 @@ class SessionLock:
 
     @contextlib.contextmanager
     def watch(self, on_stop: Callable[[str], None], poll_s: float = POLL_S) -> Iterator[None]:
-        """Call ``on_stop(reason)`` (once, from a watcher thread) when a stop is requested."""
+        """Call ``on_stop(reason)`` (once, from a watcher thread) when a stop is requested.
+
+        The watcher wakes at once on :data:`WAKE_SIGNAL` (through the lock's wake-up pipe) and
+        otherwise looks at the stop file every ``poll_s`` seconds.
+        """
+        if self._wake_r is None:
+            raise StudyError("watch() needs the lock taken first (with SessionLock(...) as lock)")
         done = threading.Event()
+        wake_r, wake_w = self._wake_r, self._wake_w
 
         def poll() -> None:
-            while not done.wait(poll_s):
+            while not done.is_set():
+                ready, _, _ = select.select([wake_r], [], [], poll_s)
+                if ready:
+                    with contextlib.suppress(OSError):
+                        os.read(wake_r, 4096)
+                if done.is_set():
+                    return
                 reason = self.stop_requested()
                 if reason is not None:
                     on_stop(reason)
@@ -296,6 +366,9 @@ class SessionLock:
             yield
         finally:
             done.set()
+            if wake_w is not None:
+                with contextlib.suppress(OSError):
+                    os.write(wake_w, b"!")
             thread.join()
 
 
@@ -312,6 +385,20 @@ def session_holder(folder: str | os.PathLike[str], code: str) -> LockHolder | No
         return _read_holder(path) or LockHolder(code, 0, "unknown host", "unknown time")
     finally:
         os.close(fd)  # also releases the probe's own lock, when it got one
+
+
+def _wake(holder: LockHolder) -> None:
+    """Signal ``holder`` that a stop file is waiting, when it listens and runs on this host.
+
+    A holder entry is only read while its lock is held (:func:`session_holder`), so its pid is
+    the running session's, not a reused one. Any failure leaves the poll to find the file.
+    """
+    if holder.wake_signal != int(WAKE_SIGNAL) or holder.pid <= 0:
+        return  # a holder that polls only (or an entry not labkit's: never another signal)
+    if holder.host != socket.gethostname():
+        return
+    with contextlib.suppress(OSError):
+        os.kill(holder.pid, WAKE_SIGNAL)
 
 
 def request_stop(
@@ -360,6 +447,7 @@ def request_stop(
         "by_pid": os.getpid(),
     }
     write_atomic(stop_path, json.dumps(payload).encode())
+    _wake(holder)
     deadline = time.monotonic() + wait_s
     while True:
         if session_holder(folder, code) is None:

@@ -109,10 +109,16 @@ class StopRequests:
                 self._loop = None
 
     def stopped(self) -> SessionStoppedError:
-        """The error that ends a stopped session."""
+        """The error that ends a stopped session: a calm account of what is kept."""
+        if self.running is not None:
+            kept = (
+                f"The robot is stopped; {self.running} is kept as aborted "
+                f"({self.end_reason.value}) with its file, and nothing more was recorded."
+            )
+        else:
+            kept = "No trial was running, and nothing more was recorded."
         return SessionStoppedError(
-            f"the session of {self._code!r} was stopped: {self.reason}; its running "
-            f"trial is kept as aborted and nothing more was recorded"
+            f"The session of {self._code} was stopped: {self.reason}. {kept}"
         )
 
     def check(self) -> None:

@@ -81,8 +81,9 @@ def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
         if first.poll() is None:
             first.kill()
             first.wait()
-    assert first.returncode == 2 and "Traceback" not in out + err
-    assert "was stopped: participant withdrew" in err
+    # Stopped by another command: its own exit status (not 2, a usage error), a calm message.
+    assert first.returncode == 3 and "Traceback" not in out + err
+    assert "was stopped: participant withdrew" in out and "error:" not in err
     with open_study(enrolled) as ledger:
         # Whichever trial ran at that moment (under a loaded machine's wall clock, earlier
         # attempts may have ended as deadline_missed and been rerun).

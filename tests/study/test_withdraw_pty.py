@@ -9,7 +9,8 @@ moving), ``labkit participant withdraw`` (or ``exclude``) runs as a separate pro
 experimenter's colleague would run it from another terminal. Then:
 
 * the session process ends by itself (bounded at 60 s here only so a hang fails the test; the
-  latency is measured and printed, not asserted);
+  latency is measured and printed, not asserted), with a calm message and its own exit status,
+  3 (issue 25: it printed ``error: ...`` and exited 2, a usage error's code);
 * the running trial is ``aborted`` in the ledger with ``end_reason`` ``withdrawn`` (or
   ``excluded``), its file closed and in the ledger;
 * the trial's recording ends there: no robot state, joystick or autonomy message after its
@@ -27,6 +28,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import subprocess
 import sys
 import time
@@ -114,6 +116,7 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
         x_display.xdotool("windowfocus", "--sync", window)
         x_display.xdotool("keydown", "Right")
         time.sleep(1.5)
+        typed_utc_ns = time.time_ns()  # the colleague presses Enter on the command
         marker = _mark(study, verb, "asked to stop", env)
         ended_utc = _wait_for_eof(child)
         out, err = marker.communicate(timeout=30)
@@ -126,8 +129,14 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
     # The colleague's command says what happened; the session's terminal says it too.
     assert marker.returncode == 0, err
     assert f"P01 marked {status}" in out and "was stopped: its trial is aborted" in out
-    assert child.exitstatus == 2 and "Traceback" not in session_text
+    assert child.exitstatus == 3 and "Traceback" not in session_text
+    assert "error:" not in session_text
     assert f"was stopped: participant {status}: asked to stop" in session_text
+    assert re.search(
+        rf"The robot is stopped; trial \d+ of \d+ \(\w+ in \w+\) is kept as\s+"
+        rf"aborted\s+\({status}\)",
+        session_text,
+    ), session_text
 
     with open_study(study) as ledger:
         trials = ledger.trials("P01")
@@ -174,7 +183,8 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
     exit_latency = ended_utc - requested / 1e9
     print(
         f"{verb}: the trial ended {trial_latency:.3f} s and the session process "
-        f"{exit_latency:.3f} s after the stop request"
+        f"{exit_latency:.3f} s after the stop request; the trial ended "
+        f"{(end_ns - typed_utc_ns) / 1e9:.3f} s after the command was started"
     )
 
 
@@ -219,7 +229,7 @@ def test_a_withdrawal_while_answering_the_questionnaire_stores_nothing_half_done
     )
 
     assert marker.returncode == 0 and "was stopped" in out
-    assert child.exitstatus == 2
+    assert child.exitstatus == 3 and "No trial was running" in session_text
     assert "Traceback" not in session_text and "KeyboardInterrupt" not in session_text
     assert "was stopped: participant withdrawn: does not want to go on" in session_text
     with open_study(study) as ledger:
