@@ -84,7 +84,7 @@ class ConsoleUI:
         rule = Rule(f"Condition {position + 1}: {name} ({condition})")
         self.console.print(rule, width=min(self.console.width, RULE_WIDTH))
 
-    def announce_trial(self, trial: Any, number: Any, robot_note: str) -> None:
+    def announce_trial(self, trial: Any, number: Any, robot_note: str, *, goal: str) -> None:
         self._number = number
         attempt = f", attempt {trial.attempt}" if trial.attempt > 1 else ""
         what = (
@@ -94,6 +94,11 @@ class ConsoleUI:
         )
         self.console.print(
             f"Next: [bold]{what}[/] in condition {trial.condition}{attempt}. {robot_note}"
+        )
+        # The paper's experimenter tells the participant which goal to teach: say it now.
+        self.console.print(
+            f"  [bold cyan]Goal to teach[/]: {goal}. Tell the participant before you start.",
+            soft_wrap=True,
         )
 
     def confirm_trial(self, trial: Any, *, practice: bool) -> bool:

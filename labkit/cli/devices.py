@@ -69,6 +69,12 @@ def register(app: typer.Typer) -> None:
         play_test: bool = typer.Option(
             False, "--play-test", help="Also play the wristband's test pattern (each motor)."
         ),
+        allow_simulated: str | None = typer.Option(
+            None,
+            "--allow-simulated",
+            metavar="ar,haptic",
+            help="As session run's: a person's simulated headset/wristband counts as ready.",
+        ),
     ) -> None:
         """Report each device the protocol needs as ready or not (and whether it is a twin).
 
@@ -78,6 +84,9 @@ def register(app: typer.Typer) -> None:
         from labkit.cli.session import _print_checks
         from labkit.preflight.devices import check_devices
         from labkit.preflight.result import PreflightResult
+        from labkit.study.simulated_devices import parse_allow_simulated
+
+        allowed = parse_allow_simulated(allow_simulated)
 
         protocol = _protocol(study, protocol_name)
         server = None
@@ -97,6 +106,7 @@ def register(app: typer.Typer) -> None:
                 live=server,
                 wristband=wristband,
                 play_test=play_test,
+                allow_simulated=allowed if participant is ParticipantChoice.HUMAN else frozenset(),
             )
         finally:
             if server is not None:

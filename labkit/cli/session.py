@@ -97,6 +97,13 @@ def register(app: typer.Typer) -> None:
             help="sim (the twin), or the wristband's serial port "
             "PORT[@BAUD], e.g. /dev/rfcomm0 (needs --clock wall).",
         ),
+        allow_simulated: str | None = typer.Option(
+            None,
+            "--allow-simulated",
+            metavar="ar,haptic",
+            help="Let a person's session use the simulated headset (ar) and/or wristband "
+            "(haptic), which the participant cannot perceive (recorded as a deviation).",
+        ),
     ) -> None:
         """Run (or resume) a session: devices, timing, each condition's trials, questionnaires.
 
@@ -120,6 +127,7 @@ def register(app: typer.Typer) -> None:
             SessionStoppedError,
             run_session,
         )
+        from labkit.study.simulated_devices import parse_allow_simulated
 
         simulated, params_sha = None, None
         if participant == "sim":
@@ -145,6 +153,7 @@ def register(app: typer.Typer) -> None:
             accept_timing=accept_timing,
             sim_params_sha256=params_sha,
             wristband=wristband,
+            allow_simulated=parse_allow_simulated(allow_simulated),
         )
         with open_study(study) as ledger:
             # A clear error for an unknown, withdrawn or unconsented id, before any device.
@@ -260,7 +269,7 @@ def _print_status(data: StudyStatus) -> None:
         )
         console.print(f"Notes: {p['notes']}, deviations: {p['deviations']}", soft_wrap=True)
         conditions = Table()
-        for column in ("condition", "trials complete", "questionnaire"):
+        for column in ("condition", "complete", "questionnaire"):
             conditions.add_column(column)
         for c in p["conditions"]:
             conditions.add_row(

@@ -23,6 +23,7 @@ from labkit.protocol.model import Protocol
 from labkit.protocol.tasks import rotvec_from_rpy
 from labkit.study.plan import plan_session
 from labkit.study.session_options import LiveLink
+from labkit.study.simulated_devices import SimulatedPerception, simulated_perception
 
 __all__ = ["DeviceCheck", "check_devices", "check_robot_pose"]
 
@@ -138,6 +139,7 @@ def check_devices(
     wristband: str = "sim",
     play_test: bool = False,
     familiarisation: bool = True,
+    allow_simulated: frozenset[str] = frozenset(),
 ) -> list[DeviceCheck]:
     """Check every device the protocol needs, opening and closing each one.
 
@@ -145,6 +147,12 @@ def check_devices(
     also plays its ``test`` pattern (every vibrotactor in turn, a short squeeze).
     ``familiarisation`` says whether the session starts with one (the robot's start pose is
     then the familiarisation task's).
+
+    For a person, a simulated twin of a device the participant must perceive (the headset in
+    the AR conditions, the wristband in the haptic ones) is *not ready*, and says what the
+    participant would miss, unless its channel is in ``allow_simulated``
+    (:mod:`labkit.study.simulated_devices`); a simulated robot is ready and says that the
+    participant sees it on the screen's view.
 
     Returns
     -------
@@ -155,6 +163,26 @@ def check_devices(
         and whether it is calibrated.
     """
     checks = [_check_robot(protocol, robot, familiarisation)]
+    twins = {
+        t.channel: t
+        for t in simulated_perception(
+            protocol,
+            participant=participant,
+            live=live is not None,
+            wristband=wristband,
+            allow=allow_simulated,
+        )
+    }
+    if participant == "human" and checks[0].simulated and checks[0].ready:
+        robot_check = checks[0]
+        checks[0] = DeviceCheck(
+            robot_check.device,
+            True,
+            True,
+            "simulated twin — the participant sees it on the screen view (the distractor "
+            f"window's robot view); {robot_check.detail}",
+            robot_check.backend,
+        )
     if participant == "sim":
         checks.append(
             DeviceCheck("joystick", True, True, "the simulated participant's hand", "sim")
@@ -173,10 +201,17 @@ def check_devices(
         checks.append(_check_joystick(joystick))
         checks.append(_check_screen(window))
     if _needs(protocol, "haptic"):
-        checks.append(_check_wristband(wristband, play_test))
+        checks.append(_perceived(_check_wristband(wristband, play_test), twins.get("haptic")))
     if _needs(protocol, "ar"):
-        checks.append(_check_headset(live))
+        checks.append(_perceived(_check_headset(live), twins.get("ar")))
     return checks
+
+
+def _perceived(check: DeviceCheck, twin: SimulatedPerception | None) -> DeviceCheck:
+    """A person's check of a perceived device that is only its twin: refused unless allowed."""
+    if twin is None:
+        return check
+    return DeviceCheck(check.device, twin.allowed, True, twin.detail(), check.backend)
 
 
 def _check_headset(live: LiveLink | None) -> DeviceCheck:

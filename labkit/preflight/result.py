@@ -61,7 +61,10 @@ class PreflightResult:
         :class:`~labkit.preflight.timing.TimingError` when the timing failed and was not
         accepted."""
         if not self.devices_ready:
-            raise PreflightError(DEVICES_NOT_READY)
+            # What is wrong, device by device, after the general advice: a person's session
+            # refused a simulated headset says what the participant would miss.
+            wrong = "; ".join(f"{c.device}: {c.detail}" for c in self.devices if not c.ready)
+            raise PreflightError(f"{DEVICES_NOT_READY} Not ready: {wrong}")
         if self.timing is None:
             if self.timing_needed:
                 raise PreflightError(

@@ -73,6 +73,7 @@ def run_preflight(
             wristband=options.wristband,
             play_test=play_test,
             familiarisation=options.familiarisation,
+            allow_simulated=options.allow_simulated,
         )
     )
     if ui is not None:

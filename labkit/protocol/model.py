@@ -432,7 +432,9 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: fl
         if "path" in g:
             path = np.array(g["path"], dtype=float)
             path.setflags(write=False)
-            goals.append(Goal(g["id"], g["name"], None, path=path))
+            goals.append(
+                Goal(g["id"], g["name"], None, path=path, description=g.get("description", ""))
+            )
         else:
             goals.append(
                 Goal(
@@ -441,6 +443,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: fl
                     target(g["position"], g.get("rpy")),
                     position=np.array(g["position"], float),
                     rpy=np.array(g.get("rpy", zero), float),
+                    description=g.get("description", ""),
                 )
             )
     prior_raw = raw.get("prior", "uniform")

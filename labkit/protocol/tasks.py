@@ -103,6 +103,10 @@ class Goal:
         Shape (K, D): the waypoints of a moving goal, state units (None for a static goal).
     position, rpy : numpy.ndarray or None
         The static goal's pose as written in the protocol (metres, radians).
+    description : str
+        Where the goal is, in words for the participant (``back shelf, bottom, upright``);
+        empty when the protocol gives none (:func:`labkit.protocol.goal_words.goal_words`
+        then builds the words from the name and the geometry).
     """
 
     id: str
@@ -111,6 +115,7 @@ class Goal:
     path: np.ndarray | None = None
     position: np.ndarray | None = None
     rpy: np.ndarray | None = None
+    description: str = ""
 
 
 @dataclass(frozen=True, eq=False, slots=True)

@@ -41,6 +41,10 @@ ledger_behind        error    a file of the trial (the one it was recovered from
                               recovery) holds more messages than the ledger records: something
                               went on writing after the ledger was closed on it (two sessions
                               of one participant at once)
+simulated_device     warning  a person's session ran with the simulated twin of a device the
+                              participant must perceive (``--allow-simulated``: the headset in
+                              the AR conditions, the wristband in the haptic ones), as its
+                              ledger deviation records; those conditions' trials lack it
 ==================== ======== ==================================================================
 
 Examples
@@ -80,6 +84,7 @@ from labkit.record.recover import recovered_copies, recovered_from
 from labkit.record.study_folder import open_study
 
 __all__ = [
+    "ALLOWED_TWIN_MARK",
     "GAP_ERROR_FRACTION",
     "PROBLEM_CODES",
     "AuditReport",
@@ -106,7 +111,11 @@ PROBLEM_CODES: dict[str, str] = {
     "trial_interrupted": "warning",
     "orphan_file": "warning",
     "ledger_behind": "error",
+    "simulated_device": "warning",
 }
+#: How the ledger's deviation for an allowed simulated twin begins, after ``[code] ``
+#: (``labkit.study.simulated_devices`` writes it; the audit warns of each).
+ALLOWED_TWIN_MARK = "--allow-simulated"
 #: Gaps adding up to more than this fraction of a trial are an error.
 GAP_ERROR_FRACTION = 0.01
 # A tick interval longer than this many periods counts as a gap (jitter is not a gap).
@@ -272,6 +281,9 @@ class _Auditor:
                 "protocol_mismatch",
                 f"the stored protocol does not validate any more: {self.protocol_error}",
             )
+        for note in self.ledger.notes():
+            if note.kind == "deviation" and f"] {ALLOWED_TWIN_MARK} " in note.text:
+                audit.add("simulated_device", f"session {note.session_id}: {note.text}")
         return audit
 
     def trial(self, trial: Trial) -> TrialAudit:

@@ -73,9 +73,11 @@ from labkit.record.models import (
 from labkit.record.planned_trial import PlannedTrial
 from labkit.record.provenance import git_commit, package_versions
 
-__all__ = ["Ledger", "LedgerError", "PlannedTrial", "RecordedFile"]
+__all__ = ["NOTE_KINDS", "Ledger", "LedgerError", "PlannedTrial", "RecordedFile"]
 
 T = TypeVar("T")
+#: A note's kinds: the experimenter's note, a deviation from the protocol, what a screen showed.
+NOTE_KINDS = ("note", "deviation", "shown")
 
 
 class LedgerError(RecordError):
@@ -730,9 +732,11 @@ class Ledger:
         session_id: int | None = None,
         trial_id: int | None = None,
     ) -> Note:
-        """An experimenter's note, or (``kind="deviation"``) a deviation from the protocol."""
-        if kind not in ("note", "deviation"):
-            raise StudyError(f"a note's kind is 'note' or 'deviation'; got {kind!r}")
+        """An experimenter's note, or (``kind="deviation"``) a deviation from the protocol, or
+        (``kind="shown"``) what a screen showed the experimenter or the participant (the goal
+        named before a trial)."""
+        if kind not in NOTE_KINDS:
+            raise StudyError(f"a note's kind is one of {', '.join(NOTE_KINDS)}; got {kind!r}")
         _check_text(text, "the note")
         with self._transaction() as db:
             row = Note(

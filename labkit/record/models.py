@@ -315,7 +315,7 @@ class Note(Base):
     study_id: Mapped[int] = mapped_column(ForeignKey("study.id"))
     session_id: Mapped[int | None] = mapped_column(ForeignKey("session.id"))
     trial_id: Mapped[int | None] = mapped_column(ForeignKey("trial.id"))
-    kind: Mapped[str] = mapped_column(String(16))  # "note" or "deviation"
+    kind: Mapped[str] = mapped_column(String(16))  # "note", "deviation" or "shown"
     text: Mapped[str] = mapped_column(Text)
     created_utc_ns: Mapped[int] = mapped_column(BigInteger)
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from labkit.clock import Clock
 from labkit.errors import StudyError
+from labkit.protocol.goal_words import goal_words
 from labkit.record.models import EndReason, Trial, TrialState
 from labkit.record.numbering import TrialNumber
 from labkit.study.session_context import SessionContext
@@ -45,7 +46,10 @@ def run_until_done(
     current: Trial | None = trial
     while current is not None:
         number = ctx.number(current)
-        ctx.ui.announce_trial(current, number, _robot_note(ctx, current))
+        goal = goal_words(ctx.protocol.task(current.task))
+        ctx.ui.announce_trial(current, number, _robot_note(ctx, current), goal=goal)
+        if ctx.options.participant == "human":
+            _record_goal_shown(ctx, current, number, goal)
         with stops.asking_person(f"waiting to start {number}"):
             confirmed = ctx.ui.confirm_trial(current, practice=current.practice)
         if not confirmed:
@@ -75,6 +79,19 @@ def run_until_done(
             _skip(ctx, rerun, number, done, choice.reason, outcome)
             return
         current = rerun
+
+
+def _record_goal_shown(ctx: SessionContext, trial: Trial, number: TrialNumber, goal: str) -> None:
+    """What the experimenter's terminal showed before the trial, as a ``shown`` ledger note on
+    the attempt (the trial's start event already records the true goal's id)."""
+    task = ctx.protocol.task(trial.task)
+    ctx.ledger.add_note(
+        f"[{ctx.code}] before {number} ({trial.task} in {trial.condition}), attempt "
+        f"{trial.attempt}, the experimenter's terminal showed the goal {task.true_goal!r}: {goal}",
+        kind="shown",
+        session_id=trial.session_id,
+        trial_id=trial.id,
+    )
 
 
 def _skip(

@@ -14,11 +14,13 @@ from typing import Protocol
 from labkit.errors import StudyError
 from labkit.study.session_context import SessionContext
 from labkit.study.session_options import SessionOptions
+from labkit.study.simulated_devices import ALLOW_SIMULATED_MARK, simulated_perception
 
 __all__ = [
     "Clearance",
     "PreflightError",
     "TimingNote",
+    "record_simulated",
     "record_timing",
     "require_clearance",
     "timing_start_data",
@@ -83,6 +85,26 @@ def record_timing(ctx: SessionContext, session_id: int, timing: TimingNote | Non
         kind="deviation" if timing.accepted else "note",
         session_id=session_id,
     )
+
+
+def record_simulated(ctx: SessionContext, session_id: int) -> None:
+    """A deviation in the ledger for each simulated twin a person's session was allowed
+    (``--allow-simulated``), saying what the participant misses."""
+    options = ctx.options
+    for twin in simulated_perception(
+        ctx.protocol,
+        participant=options.participant,
+        live=options.live is not None,
+        wristband=options.wristband,
+        allow=options.allow_simulated,
+    ):
+        if twin.allowed:
+            ctx.ledger.add_note(
+                f"[{ctx.code}] {ALLOW_SIMULATED_MARK} {twin.channel}: the {twin.device} is its "
+                f"simulated twin; {twin.missed}",
+                kind="deviation",
+                session_id=session_id,
+            )
 
 
 def timing_start_data(timing: TimingNote | None) -> dict[str, object]:

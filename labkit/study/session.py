@@ -54,6 +54,7 @@ from labkit.study.attempts import EndSession, run_until_done
 from labkit.study.clearance import (
     Clearance,
     PreflightError,
+    record_simulated,
     record_timing,
     require_clearance,
     timing_start_data,
@@ -128,6 +129,7 @@ class _Session:
         opened = open_session(ctx)
         session_id, seed = opened.session_id, opened.seed
         record_timing(ctx, session_id, self.timing)
+        record_simulated(ctx, session_id)
         outcome = SessionOutcome(code, session_id, opened.resumed)
         ctx.ui.session_started(
             code,

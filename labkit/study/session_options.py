@@ -16,6 +16,7 @@ from typing import Protocol
 from labkit.devices.wristband_serial import parse_port_spec
 from labkit.errors import StudyError
 from labkit.study.participant import ParticipantFactory
+from labkit.study.simulated_devices import PERCEIVED_CHANNELS
 from labkit.study.trial import Recorder
 
 __all__ = [
@@ -139,6 +140,10 @@ class SessionOptions:
     sim_params_sha256 : str or None
         The sha256 of the parameters file ``simulated`` draws from (``--sim-params``); it is
         recorded in the session's provenance.
+    allow_simulated : frozenset of str
+        The perceived channels (``ar``, ``haptic``) whose simulated twin a person's session may
+        use (``--allow-simulated ar,haptic``); without it the session is refused
+        (:mod:`labkit.study.simulated_devices`). Recorded as a deviation in the ledger.
     """
 
     robot: str = "sim"
@@ -156,8 +161,19 @@ class SessionOptions:
     accept_timing: bool = False
     sim_params_sha256: str | None = None
     wristband: str = "sim"
+    allow_simulated: frozenset[str] = frozenset()
 
     def __post_init__(self) -> None:
+        unknown = sorted(set(self.allow_simulated) - set(PERCEIVED_CHANNELS))
+        if unknown:
+            raise StudyError(
+                f"allow_simulated takes {', '.join(PERCEIVED_CHANNELS)}; got {', '.join(unknown)}"
+            )
+        if self.allow_simulated and self.participant != "human":
+            raise StudyError(
+                "--allow-simulated is for a person's session: a simulated participant "
+                "perceives through the twins anyway; drop it"
+            )
         if self.participant not in PARTICIPANT_KINDS:
             raise StudyError(
                 f"--participant must be one of {', '.join(PARTICIPANT_KINDS)}; "

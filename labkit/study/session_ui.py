@@ -69,8 +69,11 @@ class SessionUI(Protocol):
         """A new condition starts."""
         ...
 
-    def announce_trial(self, trial: Trial, number: TrialNumber, robot_note: str) -> None:
-        """Say which trial is next (the participant's own number) and how the robot resets."""
+    def announce_trial(
+        self, trial: Trial, number: TrialNumber, robot_note: str, *, goal: str
+    ) -> None:
+        """Say which trial is next (the participant's own number), how the robot resets, and
+        the goal the participant is to teach, in words (``goal``: name and where it is)."""
         ...
 
     def confirm_trial(self, trial: Trial, *, practice: bool) -> bool:
@@ -130,7 +133,9 @@ class QuietUI:
     def block_started(self, position: int, condition: str, name: str) -> None:
         """Nothing to show."""
 
-    def announce_trial(self, trial: Trial, number: TrialNumber, robot_note: str) -> None:
+    def announce_trial(
+        self, trial: Trial, number: TrialNumber, robot_note: str, *, goal: str
+    ) -> None:
         """Nothing to show."""
 
     def confirm_trial(self, trial: Trial, *, practice: bool) -> bool:

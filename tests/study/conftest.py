@@ -34,7 +34,8 @@ def lenient_protocol(tmp_path: Path) -> Path:
 def person_session(x_display) -> Callable[[Path], tuple[Any, dict[str, str]]]:
     """``person_session(study)``: P01's ``labkit session run`` in a pseudo-terminal (pexpect),
     the keyboard fallback in its window on the private X server, the wall clock with
-    ``--accept-timing``, no familiarisation; returns the child and its environment."""
+    ``--accept-timing``, no familiarisation, the simulated headset and wristband allowed
+    (``--allow-simulated ar,haptic``); returns the child and its environment."""
     pexpect = pytest.importorskip("pexpect")
 
     def spawn(study: Path) -> tuple[Any, dict[str, str]]:
@@ -53,6 +54,9 @@ def person_session(x_display) -> Callable[[Path], tuple[Any, dict[str, str]]]:
                 "keyboard",
                 "--no-familiarisation",
                 "--accept-timing",
+                # This machine has no headset or wristband: their twins, allowed and recorded.
+                "--allow-simulated",
+                "ar,haptic",
             ],
             env=env,
             encoding="utf-8",

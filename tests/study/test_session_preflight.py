@@ -60,7 +60,7 @@ def test_a_device_not_ready_refuses_the_session_as_the_cli_does(enrolled_study, 
     broken = PreflightResult((DeviceCheck("robot", False, False, "no answer", "franka"),))
     with pytest.raises(PreflightError) as refused:
         run_session(study, "P01", SIM, preflight=broken)
-    assert str(refused.value) == DEVICES_NOT_READY
+    assert str(refused.value).startswith(DEVICES_NOT_READY)
     assert _nothing_ran(study)
     # The command line prints the same refusal (a person with no display the eye can see).
     monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")

@@ -48,6 +48,9 @@ def _labkit(study: Path, env: dict[str, str]):
         "keyboard",
         "--no-familiarisation",
         "--accept-timing",
+        # This machine has no headset or wristband: their twins, allowed and recorded.
+        "--allow-simulated",
+        "ar,haptic",
     ]
     return pexpect.spawn(
         command[0], command[1:], env=env, encoding="utf-8", timeout=90, dimensions=(60, 200)
