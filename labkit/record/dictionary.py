@@ -164,7 +164,12 @@ FIELDS: dict[str, Field] = _fields(
     Field("comment", "string", "the participant's free-text comment with a questionnaire"),
     Field("submitted_utc", "datetime", "when the questionnaire was submitted, ISO 8601 UTC"),
     Field("note_id", "integer", "note id in the study database"),
-    Field("kind", "string", "note (an experimenter's note) or deviation (from the protocol)"),
+    Field(
+        "kind",
+        "string",
+        "note (an experimenter's note), deviation (from the protocol) or shown (what a "
+        "screen showed, e.g. the goal named to the experimenter before a trial)",
+    ),
     Field("text", "string", "the note as the experimenter wrote it"),
     Field("created_utc", "datetime", "when the note was written, ISO 8601 UTC"),
     Field("tick", "integer", "control-tick index within the trial, from 0"),
@@ -322,7 +327,7 @@ _ROWS = {
     "trials": "one per trial attempt",
     "questionnaire": "one per answered item",
     "comments": "one per questionnaire comment",
-    "notes": "one per note or deviation",
+    "notes": "one per note, deviation or record of what was shown",
     "demographics": "one per participant",
     "ticks": "one per control tick",
     "prompts": "one per prompt decision",
