@@ -18,11 +18,11 @@ Examples
 --------
 >>> from labkit.protocol.model import bundled_protocol, load_protocol
 >>> protocol = load_protocol(bundled_protocol("mullen2021"))
->>> print(goal_words(protocol.task("placing")).replace(", ", ",\n"))
+>>> print(goal_words(protocol.task("placing")).replace(", ", ",\\n"))
 Back bottom (upright): 0.14 m forward,
 0.65 m right and 0.29 m down from the start,
 held as at the start
->>> print(goal_words(protocol.task("avoiding")).replace(", ", ",\n"))
+>>> print(goal_words(protocol.task("avoiding")).replace(", ", ",\\n"))
 Right: passes right of the obstacle,
 then ends 0.44 m forward,
 0.20 m left and 0.38 m down from the start
