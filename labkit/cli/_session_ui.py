@@ -21,6 +21,8 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.rule import Rule
 from rich.table import Table
 
+from labkit.record.numbering import plan_progress
+
 __all__ = ["ConsoleUI"]
 
 #: The widest a condition's rule is drawn, in columns (a terminal's usual width and more).
@@ -64,15 +66,10 @@ class ConsoleUI:
     def session_started(
         self, code: str, order: list[str], resumed: bool, trials: list[Any]
     ) -> None:
-        counted = [t for t in trials if not t.practice]
-        done = sum(t.state.value == "complete" for t in counted)
-        slots = len({(t.session_id, t.position) for t in counted})
-        practice = len({(t.session_id, t.position) for t in trials if t.practice})
         title = "Resuming session" if resumed else "New session"
         body = (
             f"Participant [bold]{code}[/]\nCondition order: [bold]{' → '.join(order)}[/]\n"
-            f"Trials complete: {done} of {slots}"
-            + (f" (and {practice} practice trials, not counted)" if practice else "")
+            f"{plan_progress(trials)}"
         )
         self.console.print(Panel(body, title=title, expand=False))
 
@@ -87,7 +84,7 @@ class ConsoleUI:
         rule = Rule(f"Condition {position + 1}: {name} ({condition})")
         self.console.print(rule, width=min(self.console.width, RULE_WIDTH))
 
-    def announce_trial(self, trial: Any, number: Any, robot_note: str) -> None:
+    def announce_trial(self, trial: Any, number: Any, robot_note: str, *, goal: str) -> None:
         self._number = number
         attempt = f", attempt {trial.attempt}" if trial.attempt > 1 else ""
         what = (
@@ -97,6 +94,11 @@ class ConsoleUI:
         )
         self.console.print(
             f"Next: [bold]{what}[/] in condition {trial.condition}{attempt}. {robot_note}"
+        )
+        # The paper's experimenter tells the participant which goal to teach: say it now.
+        self.console.print(
+            f"  [bold cyan]Goal to teach[/]: {goal}. Tell the participant before you start.",
+            soft_wrap=True,
         )
 
     def confirm_trial(self, trial: Any, *, practice: bool) -> bool:

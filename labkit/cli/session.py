@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 import typer
 
 from labkit.cli._choices import ClockChoice, JoystickChoice, ParticipantChoice, robot_option
-from labkit.cli._common import console, handle_errors
+from labkit.cli._common import EXIT_INTERRUPTED, EXIT_STOPPED, console, handle_errors
 
 if TYPE_CHECKING:
     from labkit.preflight.devices import DeviceCheck
@@ -97,18 +97,37 @@ def register(app: typer.Typer) -> None:
             help="sim (the twin), or the wristband's serial port "
             "PORT[@BAUD], e.g. /dev/rfcomm0 (needs --clock wall).",
         ),
+        allow_simulated: str | None = typer.Option(
+            None,
+            "--allow-simulated",
+            metavar="ar,haptic",
+            help="Let a person's session use the simulated headset (ar) and/or wristband "
+            "(haptic), which the participant cannot perceive (recorded as a deviation).",
+        ),
     ) -> None:
         """Run (or resume) a session: devices, timing, each condition's trials, questionnaires.
 
         Before the first trial of a wall-clock session the PC's control loop is measured for
         a few seconds against the protocol's deadline rule (timing.deadline); a PC that misses
         it is refused unless --accept-timing.
+
+        Exit status: 0 the session ran (complete, or ended by the experimenter after an
+        aborted trial; the same command resumes it); 2 refused or failed with a one-line error
+        (an option, a device not ready, this PC's timing, the disk); 3 stopped by another
+        command (`labkit participant withdraw` or `exclude`): the robot was stopped and the
+        running trial kept as aborted; 130 interrupted by Ctrl-C (the same command resumes).
         """
         from labkit.cli._session_ui import ConsoleUI
         from labkit.preflight.run import run_preflight
         from labkit.record.study_folder import open_study
         from labkit.study.enrolment import study_protocol
-        from labkit.study.session import SessionInterruptedError, SessionOptions, run_session
+        from labkit.study.session import (
+            SessionInterruptedError,
+            SessionOptions,
+            SessionStoppedError,
+            run_session,
+        )
+        from labkit.study.simulated_devices import parse_allow_simulated
 
         simulated, params_sha = None, None
         if participant == "sim":
@@ -134,6 +153,7 @@ def register(app: typer.Typer) -> None:
             accept_timing=accept_timing,
             sim_params_sha256=params_sha,
             wristband=wristband,
+            allow_simulated=parse_allow_simulated(allow_simulated),
         )
         with open_study(study) as ledger:
             # A clear error for an unknown, withdrawn or unconsented id, before any device.
@@ -157,15 +177,18 @@ def register(app: typer.Typer) -> None:
                 ui = ConsoleUI(console, note, yes=yes, listen_keys=options.clock_kind == "wall")
             try:
                 outcome = run_session(study, participant_id, options, ui, preflight=checked)
+            except SessionStoppedError as stopped:  # a withdrawal: not an error
+                console.print(f"\n[yellow]{stopped}[/]", soft_wrap=True)
+                raise typer.Exit(EXIT_STOPPED) from None
             except SessionInterruptedError as interrupted:
                 console.print(f"\n[yellow]{interrupted}[/]")
-                raise typer.Exit(130) from None
+                raise typer.Exit(EXIT_INTERRUPTED) from None
             except KeyboardInterrupt:  # before the session took its lock: nothing was opened
                 console.print(
                     "\n[yellow]Interrupted (Ctrl-C) before the session started: no "
                     "trial was running and nothing was recorded.[/]"
                 )
-                raise typer.Exit(130) from None
+                raise typer.Exit(EXIT_INTERRUPTED) from None
             if outcome.ended_early:
                 console.print(
                     "[yellow]The session was ended after an aborted trial; its "
@@ -233,30 +256,28 @@ def _print_status(data: StudyStatus) -> None:
     colour = "green" if data["balanced"] else "yellow"
     console.print(f"[{colour}]Counterbalancing: {data['balance_note']}[/]")
     for p in data["participants"]:
-        # Counted as the session's screen counts them: the participant's own numbered trials
-        # (every attempt keeps its number), practice apart.
-        numbered = {t["number"] for t in p["trials"] if t["number"] is not None}
-        done = {
-            t["number"] for t in p["trials"] if t["number"] is not None and t["state"] == "complete"
-        }
-        practice = {(t["condition"], t["task"]) for t in p["trials"] if t["practice"]}
-        practice_done = {
-            (t["condition"], t["task"])
-            for t in p["trials"]
-            if t["practice"] and t["state"] == "complete"
-        }
+        # Counted as the session's banner counts them: the participant's own numbered trials
+        # (every attempt keeps its number), practice apart, in the same words.
+        from labkit.record.numbering import PlanProgress
+
+        progress = PlanProgress(**p["progress"])
         reason = f" ({p['status_reason']})" if p["status_reason"] else ""
-        extra = (
-            f" (and {len(practice_done)} of {len(practice)} practice trials, not counted)"
-            if practice
-            else ""
-        )
         console.print(
             f"[bold]{p['id']}[/] — {p['status']}{reason} — order "
-            f"{' → '.join(p['order'])} — {len(done)} of {len(numbered)} trials "
-            f"complete{extra}",
+            f"{' → '.join(p['order'])} — {progress}",
             soft_wrap=True,
         )
+        console.print(f"Notes: {p['notes']}, deviations: {p['deviations']}", soft_wrap=True)
+        conditions = Table()
+        for column in ("condition", "complete", "questionnaire"):
+            conditions.add_column(column)
+        for c in p["conditions"]:
+            conditions.add_row(
+                c["condition"],
+                f"{c['trials_done']} of {c['trials_total']}",
+                f"answered ({c['answers']} items)" if c["questionnaire_answered"] else "not yet",
+            )
+        console.print(conditions)
         table = Table()
         for column in (
             "trial",
@@ -269,7 +290,7 @@ def _print_status(data: StudyStatus) -> None:
             "ledger id",
         ):
             table.add_column(column)
-        total = len(numbered)
+        total = progress.total
         for t in p["trials"]:
             state = t["state"] + (f": {t['abort_reason']}" if t["abort_reason"] else "")
             label = "practice" if t["number"] is None else f"{t['number']} of {total}"

@@ -45,6 +45,10 @@ plugin_changed       warning  a plugin the study's provenance records (a channel
                               is not installed now, or is another version than recorded, or
                               changed between the study's sessions (labkit's own plugins
                               change with labkit's version and are not compared)
+simulated_device     warning  a person's session ran with the simulated twin of a device the
+                              participant must perceive (``--allow-simulated``: the headset in
+                              the AR conditions, the wristband in the haptic ones), as its
+                              ledger deviation records; those conditions' trials lack it
 ==================== ======== ==================================================================
 
 Examples
@@ -88,6 +92,7 @@ from labkit.record.recover import recovered_copies, recovered_from
 from labkit.record.study_folder import open_study
 
 __all__ = [
+    "ALLOWED_TWIN_MARK",
     "GAP_ERROR_FRACTION",
     "PROBLEM_CODES",
     "AuditReport",
@@ -115,7 +120,11 @@ PROBLEM_CODES: dict[str, str] = {
     "orphan_file": "warning",
     "ledger_behind": "error",
     "plugin_changed": "warning",
+    "simulated_device": "warning",
 }
+#: How the ledger's deviation for an allowed simulated twin begins, after ``[code] ``
+#: (``labkit.study.simulated_devices`` writes it; the audit warns of each).
+ALLOWED_TWIN_MARK = "--allow-simulated"
 #: Gaps adding up to more than this fraction of a trial are an error.
 GAP_ERROR_FRACTION = 0.01
 # A tick interval longer than this many periods counts as a gap (jitter is not a gap).
@@ -297,6 +306,9 @@ class _Auditor:
                 f"the protocol's feedback channel {cid!r} does not load, so its trials' own "
                 f"topics are not checked: {why}",
             )
+        for note in self.ledger.notes():
+            if note.kind == "deviation" and f"] {ALLOWED_TWIN_MARK} " in note.text:
+                audit.add("simulated_device", f"session {note.session_id}: {note.text}")
         return audit
 
     def _plugin_changes(self) -> list[str]:

@@ -266,6 +266,11 @@ class Trial(Base):
     #: Nominal control rate of the trial, hertz (the audit's gap check uses it).
     nominal_rate_hz: Mapped[float | None] = mapped_column(Float)
 
+    @property
+    def complete(self) -> bool:
+        """Whether this attempt completed (``state`` is ``complete``)."""
+        return self.state is TrialState.COMPLETE
+
 
 class TrialMetric(Base):
     """One per-trial measure (``interaction_time_s``, ``distractor_score``, ...)."""
@@ -310,7 +315,7 @@ class Note(Base):
     study_id: Mapped[int] = mapped_column(ForeignKey("study.id"))
     session_id: Mapped[int | None] = mapped_column(ForeignKey("session.id"))
     trial_id: Mapped[int | None] = mapped_column(ForeignKey("trial.id"))
-    kind: Mapped[str] = mapped_column(String(16))  # "note" or "deviation"
+    kind: Mapped[str] = mapped_column(String(16))  # "note", "deviation" or "shown"
     text: Mapped[str] = mapped_column(Text)
     created_utc_ns: Mapped[int] = mapped_column(BigInteger)
 
