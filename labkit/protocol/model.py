@@ -162,12 +162,18 @@ class FeedbackSettings:
 
 @dataclass(frozen=True, slots=True)
 class DistractorSettings:
-    """The distractor game: frame rate, target size and speed (normalised screen units)."""
+    """The distractor game: frame rate, target size and speed (normalised screen units).
+
+    ``min_fps`` is the lowest achieved frame rate a trial may have and still count as the
+    protocol's distractor: a trial below it is marked degraded in the ledger (a
+    ``low_frame_rate`` fault of the ``distractor``) and ``labkit audit`` warns of it.
+    """
 
     frame_rate_hz: float
     target_radius: float
     target_speed: float
     points_per_s: float
+    min_fps: float = 30.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -564,7 +570,11 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             f["haptic"]["power"],
         ),
         distractor=DistractorSettings(
-            d["frame_rate_hz"], d["target_radius"], d["target_speed"], d["points_per_s"]
+            d["frame_rate_hz"],
+            d["target_radius"],
+            d["target_speed"],
+            d["points_per_s"],
+            float(d.get("min_fps", 30.0)),
         ),
         familiarisation_max_s=float(data["familiarisation"]["max_s_per_condition"]),
         familiarisation_task=data["familiarisation"].get("task"),

@@ -37,6 +37,10 @@ protocol_mismatch    error    the stored protocol text does not hash to its stor
 trial_interrupted    warning  the trial is still ``running`` in the ledger (in progress, or the
                               process died: ``labkit session run`` resumes it)
 orphan_file          warning  a file in ``recordings/`` that no trial refers to
+distractor_slow      warning  the trial's distractor game was drawn below the protocol's
+                              ``distractor.min_fps`` (a ``low_frame_rate`` fault of the
+                              trial; the trial is degraded): its game time is right, but the
+                              participant saw a jerky target
 ledger_behind        error    a file of the trial (the one it was recovered from, or another
                               recovery) holds more messages than the ledger records: something
                               went on writing after the ledger was closed on it (two sessions
@@ -69,6 +73,7 @@ from labkit.channels import (
     WRISTBAND_FRAMES,
     required_topics,
 )
+from labkit.devices.distractor.game import LOW_FRAME_RATE
 from labkit.devices.wristband import LINK_DOWN_FAULTS
 from labkit.errors import StudyError
 from labkit.protocol.model import parse_protocol
@@ -106,6 +111,7 @@ PROBLEM_CODES: dict[str, str] = {
     "trial_interrupted": "warning",
     "orphan_file": "warning",
     "ledger_behind": "error",
+    "distractor_slow": "warning",
 }
 #: Gaps adding up to more than this fraction of a trial are an error.
 GAP_ERROR_FRACTION = 0.01
@@ -253,6 +259,12 @@ class _Auditor:
             for f in ledger.faults()
             if f.trial_id is not None and f.device == "wristband" and f.code in LINK_DOWN_FAULTS
         }
+        #: Trials whose distractor was drawn below the protocol's minimum: trial id → detail.
+        self.slow_distractor = {
+            f.trial_id: f.detail or ""
+            for f in ledger.faults()
+            if f.trial_id is not None and f.device == "distractor" and f.code == LOW_FRAME_RATE
+        }
         self.session_participant = {
             s.id: s.participant_id
             for code in self.participants.values()
@@ -283,6 +295,8 @@ class _Auditor:
                 "the trial is still running in the ledger (in "
                 "progress, or the process ended during it)",
             )
+        if trial.id in self.slow_distractor:
+            audit.add("distractor_slow", self.slow_distractor[trial.id], "warning")
         if state is TrialState.PLANNED:
             if trial.mcap_path:
                 audit.add("state_inconsistent", "a planned trial already has a file path")

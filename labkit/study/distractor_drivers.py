@@ -1,5 +1,9 @@
 """The distractor as the trial loop drives it: a game model stepped in the loop, or a screen.
 
+Either way the game advances by session time, not by frames (see
+:mod:`labkit.devices.distractor.game`), and the trial's achieved frame rate is the final
+score's :attr:`~labkit.devices.distractor.game.DistractorScore.frame_rate_hz`.
+
 :func:`make_distractor` picks the driver of a trial's devices. Both keep their cadence with the
 one :class:`~labkit.feedback.Pacer` the feedback channels use: the model steps a frame at the
 game's frame rate, the screen is polled for what it drew at ``SCREEN_POLL_HZ``.
@@ -74,6 +78,9 @@ class DistractorDriver:
         """End the game; its final score (``None`` when there is none)."""
         return None
 
+    #: The achieved frame rate of the trial's game, frames per second (set by :meth:`stop`).
+    frame_rate_hz: float | None = None
+
 
 def make_distractor(
     spec: TrialSpec, devices: TrialDevices, protocol: StudyProtocol, write: WriteFn
@@ -98,11 +105,13 @@ class ModelDistractor(DistractorDriver):
         config = game.config
         self._rate_hz = config.frame_rate_hz
         self._pacer = Pacer(self._rate_hz, 0)
+        self._last_frame_ns: int | None = None
         self.radius = config.radius_px / config.size_px[1]
         self.target_xy = game.target_xy
 
     def start(self, t_ns: int) -> None:
         self._pacer = Pacer(self._rate_hz, t_ns)
+        self._last_frame_ns = None
 
     def frame_due(self, t_ns: int) -> bool:
         return t_ns >= self._pacer.next_ns
@@ -114,7 +123,11 @@ class ModelDistractor(DistractorDriver):
         if t_ns < self._pacer.next_ns or not self._pacer.due(t_ns):
             return
         game, write = self._game, self._write
-        frame = game.step(cursor)
+        # Game time is session time: each frame plays the time since the previous one (the
+        # first, one nominal frame), so on the virtual clock it is deterministic, and on the
+        # wall clock a stalled loop does not slow the game down.
+        last, self._last_frame_ns = self._last_frame_ns, t_ns
+        frame = game.step(cursor, None if last is None else t_ns - last)
         write(DISTRACTOR_FRAME, t_ns, frame.to_payload())
         score = game.take_score()
         if score is not None:
@@ -124,6 +137,7 @@ class ModelDistractor(DistractorDriver):
     def stop(self, t_ns: int) -> float | None:
         score = self._game.stop()
         self._write(DISTRACTOR_SCORE, t_ns, score.to_payload())
+        self.frame_rate_hz = score.frame_rate_hz
         return float(score.score)
 
 
@@ -162,4 +176,5 @@ class ScreenDistractor(DistractorDriver):
     def stop(self, t_ns: int) -> float | None:
         final = self._screen.stop()
         self._drain()
+        self.frame_rate_hz = final.frame_rate_hz
         return float(final.score)

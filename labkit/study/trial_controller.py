@@ -40,6 +40,7 @@ from numpy.typing import NDArray
 from labkit.autonomy import SharedAutonomy, kernel
 from labkit.channels import PROMPT, TRIAL_EVENTS
 from labkit.clock import Clock
+from labkit.devices.distractor.game import LOW_FRAME_RATE
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
 from labkit.devices.robot.pose import Pose
@@ -514,6 +515,7 @@ class TrialController:
             "final_belief_true_goal": b_true,
             "teaching_efficiency": None if math.isnan(efficiency) else efficiency,
             "distractor_score": score,
+            "distractor_frame_rate_hz": self.distractor.frame_rate_hz,
             "prompt_count": self.prompt_log.count,
             "forgetting_applied": self._forgotten,
             "distance_to_goal_m": distance,
@@ -568,11 +570,29 @@ class TrialController:
         return {"stopped": stopped, "stop_time_ns": stops[-1].time_ns if stops else None}
 
     def _device_faults(self) -> tuple[tuple[str, str, int, str], ...]:
-        """The wristband's faults this trial (they never stop it; the session records them)."""
+        """The faults that did not stop the trial (the session records them and marks the
+        trial degraded): the wristband's, and a distractor drawn below the protocol's
+        ``min_fps``."""
+        faults: list[tuple[str, str, int, str]] = []
         haptic = self.stack.get("haptic")
         band = self.devices.wristband
-        if haptic is None or band is None:
-            return ()
-        return tuple(
-            (band.name, code, t_ns, detail) for t_ns, code, detail in getattr(haptic, "faults", ())
-        )
+        if haptic is not None and band is not None:
+            faults.extend(
+                (band.name, code, t_ns, detail)
+                for t_ns, code, detail in getattr(haptic, "faults", ())
+            )
+        fps = self.distractor.frame_rate_hz
+        settings = self.spec.protocol.distractor
+        if fps is not None and 0 < fps < settings.min_fps:
+            faults.append(
+                (
+                    "distractor",
+                    LOW_FRAME_RATE,
+                    self.t_ns,
+                    f"the distractor game was drawn at {fps:.1f} frames/s, below the "
+                    f"protocol's minimum of {settings.min_fps:g} (nominal "
+                    f"{settings.frame_rate_hz:g}); its score is over the right time, but the "
+                    "participant saw a jerky target",
+                )
+            )
+        return tuple(faults)

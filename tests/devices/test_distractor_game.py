@@ -159,6 +159,36 @@ def test_score_is_the_fraction_of_play_time_on_target() -> None:
     assert score.final
 
 
+def test_a_slow_screen_plays_the_game_in_real_time_with_fewer_frames() -> None:
+    # 10 frames a second for 3 s (a screen drawing a sixth of its 60 Hz): the game is where
+    # the 60 Hz game is after 3 s, and the score and the frame rate say what happened.
+    fast = DistractorGame.from_seed(4, "P01")
+    for _ in range(180):
+        fast.step((0.0, 0.0))
+    slow = DistractorGame.from_seed(4, "P01")
+    scores = []
+    for k in range(30):
+        cursor = slow.target_xy if k < 15 else (0.0, 1.0)
+        slow.step(cursor, 100_000_000)
+        if (due := slow.take_score()) is not None:
+            scores.append(due.elapsed_ns)
+    assert slow.target_xy == pytest.approx(fast.target_xy, abs=1e-9)
+    score = slow.stop()
+    assert score.elapsed_ns == 3_000_000_000 and score.frames == 30
+    assert score.frame_rate_hz == pytest.approx(10.0)
+    assert score.score == pytest.approx(0.5)  # 1.5 s of 3 s on target, not 15 of 180 frames
+    assert scores == [1_000_000_000, 2_000_000_000, 3_000_000_000]  # once a second of play
+    assert fast.stop().frame_rate_hz == pytest.approx(60.0)
+    assert score.to_payload()["frame_rate_hz"] == pytest.approx(10.0)
+    validate_message(DISTRACTOR_SCORE, score.to_payload())
+
+
+def test_a_frame_refuses_a_negative_elapsed_time() -> None:
+    game = DistractorGame.from_seed(1)
+    with pytest.raises(DistractorError, match=r"elapsed time must be >= 0 ns.*-5"):
+        game.step((0.5, 0.5), -5)
+
+
 def test_on_target_is_measured_in_pixels_on_a_wide_screen() -> None:
     config = DistractorConfig(size_px=(1600, 400), radius_px=40.0)
     game = DistractorGame.from_seed(0, config=config)

@@ -89,7 +89,17 @@ def test_a_trial_round_trip_records_every_frame_and_the_final_score(
     assert final.final and final.frames == len(played)
     assert final.frames_on_target == sum(f.on_target for f in played)
     assert 0 < final.frames_on_target < final.frames  # on target, then off it
-    assert final.score == pytest.approx(final.frames_on_target / final.frames, abs=1e-6)
+    # The game plays elapsed time, not frames: each frame is scored for the play time it
+    # added, so the score is time on target over play time, frame by frame.
+    added, previous = [], 0
+    for f in played:
+        added.append(f.play_ns - previous)
+        previous = f.play_ns
+    assert final.elapsed_ns == played[-1].play_ns
+    assert final.time_on_target_ns == sum(
+        a for a, f in zip(added, played, strict=True) if f.on_target
+    )
+    assert final.frame_rate_hz == pytest.approx(final.frames / (final.elapsed_ns / 1e9))
     # Frames are stamped on the parent's session clock when they flipped: in order,
     # after the trial started, and no later than now (the rate is `labkit bench screen`'s).
     times = [m.log_time_ns for m in messages if m.frame is not None]

@@ -5,8 +5,15 @@ paper's distractor score measures how much attention the feedback left for this 
 This module holds the game's rules only, with no pygame and no clock, so that the window
 (:mod:`labkit.devices.distractor.screen`) and the window-less demo play exactly the same game:
 
-* The game advances in fixed frames of ``1 / frame_rate_hz`` seconds (60 Hz); frame ``k``
-  ends at play time ``round(k * 1e9 / frame_rate_hz)`` ns, so frame times never drift.
+* The game advances by elapsed time, not by frames: each :meth:`DistractorGame.step` is given
+  the time since the previous frame (the screen's monotonic clock, or the session's simulated
+  clock), so a screen that draws 15 frames a second instead of 60 still plays the game in real
+  time, and play time equals the time the trial ran (paused time excluded). Without a time
+  the step is one nominal frame of ``1 / frame_rate_hz`` seconds (frame ``k`` ends at play time
+  ``round(k * 1e9 / frame_rate_hz)`` ns).
+* The achieved frame rate, frames played over play time, is part of the score
+  (:attr:`DistractorScore.frame_rate_hz`), so a trial whose screen drew too few frames is
+  known as such.
 * The target's centre follows a sum of sinusoids per axis with seeded frequencies, amplitudes
   and phases: smooth (bounded speed and acceleration), not periodic within a trial (the
   frequencies are incommensurate), and kept inside the screen with a margin of one radius.
@@ -52,6 +59,7 @@ from labkit.errors import DeviceError
 from labkit.seeding import component_rng
 
 __all__ = [
+    "LOW_FRAME_RATE",
     "DistractorConfig",
     "DistractorError",
     "DistractorFrame",
@@ -60,6 +68,10 @@ __all__ = [
 ]
 
 _TAU = 2.0 * math.pi
+
+#: The fault code of a trial whose game was drawn below the protocol's ``distractor.min_fps``
+#: (device ``distractor``, severity warning: the trial is kept and marked degraded).
+LOW_FRAME_RATE = "low_frame_rate"
 
 
 class DistractorError(DeviceError):
@@ -212,6 +224,11 @@ class DistractorScore:
         return self.elapsed_ns / 1e9
 
     @property
+    def frame_rate_hz(self) -> float:
+        """The achieved frame rate, frames played per second of play (0 before play)."""
+        return self.frames / (self.elapsed_ns / 1e9) if self.elapsed_ns else 0.0
+
+    @property
     def score(self) -> float:
         """``distractor_score``: the fraction of play time on target, in [0, 1] (0 before play)."""
         return self.time_on_target_ns / self.elapsed_ns if self.elapsed_ns else 0.0
@@ -224,12 +241,14 @@ class DistractorScore:
             "elapsed_ns": self.elapsed_ns,
             "frames": self.frames,
             "frames_on_target": self.frames_on_target,
+            "frame_rate_hz": self.frame_rate_hz,
             "final": self.final,
         }
 
 
 class DistractorGame:
-    """The distractor's state over one trial: call :meth:`step` once per frame.
+    """The distractor's state over one trial: call :meth:`step` once per frame, with the time
+    since the previous frame.
 
     Parameters
     ----------
@@ -299,7 +318,8 @@ class DistractorGame:
         self._speed_up = 1.0 / self._bend.speed_loss(paths, width / height)
         self._paths = _faster(paths, self._speed_up)
         self._frame_ns_f = 1e9 / config.frame_rate_hz
-        self._score_period_frames = max(1, round(config.score_period_s * config.frame_rate_hz))
+        self._score_period_ns = round(config.score_period_s * 1e9)
+        self._next_score_ns = self._score_period_ns
         self._points_per_ns = config.points_per_s / 1e9
         self._frame = 0  # frames produced, paused ones included
         self._played = 0  # frames played
@@ -375,11 +395,20 @@ class DistractorGame:
         return self.score()
 
     # --- the frame -----------------------------------------------------------------------
-    def step(self, cursor_xy: tuple[float, float]) -> DistractorFrame:
+    def step(
+        self, cursor_xy: tuple[float, float], elapsed_ns: int | None = None
+    ) -> DistractorFrame:
         """Play one frame with the cursor at ``cursor_xy`` (normalised) and return it.
 
-        The cursor is scored against the target as drawn during this frame; the target then
-        moves to where it will be drawn in the next frame.
+        ``elapsed_ns`` is the time since the previous frame (the play time this frame adds);
+        ``None`` adds one nominal frame, ``1 / frame_rate_hz``. The cursor is scored against the
+        target as drawn during this frame, for that time; the target then moves to where it is
+        at the new play time. While paused the time is not played.
+
+        Raises
+        ------
+        DistractorError
+            After :meth:`stop`, or for a negative ``elapsed_ns``.
         """
         if self._stopped:
             raise DistractorError(
@@ -404,15 +433,23 @@ class DistractorGame:
         dx = (cx - tx) * width
         dy = (cy - ty) * height
         on = dx * dx + dy * dy <= self._radius2_px
-        start_ns = round(self._played * self._frame_ns_f)
+        if elapsed_ns is None:
+            played = self._played
+            step_ns = round((played + 1) * self._frame_ns_f) - round(played * self._frame_ns_f)
+        elif elapsed_ns < 0:
+            raise DistractorError(
+                f"a frame's elapsed time must be >= 0 ns (the clock went back?); got {elapsed_ns}"
+            )
+        else:
+            step_ns = int(elapsed_ns)
         self._played += 1
-        end_ns = round(self._played * self._frame_ns_f)
-        self._elapsed_ns += end_ns - start_ns
+        end_ns = self._elapsed_ns = self._elapsed_ns + step_ns
         if on:
-            self._on_ns += end_ns - start_ns
+            self._on_ns += step_ns
             self._played_on += 1
-        if self._played % self._score_period_frames == 0:
+        if end_ns >= self._next_score_ns:
             self._score_due = True
+            self._next_score_ns = (end_ns // self._score_period_ns + 1) * self._score_period_ns
         self._target_xy = self._target_at(end_ns / 1e9)
         return DistractorFrame(
             index, self._elapsed_ns, (tx, ty), self._radius_px, (cx, cy), on, True, self._size_px

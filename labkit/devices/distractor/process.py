@@ -493,6 +493,7 @@ class _ScreenChild:
         self.layout: tuple[int, tuple[str, ...], str] | None = None
         self.running = True
         self.trial = 0  # the parent's number of the trial being played (0: none yet)
+        self.last_frame_ns: int | None = None  # when the trial's previous frame was played
 
     def run(self) -> None:
         import pygame
@@ -529,7 +530,11 @@ class _ScreenChild:
                     else:
                         screen.draw_idle()
                 else:
-                    frame = screen.frame()
+                    # The game plays the time since the previous frame (the first of a trial:
+                    # one nominal frame), so a slow screen shows fewer frames, not slower time.
+                    now_ns = time.monotonic_ns()
+                    last_ns, self.last_frame_ns = self.last_frame_ns, now_ns
+                    frame = screen.frame(None if last_ns is None else now_ns - last_ns)
                     now_ns = time.monotonic_ns()
                     self.events.put(("frame", (now_ns, self.trial, frame)))
                     score = screen.game.take_score()
@@ -564,6 +569,7 @@ class _ScreenChild:
                     return
                 if command == "start":
                     self.trial, names = payload
+                    self.last_frame_ns = None
                     screen.new_game(
                         DistractorGame.from_seed(self.spec.seed, *names, config=self.spec.config)
                     )

@@ -208,11 +208,15 @@ class DistractorScreen:
             for listener in self._listeners:
                 listener.handle_event(event)
 
-    def frame(self) -> DistractorFrame:
-        """Play and draw one frame; returns it for recording."""
+    def frame(self, elapsed_ns: int | None = None) -> DistractorFrame:
+        """Play and draw one frame; returns it for recording.
+
+        ``elapsed_ns`` is the time since the previous frame (``None``: one nominal frame), as
+        :meth:`DistractorGame.step` takes it.
+        """
         self._require_open()
         self.pump()
-        frame = self.game.step(self._pointer.position())
+        frame = self.game.step(self._pointer.position(), elapsed_ns)
         self._last_frame = frame
         self.draw(frame)
         import pygame
