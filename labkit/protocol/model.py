@@ -31,7 +31,15 @@ from labkit.protocol.schema import (
     check_protocol_text,
     read_protocol_text,
 )
-from labkit.protocol.tasks import Forgetting, Goal, Obstacle, Prompt, Task, state_point
+from labkit.protocol.tasks import (
+    Forgetting,
+    Goal,
+    Instruction,
+    Obstacle,
+    Prompt,
+    Task,
+    state_point,
+)
 from labkit.protocol.workspace import Workspace
 
 __all__ = [
@@ -491,6 +499,9 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str], command_unit_mps: fl
         if obstacle
         else None,
         command_unit_mps=command_unit_mps,
+        instruction=Instruction(instruction["text"], instruction.get("image"))
+        if (instruction := raw.get("instruction"))
+        else None,
     )
 
 
@@ -586,6 +597,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             (q["anchors"][0], q["anchors"][1]),
             scales,
             comment.get("prompt") if comment.get("enabled") else None,
+            where=q.get("where", "participant_screen"),
         ),
         analysis=AnalysisPlan(
             tuple(an["measures"]),

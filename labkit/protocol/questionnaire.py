@@ -65,6 +65,10 @@ class Questionnaire:
     scales : tuple of Scale
     comment_prompt : str or None
         The optional free-text question (None: no comment asked).
+    where : str
+        Where a person answers (``questionnaire.where``): ``participant_screen`` (their own
+        window, mouse and keys; the default) or ``terminal`` (the experimenter's). A simulated
+        participant answers in the session, wherever this says.
 
     Examples
     --------
@@ -81,6 +85,7 @@ class Questionnaire:
     anchors: tuple[str, str]
     scales: tuple[Scale, ...]
     comment_prompt: str | None = None
+    where: str = "participant_screen"
 
     @property
     def items(self) -> tuple[Item, ...]:

@@ -23,6 +23,7 @@ from labkit.autonomy import kernel
 __all__ = [
     "Forgetting",
     "Goal",
+    "Instruction",
     "Obstacle",
     "Prompt",
     "Task",
@@ -133,6 +134,22 @@ class Prompt:
 
 
 @dataclass(frozen=True, slots=True)
+class Instruction:
+    """The card a participant's screen shows before each trial of a task (``tasks[].instruction``).
+
+    Attributes
+    ----------
+    text : str
+        What to do ("Teach the robot to put the block on the back shelf, bottom").
+    image : str or None
+        An image shown under the text, as the protocol names it (relative to the study folder).
+    """
+
+    text: str
+    image: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
 class Forgetting:
     """When the robot forgets: the belief resets to the prior once, at a time or a progress.
 
@@ -233,6 +250,7 @@ class Task:
     forgetting: Forgetting | None = None
     obstacle: Obstacle | None = None
     command_unit_mps: float = 1.0
+    instruction: Instruction | None = None
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
     _layout: str = field(init=False, repr=False)

@@ -16,9 +16,23 @@ goal names, alert      parent → child, pipe, only when    :meth:`show_gui` whe
 text                   they change
 pause/resume/stop,     parent → child, pipe               :meth:`pause`, :meth:`resume`,
 next trial                                                :meth:`stop`, :meth:`start_trial`
+the phase's card       parent → child, pipe               :meth:`show_card`
+a question, a comment  parent → child, pipe; the answer   :meth:`ask`, :meth:`ask_comment`:
+                       child → parent, queue              block until the participant answers
 frames and scores      child → parent, queue              :meth:`poll`: drains what arrived
 keyboard readings      child → parent, shared memory      :attr:`keyboard`, a JoystickDevice
 =====================  =================================  ====================================
+
+Between trials the window shows the session's phase (:mod:`~labkit.devices.distractor.cards`):
+"please wait" until the first card, the game from :meth:`start_trial`, "trial done" from
+:meth:`stop` until the session sends the next card; never a stale frame.
+
+The game advances by elapsed time (:mod:`~labkit.devices.distractor.game`). Two environment
+variables of the child serve tests and a lab's own checks: ``LABKIT_SCREEN_FPS_CAP`` draws at
+most that many frames a second (a slow PC, on purpose), and ``LABKIT_SCREEN_REPORT`` names a
+folder where the child reports every state it shows, as it shows it: one JSON line in
+``states.jsonl`` (the phase, the card's words, the trial, the game's play time and frames) and
+a screenshot of the window's first frame in that state (``NN_phase.png``).
 
 Frames are stamped in the child with the system-wide monotonic clock when they were flipped,
 and converted to the session clock in the parent, so they line up with the control ticks.
@@ -32,6 +46,7 @@ from __future__ import annotations
 
 import contextlib
 import ctypes
+import json
 import multiprocessing as mp
 import os
 import queue
@@ -43,6 +58,8 @@ from pathlib import Path
 from typing import Any
 
 from labkit.clock import Clock, WallClock
+from labkit.devices.distractor.card_view import BACK, DECLINE, TextEntry
+from labkit.devices.distractor.cards import PhaseCard, ScreenQuestion
 from labkit.devices.distractor.game import (
     DistractorConfig,
     DistractorFrame,
@@ -56,7 +73,9 @@ from labkit.devices.views import GuiView
 from labkit.errors import DeviceError
 
 __all__ = [
+    "FPS_CAP_ENV",
     "MAX_GOALS",
+    "REPORT_ENV",
     "ScreenMessage",
     "ScreenProcess",
     "ScreenProcessError",
@@ -66,6 +85,10 @@ __all__ = [
 
 #: The most goals the shared GUI slot holds.
 MAX_GOALS = 32
+#: The child draws at most this many frames a second when set (see the module docstring).
+FPS_CAP_ENV = "LABKIT_SCREEN_FPS_CAP"
+#: The folder the child reports its states and screenshots to when set.
+REPORT_ENV = "LABKIT_SCREEN_REPORT"
 
 _GUI_HEADER = 4  # seq, layout version, alert, goal count
 _KEY_HEADER = 2  # seq, connected
@@ -167,6 +190,8 @@ class ScreenProcess:
         self._layout_version = 0
         self._backlog: list[ScreenMessage] = []
         self._trial = 0  # trials started; the child tags every frame and score with it
+        self._asked = 0  # questions asked; the child tags each answer with its number
+        self._answers: dict[int, object] = {}
         self._mono_to_clock_ns = 0
         self.keyboard = SharedKeyboard(self)
 
@@ -249,7 +274,55 @@ class ScreenProcess:
         """
         self._trial += 1
         self._backlog = []
+        self.show_gui(None)  # nothing of the previous trial's view (its alert) carries over
+        self._layout = None
         self._send("start", (self._trial, names))
+
+    def show_card(self, card: PhaseCard) -> None:
+        """Show ``card`` (a phase of the session) instead of the game until the next trial."""
+        self._send("card", card)
+
+    def ask(self, question: ScreenQuestion) -> int | str | None:
+        """Ask ``question`` on the participant's screen and wait for the answer.
+
+        Returns a number in ``1..points``, ``None`` for "prefer not to answer" or
+        :data:`~labkit.devices.distractor.card_view.BACK`. Ctrl-C (or a stop request's SIGINT)
+        interrupts the wait.
+
+        Raises
+        ------
+        ScreenProcessError
+            When the screen process dies while waiting.
+        """
+        value = self._wait_answer("ask", question)
+        if value == DECLINE:
+            return None
+        if value == BACK or isinstance(value, int):
+            return value
+        raise ScreenProcessError(f"the screen answered {value!r} to a question")
+
+    def ask_comment(self, prompt: str, condition_name: str) -> str | None:
+        """Have the participant type a comment on their screen; ``None`` when they skip it."""
+        value = self._wait_answer("comment", (prompt, condition_name))
+        text = str(value).strip() if value is not None else ""
+        return text or None
+
+    def _wait_answer(self, command: str, payload: object) -> object:
+        self._asked += 1
+        seq = self._asked
+        self._send(command, (seq, payload))
+        while seq not in self._answers:
+            try:
+                message = self._receive(timeout_s=0.1)
+            except queue.Empty:
+                if not self.alive:
+                    raise ScreenProcessError(
+                        "the screen process died while the participant was answering"
+                    ) from None
+                continue
+            if message is not None:
+                self._backlog.append(message)
+        return self._answers.pop(seq)
 
     def pause(self) -> None:
         self._send("pause")
@@ -389,6 +462,9 @@ class ScreenProcess:
         else:
             kind, payload = self._events.get(timeout=timeout_s)
         mono_ns, trial, item = payload
+        if kind == "answer":  # tagged with the question's number instead of a trial
+            self._answers[trial] = item
+            return None
         if kind in ("frame", "score") and trial != self._trial:
             return None
         log_time_ns = mono_ns + self._mono_to_clock_ns
@@ -494,6 +570,11 @@ class _ScreenChild:
         self.running = True
         self.trial = 0  # the parent's number of the trial being played (0: none yet)
         self.last_frame_ns: int | None = None  # when the trial's previous frame was played
+        #: What the window shows instead of the game (None: the game is playing).
+        self.card: PhaseCard | None = PhaseCard.of("waiting")
+        self.question: tuple[int, ScreenQuestion] | None = None
+        self.entry: tuple[int, TextEntry, str] | None = None
+        self.reporter = _StateReporter.from_env()
 
     def run(self) -> None:
         import pygame
@@ -512,9 +593,14 @@ class _ScreenChild:
         if keyboard is not None:
             keyboard.connect()
             screen.attach(keyboard)
+        screen.attach(self)  # answers to questions (handle_event)
         self.screen, self.pygame = screen, pygame
         self.events.put(("ready", (time.monotonic_ns(), 0, None)))
-        period_ns = 1e9 / self.spec.config.frame_rate_hz
+        rate_hz = self.spec.config.frame_rate_hz
+        cap = os.environ.get(FPS_CAP_ENV, "").strip()
+        if cap:
+            rate_hz = min(rate_hz, float(cap))
+        period_ns = 1e9 / rate_hz
         start_ns = time.monotonic_ns()
         k = 0
         try:
@@ -523,12 +609,8 @@ class _ScreenChild:
                 if not self.running:
                     break
                 self._apply_gui()
-                if screen.game.stopped:
-                    if self.trial:  # keep the last trial's final frame and score on screen
-                        screen.pump()
-                        pygame.display.flip()
-                    else:
-                        screen.draw_idle()
+                if self.card is not None or screen.game.stopped:
+                    self._draw_still()
                 else:
                     # The game plays the time since the previous frame (the first of a trial:
                     # one nominal frame), so a slow screen shows fewer frames, not slower time.
@@ -540,6 +622,7 @@ class _ScreenChild:
                     score = screen.game.take_score()
                     if score is not None:
                         self.events.put(("score", (now_ns, self.trial, score)))
+                    self._report("running", None)
                 if keyboard is not None:
                     self._share_keyboard(keyboard.read())
                 if os.getppid() != self.parent_pid:
@@ -570,9 +653,21 @@ class _ScreenChild:
                 if command == "start":
                     self.trial, names = payload
                     self.last_frame_ns = None
+                    self.card = self.question = self.entry = None
                     screen.new_game(
                         DistractorGame.from_seed(self.spec.seed, *names, config=self.spec.config)
                     )
+                elif command == "card":
+                    self.card, self.question, self.entry = payload, None, None
+                elif command == "ask":
+                    seq, question = payload
+                    self.question, self.entry = (seq, question), None
+                    self.card = PhaseCard.of("questionnaire")
+                elif command == "comment":
+                    seq, (prompt, condition_name) = payload
+                    self.entry, self.question = (seq, TextEntry(prompt), condition_name), None
+                    self.card = PhaseCard.of("questionnaire")
+                    self.pygame.key.start_text_input()
                 elif command == "pause" and not screen.game.stopped:
                     screen.pause()
                 elif command == "resume" and not screen.game.stopped:
@@ -580,6 +675,9 @@ class _ScreenChild:
                 elif command == "stop":
                     final = screen.stop()
                     self.events.put(("score", (time.monotonic_ns(), self.trial, final)))
+                    # Never the trial's last frame (nor its alert): "trial done" until the
+                    # session says what comes next.
+                    self.card = PhaseCard.of("between")
                 elif command == "layout":
                     self.layout = payload
                 elif command == "screenshot":
@@ -592,6 +690,68 @@ class _ScreenChild:
                     self.pygame.event.post(self.pygame.event.Event(event_type, **attributes))
         except (EOFError, OSError):  # the parent closed its end: it is gone
             self.running = False
+
+    # --- cards and questions ----------------------------------------------------------
+    def _draw_still(self) -> None:
+        """One frame of the card, the question or the comment box (no game is playing)."""
+        screen = self.screen
+        screen.pump()  # the answers arrive through handle_event
+        view = screen.cards
+        if self.entry is not None:
+            seq, entry, condition_name = self.entry
+            view.draw_entry(entry, condition_name)
+            self._report("questionnaire", {"comment": entry.prompt, "asked": seq})
+        elif self.question is not None:
+            seq, question = self.question
+            view.draw_question(question)
+            k, n = question.position
+            self._report(
+                "questionnaire",
+                {
+                    "item": k,
+                    "of": n,
+                    "text": question.text,
+                    "asked": seq,
+                    "boxes": [[value, list(rect)] for value, rect in view.boxes],
+                },
+            )
+        else:
+            card = self.card or PhaseCard.of("between")
+            view.draw_card(card)
+            self._report(card.phase, card.as_record())
+        self.pygame.display.flip()
+
+    def handle_event(self, event: Any) -> None:
+        """A window event: an answer to the question or the comment being asked, if any."""
+        if self.question is not None:
+            seq, question = self.question
+            value = self.screen.cards.answer_of(event, question)
+            if value is not None:
+                self.question = None
+                self.events.put(("answer", (time.monotonic_ns(), seq, value)))
+        elif self.entry is not None:
+            seq, entry, _ = self.entry
+            if entry.handle(event, self.pygame):
+                self.entry = None
+                self.pygame.key.stop_text_input()
+                self.events.put(("answer", (time.monotonic_ns(), seq, entry.text)))
+
+    pump_events = False  # the screen's pump feeds handle_event (an EventListener)
+
+    def _report(self, phase: str, record: dict[str, object] | None) -> None:
+        if self.reporter is None:
+            return
+        game = self.screen.game
+        self.reporter.state(
+            self.screen,
+            phase,
+            {
+                **(record or {"phase": phase}),
+                "trial": self.trial,
+                "play_ns": game.score().elapsed_ns,
+                "frames": game.score().frames,
+            },
+        )
 
     def _apply_gui(self) -> None:
         if not self.spec.gui_channel:
@@ -622,3 +782,42 @@ class _ScreenChild:
         keys[_KEY_HEADER : _KEY_HEADER + _N_AXES] = list(reading.axes)
         keys[_KEY_HEADER + _N_AXES :] = [1.0 if b else 0.0 for b in reading.buttons]
         keys[0] += 1
+
+
+class _StateReporter:
+    """The child's reports of what it shows (``LABKIT_SCREEN_REPORT``; module docstring).
+
+    A state is new when its phase or its words change (a running game is one state per trial);
+    each new state is one JSON line, written as it is first drawn, and a screenshot of it. The
+    running game is reported again every second (its play time and frames go on).
+    """
+
+    def __init__(self, folder: Path) -> None:
+        folder.mkdir(parents=True, exist_ok=True)
+        self.folder = folder
+        self._last_key: str | None = None
+        self._last_ns = 0
+        self._count = 0
+
+    @classmethod
+    def from_env(cls) -> _StateReporter | None:
+        folder = os.environ.get(REPORT_ENV, "").strip()
+        return cls(Path(folder)) if folder else None
+
+    def state(self, screen: DistractorScreen, phase: str, record: dict[str, object]) -> None:
+        words = {k: v for k, v in record.items() if k not in ("play_ns", "frames")}
+        key = json.dumps(words, sort_keys=True, default=str)
+        now_ns = time.monotonic_ns()
+        new = key != self._last_key
+        if not new and not (phase == "running" and now_ns - self._last_ns >= 1_000_000_000):
+            return
+        self._last_key, self._last_ns = key, now_ns
+        line = {"phase": phase, "mono_ns": now_ns, **record, "new": new}
+        if new:
+            self._count += 1
+            shot = self.folder / f"{self._count:02d}_{phase}.png"
+            # What the window shows (or is about to flip to: the frame is drawn).
+            screen.screenshot(shot)
+            line["screenshot"] = shot.name
+        with open(self.folder / "states.jsonl", "a", encoding="utf-8") as out:
+            out.write(json.dumps(line, default=str) + "\n")

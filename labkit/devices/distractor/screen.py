@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from labkit.devices._pygame import ensure_video
+from labkit.devices.distractor.card_view import CardView
 from labkit.devices.distractor.game import DistractorFrame, DistractorGame, DistractorScore
 from labkit.devices.distractor.layout import GUI_PANEL, PANEL_HEADER_HEIGHT
 from labkit.devices.inputs import PointerDevice
@@ -123,6 +124,7 @@ class DistractorScreen:
         self._labels: dict[str, Any] = {}
         self._text_cache: dict[str, Any] = {}
         self._last_frame: DistractorFrame | None = None
+        self._cards: CardView | None = None
         self.quit_requested = False
 
     # --- lifecycle ----------------------------------------------------------------------
@@ -298,6 +300,14 @@ class DistractorScreen:
         out = Path(path)
         pygame.image.save(self._require_open(), str(out))
         return out
+
+    @property
+    def cards(self) -> CardView:
+        """The window's painter of phase cards and questions (after :meth:`connect`)."""
+        surface = self._require_open()
+        if self._cards is None or self._cards.surface is not surface:
+            self._cards = CardView(surface, self._font, self._small_font)
+        return self._cards
 
     @property
     def surface(self) -> Any:
