@@ -264,6 +264,12 @@ class ConsoleUI:
         )
         return text or None
 
+    def questionnaire_progress(
+        self, condition_name: str, position: tuple[int, int] | None, said: str
+    ) -> None:
+        where = "comment" if position is None else f"item {position[0]} of {position[1]}"
+        self.console.print(f"  [dim]participant's screen:[/] {condition_name}, {where}: {said}")
+
     def session_finished(self, outcome: Any) -> None:
         title = (
             f"Session of {outcome.participant} ended by the experimenter; run the same "

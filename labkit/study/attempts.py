@@ -13,6 +13,7 @@ from labkit.clock import Clock
 from labkit.errors import StudyError
 from labkit.record.models import EndReason, Trial, TrialState
 from labkit.record.numbering import TrialNumber
+from labkit.study.participant_screen import ParticipantScreen
 from labkit.study.session_context import SessionContext
 from labkit.study.session_devices import SessionDevices
 from labkit.study.session_outcome import SessionOutcome
@@ -45,6 +46,10 @@ def run_until_done(
     current: Trial | None = trial
     while current is not None:
         number = ctx.number(current)
+        # The participant's screen says what comes (and, before practice, every key) while
+        # the experimenter is asked to start; what it showed goes in the trial's start event.
+        screen = ParticipantScreen.for_session(ctx, devices, clock, current.condition)
+        shown = screen.get_ready(current.task, number)
         ctx.ui.announce_trial(current, number, _robot_note(ctx, current))
         with stops.asking_person(f"waiting to start {number}"):
             confirmed = ctx.ui.confirm_trial(current, practice=current.practice)
@@ -59,9 +64,10 @@ def run_until_done(
             )
             return
         stops.running = f"{number} ({current.task} in {current.condition})"
-        attempts.run(current, seed, clock, devices, outcome)
+        attempts.run(current, seed, clock, devices, outcome, screen_shown=shown)
         stops.running = None
         done = ledger.trial(current.id)
+        screen.after_trial(aborted=done.state is not TrialState.COMPLETE)
         if done.state is TrialState.COMPLETE:
             return
         rerun = ledger.next_unfinished_trial(ctx.code)

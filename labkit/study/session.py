@@ -45,6 +45,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from labkit.devices.distractor.cards import PhaseCard
 from labkit.errors import RecordError
 from labkit.record.disk import DiskReserve, disk_full_error, is_disk_full
 from labkit.record.models import TrialState
@@ -58,6 +59,7 @@ from labkit.study.clearance import (
     require_clearance,
     timing_start_data,
 )
+from labkit.study.participant_screen import ParticipantScreen
 from labkit.study.plan import plan_session
 from labkit.study.questionnaire_phase import run_questionnaire, simulated_answers
 from labkit.study.resume import (
@@ -142,6 +144,7 @@ class _Session:
         with SessionDevices(ctx.protocol, ctx.options, ctx.participant, seed) as devices:
             if opened.resumed and devices.simulated is not None:
                 restore_memory(ctx, session_id, devices.simulated)
+            screen: ParticipantScreen | None = None
             for block in blocks:
                 trials = [
                     t for t in ledger.trials(code, session_id=session_id) if t.block_id == block.id
@@ -155,13 +158,18 @@ class _Session:
                     run_until_done(
                         ctx, self.stops, self.attempts, trial, seed, clock, devices, outcome
                     )
+                screen = ParticipantScreen.for_session(ctx, devices, clock, block.condition)
                 if block.id not in answered:
                     with self.stops.asking_person(
                         f"the questionnaire on {name} was asked (its answers are saved "
                         "only once it is complete, so it is asked again)"
                     ):
-                        run_questionnaire(ctx, session_id, block, devices.simulated)
+                        run_questionnaire(ctx, session_id, block, devices.simulated, screen)
                     outcome.questionnaires += 1
+                if block is not blocks[-1]:
+                    screen.show(PhaseCard.of("break"))
+            if screen is not None:
+                screen.show(PhaseCard.of("done"))
         ledger.end_session(session_id)
         outcome.finished = True
         ctx.ui.session_finished(outcome)

@@ -145,6 +145,15 @@ class SessionDevices:
             gui_screen=gui,
         )
 
+    def participant_screen(self, clock: Clock, condition: str) -> ScreenProcess | None:
+        """A person's window for ``condition``, opened now if it is not yet (``None``: a
+        simulated participant or no window), so that it shows the trial's card before the
+        trial."""
+        if self.simulated is not None:
+            return None
+        self._open_person_devices(clock, self.protocol.condition(condition).has("gui"))
+        return self._screen
+
     def _open_wristband(self, clock: Clock) -> Wristband:
         """The twin, or the serial wristband (wall clock only), stamping events on ``clock``."""
         band: Wristband

@@ -111,6 +111,13 @@ class SessionUI(Protocol):
         """The participant's optional free-text comment."""
         ...
 
+    def questionnaire_progress(
+        self, condition_name: str, position: tuple[int, int] | None, said: str
+    ) -> None:
+        """The participant answered on their own screen: item ``position`` (``None``: the
+        comment) and what they did, for the experimenter to follow."""
+        ...
+
     def session_finished(self, outcome: SessionOutcome) -> None:
         """The session is complete."""
         ...
@@ -166,6 +173,11 @@ class QuietUI:
     def ask_comment(self, condition_name: str) -> str | None:
         """No comment."""
         return None
+
+    def questionnaire_progress(
+        self, condition_name: str, position: tuple[int, int] | None, said: str
+    ) -> None:
+        """Nothing to show."""
 
     def session_finished(self, outcome: SessionOutcome) -> None:
         """Nothing to show."""

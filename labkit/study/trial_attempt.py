@@ -66,8 +66,14 @@ class TrialAttempts:
         clock: Clock,
         devices: SessionDevices,
         outcome: SessionOutcome,
+        *,
+        screen_shown: dict[str, object] | None = None,
     ) -> None:
-        """Run attempt ``trial`` and record how it ended (see the module doc)."""
+        """Run attempt ``trial`` and record how it ended (see the module doc).
+
+        ``screen_shown`` is the card the participant's screen showed before it (the
+        instruction, the key bindings), recorded in the start event as ``screen``.
+        """
         ctx, options = self.ctx, self.ctx.options
         path = recording_path(ctx.ledger.folder, ctx.code, trial)
         metadata = {
@@ -106,7 +112,9 @@ class TrialAttempts:
             clock,
             realtime=options.realtime,
             deadline_rule=DeadlineRule.from_timing(ctx.protocol.timing),
-            start_data=self.start_data,
+            start_data=self.start_data
+            if screen_shown is None
+            else {**self.start_data, "screen": screen_shown},
         )
         try:
             try:

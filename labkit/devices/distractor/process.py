@@ -575,6 +575,7 @@ class _ScreenChild:
         self.question: tuple[int, ScreenQuestion] | None = None
         self.entry: tuple[int, TextEntry, str] | None = None
         self.reporter = _StateReporter.from_env()
+        self.drawn_card: PhaseCard | None = None
 
     def run(self) -> None:
         import pygame
@@ -601,6 +602,7 @@ class _ScreenChild:
         if cap:
             rate_hz = min(rate_hz, float(cap))
         period_ns = 1e9 / rate_hz
+        self._draw_still()  # "please wait" from the first frame, whatever comes next
         start_ns = time.monotonic_ns()
         k = 0
         try:
@@ -640,6 +642,10 @@ class _ScreenChild:
             self.keys[0] += 1
             self.keys[1] = 0.0
             self.keys[0] += 1
+            if self.card is not None and self.card is not self.drawn_card:
+                # A card sent just before "close" (the session's "thank you") is drawn once.
+                with contextlib.suppress(Exception):
+                    self._draw_still()
             screen.close()
 
     def _handle_commands(self) -> None:
@@ -662,11 +668,11 @@ class _ScreenChild:
                 elif command == "ask":
                     seq, question = payload
                     self.question, self.entry = (seq, question), None
-                    self.card = PhaseCard.of("questionnaire")
+                    self.card = _ONE_MOMENT
                 elif command == "comment":
                     seq, (prompt, condition_name) = payload
                     self.entry, self.question = (seq, TextEntry(prompt), condition_name), None
-                    self.card = PhaseCard.of("questionnaire")
+                    self.card = _ONE_MOMENT
                     self.pygame.key.start_text_input()
                 elif command == "pause" and not screen.game.stopped:
                     screen.pause()
@@ -719,6 +725,7 @@ class _ScreenChild:
             card = self.card or PhaseCard.of("between")
             view.draw_card(card)
             self._report(card.phase, card.as_record())
+            self.drawn_card = card
         self.pygame.display.flip()
 
     def handle_event(self, event: Any) -> None:
@@ -728,11 +735,13 @@ class _ScreenChild:
             value = self.screen.cards.answer_of(event, question)
             if value is not None:
                 self.question = None
+                self.card = _ONE_MOMENT
                 self.events.put(("answer", (time.monotonic_ns(), seq, value)))
         elif self.entry is not None:
             seq, entry, _ = self.entry
             if entry.handle(event, self.pygame):
                 self.entry = None
+                self.card = _ONE_MOMENT
                 self.pygame.key.stop_text_input()
                 self.events.put(("answer", (time.monotonic_ns(), seq, entry.text)))
 
@@ -784,6 +793,10 @@ class _ScreenChild:
         keys[0] += 1
 
 
+#: Between two questions on the participant's screen (the next one follows at once).
+_ONE_MOMENT = PhaseCard.of("questionnaire", title="Thank you", lines=("One moment...",))
+
+
 class _StateReporter:
     """The child's reports of what it shows (``LABKIT_SCREEN_REPORT``; module docstring).
 
@@ -797,7 +810,8 @@ class _StateReporter:
         self.folder = folder
         self._last_key: str | None = None
         self._last_ns = 0
-        self._count = 0
+        # A session reopens the window when the GUI channel comes or goes: go on numbering.
+        self._count = len(list(folder.glob("*.png")))
 
     @classmethod
     def from_env(cls) -> _StateReporter | None:
