@@ -1,8 +1,9 @@
 """The checks before a session, in their order: :func:`run_preflight`.
 
 First every device the session's options name (the robot, the person's joystick and screen or
-the simulated participant's hands, the wristband, the headset); then, for a wall-clock session
-whose devices are all ready, this PC's timing (a few seconds of the real trial loop). The
+the simulated participant's hands, the wristband, the headset), and for a person the frame rate
+the participant's screen draws (:mod:`~labkit.preflight.screen_rate`); then, for a wall-clock
+session whose devices are all ready, this PC's timing (a few seconds of the real trial loop). The
 experimenter's side (:class:`PreflightUI`) is told each step as it happens — the timing run
 takes seconds — and the caller hands the result to
 :func:`~labkit.study.session.run_session`, which refuses through it.
@@ -14,6 +15,7 @@ from typing import Protocol
 
 from labkit.preflight.devices import DeviceCheck, check_devices
 from labkit.preflight.result import PreflightResult
+from labkit.preflight.screen_rate import check_screen_rate
 from labkit.preflight.timing import TimingCheck, check_timing
 from labkit.protocol.model import Protocol as StudyProtocol
 from labkit.study.session_options import SessionOptions
@@ -75,6 +77,13 @@ def run_preflight(
             familiarisation=options.familiarisation,
         )
     )
+    screen_ready = any(c.device == "distractor screen" and c.ready for c in checks)
+    if options.participant != "sim" and options.window and screen_ready:
+        # The participant's window on the real display, at the protocol's frame rate.
+        rate = check_screen_rate(
+            protocol, fullscreen=options.fullscreen, accept=options.accept_timing
+        )
+        checks = (*checks, rate)
     if ui is not None:
         ui.devices_checked(checks)
     result = PreflightResult(

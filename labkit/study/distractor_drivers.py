@@ -11,10 +11,11 @@ game's frame rate, the screen is polled for what it drew at ``SCREEN_POLL_HZ``.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 from labkit.channels import DISTRACTOR_FRAME, DISTRACTOR_SCORE
 from labkit.devices.distractor import DistractorConfig, DistractorGame
+from labkit.devices.distractor.robot_view import RobotScene
 from labkit.feedback import Pacer
 from labkit.protocol.model import DistractorSettings
 from labkit.protocol.model import Protocol as StudyProtocol
@@ -23,11 +24,13 @@ from labkit.study.trial import ExternalScreen, TrialDevices, TrialSpec
 
 __all__ = [
     "SCREEN_POLL_HZ",
+    "SIMULATED_ROBOTS",
     "DistractorDriver",
     "ModelDistractor",
     "ScreenDistractor",
     "distractor_config",
     "make_distractor",
+    "robot_scene",
 ]
 
 #: How often an external screen's messages are collected, hertz (it paces itself).
@@ -82,12 +85,54 @@ class DistractorDriver:
     frame_rate_hz: float | None = None
 
 
+#: Robot backends the participant cannot see in the room: the screen draws them.
+SIMULATED_ROBOTS = frozenset({"sim", "pybullet"})
+
+
+def robot_scene(protocol: StudyProtocol, task_id: str) -> RobotScene | None:
+    """What the participant's robot view shows of task ``task_id``: its static goals and the
+    workspace; ``None`` when its state is not a position (x, y, z first)."""
+    task = protocol.task(task_id)
+    if tuple(task.state[:3]) != ("x", "y", "z"):
+        return None
+    goals = [g for g in task.goals if g.position is not None]
+    box = protocol.workspace
+    return RobotScene(
+        tuple(
+            (float(p[0]), float(p[1]), float(p[2]))
+            for p in (g.position for g in goals)
+            if p is not None
+        ),
+        tuple(g.name for g in goals),
+        (float(box.min[0]), float(box.min[1]), float(box.min[2])),
+        (float(box.max[0]), float(box.max[1]), float(box.max[2])),
+    )
+
+
 def make_distractor(
-    spec: TrialSpec, devices: TrialDevices, protocol: StudyProtocol, write: WriteFn
+    spec: TrialSpec,
+    devices: TrialDevices,
+    protocol: StudyProtocol,
+    write: WriteFn,
+    robot_position: Callable[[], Sequence[float]] | None = None,
 ) -> DistractorDriver:
-    """The trial's driver: the external screen if the devices have one, else the game model."""
+    """The trial's driver: the external screen if the devices have one, else the game model.
+
+    With a simulated robot the screen also draws it (:func:`robot_scene`), the end effector
+    read from ``robot_position`` (metres, x y z first) each time the screen is polled.
+    """
     if devices.screen is not None:
-        return ScreenDistractor(devices.screen, write, (*spec.names, spec.task_id))
+        scene = (
+            robot_scene(protocol, spec.task_id)
+            if devices.robot.kind in SIMULATED_ROBOTS and robot_position is not None
+            else None
+        )
+        return ScreenDistractor(
+            devices.screen,
+            write,
+            (*spec.names, spec.task_id),
+            robot=(scene, robot_position) if scene is not None and robot_position else None,
+        )
     game = devices.distractor
     if game is None:
         game = DistractorGame.from_seed(
@@ -145,22 +190,31 @@ class ScreenDistractor(DistractorDriver):
     """An external screen (``ScreenProcess``): record what it reports; it paces itself."""
 
     def __init__(
-        self, screen: ExternalScreen, write: WriteFn, names: tuple[str | int, ...]
+        self,
+        screen: ExternalScreen,
+        write: WriteFn,
+        names: tuple[str | int, ...],
+        robot: tuple[RobotScene, Callable[[], Sequence[float]]] | None = None,
     ) -> None:
         self._screen = screen
         self._write = write
         self._names = names
         self._pacer = Pacer(SCREEN_POLL_HZ, 0)
         self._last_ns = 0
+        self._robot = robot
 
     def start(self, t_ns: int) -> None:
         # The trial's game, its path seeded by the same names as the in-loop model's.
         self._screen.start_trial(*self._names)
+        self._screen.show_robot_scene(self._robot[0] if self._robot is not None else None)
         self._pacer = Pacer(SCREEN_POLL_HZ, t_ns)
         self._last_ns = t_ns
 
     def on_tick(self, t_ns: int, cursor: tuple[float, float]) -> None:
         if self._pacer.due(t_ns):
+            if self._robot is not None:
+                x, y, z = self._robot[1]()[:3]
+                self._screen.show_robot((float(x), float(y), float(z)))
             self._drain()
 
     def _drain(self) -> None:

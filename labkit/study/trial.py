@@ -15,6 +15,7 @@ from labkit.devices.ar_sink import ARSink
 from labkit.devices.distractor import DistractorGame
 from labkit.devices.distractor.game import DistractorScore
 from labkit.devices.distractor.process import ScreenMessage
+from labkit.devices.distractor.robot_view import RobotScene
 from labkit.devices.inputs import JoystickDevice, PointerDevice
 from labkit.devices.robot.base import Robot
 from labkit.devices.views import GuiView
@@ -96,6 +97,14 @@ class ExternalScreen(Protocol):
 
     def show_gui(self, view: GuiView | None) -> None:
         """Draw the GUI condition's view (``None``: clear it)."""
+        ...
+
+    def show_robot_scene(self, scene: RobotScene | None) -> None:
+        """Draw a simulated robot's goals and workspace (``None``: no robot view)."""
+        ...
+
+    def show_robot(self, xyz: tuple[float, float, float]) -> None:
+        """The simulated robot's end effector is at ``xyz`` (metres)."""
         ...
 
 

@@ -205,7 +205,11 @@ class TrialController:
         self.prompt_log = PromptLog(
             task.prompt_ids, ctx.prompt_patterns, delivered=self.stack.delivers_prompts
         )
-        self.distractor = make_distractor(spec, devices, protocol, write)
+        # A simulated robot is drawn on the participant's screen: its end effector is the
+        # state's x, y, z (metres), read when the screen is polled.
+        self.distractor = make_distractor(
+            spec, devices, protocol, write, lambda: tuple(float(v) for v in self.s[:3])
+        )
         source = (
             "simulated"
             if devices.participant is not None

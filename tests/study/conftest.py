@@ -31,6 +31,21 @@ def lenient_protocol(tmp_path: Path) -> Path:
 
 
 @pytest.fixture
+def terminal_questionnaire(tmp_path: Path) -> Path:
+    """demo-quick with ``questionnaire.where: terminal``: a person answers at the experimenter's
+    terminal (the default is their own screen), for the tests that type the answers there."""
+    import yaml
+
+    from labkit.protocol.model import bundled_protocol
+
+    data = yaml.safe_load(bundled_protocol("demo-quick").read_text("utf-8"))
+    data["questionnaire"]["where"] = "terminal"
+    path = tmp_path / "demo-quick-terminal-questionnaire.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False), "utf-8")
+    return path
+
+
+@pytest.fixture
 def person_session(x_display) -> Callable[[Path], tuple[Any, dict[str, str]]]:
     """``person_session(study)``: P01's ``labkit session run`` in a pseudo-terminal (pexpect),
     the keyboard fallback in its window on the private X server, the wall clock with

@@ -134,7 +134,17 @@ def test_a_persons_session_on_the_participants_screen(
     )
     child = pexpect.spawn(
         sys.executable,
-        ["-m", "labkit", "session", "run", str(study), "P01", "--joystick", "keyboard"],
+        [
+            "-m",
+            "labkit",
+            "session",
+            "run",
+            str(study),
+            "P01",
+            "--joystick",
+            "keyboard",
+            "--accept-timing",
+        ],
         env=env,
         encoding="utf-8",
         timeout=90,
@@ -143,6 +153,11 @@ def test_a_persons_session_on_the_participants_screen(
     screen = Screen(report)
     timed_trial_s = 3.0
     try:
+        # The check before the session draws the screen at the protocol's rate: capped at 10
+        # frames a second it is too slow, and only --accept-timing lets the session start.
+        child.expect("screen frame rate")
+        child.expect("accepted with --accept-timing")
+        screen.phase("running")
         screen.phase("waiting")
         for block in range(2):
             # The practice: its card names every key; Esc in the window stops the robot.
@@ -180,6 +195,13 @@ def test_a_persons_session_on_the_participants_screen(
             started = screen.phase("running")
             if block == 0:
                 time.sleep(timed_trial_s)  # 3 s of play at 10 frames a second
+                # The simulated robot is drawn on the participant's screen as they play.
+                playing = [
+                    s
+                    for s in screen.states()
+                    if s["phase"] == "running" and s["trial"] == started["trial"]
+                ]
+                assert any(s.get("robot_view") for s in playing), playing
             child.sendline("")
             child.expect(r"Trial \d of 2 done")
             between = screen.phase("between")

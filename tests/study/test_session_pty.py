@@ -98,8 +98,10 @@ def _drive(
 
 
 @pytest.mark.slow
-def test_interactive_session_with_sigkill_and_resume(enrolled_study, x_display):
-    study = enrolled_study("P01")
+def test_interactive_session_with_sigkill_and_resume(
+    enrolled_study, x_display, terminal_questionnaire
+):
+    study = enrolled_study("P01", protocol=terminal_questionnaire)
     runner = CliRunner()
     env = x_display.env()
     env.update(TERM="dumb", COLUMNS="200")

@@ -556,6 +556,12 @@ class _StopAfterFrames:
     def stop(self):
         return self._screen.stop()
 
+    def show_robot_scene(self, scene) -> None:
+        self._screen.show_robot_scene(scene)
+
+    def show_robot(self, xyz) -> None:
+        self._screen.show_robot(xyz)
+
     def _check(self) -> None:
         if self.frames >= self._n and self.views >= self._n:
             self._stop.set("enough frames")

@@ -179,9 +179,9 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
 
 
 def test_a_withdrawal_while_answering_the_questionnaire_stores_nothing_half_done(
-    enrolled_study, person_session
+    enrolled_study, person_session, terminal_questionnaire
 ) -> None:
-    study = enrolled_study("P01")
+    study = enrolled_study("P01", protocol=terminal_questionnaire)
     child, env = person_session(study)
     try:
         # The first condition's trials, each ended by the experimenter (or rerun if a busy

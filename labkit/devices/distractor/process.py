@@ -66,6 +66,7 @@ from labkit.devices.distractor.game import (
     DistractorGame,
     DistractorScore,
 )
+from labkit.devices.distractor.robot_view import RobotScene
 from labkit.devices.distractor.screen import DistractorScreen, GuiChannelOffError
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.keyboard import GAMEPAD_AXES, GAMEPAD_BUTTONS, KeyboardJoystick
@@ -186,6 +187,7 @@ class ScreenProcess:
         self._events: Any = None
         self._gui = self._ctx.RawArray("d", _GUI_HEADER + MAX_GOALS)
         self._keys = self._ctx.RawArray("d", _KEY_HEADER + _N_AXES + _N_BUTTONS)
+        self._robot = self._ctx.RawArray("d", 5)  # seq, shown, x, y, z (metres)
         self._layout: tuple[tuple[str, ...], str] | None = None
         self._layout_version = 0
         self._backlog: list[ScreenMessage] = []
@@ -212,7 +214,13 @@ class ScreenProcess:
         self._events = self._ctx.Queue()
         self._process = self._ctx.Process(
             target=_child_main,
-            args=(self.spec, reader, self._events, self._gui, self._keys, os.getpid()),
+            args=(
+                self.spec,
+                reader,
+                self._events,
+                (self._gui, self._keys, self._robot),
+                os.getpid(),
+            ),
             name="labkit-screen",
             daemon=True,
         )
@@ -277,6 +285,18 @@ class ScreenProcess:
         self.show_gui(None)  # nothing of the previous trial's view (its alert) carries over
         self._layout = None
         self._send("start", (self._trial, names))
+
+    def show_robot_scene(self, scene: RobotScene | None) -> None:
+        """Draw the simulated robot's goals and workspace (``None``: no robot view)."""
+        self._send("robot_scene", scene)
+
+    def show_robot(self, xyz: tuple[float, float, float]) -> None:
+        """The end effector is at ``xyz`` (metres); never waits for the child."""
+        robot = self._robot
+        robot[0] += 1
+        robot[1] = 1.0
+        robot[2:5] = [float(xyz[0]), float(xyz[1]), float(xyz[2])]
+        robot[0] += 1
 
     def show_card(self, card: PhaseCard) -> None:
         """Show ``card`` (a phase of the session) instead of the game until the next trial."""
@@ -535,7 +555,7 @@ def _die_with_parent() -> None:
 
 
 def _child_main(
-    spec: ScreenSpec, commands: Any, events: Any, gui: Any, keys: Any, parent_pid: int
+    spec: ScreenSpec, commands: Any, events: Any, shared: tuple[Any, Any, Any], parent_pid: int
 ) -> None:
     _die_with_parent()
     # Ctrl-C at the experimenter's terminal goes to the whole foreground process group; the
@@ -550,7 +570,7 @@ def _child_main(
         os.environ["SDL_VIDEODRIVER"] = spec.video_driver
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     try:
-        _ScreenChild(spec, commands, events, gui, keys, parent_pid).run()
+        _ScreenChild(spec, commands, events, shared, parent_pid).run()
     except Exception as error:  # report, then exit: the parent turns it into a device fault
         with contextlib.suppress(Exception):
             events.put(("error", (time.monotonic_ns(), 0, f"{type(error).__name__}: {error}")))
@@ -562,10 +582,16 @@ def _child_main(
 
 class _ScreenChild:
     def __init__(
-        self, spec: ScreenSpec, commands: Any, events: Any, gui: Any, keys: Any, parent_pid: int
+        self,
+        spec: ScreenSpec,
+        commands: Any,
+        events: Any,
+        shared: tuple[Any, Any, Any],
+        parent_pid: int,
     ) -> None:
         self.spec, self.commands, self.events = spec, commands, events
-        self.gui, self.keys, self.parent_pid = gui, keys, parent_pid
+        (self.gui, self.keys, self.robot), self.parent_pid = shared, parent_pid
+        self.robot_scene: RobotScene | None = None
         self.layout: tuple[int, tuple[str, ...], str] | None = None
         self.running = True
         self.trial = 0  # the parent's number of the trial being played (0: none yet)
@@ -611,6 +637,7 @@ class _ScreenChild:
                 if not self.running:
                     break
                 self._apply_gui()
+                self._apply_robot()
                 if self.card is not None or screen.game.stopped:
                     self._draw_still()
                 else:
@@ -624,7 +651,9 @@ class _ScreenChild:
                     score = screen.game.take_score()
                     if score is not None:
                         self.events.put(("score", (now_ns, self.trial, score)))
-                    self._report("running", None)
+                    self._report(
+                        "running", {"phase": "running", "robot_view": self.robot_scene is not None}
+                    )
                 if keyboard is not None:
                     self._share_keyboard(keyboard.read())
                 if os.getppid() != self.parent_pid:
@@ -663,6 +692,9 @@ class _ScreenChild:
                     screen.new_game(
                         DistractorGame.from_seed(self.spec.seed, *names, config=self.spec.config)
                     )
+                elif command == "robot_scene":
+                    self.robot_scene = payload
+                    self.screen.show_robot(payload)
                 elif command == "card":
                     self.card, self.question, self.entry = payload, None, None
                 elif command == "ask":
@@ -762,6 +794,22 @@ class _ScreenChild:
             },
         )
 
+    def _apply_robot(self) -> None:
+        if self.robot_scene is None:
+            return
+        robot = self.robot
+        for _ in range(8):
+            seq = robot[0]
+            if int(seq) % 2:
+                continue
+            values = robot[:]
+            if robot[0] == seq:
+                break
+        else:
+            return
+        if values[1] > 0.5:
+            self.screen.show_robot(self.robot_scene, (values[2], values[3], values[4]))
+
     def _apply_gui(self) -> None:
         if not self.spec.gui_channel:
             return
@@ -801,8 +849,9 @@ class _StateReporter:
     """The child's reports of what it shows (``LABKIT_SCREEN_REPORT``; module docstring).
 
     A state is new when its phase or its words change (a running game is one state per trial);
-    each new state is one JSON line, written as it is first drawn, and a screenshot of it. The
-    running game is reported again every second (its play time and frames go on).
+    each new state is one JSON line, written as it is first drawn, and a screenshot of it (of
+    the game, a second into play). The running game is reported again every second (its play
+    time and frames go on).
     """
 
     def __init__(self, folder: Path) -> None:
@@ -812,6 +861,7 @@ class _StateReporter:
         self._last_ns = 0
         # A session reopens the window when the GUI channel comes or goes: go on numbering.
         self._count = len(list(folder.glob("*.png")))
+        self._shot_due = False
 
     @classmethod
     def from_env(cls) -> _StateReporter | None:
@@ -819,7 +869,7 @@ class _StateReporter:
         return cls(Path(folder)) if folder else None
 
     def state(self, screen: DistractorScreen, phase: str, record: dict[str, object]) -> None:
-        words = {k: v for k, v in record.items() if k not in ("play_ns", "frames")}
+        words = {k: v for k, v in record.items() if k not in ("play_ns", "frames", "robot_view")}
         key = json.dumps(words, sort_keys=True, default=str)
         now_ns = time.monotonic_ns()
         new = key != self._last_key
@@ -827,7 +877,12 @@ class _StateReporter:
             return
         self._last_key, self._last_ns = key, now_ns
         line = {"phase": phase, "mono_ns": now_ns, **record, "new": new}
+        # A card is shot as it is first drawn; the game a second into play, when the target,
+        # the panel and the robot view have moved (the first frame shows none of that yet).
         if new:
+            self._shot_due = True
+        if self._shot_due and (phase != "running" or not new):
+            self._shot_due = False
             self._count += 1
             shot = self.folder / f"{self._count:02d}_{phase}.png"
             # What the window shows (or is about to flip to: the frame is drawn).

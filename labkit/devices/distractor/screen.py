@@ -22,6 +22,7 @@ panel and the game is the same with or without it. Only the cursor can cross the
 from __future__ import annotations
 
 import os
+from collections import deque
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -29,6 +30,7 @@ from labkit.devices._pygame import ensure_video
 from labkit.devices.distractor.card_view import CardView
 from labkit.devices.distractor.game import DistractorFrame, DistractorGame, DistractorScore
 from labkit.devices.distractor.layout import GUI_PANEL, PANEL_HEADER_HEIGHT
+from labkit.devices.distractor.robot_view import RobotScene, RobotViewLayout, draw_robot_view
 from labkit.devices.inputs import PointerDevice
 from labkit.devices.mouse import PygameMouse
 from labkit.devices.views import GuiView
@@ -125,6 +127,9 @@ class DistractorScreen:
         self._text_cache: dict[str, Any] = {}
         self._last_frame: DistractorFrame | None = None
         self._cards: CardView | None = None
+        self._robot_scene: RobotScene | None = None
+        self._robot_xyz: tuple[float, float, float] | None = None
+        self._robot_trail: deque[tuple[float, float, float]] = deque(maxlen=90)
         self.quit_requested = False
 
     # --- lifecycle ----------------------------------------------------------------------
@@ -184,6 +189,18 @@ class DistractorScreen:
             raise GuiChannelOffError()
         self._view = view
 
+    def show_robot(
+        self, scene: RobotScene | None, effector: tuple[float, float, float] | None = None
+    ) -> None:
+        """Draw the simulated robot (:mod:`~labkit.devices.distractor.robot_view`) in the
+        panel's rectangle from the next frame on; ``scene=None`` draws none."""
+        if scene is not self._robot_scene:
+            self._robot_trail.clear()
+        self._robot_scene = scene
+        if effector is not None and effector != self._robot_xyz:
+            self._robot_trail.append(effector)
+        self._robot_xyz = effector
+
     def pause(self) -> None:
         self.game.pause()
 
@@ -233,8 +250,12 @@ class DistractorScreen:
         surface = self._require_open()
         width, height = surface.get_size()
         surface.fill(BACKGROUND_COLOUR)
+        rows = 0
         if self.gui_channel and self._view is not None:
             self._draw_gui(surface, self._view)
+            rows = len(self._view.goal_names)
+        if self._robot_scene is not None:
+            self._draw_robot(surface, rows)
         game_w, game_h = frame.size_px
         scale = min(width / game_w, height / game_h)
         tx, ty = frame.target_xy
@@ -349,6 +370,23 @@ class DistractorScreen:
             banner = text.get_rect(midtop=(centre_x, height // 12)).inflate(24, 12)
             pygame.draw.rect(surface, ALERT_COLOUR, banner, border_radius=6)
             surface.blit(text, text.get_rect(center=banner.center))
+
+    def _draw_robot(self, surface: Any, rows: int) -> None:
+        """The robot view in the panel's rectangle, under the belief bars if there are any."""
+        assert self._robot_scene is not None
+        left, top, width, height = GUI_PANEL.pixels(surface.get_size())
+        used = self.panel_rect(rows)[3] + 8 if rows else 0
+        rect = (left, top + used, width, height - used)
+        if rect[3] < 60:
+            return
+        draw_robot_view(
+            surface,
+            self._small_font,
+            RobotViewLayout(rect),
+            self._robot_scene,
+            self._robot_xyz,
+            self._robot_trail,
+        )
 
     def _text(self, text: str, font: Any, colour: tuple[int, int, int]) -> Any:
         # Rendering text is the slowest part of a frame; the score changes a few times a second.

@@ -1,0 +1,127 @@
+"""The simulated robot as the participant sees it: a top view and a side view of the end
+effector, the goals and the workspace, drawn in the participant's window.
+
+With a simulated robot (``sim``, ``pybullet``) there is no arm in the room to look at, and a
+person steering it would steer blind; so the participant's window draws it. It is drawn in
+pygame, in the window the participant already looks at, rather than in pybullet's own GUI: the
+``sim`` robot has no 3-D world at all, pybullet's viewer needs OpenGL and a second window to
+arrange on the participant's display, and the two views below are enough to steer by (they are
+the projections the joystick's axes move along). Only a simulated robot is drawn: with the
+Franka the participant looks at the arm.
+
+Where: inside :data:`~labkit.devices.distractor.layout.GUI_PANEL`, the rectangle the game's
+target never enters (in every condition), under the belief bars in the GUI condition and filling
+it otherwise; so the game, and the distractor score, are the same with or without it.
+
+* **Top view** (looking down): x to the right, y up the screen.
+* **Side view** (looking along y): x to the right, z up.
+
+The workspace box is the frame of each view; the goals are rings with their names' initials;
+the end effector is a filled dot with a short trail.
+
+Examples
+--------
+>>> scene = RobotScene(((0.4, -0.5, 0.6),), ("Top",), (0.2, -0.8, 0.05), (0.75, 0.3, 0.85))
+>>> view = RobotViewLayout((0, 0, 400, 200))
+>>> view.top_px(scene, (0.2, -0.8, 0.05))   # the box's corner: bottom left of the top view
+(8, 192)
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+from typing import Any
+
+__all__ = ["RobotScene", "RobotViewLayout", "draw_robot_view"]
+
+_FRAME = (90, 98, 115)
+_BACK = (34, 37, 45)
+_GOAL = (230, 200, 90)
+_EFFECTOR = (90, 220, 140)
+_TRAIL = (60, 130, 95)
+_LABEL = (170, 175, 185)
+_PAD = 8
+
+
+@dataclass(frozen=True, slots=True)
+class RobotScene:
+    """What a trial's robot view shows besides the end effector (metres, the robot's base frame).
+
+    Attributes
+    ----------
+    goals : tuple of (x, y, z)
+        The goals' positions.
+    goal_names : tuple of str
+    box_min, box_max : (x, y, z)
+        The workspace box.
+    """
+
+    goals: tuple[tuple[float, float, float], ...]
+    goal_names: tuple[str, ...]
+    box_min: tuple[float, float, float]
+    box_max: tuple[float, float, float]
+
+
+@dataclass(frozen=True, slots=True)
+class RobotViewLayout:
+    """The two views side by side in ``rect`` (``(left, top, width, height)``, pixels)."""
+
+    rect: tuple[int, int, int, int]
+
+    def _view(self, index: int) -> tuple[int, int, int, int]:
+        left, top, width, height = self.rect
+        half = width // 2
+        return (left + index * half + _PAD, top + _PAD, half - 2 * _PAD, height - 2 * _PAD)
+
+    def _map(
+        self, index: int, u: float, v: float, u_lim: tuple[float, float], v_lim: tuple[float, float]
+    ) -> tuple[int, int]:
+        left, top, width, height = self._view(index)
+        fu = (u - u_lim[0]) / ((u_lim[1] - u_lim[0]) or 1.0)
+        fv = (v - v_lim[0]) / ((v_lim[1] - v_lim[0]) or 1.0)
+        return (round(left + fu * width), round(top + (1.0 - fv) * height))
+
+    def top_px(self, scene: RobotScene, xyz: tuple[float, float, float]) -> tuple[int, int]:
+        """Where ``xyz`` is in the top view (x right, y up)."""
+        lo, hi = scene.box_min, scene.box_max
+        return self._map(0, xyz[0], xyz[1], (lo[0], hi[0]), (lo[1], hi[1]))
+
+    def side_px(self, scene: RobotScene, xyz: tuple[float, float, float]) -> tuple[int, int]:
+        """Where ``xyz`` is in the side view (x right, z up)."""
+        lo, hi = scene.box_min, scene.box_max
+        return self._map(1, xyz[0], xyz[2], (lo[0], hi[0]), (lo[2], hi[2]))
+
+    def frames(self) -> tuple[tuple[int, int, int, int], tuple[int, int, int, int]]:
+        """The two views' rectangles, pixels."""
+        return self._view(0), self._view(1)
+
+
+def draw_robot_view(
+    surface: Any,
+    font: Any,
+    layout: RobotViewLayout,
+    scene: RobotScene,
+    effector: tuple[float, float, float] | None,
+    trail: deque[tuple[float, float, float]],
+) -> None:
+    """Draw both views of ``scene`` with the end effector at ``effector`` (metres)."""
+    import pygame
+
+    pygame.draw.rect(surface, _BACK, layout.rect, border_radius=6)
+    for frame, title in zip(
+        layout.frames(), ("Robot from above", "Robot from the side"), strict=True
+    ):
+        pygame.draw.rect(surface, _FRAME, frame, 1)
+        surface.blit(font.render(title, True, _LABEL), (frame[0] + 4, frame[1] + 2))
+    for to_px in (layout.top_px, layout.side_px):
+        for xyz, name in zip(scene.goals, scene.goal_names, strict=True):
+            centre = to_px(scene, xyz)
+            pygame.draw.circle(surface, _GOAL, centre, 7, 2)
+            initials = "".join(word[0] for word in name.split())[:3]
+            surface.blit(font.render(initials, True, _GOAL), (centre[0] + 9, centre[1] - 8))
+        points = [to_px(scene, p) for p in trail]
+        if len(points) > 1:
+            pygame.draw.lines(surface, _TRAIL, False, points, 2)
+        if effector is not None:
+            pygame.draw.circle(surface, _EFFECTOR, to_px(scene, effector), 6)
