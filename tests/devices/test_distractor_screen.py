@@ -213,3 +213,37 @@ def test_fullscreen_takes_the_desktop_size_and_records_in_game_pixels(
         frame = screen.frame()
     assert frame.cursor_xy == (0.5, 0.25)  # normalised by the window, whatever its size
     assert frame.to_payload()["cursor_px"] == [SIZE[0] / 2, SIZE[1] / 4]
+
+
+def test_the_simulated_robot_is_drawn_where_the_target_never_goes(pygame_video: Any) -> None:
+    from labkit.devices.distractor.layout import GUI_PANEL
+    from labkit.devices.distractor.robot_view import RobotScene, RobotViewLayout
+    from labkit.devices.distractor.screen import PANEL_COLOUR
+
+    scene = RobotScene(
+        ((0.45, -0.485, 0.65), (0.45, -0.65, 0.222)),
+        ("Front top", "Back bottom"),
+        (0.2, -0.8, 0.05),
+        (0.75, 0.3, 0.85),
+    )
+    effector = (0.45, -0.5, 0.436)
+    for gui_channel in (False, True):
+        with _screen(gui_channel=gui_channel) as screen:
+            if gui_channel:
+                screen.show_gui(GuiView(("Front top", "Back bottom"), np.array([0.5, 0.5])))
+            screen.show_robot(scene, effector)
+            screen.frame()
+            surface = screen.surface
+            left, top, width, height = GUI_PANEL.pixels(surface.get_size())
+            used = screen.panel_rect(2)[3] + 8 if gui_channel else 0
+            layout = RobotViewLayout((left, top + used, width, height - used))
+            # The end effector's dot in both views, inside the panel's rectangle.
+            for x, y in (layout.top_px(scene, effector), layout.front_px(scene, effector)):
+                assert left <= x < left + width and top + used <= y < top + height
+                assert tuple(surface.get_at((x, y)))[:3] == (90, 220, 140)
+            if gui_channel:  # the bars' panel is still drawn above it
+                assert tuple(surface.get_at((left + 4, top + 4)))[:3] == PANEL_COLOUR
+            screen.show_robot(None)
+            screen.frame()
+            x, y = layout.top_px(scene, effector)
+            assert tuple(surface.get_at((x, y)))[:3] != (90, 220, 140)

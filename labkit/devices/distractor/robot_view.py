@@ -1,4 +1,4 @@
-"""The simulated robot as the participant sees it: a top view and a side view of the end
+"""The simulated robot as the participant sees it: a top view and a front view of the end
 effector, the goals and the workspace, drawn in the participant's window.
 
 With a simulated robot (``sim``, ``pybullet``) there is no arm in the room to look at, and a
@@ -14,7 +14,8 @@ target never enters (in every condition), under the belief bars in the GUI condi
 it otherwise; so the game, and the distractor score, are the same with or without it.
 
 * **Top view** (looking down): x to the right, y up the screen.
-* **Side view** (looking along y): x to the right, z up.
+* **Front view** (looking along x, from the robot's base): y to the right, z up; shelves at
+  different heights and depths, which the top view stacks, lie apart here.
 
 The workspace box is the frame of each view; the goals are rings with their names' initials;
 the end effector is a filled dot with a short trail.
@@ -87,10 +88,10 @@ class RobotViewLayout:
         lo, hi = scene.box_min, scene.box_max
         return self._map(0, xyz[0], xyz[1], (lo[0], hi[0]), (lo[1], hi[1]))
 
-    def side_px(self, scene: RobotScene, xyz: tuple[float, float, float]) -> tuple[int, int]:
-        """Where ``xyz`` is in the side view (x right, z up)."""
+    def front_px(self, scene: RobotScene, xyz: tuple[float, float, float]) -> tuple[int, int]:
+        """Where ``xyz`` is in the front view (y right, z up)."""
         lo, hi = scene.box_min, scene.box_max
-        return self._map(1, xyz[0], xyz[2], (lo[0], hi[0]), (lo[2], hi[2]))
+        return self._map(1, xyz[1], xyz[2], (lo[1], hi[1]), (lo[2], hi[2]))
 
     def frames(self) -> tuple[tuple[int, int, int, int], tuple[int, int, int, int]]:
         """The two views' rectangles, pixels."""
@@ -110,11 +111,11 @@ def draw_robot_view(
 
     pygame.draw.rect(surface, _BACK, layout.rect, border_radius=6)
     for frame, title in zip(
-        layout.frames(), ("Robot from above", "Robot from the side"), strict=True
+        layout.frames(), ("Robot from above", "Robot from the front"), strict=True
     ):
         pygame.draw.rect(surface, _FRAME, frame, 1)
         surface.blit(font.render(title, True, _LABEL), (frame[0] + 4, frame[1] + 2))
-    for to_px in (layout.top_px, layout.side_px):
+    for to_px in (layout.top_px, layout.front_px):
         for xyz, name in zip(scene.goals, scene.goal_names, strict=True):
             centre = to_px(scene, xyz)
             pygame.draw.circle(surface, _GOAL, centre, 7, 2)
