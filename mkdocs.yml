@@ -89,7 +89,9 @@ plugins:
 nav:
   - Home: index.md
   - User guide:
-      - Experimenter: guide/experimenter.md
+      - Experimenter:
+          - guide/experimenter.md
+          - The participant's screen: guide/participant-screen.md
       - Analyst:
           - guide/analyst.md
           - Reproducing Mullen et al.: guide/reproduction.md
