@@ -160,3 +160,27 @@ def test_key_bindings_name_every_control_of_the_protocol() -> None:
 def test_an_unknown_phase_is_refused_in_words() -> None:
     with pytest.raises(DeviceError, match="unknown screen phase 'dancing'; expected one of"):
         PhaseCard.of("dancing")
+
+
+def test_a_question_on_the_screen_is_interrupted_as_a_terminal_prompt_is(
+    screen: ScreenProcess, tmp_path: Path
+) -> None:
+    # A withdrawal interrupts a person's question with SIGINT on the main thread (see
+    # labkit.study.stop_requests): the wait for the screen's answer must end with it too.
+    import signal
+    import threading
+
+    report = tmp_path / "report"
+    main = threading.get_ident()
+
+    def interrupt_once_shown() -> None:
+        _wait_for(report, lambda s: s.get("item") == 1)
+        signal.pthread_kill(main, signal.SIGINT)
+
+    interrupter = threading.Thread(target=interrupt_once_shown)
+    interrupter.start()
+    question = ScreenQuestion("GUI", "Item 1", (1, 2), 7, ("low", "high"))
+    with pytest.raises(KeyboardInterrupt):
+        screen.ask(question)
+    interrupter.join(60)
+    assert screen.alive  # the window stays, for the next card
