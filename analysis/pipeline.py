@@ -577,6 +577,10 @@ def analyze_study(
         "provenance": study.provenance,
         "trials_analysed": len(trials),
         "practice_trials": int((selection["left_out"] == "practice").sum()),
+        "degraded_analysed": int(trials["degraded"].fillna(False).astype(bool).sum())
+        if "degraded" in trials
+        else 0,
+        "degraded_rule": plan.degraded_trials,
         "trial_selection": counts,
         "reference": reference,
         "measure_labels": labels,

@@ -438,6 +438,13 @@ def _study_paragraph(result: AnalysisResult) -> str:
         f"participants analysed, {ctx.get('trials_analysed', '?')} trials analysed; "
         f"{left_out} recorded trials left out by the plan (see below)."
     )
+    degraded = int(ctx.get("degraded_analysed", 0) or 0)
+    if degraded:
+        text += (
+            f" {degraded} of the analysed trials are marked degraded (a device fault that did "
+            "not stop the trial, or a distractor drawn below the protocol's minimum frame "
+            "rate); the plan keeps them (`analysis.degraded_trials: keep`)."
+        )
     if ctx.get("simulated"):
         text = (
             "**Simulated data.** Every analysed session was run by simulated participants "

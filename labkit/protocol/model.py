@@ -200,7 +200,9 @@ class AnalysisPlan:
     ``published_likert`` holds what a source publication reports of the questionnaire
     (``{scale: {condition: (mean, sd)}}``), shown beside the figures and never analysed;
     ``measure_labels`` replaces labkit's axis label of some measures (a measure kept in an
-    imported study's unit).
+    imported study's unit). ``degraded_trials`` (``keep`` or ``exclude``) says whether the
+    trials marked degraded (a device fault that did not stop them, a distractor drawn below
+    ``distractor.min_fps``) are analysed; the report counts them either way.
     """
 
     measures: tuple[str, ...]
@@ -214,6 +216,7 @@ class AnalysisPlan:
     significance: float
     published_likert: Mapping[str, Mapping[str, tuple[float, float]]] = field(default_factory=dict)
     measure_labels: Mapping[str, str] = field(default_factory=dict)
+    degraded_trials: str = "keep"
 
 
 @dataclass(frozen=True, slots=True)
@@ -616,6 +619,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
                 }
             ),
             measure_labels=MappingProxyType(dict(an.get("measure_labels", {}))),
+            degraded_trials=an.get("degraded_trials", "keep"),
         ),
         simulated_participant=MappingProxyType(
             {

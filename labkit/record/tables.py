@@ -158,7 +158,8 @@ class StudyData:
         attempt). Otherwise ``left_out`` gives the first reason that applies, in this order:
         ``participant withdrawn`` / ``participant excluded``, ``not run`` (planned or still
         running), ``aborted`` (``aborted: <end_reason>`` when one was recorded), ``practice``,
-        ``superseded by a later attempt``.
+        ``superseded by a later attempt``, and ``degraded`` when the protocol's analysis plan
+        says ``degraded_trials: exclude``.
 
         Returns
         -------
@@ -189,6 +190,7 @@ class StudyData:
         )
         trials["trial_number"] = trials["trial_number"].astype("Int64")
         last = trials.groupby(["session", "position"])["attempt"].transform("max")
+        exclude_degraded = self.protocol.analysis.degraded_trials == "exclude"
         status = trials["participant"].map(people["status"])
         reasons = []
         for row, person, latest in zip(trials.itertuples(index=False), status, last, strict=True):
@@ -203,6 +205,8 @@ class StudyData:
                 reasons.append("practice")
             elif row.attempt < latest:
                 reasons.append("superseded by a later attempt")
+            elif exclude_degraded and bool(getattr(row, "degraded", False)):
+                reasons.append("degraded")
             else:
                 reasons.append("")
         trials["left_out"] = reasons

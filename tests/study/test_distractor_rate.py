@@ -16,6 +16,7 @@ from labkit.protocol.model import bundled_protocol
 from labkit.record.audit import audit_study
 from labkit.record.models import TrialState
 from labkit.record.study_folder import open_study
+from labkit.record.tables import read_study
 from labkit.sim import SimulatedParticipant
 from labkit.study.session import SessionOptions, run_session
 
@@ -28,6 +29,7 @@ def _protocol(tmp_path: Path, min_fps: float | None) -> Path:
     data = yaml.safe_load(bundled_protocol("demo-quick").read_text("utf-8"))
     if min_fps is not None:
         data["distractor"]["min_fps"] = min_fps
+        data["analysis"]["degraded_trials"] = "exclude"  # the plan leaves them out
     path = tmp_path / f"demo-quick-min-{min_fps}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False), "utf-8")
     return path
@@ -72,6 +74,10 @@ def test_the_achieved_frame_rate_is_recorded_and_a_slow_trial_is_degraded(
             assert "below the protocol's minimum of 61" in (faults[0].detail or "")
         else:
             assert faults == []
+    # The analysis plan's rule: kept by default, left out (and counted as such) on "exclude".
+    selection = read_study(study).trial_selection()
+    run = selection[(selection["state"] == "complete") & ~selection["practice"]]
+    assert set(run["left_out"]) == ({"degraded"} if degraded else {""})
     report = audit_study(study)
     slow = [p for t in report.trials for p in t.problems if p.code == "distractor_slow"]
     assert len(slow) == (len(trials) if degraded else 0)
