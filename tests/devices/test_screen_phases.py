@@ -8,10 +8,14 @@ its own queue (the person-facing test in tests/study drives a real X display ins
 from __future__ import annotations
 
 import json
+import signal
+import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
 
+import numpy as np
+import pygame
 import pytest
 
 from labkit.devices.distractor import DistractorConfig, ScreenProcess, ScreenSpec
@@ -51,8 +55,6 @@ def _wait_for(folder: Path, predicate, timeout_s: float = 60.0) -> dict[str, obj
 
 
 def _key(screen: ScreenProcess, digit: str) -> None:
-    import pygame
-
     screen.inject_event("KEYDOWN", key=getattr(pygame, f"K_{digit}"), mod=0, unicode=digit)
 
 
@@ -65,7 +67,7 @@ def test_every_phase_has_its_card_and_nothing_stale_follows_a_trial(
     screen.show_card(ready)
     _wait_for(report, lambda s: s.get("title") == "Trial 1 of 4")
     screen.start_trial("P01", 1)
-    screen.show_gui(GuiView(("a", "b"), __import__("numpy").array([0.5, 0.5]), alert=True))
+    screen.show_gui(GuiView(("a", "b"), np.array([0.5, 0.5]), alert=True))
     _wait_for(report, lambda s: s["phase"] == "running" and s["trial"] == 1)
     final = screen.stop()
     assert final.final
@@ -94,9 +96,6 @@ def test_the_questionnaire_is_answered_on_the_screen_with_keys_clicks_and_correc
         )
 
     report = tmp_path / "report"
-
-    import threading
-
     answers: list[object] = []
 
     def ask(question: ScreenQuestion) -> None:
@@ -114,8 +113,6 @@ def test_the_questionnaire_is_answered_on_the_screen_with_keys_clicks_and_correc
         thread.start()
         _wait_for(report, lambda s: s.get("item") == 2)
         if key == "BACKSPACE":
-            import pygame
-
             screen.inject_event("KEYDOWN", key=pygame.K_BACKSPACE, mod=0, unicode="\b")
         else:
             _key(screen, key)
@@ -129,8 +126,6 @@ def test_the_questionnaire_is_answered_on_the_screen_with_keys_clicks_and_correc
     screen.inject_event("MOUSEBUTTONDOWN", pos=(left + w // 2, top + h // 2), button=1)
     thread.join(60)
     assert answers == [4, BACK, None, 6]
-    import pygame
-
     comment: list[str | None] = []
     thread = threading.Thread(
         target=lambda: comment.append(screen.ask_comment("Any comment?", "GUI"))
@@ -167,9 +162,6 @@ def test_a_question_on_the_screen_is_interrupted_as_a_terminal_prompt_is(
 ) -> None:
     # A withdrawal interrupts a person's question with SIGINT on the main thread (see
     # labkit.study.stop_requests): the wait for the screen's answer must end with it too.
-    import signal
-    import threading
-
     report = tmp_path / "report"
     main = threading.get_ident()
 

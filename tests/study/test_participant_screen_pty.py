@@ -58,9 +58,7 @@ def _protocol(tmp_path: Path) -> Path:
 
 
 def _shelf_image(path: Path) -> None:
-    import os
-
-    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+    """A small PNG of two shelves and the goal (a surface needs no display)."""
     import pygame
 
     image = pygame.Surface((240, 120))
