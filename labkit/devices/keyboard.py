@@ -139,6 +139,10 @@ class KeyBinding:
     action: str
 
 
+#: A :class:`KeyBinding`'s action when the protocol's joystick section gives the control none.
+NOT_USED = "not used by this protocol"
+
+
 def _axis_action(joystick: JoystickSpec, axis: int, value: float) -> str:
     """What raw ``value`` on ``axis`` does in each mode: component = sign × value."""
     modes = [("translation", joystick.translation)]
@@ -154,7 +158,7 @@ def _axis_action(joystick: JoystickSpec, axis: int, value: float) -> str:
         if moves:
             said.append((mode, " and ".join(moves)))
     if not said:
-        return "not used by this protocol"
+        return NOT_USED
     if len(said) == 1 and len(modes) == 1:
         return said[0][1]
     return "; ".join(f"{mode}: {words}" for mode, words in said)
@@ -165,7 +169,7 @@ def _button_action(joystick: JoystickSpec, button: int) -> str:
         return "stop button: stops the robot and ends the trial (aborted)"
     if joystick.mode_button is not None and button == joystick.mode_button:
         return "switches between moving (translation) and turning (rotation)"
-    return "not used by this protocol"
+    return NOT_USED
 
 
 def _keys(names: tuple[str, ...]) -> str:

@@ -35,6 +35,7 @@ from labkit.protocol.schema import (
 from labkit.protocol.tasks import (
     Forgetting,
     Goal,
+    Instruction,
     Obstacle,
     Prompt,
     ScriptedCertainty,
@@ -172,12 +173,18 @@ class FeedbackSettings:
 
 @dataclass(frozen=True, slots=True)
 class DistractorSettings:
-    """The distractor game: frame rate, target size and speed (normalised screen units)."""
+    """The distractor game: frame rate, target size and speed (normalised screen units).
+
+    ``min_fps`` is the lowest achieved frame rate a trial may have and still count as the
+    protocol's distractor: a trial below it is marked degraded in the ledger (a
+    ``low_frame_rate`` fault of the ``distractor``) and ``labkit audit`` warns of it.
+    """
 
     frame_rate_hz: float
     target_radius: float
     target_speed: float
     points_per_s: float
+    min_fps: float = 30.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -199,6 +206,9 @@ class AnalysisPlan:
     imported study's unit). ``hypotheses`` are the directional predictions a power analysis
     counts (:mod:`labkit.design.power`), corrected as one family by ``family_correction``
     and, with ``gate_by_omnibus``, supported only when their measure's omnibus test is.
+    ``degraded_trials`` (``keep`` or ``exclude``) says whether the trials marked degraded (a
+    device fault that did not stop them, a distractor drawn below ``distractor.min_fps``) are
+    analysed; the report counts them either way.
     """
 
     measures: tuple[str, ...]
@@ -215,6 +225,7 @@ class AnalysisPlan:
     hypotheses: tuple[Hypothesis, ...] = ()
     family_correction: str = "holm"
     gate_by_omnibus: bool = False
+    degraded_trials: str = "keep"
 
 
 @dataclass(frozen=True, slots=True)
@@ -523,6 +534,9 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
         if obstacle
         else None,
         scripted_certainty=ScriptedCertainty(float(certain["after_effort_s"])) if certain else None,
+        instruction=Instruction(instruction["text"], instruction.get("image"))
+        if (instruction := raw.get("instruction"))
+        else None,
     )
 
 
@@ -600,7 +614,11 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             f["haptic"]["power"],
         ),
         distractor=DistractorSettings(
-            d["frame_rate_hz"], d["target_radius"], d["target_speed"], d["points_per_s"]
+            d["frame_rate_hz"],
+            d["target_radius"],
+            d["target_speed"],
+            d["points_per_s"],
+            float(d.get("min_fps", 30.0)),
         ),
         familiarisation_max_s=float(data["familiarisation"]["max_s_per_condition"]),
         familiarisation_task=data["familiarisation"].get("task"),
@@ -612,6 +630,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             (q["anchors"][0], q["anchors"][1]),
             scales,
             comment.get("prompt") if comment.get("enabled") else None,
+            where=q.get("where", "participant_screen"),
         ),
         analysis=AnalysisPlan(
             tuple(an["measures"]),
@@ -633,6 +652,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             hypotheses=tuple(_hypothesis(h) for h in an.get("hypotheses", [])),
             family_correction=an.get("family_correction", "holm"),
             gate_by_omnibus=bool(an.get("gate_by_omnibus", False)),
+            degraded_trials=an.get("degraded_trials", "keep"),
         ),
         simulated_participant=MappingProxyType(
             {

@@ -37,6 +37,10 @@ protocol_mismatch    error    the stored protocol text does not hash to its stor
 trial_interrupted    warning  the trial is still ``running`` in the ledger (in progress, or the
                               process died: ``labkit session run`` resumes it)
 orphan_file          warning  a file in ``recordings/`` that no trial refers to
+distractor_slow      warning  the trial's distractor game was drawn below the protocol's
+                              ``distractor.min_fps`` (a ``low_frame_rate`` fault of the
+                              trial; the trial is degraded): its game time is right, but the
+                              participant saw a jerky target
 ledger_behind        error    a file of the trial (the one it was recovered from, or another
                               recovery) holds more messages than the ledger records: something
                               went on writing after the ledger was closed on it (two sessions
@@ -78,6 +82,7 @@ from labkit.channels import (
     channel,
     required_topics,
 )
+from labkit.devices.distractor.game import LOW_FRAME_RATE
 from labkit.devices.wristband import LINK_DOWN_FAULTS
 from labkit.errors import StudyError
 from labkit.feedback.channel import FeedbackError
@@ -121,6 +126,7 @@ PROBLEM_CODES: dict[str, str] = {
     "ledger_behind": "error",
     "plugin_changed": "warning",
     "simulated_device": "warning",
+    "distractor_slow": "warning",
 }
 #: How the ledger's deviation for an allowed simulated twin begins, after ``[code] ``
 #: (``labkit.study.simulated_devices`` writes it; the audit warns of each).
@@ -279,6 +285,12 @@ class _Auditor:
             for f in ledger.faults()
             if f.trial_id is not None and f.device == "wristband" and f.code in LINK_DOWN_FAULTS
         }
+        #: Trials whose distractor was drawn below the protocol's minimum: trial id → detail.
+        self.slow_distractor = {
+            f.trial_id: f.detail or ""
+            for f in ledger.faults()
+            if f.trial_id is not None and f.device == "distractor" and f.code == LOW_FRAME_RATE
+        }
         self.session_participant = {
             s.id: s.participant_id
             for code in self.participants.values()
@@ -336,6 +348,8 @@ class _Auditor:
                 "the trial is still running in the ledger (in "
                 "progress, or the process ended during it)",
             )
+        if trial.id in self.slow_distractor:
+            audit.add("distractor_slow", self.slow_distractor[trial.id], "warning")
         if state is TrialState.PLANNED:
             if trial.mcap_path:
                 audit.add("state_inconsistent", "a planned trial already has a file path")

@@ -14,6 +14,7 @@ from labkit.errors import StudyError
 from labkit.protocol.goal_words import goal_words
 from labkit.record.models import EndReason, Trial, TrialState
 from labkit.record.numbering import TrialNumber
+from labkit.study.participant_screen import ParticipantScreen
 from labkit.study.session_context import SessionContext
 from labkit.study.session_devices import SessionDevices
 from labkit.study.session_outcome import SessionOutcome
@@ -46,6 +47,10 @@ def run_until_done(
     current: Trial | None = trial
     while current is not None:
         number = ctx.number(current)
+        # The participant's screen says what comes (and, before practice, every key) while
+        # the experimenter is asked to start; what it showed goes in the trial's start event.
+        screen = ParticipantScreen.for_session(ctx, devices, clock, current.condition)
+        shown = screen.get_ready(current.task, number)
         goal = goal_words(ctx.protocol.task(current.task))
         ctx.ui.announce_trial(current, number, _robot_note(ctx, current), goal=goal)
         if ctx.options.participant == "human":
@@ -63,9 +68,10 @@ def run_until_done(
             )
             return
         stops.running = f"{number} ({current.task} in {current.condition})"
-        attempts.run(current, seed, clock, devices, outcome)
+        attempts.run(current, seed, clock, devices, outcome, screen_shown=shown)
         stops.running = None
         done = ledger.trial(current.id)
+        screen.after_trial(aborted=done.state is not TrialState.COMPLETE)
         if done.state is TrialState.COMPLETE:
             return
         rerun = ledger.next_unfinished_trial(ctx.code)

@@ -139,6 +139,9 @@ def test_devices_check_shows_every_binding() -> None:
     for row in rows:
         line = next((ln for ln in shown.output.splitlines() if f" {row.key} " in ln), None)
         assert line is not None and row.name in line and row.action in line, row
-    data = json.loads(runner.invoke(app, [*args, "--json"]).output)
+    # The simulated headset and wristband are allowed here (this machine has neither).
+    data = json.loads(
+        runner.invoke(app, [*args, "--allow-simulated", "ar,haptic", "--json"]).output
+    )
     assert data["keys"] == [{"name": r.name, "key": r.key, "action": r.action} for r in rows]
     assert np.all([d["ready"] for d in data["devices"] if d["device"] != "distractor screen"])

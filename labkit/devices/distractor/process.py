@@ -16,9 +16,23 @@ goal names, alert      parent → child, pipe, only when    :meth:`show_gui` whe
 text                   they change
 pause/resume/stop,     parent → child, pipe               :meth:`pause`, :meth:`resume`,
 next trial                                                :meth:`stop`, :meth:`start_trial`
+the phase's card       parent → child, pipe               :meth:`show_card`
+a question, a comment  parent → child, pipe; the answer   :meth:`ask`, :meth:`ask_comment`:
+                       child → parent, queue              block until the participant answers
 frames and scores      child → parent, queue              :meth:`poll`: drains what arrived
 keyboard readings      child → parent, shared memory      :attr:`keyboard`, a JoystickDevice
 =====================  =================================  ====================================
+
+Between trials the window shows the session's phase (:mod:`~labkit.devices.distractor.cards`):
+"please wait" until the first card, the game from :meth:`start_trial`, "trial done" from
+:meth:`stop` until the session sends the next card; never a stale frame.
+
+The game advances by elapsed time (:mod:`~labkit.devices.distractor.game`). Two environment
+variables of the child serve tests and a lab's own checks: ``LABKIT_SCREEN_FPS_CAP`` draws at
+most that many frames a second (a slow PC, on purpose), and ``LABKIT_SCREEN_REPORT`` names a
+folder where the child reports every state it shows, as it shows it: one JSON line in
+``states.jsonl`` (the phase, the card's words, the trial, the game's play time and frames) and
+a screenshot of the window's first frame in that state (``NN_phase.png``).
 
 Frames are stamped in the child with the system-wide monotonic clock when they were flipped,
 and converted to the session clock in the parent, so they line up with the control ticks.
@@ -32,6 +46,7 @@ from __future__ import annotations
 
 import contextlib
 import ctypes
+import json
 import multiprocessing as mp
 import os
 import queue
@@ -43,12 +58,15 @@ from pathlib import Path
 from typing import Any
 
 from labkit.clock import Clock, WallClock
+from labkit.devices.distractor.card_view import BACK, DECLINE, TextEntry
+from labkit.devices.distractor.cards import PhaseCard, ScreenQuestion
 from labkit.devices.distractor.game import (
     DistractorConfig,
     DistractorFrame,
     DistractorGame,
     DistractorScore,
 )
+from labkit.devices.distractor.robot_view import RobotScene
 from labkit.devices.distractor.screen import DistractorScreen, GuiChannelOffError
 from labkit.devices.inputs import JoystickReading
 from labkit.devices.keyboard import GAMEPAD_AXES, GAMEPAD_BUTTONS, KeyboardJoystick
@@ -56,7 +74,9 @@ from labkit.devices.views import GuiView
 from labkit.errors import DeviceError
 
 __all__ = [
+    "FPS_CAP_ENV",
     "MAX_GOALS",
+    "REPORT_ENV",
     "ScreenMessage",
     "ScreenProcess",
     "ScreenProcessError",
@@ -66,6 +86,10 @@ __all__ = [
 
 #: The most goals the shared GUI slot holds.
 MAX_GOALS = 32
+#: The child draws at most this many frames a second when set (see the module docstring).
+FPS_CAP_ENV = "LABKIT_SCREEN_FPS_CAP"
+#: The folder the child reports its states and screenshots to when set.
+REPORT_ENV = "LABKIT_SCREEN_REPORT"
 
 _GUI_HEADER = 4  # seq, layout version, alert, goal count
 _KEY_HEADER = 2  # seq, connected
@@ -163,10 +187,13 @@ class ScreenProcess:
         self._events: Any = None
         self._gui = self._ctx.RawArray("d", _GUI_HEADER + MAX_GOALS)
         self._keys = self._ctx.RawArray("d", _KEY_HEADER + _N_AXES + _N_BUTTONS)
+        self._robot = self._ctx.RawArray("d", 5)  # seq, shown, x, y, z (metres)
         self._layout: tuple[tuple[str, ...], str] | None = None
         self._layout_version = 0
         self._backlog: list[ScreenMessage] = []
         self._trial = 0  # trials started; the child tags every frame and score with it
+        self._asked = 0  # questions asked; the child tags each answer with its number
+        self._answers: dict[int, object] = {}
         self._mono_to_clock_ns = 0
         self.keyboard = SharedKeyboard(self)
 
@@ -187,7 +214,13 @@ class ScreenProcess:
         self._events = self._ctx.Queue()
         self._process = self._ctx.Process(
             target=_child_main,
-            args=(self.spec, reader, self._events, self._gui, self._keys, os.getpid()),
+            args=(
+                self.spec,
+                reader,
+                self._events,
+                (self._gui, self._keys, self._robot),
+                os.getpid(),
+            ),
             name="labkit-screen",
             daemon=True,
         )
@@ -249,7 +282,67 @@ class ScreenProcess:
         """
         self._trial += 1
         self._backlog = []
+        self.show_gui(None)  # nothing of the previous trial's view (its alert) carries over
+        self._layout = None
         self._send("start", (self._trial, names))
+
+    def show_robot_scene(self, scene: RobotScene | None) -> None:
+        """Draw the simulated robot's goals and workspace (``None``: no robot view)."""
+        self._send("robot_scene", scene)
+
+    def show_robot(self, xyz: tuple[float, float, float]) -> None:
+        """The end effector is at ``xyz`` (metres); never waits for the child."""
+        robot = self._robot
+        robot[0] += 1
+        robot[1] = 1.0
+        robot[2:5] = [float(xyz[0]), float(xyz[1]), float(xyz[2])]
+        robot[0] += 1
+
+    def show_card(self, card: PhaseCard) -> None:
+        """Show ``card`` (a phase of the session) instead of the game until the next trial."""
+        self._send("card", card)
+
+    def ask(self, question: ScreenQuestion) -> int | str | None:
+        """Ask ``question`` on the participant's screen and wait for the answer.
+
+        Returns a number in ``1..points``, ``None`` for "prefer not to answer" or
+        :data:`~labkit.devices.distractor.card_view.BACK`. Ctrl-C (or a stop request's SIGINT)
+        interrupts the wait.
+
+        Raises
+        ------
+        ScreenProcessError
+            When the screen process dies while waiting.
+        """
+        value = self._wait_answer("ask", question)
+        if value == DECLINE:
+            return None
+        if value == BACK or isinstance(value, int):
+            return value
+        raise ScreenProcessError(f"the screen answered {value!r} to a question")
+
+    def ask_comment(self, prompt: str, condition_name: str) -> str | None:
+        """Have the participant type a comment on their screen; ``None`` when they skip it."""
+        value = self._wait_answer("comment", (prompt, condition_name))
+        text = str(value).strip() if value is not None else ""
+        return text or None
+
+    def _wait_answer(self, command: str, payload: object) -> object:
+        self._asked += 1
+        seq = self._asked
+        self._send(command, (seq, payload))
+        while seq not in self._answers:
+            try:
+                message = self._receive(timeout_s=0.1)
+            except queue.Empty:
+                if not self.alive:
+                    raise ScreenProcessError(
+                        "the screen process died while the participant was answering"
+                    ) from None
+                continue
+            if message is not None:
+                self._backlog.append(message)
+        return self._answers.pop(seq)
 
     def pause(self) -> None:
         self._send("pause")
@@ -389,6 +482,9 @@ class ScreenProcess:
         else:
             kind, payload = self._events.get(timeout=timeout_s)
         mono_ns, trial, item = payload
+        if kind == "answer":  # tagged with the question's number instead of a trial
+            self._answers[trial] = item
+            return None
         if kind in ("frame", "score") and trial != self._trial:
             return None
         log_time_ns = mono_ns + self._mono_to_clock_ns
@@ -459,7 +555,7 @@ def _die_with_parent() -> None:
 
 
 def _child_main(
-    spec: ScreenSpec, commands: Any, events: Any, gui: Any, keys: Any, parent_pid: int
+    spec: ScreenSpec, commands: Any, events: Any, shared: tuple[Any, Any, Any], parent_pid: int
 ) -> None:
     _die_with_parent()
     # Ctrl-C at the experimenter's terminal goes to the whole foreground process group; the
@@ -474,7 +570,7 @@ def _child_main(
         os.environ["SDL_VIDEODRIVER"] = spec.video_driver
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     try:
-        _ScreenChild(spec, commands, events, gui, keys, parent_pid).run()
+        _ScreenChild(spec, commands, events, shared, parent_pid).run()
     except Exception as error:  # report, then exit: the parent turns it into a device fault
         with contextlib.suppress(Exception):
             events.put(("error", (time.monotonic_ns(), 0, f"{type(error).__name__}: {error}")))
@@ -486,13 +582,26 @@ def _child_main(
 
 class _ScreenChild:
     def __init__(
-        self, spec: ScreenSpec, commands: Any, events: Any, gui: Any, keys: Any, parent_pid: int
+        self,
+        spec: ScreenSpec,
+        commands: Any,
+        events: Any,
+        shared: tuple[Any, Any, Any],
+        parent_pid: int,
     ) -> None:
         self.spec, self.commands, self.events = spec, commands, events
-        self.gui, self.keys, self.parent_pid = gui, keys, parent_pid
+        (self.gui, self.keys, self.robot), self.parent_pid = shared, parent_pid
+        self.robot_scene: RobotScene | None = None
         self.layout: tuple[int, tuple[str, ...], str] | None = None
         self.running = True
         self.trial = 0  # the parent's number of the trial being played (0: none yet)
+        self.last_frame_ns: int | None = None  # when the trial's previous frame was played
+        #: What the window shows instead of the game (None: the game is playing).
+        self.card: PhaseCard | None = PhaseCard.of("waiting")
+        self.question: tuple[int, ScreenQuestion] | None = None
+        self.entry: tuple[int, TextEntry, str] | None = None
+        self.reporter = _StateReporter.from_env()
+        self.drawn_card: PhaseCard | None = None
 
     def run(self) -> None:
         import pygame
@@ -511,9 +620,15 @@ class _ScreenChild:
         if keyboard is not None:
             keyboard.connect()
             screen.attach(keyboard)
+        screen.attach(self)  # answers to questions (handle_event)
         self.screen, self.pygame = screen, pygame
         self.events.put(("ready", (time.monotonic_ns(), 0, None)))
-        period_ns = 1e9 / self.spec.config.frame_rate_hz
+        rate_hz = self.spec.config.frame_rate_hz
+        cap = os.environ.get(FPS_CAP_ENV, "").strip()
+        if cap:
+            rate_hz = min(rate_hz, float(cap))
+        period_ns = 1e9 / rate_hz
+        self._draw_still()  # "please wait" from the first frame, whatever comes next
         start_ns = time.monotonic_ns()
         k = 0
         try:
@@ -522,19 +637,23 @@ class _ScreenChild:
                 if not self.running:
                     break
                 self._apply_gui()
-                if screen.game.stopped:
-                    if self.trial:  # keep the last trial's final frame and score on screen
-                        screen.pump()
-                        pygame.display.flip()
-                    else:
-                        screen.draw_idle()
+                self._apply_robot()
+                if self.card is not None or screen.game.stopped:
+                    self._draw_still()
                 else:
-                    frame = screen.frame()
+                    # The game plays the time since the previous frame (the first of a trial:
+                    # one nominal frame), so a slow screen shows fewer frames, not slower time.
+                    now_ns = time.monotonic_ns()
+                    last_ns, self.last_frame_ns = self.last_frame_ns, now_ns
+                    frame = screen.frame(None if last_ns is None else now_ns - last_ns)
                     now_ns = time.monotonic_ns()
                     self.events.put(("frame", (now_ns, self.trial, frame)))
                     score = screen.game.take_score()
                     if score is not None:
                         self.events.put(("score", (now_ns, self.trial, score)))
+                    self._report(
+                        "running", {"phase": "running", "robot_view": self.robot_scene is not None}
+                    )
                 if keyboard is not None:
                     self._share_keyboard(keyboard.read())
                 if os.getppid() != self.parent_pid:
@@ -552,6 +671,10 @@ class _ScreenChild:
             self.keys[0] += 1
             self.keys[1] = 0.0
             self.keys[0] += 1
+            if self.card is not None and self.card is not self.drawn_card:
+                # A card sent just before "close" (the session's "thank you") is drawn once.
+                with contextlib.suppress(Exception):
+                    self._draw_still()
             screen.close()
 
     def _handle_commands(self) -> None:
@@ -564,9 +687,25 @@ class _ScreenChild:
                     return
                 if command == "start":
                     self.trial, names = payload
+                    self.last_frame_ns = None
+                    self.card = self.question = self.entry = None
                     screen.new_game(
                         DistractorGame.from_seed(self.spec.seed, *names, config=self.spec.config)
                     )
+                elif command == "robot_scene":
+                    self.robot_scene = payload
+                    self.screen.show_robot(payload)
+                elif command == "card":
+                    self.card, self.question, self.entry = payload, None, None
+                elif command == "ask":
+                    seq, question = payload
+                    self.question, self.entry = (seq, question), None
+                    self.card = _ONE_MOMENT
+                elif command == "comment":
+                    seq, (prompt, condition_name) = payload
+                    self.entry, self.question = (seq, TextEntry(prompt), condition_name), None
+                    self.card = _ONE_MOMENT
+                    self.pygame.key.start_text_input()
                 elif command == "pause" and not screen.game.stopped:
                     screen.pause()
                 elif command == "resume" and not screen.game.stopped:
@@ -574,6 +713,9 @@ class _ScreenChild:
                 elif command == "stop":
                     final = screen.stop()
                     self.events.put(("score", (time.monotonic_ns(), self.trial, final)))
+                    # Never the trial's last frame (nor its alert): "trial done" until the
+                    # session says what comes next.
+                    self.card = PhaseCard.of("between")
                 elif command == "layout":
                     self.layout = payload
                 elif command == "screenshot":
@@ -586,6 +728,87 @@ class _ScreenChild:
                     self.pygame.event.post(self.pygame.event.Event(event_type, **attributes))
         except (EOFError, OSError):  # the parent closed its end: it is gone
             self.running = False
+
+    # --- cards and questions ----------------------------------------------------------
+    def _draw_still(self) -> None:
+        """One frame of the card, the question or the comment box (no game is playing)."""
+        screen = self.screen
+        screen.pump()  # the answers arrive through handle_event
+        view = screen.cards
+        if self.entry is not None:
+            seq, entry, condition_name = self.entry
+            view.draw_entry(entry, condition_name)
+            self._report("questionnaire", {"comment": entry.prompt, "asked": seq})
+        elif self.question is not None:
+            seq, question = self.question
+            view.draw_question(question)
+            k, n = question.position
+            self._report(
+                "questionnaire",
+                {
+                    "item": k,
+                    "of": n,
+                    "text": question.text,
+                    "asked": seq,
+                    "boxes": [[value, list(rect)] for value, rect in view.boxes],
+                },
+            )
+        else:
+            card = self.card or PhaseCard.of("between")
+            view.draw_card(card)
+            self._report(card.phase, card.as_record())
+            self.drawn_card = card
+        self.pygame.display.flip()
+
+    def handle_event(self, event: Any) -> None:
+        """A window event: an answer to the question or the comment being asked, if any."""
+        if self.question is not None:
+            seq, question = self.question
+            value = self.screen.cards.answer_of(event, question)
+            if value is not None:
+                self.question = None
+                self.card = _ONE_MOMENT
+                self.events.put(("answer", (time.monotonic_ns(), seq, value)))
+        elif self.entry is not None:
+            seq, entry, _ = self.entry
+            if entry.handle(event, self.pygame):
+                self.entry = None
+                self.card = _ONE_MOMENT
+                self.pygame.key.stop_text_input()
+                self.events.put(("answer", (time.monotonic_ns(), seq, entry.text)))
+
+    pump_events = False  # the screen's pump feeds handle_event (an EventListener)
+
+    def _report(self, phase: str, record: dict[str, object] | None) -> None:
+        if self.reporter is None:
+            return
+        game = self.screen.game
+        self.reporter.state(
+            self.screen,
+            phase,
+            {
+                **(record or {"phase": phase}),
+                "trial": self.trial,
+                "play_ns": game.score().elapsed_ns,
+                "frames": game.score().frames,
+            },
+        )
+
+    def _apply_robot(self) -> None:
+        if self.robot_scene is None:
+            return
+        robot = self.robot
+        for _ in range(8):
+            seq = robot[0]
+            if int(seq) % 2:
+                continue
+            values = robot[:]
+            if robot[0] == seq:
+                break
+        else:
+            return
+        if values[1] > 0.5:
+            self.screen.show_robot(self.robot_scene, (values[2], values[3], values[4]))
 
     def _apply_gui(self) -> None:
         if not self.spec.gui_channel:
@@ -616,3 +839,54 @@ class _ScreenChild:
         keys[_KEY_HEADER : _KEY_HEADER + _N_AXES] = list(reading.axes)
         keys[_KEY_HEADER + _N_AXES :] = [1.0 if b else 0.0 for b in reading.buttons]
         keys[0] += 1
+
+
+#: Between two questions on the participant's screen (the next one follows at once).
+_ONE_MOMENT = PhaseCard.of("questionnaire", title="Thank you", lines=("One moment...",))
+
+
+class _StateReporter:
+    """The child's reports of what it shows (``LABKIT_SCREEN_REPORT``; module docstring).
+
+    A state is new when its phase or its words change (a running game is one state per trial);
+    each new state is one JSON line, written as it is first drawn, and a screenshot of it (of
+    the game, a second into play). The running game is reported again every second (its play
+    time and frames go on).
+    """
+
+    def __init__(self, folder: Path) -> None:
+        folder.mkdir(parents=True, exist_ok=True)
+        self.folder = folder
+        self._last_key: str | None = None
+        self._last_ns = 0
+        # A session reopens the window when the GUI channel comes or goes: go on numbering.
+        self._count = len(list(folder.glob("*.png")))
+        self._shot_due = False
+
+    @classmethod
+    def from_env(cls) -> _StateReporter | None:
+        folder = os.environ.get(REPORT_ENV, "").strip()
+        return cls(Path(folder)) if folder else None
+
+    def state(self, screen: DistractorScreen, phase: str, record: dict[str, object]) -> None:
+        words = {k: v for k, v in record.items() if k not in ("play_ns", "frames", "robot_view")}
+        key = json.dumps(words, sort_keys=True, default=str)
+        now_ns = time.monotonic_ns()
+        new = key != self._last_key
+        if not new and not (phase == "running" and now_ns - self._last_ns >= 1_000_000_000):
+            return
+        self._last_key, self._last_ns = key, now_ns
+        line = {"phase": phase, "mono_ns": now_ns, **record, "new": new}
+        # A card is shot as it is first drawn; the game a second into play, when the target,
+        # the panel and the robot view have moved (the first frame shows none of that yet).
+        if new:
+            self._shot_due = True
+        if self._shot_due and (phase != "running" or not new):
+            self._shot_due = False
+            self._count += 1
+            shot = self.folder / f"{self._count:02d}_{phase}.png"
+            # What the window shows (or is about to flip to: the frame is drawn).
+            screen.screenshot(shot)
+            line["screenshot"] = shot.name
+        with open(self.folder / "states.jsonl", "a", encoding="utf-8") as out:
+            out.write(json.dumps(line, default=str) + "\n")
