@@ -58,7 +58,7 @@ simulated_device     warning  a person's session ran with the simulated twin of 
 Examples
 --------
 >>> sorted(PROBLEM_CODES)[:3]
-['count_mismatch', 'gap', 'hash_mismatch']
+['count_mismatch', 'distractor_slow', 'gap']
 """
 
 from __future__ import annotations

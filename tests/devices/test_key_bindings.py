@@ -129,7 +129,12 @@ def test_the_readme_table_is_the_codes(tmp_path: Path) -> None:
     assert printed.exit_code == 0 and printed.output == table
 
 
-def test_devices_check_shows_every_binding() -> None:
+def test_devices_check_shows_every_binding(monkeypatch: pytest.MonkeyPatch) -> None:
+    from labkit.cli._common import console
+
+    # The console's width is fixed when labkit.cli is first imported (COLUMNS then): give it
+    # room for the table's widest row, whichever test imported it first.
+    monkeypatch.setattr(console, "width", 250)
     rows = key_bindings(load_protocol(bundled_protocol("mullen2021")).joystick)
     runner = CliRunner()
     args = ["devices", "check", "--joystick", "keyboard", "--no-timing", "--no-window"]
