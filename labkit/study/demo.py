@@ -75,15 +75,11 @@ def simulated_demographics(seed: int, code: str) -> dict[str, object]:
 _FAMILIARISATION = False
 
 
-def _session_worker(
-    folder: str,
-    code: str,
-    seed: int,
-    simulated: ParticipantFactory,
-    sim_params_sha256: str | None = None,
-) -> tuple[str, int]:
-    """Run one simulated participant's session (in a worker process)."""
-    options = SessionOptions(
+def _options(
+    seed: int, simulated: ParticipantFactory, sim_params_sha256: str | None = None
+) -> SessionOptions:
+    """The options of one simulated participant's session."""
+    return SessionOptions(
         participant="sim",
         clock="virtual",
         yes=True,
@@ -92,7 +88,17 @@ def _session_worker(
         simulated=simulated,
         sim_params_sha256=sim_params_sha256,
     )
-    outcome = run_session(folder, code, options)
+
+
+def _session_worker(
+    folder: str,
+    code: str,
+    seed: int,
+    simulated: ParticipantFactory,
+    sim_params_sha256: str | None = None,
+) -> tuple[str, int]:
+    """Run one simulated participant's session (in a worker process)."""
+    outcome = run_session(folder, code, _options(seed, simulated, sim_params_sha256))
     return code, outcome.trials_run
 
 
@@ -123,6 +129,20 @@ def run_sessions(
         open_study(folder) as ledger,
     ):
         protocol = study_protocol(ledger)
+        # Each session is opened here, in the participants' order, before the workers race:
+        # a session's number is its ledger id, so P01's first session is session 1, not
+        # whichever worker reached the ledger first. The worker resumes it and plans it.
+        for code in codes:
+            if not ledger.sessions(code):
+                options = _options(seeds[code], simulated, sim_params_sha256)
+                ledger.start_session(
+                    code,
+                    seed=seeds[code],
+                    clock_kind=options.clock_kind,
+                    robot_backend=options.robot,
+                    participant_kind=options.participant,
+                    wristband=options.wristband,
+                )
         expected = len(codes) * len(
             plan_session(protocol, list(protocol.condition_ids), familiarisation=_FAMILIARISATION)
         )

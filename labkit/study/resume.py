@@ -76,7 +76,10 @@ def open_session(ctx: SessionContext) -> OpenSession:
                 f"resume it with --clock {session.clock_kind}"
             )
         if not ledger.trials(code, session_id=session.id):
+            # opened but never planned (a kill came first, or `labkit demo` opened it in the
+            # participants' order): nothing of it ran, so it is new to the participant
             _plan(ctx, session.id, session.seed, list(p.condition_order))
+            return OpenSession(session.id, session.seed, False)
         return OpenSession(session.id, session.seed, True)
     if sessions:
         raise StudyError(

@@ -28,9 +28,14 @@ def test_demo_quick_runs_a_whole_simulated_study(quick_demo):
         trials = ledger.trials()
         orders = [tuple(p.condition_order) for p in participants]
         seeds = {s.seed for p in participants for s in ledger.sessions(p.code)}
+        sessions = [[s.id for s in ledger.sessions(p.code)] for p in participants]
     assert len(participants) == 4
     assert orders[0] == orders[2] and orders[1] == orders[3] and orders[0] != orders[1]
     assert len(seeds) == 4  # one recorded seed per participant
+    # the sessions are numbered in the participants' order, not in the order the parallel
+    # workers happened to reach the ledger: P01's first session is session 1
+    assert [p.code for p in participants] == ["P01", "P02", "P03", "P04"]
+    assert sessions == [[1], [2], [3], [4]]
     assert trials and all(t.state is TrialState.COMPLETE for t in trials)
     assert not any(t.practice for t in trials)  # the demo skips familiarisation
     assert all(t.message_counts["/control/tick"] > 0 for t in trials)
