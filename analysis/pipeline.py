@@ -524,6 +524,8 @@ def analyze_study(
     )
     plan = protocol.analysis
     labels = dict(plan.measure_labels)
+    # the answers of the participants the plan keeps (never an excluded one's)
+    questionnaire = study.analysed_questionnaire()
     if reference is None and plan.published_likert:
         # the protocol's published questionnaire summary, shown beside Fig. 5 (labelled so)
         reference = published_reference(plan.published_likert)
@@ -535,7 +537,7 @@ def analyze_study(
         posthoc_test=plan.posthoc_test,
         correction=plan.correction,
         significance=plan.significance,
-        questionnaire=study.questionnaire if len(study.questionnaire) else None,
+        questionnaire=questionnaire if len(questionnaire) else None,
         reliability_min=plan.reliability_min,
     )
     result.plan["aggregation"] = (

@@ -49,6 +49,7 @@ def register(app: typer.Typer) -> None:
         a Frictionless Data Package (datapackage.json) with a Markdown data dictionary."""
         from labkit.record.export import export_study
 
+        left_out: list[str] = []
         paths = export_study(
             study,
             out or study / "exports",
@@ -58,7 +59,16 @@ def register(app: typer.Typer) -> None:
             include_demographics=include_demographics,
             include_notes=include_notes,
             anonymise=anonymise,
+            report=left_out.append,
         )
+        if left_out:
+            console.print(
+                "Left out of the analysis (the rows are exported, analysed = false):",
+                markup=False,
+                highlight=False,
+            )
+            for line in left_out:
+                console.print(f"  {line}", markup=False, highlight=False)
         if include_notes and anonymise:
             console.print(
                 "--anonymise leaves out notes and comments (asked for with --include-notes)",

@@ -70,22 +70,27 @@ def register(app: typer.Typer) -> None:
             err_console.print(f"warning: {warning}", markup=False, highlight=False, soft_wrap=True)
 
     def _mark(status: str, study: Path, participant_id: str, reason: str) -> None:
+        from labkit.record.erasure import erase_participant
         from labkit.record.session_lock import request_stop
         from labkit.record.study_folder import open_study
-        from labkit.study.enrolment import set_status
+        from labkit.study.enrolment import set_status, withdrawal_policy
 
         with open_study(study) as ledger:
             set_status(ledger, participant_id, status, reason)
             folder = ledger.folder
+            policy = withdrawal_policy(ledger, status)
         # After the status is committed (see labkit.record.session_lock): a running session
         # of this participant stops its trial at once and records nothing more.
         stop = request_stop(
             folder, participant_id, f"participant {status}: {reason}", wait_s=5, end_reason=status
         )
-        console.print(
-            f"{participant_id} marked {status}; their data is kept, and analysis "
-            f"leaves them out and says so."
-        )
+        kept = {
+            "exclude": "their data is kept, and analysis leaves them out and says so.",
+            "keep": "their data is kept, and analysis uses what they recorded "
+            "(the protocol's enrolment.on_withdrawal: keep).",
+            "erase": "their data is erased (the protocol's enrolment.on_withdrawal: erase).",
+        }[policy]
+        console.print(f"{participant_id} marked {status}; {kept}", markup=False)
         if stop.holder is not None:
             console.print(
                 f"Their running session ({stop.holder}) "
@@ -95,6 +100,23 @@ def register(app: typer.Typer) -> None:
                     else "was asked to stop but has not ended yet."
                 )
             )
+        if policy != "erase":
+            return
+        if stop.holder is not None and not stop.stopped:
+            console.print(
+                "Nothing is erased while their session runs: once it has ended, run this "
+                "command again to erase their data.",
+                markup=False,
+            )
+            return
+        with open_study(folder) as ledger:
+            erased = erase_participant(ledger, participant_id)
+        console.print(
+            f"Erased {participant_id}'s {erased.recordings} recording(s), {erased.answers} "
+            "questionnaire answer(s), demographics and per-trial measures; the ledger keeps "
+            "a tombstone (who, when) and what ran.",
+            markup=False,
+        )
 
     @participant.command("withdraw")
     @handle_errors

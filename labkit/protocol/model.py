@@ -232,11 +232,18 @@ class Enrolment:
     name_like_ids : {"warn", "refuse"}
         What enrolment does with an id that looks like a person's name
         (:func:`labkit.protocol.participant_id.name_likeness`).
+    on_withdrawal : {"exclude", "keep", "erase"}
+        What a withdrawal means for the participant's data:
+        ``exclude`` (the default) keeps it, marked, and leaves it out of the analysis;
+        ``keep`` keeps it and analyses what was recorded before the withdrawal; ``erase``
+        deletes their recordings, answers and demographics, leaving a tombstone in the ledger
+        (:meth:`labkit.record.ledger.Ledger.erase_participant`).
     """
 
     id_pattern: str = DEFAULT_ID_PATTERN
     replace_withdrawn: bool = True
     name_like_ids: str = "warn"
+    on_withdrawal: str = "exclude"
     demographics: Mapping[str, DemographicField] = field(
         default_factory=lambda: DEFAULT_DEMOGRAPHICS
     )
@@ -609,6 +616,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             id_pattern=e.get("id_pattern", DEFAULT_ID_PATTERN),
             replace_withdrawn=bool(e.get("replace_withdrawn", True)),
             name_like_ids=str(e.get("name_like_ids", "warn")),
+            on_withdrawal=str(e.get("on_withdrawal", "exclude")),
             demographics=MappingProxyType(
                 {
                     name: DemographicField(

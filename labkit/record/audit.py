@@ -41,6 +41,13 @@ ledger_behind        error    a file of the trial (the one it was recovered from
                               recovery) holds more messages than the ledger records: something
                               went on writing after the ledger was closed on it (two sessions
                               of one participant at once)
+participant_erased   info     a withdrawn participant's data was erased (the protocol's
+                              ``enrolment.on_withdrawal: erase``; the ledger's tombstone says
+                              when and how much): their trials are not checked against files,
+                              only that none is left
+erasure_incomplete   error    a file of an erased participant's trial is still in
+                              ``recordings/`` (the erasure was cut short: withdrawing them
+                              again deletes it)
 ==================== ======== ==================================================================
 
 Examples
@@ -69,9 +76,11 @@ from labkit.channels import (
     WRISTBAND_FRAMES,
     required_topics,
 )
+from labkit.clock import utc_iso
 from labkit.devices.wristband import LINK_DOWN_FAULTS
 from labkit.errors import StudyError
 from labkit.protocol.model import parse_protocol
+from labkit.record.erasure import leftover_files
 from labkit.record.ledger import Ledger
 from labkit.record.mcap_scan import McapScan, scan_mcap
 from labkit.record.models import Trial, TrialState
@@ -106,6 +115,8 @@ PROBLEM_CODES: dict[str, str] = {
     "trial_interrupted": "warning",
     "orphan_file": "warning",
     "ledger_behind": "error",
+    "participant_erased": "info",
+    "erasure_incomplete": "error",
 }
 #: Gaps adding up to more than this fraction of a trial are an error.
 GAP_ERROR_FRACTION = 0.01
@@ -115,7 +126,8 @@ _GAP_PERIODS = 1.5
 
 @dataclass(frozen=True)
 class Problem:
-    """One finding: a code from :data:`PROBLEM_CODES`, ``error`` or ``warning``, a detail."""
+    """One finding: a code from :data:`PROBLEM_CODES`, ``error``, ``warning`` or ``info``
+    (a fact the auditor should know, never a fault), a detail."""
 
     code: str
     severity: str
@@ -258,6 +270,7 @@ class _Auditor:
             for code in self.participants.values()
             for s in ledger.sessions(code)
         }
+        self.erasures = ledger.erasures()
 
     def study_level(self) -> TrialAudit:
         audit = TrialAudit(trial=None, file=None, state=None)
@@ -272,10 +285,29 @@ class _Auditor:
                 "protocol_mismatch",
                 f"the stored protocol does not validate any more: {self.protocol_error}",
             )
+        for code, erasure in self.erasures.items():
+            audit.add(
+                "participant_erased",
+                f"{code}'s data was erased at withdrawal on {utc_iso(erasure.erased_utc_ns)} "
+                f"(the protocol's enrolment.on_withdrawal: erase): {erasure.recordings} "
+                f"recording(s), {erasure.answers} questionnaire answer(s); their trials are "
+                "checked to have no file left",
+            )
         return audit
 
     def trial(self, trial: Trial) -> TrialAudit:
         audit = TrialAudit(trial=trial.id, file=trial.mcap_path, state=trial.state.value)
+        code = self.participants.get(self.session_participant.get(trial.session_id, -1))
+        if code in self.erasures:
+            if trial.mcap_path:
+                for path in leftover_files(self.ledger.folder, [trial.mcap_path]):
+                    audit.add(
+                        "erasure_incomplete",
+                        f"{path.relative_to(self.ledger.folder).as_posix()} of erased "
+                        f"participant {code} is still there; `labkit participant withdraw` "
+                        "again deletes it",
+                    )
+            return audit
         state = trial.state
         if state is TrialState.RUNNING:
             audit.add(

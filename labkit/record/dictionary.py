@@ -20,7 +20,9 @@ from labkit.record.models import EndReason
 
 __all__ = [
     "FIELDS",
+    "NEVER_MISSING",
     "Field",
+    "FieldConstraints",
     "FieldDescriptor",
     "TableSchema",
     "field_for",
@@ -30,16 +32,21 @@ __all__ = [
 ]
 
 
+class FieldConstraints(TypedDict):
+    """A Table Schema field's ``constraints`` (the standard keys labkit uses)."""
+
+    required: bool
+
+
 class FieldDescriptor(TypedDict):
-    """A Table Schema field descriptor (:meth:`Field.schema`). ``missing`` is always given, as
-    the last key (it is not required only so the descriptor can be built in key order)."""
+    """A Table Schema field descriptor (:meth:`Field.schema`)."""
 
     name: str
     type: str
     description: str
     format: NotRequired[str]
     unit: NotRequired[str]
-    missing: NotRequired[str]
+    constraints: NotRequired[FieldConstraints]
 
 
 class TableSchema(TypedDict):
@@ -50,29 +57,48 @@ class TableSchema(TypedDict):
     primaryKey: NotRequired[list[str]]
 
 
+#: :attr:`Field.missing` of a column that always has a value.
+NEVER_MISSING = "never missing"
+
+
 @dataclass(frozen=True)
 class Field:
-    """One column: Table Schema type, unit, meaning and what a missing (empty) value means."""
+    """One column: Table Schema type, unit, meaning, what a missing (empty) value means, and
+    for a number the decimals it is written with (``None``: as computed)."""
 
     name: str
     type: str
     description: str
     unit: str = ""
-    missing: str = "never missing"
+    missing: str = NEVER_MISSING
+    decimals: int | None = None
+
+    @property
+    def required(self) -> bool:
+        """The column always has a value (an empty cell is an error)."""
+        return self.missing == NEVER_MISSING
 
     def schema(self) -> FieldDescriptor:
-        """The Table Schema field descriptor (``unit`` and ``missing`` as custom properties,
-        which the specification allows)."""
+        """The Table Schema field descriptor: a column that always has a value is
+        ``constraints.required``, which validators check; what an empty cell of another
+        column means ends its description (the schema's ``missingValues`` says an empty cell
+        is missing). ``unit`` is a custom property, which the specification allows."""
+        description = self.description
+        if self.decimals is not None:
+            description += f" (to {self.decimals} decimals)"
+        if not self.required:
+            description += f"; empty: {self.missing}"
         out: FieldDescriptor = {
             "name": self.name,
             "type": self.type,
-            "description": self.description,
+            "description": description,
         }
         if self.type == "datetime":
             out["format"] = "%Y-%m-%dT%H:%M:%SZ"
         if self.unit:
             out["unit"] = self.unit
-        out["missing"] = self.missing
+        if self.required:
+            out["constraints"] = {"required": True}
         return out
 
 
@@ -137,29 +163,45 @@ FIELDS: dict[str, Field] = _fields(
         "trial's start (the anonymised export's replacement of start_time_utc)",
         "min",
         missing="as start_time_utc",
+        decimals=3,
     ),
     Field(
         "analysed",
         "boolean",
-        "the analysis plan uses this trial (complete, not practice, "
-        "the last attempt, of an active participant)",
+        "the analysis plan uses this row (a trial: complete, not practice, the last attempt; "
+        "of a participant it analyses: active, or withdrawn under the protocol's "
+        "enrolment.on_withdrawal: keep)",
     ),
     Field(
         "left_out",
         "string",
-        "why the analysis plan leaves the trial out (practice, "
-        "aborted: <end_reason>, superseded by a later attempt, not run)",
-        missing="the trial is analysed",
+        "why the analysis plan leaves the row out: participant withdrawn, participant "
+        "excluded, participant withdrawn (erased: their recordings and answers are deleted), "
+        "and for a trial not run, aborted: <end_reason>, practice, superseded by a later "
+        "attempt",
+        missing="the row is analysed",
+    ),
+    Field(
+        "simulated",
+        "boolean",
+        "recorded by a simulated participant (labkit.sim), not measured on a person",
     ),
     Field("scale", "string", "questionnaire scale id (the protocol's)"),
     Field("item", "string", "questionnaire item id (the protocol's)"),
     Field("reverse", "boolean", "the item is reverse-coded"),
-    Field("raw", "integer", "the answer as given", "scale points (1 to the scale's points)"),
+    Field(
+        "raw",
+        "integer",
+        "the answer as given",
+        "scale points (1 to the scale's points)",
+        missing="the participant preferred not to answer (where the protocol offers it)",
+    ),
     Field(
         "scored",
         "integer",
         "the answer after reverse-coding (points + 1 - raw when reverse)",
         "scale points",
+        missing="as raw",
     ),
     Field("comment", "string", "the participant's free-text comment with a questionnaire"),
     Field("submitted_utc", "datetime", "when the questionnaire was submitted, ISO 8601 UTC"),
@@ -175,7 +217,7 @@ FIELDS: dict[str, Field] = _fields(
         "log time on the session clock (UTC-anchored)",
         "ns since the Unix epoch",
     ),
-    Field("t_s", "number", "time since the trial's first control tick", "s"),
+    Field("t_s", "number", "time since the trial's first control tick", "s", decimals=9),
     Field(
         "a_h_<i>",
         "number",
@@ -220,7 +262,8 @@ def measure_fields(units: Mapping[str, str]) -> dict[str, Field]:
     for name, unit in units.items():
         measure = MEASURES[name]
         kind = "integer" if unit == "count" else "number"
-        fields[name] = Field(name, kind, measure.definition, unit, measure.missing)
+        decimals = None if kind == "integer" else measure.decimals
+        fields[name] = Field(name, kind, measure.definition, unit, measure.missing, decimals)
     return fields
 
 
@@ -234,7 +277,12 @@ def field_for(column: str, extra: Mapping[str, Field] | None = None) -> Field:
         if pattern in known:
             template = known[pattern]
             return Field(
-                column, template.type, template.description, template.unit, template.missing
+                column,
+                template.type,
+                template.description,
+                template.unit,
+                template.missing,
+                template.decimals,
             )
     return Field(
         column, "any", "a field as the participant gave it (demographics)", missing="not given"
@@ -309,11 +357,12 @@ def markdown_dictionary(
         "",
         "## Measures (one column each in the trials files)",
         "",
-        "| measure | unit | definition | empty means |",
-        "|---|---|---|---|",
+        "| measure | unit | decimals | definition | empty means |",
+        "|---|---|---|---|---|",
     ]
     for measure, f in measures.items():
-        lines.append(f"| `{measure}` | {f.unit} | {f.description} | {f.missing} |")
+        decimals = "" if f.decimals is None else str(f.decimals)
+        lines.append(f"| `{measure}` | {f.unit} | {decimals} | {f.description} | {f.missing} |")
     lines.append("")
     return "\n".join(lines)
 

@@ -2,13 +2,15 @@
 
 :func:`export_study` writes, into one folder:
 
-- ``trials.<ext>``: one row per trial attempt of the active participants (practice and aborted
-  attempts included, flagged by ``practice``, ``end_reason``, ``analysed`` and ``left_out``),
-  with ``participant, session, period, condition, task, trial, trial_id, attempt, practice,
-  end_reason, degraded, start_time_utc`` and one column per measure, recomputed from the
-  recordings by :func:`labkit.record.measures.trial_metrics` (a measure only the trial loop
-  records, such as ``distance_to_goal_m``, from the ledger);
-- ``questionnaire.<ext>``: ``participant, condition, scale, item, reverse, raw, scored``;
+- ``trials.<ext>``: one row per recorded trial attempt of every participant (practice,
+  aborted and withdrawn or excluded participants' attempts included, flagged by ``practice``,
+  ``end_reason``, ``analysed`` and ``left_out``), with ``participant, session, period,
+  condition, task, trial, trial_id, attempt, practice, end_reason, degraded, start_time_utc,
+  analysed, left_out, simulated`` and one column per measure, recomputed from the recordings
+  by :func:`labkit.record.measures.trial_metrics` (a measure only the trial loop records, such
+  as ``distance_to_goal_m``, from the ledger) and written at the measure's precision;
+- ``questionnaire.<ext>``: ``participant, condition, scale, item, reverse, raw, scored,
+  analysed, left_out, simulated``;
 - with ``include_notes=True`` only (and never with ``anonymise=True``): ``comments.<ext>``
   (the questionnaires' free-text comments) and ``notes.<ext>`` (experimenter notes and
   deviations);
@@ -24,7 +26,10 @@
 (:mod:`labkit.record.pseudonyms`; the key stays in the study folder), drops notes and comments
 whatever else is asked, replaces ``start_time_utc`` by ``start_min`` (minutes from the
 participant's first trial) and drops the sample streams' ``log_time_ns``. Withdrawn and
-excluded participants are never exported. Every column the dictionary calls an integer is
+excluded participants' rows are exported flagged, never dropped: what the analysis leaves out
+is said in the data dictionary and to ``report`` (:func:`left_out_lines`); an erased
+participant (``enrolment.on_withdrawal: erase``) keeps their trial rows, without measures, and
+has no answers left to export. Every column the dictionary calls an integer is
 written as one (an empty cell stays empty, never turning the others into ``1.0``), and in CSV
 files a text cell a spreadsheet would run as a formula is defused
 (:mod:`labkit.record.spreadsheet_safety`). A study with no trials yet gives the same files
@@ -37,6 +42,7 @@ import json
 import os
 import re
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import TypedDict
 
@@ -46,6 +52,7 @@ import pandas as pd
 from labkit.clock import utc_iso
 from labkit.errors import RecordError
 from labkit.record.dictionary import (
+    FIELDS,
     Field,
     TableSchema,
     field_for,
@@ -66,7 +73,7 @@ from labkit.record.tables import (
     read_trial_samples,
 )
 
-__all__ = ["FORMATS", "TRIAL_COLUMNS", "export_study"]
+__all__ = ["FORMATS", "PARTICIPANT_FLAGS", "TRIAL_COLUMNS", "export_study", "left_out_lines"]
 
 FORMATS = ("csv", "parquet")
 
@@ -86,10 +93,35 @@ TRIAL_COLUMNS = (
     "start_time_utc",
     "analysed",
     "left_out",
+    "simulated",
 )
+
+#: Columns every participant-keyed table (questionnaire, comments, demographics) gets: whether
+#: the analysis uses the row, why not, and whether a simulated participant gave it.
+PARTICIPANT_FLAGS = ("analysed", "left_out", "simulated")
+
+# notes.<ext>: a note may be made outside any session and trial
+_NOTE_FIELDS = {
+    name: Field(name, "integer", FIELDS[name].description, missing=missing)
+    for name, missing in (
+        ("session", "the note was made outside a session"),
+        ("trial_id", "the note was made outside a trial"),
+    )
+}
 
 _MEDIA = {"csv": "text/csv", "parquet": "application/vnd.apache.parquet"}
 _STREAMS = ("ticks", "prompts", "frames")
+
+
+def _at_precision(frame: pd.DataFrame, fields: dict[str, Field]) -> pd.DataFrame:
+    """Every number column the dictionary gives decimals for, rounded to them (so a file says
+    ``8.223``, not ``8.222999999999999``)."""
+    rounded = {}
+    for column in frame.columns:
+        field = field_for(str(column), fields)
+        if field.decimals is not None and pd.api.types.is_float_dtype(frame[column]):
+            rounded[str(column)] = frame[column].round(field.decimals)
+    return frame.assign(**rounded) if rounded else frame
 
 
 def _write(frame: pd.DataFrame, path: Path, fmt: str) -> Path:
@@ -190,7 +222,12 @@ def _measures(
 
 
 def _trials_table(
-    chosen: pd.DataFrame, wide: pd.DataFrame, units: dict[str, str], *, anonymise: bool
+    chosen: pd.DataFrame,
+    wide: pd.DataFrame,
+    units: dict[str, str],
+    simulated: pd.Series,
+    *,
+    anonymise: bool,
 ) -> pd.DataFrame:
     measures = list(units)
     if chosen.empty:  # a study with no trials yet: the file with its header only
@@ -206,6 +243,7 @@ def _trials_table(
     table["start_time_utc"] = started.map(utc_iso)
     table["analysed"] = table["left_out"] == ""
     table["left_out"] = table["left_out"].replace("", None)
+    table["simulated"] = table["session"].map(simulated).fillna(False).astype(bool)
     if "end_reason" not in table:
         table["end_reason"] = None
     table["degraded"] = (
@@ -231,6 +269,71 @@ def _trials_table(
     return table[[*columns, *measures]].reset_index(drop=True)
 
 
+def _any_erased(study: StudyData) -> bool:
+    erased = study.participants.get("erased_utc_ns")
+    return erased is not None and bool(erased.notna().any())
+
+
+def _participant_flags(study: StudyData) -> pd.DataFrame:
+    """``participant`` and :data:`PARTICIPANT_FLAGS`, one row per participant."""
+    reasons = study.participant_left_out()
+    simulated = study.simulated_participants()
+    return pd.DataFrame(
+        {
+            "participant": list(reasons),
+            "analysed": [not r for r in reasons.values()],
+            "left_out": [r or None for r in reasons.values()],
+            "simulated": [simulated.get(c, False) for c in reasons],
+        }
+    ).astype({"analysed": bool, "simulated": bool, "left_out": object})
+
+
+def _flagged(frame: pd.DataFrame, flags: pd.DataFrame) -> pd.DataFrame:
+    """``frame`` (keyed by ``participant``) with :data:`PARTICIPANT_FLAGS` after its columns."""
+    if frame.empty:
+        typed = {"analysed": "boolean", "left_out": "object", "simulated": "boolean"}
+        return frame.reset_index(drop=True).assign(
+            **{c: pd.Series(dtype=typed[c]) for c in PARTICIPANT_FLAGS}
+        )
+    return frame.merge(flags, on="participant", how="left").reset_index(drop=True)
+
+
+def left_out_lines(trials: pd.DataFrame, questionnaire: pd.DataFrame) -> list[str]:
+    """What the analysis leaves out of the exported rows and why, one line per reason (none
+    when every row is analysed): the reason, how many trial attempts and questionnaire
+    answers, and for a participant's reason, who.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> trials = pd.DataFrame({"participant": ["P01", "P01", "P02", "P02"],
+    ...                        "left_out": ["participant withdrawn", "participant withdrawn",
+    ...                                     "practice", None]})
+    >>> answers = pd.DataFrame({"participant": ["P01", "P02"],
+    ...                         "left_out": ["participant withdrawn", None]})
+    >>> for line in left_out_lines(trials, answers): print(line)
+    participant withdrawn (P01): 2 trial attempts, 1 questionnaire answer
+    practice: 1 trial attempt
+    """
+    lines = []
+    frames = {"trial attempt": trials, "questionnaire answer": questionnaire}
+    reasons = sorted(
+        {str(r) for f in frames.values() if "left_out" in f for r in f["left_out"].dropna()},
+        key=lambda r: (not r.startswith("participant "), r),
+    )
+    for reason in reasons:
+        counts = []
+        who: set[str] = set()
+        for noun, frame in frames.items():
+            rows = frame[frame["left_out"] == reason] if "left_out" in frame else frame[:0]
+            if len(rows):
+                counts.append(f"{len(rows)} {noun}{'' if len(rows) == 1 else 's'}")
+                who |= set(rows["participant"].astype(str))
+        names = f" ({', '.join(sorted(who))})" if reason.startswith("participant ") else ""
+        lines.append(f"{reason}{names}: {', '.join(counts)}")
+    return lines
+
+
 class DataResource(TypedDict):
     """One file of the Data Package (``datapackage.json``'s ``resources``)."""
 
@@ -248,6 +351,8 @@ def _resource(
     name: str, path: Path, frame: pd.DataFrame, fmt: str, extra: dict[str, Field], description: str
 ) -> DataResource:
     key = ["trial_id"] if name.startswith("trials") else []
+    if name.startswith("notes"):
+        extra = {**extra, **_NOTE_FIELDS}
     return {
         "name": re.sub(r"[^a-z0-9._-]", "-", name.lower()),
         "path": path.name,
@@ -270,6 +375,7 @@ def export_study(
     include_demographics: bool = False,
     include_notes: bool = False,
     anonymise: bool = False,
+    report: Callable[[str], None] | None = None,
 ) -> list[Path]:
     """Export the study in ``folder`` into ``out``; returns the files written.
 
@@ -293,6 +399,10 @@ def export_study(
         Replace participant codes by pseudonyms; drop notes and comments, and every exact
         timestamp (``start_time_utc`` becomes ``start_min``; the streams lose
         ``log_time_ns``).
+    report : callable, optional
+        Called with each line of what the analysis leaves out of the exported rows and why
+        (:func:`left_out_lines`), after the files are written; the data dictionary says the
+        same.
     """
     if fmt not in FORMATS:
         raise RecordError(f"export format must be one of {FORMATS}; got {fmt!r}")
@@ -306,20 +416,17 @@ def export_study(
     out = output_folder(out)
     if anonymise:
         study = study.with_pseudonyms(study_pseudonyms(study.folder))
-    selection = study.trial_selection()
-    chosen = (
-        selection[~selection["left_out"].str.startswith("participant ")]
-        if len(selection)
-        else selection
-    )
+    chosen = study.trial_selection()
     units = _units(study)
     extra = {**_demographic_fields(study), **measure_fields(units)}
-    if len(chosen):
-        wide, data = _measures(study, chosen, samples=samples)
+    # an erased participant's recordings are gone: their rows stay, without measures
+    readable = chosen[~chosen["left_out"].str.endswith("(erased)")] if len(chosen) else chosen
+    if len(readable):
+        wide, data = _measures(study, readable, samples=samples)
     else:
         wide, data = pd.DataFrame(columns=["trial"]), None
-    active = set(study.participants.loc[study.participants.status == "active", "participant"])
-    questionnaire = study.questionnaire[study.questionnaire.participant.isin(active)]
+    flags = _participant_flags(study)
+    questionnaire = _flagged(study.questionnaire, flags)
     published = bool(study.protocol.analysis.published_likert)
     notes_for: dict[str, str] = {
         "questionnaire": ""
@@ -329,15 +436,18 @@ def export_study(
             "of the questionnaire (the protocol's analysis.published.likert), not the answers "
             "item by item, so there is nothing to export."
             if published
-            else "Empty: no questionnaire answers are recorded in this study."
+            else "Empty: no questionnaire answers are recorded in this study"
+            + (" (those of erased participants were deleted)." if _any_erased(study) else ".")
         ),
     }
     tables: dict[str, pd.DataFrame] = {
-        "trials": _trials_table(chosen, wide, units, anonymise=anonymise),
-        "questionnaire": questionnaire.reset_index(drop=True),
+        "trials": _trials_table(
+            chosen, wide, units, study.simulated_sessions(), anonymise=anonymise
+        ),
+        "questionnaire": questionnaire,
     }
     if include_notes and not anonymise:
-        comments = study.comments[study.comments.participant.isin(active)]
+        comments = _flagged(study.comments, flags)
         tables["comments"] = comments.assign(
             submitted_utc=comments["submitted_utc_ns"].map(utc_iso)
         ).drop(columns="submitted_utc_ns")
@@ -363,15 +473,17 @@ def export_study(
                 else frame
             )
     if include_demographics:
-        tables["demographics"] = (
-            study.demographics[study.demographics["participant"].isin(active)]
+        tables["demographics"] = _flagged(
+            study.demographics
             if len(study.demographics)
-            else _empty_table(["participant", *study.protocol.enrolment.demographics], extra)
+            else _empty_table(["participant", *study.protocol.enrolment.demographics], extra),
+            flags,
         )
     ext = "csv" if fmt == "csv" else "parquet"
     written: dict[str, tuple[pd.DataFrame, str]] = {}
+    left_out = left_out_lines(tables["trials"], tables["questionnaire"])
     for name, frame in tables.items():
-        frame = _integers_stay_integers(frame, extra)
+        frame = _at_precision(_integers_stay_integers(frame, extra), extra)
         split = per_condition and "condition" in frame and name != "demographics"
         whole = frame.drop(columns="condition") if split and name in _STREAMS else frame
         written[f"{name}.{ext}"] = (whole, notes_for.get(name, ""))
@@ -403,6 +515,12 @@ def export_study(
             f"(the key stays in the study folder's {PSEUDONYM_FILE}, never in an export); "
             "notes, comments and exact timestamps are left out."
         )
+    preamble.append(
+        "Every recorded row is exported; the analysis leaves some out (analysed = false, "
+        "left_out says why): " + "; ".join(left_out) + "."
+        if left_out
+        else "Every exported row is analysed (analysed = true)."
+    )
     if fmt == "csv":
         preamble.append(DICTIONARY_NOTE)
     package = {
@@ -431,4 +549,7 @@ def export_study(
         ),
         encoding="utf-8",
     )
+    if report is not None:
+        for line in left_out:
+            report(line)
     return [*paths, package_path, dictionary]

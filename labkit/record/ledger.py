@@ -58,6 +58,7 @@ from labkit.record.models import (
     Demographics,
     DeviceFault,
     EndReason,
+    Erasure,
     Note,
     Participant,
     ParticipantStatus,
@@ -314,6 +315,72 @@ class Ledger:
             row = self._participant(db, code)
             row.status, row.status_reason = status, reason
             return row
+
+    def erase_participant(self, code: str) -> tuple[Erasure, list[str]]:
+        """Delete a withdrawn participant's answers, comments, demographics and per-trial
+        measures, and leave their tombstone (one transaction).
+
+        Returns the tombstone and the recordings (paths relative to the study folder) the
+        caller must delete after this commit (:func:`labkit.record.erasure.erase_participant`
+        does both): if that is cut short, erasing again deletes what is left, and the audit
+        reports any file still there. Erasing twice keeps the first tombstone.
+
+        Raises
+        ------
+        StudyError
+            When the participant is not withdrawn.
+        """
+        with self._transaction() as db:
+            person = self._participant(db, code)
+            if person.status is not ParticipantStatus.WITHDRAWN:
+                raise StudyError(
+                    f"only a withdrawn participant's data is erased; {code} is "
+                    f"{person.status.value} (`labkit participant withdraw` first)"
+                )
+            sessions = select(Session.id).where(Session.participant_id == person.id)
+            trials = list(db.scalars(select(Trial).where(Trial.session_id.in_(sessions))))
+            responses = select(QuestionnaireResponse.id).where(
+                QuestionnaireResponse.session_id.in_(sessions)
+            )
+            answers = list(db.scalars(select(Answer).where(Answer.response_id.in_(responses))))
+            for row in answers:
+                db.delete(row)
+            for response in db.scalars(
+                select(QuestionnaireResponse).where(QuestionnaireResponse.id.in_(responses))
+            ):
+                db.delete(response)
+            for metric in db.scalars(
+                select(TrialMetric).where(TrialMetric.trial_id.in_([t.id for t in trials]))
+            ):
+                db.delete(metric)
+            demographics = db.get(Demographics, person.id)
+            if demographics is not None:
+                db.delete(demographics)
+            files = [t.mcap_path for t in trials if t.mcap_path]
+            tombstone = db.scalar(select(Erasure).where(Erasure.participant_id == person.id))
+            if tombstone is None:
+                tombstone = Erasure(
+                    participant_id=person.id,
+                    erased_utc_ns=_now_ns(),
+                    recordings=len(files),
+                    answers=len(answers),
+                )
+                db.add(tombstone)
+                db.flush()
+            return tombstone, files
+
+    def erasures(self) -> dict[str, Erasure]:
+        """The tombstones of erased participants, by participant code."""
+        with self._transaction() as db:
+            return {
+                code: row
+                for row, code in db.execute(
+                    select(Erasure, Participant.code)
+                    .join(Participant, Participant.id == Erasure.participant_id)
+                    .where(Participant.study_id == self.study_id)
+                    .order_by(Erasure.id)
+                )
+            }
 
     def runnable_participant(self, code: str) -> Participant:
         """The participant ``code``, if they may take part now (active and consenting).

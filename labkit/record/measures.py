@@ -46,13 +46,16 @@ TRIAL_COLUMNS = ("participant", "condition", "task", "trial", "measure", "value"
 @dataclass(frozen=True, slots=True)
 class Measure:
     """One per-trial measure: its name, unit, axis label (with the unit), definition (one
-    sentence) and what a missing value means."""
+    sentence), what a missing value means, and its precision: the decimals the exports write
+    (what the recording resolves, e.g. a millisecond for a time from ~1 kHz ticks; more digits
+    would be rounding noise such as ``8.222999999999999``)."""
 
     name: str
     unit: str
     label: str
     definition: str
     missing: str = "the trial's recording could not be read"
+    decimals: int = 4
 
 
 #: Every per-trial measure labkit computes, by name.
@@ -67,6 +70,7 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "time the joystick was used: the summed measured durations of the ticks with "
                 "‖a_h‖ above the input deadband (each tick lasts until the next; the last until "
                 "the trial's end)",
+                decimals=3,
             ),
             Measure(
                 "interaction_time_nominal_s",
@@ -74,9 +78,14 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "Interaction time, 0.1 s/sample (s)",
                 "the protocol's tick period × the number of ticks above the deadband (the "
                 "original study's definition)",
+                decimals=3,
             ),
             Measure(
-                "trial_time_s", "s", "Trial time (s)", "time from the first tick to the trial's end"
+                "trial_time_s",
+                "s",
+                "Trial time (s)",
+                "time from the first tick to the trial's end",
+                decimals=3,
             ),
             Measure(
                 "final_belief_true_goal",
@@ -113,6 +122,7 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "count",
                 "Prompts per trial (count)",
                 "prompt decisions in the trial",
+                decimals=0,
             ),
             Measure(
                 "time_to_first_prompt_s",
@@ -120,12 +130,14 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "Time to first prompt (s)",
                 "trial time of the first prompt decision (none without one)",
                 "no prompt was given in the trial",
+                decimals=3,
             ),
             Measure(
                 "critical_time_s",
                 "s",
                 "Time in critical states (s)",
                 "summed durations of the ticks with C(s) > σ",
+                decimals=3,
             ),
             Measure(
                 "mean_belief_entropy_bits",

@@ -25,6 +25,10 @@ Tables
 ``note``             experimenter notes and protocol deviations.
 ``device_fault``     faults reported by devices.
 ``provenance``       labkit version, git commit, package versions, seeds, per session.
+``erasure``          the tombstone of a participant whose data was erased at withdrawal (the
+                     protocol's ``enrolment.on_withdrawal: erase``): who, when, what went.
+                     The one deliberate deletion: their recordings, answers, demographics and
+                     per-trial measures are gone, the ledger's rows of what ran stay.
 """
 
 from __future__ import annotations
@@ -55,6 +59,7 @@ __all__ = [
     "Demographics",
     "DeviceFault",
     "EndReason",
+    "Erasure",
     "Note",
     "Participant",
     "ParticipantStatus",
@@ -350,3 +355,23 @@ class Provenance(Base):
     #: sha256 of the simulated participant's parameters file (``--sim-params``), if one was
     #: used (migration 0006).
     sim_params_sha256: Mapped[str | None] = mapped_column(String(64), nullable=True)
+
+
+class Erasure(Base):
+    """A tombstone: participant ``participant_id``'s data was erased at ``erased_utc_ns``.
+
+    Their recordings (MCAP files and what lies beside them), questionnaire answers and
+    comments, demographics and per-trial measures are deleted; the participant row, the
+    sessions, blocks and trials (what ran, with the files' hashes) and the notes stay, so the
+    counterbalancing and the audit still account for them (migration 0008).
+    """
+
+    __tablename__ = "erasure"
+    id: Mapped[int] = mapped_column(primary_key=True)
+    participant_id: Mapped[int] = mapped_column(ForeignKey("participant.id"), unique=True)
+    erased_utc_ns: Mapped[int] = mapped_column(BigInteger)
+    #: Trial recordings deleted (MCAP files; a recovered copy or a memory file beside one is
+    #: deleted with it and not counted).
+    recordings: Mapped[int] = mapped_column(Integer)
+    #: Questionnaire answers deleted (items, not questionnaires).
+    answers: Mapped[int] = mapped_column(Integer)

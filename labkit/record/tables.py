@@ -140,24 +140,72 @@ class StudyData:
         column existed, a virtual clock on a simulated robot means a simulated participant
         (the session runner refuses a person on the virtual clock).
         """
+        return bool(self.simulated_sessions().any())
+
+    def simulated_sessions(self) -> pd.Series:
+        """Whether a simulated participant ran each session (bool, indexed by session id);
+        see :attr:`simulated`."""
         if self.sessions.empty:
-            return False
+            return pd.Series(dtype=bool)
         kind = self.sessions["participant_kind"]
         legacy = (
             kind.isna()
             & (self.sessions["clock_kind"] == "virtual")
             & (self.sessions["robot_backend"] != "franka")
         )
-        return bool(((kind == "sim") | legacy).any())
+        return pd.Series(
+            ((kind == "sim") | legacy).to_numpy(dtype=bool), index=self.sessions["session"]
+        )
+
+    def simulated_participants(self) -> dict[str, bool]:
+        """Whether a simulated participant ran any of each participant's sessions, by code
+        (a participant with no session yet: ``False``)."""
+        found = {str(code): False for code in self.participants["participant"]}
+        if self.sessions.empty:
+            return found
+        owners = self.sessions["participant"].to_numpy()
+        for code, simulated in zip(owners, self.simulated_sessions(), strict=True):
+            found[str(code)] = found.get(str(code), False) or bool(simulated)
+        return found
+
+    def participant_left_out(self) -> dict[str, str]:
+        """Why the analysis leaves each participant out (``""``: analysed), by code.
+
+        ``participant excluded``; ``participant withdrawn``, unless the protocol's
+        ``enrolment.on_withdrawal`` is ``keep`` (what they recorded is analysed); ``participant
+        withdrawn (erased)`` when their data was erased (``on_withdrawal: erase``).
+        """
+        keep = self.protocol.enrolment.on_withdrawal == "keep"
+        reasons = {}
+        for row in self.participants.itertuples(index=False):
+            erased = "erased_utc_ns" in self.participants and not pd.isna(row.erased_utc_ns)
+            if row.status == "active" or (row.status == "withdrawn" and keep and not erased):
+                reasons[row.participant] = ""
+            else:
+                reasons[row.participant] = f"participant {row.status}" + (
+                    " (erased)" if erased else ""
+                )
+        return reasons
+
+    def analysed_questionnaire(self) -> pd.DataFrame:
+        """The questionnaire answers the analysis uses: those of the participants it keeps
+        (:meth:`participant_left_out`)."""
+        reasons = self.participant_left_out()
+        if self.questionnaire.empty:
+            return self.questionnaire
+        keep = self.questionnaire["participant"].map(lambda c: reasons.get(c, "") == "")
+        return self.questionnaire[keep].reset_index(drop=True)
 
     def trial_selection(self) -> pd.DataFrame:
         """Every recorded attempt with why the analysis leaves it out (``""``: analysed).
 
-        The analysis uses a trial when its participant is active, it is complete, it is not
-        practice, and it is the last attempt at its planned trial (a rerun replaces an earlier
-        attempt). Otherwise ``left_out`` gives the first reason that applies, in this order:
-        ``participant withdrawn`` / ``participant excluded``, ``not run`` (planned or still
-        running), ``aborted`` (``aborted: <end_reason>`` when one was recorded), ``practice``,
+        The analysis uses a trial when its participant is analysed (active, or withdrawn under
+        ``enrolment.on_withdrawal: keep``), it is complete, it is not practice, and it is the
+        last attempt at its planned trial (a rerun replaces an earlier attempt). Otherwise
+        ``left_out`` gives the first reason that applies, in this order: the participant's
+        (:meth:`participant_left_out`: ``participant withdrawn``, ``participant excluded``,
+        ``participant withdrawn (erased)``), ``not run`` (planned or still running),
+        ``aborted`` (``aborted: <end_reason>`` when one was recorded), ``practice``,
         ``superseded by a later attempt``.
 
         Returns
@@ -189,11 +237,11 @@ class StudyData:
         )
         trials["trial_number"] = trials["trial_number"].astype("Int64")
         last = trials.groupby(["session", "position"])["attempt"].transform("max")
-        status = trials["participant"].map(people["status"])
+        status = trials["participant"].map(self.participant_left_out())
         reasons = []
         for row, person, latest in zip(trials.itertuples(index=False), status, last, strict=True):
-            if person != "active":
-                reasons.append(f"participant {person}")
+            if person:
+                reasons.append(person)
             elif row.state in ("planned", "running"):
                 reasons.append("not run")
             elif row.state == "aborted":
@@ -258,8 +306,10 @@ class StudyData:
         )
 
     def excluded(self) -> pd.DataFrame:
-        """Participants not analysed (withdrawn or excluded), with the recorded reason."""
-        rows = self.participants[self.participants.status != "active"]
+        """Participants not analysed (withdrawn or excluded; see :meth:`participant_left_out`),
+        with the recorded reason."""
+        reasons = self.participant_left_out()
+        rows = self.participants[self.participants["participant"].map(reasons) != ""]
         return rows[["participant", "status", "status_reason"]].reset_index(drop=True)
 
 
@@ -478,7 +528,8 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
     -------
     StudyData
         ``participants``: ``participant, status, status_reason, enrolment_index,
-        condition_order``. ``trials``: every attempt, ``trial`` (ledger id), ``participant,
+        condition_order, erased_utc_ns`` (when their data was erased at withdrawal; empty
+        otherwise). ``trials``: every attempt, ``trial`` (ledger id), ``participant,
         session, block, position, attempt, condition, task, practice, state, end_reason,
         abort_reason, started_utc_ns, degraded, true_goal_index, mcap_path, sha256,
         nominal_rate_hz`` and
@@ -499,6 +550,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         protocol_row = ledger.protocol()
         protocol = parse_protocol(protocol_row.content, f"{folder.name}:protocol")
         people = ledger.participants()
+        erased = {code: row.erased_utc_ns for code, row in ledger.erasures().items()}
         participants = pd.DataFrame(
             [
                 {
@@ -507,6 +559,7 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                     "status_reason": p.status_reason,
                     "enrolment_index": p.enrolment_index,
                     "condition_order": list(p.condition_order),
+                    "erased_utc_ns": erased.get(p.code),
                 }
                 for p in people
             ],
@@ -516,8 +569,9 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                 "status_reason",
                 "enrolment_index",
                 "condition_order",
+                "erased_utc_ns",
             ],
-        )
+        ).astype({"erased_utc_ns": "Int64"})
         # Rows of DataFrames: each value is passed on to pandas as it is.
         trial_rows: list[dict[str, object]] = []
         answer_rows: list[dict[str, object]] = []

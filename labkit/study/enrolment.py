@@ -35,6 +35,7 @@ __all__ = [
     "open_order",
     "set_status",
     "study_protocol",
+    "withdrawal_policy",
 ]
 
 #: Demographic fields the CLI asks for; kept in their own table, apart from the data.
@@ -162,6 +163,15 @@ def set_status(ledger: Ledger, code: str, status: str, reason: str) -> Participa
     row = ledger.set_participant_status(code, status, reason)
     add_note(ledger, code, f"participant {code} {status}: {reason}", deviation=True, prefix=False)
     return row
+
+
+def withdrawal_policy(ledger: Ledger, status: str) -> str:
+    """What marking a participant ``status`` means for their data: ``exclude`` (kept, left
+    out of the analysis), ``keep`` (kept and analysed) or ``erase`` — the protocol's
+    ``enrolment.on_withdrawal`` for a withdrawal; an exclusion always excludes."""
+    if status != ParticipantStatus.WITHDRAWN.value:
+        return "exclude"
+    return study_protocol(ledger).enrolment.on_withdrawal
 
 
 def add_note(

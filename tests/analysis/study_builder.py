@@ -110,11 +110,15 @@ def _record(
     return rec.summary, on / max(frames, 1)
 
 
-def build_study(folder: Path, seed: int = 11, *, simulated: bool = False) -> Path:
-    """Create the synthetic study in ``folder`` (new or empty) and return it."""
+def build_study(
+    folder: Path, seed: int = 11, *, simulated: bool = False, protocol_path: Path | None = None
+) -> Path:
+    """Create the synthetic study in ``folder`` (new or empty) and return it; ``protocol_path``
+    is a variant of ``demo-quick`` (the same conditions, tasks and questionnaire)."""
     rng = np.random.default_rng(seed)
-    protocol = load_protocol(bundled_protocol("demo-quick"))
-    ledger = create_study(folder, bundled_protocol("demo-quick"))
+    protocol_path = protocol_path or bundled_protocol("demo-quick")
+    protocol = load_protocol(protocol_path)
+    ledger = create_study(folder, protocol_path)
     items = protocol.questionnaire.items
     with ledger:
         ledger.record_provenance(seeds={"synthetic": seed})

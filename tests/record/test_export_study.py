@@ -55,10 +55,15 @@ def test_trials_are_one_row_per_attempt_with_the_analysts_columns(
     assert list(trials.columns[: len(TRIAL_COLUMNS)]) == list(TRIAL_COLUMNS)
     assert {"interaction_time_s", "time_to_first_prompt_s"} <= set(trials.columns)
     assert not trials.degraded.any()  # simulated wristband, no fault
-    assert "P06" not in set(trials.participant)  # excluded participants are not exported
-    # 5 participants x (1 practice + 4 trials) + P02's aborted attempt
-    assert len(trials) == 26 and trials.trial_id.is_unique
+    # the excluded participant's rows are exported, flagged (never dropped)
+    excluded = trials[trials.participant == "P06"]
+    assert len(excluded) == 5 and not excluded.analysed.any()
+    assert set(excluded.left_out) == {"participant excluded"}
+    assert excluded.interaction_time_s.notna().all()
+    # 6 participants x (1 practice + 4 trials) + P02's aborted attempt
+    assert len(trials) == 31 and trials.trial_id.is_unique
     assert trials.analysed.sum() == 20
+    assert not trials.simulated.any()  # people's sessions, row by row
     aborted = trials[trials.end_reason == "stop_button"]
     assert len(aborted) == 1 and aborted.participant.iloc[0] == "P02"
     assert not aborted.analysed.iloc[0] and aborted.left_out.iloc[0] == "aborted: stop_button"
@@ -69,7 +74,15 @@ def test_trials_are_one_row_per_attempt_with_the_analysts_columns(
     assert list(rerun.attempt) == [1, 2] and list(rerun.analysed) == [False, True]
     counted = trials[~trials.practice & trials.analysed]
     assert (counted.groupby("participant").trial.apply(sorted) == [[1, 2, 3, 4]] * 5).all()
-    practice = trials[trials.practice]
+    # each measure at its stated precision: no rounding noise such as 8.222999999999999
+    text = (out / "trials.csv").read_text().splitlines()
+    header = text[0].split(",")
+    for measure, decimals in (("interaction_time_s", 3), ("final_belief_true_goal", 4)):
+        column = header.index(measure)
+        cells = [line.split(",")[column] for line in text[1:]]
+        written = [c.split(".")[1] if "." in c else "" for c in cells if c]
+        assert written and max(len(d) for d in written) <= decimals, (measure, cells[:3])
+    practice = trials[trials.practice & (trials.participant != "P06")]
     assert (practice.trial == 1).all() and (practice.left_out == "practice").all()
     assert practice.interaction_time_s.notna().all()  # practice measures are exported too
     assert set(trials.period) == {1, 2}
@@ -82,6 +95,8 @@ def test_trials_are_one_row_per_attempt_with_the_analysts_columns(
     questionnaire = pd.read_csv(out / "questionnaire.csv")
     reversed_rows = questionnaire[questionnaire.reverse]
     assert (reversed_rows.scored == 8 - reversed_rows.raw).all()
+    assert set(questionnaire[~questionnaire.analysed].participant) == {"P06"}
+    assert not questionnaire.simulated.any()
 
 
 @pytest.mark.slow
@@ -107,23 +122,36 @@ def test_the_export_is_a_valid_frictionless_data_package(study: Path, tmp_path: 
     fields = {f["name"]: f for f in by_name["trials"]["schema"]["fields"]}
     assert fields["interaction_time_s"]["unit"] == "s"
     assert fields["start_time_utc"]["type"] == "datetime"
-    assert "no prompt was given" in fields["time_to_first_prompt_s"]["missing"]
+    # the standard keys, which validators act on: a column that always has a value is
+    # required, and what an empty cell of another means is in its description
+    assert "empty: no prompt was given" in fields["time_to_first_prompt_s"]["description"]
+    assert "constraints" not in fields["time_to_first_prompt_s"]
+    assert fields["trial_id"]["constraints"] == {"required": True}
+    assert fields["simulated"]["constraints"] == {"required": True}
     assert all(
-        f["description"] and "missing" in f
+        f["description"] and "missing" not in f
         for r in package["resources"]
         for f in r["schema"]["fields"]
     )
+    assert all(r["schema"]["missingValues"] == [""] for r in package["resources"])
     # the validator is not a rubber stamp: a number in an integer column fails it
     trials = (out / "trials.csv").read_text().splitlines()
     cells = trials[1].split(",")
     cells[1] = "1.5"  # session
     (out / "trials.csv").write_text("\n".join([trials[0], ",".join(cells), *trials[2:]]))
     assert not frictionless.validate(out / "datapackage.json").valid
+    # nor is a required column left empty
+    cells = trials[1].split(",")
+    cells[0] = ""  # participant
+    (out / "trials.csv").write_text("\n".join([trials[0], ",".join(cells), *trials[2:]]))
+    report = frictionless.validate(out / "datapackage.json")
+    assert not report.valid
+    assert "constraint-error" in {row[0] for row in report.flatten(["type"])}
     # the dictionary for people: every column once, every measure with its definition
     dictionary = (out / "data_dictionary.md").read_text()
     assert dictionary.count("| `participant` |") == 1
     assert (
-        "| `time_to_first_prompt_s` | s | trial time of the first prompt decision (none "
+        "| `time_to_first_prompt_s` | s | 3 | trial time of the first prompt decision (none "
         "without one) | no prompt was given in the trial |" in dictionary
     )
 
@@ -165,7 +193,8 @@ def test_parquet_per_condition_with_samples_and_demographics(study: Path, tmp_pa
     assert set(gui.condition) == {"gui"}
     assert len(pd.read_parquet(out / "ticks_gui.parquet")) < len(ticks)
     demographics = pd.read_parquet(out / "demographics.parquet")
-    assert set(demographics.participant) == {"P01", "P02", "P03", "P04", "P05"}
+    assert set(demographics.participant) == {"P01", "P02", "P03", "P04", "P05", "P06"}
+    assert set(demographics[~demographics.analysed].participant) == {"P06"}
     package = json.loads((out / "datapackage.json").read_text())
     assert {r["format"] for r in package["resources"]} == {"parquet"}
     dictionary = (out / "data_dictionary.md").read_text()
@@ -178,6 +207,9 @@ def test_a_simulated_study_says_so_in_its_data_dictionary(tmp_path: Path) -> Non
     export_study(folder, tmp_path / "out")
     package = json.loads((tmp_path / "out" / "datapackage.json").read_text())
     assert package["simulated"] is True and package["title"].startswith("SIMULATED DATA")
+    # and row by row, so concatenated exports keep it
+    assert pd.read_csv(tmp_path / "out" / "trials.csv").simulated.all()
+    assert pd.read_csv(tmp_path / "out" / "questionnaire.csv").simulated.all()
     assert (
         (tmp_path / "out" / "data_dictionary.md")
         .read_text()

@@ -278,6 +278,7 @@ def test_migration_0007_gives_old_sessions_the_twin_and_old_trials_no_fault(
     ledger.close()
     engine = make_engine(f"sqlite:///{tmp_path / 'study' / 'study.db'}")
     with engine.begin() as connection:  # back to the schema of revision 0006
+        connection.execute(text("DROP TABLE erasure"))  # revision 0008's
         connection.execute(text("ALTER TABLE trial DROP COLUMN degraded"))
         connection.execute(text("ALTER TABLE session DROP COLUMN wristband"))
         connection.execute(text("UPDATE alembic_version SET version_num = '0006'"))
@@ -297,5 +298,33 @@ def test_migration_0007_gives_old_sessions_the_twin_and_old_trials_no_fault(
         assert not ledger.trial(trial.id).degraded
         ledger.mark_degraded(trial.id)
         assert ledger.trial(trial.id).degraded
+    finally:
+        ledger.close()
+
+
+def test_migration_0008_gives_an_old_study_an_empty_erasure_table(
+    tmp_path: Path, protocol_path: Path
+) -> None:
+    """A study made before ``erasure`` gets the table, empty; a withdrawn participant's data
+    can then be erased, leaving one tombstone."""
+    ledger = create_study(tmp_path / "study", protocol_path)
+    ledger.add_participant("P01", consent=True, condition_order=["gui"])
+    ledger.close()
+    engine = make_engine(f"sqlite:///{tmp_path / 'study' / 'study.db'}")
+    with engine.begin() as connection:  # back to the schema of revision 0007
+        connection.execute(text("DROP TABLE erasure"))
+        connection.execute(text("UPDATE alembic_version SET version_num = '0007'"))
+    upgrade(engine)
+    with engine.connect() as connection:
+        assert connection.execute(text("SELECT count(*) FROM erasure")).scalar() == 0
+    engine.dispose()
+    ledger = open_study(tmp_path / "study")
+    try:
+        ledger.set_participant_status("P01", "withdrawn", "asked to")
+        tombstone, files = ledger.erase_participant("P01")
+        assert files == [] and tombstone.answers == 0
+        assert list(ledger.erasures()) == ["P01"]
+        again, _ = ledger.erase_participant("P01")
+        assert again.erased_utc_ns == tombstone.erased_utc_ns  # the first tombstone stays
     finally:
         ledger.close()
