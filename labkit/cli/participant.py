@@ -125,7 +125,8 @@ def register(app: typer.Typer) -> None:
         participant_id: str = _ID,
         reason: str = typer.Option(..., "--reason", help="Why the participant withdrew."),
     ) -> None:
-        """Mark a participant withdrawn (their data is kept and marked)."""
+        """Mark a participant withdrawn; their data is kept and marked, or analysed or erased
+        as the protocol's enrolment.on_withdrawal says."""
         _mark("withdrawn", study, participant_id, reason)
 
     @participant.command("exclude")
