@@ -521,6 +521,7 @@ def analyze_study(
         input_deadband=protocol.autonomy.input_deadband,
         prompts=samples.prompts,
         nominal_period_s=1.0 / protocol.control_rate_hz,
+        distractor_measure=protocol.analysis.distractor_measure,
     )
     plan = protocol.analysis
     labels = dict(plan.measure_labels)

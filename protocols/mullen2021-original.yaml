@@ -248,7 +248,7 @@ analysis:
   # trials of a condition, then a one-way repeated-measures ANOVA over the four conditions.
   # The paper does not say which post-hoc test or correction it used; Holm is labkit's default
   # (the reproduction report also shows uncorrected and Bonferroni p-values).
-  measures: [interaction_time_s, teaching_efficiency, distractor_score]
+  measures: [interaction_time_s, teaching_efficiency, distractor_points_per_s]
   aggregation: {over: tasks, statistic: mean}
   test: rm_anova
   posthoc: {test: paired_t, correction: holm}
@@ -265,9 +265,9 @@ analysis:
       teaching: {gui: [5.45, 1.480], haptic: [5.35, 1.001], ar: [5.70, 0.823], ar_haptic: [6.55, 0.550]}
       reveal: {gui: [5.65, 1.355], haptic: [5.30, 0.888], ar: [5.50, 1.312], ar_haptic: [6.20, 1.206]}
       prefer: {gui: [4.90, 1.595], haptic: [5.60, 1.350], ar: [4.70, 1.494], ar_haptic: [6.70, 0.483]}
-  # The imported distractor score keeps the original game's unit (points per second).
-  measure_labels:
-    distractor_score: "Distractor score (points/s, original game)"
+  # The imported distractor score keeps the original game's unit (points per second), a
+  # measure of its own (labkit's game scores a fraction of play time,
+  # distractor_play_fraction).
 
 simulated_participant:       # unused by an import; the start of `labkit fit-model`
   decision_interval_s: {mean: 0.1, sd: 0.02, min: 0.05, max: 0.15}

@@ -134,7 +134,9 @@ def observed_values(folder: str | Path) -> tuple[pd.DataFrame, Protocol]:
     columns = {
         "interaction_time_s": "recorded_interaction_time_s",
         "teaching_efficiency": "recorded_teaching_efficiency",
-        "distractor_score": "recorded_distractor_score",
+        # the recorded score, whichever distractor measure it is (the fit compares it
+        # normalised, so the two games' units do not meet)
+        "distractor_score": "distractor_score",
         "trial_time_s": "recorded_trial_time_s",
         "prompt_count": ("recorded_prompt_count", "recorded_prompts"),
     }

@@ -201,6 +201,38 @@ class AnalysisPlan:
     published_likert: Mapping[str, Mapping[str, tuple[float, float]]] = field(default_factory=dict)
     measure_labels: Mapping[str, str] = field(default_factory=dict)
 
+    @property
+    def distractor_measure(self) -> str:
+        """The distractor measure of the study: ``distractor_points_per_s`` when the plan
+        names it (an imported original study), else ``distractor_play_fraction`` (labkit's
+        game)."""
+        named = {*self.measures, *self.measure_labels}
+        return next((m for m in _DISTRACTOR_MEASURES[::-1] if m in named), _DISTRACTOR_MEASURES[0])
+
+
+#: labkit's game's distractor measure, and the original study's: the names of
+#: ``labkit.record.measures.DISTRACTOR_MEASURES`` (a test holds them equal; the protocol
+#: package sits below the record package and does not import it).
+_DISTRACTOR_MEASURES = ("distractor_play_fraction", "distractor_points_per_s")
+
+
+def _measure_name(name: str, labels: Mapping[str, str]) -> str:
+    """A measure's name in the plan: the legacy ``distractor_score`` (one name for two units)
+    is ``distractor_points_per_s`` when its label says points, else
+    ``distractor_play_fraction``.
+
+    Examples
+    --------
+    >>> _measure_name("distractor_score", {"distractor_score": "Distractor (points/s)"})
+    'distractor_points_per_s'
+    >>> _measure_name("distractor_score", {}), _measure_name("trial_time_s", {})
+    ('distractor_play_fraction', 'trial_time_s')
+    """
+    if name != "distractor_score":
+        return name
+    points = "points" in labels.get("distractor_score", "")
+    return _DISTRACTOR_MEASURES[1] if points else _DISTRACTOR_MEASURES[0]
+
 
 @dataclass(frozen=True, slots=True)
 class SpreadParam:
@@ -510,6 +542,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
     d = data["distractor"]
     q = data["questionnaire"]
     an = data["analysis"]
+    labels: dict[str, str] = dict(an.get("measure_labels", {}))
     cb = data["counterbalancing"]
     conditions = tuple(
         Condition(c["id"], c["name"], tuple(c["channels"]), c.get("description", ""))
@@ -585,7 +618,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             comment.get("prompt") if comment.get("enabled") else None,
         ),
         analysis=AnalysisPlan(
-            tuple(an["measures"]),
+            tuple(_measure_name(m, labels) for m in an["measures"]),
             an["aggregation"]["over"],
             an["aggregation"]["statistic"],
             an["test"],
@@ -600,7 +633,9 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
                     for scale, by in an.get("published", {}).get("likert", {}).items()
                 }
             ),
-            measure_labels=MappingProxyType(dict(an.get("measure_labels", {}))),
+            measure_labels=MappingProxyType(
+                {_measure_name(m, labels): label for m, label in labels.items()}
+            ),
         ),
         simulated_participant=MappingProxyType(
             {

@@ -60,7 +60,7 @@ from labkit.record.dictionary import (
     measure_fields,
     table_schema,
 )
-from labkit.record.measures import MEASURES, trial_metrics
+from labkit.record.measures import DISTRACTOR_MEASURES, MEASURES, trial_metrics
 from labkit.record.paths import output_folder
 from labkit.record.pseudonyms import PSEUDONYM_FILE, study_pseudonyms
 from labkit.record.spreadsheet_safety import DICTIONARY_NOTE, defuse_formulas
@@ -133,9 +133,10 @@ def _write(frame: pd.DataFrame, path: Path, fmt: str) -> Path:
 
 
 def _units(study: StudyData) -> dict[str, str]:
-    """Each measure's unit: the registry's, or the one the protocol's axis label names (a
-    measure an imported study keeps in its source's unit)."""
-    units = {name: m.unit for name, m in MEASURES.items()}
+    """Each measure of the study's unit: the registry's, or the one the protocol's axis label
+    names; of the two distractor measures, only the study's."""
+    other = set(DISTRACTOR_MEASURES) - {study.protocol.analysis.distractor_measure}
+    units = {name: m.unit for name, m in MEASURES.items() if name not in other}
     for measure, label in study.protocol.analysis.measure_labels.items():
         found = re.search(r"\(([^)]*)\)\s*$", label)
         if found and measure in units:
@@ -213,6 +214,7 @@ def _measures(
         prompts=prompts if len(prompts) else None,
         nominal_period_s=1.0 / study.protocol.control_rate_hz,
         include_practice=True,
+        distractor_measure=study.protocol.analysis.distractor_measure,
     )
     wide = long.pivot_table(
         index="trial", columns="measure", values="value", aggfunc="first", dropna=False
@@ -254,7 +256,7 @@ def _trials_table(
         first = started.groupby(table["participant"]).transform("min")
         table["start_min"] = ((started - first) / 60e9).round(3)
         columns[columns.index("start_time_utc")] = "start_min"
-    # the ledger's copy of a recorded measure (distractor_score) gives way to the recomputed one
+    # the ledger's copy of a recorded measure gives way to the recomputed one
     table = table.drop(columns=[m for m in measures if m in table]).merge(
         wide.rename(columns={"trial": "trial_id"}), on="trial_id", how="left"
     )

@@ -29,6 +29,7 @@ from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
 
 __all__ = [
+    "DISTRACTOR_MEASURES",
     "MEASURES",
     "TRIAL_COLUMNS",
     "Measure",
@@ -57,6 +58,9 @@ class Measure:
     missing: str = "the trial's recording could not be read"
     decimals: int = 4
 
+
+#: The distractor measures: a labkit study's, then an imported original study's.
+DISTRACTOR_MEASURES = ("distractor_play_fraction", "distractor_points_per_s")
 
 #: Every per-trial measure labkit computes, by name.
 MEASURES: Mapping[str, Measure] = MappingProxyType(
@@ -107,15 +111,24 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "final belief in the true goal ÷ nominal interaction time",
                 "no interaction in the trial (interaction time 0 s)",
             ),
-            # an imported study keeps its source's unit, named by its protocol's
-            # analysis.measure_labels
+            # two games, two measures: a study records one of them (its protocol's
+            # Protocol.distractor_measure), never both under one name
             Measure(
-                "distractor_score",
+                "distractor_play_fraction",
                 "fraction of play time",
                 "Distractor score (fraction of play time)",
-                "the distractor game's final score: time on target ÷ play time, by the game's "
-                "clock",
+                "labkit's distractor game's final score: time on target ÷ play time, by the "
+                "game's clock (0 to 1)",
                 "no distractor score was recorded for the trial",
+            ),
+            Measure(
+                "distractor_points_per_s",
+                "points/s",
+                "Distractor score (points/s, original game)",
+                "the original study's distractor game's score: on-target events per second "
+                "(an imported study's)",
+                "no distractor score was recorded for the trial",
+                decimals=3,
             ),
             Measure(
                 "prompt_count",
@@ -284,6 +297,7 @@ def trial_metrics(
     prompts: pd.DataFrame | None = None,
     nominal_period_s: float | None = None,
     include_practice: bool = False,
+    distractor_measure: str = DISTRACTOR_MEASURES[0],
 ) -> pd.DataFrame:
     """Objective measures of every (non-practice) trial, as a tidy long DataFrame.
 
@@ -293,7 +307,8 @@ def trial_metrics(
         One row per trial: ``trial`` (id), ``participant``, ``condition``, ``task``,
         ``practice`` (bool), ``true_goal_index`` (0-based index into the belief); optional
         ``end_s`` (trial end, seconds after its start: bounds the last tick) and
-        ``distractor_score`` (the trial's recorded score: the game's, or an import's).
+        ``distractor_score`` (the trial's recorded distractor score: the game's, or an
+        import's, in the unit of ``distractor_measure``).
     ticks : :py:class:`pandas.DataFrame`
         One row per control tick: ``trial``, ``t_s`` (seconds since the trial's start, from the
         log times), ``a_h_norm`` (‖a_h‖, the task's action units: m/s in labkit), ``critical``
@@ -311,6 +326,9 @@ def trial_metrics(
         ``teaching_efficiency_nominal``.
     include_practice : bool
         Keep practice trials (default: dropped).
+    distractor_measure : str
+        Which of :data:`DISTRACTOR_MEASURES` the recorded score is (the study protocol's
+        ``distractor_measure``).
 
     Returns
     -------
@@ -322,8 +340,9 @@ def trial_metrics(
         * ``trial_time_s``: time from the first tick to the trial's end, s
         * ``final_belief_true_goal``: b(true goal) after the last tick
         * ``teaching_efficiency``: final belief ÷ interaction time, 1/s (NaN for 0 s)
-        * ``distractor_score``: the trial's recorded ``distractor_score`` (the game's fraction
-          of play time on target)
+        * ``distractor_play_fraction`` (labkit's game: fraction of play time on target) or
+          ``distractor_points_per_s`` (an imported original study's), as
+          ``distractor_measure`` names: the trial's recorded ``distractor_score``
         * ``prompt_count``; ``time_to_first_prompt_s`` (NaN without a prompt)
         * ``critical_time_s``: time in critical states, s
         * ``mean_belief_entropy_bits``: time-weighted mean entropy of the belief, bits
@@ -398,7 +417,7 @@ def trial_metrics(
         values = _per_trial(
             trial_ticks, end_s, int(trial.true_goal_index), input_deadband, nominal_period_s
         )
-        values["distractor_score"] = float(trial.distractor_score) if has_score else np.nan
+        values[distractor_measure] = float(trial.distractor_score) if has_score else np.nan
         if trial.trial in prompt_times.index:
             values["prompt_count"] = float(prompt_times.loc[trial.trial, "count"])
             values["time_to_first_prompt_s"] = float(prompt_times.loc[trial.trial, "min"])

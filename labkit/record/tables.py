@@ -534,10 +534,11 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         abort_reason, started_utc_ns, degraded, true_goal_index, mcap_path, sha256,
         nominal_rate_hz`` and
         one ``recorded_<measure>`` column per metric stored with the trials
-        (``distractor_score`` is a copy of ``recorded_distractor_score``, the recorded score
-        used when a trial has no distractor frames). ``questionnaire``: ``participant,
-        condition, scale, item, reverse, raw, scored`` (scored = reverse-coded with the
-        protocol's flags). ``demographics``: one row per participant who gave any.
+        (``distractor_score`` is a copy of the recorded distractor score, whichever name the
+        ledger stores it under, in the unit of the protocol's distractor measure).
+        ``questionnaire``: ``participant, condition, scale, item, reverse, raw, scored``
+        (scored = reverse-coded with the protocol's flags). ``demographics``: one row per
+        participant who gave any.
     """
     # Imported here: the sample-reading workers (spawned processes) import this module, and
     # SQLAlchemy, Alembic and the protocol parser would only slow each one's start.
@@ -665,8 +666,10 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                     "mcap_path",
                 ]
             )
-        if "recorded_distractor_score" in trials:
-            trials["distractor_score"] = trials["recorded_distractor_score"]
+        # the recorded distractor score, in the unit of the protocol's distractor measure: the
+        # trial loop stores it as distractor_score, an import under its measure's name
+        for stored in [c for c in trials.columns if str(c).startswith("recorded_distractor_")]:
+            trials["distractor_score"] = trials[stored]
         notes = pd.DataFrame(
             [
                 {

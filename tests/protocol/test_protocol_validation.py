@@ -139,7 +139,9 @@ def test_published_values_come_from_the_protocol_file() -> None:
     # The authors' plotting script: intent under AR+Haptic, mean 6.70, SD 0.422.
     assert original.analysis.published_likert["intent"]["ar_haptic"] == (6.70, 0.422)
     assert set(original.analysis.published_likert) == {s.id for s in original.questionnaire.scales}
-    assert "points/s" in original.analysis.measure_labels["distractor_score"]
+    # the original game's score is a measure of its own, in its own unit
+    assert original.analysis.distractor_measure == "distractor_points_per_s"
+    assert load_protocol(DEMO).analysis.distractor_measure == "distractor_play_fraction"
     assert not load_protocol(DEMO).analysis.published_likert  # labkit's own protocols: none
 
 

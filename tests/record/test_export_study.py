@@ -54,6 +54,9 @@ def test_trials_are_one_row_per_attempt_with_the_analysts_columns(
     trials = pd.read_csv(out / "trials.csv")
     assert list(trials.columns[: len(TRIAL_COLUMNS)]) == list(TRIAL_COLUMNS)
     assert {"interaction_time_s", "time_to_first_prompt_s"} <= set(trials.columns)
+    # labkit's game's score, under its own name (an import's is distractor_points_per_s)
+    assert trials.distractor_play_fraction.dropna().between(0, 1).all()
+    assert not {"distractor_score", "distractor_points_per_s"} & set(trials.columns)
     assert not trials.degraded.any()  # simulated wristband, no fault
     # the excluded participant's rows are exported, flagged (never dropped)
     excluded = trials[trials.participant == "P06"]

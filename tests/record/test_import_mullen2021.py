@@ -133,7 +133,7 @@ def test_metrics_follow_the_authors_definitions(two_participants, users: Path) -
                 assert metrics["teaching_efficiency_nominal"] == pytest.approx(
                     final / (0.1 * sum(active))
                 )
-            assert metrics["distractor_score"] == pytest.approx(game)
+            assert metrics["distractor_points_per_s"] == pytest.approx(game)
             # the time-based value integrates the real spacing (0.100-0.120 s per row)
             t = np.array([r[0] for r in rows])
             spacing = np.append(np.diff(t), np.median(np.diff(t)))
@@ -233,6 +233,8 @@ def test_imported_export_says_why_its_questionnaire_is_empty(
     assert len(trials) == 40 and trials.analysed.all()
     assert set(trials.end_reason) == {"imported"}
     assert trials.start_time_utc.isna().all()  # the logs never said when a trial ran
-    assert trials.distractor_score.notna().all()  # the source's recorded score, points/s
+    # the source's recorded score, points/s: its own measure, and labkit's game's is not there
+    assert trials.distractor_points_per_s.notna().all()
+    assert "distractor_play_fraction" not in trials and "distractor_score" not in trials
     fields = {f["name"]: f for f in resources["trials"]["schema"]["fields"]}
-    assert fields["distractor_score"]["unit"] == "points/s, original game"
+    assert fields["distractor_points_per_s"]["unit"] == "points/s"

@@ -9,7 +9,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from labkit.errors import AnalysisInputError
-from labkit.record.measures import TRIAL_COLUMNS, trial_metrics
+from labkit.protocol.model import _DISTRACTOR_MEASURES
+from labkit.record.measures import DISTRACTOR_MEASURES, MEASURES, TRIAL_COLUMNS, trial_metrics
 
 
 def _trials(**extra) -> pd.DataFrame:
@@ -75,7 +76,7 @@ def test_measures_by_hand_and_practice_excluded() -> None:
     assert v["mean_belief_entropy_bits"] == pytest.approx(
         np.average(entropy, weights=[0.1, 0.1, 0.3, 0.1, 0.2]), abs=1e-6
     )
-    assert np.isnan(v["distractor_score"])
+    assert np.isnan(v["distractor_play_fraction"])
     assert "interaction_time_nominal_s" not in v.index
 
 
@@ -94,10 +95,23 @@ def test_zero_interaction_gives_nan_efficiency_and_no_prompt_gives_nan_latency()
     assert v["prompt_count"] == 0 and np.isnan(v["time_to_first_prompt_s"])
 
 
-def test_the_recorded_score_is_the_distractor_score_and_missing_ticks_are_an_error() -> None:
+def test_the_recorded_score_is_the_distractor_measure_and_missing_ticks_are_an_error() -> None:
     ticks = pd.concat([_ticks(1, [0.0, 1.0], [0, 0], [1, 1]), _ticks(2, [0.0], [0], [1])])
-    v = _values(trial_metrics(_trials(distractor_score=[5.5, 1.0]), ticks, input_deadband=0))
-    assert v["distractor_score"] == 5.5
+    v = _values(trial_metrics(_trials(distractor_score=[0.55, 1.0]), ticks, input_deadband=0))
+    assert v["distractor_play_fraction"] == 0.55 and "distractor_points_per_s" not in v
+    # the original game's score (an import's) is a measure of its own, with its own unit
+    v = _values(
+        trial_metrics(
+            _trials(distractor_score=[5.5, 1.0]),
+            ticks,
+            input_deadband=0,
+            distractor_measure="distractor_points_per_s",
+        )
+    )
+    assert v["distractor_points_per_s"] == 5.5 and "distractor_play_fraction" not in v
+    assert MEASURES["distractor_points_per_s"].unit == "points/s"
+    assert MEASURES["distractor_play_fraction"].unit == "fraction of play time"
+    assert "distractor_score" not in MEASURES  # one name, one unit
     with pytest.raises(AnalysisInputError, match="no ticks"):
         trial_metrics(_trials(), ticks[ticks.trial == 2], input_deadband=0)
 
@@ -119,3 +133,9 @@ def test_interaction_time_does_not_depend_on_the_tick_rate(durations, split) -> 
     b = _values(trial_metrics(trials, fine, input_deadband=0.5))
     assert a["interaction_time_s"] == pytest.approx(b["interaction_time_s"], abs=1e-9)
     assert a["interaction_time_s"] == pytest.approx(float(np.dot(durations, active)), abs=1e-9)
+
+
+def test_the_protocol_names_the_same_distractor_measures_as_the_registry() -> None:
+    # the protocol package keeps its own copy (it sits below labkit.record)
+    assert _DISTRACTOR_MEASURES == DISTRACTOR_MEASURES
+    assert set(DISTRACTOR_MEASURES) <= set(MEASURES)

@@ -32,7 +32,6 @@ SHARED = (
     "final_belief_true_goal",
     "teaching_efficiency",
     "prompt_count",
-    "distractor_score",
 )
 
 
@@ -99,6 +98,8 @@ def test_the_ledger_and_the_analysis_compute_the_same_measures(
     for name in SHARED:
         assert name in MEASURES
         assert values[name] == pytest.approx(result.metrics[name], rel=1e-9, abs=1e-12), name
+    # the trial loop stores the game's score under the ledger's key distractor_score
+    assert values["distractor_play_fraction"] == result.metrics["distractor_score"]
     if clock_kind == "wall":
         # measured, not nominal: the durations of real ticks vary around the period
         durations = samples.ticks["t_s"].diff().dropna()

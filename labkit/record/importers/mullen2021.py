@@ -35,9 +35,10 @@ HoloLens frames were not logged.
 Metrics stored with each trial (ledger ``trial_metric``): every measure of
 :func:`labkit.record.measures.trial_metrics` from the same ticks, so ``interaction_time_nominal_s``
 and ``teaching_efficiency_nominal`` are the authors' definitions (0.1 s per row with
-‖a_h‖ > 0.01) and ``interaction_time_s`` the time-based one; ``distractor_score`` is the game
-pickle's value: the original game's count of events with the cursor on the target per second
-of play ("points per second"), not labkit's fraction of time.
+‖a_h‖ > 0.01) and ``interaction_time_s`` the time-based one; ``distractor_points_per_s`` is
+the game pickle's value: the original game's count of events with the cursor on the target per
+second of play ("points per second"), a measure of its own, not labkit's fraction of time
+(``distractor_play_fraction``).
 
 Pickles run code of their author's choosing when loaded; :func:`load_pickle` admits only the
 four numpy constructors these files use and refuses anything else with
@@ -614,6 +615,7 @@ def _metrics(
         input_deadband=protocol.autonomy.input_deadband,
         prompts=prompts,
         nominal_period_s=ROW_PERIOD_S,
+        distractor_measure=protocol.analysis.distractor_measure,
     )
     return {
         m: (None if not np.isfinite(v) else float(v))
