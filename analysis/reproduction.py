@@ -17,7 +17,14 @@ import pandas as pd
 from analysis.pipeline import sensitivity
 from labkit.errors import AnalysisInputError
 
-__all__ = ["MULLEN2021_CLAIMS", "Claim", "check_claims"]
+__all__ = [
+    "INTERACTION_TIME_DEFINITIONS",
+    "MULLEN2021_CLAIMS",
+    "Claim",
+    "check_claims",
+    "directional_claims_holding",
+    "mullen2021_claims",
+]
 
 
 @dataclass(frozen=True)
@@ -51,48 +58,76 @@ def _mullen(measure: str, a: str, b: str, relation: str, p: float, text: str) ->
     return Claim(measure, a, b, relation, p, text)
 
 
-_IT, _TE, _DS = "interaction_time_nominal_s", "teaching_efficiency_nominal", "distractor_score"
-#: The objective claims of Mullen et al. 2021, §V "Results -- Objective" and Fig. 4's caption;
-#: interaction time and teaching efficiency by the authors' definition (0.1 s per sample).
-MULLEN2021_CLAIMS: tuple[Claim, ...] = (
-    _mullen(_IT, "ar", "gui", "no_difference", 0.55, "no difference AR vs GUI (p=.55)"),
-    _mullen(_IT, "ar", "haptic", "no_difference", 0.93, "no difference AR vs Haptic (p=.93)"),
-    _mullen(
-        _DS,
-        "ar_haptic",
-        "haptic",
-        "no_difference",
-        0.65,
-        "no difference in distractor score AR+Haptic vs Haptic (p=0.65)",
-    ),
-    *(
-        _mullen(
-            _IT,
-            "ar_haptic",
-            other,
-            "lower",
-            0.01,
-            f"AR+Haptic lower interaction time than {other} (p<.01)",
+#: The two definitions of interaction time (and so of teaching efficiency, which divides by
+#: it) that the claims can be checked with: name → (interaction time, teaching efficiency).
+INTERACTION_TIME_DEFINITIONS: dict[str, tuple[str, str]] = {
+    "authors' (0.1 s per sample)": ("interaction_time_nominal_s", "teaching_efficiency_nominal"),
+    "labkit's (measured sample durations)": ("interaction_time_s", "teaching_efficiency"),
+}
+#: The original study's distractor score (points/s), the claims' third measure.
+_DS = "distractor_points_per_s"
+
+
+def mullen2021_claims(definition: str = "authors' (0.1 s per sample)") -> tuple[Claim, ...]:
+    """The objective claims of Mullen et al. 2021 (§V "Results -- Objective" and Fig. 4's
+    caption), with interaction time and teaching efficiency by ``definition``, a key of
+    :data:`INTERACTION_TIME_DEFINITIONS`.
+
+    Examples
+    --------
+    >>> claims = mullen2021_claims("labkit's (measured sample durations)")
+    >>> len(claims), sorted({c.measure for c in claims})
+    (13, ['distractor_points_per_s', 'interaction_time_s', 'teaching_efficiency'])
+    """
+    if definition not in INTERACTION_TIME_DEFINITIONS:
+        raise AnalysisInputError(
+            f"no definition of interaction time {definition!r}; "
+            f"expected one of {list(INTERACTION_TIME_DEFINITIONS)}"
         )
-        for other in ("gui", "haptic", "ar")
-    ),
-    *(
+    it, te = INTERACTION_TIME_DEFINITIONS[definition]
+    return (
+        _mullen(it, "ar", "gui", "no_difference", 0.55, "no difference AR vs GUI (p=.55)"),
+        _mullen(it, "ar", "haptic", "no_difference", 0.93, "no difference AR vs Haptic (p=.93)"),
         _mullen(
-            _TE,
+            _DS,
             "ar_haptic",
-            other,
-            "higher",
-            0.01,
-            f"AR+Haptic higher teaching efficiency than {other} (p<.01)",
-        )
-        for other in ("gui", "haptic", "ar")
-    ),
-    *(
-        _mullen(_DS, a, b, "higher", 0.01, f"{a} higher distractor score than {b} (p<.01)")
-        for a in ("haptic", "ar_haptic")
-        for b in ("gui", "ar")
-    ),
-)
+            "haptic",
+            "no_difference",
+            0.65,
+            "no difference in distractor score AR+Haptic vs Haptic (p=0.65)",
+        ),
+        *(
+            _mullen(
+                it,
+                "ar_haptic",
+                other,
+                "lower",
+                0.01,
+                f"AR+Haptic lower interaction time than {other} (p<.01)",
+            )
+            for other in ("gui", "haptic", "ar")
+        ),
+        *(
+            _mullen(
+                te,
+                "ar_haptic",
+                other,
+                "higher",
+                0.01,
+                f"AR+Haptic higher teaching efficiency than {other} (p<.01)",
+            )
+            for other in ("gui", "haptic", "ar")
+        ),
+        *(
+            _mullen(_DS, a, b, "higher", 0.01, f"{a} higher distractor score than {b} (p<.01)")
+            for a in ("haptic", "ar_haptic")
+            for b in ("gui", "ar")
+        ),
+    )
+
+
+#: The claims with the authors' definition of interaction time (0.1 s per sample).
+MULLEN2021_CLAIMS: tuple[Claim, ...] = mullen2021_claims()
 
 
 def check_claims(
@@ -148,3 +183,34 @@ def check_claims(
                 }
             )
     return pd.DataFrame(rows)
+
+
+def directional_claims_holding(
+    trial_measures: pd.DataFrame,
+    *,
+    order: Sequence[str],
+    corrections: Sequence[str] = ("none", "holm", "bonferroni"),
+) -> pd.DataFrame:
+    """How many of Mullen et al.'s 10 directional claims (p < .01 in the stated direction)
+    hold under each analysis choice, by each definition of interaction time: one table, the
+    definition named.
+
+    Returns
+    -------
+    DataFrame
+        One row per aggregation × correction (``aggregation``, ``correction``), one column per
+        key of :data:`INTERACTION_TIME_DEFINITIONS`: the directional claims holding, of 10.
+    """
+    counts = []
+    for definition in INTERACTION_TIME_DEFINITIONS:
+        checks = check_claims(
+            trial_measures, mullen2021_claims(definition), order=order, corrections=corrections
+        )
+        directional = checks[checks["relation"] != "no_difference"]
+        counts.append(
+            directional.groupby(["aggregation", "correction"], sort=False)["holds"]
+            .sum()
+            .astype(int)
+            .rename(definition)
+        )
+    return pd.concat(counts, axis=1).reset_index()

@@ -68,6 +68,31 @@ def test_reproduce_mullen2021_notebook(tmp_path: Path, monkeypatch) -> None:
     # trials as if independent and not correcting supports 12 (README, "What reproduces")
     assert summary["holds"]["participant_mean/holm"] == 4
     assert summary["holds"]["trial/none"] == 12
+    # the 10 directional claims at p < .01, by both definitions of interaction time: the one
+    # table of analysis/README.md, which the analyst's guide quotes
+    directional = {
+        (row["aggregation"], row["correction"]): row for row in summary["directional_holds"]
+    }
+    authors, labkits = "authors' (0.1 s per sample)", "labkit's (measured sample durations)"
+    assert directional[("trial", "holm")][authors] == 7
+    assert directional[("trial", "holm")][labkits] == 6
+    assert directional[("participant_mean", "holm")][authors] == 1
+    readme = (REPO / "analysis" / "README.md").read_text(encoding="utf-8")
+    rows = {
+        "participant means, uncorrected": ("participant_mean", "none"),
+        "participant means, Holm (the plan)": ("participant_mean", "holm"),
+        "participant means, Bonferroni": ("participant_mean", "bonferroni"),
+        "participant medians, uncorrected": ("participant_median", "none"),
+        "participant medians, Holm": ("participant_median", "holm"),
+        "trials as observations (n = 50 pairs), uncorrected": ("trial", "none"),
+        "trials as observations, Holm": ("trial", "holm"),
+        "trials as observations, Bonferroni": ("trial", "bonferroni"),
+    }
+    for label, key in rows.items():
+        [line] = [x for x in readme.splitlines() if x.startswith(f"| {label} |")]
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        assert cells[1].startswith(f"{directional[key][authors]} of 10"), line
+        assert cells[2].startswith(f"{directional[key][labkits]} of 10"), line
     anova = {row["measure"]: row for row in summary["anova"]}
     assert anova["interaction_time_s"]["p_unc"] < 0.01 < anova["interaction_time_s"]["p_gg"]
     assert os.path.exists(tmp_path / "out" / "analysis" / "report.html")
