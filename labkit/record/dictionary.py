@@ -176,7 +176,7 @@ FIELDS: dict[str, Field] = _fields(
         "left_out",
         "string",
         "why the analysis plan leaves the row out: participant withdrawn, participant "
-        "excluded, participant withdrawn (erased: their recordings and answers are deleted), "
+        "excluded, participant erased (withdrawn, their recordings and answers deleted), "
         "and for a trial not run, aborted: <end_reason>, practice, superseded by a later "
         "attempt",
         missing="the row is analysed",

@@ -422,7 +422,7 @@ def export_study(
     units = _units(study)
     extra = {**_demographic_fields(study), **measure_fields(units)}
     # an erased participant's recordings are gone: their rows stay, without measures
-    readable = chosen[~chosen["left_out"].str.endswith("(erased)")] if len(chosen) else chosen
+    readable = chosen[chosen["left_out"] != "participant erased"] if len(chosen) else chosen
     if len(readable):
         wide, data = _measures(study, readable, samples=samples)
     else:

@@ -173,7 +173,7 @@ class StudyData:
 
         ``participant excluded``; ``participant withdrawn``, unless the protocol's
         ``enrolment.on_withdrawal`` is ``keep`` (what they recorded is analysed); ``participant
-        withdrawn (erased)`` when their data was erased (``on_withdrawal: erase``).
+        erased`` when their data was erased at withdrawal (``on_withdrawal: erase``).
         """
         keep = self.protocol.enrolment.on_withdrawal == "keep"
         reasons = {}
@@ -182,9 +182,7 @@ class StudyData:
             if row.status == "active" or (row.status == "withdrawn" and keep and not erased):
                 reasons[row.participant] = ""
             else:
-                reasons[row.participant] = f"participant {row.status}" + (
-                    " (erased)" if erased else ""
-                )
+                reasons[row.participant] = f"participant {'erased' if erased else row.status}"
         return reasons
 
     def analysed_questionnaire(self) -> pd.DataFrame:
@@ -204,7 +202,7 @@ class StudyData:
         last attempt at its planned trial (a rerun replaces an earlier attempt). Otherwise
         ``left_out`` gives the first reason that applies, in this order: the participant's
         (:meth:`participant_left_out`: ``participant withdrawn``, ``participant excluded``,
-        ``participant withdrawn (erased)``), ``not run`` (planned or still running),
+        ``participant erased``), ``not run`` (planned or still running),
         ``aborted`` (``aborted: <end_reason>`` when one was recorded), ``practice``,
         ``superseded by a later attempt``.
 

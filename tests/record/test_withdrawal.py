@@ -150,12 +150,12 @@ def test_export_after_erase_keeps_a_tombstone_and_no_data(built, tmp_path):
     trials = pd.read_csv(out / "trials.csv")
     p01 = trials[trials.participant == "P01"]
     assert len(p01) == 5 and not p01.analysed.any()
-    assert set(p01.left_out) == {"participant withdrawn (erased)"}
+    assert set(p01.left_out) == {"participant erased"}
     assert p01.interaction_time_s.isna().all() and p01.distractor_play_fraction.isna().all()
     assert trials.analysed.sum() == 16
     assert "P01" not in set(pd.read_csv(out / "questionnaire.csv").participant)
     assert "P01" not in set(pd.read_csv(out / "demographics.csv").participant)
-    assert "participant withdrawn (erased) (P01): 5 trial attempts" in printed
+    assert "participant erased (P01): 5 trial attempts" in printed
 
 
 @pytest.mark.slow
