@@ -31,6 +31,7 @@ import numpy as np
 import pandas as pd
 
 from labkit.protocol.model import Protocol
+from labkit.record.measures import DISTRACTOR_MEASURES, RECORDED_DISTRACTOR_SCORE
 
 __all__ = ["analyze_replicate", "power_table", "study_tables", "wilson_interval"]
 
@@ -112,7 +113,9 @@ def study_tables(
             if trial["practice"]:
                 continue
             for measure in measures:
-                value = trial.get(measure)
+                # the trial loop's records keep the game's score under its recorded name
+                recorded = RECORDED_DISTRACTOR_SCORE if measure in DISTRACTOR_MEASURES else measure
+                value = trial.get(recorded)
                 trial_rows.append(
                     (
                         code,

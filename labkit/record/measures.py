@@ -31,6 +31,7 @@ from labkit.record.tables import check_columns
 __all__ = [
     "DISTRACTOR_MEASURES",
     "MEASURES",
+    "RECORDED_DISTRACTOR_SCORE",
     "TRIAL_COLUMNS",
     "Measure",
     "belief_columns",
@@ -61,6 +62,10 @@ class Measure:
 
 #: The distractor measures: a labkit study's, then an imported original study's.
 DISTRACTOR_MEASURES = ("distractor_play_fraction", "distractor_points_per_s")
+#: The name the trial loop records its game's score under (``TrialResult.metrics``, the
+#: ledger's ``trial_metric``): kept, so that recorded studies and the golden digests stay as
+#: they are; it is the measure ``distractor_play_fraction``.
+RECORDED_DISTRACTOR_SCORE = "distractor_score"
 
 #: Every per-trial measure labkit computes, by name.
 MEASURES: Mapping[str, Measure] = MappingProxyType(

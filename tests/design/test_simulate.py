@@ -99,11 +99,14 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
     assert list(power.columns) == POWER_COLUMNS
     measures = [
         "interaction_time_s",
-        "distractor_score",
+        "distractor_play_fraction",
         "teaching_efficiency",
         "final_belief_true_goal",
     ]
     assert set(measures) <= set(power["measure"])
+    # the game's score, recorded by the trial loop as distractor_score, reaches its measure
+    fraction = power[power["measure"] == "distractor_play_fraction"]
+    assert fraction["power"].notna().any(), fraction
     assert {"scale:prefer", "scale:intent"} <= set(power["measure"])
     # one row per contrast, measure and N: demo-quick has 2 conditions, so 1 pair + omnibus
     assert set(power["contrast"]) == {"omnibus", "ar_haptic-gui"}
@@ -288,3 +291,30 @@ def test_the_direction_table_splits_power_by_the_effects_sign() -> None:
     assert (row["contrast"], row["n"]) == ("ar_haptic-gui", 8)
     assert row["significant_positive"] == 0.5 and row["significant_negative"] == 0.25
     assert row["mean_effect"] == pytest.approx(0.45)
+
+
+def test_the_trial_loops_recorded_score_is_the_distractor_measure_of_the_power_tables() -> None:
+    # a record as run_participant_task returns it: the game's score under the trial loop's
+    # name, distractor_score; the plan names the measure distractor_play_fraction
+    from labkit.design.power import study_tables
+    from labkit.protocol.model import load_protocol
+
+    protocol = load_protocol(QUICK)
+    assert "distractor_play_fraction" in protocol.analysis.measures
+    record = {
+        "code": "P01",
+        "trials": [
+            {
+                "practice": False,
+                "condition": "gui",
+                "task": "sorting",
+                "position": 0,
+                "interaction_time_s": 2.5,
+                "distractor_score": 0.75,
+            }
+        ],
+        "answers": {},
+    }
+    trials, _ = study_tables([record], protocol, protocol.analysis.measures)
+    values = trials.set_index("measure")["value"]
+    assert values["distractor_play_fraction"] == 0.75 and values["interaction_time_s"] == 2.5
