@@ -570,9 +570,12 @@ def analyze_study(
         input_deadband=protocol.autonomy.input_deadband,
         prompts=samples.prompts,
         nominal_period_s=1.0 / protocol.control_rate_hz,
+        distractor_measure=protocol.analysis.distractor_measure,
     )
     plan = protocol.analysis
     labels = dict(plan.measure_labels)
+    # the answers of the participants the plan keeps (never an excluded one's)
+    questionnaire = study.analysed_questionnaire()
     if reference is None and plan.published_likert:
         # the protocol's published questionnaire summary, shown beside Fig. 5 (labelled so)
         reference = published_reference(plan.published_likert)
@@ -584,7 +587,7 @@ def analyze_study(
         posthoc_test=plan.posthoc_test,
         correction=plan.correction,
         significance=plan.significance,
-        questionnaire=study.questionnaire if len(study.questionnaire) else None,
+        questionnaire=questionnaire if len(questionnaire) else None,
         reliability_min=plan.reliability_min,
     )
     result.plan["aggregation"] = (

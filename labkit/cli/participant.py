@@ -70,6 +70,7 @@ def register(app: typer.Typer) -> None:
             err_console.print(f"warning: {warning}", markup=False, highlight=False, soft_wrap=True)
 
     def _mark(status: str, study: Path, participant_id: str, reason: str) -> None:
+        from labkit.record.erasure import erase_participant
         from labkit.record.session_lock import request_stop
 
         why = f"participant {status}: {reason}"
@@ -81,19 +82,23 @@ def register(app: typer.Typer) -> None:
             early = request_stop(study, participant_id, why, end_reason=status)
 
         from labkit.record.study_folder import open_study
-        from labkit.study.enrolment import set_status
+        from labkit.study.enrolment import set_status, withdrawal_policy
 
         with open_study(study) as ledger:
             set_status(ledger, participant_id, status, reason)
             folder = ledger.folder
+            policy = withdrawal_policy(ledger, status)
         # Again after the status is committed (see labkit.record.session_lock): a session that
         # started in between either saw the new status and refused to run, or is stopped now.
         stop = request_stop(folder, participant_id, why, wait_s=5, end_reason=status)
         holder = stop.holder or (early.holder if early is not None else None)
-        console.print(
-            f"{participant_id} marked {status}; their data is kept, and analysis "
-            f"leaves them out and says so."
-        )
+        kept = {
+            "exclude": "their data is kept, and analysis leaves them out and says so.",
+            "keep": "their data is kept, and analysis uses what they recorded "
+            "(the protocol's enrolment.on_withdrawal: keep).",
+            "erase": "their data is erased (the protocol's enrolment.on_withdrawal: erase).",
+        }[policy]
+        console.print(f"{participant_id} marked {status}; {kept}", markup=False)
         if holder is not None:
             console.print(
                 f"Their running session ({holder}) "
@@ -103,6 +108,23 @@ def register(app: typer.Typer) -> None:
                     else "was asked to stop but has not ended yet."
                 )
             )
+        if policy != "erase":
+            return
+        if stop.holder is not None and not stop.stopped:
+            console.print(
+                "Nothing is erased while their session runs: once it has ended, run this "
+                "command again to erase their data.",
+                markup=False,
+            )
+            return
+        with open_study(folder) as ledger:
+            erased = erase_participant(ledger, participant_id)
+        console.print(
+            f"Erased {participant_id}'s {erased.recordings} recording(s), {erased.answers} "
+            "questionnaire answer(s), demographics and per-trial measures; the ledger keeps "
+            "a tombstone (who, when) and what ran.",
+            markup=False,
+        )
 
     @participant.command("withdraw")
     @handle_errors
@@ -111,7 +133,8 @@ def register(app: typer.Typer) -> None:
         participant_id: str = _ID,
         reason: str = typer.Option(..., "--reason", help="Why the participant withdrew."),
     ) -> None:
-        """Mark a participant withdrawn (their data is kept and marked)."""
+        """Mark a participant withdrawn; their data is kept and marked, or analysed or erased
+        as the protocol's enrolment.on_withdrawal says."""
         _mark("withdrawn", study, participant_id, reason)
 
     @participant.command("exclude")

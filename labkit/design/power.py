@@ -47,6 +47,7 @@ import numpy as np
 import pandas as pd
 
 from labkit.protocol.model import AnalysisPlan, Hypothesis, Protocol
+from labkit.record.measures import DISTRACTOR_MEASURES, RECORDED_DISTRACTOR_SCORE
 
 if TYPE_CHECKING:
     from analysis.pipeline import AnalysisResult
@@ -137,7 +138,9 @@ def study_tables(
             if trial["practice"]:
                 continue
             for measure in measures:
-                value = trial.get(measure)
+                # the trial loop's records keep the game's score under its recorded name
+                recorded = RECORDED_DISTRACTOR_SCORE if measure in DISTRACTOR_MEASURES else measure
+                value = trial.get(recorded)
                 trial_rows.append(
                     (
                         code,

@@ -227,6 +227,14 @@ class AnalysisPlan:
     gate_by_omnibus: bool = False
     degraded_trials: str = "keep"
 
+    @property
+    def distractor_measure(self) -> str:
+        """The distractor measure of the study: ``distractor_points_per_s`` when the plan
+        names it (an imported original study), else ``distractor_play_fraction`` (labkit's
+        game)."""
+        named = {*self.measures, *self.measure_labels}
+        return next((m for m in _DISTRACTOR_MEASURES[::-1] if m in named), _DISTRACTOR_MEASURES[0])
+
 
 @dataclass(frozen=True, slots=True)
 class Hypothesis:
@@ -240,6 +248,30 @@ class Hypothesis:
     lower: str
     higher: str
     text: str
+
+
+#: labkit's game's distractor measure, and the original study's: the names of
+#: ``labkit.record.measures.DISTRACTOR_MEASURES`` (a test holds them equal; the protocol
+#: package sits below the record package and does not import it).
+_DISTRACTOR_MEASURES = ("distractor_play_fraction", "distractor_points_per_s")
+
+
+def _measure_name(name: str, labels: Mapping[str, str]) -> str:
+    """A measure's name in the plan: the legacy ``distractor_score`` (one name for two units)
+    is ``distractor_points_per_s`` when its label says points, else
+    ``distractor_play_fraction``.
+
+    Examples
+    --------
+    >>> _measure_name("distractor_score", {"distractor_score": "Distractor (points/s)"})
+    'distractor_points_per_s'
+    >>> _measure_name("distractor_score", {}), _measure_name("trial_time_s", {})
+    ('distractor_play_fraction', 'trial_time_s')
+    """
+    if name != "distractor_score":
+        return name
+    points = "points" in labels.get("distractor_score", "")
+    return _DISTRACTOR_MEASURES[1] if points else _DISTRACTOR_MEASURES[0]
 
 
 @dataclass(frozen=True, slots=True)
@@ -272,11 +304,18 @@ class Enrolment:
     name_like_ids : {"warn", "refuse"}
         What enrolment does with an id that looks like a person's name
         (:func:`labkit.protocol.participant_id.name_likeness`).
+    on_withdrawal : {"exclude", "keep", "erase"}
+        What a withdrawal means for the participant's data:
+        ``exclude`` (the default) keeps it, marked, and leaves it out of the analysis;
+        ``keep`` keeps it and analyses what was recorded before the withdrawal; ``erase``
+        deletes their recordings, answers and demographics, leaving a tombstone in the ledger
+        (:meth:`labkit.record.ledger.Ledger.erase_participant`).
     """
 
     id_pattern: str = DEFAULT_ID_PATTERN
     replace_withdrawn: bool = True
     name_like_ids: str = "warn"
+    on_withdrawal: str = "exclude"
     demographics: Mapping[str, DemographicField] = field(
         default_factory=lambda: DEFAULT_DEMOGRAPHICS
     )
@@ -555,6 +594,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
     d = data["distractor"]
     q = data["questionnaire"]
     an = data["analysis"]
+    labels: dict[str, str] = dict(an.get("measure_labels", {}))
     cb = data["counterbalancing"]
     conditions = tuple(
         Condition(c["id"], c["name"], tuple(c["channels"]), c.get("description", ""))
@@ -633,7 +673,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             where=q.get("where", "participant_screen"),
         ),
         analysis=AnalysisPlan(
-            tuple(an["measures"]),
+            tuple(_measure_name(m, labels) for m in an["measures"]),
             an["aggregation"]["over"],
             an["aggregation"]["statistic"],
             an["test"],
@@ -648,7 +688,9 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
                     for scale, by in an.get("published", {}).get("likert", {}).items()
                 }
             ),
-            measure_labels=MappingProxyType(dict(an.get("measure_labels", {}))),
+            measure_labels=MappingProxyType(
+                {_measure_name(m, labels): label for m, label in labels.items()}
+            ),
             hypotheses=tuple(_hypothesis(h) for h in an.get("hypotheses", [])),
             family_correction=an.get("family_correction", "holm"),
             gate_by_omnibus=bool(an.get("gate_by_omnibus", False)),
@@ -668,6 +710,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             id_pattern=e.get("id_pattern", DEFAULT_ID_PATTERN),
             replace_withdrawn=bool(e.get("replace_withdrawn", True)),
             name_like_ids=str(e.get("name_like_ids", "warn")),
+            on_withdrawal=str(e.get("on_withdrawal", "exclude")),
             demographics=MappingProxyType(
                 {
                     name: DemographicField(

@@ -53,6 +53,13 @@ simulated_device     warning  a person's session ran with the simulated twin of 
                               participant must perceive (``--allow-simulated``: the headset in
                               the AR conditions, the wristband in the haptic ones), as its
                               ledger deviation records; those conditions' trials lack it
+participant_erased   info     a withdrawn participant's data was erased (the protocol's
+                              ``enrolment.on_withdrawal: erase``; the ledger's tombstone says
+                              when and how much): their trials are not checked against files,
+                              only that none is left
+erasure_incomplete   error    a file of an erased participant's trial is still in
+                              ``recordings/`` (the erasure was cut short: withdrawing them
+                              again deletes it)
 ==================== ======== ==================================================================
 
 Examples
@@ -82,12 +89,14 @@ from labkit.channels import (
     channel,
     required_topics,
 )
+from labkit.clock import utc_iso
 from labkit.devices.distractor.game import LOW_FRAME_RATE
 from labkit.devices.wristband import LINK_DOWN_FAULTS
 from labkit.errors import StudyError
 from labkit.feedback.channel import FeedbackError
 from labkit.feedback.stack import channel_type
 from labkit.protocol.model import parse_protocol
+from labkit.record.erasure import leftover_files
 from labkit.record.ledger import Ledger
 from labkit.record.mcap_scan import McapScan, scan_mcap
 from labkit.record.models import Trial, TrialState
@@ -127,6 +136,8 @@ PROBLEM_CODES: dict[str, str] = {
     "plugin_changed": "warning",
     "simulated_device": "warning",
     "distractor_slow": "warning",
+    "participant_erased": "info",
+    "erasure_incomplete": "error",
 }
 #: How the ledger's deviation for an allowed simulated twin begins, after ``[code] ``
 #: (``labkit.study.simulated_devices`` writes it; the audit warns of each).
@@ -139,7 +150,8 @@ _GAP_PERIODS = 1.5
 
 @dataclass(frozen=True)
 class Problem:
-    """One finding: a code from :data:`PROBLEM_CODES`, ``error`` or ``warning``, a detail."""
+    """One finding: a code from :data:`PROBLEM_CODES`, ``error``, ``warning`` or ``info``
+    (a fact the auditor should know, never a fault), a detail."""
 
     code: str
     severity: str
@@ -296,6 +308,7 @@ class _Auditor:
             for code in self.participants.values()
             for s in ledger.sessions(code)
         }
+        self.erasures = ledger.erasures()
 
     def study_level(self) -> TrialAudit:
         audit = TrialAudit(trial=None, file=None, state=None)
@@ -321,6 +334,14 @@ class _Auditor:
         for note in self.ledger.notes():
             if note.kind == "deviation" and f"] {ALLOWED_TWIN_MARK} " in note.text:
                 audit.add("simulated_device", f"session {note.session_id}: {note.text}")
+        for code, erasure in self.erasures.items():
+            audit.add(
+                "participant_erased",
+                f"{code}'s data was erased at withdrawal on {utc_iso(erasure.erased_utc_ns)} "
+                f"(the protocol's enrolment.on_withdrawal: erase): {erasure.recordings} "
+                f"recording(s), {erasure.answers} questionnaire answer(s); their trials are "
+                "checked to have no file left",
+            )
         return audit
 
     def _plugin_changes(self) -> list[str]:
@@ -341,6 +362,17 @@ class _Auditor:
 
     def trial(self, trial: Trial) -> TrialAudit:
         audit = TrialAudit(trial=trial.id, file=trial.mcap_path, state=trial.state.value)
+        code = self.participants.get(self.session_participant.get(trial.session_id, -1))
+        if code in self.erasures:
+            if trial.mcap_path:
+                for path in leftover_files(self.ledger.folder, [trial.mcap_path]):
+                    audit.add(
+                        "erasure_incomplete",
+                        f"{path.relative_to(self.ledger.folder).as_posix()} of erased "
+                        f"participant {code} is still there; `labkit participant withdraw` "
+                        "again deletes it",
+                    )
+            return audit
         state = trial.state
         if state is TrialState.RUNNING:
             audit.add(

@@ -30,7 +30,9 @@ from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
 
 __all__ = [
+    "DISTRACTOR_MEASURES",
     "MEASURES",
+    "RECORDED_DISTRACTOR_SCORE",
     "TRIAL_COLUMNS",
     "Measure",
     "belief_columns",
@@ -48,14 +50,24 @@ TRIAL_COLUMNS = ("participant", "condition", "task", "trial", "measure", "value"
 @dataclass(frozen=True, slots=True)
 class Measure:
     """One per-trial measure: its name, unit, axis label (with the unit), definition (one
-    sentence) and what a missing value means."""
+    sentence), what a missing value means, and its precision: the decimals the exports write
+    (what the recording resolves, e.g. a millisecond for a time from ~1 kHz ticks; more digits
+    would be rounding noise such as ``8.222999999999999``)."""
 
     name: str
     unit: str
     label: str
     definition: str
     missing: str = "the trial's recording could not be read"
+    decimals: int = 4
 
+
+#: The distractor measures: a labkit study's, then an imported original study's.
+DISTRACTOR_MEASURES = ("distractor_play_fraction", "distractor_points_per_s")
+#: The name the trial loop records its game's score under (``TrialResult.metrics``, the
+#: ledger's ``trial_metric``): kept, so that recorded studies and the golden digests stay as
+#: they are; it is the measure ``distractor_play_fraction``.
+RECORDED_DISTRACTOR_SCORE = "distractor_score"
 
 #: Every per-trial measure labkit computes, by name.
 MEASURES: Mapping[str, Measure] = MappingProxyType(
@@ -69,6 +81,7 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "time the joystick was used: the summed measured durations of the ticks with "
                 "‖a_h‖ above the input deadband (each tick lasts until the next; the last until "
                 "the trial's end)",
+                decimals=3,
             ),
             Measure(
                 "interaction_time_nominal_s",
@@ -76,9 +89,14 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "Interaction time, 0.1 s/sample (s)",
                 "the protocol's tick period × the number of ticks above the deadband (the "
                 "original study's definition)",
+                decimals=3,
             ),
             Measure(
-                "trial_time_s", "s", "Trial time (s)", "time from the first tick to the trial's end"
+                "trial_time_s",
+                "s",
+                "Trial time (s)",
+                "time from the first tick to the trial's end",
+                decimals=3,
             ),
             Measure(
                 "final_belief_true_goal",
@@ -100,15 +118,24 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "final belief in the true goal ÷ nominal interaction time",
                 "no interaction in the trial (interaction time 0 s)",
             ),
-            # an imported study keeps its source's unit, named by its protocol's
-            # analysis.measure_labels
+            # two games, two measures: a study records one of them (its protocol's
+            # Protocol.distractor_measure), never both under one name
             Measure(
-                "distractor_score",
+                "distractor_play_fraction",
                 "fraction of play time",
                 "Distractor score (fraction of play time)",
-                "the distractor game's final score: time on target ÷ play time, by the game's "
-                "clock",
+                "labkit's distractor game's final score: time on target ÷ play time, by the "
+                "game's clock (0 to 1)",
                 "no distractor score was recorded for the trial",
+            ),
+            Measure(
+                "distractor_points_per_s",
+                "points/s",
+                "Distractor score (points/s, original game)",
+                "the original study's distractor game's score: on-target events per second "
+                "(an imported study's)",
+                "no distractor score was recorded for the trial",
+                decimals=3,
             ),
             Measure(
                 "prompt_count",
@@ -116,6 +143,7 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "Prompts per trial (count)",
                 "prompts delivered to the participant in the trial (a decision in a condition "
                 "without haptic feedback reaches no one and is not counted)",
+                decimals=0,
             ),
             Measure(
                 "time_to_first_prompt_s",
@@ -123,12 +151,14 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
                 "Time to first prompt (s)",
                 "trial time of the first prompt delivered (none without one)",
                 "no prompt was delivered in the trial",
+                decimals=3,
             ),
             Measure(
                 "critical_time_s",
                 "s",
                 "Time in critical states (s)",
                 "summed durations of the ticks with C(s) > σ",
+                decimals=3,
             ),
             Measure(
                 "mean_belief_entropy_bits",
@@ -288,6 +318,7 @@ def trial_metrics(
     prompts: pd.DataFrame | None = None,
     nominal_period_s: float | None = None,
     include_practice: bool = False,
+    distractor_measure: str = DISTRACTOR_MEASURES[0],
 ) -> pd.DataFrame:
     """Objective measures of every (non-practice) trial, as a tidy long DataFrame.
 
@@ -297,7 +328,8 @@ def trial_metrics(
         One row per trial: ``trial`` (id), ``participant``, ``condition``, ``task``,
         ``practice`` (bool), ``true_goal_index`` (0-based index into the belief); optional
         ``end_s`` (trial end, seconds after its start: bounds the last tick) and
-        ``distractor_score`` (the trial's recorded score: the game's, or an import's).
+        ``distractor_score`` (the trial's recorded distractor score: the game's, or an
+        import's, in the unit of ``distractor_measure``).
     ticks : :py:class:`pandas.DataFrame`
         One row per control tick: ``trial``, ``t_s`` (seconds since the trial's start, from the
         log times), ``a_h_norm`` (‖a_h‖, the task's action units: m/s in labkit), ``critical``
@@ -316,6 +348,9 @@ def trial_metrics(
         ``teaching_efficiency_nominal``.
     include_practice : bool
         Keep practice trials (default: dropped).
+    distractor_measure : str
+        Which of :data:`DISTRACTOR_MEASURES` the recorded score is (the study protocol's
+        ``distractor_measure``).
 
     Returns
     -------
@@ -327,8 +362,9 @@ def trial_metrics(
         * ``trial_time_s``: time from the first tick to the trial's end, s
         * ``final_belief_true_goal``: b(true goal) after the last tick
         * ``teaching_efficiency``: final belief ÷ interaction time, 1/s (NaN for 0 s)
-        * ``distractor_score``: the trial's recorded ``distractor_score`` (the game's fraction
-          of play time on target)
+        * ``distractor_play_fraction`` (labkit's game: fraction of play time on target) or
+          ``distractor_points_per_s`` (an imported original study's), as
+          ``distractor_measure`` names: the trial's recorded ``distractor_score``
         * ``prompt_count``: prompts delivered; ``time_to_first_prompt_s``: the first
           delivered one's time (NaN without one)
         * ``critical_time_s``: time in critical states, s
@@ -408,7 +444,7 @@ def trial_metrics(
         values = _per_trial(
             trial_ticks, end_s, int(trial.true_goal_index), input_deadband, nominal_period_s
         )
-        values["distractor_score"] = float(trial.distractor_score) if has_score else np.nan
+        values[distractor_measure] = float(trial.distractor_score) if has_score else np.nan
         count, first = prompt_stats.get(trial.trial, (0, np.nan))
         values["prompt_count"], values["time_to_first_prompt_s"] = float(count), first
         for measure, value in values.items():
