@@ -64,8 +64,8 @@ erasure_incomplete   error    a file of an erased participant's trial is still i
 
 Examples
 --------
->>> sorted(PROBLEM_CODES)[:3]
-['count_mismatch', 'distractor_slow', 'gap']
+>>> PROBLEM_CODES["ledger_behind"], PROBLEM_CODES["orphan_file"]
+('error', 'warning')
 """
 
 from __future__ import annotations
