@@ -260,6 +260,20 @@ analysis:
   posthoc: {test: paired_t, correction: holm}
   reliability: {statistic: cronbach_alpha, min: 0.7}
   significance: 0.05
+  # The paper's directions (Mullen et al. 2021, Sec. V): what a power analysis of this design
+  # counts, in the stated direction only, corrected as one family (labkit simulate).
+  hypotheses:
+    - {measure: interaction_time_s, expect: ar_haptic < gui}
+    - {measure: interaction_time_s, expect: ar_haptic < haptic}
+    - {measure: interaction_time_s, expect: ar_haptic < ar}
+    - {measure: teaching_efficiency, expect: ar_haptic > gui}
+    - {measure: teaching_efficiency, expect: ar_haptic > haptic}
+    - {measure: teaching_efficiency, expect: ar_haptic > ar}
+    - {measure: distractor_points_per_s, expect: haptic > gui}
+    - {measure: distractor_points_per_s, expect: haptic > ar}
+    - {measure: distractor_points_per_s, expect: ar_haptic > gui}
+    - {measure: distractor_points_per_s, expect: ar_haptic > ar}
+  family_correction: holm
   # What the source publication reports, shown beside labkit's figures as published values and
   # never analysed as if recomputed. The questionnaire summary the authors typed into their
   # plotting script (mean, SD of the 7-point answers of the 10 participants, per scale and

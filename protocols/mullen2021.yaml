@@ -261,12 +261,26 @@ questionnaire:
   comment: {enabled: true, prompt: "Anything else you would like to tell us about this condition?"}
 
 analysis:
-  measures: [interaction_time_s, distractor_score, teaching_efficiency, final_belief_true_goal]
+  measures: [interaction_time_s, distractor_play_fraction, teaching_efficiency, final_belief_true_goal]
   aggregation: {over: tasks, statistic: mean}   # one value per participant x condition
   test: rm_anova
   posthoc: {test: paired_t, correction: holm}
   reliability: {statistic: cronbach_alpha, min: 0.7}
   significance: 0.05
+  # The paper's directions (Mullen et al. 2021, Sec. V): what a power analysis of this design
+  # counts, in the stated direction only, corrected as one family (labkit simulate).
+  hypotheses:
+    - {measure: interaction_time_s, expect: ar_haptic < gui}
+    - {measure: interaction_time_s, expect: ar_haptic < haptic}
+    - {measure: interaction_time_s, expect: ar_haptic < ar}
+    - {measure: teaching_efficiency, expect: ar_haptic > gui}
+    - {measure: teaching_efficiency, expect: ar_haptic > haptic}
+    - {measure: teaching_efficiency, expect: ar_haptic > ar}
+    - {measure: distractor_play_fraction, expect: haptic > gui}
+    - {measure: distractor_play_fraction, expect: haptic > ar}
+    - {measure: distractor_play_fraction, expect: ar_haptic > gui}
+    - {measure: distractor_play_fraction, expect: ar_haptic > ar}
+  family_correction: holm
 
 # The simulated participant (labkit.sim). Each value is drawn per participant from
 # normal(mean, sd) clipped to [min, max]; see labkit/sim/participant.py for the mechanisms.

@@ -99,7 +99,7 @@ def starting_protocol(
                 line = f"id: {new_id}"
             elif key == "name":
                 line = f"name: {_yaml_scalar(new_name)}"
-            elif key in descriptions and not previous.lstrip().startswith("#"):
+            if key in descriptions and not previous.lstrip().startswith("#"):
                 out.extend(
                     textwrap.wrap(
                         descriptions[key],
