@@ -9,6 +9,7 @@ commands so that ``labkit --help`` stays fast.
 from __future__ import annotations
 
 import importlib
+import inspect
 
 import typer
 
@@ -56,8 +57,30 @@ def _root(
     """Run, record and analyse shared-autonomy human-robot-interaction user studies."""
 
 
+def _one_line_paragraphs(text: str) -> str:
+    """A docstring's paragraphs, each joined into one line.
+
+    Typer joins the lines of a help text's first paragraph but keeps the source's line breaks
+    in the others, which rich then wraps again at the terminal's width (ragged lines at 80
+    columns, short ones at 120). Joined, every paragraph is wrapped once, to the terminal.
+    """
+    return "\n\n".join(" ".join(part.split()) for part in inspect.cleandoc(text).split("\n\n"))
+
+
+def _unwrap_help(group: typer.Typer) -> None:
+    """Give every command of ``group`` (and of its subgroups) its docstring as one-line
+    paragraphs (:func:`_one_line_paragraphs`), unless it was given a ``help=``."""
+    for command in group.registered_commands:
+        if command.help is None and command.callback is not None and command.callback.__doc__:
+            command.help = _one_line_paragraphs(command.callback.__doc__)
+    for sub in group.registered_groups:
+        if sub.typer_instance is not None:
+            _unwrap_help(sub.typer_instance)
+
+
 for _name in COMMAND_MODULES:
     importlib.import_module(f"labkit.cli.{_name}").register(app)
+_unwrap_help(app)
 
 
 def main() -> None:

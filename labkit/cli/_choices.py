@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import enum
 
-__all__ = ["ClockChoice", "JoystickChoice", "ParticipantChoice", "RobotChoice"]
+__all__ = ["ClockChoice", "ExportFormat", "JoystickChoice", "ParticipantChoice", "RobotChoice"]
 
 
 class RobotChoice(enum.StrEnum):
@@ -36,3 +36,10 @@ class ClockChoice(enum.StrEnum):
 
     WALL = "wall"
     VIRTUAL = "virtual"
+
+
+class ExportFormat(enum.StrEnum):
+    """``export --format``: the tables' file format."""
+
+    CSV = "csv"
+    PARQUET = "parquet"

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import typer
 
+from labkit.cli._choices import ExportFormat
 from labkit.cli._common import console, handle_errors
 
 __all__ = ["register"]
@@ -18,7 +19,7 @@ def register(app: typer.Typer) -> None:
     @handle_errors
     def export(
         study: Path = typer.Argument(..., help="The study folder."),
-        fmt: str = typer.Option("csv", "--format", help="File format: csv or parquet."),
+        fmt: ExportFormat = typer.Option(ExportFormat.CSV, "--format", help="File format."),
         out: Path | None = typer.Option(
             None, "--out", help="Output folder (default: the study's exports/)."
         ),
@@ -52,7 +53,7 @@ def register(app: typer.Typer) -> None:
         paths = export_study(
             study,
             out or study / "exports",
-            fmt=fmt,
+            fmt=fmt.value,
             per_condition=per_condition,
             samples=samples,
             include_demographics=include_demographics,

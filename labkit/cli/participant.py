@@ -3,15 +3,33 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import typer
 
 from labkit.cli._common import console, handle_errors
+from labkit.protocol.demographics import DEFAULT_DEMOGRAPHICS
 
 __all__ = ["register"]
 
 _DIR = typer.Argument(..., help="The study folder (made by `labkit study init`).")
 _ID = typer.Argument(..., help="The participant's pseudonymous id, e.g. P07 (never a name).")
+
+
+def _demographic(name: str, text: str) -> Any:
+    """The option of a demographic question with choices, showing the default protocol's.
+
+    The protocol checks the answer (:class:`~labkit.protocol.demographics.DemographicField`),
+    so a protocol with choices of its own is not refused here; the help lists the default
+    protocol's choices in the metavar and the text.
+    """
+    choices = DEFAULT_DEMOGRAPHICS[name].choices
+    return typer.Option(
+        None,
+        f"--{name.replace('_', '-')}",
+        metavar="[" + "|".join(choices) + "]",
+        help=f"{text} One of {', '.join(choices)} (unless the protocol lists its own).",
+    )
 
 
 def register(app: typer.Typer) -> None:
@@ -27,12 +45,12 @@ def register(app: typer.Typer) -> None:
         participant_id: str = _ID,
         age: int | None = typer.Option(None, "--age", min=0, max=130, help="Age in years."),
         gender: str | None = typer.Option(None, "--gender", help="Gender, as self-described."),
-        handedness: str | None = typer.Option(None, "--handedness", help="left, right or both."),
-        robot_experience: str | None = typer.Option(
-            None, "--robot-experience", help="Previous experience with robot arms."
+        handedness: str | None = _demographic("handedness", "Handedness."),
+        robot_experience: str | None = _demographic(
+            "robot_experience", "Previous experience with robot arms."
         ),
-        ar_experience: str | None = typer.Option(
-            None, "--ar-experience", help="Previous experience with augmented reality."
+        ar_experience: str | None = _demographic(
+            "ar_experience", "Previous experience with augmented reality."
         ),
         consent: bool = typer.Option(
             False, "--consent", help="Informed consent was given (asked for when absent)."
@@ -103,7 +121,11 @@ def register(app: typer.Typer) -> None:
         participant_id: str = _ID,
         reason: str = typer.Option(..., "--reason", help="Why the participant withdrew."),
     ) -> None:
-        """Mark a participant withdrawn (their data is kept and marked)."""
+        """Mark a participant withdrawn and stop their running session, if any.
+
+        A session of this participant that is running stops its trial at once (the trial is
+        aborted) and records nothing more; their data so far is kept and marked withdrawn.
+        """
         _mark("withdrawn", study, participant_id, reason)
 
     @participant.command("exclude")
@@ -113,7 +135,11 @@ def register(app: typer.Typer) -> None:
         participant_id: str = _ID,
         reason: str = typer.Option(..., "--reason", help="Why the participant is excluded."),
     ) -> None:
-        """Exclude a participant from analysis (their data is kept and marked)."""
+        """Exclude a participant from analysis and stop their running session, if any.
+
+        Their data is kept and marked excluded; a running session of theirs stops its trial
+        at once and records nothing more.
+        """
         _mark("excluded", study, participant_id, reason)
 
     @app.command("note")

@@ -25,8 +25,15 @@ from labkit.errors import DeviceError
 __all__ = ["EventDevice", "ensure_video"]
 
 
-def ensure_video() -> None:
+def ensure_video(*, window: bool = True) -> None:
     """Initialise pygame's video subsystem (needed for its event queue), without a window.
+
+    With ``window=False`` (a joystick: it needs the event queue, never a window) on a machine
+    without a display (:func:`labkit.devices.display.find_display`) and no
+    ``SDL_VIDEODRIVER`` set, SDL starts on its ``dummy`` driver: else it tries X11 and then
+    Wayland, whose library prints a stray ``error: XDG_RUNTIME_DIR is invalid or not set``
+    on stderr. The variable is set only while SDL starts (SDL reads it then), so a later
+    display check still sees the environment as it was.
 
     Raises
     ------
@@ -39,6 +46,13 @@ def ensure_video() -> None:
 
     if pygame.display.get_init():
         return
+    headless = False
+    if not window and "SDL_VIDEODRIVER" not in os.environ:
+        from labkit.devices.display import find_display
+
+        headless = not find_display().ready
+    if headless:
+        os.environ["SDL_VIDEODRIVER"] = "dummy"
     try:
         pygame.display.init()
     except pygame.error as error:
@@ -47,6 +61,9 @@ def ensure_video() -> None:
             f"pygame could not start its video system (SDL_VIDEODRIVER={driver}): {error}; "
             "on a machine without a display set SDL_VIDEODRIVER=dummy"
         ) from error
+    finally:
+        if headless:
+            del os.environ["SDL_VIDEODRIVER"]
 
 
 class EventDevice:

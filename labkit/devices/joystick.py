@@ -30,7 +30,7 @@ class JoystickNotFoundError(DeviceError):
 
 def list_joysticks() -> list[str]:
     """Names of the joysticks SDL sees now, in device-index order (initialises pygame's video)."""
-    ensure_video()
+    ensure_video(window=False)
     import pygame
 
     pygame.joystick.init()
@@ -98,7 +98,7 @@ class PygameJoystick(EventDevice):
             When no joystick (or none matching ``name`` and ``index``) is plugged in; the
             message lists what SDL found.
         """
-        ensure_video()
+        ensure_video(window=False)
         import pygame
 
         self._resolve_event_types()
@@ -110,20 +110,27 @@ class PygameJoystick(EventDevice):
             if self.name_filter is None or self.name_filter.lower() in j.get_name().lower()
         ]
         if self.index >= len(wanted):
-            names = ", ".join(f"{i}: {j.get_name()!r}" for i, j in enumerate(found)) or "none"
-            request = f"joystick {self.index}" + (
-                f" with a name containing {self.name_filter!r}" if self.name_filter else ""
-            )
-            raise JoystickNotFoundError(
-                f"expected {request}, but SDL found {len(found)} joystick(s) ({names}); plug "
-                "one in, or use the keyboard fallback"
-            )
+            raise JoystickNotFoundError(self._not_found(found))
         joystick = wanted[self.index]
         self._guid = joystick.get_guid()
         self._name = joystick.get_name()
         self._adopt(joystick)
         self._opened = True
         self.disconnects = 0
+
+    def _not_found(self, found: list[Any]) -> str:
+        """Why :meth:`connect` found no joystick to open, and what to do (one line)."""
+        fallback = "or use the keyboard fallback (--joystick keyboard)"
+        if not found:
+            return f"no joystick found: plug a gamepad in, {fallback}"
+        names = ", ".join(f"{i}: {j.get_name()!r}" for i, j in enumerate(found))
+        request = f"joystick {self.index}" + (
+            f" with a name containing {self.name_filter!r}" if self.name_filter else ""
+        )
+        return (
+            f"expected {request}, but found {len(found)} joystick(s) ({names}); plug it in, "
+            f"give the index or name of one found, {fallback}"
+        )
 
     def close(self) -> None:
         if self._joystick is not None:

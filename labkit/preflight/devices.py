@@ -278,7 +278,7 @@ def _check_joystick(kind: str) -> DeviceCheck:
     try:
         device.connect()
     except DeviceError as error:
-        return DeviceCheck("joystick", False, False, f"{error} (--joystick keyboard)", "pygame")
+        return DeviceCheck("joystick", False, False, str(error), "pygame")
     try:
         return DeviceCheck("joystick", True, False, f"gamepad {device.name!r}", "pygame")
     finally:

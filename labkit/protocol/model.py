@@ -23,6 +23,7 @@ import numpy as np
 
 from labkit import bundled
 from labkit.errors import ProtocolError
+from labkit.protocol.demographics import DEFAULT_DEMOGRAPHICS, DemographicField
 from labkit.protocol.participant_id import DEFAULT_ID_PATTERN
 from labkit.protocol.questionnaire import Item, Questionnaire, Scale
 from labkit.protocol.schema import (
@@ -240,65 +241,6 @@ class Enrolment:
     demographics: Mapping[str, DemographicField] = field(
         default_factory=lambda: DEFAULT_DEMOGRAPHICS
     )
-
-
-@dataclass(frozen=True, slots=True)
-class DemographicField:
-    """One demographic question and what it accepts: ``choices``, an integer range, or text.
-
-    Examples
-    --------
-    >>> DemographicField(choices=("left", "right", "both")).check("handedness", "Right")
-    'right'
-    >>> DemographicField(integer=(18, 99)).check("age", "27")
-    27
-    """
-
-    choices: tuple[str, ...] = ()
-    integer: tuple[int, int] | None = None
-
-    def check(self, name: str, value: Any) -> Any:
-        """``value`` as stored (a choice in its protocol spelling, an int, or the text)."""
-        if self.choices:
-            for choice in self.choices:
-                if str(value).strip().lower() == choice.lower():
-                    return choice
-            raise ProtocolError(
-                f"--{name.replace('_', '-')} must be one of "
-                f"{', '.join(self.choices)}; got {value!r}"
-            )
-        if self.integer is not None:
-            low, high = self.integer
-            try:
-                number = int(str(value).strip())
-            except ValueError:
-                number = None
-            if number is None or not low <= number <= high:
-                raise ProtocolError(
-                    f"--{name.replace('_', '-')} must be a whole number from "
-                    f"{low} to {high}; got {value!r}"
-                )
-            return number
-        text = str(value).strip()
-        if len(text) > 100 or not text.isprintable():
-            raise ProtocolError(
-                f"--{name.replace('_', '-')} must be printable text of at most "
-                f"100 characters; got {len(text)} characters"
-            )
-        return text
-
-
-_EXPERIENCE = ("none", "some", "regular")
-#: The demographics asked when a protocol does not list its own.
-DEFAULT_DEMOGRAPHICS: Mapping[str, DemographicField] = MappingProxyType(
-    {
-        "age": DemographicField(integer=(0, 130)),
-        "gender": DemographicField(),
-        "handedness": DemographicField(choices=("left", "right", "both")),
-        "robot_experience": DemographicField(choices=_EXPERIENCE),
-        "ar_experience": DemographicField(choices=_EXPERIENCE),
-    }
-)
 
 
 @dataclass(frozen=True, slots=True)

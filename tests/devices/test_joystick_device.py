@@ -99,9 +99,9 @@ def gamepad(sdl: ctypes.CDLL) -> Iterator[VirtualGamepad]:
     pad.unplug()
 
 
-def test_connect_without_a_joystick_lists_what_was_found(pygame_video: object) -> None:
+def test_connect_without_a_joystick_says_so_and_names_the_fallback(pygame_video: object) -> None:
     device = PygameJoystick()
-    with pytest.raises(JoystickNotFoundError, match=r"found 0 joystick\(s\) \(none\)"):
+    with pytest.raises(JoystickNotFoundError, match=r"^no joystick found: .*--joystick keyboard"):
         device.connect()
 
 
