@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import os
 import warnings
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -485,8 +485,12 @@ def analyze_study(
     min_cell: int = 5,
     include_notes: bool = False,
     pseudonyms: Mapping[str, str] | None = None,
+    on_progress: Callable[[int, int], None] | None = None,
 ) -> AnalysisResult:
     """Read a study folder and run its protocol's analysis plan.
+
+    ``on_progress(done, total)`` counts the trials read and then the statistics as one more
+    step (``total`` = trials + 1), for a long command's progress.
 
     The plan uses the trials :meth:`labkit.record.tables.StudyData.trial_selection` selects
     (complete, not practice, the last attempt, of active participants); the context counts
@@ -513,7 +517,13 @@ def analyze_study(
     trials = study.analysed_trials()
     if trials.empty:
         raise AnalysisInputError(f"{folder}: no complete trials of active participants to analyze")
-    samples = read_samples(study, trials, robot_state=False)
+    steps = len(trials) + 1
+
+    def trials_read(done: int, _total: int) -> None:
+        if on_progress is not None:
+            on_progress(done, steps)
+
+    samples = read_samples(study, trials, robot_state=False, on_progress=trials_read)
     trials = trials.assign(end_s=trials["trial"].map(samples.end_s))
     per_trial = trial_metrics(
         trials,
@@ -585,6 +595,8 @@ def analyze_study(
             per_trial, order=list(protocol.condition_ids), measures=list(result.measures)
         ),
     }
+    if on_progress is not None:
+        on_progress(steps, steps)
     return result
 
 

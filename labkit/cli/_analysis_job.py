@@ -24,22 +24,40 @@ def analyze_and_report(
     The console shows, per measure, the condition means, F with its df and the
     Greenhouse–Geisser corrected p, then the post-hoc pairs with the plan's corrected p.
     Returns the report's files (``analysis.report.ReportFiles``). ``anonymise`` shows every
-    participant by the pseudonym the anonymised export gives them.
+    participant by the pseudonym the anonymised export gives them. The progress goes to
+    stderr with ``--json`` (stdout is the JSON), else to the console.
     """
     import typer
 
     from analysis.pipeline import analyze_study
     from analysis.report import main_table, posthoc_console_table, tables_json, write_report
+    from labkit.cli._common import err_console
+    from labkit.cli._progress import counted_progress
+
+    progress_console = err_console if as_json else console
 
     pseudonyms = None
     if anonymise:
         from labkit.record.pseudonyms import study_pseudonyms
 
         pseudonyms = study_pseudonyms(study)
-    result = analyze_study(
-        study, include_notes=include_notes, min_cell=min_cell, pseudonyms=pseudonyms
-    )
-    files = write_report(result, out or Path(study) / "reports" / "analysis")
+    # One count: the trials read and the statistics (analyze_study's steps), then the report.
+    with counted_progress(progress_console, "analysis (trials, statistics, report)") as update:
+        steps = [1]
+
+        def analysed(done: int, total: int) -> None:
+            steps[0] = total + 1
+            update(done, steps[0])
+
+        result = analyze_study(
+            study,
+            include_notes=include_notes,
+            min_cell=min_cell,
+            pseudonyms=pseudonyms,
+            on_progress=analysed,
+        )
+        files = write_report(result, out or Path(study) / "reports" / "analysis")
+        update(steps[0], steps[0])
     if as_json:
         typer.echo(tables_json(result))
         return files

@@ -1,23 +1,43 @@
 """Progress of a long command's counted work (participants, trials, simulated studies).
 
 On a terminal it is a rich progress bar. In a log file (``> run.log``, a batch job, CI) a bar
-draws nothing until the end, so there it is a plain line at most every ``interval_s`` and at
-the end: ``simulated participants: 40/240 (17 %), 9 min 12 s elapsed, about 46 min left``.
-The time left is the work still to do at the pace since the first update (``done_0`` at
-``t_0``: a resumed run's work found done, or a first batch's):
-:math:`t_{left} = (total - done) \\cdot (t - t_0) / (done - done_0)`.
+draws nothing until the end, so there it is a plain line every ``interval_s`` (whether or not
+a unit finished in between) and one at the end:
+``simulated participants: 40/240 (16 %), 9 min 12 s elapsed, about 46 min left``.
+
+The time left is the work still to do at the pace since the first unit finished
+(:class:`Pace`): the first unit carries the one-time costs (starting the worker processes,
+numba compiling the kernels, reading the protocol), so until a second one is in the estimate
+reads ``estimating…``. With the count ``d_1`` at ``t_1`` when the first unit finished (after
+the work found done at the start, e.g. by a resumed run):
+:math:`t_{left} = (total - done) \\cdot (t - t_1) / (done - d_1)`.
+
+Both forms read the time from :data:`CLOCK` (``time.monotonic``); a test swaps in a fake one.
 """
 
 from __future__ import annotations
 
 import contextlib
+import threading
 import time
-from collections.abc import Iterator
-from typing import Any, Protocol
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from typing import Protocol
 
 from rich.console import Console
+from rich.progress import ProgressColumn, Task
+from rich.text import Text
 
-__all__ = ["ProgressUpdate", "counted_progress"]
+__all__ = ["CLOCK", "Pace", "ProgressUpdate", "counted_progress", "duration"]
+
+#: What every progress display reads the time from (seconds; a test replaces it).
+CLOCK: Callable[[], float] = time.monotonic
+
+#: The log form's default interval between lines, seconds.
+LOG_INTERVAL_S = 5.0
+
+#: What the time left reads while it cannot be estimated yet.
+ESTIMATING = "estimating…"
 
 
 class ProgressUpdate(Protocol):
@@ -26,7 +46,7 @@ class ProgressUpdate(Protocol):
     def __call__(self, done: int, total: int | None = None) -> None: ...
 
 
-def _duration(seconds: float) -> str:
+def duration(seconds: float) -> str:
     """``42 s``, ``9 min 12 s``, ``2 h 05 min``."""
     s = round(seconds)
     if s < 60:
@@ -36,6 +56,50 @@ def _duration(seconds: float) -> str:
     return f"{s // 3600} h {s % 3600 // 60:02d} min"
 
 
+@dataclass
+class Pace:
+    """The time left from the pace since the first finished unit (see the module docstring)."""
+
+    start: int | None = None  # the count at the first update (found done)
+    first: tuple[int, float] | None = None  # (count, time) when the first unit finished
+
+    def observe(self, done: int, now: float) -> None:
+        """Take the count ``done`` at time ``now``."""
+        if self.start is None:
+            self.start = done
+        elif self.first is None and done > self.start:
+            self.first = (done, now)
+
+    def left_s(self, done: int, total: int | None, now: float) -> float | None:
+        """Seconds left, or ``None`` while there is no pace to go by (or nothing is left)."""
+        if self.first is None or not total or done >= total:
+            return None
+        count, at = self.first
+        if done <= count or now <= at:
+            return None
+        return (total - done) * (now - at) / (done - count)
+
+    def text(self, done: int, total: int | None, now: float) -> str:
+        """``about 4 min 10 s left``, or :data:`ESTIMATING`."""
+        left = self.left_s(done, total, now)
+        return ESTIMATING if left is None else f"about {duration(left)} left"
+
+
+class _LeftColumn(ProgressColumn):
+    """The bar's time left, by :class:`Pace` (``estimating…`` until it can)."""
+
+    def __init__(self, pace: Pace) -> None:
+        super().__init__()
+        self.pace = pace
+
+    def render(self, task: Task) -> Text:
+        if task.finished:
+            return Text("")
+        done = int(task.completed)
+        total = None if task.total is None else int(task.total)
+        return Text(self.pace.text(done, total, CLOCK()), style="progress.remaining")
+
+
 @contextlib.contextmanager
 def counted_progress(
     console: Console,
@@ -43,30 +107,32 @@ def counted_progress(
     *,
     total: int | None = None,
     eta: bool = True,
-    interval_s: float = 30.0,
+    interval_s: float = LOG_INTERVAL_S,
+    beat_s: float | None = 1.0,
 ) -> Iterator[ProgressUpdate]:
-    """Yield ``update(done, total)``; shows a bar on a terminal, lines in a log."""
-    if console.is_terminal:
-        from rich.progress import (
-            BarColumn,
-            MofNCompleteColumn,
-            Progress,
-            TimeElapsedColumn,
-            TimeRemainingColumn,
-        )
+    """Yield ``update(done, total)``; shows a bar on a terminal, lines in a log.
 
-        columns: list[Any] = [
+    In a log, a line comes every ``interval_s`` on :data:`CLOCK` and at the end; a thread
+    looks every ``beat_s`` real seconds whether an interval has passed with no unit finished
+    (``None``: no thread, lines only on updates).
+    """
+    pace = Pace()
+    if console.is_terminal:
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+        columns: list[str | ProgressColumn] = [
             "[bold]{task.description}",
             BarColumn(),
             MofNCompleteColumn(),
             TimeElapsedColumn(),
         ]
         if eta:
-            columns += ["ETA", TimeRemainingColumn()]
-        with Progress(*columns, console=console) as bar:
+            columns.append(_LeftColumn(pace))
+        with Progress(*columns, console=console, get_time=lambda: CLOCK()) as bar:
             job = bar.add_task(description, total=total)
 
             def update(done: int, total: int | None = None) -> None:
+                pace.observe(done, CLOCK())
                 if total is None:
                     bar.update(job, completed=done)
                 else:
@@ -75,50 +141,88 @@ def counted_progress(
             yield update
         return
 
-    yield _LogLines(console, description, total, eta, interval_s).update
+    lines = _LogLines(console, description, total, eta, interval_s, pace)
+    if beat_s is None:
+        yield lines.update
+        return
+    with lines.heartbeat(beat_s):
+        yield lines.update
 
 
 class _LogLines:
     """The plain-line form of :func:`counted_progress`."""
 
     def __init__(
-        self, console: Console, description: str, total: int | None, eta: bool, interval_s: float
+        self,
+        console: Console,
+        description: str,
+        total: int | None,
+        eta: bool,
+        interval_s: float,
+        pace: Pace,
     ) -> None:
         self.console, self.description, self.total = console, description, total
-        self.eta, self.interval_s = eta, interval_s
-        self.started = time.monotonic()
+        self.eta, self.interval_s, self.pace = eta, interval_s, pace
+        self.started = CLOCK()
         self.shown_at = -interval_s
         self.finished = False
-        self.first: int | None = None  # the count at the first update (a resumed run's start)
-        self.first_at = 0.0  # ... and when it came
+        self.done: int | None = None  # the latest count (None before the first update)
+        self.lock = threading.Lock()
 
     def update(self, done: int, total: int | None = None) -> None:
         """Print a line when ``interval_s`` has passed since the last, and once at the end."""
-        if total is not None:
-            self.total = total
-        elapsed = time.monotonic() - self.started
-        if self.first is None:
-            self.first, self.first_at = done, elapsed
-        complete = bool(self.total) and done >= (self.total or 0)
-        if self.finished or (elapsed - self.shown_at < self.interval_s and not complete):
+        with self.lock:
+            if total is not None:
+                self.total = total
+            self.done = done
+            self.pace.observe(done, CLOCK())
+            self._maybe_print(at_end=bool(self.total) and done >= (self.total or 0))
+
+    def _maybe_print(self, *, at_end: bool) -> None:
+        if self.done is None or self.finished:
             return
-        self.shown_at, self.finished = elapsed, complete
+        elapsed = CLOCK() - self.started
+        if elapsed - self.shown_at < self.interval_s and not at_end:
+            return
+        self.shown_at, self.finished = elapsed, at_end
         # soft_wrap: one line per update in the log, however narrow the console thinks it is
-        self.console.print(self.line(done, elapsed), markup=False, highlight=False, soft_wrap=True)
+        self.console.print(
+            self.line(self.done, elapsed), markup=False, highlight=False, soft_wrap=True
+        )
+
+    @contextlib.contextmanager
+    def heartbeat(self, beat_s: float) -> Iterator[None]:
+        """A line every ``interval_s`` while the work runs, also when no unit finishes.
+
+        A thread looks at the clock every ``beat_s`` (real time) and prints when an interval
+        has passed on :data:`CLOCK` since the last line.
+        """
+        stop = threading.Event()
+
+        def beat() -> None:
+            while not stop.wait(beat_s):
+                with self.lock:
+                    self._maybe_print(at_end=False)
+
+        thread = threading.Thread(target=beat, name="progress-lines", daemon=True)
+        thread.start()
+        try:
+            yield
+        finally:
+            stop.set()
+            thread.join()
 
     def line(self, done: int, elapsed: float) -> str:
-        """``description: done/total (p %), elapsed, about … left``.
+        """``description: done/total (p %), elapsed, about … left`` (or ``estimating…``).
 
-        The time left is estimated from the pace since the first update only (a resumed run
-        found some done already), and the percentage is rounded down (99 % until the end).
+        The time left is the :class:`Pace`'s; the percentage is rounded down (99 % until the
+        end).
         """
         total = self.total
         text = f"{self.description}: {done}" + (
             f"/{total} ({100 * done // total} %)" if total else ""
         )
-        text += f", {_duration(elapsed)} elapsed"
-        here = done - (self.first or 0)
-        if self.eta and total and here > 0 and done < total:
-            rate = here / max(elapsed - self.first_at, 1e-9)
-            text += f", about {_duration((total - done) / rate)} left"
+        text += f", {duration(elapsed)} elapsed"
+        if self.eta and total and done < total:
+            text += ", " + self.pace.text(done, total, self.started + elapsed)
         return text

@@ -48,18 +48,21 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Export one row per trial attempt with its measures, the questionnaire answers, and
         a Frictionless Data Package (datapackage.json) with a Markdown data dictionary."""
+        from labkit.cli._progress import counted_progress
         from labkit.record.export import export_study
 
-        paths = export_study(
-            study,
-            out or study / "exports",
-            fmt=fmt.value,
-            per_condition=per_condition,
-            samples=samples,
-            include_demographics=include_demographics,
-            include_notes=include_notes,
-            anonymise=anonymise,
-        )
+        with counted_progress(console, "export (trials read, files)") as update:
+            paths = export_study(
+                study,
+                out or study / "exports",
+                fmt=fmt.value,
+                per_condition=per_condition,
+                samples=samples,
+                include_demographics=include_demographics,
+                include_notes=include_notes,
+                anonymise=anonymise,
+                on_progress=update,
+            )
         if include_notes and anonymise:
             console.print(
                 "--anonymise leaves out notes and comments (asked for with --include-notes)",

@@ -53,7 +53,7 @@ def register(app: typer.Typer) -> None:
 
         simulated, params_sha = sim_params_factory(sim_params)
         started = time.perf_counter()
-        with counted_progress(console, "simulated trials", eta=False) as on_progress:
+        with counted_progress(console, "simulated trials") as on_progress:
             result = run_demo(
                 out,
                 simulated=simulated,

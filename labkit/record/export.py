@@ -37,6 +37,7 @@ import json
 import os
 import re
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import TypedDict
 
@@ -150,12 +151,16 @@ def _empty_table(columns: list[str], fields: dict[str, Field]) -> pd.DataFrame:
 
 
 def _measures(
-    study: StudyData, chosen: pd.DataFrame, *, samples: bool
+    study: StudyData,
+    chosen: pd.DataFrame,
+    *,
+    samples: bool,
+    on_progress: Callable[[int, int], None] | None = None,
 ) -> tuple[pd.DataFrame, Samples]:
     """Per-trial measures of every chosen attempt whose recording can be read (wide), and the
-    samples of the complete ones."""
+    samples of the complete ones (``on_progress``: :func:`read_samples`'s)."""
     complete = chosen[chosen["state"] == "complete"]
-    data = read_samples(study, complete, robot_state=samples)
+    data = read_samples(study, complete, robot_state=samples, on_progress=on_progress)
     parts = [data]
     for row in chosen[chosen["state"] == "aborted"].itertuples(index=False):
         if not isinstance(row.mcap_path, str):
@@ -270,8 +275,12 @@ def export_study(
     include_demographics: bool = False,
     include_notes: bool = False,
     anonymise: bool = False,
+    on_progress: Callable[[int, int], None] | None = None,
 ) -> list[Path]:
     """Export the study in ``folder`` into ``out``; returns the files written.
+
+    ``on_progress(done, total)`` counts the complete trials read and then the writing of the
+    files as one more step (``total`` = trials + 1), for a long command's progress.
 
     Parameters
     ----------
@@ -314,8 +323,14 @@ def export_study(
     )
     units = _units(study)
     extra = {**_demographic_fields(study), **measure_fields(units)}
+    steps = int((chosen["state"] == "complete").sum()) + 1 if len(chosen) else 1
+
+    def trials_read(done: int, _total: int) -> None:
+        if on_progress is not None:
+            on_progress(done, steps)
+
     if len(chosen):
-        wide, data = _measures(study, chosen, samples=samples)
+        wide, data = _measures(study, chosen, samples=samples, on_progress=trials_read)
     else:
         wide, data = pd.DataFrame(columns=["trial"]), None
     active = set(study.participants.loc[study.participants.status == "active", "participant"])
@@ -431,4 +446,6 @@ def export_study(
         ),
         encoding="utf-8",
     )
+    if on_progress is not None:
+        on_progress(steps, steps)
     return [*paths, package_path, dictionary]

@@ -16,7 +16,7 @@ import concurrent.futures
 import functools
 import multiprocessing
 import os
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, TypedDict
@@ -435,23 +435,41 @@ def _read_job(job: tuple[Path, int], *, robot_state: bool) -> Samples:
 
 
 def read_samples(
-    study: StudyData, trials: pd.DataFrame | None = None, *, robot_state: bool = True
+    study: StudyData,
+    trials: pd.DataFrame | None = None,
+    *,
+    robot_state: bool = True,
+    on_progress: Callable[[int, int], None] | None = None,
 ) -> Samples:
-    """Read the samples of ``trials`` (default: :meth:`StudyData.analysed_trials`)."""
+    """Read the samples of ``trials`` (default: :meth:`StudyData.analysed_trials`).
+
+    ``on_progress(done, total)`` is called with the count of trials read, at the start and
+    after each trial (a long command shows it).
+    """
     chosen = study.analysed_trials() if trials is None else trials
     jobs = [
         (study.folder / row.mcap_path, int(row.trial)) for row in chosen.itertuples(index=False)
     ]
     workers = min(os.cpu_count() or 1, len(jobs) // _TRIALS_PER_WORKER)
+    parts: list[Samples] = []
+
+    def read_all(results: Iterable[Samples]) -> None:
+        if on_progress is not None:
+            on_progress(0, len(jobs))
+        for part in results:
+            parts.append(part)
+            if on_progress is not None:
+                on_progress(len(parts), len(jobs))
+
     if workers > 1:
         # Parsing JSON samples is CPU-bound Python: spread the trials over the cores.
         read = functools.partial(_read_job, robot_state=robot_state)
         with concurrent.futures.ProcessPoolExecutor(
             workers, mp_context=multiprocessing.get_context("spawn")
         ) as pool:
-            parts = list(pool.map(read, jobs, chunksize=4))
+            read_all(pool.map(read, jobs, chunksize=4))
     else:
-        parts = [_read_job(job, robot_state=robot_state) for job in jobs]
+        read_all(_read_job(job, robot_state=robot_state) for job in jobs)
     if not parts:
         empty = pd.DataFrame(columns=["trial", "t_s"])
         return Samples(empty, empty.copy(), empty.copy(), {})
