@@ -16,15 +16,20 @@ from labkit.errors import LabkitError
 
 __all__ = [
     "EXIT_ERROR",
+    "EXIT_INTERRUPTED",
     "PIPE_WIDTH",
     "console",
     "err_console",
     "handle_errors",
+    "interrupted",
     "protocol_file",
 ]
 
 #: Exit status of a command stopped by a :class:`~labkit.errors.LabkitError`.
 EXIT_ERROR = 2
+
+#: Exit status of a long command stopped by Ctrl-C (SIGINT): 128 + 2, as a shell reports it.
+EXIT_INTERRUPTED = 130
 
 #: The width of output that goes to a file or a pipe, unless ``COLUMNS`` says otherwise: wide
 #: enough that no table cell is cut and no line is wrapped (as git and kubectl print to a pipe),
@@ -61,6 +66,12 @@ def handle_errors(func: Callable[P, R]) -> Callable[P, R]:
             raise typer.Exit(EXIT_ERROR) from None
 
     return wrapper
+
+
+def interrupted(message: str) -> typer.Exit:
+    """After Ctrl-C: ``message`` as one line on stderr; raise the returned exit (status 130)."""
+    err_console.print(f"interrupted: {message}", markup=False, highlight=False, soft_wrap=True)
+    return typer.Exit(EXIT_INTERRUPTED)
 
 
 def protocol_file(name: str) -> Path:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from labkit.cli._common import console, handle_errors, protocol_file
+from labkit.cli._common import console, handle_errors, interrupted, protocol_file
 
 __all__ = ["register"]
 
@@ -79,20 +79,27 @@ def register(app: typer.Typer) -> None:
         from labkit.sim import sim_params_factory
 
         simulated, params_sha = sim_params_factory(params)
-        with counted_progress(console, "simulated participants") as on_progress:
-            result = run(
-                protocol_file(protocol),
-                participants=_counts(participants),
-                replicates=replicates,
-                simulated=simulated,
-                params_sha256=params_sha,
-                seed=seed,
-                out=out,
-                scheduler=scheduler,
-                workers=workers,
-                record=record,
-                on_progress=on_progress,
-            )
+        try:
+            with counted_progress(console, "simulated participants") as on_progress:
+                result = run(
+                    protocol_file(protocol),
+                    participants=_counts(participants),
+                    replicates=replicates,
+                    simulated=simulated,
+                    params_sha256=params_sha,
+                    seed=seed,
+                    out=out,
+                    scheduler=scheduler,
+                    workers=workers,
+                    record=record,
+                    on_progress=on_progress,
+                )
+        except KeyboardInterrupt:
+            raise interrupted(
+                "the workers are stopped; the participants simulated so far are kept in "
+                "the run's folder (participants.jsonl): the same command with the same --out "
+                "resumes"
+            ) from None
         if replicates == 1:
             console.print("Dry run, per task and condition:")
             console.print(
@@ -160,29 +167,57 @@ def register(app: typer.Typer) -> None:
             "the study's conditions.",
         ),
     ) -> None:
-        """Fit the simulated participant's parameters to a study's recorded trials."""
+        """Fit the simulated participant's parameters to a study's recorded trials.
+
+        It first says what the budget costs (simulated studies by stage, simulated
+        participants). Every simulated participant is kept beside --out (params.fit/ for
+        params.yaml), so after Ctrl-C (exit status 130; the workers are stopped) the same
+        command resumes where it stopped.
+        """
+        import os
         import time
 
         from labkit.cli._progress import counted_progress
+        from labkit.design.fit import FitPlan
         from labkit.design.fit import fit_model as run
+        from labkit.design.fit_cache import FitCache, cache_folder
         from labkit.design.fit_report import write_fit_report
         from labkit.protocol.model import load_protocol
 
         simulated = None if protocol is None else load_protocol(protocol_file(protocol))
         started = time.perf_counter()
-        # All stages: the main fit's budget, the standard errors and the held-out check.
-        with counted_progress(console, "simulated studies") as update:
-            result = run(
-                study,
-                budget=budget,
-                seed=seed,
-                participants=participants,
-                workers=workers,
-                scheduler=scheduler,
-                out=out,
-                protocol=simulated,
-                on_progress=update,
+        local = workers or os.cpu_count() or 1
+
+        def announce(plan: FitPlan) -> None:
+            console.print(
+                f"--budget {budget}: {plan.describe(local)}.",
+                markup=False,
+                highlight=False,
+                soft_wrap=True,
             )
+
+        kept = cache_folder(out)
+        try:
+            # All stages: the main fit's budget, the standard errors and the held-out check.
+            with counted_progress(console, "simulated participants") as update:
+                result = run(
+                    study,
+                    budget=budget,
+                    seed=seed,
+                    participants=participants,
+                    workers=workers,
+                    scheduler=scheduler,
+                    out=out,
+                    protocol=simulated,
+                    on_progress=update,
+                    on_plan=announce,
+                )
+        except KeyboardInterrupt:
+            saved = len(FitCache(kept).records)
+            raise interrupted(
+                f"the workers are stopped; {saved} simulated participants are kept in "
+                f"{kept}/: the same command resumes from them"
+            ) from None
         wall = time.perf_counter() - started
         path = write_fit_report(
             result, report or out.parent, study=str(study), budget=budget, wall_s=wall

@@ -8,6 +8,10 @@ tasks in flight, hands each result to ``on_result`` as it finishes (the caller s
 disk) and, when a local worker process dies (killed, out of memory), builds a new pool and
 submits again the tasks that had not finished: a task's result depends only on the task, so a
 rerun gives the same record. Dask reschedules the tasks of a lost worker by itself.
+
+On Ctrl-C (SIGINT) the local workers ignore the signal and the parent stops them all at once
+(terminated, not waited for) before the ``KeyboardInterrupt`` goes on to the caller; on a Dask
+cluster the client is closed, and the scheduler drops the run's tasks.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ import concurrent.futures as futures
 import contextlib
 import multiprocessing as mp
 import os
+import signal
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any, TypeVar
@@ -44,11 +49,40 @@ class SerialExecutor(futures.Executor):
         return future
 
 
+def _ignore_interrupts() -> None:
+    """A local worker's initializer: Ctrl-C is the parent's to handle.
+
+    A terminal sends SIGINT to the whole process group, workers too; each would die with its
+    own ``KeyboardInterrupt`` traceback on stderr. The parent stops them (:func:`_stop_workers`).
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _local_pool(workers: int | None) -> futures.Executor:
     count = max(1, workers or os.cpu_count() or 1)
     if count == 1:
         return SerialExecutor()
-    return futures.ProcessPoolExecutor(max_workers=count, mp_context=mp.get_context("spawn"))
+    return futures.ProcessPoolExecutor(
+        max_workers=count, mp_context=mp.get_context("spawn"), initializer=_ignore_interrupts
+    )
+
+
+def _stop_workers(pools: list[futures.Executor]) -> None:
+    """Stop the local pools at once (after Ctrl-C): no new task starts, running ones are killed.
+
+    ``shutdown(wait=True)`` would wait for every running task to finish (minutes for a
+    simulated study); the work they did is lost, and a resumed run does it again.
+    """
+    for pool in pools:
+        pool.shutdown(wait=False, cancel_futures=True)
+    children = mp.active_children()
+    for child in children:
+        child.terminate()
+    for child in children:
+        child.join(timeout=10)
+        if child.is_alive():
+            child.kill()
+            child.join(timeout=10)
 
 
 @contextlib.contextmanager
@@ -75,6 +109,9 @@ def open_executor(
 
         try:
             yield local
+        except KeyboardInterrupt:
+            _stop_workers(pools)
+            raise
         finally:
             for pool in pools:
                 pool.shutdown(wait=True, cancel_futures=True)

@@ -59,6 +59,7 @@ import numpy as np
 import pandas as pd
 
 from labkit.design.executor import open_executor, run_tasks
+from labkit.design.fit_cache import FitCache, cache_folder
 from labkit.design.task import ParticipantTask, run_participant_task
 from labkit.errors import SimError
 from labkit.protocol.model import Protocol, SpreadParam
@@ -70,6 +71,7 @@ from labkit.sim.params_file import FittedParticipants, write_sim_params
 __all__ = [
     "FITTED",
     "FIT_MEASURES",
+    "FitPlan",
     "FitResult",
     "fit_model",
     "observed_values",
@@ -115,6 +117,68 @@ class FitResult:
     messages: list[str] = field(default_factory=list)
     #: The simulated protocol's sha256 (the study's own, or ``--protocol``'s).
     protocol_sha256: str = ""
+
+
+@dataclass(frozen=True)
+class FitPlan:
+    """What a fit's budget costs, known before it starts: its simulated studies by stage.
+
+    Every simulated study the fit runs: the main fit's budget (Nelder–Mead may stop sooner),
+    the best point, the Jacobian (one study per parameter), and with the held-out check its
+    fit (half the budget, at least 2) and its best point. Each study is ``size`` simulated
+    participants.
+    """
+
+    stages: tuple[tuple[str, int], ...]
+    size: int
+    #: Simulated participants kept from an earlier run of the fit, and their mean CPU time.
+    found: int = 0
+    cpu_s: float | None = None
+
+    @classmethod
+    def of(cls, budget: int, parameters: int, split: bool, size: int, cache: FitCache) -> FitPlan:
+        """The plan of a fit of ``parameters`` parameters (the spread factor counted)."""
+        stages = [("main fit", budget), ("best point", 1), ("standard errors", parameters)]
+        if split:
+            stages += [("held-out fit", max(2, budget // 2)), ("held-out point", 1)]
+        return cls(tuple(stages), size, len(cache.records), cache.mean_cpu_s())
+
+    @property
+    def studies(self) -> int:
+        """Simulated studies, all stages."""
+        return sum(n for _, n in self.stages)
+
+    @property
+    def participants(self) -> int:
+        """Simulated participants, all stages."""
+        return self.studies * self.size
+
+    def describe(self, workers: int) -> str:
+        """One line: the studies by stage, the participants, and a time when one is known.
+
+        The time is the participants still to run × the mean CPU time of those kept from an
+        earlier run ÷ ``workers`` (on a busy machine it takes longer).
+        """
+        parts = ", ".join(f"{name} {n}" for name, n in self.stages)
+        text = (
+            f"up to {self.studies} simulated studies ({parts}) of {self.size} simulated "
+            f"participants each: {self.participants} simulated participants"
+        )
+        if self.found:
+            text += f"; {self.found} kept from an earlier run are not simulated again"
+        if self.cpu_s is not None:
+            left = max(self.participants - self.found, 0) * self.cpu_s / max(workers, 1)
+            text += (
+                f"; about {_minutes(left)} at the {self.cpu_s:.1f} s of CPU a simulated "
+                f"participant took before, on {workers} worker(s)"
+            )
+        else:
+            text += "; the time left shows once the first ones finish"
+        return text
+
+
+def _minutes(seconds: float) -> str:
+    return f"{seconds / 60:.0f} min" if seconds >= 90 else f"{seconds:.0f} s"
 
 
 # ------------------------------------------------------------------------ the data
@@ -229,8 +293,10 @@ class _Problem:
     names: tuple[str, ...]
     evaluations: int = 0
     history: list[tuple[dict[str, float], float]] = field(default_factory=list)
-    #: Called with the number of simulated studies just run (the command's progress).
+    #: Called with the number of simulated participants just run or found in the cache.
     on_simulated: Callable[[int], None] | None = None
+    #: The simulated participants run before (an interrupted fit's), and where new ones go.
+    cache: FitCache = field(default_factory=lambda: FitCache(None))
 
     def spread(self, theta: np.ndarray) -> dict[str, SpreadParam]:
         base = self.protocol.simulated_participant
@@ -262,18 +328,30 @@ class _Problem:
         ]
         owner = {id(task): j for j, task in pairs}
         results: dict[int, list[dict[str, Any]]] = {j: [] for j in range(len(thetas))}
-        with open_executor(self.scheduler, workers=self.workers) as factory:
-            run_tasks(
-                [task for _, task in pairs],
-                run_participant_task,
-                factory,
-                lambda task, result: results[owner[id(task)]].append(result),
-            )
+        todo = []
+        for j, task in pairs:
+            found = self.cache.get(task)
+            if found is None:
+                todo.append(task)
+            else:
+                results[j].append(found)
+        self._simulated(len(pairs) - len(todo))
+
+        def finished(task: ParticipantTask, result: dict[str, Any]) -> None:
+            self.cache.put(task, result)
+            results[owner[id(task)]].append(result)
+            self._simulated(1)
+
+        if todo:
+            with open_executor(self.scheduler, workers=self.workers) as factory:
+                run_tasks(todo, run_participant_task, factory, finished)
         self.evaluations += len(thetas)
-        if self.on_simulated is not None:
-            self.on_simulated(len(thetas))
         order = list(self.protocol.condition_ids)
         return [moments(simulated_values(results[j]), order) for j in range(len(thetas))]
+
+    def _simulated(self, count: int) -> None:
+        if count and self.on_simulated is not None:
+            self.on_simulated(count)
 
     def objective(self, simulated: pd.DataFrame, observed: pd.DataFrame | None = None) -> float:
         obs = self.observed if observed is None else observed
@@ -399,6 +477,7 @@ def fit_model(
     heldout: bool = True,
     protocol: Protocol | None = None,
     on_progress: Callable[[int, int], None] | None = None,
+    on_plan: Callable[[FitPlan], None] | None = None,
 ) -> FitResult:
     """Fit the simulated participant to the study at ``study`` (see the module docstring).
 
@@ -416,14 +495,19 @@ def fit_model(
     workers, scheduler :
         Where the simulations run (:func:`labkit.design.executor.open_executor`).
     out : Path, optional
-        Write the parameters file here.
+        Write the parameters file here, and keep every simulated participant in the folder
+        beside it (:func:`labkit.design.fit_cache.cache_folder`, ``params.fit/``): the same
+        call again after an interruption resumes (:mod:`labkit.design.fit_cache`).
     heldout : bool
         Also run the held-out check.
     protocol : Protocol, optional
         The protocol to simulate (default: the study's own, as recorded). It must have the
         study's conditions; its ``simulated_participant`` is the fit's start and box.
     on_progress : callable, optional
-        ``on_progress(done, planned)`` after each batch of simulated studies (all stages).
+        ``on_progress(done, planned)`` simulated participants of all stages, after each one
+        (and after those found done in the cache).
+    on_plan : callable, optional
+        Called once, before any simulation, with the :class:`FitPlan` (what the budget costs).
     """
     if budget < 2:
         raise SimError(f"--budget must be at least 2 simulated studies; got {budget}")
@@ -445,9 +529,11 @@ def fit_model(
     upper = np.array([spreads[n].max for n in names] + [_SPREAD_RANGE[1]])
 
     split = heldout and len(codes) >= 4
-    # Every simulated study the command runs: the main fit's budget (Nelder-Mead may stop
-    # sooner), the best point, the Jacobian (one per parameter), the held-out fit and its point.
-    planned = budget + 1 + len(names) + 1 + ((max(2, budget // 2) + 1) if split else 0)
+    cache = FitCache(None if out is None else cache_folder(Path(out)))
+    plan = FitPlan.of(budget, len(names) + 1, split, size, cache)
+    if on_plan is not None:
+        on_plan(plan)
+    planned = plan.participants
     done = [0]
 
     def simulated(count: int) -> None:
@@ -467,6 +553,7 @@ def fit_model(
             upper,
             names,
             on_simulated=simulated,
+            cache=cache,
         )
 
     main = problem_for(per)

@@ -121,12 +121,16 @@ def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
         assert heading in report
     assert (out.parent / "fit.png").stat().st_size > 1000
     assert "J = " in result.output
-    # Progress counts every simulated study of all stages (main fit, standard errors,
-    # held-out check) and ends at 100 %, so a long fit is never silent.
+    # It says what the budget costs first; progress counts every simulated participant of all
+    # stages (main fit, standard errors, held-out check) and ends at 100 %, so a long fit is
+    # never silent.
     import re
 
-    assert re.search(r"simulated studies: 0/\d+ \(0 %\)", result.output), result.output
-    assert re.search(r"simulated studies: (\d+)/\1 \(100 %\)", result.output), result.output
+    assert "--budget 4: up to " in result.output, result.output
+    assert re.search(r"simulated participants: 0/\d+ \(0 %\)", result.output), result.output
+    assert re.search(r"simulated participants: (\d+)/\1 \(100 %\)", result.output), result.output
+    # every simulated participant is kept beside --out, for a resumed run
+    assert (out.parent / "params.fit" / "participants.jsonl").stat().st_size > 0
     import yaml
 
     fit = yaml.safe_load(out.read_text())["fit"]
