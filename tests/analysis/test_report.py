@@ -124,12 +124,17 @@ def test_analyze_command_prints_the_main_table_and_json(study: Path, tmp_path: P
     result = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "r")])
     assert result.exit_code == 0, result.output
     assert "interaction_time_s" in result.output and "report:" in result.output
-    header = result.output.splitlines()[0]
+    # the progress lines come first, then the table
+    lines = result.output.splitlines()
+    assert lines[0].startswith("analysis (trials, statistics, report): 0/"), lines[0]
+    header = next(line for line in lines if not line.startswith("analysis ("))
     assert "p (GG)" in header and not re.search(r" p(?! \()", header)  # no uncorrected p
     assert "p (holm)" in result.output  # the post-hoc pairs with the plan's correction
     as_json = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "j"), "--json"])
     assert as_json.exit_code == 0
-    assert json.loads(as_json.output)["plan"]["correction"] == "holm"
+    # with --json the progress goes to stderr: stdout is the JSON alone
+    assert json.loads(as_json.stdout)["plan"]["correction"] == "holm"
+    assert "analysis (trials, statistics, report)" in as_json.stderr
     missing = runner.invoke(app, ["analyze", str(tmp_path / "nope")])
     assert missing.exit_code == 2
     assert "not a study folder" in " ".join(missing.output.split())
