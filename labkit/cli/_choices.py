@@ -13,7 +13,7 @@ import enum
 
 import typer
 
-__all__ = ["ClockChoice", "JoystickChoice", "ParticipantChoice", "robot_option"]
+__all__ = ["ClockChoice", "ExportFormat", "JoystickChoice", "ParticipantChoice", "robot_option"]
 
 
 def _robot_kinds() -> tuple[str, ...]:
@@ -69,3 +69,10 @@ class ClockChoice(enum.StrEnum):
 
     WALL = "wall"
     VIRTUAL = "virtual"
+
+
+class ExportFormat(enum.StrEnum):
+    """``export --format``: the tables' file format."""
+
+    CSV = "csv"
+    PARQUET = "parquet"

@@ -22,6 +22,7 @@ __all__ = [
     "console",
     "err_console",
     "handle_errors",
+    "interrupted",
     "protocol_file",
 ]
 
@@ -31,6 +32,9 @@ EXIT_ERROR = 2
 #: ``exclude``): not an error, and not Ctrl-C's 130.
 EXIT_STOPPED = 3
 #: Exit status of a command interrupted by Ctrl-C (128 + SIGINT, as shells report it).
+EXIT_INTERRUPTED = 130
+
+#: Exit status of a long command stopped by Ctrl-C (SIGINT): 128 + 2, as a shell reports it.
 EXIT_INTERRUPTED = 130
 
 #: The width of output that goes to a file or a pipe, unless ``COLUMNS`` says otherwise: wide
@@ -68,6 +72,12 @@ def handle_errors(func: Callable[P, R]) -> Callable[P, R]:
             raise typer.Exit(EXIT_ERROR) from None
 
     return wrapper
+
+
+def interrupted(message: str) -> typer.Exit:
+    """After Ctrl-C: ``message`` as one line on stderr; raise the returned exit (status 130)."""
+    err_console.print(f"interrupted: {message}", markup=False, highlight=False, soft_wrap=True)
+    return typer.Exit(EXIT_INTERRUPTED)
 
 
 def protocol_file(name: str) -> Path:

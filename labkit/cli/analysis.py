@@ -6,6 +6,7 @@ from pathlib import Path
 
 import typer
 
+from labkit.cli._choices import ExportFormat
 from labkit.cli._common import console, handle_errors
 
 __all__ = ["register"]
@@ -18,7 +19,7 @@ def register(app: typer.Typer) -> None:
     @handle_errors
     def export(
         study: Path = typer.Argument(..., help="The study folder."),
-        fmt: str = typer.Option("csv", "--format", help="File format: csv or parquet."),
+        fmt: ExportFormat = typer.Option(ExportFormat.CSV, "--format", help="File format."),
         out: Path | None = typer.Option(
             None, "--out", help="Output folder (default: the study's exports/)."
         ),
@@ -47,20 +48,23 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Export one row per trial attempt with its measures, the questionnaire answers, and
         a Frictionless Data Package (datapackage.json) with a Markdown data dictionary."""
+        from labkit.cli._progress import counted_progress
         from labkit.record.export import export_study
 
         left_out: list[str] = []
-        paths = export_study(
-            study,
-            out or study / "exports",
-            fmt=fmt,
-            per_condition=per_condition,
-            samples=samples,
-            include_demographics=include_demographics,
-            include_notes=include_notes,
-            anonymise=anonymise,
-            report=left_out.append,
-        )
+        with counted_progress(console, "export (trials read, files)") as update:
+            paths = export_study(
+                study,
+                out or study / "exports",
+                fmt=fmt.value,
+                per_condition=per_condition,
+                samples=samples,
+                include_demographics=include_demographics,
+                include_notes=include_notes,
+                anonymise=anonymise,
+                report=left_out.append,
+                on_progress=update,
+            )
         if left_out:
             console.print(
                 "Left out of the analysis (the rows are exported, analysed = false):",

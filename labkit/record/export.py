@@ -183,12 +183,16 @@ def _empty_table(columns: list[str], fields: dict[str, Field]) -> pd.DataFrame:
 
 
 def _measures(
-    study: StudyData, chosen: pd.DataFrame, *, samples: bool
+    study: StudyData,
+    chosen: pd.DataFrame,
+    *,
+    samples: bool,
+    on_progress: Callable[[int, int], None] | None = None,
 ) -> tuple[pd.DataFrame, Samples]:
     """Per-trial measures of every chosen attempt whose recording can be read (wide), and the
-    samples of the complete ones."""
+    samples of the complete ones (``on_progress``: :func:`read_samples`'s)."""
     complete = chosen[chosen["state"] == "complete"]
-    data = read_samples(study, complete, robot_state=samples)
+    data = read_samples(study, complete, robot_state=samples, on_progress=on_progress)
     parts = [data]
     for row in chosen[chosen["state"] == "aborted"].itertuples(index=False):
         if not isinstance(row.mcap_path, str):
@@ -378,8 +382,12 @@ def export_study(
     include_notes: bool = False,
     anonymise: bool = False,
     report: Callable[[str], None] | None = None,
+    on_progress: Callable[[int, int], None] | None = None,
 ) -> list[Path]:
     """Export the study in ``folder`` into ``out``; returns the files written.
+
+    ``on_progress(done, total)`` counts the complete trials read and then the writing of the
+    files as one more step (``total`` = trials + 1), for a long command's progress.
 
     Parameters
     ----------
@@ -423,8 +431,14 @@ def export_study(
     extra = {**_demographic_fields(study), **measure_fields(units)}
     # an erased participant's recordings are gone: their rows stay, without measures
     readable = chosen[chosen["left_out"] != "participant erased"] if len(chosen) else chosen
+    steps = int((readable["state"] == "complete").sum()) + 1 if len(readable) else 1
+
+    def trials_read(done: int, _total: int) -> None:
+        if on_progress is not None:
+            on_progress(done, steps)
+
     if len(readable):
-        wide, data = _measures(study, readable, samples=samples)
+        wide, data = _measures(study, readable, samples=samples, on_progress=trials_read)
     else:
         wide, data = pd.DataFrame(columns=["trial"]), None
     flags = _participant_flags(study)
@@ -554,4 +568,6 @@ def export_study(
     if report is not None:
         for line in left_out:
             report(line)
+    if on_progress is not None:
+        on_progress(steps, steps)
     return [*paths, package_path, dictionary]
