@@ -13,8 +13,12 @@ const LABEL_HEIGHT = 0.028;
 /** A goal entity's label text (its goal id, from the entity's metadata), or null for others. */
 export function goalLabel(entity) {
   const meta = entity?.metadata ?? [];
-  const id = meta.find((m) => m?.key === "goal_id")?.value;
-  return typeof id === "string" && id ? id : null;
+  const value = (key) => {
+    const found = meta.find((m) => m?.key === key)?.value;
+    return typeof found === "string" && found ? found : null;
+  };
+  // The goal's name where the scene carries it (labkit's AR channel does), else its id.
+  return value("goal_name") ?? value("goal_id");
 }
 
 function labelSprite(text) {

@@ -152,6 +152,7 @@ def build_scene_update(
     orientation: bool,
     orientation_weight: float = 1.0,
     waypoints: int = WAYPOINTS,
+    goal_names: tuple[str, ...] | None = None,
 ) -> dict[str, Any]:
     """One AR frame as a ``foxglove.SceneUpdate`` dict (JSON-ready).
 
@@ -167,6 +168,9 @@ def build_scene_update(
         Shape (G,): b(g).
     goal_ids : tuple of str
         Entity ids are ``goal/<id>``.
+    goal_names : tuple of str, optional
+        The goals' display names, as each entity's ``goal_name`` metadata (what the headset
+        page's desktop preview labels the goal with).
     orientation : bool
         Draw orientation arrows (tasks whose state includes orientation).
     orientation_weight : float
@@ -234,6 +238,7 @@ def build_scene_update(
                 "metadata": [
                     {"key": "goal_id", "value": goal_id},
                     {"key": "belief", "value": f"{a:.6f}"},
+                    *([] if goal_names is None else [{"key": "goal_name", "value": goal_names[k]}]),
                 ],
                 "arrows": arrows,
                 "cubes": [],
@@ -297,6 +302,7 @@ class ARChannel(FeedbackChannel):
             ctx.goal_ids,
             orientation=self._orientation,
             orientation_weight=ctx.orientation_weight,
+            goal_names=ctx.goal_names,
         )
         ctx.write(AR_SCENE, t_ns, frame)
         # Where the end effector is, in the scene's frame: the 3-D view's robot, and the robot

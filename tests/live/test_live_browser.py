@@ -230,7 +230,9 @@ def test_a_wrong_token_is_refused_by_the_page_server_and_the_stream(new_page) ->
         _no_errors(page, network=True)
 
 
-def _publish_frames(live: LiveServer, belief, count: int = 1, hz: float = 30.0) -> list[int]:
+def _publish_frames(
+    live: LiveServer, belief, count: int = 1, hz: float = 30.0, goal_names=None
+) -> list[int]:
     from labkit.feedback.ar import build_scene_update
 
     stamps = []
@@ -246,6 +248,7 @@ def _publish_frames(live: LiveServer, belief, count: int = 1, hz: float = 30.0) 
                 np.array(belief),
                 GOAL_IDS,
                 orientation=False,
+                goal_names=goal_names,
             ),
         )
         stamps.append(t)
@@ -298,7 +301,8 @@ def test_the_preview_draws_the_robot_base_a_floor_grid_and_goal_labels(
             "document.getElementById('status').textContent.startsWith('connected')"
         )
         assert "restarted" not in _status(page) and "new session" not in _status(page)
-        stamps = _publish_frames(live, PHASES[1], 10)
+        names = tuple(f"{goal_id.title()} shelf" for goal_id in GOAL_IDS)
+        stamps = _publish_frames(live, PHASES[1], 10, goal_names=names)
         page.wait_for_function("(t) => window.labkitAR.lastLogTimeNs === t", arg=str(stamps[-1]))
         page.wait_for_function("window.labkitAR.preview().labels.length === 3")
         aids = page.evaluate("window.labkitAR.preview()")
@@ -307,11 +311,11 @@ def test_the_preview_draws_the_robot_base_a_floor_grid_and_goal_labels(
         assert aids["axes"]["frame"] == "robot_base" and aids["axes"]["visible"] is True
         assert aids["grid"]["frame"] == "robot_base" and aids["grid"]["normal"] == [0, 0, 1]
         assert aids["grid"]["sizeM"] == 2 and aids["grid"]["divisions"] == 20
-        # One label per goal, its goal id, above that goal's marker (robot frame, z up).
+        # One label per goal, its name, above that goal's marker (robot frame, z up).
         labels = {label["text"]: label for label in aids["labels"]}
-        assert sorted(labels) == sorted(GOAL_IDS)
-        for goal_id, goal in zip(GOAL_IDS, GOALS, strict=True):
-            label = labels[goal_id]
+        assert sorted(labels) == sorted(names)
+        for goal_id, name, goal in zip(GOAL_IDS, names, GOALS, strict=True):
+            label = labels[name]
             assert label["entity"] == f"goal/{goal_id}"
             x, y, z = label["position"]
             assert abs(x - goal[0]) < 1e-6 and abs(y - goal[1]) < 1e-6 and z > goal[2]
