@@ -68,7 +68,14 @@ def run_until_done(
             )
             return
         stops.running = f"{number} ({current.task} in {current.condition})"
-        attempts.run(current, seed, clock, devices, outcome, screen_shown=shown)
+        try:
+            attempts.run(current, seed, clock, devices, outcome, screen_shown=shown)
+        except BaseException:
+            # A withdrawal, Ctrl-C or a failure ends the session inside the trial: the robot
+            # is stopped, and the window's last card must say so, not "the next trial is
+            # being prepared" (the screen's default once its game stops).
+            screen.stopped_card()
+            raise
         stops.running = None
         done = ledger.trial(current.id)
         screen.after_trial(aborted=done.state is not TrialState.COMPLETE)

@@ -20,13 +20,14 @@ screen: every call does nothing.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 from pathlib import Path
 
 from labkit.clock import Clock
 from labkit.devices.distractor.card_view import BACK as SCREEN_BACK
 from labkit.devices.distractor.cards import PhaseCard, ScreenQuestion, key_bindings
-from labkit.devices.distractor.process import ScreenProcess
+from labkit.devices.distractor.process import ScreenProcess, ScreenProcessError
 from labkit.protocol.model import Protocol
 from labkit.protocol.questionnaire import Item
 from labkit.record.numbering import TrialNumber
@@ -109,6 +110,12 @@ class ParticipantScreen:
     def after_trial(self, aborted: bool) -> None:
         """ "The robot has stopped" after an abort, else "trial done"."""
         self.show(PhaseCard.of("stopped" if aborted else "between"))
+
+    def stopped_card(self) -> None:
+        """ "The robot has stopped" as the session ends inside a trial (a withdrawal, Ctrl-C),
+        if the window still answers: the card is drawn once before the window closes."""
+        with contextlib.suppress(ScreenProcessError):
+            self.show(PhaseCard.of("stopped"))
 
     def asker(self, ui: SessionUI) -> ScreenAsker | None:
         """Who asks a person the questionnaire on their screen (``None``: the terminal asks,

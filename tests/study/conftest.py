@@ -46,16 +46,20 @@ def terminal_questionnaire(tmp_path: Path) -> Path:
 
 
 @pytest.fixture
-def person_session(x_display) -> Callable[[Path], tuple[Any, dict[str, str]]]:
+def person_session(x_display) -> Callable[..., tuple[Any, dict[str, str]]]:
     """``person_session(study)``: P01's ``labkit session run`` in a pseudo-terminal (pexpect),
     the keyboard fallback in its window on the private X server, the wall clock with
     ``--accept-timing``, no familiarisation, the simulated headset and wristband allowed
-    (``--allow-simulated ar,haptic``); returns the child and its environment."""
+    (``--allow-simulated ar,haptic``); returns the child and its environment. With
+    ``screen_report``, the participant's screen writes what it shows there
+    (``LABKIT_SCREEN_REPORT``)."""
     pexpect = pytest.importorskip("pexpect")
 
-    def spawn(study: Path) -> tuple[Any, dict[str, str]]:
+    def spawn(study: Path, screen_report: Path | None = None) -> tuple[Any, dict[str, str]]:
         env = x_display.env()
         env.update(TERM="dumb", COLUMNS="200")
+        if screen_report is not None:
+            env["LABKIT_SCREEN_REPORT"] = str(screen_report)
         child = pexpect.spawn(
             sys.executable,
             [

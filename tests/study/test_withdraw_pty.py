@@ -103,10 +103,17 @@ def _messages(path: Path) -> list[tuple[str, int, dict]]:
 
 @pytest.mark.parametrize(("verb", "status"), [("withdraw", "withdrawn"), ("exclude", "excluded")])
 def test_a_withdrawal_stops_the_running_trial_and_the_session(
-    enrolled_study, person_session, x_display, lenient_protocol: Path, verb: str, status: str
+    enrolled_study,
+    person_session,
+    x_display,
+    lenient_protocol: Path,
+    tmp_path: Path,
+    verb: str,
+    status: str,
 ) -> None:
     study = enrolled_study("P01", protocol=lenient_protocol)
-    child, env = person_session(study)
+    report = tmp_path / "screen"
+    child, env = person_session(study, screen_report=report)
     try:
         child.expect("Type start")
         child.sendline("start")
@@ -143,6 +150,11 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
         participant = ledger.participant("P01")
         answers = [a for s in ledger.sessions("P01") for a in ledger.answers(s.id)]
     assert participant.status.value == status
+    # The participant's window ended on "the robot has stopped", never on "trial done: the
+    # next trial is being prepared" (what it showed before the fix, as its game stopped).
+    shown = [json.loads(line) for line in (report / "states.jsonl").read_text().splitlines()]
+    cards = [(s["phase"], s.get("title")) for s in shown if s["new"]]
+    assert cards[-1] == ("stopped", "The robot has stopped"), cards
     stopped_trials = [t for t in trials if t.end_reason == status]
     assert len(stopped_trials) == 1, [(t.id, t.state, t.end_reason, t.abort_reason) for t in trials]
     [stopped] = stopped_trials
