@@ -238,7 +238,7 @@ def test_the_simulated_robot_is_drawn_where_the_target_never_goes(pygame_video: 
             used = screen.panel_rect(2)[3] + 8 if gui_channel else 0
             layout = RobotViewLayout((left, top + used, width, height - used))
             # The end effector's dot in both views, inside the panel's rectangle.
-            for x, y in (layout.top_px(scene, effector), layout.front_px(scene, effector)):
+            for x, y in (layout.top_px(scene, effector), layout.behind_px(scene, effector)):
                 assert left <= x < left + width and top + used <= y < top + height
                 assert tuple(surface.get_at((x, y)))[:3] == (90, 220, 140)
             if gui_channel:  # the bars' panel is still drawn above it

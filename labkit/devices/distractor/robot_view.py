@@ -9,13 +9,18 @@ arrange on the participant's display, and the two views below are enough to stee
 the projections the joystick's axes move along). Only a simulated robot is drawn: with the
 Franka the participant looks at the arm.
 
+Both views are drawn as the participant at the joystick faces the robot's workspace, from
+behind its base, so that every key moves the dot the way its arrow points: the robot's right
+(−y) is to the right of the screen in both, forward (+x, away from the base) is up the screen in
+the top view and up (+z) is up the screen in the view from behind.
+
 Where: inside :data:`~labkit.devices.distractor.layout.GUI_PANEL`, the rectangle the game's
 target never enters (in every condition), under the belief bars in the GUI condition and filling
 it otherwise; so the game, and the distractor score, are the same with or without it.
 
-* **Top view** (looking down): x to the right, y up the screen.
-* **Front view** (looking along x, from the robot's base): y to the right, z up; shelves at
-  different heights and depths, which the top view stacks, lie apart here.
+* **Top view** (looking down): −y (the robot's right) to the right, x (forward) up the screen.
+* **View from behind** (looking along x, from the robot's base): −y to the right, z up; shelves
+  at different heights, which the top view stacks, lie apart here.
 
 The workspace box is the frame of each view; the goals are rings with their names' initials;
 the end effector is a filled dot with a short trail.
@@ -24,8 +29,10 @@ Examples
 --------
 >>> scene = RobotScene(((0.4, -0.5, 0.6),), ("Top",), (0.2, -0.8, 0.05), (0.75, 0.3, 0.85))
 >>> view = RobotViewLayout((0, 0, 400, 200))
->>> view.top_px(scene, (0.2, -0.8, 0.05))   # the box's corner: bottom left of the top view
-(8, 192)
+>>> view.top_px(scene, (0.2, -0.8, 0.05))   # nearest the base, furthest right: bottom right
+(192, 192)
+>>> view.behind_px(scene, (0.2, 0.3, 0.85))  # furthest left, highest: top left of its view
+(208, 8)
 """
 
 from __future__ import annotations
@@ -84,14 +91,14 @@ class RobotViewLayout:
         return (round(left + fu * width), round(top + (1.0 - fv) * height))
 
     def top_px(self, scene: RobotScene, xyz: tuple[float, float, float]) -> tuple[int, int]:
-        """Where ``xyz`` is in the top view (x right, y up)."""
+        """Where ``xyz`` is in the top view (−y right, x up)."""
         lo, hi = scene.box_min, scene.box_max
-        return self._map(0, xyz[0], xyz[1], (lo[0], hi[0]), (lo[1], hi[1]))
+        return self._map(0, -xyz[1], xyz[0], (-hi[1], -lo[1]), (lo[0], hi[0]))
 
-    def front_px(self, scene: RobotScene, xyz: tuple[float, float, float]) -> tuple[int, int]:
-        """Where ``xyz`` is in the front view (y right, z up)."""
+    def behind_px(self, scene: RobotScene, xyz: tuple[float, float, float]) -> tuple[int, int]:
+        """Where ``xyz`` is in the view from behind the base (−y right, z up)."""
         lo, hi = scene.box_min, scene.box_max
-        return self._map(1, xyz[1], xyz[2], (lo[1], hi[1]), (lo[2], hi[2]))
+        return self._map(1, -xyz[1], xyz[2], (-hi[1], -lo[1]), (lo[2], hi[2]))
 
     def frames(self) -> tuple[tuple[int, int, int, int], tuple[int, int, int, int]]:
         """The two views' rectangles, pixels."""
@@ -111,11 +118,11 @@ def draw_robot_view(
 
     pygame.draw.rect(surface, _BACK, layout.rect, border_radius=6)
     for frame, title in zip(
-        layout.frames(), ("Robot from above", "Robot from the front"), strict=True
+        layout.frames(), ("Robot from above", "Robot from behind"), strict=True
     ):
         pygame.draw.rect(surface, _FRAME, frame, 1)
         surface.blit(font.render(title, True, _LABEL), (frame[0] + 4, frame[1] + 2))
-    for to_px in (layout.top_px, layout.front_px):
+    for to_px in (layout.top_px, layout.behind_px):
         for xyz, name in zip(scene.goals, scene.goal_names, strict=True):
             centre = to_px(scene, xyz)
             pygame.draw.circle(surface, _GOAL, centre, 7, 2)
