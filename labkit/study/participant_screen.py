@@ -157,6 +157,13 @@ class ScreenAsker:
         question = ScreenQuestion(
             condition_name, item.text, position, points, anchors, can_decline, previous
         )
+        if position[0] == 1 and previous is None:
+            # Else the experimenter's terminal sits silent until the first answer.
+            self.ui.questionnaire_progress(
+                condition_name,
+                position,
+                "shown; the participant answers there, and each answer appears here",
+            )
         value = self.screen.ask(question)
         answer: int | str | None = BACK if value == SCREEN_BACK else value
         if answer == BACK:

@@ -142,6 +142,9 @@ def test_a_persons_session_on_the_participants_screen(
             "--joystick",
             "keyboard",
             "--accept-timing",
+            # This machine has no headset or wristband: their twins, allowed and recorded.
+            "--allow-simulated",
+            "ar,haptic",
         ],
         env=env,
         encoding="utf-8",
@@ -210,6 +213,8 @@ def test_a_persons_session_on_the_participants_screen(
             # declined (0); a typed comment.
             first = screen.phase("questionnaire", item=1)
             assert first["of"] == 2
+            # The experimenter's terminal says where the questionnaire went.
+            child.expect(r"participant's screen: \S+, item 1 of 2: shown; the participant answers")
             x_display.press(_window(x_display), "4")
             child.expect(r"participant's screen: \S+, item 1 of 2: answered 4")
             if block == 0:
