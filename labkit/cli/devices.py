@@ -69,11 +69,12 @@ def register(app: typer.Typer) -> None:
         play_test: bool = typer.Option(
             False, "--play-test", help="Also play the wristband's test pattern (each motor)."
         ),
-        allow_simulated: str | None = typer.Option(
+        allow_simulated: list[str] | None = typer.Option(
             None,
             "--allow-simulated",
             metavar="ar,haptic",
-            help="As session run's: a person's simulated headset/wristband counts as ready.",
+            help="As session run's: a person's simulated headset/wristband counts as ready "
+            "(ar,haptic or the option once each).",
         ),
     ) -> None:
         """Report each device the protocol needs as ready or not (and whether it is a twin).

@@ -97,12 +97,13 @@ def register(app: typer.Typer) -> None:
             help="sim (the twin), or the wristband's serial port "
             "PORT[@BAUD], e.g. /dev/rfcomm0 (needs --clock wall).",
         ),
-        allow_simulated: str | None = typer.Option(
+        allow_simulated: list[str] | None = typer.Option(
             None,
             "--allow-simulated",
             metavar="ar,haptic",
             help="Let a person's session use the simulated headset (ar) and/or wristband "
-            "(haptic), which the participant cannot perceive (recorded as a deviation).",
+            "(haptic), which the participant cannot perceive (recorded as a deviation); "
+            "ar,haptic or the option once each.",
         ),
     ) -> None:
         """Run (or resume) a session: devices, timing, each condition's trials, questionnaires.

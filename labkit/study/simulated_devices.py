@@ -15,6 +15,7 @@ lab can pilot the whole study before the arm is booked.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from labkit.errors import StudyError
@@ -86,10 +87,18 @@ class SimulatedPerception:
         )
 
 
-def parse_allow_simulated(text: str | None) -> frozenset[str]:
-    """``--allow-simulated ar,haptic`` as a set of channels; a clear error for anything else."""
-    if not text:
+def parse_allow_simulated(given: str | Sequence[str] | None) -> frozenset[str]:
+    """``--allow-simulated ar,haptic`` as a set of channels; a clear error for anything else.
+
+    The option may be given more than once (``--allow-simulated ar --allow-simulated haptic``,
+    as each device's hint suggests one): the channels of every one count.
+
+    >>> sorted(parse_allow_simulated(["haptic", "ar"]))
+    ['ar', 'haptic']
+    """
+    if not given:
         return frozenset()
+    text = given if isinstance(given, str) else ",".join(given)
     channels = {part.strip() for part in text.split(",") if part.strip()}
     unknown = sorted(channels - set(PERCEIVED_CHANNELS))
     if unknown or not channels:
