@@ -39,7 +39,7 @@ class TimingCheck:
     ok : bool
         The loop kept the protocol's deadline rule for the whole run.
     seconds : float
-        How long the loop ran, seconds.
+        How long the loop ran, seconds: its ticks and the ticks it skipped after stalls.
     ticks : int
         Ticks run.
     late : int
@@ -77,7 +77,7 @@ class TimingCheck:
             return f"Timing OK: {measured}; the protocol's rule ({self.rule}) holds."
         return (
             f"Timing NOT OK: {measured}; the protocol's rule ({self.rule}) would have "
-            f"stopped the robot: {self.reason}."
+            f"stopped the robot at its first breach: {self.reason}."
         )
 
     def as_dict(self) -> dict[str, object]:
@@ -99,10 +99,16 @@ class TimingCheck:
 
 
 def judge_timing(
-    lateness_ns: npt.NDArray[np.int64], rate_hz: float, timing: Timing, *, realtime: bool
+    lateness_ns: npt.NDArray[np.int64],
+    rate_hz: float,
+    timing: Timing,
+    *,
+    realtime: bool,
+    skipped: int = 0,
 ) -> TimingCheck:
     """The verdict on per-tick lateness (ns) of a run at ``rate_hz`` under the protocol's
-    ``timing`` (:class:`labkit.protocol.model.Timing`)."""
+    ``timing`` (:class:`labkit.protocol.model.Timing`); ``skipped``: the grid ticks the loop
+    skipped after stalls (they count in the time it ran, not in the lateness)."""
     rule = DeadlineRule.from_timing(timing)
     period_ns = round(1e9 / rate_hz)
     tripped, reason = rule.first_trip(lateness_ns, period_ns)
@@ -110,7 +116,7 @@ def judge_timing(
     late = sum(1 for v in lateness_ns if int(v) > rule.margin_ns)
     return TimingCheck(
         ok=tripped is None,
-        seconds=stats.ticks / rate_hz,
+        seconds=(stats.ticks + skipped) / rate_hz,
         ticks=stats.ticks,
         late=late,
         p99_ms=stats.p99_ns / 1e6,
@@ -138,5 +144,9 @@ def check_timing(protocol: Protocol, duration_s: float | None = None) -> TimingC
         protocol=protocol,
     )
     return judge_timing(
-        run.lateness_ns, protocol.control_rate_hz, protocol.timing, realtime=run.realtime
+        run.lateness_ns,
+        protocol.control_rate_hz,
+        protocol.timing,
+        realtime=run.realtime,
+        skipped=int(run.result.lateness.get("skipped", 0)),
     )

@@ -110,3 +110,16 @@ def test_the_live_rule_is_stated_once(enrolled_study):
     )
     assert result.exit_code == 2 and str(by_options.value) in " ".join(result.output.split())
     assert "Devices" not in result.output  # refused before a server or a device was opened
+
+
+def test_a_stall_counts_in_the_time_the_timing_check_ran():
+    # Walking issue 25: "Measuring this PC's control loop for 3 s ..." then "Timing NOT OK: 1 s
+    # of the 1 kHz loop": the loop skips the grid ticks a stall passed over, and only the
+    # ticks run were counted. Here 3 s: 1281 ticks run and 1719 skipped after one 1.7 s stall.
+    lateness = np.full(1281, 100_000)
+    lateness[640] = 1_719_400_000
+    check = judge_timing(lateness, 1000.0, PROTOCOL.timing, realtime=False, skipped=1719)
+    assert check.ticks == 1281 and check.seconds == 3.0
+    said = check.summary()
+    assert said.startswith("Timing NOT OK: 3 s of the 1 kHz loop on this PC"), said
+    assert "stopped the robot at its first breach: one tick 1719.4 ms late" in said, said
