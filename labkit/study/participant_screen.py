@@ -20,13 +20,14 @@ screen: every call does nothing.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 from pathlib import Path
 
 from labkit.clock import Clock
 from labkit.devices.distractor.card_view import BACK as SCREEN_BACK
 from labkit.devices.distractor.cards import PhaseCard, ScreenQuestion, key_bindings
-from labkit.devices.distractor.process import ScreenProcess
+from labkit.devices.distractor.process import ScreenProcess, ScreenProcessError
 from labkit.protocol.model import Protocol
 from labkit.protocol.questionnaire import Item
 from labkit.record.numbering import TrialNumber
@@ -110,6 +111,12 @@ class ParticipantScreen:
         """ "The robot has stopped" after an abort, else "trial done"."""
         self.show(PhaseCard.of("stopped" if aborted else "between"))
 
+    def stopped_card(self) -> None:
+        """ "The robot has stopped" as the session ends inside a trial (a withdrawal, Ctrl-C),
+        if the window still answers: the card is drawn once before the window closes."""
+        with contextlib.suppress(ScreenProcessError):
+            self.show(PhaseCard.of("stopped"))
+
     def asker(self, ui: SessionUI) -> ScreenAsker | None:
         """Who asks a person the questionnaire on their screen (``None``: the terminal asks,
         and the screen says so)."""
@@ -150,6 +157,13 @@ class ScreenAsker:
         question = ScreenQuestion(
             condition_name, item.text, position, points, anchors, can_decline, previous
         )
+        if position[0] == 1 and previous is None:
+            # Else the experimenter's terminal sits silent until the first answer.
+            self.ui.questionnaire_progress(
+                condition_name,
+                position,
+                "shown; the participant answers there, and each answer appears here",
+            )
         value = self.screen.ask(question)
         answer: int | str | None = BACK if value == SCREEN_BACK else value
         if answer == BACK:
