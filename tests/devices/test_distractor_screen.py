@@ -215,7 +215,12 @@ def test_fullscreen_takes_the_desktop_size_and_records_in_game_pixels(
     assert frame.to_payload()["cursor_px"] == [SIZE[0] / 2, SIZE[1] / 4]
 
 
-def test_the_simulated_robot_is_drawn_where_the_target_never_goes(pygame_video: Any) -> None:
+@pytest.mark.parametrize("rows", [2, 8])
+def test_the_simulated_robot_is_drawn_where_the_target_never_goes(
+    pygame_video: Any, rows: int
+) -> None:
+    # 8 rows: the GUI condition's placing task; its bars once filled the panel and the views
+    # were silently left out, so a person steered blind in that task.
     from labkit.devices.distractor.layout import GUI_PANEL
     from labkit.devices.distractor.robot_view import RobotScene, RobotViewLayout
     from labkit.devices.distractor.screen import PANEL_COLOUR
@@ -227,22 +232,26 @@ def test_the_simulated_robot_is_drawn_where_the_target_never_goes(pygame_video: 
         (0.75, 0.3, 0.85),
     )
     effector = (0.45, -0.5, 0.436)
+    names = tuple(f"Goal {k}" for k in range(rows))
     for gui_channel in (False, True):
         with _screen(gui_channel=gui_channel) as screen:
             if gui_channel:
-                screen.show_gui(GuiView(("Front top", "Back bottom"), np.array([0.5, 0.5])))
+                screen.show_gui(GuiView(names, np.full(rows, 1.0 / rows)))
             screen.show_robot(scene, effector)
             screen.frame()
             surface = screen.surface
             left, top, width, height = GUI_PANEL.pixels(surface.get_size())
-            used = screen.panel_rect(2)[3] + 8 if gui_channel else 0
+            used = screen.panel_rect(rows)[3] + 8 if gui_channel else 0
+            assert height - used >= 60, "no room left for the robot's views"
             layout = RobotViewLayout((left, top + used, width, height - used))
             # The end effector's dot in both views, inside the panel's rectangle.
             for x, y in (layout.top_px(scene, effector), layout.behind_px(scene, effector)):
                 assert left <= x < left + width and top + used <= y < top + height
                 assert tuple(surface.get_at((x, y)))[:3] == (90, 220, 140)
-            if gui_channel:  # the bars' panel is still drawn above it
+            if gui_channel:  # the bars' panel is still drawn above it, every row inside it
                 assert tuple(surface.get_at((left + 4, top + 4)))[:3] == PANEL_COLOUR
+                _, bar_top, _, bar_h = screen.bar_rect(rows - 1, rows)
+                assert bar_top + bar_h <= top + used
             screen.show_robot(None)
             screen.frame()
             x, y = layout.top_px(scene, effector)

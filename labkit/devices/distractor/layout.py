@@ -23,7 +23,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["GUI_PANEL", "PANEL_HEADER_HEIGHT", "PANEL_ROWS", "PANEL_ROW_HEIGHT", "Rect"]
+__all__ = [
+    "BARS_BESIDE_ROBOT",
+    "GUI_PANEL",
+    "PANEL_HEADER_HEIGHT",
+    "PANEL_ROWS",
+    "PANEL_ROW_HEIGHT",
+    "Rect",
+]
 
 #: Height of the panel's title line ("Robot's guess"), a fraction of the window's height.
 PANEL_HEADER_HEIGHT = 0.045
@@ -90,4 +97,10 @@ GUI_PANEL = Rect(
     top=0.03,
     width=0.32,
     height=PANEL_HEADER_HEIGHT + PANEL_ROW_HEIGHT * (PANEL_ROWS + _PANEL_FOOT_ROWS),
+)
+
+#: Where the belief bars go when the simulated robot's views share the panel: its top 60 %, so
+#: that eight goals' rows (about 25 px each in an 800 px window) leave the views the rest.
+BARS_BESIDE_ROBOT = Rect(
+    left=GUI_PANEL.left, top=GUI_PANEL.top, width=GUI_PANEL.width, height=0.6 * GUI_PANEL.height
 )

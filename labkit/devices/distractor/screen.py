@@ -29,7 +29,7 @@ from typing import Any, Protocol
 from labkit.devices._pygame import ensure_video
 from labkit.devices.distractor.card_view import CardView
 from labkit.devices.distractor.game import DistractorFrame, DistractorGame, DistractorScore
-from labkit.devices.distractor.layout import GUI_PANEL, PANEL_HEADER_HEIGHT
+from labkit.devices.distractor.layout import BARS_BESIDE_ROBOT, GUI_PANEL, PANEL_HEADER_HEIGHT, Rect
 from labkit.devices.distractor.robot_view import RobotScene, RobotViewLayout, draw_robot_view
 from labkit.devices.inputs import PointerDevice
 from labkit.devices.mouse import PygameMouse
@@ -290,22 +290,30 @@ class DistractorScreen:
         surface.blit(label, label.get_rect(center=surface.get_rect().center))
         pygame.display.flip()
 
+    @property
+    def _bars_panel(self) -> Rect:
+        """Where the belief bars go: all of the panel, or its top part when the simulated
+        robot's views share it (:data:`~labkit.devices.distractor.layout.BARS_BESIDE_ROBOT`)."""
+        return GUI_PANEL if self._robot_scene is None else BARS_BESIDE_ROBOT
+
     def panel_rect(self, rows: int) -> tuple[int, int, int, int]:
         """The panel drawn for ``rows`` goals as ``(left, top, width, height)``, pixels: the top
         of :data:`~labkit.devices.distractor.layout.GUI_PANEL`, as tall as the rows need."""
         size = self._require_open().get_size()
-        left, top, width, height = GUI_PANEL.pixels(size)
-        return (left, top, width, min(height, round(GUI_PANEL.used_height(rows) * size[1])))
+        bars = self._bars_panel
+        left, top, width, height = bars.pixels(size)
+        return (left, top, width, min(height, round(bars.used_height(rows) * size[1])))
 
     def bar_rect(self, goal: int, rows: int) -> tuple[int, int, int, int]:
         """The full-length bar of goal ``goal`` (of ``rows``) as ``(left, top, width, height)``,
         pixels."""
         surface = self._require_open()
         width, height = surface.get_size()
-        panel_left = GUI_PANEL.left * width
-        panel_w = GUI_PANEL.width * width
-        row_h = GUI_PANEL.row_height(rows) * height
-        top = (GUI_PANEL.top + PANEL_HEADER_HEIGHT) * height + row_h * goal + 0.2 * row_h
+        bars = self._bars_panel
+        panel_left = bars.left * width
+        panel_w = bars.width * width
+        row_h = bars.row_height(rows) * height
+        top = (bars.top + PANEL_HEADER_HEIGHT) * height + row_h * goal + 0.2 * row_h
         left = panel_left + _LABEL_WIDTH * panel_w
         return (
             round(left),
@@ -377,7 +385,7 @@ class DistractorScreen:
         left, top, width, height = GUI_PANEL.pixels(surface.get_size())
         used = self.panel_rect(rows)[3] + 8 if rows else 0
         rect = (left, top + used, width, height - used)
-        if rect[3] < 60:
+        if rect[3] < 60:  # cannot happen with BARS_BESIDE_ROBOT's rows; never draw a squashed view
             return
         draw_robot_view(
             surface,
