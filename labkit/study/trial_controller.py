@@ -494,7 +494,7 @@ class TrialController:
     def _show_live(self, t_s: float) -> None:
         live = self.live
         live.tick, live.t_s = self.ticks, t_s
-        live.belief, live.prompts = tuple(self.sa.belief.tolist()), self.prompt_log.count
+        live.belief, live.prompts = tuple(self.sa.belief.tolist()), self._prompts_delivered()
 
     # ------------------------------------------------------------------------------- stop
     def deadline_missed(self, reason: str) -> None:
@@ -549,9 +549,7 @@ class TrialController:
             "teaching_efficiency": None if math.isnan(efficiency) else efficiency,
             "distractor_score": score,
             "distractor_frame_rate_hz": self.distractor.frame_rate_hz,
-            "prompt_count": prompts_delivered(
-                np.full(self.prompt_log.count, self.prompt_log.delivered)
-            ),
+            "prompt_count": self._prompts_delivered(),
             "forgetting_applied": self._forgotten,
             "distance_to_goal_m": distance,
         }
@@ -568,7 +566,8 @@ class TrialController:
         )
         live = self.live
         live.tick, live.t_s = i, (t_ns - self.start_ns) / 1e9
-        live.belief, live.distance_m, live.prompts = belief, distance, self.prompt_log.count
+        live.belief, live.distance_m = belief, distance
+        live.prompts = self._prompts_delivered()
         return TrialResult(
             end_reason=end_reason,
             aborted=aborted,
@@ -582,6 +581,12 @@ class TrialController:
             final_belief=belief,
             device_faults=self._device_faults(),
         )
+
+    def _prompts_delivered(self) -> int:
+        """The trial's prompts so far as the measures count them: those delivered
+        (:func:`labkit.record.measures.prompts_delivered`); the live line and the trial's
+        summary say the same number."""
+        return prompts_delivered(np.full(self.prompt_log.count, self.prompt_log.delivered))
 
     def _robot_at_rest(self, t_ns: int) -> RobotAtRest:
         """The runner's stop as the robot reports it, for the end or abort event.
