@@ -137,7 +137,8 @@ def test_analyze_command_prints_the_main_table_and_json(study: Path, tmp_path: P
     assert "p (holm)" in result.output  # the post-hoc pairs with the plan's correction
     # the report's formats: APA p-values, three decimals, no pandas rounding to 4 places
     assert not re.search(r"\b\d+\.\d{4}\b", result.output)
-    assert re.search(r"(< \.001|  \.\d{3})\s+\S+\s+\d+$", result.output.splitlines()[1])
+    first_row = lines[lines.index(header) + 1]
+    assert re.search(r"(< \.001|  \.\d{3})\s+\S+\s+\d+$", first_row), first_row
     as_json = runner.invoke(app, ["analyze", str(study), "--out", str(tmp_path / "j"), "--json"])
     assert as_json.exit_code == 0
     # with --json the progress goes to stderr: stdout is the JSON alone

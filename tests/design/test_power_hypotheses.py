@@ -141,9 +141,8 @@ def test_power_table_gives_directional_power_and_the_wrong_sign_rate_first() -> 
 def test_a_bad_hypothesis_is_a_located_problem(
     tmp_path: Path, hypothesis: str, message: str
 ) -> None:
-    text = DEMO.read_text().replace(
-        "  significance: 0.05\n", f"  significance: 0.05\n  hypotheses:\n    - {hypothesis}\n"
-    )
+    # demo-quick's own hypotheses follow the bad one, which is the first
+    text = DEMO.read_text().replace("  hypotheses:\n", f"  hypotheses:\n    - {hypothesis}\n")
     path = tmp_path / "p.yaml"
     path.write_text(text)
     [problem] = validate_protocol(path)
@@ -152,11 +151,15 @@ def test_a_bad_hypothesis_is_a_located_problem(
 
 
 def test_a_good_hypothesis_on_a_scale_loads() -> None:
-    text = DEMO.read_text().replace(
-        "  significance: 0.05\n",
-        "  significance: 0.05\n  family_correction: bonferroni\n  hypotheses:\n"
-        "    - {measure: 'scale:intent', expect: ar_haptic > gui}\n",
+    text = (
+        DEMO.read_text()
+        .replace("  family_correction: holm\n", "  family_correction: bonferroni\n")
+        .replace(
+            "  hypotheses:\n",
+            "  hypotheses:\n    - {measure: 'scale:intent', expect: ar_haptic > gui}\n",
+        )
     )
     plan = parse_protocol(text, "inline").analysis
-    assert plan.hypotheses == (Hypothesis("scale:intent", "gui", "ar_haptic", "ar_haptic > gui"),)
+    assert plan.hypotheses[0] == Hypothesis("scale:intent", "gui", "ar_haptic", "ar_haptic > gui")
+    assert len(plan.hypotheses) == 4  # and demo-quick's own three
     assert plan.family_correction == "bonferroni"

@@ -108,8 +108,18 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
     fraction = power[power["measure"] == "distractor_play_fraction"]
     assert fraction["power"].notna().any(), fraction
     assert {"scale:prefer", "scale:intent"} <= set(power["measure"])
-    # one row per contrast, measure and N: demo-quick has 2 conditions, so 1 pair + omnibus
-    assert set(power["contrast"]) == {"omnibus", "ar_haptic-gui"}
+    # one row per contrast, measure and N: demo-quick has 2 conditions, so 1 pair + omnibus,
+    # and its plan's three hypotheses, counted in their direction and listed first
+    assert set(power["contrast"]) == {
+        "omnibus",
+        "ar_haptic-gui",
+        "ar_haptic < gui",
+        "ar_haptic > gui",
+    }
+    hypotheses = power[power["kind"] == "hypothesis"]
+    assert len(hypotheses) == 3 * 2 and (power.index[: len(hypotheses)] == hypotheses.index).all()
+    assert hypotheses["wrong_sign"].between(0, 1).all()
+    assert power[power["kind"] == "two-sided"]["wrong_sign"].isna().all()
     assert len(power) == power[["contrast", "measure", "n"]].drop_duplicates().shape[0]
     assert sorted(power["n"].unique()) == [2, 3]
     assert ((power["power_lo"] <= power["power"]) & (power["power"] <= power["power_hi"])).all()
@@ -126,11 +136,14 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
     html = (out / "report.html").read_text()
     assert "Power against N" in html and "data:image/png;base64" in html
     assert "Which way the significant effects went" in html
+    assert "power in the stated direction" in html
     assert (out / "power.png").stat().st_size > 1000
     dry = pd.read_csv(out / "dry_run.csv")
     assert set(dry["task"]) == {"sorting", "placing"} and (dry["trials"] == 6).all()
     assert ((dry["critical_fraction"] > 0) & (dry["critical_fraction"] < 1)).all()
-    assert (dry["prompts_per_trial"] >= 1).all()  # every demo-quick trial has a prompt
+    # prompts delivered: every ar_haptic trial of demo-quick has one, a GUI trial none
+    delivered = dry.set_index("condition")["prompts_per_trial"]
+    assert (delivered["ar_haptic"] >= 1).all() and (delivered["gui"] == 0).all()
     assert result.tasks_run == 6 and result.cpu_s_per_participant > 0
 
 

@@ -165,8 +165,15 @@ def test_a_question_on_the_screen_is_interrupted_as_a_terminal_prompt_is(
     report = tmp_path / "report"
     main = threading.get_ident()
 
+    failures: list[BaseException] = []
+
     def interrupt_once_shown() -> None:
-        _wait_for(report, lambda s: s.get("item") == 1)
+        try:
+            _wait_for(report, lambda s: s.get("item") == 1, timeout_s=120.0)
+        except BaseException as error:  # reported by the test below
+            failures.append(error)
+        # Interrupt whether or not the question was seen, so a failure ends the wait for the
+        # answer (which has no deadline: a participant may think) instead of hanging the test.
         signal.pthread_kill(main, signal.SIGINT)
 
     interrupter = threading.Thread(target=interrupt_once_shown)
@@ -175,4 +182,5 @@ def test_a_question_on_the_screen_is_interrupted_as_a_terminal_prompt_is(
     with pytest.raises(KeyboardInterrupt):
         screen.ask(question)
     interrupter.join(60)
+    assert not failures, f"the screen never reported the question: {failures}"
     assert screen.alive  # the window stays, for the next card

@@ -127,7 +127,7 @@ def test_the_export_is_a_valid_frictionless_data_package(study: Path, tmp_path: 
     assert fields["start_time_utc"]["type"] == "datetime"
     # the standard keys, which validators act on: a column that always has a value is
     # required, and what an empty cell of another means is in its description
-    assert "empty: no prompt was given" in fields["time_to_first_prompt_s"]["description"]
+    assert "empty: no prompt was delivered" in fields["time_to_first_prompt_s"]["description"]
     assert "constraints" not in fields["time_to_first_prompt_s"]
     assert fields["trial_id"]["constraints"] == {"required": True}
     assert fields["simulated"]["constraints"] == {"required": True}
@@ -154,8 +154,8 @@ def test_the_export_is_a_valid_frictionless_data_package(study: Path, tmp_path: 
     dictionary = (out / "data_dictionary.md").read_text()
     assert dictionary.count("| `participant` |") == 1
     assert (
-        "| `time_to_first_prompt_s` | s | 3 | trial time of the first prompt decision (none "
-        "without one) | no prompt was given in the trial |" in dictionary
+        "| `time_to_first_prompt_s` | s | 3 | trial time of the first prompt delivered (none "
+        "without one) | no prompt was delivered in the trial |" in dictionary
     )
 
 
