@@ -162,6 +162,17 @@ def test_a_question_on_the_screen_is_interrupted_as_a_terminal_prompt_is(
 ) -> None:
     # A withdrawal interrupts a person's question with SIGINT on the main thread (see
     # labkit.study.stop_requests): the wait for the screen's answer must end with it too.
+    # A session takes SIGINT back when it starts (StopRequests), because a process started in
+    # the background inherits it ignored; so does this test: a CI job's pytest ran with SIGINT
+    # ignored, and the interrupt never came.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        _interrupt_a_question(screen, tmp_path)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _interrupt_a_question(screen: ScreenProcess, tmp_path: Path) -> None:
     report = tmp_path / "report"
     main = threading.get_ident()
 
