@@ -64,11 +64,20 @@ def _lines(path: Path) -> list[dict]:
     ]
 
 
+#: Runs ``labkit`` with SIGINT at its default, as a terminal's foreground command has it: a
+#: pytest started as a background job (CI's) inherits SIGINT ignored, and so would the command,
+#: which then never sees the Ctrl-C this test sends (exec keeps an ignored signal ignored).
+_WITH_SIGINT = (
+    "import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); "
+    "os.execv(sys.executable, [sys.executable, '-m', 'labkit', *sys.argv[1:]])"
+)
+
+
 def _start(study: Path, out: Path, log: Path) -> subprocess.Popen:
     args = [
         sys.executable,
-        "-m",
-        "labkit",
+        "-c",
+        _WITH_SIGINT,
         "fit-model",
         str(study),
         "--budget",
