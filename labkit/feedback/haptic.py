@@ -54,6 +54,7 @@ class HapticChannel(FeedbackChannel):
         self._pending: dict[int, tuple[int, int, Any, HapticCue, int]] = {}
         self._take_frames: Any = None
         self._active_id = -1
+        self._last_index = 0
         self._next_poll_ns = 0
         #: The cue the participant feels now, or None.
         self.active_cue: HapticCue | None = None
@@ -77,6 +78,7 @@ class HapticChannel(FeedbackChannel):
         self._seq = 0
         self._pending = {}
         self._active_id = -1
+        self._last_index = 0
         self._next_poll_ns = ctx.start_ns
         self._duration_s = ctx.haptic_squeeze_s + ctx.haptic_pattern_s
         self.active_cue = None
@@ -118,6 +120,7 @@ class HapticChannel(FeedbackChannel):
             self._next_poll_ns = last_ns + _FAULT_POLL_NS
 
     def on_tick(self, index: int, tick: Tick, state: np.ndarray, t_ns: int) -> None:
+        self._last_index = index
         if tick.prompt is not None:
             self._send(index, tick.prompt, tick.information_gain, t_ns)
         if self._pending or self._active_id >= 0 or t_ns >= self._next_poll_ns:
@@ -260,6 +263,27 @@ class HapticChannel(FeedbackChannel):
                     },
                 )
 
+    def _end_pending(self, ctx: FeedbackContext) -> None:
+        """Record each prompt the device has not reported the end of as pre-empted by the
+        trial's end (``detail`` says whether it was playing or not yet acknowledged)."""
+        now_ns = ctx.clock.now_ns()
+        for cid, (seq, u, gain, _cue, sent_ns) in sorted(self._pending.items()):
+            state = "playing" if cid == self._active_id else "not yet acknowledged"
+            payload = self._payload(
+                ctx,
+                self._last_index,
+                seq,
+                u,
+                gain,
+                "preempted",
+                None,
+                None,
+                latency_ns=max(0, now_ns - sent_ns),
+                detail=f"trial_end: the trial ended while the prompt was {state}",
+            )
+            ctx.write(PROMPT, now_ns, payload)
+        self._pending = {}
+
     @staticmethod
     def _payload(
         ctx: FeedbackContext,
@@ -294,9 +318,14 @@ class HapticChannel(FeedbackChannel):
         return payload
 
     def stop(self) -> None:
+        """End the trial's haptics: every motor off, and each prompt still pending or playing
+        recorded as ``preempted`` by the trial's end, so that every delivered prompt's life
+        ends in the file (on a slow machine a pattern may still be playing at the end)."""
         ctx = self._ctx
         if ctx is not None and ctx.wristband is not None and ctx.wristband.connected:
             ctx.wristband.stop_all()
+        if ctx is not None:
+            self._end_pending(ctx)
         if ctx is not None and self._take_frames is not None:
             for frame_ns, frame in self._take_frames():  # what came before the trial ended
                 ctx.write(WRISTBAND_FRAMES, frame_ns, frame)

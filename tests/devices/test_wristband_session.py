@@ -143,11 +143,16 @@ def test_haptic_trial_on_the_emulated_wristband(emulator: Emulator, tmp_path: Pa
     delivered = {p["seq"] for p in prompts if p["event"] == "decided" and p["delivered"]}
     assert delivered, "the trial delivered no prompt: nothing was tested"
     # Each delivered prompt is acknowledged, then either plays to its end or is pre-empted by
-    # the next one: on a loaded machine the emulator runs slower than real time, so a pattern
-    # may still be playing when the next prompt comes (which outcome is a matter of speed).
+    # the next one or by the trial's end: on a loaded machine the emulator runs slower than
+    # real time, so a pattern may still be playing when the next prompt comes or the trial
+    # ends (which outcome is a matter of speed). Every prompt's life ends in the file.
     finished = 0
     for seq in delivered:
+        ends = [p for p in prompts if p["seq"] == seq and p["event"] == "preempted"]
         events = [p["event"] for p in prompts if p["seq"] == seq]
+        if events == ["decided", "preempted"]:  # decided as the trial ended, before its ACK
+            assert ends[0]["detail"].startswith("trial_end:"), ends
+            continue
         assert events[:2] == ["decided", "acknowledged"], (seq, events)
         assert events[2:] in (["finished"], ["preempted"]), (seq, events)
         finished += events[2:] == ["finished"]
