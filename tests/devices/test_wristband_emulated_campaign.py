@@ -68,14 +68,36 @@ class _Port:
         while view:
             view = view[os.write(self.fd, view[:256]) :]
 
-    def write_paced(self, data: bytes, chunk: int = 32, pause_s: float = 0.015) -> None:
+    def write_paced(
+        self,
+        data: bytes,
+        emulator: Emulator,
+        chunk: int = 32,
+        pause_s: float = 0.015,
+        window_lines: int = 8,
+        stall_s: float = 120.0,
+    ) -> None:
         """``data`` at about 2 kB/s of wall time, below the emulated UART's line rate (115200
-        baud at half speed: 5.8 kB/s), as a real serial link delivers it. Written at once,
-        a multi-kilobyte burst made simavr 1.6's pty bridge (uart_pty) stop delivering bytes
-        to the UART altogether (its XON was lost): a harness limit, not the firmware's."""
+        baud at half speed: 5.8 kB/s), as a real serial link delivers it, and never more than
+        ``window_lines`` line ends ahead of what the firmware has received (the emulator's
+        trace): on a loaded machine the emulated CPU runs slower than the wall clock, and
+        bytes written faster than it takes them pile up in the pty. Written at once, a
+        multi-kilobyte burst made simavr 1.6's pty bridge (uart_pty) stop delivering bytes to
+        the UART altogether (its XON was lost): a harness limit, not the firmware's."""
+        sent_lines = 0
         for k in range(0, len(data), chunk):
-            self.write(data[k : k + chunk])
+            piece = data[k : k + chunk]
+            self.write(piece)
+            sent_lines += piece.count(b"\n")
             time.sleep(pause_s)
+            deadline = time.monotonic() + stall_s
+            while sent_lines - emulator.lines_received() > window_lines:
+                if time.monotonic() > deadline:
+                    raise AssertionError(
+                        f"the emulated UART took no line in {stall_s} s: "
+                        f"{emulator.lines_received()} of {sent_lines} lines received"
+                    )
+                time.sleep(0.01)
 
     def wait_for(self, predicate, timeout_s: float = 120.0) -> bytes:  # type: ignore[no-untyped-def]
         deadline = time.monotonic() + timeout_s
@@ -209,7 +231,7 @@ def test_hostile_frames_into_the_avr_image_never_actuate_and_it_stays_responsive
         port.wait_for(lambda line: line.startswith(b"1 1 PONG "))
         before = emulator.trace()
         start_ms, resets, start_line = before.end_ms, len(before.resets), len(port.lines)
-        port.write_paced(b"".join(campaign(27)))
+        port.write_paced(b"".join(campaign(27)), emulator)
         # Resynchronise (an empty line), then the liveness check: a PING is answered.
         port.write(b"\n" + encode(40_001, "PING"))
         port.wait_for(lambda line: line.startswith(b"1 40001 PONG "))

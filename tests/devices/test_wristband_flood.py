@@ -166,9 +166,14 @@ def test_a_session_beside_a_flooding_wristband_completes_with_counted_fault_rows
     bad = [f for f in rows if f.code == "bad_frame"]
     assert bad, [f.code for f in rows]
     # Rows carry counts ("N times in S s; latest: ..."), and there are few of them: one per
-    # kind and second of the trial at most, against thousands of malformed lines.
+    # kind and second at most (the limiter's bound, 1 + span / 1 s, plus the flush at the
+    # trial's end), against thousands of malformed lines. The span is the rows' own, on the
+    # session clock: on a loaded machine the flood is also counted before the trial's first
+    # message and flushed after its last, so the trial's logged length is not the bound.
     counts = [int(f.detail.split(" times in ")[0]) for f in bad if " times in " in (f.detail or "")]
     assert counts and sum(counts) > 10 * len(bad), (len(bad), sum(counts))
-    duration_s = (trial.last_log_time_ns - trial.first_log_time_ns) / 1e9
-    assert len(bad) <= 2 + duration_s, (len(bad), duration_s)
+    times = [f.log_time_ns for f in bad if f.log_time_ns is not None]
+    assert len(times) == len(bad), "a fault row of the trial has no session time"
+    span_s = (max(times) - min(times)) / 1e9
+    assert len(bad) <= 2 + span_s, (len(bad), span_s)
     assert sent > sum(counts)
