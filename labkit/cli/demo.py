@@ -31,6 +31,13 @@ def register(app: typer.Typer) -> None:
             help="2 conditions, 2 short tasks (demo-quick) instead of the "
             "full mullen2021 protocol.",
         ),
+        protocol: str | None = typer.Option(
+            None,
+            "--protocol",
+            metavar="FILE|NAME",
+            help="Dry-run this protocol (a YAML file, or a bundled protocol's name) instead "
+            "of mullen2021.",
+        ),
         workers: int | None = typer.Option(
             None, "--workers", min=1, help="Worker processes (default: one per core)."
         ),
@@ -47,10 +54,12 @@ def register(app: typer.Typer) -> None:
         import time
 
         from labkit.cli._analysis_job import analyze_and_report
+        from labkit.cli._common import protocol_file
         from labkit.cli._progress import counted_progress
         from labkit.sim import sim_params_factory
         from labkit.study.demo import run_demo
 
+        protocol_path = protocol_file(protocol) if protocol is not None else None
         simulated, params_sha = sim_params_factory(sim_params)
         started = time.perf_counter()
         with counted_progress(console, "simulated trials") as on_progress:
@@ -63,6 +72,7 @@ def register(app: typer.Typer) -> None:
                 workers=workers,
                 on_progress=on_progress,
                 sim_params_sha256=params_sha,
+                protocol=protocol_path,
             )
         console.print(
             f"Ran {len(result.participants)} simulated participants: {result.trials} trials, "
@@ -70,6 +80,7 @@ def register(app: typer.Typer) -> None:
             f"({result.ticks / max(result.sessions_s, 1e-9):,.0f} ticks/s)."
         )
         console.print(f"Study folder: {result.folder}", markup=False, highlight=False)
+        audited = _audit(result.folder)
         analyze_and_report(result.folder, None)
         console.print(
             f"Done in {time.perf_counter() - started:.1f} s. Next: "
@@ -79,3 +90,24 @@ def register(app: typer.Typer) -> None:
             markup=False,
             highlight=False,
         )
+        if not audited:
+            raise typer.Exit(1)
+
+
+def _audit(folder: Path) -> bool:
+    """Audit the demo's recordings against its ledger (as ``labkit audit`` does); print one
+    line, and each error; whether there were none."""
+    from labkit.record.audit import audit_study
+
+    report = audit_study(folder)
+    errors = [p for p in report.problems if p.severity == "error"] + [
+        p for t in report.trials for p in t.problems if p.severity == "error"
+    ]
+    files = sum(t.file is not None for t in report.trials)
+    if not errors:
+        console.print(f"Audit: {len(report.trials)} trials, {files} files, no errors.")
+        return True
+    console.print(f"Audit: {len(errors)} error(s):", markup=False)
+    for p in errors:
+        console.print(f"  {p.code}: {p.detail}", markup=False, highlight=False, soft_wrap=True)
+    return False

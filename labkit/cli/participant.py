@@ -82,6 +82,7 @@ def register(app: typer.Typer) -> None:
         console.print(
             f"Enrolled [bold]{row.code}[/] (enrolment #{row.enrolment_index + 1}"
             f"{replacing}); condition order: {' → '.join(row.condition_order)}"
+            + (f"; group: {row.between_level}" if row.between_level is not None else "")
         )
         warning = name_warning(row.code)
         if warning is not None:

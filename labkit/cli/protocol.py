@@ -94,8 +94,19 @@ def register(app: typer.Typer) -> None:
             f"update = {a.evidence_rate_per_s:g} per s, horizon {a.horizon_s:g} s, max speed "
             f"{a.max_speed:g} m/s, sigma {a.sigma:g}, refractory {a.refractory_s:g} s",
         )
+        for f in (*p.within_factors, p.between_factor) if p.design_within else ():
+            if f is not None:
+                levels = ", ".join(f"{level.id} ({level.name})" for level in f.levels)
+                say(console, f"  {f.kind} factor {f.id} ({f.name}): {levels}")
         for c in p.conditions:
-            say(console, f"  condition {c.id} ({c.name}): {', '.join(c.channels) or 'none'}")
+            sets = [f"{k} {v:g}" for k, v in c.autonomy_overrides]
+            sets += [f"tasks {', '.join(c.task_ids)}"] if c.task_ids is not None else []
+            sets += [f"distractor {k} {v}" for k, v in c.distractor_overrides]
+            extra = f"; {'; '.join(sets)}" if sets else ""
+            say(
+                console,
+                f"  condition {c.id} ({c.name}): {', '.join(c.channels) or 'none'}{extra}",
+            )
         for t in p.tasks:
             say(
                 console,

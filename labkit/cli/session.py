@@ -263,8 +263,9 @@ def _print_status(data: StudyStatus) -> None:
 
         progress = PlanProgress(**p["progress"])
         reason = f" ({p['status_reason']})" if p["status_reason"] else ""
+        group = f" — group {p['group']}" if p["group"] is not None else ""
         console.print(
-            f"[bold]{p['id']}[/] — {p['status']}{reason} — order "
+            f"[bold]{p['id']}[/] — {p['status']}{reason}{group} — order "
             f"{' → '.join(p['order'])} — {progress}",
             soft_wrap=True,
         )

@@ -26,6 +26,7 @@ from labkit.protocol.model import Protocol, parse_protocol
 from labkit.record.planned_trial import PlannedTrial
 from labkit.record.recorder import TrialRecorder
 from labkit.seeding import component_rng
+from labkit.study.allocation import protocol_slot
 from labkit.study.counterbalance import condition_order
 from labkit.study.participant import ParticipantFactory
 from labkit.study.simulated_session import run_simulated_session
@@ -127,7 +128,9 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
     protocol = _protocol(task.protocol_text)
     scheme = protocol.counterbalancing
     conditions = list(scheme.conditions or protocol.condition_ids)
-    order = condition_order(conditions, task.index, scheme.scheme, seed=scheme.seed or 0)
+    # Every simulated enrolment is fresh: its group, and its row within the group.
+    group, row = protocol_slot(protocol, task.index)
+    order = condition_order(conditions, row, scheme.scheme, seed=scheme.seed or 0)
     code = participant_code(task.index)
     seed = task_seed(task.seed, task.replicate, task.index)
     counters: dict[int, CountingRecorder] = {}
@@ -197,6 +200,7 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
         "code": code,
         "seed": seed,
         "order": list(order),
+        **({"between_level": group} if group is not None else {}),
         "trials": trials,
         "answers": session.answers,
         "cpu_s": time.process_time() - cpu_start,

@@ -12,6 +12,7 @@ installed wheel alike, so ``labkit demo`` works after a non-editable install.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -24,6 +25,7 @@ import numpy as np
 from labkit import bundled
 from labkit.errors import ProtocolError
 from labkit.protocol.demographics import DEFAULT_DEMOGRAPHICS, DemographicField
+from labkit.protocol.design import FLAT_FACTOR, raw_conditions
 from labkit.protocol.participant_id import DEFAULT_ID_PATTERN
 from labkit.protocol.questionnaire import Item, Questionnaire, Scale
 from labkit.protocol.schema import (
@@ -55,9 +57,11 @@ __all__ = [
     "DemographicField",
     "DistractorSettings",
     "Enrolment",
+    "Factor",
     "FeedbackSettings",
     "Hypothesis",
     "JoystickConfig",
+    "Level",
     "Protocol",
     "ProtocolError",
     "ProtocolProblem",
@@ -75,18 +79,72 @@ __all__ = [
 _T = TypeVar("_T")
 
 
+_EMPTY: Mapping[str, Any] = MappingProxyType({})
+
+
+@dataclass(frozen=True, slots=True)
+class Level:
+    """One level of a factor: an id, a name and what it sets in the conditions it is part of.
+
+    ``autonomy`` overrides the protocol's autonomy parameters, ``tasks`` (task ids, in the
+    order run) replaces the protocol's task list, ``distractor`` overrides the distractor
+    settings (``{"enabled": False}`` runs without the game). A flat protocol's condition is a
+    level of its one factor, ``condition``.
+    """
+
+    id: str
+    name: str
+    channels: tuple[str, ...] = ()
+    autonomy: Mapping[str, float] = field(default_factory=lambda: _EMPTY)
+    tasks: tuple[str, ...] | None = None
+    distractor: Mapping[str, object] = field(default_factory=lambda: _EMPTY)
+
+
+@dataclass(frozen=True, slots=True)
+class Factor:
+    """A factor of the design: ``kind`` is ``within`` (crossed into the conditions) or
+    ``between`` (one level per participant, allocated by ``allocation``)."""
+
+    id: str
+    name: str
+    kind: str
+    levels: tuple[Level, ...]
+    allocation: str | None = None
+
+    @property
+    def level_ids(self) -> tuple[str, ...]:
+        """The levels' ids, in protocol order."""
+        return tuple(level.id for level in self.levels)
+
+
 @dataclass(frozen=True, slots=True)
 class Condition:
-    """A feedback condition: an id, a display name and the channels it enables."""
+    """A condition: an id, a display name, the channels it enables and what it overrides.
+
+    A crossed condition's id is its levels' ids joined by ``-``; ``level_items`` holds its
+    level of each within factor (:attr:`levels`). ``autonomy_overrides``, ``task_ids`` and
+    ``distractor_overrides`` are its levels' (or the flat condition's own) overrides, applied
+    by :meth:`Protocol.autonomy_for`, :meth:`Protocol.tasks_for` and
+    :meth:`Protocol.distractor_for`.
+    """
 
     id: str
     name: str
     channels: tuple[str, ...]
     description: str = ""
+    level_items: tuple[tuple[str, str], ...] = ()
+    autonomy_overrides: tuple[tuple[str, float], ...] = ()
+    task_ids: tuple[str, ...] | None = None
+    distractor_overrides: tuple[tuple[str, float | bool], ...] = ()
 
     def has(self, channel: str) -> bool:
         """Whether the condition enables ``channel`` (``gui``, ``ar`` or ``haptic``)."""
         return channel in self.channels
+
+    @property
+    def levels(self) -> Mapping[str, str]:
+        """Within factor id → this condition's level id (flat: ``{"condition": id}``)."""
+        return MappingProxyType(dict(self.level_items) or {FLAT_FACTOR: self.id})
 
 
 @dataclass(frozen=True, slots=True)
@@ -186,6 +244,8 @@ class DistractorSettings:
     target_speed: float
     points_per_s: float
     min_fps: float = 30.0
+    #: Whether the participant plays the game in the trial (a condition may switch it off).
+    enabled: bool = True
 
 
 @dataclass(frozen=True, slots=True)
@@ -381,6 +441,11 @@ class Protocol:
         The deadline rule and the start-up timing check.
     workspace : Workspace
         The robot's workspace box and the goals' minimum separation (``robot`` section).
+    design_within : tuple of Factor
+        The ``design`` section's within factors (empty for a flat protocol; see
+        :attr:`within_factors`).
+    design_between : Factor or None
+        The ``design`` section's between factor.
     """
 
     id: str
@@ -407,6 +472,62 @@ class Protocol:
     enrolment: Enrolment = field(default_factory=Enrolment)
     timing: Timing = field(default_factory=Timing)
     workspace: Workspace = field(default_factory=Workspace)
+    design_within: tuple[Factor, ...] = ()
+    design_between: Factor | None = None
+
+    @property
+    def within_factors(self) -> tuple[Factor, ...]:
+        """The within-subjects factors; a flat protocol's one is ``condition``, a level per
+        condition."""
+        if self.design_within:
+            return self.design_within
+        levels = tuple(
+            Level(
+                c.id,
+                c.name,
+                c.channels,
+                MappingProxyType(dict(c.autonomy_overrides)),
+                c.task_ids,
+                MappingProxyType(dict(c.distractor_overrides)),
+            )
+            for c in self.conditions
+        )
+        return (Factor(FLAT_FACTOR, "Condition", "within", levels),)
+
+    @property
+    def between_factor(self) -> Factor | None:
+        """The between-subjects factor, or ``None``."""
+        return self.design_between
+
+    @property
+    def factor_columns(self) -> tuple[str, ...]:
+        """The factor columns the exported and analysed tables carry beside ``condition``: each
+        declared factor's id (within, then between); none for a flat protocol."""
+        between = (self.design_between.id,) if self.design_between is not None else ()
+        return (*(f.id for f in self.design_within), *between)
+
+    def factor_levels(self, condition_id: str, group: str | None = None) -> dict[str, str]:
+        """The :attr:`factor_columns` of condition ``condition_id`` for a participant in
+        between-subjects level ``group``: factor id → level id (``""`` for an unknown group)."""
+        levels = {f: v for f, v in self.condition(condition_id).level_items}
+        if self.design_between is not None:
+            levels[self.design_between.id] = group or ""
+        return levels
+
+    def autonomy_for(self, condition_id: str) -> AutonomyParams:
+        """The protocol's autonomy parameters with condition ``condition_id``'s overrides."""
+        overrides = dict(self.condition(condition_id).autonomy_overrides)
+        return dataclasses.replace(self.autonomy, **overrides) if overrides else self.autonomy
+
+    def tasks_for(self, condition_id: str) -> tuple[str, ...]:
+        """The task ids condition ``condition_id`` runs, in order (default: every task)."""
+        tasks = self.condition(condition_id).task_ids
+        return tasks if tasks is not None else self.task_ids
+
+    def distractor_for(self, condition_id: str) -> DistractorSettings:
+        """The distractor settings in condition ``condition_id`` (``enabled`` false: no game)."""
+        overrides = dict(self.condition(condition_id).distractor_overrides)
+        return dataclasses.replace(self.distractor, **overrides) if overrides else self.distractor
 
     def condition(self, condition_id: str) -> Condition:
         """The condition with id ``condition_id``."""
@@ -538,9 +659,21 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
     an = data["analysis"]
     labels: dict[str, str] = dict(an.get("measure_labels", {}))
     cb = data["counterbalancing"]
+    design = data.get("design")
     conditions = tuple(
-        Condition(c["id"], c["name"], tuple(c["channels"]), c.get("description", ""))
-        for c in data["conditions"]
+        Condition(
+            c.id,
+            c.name,
+            c.channels,
+            c.description,
+            level_items=tuple(c.levels.items()) if design is not None else (),
+            autonomy_overrides=tuple((k, float(v)) for k, v in c.autonomy.items()),
+            task_ids=c.tasks,
+            distractor_overrides=tuple(
+                (k, v if isinstance(v, bool) else float(v)) for k, v in c.distractor.items()
+            ),
+        )
+        for c in raw_conditions(data)
     )
     scales = tuple(
         Scale(
@@ -679,6 +812,30 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             }
         ),
         workspace=Workspace.from_section(data.get("robot")),
+        design_within=tuple(_factor(f, "within") for f in design["within"]) if design else (),
+        design_between=_factor(design["between"], "between")
+        if design and "between" in design
+        else None,
+    )
+
+
+def _factor(raw: Mapping[str, Any], kind: str) -> Factor:
+    return Factor(
+        raw["id"],
+        raw["name"],
+        kind,
+        tuple(
+            Level(
+                level["id"],
+                level["name"],
+                tuple(level.get("channels", ())),
+                MappingProxyType({k: float(v) for k, v in level.get("autonomy", {}).items()}),
+                tuple(level["tasks"]) if "tasks" in level else None,
+                MappingProxyType(dict(level.get("distractor", {}))),
+            )
+            for level in raw["levels"]
+        ),
+        raw.get("allocation", "balanced") if kind == "between" else None,
     )
 
 

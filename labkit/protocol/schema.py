@@ -35,6 +35,7 @@ import yaml
 
 from labkit import bundled, plugins
 from labkit.errors import ProtocolError
+from labkit.protocol.design import design_problems, raw_conditions
 from labkit.protocol.sim_domains import spread_problem
 from labkit.protocol.tasks import state_point
 from labkit.protocol.workspace import Workspace
@@ -595,29 +596,60 @@ def hypothesis_conditions(expect: str) -> tuple[str, str, str]:
     return (a, "<", b) if relation == "<" else (b, "<", a)
 
 
-def _semantic_problems(data: dict[str, Any], marked: _Marked, require_plugins: bool) -> None:
-    _unique_ids(data["conditions"], ("conditions",), "condition", marked)
-    _unique_ids(data["tasks"], ("tasks",), "task", marked)
-    condition_ids = [c["id"] for c in data["conditions"]]
+def _condition_settings(data: dict[str, Any]) -> list[tuple[Path_, dict[str, Any]]]:
+    """Every place that sets a condition's channels and overrides: each flat condition, or each
+    level of each within factor, with its key path."""
+    if "design" in data:
+        return [
+            (("design", "within", i, "levels", j), level)
+            for i, factor in enumerate(data["design"]["within"])
+            for j, level in enumerate(factor["levels"])
+        ]
+    return [(("conditions", i), c) for i, c in enumerate(data.get("conditions", []))]
+
+
+def _condition_problems(data: dict[str, Any], marked: _Marked, require_plugins: bool) -> None:
+    """The design's own rules, then each condition's (or level's) channels and task subset."""
+    design_problems(data, marked.problem)
+    if "conditions" in data:
+        _unique_ids(data["conditions"], ("conditions",), "condition", marked)
     installed = plugins.names("channels")
     packages: dict[str, str] = data["feedback"].get("plugin_packages", {})
-    for i, condition in enumerate(data["conditions"]):
-        if len(set(condition["channels"])) != len(condition["channels"]):
+    task_ids = [t["id"] for t in data["tasks"]]
+    for path, setting in _condition_settings(data):
+        channels = setting.get("channels", [])
+        if len(set(channels)) != len(channels):
             marked.problem(
-                ("conditions", i, "channels"),
-                "each channel once",
-                repr(condition["channels"]),
-                "a channel is repeated",
+                (*path, "channels"), "each channel once", repr(channels), "a channel is repeated"
             )
-        for j, cid in enumerate(condition["channels"]):
+        for j, cid in enumerate(channels):
             if require_plugins and cid not in installed:
                 marked.problem(
-                    ("conditions", i, "channels", j),
+                    (*path, "channels", j),
                     "an installed feedback channel: " + ", ".join(installed),
                     repr(cid),
                     f"no installed package provides the feedback channel {cid!r}; "
                     + plugins.install_hint("channels", cid, packages.get(cid)),
                 )
+        tasks = setting.get("tasks", [])
+        for j, tid in enumerate(tasks):
+            if tid not in task_ids:
+                marked.problem(
+                    (*path, "tasks", j),
+                    "one of the protocol's tasks: " + ", ".join(task_ids),
+                    repr(tid),
+                    "unknown task id; use a task of this protocol's tasks list",
+                )
+        if len(set(tasks)) != len(tasks):
+            marked.problem(
+                (*path, "tasks"), "each task once", repr(tasks), "a task is listed twice"
+            )
+
+
+def _semantic_problems(data: dict[str, Any], marked: _Marked, require_plugins: bool) -> None:
+    _unique_ids(data["tasks"], ("tasks",), "task", marked)
+    _condition_problems(data, marked, require_plugins)
+    condition_ids = [c.id for c in raw_conditions(data)]
     prompt_ids = set(data["prompts"])
     for pid in prompt_ids - set(KNOWN_PROMPTS):
         marked.problem(

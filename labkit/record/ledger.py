@@ -208,16 +208,18 @@ class Ledger:
         demographics: Mapping[str, JsonValue] | None = None,
         enrolment_index: int | None = None,
         replaces_id: int | None = None,
+        between_level: str | None = None,
     ) -> Participant:
         """Enrol a participant (pseudonymous ``code``) with their condition order.
 
         ``enrolment_index`` defaults to the next free index (0 for the first participant); it
-        is what counterbalancing uses to pick the participant's order.
+        is what counterbalancing uses to pick the participant's order. ``between_level`` is
+        their level of the protocol's between-subjects factor, if it has one.
         """
         return self.enrol_participant(
             code,
             consent=consent,
-            assign=lambda _people: (condition_order, replaces_id),
+            assign=lambda _people: (condition_order, replaces_id, between_level),
             demographics=demographics,
             enrolment_index=enrolment_index,
         )
@@ -227,14 +229,14 @@ class Ledger:
         code: str,
         *,
         consent: bool,
-        assign: Callable[[Sequence[Participant]], tuple[Sequence[str], int | None]],
+        assign: Callable[[Sequence[Participant]], tuple[Sequence[str], int | None, str | None]],
         demographics: Mapping[str, JsonValue] | None = None,
         enrolment_index: int | None = None,
     ) -> Participant:
         """Enrol ``code`` with the condition order ``assign`` picks from those enrolled before.
 
         ``assign(participants)`` gets every participant already enrolled (in enrolment order)
-        and returns ``(condition_order, replaces_id)``. The read, ``assign`` and the insert are
+        and returns ``(condition_order, replaces_id, between_level)``. The read, ``assign`` and the insert are
         one transaction under the study's write lock, so two enrolments at once (two
         processes) are serialised: the second sees the first's row, takes the next index and
         the next counterbalanced order, and an id that differs from the other's only in case
@@ -260,7 +262,7 @@ class Ledger:
                 )
             if enrolment_index is None:
                 enrolment_index = max((p.enrolment_index for p in people), default=-1) + 1
-            condition_order, replaces_id = assign(people)
+            condition_order, replaces_id, between_level = assign(people)
             now = _now_ns()
             row = Participant(
                 study_id=self.study_id,
@@ -272,6 +274,7 @@ class Ledger:
                 condition_order=list(condition_order),
                 created_utc_ns=now,
                 replaces_id=replaces_id,
+                between_level=between_level,
             )
             db.add(row)
             db.flush()

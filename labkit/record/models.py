@@ -186,6 +186,9 @@ class Participant(Base):
     #: The ``participant.id`` of the withdrawn or excluded participant whose condition order
     #: this one took over (a plain column: see the migration that added it).
     replaces_id: Mapped[int | None] = mapped_column(Integer)
+    #: The participant's level of the protocol's between-subjects factor (``None``: the
+    #: protocol has none); allocated at enrolment, as the condition order is.
+    between_level: Mapped[str | None] = mapped_column(String(64))
     created_utc_ns: Mapped[int] = mapped_column(BigInteger)
 
 

@@ -264,10 +264,10 @@ class SimulatedParticipant:
         self._exp.trials += 1
         self._trial_count += 1
         self._rng = component_rng(self.seed, "sim", self.index, "trial", self._trial_count)
-        self._mapping = JoystickMapping.from_protocol(
-            self.protocol.joystick, task.state, self.protocol.autonomy.max_speed
-        )
-        self._max_speed = self.protocol.autonomy.max_speed  # m/s at full deflection
+        # The condition's speed bound (a condition may override the protocol's autonomy).
+        max_speed = self.protocol.autonomy_for(condition.id).max_speed
+        self._mapping = JoystickMapping.from_protocol(self.protocol.joystick, task.state, max_speed)
+        self._max_speed = max_speed  # m/s at full deflection
         self._max_speed_mps = self._max_speed  # (for judging the robot's motion)
         self._true = task.true_goal_index
         self._has_ar = condition.has("ar")

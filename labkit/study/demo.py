@@ -1,6 +1,7 @@
 """``labkit demo``: a whole simulated study, end to end, on embedded defaults.
 
-It creates a study folder from a bundled protocol, enrols N simulated participants (their
+It creates a study folder from a protocol (``mullen2021``, ``demo-quick``, or any protocol
+file: ``labkit demo --protocol FILE|NAME`` dry-runs one's own study), enrols N simulated participants (their
 condition orders from the protocol's counterbalancing), runs each one's session through the
 same session runner a person's session uses — simulated robot, simulated participant, virtual
 clock, no familiarisation, no window (the GUI channel's state is still computed and recorded) —
@@ -21,7 +22,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from labkit.errors import StudyError
-from labkit.protocol.model import bundled_protocol
+from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.record.models import TrialState
 from labkit.record.study_folder import create_study, open_study
 from labkit.seeding import check_seed, component_rng
@@ -173,6 +174,7 @@ def run_demo(
     workers: int | None = None,
     on_progress: Callable[[int, int], None] | None = None,
     sim_params_sha256: str | None = None,
+    protocol: Path | None = None,
 ) -> DemoResult:
     """Create a study, run ``participants`` simulated sessions, analyze; see the module doc.
 
@@ -195,6 +197,10 @@ def run_demo(
         See :func:`run_sessions`.
     sim_params_sha256 : str, optional
         The hash of the parameters file ``simulated`` draws from, for the provenance.
+    protocol : Path, optional
+        The protocol file to dry-run instead of a bundled one (``quick`` must then be false).
+        It is validated before the study folder is made: a protocol with problems raises
+        :class:`~labkit.protocol.model.ProtocolValidationError` and leaves nothing behind.
 
     The analysis is not run here (``labkit.study`` does not import ``analysis``): the
     ``labkit demo`` command runs it on :attr:`DemoResult.folder` afterwards, exactly as
@@ -203,8 +209,15 @@ def run_demo(
     if participants < 1:
         raise StudyError(f"--participants must be at least 1; got {participants}")
     check_seed(seed)
+    if protocol is not None and quick:
+        raise StudyError("--quick runs the demo-quick protocol; give --quick or --protocol")
+    protocol_path = (
+        Path(protocol)
+        if protocol is not None
+        else bundled_protocol("demo-quick" if quick else "mullen2021")
+    )
+    load_protocol(protocol_path)  # its problems, before any folder is made
     folder = Path(out) if out is not None else default_out()
-    protocol_path = bundled_protocol("demo-quick" if quick else "mullen2021")
     codes = [f"P{i + 1:02d}" for i in range(participants)]
     seeds = {code: int(component_rng(seed, "demo", code).integers(0, 2**31)) for code in codes}
     with create_study(folder, protocol_path) as ledger:

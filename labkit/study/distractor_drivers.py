@@ -116,11 +116,15 @@ def make_distractor(
     write: WriteFn,
     robot_position: Callable[[], Sequence[float]] | None = None,
 ) -> DistractorDriver:
-    """The trial's driver: the external screen if the devices have one, else the game model.
+    """The trial's driver: the external screen if the devices have one, else the game model;
+    a condition without the game (``distractor: {enabled: false}``) gets the idle driver.
 
     With a simulated robot the screen also draws it (:func:`robot_scene`), the end effector
     read from ``robot_position`` (metres, x y z first) each time the screen is polled.
     """
+    settings = protocol.distractor_for(spec.condition_id)
+    if not settings.enabled:
+        return DistractorDriver()
     if devices.screen is not None:
         scene = (
             robot_scene(protocol, spec.task_id)
@@ -136,7 +140,7 @@ def make_distractor(
     game = devices.distractor
     if game is None:
         game = DistractorGame.from_seed(
-            spec.seed, *spec.names, spec.task_id, config=distractor_config(protocol.distractor)
+            spec.seed, *spec.names, spec.task_id, config=distractor_config(settings)
         )
     return ModelDistractor(game, write)
 

@@ -7,7 +7,10 @@ session of that participant runs the same order and ``session status`` can check
 With the protocol's ``enrolment.replace_withdrawn`` (default true) the next enrolment after a
 withdrawal or exclusion takes over that participant's order (the earliest one not yet taken
 over), and the ledger records whom it replaces (``participant.replaces_id``), so the design
-stays complete among the participants who count. Demographics are checked against the
+stays complete among the participants who count; the replacement also takes over their
+level of the between-subjects factor. A fresh enrolment of a protocol with a between factor
+is allocated a level by permuted blocks, and its counterbalancing row is counted within that
+level's group (:mod:`labkit.study.allocation`). Demographics are checked against the
 protocol's ``enrolment.demographics`` choices.
 """
 
@@ -24,6 +27,7 @@ from labkit.protocol.participant_id import (
 )
 from labkit.record.ledger import Ledger
 from labkit.record.models import Note, Participant, ParticipantStatus, TrialState
+from labkit.study.allocation import protocol_slot
 from labkit.study.counterbalance import condition_order
 
 __all__ = [
@@ -76,7 +80,7 @@ def enrol(
     Returns
     -------
     Participant
-        The new row, with ``enrolment_index`` and ``condition_order``.
+        The new row, with ``enrolment_index``, ``condition_order`` and ``between_level``.
     """
     if not consent:
         raise StudyError(
@@ -94,17 +98,22 @@ def enrol(
         )
     kept = check_demographics(protocol, demographics)
 
-    def assign(people: Sequence[Participant]) -> tuple[list[str], int | None]:
-        """The order of the next participant, given everyone enrolled before (read under the
-        study's write lock, so two enrolments at once never take the same order)."""
+    def assign(people: Sequence[Participant]) -> tuple[list[str], int | None, str | None]:
+        """The order and between-subjects level of the next participant, given everyone
+        enrolled before (read under the study's write lock, so two enrolments at once never
+        take the same order)."""
         replaced = open_order(people) if protocol.enrolment.replace_withdrawn else None
         if replaced is not None:
-            return list(replaced.condition_order), replaced.id
+            return list(replaced.condition_order), replaced.id, replaced.between_level
         scheme = protocol.counterbalancing
         conditions = scheme.conditions or protocol.condition_ids
-        # Rows go to fresh orders only: a replacement reuses a row and takes none.
-        row = sum(1 for p in people if p.replaces_id is None)
-        return condition_order(list(conditions), row, scheme.scheme, seed=scheme.seed or 0), None
+        # Rows and levels go to fresh orders only: a replacement reuses both and takes none.
+        fresh = [p for p in people if p.replaces_id is None]
+        group, _ = protocol_slot(protocol, len(fresh))
+        # The row counts within the participant's group (everyone, without a between factor).
+        row = sum(1 for p in fresh if p.between_level == group)
+        order = condition_order(list(conditions), row, scheme.scheme, seed=scheme.seed or 0)
+        return order, None, group
 
     return ledger.enrol_participant(code, consent=consent, assign=assign, demographics=kept or None)
 

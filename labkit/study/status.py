@@ -68,6 +68,7 @@ class ParticipantRow(TypedDict):
     status_reason: str | None
     consent: bool
     order: list[str]
+    group: str | None
     replaces: str | None
     counted: bool
     progress: ProgressRow
@@ -170,7 +171,9 @@ def study_status(ledger: Ledger, code: str | None = None) -> StudyStatus:
         ``balanced`` says whether the participants who count (active: not withdrawn or
         excluded) complete whole cycles of the counterbalancing scheme, each order equally
         often; ``balance_note`` says why not. ``replaces``: whose order a participant took
-        over.
+        over. ``group`` is the participant's level of the between-subjects factor (``None``
+        without one); with one, ``balanced`` needs every group to complete whole cycles on its
+        own, the groups of equal size.
     """
     protocol = study_protocol(ledger)
     if code is not None:
@@ -182,9 +185,27 @@ def study_status(ledger: Ledger, code: str | None = None) -> StudyStatus:
     counted = [p for p in participants if p.status is ParticipantStatus.ACTIVE]
     left = len(participants) - len(counted)
     apart = f" ({left} withdrawn or excluded not counted)" if left else ""
-    balanced = _whole_cycles(counted, conditions, scheme)
+    between = protocol.between_factor
+    if between is not None:
+        groups = {
+            level: [p for p in counted if p.between_level == level] for level in between.level_ids
+        }
+        sizes = ", ".join(f"{len(g)} {level}" for level, g in groups.items())
+        balanced = len({len(g) for g in groups.values()}) == 1 and all(
+            _whole_cycles(g, conditions, scheme) for g in groups.values()
+        )
+        apart += f"; {between.id}: {sizes}"
+    else:
+        balanced = _whole_cycles(counted, conditions, scheme)
     if balanced:
         note = f"{len(counted)} participants complete whole cycles of the {scheme} design{apart}"
+    elif between is not None and scheme != "random":
+        cycle = cycle_length(len(conditions), scheme)
+        note = (
+            f"{len(counted)} counted participant(s) are not whole cycles of the {scheme} "
+            f"design's {cycle} orders in every group of equal size{apart}: enrol until each "
+            f"group has a multiple of {cycle}"
+        )
     elif scheme == "random":
         note = "random orders are not balanced by construction"
     else:
@@ -232,6 +253,7 @@ def study_status(ledger: Ledger, code: str | None = None) -> StudyStatus:
                 "status_reason": participant.status_reason,
                 "consent": bool(participant.consent),
                 "order": list(participant.condition_order),
+                "group": participant.between_level,
                 "replaces": codes.get(participant.replaces_id) if participant.replaces_id else None,
                 "counted": participant.status is ParticipantStatus.ACTIVE,
                 "progress": {

@@ -174,7 +174,7 @@ class TrialController:
         """
         spec, task, devices, clock = self.spec, self.task, self.devices, self.clock
         protocol = spec.protocol
-        params = protocol.autonomy
+        params = protocol.autonomy_for(self.condition.id)
         robot = devices.robot
         start_state = robot.reset(Pose.from_rpy(task.start_position, task.start_rpy))
         self.s = task.state_from_pose(start_state.pose.position, start_state.pose.orientation)
@@ -241,6 +241,7 @@ class TrialController:
                 "robot": robot.kind,
                 "input_source": source,
                 "realtime": realtime,
+                **self._condition_overrides(),
                 **(start_data or {}),
             },
             {"robot": robot, "wristband": devices.wristband, "ar": devices.ar_sink},
@@ -609,6 +610,22 @@ class TrialController:
             self.messages.safety(others, t_ns)
         return {"stopped": stopped, "stop_time_ns": stops[-1].time_ns if stops else None}
 
+    def _condition_overrides(self) -> dict[str, object]:
+        """The start event's record of what the condition changes: its levels of a factorial
+        design (``levels``), the autonomy parameters it overrides, with their values
+        (``autonomy``), and ``distractor: false`` when it runs without the game. Empty for a
+        condition that changes nothing but the channels (the start event is then as before)."""
+        condition, protocol = self.condition, self.spec.protocol
+        out: dict[str, object] = {}
+        if condition.level_items:
+            out["levels"] = dict(condition.level_items)
+        if condition.autonomy_overrides:
+            params = protocol.autonomy_for(condition.id)
+            out["autonomy"] = {k: getattr(params, k) for k, _ in condition.autonomy_overrides}
+        if not protocol.distractor_for(condition.id).enabled:
+            out["distractor"] = False
+        return out
+
     def _device_faults(self) -> tuple[tuple[str, str, int, str], ...]:
         """The faults that did not stop the trial (the session records them and marks the
         trial degraded): the wristband's, and a distractor drawn below the protocol's
@@ -622,7 +639,7 @@ class TrialController:
                 for t_ns, code, detail in getattr(haptic, "faults", ())
             )
         fps = self.distractor.frame_rate_hz
-        settings = self.spec.protocol.distractor
+        settings = self.spec.protocol.distractor_for(self.condition.id)
         if fps is not None and 0 < fps < settings.min_fps:
             faults.append(
                 (

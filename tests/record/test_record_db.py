@@ -278,6 +278,7 @@ def test_migration_0007_gives_old_sessions_the_twin_and_old_trials_no_fault(
     ledger.close()
     engine = make_engine(f"sqlite:///{tmp_path / 'study' / 'study.db'}")
     with engine.begin() as connection:  # back to the schema of revision 0006
+        connection.execute(text("ALTER TABLE participant DROP COLUMN between_level"))  # 0009's
         connection.execute(text("DROP TABLE erasure"))  # revision 0008's
         connection.execute(text("ALTER TABLE trial DROP COLUMN degraded"))
         connection.execute(text("ALTER TABLE session DROP COLUMN wristband"))
@@ -312,6 +313,7 @@ def test_migration_0008_gives_an_old_study_an_empty_erasure_table(
     ledger.close()
     engine = make_engine(f"sqlite:///{tmp_path / 'study' / 'study.db'}")
     with engine.begin() as connection:  # back to the schema of revision 0007
+        connection.execute(text("ALTER TABLE participant DROP COLUMN between_level"))  # 0009's
         connection.execute(text("DROP TABLE erasure"))
         connection.execute(text("UPDATE alembic_version SET version_num = '0007'"))
     upgrade(engine)
@@ -326,5 +328,30 @@ def test_migration_0008_gives_an_old_study_an_empty_erasure_table(
         assert list(ledger.erasures()) == ["P01"]
         again, _ = ledger.erase_participant("P01")
         assert again.erased_utc_ns == tombstone.erased_utc_ns  # the first tombstone stays
+    finally:
+        ledger.close()
+
+
+def test_migration_0009_gives_old_participants_no_between_level(
+    tmp_path: Path, protocol_path: Path
+) -> None:
+    """A study made before ``participant.between_level`` gets ``NULL`` for everyone enrolled;
+    a participant enrolled afterwards keeps the level given."""
+    ledger = create_study(tmp_path / "study", protocol_path)
+    ledger.add_participant("P01", consent=True, condition_order=["gui"])
+    ledger.close()
+    engine = make_engine(f"sqlite:///{tmp_path / 'study' / 'study.db'}")
+    with engine.begin() as connection:  # back to the schema of revision 0008
+        connection.execute(text("ALTER TABLE participant DROP COLUMN between_level"))
+        connection.execute(text("UPDATE alembic_version SET version_num = '0008'"))
+    upgrade(engine)
+    with engine.connect() as connection:
+        got = connection.execute(text("SELECT code, between_level FROM participant")).all()
+    engine.dispose()
+    assert got == [("P01", None)]
+    ledger = open_study(tmp_path / "study")
+    try:
+        ledger.add_participant("P02", consent=True, condition_order=["gui"], between_level="novice")
+        assert [p.between_level for p in ledger.participants()] == [None, "novice"]
     finally:
         ledger.close()
