@@ -2,6 +2,10 @@
 
 Every public statistics function takes a tidy long DataFrame; these helpers validate its columns,
 average duplicate rows (and say so), and pivot to the subject × level matrix the tests need.
+:func:`with_factors` gives a frame of a factorial or mixed design its factor columns (one per
+factor, named by its id, holding the level id) from its ``condition`` and ``participant``, as
+:func:`labkit.record.tables.read_study` gives the trials and answers, so a table aggregated
+per participant × condition carries them too.
 """
 
 from __future__ import annotations
@@ -12,12 +16,14 @@ from collections.abc import Sequence
 import pandas as pd
 
 from labkit.errors import AnalysisInputError
-from labkit.record.tables import check_columns
+from labkit.record.tables import StudyData, add_factor_columns, check_columns
 
 __all__ = [
     "DuplicatesAveragedWarning",
+    "factor_columns",
     "level_order",
     "subject_matrix",
+    "with_factors",
 ]
 
 
@@ -75,3 +81,24 @@ def subject_matrix(
     wide = wide.reindex(columns=levels)
     complete = wide.dropna()
     return complete, int(len(wide) - len(complete)), n_averaged
+
+
+def factor_columns(study: StudyData) -> tuple[str, ...]:
+    """The factor columns of the study's design (within factors, then the between factor);
+    none for a flat protocol, whose one factor is ``condition`` itself."""
+    return study.protocol.factor_columns
+
+
+def with_factors(frame: pd.DataFrame, study: StudyData) -> pd.DataFrame:
+    """``frame`` (with ``participant`` and ``condition``) with the study's factor columns
+    after ``condition``: a within factor's level from the crossed condition id, the between
+    factor's from the participant's allocated level (the ledger's)."""
+    check_columns(frame, ["participant", "condition"])
+    people = study.participants
+    between = study.protocol.between_factor
+    groups = (
+        dict(zip(people["participant"], people[between.id], strict=True))
+        if between is not None and between.id in people
+        else {}
+    )
+    return add_factor_columns(frame, study.protocol, groups)

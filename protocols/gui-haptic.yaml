@@ -1,11 +1,15 @@
 # yaml-language-server: $schema=../data_schema/protocol.schema.json
-# The paper's future work as a labkit study: "a GUI+Haptic system ... could achieve similar
-# performance as AR+Haptic" (Mullen et al. 2021, Sec. VI), crossed with the level of assistance.
+# The paper's future work as a labkit study: "a GUI+Haptic system ... could potentially achieve
+# similar performance as AR+Haptic" (Mullen et al. 2021, Sec. V, Limitations), crossed with the
+# level of the robot's assistance.
 # A 2x2 within-subjects design: feedback {GUI+Haptic, AR+Haptic} x assistance {low alpha,
 # high alpha}; the four crossed conditions (gui_haptic-low, gui_haptic-high, ar_haptic-low,
 # ar_haptic-high) are counterbalanced with a 4-row Williams square. Everything else is the
-# mullen2021 protocol's (tasks, geometry, calibration, simulated participant); see
-# mullen2021.yaml for the comments on each section. Dry-run it with
+# mullen2021 protocol's (its geometry, calibration and simulated participant); see
+# mullen2021.yaml for the comments on each section. Two of the paper's four tasks, Sorting
+# (position only) and Placing (position and orientation), so that a dry run of a whole study is
+# quick (Avoiding's moving goals took twice as long to simulate as any other task). Add Avoiding
+# and Forgetting back from mullen2021.yaml for a study of all four. Dry-run it with
 #   labkit demo --protocol protocols/gui-haptic.yaml --participants 8
 id: gui-haptic
 name: GUI+Haptic against AR+Haptic at two levels of assistance (2x2 within)
@@ -13,8 +17,8 @@ version: 1
 description: >-
   Within-subjects 2x2 design: two feedback systems (GUI+Haptic, AR+Haptic) crossed with two
   levels of the robot's assistance (alpha 0.25 and 0.6), the four conditions in counterbalanced
-  order, the mullen2021 tasks in each. NASA-TLX and SUS after each condition, beside the
-  paper's Likert scales.
+  order, the mullen2021 Sorting and Placing tasks in each. The paper's Likert scales after
+  each condition (NASA-TLX and SUS by name once labkit bundles them: see questionnaire).
 
 control_rate_hz: 1000
 
@@ -62,6 +66,25 @@ autonomy:
   refractory_s: 6.0          # s between prompts: a prompt plus the participant's answer
 
 tasks:
+  - id: sorting
+    name: Sorting
+    description: put a glue bottle on one of four shelf places
+    state: [x, y, z]
+    start: {position: [0.307, 0.0, 0.48]}
+    goals:
+      - {id: front_top, name: Front top, position: [0.45, -0.485, 0.65]}
+      - {id: front_bottom, name: Front bottom, position: [0.45, -0.485, 0.222]}
+      - {id: back_top, name: Back top, position: [0.45, -0.65, 0.65]}
+      - {id: back_bottom, name: Back bottom, position: [0.45, -0.65, 0.222]}
+    true_goal: back_bottom   # index 3, as in the original analysis
+    prior: uniform
+    end: {tolerance: 0.02, time_limit_s: 90}
+    prompts:
+      up_down:
+        responses: [[0, 0, 0.1], [0, 0, -0.1]]
+      left_right:
+        responses: [[0, 0.1, 0], [0, -0.1, 0]]
+
   - id: placing
     name: Placing
     description: place a cup on one of two shelves, front or back, upright or on its side
@@ -89,78 +112,6 @@ tasks:
         # +/- the unit direction from the upright to the side orientation in the weighted
         # rotation-vector space, at the prompt speed (calibration.py prints it).
         responses: [[0, 0, 0, 0.0015, -0.0714, 0.07], [0, 0, 0, -0.0015, 0.0714, -0.07]]
-
-  - id: avoiding
-    name: Avoiding
-    description: >-
-      carry an object past a gate-shaped obstacle by one of four ways (through its opening, left
-      of it, right of it, above it); each way is a moving goal whose target is a look-ahead point
-      on its path. Obstacle and paths are labkit's design (the original's were not published),
-      at the original's scale: same start, about 0.65 m to the end point.
-    state: [x, y, z]
-    start: {position: [0.307, 0.0, 0.48]}
-    obstacle: {center: [0.5285, 0.1, 0.293], half_extents: [0.03, 0.1, 0.1], opening_radius: 0.05}
-    lookahead_m: 0.1
-    goals:
-      - id: through
-        name: Through
-        path: [[0.307, 0.0, 0.48], [0.440, 0.060, 0.370], [0.617, 0.140, 0.216], [0.75, 0.2, 0.10]]
-      - id: left
-        name: Left
-        path: [[0.307, 0.0, 0.48], [0.440, 0.210, 0.370], [0.617, 0.290, 0.216], [0.75, 0.2, 0.10]]
-      - id: right
-        name: Right
-        path: [[0.307, 0.0, 0.48], [0.440, -0.090, 0.370], [0.617, -0.010, 0.216], [0.75, 0.2, 0.10]]
-      - id: above
-        name: Above
-        path: [[0.307, 0.0, 0.48], [0.440, 0.060, 0.520], [0.617, 0.140, 0.366], [0.75, 0.2, 0.10]]
-    true_goal: right   # index 2, as in the original analysis
-    prior: uniform
-    end: {tolerance: 0.02, time_limit_s: 120}
-    prompts:
-      left_right:
-        responses: [[0, 0.1, 0], [0, -0.1, 0]]
-      up_down:
-        responses: [[0, 0, 0.1], [0, 0, -0.1]]
-
-  - id: sorting
-    name: Sorting
-    description: put a glue bottle on one of four shelf places
-    state: [x, y, z]
-    start: {position: [0.307, 0.0, 0.48]}
-    goals:
-      - {id: front_top, name: Front top, position: [0.45, -0.485, 0.65]}
-      - {id: front_bottom, name: Front bottom, position: [0.45, -0.485, 0.222]}
-      - {id: back_top, name: Back top, position: [0.45, -0.65, 0.65]}
-      - {id: back_bottom, name: Back bottom, position: [0.45, -0.65, 0.222]}
-    true_goal: back_bottom   # index 3, as in the original analysis
-    prior: uniform
-    end: {tolerance: 0.02, time_limit_s: 90}
-    prompts:
-      up_down:
-        responses: [[0, 0, 0.1], [0, 0, -0.1]]
-      left_right:
-        responses: [[0, 0.1, 0], [0, -0.1, 0]]
-
-  - id: forgetting
-    name: Forgetting
-    description: as Sorting, but half-way to the goal the robot's belief resets to the prior
-    state: [x, y, z]
-    start: {position: [0.307, 0.0, 0.48]}
-    goals:
-      - {id: front_top, name: Front top, position: [0.45, -0.485, 0.65]}
-      - {id: front_bottom, name: Front bottom, position: [0.45, -0.485, 0.222]}
-      - {id: back_top, name: Back top, position: [0.45, -0.65, 0.65]}
-      - {id: back_bottom, name: Back bottom, position: [0.45, -0.65, 0.222]}
-    true_goal: back_bottom
-    prior: uniform
-    forgetting: {progress_fraction: 0.5}
-    end: {tolerance: 0.02, time_limit_s: 120}
-    prompts:
-      up_down:
-        responses: [[0, 0, 0.1], [0, 0, -0.1]]
-      left_right:
-        responses: [[0, 0.1, 0], [0, -0.1, 0]]
 
 # A gamepad in SDL's standard gamepad axis order, which the keyboard fallback also produces
 # (0: left stick x, 1: left stick y (down +), 2: right stick x, 3: right stick y (down +),

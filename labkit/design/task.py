@@ -129,8 +129,8 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
     scheme = protocol.counterbalancing
     conditions = list(scheme.conditions or protocol.condition_ids)
     # Every simulated enrolment is fresh: its group, and its row within the group.
-    group, row = protocol_slot(protocol, task.index)
-    order = condition_order(conditions, row, scheme.scheme, seed=scheme.seed or 0)
+    group, square_row = protocol_slot(protocol, task.index)
+    order = condition_order(conditions, square_row, scheme.scheme, seed=scheme.seed or 0)
     code = participant_code(task.index)
     seed = task_seed(task.seed, task.replicate, task.index)
     counters: dict[int, CountingRecorder] = {}

@@ -526,7 +526,7 @@ class Protocol:
 
     def distractor_for(self, condition_id: str) -> DistractorSettings:
         """The distractor settings in condition ``condition_id`` (``enabled`` false: no game)."""
-        overrides = dict(self.condition(condition_id).distractor_overrides)
+        overrides: dict[str, Any] = dict(self.condition(condition_id).distractor_overrides)
         return dataclasses.replace(self.distractor, **overrides) if overrides else self.distractor
 
     def condition(self, condition_id: str) -> Condition:

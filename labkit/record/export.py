@@ -42,7 +42,7 @@ import json
 import os
 import re
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TypedDict
 
@@ -227,6 +227,24 @@ def _measures(
     return wide.reset_index(), data
 
 
+def _factor_fields(study: StudyData) -> dict[str, Field]:
+    """The Table Schema field of each factor column of a designed protocol (its level ids)."""
+    protocol = study.protocol
+    factors = [*protocol.design_within, *filter(None, [protocol.between_factor])]
+    return {
+        f.id: Field(
+            f.id,
+            "string",
+            f"level of the {f.kind}-subjects factor {f.name!r} (one of "
+            f"{', '.join(f.level_ids)}; the protocol's design)",
+            missing="the row has no condition of the design"
+            if f.kind == "within"
+            else "the participant was enrolled without a level",
+        )
+        for f in factors
+    }
+
+
 def _trials_table(
     chosen: pd.DataFrame,
     wide: pd.DataFrame,
@@ -234,10 +252,14 @@ def _trials_table(
     simulated: pd.Series,
     *,
     anonymise: bool,
+    factors: Sequence[str] = (),
 ) -> pd.DataFrame:
+    """``trials.<ext>``: :data:`TRIAL_COLUMNS` (with ``factors`` after ``condition``), then
+    the measures."""
     measures = list(units)
+    at = TRIAL_COLUMNS.index("condition") + 1
     if chosen.empty:  # a study with no trials yet: the file with its header only
-        columns = list(TRIAL_COLUMNS)
+        columns = [*TRIAL_COLUMNS[:at], *factors, *TRIAL_COLUMNS[at:]]
         if anonymise:
             columns[columns.index("start_time_utc")] = "start_min"
         return _empty_table([*columns, *measures], measure_fields(units))
@@ -255,7 +277,7 @@ def _trials_table(
     table["degraded"] = (
         table["degraded"].fillna(False).astype(bool) if "degraded" in table else False
     )
-    columns = list(TRIAL_COLUMNS)
+    columns = [*TRIAL_COLUMNS[:at], *factors, *TRIAL_COLUMNS[at:]]
     if anonymise:
         first = started.groupby(table["participant"]).transform("min")
         table["start_min"] = ((started - first) / 60e9).round(3)
@@ -428,7 +450,7 @@ def export_study(
         study = study.with_pseudonyms(study_pseudonyms(study.folder))
     chosen = study.trial_selection()
     units = _units(study)
-    extra = {**_demographic_fields(study), **measure_fields(units)}
+    extra = {**_demographic_fields(study), **measure_fields(units), **_factor_fields(study)}
     # an erased participant's recordings are gone: their rows stay, without measures
     readable = chosen[chosen["left_out"] != "participant erased"] if len(chosen) else chosen
     steps = int((readable["state"] == "complete").sum()) + 1 if len(readable) else 1
@@ -458,7 +480,12 @@ def export_study(
     }
     tables: dict[str, pd.DataFrame] = {
         "trials": _trials_table(
-            chosen, wide, units, study.simulated_sessions(), anonymise=anonymise
+            chosen,
+            wide,
+            units,
+            study.simulated_sessions(),
+            anonymise=anonymise,
+            factors=study.protocol.factor_columns,
         ),
         "questionnaire": questionnaire,
     }

@@ -236,9 +236,9 @@ class Ledger:
         """Enrol ``code`` with the condition order ``assign`` picks from those enrolled before.
 
         ``assign(participants)`` gets every participant already enrolled (in enrolment order)
-        and returns ``(condition_order, replaces_id, between_level)``. The read, ``assign`` and the insert are
-        one transaction under the study's write lock, so two enrolments at once (two
-        processes) are serialised: the second sees the first's row, takes the next index and
+        and returns ``(condition_order, replaces_id, between_level)``. The read, ``assign`` and
+        the insert are one transaction under the study's write lock, so two enrolments at once
+        (two processes) are serialised: the second sees the first's row, takes the next index and
         the next counterbalanced order, and an id that differs from the other's only in case
         is refused as such.
         """

@@ -47,6 +47,7 @@ __all__ = [
     "Samples",
     "StudyData",
     "TrialFileError",
+    "add_factor_columns",
     "check_columns",
     "read_samples",
     "read_study",
@@ -541,6 +542,33 @@ def read_samples(
     )
 
 
+def add_factor_columns(
+    frame: pd.DataFrame, protocol: Protocol, groups: Mapping[str, str | None]
+) -> pd.DataFrame:
+    """``frame`` with one column per factor of ``protocol``'s design, after ``condition``.
+
+    Each column is named by its factor's id and holds the row's level id: a within factor's
+    from the row's ``condition`` (a crossed id), the between factor's from the row's
+    ``participant`` (``groups``: participant → level). A flat protocol, or a frame without a
+    ``condition`` column, is returned as it is. A condition the protocol does not know (none)
+    gives an empty cell.
+    """
+    columns = protocol.factor_columns
+    if not columns or "condition" not in frame.columns:
+        return frame
+    out = frame.drop(columns=[c for c in columns if c in frame.columns])
+    at = list(out.columns).index("condition") + 1
+    between = protocol.between_factor
+    levels = {c.id: dict(c.level_items) for c in protocol.conditions}
+    for k, factor in enumerate(columns):
+        if between is not None and factor == between.id:
+            values = out["participant"].map(dict(groups)) if "participant" in out else None
+        else:
+            values = out["condition"].map(lambda c, f=factor: levels.get(c, {}).get(f))
+        out.insert(at + k, factor, pd.Series(values, index=out.index, dtype=object))
+    return out
+
+
 def read_study(folder: str | os.PathLike[str]) -> StudyData:
     """Read a study folder's ledger into :class:`StudyData`.
 
@@ -558,7 +586,9 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         ledger stores it under, in the unit of the protocol's distractor measure).
         ``questionnaire``: ``participant, condition, scale, item, reverse, raw, scored``
         (scored = reverse-coded with the protocol's flags). ``demographics``: one row per
-        participant who gave any.
+        participant who gave any. A protocol with a ``design`` adds one column per factor
+        (:func:`add_factor_columns`) to ``trials``, ``questionnaire`` and ``comments``, after
+        ``condition``; ``participants`` gets the between factor's column.
     """
     # Imported here: the sample-reading workers (spawned processes) import this module, and
     # SQLAlchemy, Alembic and the protocol parser would only slow each one's start.
@@ -593,6 +623,9 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                 "erased_utc_ns",
             ],
         ).astype({"erased_utc_ns": "Int64"})
+        groups = {p.code: p.between_level for p in people}
+        if protocol.between_factor is not None:
+            participants[protocol.between_factor.id] = participants["participant"].map(groups)
         # Rows of DataFrames: each value is passed on to pandas as it is.
         trial_rows: list[dict[str, object]] = []
         answer_rows: list[dict[str, object]] = []
@@ -738,10 +771,14 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         protocol=protocol,
         protocol_sha256=protocol_row.sha256,
         participants=participants,
-        trials=trials,
-        questionnaire=pd.DataFrame(
-            answer_rows,
-            columns=["participant", "condition", "scale", "item", "reverse", "raw", "scored"],
+        trials=add_factor_columns(trials, protocol, groups),
+        questionnaire=add_factor_columns(
+            pd.DataFrame(
+                answer_rows,
+                columns=["participant", "condition", "scale", "item", "reverse", "raw", "scored"],
+            ),
+            protocol,
+            groups,
         ),
         demographics=pd.DataFrame(demographic_rows),
         notes=notes,
@@ -758,7 +795,11 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                 "started_utc_ns",
             ],
         ),
-        comments=pd.DataFrame(
-            comment_rows, columns=["participant", "condition", "comment", "submitted_utc_ns"]
+        comments=add_factor_columns(
+            pd.DataFrame(
+                comment_rows, columns=["participant", "condition", "comment", "submitted_utc_ns"]
+            ),
+            protocol,
+            groups,
         ),
     )

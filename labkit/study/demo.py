@@ -1,11 +1,11 @@
 """``labkit demo``: a whole simulated study, end to end, on embedded defaults.
 
 It creates a study folder from a protocol (``mullen2021``, ``demo-quick``, or any protocol
-file: ``labkit demo --protocol FILE|NAME`` dry-runs one's own study), enrols N simulated participants (their
-condition orders from the protocol's counterbalancing), runs each one's session through the
-same session runner a person's session uses — simulated robot, simulated participant, virtual
-clock, no familiarisation, no window (the GUI channel's state is still computed and recorded) —
-with participants in parallel worker processes across the cores.
+file: ``labkit demo --protocol FILE|NAME`` dry-runs one's own study), enrols N simulated
+participants (their condition orders from the protocol's counterbalancing), runs each one's
+session through the same session runner a person's session uses — simulated robot, simulated
+participant, virtual clock, no familiarisation, no window (the GUI channel's state is still
+computed and recorded) — with participants in parallel worker processes across the cores.
 
 Every tick of every stream is recorded; nothing is decimated for speed.
 """
