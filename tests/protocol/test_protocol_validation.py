@@ -36,7 +36,7 @@ def line_of(path: Path, needle: str) -> int:
     return next(i for i, line in enumerate(path.read_text().splitlines(), 1) if needle in line)
 
 
-@pytest.mark.parametrize("name", ["mullen2021", "demo-quick"])
+@pytest.mark.parametrize("name", ["mullen2021", "demo-quick", "gui-haptic", "gui-haptic-mixed"])
 def test_shipped_protocols_validate(name: str) -> None:
     assert validate_protocol(REPO / "protocols" / f"{name}.yaml") == []
     protocol = load_protocol(bundled_protocol(name))
@@ -249,10 +249,13 @@ def test_problem_string_has_file_line_path_expected_found(tmp_path: Path) -> Non
 
 
 def test_every_schema_property_is_documented_in_mullen2021() -> None:
-    # The full protocol uses every top-level section the schema knows.
+    # The full protocol uses every top-level section the schema knows, but design: (the
+    # alternative to its conditions), which the worked example gui-haptic uses in their place.
     schema = yaml.safe_load((REPO / "data_schema" / "protocol.schema.json").read_text())
     data = yaml.safe_load((REPO / "protocols" / "mullen2021.yaml").read_text())
-    assert set(schema["properties"]) == set(data)
+    assert set(schema["properties"]) - {"design"} == set(data)
+    example = yaml.safe_load((REPO / "protocols" / "gui-haptic.yaml").read_text())
+    assert set(schema["properties"]) - {"conditions"} == set(example)
 
 
 @settings(max_examples=60, deadline=None)
