@@ -1,0 +1,106 @@
+"""``labkit demo --protocol FILE|NAME``: one's own protocol dry-run end to end, in a subprocess."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from labkit.record.audit import audit_study
+from labkit.record.models import TrialState
+from labkit.record.study_folder import open_study
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def _labkit(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "labkit", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=3600,
+    )
+
+
+@pytest.mark.slow
+def test_demo_runs_the_worked_example_end_to_end(tmp_path: Path) -> None:
+    out = tmp_path / "study"
+    proc = _labkit(
+        "demo",
+        "--protocol",
+        str(REPO / "protocols" / "gui-haptic.yaml"),
+        "--participants",
+        "4",
+        "--out",
+        str(out),
+        cwd=tmp_path,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "Ran 4 simulated participants: 32 trials" in proc.stdout
+    assert "Audit: 32 trials, 32 files, no errors." in proc.stdout
+    assert (out / "reports" / "analysis" / "report.html").is_file()
+    with open_study(out) as ledger:
+        stored = ledger.protocol().sha256
+        orders = [tuple(p.condition_order) for p in ledger.participants()]
+        trials = ledger.trials()
+    assert (
+        stored == hashlib.sha256((REPO / "protocols" / "gui-haptic.yaml").read_bytes()).hexdigest()
+    )
+    # one whole 4-row Williams square over the crossed conditions
+    assert len(set(orders)) == 4
+    assert all(len({o[k] for o in orders}) == 4 for k in range(4))
+    assert all(t.state is TrialState.COMPLETE for t in trials)
+    assert {t.condition for t in trials} == {
+        "gui_haptic-low",
+        "gui_haptic-high",
+        "ar_haptic-low",
+        "ar_haptic-high",
+    }
+    assert audit_study(out).ok
+    status = _labkit("session", "status", str(out), "--json", cwd=tmp_path)
+    assert json.loads(status.stdout)["balanced"] is True
+    exported = _labkit(
+        "export", str(out), "--format", "csv", "--out", str(tmp_path / "x"), cwd=tmp_path
+    )
+    assert exported.returncode == 0, exported.stderr
+    header = (tmp_path / "x" / "trials.csv").read_text().splitlines()[0].split(",")
+    assert header[header.index("condition") + 1 : header.index("condition") + 3] == [
+        "feedback",
+        "assistance",
+    ]
+
+
+def test_demo_names_a_missing_protocol_file(tmp_path: Path) -> None:
+    proc = _labkit("demo", "--protocol", "nowhere.yaml", "--out", str(tmp_path / "s"), cwd=tmp_path)
+    assert proc.returncode != 0
+    assert "nowhere.yaml" in proc.stderr and "cannot read the protocol file" in proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert not (tmp_path / "s").exists()
+
+
+def test_demo_names_an_unknown_bundled_protocol(tmp_path: Path) -> None:
+    proc = _labkit("demo", "--protocol", "no-such-study", cwd=tmp_path)
+    assert proc.returncode != 0
+    assert "no bundled protocol 'no-such-study'" in proc.stderr and "gui-haptic" in proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+def test_demo_refuses_a_protocol_that_does_not_validate(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yaml"
+    text = (REPO / "protocols" / "gui-haptic.yaml").read_text()
+    bad.write_text(text.replace("{alpha: 0.6}", "{alpha: 0.6, gamma: 1}"))
+    proc = _labkit("demo", "--protocol", str(bad), "--out", str(tmp_path / "s"), cwd=tmp_path)
+    assert proc.returncode != 0
+    assert "design.within[1].levels[1].autonomy.gamma" in proc.stderr
+    assert "unknown key 'gamma'" in proc.stderr and "Traceback" not in proc.stderr
+    assert not (tmp_path / "s").exists()  # nothing made of a protocol with problems
+
+
+def test_demo_takes_quick_or_protocol_not_both(tmp_path: Path) -> None:
+    proc = _labkit("demo", "--quick", "--protocol", "demo-quick", cwd=tmp_path)
+    assert proc.returncode != 0 and "give --quick or --protocol" in proc.stderr
