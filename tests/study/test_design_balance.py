@@ -144,3 +144,24 @@ def test_a_flat_protocol_allocates_no_level(tmp_path: Path) -> None:
 def test_a_negative_index_is_refused() -> None:
     with pytest.raises(StudyError, match="an enrolment index is >= 0"):
         between_level(("a", "b"), -1, seed=0)
+
+
+def test_enrolment_and_status_show_the_group(tmp_path: Path) -> None:
+    from typer.testing import CliRunner
+
+    from labkit.cli import app
+
+    runner = CliRunner()
+    folder = tmp_path / "study"
+    protocol = designs.mixed(tmp_path / "mixed.yaml")
+    assert (
+        runner.invoke(app, ["study", "init", str(folder), "--protocol", str(protocol)]).exit_code
+        == 0
+    )
+    added = runner.invoke(app, ["participant", "add", str(folder), "P01", "--consent"])
+    assert added.exit_code == 0, added.output
+    level = between_level(("novice", "expert"), 0, seed=11)
+    assert f"; group: {level}" in added.output
+    shown = runner.invoke(app, ["session", "status", str(folder)])
+    assert shown.exit_code == 0, shown.output
+    assert f"P01 — active — group {level} — order" in shown.output
