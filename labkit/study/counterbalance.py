@@ -14,6 +14,14 @@ Rows are assigned by enrolment index: participant ``i`` (from 0) gets row ``i mo
 is balanced when its number of participants is a multiple of the scheme's cycle length
 (:func:`is_balanced`), which ``session status`` reports.
 
+A factorial design is counterbalanced over its *crossed* conditions, as one list: a 2×2's four
+conditions (``gui_haptic-low``, ``gui_haptic-high``, ``ar_haptic-low``, ``ar_haptic-high``) get
+the 4-row Williams square, so every crossed condition takes every position once and follows
+every other once per four participants, which balances each factor's levels and their
+interaction for position and first-order carry-over alike. With a between-subjects factor the
+row is the participant's index *within its group* (:mod:`labkit.study.allocation`), so each
+group completes whole squares on its own.
+
 Examples
 --------
 >>> williams_square(4)
