@@ -15,8 +15,10 @@ key path, what was expected, what was found) instead of raising on the first one
    feedback channel is installed (a ``labkit.channels`` plugin; :mod:`labkit.plugins`; the
    message names the package to install, from ``feedback.plugin_packages`` when given),
    vectors have one entry per state component, the stated evidence rate equals β × control
-   rate, and so on. This pass runs only on a document that passed the schema, so it can rely
-   on the types.
+   rate, and so on; a ``design`` section's factors are checked by
+   :func:`labkit.protocol.design.design_problems` (the limits on factors, two levels setting
+   one key), and each level's tasks resolve. This pass runs only on a document that passed the
+   schema, so it can rely on the types.
 """
 
 from __future__ import annotations
@@ -411,7 +413,8 @@ def _report_schema_error(error: Any, marked: _Marked) -> None:
             path,
             f"a string matching {spec}",
             _describe(value),
-            "ids are lower-case letters, digits and underscores",
+            "ids are lower-case letters, digits and underscores"
+            + (" (a crossed condition's joins its level ids with '-')" if "-" in str(spec) else ""),
         )
     elif kind == "minLength":
         marked.problem(path, "a non-empty string", _describe(value), "the string is empty")
