@@ -18,7 +18,11 @@ from scipy import optimize, stats
 
 __all__ = [
     "anova_sentence",
+    "effect_sentence",
+    "factorial_posthoc_sentences",
+    "factorial_results_text",
     "format_p",
+    "in_sentence",
     "partial_eta_squared_ci",
     "posthoc_sentences",
     "results_text",
@@ -131,6 +135,19 @@ def anova_sentence(row: Mapping[str, float], *, significance: float = 0.05) -> s
     One-way repeated-measures ANOVA: F(1, 9) = 6.37, p = .033, ηp² = .41,
     90% CI [.02, .63], significant at α = .05.
     """
+    statistics, p = _f_test(row)
+    verdict = "significant" if p < significance else "not significant"
+    return (
+        f"One-way repeated-measures ANOVA: {statistics}, "
+        f"{verdict} at α = {str(significance).lstrip('0')}."
+    )
+
+
+def _f_test(row: Mapping[str, float]) -> tuple[str, float]:
+    """``F(df1, df2) = …, p = … [(Greenhouse–Geisser ε = …)], ηp² = …, 90% CI […]`` of an
+    ANOVA row, and the p it reports: Greenhouse–Geisser's (both df times ε) when the effect
+    has more than one df and ε < 1, else the uncorrected p (sphericity holds trivially, or a
+    between-subjects effect, where it does not apply)."""
     f, df1, df2 = float(row["F"]), float(row["ddof1"]), float(row["ddof2"])
     low, high = partial_eta_squared_ci(f, df1, df2)
     eps = float(row.get("eps_gg", 1.0))
@@ -140,12 +157,60 @@ def anova_sentence(row: Mapping[str, float], *, significance: float = 0.05) -> s
         note = f" (Greenhouse–Geisser ε = {_bounded(eps)})"
     else:
         p, dfs, note = float(row["p_unc"]), f"{df1:g}, {df2:g}", ""
-    verdict = "significant" if p < significance else "not significant"
     return (
-        f"One-way repeated-measures ANOVA: F({dfs}) = {_num(f)}, {format_p(p)}{note}, "
-        f"ηp² = {_bounded(float(row['np2']))}, 90% CI [{_bounded(low)}, {_bounded(high)}], "
-        f"{verdict} at α = {str(significance).lstrip('0')}."
+        f"F({dfs}) = {_num(f)}, {format_p(p)}{note}, ηp² = {_bounded(float(row['np2']))}, "
+        f"90% CI [{_bounded(low)}, {_bounded(high)}]"
+    ), p
+
+
+def in_sentence(label: str) -> str:
+    """A measure's or factor's label inside a sentence: its unit dropped, its first letter
+    lower-case unless it starts an acronym.
+
+    >>> in_sentence("Interaction time (s)"), in_sentence("NASA-TLX"), in_sentence("Feedback")
+    ('interaction time', 'NASA-TLX', 'feedback')
+    """
+    text = label.strip()
+    if text.endswith(")") and " (" in text:
+        text = text[: text.rindex(" (")]
+    if len(text) > 1 and text[1].isupper():
+        return text
+    return text[:1].lower() + text[1:]
+
+
+def effect_sentence(
+    row: Mapping[str, object],
+    *,
+    measure: str,
+    factor_names: Mapping[str, str] | None = None,
+    significance: float = 0.05,
+) -> str:
+    """One effect of a two-way or mixed ANOVA in APA style, from a row of
+    :func:`analysis.factorial.factorial_anova`.
+
+    ``measure`` is the measure's label (its unit is dropped); ``factor_names`` the factors'
+    display names by id. The p is the Greenhouse–Geisser corrected one where sphericity
+    applies (an effect with more than one df), with the corrected df and ε.
+
+    >>> row = {"Source": "feedback * assistance", "kind": "interaction", "F": 9.1,
+    ...        "ddof1": 1, "ddof2": 7, "p_unc": 0.0194, "p_gg": 0.0194, "eps_gg": 1.0,
+    ...        "np2": 0.5652}
+    >>> print(effect_sentence(row, measure="Interaction time (s)",
+    ...                       factor_names={"feedback": "Feedback", "assistance": "Assistance"}))
+    ... # doctest: +NORMALIZE_WHITESPACE
+    The interaction of feedback and assistance on interaction time was significant,
+    F(1, 7) = 9.10, p = .019, ηp² = .57, 90% CI [.07, .74].
+    """
+    names = dict(factor_names or {})
+    factors = [in_sentence(names.get(f, f)) for f in str(row["Source"]).split(" * ")]
+    statistics, p = _f_test(row)  # type: ignore[arg-type]
+    what = (
+        f"The interaction of {' and '.join(factors)}"
+        if row.get("kind") == "interaction" or len(factors) > 1
+        else f"The main effect of {factors[0]}"
     )
+    verdict = "significant" if p < significance else "not significant"
+    return f"{what} on {in_sentence(measure)} was {verdict}, {statistics}."
 
 
 def posthoc_sentences(
@@ -211,6 +276,23 @@ def results_text(
     str
         One Markdown paragraph (bold label; ``<sub>`` for subscripts).
     """
+    text, decimals = _descriptives_text(label, descriptives, order=order, names=names)
+    if anova is None:
+        return text + " Not tested (too few participants or conditions)."
+    text += " " + anova_sentence(anova, significance=significance)
+    if pairs is not None and len(pairs):
+        text += (
+            f" Post-hoc {_posthoc_how(posthoc_test, correction)}: "
+            + "; ".join(posthoc_sentences(pairs, names=names, decimals=decimals))
+            + "."
+        )
+    return text
+
+
+def _descriptives_text(
+    label: str, descriptives: pd.DataFrame, *, order: Sequence[str], names: Mapping[str, str]
+) -> tuple[str, int]:
+    """``**label.** A: M = …, SD = …; … (n = … participants).`` and the decimals used."""
     rows = descriptives.set_index(descriptives["condition"].astype(str))
     decimals = _decimals(rows["mean"].tolist())
     parts = [
@@ -220,17 +302,109 @@ def results_text(
         if c in rows.index
     ]
     n = int(rows["n"].max()) if len(rows) else 0
-    text = f"**{label}.** " + "; ".join(parts) + f" (n = {n} participants)."
-    if anova is None:
+    return f"**{label}.** " + "; ".join(parts) + f" (n = {n} participants).", decimals
+
+
+def _posthoc_how(posthoc_test: str, correction: str) -> str:
+    """``paired t-tests (Holm-corrected p)``: the plan's test and correction in words."""
+    test = TEST_NAMES.get(posthoc_test, posthoc_test)
+    how = CORRECTION_NAMES.get(correction, correction)
+    adjusted = "uncorrected p" if correction == "none" else f"{how}-corrected p"
+    return f"{test} ({adjusted})"
+
+
+def _df(value: float) -> str:
+    """Degrees of freedom: an integer as such, a Welch df with two decimals."""
+    return f"{value:g}" if float(value).is_integer() else f"{value:.2f}"
+
+
+def factorial_posthoc_sentences(
+    pairs: pd.DataFrame,
+    *,
+    factor_names: Mapping[str, str],
+    level_names: Mapping[str, Mapping[str, str]],
+    decimals: int = 2,
+) -> list[str]:
+    """One clause per pair of :func:`analysis.factorial.factorial_posthoc`: which factor's
+    levels (at which level of the other), the statistic with df, corrected p, the mean
+    difference and Hedges' g.
+
+    >>> import pandas as pd
+    >>> pairs = pd.DataFrame([{"family": "simple", "effect": "feedback", "by": "assistance",
+    ...     "at": "high", "A": "gui", "B": "ar", "paired": True, "T": 3.2, "dof": 7.0,
+    ...     "p_corr": 0.03, "mean_diff": 1.5, "hedges": 0.9}])
+    >>> print(*factorial_posthoc_sentences(pairs, factor_names={"assistance": "Assistance"},
+    ...     level_names={"assistance": {"high": "High α"}, "feedback": {"gui": "GUI"}}))
+    ... # doctest: +NORMALIZE_WHITESPACE
+    feedback at assistance = High α, GUI vs ar: t(7) = 3.20, p = .030,
+    M<sub>diff</sub> = 1.50, Hedges' g = 0.90
+    """
+    clauses = []
+    for pair in pairs.to_dict("records"):
+        effect = str(pair["effect"])
+        levels = level_names.get(effect, {})
+        where = in_sentence(factor_names.get(effect, effect))
+        if pair.get("by"):
+            by = str(pair["by"])
+            at = level_names.get(by, {}).get(str(pair["at"]), str(pair["at"]))
+            where += f" at {in_sentence(factor_names.get(by, by))} = {at}"
+        if "T" in pair and np.isfinite(float(pair["T"])):
+            statistic = f"t({_df(float(pair['dof']))}) = {_num(float(pair['T']))}"
+        elif "W" in pair and np.isfinite(float(pair.get("W", np.nan))):
+            statistic = f"W = {_num(float(pair['W']), 1)}"
+        else:
+            statistic = f"U = {_num(float(pair['U']), 1)}"
+        clauses.append(
+            f"{where}, {levels.get(pair['A'], pair['A'])} vs {levels.get(pair['B'], pair['B'])}"
+            f": {statistic}, {format_p(float(pair['p_corr']))}, M<sub>diff</sub> = "
+            f"{_num(float(pair['mean_diff']), decimals)}, Hedges' g = {_num(float(pair['hedges']))}"
+        )
+    return clauses
+
+
+def factorial_results_text(
+    label: str,
+    descriptives: pd.DataFrame,
+    effects: pd.DataFrame | None,
+    pairs: pd.DataFrame | None,
+    *,
+    order: Sequence[str],
+    names: Mapping[str, str],
+    factor_names: Mapping[str, str],
+    level_names: Mapping[str, Mapping[str, str]],
+    test: str,
+    posthoc_test: str,
+    correction: str,
+    significance: float = 0.05,
+) -> str:
+    """A measure's written result in a two-way or mixed design: the cell descriptives, an
+    APA sentence per effect (:func:`effect_sentence`) and the planned post-hoc pairs.
+
+    ``effects`` are the measure's rows of :func:`analysis.factorial.factorial_anova` (None:
+    not tested); ``test`` names the ANOVA (e.g. "Two-way repeated-measures ANOVA
+    (feedback × assistance)").
+    """
+    text, decimals = _descriptives_text(label, descriptives, order=order, names=names)
+    if effects is None or not len(effects):
         return text + " Not tested (too few participants or conditions)."
-    text += " " + anova_sentence(anova, significance=significance)
+    text += f" {test}: " + " ".join(
+        effect_sentence(row, measure=label, factor_names=factor_names, significance=significance)
+        for row in effects.to_dict("records")
+    )
     if pairs is not None and len(pairs):
-        test = TEST_NAMES.get(posthoc_test, posthoc_test)
-        how = CORRECTION_NAMES.get(correction, correction)
-        adjusted = "uncorrected p" if correction == "none" else f"{how}-corrected p"
+        simple = bool((pairs["family"] == "simple").any())
+        rule = (
+            " (main effects, and simple effects as the interaction is significant)"
+            if simple
+            else " (main effects; no simple effects, as the interaction is not significant)"
+        )
         text += (
-            f" Post-hoc {test} ({adjusted}): "
-            + "; ".join(posthoc_sentences(pairs, names=names, decimals=decimals))
+            f" Post-hoc {_posthoc_how(posthoc_test, correction)}{rule}: "
+            + "; ".join(
+                factorial_posthoc_sentences(
+                    pairs, factor_names=factor_names, level_names=level_names, decimals=decimals
+                )
+            )
             + "."
         )
     return text

@@ -30,6 +30,7 @@ from labkit.record.tables import check_columns
 __all__ = [
     "CONDITION_COLOURS",
     "condition_summary",
+    "interaction_figure",
     "objective_figure",
     "save_figure",
     "subjective_figure",
@@ -485,6 +486,129 @@ def subjective_figure(
     if title:
         figure.suptitle(title)
     _legend(figure, handles + key)
+    return figure
+
+
+def interaction_figure(
+    data: pd.DataFrame,
+    *,
+    measures: Sequence[str],
+    x: str,
+    trace: str,
+    orders: Mapping[str, Sequence[str]] | None = None,
+    factor_names: Mapping[str, str] | None = None,
+    level_names: Mapping[str, Mapping[str, str]] | None = None,
+    title: str | None = None,
+    labels: Mapping[str, str] | None = None,
+    units: Mapping[str, str] | None = None,
+) -> Figure:
+    """Interaction plot: one panel per measure, the levels of ``x`` along the axis and one
+    line per level of ``trace`` (mean ± 1 SE over participants at each point).
+
+    Parameters
+    ----------
+    data : :py:class:`pandas.DataFrame`
+        ``participant, measure, value`` and the columns ``x`` and ``trace``, one row per
+        participant × cell × measure (aggregated, as for :func:`objective_figure`).
+    measures : sequence of str
+        One panel each, in this order.
+    x : str
+        The factor along the horizontal axis (the design's first within factor).
+    trace : str
+        The factor drawn as lines (the second within factor, or the between factor).
+    orders : mapping, optional
+        Level order per factor (the protocol's; default: first seen).
+    factor_names, level_names : mapping, optional
+        Display names of the factors, and of each factor's levels.
+    title, labels, units :
+        As in :func:`objective_figure`.
+
+    Returns
+    -------
+    figure : :py:class:`matplotlib.figure.Figure`
+
+    Notes
+    -----
+    Each point is the mean of the participants' values in that cell, its error bar
+    :math:`s/\\sqrt{n}` over them, as the bars of :func:`objective_figure` (the
+    between-participant SE, not a within-subject SE). Lines that are not parallel show an
+    interaction; the points of one ``x`` level are spread a little so that their error bars
+    do not hide each other.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> d = pd.DataFrame({"participant": [1] * 4 + [2] * 4, "measure": "interaction_time_s",
+    ...                   "feedback": ["gui", "gui", "ar", "ar"] * 2,
+    ...                   "assistance": ["low", "high"] * 4, "value": [9., 8, 7, 4, 10, 9, 8, 5]})
+    >>> fig = interaction_figure(d, measures=["interaction_time_s"], x="feedback",
+    ...                          trace="assistance")
+    >>> [len(ax.get_lines()) >= 2 for ax in fig.axes]
+    [True]
+    """
+    from matplotlib.lines import Line2D
+
+    check_columns(data, ["participant", "measure", "value", x, trace])
+    if not measures:
+        raise AnalysisInputError("interaction_figure needs at least one measure")
+    orders = dict(orders or {})
+    names = dict(factor_names or {})
+    levels_named = {f: dict(m) for f, m in (level_names or {}).items()}
+    x_levels = [str(v) for v in orders.get(x) or pd.unique(data[x].dropna())]
+    traces = [str(v) for v in orders.get(trace) or pd.unique(data[trace].dropna())]
+    figure = Figure(figsize=(max(6.0, 3.2 * len(measures)), 3.9), layout="constrained")
+    FigureCanvasAgg(figure)
+    axes = figure.subplots(1, len(measures), squeeze=False)[0]
+    colours = _colours(traces)
+    width = 0.12 if len(traces) > 1 else 0.0
+    n_max = 0
+    for ax, measure in zip(axes, measures, strict=True):
+        rows = data[data["measure"].astype(str) == measure]
+        if rows.empty:
+            raise AnalysisInputError(f"no values of measure {measure!r} to draw")
+        tops: list[float] = []
+        for j, level in enumerate(traces):
+            part = rows[rows[trace].astype(str) == level].assign(_x=lambda f: f[x].astype(str))
+            summary = condition_summary(part, value="value", within="_x", order=x_levels)
+            summary = summary.reindex(x_levels)
+            n_max = max(n_max, int(summary["n"].max()) if summary["n"].notna().any() else 0)
+            offset = (j - (len(traces) - 1) / 2) * width
+            ax.errorbar(
+                np.arange(len(x_levels)) + offset,
+                summary["mean"],
+                yerr=summary["se"],
+                color=colours[j],
+                marker="o",
+                markersize=4,
+                capsize=3,
+                linewidth=1.2,
+            )
+            tops += (summary["mean"] + summary["se"].fillna(0)).tolist()
+        ax.set_xticks(
+            np.arange(len(x_levels)), [levels_named.get(x, {}).get(v, v) for v in x_levels]
+        )
+        ax.set_xlim(-0.5, len(x_levels) - 0.5)
+        ax.set_xlabel(names.get(x, x))
+        ax.set_ylabel((labels or {}).get(measure) or LABELS.get(measure, measure))
+        ax.spines[["top", "right"]].set_visible(False)
+        _value_axis(ax, (units or {}).get(measure), tops)
+    handles: list[Artist] = [
+        Line2D(
+            [],
+            [],
+            color=colours[j],
+            marker="o",
+            markersize=4,
+            label=f"{names.get(trace, trace)}: {levels_named.get(trace, {}).get(level, level)}",
+        )
+        for j, level in enumerate(traces)
+    ]
+    handles += _key_handles(
+        f"error bars: ±1 SE of the participant means (n ≤ {n_max} per point)", 0.05, None
+    )
+    if title:
+        figure.suptitle(title)
+    _legend(figure, handles)
     return figure
 
 

@@ -20,6 +20,14 @@ import pandas as pd
 
 from analysis._data import DuplicatesAveragedWarning
 from analysis.anova import friedman, posthoc, rm_anova
+from analysis.factorial import factorial_anova, factorial_posthoc
+from analysis.factors import (
+    CONDITION,
+    add_within_columns,
+    design_factors,
+    factor_levels,
+    is_one_factor,
+)
 from analysis.reliability import cronbach_alpha, person_means, score_items, undefined_alpha
 from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
@@ -72,9 +80,12 @@ class AnalysisResult:
     descriptives : DataFrame
         ``measure, condition, mean, sd, se, n`` of the aggregated values.
     anova : DataFrame
-        One row per measure: ``measure`` + the columns of :func:`analysis.anova.rm_anova`.
+        One row per measure: ``measure`` + the columns of :func:`analysis.anova.rm_anova`;
+        for a two-way or mixed design one row per measure × effect: ``measure`` + the
+        columns of :func:`analysis.factorial.factorial_anova`.
     posthoc : dict of str to DataFrame
-        Per measure, the :func:`analysis.anova.posthoc` table.
+        Per measure, the :func:`analysis.anova.posthoc` table (a two-way or mixed design:
+        the :func:`analysis.factorial.factorial_posthoc` table).
     friedman : DataFrame
         One row per measure (``measure`` + :func:`analysis.anova.friedman` columns).
     scale_scores : DataFrame
@@ -105,13 +116,25 @@ class AnalysisResult:
     plan: dict[str, Any]
     messages: list[str] = field(default_factory=list)
     context: dict[str, Any] = field(default_factory=dict)
+    #: The design's within factor ids (``["condition"]``: the one-factor design) ...
+    within: list[str] = field(default_factory=lambda: [CONDITION])
+    #: ... and its between factor id (None: none).
+    between: str | None = None
+
+    @property
+    def factorial(self) -> bool:
+        """Whether the design has two within factors or a between factor."""
+        return not is_one_factor(self.within, self.between)
 
 
-def aggregate(trial_measures: pd.DataFrame, *, statistic: str = "mean") -> pd.DataFrame:
+def aggregate(
+    trial_measures: pd.DataFrame, *, statistic: str = "mean", factors: Sequence[str] = ()
+) -> pd.DataFrame:
     """One value per participant × condition × measure: the ``statistic`` over its trials.
 
     NaN trial values (e.g. teaching efficiency of a trial without interaction) are left out of
-    the participant's statistic.
+    the participant's statistic. ``factors`` are columns kept beside ``condition`` (a
+    factorial design's factor columns: constant within a participant × condition).
 
     >>> import pandas as pd
     >>> t = pd.DataFrame({"participant": ["a"] * 3, "condition": ["gui"] * 3,
@@ -126,7 +149,10 @@ def aggregate(trial_measures: pd.DataFrame, *, statistic: str = "mean") -> pd.Da
         raise AnalysisInputError(
             f"aggregation statistic must be mean or median; found {statistic!r}"
         )
-    grouped = trial_measures.groupby(["participant", "condition", "measure"], observed=True)
+    extra = [f for f in factors if f not in ("participant", "condition", "measure")]
+    check_columns(trial_measures, extra)
+    keys = ["participant", "condition", *extra, "measure"]
+    grouped = trial_measures.groupby(keys, observed=True)
     return grouped["value"].agg(statistic).reset_index()
 
 
@@ -264,7 +290,11 @@ def _tests(
     padjust: str,
     parametric: bool,
     messages: list[str],
+    design: _Design | None = None,
 ) -> tuple[pd.DataFrame, dict, pd.DataFrame]:
+    """Per ``key`` (measure or scale): the omnibus test, its post-hoc pairs and Friedman's
+    test over the conditions. ``design``: the two-way or mixed ANOVA and its planned pairs
+    instead of the one-way ANOVA and all pairs of conditions."""
     anova_rows, fried_rows, pairs = [], [], {}
     for name, rows in data.groupby(key, sort=False):
         rows = rows.dropna(subset=[value])
@@ -273,16 +303,27 @@ def _tests(
             continue
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", DuplicatesAveragedWarning)
-            table = rm_anova(rows, dv=value, within="condition", subject="participant", order=order)
-            pairs[name] = posthoc(
-                rows,
-                dv=value,
-                within="condition",
-                subject="participant",
-                padjust=padjust,
-                parametric=parametric,
-                order=order,
-            )
+            if design is None:
+                table = rm_anova(
+                    rows, dv=value, within="condition", subject="participant", order=order
+                )
+                pairs[name] = posthoc(
+                    rows,
+                    dv=value,
+                    within="condition",
+                    subject="participant",
+                    padjust=padjust,
+                    parametric=parametric,
+                    order=order,
+                )
+            else:
+                try:
+                    table, pairs[name] = design.tests(
+                        rows, value=value, padjust=padjust, parametric=parametric
+                    )
+                except AnalysisInputError as error:
+                    messages.append(f"{name}: {error}; skipped")
+                    continue
             fr = friedman(rows, dv=value, within="condition", subject="participant")
         messages.extend(
             f"{name}: {w.message}"
@@ -299,6 +340,84 @@ def _tests(
     return anova, pairs, fried
 
 
+@dataclass(frozen=True)
+class _Design:
+    """A two-way or mixed design: its factors, their level orders and the plan's alpha."""
+
+    within: tuple[str, ...]
+    between: str | None
+    orders: Mapping[str, Sequence[str]]
+    significance: float
+
+    @property
+    def columns(self) -> list[str]:
+        return [*self.within, *([self.between] if self.between else [])]
+
+    def tests(
+        self, rows: pd.DataFrame, *, value: str, padjust: str, parametric: bool
+    ) -> tuple[pd.DataFrame, pd.DataFrame]:
+        """The ANOVA table of ``rows`` and its planned pairs."""
+        common: dict[str, Any] = {
+            "dv": value,
+            "within": self.within,
+            "subject": "participant",
+            "between": self.between,
+            "orders": self.orders,
+        }
+        table = factorial_anova(rows, **common)
+        pairs = factorial_posthoc(
+            rows,
+            **common,
+            anova=table,
+            padjust=padjust,
+            parametric=parametric,
+            significance=self.significance,
+        )
+        return table, pairs
+
+    def describe_test(self) -> str:
+        """The plan's ``test``, in words."""
+        spher = (
+            "Mauchly's test and Greenhouse–Geisser corrected p for effects with more than "
+            "one df; partial eta squared"
+        )
+        if self.between is None:
+            return f"two-way repeated-measures ANOVA ({' × '.join(self.within)}; {spher})"
+        return f"mixed ANOVA (within: {self.within[0]}; between: {self.between}; {spher})"
+
+
+def _with_factors(frame: pd.DataFrame, source: pd.DataFrame, design: _Design) -> pd.DataFrame:
+    """``frame`` with the design's factor columns, taken from ``source`` by condition (within)
+    and by participant (between)."""
+    within = [f for f in design.within if f != CONDITION and f not in frame]
+    out = frame
+    if within:
+        levels = source[[CONDITION, *within]].drop_duplicates(CONDITION)
+        out = out.merge(levels, on=CONDITION, how="left")
+    if design.between is not None and design.between not in out:
+        groups = source[["participant", design.between]].drop_duplicates("participant")
+        out = out.merge(groups, on="participant", how="left")
+    return out
+
+
+def _factor_orders(
+    data: pd.DataFrame,
+    order: Sequence[str],
+    factors: Sequence[str],
+    given: Mapping[str, Sequence[str]] | None,
+) -> dict[str, list[str]]:
+    """Each factor's level order: ``given`` (the protocol's), else the order in which the
+    levels first appear in the conditions of ``order``."""
+    rank = {c: i for i, c in enumerate(order)}
+    ranked = data.sort_values(
+        CONDITION, key=lambda c: c.map(lambda v: rank.get(v, len(rank))), kind="stable"
+    )
+    orders = {f: [str(v) for v in pd.unique(ranked[f].dropna())] for f in factors}
+    orders |= {CONDITION: list(order)}
+    orders |= {f: list(levels) for f, levels in (given or {}).items()}
+    return orders
+
+
 def analyze(
     trial_measures: pd.DataFrame,
     *,
@@ -310,8 +429,18 @@ def analyze(
     significance: float = 0.05,
     questionnaire: pd.DataFrame | None = None,
     reliability_min: float = 0.7,
+    within: Sequence[str] = (CONDITION,),
+    between: str | None = None,
+    factor_orders: Mapping[str, Sequence[str]] | None = None,
 ) -> AnalysisResult:
     """Run an analysis plan: aggregate the trials, then test every measure over conditions.
+
+    A one-factor design (``within = ("condition",)``, no ``between``) runs the one-way
+    repeated-measures ANOVA and every pair of conditions. Two within factors run the two-way
+    repeated-measures ANOVA, one within and a between factor the mixed ANOVA
+    (:func:`analysis.factorial.factorial_anova`), with the planned pairs of
+    :func:`analysis.factorial.factorial_posthoc`; ``trial_measures`` then carries one column
+    per factor (the level id) and the questionnaire's scores get theirs from it.
 
     Parameters
     ----------
@@ -331,6 +460,12 @@ def analyze(
         Long answers (``participant, condition, scale, item, reverse, raw``).
     reliability_min : float
         Alpha at which a scale counts as reliable (the plan's ``reliability.min``).
+    within : sequence of str
+        The within factor ids (see :func:`analysis.factors.design_factors`).
+    between : str, optional
+        The between factor id.
+    factor_orders : mapping, optional
+        Level order per factor (the protocol's; default: first seen).
 
     Returns
     -------
@@ -351,8 +486,19 @@ def analyze(
             f"{sorted(set(trial_measures['measure']))})"
         )
     messages: list[str] = []
+    design = None
+    factor_columns: list[str] = []
+    if not is_one_factor(tuple(within), between):
+        factor_columns = [c for c in (*within, between) if c and c != CONDITION]
+        check_columns(trial_measures, factor_columns)
+        design = _Design(
+            tuple(within),
+            between,
+            _factor_orders(trial_measures, order, factor_columns, factor_orders),
+            significance,
+        )
     chosen = trial_measures[trial_measures["measure"].isin(measures)]
-    aggregated = aggregate(chosen, statistic=statistic)
+    aggregated = aggregate(chosen, statistic=statistic, factors=factor_columns)
     aggregated["measure"] = pd.Categorical(aggregated["measure"], categories=list(measures))
     aggregated = aggregated.sort_values("measure").reset_index(drop=True)
     padjust, parametric = PADJUST[correction], posthoc_test == "paired_t"
@@ -364,6 +510,7 @@ def analyze(
         padjust=padjust,
         parametric=parametric,
         messages=messages,
+        design=design,
     )
     empty_scores = pd.DataFrame(columns=["participant", "condition", "scale", "score"])
     scores, reliability = empty_scores, pd.DataFrame()
@@ -373,13 +520,14 @@ def analyze(
         scores = scale_scores(questionnaire)
         reliability = reliability_table(questionnaire, order=order, minimum=reliability_min)
         scale_anova, scale_pairs, _ = _tests(
-            scores,
+            scores if design is None else _with_factors(scores, aggregated, design),
             key="scale",
             value="score",
             order=order,
             padjust=padjust,
             parametric=parametric,
             messages=messages,
+            design=design,
         )
     plan = {
         "measures": list(measures),
@@ -390,6 +538,14 @@ def analyze(
         "significance": significance,
         "reliability_min": reliability_min,
     }
+    if design is not None:
+        plan["test"] = design.describe_test()
+        plan["design"] = f"within: {', '.join(design.within)}; between: {design.between or 'none'}"
+        plan["posthoc_rule"] = (
+            "each factor's pairs of levels (marginal means), corrected per factor; when the "
+            "interaction is significant, also each factor at each level of the other, "
+            "corrected per direction"
+        )
     return AnalysisResult(
         order=list(order),
         measures=list(measures),
@@ -405,6 +561,8 @@ def analyze(
         scale_posthoc=scale_pairs,
         plan=plan,
         messages=messages,
+        within=list(within),
+        between=between,
     )
 
 
@@ -582,6 +740,19 @@ def analyze_study(
         nominal_period_s=1.0 / protocol.control_rate_hz,
         distractor_measure=protocol.analysis.distractor_measure,
     )
+    within, between = design_factors(protocol)
+    factors = factor_levels(protocol)
+    if not is_one_factor(within, between):
+        per_trial = add_within_columns(per_trial, protocol)
+        if between is not None and between not in per_trial:
+            if between not in trials:
+                raise AnalysisInputError(
+                    f"{folder}: the analysed trials have no column {between!r} (the "
+                    f"participants' between-factor level); record the study with a labkit "
+                    f"whose ledger keeps it"
+                )
+            groups = trials[["participant", between]].drop_duplicates("participant")
+            per_trial = per_trial.merge(groups, on="participant", how="left")
     plan = protocol.analysis
     labels = dict(plan.measure_labels)
     # the answers of the participants the plan keeps (never an excluded one's)
@@ -599,6 +770,9 @@ def analyze_study(
         significance=plan.significance,
         questionnaire=questionnaire if len(questionnaire) else None,
         reliability_min=plan.reliability_min,
+        within=within,
+        between=between,
+        factor_orders={f.id: f.levels for f in factors.values()},
     )
     result.plan["aggregation"] = (
         f"{plan.aggregate_statistic} over {plan.aggregate_over} "
@@ -627,6 +801,7 @@ def analyze_study(
         "protocol_name": protocol.name,
         "protocol_sha256": study.protocol_sha256,
         "condition_names": {c.id: c.name for c in protocol.conditions},
+        "factors": factors,
         "scales": [s.id for s in protocol.questionnaire.scales],
         "scale_max": protocol.questionnaire.points,
         "participants": sorted(trials["participant"].unique().tolist()),
