@@ -30,6 +30,12 @@ __all__ = [
 
 #: How the report names each post-hoc test and correction.
 TEST_NAMES = {"paired_t": "paired t-tests", "wilcoxon": "Wilcoxon signed-rank tests"}
+#: ... and in a mixed design, whose between-subjects pairs are independent.
+MIXED_TEST_NAMES = {
+    "paired_t": "t-tests (paired within participants, independent between groups)",
+    "wilcoxon": "Wilcoxon signed-rank (within participants) and Mann–Whitney U (between "
+    "groups) tests",
+}
 CORRECTION_NAMES = {
     "holm": "Holm",
     "bonferroni": "Bonferroni",
@@ -394,12 +400,17 @@ def factorial_results_text(
     if pairs is not None and len(pairs):
         simple = bool((pairs["family"] == "simple").any())
         rule = (
-            " (main effects, and simple effects as the interaction is significant)"
+            "main effects and, as the interaction is significant, simple effects"
             if simple
-            else " (main effects; no simple effects, as the interaction is not significant)"
+            else "main effects (no simple effects: the interaction is not significant)"
         )
+        how = _posthoc_how(posthoc_test, correction)
+        if not pairs["paired"].astype(bool).all():  # a mixed design's between pairs
+            how = how.replace(
+                TEST_NAMES.get(posthoc_test, posthoc_test), MIXED_TEST_NAMES[posthoc_test]
+            )
         text += (
-            f" Post-hoc {_posthoc_how(posthoc_test, correction)}{rule}: "
+            f" Post-hoc {how}, {rule}: "
             + "; ".join(
                 factorial_posthoc_sentences(
                     pairs, factor_names=factor_names, level_names=level_names, decimals=decimals

@@ -561,7 +561,7 @@ def interaction_figure(
     axes = figure.subplots(1, len(measures), squeeze=False)[0]
     colours = _colours(traces)
     width = 0.12 if len(traces) > 1 else 0.0
-    n_max = 0
+    counts: list[int] = []
     for ax, measure in zip(axes, measures, strict=True):
         rows = data[data["measure"].astype(str) == measure]
         if rows.empty:
@@ -571,7 +571,7 @@ def interaction_figure(
             part = rows[rows[trace].astype(str) == level].assign(_x=lambda f: f[x].astype(str))
             summary = condition_summary(part, value="value", within="_x", order=x_levels)
             summary = summary.reindex(x_levels)
-            n_max = max(n_max, int(summary["n"].max()) if summary["n"].notna().any() else 0)
+            counts += [int(c) for c in summary["n"].dropna() if c > 0]
             offset = (j - (len(traces) - 1) / 2) * width
             ax.errorbar(
                 np.arange(len(x_levels)) + offset,
@@ -603,8 +603,10 @@ def interaction_figure(
         )
         for j, level in enumerate(traces)
     ]
+    low, high = (min(counts), max(counts)) if counts else (0, 0)
+    n = f"{low}" if low == high else f"{low}–{high}"
     handles += _key_handles(
-        f"error bars: ±1 SE of the participant means (n ≤ {n_max} per point)", 0.05, None
+        f"error bars: ±1 SE of the participant means (n = {n} per point)", 0.05, None
     )
     if title:
         figure.suptitle(title)

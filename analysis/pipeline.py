@@ -120,6 +120,8 @@ class AnalysisResult:
     within: list[str] = field(default_factory=lambda: [CONDITION])
     #: ... and its between factor id (None: none).
     between: str | None = None
+    #: The level order of each factor of a two-way or mixed design (empty otherwise).
+    factor_orders: dict[str, list[str]] = field(default_factory=dict)
 
     @property
     def factorial(self) -> bool:
@@ -563,6 +565,7 @@ def analyze(
         messages=messages,
         within=list(within),
         between=between,
+        factor_orders={f: list(v) for f, v in design.orders.items()} if design else {},
     )
 
 

@@ -27,8 +27,14 @@ import markdown as markdown_lib
 import pandas as pd
 from matplotlib.figure import Figure
 
-from analysis.apa import CORRECTION_NAMES, TEST_NAMES, results_text
-from analysis.figures import LABELS, objective_figure, save_figure, subjective_figure
+from analysis.apa import CORRECTION_NAMES, TEST_NAMES, factorial_results_text, results_text
+from analysis.figures import (
+    LABELS,
+    interaction_figure,
+    objective_figure,
+    save_figure,
+    subjective_figure,
+)
 from analysis.pipeline import AnalysisResult
 from analysis.table_format import html_table, markdown_table
 from labkit.clock import utc_iso
@@ -76,6 +82,8 @@ def main_table(result: AnalysisResult) -> pd.DataFrame:
     sphericity holds trivially), the p the written results report; the uncorrected p is in
     :func:`result_tables` and the report.
     """
+    if result.factorial:
+        return _factorial_main_table(result)
     rows = []
     means = result.descriptives.pivot_table(
         index="measure", columns="condition", values="mean", observed=False
@@ -97,16 +105,86 @@ def main_table(result: AnalysisResult) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _factorial_main_table(result: AnalysisResult) -> pd.DataFrame:
+    """A two-way or mixed design's main table: one row per measure × effect, with the df
+    and p to report (Greenhouse–Geisser corrected where sphericity applies)."""
+    rows = [
+        {
+            "measure": record["measure"],
+            "effect": record["Source"],
+            "F": record["F"],
+            "df": f"{record['ddof1_gg']:.3g}, {record['ddof2_gg']:.3g}",
+            "p (GG)": record["p_gg"],
+            "ηp²": record["np2"],
+            "n": int(record["n"]),
+        }
+        for record in result.anova.to_dict("records")
+    ]
+    return pd.DataFrame(rows)
+
+
 def posthoc_console_table(result: AnalysisResult) -> pd.DataFrame:
     """The post-hoc pairs ``labkit analyze`` prints, with the plan's corrected p."""
     pairs = _posthoc_frame(result.posthoc, "measure")
     if pairs.empty:
         return pairs
-    stat = "T" if "T" in pairs else "W"
     label = f"p ({result.plan.get('correction')})"
+    if result.factorial:
+        stats = [c for c in ("T", "dof", "W", "U") if c in pairs and pairs[c].notna().any()]
+        return pairs.assign(**{label: pairs["p_corr"]})[
+            ["measure", "effect", "by", "at", "A", "B", *stats, "mean_diff", label]
+        ]
+    stat = "T" if "T" in pairs else "W"
     return pairs.assign(**{label: pairs["p_corr"]})[
         ["measure", "A", "B", stat, *(["dof"] if "dof" in pairs else []), "mean_diff", label]
     ]
+
+
+def _factor_names(result: AnalysisResult) -> dict[str, str]:
+    """Display name by factor id (the ids when the result has no protocol context)."""
+    return {f: level.name for f, level in result.context.get("factors", {}).items()}
+
+
+def _level_names(result: AnalysisResult) -> dict[str, dict[str, str]]:
+    """Display name of each factor's levels, by factor id."""
+    return {f: dict(level.level_names) for f, level in result.context.get("factors", {}).items()}
+
+
+def _factorial_pairs_by_name(result: AnalysisResult, pairs: pd.DataFrame) -> pd.DataFrame:
+    """A factorial post-hoc table with factors and levels by display name."""
+    if pairs.empty:
+        return pairs
+    factors, levels = _factor_names(result), _level_names(result)
+    frame = pairs.copy()
+    for column in ("A", "B"):
+        frame[column] = [
+            levels.get(str(e), {}).get(str(v), str(v))
+            for e, v in zip(pairs["effect"], pairs[column], strict=True)
+        ]
+    frame["at"] = [
+        levels.get(str(b), {}).get(str(v), str(v))
+        for b, v in zip(pairs["by"], pairs["at"], strict=True)
+    ]
+    for column in ("effect", "by"):
+        frame[column] = frame[column].map(lambda f: factors.get(str(f), str(f)))
+    return frame
+
+
+def _anova_heading(result: AnalysisResult) -> str:
+    if not result.factorial:
+        return "Repeated-measures ANOVA"
+    if result.between is None:
+        return "Two-way repeated-measures ANOVA (one row per effect)"
+    return "Mixed ANOVA (one row per effect)"
+
+
+def _anova_test_name(result: AnalysisResult) -> str:
+    """How the written results name the factorial test, with the factors' names."""
+    names = _factor_names(result)
+    within = " × ".join(names.get(f, f) for f in result.within)
+    if result.between is None:
+        return f"Two-way repeated-measures ANOVA ({within})"
+    return f"Mixed ANOVA (within: {within}; between: {names.get(result.between, result.between)})"
 
 
 def result_tables(result: AnalysisResult) -> dict[str, pd.DataFrame]:
@@ -199,13 +277,15 @@ def report_figures(result: AnalysisResult) -> list[ReportFigure]:
         f"Letters: conditions that share a letter do not differ by the post-hoc test "
         f"({how} ≥ {str(significance).lstrip('0')}); conditions with no letter in common do."
     )
+    if result.factorial:  # the pairs compare factor levels, not the bars' conditions
+        letters = ""
     aggregated = result.aggregated.assign(measure=lambda f: f.measure.astype(str))
     n = int(aggregated["participant"].nunique())
     fig4 = objective_figure(
         aggregated,
         measures=result.measures,
         order=result.order,
-        posthoc=result.posthoc,
+        posthoc=None if result.factorial else result.posthoc,
         significance=significance,
         condition_names=names,
         title=f"{heading}Objective measures",
@@ -218,8 +298,10 @@ def report_figures(result: AnalysisResult) -> list[ReportFigure]:
         f"the {n} participants of each participant's {ctx.get('statistic', 'mean')} over "
         f"the trials of a condition; error bars: ±1 standard error (SE) of those "
         f"participant values. {letters}"
-    )
+    ).rstrip()
     figures = [ReportFigure("Fig. 4: objective measures", fig4, caption, "fig4_objective")]
+    if result.factorial:
+        figures.append(_interaction(result, aggregated, heading, tag))
     scales: Sequence[str] = ctx.get("scales", [])
     reference = ctx.get("reference")
     if scales and (len(result.scale_scores) or reference is not None):
@@ -228,7 +310,7 @@ def report_figures(result: AnalysisResult) -> list[ReportFigure]:
             result.scale_scores,
             scales=scales,
             order=result.order,
-            posthoc=result.scale_posthoc,
+            posthoc=None if result.factorial else result.scale_posthoc,
             significance=significance,
             scale_max=ctx.get("scale_max", 7),
             reference=reference,
@@ -251,7 +333,7 @@ def report_figures(result: AnalysisResult) -> list[ReportFigure]:
                 f"{tag}Fig. 5. Subjective scales by condition (protocol order), on the "
                 f"1–{points} answer scale. Bars: mean over participants of each "
                 f"participant's scale score (the mean of the scale's scored items); "
-                f"error bars: ±1 SE. {letters}"
+                f"error bars: ±1 SE. {letters}".rstrip()
                 + (
                     " Diamonds: published mean ± SD of the source study."
                     if reference is not None
@@ -260,6 +342,37 @@ def report_figures(result: AnalysisResult) -> list[ReportFigure]:
             )
         figures.append(ReportFigure("Fig. 5: subjective scales", fig5, caption, "fig5_subjective"))
     return figures
+
+
+def _interaction(
+    result: AnalysisResult, aggregated: pd.DataFrame, heading: str, tag: str
+) -> ReportFigure:
+    """The interaction plot of a two-way design (x: the first within factor, lines: the
+    second) or of a mixed design (x: the within factor, lines: the between factor)."""
+    ctx = result.context
+    x = result.within[0]
+    trace = result.within[1] if result.between is None else result.between
+    factors = _factor_names(result)
+    figure = interaction_figure(
+        aggregated,
+        measures=result.measures,
+        x=x,
+        trace=trace,
+        orders=result.factor_orders,
+        factor_names=factors,
+        level_names=_level_names(result),
+        title=f"{heading}Interaction: {factors.get(x, x)} × {factors.get(trace, trace)}",
+        labels={m: measure_label(m, ctx.get("measure_labels")) for m in result.measures},
+        units=ctx.get("units"),
+    )
+    caption = (
+        f"{tag}Interaction plot. Each point: mean over the participants in that cell of "
+        f"their {ctx.get('statistic', 'mean')} over the cell's trials, with ±1 SE of those "
+        f"participant values (as Fig. 4); x: {factors.get(x, x)}, one line per level of "
+        f"{factors.get(trace, trace)}. Lines that are not parallel show an interaction; the "
+        f"ANOVA table tests it."
+    )
+    return ReportFigure("Interaction plot: objective measures", figure, caption, "interaction")
 
 
 def _figures(result: AnalysisResult, out: Path) -> list[tuple[str, _Figure]]:
@@ -370,6 +483,8 @@ def _results_prose(result: AnalysisResult) -> str:
     labels = ctx.get("measure_labels")
     significance = result.plan.get("significance", 0.05)
     paragraphs = []
+    if result.factorial:
+        return _factorial_prose(result)
     anova = result.anova.set_index("measure") if len(result.anova) else pd.DataFrame()
     for measure in result.measures:
         rows = result.descriptives[result.descriptives["measure"] == measure]
@@ -389,13 +504,7 @@ def _results_prose(result: AnalysisResult) -> str:
         )
     if len(result.scale_anova):
         scale_rows = result.scale_anova.set_index("scale")
-        descriptives = result.scale_scores.pipe(
-            lambda f: (
-                f.groupby(["scale", "condition"], observed=True)["score"]
-                .agg(mean="mean", sd="std", n="count")
-                .reset_index()
-            )
-        )
+        descriptives = _scale_descriptives(result)
         for scale in ctx.get("scales", []):
             if scale not in scale_rows.index:
                 continue
@@ -410,6 +519,58 @@ def _results_prose(result: AnalysisResult) -> str:
                     posthoc_test=str(result.plan.get("posthoc")),
                     correction=str(result.plan.get("correction")),
                     significance=significance,
+                )
+            )
+    return "\n\n".join(paragraphs)
+
+
+def _scale_descriptives(result: AnalysisResult) -> pd.DataFrame:
+    return (
+        result.scale_scores.groupby(["scale", "condition"], observed=True)["score"]
+        .agg(mean="mean", sd="std", n="count")
+        .reset_index()
+    )
+
+
+def _factorial_prose(result: AnalysisResult) -> str:
+    """The written results of a two-way or mixed design: per measure (then per scale), the
+    cell descriptives, an APA sentence per effect and the planned pairs."""
+    ctx = result.context
+    common: dict[str, Any] = {
+        "order": result.order,
+        "names": ctx.get("condition_names", {}),
+        "factor_names": _factor_names(result),
+        "level_names": _level_names(result),
+        "test": _anova_test_name(result),
+        "posthoc_test": str(result.plan.get("posthoc")),
+        "correction": str(result.plan.get("correction")),
+        "significance": result.plan.get("significance", 0.05),
+    }
+    paragraphs = []
+    for measure in result.measures:
+        effects = result.anova[result.anova["measure"] == measure] if len(result.anova) else None
+        paragraphs.append(
+            factorial_results_text(
+                measure_label(measure, ctx.get("measure_labels")),
+                result.descriptives[result.descriptives["measure"] == measure],
+                effects,
+                result.posthoc.get(measure),
+                **common,
+            )
+        )
+    if len(result.scale_anova):
+        descriptives = _scale_descriptives(result)
+        for scale in ctx.get("scales", []):
+            effects = result.scale_anova[result.scale_anova["scale"] == scale]
+            if not len(effects):
+                continue
+            paragraphs.append(
+                factorial_results_text(
+                    f"Scale {scale} (1–{ctx.get('scale_max', 7)})",
+                    descriptives[descriptives["scale"] == scale],
+                    effects,
+                    result.scale_posthoc.get(scale),
+                    **common,
                 )
             )
     return "\n\n".join(paragraphs)
@@ -456,11 +617,13 @@ def _sections(result: AnalysisResult, figures: list[tuple[str, _Figure]]) -> lis
             "Descriptives (one value per participant and condition)",
             _by_name(tables["descriptives"], names),
         ),
-        ("Repeated-measures ANOVA", tables["anova"]),
+        (_anova_heading(result), tables["anova"]),
         (
             f"Post-hoc tests ({result.plan.get('posthoc')}, {result.plan.get('correction')} "
             f"correction)",
-            _by_name(tables["posthoc"], names),
+            _factorial_pairs_by_name(result, tables["posthoc"])
+            if result.factorial
+            else _by_name(tables["posthoc"], names),
         ),
         ("Friedman test (rank-based check)", tables["friedman"]),
         (
@@ -475,7 +638,13 @@ def _sections(result: AnalysisResult, figures: list[tuple[str, _Figure]]) -> lis
         ),
         (
             "Subjective scales: post-hoc",
-            _by_name(_in_order(tables["scale_posthoc"], "scale", scales), names)
+            (
+                _factorial_pairs_by_name(
+                    result, _in_order(tables["scale_posthoc"], "scale", scales)
+                )
+                if result.factorial
+                else _by_name(_in_order(tables["scale_posthoc"], "scale", scales), names)
+            )
             if len(tables["scale_posthoc"])
             else "No item-level questionnaire answers to test.",
         ),
