@@ -73,6 +73,12 @@ def factorial_cells(
     check_columns(data, [dv, subject, *factors])
     orders = dict(orders or {})
     levels = {f: level_order(data, f, orders.get(f)) for f in factors}
+    single = {f: list(map(str, v)) for f, v in levels.items() if len(v) < 2}
+    if single:
+        raise AnalysisInputError(
+            f"each factor needs 2+ levels with data of {dv!r}; found "
+            + ", ".join(f"{f!r}: {v}" for f, v in single.items())
+        )
     for factor in within:
         bad = [lv for lv in levels[factor] if _SEP in str(lv)]
         if bad:
@@ -203,6 +209,9 @@ def factorial_anova(
         )
     with warnings.catch_warnings(), np.errstate(divide="ignore", invalid="ignore"):
         warnings.simplefilter("ignore", RuntimeWarning)
+        # pingouin's own use of deprecated pandas API is not the user's concern
+        warnings.filterwarnings("ignore", category=FutureWarning, module=r"pingouin\.")
+        warnings.filterwarnings("ignore", category=DeprecationWarning, module=r"pingouin\.")
         if between is None:
             table = pg.rm_anova(
                 cells,
