@@ -296,18 +296,41 @@ def results_text(
 
 
 def _descriptives_text(
-    label: str, descriptives: pd.DataFrame, *, order: Sequence[str], names: Mapping[str, str]
+    label: str,
+    descriptives: pd.DataFrame,
+    *,
+    order: Sequence[str],
+    names: Mapping[str, str],
+    group: str | None = None,
+    groups: Sequence[str] = (),
+    group_names: Mapping[str, str] | None = None,
 ) -> tuple[str, int]:
-    """``**label.** A: M = …, SD = …; … (n = … participants).`` and the decimals used."""
-    rows = descriptives.set_index(descriptives["condition"].astype(str))
+    """``**label.** A: M = …, SD = …; … (n = … participants).`` and the decimals used.
+
+    With ``group`` (a mixed design's between factor, a column of ``descriptives``) each
+    condition is given per group, in ``groups`` order, and n counts every group's people.
+    """
+    if group is None:
+        rows = descriptives.set_index(descriptives["condition"].astype(str))
+        cells = [(c, names.get(c, c)) for c in order if c in rows.index]
+        n = int(rows["n"].max()) if len(rows) else 0
+    else:
+        keys = descriptives["condition"].astype(str) + "\x1f" + descriptives[group].astype(str)
+        rows = descriptives.set_index(keys)
+        cells = [
+            (f"{c}\x1f{g}", f"{names.get(c, c)}, {(group_names or {}).get(g, g)}")
+            for c in order
+            for g in groups
+            if f"{c}\x1f{g}" in rows.index
+        ]
+        per_group = descriptives.groupby(descriptives[group].astype(str))["n"].max()
+        n = int(per_group.sum()) if len(per_group) else 0
     decimals = _decimals(rows["mean"].tolist())
     parts = [
-        f"{names.get(c, c)}: M = {_num(float(rows.loc[c, 'mean']), decimals)}, "
-        f"SD = {_num(float(rows.loc[c, 'sd']), decimals)}"
-        for c in order
-        if c in rows.index
+        f"{shown}: M = {_num(float(rows.loc[key, 'mean']), decimals)}, "
+        f"SD = {_num(float(rows.loc[key, 'sd']), decimals)}"
+        for key, shown in cells
     ]
-    n = int(rows["n"].max()) if len(rows) else 0
     return f"**{label}.** " + "; ".join(parts) + f" (n = {n} participants).", decimals
 
 
@@ -382,15 +405,26 @@ def factorial_results_text(
     posthoc_test: str,
     correction: str,
     significance: float = 0.05,
+    between: str | None = None,
+    groups: Sequence[str] = (),
 ) -> str:
     """A measure's written result in a two-way or mixed design: the cell descriptives, an
     APA sentence per effect (:func:`effect_sentence`) and the planned post-hoc pairs.
 
     ``effects`` are the measure's rows of :func:`analysis.factorial.factorial_anova` (None:
     not tested); ``test`` names the ANOVA (e.g. "Two-way repeated-measures ANOVA
-    (feedback × assistance)").
+    (feedback × assistance)"). A mixed design's ``between`` factor (a column of
+    ``descriptives``) splits each condition's descriptives by group, in ``groups`` order.
     """
-    text, decimals = _descriptives_text(label, descriptives, order=order, names=names)
+    text, decimals = _descriptives_text(
+        label,
+        descriptives,
+        order=order,
+        names=names,
+        group=between if between is not None and between in descriptives else None,
+        groups=groups,
+        group_names=level_names.get(between, {}) if between else None,
+    )
     if effects is None or not len(effects):
         return text + " Not tested (too few participants or conditions)."
     text += f" {test}: " + " ".join(

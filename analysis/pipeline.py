@@ -78,7 +78,8 @@ class AnalysisResult:
     aggregated : DataFrame
         ``participant, condition, measure, value``: one value per participant × condition.
     descriptives : DataFrame
-        ``measure, condition, mean, sd, se, n`` of the aggregated values.
+        ``measure, condition, mean, sd, se, n`` of the aggregated values (a mixed design's
+        also per level of its between factor, in a column named by it).
     anova : DataFrame
         One row per measure: ``measure`` + the columns of :func:`analysis.anova.rm_anova`;
         for a two-way or mixed design one row per measure × effect: ``measure`` + the
@@ -89,7 +90,8 @@ class AnalysisResult:
     friedman : DataFrame
         One row per measure (``measure`` + :func:`analysis.anova.friedman` columns).
     scale_scores : DataFrame
-        ``participant, condition, scale, score`` (empty without answers).
+        ``participant, condition, scale, score`` (empty without answers); a two-way or
+        mixed design's also have a column per factor.
     reliability : DataFrame
         ``scale, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable,
         note``: per condition, then on person means (:func:`reliability_table`).
@@ -159,13 +161,20 @@ def aggregate(
 
 
 def describe(
-    aggregated: pd.DataFrame, *, order: Sequence[str], by: str = "measure", value: str = "value"
+    aggregated: pd.DataFrame,
+    *,
+    order: Sequence[str],
+    by: str = "measure",
+    value: str = "value",
+    group: str | None = None,
 ) -> pd.DataFrame:
-    """Mean, SD, SE and n per ``by`` × condition (conditions in ``order``)."""
-    grouped = aggregated.groupby([by, "condition"], observed=True)[value]
+    """Mean, SD, SE and n per ``by`` × condition (conditions in ``order``), and per level of
+    the between factor ``group`` as well when given (a mixed design's cells)."""
+    keys = [by, "condition", *([group] if group else [])]
+    grouped = aggregated.groupby(keys, observed=True)[value]
     table = grouped.agg(mean="mean", sd="std", se="sem", n="count").reset_index()
     table["condition"] = pd.Categorical(table["condition"], categories=list(order))
-    return table.sort_values([by, "condition"]).reset_index(drop=True)
+    return table.sort_values(keys).reset_index(drop=True)
 
 
 def scale_scores(questionnaire: pd.DataFrame) -> pd.DataFrame:
@@ -521,8 +530,10 @@ def analyze(
     if questionnaire is not None and len(questionnaire):
         scores = scale_scores(questionnaire)
         reliability = reliability_table(questionnaire, order=order, minimum=reliability_min)
+        if design is not None:
+            scores = _with_factors(scores, aggregated, design)
         scale_anova, scale_pairs, _ = _tests(
-            scores if design is None else _with_factors(scores, aggregated, design),
+            scores,
             key="scale",
             value="score",
             order=order,
@@ -553,7 +564,7 @@ def analyze(
         measures=list(measures),
         trial_measures=trial_measures,
         aggregated=aggregated,
-        descriptives=describe(aggregated, order=order),
+        descriptives=describe(aggregated, order=order, group=between),
         anova=anova,
         posthoc=pairs,
         friedman=fried,

@@ -525,8 +525,11 @@ def _results_prose(result: AnalysisResult) -> str:
 
 
 def _scale_descriptives(result: AnalysisResult) -> pd.DataFrame:
+    """Mean, SD and n of the scale scores per scale × condition (× group in a mixed
+    design)."""
+    group = [result.between] if result.between in result.scale_scores else []
     return (
-        result.scale_scores.groupby(["scale", "condition"], observed=True)["score"]
+        result.scale_scores.groupby(["scale", "condition", *group], observed=True)["score"]
         .agg(mean="mean", sd="std", n="count")
         .reset_index()
     )
@@ -545,6 +548,8 @@ def _factorial_prose(result: AnalysisResult) -> str:
         "posthoc_test": str(result.plan.get("posthoc")),
         "correction": str(result.plan.get("correction")),
         "significance": result.plan.get("significance", 0.05),
+        "between": result.between,
+        "groups": result.factor_orders.get(result.between or "", []),
     }
     paragraphs = []
     for measure in result.measures:

@@ -145,7 +145,17 @@ def test_mixed_design_through_the_plan_with_questionnaire_scores() -> None:
     assert result.anova["Source"].tolist() == ["experience", "condition", "condition * experience"]
     assert result.scale_anova["Source"].tolist() == result.anova["Source"].tolist()
     assert result.factor_orders["experience"] == ["novice", "experienced"]
+    # the descriptives per condition and group, groups in the protocol's order
+    cells = result.descriptives[["condition", "experience", "n"]].astype(str).values.tolist()
+    assert sorted(cells) == sorted(
+        [c, g, "5"] for c in ("gui", "ar_haptic") for g in ("novice", "experienced")
+    )
     text = json.loads(tables_json(result))["results_text"]
+    novice_gui = result.descriptives.query("condition == 'gui' and experience == 'novice'")
+    assert text.startswith(
+        f"**Interaction time (s).** gui, novice: M = {novice_gui['mean'].iloc[0]:.2f}, SD = "
+    )
+    assert "(n = 10 participants)" in text
     assert "Mixed ANOVA (within: condition; between: experience)" in text
     assert "The main effect of experience on interaction time was" in text
     assert "t-tests (paired within participants, independent between groups)" in text
