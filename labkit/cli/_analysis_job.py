@@ -22,7 +22,9 @@ def analyze_and_report(
     """Run the study's analysis plan, write its report and figures, print the main tables.
 
     The console shows, per measure, the condition means, F with its df and the
-    Greenhouse–Geisser corrected p, then the post-hoc pairs with the plan's corrected p.
+    Greenhouse–Geisser corrected p, then the post-hoc pairs with the plan's corrected p; for
+    a two-way or mixed design one row per measure × effect (both main effects and their
+    interaction), then the planned pairs with the level each simple effect is taken at.
     Returns the report's files (``analysis.report.ReportFiles``). ``anonymise`` shows every
     participant by the pseudonym the anonymised export gives them. The progress goes to
     stderr with ``--json`` (stdout is the JSON), else to the console.
