@@ -135,8 +135,25 @@ def register(app: typer.Typer) -> None:
             file_okay=False,
             help="A study folder (e.g. `labkit import mullen2021`'s).",
         ),
-        budget: int = typer.Option(
-            40, "--budget", min=2, help="Simulated studies the main fit may run."
+        budget: int | None = typer.Option(
+            None,
+            "--budget",
+            min=2,
+            help="Simulated studies the main fit may run (default: 50 per fitted parameter).",
+        ),
+        folds: int = typer.Option(
+            5,
+            "--folds",
+            min=0,
+            help="Folds of the held-out check (0: none; the participants' count: "
+            "leave-one-out); each fold's fit gets budget/folds simulated studies.",
+        ),
+        bootstrap: int = typer.Option(
+            39,
+            "--bootstrap",
+            min=1,
+            help="Studies of the observed size simulated at the estimate: J's null "
+            "distribution and the paper's directions.",
         ),
         out: Path = typer.Option(
             Path("params.yaml"), "--out", help="The parameters file to write."
@@ -190,7 +207,7 @@ def register(app: typer.Typer) -> None:
 
         def announce(plan: FitPlan) -> None:
             console.print(
-                f"--budget {budget}: {plan.describe(local)}.",
+                f"--budget {plan.stages[0][1]}: {plan.describe(local)}.",
                 markup=False,
                 highlight=False,
                 soft_wrap=True,
@@ -203,6 +220,8 @@ def register(app: typer.Typer) -> None:
                 result = run(
                     study,
                     budget=budget,
+                    folds=folds,
+                    bootstrap=bootstrap,
                     seed=seed,
                     participants=participants,
                     workers=workers,
@@ -220,11 +239,21 @@ def register(app: typer.Typer) -> None:
             ) from None
         wall = time.perf_counter() - started
         path = write_fit_report(
-            result, report or out.parent, study=str(study), budget=budget, wall_s=wall
+            result, report or out.parent, study=str(study), budget=result.budget, wall_s=wall
         )
-        for name, value in result.estimate.items():
+        from labkit.design.validation import headline
+
+        console.print(
+            headline(result.validation, "the fit ran no validation"),
+            markup=False,
+            highlight=False,
+            soft_wrap=True,
+        )
+        for s in result.identification:
+            value = result.estimate[s.name]
+            detail = f"± {s.se:.3g}" if s.identified else f"no SE: {s.status}"
             console.print(
-                f"  {name:<28}{value:>10.4g}  ± {result.stderr.get(name, 0):.3g}",
+                f"  {s.name:<28}{value:>10.4g}  {detail}",
                 markup=False,
                 highlight=False,
             )

@@ -27,17 +27,28 @@ measures inform (``FITTED``), and one factor that scales every between-participa
 protocol. Condition enters only through the mechanisms (glance rate with and without an alert
 channel, what each channel lets it see); no parameter is set per condition.
 
+A zero SE (all participants agreed, e.g. no prompt in GUI or AR) gets a floor
+(:func:`floor_se`) instead of leaving the moment out; :func:`moment_count` is the number of
+moments in :math:`J`.
+
 Optimiser (seeded, within the protocol's ranges): a Latin hypercube over the box
 (``scipy.stats.qmc``) for half the budget, then Nelder–Mead (``scipy.optimize.minimize``) from
-the best point for the rest; ``budget`` counts simulated studies (evaluations of :math:`J`).
+the best point for the rest; ``budget`` counts simulated studies (evaluations of :math:`J`),
+by default :data:`BUDGET_PER_PARAMETER` per fitted parameter. Each simulated participant is
+kept on disk (:mod:`labkit.design.fit_cache`: an interrupted fit resumes) and runs on the
+executor ``simulate`` uses (:mod:`labkit.design.executor`: a local pool or Dask).
 
-Uncertainty: the asymptotic SMM covariance with this diagonal weight,
-:math:`(1 + n/S)\\,(G^\\top \\Omega^{-1} G)^{-1}`, :math:`\\Omega = \\mathrm{diag}(s_j^2)`,
-with the Jacobian :math:`G` of the moments by forward differences (one evaluation per
-parameter, from the budget).
+Uncertainty: the Jacobian :math:`G` of the moments by forward differences (one evaluation per
+parameter) decides which parameters are identified (:mod:`labkit.design.identification`: not
+at a bound, moving some moment, not collinear); only those get a standard error, from the
+asymptotic SMM covariance with this diagonal weight restricted to them,
+:math:`(1 + n/S)\\,(G^\\top \\Omega^{-1} G)^{-1}`, :math:`\\Omega = \\mathrm{diag}(s_j^2)`.
 
-Held-out check: the participants are split in two (seeded); a fit on one part predicts the
-other's moments, reported as :math:`J` per moment on the held-out part beside the in-sample one.
+Validation (:mod:`labkit.design.validation`): :math:`J` against its parametric bootstrap
+(``bootstrap`` studies of the observed size at the estimate, fresh participants); a k-fold
+held-out check (each fold's fit on the other participants, with ``budget // folds``
+evaluations, predicts the fold's moments); and the share of the bootstrap studies in which
+each of the plan's hypotheses holds.
 
 References
 ----------
@@ -48,7 +59,6 @@ References
 
 from __future__ import annotations
 
-import contextlib
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -60,12 +70,15 @@ import pandas as pd
 
 from labkit.design.executor import open_executor, run_tasks
 from labkit.design.fit_cache import FitCache, cache_folder
+from labkit.design.identification import Identification, identify
 from labkit.design.task import ParticipantTask, run_participant_task
+from labkit.design.validation import Direction, Validation, bootstrap_p
+from labkit.design.validation import folds as folds_of
 from labkit.errors import SimError
-from labkit.protocol.model import Protocol, SpreadParam
+from labkit.protocol.model import AnalysisPlan, Hypothesis, Protocol, SpreadParam
+from labkit.record.measures import DISTRACTOR_MEASURES
 from labkit.record.study_folder import open_study
 from labkit.record.tables import read_study
-from labkit.seeding import component_rng
 from labkit.sim.params_file import FittedParticipants, write_sim_params
 
 __all__ = [
@@ -117,6 +130,15 @@ class FitResult:
     messages: list[str] = field(default_factory=list)
     #: The simulated protocol's sha256 (the study's own, or ``--protocol``'s).
     protocol_sha256: str = ""
+    #: Each parameter's identification and SE (:mod:`labkit.design.identification`).
+    identification: list[Identification] = field(default_factory=list)
+    #: The model's validation (:mod:`labkit.design.validation`).
+    validation: Validation | None = None
+    #: J of each bootstrap study (its null distribution).
+    bootstrap_j: list[float] = field(default_factory=list)
+    #: Each held-out fold's fit's budget (0: no held-out check), and the main fit's.
+    fold_budget: int = 0
+    budget: int = 0
 
 
 @dataclass(frozen=True)
@@ -124,34 +146,50 @@ class FitPlan:
     """What a fit's budget costs, known before it starts: its simulated studies by stage.
 
     Every simulated study the fit runs: the main fit's budget (Nelder–Mead may stop sooner),
-    the best point, the Jacobian (one study per parameter), and with the held-out check its
-    fit (half the budget, at least 2) and its best point. Each study is ``size`` simulated
-    participants.
+    the best point, the Jacobian (one study per parameter), the bootstrap (``B`` studies of
+    the observed size), and with the held-out check each fold's fit and best point. Each
+    stage is ``(name, studies, participants per study)``.
     """
 
-    stages: tuple[tuple[str, int], ...]
-    size: int
+    stages: tuple[tuple[str, int, int], ...]
     #: Simulated participants kept from an earlier run of the fit, and their mean CPU time.
     found: int = 0
     cpu_s: float | None = None
 
     @classmethod
-    def of(cls, budget: int, parameters: int, split: bool, size: int, cache: FitCache) -> FitPlan:
+    def of(
+        cls,
+        budget: int,
+        parameters: int,
+        size: int,
+        cache: FitCache,
+        *,
+        bootstrap: int = 0,
+        observed: int = 0,
+        folds: int = 0,
+        fold_budget: int = 0,
+    ) -> FitPlan:
         """The plan of a fit of ``parameters`` parameters (the spread factor counted)."""
-        stages = [("main fit", budget), ("best point", 1), ("standard errors", parameters)]
-        if split:
-            stages += [("held-out fit", max(2, budget // 2)), ("held-out point", 1)]
-        return cls(tuple(stages), size, len(cache.records), cache.mean_cpu_s())
+        stages = [
+            ("main fit", budget, size),
+            ("best point", 1, size),
+            ("standard errors", parameters, size),
+        ]
+        if bootstrap:
+            stages.append(("bootstrap", bootstrap, observed))
+        if folds:
+            stages.append((f"held-out fits ({folds} folds)", folds * (fold_budget + 1), size))
+        return cls(tuple(stages), len(cache.records), cache.mean_cpu_s())
 
     @property
     def studies(self) -> int:
         """Simulated studies, all stages."""
-        return sum(n for _, n in self.stages)
+        return sum(n for _, n, _ in self.stages)
 
     @property
     def participants(self) -> int:
         """Simulated participants, all stages."""
-        return self.studies * self.size
+        return sum(n * size for _, n, size in self.stages)
 
     def describe(self, workers: int) -> str:
         """One line: the studies by stage, the participants, and a time when one is known.
@@ -159,10 +197,10 @@ class FitPlan:
         The time is the participants still to run × the mean CPU time of those kept from an
         earlier run ÷ ``workers`` (on a busy machine it takes longer).
         """
-        parts = ", ".join(f"{name} {n}" for name, n in self.stages)
+        parts = ", ".join(f"{name} {n} × {size}" for name, n, size in self.stages)
         text = (
-            f"up to {self.studies} simulated studies ({parts}) of {self.size} simulated "
-            f"participants each: {self.participants} simulated participants"
+            f"up to {self.studies} simulated studies ({parts} simulated participants): "
+            f"{self.participants} simulated participants"
         )
         if self.found:
             text += f"; {self.found} kept from an earlier run are not simulated again"
@@ -281,6 +319,52 @@ def moments(values: pd.DataFrame, order: Sequence[str]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["condition", "measure", "statistic", "value", "se", "n"])
 
 
+#: The floor's share of the typical SE of the same measure and statistic (see floor_se).
+FLOOR_SHARE = 0.5
+
+
+def floor_se(observed: pd.DataFrame) -> pd.DataFrame:
+    """The observed moments with every zero SE raised to a floor (``se_raw``, ``floored`` kept).
+
+    A zero SE (every participant the same: no prompt at all in GUI and AR) says the ``n``
+    participants agreed, not that the moment is known exactly; as a weight :math:`1/s_j^2`
+    it would be infinite, and dropping the moment instead lets a model that is wrong there
+    (prompts where the data have none) pay nothing. The floor is
+
+    .. math:: s_j^{floor} = \\tfrac12 \\sqrt{\\operatorname{mean}_{c:\\,s_c>0} s_c^2}
+
+    half the root-mean-square SE of the same measure and statistic in the conditions where
+    people did differ: the nearest estimate of how precisely the measure is known, halved so
+    that the moment still weighs more than a typical one (the people agreed). When no
+    condition has a positive SE it is :math:`1/n` of the measure's unit (one participant's
+    value one unit away, e.g. one prompt a trial). A NaN SE (fewer than 2 participants) stays
+    NaN and its moment out of :math:`J`.
+    """
+    out = observed.copy()
+    out["se_raw"] = out["se"]
+    out["floored"] = False
+    for _, group in out.groupby(["measure", "statistic"], sort=False):
+        se = group["se"].to_numpy(dtype=float)
+        positive = se[np.isfinite(se) & (se > 0)]
+        zero = group.index[np.isfinite(se) & (se <= 0)]
+        if not len(zero):
+            continue
+        if len(positive):
+            floor = FLOOR_SHARE * float(np.sqrt(np.mean(positive**2)))
+        else:
+            floor = 1.0 / max(float(group["n"].max()), 1.0)
+        out.loc[zero, "se"] = floor
+        out.loc[zero, "floored"] = True
+    return out
+
+
+def moment_count(observed: pd.DataFrame) -> int:
+    """The moments in :math:`J`: those with a finite value and a positive (floored) SE."""
+    se = observed["se"].to_numpy(dtype=float)
+    value = observed["value"].to_numpy(dtype=float)
+    return int(np.sum(np.isfinite(value) & np.isfinite(se) & (se > 0)))
+
+
 # ------------------------------------------------------------------------ the objective
 @dataclass
 class _Problem:
@@ -316,20 +400,41 @@ class _Problem:
         }
 
     def simulate(self, thetas: Sequence[np.ndarray]) -> list[pd.DataFrame]:
-        """Simulated moments for each parameter vector (one simulated study each)."""
-        # Common random numbers: participant i has the same seed under every theta.
+        """Simulated moments for each parameter vector (one simulated study each).
+
+        Common random numbers: participant ``i`` has the same seed under every theta
+        (replicate 0 of the fit's seed).
+        """
+        self.evaluations += len(thetas)
+        order = list(self.protocol.condition_ids)
+        studies = self.simulate_values([(theta, 0) for theta in thetas], self.participants)
+        return [moments(values, order) for values in studies]
+
+    def simulate_values(
+        self, studies: Sequence[tuple[np.ndarray, int]], size: int
+    ) -> list[pd.DataFrame]:
+        """Per participant × condition values of each ``(theta, replicate)`` study of ``size``.
+
+        Replicate 0 is the fit's common random numbers; the bootstrap's studies are
+        replicates 1, 2, … (fresh participants). Every participant is looked up in the cache
+        first; the others run on the executor, and are cached as they finish.
+        """
         pairs = [
             (
                 j,
                 ParticipantTask(
-                    self.protocol.text, FittedParticipants(self.spread(theta)), self.seed, 0, i
+                    self.protocol.text,
+                    FittedParticipants(self.spread(theta)),
+                    self.seed,
+                    replicate,
+                    i,
                 ),
             )
-            for j, theta in enumerate(thetas)
-            for i in range(self.participants)
+            for j, (theta, replicate) in enumerate(studies)
+            for i in range(size)
         ]
         owner = {id(task): j for j, task in pairs}
-        results: dict[int, list[dict[str, Any]]] = {j: [] for j in range(len(thetas))}
+        results: dict[int, list[dict[str, Any]]] = {j: [] for j in range(len(studies))}
         todo = []
         for j, task in pairs:
             found = self.cache.get(task)
@@ -347,9 +452,7 @@ class _Problem:
         if todo:
             with open_executor(self.scheduler, workers=self.workers) as factory:
                 run_tasks(todo, run_participant_task, factory, finished)
-        self.evaluations += len(thetas)
-        order = list(self.protocol.condition_ids)
-        return [moments(simulated_values(results[j]), order) for j in range(len(thetas))]
+        return [simulated_values(results[j]) for j in range(len(studies))]
 
     def _simulated(self, count: int) -> None:
         if count and self.on_simulated is not None:
@@ -359,9 +462,20 @@ class _Problem:
         obs = self.observed if observed is None else observed
         return float(np.nansum(self.terms(simulated, obs)))
 
-    def terms(self, simulated: pd.DataFrame, observed: pd.DataFrame) -> np.ndarray:
-        n = observed["n"].to_numpy(dtype=float)
-        se2 = observed["se"].to_numpy(dtype=float) ** 2 * (1.0 + n / self.participants)
+    def terms(
+        self,
+        simulated: pd.DataFrame,
+        observed: pd.DataFrame,
+        weights: pd.DataFrame | None = None,
+    ) -> np.ndarray:
+        """:math:`J`'s terms of ``simulated`` against ``observed``.
+
+        ``weights`` (default ``observed``) gives each moment's :math:`s_j` and ``n``: the
+        bootstrap compares two simulated tables with the observed study's weights.
+        """
+        w = observed if weights is None else weights
+        n = w["n"].to_numpy(dtype=float)
+        se2 = w["se"].to_numpy(dtype=float) ** 2 * (1.0 + n / self.participants)
         diff = simulated["value"].to_numpy(dtype=float) - observed["value"].to_numpy(dtype=float)
         with np.errstate(divide="ignore", invalid="ignore"):
             terms = np.where(se2 > 0, diff * diff / se2, np.nan)
@@ -438,45 +552,62 @@ def _jacobian(problem: _Problem, theta: np.ndarray, base: pd.DataFrame) -> np.nd
     return np.column_stack(columns)
 
 
-def _stderr(problem: _Problem, G: np.ndarray) -> np.ndarray:
-    """Standard errors from the asymptotic SMM covariance, given the Jacobian ``G``."""
-    theta_dim = G.shape[1]
-    obs = problem.observed
-    n = obs["n"].to_numpy(dtype=float)
-    omega = obs["se"].to_numpy(dtype=float) ** 2
-    keep = np.isfinite(G).all(axis=1) & np.isfinite(omega) & (omega > 0)
-    G, omega, n = G[keep], omega[keep], n[keep]
-    info = G.T @ (G / omega[:, None])
-    inflate = 1.0 + float(np.mean(n)) / problem.participants
-    # A parameter that moves no moment is not identified: its SE is undefined (NaN), not 0.
-    moved = np.abs(G).sum(axis=0) > 0
-    se = np.full(theta_dim, np.nan)
-    if moved.any():
-        sub = info[np.ix_(moved, moved)]
-        with contextlib.suppress(np.linalg.LinAlgError):  # pinv's SVD did not converge
-            se[moved] = np.sqrt(np.clip(np.diag(inflate * np.linalg.pinv(sub)), 0.0, None))
-    return se
+#: Simulated studies per fitted parameter in the default budget (the spread factor counted).
+BUDGET_PER_PARAMETER = 50
+#: Bootstrap studies for J's null distribution (p resolves to 1/40).
+BOOTSTRAP = 39
+#: Folds of the held-out check.
+FOLDS = 5
 
 
-def _split(participants: Sequence[str], seed: int) -> tuple[list[str], list[str]]:
-    codes = sorted(participants)
-    rng = component_rng(seed, "fit", "heldout")
-    chosen = set(rng.permutation(len(codes))[: max(1, len(codes) // 2)].tolist())
-    train = [c for i, c in enumerate(codes) if i not in chosen]
-    test = [c for i, c in enumerate(codes) if i in chosen]
-    return train, test
+def default_budget(parameters: int) -> int:
+    """:data:`BUDGET_PER_PARAMETER` simulated studies per fitted parameter."""
+    return BUDGET_PER_PARAMETER * parameters
+
+
+def _column(measure: str) -> str | None:
+    """The fit table's column of a plan measure (``None``: the fit does not simulate it)."""
+    if measure in DISTRACTOR_MEASURES:
+        return _NORMALISED
+    return measure if measure in FIT_MEASURES else None
+
+
+def _holds(values: pd.DataFrame, hypothesis: Hypothesis) -> bool | None:
+    """Whether a study's mean per-participant difference is in the hypothesis's direction."""
+    column = _column(hypothesis.measure)
+    if column is None:
+        return None
+    table = values.pivot_table(index="participant", columns="condition", values=column)
+    if hypothesis.lower not in table or hypothesis.higher not in table:
+        return None
+    d = (table[hypothesis.higher] - table[hypothesis.lower]).dropna()
+    return bool(len(d) and d.mean() > 0)
+
+
+def directions(
+    observed: pd.DataFrame, studies: Sequence[pd.DataFrame], plan: AnalysisPlan
+) -> tuple[Direction, ...]:
+    """Each hypothesis of ``plan``: in what share of the simulated ``studies`` it holds."""
+    out = []
+    for h in plan.hypotheses:
+        found = [_holds(values, h) for values in studies]
+        counted = [x for x in found if x is not None]
+        rate = sum(counted) / len(counted) if counted else math.nan
+        out.append(Direction(h.text, h.measure, rate, _holds(observed, h)))
+    return tuple(out)
 
 
 def fit_model(
     study: str | Path,
     *,
-    budget: int = 40,
+    budget: int | None = None,
     seed: int = 0,
     participants: int | None = None,
     workers: int | None = None,
     scheduler: str | None = None,
     out: Path | None = None,
-    heldout: bool = True,
+    folds: int = FOLDS,
+    bootstrap: int = BOOTSTRAP,
     protocol: Protocol | None = None,
     on_progress: Callable[[int, int], None] | None = None,
     on_plan: Callable[[FitPlan], None] | None = None,
@@ -487,9 +618,10 @@ def fit_model(
     ----------
     study : path-like
         A study folder (an imported one, or any labkit study).
-    budget : int
-        Simulated studies for the main fit (the held-out fit gets half, the standard errors
-        one per parameter more).
+    budget : int, optional
+        Simulated studies for the main fit (default :func:`default_budget`: 50 per fitted
+        parameter); each held-out fold's fit gets ``budget // folds`` (at least 2), the
+        standard errors one per parameter more.
     seed : int
         Seeds the optimiser and the simulated participants.
     participants : int, optional
@@ -500,8 +632,11 @@ def fit_model(
         Write the parameters file here, and keep every simulated participant in the folder
         beside it (:func:`labkit.design.fit_cache.cache_folder`, ``params.fit/``): the same
         call again after an interruption resumes (:mod:`labkit.design.fit_cache`).
-    heldout : bool
-        Also run the held-out check.
+    folds : int
+        Folds of the held-out check (0: none; at least the participants: leave-one-out).
+    bootstrap : int
+        Studies of the observed size simulated at the estimate for J's null distribution
+        and the directions (at least 1).
     protocol : Protocol, optional
         The protocol to simulate (default: the study's own, as recorded). It must have the
         study's conditions; its ``simulated_participant`` is the fit's start and box.
@@ -511,8 +646,10 @@ def fit_model(
     on_plan : callable, optional
         Called once, before any simulation, with the :class:`FitPlan` (what the budget costs).
     """
-    if budget < 2:
-        raise SimError(f"--budget must be at least 2 simulated studies; got {budget}")
+    if bootstrap < 1:
+        raise SimError(f"--bootstrap must be at least 1 simulated study; got {bootstrap}")
+    if folds < 0:
+        raise SimError(f"--folds must be 0 (no held-out check) or more; got {folds}")
     per, recorded = observed_values(study)
     protocol = recorded if protocol is None else protocol
     if set(protocol.condition_ids) != set(recorded.condition_ids):
@@ -527,12 +664,26 @@ def fit_model(
     size = participants or len(codes)
     spreads = protocol.simulated_participant
     names = tuple(n for n in FITTED if n in spreads)
+    all_names = (*names, "spread_factor")
+    budget = default_budget(len(all_names)) if budget is None else budget
+    if budget < 2:
+        raise SimError(f"--budget must be at least 2 simulated studies; got {budget}")
     lower = np.array([spreads[n].min for n in names] + [_SPREAD_RANGE[0]])
     upper = np.array([spreads[n].max for n in names] + [_SPREAD_RANGE[1]])
 
-    split = heldout and len(codes) >= 4
+    splits = folds_of(codes, folds, seed) if folds and len(codes) >= 4 else []
+    fold_budget = max(2, budget // max(len(splits), 1))
     cache = FitCache(None if out is None else cache_folder(Path(out)))
-    plan = FitPlan.of(budget, len(names) + 1, split, size, cache)
+    plan = FitPlan.of(
+        budget,
+        len(all_names),
+        size,
+        cache,
+        bootstrap=bootstrap,
+        observed=len(codes),
+        folds=len(splits),
+        fold_budget=fold_budget,
+    )
     if on_plan is not None:
         on_plan(plan)
     planned = plan.participants
@@ -546,7 +697,7 @@ def fit_model(
     def problem_for(rows: pd.DataFrame) -> _Problem:
         return _Problem(
             protocol,
-            moments(rows, order),
+            floor_se(moments(rows, order)),
             size,
             seed,
             workers,
@@ -563,32 +714,78 @@ def fit_model(
     theta, score = _fit(main, budget, seed)
     best_sim = main.simulate([theta])[0]
     jacobian = _jacobian(main, theta, best_sim)
-    stderr = _stderr(main, jacobian)
+    n_obs = len(codes)
+    status = identify(
+        all_names,
+        theta,
+        lower,
+        upper,
+        jacobian,
+        main.observed["se"].to_numpy(dtype=float),
+        1.0 + n_obs / size,
+    )
     table = main.observed[["condition", "measure", "statistic", "n"]].copy()
     table["observed"] = main.observed["value"]
-    table["observed_se"] = main.observed["se"]
+    table["observed_se"] = main.observed["se_raw"]
+    table["se_used"] = main.observed["se"]
     table["simulated"] = best_sim["value"].to_numpy()
-    scale = table["observed_se"] * np.sqrt(1.0 + table["n"] / size)
+    scale = table["se_used"] * np.sqrt(1.0 + table["n"] / size)
     table["z"] = ((table["simulated"] - table["observed"]) / scale).where(scale > 0)
-    held = pd.DataFrame()
-    if split:
-        train, test = _split(codes, seed)
+
+    # J's null distribution: studies of the observed size at the estimate, fresh participants.
+    boot = main.simulate_values([(theta, b + 1) for b in range(bootstrap)], n_obs)
+    null = [float(np.nansum(main.terms(moments(v, order), best_sim, main.observed))) for v in boot]
+    j_percentile, j_p = bootstrap_p(score, null)
+
+    held_rows = []
+    held_null = np.zeros(bootstrap)
+    for k, (train, test) in enumerate(splits):
         part = problem_for(per[per["participant"].isin(train)])
-        part.participants = size
-        theta_train, _ = _fit(part, max(2, budget // 2), seed + 1)
-        sim_train = part.simulate([theta_train])[0]
-        test_obs = moments(per[per["participant"].isin(test)], order)
-        held = test_obs[["condition", "measure", "statistic"]].copy()
-        held["train_terms"] = part.terms(sim_train, part.observed)
-        held["heldout_terms"] = part.terms(sim_train, test_obs)
-        held.attrs.update(train=train, test=test)
-    messages = _unreproduced(
-        table, order, _Reach(jacobian, theta, lower, upper, (*names, "spread_factor"))
+        theta_k, _ = _fit(part, fold_budget, seed + 1 + k)
+        sim_k = part.simulate([theta_k])[0]
+        test_obs = floor_se(moments(per[per["participant"].isin(test)], order))
+        held_terms = part.terms(sim_k, test_obs)
+        held_rows.append(
+            {
+                "fold": k + 1,
+                "test": ", ".join(test),
+                "train_j": float(np.nansum(part.terms(sim_k, part.observed))),
+                "heldout_j": float(np.nansum(held_terms)),
+                "moments": int(np.isfinite(held_terms).sum()),
+            }
+        )
+        # The fold's null: studies of the test's size (the bootstrap studies' first
+        # participants) against the estimate's moments, with the test's weights.
+        held_null += np.array(
+            [
+                np.nansum(main.terms(moments(_first(v, len(test)), order), best_sim, test_obs))
+                for v in boot
+            ]
+        )
+    held = pd.DataFrame(held_rows, columns=["fold", "test", "train_j", "heldout_j", "moments"])
+    heldout_j = float(held["heldout_j"].mean()) if len(held) else math.nan
+    h_percentile, h_p = (
+        bootstrap_p(heldout_j, (held_null / len(splits)).tolist())
+        if splits
+        else (math.nan, math.nan)
     )
+    validation = Validation(
+        moments=moment_count(main.observed),
+        j=score,
+        j_p=j_p,
+        j_percentile=j_percentile,
+        bootstrap=bootstrap,
+        heldout_j=heldout_j,
+        heldout_p=h_p,
+        heldout_percentile=h_percentile,
+        folds=len(splits),
+        directions=directions(per, boot, protocol.analysis),
+    )
+    messages = _unreproduced(table, order, _Reach(jacobian, theta, lower, upper, all_names))
     result = FitResult(
         protocol.id,
         main.theta_dict(theta),
-        dict(zip([*names, "spread_factor"], stderr.tolist(), strict=True)),
+        {s.name: s.se for s in status},
         score,
         main.evaluations,
         table,
@@ -597,6 +794,11 @@ def fit_model(
         main.spread(theta),
         messages,
         protocol.sha256,
+        identification=status,
+        validation=validation,
+        bootstrap_j=null,
+        fold_budget=fold_budget if splits else 0,
+        budget=budget,
     )
     if out is not None:
         write_sim_params(
@@ -612,12 +814,22 @@ def fit_model(
                 "seed": seed,
                 "simulated_participants_per_study": size,
                 "objective": score,
+                "moments": validation.moments,
+                "floored_moments": int(main.observed["floored"].sum()),
                 "evaluations": main.evaluations,
                 "estimate": result.estimate,
                 "stderr": result.stderr,
+                "identification": {s.name: f"{s.status}: {s.reason}" for s in status},
+                "validation": validation.to_json(),
             },
         )
     return result
+
+
+def _first(values: pd.DataFrame, count: int) -> pd.DataFrame:
+    """The rows of a study's first ``count`` participants (in participant order)."""
+    keep = list(dict.fromkeys(values["participant"]))[:count]
+    return values[values["participant"].isin(keep)]
 
 
 #: What moves each measure in the model, named when no fitted parameter can close a gap.
