@@ -87,6 +87,7 @@ __all__ = [
     "FitPlan",
     "FitResult",
     "fit_model",
+    "fit_values",
     "observed_values",
     "simulated_values",
 ]
@@ -139,6 +140,8 @@ class FitResult:
     #: Each held-out fold's fit's budget (0: no held-out check), and the main fit's.
     fold_budget: int = 0
     budget: int = 0
+    #: Each held-out fold: its training and test participants, and its fit's moments.
+    folds: list[tuple[list[str], list[str], pd.DataFrame]] = field(default_factory=list)
 
 
 @dataclass(frozen=True)
@@ -324,18 +327,19 @@ FLOOR_SHARE = 0.5
 
 
 def floor_se(observed: pd.DataFrame) -> pd.DataFrame:
-    """The observed moments with every zero SE raised to a floor (``se_raw``, ``floored`` kept).
+    """The observed moments with every SE raised to at least a floor (``se_raw``, ``floored``).
 
     A zero SE (every participant the same: no prompt at all in GUI and AR) says the ``n``
     participants agreed, not that the moment is known exactly; as a weight :math:`1/s_j^2`
     it would be infinite, and dropping the moment instead lets a model that is wrong there
     (prompts where the data have none) pay nothing. The floor is
 
-    .. math:: s_j^{floor} = \\tfrac12 \\sqrt{\\operatorname{mean}_{c:\\,s_c>0} s_c^2}
+    .. math:: s^{floor} = \\tfrac12 \\sqrt{\\operatorname{mean}_{c:\\,s_c>0} s_c^2}
 
-    half the root-mean-square SE of the same measure and statistic in the conditions where
+    half the root-mean-square SE of the same measure and statistic over the conditions where
     people did differ: the nearest estimate of how precisely the measure is known, halved so
-    that the moment still weighs more than a typical one (the people agreed). When no
+    that an agreed moment still weighs more than a typical one. Every SE below it is raised
+    to it (a zero one, and one that is zero but for rounding, ≤ 1e-9 of the value). When no
     condition has a positive SE it is :math:`1/n` of the measure's unit (one participant's
     value one unit away, e.g. one prompt a trial). A NaN SE (fewer than 2 participants) stays
     NaN and its moment out of :math:`J`.
@@ -345,17 +349,21 @@ def floor_se(observed: pd.DataFrame) -> pd.DataFrame:
     out["floored"] = False
     for _, group in out.groupby(["measure", "statistic"], sort=False):
         se = group["se"].to_numpy(dtype=float)
-        positive = se[np.isfinite(se) & (se > 0)]
-        zero = group.index[np.isfinite(se) & (se <= 0)]
-        if not len(zero):
-            continue
-        if len(positive):
-            floor = FLOOR_SHARE * float(np.sqrt(np.mean(positive**2)))
+        value = np.abs(group["value"].to_numpy(dtype=float))
+        finite = np.isfinite(se)
+        positive = finite & (se > _ROUNDING * np.fmax(value, 1.0))
+        if positive.any():
+            floor = FLOOR_SHARE * float(np.sqrt(np.mean(se[positive] ** 2)))
         else:
             floor = 1.0 / max(float(group["n"].max()), 1.0)
-        out.loc[zero, "se"] = floor
-        out.loc[zero, "floored"] = True
+        low = group.index[finite & (se < floor)]
+        out.loc[low, "se"] = floor
+        out.loc[low, "floored"] = True
     return out
+
+
+#: An SE this small relative to its moment (or to 1) is zero but for rounding.
+_ROUNDING = 1e-9
 
 
 def moment_count(observed: pd.DataFrame) -> int:
@@ -646,10 +654,6 @@ def fit_model(
     on_plan : callable, optional
         Called once, before any simulation, with the :class:`FitPlan` (what the budget costs).
     """
-    if bootstrap < 1:
-        raise SimError(f"--bootstrap must be at least 1 simulated study; got {bootstrap}")
-    if folds < 0:
-        raise SimError(f"--folds must be 0 (no held-out check) or more; got {folds}")
     per, recorded = observed_values(study)
     protocol = recorded if protocol is None else protocol
     if set(protocol.condition_ids) != set(recorded.condition_ids):
@@ -659,6 +663,47 @@ def fit_model(
             f"matches moments per condition, so give a protocol with the same "
             f"condition ids"
         )
+    return fit_values(
+        per,
+        protocol,
+        study=str(study),
+        budget=budget,
+        seed=seed,
+        participants=participants,
+        workers=workers,
+        scheduler=scheduler,
+        out=out,
+        folds=folds,
+        bootstrap=bootstrap,
+        on_progress=on_progress,
+        on_plan=on_plan,
+    )
+
+
+def fit_values(
+    per: pd.DataFrame,
+    protocol: Protocol,
+    *,
+    study: str,
+    budget: int | None = None,
+    seed: int = 0,
+    participants: int | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    out: Path | None = None,
+    folds: int = FOLDS,
+    bootstrap: int = BOOTSTRAP,
+    on_progress: Callable[[int, int], None] | None = None,
+    on_plan: Callable[[FitPlan], None] | None = None,
+) -> FitResult:
+    """:func:`fit_model` on a table of observed values (:func:`observed_values`'s).
+
+    ``study`` names where they came from (in the parameters file).
+    """
+    if bootstrap < 1:
+        raise SimError(f"--bootstrap must be at least 1 simulated study; got {bootstrap}")
+    if folds < 0:
+        raise SimError(f"--folds must be 0 (no held-out check) or more; got {folds}")
     order = list(protocol.condition_ids)
     codes = sorted(per["participant"].unique())
     size = participants or len(codes)
@@ -738,6 +783,7 @@ def fit_model(
     j_percentile, j_p = bootstrap_p(score, null)
 
     held_rows = []
+    fold_fits: list[tuple[list[str], list[str], pd.DataFrame]] = []
     held_null = np.zeros(bootstrap)
     for k, (train, test) in enumerate(splits):
         part = problem_for(per[per["participant"].isin(train)])
@@ -745,6 +791,7 @@ def fit_model(
         sim_k = part.simulate([theta_k])[0]
         test_obs = floor_se(moments(per[per["participant"].isin(test)], order))
         held_terms = part.terms(sim_k, test_obs)
+        fold_fits.append((train, test, sim_k))
         held_rows.append(
             {
                 "fold": k + 1,
@@ -799,6 +846,7 @@ def fit_model(
         bootstrap_j=null,
         fold_budget=fold_budget if splits else 0,
         budget=budget,
+        folds=fold_fits,
     )
     if out is not None:
         write_sim_params(
@@ -807,7 +855,7 @@ def fit_model(
             protocol_id=protocol.id,
             fit={
                 "method": "simulated method of moments (see labkit.design.fit)",
-                "study": str(study),
+                "study": study,
                 "protocol_sha256": protocol.sha256,
                 "protocol_path": str(protocol.path) if protocol.path else None,
                 "budget": budget,

@@ -21,8 +21,9 @@ them; this module holds the rules and the verdict every report opens with):
   bootstrap studies in which each holds (the mean per-participant difference of the two
   conditions in the stated direction).
 
-The model *passes* when both p values are at least :data:`LEVEL` and every direction holds in
-at least :data:`DIRECTION_RATE` of the simulated studies.
+The model *passes* when both p values are above :data:`LEVEL` with enough bootstrap studies
+for p to fall to it (:math:`B \\ge 19`), and every direction holds in at least
+:data:`DIRECTION_RATE` of the simulated studies.
 
 References
 ----------
@@ -132,12 +133,19 @@ class Validation:
     def failures(self) -> list[str]:
         """What failed, in words (empty: passed)."""
         out = []
-        if not (self.j_p >= LEVEL):
-            out.append(f"in-sample J = {self.j:.1f} has bootstrap p = {self.j_p:.3g} < {LEVEL}")
-        if self.folds and not (self.heldout_p >= LEVEL):
+        smallest = 1.0 / (self.bootstrap + 1)
+        if smallest > LEVEL:
+            out.append(
+                f"only {self.bootstrap} bootstrap studies: p cannot fall below "
+                f"{smallest:.2g} > {LEVEL}, so J is not judged (use at least "
+                f"{math.ceil(1 / LEVEL) - 1})"
+            )
+        if not (self.j_p > LEVEL):
+            out.append(f"in-sample J = {self.j:.1f} has bootstrap p = {self.j_p:.3g} ≤ {LEVEL}")
+        if self.folds and not (self.heldout_p > LEVEL):
             out.append(
                 f"held-out J = {self.heldout_j:.1f} has bootstrap p = {self.heldout_p:.3g} "
-                f"< {LEVEL}"
+                f"≤ {LEVEL}"
             )
         if not self.folds:
             out.append("no held-out check (fewer than 4 participants, or turned off)")
