@@ -76,9 +76,15 @@ def register(app: typer.Typer) -> None:
         """Estimate the power of a protocol's planned contrasts by simulating whole studies."""
         from labkit.cli._progress import counted_progress
         from labkit.design.simulate import simulate as run
+        from labkit.design.validation import headline, read_validation
         from labkit.sim import sim_params_factory
 
         simulated, params_sha = sim_params_factory(params)
+        validation, source = read_validation(params)
+        # The model's validation comes first: the power below is only as good as the model.
+        console.print(
+            headline(validation, source, power=True), markup=False, highlight=False, soft_wrap=True
+        )
         try:
             with counted_progress(console, "simulated participants") as on_progress:
                 result = run(
@@ -93,6 +99,8 @@ def register(app: typer.Typer) -> None:
                     workers=workers,
                     record=record,
                     on_progress=on_progress,
+                    validation=validation,
+                    validation_source=source,
                 )
         except KeyboardInterrupt:
             raise interrupted(

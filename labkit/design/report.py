@@ -176,8 +176,13 @@ def write_report(
     cycle: int,
     manifest: Mapping[str, Any],
     cpu_s_per_participant: float,
+    validation: str,
 ) -> Path:
-    """Write ``power.png``, ``effects.png`` and ``report.html`` into ``folder``; the report."""
+    """Write ``power.png``, ``effects.png`` and ``report.html`` into ``folder``; the report.
+
+    ``validation`` is the simulated model's validation in one line
+    (:func:`labkit.design.validation.headline`): the report's first line of text.
+    """
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -197,6 +202,7 @@ def write_report(
         f"<!doctype html><html><head><meta charset='utf-8'><title>{head}</title>"
         "<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}"
         "td,th{padding:2px 8px;text-align:right}</style></head><body>",
+        f"<p class='validation'><b>{html.escape(validation)}</b></p>",
         f"<h1>{head}</h1>",
         f"<p>Run: {settings}. Mean CPU per simulated participant: "
         f"{cpu_s_per_participant:.2f} s.</p>",
@@ -206,8 +212,8 @@ def write_report(
         f"{html.escape(plan.aggregate_statistic)} over tasks, one-way repeated-measures ANOVA "
         f"(omnibus: Greenhouse-Geisser p), post-hoc {html.escape(plan.posthoc_test)} with "
         f"{html.escape(plan.correction)} correction, α = {plan.significance}. Power is the "
-        "fraction of replicates with p &lt; α, with a 95 % Wilson interval. Studies of "
-        "different N are nested: a study of N is a replicate's first N participants.</p>",
+        "fraction of replicates with p &lt; α, with a 95 % Wilson interval. Every study "
+        "has fresh participants: a replicate's studies of different N share none.</p>",
     ]
     if figures:
         parts.append("<h2>Power against N</h2>")

@@ -1,14 +1,19 @@
 """``labkit simulate``: the power of a protocol's planned contrasts, by simulating whole studies.
 
-A design run simulates ``replicates`` studies of ``max(participants)`` participants each; a
-study of ``n`` is a replicate's first ``n`` participants (so the participant counts are nested,
-as adding people to one study would be, and cost only the largest). Each participant is one
-task (:mod:`labkit.design.task`), run through an executor (:mod:`labkit.design.executor`)
-and streamed to ``participants.jsonl`` as it finishes. When every participant of a replicate
-is in, its studies of each ``n`` are analysed with the plan (:mod:`labkit.design.power`) and
-streamed to ``analyses.jsonl``. At the end: ``power.csv``, ``effects.csv``,
-``dry_run.csv`` (trial durations, prompts, critical-state frequency per task and condition)
-and the report (:mod:`labkit.design.report`).
+A design run simulates ``replicates`` studies of each size ``n`` in ``participants``, every
+study from fresh participants of its own: participant ``i`` of replicate ``r``'s study of
+``n`` is seeded from (seed, r, n, i) (:func:`labkit.design.task.task_seed`), so the studies
+of different ``n`` are independent, as studies of different sizes would be, and each ``n``'s
+power is estimated without the others' participants. The cost is the sum of the sizes per
+replicate (8, 12, 16, 24, 32: 92 participants, against 32 when the smaller studies were the
+first ``n`` of the largest), and the progress counts all of them. Each participant is one task
+(:mod:`labkit.design.task`), run through an executor (:mod:`labkit.design.executor`) and
+streamed to ``participants.jsonl`` as it finishes. When every participant of a replicate's
+study of ``n`` is in, it is analysed with the plan (:mod:`labkit.design.power`) and streamed
+to ``analyses.jsonl``. At the end: ``power.csv``, ``effects.csv``, ``dry_run.csv`` (trial
+durations, prompts, critical-state frequency per task and condition) and the report
+(:mod:`labkit.design.report`), whose first line is the simulated model's validation
+(:mod:`labkit.design.validation`).
 
 The folder's ``design.json`` holds the arguments; the same command again resumes where it
 stopped, other arguments are refused (:func:`labkit.design.results.check_manifest`).
@@ -18,7 +23,7 @@ from __future__ import annotations
 
 import hashlib
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
@@ -32,6 +37,7 @@ from labkit.design.power import analyze_replicate, power_table
 from labkit.design.report import write_report
 from labkit.design.results import JsonLines, check_manifest, require_folder
 from labkit.design.task import ParticipantTask, run_participant_task
+from labkit.design.validation import Validation, headline
 from labkit.errors import SimError
 from labkit.numeric_environment import numeric_environment
 from labkit.protocol.model import Protocol, parse_protocol
@@ -39,7 +45,14 @@ from labkit.seeding import component_rng
 from labkit.study.counterbalance import cycle_length
 from labkit.study.participant import ParticipantFactory
 
-__all__ = ["SimulationResult", "default_out", "dry_run_table", "effects_table", "simulate"]
+__all__ = [
+    "SimulationResult",
+    "default_out",
+    "design_tasks",
+    "dry_run_table",
+    "effects_table",
+    "simulate",
+]
 
 
 @dataclass
@@ -88,15 +101,47 @@ def _participant_counts(participants: Sequence[int], protocol: Protocol) -> list
     return counts
 
 
-def _recorded_keys(seed: int, replicates: int, participants: int, k: int) -> set[tuple[int, int]]:
-    """The ``k`` participants kept as MCAP files, drawn from the design's seed."""
+def _recorded_keys(
+    seed: int, replicates: int, counts: Sequence[int], k: int
+) -> set[tuple[int, int, int]]:
+    """The ``k`` participants ``(replicate, N, index)`` kept as MCAP files, drawn from the seed."""
     if k <= 0:
         return set()
-    keys = [(r, i) for r in range(replicates) for i in range(participants)]
+    keys = [(r, n, i) for r in range(replicates) for n in counts for i in range(n)]
     chosen = component_rng(seed, "design", "record").choice(
         len(keys), min(k, len(keys)), replace=False
     )
     return {keys[int(j)] for j in chosen}
+
+
+def design_tasks(
+    text: str,
+    simulated: ParticipantFactory,
+    seed: int,
+    replicates: int,
+    counts: Sequence[int],
+    recorded: Collection[tuple[int, int, int]] = (),
+    recordings: str | None = None,
+) -> list[ParticipantTask]:
+    """Every participant of a design: for each replicate and study size ``n``, ``n`` fresh ones.
+
+    Participant ``i`` of replicate ``r``'s study of ``n`` is a task with ``study_size=n``,
+    seeded from (seed, r, n, i); those in ``recorded`` write MCAP files into ``recordings``.
+    """
+    return [
+        ParticipantTask(
+            text,
+            simulated,
+            seed,
+            r,
+            i,
+            recordings if (r, n, i) in recorded else None,
+            study_size=n,
+        )
+        for r in range(replicates)
+        for n in counts
+        for i in range(n)
+    ]
 
 
 def dry_run_table(records: Sequence[dict[str, Any]], protocol: Protocol) -> pd.DataFrame:
@@ -173,6 +218,8 @@ def simulate(
     record: int = 0,
     report: bool = True,
     on_progress: Callable[[int, int], None] | None = None,
+    validation: Validation | None = None,
+    validation_source: str = "no validation was given for the simulated participants",
 ) -> SimulationResult:
     """Simulate ``replicates`` studies of the protocol and estimate its contrasts' power.
 
@@ -190,7 +237,8 @@ def simulate(
     params_sha256 : str, optional
         The parameters file's hash (recorded in the manifest: other parameters, other run).
     seed : int
-        The design's seed; participant ``i`` of replicate ``r`` is seeded from (seed, r, i).
+        The design's seed; participant ``i`` of replicate ``r``'s study of ``n`` is seeded
+        from (seed, r, n, i).
     out : Path, optional
         The run's folder (default :func:`default_out`); an earlier run there is resumed.
     scheduler : str, optional
@@ -204,6 +252,10 @@ def simulate(
         Write the figures and ``report.html``.
     on_progress : callable, optional
         ``on_progress(done, total)`` participants, after each one.
+    validation, validation_source :
+        The simulated model's validation (:func:`labkit.design.validation.read_validation`
+        of the parameters file) and where it came from, or why there is none: the report's
+        first line (:func:`labkit.design.validation.headline`).
     """
     if replicates < 1:
         raise SimError(f"--replicates must be at least 1; got {replicates}")
@@ -215,10 +267,11 @@ def simulate(
     text = path.read_text("utf-8")
     protocol = parse_protocol(text, str(path))
     counts = _participant_counts(participants, protocol)
-    largest = counts[-1]
     folder = require_folder(Path(out) if out is not None else default_out(protocol.id))
     manifest = {
         "protocol_id": protocol.id,
+        # each N from participants of its own (a run before had the first N of the largest)
+        "participants_per_n": "fresh",
         "protocol_sha256": protocol.sha256,
         "participants": counts,
         "replicates": replicates,
@@ -233,45 +286,41 @@ def simulate(
     started = time.perf_counter()
     participants_log = JsonLines(folder / "participants.jsonl")
     analyses_log = JsonLines(folder / "analyses.jsonl")
-    records: dict[tuple[int, int], dict[str, Any]] = {
-        (r["replicate"], r["index"]): r for r in participants_log
+    records: dict[tuple[int, int, int], dict[str, Any]] = {
+        (r["replicate"], r["n"], r["index"]): r for r in participants_log
     }
     analysed = {(a["replicate"], a["n"]) for a in analyses_log}
-    recorded = _recorded_keys(seed, replicates, largest, record)
+    recorded = _recorded_keys(seed, replicates, counts, record)
     recordings = str(folder / "recordings")
     tasks = [
-        ParticipantTask(text, simulated, seed, r, i, recordings if (r, i) in recorded else None)
-        for r in range(replicates)
-        for i in range(largest)
-        if (r, i) not in records
+        t
+        for t in design_tasks(text, simulated, seed, replicates, counts, recorded, recordings)
+        if t.key not in records
     ]
     resumed = len(records)
-    total = replicates * largest
+    total = replicates * sum(counts)
 
-    def analyze_ready(replicate: int) -> None:
-        batch = [records[(replicate, i)] for i in range(largest) if (replicate, i) in records]
-        if len(batch) < largest:
+    def analyze_ready(replicate: int, n: int) -> None:
+        if (replicate, n) in analysed:
             return
-        for n in counts:
-            if (replicate, n) not in analysed:
-                analyses_log.append(
-                    {
-                        "replicate": replicate,
-                        "n": n,
-                        "contrasts": analyze_replicate(batch, protocol, n),
-                    }
-                )
-                analysed.add((replicate, n))
+        batch = [records[(replicate, n, i)] for i in range(n) if (replicate, n, i) in records]
+        if len(batch) < n:
+            return
+        analyses_log.append(
+            {"replicate": replicate, "n": n, "contrasts": analyze_replicate(batch, protocol, n)}
+        )
+        analysed.add((replicate, n))
 
     for replicate in range(replicates):  # finish what an interrupted run had simulated
-        analyze_ready(replicate)
+        for n in counts:
+            analyze_ready(replicate, n)
     if on_progress is not None:
         on_progress(len(records), total)
 
     def on_result(task: ParticipantTask, result: dict[str, Any]) -> None:
         participants_log.append(result)
         records[task.key] = result
-        analyze_ready(task.replicate)
+        analyze_ready(task.replicate, task.study_size or 0)
         if on_progress is not None:
             on_progress(len(records), total)
 
@@ -304,6 +353,7 @@ def simulate(
             cycle=cycle,
             manifest=manifest,
             cpu_s_per_participant=cpu,
+            validation=headline(validation, validation_source, power=True),
         )
     return result
 

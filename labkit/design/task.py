@@ -78,22 +78,34 @@ class ParticipantTask:
     index: int
     record_dir: str | None = None
     quiet_ticks: bool = True
+    #: The study size ``N`` it belongs to when each ``N`` has participants of its own
+    #: (``labkit simulate``); ``None``: one pool of participants per replicate (the fit).
+    study_size: int | None = None
 
     @property
-    def key(self) -> tuple[int, int]:
-        """``(replicate, index)``: the task's identity in a design's results."""
-        return self.replicate, self.index
+    def key(self) -> tuple[int, int, int]:
+        """``(replicate, N, index)``: the task's identity in a design's results (N 0: none)."""
+        return self.replicate, self.study_size or 0, self.index
 
 
-def task_seed(seed: int, replicate: int, index: int) -> int:
+def task_seed(seed: int, replicate: int, index: int, study_size: int | None = None) -> int:
     """The session seed of participant ``index`` of replicate ``replicate`` under ``seed``.
+
+    With ``study_size`` the participant belongs to that replicate's study of ``N``: each
+    ``N`` has fresh participants, seeded from (seed, replicate, N, index).
 
     Examples
     --------
     >>> task_seed(1, 0, 0) == task_seed(1, 0, 0), task_seed(1, 0, 0) == task_seed(1, 1, 0)
     (True, False)
+    >>> task_seed(1, 0, 0, study_size=4) == task_seed(1, 0, 0, study_size=6)
+    False
     """
-    return int(component_rng(seed, "design", replicate, index).integers(0, 2**31))
+    if study_size is None:
+        rng = component_rng(seed, "design", replicate, index)
+    else:
+        rng = component_rng(seed, "design", replicate, "n", study_size, index)
+    return int(rng.integers(0, 2**31))
 
 
 def participant_code(index: int) -> str:
@@ -117,7 +129,8 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
     Returns
     -------
     dict
-        ``replicate``, ``index``, ``code``, ``seed``, ``order``, ``trials`` (one dict per
+        ``replicate``, ``n`` (the study size, or ``None``), ``index``, ``code``, ``seed``,
+        ``order``, ``trials`` (one dict per
         trial: ``position, block, condition, task, practice, end_reason, ticks, duration_s,
         critical_ticks`` and the :data:`TRIAL_MEASURES`), ``answers`` (per condition, item →
         answer) and ``cpu_s`` (this process's CPU time for the task; the only field that
@@ -129,7 +142,7 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
     conditions = list(scheme.conditions or protocol.condition_ids)
     order = condition_order(conditions, task.index, scheme.scheme, seed=scheme.seed or 0)
     code = participant_code(task.index)
-    seed = task_seed(task.seed, task.replicate, task.index)
+    seed = task_seed(task.seed, task.replicate, task.index, task.study_size)
     counters: dict[int, CountingRecorder] = {}
 
     def recorder_for(position: int, planned: PlannedTrial) -> CountingRecorder:
@@ -137,8 +150,9 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
         if task.record_dir is not None:
             folder = Path(task.record_dir)
             folder.mkdir(parents=True, exist_ok=True)
+            size = "" if task.study_size is None else f"n{task.study_size:03d}_"
             name = (
-                f"r{task.replicate:04d}_{code}_p{position:02d}_{planned.condition}_"
+                f"r{task.replicate:04d}_{size}{code}_p{position:02d}_{planned.condition}_"
                 f"{planned.task}.mcap"
             )
             path = folder / name
@@ -155,6 +169,7 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
                     "protocol_sha256": protocol.sha256,
                     "seed": seed,
                     "replicate": task.replicate,
+                    **({} if task.study_size is None else {"study_size": task.study_size}),
                     "condition": planned.condition,
                     "task": planned.task,
                     "clock": "virtual",
@@ -193,6 +208,7 @@ def run_participant_task(task: ParticipantTask) -> dict[str, Any]:
         trials.append(row)
     return {
         "replicate": task.replicate,
+        "n": task.study_size,
         "index": task.index,
         "code": code,
         "seed": seed,

@@ -41,7 +41,7 @@ def _deterministic(folder: Path) -> dict[str, object]:
             {k: v for k, v in r.items() if k != "cpu_s"}
             for r in JsonLines(folder / "participants.jsonl")
         ),
-        key=lambda r: (r["replicate"], r["index"]),
+        key=lambda r: (r["replicate"], r["n"], r["index"]),
     )
     analyses = sorted(JsonLines(folder / "analyses.jsonl"), key=lambda a: (a["replicate"], a["n"]))
     return {
@@ -139,12 +139,22 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
     assert "power in the stated direction" in html
     assert (out / "power.png").stat().st_size > 1000
     dry = pd.read_csv(out / "dry_run.csv")
-    assert set(dry["task"]) == {"sorting", "placing"} and (dry["trials"] == 6).all()
+    # each N has fresh participants: 2 + 3 per replicate, 10 in all
+    assert set(dry["task"]) == {"sorting", "placing"} and (dry["trials"] == 10).all()
     assert ((dry["critical_fraction"] > 0) & (dry["critical_fraction"] < 1)).all()
     # prompts delivered: every ar_haptic trial of demo-quick has one, a GUI trial none
     delivered = dry.set_index("condition")["prompts_per_trial"]
     assert (delivered["ar_haptic"] >= 1).all() and (delivered["gui"] == 0).all()
-    assert result.tasks_run == 6 and result.cpu_s_per_participant > 0
+    assert result.tasks_run == 10 and result.cpu_s_per_participant > 0
+    records = list(JsonLines(out / "participants.jsonl"))
+    keys = sorted((r["replicate"], r["n"], r["index"]) for r in records)
+    assert keys == [(r, n, i) for r in range(2) for n in (2, 3) for i in range(n)]
+    # no participant of a replicate's study of 2 is in its study of 3
+    assert len({r["seed"] for r in records}) == 10
+    assert all(r["seed"] == task_seed(2, r["replicate"], r["index"], r["n"]) for r in records)
+    # and the report says first what the simulated model's validation is: none given here
+    body = html.split("<body>", 1)[1]
+    assert body.startswith("<p class='validation'><b>Model validation: NONE")
 
 
 @pytest.mark.slow
@@ -215,7 +225,7 @@ def test_a_killed_worker_has_its_tasks_rerun_with_the_same_result(tmp_path: Path
     text = QUICK.read_text()
     tasks = [ParticipantTask(text, FACTORY, seed=8, replicate=0, index=i) for i in range(4)]
     expected = {t.key: run_participant_task(t) for t in tasks}
-    results: dict[tuple[int, int], dict] = {}
+    results: dict[tuple[int, int, int], dict] = {}
     pools = []
     killed: list[int] = []
 
@@ -275,6 +285,23 @@ def test_serial_executor_hands_each_result_on_before_the_next_task_runs() -> Non
 
     run_tasks(range(3), task, SerialExecutor, lambda t, r: log.append(f"saved {r}"))
     assert log == ["run 0", "saved 0", "run 1", "saved 1", "run 2", "saved 2"]
+
+
+def test_each_n_has_fresh_participants_reproducible_by_seed() -> None:
+    from labkit.design.simulate import design_tasks
+
+    tasks = design_tasks("protocol", FACTORY, 7, 2, [4, 6])
+    assert [t.key for t in tasks] == [(r, n, i) for r in range(2) for n in (4, 6) for i in range(n)]
+    seeds = {t.key: task_seed(t.seed, t.replicate, t.index, t.study_size) for t in tasks}
+    # N = 4 and N = 6 of one replicate share no participant (every seed differs) ...
+    assert len(set(seeds.values())) == 2 * (4 + 6)
+    # ... and the enrolment index still picks the counterbalancing row
+    assert [t.index for t in tasks if t.key[:2] == (0, 6)] == list(range(6))
+    # the same seed gives the same participants; another seed, others
+    again = design_tasks("protocol", FACTORY, 7, 2, [4, 6])
+    assert seeds == {t.key: task_seed(t.seed, t.replicate, t.index, t.study_size) for t in again}
+    other = {task_seed(8, r, i, n) for r, n, i in seeds}
+    assert not other & set(seeds.values())
 
 
 def test_bad_arguments_are_one_line(tmp_path: Path) -> None:
