@@ -37,6 +37,7 @@ __all__ = [
     "reliability_table",
     "scale_scores",
     "sensitivity",
+    "unreliable_scales",
 ]
 
 #: Which trials every plan uses (:meth:`labkit.record.tables.StudyData.trial_selection`).
@@ -105,6 +106,9 @@ class AnalysisResult:
     plan: dict[str, Any]
     messages: list[str] = field(default_factory=list)
     context: dict[str, Any] = field(default_factory=dict)
+    #: Scales not analysed for failing the plan's reliability check: scale → its α
+    #: (:func:`unreliable_scales`).
+    dropped_scales: dict[str, float] = field(default_factory=dict)
 
 
 def aggregate(trial_measures: pd.DataFrame, *, statistic: str = "mean") -> pd.DataFrame:
@@ -255,6 +259,23 @@ def reliability_table(
     )
 
 
+def unreliable_scales(reliability: pd.DataFrame, minimum: float) -> dict[str, float]:
+    """The scales the plan does not analyse: between-person α below ``minimum``; scale → α.
+
+    The between-person α (the :data:`PERSON_MEANS` row of :func:`reliability_table`) is the
+    reliability of the score the tests compare. A scale whose α is undefined (one item, no
+    variance, too few participants) is not judged, and stays analysed.
+    """
+    if reliability.empty:
+        return {}
+    rows = reliability[reliability["condition"] == PERSON_MEANS]
+    return {
+        str(r.scale): float(r.alpha)
+        for r in rows.itertuples(index=False)
+        if np.isfinite(r.alpha) and r.alpha < minimum
+    }
+
+
 def _tests(
     data: pd.DataFrame,
     *,
@@ -367,13 +388,20 @@ def analyze(
     )
     empty_scores = pd.DataFrame(columns=["participant", "condition", "scale", "score"])
     scores, reliability = empty_scores, pd.DataFrame()
+    dropped: dict[str, float] = {}
     scale_anova = pd.DataFrame()
     scale_pairs: dict[str, pd.DataFrame] = {}
     if questionnaire is not None and len(questionnaire):
         scores = scale_scores(questionnaire)
         reliability = reliability_table(questionnaire, order=order, minimum=reliability_min)
+        dropped = unreliable_scales(reliability, reliability_min)
+        messages.extend(
+            f"scale {name} not analysed: its between-person α = {alpha:.2f} is below the "
+            f"plan's reliability minimum {reliability_min}"
+            for name, alpha in dropped.items()
+        )
         scale_anova, scale_pairs, _ = _tests(
-            scores,
+            scores[~scores["scale"].isin(list(dropped))],
             key="scale",
             value="score",
             order=order,
@@ -405,6 +433,7 @@ def analyze(
         scale_posthoc=scale_pairs,
         plan=plan,
         messages=messages,
+        dropped_scales=dropped,
     )
 
 

@@ -54,6 +54,8 @@ if TYPE_CHECKING:
 
 __all__ = [
     "analyze_replicate",
+    "analyze_study",
+    "dropped_scales_table",
     "hypothesis_rows",
     "power_table",
     "study_tables",
@@ -286,6 +288,18 @@ def analyze_replicate(
         ``kind, measure, contrast, p, effect, significant`` per contrast, the plan's
         hypotheses first, with ``wrong_sign`` too (see the module docstring).
     """
+    return analyze_study(records, protocol, n)[0]
+
+
+def analyze_study(
+    records: Sequence[Mapping[str, Any]], protocol: Protocol, n: int
+) -> tuple[list[dict[str, Any]], dict[str, float]]:
+    """:func:`analyze_replicate`'s contrasts, and the scales the plan did not analyse.
+
+    A questionnaire scale whose between-person α is below the plan's ``reliability_min`` is
+    not analysed (:func:`analysis.pipeline.unreliable_scales`): it has no contrasts here, and
+    the second item maps it to its α, for the report to say so.
+    """
     from analysis.pipeline import analyze
 
     plan = protocol.analysis
@@ -330,7 +344,35 @@ def analyze_replicate(
             )
         for name, table in pairs.items():
             rows.extend(_pair_rows(f"{prefix}{name}", table, alpha))
-    return hypothesis_rows(result, plan, omnibus_p) + rows
+    return hypothesis_rows(result, plan, omnibus_p) + rows, dict(result.dropped_scales)
+
+
+def dropped_scales_table(analyses: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
+    """Per scale and ``n``: the share of replicates in which it was not analysed, and its α.
+
+    Columns ``scale, n, dropped, replicates, mean_alpha`` (the mean between-person α of the
+    replicates that dropped it); empty when no replicate dropped a scale.
+    """
+    columns = ["scale", "n", "dropped", "replicates", "mean_alpha"]
+    listed = list(analyses)
+    per_n: dict[int, int] = {}
+    for a in listed:
+        per_n[int(a["n"])] = per_n.get(int(a["n"]), 0) + 1
+    rows = [
+        (scale, int(a["n"]), float(alpha))
+        for a in listed
+        for scale, alpha in (a.get("dropped_scales") or {}).items()
+    ]
+    if not rows:
+        return pd.DataFrame(columns=columns)
+    frame = pd.DataFrame(rows, columns=["scale", "n", "alpha"])
+    out = frame.groupby(["scale", "n"], sort=True).agg(
+        count=("alpha", "size"), mean_alpha=("alpha", "mean")
+    )
+    out = out.reset_index()
+    out["replicates"] = out["n"].map(per_n)
+    out["dropped"] = out["count"] / out["replicates"]
+    return out[columns]
 
 
 def power_table(analyses: Iterable[Mapping[str, Any]]) -> pd.DataFrame:

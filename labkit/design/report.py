@@ -162,6 +162,22 @@ def _effects_figure(effects: pd.DataFrame, folder: Path) -> Any:
     return fig
 
 
+def _dropped_scales(table: pd.DataFrame | None, minimum: float) -> list[str]:
+    """The report's paragraph on scales not analysed (none: nothing)."""
+    if table is None or table.empty:
+        return []
+    names = ", ".join(
+        f"{html.escape(str(s))} (mean α {g['mean_alpha'].mean():.2f})"
+        for s, g in table.groupby("scale", sort=True)
+    )
+    return [
+        f"<p><b>Scales not analysed</b> (between-person α below the plan's reliability "
+        f"minimum {minimum}, so no contrast of theirs counts in power): {names}. Per N, the "
+        "share of replicates that dropped each:</p>",
+        _table(table),
+    ]
+
+
 def _table(frame: pd.DataFrame) -> str:
     return frame.to_html(index=False, float_format=lambda x: f"{x:.3g}", border=0)
 
@@ -177,11 +193,14 @@ def write_report(
     manifest: Mapping[str, Any],
     cpu_s_per_participant: float,
     validation: str,
+    dropped_scales: pd.DataFrame | None = None,
 ) -> Path:
     """Write ``power.png``, ``effects.png`` and ``report.html`` into ``folder``; the report.
 
     ``validation`` is the simulated model's validation in one line
     (:func:`labkit.design.validation.headline`): the report's first line of text.
+    ``dropped_scales`` (:func:`labkit.design.power.dropped_scales_table`): the scales not
+    analysed for failing the plan's reliability check, said right below the title.
     """
     import matplotlib
 
@@ -204,6 +223,7 @@ def write_report(
         "td,th{padding:2px 8px;text-align:right}</style></head><body>",
         f"<p class='validation'><b>{html.escape(validation)}</b></p>",
         f"<h1>{head}</h1>",
+        *_dropped_scales(dropped_scales, plan.reliability_min),
         f"<p>Run: {settings}. Mean CPU per simulated participant: "
         f"{cpu_s_per_participant:.2f} s.</p>",
         "<p>Each replicate is a whole simulated study (enrolment in the counterbalanced order, "

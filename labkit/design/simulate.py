@@ -33,7 +33,7 @@ import pandas as pd
 
 import labkit
 from labkit.design.executor import open_executor, run_tasks
-from labkit.design.power import analyze_replicate, power_table
+from labkit.design.power import analyze_study, dropped_scales_table, power_table
 from labkit.design.report import write_report
 from labkit.design.results import JsonLines, check_manifest, require_folder
 from labkit.design.task import ParticipantTask, run_participant_task
@@ -306,8 +306,9 @@ def simulate(
         batch = [records[(replicate, n, i)] for i in range(n) if (replicate, n, i) in records]
         if len(batch) < n:
             return
+        contrasts, dropped = analyze_study(batch, protocol, n)
         analyses_log.append(
-            {"replicate": replicate, "n": n, "contrasts": analyze_replicate(batch, protocol, n)}
+            {"replicate": replicate, "n": n, "contrasts": contrasts, "dropped_scales": dropped}
         )
         analysed.add((replicate, n))
 
@@ -354,6 +355,7 @@ def simulate(
             manifest=manifest,
             cpu_s_per_participant=cpu,
             validation=headline(validation, validation_source, power=True),
+            dropped_scales=dropped_scales_table(analyses),
         )
     return result
 

@@ -153,7 +153,7 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
     assert len({r["seed"] for r in records}) == 10
     assert all(r["seed"] == task_seed(2, r["replicate"], r["index"], r["n"]) for r in records)
     # and the report says first what the simulated model's validation is: none given here
-    body = html.split("<body>", 1)[1]
+    body = html.split("<body>", 1)[1].lstrip()
     assert body.startswith("<p class='validation'><b>Model validation: NONE")
 
 
