@@ -9,7 +9,9 @@ a fraction of a second instead of minutes of trial loops.
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -19,10 +21,20 @@ import pytest
 import labkit.design.fit as fit
 from labkit.design.fit import FitPlan, default_budget, fit_values, floor_se, moment_count, moments
 from labkit.design.fit_cache import FitCache
+from labkit.design.fit_report import write_fit_report
 from labkit.design.identification import identify
 from labkit.design.task import ParticipantTask, participant_code
-from labkit.design.validation import DIRECTION_RATE, bootstrap_p, folds
+from labkit.design.validation import (
+    DIRECTION_RATE,
+    Direction,
+    Validation,
+    bootstrap_p,
+    folds,
+    headline,
+    read_validation,
+)
 from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.sim import write_sim_params
 
 QUICK = load_protocol(bundled_protocol("demo-quick"))
 
@@ -247,3 +259,78 @@ def test_the_default_budget_is_fifty_per_parameter_and_the_plan_counts_every_sta
     assert plan.studies == 450 + 1 + 9 + 39 + 5 * 91
     assert plan.participants == (450 + 1 + 9) * 10 + 39 * 10 + 5 * 91 * 10
     assert "bootstrap 39 × 10" in plan.describe(2)
+
+
+# ------------------------------------------------------------------ reports lead with it
+def _validation(**changes: Any) -> Validation:
+    fields: dict[str, Any] = dict(
+        moments=20,
+        j=18.0,
+        j_p=0.4,
+        j_percentile=60.0,
+        bootstrap=39,
+        heldout_j=21.0,
+        heldout_p=0.3,
+        heldout_percentile=70.0,
+        folds=5,
+        directions=(Direction("ar_haptic < gui", "interaction_time_s", 0.9, True),),
+    )
+    fields.update(changes)
+    return Validation(**fields)
+
+
+def test_the_first_line_says_passed_failed_or_none() -> None:
+    assert headline(_validation(), "x").startswith("Model validation: passed — in-sample J = 18.0")
+    failed = headline(
+        _validation(
+            heldout_p=0.01,
+            directions=(Direction("ar_haptic < gui", "interaction_time_s", 0.4, True),),
+        ),
+        "x",
+        power=True,
+    )
+    assert failed.startswith("Model validation: FAILED — held-out J = 21.0 has bootstrap p")
+    assert "ar_haptic < gui on interaction_time_s: 40%" in failed
+    assert failed.endswith("the power of this model, not of a study of people.")
+    none = headline(None, "no --params file", power=True)
+    assert none.startswith("Model validation: NONE — no --params file")
+    assert "\n" not in failed + none
+
+
+def test_a_params_file_carries_its_validation_to_simulate(tmp_path: Path) -> None:
+    path = tmp_path / "params.yaml"
+    write_sim_params(
+        path,
+        dict(QUICK.simulated_participant),
+        protocol_id="demo-quick",
+        fit={"validation": _validation(j_p=0.01).to_json()},
+    )
+    found, source = read_validation(path)
+    assert found == _validation(j_p=0.01) and source == str(path)
+    assert not found.passed
+    # none: no file, or a file from before validation existed
+    assert read_validation(None)[0] is None and "no --params file" in read_validation(None)[1]
+    old = tmp_path / "old.yaml"
+    write_sim_params(old, dict(QUICK.simulated_participant), protocol_id="demo-quick", fit={})
+    missing, why = read_validation(old)
+    assert missing is None and "records no validation" in why
+
+
+def test_fit_md_opens_with_the_validation(synthetic: None, tmp_path: Path) -> None:
+    result = _fit(_observed(6, 9.0, 0.7), folds=2, bootstrap=19, budget=4)
+    path = write_fit_report(result, tmp_path, study="synthetic", budget=12, wall_s=1.0)
+    lines = path.read_text().splitlines()
+    assert lines[0] == headline(result.validation, "the fit ran no validation")
+    assert lines[0].startswith(("Model validation: passed", "Model validation: FAILED"))
+    assert lines[2].startswith("# Fit of the simulated participant")
+    text = path.read_text()
+    assert "## Validation" in text and "Held-out J" in text and "## Held-out folds" in text
+    # the parameters table says why a parameter has no SE
+    assert "| teach_guess_s |" in text and "moves no moment" in text
+    # a bootstrap of 19 can reach p = 0.05; one of 9 cannot, and the first line says so
+    assert result.validation is not None
+    small = dataclasses.replace(
+        result, validation=dataclasses.replace(result.validation, bootstrap=9)
+    )
+    first = write_fit_report(small, tmp_path / "s", study="s", budget=12, wall_s=1.0)
+    assert first.read_text().startswith("Model validation: FAILED — only 9 bootstrap studies")
