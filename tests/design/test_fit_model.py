@@ -104,6 +104,10 @@ def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
             "1",
             "--seed",
             "2",
+            "--bootstrap",
+            "2",
+            "--folds",
+            "2",
             "--out",
             str(out),
         ],
@@ -115,10 +119,12 @@ def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
     for heading in (
         "## Parameters",
         "## Observed vs simulated",
-        "## Held-out check",
+        "## Held-out folds",
         "## What the model does not reproduce",
     ):
         assert heading in report
+    # the report opens with the validation: 2 bootstrap studies cannot judge J
+    assert report.startswith("Model validation: FAILED — only 2 bootstrap studies"), report
     assert (out.parent / "fit.png").stat().st_size > 1000
     assert "J = " in result.output
     # It says what the budget costs first; progress counts every simulated participant of all
@@ -154,6 +160,8 @@ def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
         ],
     )
     assert sim.exit_code == 0, sim.output
+    # simulate's first line carries the file's validation over
+    assert sim.output.startswith("Model validation: FAILED — only 2 bootstrap studies"), sim.output
     import json
 
     manifest = json.loads((tmp_path / "sim" / "design.json").read_text())
@@ -188,6 +196,10 @@ def test_fit_model_simulates_the_protocol_it_is_given(quick_demo, tmp_path: Path
             "--workers",
             "1",
             "--seed",
+            "2",
+            "--bootstrap",
+            "2",
+            "--folds",
             "2",
             "--out",
             str(out),
