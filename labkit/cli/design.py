@@ -85,6 +85,14 @@ def register(app: typer.Typer) -> None:
         console.print(
             headline(validation, source, power=True), markup=False, highlight=False, soft_wrap=True
         )
+        sizes = sorted(set(_counts(participants)))
+        console.print(
+            f"Each N from fresh participants: {replicates} replicate(s) × "
+            f"({' + '.join(map(str, sizes))}) = {replicates * sum(sizes)} simulated "
+            f"participants.",
+            markup=False,
+            highlight=False,
+        )
         try:
             with counted_progress(console, "simulated participants") as on_progress:
                 result = run(
