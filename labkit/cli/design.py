@@ -161,8 +161,8 @@ def register(app: typer.Typer) -> None:
             5,
             "--folds",
             min=0,
-            help="Folds of the held-out check (0: none; the participants' count: "
-            "leave-one-out); each fold's fit gets budget/folds simulated studies.",
+            help="Folds of the held-out check (0: none; at most half the participants, "
+            "so each fold has 2); each fold's fit gets budget/folds simulated studies.",
         ),
         bootstrap: int = typer.Option(
             39,

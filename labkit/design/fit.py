@@ -641,7 +641,8 @@ def fit_model(
         beside it (:func:`labkit.design.fit_cache.cache_folder`, ``params.fit/``): the same
         call again after an interruption resumes (:mod:`labkit.design.fit_cache`).
     folds : int
-        Folds of the held-out check (0: none; at least the participants: leave-one-out).
+        Folds of the held-out check (0: none; capped at half the participants, so that each
+        held-out part has 2, :func:`labkit.design.validation.folds`).
     bootstrap : int
         Studies of the observed size simulated at the estimate for J's null distribution
         and the directions (at least 1).

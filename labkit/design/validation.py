@@ -82,10 +82,12 @@ def folds(codes: Sequence[str], k: int, seed: int) -> list[tuple[list[str], list
     """``k`` (train, test) splits of the participants: each in exactly one test fold.
 
     The codes are shuffled (seeded) and dealt round-robin, so fold sizes differ by at most
-    one; ``k`` at least the number of participants is leave-one-out.
+    one. ``k`` is capped at half the participants: a held-out part needs 2 participants for
+    its moments' SDs and SEs (with one, every term of its J would be undefined), so
+    leave-one-out is not offered.
     """
     ordered = sorted(codes)
-    k = max(2, min(k, len(ordered)))
+    k = max(2, min(k, len(ordered) // 2))
     perm = component_rng(seed, "fit", "folds").permutation(len(ordered))
     groups: list[list[str]] = [[] for _ in range(k)]
     for rank, i in enumerate(perm.tolist()):

@@ -217,7 +217,8 @@ def test_folds_cover_every_participant_once() -> None:
         assert not set(train) & set(test) and sorted(train + test) == codes
         assert len(test) in (2, 3)
     assert folds(codes, 3, seed=4) == splits and folds(codes, 3, seed=5) != splits
-    assert [len(t) for _, t in folds(codes, 99, 0)] == [1] * 7  # leave-one-out
+    # at most half the participants: every held-out part has 2 (its SDs and SEs exist)
+    assert sorted(len(t) for _, t in folds(codes, 99, 0)) == [2, 2, 3]
 
 
 def test_heldout_j_is_computed_on_the_heldout_participants(synthetic: None) -> None:
