@@ -123,17 +123,25 @@ def test_power_csv_and_report(tmp_path: Path) -> None:
     assert len(power) == power[["contrast", "measure", "n"]].drop_duplicates().shape[0]
     assert sorted(power["n"].unique()) == [2, 3]
     assert ((power["power_lo"] <= power["power"]) & (power["power"] <= power["power_hi"])).all()
-    # power is the fraction of replicates with a significant contrast
+    # power is the fraction of replicates with a significant contrast; a replicate whose
+    # scale failed the reliability check has no contrast of it (and it is listed there)
     effects = pd.read_csv(out / "effects.csv")
+    analyses = {(a["replicate"], a["n"]): a for a in JsonLines(out / "analyses.jsonl")}
     for row in power.itertuples():
         part = effects[
             (effects["measure"] == row.measure)
             & (effects["contrast"] == row.contrast)
             & (effects["n"] == row.n)
         ]
-        assert len(part) == 2
-        assert row.power == pytest.approx(part["significant"].mean())
+        for replicate in set(range(2)) - set(part["replicate"]):
+            dropped = analyses[(replicate, row.n)]["dropped_scales"]
+            assert row.measure.removeprefix("scale:") in dropped, (row, dropped)
+        assert row.power == pytest.approx(part["significant"].sum() / 2)
     html = (out / "report.html").read_text()
+    # a scale dropped for its reliability in some replicate is named in the report, with its α
+    dropped = {s for a in analyses.values() for s in a["dropped_scales"]}
+    for scale in dropped:
+        assert "Scales not analysed" in html and f"{scale} (mean α " in html
     assert "Power against N" in html and "data:image/png;base64" in html
     assert "Which way the significant effects went" in html
     assert "power in the stated direction" in html
