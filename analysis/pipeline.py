@@ -45,6 +45,7 @@ __all__ = [
     "reliability_table",
     "scale_scores",
     "sensitivity",
+    "unreliable_scales",
 ]
 
 #: Which trials every plan uses (:meth:`labkit.record.tables.StudyData.trial_selection`).
@@ -129,6 +130,9 @@ class AnalysisResult:
     def factorial(self) -> bool:
         """Whether the design has two within factors or a between factor."""
         return not is_one_factor(self.within, self.between)
+    #: Scales not analysed for failing the plan's reliability check: scale → its α
+    #: (:func:`unreliable_scales`).
+    dropped_scales: dict[str, float] = field(default_factory=dict)
 
 
 def aggregate(
@@ -290,6 +294,23 @@ def reliability_table(
             "note",
         ],
     )
+
+
+def unreliable_scales(reliability: pd.DataFrame, minimum: float) -> dict[str, float]:
+    """The scales the plan does not analyse: between-person α below ``minimum``; scale → α.
+
+    The between-person α (the :data:`PERSON_MEANS` row of :func:`reliability_table`) is the
+    reliability of the score the tests compare. A scale whose α is undefined (one item, no
+    variance, too few participants) is not judged, and stays analysed.
+    """
+    if reliability.empty:
+        return {}
+    rows = reliability[reliability["condition"] == PERSON_MEANS]
+    return {
+        str(r.scale): float(r.alpha)
+        for r in rows.itertuples(index=False)
+        if np.isfinite(r.alpha) and r.alpha < minimum
+    }
 
 
 def _tests(
@@ -525,6 +546,7 @@ def analyze(
     )
     empty_scores = pd.DataFrame(columns=["participant", "condition", "scale", "score"])
     scores, reliability = empty_scores, pd.DataFrame()
+    dropped: dict[str, float] = {}
     scale_anova = pd.DataFrame()
     scale_pairs: dict[str, pd.DataFrame] = {}
     if questionnaire is not None and len(questionnaire):
@@ -532,8 +554,14 @@ def analyze(
         reliability = reliability_table(questionnaire, order=order, minimum=reliability_min)
         if design is not None:
             scores = _with_factors(scores, aggregated, design)
+        dropped = unreliable_scales(reliability, reliability_min)
+        messages.extend(
+            f"scale {name} not analysed: its between-person α = {alpha:.2f} is below the "
+            f"plan's reliability minimum {reliability_min}"
+            for name, alpha in dropped.items()
+        )
         scale_anova, scale_pairs, _ = _tests(
-            scores,
+            scores[~scores["scale"].isin(list(dropped))],
             key="scale",
             value="score",
             order=order,
@@ -577,6 +605,7 @@ def analyze(
         within=list(within),
         between=between,
         factor_orders={f: list(v) for f, v in design.orders.items()} if design else {},
+        dropped_scales=dropped,
     )
 
 

@@ -162,6 +162,22 @@ def _effects_figure(effects: pd.DataFrame, folder: Path) -> Any:
     return fig
 
 
+def _dropped_scales(table: pd.DataFrame | None, minimum: float) -> list[str]:
+    """The report's paragraph on scales not analysed (none: nothing)."""
+    if table is None or table.empty:
+        return []
+    names = ", ".join(
+        f"{html.escape(str(s))} (mean α {g['mean_alpha'].mean():.2f})"
+        for s, g in table.groupby("scale", sort=True)
+    )
+    return [
+        f"<p><b>Scales not analysed</b> (between-person α below the plan's reliability "
+        f"minimum {minimum}, so no contrast of theirs counts in power): {names}. Per N, the "
+        "share of replicates that dropped each:</p>",
+        _table(table),
+    ]
+
+
 def _table(frame: pd.DataFrame) -> str:
     return frame.to_html(index=False, float_format=lambda x: f"{x:.3g}", border=0)
 
@@ -176,8 +192,16 @@ def write_report(
     cycle: int,
     manifest: Mapping[str, Any],
     cpu_s_per_participant: float,
+    validation: str,
+    dropped_scales: pd.DataFrame | None = None,
 ) -> Path:
-    """Write ``power.png``, ``effects.png`` and ``report.html`` into ``folder``; the report."""
+    """Write ``power.png``, ``effects.png`` and ``report.html`` into ``folder``; the report.
+
+    ``validation`` is the simulated model's validation in one line
+    (:func:`labkit.design.validation.headline`): the report's first line of text.
+    ``dropped_scales`` (:func:`labkit.design.power.dropped_scales_table`): the scales not
+    analysed for failing the plan's reliability check, said right below the title.
+    """
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -197,7 +221,9 @@ def write_report(
         f"<!doctype html><html><head><meta charset='utf-8'><title>{head}</title>"
         "<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}"
         "td,th{padding:2px 8px;text-align:right}</style></head><body>",
+        f"<p class='validation'><b>{html.escape(validation)}</b></p>",
         f"<h1>{head}</h1>",
+        *_dropped_scales(dropped_scales, plan.reliability_min),
         f"<p>Run: {settings}. Mean CPU per simulated participant: "
         f"{cpu_s_per_participant:.2f} s.</p>",
         "<p>Each replicate is a whole simulated study (enrolment in the counterbalanced order, "
@@ -206,8 +232,8 @@ def write_report(
         f"{html.escape(plan.aggregate_statistic)} over tasks, one-way repeated-measures ANOVA "
         f"(omnibus: Greenhouse-Geisser p), post-hoc {html.escape(plan.posthoc_test)} with "
         f"{html.escape(plan.correction)} correction, α = {plan.significance}. Power is the "
-        "fraction of replicates with p &lt; α, with a 95 % Wilson interval. Studies of "
-        "different N are nested: a study of N is a replicate's first N participants.</p>",
+        "fraction of replicates with p &lt; α, with a 95 % Wilson interval. Every study "
+        "has fresh participants: a replicate's studies of different N share none.</p>",
     ]
     if figures:
         parts.append("<h2>Power against N</h2>")
