@@ -130,6 +130,7 @@ class AnalysisResult:
     def factorial(self) -> bool:
         """Whether the design has two within factors or a between factor."""
         return not is_one_factor(self.within, self.between)
+
     #: Scales not analysed for failing the plan's reliability check: scale → its α
     #: (:func:`unreliable_scales`).
     dropped_scales: dict[str, float] = field(default_factory=dict)
