@@ -1,9 +1,11 @@
-"""The plugin registry: feedback channels and robot backends by name, from entry points.
+"""The plugin registry: channels, robots, instruments and measures by name, from entry points.
 
 A plugin is an ordinary installed package that declares entry points in one of the groups of
-:data:`GROUPS` (``labkit.channels``, ``labkit.robots``), as PsychoPy's plugins and pytest's
-plugin discovery do. labkit's own channels (gui, ar, haptic) and robots (sim, pybullet, franka)
-are declared the same way in labkit's ``pyproject.toml``: there is one path for all.
+:data:`GROUPS` (``labkit.channels``, ``labkit.robots``, ``labkit.instruments``,
+``labkit.measures``), as PsychoPy's plugins and pytest's plugin discovery do. labkit's own
+channels (gui, ar, haptic), robots (sim, pybullet, franka), questionnaire instruments
+(nasa_tlx, sus, godspeed) and trial measures are declared the same way in labkit's
+``pyproject.toml``: there is one path for all.
 
 What each kind must be (the typed interfaces the house already has):
 
@@ -14,10 +16,12 @@ channels     a subclass of :class:`labkit.feedback.channel.FeedbackChannel` whos
              the entry point's name (see :mod:`labkit.feedback.stack` and docs/plugins.md)
 robots       a :class:`~labkit.devices.robot.base.RobotBase` subclass (which implements the
              :class:`labkit.devices.robot.base.Robot` protocol) whose ``kind`` is the name
+instruments  an object implementing :class:`labkit.protocol.instrument.Instrument` whose
+             ``id`` is the name (a questionnaire with its items, formats and scoring)
+measures     a :class:`labkit.record.measures.Measure` (labkit's own, computed together) or
+             an object implementing :class:`labkit.record.measures.TrialMeasure` (a
+             plugin's: its description and ``compute(records)``) whose ``name`` is the name
 ============ =========================================================================
-
-Questionnaire instruments and trial measures (``labkit.instruments``, ``labkit.measures``) are
-not plugin kinds yet: their built-ins are still fixed lists (docs/plugins.md says so).
 
 Entry points are *listed* cheaply (the installed distributions' metadata, read once and cached)
 and *loaded* lazily, by name: importing this module imports no plugin, and looking up one
@@ -65,8 +69,8 @@ __all__ = [
 ]
 
 #: The kinds of plugin, each with the entry-point group that holds it.
-PluginKind = Literal["channels", "robots"]
-KINDS: tuple[PluginKind, ...] = ("channels", "robots")
+PluginKind = Literal["channels", "robots", "instruments", "measures"]
+KINDS: tuple[PluginKind, ...] = ("channels", "robots", "instruments", "measures")
 GROUPS: Mapping[PluginKind, str] = {kind: f"labkit.{kind}" for kind in KINDS}
 
 #: The distribution that provides labkit's built-in plugins.

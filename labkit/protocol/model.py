@@ -613,6 +613,8 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             scales,
             comment.get("prompt") if comment.get("enabled") else None,
             where=q.get("where", "participant_screen"),
+            instrument_ids=tuple(q.get("instruments", [])),
+            plugin_packages=MappingProxyType(dict(q.get("plugin_packages", {}))),
         ),
         analysis=AnalysisPlan(
             tuple(_measure_name(m, labels) for m in an["measures"]),

@@ -10,11 +10,70 @@ means a favourable view of the condition. A scale's score is the mean of its ite
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import TYPE_CHECKING
 
 from labkit.errors import StudyError
 
-__all__ = ["Item", "Questionnaire", "Scale"]
+if TYPE_CHECKING:
+    from labkit.protocol.instrument import Instrument
+
+__all__ = ["Item", "Questionnaire", "ResponseFormat", "Scale"]
+
+
+@dataclass(frozen=True, slots=True)
+class ResponseFormat:
+    """How one item is answered: an integer from ``low`` to ``high`` in steps of ``step``.
+
+    The answers offered are :math:`low, low + step, …, high`; ``anchors`` label the two ends
+    (a Likert item's "Strongly disagree"/"Strongly agree", a semantic differential's two
+    adjectives, a NASA-TLX subscale's "Very low"/"Very high").
+
+    Examples
+    --------
+    >>> tlx = ResponseFormat(0, 100, 5, ("Very low", "Very high"))
+    >>> len(tlx.values), tlx.values[:3], tlx.accepts(35), tlx.accepts(33)
+    (21, (0, 5, 10), True, False)
+    >>> tlx.describe()
+    '0 (Very low) to 100 (Very high) in steps of 5'
+    """
+
+    low: int
+    high: int
+    step: int = 1
+    anchors: tuple[str, str] = ("", "")
+
+    def __post_init__(self) -> None:
+        if self.step < 1 or self.high <= self.low or (self.high - self.low) % self.step:
+            raise StudyError(
+                f"a response format needs low < high, a step >= 1 and (high - low) a multiple "
+                f"of the step; got {self.low}..{self.high} in steps of {self.step}"
+            )
+
+    @property
+    def values(self) -> tuple[int, ...]:
+        """Every answer offered, lowest first."""
+        return tuple(range(self.low, self.high + 1, self.step))
+
+    def accepts(self, value: object) -> bool:
+        """Whether ``value`` is one of :attr:`values` (an ``int``, never a ``bool``)."""
+        return (
+            isinstance(value, int)
+            and not isinstance(value, bool)
+            and self.low <= value <= self.high
+            and (value - self.low) % self.step == 0
+        )
+
+    def describe(self) -> str:
+        """The format in words, for a prompt or an error message."""
+        low, high = self.anchors
+        ends = (
+            (f"{self.low} ({low})" if low else str(self.low)),
+            (f"{self.high} ({high})" if high else str(self.high)),
+        )
+        steps = f" in steps of {self.step}" if self.step != 1 else ""
+        return f"{ends[0]} to {ends[1]}{steps}"
 
 
 @dataclass(frozen=True, slots=True)
@@ -33,6 +92,9 @@ class Item:
         ``True`` when agreeing is unfavourable, so the score is the reversed answer.
     can_decline : bool
         The protocol offers "prefer not to answer" for it (stored as missing, ``None``).
+    response : ResponseFormat or None
+        Its own response format (an instrument's item: a NASA-TLX subscale's 0–100, a
+        Godspeed pair's 1–5); ``None``: the questionnaire's Likert scale, ``1..points``.
     """
 
     id: str
@@ -40,6 +102,7 @@ class Item:
     text: str
     reverse: bool = False
     can_decline: bool = False
+    response: ResponseFormat | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,6 +132,11 @@ class Questionnaire:
         Where a person answers (``questionnaire.where``): ``participant_screen`` (their own
         window, mouse and keys; the default) or ``terminal`` (the experimenter's). A simulated
         participant answers in the session, wherever this says.
+    instrument_ids : tuple of str
+        The standard instruments asked after the scales (``questionnaire.instruments``), by
+        name; :attr:`instruments` loads them.
+    plugin_packages : Mapping of str to str
+        The package that provides a plugin instrument, for the message when it is missing.
 
     Examples
     --------
@@ -86,6 +154,23 @@ class Questionnaire:
     scales: tuple[Scale, ...]
     comment_prompt: str | None = None
     where: str = "participant_screen"
+    instrument_ids: tuple[str, ...] = ()
+    plugin_packages: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+
+    @property
+    def instruments(self) -> tuple[Instrument, ...]:
+        """The instruments, loaded (the entry points are cached: loaded once per process).
+
+        Raises
+        ------
+        labkit.plugins.PluginError
+            One is not installed (the message says what to install) or does not load.
+        """
+        from labkit.protocol.instrument import load_instrument
+
+        return tuple(
+            load_instrument(name, self.plugin_packages.get(name)) for name in self.instrument_ids
+        )
 
     @property
     def items(self) -> tuple[Item, ...]:

@@ -35,6 +35,7 @@ import yaml
 
 from labkit import bundled, plugins
 from labkit.errors import ProtocolError
+from labkit.protocol.instrument import instrument_items, load_instrument
 from labkit.protocol.sim_domains import spread_problem
 from labkit.protocol.tasks import state_point
 from labkit.protocol.workspace import Workspace
@@ -595,6 +596,73 @@ def hypothesis_conditions(expect: str) -> tuple[str, str, str]:
     return (a, "<", b) if relation == "<" else (b, "<", a)
 
 
+#: A plan measure that is not a ``labkit.measures`` entry point: the older name of the
+#: distractor score (read as ``distractor_play_fraction``, see ``analysis.measures``).
+_LEGACY_MEASURES = ("distractor_score",)
+
+
+def _check_instruments(
+    questionnaire: Mapping[str, Any], own_ids: set[str], marked: _Marked, require_plugins: bool
+) -> None:
+    """Every named instrument is installed, and none of its ids is one of the protocol's own
+    scales or items (installed instruments are loaded to check this)."""
+    names: list[str] = questionnaire.get("instruments", [])
+    if not names and not questionnaire["scales"]:
+        marked.problem(
+            ("questionnaire", "scales"),
+            "at least one scale, or an instrument under questionnaire.instruments",
+            "no scale and no instrument",
+            "the questionnaire asks nothing",
+        )
+    packages: Mapping[str, str] = questionnaire.get("plugin_packages", {})
+    installed = plugins.names("instruments")
+    for i, name in enumerate(names):
+        path: Path_ = ("questionnaire", "instruments", i)
+        if name not in installed:
+            if require_plugins:
+                marked.problem(
+                    path,
+                    "an installed questionnaire instrument: " + ", ".join(installed),
+                    repr(name),
+                    f"no installed package provides the instrument {name!r}; "
+                    + plugins.install_hint("instruments", name, packages.get(name)),
+                )
+            continue
+        try:
+            instrument = load_instrument(name)
+        except plugins.PluginError as error:
+            marked.problem(path, "an instrument that loads", repr(name), str(error))
+            continue
+        ids = {s.id for s in instrument.scales} | {i.id for i in instrument_items(instrument)}
+        clash = sorted(ids & own_ids)
+        if clash:
+            marked.problem(
+                path,
+                f"scale and item ids other than the instrument's ({', '.join(clash)})",
+                repr(name),
+                f"the protocol's own scales or items reuse ids of the instrument {name!r}; "
+                "rename them",
+            )
+        own_ids |= ids
+
+
+def _check_measures(analysis: Mapping[str, Any], marked: _Marked, require_plugins: bool) -> None:
+    """Every plan measure is labkit's own or an installed ``labkit.measures`` plugin's."""
+    if not require_plugins:
+        return
+    installed = plugins.names("measures")
+    packages: Mapping[str, str] = analysis.get("plugin_packages", {})
+    for i, name in enumerate(analysis["measures"]):
+        if name not in installed and name not in _LEGACY_MEASURES:
+            marked.problem(
+                ("analysis", "measures", i),
+                "a measure of labkit's or of an installed plugin: " + ", ".join(installed),
+                repr(name),
+                f"no installed package provides the measure {name!r}; "
+                + plugins.install_hint("measures", name, packages.get(name)),
+            )
+
+
 def _semantic_problems(data: dict[str, Any], marked: _Marked, require_plugins: bool) -> None:
     _unique_ids(data["conditions"], ("conditions",), "condition", marked)
     _unique_ids(data["tasks"], ("tasks",), "task", marked)
@@ -746,6 +814,8 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked, require_plugins: b
         seen.setdefault(item["id"], where)
 
     scale_ids = [scale["id"] for scale in questionnaire["scales"]]
+    _check_instruments(questionnaire, set(scale_ids) | set(seen), marked, require_plugins)
+    _check_measures(data["analysis"], marked, require_plugins)
     published = data["analysis"].get("published", {}).get("likert", {})
     for scale, by_condition in published.items():
         likert_path: Path_ = ("analysis", "published", "likert", scale)

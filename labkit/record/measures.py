@@ -9,7 +9,11 @@ values), the importer, the export and the analysis all compute a trial's measure
   :func:`prompts_delivered` — the definitions on plain arrays, which the trial loop calls on
   its own ticks at a trial's end;
 * :func:`trial_metrics` — the same on the tidy per-tick tables of
-  :mod:`labkit.record.tables` (one row per control tick, per prompt), for whole studies.
+  :mod:`labkit.record.tables` (one row per control tick, per prompt), for whole studies;
+* :class:`TrialMeasure` — a plugin's measure (entry-point group ``labkit.measures``, where
+  labkit's own are listed too, as :data:`BUILTIN`): given one trial's records
+  (:class:`TrialRecords`), it returns one number; :func:`plugin_measures` loads the ones a
+  plan names and :func:`trial_metrics` computes them beside labkit's.
 
 Every time-based measure integrates the measured tick durations instead of assuming the
 protocol's rate, so a late or skipped tick counts for the time it really lasted.
@@ -17,26 +21,33 @@ protocol's rate, so a late or skipped tick counts for the time it really lasted.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from types import MappingProxyType
+from types import MappingProxyType, SimpleNamespace
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
+from labkit import plugins
 from labkit.autonomy import kernel
 from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
 
 __all__ = [
+    "BUILTIN",
     "DISTRACTOR_MEASURES",
     "MEASURES",
     "RECORDED_DISTRACTOR_SCORE",
     "TRIAL_COLUMNS",
     "Measure",
+    "TrialMeasure",
+    "TrialRecords",
     "belief_columns",
+    "describe_measure",
     "interaction_time_s",
+    "plugin_measures",
     "prompts_delivered",
     "teaching_efficiency",
     "tick_durations_s",
@@ -179,6 +190,99 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
 )
 
 
+#: labkit's measures by attribute, for their entry points (``labkit.record.measures:BUILTIN.<name>``).
+BUILTIN = SimpleNamespace(**MEASURES)
+
+
+@dataclass(frozen=True, slots=True)
+class TrialRecords:
+    """What a :class:`TrialMeasure` is given: one trial's records, as the analysis reads them.
+
+    Attributes
+    ----------
+    trial : object
+        The trial's ledger id.
+    participant, condition, task : str
+    true_goal_index : int
+        0-based index of the true goal into the belief.
+    end_s : float or None
+        The trial's end, seconds after its start (``None``: its last tick).
+    ticks : DataFrame
+        Its control ticks, sorted by time: ``t_s``, ``a_h_norm``, ``critical``, ``belief_<i>``
+        and, in labkit's recordings, ``updated`` (see :func:`trial_metrics`).
+    prompts : DataFrame
+        Its prompt decisions: ``t_s``, ``delivered`` (empty when it had none).
+    """
+
+    trial: object
+    participant: str
+    condition: str
+    task: str
+    true_goal_index: int
+    end_s: float | None
+    ticks: pd.DataFrame
+    prompts: pd.DataFrame
+
+
+@runtime_checkable
+class TrialMeasure(Protocol):
+    """A plugin's per-trial measure (entry-point group ``labkit.measures``).
+
+    It describes itself as a :class:`Measure` does (its ``name`` is the entry point's name,
+    what ``analysis.measures`` names; ``unit``; an axis ``label`` with the unit; a one-sentence
+    ``definition``; what a ``missing`` value means; the ``decimals`` the exports write) and
+    computes its value from one trial's records; NaN when it has none for the trial.
+    """
+
+    name: str
+    unit: str
+    label: str
+    definition: str
+    missing: str
+    decimals: int
+
+    def compute(self, records: TrialRecords) -> float:
+        """The trial's value (NaN: none)."""
+        ...
+
+
+def describe_measure(name: str) -> Measure | TrialMeasure:
+    """The description of measure ``name``: labkit's own, else an installed plugin's.
+
+    Raises
+    ------
+    labkit.plugins.PluginError
+        When no installed package provides it (the message says what to install).
+    """
+    if name in MEASURES:
+        return MEASURES[name]
+    return plugin_measures([name])[0]
+
+
+def plugin_measures(names: Sequence[str]) -> list[TrialMeasure]:
+    """The installed plugin measures of ``names`` that are not labkit's own, loaded.
+
+    Raises
+    ------
+    labkit.plugins.PluginError
+        A name no installed package provides, or whose object is not a :class:`TrialMeasure`.
+    """
+    out: list[TrialMeasure] = []
+    for name in names:
+        if name in MEASURES:
+            continue
+        measure = plugins.load("measures", name)
+        if not isinstance(measure, TrialMeasure) or measure.name != name:
+            info = plugins.describe("measures", name)
+            raise plugins.PluginLoadError(
+                f"the labkit.measures plugin {name!r} ({info.package} {info.version}, "
+                f"{info.target}) is not a TrialMeasure named {name!r} (it needs name, unit, "
+                f"label, definition, missing, decimals and compute(records)); fix that package"
+            )
+        out.append(measure)
+    return out
+
+
 def belief_columns(ticks: pd.DataFrame) -> list[str]:
     """The ``belief_<i>`` columns of a tick table, in goal order."""
     columns = [c for c in ticks.columns if c.startswith("belief_") and c[7:].isdigit()]
@@ -319,6 +423,7 @@ def trial_metrics(
     nominal_period_s: float | None = None,
     include_practice: bool = False,
     distractor_measure: str = DISTRACTOR_MEASURES[0],
+    extra: Sequence[TrialMeasure] = (),
 ) -> pd.DataFrame:
     """Objective measures of every (non-practice) trial, as a tidy long DataFrame.
 
@@ -351,6 +456,9 @@ def trial_metrics(
     distractor_measure : str
         Which of :data:`DISTRACTOR_MEASURES` the recorded score is (the study protocol's
         ``distractor_measure``).
+    extra : sequence of TrialMeasure
+        Plugin measures (:func:`plugin_measures`) to compute too, each from the trial's
+        :class:`TrialRecords`.
 
     Returns
     -------
@@ -432,6 +540,13 @@ def trial_metrics(
     # end_s and distractor_score are optional columns: a ledger row has them, a bare table of
     # trials need not (then the trial ends at its last tick and has no score).
     has_end, has_score = "end_s" in kept.columns, "distractor_score" in kept.columns
+    no_prompts = pd.DataFrame({"t_s": pd.Series(dtype=float), "delivered": pd.Series(dtype=bool)})
+    by_prompt_trial: dict[object, pd.DataFrame] = {}
+    if extra and prompts is not None:
+        by_prompt_trial = {
+            key: group.sort_values("t_s").reset_index(drop=True)
+            for key, group in prompts.groupby("trial", sort=False)
+        }
     rows = []
     for trial in kept.itertuples(index=False):
         trial_ticks = by_trial.get(trial.trial)
@@ -447,6 +562,19 @@ def trial_metrics(
         values[distractor_measure] = float(trial.distractor_score) if has_score else np.nan
         count, first = prompt_stats.get(trial.trial, (0, np.nan))
         values["prompt_count"], values["time_to_first_prompt_s"] = float(count), first
+        if extra:
+            records = TrialRecords(
+                trial.trial,
+                trial.participant,
+                trial.condition,
+                trial.task,
+                int(trial.true_goal_index),
+                end_s,
+                trial_ticks.reset_index(drop=True),
+                by_prompt_trial.get(trial.trial, no_prompts),
+            )
+            for measure in extra:
+                values[measure.name] = float(measure.compute(records))
         for measure, value in values.items():
             rows.append(
                 (trial.participant, trial.condition, trial.task, trial.trial, measure, value)
