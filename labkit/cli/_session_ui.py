@@ -247,17 +247,31 @@ class ConsoleUI:
             self.console.print(f"  (correcting: the answer given was {previous}; type the new one)")
         back = ", [bold]b[/] to correct the previous answer" if k > 1 else ""
         decline = ", [bold]x[/] prefer not to answer" if can_decline else ""
+        # An instrument's item has its own format (a TLX rating 0-100 in steps of 5); the
+        # protocol's own items are 1..points, strongly disagree to strongly agree.
+        response = item.response
+        if response is None:
+            scale, low, high, step = (
+                f"1 (strongly disagree) … {points} (strongly agree)",
+                1,
+                points,
+                1,
+            )
+        else:
+            scale = response.describe().replace(" to ", " … ", 1)
+            low, high, step = response.low, response.high, response.step
         while True:
-            raw = self._ask(f"  1 (strongly disagree) … {points} (strongly agree){decline}{back}: ")
-            if raw.isdigit() and 1 <= int(raw) <= points:
+            raw = self._ask(f"  {scale}{decline}{back}: ")
+            if raw.isdigit() and low <= int(raw) <= high and (int(raw) - low) % step == 0:
                 return int(raw)
             if raw.lower() == "b" and k > 1:
                 return BACK
             if raw.lower() == "x" and can_decline:
                 return None
             extra = (" or x" if can_decline else "") + (" or b" if k > 1 else "")
+            steps = f" in steps of {step}" if step != 1 else ""
             self.console.print(
-                f"  [red]expected a whole number from 1 to {points}{extra}; got {raw!r}[/]"
+                f"  [red]expected a whole number from {low} to {high}{steps}{extra}; got {raw!r}[/]"
             )
 
     def ask_comment(self, condition_name: str) -> str | None:

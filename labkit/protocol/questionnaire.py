@@ -177,6 +177,23 @@ class Questionnaire:
         """Every item, scale by scale, in the protocol's order."""
         return tuple(item for scale in self.scales for item in scale.items)
 
+    @property
+    def likert(self) -> ResponseFormat:
+        """The response format of the protocol's own items: ``1..points`` with its anchors."""
+        return ResponseFormat(1, self.points, 1, self.anchors)
+
+    def format_of(self, item: Item) -> ResponseFormat:
+        """How ``item`` is answered: its own format (an instrument's), else :attr:`likert`."""
+        return item.response if item.response is not None else self.likert
+
+    def asked_items(self) -> tuple[Item, ...]:
+        """Every item a participant answers after a condition, in order: the protocol's own
+        scales, then each instrument's items (which loads the instruments)."""
+        from labkit.protocol.instrument import instrument_items
+
+        own = self.items
+        return own + tuple(i for inst in self.instruments for i in instrument_items(inst))
+
     def item(self, item_id: str) -> Item:
         """The item with id ``item_id``."""
         for item in self.items:

@@ -726,22 +726,22 @@ class Ledger:
         comment: str | None = None,
         scale_max: int = 7,
         may_decline: frozenset[str] = frozenset(),
+        ranges: Mapping[str, tuple[int, int]] | None = None,
     ) -> QuestionnaireResponse:
         """Store a questionnaire's answers item by item (raw integers 1..``scale_max``).
 
         ``None`` ("prefer not to answer") is stored as missing, for the items in
-        ``may_decline`` only (the protocol's ``prefer_not_to_answer`` items).
+        ``may_decline`` only (the protocol's ``prefer_not_to_answer`` items). ``ranges`` gives
+        the items answered on another range (an instrument's: a NASA-TLX rating 0-100) their
+        own ``(low, high)``.
         """
         for item, value in answers.items():
             if value is None and item in may_decline:
                 continue
-            if (
-                isinstance(value, bool)
-                or not isinstance(value, int)
-                or not (1 <= value <= scale_max)
-            ):
+            low, high = (ranges or {}).get(item, (1, scale_max))
+            if isinstance(value, bool) or not isinstance(value, int) or not (low <= value <= high):
                 raise StudyError(
-                    f"answer to {item!r} must be an integer 1-{scale_max}; got {value!r}"
+                    f"answer to {item!r} must be an integer {low}-{high}; got {value!r}"
                 )
         with self._transaction() as db:
             self._get(db, Session, session_id, "session")

@@ -190,7 +190,8 @@ MEASURES: Mapping[str, Measure] = MappingProxyType(
 )
 
 
-#: labkit's measures by attribute, for their entry points (``labkit.record.measures:BUILTIN.<name>``).
+#: labkit's measures by attribute, for their entry points
+#: (``labkit.record.measures:BUILTIN.<name>``).
 BUILTIN = SimpleNamespace(**MEASURES)
 
 

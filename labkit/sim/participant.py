@@ -550,7 +550,8 @@ class SimulatedParticipant:
 
     # ------------------------------------------------------------------ questionnaire
     def answer(self, item: Item, condition_id: str | None = None) -> int:
-        """The answer (1..points) to questionnaire ``item`` about ``condition_id``.
+        """The answer (1..points, or one of an instrument item's own values) to questionnaire
+        ``item`` about ``condition_id``.
 
         ``condition_id`` defaults to the condition of the last trial.
         """
@@ -558,13 +559,17 @@ class SimulatedParticipant:
         exp = self.experience(cid)
         rng = component_rng(self.seed, "sim", self.index, "answer", cid, item.id)
         latent = scale_latent(item.scale, exp.features())
-        return answer_item(
+        # An instrument's item has its own format: answered as a Likert item of as many
+        # points as the format offers, then mapped onto its values (a TLX rating 0..100).
+        offered = item.response.values if item.response is not None else None
+        answer = answer_item(
             latent,
             reverse=item.reverse,
-            points=self._points,
+            points=len(offered) if offered is not None else self._points,
             bias=self.params.answer_bias,
             noise=float(rng.normal(0.0, self.params.answer_noise_sd)),
         )
+        return offered[answer - 1] if offered is not None else answer
 
     def comment(self, condition_id: str | None = None) -> str:
         """A free-text comment about the condition, from what it experienced."""

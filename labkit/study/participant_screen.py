@@ -153,9 +153,17 @@ class ScreenAsker:
         previous: str | None = None,
     ) -> int | str | None:
         """One answer from the participant's screen (see :meth:`SessionUI.ask_answer`)."""
-        anchors = self.protocol.questionnaire.anchors
+        response = self.protocol.questionnaire.format_of(item)
         question = ScreenQuestion(
-            condition_name, item.text, position, points, anchors, can_decline, previous
+            condition_name,
+            item.text,
+            position,
+            len(response.values),
+            response.anchors,
+            can_decline,
+            previous,
+            low=response.low,
+            step=response.step,
         )
         if position[0] == 1 and previous is None:
             # Else the experimenter's terminal sits silent until the first answer.

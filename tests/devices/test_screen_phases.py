@@ -24,6 +24,7 @@ from labkit.devices.distractor.cards import PhaseCard, ScreenQuestion, key_bindi
 from labkit.devices.distractor.process import REPORT_ENV
 from labkit.devices.views import GuiView
 from labkit.errors import DeviceError
+from labkit.protocol.instruments.nasa_tlx import NASA_TLX
 from labkit.protocol.model import bundled_protocol, load_protocol
 
 CONFIG = DistractorConfig(size_px=(640, 360), radius_px=20.0)
@@ -137,6 +138,39 @@ def test_the_questionnaire_is_answered_on_the_screen_with_keys_clicks_and_correc
     screen.inject_event("KEYDOWN", key=pygame.K_RETURN, mod=0, unicode="\r")
     thread.join(60)
     assert comment == ["ok!"]
+
+
+def test_an_instrument_item_is_shown_with_its_own_range_steps_and_anchors(
+    screen: ScreenProcess, tmp_path: Path
+) -> None:
+    # NASA-TLX's performance subscale: 0 (Perfect) to 100 (Failure) in 21 steps of 5.
+    [performance] = [s for s in NASA_TLX.scales if s.id == "nasa_tlx_performance"]
+    item = performance.items[0]
+    assert item.response is not None
+    question = ScreenQuestion(
+        "GUI",
+        item.text,
+        (4, 6),
+        len(item.response.values),
+        item.response.anchors,
+        low=item.response.low,
+        step=item.response.step,
+    )
+    report = tmp_path / "report"
+    answers: list[object] = []
+    thread = threading.Thread(target=lambda: answers.append(screen.ask(question)))
+    thread.start()
+    shown = _wait_for(report, lambda s: s.get("item") == 4)
+    numbers = [value for value, _ in shown["boxes"] if isinstance(value, int)]
+    assert numbers == list(range(0, 101, 5))  # the 21 boxes, then "previous question"
+    assert shown["anchors"] == ["Perfect", "Failure"]
+    # A number key is no answer on a 0-100 rating (4 is not one of its values) ...
+    _key(screen, "4")
+    # ... a click on the box of 35 is.
+    (left, top, w, h) = next(rect for value, rect in shown["boxes"] if value == 35)
+    screen.inject_event("MOUSEBUTTONDOWN", pos=(left + w // 2, top + h // 2), button=1)
+    thread.join(60)
+    assert answers == [35]
 
 
 def test_key_bindings_name_every_control_the_protocol_uses() -> None:

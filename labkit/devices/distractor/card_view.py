@@ -120,9 +120,9 @@ class CardView:
         row_w = points * box - gap
         left = (width - row_w) / 2
         top = y + height // 12
-        for value in range(1, points + 1):
+        for index, value in enumerate(question.values):
             rect = pygame.Rect(
-                round(left + (value - 1) * box), round(top), round(box - gap), round(box - gap)
+                round(left + index * box), round(top), round(box - gap), round(box - gap)
             )
             self._button(rect, str(value), chosen=question.previous == str(value))
             self._boxes.append((rect, value))
@@ -143,7 +143,12 @@ class CardView:
             self._button(rect, text, chosen=False)
             self._boxes.append((rect, extra))
             x += width * 0.3
-        hint = f"Click a box or press 1 to {points}"
+        values = question.values
+        hint = (
+            f"Click a box or press {values[0]} to {values[-1]}"
+            if question.keyed
+            else f"Click a box ({values[0]} to {values[-1]})"
+        )
         self._centred(hint, self.small, _DIM, height - height // 10)
 
     @property
@@ -169,7 +174,7 @@ class CardView:
             return None
         if digit == 0:
             return DECLINE if question.can_decline else None
-        return digit if 1 <= digit <= question.points else None
+        return digit if question.keyed and digit in question.values else None
 
     def draw_entry(self, entry: TextEntry, condition_name: str) -> None:
         """The comment box: the prompt, what was typed, how to finish; no flip."""

@@ -144,10 +144,12 @@ class PhaseCard:
 class ScreenQuestion:
     """One questionnaire item as the participant's screen asks it (item ``k`` of ``n``).
 
-    The answer is a click on one of the ``points`` boxes or a number key; ``0`` or the
-    "prefer not to answer" box declines (only when ``can_decline``); Backspace or the
-    "previous question" box goes back (from the second item on). ``previous`` is the answer
-    given before, as text, when the item is asked again to be corrected.
+    The answer is a click on one of the ``points`` boxes, whose values are ``low``,
+    ``low + step``, … (1..points for a Likert item; 0, 5, …, 100 for a NASA-TLX rating), or a
+    number key when every value is a single digit 1-9; ``0`` or the "prefer not to answer" box
+    declines (only when ``can_decline``); Backspace or the "previous question" box goes back
+    (from the second item on). ``previous`` is the answer given before, as text, when the item
+    is asked again to be corrected.
     """
 
     condition_name: str
@@ -157,6 +159,24 @@ class ScreenQuestion:
     anchors: tuple[str, str]
     can_decline: bool = False
     previous: str | None = None
+    low: int = 1
+    step: int = 1
+
+    @property
+    def values(self) -> tuple[int, ...]:
+        """The answer of each box, left to right.
+
+        >>> ScreenQuestion("GUI", "Effort", (1, 6), 21, ("Very low", "Very high"),
+        ...                low=0, step=5).values[-3:]
+        (90, 95, 100)
+        """
+        return tuple(self.low + self.step * i for i in range(self.points))
+
+    @property
+    def keyed(self) -> bool:
+        """Whether number keys answer it (every value a single digit 1-9)."""
+        values = self.values
+        return values[0] >= 1 and values[-1] <= 9
 
 
 def key_bindings(joystick: JoystickSpec, *, keyboard: bool) -> tuple[tuple[str, str], ...]:

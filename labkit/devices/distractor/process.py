@@ -305,7 +305,8 @@ class ScreenProcess:
     def ask(self, question: ScreenQuestion) -> int | str | None:
         """Ask ``question`` on the participant's screen and wait for the answer.
 
-        Returns a number in ``1..points``, ``None`` for "prefer not to answer" or
+        Returns one of the question's values (``1..points`` for a Likert item), ``None`` for
+        "prefer not to answer" or
         :data:`~labkit.devices.distractor.card_view.BACK`. Ctrl-C (or a stop request's SIGINT)
         interrupts the wait.
 
@@ -749,6 +750,7 @@ class _ScreenChild:
                     "item": k,
                     "of": n,
                     "text": question.text,
+                    "anchors": list(question.anchors),
                     "asked": seq,
                     "boxes": [[value, list(rect)] for value, rect in view.boxes],
                 },
