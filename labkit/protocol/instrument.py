@@ -90,11 +90,16 @@ class Instrument(Protocol):
         What :meth:`score` returns, in order.
     """
 
-    id: str
-    name: str
-    citation: str
-    scales: tuple[Scale, ...]
-    scores: tuple[Score, ...]
+    @property
+    def id(self) -> str: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def citation(self) -> str: ...
+    @property
+    def scales(self) -> tuple[Scale, ...]: ...
+    @property
+    def scores(self) -> tuple[Score, ...]: ...
 
     def item_score(self, item_id: str, answer: int) -> float:
         """One item's published score of the raw ``answer`` (what α is computed on)."""

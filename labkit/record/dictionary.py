@@ -15,7 +15,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import NotRequired, TypedDict
 
-from labkit.record.measures import MEASURES
+from labkit.protocol.instrument import Instrument
+from labkit.record.measures import describe_measure
 from labkit.record.models import EndReason
 
 __all__ = [
@@ -193,16 +194,33 @@ FIELDS: dict[str, Field] = _fields(
         "raw",
         "integer",
         "the answer as given",
-        "scale points (1 to the scale's points)",
+        "scale points (1 to the scale's points; an instrument's item: its own range, e.g. "
+        "0 to 100 for a NASA-TLX subscale)",
         missing="the participant preferred not to answer (where the protocol offers it)",
     ),
     Field(
         "scored",
         "integer",
-        "the answer after reverse-coding (points + 1 - raw when reverse)",
+        "the answer after reverse-coding (points + 1 - raw when reverse); an instrument's "
+        "item: its published item score (SUS: raw - 1 for odd items, 5 - raw for even ones)",
         "scale points",
         missing="as raw",
     ),
+    Field("instrument", "string", "the standard instrument (questionnaire.instruments)"),
+    Field(
+        "score",
+        "string",
+        "the instrument's score (sus; nasa_tlx, the raw TLX, and nasa_tlx_<subscale>; "
+        "godspeed_<scale>): see the data dictionary's instrument scores",
+    ),
+    Field(
+        "value",
+        "number",
+        "the score of the participant's answers about the condition, as published",
+        "the score's unit (column unit)",
+        decimals=3,
+    ),
+    Field("unit", "string", "the score's unit"),
     Field("comment", "string", "the participant's free-text comment with a questionnaire"),
     Field("submitted_utc", "datetime", "when the questionnaire was submitted, ISO 8601 UTC"),
     Field("note_id", "integer", "note id in the study database"),
@@ -262,10 +280,11 @@ FIELDS: dict[str, Field] = _fields(
 
 def measure_fields(units: Mapping[str, str]) -> dict[str, Field]:
     """One numeric column per measure of ``units`` (measure → unit, the registry's unless a
-    protocol names another), defined by :data:`labkit.record.measures.MEASURES`."""
+    protocol names another), defined by :data:`labkit.record.measures.MEASURES` or, for a
+    plugin's measure, by the plugin (:func:`labkit.record.measures.describe_measure`)."""
     fields = {}
     for name, unit in units.items():
-        measure = MEASURES[name]
+        measure = describe_measure(name)  # labkit's own, or a plugin's (labkit.measures)
         kind = "integer" if unit == "count" else "number"
         decimals = None if kind == "integer" else measure.decimals
         fields[name] = Field(name, kind, measure.definition, unit, measure.missing, decimals)
@@ -317,9 +336,11 @@ def markdown_dictionary(
     preamble: Sequence[str] = (),
     notes: Mapping[str, str] | None = None,
     column_fields: Mapping[str, Field] | None = None,
+    instruments: Sequence[Instrument] = (),
 ) -> str:
     """The dictionary as Markdown: the files, then every column once (with the files that hold
-    it), then every measure. ``column_fields`` defines columns beyond :data:`FIELDS` (the
+    it), then every measure, then every score of ``instruments`` (name, unit, range,
+    reliability, citation). ``column_fields`` defines columns beyond :data:`FIELDS` (the
     protocol's demographics)."""
     lines = [
         f"# {title}",
@@ -368,6 +389,21 @@ def markdown_dictionary(
     for measure, f in measures.items():
         decimals = "" if f.decimals is None else str(f.decimals)
         lines.append(f"| `{measure}` | {f.unit} | {decimals} | {f.description} | {f.missing} |")
+    if instruments:
+        lines += [
+            "",
+            "## Instrument scores (rows of the instrument_scores files)",
+            "",
+            "| score | instrument | unit | range | Cronbach's alpha | citation |",
+            "|---|---|---|---|---|---|",
+        ]
+        for instrument in instruments:
+            for score in instrument.scores:
+                alpha = "reported in the analysis" if score.alpha else f"not reported: {score.note}"
+                lines.append(
+                    f"| `{score.name}` | {instrument.name} | {score.unit} | "
+                    f"{score.low:g} to {score.high:g} | {alpha} | {instrument.citation} |"
+                )
     lines.append("")
     return "\n".join(lines)
 
@@ -375,6 +411,8 @@ def markdown_dictionary(
 _ROWS = {
     "trials": "one per trial attempt",
     "questionnaire": "one per answered item",
+    "instrument": "one per answered instrument item (answers) or per score (scores), per "
+    "participant and condition",
     "comments": "one per questionnaire comment",
     "notes": "one per note, deviation or record of what was shown",
     "demographics": "one per participant",

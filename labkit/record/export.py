@@ -11,6 +11,12 @@
   as ``distance_to_goal_m``, from the ledger) and written at the measure's precision;
 - ``questionnaire.<ext>``: ``participant, condition, scale, item, reverse, raw, scored,
   analysed, left_out, simulated``;
+- when the protocol names standard instruments (``questionnaire.instruments``):
+  ``instrument_answers.<ext>`` (``participant, condition, instrument, scale, item, raw,
+  scored``: the raw answers, scored item by item as published) and
+  ``instrument_scores.<ext>`` (``participant, condition, instrument, score, value, unit``:
+  each score per participant × condition), both with the participant flags; the data
+  dictionary lists every score's unit, range, reliability and citation;
 - with ``include_notes=True`` only (and never with ``anonymise=True``): ``comments.<ext>``
   (the questionnaires' free-text comments) and ``notes.<ext>`` (experimenter notes and
   deviations);
@@ -60,7 +66,7 @@ from labkit.record.dictionary import (
     measure_fields,
     table_schema,
 )
-from labkit.record.measures import DISTRACTOR_MEASURES, MEASURES, trial_metrics
+from labkit.record.measures import DISTRACTOR_MEASURES, MEASURES, plugin_measures, trial_metrics
 from labkit.record.paths import output_folder
 from labkit.record.pseudonyms import PSEUDONYM_FILE, study_pseudonyms
 from labkit.record.spreadsheet_safety import DICTIONARY_NOTE, defuse_formulas
@@ -137,6 +143,8 @@ def _units(study: StudyData) -> dict[str, str]:
     names; of the two distractor measures, only the study's."""
     other = set(DISTRACTOR_MEASURES) - {study.protocol.analysis.distractor_measure}
     units = {name: m.unit for name, m in MEASURES.items() if name not in other}
+    # a plugin measure the plan names (labkit.measures) is exported too
+    units.update({m.name: m.unit for m in plugin_measures(study.protocol.analysis.measures)})
     for measure, label in study.protocol.analysis.measure_labels.items():
         found = re.search(r"\(([^)]*)\)\s*$", label)
         if found and measure in units:
@@ -219,6 +227,7 @@ def _measures(
         nominal_period_s=1.0 / study.protocol.control_rate_hz,
         include_practice=True,
         distractor_measure=study.protocol.analysis.distractor_measure,
+        extra=plugin_measures(study.protocol.analysis.measures),
     )
     wide = long.pivot_table(
         index="trial", columns="measure", values="value", aggfunc="first", dropna=False
@@ -462,6 +471,10 @@ def export_study(
         ),
         "questionnaire": questionnaire,
     }
+    instruments = study.protocol.questionnaire.instruments
+    if instruments:
+        tables["instrument_answers"] = _flagged(study.instrument_answers, flags)
+        tables["instrument_scores"] = _flagged(study.instrument_scores, flags)
     if include_notes and not anonymise:
         comments = _flagged(study.comments, flags)
         tables["comments"] = comments.assign(
@@ -562,6 +575,7 @@ def export_study(
             title=f"Data dictionary: {title}",
             preamble=preamble,
             notes={file: note for file, (_, note) in written.items()},
+            instruments=instruments,
         ),
         encoding="utf-8",
     )

@@ -235,12 +235,18 @@ class TrialMeasure(Protocol):
     computes its value from one trial's records; NaN when it has none for the trial.
     """
 
-    name: str
-    unit: str
-    label: str
-    definition: str
-    missing: str
-    decimals: int
+    @property
+    def name(self) -> str: ...
+    @property
+    def unit(self) -> str: ...
+    @property
+    def label(self) -> str: ...
+    @property
+    def definition(self) -> str: ...
+    @property
+    def missing(self) -> str: ...
+    @property
+    def decimals(self) -> int: ...
 
     def compute(self, records: TrialRecords) -> float:
         """The trial's value (NaN: none)."""
@@ -574,8 +580,8 @@ def trial_metrics(
                 trial_ticks.reset_index(drop=True),
                 by_prompt_trial.get(trial.trial, no_prompts),
             )
-            for measure in extra:
-                values[measure.name] = float(measure.compute(records))
+            for plugin in extra:
+                values[plugin.name] = float(plugin.compute(records))
         for measure, value in values.items():
             rows.append(
                 (trial.participant, trial.condition, trial.task, trial.trial, measure, value)

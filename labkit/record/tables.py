@@ -131,6 +131,11 @@ class StudyData:
     sessions: pd.DataFrame = field(default_factory=pd.DataFrame)
     #: Free-text comments given with the questionnaires: ``participant, condition, comment``.
     comments: pd.DataFrame = field(default_factory=pd.DataFrame)
+    #: Standard instruments' answers: ``participant, condition, instrument, scale, item, raw,
+    #: scored`` (:mod:`labkit.record.instrument_scores`).
+    instrument_answers: pd.DataFrame = field(default_factory=pd.DataFrame)
+    #: Their scores: ``participant, condition, instrument, score, value, unit``.
+    instrument_scores: pd.DataFrame = field(default_factory=pd.DataFrame)
 
     @property
     def simulated(self) -> bool:
@@ -193,6 +198,14 @@ class StudyData:
             return self.questionnaire
         keep = self.questionnaire["participant"].map(lambda c: reasons.get(c, "") == "")
         return self.questionnaire[keep].reset_index(drop=True)
+
+    def analysed_instrument_scores(self) -> pd.DataFrame:
+        """The instrument scores the analysis uses: those of the participants it keeps."""
+        if self.instrument_scores.empty:
+            return self.instrument_scores
+        reasons = self.participant_left_out()
+        keep = self.instrument_scores["participant"].map(lambda c: reasons.get(c, "") == "")
+        return self.instrument_scores[keep].reset_index(drop=True)
 
     def trial_selection(self) -> pd.DataFrame:
         """Every recorded attempt with why the analysis leaves it out (``""``: analysed).
@@ -305,6 +318,8 @@ class StudyData:
             faults=recode(self.faults, "detail"),
             sessions=recode(self.sessions),
             comments=recode(self.comments, "comment"),
+            instrument_answers=recode(self.instrument_answers),
+            instrument_scores=recode(self.instrument_scores),
         )
 
     def excluded(self) -> pd.DataFrame:
@@ -557,12 +572,20 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         (``distractor_score`` is a copy of the recorded distractor score, whichever name the
         ledger stores it under, in the unit of the protocol's distractor measure).
         ``questionnaire``: ``participant, condition, scale, item, reverse, raw, scored``
-        (scored = reverse-coded with the protocol's flags). ``demographics``: one row per
+        (scored = reverse-coded with the protocol's flags): the protocol's own items only;
+        ``instrument_answers`` and ``instrument_scores`` hold the standard instruments'
+        (:mod:`labkit.record.instrument_scores`). ``demographics``: one row per
         participant who gave any.
     """
     # Imported here: the sample-reading workers (spawned processes) import this module, and
     # SQLAlchemy, Alembic and the protocol parser would only slow each one's start.
     from labkit.protocol.model import parse_protocol
+    from labkit.record.instrument_scores import (
+        ANSWER_COLUMNS,
+        SCORE_COLUMNS,
+        InstrumentItems,
+        split_response,
+    )
     from labkit.record.study_folder import open_study
 
     folder = Path(folder)
@@ -600,6 +623,9 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         comment_rows: list[dict[str, object]] = []
         demographic_rows: list[dict[str, object]] = []
         items = {item.id: item for item in protocol.questionnaire.items}
+        instruments = InstrumentItems(protocol.questionnaire)
+        instrument_answer_rows: list[dict[str, object]] = []
+        instrument_score_rows: list[dict[str, object]] = []
         for person in people:
             demographics = ledger.demographics(person.code)
             if demographics:
@@ -652,7 +678,13 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
                                 "submitted_utc_ns": response.submitted_utc_ns,
                             }
                         )
+                    condition = block.condition if block else None
+                    own, scores = split_response(instruments, person.code, condition, answers)
+                    instrument_answer_rows.extend(own)
+                    instrument_score_rows.extend(scores)
                     for item_id, raw in answers.items():
+                        if item_id in instruments:
+                            continue
                         item = items.get(item_id)
                         if item is None:
                             raise RecordError(
@@ -761,4 +793,6 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         comments=pd.DataFrame(
             comment_rows, columns=["participant", "condition", "comment", "submitted_utc_ns"]
         ),
+        instrument_answers=pd.DataFrame(instrument_answer_rows, columns=list(ANSWER_COLUMNS)),
+        instrument_scores=pd.DataFrame(instrument_score_rows, columns=list(SCORE_COLUMNS)),
     )

@@ -67,7 +67,7 @@ _SUBSCALES: dict[str, tuple[str, str, tuple[str, str]]] = {
 }
 #: The subscale ids, in the published order.
 SUBSCALES = tuple(_SUBSCALES)
-_SINGLE = "a single-item subscale: Cronbach's alpha does not apply"
+_SINGLE = "a single-item subscale (alpha needs two items or more)"
 
 
 @dataclass(frozen=True, slots=True)
@@ -110,8 +110,8 @@ class NasaTLX:
             100.0,
             items,
             False,
-            "the mean of six single-item subscales of distinct workload dimensions: "
-            "Cronbach's alpha is not reported",
+            "the mean of six single-item subscales, each a distinct workload dimension, not "
+            "six items of one construct",
         )
         return (
             composite,
