@@ -15,12 +15,11 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
 import pandas as pd
 
 from analysis._data import DuplicatesAveragedWarning
 from analysis.anova import friedman, posthoc, rm_anova
-from analysis.reliability import cronbach_alpha, person_means, score_items, undefined_alpha
+from analysis.reliability import PERSON_MEANS, alpha_table, score_items
 from labkit.errors import AnalysisInputError
 from labkit.record.tables import check_columns
 
@@ -156,10 +155,6 @@ def scale_scores(questionnaire: pd.DataFrame) -> pd.DataFrame:
     return grouped.agg(lambda s: s.mean(skipna=False)).rename("score").reset_index()
 
 
-#: The ``condition`` of the between-person row of :func:`reliability_table`.
-PERSON_MEANS = "person means"
-
-
 def reliability_table(
     questionnaire: pd.DataFrame, *, order: Sequence[str], minimum: float = 0.7
 ) -> pd.DataFrame:
@@ -214,45 +209,7 @@ def reliability_table(
     check_columns(questionnaire, ["participant", "condition", "scale", "item", "reverse", "raw"])
     frame = questionnaire.copy()
     frame["scored"] = score_items(frame["raw"], reverse=frame["reverse"].to_numpy(dtype=bool))
-    rows = []
-    for scale, items in frame.groupby("scale", sort=False):
-        wide_all = items.pivot_table(
-            index=["participant", "condition"], columns="item", values="scored"
-        )
-        answered = wide_all.index.get_level_values("condition")
-        groups = [(c, wide_all.xs(c, level="condition")) for c in order if c in answered]
-        groups.append((PERSON_MEANS, person_means(wide_all)))
-        for condition, wide in groups:
-            row: dict[str, Any] = {"scale": scale, "condition": condition}
-            if wide.shape[1] >= 2 and len(wide.dropna()) >= 2:
-                row.update(cronbach_alpha(wide))
-            else:
-                row.update(
-                    alpha=np.nan,
-                    ci_low=np.nan,
-                    ci_high=np.nan,
-                    alpha_standardized=np.nan,
-                    n=float(len(wide.dropna())),
-                    k=float(wide.shape[1]),
-                )
-            row["reliable"] = bool(row["alpha"] >= minimum) if np.isfinite(row["alpha"]) else None
-            row["note"] = undefined_alpha(wide)
-            rows.append(row)
-    return pd.DataFrame(
-        rows,
-        columns=[
-            "scale",
-            "condition",
-            "alpha",
-            "ci_low",
-            "ci_high",
-            "alpha_standardized",
-            "n",
-            "k",
-            "reliable",
-            "note",
-        ],
-    )
+    return alpha_table(frame, key="scale", order=order, minimum=minimum)
 
 
 def _tests(
@@ -555,7 +512,8 @@ def analyze_study(
     :func:`labkit.record.pseudonyms.study_pseudonyms`: those of the anonymised export) no
     participant code appears anywhere in the result, the notes' text included.
     """
-    from labkit.record.measures import MEASURES, trial_metrics
+    from analysis.instruments import as_measures, instrument_reliability, score_units
+    from labkit.record.measures import MEASURES, plugin_measures, trial_metrics
     from labkit.record.tables import read_samples, read_study
 
     study = read_study(folder)
@@ -581,18 +539,27 @@ def analyze_study(
         prompts=samples.prompts,
         nominal_period_s=1.0 / protocol.control_rate_hz,
         distractor_measure=protocol.analysis.distractor_measure,
+        extra=plugin_measures(protocol.analysis.measures),
     )
     plan = protocol.analysis
     labels = dict(plan.measure_labels)
+    # the standard instruments' scores (questionnaire.instruments): measures of the plan too
+    instruments = protocol.questionnaire.instruments
+    scores = study.analysed_instrument_scores()
+    score_names = [s.name for inst in instruments for s in inst.scores]
+    score_names = [n for n in score_names if n in set(scores.get("score", ()))]
     # the answers of the participants the plan keeps (never an excluded one's)
     questionnaire = study.analysed_questionnaire()
     if reference is None and plan.published_likert:
         # the protocol's published questionnaire summary, shown beside Fig. 5 (labelled so)
         reference = published_reference(plan.published_likert)
+    trial_measures = list(measures or plan.measures)
     result = analyze(
-        per_trial,
+        pd.concat([per_trial, as_measures(scores)], ignore_index=True)
+        if score_names
+        else per_trial,
         order=list(protocol.condition_ids),
-        measures=list(measures or plan.measures),
+        measures=[*trial_measures, *score_names],
         statistic=plan.aggregate_statistic,
         posthoc_test=plan.posthoc_test,
         correction=plan.correction,
@@ -645,11 +612,31 @@ def analyze_study(
         "degraded_rule": plan.degraded_trials,
         "trial_selection": counts,
         "reference": reference,
-        "measure_labels": labels,
-        "units": {m: MEASURES[m].unit if m in MEASURES else "" for m in result.measures},
+        "measure_labels": {
+            # a plugin measure's and an instrument score's own axis label, unless the plan's
+            **{m.name: m.label for m in plugin_measures(trial_measures)},
+            **{s.name: s.label for inst in instruments for s in inst.scores},
+            **labels,
+        },
+        "units": {
+            **{m: MEASURES[m].unit if m in MEASURES else "" for m in result.measures},
+            **{m.name: m.unit for m in plugin_measures(trial_measures)},
+            **{m: u for m, u in score_units(instruments).items() if m in score_names},
+        },
         "sensitivity": sensitivity(
-            per_trial, order=list(protocol.condition_ids), measures=list(result.measures)
+            per_trial, order=list(protocol.condition_ids), measures=trial_measures
         ),
+        "instrument_reliability": instrument_reliability(
+            study.instrument_answers[
+                study.instrument_answers["participant"].isin(trials["participant"])
+            ],
+            instruments,
+            order=list(protocol.condition_ids),
+            minimum=plan.reliability_min,
+        )
+        if instruments
+        else None,
+        "instruments": [{"id": i.id, "name": i.name, "citation": i.citation} for i in instruments],
     }
     if on_progress is not None:
         on_progress(steps, steps)

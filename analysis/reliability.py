@@ -9,6 +9,7 @@ between-person alpha that :func:`analysis.pipeline.reliability_table` reports be
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -16,7 +17,18 @@ from scipy import stats
 
 from labkit.errors import AnalysisInputError
 
-__all__ = ["alpha_if_deleted", "cronbach_alpha", "person_means", "score_items", "undefined_alpha"]
+__all__ = [
+    "PERSON_MEANS",
+    "alpha_if_deleted",
+    "alpha_table",
+    "cronbach_alpha",
+    "person_means",
+    "score_items",
+    "undefined_alpha",
+]
+
+#: The ``condition`` of the between-person row of :func:`alpha_table`.
+PERSON_MEANS = "person means"
 
 
 def score_items(
@@ -346,4 +358,69 @@ def undefined_alpha(items: pd.DataFrame) -> str:
     return (
         f"standardized α undefined: {names} {verb} the same answer in every response, so "
         f"{pronoun} correlations are 0/0 (α, from covariances, is defined)"
+    )
+
+
+def alpha_table(
+    scored: pd.DataFrame, *, key: str, order: Sequence[str], minimum: float = 0.7
+) -> pd.DataFrame:
+    """Cronbach's alpha of each group of items (``key``: a scale, an instrument's score) per
+    condition, then of each participant's means (:func:`person_means`).
+
+    Parameters
+    ----------
+    scored : DataFrame
+        Long item scores: ``participant, condition, <key>, item, scored``.
+    key : str
+        The column that groups the items into scales.
+    order : sequence of str
+        The condition order (the rows follow it).
+    minimum : float
+        Alpha at which a scale counts as reliable.
+
+    Returns
+    -------
+    DataFrame
+        ``<key>, condition, alpha, ci_low, ci_high, alpha_standardized, n, k, reliable,
+        note`` (see :func:`analysis.pipeline.reliability_table`): a group of one item has no
+        alpha (NaN, ``k = 1``) and ``note`` says why an alpha is undefined.
+    """
+    rows = []
+    for scale, items in scored.groupby(key, sort=False):
+        wide_all = items.pivot_table(
+            index=["participant", "condition"], columns="item", values="scored"
+        )
+        answered = wide_all.index.get_level_values("condition")
+        groups = [(c, wide_all.xs(c, level="condition")) for c in order if c in answered]
+        groups.append((PERSON_MEANS, person_means(wide_all)))
+        for condition, wide in groups:
+            row: dict[str, Any] = {key: scale, "condition": condition}
+            if wide.shape[1] >= 2 and len(wide.dropna()) >= 2:
+                row.update(cronbach_alpha(wide))
+            else:
+                row.update(
+                    alpha=np.nan,
+                    ci_low=np.nan,
+                    ci_high=np.nan,
+                    alpha_standardized=np.nan,
+                    n=float(len(wide.dropna())),
+                    k=float(wide.shape[1]),
+                )
+            row["reliable"] = bool(row["alpha"] >= minimum) if np.isfinite(row["alpha"]) else None
+            row["note"] = undefined_alpha(wide)
+            rows.append(row)
+    return pd.DataFrame(
+        rows,
+        columns=[
+            key,
+            "condition",
+            "alpha",
+            "ci_low",
+            "ci_high",
+            "alpha_standardized",
+            "n",
+            "k",
+            "reliable",
+            "note",
+        ],
     )

@@ -120,6 +120,11 @@ def result_tables(result: AnalysisResult) -> dict[str, pd.DataFrame]:
         "reliability": result.reliability,
         "scale_anova": result.scale_anova,
         "scale_posthoc": _posthoc_frame(result.scale_posthoc, "scale"),
+        **(
+            {"instrument_reliability": result.context["instrument_reliability"]}
+            if result.context.get("instrument_reliability") is not None
+            else {}
+        ),
     }
 
 
@@ -163,6 +168,20 @@ def _reliability_section(result: AnalysisResult, names: Mapping[str, str]) -> _T
         ]
         table = table.drop(columns="note")
     return _Table(table, notes)
+
+
+def _instrument_section(result: AnalysisResult, names: Mapping[str, str]) -> _Table:
+    """The standard instruments' reliability, with each instrument's citation under it (their
+    scores are measures: the descriptives, the ANOVA and the post-hoc tests above hold them)."""
+    table = result.context["instrument_reliability"]
+    notes = [
+        "Each instrument's scores are analysed as measures (one value per participant and "
+        "condition): their means per condition are in the descriptives, their tests in the "
+        "ANOVA and post-hoc tables. α is on the published item scores; a score without α "
+        "says why."
+    ]
+    notes += [f"{i['name']}: {i['citation']}" for i in result.context.get("instruments", [])]
+    return _Table(_by_name(table, names), notes)
 
 
 def _posthoc_label(plan: Mapping[str, Any]) -> str:
@@ -466,6 +485,16 @@ def _sections(result: AnalysisResult, figures: list[tuple[str, _Figure]]) -> lis
         (
             "Reliability (Cronbach's alpha per scale: per condition, then on person means)",
             _reliability_section(result, names),
+        ),
+        *(
+            [
+                (
+                    "Standard instruments: reliability (Cronbach's alpha) and citations",
+                    _instrument_section(result, names),
+                )
+            ]
+            if ctx.get("instrument_reliability") is not None
+            else []
         ),
         (
             "Subjective scales: ANOVA",

@@ -336,3 +336,164 @@ def test_a_session_whose_plugin_went_missing_is_refused_before_it_runs(
     assert "install it with `pip install labkit-plugin-chime`" in " ".join(result.output.split())
     assert "Traceback" not in result.output
     assert not list((study / "recordings").iterdir())
+
+
+TINY_INSTRUMENT = '''
+"""A plugin instrument: two 1-3 items, scored as their sum."""
+from dataclasses import dataclass
+
+from labkit.protocol.instrument import Score, check_answers
+from labkit.protocol.questionnaire import Item, ResponseFormat, Scale
+
+FORMAT = ResponseFormat(1, 3, 1, ("no", "yes"))
+
+
+@dataclass(frozen=True)
+class Tiny:
+    id: str = "tiny"
+    name: str = "Tiny"
+    citation: str = "Nobody (2026)."
+
+    @property
+    def scales(self):
+        items = (Item("tiny_1", "tiny", "One?", response=FORMAT),
+                 Item("tiny_2", "tiny", "Two?", response=FORMAT))
+        return (Scale("tiny", "Tiny", items),)
+
+    @property
+    def scores(self):
+        return (Score("tiny", "Tiny (2-6)", "points", 2, 6, ("tiny_1", "tiny_2"), True),)
+
+    def item_score(self, item_id, answer):
+        return float(answer)
+
+    def score(self, answers):
+        check_answers(self, answers)
+        return {"tiny": float(answers["tiny_1"] + answers["tiny_2"])}
+
+
+TINY = Tiny()
+WRONG_ID = Tiny(id="other")
+'''
+
+CUES_MEASURE = '''
+"""A plugin measure: prompts delivered per minute of trial."""
+import math
+
+
+class PerMinute:
+    name = "prompts_per_min"
+    unit = "1/min"
+    label = "Prompts per minute (1/min)"
+    definition = "prompts delivered per minute of trial time"
+    missing = "the trial lasted no time"
+    decimals = 2
+
+    def compute(self, records):
+        ticks = records.ticks
+        minutes = (float(ticks["t_s"].iloc[-1]) - float(ticks["t_s"].iloc[0])) / 60.0
+        delivered = int(records.prompts["delivered"].sum())
+        return delivered / minutes if minutes > 0 else math.nan
+
+
+PER_MINUTE = PerMinute()
+'''
+
+
+def test_instruments_and_measures_are_listed_as_plugins_beside_the_channels() -> None:
+    result = runner.invoke(app, ["plugins", "list", "--json"])
+    rows = {(r["kind"], r["name"]): r for r in json.loads(result.stdout)}
+    for name in ("nasa_tlx", "sus", "godspeed"):
+        row = rows[("instruments", name)]
+        assert row["package"] == "labkit" and row["loads"], row
+    from labkit.record.measures import MEASURES
+
+    # every measure of labkit's registry is a labkit.measures entry point, and nothing else
+    builtin = {
+        name for (kind, name), r in rows.items() if kind == "measures" and r["package"] == "labkit"
+    }
+    assert builtin == set(MEASURES)
+    assert all(plugins.load("measures", name) is MEASURES[name] for name in MEASURES)
+    entries = plugins.provenance_entries()
+    assert entries["labkit.instruments:sus"].startswith("labkit ")
+    assert entries["labkit.measures:trial_time_s"].startswith("labkit ")
+
+
+def test_a_plugin_instrument_is_validated_loaded_and_scored(tmp_path: Path, site: Site) -> None:
+    from labkit.protocol.instrument import load_instrument
+    from labkit.protocol.model import load_protocol, validate_protocol
+
+    text = bundled_protocol("demo-quick").read_text()
+    text = text.replace(
+        "questionnaire:\n",
+        "questionnaire:\n  instruments: [tiny]\n"
+        "  plugin_packages: {tiny: labkit-instrument-tiny}\n",
+        1,
+    )
+    path = tmp_path / "tiny.yaml"
+    path.write_text(text)
+    [problem] = validate_protocol(path)
+    assert problem.message.endswith("install it with `pip install labkit-instrument-tiny`")
+    site.install(
+        "labkit-instrument-tiny",
+        "0.2",
+        {"labkit.instruments": {"tiny": "tiny_plugin:TINY", "odd": "tiny_plugin:WRONG_ID"}},
+        modules={"tiny_plugin": TINY_INSTRUMENT},
+    )
+    assert validate_protocol(path) == []
+    questionnaire = load_protocol(path).questionnaire
+    [tiny] = questionnaire.instruments
+    assert [i.id for i in questionnaire.asked_items()][-2:] == ["tiny_1", "tiny_2"]
+    assert tiny.score({"tiny_1": 3, "tiny_2": 2}) == {"tiny": 5.0}
+    assert plugins.provenance_entries()["labkit.instruments:tiny"] == "labkit-instrument-tiny 0.2"
+    with pytest.raises(plugins.PluginLoadError, match="has id 'other', not its entry point's name"):
+        load_instrument("odd")
+
+
+def test_a_plugin_measure_is_computed_from_each_trials_records(site: Site) -> None:
+    import pandas as pd
+
+    from labkit.record.measures import describe_measure, plugin_measures, trial_metrics
+
+    site.install(
+        "labkit-measure-rate",
+        "1.0",
+        {
+            "labkit.measures": {
+                "prompts_per_min": "rate_plugin:PER_MINUTE",
+                "not_one": "rate_plugin:math",
+            }
+        },
+        modules={"rate_plugin": CUES_MEASURE},
+    )
+    [measure] = plugin_measures(["trial_time_s", "prompts_per_min"])  # labkit's own is skipped
+    assert describe_measure("prompts_per_min").unit == "1/min"
+    trials = pd.DataFrame(
+        {
+            "trial": [1],
+            "participant": ["P01"],
+            "condition": ["haptic"],
+            "task": ["sorting"],
+            "practice": [False],
+            "true_goal_index": [0],
+        }
+    )
+    ticks = pd.DataFrame(
+        {
+            "trial": 1,
+            "t_s": [0.0, 15.0, 30.0],
+            "a_h_norm": [0.1, 0.1, 0.0],
+            "critical": [False, True, False],
+            "belief_0": [0.5, 0.6, 0.7],
+            "belief_1": [0.5, 0.4, 0.3],
+        }
+    )
+    prompts = pd.DataFrame(
+        {"trial": [1, 1, 1], "t_s": [1.0, 9.0, 20.0], "delivered": [True, False, True]}
+    )
+    long = trial_metrics(trials, ticks, input_deadband=0.01, prompts=prompts, extra=[measure])
+    values = long.set_index("measure")["value"]
+    assert values["prompts_per_min"] == pytest.approx(2 / 0.5)  # 2 delivered in 30 s
+    assert values["prompt_count"] == 2.0
+    with pytest.raises(plugins.PluginLoadError, match="is not a TrialMeasure named 'not_one'"):
+        plugin_measures(["not_one"])
