@@ -120,6 +120,7 @@ def build_study(
     protocol = load_protocol(protocol_path)
     ledger = create_study(folder, protocol_path)
     items = protocol.questionnaire.items
+    extra_items = protocol.questionnaire.asked_items()[len(items) :]
     with ledger:
         ledger.record_provenance(seeds={"synthetic": seed})
         for p in range(1, 7):
@@ -189,12 +190,23 @@ def build_study(
                 for item in items:
                     score = int(np.clip(round(base + trait + rng.normal(0, 0.6)), 1, 7))
                     answers[item.id] = 8 - score if item.reverse else score
+                # a protocol's standard instruments: each item on its own format, the same
+                # effect (agreement in [0, 1]; a reverse item is answered the other way)
+                for item in extra_items:
+                    assert item.response is not None
+                    values = item.response.values
+                    agree = np.clip((base + trait - 1) / 6 + rng.normal(0, 0.1), 0, 1)
+                    index = round(float(1 - agree if item.reverse else agree) * (len(values) - 1))
+                    answers[item.id] = values[index]
                 ledger.add_answers(
                     session.id,
                     "post_condition",
                     answers,
                     block_position=block,
                     comment="felt dizzy, Jane" if code == "P01" else None,
+                    ranges={
+                        i.id: (i.response.low, i.response.high) for i in extra_items if i.response
+                    },
                 )
             ledger.end_session(session.id)
         ledger.set_participant_status("P06", "excluded", "did not follow instructions")
