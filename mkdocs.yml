@@ -97,6 +97,7 @@ nav:
           - Reproducing Mullen et al.: guide/reproduction.md
       - Study designer:
           - guide/designer.md
+          - Your own study: your-own-study.md
           - Protocol calibration: guide/calibration.md
           - Fit of the original study: design/mullen2021-fit/fit.md
       - Plugins: plugins.md

@@ -4,7 +4,8 @@
 examples/labkit-plugin-audio``) before the suite runs; outside CI a machine without it skips
 this module with the command to run. The study goes through labkit's own commands, in this
 process: enrolment, two simulated sessions on the virtual clock, then ``audit``, ``export`` and
-``analyze``, and each audio trial's file holds the plugin's ``/audio/cue`` topic.
+``analyze``, and each audio trial's file holds the plugin's ``/audio/cue`` topic; the plugin's
+measure ``cues_per_minute`` is exported and analysed beside labkit's.
 """
 
 from __future__ import annotations
@@ -57,7 +58,19 @@ def test_a_simulated_study_of_the_plugin_is_recorded_audited_and_analysed(tmp_pa
         )
     assert "OK" in _labkit("audit", study)
     _labkit("export", study)
-    _labkit("analyze", study)
+    analyzed = CliRunner().invoke(app, ["analyze", str(study), "--json"])
+    assert analyzed.exit_code == 0, analyzed.output
+    analysis = json.loads(analyzed.stdout)  # the progress goes to stderr
+    # the plugin's measure (labkit.measures: cues_per_minute) is computed, exported, analysed
+    assert "cues_per_minute" in {row["measure"] for row in analysis["anova"]}
+    rates = {
+        row["condition"]: row["mean"]
+        for row in analysis["descriptives"]
+        if row["measure"] == "cues_per_minute"
+    }
+    assert rates["audio"] > 0, rates  # the audio condition's earcons were played
+    [trials_csv] = (study / "exports").rglob("trials.csv")
+    assert "cues_per_minute" in trials_csv.read_text("utf-8").splitlines()[0].split(",")
     audio_trials = [p for p in (study / "recordings").rglob("*.mcap") if "audio" in p.name]
     assert audio_trials, sorted(p.name for p in (study / "recordings").rglob("*.mcap"))
     for path in audio_trials:

@@ -141,7 +141,10 @@ questionnaire:
   comment: {enabled: true, prompt: "Anything else you would like to tell us about this condition?"}
 
 analysis:
-  measures: [interaction_time_s, distractor_score, teaching_efficiency, final_belief_true_goal]
+  # cues_per_minute is this plugin's own measure (labkit.measures), analysed beside labkit's
+  measures: [interaction_time_s, distractor_score, teaching_efficiency, final_belief_true_goal,
+             cues_per_minute]
+  plugin_packages: {cues_per_minute: labkit-plugin-audio}
   aggregation: {over: tasks, statistic: mean}   # one value per participant x condition
   test: rm_anova
   posthoc: {test: paired_t, correction: holm}

@@ -167,3 +167,46 @@ def test_a_trial_file_holds_the_cues_with_the_plugin_schema(tmp_path: Path) -> N
     assert embedded == shipped
     assert [p["seq"] for p in payloads] == list(range(len(payloads))) and payloads
     assert {p["prompt_id"] for p in payloads} <= set(PROTOCOL.task("placing").prompt_ids)
+
+
+def test_the_cue_rate_measure_is_installed_and_counts_delivered_prompts() -> None:
+    import pandas as pd
+    from labkit_plugin_audio.measures import CUES_PER_MINUTE
+
+    from labkit.record.measures import plugin_measures, trial_metrics
+
+    info = plugins.describe("measures", "cues_per_minute")
+    assert (info.package, info.module) == ("labkit-plugin-audio", "labkit_plugin_audio.measures")
+    assert plugin_measures(["cues_per_minute"]) == [CUES_PER_MINUTE]
+    # Two trials of 45 s: three prompts delivered (one not) in the first, none in the second.
+    trials = pd.DataFrame(
+        {
+            "trial": [1, 2],
+            "participant": "P01",
+            "condition": "audio",
+            "task": "sorting",
+            "practice": False,
+            "true_goal_index": 0,
+            "end_s": 45.0,
+        }
+    )
+    ticks = pd.DataFrame(
+        {
+            "trial": [1, 1, 2, 2],
+            "t_s": [0.0, 44.0, 0.0, 44.0],
+            "a_h_norm": 0.1,
+            "critical": False,
+            "belief_0": 0.6,
+            "belief_1": 0.4,
+        }
+    )
+    prompts = pd.DataFrame(
+        {"trial": [1, 1, 1, 1], "t_s": [3.0, 10.0, 20.0, 30.0], "delivered": [1, 1, 0, 1]}
+    )
+    long = trial_metrics(
+        trials, ticks, input_deadband=0.01, prompts=prompts, extra=[CUES_PER_MINUTE]
+    )
+    rate = long[long["measure"] == "cues_per_minute"].set_index("trial")["value"]
+    assert rate.to_dict() == {1: pytest.approx(3 / 0.75), 2: 0.0}  # 4 and 0 per minute
+    assert validate_protocol(DEMO) == []  # the demo's plan names it
+    assert "cues_per_minute" in load_protocol(DEMO).analysis.measures
