@@ -445,9 +445,18 @@ def test_a_plugin_instrument_is_validated_loaded_and_scored(tmp_path: Path, site
     [tiny] = questionnaire.instruments
     assert [i.id for i in questionnaire.asked_items()][-2:] == ["tiny_1", "tiny_2"]
     assert tiny.score({"tiny_1": 3, "tiny_2": 2}) == {"tiny": 5.0}
-    assert plugins.provenance_entries()["labkit.instruments:tiny"] == "labkit-instrument-tiny 0.2"
+    recorded = plugins.provenance_entries()
+    assert recorded["labkit.instruments:tiny"] == "labkit-instrument-tiny 0.2"
     with pytest.raises(plugins.PluginLoadError, match="has id 'other', not its entry point's name"):
         load_instrument("odd")
+    # the audit's comparison of a study's record with what is installed now
+    from labkit.record.provenance import plugin_changes, plugin_versions
+
+    _uninstall(site, "labkit-instrument-tiny")
+    assert plugin_changes(recorded, plugin_versions()) == [
+        "plugin labkit.instruments:odd (labkit-instrument-tiny 0.2) is recorded but not installed",
+        "plugin labkit.instruments:tiny (labkit-instrument-tiny 0.2) is recorded but not installed",
+    ]
 
 
 def test_a_plugin_measure_is_computed_from_each_trials_records(site: Site) -> None:
