@@ -258,7 +258,7 @@ class ConsoleUI:
                 1,
             )
         else:
-            scale = response.describe().replace(" to ", " … ", 1)
+            scale = response.describe(between=" … ")
             low, high, step = response.low, response.high, response.step
         while True:
             raw = self._ask(f"  {scale}{decline}{back}: ")

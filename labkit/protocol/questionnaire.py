@@ -65,15 +65,15 @@ class ResponseFormat:
             and (value - self.low) % self.step == 0
         )
 
-    def describe(self) -> str:
-        """The format in words, for a prompt or an error message."""
+    def describe(self, between: str = " to ") -> str:
+        """The format in words, for an error message (or, ``between=" … "``, a prompt)."""
         low, high = self.anchors
         ends = (
             (f"{self.low} ({low})" if low else str(self.low)),
             (f"{self.high} ({high})" if high else str(self.high)),
         )
         steps = f" in steps of {self.step}" if self.step != 1 else ""
-        return f"{ends[0]} to {ends[1]}{steps}"
+        return f"{ends[0]}{between}{ends[1]}{steps}"
 
 
 @dataclass(frozen=True, slots=True)
