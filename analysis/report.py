@@ -220,18 +220,27 @@ def report_figures(result: AnalysisResult) -> list[ReportFigure]:
     )
     aggregated = result.aggregated.assign(measure=lambda f: f.measure.astype(str))
     n = int(aggregated["participant"].nunique())
-    fig4 = objective_figure(
-        aggregated,
-        measures=result.measures,
-        order=result.order,
-        posthoc=result.posthoc,
-        significance=significance,
-        condition_names=names,
-        title=f"{heading}Objective measures",
-        labels={m: measure_label(m, ctx.get("measure_labels")) for m in result.measures},
-        units=ctx.get("units"),
-        posthoc_label=how,
-    )
+    # the standard instruments' scores are measures of the result, drawn in a figure of their own
+    reliability = ctx.get("instrument_reliability")
+    scored = set(reliability["score"]) if reliability is not None else set()
+    objective = [m for m in result.measures if m not in scored]
+    instrument_scores = [m for m in result.measures if m in scored]
+
+    def bars(measures: Sequence[str], title: str) -> Figure:
+        return objective_figure(
+            aggregated,
+            measures=measures,
+            order=result.order,
+            posthoc=result.posthoc,
+            significance=significance,
+            condition_names=names,
+            title=f"{heading}{title}",
+            labels={m: measure_label(m, ctx.get("measure_labels")) for m in measures},
+            units=ctx.get("units"),
+            posthoc_label=how,
+        )
+
+    fig4 = bars(objective, "Objective measures")
     caption = (
         f"{tag}Fig. 4. Objective measures by condition (protocol order). Bars: mean over "
         f"the {n} participants of each participant's {ctx.get('statistic', 'mean')} over "
@@ -239,6 +248,18 @@ def report_figures(result: AnalysisResult) -> list[ReportFigure]:
         f"participant values. {letters}"
     )
     figures = [ReportFigure("Fig. 4: objective measures", fig4, caption, "fig4_objective")]
+    if instrument_scores:
+        figures.append(
+            ReportFigure(
+                "Standard instruments",
+                bars(instrument_scores, "Standard instruments"),
+                f"{tag}Standard instruments' scores by condition (protocol order), each on "
+                f"its published range (axis labels). Bars: mean over the {n} participants of "
+                f"each participant's score (one questionnaire per condition); error bars: ±1 "
+                f"SE. {letters}",
+                "instruments",
+            )
+        )
     scales: Sequence[str] = ctx.get("scales", [])
     reference = ctx.get("reference")
     if scales and (len(result.scale_scores) or reference is not None):

@@ -100,7 +100,7 @@ def test_the_analysis_tests_the_scores_and_reports_their_reliability(
     study: Path, tmp_path: Path
 ) -> None:
     from analysis.pipeline import analyze_study
-    from analysis.report import result_tables
+    from analysis.report import report_figures, result_tables
 
     result = analyze_study(study)
     assert {"sus", "nasa_tlx", "nasa_tlx_performance"} <= set(result.anova["measure"])
@@ -113,3 +113,9 @@ def test_the_analysis_tests_the_scores_and_reports_their_reliability(
     tlx = reliability[reliability["score"] == "nasa_tlx_mental"]
     assert tlx["alpha"].isna().all() and "single-item" in tlx["note"].iloc[0]
     assert result.context["units"]["sus"] == "points (0-100)"
+    # Fig. 4 keeps the trial measures; the instruments' scores have a figure of their own
+    figures = {f.stem: f for f in report_figures(result)}
+    assert {"fig4_objective", "instruments"} <= set(figures)
+    fig4_labels = {ax.get_ylabel() for ax in figures["fig4_objective"].figure.axes}
+    assert "SUS score (0-100)" not in fig4_labels
+    assert "SUS score (0-100)" in {ax.get_ylabel() for ax in figures["instruments"].figure.axes}
