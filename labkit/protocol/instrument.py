@@ -27,11 +27,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 from labkit import plugins
 from labkit.errors import StudyError
-from labkit.protocol.questionnaire import Item, Scale
+
+if TYPE_CHECKING:  # the questionnaire loads instruments: this module must not import it
+    from labkit.protocol.questionnaire import Item, Scale
 
 __all__ = ["Instrument", "Score", "check_answers", "instrument_items", "load_instrument"]
 

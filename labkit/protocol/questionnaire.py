@@ -12,12 +12,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import TYPE_CHECKING
 
 from labkit.errors import StudyError
-
-if TYPE_CHECKING:
-    from labkit.protocol.instrument import Instrument
+from labkit.protocol.instrument import Instrument, instrument_items, load_instrument
 
 __all__ = ["Item", "Questionnaire", "ResponseFormat", "Scale"]
 
@@ -166,8 +163,6 @@ class Questionnaire:
         labkit.plugins.PluginError
             One is not installed (the message says what to install) or does not load.
         """
-        from labkit.protocol.instrument import load_instrument
-
         return tuple(
             load_instrument(name, self.plugin_packages.get(name)) for name in self.instrument_ids
         )
@@ -189,8 +184,6 @@ class Questionnaire:
     def asked_items(self) -> tuple[Item, ...]:
         """Every item a participant answers after a condition, in order: the protocol's own
         scales, then each instrument's items (which loads the instruments)."""
-        from labkit.protocol.instrument import instrument_items
-
         own = self.items
         return own + tuple(i for inst in self.instruments for i in instrument_items(inst))
 
