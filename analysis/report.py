@@ -198,6 +198,11 @@ def result_tables(result: AnalysisResult) -> dict[str, pd.DataFrame]:
         "reliability": result.reliability,
         "scale_anova": result.scale_anova,
         "scale_posthoc": _posthoc_frame(result.scale_posthoc, "scale"),
+        **(
+            {"instrument_reliability": result.context["instrument_reliability"]}
+            if result.context.get("instrument_reliability") is not None
+            else {}
+        ),
     }
 
 
@@ -243,6 +248,20 @@ def _reliability_section(result: AnalysisResult, names: Mapping[str, str]) -> _T
     return _Table(table, notes)
 
 
+def _instrument_section(result: AnalysisResult, names: Mapping[str, str]) -> _Table:
+    """The standard instruments' reliability, with each instrument's citation under it (their
+    scores are measures: the descriptives, the ANOVA and the post-hoc tests above hold them)."""
+    table = result.context["instrument_reliability"]
+    notes = [
+        "Each instrument's scores are analysed as measures (one value per participant and "
+        "condition): their means per condition are in the descriptives, their tests in the "
+        "ANOVA and post-hoc tables. α is on the published item scores; a score without α "
+        "says why."
+    ]
+    notes += [f"{i['name']}: {i['citation']}" for i in result.context.get("instruments", [])]
+    return _Table(_by_name(table, names), notes)
+
+
 def _posthoc_label(plan: Mapping[str, Any]) -> str:
     test = TEST_NAMES.get(str(plan.get("posthoc")), str(plan.get("posthoc")))
     correction = CORRECTION_NAMES.get(str(plan.get("correction")), str(plan.get("correction")))
@@ -281,18 +300,27 @@ def report_figures(result: AnalysisResult) -> list[ReportFigure]:
         letters = ""
     aggregated = result.aggregated.assign(measure=lambda f: f.measure.astype(str))
     n = int(aggregated["participant"].nunique())
-    fig4 = objective_figure(
-        aggregated,
-        measures=result.measures,
-        order=result.order,
-        posthoc=None if result.factorial else result.posthoc,
-        significance=significance,
-        condition_names=names,
-        title=f"{heading}Objective measures",
-        labels={m: measure_label(m, ctx.get("measure_labels")) for m in result.measures},
-        units=ctx.get("units"),
-        posthoc_label=how,
-    )
+    # the standard instruments' scores are measures of the result, drawn in a figure of their own
+    reliability = ctx.get("instrument_reliability")
+    scored = set(reliability["score"]) if reliability is not None else set()
+    objective = [m for m in result.measures if m not in scored]
+    instrument_scores = [m for m in result.measures if m in scored]
+
+    def bars(measures: Sequence[str], title: str) -> Figure:
+        return objective_figure(
+            aggregated,
+            measures=measures,
+            order=result.order,
+            posthoc=None if result.factorial else result.posthoc,
+            significance=significance,
+            condition_names=names,
+            title=f"{heading}{title}",
+            labels={m: measure_label(m, ctx.get("measure_labels")) for m in measures},
+            units=ctx.get("units"),
+            posthoc_label=how,
+        )
+
+    fig4 = bars(objective, "Objective measures")
     caption = (
         f"{tag}Fig. 4. Objective measures by condition (protocol order). Bars: mean over "
         f"the {n} participants of each participant's {ctx.get('statistic', 'mean')} over "
@@ -302,6 +330,18 @@ def report_figures(result: AnalysisResult) -> list[ReportFigure]:
     figures = [ReportFigure("Fig. 4: objective measures", fig4, caption, "fig4_objective")]
     if result.factorial:
         figures.append(_interaction(result, aggregated, heading, tag))
+    if instrument_scores:
+        figures.append(
+            ReportFigure(
+                "Standard instruments",
+                bars(instrument_scores, "Standard instruments"),
+                f"{tag}Standard instruments' scores by condition (protocol order), each on "
+                f"its published range (axis labels). Bars: mean over the {n} participants of "
+                f"each participant's score (one questionnaire per condition); error bars: ±1 "
+                f"SE. {letters}",
+                "instruments",
+            )
+        )
     scales: Sequence[str] = ctx.get("scales", [])
     reference = ctx.get("reference")
     if scales and (len(result.scale_scores) or reference is not None):
@@ -634,6 +674,16 @@ def _sections(result: AnalysisResult, figures: list[tuple[str, _Figure]]) -> lis
         (
             "Reliability (Cronbach's alpha per scale: per condition, then on person means)",
             _reliability_section(result, names),
+        ),
+        *(
+            [
+                (
+                    "Standard instruments: reliability (Cronbach's alpha) and citations",
+                    _instrument_section(result, names),
+                )
+            ]
+            if ctx.get("instrument_reliability") is not None
+            else []
         ),
         (
             "Subjective scales: ANOVA",
