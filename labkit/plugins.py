@@ -188,9 +188,24 @@ def install_hint(kind: PluginKind, name: str, package: str | None = None) -> str
     >>> install_hint("channels", "audio", "labkit-plugin-audio")
     'install it with `pip install labkit-plugin-audio`'
     """
-    if package:
-        return f"install it with `pip install {package}`"
-    return f"install a package providing entry point {GROUPS[kind]}:{name}"
+    hint = (
+        f"install it with `pip install {package}`"
+        if package
+        else f"install a package providing entry point {GROUPS[kind]}:{name}"
+    )
+    return hint + _stale_install(kind)
+
+
+def _stale_install(kind: PluginKind) -> str:
+    """A note when not even labkit's own plugins of ``kind`` are registered: labkit was
+    installed before they were entry points (an old editable install), not a missing plugin."""
+    if any(ep.dist is not None and ep.dist.name == _LABKIT for ep in _entry_points(kind).values()):
+        return ""
+    return (
+        f" (none of labkit's own {GROUPS[kind]} entry points is registered either: this labkit "
+        "was installed before they existed; run `pip install -e .` in labkit's folder, or "
+        "reinstall labkit)"
+    )
 
 
 def _missing(kind: PluginKind, name: str, package: str | None = None) -> MissingPluginError:

@@ -170,9 +170,9 @@ questionnaire:
   points: 7
   anchors: [Strongly disagree, Strongly agree]
   after: each_condition
-  # TODO(issue 29, design contract): the standard instruments by name, once labkit bundles them
-  # (the questionnaire engineer's work); the lead wires this line in at the merge.
-  # instruments: [nasa_tlx, sus]
+  # The standard instruments by name (labkit.protocol.instruments), asked after the protocol's
+  # own scales: raw NASA-TLX (workload, 0-100) and SUS (usability, 0-100).
+  instruments: [nasa_tlx, sus]
   scales:
     - id: intent
       name: Intent

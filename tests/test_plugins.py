@@ -506,3 +506,14 @@ def test_a_plugin_measure_is_computed_from_each_trials_records(site: Site) -> No
     assert values["prompt_count"] == 2.0
     with pytest.raises(plugins.PluginLoadError, match="is not a TrialMeasure named 'not_one'"):
         plugin_measures(["not_one"])
+
+
+def test_a_stale_labkit_install_is_named_as_such_not_as_a_missing_plugin(monkeypatch):
+    """An editable install made before labkit's own plugins were entry points registers none
+    of them: the hint says to reinstall labkit, not only to install a plugin package."""
+    assert "reinstall" not in plugins.install_hint("instruments", "sus")
+    monkeypatch.setattr(plugins, "_entry_points", lambda kind: {})
+    hint = plugins.install_hint("instruments", "sus")
+    assert hint.startswith("install a package providing entry point labkit.instruments:sus")
+    assert "none of labkit's own labkit.instruments entry points is registered" in hint
+    assert "pip install -e ." in hint
