@@ -78,6 +78,15 @@ DOMAINS: Mapping[str, Domain] = {
     "answer_noise_sd": Domain("a standard deviation in scale points", 0.0, 10.0),
     "answer_bias": Domain("a shift in scale points", -10.0, 10.0),
     "teach_effort_s": _seconds(3600.0),
+    "first_input_s": _seconds(600.0),
+    "bout_s": Domain("a bout length in seconds", 0.0, 60.0, low_open=True),
+    "bout_log_sd": Domain("a standard deviation of log bout length", 0.0, 5.0),
+    "gap_s": _seconds(60.0),
+    "wrong_way_deg": Domain("an angle in degrees", 0.0, 180.0),
+    "wrong_way_reaction_s": _seconds(10.0),
+    "low_belief_threshold": Domain("a belief (probability)", 0.0, 1.0),
+    "prompt_latency_s": _seconds(60.0),
+    "direction_noise_rad": Domain("an angle in radians", 0.0, math.pi),
 }
 
 

@@ -11,7 +11,21 @@ import numpy as np
 
 from labkit.errors import SimError
 
-__all__ = ["ParticipantParams"]
+__all__ = ["NEED_DRIVEN", "ParticipantParams"]
+
+#: The need-driven participant's parameters (:mod:`labkit.sim.need_driven`): a protocol gives
+#: all of them (its participant is then need-driven) or none.
+NEED_DRIVEN = (
+    "first_input_s",
+    "bout_s",
+    "bout_log_sd",
+    "gap_s",
+    "wrong_way_deg",
+    "wrong_way_reaction_s",
+    "low_belief_threshold",
+    "prompt_latency_s",
+    "direction_noise_rad",
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -47,6 +61,10 @@ class ParticipantParams:
         Seconds of teaching on its own initiative it will spend on one trial (bounded
         teaching effort); after that it leaves the rest to the robot, confident or not, and
         only answers prompts. Optional in a protocol: without it the effort is unbounded.
+    first_input_s, bout_s, bout_log_sd, gap_s, wrong_way_deg, wrong_way_reaction_s,
+    low_belief_threshold, prompt_latency_s, direction_noise_rad : float
+        The need-driven participant's (:data:`NEED_DRIVEN`, :mod:`labkit.sim.need_driven`
+        documents each with its unit); NaN when the protocol does not give them.
     """
 
     decision_interval_s: float
@@ -64,6 +82,20 @@ class ParticipantParams:
     answer_noise_sd: float
     answer_bias: float
     teach_effort_s: float = math.inf
+    first_input_s: float = math.nan
+    bout_s: float = math.nan
+    bout_log_sd: float = math.nan
+    gap_s: float = math.nan
+    wrong_way_deg: float = math.nan
+    wrong_way_reaction_s: float = math.nan
+    low_belief_threshold: float = math.nan
+    prompt_latency_s: float = math.nan
+    direction_noise_rad: float = math.nan
+
+    @property
+    def need_driven(self) -> bool:
+        """Whether these are a need-driven participant's (the protocol gave :data:`NEED_DRIVEN`)."""
+        return not math.isnan(self.first_input_s)
 
     @classmethod
     def draw(cls, spread: Mapping[str, Any], rng: np.random.Generator) -> ParticipantParams:
@@ -72,13 +104,21 @@ class ParticipantParams:
         Each entry has ``draw(rng)`` (``labkit.protocol.model.SpreadParam``); they are drawn in
         this class's field order, so a participant's values depend only on the generator. A
         parameter with a default (``teach_effort_s``) may be left out; it then keeps its
-        default and draws nothing, so the others are drawn as before.
+        default and draws nothing, so the others are drawn as before. The need-driven
+        parameters (:data:`NEED_DRIVEN`) come all together or not at all.
         """
         required = [f.name for f in fields(cls) if f.default is MISSING]
         missing = [n for n in required if n not in spread]
         if missing:
             raise SimError(
                 f"the protocol's simulated_participant lacks {missing}; it must give {required}"
+            )
+        given = [n for n in NEED_DRIVEN if n in spread]
+        if given and len(given) < len(NEED_DRIVEN):
+            lacking = [n for n in NEED_DRIVEN if n not in spread]
+            raise SimError(
+                f"the protocol's simulated_participant gives {given} of the need-driven "
+                f"participant's parameters but lacks {lacking}; give all of them or none"
             )
         return cls(
             **{f.name: float(spread[f.name].draw(rng)) for f in fields(cls) if f.name in spread}

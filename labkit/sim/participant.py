@@ -189,10 +189,19 @@ class SimulatedParticipant:
     ) -> SimulatedParticipant:
         """Participant ``participant_index`` of a simulated study under session seed ``seed``.
 
-        Its parameters are drawn from the protocol's ``simulated_participant`` spread.
+        Its parameters are drawn from the protocol's ``simulated_participant`` spread; when
+        the spread gives the need-driven parameters it is a
+        :class:`~labkit.sim.need_driven.NeedDrivenParticipant`.
         """
         rng = component_rng(seed, "sim", participant_index, "params")
         params = ParticipantParams.draw(protocol.simulated_participant, rng)
+        if params.need_driven and cls is SimulatedParticipant:
+            # the subclass imports this module, so it is found here, when it is asked for
+            from labkit.sim.need_driven import NeedDrivenParticipant
+
+            return NeedDrivenParticipant(
+                protocol, params, seed=seed, participant_index=participant_index
+            )
         return cls(protocol, params, seed=seed, participant_index=participant_index)
 
     # ------------------------------------------------------------------ public state

@@ -1,0 +1,266 @@
+"""The need-driven simulated participant: it teaches in bouts, when it sees or feels a need.
+
+The people of the original study (Mullen et al. 2021) did not teach from the start: they first
+touched the stick 16-20 s into a trial, in two or three short bouts (about 0.6-1.2 s each), and
+answered a haptic prompt about 3.3 s after it began (``python -m
+labkit.design.calibrate_original``). This participant does the same by rule. Between bouts it
+plays the distractor (eyes on the screen, where a GUI condition's bars and alert are); the
+robot and the AR overlay stay in view beside it.
+
+Trigger rules (checked at every decision, ``decision_interval_s`` apart). A bout *on its own
+initiative* starts at time :math:`t` when
+
+* :math:`t \\ge T_0` (``first_input_s``: no input of its own before the first-input latency),
+* :math:`t \\ge t_{end} + T_{gap}` (``gap_s`` after its last bout ended: the refractory gap),
+* and one need has held continuously for its latency:
+
+  - **the robot heads the wrong way** (every condition) for ``wrong_way_reaction_s``: with
+    :math:`v` the robot's velocity over the last :data:`HEADING_WINDOW_S` of what it saw and
+    :math:`w = g^* - s` the way to the true goal, the robot is off the goal
+    (:math:`\\lVert w \\rVert >` the task's tolerance) and either creeps
+    (:math:`\\lVert v \\rVert < ` :data:`STALL_FRACTION` × ``max_speed``) or heads away:
+    :math:`\\angle(v, w) = \\arccos\\frac{v \\cdot w}{\\lVert v \\rVert \\lVert w \\rVert} >`
+    ``wrong_way_deg``;
+  - **the AR overlay shows a low belief** (conditions with ``ar``) for ``wrong_way_reaction_s``
+    (the same visual reaction): :math:`b_{AR}(g^*) <` ``low_belief_threshold``;
+  - **the GUI shows a low bar or its alert** (conditions with ``gui``: labkit's GUI shows one
+    belief bar per goal and a text alert at critical states, :mod:`labkit.feedback.gui`) for
+    ``gui_reading_delay_s``: :math:`b_{GUI}(g^*) <` ``low_belief_threshold`` or the alert on.
+
+A **prompt** (a haptic cue, felt wherever it looks) is answered ``prompt_latency_s`` after it
+was felt, whatever the gates, with a bout pushing the one of the cue's responses that leads
+toward the goal (the largest :math:`\\cos(r, w)`).
+
+A bout lasts :math:`L = L_{50}\\, e^{\\sigma_L z}`, :math:`z \\sim N(0, 1)` (``bout_s`` is the
+participant's median :math:`L_{50}`, ``bout_log_sd`` :math:`\\sigma_L`). Throughout it pushes
+at ``deflection`` × ``max_speed`` (full deflection: the participant's full-deflection speed)
+along the wanted direction :math:`\\hat w` (toward the goal, or the prompt's response) turned
+by a per-bout angle :math:`\\theta = |N(0, \\sigma_\\theta)|` (``direction_noise_rad``) toward
+a per-bout random perpendicular :math:`\\hat p`:
+:math:`u = \\cos\\theta\\, \\hat w + \\sin\\theta\\, \\hat p`, in the joystick's current mode
+(translation or rotation, switched with the mode button as :mod:`labkit.sim.participant`
+does), easing off within 5 cm of the goal.
+
+Each parameter's unit, range and source: ``protocols/CALIBRATION.md`` ("How the original
+participants taught"). The base model's attention parameters (glances, ``teach_guess_s``,
+``confidence_threshold``, ``teach_effort_s``, ``prompt_answer_s``, ``rationality``) take no
+part here; its questionnaire, distractor tracking, decision rate and joystick hands do.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from labkit.autonomy import kernel
+from labkit.devices.inputs import JoystickReading
+from labkit.sim.action import SimAction
+from labkit.sim.participant import _JITTER, _SLOW_RADIUS_M, SimulatedParticipant
+
+if TYPE_CHECKING:
+    from labkit.protocol.model import Condition
+    from labkit.protocol.tasks import Task
+    from labkit.study.participant import ParticipantView
+
+__all__ = ["HEADING_WINDOW_S", "STALL_FRACTION", "Bout", "NeedDrivenParticipant"]
+
+#: The robot's heading is judged from where it was this long ago (s).
+HEADING_WINDOW_S = 0.5
+#: Slower than this fraction of ``max_speed`` the robot counts as not making way.
+STALL_FRACTION = 0.05
+
+
+@dataclass(frozen=True, slots=True)
+class Bout:
+    """One bout of input: when it started, why (``wrong_way``, ``ar_belief``, ``gui``,
+    ``prompt``), how long it was drawn to last (s) and its direction's angle off (rad)."""
+
+    start_s: float
+    reason: str
+    length_s: float
+    angle_rad: float
+
+
+class NeedDrivenParticipant(SimulatedParticipant):
+    """A participant who teaches in bouts triggered by a need (see the module docstring).
+
+    :meth:`SimulatedParticipant.from_protocol` returns one when the protocol's
+    ``simulated_participant`` gives the need-driven parameters
+    (:data:`labkit.sim.params.NEED_DRIVEN`).
+
+    Attributes
+    ----------
+    bouts : list of Bout
+        The current (last) trial's bouts, in order.
+    """
+
+    bouts: list[Bout]
+
+    def begin_trial(self, task: Task, condition: Condition) -> None:
+        """Start a trial: it plays the distractor until a need (or a prompt) moves it."""
+        super().begin_trial(task, condition)
+        self._activity = "distractor"
+        self._action = SimAction(self._idle, self._pointer, False, "distractor")
+        self._next_glance = math.inf  # no glances: the robot stays in view
+        self.bouts = []
+        self._bout_end = -math.inf
+        self._last_bout_end = -math.inf
+        self._angle = 0.0
+        self._side = np.zeros(task.dim)
+        self._seen: deque[tuple[float, np.ndarray]] = deque()
+        self._since: dict[str, float | None] = {"wrong_way": None, "ar_belief": None, "gui": None}
+
+    # ------------------------------------------------------------------ per decision
+    def _decide(self, t: float, view: ParticipantView) -> SimAction:
+        p = self.params
+        self._account(t, view)
+        self._last_s = view.s
+        self._see_motion(t, view.s)
+        cue = view.haptic
+        if cue is not None and cue.onset_s > self._last_cue_onset:
+            self._last_cue_onset = cue.onset_s
+            self._exp.prompts += 1
+            self._pending_cue, self._pending_cue_t = cue, t + p.prompt_latency_s
+        if self._activity in ("teach", "answer") and t >= self._bout_end:
+            self._activity = "distractor"
+            self._last_bout_end = t
+        if self._pending_cue is not None and t >= self._pending_cue_t:
+            self._start_prompted_bout(t, view, self._pending_cue)
+            self._pending_cue, self._pending_cue_t = None, math.inf
+        needs = self._needs(t, view)
+        if self._activity == "distractor" and self._may_start(t):
+            due = [n for n in needs if self._since[n] is not None and t >= self._due(n)]
+            if due:
+                self._start_bout(t, due[0], view)
+
+        axes, buttons = self._hands(t, view)
+        looking = self._activity in ("teach", "answer")
+        if not looking:
+            self._track_target(view)
+        self._action = SimAction(
+            JoystickReading(axes, buttons), self._pointer, looking, self._activity
+        )
+        interval = p.decision_interval_s * (1.0 + _JITTER * (2.0 * self._rng.random() - 1.0))
+        ends = self._bout_end if self._activity in ("teach", "answer") else math.inf
+        self._next_s = min(t + interval, self._pending_cue_t, ends)
+        return self._action
+
+    # ------------------------------------------------------------------ needs
+    def _see_motion(self, t: float, s: np.ndarray) -> None:
+        """Remember where the robot was, :data:`HEADING_WINDOW_S` back."""
+        self._seen.append((t, np.asarray(s, dtype=float)))
+        while len(self._seen) > 2 and t - self._seen[1][0] >= HEADING_WINDOW_S:
+            self._seen.popleft()
+
+    def heading_wrong(self, view: ParticipantView) -> bool:
+        """The wrong-way rule (module docstring): off the goal, and creeping or heading away."""
+        way = view.goals[self._true] - view.s
+        if kernel.norm(way) <= self._task.tolerance:
+            return False
+        t0, s0 = self._seen[0]
+        t1, s1 = self._seen[-1]
+        if t1 - t0 < 0.5 * HEADING_WINDOW_S:
+            return False  # not watched long enough to judge
+        v = (s1 - s0) / (t1 - t0)
+        speed = kernel.norm(v)
+        if speed < STALL_FRACTION * self._max_speed:
+            return True
+        cos = kernel.dot(v, way) / (speed * kernel.norm(way))
+        return cos < math.cos(math.radians(self.params.wrong_way_deg))
+
+    def _needs(self, t: float, view: ParticipantView) -> list[str]:
+        """The needs it perceives now (their onset times kept in ``_since``)."""
+        threshold = self.params.low_belief_threshold
+        gui = view.gui if self._activity == "distractor" else None  # eyes on the screen
+        ar = self._shown(view.ar_belief)
+        bar = self._shown(gui.belief) if gui is not None else None
+        now = {
+            "wrong_way": self.heading_wrong(view),
+            "ar_belief": ar is not None and ar < threshold,
+            "gui": gui is not None and (gui.alert or (bar is not None and bar < threshold)),
+        }
+        for need, on in now.items():
+            if not on:
+                self._since[need] = None
+            elif self._since[need] is None:
+                self._since[need] = t
+        return [n for n, on in now.items() if on]
+
+    def _shown(self, belief: np.ndarray | None) -> float | None:
+        """The shown belief in the true goal (None before a display shows one)."""
+        if belief is None or len(belief) <= self._true:
+            return None
+        return float(belief[self._true])
+
+    def _due(self, need: str) -> float:
+        """When a need that began at ``_since[need]`` moves it (its reaction latency later)."""
+        since = self._since[need]
+        assert since is not None
+        latency = (
+            self.params.gui_reading_delay_s if need == "gui" else self.params.wrong_way_reaction_s
+        )
+        return since + latency
+
+    def _may_start(self, t: float) -> bool:
+        """The gates of a bout on its own initiative: the first-input latency and the gap."""
+        return t >= self.params.first_input_s and t >= self._last_bout_end + self.params.gap_s
+
+    # ------------------------------------------------------------------ bouts
+    def _draw_bout(self, t: float, reason: str) -> None:
+        p = self.params
+        length = p.bout_s * math.exp(p.bout_log_sd * float(self._rng.normal()))
+        self._angle = abs(float(self._rng.normal(0.0, p.direction_noise_rad)))
+        self._side = self._rng.normal(size=self._task.dim)
+        self._bout_end = t + length
+        self.bouts.append(Bout(t, reason, length, self._angle))
+
+    def _start_bout(self, t: float, reason: str, view: ParticipantView) -> None:
+        self._draw_bout(t, reason)
+        self._start_teach(t, intervention=True)
+        if reason == "gui" and view.gui is not None and view.gui.alert:
+            self._exp.alerts_read += 1
+
+    def _start_prompted_bout(self, t: float, view: ParticipantView, cue: Any) -> None:
+        self._draw_bout(t, "prompt")
+        responses = np.asarray(cue.responses, dtype=float)
+        way = view.goals[self._true] - view.s
+        norms = np.sqrt(kernel.row_sq_norms(responses)) * max(kernel.norm(way), 1e-12)
+        cos = kernel.row_dots(responses, way) / np.maximum(norms, 1e-12)
+        wanted = responses[int(np.argmax(cos))]
+        speed = self.params.deflection * kernel.norm(wanted)
+        support = np.flatnonzero(np.abs(wanted) > 0)
+        mode = next(
+            (m for m, idx in self._mode_index.items() if set(support) <= set(idx.tolist())),
+            None,
+        )
+        idx = self._mode_index[mode] if mode is not None else np.arange(len(wanted))
+        self._answer_velocity = self._turned(wanted, idx) * speed
+        self._activity = "answer"
+
+    def _turned(self, wanted: np.ndarray, idx: np.ndarray) -> np.ndarray:
+        """The unit direction of ``wanted`` (within components ``idx``) turned by the bout's
+        angle toward its random perpendicular: :math:`\\cos\\theta\\,\\hat w +
+        \\sin\\theta\\,\\hat p`."""
+        part = np.zeros_like(wanted)
+        part[idx] = wanted[idx]
+        w = part / kernel.norm(part)
+        side = np.zeros_like(wanted)
+        side[idx] = self._side[idx]
+        side -= kernel.dot(side, w) * w
+        n = kernel.norm(side)
+        if n < 1e-9 or self._angle == 0.0:
+            return w
+        return math.cos(self._angle) * w + math.sin(self._angle) * side / n
+
+    def _steer(self, way: np.ndarray) -> np.ndarray:
+        """Full deflection toward the goal in the current mode, turned by the bout's angle."""
+        idx = self._mode_index[self._mode]
+        distance = kernel.norm(np.ascontiguousarray(way[idx]))
+        if distance < 1e-9:
+            return np.zeros_like(way)
+        speed = self.params.deflection * min(1.0, distance / _SLOW_RADIUS_M) * self._max_speed
+        return self._turned(way, idx) * speed
