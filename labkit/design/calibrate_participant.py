@@ -18,13 +18,16 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   :math:`\\log L - \\overline{\\log L}_{participant}` over all bouts (within-participant).
 * ``gap_s``: the time from a bout's end to the next bout's start in the same trial; median.
 * ``prompt_latency_s``: from a prompt's row to the next row with input; median.
-* ``direction_noise_rad``: :math:`\\sqrt{\\overline{\\theta^2}}`, with :math:`\\theta` the angle
-  between a row's input and the way to the true goal (rows with input more than 5 cm from it,
-  the 3-D tasks), which is the :math:`\\sigma` of the model's :math:`|N(0, \\sigma)|`.
+* ``direction_noise_rad``: the :math:`\\sigma` of the model's :math:`|N(0, \\sigma)|` below 90°
+  whose RMS is that of the logged angles :math:`\\theta < 90°` between a row's input and the
+  way to the true goal (rows with input more than 5 cm from it, the 3-D tasks):
+  :func:`truncated_sigma`.
 * ``deflection``: the median of :math:`\\min(\\lVert a_h \\rVert, 1)` over rows with input.
-* ``wrong_way_deg``: the angle between the robot's velocity over the 0.5 s before a bout on
-  its own initiative and the way to the true goal then (more than 5 cm from it, robot moving);
-  median.
+* ``wrong_way_deg``: the 90th percentile of the robot's heading error on rows left alone (no
+  input in the 0.5 s before, robot moving, more than 5 cm from the true goal): the angle
+  between its velocity over those 0.5 s and the way to the true goal, the error people let
+  pass without acting 90 % of the time (at the start of a bout on one's own initiative the
+  error was only slightly larger than on rows left alone: median 21-29° against 10-21°).
 * ``low_belief_threshold``: the logged belief in the true goal at the start of a bout on its
   own initiative in a condition that shows the belief (GUI, AR, AR+Haptic); median.
 
@@ -43,24 +46,29 @@ from pathlib import Path
 
 import numpy as np
 
-from labkit.design.calibrate_original import USED, LoggedTrial, _bouts
+from labkit.design.calibrate_original import BOUT_GAP_S, USED, LoggedTrial, _bouts
+from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M
 
 __all__ = [
     "ANSWER_WINDOW_S",
     "LITERATURE",
+    "NEAR_M",
     "Estimate",
     "participant_estimates",
     "prompt_onsets",
+    "truncated_rms",
+    "truncated_sigma",
     "write_protocol_section",
 ]
 
 #: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
 ANSWER_WINDOW_S = 8.0
-#: Nearer the goal than this (m), heading and direction are not judged (the robot slows).
-NEAR_M = 0.05
-#: The window of the robot's velocity before a bout (s) (labkit.sim.need_driven's).
-WINDOW_S = 0.5
+#: The window of the robot's velocity (s), and (NEAR_M) the distance to the goal within which
+#: heading and direction are not judged: the simulated participant's own.
+WINDOW_S = HEADING_WINDOW_S
 _MOVING_MPS = 0.002  # the calibration's "robot moving"
+#: Beyond this sigma (rad) |N(0, sigma)| below 90° is all but uniform (RMS 0.90 of 0.907).
+SIGMA_CAP_RAD = 3.0
 
 
 @dataclass(frozen=True)
@@ -105,9 +113,9 @@ _RANGES = {
     "first_input_s": (0.0, 60.0, "s"),
     "bout_s": (0.1, 5.0, "s"),
     "bout_log_sd": (0.0, 2.0, "log s"),
-    "gap_s": (0.0, 30.0, "s"),
+    "gap_s": (BOUT_GAP_S, 30.0, "s"),  # shorter gaps join two bouts into one
     "prompt_latency_s": (0.5, 10.0, "s"),
-    "direction_noise_rad": (0.0, 1.5, "rad"),
+    "direction_noise_rad": (0.0, SIGMA_CAP_RAD, "rad"),
     "deflection": (0.5, 1.0, "of full deflection"),
     "wrong_way_deg": (5.0, 90.0, "deg"),
     "low_belief_threshold": (0.05, 0.95, "belief"),
@@ -134,11 +142,55 @@ def _own_initiative(trial: LoggedTrial, start: float, prompts: list[int]) -> boo
     return not any(0.0 <= start - trial.t[k] <= ANSWER_WINDOW_S for k in prompts)
 
 
+def truncated_rms(sigma: float) -> float:
+    """RMS of :math:`|N(0, \\sigma)|` conditioned below :math:`\\pi/2` (rad), by quadrature.
+
+    It rises with :math:`\\sigma` from 0 to :math:`\\pi / (2\\sqrt 3) \\approx 0.907` (the
+    uniform angle's).
+    """
+    theta = np.linspace(0.0, 0.5 * math.pi, 2001)
+    weight = np.exp(-0.5 * (theta / sigma) ** 2)
+    return math.sqrt(float(np.sum(weight * theta**2) / np.sum(weight)))
+
+
+def truncated_sigma(rms: float, high: float = SIGMA_CAP_RAD) -> float:
+    """The :math:`\\sigma` whose :func:`truncated_rms` is ``rms`` (bisection; ``high`` when
+    ``rms`` is at or beyond the uniform's)."""
+    lo, hi = 1e-6, high
+    if truncated_rms(hi) <= rms:
+        return hi
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if truncated_rms(mid) < rms else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def _quiet_headings(
+    trial: LoggedTrial, used: np.ndarray, way: np.ndarray, distance: np.ndarray
+) -> list[float]:
+    """The robot's heading error (deg) on rows left alone: no input in the :data:`WINDOW_S`
+    before, the robot moving and more than :data:`NEAR_M` from the true goal.
+
+    The heading is the robot's velocity over the window against the way to the true goal."""
+    out = []
+    for k in range(1, len(trial.t)):
+        j = _row_at(trial, float(trial.t[k]) - WINDOW_S)
+        if k - j < 2 or distance[k] <= NEAR_M or used[j : k + 1].any():
+            continue
+        v = (trial.position[k] - trial.position[j]) / (trial.t[k] - trial.t[j])
+        speed = float(np.linalg.norm(v))
+        if speed > _MOVING_MPS:
+            cos = float(v @ way[k]) / (speed * distance[k])
+            out.append(math.degrees(math.acos(max(-1.0, min(1.0, cos)))))
+    return out
+
+
 def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     """Each need-driven parameter's estimate (module docstring), in ``NEED_DRIVEN`` order
     with ``deflection`` last."""
     per: dict[str, dict[str, list[float]]] = {name: {} for name in _RANGES}
     log_lengths: dict[str, list[float]] = {}
+    headings: dict[str, list[float]] = {}
 
     def add(name: str, user: str, value: float) -> None:
         per[name].setdefault(user, []).append(value)
@@ -168,25 +220,24 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             ok = used & (np.linalg.norm(a, axis=1) > 0) & (distance > NEAR_M)
             for k in np.flatnonzero(ok):
                 cos = a[k] @ way[k] / (np.linalg.norm(a[k]) * distance[k])
-                add("direction_noise_rad", user, math.acos(max(-1.0, min(1.0, float(cos)))))
+                angle = math.acos(max(-1.0, min(1.0, float(cos))))
+                if angle < 0.5 * math.pi:  # the model's angles are below 90°
+                    add("direction_noise_rad", user, angle)
         for start, _ in bouts:
-            if not _own_initiative(trial, start, prompts):
-                continue
-            k = _row_at(trial, start)
-            if trial.condition != "haptic":
+            if _own_initiative(trial, start, prompts) and trial.condition != "haptic":
+                k = _row_at(trial, start)
                 add("low_belief_threshold", user, float(trial.belief[k, trial.true_goal]))
-            j = _row_at(trial, start - WINDOW_S)
-            if k - j < 2 or distance[k] <= NEAR_M:
-                continue
-            v = (trial.position[k] - trial.position[j]) / (trial.t[k] - trial.t[j])
-            speed = float(np.linalg.norm(v))
-            if speed > _MOVING_MPS:
-                cos = float(v @ way[k]) / (speed * distance[k])
-                add("wrong_way_deg", user, math.degrees(math.acos(max(-1.0, min(1.0, cos)))))
+        headings[user] = headings.get(user, []) + _quiet_headings(trial, used, way, distance)
+
+    per["wrong_way_deg"] = {u: [float(np.percentile(h, 90))] for u, h in headings.items() if h}
 
     def summary(name: str, values: dict[str, list[float]], statistic: str, how: str) -> Estimate:
-        if statistic == "rms":
-            each = [math.sqrt(float(np.mean(np.square(v)))) for v in values.values() if v]
+        if statistic == "truncated":
+            each = [
+                truncated_sigma(math.sqrt(float(np.mean(np.square(v)))))
+                for v in values.values()
+                if v
+            ]
         else:
             each = [float(np.median(v)) for v in values.values() if v]
         low, high, unit = _RANGES[name]
@@ -221,8 +272,9 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "wrong_way_deg",
             per["wrong_way_deg"],
             "median",
-            "angle of the robot's velocity (0.5 s before a bout on its own initiative) to the "
-            "way to the true goal; participant median",
+            "90th percentile of the robot's heading error (velocity over 0.5 s against the "
+            "way to the true goal) on rows left alone, the error people let pass 90 % of the "
+            "time; per participant",
         ),
         Estimate("wrong_way_reaction_s", mean_rt, sd_rt, low_rt, high_rt, unit_rt, how_rt, 0),
         summary(
@@ -241,9 +293,9 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         summary(
             "direction_noise_rad",
             per["direction_noise_rad"],
-            "rms",
-            "RMS angle of the input to the way to the true goal (3-D tasks, > 5 cm); "
-            "participant RMS",
+            "truncated",
+            "sigma of |N(0, sigma)| below 90 deg with the RMS of the logged angles of the input "
+            "to the way to the true goal below 90 deg (3-D tasks, > 5 cm); per participant",
         ),
         summary(
             "deflection",
@@ -252,6 +304,9 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "min(|a_h|, 1) of rows with input; participant median",
         ),
     ]
+
+
+_COMMENTS = ("  # from the logs:", "  # from the literature:")
 
 
 def _clip_sd(e: Estimate) -> float:
@@ -280,7 +335,7 @@ def write_protocol_section(path: Path, estimates: Sequence[Estimate]) -> None:
         m = entry.match(line)
         if m and m.group(1) in names:
             continue
-        if line.startswith("  # measured:"):
+        if line.startswith(_COMMENTS):
             continue
         kept.append(line)
     while kept and not kept[-1].strip():
@@ -288,7 +343,8 @@ def write_protocol_section(path: Path, estimates: Sequence[Estimate]) -> None:
     added = []
     for e in estimates:
         mean = min(max(e.mean, e.low), e.high)
-        added.append(f"  # measured: {e.name} ({e.unit}), {e.how}")
+        source = _COMMENTS[0] if e.participants else _COMMENTS[1]
+        added.append(f"{source} {e.name} ({e.unit}), {e.how}")
         added.append(
             f"  {e.name}: {{mean: {mean:.4g}, sd: {_clip_sd(e):.3g}, min: {e.low:g}, "
             f"max: {e.high:g}}}"

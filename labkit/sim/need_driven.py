@@ -16,8 +16,9 @@ initiative* starts at time :math:`t` when
 
   - **the robot heads the wrong way** (every condition) for ``wrong_way_reaction_s``: with
     :math:`v` the robot's velocity over the last :data:`HEADING_WINDOW_S` of what it saw and
-    :math:`w = g^* - s` the way to the true goal, the robot is off the goal
-    (:math:`\\lVert w \\rVert >` the task's tolerance) and either creeps
+    :math:`w = g^* - s` the way to the true goal (both in position: where the robot goes),
+    the robot is off the goal
+    (:math:`\\lVert w \\rVert >` the task's tolerance and :data:`NEAR_M`) and either creeps
     (:math:`\\lVert v \\rVert < ` :data:`STALL_FRACTION` × ``max_speed``) or heads away:
     :math:`\\angle(v, w) = \\arccos\\frac{v \\cdot w}{\\lVert v \\rVert \\lVert w \\rVert} >`
     ``wrong_way_deg``;
@@ -35,7 +36,8 @@ A bout lasts :math:`L = L_{50}\\, e^{\\sigma_L z}`, :math:`z \\sim N(0, 1)` (``b
 participant's median :math:`L_{50}`, ``bout_log_sd`` :math:`\\sigma_L`). Throughout it pushes
 at ``deflection`` × ``max_speed`` (full deflection: the participant's full-deflection speed)
 along the wanted direction :math:`\\hat w` (toward the goal, or the prompt's response) turned
-by a per-bout angle :math:`\\theta = |N(0, \\sigma_\\theta)|` (``direction_noise_rad``) toward
+by a per-bout angle :math:`\\theta = |N(0, \\sigma_\\theta)|`, :math:`\\theta < 90°`
+(``direction_noise_rad``; :func:`truncated_angle`), toward
 a per-bout random perpendicular :math:`\\hat p`:
 :math:`u = \\cos\\theta\\, \\hat w + \\sin\\theta\\, \\hat p`, in the joystick's current mode
 (translation or rotation, switched with the mode button as :mod:`labkit.sim.participant`
@@ -66,10 +68,20 @@ if TYPE_CHECKING:
     from labkit.protocol.tasks import Task
     from labkit.study.participant import ParticipantView
 
-__all__ = ["HEADING_WINDOW_S", "STALL_FRACTION", "Bout", "NeedDrivenParticipant"]
+__all__ = [
+    "HEADING_WINDOW_S",
+    "NEAR_M",
+    "STALL_FRACTION",
+    "Bout",
+    "NeedDrivenParticipant",
+    "truncated_angle",
+]
 
 #: The robot's heading is judged from where it was this long ago (s).
 HEADING_WINDOW_S = 0.5
+#: Nearer the true goal than this (m) it does not judge the heading (the robot slows there and
+#: its heading swings; the calibration does not measure it there either).
+NEAR_M = 0.05
 #: Slower than this fraction of ``max_speed`` the robot counts as not making way.
 STALL_FRACTION = 0.05
 
@@ -83,6 +95,23 @@ class Bout:
     reason: str
     length_s: float
     angle_rad: float
+
+
+def truncated_angle(rng: np.random.Generator, sigma: float) -> float:
+    r"""An angle :math:`\theta = |N(0, \sigma)|` conditioned on :math:`\theta < \pi/2` (rad).
+
+    Drawn by rejection; a participant never pushes away from where it wants to go on purpose.
+    For :math:`\sigma` large against :math:`\pi/2` after :data:`_MAX_TRIES` draws it takes
+    a uniform angle below :math:`\pi/2` (the limit of the distribution).
+    """
+    for _ in range(_MAX_TRIES):
+        theta = abs(float(rng.normal(0.0, sigma)))
+        if theta < 0.5 * math.pi:
+            return theta
+    return float(rng.uniform(0.0, 0.5 * math.pi))
+
+
+_MAX_TRIES = 64
 
 
 class NeedDrivenParticipant(SimulatedParticipant):
@@ -158,14 +187,15 @@ class NeedDrivenParticipant(SimulatedParticipant):
 
     def heading_wrong(self, view: ParticipantView) -> bool:
         """The wrong-way rule (module docstring): off the goal, and creeping or heading away."""
-        way = view.goals[self._true] - view.s
-        if kernel.norm(way) <= self._task.tolerance:
+        if kernel.norm(view.goals[self._true] - view.s) <= max(self._task.tolerance, NEAR_M):
             return False
         t0, s0 = self._seen[0]
         t1, s1 = self._seen[-1]
         if t1 - t0 < 0.5 * HEADING_WINDOW_S:
             return False  # not watched long enough to judge
-        v = (s1 - s0) / (t1 - t0)
+        idx = self._mode_index["translation"]  # where the robot goes, not how it turns
+        way = np.ascontiguousarray((view.goals[self._true] - view.s)[idx])
+        v = np.ascontiguousarray((s1 - s0)[idx] / (t1 - t0))
         speed = kernel.norm(v)
         if speed < STALL_FRACTION * self._max_speed:
             return True
@@ -213,7 +243,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
     def _draw_bout(self, t: float, reason: str) -> None:
         p = self.params
         length = p.bout_s * math.exp(p.bout_log_sd * float(self._rng.normal()))
-        self._angle = abs(float(self._rng.normal(0.0, p.direction_noise_rad)))
+        self._angle = truncated_angle(self._rng, p.direction_noise_rad)
         self._side = self._rng.normal(size=self._task.dim)
         self._bout_end = t + length
         self.bouts.append(Bout(t, reason, length, self._angle))
