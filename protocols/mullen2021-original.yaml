@@ -321,7 +321,9 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   low_belief_threshold: {mean: 0.4439, sd: 0.058, min: 0.05, max: 0.95}
   # from the logs: prompt_latency_s (s), prompt's row to the next row with input; participant median
   prompt_latency_s: {mean: 3.442, sd: 0.694, min: 0.5, max: 10}
-  # from the logs: direction_noise_rad (rad), sigma of |N(0, sigma)| below 90 deg with the RMS of the logged angles of the input to the way to the true goal below 90 deg (3-D tasks, > 5 cm); per participant
-  direction_noise_rad: {mean: 2.148, sd: 0.724, min: 0, max: 3}
+  # from the logs: direction_noise_rad (rad), sigma of |N(0, sigma)| below 90 deg with the RMS of the logged angles of the input to the way to the true goal below 90 deg, rows moving more than one axis (3-D tasks, > 5 cm); per participant
+  direction_noise_rad: {mean: 1.053, sd: 0.758, min: 0, max: 3}
+  # from the logs: single_axis_fraction (of bouts), share of the rows with input moving one stick axis only (3-D tasks, > 5 cm); per participant
+  single_axis_fraction: {mean: 0.857, sd: 0.0947, min: 0, max: 1}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median
   deflection: {mean: 1, sd: 0, min: 0.5, max: 1}

@@ -20,8 +20,9 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
 * ``prompt_latency_s``: from a prompt's row to the next row with input; median.
 * ``direction_noise_rad``: the :math:`\\sigma` of the model's :math:`|N(0, \\sigma)|` below 90°
   whose RMS is that of the logged angles :math:`\\theta < 90°` between a row's input and the
-  way to the true goal (rows with input more than 5 cm from it, the 3-D tasks):
-  :func:`truncated_sigma`.
+  way to the true goal (rows with input more than 5 cm from it, the 3-D tasks, moving more
+  than one stick axis): :func:`truncated_sigma`.
+* ``single_axis_fraction``: the share of those rows moving one stick axis only; mean.
 * ``deflection``: the median of :math:`\\min(\\lVert a_h \\rVert, 1)` over rows with input.
 * ``wrong_way_deg``: the 90th percentile of the robot's heading error on rows left alone (no
   input in the 0.5 s before, robot moving, more than 5 cm from the true goal): the angle
@@ -116,6 +117,7 @@ _RANGES = {
     "gap_s": (BOUT_GAP_S, 30.0, "s"),  # shorter gaps join two bouts into one
     "prompt_latency_s": (0.5, 10.0, "s"),
     "direction_noise_rad": (0.0, SIGMA_CAP_RAD, "rad"),
+    "single_axis_fraction": (0.0, 1.0, "of bouts"),
     "deflection": (0.5, 1.0, "of full deflection"),
     "wrong_way_deg": (5.0, 90.0, "deg"),
     "low_belief_threshold": (0.05, 0.95, "belief"),
@@ -150,6 +152,7 @@ def truncated_rms(sigma: float) -> float:
     """
     theta = np.linspace(0.0, 0.5 * math.pi, 2001)
     weight = np.exp(-0.5 * (theta / sigma) ** 2)
+    weight[[0, -1]] *= 0.5  # the trapezoidal rule
     return math.sqrt(float(np.sum(weight * theta**2) / np.sum(weight)))
 
 
@@ -219,9 +222,11 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             a = trial.a_h[:, :3]
             ok = used & (np.linalg.norm(a, axis=1) > 0) & (distance > NEAR_M)
             for k in np.flatnonzero(ok):
+                single = int(np.count_nonzero(np.abs(a[k]) > USED)) == 1
+                add("single_axis_fraction", user, float(single))
                 cos = a[k] @ way[k] / (np.linalg.norm(a[k]) * distance[k])
                 angle = math.acos(max(-1.0, min(1.0, float(cos))))
-                if angle < 0.5 * math.pi:  # the model's angles are below 90°
+                if not single and angle < 0.5 * math.pi:  # the model's angles are below 90°
                     add("direction_noise_rad", user, angle)
         for start, _ in bouts:
             if _own_initiative(trial, start, prompts) and trial.condition != "haptic":
@@ -232,7 +237,9 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     per["wrong_way_deg"] = {u: [float(np.percentile(h, 90))] for u, h in headings.items() if h}
 
     def summary(name: str, values: dict[str, list[float]], statistic: str, how: str) -> Estimate:
-        if statistic == "truncated":
+        if statistic == "mean":
+            each = [float(np.mean(v)) for v in values.values() if v]
+        elif statistic == "truncated":
             each = [
                 truncated_sigma(math.sqrt(float(np.mean(np.square(v)))))
                 for v in values.values()
@@ -295,7 +302,15 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             per["direction_noise_rad"],
             "truncated",
             "sigma of |N(0, sigma)| below 90 deg with the RMS of the logged angles of the input "
-            "to the way to the true goal below 90 deg (3-D tasks, > 5 cm); per participant",
+            "to the way to the true goal below 90 deg, rows moving more than one axis (3-D "
+            "tasks, > 5 cm); per participant",
+        ),
+        summary(
+            "single_axis_fraction",
+            per["single_axis_fraction"],
+            "mean",
+            "share of the rows with input moving one stick axis only (3-D tasks, > 5 cm); "
+            "per participant",
         ),
         summary(
             "deflection",

@@ -87,6 +87,7 @@ DOMAINS: Mapping[str, Domain] = {
     "low_belief_threshold": Domain("a belief (probability)", 0.0, 1.0),
     "prompt_latency_s": _seconds(60.0),
     "direction_noise_rad": Domain("an angle in radians", 0.0, math.pi),
+    "single_axis_fraction": Domain("a probability", 0.0, 1.0),
 }
 
 

@@ -18,8 +18,9 @@ initiative* starts at time :math:`t` when
     :math:`v` the robot's velocity over the last :data:`HEADING_WINDOW_S` of what it saw and
     :math:`w = g^* - s` the way to the true goal (both in position: where the robot goes),
     the robot is off the goal
-    (:math:`\\lVert w \\rVert >` the task's tolerance and :data:`NEAR_M`) and either creeps
-    (:math:`\\lVert v \\rVert < ` :data:`STALL_FRACTION` × ``max_speed``) or heads away:
+    (:math:`\\lVert w \\rVert >` the task's tolerance) and either creeps
+    (:math:`\\lVert v \\rVert < ` :data:`STALL_FRACTION` × ``max_speed``) or, farther than
+    :data:`NEAR_M` from it, heads away:
     :math:`\\angle(v, w) = \\arccos\\frac{v \\cdot w}{\\lVert v \\rVert \\lVert w \\rVert} >`
     ``wrong_way_deg``;
   - **the AR overlay shows a low belief** (conditions with ``ar``) for ``wrong_way_reaction_s``
@@ -34,7 +35,10 @@ toward the goal (the largest :math:`\\cos(r, w)`).
 
 A bout lasts :math:`L = L_{50}\\, e^{\\sigma_L z}`, :math:`z \\sim N(0, 1)` (``bout_s`` is the
 participant's median :math:`L_{50}`, ``bout_log_sd`` :math:`\\sigma_L`). Throughout it pushes
-at ``deflection`` × ``max_speed`` (full deflection: the participant's full-deflection speed)
+at ``deflection`` × ``max_speed`` (full deflection: the participant's full-deflection speed).
+With probability ``single_axis_fraction`` a bout pushes one stick axis only, the one along which
+most of the wanted direction lies (:math:`\\arg\\max_i |\\hat w_i|` in the current mode, its
+sign); people mostly did (85 % of the logged rows with input). Otherwise it pushes
 along the wanted direction :math:`\\hat w` (toward the goal, or the prompt's response) turned
 by a per-bout angle :math:`\\theta = |N(0, \\sigma_\\theta)|`, :math:`\\theta < 90°`
 (``direction_noise_rad``; :func:`truncated_angle`), toward
@@ -139,6 +143,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self._bout_end = -math.inf
         self._last_bout_end = -math.inf
         self._angle = 0.0
+        self._single_axis = False
         self._side = np.zeros(task.dim)
         self._seen: deque[tuple[float, np.ndarray]] = deque()
         self._since: dict[str, float | None] = {"wrong_way": None, "ar_belief": None, "gui": None}
@@ -187,7 +192,8 @@ class NeedDrivenParticipant(SimulatedParticipant):
 
     def heading_wrong(self, view: ParticipantView) -> bool:
         """The wrong-way rule (module docstring): off the goal, and creeping or heading away."""
-        if kernel.norm(view.goals[self._true] - view.s) <= max(self._task.tolerance, NEAR_M):
+        distance = kernel.norm(view.goals[self._true] - view.s)
+        if distance <= self._task.tolerance:
             return False
         t0, s0 = self._seen[0]
         t1, s1 = self._seen[-1]
@@ -198,7 +204,9 @@ class NeedDrivenParticipant(SimulatedParticipant):
         v = np.ascontiguousarray((s1 - s0)[idx] / (t1 - t0))
         speed = kernel.norm(v)
         if speed < STALL_FRACTION * self._max_speed:
-            return True
+            return True  # stopped short of the goal, however near
+        if distance <= NEAR_M:
+            return False  # near the goal the heading swings; it is not judged
         cos = kernel.dot(v, way) / (speed * kernel.norm(way))
         return cos < math.cos(math.radians(self.params.wrong_way_deg))
 
@@ -243,7 +251,10 @@ class NeedDrivenParticipant(SimulatedParticipant):
     def _draw_bout(self, t: float, reason: str) -> None:
         p = self.params
         length = p.bout_s * math.exp(p.bout_log_sd * float(self._rng.normal()))
-        self._angle = truncated_angle(self._rng, p.direction_noise_rad)
+        self._single_axis = bool(self._rng.random() < p.single_axis_fraction)
+        self._angle = (
+            0.0 if self._single_axis else truncated_angle(self._rng, p.direction_noise_rad)
+        )
         self._side = self._rng.normal(size=self._task.dim)
         self._bout_end = t + length
         self.bouts.append(Bout(t, reason, length, self._angle))
@@ -272,10 +283,14 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self._activity = "answer"
 
     def _turned(self, wanted: np.ndarray, idx: np.ndarray) -> np.ndarray:
-        """The unit direction of ``wanted`` (within components ``idx``) turned by the bout's
-        angle toward its random perpendicular: :math:`\\cos\\theta\\,\\hat w +
-        \\sin\\theta\\,\\hat p`."""
+        """The unit direction of ``wanted`` (within components ``idx``): in a single-axis bout
+        the stick axis of its largest component; else turned by the bout's angle toward its
+        random perpendicular: :math:`\\cos\\theta\\,\\hat w + \\sin\\theta\\,\\hat p`."""
         part = np.zeros_like(wanted)
+        if self._single_axis:  # the one stick axis along which most of the way lies
+            axis = int(idx[np.argmax(np.abs(wanted[idx]))])
+            part[axis] = math.copysign(1.0, wanted[axis])
+            return part
         part[idx] = wanted[idx]
         w = part / kernel.norm(part)
         side = np.zeros_like(wanted)

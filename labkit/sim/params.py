@@ -25,6 +25,7 @@ NEED_DRIVEN = (
     "low_belief_threshold",
     "prompt_latency_s",
     "direction_noise_rad",
+    "single_axis_fraction",
 )
 
 
@@ -62,7 +63,7 @@ class ParticipantParams:
         teaching effort); after that it leaves the rest to the robot, confident or not, and
         only answers prompts. Optional in a protocol: without it the effort is unbounded.
     first_input_s, bout_s, bout_log_sd, gap_s, wrong_way_deg, wrong_way_reaction_s,
-    low_belief_threshold, prompt_latency_s, direction_noise_rad : float
+    low_belief_threshold, prompt_latency_s, direction_noise_rad, single_axis_fraction : float
         The need-driven participant's (:data:`NEED_DRIVEN`, :mod:`labkit.sim.need_driven`
         documents each with its unit); NaN when the protocol does not give them.
     """
@@ -91,6 +92,7 @@ class ParticipantParams:
     low_belief_threshold: float = math.nan
     prompt_latency_s: float = math.nan
     direction_noise_rad: float = math.nan
+    single_axis_fraction: float = math.nan
 
     @property
     def need_driven(self) -> bool:

@@ -1,0 +1,101 @@
+"""The need-driven participant's estimates from the logs, against a hand computation."""
+
+from __future__ import annotations
+
+import importlib.util
+import itertools
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from labkit.design.calibrate_original import logged_trials
+from labkit.design.calibrate_participant import (
+    participant_estimates,
+    truncated_rms,
+    truncated_sigma,
+    write_protocol_section,
+)
+from labkit.protocol.model import load_protocol
+
+REPO = Path(__file__).resolve().parents[2]
+USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"
+
+
+def _require_data() -> None:
+    spec = importlib.util.spec_from_file_location("_root_conftest", REPO / "tests" / "conftest.py")
+    assert spec is not None and spec.loader is not None
+    root = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(root)
+    root.require_external(USERS.is_dir(), f"the original study's data is not at {USERS}")
+
+
+def _hand(trial) -> tuple[list[tuple[float, float]], list[float]]:
+    """Bouts (start, length) and prompt-answer latencies of one trial, by a plain loop."""
+    rows = [k for k in range(len(trial.t)) if math.hypot(*trial.a_h[k]) > 0.01]
+    bouts: list[list[float]] = []
+    for k in rows:
+        t = float(trial.t[k])
+        if bouts and t - bouts[-1][1] <= 0.3:
+            bouts[-1][1] = t
+        else:
+            bouts.append([t, t])
+    latencies = []
+    for k in range(len(trial.t)):
+        rising = [
+            bool(f) and (k == 0 or not bool(trial.flags[k - 1][i]))
+            for i, f in enumerate(trial.flags[k])
+        ]
+        if any(rising):
+            later = [j for j in rows if j >= k]
+            if later:
+                latencies.append(float(trial.t[later[0]] - trial.t[k]))
+    return [(a, b - a + 0.1) for a, b in bouts], latencies
+
+
+def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participants() -> None:
+    _require_data()
+    users = ["user1", "user2"]
+    trials = list(logged_trials(USERS, participants=users, tasks=["sorting", "forgetting"]))
+    estimates = {e.name: e for e in participant_estimates(trials)}
+    lengths: dict[str, list[float]] = {u: [] for u in users}
+    gaps: dict[str, list[float]] = {u: [] for u in users}
+    answers: dict[str, list[float]] = {u: [] for u in users}
+    for trial in trials:
+        bouts, latencies = _hand(trial)
+        lengths[trial.user] += [length for _, length in bouts]
+        gaps[trial.user] += [b[0] - (a[0] + a[1]) for a, b in itertools.pairwise(bouts)]
+        answers[trial.user] += latencies
+    for name, per in (("bout_s", lengths), ("gap_s", gaps), ("prompt_latency_s", answers)):
+        medians = [float(np.median(per[u])) for u in users]
+        assert estimates[name].participants == 2
+        assert estimates[name].mean == pytest.approx(float(np.mean(medians)), abs=1e-9), name
+        assert estimates[name].sd == pytest.approx(float(np.std(medians, ddof=1)), abs=1e-9), name
+
+
+def test_the_direction_sigma_inverts_the_truncated_rms() -> None:
+    for sigma in (0.2, 0.6, 1.2):
+        assert truncated_sigma(truncated_rms(sigma)) == pytest.approx(sigma, rel=1e-4)
+    assert truncated_rms(0.1) == pytest.approx(0.1, rel=1e-3)  # far from 90°: untruncated
+    assert truncated_sigma(0.95) == 3.0  # beyond the uniform's RMS: the cap
+
+
+def test_the_estimates_written_into_a_protocol_load_back_with_a_comment_each(
+    tmp_path: Path,
+) -> None:
+    _require_data()
+    trials = list(logged_trials(USERS, participants=["user3"], tasks=["sorting", "avoiding"]))
+    estimates = participant_estimates(trials)
+    path = tmp_path / "original.yaml"
+    shutil.copy(REPO / "protocols" / "mullen2021-original.yaml", path)
+    write_protocol_section(path, estimates)
+    write_protocol_section(path, estimates)  # twice: the entries are replaced, not repeated
+    text = path.read_text()
+    spread = load_protocol(path).simulated_participant
+    for e in estimates:
+        assert text.count(f"\n  {e.name}: ") == 1
+        assert f" {e.name} ({e.unit}), {e.how}" in text
+        assert spread[e.name].mean == pytest.approx(min(max(e.mean, e.low), e.high), rel=1e-3)
+        assert (spread[e.name].min, spread[e.name].max) == (e.low, e.high)

@@ -1,0 +1,215 @@
+"""The need-driven participant's trigger rules, latencies and spread (labkit.sim.need_driven)."""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+from collections.abc import Callable
+
+import numpy as np
+import pytest
+
+from labkit.bench.dry_run import dry_run
+from labkit.devices.joystick_mapping import JoystickMapping
+from labkit.devices.views import GuiView, HapticCue
+from labkit.errors import SimError
+from labkit.protocol.model import bundled_protocol, load_protocol
+from labkit.sim import SimulatedParticipant
+from labkit.sim.need_driven import NeedDrivenParticipant, truncated_angle
+from labkit.sim.params import NEED_DRIVEN, ParticipantParams
+from labkit.study.participant import ParticipantView
+
+ORIGINAL = load_protocol(bundled_protocol("mullen2021-original"))
+SORTING = ORIGINAL.task("sorting")
+TRUE = SORTING.true_goal_index
+GOALS = SORTING.goals_at(0.0, SORTING.start_state)
+DT = 0.01  # the views' tick (s); the participant decides every ~0.1 s
+
+# Round values, so the times below can be checked by hand.
+PARAMS = {
+    "decision_interval_s": 0.1,
+    "first_input_s": 2.0,
+    "bout_s": 0.8,
+    "bout_log_sd": 0.0,
+    "gap_s": 1.5,
+    "wrong_way_deg": 33.0,
+    "wrong_way_reaction_s": 0.7,
+    "low_belief_threshold": 0.45,
+    "prompt_latency_s": 3.0,
+    "direction_noise_rad": 0.0,
+    "gui_reading_delay_s": 0.5,
+}
+SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
+
+
+def participant(condition: str = "haptic", **params: float) -> NeedDrivenParticipant:
+    sim = SimulatedParticipant.from_protocol(ORIGINAL, 0, 3)
+    assert isinstance(sim, NeedDrivenParticipant)
+    sim.params = dataclasses.replace(sim.params, **{**PARAMS, **params})
+    sim.begin_trial(SORTING, ORIGINAL.condition(condition))
+    return sim
+
+
+def heading(angle_deg: float, speed: float = 0.02) -> Callable[[float], np.ndarray]:
+    """The robot moving from the start at ``speed`` m/s, ``angle_deg`` off the true goal's way
+    (turned in the plane of the way and z)."""
+    start = SORTING.start_state
+    way = GOALS[TRUE] - start
+    u = way / np.linalg.norm(way)
+    side = np.array([0.0, 0.0, 1.0]) - u[2] * u
+    side /= np.linalg.norm(side)
+    a = math.radians(angle_deg)
+    direction = math.cos(a) * u + math.sin(a) * side
+    return lambda t: start + direction * speed * t
+
+
+def run(
+    sim: NeedDrivenParticipant,
+    seconds: float,
+    state_at: Callable[[float], np.ndarray],
+    **view: object,
+) -> list[tuple[float, bool]]:
+    """Feed the participant a view every tick; (time, stick deflected) at each decision."""
+    out = []
+    for k in range(round(seconds / DT)):
+        t = k * DT
+        if t >= sim.next_decision_s:
+            fields = {name: (v(t) if callable(v) else v) for name, v in view.items()}
+            action = sim.act(t, ParticipantView(state_at(t), GOALS, **fields))  # type: ignore[arg-type]
+            out.append((t, any(action.joystick.axes)))
+    return out
+
+
+def first_input(decisions: list[tuple[float, bool]]) -> float:
+    return next(t for t, deflected in decisions if deflected)
+
+
+def test_a_stalled_robot_moves_it_but_not_before_the_first_input_latency() -> None:
+    sim = participant()
+    decisions = run(sim, 4.0, lambda t: SORTING.start_state)  # the robot does not move
+    assert not any(deflected for t, deflected in decisions if t < PARAMS["first_input_s"])
+    assert sim.bouts[0].reason == "wrong_way"
+    assert PARAMS["first_input_s"] <= first_input(decisions) <= PARAMS["first_input_s"] + SLACK
+
+
+def test_the_wrong_way_rule_fires_past_its_threshold_after_its_reaction_time() -> None:
+    on_course = participant()
+    run(on_course, 6.0, heading(20.0))  # 20° off: within the 33° it lets pass
+    assert on_course.bouts == []
+    astray = participant(first_input_s=0.0)
+    decisions = run(astray, 6.0, heading(50.0))
+    assert [b.reason for b in astray.bouts][:1] == ["wrong_way"]
+    # It judges the heading after half its window (0.25 s) of watching, then reacts.
+    onset = first_input(decisions)
+    assert 0.25 + PARAMS["wrong_way_reaction_s"] <= onset <= 0.25 + 0.7 + 2 * SLACK
+
+
+def test_a_low_ar_belief_moves_it_in_ar_and_a_high_one_does_not() -> None:
+    low = np.full(4, 0.8 / 3)
+    low[TRUE] = 0.2
+    high = np.full(4, 0.1 / 3)
+    high[TRUE] = 0.9
+    seen_low = participant("ar", first_input_s=0.0)
+    decisions = run(seen_low, 3.0, heading(0.0), ar_belief=low)
+    assert [b.reason for b in seen_low.bouts][:1] == ["ar_belief"]
+    assert first_input(decisions) >= PARAMS["wrong_way_reaction_s"]
+    seen_high = participant("ar", first_input_s=0.0)
+    run(seen_high, 3.0, heading(0.0), ar_belief=high)
+    assert seen_high.bouts == []
+    # Haptic alone shows no belief (the loop gives ar_belief None): nothing to see, no bout.
+    unseen = participant("haptic", first_input_s=0.0)
+    run(unseen, 3.0, heading(0.0))
+    assert unseen.bouts == []
+
+
+def test_the_gui_moves_it_on_a_low_bar_or_its_alert_after_its_reading_delay() -> None:
+    names = tuple(g.name for g in SORTING.goals)
+    low = np.full(4, 0.25)
+    high = np.full(4, 0.1 / 3)
+    high[TRUE] = 0.9
+    for view, fires in (
+        (GuiView(names, low), True),
+        (GuiView(names, high), False),
+        (GuiView(names, high, alert=True), True),
+    ):
+        sim = participant("gui", first_input_s=0.0)
+        decisions = run(sim, 3.0, heading(0.0), gui=view)
+        assert [b.reason for b in sim.bouts][:1] == (["gui"] if fires else [])
+        if fires:
+            assert first_input(decisions) >= PARAMS["gui_reading_delay_s"]
+
+
+def test_a_prompt_is_answered_after_its_latency_toward_the_goal_even_before_first_input() -> None:
+    # up_down's responses are +z and −z; the true goal (back bottom) lies below the start.
+    responses = np.asarray(SORTING.prompt("up_down").responses, dtype=float)
+    cue = HapticCue("up_down", responses, onset_s=1.0, duration_s=3.5)
+    sim = participant(first_input_s=30.0)
+    decisions = run(sim, 4.5, heading(0.0), haptic=lambda t: cue if t >= 1.0 else None)
+    # felt at its first decision after the onset, answered prompt_latency_s later
+    assert 1.0 + PARAMS["prompt_latency_s"] <= first_input(decisions) <= 1.0 + 3.0 + 2 * SLACK
+    assert [b.reason for b in sim.bouts] == ["prompt"]
+    assert sim.activity == "answer"  # the 0.8 s bout is still on at 4.5 s
+    mapping = JoystickMapping.from_protocol(
+        ORIGINAL.joystick, SORTING.state, ORIGINAL.autonomy.max_speed
+    )
+    velocity = mapping.map(sim.last_action.joystick)
+    assert velocity[2] < 0 and abs(velocity[0]) < 1e-9 and abs(velocity[1]) < 1e-9
+    assert np.linalg.norm(velocity) == pytest.approx(ORIGINAL.autonomy.max_speed, rel=0.02)
+
+
+def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
+    sim = participant(first_input_s=0.0)
+    decisions = run(sim, 8.0, lambda t: SORTING.start_state)  # stalled throughout
+    starts = [b.start_s for b in sim.bouts]
+    assert len(starts) >= 2
+    # each bout 0.8 s (bout_log_sd 0), then at least the 1.5 s gap
+    for a, b in itertools.pairwise(starts):
+        assert b - a >= PARAMS["bout_s"] + PARAMS["gap_s"]
+        assert b - a <= PARAMS["bout_s"] + PARAMS["gap_s"] + 2 * SLACK
+    held = [t for t, deflected in decisions if deflected and starts[0] <= t < starts[1]]
+    assert max(held) - min(held) <= PARAMS["bout_s"] + SLACK
+
+
+def test_the_spread_is_seeded_and_the_old_model_keeps_its_protocols() -> None:
+    a = SimulatedParticipant.from_protocol(ORIGINAL, 4, seed=11)
+    b = SimulatedParticipant.from_protocol(ORIGINAL, 4, seed=11)
+    c = SimulatedParticipant.from_protocol(ORIGINAL, 5, seed=11)
+    assert isinstance(a, NeedDrivenParticipant) and a.params == b.params
+    assert a.params != c.params
+    for name in NEED_DRIVEN:
+        spread = ORIGINAL.simulated_participant[name]
+        assert spread.min <= getattr(a.params, name) <= spread.max
+    mullen = load_protocol(bundled_protocol("mullen2021"))
+    old = SimulatedParticipant.from_protocol(mullen, 4, seed=11)
+    assert type(old) is SimulatedParticipant and not old.params.need_driven
+
+
+def test_some_but_not_all_need_driven_parameters_are_refused() -> None:
+    spread = dict(ORIGINAL.simulated_participant)
+    del spread["gap_s"]
+    with pytest.raises(SimError, match=r"lacks \['gap_s'\]"):
+        ParticipantParams.draw(spread, np.random.default_rng(0))
+
+
+def test_the_direction_angle_stays_below_a_right_angle() -> None:
+    rng = np.random.default_rng(5)
+    angles = np.array([truncated_angle(rng, 2.0) for _ in range(2000)])
+    assert angles.max() < math.pi / 2 and angles.min() >= 0.0
+    narrow = np.array([truncated_angle(rng, 0.1) for _ in range(2000)])
+    assert np.sqrt(np.mean(narrow**2)) == pytest.approx(0.1, rel=0.1)
+
+
+@pytest.mark.slow
+def test_two_original_study_participants_reach_the_goal_and_gui_ar_never_prompt() -> None:
+    trials, reached = 0, 0
+    for index in range(2):
+        sim = SimulatedParticipant.from_protocol(ORIGINAL, index, 21)
+        for condition in ORIGINAL.conditions:
+            for task in ORIGINAL.tasks:
+                result = dry_run(ORIGINAL, task, condition, sim, seed=index)
+                trials += 1
+                reached += result.reached_goal
+                if condition.id in ("gui", "ar"):
+                    assert result.prompts == [], (condition.id, task.id, result.prompts)
+    assert reached >= 0.95 * trials, f"{reached} of {trials} trials reached the goal"
