@@ -499,13 +499,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Print the measurements; ``users`` is the dataset's ``users/`` folder."""
     parser = argparse.ArgumentParser(prog="python -m labkit.design.calibrate_original")
     parser.add_argument("users", type=Path, help="the original study's users/ folder")
-    parser.add_argument(
-        "--write-protocol",
-        type=Path,
-        metavar="YAML",
-        help="set the need-driven participant's estimates in this protocol's "
-        "simulated_participant section (e.g. protocols/mullen2021-original.yaml)",
-    )
     args = parser.parse_args(argv)
     if not args.users.is_dir():
         print(
@@ -513,21 +506,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
-    from labkit.design.calibrate_participant import (
-        participant_estimates,
-        write_protocol_section,
-    )
-
     calibration = calibrate(args.users)
     print(calibration.report())
     print(calibration.people.report())
-    estimates = participant_estimates(list(logged_trials(args.users)))
-    print("the need-driven participant's parameters (mean of the participants' values, SD):")
-    for estimate in estimates:
-        print(f"  {estimate.line()}")
-    if args.write_protocol is not None:
-        write_protocol_section(args.write_protocol, estimates)
-        print(f"written into {args.write_protocol}'s simulated_participant section")
     return 0
 
 

@@ -5,7 +5,7 @@ measured here per participant from the logged rows (:func:`~labkit.design.calibr
 logged_trials`), and the population is given as the mean of the participants' values with
 their SD (the between-participant spread a protocol's ``{mean, sd, min, max}`` states)::
 
-    python -m labkit.design.calibrate_original /work/shared/datasets/mullen2021/users \\
+    python -m labkit.design.calibrate_participant /work/shared/datasets/mullen2021/users \\
         --write-protocol protocols/mullen2021-original.yaml
 
 Definitions (a *bout* is :func:`~labkit.design.calibrate_original._bouts`'s: rows with input
@@ -38,16 +38,18 @@ it is the literature's: :data:`LITERATURE`.
 
 from __future__ import annotations
 
+import argparse
 import itertools
 import math
 import re
+import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from labkit.design.calibrate_original import BOUT_GAP_S, USED, LoggedTrial, _bouts
+from labkit.design.calibrate_original import BOUT_GAP_S, USED, LoggedTrial, _bouts, logged_trials
 from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M
 
 __all__ = [
@@ -55,6 +57,7 @@ __all__ = [
     "LITERATURE",
     "NEAR_M",
     "Estimate",
+    "main",
     "participant_estimates",
     "prompt_onsets",
     "truncated_rms",
@@ -130,10 +133,10 @@ def prompt_onsets(trial: LoggedTrial) -> list[int]:
     if flags.size == 0:
         return []
     rising = flags[1:] & ~flags[:-1]
-    rows = set(np.flatnonzero(rising.any(axis=1)) + 1)
+    rows = {int(k) + 1 for k in np.flatnonzero(rising.any(axis=1))}
     if flags[0].any():
         rows.add(0)
-    return sorted(int(k) for k in rows)
+    return sorted(rows)
 
 
 def _row_at(trial: LoggedTrial, t: float) -> int:
@@ -212,10 +215,10 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             log_lengths.setdefault(user, []).append(math.log(length))
         for (s0, l0), (s1, _) in itertools.pairwise(bouts):
             add("gap_s", user, s1 - (s0 + l0))
-        for k in prompts:
-            after = np.flatnonzero(used[k:])
+        for p in prompts:
+            after = np.flatnonzero(used[p:])
             if after.size:
-                add("prompt_latency_s", user, float(trial.t[k + after[0]] - trial.t[k]))
+                add("prompt_latency_s", user, float(trial.t[p + after[0]] - trial.t[p]))
         for k in np.flatnonzero(used):
             add("deflection", user, min(float(np.linalg.norm(trial.a_h[k])), 1.0))
         if trial.task != "placing":  # 3-D input; Placing's a_h may be rotation
@@ -230,8 +233,8 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
                     add("direction_noise_rad", user, angle)
         for start, _ in bouts:
             if _own_initiative(trial, start, prompts) and trial.condition != "haptic":
-                k = _row_at(trial, start)
-                add("low_belief_threshold", user, float(trial.belief[k, trial.true_goal]))
+                row = _row_at(trial, start)
+                add("low_belief_threshold", user, float(trial.belief[row, trial.true_goal]))
         headings[user] = headings.get(user, []) + _quiet_headings(trial, used, way, distance)
 
     per["wrong_way_deg"] = {u: [float(np.percentile(h, 90))] for u, h in headings.items() if h}
@@ -367,3 +370,42 @@ def write_protocol_section(path: Path, estimates: Sequence[Estimate]) -> None:
     tail = ["", *lines[end:]] if end < len(lines) else []
     text = "\n".join([*lines[: start + 1], *kept, *added, *tail]) + "\n"
     path.write_text(text, "utf-8")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Print the estimates; with ``--write-protocol`` set them in a protocol."""
+    parser = argparse.ArgumentParser(prog="python -m labkit.design.calibrate_participant")
+    parser.add_argument("users", type=Path, help="the original study's users/ folder")
+    parser.add_argument(
+        "--write-protocol",
+        type=Path,
+        metavar="YAML",
+        help="set the estimates in this protocol's simulated_participant section "
+        "(e.g. protocols/mullen2021-original.yaml)",
+    )
+    args = parser.parse_args(argv)
+    if not args.users.is_dir():
+        print(
+            f"error: {args.users} is not a folder; pass the dataset's users/ folder",
+            file=sys.stderr,
+        )
+        return 2
+    if args.write_protocol is not None and not args.write_protocol.is_file():
+        print(f"error: {args.write_protocol} is not a protocol file", file=sys.stderr)
+        return 2
+    estimates = participant_estimates(list(logged_trials(args.users)))
+    print("the need-driven participant's parameters (mean of the participants' values, SD):")
+    for estimate in estimates:
+        print(f"  {estimate.line()}")
+    if args.write_protocol is not None:
+        try:
+            write_protocol_section(args.write_protocol, estimates)
+        except ValueError as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
+        print(f"written into {args.write_protocol}'s simulated_participant section")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -88,6 +88,9 @@ FITTED = (
     "glance_rate_with_alerts_hz",
     "prompt_answer_s",
     "distractor_skill",
+    # the need-driven participant's (labkit.sim.need_driven), those the logs do not measure
+    "wrong_way_reaction_s",
+    "low_belief_threshold",
 )
 #: The measures matched, as named in the fit report.
 FIT_MEASURES = (

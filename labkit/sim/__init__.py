@@ -11,6 +11,7 @@ runs either in the real trial loop, in memory).
 
 from labkit.sim.action import SimAction
 from labkit.sim.answers import Experience
+from labkit.sim.need_driven import NeedDrivenParticipant
 from labkit.sim.params import ParticipantParams
 from labkit.sim.params_file import (
     FittedParticipants,
@@ -25,6 +26,7 @@ __all__ = [
     "STATE_STICK",
     "Experience",
     "FittedParticipants",
+    "NeedDrivenParticipant",
     "ParticipantParams",
     "ScriptedHands",
     "ScriptedInput",

@@ -309,3 +309,6 @@ class NeedDrivenParticipant(SimulatedParticipant):
             return np.zeros_like(way)
         speed = self.params.deflection * min(1.0, distance / _SLOW_RADIUS_M) * self._max_speed
         return self._turned(way, idx) * speed
+
+
+SimulatedParticipant.need_driven_model = NeedDrivenParticipant

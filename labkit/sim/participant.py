@@ -58,7 +58,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
@@ -164,6 +164,10 @@ class SimulatedParticipant:
     ('teach', True, 4)
     """
 
+    #: The class :meth:`from_protocol` makes for need-driven parameters
+    #: (:class:`labkit.sim.need_driven.NeedDrivenParticipant`, which registers itself here).
+    need_driven_model: ClassVar[type[SimulatedParticipant] | None] = None
+
     def __init__(
         self, protocol: Protocol, params: ParticipantParams, *, seed: int, participant_index: int
     ) -> None:
@@ -196,12 +200,10 @@ class SimulatedParticipant:
         rng = component_rng(seed, "sim", participant_index, "params")
         params = ParticipantParams.draw(protocol.simulated_participant, rng)
         if params.need_driven and cls is SimulatedParticipant:
-            # the subclass imports this module, so it is found here, when it is asked for
-            from labkit.sim.need_driven import NeedDrivenParticipant
-
-            return NeedDrivenParticipant(
-                protocol, params, seed=seed, participant_index=participant_index
-            )
+            need_driven = SimulatedParticipant.need_driven_model
+            if need_driven is None:  # pragma: no cover - labkit.sim's __init__ registers it
+                raise SimError("the need-driven participant model is not loaded (labkit.sim)")
+            return need_driven(protocol, params, seed=seed, participant_index=participant_index)
         return cls(protocol, params, seed=seed, participant_index=participant_index)
 
     # ------------------------------------------------------------------ public state
