@@ -292,7 +292,7 @@ analysis:
 simulated_participant:       # unused by an import; the start of `labkit fit-model`
   # The need-driven participant (labkit.sim.need_driven; it uses decision_interval_s,
   # gui_reading_delay_s, distractor_skill, the answers' and the need-driven entries at the end,
-  # written by `python -m labkit.design.calibrate_original USERS --write-protocol THIS_FILE`;
+  # written by `python -m labkit.design.calibrate_participant USERS --write-protocol THIS_FILE`;
   # protocols/CALIBRATION.md, "How the original participants taught").
   decision_interval_s: {mean: 0.1, sd: 0.02, min: 0.05, max: 0.15}
   reaction_time_s: {mean: 0.45, sd: 0.1, min: 0.2, max: 0.9}

@@ -202,7 +202,7 @@ def test_the_direction_angle_stays_below_a_right_angle() -> None:
 
 @pytest.mark.slow
 def test_two_original_study_participants_reach_the_goal_and_gui_ar_never_prompt() -> None:
-    trials, reached = 0, 0
+    trials, reached, prompted = 0, 0, 0
     for index in range(2):
         sim = SimulatedParticipant.from_protocol(ORIGINAL, index, 21)
         for condition in ORIGINAL.conditions:
@@ -210,6 +210,11 @@ def test_two_original_study_participants_reach_the_goal_and_gui_ar_never_prompt(
                 result = dry_run(ORIGINAL, task, condition, sim, seed=index)
                 trials += 1
                 reached += result.reached_goal
+                assert result.trial is not None
+                delivered = result.trial.metrics["prompt_count"]  # (result.prompts: decided)
                 if condition.id in ("gui", "ar"):
-                    assert result.prompts == [], (condition.id, task.id, result.prompts)
+                    assert delivered == 0, (condition.id, task.id, delivered)
+                else:
+                    prompted += delivered
     assert reached >= 0.95 * trials, f"{reached} of {trials} trials reached the goal"
+    assert prompted > 0  # the haptic conditions do deliver prompts

@@ -222,7 +222,9 @@ def test_a_glance_judges_the_robots_headway_in_metres_per_second() -> None:
     unit = way / np.linalg.norm(way)
 
     def interventions(speed_mps: float) -> int:
-        sim = SimulatedParticipant.from_protocol(original, 0, 5)
+        # the attention model's glances (the protocol's own participant is need-driven)
+        drawn = SimulatedParticipant.from_protocol(original, 0, 5).params
+        sim = SimulatedParticipant(original, drawn, seed=5, participant_index=0)
         sim.params = dataclasses.replace(
             sim.params,
             glance_rate_with_alerts_hz=1.0,
