@@ -3,7 +3,8 @@
 The people of the original study (Mullen et al. 2021) did not teach from the start: they first
 touched the stick 16-20 s into a trial, in two or three short bouts (about 0.6-1.2 s each), and
 answered a haptic prompt about 3.3 s after it began (``python -m
-labkit.design.calibrate_original``). This participant does the same by rule. Between bouts it
+labkit.design.calibrate_original``; its parameters: ``python -m
+labkit.design.calibrate_participant``). This participant does the same by rule. Between bouts it
 plays the distractor (eyes on the screen, where a GUI condition's bars and alert are); the
 robot and the AR overlay stay in view beside it.
 
@@ -47,10 +48,11 @@ a per-bout random perpendicular :math:`\\hat p`:
 (translation or rotation, switched with the mode button as :mod:`labkit.sim.participant`
 does), easing off within 5 cm of the goal.
 
-Each parameter's unit, range and source: ``protocols/CALIBRATION.md`` ("How the original
-participants taught"). The base model's attention parameters (glances, ``teach_guess_s``,
-``confidence_threshold``, ``teach_effort_s``, ``prompt_answer_s``, ``rationality``) take no
-part here; its questionnaire, distractor tracking, decision rate and joystick hands do.
+Each parameter's unit, range and source: ``protocols/CALIBRATION.md`` ("The need-driven
+participant's parameters, measured from the logs"). The base model's attention parameters
+(glances, ``teach_guess_s``, ``confidence_threshold``, ``teach_effort_s``, ``prompt_answer_s``,
+``rationality``) take no part here; its questionnaire, distractor tracking, decision rate and
+joystick hands do.
 """
 
 from __future__ import annotations

@@ -158,6 +158,28 @@ def test_a_prompt_is_answered_after_its_latency_toward_the_goal_even_before_firs
     assert np.linalg.norm(velocity) == pytest.approx(ORIGINAL.autonomy.max_speed, rel=0.02)
 
 
+def test_a_bout_pushes_one_axis_or_the_way_turned_by_its_angle() -> None:
+    mapping = JoystickMapping.from_protocol(
+        ORIGINAL.joystick, SORTING.state, ORIGINAL.autonomy.max_speed
+    )
+    way = GOALS[TRUE] - SORTING.start_state  # mostly −y (toward the back), then −z, +x
+
+    def pushed(**params: float) -> np.ndarray:
+        sim = participant(first_input_s=0.0, **params)
+        run(sim, 1.6, lambda t: SORTING.start_state)  # stalled: a bout from ~0.95 s
+        assert sim.activity == "teach"
+        return mapping.map(sim.last_action.joystick)
+
+    one = pushed(single_axis_fraction=1.0)
+    assert np.count_nonzero(np.abs(one) > 1e-9) == 1 and one[1] < 0
+    straight = pushed(single_axis_fraction=0.0, direction_noise_rad=0.0)
+    cos = straight @ way / (np.linalg.norm(straight) * np.linalg.norm(way))
+    assert cos == pytest.approx(1.0, abs=1e-6)
+    turned = pushed(single_axis_fraction=0.0, direction_noise_rad=1.0)
+    cos = turned @ way / (np.linalg.norm(turned) * np.linalg.norm(way))
+    assert 0.0 < cos < 1.0 - 1e-6  # off the way, but never away from it
+
+
 def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
     sim = participant(first_input_s=0.0)
     decisions = run(sim, 8.0, lambda t: SORTING.start_state)  # stalled throughout
