@@ -310,24 +310,24 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   # Bounded teaching effort (optional; labkit.sim): the logs show 2.6-8.9 s of input per trial.
   teach_effort_s: {mean: 6.0, sd: 2.0, min: 1.0, max: 30.0}
   # from the logs: first_input_s (s), start of a trial's first bout, when on its own initiative; participant median
-  first_input_s: {mean: 16.92, sd: 3.21, min: 0, max: 60}
+  first_input_s: {mean: 16.92, sd: 3.21, min: 11.43, max: 20.12}
   # from the logs: bout_s (s), bout length; participant median
-  bout_s: {mean: 1.014, sd: 0.505, min: 0.1, max: 5}
+  bout_s: {mean: 1.014, sd: 0.505, min: 0.5239, max: 1.902}
   # from the logs: bout_log_sd (log s), SD of log bout length about each participant's mean (within-participant)
   bout_log_sd: {mean: 0.8578, sd: 0, min: 0, max: 2}
   # from the logs: gap_s (s), end of a bout to the next; participant median
-  gap_s: {mean: 2.338, sd: 2.55, min: 0.3, max: 30}
+  gap_s: {mean: 2.338, sd: 2.55, min: 0.6875, max: 8.931}
   # from the logs: wrong_way_deg (deg), 90th percentile of the robot's heading error (velocity over 0.5 s against the way to the true goal) on rows left alone, the error people let pass 90 % of the time; per participant
-  wrong_way_deg: {mean: 33.01, sd: 1.86, min: 5, max: 90}
+  wrong_way_deg: {mean: 33.01, sd: 1.86, min: 29.89, max: 35.07}
   # from the literature: wrong_way_reaction_s (s), not in the logs; visual choice reaction to an unexpected motion, 0.4-1.0 s (Green 2000, 'How long does it take to stop?', Transp. Hum. Factors 2(3))
   wrong_way_reaction_s: {mean: 0.7, sd: 0.15, min: 0.3, max: 1.5}
-  # from the logs: low_belief_threshold (belief), logged belief in the true goal at the start of a bout on its own initiative, GUI/AR/AR+Haptic; participant median
-  low_belief_threshold: {mean: 0.4439, sd: 0.058, min: 0.05, max: 0.95}
+  # from the logs: low_belief_threshold (belief), logged belief in the true goal at the start of a bout on its own initiative, GUI/AR; participant median
+  low_belief_threshold: {mean: 0.4388, sd: 0.06, min: 0.3522, max: 0.5035}
   # from the logs: prompt_latency_s (s), prompt's row to the next row with input; participant median
-  prompt_latency_s: {mean: 3.442, sd: 0.694, min: 0.5, max: 10}
+  prompt_latency_s: {mean: 3.442, sd: 0.694, min: 2.609, max: 4.625}
   # from the logs: direction_noise_rad (rad), sigma of |N(0, sigma)| below 90 deg with the RMS of the logged angles of the input to the way to the true goal below 90 deg, rows moving more than one axis (3-D tasks, > 5 cm); per participant
-  direction_noise_rad: {mean: 1.053, sd: 0.758, min: 0, max: 3}
+  direction_noise_rad: {mean: 1.053, sd: 0.758, min: 0.2563, max: 3}
   # from the logs: single_axis_fraction (of bouts), share of the rows with input moving one stick axis only (3-D tasks, > 5 cm); per participant
-  single_axis_fraction: {mean: 0.857, sd: 0.0947, min: 0, max: 1}
+  single_axis_fraction: {mean: 0.857, sd: 0.0947, min: 0.7246, max: 0.9783}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median
-  deflection: {mean: 1, sd: 0, min: 0.5, max: 1}
+  deflection: {mean: 1, sd: 0, min: 1, max: 1}

@@ -3,7 +3,9 @@
 :mod:`labkit.sim.need_driven` teaches in bouts triggered by a need. Each of its parameters is
 measured here per participant from the logged rows (:func:`~labkit.design.calibrate_original.
 logged_trials`), and the population is given as the mean of the participants' values with
-their SD (the between-participant spread a protocol's ``{mean, sd, min, max}`` states)::
+their SD (the between-participant spread a protocol's ``{mean, sd, min, max}`` states), and
+the range of the participants' values as ``min``/``max`` (a drawn participant is clipped to
+the people measured, so no simulated one teaches in 0.1 s bouts no one used)::
 
     python -m labkit.design.calibrate_participant /work/shared/datasets/mullen2021/users \\
         --write-protocol protocols/mullen2021-original.yaml
@@ -30,7 +32,7 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   pass without acting 90 % of the time (at the start of a bout on one's own initiative the
   error was only slightly larger than on rows left alone: median 21-29° against 10-21°).
 * ``low_belief_threshold``: the logged belief in the true goal at the start of a bout on its
-  own initiative in a condition that shows the belief (GUI, AR, AR+Haptic); median.
+  own initiative in a condition without prompts (GUI, AR); median.
 
 ``wrong_way_reaction_s`` is not in the logs (they do not say when a person saw the robot turn);
 it is the literature's: :data:`LITERATURE`.
@@ -65,6 +67,8 @@ __all__ = [
     "write_protocol_section",
 ]
 
+#: The conditions whose channels deliver prompts (the wristband).
+PROMPTED = ("haptic", "ar_haptic")
 #: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
 ANSWER_WINDOW_S = 8.0
 #: The window of the robot's velocity (s), and (NEAR_M) the distance to the goal within which
@@ -79,7 +83,8 @@ SIGMA_CAP_RAD = 3.0
 class Estimate:
     """One parameter: the mean of the participants' values, their SD, and what it means.
 
-    ``low`` and ``high`` are the plausible range a protocol clips a drawn participant to.
+    ``low`` and ``high`` are the range a protocol clips a drawn participant to: the range of
+    the measured participants' own values (with two or more), within the plausible range.
     """
 
     name: str
@@ -95,7 +100,7 @@ class Estimate:
         """``name: mean (SD sd over n participants) unit — how``."""
         return (
             f"{self.name}: {self.mean:.3g} {self.unit} (SD {self.sd:.3g} over "
-            f"{self.participants} participants; range {self.low:g}-{self.high:g}) - {self.how}"
+            f"{self.participants} participants; range {self.low:.3g}-{self.high:.3g}) - {self.how}"
         )
 
 
@@ -232,7 +237,7 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
                 if not single and angle < 0.5 * math.pi:  # the model's angles are below 90°
                     add("direction_noise_rad", user, angle)
         for start, _ in bouts:
-            if _own_initiative(trial, start, prompts) and trial.condition != "haptic":
+            if _own_initiative(trial, start, prompts) and trial.condition not in PROMPTED:
                 row = _row_at(trial, start)
                 add("low_belief_threshold", user, float(trial.belief[row, trial.true_goal]))
         headings[user] = headings.get(user, []) + _quiet_headings(trial, used, way, distance)
@@ -253,6 +258,8 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         low, high, unit = _RANGES[name]
         sd = float(np.std(each, ddof=1)) if len(each) >= 2 else 0.0
         mean = float(np.mean(each)) if each else math.nan
+        if len(each) >= 2:  # the range of the people measured, within the plausible one
+            low, high = max(low, min(each)), min(high, max(each))
         return Estimate(name, mean, sd, low, high, unit, how, len(each))
 
     within = [x - float(np.mean(v)) for v in log_lengths.values() for x in v]
@@ -292,7 +299,7 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             per["low_belief_threshold"],
             "median",
             "logged belief in the true goal at the start of a bout on its own initiative, "
-            "GUI/AR/AR+Haptic; participant median",
+            "GUI/AR; participant median",
         ),
         summary(
             "prompt_latency_s",
@@ -364,8 +371,8 @@ def write_protocol_section(path: Path, estimates: Sequence[Estimate]) -> None:
         source = _COMMENTS[0] if e.participants else _COMMENTS[1]
         added.append(f"{source} {e.name} ({e.unit}), {e.how}")
         added.append(
-            f"  {e.name}: {{mean: {mean:.4g}, sd: {_clip_sd(e):.3g}, min: {e.low:g}, "
-            f"max: {e.high:g}}}"
+            f"  {e.name}: {{mean: {mean:.4g}, sd: {_clip_sd(e):.3g}, min: {e.low:.4g}, "
+            f"max: {e.high:.4g}}}"
         )
     tail = ["", *lines[end:]] if end < len(lines) else []
     text = "\n".join([*lines[: start + 1], *kept, *added, *tail]) + "\n"

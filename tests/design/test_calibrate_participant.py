@@ -98,4 +98,5 @@ def test_the_estimates_written_into_a_protocol_load_back_with_a_comment_each(
         assert text.count(f"\n  {e.name}: ") == 1
         assert f" {e.name} ({e.unit}), {e.how}" in text
         assert spread[e.name].mean == pytest.approx(min(max(e.mean, e.low), e.high), rel=1e-3)
-        assert (spread[e.name].min, spread[e.name].max) == (e.low, e.high)
+        assert spread[e.name].min == pytest.approx(e.low, rel=1e-3)
+        assert spread[e.name].max == pytest.approx(e.high, rel=1e-3)
