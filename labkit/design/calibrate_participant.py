@@ -1,0 +1,418 @@
+"""The need-driven participant's parameters, estimated directly from the original study's logs.
+
+:mod:`labkit.sim.need_driven` teaches in bouts triggered by a need. Each of its parameters is
+measured here per participant from the logged rows (:func:`~labkit.design.calibrate_original.
+logged_trials`), and the population is given as the mean of the participants' values with
+their SD (the between-participant spread a protocol's ``{mean, sd, min, max}`` states), and
+the range of the participants' values as ``min``/``max`` (a drawn participant is clipped to
+the people measured, so no simulated one teaches in 0.1 s bouts no one used)::
+
+    python -m labkit.design.calibrate_participant /work/shared/datasets/mullen2021/users \\
+        --write-protocol protocols/mullen2021-original.yaml
+
+Definitions (a *bout* is :func:`~labkit.design.calibrate_original._bouts`'s: rows with input
+less than 0.3 s apart; a *prompt* is a rising edge of a trigger flag; a bout is *prompted*
+when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own initiative*):
+
+* ``first_input_s``: a trial's first bout's start, from the first row, when that bout is on
+  its own initiative; the participant's median.
+* ``bout_s``: the participant's median bout length; ``bout_log_sd``: the SD of
+  :math:`\\log L - \\overline{\\log L}_{participant}` over all bouts (within-participant).
+* ``gap_s``: the time from a bout's end to the next bout's start in the same trial; median.
+* ``prompt_latency_s``: from a prompt's row to the next row with input; median.
+* ``direction_noise_rad``: the :math:`\\sigma` of the model's :math:`|N(0, \\sigma)|` below 90°
+  whose RMS is that of the logged angles :math:`\\theta < 90°` between a row's input and the
+  way to the true goal (rows with input more than 5 cm from it, the 3-D tasks, moving more
+  than one stick axis): :func:`truncated_sigma`.
+* ``single_axis_fraction``: the share of those rows moving one stick axis only; mean.
+* ``deflection``: the median of :math:`\\min(\\lVert a_h \\rVert, 1)` over rows with input.
+* ``wrong_way_deg``: the 90th percentile of the robot's heading error on rows left alone (no
+  input in the 0.5 s before, robot moving, more than 5 cm from the true goal): the angle
+  between its velocity over those 0.5 s and the way to the true goal, the error people let
+  pass without acting 90 % of the time (at the start of a bout on one's own initiative the
+  error was only slightly larger than on rows left alone: median 21-29° against 10-21°).
+* ``low_belief_threshold``: the logged belief in the true goal at the start of a bout on its
+  own initiative in a condition without prompts (GUI, AR); median.
+
+``wrong_way_reaction_s`` is not in the logs (they do not say when a person saw the robot turn);
+it is the literature's: :data:`LITERATURE`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import math
+import re
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from labkit.design.calibrate_original import BOUT_GAP_S, USED, LoggedTrial, _bouts, logged_trials
+from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M
+
+__all__ = [
+    "ANSWER_WINDOW_S",
+    "LITERATURE",
+    "NEAR_M",
+    "Estimate",
+    "main",
+    "participant_estimates",
+    "prompt_onsets",
+    "truncated_rms",
+    "truncated_sigma",
+    "write_protocol_section",
+]
+
+#: The conditions whose channels deliver prompts (the wristband).
+PROMPTED = ("haptic", "ar_haptic")
+#: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
+ANSWER_WINDOW_S = 8.0
+#: The window of the robot's velocity (s), and (NEAR_M) the distance to the goal within which
+#: heading and direction are not judged: the simulated participant's own.
+WINDOW_S = HEADING_WINDOW_S
+_MOVING_MPS = 0.002  # the calibration's "robot moving"
+#: Beyond this sigma (rad) |N(0, sigma)| below 90° is all but uniform (RMS 0.90 of 0.907).
+SIGMA_CAP_RAD = 3.0
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """One parameter: the mean of the participants' values, their SD, and what it means.
+
+    ``low`` and ``high`` are the range a protocol clips a drawn participant to: the range of
+    the measured participants' own values (with two or more), within the plausible range.
+    """
+
+    name: str
+    mean: float
+    sd: float
+    low: float
+    high: float
+    unit: str
+    how: str
+    participants: int
+
+    def line(self) -> str:
+        """``name: mean (SD sd over n participants) unit — how``."""
+        return (
+            f"{self.name}: {self.mean:.3g} {self.unit} (SD {self.sd:.3g} over "
+            f"{self.participants} participants; range {self.low:.3g}-{self.high:.3g}) - {self.how}"
+        )
+
+
+#: The parameter the logs cannot give, with its source: (mean, sd, low, high, unit, how).
+LITERATURE = {
+    "wrong_way_reaction_s": (
+        0.7,
+        0.15,
+        0.3,
+        1.5,
+        "s",
+        "not in the logs; visual choice reaction to an unexpected motion, 0.4-1.0 s "
+        "(Green 2000, 'How long does it take to stop?', Transp. Hum. Factors 2(3))",
+    ),
+}
+
+#: Plausible ranges (low, high) a drawn participant is clipped to, and the unit.
+_RANGES = {
+    "first_input_s": (0.0, 60.0, "s"),
+    "bout_s": (0.1, 5.0, "s"),
+    "bout_log_sd": (0.0, 2.0, "log s"),
+    "gap_s": (BOUT_GAP_S, 30.0, "s"),  # shorter gaps join two bouts into one
+    "prompt_latency_s": (0.5, 10.0, "s"),
+    "direction_noise_rad": (0.0, SIGMA_CAP_RAD, "rad"),
+    "single_axis_fraction": (0.0, 1.0, "of bouts"),
+    "deflection": (0.5, 1.0, "of full deflection"),
+    "wrong_way_deg": (5.0, 90.0, "deg"),
+    "low_belief_threshold": (0.05, 0.95, "belief"),
+}
+
+
+def prompt_onsets(trial: LoggedTrial) -> list[int]:
+    """Rows where a prompt's trigger flag turns on (any flag; rising edges)."""
+    flags = trial.flags
+    if flags.size == 0:
+        return []
+    rising = flags[1:] & ~flags[:-1]
+    rows = {int(k) + 1 for k in np.flatnonzero(rising.any(axis=1))}
+    if flags[0].any():
+        rows.add(0)
+    return sorted(rows)
+
+
+def _row_at(trial: LoggedTrial, t: float) -> int:
+    return int(np.searchsorted(trial.t, t - 1e-9))
+
+
+def _own_initiative(trial: LoggedTrial, start: float, prompts: list[int]) -> bool:
+    return not any(0.0 <= start - trial.t[k] <= ANSWER_WINDOW_S for k in prompts)
+
+
+def truncated_rms(sigma: float) -> float:
+    """RMS of :math:`|N(0, \\sigma)|` conditioned below :math:`\\pi/2` (rad), by quadrature.
+
+    It rises with :math:`\\sigma` from 0 to :math:`\\pi / (2\\sqrt 3) \\approx 0.907` (the
+    uniform angle's).
+    """
+    theta = np.linspace(0.0, 0.5 * math.pi, 2001)
+    weight = np.exp(-0.5 * (theta / sigma) ** 2)
+    weight[[0, -1]] *= 0.5  # the trapezoidal rule
+    return math.sqrt(float(np.sum(weight * theta**2) / np.sum(weight)))
+
+
+def truncated_sigma(rms: float, high: float = SIGMA_CAP_RAD) -> float:
+    """The :math:`\\sigma` whose :func:`truncated_rms` is ``rms`` (bisection; ``high`` when
+    ``rms`` is at or beyond the uniform's)."""
+    lo, hi = 1e-6, high
+    if truncated_rms(hi) <= rms:
+        return hi
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if truncated_rms(mid) < rms else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def _quiet_headings(
+    trial: LoggedTrial, used: np.ndarray, way: np.ndarray, distance: np.ndarray
+) -> list[float]:
+    """The robot's heading error (deg) on rows left alone: no input in the :data:`WINDOW_S`
+    before, the robot moving and more than :data:`NEAR_M` from the true goal.
+
+    The heading is the robot's velocity over the window against the way to the true goal."""
+    out = []
+    for k in range(1, len(trial.t)):
+        j = _row_at(trial, float(trial.t[k]) - WINDOW_S)
+        if k - j < 2 or distance[k] <= NEAR_M or used[j : k + 1].any():
+            continue
+        v = (trial.position[k] - trial.position[j]) / (trial.t[k] - trial.t[j])
+        speed = float(np.linalg.norm(v))
+        if speed > _MOVING_MPS:
+            cos = float(v @ way[k]) / (speed * distance[k])
+            out.append(math.degrees(math.acos(max(-1.0, min(1.0, cos)))))
+    return out
+
+
+def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
+    """Each need-driven parameter's estimate (module docstring), in ``NEED_DRIVEN`` order
+    with ``deflection`` last."""
+    per: dict[str, dict[str, list[float]]] = {name: {} for name in _RANGES}
+    log_lengths: dict[str, list[float]] = {}
+    headings: dict[str, list[float]] = {}
+
+    def add(name: str, user: str, value: float) -> None:
+        per[name].setdefault(user, []).append(value)
+
+    for trial in trials:
+        user, t0 = trial.user, float(trial.t[0])
+        bouts = _bouts(trial)
+        prompts = prompt_onsets(trial)
+        used = np.linalg.norm(trial.a_h, axis=1) > USED
+        way = trial.goals[:, trial.true_goal] - trial.position
+        distance = np.linalg.norm(way, axis=1)
+        if bouts and _own_initiative(trial, bouts[0][0], prompts):
+            add("first_input_s", user, bouts[0][0] - t0)
+        for _, length in bouts:
+            add("bout_s", user, length)
+            log_lengths.setdefault(user, []).append(math.log(length))
+        for (s0, l0), (s1, _) in itertools.pairwise(bouts):
+            add("gap_s", user, s1 - (s0 + l0))
+        for p in prompts:
+            after = np.flatnonzero(used[p:])
+            if after.size:
+                add("prompt_latency_s", user, float(trial.t[p + after[0]] - trial.t[p]))
+        for k in np.flatnonzero(used):
+            add("deflection", user, min(float(np.linalg.norm(trial.a_h[k])), 1.0))
+        if trial.task != "placing":  # 3-D input; Placing's a_h may be rotation
+            a = trial.a_h[:, :3]
+            ok = used & (np.linalg.norm(a, axis=1) > 0) & (distance > NEAR_M)
+            for k in np.flatnonzero(ok):
+                single = int(np.count_nonzero(np.abs(a[k]) > USED)) == 1
+                add("single_axis_fraction", user, float(single))
+                cos = a[k] @ way[k] / (np.linalg.norm(a[k]) * distance[k])
+                angle = math.acos(max(-1.0, min(1.0, float(cos))))
+                if not single and angle < 0.5 * math.pi:  # the model's angles are below 90°
+                    add("direction_noise_rad", user, angle)
+        for start, _ in bouts:
+            if _own_initiative(trial, start, prompts) and trial.condition not in PROMPTED:
+                row = _row_at(trial, start)
+                add("low_belief_threshold", user, float(trial.belief[row, trial.true_goal]))
+        headings[user] = headings.get(user, []) + _quiet_headings(trial, used, way, distance)
+
+    per["wrong_way_deg"] = {u: [float(np.percentile(h, 90))] for u, h in headings.items() if h}
+
+    def summary(name: str, values: dict[str, list[float]], statistic: str, how: str) -> Estimate:
+        if statistic == "mean":
+            each = [float(np.mean(v)) for v in values.values() if v]
+        elif statistic == "truncated":
+            each = [
+                truncated_sigma(math.sqrt(float(np.mean(np.square(v)))))
+                for v in values.values()
+                if v
+            ]
+        else:
+            each = [float(np.median(v)) for v in values.values() if v]
+        low, high, unit = _RANGES[name]
+        sd = float(np.std(each, ddof=1)) if len(each) >= 2 else 0.0
+        mean = float(np.mean(each)) if each else math.nan
+        if len(each) >= 2:  # the range of the people measured, within the plausible one
+            low, high = max(low, min(each)), min(high, max(each))
+        return Estimate(name, mean, sd, low, high, unit, how, len(each))
+
+    within = [x - float(np.mean(v)) for v in log_lengths.values() for x in v]
+    log_sd = float(np.std(within, ddof=1)) if len(within) >= 2 else 0.0
+    low, high, unit = _RANGES["bout_log_sd"]
+    mean_rt, sd_rt, low_rt, high_rt, unit_rt, how_rt = LITERATURE["wrong_way_reaction_s"]
+    return [
+        summary(
+            "first_input_s",
+            per["first_input_s"],
+            "median",
+            "start of a trial's first bout, when on its own initiative; participant median",
+        ),
+        summary("bout_s", per["bout_s"], "median", "bout length; participant median"),
+        Estimate(
+            "bout_log_sd",
+            log_sd,
+            0.0,
+            low,
+            high,
+            unit,
+            "SD of log bout length about each participant's mean (within-participant)",
+            len(log_lengths),
+        ),
+        summary("gap_s", per["gap_s"], "median", "end of a bout to the next; participant median"),
+        summary(
+            "wrong_way_deg",
+            per["wrong_way_deg"],
+            "median",
+            "90th percentile of the robot's heading error (velocity over 0.5 s against the "
+            "way to the true goal) on rows left alone, the error people let pass 90 % of the "
+            "time; per participant",
+        ),
+        Estimate("wrong_way_reaction_s", mean_rt, sd_rt, low_rt, high_rt, unit_rt, how_rt, 0),
+        summary(
+            "low_belief_threshold",
+            per["low_belief_threshold"],
+            "median",
+            "logged belief in the true goal at the start of a bout on its own initiative, "
+            "GUI/AR; participant median",
+        ),
+        summary(
+            "prompt_latency_s",
+            per["prompt_latency_s"],
+            "median",
+            "prompt's row to the next row with input; participant median",
+        ),
+        summary(
+            "direction_noise_rad",
+            per["direction_noise_rad"],
+            "truncated",
+            "sigma of |N(0, sigma)| below 90 deg with the RMS of the logged angles of the input "
+            "to the way to the true goal below 90 deg, rows moving more than one axis (3-D "
+            "tasks, > 5 cm); per participant",
+        ),
+        summary(
+            "single_axis_fraction",
+            per["single_axis_fraction"],
+            "mean",
+            "share of the rows with input moving one stick axis only (3-D tasks, > 5 cm); "
+            "per participant",
+        ),
+        summary(
+            "deflection",
+            per["deflection"],
+            "median",
+            "min(|a_h|, 1) of rows with input; participant median",
+        ),
+    ]
+
+
+_COMMENTS = ("  # from the logs:", "  # from the literature:")
+
+
+def _clip_sd(e: Estimate) -> float:
+    return 0.0 if not math.isfinite(e.sd) else e.sd
+
+
+def write_protocol_section(path: Path, estimates: Sequence[Estimate]) -> None:
+    """Set the estimates in a protocol's ``simulated_participant`` section, each with a comment.
+
+    An entry already there (``  name: {...}`` and its comment lines) is replaced; a new one is
+    added at the section's end. The rest of the file is left as it was.
+    """
+    lines = path.read_text("utf-8").splitlines()
+    try:
+        start = next(i for i, s in enumerate(lines) if s.startswith("simulated_participant:"))
+    except StopIteration:
+        raise ValueError(f"{path}: no simulated_participant section") from None
+    end = next(
+        (i for i in range(start + 1, len(lines)) if lines[i] and not lines[i].startswith(" ")),
+        len(lines),
+    )
+    names = {e.name for e in estimates}
+    entry = re.compile(r"^  ([a-z_]+):")
+    kept: list[str] = []
+    for line in lines[start + 1 : end]:
+        m = entry.match(line)
+        if m and m.group(1) in names:
+            continue
+        if line.startswith(_COMMENTS):
+            continue
+        kept.append(line)
+    while kept and not kept[-1].strip():
+        kept.pop()
+    added = []
+    for e in estimates:
+        mean = min(max(e.mean, e.low), e.high)
+        source = _COMMENTS[0] if e.participants else _COMMENTS[1]
+        added.append(f"{source} {e.name} ({e.unit}), {e.how}")
+        added.append(
+            f"  {e.name}: {{mean: {mean:.4g}, sd: {_clip_sd(e):.3g}, min: {e.low:.4g}, "
+            f"max: {e.high:.4g}}}"
+        )
+    tail = ["", *lines[end:]] if end < len(lines) else []
+    text = "\n".join([*lines[: start + 1], *kept, *added, *tail]) + "\n"
+    path.write_text(text, "utf-8")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Print the estimates; with ``--write-protocol`` set them in a protocol."""
+    parser = argparse.ArgumentParser(prog="python -m labkit.design.calibrate_participant")
+    parser.add_argument("users", type=Path, help="the original study's users/ folder")
+    parser.add_argument(
+        "--write-protocol",
+        type=Path,
+        metavar="YAML",
+        help="set the estimates in this protocol's simulated_participant section "
+        "(e.g. protocols/mullen2021-original.yaml)",
+    )
+    args = parser.parse_args(argv)
+    if not args.users.is_dir():
+        print(
+            f"error: {args.users} is not a folder; pass the dataset's users/ folder",
+            file=sys.stderr,
+        )
+        return 2
+    if args.write_protocol is not None and not args.write_protocol.is_file():
+        print(f"error: {args.write_protocol} is not a protocol file", file=sys.stderr)
+        return 2
+    estimates = participant_estimates(list(logged_trials(args.users)))
+    print("the need-driven participant's parameters (mean of the participants' values, SD):")
+    for estimate in estimates:
+        print(f"  {estimate.line()}")
+    if args.write_protocol is not None:
+        try:
+            write_protocol_section(args.write_protocol, estimates)
+        except ValueError as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
+        print(f"written into {args.write_protocol}'s simulated_participant section")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
