@@ -604,8 +604,9 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
         ``instrument_answers`` and ``instrument_scores`` hold the standard instruments'
         (:mod:`labkit.record.instrument_scores`). ``demographics``: one row per
         participant who gave any. A protocol with a ``design`` adds one column per factor
-        (:func:`add_factor_columns`) to ``trials``, ``questionnaire`` and ``comments``, after
-        ``condition``; ``participants`` gets the between factor's column.
+        (:func:`add_factor_columns`) to ``trials``, ``questionnaire``, ``comments`` and the
+        two instrument tables, after ``condition``; ``participants`` gets the between
+        factor's column.
     """
     # Imported here: the sample-reading workers (spawned processes) import this module, and
     # SQLAlchemy, Alembic and the protocol parser would only slow each one's start.
@@ -834,6 +835,10 @@ def read_study(folder: str | os.PathLike[str]) -> StudyData:
             protocol,
             groups,
         ),
-        instrument_answers=pd.DataFrame(instrument_answer_rows, columns=list(ANSWER_COLUMNS)),
-        instrument_scores=pd.DataFrame(instrument_score_rows, columns=list(SCORE_COLUMNS)),
+        instrument_answers=add_factor_columns(
+            pd.DataFrame(instrument_answer_rows, columns=list(ANSWER_COLUMNS)), protocol, groups
+        ),
+        instrument_scores=add_factor_columns(
+            pd.DataFrame(instrument_score_rows, columns=list(SCORE_COLUMNS)), protocol, groups
+        ),
     )

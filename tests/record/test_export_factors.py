@@ -28,12 +28,15 @@ _spec.loader.exec_module(designs)
 
 @pytest.fixture(scope="module")
 def mixed_study(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """Four simulated participants of a mixed design (experience x feedback), Sorting only."""
+    """Four simulated participants of a mixed design (experience x feedback), Sorting only,
+    with the SUS after each condition."""
     folder = tmp_path_factory.mktemp("factors")
     feedback = copy.deepcopy(designs.FEEDBACK)
     for level in feedback["levels"]:
         level["tasks"] = ["sorting"]
-    protocol = designs.write(designs.designed([feedback], designs.EXPERIENCE), folder / "m.yaml")
+    data = designs.designed([feedback], designs.EXPERIENCE)
+    data["questionnaire"]["instruments"] = ["sus"]  # a standard instrument's tables too
+    protocol = designs.write(data, folder / "m.yaml")
     run_demo(
         folder / "study",
         simulated=SimulatedParticipant.from_protocol,
@@ -60,6 +63,10 @@ def test_the_frames_carry_each_factor(mixed_study: Path) -> None:
     assert (trials["experience"] == trials["participant"].map(people)).all()
     answers = study.questionnaire
     assert (answers["experience"] == answers["participant"].map(people)).all()
+    for frame in (study.instrument_answers, study.instrument_scores):
+        assert len(frame) and {"feedback", "experience"} <= set(frame.columns)
+        assert (frame["experience"] == frame["participant"].map(people)).all()
+        assert (frame["feedback"] == frame["condition"]).all()
     # a table aggregated per participant x condition gets them back
     means = trials.groupby(["participant", "condition"], as_index=False)["task"].count()
     assert list(with_factors(means, study).columns) == [
