@@ -48,7 +48,7 @@ Examples
 >>> schema_file("labkit.Belief").name
 'labkit.Belief.json'
 >>> sorted(p.name for p in protocols_dir().glob("*.yaml"))[:2]
-['demo-quick.yaml', 'mullen2021-original.yaml']
+['demo-quick.yaml', 'gui-haptic-mixed.yaml']
 >>> pattern_table_file().relative_to(data_root()).as_posix()
 'firmware/patterns.json'
 """

@@ -123,6 +123,8 @@ def test_mixed_design_through_the_plan_with_questionnaire_scores() -> None:
                         "value": value,
                     }
                 )
+            # a reliable scale (the items share the person's view), so the plan analyses it
+            view = int(rng.integers(2, 7))
             for item in ("i1", "i2", "i3"):
                 answers.append(
                     {
@@ -131,7 +133,7 @@ def test_mixed_design_through_the_plan_with_questionnaire_scores() -> None:
                         "scale": "intent",
                         "item": item,
                         "reverse": False,
-                        "raw": float(rng.integers(1, 8)),
+                        "raw": float(np.clip(view + rng.integers(-1, 2), 1, 7)),
                     }
                 )
     result = analyze(
