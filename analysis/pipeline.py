@@ -748,26 +748,40 @@ def analyze_study(
         distractor_measure=protocol.analysis.distractor_measure,
         extra=plugin_measures(protocol.analysis.measures),
     )
-    within, between = design_factors(protocol)
-    factors = factor_levels(protocol)
-    if not is_one_factor(within, between):
-        per_trial = add_within_columns(per_trial, protocol)
-        if between is not None and between not in per_trial:
-            if between not in trials:
-                raise AnalysisInputError(
-                    f"{folder}: the analysed trials have no column {between!r} (the "
-                    f"participants' between-factor level); record the study with a labkit "
-                    f"whose ledger keeps it"
-                )
-            groups = trials[["participant", between]].drop_duplicates("participant")
-            per_trial = per_trial.merge(groups, on="participant", how="left")
     plan = protocol.analysis
     labels = dict(plan.measure_labels)
-    # the standard instruments' scores (questionnaire.instruments): measures of the plan too
+    # the standard instruments' scores (questionnaire.instruments): measures of the plan too,
+    # one value per participant x condition, analysed (and given the factors) as the rest
     instruments = protocol.questionnaire.instruments
     scores = study.analysed_instrument_scores()
     score_names = [s.name for inst in instruments for s in inst.scores]
     score_names = [n for n in score_names if n in set(scores.get("score", ()))]
+    score_rows = as_measures(scores) if score_names else None
+    within, between = design_factors(protocol)
+    factors = factor_levels(protocol)
+    if not is_one_factor(within, between):
+        if between is not None and between not in per_trial and between not in trials:
+            raise AnalysisInputError(
+                f"{folder}: the analysed trials have no column {between!r} (the "
+                f"participants' between-factor level); record the study with a labkit "
+                f"whose ledger keeps it"
+            )
+        # each participant's between-factor level, from whichever frame carries it
+        source = per_trial if between in per_trial else trials
+        groups = (
+            source[["participant", between]].drop_duplicates("participant") if between else None
+        )
+
+        def with_design(frame: pd.DataFrame) -> pd.DataFrame:
+            frame = add_within_columns(frame, protocol)
+            if groups is not None and between not in frame:
+                frame = frame.merge(groups, on="participant", how="left")
+            return frame
+
+        per_trial = with_design(per_trial)
+        score_rows = with_design(score_rows) if score_rows is not None else None
+    if score_rows is not None:
+        per_trial = pd.concat([per_trial, score_rows], ignore_index=True)
     # the answers of the participants the plan keeps (never an excluded one's)
     questionnaire = study.analysed_questionnaire()
     if reference is None and plan.published_likert:
@@ -775,9 +789,7 @@ def analyze_study(
         reference = published_reference(plan.published_likert)
     trial_measures = list(measures or plan.measures)
     result = analyze(
-        pd.concat([per_trial, as_measures(scores)], ignore_index=True)
-        if score_names
-        else per_trial,
+        per_trial,
         order=list(protocol.condition_ids),
         measures=[*trial_measures, *score_names],
         statistic=plan.aggregate_statistic,

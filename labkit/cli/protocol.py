@@ -118,7 +118,8 @@ def register(app: typer.Typer) -> None:
         say(
             console,
             f"  questionnaire: {len(q.items)} items in {len(q.scales)} scales "
-            f"({', '.join(s.id for s in q.scales)})",
+            f"({', '.join(s.id for s in q.scales)})"
+            + (f"; instruments {', '.join(q.instrument_ids)}" if q.instrument_ids else ""),
         )
 
     @sub.command("new")

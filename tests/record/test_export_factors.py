@@ -129,3 +129,17 @@ def test_a_flat_study_exports_no_factor_column(tmp_path: Path) -> None:
         "condition_order",
         "erased_utc_ns",
     ]
+
+
+@pytest.mark.slow
+def test_a_mixed_designs_analysis_tests_the_instrument_scores_by_factor(mixed_study: Path) -> None:
+    """The SUS score is analysed with the mixed ANOVA as the trial measures are: its rows carry
+    the factors (a score without them fell out of every cell, and its figure failed)."""
+    from analysis.pipeline import analyze_study
+
+    result = analyze_study(mixed_study)
+    sus = result.anova[result.anova["measure"] == "sus"]
+    assert sus["Source"].tolist() == ["experience", "feedback", "feedback * experience"]
+    assert (sus["n"] == 4).all() and sus["F"].notna().all()
+    cells = result.aggregated[result.aggregated["measure"] == "sus"]
+    assert len(cells) == 4 * 2 and cells[["feedback", "experience"]].notna().all().all()
