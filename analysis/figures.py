@@ -48,6 +48,9 @@ _FALLBACK = ("#c44e52", "#8172b3", "#937860", "#da8bc3", "#ccb974", "#64b5cd")
 #: Axis labels of the measures (from the one registry, :data:`labkit.record.measures.MEASURES`).
 LABELS = {name: m.label for name, m in MEASURES.items()}
 
+#: Panels per row of a figure of several measures (more wrap to the next row).
+PANELS_PER_ROW = 4
+
 
 def condition_summary(
     data: pd.DataFrame,
@@ -155,6 +158,20 @@ def _value_axis(
             ax.set_yticks([t for t in ax.get_yticks() if low <= t <= end])
 
 
+def _panels(n: int, width_in: float, height_in: float = 3.9) -> tuple[Figure, list[Axes]]:
+    """A figure of ``n`` panels, at most :data:`PANELS_PER_ROW` to a row (a study with many
+    measures, e.g. NASA-TLX's seven scores, wraps instead of making one very wide row); panels
+    ``width_in`` × ``height_in`` inches. Unused cells of the last row are removed."""
+    cols = min(n, PANELS_PER_ROW)
+    rows = -(-n // cols)
+    figure = Figure(figsize=(max(6.0, width_in * cols), height_in * rows), layout="constrained")
+    FigureCanvasAgg(figure)
+    grid = figure.subplots(rows, cols, squeeze=False).ravel().tolist()
+    for ax in grid[n:]:
+        ax.remove()
+    return figure, grid[:n]
+
+
 def _legend(figure: Figure, handles: Sequence[Artist]) -> None:
     """One row under the axes; the figure widens when the row is wider than it."""
     legend = figure.legend(
@@ -249,9 +266,7 @@ def objective_figure(
     if not measures:
         raise AnalysisInputError("objective_figure needs at least one measure")
     names = dict(condition_names or {})
-    figure = Figure(figsize=(max(6.0, 3.0 * len(measures)), 3.9), layout="constrained")
-    FigureCanvasAgg(figure)
-    axes = figure.subplots(1, len(measures), squeeze=False)[0]
+    figure, axes = _panels(len(measures), 3.0)
     n_max = 0
     for ax, measure in zip(axes, measures, strict=True):
         rows = data[data["measure"] == measure]
@@ -556,9 +571,7 @@ def interaction_figure(
     levels_named = {f: dict(m) for f, m in (level_names or {}).items()}
     x_levels = [str(v) for v in orders.get(x) or pd.unique(data[x].dropna())]
     traces = [str(v) for v in orders.get(trace) or pd.unique(data[trace].dropna())]
-    figure = Figure(figsize=(max(6.0, 3.2 * len(measures)), 3.9), layout="constrained")
-    FigureCanvasAgg(figure)
-    axes = figure.subplots(1, len(measures), squeeze=False)[0]
+    figure, axes = _panels(len(measures), 3.2)
     colours = _colours(traces)
     width = 0.12 if len(traces) > 1 else 0.0
     counts: list[int] = []
