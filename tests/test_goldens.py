@@ -183,6 +183,28 @@ OTHER_CPU_ENV = {
 }
 
 
+#: The participants of the second environment's demo: the first two of the shared quick demo,
+#: whose sessions are the same (each participant's session seed derives from the demo's seed
+#: and the participant's code, and enrolment gives the first two the same condition orders).
+OTHER_CPU_CODES = ("P01", "P02")
+
+
+def trial_digests(folder: Path, codes: tuple[str, ...] | None = None) -> dict[str, str]:
+    """Each trial's record digest in a demo's study folder (of ``codes``, default all), by
+    participant and position."""
+    with sqlite3.connect(f"file:{folder / 'study.db'}?mode=ro", uri=True) as con:
+        rows = con.execute(
+            "SELECT p.code, t.position, t.attempt, t.mcap_path FROM trial t "
+            "JOIN session s ON s.id = t.session_id "
+            "JOIN participant p ON p.id = s.participant_id"
+        ).fetchall()
+    return {
+        f"{code} trial {position}.{attempt}": mcap_records_sha256(folder / path)
+        for code, position, attempt, path in rows
+        if codes is None or code in codes
+    }
+
+
 def _quick_demo_digests(home: Path, extra_env: dict[str, str]) -> dict[str, str]:
     """Run a two-participant seeded quick demo; each trial's record digest, by position."""
     out = home / "demo"
@@ -201,7 +223,7 @@ def _quick_demo_digests(home: Path, extra_env: dict[str, str]) -> dict[str, str]
             "demo",
             "--quick",
             "--participants",
-            "2",
+            str(len(OTHER_CPU_CODES)),
             "--out",
             str(out),
             "--seed",
@@ -214,25 +236,24 @@ def _quick_demo_digests(home: Path, extra_env: dict[str, str]) -> dict[str, str]
         env=env,
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    with sqlite3.connect(f"file:{out / 'study.db'}?mode=ro", uri=True) as con:
-        rows = con.execute(
-            "SELECT p.code, t.position, t.attempt, t.mcap_path FROM trial t "
-            "JOIN session s ON s.id = t.session_id "
-            "JOIN participant p ON p.id = s.participant_id"
-        ).fetchall()
-    assert rows, "the demo recorded no trial"
-    return {
-        f"{code} trial {position}.{attempt}": mcap_records_sha256(out / path)
-        for code, position, attempt, path in rows
-    }
+    digests = trial_digests(out)
+    assert digests, "the demo recorded no trial"
+    return digests
 
 
 @pytest.mark.slow
-def test_another_blas_kernel_and_simd_level_record_the_same_bytes(tmp_path) -> None:
-    """The seeded trials are bit-identical under two numeric environments of one machine."""
-    this_cpu = _quick_demo_digests(tmp_path / "this", {})
+def test_another_blas_kernel_and_simd_level_record_the_same_bytes(quick_demo, tmp_path) -> None:
+    """The seeded trials are bit-identical under two numeric environments of one machine.
+
+    This machine's own environment is the shared quick demo's (``--seed 3``, the same seed):
+    its first two participants' trials, against a two-participant demo run under
+    :data:`OTHER_CPU_ENV`.
+    """
+    assert quick_demo.proc.returncode == 0, quick_demo.proc.stdout + quick_demo.proc.stderr
+    this_cpu = trial_digests(quick_demo.folder, OTHER_CPU_CODES)
     other_cpu = _quick_demo_digests(tmp_path / "other", OTHER_CPU_ENV)
-    differing = sorted(k for k in this_cpu if this_cpu[k] != other_cpu.get(k))
+    assert sorted(this_cpu) == sorted(other_cpu), "the two demos recorded different trials"
+    differing = sorted(k for k in this_cpu if this_cpu[k] != other_cpu[k])
     assert not differing, (
         f"trials {differing} of {len(this_cpu)} recorded other bytes under {OTHER_CPU_ENV}: "
         "some recorded number depends on the BLAS kernel, numpy's SIMD level or numba's "
