@@ -9,8 +9,8 @@ instead, because CI installs every part and a skip there would hide a broken ins
 from __future__ import annotations
 
 import fcntl
+import itertools
 import json
-import math
 import os
 import secrets
 import shutil
@@ -54,25 +54,130 @@ def _slow_seconds() -> dict[str, float]:
         return {}
 
 
-def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """Run the fast tests first (in collection order), then the tests marked slow, the longest
-    first (by ``tests/slow_durations.json``; a slow test not in it yet first of all, since it
-    may be long, in collection order).
+#: Fixture scopes that outlive one test but not the module: pytest tears such a fixture down as
+#: soon as the next test is another module's, and builds it again for a later one.
+_MODULE_SCOPES = frozenset({"module", "class"})
 
-    So the whole suite reports a cheap failure within minutes, and under pytest-xdist the long
-    tests start early: a worker that runs out of tests steals the *last* ones of another's
-    queue (``--dist worksteal``), which are then the short ones, and no long test is left to
-    finish alone at the end. Every worker computes the same order (xdist requires it).
+
+def _module(item: pytest.Item) -> str:
+    return item.nodeid.split("::", 1)[0]
+
+
+def _is_slow(item: pytest.Item) -> bool:
+    return item.get_closest_marker("slow") is not None
+
+
+def _module_fixtures(item: pytest.Item) -> set[str]:
+    """The module- or class-scoped fixtures ``item`` uses (none for a doctest)."""
+    info = getattr(item, "_fixtureinfo", None)
+    if info is None:
+        return set()
+    return {
+        name
+        for name, defs in info.name2fixturedefs.items()
+        if defs and defs[-1].scope in _MODULE_SCOPES
+    }
+
+
+def _slow_blocks(
+    items: list[pytest.Item], seconds: dict[str, float]
+) -> tuple[list[pytest.Item], list[tuple[float, list[pytest.Item]]]]:
+    """Split ``items`` into the fast tests (collection order) and one block per module with
+    slow tests: its slow tests and the fast ones that share a module-scoped fixture with
+    them, in collection order, so the fixture is built once. Each block comes with its
+    seconds (its slow tests' recorded ones; a test not recorded yet counts as the longest
+    recorded), the longest block first."""
+    longest = max(seconds.values(), default=60.0)
+    slow_modules: dict[str, set[str]] = {}
+    for item in items:
+        if _is_slow(item):
+            slow_modules.setdefault(_module(item), set()).update(_module_fixtures(item))
+    fast: list[pytest.Item] = []
+    blocks: dict[str, list[pytest.Item]] = {}
+    for item in items:
+        shared = slow_modules.get(_module(item))
+        if shared is not None and (_is_slow(item) or _module_fixtures(item) & shared):
+            blocks.setdefault(_module(item), []).append(item)
+        else:
+            fast.append(item)
+    timed = [
+        (sum(seconds.get(i.nodeid, longest) for i in block if _is_slow(i)), block)
+        for block in blocks.values()
+    ]
+    timed.sort(key=lambda sb: -sb[0])  # stable: ties keep collection order
+    return fast, timed
+
+
+def _initial_shares(n_items: int, workers: int) -> list[int]:
+    """How many tests pytest-xdist's ``worksteal`` scheduler first hands each worker: the
+    pending tests in contiguous runs, ``pending // workers_left`` each."""
+    shares = []
+    for left in range(workers, 0, -1):
+        shares.append((n_items - sum(shares)) // left)
+    return shares
+
+
+def suite_order(
+    items: list[pytest.Item], seconds: dict[str, float], workers: int
+) -> list[pytest.Item]:
+    """The order to run ``items`` in on ``workers`` processes (see
+    :func:`pytest_collection_modifyitems`).
+
+    With one worker: the fast tests, then the slow blocks of :func:`_slow_blocks`, the
+    longest first. With several, the order is the concatenation of one queue per worker, each
+    exactly as long as the run xdist first hands that worker (:func:`_initial_shares`): the
+    blocks are dealt longest first, each to the queue with the fewest slow seconds so far that
+    has room for it (longest-processing-time-first scheduling); a block no queue has room
+    for is dealt test by test. The fast tests then fill each
+    queue's remaining room, in collection order, ahead of its blocks.
+    """
+    fast, blocks = _slow_blocks(items, seconds)
+    if workers <= 1:
+        return fast + [item for _, block in blocks for item in block]
+    shares = _initial_shares(len(items), workers)
+    queued: list[list[pytest.Item]] = [[] for _ in shares]
+    load = [0.0] * workers
+
+    def deal(part: list[pytest.Item], part_seconds: float) -> bool:
+        roomy = [w for w in range(workers) if shares[w] - len(queued[w]) >= len(part)]
+        if not roomy:
+            return False
+        w = min(roomy, key=lambda w: load[w])
+        queued[w].extend(part)
+        load[w] += part_seconds
+        return True
+
+    for block_seconds, block in blocks:
+        if not deal(block, block_seconds):
+            for item in block:
+                deal([item], block_seconds / len(block))
+    order: list[pytest.Item] = []
+    rest = iter(fast)
+    for w in range(workers):
+        order.extend(itertools.islice(rest, shares[w] - len(queued[w])))
+        order.extend(queued[w])
+    return order
+
+
+@pytest.hookimpl(trylast=True)  # after ``-m``/``-k`` deselected: the counts must be final
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Order the suite: on each worker the fast tests first (in collection order), then the
+    tests marked slow, a module's together (they and its fast tests that share a
+    module-scoped fixture with them, so it is built once, not once per visit), the longest
+    module first by ``tests/slow_durations.json``.
+
+    So the suite reports a cheap failure within minutes, and under pytest-xdist each worker's
+    first share of the tests holds its part of the slow seconds (:func:`suite_order`): both
+    start their long tests early and run out of tests together, and a worker that runs out
+    first steals the *last* tests of another's queue (``--dist worksteal``), the short ones,
+    so no long test is left to finish alone at the end. Every worker computes the same order
+    (xdist requires it): it depends only on the collection, the file and the worker count.
     Refresh the file with ``LABKIT_RECORD_DURATIONS=tests/slow_durations.json python -m pytest
     -n auto -m slow``.
     """
-    seconds = _slow_seconds()
-
-    def key(item: pytest.Item) -> tuple[bool, float]:
-        slow = item.get_closest_marker("slow") is not None
-        return (slow, -seconds.get(item.nodeid, math.inf) if slow else 0.0)
-
-    items.sort(key=key)  # stable: ties keep collection order
+    workerinput = getattr(config, "workerinput", None)
+    workers = int(workerinput["workercount"]) if workerinput else 1
+    items[:] = suite_order(items, _slow_seconds(), workers)
 
 
 class _DurationRecorder:
