@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import atexit
 import functools
+import json
 import os
 import shutil
 import subprocess
@@ -82,20 +83,46 @@ def labkit_popen(*args: str | os.PathLike[str], **kwargs) -> subprocess.Popen:
     )
 
 
-#: A ``labkit`` command that waits at a start line: it imports the command line and the
-#: modules the command needs first, says it is ready, and runs only once the line is drawn,
-#: so commands started together really race in their own work, not in Python's start-up.
+#: Starts ``labkit`` commands that wait at a start line, as processes of their own: it imports
+#: the command line and the modules the commands need once, then forks one child per command;
+#: each child says it is ready and runs only once the line is drawn, so commands started
+#: together really race in their own work, not in Python's start-up. A child runs the command as
+#: the interpreter would (``SystemExit``'s status, a traceback and status 1 for anything else),
+#: its output in files; the starter records each child's wait status.
 _AT_THE_LINE = """
-import sys, time
+import json, os, sys, time, traceback
 from pathlib import Path
 import labkit.cli, labkit.record.study_folder, labkit.study.enrolment, labkit.record.database
-go, ready = Path(sys.argv[1]), Path(sys.argv[2])
-ready.touch()
-deadline = time.monotonic() + 120
-while not go.exists() and time.monotonic() < deadline:
-    time.sleep(0.001)
-sys.argv = ["labkit", *sys.argv[3:]]
-labkit.cli.main()
+folder, commands = Path(sys.argv[1]), json.loads(sys.argv[2])
+go = folder / "go"
+children = []
+for i, args in enumerate(commands):
+    pid = os.fork()
+    if pid:
+        children.append(pid)
+        continue
+    for fd, name in ((1, "out"), (2, "err")):
+        os.dup2(os.open(folder / f"{i}.{name}", os.O_WRONLY | os.O_CREAT | os.O_TRUNC), fd)
+    (folder / f"ready-{i}").touch()
+    deadline = time.monotonic() + 120
+    while not go.exists() and time.monotonic() < deadline:
+        time.sleep(0.001)
+    sys.argv = ["labkit", *args]
+    try:
+        labkit.cli.main()
+        code = 0
+    except SystemExit as stop:
+        code = stop.code if isinstance(stop.code, int) else int(stop.code is not None)
+        if stop.code is not None and not isinstance(stop.code, int):
+            print(stop.code, file=sys.stderr)
+    except BaseException:
+        traceback.print_exc()
+        code = 1
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+statuses = [os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) for pid in children]
+(folder / "statuses.json").write_text(json.dumps(statuses))
 """
 
 
@@ -105,33 +132,35 @@ def labkit_at_once(
     """Run several ``labkit`` commands in their own processes, started at the same instant
     (each waits at a start line until all are ready); their finished processes, in order."""
     folder.mkdir(parents=True, exist_ok=True)
-    go = folder / "go"
-    go.unlink(missing_ok=True)
-    procs, ready = [], []
-    for i, args in enumerate(commands):
-        flag = folder / f"ready-{i}"
-        flag.unlink(missing_ok=True)
-        ready.append(flag)
-        procs.append(
-            subprocess.Popen(
-                [sys.executable, "-c", _AT_THE_LINE, str(go), str(flag), *map(str, args)],
-                stdout=subprocess.PIPE,
-                stderr=subprocess.PIPE,
-                text=True,
-                env=ENV,
-            )
-        )
+    for stale in ("go", "statuses.json", *(f"ready-{i}" for i in range(len(commands)))):
+        (folder / stale).unlink(missing_ok=True)
+    ready = [folder / f"ready-{i}" for i in range(len(commands))]
+    argv = [[str(a) for a in args] for args in commands]
+    starter = subprocess.Popen(
+        [sys.executable, "-c", _AT_THE_LINE, str(folder), json.dumps(argv)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=ENV,
+    )
     deadline = time.monotonic() + timeout
     while not all(f.exists() for f in ready):
-        if time.monotonic() > deadline or any(p.poll() is not None for p in procs):
+        if time.monotonic() > deadline or starter.poll() is not None:
             break
         time.sleep(0.01)
-    go.touch()
-    done = []
-    for proc, args in zip(procs, commands, strict=True):
-        out, err = proc.communicate(timeout=timeout)
-        done.append(subprocess.CompletedProcess(args, proc.returncode, out, err))
-    return done
+    (folder / "go").touch()
+    out, err = starter.communicate(timeout=timeout)
+    assert starter.returncode == 0, out + err
+    statuses = json.loads((folder / "statuses.json").read_text())
+    return [
+        subprocess.CompletedProcess(
+            args,
+            status,
+            (folder / f"{i}.out").read_text("utf-8"),
+            (folder / f"{i}.err").read_text("utf-8"),
+        )
+        for i, (args, status) in enumerate(zip(commands, statuses, strict=True))
+    ]
 
 
 def assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> str:
