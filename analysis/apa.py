@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -377,18 +378,39 @@ def factorial_posthoc_sentences(
             by = str(pair["by"])
             at = level_names.get(by, {}).get(str(pair["at"]), str(pair["at"]))
             where += f" at {in_sentence(factor_names.get(by, by))} = {at}"
-        if "T" in pair and np.isfinite(float(pair["T"])):
-            statistic = f"t({_df(float(pair['dof']))}) = {_num(float(pair['T']))}"
-        elif "W" in pair and np.isfinite(float(pair.get("W", np.nan))):
-            statistic = f"W = {_num(float(pair['W']), 1)}"
-        else:
-            statistic = f"U = {_num(float(pair['U']), 1)}"
+        statistic = _pair_statistic(pair)
         clauses.append(
             f"{where}, {levels.get(pair['A'], pair['A'])} vs {levels.get(pair['B'], pair['B'])}"
             f": {statistic}, {format_p(float(pair['p_corr']))}, M<sub>diff</sub> = "
             f"{_num(float(pair['mean_diff']), decimals)}, Hedges' g = {_num(float(pair['hedges']))}"
         )
     return clauses
+
+
+def _pair_statistic(pair: Mapping[str, Any]) -> str:
+    """A post-hoc pair's statistic as APA writes it: t(df), W (Wilcoxon) or U (Mann–Whitney),
+    whichever the test gave; "undefined" when it is not finite (no variance: e.g. every
+    participant's difference the same).
+
+    >>> _pair_statistic({"T": float("nan"), "dof": 3.0})
+    't(3) undefined (no variance)'
+    >>> _pair_statistic({"U": 4.0})
+    'U = 4.0'
+    >>> _pair_statistic({"T": float("nan"), "dof": 3.0, "U": 4.0})  # a frame of both tests
+    'U = 4.0'
+    """
+
+    def head(key: str) -> str:
+        return f"t({_df(float(pair['dof']))})" if key == "T" else key
+
+    present = [k for k in ("T", "W", "U") if pair.get(k) is not None]
+    for key in present:  # a frame of several tests has NaN in the others' columns
+        value = float(pair[key])
+        if np.isfinite(value):
+            return f"{head(key)} = {_num(value, 2 if key == 'T' else 1)}"
+    if present:
+        return f"{head(present[0])} undefined (no variance)"
+    return "no test statistic"
 
 
 def factorial_results_text(
