@@ -18,7 +18,9 @@ The quick demo (``labkit demo --quick --participants 4 --seed 3``, virtual clock
 
 A refactoring must leave all three unchanged. A deliberate change of behaviour regenerates them
 (``python tests/test_goldens.py <study folder>``) in its own commit, and the diff of the
-``.tsv`` files shows what moved.
+``.tsv`` files shows what moved. Make the folder as the fixture does, named ``demo`` (every
+trial file records its study's folder name): ``env -i COLUMNS=160 PATH=<venv>/bin:/usr/bin:/bin
+HOME=<dir> python -m labkit demo --quick --participants 4 --seed 3 --out <dir>/demo``.
 """
 
 from __future__ import annotations
