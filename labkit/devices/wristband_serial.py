@@ -399,12 +399,13 @@ class SerialWristband(Wristband):
 
     def take_frames(self) -> list[tuple[int, FrameRecord]]:
         """``(t_ns, payload)`` of every frame since the last call, oldest first: the messages
-        of ``/wristband/frames`` (schema ``labkit.WristbandFrame``), session clock."""
+        of ``/wristband/frames`` (schema ``labkit.WristbandFrame``), session clock.
+
+        The frames queued when it is called, at most :data:`FRAME_QUEUE_MAX`: those the reader
+        adds meanwhile are left for the next call, so a device flooding faster than the caller
+        drains cannot keep one call going (or its list growing) without end."""
         frames = self._exchange.frames
-        out = []
-        while frames:
-            out.append(frames.popleft())
-        return out
+        return [frames.popleft() for _ in range(len(frames))]
 
 
 def ping_wristband(
