@@ -37,9 +37,14 @@ def _spec(gui_channel: bool, keyboard: bool = False) -> ScreenSpec:
     )
 
 
+#: The window's start deadline here: generous, since on a loaded machine starting the child
+#: (spawn, pygame, the first frame) took over the product's 30 s.
+START_S = 120.0
+
+
 @pytest.fixture
 def gui_screen() -> Iterator[ScreenProcess]:
-    with ScreenProcess(_spec(gui_channel=True, keyboard=True)) as process:
+    with ScreenProcess(_spec(gui_channel=True, keyboard=True), start_timeout_s=START_S) as process:
         yield process
 
 
@@ -166,7 +171,7 @@ def test_each_trial_gets_only_its_own_frames(gui_screen: ScreenProcess) -> None:
 
 
 def test_a_screen_without_the_gui_channel_refuses_views() -> None:
-    with ScreenProcess(_spec(gui_channel=False)) as process:
+    with ScreenProcess(_spec(gui_channel=False), start_timeout_s=START_S) as process:
         with pytest.raises(GuiChannelOffError):
             process.show_gui(GuiView(GOALS, np.array([0.2, 0.5, 0.3])))
         process.show_gui(None)
@@ -175,7 +180,7 @@ def test_a_screen_without_the_gui_channel_refuses_views() -> None:
 
 
 def test_a_child_that_dies_is_reported() -> None:
-    process = ScreenProcess(_spec(gui_channel=False))
+    process = ScreenProcess(_spec(gui_channel=False), start_timeout_s=START_S)
     process.connect()
     try:
         process.start_trial("doomed")
@@ -200,7 +205,8 @@ def test_the_child_dies_with_its_parent(tmp_path: Path) -> None:
         import sys, time
         from labkit.devices.distractor import ScreenProcess, ScreenSpec
         if __name__ == "__main__":
-            process = ScreenProcess(ScreenSpec(seed=1, gui_channel=False, video_driver="dummy"))
+            spec = ScreenSpec(seed=1, gui_channel=False, video_driver="dummy")
+            process = ScreenProcess(spec, start_timeout_s=120)
             process.connect()
             print(process.pid, flush=True)
             time.sleep(60)

@@ -165,15 +165,14 @@ def test_a_session_beside_a_flooding_wristband_completes_with_counted_fault_rows
     assert trial.degraded
     bad = [f for f in rows if f.code == "bad_frame"]
     assert bad, [f.code for f in rows]
-    # Rows carry counts ("N times in S s; latest: ..."), and there are few of them: one per
-    # kind and second at most (the limiter's bound, 1 + span / 1 s, plus the flush at the
-    # trial's end), against thousands of malformed lines. The span is the rows' own, on the
-    # session clock: on a loaded machine the flood is also counted before the trial's first
-    # message and flushed after its last, so the trial's logged length is not the bound.
-    counts = [int(f.detail.split(" times in ")[0]) for f in bad if " times in " in (f.detail or "")]
+    # Rows carry counts ("N times in S s; latest: ..."), and there are few of them against
+    # thousands of malformed lines: each counted row covers a whole interval (1 s) of the
+    # limiter's own clock, but the last (flushed when the trial ends). The rows' logged times
+    # are when the session polled the driver, which on a loaded machine bunches them, so the
+    # rate is checked on the limiter's spans, not on the ledger's times.
+    counted = [f.detail for f in bad if " times in " in (f.detail or "")]
+    counts = [int(d.split(" times in ")[0]) for d in counted]
+    spans = [float(d.split(" times in ")[1].split(" s;")[0]) for d in counted]
     assert counts and sum(counts) > 10 * len(bad), (len(bad), sum(counts))
-    times = [f.log_time_ns for f in bad if f.log_time_ns is not None]
-    assert len(times) == len(bad), "a fault row of the trial has no session time"
-    span_s = (max(times) - min(times)) / 1e9
-    assert len(bad) <= 2 + span_s, (len(bad), span_s)
+    assert sum(span < 1.0 for span in spans) <= 1, spans
     assert sent > sum(counts)
