@@ -159,6 +159,24 @@ def suite_order(
     return order
 
 
+#: Test processes per core for ``-n auto``. Many tests spend their time waiting on the wall
+#: clock, not computing: a person's session at wall pace in a pty, the wristband's emulator at
+#: half speed, Chromium rendering, a subprocess starting, a server's deadline. With one worker
+#: per core those waits leave the cores idle (on the 2-core CI machine the suite used about
+#: two thirds of its CPU time); two per core fill them. Every test holds under load (issue 23),
+#: which is what a second worker per core is.
+WORKERS_PER_CORE = 2
+
+
+def pytest_xdist_auto_num_workers(config: pytest.Config) -> int:
+    """``-n auto``: :data:`WORKERS_PER_CORE` workers per usable core."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return WORKERS_PER_CORE * cores
+
+
 @pytest.hookimpl(trylast=True)  # after ``-m``/``-k`` deselected: the counts must be final
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     """Order the suite: on each worker the fast tests first (in collection order), then the
