@@ -70,6 +70,9 @@ def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
                 (t.abort_reason or "").startswith("interrupted") for t in ledger.trials("P01")
             )
 
+        # Ask while a trial runs: the refused second command took seconds, and on a loaded
+        # machine the first trial may have ended meanwhile.
+        _wait_for(lambda: _running_trial(enrolled, "P01"), what="a running trial")
         asked = time.monotonic()
         # A generous deadline, so that a hang fails and a loaded machine does not; how long
         # it took is printed, not asserted.
@@ -92,8 +95,13 @@ def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
             for t in ledger.trials("P01")
             if t.abort_reason == "session stopped: participant withdrew"
         ]
-        assert len(stopped) == 1 and stopped[0].id >= trial.id
-        assert stopped[0].sha256  # its file was closed properly and is in the ledger
+        # The trial running when the stop came is cut, with the reason; if that trial ended
+        # in the milliseconds between the check above and the request, none is (the stop came
+        # between trials), and nothing else may differ.
+        assert len(stopped) <= 1, [t.id for t in stopped]
+        if stopped:
+            assert stopped[0].id >= trial.id
+            assert stopped[0].sha256  # its file was closed properly and is in the ledger
         assert not any(t.state.value == "running" for t in ledger.trials("P01"))
     assert session_holder(enrolled, "P01") is None
     assert request_stop(enrolled, "P01", "again") == (None, True)
