@@ -22,7 +22,7 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from analysis.reliability import alpha_table
+from analysis.reliability import ALPHA_COLUMNS, alpha_table
 from labkit.protocol.instrument import Instrument
 from labkit.record.tables import check_columns
 
@@ -115,19 +115,7 @@ def instrument_reliability(
                 items.assign(score=score.name), key="score", order=order, minimum=minimum
             )
             frames.append(table.assign(instrument=instrument.id))
-    columns = [
-        "instrument",
-        "score",
-        "condition",
-        "alpha",
-        "ci_low",
-        "ci_high",
-        "alpha_standardized",
-        "n",
-        "k",
-        "reliable",
-        "note",
-    ]
+    columns = ["instrument", "score", *ALPHA_COLUMNS]
     if not frames:
         return pd.DataFrame(columns=columns)
     return pd.concat(frames, ignore_index=True).reindex(columns=columns)

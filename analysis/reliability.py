@@ -361,6 +361,21 @@ def undefined_alpha(items: pd.DataFrame) -> str:
     )
 
 
+#: The columns of :func:`alpha_table` after its key column: one row per condition (and the
+#: person means) of each group of items.
+ALPHA_COLUMNS = (
+    "condition",
+    "alpha",
+    "ci_low",
+    "ci_high",
+    "alpha_standardized",
+    "n",
+    "k",
+    "reliable",
+    "note",
+)
+
+
 def alpha_table(
     scored: pd.DataFrame, *, key: str, order: Sequence[str], minimum: float = 0.7
 ) -> pd.DataFrame:
@@ -411,16 +426,5 @@ def alpha_table(
             rows.append(row)
     return pd.DataFrame(
         rows,
-        columns=[
-            key,
-            "condition",
-            "alpha",
-            "ci_low",
-            "ci_high",
-            "alpha_standardized",
-            "n",
-            "k",
-            "reliable",
-            "note",
-        ],
+        columns=[key, *ALPHA_COLUMNS],
     )
