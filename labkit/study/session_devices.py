@@ -112,7 +112,8 @@ class SessionDevices:
         """The trial's devices on the session ``clock`` (twins are made on first use).
 
         A person's distractor window is reopened when the GUI channel comes or goes with the
-        condition, so that outside the GUI condition the screen cannot show any inference.
+        condition, so that outside the GUI condition the screen cannot show any inference, and
+        when the condition's distractor settings differ (a level that sets the game's speed).
         """
 
         if self._clock is not clock:
@@ -123,7 +124,7 @@ class SessionDevices:
             headset = self._headset = SimulatedHeadset()
             headset.connect()
         if self.simulated is None:
-            self._open_person_devices(clock, self.protocol.condition(condition).has("gui"))
+            self._open_person_devices(clock, condition)
         if self.simulated is not None:
             return TrialDevices(
                 robot=self.robot,
@@ -151,7 +152,7 @@ class SessionDevices:
         trial."""
         if self.simulated is not None:
             return None
-        self._open_person_devices(clock, self.protocol.condition(condition).has("gui"))
+        self._open_person_devices(clock, condition)
         return self._screen
 
     def _open_wristband(self, clock: Clock) -> Wristband:
@@ -173,9 +174,14 @@ class SessionDevices:
         band.connect()
         return band
 
-    def _open_person_devices(self, clock: Clock, gui: bool) -> None:
-
-        if self._screen is not None and self._screen.spec.gui_channel == gui:
+    def _open_person_devices(self, clock: Clock, condition: str) -> None:
+        """The person's window and joystick for ``condition``: (re)opened when the GUI channel
+        or the condition's distractor settings (``protocol.distractor_for``: a level may set the
+        target's speed or size) differ from the open window's."""
+        gui = self.protocol.condition(condition).has("gui")
+        config = distractor_config(self.protocol.distractor_for(condition))
+        screen = self._screen
+        if screen is not None and screen.spec.gui_channel == gui and screen.spec.config == config:
             return
         for device in (self._joystick, self._screen):
             if device is not None:
@@ -185,7 +191,7 @@ class SessionDevices:
             spec = ScreenSpec(
                 seed=self.seed,
                 gui_channel=gui,
-                config=distractor_config(self.protocol.distractor),
+                config=config,
                 fullscreen=self.options.fullscreen,
                 keyboard=self.options.joystick == "keyboard",
             )
