@@ -19,17 +19,20 @@ the two agree bit for bit by construction.
 
 Numba compiles each function on its first call in a process and caches the machine code in
 ``__pycache__`` beside this file, or under ``NUMBA_CACHE_DIR``; where no cache folder is
-writable (a read-only install and home) it compiles in every process instead.
+writable (a read-only install and home) it compiles in every process instead. numba itself is
+imported then too, not with this module (:func:`compiled`), so a command that never runs the
+arithmetic (``labkit study init``, ``participant add``, ``status``) does not pay its
+third of a second of start-up.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 import numpy as np
-from numba import njit  # type: ignore[import-untyped]
 
 __all__ = [
     "at_rest",
@@ -55,11 +58,54 @@ _LN2 = math.log(2.0)
 
 
 def compiled(function: F) -> F:
-    """``function`` compiled by numba (strict IEEE, no fastmath), cached where it can be."""
-    try:
-        return njit(cache=True, nogil=True)(function)  # type: ignore[return-value]
-    except RuntimeError:  # "cannot cache function ...: no locator available": nowhere to write
-        return njit(nogil=True)(function)  # type: ignore[return-value]
+    """``function`` compiled by numba (strict IEEE, no fastmath), cached where it can be.
+
+    The compiled function is made, and numba imported, on the first call (or when numba
+    compiles a caller that names it), not here at import: see :class:`_Compiled`.
+    """
+    return cast(F, _Compiled(function))
+
+
+class _Compiled:
+    """A function that numba compiles when it is first needed; a stand-in for its dispatcher.
+
+    Called from Python, it calls the dispatcher. Named by another compiled function (a
+    global of its module), numba types it as that dispatcher (:func:`_teach_numba`), so
+    compiled code calls compiled code directly, as if ``njit`` had been applied at import.
+    ``py_func`` is the plain Python function, as on a numba dispatcher.
+    """
+
+    def __init__(self, function: Callable[..., Any]) -> None:
+        functools.update_wrapper(self, function)
+        self.py_func = function
+
+    @functools.cached_property
+    def dispatcher(self) -> Any:
+        """The numba dispatcher (``njit(cache=True, nogil=True)``), made on first use."""
+        from numba import njit  # type: ignore[import-untyped]
+
+        _teach_numba()
+        try:
+            return njit(cache=True, nogil=True)(self.py_func)
+        except RuntimeError:  # "cannot cache function ...: no locator available": nowhere to write
+            return njit(nogil=True)(self.py_func)
+
+    def __call__(self, *args: Any) -> Any:
+        return self.dispatcher(*args)
+
+    def __reduce__(self) -> str:
+        return self.py_func.__qualname__  # pickled by name, as a module-level function is
+
+
+@functools.cache
+def _teach_numba() -> None:
+    """Register :class:`_Compiled` with numba's ``typeof``: it types as its dispatcher."""
+    from numba.core.typing.typeof import typeof  # type: ignore[import-untyped]
+    from numba.extending import typeof_impl  # type: ignore[import-untyped]
+
+    @typeof_impl.register(_Compiled)
+    def _typeof_compiled(value: _Compiled, context: Any) -> Any:
+        return typeof(value.dispatcher, context.purpose)
 
 
 @compiled

@@ -185,20 +185,22 @@ def test_a_wrong_shape_is_refused():
 
 def test_without_a_writable_cache_folder_the_kernel_compiles_uncached(monkeypatch):
     # numba refuses cache=True where neither the install nor the home folder is writable.
+    import numba
+
     import labkit.autonomy.kernel as compiled
 
-    real = compiled.njit
+    real = numba.njit
 
     def picky(**options):
         if options.get("cache"):
             raise RuntimeError("cannot cache function 'f': no locator available for file 'x'")
         return real(**options)
 
-    monkeypatch.setattr(compiled, "njit", picky)
+    monkeypatch.setattr(numba, "njit", picky)  # the kernel imports it on first use
 
     def double(x):
         return 2.0 * x
 
     kernel = compiled.compiled(double)
     assert kernel(1.5) == 3.0  # compiled all the same
-    assert type(kernel._cache).__name__ == "NullCache"  # numba keeps no cache for it
+    assert type(kernel.dispatcher._cache).__name__ == "NullCache"  # numba keeps no cache for it
