@@ -9,27 +9,37 @@ The schema is made and changed only by the migrations in ``labkit/record/migrati
 :func:`upgrade` runs them (a study is upgraded whenever a command that writes opens it), and
 :func:`require_current_schema` refuses, without changing anything, a database that is not at
 this labkit's revision (for the commands that only read).
+
+Both first read the database's revision with one query and compare it with
+:data:`SCHEMA_HEAD`; Alembic (a fifth of a second of CPU to import) is loaded only when a
+migration has to run, which for a study at this labkit's revision is never.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from alembic import command
-from alembic.config import Config
-from alembic.runtime.migration import MigrationContext
-from alembic.script import ScriptDirectory
-from sqlalchemy import Engine, create_engine, event
+from sqlalchemy import Connection, Engine, create_engine, event, inspect, text
 from sqlalchemy.engine.interfaces import DBAPIConnection
 from sqlalchemy.exc import SQLAlchemyError
 from sqlalchemy.pool import ConnectionPoolEntry
 
 from labkit.errors import RecordError, StudyError
 
-__all__ = ["MIGRATIONS", "make_engine", "require_current_schema", "upgrade"]
+if TYPE_CHECKING:
+    from alembic.config import Config
+
+__all__ = ["MIGRATIONS", "SCHEMA_HEAD", "make_engine", "require_current_schema", "upgrade"]
 
 #: The Alembic script folder.
 MIGRATIONS = Path(__file__).parent / "migrations"
+#: The revision of the newest migration in :data:`MIGRATIONS`, which a current study database
+#: is at (tests/record/test_record_db.py checks it against Alembic's head: a new migration
+#: must change it).
+SCHEMA_HEAD = "0009"
+#: Alembic's table of the revision a database is at (its default name).
+_VERSION_TABLE = "alembic_version"
 _SYNCHRONOUS = ("OFF", "NORMAL", "FULL", "EXTRA")
 
 
@@ -57,15 +67,33 @@ def make_engine(url: str, *, synchronous: str = "NORMAL") -> Engine:
 
 
 def _config() -> Config:
+    from alembic.config import Config
+
     config = Config()
     config.set_main_option("script_location", str(MIGRATIONS))
     return config
 
 
+def _revisions(connection: Connection) -> set[str]:
+    """The revisions the database is at: none before its first migration."""
+    if not inspect(connection).has_table(_VERSION_TABLE):
+        return set()
+    return set(connection.scalars(text(f"SELECT version_num FROM {_VERSION_TABLE}")))
+
+
 def upgrade(engine: Engine, revision: str = "head") -> None:
-    """Run the Alembic migrations on ``engine`` up to ``revision`` (default: the latest)."""
-    config = _config()
+    """Run the Alembic migrations on ``engine`` up to ``revision`` (default: the latest).
+
+    A database already at :data:`SCHEMA_HEAD` is left as it is without loading Alembic.
+    """
     try:
+        if revision == "head":
+            with engine.connect() as connection:
+                if _revisions(connection) == {SCHEMA_HEAD}:
+                    return
+        from alembic import command
+
+        config = _config()
         with engine.begin() as connection:
             config.attributes["connection"] = connection
             command.upgrade(config, revision)
@@ -85,10 +113,10 @@ def require_current_schema(engine: Engine, folder: Path) -> None:
         When the database cannot be read, or its revision is older (or newer) than the
         migrations': the message says how to upgrade it.
     """
-    heads = set(ScriptDirectory.from_config(_config()).get_heads())
+    heads = {SCHEMA_HEAD}
     try:
         with engine.connect() as connection:
-            current = set(MigrationContext.configure(connection).get_current_heads())
+            current = _revisions(connection)
     except SQLAlchemyError as error:
         raise StudyError(
             f"cannot read the study database of {folder}: {getattr(error, 'orig', error)}"

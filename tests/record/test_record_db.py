@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import hashlib
 import importlib.metadata
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -15,7 +17,7 @@ from sqlalchemy import text
 
 from labkit.channels import BELIEF
 from labkit.errors import RecordError, StudyError, TrialStateError
-from labkit.record.database import MIGRATIONS, make_engine, upgrade
+from labkit.record.database import MIGRATIONS, SCHEMA_HEAD, make_engine, upgrade
 from labkit.record.ledger import LedgerError
 from labkit.record.models import Base, ParticipantStatus, TrialState
 from labkit.record.paths import file_sha256
@@ -51,6 +53,50 @@ def test_init_lays_out_the_folder_and_migrates_to_the_models(
     ledger.close()
     with pytest.raises(StudyError, match="not empty"):
         create_study(tmp_path / "study", protocol_path, db_url=db_url)
+
+
+def test_schema_head_names_the_newest_migration() -> None:
+    # upgrade() and require_current_schema() compare a database with SCHEMA_HEAD instead of
+    # loading Alembic; a new migration that left it behind would never run.
+    assert _script().get_heads() == [SCHEMA_HEAD], "set SCHEMA_HEAD to the new migration"
+
+
+def test_a_current_study_opens_without_alembic_and_an_old_one_is_still_migrated(
+    tmp_path: Path, protocol_path: Path
+) -> None:
+    create_study(tmp_path / "s", protocol_path).close()
+    opened = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import sys\nfrom labkit.record.study_folder import open_study\n"
+            "open_study(sys.argv[1]).close()\nprint(sorted(m for m in sys.modules if "
+            "m.split('.')[0] == 'alembic'))",
+            str(tmp_path / "s"),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert opened.stdout.strip() == "[]", opened.stdout
+    engine = make_engine(f"sqlite:///{tmp_path / 's' / 'study.db'}")
+    with engine.begin() as connection:  # as a study made by the labkit before migration 0009
+        connection.execute(text("UPDATE alembic_version SET version_num = '0008'"))
+        connection.execute(text("ALTER TABLE participant DROP COLUMN between_level"))
+    engine.dispose()
+    with pytest.raises(
+        StudyError, match=r"schema revision \['0008'\], this labkit's is \['0009'\]"
+    ):
+        open_study(tmp_path / "s", read_only=True)  # a command that only reads changes nothing
+    open_study(tmp_path / "s").close()
+    engine = make_engine(f"sqlite:///{tmp_path / 's' / 'study.db'}")
+    with engine.connect() as connection:
+        assert connection.execute(text("SELECT version_num FROM alembic_version")).scalar() == (
+            SCHEMA_HEAD
+        )
+        columns = {row[1] for row in connection.execute(text("PRAGMA table_info(participant)"))}
+    engine.dispose()
+    assert "between_level" in columns
 
 
 def test_sqlite_uses_wal_and_the_synchronous_setting(tmp_path: Path, protocol_path: Path) -> None:
