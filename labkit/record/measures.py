@@ -24,16 +24,17 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType, SimpleNamespace
-from typing import Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
-import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
 from labkit import plugins
 from labkit.autonomy import kernel
 from labkit.errors import AnalysisInputError
-from labkit.record.tables import check_columns
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = [
     "BUILTIN",
@@ -296,7 +297,7 @@ def belief_columns(ticks: pd.DataFrame) -> list[str]:
     return sorted(columns, key=lambda c: int(c[7:]))
 
 
-def tick_durations_s(t_s: pd.Series, end_s: float | None = None) -> NDArray[np.float64]:
+def tick_durations_s(t_s: ArrayLike, end_s: float | None = None) -> NDArray[np.float64]:
     """How long each tick lasted: the time to the next tick, seconds.
 
     The last tick lasts until ``end_s`` (the trial's end) when given and later than it, else
@@ -347,7 +348,7 @@ def interaction_time_s(
     >>> interaction_time_s(np.array([0.0, 0.1, 0.3]), np.array([True, False, True]), end_s=0.4)
     0.2
     """
-    dt = tick_durations_s(pd.Series(t_s), end_s)
+    dt = tick_durations_s(t_s, end_s)
     return float(dt[np.asarray(active, dtype=bool)].sum())
 
 
@@ -525,6 +526,11 @@ def trial_metrics(
     critical_time_s               0.2
     Name: value, dtype: float64
     """
+    # Here, not at the top: the trial loop uses this module's array measures, without pandas.
+    import pandas as pd
+
+    from labkit.record.tables import check_columns
+
     check_columns(
         trials, ["trial", "participant", "condition", "task", "practice", "true_goal_index"]
     )
