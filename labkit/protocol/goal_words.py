@@ -33,7 +33,6 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from labkit.protocol.tasks import Goal, Obstacle, Task, rotvec_from_rpy
 
@@ -79,6 +78,8 @@ def _static(task: Task, goal: Goal) -> str:
     where = _offset(task.start_position, np.asarray(position, dtype=float))
     if not any(c.startswith("r") for c in task.state) or goal.rpy is None:
         return where
+    from scipy.spatial.transform import Rotation  # here: scipy costs ~0.3 s of CPU to import
+
     turn = Rotation.from_rotvec(rotvec_from_rpy(task.start_rpy)).inv() * Rotation.from_rotvec(
         rotvec_from_rpy(goal.rpy)
     )

@@ -17,9 +17,9 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from labkit.autonomy import kernel
+from labkit.protocol.rotation import rotvec_from_rpy
 
 __all__ = [
     "Forgetting",
@@ -38,28 +38,6 @@ _COMPONENTS = ("x", "y", "z", "rx", "ry", "rz")
 # Spacing of the dense resampling of moving goals' paths, metres: fine enough that the
 # look-ahead point moves smoothly, coarse enough that projecting onto the paths stays cheap.
 _PATH_STEP_M = 0.005
-
-
-def rotvec_from_rpy(rpy: np.ndarray) -> np.ndarray:
-    """Convert roll, pitch, yaw (radians) to a rotation vector (radians).
-
-    Parameters
-    ----------
-    rpy : array_like, shape (3,) or (N, 3)
-        Roll about x, pitch about y, yaw about z, applied in that order about the fixed base
-        axes (R = Rz(yaw)·Ry(pitch)·Rx(roll)), the convention of the original study's logs.
-
-    Returns
-    -------
-    numpy.ndarray
-        The rotation vector(s): axis × angle, angle in [0, π].
-
-    Examples
-    --------
-    >>> rotvec_from_rpy([0.0, 0.0, np.pi / 2]).round(4)
-    array([0.    , 0.    , 1.5708])
-    """
-    return np.asarray(Rotation.from_euler("xyz", np.asarray(rpy, dtype=float)).as_rotvec())
 
 
 def state_point(
