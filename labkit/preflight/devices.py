@@ -10,6 +10,7 @@ what a session would really drive.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from labkit.devices.display import find_display
@@ -20,7 +21,7 @@ from labkit.devices.robot.pose import Pose
 from labkit.devices.wristband_serial import ping_wristband
 from labkit.errors import DeviceError
 from labkit.protocol.model import Protocol
-from labkit.protocol.tasks import rotvec_from_rpy
+from labkit.protocol.rotation import angle_between, rotvec_from_rpy
 from labkit.study.plan import plan_session
 from labkit.study.session_options import LiveLink
 from labkit.study.simulated_devices import SimulatedPerception, simulated_perception
@@ -68,16 +69,13 @@ def _pose_offset(
     familiarisation task when the session has a familiarisation, else the first task.
     """
     import numpy as np
-    from scipy.spatial.transform import Rotation
 
     first = plan_session(protocol, [protocol.condition_ids[0]], familiarisation=familiarisation)[0]
     task = protocol.task(first.task)
     metres = float(np.linalg.norm(np.asarray(pose.position) - task.start_position))
-    turn = Rotation.from_rotvec(
-        np.array(rotvec_from_rpy(task.start_rpy), dtype=float)
-    ).inv() * Rotation.from_rotvec(np.array(pose.orientation, dtype=float))
+    turn = angle_between(rotvec_from_rpy(task.start_rpy), pose.orientation)
     which = f"the first trial ({task.name}{', the familiarisation' if first.practice else ''})"
-    return metres, float(np.degrees(turn.magnitude())), which
+    return metres, math.degrees(turn), which
 
 
 def _check_robot(protocol: Protocol, robot: str, familiarisation: bool) -> DeviceCheck:

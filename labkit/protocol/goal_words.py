@@ -31,9 +31,11 @@ then ends 0.44 m forward,
 from __future__ import annotations
 
 import itertools
+import math
 
 import numpy as np
 
+from labkit.protocol.rotation import angle_between
 from labkit.protocol.tasks import Goal, Obstacle, Task, rotvec_from_rpy
 
 __all__ = ["SAME_ORIENTATION_DEG", "goal_words"]
@@ -78,12 +80,9 @@ def _static(task: Task, goal: Goal) -> str:
     where = _offset(task.start_position, np.asarray(position, dtype=float))
     if not any(c.startswith("r") for c in task.state) or goal.rpy is None:
         return where
-    from scipy.spatial.transform import Rotation  # here: scipy costs ~0.3 s of CPU to import
-
-    turn = Rotation.from_rotvec(rotvec_from_rpy(task.start_rpy)).inv() * Rotation.from_rotvec(
-        rotvec_from_rpy(goal.rpy)
+    degrees = math.degrees(
+        angle_between(rotvec_from_rpy(task.start_rpy), rotvec_from_rpy(goal.rpy))
     )
-    degrees = float(np.degrees(turn.magnitude()))
     if degrees < SAME_ORIENTATION_DEG:
         return f"{where}, held as at the start"
     return f"{where}, turned {degrees:.0f}° from the start's orientation"

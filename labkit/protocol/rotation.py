@@ -1,4 +1,4 @@
-"""Roll, pitch and yaw to a rotation vector, without scipy.
+"""Roll, pitch and yaw to a rotation vector, and the angle between two orientations, without scipy.
 
 Every protocol load turns each goal's and start's ``rpy`` into a rotation vector, and so did
 every command that opens a study (``participant add``, ``session status``, ``audit``) through
@@ -6,7 +6,9 @@ every command that opens a study (``participant add``, ``session status``, ``aud
 same arithmetic as scipy's ``Rotation.from_euler("xyz", rpy).as_rotvec()`` — the same
 operations in the same order, with ``sin``, ``cos`` and ``atan2`` from the C library — so it
 gives the same bits (``tests/protocol/test_rotation.py`` compares them), in any process, with
-numpy alone.
+numpy alone. :func:`angle_between` measures how far one orientation is turned from another
+(the robot's pre-session check, the goals' descriptions), as scipy's
+``(Ra.inv() * Rb).magnitude()`` does to within rounding.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["rotvec_from_rpy"]
+__all__ = ["angle_between", "rotvec_from_rpy"]
 
 #: Below this angle (radians) the rotation vector's scale is the Taylor series of
 #: :math:`\theta / \sin(\theta/2)`, as scipy's, instead of the quotient.
@@ -110,3 +112,34 @@ def rotvec_from_rpy(rpy: ArrayLike) -> NDArray[np.float64]:
     scale = np.where(small, taylor, quotient)
     rotvec = quat[:, :3] * scale[:, None]
     return rotvec.reshape(angles.shape)
+
+
+def _quaternion(rotvec: ArrayLike) -> tuple[float, float, float, float]:
+    """The unit quaternion ``(x, y, z, w)`` of a rotation vector (radians)."""
+    rx, ry, rz = (float(v) for v in np.asarray(rotvec, dtype=np.float64).reshape(3))
+    angle = math.sqrt(rx * rx + ry * ry + rz * rz)
+    # sin(a/2)/a, by its Taylor series for a tiny angle (exact to double precision there).
+    scale = 0.5 - angle * angle / 48.0 if angle < 1e-6 else math.sin(0.5 * angle) / angle
+    return (rx * scale, ry * scale, rz * scale, math.cos(0.5 * angle))
+
+
+def angle_between(a: ArrayLike, b: ArrayLike) -> float:
+    """The angle of the rotation from orientation ``a`` to orientation ``b``, radians in [0, π].
+
+    ``a`` and ``b`` are rotation vectors (radians). With their quaternions :math:`q_a, q_b`
+    and :math:`(\\mathbf{v}, w) = \\bar{q}_a q_b`,
+    :math:`\\theta = 2 \\operatorname{atan2}(\\lVert \\mathbf{v} \\rVert, |w|)`.
+
+    Examples
+    --------
+    >>> round(math.degrees(angle_between([0.0, 0.0, 0.5], [0.0, 0.0, -0.5])), 6)
+    57.29578
+    """
+    ax, ay, az, aw = _quaternion(a)
+    bx, by, bz, bw = _quaternion(b)
+    # conj(q_a) q_b: vector aw·b − bw·a − a × b, scalar aw·bw + a·b
+    x = aw * bx - bw * ax - (ay * bz - az * by)
+    y = aw * by - bw * ay - (az * bx - ax * bz)
+    z = aw * bz - bw * az - (ax * by - ay * bx)
+    w = aw * bw + (ax * bx + ay * by + az * bz)
+    return 2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w))

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from labkit.protocol.model import bundled_protocol, bundled_protocol_names, load_protocol
-from labkit.protocol.rotation import rotvec_from_rpy
+from labkit.protocol.rotation import angle_between, rotvec_from_rpy
 
 
 def scipy_rotvec(rpy: np.ndarray) -> np.ndarray:
@@ -66,3 +66,14 @@ def test_every_bundled_protocols_poses_give_scipys_bits(name: str) -> None:
 def test_a_pose_of_the_wrong_shape_is_refused() -> None:
     with pytest.raises(ValueError, match=r"shape \(3,\) or \(N, 3\); found \(4,\)"):
         rotvec_from_rpy([0.0, 0.0, 0.0, 1.0])
+
+
+def test_the_angle_between_two_orientations_is_scipys_to_within_rounding() -> None:
+    rng = np.random.default_rng(7)
+    a = rng.uniform(-3.0, 3.0, size=(3_000, 3))
+    b = np.vstack([rng.uniform(-3.0, 3.0, size=(2_000, 3)), a[:1_000] + 1e-7])  # and near a
+    theirs = (Rotation.from_rotvec(a).inv() * Rotation.from_rotvec(b)).magnitude()
+    ours = np.array([angle_between(x, y) for x, y in zip(a, b, strict=True)])
+    np.testing.assert_allclose(ours, theirs, rtol=0, atol=1e-12)
+    assert angle_between([0.0, 0.0, 0.0], [0.0, 0.0, 0.0]) == 0.0
+    assert angle_between([0.0, 0.0, math.pi], [0.0, 0.0, -math.pi]) < 1e-12  # the same turn
