@@ -3,7 +3,8 @@
 A :class:`Pose` is a position in metres and an orientation as a rotation vector in radians
 (axis × angle, the angle in [0, π]), both expressed in the robot's base frame. Roll-pitch-yaw
 angles follow the ROS convention: extrinsic rotations about the fixed x, y, z axes, in that
-order (``scipy.spatial.transform._scipy_rotation().from_euler("xyz", ...)``). Quaternions are
+order (:func:`labkit.protocol.rotation.rotvec_from_rpy`, which gives scipy's
+``Rotation.from_euler("xyz", ...)`` bits without importing scipy). Quaternions are
 ``(x, y, z, w)``, scalar last, as scipy and pybullet order them.
 
 The private ``_quat_*`` helpers work on plain Python floats: the kinematic simulator calls them
@@ -21,6 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from labkit.autonomy.kernel import compiled
 from labkit.errors import DeviceError
+from labkit.protocol.rotation import rotvec_from_rpy
 
 if TYPE_CHECKING:
     from scipy.spatial.transform import Rotation
@@ -94,8 +96,7 @@ class Pose:
     @classmethod
     def from_rpy(cls, position: ArrayLike, rpy: ArrayLike) -> Pose:
         """A pose from a position (m) and roll, pitch, yaw (rad; extrinsic x-y-z)."""
-        rotation = _scipy_rotation().from_euler("xyz", _vector3(rpy, "rpy"))
-        return cls(np.asarray(position, dtype=np.float64), rotation.as_rotvec())
+        return cls(np.asarray(position, dtype=np.float64), rotvec_from_rpy(_vector3(rpy, "rpy")))
 
     @classmethod
     def from_quaternion(cls, position: ArrayLike, quaternion: ArrayLike) -> Pose:
