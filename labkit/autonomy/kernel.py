@@ -21,8 +21,8 @@ Numba compiles each function on its first call in a process and caches the machi
 ``__pycache__`` beside this file, or under ``NUMBA_CACHE_DIR``; where no cache folder is
 writable (a read-only install and home) it compiles in every process instead. numba itself is
 imported then too, not with this module (:func:`compiled`), so a command that never runs the
-arithmetic (``labkit study init``, ``participant add``, ``status``) does not pay its
-third of a second of start-up.
+arithmetic (``labkit study init``, ``participant add``, ``session status``) does not pay
+its quarter second of CPU to import.
 """
 
 from __future__ import annotations
