@@ -149,6 +149,11 @@ tasks:
       - {id: back_bottom, name: Back bottom, position: [0.45, -0.65, 0.222]}
     true_goal: back_bottom   # index 3 (the authors' analysis script)
     prior: uniform
+    # The script set the belief to the two back places without input, once, partway
+    # (teleop_task3.py: 4-8 s after the robot's random 1-5 s start delay). The logs: in all 113
+    # of the 120 task 3 trials taught after it, to [0, 0, 0.5, 0.5], at a median 7.4 s from the
+    # first row (4.1-12.8 s; python -m labkit.design.calibrate_original).
+    scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     end: {tolerance: 0.03, time_limit_s: 120}
     prompts: &shelf_prompts
       up_down:
@@ -167,6 +172,11 @@ tasks:
     goals: *shelf
     true_goal: back_bottom
     prior: uniform
+    # The script set the belief to the two back places without input, once, partway
+    # (teleop_task3.py: 4-8 s after the robot's random 1-5 s start delay). The logs: in all 113
+    # of the 120 task 3 trials taught after it, to [0, 0, 0.5, 0.5], at a median 7.4 s from the
+    # first row (4.1-12.8 s; python -m labkit.design.calibrate_original).
+    scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     # After 3 s of input (30 of the 40 logged trials: 3.03-3.27 s of rows with input before
     # b = 1; teleop_task3.py: time_controlled > 3). The first ten (user1, user2, user3's GUI and
     # Haptic) were run with 1.5 s (0.44-1.62 s logged), the value users/README.md states.
@@ -184,6 +194,11 @@ tasks:
     goals: *shelf
     true_goal: back_bottom
     prior: uniform
+    # The script set the belief to the two back places without input, once, partway
+    # (teleop_task3.py: 4-8 s after the robot's random 1-5 s start delay). The logs: in all 113
+    # of the 120 task 3 trials taught after it, to [0, 0, 0.5, 0.5], at a median 7.4 s from the
+    # first row (4.1-12.8 s; python -m labkit.design.calibrate_original).
+    scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     forgetting: {progress_fraction: 0.5}
     end: {tolerance: 0.03, time_limit_s: 120}
     prompts: *shelf_prompts

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -57,6 +57,9 @@ class MemoryRecorder:
     activity : callable, optional
         Called at each kept tick; its value (the simulated participant's activity) is kept in
         :attr:`activities`.
+    topics : sequence of str
+        Further per-tick topics to keep at the kept ticks (e.g. ``/joystick`` and
+        ``/autonomy/assistance``, for a profile of the participant's input).
 
     Attributes
     ----------
@@ -78,11 +81,20 @@ class MemoryRecorder:
     (5, 2, [5, 7])
     """
 
-    def __init__(self, sample_every: int = 1, *, activity: Callable[[], str] | None = None) -> None:
+    def __init__(
+        self,
+        sample_every: int = 1,
+        *,
+        activity: Callable[[], str] | None = None,
+        topics: Sequence[str] = (),
+    ) -> None:
         if sample_every < 1:
             raise SimError(f"sample_every must be a positive tick count; got {sample_every}")
         self.sample_every = sample_every
-        self.messages: dict[str, list[tuple[int, Any]]] = {t: [] for t in _SAMPLED + _EVENTS}
+        self._sampled = (*_SAMPLED, *(t for t in topics if t not in _SAMPLED))
+        self.messages: dict[str, list[tuple[int, Any]]] = {
+            t: [] for t in self._sampled + _EVENTS
+        }
         self.activities: list[str] = []
         self.critical_ticks = 0
         self.start_ns: int | None = None
@@ -101,7 +113,7 @@ class MemoryRecorder:
         for topic, payload in messages:
             if topic == CRITICALITY and payload["critical"]:
                 self.critical_ticks += 1
-            if topic in _SAMPLED and payload["tick"] % self.sample_every == 0:
+            if topic in self._sampled and payload["tick"] % self.sample_every == 0:
                 self.messages[topic].append((log_time_ns, payload))
                 kept = True
         if kept and self._activity is not None:
@@ -134,6 +146,9 @@ class DryRunResult:
         The participant's activity at each sample (empty for scripted input).
     trial : TrialResult or None
         The trial loop's own result (end reason, metrics, ticks).
+    messages : dict of str to list of (int, dict)
+        What the recorder kept (:attr:`MemoryRecorder.messages`): the sampled topics, the
+        ``topics`` asked for, every prompt and trial event.
     """
 
     duration_s: float
@@ -149,6 +164,7 @@ class DryRunResult:
     criticality: np.ndarray
     activities: list[str] = field(default_factory=list)
     trial: TrialResult | None = None
+    messages: dict[str, list[tuple[int, Any]]] = field(default_factory=dict)
 
 
 def dry_run(
@@ -160,6 +176,7 @@ def dry_run(
     sample_every: int = 100,
     time_limit_s: float | None = None,
     seed: int = 0,
+    topics: Sequence[str] = (),
 ) -> DryRunResult:
     """Run one trial of ``task`` under ``condition`` in the real trial loop, to its end.
 
@@ -179,6 +196,9 @@ def dry_run(
         Stop earlier than the task's limit.
     seed : int
         The trial's seed (distractor path, wristband latencies).
+    topics : sequence of str
+        Further per-tick topics to keep, every ``sample_every`` ticks, in the result's
+        :attr:`DryRunResult.messages` (:class:`MemoryRecorder`'s ``topics``).
 
     Returns
     -------
@@ -194,7 +214,7 @@ def dry_run(
         protocol = dataclasses.replace(protocol, joystick=STATE_STICK)
     limit_s = min(task.time_limit_s, time_limit_s if time_limit_s is not None else math.inf)
     clock = VirtualClock()
-    recorder = MemoryRecorder(sample_every, activity=activity)
+    recorder = MemoryRecorder(sample_every, activity=activity, topics=topics)
     spec = TrialSpec(protocol, task.id, condition.id, seed=seed, time_limit_s=limit_s)
     with (
         make_robot("sim", clock=clock) as robot,
@@ -232,4 +252,5 @@ def _result(trial: TrialResult, recorder: MemoryRecorder) -> DryRunResult:
         criticality=column(CRITICALITY, "C"),
         activities=recorder.activities,
         trial=trial,
+        messages=messages,
     )

@@ -39,9 +39,11 @@ __all__ = [
     "PeopleMeasures",
     "calibrate",
     "fit_beta",
+    "input_bouts",
     "logged_trials",
     "main",
     "people_measures",
+    "scripted_belief",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -243,6 +245,7 @@ class Calibration:
     iterations_per_row: tuple[float, float, float]  # p25, median, p75
     certainty_effort_s: tuple[float, float, float, int]  # min, median, max, trials
     people: PeopleMeasures
+    scripted_belief: ScriptedBeliefMeasure | None = None
 
     def report(self) -> str:
         """The numbers as text."""
@@ -281,7 +284,55 @@ class Calibration:
             f"sorting_certain: logged effort (s of rows with a_h != 0) before the belief is "
             f"certain: min {lo:.2f}, median {mid:.2f}, max {hi:.2f} over {n} trials"
         )
+        if self.scripted_belief is not None:
+            lines.append(self.scripted_belief.line())
         return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class ScriptedBeliefMeasure:
+    """When task 3's script set the belief without input, and to what (:func:`scripted_belief`)."""
+
+    times_s: tuple[float, ...]  # per trial, from the first row
+    belief: tuple[float, ...]  # the most common belief set
+    share: float  # of the trials with a scripted belief, those that set ``belief``
+
+    def line(self) -> str:
+        """One line of text."""
+        t = np.asarray(self.times_s)
+        return (
+            f"task 3 scripted belief (first change without input, before any input): "
+            f"{list(self.belief)} in {self.share:.0%} of {t.size} trials, at min "
+            f"{t.min():.1f} / median {np.median(t):.1f} / max {t.max():.1f} s"
+        )
+
+
+#: The tasks of the original task 3 script, which set the belief partway (teleop_task3.py).
+SCRIPTED_TASKS = ("sorting", "sorting_certain", "forgetting")
+
+
+def scripted_belief(trials: Sequence[LoggedTrial]) -> ScriptedBeliefMeasure | None:
+    """The belief task 3's script set without input: in each trial of :data:`SCRIPTED_TASKS`
+    whose belief first changes on a row without input (‖a_h‖ ≤ USED) and before any input,
+    that row's time (from the first row) and belief (rounded to 3 decimals)."""
+    times: list[float] = []
+    beliefs: list[tuple[float, ...]] = []
+    for t in trials:
+        if t.task not in SCRIPTED_TASKS:
+            continue
+        used = np.linalg.norm(t.a_h, axis=1) > USED
+        changed = np.flatnonzero(np.any(np.abs(np.diff(t.belief, axis=0)) > 1e-9, axis=1)) + 1
+        if changed.size == 0:
+            continue
+        k = int(changed[0])
+        if used[: k + 1].any():
+            continue
+        times.append(float(t.t[k] - t.t[0]))
+        beliefs.append(tuple(round(float(b), 3) for b in t.belief[k]))
+    if not times:
+        return None
+    common = max(set(beliefs), key=beliefs.count)
+    return ScriptedBeliefMeasure(tuple(times), common, beliefs.count(common) / len(beliefs))
 
 
 def certainty_effort(trial: LoggedTrial) -> float | None:
@@ -303,20 +354,26 @@ def certainty_effort(trial: LoggedTrial) -> float | None:
 BOUT_GAP_S = 0.3
 
 
-def _bouts(trial: LoggedTrial) -> list[tuple[float, float]]:
-    """The trial's bouts of input: (start, duration) s, rows with input closer than
-    :data:`BOUT_GAP_S` joined, each row counting its 0.1 s."""
-    rows = np.flatnonzero(np.linalg.norm(trial.a_h, axis=1) > USED)
+def input_bouts(t: FloatArray, used: NDArray[np.bool_]) -> list[tuple[float, float]]:
+    """The bouts of input in rows at times ``t`` with input where ``used``: (start, duration)
+    s, rows with input closer than :data:`BOUT_GAP_S` joined, each row counting its 0.1 s
+    (the logs' row period; a 10 Hz simulation's tick)."""
+    rows = np.flatnonzero(used)
     if rows.size == 0:
         return []
     bouts, first, last = [], rows[0], rows[0]
     for k in rows[1:]:
-        if trial.t[k] - trial.t[last] > BOUT_GAP_S:
-            bouts.append((float(trial.t[first]), float(trial.t[last] - trial.t[first]) + 0.1))
+        if t[k] - t[last] > BOUT_GAP_S:
+            bouts.append((float(t[first]), float(t[last] - t[first]) + 0.1))
             first = k
         last = k
-    bouts.append((float(trial.t[first]), float(trial.t[last] - trial.t[first]) + 0.1))
+    bouts.append((float(t[first]), float(t[last] - t[first]) + 0.1))
     return bouts
+
+
+def _bouts(trial: LoggedTrial) -> list[tuple[float, float]]:
+    """The trial's bouts of input (:func:`input_bouts` of its rows with ‖a_h‖ > USED)."""
+    return input_bouts(trial.t, np.linalg.norm(trial.a_h, axis=1) > USED)
 
 
 @dataclass(frozen=True)
@@ -492,6 +549,7 @@ def calibrate(users: Path) -> Calibration:
             len(efforts),
         ),
         people=people_measures(trials),
+        scripted_belief=scripted_belief(trials),
     )
 
 

@@ -102,7 +102,10 @@ class QuietTicks:
         self._trace = trace
         task, sa = c.task, c.sa
         self._robot, self._safety, self._sa = robot, robot.safety, sa
-        self._idle = [ch.idle_until_ns for ch in c.stack] + [c.distractor.idle_until_ns]
+        self._idle = [ch.idle_until_ns for ch in c.stack] + [
+            c.distractor.idle_until_ns,
+            c.scripted_belief_due_ns,  # the scripted belief is set by the controller's tick
+        ]
         self._skipped = [ch.idle_ticks_skipped for ch in c.stack]
         setting, params, geometry = c.setting(), sa.parameters, task.geometry()
         self._setting = setting

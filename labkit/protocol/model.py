@@ -41,6 +41,7 @@ from labkit.protocol.tasks import (
     Instruction,
     Obstacle,
     Prompt,
+    ScriptedBelief,
     ScriptedCertainty,
     Task,
     state_point,
@@ -610,6 +611,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
     forgetting = raw.get("forgetting")
     obstacle = raw.get("obstacle")
     certain = raw.get("scripted_certainty")
+    scripted = raw.get("scripted_belief")
     return Task(
         id=raw["id"],
         name=raw["name"],
@@ -638,6 +640,11 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
         scripted_certainty=ScriptedCertainty(float(certain["after_effort_s"])) if certain else None,
         instruction=Instruction(instruction["text"], instruction.get("image"))
         if (instruction := raw.get("instruction"))
+        else None,
+        scripted_belief=ScriptedBelief(
+            float(scripted["at_s"]), tuple(float(b) for b in scripted["belief"])
+        )
+        if scripted
         else None,
     )
 

@@ -460,6 +460,29 @@ def _check_vector(value: list[float], size: int, path: Path_, what: str, marked:
     return True
 
 
+def _check_distribution(
+    values: list[float], goals: int, path: Path_, task_id: str, name: str, marked: _Marked
+) -> None:
+    """A belief over a task's goals (its ``prior``, a scripted belief): one probability per
+    goal, summing to 1."""
+    if len(values) != goals:
+        marked.problem(
+            path,
+            f"{goals} entries (one per goal)",
+            f"{len(values)} entries",
+            f"tasks.{task_id}.goals has {goals} entries but {name} has "
+            f"{len(values)}; give one probability per goal",
+        )
+    total = math.fsum(values)
+    if not math.isclose(total, 1.0, rel_tol=0, abs_tol=_SUM_TOLERANCE):
+        marked.problem(
+            path,
+            "entries summing to 1",
+            f"a sum of {total:.6g}",
+            f"the {name} must be a probability distribution",
+        )
+
+
 def _check_task(task: dict[str, Any], path: Path_, prompt_ids: set[str], marked: _Marked) -> None:
     state: list[str] = task["state"]
     dim = len(state)
@@ -535,21 +558,23 @@ def _check_task(task: dict[str, Any], path: Path_, prompt_ids: set[str], marked:
         )
     prior = task.get("prior", "uniform")
     if isinstance(prior, list):
-        if len(prior) != len(goals):
+        _check_distribution(prior, len(goals), (*path, "prior"), task["id"], "prior", marked)
+    scripted = task.get("scripted_belief")
+    if scripted:
+        _check_distribution(
+            scripted["belief"],
+            len(goals),
+            (*path, "scripted_belief", "belief"),
+            task["id"],
+            "scripted_belief.belief",
+            marked,
+        )
+        if scripted["at_s"] >= task["end"]["time_limit_s"]:
             marked.problem(
-                (*path, "prior"),
-                f"{len(goals)} entries (one per goal)",
-                f"{len(prior)} entries",
-                f"tasks.{task['id']}.goals has {len(goals)} entries but prior has "
-                f"{len(prior)}; give one prior per goal",
-            )
-        total = math.fsum(prior)
-        if not math.isclose(total, 1.0, rel_tol=0, abs_tol=_SUM_TOLERANCE):
-            marked.problem(
-                (*path, "prior"),
-                "entries summing to 1",
-                f"a sum of {total:.6g}",
-                "the prior must be a probability distribution",
+                (*path, "scripted_belief", "at_s"),
+                f"a time < the time limit {task['end']['time_limit_s']} s",
+                _describe(scripted["at_s"]),
+                "the scripted belief would never be set",
             )
     for pid, prompt in task.get("prompts", {}).items():
         ppath = (*path, "prompts", pid)

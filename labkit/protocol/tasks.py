@@ -27,6 +27,7 @@ __all__ = [
     "Instruction",
     "Obstacle",
     "Prompt",
+    "ScriptedBelief",
     "ScriptedCertainty",
     "Task",
     "TaskGeometry",
@@ -182,6 +183,19 @@ class ScriptedCertainty:
 
 
 @dataclass(frozen=True, slots=True)
+class ScriptedBelief:
+    """The belief is set to ``belief`` once, ``at_s`` trial seconds in, whatever the input.
+
+    Goals it rules out (at 0) stay ruled out. The original study's task 3 did this (its
+    script set the belief to the two inner shelf places at a random 5-13 s;
+    protocols/CALIBRATION.md, "The original protocol's physics").
+    """
+
+    at_s: float
+    belief: tuple[float, ...]
+
+
+@dataclass(frozen=True, slots=True)
 class Obstacle:
     """An axis-aligned box in the workspace (metres), drawn by the AR and pybullet scenes."""
 
@@ -249,6 +263,8 @@ class Task:
     obstacle : Obstacle or None
     scripted_certainty : ScriptedCertainty or None
         A scripted manipulation of the belief: certainty on the true goal after some effort.
+    scripted_belief : ScriptedBelief or None
+        A scripted manipulation of the belief: a given belief at a given time.
     """
 
     id: str
@@ -269,6 +285,7 @@ class Task:
     obstacle: Obstacle | None = None
     scripted_certainty: ScriptedCertainty | None = None
     instruction: Instruction | None = None
+    scripted_belief: ScriptedBelief | None = None
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
     _layout: str = field(init=False, repr=False)

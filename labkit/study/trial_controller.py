@@ -55,6 +55,9 @@ from labkit.study.view_builder import ViewBuilder
 
 __all__ = ["AutonomyFactory", "LiveState", "TrialController"]
 
+#: A log time later than any trial's (ns): "never due".
+_NEVER_NS = 2**62
+
 
 #: Builds a trial's inference: :class:`~labkit.autonomy.SharedAutonomy` itself or an
 #: instrumented subclass (the benchmarks' timers, the tests' tracers), called with the
@@ -303,6 +306,10 @@ class TrialController:
             -1 if certain is None else max(0, math.ceil(certain.after_effort_s / self._dt_s - 1e-9))
         )
         self._taught_ticks = 0
+        # A scripted belief (Task.scripted_belief) is set at the first tick at or after this
+        # trial time; inf when the task has none or it was set.
+        scripted = task.scripted_belief
+        self._scripted_at_s = math.inf if scripted is None else scripted.at_s
         # Each tick's time and whether it taught the inference (‖a_h‖ > deadband): the
         # interaction time is computed from them at the end, by the measures' one definition.
         self._tick_ns: list[int] = []
@@ -379,6 +386,8 @@ class TrialController:
         reset = self._has_forgetting and not self._forgotten and self._forget(s, t_s, t_ns, i)
         if 0 <= self._certain_after_ticks <= self._taught_ticks:
             reset = self._make_certain() or reset
+        if t_s >= self._scripted_at_s:
+            reset = self._set_scripted_belief() or reset
         tick = self._step_sa(t_s, s, a_h)  # 4. inference
         self._taught_ticks += tick.updated
         safety = "ok" if self._lost_at_s is None else "stopped"
@@ -491,6 +500,22 @@ class TrialController:
         self.sa.reset(certain)
         self._certain_after_ticks = -1
         return True
+
+    def _set_scripted_belief(self) -> bool:
+        """The scripted belief (``Task.scripted_belief``), once; recorded as the tick's belief
+        reset, as the scripted certainty is."""
+        scripted = self.task.scripted_belief
+        assert scripted is not None
+        self.sa.reset(np.array(scripted.belief, dtype=np.float64))
+        self._scripted_at_s = math.inf
+        return True
+
+    def scripted_belief_due_ns(self) -> int:
+        """The log time from which the scripted belief is due (a fast path stops before it);
+        far in the future when the task has none or it was set."""
+        if math.isinf(self._scripted_at_s):
+            return _NEVER_NS
+        return self.start_ns + math.floor(self._scripted_at_s * 1e9)
 
     def _show_live(self, t_s: float) -> None:
         live = self.live

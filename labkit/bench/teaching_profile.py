@@ -1,0 +1,276 @@
+"""How participants taught, measured the same way on the original study's logs and on simulated
+participants: the diagnosis of the need-driven participant (issue 26).
+
+Both sides are turned into one per-tick form, a :class:`TeachingTape` (times, the human input
+and the robot's own command in m/s, the belief in the true goal, the delivered prompts), and
+profiled by one function, :func:`trial_profile`, whose interaction time and teaching efficiency
+are :mod:`labkit.record.measures`' own. Per condition it reports (means of the participants'
+means, as the paper's figures are):
+
+* ``interaction_time_s``, ``teaching_efficiency``, ``final_belief`` (the measures);
+* ``self_bouts`` and ``prompted_bouts`` a trial: bouts of input
+  (:func:`~labkit.design.calibrate_original.input_bouts`) started within
+  :data:`~labkit.design.calibrate_participant.ANSWER_WINDOW_S` after a delivered prompt are
+  *prompted*, the others *on its own initiative*;
+* ``self_input_s`` and ``prompted_input_s``: the input time in each kind of bout;
+* ``bout_s``: mean bout length; ``first_input_s``: the first bout's start;
+* ``magnitude``: mean :math:`\\lVert a_h \\rVert / v_{max}` of the rows with input;
+* ``gain_per_s``: the belief in the true goal gained on rows with input per second of input,
+  :math:`\\sum_{k\\,\\text{used}} (b_k - b_{k-1}) / T_{int}` (row :math:`k`'s belief is the
+  one updated with its input, in the logs as in labkit);
+* ``right_share``: the share of bouts on its own initiative that began with the belief in the
+  true goal already above :data:`RIGHT_BELIEF` (teaching a robot that was already right);
+* ``against_share``: the share of rows with input whose input points against the robot's own
+  command (:math:`a_h \\cdot a_r < 0`).
+
+Run ``python -m labkit.bench.teaching_profile USERS -n 4`` (users: the dataset's ``users/``
+folder; ``-n``: simulated participants, each running every condition and task once).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from labkit.bench.dry_run import DryRunResult, dry_run
+from labkit.channels import ASSISTANCE, BELIEF, JOYSTICK, PROMPT
+from labkit.design.calibrate_original import LoggedTrial, input_bouts, logged_trials
+from labkit.design.calibrate_participant import ANSWER_WINDOW_S, prompt_onsets
+from labkit.protocol.model import Protocol, bundled_protocol, load_protocol
+from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
+from labkit.record.measures import interaction_time_s, teaching_efficiency
+from labkit.sim.participant import SimulatedParticipant
+
+__all__ = [
+    "PROFILE",
+    "RIGHT_BELIEF",
+    "TeachingTape",
+    "condition_profile",
+    "logged_tape",
+    "main",
+    "simulated_tape",
+    "trial_profile",
+]
+
+FloatArray = NDArray[np.float64]
+
+#: A bout on its own initiative that starts with the belief in the true goal above this taught
+#: a robot that was already right.
+RIGHT_BELIEF = 0.5
+#: The profile's entries, in the order reported.
+PROFILE = (
+    "interaction_time_s",
+    "teaching_efficiency",
+    "final_belief",
+    "self_bouts",
+    "prompted_bouts",
+    "self_input_s",
+    "prompted_input_s",
+    "bout_s",
+    "first_input_s",
+    "magnitude",
+    "gain_per_s",
+    "right_share",
+    "against_share",
+)
+
+
+@dataclass(frozen=True)
+class TeachingTape:
+    """One trial's teaching, tick by tick (times from the trial's first tick, s).
+
+    ``a_h`` and ``a_r`` are in m/s; ``belief`` is the belief in the true goal after each tick's
+    update; ``prompts`` the delivered prompts' times; ``deadband`` the input deadband (m/s) and
+    ``max_speed`` full deflection's speed (m/s).
+    """
+
+    participant: str
+    condition: str
+    task: str
+    t: FloatArray
+    a_h: FloatArray
+    a_r: FloatArray
+    belief: FloatArray
+    prompts: tuple[float, ...]
+    deadband: float
+    max_speed: float
+
+    @property
+    def used(self) -> NDArray[np.bool_]:
+        """The ticks whose input is above the deadband."""
+        used: NDArray[np.bool_] = np.linalg.norm(self.a_h, axis=1) > self.deadband
+        return used
+
+
+def logged_tape(trial: LoggedTrial, max_speed: float) -> TeachingTape:
+    """A logged trial's tape (a_h converted from the authors' units to m/s)."""
+    t = trial.t - trial.t[0]
+    return TeachingTape(
+        trial.user,
+        trial.condition,
+        trial.task,
+        t,
+        trial.a_h * LOGGED_ACTION_UNIT_MPS,
+        trial.a_r,
+        trial.belief[:, trial.true_goal],
+        tuple(float(t[k]) for k in prompt_onsets(trial)),
+        0.01 * LOGGED_ACTION_UNIT_MPS,
+        max_speed,
+    )
+
+
+def simulated_tape(
+    result: DryRunResult, protocol: Protocol, participant: str, condition: str, task: str
+) -> TeachingTape:
+    """A dry run's tape (run with ``sample_every=1`` and ``topics=(JOYSTICK, ASSISTANCE)``)."""
+    messages = result.messages
+    start = messages[JOYSTICK][0][0]
+    true_goal = protocol.task(task).true_goal_index
+    return TeachingTape(
+        participant,
+        condition,
+        task,
+        np.array([(ns - start) / 1e9 for ns, _ in messages[JOYSTICK]]),
+        np.array([p["a_h"] for _, p in messages[JOYSTICK]], dtype=float),
+        np.array([p["a_r"] for _, p in messages[ASSISTANCE]], dtype=float),
+        np.array([p["belief"][true_goal] for _, p in messages[BELIEF]], dtype=float),
+        tuple(
+            (ns - start) / 1e9
+            for ns, p in messages[PROMPT]
+            if p["event"] == "decided" and p["delivered"]
+        ),
+        protocol.autonomy.input_deadband,
+        protocol.autonomy.max_speed,
+    )
+
+
+def trial_profile(tape: TeachingTape) -> dict[str, float]:
+    """One trial's profile (the module docstring's entries; NaN where there is nothing)."""
+    used = tape.used
+    interaction = interaction_time_s(tape.t, used, None)
+    final = float(tape.belief[-1])
+    bouts = input_bouts(tape.t, used)
+    prompted = [
+        any(0.0 <= start - p <= ANSWER_WINDOW_S for p in tape.prompts) for start, _ in bouts
+    ]
+    own = [b for b, p in zip(bouts, prompted, strict=True) if not p]
+    answers = [b for b, p in zip(bouts, prompted, strict=True) if p]
+    rows = np.flatnonzero(used)
+    gained = float(np.sum(tape.belief[rows[rows > 0]] - tape.belief[rows[rows > 0] - 1]))
+    starts = [int(np.searchsorted(tape.t, s - 1e-9)) for s, _ in own]
+    before = [float(tape.belief[max(k - 1, 0)]) for k in starts]
+    dots = np.sum(tape.a_h[rows] * tape.a_r[rows], axis=1)
+    return {
+        "interaction_time_s": interaction,
+        "teaching_efficiency": teaching_efficiency(final, interaction),
+        "final_belief": final,
+        "self_bouts": float(len(own)),
+        "prompted_bouts": float(len(answers)),
+        "self_input_s": float(sum(d for _, d in own)),
+        "prompted_input_s": float(sum(d for _, d in answers)),
+        "bout_s": float(np.mean([d for _, d in bouts])) if bouts else math.nan,
+        "first_input_s": bouts[0][0] if bouts else math.nan,
+        "magnitude": (
+            float(np.mean(np.linalg.norm(tape.a_h[rows], axis=1))) / tape.max_speed
+            if rows.size
+            else math.nan
+        ),
+        "gain_per_s": gained / interaction if interaction > 0 else math.nan,
+        "right_share": float(np.mean([b > RIGHT_BELIEF for b in before])) if own else math.nan,
+        "against_share": float(np.mean(dots < 0)) if rows.size else math.nan,
+    }
+
+
+def condition_profile(tapes: Iterable[TeachingTape]) -> dict[str, dict[str, float]]:
+    """Per condition, each entry's mean over participants of their trials' mean (NaNs left
+    out), in the order the conditions first appear."""
+    per: dict[str, dict[str, dict[str, list[float]]]] = {}
+    for tape in tapes:
+        profile = trial_profile(tape)
+        by_user = per.setdefault(tape.condition, {})
+        for name, value in profile.items():
+            by_user.setdefault(name, {}).setdefault(tape.participant, []).append(value)
+    out: dict[str, dict[str, float]] = {}
+    for condition, entries in per.items():
+        out[condition] = {}
+        for name in PROFILE:
+            means = [
+                float(np.nanmean(v)) for v in entries[name].values() if not np.all(np.isnan(v))
+            ]
+            out[condition][name] = float(np.mean(means)) if means else math.nan
+    return out
+
+
+def simulated_tapes(
+    protocol: Protocol, participants: int, seed: int
+) -> Iterable[tuple[TeachingTape, SimulatedParticipant]]:
+    """Every condition and task of ``participants`` simulated participants, as tapes (with the
+    participant, whose ``bouts`` then hold the trial's bouts and their reasons)."""
+    for index in range(participants):
+        sim = SimulatedParticipant.from_protocol(protocol, index, seed)
+        for c, condition in enumerate(protocol.conditions):
+            for k, task in enumerate(protocol.tasks):
+                result = dry_run(
+                    protocol,
+                    task,
+                    condition,
+                    sim,
+                    sample_every=1,
+                    seed=1000 * index + 10 * c + k,
+                    topics=(JOYSTICK, ASSISTANCE),
+                )
+                yield simulated_tape(result, protocol, f"s{index}", condition.id, task.id), sim
+
+
+def format_table(columns: dict[str, dict[str, dict[str, float]]]) -> str:
+    """Rows: the profile's entries; columns: each side's value per condition."""
+    conditions = list(next(iter(columns.values())))
+    head = ["entry".ljust(20)] + [f"{side}: " + " / ".join(conditions) for side in columns]
+    lines = [" | ".join(head)]
+    for name in PROFILE:
+        cells = [name.ljust(20)]
+        for side in columns.values():
+            cells.append(" / ".join(f"{side[c][name]:.3g}" for c in conditions))
+        lines.append(" | ".join(cells))
+    return "\n".join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Print the logged and the simulated profile side by side."""
+    parser = argparse.ArgumentParser(prog="python -m labkit.bench.teaching_profile")
+    parser.add_argument("users", type=Path, help="the original study's users/ folder")
+    parser.add_argument("-n", type=int, default=4, help="simulated participants (default 4)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--protocol", default="mullen2021-original")
+    args = parser.parse_args(argv)
+    if not args.users.is_dir():
+        print(f"error: {args.users} is not a folder; pass the dataset's users/ folder")
+        return 2
+    protocol = load_protocol(bundled_protocol(args.protocol))
+    speed = protocol.autonomy.max_speed
+    logged = condition_profile(logged_tape(t, speed) for t in logged_trials(args.users))
+    reasons: dict[str, dict[str, int]] = {}
+    tapes = []
+    for tape, sim in simulated_tapes(protocol, args.n, args.seed):
+        tapes.append(tape)
+        count = reasons.setdefault(tape.condition, {})
+        for bout in getattr(sim, "bouts", []):
+            count[bout.reason] = count.get(bout.reason, 0) + 1
+    simulated = condition_profile(tapes)
+    print(format_table({"logged": logged, "simulated": simulated}))
+    trials = len(protocol.tasks) * args.n
+    print("simulated bouts a trial by their reason:")
+    for condition, count in reasons.items():
+        print(f"  {condition}: " + ", ".join(f"{r} {n / trials:.2f}" for r, n in count.items()))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
