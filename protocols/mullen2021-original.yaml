@@ -344,5 +344,7 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   direction_noise_rad: {mean: 1.053, sd: 0.758, min: 0.2563, max: 3}
   # from the logs: single_axis_fraction (of bouts), share of the rows with input moving one stick axis only (3-D tasks, > 5 cm); per participant
   single_axis_fraction: {mean: 0.857, sd: 0.0947, min: 0.7246, max: 0.9783}
+  # from the logs: wristband_reliance (probability), 1 - (bouts on its own initiative a trial with the wristband, Haptic and AR+Haptic) / (without it, GUI and AR), clipped to [0, 1]; per participant
+  wristband_reliance: {mean: 0.7982, sd: 0.111, min: 0.5745, max: 0.931}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median
   deflection: {mean: 1, sd: 0, min: 1, max: 1}

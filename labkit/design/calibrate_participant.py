@@ -33,6 +33,9 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   error was only slightly larger than on rows left alone: median 21-29° against 10-21°).
 * ``low_belief_threshold``: the logged belief in the true goal at the start of a bout on its
   own initiative in a condition without prompts (GUI, AR); median.
+* ``wristband_reliance``: :func:`reliance` of the participant's bouts on its own initiative a
+  trial with the wristband (Haptic, AR+Haptic) and without it (GUI, AR): the share of the
+  needs it let pass, waiting for a prompt.
 
 ``wrong_way_reaction_s`` is not in the logs (they do not say when a person saw the robot turn);
 it is the literature's: :data:`LITERATURE`.
@@ -62,6 +65,7 @@ __all__ = [
     "main",
     "participant_estimates",
     "prompt_onsets",
+    "reliance",
     "truncated_rms",
     "truncated_sigma",
     "write_protocol_section",
@@ -129,6 +133,7 @@ _RANGES = {
     "deflection": (0.5, 1.0, "of full deflection"),
     "wrong_way_deg": (5.0, 90.0, "deg"),
     "low_belief_threshold": (0.05, 0.95, "belief"),
+    "wristband_reliance": (0.0, 1.0, "probability"),
 }
 
 
@@ -150,6 +155,19 @@ def _row_at(trial: LoggedTrial, t: float) -> int:
 
 def _own_initiative(trial: LoggedTrial, start: float, prompts: list[int]) -> bool:
     return not any(0.0 <= start - trial.t[k] <= ANSWER_WINDOW_S for k in prompts)
+
+
+def reliance(with_wristband: float, without: float) -> float:
+    """The share of bouts on one's own initiative the wristband took away:
+    :math:`r = 1 - n_{with} / n_{without}` (bouts a trial), clipped to [0, 1] (0 when the
+    participant taught nothing on its own without it).
+
+    >>> reliance(1.0, 4.0), reliance(5.0, 4.0), reliance(1.0, 0.0)
+    (0.75, 0.0, 0.0)
+    """
+    if without <= 0.0:
+        return 0.0
+    return min(1.0, max(0.0, 1.0 - with_wristband / without))
 
 
 def truncated_rms(sigma: float) -> float:
@@ -202,6 +220,8 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     per: dict[str, dict[str, list[float]]] = {name: {} for name in _RANGES}
     log_lengths: dict[str, list[float]] = {}
     headings: dict[str, list[float]] = {}
+    # Per participant and wristband (with, without): bouts on its own initiative, trials.
+    own_bouts: dict[tuple[str, bool], list[int]] = {}
 
     def add(name: str, user: str, value: float) -> None:
         per[name].setdefault(user, []).append(value)
@@ -215,6 +235,9 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         distance = np.linalg.norm(way, axis=1)
         if bouts and _own_initiative(trial, bouts[0][0], prompts):
             add("first_input_s", user, bouts[0][0] - t0)
+        own_bouts.setdefault((user, trial.condition in PROMPTED), []).append(
+            sum(_own_initiative(trial, start, prompts) for start, _ in bouts)
+        )
         for _, length in bouts:
             add("bout_s", user, length)
             log_lengths.setdefault(user, []).append(math.log(length))
@@ -243,6 +266,11 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         headings[user] = headings.get(user, []) + _quiet_headings(trial, used, way, distance)
 
     per["wrong_way_deg"] = {u: [float(np.percentile(h, 90))] for u, h in headings.items() if h}
+    per["wristband_reliance"] = {
+        u: [reliance(float(np.mean(own_bouts[u, True])), float(np.mean(own_bouts[u, False])))]
+        for u, wristband in own_bouts
+        if wristband and (u, False) in own_bouts
+    }
 
     def summary(name: str, values: dict[str, list[float]], statistic: str, how: str) -> Estimate:
         if statistic == "mean":
@@ -321,6 +349,13 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "mean",
             "share of the rows with input moving one stick axis only (3-D tasks, > 5 cm); "
             "per participant",
+        ),
+        summary(
+            "wristband_reliance",
+            per["wristband_reliance"],
+            "mean",
+            "1 - (bouts on its own initiative a trial with the wristband, Haptic and AR+Haptic) / "
+            "(without it, GUI and AR), clipped to [0, 1]; per participant",
         ),
         summary(
             "deflection",

@@ -88,6 +88,7 @@ DOMAINS: Mapping[str, Domain] = {
     "prompt_latency_s": _seconds(60.0),
     "direction_noise_rad": Domain("an angle in radians", 0.0, math.pi),
     "single_axis_fraction": Domain("a probability", 0.0, 1.0),
+    "wristband_reliance": Domain("a probability", 0.0, 1.0),
 }
 
 

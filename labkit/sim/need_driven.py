@@ -15,7 +15,8 @@ initiative* starts at time :math:`t` when
 * :math:`t \\ge t_{end} + T_{gap}` (``gap_s`` after its last bout ended: the refractory gap),
 * and one need has held continuously for its latency:
 
-  - **the robot heads the wrong way** (every condition) for ``wrong_way_reaction_s``: with
+  - **the robot heads the wrong way, or has stopped short of the goal** (every condition;
+    the needs ``wrong_way`` and ``stalled``) for ``wrong_way_reaction_s``: with
     :math:`v` the robot's velocity over the last :data:`HEADING_WINDOW_S` of what it saw and
     :math:`w = g^* - s` the way to the true goal (both in position: where the robot goes),
     the robot is off the goal
@@ -29,6 +30,14 @@ initiative* starts at time :math:`t` when
   - **the GUI shows a low bar or its alert** (conditions with ``gui``: labkit's GUI shows one
     belief bar per goal and a text alert at critical states, :mod:`labkit.feedback.gui`) for
     ``gui_reading_delay_s``: :math:`b_{GUI}(g^*) <` ``low_belief_threshold`` or the alert on.
+
+**Reliance on the wristband** (``wristband_reliance``, :math:`r`): in a condition with the
+haptic channel a due need other than a stopped robot is let pass with probability :math:`r`,
+drawn once per need episode, and then ignored until it clears: the participant waits for the
+wristband to ask. A stopped robot (``stalled``) is always acted on: no prompt would move it.
+The original study's people taught on their own initiative about a fifth as often with the
+wristband as without it (0.6-1.0 bouts a trial against 3.9-4.5; :math:`r` is measured per
+participant by ``python -m labkit.design.calibrate_participant``).
 
 A **prompt** (a haptic cue, felt wherever it looks) is answered ``prompt_latency_s`` after it
 was felt, whatever the gates, with a bout pushing the one of the cue's responses that leads
@@ -77,7 +86,9 @@ if TYPE_CHECKING:
 __all__ = [
     "HEADING_WINDOW_S",
     "NEAR_M",
+    "NEEDS",
     "STALL_FRACTION",
+    "WAITED_FOR",
     "Bout",
     "NeedDrivenParticipant",
     "truncated_angle",
@@ -90,12 +101,16 @@ HEADING_WINDOW_S = 0.5
 NEAR_M = 0.05
 #: Slower than this fraction of ``max_speed`` the robot counts as not making way.
 STALL_FRACTION = 0.05
+#: The needs it perceives (module docstring), in the order it acts on them.
+NEEDS = ("stalled", "wrong_way", "ar_belief", "gui")
+#: The needs reliance on the wristband lets pass: not a stopped robot, which no prompt moves.
+WAITED_FOR = ("wrong_way", "ar_belief", "gui")
 
 
 @dataclass(frozen=True, slots=True)
 class Bout:
-    """One bout of input: when it started, why (``wrong_way``, ``ar_belief``, ``gui``,
-    ``prompt``), how long it was drawn to last (s) and its direction's angle off (rad)."""
+    """One bout of input: when it started, why (``stalled``, ``wrong_way``, ``ar_belief``,
+    ``gui``, ``prompt``), how long it was drawn to last (s) and its direction's angle off (rad)."""
 
     start_s: float
     reason: str
@@ -148,7 +163,11 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self._single_axis = False
         self._side = np.zeros(task.dim)
         self._seen: deque[tuple[float, np.ndarray]] = deque()
-        self._since: dict[str, float | None] = {"wrong_way": None, "ar_belief": None, "gui": None}
+        self._since: dict[str, float | None] = dict.fromkeys(NEEDS)
+        # With the wristband it may let a need pass (wristband_reliance): the needs it let
+        # pass, ignored until they clear.
+        self._relies = condition.has("haptic")
+        self._let_pass: set[str] = set()
 
     # ------------------------------------------------------------------ per decision
     def _decide(self, t: float, view: ParticipantView) -> SimAction:
@@ -169,7 +188,13 @@ class NeedDrivenParticipant(SimulatedParticipant):
             self._pending_cue, self._pending_cue_t = None, math.inf
         needs = self._needs(t, view)
         if self._activity == "distractor" and self._may_start(t):
-            due = [n for n in needs if self._since[n] is not None and t >= self._due(n)]
+            due = [
+                n
+                for n in needs
+                if self._since[n] is not None and t >= self._due(n) and n not in self._let_pass
+            ]
+            if due and self._waits_for_prompt(due[0]):
+                due = []
             if due:
                 self._start_bout(t, due[0], view)
 
@@ -194,23 +219,28 @@ class NeedDrivenParticipant(SimulatedParticipant):
 
     def heading_wrong(self, view: ParticipantView) -> bool:
         """The wrong-way rule (module docstring): off the goal, and creeping or heading away."""
+        return self.motion_need(view) is not None
+
+    def motion_need(self, view: ParticipantView) -> str | None:
+        """What the robot's motion asks of it: ``"stalled"`` (off the goal and creeping),
+        ``"wrong_way"`` (heading away, farther than :data:`NEAR_M`) or None."""
         distance = kernel.norm(view.goals[self._true] - view.s)
         if distance <= self._task.tolerance:
-            return False
+            return None
         t0, s0 = self._seen[0]
         t1, s1 = self._seen[-1]
         if t1 - t0 < 0.5 * HEADING_WINDOW_S:
-            return False  # not watched long enough to judge
+            return None  # not watched long enough to judge
         idx = self._mode_index["translation"]  # where the robot goes, not how it turns
         way = np.ascontiguousarray((view.goals[self._true] - view.s)[idx])
         v = np.ascontiguousarray((s1 - s0)[idx] / (t1 - t0))
         speed = kernel.norm(v)
         if speed < STALL_FRACTION * self._max_speed:
-            return True  # stopped short of the goal, however near
+            return "stalled"  # stopped short of the goal, however near
         if distance <= NEAR_M:
-            return False  # near the goal the heading swings; it is not judged
+            return None  # near the goal the heading swings; it is not judged
         cos = kernel.dot(v, way) / (speed * kernel.norm(way))
-        return cos < math.cos(math.radians(self.params.wrong_way_deg))
+        return "wrong_way" if cos < math.cos(math.radians(self.params.wrong_way_deg)) else None
 
     def _needs(self, t: float, view: ParticipantView) -> list[str]:
         """The needs it perceives now (their onset times kept in ``_since``)."""
@@ -218,14 +248,17 @@ class NeedDrivenParticipant(SimulatedParticipant):
         gui = view.gui if self._activity == "distractor" else None  # eyes on the screen
         ar = self._shown(view.ar_belief)
         bar = self._shown(gui.belief) if gui is not None else None
+        motion = self.motion_need(view)
         now = {
-            "wrong_way": self.heading_wrong(view),
+            "stalled": motion == "stalled",
+            "wrong_way": motion == "wrong_way",
             "ar_belief": ar is not None and ar < threshold,
             "gui": gui is not None and (gui.alert or (bar is not None and bar < threshold)),
         }
         for need, on in now.items():
             if not on:
                 self._since[need] = None
+                self._let_pass.discard(need)
             elif self._since[need] is None:
                 self._since[need] = t
         return [n for n, on in now.items() if on]
@@ -244,6 +277,17 @@ class NeedDrivenParticipant(SimulatedParticipant):
             self.params.gui_reading_delay_s if need == "gui" else self.params.wrong_way_reaction_s
         )
         return since + latency
+
+    def _waits_for_prompt(self, need: str) -> bool:
+        """Reliance on the wristband: with a haptic channel, a due need is let pass with
+        probability ``wristband_reliance`` (drawn once per need episode), and then ignored
+        until it clears; the participant waits for the wristband to ask instead."""
+        if not self._relies or need not in WAITED_FOR:
+            return False
+        if self._rng.random() < self.params.wristband_reliance:
+            self._let_pass.add(need)
+            return True
+        return False
 
     def _may_start(self, t: float) -> bool:
         """The gates of a bout on its own initiative: the first-input latency and the gap."""

@@ -26,6 +26,7 @@ NEED_DRIVEN = (
     "prompt_latency_s",
     "direction_noise_rad",
     "single_axis_fraction",
+    "wristband_reliance",
 )
 
 
@@ -63,7 +64,8 @@ class ParticipantParams:
         teaching effort); after that it leaves the rest to the robot, confident or not, and
         only answers prompts. Optional in a protocol: without it the effort is unbounded.
     first_input_s, bout_s, bout_log_sd, gap_s, wrong_way_deg, wrong_way_reaction_s,
-    low_belief_threshold, prompt_latency_s, direction_noise_rad, single_axis_fraction : float
+    low_belief_threshold, prompt_latency_s, direction_noise_rad, single_axis_fraction,
+    wristband_reliance : float
         The need-driven participant's (:data:`NEED_DRIVEN`, :mod:`labkit.sim.need_driven`
         documents each with its unit); NaN when the protocol does not give them.
     """
@@ -93,6 +95,7 @@ class ParticipantParams:
     prompt_latency_s: float = math.nan
     direction_noise_rad: float = math.nan
     single_axis_fraction: float = math.nan
+    wristband_reliance: float = math.nan
 
     @property
     def need_driven(self) -> bool:

@@ -89,7 +89,7 @@ def test_a_stalled_robot_moves_it_but_not_before_the_first_input_latency() -> No
     sim = participant()
     decisions = run(sim, 4.0, lambda t: SORTING.start_state)  # the robot does not move
     assert not any(deflected for t, deflected in decisions if t < PARAMS["first_input_s"])
-    assert sim.bouts[0].reason == "wrong_way"
+    assert sim.bouts[0].reason == "stalled"
     assert PARAMS["first_input_s"] <= first_input(decisions) <= PARAMS["first_input_s"] + SLACK
 
 
