@@ -362,6 +362,30 @@ def test_the_stretch_stops_at_forgetting_by_the_clock(
     assert fast == slow
 
 
+@pytest.mark.slow
+def test_the_stretch_stops_at_a_scripted_belief(
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
+    # mullen2021-original's task 3 sets the belief at 7.4 s at 10 Hz; here mullen2021's
+    # Forgetting (1 kHz) sets it at 3.0005 s, a tick on no frame's or decision's grid.
+    text = bundled_protocol("mullen2021").read_text()
+    old = "    forgetting: {progress_fraction: 0.5}\n"
+    new = old + "    scripted_belief: {at_s: 3.0005, belief: [0, 0, 0.5, 0.5]}\n"
+    assert text.count(old) == 1
+    protocol = parse_protocol(text.replace(old, new), "<mullen2021, a belief set at 3.0005 s>")
+    slow = _trial("forgetting", False, {}, "ar", protocol, None)
+    slow_ticks = list(trace)
+    trace.clear()
+    fast = _trial("forgetting", True, {}, "ar", protocol, trace)
+    assert quiet_count() > 1000
+    _assert_same_ticks(slow_ticks, trace)
+    assert fast == slow
+    # It was set at its tick, and the goals it ruled out stayed out until forgetting.
+    after = [b for t, _, b, *_ in slow_ticks if t >= 3.0005]
+    assert after and all(b[0] == 0.0 and b[1] == 0.0 for b in after[:100])
+    assert all(b[0] > 0.0 for t, _, b, *_ in slow_ticks if t < 3.0005)
+
+
 def test_the_fast_path_applies_only_where_it_is_exact() -> None:
     protocol = load_protocol(bundled_protocol("demo-quick"))
     spec = TrialSpec(protocol, protocol.tasks[0].id, "gui", seed=1)

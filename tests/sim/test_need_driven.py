@@ -39,6 +39,7 @@ PARAMS = {
     "prompt_latency_s": 3.0,
     "direction_noise_rad": 0.0,
     "gui_reading_delay_s": 0.5,
+    "wristband_reliance": 0.0,  # the rules below without it; its own tests set it
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
@@ -191,6 +192,49 @@ def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
         assert b - a <= PARAMS["bout_s"] + PARAMS["gap_s"] + 2 * SLACK
     held = [t for t, deflected in decisions if deflected and starts[0] <= t < starts[1]]
     assert max(held) - min(held) <= PARAMS["bout_s"] + SLACK
+
+
+def test_with_the_wristband_a_wrong_heading_is_let_pass_but_a_stopped_robot_is_not() -> None:
+    relying = participant("haptic", first_input_s=0.0, wristband_reliance=1.0)
+    run(relying, 6.0, heading(50.0))
+    assert relying.bouts == []  # it waits for the wristband to ask
+    stalled = participant("haptic", first_input_s=0.0, wristband_reliance=1.0)
+    run(stalled, 4.0, lambda t: SORTING.start_state)
+    assert [b.reason for b in stalled.bouts][:1] == ["stalled"]  # no prompt would move it
+    # Without the wristband reliance has nothing to wait for: the same heading moves it.
+    unprompted = participant("ar", first_input_s=0.0, wristband_reliance=1.0)
+    run(unprompted, 6.0, heading(50.0))
+    assert [b.reason for b in unprompted.bouts][:1] == ["wrong_way"]
+
+
+def test_reliance_lets_that_share_of_need_episodes_pass_drawn_once_per_episode() -> None:
+    # The robot heads 50° off throughout (one wrong-way episode), or 50° off, on course from
+    # 2 s to 4 s, then off again (two episodes). Each episode moves it with probability 1 - r
+    # = 0.3, drawn once: 0.3 of the trials with one episode have a bout, 1 - 0.7² = 0.51 with
+    # two. Were it drawn at every decision (~50 in 5 s), nearly every trial would have one.
+    start, astray, on_course = SORTING.start_state, heading(50.0), heading(0.0)
+
+    def zigzag(t: float) -> np.ndarray:
+        legs = (astray(min(t, 2.0)), on_course(min(max(t - 2.0, 0.0), 2.0)), astray(max(t - 4.0, 0.0)))
+        return start + sum(leg - start for leg in legs)
+
+    trials = 200
+    acted = {}
+    for name, path in (("once", astray), ("twice", zigzag)):
+        acted[name] = 0
+        for k in range(trials):
+            sim = SimulatedParticipant.from_protocol(ORIGINAL, k, 7)
+            assert isinstance(sim, NeedDrivenParticipant)
+            sim.params = dataclasses.replace(
+                sim.params, **{**PARAMS, "first_input_s": 0.0, "wristband_reliance": 0.7}
+            )
+            sim.begin_trial(SORTING, ORIGINAL.condition("haptic"))
+            run(sim, 6.0, path)
+            acted[name] += bool(sim.bouts)
+    # Binomial, ±4 SD: 60 ± 26 of 200 with one episode, 102 ± 28 with two.
+    assert 34 <= acted["once"] <= 86, acted
+    assert 74 <= acted["twice"] <= 130, acted
+    assert acted["twice"] > acted["once"], acted
 
 
 def test_the_spread_is_seeded_and_the_old_model_keeps_its_protocols() -> None:
