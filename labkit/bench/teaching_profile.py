@@ -88,7 +88,11 @@ class TeachingTape:
 
     ``a_h`` and ``a_r`` are in m/s; ``belief`` is the belief in the true goal after each tick's
     update; ``prompts`` the delivered prompts' times; ``deadband`` the input deadband (m/s) and
-    ``max_speed`` full deflection's speed (m/s).
+    ``max_speed`` full deflection's speed (m/s). ``taught`` says which ticks taught the
+    inference where it kept that record (labkit's ``/autonomy/belief`` ``updated``, as
+    :mod:`labkit.record.measures` reads it); else it is ‖a_h‖ above the deadband. ``end_s``
+    is the trial's end when recorded (the last tick lasts until then), else None (it lasts the
+    median tick spacing).
     """
 
     participant: str
@@ -101,10 +105,14 @@ class TeachingTape:
     prompts: tuple[float, ...]
     deadband: float
     max_speed: float
+    taught: NDArray[np.bool_] | None = None
+    end_s: float | None = None
 
     @property
     def used(self) -> NDArray[np.bool_]:
-        """The ticks whose input is above the deadband."""
+        """The ticks whose input taught the inference."""
+        if self.taught is not None:
+            return self.taught
         used: NDArray[np.bool_] = np.linalg.norm(self.a_h, axis=1) > self.deadband
         return used
 
@@ -148,13 +156,15 @@ def simulated_tape(
         ),
         protocol.autonomy.input_deadband,
         protocol.autonomy.max_speed,
+        np.array([bool(p["updated"]) for _, p in messages[BELIEF]]),
+        result.duration_s,
     )
 
 
 def trial_profile(tape: TeachingTape) -> dict[str, float]:
     """One trial's profile (the module docstring's entries; NaN where there is nothing)."""
     used = tape.used
-    interaction = interaction_time_s(tape.t, used, None)
+    interaction = interaction_time_s(tape.t, used, tape.end_s)
     final = float(tape.belief[-1])
     bouts = input_bouts(tape.t, used)
     prompted = [

@@ -14,6 +14,7 @@ from labkit.design.calibrate_original import (
     certainty_effort,
     logged_trials,
     people_measures,
+    scripted_belief,
 )
 
 REPO = Path(__file__).resolve().parents[2]
@@ -50,6 +51,24 @@ def test_bouts_join_rows_closer_than_the_gap_and_count_each_row() -> None:
     measures = people_measures([_trial(a_h)])
     assert measures.first_input_s["haptic"][1] == pytest.approx(0.2)
     assert measures.bouts_per_trial["haptic"] == (2.0, 2.0)
+
+
+def test_the_scripted_belief_is_the_first_change_without_input_before_any_input() -> None:
+    def trial(a_h: list[float], set_at: int) -> LoggedTrial:
+        base = _trial(a_h)
+        belief = base.belief.copy()
+        belief[set_at:] = [0.0, 0.0, 0.5, 0.5]
+        return LoggedTrial(*[getattr(base, f) for f in ("user", "condition")], "sorting",
+                           base.t, base.position, base.goals, base.a_h, base.a_star, base.a_r,
+                           belief, base.flags)  # fmt: skip
+
+    quiet = [0.0] * 12
+    measure = scripted_belief([trial(quiet, 5), trial(quiet, 9), trial([0, 1] + quiet[2:], 8)])
+    assert measure is not None
+    # the third trial had input before its change: not the script's (or not only)
+    assert measure.times_s == pytest.approx((0.5, 0.9))
+    assert measure.belief == (0.0, 0.0, 0.5, 0.5) and measure.share == 1.0
+    assert scripted_belief([trial(quiet, 12)]) is None  # never changed
 
 
 def test_certainty_effort_counts_the_time_of_rows_with_input_before_certainty() -> None:

@@ -13,7 +13,9 @@ import pytest
 
 from labkit.design.calibrate_original import logged_trials
 from labkit.design.calibrate_participant import (
+    ANSWER_WINDOW_S,
     participant_estimates,
+    reliance,
     truncated_rms,
     truncated_sigma,
     write_protocol_section,
@@ -62,7 +64,6 @@ def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participa
     estimates = {e.name: e for e in participant_estimates(trials)}
     lengths: dict[str, list[float]] = {u: [] for u in users}
     gaps: dict[str, list[float]] = {u: [] for u in users}
-    answers: dict[str, list[float]] = {u: [] for u in users}
     for trial in trials:
         bouts, latencies = _hand(trial)
         lengths[trial.user] += [length for _, length in bouts]
@@ -73,6 +74,31 @@ def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participa
         assert estimates[name].participants == 2
         assert estimates[name].mean == pytest.approx(float(np.mean(medians)), abs=1e-9), name
         assert estimates[name].sd == pytest.approx(float(np.std(medians, ddof=1)), abs=1e-9), name
+
+
+def test_the_wristband_reliance_equals_a_hand_computation_on_two_participants() -> None:
+    _require_data()
+    users = ["user4", "user7"]
+    trials = list(logged_trials(USERS, participants=users, tasks=["sorting", "avoiding"]))
+    estimates = {e.name: e for e in participant_estimates(trials)}
+    own: dict[tuple[str, bool], list[int]] = {}
+    for trial in trials:
+        bouts, _ = _hand(trial)
+        onsets = [
+            float(trial.t[k])
+            for k in range(len(trial.t))
+            if any(bool(f) and (k == 0 or not bool(trial.flags[k - 1][i]))
+                   for i, f in enumerate(trial.flags[k]))
+        ]  # fmt: skip
+        prompted = [any(0 <= s - p <= ANSWER_WINDOW_S for p in onsets) for s, _ in bouts]
+        wristband = trial.condition in ("haptic", "ar_haptic")
+        own.setdefault((trial.user, wristband), []).append(prompted.count(False))
+    relied = [
+        max(0.0, min(1.0, 1.0 - np.mean(own[u, True]) / np.mean(own[u, False]))) for u in users
+    ]
+    assert estimates["wristband_reliance"].mean == pytest.approx(np.mean(relied), abs=1e-9)
+    assert 0.5 < estimates["wristband_reliance"].mean < 1.0  # they waited for the wristband
+    assert reliance(1.0, 4.0) == 0.75 and reliance(0.0, 0.0) == 0.0
 
 
 def test_the_direction_sigma_inverts_the_truncated_rms() -> None:
