@@ -64,6 +64,7 @@ def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participa
     estimates = {e.name: e for e in participant_estimates(trials)}
     lengths: dict[str, list[float]] = {u: [] for u in users}
     gaps: dict[str, list[float]] = {u: [] for u in users}
+    answers: dict[str, list[float]] = {u: [] for u in users}
     for trial in trials:
         bouts, latencies = _hand(trial)
         lengths[trial.user] += [length for _, length in bouts]
