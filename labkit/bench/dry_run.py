@@ -92,9 +92,7 @@ class MemoryRecorder:
             raise SimError(f"sample_every must be a positive tick count; got {sample_every}")
         self.sample_every = sample_every
         self._sampled = (*_SAMPLED, *(t for t in topics if t not in _SAMPLED))
-        self.messages: dict[str, list[tuple[int, Any]]] = {
-            t: [] for t in self._sampled + _EVENTS
-        }
+        self.messages: dict[str, list[tuple[int, Any]]] = {t: [] for t in self._sampled + _EVENTS}
         self.activities: list[str] = []
         self.critical_ticks = 0
         self.start_ns: int | None = None

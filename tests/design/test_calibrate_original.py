@@ -63,7 +63,7 @@ def test_the_scripted_belief_is_the_first_change_without_input_before_any_input(
                            belief, base.flags)  # fmt: skip
 
     quiet = [0.0] * 12
-    measure = scripted_belief([trial(quiet, 5), trial(quiet, 9), trial([0, 1] + quiet[2:], 8)])
+    measure = scripted_belief([trial(quiet, 5), trial(quiet, 9), trial([0, 1, *quiet[2:]], 8)])
     assert measure is not None
     # the third trial had input before its change: not the script's (or not only)
     assert measure.times_s == pytest.approx((0.5, 0.9))

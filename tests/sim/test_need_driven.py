@@ -215,7 +215,11 @@ def test_reliance_lets_that_share_of_need_episodes_pass_drawn_once_per_episode()
     start, astray, on_course = SORTING.start_state, heading(50.0), heading(0.0)
 
     def zigzag(t: float) -> np.ndarray:
-        legs = (astray(min(t, 2.0)), on_course(min(max(t - 2.0, 0.0), 2.0)), astray(max(t - 4.0, 0.0)))
+        legs = (
+            astray(min(t, 2.0)),
+            on_course(min(max(t - 2.0, 0.0), 2.0)),
+            astray(max(t - 4.0, 0.0)),
+        )
         return start + sum(leg - start for leg in legs)
 
     trials = 200
