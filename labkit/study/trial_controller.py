@@ -499,6 +499,9 @@ class TrialController:
         certain[self.task.true_goal_index] = 1.0
         self.sa.reset(certain)
         self._certain_after_ticks = -1
+        # A scripted belief still to come is not set over the certainty (the logs: user2's AR
+        # sorting_certain, certain at 6.5 s, was never set back to the two back places).
+        self._scripted_at_s = math.inf
         return True
 
     def _set_scripted_belief(self) -> bool:

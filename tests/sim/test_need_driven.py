@@ -6,6 +6,7 @@ import dataclasses
 import itertools
 import math
 from collections.abc import Callable
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -288,3 +289,34 @@ def test_two_original_study_participants_reach_the_goal_and_gui_ar_never_prompt(
                     prompted += delivered
     assert reached >= 0.95 * trials, f"{reached} of {trials} trials reached the goal"
     assert prompted > 0  # the haptic conditions do deliver prompts
+
+
+@pytest.mark.slow
+def test_a_few_simulated_participants_teach_like_the_logged_people_at_a_loose_tolerance() -> None:
+    # The cheap validation of issue 26: two simulated participants (40 trials) against the
+    # original study's 200 logged trials, profiled by one function (labkit.bench.
+    # teaching_profile), per condition within a factor of 2 on interaction time and teaching
+    # efficiency, and relying on the wristband as the people did (fewer bouts on their own
+    # initiative with it than without: the logs 0.19 times as many).
+    from labkit.bench.teaching_profile import condition_profile, logged_tape, simulated_tapes
+    from labkit.design.calibrate_original import logged_trials
+
+    users = Path(__file__).resolve().parents[2].parent / "shared/datasets/mullen2021/users"
+    if not users.is_dir():
+        pytest.skip(f"the original study's data is not at {users}")
+    speed = ORIGINAL.autonomy.max_speed
+    people = condition_profile(logged_tape(t, speed) for t in logged_trials(users))
+    tapes = [tape for tape, _ in simulated_tapes(ORIGINAL, 2, 21)]
+    model = condition_profile(tapes)
+    assert len(tapes) == 40
+    for c in ("gui", "haptic", "ar", "ar_haptic"):
+        for measure in ("interaction_time_s", "teaching_efficiency"):
+            ratio = model[c][measure] / people[c][measure]
+            assert 0.5 <= ratio <= 2.0, (c, measure, model[c][measure], people[c][measure])
+
+    def own(p: dict[str, dict[str, float]], *conditions: str) -> float:
+        return sum(p[c]["self_bouts"] for c in conditions)
+
+    logged_ratio = own(people, "haptic", "ar_haptic") / own(people, "gui", "ar")
+    model_ratio = own(model, "haptic", "ar_haptic") / own(model, "gui", "ar")
+    assert logged_ratio < 0.3 and model_ratio < 0.6, (logged_ratio, model_ratio)

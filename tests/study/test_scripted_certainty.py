@@ -33,6 +33,7 @@ def test_the_protocol_states_the_scripted_certainty_as_data() -> None:
 
 
 def test_the_belief_becomes_certain_after_the_effort_and_stays() -> None:
+    # (past 7.4 s, where the scripted belief would have been set had it not been certain)
     run = dry_run(ORIGINAL, TASK, GUI, toward_wrong_goal, sample_every=1, time_limit_s=8.0)
     true = TASK.true_goal_index
     taught_ticks = round(AFTER_S * ORIGINAL.control_rate_hz)  # input on every tick from t = 0
@@ -49,4 +50,8 @@ def test_without_input_no_effort_accrues_and_nothing_is_scripted() -> None:
         ORIGINAL, TASK, GUI, lambda t, s, g: np.zeros_like(s), sample_every=1, time_limit_s=8.0
     )
     assert run.interaction_time_s == 0.0
-    np.testing.assert_allclose(run.beliefs[:, TASK.true_goal_index], 0.25)
+    # No certainty: only task 3's scripted belief (the two back places at 7.4 s) moves it.
+    assert TASK.scripted_belief is not None
+    before = run.times_s < TASK.scripted_belief.at_s
+    np.testing.assert_allclose(run.beliefs[before, TASK.true_goal_index], 0.25)
+    np.testing.assert_allclose(run.beliefs[~before, TASK.true_goal_index], 0.5)
