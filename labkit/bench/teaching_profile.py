@@ -21,7 +21,10 @@ means, as the paper's figures are):
 * ``right_share``: the share of bouts on its own initiative that began with the belief in the
   true goal already above :data:`RIGHT_BELIEF` (teaching a robot that was already right);
 * ``against_share``: the share of rows with input whose input points against the robot's own
-  command (:math:`a_h \\cdot a_r < 0`).
+  command (:math:`a_h \\cdot a_r < 0`);
+* ``stops`` a trial and ``stops_acted`` (a trial, on one's own initiative), and
+  ``stop_hazard_hz`` (the condition's stops acted on over their time at risk, pooled over its
+  participants): :mod:`labkit.sim.stops`, the robot standing short of the goal with hands off.
 
 Run ``python -m labkit.bench.teaching_profile USERS -n 4`` (users: the dataset's ``users/``
 folder; ``-n``: simulated participants, each running every condition and task once).
@@ -40,13 +43,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from labkit.bench.dry_run import DryRunResult, dry_run
-from labkit.channels import ASSISTANCE, BELIEF, JOYSTICK, PROMPT
+from labkit.channels import ASSISTANCE, BELIEF, JOYSTICK, PROMPT, ROBOT_STATE
 from labkit.design.calibrate_original import LoggedTrial, input_bouts, logged_trials
-from labkit.design.calibrate_participant import ANSWER_WINDOW_S, prompt_onsets
+from labkit.design.calibrate_participant import LOGGED_TOLERANCE_M, prompt_onsets
 from labkit.protocol.model import Protocol, bundled_protocol, load_protocol
 from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
 from labkit.record.measures import interaction_time_s, teaching_efficiency
+from labkit.sim.need_driven import STALL_FRACTION
 from labkit.sim.participant import SimulatedParticipant
+from labkit.sim.stops import ANSWER_WINDOW_S, Stop, stop_episodes, stop_hazard
 
 __all__ = [
     "PROFILE",
@@ -79,6 +84,9 @@ PROFILE = (
     "gain_per_s",
     "right_share",
     "against_share",
+    "stops",
+    "stops_acted",
+    "stop_hazard_hz",
 )
 
 
@@ -92,7 +100,8 @@ class TeachingTape:
     inference where it kept that record (labkit's ``/autonomy/belief`` ``updated``, as
     :mod:`labkit.record.measures` reads it); else it is ‖a_h‖ above the deadband. ``end_s``
     is the trial's end when recorded (the last tick lasts until then), else None (it lasts the
-    median tick spacing).
+    median tick spacing). ``position`` (T, 3) m is the robot's, ``distance`` (T,) m its
+    distance to the true goal, and ``tolerance`` (m) the task's (for the stops).
     """
 
     participant: str
@@ -105,6 +114,9 @@ class TeachingTape:
     prompts: tuple[float, ...]
     deadband: float
     max_speed: float
+    position: FloatArray
+    distance: FloatArray
+    tolerance: float
     taught: NDArray[np.bool_] | None = None
     end_s: float | None = None
 
@@ -115,6 +127,19 @@ class TeachingTape:
             return self.taught
         used: NDArray[np.bool_] = np.linalg.norm(self.a_h, axis=1) > self.deadband
         return used
+
+    def stops(self) -> list[Stop]:
+        """The trial's stops (:func:`labkit.sim.stops.stop_episodes`), judged at
+        :data:`~labkit.sim.need_driven.STALL_FRACTION` of full deflection's speed."""
+        return stop_episodes(
+            self.t,
+            self.position,
+            self.distance,
+            self.used,
+            tolerance=self.tolerance,
+            stall_mps=STALL_FRACTION * self.max_speed,
+            prompts=self.prompts,
+        )
 
 
 def logged_tape(trial: LoggedTrial, max_speed: float) -> TeachingTape:
@@ -131,6 +156,9 @@ def logged_tape(trial: LoggedTrial, max_speed: float) -> TeachingTape:
         tuple(float(t[k]) for k in prompt_onsets(trial)),
         0.01 * LOGGED_ACTION_UNIT_MPS,
         max_speed,
+        trial.position,
+        np.linalg.norm(trial.goals[:, trial.true_goal] - trial.position, axis=1),
+        LOGGED_TOLERANCE_M,
     )
 
 
@@ -140,7 +168,12 @@ def simulated_tape(
     """A dry run's tape (run with ``sample_every=1`` and ``topics=(JOYSTICK, ASSISTANCE)``)."""
     messages = result.messages
     start = messages[JOYSTICK][0][0]
-    true_goal = protocol.task(task).true_goal_index
+    spec = protocol.task(task)
+    true_goal = spec.true_goal_index
+    translation = [i for i, c in enumerate(spec.state) if c in ("x", "y", "z")]
+    states = np.array([p["state"] for _, p in messages[ROBOT_STATE]], dtype=float)
+    times = [(ns - start) / 1e9 for ns, _ in messages[ROBOT_STATE]]
+    goals = np.array([spec.goals_at(t, s)[true_goal] for t, s in zip(times, states, strict=True)])
     return TeachingTape(
         participant,
         condition,
@@ -156,6 +189,9 @@ def simulated_tape(
         ),
         protocol.autonomy.input_deadband,
         protocol.autonomy.max_speed,
+        states[:, translation],
+        np.linalg.norm((goals - states)[:, translation], axis=1),
+        spec.tolerance,
         np.array([bool(p["updated"]) for _, p in messages[BELIEF]]),
         result.duration_s,
     )
@@ -177,6 +213,7 @@ def trial_profile(tape: TeachingTape) -> dict[str, float]:
     starts = [int(np.searchsorted(tape.t, s - 1e-9)) for s, _ in own]
     before = [float(tape.belief[max(k - 1, 0)]) for k in starts]
     dots = np.sum(tape.a_h[rows] * tape.a_r[rows], axis=1)
+    stops = tape.stops()
     return {
         "interaction_time_s": interaction,
         "teaching_efficiency": teaching_efficiency(final, interaction),
@@ -195,6 +232,8 @@ def trial_profile(tape: TeachingTape) -> dict[str, float]:
         "gain_per_s": gained / interaction if interaction > 0 else math.nan,
         "right_share": float(np.mean([b > RIGHT_BELIEF for b in before])) if own else math.nan,
         "against_share": float(np.mean(dots < 0)) if rows.size else math.nan,
+        "stops": float(len(stops)),
+        "stops_acted": float(sum(s.acted for s in stops)),
     }
 
 
@@ -202,8 +241,10 @@ def condition_profile(tapes: Iterable[TeachingTape]) -> dict[str, dict[str, floa
     """Per condition, each entry's mean over participants of their trials' mean (NaNs left
     out), in the order the conditions first appear."""
     per: dict[str, dict[str, dict[str, list[float]]]] = {}
+    stops: dict[str, list[Stop]] = {}
     for tape in tapes:
         profile = trial_profile(tape)
+        stops.setdefault(tape.condition, []).extend(tape.stops())
         by_user = per.setdefault(tape.condition, {})
         for name, value in profile.items():
             by_user.setdefault(name, {}).setdefault(tape.participant, []).append(value)
@@ -211,6 +252,9 @@ def condition_profile(tapes: Iterable[TeachingTape]) -> dict[str, dict[str, floa
     for condition, entries in per.items():
         out[condition] = {}
         for name in PROFILE:
+            if name == "stop_hazard_hz":
+                out[condition][name] = stop_hazard(stops[condition])
+                continue
             means = [
                 float(np.nanmean(v)) for v in entries[name].values() if not np.all(np.isnan(v))
             ]

@@ -36,6 +36,12 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
 * ``wristband_reliance``: :func:`reliance` of the participant's bouts on its own initiative a
   trial with the wristband (Haptic, AR+Haptic) and without it (GUI, AR): the share of the
   needs it let pass, waiting for a prompt.
+* ``stall_hazard_hz`` and ``stall_hazard_wristband_hz``: the hazard of acting on one's own on
+  a stop (:mod:`labkit.sim.stops`: the robot standing short of the goal, hands off), stops
+  acted on over the time at risk (:func:`~labkit.sim.stops.stop_hazard`), in GUI and AR and
+  in Haptic and AR+Haptic; per participant.
+* ``stall_patience_s``: the participant's longest stop (acted on or not): no one was seen to
+  wait longer, and the model acts on every stop by then, prompted or not.
 
 ``wrong_way_reaction_s`` is not in the logs (they do not say when a person saw the robot turn);
 it is the literature's: :data:`LITERATURE`.
@@ -55,7 +61,9 @@ from pathlib import Path
 import numpy as np
 
 from labkit.design.calibrate_original import BOUT_GAP_S, USED, LoggedTrial, _bouts, logged_trials
-from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M
+from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
+from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M, STALL_FRACTION
+from labkit.sim.stops import ANSWER_WINDOW_S, Stop, stop_episodes, stop_hazard
 
 __all__ = [
     "ANSWER_WINDOW_S",
@@ -73,12 +81,15 @@ __all__ = [
 
 #: The conditions whose channels deliver prompts (the wristband).
 PROMPTED = ("haptic", "ar_haptic")
-#: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
-ANSWER_WINDOW_S = 8.0
 #: The window of the robot's velocity (s), and (NEAR_M) the distance to the goal within which
 #: heading and direction are not judged: the simulated participant's own.
 WINDOW_S = HEADING_WINDOW_S
 _MOVING_MPS = 0.002  # the calibration's "robot moving"
+#: The original tasks' goal tolerance (m: no logged trial ended nearer than 0.0298 m;
+#: protocols/mullen2021-original.yaml's ``tolerance``) and full deflection's speed (m/s), by
+#: which a stop is judged in the logs as the simulated participant judges it.
+LOGGED_TOLERANCE_M = 0.03
+LOGGED_FULL_SPEED_MPS = LOGGED_ACTION_UNIT_MPS
 #: Beyond this sigma (rad) |N(0, sigma)| below 90° is all but uniform (RMS 0.90 of 0.907).
 SIGMA_CAP_RAD = 3.0
 
@@ -134,6 +145,9 @@ _RANGES = {
     "wrong_way_deg": (5.0, 90.0, "deg"),
     "low_belief_threshold": (0.05, 0.95, "belief"),
     "wristband_reliance": (0.0, 1.0, "probability"),
+    "stall_hazard_hz": (0.0, 2.0, "1/s"),
+    "stall_hazard_wristband_hz": (0.0, 2.0, "1/s"),
+    "stall_patience_s": (1.0, 60.0, "s"),
 }
 
 
@@ -222,6 +236,7 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     headings: dict[str, list[float]] = {}
     # Per participant and wristband (with, without): bouts on its own initiative, trials.
     own_bouts: dict[tuple[str, bool], list[int]] = {}
+    stops: dict[tuple[str, bool], list[Stop]] = {}
 
     def add(name: str, user: str, value: float) -> None:
         per[name].setdefault(user, []).append(value)
@@ -264,6 +279,17 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
                 row = _row_at(trial, start)
                 add("low_belief_threshold", user, float(trial.belief[row, trial.true_goal]))
         headings[user] = headings.get(user, []) + _quiet_headings(trial, used, way, distance)
+        stops.setdefault((user, trial.condition in PROMPTED), []).extend(
+            stop_episodes(
+                trial.t - t0,
+                trial.position,
+                distance,
+                used,
+                tolerance=LOGGED_TOLERANCE_M,
+                stall_mps=STALL_FRACTION * LOGGED_FULL_SPEED_MPS,
+                prompts=[float(trial.t[k]) - t0 for k in prompts],
+            )
+        )
 
     per["wrong_way_deg"] = {u: [float(np.percentile(h, 90))] for u, h in headings.items() if h}
     per["wristband_reliance"] = {
@@ -271,6 +297,13 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         for u, wristband in own_bouts
         if wristband and (u, False) in own_bouts
     }
+
+    for name, wristband in (("stall_hazard_hz", False), ("stall_hazard_wristband_hz", True)):
+        per[name] = {u: [stop_hazard(v)] for (u, w), v in stops.items() if w == wristband}
+    longest: dict[str, list[float]] = {}
+    for (u, _), v in stops.items():
+        longest.setdefault(u, []).extend(s.wait_s for s in v)
+    per["stall_patience_s"] = {u: [max(v)] for u, v in longest.items() if v}
 
     def summary(name: str, values: dict[str, list[float]], statistic: str, how: str) -> Estimate:
         if statistic == "mean":
@@ -356,6 +389,28 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "mean",
             "1 - (bouts on its own initiative a trial with the wristband, Haptic and AR+Haptic) / "
             "(without it, GUI and AR), clipped to [0, 1]; per participant",
+        ),
+        summary(
+            "stall_hazard_hz",
+            per["stall_hazard_hz"],
+            "mean",
+            "hazard of acting on one's own on a stop (robot under 2.5 mm/s over 0.5 s short of "
+            "the goal, hands off; labkit.sim.stops): stops acted on / time at risk, GUI and AR; "
+            "per participant",
+        ),
+        summary(
+            "stall_hazard_wristband_hz",
+            per["stall_hazard_wristband_hz"],
+            "mean",
+            "the same with the wristband (Haptic and AR+Haptic; a prompt ends a stop, "
+            "censored); per participant",
+        ),
+        summary(
+            "stall_patience_s",
+            per["stall_patience_s"],
+            "mean",
+            "the participant's longest stop (acted on or not): the model acts on a stop by "
+            "then at the latest; per participant",
         ),
         summary(
             "deflection",

@@ -89,6 +89,9 @@ DOMAINS: Mapping[str, Domain] = {
     "direction_noise_rad": Domain("an angle in radians", 0.0, math.pi),
     "single_axis_fraction": Domain("a probability", 0.0, 1.0),
     "wristband_reliance": Domain("a probability", 0.0, 1.0),
+    "stall_hazard_hz": Domain("a rate in Hz", 0.0, 10.0),
+    "stall_hazard_wristband_hz": Domain("a rate in Hz", 0.0, 10.0),
+    "stall_patience_s": Domain("a wait in seconds", 0.0, 600.0, low_open=True),
 }
 
 

@@ -16,7 +16,8 @@ initiative* starts at time :math:`t` when
 * and one need has held continuously for its latency:
 
   - **the robot heads the wrong way, or has stopped short of the goal** (every condition;
-    the needs ``wrong_way`` and ``stalled``) for ``wrong_way_reaction_s``: with
+    the needs ``wrong_way`` and ``stalled``): heading the wrong way for
+    ``wrong_way_reaction_s``, stopped for its drawn wait (below); with
     :math:`v` the robot's velocity over the last :data:`HEADING_WINDOW_S` of what it saw and
     :math:`w = g^* - s` the way to the true goal (both in position: where the robot goes),
     the robot is off the goal
@@ -31,10 +32,23 @@ initiative* starts at time :math:`t` when
     belief bar per goal and a text alert at critical states, :mod:`labkit.feedback.gui`) for
     ``gui_reading_delay_s``: :math:`b_{GUI}(g^*) <` ``low_belief_threshold`` or the alert on.
 
+**A stopped robot** (``stalled``) is acted on after a wait :math:`W` drawn at the stop's onset:
+a constant hazard :math:`\\lambda` of acting per second of stop,
+:math:`W = \\min(E, T_{patience})`, :math:`E \\sim \\mathrm{Exp}(\\lambda)` (mean
+:math:`1/\\lambda`), with :math:`\\lambda` = ``stall_hazard_hz`` without the wristband and
+``stall_hazard_wristband_hz`` with it (:math:`T_{patience}` = ``stall_patience_s``). Most
+stops end by themselves first (the robot moves off; in a wristband condition a prompt often
+comes first and is answered); people acted on one's own on 18 of 139 logged GUI stops, 30 of
+195 AR, 14 of 173 Haptic and 7 of 117 AR+Haptic (:mod:`labkit.sim.stops` defines a stop and
+measures the hazard the same way on the logs and on simulated trials). The patience keeps
+every trial from deadlocking: a stop that no prompt ends is acted on within
+:math:`T_{patience}` (at most 33 s, the longest stop anyone was seen to wait; and no later
+than the gates below allow), so the robot always gets going again before the time limit.
+
 **Reliance on the wristband** (``wristband_reliance``, :math:`r`): in a condition with the
 haptic channel a due need other than a stopped robot is let pass with probability :math:`r`,
 drawn once per need episode, and then ignored until it clears: the participant waits for the
-wristband to ask. A stopped robot (``stalled``) is always acted on: no prompt would move it.
+wristband to ask. A stopped robot has its own, lower, hazard with the wristband instead.
 The original study's people taught on their own initiative about a fifth as often with the
 wristband as without it (0.6-1.0 bouts a trial against 3.9-4.5; :math:`r` is measured per
 participant by ``python -m labkit.design.calibrate_participant``).
@@ -168,6 +182,11 @@ class NeedDrivenParticipant(SimulatedParticipant):
         # pass, ignored until they clear.
         self._relies = condition.has("haptic")
         self._let_pass: set[str] = set()
+        # A stop is acted on after a wait drawn at its onset (module docstring).
+        self._stall_hazard = (
+            self.params.stall_hazard_wristband_hz if self._relies else self.params.stall_hazard_hz
+        )
+        self._stall_wait = math.inf
 
     # ------------------------------------------------------------------ per decision
     def _decide(self, t: float, view: ParticipantView) -> SimAction:
@@ -261,6 +280,8 @@ class NeedDrivenParticipant(SimulatedParticipant):
                 self._let_pass.discard(need)
             elif self._since[need] is None:
                 self._since[need] = t
+                if need == "stalled":
+                    self._stall_wait = self.stall_wait()
         return [n for n, on in now.items() if on]
 
     def _shown(self, belief: np.ndarray | None) -> float | None:
@@ -269,10 +290,22 @@ class NeedDrivenParticipant(SimulatedParticipant):
             return None
         return float(belief[self._true])
 
+    def stall_wait(self) -> float:
+        """A stop's wait before acting on it (s): :math:`\\min(E, T_{patience})`,
+        :math:`E \\sim \\mathrm{Exp}(\\lambda)` with the condition's hazard :math:`\\lambda`
+        (module docstring; :math:`E = \\infty` at :math:`\\lambda = 0`)."""
+        patience = self.params.stall_patience_s
+        if self._stall_hazard <= 0.0:
+            return patience
+        return min(float(self._rng.exponential(1.0 / self._stall_hazard)), patience)
+
     def _due(self, need: str) -> float:
-        """When a need that began at ``_since[need]`` moves it (its reaction latency later)."""
+        """When a need that began at ``_since[need]`` moves it: its reaction latency later, or
+        for a stop its drawn wait."""
         since = self._since[need]
         assert since is not None
+        if need == "stalled":
+            return since + self._stall_wait
         latency = (
             self.params.gui_reading_delay_s if need == "gui" else self.params.wrong_way_reaction_s
         )

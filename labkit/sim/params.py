@@ -27,6 +27,9 @@ NEED_DRIVEN = (
     "direction_noise_rad",
     "single_axis_fraction",
     "wristband_reliance",
+    "stall_hazard_hz",
+    "stall_hazard_wristband_hz",
+    "stall_patience_s",
 )
 
 
@@ -65,7 +68,7 @@ class ParticipantParams:
         only answers prompts. Optional in a protocol: without it the effort is unbounded.
     first_input_s, bout_s, bout_log_sd, gap_s, wrong_way_deg, wrong_way_reaction_s,
     low_belief_threshold, prompt_latency_s, direction_noise_rad, single_axis_fraction,
-    wristband_reliance : float
+    wristband_reliance, stall_hazard_hz, stall_hazard_wristband_hz, stall_patience_s : float
         The need-driven participant's (:data:`NEED_DRIVEN`, :mod:`labkit.sim.need_driven`
         documents each with its unit); NaN when the protocol does not give them.
     """
@@ -96,6 +99,9 @@ class ParticipantParams:
     direction_noise_rad: float = math.nan
     single_axis_fraction: float = math.nan
     wristband_reliance: float = math.nan
+    stall_hazard_hz: float = math.nan
+    stall_hazard_wristband_hz: float = math.nan
+    stall_patience_s: float = math.nan
 
     @property
     def need_driven(self) -> bool:

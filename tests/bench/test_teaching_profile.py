@@ -3,6 +3,8 @@ for logged and simulated trials alike."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -33,7 +35,24 @@ def _tape(condition: str = "haptic", participant: str = "p1") -> TeachingTape:
     belief = np.full(n, 0.3)
     belief[3:] = 0.6  # row 3's input raised it from 0.3 to 0.6: before its bout it was 0.3
     belief[12:] = 0.8  # the answer's first row: +0.2
-    return TeachingTape(participant, condition, "sorting", t, a_h, a_r, belief, (1.0,), 1e-4, V)
+    position = np.zeros((n, 3))
+    position[:, 0] = 0.02 * t  # the robot moves on at 0.02 m/s: no stop
+    distance = 1.0 - position[:, 0]
+    return TeachingTape(
+        participant,
+        condition,
+        "sorting",
+        t,
+        a_h,
+        a_r,
+        belief,
+        (1.0,),
+        1e-4,
+        V,
+        position,
+        distance,
+        0.03,
+    )
 
 
 def test_a_hand_built_trial_gives_its_bouts_gain_and_pushes_against() -> None:
@@ -69,3 +88,27 @@ def test_a_dry_run_gives_the_same_tape_its_recorder_kept() -> None:
     assert p["interaction_time_s"] == pytest.approx(run.interaction_time_s, abs=1e-9)
     assert p["prompted_bouts"] + p["self_bouts"] == pytest.approx(len(sim.bouts), abs=1)
     assert len(tape.prompts) == run.trial.metrics["prompt_count"] > 0  # delivered, as counted
+
+
+def test_the_profile_counts_a_stop_and_its_hazard_as_labkit_sim_stops_defines_them() -> None:
+    # The robot stands at row 4's place (0.4 s) on, hands off, until input on rows 30-39 (3.0 s):
+    # one stop from 0.9 s (the 0.5 s window still), acted on after 2.1 s.
+    n = 40
+    t = 0.1 * np.arange(n)
+    a_h = np.zeros((n, 3))
+    a_h[30:, 0] = V
+    position = np.zeros((n, 3))
+    position[:5, 0] = 0.02 * t[:5]
+    position[5:, 0] = position[4, 0]
+    distance = 1.0 - position[:, 0]
+    zeros, belief = np.zeros((n, 3)), np.full(n, 0.3)
+    tape = TeachingTape(
+        "p1", "gui", "sorting", t, a_h, zeros, belief, (), 1e-4, V, position, distance, 0.03
+    )
+    p = trial_profile(tape)
+    assert p["stops"] == 1 and p["stops_acted"] == 1
+    assert condition_profile([tape])["gui"]["stop_hazard_hz"] == pytest.approx(1 / 2.1)
+    # A prompt felt during the stop ends it there; the input then answers it.
+    prompted = dataclasses.replace(tape, prompts=(2.0,))
+    assert trial_profile(prompted)["stops_acted"] == 0
+    assert condition_profile([prompted])["gui"]["stop_hazard_hz"] == 0.0

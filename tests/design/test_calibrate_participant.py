@@ -15,12 +15,14 @@ from labkit.design.calibrate_original import logged_trials
 from labkit.design.calibrate_participant import (
     ANSWER_WINDOW_S,
     participant_estimates,
+    prompt_onsets,
     reliance,
     truncated_rms,
     truncated_sigma,
     write_protocol_section,
 )
 from labkit.protocol.model import load_protocol
+from labkit.sim.stops import Stop, stop_episodes, stop_hazard
 
 REPO = Path(__file__).resolve().parents[2]
 USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"
@@ -127,3 +129,28 @@ def test_the_estimates_written_into_a_protocol_load_back_with_a_comment_each(
         assert spread[e.name].mean == pytest.approx(min(max(e.mean, e.low), e.high), rel=1e-3)
         assert spread[e.name].min == pytest.approx(e.low, rel=1e-3)
         assert spread[e.name].max == pytest.approx(e.high, rel=1e-3)
+
+
+def test_the_stop_estimates_split_by_the_wristband_and_take_each_ones_longest_stop() -> None:
+    _require_data()
+    users = ["user2", "user9"]
+    trials = list(logged_trials(USERS, participants=users, tasks=["sorting", "avoiding"]))
+    estimates = {e.name: e for e in participant_estimates(trials)}
+    stops: dict[tuple[str, bool], list[Stop]] = {}
+    for trial in trials:
+        t = trial.t - trial.t[0]
+        used = np.linalg.norm(trial.a_h, axis=1) > 0.01
+        distance = np.linalg.norm(trial.goals[:, trial.true_goal] - trial.position, axis=1)
+        onsets = [float(t[k]) for k in prompt_onsets(trial)]
+        stops.setdefault((trial.user, trial.condition in ("haptic", "ar_haptic")), []).extend(
+            stop_episodes(
+                t, trial.position, distance, used, tolerance=0.03, stall_mps=0.0025,
+                prompts=onsets,
+            )
+        )  # fmt: skip
+    for name, wristband in (("stall_hazard_hz", False), ("stall_hazard_wristband_hz", True)):
+        hazards = [stop_hazard(stops[u, wristband]) for u in users]
+        assert estimates[name].mean == pytest.approx(np.mean(hazards), abs=1e-12), name
+        assert estimates[name].participants == 2
+    longest = [max(s.wait_s for w in (False, True) for s in stops[u, w]) for u in users]
+    assert estimates["stall_patience_s"].mean == pytest.approx(np.mean(longest), abs=1e-12)

@@ -41,6 +41,10 @@ PARAMS = {
     "direction_noise_rad": 0.0,
     "gui_reading_delay_s": 0.5,
     "wristband_reliance": 0.0,  # the rules below without it; its own tests set it
+    # A stop is acted on after exactly 0.7 s (hazard 0: the patience); its own tests set them.
+    "stall_hazard_hz": 0.0,
+    "stall_hazard_wristband_hz": 0.0,
+    "stall_patience_s": 0.7,
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
@@ -195,7 +199,7 @@ def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
     assert max(held) - min(held) <= PARAMS["bout_s"] + SLACK
 
 
-def test_with_the_wristband_a_wrong_heading_is_let_pass_but_a_stopped_robot_is_not() -> None:
+def test_with_the_wristband_a_wrong_heading_is_let_pass_but_a_stopped_robot_has_its_wait() -> None:
     relying = participant("haptic", first_input_s=0.0, wristband_reliance=1.0)
     run(relying, 6.0, heading(50.0))
     assert relying.bouts == []  # it waits for the wristband to ask
@@ -206,6 +210,31 @@ def test_with_the_wristband_a_wrong_heading_is_let_pass_but_a_stopped_robot_is_n
     unprompted = participant("ar", first_input_s=0.0, wristband_reliance=1.0)
     run(unprompted, 6.0, heading(50.0))
     assert [b.reason for b in unprompted.bouts][:1] == ["wrong_way"]
+
+
+def test_a_stop_is_acted_on_after_a_wait_drawn_with_the_conditions_hazard() -> None:
+    # W = min(E, T), E ~ Exp(lambda): its mean is (1 - exp(-lambda T)) / lambda. With the
+    # wristband lambda = 0.1/s, without it 1/s; T = 30 s.
+    rates = {"stall_hazard_hz": 1.0, "stall_hazard_wristband_hz": 0.1, "stall_patience_s": 30.0}
+    for condition, rate in (("gui", 1.0), ("ar", 1.0), ("haptic", 0.1), ("ar_haptic", 0.1)):
+        sim = participant(condition, **rates)
+        waits = np.array([sim.stall_wait() for _ in range(4000)])
+        expected = (1.0 - math.exp(-rate * 30.0)) / rate
+        # The capped exponential's SD is at most 1/lambda: the mean of 4000 within 5 SE.
+        assert waits.mean() == pytest.approx(expected, abs=5.0 / rate / math.sqrt(4000))
+        assert waits.max() <= 30.0
+
+
+def test_a_stop_no_prompt_ends_is_acted_on_at_the_patience_however_low_the_hazard() -> None:
+    # No trial deadlocks: with a zero hazard (the person would wait for a prompt forever) a
+    # stop that no prompt ends is acted on at the patience, and not before.
+    sim = participant("haptic", first_input_s=0.0, stall_patience_s=6.0)
+    decisions = run(sim, 9.0, lambda t: SORTING.start_state)
+    assert [b.reason for b in sim.bouts][:1] == ["stalled"]
+    assert 0.25 + 6.0 <= first_input(decisions) <= 0.25 + 6.0 + 2 * SLACK
+    # The condition picks the hazard: without the wristband a high one moves it at once.
+    quick = participant("gui", first_input_s=0.0, stall_hazard_hz=1e3, stall_patience_s=6.0)
+    assert first_input(run(quick, 3.0, lambda t: SORTING.start_state)) <= 0.25 + 2 * SLACK
 
 
 def test_reliance_lets_that_share_of_need_episodes_pass_drawn_once_per_episode() -> None:

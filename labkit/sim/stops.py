@@ -1,0 +1,112 @@
+"""Stops: the robot standing short of the goal while the person's hands are off the stick.
+
+One definition, used on the original study's logs (:mod:`labkit.design.calibrate_participant`
+measures the need-driven participant's stop parameters with it) and on simulated trials
+(:mod:`labkit.bench.teaching_profile` profiles both sides with it), and the same one the
+need-driven participant perceives (:mod:`labkit.sim.need_driven`'s ``stalled`` need).
+
+A row :math:`k` (time :math:`t_k`) is *stopped* when, with :math:`j` the first row at or after
+:math:`t_k - W` (:data:`~labkit.sim.need_driven.HEADING_WINDOW_S`, :math:`W` = 0.5 s) and at
+least two rows between them,
+
+* the robot is farther than the task's tolerance from the true goal,
+* it made less than :math:`v_{stall}` (:data:`~labkit.sim.need_driven.STALL_FRACTION` × full
+  deflection's speed) over the window:
+  :math:`\\lVert p_k - p_j \\rVert / (t_k - t_j) < v_{stall}`,
+* and no row :math:`j..k` has input (the stop is the robot's, not the person's).
+
+A *stop* is a maximal run of stopped rows :math:`a..b`. It ends at row :math:`b + 1`: *acted
+on* (on one's own initiative) when that row has input and no prompt was felt in the
+:data:`ANSWER_WINDOW_S` before it, else it ended by itself (the robot moved off; censored).
+Its wait is :math:`t_{b+1} - t_a` (to the trial's last row when it lasted to the end, censored
+too). A prompt felt during a stop ends it there, censored: what follows answers the prompt
+(in a wristband condition the prompt often came first: 44 of the 173 logged Haptic stops, 32
+of the 117 AR+Haptic ones).
+
+With exponential waits (a constant hazard :math:`\\lambda` of acting, per second of stop) the
+maximum-likelihood hazard of stops some of which were censored is the number acted on over the
+total time at risk: :math:`\\hat\\lambda = \\sum_i \\delta_i / \\sum_i w_i`
+(:func:`stop_hazard`; :math:`\\delta_i` = 1 when stop :math:`i` was acted on).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from labkit.sim.need_driven import HEADING_WINDOW_S
+
+__all__ = ["ANSWER_WINDOW_S", "Stop", "stop_episodes", "stop_hazard"]
+
+#: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
+ANSWER_WINDOW_S = 8.0
+
+
+@dataclass(frozen=True, slots=True)
+class Stop:
+    """One stop: when it began (s), how long it lasted (s) and whether it was acted on."""
+
+    start_s: float
+    wait_s: float
+    acted: bool
+
+
+def stop_episodes(
+    t: NDArray[np.float64],
+    position: NDArray[np.float64],
+    distance: NDArray[np.float64],
+    used: NDArray[np.bool_],
+    *,
+    tolerance: float,
+    stall_mps: float,
+    prompts: Sequence[float] = (),
+    window_s: float = HEADING_WINDOW_S,
+) -> list[Stop]:
+    """A trial's stops (module docstring) from its rows: times ``t`` (T,) s, the robot's
+    ``position`` (T, 3) m, its ``distance`` (T,) m to the true goal, ``used`` (T,) rows with
+    input, the task's ``tolerance`` (m), the stall speed ``stall_mps`` (m/s) and the times
+    (s, on ``t``'s clock) of the prompts felt."""
+    n = len(t)
+    stopped = np.zeros(n, dtype=bool)
+    if n:
+        starts = np.searchsorted(t, t - window_s - 1e-9)
+        with_input = np.concatenate(([0], np.cumsum(used)))
+        for k in range(n):
+            j = int(starts[k])
+            if k - j < 2 or distance[k] <= tolerance or with_input[k + 1] > with_input[j]:
+                continue
+            speed = float(np.linalg.norm(position[k] - position[j])) / float(t[k] - t[j])
+            stopped[k] = speed < stall_mps
+    out: list[Stop] = []
+    k = 0
+    while k < n:
+        if not stopped[k]:
+            k += 1
+            continue
+        a = k
+        while k < n and stopped[k]:
+            k += 1
+        start, end = float(t[a]), float(t[k if k < n else n - 1])
+        felt = [p for p in prompts if start <= p <= end]
+        if felt:  # the prompt came first
+            out.append(Stop(start, min(felt) - start, False))
+            continue
+        answering = any(0.0 <= end - p <= ANSWER_WINDOW_S for p in prompts)
+        out.append(Stop(start, end - start, bool(k < n and used[k] and not answering)))
+    return out
+
+
+def stop_hazard(stops: Sequence[Stop]) -> float:
+    """The hazard of acting on a stop (1/s): stops acted on over the time at risk (NaN when
+    there was no time at risk).
+
+    >>> stop_hazard([Stop(0.0, 2.0, True), Stop(5.0, 6.0, False)])
+    0.125
+    """
+    exposure = sum(s.wait_s for s in stops)
+    if exposure <= 0.0:
+        return float("nan")
+    return sum(s.acted for s in stops) / exposure
