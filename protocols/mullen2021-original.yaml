@@ -346,11 +346,11 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   single_axis_fraction: {mean: 0.857, sd: 0.0947, min: 0.7246, max: 0.9783}
   # from the logs: wristband_reliance (probability), 1 - (bouts on its own initiative a trial with the wristband, Haptic and AR+Haptic) / (without it, GUI and AR), clipped to [0, 1]; per participant
   wristband_reliance: {mean: 0.7982, sd: 0.111, min: 0.5745, max: 0.931}
-  # from the logs: stall_hazard_hz (1/s), hazard of acting on one's own on a stop (robot under 2.5 mm/s over 0.5 s short of the goal, hands off; labkit.sim.stops): stops acted on / time at risk, GUI and AR; per participant
-  stall_hazard_hz: {mean: 0.06396, sd: 0.0238, min: 0.04323, max: 0.1235}
+  # from the logs: stall_hazard_hz (1/s), hazard of acting on one's own on a stop (robot under 2.5 mm/s over 0.5 s short of the goal, hands off, after the trial's first input; labkit.sim.stops): stops acted on / time at risk, GUI and AR; per participant
+  stall_hazard_hz: {mean: 0.08105, sd: 0.0499, min: 0.03535, max: 0.2023}
   # from the logs: stall_hazard_wristband_hz (1/s), the same with the wristband (Haptic and AR+Haptic; a prompt ends a stop, censored); per participant
-  stall_hazard_wristband_hz: {mean: 0.03004, sd: 0.0262, min: 0.01263, max: 0.1}
-  # from the logs: stall_patience_s (s), the participant's longest stop (acted on or not): the model acts on a stop by then at the latest; per participant
+  stall_hazard_wristband_hz: {mean: 0.05453, sd: 0.0621, min: 0, max: 0.2221}
+  # from the logs: stall_patience_s (s), the participant's longest stop after the first input (acted on or not): the model acts on a stop by then at the latest; per participant
   stall_patience_s: {mean: 19.15, sd: 7.95, min: 11.73, max: 33.19}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median
   deflection: {mean: 1, sd: 0, min: 1, max: 1}

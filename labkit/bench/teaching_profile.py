@@ -23,8 +23,9 @@ means, as the paper's figures are):
 * ``against_share``: the share of rows with input whose input points against the robot's own
   command (:math:`a_h \\cdot a_r < 0`);
 * ``stops`` a trial and ``stops_acted`` (a trial, on one's own initiative), and
-  ``stop_hazard_hz`` (the condition's stops acted on over their time at risk, pooled over its
-  participants): :mod:`labkit.sim.stops`, the robot standing short of the goal with hands off.
+  ``stop_hazard_hz`` (the condition's stops after a trial's first input acted on over their
+  time at risk, pooled over its participants: what the need-driven participant's stop hazard
+  is measured on): :mod:`labkit.sim.stops`, the robot standing short of the goal, hands off.
 
 Run ``python -m labkit.bench.teaching_profile USERS -n 4`` (users: the dataset's ``users/``
 folder; ``-n``: simulated participants, each running every condition and task once).
@@ -51,7 +52,7 @@ from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
 from labkit.record.measures import interaction_time_s, teaching_efficiency
 from labkit.sim.need_driven import STALL_FRACTION
 from labkit.sim.participant import SimulatedParticipant
-from labkit.sim.stops import ANSWER_WINDOW_S, Stop, stop_episodes, stop_hazard
+from labkit.sim.stops import ANSWER_WINDOW_S, Stop, engaged, stop_episodes, stop_hazard
 
 __all__ = [
     "PROFILE",
@@ -244,7 +245,7 @@ def condition_profile(tapes: Iterable[TeachingTape]) -> dict[str, dict[str, floa
     stops: dict[str, list[Stop]] = {}
     for tape in tapes:
         profile = trial_profile(tape)
-        stops.setdefault(tape.condition, []).extend(tape.stops())
+        stops.setdefault(tape.condition, []).extend(engaged(tape.stops(), tape.t, tape.used))
         by_user = per.setdefault(tape.condition, {})
         for name, value in profile.items():
             by_user.setdefault(name, {}).setdefault(tape.participant, []).append(value)

@@ -37,11 +37,13 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   trial with the wristband (Haptic, AR+Haptic) and without it (GUI, AR): the share of the
   needs it let pass, waiting for a prompt.
 * ``stall_hazard_hz`` and ``stall_hazard_wristband_hz``: the hazard of acting on one's own on
-  a stop (:mod:`labkit.sim.stops`: the robot standing short of the goal, hands off), stops
-  acted on over the time at risk (:func:`~labkit.sim.stops.stop_hazard`), in GUI and AR and
-  in Haptic and AR+Haptic; per participant.
-* ``stall_patience_s``: the participant's longest stop (acted on or not): no one was seen to
-  wait longer, and the model acts on every stop by then, prompted or not.
+  a stop (:mod:`labkit.sim.stops`: the robot standing short of the goal, hands off) after the
+  trial's first input (:func:`~labkit.sim.stops.engaged`), stops acted on over the time at
+  risk (:func:`~labkit.sim.stops.stop_hazard`), in GUI and AR and in Haptic and AR+Haptic; per
+  participant.
+* ``stall_patience_s``: the participant's longest such stop (acted on or not; the longest were
+  mostly ended by the person: 30.0, 33.2 and 22.2 s): no one was seen to wait longer, and the
+  model acts on every stop by then, prompted or not.
 
 ``wrong_way_reaction_s`` is not in the logs (they do not say when a person saw the robot turn);
 it is the literature's: :data:`LITERATURE`.
@@ -63,7 +65,7 @@ import numpy as np
 from labkit.design.calibrate_original import BOUT_GAP_S, USED, LoggedTrial, _bouts, logged_trials
 from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
 from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M, STALL_FRACTION
-from labkit.sim.stops import ANSWER_WINDOW_S, Stop, stop_episodes, stop_hazard
+from labkit.sim.stops import ANSWER_WINDOW_S, Stop, engaged, stop_episodes, stop_hazard
 
 __all__ = [
     "ANSWER_WINDOW_S",
@@ -279,16 +281,17 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
                 row = _row_at(trial, start)
                 add("low_belief_threshold", user, float(trial.belief[row, trial.true_goal]))
         headings[user] = headings.get(user, []) + _quiet_headings(trial, used, way, distance)
+        episodes = stop_episodes(
+            trial.t - t0,
+            trial.position,
+            distance,
+            used,
+            tolerance=LOGGED_TOLERANCE_M,
+            stall_mps=STALL_FRACTION * LOGGED_FULL_SPEED_MPS,
+            prompts=[float(trial.t[k]) - t0 for k in prompts],
+        )
         stops.setdefault((user, trial.condition in PROMPTED), []).extend(
-            stop_episodes(
-                trial.t - t0,
-                trial.position,
-                distance,
-                used,
-                tolerance=LOGGED_TOLERANCE_M,
-                stall_mps=STALL_FRACTION * LOGGED_FULL_SPEED_MPS,
-                prompts=[float(trial.t[k]) - t0 for k in prompts],
-            )
+            engaged(episodes, trial.t - t0, used)
         )
 
     per["wrong_way_deg"] = {u: [float(np.percentile(h, 90))] for u, h in headings.items() if h}
@@ -395,8 +398,8 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             per["stall_hazard_hz"],
             "mean",
             "hazard of acting on one's own on a stop (robot under 2.5 mm/s over 0.5 s short of "
-            "the goal, hands off; labkit.sim.stops): stops acted on / time at risk, GUI and AR; "
-            "per participant",
+            "the goal, hands off, after the trial's first input; labkit.sim.stops): stops "
+            "acted on / time at risk, GUI and AR; per participant",
         ),
         summary(
             "stall_hazard_wristband_hz",
@@ -409,8 +412,8 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "stall_patience_s",
             per["stall_patience_s"],
             "mean",
-            "the participant's longest stop (acted on or not): the model acts on a stop by "
-            "then at the latest; per participant",
+            "the participant's longest stop after the first input (acted on or not): the "
+            "model acts on a stop by then at the latest; per participant",
         ),
         summary(
             "deflection",

@@ -23,6 +23,12 @@ too). A prompt felt during a stop ends it there, censored: what follows answers 
 (in a wristband condition the prompt often came first: 44 of the 173 logged Haptic stops, 32
 of the 117 AR+Haptic ones).
 
+Only the stops of an *engaged* person count toward the hazard the need-driven participant
+draws (:func:`engaged`): those that begin after the trial's first input. Before it the logs'
+stops are mostly the original script's start delay (a random 1-5 s with the robot's command on:
+about one a trial, 3 s long at the median, acted on in 16 of 222), which the simulated
+participant's first-input latency covers.
+
 With exponential waits (a constant hazard :math:`\\lambda` of acting, per second of stop) the
 maximum-likelihood hazard of stops some of which were censored is the number acted on over the
 total time at risk: :math:`\\hat\\lambda = \\sum_i \\delta_i / \\sum_i w_i`
@@ -39,7 +45,7 @@ from numpy.typing import NDArray
 
 from labkit.sim.need_driven import HEADING_WINDOW_S
 
-__all__ = ["ANSWER_WINDOW_S", "Stop", "stop_episodes", "stop_hazard"]
+__all__ = ["ANSWER_WINDOW_S", "Stop", "engaged", "stop_episodes", "stop_hazard"]
 
 #: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
 ANSWER_WINDOW_S = 8.0
@@ -97,6 +103,15 @@ def stop_episodes(
         answering = any(0.0 <= end - p <= ANSWER_WINDOW_S for p in prompts)
         out.append(Stop(start, end - start, bool(k < n and used[k] and not answering)))
     return out
+
+
+def engaged(stops: Sequence[Stop], t: NDArray[np.float64], used: NDArray[np.bool_]) -> list[Stop]:
+    """The stops that begin after the trial's first row with input (none without input)."""
+    rows = np.flatnonzero(used)
+    if rows.size == 0:
+        return []
+    first = float(t[rows[0]])
+    return [s for s in stops if s.start_s > first]
 
 
 def stop_hazard(stops: Sequence[Stop]) -> float:

@@ -4,6 +4,7 @@ for logged and simulated trials alike."""
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -96,6 +97,7 @@ def test_the_profile_counts_a_stop_and_its_hazard_as_labkit_sim_stops_defines_th
     n = 40
     t = 0.1 * np.arange(n)
     a_h = np.zeros((n, 3))
+    a_h[0, 0] = V  # a first input before the stop: an engaged person's stop
     a_h[30:, 0] = V
     position = np.zeros((n, 3))
     position[:5, 0] = 0.02 * t[:5]
@@ -112,3 +114,7 @@ def test_the_profile_counts_a_stop_and_its_hazard_as_labkit_sim_stops_defines_th
     prompted = dataclasses.replace(tape, prompts=(2.0,))
     assert trial_profile(prompted)["stops_acted"] == 0
     assert condition_profile([prompted])["gui"]["stop_hazard_hz"] == 0.0
+    # Without the first input the stop is before the person engaged: no time at risk.
+    unengaged = dataclasses.replace(tape, a_h=np.where(t[:, None] < 0.1, 0.0, a_h))
+    assert trial_profile(unengaged)["stops"] == 1
+    assert math.isnan(condition_profile([unengaged])["gui"]["stop_hazard_hz"])

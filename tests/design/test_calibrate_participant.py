@@ -142,12 +142,13 @@ def test_the_stop_estimates_split_by_the_wristband_and_take_each_ones_longest_st
         used = np.linalg.norm(trial.a_h, axis=1) > 0.01
         distance = np.linalg.norm(trial.goals[:, trial.true_goal] - trial.position, axis=1)
         onsets = [float(t[k]) for k in prompt_onsets(trial)]
+        episodes = stop_episodes(
+            t, trial.position, distance, used, tolerance=0.03, stall_mps=0.0025, prompts=onsets
+        )
+        first = t[np.flatnonzero(used)[0]] if used.any() else np.inf  # engaged: after it
         stops.setdefault((trial.user, trial.condition in ("haptic", "ar_haptic")), []).extend(
-            stop_episodes(
-                t, trial.position, distance, used, tolerance=0.03, stall_mps=0.0025,
-                prompts=onsets,
-            )
-        )  # fmt: skip
+            s for s in episodes if s.start_s > first
+        )
     for name, wristband in (("stall_hazard_hz", False), ("stall_hazard_wristband_hz", True)):
         hazards = [stop_hazard(stops[u, wristband]) for u in users]
         assert estimates[name].mean == pytest.approx(np.mean(hazards), abs=1e-12), name

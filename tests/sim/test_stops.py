@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from labkit.sim.stops import Stop, stop_episodes, stop_hazard
+from labkit.sim.stops import Stop, engaged, stop_episodes, stop_hazard
 
 DT = 0.1  # the logs' row period (s)
 STALL = 0.0025  # m/s: 5 % of 0.05 m/s
@@ -94,3 +94,13 @@ def test_the_hazard_is_the_stops_acted_on_over_the_time_at_risk() -> None:
     stops = [Stop(0.0, 2.0, True), Stop(5.0, 6.0, False), Stop(20.0, 2.0, True)]
     assert stop_hazard(stops) == pytest.approx(2 / 10)
     assert math.isnan(stop_hazard([]))
+
+
+def test_only_the_stops_after_the_first_input_are_an_engaged_persons() -> None:
+    # Standing from 0.9 s to 4.0 s, input on rows 20-24 (2.0-2.4 s): the stop before it and
+    # the one after it (from 3.0 s, a whole window after the last input row).
+    t, position, distance, used = _rows(input_rows=tuple(range(20, 25)))
+    stops = _stops(t, position, distance, used)
+    assert [round(s.start_s, 6) for s in stops] == [1.4, 3.0]
+    assert engaged(stops, t, used) == stops[1:]
+    assert engaged(stops, t, np.zeros_like(used)) == []
