@@ -42,8 +42,8 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   risk (:func:`~labkit.sim.stops.stop_hazard`), in GUI and AR and in Haptic and AR+Haptic; per
   participant.
 * ``stall_patience_s``: the participant's longest such stop (acted on or not; five of the ten
-  logged participants ended their longest themselves, after 12-33 s): no one was seen to wait longer, and the
-  model acts on every stop by then, prompted or not.
+  logged participants ended their longest themselves, after 12-33 s): no one was seen to wait
+  longer, and the model acts on every stop by then, prompted or not.
 
 ``wrong_way_reaction_s`` is not in the logs (they do not say when a person saw the robot turn);
 it is the literature's: :data:`LITERATURE`.
