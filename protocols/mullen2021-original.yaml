@@ -149,6 +149,11 @@ tasks:
       - {id: back_bottom, name: Back bottom, position: [0.45, -0.65, 0.222]}
     true_goal: back_bottom   # index 3 (the authors' analysis script)
     prior: uniform
+    # The script set the belief to the two back places without input, once, partway
+    # (teleop_task3.py: 4-8 s after the robot's random 1-5 s start delay). The logs: in all 113
+    # of the 120 task 3 trials taught after it, to [0, 0, 0.5, 0.5], at a median 7.4 s from the
+    # first row (4.1-12.8 s; python -m labkit.design.calibrate_original).
+    scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     end: {tolerance: 0.03, time_limit_s: 120}
     prompts: &shelf_prompts
       up_down:
@@ -167,6 +172,11 @@ tasks:
     goals: *shelf
     true_goal: back_bottom
     prior: uniform
+    # The script set the belief to the two back places without input, once, partway
+    # (teleop_task3.py: 4-8 s after the robot's random 1-5 s start delay). The logs: in all 113
+    # of the 120 task 3 trials taught after it, to [0, 0, 0.5, 0.5], at a median 7.4 s from the
+    # first row (4.1-12.8 s; python -m labkit.design.calibrate_original).
+    scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     # After 3 s of input (30 of the 40 logged trials: 3.03-3.27 s of rows with input before
     # b = 1; teleop_task3.py: time_controlled > 3). The first ten (user1, user2, user3's GUI and
     # Haptic) were run with 1.5 s (0.44-1.62 s logged), the value users/README.md states.
@@ -184,6 +194,11 @@ tasks:
     goals: *shelf
     true_goal: back_bottom
     prior: uniform
+    # The script set the belief to the two back places without input, once, partway
+    # (teleop_task3.py: 4-8 s after the robot's random 1-5 s start delay). The logs: in all 113
+    # of the 120 task 3 trials taught after it, to [0, 0, 0.5, 0.5], at a median 7.4 s from the
+    # first row (4.1-12.8 s; python -m labkit.design.calibrate_original).
+    scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     forgetting: {progress_fraction: 0.5}
     end: {tolerance: 0.03, time_limit_s: 120}
     prompts: *shelf_prompts
@@ -329,5 +344,13 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   direction_noise_rad: {mean: 1.053, sd: 0.758, min: 0.2563, max: 3}
   # from the logs: single_axis_fraction (of bouts), share of the rows with input moving one stick axis only (3-D tasks, > 5 cm); per participant
   single_axis_fraction: {mean: 0.857, sd: 0.0947, min: 0.7246, max: 0.9783}
+  # from the logs: wristband_reliance (probability), 1 - (bouts on its own initiative a trial with the wristband, Haptic and AR+Haptic) / (without it, GUI and AR), clipped to [0, 1]; per participant
+  wristband_reliance: {mean: 0.7982, sd: 0.111, min: 0.5745, max: 0.931}
+  # from the logs: stall_hazard_hz (1/s), hazard of acting on one's own on a stop (robot under 2.5 mm/s over 0.5 s short of the goal, hands off, after the trial's first input; labkit.sim.stops): stops acted on / time at risk, GUI and AR; per participant
+  stall_hazard_hz: {mean: 0.08105, sd: 0.0499, min: 0.03535, max: 0.2023}
+  # from the logs: stall_hazard_wristband_hz (1/s), the same with the wristband (Haptic and AR+Haptic; a prompt ends a stop, censored); per participant
+  stall_hazard_wristband_hz: {mean: 0.05453, sd: 0.0621, min: 0, max: 0.2221}
+  # from the logs: stall_patience_s (s), the participant's longest stop after the first input (acted on or not): the model acts on a stop by then at the latest; per participant
+  stall_patience_s: {mean: 19.15, sd: 7.95, min: 11.73, max: 33.19}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median
   deflection: {mean: 1, sd: 0, min: 1, max: 1}

@@ -13,12 +13,16 @@ import pytest
 
 from labkit.design.calibrate_original import logged_trials
 from labkit.design.calibrate_participant import (
+    ANSWER_WINDOW_S,
     participant_estimates,
+    prompt_onsets,
+    reliance,
     truncated_rms,
     truncated_sigma,
     write_protocol_section,
 )
 from labkit.protocol.model import load_protocol
+from labkit.sim.stops import Stop, stop_episodes, stop_hazard
 
 REPO = Path(__file__).resolve().parents[2]
 USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"
@@ -75,6 +79,31 @@ def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participa
         assert estimates[name].sd == pytest.approx(float(np.std(medians, ddof=1)), abs=1e-9), name
 
 
+def test_the_wristband_reliance_equals_a_hand_computation_on_two_participants() -> None:
+    _require_data()
+    users = ["user4", "user7"]
+    trials = list(logged_trials(USERS, participants=users, tasks=["sorting", "avoiding"]))
+    estimates = {e.name: e for e in participant_estimates(trials)}
+    own: dict[tuple[str, bool], list[int]] = {}
+    for trial in trials:
+        bouts, _ = _hand(trial)
+        onsets = [
+            float(trial.t[k])
+            for k in range(len(trial.t))
+            if any(bool(f) and (k == 0 or not bool(trial.flags[k - 1][i]))
+                   for i, f in enumerate(trial.flags[k]))
+        ]  # fmt: skip
+        prompted = [any(0 <= s - p <= ANSWER_WINDOW_S for p in onsets) for s, _ in bouts]
+        wristband = trial.condition in ("haptic", "ar_haptic")
+        own.setdefault((trial.user, wristband), []).append(prompted.count(False))
+    relied = [
+        max(0.0, min(1.0, 1.0 - np.mean(own[u, True]) / np.mean(own[u, False]))) for u in users
+    ]
+    assert estimates["wristband_reliance"].mean == pytest.approx(np.mean(relied), abs=1e-9)
+    assert 0.5 < estimates["wristband_reliance"].mean < 1.0  # they waited for the wristband
+    assert reliance(1.0, 4.0) == 0.75 and reliance(0.0, 0.0) == 0.0
+
+
 def test_the_direction_sigma_inverts_the_truncated_rms() -> None:
     for sigma in (0.2, 0.6, 1.2):
         assert truncated_sigma(truncated_rms(sigma)) == pytest.approx(sigma, rel=1e-4)
@@ -100,3 +129,29 @@ def test_the_estimates_written_into_a_protocol_load_back_with_a_comment_each(
         assert spread[e.name].mean == pytest.approx(min(max(e.mean, e.low), e.high), rel=1e-3)
         assert spread[e.name].min == pytest.approx(e.low, rel=1e-3)
         assert spread[e.name].max == pytest.approx(e.high, rel=1e-3)
+
+
+def test_the_stop_estimates_split_by_the_wristband_and_take_each_ones_longest_stop() -> None:
+    _require_data()
+    users = ["user2", "user9"]
+    trials = list(logged_trials(USERS, participants=users, tasks=["sorting", "avoiding"]))
+    estimates = {e.name: e for e in participant_estimates(trials)}
+    stops: dict[tuple[str, bool], list[Stop]] = {}
+    for trial in trials:
+        t = trial.t - trial.t[0]
+        used = np.linalg.norm(trial.a_h, axis=1) > 0.01
+        distance = np.linalg.norm(trial.goals[:, trial.true_goal] - trial.position, axis=1)
+        onsets = [float(t[k]) for k in prompt_onsets(trial)]
+        episodes = stop_episodes(
+            t, trial.position, distance, used, tolerance=0.03, stall_mps=0.0025, prompts=onsets
+        )
+        first = t[np.flatnonzero(used)[0]] if used.any() else np.inf  # engaged: after it
+        stops.setdefault((trial.user, trial.condition in ("haptic", "ar_haptic")), []).extend(
+            s for s in episodes if s.start_s > first
+        )
+    for name, wristband in (("stall_hazard_hz", False), ("stall_hazard_wristband_hz", True)):
+        hazards = [stop_hazard(stops[u, wristband]) for u in users]
+        assert estimates[name].mean == pytest.approx(np.mean(hazards), abs=1e-12), name
+        assert estimates[name].participants == 2
+    longest = [max(s.wait_s for w in (False, True) for s in stops[u, w]) for u in users]
+    assert estimates["stall_patience_s"].mean == pytest.approx(np.mean(longest), abs=1e-12)

@@ -6,6 +6,7 @@ import dataclasses
 import itertools
 import math
 from collections.abc import Callable
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -39,6 +40,11 @@ PARAMS = {
     "prompt_latency_s": 3.0,
     "direction_noise_rad": 0.0,
     "gui_reading_delay_s": 0.5,
+    "wristband_reliance": 0.0,  # the rules below without it; its own tests set it
+    # A stop is acted on after exactly 0.7 s (hazard 0: the patience); its own tests set them.
+    "stall_hazard_hz": 0.0,
+    "stall_hazard_wristband_hz": 0.0,
+    "stall_patience_s": 0.7,
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
@@ -89,7 +95,7 @@ def test_a_stalled_robot_moves_it_but_not_before_the_first_input_latency() -> No
     sim = participant()
     decisions = run(sim, 4.0, lambda t: SORTING.start_state)  # the robot does not move
     assert not any(deflected for t, deflected in decisions if t < PARAMS["first_input_s"])
-    assert sim.bouts[0].reason == "wrong_way"
+    assert sim.bouts[0].reason == "stalled"
     assert PARAMS["first_input_s"] <= first_input(decisions) <= PARAMS["first_input_s"] + SLACK
 
 
@@ -193,6 +199,78 @@ def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
     assert max(held) - min(held) <= PARAMS["bout_s"] + SLACK
 
 
+def test_with_the_wristband_a_wrong_heading_is_let_pass_but_a_stopped_robot_has_its_wait() -> None:
+    relying = participant("haptic", first_input_s=0.0, wristband_reliance=1.0)
+    run(relying, 6.0, heading(50.0))
+    assert relying.bouts == []  # it waits for the wristband to ask
+    stalled = participant("haptic", first_input_s=0.0, wristband_reliance=1.0)
+    run(stalled, 4.0, lambda t: SORTING.start_state)
+    assert [b.reason for b in stalled.bouts][:1] == ["stalled"]  # no prompt would move it
+    # Without the wristband reliance has nothing to wait for: the same heading moves it.
+    unprompted = participant("ar", first_input_s=0.0, wristband_reliance=1.0)
+    run(unprompted, 6.0, heading(50.0))
+    assert [b.reason for b in unprompted.bouts][:1] == ["wrong_way"]
+
+
+def test_a_stop_is_acted_on_after_a_wait_drawn_with_the_conditions_hazard() -> None:
+    # W = min(E, T), E ~ Exp(lambda): its mean is (1 - exp(-lambda T)) / lambda. With the
+    # wristband lambda = 0.1/s, without it 1/s; T = 30 s.
+    rates = {"stall_hazard_hz": 1.0, "stall_hazard_wristband_hz": 0.1, "stall_patience_s": 30.0}
+    for condition, rate in (("gui", 1.0), ("ar", 1.0), ("haptic", 0.1), ("ar_haptic", 0.1)):
+        sim = participant(condition, **rates)
+        waits = np.array([sim.stall_wait() for _ in range(4000)])
+        expected = (1.0 - math.exp(-rate * 30.0)) / rate
+        # The capped exponential's SD is at most 1/lambda: the mean of 4000 within 5 SE.
+        assert waits.mean() == pytest.approx(expected, abs=5.0 / rate / math.sqrt(4000))
+        assert waits.max() <= 30.0
+
+
+def test_a_stop_no_prompt_ends_is_acted_on_at_the_patience_however_low_the_hazard() -> None:
+    # No trial deadlocks: with a zero hazard (the person would wait for a prompt forever) a
+    # stop that no prompt ends is acted on at the patience, and not before.
+    sim = participant("haptic", first_input_s=0.0, stall_patience_s=6.0)
+    decisions = run(sim, 9.0, lambda t: SORTING.start_state)
+    assert [b.reason for b in sim.bouts][:1] == ["stalled"]
+    assert 0.25 + 6.0 <= first_input(decisions) <= 0.25 + 6.0 + 2 * SLACK
+    # The condition picks the hazard: without the wristband a high one moves it at once.
+    quick = participant("gui", first_input_s=0.0, stall_hazard_hz=1e3, stall_patience_s=6.0)
+    assert first_input(run(quick, 3.0, lambda t: SORTING.start_state)) <= 0.25 + 2 * SLACK
+
+
+def test_reliance_lets_that_share_of_need_episodes_pass_drawn_once_per_episode() -> None:
+    # The robot heads 50° off throughout (one wrong-way episode), or 50° off, on course from
+    # 2 s to 4 s, then off again (two episodes). Each episode moves it with probability 1 - r
+    # = 0.3, drawn once: 0.3 of the trials with one episode have a bout, 1 - 0.7² = 0.51 with
+    # two. Were it drawn at every decision (~50 in 5 s), nearly every trial would have one.
+    start, astray, on_course = SORTING.start_state, heading(50.0), heading(0.0)
+
+    def zigzag(t: float) -> np.ndarray:
+        legs = (
+            astray(min(t, 2.0)),
+            on_course(min(max(t - 2.0, 0.0), 2.0)),
+            astray(max(t - 4.0, 0.0)),
+        )
+        return start + sum(leg - start for leg in legs)
+
+    trials = 200
+    acted = {}
+    for name, path in (("once", astray), ("twice", zigzag)):
+        acted[name] = 0
+        for k in range(trials):
+            sim = SimulatedParticipant.from_protocol(ORIGINAL, k, 7)
+            assert isinstance(sim, NeedDrivenParticipant)
+            sim.params = dataclasses.replace(
+                sim.params, **{**PARAMS, "first_input_s": 0.0, "wristband_reliance": 0.7}
+            )
+            sim.begin_trial(SORTING, ORIGINAL.condition("haptic"))
+            run(sim, 6.0, path)
+            acted[name] += bool(sim.bouts)
+    # Binomial, ±4 SD: 60 ± 26 of 200 with one episode, 102 ± 28 with two.
+    assert 34 <= acted["once"] <= 86, acted
+    assert 74 <= acted["twice"] <= 130, acted
+    assert acted["twice"] > acted["once"], acted
+
+
 def test_the_spread_is_seeded_and_the_old_model_keeps_its_protocols() -> None:
     a = SimulatedParticipant.from_protocol(ORIGINAL, 4, seed=11)
     b = SimulatedParticipant.from_protocol(ORIGINAL, 4, seed=11)
@@ -240,3 +318,34 @@ def test_two_original_study_participants_reach_the_goal_and_gui_ar_never_prompt(
                     prompted += delivered
     assert reached >= 0.95 * trials, f"{reached} of {trials} trials reached the goal"
     assert prompted > 0  # the haptic conditions do deliver prompts
+
+
+@pytest.mark.slow
+def test_a_few_simulated_participants_teach_like_the_logged_people_at_a_loose_tolerance() -> None:
+    # The cheap validation of issue 26: two simulated participants (40 trials) against the
+    # original study's 200 logged trials, profiled by one function (labkit.bench.
+    # teaching_profile), per condition within a factor of 2 on interaction time and teaching
+    # efficiency, and relying on the wristband as the people did (fewer bouts on their own
+    # initiative with it than without: the logs 0.19 times as many).
+    from labkit.bench.teaching_profile import condition_profile, logged_tape, simulated_tapes
+    from labkit.design.calibrate_original import logged_trials
+
+    users = Path(__file__).resolve().parents[2].parent / "shared/datasets/mullen2021/users"
+    if not users.is_dir():
+        pytest.skip(f"the original study's data is not at {users}")
+    speed = ORIGINAL.autonomy.max_speed
+    people = condition_profile(logged_tape(t, speed) for t in logged_trials(users))
+    tapes = [tape for tape, _ in simulated_tapes(ORIGINAL, 2, 21)]
+    model = condition_profile(tapes)
+    assert len(tapes) == 40
+    for c in ("gui", "haptic", "ar", "ar_haptic"):
+        for measure in ("interaction_time_s", "teaching_efficiency"):
+            ratio = model[c][measure] / people[c][measure]
+            assert 0.5 <= ratio <= 2.0, (c, measure, model[c][measure], people[c][measure])
+
+    def own(p: dict[str, dict[str, float]], *conditions: str) -> float:
+        return sum(p[c]["self_bouts"] for c in conditions)
+
+    logged_ratio = own(people, "haptic", "ar_haptic") / own(people, "gui", "ar")
+    model_ratio = own(model, "haptic", "ar_haptic") / own(model, "gui", "ar")
+    assert logged_ratio < 0.3 and model_ratio < 0.6, (logged_ratio, model_ratio)
