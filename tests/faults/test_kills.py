@@ -12,13 +12,13 @@ is run again and must complete, and ``labkit audit`` must find no error.
 
 from __future__ import annotations
 
+import json
 import os
 import random
 import signal
 import sqlite3
 import subprocess
 import sys
-import textwrap
 import time
 from pathlib import Path
 
@@ -27,6 +27,7 @@ from faultkit import ENV, labkit, labkit_popen, new_quick_study
 
 from labkit.protocol.model import bundled_protocol
 from labkit.record.mcap_scan import scan_mcap
+from labkit.record.recover import recovered_copies, recovered_from
 from labkit.record.study_folder import open_study
 
 pytestmark = pytest.mark.slow  # every test runs and kills several labkit processes
@@ -37,6 +38,8 @@ WHOLE_SIM = ("--participant", "sim", "--yes")
 #: resume or a questionnaire, not the practice trials (which are recorded like any other).
 SIM = (*WHOLE_SIM, "--no-familiarisation")
 KILLS: dict[str, int] = {}
+#: Runs sessions SIGKILLed at exact points, each in a child of one labkit start-up.
+FORKED_SESSIONS = Path(__file__).with_name("forked_sessions.py")
 
 
 def _kill(proc: subprocess.Popen, step: str) -> None:
@@ -118,38 +121,72 @@ def _start_with_a_running_trial(study: Path, code: str = "P01", enrol: bool = Fa
     assert any(s == "running" for _, s, _ in _states(study))
 
 
+def _forked_sessions(tmp_path: Path, specs: list[dict[str, object]]) -> list[dict]:
+    """Run ``specs`` through ``forked_sessions.py`` (one labkit start-up, a forked child per
+    spec, each SIGKILLed at its point); one result per spec (see that script)."""
+    specs_file, results_file = tmp_path / "specs.json", tmp_path / "results.json"
+    specs_file.write_text(json.dumps(specs), "utf-8")
+    proc = subprocess.run(
+        [sys.executable, str(FORKED_SESSIONS), str(specs_file), str(results_file)],
+        env=ENV,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-3000:]
+    results = json.loads(results_file.read_text("utf-8"))
+    assert len(results) == len(specs), results
+    return results
+
+
 def test_kills_during_the_resumes_recovery_never_block_the_next_resume(tmp_path: Path):
+    # Each resume is killed inside its recovery of the running trial's file: after a random
+    # number of the recovered copy's messages (three times), once the copy is whole but not yet
+    # renamed, and once it has its name but the ledger has not recorded it.
     rng = random.Random(7)
     study = new_quick_study(tmp_path, enrolled=("P01",))
-    code = "P01"
-    _start_with_a_running_trial(study, code)
-    recordings = study / "recordings"
-    during = 0
-    points = 5
-    for k in range(points):
-        proc = labkit_popen("session", "run", study, code, *SIM)
-        deadline = time.monotonic() + 30
-        seen = False
-        while time.monotonic() < deadline and proc.poll() is None:
-            if any(recordings.glob(".*.recovered*.tmp")):
-                seen = True
-                break
-            time.sleep(0.001)
-        time.sleep(rng.uniform(0.0, 0.04))
-        during += seen
-        _kill(proc, "resume's recovery")
-        _recoveries_are_whole(study)
-        if not any(s == "running" for _, s, _ in _states(study)):
-            code = f"P{10 + k}"  # the kill came after the session ended: start another
-            _start_with_a_running_trial(study, code, enrol=True)
-    done = labkit("session", "run", study, code, *SIM)
+    _start_with_a_running_trial(study)
+    db = sqlite3.connect(study / "study.db")
+    ((path,),) = db.execute("SELECT mcap_path FROM trial WHERE state = 'running'").fetchall()
+    db.close()
+    source = study / path
+    messages = sum(scan_mcap(source).counts.values())
+    points: list[dict[str, object]] = [
+        *({"at": "recovery message", "n": rng.randrange(messages)} for _ in range(3)),
+        {"at": "recovery written"},
+        {"at": "recovery named"},
+    ]
+    results = _forked_sessions(
+        tmp_path, [{"study": str(study), "code": "P01", "kill": point} for point in points]
+    )
+    for result in results:
+        point = result["spec"]["kill"]
+        # -9: the child reached its kill point, inside the recovery, and died there.
+        assert result["status"] == -signal.SIGKILL, (point, result["status"])
+        KILLS["resume's recovery"] = KILLS.get("resume's recovery", 0) + 1
+        assert "running" in result["states"], (point, result["states"])
+        recovered = [f for f in result["files"] if recovered_from(f["name"]) is not None]
+        assert all(f["complete"] for f in recovered), (point, recovered)
+        if point["at"] == "recovery message":  # killed mid-write: a partial temporary is left
+            assert any(f["name"].endswith(".tmp") for f in result["files"]), result["files"]
+        else:  # killed after the copy was whole: it is under its name or about to take it
+            named = [f["name"] for f in recovered]
+            assert named == (
+                [] if point["at"] == "recovery written" else [f"{source.name}.recovered.mcap"]
+            ), named
+    done = labkit("session", "run", study, "P01", *SIM)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr
     _recoveries_are_whole(study)
+    recordings = study / "recordings"
     assert not list(recordings.glob(".*.tmp"))
+    # The whole copy the last kill left under its name was kept, not recovered again beside it.
+    assert recovered_copies(source) == [source.with_name(source.name + ".recovered.mcap")]
     _audit_ok(study)
     print(
-        f"resume killed {points} times, {during} of them while its recovery was writing; the "
-        f"next run completed the session"
+        f"resume killed {len(points)} times inside its recovery ({messages} messages to copy;"
+        f" after {[p.get('n') for p in points[:3]]} of them, once written, once named); the"
+        " next run completed the session"
     )
 
 
@@ -183,24 +220,6 @@ def test_a_trial_killed_as_its_file_was_made_resumes_and_audits_clean(
     _audit_ok(study)
 
 
-_KILL_AFTER_BLOCKS_LAST_TRIAL = textwrap.dedent("""
-    import os, signal, sys
-    from labkit.sim import SimulatedParticipant
-    from labkit.study.session import QuietUI, SessionOptions, run_session
-
-    class KillBeforeQuestionnaire(QuietUI):
-        def trial_finished(self, trial, result):
-            # The last trial of block N is complete in the ledger; its questionnaire is next.
-            if trial.block_id == int(sys.argv[3]) and trial.task == sys.argv[4]:
-                os.kill(os.getpid(), signal.SIGKILL)
-
-    run_session(sys.argv[1], sys.argv[2], SessionOptions(
-        participant="sim", simulated=SimulatedParticipant.from_protocol, yes=True,
-        familiarisation=False),
-        KillBeforeQuestionnaire())
-""")
-
-
 def _answers(study: Path) -> list[tuple[int, str, int]]:
     with open_study(study) as ledger:
         session = ledger.sessions("P01")[-1]
@@ -212,24 +231,31 @@ def _answers(study: Path) -> list[tuple[int, str, int]]:
 
 
 def test_a_kill_between_a_conditions_last_trial_and_its_questionnaire_resumes(tmp_path: Path):
+    # One study's session runs uninterrupted; the other's is SIGKILLed after each block's last
+    # trial, before its questionnaire (in children of one start-up), then resumed by the CLI.
     killed = new_quick_study(tmp_path / "killed", enrolled=("P01",))
     uninterrupted = new_quick_study(tmp_path / "uninterrupted", enrolled=("P01",))
-    assert labkit("session", "run", uninterrupted, "P01", *SIM).returncode == 0
-    script = tmp_path / "kill_before_questionnaire.py"
-    script.write_text(_KILL_AFTER_BLOCKS_LAST_TRIAL)
     last_task = bundled_protocol_last_task()
     with open_study(killed) as ledger:
         order = ledger.participant("P01").condition_order
-    for block in range(1, len(order) + 1):
-        proc = subprocess.run(
-            [sys.executable, str(script), str(killed), "P01", str(block), last_task],
-            env=ENV,
-            capture_output=True,
-            text=True,
-            timeout=120,
-            check=False,
-        )
-        assert proc.returncode == -signal.SIGKILL, proc.stderr[-2000:]
+    blocks = range(1, len(order) + 1)
+    results = _forked_sessions(
+        tmp_path,
+        [
+            {"study": str(uninterrupted), "code": "P01", "kill": None},
+            *(
+                {
+                    "study": str(killed),
+                    "code": "P01",
+                    "kill": {"at": "before questionnaire", "block": block, "task": last_task},
+                }
+                for block in blocks
+            ),
+        ],
+    )
+    assert results[0]["status"] == 0, results[0]
+    for result in results[1:]:
+        assert result["status"] == -signal.SIGKILL, result
         KILLS["before a questionnaire"] = KILLS.get("before a questionnaire", 0) + 1
     done = labkit("session", "run", killed, "P01", *SIM)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr
