@@ -207,8 +207,22 @@ def trial_digests(folder: Path, codes: tuple[str, ...] | None = None) -> dict[st
     }
 
 
+#: The demo's sessions, as ``labkit demo --quick --participants N --seed 3`` runs them
+#: (:func:`labkit.study.demo.run_demo`, the simulated participants of the protocol's spreads),
+#: in one worker process (numba compiles its kernels once for the other CPU, not once per
+#: worker) and without the analysis and report, which record nothing in a trial's file.
+_DEMO_SESSIONS = """
+import sys
+from pathlib import Path
+from labkit.sim import SimulatedParticipant
+from labkit.study.demo import run_demo
+run_demo(Path(sys.argv[1]), simulated=SimulatedParticipant.from_protocol,
+         participants=int(sys.argv[2]), seed=3, quick=True, workers=1)
+"""
+
+
 def _quick_demo_digests(home: Path, extra_env: dict[str, str]) -> dict[str, str]:
-    """Run a two-participant seeded quick demo; each trial's record digest, by position."""
+    """Run a two-participant seeded quick demo's sessions; each trial's record digest."""
     out = home / "demo"
     env = {
         "COLUMNS": "160",
@@ -218,19 +232,7 @@ def _quick_demo_digests(home: Path, extra_env: dict[str, str]) -> dict[str, str]
         **extra_env,
     }
     proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "labkit",
-            "demo",
-            "--quick",
-            "--participants",
-            str(len(OTHER_CPU_CODES)),
-            "--out",
-            str(out),
-            "--seed",
-            "3",
-        ],
+        [sys.executable, "-c", _DEMO_SESSIONS, str(out), str(len(OTHER_CPU_CODES))],
         capture_output=True,
         text=True,
         timeout=900,
