@@ -10,9 +10,13 @@ session run on). The parent waits for each child before the next, and writes one
 spec to ``RESULTS.json``: the child's exit status (``-9`` when the kill point was reached),
 what the ledger and the recordings folder held after it.
 
-A spec is ``{"study": FOLDER, "code": CODE, "kill": POINT}``; the points:
+A spec is ``{"study": FOLDER, "code": CODE, "kill": POINT}``, with ``"familiarisation": true``
+for a session that runs each condition's familiarisation first (``labkit session run`` without
+``--no-familiarisation``); the points:
 
 * ``null``: no kill; the session runs to its end (exit status 0).
+* ``{"at": "after", "s": S}``: the parent SIGKILLs the child S seconds after forking it (a
+  random point of the session, as a timer from outside gives one, without the start-up).
 * ``{"at": "recovery message", "n": N}``: the resume's recovery of a trial's file has written
   N messages of the recovered copy (still under its temporary name).
 * ``{"at": "recovery written"}``: the recovered copy is whole, not yet renamed to its name.
@@ -28,6 +32,7 @@ import os
 import signal
 import sqlite3
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
@@ -38,7 +43,7 @@ from labkit.sim import SimulatedParticipant
 from labkit.study.session import QuietUI, SessionOptions, run_session
 
 KILL_AT = frozenset(
-    {"recovery message", "recovery written", "recovery named", "before questionnaire"}
+    {"after", "recovery message", "recovery written", "recovery named", "before questionnaire"}
 )
 
 
@@ -69,10 +74,8 @@ class _KillBeforeQuestionnaire(QuietUI):
 
 def _arm(kill: dict[str, Any] | None) -> QuietUI:
     """Put the kill point in place (in the child only); the session's UI."""
-    if kill is None:
+    if kill is None or kill["at"] == "after":  # no kill, or the parent's
         return QuietUI()
-    if kill["at"] not in KILL_AT:
-        raise SystemExit(f"unknown kill point {kill['at']!r}; expected one of {sorted(KILL_AT)}")
     if kill["at"] == "recovery message":
         _KillAtMessage.limit = int(kill["n"])
         recover.McapWriter = _KillAtMessage  # type: ignore[misc]
@@ -117,6 +120,11 @@ def _after(study: Path) -> dict[str, Any]:
 
 def main(specs_path: str, results_path: str) -> None:
     specs = json.loads(Path(specs_path).read_text("utf-8"))
+    for spec in specs:
+        if spec["kill"] is not None and spec["kill"]["at"] not in KILL_AT:
+            raise SystemExit(
+                f"unknown kill point {spec['kill']!r}; expected one of {sorted(KILL_AT)}"
+            )
     results = []
     for spec in specs:
         study = Path(spec["study"])
@@ -130,7 +138,7 @@ def main(specs_path: str, results_path: str) -> None:
                     participant="sim",
                     simulated=SimulatedParticipant.from_protocol,
                     yes=True,
-                    familiarisation=False,
+                    familiarisation=bool(spec.get("familiarisation", False)),
                 )
                 run_session(study, spec["code"], options, ui)
                 code = 0
@@ -143,6 +151,9 @@ def main(specs_path: str, results_path: str) -> None:
             sys.stdout.flush()
             sys.stderr.flush()
             os._exit(code)
+        if spec["kill"] is not None and spec["kill"]["at"] == "after":
+            time.sleep(float(spec["kill"]["s"]))
+            os.kill(pid, signal.SIGKILL)  # an exited child is not reaped yet: no other pid
         status = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
         results.append({"spec": spec, "status": status, **_after(study)})
     Path(results_path).write_text(json.dumps(results, indent=1), "utf-8")

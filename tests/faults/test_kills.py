@@ -273,13 +273,30 @@ def bundled_protocol_last_task() -> str:
 
 
 def test_random_kills_through_a_whole_session(tmp_path: Path):
+    # Six SIGKILLs from outside at random times of the session (familiarisations included),
+    # each timed from the start of its process's session work (a child forked from one
+    # labkit start-up), then the CLI resumes it to the end.
     rng = random.Random(3)
     study = new_quick_study(tmp_path, enrolled=("P01",))
-    for _ in range(6):
-        proc = labkit_popen("session", "run", study, "P01", *WHOLE_SIM)
-        time.sleep(rng.uniform(1.0, 4.0))
-        _kill(proc, "session at random")
-        _recoveries_are_whole(study)
+    delays = [round(rng.uniform(1.0, 3.0), 3) for _ in range(6)]
+    results = _forked_sessions(
+        tmp_path,
+        [
+            {
+                "study": str(study),
+                "code": "P01",
+                "familiarisation": True,
+                "kill": {"at": "after", "s": delay},
+            }
+            for delay in delays
+        ],
+    )
+    for result in results:
+        if result["status"] == -signal.SIGKILL:
+            KILLS["session at random"] = KILLS.get("session at random", 0) + 1
+        recovered = [f for f in result["files"] if recovered_from(f["name"]) is not None]
+        assert all(f["complete"] for f in recovered), (result["spec"]["kill"], recovered)
+    assert KILLS.get("session at random"), "no kill landed while the session ran"
     done = labkit("session", "run", study, "P01", *WHOLE_SIM)
     if "completed every planned trial" not in done.stderr:
         assert done.returncode == 0, done.stdout[-2000:] + done.stderr
@@ -288,4 +305,6 @@ def test_random_kills_through_a_whole_session(tmp_path: Path):
         assert session.ended_utc_ns is not None
         assert len(ledger.answers(session.id)) == len(ledger.blocks(session.id))
     _audit_ok(study)
+    reached = [r["states"] for r in results]
+    print(f"kills after {delays} s of session work, trial states after each: {reached}")
     print(f"kills so far: {KILLS}")
