@@ -1,4 +1,8 @@
-"""``labkit demo --protocol FILE|NAME``: one's own protocol dry-run end to end, in a subprocess."""
+"""``labkit demo --protocol FILE|NAME``: one's own protocol dry-run end to end, in a subprocess.
+
+The refusals run one in a subprocess (no traceback reaches a person) and the rest through the
+same command tree in this process (:func:`_labkit_here`), which spares each a labkit start-up.
+"""
 
 from __future__ import annotations
 
@@ -6,10 +10,13 @@ import hashlib
 import json
 import subprocess
 import sys
+import traceback
 from pathlib import Path
 
 import pytest
+from typer.testing import CliRunner
 
+from labkit.cli import app
 from labkit.record.audit import audit_study
 from labkit.record.models import TrialState
 from labkit.record.study_folder import open_study
@@ -25,6 +32,16 @@ def _labkit(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
         cwd=cwd,
         timeout=3600,
     )
+
+
+def _labkit_here(*args: str) -> subprocess.CompletedProcess[str]:
+    """``labkit args...`` in this process, as a finished process: an exception that escaped
+    the command is put in ``stderr`` as the traceback a subprocess would have printed."""
+    result = CliRunner().invoke(app, list(args))
+    stderr = result.stderr
+    if result.exc_info is not None and not isinstance(result.exception, SystemExit):
+        stderr += "".join(traceback.format_exception(*result.exc_info))
+    return subprocess.CompletedProcess(list(args), result.exit_code, result.stdout, stderr)
 
 
 @pytest.mark.slow
@@ -62,11 +79,9 @@ def test_demo_runs_the_worked_example_end_to_end(tmp_path: Path) -> None:
         "ar_haptic-high",
     }
     assert audit_study(out).ok
-    status = _labkit("session", "status", str(out), "--json", cwd=tmp_path)
+    status = _labkit_here("session", "status", str(out), "--json")
     assert json.loads(status.stdout)["balanced"] is True
-    exported = _labkit(
-        "export", str(out), "--format", "csv", "--out", str(tmp_path / "x"), cwd=tmp_path
-    )
+    exported = _labkit_here("export", str(out), "--format", "csv", "--out", str(tmp_path / "x"))
     assert exported.returncode == 0, exported.stderr
     header = (tmp_path / "x" / "trials.csv").read_text().splitlines()[0].split(",")
     assert header[header.index("condition") + 1 : header.index("condition") + 3] == [
@@ -83,8 +98,11 @@ def test_demo_names_a_missing_protocol_file(tmp_path: Path) -> None:
     assert not (tmp_path / "s").exists()
 
 
-def test_demo_names_an_unknown_bundled_protocol(tmp_path: Path) -> None:
-    proc = _labkit("demo", "--protocol", "no-such-study", cwd=tmp_path)
+def test_demo_names_an_unknown_bundled_protocol(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)  # where a demo that was not refused would make its folder
+    proc = _labkit_here("demo", "--protocol", "no-such-study")
     assert proc.returncode != 0
     assert "no bundled protocol 'no-such-study'" in proc.stderr and "gui-haptic" in proc.stderr
     assert "Traceback" not in proc.stderr
@@ -94,13 +112,16 @@ def test_demo_refuses_a_protocol_that_does_not_validate(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     text = (REPO / "protocols" / "gui-haptic.yaml").read_text()
     bad.write_text(text.replace("{alpha: 0.6}", "{alpha: 0.6, gamma: 1}"))
-    proc = _labkit("demo", "--protocol", str(bad), "--out", str(tmp_path / "s"), cwd=tmp_path)
+    proc = _labkit_here("demo", "--protocol", str(bad), "--out", str(tmp_path / "s"))
     assert proc.returncode != 0
     assert "design.within[1].levels[1].autonomy.gamma" in proc.stderr
     assert "unknown key 'gamma'" in proc.stderr and "Traceback" not in proc.stderr
     assert not (tmp_path / "s").exists()  # nothing made of a protocol with problems
 
 
-def test_demo_takes_quick_or_protocol_not_both(tmp_path: Path) -> None:
-    proc = _labkit("demo", "--quick", "--protocol", "demo-quick", cwd=tmp_path)
+def test_demo_takes_quick_or_protocol_not_both(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    proc = _labkit_here("demo", "--quick", "--protocol", "demo-quick")
     assert proc.returncode != 0 and "give --quick or --protocol" in proc.stderr
