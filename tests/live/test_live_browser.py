@@ -12,8 +12,6 @@ of a stream it draws, depend on the machine: ``labkit bench live`` measures them
 from __future__ import annotations
 
 import io
-import subprocess
-import sys
 import threading
 import time
 from pathlib import Path
@@ -21,7 +19,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 from live_support import (
-    DEADLINE_S,
     EFFECTOR,
     GOAL_IDS,
     GOALS,
@@ -162,29 +159,13 @@ def test_page_renders_a_recorded_trial_in_the_mappings_colours(
 
 
 @pytest.fixture(scope="module")
-def demo_trial(tmp_path_factory) -> Path:
-    """An AR trial recorded by a real (simulated) session: ``labkit demo --quick``."""
-    out = tmp_path_factory.mktemp("demo") / "study"
-    result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "labkit",
-            "demo",
-            "-n",
-            "1",
-            "--quick",
-            "--out",
-            str(out),
-            "--workers",
-            "1",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=10 * DEADLINE_S,
-    )
-    trials = sorted((out / "recordings").glob("*_ar_haptic_*.mcap"))
-    assert trials, result.stderr
+def demo_trial(quick_demo) -> Path:
+    """An AR trial recorded by a real (simulated) session: one of the shared quick demo's
+    (``labkit demo --quick``, tests/conftest.py), which the run builds once for every test
+    that reads it, instead of a demo of its own for this one file."""
+    assert quick_demo.proc.returncode == 0, quick_demo.proc.stdout + quick_demo.proc.stderr
+    trials = sorted((quick_demo.folder / "recordings").glob("*_ar_haptic_*.mcap"))
+    assert trials, sorted(p.name for p in (quick_demo.folder / "recordings").iterdir())
     return trials[0]
 
 
