@@ -370,12 +370,55 @@ def quick_demo() -> Iterator[DemoRun]:
 
 
 def pytest_unconfigure(config: pytest.Config) -> None:
-    """The xdist controller deletes the run's shared quick demo (:func:`quick_demo`)."""
+    """The xdist controller deletes the run's shared quick demo (:func:`quick_demo`) and the
+    folders :func:`built_once` made."""
     run_uid = getattr(config.option, "testrunuid", None)
     if run_uid and not hasattr(config, "workerinput"):
         home = _shared_home(run_uid)
         shutil.rmtree(home, ignore_errors=True)
         home.with_suffix(".lock").unlink(missing_ok=True)
+        shutil.rmtree(_built_once_home(run_uid), ignore_errors=True)
+
+
+def _built_once_home(run_uid: str) -> Path:
+    """Where :func:`built_once` keeps the folders of one run, for all its xdist workers."""
+    return Path(tempfile.gettempdir()) / f"labkit-built-once-{run_uid}"
+
+
+#: What ``build`` made: the marker a folder of :func:`built_once` gets when it is whole.
+_BUILT = ".built-once"
+
+
+@pytest.fixture(scope="session")
+def built_once(tmp_path_factory: pytest.TempPathFactory) -> Callable[..., Path]:
+    """``built_once(name, build)``: a new empty folder that ``build(folder)`` filled, once per
+    test run.
+
+    A module-scoped fixture is built again by every pytest-xdist worker that runs one of the
+    module's tests, and ``--dist worksteal`` splits a module's tests between workers when one
+    steals the end of another's queue: a study built by running sessions was built up to four
+    times in one run. A fixture built from this is made by the first worker that asks (the
+    others wait on a file lock) in a folder all the run's workers share, and the controller
+    deletes it at the end (:func:`pytest_unconfigure`); in one process it is made once in a
+    folder of its own. ``build`` must make the same folder whichever worker runs it. Tests
+    must not write into the folder: copy it (``shutil.copytree``) for a test that does.
+    """
+    run_uid = os.environ.get("PYTEST_XDIST_TESTRUNUID", "")
+    home = _built_once_home(run_uid) if run_uid else tmp_path_factory.mktemp("built-once")
+    home.mkdir(exist_ok=True)
+
+    def get(name: str, build: Callable[[Path], object]) -> Path:
+        folder = home / name
+        with open(home / f"{name}.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+            if not (home / f"{name}{_BUILT}").exists():
+                shutil.rmtree(folder, ignore_errors=True)  # a build that failed before
+                folder.mkdir()
+                build(folder)
+                (home / f"{name}{_BUILT}").touch()
+        return folder
+
+    return get
 
 
 class XDisplay(NamedTuple):

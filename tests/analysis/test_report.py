@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -19,8 +20,12 @@ from labkit.cli import app
 
 
 @pytest.fixture(scope="module")
-def study(tmp_path_factory) -> Path:
-    return build_study(tmp_path_factory.mktemp("synthetic") / "study")
+def study(built_once, tmp_path_factory) -> Path:
+    """The synthetic study (``build_study``), built once per test run, copied here."""
+    built = built_once("synthetic-study", lambda home: build_study(home / "study"))
+    folder = tmp_path_factory.mktemp("synthetic") / "study"
+    shutil.copytree(built / "study", folder, symlinks=True)
+    return folder
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ when it reaches the spec's point, so the kill is a real signal at a known step i
 timer's guess (which, on a loaded machine, missed a step that takes milliseconds and let the
 session run on). The parent waits for each child before the next, and writes one result per
 spec to ``RESULTS.json``: the child's exit status (``-9`` when the kill point was reached),
-what the ledger and the recordings folder held after it.
+the seconds it ran, what the ledger and the recordings folder held after it.
 
 A spec is ``{"study": FOLDER, "code": CODE, "kill": POINT}``, with ``"familiarisation": true``
 for a session that runs each condition's familiarisation first (``labkit session run`` without
@@ -130,6 +130,7 @@ def main(specs_path: str, results_path: str) -> None:
         study = Path(spec["study"])
         sys.stdout.flush()
         sys.stderr.flush()
+        started = time.monotonic()
         pid = os.fork()
         if pid == 0:
             try:
@@ -155,7 +156,8 @@ def main(specs_path: str, results_path: str) -> None:
             time.sleep(float(spec["kill"]["s"]))
             os.kill(pid, signal.SIGKILL)  # an exited child is not reaped yet: no other pid
         status = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
-        results.append({"spec": spec, "status": status, **_after(study)})
+        seconds = round(time.monotonic() - started, 3)
+        results.append({"spec": spec, "status": status, "seconds": seconds, **_after(study)})
     Path(results_path).write_text(json.dumps(results, indent=1), "utf-8")
 
 

@@ -185,8 +185,8 @@ def test_kills_during_the_resumes_recovery_never_block_the_next_resume(tmp_path:
     _audit_ok(study)
     print(
         f"resume killed {len(points)} times inside its recovery ({messages} messages to copy;"
-        f" after {[p.get('n') for p in points[:3]]} of them, once written, once named); the"
-        " next run completed the session"
+        f" after {[p.get('n') for p in points[:3]]} of them, once written, once named; the"
+        f" resumes ran {[r['seconds'] for r in results]} s); the next run completed the session"
     )
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import json
 import re
+import shutil
 from pathlib import Path
 
 import pandas as pd
@@ -38,12 +39,10 @@ def _run(*args: object, ok: bool = True):
     return result
 
 
-@pytest.fixture(scope="module")
-def study(tmp_path_factory: pytest.TempPathFactory) -> Path:
+def _build_study(folder: Path) -> None:
     """demo-quick with the issue's names and three ordinary ids enrolled, two sessions run by
     simulated participants, free text that a spreadsheet would run, and notes with and
     without a session."""
-    folder = tmp_path_factory.mktemp("privacy") / "study"
     _run("study", "init", folder, "--protocol", "demo-quick")
     gender = {"JohnSmith": HYPERLINK, "Jane_Doe": "@SUM(1+1)", "MariaGarcia": "-2+3"}
     for code in NAMES + CODES:
@@ -63,6 +62,15 @@ def study(tmp_path_factory: pytest.TempPathFactory) -> Path:
         )
     _run("note", folder, "JohnSmith", "fire alarm during the second trial")
     _run("note", folder, "MariaGarcia", "+rescheduled", "--deviation")  # no session yet
+
+
+@pytest.fixture(scope="module")
+def study(built_once, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The module's study (:func:`_build_study`, a folder named ``study``), built once per
+    test run and copied here: an anonymised export writes its pseudonym key into it."""
+    built = built_once("export-privacy", lambda home: _build_study(home / "study"))
+    folder = tmp_path_factory.mktemp("privacy") / "study"
+    shutil.copytree(built / "study", folder, symlinks=True)
     return folder
 
 
