@@ -84,13 +84,9 @@ def _scenarios(protocol: Any, task: Any, condition: Any) -> dict[str, Any]:
     return {"directed": directed, "brief": brief, "true": true}
 
 
-def _answer_run(
-    protocol: Any, task: Any, condition: Any, speed_factor: float = 1.0
-) -> tuple[Any, float, str]:
-    """Hands off; answer the first prompt after 1 s correctly for ANSWER_S; hands off."""
-
-    # Find the first prompt after 1 s of the hands-off run, then replay with the answer.
-    idle = dry_run(
+def _idle_run(protocol: Any, task: Any, condition: Any) -> Any:
+    """Hands off for the whole trial."""
+    return dry_run(
         protocol,
         task,
         condition,
@@ -98,6 +94,16 @@ def _answer_run(
         sample_every=10,
         time_limit_s=LIMIT_S,
     )
+
+
+def _answer_run(
+    protocol: Any, task: Any, condition: Any, idle: Any, speed_factor: float = 1.0
+) -> tuple[Any, float, str]:
+    """Hands off; answer the first prompt after 1 s correctly for ANSWER_S; hands off.
+
+    ``idle`` is the task's hands-off run (:func:`_idle_run`), whose first prompt after 1 s is
+    the one answered (it does not depend on ``speed_factor``).
+    """
     later = [(t, pid) for t, pid in idle.prompts if t >= 1.0]
     if not later:
         return idle, float("nan"), "-"
@@ -139,10 +145,16 @@ def main(quick: bool) -> None:
         "at sigma " + " ".join(f"{s:g}" for s in SIGMAS)
     )
     print(header)
+    # Each dry run is deterministic (seeded), so a run this needs twice is run once: the
+    # chosen horizon's directed runs are reused below, each task's hands-off run by both
+    # prompt speeds.
+    chosen: dict[str, Any] = {}
     for H in horizons:
         protocol = _with(base, horizon_s=H)
         for task in protocol.tasks:
             r = _scenarios(protocol, task, condition)
+            if a.horizon_s == H:
+                chosen[task.id] = r
             d, b, true = r["directed"], r["brief"], r["true"]
             t50 = _first(d.times_s, d.beliefs[:, true] >= 0.5)
             t90 = _first(d.times_s, d.beliefs[:, true] >= 0.9)
@@ -162,7 +174,9 @@ def main(quick: bool) -> None:
     )
     protocol = base
     for task in protocol.tasks:
-        d = _scenarios(protocol, task, condition)["directed"]
+        if task.id not in chosen:
+            chosen[task.id] = _scenarios(protocol, task, condition)
+        d = chosen[task.id]["directed"]
         dist = np.linalg.norm(d.states - task.final_target(), axis=1)
         mask = np.r_[0, (d.criticality > a.sigma).astype(int), 0]
         edges = np.flatnonzero(np.diff(mask))
@@ -183,8 +197,9 @@ def main(quick: bool) -> None:
         f"  {'task':<11}{'prompt':>11} {'at s':>6} {'b before':>8} {'b after':>8} "
         f"{'end s':>6} {'reached':>7} {'prompts':>7}"
     )
+    idle = {task.id: _idle_run(protocol, task, condition) for task in protocol.tasks}
     for task, factor in [(t, 1.0) for t in protocol.tasks] + [(t, 0.5) for t in protocol.tasks[:2]]:
-        run, t_prompt, pid = _answer_run(protocol, task, condition, factor)
+        run, t_prompt, pid = _answer_run(protocol, task, condition, idle[task.id], factor)
         true = task.true_goal_index
         if np.isnan(t_prompt):
             print(f"  {task.id:<11}{'none':>11}")
