@@ -3,7 +3,8 @@
 * ``docs/reference/cli.md`` is generated from ``labkit ... --help`` by ``docs/gen_cli.py``;
   a changed command, option or help text fails here until the page is regenerated.
 * ``mkdocs build --strict`` (any warning, a broken link or anchor among them, is an error) runs
-  when the ``docs`` extra is installed (``pip install -e ".[docs]"``) and skips otherwise.
+  when the ``docs`` extra is installed (``pip install -e ".[docs]"``) and skips otherwise; in
+  ``.ci/run``, which builds the site strictly before the suite, the test checks that build.
 * The README keeps its two set-up commands word for word, the fast subset's command, and links
   only to files that exist.
 """
@@ -21,6 +22,9 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 README = ROOT / "README.md"
+#: A site .ci/run built from this tree with ``mkdocs build --strict`` before the suite (only
+#: set when that build passed); without it the site test builds one itself.
+DOCS_SITE_VAR = "LABKIT_DOCS_SITE"
 
 
 def _env() -> dict[str, str]:
@@ -87,16 +91,12 @@ def _have(*modules: str) -> bool:
     return all(importlib.util.find_spec(m) is not None for m in modules)
 
 
-@pytest.mark.slow
-@pytest.mark.skipif(
-    not _have("mkdocs", "material", "mkdocstrings", "mkdocstrings_handlers"),
-    reason='the docs extra is not installed: pip install -e ".[docs]"',
-)
-def test_site_builds_strictly(tmp_path: Path) -> None:
+def _build_strictly(site: Path) -> None:
+    """``mkdocs build --strict`` of this tree into ``site``; fails the test on any warning."""
     env = _env()
     env["NO_MKDOCS_2_WARNING"] = "1"
     build = subprocess.run(
-        [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(tmp_path / "site")],
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(site)],
         cwd=ROOT,
         env=env,
         capture_output=True,
@@ -106,7 +106,23 @@ def test_site_builds_strictly(tmp_path: Path) -> None:
     assert build.returncode == 0, (
         "`mkdocs build --strict` failed (a warning is an error):\n" + build.stderr[-6000:]
     )
-    site = tmp_path / "site"
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(
+    not _have("mkdocs", "material", "mkdocstrings", "mkdocstrings_handlers"),
+    reason='the docs extra is not installed: pip install -e ".[docs]"',
+)
+def test_site_builds_strictly(tmp_path: Path) -> None:
+    built = os.environ.get(DOCS_SITE_VAR)
+    if built:
+        # .ci/run built this tree's site with `mkdocs build --strict` just before the suite
+        # and names it here only if the build passed: its pages are checked, not built again.
+        site = Path(built)
+        assert (site / "index.html").is_file(), f"{DOCS_SITE_VAR}={built} holds no site"
+    else:
+        site = tmp_path / "site"
+        _build_strictly(site)
     for page in (
         "index.html",
         "guide/experimenter/index.html",
