@@ -18,7 +18,6 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import time
 import traceback
 from pathlib import Path
 
@@ -84,45 +83,57 @@ def labkit_popen(*args: str | os.PathLike[str], **kwargs) -> subprocess.Popen:
 
 
 #: Starts ``labkit`` commands that wait at a start line, as processes of their own: it imports
-#: the command line and the modules the commands need once, then forks one child per command;
-#: each child says it is ready and runs only once the line is drawn, so commands started
+#: the command line and the modules the commands need once, then, round after round, forks one
+#: child per command of the round; each child says it is ready and runs only once the starter
+#: draws the round's line (when every child of the round is ready), so commands started
 #: together really race in their own work, not in Python's start-up. A child runs the command as
 #: the interpreter would (``SystemExit``'s status, a traceback and status 1 for anything else),
-#: its output in files; the starter records each child's wait status.
+#: its output in files; the starter records each child's wait status, and starts the next round
+#: when every child of this one has ended.
 _AT_THE_LINE = """
 import json, os, sys, time, traceback
 from pathlib import Path
 import labkit.cli, labkit.record.study_folder, labkit.study.enrolment, labkit.record.database
-folder, commands = Path(sys.argv[1]), json.loads(sys.argv[2])
-go = folder / "go"
-children = []
-for i, args in enumerate(commands):
-    pid = os.fork()
-    if pid:
-        children.append(pid)
-        continue
-    for fd, name in ((1, "out"), (2, "err")):
-        os.dup2(os.open(folder / f"{i}.{name}", os.O_WRONLY | os.O_CREAT | os.O_TRUNC), fd)
-    (folder / f"ready-{i}").touch()
-    deadline = time.monotonic() + 120
-    while not go.exists() and time.monotonic() < deadline:
+home, rounds, timeout = Path(sys.argv[1]), json.loads(sys.argv[2]), float(sys.argv[3])
+for r, commands in enumerate(rounds):
+    folder = home / f"round-{r}"
+    folder.mkdir(parents=True, exist_ok=True)
+    go = folder / "go"
+    for stale in ("go", "statuses.json", *(f"ready-{i}" for i in range(len(commands)))):
+        (folder / stale).unlink(missing_ok=True)
+    children = []
+    for i, args in enumerate(commands):
+        pid = os.fork()
+        if pid:
+            children.append(pid)
+            continue
+        for fd, name in ((1, "out"), (2, "err")):
+            os.dup2(os.open(folder / f"{i}.{name}", os.O_WRONLY | os.O_CREAT | os.O_TRUNC), fd)
+        (folder / f"ready-{i}").touch()
+        deadline = time.monotonic() + timeout
+        while not go.exists() and time.monotonic() < deadline:
+            time.sleep(0.001)
+        sys.argv = ["labkit", *args]
+        try:
+            labkit.cli.main()
+            code = 0
+        except SystemExit as stop:
+            code = stop.code if isinstance(stop.code, int) else int(stop.code is not None)
+            if stop.code is not None and not isinstance(stop.code, int):
+                print(stop.code, file=sys.stderr)
+        except BaseException:
+            traceback.print_exc()
+            code = 1
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    ready = [folder / f"ready-{i}" for i in range(len(commands))]
+    deadline = time.monotonic() + timeout
+    while not all(f.exists() for f in ready) and time.monotonic() < deadline:
         time.sleep(0.001)
-    sys.argv = ["labkit", *args]
-    try:
-        labkit.cli.main()
-        code = 0
-    except SystemExit as stop:
-        code = stop.code if isinstance(stop.code, int) else int(stop.code is not None)
-        if stop.code is not None and not isinstance(stop.code, int):
-            print(stop.code, file=sys.stderr)
-    except BaseException:
-        traceback.print_exc()
-        code = 1
-    sys.stdout.flush()
-    sys.stderr.flush()
-    os._exit(code)
-statuses = [os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) for pid in children]
-(folder / "statuses.json").write_text(json.dumps(statuses))
+    go.touch()
+    statuses = [os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) for pid in children]
+    (folder / "statuses.json").write_text(json.dumps(statuses))
 """
 
 
@@ -131,36 +142,41 @@ def labkit_at_once(
 ) -> list[subprocess.CompletedProcess]:
     """Run several ``labkit`` commands in their own processes, started at the same instant
     (each waits at a start line until all are ready); their finished processes, in order."""
+    return labkit_at_once_rounds([commands], folder, timeout)[0]
+
+
+def labkit_at_once_rounds(
+    rounds: list[list[list[str | os.PathLike[str]]]], folder: Path, timeout: float = 120
+) -> list[list[subprocess.CompletedProcess]]:
+    """:func:`labkit_at_once` for each round of commands, one round after another, from one
+    starter (one labkit start-up for all the rounds); each round's finished processes."""
     folder.mkdir(parents=True, exist_ok=True)
-    for stale in ("go", "statuses.json", *(f"ready-{i}" for i in range(len(commands)))):
-        (folder / stale).unlink(missing_ok=True)
-    ready = [folder / f"ready-{i}" for i in range(len(commands))]
-    argv = [[str(a) for a in args] for args in commands]
-    starter = subprocess.Popen(
-        [sys.executable, "-c", _AT_THE_LINE, str(folder), json.dumps(argv)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
+    argv = [[[str(a) for a in args] for args in commands] for commands in rounds]
+    starter = subprocess.run(
+        [sys.executable, "-c", _AT_THE_LINE, str(folder), json.dumps(argv), str(timeout)],
+        capture_output=True,
         text=True,
         env=ENV,
+        timeout=timeout * (len(rounds) + 1),
+        check=False,
     )
-    deadline = time.monotonic() + timeout
-    while not all(f.exists() for f in ready):
-        if time.monotonic() > deadline or starter.poll() is not None:
-            break
-        time.sleep(0.01)
-    (folder / "go").touch()
-    out, err = starter.communicate(timeout=timeout)
-    assert starter.returncode == 0, out + err
-    statuses = json.loads((folder / "statuses.json").read_text())
-    return [
-        subprocess.CompletedProcess(
-            args,
-            status,
-            (folder / f"{i}.out").read_text("utf-8"),
-            (folder / f"{i}.err").read_text("utf-8"),
+    assert starter.returncode == 0, starter.stdout + starter.stderr
+    finished = []
+    for r, commands in enumerate(rounds):
+        round_folder = folder / f"round-{r}"
+        statuses = json.loads((round_folder / "statuses.json").read_text())
+        finished.append(
+            [
+                subprocess.CompletedProcess(
+                    args,
+                    status,
+                    (round_folder / f"{i}.out").read_text("utf-8"),
+                    (round_folder / f"{i}.err").read_text("utf-8"),
+                )
+                for i, (args, status) in enumerate(zip(commands, statuses, strict=True))
+            ]
         )
-        for i, (args, status) in enumerate(zip(commands, statuses, strict=True))
-    ]
+    return finished
 
 
 def assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> str:

@@ -13,7 +13,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from faultkit import assert_one_line_error, labkit_at_once, new_quick_study
+from faultkit import assert_one_line_error, labkit_at_once_rounds, new_quick_study
 
 from labkit.record.study_folder import open_study
 from labkit.study.counterbalance import condition_order
@@ -36,14 +36,17 @@ def _sequential_orders(study: Path, n: int) -> list[list[str]]:
 @pytest.mark.slow
 def test_two_enrolments_at_once_both_succeed(tmp_path: Path) -> None:
     study = new_quick_study(tmp_path)
-    for r in range(ROUNDS):
-        done = labkit_at_once(
+    rounds = labkit_at_once_rounds(
+        [
             [
                 ["participant", "add", study, f"A{r}", "--consent"],
                 ["participant", "add", study, f"B{r}", "--consent"],
-            ],
-            tmp_path / f"race-{r}",
-        )
+            ]
+            for r in range(ROUNDS)
+        ],
+        tmp_path / "races",
+    )
+    for done in rounds:
         for proc in done:
             out = proc.stdout + proc.stderr
             assert proc.returncode == 0, out
@@ -61,14 +64,17 @@ def test_two_ids_differing_only_in_case_at_once_get_the_ignore_case_message(
     tmp_path: Path,
 ) -> None:
     study = new_quick_study(tmp_path)
-    for r in range(ROUNDS):
-        done = labkit_at_once(
+    rounds = labkit_at_once_rounds(
+        [
             [
                 ["participant", "add", study, f"P{r:02d}", "--consent"],
                 ["participant", "add", study, f"p{r:02d}", "--consent"],
-            ],
-            tmp_path / f"race-{r}",
-        )
+            ]
+            for r in range(ROUNDS)
+        ],
+        tmp_path / "races",
+    )
+    for done in rounds:
         ok = [p for p in done if p.returncode == 0]
         refused = [p for p in done if p.returncode != 0]
         assert len(ok) == 1 and len(refused) == 1, [p.stdout + p.stderr for p in done]
@@ -80,11 +86,12 @@ def test_two_ids_differing_only_in_case_at_once_get_the_ignore_case_message(
 
 @pytest.mark.slow
 def test_two_study_inits_of_one_path_at_once(tmp_path: Path) -> None:
-    for r in range(ROUNDS):
-        folder = tmp_path / f"s{r}"
-        done = labkit_at_once(
-            [["study", "init", folder, "--protocol", "demo-quick"]] * 2, tmp_path / f"race-{r}"
-        )
+    folders = [tmp_path / "studies" / f"s{r}" for r in range(ROUNDS)]
+    rounds = labkit_at_once_rounds(
+        [[["study", "init", folder, "--protocol", "demo-quick"]] * 2 for folder in folders],
+        tmp_path / "races",
+    )
+    for folder, done in zip(folders, rounds, strict=True):
         outs = [p.stdout + p.stderr for p in done]
         assert all("cannot migrate" not in o and "OperationalError" not in o for o in outs), outs
         created = [p for p in done if p.returncode == 0 and "created study" in p.stdout]
@@ -99,4 +106,4 @@ def test_two_study_inits_of_one_path_at_once(tmp_path: Path) -> None:
         with open_study(folder) as ledger:
             assert ledger.study().name == folder.name
         # no half-made folder is left beside it
-        assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".")) == []
+        assert sorted(p.name for p in folder.parent.iterdir() if p.name.startswith(".")) == []
