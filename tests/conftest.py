@@ -342,7 +342,8 @@ def quick_demo() -> Iterator[DemoRun]:
     """The seeded quick demo, run once per test run as a new user runs it (a subprocess).
 
     Several tests read its study folder (the demo test, the golden digests, the fitted model,
-    the report in Chromium), so the ~15 s run is paid once: under pytest-xdist the first
+    the report in Chromium, an AR trial replayed to the headset page), so the ~15 s run is
+    paid once: under pytest-xdist the first
     worker that needs it runs it while the others wait on a file lock, and they all read the
     same folder (the controller deletes it at the end, see :func:`pytest_unconfigure`). The
     folder is a private temporary directory, not pytest's ``tmp_path_factory``: pytest keeps
