@@ -26,6 +26,7 @@ import pytest
 from faultkit import ENV, labkit, labkit_popen, new_quick_study
 
 from labkit.protocol.model import bundled_protocol
+from labkit.record.audit import audit_study
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.recover import recovered_copies, recovered_from
 from labkit.record.study_folder import open_study
@@ -62,8 +63,11 @@ def _states(study: Path) -> list[tuple[int, str, int]]:
 
 
 def _audit_ok(study: Path) -> None:
-    proc = labkit("audit", study, "--json")
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr
+    """``labkit audit`` finds no error: the verdict of the same audit (``audit_study``, whose
+    ``ok`` is the command's exit status 0), run here rather than in a labkit process of its
+    own, since the audit checks the outcome and is not the step the kill is about."""
+    report = audit_study(study)
+    assert report.ok, json.dumps(report.as_dict())[-3000:]
 
 
 def _recoveries_are_whole(study: Path) -> None:
