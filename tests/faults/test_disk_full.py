@@ -11,6 +11,7 @@ recovery exists, and once the filler is deleted the same command completes the s
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 from pathlib import Path
@@ -18,6 +19,7 @@ from pathlib import Path
 import pytest
 from faultkit import assert_one_line_error, labkit, new_quick_study, require_root
 
+from labkit.record.audit import audit_study
 from labkit.record.disk import RESERVE_BYTES
 from labkit.record.mcap_scan import scan_mcap
 from labkit.record.study_folder import open_study
@@ -82,5 +84,6 @@ def test_a_full_disk_aborts_the_trial_at_once_and_the_session_resumes(
         after = {t.id: t.sha256 for t in ledger.trials("P01")}
         assert ledger.sessions("P01")[-1].ended_utc_ns is not None
     assert all(after[i] == sha for i, sha in complete_before.items())  # nothing rewritten
-    audit = labkit("audit", study)
-    assert audit.returncode == 0, audit.stdout[-3000:]
+    # 'labkit audit' finds no error: its audit, run here (report.ok is its exit status 0).
+    audit = audit_study(study)
+    assert audit.ok, json.dumps(audit.as_dict())[-3000:]
