@@ -572,6 +572,20 @@ def analyze(
     )
 
 
+#: The columns of :func:`sensitivity`'s table (also when no level had subjects enough to test).
+SENSITIVITY_COLUMNS = [
+    "measure",
+    "aggregation",
+    "correction",
+    "A",
+    "B",
+    "mean_diff",
+    "T",
+    "dof",
+    "p",
+]
+
+
 def sensitivity(
     trial_measures: pd.DataFrame,
     *,
@@ -590,7 +604,8 @@ def sensitivity(
     -------
     DataFrame
         ``measure, aggregation, correction, A, B, mean_diff, T, dof, p`` (p corrected over the
-        pairs of one measure).
+        pairs of one measure). A level with fewer than two complete subjects (a study of one
+        participant) has no rows.
     """
     check_columns(trial_measures, ["participant", "condition", "task", "measure", "value"])
     rows = []
@@ -607,14 +622,17 @@ def sensitivity(
         }
         for level, table in levels.items():
             for correction in corrections:
-                pairs = posthoc(
-                    table,
-                    dv="value",
-                    within="condition",
-                    subject="participant",
-                    padjust=PADJUST[correction],
-                    order=order,
-                )
+                try:
+                    pairs = posthoc(
+                        table,
+                        dv="value",
+                        within="condition",
+                        subject="participant",
+                        padjust=PADJUST[correction],
+                        order=order,
+                    )
+                except AnalysisInputError:  # too few complete subjects at this level
+                    break
                 for pair in pairs.itertuples(index=False):
                     rows.append(
                         {
@@ -629,7 +647,7 @@ def sensitivity(
                             "p": pair.p_corr,
                         }
                     )
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows, columns=SENSITIVITY_COLUMNS)
 
 
 def demographics_summary(demographics: pd.DataFrame, *, min_cell: int = 5) -> pd.DataFrame:

@@ -18,6 +18,7 @@ from __future__ import annotations
 import base64
 import html
 import json
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -88,17 +89,21 @@ def main_table(result: AnalysisResult) -> pd.DataFrame:
     means = result.descriptives.pivot_table(
         index="measure", columns="condition", values="mean", observed=False
     )
-    for record in result.anova.to_dict("records"):
-        row: dict[str, Any] = {"measure": record["measure"]}
+    tested = {record["measure"]: record for record in result.anova.to_dict("records")}
+    # Every described measure has a row: one too thin to test (a pilot of one participant)
+    # shows its means with the test's cells empty, and the messages say why.
+    for measure in [*tested, *(m for m in means.index if m not in tested)]:
+        row: dict[str, Any] = {"measure": measure}
         for condition in result.order:
-            row[condition] = means.loc[record["measure"], condition]
+            row[condition] = means.loc[measure, condition]
+        record = tested.get(measure)
         row.update(
             {
-                "F": record["F"],
-                "df": f"{record['ddof1']:g}, {record['ddof2']:g}",
-                "p (GG)": record["p_gg"],
-                "ηp²": record["np2"],
-                "n": int(record["n"]),
+                "F": record["F"] if record else math.nan,
+                "df": f"{record['ddof1']:g}, {record['ddof2']:g}" if record else "",
+                "p (GG)": record["p_gg"] if record else math.nan,
+                "ηp²": record["np2"] if record else math.nan,
+                "n": int(record["n"]) if record else "",
             }
         )
         rows.append(row)

@@ -69,6 +69,8 @@ def analyze_and_report(
     # typer.echo, not rich: the table is wider than rich's default 80 columns would wrap. The
     # cells are the report's (console_table formats them as the HTML and Markdown do).
     typer.echo(console_table(main_table(result)))
+    for message in result.messages:  # what was skipped or averaged, and why
+        typer.echo(f"note: {message}")
     pairs = posthoc_console_table(result)
     if len(pairs):
         typer.echo("")

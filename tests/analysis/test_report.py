@@ -14,7 +14,7 @@ from study_builder import build_study
 from typer.testing import CliRunner
 
 from analysis.pipeline import PERSON_MEANS, aggregate, analyze, analyze_study, sensitivity
-from analysis.report import write_report
+from analysis.report import main_table, write_report
 from analysis.table_format import markdown_table
 from labkit.cli import app
 
@@ -171,6 +171,30 @@ def test_sensitivity_covers_aggregations_and_corrections() -> None:
     agg = analyze(long, order=["a", "b"], measures=["m"])
     assert agg.anova.iloc[0]["n"] == 6
     assert aggregate(long).shape[0] == 12
+
+
+def test_a_pilot_of_one_participant_is_described_not_tested() -> None:
+    # A first pilot (or `labkit demo -n 1`): the means are shown, the tests are skipped with a
+    # message, and the sensitivity table keeps only the level that has subjects to pair (the
+    # trials, paired by task). Before, the sensitivity table raised "post-hoc tests need 2+
+    # ... complete subjects" and the whole analysis exited 2.
+    rows = [
+        (1, c, f"t{t}", 3 * i + t, "m", shift + t * 0.5)
+        for i, (c, shift) in enumerate((("a", 0.0), ("b", 1.0)))
+        for t in range(3)
+    ]
+    long = pd.DataFrame(
+        rows, columns=["participant", "condition", "task", "trial", "measure", "value"]
+    )
+    table = sensitivity(long, order=["a", "b"], measures=["m"])
+    assert set(table["aggregation"]) == {"trial"}
+    assert sensitivity(long.iloc[[0, 3]], order=["a", "b"], measures=["m"]).empty
+    result = analyze(long, order=["a", "b"], measures=["m"])
+    assert result.anova.empty
+    assert result.messages == ["m: too few participants or conditions to test; skipped"]
+    (row,) = main_table(result).to_dict("records")
+    assert (row["a"], row["b"], row["df"]) == (0.5, 1.5, "")
+    assert np.isnan(row["F"]) and np.isnan(row["p (GG)"])
 
 
 def test_metrics_and_plan_refuse_unknown_measures() -> None:
