@@ -185,12 +185,14 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
     assert scores and scores[-1]["final"] is True  # the window was stopped with the trial
     states = [m for topic, _, m in messages if topic == ROBOT_STATE]
     assert len(states) == end["data"]["ticks"]
-    # The participant was steering until the stop (the robot moving), and the end came after
-    # the request: the trial did not end by itself.
+    # The participant was steering until the stop (the robot moving). That the request ended
+    # the trial, not the task, is the end reason above. Its time is not compared with the
+    # request's: the end event has the time of the tick in which the loop saw the stop (that
+    # tick's start), and on a loaded machine the request was once written while that tick was
+    # descheduled, 0.53 s after its start.
     commands = [m["a"] for topic, _, m in messages if topic == ASSISTANCE]
     assert any(abs(c) > 1e-6 for c in commands[-1])
     assert math.dist(states[0]["position_m"], states[-1]["position_m"]) > 0.005
-    assert end_ns >= requested
     trial_latency = (end_ns - requested) / 1e9
     exit_latency = ended_utc - requested / 1e9
     print(
