@@ -276,6 +276,11 @@ int main(int argc, char **argv)
         if (g_reset) {
             g_reset = 0;
             avr_reset(avr);
+            /* avr_reset() drops every cycle timer, the hand-over's among them, and empties the
+             * UART: bytes from the pty would wait for an XON that the firmware never causes. */
+            pty.xon = 1;
+            hand_over(&pty);
+            next_pace = avr->cycle; /* some simavr versions restart the cycle count at 0 */
             if (trace != NULL) fprintf(trace, "%llu reset 1\n", (unsigned long long)avr->cycle);
         }
         state = avr_run(avr);
