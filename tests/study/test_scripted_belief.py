@@ -30,23 +30,9 @@ def test_the_protocol_states_task_3s_scripted_belief_as_data() -> None:
     assert ORIGINAL.task("placing").scripted_belief is None
 
 
-def test_the_belief_is_set_at_its_time_without_input_and_then_learns_from_there() -> None:
-    at_s = SORTING.scripted_belief.at_s if SORTING.scripted_belief else np.nan
-    run = dry_run(
-        ORIGINAL,
-        SORTING,
-        ORIGINAL.condition("gui"),
-        lambda t, s, g: np.zeros_like(s),
-        sample_every=1,
-        time_limit_s=10.0,
-    )
-    before, after = run.times_s < at_s - 1e-9, run.times_s >= at_s
-    assert before.sum() > 50 and after.sum() > 20
-    np.testing.assert_allclose(run.beliefs[before], 0.25)  # no input: nothing learned
-    np.testing.assert_array_equal(run.beliefs[after], np.tile(BACK, (int(after.sum()), 1)))
-    # The same task without it keeps the prior throughout.
-    task = ORIGINAL.task("avoiding")
-    plain = dry_run(
+def _hands_off(task):
+    """Ten seconds of ``task`` in the GUI condition with no input, every tick sampled."""
+    return dry_run(
         ORIGINAL,
         task,
         ORIGINAL.condition("gui"),
@@ -54,6 +40,18 @@ def test_the_belief_is_set_at_its_time_without_input_and_then_learns_from_there(
         sample_every=1,
         time_limit_s=10.0,
     )
+
+
+def test_the_belief_is_set_at_its_time_without_input_and_then_learns_from_there() -> None:
+    at_s = SORTING.scripted_belief.at_s if SORTING.scripted_belief else np.nan
+    run = _hands_off(SORTING)
+    before, after = run.times_s < at_s - 1e-9, run.times_s >= at_s
+    assert before.sum() > 50 and after.sum() > 20
+    np.testing.assert_allclose(run.beliefs[before], 0.25)  # no input: nothing learned
+    np.testing.assert_array_equal(run.beliefs[after], np.tile(BACK, (int(after.sum()), 1)))
+    # The same task without it keeps the prior throughout.
+    task = ORIGINAL.task("avoiding")
+    plain = _hands_off(task)
     np.testing.assert_allclose(plain.beliefs, np.tile(task.prior, (len(plain.beliefs), 1)))
 
 
