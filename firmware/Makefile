@@ -82,7 +82,7 @@ fuzz: $(BUILD)/fuzz/fuzz_device
 # --- The AVR image under simavr, its UART on a pty ------------------------------------------
 $(BUILD)/emu/wristband_emu: emu/wristband_emu.c
 	@mkdir -p $(@D)
-	$(CC) -std=c99 -O2 -Wall -Wextra -I/usr/include/simavr -o $@ $< -lsimavr -lsimavrparts -lpthread
+	$(CC) -std=c99 -O2 -Wall -Wextra -I/usr/include/simavr -o $@ $< -lsimavr -lutil
 
 emu-build: $(BUILD)/emu/wristband_emu $(AVR_ELF)
 

@@ -21,31 +21,33 @@
  * after a header "# f_cpu <Hz>"; "<cycle> rx_eol 1" / "<cycle> tx_eol 1" mark the end of each line
  * the firmware receives / sends. Times are simulated CPU cycles, not the wall clock.
  */
-#define _DEFAULT_SOURCE
+#define _GNU_SOURCE
 #include <errno.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <termios.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <simavr/avr_uart.h>
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
-#include <simavr/parts/uart_pty.h>
 
 #define F_CPU_HZ 16000000u
 
-/* The accessors of uart_pty's fifos (static inline functions, defined per file). */
-DEFINE_FIFO(uint8_t, uart_pty_fifo);
-
-/* ATmega328P data-space addresses of the registers the firmware drives the motors with. */
+/* ATmega328P data-space addresses: the registers the firmware drives the motors with, and the
+ * UART control register whose RXEN0 bit says its receiver is on. */
 enum {
     A_OCR0A = 0x47, A_OCR0B = 0x48,
     A_OCR1AL = 0x88, A_OCR1AH = 0x89, A_OCR1BL = 0x8A, A_OCR1BH = 0x8B,
     A_OCR2A = 0xB3, A_OCR2B = 0xB4,
-    A_PORTD = 0x2B
+    A_PORTD = 0x2B,
+    A_UCSR0B = 0xC1, RXEN0_BIT = 4
 };
 
 static volatile sig_atomic_t g_stop, g_reset;
@@ -60,62 +62,137 @@ static void on_uart(struct avr_irq_t *irq, uint32_t value, void *param)
     }
 }
 
-/* The UART's flow control, as simavr 1.6's uart_pty_connect() sets it up: bytes from the pty
- * wait in the part's fifo; while the UART has room (xon) they are handed over at once and then
- * every simulated millisecond, until the UART says it is full (xoff). */
-static void hand_over(uart_pty_t *p)
+/* USART0 <-> a pseudo-terminal, served by the simulation loop itself.
+ *
+ * simavr 1.6's uart_pty part is not used: its thread stops reading the pty once one read
+ * brought more bytes than its 512-byte fifo had room for, and moves the rest into the fifo only
+ * when a later select() says the pty is ready, which it never does while the host waits for
+ * the firmware and the firmware (in the middle of an overlong line) has nothing to say. On a
+ * loaded machine, where the emulated CPU falls behind the host's writes, that stalled the link
+ * for good after a few kilobytes. Here one loop does everything: every simulated millisecond
+ * (and at once when the host writes while the loop waits for the wall clock) it reads what the
+ * host wrote, as much as `rx` has room for (the rest waits in the kernel's pty buffer, and the
+ * host's writes block when that is full, as on a real serial port), hands bytes to the UART
+ * while the UART says it has room (XON) and writes what the firmware sent. */
+typedef struct {
+    avr_t *avr;
+    avr_irq_t *to_uart;     /* the UART's receive line (UART_IRQ_INPUT) */
+    int master, slave;      /* the slave stays open so the host may close and reopen it */
+    char slavename[64];
+    int xon;                /* the UART has room for another byte */
+    uint8_t rx[512];        /* from the host, waiting for the UART */
+    size_t rx_head, rx_tail;
+    uint8_t tx[4096];       /* from the firmware, waiting for the host */
+    size_t tx_len;
+    unsigned long tx_dropped; /* bytes the host did not take in time (its buffer was full) */
+} serial_pty_t;
+
+/* Bytes go to the UART while it has room and its receiver is on. simavr's UART drops a byte
+ * that comes while the receiver is off (before the firmware has set it up, and after a reset);
+ * here the host's bytes wait for it instead, so a host may write as soon as the pty exists. */
+static void pty_hand_over(serial_pty_t *p)
 {
-    while (p->xon && !uart_pty_fifo_isempty(&p->pty.out)) {
-        avr_raise_irq(p->irq + IRQ_UART_PTY_BYTE_OUT, uart_pty_fifo_read(&p->pty.out));
+    if (!(p->avr->data[A_UCSR0B] & (1u << RXEN0_BIT))) return;
+    while (p->xon && p->rx_head < p->rx_tail) {
+        avr_raise_irq(p->to_uart, p->rx[p->rx_head++]);
+    }
+    if (p->rx_head == p->rx_tail) p->rx_head = p->rx_tail = 0;
+}
+
+static void pty_flush_tx(serial_pty_t *p)
+{
+    ssize_t n;
+    if (p->tx_len == 0) return;
+    n = write(p->master, p->tx, p->tx_len);
+    if (n > 0) {
+        memmove(p->tx, p->tx + n, p->tx_len - (size_t)n);
+        p->tx_len -= (size_t)n;
     }
 }
 
-static avr_cycle_count_t hand_over_timer(avr_t *avr, avr_cycle_count_t when, void *param)
+/* Once per simulated millisecond: the firmware's bytes out, the host's bytes in. */
+static void pty_poll(serial_pty_t *p)
 {
-    uart_pty_t *p = (uart_pty_t *)param;
-    hand_over(p);
-    return p->xon ? when + avr->frequency / 1000u : 0;
+    pty_flush_tx(p);
+    if (p->rx_head > 0) {
+        memmove(p->rx, p->rx + p->rx_head, p->rx_tail - p->rx_head);
+        p->rx_tail -= p->rx_head;
+        p->rx_head = 0;
+    }
+    if (p->rx_tail < sizeof p->rx) {
+        ssize_t n = read(p->master, p->rx + p->rx_tail, sizeof p->rx - p->rx_tail);
+        if (n > 0) p->rx_tail += (size_t)n;
+    }
+    pty_hand_over(p);
+}
+
+/* Sleeps for `ts` of wall time, or until the host writes (when there is room to take it):
+ * its bytes are then read at once, not a simulated millisecond later. */
+static void pty_wait(serial_pty_t *p, const struct timespec *ts)
+{
+    struct pollfd pfd = {p->master, POLLIN, 0};
+    if (p->rx_tail < sizeof p->rx) {
+        ppoll(&pfd, 1, ts, NULL);
+    } else {
+        nanosleep(ts, NULL);
+    }
+}
+
+static void on_uart_output(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+    serial_pty_t *p = (serial_pty_t *)param;
+    (void)irq;
+    if (p->tx_len == sizeof p->tx) pty_flush_tx(p);
+    if (p->tx_len < sizeof p->tx) {
+        p->tx[p->tx_len++] = (uint8_t)value;
+    } else {
+        p->tx_dropped++;
+    }
+    if (value == '\n') pty_flush_tx(p);
 }
 
 static void on_xon(struct avr_irq_t *irq, uint32_t value, void *param)
 {
-    uart_pty_t *p = (uart_pty_t *)param;
+    serial_pty_t *p = (serial_pty_t *)param;
     (void)irq;
     (void)value;
     p->xon = 1;
-    hand_over(p);
-    if (p->xon) {
-        avr_cycle_timer_register(p->avr, p->avr->frequency / 1000u, hand_over_timer, p);
-    }
+    pty_hand_over(p);
 }
 
 static void on_xoff(struct avr_irq_t *irq, uint32_t value, void *param)
 {
-    uart_pty_t *p = (uart_pty_t *)param;
+    serial_pty_t *p = (serial_pty_t *)param;
     (void)irq;
     (void)value;
     p->xon = 0;
-    avr_cycle_timer_cancel(p->avr, hand_over_timer, p);
 }
 
-/* USART0 <-> the pty: what uart_pty_connect(p, '0') does, without its /tmp/simavr-uart0 link
- * and without its note on stdout. */
-static void connect_uart0(uart_pty_t *p)
+/* Opens the pty (raw, the master non-blocking) and wires it to USART0; 0 on success. */
+static int pty_open(serial_pty_t *p, avr_t *avr)
 {
+    struct termios tio;
     uint32_t flags = 0;
-    avr_irq_t *src = avr_io_getirq(p->avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT);
-    avr_irq_t *dst = avr_io_getirq(p->avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
-    avr_irq_t *xon = avr_io_getirq(p->avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XON);
-    avr_irq_t *xoff = avr_io_getirq(p->avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF);
-
+    memset(p, 0, sizeof *p);
+    p->avr = avr;
+    p->xon = 1;
+    if (openpty(&p->master, &p->slave, p->slavename, NULL, NULL) != 0) return -1;
+    tcgetattr(p->slave, &tio);
+    cfmakeraw(&tio);
+    tcsetattr(p->slave, TCSANOW, &tio);
+    fcntl(p->master, F_SETFL, fcntl(p->master, F_GETFL) | O_NONBLOCK);
     /* The UART must not also echo the binary stream on simavr's stdout. */
-    avr_ioctl(p->avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
+    avr_ioctl(avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
     flags &= ~(uint32_t)AVR_UART_FLAG_STDIO;
-    avr_ioctl(p->avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
-    avr_connect_irq(src, p->irq + IRQ_UART_PTY_BYTE_IN);
-    avr_connect_irq(p->irq + IRQ_UART_PTY_BYTE_OUT, dst);
-    avr_irq_register_notify(xon, on_xon, p);
-    avr_irq_register_notify(xoff, on_xoff, p);
+    avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
+    p->to_uart = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+    avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT),
+                            on_uart_output, p);
+    avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XON),
+                            on_xon, p);
+    avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF),
+                            on_xoff, p);
+    return 0;
 }
 
 /* Copy what simavr printed while loading (held in `held`) to stderr, after the path. */
@@ -171,7 +248,7 @@ int main(int argc, char **argv)
     double speed = 1.0;
     elf_firmware_t fw;
     avr_t *avr;
-    uart_pty_t pty;
+    serial_pty_t pty;
     FILE *trace = NULL, *held;
     unsigned last[8], now_v[8];
     uint64_t start_ns, next_pace = 0;
@@ -238,19 +315,23 @@ int main(int argc, char **argv)
         avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT),
                                 on_uart, avr);
     }
-    uart_pty_init(avr, &pty);
-    connect_uart0(&pty);
+    if (pty_open(&pty, avr) != 0) {
+        fflush(stdout);
+        release_held(held);
+        fprintf(stderr, "wristband_emu: cannot open a pseudo-terminal: %s\n", strerror(errno));
+        return 1;
+    }
     fflush(stdout);
     dup2(saved_stdout, STDOUT_FILENO);
     close(saved_stdout);
-    if (pty.pty.slavename[0] == '\0') {
+    if (pty.slavename[0] == '\0') {
         release_held(held);
         fprintf(stderr, "wristband_emu: simavr could not open a pseudo-terminal\n");
         return 1;
     }
     if (link_path != NULL) {
         unlink(link_path);
-        if (symlink(pty.pty.slavename, link_path) != 0) {
+        if (symlink(pty.slavename, link_path) != 0) {
             release_held(held);
             fprintf(stderr, "wristband_emu: cannot link %s: %s; give -l a path in a folder "
                             "you can write\n", link_path, strerror(errno));
@@ -258,7 +339,7 @@ int main(int argc, char **argv)
         }
         linked = 1;
     }
-    printf("%s\n", pty.pty.slavename);
+    printf("%s\n", pty.slavename);
     fflush(stdout);
     release_held(held);
 
@@ -276,10 +357,10 @@ int main(int argc, char **argv)
         if (g_reset) {
             g_reset = 0;
             avr_reset(avr);
-            /* avr_reset() drops every cycle timer, the hand-over's among them, and empties the
-             * UART: bytes from the pty would wait for an XON that the firmware never causes. */
+            /* avr_reset() empties the UART: bytes from the pty would otherwise wait for an XON
+             * that the restarted firmware never causes. */
             pty.xon = 1;
-            hand_over(&pty);
+            pty_hand_over(&pty);
             next_pace = avr->cycle; /* some simavr versions restart the cycle count at 0 */
             if (trace != NULL) fprintf(trace, "%llu reset 1\n", (unsigned long long)avr->cycle);
         }
@@ -313,24 +394,28 @@ int main(int argc, char **argv)
                     uint64_t ahead = sim_ns - wall;
                     struct timespec ts = {(time_t)(ahead / 1000000000u),
                                           (long)(ahead % 1000000000u)};
-                    nanosleep(&ts, NULL);
+                    pty_wait(&pty, &ts);
                 }
             }
+            pty_poll(&pty);
         }
     }
     g_trace = NULL;
     if (trace != NULL) fclose(trace);
     fprintf(stderr, "wristband_emu: simulated %.0f ms in %.0f ms of wall time\n",
             (double)avr->cycle / (F_CPU_HZ / 1000u), (double)(wall_ns() - start_ns) / 1e6);
-    /* No uart_pty_stop(): it stops its thread with SIGINT, which this harness catches, and
-     * would then wait for it forever. Exiting ends the thread; the kernel closes the pty. */
+    pty_flush_tx(&pty);
+    if (pty.tx_dropped > 0) {
+        fprintf(stderr, "wristband_emu: the host did not read %lu bytes the firmware sent "
+                        "(its side of the pty was full)\n", pty.tx_dropped);
+    }
     if (linked) {
         /* Only our own link: a newer emulator may have taken the path over since. */
-        char target[sizeof pty.pty.slavename];
+        char target[sizeof pty.slavename];
         ssize_t n = readlink(link_path, target, sizeof target - 1);
         if (n >= 0) {
             target[n] = '\0';
-            if (strcmp(target, pty.pty.slavename) == 0) unlink(link_path);
+            if (strcmp(target, pty.slavename) == 0) unlink(link_path);
         }
     }
     fflush(NULL);

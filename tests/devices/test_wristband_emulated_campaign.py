@@ -68,36 +68,14 @@ class _Port:
         while view:
             view = view[os.write(self.fd, view[:256]) :]
 
-    def write_paced(
-        self,
-        data: bytes,
-        emulator: Emulator,
-        chunk: int = 32,
-        pause_s: float = 0.015,
-        window_lines: int = 8,
-        stall_s: float = 120.0,
-    ) -> None:
+    def write_paced(self, data: bytes, chunk: int = 32, pause_s: float = 0.015) -> None:
         """``data`` at about 2 kB/s of wall time, below the emulated UART's line rate (115200
-        baud at half speed: 5.8 kB/s), as a real serial link delivers it, and never more than
-        ``window_lines`` line ends ahead of what the firmware has received (the emulator's
-        trace): on a loaded machine the emulated CPU runs slower than the wall clock, and
-        bytes written faster than it takes them pile up in the pty. Written at once, a
-        multi-kilobyte burst made simavr 1.6's pty bridge (uart_pty) stop delivering bytes to
-        the UART altogether (its XON was lost): a harness limit, not the firmware's."""
-        sent_lines = 0
+        baud at half speed: 5.8 kB/s), as a real serial link delivers it. On a loaded machine
+        the emulated CPU may take bytes slower than that; they wait in the pty, and a write
+        blocks when it is full, as on a real port."""
         for k in range(0, len(data), chunk):
-            piece = data[k : k + chunk]
-            self.write(piece)
-            sent_lines += piece.count(b"\n")
+            self.write(data[k : k + chunk])
             time.sleep(pause_s)
-            deadline = time.monotonic() + stall_s
-            while sent_lines - emulator.lines_received() > window_lines:
-                if time.monotonic() > deadline:
-                    raise AssertionError(
-                        f"the emulated UART took no line in {stall_s} s: "
-                        f"{emulator.lines_received()} of {sent_lines} lines received"
-                    )
-                time.sleep(0.01)
 
     def wait_for(self, predicate, timeout_s: float = 120.0) -> bytes:  # type: ignore[no-untyped-def]
         deadline = time.monotonic() + timeout_s
@@ -221,6 +199,23 @@ def test_the_campaign_holds_no_frame_the_device_may_act_on():
     assert campaign(27) == lines  # seeded: the same campaign every run
 
 
+def test_a_burst_of_kilobytes_at_once_is_all_taken(emulator: Emulator):
+    """An overlong line of 3 KB, a resynchronising line end and a PING, written in one go,
+    faster than the UART takes them: every byte reaches the firmware, which refuses the line
+    (ERR OVERSIZE) and answers the PING. simavr 1.6's own pty bridge stopped reading the pty
+    after a read that overfilled its fifo while the firmware had nothing to say, and the PING
+    was never answered; the harness's bridge reads in the simulation loop instead."""
+    port = _Port(emulator.pty)
+    try:
+        port.write(encode(1, "PING"))
+        port.wait_for(lambda line: line.startswith(b"1 1 PONG "))
+        port.write(b"B" * 3000 + b"\n" + encode(2, "PING"))
+        port.wait_for(lambda line: b" ERR OVERSIZE" in line, timeout_s=60.0)
+        port.wait_for(lambda line: line.startswith(b"1 2 PONG "), timeout_s=60.0)
+    finally:
+        port.close()
+
+
 @pytest.mark.slow
 def test_hostile_frames_into_the_avr_image_never_actuate_and_it_stays_responsive(
     emulator: Emulator,
@@ -231,7 +226,7 @@ def test_hostile_frames_into_the_avr_image_never_actuate_and_it_stays_responsive
         port.wait_for(lambda line: line.startswith(b"1 1 PONG "))
         before = emulator.trace()
         start_ms, resets, start_line = before.end_ms, len(before.resets), len(port.lines)
-        port.write_paced(b"".join(campaign(27)), emulator)
+        port.write_paced(b"".join(campaign(27)))
         # Resynchronise (an empty line), then the liveness check: a PING is answered.
         port.write(b"\n" + encode(40_001, "PING"))
         port.wait_for(lambda line: line.startswith(b"1 40001 PONG "))

@@ -137,8 +137,6 @@ class Emulator:
         self.trace_path = folder / "trace.txt"
         self.proc: subprocess.Popen[bytes] | None = None
         self.pty = ""
-        self._trace_offset = 0
-        self._rx_lines = 0
 
     def start(self) -> Emulator:
         # Half speed: on this shared machine a stall of the host process must not look like
@@ -180,18 +178,6 @@ class Emulator:
     def trace(self) -> Trace:
         time.sleep(0.05)  # the harness flushes its trace every simulated millisecond
         return read_trace(self.trace_path)
-
-    def lines_received(self) -> int:
-        """How many line ends the firmware has received so far (the trace's ``rx_eol``s),
-        read incrementally: the host's writes can be paced on the emulated UART's progress."""
-        with self.trace_path.open("rb") as f:
-            f.seek(self._trace_offset)
-            chunk = f.read()
-        done = chunk.rpartition(b"\n")[0]  # whole lines only; the rest is read next time
-        if done:
-            self._trace_offset += len(done) + 1
-            self._rx_lines += done.count(b" rx_eol ")
-        return self._rx_lines
 
 
 def emulator_fixture(tmp_path: Path) -> Iterator[Emulator]:
