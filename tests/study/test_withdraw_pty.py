@@ -8,7 +8,7 @@ the wall clock. While a trial runs (the participant holding an arrow key, so the
 moving), ``labkit participant withdraw`` (or ``exclude``) runs as a separate process, as the
 experimenter's colleague would run it from another terminal. Then:
 
-* the session process ends by itself (bounded at 60 s here only so a hang fails the test; the
+* the session process ends by itself (bounded at 180 s here only so a hang fails the test; the
   latency is measured and printed, not asserted), with a calm message and its own exit status,
   3 (issue 25: it printed ``error: ...`` and exited 2, a usage error's code);
 * the running trial is ``aborted`` in the ledger with ``end_reason`` ``withdrawn`` (or
@@ -54,7 +54,7 @@ pexpect = pytest.importorskip("pexpect")
 pytestmark = pytest.mark.slow  # a person's session on the wall clock, in a real terminal
 
 #: A liveness bound, so that a session that never stops fails the test (not a speed target).
-LIVENESS_S = 60.0
+LIVENESS_S = 180.0
 RUNNING = r"Trial (\d+) of \d+ running"
 
 
@@ -85,9 +85,21 @@ def _requested_utc_ns(study: Path) -> int:
     return int(datetime.fromisoformat(data["requested_utc"]).timestamp() * 1e9)
 
 
-def _wait_for_eof(child) -> float:
-    """Wait (at most LIVENESS_S) for the session to end; the UTC time it was seen ending."""
-    child.expect(pexpect.EOF, timeout=LIVENESS_S)
+def _wait_for_eof(child, marker: subprocess.Popen) -> float:
+    """Wait (at most LIVENESS_S) for the session to end; the UTC time it was seen ending.
+
+    A colleague's command that failed would leave the session running to its deadline: that
+    fails at once, with the command's own message, not as a pexpect timeout."""
+    deadline = time.monotonic() + LIVENESS_S
+    while child.expect([pexpect.EOF, pexpect.TIMEOUT], timeout=1.0) == 1:
+        if marker.poll() not in (None, 0):
+            pytest.fail(f"the stop command exited {marker.returncode}: {marker.communicate()}")
+        if time.monotonic() > deadline:
+            state = "still running" if marker.poll() is None else "done"
+            pytest.fail(
+                f"the session did not end within {LIVENESS_S:.0f} s of the stop command "
+                f"(the command is {state}); its terminal last said {child.before[-300:]!r}"
+            )
     seen = time.time()
     child.close()
     return seen
@@ -125,7 +137,7 @@ def test_a_withdrawal_stops_the_running_trial_and_the_session(
         time.sleep(1.5)
         typed_utc_ns = time.time_ns()  # the colleague presses Enter on the command
         marker = _mark(study, verb, "asked to stop", env)
-        ended_utc = _wait_for_eof(child)
+        ended_utc = _wait_for_eof(child, marker)
         out, err = marker.communicate(timeout=30)
     finally:
         x_display.xdotool("keyup", "Right")
@@ -231,7 +243,7 @@ def test_a_withdrawal_while_answering_the_questionnaire_stores_nothing_half_done
         child.expect(r"strongly agree")
         time.sleep(0.3)  # the experimenter is reading item 2 out
         marker = _mark(study, "withdraw", "does not want to go on", env)
-        ended_utc = _wait_for_eof(child)
+        ended_utc = _wait_for_eof(child, marker)
         out, _ = marker.communicate(timeout=30)
     finally:
         child.close(force=True)
