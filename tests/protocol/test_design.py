@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import copy
-import importlib.util
 from pathlib import Path
 from typing import Any
 
+import design_protocols as designs
 import pytest
 
 from labkit.protocol.model import (
@@ -16,13 +16,6 @@ from labkit.protocol.model import (
     load_protocol,
     validate_protocol,
 )
-
-_spec = importlib.util.spec_from_file_location(
-    "_design_protocols", Path(__file__).with_name("design_protocols.py")
-)
-assert _spec is not None and _spec.loader is not None
-designs = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(designs)
 
 
 def _problems(data: dict[str, Any], tmp_path: Path) -> list[str]:

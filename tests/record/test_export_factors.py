@@ -4,10 +4,10 @@ files, their Table Schemas and the data dictionary; a flat study adds none."""
 from __future__ import annotations
 
 import copy
-import importlib.util
 import json
 from pathlib import Path
 
+import design_protocols as designs
 import pandas as pd
 import pytest
 
@@ -16,14 +16,6 @@ from labkit.record.export import TRIAL_COLUMNS, export_study
 from labkit.record.tables import read_study
 from labkit.sim import SimulatedParticipant
 from labkit.study.demo import run_demo
-
-REPO = Path(__file__).resolve().parents[2]
-_spec = importlib.util.spec_from_file_location(
-    "_design_protocols", REPO / "tests" / "protocol" / "design_protocols.py"
-)
-assert _spec is not None and _spec.loader is not None
-designs = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(designs)
 
 
 @pytest.fixture(scope="module")

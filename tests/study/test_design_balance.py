@@ -7,12 +7,12 @@ within each group, so each group is balanced on its own.
 
 from __future__ import annotations
 
-import importlib.util
 import itertools
 from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
 
+import design_protocols as designs
 import pytest
 
 from labkit.errors import StudyError
@@ -22,13 +22,6 @@ from labkit.study.allocation import between_level, slot
 from labkit.study.counterbalance import condition_order
 from labkit.study.enrolment import enrol, set_status
 from labkit.study.status import study_status
-
-_spec = importlib.util.spec_from_file_location(
-    "_design_protocols", Path(__file__).parents[1] / "protocol" / "design_protocols.py"
-)
-assert _spec is not None and _spec.loader is not None
-designs = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(designs)
 
 
 def _positions(orders: Sequence[Sequence[str]]) -> Counter[tuple[str, int]]:

@@ -7,11 +7,11 @@ files that are read back.
 from __future__ import annotations
 
 import copy
-import importlib.util
 import json
 from pathlib import Path
 from typing import Any
 
+import design_protocols as designs
 import pytest
 from mcap.reader import make_reader
 
@@ -23,13 +23,6 @@ from labkit.record.planned_trial import PlannedTrial
 from labkit.record.recorder import TrialRecorder
 from labkit.sim import SimulatedParticipant
 from labkit.study.simulated_session import SimulatedSession, run_simulated_session
-
-_spec = importlib.util.spec_from_file_location(
-    "_design_protocols", Path(__file__).parents[1] / "protocol" / "design_protocols.py"
-)
-assert _spec is not None and _spec.loader is not None
-designs = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(designs)
 
 FACTORY = SimulatedParticipant.from_protocol
 

@@ -6,10 +6,10 @@ from __future__ import annotations
 
 import copy
 import functools
-import importlib.util
 from dataclasses import dataclass
 from pathlib import Path
 
+import design_protocols as designs
 import pytest
 
 import labkit.study.session_devices as session_devices
@@ -19,14 +19,6 @@ from labkit.protocol import load_protocol
 from labkit.study.distractor_drivers import distractor_config
 from labkit.study.session_devices import SessionDevices
 from labkit.study.session_options import SessionOptions
-
-REPO = Path(__file__).resolve().parents[2]
-_spec = importlib.util.spec_from_file_location(
-    "_design_protocols", REPO / "tests" / "protocol" / "design_protocols.py"
-)
-assert _spec is not None and _spec.loader is not None
-designs = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(designs)
 
 
 @dataclass
