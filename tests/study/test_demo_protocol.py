@@ -17,7 +17,6 @@ import pytest
 from typer.testing import CliRunner
 
 from labkit.cli import app
-from labkit.record.audit import audit_study
 from labkit.record.models import TrialState
 from labkit.record.study_folder import open_study
 
@@ -44,41 +43,55 @@ def _labkit_here(*args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.CompletedProcess(list(args), result.exit_code, result.stdout, stderr)
 
 
+#: The worked example, ``protocols/gui-haptic.yaml``.
+WORKED_EXAMPLE = REPO / "protocols" / "gui-haptic.yaml"
+
+
+def _one_task_example(folder: Path) -> Path:
+    """The worked example with its Sorting task only, every other byte as shipped: the
+    end-to-end run checks the 2x2 design's counterbalancing, conditions, audit, report,
+    status and export columns, none of which depends on how many tasks each condition has,
+    and the second task (Placing) doubled every cost of it (the sessions, the analysis's
+    and the export's reading of every sample). The whole file validates in
+    tests/protocol/test_protocol_validation.py and its design is checked in
+    tests/protocol/test_design.py."""
+    text = WORKED_EXAMPLE.read_text(encoding="utf-8")
+    start = text.index("  - id: placing\n")
+    end = text.index("\n# A gamepad", start)
+    assert text[:start].count("  - id: sorting\n") == 1  # the task that stays
+    path = folder / "gui-haptic-sorting.yaml"
+    path.write_text(text[:start] + text[end + 1 :], encoding="utf-8")
+    return path
+
+
 @pytest.mark.slow
 def test_demo_runs_the_worked_example_end_to_end(tmp_path: Path) -> None:
+    protocol = _one_task_example(tmp_path)
     out = tmp_path / "study"
     proc = _labkit(
-        "demo",
-        "--protocol",
-        str(REPO / "protocols" / "gui-haptic.yaml"),
-        "--participants",
-        "4",
-        "--out",
-        str(out),
-        cwd=tmp_path,
+        "demo", "--protocol", str(protocol), "--participants", "4", "--out", str(out), cwd=tmp_path
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "Ran 4 simulated participants: 32 trials" in proc.stdout
-    assert "Audit: 32 trials, 32 files, no errors." in proc.stdout
+    # 4 participants x 4 crossed conditions x 1 task; the demo audits the folder it made
+    # (labkit.record.audit.audit_study) and prints "no errors" only when it has none.
+    assert "Ran 4 simulated participants: 16 trials" in proc.stdout
+    assert "Audit: 16 trials, 16 files, no errors." in proc.stdout
     assert (out / "reports" / "analysis" / "report.html").is_file()
     with open_study(out) as ledger:
         stored = ledger.protocol().sha256
         orders = [tuple(p.condition_order) for p in ledger.participants()]
         trials = ledger.trials()
-    assert (
-        stored == hashlib.sha256((REPO / "protocols" / "gui-haptic.yaml").read_bytes()).hexdigest()
-    )
+    assert stored == hashlib.sha256(protocol.read_bytes()).hexdigest()
     # one whole 4-row Williams square over the crossed conditions
     assert len(set(orders)) == 4
     assert all(len({o[k] for o in orders}) == 4 for k in range(4))
-    assert all(t.state is TrialState.COMPLETE for t in trials)
+    assert len(trials) == 16 and all(t.state is TrialState.COMPLETE for t in trials)
     assert {t.condition for t in trials} == {
         "gui_haptic-low",
         "gui_haptic-high",
         "ar_haptic-low",
         "ar_haptic-high",
     }
-    assert audit_study(out).ok
     status = _labkit_here("session", "status", str(out), "--json")
     assert json.loads(status.stdout)["balanced"] is True
     exported = _labkit_here("export", str(out), "--format", "csv", "--out", str(tmp_path / "x"))
@@ -110,7 +123,7 @@ def test_demo_names_an_unknown_bundled_protocol(
 
 def test_demo_refuses_a_protocol_that_does_not_validate(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
-    text = (REPO / "protocols" / "gui-haptic.yaml").read_text()
+    text = WORKED_EXAMPLE.read_text()
     bad.write_text(text.replace("{alpha: 0.6}", "{alpha: 0.6, gamma: 1}"))
     proc = _labkit_here("demo", "--protocol", str(bad), "--out", str(tmp_path / "s"))
     assert proc.returncode != 0
