@@ -28,6 +28,7 @@ from typing import Any
 import orjson
 
 from labkit import bundled
+from labkit.compiled_schema import Check, compile_schema
 from labkit.errors import RecordError
 
 __all__ = [
@@ -328,6 +329,13 @@ def _validator(schema_name: str, package: str = "") -> Any:
     return jsonschema.Draft202012Validator(schema)
 
 
+@functools.cache
+def _compiled_check(schema_name: str, package: str = "") -> Check | None:
+    """The schema compiled once (:mod:`labkit.compiled_schema`), or ``None`` when it uses a
+    keyword only jsonschema checks."""
+    return compile_schema(_schema_dict(schema_name, package))
+
+
 def validate_message(topic: str, payload: Mapping[str, Any]) -> None:
     """Check ``payload`` against ``topic``'s schema, as it would be recorded.
 
@@ -343,7 +351,12 @@ def validate_message(topic: str, payload: Mapping[str, Any]) -> None:
     """
     ch = channel(topic)
     as_recorded = orjson.loads(orjson.dumps(payload, option=orjson.OPT_SERIALIZE_NUMPY))
-    validator = _validator(ch.schema_name, ch.schema_package)
+    validator = _validator(ch.schema_name, ch.schema_package)  # (checks the schema, once)
+    # The compiled check answers "valid" in microseconds; jsonschema, which walks the schema
+    # anew for each message, then only describes what is wrong with an invalid one.
+    check = _compiled_check(ch.schema_name, ch.schema_package)
+    if check is not None and check(as_recorded):
+        return
     errors = sorted(validator.iter_errors(as_recorded), key=lambda e: e.path)
     if errors:
         lines = "; ".join(

@@ -30,6 +30,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "labkit.numeric_environment",
         "labkit.bundled",
         "labkit.json_value",
+        "labkit.compiled_schema",
         "labkit.plugins",
     ),
     ("labkit.autonomy",),
