@@ -197,10 +197,12 @@ def test_fit_model_simulates_the_protocol_it_is_given(quick_demo, tmp_path: Path
             "1",
             "--seed",
             "2",
+            # (what this test checks is --protocol: no held-out folds and one bootstrap
+            # study, the least fit-model takes; test_fit_model_on_a_quick_demo checks both)
             "--bootstrap",
-            "2",
+            "1",
             "--folds",
-            "2",
+            "0",
             "--out",
             str(out),
         ],
