@@ -58,7 +58,7 @@ import pickle
 import re
 import secrets
 import shutil
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TypeAlias, TypedDict
@@ -220,36 +220,86 @@ def _bounded(value: object, path: Path) -> None:
     """Refuse a pickle whose content is too big or too deep before anything walks it.
 
     A few hundred bytes of pickle can describe a list that holds one shared list a million
-    times, each holding it again: reading it is cheap, turning it into arrays is not.
+    times, each holding it again: reading it is cheap, turning it into arrays is not. Its
+    values are counted with repetition (:func:`pickle_extent`), each distinct list measured
+    once, so such a pickle is refused at once rather than after walking its first
+    :data:`MAX_PICKLE_ITEMS` values one by one.
     """
-    budget = MAX_PICKLE_ITEMS
-    stack: list[tuple[object, int]] = [(value, 0)]
+    values, height = pickle_extent(value, path)
+    if height > MAX_PICKLE_DEPTH:
+        raise _too_deep(path)
+    if values > MAX_PICKLE_ITEMS:
+        raise RecordError(
+            f"{path} holds more than {MAX_PICKLE_ITEMS} values (shared values "
+            f"counted each time they are used): not one of the original "
+            f"study's logs"
+        )
+
+
+def _too_deep(path: Path) -> RecordError:
+    return RecordError(
+        f"{path}: values nested deeper than {MAX_PICKLE_DEPTH} levels; the "
+        f"original study's rows are lists of arrays (users/README.md)"
+    )
+
+
+def _children(item: object) -> Collection[object] | None:
+    """A list's, tuple's or dict's values (a dict's keys are not counted); ``None`` for a
+    value that holds none."""
+    if isinstance(item, dict):
+        return item.values()
+    if isinstance(item, list | tuple):
+        return item
+    return None
+
+
+def _leaf_values(item: object, path: Path) -> int:
+    if isinstance(item, np.ndarray):
+        if item.dtype.kind == "O":
+            raise RecordError(
+                f"{path}: an array of Python objects; the original study's arrays hold numbers"
+            )
+        return int(item.size)
+    return 1
+
+
+def pickle_extent(value: object, path: Path) -> tuple[int, int]:
+    """``(values, height)`` of an unpickled ``value``, as if every shared list were copied.
+
+    With :math:`n(x) = 1` for a scalar, :math:`n(x) =` ``x.size`` for an array and
+    :math:`n(x) = |x| + \\sum_{c \\in x} n(c)` for a list, tuple or dict (its values), and the
+    height :math:`h(x) = 0` for a value without children, :math:`1 + \\max_c h(c)` otherwise
+    (a value at depth :math:`d` below ``value`` exists exactly when :math:`h(\\text{value})
+    \\ge d`). Each distinct container is measured once, by identity, so the cost is the
+    count of distinct objects, not of :math:`n`. The walk stops (raising the
+    :data:`MAX_PICKLE_DEPTH` error) as soon as it goes deeper than that, which also ends a
+    cycle (a list that holds itself is infinitely deep), and at an array of Python objects.
+    """
+    measured: dict[int, tuple[int, int]] = {}
+    stack: list[tuple[object, int, bool]] = [(value, 0, False)]
     while stack:
-        item, depth = stack.pop()
+        item, depth, done = stack.pop()
         if depth > MAX_PICKLE_DEPTH:
-            raise RecordError(
-                f"{path}: values nested deeper than {MAX_PICKLE_DEPTH} levels; the "
-                f"original study's rows are lists of arrays (users/README.md)"
-            )
-        if isinstance(item, np.ndarray):
-            if item.dtype.kind == "O":
-                raise RecordError(
-                    f"{path}: an array of Python objects; the original study's arrays hold numbers"
-                )
-            budget -= item.size
-        elif isinstance(item, list | tuple | dict):
-            children = item.values() if isinstance(item, dict) else item
-            budget -= len(children)
-            if budget >= 0:
-                stack.extend((child, depth + 1) for child in children)
-        else:
-            budget -= 1
-        if budget < 0:
-            raise RecordError(
-                f"{path} holds more than {MAX_PICKLE_ITEMS} values (shared values "
-                f"counted each time they are used): not one of the original "
-                f"study's logs"
-            )
+            raise _too_deep(path)
+        children = _children(item)
+        if children is None:
+            _leaf_values(item, path)  # (an object array is refused wherever it is)
+            continue
+        key = id(item)
+        if done:
+            values, height = len(children), 0
+            for child in children:
+                sub = measured.get(id(child)) if _children(child) is not None else None
+                n, h = sub if sub is not None else (_leaf_values(child, path), 0)
+                values, height = values + n, max(height, h + 1)
+            measured[key] = (values, height)
+            continue
+        if key in measured:
+            continue
+        stack.append((item, depth, True))
+        stack.extend((child, depth + 1, False) for child in children)
+    children = _children(value)
+    return measured[id(value)] if children is not None else (_leaf_values(value, path), 0)
 
 
 @dataclass
