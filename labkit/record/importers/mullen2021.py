@@ -58,7 +58,7 @@ import pickle
 import re
 import secrets
 import shutil
-from collections.abc import Callable, Collection, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TypeAlias, TypedDict
@@ -243,24 +243,20 @@ def _too_deep(path: Path) -> RecordError:
     )
 
 
-def _children(item: object) -> Collection[object] | None:
-    """A list's, tuple's or dict's values (a dict's keys are not counted); ``None`` for a
-    value that holds none."""
-    if isinstance(item, dict):
-        return item.values()
-    if isinstance(item, list | tuple):
-        return item
-    return None
+#: The values that hold other values (a dict's keys are not counted, only its values).
+_CONTAINERS = (list, tuple, dict)
+_Container: TypeAlias = list[object] | tuple[object, ...] | dict[object, object]
 
 
 def _leaf_values(item: object, path: Path) -> int:
-    if isinstance(item, np.ndarray):
-        if item.dtype.kind == "O":
-            raise RecordError(
-                f"{path}: an array of Python objects; the original study's arrays hold numbers"
-            )
-        return int(item.size)
-    return 1
+    """A leaf's count: an array's size (an array of Python objects is refused), else 1."""
+    if not isinstance(item, np.ndarray):
+        return 1
+    if item.dtype.kind == "O":
+        raise RecordError(
+            f"{path}: an array of Python objects; the original study's arrays hold numbers"
+        )
+    return int(item.size)
 
 
 def pickle_extent(value: object, path: Path) -> tuple[int, int]:
@@ -272,34 +268,43 @@ def pickle_extent(value: object, path: Path) -> tuple[int, int]:
     (a value at depth :math:`d` below ``value`` exists exactly when :math:`h(\\text{value})
     \\ge d`). Each distinct container is measured once, by identity, so the cost is the
     count of distinct objects, not of :math:`n`. The walk stops (raising the
-    :data:`MAX_PICKLE_DEPTH` error) as soon as it goes deeper than that, which also ends a
-    cycle (a list that holds itself is infinitely deep), and at an array of Python objects.
+    :data:`MAX_PICKLE_DEPTH` error) as soon as it would go deeper than that, which also ends
+    a cycle (a list that holds itself is infinitely deep), and at an array of Python objects.
     """
+    if not isinstance(value, _CONTAINERS):
+        return _leaf_values(value, path), 0
     measured: dict[int, tuple[int, int]] = {}
-    stack: list[tuple[object, int, bool]] = [(value, 0, False)]
+    # (container, its depth, None) to measure; (container, depth, (values, height, the
+    # containers it holds)) once those are measured, to add them up.
+    stack: list[tuple[_Container, int, tuple[int, int, list[_Container]] | None]]
+    stack = [(value, 0, None)]
     while stack:
-        item, depth, done = stack.pop()
-        if depth > MAX_PICKLE_DEPTH:
+        item, depth, inner = stack.pop()
+        if inner is not None:
+            values, height, subs = inner
+            for sub in subs:
+                n, h = measured[id(sub)]
+                values += n
+                height = max(height, h + 1)
+            measured[id(item)] = (values, height)
+            continue
+        if id(item) in measured:
+            continue
+        children = item.values() if isinstance(item, dict) else item
+        if not children:
+            measured[id(item)] = (0, 0)
+            continue
+        if depth + 1 > MAX_PICKLE_DEPTH:
             raise _too_deep(path)
-        children = _children(item)
-        if children is None:
-            _leaf_values(item, path)  # (an object array is refused wherever it is)
-            continue
-        key = id(item)
-        if done:
-            values, height = len(children), 0
-            for child in children:
-                sub = measured.get(id(child)) if _children(child) is not None else None
-                n, h = sub if sub is not None else (_leaf_values(child, path), 0)
-                values, height = values + n, max(height, h + 1)
-            measured[key] = (values, height)
-            continue
-        if key in measured:
-            continue
-        stack.append((item, depth, True))
-        stack.extend((child, depth + 1, False) for child in children)
-    children = _children(value)
-    return measured[id(value)] if children is not None else (_leaf_values(value, path), 0)
+        values, subs = len(children), list[_Container]()
+        for child in children:
+            if isinstance(child, _CONTAINERS):
+                subs.append(child)
+            else:
+                values += _leaf_values(child, path)
+        stack.append((item, depth, (values, 1, subs)))
+        stack.extend((sub, depth + 1, None) for sub in subs)
+    return measured[id(value)]
 
 
 @dataclass
