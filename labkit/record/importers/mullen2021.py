@@ -220,36 +220,91 @@ def _bounded(value: object, path: Path) -> None:
     """Refuse a pickle whose content is too big or too deep before anything walks it.
 
     A few hundred bytes of pickle can describe a list that holds one shared list a million
-    times, each holding it again: reading it is cheap, turning it into arrays is not.
+    times, each holding it again: reading it is cheap, turning it into arrays is not. Its
+    values are counted with repetition (:func:`pickle_extent`), each distinct list measured
+    once, so such a pickle is refused at once rather than after walking its first
+    :data:`MAX_PICKLE_ITEMS` values one by one.
     """
-    budget = MAX_PICKLE_ITEMS
-    stack: list[tuple[object, int]] = [(value, 0)]
+    values, height = pickle_extent(value, path)
+    if height > MAX_PICKLE_DEPTH:
+        raise _too_deep(path)
+    if values > MAX_PICKLE_ITEMS:
+        raise RecordError(
+            f"{path} holds more than {MAX_PICKLE_ITEMS} values (shared values "
+            f"counted each time they are used): not one of the original "
+            f"study's logs"
+        )
+
+
+def _too_deep(path: Path) -> RecordError:
+    return RecordError(
+        f"{path}: values nested deeper than {MAX_PICKLE_DEPTH} levels; the "
+        f"original study's rows are lists of arrays (users/README.md)"
+    )
+
+
+#: The values that hold other values (a dict's keys are not counted, only its values).
+_CONTAINERS = (list, tuple, dict)
+_Container: TypeAlias = list[object] | tuple[object, ...] | dict[object, object]
+
+
+def _leaf_values(item: object, path: Path) -> int:
+    """A leaf's count: an array's size (an array of Python objects is refused), else 1."""
+    if not isinstance(item, np.ndarray):
+        return 1
+    if item.dtype.kind == "O":
+        raise RecordError(
+            f"{path}: an array of Python objects; the original study's arrays hold numbers"
+        )
+    return int(item.size)
+
+
+def pickle_extent(value: object, path: Path) -> tuple[int, int]:
+    """``(values, height)`` of an unpickled ``value``, as if every shared list were copied.
+
+    With :math:`n(x) = 1` for a scalar, :math:`n(x) =` ``x.size`` for an array and
+    :math:`n(x) = |x| + \\sum_{c \\in x} n(c)` for a list, tuple or dict (its values), and the
+    height :math:`h(x) = 0` for a value without children, :math:`1 + \\max_c h(c)` otherwise
+    (a value at depth :math:`d` below ``value`` exists exactly when :math:`h(\\text{value})
+    \\ge d`). Each distinct container is measured once, by identity, so the cost is the
+    count of distinct objects, not of :math:`n`. The walk stops (raising the
+    :data:`MAX_PICKLE_DEPTH` error) as soon as it would go deeper than that, which also ends
+    a cycle (a list that holds itself is infinitely deep), and at an array of Python objects.
+    """
+    if not isinstance(value, _CONTAINERS):
+        return _leaf_values(value, path), 0
+    measured: dict[int, tuple[int, int]] = {}
+    # (container, its depth, None) to measure; (container, depth, (values, height, the
+    # containers it holds)) once those are measured, to add them up.
+    stack: list[tuple[_Container, int, tuple[int, int, list[_Container]] | None]]
+    stack = [(value, 0, None)]
     while stack:
-        item, depth = stack.pop()
-        if depth > MAX_PICKLE_DEPTH:
-            raise RecordError(
-                f"{path}: values nested deeper than {MAX_PICKLE_DEPTH} levels; the "
-                f"original study's rows are lists of arrays (users/README.md)"
-            )
-        if isinstance(item, np.ndarray):
-            if item.dtype.kind == "O":
-                raise RecordError(
-                    f"{path}: an array of Python objects; the original study's arrays hold numbers"
-                )
-            budget -= item.size
-        elif isinstance(item, list | tuple | dict):
-            children = item.values() if isinstance(item, dict) else item
-            budget -= len(children)
-            if budget >= 0:
-                stack.extend((child, depth + 1) for child in children)
-        else:
-            budget -= 1
-        if budget < 0:
-            raise RecordError(
-                f"{path} holds more than {MAX_PICKLE_ITEMS} values (shared values "
-                f"counted each time they are used): not one of the original "
-                f"study's logs"
-            )
+        item, depth, inner = stack.pop()
+        if inner is not None:
+            values, height, subs = inner
+            for sub in subs:
+                n, h = measured[id(sub)]
+                values += n
+                height = max(height, h + 1)
+            measured[id(item)] = (values, height)
+            continue
+        if id(item) in measured:
+            continue
+        children = item.values() if isinstance(item, dict) else item
+        if not children:
+            measured[id(item)] = (0, 0)
+            continue
+        if depth + 1 > MAX_PICKLE_DEPTH:
+            raise _too_deep(path)
+        values, subs = len(children), list[_Container]()
+        for child in children:
+            if isinstance(child, _CONTAINERS):
+                subs.append(child)
+            else:
+                values += _leaf_values(child, path)
+        stack.append((item, depth, (values, 1, subs)))
+        stack.extend((sub, depth + 1, None) for sub in subs)
+    return measured[id(value)]
 
 
 @dataclass
