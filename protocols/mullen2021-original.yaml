@@ -75,6 +75,11 @@ autonomy:
   sigma: 0.01                # not recorded in labkit's units (m^2); the code's 0.011-0.04
                              # were thresholds on its own cost, logged 0-0.04
   refractory_s: 5.5          # each haptic prompt blocked the loop for about 5.5 s
+  # The original code's assistance: each goal's own action clip(g - s, 0.05 m/s) averaged by
+  # the belief, sum_g b(g) a*_g (the logged a_r is exactly that on every row of 200 trials),
+  # not eq. 2's clip of the mean offset, which comes to rest at the belief's mean goal, 4-15 cm
+  # short of the true goal at the beliefs the trials reach (protocols/CALIBRATION.md).
+  assistance: per_goal
 
 tasks:
   - id: placing

@@ -11,6 +11,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from labkit.autonomy.kernel import ASSISTANCE_LAWS
 from labkit.errors import AutonomyError
 
 __all__ = [
@@ -188,6 +189,14 @@ def check_fraction(value: object, argument: str) -> float:
     if not 0.0 <= number <= 1.0:
         raise ParameterError(argument, "a number in [0, 1]", value)
     return number
+
+
+def check_assistance(value: object, argument: str = "assistance") -> int:
+    """The kernel's code of an assistance law named ``"mean_goal"`` or ``"per_goal"``."""
+    if not isinstance(value, str) or value not in ASSISTANCE_LAWS:
+        expected = " or ".join(repr(name) for name in ASSISTANCE_LAWS)
+        raise ParameterError(argument, f"{expected} (the assistance law)", value)
+    return ASSISTANCE_LAWS[value]
 
 
 def check_threshold(value: object, argument: str) -> float:

@@ -10,6 +10,7 @@ from labkit.autonomy._validate import (
     as_belief,
     as_state_and_goals,
     as_vector,
+    check_assistance,
     check_fraction,
     check_positive,
 )
@@ -20,7 +21,13 @@ FloatArray = NDArray[np.float64]
 
 
 def assistive_action(
-    belief: ArrayLike, s: ArrayLike, goals: ArrayLike, *, horizon: float, max_speed: float
+    belief: ArrayLike,
+    s: ArrayLike,
+    goals: ArrayLike,
+    *,
+    horizon: float,
+    max_speed: float,
+    assistance: str = "mean_goal",
 ) -> FloatArray:
     """The robot's assistance: the action that is best in expectation over the belief.
 
@@ -36,6 +43,9 @@ def assistive_action(
         :math:`\\Delta` in seconds.
     max_speed : float
         :math:`v_{max}` in m/s.
+    assistance : {"mean_goal", "per_goal"}
+        The law: ``"mean_goal"`` (default) is eq. 2 below; ``"per_goal"`` averages each
+        goal's own clipped action, as the original study's code did (see Notes).
 
     Returns
     -------
@@ -53,6 +63,20 @@ def assistive_action(
 
         a_r = \\arg\\max_{\\lVert a \\rVert \\le v_{max}} \\sum_g b(g)\\, Q_g(s, a)
             = \\operatorname{clip}\\left(\\frac{\\sum_g b(g)\\, g - s}{\\Delta}, v_{max}\\right)
+
+    The original study's code (``teleop_task*.py`` of Mullen et al.; the logged a_r is
+    exactly this, ``protocols/CALIBRATION.md``) instead averaged each goal's own optimal
+    action, ``assistance="per_goal"``:
+
+    .. math::
+
+        a_r = \\sum_g b(g)\\, \\operatorname{clip}\\left(\\frac{g - s}{\\Delta}, v_{max}\\right)
+
+    The two agree when the belief is certain. Otherwise eq. 2 comes to rest at the mean goal,
+    :math:`\\sum_g b(g)\\, g`, short of the likeliest goal by its share of the spread of the
+    others, while the per-goal law's far goals pull with at most :math:`b(g)\\, v_{max}` each,
+    so it comes to rest within :math:`\\Delta v_{max} (1 - b(g^*)) / b(g^*)` of a goal
+    :math:`g^*` holding most of the belief (1.25 cm at :math:`b = 0.8`, 5 cm, 1 s).
 
     References
     ----------
@@ -75,7 +99,7 @@ def assistive_action(
     belief = as_belief(belief, goals.shape[0])
     horizon = check_positive(horizon, "horizon")
     reach = horizon * check_positive(max_speed, "max_speed")
-    a_r, _ = kernel.at_rest(belief, s, goals, horizon, reach)
+    a_r, _ = kernel.at_rest(belief, s, goals, horizon, reach, check_assistance(assistance))
     return a_r  # type: ignore[no-any-return]
 
 

@@ -112,5 +112,6 @@ def update_belief(
         -1.0,
         1.0,
         0.0,
+        kernel.ASSIST_MEAN_GOAL,  # the assistance is not used here
     )
     return posterior  # type: ignore[no-any-return]

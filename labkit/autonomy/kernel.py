@@ -35,6 +35,9 @@ from typing import Any, TypeVar, cast
 import numpy as np
 
 __all__ = [
+    "ASSISTANCE_LAWS",
+    "ASSIST_MEAN_GOAL",
+    "ASSIST_PER_GOAL",
     "at_rest",
     "compiled",
     "infer",
@@ -55,6 +58,11 @@ SMALLEST_SAFE_TOTAL = 1e-250
 #: Keeps 0 * log(0) at 0 in the information gain; below every probability that matters.
 TINY = 1e-300
 _LN2 = math.log(2.0)
+#: The assistance law (:func:`infer`'s ``law``): eq. 2's clip of the belief's mean offset, or
+#: the belief-weighted mean of each goal's own clipped action (the original study's code).
+ASSIST_MEAN_GOAL, ASSIST_PER_GOAL = 0, 1
+#: The laws by the names a protocol gives them (``autonomy.assistance``).
+ASSISTANCE_LAWS = {"mean_goal": ASSIST_MEAN_GOAL, "per_goal": ASSIST_PER_GOAL}
 
 
 def compiled(function: F) -> F:
@@ -170,6 +178,7 @@ def infer(
     deadband_sq,
     human_weight,
     robot_weight,
+    law,
 ):
     """Eqs. 1-5 for one tick; ``(updated, log_belief', belief', a_r, a, C, |a_h|^2)``.
 
@@ -188,8 +197,13 @@ def infer(
       :data:`SMALLEST_SAFE_TOTAL`) the largest entry is subtracted first. So the belief is
       never NaN or all zero, and the logarithm stays finite where the belief underflows to 0,
       so such a goal can recover;
-    * assistance (eq. 2): :math:`a_r = \\operatorname{clip}(\\bar d / \\Delta, v_{max})` with
-      :math:`\\bar d = \\sum_g b'(g)\\, d_g`;
+    * assistance (eq. 2), by ``law``: :data:`ASSIST_MEAN_GOAL`,
+      :math:`a_r = \\operatorname{clip}(\\bar d / \\Delta, v_{max})` with
+      :math:`\\bar d = \\sum_g b'(g)\\, d_g`; :data:`ASSIST_PER_GOAL`, each goal's own
+      clipped action averaged, :math:`a_r = \\sum_g b'(g)\\, \\operatorname{clip}(d_g /
+      \\Delta, v_{max}) = \\sum_g b'(g)\\, d_g\\, m_g / (r_g \\Delta)` (the two agree when the
+      belief is certain; near the true goal of a split belief the second still heads there,
+      the first toward the mean goal);
     * blend (eq. 1): :math:`a = (1 - \\alpha) a_h + \\alpha a_r`
       (``human_weight``, ``robot_weight``);
     * criticality (eq. 5): :math:`C = \\max(0, \\sum_g b'(g) \\rho_g - \\bar m (2 \\lVert \\bar
@@ -201,6 +215,7 @@ def infer(
     n_goals, dim = goals.shape
     diff = np.empty((n_goals, dim))
     regret = np.empty(n_goals)
+    ranges = np.empty(n_goals)
     for g in range(n_goals):
         dist2 = 0.0
         for k in range(dim):
@@ -208,6 +223,7 @@ def infer(
             diff[g, k] = x
             dist2 += x * x
         r = math.sqrt(dist2)
+        ranges[g] = r
         covered = min(r, reach)
         regret[g] = (r + r - covered) * covered
     speed_sq = 0.0
@@ -257,15 +273,25 @@ def infer(
         distance += mean[k] * mean[k]
     distance = math.sqrt(distance)
     covered = min(distance, reach)
-    shrink = (covered / distance if distance > reach else 1.0) / horizon
+    a_r = np.empty(dim)
+    if law == ASSIST_PER_GOAL:
+        for k in range(dim):
+            a_r[k] = 0.0
+        for g in range(n_goals):
+            weight = post[g] * (reach / ranges[g] if ranges[g] > reach else 1.0) / horizon
+            for k in range(dim):
+                a_r[k] += weight * diff[g, k]
+    else:
+        shrink = (covered / distance if distance > reach else 1.0) / horizon
+        for k in range(dim):
+            a_r[k] = mean[k] * shrink
     a = np.empty(dim)
     for k in range(dim):
-        mean[k] *= shrink
-        a[k] = human_weight * a_h[k] + robot_weight * mean[k]
+        a[k] = human_weight * a_h[k] + robot_weight * a_r[k]
     crit = expected_regret - covered * (2.0 * distance - covered)
     if crit < 0.0:
         crit = 0.0
-    return updated, log_post, post, mean, a, crit, speed_sq
+    return updated, log_post, post, a_r, a, crit, speed_sq
 
 
 @compiled
@@ -319,7 +345,7 @@ def row_sq_norms(rows):  # type: ignore[no-untyped-def]
     return out
 
 
-def at_rest(belief, s, goals, horizon, reach):  # type: ignore[no-untyped-def]
+def at_rest(belief, s, goals, horizon, reach, law=ASSIST_MEAN_GOAL):  # type: ignore[no-untyped-def]
     """``(a_r, C)`` of :func:`infer` for a tick that does not update the belief (eqs. 2, 5).
 
     The public functions :func:`~labkit.autonomy.assistive_action` and
@@ -338,6 +364,7 @@ def at_rest(belief, s, goals, horizon, reach):  # type: ignore[no-untyped-def]
         np.inf,
         0.0,
         1.0,
+        law,
     )
     return a_r, crit
 

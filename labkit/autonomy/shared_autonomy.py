@@ -24,6 +24,7 @@ from labkit.autonomy._validate import (
     as_belief,
     as_goals,
     as_prompts,
+    check_assistance,
     check_fraction,
     check_nonnegative,
     check_positive,
@@ -93,6 +94,12 @@ class AutonomyParameters:
     deadband_sq: float
     sigma: float
     refractory_s: float
+    assistance: str = "mean_goal"
+
+    @property
+    def law(self) -> int:
+        """The assistance law's code for :func:`labkit.autonomy.kernel.infer`."""
+        return check_assistance(self.assistance)
 
 
 class SharedAutonomy:
@@ -122,6 +129,9 @@ class SharedAutonomy:
         The least time in seconds between two prompts (may be ``inf``: prompt once).
     prior : array_like, shape (G,), optional
         The belief at the start and after :meth:`reset`; uniform by default.
+    assistance : {"mean_goal", "per_goal"}
+        The assistance law (:func:`~labkit.autonomy.assistive_action`): eq. 2 by default, or
+        each goal's clipped action averaged, as the original study's code did.
 
     Notes
     -----
@@ -181,6 +191,7 @@ class SharedAutonomy:
         prompts: ArrayLike,
         refractory_s: float,
         prior: ArrayLike | None = None,
+        assistance: str = "mean_goal",
     ) -> None:
         self._goals = _read_only(as_goals(goals).copy())
         g, d = self._goals.shape
@@ -194,6 +205,8 @@ class SharedAutonomy:
         self._sigma = check_threshold(sigma, "sigma")
         self._prompts = _read_only(as_prompts(prompts, d).copy())
         self._refractory_s = check_nonnegative(refractory_s, "refractory_s", allow_inf=True)
+        self._law = check_assistance(assistance)
+        self._assistance = assistance
         self._prompt_weights, self._prompt_offsets = _prompt_coefficients(
             self._prompts, beta=self._beta, horizon=self._horizon
         )
@@ -230,6 +243,7 @@ class SharedAutonomy:
             self._deadband_sq,
             self._sigma,
             self._refractory_s,
+            self._assistance,
         )
 
     def restore(
@@ -321,6 +335,7 @@ class SharedAutonomy:
             self._deadband_sq,
             1.0 - self._alpha,
             self._alpha,
+            self._law,
         )
         # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
         if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):

@@ -49,8 +49,8 @@ I_FORGETTING, I_LOOKAHEAD, I_ROBOT_NS, I_LAST_COMMAND_NS, I_TIMEOUT_NS, I_ROBOT_
     10,
     11,
 )
-I_END_AT_GOAL = 12
-N_INT = 13
+I_END_AT_GOAL, I_ASSISTANCE = 12, 13
+N_INT = 14
 #: ``I_LAYOUT``: the task state is the position, the whole pose, or a selection of the pose.
 LAYOUT_POSITION, LAYOUT_POSE, LAYOUT_SELECTED = 0, 1, 2
 #: ``I_FORGETTING``: none (or applied), at a trial time, at a fraction of the way.
@@ -154,6 +154,7 @@ def stretch(
             fc[F_DEADBAND_SQ],
             fc[F_HUMAN_WEIGHT],
             fc[F_ROBOT_WEIGHT],
+            ic[I_ASSISTANCE],
         )
         if not (math.isfinite(crit) and math.isfinite(speed_sq)):
             return k, critical_ticks

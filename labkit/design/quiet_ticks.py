@@ -138,6 +138,7 @@ class QuietTicks:
         ic[kernel.I_LOOKAHEAD] = geometry.lookahead_steps
         ic[kernel.I_ROBOT_DT_NS] = round(setting.dt_s * 1e9)
         ic[kernel.I_END_AT_GOAL] = setting.end_at_goal
+        ic[kernel.I_ASSISTANCE] = params.law
         self._forgetting = kernel.FORGET_NONE
         if geometry.forget_at_s is not None:
             self._forgetting = kernel.FORGET_AT_TIME

@@ -18,7 +18,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any, TypeVar
+from typing import Any, TypedDict, TypeVar
 
 import numpy as np
 
@@ -67,6 +67,7 @@ __all__ = [
     "ProtocolError",
     "ProtocolProblem",
     "ProtocolValidationError",
+    "SharedAutonomyKwargs",
     "SpreadParam",
     "Timing",
     "bundled_protocol",
@@ -148,6 +149,19 @@ class Condition:
         return MappingProxyType(dict(self.level_items) or {FLAT_FACTOR: self.id})
 
 
+class SharedAutonomyKwargs(TypedDict):
+    """:meth:`AutonomyParams.shared_autonomy_kwargs`: ``SharedAutonomy``'s keyword arguments."""
+
+    alpha: float
+    beta: float
+    horizon: float
+    max_speed: float
+    deadband: float
+    sigma: float
+    refractory_s: float
+    assistance: str
+
+
 @dataclass(frozen=True, slots=True)
 class AutonomyParams:
     """The shared-autonomy parameters (ARCHITECTURE.md, paper §IV).
@@ -170,6 +184,10 @@ class AutonomyParams:
         Minimum seconds between two prompts.
     control_rate_hz : float
         The protocol's control rate, for :attr:`evidence_rate_per_s`.
+    assistance : str
+        The robot's assistance law: ``"mean_goal"`` (eq. 2, the default) or ``"per_goal"``
+        (each goal's clipped action averaged, as the original study's code did; see
+        :func:`labkit.autonomy.assistive_action`).
     """
 
     alpha: float
@@ -180,13 +198,14 @@ class AutonomyParams:
     sigma: float
     refractory_s: float
     control_rate_hz: float
+    assistance: str = "mean_goal"
 
     @property
     def evidence_rate_per_s(self) -> float:
         """β × control rate: how much evidence one second of input contributes."""
         return self.beta * self.control_rate_hz
 
-    def shared_autonomy_kwargs(self) -> dict[str, float]:
+    def shared_autonomy_kwargs(self) -> SharedAutonomyKwargs:
         """Keyword arguments of ``labkit.autonomy.SharedAutonomy`` (besides goals/prompts)."""
         return {
             "alpha": self.alpha,
@@ -196,6 +215,7 @@ class AutonomyParams:
             "deadband": self.input_deadband,
             "sigma": self.sigma,
             "refractory_s": self.refractory_s,
+            "assistance": self.assistance,
         }
 
 
@@ -517,7 +537,8 @@ class Protocol:
 
     def autonomy_for(self, condition_id: str) -> AutonomyParams:
         """The protocol's autonomy parameters with condition ``condition_id``'s overrides."""
-        overrides = dict(self.condition(condition_id).autonomy_overrides)
+        # Numbers only (AUTONOMY_KEYS): the assistance law is the protocol's.
+        overrides: dict[str, Any] = dict(self.condition(condition_id).autonomy_overrides)
         return dataclasses.replace(self.autonomy, **overrides) if overrides else self.autonomy
 
     def tasks_for(self, condition_id: str) -> tuple[str, ...]:
@@ -720,6 +741,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             a["sigma"],
             a["refractory_s"],
             rate,
+            a.get("assistance", "mean_goal"),
         ),
         joystick=JoystickConfig(
             j["axis_deadband"],

@@ -58,7 +58,8 @@ def test_the_tick_equals_its_own_source_bit_for_bit(seed: int) -> None:
             0.6,
             0.4,
         )
-        assert _same(kernel.infer(*args), kernel.infer.py_func(*args))
+        for law in kernel.ASSISTANCE_LAWS.values():
+            assert _same(kernel.infer(*args, law), kernel.infer.py_func(*args, law))
         prompts = rng.standard_normal((int(rng.integers(1, 4)), goals.shape[1])) * 0.1
         offsets = rng.standard_normal(prompts.shape[0]) * 0.01
         assert _same(

@@ -11,11 +11,14 @@ go through labkit's own functions with that protocol's parameters:
   the largest entry's error has median 0.0069 and p95 0.019 (max 0.026), against 0.0145 and
   0.043 for no update at all. Rows the authors' script reset (the prior set, the goals it
   ruled out) are left out, as :func:`~labkit.design.calibrate_original.belief_change_rows` does.
-* **assistance**: :func:`labkit.autonomy.assistive_action` at each row's logged belief and
-  state against the logged a_r. The original summed per-goal actions each clipped at 0.05 m/s,
-  labkit clips the belief's mean (eq. 2), so they differ where goals lie in different
-  directions: measured error ‖Δa_r‖ median 0.0041 m/s (8 % of the cap), p95 0.021 m/s (max
-  0.061), and the direction's cosine at p5 0.895.
+* **assistance**: :func:`labkit.autonomy.assistive_action` with the protocol's law
+  (``assistance: per_goal``: each goal's action clipped at 0.05 m/s, averaged by the belief,
+  as the original code did) at each row's logged belief and state against the logged a_r, on
+  the Sorting and Forgetting rows of user1 and user2 (7,242 rows; 2,464 within 20 cm of the
+  true goal): the error is rounding only, ‖Δa_r‖ at most 2.1e-17 m/s. Eq. 2's law
+  (``mean_goal``, which clips the belief's mean offset) misses by a median 0.0053 m/s over all
+  rows and 0.032 m/s (64 % of the cap) within 20 cm of the goal, where its robot comes to rest
+  at the mean goal.
 * **β** refitted by least squares on these rows alone: 2.91 (correlation 0.85).
 
 The bounds below sit a little above these measurements: a change of the protocol's physics or
@@ -85,9 +88,19 @@ def test_the_protocol_beta_predicts_the_logged_belief_rows(sorting: list[LoggedT
     assert p50 <= 0.6 * np.median(unchanged), (p50, np.median(unchanged))
 
 
-def test_the_logged_assistance_is_labkits_within_its_clipping(sorting: list[LoggedTrial]) -> None:
-    errors, cosines = [], []
-    for trial in sorting:
+@pytest.fixture(scope="module")
+def sorting_and_forgetting(sorting: list[LoggedTrial]) -> list[LoggedTrial]:
+    return sorting + list(
+        logged_trials(USERS, participants=["user1", "user2"], tasks=["forgetting"])
+    )
+
+
+def _assistance_errors(
+    trials: list[LoggedTrial], assistance: str
+) -> tuple[list[float], list[float]]:
+    """‖labkit's a_r − the logged a_r‖ (m/s) on every row, and on the rows within 20 cm."""
+    errors, near = [], []
+    for trial in trials:
         for k in range(len(trial.t)):
             belief = trial.belief[k]
             if abs(belief.sum() - 1.0) > 1e-6:
@@ -98,15 +111,32 @@ def test_the_logged_assistance_is_labkits_within_its_clipping(sorting: list[Logg
                 trial.goals[k],
                 horizon=AUTONOMY.horizon_s,
                 max_speed=AUTONOMY.max_speed,
+                assistance=assistance,
             )
-            logged = trial.a_r[k]
-            errors.append(np.linalg.norm(a_r - logged))
-            if np.linalg.norm(logged) > 0.01:
-                cosines.append(a_r @ logged / (np.linalg.norm(a_r) * np.linalg.norm(logged)))
-    assert len(errors) > 2000
-    p50, p95 = np.percentile(errors, [50, 95])
-    assert p50 <= 0.005 and p95 <= 0.025, (p50, p95)
-    assert np.percentile(cosines, 5) >= 0.85
+            error = float(np.linalg.norm(a_r - trial.a_r[k]))
+            errors.append(error)
+            if np.linalg.norm(trial.position[k] - trial.goals[k, trial.true_goal]) < 0.2:
+                near.append(error)
+    return errors, near
+
+
+def test_the_logged_assistance_is_the_protocols_law_up_to_rounding(
+    sorting_and_forgetting: list[LoggedTrial],
+) -> None:
+    assert AUTONOMY.assistance == "per_goal"
+    errors, near = _assistance_errors(sorting_and_forgetting, AUTONOMY.assistance)
+    assert len(errors) > 7000 and len(near) > 2000
+    # Near the goal too, where the trials end: within 1e-12 m/s (measured: 2.1e-17).
+    assert max(errors) <= 1e-12, max(errors)
+
+
+def test_eq2s_law_misses_the_logged_assistance_near_the_goal(
+    sorting_and_forgetting: list[LoggedTrial],
+) -> None:
+    # What the protocol had before: its robot heads for the belief's mean goal, so within
+    # 20 cm of the true goal it is off by about two thirds of the 0.05 m/s cap (0.032 median).
+    _, near = _assistance_errors(sorting_and_forgetting, "mean_goal")
+    assert np.median(near) >= 0.02, np.median(near)
 
 
 def test_beta_refitted_on_these_rows_is_near_the_protocols(sorting: list[LoggedTrial]) -> None:

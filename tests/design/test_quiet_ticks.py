@@ -184,6 +184,23 @@ def test_quiet_ticks_run_every_mullen2021_task_as_the_loop_does(
     _assert_same_sessions(slow, fast)
 
 
+@pytest.mark.slow
+def test_quiet_ticks_run_the_per_goal_assistance_as_the_loop_does(
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
+    # mullen2021-original's law (each goal's clipped action averaged), in mullen2021's tasks.
+    text = bundled_protocol("mullen2021").read_text()
+    short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
+    short, laws = re.subn(r"(\n  refractory_s: [^\n]*\n)", r"\1  assistance: per_goal\n", short)
+    assert count >= 4 and laws == 1
+    protocol = parse_protocol(short, "<mullen2021, 12 s trials, per-goal assistance>")
+    assert protocol.autonomy.assistance == "per_goal"
+    slow = _session(protocol, 2, 7, False, trace)
+    fast = _session(protocol, 2, 7, True, trace)
+    assert quiet_count() > len(slow["ticks"]) // 2
+    _assert_same_sessions(slow, fast)
+
+
 def _trial(
     task_id: str,
     quiet: bool,
