@@ -25,7 +25,10 @@ means, as the paper's figures are):
 * ``stops`` a trial and ``stops_acted`` (a trial, on one's own initiative), and
   ``stop_hazard_hz`` (the condition's stops after a trial's first input acted on over their
   time at risk, pooled over its participants: what the need-driven participant's stop hazard
-  is measured on): :mod:`labkit.sim.stops`, the robot standing short of the goal, hands off.
+  is measured on): :mod:`labkit.sim.stops`, the robot standing short of the goal, hands off;
+* ``wrong_ways`` a trial, ``wrong_ways_acted`` and ``wrong_way_hazard_hz``: the same for the
+  robot heading the wrong way (:func:`labkit.sim.stops.wrong_way_episodes`), judged on both
+  sides at one threshold, the protocol's mean ``wrong_way_deg``.
 
 Run ``python -m labkit.bench.teaching_profile USERS -n 4`` (users: the dataset's ``users/``
 folder; ``-n``: simulated participants, each running every condition and task once).
@@ -52,7 +55,14 @@ from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
 from labkit.record.measures import interaction_time_s, teaching_efficiency
 from labkit.sim.need_driven import STALL_FRACTION
 from labkit.sim.participant import SimulatedParticipant
-from labkit.sim.stops import ANSWER_WINDOW_S, Stop, engaged, stop_episodes, stop_hazard
+from labkit.sim.stops import (
+    ANSWER_WINDOW_S,
+    Stop,
+    engaged,
+    stop_episodes,
+    stop_hazard,
+    wrong_way_episodes,
+)
 
 __all__ = [
     "PROFILE",
@@ -88,6 +98,9 @@ PROFILE = (
     "stops",
     "stops_acted",
     "stop_hazard_hz",
+    "wrong_ways",
+    "wrong_ways_acted",
+    "wrong_way_hazard_hz",
 )
 
 
@@ -102,7 +115,8 @@ class TeachingTape:
     :mod:`labkit.record.measures` reads it); else it is ‖a_h‖ above the deadband. ``end_s``
     is the trial's end when recorded (the last tick lasts until then), else None (it lasts the
     median tick spacing). ``position`` (T, 3) m is the robot's, ``distance`` (T,) m its
-    distance to the true goal, and ``tolerance`` (m) the task's (for the stops).
+    distance to the true goal, and ``tolerance`` (m) the task's (for the stops); ``way``
+    (T, 3) m the way from the robot to the true goal (for the wrong-way episodes).
     """
 
     participant: str
@@ -120,6 +134,7 @@ class TeachingTape:
     tolerance: float
     taught: NDArray[np.bool_] | None = None
     end_s: float | None = None
+    way: FloatArray | None = None
 
     @property
     def used(self) -> NDArray[np.bool_]:
@@ -142,6 +157,21 @@ class TeachingTape:
             prompts=self.prompts,
         )
 
+    def wrong_ways(self, wrong_way_deg: float) -> list[Stop]:
+        """The trial's wrong-way episodes (:func:`labkit.sim.stops.wrong_way_episodes`) beyond
+        ``wrong_way_deg``; none without ``way`` or a threshold (NaN)."""
+        if self.way is None or math.isnan(wrong_way_deg):
+            return []
+        return wrong_way_episodes(
+            self.t,
+            self.position,
+            self.way,
+            self.used,
+            stall_mps=STALL_FRACTION * self.max_speed,
+            wrong_way_deg=wrong_way_deg,
+            prompts=self.prompts,
+        )
+
 
 def logged_tape(trial: LoggedTrial, max_speed: float) -> TeachingTape:
     """A logged trial's tape (a_h converted from the authors' units to m/s)."""
@@ -160,6 +190,7 @@ def logged_tape(trial: LoggedTrial, max_speed: float) -> TeachingTape:
         trial.position,
         np.linalg.norm(trial.goals[:, trial.true_goal] - trial.position, axis=1),
         LOGGED_TOLERANCE_M,
+        way=trial.goals[:, trial.true_goal] - trial.position,
     )
 
 
@@ -195,11 +226,13 @@ def simulated_tape(
         spec.tolerance,
         np.array([bool(p["updated"]) for _, p in messages[BELIEF]]),
         result.duration_s,
+        (goals - states)[:, translation],
     )
 
 
-def trial_profile(tape: TeachingTape) -> dict[str, float]:
-    """One trial's profile (the module docstring's entries; NaN where there is nothing)."""
+def trial_profile(tape: TeachingTape, wrong_way_deg: float = math.nan) -> dict[str, float]:
+    """One trial's profile (the module docstring's entries; NaN where there is nothing; the
+    wrong-way entries judged beyond ``wrong_way_deg``, NaN without it)."""
     used = tape.used
     interaction = interaction_time_s(tape.t, used, tape.end_s)
     final = float(tape.belief[-1])
@@ -215,6 +248,8 @@ def trial_profile(tape: TeachingTape) -> dict[str, float]:
     before = [float(tape.belief[max(k - 1, 0)]) for k in starts]
     dots = np.sum(tape.a_h[rows] * tape.a_r[rows], axis=1)
     stops = tape.stops()
+    judged = tape.way is not None and not math.isnan(wrong_way_deg)
+    wrong = tape.wrong_ways(wrong_way_deg)
     return {
         "interaction_time_s": interaction,
         "teaching_efficiency": teaching_efficiency(final, interaction),
@@ -235,17 +270,26 @@ def trial_profile(tape: TeachingTape) -> dict[str, float]:
         "against_share": float(np.mean(dots < 0)) if rows.size else math.nan,
         "stops": float(len(stops)),
         "stops_acted": float(sum(s.acted for s in stops)),
+        "wrong_ways": float(len(wrong)) if judged else math.nan,
+        "wrong_ways_acted": float(sum(s.acted for s in wrong)) if judged else math.nan,
     }
 
 
-def condition_profile(tapes: Iterable[TeachingTape]) -> dict[str, dict[str, float]]:
+def condition_profile(
+    tapes: Iterable[TeachingTape], wrong_way_deg: float = math.nan
+) -> dict[str, dict[str, float]]:
     """Per condition, each entry's mean over participants of their trials' mean (NaNs left
-    out), in the order the conditions first appear."""
+    out), in the order the conditions first appear; wrong-way episodes judged beyond
+    ``wrong_way_deg`` (NaN: not judged)."""
     per: dict[str, dict[str, dict[str, list[float]]]] = {}
     stops: dict[str, list[Stop]] = {}
+    wrong: dict[str, list[Stop]] = {}
     for tape in tapes:
-        profile = trial_profile(tape)
+        profile = trial_profile(tape, wrong_way_deg)
         stops.setdefault(tape.condition, []).extend(engaged(tape.stops(), tape.t, tape.used))
+        wrong.setdefault(tape.condition, []).extend(
+            engaged(tape.wrong_ways(wrong_way_deg), tape.t, tape.used)
+        )
         by_user = per.setdefault(tape.condition, {})
         for name, value in profile.items():
             by_user.setdefault(name, {}).setdefault(tape.participant, []).append(value)
@@ -253,8 +297,9 @@ def condition_profile(tapes: Iterable[TeachingTape]) -> dict[str, dict[str, floa
     for condition, entries in per.items():
         out[condition] = {}
         for name in PROFILE:
-            if name == "stop_hazard_hz":
-                out[condition][name] = stop_hazard(stops[condition])
+            if name in ("stop_hazard_hz", "wrong_way_hazard_hz"):
+                episodes = stops if name == "stop_hazard_hz" else wrong
+                out[condition][name] = stop_hazard(episodes[condition])
                 continue
             means = [
                 float(np.nanmean(v)) for v in entries[name].values() if not np.all(np.isnan(v))
@@ -310,7 +355,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     protocol = load_protocol(bundled_protocol(args.protocol))
     speed = protocol.autonomy.max_speed
-    logged = condition_profile(logged_tape(t, speed) for t in logged_trials(args.users))
+    threshold = protocol.simulated_participant.get("wrong_way_deg")
+    deg = threshold.mean if threshold is not None else math.nan
+    logged = condition_profile((logged_tape(t, speed) for t in logged_trials(args.users)), deg)
     reasons: dict[str, dict[str, int]] = {}
     tapes = []
     for tape, sim in simulated_tapes(protocol, args.n, args.seed):
@@ -318,7 +365,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         count = reasons.setdefault(tape.condition, {})
         for bout in getattr(sim, "bouts", []):
             count[bout.reason] = count.get(bout.reason, 0) + 1
-    simulated = condition_profile(tapes)
+    simulated = condition_profile(tapes, deg)
     print(format_table({"logged": logged, "simulated": simulated}))
     trials = len(protocol.tasks) * args.n
     print("simulated bouts a trial by their reason:")

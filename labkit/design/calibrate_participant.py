@@ -41,6 +41,13 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   trial's first input (:func:`~labkit.sim.stops.engaged`), stops acted on over the time at
   risk (:func:`~labkit.sim.stops.stop_hazard`), in GUI and AR and in Haptic and AR+Haptic; per
   participant.
+* ``wrong_way_hazard_hz`` and ``wrong_way_hazard_wristband_hz``: the hazard of acting on
+  one's own on a wrong-way episode (:func:`~labkit.sim.stops.wrong_way_episodes`: the robot,
+  hands off, more than 5 cm from the goal and moving, heading more than the participant's
+  own ``wrong_way_deg`` off the way to the true goal over 0.5 s) after the trial's first
+  input, episodes acted on over their time at risk, in GUI and AR and in Haptic and
+  AR+Haptic; per participant. Most episodes are short (0.6 s on average) and end by
+  themselves: people acted on about a fifth of them without the wristband.
 * ``stall_patience_s``: the participant's longest such stop (acted on or not; five of the ten
   logged participants ended their longest themselves, after 12-33 s): no one was seen to wait
   longer, and the model acts on every stop by then, prompted or not.
@@ -65,7 +72,14 @@ import numpy as np
 from labkit.design.calibrate_original import BOUT_GAP_S, USED, LoggedTrial, _bouts, logged_trials
 from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
 from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M, STALL_FRACTION
-from labkit.sim.stops import ANSWER_WINDOW_S, Stop, engaged, stop_episodes, stop_hazard
+from labkit.sim.stops import (
+    ANSWER_WINDOW_S,
+    Stop,
+    engaged,
+    stop_episodes,
+    stop_hazard,
+    wrong_way_episodes,
+)
 
 __all__ = [
     "ANSWER_WINDOW_S",
@@ -150,6 +164,8 @@ _RANGES = {
     "stall_hazard_hz": (0.0, 2.0, "1/s"),
     "stall_hazard_wristband_hz": (0.0, 2.0, "1/s"),
     "stall_patience_s": (1.0, 60.0, "s"),
+    "wrong_way_hazard_hz": (0.0, 5.0, "1/s"),
+    "wrong_way_hazard_wristband_hz": (0.0, 5.0, "1/s"),
 }
 
 
@@ -230,6 +246,19 @@ def _quiet_headings(
     return out
 
 
+def _hazards(
+    episodes: dict[tuple[str, bool], list[Stop]], wristband: bool
+) -> dict[str, list[float]]:
+    """Each participant's hazard (:func:`~labkit.sim.stops.stop_hazard`) with or without the
+    wristband; a participant with no time at risk there has none (left out, not NaN)."""
+    out = {}
+    for (user, with_it), own in episodes.items():
+        hazard = stop_hazard(own)
+        if with_it == wristband and math.isfinite(hazard):
+            out[user] = [hazard]
+    return out
+
+
 def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     """Each need-driven parameter's estimate (module docstring), in ``NEED_DRIVEN`` order
     with ``deflection`` last."""
@@ -239,6 +268,10 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     # Per participant and wristband (with, without): bouts on its own initiative, trials.
     own_bouts: dict[tuple[str, bool], list[int]] = {}
     stops: dict[tuple[str, bool], list[Stop]] = {}
+    # What a wrong-way episode is judged on, per trial, once each participant's threshold is
+    # known: (participant, wristband, times, positions, ways, rows with input, prompts).
+    motions: list[tuple[str, bool, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[float]]]
+    motions = []
 
     def add(name: str, user: str, value: float) -> None:
         per[name].setdefault(user, []).append(value)
@@ -293,6 +326,17 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         stops.setdefault((user, trial.condition in PROMPTED), []).extend(
             engaged(episodes, trial.t - t0, used)
         )
+        motions.append(
+            (
+                user,
+                trial.condition in PROMPTED,
+                trial.t - t0,
+                trial.position,
+                way,
+                used,
+                [float(trial.t[k]) - t0 for k in prompts],
+            )
+        )
 
     per["wrong_way_deg"] = {u: [float(np.percentile(h, 90))] for u, h in headings.items() if h}
     per["wristband_reliance"] = {
@@ -302,7 +346,26 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     }
 
     for name, wristband in (("stall_hazard_hz", False), ("stall_hazard_wristband_hz", True)):
-        per[name] = {u: [stop_hazard(v)] for (u, w), v in stops.items() if w == wristband}
+        per[name] = _hazards(stops, wristband)
+    wrong_ways: dict[tuple[str, bool], list[Stop]] = {}
+    for user, wristband, t, position, way, used, felt in motions:
+        if user not in per["wrong_way_deg"]:
+            continue
+        episodes = wrong_way_episodes(
+            t,
+            position,
+            way,
+            used,
+            stall_mps=STALL_FRACTION * LOGGED_FULL_SPEED_MPS,
+            wrong_way_deg=per["wrong_way_deg"][user][0],
+            prompts=felt,
+        )
+        wrong_ways.setdefault((user, wristband), []).extend(engaged(episodes, t, used))
+    for name, wristband in (
+        ("wrong_way_hazard_hz", False),
+        ("wrong_way_hazard_wristband_hz", True),
+    ):
+        per[name] = _hazards(wrong_ways, wristband)
     longest: dict[str, list[float]] = {}
     for (u, _), v in stops.items():
         longest.setdefault(u, []).extend(s.wait_s for s in v)
@@ -409,6 +472,21 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "censored); per participant",
         ),
         summary(
+            "wrong_way_hazard_hz",
+            per["wrong_way_hazard_hz"],
+            "mean",
+            "hazard of acting on one's own on a wrong-way episode (hands off, the robot > 5 cm "
+            "from the goal and moving, heading more than the participant's wrong_way_deg off "
+            "the way over 0.5 s, after the trial's first input; labkit.sim.stops): episodes "
+            "acted on / time at risk, GUI and AR; per participant",
+        ),
+        summary(
+            "wrong_way_hazard_wristband_hz",
+            per["wrong_way_hazard_wristband_hz"],
+            "mean",
+            "the same with the wristband (Haptic and AR+Haptic); per participant",
+        ),
+        summary(
             "stall_patience_s",
             per["stall_patience_s"],
             "mean",
@@ -435,8 +513,11 @@ def write_protocol_section(path: Path, estimates: Sequence[Estimate]) -> None:
     """Set the estimates in a protocol's ``simulated_participant`` section, each with a comment.
 
     An entry already there (``  name: {...}`` and its comment lines) is replaced; a new one is
-    added at the section's end. The rest of the file is left as it was.
+    added at the section's end. An estimate the rows could not give (no participant had any
+    time at risk: its mean is NaN) is not written, so the entry there stays. The rest of the
+    file is left as it was.
     """
+    estimates = [e for e in estimates if math.isfinite(e.mean)]
     lines = path.read_text("utf-8").splitlines()
     try:
         start = next(i for i, s in enumerate(lines) if s.startswith("simulated_participant:"))

@@ -16,8 +16,7 @@ initiative* starts at time :math:`t` when
 * and one need has held continuously for its latency:
 
   - **the robot heads the wrong way, or has stopped short of the goal** (every condition;
-    the needs ``wrong_way`` and ``stalled``): heading the wrong way for
-    ``wrong_way_reaction_s``, stopped for its drawn wait (below); with
+    the needs ``wrong_way`` and ``stalled``): for its drawn wait (below); with
     :math:`v` the robot's velocity over the last :data:`HEADING_WINDOW_S` of what it saw and
     :math:`w = g^* - s` the way to the true goal (both in position: where the robot goes),
     the robot is off the goal
@@ -36,7 +35,12 @@ initiative* starts at time :math:`t` when
 a constant hazard :math:`\\lambda` of acting per second of stop,
 :math:`W = \\min(E, T_{patience})`, :math:`E \\sim \\mathrm{Exp}(\\lambda)` (mean
 :math:`1/\\lambda`), with :math:`\\lambda` = ``stall_hazard_hz`` without the wristband and
-``stall_hazard_wristband_hz`` with it (:math:`T_{patience}` = ``stall_patience_s``). Most
+``stall_hazard_wristband_hz`` with it (:math:`T_{patience}` = ``stall_patience_s``). **A robot
+heading the wrong way** (``wrong_way``) likewise, with its own hazards,
+``wrong_way_hazard_hz`` and ``wrong_way_hazard_wristband_hz``: most such episodes are short
+(0.6 s on average in the logs) and end by themselves, so people acted on about a fifth of them
+without the wristband and a twentieth with it, where a fixed reaction time acts on every one
+that lasts it. Most
 stops end by themselves first (the robot moves off; in a wristband condition a prompt often
 comes first and is answered); people acted on one's own on 18 of 139 logged GUI stops, 30 of
 195 AR, 14 of 173 Haptic and 7 of 117 AR+Haptic (:mod:`labkit.sim.stops` defines a stop and
@@ -46,9 +50,10 @@ every trial from deadlocking: a stop that no prompt ends is acted on within
 than the gates below allow), so the robot always gets going again before the time limit.
 
 **Reliance on the wristband** (``wristband_reliance``, :math:`r`): in a condition with the
-haptic channel a due need other than a stopped robot is let pass with probability :math:`r`,
-drawn once per need episode, and then ignored until it clears: the participant waits for the
-wristband to ask. A stopped robot has its own, lower, hazard with the wristband instead.
+haptic channel a due need of a display (a low belief on the AR overlay) is let pass with
+probability :math:`r`, drawn once per need episode, and then ignored until it clears: the
+participant waits for the wristband to ask. A stopped robot and a wrong heading have their
+own, lower, hazards with the wristband instead, measured on the people's own episodes.
 The original study's people taught on their own initiative about a fifth as often with the
 wristband as without it (0.6-1.0 bouts a trial against 3.9-4.5; :math:`r` is measured per
 participant by ``python -m labkit.design.calibrate_participant``).
@@ -98,6 +103,7 @@ if TYPE_CHECKING:
     from labkit.study.participant import ParticipantView
 
 __all__ = [
+    "HAZARDS",
     "HEADING_WINDOW_S",
     "NEAR_M",
     "NEEDS",
@@ -117,8 +123,11 @@ NEAR_M = 0.05
 STALL_FRACTION = 0.05
 #: The needs it perceives (module docstring), in the order it acts on them.
 NEEDS = ("stalled", "wrong_way", "ar_belief", "gui")
-#: The needs reliance on the wristband lets pass: not a stopped robot, which no prompt moves.
-WAITED_FOR = ("wrong_way", "ar_belief", "gui")
+#: The needs reliance on the wristband lets pass: a display's, not the robot's motion (a stop
+#: or a wrong heading has its own hazard with the wristband).
+WAITED_FOR = ("ar_belief", "gui")
+#: The needs acted on after a wait drawn from a hazard (module docstring), not a latency.
+HAZARDS = ("stalled", "wrong_way")
 
 
 @dataclass(frozen=True, slots=True)
@@ -182,11 +191,16 @@ class NeedDrivenParticipant(SimulatedParticipant):
         # pass, ignored until they clear.
         self._relies = condition.has("haptic")
         self._let_pass: set[str] = set()
-        # A stop is acted on after a wait drawn at its onset (module docstring).
-        self._stall_hazard = (
-            self.params.stall_hazard_wristband_hz if self._relies else self.params.stall_hazard_hz
-        )
-        self._stall_wait = math.inf
+        # A stop or a wrong heading is acted on after a wait drawn at its onset (module
+        # docstring), with the condition's hazard.
+        p = self.params
+        self._hazard = {
+            "stalled": p.stall_hazard_wristband_hz if self._relies else p.stall_hazard_hz,
+            "wrong_way": (
+                p.wrong_way_hazard_wristband_hz if self._relies else p.wrong_way_hazard_hz
+            ),
+        }
+        self._wait = dict.fromkeys(HAZARDS, math.inf)
 
     # ------------------------------------------------------------------ per decision
     def _decide(self, t: float, view: ParticipantView) -> SimAction:
@@ -280,8 +294,8 @@ class NeedDrivenParticipant(SimulatedParticipant):
                 self._let_pass.discard(need)
             elif self._since[need] is None:
                 self._since[need] = t
-                if need == "stalled":
-                    self._stall_wait = self.stall_wait()
+                if need in HAZARDS:
+                    self._wait[need] = self.episode_wait(need)
         return [n for n, on in now.items() if on]
 
     def _shown(self, belief: np.ndarray | None) -> float | None:
@@ -290,22 +304,24 @@ class NeedDrivenParticipant(SimulatedParticipant):
             return None
         return float(belief[self._true])
 
-    def stall_wait(self) -> float:
-        """A stop's wait before acting on it (s): :math:`\\min(E, T_{patience})`,
-        :math:`E \\sim \\mathrm{Exp}(\\lambda)` with the condition's hazard :math:`\\lambda`
-        (module docstring; :math:`E = \\infty` at :math:`\\lambda = 0`)."""
+    def episode_wait(self, need: str = "stalled") -> float:
+        """The wait before acting on a stop or a wrong heading (``need``, s):
+        :math:`\\min(E, T_{patience})`, :math:`E \\sim \\mathrm{Exp}(\\lambda)` with the
+        condition's hazard :math:`\\lambda` for that need (module docstring; :math:`E = \\infty`
+        at :math:`\\lambda = 0`)."""
         patience = self.params.stall_patience_s
-        if self._stall_hazard <= 0.0:
+        hazard = self._hazard[need]
+        if hazard <= 0.0:
             return patience
-        return min(float(self._rng.exponential(1.0 / self._stall_hazard)), patience)
+        return min(float(self._rng.exponential(1.0 / hazard)), patience)
 
     def _due(self, need: str) -> float:
         """When a need that began at ``_since[need]`` moves it: its reaction latency later, or
-        for a stop its drawn wait."""
+        for a stop or a wrong heading its drawn wait."""
         since = self._since[need]
         assert since is not None
-        if need == "stalled":
-            return since + self._stall_wait
+        if need in HAZARDS:
+            return since + self._wait[need]
         latency = (
             self.params.gui_reading_delay_s if need == "gui" else self.params.wrong_way_reaction_s
         )

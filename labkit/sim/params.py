@@ -30,6 +30,8 @@ NEED_DRIVEN = (
     "stall_hazard_hz",
     "stall_hazard_wristband_hz",
     "stall_patience_s",
+    "wrong_way_hazard_hz",
+    "wrong_way_hazard_wristband_hz",
 )
 
 
@@ -68,7 +70,8 @@ class ParticipantParams:
         only answers prompts. Optional in a protocol: without it the effort is unbounded.
     first_input_s, bout_s, bout_log_sd, gap_s, wrong_way_deg, wrong_way_reaction_s,
     low_belief_threshold, prompt_latency_s, direction_noise_rad, single_axis_fraction,
-    wristband_reliance, stall_hazard_hz, stall_hazard_wristband_hz, stall_patience_s : float
+    wristband_reliance, stall_hazard_hz, stall_hazard_wristband_hz, stall_patience_s,
+    wrong_way_hazard_hz, wrong_way_hazard_wristband_hz : float
         The need-driven participant's (:data:`NEED_DRIVEN`, :mod:`labkit.sim.need_driven`
         documents each with its unit); NaN when the protocol does not give them.
     """
@@ -102,6 +105,8 @@ class ParticipantParams:
     stall_hazard_hz: float = math.nan
     stall_hazard_wristband_hz: float = math.nan
     stall_patience_s: float = math.nan
+    wrong_way_hazard_hz: float = math.nan
+    wrong_way_hazard_wristband_hz: float = math.nan
 
     @property
     def need_driven(self) -> bool:

@@ -1,4 +1,4 @@
-"""Stops: the robot standing short of the goal while the person's hands are off the stick.
+"""Stops and wrong-way headings: what the robot does, hands off, that a person may act on.
 
 One definition, used on the original study's logs (:mod:`labkit.design.calibrate_participant`
 measures the need-driven participant's stop parameters with it) and on simulated trials
@@ -29,10 +29,19 @@ stops are mostly the original script's start delay (a random 1-5 s with the robo
 about one a trial, 3 s long at the median, acted on in 16 of 222), which the simulated
 participant's first-input latency covers.
 
+A row is *heading the wrong way* (:func:`wrong_way_episodes`) when, over the same window and
+with no input in it, the robot is farther than :data:`~labkit.sim.need_driven.NEAR_M` from the
+true goal, makes at least :math:`v_{stall}` and its velocity
+:math:`v = (p_k - p_j) / (t_k - t_j)` points more than :math:`\\theta_{ww}` (``wrong_way_deg``)
+off the way :math:`w_k` to the true goal: :math:`v \\cdot w_k < \\lVert v \\rVert \\lVert
+w_k \\rVert \\cos\\theta_{ww}` (the need-driven participant's ``wrong_way`` need). Its maximal
+runs are *wrong-way episodes*, ended, acted on or censored, as stops are.
+
 With exponential waits (a constant hazard :math:`\\lambda` of acting, per second of stop) the
 maximum-likelihood hazard of stops some of which were censored is the number acted on over the
 total time at risk: :math:`\\hat\\lambda = \\sum_i \\delta_i / \\sum_i w_i`
-(:func:`stop_hazard`; :math:`\\delta_i` = 1 when stop :math:`i` was acted on).
+(:func:`stop_hazard`; :math:`\\delta_i` = 1 when stop :math:`i` was acted on); the same for
+wrong-way episodes.
 """
 
 from __future__ import annotations
@@ -43,9 +52,16 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from labkit.sim.need_driven import HEADING_WINDOW_S
+from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M
 
-__all__ = ["ANSWER_WINDOW_S", "Stop", "engaged", "stop_episodes", "stop_hazard"]
+__all__ = [
+    "ANSWER_WINDOW_S",
+    "Stop",
+    "engaged",
+    "stop_episodes",
+    "stop_hazard",
+    "wrong_way_episodes",
+]
 
 #: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
 ANSWER_WINDOW_S = 8.0
@@ -53,7 +69,8 @@ ANSWER_WINDOW_S = 8.0
 
 @dataclass(frozen=True, slots=True)
 class Stop:
-    """One stop: when it began (s), how long it lasted (s) and whether it was acted on."""
+    """One stop (or wrong-way episode): when it began (s), how long it lasted (s) and whether
+    it was acted on."""
 
     start_s: float
     wait_s: float
@@ -75,25 +92,78 @@ def stop_episodes(
     ``position`` (T, 3) m, its ``distance`` (T,) m to the true goal, ``used`` (T,) rows with
     input, the task's ``tolerance`` (m), the stall speed ``stall_mps`` (m/s) and the times
     (s, on ``t``'s clock) of the prompts felt."""
+    flagged = np.zeros(len(t), dtype=bool)
+    for k, j in _left_alone(t, used, window_s):
+        if distance[k] > tolerance:
+            flagged[k] = _speed(t, position, j, k) < stall_mps
+    return _episodes(t, flagged, used, prompts)
+
+
+def wrong_way_episodes(
+    t: NDArray[np.float64],
+    position: NDArray[np.float64],
+    way: NDArray[np.float64],
+    used: NDArray[np.bool_],
+    *,
+    stall_mps: float,
+    wrong_way_deg: float,
+    prompts: Sequence[float] = (),
+    window_s: float = HEADING_WINDOW_S,
+    near_m: float = NEAR_M,
+) -> list[Stop]:
+    """A trial's wrong-way episodes (module docstring): as :func:`stop_episodes`, with ``way``
+    (T, 3) m the way from the robot to the true goal at each row and ``wrong_way_deg`` the
+    heading error (deg) beyond which the robot heads the wrong way."""
+    flagged = np.zeros(len(t), dtype=bool)
+    limit = np.cos(np.radians(wrong_way_deg))
+    for k, j in _left_alone(t, used, window_s):
+        distance = float(np.linalg.norm(way[k]))
+        speed = _speed(t, position, j, k)
+        if distance <= near_m or speed < stall_mps:
+            continue
+        v = (position[k] - position[j]) / float(t[k] - t[j])
+        flagged[k] = float(v @ way[k]) < speed * distance * limit
+    return _episodes(t, flagged, used, prompts)
+
+
+def _left_alone(
+    t: NDArray[np.float64], used: NDArray[np.bool_], window_s: float
+) -> list[tuple[int, int]]:
+    """``(k, j)`` for each row ``k`` whose window starts at row ``j``, at least two rows
+    back, with no input in rows ``j..k``."""
+    if not len(t):
+        return []
+    starts = np.searchsorted(t, t - window_s - 1e-9)
+    with_input = np.concatenate(([0], np.cumsum(used)))
+    return [
+        (k, int(j))
+        for k, j in enumerate(starts)
+        if k - j >= 2 and with_input[k + 1] == with_input[j]
+    ]
+
+
+def _speed(t: NDArray[np.float64], position: NDArray[np.float64], j: int, k: int) -> float:
+    """The robot's mean speed from row ``j`` to row ``k`` (m/s)."""
+    return float(np.linalg.norm(position[k] - position[j])) / float(t[k] - t[j])
+
+
+def _episodes(
+    t: NDArray[np.float64],
+    flagged: NDArray[np.bool_],
+    used: NDArray[np.bool_],
+    prompts: Sequence[float],
+) -> list[Stop]:
+    """The maximal runs of ``flagged`` rows, each ended acted on or censored (module
+    docstring)."""
     n = len(t)
-    stopped = np.zeros(n, dtype=bool)
-    if n:
-        starts = np.searchsorted(t, t - window_s - 1e-9)
-        with_input = np.concatenate(([0], np.cumsum(used)))
-        for k in range(n):
-            j = int(starts[k])
-            if k - j < 2 or distance[k] <= tolerance or with_input[k + 1] > with_input[j]:
-                continue
-            speed = float(np.linalg.norm(position[k] - position[j])) / float(t[k] - t[j])
-            stopped[k] = speed < stall_mps
     out: list[Stop] = []
     k = 0
     while k < n:
-        if not stopped[k]:
+        if not flagged[k]:
             k += 1
             continue
         a = k
-        while k < n and stopped[k]:
+        while k < n and flagged[k]:
             k += 1
         start, end = float(t[a]), float(t[k if k < n else n - 1])
         felt = [p for p in prompts if start <= p <= end]

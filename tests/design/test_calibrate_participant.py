@@ -123,7 +123,14 @@ def test_the_estimates_written_into_a_protocol_load_back_with_a_comment_each(
     write_protocol_section(path, estimates)  # twice: the entries are replaced, not repeated
     text = path.read_text()
     spread = load_protocol(path).simulated_participant
-    for e in estimates:
+    before = load_protocol(REPO / "protocols" / "mullen2021-original.yaml").simulated_participant
+    unmeasured = [e for e in estimates if math.isnan(e.mean)]
+    # user3's Sorting and Avoiding with the wristband: no wrong-way time at risk after the
+    # first input. Such an estimate is not written: the protocol's entry stays.
+    assert [e.name for e in unmeasured] == ["wrong_way_hazard_wristband_hz"]
+    for e in unmeasured:
+        assert spread[e.name] == before[e.name]
+    for e in (e for e in estimates if not math.isnan(e.mean)):
         assert text.count(f"\n  {e.name}: ") == 1
         assert f" {e.name} ({e.unit}), {e.how}" in text
         assert spread[e.name].mean == pytest.approx(min(max(e.mean, e.low), e.high), rel=1e-3)

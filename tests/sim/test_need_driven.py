@@ -41,10 +41,13 @@ PARAMS = {
     "direction_noise_rad": 0.0,
     "gui_reading_delay_s": 0.5,
     "wristband_reliance": 0.0,  # the rules below without it; its own tests set it
-    # A stop is acted on after exactly 0.7 s (hazard 0: the patience); its own tests set them.
+    # A stop or a wrong heading is acted on after exactly 0.7 s (hazard 0: the patience);
+    # their own tests set the hazards.
     "stall_hazard_hz": 0.0,
     "stall_hazard_wristband_hz": 0.0,
     "stall_patience_s": 0.7,
+    "wrong_way_hazard_hz": 0.0,
+    "wrong_way_hazard_wristband_hz": 0.0,
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
@@ -99,16 +102,17 @@ def test_a_stalled_robot_moves_it_but_not_before_the_first_input_latency() -> No
     assert PARAMS["first_input_s"] <= first_input(decisions) <= PARAMS["first_input_s"] + SLACK
 
 
-def test_the_wrong_way_rule_fires_past_its_threshold_after_its_reaction_time() -> None:
+def test_the_wrong_way_rule_fires_past_its_threshold_after_its_wait() -> None:
     on_course = participant()
     run(on_course, 6.0, heading(20.0))  # 20° off: within the 33° it lets pass
     assert on_course.bouts == []
     astray = participant(first_input_s=0.0)
     decisions = run(astray, 6.0, heading(50.0))
     assert [b.reason for b in astray.bouts][:1] == ["wrong_way"]
-    # It judges the heading after half its window (0.25 s) of watching, then reacts.
+    # It judges the heading after half its window (0.25 s) of watching, then waits (hazard
+    # 0: the 0.7 s patience).
     onset = first_input(decisions)
-    assert 0.25 + PARAMS["wrong_way_reaction_s"] <= onset <= 0.25 + 0.7 + 2 * SLACK
+    assert 0.25 + PARAMS["stall_patience_s"] <= onset <= 0.25 + 0.7 + 2 * SLACK
 
 
 def test_a_low_ar_belief_moves_it_in_ar_and_a_high_one_does_not() -> None:
@@ -199,17 +203,66 @@ def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
     assert max(held) - min(held) <= PARAMS["bout_s"] + SLACK
 
 
-def test_with_the_wristband_a_wrong_heading_is_let_pass_but_a_stopped_robot_has_its_wait() -> None:
-    relying = participant("haptic", first_input_s=0.0, wristband_reliance=1.0)
-    run(relying, 6.0, heading(50.0))
+def test_with_the_wristband_a_low_ar_belief_is_let_pass_but_the_robots_motion_has_its_wait() -> (
+    None
+):
+    low = np.full(4, 0.8 / 3)
+    low[TRUE] = 0.2
+    relying = participant("ar_haptic", first_input_s=0.0, wristband_reliance=1.0)
+    run(relying, 6.0, heading(0.0), ar_belief=low)
     assert relying.bouts == []  # it waits for the wristband to ask
-    stalled = participant("haptic", first_input_s=0.0, wristband_reliance=1.0)
-    run(stalled, 4.0, lambda t: SORTING.start_state)
-    assert [b.reason for b in stalled.bouts][:1] == ["stalled"]  # no prompt would move it
-    # Without the wristband reliance has nothing to wait for: the same heading moves it.
+    # The robot's motion is no display: a stop and a wrong heading have their own waits.
+    for path, reason in ((lambda t: SORTING.start_state, "stalled"), (heading(50.0), "wrong_way")):
+        moved = participant("ar_haptic", first_input_s=0.0, wristband_reliance=1.0)
+        run(moved, 4.0, path, ar_belief=low)
+        assert [b.reason for b in moved.bouts][:1] == [reason]
+    # Without the wristband reliance has nothing to wait for: the same belief moves it.
     unprompted = participant("ar", first_input_s=0.0, wristband_reliance=1.0)
-    run(unprompted, 6.0, heading(50.0))
-    assert [b.reason for b in unprompted.bouts][:1] == ["wrong_way"]
+    run(unprompted, 6.0, heading(0.0), ar_belief=low)
+    assert [b.reason for b in unprompted.bouts][:1] == ["ar_belief"]
+
+
+def test_a_wrong_heading_is_acted_on_at_its_hazard_not_whenever_it_lasts_a_reaction_time() -> None:
+    # People let most wrong-way episodes pass (acted on in 5-22 %; 0.6 s long on average):
+    # the robot heads 50° off for 1.5 s, then on course. At a hazard of 0.25/s a participant
+    # acts on about 1 - exp(-0.25 x 1.5) = 31 % of such episodes (a little more or less as
+    # the 0.5 s heading window shifts its ends); a fixed 0.7 s reaction acts on every one.
+    start, astray, on_course = SORTING.start_state, heading(50.0), heading(0.0)
+
+    def episode(t: float) -> np.ndarray:
+        return start + (astray(min(t, 1.5)) - start) + (on_course(max(t - 1.5, 0.0)) - start)
+
+    trials, acted = 300, 0
+    for k in range(trials):
+        sim = SimulatedParticipant.from_protocol(ORIGINAL, k, 5)
+        assert isinstance(sim, NeedDrivenParticipant)
+        sim.params = dataclasses.replace(
+            sim.params,
+            **{
+                **PARAMS,
+                "first_input_s": 0.0,
+                "wrong_way_hazard_hz": 0.25,
+                "stall_patience_s": 30.0,
+            },
+        )
+        sim.begin_trial(SORTING, ORIGINAL.condition("gui"))
+        run(sim, 4.0, episode)
+        acted += any(b.reason == "wrong_way" for b in sim.bouts)
+    # 1 - exp(-0.25 L) for L in 1.0-2.0 s: 22-39 %; binomial ±4 SD of 300 about those: 15-47 %.
+    assert 0.15 * trials <= acted <= 0.47 * trials, acted
+
+
+def test_the_wrong_way_wait_is_drawn_with_the_conditions_hazard() -> None:
+    rates = {
+        "wrong_way_hazard_hz": 1.0,
+        "wrong_way_hazard_wristband_hz": 0.1,
+        "stall_patience_s": 30.0,
+    }
+    for condition, rate in (("gui", 1.0), ("ar", 1.0), ("haptic", 0.1), ("ar_haptic", 0.1)):
+        sim = participant(condition, **rates)
+        waits = np.array([sim.episode_wait("wrong_way") for _ in range(4000)])
+        expected = (1.0 - math.exp(-rate * 30.0)) / rate
+        assert waits.mean() == pytest.approx(expected, abs=5.0 / rate / math.sqrt(4000))
 
 
 def test_a_stop_is_acted_on_after_a_wait_drawn_with_the_conditions_hazard() -> None:
@@ -218,7 +271,7 @@ def test_a_stop_is_acted_on_after_a_wait_drawn_with_the_conditions_hazard() -> N
     rates = {"stall_hazard_hz": 1.0, "stall_hazard_wristband_hz": 0.1, "stall_patience_s": 30.0}
     for condition, rate in (("gui", 1.0), ("ar", 1.0), ("haptic", 0.1), ("ar_haptic", 0.1)):
         sim = participant(condition, **rates)
-        waits = np.array([sim.stall_wait() for _ in range(4000)])
+        waits = np.array([sim.episode_wait() for _ in range(4000)])
         expected = (1.0 - math.exp(-rate * 30.0)) / rate
         # The capped exponential's SD is at most 1/lambda: the mean of 4000 within 5 SE.
         assert waits.mean() == pytest.approx(expected, abs=5.0 / rate / math.sqrt(4000))
@@ -238,23 +291,21 @@ def test_a_stop_no_prompt_ends_is_acted_on_at_the_patience_however_low_the_hazar
 
 
 def test_reliance_lets_that_share_of_need_episodes_pass_drawn_once_per_episode() -> None:
-    # The robot heads 50° off throughout (one wrong-way episode), or 50° off, on course from
-    # 2 s to 4 s, then off again (two episodes). Each episode moves it with probability 1 - r
-    # = 0.3, drawn once: 0.3 of the trials with one episode have a bout, 1 - 0.7² = 0.51 with
-    # two. Were it drawn at every decision (~50 in 5 s), nearly every trial would have one.
-    start, astray, on_course = SORTING.start_state, heading(50.0), heading(0.0)
+    # The AR overlay shows a low belief throughout (one episode), or low, high from 2 s to
+    # 4 s, then low again (two episodes). Each episode moves it with probability 1 - r = 0.3,
+    # drawn once: 0.3 of the trials with one episode have a bout, 1 - 0.7² = 0.51 with two.
+    # Were it drawn at every decision (~50 in 5 s), nearly every trial would have one.
+    low = np.full(4, 0.8 / 3)
+    low[TRUE] = 0.2
+    high = np.full(4, 0.1 / 3)
+    high[TRUE] = 0.9
 
-    def zigzag(t: float) -> np.ndarray:
-        legs = (
-            astray(min(t, 2.0)),
-            on_course(min(max(t - 2.0, 0.0), 2.0)),
-            astray(max(t - 4.0, 0.0)),
-        )
-        return start + sum(leg - start for leg in legs)
+    def twice(t: float) -> np.ndarray:
+        return high if 2.0 <= t < 4.0 else low
 
     trials = 200
     acted = {}
-    for name, path in (("once", astray), ("twice", zigzag)):
+    for name, shown in (("once", low), ("twice", twice)):
         acted[name] = 0
         for k in range(trials):
             sim = SimulatedParticipant.from_protocol(ORIGINAL, k, 7)
@@ -262,8 +313,8 @@ def test_reliance_lets_that_share_of_need_episodes_pass_drawn_once_per_episode()
             sim.params = dataclasses.replace(
                 sim.params, **{**PARAMS, "first_input_s": 0.0, "wristband_reliance": 0.7}
             )
-            sim.begin_trial(SORTING, ORIGINAL.condition("haptic"))
-            run(sim, 6.0, path)
+            sim.begin_trial(SORTING, ORIGINAL.condition("ar_haptic"))
+            run(sim, 6.0, heading(0.0), ar_belief=shown)
             acted[name] += bool(sim.bouts)
     # Binomial, ±4 SD: 60 ± 26 of 200 with one episode, 102 ± 28 with two.
     assert 34 <= acted["once"] <= 86, acted

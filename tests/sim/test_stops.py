@@ -1,5 +1,6 @@
-"""Stops (labkit.sim.stops): the robot standing short of the goal with hands off, on hand-built
-rows whose stops can be read off by hand."""
+"""Stops and wrong-way episodes (labkit.sim.stops): the robot standing short of the goal, or
+heading off the way, with hands off, on hand-built rows whose episodes can be read off by
+hand."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from labkit.sim.stops import Stop, engaged, stop_episodes, stop_hazard
+from labkit.sim.stops import Stop, engaged, stop_episodes, stop_hazard, wrong_way_episodes
 
 DT = 0.1  # the logs' row period (s)
 STALL = 0.0025  # m/s: 5 % of 0.05 m/s
@@ -104,3 +105,48 @@ def test_only_the_stops_after_the_first_input_are_an_engaged_persons() -> None:
     assert [round(s.start_s, 6) for s in stops] == [1.4, 3.0]
     assert engaged(stops, t, used) == stops[1:]
     assert engaged(stops, t, np.zeros_like(used)) == []
+
+
+def _astray(
+    n: int = 60, off: tuple[int, int] = (10, 30), input_rows: tuple[int, ...] = ()
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The robot moving at 0.02 m/s toward a goal 1 m along x, but 90° off (along y) on the
+    steps into rows ``off[0]``..``off[1] - 1``; the way to the goal at each row; input on
+    ``input_rows``."""
+    t = DT * np.arange(n)
+    step = np.zeros((n, 3))
+    step[1:, 0] = 0.02 * DT
+    step[off[0] : off[1]] = [0.0, 0.02 * DT, 0.0]
+    position = np.cumsum(step, axis=0)
+    used = np.zeros(n, dtype=bool)
+    used[list(input_rows)] = True
+    return t, position, np.array([1.0, 0.0, 0.0]) - position, used
+
+
+def _wrong_ways(
+    t: np.ndarray, position: np.ndarray, way: np.ndarray, used: np.ndarray, deg: float = 45.0
+) -> list[Stop]:
+    return wrong_way_episodes(t, position, way, used, stall_mps=STALL, wrong_way_deg=deg)
+
+
+def test_a_wrong_way_episode_spans_the_rows_whose_window_heads_off_the_way() -> None:
+    # Off on the steps into rows 10-29. Row k's 0.5 s window holds the steps into rows
+    # k-4..k: 3 of 5 along y (56°, beyond 45°) first at row 12, last at row 31 (58°, the way
+    # tilted 2° by the 4 cm drift); at row 32 it is 2 of 5 (36°): the robot ended it itself.
+    episodes = _wrong_ways(*_astray())
+    assert len(episodes) == 1
+    assert episodes[0].start_s == pytest.approx(1.2)
+    assert episodes[0].wait_s == pytest.approx(3.2 - 1.2)
+    assert not episodes[0].acted
+    # No window heads more than 90° off (all five steps along y): nothing beyond 95°.
+    assert _wrong_ways(*_astray(), deg=95.0) == []
+
+
+def test_a_wrong_way_episode_ended_by_input_is_acted_on() -> None:
+    # Input on rows 20-22 ends it there; the windows holding input (rows 20-27) are the
+    # person's, not the robot's; rows 28-31 are a second episode the robot ends itself.
+    episodes = _wrong_ways(*_astray(input_rows=(20, 21, 22)))
+    assert [(e.start_s, e.wait_s, e.acted) for e in episodes] == [
+        (pytest.approx(1.2), pytest.approx(0.8), True),
+        (pytest.approx(2.8), pytest.approx(0.4), False),
+    ]
