@@ -105,6 +105,10 @@ tasks:
     true_goal: back_bottom_upright   # index 5 (the authors' analysis script)
     prior: uniform
     end: {tolerance: 0.03, time_limit_s: 120}
+    # The scripts slept a random 1-5 s before the robot moved (teleop_task1-3.py); the logs:
+    # the robot first moved 1.4-5.4 s after the first row (median 3.4 s) in every task
+    # (python -m labkit.design.calibrate_original, start delay).
+    start_delay_s: &start_delay {min: 1.0, max: 5.0}
     prompts:
       up_down:
         responses: [[0, 0, 0.05, 0, 0, 0], [0, 0, -0.05, 0, 0, 0]]
@@ -138,6 +142,7 @@ tasks:
     true_goal: right   # index 2 (the authors' analysis script)
     prior: [0.4, 0.2, 0.2, 0.2]   # as logged: the robot starts biased toward moving through
     end: {tolerance: 0.03, time_limit_s: 120}
+    start_delay_s: *start_delay
     prompts:
       left_right:
         responses: [[0, 0.05, 0], [0, -0.05, 0]]
@@ -160,6 +165,7 @@ tasks:
     # first row (4.1-12.8 s; python -m labkit.design.calibrate_original).
     scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     end: {tolerance: 0.03, time_limit_s: 120}
+    start_delay_s: *start_delay
     prompts: &shelf_prompts
       up_down:
         responses: [[0, 0, 0.05], [0, 0, -0.05]]
@@ -187,6 +193,7 @@ tasks:
     # Haptic) were run with 1.5 s (0.44-1.62 s logged), the value users/README.md states.
     scripted_certainty: {after_effort_s: 3.0}
     end: {tolerance: 0.03, time_limit_s: 120}
+    start_delay_s: *start_delay
     prompts: *shelf_prompts
 
   - id: forgetting
@@ -206,6 +213,7 @@ tasks:
     scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     forgetting: {progress_fraction: 0.5}
     end: {tolerance: 0.03, time_limit_s: 120}
+    start_delay_s: *start_delay
     prompts: *shelf_prompts
 
 joystick:                    # not recorded beyond the deadband (the original's gamepad: 0.1)

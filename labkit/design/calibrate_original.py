@@ -44,6 +44,7 @@ __all__ = [
     "main",
     "people_measures",
     "scripted_belief",
+    "start_motion_s",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -246,6 +247,8 @@ class Calibration:
     certainty_effort_s: tuple[float, float, float, int]  # min, median, max, trials
     people: PeopleMeasures
     scripted_belief: ScriptedBeliefMeasure | None = None
+    start_motion: tuple[float, float, float, int] | None = None  # min, median, max s; trials
+    per_goal_error_mps: float | None = None  # max ||logged a_r - sum_g b(g) a*_g||
 
     def report(self) -> str:
         """The numbers as text."""
@@ -286,6 +289,17 @@ class Calibration:
         )
         if self.scripted_belief is not None:
             lines.append(self.scripted_belief.line())
+        if self.start_motion is not None:
+            lo, mid, hi, n = self.start_motion
+            lines.append(
+                f"start delay: the robot first moved ({START_MOVE_M * 1000:.0f} mm) after min "
+                f"{lo:.2f} / median {mid:.2f} / max {hi:.2f} s from the first row, {n} trials"
+            )
+        if self.per_goal_error_mps is not None:
+            lines.append(
+                f"logged a_r against sum_g b(g) a*_g (the per-goal assistance law), every row "
+                f"with a normalised belief: largest difference {self.per_goal_error_mps:.2g} m/s"
+            )
         return "\n".join(lines)
 
 
@@ -333,6 +347,19 @@ def scripted_belief(trials: Sequence[LoggedTrial]) -> ScriptedBeliefMeasure | No
         return None
     common = max(set(beliefs), key=beliefs.count)
     return ScriptedBeliefMeasure(tuple(times), common, beliefs.count(common) / len(beliefs))
+
+
+#: How far (m) the robot must have moved from its first logged position to count as started.
+START_MOVE_M = 0.002
+
+
+def start_motion_s(trial: LoggedTrial) -> float | None:
+    """Seconds from the first row to the first row :data:`START_MOVE_M` from the start: the
+    scripts' start delay (a random 1-5 s sleep) plus the robot getting under way."""
+    moved = np.flatnonzero(
+        np.linalg.norm(trial.position - trial.position[0], axis=1) > START_MOVE_M
+    )
+    return float(trial.t[moved[0]] - trial.t[0]) if moved.size else None
 
 
 def certainty_effort(trial: LoggedTrial) -> float | None:
@@ -532,6 +559,13 @@ def calibrate(users: Path) -> Calibration:
     efforts = [
         e for t in trials if t.task == "sorting_certain" and (e := certainty_effort(t)) is not None
     ]
+    starts = [s for t in trials if (s := start_motion_s(t)) is not None]
+    weighted = [
+        float(np.linalg.norm(t.a_r[k] - t.belief[k] @ t.a_star[k]))
+        for t in trials
+        for k in range(len(t.t))
+        if abs(float(t.belief[k].sum()) - 1.0) <= 1e-6
+    ]
     return Calibration(
         trials=len(trials),
         per_goal_cap_mps=caps,
@@ -550,6 +584,13 @@ def calibrate(users: Path) -> Calibration:
         ),
         people=people_measures(trials),
         scripted_belief=scripted_belief(trials),
+        start_motion=(
+            float(np.min(starts)),
+            float(np.median(starts)),
+            float(np.max(starts)),
+            len(starts),
+        ),
+        per_goal_error_mps=max(weighted),
     )
 
 

@@ -173,6 +173,8 @@ class QuietTicks:
         quiet_until = min(idle() for idle in self._idle)
         if quiet_until <= first_ns + setting.period_ns:
             return 0  # at most one quiet tick: not worth the call
+        if first_ns < c.held_until_ns:
+            return 0  # the robot is held (the task's start delay): the controller's ticks
         last_command_ns, timeout_ns = safety.last_command_ns, safety.watchdog_timeout_ns
         if not safety.steady or last_command_ns is None or timeout_ns is None:
             return 0  # a clip episode to end, events to hand over, no command yet

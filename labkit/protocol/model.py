@@ -43,6 +43,7 @@ from labkit.protocol.tasks import (
     Prompt,
     ScriptedBelief,
     ScriptedCertainty,
+    StartDelay,
     Task,
     state_point,
 )
@@ -633,6 +634,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
     obstacle = raw.get("obstacle")
     certain = raw.get("scripted_certainty")
     scripted = raw.get("scripted_belief")
+    delay = raw.get("start_delay_s")
     return Task(
         id=raw["id"],
         name=raw["name"],
@@ -667,6 +669,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
         )
         if scripted
         else None,
+        start_delay=StartDelay(float(delay["min"]), float(delay["max"])) if delay else None,
     )
 
 

@@ -576,6 +576,22 @@ def _check_task(task: dict[str, Any], path: Path_, prompt_ids: set[str], marked:
                 _describe(scripted["at_s"]),
                 "the scripted belief would never be set",
             )
+    delay = task.get("start_delay_s")
+    if delay:
+        if delay["min"] > delay["max"]:
+            marked.problem(
+                (*path, "start_delay_s", "max"),
+                f"a time >= min ({delay['min']} s)",
+                _describe(delay["max"]),
+                "the start delay's range is empty: swap min and max",
+            )
+        elif delay["max"] >= task["end"]["time_limit_s"]:
+            marked.problem(
+                (*path, "start_delay_s", "max"),
+                f"a time < the time limit {task['end']['time_limit_s']} s",
+                _describe(delay["max"]),
+                "the robot would be held for the whole trial",
+            )
     for pid, prompt in task.get("prompts", {}).items():
         ppath = (*path, "prompts", pid)
         if pid not in prompt_ids:

@@ -29,6 +29,7 @@ __all__ = [
     "Prompt",
     "ScriptedBelief",
     "ScriptedCertainty",
+    "StartDelay",
     "Task",
     "TaskGeometry",
     "rotvec_from_rpy",
@@ -174,6 +175,21 @@ class ScriptedBelief:
 
 
 @dataclass(frozen=True, slots=True)
+class StartDelay:
+    """The robot is held still for the first :math:`D \\sim U(\\text{min\\_s}, \\text{max\\_s})`
+    seconds of a trial (drawn per trial from its seed); the loop, the inference and the
+    recording run meanwhile.
+
+    The original study's scripts slept a random 1-5 s before the robot moved (the logs: the
+    robot first moved 1.4-5.4 s after a trial's first row, median 3.4 s, in every task;
+    protocols/CALIBRATION.md, "The original protocol's physics").
+    """
+
+    min_s: float
+    max_s: float
+
+
+@dataclass(frozen=True, slots=True)
 class Obstacle:
     """An axis-aligned box in the workspace (metres), drawn by the AR and pybullet scenes."""
 
@@ -243,6 +259,8 @@ class Task:
         A scripted manipulation of the belief: certainty on the true goal after some effort.
     scripted_belief : ScriptedBelief or None
         A scripted manipulation of the belief: a given belief at a given time.
+    start_delay : StartDelay or None
+        The robot held still for a random time at the trial's start.
     """
 
     id: str
@@ -264,6 +282,7 @@ class Task:
     scripted_certainty: ScriptedCertainty | None = None
     instruction: Instruction | None = None
     scripted_belief: ScriptedBelief | None = None
+    start_delay: StartDelay | None = None
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
     _layout: str = field(init=False, repr=False)

@@ -12,7 +12,8 @@ the robot whatever happens. Each control tick, in this order:
    protocol's moment the belief is reset to the prior (a ``forgetting`` trial event);
 4. **inference** — ``SharedAutonomy.step(t, s, a_h)``;
 5. **command** — ``task.command_from_action(a)`` → ``robot.command`` (the backend's safety stage
-   and watchdog apply); none while the joystick is away;
+   and watchdog apply); none while the joystick is away, a still twist during the task's
+   start delay (``Task.start_delay``: the robot held for a random time at the start);
 6. **feedback** — the prompt decision is recorded in every condition
    (:class:`~labkit.feedback.PromptLog`), then the condition's channels;
 7. **recording** — the six per-tick messages in one queue entry
@@ -46,6 +47,7 @@ from labkit.devices.joystick_mapping import JoystickMapping, ModeSwitch
 from labkit.devices.robot.pose import Pose
 from labkit.feedback import FeedbackContext, FeedbackStack, PromptLog
 from labkit.record.measures import interaction_time_s, prompts_delivered, teaching_efficiency
+from labkit.seeding import component_rng
 from labkit.study.distractor_drivers import make_distractor
 from labkit.study.fast_path import FastPathFactory
 from labkit.study.participant import ParticipantAction
@@ -193,6 +195,9 @@ class TrialController:
         self._modes = ModeSwitch(self.mapping)
         self._single_mode = len(self.mapping.modes) == 1
         self.start_ns = start_ns = clock.now_ns()
+        # The robot is held still until this log time (Task.start_delay), drawn per trial.
+        delay_ns = self._start_delay_ns()
+        self.held_until_ns = start_ns + delay_ns
         self.t_ns = start_ns
         self._period_ns, self._dt_s = period_ns, period_ns / 1e9
         write = self.recorder.write
@@ -245,6 +250,7 @@ class TrialController:
                 "input_source": source,
                 "realtime": realtime,
                 **self._condition_overrides(),
+                **({"start_delay_s": delay_ns / 1e9} if task.start_delay is not None else {}),
                 **(start_data or {}),
             },
             {"robot": robot, "wristband": devices.wristband, "ar": devices.ar_sink},
@@ -310,6 +316,7 @@ class TrialController:
         # trial time; inf when the task has none or it was set.
         scripted = task.scripted_belief
         self._scripted_at_s = math.inf if scripted is None else scripted.at_s
+        self._hold = np.zeros(6)  # the twist that holds the robot still (the start delay)
         # Each tick's time and whether it taught the inference (‖a_h‖ > deadband): the
         # interaction time is computed from them at the end, by the measures' one definition.
         self._tick_ns: list[int] = []
@@ -392,7 +399,8 @@ class TrialController:
         self._taught_ticks += tick.updated
         safety = "ok" if self._lost_at_s is None else "stopped"
         if safety == "ok":  # 5. command (none while the joystick is away: the robot stays put)
-            self._command(self._command_from_action(tick.a), self._dt_s)
+            held = t_ns < self.held_until_ns  # the task's start delay: the robot stays put
+            self._command(self._hold if held else self._command_from_action(tick.a), self._dt_s)
         events = self._pop_events()
         if events:
             safety = messages.safety(events, t_ns)
@@ -512,6 +520,15 @@ class TrialController:
         self.sa.reset(np.array(scripted.belief, dtype=np.float64))
         self._scripted_at_s = math.inf
         return True
+
+    def _start_delay_ns(self) -> int:
+        """The trial's start delay (ns): :math:`D \\sim U(\\min, \\max)` from the trial's seed
+        (its own stream, so nothing else draws differently), 0 when the task has none."""
+        delay = self.task.start_delay
+        if delay is None:
+            return 0
+        rng = component_rng(self.spec.seed, "start_delay", *self.spec.names)
+        return round(float(rng.uniform(delay.min_s, delay.max_s)) * 1e9)
 
     def scripted_belief_due_ns(self) -> int:
         """The log time from which the scripted belief is due (a fast path stops before it);

@@ -403,6 +403,29 @@ def test_the_stretch_stops_at_a_scripted_belief(
     assert all(b[0] > 0.0 for t, _, b, *_ in slow_ticks if t < 3.0005)
 
 
+@pytest.mark.slow
+def test_no_stretch_runs_while_the_robot_is_held_at_the_start(
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
+    # mullen2021-original holds the robot for a random 1-5 s; here mullen2021's Forgetting
+    # (1 kHz) for 2.5-3.5 s: the stretch starts only after it, and the trials agree.
+    text = bundled_protocol("mullen2021").read_text()
+    old = "    forgetting: {progress_fraction: 0.5}\n"
+    new = old + "    start_delay_s: {min: 2.5, max: 3.5}\n"
+    assert text.count(old) == 1
+    protocol = parse_protocol(text.replace(old, new), "<mullen2021, a start delay>")
+    slow = _trial("forgetting", False, {}, "ar", protocol, None)
+    slow_ticks = list(trace)
+    trace.clear()
+    fast = _trial("forgetting", True, {}, "ar", protocol, trace)
+    assert quiet_count() > 1000
+    _assert_same_ticks(slow_ticks, trace)
+    assert fast == slow
+    start = slow_ticks[0][1]
+    held = [t for t, s, *_ in slow_ticks if np.array_equal(s, start)]
+    assert 2.5 <= max(held) <= 3.5  # it stood still until the drawn delay
+
+
 def test_the_fast_path_applies_only_where_it_is_exact() -> None:
     protocol = load_protocol(bundled_protocol("demo-quick"))
     spec = TrialSpec(protocol, protocol.tasks[0].id, "gui", seed=1)
