@@ -41,13 +41,16 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   trial's first input (:func:`~labkit.sim.stops.engaged`), stops acted on over the time at
   risk (:func:`~labkit.sim.stops.stop_hazard`), in GUI and AR and in Haptic and AR+Haptic; per
   participant.
-* ``wrong_way_hazard_hz`` and ``wrong_way_hazard_wristband_hz``: the hazard of acting on
-  one's own on a wrong-way episode (:func:`~labkit.sim.stops.wrong_way_episodes`: the robot,
-  hands off, more than 5 cm from the goal and moving, heading more than the participant's
-  own ``wrong_way_deg`` off the way to the true goal over 0.5 s) after the trial's first
-  input, episodes acted on over their time at risk, in GUI and AR and in Haptic and
-  AR+Haptic; per participant. Most episodes are short (0.6 s on average) and end by
-  themselves: people acted on about a fifth of them without the wristband.
+* ``wrong_way_hazard_hz`` (and, a check, not a parameter, ``wrong_way_hazard_wristband_hz``):
+  the hazard of acting on one's own on a wrong-way episode
+  (:func:`~labkit.sim.stops.wrong_way_episodes`: the robot, hands off, more than 5 cm from
+  the goal and moving, heading more than the participant's own ``wrong_way_deg`` off the way
+  to the true goal over 0.5 s) after the trial's first input, episodes acted on over their
+  time at risk, in GUI and AR (and in Haptic and AR+Haptic); per participant. Most episodes
+  are short (0.6 s on average) and end by themselves: people acted on about a fifth of them
+  without the wristband. With the wristband the model acts at the same hazard on an episode
+  its reliance did not let pass (an effective :math:`(1 - r) \\lambda`); the wristband's own
+  hazard is printed beside it (:data:`CHECKS`), not written into a protocol.
 * ``stall_patience_s``: the participant's longest such stop (acted on or not; five of the ten
   logged participants ended their longest themselves, after 12-33 s): no one was seen to wait
   longer, and the model acts on every stop by then, prompted or not.
@@ -83,6 +86,7 @@ from labkit.sim.stops import (
 
 __all__ = [
     "ANSWER_WINDOW_S",
+    "CHECKS",
     "LITERATURE",
     "NEAR_M",
     "Estimate",
@@ -147,6 +151,9 @@ LITERATURE = {
         "(Green 2000, 'How long does it take to stop?', Transp. Hum. Factors 2(3))",
     ),
 }
+
+#: Estimates printed as checks of the model, not written into a protocol (not its parameters).
+CHECKS = ("wrong_way_hazard_wristband_hz",)
 
 #: Plausible ranges (low, high) a drawn participant is clipped to, and the unit.
 _RANGES = {
@@ -484,7 +491,8 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "wrong_way_hazard_wristband_hz",
             per["wrong_way_hazard_wristband_hz"],
             "mean",
-            "the same with the wristband (Haptic and AR+Haptic); per participant",
+            "the same with the wristband (Haptic and AR+Haptic), a check: the model's is "
+            "(1 - wristband_reliance) x wrong_way_hazard_hz; per participant",
         ),
         summary(
             "stall_patience_s",
@@ -515,9 +523,9 @@ def write_protocol_section(path: Path, estimates: Sequence[Estimate]) -> None:
     An entry already there (``  name: {...}`` and its comment lines) is replaced; a new one is
     added at the section's end. An estimate the rows could not give (no participant had any
     time at risk: its mean is NaN) is not written, so the entry there stays. The rest of the
-    file is left as it was.
+    file is left as it was, and so are the :data:`CHECKS`, which are not parameters.
     """
-    estimates = [e for e in estimates if math.isfinite(e.mean)]
+    estimates = [e for e in estimates if math.isfinite(e.mean) and e.name not in CHECKS]
     lines = path.read_text("utf-8").splitlines()
     try:
         start = next(i for i, s in enumerate(lines) if s.startswith("simulated_participant:"))
@@ -577,7 +585,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     estimates = participant_estimates(list(logged_trials(args.users)))
     print("the need-driven participant's parameters (mean of the participants' values, SD):")
     for estimate in estimates:
-        print(f"  {estimate.line()}")
+        if estimate.name not in CHECKS:
+            print(f"  {estimate.line()}")
+    print("checks of the model (not written):")
+    for estimate in estimates:
+        if estimate.name in CHECKS:
+            print(f"  {estimate.line()}")
     if args.write_protocol is not None:
         try:
             write_protocol_section(args.write_protocol, estimates)

@@ -93,7 +93,6 @@ DOMAINS: Mapping[str, Domain] = {
     "stall_hazard_wristband_hz": Domain("a rate in Hz", 0.0, 10.0),
     "stall_patience_s": Domain("a wait in seconds", 0.0, 600.0, low_open=True),
     "wrong_way_hazard_hz": Domain("a rate in Hz", 0.0, 10.0),
-    "wrong_way_hazard_wristband_hz": Domain("a rate in Hz", 0.0, 10.0),
 }
 
 

@@ -36,11 +36,14 @@ a constant hazard :math:`\\lambda` of acting per second of stop,
 :math:`W = \\min(E, T_{patience})`, :math:`E \\sim \\mathrm{Exp}(\\lambda)` (mean
 :math:`1/\\lambda`), with :math:`\\lambda` = ``stall_hazard_hz`` without the wristband and
 ``stall_hazard_wristband_hz`` with it (:math:`T_{patience}` = ``stall_patience_s``). **A robot
-heading the wrong way** (``wrong_way``) likewise, with its own hazards,
-``wrong_way_hazard_hz`` and ``wrong_way_hazard_wristband_hz``: most such episodes are short
-(0.6 s on average in the logs) and end by themselves, so people acted on about a fifth of them
-without the wristband and a twentieth with it, where a fixed reaction time acts on every one
-that lasts it. Most
+heading the wrong way** (``wrong_way``) likewise, with the hazard ``wrong_way_hazard_hz``:
+most such episodes are short (0.6 s on average in the logs) and end by themselves, so people
+acted on about a fifth of them without the wristband, where a fixed reaction time acts on
+every one that lasts it. With the wristband an episode is first let pass with the reliance
+below; one that is not waits at the same hazard (an effective
+:math:`(1 - r)\\,\\lambda`, 0.05/s at the means, against the 0.09/s measured directly on the
+people's episodes with the wristband: their episodes were short, and a direct wristband hazard
+acted on the model's long ones, doubling its own bouts with the wristband). Most
 stops end by themselves first (the robot moves off; in a wristband condition a prompt often
 comes first and is answered); people acted on one's own on 18 of 139 logged GUI stops, 30 of
 195 AR, 14 of 173 Haptic and 7 of 117 AR+Haptic (:mod:`labkit.sim.stops` defines a stop and
@@ -50,10 +53,9 @@ every trial from deadlocking: a stop that no prompt ends is acted on within
 than the gates below allow), so the robot always gets going again before the time limit.
 
 **Reliance on the wristband** (``wristband_reliance``, :math:`r`): in a condition with the
-haptic channel a due need of a display (a low belief on the AR overlay) is let pass with
-probability :math:`r`, drawn once per need episode, and then ignored until it clears: the
-participant waits for the wristband to ask. A stopped robot and a wrong heading have their
-own, lower, hazards with the wristband instead, measured on the people's own episodes.
+haptic channel a due need other than a stopped robot is let pass with probability :math:`r`,
+drawn once per need episode, and then ignored until it clears: the participant waits for the
+wristband to ask. A stopped robot has its own, lower, hazard with the wristband instead.
 The original study's people taught on their own initiative about a fifth as often with the
 wristband as without it (0.6-1.0 bouts a trial against 3.9-4.5; :math:`r` is measured per
 participant by ``python -m labkit.design.calibrate_participant``).
@@ -123,9 +125,8 @@ NEAR_M = 0.05
 STALL_FRACTION = 0.05
 #: The needs it perceives (module docstring), in the order it acts on them.
 NEEDS = ("stalled", "wrong_way", "ar_belief", "gui")
-#: The needs reliance on the wristband lets pass: a display's, not the robot's motion (a stop
-#: or a wrong heading has its own hazard with the wristband).
-WAITED_FOR = ("ar_belief", "gui")
+#: The needs reliance on the wristband lets pass: not a stopped robot, which no prompt moves.
+WAITED_FOR = ("wrong_way", "ar_belief", "gui")
 #: The needs acted on after a wait drawn from a hazard (module docstring), not a latency.
 HAZARDS = ("stalled", "wrong_way")
 
@@ -196,9 +197,9 @@ class NeedDrivenParticipant(SimulatedParticipant):
         p = self.params
         self._hazard = {
             "stalled": p.stall_hazard_wristband_hz if self._relies else p.stall_hazard_hz,
-            "wrong_way": (
-                p.wrong_way_hazard_wristband_hz if self._relies else p.wrong_way_hazard_hz
-            ),
+            # With the wristband reliance lets an episode pass first (below); one it does not
+            # is acted on at the same hazard as without it.
+            "wrong_way": p.wrong_way_hazard_hz,
         }
         self._wait = dict.fromkeys(HAZARDS, math.inf)
 

@@ -31,7 +31,6 @@ NEED_DRIVEN = (
     "stall_hazard_wristband_hz",
     "stall_patience_s",
     "wrong_way_hazard_hz",
-    "wrong_way_hazard_wristband_hz",
 )
 
 
@@ -71,7 +70,7 @@ class ParticipantParams:
     first_input_s, bout_s, bout_log_sd, gap_s, wrong_way_deg, wrong_way_reaction_s,
     low_belief_threshold, prompt_latency_s, direction_noise_rad, single_axis_fraction,
     wristband_reliance, stall_hazard_hz, stall_hazard_wristband_hz, stall_patience_s,
-    wrong_way_hazard_hz, wrong_way_hazard_wristband_hz : float
+    wrong_way_hazard_hz : float
         The need-driven participant's (:data:`NEED_DRIVEN`, :mod:`labkit.sim.need_driven`
         documents each with its unit); NaN when the protocol does not give them.
     """
@@ -106,7 +105,6 @@ class ParticipantParams:
     stall_hazard_wristband_hz: float = math.nan
     stall_patience_s: float = math.nan
     wrong_way_hazard_hz: float = math.nan
-    wrong_way_hazard_wristband_hz: float = math.nan
 
     @property
     def need_driven(self) -> bool:

@@ -14,6 +14,7 @@ import pytest
 from labkit.design.calibrate_original import logged_trials
 from labkit.design.calibrate_participant import (
     ANSWER_WINDOW_S,
+    CHECKS,
     participant_estimates,
     prompt_onsets,
     reliance,
@@ -22,7 +23,7 @@ from labkit.design.calibrate_participant import (
     write_protocol_section,
 )
 from labkit.protocol.model import load_protocol
-from labkit.sim.stops import Stop, stop_episodes, stop_hazard
+from labkit.sim.stops import Stop, stop_episodes, stop_hazard, wrong_way_episodes
 
 REPO = Path(__file__).resolve().parents[2]
 USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"
@@ -124,13 +125,15 @@ def test_the_estimates_written_into_a_protocol_load_back_with_a_comment_each(
     text = path.read_text()
     spread = load_protocol(path).simulated_participant
     before = load_protocol(REPO / "protocols" / "mullen2021-original.yaml").simulated_participant
-    unmeasured = [e for e in estimates if math.isnan(e.mean)]
-    # user3's Sorting and Avoiding with the wristband: no wrong-way time at risk after the
-    # first input. Such an estimate is not written: the protocol's entry stays.
-    assert [e.name for e in unmeasured] == ["wrong_way_hazard_wristband_hz"]
-    for e in unmeasured:
-        assert spread[e.name] == before[e.name]
-    for e in (e for e in estimates if not math.isnan(e.mean)):
+    unmeasured = [e for e in estimates if math.isnan(e.mean) and e.name not in CHECKS]
+    # user3's Sorting and Avoiding give every parameter (not the wristband's wrong-way check:
+    # no time at risk); an estimate without it (NaN) is not written, the entry staying.
+    assert all(spread[e.name] == before[e.name] for e in unmeasured)
+    # The checks (the wristband's wrong-way hazard) are not parameters: never written.
+    assert all(f"\n  {name}: " not in text for name in CHECKS)
+    written = [e for e in estimates if not math.isnan(e.mean) and e.name not in CHECKS]
+    assert len(written) == len(estimates) - len(CHECKS) - len(unmeasured)
+    for e in written:
         assert text.count(f"\n  {e.name}: ") == 1
         assert f" {e.name} ({e.unit}), {e.how}" in text
         assert spread[e.name].mean == pytest.approx(min(max(e.mean, e.low), e.high), rel=1e-3)
@@ -162,3 +165,32 @@ def test_the_stop_estimates_split_by_the_wristband_and_take_each_ones_longest_st
         assert estimates[name].participants == 2
     longest = [max(s.wait_s for w in (False, True) for s in stops[u, w]) for u in users]
     assert estimates["stall_patience_s"].mean == pytest.approx(np.mean(longest), abs=1e-12)
+
+
+def test_the_wrong_way_hazards_are_the_participants_own_episodes_acted_on_over_their_time() -> None:
+    # One participant: the population's values are user2's own, so the hazards can be
+    # recomputed from user2's episodes at user2's wrong_way_deg.
+    _require_data()
+    trials = list(logged_trials(USERS, participants=["user2"]))
+    estimates = {e.name: e for e in participant_estimates(trials)}
+    deg = estimates["wrong_way_deg"].mean
+    episodes: dict[bool, list[Stop]] = {False: [], True: []}
+    for trial in trials:
+        t = trial.t - trial.t[0]
+        used = np.linalg.norm(trial.a_h, axis=1) > 0.01
+        way = trial.goals[:, trial.true_goal] - trial.position
+        onsets = [float(t[k]) for k in prompt_onsets(trial)]
+        found = wrong_way_episodes(
+            t, trial.position, way, used, stall_mps=0.0025, wrong_way_deg=deg, prompts=onsets
+        )
+        first = t[np.flatnonzero(used)[0]] if used.any() else np.inf  # engaged: after it
+        episodes[trial.condition in ("haptic", "ar_haptic")].extend(
+            e for e in found if e.start_s > first
+        )
+    for name, wristband in (
+        ("wrong_way_hazard_hz", False),
+        ("wrong_way_hazard_wristband_hz", True),
+    ):
+        own = episodes[wristband]
+        assert len(own) > 10 and 0 < sum(e.acted for e in own) < len(own)  # some, not all
+        assert estimates[name].mean == pytest.approx(stop_hazard(own), abs=1e-12), name

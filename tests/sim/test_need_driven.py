@@ -47,7 +47,6 @@ PARAMS = {
     "stall_hazard_wristband_hz": 0.0,
     "stall_patience_s": 0.7,
     "wrong_way_hazard_hz": 0.0,
-    "wrong_way_hazard_wristband_hz": 0.0,
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
@@ -203,23 +202,17 @@ def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
     assert max(held) - min(held) <= PARAMS["bout_s"] + SLACK
 
 
-def test_with_the_wristband_a_low_ar_belief_is_let_pass_but_the_robots_motion_has_its_wait() -> (
-    None
-):
-    low = np.full(4, 0.8 / 3)
-    low[TRUE] = 0.2
-    relying = participant("ar_haptic", first_input_s=0.0, wristband_reliance=1.0)
-    run(relying, 6.0, heading(0.0), ar_belief=low)
+def test_with_the_wristband_a_wrong_heading_is_let_pass_but_a_stopped_robot_has_its_wait() -> None:
+    relying = participant("haptic", first_input_s=0.0, wristband_reliance=1.0)
+    run(relying, 6.0, heading(50.0))
     assert relying.bouts == []  # it waits for the wristband to ask
-    # The robot's motion is no display: a stop and a wrong heading have their own waits.
-    for path, reason in ((lambda t: SORTING.start_state, "stalled"), (heading(50.0), "wrong_way")):
-        moved = participant("ar_haptic", first_input_s=0.0, wristband_reliance=1.0)
-        run(moved, 4.0, path, ar_belief=low)
-        assert [b.reason for b in moved.bouts][:1] == [reason]
-    # Without the wristband reliance has nothing to wait for: the same belief moves it.
+    stalled = participant("haptic", first_input_s=0.0, wristband_reliance=1.0)
+    run(stalled, 4.0, lambda t: SORTING.start_state)
+    assert [b.reason for b in stalled.bouts][:1] == ["stalled"]  # no prompt would move it
+    # Without the wristband reliance has nothing to wait for: the same heading moves it.
     unprompted = participant("ar", first_input_s=0.0, wristband_reliance=1.0)
-    run(unprompted, 6.0, heading(0.0), ar_belief=low)
-    assert [b.reason for b in unprompted.bouts][:1] == ["ar_belief"]
+    run(unprompted, 6.0, heading(50.0))
+    assert [b.reason for b in unprompted.bouts][:1] == ["wrong_way"]
 
 
 def test_a_wrong_heading_is_acted_on_at_its_hazard_not_whenever_it_lasts_a_reaction_time() -> None:
@@ -252,17 +245,16 @@ def test_a_wrong_heading_is_acted_on_at_its_hazard_not_whenever_it_lasts_a_react
     assert 0.15 * trials <= acted <= 0.47 * trials, acted
 
 
-def test_the_wrong_way_wait_is_drawn_with_the_conditions_hazard() -> None:
-    rates = {
-        "wrong_way_hazard_hz": 1.0,
-        "wrong_way_hazard_wristband_hz": 0.1,
-        "stall_patience_s": 30.0,
-    }
-    for condition, rate in (("gui", 1.0), ("ar", 1.0), ("haptic", 0.1), ("ar_haptic", 0.1)):
+def test_the_wrong_way_wait_is_drawn_with_its_hazard_in_every_condition() -> None:
+    # With the wristband reliance decides first (drawn once per episode); the wait of an
+    # episode it does not let pass has the same hazard as without the wristband.
+    rates = {"wrong_way_hazard_hz": 0.5, "stall_patience_s": 30.0}
+    expected = (1.0 - math.exp(-0.5 * 30.0)) / 0.5
+    for condition in ("gui", "ar", "haptic", "ar_haptic"):
         sim = participant(condition, **rates)
         waits = np.array([sim.episode_wait("wrong_way") for _ in range(4000)])
-        expected = (1.0 - math.exp(-rate * 30.0)) / rate
-        assert waits.mean() == pytest.approx(expected, abs=5.0 / rate / math.sqrt(4000))
+        assert waits.mean() == pytest.approx(expected, abs=5.0 / 0.5 / math.sqrt(4000))
+        assert waits.max() <= 30.0
 
 
 def test_a_stop_is_acted_on_after_a_wait_drawn_with_the_conditions_hazard() -> None:
