@@ -347,7 +347,7 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   gap_s: {mean: 2.338, sd: 2.55, min: 0.6875, max: 8.931}
   # from the logs: wrong_way_deg (deg), 90th percentile of the robot's heading error (velocity over 0.5 s against the way to the true goal) on rows left alone, the error people let pass 90 % of the time; per participant
   wrong_way_deg: {mean: 33.01, sd: 1.86, min: 29.89, max: 35.07}
-  # from the literature: wrong_way_reaction_s (s), not in the logs; visual choice reaction to an unexpected motion, 0.4-1.0 s (Green 2000, 'How long does it take to stop?', Transp. Hum. Factors 2(3))
+  # from the literature: wrong_way_reaction_s (s), the latency of acting on a low belief on the AR overlay (a wrong heading has its hazard); not in the logs; visual choice reaction to an unexpected change, 0.4-1.0 s (Green 2000, 'How long does it take to stop?', Transp. Hum. Factors 2(3))
   wrong_way_reaction_s: {mean: 0.7, sd: 0.15, min: 0.3, max: 1.5}
   # from the logs: low_belief_threshold (belief), logged belief in the true goal at the start of a bout on its own initiative, GUI/AR; participant median
   low_belief_threshold: {mean: 0.4388, sd: 0.06, min: 0.3522, max: 0.5035}

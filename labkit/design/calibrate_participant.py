@@ -55,8 +55,9 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   logged participants ended their longest themselves, after 12-33 s): no one was seen to wait
   longer, and the model acts on every stop by then, prompted or not.
 
-``wrong_way_reaction_s`` is not in the logs (they do not say when a person saw the robot turn);
-it is the literature's: :data:`LITERATURE`.
+``wrong_way_reaction_s`` (now the latency of acting on a low belief on the AR overlay; a wrong
+heading has its hazard) is not in the logs (they do not say when a person saw the overlay
+change); it is the literature's: :data:`LITERATURE`.
 """
 
 from __future__ import annotations
@@ -147,7 +148,8 @@ LITERATURE = {
         0.3,
         1.5,
         "s",
-        "not in the logs; visual choice reaction to an unexpected motion, 0.4-1.0 s "
+        "the latency of acting on a low belief on the AR overlay (a wrong heading has its "
+        "hazard); not in the logs; visual choice reaction to an unexpected change, 0.4-1.0 s "
         "(Green 2000, 'How long does it take to stop?', Transp. Hum. Factors 2(3))",
     ),
 }
