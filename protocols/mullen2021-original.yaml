@@ -75,6 +75,11 @@ autonomy:
   sigma: 0.01                # not recorded in labkit's units (m^2); the code's 0.011-0.04
                              # were thresholds on its own cost, logged 0-0.04
   refractory_s: 5.5          # each haptic prompt blocked the loop for about 5.5 s
+  # The original code's assistance: each goal's own action clip(g - s, 0.05 m/s) averaged by
+  # the belief, sum_g b(g) a*_g (the logged a_r is exactly that on every row of 200 trials),
+  # not eq. 2's clip of the mean offset, which comes to rest at the belief's mean goal, 4-15 cm
+  # short of the true goal at the beliefs the trials reach (protocols/CALIBRATION.md).
+  assistance: per_goal
 
 tasks:
   - id: placing
@@ -100,6 +105,10 @@ tasks:
     true_goal: back_bottom_upright   # index 5 (the authors' analysis script)
     prior: uniform
     end: {tolerance: 0.03, time_limit_s: 120}
+    # The scripts slept a random 1-5 s before the robot moved (teleop_task1-3.py); the logs:
+    # the robot first moved 1.4-5.4 s after the first row (median 3.4 s) in every task
+    # (python -m labkit.design.calibrate_original, start delay).
+    start_delay_s: &start_delay {min: 1.0, max: 5.0}
     prompts:
       up_down:
         responses: [[0, 0, 0.05, 0, 0, 0], [0, 0, -0.05, 0, 0, 0]]
@@ -133,6 +142,7 @@ tasks:
     true_goal: right   # index 2 (the authors' analysis script)
     prior: [0.4, 0.2, 0.2, 0.2]   # as logged: the robot starts biased toward moving through
     end: {tolerance: 0.03, time_limit_s: 120}
+    start_delay_s: *start_delay
     prompts:
       left_right:
         responses: [[0, 0.05, 0], [0, -0.05, 0]]
@@ -155,6 +165,7 @@ tasks:
     # first row (4.1-12.8 s; python -m labkit.design.calibrate_original).
     scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     end: {tolerance: 0.03, time_limit_s: 120}
+    start_delay_s: *start_delay
     prompts: &shelf_prompts
       up_down:
         responses: [[0, 0, 0.05], [0, 0, -0.05]]
@@ -182,6 +193,7 @@ tasks:
     # Haptic) were run with 1.5 s (0.44-1.62 s logged), the value users/README.md states.
     scripted_certainty: {after_effort_s: 3.0}
     end: {tolerance: 0.03, time_limit_s: 120}
+    start_delay_s: *start_delay
     prompts: *shelf_prompts
 
   - id: forgetting
@@ -201,6 +213,7 @@ tasks:
     scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
     forgetting: {progress_fraction: 0.5}
     end: {tolerance: 0.03, time_limit_s: 120}
+    start_delay_s: *start_delay
     prompts: *shelf_prompts
 
 joystick:                    # not recorded beyond the deadband (the original's gamepad: 0.1)
@@ -334,7 +347,7 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   gap_s: {mean: 2.338, sd: 2.55, min: 0.6875, max: 8.931}
   # from the logs: wrong_way_deg (deg), 90th percentile of the robot's heading error (velocity over 0.5 s against the way to the true goal) on rows left alone, the error people let pass 90 % of the time; per participant
   wrong_way_deg: {mean: 33.01, sd: 1.86, min: 29.89, max: 35.07}
-  # from the literature: wrong_way_reaction_s (s), not in the logs; visual choice reaction to an unexpected motion, 0.4-1.0 s (Green 2000, 'How long does it take to stop?', Transp. Hum. Factors 2(3))
+  # from the literature: wrong_way_reaction_s (s), the latency of acting on a low belief on the AR overlay (a wrong heading has its hazard); not in the logs; visual choice reaction to an unexpected change, 0.4-1.0 s (Green 2000, 'How long does it take to stop?', Transp. Hum. Factors 2(3))
   wrong_way_reaction_s: {mean: 0.7, sd: 0.15, min: 0.3, max: 1.5}
   # from the logs: low_belief_threshold (belief), logged belief in the true goal at the start of a bout on its own initiative, GUI/AR; participant median
   low_belief_threshold: {mean: 0.4388, sd: 0.06, min: 0.3522, max: 0.5035}
@@ -350,6 +363,8 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   stall_hazard_hz: {mean: 0.08105, sd: 0.0499, min: 0.03535, max: 0.2023}
   # from the logs: stall_hazard_wristband_hz (1/s), the same with the wristband (Haptic and AR+Haptic; a prompt ends a stop, censored); per participant
   stall_hazard_wristband_hz: {mean: 0.05453, sd: 0.0621, min: 0, max: 0.2221}
+  # from the logs: wrong_way_hazard_hz (1/s), hazard of acting on one's own on a wrong-way episode (hands off, the robot > 5 cm from the goal and moving, heading more than the participant's wrong_way_deg off the way over 0.5 s, after the trial's first input; labkit.sim.stops): episodes acted on / time at risk, GUI and AR; per participant
+  wrong_way_hazard_hz: {mean: 0.2464, sd: 0.0776, min: 0.1173, max: 0.3764}
   # from the logs: stall_patience_s (s), the participant's longest stop after the first input (acted on or not): the model acts on a stop by then at the latest; per participant
   stall_patience_s: {mean: 19.15, sd: 7.95, min: 11.73, max: 33.19}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median

@@ -184,6 +184,23 @@ def test_quiet_ticks_run_every_mullen2021_task_as_the_loop_does(
     _assert_same_sessions(slow, fast)
 
 
+@pytest.mark.slow
+def test_quiet_ticks_run_the_per_goal_assistance_as_the_loop_does(
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
+    # mullen2021-original's law (each goal's clipped action averaged), in mullen2021's tasks.
+    text = bundled_protocol("mullen2021").read_text()
+    short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
+    short, laws = re.subn(r"(\n  refractory_s: [^\n]*\n)", r"\1  assistance: per_goal\n", short)
+    assert count >= 4 and laws == 1
+    protocol = parse_protocol(short, "<mullen2021, 12 s trials, per-goal assistance>")
+    assert protocol.autonomy.assistance == "per_goal"
+    slow = _session(protocol, 2, 7, False, trace)
+    fast = _session(protocol, 2, 7, True, trace)
+    assert quiet_count() > len(slow["ticks"]) // 2
+    _assert_same_sessions(slow, fast)
+
+
 def _trial(
     task_id: str,
     quiet: bool,
@@ -384,6 +401,29 @@ def test_the_stretch_stops_at_a_scripted_belief(
     after = [b for t, _, b, *_ in slow_ticks if t >= 3.0005]
     assert after and all(b[0] == 0.0 and b[1] == 0.0 for b in after[:100])
     assert all(b[0] > 0.0 for t, _, b, *_ in slow_ticks if t < 3.0005)
+
+
+@pytest.mark.slow
+def test_no_stretch_runs_while_the_robot_is_held_at_the_start(
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
+    # mullen2021-original holds the robot for a random 1-5 s; here mullen2021's Forgetting
+    # (1 kHz) for 2.5-3.5 s: the stretch starts only after it, and the trials agree.
+    text = bundled_protocol("mullen2021").read_text()
+    old = "    forgetting: {progress_fraction: 0.5}\n"
+    new = old + "    start_delay_s: {min: 2.5, max: 3.5}\n"
+    assert text.count(old) == 1
+    protocol = parse_protocol(text.replace(old, new), "<mullen2021, a start delay>")
+    slow = _trial("forgetting", False, {}, "ar", protocol, None)
+    slow_ticks = list(trace)
+    trace.clear()
+    fast = _trial("forgetting", True, {}, "ar", protocol, trace)
+    assert quiet_count() > 1000
+    _assert_same_ticks(slow_ticks, trace)
+    assert fast == slow
+    start = slow_ticks[0][1]
+    held = [t for t, s, *_ in slow_ticks if np.array_equal(s, start)]
+    assert 2.5 <= max(held) <= 3.5  # it stood still until the drawn delay
 
 
 def test_the_fast_path_applies_only_where_it_is_exact() -> None:
