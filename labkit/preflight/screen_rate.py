@@ -49,7 +49,7 @@ def check_screen_rate(
         fullscreen=fullscreen,
     )
     try:
-        with ScreenProcess(spec, start_timeout_s=60.0) as screen:
+        with ScreenProcess(spec) as screen:
             screen.start_trial("preflight", task.id)
             screen.show_robot_scene(robot_scene(protocol, task.id))
             screen.show_robot(tuple(float(v) for v in task.start_position[:3]))  # type: ignore[arg-type]

@@ -22,6 +22,7 @@ from labkit.devices.distractor import (
     ScreenProcessError,
     ScreenSpec,
 )
+from labkit.devices.distractor.process import START_TIMEOUT_S
 from labkit.devices.distractor.screen import ALERT_COLOUR, BAR_COLOUR
 from labkit.devices.keyboard import GAMEPAD_AXES
 from labkit.devices.views import GuiView
@@ -37,9 +38,9 @@ def _spec(gui_channel: bool, keyboard: bool = False) -> ScreenSpec:
     )
 
 
-#: The window's start deadline here: generous, since on a loaded machine starting the child
-#: (spawn, pygame, the first frame) took over the product's 30 s.
-START_S = 120.0
+#: The window's start deadline here: the product's own (generous: on a loaded machine starting
+#: the child, spawn, pygame and the first frame, took over 30 s).
+START_S = START_TIMEOUT_S
 
 
 @pytest.fixture
@@ -177,6 +178,24 @@ def test_a_screen_without_the_gui_channel_refuses_views() -> None:
         process.show_gui(None)
         with pytest.raises(Exception, match="keyboard=True"):
             process.keyboard.connect()
+
+
+def _exit_before_the_window(*args: object) -> None:
+    """A child that dies while it starts (a crash in SDL, the OOM killer): spawned in place of
+    the screen process's own entry point."""
+    os._exit(3)
+
+
+def test_a_child_that_dies_before_its_window_opens_is_reported_at_once(monkeypatch) -> None:
+    """The start deadline is for a child that hangs; one that died is said at once, with its
+    exit code (it used to be waited for to the deadline and called slow)."""
+    import labkit.devices.distractor.process as process_module
+
+    monkeypatch.setattr(process_module, "_child_main", _exit_before_the_window)
+    process = ScreenProcess(_spec(gui_channel=False), start_timeout_s=3600)
+    with pytest.raises(ScreenProcessError, match=r"exited \(code 3\) before it opened its window"):
+        process.connect()
+    assert not process.alive
 
 
 def test_a_child_that_dies_is_reported() -> None:

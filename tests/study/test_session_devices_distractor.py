@@ -5,16 +5,13 @@ simulated session's in-loop game does."""
 from __future__ import annotations
 
 import copy
-import functools
 from dataclasses import dataclass
 from pathlib import Path
 
 import design_protocols as designs
 import pytest
 
-import labkit.study.session_devices as session_devices
 from labkit.clock import WallClock
-from labkit.devices.distractor import ScreenProcess
 from labkit.protocol import load_protocol
 from labkit.study.distractor_drivers import distractor_config
 from labkit.study.session_devices import SessionDevices
@@ -30,11 +27,6 @@ def test_a_persons_window_is_built_with_each_conditions_distractor_settings(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")
-    # The window's start-up gets 120 s, as in the screen process's own tests (the product keeps
-    # 30 s): three suites at once on 2 cores once took longer than 30 s to open it.
-    monkeypatch.setattr(
-        session_devices, "ScreenProcess", functools.partial(ScreenProcess, start_timeout_s=120.0)
-    )
     feedback = copy.deepcopy(designs.FEEDBACK)
     feedback["levels"][1]["distractor"] = {"target_speed": 0.9}  # ar_haptic: a faster target
     protocol = load_protocol(designs.write(designs.designed([feedback]), tmp_path / "p.yaml"))

@@ -86,6 +86,8 @@ __all__ = [
 
 #: The most goals the shared GUI slot holds.
 MAX_GOALS = 32
+#: How long a living screen process may take to open its window, seconds (see ScreenProcess).
+START_TIMEOUT_S = 120.0
 #: The child draws at most this many frames a second when set (see the module docstring).
 FPS_CAP_ENV = "LABKIT_SCREEN_FPS_CAP"
 #: The folder the child reports its states and screenshots to when set.
@@ -167,11 +169,18 @@ class ScreenProcess:
         stamped in the child with ``time.monotonic_ns`` (one clock for every process) and
         shifted by the session clock's offset from it, measured at :meth:`connect`.
     start_timeout_s : float
-        How long :meth:`connect` waits for the window to open, seconds.
+        How long :meth:`connect` waits for a living child to open the window, seconds. A
+        child that fails or dies is reported at once; the bound is for one that hangs (a
+        display server that never answers). Generous, because a busy lab PC can take tens of
+        seconds to start a Python process and SDL: loaded test machines took over 30 s.
     """
 
     def __init__(
-        self, spec: ScreenSpec, clock: Clock | None = None, *, start_timeout_s: float = 30.0
+        self,
+        spec: ScreenSpec,
+        clock: Clock | None = None,
+        *,
+        start_timeout_s: float = START_TIMEOUT_S,
     ) -> None:
         if clock is not None and clock.virtual:
             raise ScreenProcessError(
@@ -227,16 +236,33 @@ class ScreenProcess:
         self._process.start()
         reader.close()  # the child has its own copy; the pipe reports EOF to it once we are gone
         self._mono_to_clock_ns = self.clock.now_ns() - time.monotonic_ns()
-        try:
-            kind, payload = self._events.get(timeout=self.start_timeout_s)
-        except queue.Empty:
-            self.close()
-            raise ScreenProcessError(
-                f"the screen process did not open its window within {self.start_timeout_s} s"
-            ) from None
+        kind, payload = self._first_event()
         if kind != "ready":
             self.close()
             raise ScreenProcessError(f"the screen process failed to start: {payload[2]}")
+
+    def _first_event(self) -> tuple[str, Any]:
+        """The child's first message (``ready`` or its error), waiting while it lives."""
+        deadline = time.monotonic() + self.start_timeout_s
+        while True:
+            try:
+                return self._events.get(timeout=0.25)
+            except queue.Empty:
+                pass
+            if not self._process.is_alive():
+                code = self._process.exitcode
+                self.close()
+                raise ScreenProcessError(
+                    f"the screen process exited (code {code}) before it opened its window "
+                    "(its own error, if it printed one, is above)"
+                )
+            if time.monotonic() > deadline:
+                self.close()
+                raise ScreenProcessError(
+                    f"the screen process did not open its window within "
+                    f"{self.start_timeout_s:.0f} s (it is still running: is the display "
+                    "answering?)"
+                )
 
     def close(self, timeout_s: float = 5.0) -> None:
         """Ask the child to close its window and exit; kill it if it does not. Idempotent."""
