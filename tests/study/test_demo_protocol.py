@@ -65,6 +65,9 @@ def _one_task_example(folder: Path) -> Path:
 
 
 @pytest.mark.slow
+# A hang guard above the suite's 600 s: a whole 2x2 study, analysed, reported and exported, took
+# 562-575 s of wall in two loaded clean clones (load up to 19 on 2 cores) before it was halved.
+@pytest.mark.timeout(1200)
 def test_demo_runs_the_worked_example_end_to_end(tmp_path: Path) -> None:
     protocol = _one_task_example(tmp_path)
     out = tmp_path / "study"
