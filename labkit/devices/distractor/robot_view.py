@@ -22,8 +22,10 @@ it otherwise; so the game, and the distractor score, are the same with or withou
 * **View from behind** (looking along x, from the robot's base): −y to the right, z up; shelves
   at different heights, which the top view stacks, lie apart here.
 
-The workspace box is the frame of each view; the goals are rings with their names' initials;
-the end effector is a filled dot with a short trail.
+The workspace box is the frame of each view; the goals are rings with their names' initials
+(goals at one place share a ring), each label beside its ring on the side facing the middle of
+the view, or above or below it where rings are close; the end effector is a filled dot with a
+short trail.
 
 Examples
 --------
@@ -38,10 +40,18 @@ Examples
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["RobotScene", "RobotViewLayout", "draw_robot_view"]
+__all__ = [
+    "RobotScene",
+    "RobotViewLayout",
+    "draw_robot_view",
+    "goal_labels",
+    "initials",
+    "label_spots",
+]
 
 _FRAME = (90, 98, 115)
 _BACK = (34, 37, 45)
@@ -50,6 +60,7 @@ _EFFECTOR = (90, 220, 140)
 _TRAIL = (60, 130, 95)
 _LABEL = (170, 175, 185)
 _PAD = 8
+_RING = 7  # a goal's ring radius, pixels
 
 
 @dataclass(frozen=True, slots=True)
@@ -105,6 +116,67 @@ class RobotViewLayout:
         return self._view(0), self._view(1)
 
 
+def initials(name: str) -> str:
+    """A goal's short label: the first letter of each word, punctuation left out.
+
+    >>> initials("Back bottom (upright)")
+    'BBU'
+    """
+    letters = [next((c for c in word if c.isalnum()), "") for word in name.split()]
+    return "".join(letters).upper()[:3]
+
+
+def goal_labels(
+    scene: RobotScene, to_px: Callable[[RobotScene, tuple[float, float, float]], tuple[int, int]]
+) -> list[tuple[tuple[int, int], str]]:
+    """Each ring of a view and its label: goals drawn at the same pixel (the same shelf,
+    another orientation) share one ring, their initials joined, instead of overprinting.
+
+    >>> scene = RobotScene(((0.4, -0.5, 0.6), (0.4, -0.5, 0.6), (0.4, 0.1, 0.6)),
+    ...                    ("Front (upright)", "Front (side)", "Left"), (0, -1, 0), (1, 1, 1))
+    >>> goal_labels(scene, RobotViewLayout((0, 0, 400, 200)).top_px)
+    [((146, 118), 'FU FS'), ((91, 118), 'L')]
+    """
+    rings: dict[tuple[int, int], list[str]] = {}
+    for xyz, name in zip(scene.goals, scene.goal_names, strict=True):
+        rings.setdefault(to_px(scene, xyz), []).append(initials(name))
+    return [(centre, " ".join(labels)) for centre, labels in rings.items()]
+
+
+def label_spots(
+    centres: list[tuple[int, int]], sizes: list[tuple[int, int]], frame: tuple[int, int, int, int]
+) -> list[tuple[int, int]]:
+    """Where each ring's label goes (its top-left corner, pixels): beside the ring on the side
+    facing the middle of the view (so it stays inside the frame), else above it, else below,
+    whichever first overlaps neither another ring nor a label already placed.
+
+    >>> label_spots([(100, 50), (130, 50)], [(40, 16), (40, 16)], (0, 0, 200, 100))
+    [(80, 26), (110, 58)]
+    """
+    rings = [(x - _RING, y - _RING, 2 * _RING, 2 * _RING) for x, y in centres]
+    placed: list[tuple[int, int, int, int]] = []
+    spots = []
+    for k, ((x, y), (w, h)) in enumerate(zip(centres, sizes, strict=True)):
+        side = x - _RING - 2 - w if x > frame[0] + frame[2] // 2 else x + _RING + 2
+        candidates = [
+            (side, y - h // 2),
+            (x - w // 2, y - _RING - 1 - h),
+            (x - w // 2, y + _RING + 1),
+        ]
+        others = placed + [r for i, r in enumerate(rings) if i != k]
+        spot = next(
+            (c for c in candidates if not any(_overlap((*c, w, h), r) for r in others)),
+            candidates[0],
+        )
+        placed.append((*spot, w, h))
+        spots.append(spot)
+    return spots
+
+
+def _overlap(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
+    return a[0] < b[0] + b[2] and b[0] < a[0] + a[2] and a[1] < b[1] + b[3] and b[1] < a[1] + a[3]
+
+
 def draw_robot_view(
     surface: Any,
     font: Any,
@@ -122,12 +194,15 @@ def draw_robot_view(
     ):
         pygame.draw.rect(surface, _FRAME, frame, 1)
         surface.blit(font.render(title, True, _LABEL), (frame[0] + 4, frame[1] + 2))
-    for to_px in (layout.top_px, layout.behind_px):
-        for xyz, name in zip(scene.goals, scene.goal_names, strict=True):
-            centre = to_px(scene, xyz)
-            pygame.draw.circle(surface, _GOAL, centre, 7, 2)
-            initials = "".join(word[0] for word in name.split())[:3]
-            surface.blit(font.render(initials, True, _GOAL), (centre[0] + 9, centre[1] - 8))
+    for index, to_px in enumerate((layout.top_px, layout.behind_px)):
+        frame = layout.frames()[index]
+        rings = goal_labels(scene, to_px)
+        texts = [font.render(label, True, _GOAL) for _, label in rings]
+        sizes = [(text.get_width(), text.get_height()) for text in texts]
+        spots = label_spots([centre for centre, _ in rings], sizes, frame)
+        for (centre, _), text, spot in zip(rings, texts, spots, strict=True):
+            pygame.draw.circle(surface, _GOAL, centre, _RING, 2)
+            surface.blit(text, spot)
         points = [to_px(scene, p) for p in trail]
         if len(points) > 1:
             pygame.draw.lines(surface, _TRAIL, False, points, 2)
