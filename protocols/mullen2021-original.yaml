@@ -72,8 +72,16 @@ autonomy:
   max_speed: 0.05            # m/s: the robot's per-goal cap (max |a*| logged: 0.0500) and
                              # full joystick deflection (action_scale), before the blend
   input_deadband: 0.0005     # m/s: the authors' interaction threshold, |a_h| > 0.01 units
-  sigma: 0.01                # not recorded in labkit's units (m^2); the code's 0.011-0.04
-                             # were thresholds on its own cost, logged 0-0.04
+  # When to prompt: the original code's own trigger (teleop_task1-3.py; the logged cost is
+  # its C on every row): C = sum_g b(g) (|g - s - a_r| - |g - s - a*_g|), metres of distance
+  # to go lost by following the assistance for one step, over a threshold per task (task 3's
+  # 0.011 here, tasks 1 and 2 below); the prompt is the most informative with the same
+  # distance-to-go response model; each prompt at most once a trial (its trigger flag).
+  # Replayed through labkit (protocols/CALIBRATION.md, "When the robot prompts"): task 3's
+  # 60 first prompts and 20 second prompts at the logged row, Avoiding's 0.4-0.7 s early.
+  criticality: distance
+  sigma: 0.011               # m, teleop_task3.py (Sorting, sorting_certain, Forgetting)
+  prompt_once: true
   refractory_s: 5.5          # each haptic prompt blocked the loop for about 5.5 s
   # The original code's assistance: each goal's own action clip(g - s, 0.05 m/s) averaged by
   # the belief, sum_g b(g) a*_g (the logged a_r is exactly that on every row of 200 trials),
@@ -109,6 +117,7 @@ tasks:
     # the robot first moved 1.4-5.4 s after the first row (median 3.4 s) in every task
     # (python -m labkit.design.calibrate_original, start delay).
     start_delay_s: &start_delay {min: 1.0, max: 5.0}
+    sigma: 0.04   # m, teleop_task1.py
     prompts:
       up_down:
         responses: [[0, 0, 0.05, 0, 0, 0], [0, 0, -0.05, 0, 0, 0]]
@@ -116,6 +125,10 @@ tasks:
         responses: [[0, 0.05, 0, 0, 0, 0], [0, -0.05, 0, 0, 0, 0]]
       circular:
         responses: [[0, 0, 0, 0, 0, 0.05], [0, 0, 0, 0, 0, -0.05]]
+        # The code's rotation prompt needed C > 0.15 on its own pose (rpy, the rotation
+        # clipped apart at 0.25 rad); labkit's C of this 6-D state stays below 0.05, and
+        # 0.0335 puts the prompt 0.7-0.9 s before the 19 logged ones (CALIBRATION.md).
+        sigma: 0.0335
 
   - id: avoiding
     name: Avoiding (task 2)
@@ -141,6 +154,7 @@ tasks:
         path: [[0.387, 0.004, 0.418], [0.423, 0.021, 0.377], [0.474, 0.162, 0.302], [0.468, 0.118, 0.313], [0.774, 0.223, 0.058]]
     true_goal: right   # index 2 (the authors' analysis script)
     prior: [0.4, 0.2, 0.2, 0.2]   # as logged: the robot starts biased toward moving through
+    sigma: 0.0161   # m, teleop_task2.py
     end: {tolerance: 0.03, time_limit_s: 120}
     start_delay_s: *start_delay
     prompts:

@@ -11,7 +11,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from labkit.autonomy.kernel import ASSISTANCE_LAWS
+from labkit.autonomy.kernel import ASSISTANCE_LAWS, CRITICALITY_LAWS
 from labkit.errors import AutonomyError
 
 __all__ = [
@@ -197,6 +197,14 @@ def check_assistance(value: object, argument: str = "assistance") -> int:
         expected = " or ".join(repr(name) for name in ASSISTANCE_LAWS)
         raise ParameterError(argument, f"{expected} (the assistance law)", value)
     return ASSISTANCE_LAWS[value]
+
+
+def check_criticality(value: object, argument: str = "criticality") -> int:
+    """The kernel's code of a criticality named ``"quadratic"`` or ``"distance"``."""
+    if not isinstance(value, str) or value not in CRITICALITY_LAWS:
+        expected = " or ".join(repr(name) for name in CRITICALITY_LAWS)
+        raise ParameterError(argument, f"{expected} (the criticality)", value)
+    return CRITICALITY_LAWS[value]
 
 
 def check_threshold(value: object, argument: str) -> float:

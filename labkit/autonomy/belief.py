@@ -113,5 +113,6 @@ def update_belief(
         1.0,
         0.0,
         kernel.ASSIST_MEAN_GOAL,  # the assistance is not used here
+        kernel.CRIT_QUADRATIC,  # nor the criticality
     )
     return posterior  # type: ignore[no-any-return]

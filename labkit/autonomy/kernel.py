@@ -38,6 +38,9 @@ __all__ = [
     "ASSISTANCE_LAWS",
     "ASSIST_MEAN_GOAL",
     "ASSIST_PER_GOAL",
+    "CRITICALITY_LAWS",
+    "CRIT_DISTANCE",
+    "CRIT_QUADRATIC",
     "at_rest",
     "compiled",
     "infer",
@@ -63,6 +66,11 @@ _LN2 = math.log(2.0)
 ASSIST_MEAN_GOAL, ASSIST_PER_GOAL = 0, 1
 #: The laws by the names a protocol gives them (``autonomy.assistance``).
 ASSISTANCE_LAWS = {"mean_goal": ASSIST_MEAN_GOAL, "per_goal": ASSIST_PER_GOAL}
+#: The criticality (:func:`infer`'s ``crit_law``): eq. 5 with the quadratic Q (m², the
+#: default), or the original study's code's loss in distance to go (m).
+CRIT_QUADRATIC, CRIT_DISTANCE = 0, 1
+#: The criticalities by the names a protocol gives them (``autonomy.criticality``).
+CRITICALITY_LAWS = {"quadratic": CRIT_QUADRATIC, "distance": CRIT_DISTANCE}
 
 
 def compiled(function: F) -> F:
@@ -179,6 +187,7 @@ def infer(
     human_weight,
     robot_weight,
     law,
+    crit_law,
 ):
     """Eqs. 1-5 for one tick; ``(updated, log_belief', belief', a_r, a, C, |a_h|^2)``.
 
@@ -208,7 +217,10 @@ def infer(
       (``human_weight``, ``robot_weight``);
     * criticality (eq. 5): :math:`C = \\max(0, \\sum_g b'(g) \\rho_g - \\bar m (2 \\lVert \\bar
       d \\rVert - \\bar m))`, :math:`\\bar m = \\min(\\lVert \\bar d \\rVert, R)`; a NaN passes,
-      for the caller's finiteness check.
+      for the caller's finiteness check. With ``crit_law`` :data:`CRIT_DISTANCE`, the original
+      study's code's loss in distance to go after one horizon's step (metres), with the tick's
+      own :math:`a_r`: :math:`C = \\max(0, \\sum_g b'(g) [\\lVert d_g - \\Delta a_r \\rVert -
+      (r_g - m_g)])`, since :math:`\\lVert d_g - \\Delta a_g \\rVert = r_g - m_g`.
 
     When not updated, the returned belief and its logarithm are the arguments themselves.
     """
@@ -288,7 +300,16 @@ def infer(
     a = np.empty(dim)
     for k in range(dim):
         a[k] = human_weight * a_h[k] + robot_weight * a_r[k]
-    crit = expected_regret - covered * (2.0 * distance - covered)
+    if crit_law == CRIT_DISTANCE:
+        crit = 0.0
+        for g in range(n_goals):
+            left = 0.0
+            for k in range(dim):
+                x = diff[g, k] - horizon * a_r[k]
+                left += x * x
+            crit += post[g] * (math.sqrt(left) - ranges[g] + min(ranges[g], reach))
+    else:
+        crit = expected_regret - covered * (2.0 * distance - covered)
     if crit < 0.0:
         crit = 0.0
     return updated, log_post, post, a_r, a, crit, speed_sq
@@ -345,7 +366,7 @@ def row_sq_norms(rows):  # type: ignore[no-untyped-def]
     return out
 
 
-def at_rest(belief, s, goals, horizon, reach, law=ASSIST_MEAN_GOAL):  # type: ignore[no-untyped-def]
+def at_rest(belief, s, goals, horizon, reach, law=ASSIST_MEAN_GOAL, crit_law=CRIT_QUADRATIC):  # type: ignore[no-untyped-def]
     """``(a_r, C)`` of :func:`infer` for a tick that does not update the belief (eqs. 2, 5).
 
     The public functions :func:`~labkit.autonomy.assistive_action` and
@@ -365,6 +386,7 @@ def at_rest(belief, s, goals, horizon, reach, law=ASSIST_MEAN_GOAL):  # type: ig
         0.0,
         1.0,
         law,
+        crit_law,
     )
     return a_r, crit
 

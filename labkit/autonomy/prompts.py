@@ -14,7 +14,7 @@ from labkit.autonomy._validate import (
     check_positive,
 )
 
-__all__ = ["TIE_TOLERANCE_BITS", "information_gain", "select_prompt"]
+__all__ = ["TIE_TOLERANCE_BITS", "distance_information_gain", "information_gain", "select_prompt"]
 
 FloatArray = NDArray[np.float64]
 
@@ -155,6 +155,60 @@ def select_prompt(
     0
     """
     return _best_prompt(information_gain(belief, s, goals, prompts, beta=beta, horizon=horizon))
+
+
+def distance_information_gain(
+    belief: FloatArray,
+    s: FloatArray,
+    goals: FloatArray,
+    prompts: FloatArray,
+    *,
+    beta: float,
+    horizon: float,
+) -> FloatArray:
+    """Bits per prompt (eqs. 6-8) with the original study's code's Q: minus the distance to go.
+
+    Parameters
+    ----------
+    belief : numpy.ndarray, shape (G,)
+        A normalised belief.
+    s : numpy.ndarray, shape (D,)
+        State (metres).
+    goals : numpy.ndarray, shape (G, D)
+        Goals (metres).
+    prompts : numpy.ndarray, shape (U, 2, D)
+        Each prompt's two answers (m/s).
+    beta, horizon : float
+        :math:`\\beta \\ge 0` (per metre) and :math:`\\Delta > 0` (s), checked by the caller.
+
+    Returns
+    -------
+    numpy.ndarray, shape (U,)
+        :math:`I(g; a_h \\mid u)` in bits, in [0, 1].
+
+    Notes
+    -----
+    As :func:`information_gain`, with :math:`Q_g(s, a) = -\\lVert g - s - \\Delta a \\rVert`
+    (``cost_to_go`` of the original code, ``teleop_utils.py``) in eq. 8:
+    :math:`P(a_1 \\mid u, s, g) = \\tfrac12 (1 + \\tanh h_{ug})`,
+    :math:`h_{ug} = \\tfrac{\\beta}{2} (\\lVert g - s - \\Delta a_2 \\rVert - \\lVert g - s -
+    \\Delta a_1 \\rVert)`, and :math:`I_u = H_2(\\sum_g b_g P_{ug}) - \\sum_g b_g H_2(P_{ug})`.
+    Its response weighs each goal by the direction to it, not by its distance as the quadratic
+    Q does, so near a close goal the two models can choose different prompts.
+    """
+    d = goals - s  # (G, D)
+    to_go = np.linalg.norm(d[None, None, :, :] - horizon * prompts[:, :, None, :], axis=3)
+    p_first = 0.5 + 0.5 * np.tanh(0.5 * beta * (to_go[:, 1] - to_go[:, 0]))  # (U, G)
+    answer = p_first @ belief
+    bits = _entropy_bits(answer) - _entropy_bits(p_first) @ belief
+    return np.asarray(np.clip(bits, 0.0, 1.0), dtype=np.float64)
+
+
+def _entropy_bits(p: FloatArray) -> FloatArray:
+    """The binary entropy :math:`H_2(p)` in bits, elementwise (0 at p = 0 and p = 1)."""
+    q = np.clip(p, 1e-300, 1.0)
+    r = np.clip(1.0 - p, 1e-300, 1.0)
+    return np.asarray(-(p * np.log2(q) + (1.0 - p) * np.log2(r)), dtype=np.float64)
 
 
 def _prompt_coefficients(

@@ -25,12 +25,17 @@ from labkit.autonomy._validate import (
     as_goals,
     as_prompts,
     check_assistance,
+    check_criticality,
     check_fraction,
     check_nonnegative,
     check_positive,
     check_threshold,
 )
-from labkit.autonomy.prompts import _best_prompt, _prompt_coefficients
+from labkit.autonomy.prompts import (
+    _best_prompt,
+    _prompt_coefficients,
+    distance_information_gain,
+)
 
 __all__ = ["AutonomyParameters", "SharedAutonomy", "Tick"]
 
@@ -55,12 +60,15 @@ class Tick:
     a : numpy.ndarray, shape (D,)
         The blended command sent to the robot (m/s), eq. 1.
     criticality : float
-        :math:`C(s) \\ge 0` in square metres, eq. 5.
+        :math:`C(s) \\ge 0`, eq. 5: square metres, or metres for the ``"distance"``
+        criticality.
     critical : bool
         ``criticality > sigma``.
     prompt : int or None
         The index of the prompt to give now (eq. 6), or None: a prompt is chosen only on a
-        critical tick at least ``refractory_s`` after the previous prompt.
+        critical tick at least ``refractory_s`` after the previous prompt, and given only if
+        the criticality also exceeds that prompt's own threshold and (with ``prompt_once``)
+        it was not given before.
     information_gain : numpy.ndarray of shape (U,), or None
         Bits per prompt (eqs. 6-8) when a prompt was chosen, else None.
     updated : bool
@@ -95,11 +103,17 @@ class AutonomyParameters:
     sigma: float
     refractory_s: float
     assistance: str = "mean_goal"
+    criticality: str = "quadratic"
 
     @property
     def law(self) -> int:
         """The assistance law's code for :func:`labkit.autonomy.kernel.infer`."""
         return check_assistance(self.assistance)
+
+    @property
+    def crit_law(self) -> int:
+        """The criticality's code for :func:`labkit.autonomy.kernel.infer`."""
+        return check_criticality(self.criticality)
 
 
 class SharedAutonomy:
@@ -121,8 +135,8 @@ class SharedAutonomy:
         The input deadband in m/s: the belief is updated only when :math:`\\lVert a_h \\rVert`
         exceeds it.
     sigma : float
-        :math:`\\sigma`, the criticality threshold in square metres; ``-inf`` makes every tick
-        critical, ``inf`` none.
+        :math:`\\sigma`, the criticality threshold in the criticality's unit (square metres;
+        metres for ``"distance"``); ``-inf`` makes every tick critical, ``inf`` none.
     prompts : array_like, shape (U, 2, D)
         The prompts, each as its pair of response actions (m/s), U >= 1.
     refractory_s : float
@@ -132,6 +146,19 @@ class SharedAutonomy:
     assistance : {"mean_goal", "per_goal"}
         The assistance law (:func:`~labkit.autonomy.assistive_action`): eq. 2 by default, or
         each goal's clipped action averaged, as the original study's code did.
+    criticality : {"quadratic", "distance"}
+        :math:`C(s)` (:func:`~labkit.autonomy.criticality`): eq. 5 with the quadratic Q by
+        default, or the original study's code's loss in distance to go,
+        :math:`\\sum_g b(g) [\\lVert g - s - \\Delta a_r \\rVert - \\lVert g - s - \\Delta a_g
+        \\rVert]` (metres).
+    prompt_sigma : array_like, shape (U,), optional
+        Each prompt's own threshold, ``sigma`` for every prompt by default: a prompt is chosen
+        on a tick whose :math:`C(s)` exceeds the lowest of them and given only when it exceeds
+        the chosen prompt's (the original's rotation prompt needed 0.15 where the others needed
+        0.04).
+    prompt_once : bool
+        Give each prompt at most once (the original code's trigger flags); a chosen prompt
+        that was given before is not given again.
 
     Notes
     -----
@@ -192,6 +219,9 @@ class SharedAutonomy:
         refractory_s: float,
         prior: ArrayLike | None = None,
         assistance: str = "mean_goal",
+        criticality: str = "quadratic",
+        prompt_sigma: ArrayLike | None = None,
+        prompt_once: bool = False,
     ) -> None:
         self._goals = _read_only(as_goals(goals).copy())
         g, d = self._goals.shape
@@ -207,6 +237,16 @@ class SharedAutonomy:
         self._refractory_s = check_nonnegative(refractory_s, "refractory_s", allow_inf=True)
         self._law = check_assistance(assistance)
         self._assistance = assistance
+        self._crit_law = check_criticality(criticality)
+        self._criticality = criticality
+        u = self._prompts.shape[0]
+        thresholds = np.full(u, self._sigma) if prompt_sigma is None else np.asarray(prompt_sigma)
+        if thresholds.shape != (u,):
+            raise ShapeError("prompt_sigma", f"(U,) = ({u},)", thresholds.shape)
+        self._prompt_sigma = [check_threshold(v, "prompt_sigma") for v in thresholds.tolist()]
+        self._prompt_gate = min(self._prompt_sigma, default=math.inf)
+        self._prompt_once = bool(prompt_once)
+        self._given: set[int] = set()
         self._prompt_weights, self._prompt_offsets = _prompt_coefficients(
             self._prompts, beta=self._beta, horizon=self._horizon
         )
@@ -244,6 +284,7 @@ class SharedAutonomy:
             self._sigma,
             self._refractory_s,
             self._assistance,
+            self._criticality,
         )
 
     def restore(
@@ -269,6 +310,17 @@ class SharedAutonomy:
     def prompts(self) -> FloatArray:
         """The prompts' response actions, (U, 2, D), read-only."""
         return self._prompts
+
+    @property
+    def prompt_gate(self) -> float:
+        """The criticality a tick must exceed for a prompt to be chosen: the lowest of the
+        prompts' thresholds."""
+        return self._prompt_gate
+
+    @property
+    def can_prompt(self) -> bool:
+        """False once no prompt can be given again (``prompt_once`` and every prompt given)."""
+        return not (self._prompt_once and len(self._given) == self._prompts.shape[0])
 
     @property
     def last_prompt_t(self) -> float | None:
@@ -336,6 +388,7 @@ class SharedAutonomy:
             1.0 - self._alpha,
             self._alpha,
             self._law,
+            self._crit_law,
         )
         # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
         if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):
@@ -345,12 +398,21 @@ class SharedAutonomy:
         critical = crit > self._sigma
         prompt = None
         gain = None
-        if critical and t - self._last_prompt_t >= self._refractory_s:
-            gain = kernel.information_gain(
-                belief, self._goals, s, self._prompt_weights, self._prompt_offsets
-            )
+        if crit > self._prompt_gate and t - self._last_prompt_t >= self._refractory_s:
+            if self._crit_law == kernel.CRIT_DISTANCE:
+                gain = distance_information_gain(
+                    belief, s, self._goals, self._prompts, beta=self._beta, horizon=self._horizon
+                )
+            else:
+                gain = kernel.information_gain(
+                    belief, self._goals, s, self._prompt_weights, self._prompt_offsets
+                )
             prompt = _best_prompt(gain)
-            self._last_prompt_t = t
+            if crit <= self._prompt_sigma[prompt] or (self._prompt_once and prompt in self._given):
+                prompt, gain = None, None
+            else:
+                self._given.add(prompt)
+                self._last_prompt_t = t
         if updated:
             belief.setflags(write=False)
             self._log_belief, self._belief = log_belief, belief

@@ -39,7 +39,8 @@ F_LO, F_HI, F_ORIENTATION_WEIGHT, F_FORGET_AT_S, F_FORGET_COVERED, F_START_DISTA
     24,
     25,
 )
-N_FLOAT = 26
+F_PROMPT_GATE = 26
+N_FLOAT = 27
 I_FIRST_NS, I_PERIOD_NS, I_START_NS, I_QUIET_UNTIL_NS, I_LAYOUT, I_MOVING = 0, 1, 2, 3, 4, 5
 I_FORGETTING, I_LOOKAHEAD, I_ROBOT_NS, I_LAST_COMMAND_NS, I_TIMEOUT_NS, I_ROBOT_DT_NS = (
     6,
@@ -49,8 +50,8 @@ I_FORGETTING, I_LOOKAHEAD, I_ROBOT_NS, I_LAST_COMMAND_NS, I_TIMEOUT_NS, I_ROBOT_
     10,
     11,
 )
-I_END_AT_GOAL, I_ASSISTANCE = 12, 13
-N_INT = 14
+I_END_AT_GOAL, I_ASSISTANCE, I_CRITICALITY = 12, 13, 14
+N_INT = 15
 #: ``I_LAYOUT``: the task state is the position, the whole pose, or a selection of the pose.
 LAYOUT_POSITION, LAYOUT_POSE, LAYOUT_SELECTED = 0, 1, 2
 #: ``I_FORGETTING``: none (or applied), at a trial time, at a fraction of the way.
@@ -155,11 +156,12 @@ def stretch(
             fc[F_HUMAN_WEIGHT],
             fc[F_ROBOT_WEIGHT],
             ic[I_ASSISTANCE],
+            ic[I_CRITICALITY],
         )
         if not (math.isfinite(crit) and math.isfinite(speed_sq)):
             return k, critical_ticks
         critical = crit > fc[F_SIGMA]
-        if critical and t_s - fc[F_LAST_PROMPT_T] >= fc[F_REFRACTORY_S]:
+        if crit > fc[F_PROMPT_GATE] and t_s - fc[F_LAST_PROMPT_T] >= fc[F_REFRACTORY_S]:
             return k, critical_ticks
         # 5. the command (Task.command_from_action) through the safety stage
         twist[:] = 0.0

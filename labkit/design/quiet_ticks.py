@@ -114,8 +114,10 @@ class QuietTicks:
         fc = self._fc = np.zeros(kernel.N_FLOAT)
         fc[kernel.F_TIME_LIMIT_S] = setting.time_limit_s
         fc[kernel.F_TOLERANCE_SQ] = setting.tolerance_sq
+        self._refractory_s = params.refractory_s
         fc[kernel.F_REFRACTORY_S] = params.refractory_s
         fc[kernel.F_SIGMA] = params.sigma
+        fc[kernel.F_PROMPT_GATE] = sa.prompt_gate
         fc[kernel.F_BETA], fc[kernel.F_HORIZON] = params.beta, params.horizon
         fc[kernel.F_MAX_SPEED], fc[kernel.F_REACH] = params.max_speed, params.reach
         fc[kernel.F_DEADBAND_SQ] = params.deadband_sq
@@ -139,6 +141,7 @@ class QuietTicks:
         ic[kernel.I_ROBOT_DT_NS] = round(setting.dt_s * 1e9)
         ic[kernel.I_END_AT_GOAL] = setting.end_at_goal
         ic[kernel.I_ASSISTANCE] = params.law
+        ic[kernel.I_CRITICALITY] = params.crit_law
         self._forgetting = kernel.FORGET_NONE
         if geometry.forget_at_s is not None:
             self._forgetting = kernel.FORGET_AT_TIME
@@ -188,6 +191,8 @@ class QuietTicks:
         robot, sa, fc, ic = self._robot, self._sa, self._fc, self._ic
         state = robot.kinematic_state()
         fc[kernel.F_NEXT_DECISION_S] = held.next_decision_s
+        # Once no prompt can be given again, a critical tick need not leave the stretch.
+        fc[kernel.F_REFRACTORY_S] = self._refractory_s if sa.can_prompt else np.inf
         last_prompt = sa.last_prompt_t
         fc[kernel.F_LAST_PROMPT_T] = -np.inf if last_prompt is None else last_prompt
         ic[kernel.I_FIRST_NS], ic[kernel.I_QUIET_UNTIL_NS] = first_ns, quiet_until

@@ -161,6 +161,8 @@ class SharedAutonomyKwargs(TypedDict):
     sigma: float
     refractory_s: float
     assistance: str
+    criticality: str
+    prompt_once: bool
 
 
 @dataclass(frozen=True, slots=True)
@@ -189,6 +191,11 @@ class AutonomyParams:
         The robot's assistance law: ``"mean_goal"`` (eq. 2, the default) or ``"per_goal"``
         (each goal's clipped action averaged, as the original study's code did; see
         :func:`labkit.autonomy.assistive_action`).
+    criticality : str
+        :math:`C(s)`: ``"quadratic"`` (eq. 5, m², the default) or ``"distance"`` (the original
+        study's code's loss in distance to go, m; see :class:`labkit.autonomy.SharedAutonomy`).
+    prompt_once : bool
+        Each prompt at most once a trial (the original code's trigger flags); default False.
     """
 
     alpha: float
@@ -200,6 +207,8 @@ class AutonomyParams:
     refractory_s: float
     control_rate_hz: float
     assistance: str = "mean_goal"
+    criticality: str = "quadratic"
+    prompt_once: bool = False
 
     @property
     def evidence_rate_per_s(self) -> float:
@@ -217,6 +226,8 @@ class AutonomyParams:
             "sigma": self.sigma,
             "refractory_s": self.refractory_s,
             "assistance": self.assistance,
+            "criticality": self.criticality,
+            "prompt_once": self.prompt_once,
         }
 
 
@@ -625,7 +636,12 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
     prior = prior / prior.sum()
     prior.setflags(write=False)
     prompts = tuple(
-        Prompt(pid, np.array(p["responses"], dtype=float), patterns[pid])
+        Prompt(
+            pid,
+            np.array(p["responses"], dtype=float),
+            patterns[pid],
+            float(p["sigma"]) if "sigma" in p else None,
+        )
         for pid, p in raw["prompts"].items()
     )
     for p in prompts:
@@ -670,6 +686,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
         if scripted
         else None,
         start_delay=StartDelay(float(delay["min"]), float(delay["max"])) if delay else None,
+        sigma=float(raw["sigma"]) if "sigma" in raw else None,
     )
 
 
@@ -745,6 +762,8 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             a["refractory_s"],
             rate,
             a.get("assistance", "mean_goal"),
+            a.get("criticality", "quadratic"),
+            bool(a.get("prompt_once", False)),
         ),
         joystick=JoystickConfig(
             j["axis_deadband"],

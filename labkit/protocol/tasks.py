@@ -113,11 +113,15 @@ class Prompt:
         Shape (2, D), state units per second.
     pattern : str
         The wristband pattern's name (``alternate_top_bottom``, ...).
+    sigma : float or None
+        The prompt's own criticality threshold (``tasks[].prompts.<id>.sigma``), in place of
+        the task's; None for the task's.
     """
 
     id: str
     responses: np.ndarray
     pattern: str
+    sigma: float | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -261,6 +265,9 @@ class Task:
         A scripted manipulation of the belief: a given belief at a given time.
     start_delay : StartDelay or None
         The robot held still for a random time at the trial's start.
+    sigma : float or None
+        The task's criticality threshold (``tasks[].sigma``), in place of ``autonomy.sigma``;
+        None to use the protocol's.
     """
 
     id: str
@@ -283,6 +290,7 @@ class Task:
     instruction: Instruction | None = None
     scripted_belief: ScriptedBelief | None = None
     start_delay: StartDelay | None = None
+    sigma: float | None = None
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
     _layout: str = field(init=False, repr=False)
@@ -387,6 +395,11 @@ class Task:
     def prompt_ids(self) -> tuple[str, ...]:
         """Ids of this task's prompts, in the order of :attr:`prompt_array`."""
         return tuple(p.id for p in self.prompts)
+
+    def prompt_sigmas(self, sigma: float) -> tuple[float, ...]:
+        """Each prompt's own criticality threshold, in :attr:`prompt_array`'s order (``sigma``,
+        the trial's threshold, where a prompt has none)."""
+        return tuple(sigma if p.sigma is None else p.sigma for p in self.prompts)
 
     @property
     def prompt_array(self) -> np.ndarray:

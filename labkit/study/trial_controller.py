@@ -30,6 +30,7 @@ as ``joystick_lost``.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import math
 import time
 from collections.abc import Mapping
@@ -180,6 +181,8 @@ class TrialController:
         spec, task, devices, clock = self.spec, self.task, self.devices, self.clock
         protocol = spec.protocol
         params = protocol.autonomy_for(self.condition.id)
+        if task.sigma is not None:  # the task's own criticality threshold
+            params = dataclasses.replace(params, sigma=task.sigma)
         robot = devices.robot
         start_state = robot.reset(Pose.from_rpy(task.start_position, task.start_rpy))
         self.s = task.state_from_pose(start_state.pose.position, start_state.pose.orientation)
@@ -187,6 +190,7 @@ class TrialController:
             task.goals_at(0.0, self.s),
             prompts=task.prompt_array,
             prior=task.prior,
+            prompt_sigma=task.prompt_sigmas(params.sigma),
             **params.shared_autonomy_kwargs(),
         )
         self.mapping = JoystickMapping.from_protocol(

@@ -59,7 +59,9 @@ def test_the_tick_equals_its_own_source_bit_for_bit(seed: int) -> None:
             0.4,
         )
         for law in kernel.ASSISTANCE_LAWS.values():
-            assert _same(kernel.infer(*args, law), kernel.infer.py_func(*args, law))
+            for crit in kernel.CRITICALITY_LAWS.values():
+                compiled = kernel.infer(*args, law, crit)
+                assert _same(compiled, kernel.infer.py_func(*args, law, crit))
         prompts = rng.standard_normal((int(rng.integers(1, 4)), goals.shape[1])) * 0.1
         offsets = rng.standard_normal(prompts.shape[0]) * 0.01
         assert _same(

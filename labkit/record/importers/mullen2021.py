@@ -460,7 +460,7 @@ def _write_trial(
     log_ns = VIRTUAL_EPOCH_NS + np.round((ticks["t"] - t0) * _NS).astype(np.int64)
     period_ns = round(ROW_PERIOD_S * _NS)
     alpha = protocol.autonomy.alpha
-    sigma = protocol.autonomy.sigma
+    sigma = protocol.autonomy.sigma if task.sigma is None else task.sigma
     deadband = protocol.autonomy.input_deadband
     goal_ids = list(task.goal_ids)
     candidates = list(task.prompt_ids)
@@ -598,7 +598,8 @@ def _metrics(
             "trial": 0,
             "t_s": ticks["t"] - ticks["t"][0],
             "a_h_norm": np.linalg.norm(ticks["a_h"], axis=1),
-            "critical": ticks["cost"] > protocol.autonomy.sigma,
+            "critical": ticks["cost"]
+            > (protocol.autonomy.sigma if task.sigma is None else task.sigma),
         }
     )
     for g in range(ticks["belief"].shape[1]):
