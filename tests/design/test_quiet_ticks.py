@@ -201,6 +201,34 @@ def test_quiet_ticks_run_the_per_goal_assistance_as_the_loop_does(
     _assert_same_sessions(slow, fast)
 
 
+@pytest.mark.slow
+def test_quiet_ticks_run_the_original_prompt_rule_as_the_loop_does(
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
+    # mullen2021-original's prompt rule (its distance criticality, each prompt once, a task's
+    # and the prompts' own thresholds), in mullen2021's tasks. The prompts' thresholds are far
+    # below the protocol's, so they come on ticks that are not critical.
+    text = bundled_protocol("mullen2021").read_text()
+    short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
+    short, rules = re.subn(
+        r"\n  sigma: [^\n]*\n",
+        "\n  sigma: 0.5\n  criticality: distance\n  prompt_once: true\n",
+        short,
+    )
+    short, own = re.subn(
+        r"(\n      (up_down|left_right|circular):\n)", r"\1        sigma: 0.01\n", short
+    )
+    assert count >= 4 and rules == 1 and own >= 4
+    protocol = parse_protocol(short, "<mullen2021, 12 s trials, the original's prompt rule>")
+    assert protocol.autonomy.criticality == "distance" and protocol.autonomy.prompt_once
+    assert {p.sigma for t in protocol.tasks for p in t.prompts} == {0.01}
+    slow = _session(protocol, 2, 7, False, trace)
+    fast = _session(protocol, 2, 7, True, trace)
+    assert quiet_count() > len(slow["ticks"]) // 2
+    assert any(r[4]["prompt_count"] for r in slow["results"])
+    _assert_same_sessions(slow, fast)
+
+
 def _trial(
     task_id: str,
     quiet: bool,
