@@ -78,7 +78,7 @@ autonomy:
   # 0.011 here, tasks 1 and 2 below); the prompt is the most informative with the same
   # distance-to-go response model; each prompt at most once a trial (its trigger flag).
   # Replayed through labkit (protocols/CALIBRATION.md, "When the robot prompts"): task 3's
-  # 60 first prompts and 20 second prompts at the logged row, Avoiding's 0.4-0.7 s early.
+  # 60 first prompts and 20 second prompts at the logged row, Avoiding's 0.5-0.6 s early.
   criticality: distance
   sigma: 0.011               # m, teleop_task3.py (Sorting, sorting_certain, Forgetting)
   prompt_once: true
