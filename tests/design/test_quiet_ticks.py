@@ -276,13 +276,20 @@ def _assert_same_trials(
     task_id: str, limits: dict[str, Any], condition: str, protocol: Protocol | None, trace: Trace
 ) -> tuple[Any, ...]:
     """The trial without and with quiet ticks: the same ticks and everything else."""
+    return _same_trials_and_ticks(task_id, limits, condition, protocol, trace)[0]
+
+
+def _same_trials_and_ticks(
+    task_id: str, limits: dict[str, Any], condition: str, protocol: Protocol | None, trace: Trace
+) -> tuple[tuple[Any, ...], Trace]:
+    """As :func:`_assert_same_trials`, with the loop's own ticks (time, state, belief, ...)."""
     slow = _trial(task_id, False, limits, condition, protocol)
     slow_ticks = list(trace)
     trace.clear()
     fast = _trial(task_id, True, limits, condition, protocol, trace)
     _assert_same_ticks(slow_ticks, trace)
     assert fast == slow
-    return slow
+    return slow, slow_ticks
 
 
 @pytest.mark.parametrize(
@@ -376,16 +383,11 @@ def test_the_stretch_stops_at_every_prompt(trace: Trace, quiet_count: Callable[[
     text, m = re.subn(r"refractory_s: [0-9.]+", "refractory_s: 0.255", text)
     assert n == m == 1
     protocol = parse_protocol(text, "<mullen2021, a prompt every 0.255 s>")
-    slow = _trial("sorting", False, {}, "ar", protocol)
-    slow_ticks = list(trace)
-    trace.clear()
-    fast = _trial("sorting", True, {}, "ar", protocol, trace)
+    slow = _assert_same_trials("sorting", {}, "ar", protocol, trace)
     # Decided on the loop (the AR condition delivers none, so its prompt count is 0).
     decided = [m for t, _, m in slow[3] if t == PROMPT and orjson.loads(m)["event"] == "decided"]
     assert len(decided) > 20 and slow[0].metrics["prompt_count"] == 0
     assert quiet_count() > 1000
-    _assert_same_ticks(slow_ticks, trace)
-    assert fast == slow
 
 
 @pytest.mark.slow
@@ -398,13 +400,8 @@ def test_the_stretch_stops_at_forgetting_by_the_clock(
     text, n = re.subn(r"forgetting: \{progress_fraction: 0.5\}", "forgetting: {at_s: 3.005}", text)
     assert n == 1
     protocol = parse_protocol(text, "<mullen2021, forgetting at 3.005 s>")
-    slow = _trial("forgetting", False, {}, "ar", protocol)
-    slow_ticks = list(trace)
-    trace.clear()
-    fast = _trial("forgetting", True, {}, "ar", protocol, trace)
+    slow = _assert_same_trials("forgetting", {}, "ar", protocol, trace)
     assert slow[0].metrics["forgetting_applied"] and quiet_count() > 1000
-    _assert_same_ticks(slow_ticks, trace)
-    assert fast == slow
 
 
 @pytest.mark.slow
@@ -418,13 +415,8 @@ def test_the_stretch_stops_at_a_scripted_belief(
     new = old + "    scripted_belief: {at_s: 3.0005, belief: [0, 0, 0.5, 0.5]}\n"
     assert text.count(old) == 1
     protocol = parse_protocol(text.replace(old, new), "<mullen2021, a belief set at 3.0005 s>")
-    slow = _trial("forgetting", False, {}, "ar", protocol, None)
-    slow_ticks = list(trace)
-    trace.clear()
-    fast = _trial("forgetting", True, {}, "ar", protocol, trace)
+    _, slow_ticks = _same_trials_and_ticks("forgetting", {}, "ar", protocol, trace)
     assert quiet_count() > 1000
-    _assert_same_ticks(slow_ticks, trace)
-    assert fast == slow
     # It was set at its tick, and the goals it ruled out stayed out until forgetting.
     after = [b for t, _, b, *_ in slow_ticks if t >= 3.0005]
     assert after and all(b[0] == 0.0 and b[1] == 0.0 for b in after[:100])
@@ -442,13 +434,8 @@ def test_no_stretch_runs_while_the_robot_is_held_at_the_start(
     new = old + "    start_delay_s: {min: 2.5, max: 3.5}\n"
     assert text.count(old) == 1
     protocol = parse_protocol(text.replace(old, new), "<mullen2021, a start delay>")
-    slow = _trial("forgetting", False, {}, "ar", protocol, None)
-    slow_ticks = list(trace)
-    trace.clear()
-    fast = _trial("forgetting", True, {}, "ar", protocol, trace)
+    _, slow_ticks = _same_trials_and_ticks("forgetting", {}, "ar", protocol, trace)
     assert quiet_count() > 1000
-    _assert_same_ticks(slow_ticks, trace)
-    assert fast == slow
     start = slow_ticks[0][1]
     held = [t for t, s, *_ in slow_ticks if np.array_equal(s, start)]
     assert 2.5 <= max(held) <= 3.5  # it stood still until the drawn delay
