@@ -120,6 +120,7 @@ def register(app: typer.Typer) -> None:
         """
         from labkit.cli._session_ui import ConsoleUI
         from labkit.preflight.run import run_preflight
+        from labkit.record.session_lock import SessionLockedError, session_holder
         from labkit.record.study_folder import open_study
         from labkit.study.enrolment import study_protocol
         from labkit.study.session import (
@@ -159,6 +160,11 @@ def register(app: typer.Typer) -> None:
         with open_study(study) as ledger:
             # A clear error for an unknown, withdrawn or unconsented id, before any device.
             ledger.runnable_participant(participant_id)
+            # And for a session already running: refused before the devices and the timing
+            # check (seconds), not after them. run_session's lock stays the guarantee.
+            holder = session_holder(ledger.folder, participant_id)
+            if holder is not None:
+                raise SessionLockedError(participant_id, holder)
         server = None
         if live is not None:
             from labkit.cli.live import start_live

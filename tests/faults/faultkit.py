@@ -34,11 +34,14 @@ ENV = dict(
 
 def labkit(
     *args: str | os.PathLike[str],
-    timeout: float = 120,
+    timeout: float = 300,
     cwd: Path | None = None,
     input: str | None = None,
 ) -> subprocess.CompletedProcess:
-    """Run ``labkit args...`` in a subprocess and return the finished process (text output)."""
+    """Run ``labkit args...`` in a subprocess and return the finished process (text output).
+
+    ``timeout`` is a hang guard, not a speed target: three clean-clone suites at once (load up
+    to 24 on 2 cores) once took over 120 s for a ``session run`` that was refused."""
     return subprocess.run(
         [sys.executable, "-m", "labkit", *map(str, args)],
         capture_output=True,

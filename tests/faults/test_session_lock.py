@@ -34,7 +34,9 @@ pytestmark = pytest.mark.slow  # sessions in subprocesses, on the wall clock
 WALL_SIM = ("--participant", "sim", "--clock", "wall", "--yes", "--no-realtime", "--accept-timing")
 
 
-def _wait_for(predicate, timeout_s: float = 60.0, what: str = "condition"):
+def _wait_for(predicate, timeout_s: float = 180.0, what: str = "condition"):
+    # A hang guard: under three suites at once a wall-clock session's first trial once took
+    # over 60 s to start (interpreter, the devices, the 3 s timing check, the trial).
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
         value = predicate()
@@ -64,6 +66,8 @@ def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
         second = labkit("session", "run", enrolled, "P01", *WALL_SIM)
         line = assert_one_line_error(second, "already has a session running", f"pid {first.pid}")
         assert holder.host in line
+        # Refused before the devices and this PC's timing check, not seconds after them.
+        assert "Measuring this PC's control loop" not in second.stdout, second.stdout
         assert first.poll() is None
         with open_study(enrolled) as ledger:  # the second aborted and recovered nothing
             assert not any(
@@ -76,7 +80,7 @@ def test_second_session_is_refused_and_the_first_can_be_stopped(enrolled: Path):
         asked = time.monotonic()
         # A generous deadline, so that a hang fails and a loaded machine does not; how long
         # it took is printed, not asserted.
-        outcome = request_stop(enrolled, "P01", "participant withdrew", wait_s=60.0)
+        outcome = request_stop(enrolled, "P01", "participant withdrew", wait_s=180.0)
         print(f"session stopped {time.monotonic() - asked:.3f} s after request_stop")
         assert outcome.stopped and outcome.holder is not None and outcome.holder.pid == first.pid
         out, err = first.communicate(timeout=30)
@@ -128,7 +132,7 @@ def test_a_killed_session_leaves_no_stuck_lock(enrolled: Path):
             lambda: (t := _running_trial(enrolled, "P01")) and t.id != killed.id,
             what="the resumed trial",
         )
-        assert request_stop(enrolled, "P01", "test over", wait_s=60.0).stopped
+        assert request_stop(enrolled, "P01", "test over", wait_s=180.0).stopped
         second.communicate(timeout=30)
     finally:
         if second.poll() is None:
