@@ -98,11 +98,25 @@ def _flood(port: int, count: int) -> list[socket.socket]:
 
 
 def _well_served(ws_url: str) -> None:
-    client = FoxgloveClient(ws_url)
-    try:
-        client.pump_until(lambda: AR_SCENE in client.channels, "the server's advertisement")
-    finally:
-        client.close()
+    """A real client gets the advertisement; as Foxglove's clients do, it reconnects once
+    when the proxy answers 'not ready' (1011): just after a flood of half-open connections
+    the server may still hold their descriptors for a moment, and its relay to the SDK
+    server cannot open (seen once in an idle suite run; the second try is served)."""
+    from websockets.exceptions import ConnectionClosedError
+
+    for attempt in (1, 2):
+        client = FoxgloveClient(ws_url)
+        try:
+            client.pump_until(
+                lambda seen=client.channels: AR_SCENE in seen, "the server's advertisement"
+            )
+            return
+        except ConnectionClosedError as closed:
+            if attempt == 2 or closed.rcvd is None or closed.rcvd.code != 1011:
+                raise
+            time.sleep(1.0)
+        finally:
+            client.close()
 
 
 @pytest.mark.parametrize(
