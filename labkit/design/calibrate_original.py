@@ -443,6 +443,11 @@ class PeopleMeasures:
         return "\n".join(lines)
 
 
+def _range(values: Sequence[float]) -> tuple[float, float, float]:
+    """The smallest, the median and the largest of ``values``."""
+    return float(np.min(values)), float(np.median(values)), float(np.max(values))
+
+
 def _spread(by_user: dict[str, list[float]]) -> float:
     """The SD over participants of each one's median (NaN with fewer than two)."""
     medians = [float(np.median(v)) for v in by_user.values() if v]
@@ -572,24 +577,14 @@ def calibrate(users: Path) -> Calibration:
         free_speed_mps=free,
         assistance_norm_mps=(float(np.median(far_norms)), float(np.percentile(far_norms, 90))),
         gains=gains,
-        final_distance_m=(float(np.min(finals)), float(np.median(finals)), float(np.max(finals))),
+        final_distance_m=_range(finals),
         beta=fit_beta([t for t in learning if t.task in BETA_TASKS], horizon=1.0, max_speed=0.05),
         beta_by_task=by_task,
         iterations_per_row=tuple(float(x) for x in np.percentile(iters, [25, 50, 75])),  # type: ignore[arg-type]
-        certainty_effort_s=(
-            float(np.min(efforts)),
-            float(np.median(efforts)),
-            float(np.max(efforts)),
-            len(efforts),
-        ),
+        certainty_effort_s=(*_range(efforts), len(efforts)),
         people=people_measures(trials),
         scripted_belief=scripted_belief(trials),
-        start_motion=(
-            float(np.min(starts)),
-            float(np.median(starts)),
-            float(np.max(starts)),
-            len(starts),
-        ),
+        start_motion=(*_range(starts), len(starts)),
         per_goal_error_mps=max(weighted),
     )
 
