@@ -289,6 +289,10 @@ class ARChannel(FeedbackChannel):
         ctx = self._ctx
         if ctx is None:
             raise FeedbackError("the AR channel got a tick before start(); start it first")
+        self.shown_belief = tick.belief
+        self.frames += 1
+        if not ctx.keeps_frames and ctx.ar_sink is None:
+            return  # nobody sees or keeps the frame: build none
         effector = self._base.copy()
         effector[self._select] = state
         targets = ctx.targets()
@@ -304,14 +308,13 @@ class ARChannel(FeedbackChannel):
             orientation_weight=ctx.orientation_weight,
             goal_names=ctx.goal_names,
         )
-        ctx.write(AR_SCENE, t_ns, frame)
-        # Where the end effector is, in the scene's frame: the 3-D view's robot, and the robot
-        # positions the headset's calibration pairs its placed points with.
-        ctx.write(TF, t_ns, effector_transform(t_ns, effector, ctx.orientation_weight))
+        if ctx.keeps_frames:
+            ctx.write(AR_SCENE, t_ns, frame)
+            # Where the end effector is, in the scene's frame: the 3-D view's robot, and the
+            # robot positions the headset's calibration pairs its placed points with.
+            ctx.write(TF, t_ns, effector_transform(t_ns, effector, ctx.orientation_weight))
         if ctx.ar_sink is not None:
             ctx.ar_sink.push(frame)
-        self.shown_belief = tick.belief
-        self.frames += 1
 
     def stop(self) -> None:
         ctx = self._ctx

@@ -91,6 +91,11 @@ class FeedbackContext:
     screen : callable or None
         ``screen(view)`` draws a :class:`~labkit.devices.views.GuiView` on the distractor
         screen (GUI condition only).
+    keeps_frames : bool
+        Whether ``write`` keeps what a channel draws each frame (the AR scene and ``/tf``).
+        False under a null recorder (a power analysis counts, it records nothing): a channel
+        then still paces and counts its frames and gives them to a connected headset (the
+        simulated participant looks at its twin), but writes none.
     """
 
     write: WriteFn
@@ -112,6 +117,7 @@ class FeedbackContext:
     ar_sink: ARSink | None = None
     wristband: Wristband | None = None
     screen: Callable[[GuiView], None] | None = None
+    keeps_frames: bool = True
 
     @classmethod
     def for_task(cls, task: Any, feedback: Any, **kwargs: Any) -> FeedbackContext:

@@ -53,7 +53,12 @@ from labkit.study.distractor_drivers import make_distractor
 from labkit.study.fast_path import FastPathFactory
 from labkit.study.participant import ParticipantAction
 from labkit.study.trial import ABORTS, Recorder, TrialDevices, TrialError, TrialResult, TrialSpec
-from labkit.study.trial_messages import RobotAtRest, TickRecord, TrialMessages
+from labkit.study.trial_messages import (
+    RobotAtRest,
+    TickRecord,
+    TrialMessages,
+    keeps_tick_messages,
+)
 from labkit.study.view_builder import ViewBuilder
 
 __all__ = ["AutonomyFactory", "LiveState", "TrialController"]
@@ -215,6 +220,7 @@ class TrialController:
             ar_sink=devices.ar_sink,
             wristband=devices.wristband,
             screen=devices.gui_screen,
+            keeps_frames=keeps_tick_messages(self.recorder),
         )
         self.prompt_log = PromptLog(
             task.prompt_ids, ctx.prompt_patterns, delivered=self.stack.delivers_prompts

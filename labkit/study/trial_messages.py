@@ -48,6 +48,7 @@ __all__ = [
     "TickRecord",
     "TrialMessages",
     "TrialMetrics",
+    "keeps_tick_messages",
 ]
 
 #: A trial's quick measures, by name (:attr:`labkit.study.trial.TrialResult.metrics`).
@@ -84,6 +85,12 @@ class CriticalTickCounter(abc.ABC):
     @abc.abstractmethod
     def count_critical(self, ticks: int = 1) -> None:
         """``ticks`` more critical ticks (called instead of the tick messages)."""
+
+
+def keeps_tick_messages(recorder: object) -> bool:
+    """Whether ``recorder`` takes the per-tick messages (a null recorder of a power analysis,
+    a :class:`CriticalTickCounter` without a file, does not: it only counts)."""
+    return not isinstance(recorder, CriticalTickCounter) or recorder.tick_messages
 
 
 @dataclass(slots=True)
@@ -176,7 +183,7 @@ class TrialMessages:
         #: Whether :meth:`tick` is called (see the module docstring); otherwise the
         #: recorder's ``count_critical`` is, on each critical tick.
         counter = recorder if isinstance(recorder, CriticalTickCounter) else None
-        self.keeps_ticks = counter is None or counter.tick_messages
+        self.keeps_ticks = keeps_tick_messages(recorder)
         self.count_critical: CountCritical = _nothing if counter is None else counter.count_critical
         self._clock = clock
         self._virtual = clock.virtual

@@ -16,6 +16,7 @@ from labkit.channels import (
     DEVICE_STATUS,
     GUI_STATE,
     PROMPT,
+    TF,
     validate_message,
 )
 from labkit.clock import VirtualClock
@@ -55,8 +56,18 @@ class Collector:
         return [p for t, _, p in self.messages if t == topic]
 
 
-def _run(channel_ids, task_id="placing", seconds=3.0, *, wristband_kwargs=None):
-    """Drive a condition's stack with a real SharedAutonomy for ``seconds`` at 1 kHz."""
+def _run(
+    channel_ids,
+    task_id="placing",
+    seconds=3.0,
+    *,
+    wristband_kwargs=None,
+    keeps_frames=True,
+    with_headset=True,
+    shown=None,
+):
+    """Drive a condition's stack with a real SharedAutonomy for ``seconds`` at 1 kHz
+    (``shown``, a list, gets the AR channel's shown belief after every tick)."""
     task = PROTOCOL.task(task_id)
     clock = VirtualClock()
     write = Collector()
@@ -79,9 +90,10 @@ def _run(channel_ids, task_id="placing", seconds=3.0, *, wristband_kwargs=None):
         clock=clock,
         targets=lambda: sa.goals,
         start_ns=clock.now_ns(),
-        ar_sink=headset,
+        ar_sink=headset if with_headset else None,
         wristband=band,
         screen=screen_views.append,
+        keeps_frames=keeps_frames,
     )
     log = PromptLog(task.prompt_ids, ctx.prompt_patterns, delivered=stack.delivers_prompts)
     stack.start(ctx)
@@ -95,6 +107,8 @@ def _run(channel_ids, task_id="placing", seconds=3.0, *, wristband_kwargs=None):
         if tick.prompt is not None:
             write(PROMPT, t_ns, log.decision(i, tick.prompt, tick.information_gain))
         stack.on_tick(i, tick, s, t_ns)
+        if shown is not None:
+            shown.append(stack.get("ar").shown_belief.tobytes())
         clock.advance(MS)
     stack.stop()
     return write, headset, band, screen_views, stack
@@ -158,6 +172,28 @@ def test_ar_frames_at_the_frame_rate_with_alpha_equal_to_belief() -> None:
         assert len(entity["spheres"]) == 5 and len(entity["arrows"]) == 5  # 6-D: orientation
         assert [s["color"]["a"] for s in entity["spheres"]] == pytest.approx([b] * 5, abs=1e-6)
     assert headset.latest is frames[-1][1]
+
+
+def test_ar_frames_nobody_keeps_are_paced_and_counted_but_not_written() -> None:
+    # A recorder that keeps no frame (a power analysis's): with no headset, the channel shows
+    # the same belief at the same ticks and counts the same frames, but writes none of them
+    # (the scene is still cleared at the end); with a headset, it gets every frame.
+    kept_shown: list[bytes] = []
+    quiet_shown: list[bytes] = []
+    write, headset, _, _, kept = _run(["ar"], seconds=2.0, shown=kept_shown)
+    quiet_write, _, _, _, quiet = _run(
+        ["ar"], seconds=2.0, keeps_frames=False, with_headset=False, shown=quiet_shown
+    )
+    assert quiet_shown == kept_shown and len(kept_shown) == 2000
+    assert quiet.get("ar").frames == kept.get("ar").frames == 60
+    assert write.topics()[AR_SCENE] == 61 and headset.latest is not None
+    assert write.topics()[TF] == 60 and TF not in quiet_write.topics()
+    assert quiet_write.topics()[AR_SCENE] == 1
+    assert quiet_write.on(AR_SCENE)[0]["deletions"][0]["type"] == 1
+    seen_write, seen, _, _, _ = _run(["ar"], seconds=2.0, keeps_frames=False)
+    assert seen.frames_received == headset.frames_received == 60 + 1  # and the clearing one
+    assert seen.latest == headset.latest
+    assert seen_write.topics()[AR_SCENE] == 1 and TF not in seen_write.topics()
 
 
 def test_ar_waypoints_start_at_the_end_effector_and_end_at_the_goal() -> None:
