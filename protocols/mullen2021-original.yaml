@@ -78,16 +78,24 @@ autonomy:
   # 0.011 here, tasks 1 and 2 below); the prompt is the most informative with the same
   # distance-to-go response model; each prompt at most once a trial (its trigger flag).
   # Replayed through labkit (protocols/CALIBRATION.md, "When the robot prompts"): task 3's
-  # 60 first prompts and 20 second prompts at the logged row, Avoiding's 0.5-0.6 s early.
+  # 60 first prompts and 20 second prompts at the logged row, Avoiding's 0.5-0.6 s early,
+  # Placing's 56 of 57 within 0.1 s (with the split clip below).
   criticality: distance
   sigma: 0.011               # m, teleop_task3.py (Sorting, sorting_certain, Forgetting)
   prompt_once: true
-  refractory_s: 5.5          # each haptic prompt blocked the loop for about 5.5 s
+  refractory_s: 0.0          # none in the code (teleop_task1-3.py): each prompt once (above);
+                             # logged onsets 1.3 s apart, no gap in the rows after a prompt
   # The original code's assistance: each goal's own action clip(g - s, 0.05 m/s) averaged by
   # the belief, sum_g b(g) a*_g (the logged a_r is exactly that on every row of 200 trials),
   # not eq. 2's clip of the mean offset, which comes to rest at the belief's mean goal, 4-15 cm
   # short of the true goal at the beliefs the trials reach (protocols/CALIBRATION.md).
   assistance: per_goal
+  # Placing's action clipped its translation and its rotation apart (teleop_task1.py:
+  # 0.05 m/s and, in roll/pitch/yaw, 0.25 rad/s), not the 6-D action as one vector; labkit's
+  # state holds the rotation vector, where the logged cost is met to a median 1.5e-8 m
+  # (protocols/CALIBRATION.md, "Placing's split clip"). Tasks without rotation: no effect.
+  # (The belief's model of the human keeps the one clip: this is the robot's law.)
+  rotation_max_speed: 0.25   # rad/s
 
 tasks:
   - id: placing
@@ -125,10 +133,9 @@ tasks:
         responses: [[0, 0.05, 0, 0, 0, 0], [0, -0.05, 0, 0, 0, 0]]
       circular:
         responses: [[0, 0, 0, 0, 0, 0.05], [0, 0, 0, 0, 0, -0.05]]
-        # The code's rotation prompt needed C > 0.15 on its own pose (rpy, the rotation
-        # clipped apart at 0.25 rad); labkit's C of this 6-D state stays below 0.05, and
-        # 0.0335 puts the prompt 0.7-0.9 s before the 19 logged ones (CALIBRATION.md).
-        sigma: 0.0335
+        # The code's rotation prompt needed C > 0.15 (teleop_task1.py), on the split clip
+        # (autonomy.rotation_max_speed above).
+        sigma: 0.1588
 
   - id: avoiding
     name: Avoiding (task 2)

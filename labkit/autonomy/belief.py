@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -114,5 +116,7 @@ def update_belief(
         0.0,
         kernel.ASSIST_MEAN_GOAL,  # the assistance is not used here
         kernel.CRIT_QUADRATIC,  # nor the criticality
+        math.inf,  # nor the split clip's rotation reach
+        np.zeros(s.shape[0], dtype=np.bool_),
     )
     return posterior  # type: ignore[no-any-return]

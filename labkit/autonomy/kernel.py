@@ -38,6 +38,7 @@ __all__ = [
     "ASSISTANCE_LAWS",
     "ASSIST_MEAN_GOAL",
     "ASSIST_PER_GOAL",
+    "ASSIST_PER_GOAL_SPLIT",
     "CRITICALITY_LAWS",
     "CRIT_DISTANCE",
     "CRIT_QUADRATIC",
@@ -62,8 +63,10 @@ SMALLEST_SAFE_TOTAL = 1e-250
 TINY = 1e-300
 _LN2 = math.log(2.0)
 #: The assistance law (:func:`infer`'s ``law``): eq. 2's clip of the belief's mean offset, or
-#: the belief-weighted mean of each goal's own clipped action (the original study's code).
-ASSIST_MEAN_GOAL, ASSIST_PER_GOAL = 0, 1
+#: the belief-weighted mean of each goal's own clipped action (the original study's code),
+#: or that with each goal's rotation clipped apart from its translation (the original's
+#: Placing task: ``autonomy.rotation_max_speed``; not a name a protocol gives the law).
+ASSIST_MEAN_GOAL, ASSIST_PER_GOAL, ASSIST_PER_GOAL_SPLIT = 0, 1, 2
 #: The laws by the names a protocol gives them (``autonomy.assistance``).
 ASSISTANCE_LAWS = {"mean_goal": ASSIST_MEAN_GOAL, "per_goal": ASSIST_PER_GOAL}
 #: The criticality (:func:`infer`'s ``crit_law``): eq. 5 with the quadratic Q (m², the
@@ -188,6 +191,8 @@ def infer(
     robot_weight,
     law,
     crit_law,
+    rot_reach,
+    rotation,
 ):
     """Eqs. 1-5 for one tick; ``(updated, log_belief', belief', a_r, a, C, |a_h|^2)``.
 
@@ -286,6 +291,7 @@ def infer(
     distance = math.sqrt(distance)
     covered = min(distance, reach)
     a_r = np.empty(dim)
+    left_star = np.empty(n_goals)
     if law == ASSIST_PER_GOAL:
         for k in range(dim):
             a_r[k] = 0.0
@@ -293,6 +299,23 @@ def infer(
             weight = post[g] * (reach / ranges[g] if ranges[g] > reach else 1.0) / horizon
             for k in range(dim):
                 a_r[k] += weight * diff[g, k]
+    elif law == ASSIST_PER_GOAL_SPLIT:
+        for k in range(dim):
+            a_r[k] = 0.0
+        for g in range(n_goals):
+            moved_sq, turned_sq = 0.0, 0.0
+            for k in range(dim):
+                if rotation[k]:
+                    turned_sq += diff[g, k] * diff[g, k]
+                else:
+                    moved_sq += diff[g, k] * diff[g, k]
+            moved, turned = math.sqrt(moved_sq), math.sqrt(turned_sq)
+            shift = post[g] * (reach / moved if moved > reach else 1.0) / horizon
+            spin = post[g] * (rot_reach / turned if turned > rot_reach else 1.0) / horizon
+            for k in range(dim):
+                a_r[k] += (spin if rotation[k] else shift) * diff[g, k]
+            short, unturned = max(moved - reach, 0.0), max(turned - rot_reach, 0.0)
+            left_star[g] = math.sqrt(short * short + unturned * unturned)
     else:
         shrink = (covered / distance if distance > reach else 1.0) / horizon
         for k in range(dim):
@@ -307,7 +330,10 @@ def infer(
             for k in range(dim):
                 x = diff[g, k] - horizon * a_r[k]
                 left += x * x
-            crit += post[g] * (math.sqrt(left) - ranges[g] + min(ranges[g], reach))
+            if law == ASSIST_PER_GOAL_SPLIT:
+                crit += post[g] * (math.sqrt(left) - left_star[g])
+            else:
+                crit += post[g] * (math.sqrt(left) - ranges[g] + min(ranges[g], reach))
     else:
         crit = expected_regret - covered * (2.0 * distance - covered)
     if crit < 0.0:
@@ -366,11 +392,22 @@ def row_sq_norms(rows):  # type: ignore[no-untyped-def]
     return out
 
 
-def at_rest(belief, s, goals, horizon, reach, law=ASSIST_MEAN_GOAL, crit_law=CRIT_QUADRATIC):  # type: ignore[no-untyped-def]
+def at_rest(  # type: ignore[no-untyped-def]
+    belief,
+    s,
+    goals,
+    horizon,
+    reach,
+    law=ASSIST_MEAN_GOAL,
+    crit_law=CRIT_QUADRATIC,
+    rot_reach=math.inf,
+    rotation=None,
+):
     """``(a_r, C)`` of :func:`infer` for a tick that does not update the belief (eqs. 2, 5).
 
     The public functions :func:`~labkit.autonomy.assistive_action` and
     :func:`~labkit.autonomy.criticality` take it, so they compute what a tick computes.
+    ``rotation`` (D,) marks the rotation components for the split law (none by default).
     """
     _, _, _, a_r, _, crit, _ = infer(
         log_of(belief),
@@ -387,6 +424,8 @@ def at_rest(belief, s, goals, horizon, reach, law=ASSIST_MEAN_GOAL, crit_law=CRI
         1.0,
         law,
         crit_law,
+        rot_reach,
+        np.zeros(s.shape[0], dtype=np.bool_) if rotation is None else rotation,
     )
     return a_r, crit
 

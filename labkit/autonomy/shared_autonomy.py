@@ -20,6 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 from labkit.autonomy import kernel
 from labkit.autonomy._validate import (
     NonFiniteError,
+    ParameterError,
     ShapeError,
     as_belief,
     as_goals,
@@ -104,10 +105,14 @@ class AutonomyParameters:
     refractory_s: float
     assistance: str = "mean_goal"
     criticality: str = "quadratic"
+    rot_reach: float = math.inf
+    split_rotation: bool = False
 
     @property
     def law(self) -> int:
         """The assistance law's code for :func:`labkit.autonomy.kernel.infer`."""
+        if self.split_rotation:
+            return kernel.ASSIST_PER_GOAL_SPLIT
         return check_assistance(self.assistance)
 
     @property
@@ -159,6 +164,15 @@ class SharedAutonomy:
     prompt_once : bool
         Give each prompt at most once (the original code's trigger flags); a chosen prompt
         that was given before is not given again.
+    rotation_max_speed : float, optional
+        :math:`\\omega_{max}`, in the state's rotation units per second: with the
+        ``"per_goal"`` law and the ``"distance"`` criticality, each goal's action clips its
+        rotation components (``rotation``) at this speed apart from its translation at
+        ``max_speed``, as the original study's Placing code did (0.25 rad/s beside 0.05 m/s;
+        :func:`labkit.autonomy.kernel.infer`). None (default): one clip of the whole action.
+    rotation : array_like of bool, shape (D,), optional
+        Which state components are rotations (:attr:`labkit.protocol.tasks.Task.rotation_mask`);
+        none by default. Read only with ``rotation_max_speed``.
 
     Notes
     -----
@@ -222,6 +236,8 @@ class SharedAutonomy:
         criticality: str = "quadratic",
         prompt_sigma: ArrayLike | None = None,
         prompt_once: bool = False,
+        rotation_max_speed: float | None = None,
+        rotation: ArrayLike | None = None,
     ) -> None:
         self._goals = _read_only(as_goals(goals).copy())
         g, d = self._goals.shape
@@ -239,6 +255,26 @@ class SharedAutonomy:
         self._assistance = assistance
         self._crit_law = check_criticality(criticality)
         self._criticality = criticality
+        self._rotation = np.zeros(d, dtype=np.bool_)
+        self._rot_reach = math.inf
+        if rotation_max_speed is not None:
+            if assistance != "per_goal" or criticality != "distance":
+                raise ParameterError(
+                    "rotation_max_speed",
+                    "the 'per_goal' assistance and the 'distance' criticality with it",
+                    (assistance, criticality),
+                )
+            self._rot_reach = self._horizon * check_positive(
+                rotation_max_speed, "rotation_max_speed"
+            )
+            if rotation is not None:
+                mask = np.asarray(rotation, dtype=np.bool_)
+                if mask.shape != (d,):
+                    raise ShapeError("rotation", f"(D,) = ({d},)", mask.shape)
+                self._rotation = mask.copy()
+            if self._rotation.any():
+                self._law = kernel.ASSIST_PER_GOAL_SPLIT
+        self._rotation.setflags(write=False)
         u = self._prompts.shape[0]
         thresholds = np.full(u, self._sigma) if prompt_sigma is None else np.asarray(prompt_sigma)
         if thresholds.shape != (u,):
@@ -285,7 +321,14 @@ class SharedAutonomy:
             self._refractory_s,
             self._assistance,
             self._criticality,
+            self._rot_reach,
+            self._law == kernel.ASSIST_PER_GOAL_SPLIT,
         )
+
+    @property
+    def rotation(self) -> NDArray[np.bool_]:
+        """Which state components the split clip treats as rotations, (D,) bool, read-only."""
+        return self._rotation
 
     def restore(
         self, log_belief: FloatArray, belief: FloatArray, goals: FloatArray | None = None
@@ -389,6 +432,8 @@ class SharedAutonomy:
             self._alpha,
             self._law,
             self._crit_law,
+            self._rot_reach,
+            self._rotation,
         )
         # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
         if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):

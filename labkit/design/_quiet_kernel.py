@@ -39,8 +39,8 @@ F_LO, F_HI, F_ORIENTATION_WEIGHT, F_FORGET_AT_S, F_FORGET_COVERED, F_START_DISTA
     24,
     25,
 )
-F_PROMPT_GATE = 26
-N_FLOAT = 27
+F_PROMPT_GATE, F_ROT_REACH = 26, 27
+N_FLOAT = 28
 I_FIRST_NS, I_PERIOD_NS, I_START_NS, I_QUIET_UNTIL_NS, I_LAYOUT, I_MOVING = 0, 1, 2, 3, 4, 5
 I_FORGETTING, I_LOOKAHEAD, I_ROBOT_NS, I_LAST_COMMAND_NS, I_TIMEOUT_NS, I_ROBOT_DT_NS = (
     6,
@@ -98,6 +98,9 @@ def stretch(
     pose = np.empty(6)
     twist = np.empty(6)
     new_goals = np.empty((n_goals, dim))
+    rotation = np.empty(dim, dtype=np.bool_)  # the split clip's rotations (Task.rotation_mask)
+    for j in range(dim):
+        rotation[j] = select[j] >= 3
     critical_ticks = 0
     for k in range(out_taught.shape[0]):
         t_ns = first_ns + k * period_ns
@@ -157,6 +160,8 @@ def stretch(
             fc[F_ROBOT_WEIGHT],
             ic[I_ASSISTANCE],
             ic[I_CRITICALITY],
+            fc[F_ROT_REACH],
+            rotation,
         )
         if not (math.isfinite(crit) and math.isfinite(speed_sq)):
             return k, critical_ticks

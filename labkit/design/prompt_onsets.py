@@ -78,6 +78,7 @@ def _autonomy(protocol: Protocol, condition: str, task: Task) -> SharedAutonomy:
         prompts=task.prompt_array,
         prior=task.prior,
         prompt_sigma=task.prompt_sigmas(params.sigma),
+        rotation=task.rotation_mask,
         **params.shared_autonomy_kwargs(),
     )
 

@@ -121,6 +121,7 @@ class QuietTicks:
         fc[kernel.F_BETA], fc[kernel.F_HORIZON] = params.beta, params.horizon
         fc[kernel.F_MAX_SPEED], fc[kernel.F_REACH] = params.max_speed, params.reach
         fc[kernel.F_DEADBAND_SQ] = params.deadband_sq
+        fc[kernel.F_ROT_REACH] = params.rot_reach
         fc[kernel.F_HUMAN_WEIGHT], fc[kernel.F_ROBOT_WEIGHT] = 1.0 - params.alpha, params.alpha
         fc[kernel.F_DT] = setting.dt_s
         fc[kernel.F_MAX_LINEAR] = limits.max_linear_speed_mps

@@ -163,6 +163,7 @@ class SharedAutonomyKwargs(TypedDict):
     assistance: str
     criticality: str
     prompt_once: bool
+    rotation_max_speed: float | None
 
 
 @dataclass(frozen=True, slots=True)
@@ -196,6 +197,11 @@ class AutonomyParams:
         study's code's loss in distance to go, m; see :class:`labkit.autonomy.SharedAutonomy`).
     prompt_once : bool
         Each prompt at most once a trial (the original code's trigger flags); default False.
+    rotation_max_speed : float or None
+        With ``per_goal`` and ``distance``: each goal's action clips its rotation at this speed
+        (the state's rotation units per second, rad/s at ``orientation_weight`` 1) apart from
+        its translation at ``max_speed``, as the original study's Placing code did; None
+        (default): one clip of the whole action.
     """
 
     alpha: float
@@ -209,6 +215,7 @@ class AutonomyParams:
     assistance: str = "mean_goal"
     criticality: str = "quadratic"
     prompt_once: bool = False
+    rotation_max_speed: float | None = None
 
     @property
     def evidence_rate_per_s(self) -> float:
@@ -228,6 +235,7 @@ class AutonomyParams:
             "assistance": self.assistance,
             "criticality": self.criticality,
             "prompt_once": self.prompt_once,
+            "rotation_max_speed": self.rotation_max_speed,
         }
 
 
@@ -764,6 +772,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             a.get("assistance", "mean_goal"),
             a.get("criticality", "quadratic"),
             bool(a.get("prompt_once", False)),
+            a.get("rotation_max_speed"),
         ),
         joystick=JoystickConfig(
             j["axis_deadband"],

@@ -783,6 +783,15 @@ def _semantic_problems(data: dict[str, Any], marked: _Marked, require_plugins: b
             _describe(stated),
             "the stated evidence rate per second disagrees with beta and the rate",
         )
+    laws = (autonomy.get("assistance", "mean_goal"), autonomy.get("criticality", "quadratic"))
+    if "rotation_max_speed" in autonomy and laws != ("per_goal", "distance"):
+        marked.problem(
+            ("autonomy", "rotation_max_speed"),
+            "assistance: per_goal and criticality: distance beside it",
+            f"assistance: {laws[0]}, criticality: {laws[1]}",
+            "the split clip of rotation is a rule of the per-goal law and its distance"
+            " criticality; set both, or remove rotation_max_speed",
+        )
 
     _geometry_problems(data, marked)
     familiarisation = data["familiarisation"].get("task")

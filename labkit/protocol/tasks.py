@@ -396,6 +396,12 @@ class Task:
         """Ids of this task's prompts, in the order of :attr:`prompt_array`."""
         return tuple(p.id for p in self.prompts)
 
+    @property
+    def rotation_mask(self) -> np.ndarray:
+        """Which state components are rotations, (D,) bool (for the split clip,
+        ``autonomy.rotation_max_speed``)."""
+        return self._select >= 3
+
     def prompt_sigmas(self, sigma: float) -> tuple[float, ...]:
         """Each prompt's own criticality threshold, in :attr:`prompt_array`'s order (``sigma``,
         the trial's threshold, where a prompt has none)."""

@@ -191,6 +191,7 @@ class TrialController:
             prompts=task.prompt_array,
             prior=task.prior,
             prompt_sigma=task.prompt_sigmas(params.sigma),
+            rotation=task.rotation_mask,
             **params.shared_autonomy_kwargs(),
         )
         self.mapping = JoystickMapping.from_protocol(

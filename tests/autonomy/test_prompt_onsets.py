@@ -4,15 +4,19 @@ The original study's code (``teleop_task1-3.py``) prompted when its cost, the di
 lost by following the assistance for one step, exceeded a threshold per task, chose the prompt
 with a distance-to-go response model and gave each prompt once (its trigger flag).
 ``protocols/mullen2021-original.yaml`` states that rule (``criticality: distance``, the tasks'
-and the rotation prompt's thresholds, ``prompt_once``). Here the logged rows of the wristband
-trials of user1-user3 (30 trials) go through :class:`labkit.autonomy.SharedAutonomy` as a trial
-builds it (:mod:`labkit.design.prompt_onsets`), with the logged state, goals and belief.
+and the rotation prompt's thresholds, ``prompt_once``, no refractory gap, Placing's split clip
+``rotation_max_speed``). Here the logged rows of the wristband trials of user1-user3 (30
+trials), and Placing's of all ten, go through :class:`labkit.autonomy.SharedAutonomy` as a
+trial builds it (:mod:`labkit.design.prompt_onsets`), with the logged state, goals and belief.
 
 Measured over all 100 wristband trials (``python -m labkit.design.prompt_onsets``): task 3's
 60 first and 20 second prompts at the logged row (within 0.1 s); Avoiding's 20 0.5-0.6 s
-early; Placing's rotation prompt 0.6-0.9 s early (19 of 19, one more where the log has none)
-and its depth prompt 0-3.9 s late (18 of 18). Placing's up-down prompt comes 9.8-27.9 s late
-(labkit's 6-D Placing state is not the original's pose), which is reported, not asserted.
+early; Placing's rotation prompt (19 of 19) and its depth prompt (18 of 18) within 0.1 s of the
+logged row, its up-down prompt in 19 of 20 within 0.1 s. The twentieth (user3, AR+Haptic) was
+triggered between two logged rows: the loop ran faster than it logged, and on the logged row
+the cost is already below Placing's 0.04 (0.0376), so the replay gives it 21.3 s late.
+Before the split clip and the refractory gap's removal Placing's up-down prompt came 9.8-27.9 s
+late in all 20.
 """
 
 from __future__ import annotations
@@ -38,9 +42,12 @@ WINDOW = {
     ("forgetting", "up_down"): (-0.15, 0.15),
     ("forgetting", "left_right"): (-0.15, 0.15),
     ("avoiding", "left_right"): (-1.0, 0.0),
-    ("placing", "circular"): (-1.2, 0.0),
-    ("placing", "left_right"): (-0.15, 4.5),
+    ("placing", "circular"): (-0.15, 0.15),
+    ("placing", "left_right"): (-0.15, 0.15),
+    ("placing", "up_down"): (-0.15, 0.15),
 }
+#: Placing's threshold (teleop_task1.py: C > 0.04).
+PLACING_SIGMA = 0.04
 
 
 @pytest.fixture(scope="module")
@@ -57,20 +64,47 @@ def test_every_logged_prompt_onset_is_reproduced_within_its_window(
     replayed: list[ReplayedTrial],
 ) -> None:
     assert len(replayed) == 30
-    checked = 0
+    checked = between_rows = 0
     for trial in replayed:
         for prompt, logged in trial.logged.items():
-            window = WINDOW.get((trial.task, prompt))
-            if window is None:  # Placing's up-down prompt: not reproduced (see the docstring)
-                continue
+            window = WINDOW[(trial.task, prompt)]
             where = f"{trial.user} {trial.condition} {trial.task} {prompt}"
             assert prompt in trial.replayed, f"{where}: logged at {logged.t_s:.1f} s, none here"
             lag = trial.replayed[prompt].t_s - logged.t_s
-            assert window[0] <= lag <= window[1], f"{where}: {lag:+.2f} s off"
+            if not window[0] <= lag <= window[1]:
+                # only where the original crossed its threshold on a row it did not keep
+                assert trial.task == "placing" and logged.logged_cost <= PLACING_SIGMA, (
+                    f"{where}: {lag:+.2f} s off"
+                )
+                between_rows += 1
             checked += 1
     # 3 users x 2 conditions x (Avoiding 1, Sorting 1, sorting_certain 1, Forgetting 2,
-    # Placing 2 of its 3): every one logged
-    assert checked == 42
+    # Placing 3): every one logged; user3's AR+Haptic up-down triggered between logged rows
+    assert checked == 48 and between_rows == 1
+
+
+def test_placing_s_prompts_come_at_the_logged_row_in_all_ten_participants(
+    external_part: Callable[[bool, str], None],
+) -> None:
+    # Each of Placing's three prompts within 0.15 s of its logged onset, in every wristband
+    # trial, except where the logged row at the onset is below the threshold: the original's
+    # loop ran faster than it logged and crossed it on a row that was not kept (one trial).
+    external_part(USERS.is_dir(), f"the original study's data is not at {USERS}")
+    trials = list(replayed_trials(USERS, PROTOCOL, tasks=["placing"], conditions=WRISTBAND))
+    assert len(trials) == 20
+    within: dict[str, int] = {"circular": 0, "up_down": 0, "left_right": 0}
+    between_rows = []
+    for trial in trials:
+        assert set(trial.replayed) == set(trial.logged), f"{trial.user} {trial.condition}"
+        for prompt, logged in trial.logged.items():
+            lag = trial.replayed[prompt].t_s - logged.t_s
+            if abs(lag) <= 0.15:
+                within[prompt] += 1
+            else:
+                assert logged.logged_cost <= PLACING_SIGMA, f"{trial.user} {prompt} {lag:+.1f} s"
+                between_rows.append((trial.user, trial.condition, prompt))
+    assert within == {"circular": 19, "up_down": 19, "left_right": 18}
+    assert between_rows == [("user3", "ar_haptic", "up_down")]
 
 
 def test_no_prompt_where_the_logs_have_none(replayed: list[ReplayedTrial]) -> None:

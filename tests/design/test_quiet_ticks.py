@@ -229,6 +229,29 @@ def test_quiet_ticks_run_the_original_prompt_rule_as_the_loop_does(
     _assert_same_sessions(slow, fast)
 
 
+@pytest.mark.slow
+def test_quiet_ticks_run_the_split_clip_as_the_loop_does(
+    trace: Trace, quiet_count: Callable[[], int]
+) -> None:
+    # mullen2021-original's Placing law (each goal's rotation clipped apart from its
+    # translation, autonomy.rotation_max_speed), in mullen2021's tasks (Placing is 6-D).
+    text = bundled_protocol("mullen2021").read_text()
+    short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
+    short, rules = re.subn(
+        r"\n  sigma: [^\n]*\n",
+        "\n  sigma: 0.04\n  criticality: distance\n  assistance: per_goal\n"
+        "  rotation_max_speed: 0.25\n",
+        short,
+    )
+    assert count >= 4 and rules == 1
+    protocol = parse_protocol(short, "<mullen2021, 12 s trials, the split clip>")
+    assert protocol.autonomy.rotation_max_speed == 0.25
+    slow = _session(protocol, 2, 7, False, trace)
+    fast = _session(protocol, 2, 7, True, trace)
+    assert quiet_count() > len(slow["ticks"]) // 2
+    _assert_same_sessions(slow, fast)
+
+
 def _trial(
     task_id: str,
     quiet: bool,
