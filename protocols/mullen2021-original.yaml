@@ -250,9 +250,13 @@ joystick:                    # not recorded beyond the deadband (the original's 
   mode_button: 0
   stop_button: 1
 
-feedback:                    # the HoloLens polled files every frame; the wristband blocked ~5.5 s
+feedback:                    # the HoloLens polled files every frame
   ar_frame_rate_hz: 60
   gui_update_hz: 10
+  # The GUI's alert (teleop_task1-3.py): a Tk label set to "Critical State Z!" (the most
+  # informative axis) on every loop whose cost was over the task's threshold, cleared below
+  # it, with no trigger flag: up for as long as the state stayed critical, given before or not.
+  gui_alert: prompt
   haptic: {squeeze_s: 1.0, pattern_s: 3.5, power: 5}
 
 distractor:
@@ -388,5 +392,10 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   wrong_way_hazard_hz: {mean: 0.2464, sd: 0.0776, min: 0.1173, max: 0.3764}
   # from the logs: stall_patience_s (s), the participant's longest stop after the first input (acted on or not): the model acts on a stop by then at the latest; per participant
   stall_patience_s: {mean: 19.15, sd: 7.95, min: 11.73, max: 33.19}
+  # from the logs: gui_alert_latency_s (s), GUI trials: the first row with input at or after the
+  # trial's first row where the original GUI's alert was up (its text set: C over the task's
+  # threshold, the most informative axis a prompt's; teleop_task1-3.py recomputed on the logged
+  # rows); participant median (protocols/CALIBRATION.md, "The GUI's alert")
+  gui_alert_latency_s: {mean: 2.275, sd: 0.976, min: 1.21, max: 4.791}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median
   deflection: {mean: 1, sd: 0, min: 1, max: 1}

@@ -370,6 +370,27 @@ class SharedAutonomy:
         """The time in seconds of the last prompt, or None before the first."""
         return None if self._last_prompt_t == -math.inf else self._last_prompt_t
 
+    def alert_prompt(self, s: FloatArray, criticality: float) -> int | None:
+        """The prompt the original study's GUI alert named: the most informative one now.
+
+        With the current belief and goals at state ``s`` (the same information gain as
+        :meth:`step`), the best prompt if ``criticality`` exceeds that prompt's own threshold,
+        else None. Unlike :meth:`step`'s prompt it ignores ``prompt_once`` and the refractory
+        period: the original GUI's text (``teleop_task1-3.py``: "Critical State Z!") named the
+        prompt on every loop while C stayed over the threshold, given before or not.
+        """
+        s = np.asarray(s, dtype=np.float64)
+        if self._crit_law == kernel.CRIT_DISTANCE:
+            gain = distance_information_gain(
+                self._belief, s, self._goals, self._prompts, beta=self._beta, horizon=self._horizon
+            )
+        else:
+            gain = kernel.information_gain(
+                self._belief, self._goals, s, self._prompt_weights, self._prompt_offsets
+            )
+        best = _best_prompt(gain)
+        return best if criticality > self._prompt_sigma[best] else None
+
     def reset(self, prior: ArrayLike | None = None) -> None:
         """Forget what was learned: set the belief to ``prior`` or to the construction prior.
 

@@ -29,12 +29,15 @@ class GuiView:
         ``True`` while the state is critical; the screen shows a text alert.
     alert_text : str
         The alert's text.
+    alert_prompt : str or None
+        The prompt the alert names (``feedback.gui_alert: prompt``), or None.
     """
 
     goal_names: tuple[str, ...]
     belief: np.ndarray
     alert: bool = False
     alert_text: str = "The robot is unsure: please guide it"
+    alert_prompt: str | None = None
 
 
 @dataclass(frozen=True, slots=True)

@@ -91,6 +91,11 @@ class FeedbackContext:
     screen : callable or None
         ``screen(view)`` draws a :class:`~labkit.devices.views.GuiView` on the distractor
         screen (GUI condition only).
+    gui_alert : str
+        The protocol's ``feedback.gui_alert``: ``"critical"`` or ``"prompt"``.
+    alert_prompt : callable or None
+        ``alert_prompt(s, C)``: the prompt the original GUI's alert named at state ``s`` with
+        criticality ``C``, or None (:meth:`labkit.autonomy.SharedAutonomy.alert_prompt`).
     """
 
     write: WriteFn
@@ -112,6 +117,8 @@ class FeedbackContext:
     ar_sink: ARSink | None = None
     wristband: Wristband | None = None
     screen: Callable[[GuiView], None] | None = None
+    gui_alert: str = "critical"
+    alert_prompt: Callable[[np.ndarray, float], int | None] | None = None
 
     @classmethod
     def for_task(cls, task: Any, feedback: Any, **kwargs: Any) -> FeedbackContext:
@@ -131,6 +138,7 @@ class FeedbackContext:
             gui_update_hz=feedback.gui_update_hz,
             haptic_squeeze_s=feedback.haptic_squeeze_s,
             haptic_pattern_s=feedback.haptic_pattern_s,
+            gui_alert=feedback.gui_alert,
         )
         values.update(kwargs)
         return cls(**values)

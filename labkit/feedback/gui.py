@@ -6,6 +6,16 @@ state is critical), records it on ``/gui/state`` and hands it to the distractor 
 GUI condition enables this channel, so in every other condition the screen never receives
 anything of the robot's inference.
 
+What the alert says is the protocol's ``feedback.gui_alert``: ``critical`` (default), a fixed
+text; ``prompt``, as the original study's GUI did (``teleop_task1-3.py``: a Tk label set to
+"Critical State Z!" on every loop whose cost was over the task's threshold, cleared below it,
+with no trigger flag): the most informative prompt by name
+(:meth:`labkit.autonomy.SharedAutonomy.alert_prompt`), renamed at every update for as long as
+the state stays critical, whether or not the wristband gave that prompt before. When the best
+prompt's own threshold is not passed (the original's rotation text needed C > 0.15) the alert
+keeps the prompt it named last in this critical stretch (the label kept its text), or the fixed
+text if it named none yet.
+
 Examples
 --------
 >>> import numpy as np
@@ -61,6 +71,9 @@ class GuiChannel(FeedbackChannel):
         self.view: GuiView | None = None
         #: Views shown this trial.
         self.updates = 0
+        #: The prompt the alert named last in the current critical stretch (``gui_alert:
+        #: prompt``), or None.
+        self._named_last: str | None = None
 
     def start(self, ctx: FeedbackContext) -> None:
         self._ctx = ctx
@@ -68,6 +81,7 @@ class GuiChannel(FeedbackChannel):
         self._ids = tuple(ctx.goal_ids)
         self.view = None
         self.updates = 0
+        self._named_last = None
 
     def idle_until_ns(self) -> int:
         return self._pacer.next_ns  # on_tick draws only when its pacer is due
@@ -79,11 +93,32 @@ class GuiChannel(FeedbackChannel):
         if ctx is None:
             raise FeedbackError("the GUI channel got a tick before start(); start it first")
         view = GuiView(ctx.goal_names, tick.belief, alert=tick.critical)
+        if ctx.gui_alert == "prompt" and ctx.alert_prompt is not None:
+            view = self._named(view, ctx, tick, state)
         ctx.write(GUI_STATE, t_ns, gui_payload(index, view, self._ids))
         if ctx.screen is not None:
             ctx.screen(view)
         self.view = view
         self.updates += 1
+
+    def _named(self, view: GuiView, ctx: FeedbackContext, tick: Tick, state: np.ndarray) -> GuiView:
+        """``view`` with its alert naming the prompt (``gui_alert: prompt``, module docstring)."""
+        if not tick.critical:
+            self._named_last = None
+            return view
+        assert ctx.alert_prompt is not None
+        u = ctx.alert_prompt(state, tick.criticality)
+        prompt = ctx.prompt_ids[u] if u is not None else self._named_last
+        self._named_last = prompt
+        if prompt is None:
+            return view
+        return GuiView(
+            view.goal_names,
+            view.belief,
+            alert=True,
+            alert_text=f"Critical state: {prompt.replace('_', ' ')}!",
+            alert_prompt=prompt,
+        )
 
     def stop(self) -> None:
         self._ctx = None

@@ -262,13 +262,21 @@ class JoystickConfig:
 
 @dataclass(frozen=True, slots=True)
 class FeedbackSettings:
-    """Rates and durations of the feedback channels."""
+    """Rates and durations of the feedback channels.
+
+    ``gui_alert`` is what the GUI's alert says while the state is critical: ``"critical"``
+    (labkit's, a fixed text) or ``"prompt"`` (the original study's GUI: it names the most
+    informative prompt, "Critical State Z!", for as long as the criticality stays over the
+    threshold, whether or not the wristband gave that prompt before;
+    :class:`labkit.feedback.gui.GuiChannel`).
+    """
 
     ar_frame_rate_hz: float
     gui_update_hz: float
     haptic_squeeze_s: float
     haptic_pattern_s: float
     haptic_power: int
+    gui_alert: str = "critical"
 
 
 @dataclass(frozen=True, slots=True)
@@ -787,6 +795,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             f["haptic"]["squeeze_s"],
             f["haptic"]["pattern_s"],
             f["haptic"]["power"],
+            f.get("gui_alert", "critical"),
         ),
         distractor=DistractorSettings(
             d["frame_rate_hz"],

@@ -93,6 +93,7 @@ DOMAINS: Mapping[str, Domain] = {
     "stall_hazard_wristband_hz": Domain("a rate in Hz", 0.0, 10.0),
     "stall_patience_s": Domain("a wait in seconds", 0.0, 600.0, low_open=True),
     "wrong_way_hazard_hz": Domain("a rate in Hz", 0.0, 10.0),
+    "gui_alert_latency_s": _seconds(60.0),
 }
 
 

@@ -29,7 +29,16 @@ initiative* starts at time :math:`t` when
     (the same visual reaction): :math:`b_{AR}(g^*) <` ``low_belief_threshold``;
   - **the GUI shows a low bar or its alert** (conditions with ``gui``: labkit's GUI shows one
     belief bar per goal and a text alert at critical states, :mod:`labkit.feedback.gui`) for
-    ``gui_reading_delay_s``: :math:`b_{GUI}(g^*) <` ``low_belief_threshold`` or the alert on.
+    ``gui_reading_delay_s``: :math:`b_{GUI}(g^*) <` ``low_belief_threshold`` or the alert on;
+  - **the GUI's alert names a prompt** (``feedback.gui_alert: prompt``, the original study's
+    GUI: "Critical State Z!", up for as long as the state stays critical; the need
+    ``gui_alert``) for ``gui_alert_latency_s`` from the alert's onset (the logs: people's
+    first input after a GUI trial's first alert, a participant median of 2.3 s; without the
+    parameter, ``gui_reading_delay_s``). It is a request, as a prompt is: the first-input
+    latency does not hold it back, only the gap after a bout, and the bout answers it as a
+    prompt is answered (below), pushing the named prompt's response that leads toward the goal.
+    While the alert stays up it is answered again, each time the gap has passed: the alert
+    does not go away because it was answered once, and neither does the person's reading of it.
 
 **A stopped robot** (``stalled``) is acted on after a wait :math:`W` drawn at the stop's onset:
 a constant hazard :math:`\\lambda` of acting per second of stop,
@@ -109,6 +118,7 @@ __all__ = [
     "HEADING_WINDOW_S",
     "NEAR_M",
     "NEEDS",
+    "REQUESTS",
     "STALL_FRACTION",
     "WAITED_FOR",
     "Bout",
@@ -124,9 +134,11 @@ NEAR_M = 0.05
 #: Slower than this fraction of ``max_speed`` the robot counts as not making way.
 STALL_FRACTION = 0.05
 #: The needs it perceives (module docstring), in the order it acts on them.
-NEEDS = ("stalled", "wrong_way", "ar_belief", "gui")
+NEEDS = ("gui_alert", "stalled", "wrong_way", "ar_belief", "gui")
 #: The needs reliance on the wristband lets pass: not a stopped robot, which no prompt moves.
-WAITED_FOR = ("wrong_way", "ar_belief", "gui")
+WAITED_FOR = ("gui_alert", "wrong_way", "ar_belief", "gui")
+#: The needs that are requests, answered without waiting for the first-input latency.
+REQUESTS = ("gui_alert",)
 #: The needs acted on after a wait drawn from a hazard (module docstring), not a latency.
 HAZARDS = ("stalled", "wrong_way")
 
@@ -221,11 +233,14 @@ class NeedDrivenParticipant(SimulatedParticipant):
             self._start_prompted_bout(t, view, self._pending_cue)
             self._pending_cue, self._pending_cue_t = None, math.inf
         needs = self._needs(t, view)
-        if self._activity == "distractor" and self._may_start(t):
+        if self._activity == "distractor":
             due = [
                 n
                 for n in needs
-                if self._since[n] is not None and t >= self._due(n) and n not in self._let_pass
+                if self._since[n] is not None
+                and t >= self._due(n)
+                and n not in self._let_pass
+                and self._may_start(t, n)
             ]
             if due and self._waits_for_prompt(due[0]):
                 due = []
@@ -283,11 +298,15 @@ class NeedDrivenParticipant(SimulatedParticipant):
         ar = self._shown(view.ar_belief)
         bar = self._shown(gui.belief) if gui is not None else None
         motion = self.motion_need(view)
+        named = gui is not None and gui.alert and gui.alert_prompt is not None
         now = {
+            "gui_alert": named,
             "stalled": motion == "stalled",
             "wrong_way": motion == "wrong_way",
             "ar_belief": ar is not None and ar < threshold,
-            "gui": gui is not None and (gui.alert or (bar is not None and bar < threshold)),
+            "gui": gui is not None
+            and not named
+            and (gui.alert or (bar is not None and bar < threshold)),
         }
         for need, on in now.items():
             if not on:
@@ -323,9 +342,15 @@ class NeedDrivenParticipant(SimulatedParticipant):
         assert since is not None
         if need in HAZARDS:
             return since + self._wait[need]
-        latency = (
-            self.params.gui_reading_delay_s if need == "gui" else self.params.wrong_way_reaction_s
-        )
+        p = self.params
+        if need == "gui_alert":
+            latency = (
+                p.gui_reading_delay_s
+                if math.isnan(p.gui_alert_latency_s)
+                else (p.gui_alert_latency_s)
+            )
+        else:
+            latency = p.gui_reading_delay_s if need == "gui" else p.wrong_way_reaction_s
         return since + latency
 
     def _waits_for_prompt(self, need: str) -> bool:
@@ -339,9 +364,12 @@ class NeedDrivenParticipant(SimulatedParticipant):
             return True
         return False
 
-    def _may_start(self, t: float) -> bool:
-        """The gates of a bout on its own initiative: the first-input latency and the gap."""
-        return t >= self.params.first_input_s and t >= self._last_bout_end + self.params.gap_s
+    def _may_start(self, t: float, need: str) -> bool:
+        """The gates of a bout for ``need``: the first-input latency (not for a request,
+        :data:`REQUESTS`) and the gap after the last bout."""
+        if t < self._last_bout_end + self.params.gap_s:
+            return False
+        return need in REQUESTS or t >= self.params.first_input_s
 
     # ------------------------------------------------------------------ bouts
     def _draw_bout(self, t: float, reason: str) -> None:
@@ -356,14 +384,23 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self.bouts.append(Bout(t, reason, length, self._angle))
 
     def _start_bout(self, t: float, reason: str, view: ParticipantView) -> None:
+        if reason == "gui_alert" and view.gui is not None and view.gui.alert_prompt is not None:
+            self._exp.alerts_read += 1
+            responses = self._task.prompt(view.gui.alert_prompt).responses
+            self._answer(t, reason, view, responses)
+            return
         self._draw_bout(t, reason)
         self._start_teach(t, intervention=True)
         if reason == "gui" and view.gui is not None and view.gui.alert:
             self._exp.alerts_read += 1
 
     def _start_prompted_bout(self, t: float, view: ParticipantView, cue: Any) -> None:
-        self._draw_bout(t, "prompt")
-        responses = np.asarray(cue.responses, dtype=float)
+        self._answer(t, "prompt", view, cue.responses)
+
+    def _answer(self, t: float, reason: str, view: ParticipantView, given: Any) -> None:
+        """A bout answering a prompt's responses ``given`` (2, D): the one toward the goal."""
+        self._draw_bout(t, reason)
+        responses = np.asarray(given, dtype=float)
         way = view.goals[self._true] - view.s
         norms = np.sqrt(kernel.row_sq_norms(responses)) * max(kernel.norm(way), 1e-12)
         cos = kernel.row_dots(responses, way) / np.maximum(norms, 1e-12)

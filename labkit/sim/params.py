@@ -73,6 +73,9 @@ class ParticipantParams:
     wrong_way_hazard_hz : float
         The need-driven participant's (:data:`NEED_DRIVEN`, :mod:`labkit.sim.need_driven`
         documents each with its unit); NaN when the protocol does not give them.
+    gui_alert_latency_s : float
+        The need-driven participant's latency of answering a GUI alert that names a prompt
+        (s); optional (NaN: ``gui_reading_delay_s``).
     """
 
     decision_interval_s: float
@@ -105,6 +108,7 @@ class ParticipantParams:
     stall_hazard_wristband_hz: float = math.nan
     stall_patience_s: float = math.nan
     wrong_way_hazard_hz: float = math.nan
+    gui_alert_latency_s: float = math.nan
 
     @property
     def need_driven(self) -> bool:

@@ -216,6 +216,7 @@ class TrialController:
             ar_sink=devices.ar_sink,
             wristband=devices.wristband,
             screen=devices.gui_screen,
+            alert_prompt=sa.alert_prompt,
         )
         self.prompt_log = PromptLog(
             task.prompt_ids, ctx.prompt_patterns, delivered=self.stack.delivers_prompts

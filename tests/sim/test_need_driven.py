@@ -149,6 +149,43 @@ def test_the_gui_moves_it_on_a_low_bar_or_its_alert_after_its_reading_delay() ->
             assert first_input(decisions) >= PARAMS["gui_reading_delay_s"]
 
 
+def test_a_gui_alert_naming_a_prompt_is_answered_along_it_and_again_while_it_stays_up() -> None:
+    # The original GUI's alert ("Critical State Z!", feedback.gui_alert: prompt) stays up while
+    # the state is critical. It is a request: answered gui_alert_latency_s after its onset
+    # without waiting for the first-input latency, pushing the named prompt's response toward
+    # the goal (−z: the true goal lies below), and answered again each time the gap has passed.
+    names = tuple(g.name for g in SORTING.goals)
+    belief = np.array([0.0, 0.0, 0.5, 0.5])
+    alert = GuiView(names, belief, alert=True, alert_text="up down", alert_prompt="up_down")
+    mapping = JoystickMapping.from_protocol(
+        ORIGINAL.joystick, SORTING.state, ORIGINAL.autonomy.max_speed
+    )
+    sim = participant("gui", first_input_s=30.0, gui_alert_latency_s=1.2)
+    pushes = []
+    for k in range(round(9.0 / DT)):
+        t = k * DT
+        if t >= sim.next_decision_s:
+            view = ParticipantView(
+                heading(0.0)(t), GOALS, gui=alert if t >= 1.0 else GuiView(names, belief)
+            )
+            action = sim.act(t, view)
+            if any(action.joystick.axes):
+                pushes.append((t, mapping.map(action.joystick)))
+    reasons = [b.reason for b in sim.bouts]
+    assert reasons and set(reasons) == {"gui_alert"}
+    assert 1.0 + 1.2 <= pushes[0][0] <= 1.0 + 1.2 + 2 * SLACK  # long before first_input_s
+    for _, velocity in pushes:
+        assert velocity[2] < 0 and abs(velocity[0]) < 1e-9 and abs(velocity[1]) < 1e-9
+    # answered again while it stays up: bout, gap (1.5 s), bout ... (0.8 s bouts)
+    starts = [b.start_s for b in sim.bouts]
+    assert len(starts) >= 3
+    assert all(b - a >= 0.8 + PARAMS["gap_s"] - DT for a, b in itertools.pairwise(starts))
+    # the same view without a named prompt (labkit's fixed alert) waits for the first input
+    plain = participant("gui", first_input_s=30.0, gui_alert_latency_s=1.2)
+    run(plain, 9.0, heading(0.0), gui=GuiView(names, belief, alert=True))
+    assert plain.bouts == []
+
+
 def test_a_prompt_is_answered_after_its_latency_toward_the_goal_even_before_first_input() -> None:
     # up_down's responses are +z and −z; the true goal (back bottom) lies below the start.
     responses = np.asarray(SORTING.prompt("up_down").responses, dtype=float)
