@@ -126,6 +126,10 @@ tasks:
     # (python -m labkit.design.calibrate_original, start delay).
     start_delay_s: &start_delay {min: 1.0, max: 5.0}
     sigma: 0.04   # m, teleop_task1.py
+    # beta per row: where labkit's update of the logged input gains the logged belief in the
+    # true goal (python -m labkit.design.calibrate_original; CALIBRATION.md, "Teaching's
+    # belief gain"); the code learned at another rate in each task.
+    beta: 2.15    # teleop_task1.py: BETA 0.7 on 0.01 a_h, plus a rotation term
     prompts:
       up_down:
         responses: [[0, 0, 0.05, 0, 0, 0], [0, 0, -0.05, 0, 0, 0]]
@@ -162,6 +166,10 @@ tasks:
     true_goal: right   # index 2 (the authors' analysis script)
     prior: [0.4, 0.2, 0.2, 0.2]   # as logged: the robot starts biased toward moving through
     sigma: 0.0161   # m, teleop_task2.py
+    # beta per row: where labkit's update of the logged input gains the logged belief in the
+    # true goal (python -m labkit.design.calibrate_original; CALIBRATION.md, "Teaching's
+    # belief gain"); the code learned at another rate in each task.
+    beta: 10.5      # teleop_task2.py: BETA 0.1 on the raw a_h (about 1 m a row)
     end: {tolerance: 0.03, time_limit_s: 120}
     start_delay_s: *start_delay
     prompts:
@@ -171,6 +179,10 @@ tasks:
   - id: sorting
     name: Sorting (task 3, prior A)
     description: "put a glue bottle on one of four shelf places; scripted prior A: confusion about the shelf"
+    # beta per row: where labkit's update of the logged input gains the logged belief in the
+    # true goal (python -m labkit.design.calibrate_original; CALIBRATION.md, "Teaching's
+    # belief gain"); the code learned at another rate in each task.
+    beta: 3.67      # teleop_task3.py: BETA 0.05 on 0.4 a_h, several loop iterations a row
     state: [x, y, z]
     start: {position: [0.307, 0.001, 0.478]}
     goals: &shelf
@@ -222,6 +234,7 @@ tasks:
     description: >-
       as Sorting, but the script then confused the depth (front/back), so the robot needed
       teaching again; the moment is in the logged belief, not a fixed time
+    beta: 3.41      # as Sorting's script; measured on Forgetting's rows (see Sorting)
     state: [x, y, z]
     start: {position: [0.307, 0.001, 0.478]}
     goals: *shelf

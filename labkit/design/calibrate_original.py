@@ -20,7 +20,7 @@ import argparse
 import math
 import sys
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +39,7 @@ __all__ = [
     "PeopleMeasures",
     "calibrate",
     "fit_beta",
+    "gain_matched_beta",
     "input_bouts",
     "logged_trials",
     "main",
@@ -154,18 +155,11 @@ class BetaFit:
         )
 
 
-def belief_change_rows(
+def _learning_rows(
     trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float
-) -> tuple[FloatArray, FloatArray]:
-    """Centred logged log-belief changes and labkit's evidence per β, stacked over goals.
-
-    A row counts when its a_h is used (‖a_h‖ > 0.01 authors' units), the goals it has not
-    ruled out are the same before and after (a scripted reset — a prior set, certainty, the
-    Forgetting manipulation — changes which goals are at 0 or moves the belief without
-    input, and is excluded), and both beliefs sum to 1 (the Forgetting manipulation's rows do
-    not). Entries at 0 take no part.
-    """
-    changes, evidence = [], []
+) -> Iterator[tuple[LoggedTrial, NDArray[np.bool_], FloatArray, FloatArray, FloatArray]]:
+    """The rows :func:`belief_change_rows` counts: ``(trial, alive, b0, b1, L)`` with ``L``
+    labkit's evidence per β of the row's input, per goal (all goals)."""
     for trial in trials:
         for k in range(1, len(trial.t)):
             b0, b1 = trial.belief[k - 1], trial.belief[k]
@@ -178,13 +172,77 @@ def belief_change_rows(
             if abs(b0.sum() - 1.0) > 1e-6 or abs(b1.sum() - 1.0) > 1e-6:
                 continue
             # Placing's belief mixes position and orientation; the position evidence only.
-            s = trial.position[k]
             lik = _evidence_per_beta(
-                s, trial.goals[k], a_h[:3] * LOGGED_ACTION_UNIT_MPS, horizon, max_speed
-            )[alive]
-            dl = np.log(b1[alive]) - np.log(b0[alive])
-            changes.append(dl - dl.mean())
-            evidence.append(lik - lik.mean())
+                trial.position[k],
+                trial.goals[k],
+                a_h[:3] * LOGGED_ACTION_UNIT_MPS,
+                horizon,
+                max_speed,
+            )
+            yield trial, alive, b0, b1, lik
+
+
+def gain_matched_beta(
+    trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float
+) -> tuple[float, float, int]:
+    """β at which labkit's update of the logged input gains the logged belief in the true goal.
+
+    Over the rows of :func:`belief_change_rows`, the logged gain is
+    :math:`G = \\sum_k (b_k(g^*) - b_{k-1}(g^*))`, and labkit's from each row's logged
+    belief, state and input :math:`\\hat G(\\beta) = \\sum_k (b'_k(g^*; \\beta) -
+    b_{k-1}(g^*))`, :math:`\\log b'(g) = \\log b_{k-1}(g) + \\beta L_g - \\log Z`.
+    :math:`\\hat G` grows with β where the input leads toward the true goal; the root of
+    :math:`\\hat G(\\beta) = G` is found by bisection on [0, 100]. Returns ``(β, G per row,
+    rows)``; β NaN when no β in the range gains as much. The least-squares β
+    (:func:`fit_beta`) weighs every goal's change; this one the quantity a teaching
+    efficiency is made of.
+    """
+    rows = [
+        (alive, b0, b1, lik, trial.true_goal)
+        for trial, alive, b0, b1, lik in _learning_rows(
+            trials, horizon=horizon, max_speed=max_speed
+        )
+    ]
+    if not rows:
+        return math.nan, math.nan, 0
+    logged = sum(float(b1[g] - b0[g]) for _, b0, b1, _, g in rows)
+
+    def gained(beta: float) -> float:
+        total = 0.0
+        for alive, b0, _, lik, g in rows:
+            log_b = np.where(alive, np.log(np.where(alive, b0, 1.0)) + beta * lik, -np.inf)
+            post = np.exp(log_b - log_b.max())
+            total += float(post[g] / post.sum() - b0[g])
+        return total
+
+    lo, hi = 0.0, 100.0
+    if gained(hi) < logged:
+        return math.nan, logged / len(rows), len(rows)
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if gained(mid) < logged else (lo, mid)
+    return 0.5 * (lo + hi), logged / len(rows), len(rows)
+
+
+def belief_change_rows(
+    trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float
+) -> tuple[FloatArray, FloatArray]:
+    """Centred logged log-belief changes and labkit's evidence per β, stacked over goals.
+
+    A row counts when its a_h is used (‖a_h‖ > 0.01 authors' units), the goals it has not
+    ruled out are the same before and after (a scripted reset — a prior set, certainty, the
+    Forgetting manipulation — changes which goals are at 0 or moves the belief without
+    input, and is excluded), and both beliefs sum to 1 (the Forgetting manipulation's rows do
+    not). Entries at 0 take no part.
+    """
+    changes, evidence = [], []
+    for _, alive, b0, b1, evidence_all in _learning_rows(
+        trials, horizon=horizon, max_speed=max_speed
+    ):
+        lik = evidence_all[alive]
+        dl = np.log(b1[alive]) - np.log(b0[alive])
+        changes.append(dl - dl.mean())
+        evidence.append(lik - lik.mean())
     if not changes:
         return np.zeros(0), np.zeros(0)
     return np.concatenate(changes), np.concatenate(evidence)
@@ -249,6 +307,8 @@ class Calibration:
     scripted_belief: ScriptedBeliefMeasure | None = None
     start_motion: tuple[float, float, float, int] | None = None  # min, median, max s; trials
     per_goal_error_mps: float | None = None  # max ||logged a_r - sum_g b(g) a*_g||
+    #: task -> (gain-matched β, logged gain per row, rows): :func:`gain_matched_beta`
+    beta_gain_by_task: dict[str, tuple[float, float, int]] = field(default_factory=dict)
 
     def report(self) -> str:
         """The numbers as text."""
@@ -282,6 +342,14 @@ class Calibration:
         )
         for task, fit in self.beta_by_task.items():
             lines.append(f"  {task}: {fit}")
+        if self.beta_gain_by_task:
+            lines.append(
+                "labkit beta at which the logged input gains the logged belief in the true goal:"
+            )
+        for task, (beta, per_row, n) in self.beta_gain_by_task.items():
+            lines.append(
+                f"  {task}: beta {beta:.3g} per row ({n} rows, logged gain {per_row:.4f} a row)"
+            )
         lo, mid, hi, n = self.certainty_effort_s
         lines.append(
             f"sorting_certain: logged effort (s of rows with a_h != 0) before the belief is "
@@ -580,6 +648,12 @@ def calibrate(users: Path) -> Calibration:
         final_distance_m=_range(finals),
         beta=fit_beta([t for t in learning if t.task in BETA_TASKS], horizon=1.0, max_speed=0.05),
         beta_by_task=by_task,
+        beta_gain_by_task={
+            task: gain_matched_beta(
+                [t for t in learning if t.task == task], horizon=1.0, max_speed=0.05
+            )
+            for task in ("placing", "avoiding", "sorting", "forgetting")
+        },
         iterations_per_row=tuple(float(x) for x in np.percentile(iters, [25, 50, 75])),  # type: ignore[arg-type]
         certainty_effort_s=(*_range(efforts), len(efforts)),
         people=people_measures(trials),

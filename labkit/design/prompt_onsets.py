@@ -17,7 +17,6 @@ the belief in it, the logged cost and labkit's criticality at that row.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import statistics
 import sys
 from collections.abc import Iterator, Sequence
@@ -70,9 +69,7 @@ class ReplayedTrial:
 
 def _autonomy(protocol: Protocol, condition: str, task: Task) -> SharedAutonomy:
     """The trial's inference as :class:`labkit.study.trial_controller.TrialController` builds it."""
-    params = protocol.autonomy_for(condition)
-    if task.sigma is not None:
-        params = dataclasses.replace(params, sigma=task.sigma)
+    params = protocol.autonomy_for(condition).for_task(task)
     return SharedAutonomy(
         task.goals_at(0.0, task.start_state),
         prompts=task.prompt_array,

@@ -222,6 +222,14 @@ class AutonomyParams:
         """β × control rate: how much evidence one second of input contributes."""
         return self.beta * self.control_rate_hz
 
+    def for_task(self, task: Task) -> AutonomyParams:
+        """These parameters with task ``task``'s own ``sigma`` and ``beta`` where it gives them."""
+        sigma = self.sigma if task.sigma is None else task.sigma
+        beta = self.beta if task.beta is None else task.beta
+        if (sigma, beta) == (self.sigma, self.beta):
+            return self
+        return dataclasses.replace(self, sigma=sigma, beta=beta)
+
     def shared_autonomy_kwargs(self) -> SharedAutonomyKwargs:
         """Keyword arguments of ``labkit.autonomy.SharedAutonomy`` (besides goals/prompts)."""
         return {
@@ -703,6 +711,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
         else None,
         start_delay=StartDelay(float(delay["min"]), float(delay["max"])) if delay else None,
         sigma=float(raw["sigma"]) if "sigma" in raw else None,
+        beta=float(raw["beta"]) if "beta" in raw else None,
     )
 
 

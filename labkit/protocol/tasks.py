@@ -268,6 +268,10 @@ class Task:
     sigma : float or None
         The task's criticality threshold (``tasks[].sigma``), in place of ``autonomy.sigma``;
         None to use the protocol's.
+    beta : float or None
+        The task's rationality per belief update (``tasks[].beta``), in place of
+        ``autonomy.beta``; None to use the protocol's (the original study's code learned at
+        another rate in each task).
     """
 
     id: str
@@ -291,6 +295,7 @@ class Task:
     scripted_belief: ScriptedBelief | None = None
     start_delay: StartDelay | None = None
     sigma: float | None = None
+    beta: float | None = None
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
     _layout: str = field(init=False, repr=False)

@@ -76,9 +76,16 @@ toward the goal (the largest :math:`\\cos(r, w)`).
 A bout lasts :math:`L = L_{50}\\, e^{\\sigma_L z}`, :math:`z \\sim N(0, 1)` (``bout_s`` is the
 participant's median :math:`L_{50}`, ``bout_log_sd`` :math:`\\sigma_L`). Throughout it pushes
 at ``deflection`` × ``max_speed`` (full deflection: the participant's full-deflection speed).
-With probability ``single_axis_fraction`` a bout pushes one stick axis only, the one along which
-most of the wanted direction lies (:math:`\\arg\\max_i |\\hat w_i|` in the current mode, its
-sign); people mostly did (85 % of the logged rows with input). Otherwise it pushes
+With probability ``single_axis_fraction`` a bout pushes one stick axis only; people mostly did
+(85 % of the logged rows with input). A bout of its own (not an answer) where a display shows
+the belief :math:`b` (the AR overlay; the GUI's bars while its eyes are on the screen) takes
+the axis that separates its goal from the goal the robot believes in: with
+:math:`\\bar g = \\sum_g b(g)\\, g` and :math:`e = g^* - \\bar g`, the largest component in
+the mode it pushes in, :math:`\\arg\\max_i |e_i|`, with :math:`e_i`'s sign, held for the bout
+(the robot is unsure *between* shelves; the person pushes along what tells them apart:
+``protocols/CALIBRATION.md``, "Teaching's belief gain"). Without a shown belief, and in an
+answer, it is the axis along which most of the wanted direction lies
+(:math:`\\arg\\max_i |\\hat w_i|` in the current mode, its sign). Otherwise it pushes
 along the wanted direction :math:`\\hat w` (toward the goal, or the prompt's response) turned
 by a per-bout angle :math:`\\theta = |N(0, \\sigma_\\theta)|`, :math:`\\theta < 90°`
 (``direction_noise_rad``; :func:`truncated_angle`), toward
@@ -197,6 +204,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self._last_bout_end = -math.inf
         self._angle = 0.0
         self._single_axis = False
+        self._axis: tuple[int, float] | None = None  # a bout's held axis and sign
         self._side = np.zeros(task.dim)
         self._seen: deque[tuple[float, np.ndarray]] = deque()
         self._since: dict[str, float | None] = dict.fromkeys(NEEDS)
@@ -390,6 +398,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
             self._answer(t, reason, view, responses)
             return
         self._draw_bout(t, reason)
+        self._axis = self.separating_axis(view) if self._single_axis else None
         self._start_teach(t, intervention=True)
         if reason == "gui" and view.gui is not None and view.gui.alert:
             self._exp.alerts_read += 1
@@ -400,6 +409,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
     def _answer(self, t: float, reason: str, view: ParticipantView, given: Any) -> None:
         """A bout answering a prompt's responses ``given`` (2, D): the one toward the goal."""
         self._draw_bout(t, reason)
+        self._axis = None  # the response's own axis
         responses = np.asarray(given, dtype=float)
         way = view.goals[self._true] - view.s
         norms = np.sqrt(kernel.row_sq_norms(responses)) * max(kernel.norm(way), 1e-12)
@@ -420,7 +430,11 @@ class NeedDrivenParticipant(SimulatedParticipant):
         the stick axis of its largest component; else turned by the bout's angle toward its
         random perpendicular: :math:`\\cos\\theta\\,\\hat w + \\sin\\theta\\,\\hat p`."""
         part = np.zeros_like(wanted)
-        if self._single_axis:  # the one stick axis along which most of the way lies
+        if self._single_axis:
+            if self._axis is not None and self._axis[0] in idx:  # what tells the goals apart
+                part[self._axis[0]] = self._axis[1]
+                return part
+            # the one stick axis along which most of the way lies
             axis = int(idx[np.argmax(np.abs(wanted[idx]))])
             part[axis] = math.copysign(1.0, wanted[axis])
             return part
@@ -433,6 +447,28 @@ class NeedDrivenParticipant(SimulatedParticipant):
         if n < 1e-9 or self._angle == 0.0:
             return w
         return math.cos(self._angle) * w + math.sin(self._angle) * side / n
+
+    def separating_axis(self, view: ParticipantView) -> tuple[int, float] | None:
+        """The stick axis and sign that separate the true goal from the belief's mean goal
+        (module docstring), from the belief a display shows it: :math:`\\arg\\max_i |e_i|`
+        of :math:`e = g^* - \\sum_g b(g)\\, g` in the mode the way asks for, with
+        :math:`e_i`'s sign; None without a shown belief or with the robot already there."""
+        shown = view.ar_belief
+        if shown is None and self._activity == "distractor" and view.gui is not None:
+            shown = view.gui.belief  # eyes on the screen
+        if shown is None or len(shown) != len(view.goals):
+            return None
+        way = view.goals[self._true] - view.s
+        idx = self._mode_index[self._wanted_mode(way)]
+        believed = np.zeros(view.goals.shape[1])
+        for b, goal in zip(np.asarray(shown, dtype=float).tolist(), view.goals, strict=True):
+            believed = believed + b * goal  # elementwise, in goal order: no BLAS
+        apart = view.goals[self._true] - believed
+        part = np.ascontiguousarray(apart[idx])
+        k = int(np.argmax(np.abs(part)))
+        if abs(part[k]) < 1e-6:
+            return None
+        return int(idx[k]), math.copysign(1.0, part[k])
 
     def _steer(self, way: np.ndarray) -> np.ndarray:
         """Full deflection toward the goal in the current mode, turned by the bout's angle."""

@@ -30,7 +30,6 @@ as ``joystick_lost``.
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 import math
 import time
 from collections.abc import Mapping
@@ -180,9 +179,8 @@ class TrialController:
         """
         spec, task, devices, clock = self.spec, self.task, self.devices, self.clock
         protocol = spec.protocol
-        params = protocol.autonomy_for(self.condition.id)
-        if task.sigma is not None:  # the task's own criticality threshold
-            params = dataclasses.replace(params, sigma=task.sigma)
+        # the task's own criticality threshold and rationality, where it gives them
+        params = protocol.autonomy_for(self.condition.id).for_task(task)
         robot = devices.robot
         start_state = robot.reset(Pose.from_rpy(task.start_position, task.start_rpy))
         self.s = task.state_from_pose(start_state.pose.position, start_state.pose.orientation)

@@ -6,10 +6,11 @@ the logged rows of Sorting (task 3, prior A) of user1 and user2 (8 trials, 3,033
 go through labkit's own functions with that protocol's parameters:
 
 * **belief**: from each row's logged belief, state and input (a_h in the authors' units times
-  the importer's 0.05 m/s), one :func:`labkit.autonomy.update_belief` with the protocol's β
-  (2.5 per row) predicts the next row's logged belief. Measured on these 203 rows with input:
-  the largest entry's error has median 0.0069 and p95 0.019 (max 0.026), against 0.0145 and
-  0.043 for no update at all. Rows the authors' script reset (the prior set, the goals it
+  the importer's 0.05 m/s), one :func:`labkit.autonomy.update_belief` with Sorting's own β
+  (3.67 per row, ``tasks[].beta``) predicts the next row's logged belief. Measured on these 203
+  rows with input: the largest entry's error has median 0.0035 and p95 0.017 (max 0.031; with
+  the protocol-wide 2.5 it was 0.0069, 0.019, 0.026), against 0.0145 and 0.043 for no update
+  at all. Rows the authors' script reset (the prior set, the goals it
   ruled out) are left out, as :func:`~labkit.design.calibrate_original.belief_change_rows` does.
 * **assistance**: :func:`labkit.autonomy.assistive_action` with the protocol's law
   (``assistance: per_goal``: each goal's action clipped at 0.05 m/s, averaged by the belief,
@@ -20,6 +21,9 @@ go through labkit's own functions with that protocol's parameters:
   rows and 0.032 m/s (64 % of the cap) within 20 cm of the goal, where its robot comes to rest
   at the mean goal.
 * **β** refitted by least squares on these rows alone: 2.91 (correlation 0.85).
+* **β per task** (``tasks[].beta``): the value at which labkit's update of every participant's
+  logged input gains, over the task's rows, the logged belief in the true goal
+  (:func:`~labkit.design.calibrate_original.gain_matched_beta`), is the protocol's.
 
 The bounds below sit a little above these measurements: a change of the protocol's physics or
 of the autonomy's equations that moves the replay off the logs fails here.
@@ -34,7 +38,12 @@ import numpy as np
 import pytest
 
 from labkit.autonomy import assistive_action, update_belief
-from labkit.design.calibrate_original import LoggedTrial, fit_beta, logged_trials
+from labkit.design.calibrate_original import (
+    LoggedTrial,
+    fit_beta,
+    gain_matched_beta,
+    logged_trials,
+)
 from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
 
@@ -42,6 +51,8 @@ REPO = Path(__file__).resolve().parents[2]
 USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"
 PROTOCOL = load_protocol(bundled_protocol("mullen2021-original"))
 AUTONOMY = PROTOCOL.autonomy
+#: Sorting's own β (the task's, the rate the trial runs it at).
+SORTING_BETA = AUTONOMY.for_task(PROTOCOL.task("sorting")).beta
 USED = 0.01  # the authors' test for input, their units
 
 
@@ -75,7 +86,7 @@ def test_the_protocol_beta_predicts_the_logged_belief_rows(sorting: list[LoggedT
                 trial.position[k],
                 trial.a_h[k] * LOGGED_ACTION_UNIT_MPS,
                 trial.goals[k],
-                beta=AUTONOMY.beta,
+                beta=SORTING_BETA,
                 horizon=AUTONOMY.horizon_s,
                 max_speed=AUTONOMY.max_speed,
             )
@@ -145,3 +156,17 @@ def test_beta_refitted_on_these_rows_is_near_the_protocols(sorting: list[LoggedT
     fit = fit_beta(sorting, horizon=AUTONOMY.horizon_s, max_speed=AUTONOMY.max_speed)
     assert 1.5 <= fit.beta <= 5.0, fit
     assert fit.correlation >= 0.75, fit
+
+
+@pytest.mark.parametrize("task", ["avoiding", "sorting"])
+def test_each_task_s_beta_gains_the_belief_its_logged_input_gained(task: str) -> None:
+    # With one protocol-wide β (2.5) labkit's update of the logged input gained 0.24 of the
+    # logged belief in Avoiding and 0.68 in Sorting (1.72 in Placing): the original code
+    # learned at another rate in each task. The task's own β is measured to gain it all.
+    _require_external(USERS.is_dir(), f"the original study's data is not at {USERS}")
+    trials = list(logged_trials(USERS, tasks=[task]))
+    beta, per_row, rows = gain_matched_beta(trials, horizon=1.0, max_speed=0.05)
+    assert rows > 900 and per_row > 0.01
+    stated = AUTONOMY.for_task(PROTOCOL.task(task)).beta
+    assert stated == pytest.approx(beta, rel=0.01), (task, stated, beta)
+    assert abs(AUTONOMY.beta - beta) > 1.0  # the protocol-wide value is not it

@@ -226,6 +226,26 @@ def test_a_bout_pushes_one_axis_or_the_way_turned_by_its_angle() -> None:
     assert 0.0 < cos < 1.0 - 1e-6  # off the way, but never away from it
 
 
+def test_a_bout_where_the_belief_is_shown_pushes_the_axis_that_tells_the_goals_apart() -> None:
+    # The AR overlay shows the robot split between the back top and back bottom shelves: the
+    # single-axis bout pushes down (z), what separates them, not toward the back (y), the
+    # way's largest axis that a bout without a shown belief pushes (the test above).
+    mapping = JoystickMapping.from_protocol(
+        ORIGINAL.joystick, SORTING.state, ORIGINAL.autonomy.max_speed
+    )
+    split = np.array([0.0, 0.0, 0.5, 0.5])  # back top, back bottom (the true goal)
+    sim = participant("ar", first_input_s=0.0, single_axis_fraction=1.0)
+    run(sim, 1.6, lambda t: SORTING.start_state, ar_belief=split)  # stalled: a bout
+    assert sim.activity == "teach" and sim.bouts[0].reason in ("stalled", "ar_belief")
+    pushed = mapping.map(sim.last_action.joystick)
+    assert pushed[2] < 0 and abs(pushed[0]) < 1e-9 and abs(pushed[1]) < 1e-9
+    # split front/back on the bottom shelf instead: toward the back (−y)
+    other = participant("ar", first_input_s=0.0, single_axis_fraction=1.0)
+    run(other, 1.6, lambda t: SORTING.start_state, ar_belief=np.array([0.0, 0.5, 0.0, 0.5]))
+    pushed = mapping.map(other.last_action.joystick)
+    assert pushed[1] < 0 and abs(pushed[0]) < 1e-9 and abs(pushed[2]) < 1e-9
+
+
 def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
     sim = participant(first_input_s=0.0)
     decisions = run(sim, 8.0, lambda t: SORTING.start_state)  # stalled throughout
