@@ -23,9 +23,11 @@ participants keep the same seeds for every :math:`\\theta` (common random number
 :math:`J` changes only with :math:`\\theta`.
 
 Parameters :math:`\\theta`: the population means of the parameters whose mechanisms the
-measures inform (``FITTED``), and one factor that scales every between-participant SD of the
-protocol. Condition enters only through the mechanisms (glance rate with and without an alert
-channel, what each channel lets it see); no parameter is set per condition.
+measures inform (:func:`fitted_names`: the need-driven participant's, ``NEED_DRIVEN_FITTED``,
+when the protocol's participant is need-driven, else the attention-and-effort participant's,
+``FITTED``), each within the protocol's range for it, and one factor that scales every
+between-participant SD of the protocol. Condition enters only through the mechanisms (what
+each channel lets it see and feel); no parameter is set per condition.
 
 A zero SE (all participants agreed, e.g. no prompt in GUI or AR) gets a floor
 (:func:`floor_se`) instead of leaving the moment out; :func:`moment_count` is the number of
@@ -79,20 +81,24 @@ from labkit.protocol.model import AnalysisPlan, Hypothesis, Protocol, SpreadPara
 from labkit.record.measures import DISTRACTOR_MEASURES
 from labkit.record.study_folder import open_study
 from labkit.record.tables import read_study
+from labkit.sim.params import NEED_DRIVEN
 from labkit.sim.params_file import FittedParticipants, write_sim_params
 
 __all__ = [
     "FITTED",
     "FIT_MEASURES",
+    "NEED_DRIVEN_FITTED",
     "FitPlan",
     "FitResult",
     "fit_model",
     "fit_values",
+    "fitted_names",
     "observed_values",
     "simulated_values",
 ]
 
-#: Parameters whose population means are fitted (the others keep the protocol's values).
+#: The attention-and-effort participant's (:mod:`labkit.sim.participant`) parameters whose
+#: population means are fitted (the others keep the protocol's values).
 FITTED = (
     "rationality",
     "teach_guess_s",
@@ -102,10 +108,37 @@ FITTED = (
     "glance_rate_with_alerts_hz",
     "prompt_answer_s",
     "distractor_skill",
-    # the need-driven participant's (labkit.sim.need_driven), those the logs do not measure
-    "wrong_way_reaction_s",
-    "low_belief_threshold",
 )
+#: The need-driven participant's (:mod:`labkit.sim.need_driven`) fitted parameters, with
+#: their unit and where their plausible range (the protocol's ``min``-``max``) comes from;
+#: each drives a mechanism one of the measures sees. Its others stay as the logs give them
+#: (``python -m labkit.design.calibrate_participant``): a threshold defined by a percentile
+#: (``wrong_way_deg``), the stops' hazards and patience, the direction's precision, the
+#: within-participant spread of bouts, and the literature's reaction time. The attention
+#: model's (``FITTED``) drive nothing in this participant.
+NEED_DRIVEN_FITTED: dict[str, tuple[str, str]] = {
+    "first_input_s": ("s", "the logs: the participants' median first input on their own"),
+    "bout_s": ("s", "the logs: the participants' median bout length"),
+    "gap_s": ("s", "the logs: the participants' median gap between bouts"),
+    "prompt_latency_s": ("s", "the logs: the participants' median prompt-to-input latency"),
+    "gui_alert_latency_s": ("s", "the logs: the participants' median first input, GUI alert"),
+    "wristband_reliance": ("probability", "the logs: 1 - own bouts with / without the wristband"),
+    "low_belief_threshold": ("belief", "the logs: belief in the true goal at an own bout's start"),
+    "wrong_way_hazard_hz": ("1/s", "the logs: wrong-way episodes acted on per second at risk"),
+    "distractor_skill": ("fraction of the target", "not in the logs: labkit's placeholder range"),
+}
+
+
+def fitted_names(protocol: Protocol) -> tuple[str, ...]:
+    """The parameters :func:`fit_model` fits for ``protocol``'s simulated participant: the
+    need-driven participant's (:data:`NEED_DRIVEN_FITTED`) when the protocol gives the
+    need-driven parameters, else :data:`FITTED`; those the protocol has a range for."""
+    spreads = protocol.simulated_participant
+    need_driven = all(n in spreads for n in NEED_DRIVEN)
+    pool = tuple(NEED_DRIVEN_FITTED) if need_driven else FITTED
+    return tuple(n for n in pool if n in spreads)
+
+
 #: The measures matched, as named in the fit report.
 FIT_MEASURES = (
     "interaction_time_s",
@@ -712,7 +745,7 @@ def fit_values(
     codes = sorted(per["participant"].unique())
     size = participants or len(codes)
     spreads = protocol.simulated_participant
-    names = tuple(n for n in FITTED if n in spreads)
+    names = fitted_names(protocol)
     all_names = (*names, "spread_factor")
     budget = default_budget(len(all_names)) if budget is None else budget
     if budget < 2:
@@ -902,6 +935,23 @@ MECHANISMS = {
 }
 
 
+#: The same for the need-driven participant (:mod:`labkit.sim.need_driven`).
+NEED_DRIVEN_MECHANISMS = {
+    "interaction_time_s": "bouts of input: when they start (first_input_s, the needs it sees: "
+    "a wrong heading (wrong_way_hazard_hz), a low shown belief (low_belief_threshold), the GUI's "
+    "alert (gui_alert_latency_s), a stop), how long they last (bout_s) and the gap between "
+    "(gap_s); with the wristband, how often it waits for a prompt (wristband_reliance) and how "
+    "soon it answers one (prompt_latency_s)",
+    "teaching_efficiency": "belief gained per second of input: the robot's inference (the "
+    "tasks' beta, alpha) and which axis a bout pushes (single_axis_fraction, the shown belief)",
+    "distractor_score": "time on the screen (time spent teaching) and distractor_skill",
+    "trial_time_s": "the robot's speed and assistance (the protocol) and how soon the belief "
+    "points at the true goal",
+    "prompt_count": "the robot's criticality and prompt rule (the protocol); the participant "
+    "only answers prompts",
+}
+
+
 @dataclass(frozen=True)
 class _Reach:
     """How far the fitted parameters can move a moment, by the Jacobian at the estimate.
@@ -934,7 +984,9 @@ class _Reach:
         if not np.isfinite(gradient).any():
             return "not diagnosed: the simulated moment was not computable near the estimate"
         able, moving = self.closers(gradient, gap)
-        model = f"the model's mechanisms for {measure}: {MECHANISMS[measure]}"
+        need_driven = any(n in NEED_DRIVEN_FITTED and n not in FITTED for n in self.names)
+        mechanisms = NEED_DRIVEN_MECHANISMS if need_driven else MECHANISMS
+        model = f"the model's mechanisms for {measure}: {mechanisms[measure]}"
         if able:
             return (
                 f"{', '.join(able)} could close it alone within range, so the fit traded "

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from labkit.design.fit import FIT_MEASURES, FitResult
+from labkit.design.fit import FIT_MEASURES, NEED_DRIVEN_FITTED, FitResult
 from labkit.design.validation import DIRECTION_RATE, headline
 
 __all__ = ["write_fit_report"]
@@ -69,10 +69,17 @@ def write_fit_report(
         [
             {
                 "parameter": s.name,
+                "unit": NEED_DRIVEN_FITTED.get(s.name, ("", ""))[0],
+                "range": (
+                    f"{result.spread[s.name].min:g}-{result.spread[s.name].max:g}"
+                    if s.name in result.spread
+                    else ""
+                ),
                 "estimate": result.estimate.get(s.name, np.nan),
                 "se": s.se,
                 "status": s.status,
                 "reason": s.reason,
+                "source of the range": NEED_DRIVEN_FITTED.get(s.name, ("", ""))[1],
             }
             for s in result.identification
         ]
