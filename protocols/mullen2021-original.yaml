@@ -375,10 +375,15 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   answer_bias: {mean: 0.0, sd: 0.5, min: -1.5, max: 1.5}
   # Bounded teaching effort (optional; labkit.sim): the logs show 2.6-8.9 s of input per trial.
   teach_effort_s: {mean: 6.0, sd: 2.0, min: 1.0, max: 30.0}
+  # from the logs: gui_alert_latency_s (s), GUI trials: the first row with input at or after the
+  # trial's first row where the original GUI's alert was up (its text set: C over the task's
+  # threshold, the most informative axis a prompt's; teleop_task1-3.py recomputed on the logged
+  # rows); participant median (protocols/CALIBRATION.md, "The GUI's alert")
+  gui_alert_latency_s: {mean: 2.275, sd: 0.976, min: 1.21, max: 4.791}
   # from the logs: first_input_s (s), start of a trial's first bout, when on its own initiative; participant median
   first_input_s: {mean: 16.92, sd: 3.21, min: 11.43, max: 20.12}
-  # from the logs: bout_s (s), bout length; participant median
-  bout_s: {mean: 1.014, sd: 0.505, min: 0.5239, max: 1.902}
+  # from the logs: bout_s (s), length of a bout that does not open a prompt's answer (its own, a follow-up); participant median
+  bout_s: {mean: 0.966, sd: 0.571, min: 0.51, max: 1.948}
   # from the logs: bout_log_sd (log s), SD of log bout length about each participant's mean (within-participant)
   bout_log_sd: {mean: 0.8578, sd: 0, min: 0, max: 2}
   # from the logs: gap_s (s), end of a bout to the next; participant median
@@ -405,10 +410,9 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   wrong_way_hazard_hz: {mean: 0.2464, sd: 0.0776, min: 0.1173, max: 0.3764}
   # from the logs: stall_patience_s (s), the participant's longest stop after the first input (acted on or not): the model acts on a stop by then at the latest; per participant
   stall_patience_s: {mean: 19.15, sd: 7.95, min: 11.73, max: 33.19}
-  # from the logs: gui_alert_latency_s (s), GUI trials: the first row with input at or after the
-  # trial's first row where the original GUI's alert was up (its text set: C over the task's
-  # threshold, the most informative axis a prompt's; teleop_task1-3.py recomputed on the logged
-  # rows); participant median (protocols/CALIBRATION.md, "The GUI's alert")
-  gui_alert_latency_s: {mean: 2.275, sd: 0.976, min: 1.21, max: 4.791}
+  # from the logs: answer_bout_s (s), median of the lognormal (log SD bout_log_sd) whose mean is the participant's mean length of a prompt's first answer (the first bout within 8 s after it, before the next prompt); per participant
+  answer_bout_s: {mean: 1.19, sd: 0.239, min: 0.889, max: 1.592}
+  # from the logs: answer_repeat (probability), 1 - (prompts answered) / (bouts in their answer windows): the probability that an answer is followed by another; per participant
+  answer_repeat: {mean: 0.3168, sd: 0.122, min: 0.1176, max: 0.5}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median
   deflection: {mean: 1, sd: 0, min: 1, max: 1}

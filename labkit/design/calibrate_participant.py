@@ -16,8 +16,19 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
 
 * ``first_input_s``: a trial's first bout's start, from the first row, when that bout is on
   its own initiative; the participant's median.
-* ``bout_s``: the participant's median bout length; ``bout_log_sd``: the SD of
+* ``bout_s``: the participant's median length of the bouts that do not open an answer (its
+  own and the follow-ups below); ``bout_log_sd``: the SD of
   :math:`\\log L - \\overline{\\log L}_{participant}` over all bouts (within-participant).
+* ``answer_bout_s``: the median :math:`A_{50}` of the model's lognormal answer
+  (:math:`A_{50} e^{\\sigma_L z}`, ``bout_log_sd`` :math:`\\sigma_L`) whose mean is the
+  participant's mean length :math:`\\bar A` of a prompt's *first answer*, the first bout
+  starting in the prompt's *answer window* (from its row to :data:`ANSWER_WINDOW_S` later or
+  the next prompt, whichever is first): :func:`lognormal_median`,
+  :math:`A_{50} = \\bar A\\, e^{-\\sigma_L^2/2}`. The people's answers were not lognormal
+  (their mean 1.08-1.16 times their median, the lognormal's 1.45), and the answers' time is
+  what the interaction time sums.
+* ``answer_repeat``: :func:`repeat_probability` of the participant's answered prompts and the
+  bouts in their answer windows: the probability that an answer is followed by another.
 * ``gap_s``: the time from a bout's end to the next bout's start in the same trial; median.
 * ``prompt_latency_s``: from a prompt's row to the next row with input; median.
 * ``direction_noise_rad``: the :math:`\\sigma` of the model's :math:`|N(0, \\sigma)|` below 90°
@@ -91,10 +102,13 @@ __all__ = [
     "LITERATURE",
     "NEAR_M",
     "Estimate",
+    "answer_windows",
+    "lognormal_median",
     "main",
     "participant_estimates",
     "prompt_onsets",
     "reliance",
+    "repeat_probability",
     "truncated_rms",
     "truncated_sigma",
     "write_protocol_section",
@@ -175,6 +189,8 @@ _RANGES = {
     "stall_patience_s": (1.0, 60.0, "s"),
     "wrong_way_hazard_hz": (0.0, 5.0, "1/s"),
     "wrong_way_hazard_wristband_hz": (0.0, 5.0, "1/s"),
+    "answer_bout_s": (0.1, 5.0, "s"),
+    "answer_repeat": (0.0, 0.9, "probability"),
 }
 
 
@@ -209,6 +225,46 @@ def reliance(with_wristband: float, without: float) -> float:
     if without <= 0.0:
         return 0.0
     return min(1.0, max(0.0, 1.0 - with_wristband / without))
+
+
+def repeat_probability(answered: int, bouts: int) -> float:
+    """The probability :math:`q` that an answer is followed by another, from ``answered``
+    prompts answered with ``bouts`` bouts in all: a geometric count of bouts a prompt,
+    :math:`1/(1-q)` on average, so :math:`q = 1 - n_{answered} / n_{bouts}` (NaN without an
+    answered prompt).
+
+    >>> repeat_probability(4, 6), repeat_probability(4, 4), repeat_probability(0, 0)
+    (0.33333333333333337, 0.0, nan)
+    """
+    if answered <= 0:
+        return math.nan
+    return 1.0 - answered / bouts
+
+
+def lognormal_median(mean: float, log_sd: float) -> float:
+    """The median of the lognormal with log SD ``log_sd`` whose mean is ``mean``:
+    :math:`m\\, e^{-\\sigma^2/2}`.
+
+    >>> round(lognormal_median(2.0, 0.0), 6), round(lognormal_median(math.e ** 0.5, 1.0), 6)
+    (2.0, 1.0)
+    """
+    return mean * math.exp(-0.5 * log_sd**2)
+
+
+def answer_windows(
+    starts: Sequence[float], prompts: Sequence[float], window_s: float = ANSWER_WINDOW_S
+) -> list[list[int]]:
+    """For each prompt (its time, sorted), the indices of the bouts (by start) in its answer
+    window: from the prompt to ``window_s`` later or the next prompt, whichever is first.
+
+    >>> answer_windows([0.5, 2.0, 3.0, 12.0], [1.0, 2.5])
+    [[1], [2]]
+    """
+    out = []
+    for i, p in enumerate(prompts):
+        end = min(p + window_s, prompts[i + 1] if i + 1 < len(prompts) else math.inf)
+        out.append([k for k, s in enumerate(starts) if p <= s < end])
+    return out
 
 
 def truncated_rms(sigma: float) -> float:
@@ -276,6 +332,8 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     headings: dict[str, list[float]] = {}
     # Per participant and wristband (with, without): bouts on its own initiative, trials.
     own_bouts: dict[tuple[str, bool], list[int]] = {}
+    # Per participant: prompts answered, and the bouts in their answer windows.
+    answers: dict[str, list[int]] = {}
     stops: dict[tuple[str, bool], list[Stop]] = {}
     # What a wrong-way episode is judged on, per trial, once each participant's threshold is
     # known: (participant, wristband, times, positions, ways, rows with input, prompts).
@@ -297,8 +355,16 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         own_bouts.setdefault((user, trial.condition in PROMPTED), []).append(
             sum(_own_initiative(trial, start, prompts) for start, _ in bouts)
         )
-        for _, length in bouts:
-            add("bout_s", user, length)
+        windows = answer_windows([s for s, _ in bouts], [float(trial.t[k]) for k in prompts])
+        opens = {w[0] for w in windows if w}
+        tally = answers.setdefault(user, [0, 0])
+        for w in windows:
+            if w:
+                add("answer_bout_s", user, bouts[w[0]][1])
+                tally[0], tally[1] = tally[0] + 1, tally[1] + len(w)
+        for index, (_, length) in enumerate(bouts):
+            if index not in opens:
+                add("bout_s", user, length)
             log_lengths.setdefault(user, []).append(math.log(length))
         for (s0, l0), (s1, _) in itertools.pairwise(bouts):
             add("gap_s", user, s1 - (s0 + l0))
@@ -379,6 +445,7 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     for (u, _), v in stops.items():
         longest.setdefault(u, []).extend(s.wait_s for s in v)
     per["stall_patience_s"] = {u: [max(v)] for u, v in longest.items() if v}
+    per["answer_repeat"] = {u: [repeat_probability(*n)] for u, n in answers.items() if n[0] > 0}
 
     def summary(name: str, values: dict[str, list[float]], statistic: str, how: str) -> Estimate:
         if statistic == "mean":
@@ -400,6 +467,12 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
 
     within = [x - float(np.mean(v)) for v in log_lengths.values() for x in v]
     log_sd = float(np.std(within, ddof=1)) if len(within) >= 2 else 0.0
+    # The answer's median as the model draws it: the lognormal with the bouts' log SD whose
+    # mean is the participant's mean first answer (the people's answers were not lognormal:
+    # mean 1.08-1.16 times their median, not exp(sd^2 / 2) = 1.45 times).
+    per["answer_bout_s"] = {
+        u: [lognormal_median(float(np.mean(v)), log_sd)] for u, v in per["answer_bout_s"].items()
+    }
     low, high, unit = _RANGES["bout_log_sd"]
     mean_rt, sd_rt, low_rt, high_rt, unit_rt, how_rt = LITERATURE["wrong_way_reaction_s"]
     return [
@@ -409,7 +482,13 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "median",
             "start of a trial's first bout, when on its own initiative; participant median",
         ),
-        summary("bout_s", per["bout_s"], "median", "bout length; participant median"),
+        summary(
+            "bout_s",
+            per["bout_s"],
+            "median",
+            "length of a bout that does not open a prompt's answer (its own, a follow-up); "
+            "participant median",
+        ),
         Estimate(
             "bout_log_sd",
             log_sd,
@@ -504,6 +583,21 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "model acts on a stop by then at the latest; per participant",
         ),
         summary(
+            "answer_bout_s",
+            per["answer_bout_s"],
+            "median",
+            f"median of the lognormal (log SD bout_log_sd) whose mean is the participant's mean "
+            f"length of a prompt's first answer (the first bout within {ANSWER_WINDOW_S:g} s "
+            "after it, before the next prompt); per participant",
+        ),
+        summary(
+            "answer_repeat",
+            per["answer_repeat"],
+            "mean",
+            "1 - (prompts answered) / (bouts in their answer windows): the probability that "
+            "an answer is followed by another; per participant",
+        ),
+        summary(
             "deflection",
             per["deflection"],
             "median",
@@ -513,6 +607,7 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
 
 
 _COMMENTS = ("  # from the logs:", "  # from the literature:")
+_COMMENT = re.compile(r"^  # from the (?:logs|literature): ([a-z_]+) ")
 
 
 def _clip_sd(e: Estimate) -> float:
@@ -544,7 +639,8 @@ def write_protocol_section(path: Path, estimates: Sequence[Estimate]) -> None:
         m = entry.match(line)
         if m and m.group(1) in names:
             continue
-        if line.startswith(_COMMENTS):
+        c = _COMMENT.match(line)
+        if c and c.group(1) in names:  # an estimate's own comment (another's stays)
             continue
         kept.append(line)
     while kept and not kept[-1].strip():

@@ -94,6 +94,8 @@ DOMAINS: Mapping[str, Domain] = {
     "stall_patience_s": Domain("a wait in seconds", 0.0, 600.0, low_open=True),
     "wrong_way_hazard_hz": Domain("a rate in Hz", 0.0, 10.0),
     "gui_alert_latency_s": _seconds(60.0),
+    "answer_bout_s": Domain("a bout length in seconds", 0.0, 60.0, low_open=True),
+    "answer_repeat": Domain("a probability", 0.0, 1.0),
 }
 
 

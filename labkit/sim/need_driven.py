@@ -71,7 +71,15 @@ participant by ``python -m labkit.design.calibrate_participant``).
 
 A **prompt** (a haptic cue, felt wherever it looks) is answered ``prompt_latency_s`` after it
 was felt, whatever the gates, with a bout pushing the one of the cue's responses that leads
-toward the goal (the largest :math:`\\cos(r, w)`).
+toward the goal (the largest :math:`\\cos(r, w)`). The answer is a bout of its own length,
+:math:`L = A_{50}\\, e^{\\sigma_L z}` (``answer_bout_s`` :math:`A_{50}`; without it
+``bout_s``): people answered with longer bouts than they taught on their own (participant
+medians 1.1-2.7 s against 0.5-2.1 s). When an answer ends it answers the same prompt again
+with probability ``answer_repeat`` :math:`q`, ``gap_s`` later (reason ``prompt_again``; an
+ordinary ``bout_s`` bout, not held by the first-input latency), and so on, :math:`1/(1-q)`
+bouts a prompt on average: the people pushed 1.56 bouts a prompt in Haptic and 1.42 in
+AR+Haptic, the later ones as long as their own (``protocols/CALIBRATION.md``, "Answering a
+prompt"). A new prompt replaces a follow-up still to come.
 
 A bout lasts :math:`L = L_{50}\\, e^{\\sigma_L z}`, :math:`z \\sim N(0, 1)` (``bout_s`` is the
 participant's median :math:`L_{50}`, ``bout_log_sd`` :math:`\\sigma_L`). Throughout it pushes
@@ -153,7 +161,8 @@ HAZARDS = ("stalled", "wrong_way")
 @dataclass(frozen=True, slots=True)
 class Bout:
     """One bout of input: when it started, why (``stalled``, ``wrong_way``, ``ar_belief``,
-    ``gui``, ``prompt``), how long it was drawn to last (s) and its direction's angle off (rad)."""
+    ``gui``, ``gui_alert``, ``prompt``, ``prompt_again``), how long it was drawn to last (s)
+    and its direction's angle off (rad)."""
 
     start_s: float
     reason: str
@@ -205,6 +214,8 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self._angle = 0.0
         self._single_axis = False
         self._axis: tuple[int, float] | None = None  # a bout's held axis and sign
+        self._answering: Any = None  # the haptic cue the current answer answers
+        self._again = False  # the pending cue is a follow-up of an answer (answer_repeat)
         self._side = np.zeros(task.dim)
         self._seen: deque[tuple[float, np.ndarray]] = deque()
         self._since: dict[str, float | None] = dict.fromkeys(NEEDS)
@@ -234,12 +245,14 @@ class NeedDrivenParticipant(SimulatedParticipant):
             self._last_cue_onset = cue.onset_s
             self._exp.prompts += 1
             self._pending_cue, self._pending_cue_t = cue, t + p.prompt_latency_s
+            self._again = False
         if self._activity in ("teach", "answer") and t >= self._bout_end:
+            self._follow_up(t)
             self._activity = "distractor"
             self._last_bout_end = t
         if self._pending_cue is not None and t >= self._pending_cue_t:
-            self._start_prompted_bout(t, view, self._pending_cue)
-            self._pending_cue, self._pending_cue_t = None, math.inf
+            self._start_prompted_bout(t, view, self._pending_cue, again=self._again)
+            self._pending_cue, self._pending_cue_t, self._again = None, math.inf, False
         needs = self._needs(t, view)
         if self._activity == "distractor":
             due = [
@@ -380,9 +393,12 @@ class NeedDrivenParticipant(SimulatedParticipant):
         return need in REQUESTS or t >= self.params.first_input_s
 
     # ------------------------------------------------------------------ bouts
-    def _draw_bout(self, t: float, reason: str) -> None:
+    def _draw_bout(self, t: float, reason: str, median_s: float | None = None) -> None:
+        """Draw a bout: :math:`L = L_{50}\\, e^{\\sigma_L z}` with :math:`L_{50}` =
+        ``median_s`` (``bout_s`` without it), its axes and its angle."""
         p = self.params
-        length = p.bout_s * math.exp(p.bout_log_sd * float(self._rng.normal()))
+        median = p.bout_s if median_s is None else median_s
+        length = median * math.exp(p.bout_log_sd * float(self._rng.normal()))
         self._single_axis = bool(self._rng.random() < p.single_axis_fraction)
         self._angle = (
             0.0 if self._single_axis else truncated_angle(self._rng, p.direction_noise_rad)
@@ -403,12 +419,39 @@ class NeedDrivenParticipant(SimulatedParticipant):
         if reason == "gui" and view.gui is not None and view.gui.alert:
             self._exp.alerts_read += 1
 
-    def _start_prompted_bout(self, t: float, view: ParticipantView, cue: Any) -> None:
-        self._answer(t, "prompt", view, cue.responses)
+    def _start_prompted_bout(
+        self, t: float, view: ParticipantView, cue: Any, *, again: bool = False
+    ) -> None:
+        """Answer a haptic cue: its first answer ``answer_bout_s`` long, a follow-up
+        (``again``) ``bout_s`` long (module docstring)."""
+        p = self.params
+        median = p.bout_s if again or math.isnan(p.answer_bout_s) else p.answer_bout_s
+        self._answer(t, "prompt_again" if again else "prompt", view, cue.responses, median)
+        self._answering = cue
 
-    def _answer(self, t: float, reason: str, view: ParticipantView, given: Any) -> None:
-        """A bout answering a prompt's responses ``given`` (2, D): the one toward the goal."""
-        self._draw_bout(t, reason)
+    def _follow_up(self, t: float) -> None:
+        """At the end of an answer to a haptic cue: with probability ``answer_repeat`` answer
+        it again ``gap_s`` later, unless a newer prompt is already waiting."""
+        cue, self._answering = self._answering, None
+        q = self.params.answer_repeat
+        if cue is None or self._pending_cue is not None or math.isnan(q):
+            return
+        if self._rng.random() < q:
+            self._pending_cue, self._pending_cue_t = cue, t + self.params.gap_s
+            self._again = True
+
+    def _answer(
+        self,
+        t: float,
+        reason: str,
+        view: ParticipantView,
+        given: Any,
+        median_s: float | None = None,
+    ) -> None:
+        """A bout answering a prompt's responses ``given`` (2, D): the one toward the goal,
+        ``median_s`` its median length (``bout_s`` without it)."""
+        self._answering = None
+        self._draw_bout(t, reason, median_s)
         self._axis = None  # the response's own axis
         responses = np.asarray(given, dtype=float)
         way = view.goals[self._true] - view.s

@@ -76,6 +76,12 @@ class ParticipantParams:
     gui_alert_latency_s : float
         The need-driven participant's latency of answering a GUI alert that names a prompt
         (s); optional (NaN: ``gui_reading_delay_s``).
+    answer_bout_s : float
+        The need-driven participant's median length of a bout answering a haptic prompt (s);
+        optional (NaN: ``bout_s``).
+    answer_repeat : float
+        The need-driven participant's probability of answering a prompt again after an
+        answer, once the gap has passed (probability); optional (NaN: never again).
     """
 
     decision_interval_s: float
@@ -109,6 +115,8 @@ class ParticipantParams:
     stall_patience_s: float = math.nan
     wrong_way_hazard_hz: float = math.nan
     gui_alert_latency_s: float = math.nan
+    answer_bout_s: float = math.nan
+    answer_repeat: float = math.nan
 
     @property
     def need_driven(self) -> bool:

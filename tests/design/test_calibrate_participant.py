@@ -37,8 +37,9 @@ def _require_data() -> None:
     root.require_external(USERS.is_dir(), f"the original study's data is not at {USERS}")
 
 
-def _hand(trial) -> tuple[list[tuple[float, float]], list[float]]:
-    """Bouts (start, length) and prompt-answer latencies of one trial, by a plain loop."""
+def _hand(trial) -> tuple[list[tuple[float, float]], list[float], list[float]]:
+    """Bouts (start, length), prompt-answer latencies and prompt onsets of one trial, by a
+    plain loop."""
     rows = [k for k in range(len(trial.t)) if math.hypot(*trial.a_h[k]) > 0.01]
     bouts: list[list[float]] = []
     for k in rows:
@@ -47,17 +48,18 @@ def _hand(trial) -> tuple[list[tuple[float, float]], list[float]]:
             bouts[-1][1] = t
         else:
             bouts.append([t, t])
-    latencies = []
+    latencies, onsets = [], []
     for k in range(len(trial.t)):
         rising = [
             bool(f) and (k == 0 or not bool(trial.flags[k - 1][i]))
             for i, f in enumerate(trial.flags[k])
         ]
         if any(rising):
+            onsets.append(float(trial.t[k]))
             later = [j for j in rows if j >= k]
             if later:
                 latencies.append(float(trial.t[later[0]] - trial.t[k]))
-    return [(a, b - a + 0.1) for a, b in bouts], latencies
+    return [(a, b - a + 0.1) for a, b in bouts], latencies, onsets
 
 
 def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participants() -> None:
@@ -68,16 +70,40 @@ def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participa
     lengths: dict[str, list[float]] = {u: [] for u in users}
     gaps: dict[str, list[float]] = {u: [] for u in users}
     answers: dict[str, list[float]] = {u: [] for u in users}
+    # each prompt's answer window: to 8 s after it or the next prompt; its first bout opens it
+    first_answers: dict[str, list[float]] = {u: [] for u in users}
+    answered = {u: [0, 0] for u in users}  # prompts answered, bouts in their windows
+    logs: dict[str, list[float]] = {u: [] for u in users}
     for trial in trials:
-        bouts, latencies = _hand(trial)
-        lengths[trial.user] += [length for _, length in bouts]
+        bouts, latencies, onsets = _hand(trial)
+        opening = set()
+        for i, p in enumerate(onsets):
+            end = min([p + ANSWER_WINDOW_S, *onsets[i + 1 : i + 2]])
+            inside = [k for k, (s, _) in enumerate(bouts) if p <= s < end]
+            if inside:
+                opening.add(inside[0])
+                first_answers[trial.user].append(bouts[inside[0]][1])
+                answered[trial.user][0] += 1
+                answered[trial.user][1] += len(inside)
+        lengths[trial.user] += [b[1] for k, b in enumerate(bouts) if k not in opening]
+        logs[trial.user] += [math.log(length) for _, length in bouts]
         gaps[trial.user] += [b[0] - (a[0] + a[1]) for a, b in itertools.pairwise(bouts)]
         answers[trial.user] += latencies
+    assert all(first_answers[u] for u in users)  # both answered prompts in these tasks
     for name, per in (("bout_s", lengths), ("gap_s", gaps), ("prompt_latency_s", answers)):
         medians = [float(np.median(per[u])) for u in users]
         assert estimates[name].participants == 2
         assert estimates[name].mean == pytest.approx(float(np.mean(medians)), abs=1e-9), name
         assert estimates[name].sd == pytest.approx(float(np.std(medians, ddof=1)), abs=1e-9), name
+    # the answers: the lognormal's median whose mean is the participant's mean first answer
+    within = [x - float(np.mean(logs[u])) for u in users for x in logs[u]]
+    sigma = float(np.std(within, ddof=1))
+    assert estimates["bout_log_sd"].mean == pytest.approx(sigma, abs=1e-9)
+    medians = [float(np.mean(first_answers[u])) * math.exp(-0.5 * sigma**2) for u in users]
+    assert estimates["answer_bout_s"].mean == pytest.approx(float(np.mean(medians)), abs=1e-9)
+    repeats = [1.0 - answered[u][0] / answered[u][1] for u in users]
+    assert estimates["answer_repeat"].mean == pytest.approx(float(np.mean(repeats)), abs=1e-9)
+    assert estimates["answer_repeat"].participants == 2
 
 
 def test_the_wristband_reliance_equals_a_hand_computation_on_two_participants() -> None:
@@ -87,7 +113,7 @@ def test_the_wristband_reliance_equals_a_hand_computation_on_two_participants() 
     estimates = {e.name: e for e in participant_estimates(trials)}
     own: dict[tuple[str, bool], list[int]] = {}
     for trial in trials:
-        bouts, _ = _hand(trial)
+        bouts, _, _ = _hand(trial)
         onsets = [
             float(trial.t[k])
             for k in range(len(trial.t))
@@ -131,6 +157,14 @@ def test_the_estimates_written_into_a_protocol_load_back_with_a_comment_each(
     assert all(spread[e.name] == before[e.name] for e in unmeasured)
     # The checks (the wristband's wrong-way hazard) are not parameters: never written.
     assert all(f"\n  {name}: " not in text for name in CHECKS)
+    # An entry it does not write keeps its own comment, however many lines (the GUI alert's)
+    original = (REPO / "protocols" / "mullen2021-original.yaml").read_text()
+    lines = original.splitlines()
+    alert = next(k for k, line in enumerate(lines) if line.startswith("  gui_alert_latency_s:"))
+    start = alert
+    while lines[start - 1].startswith("  #"):
+        start -= 1
+    assert "\n".join(lines[start : alert + 1]) in text
     written = [e for e in estimates if not math.isnan(e.mean) and e.name not in CHECKS]
     assert len(written) == len(estimates) - len(CHECKS) - len(unmeasured)
     for e in written:

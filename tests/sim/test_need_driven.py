@@ -47,6 +47,9 @@ PARAMS = {
     "stall_hazard_wristband_hz": 0.0,
     "stall_patience_s": 0.7,
     "wrong_way_hazard_hz": 0.0,
+    # A prompt answered once, with a bout_s bout (the parameters' absence); their test sets them.
+    "answer_bout_s": math.nan,
+    "answer_repeat": math.nan,
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
@@ -202,6 +205,35 @@ def test_a_prompt_is_answered_after_its_latency_toward_the_goal_even_before_firs
     velocity = mapping.map(sim.last_action.joystick)
     assert velocity[2] < 0 and abs(velocity[0]) < 1e-9 and abs(velocity[1]) < 1e-9
     assert np.linalg.norm(velocity) == pytest.approx(ORIGINAL.autonomy.max_speed, rel=0.02)
+
+
+def test_a_prompt_is_answered_with_its_own_bout_length_and_followed_up_at_its_repeat() -> None:
+    # People answered a prompt with a longer bout than their own (first answer: participant
+    # medians 1.1-2.7 s; their own bouts 0.5-2.1 s) and then often pushed again, 1.56 bouts a
+    # prompt in Haptic (answer_bout_s, answer_repeat: labkit.design.calibrate_participant).
+    responses = np.asarray(SORTING.prompt("up_down").responses, dtype=float)
+    cue = HapticCue("up_down", responses, onset_s=1.0, duration_s=3.5)
+
+    def answered(**params: float) -> NeedDrivenParticipant:
+        sim = participant(first_input_s=30.0, **params)
+        run(sim, 12.0, heading(0.0), haptic=lambda t: cue if t >= 1.0 else None)
+        return sim
+
+    once = answered(answer_bout_s=2.0, answer_repeat=0.0)
+    assert [b.reason for b in once.bouts] == ["prompt"]
+    assert once.bouts[0].length_s == pytest.approx(2.0)  # not bout_s's 0.8 (bout_log_sd 0)
+    again = answered(answer_bout_s=2.0, answer_repeat=1.0)
+    reasons = [b.reason for b in again.bouts]
+    assert reasons[:2] == ["prompt", "prompt_again"], reasons
+    first, second = again.bouts[:2]
+    # the follow-up: bout_s long, the gap after the answer ended, before the first-input latency
+    assert second.length_s == pytest.approx(PARAMS["bout_s"])
+    gap = second.start_s - (first.start_s + first.length_s)
+    assert PARAMS["gap_s"] <= gap <= PARAMS["gap_s"] + 2 * SLACK
+    # without the parameters a prompt is answered once, with a bout_s bout (as before)
+    plain = answered()
+    assert [b.reason for b in plain.bouts] == ["prompt"]
+    assert plain.bouts[0].length_s == pytest.approx(PARAMS["bout_s"])
 
 
 def test_a_bout_pushes_one_axis_or_the_way_turned_by_its_angle() -> None:
