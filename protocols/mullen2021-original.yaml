@@ -78,16 +78,24 @@ autonomy:
   # 0.011 here, tasks 1 and 2 below); the prompt is the most informative with the same
   # distance-to-go response model; each prompt at most once a trial (its trigger flag).
   # Replayed through labkit (protocols/CALIBRATION.md, "When the robot prompts"): task 3's
-  # 60 first prompts and 20 second prompts at the logged row, Avoiding's 0.5-0.6 s early.
+  # 60 first prompts and 20 second prompts at the logged row, Avoiding's 0.5-0.6 s early,
+  # Placing's 56 of 57 within 0.1 s (with the split clip below).
   criticality: distance
   sigma: 0.011               # m, teleop_task3.py (Sorting, sorting_certain, Forgetting)
   prompt_once: true
-  refractory_s: 5.5          # each haptic prompt blocked the loop for about 5.5 s
+  refractory_s: 0.0          # none in the code (teleop_task1-3.py): each prompt once (above);
+                             # logged onsets 1.3 s apart, no gap in the rows after a prompt
   # The original code's assistance: each goal's own action clip(g - s, 0.05 m/s) averaged by
   # the belief, sum_g b(g) a*_g (the logged a_r is exactly that on every row of 200 trials),
   # not eq. 2's clip of the mean offset, which comes to rest at the belief's mean goal, 4-15 cm
   # short of the true goal at the beliefs the trials reach (protocols/CALIBRATION.md).
   assistance: per_goal
+  # Placing's action clipped its translation and its rotation apart (teleop_task1.py:
+  # 0.05 m/s and, in roll/pitch/yaw, 0.25 rad/s), not the 6-D action as one vector; labkit's
+  # state holds the rotation vector, where the logged cost is met to a median 1.5e-8 m
+  # (protocols/CALIBRATION.md, "Placing's split clip"). Tasks without rotation: no effect.
+  # (The belief's model of the human keeps the one clip: this is the robot's law.)
+  rotation_max_speed: 0.25   # rad/s
 
 tasks:
   - id: placing
@@ -118,6 +126,10 @@ tasks:
     # (python -m labkit.design.calibrate_original, start delay).
     start_delay_s: &start_delay {min: 1.0, max: 5.0}
     sigma: 0.04   # m, teleop_task1.py
+    # beta per row: where labkit's update of the logged input gains the logged belief in the
+    # true goal (python -m labkit.design.calibrate_original; CALIBRATION.md, "Teaching's
+    # belief gain"); the code learned at another rate in each task.
+    beta: 2.15    # teleop_task1.py: BETA 0.7 on 0.01 a_h, plus a rotation term
     prompts:
       up_down:
         responses: [[0, 0, 0.05, 0, 0, 0], [0, 0, -0.05, 0, 0, 0]]
@@ -125,10 +137,9 @@ tasks:
         responses: [[0, 0.05, 0, 0, 0, 0], [0, -0.05, 0, 0, 0, 0]]
       circular:
         responses: [[0, 0, 0, 0, 0, 0.05], [0, 0, 0, 0, 0, -0.05]]
-        # The code's rotation prompt needed C > 0.15 on its own pose (rpy, the rotation
-        # clipped apart at 0.25 rad); labkit's C of this 6-D state stays below 0.05, and
-        # 0.0335 puts the prompt 0.7-0.9 s before the 19 logged ones (CALIBRATION.md).
-        sigma: 0.0335
+        # The code's rotation prompt needed C > 0.15 (teleop_task1.py), on the split clip
+        # (autonomy.rotation_max_speed above).
+        sigma: 0.1588
 
   - id: avoiding
     name: Avoiding (task 2)
@@ -155,6 +166,10 @@ tasks:
     true_goal: right   # index 2 (the authors' analysis script)
     prior: [0.4, 0.2, 0.2, 0.2]   # as logged: the robot starts biased toward moving through
     sigma: 0.0161   # m, teleop_task2.py
+    # beta per row: where labkit's update of the logged input gains the logged belief in the
+    # true goal (python -m labkit.design.calibrate_original; CALIBRATION.md, "Teaching's
+    # belief gain"); the code learned at another rate in each task.
+    beta: 10.5      # teleop_task2.py: BETA 0.1 on the raw a_h (about 1 m a row)
     end: {tolerance: 0.03, time_limit_s: 120}
     start_delay_s: *start_delay
     prompts:
@@ -164,6 +179,10 @@ tasks:
   - id: sorting
     name: Sorting (task 3, prior A)
     description: "put a glue bottle on one of four shelf places; scripted prior A: confusion about the shelf"
+    # beta per row: where labkit's update of the logged input gains the logged belief in the
+    # true goal (python -m labkit.design.calibrate_original; CALIBRATION.md, "Teaching's
+    # belief gain"); the code learned at another rate in each task.
+    beta: 3.67      # teleop_task3.py: BETA 0.05 on 0.4 a_h, several loop iterations a row
     state: [x, y, z]
     start: {position: [0.307, 0.001, 0.478]}
     goals: &shelf
@@ -215,6 +234,7 @@ tasks:
     description: >-
       as Sorting, but the script then confused the depth (front/back), so the robot needed
       teaching again; the moment is in the logged belief, not a fixed time
+    beta: 3.41      # as Sorting's script; measured on Forgetting's rows (see Sorting)
     state: [x, y, z]
     start: {position: [0.307, 0.001, 0.478]}
     goals: *shelf
@@ -243,9 +263,13 @@ joystick:                    # not recorded beyond the deadband (the original's 
   mode_button: 0
   stop_button: 1
 
-feedback:                    # the HoloLens polled files every frame; the wristband blocked ~5.5 s
+feedback:                    # the HoloLens polled files every frame
   ar_frame_rate_hz: 60
   gui_update_hz: 10
+  # The GUI's alert (teleop_task1-3.py): a Tk label set to "Critical State Z!" (the most
+  # informative axis) on every loop whose cost was over the task's threshold, cleared below
+  # it, with no trigger flag: up for as long as the state stayed critical, given before or not.
+  gui_alert: prompt
   haptic: {squeeze_s: 1.0, pattern_s: 3.5, power: 5}
 
 distractor:
@@ -351,10 +375,15 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   answer_bias: {mean: 0.0, sd: 0.5, min: -1.5, max: 1.5}
   # Bounded teaching effort (optional; labkit.sim): the logs show 2.6-8.9 s of input per trial.
   teach_effort_s: {mean: 6.0, sd: 2.0, min: 1.0, max: 30.0}
+  # from the logs: gui_alert_latency_s (s), GUI trials: the first row with input at or after the
+  # trial's first row where the original GUI's alert was up (its text set: C over the task's
+  # threshold, the most informative axis a prompt's; teleop_task1-3.py recomputed on the logged
+  # rows); participant median (protocols/CALIBRATION.md, "The GUI's alert")
+  gui_alert_latency_s: {mean: 2.275, sd: 0.976, min: 1.21, max: 4.791}
   # from the logs: first_input_s (s), start of a trial's first bout, when on its own initiative; participant median
   first_input_s: {mean: 16.92, sd: 3.21, min: 11.43, max: 20.12}
-  # from the logs: bout_s (s), bout length; participant median
-  bout_s: {mean: 1.014, sd: 0.505, min: 0.5239, max: 1.902}
+  # from the logs: bout_s (s), length of a bout that does not open a prompt's answer (its own, a follow-up); participant median
+  bout_s: {mean: 0.966, sd: 0.571, min: 0.51, max: 1.948}
   # from the logs: bout_log_sd (log s), SD of log bout length about each participant's mean (within-participant)
   bout_log_sd: {mean: 0.8578, sd: 0, min: 0, max: 2}
   # from the logs: gap_s (s), end of a bout to the next; participant median
@@ -381,5 +410,9 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   wrong_way_hazard_hz: {mean: 0.2464, sd: 0.0776, min: 0.1173, max: 0.3764}
   # from the logs: stall_patience_s (s), the participant's longest stop after the first input (acted on or not): the model acts on a stop by then at the latest; per participant
   stall_patience_s: {mean: 19.15, sd: 7.95, min: 11.73, max: 33.19}
+  # from the logs: answer_bout_s (s), median of the lognormal (log SD bout_log_sd) whose mean is the participant's mean length of a prompt's first answer (the first bout within 8 s after it, before the next prompt); per participant
+  answer_bout_s: {mean: 1.19, sd: 0.239, min: 0.889, max: 1.592}
+  # from the logs: answer_repeat (probability), 1 - (prompts answered) / (bouts in their answer windows): the probability that an answer is followed by another; per participant
+  answer_repeat: {mean: 0.3168, sd: 0.122, min: 0.1176, max: 0.5}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median
   deflection: {mean: 1, sd: 0, min: 1, max: 1}

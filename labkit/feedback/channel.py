@@ -96,6 +96,11 @@ class FeedbackContext:
         False under a null recorder (a power analysis counts, it records nothing): a channel
         then still paces and counts its frames and gives them to a connected headset (the
         simulated participant looks at its twin), but writes none.
+    gui_alert : str
+        The protocol's ``feedback.gui_alert``: ``"critical"`` or ``"prompt"``.
+    alert_prompt : callable or None
+        ``alert_prompt(s, C)``: the prompt the original GUI's alert named at state ``s`` with
+        criticality ``C``, or None (:meth:`labkit.autonomy.SharedAutonomy.alert_prompt`).
     """
 
     write: WriteFn
@@ -118,6 +123,8 @@ class FeedbackContext:
     wristband: Wristband | None = None
     screen: Callable[[GuiView], None] | None = None
     keeps_frames: bool = True
+    gui_alert: str = "critical"
+    alert_prompt: Callable[[np.ndarray, float], int | None] | None = None
 
     @classmethod
     def for_task(cls, task: Any, feedback: Any, **kwargs: Any) -> FeedbackContext:
@@ -137,6 +144,7 @@ class FeedbackContext:
             gui_update_hz=feedback.gui_update_hz,
             haptic_squeeze_s=feedback.haptic_squeeze_s,
             haptic_pattern_s=feedback.haptic_pattern_s,
+            gui_alert=feedback.gui_alert,
         )
         values.update(kwargs)
         return cls(**values)

@@ -163,6 +163,7 @@ class SharedAutonomyKwargs(TypedDict):
     assistance: str
     criticality: str
     prompt_once: bool
+    rotation_max_speed: float | None
 
 
 @dataclass(frozen=True, slots=True)
@@ -196,6 +197,11 @@ class AutonomyParams:
         study's code's loss in distance to go, m; see :class:`labkit.autonomy.SharedAutonomy`).
     prompt_once : bool
         Each prompt at most once a trial (the original code's trigger flags); default False.
+    rotation_max_speed : float or None
+        With ``per_goal`` and ``distance``: each goal's action clips its rotation at this speed
+        (the state's rotation units per second, rad/s at ``orientation_weight`` 1) apart from
+        its translation at ``max_speed``, as the original study's Placing code did; None
+        (default): one clip of the whole action.
     """
 
     alpha: float
@@ -209,11 +215,20 @@ class AutonomyParams:
     assistance: str = "mean_goal"
     criticality: str = "quadratic"
     prompt_once: bool = False
+    rotation_max_speed: float | None = None
 
     @property
     def evidence_rate_per_s(self) -> float:
         """β × control rate: how much evidence one second of input contributes."""
         return self.beta * self.control_rate_hz
+
+    def for_task(self, task: Task) -> AutonomyParams:
+        """These parameters with task ``task``'s own ``sigma`` and ``beta`` where it gives them."""
+        sigma = self.sigma if task.sigma is None else task.sigma
+        beta = self.beta if task.beta is None else task.beta
+        if (sigma, beta) == (self.sigma, self.beta):
+            return self
+        return dataclasses.replace(self, sigma=sigma, beta=beta)
 
     def shared_autonomy_kwargs(self) -> SharedAutonomyKwargs:
         """Keyword arguments of ``labkit.autonomy.SharedAutonomy`` (besides goals/prompts)."""
@@ -228,6 +243,7 @@ class AutonomyParams:
             "assistance": self.assistance,
             "criticality": self.criticality,
             "prompt_once": self.prompt_once,
+            "rotation_max_speed": self.rotation_max_speed,
         }
 
 
@@ -254,13 +270,21 @@ class JoystickConfig:
 
 @dataclass(frozen=True, slots=True)
 class FeedbackSettings:
-    """Rates and durations of the feedback channels."""
+    """Rates and durations of the feedback channels.
+
+    ``gui_alert`` is what the GUI's alert says while the state is critical: ``"critical"``
+    (labkit's, a fixed text) or ``"prompt"`` (the original study's GUI: it names the most
+    informative prompt, "Critical State Z!", for as long as the criticality stays over the
+    threshold, whether or not the wristband gave that prompt before;
+    :class:`labkit.feedback.gui.GuiChannel`).
+    """
 
     ar_frame_rate_hz: float
     gui_update_hz: float
     haptic_squeeze_s: float
     haptic_pattern_s: float
     haptic_power: int
+    gui_alert: str = "critical"
 
 
 @dataclass(frozen=True, slots=True)
@@ -687,6 +711,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
         else None,
         start_delay=StartDelay(float(delay["min"]), float(delay["max"])) if delay else None,
         sigma=float(raw["sigma"]) if "sigma" in raw else None,
+        beta=float(raw["beta"]) if "beta" in raw else None,
     )
 
 
@@ -764,6 +789,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             a.get("assistance", "mean_goal"),
             a.get("criticality", "quadratic"),
             bool(a.get("prompt_once", False)),
+            a.get("rotation_max_speed"),
         ),
         joystick=JoystickConfig(
             j["axis_deadband"],
@@ -778,6 +804,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             f["haptic"]["squeeze_s"],
             f["haptic"]["pattern_s"],
             f["haptic"]["power"],
+            f.get("gui_alert", "critical"),
         ),
         distractor=DistractorSettings(
             d["frame_rate_hz"],

@@ -268,6 +268,10 @@ class Task:
     sigma : float or None
         The task's criticality threshold (``tasks[].sigma``), in place of ``autonomy.sigma``;
         None to use the protocol's.
+    beta : float or None
+        The task's rationality per belief update (``tasks[].beta``), in place of
+        ``autonomy.beta``; None to use the protocol's (the original study's code learned at
+        another rate in each task).
     """
 
     id: str
@@ -291,6 +295,7 @@ class Task:
     scripted_belief: ScriptedBelief | None = None
     start_delay: StartDelay | None = None
     sigma: float | None = None
+    beta: float | None = None
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
     _layout: str = field(init=False, repr=False)
@@ -395,6 +400,12 @@ class Task:
     def prompt_ids(self) -> tuple[str, ...]:
         """Ids of this task's prompts, in the order of :attr:`prompt_array`."""
         return tuple(p.id for p in self.prompts)
+
+    @property
+    def rotation_mask(self) -> np.ndarray:
+        """Which state components are rotations, (D,) bool (for the split clip,
+        ``autonomy.rotation_max_speed``)."""
+        return self._select >= 3
 
     def prompt_sigmas(self, sigma: float) -> tuple[float, ...]:
         """Each prompt's own criticality threshold, in :attr:`prompt_array`'s order (``sigma``,

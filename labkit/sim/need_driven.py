@@ -29,7 +29,16 @@ initiative* starts at time :math:`t` when
     (the same visual reaction): :math:`b_{AR}(g^*) <` ``low_belief_threshold``;
   - **the GUI shows a low bar or its alert** (conditions with ``gui``: labkit's GUI shows one
     belief bar per goal and a text alert at critical states, :mod:`labkit.feedback.gui`) for
-    ``gui_reading_delay_s``: :math:`b_{GUI}(g^*) <` ``low_belief_threshold`` or the alert on.
+    ``gui_reading_delay_s``: :math:`b_{GUI}(g^*) <` ``low_belief_threshold`` or the alert on;
+  - **the GUI's alert names a prompt** (``feedback.gui_alert: prompt``, the original study's
+    GUI: "Critical State Z!", up for as long as the state stays critical; the need
+    ``gui_alert``) for ``gui_alert_latency_s`` from the alert's onset (the logs: people's
+    first input after a GUI trial's first alert, a participant median of 2.3 s; without the
+    parameter, ``gui_reading_delay_s``). It is a request, as a prompt is: the first-input
+    latency does not hold it back, only the gap after a bout, and the bout answers it as a
+    prompt is answered (below), pushing the named prompt's response that leads toward the goal.
+    While the alert stays up it is answered again, each time the gap has passed: the alert
+    does not go away because it was answered once, and neither does the person's reading of it.
 
 **A stopped robot** (``stalled``) is acted on after a wait :math:`W` drawn at the stop's onset:
 a constant hazard :math:`\\lambda` of acting per second of stop,
@@ -62,14 +71,29 @@ participant by ``python -m labkit.design.calibrate_participant``).
 
 A **prompt** (a haptic cue, felt wherever it looks) is answered ``prompt_latency_s`` after it
 was felt, whatever the gates, with a bout pushing the one of the cue's responses that leads
-toward the goal (the largest :math:`\\cos(r, w)`).
+toward the goal (the largest :math:`\\cos(r, w)`). The answer is a bout of its own length,
+:math:`L = A_{50}\\, e^{\\sigma_L z}` (``answer_bout_s`` :math:`A_{50}`; without it
+``bout_s``): people answered with longer bouts than they taught on their own (participant
+medians 1.1-2.7 s against 0.5-2.1 s). When an answer ends it answers the same prompt again
+with probability ``answer_repeat`` :math:`q`, ``gap_s`` later (reason ``prompt_again``; an
+ordinary ``bout_s`` bout, not held by the first-input latency), and so on, :math:`1/(1-q)`
+bouts a prompt on average: the people pushed 1.56 bouts a prompt in Haptic and 1.42 in
+AR+Haptic, the later ones as long as their own (``protocols/CALIBRATION.md``, "Answering a
+prompt"). A new prompt replaces a follow-up still to come.
 
 A bout lasts :math:`L = L_{50}\\, e^{\\sigma_L z}`, :math:`z \\sim N(0, 1)` (``bout_s`` is the
 participant's median :math:`L_{50}`, ``bout_log_sd`` :math:`\\sigma_L`). Throughout it pushes
 at ``deflection`` × ``max_speed`` (full deflection: the participant's full-deflection speed).
-With probability ``single_axis_fraction`` a bout pushes one stick axis only, the one along which
-most of the wanted direction lies (:math:`\\arg\\max_i |\\hat w_i|` in the current mode, its
-sign); people mostly did (85 % of the logged rows with input). Otherwise it pushes
+With probability ``single_axis_fraction`` a bout pushes one stick axis only; people mostly did
+(85 % of the logged rows with input). A bout of its own (not an answer) where a display shows
+the belief :math:`b` (the AR overlay; the GUI's bars while its eyes are on the screen) takes
+the axis that separates its goal from the goal the robot believes in: with
+:math:`\\bar g = \\sum_g b(g)\\, g` and :math:`e = g^* - \\bar g`, the largest component in
+the mode it pushes in, :math:`\\arg\\max_i |e_i|`, with :math:`e_i`'s sign, held for the bout
+(the robot is unsure *between* shelves; the person pushes along what tells them apart:
+``protocols/CALIBRATION.md``, "Teaching's belief gain"). Without a shown belief, and in an
+answer, it is the axis along which most of the wanted direction lies
+(:math:`\\arg\\max_i |\\hat w_i|` in the current mode, its sign). Otherwise it pushes
 along the wanted direction :math:`\\hat w` (toward the goal, or the prompt's response) turned
 by a per-bout angle :math:`\\theta = |N(0, \\sigma_\\theta)|`, :math:`\\theta < 90°`
 (``direction_noise_rad``; :func:`truncated_angle`), toward
@@ -109,6 +133,7 @@ __all__ = [
     "HEADING_WINDOW_S",
     "NEAR_M",
     "NEEDS",
+    "REQUESTS",
     "STALL_FRACTION",
     "WAITED_FOR",
     "Bout",
@@ -124,9 +149,11 @@ NEAR_M = 0.05
 #: Slower than this fraction of ``max_speed`` the robot counts as not making way.
 STALL_FRACTION = 0.05
 #: The needs it perceives (module docstring), in the order it acts on them.
-NEEDS = ("stalled", "wrong_way", "ar_belief", "gui")
+NEEDS = ("gui_alert", "stalled", "wrong_way", "ar_belief", "gui")
 #: The needs reliance on the wristband lets pass: not a stopped robot, which no prompt moves.
-WAITED_FOR = ("wrong_way", "ar_belief", "gui")
+WAITED_FOR = ("gui_alert", "wrong_way", "ar_belief", "gui")
+#: The needs that are requests, answered without waiting for the first-input latency.
+REQUESTS = ("gui_alert",)
 #: The needs acted on after a wait drawn from a hazard (module docstring), not a latency.
 HAZARDS = ("stalled", "wrong_way")
 
@@ -134,7 +161,8 @@ HAZARDS = ("stalled", "wrong_way")
 @dataclass(frozen=True, slots=True)
 class Bout:
     """One bout of input: when it started, why (``stalled``, ``wrong_way``, ``ar_belief``,
-    ``gui``, ``prompt``), how long it was drawn to last (s) and its direction's angle off (rad)."""
+    ``gui``, ``gui_alert``, ``prompt``, ``prompt_again``), how long it was drawn to last (s)
+    and its direction's angle off (rad)."""
 
     start_s: float
     reason: str
@@ -185,6 +213,9 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self._last_bout_end = -math.inf
         self._angle = 0.0
         self._single_axis = False
+        self._axis: tuple[int, float] | None = None  # a bout's held axis and sign
+        self._answering: Any = None  # the haptic cue the current answer answers
+        self._again = False  # the pending cue is a follow-up of an answer (answer_repeat)
         self._side = np.zeros(task.dim)
         self._seen: deque[tuple[float, np.ndarray]] = deque()
         self._since: dict[str, float | None] = dict.fromkeys(NEEDS)
@@ -214,18 +245,23 @@ class NeedDrivenParticipant(SimulatedParticipant):
             self._last_cue_onset = cue.onset_s
             self._exp.prompts += 1
             self._pending_cue, self._pending_cue_t = cue, t + p.prompt_latency_s
+            self._again = False
         if self._activity in ("teach", "answer") and t >= self._bout_end:
+            self._follow_up(t)
             self._activity = "distractor"
             self._last_bout_end = t
         if self._pending_cue is not None and t >= self._pending_cue_t:
-            self._start_prompted_bout(t, view, self._pending_cue)
-            self._pending_cue, self._pending_cue_t = None, math.inf
+            self._start_prompted_bout(t, view, self._pending_cue, again=self._again)
+            self._pending_cue, self._pending_cue_t, self._again = None, math.inf, False
         needs = self._needs(t, view)
-        if self._activity == "distractor" and self._may_start(t):
+        if self._activity == "distractor":
             due = [
                 n
                 for n in needs
-                if self._since[n] is not None and t >= self._due(n) and n not in self._let_pass
+                if self._since[n] is not None
+                and t >= self._due(n)
+                and n not in self._let_pass
+                and self._may_start(t, n)
             ]
             if due and self._waits_for_prompt(due[0]):
                 due = []
@@ -283,11 +319,15 @@ class NeedDrivenParticipant(SimulatedParticipant):
         ar = self._shown(view.ar_belief)
         bar = self._shown(gui.belief) if gui is not None else None
         motion = self.motion_need(view)
+        named = gui is not None and gui.alert and gui.alert_prompt is not None
         now = {
+            "gui_alert": named,
             "stalled": motion == "stalled",
             "wrong_way": motion == "wrong_way",
             "ar_belief": ar is not None and ar < threshold,
-            "gui": gui is not None and (gui.alert or (bar is not None and bar < threshold)),
+            "gui": gui is not None
+            and not named
+            and (gui.alert or (bar is not None and bar < threshold)),
         }
         for need, on in now.items():
             if not on:
@@ -323,9 +363,15 @@ class NeedDrivenParticipant(SimulatedParticipant):
         assert since is not None
         if need in HAZARDS:
             return since + self._wait[need]
-        latency = (
-            self.params.gui_reading_delay_s if need == "gui" else self.params.wrong_way_reaction_s
-        )
+        p = self.params
+        if need == "gui_alert":
+            latency = (
+                p.gui_reading_delay_s
+                if math.isnan(p.gui_alert_latency_s)
+                else (p.gui_alert_latency_s)
+            )
+        else:
+            latency = p.gui_reading_delay_s if need == "gui" else p.wrong_way_reaction_s
         return since + latency
 
     def _waits_for_prompt(self, need: str) -> bool:
@@ -339,14 +385,20 @@ class NeedDrivenParticipant(SimulatedParticipant):
             return True
         return False
 
-    def _may_start(self, t: float) -> bool:
-        """The gates of a bout on its own initiative: the first-input latency and the gap."""
-        return t >= self.params.first_input_s and t >= self._last_bout_end + self.params.gap_s
+    def _may_start(self, t: float, need: str) -> bool:
+        """The gates of a bout for ``need``: the first-input latency (not for a request,
+        :data:`REQUESTS`) and the gap after the last bout."""
+        if t < self._last_bout_end + self.params.gap_s:
+            return False
+        return need in REQUESTS or t >= self.params.first_input_s
 
     # ------------------------------------------------------------------ bouts
-    def _draw_bout(self, t: float, reason: str) -> None:
+    def _draw_bout(self, t: float, reason: str, median_s: float | None = None) -> None:
+        """Draw a bout: :math:`L = L_{50}\\, e^{\\sigma_L z}` with :math:`L_{50}` =
+        ``median_s`` (``bout_s`` without it), its axes and its angle."""
         p = self.params
-        length = p.bout_s * math.exp(p.bout_log_sd * float(self._rng.normal()))
+        median = p.bout_s if median_s is None else median_s
+        length = median * math.exp(p.bout_log_sd * float(self._rng.normal()))
         self._single_axis = bool(self._rng.random() < p.single_axis_fraction)
         self._angle = (
             0.0 if self._single_axis else truncated_angle(self._rng, p.direction_noise_rad)
@@ -356,14 +408,52 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self.bouts.append(Bout(t, reason, length, self._angle))
 
     def _start_bout(self, t: float, reason: str, view: ParticipantView) -> None:
+        if reason == "gui_alert" and view.gui is not None and view.gui.alert_prompt is not None:
+            self._exp.alerts_read += 1
+            responses = self._task.prompt(view.gui.alert_prompt).responses
+            self._answer(t, reason, view, responses)
+            return
         self._draw_bout(t, reason)
+        self._axis = self.separating_axis(view) if self._single_axis else None
         self._start_teach(t, intervention=True)
         if reason == "gui" and view.gui is not None and view.gui.alert:
             self._exp.alerts_read += 1
 
-    def _start_prompted_bout(self, t: float, view: ParticipantView, cue: Any) -> None:
-        self._draw_bout(t, "prompt")
-        responses = np.asarray(cue.responses, dtype=float)
+    def _start_prompted_bout(
+        self, t: float, view: ParticipantView, cue: Any, *, again: bool = False
+    ) -> None:
+        """Answer a haptic cue: its first answer ``answer_bout_s`` long, a follow-up
+        (``again``) ``bout_s`` long (module docstring)."""
+        p = self.params
+        median = p.bout_s if again or math.isnan(p.answer_bout_s) else p.answer_bout_s
+        self._answer(t, "prompt_again" if again else "prompt", view, cue.responses, median)
+        self._answering = cue
+
+    def _follow_up(self, t: float) -> None:
+        """At the end of an answer to a haptic cue: with probability ``answer_repeat`` answer
+        it again ``gap_s`` later, unless a newer prompt is already waiting."""
+        cue, self._answering = self._answering, None
+        q = self.params.answer_repeat
+        if cue is None or self._pending_cue is not None or math.isnan(q):
+            return
+        if self._rng.random() < q:
+            self._pending_cue, self._pending_cue_t = cue, t + self.params.gap_s
+            self._again = True
+
+    def _answer(
+        self,
+        t: float,
+        reason: str,
+        view: ParticipantView,
+        given: Any,
+        median_s: float | None = None,
+    ) -> None:
+        """A bout answering a prompt's responses ``given`` (2, D): the one toward the goal,
+        ``median_s`` its median length (``bout_s`` without it)."""
+        self._answering = None
+        self._draw_bout(t, reason, median_s)
+        self._axis = None  # the response's own axis
+        responses = np.asarray(given, dtype=float)
         way = view.goals[self._true] - view.s
         norms = np.sqrt(kernel.row_sq_norms(responses)) * max(kernel.norm(way), 1e-12)
         cos = kernel.row_dots(responses, way) / np.maximum(norms, 1e-12)
@@ -383,7 +473,11 @@ class NeedDrivenParticipant(SimulatedParticipant):
         the stick axis of its largest component; else turned by the bout's angle toward its
         random perpendicular: :math:`\\cos\\theta\\,\\hat w + \\sin\\theta\\,\\hat p`."""
         part = np.zeros_like(wanted)
-        if self._single_axis:  # the one stick axis along which most of the way lies
+        if self._single_axis:
+            if self._axis is not None and self._axis[0] in idx:  # what tells the goals apart
+                part[self._axis[0]] = self._axis[1]
+                return part
+            # the one stick axis along which most of the way lies
             axis = int(idx[np.argmax(np.abs(wanted[idx]))])
             part[axis] = math.copysign(1.0, wanted[axis])
             return part
@@ -396,6 +490,28 @@ class NeedDrivenParticipant(SimulatedParticipant):
         if n < 1e-9 or self._angle == 0.0:
             return w
         return math.cos(self._angle) * w + math.sin(self._angle) * side / n
+
+    def separating_axis(self, view: ParticipantView) -> tuple[int, float] | None:
+        """The stick axis and sign that separate the true goal from the belief's mean goal
+        (module docstring), from the belief a display shows it: :math:`\\arg\\max_i |e_i|`
+        of :math:`e = g^* - \\sum_g b(g)\\, g` in the mode the way asks for, with
+        :math:`e_i`'s sign; None without a shown belief or with the robot already there."""
+        shown = view.ar_belief
+        if shown is None and self._activity == "distractor" and view.gui is not None:
+            shown = view.gui.belief  # eyes on the screen
+        if shown is None or len(shown) != len(view.goals):
+            return None
+        way = view.goals[self._true] - view.s
+        idx = self._mode_index[self._wanted_mode(way)]
+        believed = np.zeros(view.goals.shape[1])
+        for b, goal in zip(np.asarray(shown, dtype=float).tolist(), view.goals, strict=True):
+            believed = believed + b * goal  # elementwise, in goal order: no BLAS
+        apart = view.goals[self._true] - believed
+        part = np.ascontiguousarray(apart[idx])
+        k = int(np.argmax(np.abs(part)))
+        if abs(part[k]) < 1e-6:
+            return None
+        return int(idx[k]), math.copysign(1.0, part[k])
 
     def _steer(self, way: np.ndarray) -> np.ndarray:
         """Full deflection toward the goal in the current mode, turned by the bout's angle."""

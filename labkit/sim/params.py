@@ -73,6 +73,15 @@ class ParticipantParams:
     wrong_way_hazard_hz : float
         The need-driven participant's (:data:`NEED_DRIVEN`, :mod:`labkit.sim.need_driven`
         documents each with its unit); NaN when the protocol does not give them.
+    gui_alert_latency_s : float
+        The need-driven participant's latency of answering a GUI alert that names a prompt
+        (s); optional (NaN: ``gui_reading_delay_s``).
+    answer_bout_s : float
+        The need-driven participant's median length of a bout answering a haptic prompt (s);
+        optional (NaN: ``bout_s``).
+    answer_repeat : float
+        The need-driven participant's probability of answering a prompt again after an
+        answer, once the gap has passed (probability); optional (NaN: never again).
     """
 
     decision_interval_s: float
@@ -105,6 +114,9 @@ class ParticipantParams:
     stall_hazard_wristband_hz: float = math.nan
     stall_patience_s: float = math.nan
     wrong_way_hazard_hz: float = math.nan
+    gui_alert_latency_s: float = math.nan
+    answer_bout_s: float = math.nan
+    answer_repeat: float = math.nan
 
     @property
     def need_driven(self) -> bool:

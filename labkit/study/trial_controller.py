@@ -30,7 +30,6 @@ as ``joystick_lost``.
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 import math
 import time
 from collections.abc import Mapping
@@ -185,9 +184,8 @@ class TrialController:
         """
         spec, task, devices, clock = self.spec, self.task, self.devices, self.clock
         protocol = spec.protocol
-        params = protocol.autonomy_for(self.condition.id)
-        if task.sigma is not None:  # the task's own criticality threshold
-            params = dataclasses.replace(params, sigma=task.sigma)
+        # the task's own criticality threshold and rationality, where it gives them
+        params = protocol.autonomy_for(self.condition.id).for_task(task)
         robot = devices.robot
         start_state = robot.reset(Pose.from_rpy(task.start_position, task.start_rpy))
         self.s = task.state_from_pose(start_state.pose.position, start_state.pose.orientation)
@@ -196,6 +194,7 @@ class TrialController:
             prompts=task.prompt_array,
             prior=task.prior,
             prompt_sigma=task.prompt_sigmas(params.sigma),
+            rotation=task.rotation_mask,
             **params.shared_autonomy_kwargs(),
         )
         self.mapping = JoystickMapping.from_protocol(
@@ -221,6 +220,7 @@ class TrialController:
             wristband=devices.wristband,
             screen=devices.gui_screen,
             keeps_frames=keeps_tick_messages(self.recorder),
+            alert_prompt=sa.alert_prompt,
         )
         self.prompt_log = PromptLog(
             task.prompt_ids, ctx.prompt_patterns, delivered=self.stack.delivers_prompts

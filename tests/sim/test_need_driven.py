@@ -47,6 +47,9 @@ PARAMS = {
     "stall_hazard_wristband_hz": 0.0,
     "stall_patience_s": 0.7,
     "wrong_way_hazard_hz": 0.0,
+    # A prompt answered once, with a bout_s bout (the parameters' absence); their test sets them.
+    "answer_bout_s": math.nan,
+    "answer_repeat": math.nan,
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
@@ -149,6 +152,43 @@ def test_the_gui_moves_it_on_a_low_bar_or_its_alert_after_its_reading_delay() ->
             assert first_input(decisions) >= PARAMS["gui_reading_delay_s"]
 
 
+def test_a_gui_alert_naming_a_prompt_is_answered_along_it_and_again_while_it_stays_up() -> None:
+    # The original GUI's alert ("Critical State Z!", feedback.gui_alert: prompt) stays up while
+    # the state is critical. It is a request: answered gui_alert_latency_s after its onset
+    # without waiting for the first-input latency, pushing the named prompt's response toward
+    # the goal (−z: the true goal lies below), and answered again each time the gap has passed.
+    names = tuple(g.name for g in SORTING.goals)
+    belief = np.array([0.0, 0.0, 0.5, 0.5])
+    alert = GuiView(names, belief, alert=True, alert_text="up down", alert_prompt="up_down")
+    mapping = JoystickMapping.from_protocol(
+        ORIGINAL.joystick, SORTING.state, ORIGINAL.autonomy.max_speed
+    )
+    sim = participant("gui", first_input_s=30.0, gui_alert_latency_s=1.2)
+    pushes = []
+    for k in range(round(9.0 / DT)):
+        t = k * DT
+        if t >= sim.next_decision_s:
+            view = ParticipantView(
+                heading(0.0)(t), GOALS, gui=alert if t >= 1.0 else GuiView(names, belief)
+            )
+            action = sim.act(t, view)
+            if any(action.joystick.axes):
+                pushes.append((t, mapping.map(action.joystick)))
+    reasons = [b.reason for b in sim.bouts]
+    assert reasons and set(reasons) == {"gui_alert"}
+    assert 1.0 + 1.2 <= pushes[0][0] <= 1.0 + 1.2 + 2 * SLACK  # long before first_input_s
+    for _, velocity in pushes:
+        assert velocity[2] < 0 and abs(velocity[0]) < 1e-9 and abs(velocity[1]) < 1e-9
+    # answered again while it stays up: bout, gap (1.5 s), bout ... (0.8 s bouts)
+    starts = [b.start_s for b in sim.bouts]
+    assert len(starts) >= 3
+    assert all(b - a >= 0.8 + PARAMS["gap_s"] - DT for a, b in itertools.pairwise(starts))
+    # the same view without a named prompt (labkit's fixed alert) waits for the first input
+    plain = participant("gui", first_input_s=30.0, gui_alert_latency_s=1.2)
+    run(plain, 9.0, heading(0.0), gui=GuiView(names, belief, alert=True))
+    assert plain.bouts == []
+
+
 def test_a_prompt_is_answered_after_its_latency_toward_the_goal_even_before_first_input() -> None:
     # up_down's responses are +z and −z; the true goal (back bottom) lies below the start.
     responses = np.asarray(SORTING.prompt("up_down").responses, dtype=float)
@@ -165,6 +205,35 @@ def test_a_prompt_is_answered_after_its_latency_toward_the_goal_even_before_firs
     velocity = mapping.map(sim.last_action.joystick)
     assert velocity[2] < 0 and abs(velocity[0]) < 1e-9 and abs(velocity[1]) < 1e-9
     assert np.linalg.norm(velocity) == pytest.approx(ORIGINAL.autonomy.max_speed, rel=0.02)
+
+
+def test_a_prompt_is_answered_with_its_own_bout_length_and_followed_up_at_its_repeat() -> None:
+    # People answered a prompt with a longer bout than their own (first answer: participant
+    # medians 1.1-2.7 s; their own bouts 0.5-2.1 s) and then often pushed again, 1.56 bouts a
+    # prompt in Haptic (answer_bout_s, answer_repeat: labkit.design.calibrate_participant).
+    responses = np.asarray(SORTING.prompt("up_down").responses, dtype=float)
+    cue = HapticCue("up_down", responses, onset_s=1.0, duration_s=3.5)
+
+    def answered(**params: float) -> NeedDrivenParticipant:
+        sim = participant(first_input_s=30.0, **params)
+        run(sim, 12.0, heading(0.0), haptic=lambda t: cue if t >= 1.0 else None)
+        return sim
+
+    once = answered(answer_bout_s=2.0, answer_repeat=0.0)
+    assert [b.reason for b in once.bouts] == ["prompt"]
+    assert once.bouts[0].length_s == pytest.approx(2.0)  # not bout_s's 0.8 (bout_log_sd 0)
+    again = answered(answer_bout_s=2.0, answer_repeat=1.0)
+    reasons = [b.reason for b in again.bouts]
+    assert reasons[:2] == ["prompt", "prompt_again"], reasons
+    first, second = again.bouts[:2]
+    # the follow-up: bout_s long, the gap after the answer ended, before the first-input latency
+    assert second.length_s == pytest.approx(PARAMS["bout_s"])
+    gap = second.start_s - (first.start_s + first.length_s)
+    assert PARAMS["gap_s"] <= gap <= PARAMS["gap_s"] + 2 * SLACK
+    # without the parameters a prompt is answered once, with a bout_s bout (as before)
+    plain = answered()
+    assert [b.reason for b in plain.bouts] == ["prompt"]
+    assert plain.bouts[0].length_s == pytest.approx(PARAMS["bout_s"])
 
 
 def test_a_bout_pushes_one_axis_or_the_way_turned_by_its_angle() -> None:
@@ -187,6 +256,26 @@ def test_a_bout_pushes_one_axis_or_the_way_turned_by_its_angle() -> None:
     turned = pushed(single_axis_fraction=0.0, direction_noise_rad=1.0)
     cos = turned @ way / (np.linalg.norm(turned) * np.linalg.norm(way))
     assert 0.0 < cos < 1.0 - 1e-6  # off the way, but never away from it
+
+
+def test_a_bout_where_the_belief_is_shown_pushes_the_axis_that_tells_the_goals_apart() -> None:
+    # The AR overlay shows the robot split between the back top and back bottom shelves: the
+    # single-axis bout pushes down (z), what separates them, not toward the back (y), the
+    # way's largest axis that a bout without a shown belief pushes (the test above).
+    mapping = JoystickMapping.from_protocol(
+        ORIGINAL.joystick, SORTING.state, ORIGINAL.autonomy.max_speed
+    )
+    split = np.array([0.0, 0.0, 0.5, 0.5])  # back top, back bottom (the true goal)
+    sim = participant("ar", first_input_s=0.0, single_axis_fraction=1.0)
+    run(sim, 1.6, lambda t: SORTING.start_state, ar_belief=split)  # stalled: a bout
+    assert sim.activity == "teach" and sim.bouts[0].reason in ("stalled", "ar_belief")
+    pushed = mapping.map(sim.last_action.joystick)
+    assert pushed[2] < 0 and abs(pushed[0]) < 1e-9 and abs(pushed[1]) < 1e-9
+    # split front/back on the bottom shelf instead: toward the back (−y)
+    other = participant("ar", first_input_s=0.0, single_axis_fraction=1.0)
+    run(other, 1.6, lambda t: SORTING.start_state, ar_belief=np.array([0.0, 0.5, 0.0, 0.5]))
+    pushed = mapping.map(other.last_action.joystick)
+    assert pushed[1] < 0 and abs(pushed[0]) < 1e-9 and abs(pushed[2]) < 1e-9
 
 
 def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
