@@ -89,6 +89,9 @@ def test_session_run_records_the_params_sha256(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
+# A hang guard above the suite's 600 s: three clean clones at once (load 14-23 on 2 cores) took
+# over 600 s here, the shared quick demo's build included; it takes about 110 s on a quiet one.
+@pytest.mark.timeout(1200)
 def test_fit_model_on_a_quick_demo(quick_demo, tmp_path: Path) -> None:
     out = tmp_path / "fit" / "params.yaml"
     result = CliRunner().invoke(

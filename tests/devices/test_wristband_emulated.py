@@ -178,7 +178,10 @@ def test_oversized_line_trips_the_failsafe(emulator, band):
 HOST = textwrap.dedent("""
     import sys, time
     from labkit.devices.wristband_serial import SerialWristband
-    band = SerialWristband(sys.argv[1])
+    # The host's own silence limit far beyond the test's waits: on a busy machine the
+    # emulator's simulated second lags the wall clock, and the driver, resumed, would see its
+    # 3 s of silence before the device's fail-safe line (a link lost, not the device's word).
+    band = SerialWristband(sys.argv[1], silence_s=600)
     band.connect()
     cid = band.play_pattern("all_on", power=9, squeeze_ms=0, pattern_ms=20000)
     while True:

@@ -219,7 +219,13 @@ def test_a_device_reset_mid_trial_degrades_the_trial_but_never_stops_it(
         degraded = [t for t in trials if t.degraded]
         assert degraded, [(t.id, t.state, t.degraded) for t in trials]
         faults = [f for f in ledger.faults() if f.device == "wristband"]
-        assert any(f.code == "device_reset" and f.trial_id == degraded[0].id for f in faults)
+        # The reset degrades the trial it came in. On a busy machine an earlier trial may be
+        # degraded too (its control loop fell behind), so the reset's trial need not be the first.
+        resets = [f for f in faults if f.code == "device_reset"]
+        assert resets and {f.trial_id for f in resets} <= {t.id for t in degraded}, (
+            [(f.code, f.trial_id) for f in faults],
+            [t.id for t in degraded],
+        )
         complete = [t for t in trials if t.state.value == "complete"]
     # The robot never stopped for it: the degraded trial ran to its protocol end.
     assert complete and complete[0].end_reason == "goal_reached"
