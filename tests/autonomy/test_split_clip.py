@@ -55,7 +55,7 @@ def _original(s: np.ndarray, belief: np.ndarray, goals: np.ndarray) -> tuple[np.
     return a_r, float(cost)
 
 
-def _autonomy(prior: np.ndarray, **kwargs: object) -> SharedAutonomy:
+def _autonomy(prior: np.ndarray, goals: np.ndarray = GOALS, **kwargs: object) -> SharedAutonomy:
     options: dict[str, object] = dict(
         alpha=0.4,
         beta=2.5,
@@ -72,7 +72,7 @@ def _autonomy(prior: np.ndarray, **kwargs: object) -> SharedAutonomy:
         prior=prior,
     )
     options.update(kwargs)
-    return SharedAutonomy(GOALS, **options)  # type: ignore[arg-type]
+    return SharedAutonomy(goals, **options)  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize(
@@ -104,36 +104,9 @@ def test_the_split_clip_is_the_original_code_s_assistance_and_cost(
 def test_the_split_clip_leaves_a_task_without_rotation_as_it_was() -> None:
     shelves, prior = GOALS[:, :3], np.array([0.4, 0.1, 0.4, 0.1])
     s = np.array([0.43, -0.40, 0.45])
-    split = SharedAutonomy(
-        shelves,
-        alpha=0.4,
-        beta=2.5,
-        horizon=1.0,
-        max_speed=0.05,
-        deadband=0.0005,
-        sigma=0.04,
-        prompts=PROMPTS[:, :, :3],
-        refractory_s=0.0,
-        assistance="per_goal",
-        criticality="distance",
-        rotation_max_speed=0.25,
-        rotation=np.zeros(3, dtype=bool),
-        prior=prior,
-    )
-    plain = SharedAutonomy(
-        shelves,
-        alpha=0.4,
-        beta=2.5,
-        horizon=1.0,
-        max_speed=0.05,
-        deadband=0.0005,
-        sigma=0.04,
-        prompts=PROMPTS[:, :, :3],
-        refractory_s=0.0,
-        assistance="per_goal",
-        criticality="distance",
-        prior=prior,
-    )
+    three_d = dict(goals=shelves, prompts=PROMPTS[:, :, :3])
+    split = _autonomy(prior, **three_d, rotation=np.zeros(3, dtype=bool))
+    plain = _autonomy(prior, **three_d, rotation_max_speed=None, rotation=None)
     a, b = split.step(0.0, s, np.zeros(3)), plain.step(0.0, s, np.zeros(3))
     assert a.a_r.tobytes() == b.a_r.tobytes() and a.criticality == b.criticality
     assert split.parameters.law == plain.parameters.law
