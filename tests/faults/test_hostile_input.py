@@ -19,8 +19,16 @@ import numpy as np
 import pytest
 from faultkit import assert_one_line_error, labkit, labkit_in_process, new_quick_study
 
-from labkit.protocol.model import bundled_protocol, validate_protocol
-from labkit.record.importers.mullen2021 import CONDITIONS, TASKS
+from labkit.errors import RecordError
+from labkit.protocol.model import bundled_protocol, load_protocol, validate_protocol
+from labkit.record.importers.mullen2021 import (
+    CONDITIONS,
+    PROMPT_FLAGS,
+    TASKS,
+    _check_rows,
+    _field_shapes,
+    _rows_pass,
+)
 
 pytestmark = pytest.mark.slow  # many labkit processes
 
@@ -190,6 +198,45 @@ def test_the_importer_refuses_broken_pickles_and_leaves_no_half_made_study(tmp_p
     done = labkit_in_process("import", "mullen2021", users, out)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr
     assert labkit_in_process("audit", out).returncode == 0
+
+
+#: A field of row 3 of a Placing log made wrong in each way the row walk names.
+WRONG_FIELDS = {
+    "NaN belief": (7, np.full(8, np.nan)),
+    "complex belief": (7, np.full(8, 0.125 + 1j)),
+    "belief above 1": (7, np.full(8, 1.5)),
+    "wrong-dimension pose": (2, np.zeros(5)),
+    "ragged goals": (3, [[0.0] * 6] * 7 + [[0.0] * 5]),
+    "string time": (0, "0.3"),
+    "decreasing time": (0, -1.0),
+    "infinite a_h": (4, np.full(6, np.inf)),
+    "object a_r": (6, np.array([{}] * 6, dtype=object)),
+    "missing cost": (8, None),
+    "cost an array": (8, np.zeros(2)),
+    "flag 2": (9, 2),
+    "flag text": (11, "yes"),
+}
+
+
+@pytest.mark.parametrize("what", [*WRONG_FIELDS, "a short row"])
+def test_the_column_check_is_never_looser_than_the_row_walk(what: str, tmp_path: Path):
+    # The importer checks a log's rows a column at a time and walks them row by row only when
+    # a column fails: each wrong field must fail the columns and be named by the walk.
+    task = load_protocol(bundled_protocol("mullen2021")).task(TASKS[("task1", None)])
+    path, flags = tmp_path / "data_method_A.pkl", len(PROMPT_FLAGS["task1"])
+    shapes, width = _field_shapes(task, flags), 9 + flags
+    good = _rows("task1")
+    assert _rows_pass(good, shapes, width) and _check_rows(good, path, task, flags) is good
+    assert _rows_pass([tuple(row) for row in good], shapes, width)
+    bad = _rows("task1")
+    if what == "a short row":
+        bad[3] = bad[3][:5]
+    else:
+        field, value = WRONG_FIELDS[what]
+        bad[3][field] = value
+    assert not _rows_pass(bad, shapes, width)
+    with pytest.raises(RecordError, match=r"data_method_A\.pkl: row 3"):
+        _check_rows(bad, path, task, flags)
 
 
 # --------------------------------------------------------------------------- the commands

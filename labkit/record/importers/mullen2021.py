@@ -436,12 +436,70 @@ def _rows_to_ticks(rows: Sequence[Sequence[_Field]], task: Task, flags: tuple[st
 
 def _check_rows(rows: object, path: Path, task: Task, n_flags: int) -> list[Sequence[_Field]]:
     """Every field the importer uses: its type, shape and range (users/README.md's format);
-    returns the rows as checked."""
+    returns the rows as checked.
+
+    The rows are checked a column at a time (:func:`_rows_pass`); only when a column fails
+    are they walked row by row (:func:`_first_bad_row`), which names the first bad field.
+    """
     if not isinstance(rows, list) or not rows:
         raise RecordError(f"{path}: expected a non-empty list of rows; found {type(rows).__name__}")
-    width = 9 + n_flags
+    shapes = _field_shapes(task, n_flags)
+    if not _rows_pass(rows, shapes, 9 + n_flags):
+        _first_bad_row(rows, path, shapes, 9 + n_flags)
+    return rows
+
+
+#: The real fields of a logged row the importer uses: (field, what it is), in row order.
+_REAL_FIELDS = ((0, "time"), (2, "pose"), (3, "goals"), (4, "a_h"), (6, "a_r"), (7, "belief"))
+_COST = 8
+
+
+def _field_shapes(task: Task, n_flags: int) -> dict[int, tuple[int, ...]]:
+    """Each real field's shape in a row of ``task``'s log (its time and cost are scalars)."""
     n_goals = len(task.goals)
     dim = 6 if set(task.state) & {"rx", "ry", "rz"} else 3
+    return {0: (), 2: (dim,), 3: (n_goals, dim), 4: (dim,), 6: (dim,), 7: (n_goals,), _COST: ()}
+
+
+def _rows_pass(rows: list[object], shapes: dict[int, tuple[int, ...]], width: int) -> bool:
+    """Whether every row passes :func:`_first_bad_row`'s checks, tested a column at a time.
+
+    Never looser than the row-by-row walk: a column of real numbers of shape
+    ``(rows, *shape)`` means each row's field is real numbers of ``shape``; anything else
+    (text, objects, ragged rows, complex numbers) fails here and is walked row by row.
+    """
+    if not all(isinstance(row, list | tuple) and len(row) == width for row in rows):
+        return False
+    columns = {}
+    for k, shape in shapes.items():
+        try:
+            column = np.asarray([row[k] for row in rows])  # type: ignore[index]
+        except (ValueError, TypeError):
+            return False
+        if column.dtype.kind not in "biuf" or column.shape != (len(rows), *shape):
+            return False
+        if not np.all(np.isfinite(column)):
+            return False
+        columns[k] = column
+    belief = columns[7]
+    if np.any(np.diff(columns[0]) < 0) or np.any(belief < 0) or np.any(belief > 1):
+        return False
+    for k in range(9, width):
+        try:
+            flag = np.asarray([row[k] for row in rows])  # type: ignore[index]
+        except (ValueError, TypeError):
+            return False
+        if flag.shape != (len(rows),) or flag.dtype.kind not in "biuf":
+            return False
+        if flag.dtype.kind != "b" and not np.all((flag == 0) | (flag == 1)):
+            return False
+    return True
+
+
+def _first_bad_row(
+    rows: list[object], path: Path, shapes: dict[int, tuple[int, ...]], width: int
+) -> None:
+    """Walk the rows in order and raise a :class:`RecordError` naming the first bad field."""
     previous = -math.inf
     for i, row in enumerate(rows):
         if not isinstance(row, list | tuple) or len(row) != width:
@@ -449,38 +507,29 @@ def _check_rows(rows: object, path: Path, task: Task, n_flags: int) -> list[Sequ
                 f"{path}: row {i} has {len(row) if hasattr(row, '__len__') else '?'}"
                 f" fields; the format (users/README.md) has {width}"
             )
-
-        def real(
-            k: int, shape: tuple[int, ...], what: str, row: Sequence[object] = row, i: int = i
-        ) -> NDArray[np.float64]:
-            return _real_field(row[k], shape, f"{path}: row {i}'s {what} (field {k})")
-
-        t = float(real(0, (), "time"))
-        if t < previous:
-            raise RecordError(
-                f"{path}: row {i}'s time {t} s is before row {i - 1}'s "
-                f"{previous} s; the rows must be in time order"
-            )
-        previous = t
-        real(2, (dim,), "pose")
-        real(3, (n_goals, dim), "goals")
-        real(4, (dim,), "a_h")
-        real(6, (dim,), "a_r")
-        belief = real(7, (n_goals,), "belief")
-        # Not checked to sum to 1: the authors' Forgetting manipulation logs beliefs that do
-        # not (user8, task3 prior C, sums up to 1.75).
-        if np.any(belief < 0) or np.any(belief > 1):
-            raise RecordError(
-                f"{path}: row {i}'s belief {belief.tolist()} has entries outside "
-                f"[0, 1]; a belief is a probability per goal"
-            )
-        real(8, (), "cost")
+        where = f"{path}: row {i}'s"
+        for k, what in _REAL_FIELDS:
+            value = _real_field(row[k], shapes[k], f"{where} {what} (field {k})")
+            if k == 0:
+                if float(value) < previous:
+                    raise RecordError(
+                        f"{where} time {float(value)} s is before row {i - 1}'s "
+                        f"{previous} s; the rows must be in time order"
+                    )
+                previous = float(value)
+            # Not checked to sum to 1: the authors' Forgetting manipulation logs beliefs
+            # that do not (user8, task3 prior C, sums up to 1.75).
+            if k == 7 and (np.any(value < 0) or np.any(value > 1)):
+                raise RecordError(
+                    f"{where} belief {value.tolist()} has entries outside "
+                    f"[0, 1]; a belief is a probability per goal"
+                )
+        _real_field(row[_COST], (), f"{where} cost (field {_COST})")
         for k in range(9, width):
             if not isinstance(row[k], bool | np.bool_) and row[k] not in (0, 1):
                 raise RecordError(
-                    f"{path}: row {i}'s field {k} is {row[k]!r}; a trigger flag is true or false"
+                    f"{where} field {k} is {row[k]!r}; a trigger flag is true or false"
                 )
-    return rows
 
 
 def _real_field(value: object, shape: tuple[int, ...], where: str) -> NDArray[np.float64]:
