@@ -44,6 +44,11 @@ from labkit.study.trial_loop import TrialLoop
 
 Trace = list[tuple[Any, ...]]
 
+#: The length of mullen2021's trials in the sessions compared here, in seconds: most compare
+#: the ticks of trials that end at the limit; in 12 s some reach their goal too.
+SHORT_S = 7
+GOAL_S = 12
+
 
 @pytest.fixture
 def trace(monkeypatch: pytest.MonkeyPatch) -> Trace:
@@ -171,9 +176,9 @@ def test_quiet_ticks_run_every_mullen2021_task_as_the_loop_does(
     trace: Trace, quiet_count: Callable[[], int]
 ) -> None:
     text = bundled_protocol("mullen2021").read_text()
-    short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
+    short, count = re.subn(r"time_limit_s: \d+", f"time_limit_s: {GOAL_S}", text)
     assert count >= 4
-    protocol = parse_protocol(short, "<mullen2021, 12 s trials>")
+    protocol = parse_protocol(short, f"<mullen2021, {GOAL_S} s trials>")
     slow = _session(protocol, 2, 7, False, trace)
     fast = _session(protocol, 2, 7, True, trace)
     assert quiet_count() > len(slow["ticks"]) // 2
@@ -190,10 +195,10 @@ def test_quiet_ticks_run_the_per_goal_assistance_as_the_loop_does(
 ) -> None:
     # mullen2021-original's law (each goal's clipped action averaged), in mullen2021's tasks.
     text = bundled_protocol("mullen2021").read_text()
-    short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
+    short, count = re.subn(r"time_limit_s: \d+", f"time_limit_s: {SHORT_S}", text)
     short, laws = re.subn(r"(\n  refractory_s: [^\n]*\n)", r"\1  assistance: per_goal\n", short)
     assert count >= 4 and laws == 1
-    protocol = parse_protocol(short, "<mullen2021, 12 s trials, per-goal assistance>")
+    protocol = parse_protocol(short, f"<mullen2021, {SHORT_S} s trials, per-goal assistance>")
     assert protocol.autonomy.assistance == "per_goal"
     slow = _session(protocol, 2, 7, False, trace)
     fast = _session(protocol, 2, 7, True, trace)
@@ -209,7 +214,7 @@ def test_quiet_ticks_run_the_original_prompt_rule_as_the_loop_does(
     # and the prompts' own thresholds), in mullen2021's tasks. The prompts' thresholds are far
     # below the protocol's, so they come on ticks that are not critical.
     text = bundled_protocol("mullen2021").read_text()
-    short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
+    short, count = re.subn(r"time_limit_s: \d+", f"time_limit_s: {SHORT_S}", text)
     short, rules = re.subn(
         r"\n  sigma: [^\n]*\n",
         "\n  sigma: 0.5\n  criticality: distance\n  prompt_once: true\n",
@@ -219,7 +224,9 @@ def test_quiet_ticks_run_the_original_prompt_rule_as_the_loop_does(
         r"(\n      (up_down|left_right|circular):\n)", r"\1        sigma: 0.01\n", short
     )
     assert count >= 4 and rules == 1 and own >= 4
-    protocol = parse_protocol(short, "<mullen2021, 12 s trials, the original's prompt rule>")
+    protocol = parse_protocol(
+        short, f"<mullen2021, {SHORT_S} s trials, the original's prompt rule>"
+    )
     assert protocol.autonomy.criticality == "distance" and protocol.autonomy.prompt_once
     assert {p.sigma for t in protocol.tasks for p in t.prompts} == {0.01}
     slow = _session(protocol, 2, 7, False, trace)
@@ -236,7 +243,7 @@ def test_quiet_ticks_run_the_split_clip_as_the_loop_does(
     # mullen2021-original's Placing law (each goal's rotation clipped apart from its
     # translation, autonomy.rotation_max_speed), in mullen2021's tasks (Placing is 6-D).
     text = bundled_protocol("mullen2021").read_text()
-    short, count = re.subn(r"time_limit_s: \d+", "time_limit_s: 12", text)
+    short, count = re.subn(r"time_limit_s: \d+", f"time_limit_s: {SHORT_S}", text)
     short, rules = re.subn(
         r"\n  sigma: [^\n]*\n",
         "\n  sigma: 0.04\n  criticality: distance\n  assistance: per_goal\n"
@@ -244,7 +251,7 @@ def test_quiet_ticks_run_the_split_clip_as_the_loop_does(
         short,
     )
     assert count >= 4 and rules == 1
-    protocol = parse_protocol(short, "<mullen2021, 12 s trials, the split clip>")
+    protocol = parse_protocol(short, f"<mullen2021, {SHORT_S} s trials, the split clip>")
     assert protocol.autonomy.rotation_max_speed == 0.25
     slow = _session(protocol, 2, 7, False, trace)
     fast = _session(protocol, 2, 7, True, trace)
