@@ -34,6 +34,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <simavr/avr_extint.h>
 #include <simavr/avr_uart.h>
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
@@ -211,6 +212,18 @@ static void release_held(FILE *held)
 static void on_stop(int sig) { (void)sig; g_stop = 1; }
 static void on_reset(int sig) { (void)sig; g_reset = 1; }
 
+/* simavr polls a level-triggered external interrupt (INT0, INT1) on every CPU cycle while its
+ * pin is low, whether or not the firmware enabled it; the firmware enables no external
+ * interrupt (EIMSK stays 0), but PD2 and PD3, their pins, are the H-bridge's tighten pin and a
+ * motor's PWM output, which are low most of the time. That poll made every sleeping
+ * millisecond ~8,000 steps of 2 cycles and the emulation cost ~75 % of a core at half speed; with
+ * it off (its reset turns it on again) a sleeping CPU skips to its next timer, as it should. */
+static void no_level_polling(avr_t *avr)
+{
+    avr_extint_set_strict_lvl_trig(avr, 0, 0);
+    avr_extint_set_strict_lvl_trig(avr, 1, 0);
+}
+
 /* simavr's own sleep callback usleeps for as long as the simulated CPU sleeps, on top of the
  * time it takes to simulate the rest: the emulation then falls behind the wall clock. The
  * harness paces simulated time itself, so a sleeping CPU here costs nothing. */
@@ -297,6 +310,7 @@ int main(int argc, char **argv)
     }
     avr_init(avr);
     avr->sleep = no_sleep;
+    no_level_polling(avr);
     avr_load_firmware(avr, &fw);
     if (trace_path != NULL) {
         trace = fopen(trace_path, "w");
@@ -357,6 +371,7 @@ int main(int argc, char **argv)
         if (g_reset) {
             g_reset = 0;
             avr_reset(avr);
+            no_level_polling(avr);
             /* avr_reset() empties the UART: bytes from the pty would otherwise wait for an XON
              * that the restarted firmware never causes. */
             pty.xon = 1;
