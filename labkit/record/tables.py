@@ -25,7 +25,6 @@ import numpy as np
 import orjson
 import pandas as pd
 
-from labkit.autonomy import kernel
 from labkit.channels import (
     BELIEF,
     CONTROL_TICK,
@@ -331,20 +330,66 @@ class StudyData:
         return rows[["participant", "status", "status_reason"]].reset_index(drop=True)
 
 
-def _spread(frame: pd.DataFrame, column: str, prefix: str) -> pd.DataFrame:
-    """Replace a column of equal-or-ragged lists by ``prefix_0 ... prefix_{n-1}`` columns."""
-    if column not in frame:
-        return frame
-    values = frame.pop(column).tolist()
-    width = max((len(v) for v in values if isinstance(v, list)), default=0)
-    matrix = np.full((len(values), width), np.nan)
+def _matrix(values: Sequence[object]) -> np.ndarray:
+    """Rows of equal-or-ragged lists as an ``(n, width)`` float64 matrix, NaN-padded.
+
+    ``width`` is the longest list's length; a row that is not a list is all NaN.
+    """
+    lengths = [len(v) if isinstance(v, list) else -1 for v in values]
+    width = max(lengths, default=0)
+    if width > 0 and min(lengths) == width:  # the usual case: one list per row, all alike
+        return np.array(values, dtype=np.float64)
+    matrix = np.full((len(values), max(width, 0)), np.nan)
     for i, v in enumerate(values):
         if isinstance(v, list):
             matrix[i, : len(v)] = v
-    spread = pd.DataFrame(
-        matrix, columns=[f"{prefix}_{j}" for j in range(width)], index=frame.index
-    )
-    return pd.concat([frame, spread], axis=1)
+    return matrix
+
+
+def _row_norms(matrix: np.ndarray, present: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """Each row's Euclidean norm over its first ``lengths[i]`` entries, NaN where not ``present``.
+
+    :math:`\\lVert v \\rVert = \\sqrt{((v_0^2 + v_1^2) + v_2^2) + \\dots}`, summed column by column
+    in index order with element-wise float64 arithmetic (each step exactly rounded), so each
+    row gets the same bits as :func:`labkit.autonomy.kernel.norm` of its list (no BLAS call,
+    whose rounding would depend on the CPU's kernel).
+    """
+    total = np.zeros(matrix.shape[0])
+    for j in range(matrix.shape[1]):
+        column = matrix[:, j]
+        total = total + np.where(lengths > j, column * column, 0.0)
+    return np.where(present, np.sqrt(total), np.nan)
+
+
+def _payloads(
+    batches: Iterable[list[tuple[int, int, bytes]]], wanted: Mapping[int, str]
+) -> dict[str, tuple[list[int], list[dict]]]:
+    """Each wanted topic's log times and decoded JSON payloads, in file order.
+
+    A topic's messages are decoded by one ``orjson.loads`` of their bodies joined into a JSON
+    array (one call, not one per message).
+    """
+    by_topic: dict[str, list[tuple[int, int, bytes]]] = {t: [] for t in wanted.values()}
+    groups = {cid: by_topic[topic] for cid, topic in wanted.items()}
+    for batch in batches:
+        for message in batch:
+            group = groups.get(message[0])
+            if group is not None:
+                group.append(message)
+    return {
+        topic: (
+            [m[1] for m in messages],
+            orjson.loads(b"[" + b",".join([m[2] for m in messages]) + b"]"),
+        )
+        for topic, messages in by_topic.items()
+    }
+
+
+def _by_tick(ticks: Sequence[int], payloads: Sequence[dict], key: str) -> list[object]:
+    """``payload[key]`` of each tick's payload (the last one when a tick has several), or
+    ``None`` for a tick without one."""
+    value = {p["tick"]: p[key] for p in payloads}
+    return [value.get(t) for t in ticks]
 
 
 def read_trial_samples(
@@ -380,65 +425,59 @@ def read_trial_samples(
             f"check it with `labkit audit` or rebuild it with `labkit recover`"
         )
     wanted = {cid: c.topic for cid, c in scan.channels.items() if c.topic in topics}
-    per_topic: dict[str, list[tuple[int, dict]]] = {topic: [] for topic in wanted.values()}
-    loads = orjson.loads
-    for batch in batches:
-        for channel_id, log_time, data in batch:
-            topic = wanted.get(channel_id)
-            if topic is not None:
-                per_topic[topic].append((log_time, loads(data)))
+    per_topic = _payloads(batches, wanted)
+    del batches
     # The trial ends at its end (or abort) event, as the trial loop's measures say; a file
     # cut short by a crash ends at its last message.
+    event_times, events = per_topic.get(TRIAL_EVENTS, ([], []))
     last_ns: int | None = next(
         (
             t
-            for t, p in reversed(per_topic.get(TRIAL_EVENTS, []))
+            for t, p in zip(reversed(event_times), reversed(events), strict=True)
             if p.get("event") in ("end", "abort")
         ),
         scan.end_ns,
     )
-    beliefs = per_topic.get(BELIEF, [])
+    belief_times, beliefs = per_topic.get(BELIEF, ([], []))
     if not beliefs:
         raise TrialFileError(f"trial {trial}: {path} has no {BELIEF} messages")
-    ticks = pd.DataFrame(
-        {
-            "tick": [p["tick"] for _, p in beliefs],
-            "updated": [bool(p.get("updated", False)) for _, p in beliefs],
-            "log_time_ns": [t for t, _ in beliefs],
-            "belief": [p["belief"] for _, p in beliefs],
-        }
+    ticks = [p["tick"] for p in beliefs]
+    # The ticks in tick order (pandas' sort_values: numpy's default argsort).
+    order = np.argsort(np.asarray(ticks, dtype=np.int64))
+    tick = np.asarray(ticks, dtype=np.int64)[order]
+    sorted_ticks = tick.tolist()
+    timing_times, timing = per_topic.get(CONTROL_TICK, ([], []))
+    tick_ns = {p["tick"]: t for t, p in zip(timing_times, timing, strict=True)}
+    log_time_ns = np.array(
+        [tick_ns.get(t, b) for t, b in zip(ticks, belief_times, strict=True)], dtype=np.int64
+    )[order]
+    t0 = int(log_time_ns[0])
+    columns: dict[str, np.ndarray] = {
+        "trial": np.full(len(tick), trial, dtype=np.int64),
+        "tick": tick,
+        "updated": np.array([bool(p.get("updated", False)) for p in beliefs], dtype=bool)[order],
+        "t_s": (log_time_ns - t0) / 1e9,
+        "log_time_ns": log_time_ns,
+    }
+    crit = per_topic.get(CRITICALITY, ([], []))[1]
+    columns["C"] = np.array(_by_tick(sorted_ticks, crit, "C"), dtype=np.float64)
+    columns["critical"] = np.array(
+        [False if c is None else bool(c) for c in _by_tick(sorted_ticks, crit, "critical")],
+        dtype=bool,
     )
-    timing = per_topic.get(CONTROL_TICK)
-    if timing:
-        times = pd.Series({p["tick"]: t for t, p in timing}, name="tick_ns")
-        ticks["log_time_ns"] = ticks["tick"].map(times).fillna(ticks["log_time_ns"]).astype("int64")
-    joystick = per_topic.get(JOYSTICK, [])
-    a_h = pd.Series({p["tick"]: p["a_h"] for _, p in joystick}, dtype=object)
-    ticks["a_h"] = ticks["tick"].map(a_h)
-    crit = per_topic.get(CRITICALITY, [])
-    ticks["C"] = ticks["tick"].map(pd.Series({p["tick"]: p["C"] for _, p in crit}, dtype=float))
-    ticks["critical"] = (
-        ticks["tick"]
-        .map(pd.Series({p["tick"]: p["critical"] for _, p in crit}, dtype=object))
-        .fillna(False)
-        .astype(bool)
-    )
+    a_h = _by_tick(sorted_ticks, per_topic.get(JOYSTICK, ([], []))[1], "a_h")
+    a_h_matrix = _matrix(a_h)
+    columns.update((f"a_h_{j}", a_h_matrix[:, j]) for j in range(a_h_matrix.shape[1]))
+    present = np.array([isinstance(v, list) for v in a_h], dtype=bool)
+    lengths = np.array([len(v) if isinstance(v, list) else 0 for v in a_h], dtype=np.int64)
+    columns["a_h_norm"] = _row_norms(a_h_matrix, present, lengths)
+    belief = _matrix([beliefs[i]["belief"] for i in order.tolist()])
+    columns.update((f"belief_{j}", belief[:, j]) for j in range(belief.shape[1]))
     if robot_state:
-        robot = per_topic.get(ROBOT_STATE, [])
-        ticks["state"] = ticks["tick"].map(
-            pd.Series({p["tick"]: p["state"] for _, p in robot}, dtype=object)
-        )
-    ticks = ticks.sort_values("tick").reset_index(drop=True)
-    t0 = int(ticks["log_time_ns"].iloc[0])
-    ticks.insert(0, "trial", trial)
-    ticks.insert(3, "t_s", (ticks["log_time_ns"] - t0) / 1e9)
-    norms = [
-        kernel.norm(np.asarray(v, dtype=np.float64)) if isinstance(v, list) else np.nan
-        for v in ticks["a_h"]
-    ]
-    ticks = _spread(ticks, "a_h", "a_h")
-    ticks["a_h_norm"] = norms
-    ticks = _spread(_spread(ticks, "belief", "belief"), "state", "state")
+        robot = per_topic.get(ROBOT_STATE, ([], []))[1]
+        state = _matrix(_by_tick(sorted_ticks, robot, "state"))
+        columns.update((f"state_{j}", state[:, j]) for j in range(state.shape[1]))
+    prompt_times, prompt_payloads = per_topic.get(PROMPT, ([], []))
     prompts = pd.DataFrame(
         [
             {
@@ -449,11 +488,12 @@ def read_trial_samples(
                 "prompt_id": p["prompt_id"],
                 "delivered": bool(p["delivered"]),
             }
-            for t, p in per_topic.get(PROMPT, [])
+            for t, p in zip(prompt_times, prompt_payloads, strict=True)
             if p.get("event", "decided") == "decided"
         ],
         columns=["trial", "tick", "log_time_ns", "t_s", "prompt_id", "delivered"],
     )
+    frame_times, frame_payloads = per_topic.get(DISTRACTOR_FRAME, ([], []))
     frames = (
         pd.DataFrame(
             [
@@ -465,7 +505,7 @@ def read_trial_samples(
                     "on_target": bool(p["on_target"]),
                     "running": bool(p.get("running", True)),
                 }
-                for t, p in per_topic.get(DISTRACTOR_FRAME, [])
+                for t, p in zip(frame_times, frame_payloads, strict=True)
             ],
             columns=["trial", "frame", "log_time_ns", "t_s", "on_target", "running"],
         )
@@ -473,8 +513,8 @@ def read_trial_samples(
         .reset_index(drop=True)
     )
     prompts = prompts.sort_values("log_time_ns", kind="stable").reset_index(drop=True)
-    end = (last_ns - t0) / 1e9 if last_ns is not None else float(ticks["t_s"].iloc[-1])
-    return Samples(ticks, prompts, frames, {trial: end})
+    end = (last_ns - t0) / 1e9 if last_ns is not None else float(columns["t_s"][-1])
+    return Samples(pd.DataFrame(columns), prompts, frames, {trial: end})
 
 
 _FIXED = ("trial", "tick", "log_time_ns", "t_s")
