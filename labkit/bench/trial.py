@@ -131,9 +131,18 @@ class _TimedRecorder:
 
 
 def run_trials(
-    protocol_name: str, *, instrument: bool, seed: int = 1, max_trial_s: float | None = None
+    protocol_name: str,
+    *,
+    instrument: bool,
+    seed: int = 1,
+    max_trial_s: float | None = None,
+    keep_in: Path | None = None,
 ) -> dict[str, Any]:
-    """Run every task × condition of a bundled protocol once; return ticks, times and stages."""
+    """Run every task × condition of a bundled protocol once; return ticks, times and stages.
+
+    The trial files are recorded into a temporary folder, or into ``keep_in`` (kept) when
+    given (:mod:`labkit.bench.reader` reads them back).
+    """
 
     protocol = load_protocol(bundled_protocol(protocol_name))
     timer = _Timer()
@@ -144,7 +153,8 @@ def run_trials(
     class TimedAutonomy(SharedAutonomy):
         step = timer.wrap("inference", SharedAutonomy.step)  # type: ignore[assignment]
 
-    with tempfile.TemporaryDirectory(prefix="labkit-bench-trial-") as folder:
+    with tempfile.TemporaryDirectory(prefix="labkit-bench-trial-") as scratch:
+        folder = str(keep_in) if keep_in is not None else scratch
         n = 0
         for condition in protocol.conditions:
             for task in protocol.tasks:
