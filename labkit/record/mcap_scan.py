@@ -26,6 +26,8 @@ Examples
 
 from __future__ import annotations
 
+import collections
+import operator
 import os
 import struct
 import zlib
@@ -52,6 +54,8 @@ MessageSink = Callable[[list[tuple[int, int, bytes]]], object]
 _HEAD = struct.Struct("<BQ")
 _CHUNK_FIXED = struct.Struct("<QQQI")
 _MSG = struct.Struct("<HIQQ")
+#: A message record's header and the fields the scan uses (channel, sequence, log time).
+_HEAD_MSG = struct.Struct("<BQHIQ")
 _U32 = struct.Struct("<I")
 _U64 = struct.Struct("<Q")
 _KNOWN_OPS = frozenset(range(0x01, 0x10))
@@ -330,10 +334,11 @@ class _Scanner:
             self.scan.problems.append(chunk.problem)
             return
         messages: list[tuple[int, int, bytes]] = []
-        counts: dict[int, int] = {}
+        append = messages.append
         view = memoryview(records)
         p = 0
-        head, msg = _HEAD.unpack_from, _MSG.unpack_from
+        head, head_msg = _HEAD.unpack_from, _HEAD_MSG.unpack_from
+        message, fixed = Op.MESSAGE, _HEAD.size + _MSG.size
         if isinstance(self.keep_data, bool):
             keep_all, keep_ids = self.keep_data, frozenset[int]()
         else:
@@ -343,36 +348,38 @@ class _Scanner:
             )
         try:
             while p < usize:
-                op, n = head(records, p)
-                body_start = p + _HEAD.size
-                p = body_start + n
+                start = p
+                if p + _HEAD_MSG.size <= usize:  # a message's header and fields in one call
+                    op, n, cid, _seq, log_time = head_msg(records, p)
+                else:
+                    op, n = head(records, p)
+                p = start + _HEAD.size + n
                 if p > usize:
                     raise ValueError("a record runs past the chunk's end")
-                if op == Op.MESSAGE:
-                    cid, _seq, log_time, _pub = msg(records, body_start)
-                    messages.append(
+                if op == message:
+                    if n < _MSG.size:
+                        raise ValueError("a message record shorter than its fields")
+                    append(
                         (
                             cid,
                             log_time,
-                            records[body_start + _MSG.size : p]
-                            if keep_all or cid in keep_ids
-                            else b"",
+                            records[start + fixed : p] if keep_all or cid in keep_ids else b"",
                         )
                     )
-                    counts[cid] = counts.get(cid, 0) + 1
                 else:
-                    self._definition(op, view[body_start:p])
+                    self._definition(op, view[start + _HEAD.size : p])
         except (struct.error, ValueError, UnicodeDecodeError) as error:
             chunk.problem = f"chunk at offset {offset} holds malformed records: {error}"
             self.scan.problems.append(chunk.problem)
             return
+        counts = dict(collections.Counter(map(operator.itemgetter(0), messages)))
         chunk.ok = True
         chunk.counts = counts
         scan = self.scan
         for cid, n in counts.items():
             scan.counts[cid] = scan.counts.get(cid, 0) + n
         if messages:
-            times = [m[1] for m in messages]
+            times = list(map(operator.itemgetter(1), messages))
             lo, hi = min(times), max(times)
             scan.start_ns = lo if scan.start_ns is None else min(scan.start_ns, lo)
             scan.end_ns = hi if scan.end_ns is None else max(scan.end_ns, hi)

@@ -13,10 +13,12 @@ raw ``log_time_ns`` on the session clock.
 from __future__ import annotations
 
 import concurrent.futures
+import contextlib
 import functools
+import gc
 import multiprocessing
 import os
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, TypedDict
@@ -330,6 +332,18 @@ class StudyData:
         return rows[["participant", "status", "status_reason"]].reset_index(drop=True)
 
 
+@contextlib.contextmanager
+def _collector_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector (if it runs) for the block, then resume it."""
+    running = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if running:
+            gc.enable()
+
+
 def _matrix(values: Sequence[object]) -> np.ndarray:
     """Rows of equal-or-ragged lists as an ``(n, width)`` float64 matrix, NaN-padded.
 
@@ -404,7 +418,15 @@ def read_trial_samples(
     ``/autonomy/criticality`` and ``/robot/state``; a tick's time is its ``/control/tick``
     log time, else its belief's.
     """
-    path = Path(path)
+    # The read makes ~10 Python objects a message and keeps most till the tables are built:
+    # the cyclic garbage collector would walk them again and again and find no cycle (it
+    # cost the read about as much as the rest of its work did), so it waits until the end.
+    with _collector_paused():
+        return _read_trial_samples(Path(path), trial, robot_state=robot_state)
+
+
+def _read_trial_samples(path: Path, trial: int, *, robot_state: bool) -> Samples:
+    """:func:`read_trial_samples`, with the garbage collector paused."""
     if not path.is_file():
         raise TrialFileError(f"trial {trial}: recording {path} does not exist")
     topics = frozenset(
