@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, TypedDict
 import numpy as np
 import orjson
 import pandas as pd
+from numpy.typing import NDArray
 
 from labkit.channels import (
     BELIEF,
@@ -344,7 +345,7 @@ def _collector_paused() -> Iterator[None]:
             gc.enable()
 
 
-def _matrix(values: Sequence[object]) -> np.ndarray:
+def _matrix(values: Sequence[object]) -> NDArray[np.float64]:
     """Rows of equal-or-ragged lists as an ``(n, width)`` float64 matrix, NaN-padded.
 
     ``width`` is the longest list's length; a row that is not a list is all NaN.
@@ -360,7 +361,9 @@ def _matrix(values: Sequence[object]) -> np.ndarray:
     return matrix
 
 
-def _row_norms(matrix: np.ndarray, present: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+def _row_norms(
+    matrix: NDArray[np.float64], present: NDArray[np.bool_], lengths: NDArray[np.int64]
+) -> NDArray[np.float64]:
     """Each row's Euclidean norm over its first ``lengths[i]`` entries, NaN where not ``present``.
 
     :math:`\\lVert v \\rVert = \\sqrt{((v_0^2 + v_1^2) + v_2^2) + \\dots}`, summed column by column
@@ -474,7 +477,7 @@ def _read_trial_samples(path: Path, trial: int, *, robot_state: bool) -> Samples
         [tick_ns.get(t, b) for t, b in zip(ticks, belief_times, strict=True)], dtype=np.int64
     )[order]
     t0 = int(log_time_ns[0])
-    columns: dict[str, np.ndarray] = {
+    columns: dict[str, NDArray[np.float64] | NDArray[np.int64] | NDArray[np.bool_]] = {
         "trial": np.full(len(tick), trial, dtype=np.int64),
         "tick": tick,
         "updated": np.array([bool(p.get("updated", False)) for p in beliefs], dtype=bool)[order],
