@@ -18,11 +18,9 @@ from labkit.sim import SimulatedParticipant
 from labkit.study.demo import run_demo
 
 
-@pytest.fixture(scope="module")
-def mixed_study(tmp_path_factory: pytest.TempPathFactory) -> Path:
+def _build_mixed_study(folder: Path) -> None:
     """Four simulated participants of a mixed design (experience x feedback), Sorting only,
-    with the SUS after each condition."""
-    folder = tmp_path_factory.mktemp("factors")
+    with the SUS after each condition: ``folder/study``."""
     feedback = copy.deepcopy(designs.FEEDBACK)
     for level in feedback["levels"]:
         level["tasks"] = ["sorting"]
@@ -37,7 +35,13 @@ def mixed_study(tmp_path_factory: pytest.TempPathFactory) -> Path:
         workers=1,
         protocol=protocol,
     )
-    return folder / "study"
+
+
+@pytest.fixture(scope="module")
+def mixed_study(built_once) -> Path:
+    """The mixed-design study (:func:`_build_mixed_study`), built once per test run: under
+    pytest-xdist the workers that share this module's tests share it too (they only read it)."""
+    return built_once("export-factors-mixed", _build_mixed_study) / "study"
 
 
 @pytest.mark.slow

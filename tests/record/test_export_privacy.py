@@ -85,6 +85,38 @@ def _text_of(folder: Path) -> str:
     return "\n".join(parts)
 
 
+#: The export variants: every optional part alone, and two combinations.
+VARIANTS = {
+    "plain": [],
+    "anonymise": ["--anonymise"],
+    "include-notes": ["--include-notes"],
+    "include-demographics": ["--include-demographics"],
+    "per-condition": ["--per-condition"],
+    "all": ["--include-notes", "--include-demographics", "--per-condition", "--samples"],
+    "anonymise-all": ["--anonymise", "--include-demographics", "--per-condition", "--samples"],
+}
+
+
+@pytest.fixture(scope="module")
+def exported(study: Path, tmp_path_factory: pytest.TempPathFactory):
+    """``exported(variant)``: the study exported once per module with :data:`VARIANTS`'
+    flags (tests only read the folders; a test that needs another export makes its own).
+
+    The first anonymised export writes the study's pseudonym key; every later one reuses it.
+    """
+    home = tmp_path_factory.mktemp("exports")
+    made: dict[str, Path] = {}
+
+    def get(variant: str) -> Path:
+        if variant not in made:
+            out = home / variant
+            _run("export", study, "--out", out, *VARIANTS[variant])
+            made[variant] = out
+        return made[variant]
+
+    return get
+
+
 # ------------------------------------------------------------------------------ item 12
 def test_enrolment_warns_about_ids_that_look_like_names(tmp_path: Path) -> None:
     folder = tmp_path / "s"
@@ -117,12 +149,11 @@ def test_a_protocol_can_refuse_ids_that_look_like_names(tmp_path: Path) -> None:
 
 
 def test_anonymise_replaces_codes_by_pseudonyms_kept_only_in_the_study_folder(
-    study: Path, tmp_path: Path
+    study: Path, exported, tmp_path: Path
 ) -> None:
-    plain, anonymous, again = tmp_path / "plain", tmp_path / "anon", tmp_path / "again"
-    _run("export", study, "--out", plain, "--include-demographics")
-    flags = ["--anonymise", "--include-demographics", "--per-condition", "--samples"]
-    _run("export", study, "--out", anonymous, *flags)
+    plain = exported("include-demographics")
+    anonymous = exported("anonymise-all")  # --include-demographics --per-condition --samples
+    again = tmp_path / "again"  # a later export: the same pseudonyms
     _run("export", study, "--out", again, "--anonymise", "--include-demographics")
     text = _text_of(anonymous)
     for code in NAMES + CODES:
@@ -146,9 +177,10 @@ def test_anonymise_replaces_codes_by_pseudonyms_kept_only_in_the_study_folder(
 
 
 # ------------------------------------------------------------------------------ item 13
-def test_csv_cells_a_spreadsheet_would_run_are_defused(study: Path, tmp_path: Path) -> None:
-    out = tmp_path / "csv"
-    _run("export", study, "--out", out, "--include-demographics", "--include-notes", "--samples")
+def test_csv_cells_a_spreadsheet_would_run_are_defused(
+    study: Path, exported, tmp_path: Path
+) -> None:
+    out = exported("all")  # --include-notes --include-demographics --per-condition --samples
     demographics = pd.read_csv(out / "demographics.csv", keep_default_na=False)
     gender = dict(zip(demographics.participant, demographics.gender, strict=True))
     assert gender["JohnSmith"] == "'" + HYPERLINK
@@ -176,36 +208,21 @@ def test_csv_cells_a_spreadsheet_would_run_are_defused(study: Path, tmp_path: Pa
 
 
 # ------------------------------------------------------------------------------ item 14
-VARIANTS = {
-    "plain": [],
-    "anonymise": ["--anonymise"],
-    "include-notes": ["--include-notes"],
-    "include-demographics": ["--include-demographics"],
-    "per-condition": ["--per-condition"],
-    "all": ["--include-notes", "--include-demographics", "--per-condition", "--samples"],
-    "anonymise-all": ["--anonymise", "--include-demographics", "--per-condition", "--samples"],
-}
-
-
 @pytest.mark.parametrize(
-    "flags",
+    "variant",
     [
-        pytest.param(flags, id=name, marks=[pytest.mark.slow] if "--samples" in flags else [])
+        pytest.param(name, id=name, marks=[pytest.mark.slow] if "--samples" in flags else [])
         for name, flags in VARIANTS.items()
     ],
 )
-def test_every_export_variant_is_a_valid_data_package(
-    study: Path, tmp_path: Path, flags: list[str]
-) -> None:
-    out = tmp_path / "pkg"
-    _run("export", study, "--out", out, *flags)
+def test_every_export_variant_is_a_valid_data_package(exported, variant: str) -> None:
+    out = exported(variant)
     report = frictionless.validate(out / "datapackage.json")
     assert report.valid, report.flatten(["resourcePath", "rowNumber", "fieldName", "note"])
 
 
-def test_optional_integer_columns_stay_integer(study: Path, tmp_path: Path) -> None:
-    out = tmp_path / "notes"
-    _run("export", study, "--out", out, "--include-notes", "--include-demographics")
+def test_optional_integer_columns_stay_integer(exported) -> None:
+    out = exported("all")  # --include-notes --include-demographics (and more)
     with (out / "notes.csv").open(newline="", encoding="utf-8") as handle:
         rows = list(csv.DictReader(handle))
     assert sorted(r["session"] for r in rows) == ["", "1"], rows
@@ -243,10 +260,10 @@ def test_a_study_with_no_trials_exports_an_empty_valid_package(
 
 # ------------------------------------------------------------------------------ item 16
 @pytest.mark.slow
-def test_the_anonymised_report_shows_the_exports_pseudonyms(study: Path, tmp_path: Path) -> None:
-    plain, anonymous, report = tmp_path / "plain", tmp_path / "anon", tmp_path / "report"
-    _run("export", study, "--out", plain)
-    _run("export", study, "--out", anonymous, "--anonymise")
+def test_the_anonymised_report_shows_the_exports_pseudonyms(
+    study: Path, exported, tmp_path: Path
+) -> None:
+    plain, anonymous, report = exported("plain"), exported("anonymise"), tmp_path / "report"
     named = pd.read_csv(plain / "trials.csv").set_index("trial_id")["participant"]
     hidden = pd.read_csv(anonymous / "trials.csv").set_index("trial_id")["participant"]
     pairs = pd.DataFrame({"code": named, "pseudonym": hidden}).drop_duplicates()  # by trial_id

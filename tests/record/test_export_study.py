@@ -6,6 +6,7 @@ from __future__ import annotations
 import importlib.util
 import json
 import re
+import shutil
 from pathlib import Path
 
 import pandas as pd
@@ -31,8 +32,13 @@ def _builder():
 
 
 @pytest.fixture(scope="module")
-def study(tmp_path_factory) -> Path:
-    return _builder()(tmp_path_factory.mktemp("export") / "study")
+def study(built_once, tmp_path_factory) -> Path:
+    """The synthetic study, built once per test run (the report tests' ``synthetic-study``,
+    by the same builder) and copied here: an anonymised export writes its pseudonym key."""
+    built = built_once("synthetic-study", lambda home: _builder()(home / "study"))
+    folder = tmp_path_factory.mktemp("export") / "study"
+    shutil.copytree(built / "study", folder, symlinks=True)
+    return folder
 
 
 def _all_text(folder: Path) -> str:
