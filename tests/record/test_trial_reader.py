@@ -226,7 +226,8 @@ def _hand_made_trial(path: Path) -> None:
     """A small trial file whose ticks are out of order and miss some channels' messages.
 
     Ticks 0-5 have beliefs (tick 3 of three goals, the rest of two; tick 5 recorded before
-    tick 4); tick 2 has no joystick message and tick 4 a 3-D one; ticks 1 and 4 have no
+    tick 4); tick 2 has no joystick message and tick 4 a 3-D one (whose norm has other bits
+    when its squares are added in another order); ticks 1 and 4 have no
     criticality; tick 5 has no control tick (its time is its belief's); ticks 0 and 3 have
     no robot state. Two prompt messages (one a delivery, not a decision), three distractor
     frames (one without ``running``, logged out of order), and an end event before a last
@@ -249,7 +250,7 @@ def _hand_made_trial(path: Path) -> None:
             if tick != 5:
                 put(CONTROL_TICK, t, {"tick": tick})
             if tick != 2:
-                a_h = [0.1 * tick, -0.3, 0.7] if tick == 4 else [0.1 * tick, 0.2 / 3]
+                a_h = [0.1, 0.1, 0.3] if tick == 4 else [0.1 * tick, 0.2 / 3]
                 put(JOYSTICK, t + 1, {"tick": tick, "a_h": a_h})
             belief = [0.2, 0.3, 0.5] if tick == 3 else [1 / 3 + tick / 7, 2 / 3 - tick / 7]
             put(BELIEF, t + 2, {"tick": tick, "belief": belief, "updated": tick % 2 == 0})
