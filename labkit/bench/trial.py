@@ -232,16 +232,9 @@ def main(quick: bool) -> None:
     name = "demo-quick" if quick else "mullen2021"
     # Full runs play every trial to its end, so the mix of tasks is the demo's.
     limit = 5.0 if quick else None
-    # This machine is shared: repeat each pass and keep its quietest run (least CPU).
-    repeats = 3 if quick else 1
-    plain = min(
-        (run_trials(name, instrument=False, max_trial_s=limit) for _ in range(repeats)),
-        key=lambda r: r["cpu_ns"],
-    )
-    timed = min(
-        (run_trials(name, instrument=True, max_trial_s=limit) for _ in range(repeats)),
-        key=lambda r: sum(r["stages"].values()),
-    )
+    # One pass each: a quick run is a smoke test, a full run long enough to be steady.
+    plain = run_trials(name, instrument=False, max_trial_s=limit)
+    timed = run_trials(name, instrument=True, max_trial_s=limit)
     t = plain["ticks"]
     length = f"each ≤ {limit:.0f} s of trial time" if limit else "each to its end"
     print(
