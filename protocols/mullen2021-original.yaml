@@ -233,7 +233,7 @@ tasks:
     name: Forgetting (task 3, prior C)
     description: >-
       as Sorting, but the script then confused the depth (front/back), so the robot needed
-      teaching again; the moment is in the logged belief, not a fixed time
+      teaching again
     beta: 3.41      # as Sorting's script; measured on Forgetting's rows (see Sorting)
     state: [x, y, z]
     start: {position: [0.307, 0.001, 0.478]}
@@ -245,7 +245,14 @@ tasks:
     # of the 120 task 3 trials taught after it, to [0, 0, 0.5, 0.5], at a median 7.4 s from the
     # first row (4.1-12.8 s; python -m labkit.design.calibrate_original).
     scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}
-    forgetting: {progress_fraction: 0.5}
+    # The script confused the depth at a fixed time, not back to the prior: it moved 3/7 of
+    # the belief onto the front-bottom place, b' = (1 - w) b + w e_front_bottom (w 0.425-0.434
+    # in 39 of the 40 logged trials, median 0.429), at 24.00-24.11 s from the first row in 30
+    # of them (the other ten, users 1-3's first sessions, at 25.3-29.0 s); by then the robot
+    # had covered 0.47-0.66 of the way (python -m labkit.design.calibrate_original,
+    # forgetting). The people's belief in the true goal fell to about 0.55, where a reset to
+    # the uniform prior gives 0.25.
+    forgetting: {at_s: 24.0, toward: front_bottom, weight: 0.429}
     end: {tolerance: 0.03, time_limit_s: 120}
     start_delay_s: *start_delay
     prompts: *shelf_prompts

@@ -39,6 +39,7 @@ __all__ = [
     "PeopleMeasures",
     "calibrate",
     "fit_beta",
+    "forgetting_confusion",
     "gain_matched_beta",
     "input_bouts",
     "logged_trials",
@@ -305,6 +306,7 @@ class Calibration:
     certainty_effort_s: tuple[float, float, float, int]  # min, median, max, trials
     people: PeopleMeasures
     scripted_belief: ScriptedBeliefMeasure | None = None
+    forgetting: ForgettingMeasure | None = None
     start_motion: tuple[float, float, float, int] | None = None  # min, median, max s; trials
     per_goal_error_mps: float | None = None  # max ||logged a_r - sum_g b(g) a*_g||
     #: task -> (gain-matched β, logged gain per row, rows): :func:`gain_matched_beta`
@@ -357,6 +359,8 @@ class Calibration:
         )
         if self.scripted_belief is not None:
             lines.append(self.scripted_belief.line())
+        if self.forgetting is not None:
+            lines.append(self.forgetting.line())
         if self.start_motion is not None:
             lo, mid, hi, n = self.start_motion
             lines.append(
@@ -415,6 +419,75 @@ def scripted_belief(trials: Sequence[LoggedTrial]) -> ScriptedBeliefMeasure | No
         return None
     common = max(set(beliefs), key=beliefs.count)
     return ScriptedBeliefMeasure(tuple(times), common, beliefs.count(common) / len(beliefs))
+
+
+@dataclass(frozen=True)
+class ForgettingMeasure:
+    """When and how the Forgetting script confused the belief (:func:`forgetting_confusion`)."""
+
+    goal: int  # the goal the belief was moved onto (most common)
+    times_s: tuple[float, ...]  # per trial toward ``goal``, from the first row
+    weights: tuple[float, ...]  # per trial toward ``goal``, the share w moved onto it
+    covered: tuple[float, ...]  # per trial toward ``goal``, the fraction of the way covered
+    share: float  # of the trials with a reset, those toward ``goal``
+
+    def line(self) -> str:
+        """One line of text."""
+        t, w, c = np.asarray(self.times_s), np.asarray(self.weights), np.asarray(self.covered)
+        early = int(np.sum(t <= np.min(t) + 0.2))
+        return (
+            f"forgetting: b' = (1 - w) b + w e_g toward goal {self.goal} in {self.share:.0%} of "
+            f"{w.size} trials; w min {w.min():.3f} / median {np.median(w):.3f} / max "
+            f"{w.max():.3f}; at min {t.min():.2f} / median {np.median(t):.2f} / max "
+            f"{t.max():.2f} s ({early} within 0.2 s of the first); covered min {c.min():.2f} "
+            f"/ median {np.median(c):.2f} / max {c.max():.2f} of the way"
+        )
+
+
+#: A goal whose belief was under FROM_BELIEF and rises by more than RESET_RISE in one row
+#: without being taught there (the script's confusion; the scripted belief raises goals that
+#: were at 0.25).
+RESET_RISE = 0.2
+FROM_BELIEF = 0.05
+
+
+def forgetting_confusion(trials: Sequence[LoggedTrial]) -> ForgettingMeasure | None:
+    """The Forgetting script's reset: in each ``forgetting`` trial, the first row on which a
+    goal :math:`g` with belief under :data:`FROM_BELIEF` gains more than :data:`RESET_RISE`;
+    with :math:`b, b'` the beliefs before and after, the share moved onto it
+    :math:`w = (b'_g - b_g) / (1 - b_g)` (:meth:`labkit.protocol.tasks.Forgetting.reset_belief`
+    is :math:`b' = (1 - w)\\, b + w\\, e_g`; a row with input adds its own small update),
+    the row's time from the first row, and the fraction of the start's distance to the true
+    goal covered by then."""
+    rows: list[tuple[int, float, float, float]] = []
+    for t in trials:
+        if t.task != "forgetting":
+            continue
+        rise = np.diff(t.belief, axis=0)
+        jumps = (rise > RESET_RISE) & (t.belief[:-1] < FROM_BELIEF)
+        hits = np.flatnonzero(jumps.any(axis=1))
+        if hits.size == 0:
+            continue
+        k = int(hits[0]) + 1
+        g = int(np.argmax(rise[k - 1]))
+        before, after = float(t.belief[k - 1, g]), float(t.belief[k, g])
+        start = float(np.linalg.norm(t.goals[0, t.true_goal] - t.position[0]))
+        now = float(np.linalg.norm(t.goals[k, t.true_goal] - t.position[k]))
+        rows.append(
+            (g, float(t.t[k] - t.t[0]), (after - before) / (1.0 - before), (start - now) / start)
+        )
+    if not rows:
+        return None
+    goals = [r[0] for r in rows]
+    common = max(set(goals), key=goals.count)
+    keep = [r for r in rows if r[0] == common]
+    return ForgettingMeasure(
+        common,
+        tuple(r[1] for r in keep),
+        tuple(r[2] for r in keep),
+        tuple(r[3] for r in keep),
+        len(keep) / len(rows),
+    )
 
 
 #: How far (m) the robot must have moved from its first logged position to count as started.
@@ -658,6 +731,7 @@ def calibrate(users: Path) -> Calibration:
         certainty_effort_s=(*_range(efforts), len(efforts)),
         people=people_measures(trials),
         scripted_belief=scripted_belief(trials),
+        forgetting=forgetting_confusion(trials),
         start_motion=(*_range(starts), len(starts)),
         per_goal_error_mps=max(weighted),
     )

@@ -624,6 +624,18 @@ def _hypothesis(raw: Mapping[str, str]) -> Hypothesis:
     return Hypothesis(raw["measure"], lower, higher, raw["expect"])
 
 
+def _forgetting(raw: Mapping[str, Any], goals: list[Any]) -> Forgetting:
+    """A task's ``forgetting`` section; ``toward`` names one of its goals (checked by the
+    schema stage)."""
+    toward = raw.get("toward")
+    return Forgetting(
+        raw.get("at_s"),
+        raw.get("progress_fraction"),
+        None if toward is None else [g.id for g in goals].index(toward),
+        float(raw.get("weight", 0.0)),
+    )
+
+
 def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
     state = tuple(raw["state"])
     weight = float(raw.get("orientation_weight", 1.0))
@@ -690,9 +702,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
         time_limit_s=float(raw["end"]["time_limit_s"]),
         prompts=prompts,
         lookahead_m=raw.get("lookahead_m"),
-        forgetting=Forgetting(forgetting.get("at_s"), forgetting.get("progress_fraction"))
-        if forgetting
-        else None,
+        forgetting=_forgetting(forgetting, goals) if forgetting else None,
         obstacle=Obstacle(
             tuple(obstacle["center"]),
             tuple(obstacle["half_extents"]),

@@ -559,6 +559,14 @@ def _check_task(task: dict[str, Any], path: Path_, prompt_ids: set[str], marked:
     prior = task.get("prior", "uniform")
     if isinstance(prior, list):
         _check_distribution(prior, len(goals), (*path, "prior"), task["id"], "prior", marked)
+    toward = (task.get("forgetting") or {}).get("toward")
+    if toward is not None and toward not in goal_ids:
+        marked.problem(
+            (*path, "forgetting", "toward"),
+            "one of: " + ", ".join(goal_ids),
+            repr(toward),
+            "forgetting.toward names no goal of this task",
+        )
     scripted = task.get("scripted_belief")
     if scripted:
         _check_distribution(

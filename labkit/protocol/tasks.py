@@ -142,14 +142,29 @@ class Instruction:
 
 @dataclass(frozen=True, slots=True)
 class Forgetting:
-    """When the robot forgets: the belief resets to the prior once, at a time or a progress.
+    """When the robot forgets: the belief resets once, at a time or a progress.
 
     Exactly one of ``at_s`` (trial seconds) and ``progress_fraction`` (fraction of the start's
-    distance to the true goal that the robot has covered) is set.
+    distance to the true goal that the robot has covered) is set. Without ``toward`` the
+    belief resets to the prior. With it (a goal index) the robot is confused toward that goal:
+    a share ``weight`` :math:`w` of the belief moves onto it,
+    :math:`b' = (1 - w)\\, b + w\\, e_{toward}` (the original study's Forgetting script put
+    0.43 of the belief on the front-bottom place: :meth:`reset_belief`).
     """
 
     at_s: float | None = None
     progress_fraction: float | None = None
+    toward: int | None = None
+    weight: float = 0.0
+
+    def reset_belief(self, belief: np.ndarray, prior: np.ndarray) -> np.ndarray:
+        """The belief after the reset, from the belief ``belief`` (G,) before it and the
+        task's ``prior`` (G,): the prior, or :math:`(1 - w)\\, b + w\\, e_{toward}`."""
+        if self.toward is None:
+            return np.array(prior, dtype=np.float64)
+        out = (1.0 - self.weight) * np.asarray(belief, dtype=np.float64)
+        out[self.toward] += self.weight
+        return out
 
 
 @dataclass(frozen=True, slots=True)

@@ -502,9 +502,16 @@ class TrialController:
     def _forget(self, s: NDArray[np.float64], t_s: float, t_ns: int, i: int) -> bool:
         if not self.task.forgetting_due(s, t_s):
             return False
-        self.sa.reset()
+        forgetting = self.task.forgetting
+        assert forgetting is not None  # forgetting_due says so
+        if forgetting.toward is None:
+            self.sa.reset()
+            detail = "belief reset to the prior"
+        else:
+            self.sa.reset(forgetting.reset_belief(self.sa.belief, self.task.prior))
+            detail = f"belief confused toward {self.task.goals[forgetting.toward].id}"
         self._forgotten = True
-        self.messages.event(t_ns, "forgetting", i, "belief reset to the prior")
+        self.messages.event(t_ns, "forgetting", i, detail)
         return True
 
     def _make_certain(self) -> bool:
