@@ -44,6 +44,14 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   error was only slightly larger than on rows left alone: median 21-29° against 10-21°).
 * ``low_belief_threshold``: the logged belief in the true goal at the start of a bout on its
   own initiative in a condition without prompts (GUI, AR); median.
+* ``ar_belief_threshold``: the shown belief in the true goal below which the participant
+  starts bouts on the AR overlay: :func:`rate_change_point` of its AR rows left alone (no input
+  on the row before) from its own ``first_input_s`` on (the model's gate), each a bout's start
+  or not; per participant. Of what the overlay shows, the true goal's belief separates the
+  rows people started bouts on from those they let pass best (a two-rate log-likelihood gain
+  of 89 over one rate, pooled; the margin to the next goal 85, the top goal's belief 61): 0.19
+  starts a second below the pooled cut 0.575, 0.007 above it. The median belief at a bout's
+  start (``low_belief_threshold``, 0.44) lies below the cut: half of the bouts begin above it.
 * ``wristband_reliance``: :func:`reliance` of the participant's bouts on its own initiative a
   trial with the wristband (Haptic, AR+Haptic) and without it (GUI, AR): the share of the
   needs it let pass, waiting for a prompt.
@@ -107,6 +115,7 @@ __all__ = [
     "main",
     "participant_estimates",
     "prompt_onsets",
+    "rate_change_point",
     "reliance",
     "repeat_probability",
     "truncated_rms",
@@ -191,7 +200,11 @@ _RANGES = {
     "wrong_way_hazard_wristband_hz": (0.0, 5.0, "1/s"),
     "answer_bout_s": (0.1, 5.0, "s"),
     "answer_repeat": (0.0, 0.9, "probability"),
+    "ar_belief_threshold": (0.05, 0.95, "belief"),
 }
+
+#: The cuts :func:`rate_change_point` tries (belief).
+CUTS = tuple(round(0.05 + 0.025 * i, 3) for i in range(37))
 
 
 def prompt_onsets(trial: LoggedTrial) -> list[int]:
@@ -239,6 +252,33 @@ def repeat_probability(answered: int, bouts: int) -> float:
     if answered <= 0:
         return math.nan
     return 1.0 - answered / bouts
+
+
+def rate_change_point(
+    x: Sequence[float], started: Sequence[bool], dt: Sequence[float], cuts: Sequence[float] = CUTS
+) -> float:
+    """The cut :math:`c` of ``x`` below which bouts start at one rate and above it at another:
+    with :math:`n_<, T_<` the starts and the time (s) of the rows with :math:`x < c` (each row
+    ``dt`` long; ``started`` where a bout starts on it) and :math:`n_\\ge, T_\\ge` the rest,
+    the :math:`c` among ``cuts`` that maximises the two-rate Poisson log-likelihood
+    :math:`\\sum_{part} n \\log(n / T) - n` (NaN without a start).
+
+    >>> rate_change_point([0.2, 0.3, 0.6, 0.8], [True, True, False, False], [1, 1, 1, 1])
+    0.325
+    """
+    xs, hit, w = np.asarray(x, float), np.asarray(started, bool), np.asarray(dt, float)
+    if not hit.any():
+        return math.nan
+
+    def loglik(cut: float) -> float:
+        total = 0.0
+        for part in (xs < cut, xs >= cut):
+            n, time = float(hit[part].sum()), float(w[part].sum())
+            if n > 0:
+                total += n * math.log(n / time) - n
+        return total
+
+    return max(cuts, key=loglik)
 
 
 def lognormal_median(mean: float, log_sd: float) -> float:
@@ -339,6 +379,8 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     # known: (participant, wristband, times, positions, ways, rows with input, prompts).
     motions: list[tuple[str, bool, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[float]]]
     motions = []
+    # AR rows left alone, per participant: (trial seconds, shown belief, a bout starts there, dt).
+    shown: dict[str, list[tuple[float, float, bool, float]]] = {}
 
     def add(name: str, user: str, value: float) -> None:
         per[name].setdefault(user, []).append(value)
@@ -388,6 +430,14 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             if _own_initiative(trial, start, prompts) and trial.condition not in PROMPTED:
                 row = _row_at(trial, start)
                 add("low_belief_threshold", user, float(trial.belief[row, trial.true_goal]))
+        if trial.condition == "ar":
+            starts = {_row_at(trial, start) for start, _ in bouts}
+            rows = shown.setdefault(user, [])
+            for row in range(1, len(trial.t)):
+                if not used[row - 1]:
+                    belief = float(trial.belief[row - 1, trial.true_goal])
+                    dt = float(trial.t[row] - trial.t[row - 1])
+                    rows.append((float(trial.t[row]) - t0, belief, row in starts, dt))
         headings[user] = headings.get(user, []) + _quiet_headings(trial, used, way, distance)
         episodes = stop_episodes(
             trial.t - t0,
@@ -446,6 +496,14 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         longest.setdefault(u, []).extend(s.wait_s for s in v)
     per["stall_patience_s"] = {u: [max(v)] for u, v in longest.items() if v}
     per["answer_repeat"] = {u: [repeat_probability(*n)] for u, n in answers.items() if n[0] > 0}
+    for user, rows in shown.items():
+        if user not in per["first_input_s"]:
+            continue
+        gate = float(np.median(per["first_input_s"][user]))
+        late = [r for r in rows if r[0] >= gate]
+        cut = rate_change_point([r[1] for r in late], [r[2] for r in late], [r[3] for r in late])
+        if math.isfinite(cut):
+            per["ar_belief_threshold"][user] = [cut]
 
     def summary(name: str, values: dict[str, list[float]], statistic: str, how: str) -> Estimate:
         if statistic == "mean":
@@ -596,6 +654,14 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "mean",
             "1 - (prompts answered) / (bouts in their answer windows): the probability that "
             "an answer is followed by another; per participant",
+        ),
+        summary(
+            "ar_belief_threshold",
+            per["ar_belief_threshold"],
+            "mean",
+            "the shown belief in the true goal below which bouts start on the AR overlay: the "
+            "change point of the bout-start rate (two-rate Poisson likelihood) over the AR rows "
+            "left alone from the participant's first_input_s on; per participant",
         ),
         summary(
             "deflection",

@@ -26,7 +26,12 @@ initiative* starts at time :math:`t` when
     :math:`\\angle(v, w) = \\arccos\\frac{v \\cdot w}{\\lVert v \\rVert \\lVert w \\rVert} >`
     ``wrong_way_deg``;
   - **the AR overlay shows a low belief** (conditions with ``ar``) for ``wrong_way_reaction_s``
-    (the same visual reaction): :math:`b_{AR}(g^*) <` ``low_belief_threshold``;
+    (the same visual reaction): :math:`b_{AR}(g^*) <` ``ar_belief_threshold`` (without it
+    ``low_belief_threshold``). Of what the overlay shows, the people reacted to the true goal's
+    belief (not the top goal's, nor its margin to the next), and below the change point of
+    their bout-start rate, measured per participant (0.25-0.80, mean 0.51; the median belief at
+    a bout's start, ``low_belief_threshold``, lies below it): Sorting's split belief, 0.5 on
+    each of the two back places, is such a need;
   - **the GUI shows a low bar or its alert** (conditions with ``gui``: labkit's GUI shows one
     belief bar per goal and a text alert at critical states, :mod:`labkit.feedback.gui`) for
     ``gui_reading_delay_s``: :math:`b_{GUI}(g^*) <` ``low_belief_threshold`` or the alert on;
@@ -315,6 +320,9 @@ class NeedDrivenParticipant(SimulatedParticipant):
     def _needs(self, t: float, view: ParticipantView) -> list[str]:
         """The needs it perceives now (their onset times kept in ``_since``)."""
         threshold = self.params.low_belief_threshold
+        ar_threshold = self.params.ar_belief_threshold
+        if math.isnan(ar_threshold):
+            ar_threshold = threshold
         gui = view.gui if self._activity == "distractor" else None  # eyes on the screen
         ar = self._shown(view.ar_belief)
         bar = self._shown(gui.belief) if gui is not None else None
@@ -324,7 +332,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
             "gui_alert": named,
             "stalled": motion == "stalled",
             "wrong_way": motion == "wrong_way",
-            "ar_belief": ar is not None and ar < threshold,
+            "ar_belief": ar is not None and ar < ar_threshold,
             "gui": gui is not None
             and not named
             and (gui.alert or (bar is not None and bar < threshold)),

@@ -82,6 +82,9 @@ class ParticipantParams:
     answer_repeat : float
         The need-driven participant's probability of answering a prompt again after an
         answer, once the gap has passed (probability); optional (NaN: never again).
+    ar_belief_threshold : float
+        The need-driven participant's shown belief in the true goal on the AR overlay below
+        which it teaches (belief); optional (NaN: ``low_belief_threshold``).
     """
 
     decision_interval_s: float
@@ -117,6 +120,7 @@ class ParticipantParams:
     gui_alert_latency_s: float = math.nan
     answer_bout_s: float = math.nan
     answer_repeat: float = math.nan
+    ar_belief_threshold: float = math.nan
 
     @property
     def need_driven(self) -> bool:

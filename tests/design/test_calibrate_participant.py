@@ -228,3 +228,51 @@ def test_the_wrong_way_hazards_are_the_participants_own_episodes_acted_on_over_t
         own = episodes[wristband]
         assert len(own) > 10 and 0 < sum(e.acted for e in own) < len(own)  # some, not all
         assert estimates[name].mean == pytest.approx(stop_hazard(own), abs=1e-12), name
+
+
+def test_the_ar_belief_threshold_is_the_change_point_of_a_hand_computation() -> None:
+    # The cut of the shown belief in the true goal that best splits the AR rows left alone
+    # (from the participant's own first-input latency on) into two bout-start rates.
+    _require_data()
+    users = ["user3", "user4"]
+    trials = list(logged_trials(USERS, participants=users, tasks=["sorting", "forgetting"]))
+    estimate = {e.name: e for e in participant_estimates(trials)}["ar_belief_threshold"]
+    cuts = [0.05 + 0.025 * i for i in range(37)]
+    expected = []
+    for user in users:
+        mine = [t for t in trials if t.user == user]
+        firsts = []
+        for trial in mine:
+            bouts, _, onsets = _hand(trial)
+            if bouts and not any(0 <= bouts[0][0] - p <= ANSWER_WINDOW_S for p in onsets):
+                firsts.append(bouts[0][0] - float(trial.t[0]))
+        gate = float(np.median(firsts))
+        rows = []  # (belief shown, a bout starts on the row, the row's length)
+        for trial in (t for t in mine if t.condition == "ar"):
+            starts = {round(s, 6) for s, _ in _hand(trial)[0]}
+            for k in range(1, len(trial.t)):
+                quiet = math.hypot(*trial.a_h[k - 1]) <= 0.01
+                if quiet and trial.t[k] - trial.t[0] >= gate:
+                    start = round(float(trial.t[k]), 6) in starts
+                    rows.append(
+                        (trial.belief[k - 1][trial.true_goal], start, trial.t[k] - trial.t[k - 1])
+                    )
+
+        def loglik(cut: float, rows=rows) -> float:
+            total = 0.0
+            for below in (True, False):
+                part = [r for r in rows if (r[0] < cut) == below]
+                n, time = sum(r[1] for r in part), sum(r[2] for r in part)
+                total += n * math.log(n / time) - n if n else 0.0
+            return total
+
+        best = max(cuts, key=loglik)
+        rate = [
+            sum(r[1] for r in rows if (r[0] < best) == below)
+            / sum(r[2] for r in rows if (r[0] < best) == below)
+            for below in (True, False)
+        ]
+        assert rate[0] > 3 * rate[1]  # they taught far more often below it
+        expected.append(best)
+    assert estimate.participants == 2
+    assert estimate.mean == pytest.approx(float(np.mean(expected)), abs=1e-9)

@@ -50,6 +50,8 @@ PARAMS = {
     # A prompt answered once, with a bout_s bout (the parameters' absence); their test sets them.
     "answer_bout_s": math.nan,
     "answer_repeat": math.nan,
+    # The AR overlay read at low_belief_threshold (the parameter's absence); its test sets it.
+    "ar_belief_threshold": math.nan,
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
@@ -133,6 +135,28 @@ def test_a_low_ar_belief_moves_it_in_ar_and_a_high_one_does_not() -> None:
     unseen = participant("haptic", first_input_s=0.0)
     run(unseen, 3.0, heading(0.0))
     assert unseen.bouts == []
+
+
+def test_the_ar_overlay_is_read_at_its_own_threshold_where_one_is_given() -> None:
+    # Sorting's scripted split, 0.5 on each back place: under an AR threshold of 0.55 a need
+    # (the people's change point of their bout-start rate, 0.25-0.80), above 0.45 none; the
+    # protocol without the parameter reads the overlay at low_belief_threshold.
+    split = np.array([0.0, 0.0, 0.5, 0.5])
+    below = participant("ar", first_input_s=0.0, ar_belief_threshold=0.55)
+    decisions = run(below, 3.0, heading(0.0), ar_belief=split)
+    assert [b.reason for b in below.bouts][:1] == ["ar_belief"]
+    assert first_input(decisions) >= PARAMS["wrong_way_reaction_s"]
+    for params in (
+        {"ar_belief_threshold": 0.45},
+        {"ar_belief_threshold": 0.45, "low_belief_threshold": 0.55},
+        {},  # low_belief_threshold 0.45
+    ):
+        above = participant("ar", first_input_s=0.0, **params)
+        run(above, 3.0, heading(0.0), ar_belief=split)
+        assert above.bouts == [], params
+    read_low = participant("ar", first_input_s=0.0, low_belief_threshold=0.55)
+    run(read_low, 3.0, heading(0.0), ar_belief=split)
+    assert [b.reason for b in read_low.bouts][:1] == ["ar_belief"]
 
 
 def test_the_gui_moves_it_on_a_low_bar_or_its_alert_after_its_reading_delay() -> None:
