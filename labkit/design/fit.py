@@ -121,6 +121,8 @@ NEED_DRIVEN_FITTED: dict[str, tuple[str, str]] = {
     "bout_s": ("s", "the logs: the participants' median bout length"),
     "gap_s": ("s", "the logs: the participants' median gap between bouts"),
     "prompt_latency_s": ("s", "the logs: the participants' median prompt-to-input latency"),
+    "answer_bout_s": ("s", "the logs: the lognormal median of the participants' first answers"),
+    "answer_repeat": ("probability", "the logs: 1 - prompts answered / bouts in their windows"),
     "gui_alert_latency_s": ("s", "the logs: the participants' median first input, GUI alert"),
     "wristband_reliance": ("probability", "the logs: 1 - own bouts with / without the wristband"),
     "low_belief_threshold": ("belief", "the logs: belief in the true goal at an own bout's start"),

@@ -33,7 +33,19 @@ def test_a_need_driven_protocol_fits_the_need_driven_participant_s_parameters() 
         assert spread.min < spread.mean < spread.max, (name, spread)  # a range to fit in
         # a parameter of this participant: it reads it (the base model's distractor skill
         # is read where it plays the game, labkit.sim.participant)
-        assert name in NEED_DRIVEN or f"p.{name}" in source or name == "distractor_skill", name
+        reads = f"p.{name}" in source or f"params.{name}" in source
+        assert name in NEED_DRIVEN or reads or name == "distractor_skill", name
+
+
+def test_answering_a_prompt_is_fitted_with_its_unit_and_source() -> None:
+    # A prompt's answer (answer_bout_s, answer_repeat) is half the wristband conditions'
+    # interaction time: the fit moves it as it moves the bouts of one's own.
+    names = fit.fitted_names(ORIGINAL)
+    assert {"answer_bout_s", "answer_repeat"} <= set(names)
+    assert fit.NEED_DRIVEN_FITTED["answer_bout_s"][0] == "s"
+    assert fit.NEED_DRIVEN_FITTED["answer_repeat"][0] == "probability"
+    # a protocol without them (optional parameters) does not fit them
+    assert not {"answer_bout_s", "answer_repeat"} & set(fit.fitted_names(BUNDLED))
 
 
 def test_the_attention_model_s_protocol_keeps_its_own_fitted_set() -> None:
