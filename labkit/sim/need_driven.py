@@ -81,10 +81,13 @@ toward the goal (the largest :math:`\\cos(r, w)`). The answer is a bout of its o
 ``bout_s``): people answered with longer bouts than they taught on their own (participant
 medians 1.1-2.7 s against 0.5-2.1 s). When an answer ends it answers the same prompt again
 with probability ``answer_repeat`` :math:`q`, ``gap_s`` later (reason ``prompt_again``; an
-ordinary ``bout_s`` bout, not held by the first-input latency), and so on, :math:`1/(1-q)`
-bouts a prompt on average: the people pushed 1.56 bouts a prompt in Haptic and 1.42 in
-AR+Haptic, the later ones as long as their own (``protocols/CALIBRATION.md``, "Answering a
-prompt"). A new prompt replaces a follow-up still to come.
+ordinary ``bout_s`` bout, not held by the first-input latency), and so on while the
+follow-up would start within the prompt's answer window, :data:`ANSWER_WINDOW_S` from the
+prompt's onset (the window :math:`q` is measured in: bouts in a prompt's answer window): at
+most :math:`1/(1-q)` bouts a prompt on average; the people pushed 1.56 bouts a prompt in
+Haptic and 1.42 in AR+Haptic, the later ones as long as their own
+(``protocols/CALIBRATION.md``, "Answering a prompt"). A new prompt replaces a follow-up still
+to come.
 
 A bout lasts :math:`L = L_{50}\\, e^{\\sigma_L z}`, :math:`z \\sim N(0, 1)` (``bout_s`` is the
 participant's median :math:`L_{50}`, ``bout_log_sd`` :math:`\\sigma_L`). Throughout it pushes
@@ -134,6 +137,7 @@ if TYPE_CHECKING:
     from labkit.study.participant import ParticipantView
 
 __all__ = [
+    "ANSWER_WINDOW_S",
     "HAZARDS",
     "HEADING_WINDOW_S",
     "NEAR_M",
@@ -146,6 +150,9 @@ __all__ = [
     "truncated_angle",
 ]
 
+#: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
+#: Follow-ups of an answer start within it (``answer_repeat`` is measured in it).
+ANSWER_WINDOW_S = 8.0
 #: The robot's heading is judged from where it was this long ago (s).
 HEADING_WINDOW_S = 0.5
 #: Nearer the true goal than this (m) it does not judge the heading (the robot slows there and
@@ -439,10 +446,13 @@ class NeedDrivenParticipant(SimulatedParticipant):
 
     def _follow_up(self, t: float) -> None:
         """At the end of an answer to a haptic cue: with probability ``answer_repeat`` answer
-        it again ``gap_s`` later, unless a newer prompt is already waiting."""
+        it again ``gap_s`` later, unless a newer prompt is already waiting or that is past the
+        cue's answer window (:data:`ANSWER_WINDOW_S` from its onset)."""
         cue, self._answering = self._answering, None
         q = self.params.answer_repeat
         if cue is None or self._pending_cue is not None or math.isnan(q):
+            return
+        if t + self.params.gap_s >= cue.onset_s + ANSWER_WINDOW_S:
             return
         if self._rng.random() < q:
             self._pending_cue, self._pending_cue_t = cue, t + self.params.gap_s

@@ -52,7 +52,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M
+from labkit.sim.need_driven import ANSWER_WINDOW_S, HEADING_WINDOW_S, NEAR_M
 
 __all__ = [
     "ANSWER_WINDOW_S",
@@ -62,9 +62,6 @@ __all__ = [
     "stop_hazard",
     "wrong_way_episodes",
 ]
-
-#: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
-ANSWER_WINDOW_S = 8.0
 
 
 @dataclass(frozen=True, slots=True)

@@ -17,7 +17,7 @@ from labkit.devices.views import GuiView, HapticCue
 from labkit.errors import SimError
 from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.sim import SimulatedParticipant
-from labkit.sim.need_driven import NeedDrivenParticipant, truncated_angle
+from labkit.sim.need_driven import ANSWER_WINDOW_S, NeedDrivenParticipant, truncated_angle
 from labkit.sim.params import NEED_DRIVEN, ParticipantParams
 from labkit.study.participant import ParticipantView
 
@@ -254,6 +254,13 @@ def test_a_prompt_is_answered_with_its_own_bout_length_and_followed_up_at_its_re
     assert second.length_s == pytest.approx(PARAMS["bout_s"])
     gap = second.start_s - (first.start_s + first.length_s)
     assert PARAMS["gap_s"] <= gap <= PARAMS["gap_s"] + 2 * SLACK
+    # Follow-ups start within the prompt's answer window (8 s from its onset), where
+    # answer_repeat is measured; past it the prompt is not answered again, however sure the
+    # repeat (a prompt's answer pushed on long after the belief had moved: Forgetting's reset).
+    # The answer 4-6 s, a follow-up 7.5-8.3 s; the next would start at 9.8 s, past 9 s.
+    starts = [b.start_s for b in again.bouts]
+    assert starts[-1] < cue.onset_s + ANSWER_WINDOW_S, starts
+    assert len(starts) == 2, starts
     # without the parameters a prompt is answered once, with a bout_s bout (as before)
     plain = answered()
     assert [b.reason for b in plain.bouts] == ["prompt"]
