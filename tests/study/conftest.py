@@ -85,3 +85,19 @@ def person_session(x_display) -> Callable[..., tuple[Any, dict[str, str]]]:
         return child, env
 
     return spawn
+
+
+@pytest.fixture
+def edited_original(tmp_path: Path) -> Callable[[str, str], Path]:
+    """``edit(old, new)``: a copy of mullen2021-original whose first ``old`` is ``new`` (the
+    text must hold ``old``), for the tests that check one bad value is one clear problem."""
+    from labkit.protocol.model import bundled_protocol
+
+    def edit(old: str, new: str) -> Path:
+        text = bundled_protocol("mullen2021-original").read_text()
+        assert old in text, old
+        path = tmp_path / "edited.yaml"
+        path.write_text(text.replace(old, new, 1))
+        return path
+
+    return edit

@@ -10,6 +10,7 @@ its time, moves the belief; the bundled ``mullen2021`` keeps its reset to the pr
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -70,13 +71,8 @@ def test_the_protocols_confusion_is_the_logged_one() -> None:
     assert forgetting.at_s is not None and np.median(measured.times_s) - forgetting.at_s < 0.2
 
 
-def _edited(tmp_path: Path, new: str) -> Path:
-    text = bundled_protocol("mullen2021-original").read_text()
-    old = "forgetting: {at_s: 24.0, toward: front_bottom, weight: 0.429}"
-    assert text.count(old) == 1
-    path = tmp_path / "edited.yaml"
-    path.write_text(text.replace(old, new))
-    return path
+#: The protocol's text of Forgetting's confusion, which each case below replaces.
+EDITED = "forgetting: {at_s: 24.0, toward: front_bottom, weight: 0.429}"
 
 
 @pytest.mark.parametrize(
@@ -87,8 +83,10 @@ def _edited(tmp_path: Path, new: str) -> Path:
         ("forgetting: {at_s: 24.0, toward: front_bottom, weight: 1.5}", "<= 1"),
     ],
 )
-def test_a_bad_confusion_is_one_clear_problem(tmp_path: Path, new: str, expected: str) -> None:
-    problems = validate_protocol(_edited(tmp_path, new))
+def test_a_bad_confusion_is_one_clear_problem(
+    edited_original: Callable[[str, str], Path], new: str, expected: str
+) -> None:
+    problems = validate_protocol(edited_original(EDITED, new))
     assert len(problems) == 1, problems
     text = str(problems[0])
     assert "forgetting" in text and expected in text and "\n" not in text

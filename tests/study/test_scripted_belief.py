@@ -9,6 +9,7 @@ belief that is not a distribution over the task's goals, or that would never be 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -55,14 +56,8 @@ def test_the_belief_is_set_at_its_time_without_input_and_then_learns_from_there(
     np.testing.assert_allclose(plain.beliefs, np.tile(task.prior, (len(plain.beliefs), 1)))
 
 
-def _edited(tmp_path: Path, new: str) -> Path:
-    source = bundled_protocol("mullen2021-original")
-    text = source.read_text()
-    old = "scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}"
-    assert text.count(old) == 3
-    path = tmp_path / "edited.yaml"
-    path.write_text(text.replace(old, new, 1))
-    return path
+#: The protocol's text of the first scripted belief, which each case below replaces.
+EDITED = "scripted_belief: {at_s: 7.4, belief: [0, 0, 0.5, 0.5]}"
 
 
 @pytest.mark.parametrize(
@@ -75,9 +70,9 @@ def _edited(tmp_path: Path, new: str) -> Path:
     ],
 )
 def test_a_bad_scripted_belief_is_one_clear_problem(
-    tmp_path: Path, new: str, expected: str
+    edited_original: Callable[[str, str], Path], new: str, expected: str
 ) -> None:
-    problems = validate_protocol(_edited(tmp_path, new))
+    problems = validate_protocol(edited_original(EDITED, new))
     assert len(problems) == 1, problems
     text = str(problems[0])
     assert "scripted_belief" in text and expected in text and "\n" not in text

@@ -10,6 +10,7 @@ the protocol checker refuses a range that is empty or outlasts the trial.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -66,13 +67,8 @@ def test_the_robot_stands_still_until_its_drawn_delay_then_moves() -> None:
     assert _delay(_hands_off(3)) == delays[3]  # from the trial's seed
 
 
-def _edited(tmp_path: Path, new: str) -> Path:
-    text = bundled_protocol("mullen2021-original").read_text()
-    old = "start_delay_s: &start_delay {min: 1.0, max: 5.0}"
-    assert text.count(old) == 1
-    path = tmp_path / "edited.yaml"
-    path.write_text(text.replace(old, new))
-    return path
+#: The protocol's text of the start delay, which each case below replaces.
+EDITED = "start_delay_s: &start_delay {min: 1.0, max: 5.0}"
 
 
 @pytest.mark.parametrize(
@@ -83,8 +79,10 @@ def _edited(tmp_path: Path, new: str) -> Path:
         ("start_delay_s: &start_delay {min: 1.0}", "max"),
     ],
 )
-def test_a_bad_start_delay_is_one_clear_problem(tmp_path: Path, new: str, expected: str) -> None:
-    problems = validate_protocol(_edited(tmp_path, new))
+def test_a_bad_start_delay_is_one_clear_problem(
+    edited_original: Callable[[str, str], Path], new: str, expected: str
+) -> None:
+    problems = validate_protocol(edited_original(EDITED, new))
     # The anchor is shared by the five tasks: the first task's problem, once (the alias
     # carries the same mapping to the others, each reported at its own task).
     assert problems, new
