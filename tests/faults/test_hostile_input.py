@@ -215,6 +215,7 @@ WRONG_FIELDS = {
     "cost an array": (8, np.zeros(2)),
     "flag 2": (9, 2),
     "flag text": (11, "yes"),
+    "flag an array": (9, np.array([1, 0])),
 }
 
 
@@ -237,6 +238,26 @@ def test_the_column_check_is_never_looser_than_the_row_walk(what: str, tmp_path:
     assert not _rows_pass(bad, shapes, width)
     with pytest.raises(RecordError, match=r"data_method_A\.pkl: row 3"):
         _check_rows(bad, path, task, flags)
+
+
+@pytest.mark.parametrize(
+    "times",
+    [
+        [np.uint8(20 - k) for k in range(12)],  # wraps around in its own type
+        [True] * 6 + [False] * 6,  # bools: numpy's difference is "not equal"
+        [2**63 - 1] + [-2] * 11,  # overflows int64
+    ],
+    ids=["uint8", "bool", "int64 overflow"],
+)
+def test_times_of_any_number_type_are_ordered_as_the_walk_orders_them(times, tmp_path: Path):
+    task = load_protocol(bundled_protocol("mullen2021")).task(TASKS[("task1", None)])
+    flags = len(PROMPT_FLAGS["task1"])
+    rows = _rows("task1")
+    for row, t in zip(rows, times, strict=True):
+        row[0] = t
+    assert not _rows_pass(rows, _field_shapes(task, flags), 9 + flags)
+    with pytest.raises(RecordError, match=r"row \d+'s time .* the rows must be in time order"):
+        _check_rows(rows, tmp_path / "data_method_A.pkl", task, flags)
 
 
 # --------------------------------------------------------------------------- the commands

@@ -481,8 +481,10 @@ def _rows_pass(rows: list[object], shapes: dict[int, tuple[int, ...]], width: in
         if not np.all(np.isfinite(column)):
             return False
         columns[k] = column
-    belief = columns[7]
-    if np.any(np.diff(columns[0]) < 0) or np.any(belief < 0) or np.any(belief > 1):
+    # Compared as the walk compares them, in float64: unsigned times would wrap around in
+    # their own type, bools would be "not equal", and int64 times overflow.
+    t, belief = columns[0].astype(np.float64), columns[7]
+    if np.any(t[1:] < t[:-1]) or np.any(belief < 0) or np.any(belief > 1):
         return False
     for k in range(9, width):
         try:
@@ -526,10 +528,22 @@ def _first_bad_row(
                 )
         _real_field(row[_COST], (), f"{where} cost (field {_COST})")
         for k in range(9, width):
-            if not isinstance(row[k], bool | np.bool_) and row[k] not in (0, 1):
+            if not _is_flag(row[k]):
                 raise RecordError(
                     f"{where} field {k} is {row[k]!r}; a trigger flag is true or false"
                 )
+
+
+def _is_flag(value: object) -> bool:
+    """Whether ``value`` is one trigger flag: a bool, or a single number that is 0 or 1."""
+    if isinstance(value, bool | np.bool_):
+        return True
+    if isinstance(value, str | bytes):
+        return False
+    try:
+        return np.ndim(value) == 0 and bool(value in (0, 1))  # type: ignore[arg-type]
+    except (TypeError, ValueError):  # not a number, or not one (a ragged list)
+        return False
 
 
 def _real_field(value: object, shape: tuple[int, ...], where: str) -> NDArray[np.float64]:
