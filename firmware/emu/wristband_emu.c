@@ -400,6 +400,9 @@ int main(int argc, char **argv)
         }
         if (avr->cycle >= next_pace) {
             next_pace = avr->cycle + F_CPU_HZ / 1000u;
+            /* simavr resets the CPU itself when the watchdog fires, and its reset turns the
+             * level polling on again. */
+            if (avr_extint_is_strict_lvl_trig(avr, 0) == 1) no_level_polling(avr);
             if (trace != NULL) fflush(trace);
             if (!fast) {
                 uint64_t sim_ns = (uint64_t)((double)(avr->cycle * 1000u / (F_CPU_HZ / 1000000u))
