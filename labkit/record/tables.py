@@ -383,9 +383,12 @@ def _payloads(
 ) -> dict[str, tuple[list[int], list[dict]]]:
     """Each wanted topic's log times and decoded JSON payloads, in file order.
 
-    A topic's messages are decoded by one ``orjson.loads`` of their bodies joined into a JSON
-    array (one call, not one per message).
+    Each message's body is decoded on its own, as one JSON document: decoding a topic's
+    bodies joined into one array was a little faster, but a crafted body (empty, two values,
+    or brackets that close in the next body) then gave other values or errors than the
+    message alone would.
     """
+    loads = orjson.loads
     by_topic: dict[str, list[tuple[int, int, bytes]]] = {t: [] for t in wanted.values()}
     groups = {cid: by_topic[topic] for cid, topic in wanted.items()}
     for batch in batches:
@@ -396,7 +399,7 @@ def _payloads(
     return {
         topic: (
             [m[1] for m in messages],
-            orjson.loads(b"[" + b",".join([m[2] for m in messages]) + b"]"),
+            [loads(m[2]) for m in messages],
         )
         for topic, messages in by_topic.items()
     }

@@ -4,7 +4,9 @@
 as it was before its rewrite for speed (a per-message loop building dicts and pandas maps); the
 metrics are computed from these tables, so the reader must keep every column, dtype, order
 and value: compared on the seeded quick demo's real trial files and on a small hand-made file
-whose ticks miss some channels' messages and whose vectors are ragged.
+whose ticks miss some channels' messages and whose vectors are ragged. One difference is meant:
+where a tick has no control tick, the old reader took every tick's session-clock time through
+float64 (times above 2**53 ns lost their last bits); this one keeps the recorded integers.
 """
 
 from __future__ import annotations
@@ -288,3 +290,58 @@ def test_a_file_without_beliefs_is_still_a_clear_error(tmp_path: Path) -> None:
         w.finish()
     with pytest.raises(TrialFileError, match="has no /autonomy/belief messages"):
         read_trial_samples(path, 3)
+
+
+def _three_ticks(path: Path, base_ns: int, belief_body: bytes | None = None) -> None:
+    """Three ticks at 100 Hz from ``base_ns``; tick 2 has no control tick (its time is its
+    belief's). ``belief_body`` replaces tick 1's belief message as written."""
+    with open(path, "wb") as f:
+        w = McapWriter(f)
+        schema = w.add_schema("any", "jsonschema", b"{}")
+        ch = {t: w.add_channel(t, schema) for t in (CONTROL_TICK, BELIEF, TRIAL_EVENTS)}
+        for tick in range(3):
+            t = base_ns + 10_000_000 * tick
+            if tick != 2:
+                w.add_message(ch[CONTROL_TICK], t, orjson.dumps({"tick": tick}))
+            body = orjson.dumps({"tick": tick, "belief": [0.5, 0.5], "updated": True})
+            if tick == 1 and belief_body is not None:
+                body = belief_body
+            w.add_message(ch[BELIEF], t + 7, body)
+        w.add_message(ch[TRIAL_EVENTS], base_ns + 30_000_000, b'{"event": "end"}')
+        w.finish()
+
+
+@pytest.mark.filterwarnings("ignore:'bool' is not supported as a fill value")  # the old reader
+def test_session_clock_times_stay_exact_where_a_tick_has_no_control_tick(tmp_path: Path) -> None:
+    # Session-clock times are nanoseconds since 1970, above 2**53. Where a tick had no control
+    # tick the old reader took every tick's time through float64 (multiples of 256 ns there);
+    # this one keeps the recorded integers.
+    base = 1_766_534_400_123_456_789
+    path = tmp_path / "epoch.mcap"
+    _three_ticks(path, base)
+    new = read_trial_samples(path, 1)
+    expected = [base, base + 10_000_000, base + 20_000_007]
+    assert new.ticks["log_time_ns"].tolist() == expected
+    assert new.ticks["t_s"].tolist() == [(t - base) / 1e9 for t in expected]
+    assert new.end_s == {1: 30_000_000 / 1e9}
+    old = _reference_read(path, 1, robot_state=True)
+    assert old.ticks["log_time_ns"].tolist() != expected  # what changed, and why
+
+
+@pytest.mark.parametrize(
+    "body",
+    [b'{"tick": 1, "belief": [0.5, 0.5]},{"tick": 9, "belief": [1, 0]}', b"", b'{"tick": 1'],
+    ids=["two values", "empty", "cut short"],
+)
+def test_a_body_that_is_not_one_json_document_is_refused_as_before(
+    tmp_path: Path, body: bytes
+) -> None:
+    import gc
+
+    path = tmp_path / "bad.mcap"
+    _three_ticks(path, 1_000, belief_body=body)
+    with pytest.raises(orjson.JSONDecodeError):
+        _reference_read(path, 1, robot_state=True)
+    with pytest.raises(orjson.JSONDecodeError):
+        read_trial_samples(path, 1)
+    assert gc.isenabled()  # the read paused the collector and resumed it on the way out
