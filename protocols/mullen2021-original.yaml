@@ -415,6 +415,8 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   stall_hazard_wristband_hz: {mean: 0.05453, sd: 0.0621, min: 0, max: 0.2221}
   # from the logs: wrong_way_hazard_hz (1/s), hazard of acting on one's own on a wrong-way episode (hands off, the robot > 5 cm from the goal and moving, heading more than the participant's wrong_way_deg off the way over 0.5 s, after the trial's first input; labkit.sim.stops): episodes acted on / time at risk, GUI and AR; per participant
   wrong_way_hazard_hz: {mean: 0.2464, sd: 0.0776, min: 0.1173, max: 0.3764}
+  # from the logs: low_bar_hazard_hz (1/s), hazard of starting a bout on one's own on a low bar (GUI trials, hands off, the GUI showing the true goal's belief below the participant's low_belief_threshold and no alert, after the trial's first input; labkit.sim.stops): episodes acted on / time at risk; per participant
+  low_bar_hazard_hz: {mean: 0.1318, sd: 0.129, min: 0, max: 0.3808}
   # from the logs: stall_patience_s (s), the participant's longest stop after the first input (acted on or not): the model acts on a stop by then at the latest; per participant
   stall_patience_s: {mean: 19.15, sd: 7.95, min: 11.73, max: 33.19}
   # from the logs: answer_bout_s (s), median of the lognormal (log SD bout_log_sd) whose mean is the participant's mean length of a prompt's first answer (the first bout within 8 s after it, before the next prompt); per participant

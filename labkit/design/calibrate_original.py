@@ -76,6 +76,7 @@ class LoggedTrial:
     a_r: FloatArray  # (T, D) m/s
     belief: FloatArray  # (T, G)
     flags: NDArray[np.bool_]  # (T, F) the haptic prompts' trigger flags (users/README.md)
+    cost: FloatArray  # (T,) the original code's criticality C (m; its GUI's alert: C > sigma)
 
     @property
     def true_goal(self) -> int:
@@ -115,6 +116,7 @@ def logged_trials(
                     np.array([np.asarray(r[6], float) for r in rows]),
                     np.array([np.asarray(r[7], float) for r in rows]),
                     np.array([[bool(x) for x in r[9:]] for r in rows], dtype=bool),
+                    np.array([float(r[8]) for r in rows]),
                 )
 
 

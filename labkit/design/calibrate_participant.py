@@ -70,6 +70,13 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
   without the wristband. With the wristband the model acts at the same hazard on an episode
   its reliance did not let pass (an effective :math:`(1 - r) \\lambda`); the wristband's own
   hazard is printed beside it (:data:`CHECKS`), not written into a protocol.
+* ``low_bar_hazard_hz``: the hazard of starting a bout on one's own on a low bar
+  (:func:`~labkit.sim.stops.low_bar_episodes`: GUI trials, hands off, the GUI showing the
+  true goal's belief below the participant's own ``low_belief_threshold`` and no alert) after
+  the trial's first input, episodes acted on over their time at risk; per participant. What
+  a logged row shows is the original GUI's last update, the row before's: its belief, and its
+  alert, up while the logged cost C was over the task's threshold (the protocol's ``sigma``,
+  as the importer records ``/gui/state``).
 * ``stall_patience_s``: the participant's longest such stop (acted on or not; five of the ten
   logged participants ended their longest themselves, after 12-33 s): no one was seen to wait
   longer, and the model acts on every stop by then, prompted or not.
@@ -93,12 +100,14 @@ from pathlib import Path
 import numpy as np
 
 from labkit.design.calibrate_original import BOUT_GAP_S, USED, LoggedTrial, _bouts, logged_trials
-from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS
+from labkit.protocol.model import load_protocol
+from labkit.record.importers.mullen2021 import LOGGED_ACTION_UNIT_MPS, default_protocol_path
 from labkit.sim.need_driven import HEADING_WINDOW_S, NEAR_M, STALL_FRACTION
 from labkit.sim.stops import (
     ANSWER_WINDOW_S,
     Stop,
     engaged,
+    low_bar_episodes,
     stop_episodes,
     stop_hazard,
     wrong_way_episodes,
@@ -125,6 +134,9 @@ __all__ = [
 
 #: The conditions whose channels deliver prompts (the wristband).
 PROMPTED = ("haptic", "ar_haptic")
+#: The conditions whose GUI shows the belief bars and the alert (labkit's GUI condition; the
+#: original left its window open in every condition, but it was the GUI method's display).
+GUI_SHOWN = ("gui",)
 #: The window of the robot's velocity (s), and (NEAR_M) the distance to the goal within which
 #: heading and direction are not judged: the simulated participant's own.
 WINDOW_S = HEADING_WINDOW_S
@@ -198,6 +210,7 @@ _RANGES = {
     "stall_patience_s": (1.0, 60.0, "s"),
     "wrong_way_hazard_hz": (0.0, 5.0, "1/s"),
     "wrong_way_hazard_wristband_hz": (0.0, 5.0, "1/s"),
+    "low_bar_hazard_hz": (0.0, 5.0, "1/s"),
     "answer_bout_s": (0.1, 5.0, "s"),
     "answer_repeat": (0.0, 0.9, "probability"),
     "ar_belief_threshold": (0.05, 0.95, "belief"),
@@ -364,6 +377,21 @@ def _hazards(
     return out
 
 
+def _alert_thresholds() -> dict[str, float]:
+    """Each task's criticality threshold (m) in the original protocol: the GUI's alert is up
+    while C is over it."""
+    protocol = load_protocol(default_protocol_path())
+    return {task.id: protocol.autonomy_for("gui").for_task(task).sigma for task in protocol.tasks}
+
+
+def _shown_bar(trial: LoggedTrial, sigma: float) -> tuple[np.ndarray, np.ndarray]:
+    """What the GUI showed at each logged row: the true goal's belief and the alert of the row
+    before (the loop's last update; the first row shows its own)."""
+    belief = trial.belief[:, trial.true_goal]
+    alert = trial.cost > sigma
+    return np.concatenate((belief[:1], belief[:-1])), np.concatenate((alert[:1], alert[:-1]))
+
+
 def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     """Each need-driven parameter's estimate (module docstring), in ``NEED_DRIVEN`` order
     with ``deflection`` last."""
@@ -381,6 +409,10 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
     motions = []
     # AR rows left alone, per participant: (trial seconds, shown belief, a bout starts there, dt).
     shown: dict[str, list[tuple[float, float, bool, float]]] = {}
+    # What the GUI showed, per GUI trial, once each participant's threshold is known:
+    # (participant, times, the true goal's bar, the alert, rows with input, prompts).
+    bars: list[tuple[str, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[float]]] = []
+    alert_sigma = _alert_thresholds()
 
     def add(name: str, user: str, value: float) -> None:
         per[name].setdefault(user, []).append(value)
@@ -438,6 +470,10 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
                     belief = float(trial.belief[row - 1, trial.true_goal])
                     dt = float(trial.t[row] - trial.t[row - 1])
                     rows.append((float(trial.t[row]) - t0, belief, row in starts, dt))
+        if trial.condition in GUI_SHOWN:
+            bar, alert = _shown_bar(trial, alert_sigma[trial.task])
+            felt = [float(trial.t[k]) - t0 for k in prompts]
+            bars.append((user, trial.t - t0, bar, alert, used, felt))
         headings[user] = headings.get(user, []) + _quiet_headings(trial, used, way, distance)
         episodes = stop_episodes(
             trial.t - t0,
@@ -491,6 +527,14 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         ("wrong_way_hazard_wristband_hz", True),
     ):
         per[name] = _hazards(wrong_ways, wristband)
+    lows: dict[tuple[str, bool], list[Stop]] = {}
+    for user, t, bar, alert, used, felt in bars:
+        if user not in per["low_belief_threshold"]:
+            continue
+        threshold = float(np.median(per["low_belief_threshold"][user]))
+        episodes = low_bar_episodes(t, bar, alert, used, threshold=threshold, prompts=felt)
+        lows.setdefault((user, False), []).extend(engaged(episodes, t, used))
+    per["low_bar_hazard_hz"] = _hazards(lows, False)
     longest: dict[str, list[float]] = {}
     for (u, _), v in stops.items():
         longest.setdefault(u, []).extend(s.wait_s for s in v)
@@ -632,6 +676,15 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "mean",
             "the same with the wristband (Haptic and AR+Haptic), a check: the model's is "
             "(1 - wristband_reliance) x wrong_way_hazard_hz; per participant",
+        ),
+        summary(
+            "low_bar_hazard_hz",
+            per["low_bar_hazard_hz"],
+            "mean",
+            "hazard of starting a bout on one's own on a low bar (GUI trials, hands off, the "
+            "GUI showing the true goal's belief below the participant's low_belief_threshold "
+            "and no alert, after the trial's first input; labkit.sim.stops): episodes acted "
+            "on / time at risk; per participant",
         ),
         summary(
             "stall_patience_s",

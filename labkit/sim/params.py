@@ -31,6 +31,7 @@ NEED_DRIVEN = (
     "stall_hazard_wristband_hz",
     "stall_patience_s",
     "wrong_way_hazard_hz",
+    "low_bar_hazard_hz",
 )
 
 
@@ -70,9 +71,11 @@ class ParticipantParams:
     first_input_s, bout_s, bout_log_sd, gap_s, wrong_way_deg, wrong_way_reaction_s,
     low_belief_threshold, prompt_latency_s, direction_noise_rad, single_axis_fraction,
     wristband_reliance, stall_hazard_hz, stall_hazard_wristband_hz, stall_patience_s,
-    wrong_way_hazard_hz : float
+    wrong_way_hazard_hz, low_bar_hazard_hz : float
         The need-driven participant's (:data:`NEED_DRIVEN`, :mod:`labkit.sim.need_driven`
         documents each with its unit); NaN when the protocol does not give them.
+        ``low_bar_hazard_hz`` is drawn last (after ``ar_belief_threshold``), so adding it
+        left every other value a generator gives as it was.
     gui_alert_latency_s : float
         The need-driven participant's latency of answering a GUI alert that names a prompt
         (s); optional (NaN: ``gui_reading_delay_s``).
@@ -121,6 +124,7 @@ class ParticipantParams:
     answer_bout_s: float = math.nan
     answer_repeat: float = math.nan
     ar_belief_threshold: float = math.nan
+    low_bar_hazard_hz: float = math.nan
 
     @property
     def need_driven(self) -> bool:

@@ -1,4 +1,4 @@
-"""Stops and wrong-way headings: what the robot does, hands off, that a person may act on.
+"""Stops, wrong-way headings and low bars: what a person, hands off, may act on.
 
 One definition, used on the original study's logs (:mod:`labkit.design.calibrate_participant`
 measures the need-driven participant's stop parameters with it) and on simulated trials
@@ -37,11 +37,19 @@ off the way :math:`w_k` to the true goal: :math:`v \\cdot w_k < \\lVert v \\rVer
 w_k \\rVert \\cos\\theta_{ww}` (the need-driven participant's ``wrong_way`` need). Its maximal
 runs are *wrong-way episodes*, ended, acted on or censored, as stops are.
 
+A row is *under a low bar* (:func:`low_bar_episodes`) when it has no input and the GUI shows
+no alert and the true goal's belief :math:`b_k < b_{low}` (``low_belief_threshold``): the
+need-driven participant's ``low_bar`` need. What a row *shows* is the caller's (the
+calibration gives a logged row the GUI of the row before, the loop's last update). Its
+maximal runs are *low-bar episodes*, ended, acted on or censored, as stops are: one ends
+acted on at a row with input, censored when the bar rises to the threshold or the alert
+comes up first.
+
 With exponential waits (a constant hazard :math:`\\lambda` of acting, per second of stop) the
 maximum-likelihood hazard of stops some of which were censored is the number acted on over the
 total time at risk: :math:`\\hat\\lambda = \\sum_i \\delta_i / \\sum_i w_i`
 (:func:`stop_hazard`; :math:`\\delta_i` = 1 when stop :math:`i` was acted on); the same for
-wrong-way episodes.
+wrong-way and low-bar episodes.
 """
 
 from __future__ import annotations
@@ -58,6 +66,7 @@ __all__ = [
     "ANSWER_WINDOW_S",
     "Stop",
     "engaged",
+    "low_bar_episodes",
     "stop_episodes",
     "stop_hazard",
     "wrong_way_episodes",
@@ -120,6 +129,29 @@ def wrong_way_episodes(
             continue
         v = (position[k] - position[j]) / float(t[k] - t[j])
         flagged[k] = float(v @ way[k]) < speed * distance * limit
+    return _episodes(t, flagged, used, prompts)
+
+
+def low_bar_episodes(
+    t: NDArray[np.float64],
+    shown: NDArray[np.float64],
+    alert: NDArray[np.bool_],
+    used: NDArray[np.bool_],
+    *,
+    threshold: float,
+    prompts: Sequence[float] = (),
+) -> list[Stop]:
+    """A trial's low-bar episodes (module docstring): as :func:`stop_episodes`, with ``shown``
+    (T,) the true goal's belief the GUI shows at each row, ``alert`` (T,) whether it shows its
+    alert there and ``threshold`` the belief below which the bar is low.
+
+    Rows every 0.5 s, input on the third: an episode acted on, then one to the trial's end.
+
+    >>> used, alert = np.array([False, False, True, False, False, False]), np.zeros(6, bool)
+    >>> low_bar_episodes(0.5 * np.arange(6), np.full(6, 0.2), alert, used, threshold=0.4)
+    [Stop(start_s=0.0, wait_s=1.0, acted=True), Stop(start_s=1.5, wait_s=1.0, acted=False)]
+    """
+    flagged = ~used & ~alert & (shown < threshold)
     return _episodes(t, flagged, used, prompts)
 
 

@@ -39,6 +39,7 @@ def _trial(a_h: list[float], belief_true: list[float] | None = None) -> LoggedTr
         np.zeros((n, 3)),
         belief,
         np.zeros((n, 1), dtype=bool),
+        np.zeros(n),
     )
 
 
@@ -60,7 +61,7 @@ def test_the_scripted_belief_is_the_first_change_without_input_before_any_input(
         belief[set_at:] = [0.0, 0.0, 0.5, 0.5]
         return LoggedTrial(*[getattr(base, f) for f in ("user", "condition")], "sorting",
                            base.t, base.position, base.goals, base.a_h, base.a_star, base.a_r,
-                           belief, base.flags)  # fmt: skip
+                           belief, base.flags, base.cost)  # fmt: skip
 
     quiet = [0.0] * 12
     measure = scripted_belief([trial(quiet, 5), trial(quiet, 9), trial([0, 1, *quiet[2:]], 8)])

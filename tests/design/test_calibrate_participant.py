@@ -276,3 +276,56 @@ def test_the_ar_belief_threshold_is_the_change_point_of_a_hand_computation() -> 
         expected.append(best)
     assert estimate.participants == 2
     assert estimate.mean == pytest.approx(float(np.mean(expected)), abs=1e-9)
+
+
+def test_the_low_bar_hazard_is_a_hand_computation_of_the_gui_starts_under_a_low_bar() -> None:
+    # GUI trials, rows without input where the GUI (the row before's update) shows the true
+    # goal's belief below the participant's own low_belief_threshold and no alert (the logged
+    # cost over the task's sigma): runs of them, after the trial's first input, ended acted on
+    # at a row with input, else censored; starts over the time at risk, per participant.
+    _require_data()
+    users = ["user3", "user4"]
+    trials = list(logged_trials(USERS, participants=users, tasks=["placing", "avoiding"]))
+    estimate = {e.name: e for e in participant_estimates(trials)}["low_bar_hazard_hz"]
+    original = load_protocol(REPO / "protocols" / "mullen2021-original.yaml")
+    sigma = {"placing": 0.04, "avoiding": 0.0161}
+    assert all(original.task(task).sigma == value for task, value in sigma.items())
+    hazards = []
+    for user in users:
+        mine = [t for t in trials if t.user == user]
+        starts = []  # the true goal's belief at a bout's start on its own initiative, GUI/AR
+        for trial in (t for t in mine if t.condition in ("gui", "ar")):
+            bouts, _, onsets = _hand(trial)
+            for start, _ in bouts:
+                if not any(0 <= start - p <= ANSWER_WINDOW_S for p in onsets):
+                    row = next(k for k in range(len(trial.t)) if trial.t[k] >= start - 1e-9)
+                    starts.append(trial.belief[row][trial.true_goal])
+        threshold = float(np.median(starts))
+        acted, at_risk = 0, 0.0
+        for trial in (t for t in mine if t.condition == "gui"):
+            assert not trial.flags.any()  # no prompt is felt in GUI
+            n = len(trial.t)
+            used = [math.hypot(*trial.a_h[k]) > 0.01 for k in range(n)]
+            first = next(trial.t[k] for k in range(n) if used[k])
+            low = [
+                not used[k]
+                and trial.belief[max(k - 1, 0)][trial.true_goal] < threshold
+                and not trial.cost[max(k - 1, 0)] > sigma[trial.task]
+                for k in range(n)
+            ]
+            k = 0
+            while k < n:
+                if not low[k]:
+                    k += 1
+                    continue
+                a = k
+                while k < n and low[k]:
+                    k += 1
+                if trial.t[a] > first:
+                    at_risk += trial.t[min(k, n - 1)] - trial.t[a]
+                    acted += k < n and used[k]
+        assert 0 < acted < at_risk  # some starts, at under one a second
+        hazards.append(acted / at_risk)
+    assert estimate.participants == 2 and estimate.unit == "1/s"
+    assert estimate.mean == pytest.approx(float(np.mean(hazards)), abs=1e-12)
+    assert estimate.sd == pytest.approx(float(np.std(hazards, ddof=1)), abs=1e-12)
