@@ -113,9 +113,9 @@ FITTED = (
 #: their unit and where their plausible range (the protocol's ``min``-``max``) comes from;
 #: each drives a mechanism one of the measures sees. Its others stay as the logs give them
 #: (``python -m labkit.design.calibrate_participant``): a threshold defined by a percentile
-#: (``wrong_way_deg``), the stops' hazards and patience, the direction's precision, the
-#: within-participant spread of bouts, and the literature's reaction time. The attention
-#: model's (``FITTED``) drive nothing in this participant.
+#: (``wrong_way_deg``), the stops' and the low bar's hazards and the patience, the direction's
+#: precision, the within-participant spread of bouts, and the literature's reaction time. The
+#: attention model's (``FITTED``) drive nothing in this participant.
 NEED_DRIVEN_FITTED: dict[str, tuple[str, str]] = {
     "first_input_s": ("s", "the logs: the participants' median first input on their own"),
     "bout_s": ("s", "the logs: the participants' median bout length"),
@@ -940,10 +940,10 @@ MECHANISMS = {
 #: The same for the need-driven participant (:mod:`labkit.sim.need_driven`).
 NEED_DRIVEN_MECHANISMS = {
     "interaction_time_s": "bouts of input: when they start (first_input_s, the needs it sees: "
-    "a wrong heading (wrong_way_hazard_hz), a low shown belief (low_belief_threshold), the GUI's "
-    "alert (gui_alert_latency_s), a stop), how long they last (bout_s) and the gap between "
-    "(gap_s); with the wristband, how often it waits for a prompt (wristband_reliance) and how "
-    "soon it answers one (prompt_latency_s)",
+    "a wrong heading (wrong_way_hazard_hz), a low shown belief (low_belief_threshold; a low "
+    "GUI bar at low_bar_hazard_hz), the GUI's alert (gui_alert_latency_s), a stop), how long "
+    "they last (bout_s) and the gap between (gap_s); with the wristband, how often it waits "
+    "for a prompt (wristband_reliance) and how soon it answers one (prompt_latency_s)",
     "teaching_efficiency": "belief gained per second of input: the robot's inference (the "
     "tasks' beta, alpha) and which axis a bout pushes (single_axis_fraction, the shown belief)",
     "distractor_score": "time on the screen (time spent teaching) and distractor_skill",

@@ -32,9 +32,11 @@ initiative* starts at time :math:`t` when
     their bout-start rate, measured per participant (0.25-0.80, mean 0.51; the median belief at
     a bout's start, ``low_belief_threshold``, lies below it): Sorting's split belief, 0.5 on
     each of the two back places, is such a need;
-  - **the GUI shows a low bar or its alert** (conditions with ``gui``: labkit's GUI shows one
-    belief bar per goal and a text alert at critical states, :mod:`labkit.feedback.gui`) for
-    ``gui_reading_delay_s``: :math:`b_{GUI}(g^*) <` ``low_belief_threshold`` or the alert on;
+  - **the GUI shows its alert** (conditions with ``gui``: labkit's GUI shows one belief bar
+    per goal and a text alert at critical states, :mod:`labkit.feedback.gui`; the need
+    ``gui``) for ``gui_reading_delay_s``;
+  - **the GUI shows a low bar, and no alert** (the need ``low_bar``):
+    :math:`b_{GUI}(g^*) <` ``low_belief_threshold``, acted on at a hazard (below);
   - **the GUI's alert names a prompt** (``feedback.gui_alert: prompt``, the original study's
     GUI: "Critical State Z!", up for as long as the state stays critical; the need
     ``gui_alert``) for ``gui_alert_latency_s`` from the alert's onset (the logs: people's
@@ -65,6 +67,21 @@ measures the hazard the same way on the logs and on simulated trials). The patie
 every trial from deadlocking: a stop that no prompt ends is acted on within
 :math:`T_{patience}` (at most 33 s, the longest stop anyone was seen to wait; and no later
 than the gates below allow), so the robot always gets going again before the time limit.
+
+**A low bar** (``low_bar``) is acted on at the hazard :math:`\\lambda_{bar}`
+(``low_bar_hazard_hz``): at each decision :math:`k` of the state, hands off (its eyes on the
+screen), it decides to act with probability
+
+.. math:: p_k = 1 - e^{-\\lambda_{bar} (t_k - t_{k-1})} \\approx \\lambda_{bar}\\, \\Delta t,
+
+drawn from its own generator, :math:`t_{k-1}` the state's previous decision (its onset at
+the first). The decision, once made, holds while the state lasts: a gate that holds the bout
+back (the first-input latency, the gap after the last bout) delays it to the gate's opening,
+so the hazard runs over all the hands-off time in the state, as it is measured on the people
+(episodes from the end of the last bout, :func:`labkit.sim.stops.low_bar_episodes`). In
+Placing's eight goals the bar stays low for most of a trial; a latency would start a bout
+after every gap there, where the people, hands off under a low bar with no alert up, started
+one at 0.13 a second (participant mean; 0-0.38 over the ten; ``protocols/CALIBRATION.md``).
 
 **Reliance on the wristband** (``wristband_reliance``, :math:`r`): in a condition with the
 haptic channel a due need other than a stopped robot is let pass with probability :math:`r`,
@@ -161,9 +178,9 @@ NEAR_M = 0.05
 #: Slower than this fraction of ``max_speed`` the robot counts as not making way.
 STALL_FRACTION = 0.05
 #: The needs it perceives (module docstring), in the order it acts on them.
-NEEDS = ("gui_alert", "stalled", "wrong_way", "ar_belief", "gui")
+NEEDS = ("gui_alert", "stalled", "wrong_way", "ar_belief", "gui", "low_bar")
 #: The needs reliance on the wristband lets pass: not a stopped robot, which no prompt moves.
-WAITED_FOR = ("gui_alert", "wrong_way", "ar_belief", "gui")
+WAITED_FOR = ("gui_alert", "wrong_way", "ar_belief", "gui", "low_bar")
 #: The needs that are requests, answered without waiting for the first-input latency.
 REQUESTS = ("gui_alert",)
 #: The needs acted on after a wait drawn from a hazard (module docstring), not a latency.
@@ -173,8 +190,8 @@ HAZARDS = ("stalled", "wrong_way")
 @dataclass(frozen=True, slots=True)
 class Bout:
     """One bout of input: when it started, why (``stalled``, ``wrong_way``, ``ar_belief``,
-    ``gui``, ``gui_alert``, ``prompt``, ``prompt_again``), how long it was drawn to last (s)
-    and its direction's angle off (rad)."""
+    ``gui``, ``low_bar``, ``gui_alert``, ``prompt``, ``prompt_again``), how long it was drawn
+    to last (s) and its direction's angle off (rad)."""
 
     start_s: float
     reason: str
@@ -245,6 +262,10 @@ class NeedDrivenParticipant(SimulatedParticipant):
             "wrong_way": p.wrong_way_hazard_hz,
         }
         self._wait = dict.fromkeys(HAZARDS, math.inf)
+        # A low bar's decision to act (module docstring): the last decision's time in the
+        # state, and whether it has decided.
+        self._low_bar_t = -math.inf
+        self._low_bar_acts = False
 
     # ------------------------------------------------------------------ per decision
     def _decide(self, t: float, view: ParticipantView) -> SimAction:
@@ -340,9 +361,8 @@ class NeedDrivenParticipant(SimulatedParticipant):
             "stalled": motion == "stalled",
             "wrong_way": motion == "wrong_way",
             "ar_belief": ar is not None and ar < ar_threshold,
-            "gui": gui is not None
-            and not named
-            and (gui.alert or (bar is not None and bar < threshold)),
+            "gui": gui is not None and not named and gui.alert,
+            "low_bar": gui is not None and not gui.alert and bar is not None and bar < threshold,
         }
         for need, on in now.items():
             if not on:
@@ -352,7 +372,22 @@ class NeedDrivenParticipant(SimulatedParticipant):
                 self._since[need] = t
                 if need in HAZARDS:
                     self._wait[need] = self.episode_wait(need)
+        if now["low_bar"]:
+            self._decide_on_low_bar(t)
         return [n for n, on in now.items() if on]
+
+    def _decide_on_low_bar(self, t: float) -> None:
+        """One decision of a low bar's hazard (module docstring): with probability
+        :math:`1 - e^{-\\lambda_{bar}\\, \\Delta t}` since the state's previous decision
+        (none at its onset), it decides to act; the decision holds while the state lasts."""
+        since = self._since["low_bar"]
+        if since == t:  # the onset: nothing at risk yet
+            self._low_bar_t, self._low_bar_acts = t, False
+            return
+        dt, self._low_bar_t = t - self._low_bar_t, t
+        if not self._low_bar_acts:
+            chance = -math.expm1(-self.params.low_bar_hazard_hz * dt)
+            self._low_bar_acts = bool(self._rng.random() < chance)
 
     def _shown(self, belief: np.ndarray | None) -> float | None:
         """The shown belief in the true goal (None before a display shows one)."""
@@ -372,12 +407,15 @@ class NeedDrivenParticipant(SimulatedParticipant):
         return min(float(self._rng.exponential(1.0 / hazard)), patience)
 
     def _due(self, need: str) -> float:
-        """When a need that began at ``_since[need]`` moves it: its reaction latency later, or
-        for a stop or a wrong heading its drawn wait."""
+        """When a need that began at ``_since[need]`` moves it: its reaction latency later, for
+        a stop or a wrong heading its drawn wait, for a low bar its onset once it has decided
+        to act (never before)."""
         since = self._since[need]
         assert since is not None
         if need in HAZARDS:
             return since + self._wait[need]
+        if need == "low_bar":
+            return since if self._low_bar_acts else math.inf
         p = self.params
         if need == "gui_alert":
             latency = (

@@ -52,12 +52,17 @@ PARAMS = {
     "answer_repeat": math.nan,
     # The AR overlay read at low_belief_threshold (the parameter's absence); its test sets it.
     "ar_belief_threshold": math.nan,
+    # A low bar on the GUI acted on at once (its own test sets the hazard).
+    "low_bar_hazard_hz": 1e3,
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
 
-def participant(condition: str = "haptic", **params: float) -> NeedDrivenParticipant:
-    sim = SimulatedParticipant.from_protocol(ORIGINAL, 0, 3)
+def participant(
+    condition: str = "haptic", *, index: int = 0, seed: int = 3, **params: float
+) -> NeedDrivenParticipant:
+    """Participant ``index`` of ``seed``, with :data:`PARAMS` and ``params``, begun on Sorting."""
+    sim = SimulatedParticipant.from_protocol(ORIGINAL, index, seed)
     assert isinstance(sim, NeedDrivenParticipant)
     sim.params = dataclasses.replace(sim.params, **{**PARAMS, **params})
     sim.begin_trial(SORTING, ORIGINAL.condition(condition))
@@ -159,21 +164,51 @@ def test_the_ar_overlay_is_read_at_its_own_threshold_where_one_is_given() -> Non
     assert [b.reason for b in read_low.bouts][:1] == ["ar_belief"]
 
 
-def test_the_gui_moves_it_on_a_low_bar_or_its_alert_after_its_reading_delay() -> None:
+def test_the_gui_moves_it_on_its_alert_after_its_reading_delay_and_on_a_low_bar() -> None:
     names = tuple(g.name for g in SORTING.goals)
     low = np.full(4, 0.25)
     high = np.full(4, 0.1 / 3)
     high[TRUE] = 0.9
     for view, fires in (
-        (GuiView(names, low), True),
-        (GuiView(names, high), False),
-        (GuiView(names, high, alert=True), True),
+        (GuiView(names, low), "low_bar"),
+        (GuiView(names, high), None),
+        (GuiView(names, high, alert=True), "gui"),
+        (GuiView(names, low, alert=True), "gui"),  # the alert, not the bar, is read
     ):
         sim = participant("gui", first_input_s=0.0)
         decisions = run(sim, 3.0, heading(0.0), gui=view)
-        assert [b.reason for b in sim.bouts][:1] == (["gui"] if fires else [])
-        if fires:
+        assert [b.reason for b in sim.bouts][:1] == ([fires] if fires else [])
+        if fires == "gui":
             assert first_input(decisions) >= PARAMS["gui_reading_delay_s"]
+
+
+def test_a_low_bar_moves_it_at_its_hazard_not_after_every_gap() -> None:
+    # Hands off under a low bar (no alert) it acts with probability 1 - exp(-lambda dt) at
+    # each decision: by 2 s from the onset, at lambda = 0.5/s, in 1 - exp(-1) = 63 % of the
+    # trials (a latency rule: in every one, at the reading delay).
+    names = tuple(g.name for g in SORTING.goals)
+    low = GuiView(names, np.full(4, 0.25))
+    trials, acted = 300, 0
+    for k in range(trials):
+        sim = participant("gui", index=k, seed=9, first_input_s=0.0, low_bar_hazard_hz=0.5)
+        run(sim, 2.0, heading(0.0), gui=low)
+        acted += any(b.reason == "low_bar" for b in sim.bouts)
+    # Binomial, +-4 SD of 300 about 0.632 (a decision up to one interval late: a little less).
+    assert 0.52 * trials <= acted <= 0.74 * trials, acted
+    # At a zero hazard it never acts on the bar, however long it stays low.
+    idle = participant("gui", first_input_s=0.0, low_bar_hazard_hz=0.0)
+    run(idle, 10.0, heading(0.0), gui=low)
+    assert idle.bouts == []
+    # A decision made while a gate holds the bout back (the first-input latency, the gap)
+    # starts it when the gate opens: at a high hazard, bouts at 2.0 s, then one bout and one
+    # gap apart (0.8 + 1.5 s), as the old rule's after every gap.
+    eager = participant("gui", first_input_s=2.0, low_bar_hazard_hz=1e3)
+    run(eager, 7.5, heading(0.0), gui=low)
+    starts = [b.start_s for b in eager.bouts]
+    assert {b.reason for b in eager.bouts} == {"low_bar"} and len(starts) == 3
+    assert PARAMS["first_input_s"] <= starts[0] <= PARAMS["first_input_s"] + SLACK
+    for a, b in itertools.pairwise(starts):
+        assert 0.8 + PARAMS["gap_s"] <= b - a <= 0.8 + PARAMS["gap_s"] + 2 * SLACK
 
 
 def test_a_gui_alert_naming_a_prompt_is_answered_along_it_and_again_while_it_stays_up() -> None:
@@ -347,18 +382,8 @@ def test_a_wrong_heading_is_acted_on_at_its_hazard_not_whenever_it_lasts_a_react
 
     trials, acted = 300, 0
     for k in range(trials):
-        sim = SimulatedParticipant.from_protocol(ORIGINAL, k, 5)
-        assert isinstance(sim, NeedDrivenParticipant)
-        sim.params = dataclasses.replace(
-            sim.params,
-            **{
-                **PARAMS,
-                "first_input_s": 0.0,
-                "wrong_way_hazard_hz": 0.25,
-                "stall_patience_s": 30.0,
-            },
-        )
-        sim.begin_trial(SORTING, ORIGINAL.condition("gui"))
+        rates = {"wrong_way_hazard_hz": 0.25, "stall_patience_s": 30.0}
+        sim = participant("gui", index=k, seed=5, first_input_s=0.0, **rates)
         run(sim, 4.0, episode)
         acted += any(b.reason == "wrong_way" for b in sim.bouts)
     # 1 - exp(-0.25 L) for L in 1.0-2.0 s: 22-39 %; binomial ±4 SD of 300 about those: 15-47 %.
@@ -420,12 +445,9 @@ def test_reliance_lets_that_share_of_need_episodes_pass_drawn_once_per_episode()
     for name, shown in (("once", low), ("twice", twice)):
         acted[name] = 0
         for k in range(trials):
-            sim = SimulatedParticipant.from_protocol(ORIGINAL, k, 7)
-            assert isinstance(sim, NeedDrivenParticipant)
-            sim.params = dataclasses.replace(
-                sim.params, **{**PARAMS, "first_input_s": 0.0, "wristband_reliance": 0.7}
+            sim = participant(
+                "ar_haptic", index=k, seed=7, first_input_s=0.0, wristband_reliance=0.7
             )
-            sim.begin_trial(SORTING, ORIGINAL.condition("ar_haptic"))
             run(sim, 6.0, heading(0.0), ar_belief=shown)
             acted[name] += bool(sim.bouts)
     # Binomial, ±4 SD: 60 ± 26 of 200 with one episode, 102 ± 28 with two.
