@@ -166,7 +166,7 @@ class _Marked:
             )
         )
 
-    def build(self, loader: yaml.SafeLoader, node: yaml.Node, path: Path_) -> Any:
+    def build(self, loader: _BoundedLoader, node: yaml.Node, path: Path_) -> Any:
         self.built += 1
         if self.built > MAX_YAML_NODES:  # aliases expand: count what is built, not read
             raise _YamlBoundError(
@@ -228,16 +228,36 @@ class _YamlBoundError(yaml.YAMLError):
         self.what, self.line = what, line
 
 
-class _BoundedLoader(yaml.SafeLoader):
+try:
+    # libyaml's reader, scanner and parser, in C: composing a bundled protocol from its events
+    # took 4 ms where PyYAML's own took 31 ms, and every labkit command reads a protocol.
+    from yaml.cyaml import CParser as _YamlEvents
+except ImportError:  # a PyYAML built without libyaml: the same events, from Python
+
+    class _YamlEvents(yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser):  # type: ignore[no-redef]
+        def __init__(self, stream: str) -> None:
+            yaml.reader.Reader.__init__(self, stream)
+            yaml.scanner.Scanner.__init__(self)
+            yaml.parser.Parser.__init__(self)
+
+
+class _BoundedLoader(
+    yaml.composer.Composer, _YamlEvents, yaml.constructor.SafeConstructor, yaml.resolver.Resolver
+):
     """PyYAML's safe loader that refuses deep nesting and many aliases while composing.
 
     Composing is recursive in PyYAML (50,000 nested ``[`` would exhaust Python's stack) and an
     alias is a pointer, so a few hundred bytes can describe billions of nodes (the "billion
-    laughs"); both are refused here, as the nodes are read, before anything is built.
+    laughs"); both are refused here, as the nodes are read, before anything is built. The nodes
+    are composed by PyYAML's Python composer (first in the bases, so libyaml's own recursive
+    composer is never used) from the events of :data:`_YamlEvents`.
     """
 
     def __init__(self, stream: str) -> None:
-        super().__init__(stream)
+        _YamlEvents.__init__(self, stream)
+        yaml.constructor.SafeConstructor.__init__(self)
+        yaml.resolver.Resolver.__init__(self)
+        yaml.composer.Composer.__init__(self)
         self._depth = 0
         self._aliases = 0
 
@@ -251,14 +271,27 @@ class _BoundedLoader(yaml.SafeLoader):
                 )
         self._depth += 1
         if self._depth > MAX_YAML_DEPTH:
-            raise _YamlBoundError(
-                f"nesting deeper than {MAX_YAML_DEPTH} levels",
-                self.peek_event().start_mark.line + 1,
-            )
+            raise _YamlBoundError(_TOO_DEEP, self.peek_event().start_mark.line + 1)
         try:
             return super().compose_node(parent, index)
         finally:
             self._depth -= 1
+
+
+_TOO_DEEP = f"nesting deeper than {MAX_YAML_DEPTH} levels"
+
+
+def _refused(file: str, what: str, line: int) -> ProtocolProblem:
+    """The problem of a file refused by a bound of :class:`_BoundedLoader` or libyaml."""
+    return ProtocolProblem(
+        file,
+        line,
+        "",
+        "a plain protocol file",
+        what,
+        "the file is refused before it is read: a protocol needs no deep "
+        "nesting and few aliases (is it the file you meant?)",
+    )
 
 
 def _parse(text: str, file: str) -> tuple[Any, _Marked]:
@@ -295,32 +328,27 @@ def _parse(text: str, file: str) -> tuple[Any, _Marked]:
         finally:
             loader.dispose()
     except _YamlBoundError as error:
-        marked.problems.append(
-            ProtocolProblem(
-                file,
-                error.line,
-                "",
-                "a plain protocol file",
-                error.what,
-                "the file is refused before it is read: a protocol needs no deep "
-                "nesting and few aliases (is it the file you meant?)",
-            )
-        )
+        marked.problems.append(_refused(file, error.what, error.line))
         return None, marked
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         line = mark.line + 1 if mark is not None else 0
         reason = getattr(error, "problem", None) or str(error).splitlines()[0]
-        marked.problems.append(
-            ProtocolProblem(
-                file,
-                line,
-                "",
-                "valid YAML",
-                f"a YAML syntax error: {reason}",
-                "the file is not valid YAML; fix the syntax at this line",
+        if "maximum nesting depth" in reason:
+            # libyaml's own bound (1,000 levels), met when its scanner reads far ahead of
+            # the composer: the same refusal as the composer's.
+            marked.problems.append(_refused(file, _TOO_DEEP, line))
+        else:
+            marked.problems.append(
+                ProtocolProblem(
+                    file,
+                    line,
+                    "",
+                    "valid YAML",
+                    f"a YAML syntax error: {reason}",
+                    "the file is not valid YAML; fix the syntax at this line",
+                )
             )
-        )
         return None, marked
     if not isinstance(data, dict):
         marked.problem(
