@@ -39,12 +39,17 @@ MODULES: dict[str, tuple[str, ...]] = {
 }
 
 
-def loaded_by_import(module: str) -> list[str]:
-    """The modules in ``sys.modules`` after ``import module`` in a fresh interpreter."""
-    code = f"import json, sys\nimport {module}\nprint(json.dumps(list(sys.modules)))"
+def loaded_by(code: str) -> list[str]:
+    """The modules in ``sys.modules`` after running ``code`` in a fresh interpreter."""
+    code = f"import json, sys\n{code}\nprint(json.dumps(list(sys.modules)))"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     return json.loads(done.stdout)
+
+
+def loaded_by_import(module: str) -> list[str]:
+    """The modules in ``sys.modules`` after ``import module`` in a fresh interpreter."""
+    return loaded_by(f"import {module}")
 
 
 @pytest.mark.parametrize("module", sorted(MODULES))
@@ -97,6 +102,16 @@ def test_a_simulated_session_loads_numba_but_no_analysis_library(study: Path) ->
     assert ran.exit_code == 0 and "numba" in ran.modules  # its trials ran, compiled
     unwanted = set(heavy_in(ran.modules)) - {"sqlalchemy", "numba"}
     assert not unwanted, f"a simulated session loads {sorted(unwanted)}"
+
+
+def test_the_screens_process_draws_its_game_without_numba() -> None:
+    # The distractor screen's process draws the game as it starts; loading numba's compiled
+    # kernels there for the path's sines cost 0.8 s of CPU in every session's screen.
+    drawn = loaded_by(
+        "from labkit.devices.distractor.game import DistractorGame\n"
+        "DistractorGame.from_seed(7, 'P01', 'gui')"
+    )
+    assert "numba" not in drawn and "labkit.devices.distractor.game" in drawn
 
 
 def test_heavy_names_only_real_modules() -> None:

@@ -53,7 +53,6 @@ from typing import Any
 
 import numpy as np
 
-from labkit.autonomy import kernel
 from labkit.devices.distractor.layout import GUI_PANEL, Rect
 from labkit.errors import DeviceError
 from labkit.seeding import component_rng
@@ -517,12 +516,19 @@ _Path = tuple[tuple[float, float, float], ...]  # (amplitude, angular frequency 
 
 
 def _path_array(path: _Path, t_s: np.ndarray) -> np.ndarray:
-    """:func:`_path_at` at many times at once."""
+    """:func:`_path_at` at many times at once.
+
+    The sines are the C library's ``sin``, as in :func:`_path_at` and
+    :func:`labkit.autonomy.kernel.sin_of` (numpy's own picks a SIMD version by CPU), taken
+    here through :func:`math.sin`: the screen's process draws a game at its start, and
+    loading numba's compiled ``sin_of`` there cost 0.8 s of CPU for a 20 ms sum.
+    """
     position = np.full_like(t_s, 0.5)
     shape = position.shape
     for amplitude, omega, phase in path:
-        angles = np.ascontiguousarray(omega * t_s + phase, dtype=np.float64).reshape(-1)
-        position += amplitude * kernel.sin_of(angles).reshape(shape)
+        angles = (omega * t_s + phase).reshape(-1).tolist()
+        sines = np.fromiter(map(math.sin, angles), dtype=np.float64, count=len(angles))
+        position += amplitude * sines.reshape(shape)
     return position
 
 
