@@ -45,7 +45,7 @@ def test_every_bundled_protocol_reads_as_pyyamls_python_loader_reads_it(protocol
     text = protocol.read_text(encoding="utf-8")
     data, marked = schema._parse(text, protocol.name)
     assert marked.problems == []
-    assert data == yaml.load(text, Loader=yaml.SafeLoader)  # noqa: S506 (the safe loader)
+    assert data == yaml.load(text, Loader=yaml.SafeLoader)
     assert marked.lines == _python_lines(yaml.compose(text, Loader=yaml.SafeLoader))
 
 
@@ -59,7 +59,7 @@ def test_every_bundled_protocol_reads_as_pyyamls_python_loader_reads_it(protocol
 )
 def test_a_syntax_error_names_the_line_pyyamls_python_parser_names(text: str, line: int) -> None:
     with pytest.raises(yaml.YAMLError) as python_error:
-        yaml.load(text, Loader=yaml.SafeLoader)  # noqa: S506 (the safe loader)
+        yaml.load(text, Loader=yaml.SafeLoader)
     assert python_error.value.problem_mark.line + 1 == line  # type: ignore[attr-defined]
     _, marked = schema._parse(text, "p.yaml")
     [problem] = marked.problems
