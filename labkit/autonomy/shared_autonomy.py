@@ -131,7 +131,8 @@ class SharedAutonomy:
     alpha : float
         :math:`\\alpha \\in [0, 1]`, the robot's share of the command (eq. 1).
     beta : float
-        :math:`\\beta \\ge 0` per belief update, i.e. per tick (eqs. 3-4, 8).
+        :math:`\\beta \\ge 0` per belief update, i.e. per tick (eqs. 3-4; and eq. 8's prompt
+        choice unless ``prompt_beta`` is given).
     horizon : float
         :math:`\\Delta` in seconds.
     max_speed : float
@@ -173,6 +174,11 @@ class SharedAutonomy:
     rotation : array_like of bool, shape (D,), optional
         Which state components are rotations (:attr:`labkit.protocol.tasks.Task.rotation_mask`);
         none by default. Read only with ``rotation_max_speed``.
+    prompt_beta : float, optional
+        :math:`\\beta_u \\ge 0`, the rationality of the prompts' response model (eq. 8's
+        information gain) where it differs from the belief update's ``beta`` (the original
+        study's ``sorting_certain`` learned nothing from input, :math:`\\beta = 0`, but chose
+        its prompts as Sorting does); by default ``beta``.
 
     Notes
     -----
@@ -238,11 +244,15 @@ class SharedAutonomy:
         prompt_once: bool = False,
         rotation_max_speed: float | None = None,
         rotation: ArrayLike | None = None,
+        prompt_beta: float | None = None,
     ) -> None:
         self._goals = _read_only(as_goals(goals).copy())
         g, d = self._goals.shape
         self._alpha = check_fraction(alpha, "alpha")
         self._beta = check_nonnegative(beta, "beta")
+        self._prompt_beta = (
+            self._beta if prompt_beta is None else check_nonnegative(prompt_beta, "prompt_beta")
+        )
         self._horizon = check_positive(horizon, "horizon")
         self._max_speed = check_positive(max_speed, "max_speed")
         self._reach = self._horizon * self._max_speed
@@ -284,7 +294,7 @@ class SharedAutonomy:
         self._prompt_once = bool(prompt_once)
         self._given: set[int] = set()
         self._prompt_weights, self._prompt_offsets = _prompt_coefficients(
-            self._prompts, beta=self._beta, horizon=self._horizon
+            self._prompts, beta=self._prompt_beta, horizon=self._horizon
         )
         self._prior = _read_only(
             np.full(g, 1.0 / g) if prior is None else as_belief(prior, g, "prior")
@@ -382,7 +392,12 @@ class SharedAutonomy:
         s = np.asarray(s, dtype=np.float64)
         if self._crit_law == kernel.CRIT_DISTANCE:
             gain = distance_information_gain(
-                self._belief, s, self._goals, self._prompts, beta=self._beta, horizon=self._horizon
+                self._belief,
+                s,
+                self._goals,
+                self._prompts,
+                beta=self._prompt_beta,
+                horizon=self._horizon,
             )
         else:
             gain = kernel.information_gain(
@@ -467,7 +482,12 @@ class SharedAutonomy:
         if crit > self._prompt_gate and t - self._last_prompt_t >= self._refractory_s:
             if self._crit_law == kernel.CRIT_DISTANCE:
                 gain = distance_information_gain(
-                    belief, s, self._goals, self._prompts, beta=self._beta, horizon=self._horizon
+                    belief,
+                    s,
+                    self._goals,
+                    self._prompts,
+                    beta=self._prompt_beta,
+                    horizon=self._horizon,
                 )
             else:
                 gain = kernel.information_gain(

@@ -164,6 +164,7 @@ class SharedAutonomyKwargs(TypedDict):
     criticality: str
     prompt_once: bool
     rotation_max_speed: float | None
+    prompt_beta: float | None
 
 
 @dataclass(frozen=True, slots=True)
@@ -202,6 +203,9 @@ class AutonomyParams:
         (the state's rotation units per second, rad/s at ``orientation_weight`` 1) apart from
         its translation at ``max_speed``, as the original study's Placing code did; None
         (default): one clip of the whole action.
+    prompt_beta : float or None
+        The prompts' response model's rationality (their information gain), set by
+        :meth:`for_task` from a task's ``prompt_beta``; None (default): ``beta``.
     """
 
     alpha: float
@@ -216,6 +220,7 @@ class AutonomyParams:
     criticality: str = "quadratic"
     prompt_once: bool = False
     rotation_max_speed: float | None = None
+    prompt_beta: float | None = None
 
     @property
     def evidence_rate_per_s(self) -> float:
@@ -223,12 +228,14 @@ class AutonomyParams:
         return self.beta * self.control_rate_hz
 
     def for_task(self, task: Task) -> AutonomyParams:
-        """These parameters with task ``task``'s own ``sigma`` and ``beta`` where it gives them."""
+        """These parameters with task ``task``'s own ``sigma``, ``beta`` and ``prompt_beta``
+        where it gives them."""
         sigma = self.sigma if task.sigma is None else task.sigma
         beta = self.beta if task.beta is None else task.beta
-        if (sigma, beta) == (self.sigma, self.beta):
+        prompt_beta = task.prompt_beta
+        if (sigma, beta, prompt_beta) == (self.sigma, self.beta, self.prompt_beta):
             return self
-        return dataclasses.replace(self, sigma=sigma, beta=beta)
+        return dataclasses.replace(self, sigma=sigma, beta=beta, prompt_beta=prompt_beta)
 
     def shared_autonomy_kwargs(self) -> SharedAutonomyKwargs:
         """Keyword arguments of ``labkit.autonomy.SharedAutonomy`` (besides goals/prompts)."""
@@ -244,6 +251,7 @@ class AutonomyParams:
             "criticality": self.criticality,
             "prompt_once": self.prompt_once,
             "rotation_max_speed": self.rotation_max_speed,
+            "prompt_beta": self.prompt_beta,
         }
 
 
@@ -722,6 +730,7 @@ def _task(raw: dict[str, Any], patterns: Mapping[str, str]) -> Task:
         start_delay=StartDelay(float(delay["min"]), float(delay["max"])) if delay else None,
         sigma=float(raw["sigma"]) if "sigma" in raw else None,
         beta=float(raw["beta"]) if "beta" in raw else None,
+        prompt_beta=float(raw["prompt_beta"]) if "prompt_beta" in raw else None,
     )
 
 

@@ -287,6 +287,11 @@ class Task:
         The task's rationality per belief update (``tasks[].beta``), in place of
         ``autonomy.beta``; None to use the protocol's (the original study's code learned at
         another rate in each task).
+    prompt_beta : float or None
+        The rationality of the prompts' response model in this task (``tasks[].prompt_beta``,
+        their information gain), in place of the task's β; None to use it. The original
+        study's ``sorting_certain`` did not learn from input (β 0) but chose its prompts as
+        Sorting does.
     """
 
     id: str
@@ -311,6 +316,7 @@ class Task:
     start_delay: StartDelay | None = None
     sigma: float | None = None
     beta: float | None = None
+    prompt_beta: float | None = None
     # Precomputed in __post_init__.
     _select: np.ndarray = field(init=False, repr=False)
     _layout: str = field(init=False, repr=False)

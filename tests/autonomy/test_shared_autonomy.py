@@ -251,3 +251,23 @@ def test_ties_between_prompts_go_to_the_lowest_index():
     assert select_prompt([0.5, 0.5], s, SHELVES, mirrored, beta=0.1, horizon=1.0) == 1
     autonomy = make(prompts=prompts, sigma=-np.inf)
     assert autonomy.step(0.0, s, np.zeros(3)).prompt == 1
+
+
+def test_prompt_beta_sets_the_prompts_response_model_apart_from_the_update():
+    # beta 0 learns nothing from input; the prompts still choose by eq. 8 with prompt_beta,
+    # exactly as an autonomy whose beta is prompt_beta would.
+    front, down = np.array([0.55, 0.0, 0.35]), np.array([0.0, 0.0, -0.1])
+    deaf = make(beta=0.0, prompt_beta=0.1, sigma=-np.inf, refractory_s=0.0)
+    learning = make(sigma=-np.inf, refractory_s=0.0)  # beta 0.1 for both
+    tick, reference = deaf.step(0.0, front, down), learning.step(0.0, front, down)
+    assert tick.updated and reference.updated
+    np.testing.assert_array_equal(tick.belief, [0.5, 0.5])
+    assert reference.belief[1] > 0.5
+    expected = information_gain([0.5, 0.5], front, SHELVES, PROMPTS, beta=0.1, horizon=1.0)
+    np.testing.assert_allclose(tick.information_gain, expected, atol=1e-14)
+    assert tick.prompt == 2 == deaf.alert_prompt(front, np.inf)
+    # without it, beta 0 would tell the prompts nothing: every gain 0
+    silent = make(beta=0.0, sigma=-np.inf, refractory_s=0.0).step(0.0, front, down)
+    np.testing.assert_array_equal(silent.information_gain, np.zeros(3))
+    with pytest.raises(ParameterError, match=r"^prompt_beta: "):
+        make(prompt_beta=-1.0)
