@@ -225,6 +225,11 @@ tasks:
     # b = 1; teleop_task3.py: time_controlled > 3). The first ten (user1, user2, user3's GUI and
     # Haptic) were run with 1.5 s (0.44-1.62 s logged), the value users/README.md states.
     scripted_certainty: {after_effort_s: 3.0}
+    # The script's belief learned nothing from input (teleop_task3.py prior B: BETA 0 in its
+    # update), so only the 3 s of effort make it certain; its prompts' information gain used
+    # Sorting's BETA 0.05, which is Sorting's beta here.
+    beta: 0
+    prompt_beta: 3.67
     end: {tolerance: 0.03, time_limit_s: 120}
     start_delay_s: *start_delay
     prompts: *shelf_prompts

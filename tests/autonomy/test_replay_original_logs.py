@@ -170,3 +170,43 @@ def test_each_task_s_beta_gains_the_belief_its_logged_input_gained(task: str) ->
     stated = AUTONOMY.for_task(PROTOCOL.task(task)).beta
     assert stated == pytest.approx(beta, rel=0.01), (task, stated, beta)
     assert abs(AUTONOMY.beta - beta) > 1.0  # the protocol-wide value is not it
+
+
+def test_sorting_certain_s_belief_learned_nothing_from_input_as_its_beta_0_says() -> None:
+    # teleop_task3.py's prior B updated the belief with BETA 0, so only the 3 s of effort made
+    # it certain; on the 30 trials run that way (user3's AR onward) none of the 853 logged
+    # rows with input before certainty moved the belief, and labkit's update with the task's
+    # beta 0 predicts each exactly. The first ten trials ran an earlier script (certain after
+    # 1.5 s, learning from input: all 108 of their rows moved), which the protocol does not
+    # state. The prompts keep Sorting's response model (prompt_beta).
+    _require_external(USERS.is_dir(), f"the original study's data is not at {USERS}")
+    params = AUTONOMY.for_task(PROTOCOL.task("sorting_certain"))
+    assert params.beta == 0 and params.prompt_beta == SORTING_BETA
+    assert params.shared_autonomy_kwargs()["prompt_beta"] == SORTING_BETA
+    earlier = {("user1", c) for c in ("gui", "haptic", "ar", "ar_haptic")}
+    earlier |= {("user2", c) for c in ("gui", "haptic", "ar", "ar_haptic")}
+    earlier |= {("user3", "gui"), ("user3", "haptic")}
+    rows = {True: 0, False: 0}
+    moved = {True: 0, False: 0}
+    for trial in logged_trials(USERS, tasks=["sorting_certain"]):
+        is_earlier = (trial.user, trial.condition) in earlier
+        certain = np.flatnonzero(trial.belief.max(axis=1) > 0.999)
+        for k in range(1, certain[0] if certain.size else len(trial.t)):
+            if np.linalg.norm(trial.a_h[k]) <= USED:
+                continue
+            before, after = trial.belief[k - 1], trial.belief[k]
+            rows[is_earlier] += 1
+            moved[is_earlier] += int(np.abs(after - before).max() > 1e-9)
+            if not is_earlier:
+                predicted = update_belief(
+                    before,
+                    trial.position[k],
+                    trial.a_h[k] * LOGGED_ACTION_UNIT_MPS,
+                    trial.goals[k],
+                    beta=params.beta,
+                    horizon=params.horizon_s,
+                    max_speed=params.max_speed,
+                )
+                np.testing.assert_allclose(predicted, after, atol=1e-12)
+    assert rows[False] > 800 and moved[False] == 0, (rows, moved)
+    assert rows[True] > 80 and moved[True] == rows[True], (rows, moved)
