@@ -3,8 +3,10 @@
 ``labkit fit-model --out params.yaml`` keeps every simulated participant's record in
 ``params.fit/participants.jsonl`` (:class:`~labkit.design.results.JsonLines`: each record on
 disk as it finishes, a line torn by a crash dropped). A record is found again by its key, the
-sha256 of what determines it: the labkit version, the protocol's text, the participant's
-parameter spreads, the seed, the replicate and the index. The optimiser is seeded and a
+sha256 of what determines it: the labkit version and its code
+(:func:`~labkit.source_fingerprint.source_sha256`: a record simulated before an edit of labkit
+is simulated again, never mixed in), the protocol's text, the participant's parameter
+spreads, the seed, the replicate and the index. The optimiser is seeded and a
 simulated study depends only on its parameters (common random numbers), so the same command
 again asks for the same participants, in the same order, and finds the ones done on disk:
 it redoes only the work that was running when it stopped.
@@ -22,6 +24,7 @@ import labkit
 from labkit.design.results import JsonLines
 from labkit.design.task import ParticipantTask
 from labkit.sim.params_file import FittedParticipants
+from labkit.source_fingerprint import source_sha256
 
 __all__ = ["FitCache", "cache_folder"]
 
@@ -53,6 +56,7 @@ class FitCache:
         )
         payload = {
             "labkit": labkit.__version__,
+            "labkit_source": source_sha256(),
             "protocol": hashlib.sha256(task.protocol_text.encode("utf-8")).hexdigest(),
             "spread": spread,
             "seed": task.seed,

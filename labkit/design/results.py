@@ -1,11 +1,12 @@
 """A design run's folder on disk: its manifest and the records that stream in as tasks finish.
 
-``design.json`` holds the arguments that determine the results (protocol hash, participant
-counts, replicates, seed, parameters file hash, recorded sample); a rerun into the same folder
-with the same arguments resumes, with different ones it refuses. Each finished task is one
-JSON line appended to a :class:`JsonLines` file and flushed to disk at once, so an
-interrupted run loses at most the tasks that were still running. A line torn by a crash (the
-last one, without its newline) is dropped on reading and cut off before the next append.
+``design.json`` holds what determines the results (protocol hash, participant counts,
+replicates, seed, parameters file hash, recorded sample, labkit's code hash); a rerun into the
+same folder with the same arguments resumes, with different ones (or other code) it refuses.
+Each finished task is one JSON line appended to a :class:`JsonLines` file and flushed to disk
+at once, so an interrupted run loses at most the tasks that were still running. A line torn
+by a crash (the last one, without its newline) is dropped on reading and cut off before the
+next append.
 """
 
 from __future__ import annotations
@@ -26,6 +27,8 @@ MANIFEST = "design.json"
 #: Manifest keys that describe where a run started rather than what it computes: written, and
 #: kept from the first start when a run is resumed (on another machine, say), never compared.
 DESCRIPTIVE_KEYS = frozenset({"numeric_environment"})
+#: The manifest key of the code that computes (:func:`labkit.source_fingerprint.source_sha256`).
+CODE_KEY = "labkit_source_sha256"
 
 
 def check_manifest(folder: Path, manifest: Mapping[str, Any]) -> bool:
@@ -53,6 +56,13 @@ def check_manifest(folder: Path, manifest: Mapping[str, Any]) -> bool:
             for k in (set(found) | set(wanted)) - DESCRIPTIVE_KEYS
             if found.get(k) != wanted.get(k)
         )
+        if differ == [CODE_KEY]:
+            raise SimError(
+                f"{folder} holds a run started by other labkit code ({CODE_KEY}: "
+                f"{found.get(CODE_KEY)!r} there, {wanted.get(CODE_KEY)!r} now): its participants "
+                f"and these would come from two simulators; finish it with the labkit that "
+                f"started it, or give a new --out"
+            )
         if differ:
             shown = "; ".join(f"{k}: {found.get(k)!r} there, {wanted.get(k)!r} now" for k in differ)
             raise SimError(

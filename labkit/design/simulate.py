@@ -42,6 +42,7 @@ from labkit.errors import SimError
 from labkit.numeric_environment import numeric_environment
 from labkit.protocol.model import Protocol, parse_protocol
 from labkit.seeding import component_rng
+from labkit.source_fingerprint import source_sha256
 from labkit.study.counterbalance import cycle_length
 from labkit.study.participant import ParticipantFactory
 
@@ -279,6 +280,8 @@ def simulate(
         "sim_params_sha256": params_sha256,
         "record": record,
         "labkit_version": labkit.__version__,
+        # the code itself: a run resumed after an edit would mix two simulators' participants
+        "labkit_source_sha256": source_sha256(),
         # Where the run started; each recorded trial file holds its own worker's.
         "numeric_environment": numeric_environment(),
     }

@@ -27,6 +27,7 @@ from labkit.errors import SimError
 from labkit.protocol.model import bundled_protocol
 from labkit.record.study_folder import create_study, open_study
 from labkit.sim import SimulatedParticipant
+from labkit.source_fingerprint import source_sha256
 from labkit.study.enrolment import enrol
 from labkit.study.session import SessionOptions, run_session
 
@@ -205,6 +206,15 @@ def test_resume_and_refuse(tmp_path: Path) -> None:
     with pytest.raises(SimError, match=r"other arguments \(seed: 4 there, 5 now\)"):
         simulate(
             QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=5, out=out, workers=1
+        )
+    # A run started by other labkit code (an edit since) is not mixed with this code's.
+    manifest = json.loads((out / "design.json").read_text())
+    assert manifest["labkit_source_sha256"] == source_sha256()
+    manifest["labkit_source_sha256"] = "0" * 64
+    (out / "design.json").write_text(json.dumps(manifest))
+    with pytest.raises(SimError, match=r"started by other labkit code .* two simulators"):
+        simulate(
+            QUICK, participants=[2], replicates=2, simulated=FACTORY, seed=4, out=out, workers=1
         )
     (tmp_path / "junk").mkdir()
     (tmp_path / "junk" / "x.txt").write_text("x")
