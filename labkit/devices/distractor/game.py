@@ -48,6 +48,7 @@ Examples
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from typing import Any
 
@@ -516,20 +517,31 @@ _Path = tuple[tuple[float, float, float], ...]  # (amplitude, angular frequency 
 
 
 def _path_array(path: _Path, t_s: np.ndarray) -> np.ndarray:
-    """:func:`_path_at` at many times at once.
-
-    The sines are the C library's ``sin``, as in :func:`_path_at` and
-    :func:`labkit.autonomy.kernel.sin_of` (numpy's own picks a SIMD version by CPU), taken
-    here through :func:`math.sin`: the screen's process draws a game at its start, and
-    loading numba's compiled ``sin_of`` there cost 0.8 s of CPU for a 20 ms sum.
-    """
+    """:func:`_path_at` at many times at once (the sines: :func:`_sines`)."""
     position = np.full_like(t_s, 0.5)
     shape = position.shape
     for amplitude, omega, phase in path:
-        angles = (omega * t_s + phase).reshape(-1).tolist()
-        sines = np.fromiter(map(math.sin, angles), dtype=np.float64, count=len(angles))
-        position += amplitude * sines.reshape(shape)
+        angles = np.ascontiguousarray(omega * t_s + phase, dtype=np.float64).reshape(-1)
+        position += amplitude * _sines(angles).reshape(shape)
     return position
+
+
+def _sines(angles: np.ndarray) -> np.ndarray:
+    """The C library's ``sin`` of each of ``angles`` (1-D float64), as :func:`_path_at` takes
+    them (numpy's own sine picks a SIMD version by CPU).
+
+    Where this process has loaded numba for labkit's compiled kernel (a trial loop, a design
+    run), the kernel's :func:`~labkit.autonomy.kernel.sin_of` loops in machine code: a game's
+    speed estimate takes 288,000 sines, 17 ms a trial through :func:`math.sin` one by one, a
+    fifth of a simulated participant's CPU. Elsewhere (the screen's process, which draws a
+    game as it starts) loading numba for it would cost 0.8 s, so they go through
+    :func:`math.sin`. Both call the same C function: the same bits either way.
+    """
+    if "numba" in sys.modules:
+        from labkit.autonomy import kernel
+
+        return kernel.sin_of(angles)  # type: ignore[no-any-return]
+    return np.fromiter(map(math.sin, angles.tolist()), dtype=np.float64, count=len(angles))
 
 
 def _faster(paths: tuple[_Path, _Path], factor: float) -> tuple[_Path, _Path]:
