@@ -293,6 +293,9 @@ class SharedAutonomy:
         self._prompt_gate = min(self._prompt_sigma, default=math.inf)
         self._prompt_once = bool(prompt_once)
         self._given: set[int] = set()
+        # False once prompt_once has given every prompt: no tick can prompt again, and none
+        # computes the information gain only to discard it.
+        self._can_prompt = True
         self._prompt_weights, self._prompt_offsets = _prompt_coefficients(
             self._prompts, beta=self._prompt_beta, horizon=self._horizon
         )
@@ -373,7 +376,7 @@ class SharedAutonomy:
     @property
     def can_prompt(self) -> bool:
         """False once no prompt can be given again (``prompt_once`` and every prompt given)."""
-        return not (self._prompt_once and len(self._given) == self._prompts.shape[0])
+        return self._can_prompt
 
     @property
     def last_prompt_t(self) -> float | None:
@@ -479,7 +482,11 @@ class SharedAutonomy:
         critical = crit > self._sigma
         prompt = None
         gain = None
-        if crit > self._prompt_gate and t - self._last_prompt_t >= self._refractory_s:
+        if (
+            crit > self._prompt_gate
+            and t - self._last_prompt_t >= self._refractory_s
+            and self._can_prompt
+        ):
             if self._crit_law == kernel.CRIT_DISTANCE:
                 gain = distance_information_gain(
                     belief,
@@ -499,6 +506,9 @@ class SharedAutonomy:
             else:
                 self._given.add(prompt)
                 self._last_prompt_t = t
+                self._can_prompt = not (
+                    self._prompt_once and len(self._given) == self._prompts.shape[0]
+                )
         if updated:
             belief.setflags(write=False)
             self._log_belief, self._belief = log_belief, belief

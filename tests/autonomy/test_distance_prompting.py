@@ -112,6 +112,27 @@ def test_each_prompt_once_and_the_next_most_informative_is_not_given_instead() -
     assert not once.step(40.0, s, np.zeros(3)).prompt
 
 
+def test_once_every_prompt_was_given_no_tick_computes_the_information_gain(monkeypatch) -> None:
+    # With prompt_once and the one prompt given, nothing a tick could compute would prompt:
+    # the gain (the costliest part of a critical tick) is not computed only to be discarded.
+    import labkit.autonomy.shared_autonomy as shared
+
+    calls: list[int] = []
+    real = shared.distance_information_gain
+
+    def counted(*args: object, **kwargs: object) -> object:
+        calls.append(1)
+        return real(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(shared, "distance_information_gain", counted)
+    s = np.array([0.5, 0.0, 0.35])
+    once = _autonomy(prior=[0.5, 0.5, 0.0], prompt_once=True, prompts=PROMPTS[:1])
+    ticks = [once.step(t, s, np.zeros(3)) for t in np.arange(0.0, 30.0, 0.1)]
+    assert [k for k, tick in enumerate(ticks) if tick.prompt is not None] == [0]
+    assert all(tick.critical for tick in ticks) and not once.can_prompt
+    assert len(calls) == 1 and all(tick.information_gain is None for tick in ticks[1:])
+
+
 def test_a_prompt_s_own_threshold_holds_it_back_and_a_lower_one_lets_it_come_first() -> None:
     s = np.array([0.5, 0.0, 0.35])
     crit = _autonomy(prior=[0.5, 0.5, 0.0]).step(0.0, s, np.zeros(3)).criticality
