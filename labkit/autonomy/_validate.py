@@ -11,7 +11,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from labkit.autonomy.kernel import ASSISTANCE_LAWS, CRITICALITY_LAWS
+from labkit.autonomy.kernel import ASSISTANCE_LAWS, BELIEF_NORMALISERS, CRITICALITY_LAWS
 from labkit.errors import AutonomyError
 
 __all__ = [
@@ -205,6 +205,16 @@ def check_criticality(value: object, argument: str = "criticality") -> int:
         expected = " or ".join(repr(name) for name in CRITICALITY_LAWS)
         raise ParameterError(argument, f"{expected} (the criticality)", value)
     return CRITICALITY_LAWS[value]
+
+
+def check_belief_normaliser(value: object, argument: str = "belief_normaliser") -> int:
+    """The kernel's code of a belief normaliser named ``"optimal_action"`` or ``"no_action"``."""
+    if not isinstance(value, str) or value not in BELIEF_NORMALISERS:
+        expected = " or ".join(repr(name) for name in BELIEF_NORMALISERS)
+        raise ParameterError(
+            argument, f"{expected} (what the belief update measures against)", value
+        )
+    return BELIEF_NORMALISERS[value]
 
 
 def check_threshold(value: object, argument: str) -> float:

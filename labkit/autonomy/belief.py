@@ -12,6 +12,7 @@ from labkit.autonomy._validate import (
     as_belief,
     as_state_and_goals,
     as_vector,
+    check_belief_normaliser,
     check_nonnegative,
     check_positive,
 )
@@ -30,6 +31,7 @@ def update_belief(
     beta: float,
     horizon: float,
     max_speed: float,
+    normaliser: str = "optimal_action",
 ) -> FloatArray:
     """One Bayesian update of the belief from one human command.
 
@@ -51,6 +53,10 @@ def update_belief(
         :math:`\\Delta` in seconds.
     max_speed : float
         :math:`v_{max}` in m/s (for :math:`a_g`).
+    normaliser : str
+        ``"optimal_action"`` (default): eqs. 3-4 as below; ``"no_action"``: the input's value
+        against no action, :math:`Q_g(s, a_h) - Q_g(s, 0)`, as the original study's code had
+        it (below).
 
     Returns
     -------
@@ -70,7 +76,11 @@ def update_belief(
     computed in log space (subtracting the largest log-posterior before exponentiating), so
     that :math:`\\beta\\,\\Delta Q` of :math:`\\pm 10^6` neither overflows nor empties the belief.
     With the approximation, a command slower than :math:`v_{max}` is penalised more for distant
-    goals, which biases the belief toward nearer goals in the same direction.
+    goals, which biases the belief toward nearer goals in the same direction. The original
+    study's code measured the command against standing still instead,
+    :math:`b'(g) \\propto b(g) \\exp(\\beta [Q_g(s, a_h) - Q_g(s, 0)])
+    = b(g) \\exp(2 \\beta \\Delta\\, (g - s) \\cdot a_h)` after normalisation, which has no such
+    bias (``normaliser="no_action"``).
 
     References
     ----------
@@ -99,6 +109,7 @@ def update_belief(
     beta = check_nonnegative(beta, "beta")
     horizon = check_positive(horizon, "horizon")
     max_speed = check_positive(max_speed, "max_speed")
+    law = check_belief_normaliser(normaliser, "normaliser")
     reach = horizon * max_speed
     # Always an update (a deadband of -1): ignoring commands is SharedAutonomy's job.
     _, _, posterior, _, _, _, _ = kernel.infer(
@@ -118,5 +129,6 @@ def update_belief(
         kernel.CRIT_QUADRATIC,  # nor the criticality
         math.inf,  # nor the split clip's rotation reach
         np.zeros(s.shape[0], dtype=np.bool_),
+        law,
     )
     return posterior  # type: ignore[no-any-return]

@@ -39,6 +39,9 @@ __all__ = [
     "ASSIST_MEAN_GOAL",
     "ASSIST_PER_GOAL",
     "ASSIST_PER_GOAL_SPLIT",
+    "BELIEF_NORMALISERS",
+    "BELIEF_NO_ACTION",
+    "BELIEF_OPTIMAL_ACTION",
     "CRITICALITY_LAWS",
     "CRIT_DISTANCE",
     "CRIT_QUADRATIC",
@@ -74,6 +77,12 @@ ASSISTANCE_LAWS = {"mean_goal": ASSIST_MEAN_GOAL, "per_goal": ASSIST_PER_GOAL}
 CRIT_QUADRATIC, CRIT_DISTANCE = 0, 1
 #: The criticalities by the names a protocol gives them (``autonomy.criticality``).
 CRITICALITY_LAWS = {"quadratic": CRIT_QUADRATIC, "distance": CRIT_DISTANCE}
+#: What the belief update (:func:`infer`'s ``belief_law``) measures the input's value
+#: against: the optimal action :math:`a_g` (eqs. 3-4, the paper's Laplace approximation, the
+#: default) or no action (the original study's code).
+BELIEF_OPTIMAL_ACTION, BELIEF_NO_ACTION = 0, 1
+#: The references by the names a protocol gives them (``autonomy.belief_normaliser``).
+BELIEF_NORMALISERS = {"optimal_action": BELIEF_OPTIMAL_ACTION, "no_action": BELIEF_NO_ACTION}
 
 
 def compiled(function: F) -> F:
@@ -193,6 +202,7 @@ def infer(
     crit_law,
     rot_reach,
     rotation,
+    belief_law,
 ):
     """Eqs. 1-5 for one tick; ``(updated, log_belief', belief', a_r, a, C, |a_h|^2)``.
 
@@ -204,11 +214,16 @@ def infer(
       :math:`Q_g(s, a_h) - Q_g(s, 0) = 2 \\Delta\\, d_g \\cdot a_h - \\Delta^2 \\lVert a_h
       \\rVert^2` and the last term is the same for every goal (normalisation removes it),
       :math:`\\log b'(g) = \\log b(g) + 2 \\beta \\Delta\\, d_g \\cdot a_h - \\beta \\rho_g`,
-      normalised. The exponential needs no shift by the maximum when nothing can overflow:
-      the log-prior's largest entry is :math:`\\le 0` and, for a command inside the speed ball,
-      every :math:`\\beta [Q_g(s, a_h) - Q_g(s, a_g)] \\le 0`. Otherwise (a command outside the
-      ball, :math:`\\beta \\Delta^2 \\lVert a_h \\rVert^2 >` :data:`EXP_CAP`, or a sum below
-      :data:`SMALLEST_SAFE_TOTAL`) the largest entry is subtracted first. So the belief is
+      normalised. With ``belief_law`` :data:`BELIEF_NO_ACTION` (the original study's code,
+      which measured the input against doing nothing, :math:`\\beta [Q_g(s, a_h) -
+      Q_g(s, 0)]`, not against :math:`a_g`) the regret term is left out:
+      :math:`\\log b'(g) = \\log b(g) + 2 \\beta \\Delta\\, d_g \\cdot a_h`, normalised. The
+      exponential needs no shift by the maximum when nothing can overflow: the log-prior's
+      largest entry is :math:`\\le 0` and, for a command inside the speed ball, every
+      :math:`\\beta [Q_g(s, a_h) - Q_g(s, a_g)] \\le 0`. Otherwise (a command outside the
+      ball, :math:`\\beta \\Delta^2 \\lVert a_h \\rVert^2 >` :data:`EXP_CAP`, a sum below
+      :data:`SMALLEST_SAFE_TOTAL`, or the no-action reference, whose terms may be positive)
+      the largest entry is subtracted first. So the belief is
       never NaN or all zero, and the logarithm stays finite where the belief underflows to 0,
       so such a goal can recover;
     * assistance (eq. 2), by ``law``: :data:`ASSIST_MEAN_GOAL`,
@@ -251,12 +266,17 @@ def infer(
         log_post = np.empty(n_goals)
         post = np.empty(n_goals)
         scale = 2.0 * beta * horizon
+        charged = 0.0 if belief_law == BELIEF_NO_ACTION else beta
         for g in range(n_goals):
             along = 0.0
             for k in range(dim):
                 along += diff[g, k] * a_h[k]
-            log_post[g] = along * scale - beta * regret[g] + log_belief[g]
-        safe = speed_sq <= max_speed * max_speed and beta * horizon * horizon * speed_sq <= EXP_CAP
+            log_post[g] = along * scale - charged * regret[g] + log_belief[g]
+        safe = (
+            belief_law != BELIEF_NO_ACTION
+            and speed_sq <= max_speed * max_speed
+            and beta * horizon * horizon * speed_sq <= EXP_CAP
+        )
         total = 0.0
         if safe:
             for g in range(n_goals):
@@ -426,6 +446,7 @@ def at_rest(  # type: ignore[no-untyped-def]
         crit_law,
         rot_reach,
         np.zeros(s.shape[0], dtype=np.bool_) if rotation is None else rotation,
+        BELIEF_OPTIMAL_ACTION,  # no update here
     )
     return a_r, crit
 

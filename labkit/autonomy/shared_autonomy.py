@@ -26,6 +26,7 @@ from labkit.autonomy._validate import (
     as_goals,
     as_prompts,
     check_assistance,
+    check_belief_normaliser,
     check_criticality,
     check_fraction,
     check_nonnegative,
@@ -107,6 +108,7 @@ class AutonomyParameters:
     criticality: str = "quadratic"
     rot_reach: float = math.inf
     split_rotation: bool = False
+    belief_normaliser: str = "optimal_action"
 
     @property
     def law(self) -> int:
@@ -119,6 +121,11 @@ class AutonomyParameters:
     def crit_law(self) -> int:
         """The criticality's code for :func:`labkit.autonomy.kernel.infer`."""
         return check_criticality(self.criticality)
+
+    @property
+    def belief_law(self) -> int:
+        """The belief normaliser's code for :func:`labkit.autonomy.kernel.infer`."""
+        return check_belief_normaliser(self.belief_normaliser)
 
 
 class SharedAutonomy:
@@ -179,6 +186,11 @@ class SharedAutonomy:
         information gain) where it differs from the belief update's ``beta`` (the original
         study's ``sorting_certain`` learned nothing from input, :math:`\\beta = 0`, but chose
         its prompts as Sorting does); by default ``beta``.
+    belief_normaliser : str, optional
+        What the belief update measures the input's value against: ``"optimal_action"``
+        (default), eq. 3-4's :math:`Q_g(s, a_h) - Q_g(s, a_g)`; ``"no_action"``,
+        :math:`Q_g(s, a_h) - Q_g(s, 0)`, as the original study's code did, which leaves out
+        eq. 3-4's penalty on distant goals (:func:`labkit.autonomy.kernel.infer`).
 
     Notes
     -----
@@ -245,6 +257,7 @@ class SharedAutonomy:
         rotation_max_speed: float | None = None,
         rotation: ArrayLike | None = None,
         prompt_beta: float | None = None,
+        belief_normaliser: str = "optimal_action",
     ) -> None:
         self._goals = _read_only(as_goals(goals).copy())
         g, d = self._goals.shape
@@ -265,6 +278,8 @@ class SharedAutonomy:
         self._assistance = assistance
         self._crit_law = check_criticality(criticality)
         self._criticality = criticality
+        self._belief_law = check_belief_normaliser(belief_normaliser)
+        self._belief_normaliser = belief_normaliser
         self._rotation = np.zeros(d, dtype=np.bool_)
         self._rot_reach = math.inf
         if rotation_max_speed is not None:
@@ -336,6 +351,7 @@ class SharedAutonomy:
             self._criticality,
             self._rot_reach,
             self._law == kernel.ASSIST_PER_GOAL_SPLIT,
+            self._belief_normaliser,
         )
 
     @property
@@ -473,6 +489,7 @@ class SharedAutonomy:
             self._crit_law,
             self._rot_reach,
             self._rotation,
+            self._belief_law,
         )
         # C is finite exactly when s is (a NaN or inf in s reaches it); a_h's norm likewise.
         if not (math.isfinite(crit) and math.isfinite(speed_sq) and math.isfinite(t)):

@@ -50,8 +50,8 @@ I_FORGETTING, I_LOOKAHEAD, I_ROBOT_NS, I_LAST_COMMAND_NS, I_TIMEOUT_NS, I_ROBOT_
     10,
     11,
 )
-I_END_AT_GOAL, I_ASSISTANCE, I_CRITICALITY = 12, 13, 14
-N_INT = 15
+I_END_AT_GOAL, I_ASSISTANCE, I_CRITICALITY, I_BELIEF_LAW = 12, 13, 14, 15
+N_INT = 16
 #: ``I_LAYOUT``: the task state is the position, the whole pose, or a selection of the pose.
 LAYOUT_POSITION, LAYOUT_POSE, LAYOUT_SELECTED = 0, 1, 2
 #: ``I_FORGETTING``: none (or applied), at a trial time, at a fraction of the way.
@@ -162,6 +162,7 @@ def stretch(
             ic[I_CRITICALITY],
             fc[F_ROT_REACH],
             rotation,
+            ic[I_BELIEF_LAW],
         )
         if not (math.isfinite(crit) and math.isfinite(speed_sq)):
             return k, critical_ticks

@@ -57,6 +57,11 @@ USED = 0.01
 #: to. Placing's is not: teleop_task1.py adds a position posterior and an orientation
 #: posterior and normalises the sum, so no single update of labkit's form reproduces it.
 BETA_TASKS = ("avoiding", "sorting", "forgetting")
+#: What labkit's update measures the logged input against, as the original code did
+#: (``teleop_task1-3.py``: ``exp(-BETA cost_to_go(s, a_h)) / exp(-BETA cost_to_go(s, 0))``):
+#: the protocol's ``autonomy.belief_normaliser``. Its rows fit better without eqs. 3-4's regret
+#: term (:attr:`Calibration.beta_optimal_action` is the same fit with it).
+NORMALISER = "no_action"
 #: The true goal's index per source folder (the authors' analysis script).
 TRUE_GOAL = {"task1": 5, "task2": 2, "task3": 3}
 
@@ -128,18 +133,27 @@ def _velocities(trial: LoggedTrial) -> tuple[FloatArray, NDArray[np.bool_]]:
 
 
 def _evidence_per_beta(
-    s: FloatArray, goals: FloatArray, a_h_mps: FloatArray, horizon: float, max_speed: float
+    s: FloatArray,
+    goals: FloatArray,
+    a_h_mps: FloatArray,
+    horizon: float,
+    max_speed: float,
+    normaliser: str = NORMALISER,
 ) -> FloatArray:
     """labkit's log-likelihood of ``a_h`` per unit β, per goal (kernel.infer's update).
 
     :math:`L_g = 2\\Delta\\, d_g \\cdot a_h - \\rho_g`, with :math:`d_g = g - s`,
-    :math:`\\rho_g = m_g (2 r_g - m_g)`, :math:`m_g = \\min(r_g, \\Delta v_{max})`: so
+    :math:`\\rho_g = m_g (2 r_g - m_g)`, :math:`m_g = \\min(r_g, \\Delta v_{max})`, or without
+    :math:`\\rho_g` for the ``"no_action"`` normaliser: so
     :math:`\\log b'(g) = \\log b(g) + \\beta L_g - \\log Z`.
     """
     d = goals - s
+    along = 2.0 * horizon * (d @ a_h_mps)
+    if normaliser == "no_action":
+        return along  # type: ignore[no-any-return]
     r = np.linalg.norm(d, axis=1)
     m = np.minimum(r, horizon * max_speed)
-    return 2.0 * horizon * (d @ a_h_mps) - m * (2.0 * r - m)  # type: ignore[no-any-return]
+    return along - m * (2.0 * r - m)  # type: ignore[no-any-return]
 
 
 @dataclass(frozen=True)
@@ -159,7 +173,7 @@ class BetaFit:
 
 
 def _learning_rows(
-    trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float
+    trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float, normaliser: str
 ) -> Iterator[tuple[LoggedTrial, NDArray[np.bool_], FloatArray, FloatArray, FloatArray]]:
     """The rows :func:`belief_change_rows` counts: ``(trial, alive, b0, b1, L)`` with ``L``
     labkit's evidence per β of the row's input, per goal (all goals)."""
@@ -181,12 +195,17 @@ def _learning_rows(
                 a_h[:3] * LOGGED_ACTION_UNIT_MPS,
                 horizon,
                 max_speed,
+                normaliser,
             )
             yield trial, alive, b0, b1, lik
 
 
 def gain_matched_beta(
-    trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float
+    trials: Sequence[LoggedTrial],
+    *,
+    horizon: float,
+    max_speed: float,
+    normaliser: str = NORMALISER,
 ) -> tuple[float, float, int]:
     """β at which labkit's update of the logged input gains the logged belief in the true goal.
 
@@ -203,7 +222,7 @@ def gain_matched_beta(
     rows = [
         (alive, b0, b1, lik, trial.true_goal)
         for trial, alive, b0, b1, lik in _learning_rows(
-            trials, horizon=horizon, max_speed=max_speed
+            trials, horizon=horizon, max_speed=max_speed, normaliser=normaliser
         )
     ]
     if not rows:
@@ -228,7 +247,11 @@ def gain_matched_beta(
 
 
 def belief_change_rows(
-    trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float
+    trials: Sequence[LoggedTrial],
+    *,
+    horizon: float,
+    max_speed: float,
+    normaliser: str = NORMALISER,
 ) -> tuple[FloatArray, FloatArray]:
     """Centred logged log-belief changes and labkit's evidence per β, stacked over goals.
 
@@ -240,7 +263,7 @@ def belief_change_rows(
     """
     changes, evidence = [], []
     for _, alive, b0, b1, evidence_all in _learning_rows(
-        trials, horizon=horizon, max_speed=max_speed
+        trials, horizon=horizon, max_speed=max_speed, normaliser=normaliser
     ):
         lik = evidence_all[alive]
         dl = np.log(b1[alive]) - np.log(b0[alive])
@@ -251,14 +274,20 @@ def belief_change_rows(
     return np.concatenate(changes), np.concatenate(evidence)
 
 
-def fit_beta(trials: Sequence[LoggedTrial], *, horizon: float, max_speed: float) -> BetaFit:
+def fit_beta(
+    trials: Sequence[LoggedTrial],
+    *,
+    horizon: float,
+    max_speed: float,
+    normaliser: str = NORMALISER,
+) -> BetaFit:
     """β of labkit's belief update per logged row, by least squares on the logged changes.
 
     With :math:`y` the centred logged change of :math:`\\log b` and :math:`x` labkit's
     centred log-likelihood per unit β (:func:`belief_change_rows`), stacked over rows and
     goals, :math:`\\hat\\beta = \\sum x y / \\sum x^2` (the centring removes the normaliser).
     """
-    y, x = belief_change_rows(trials, horizon=horizon, max_speed=max_speed)
+    y, x = belief_change_rows(trials, horizon=horizon, max_speed=max_speed, normaliser=normaliser)
     if x.size == 0 or not np.any(x):
         return BetaFit(math.nan, 0, math.nan, math.nan)
     beta = float(x @ y / (x @ x))
@@ -313,6 +342,9 @@ class Calibration:
     per_goal_error_mps: float | None = None  # max ||logged a_r - sum_g b(g) a*_g||
     #: task -> (gain-matched β, logged gain per row, rows): :func:`gain_matched_beta`
     beta_gain_by_task: dict[str, tuple[float, float, int]] = field(default_factory=dict)
+    #: :attr:`beta` and :attr:`beta_by_task` with eqs. 3-4's normaliser (the optimal action),
+    #: for comparison.
+    beta_optimal_action: dict[str, BetaFit] = field(default_factory=dict)
 
     def report(self) -> str:
         """The numbers as text."""
@@ -342,9 +374,14 @@ class Calibration:
             f"p25 {p25:.1f}, median {p50:.1f}, p75 {p75:.1f}"
         )
         lines.append(
-            f"labkit beta (horizon 1 s, max_speed 0.05 m/s), {', '.join(BETA_TASKS)}: {self.beta}"
+            f"labkit beta (horizon 1 s, max_speed 0.05 m/s, belief_normaliser {NORMALISER}), "
+            f"{', '.join(BETA_TASKS)}: {self.beta}"
         )
         for task, fit in self.beta_by_task.items():
+            lines.append(f"  {task}: {fit}")
+        if self.beta_optimal_action:
+            lines.append("the same with eqs. 3-4's normaliser (optimal_action):")
+        for task, fit in self.beta_optimal_action.items():
             lines.append(f"  {task}: {fit}")
         if self.beta_gain_by_task:
             lines.append(
@@ -703,6 +740,15 @@ def calibrate(users: Path) -> Calibration:
         task: fit_beta([t for t in learning if t.task == task], horizon=1.0, max_speed=0.05)
         for task in ("placing", "avoiding", "sorting", "forgetting")
     }
+    laplace = {
+        task: fit_beta(
+            [t for t in learning if t.task in tasks],
+            horizon=1.0,
+            max_speed=0.05,
+            normaliser="optimal_action",
+        )
+        for task, tasks in (("all", BETA_TASKS), *((k, (k,)) for k in by_task))
+    }
     iters = loop_iterations_per_row([t for t in trials if t.task in ("sorting", "forgetting")])
     efforts = [
         e for t in trials if t.task == "sorting_certain" and (e := certainty_effort(t)) is not None
@@ -736,6 +782,7 @@ def calibrate(users: Path) -> Calibration:
         forgetting=forgetting_confusion(trials),
         start_motion=(*_range(starts), len(starts)),
         per_goal_error_mps=max(weighted),
+        beta_optimal_action=laplace,
     )
 
 

@@ -143,6 +143,7 @@ class QuietTicks:
         ic[kernel.I_END_AT_GOAL] = setting.end_at_goal
         ic[kernel.I_ASSISTANCE] = params.law
         ic[kernel.I_CRITICALITY] = params.crit_law
+        ic[kernel.I_BELIEF_LAW] = params.belief_law
         self._forgetting = kernel.FORGET_NONE
         if geometry.forget_at_s is not None:
             self._forgetting = kernel.FORGET_AT_TIME

@@ -165,6 +165,7 @@ class SharedAutonomyKwargs(TypedDict):
     prompt_once: bool
     rotation_max_speed: float | None
     prompt_beta: float | None
+    belief_normaliser: str
 
 
 @dataclass(frozen=True, slots=True)
@@ -206,6 +207,10 @@ class AutonomyParams:
     prompt_beta : float or None
         The prompts' response model's rationality (their information gain), set by
         :meth:`for_task` from a task's ``prompt_beta``; None (default): ``beta``.
+    belief_normaliser : str
+        What the belief update measures the input against: ``"optimal_action"`` (eqs. 3-4,
+        the default) or ``"no_action"`` (the original study's code); see
+        :class:`labkit.autonomy.SharedAutonomy`.
     """
 
     alpha: float
@@ -221,6 +226,7 @@ class AutonomyParams:
     prompt_once: bool = False
     rotation_max_speed: float | None = None
     prompt_beta: float | None = None
+    belief_normaliser: str = "optimal_action"
 
     @property
     def evidence_rate_per_s(self) -> float:
@@ -252,6 +258,7 @@ class AutonomyParams:
             "prompt_once": self.prompt_once,
             "rotation_max_speed": self.rotation_max_speed,
             "prompt_beta": self.prompt_beta,
+            "belief_normaliser": self.belief_normaliser,
         }
 
 
@@ -809,6 +816,7 @@ def _build(data: dict[str, Any], text: str, path: str) -> Protocol:
             a.get("criticality", "quadratic"),
             bool(a.get("prompt_once", False)),
             a.get("rotation_max_speed"),
+            belief_normaliser=a.get("belief_normaliser", "optimal_action"),
         ),
         joystick=JoystickConfig(
             j["axis_deadband"],

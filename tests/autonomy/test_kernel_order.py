@@ -63,8 +63,10 @@ def test_the_tick_equals_its_own_source_bit_for_bit(seed: int) -> None:
         split = (float(horizon * rng.uniform(0.01, 1)), rotation)
         for law in (*kernel.ASSISTANCE_LAWS.values(), kernel.ASSIST_PER_GOAL_SPLIT):
             for crit in kernel.CRITICALITY_LAWS.values():
-                compiled = kernel.infer(*args, law, crit, *split)
-                assert _same(compiled, kernel.infer.py_func(*args, law, crit, *split))
+                for normaliser in kernel.BELIEF_NORMALISERS.values():
+                    laws = (law, crit, *split, normaliser)
+                    compiled = kernel.infer(*args, *laws)
+                    assert _same(compiled, kernel.infer.py_func(*args, *laws))
         prompts = rng.standard_normal((int(rng.integers(1, 4)), goals.shape[1])) * 0.1
         offsets = rng.standard_normal(prompts.shape[0]) * 0.01
         assert _same(

@@ -7,10 +7,11 @@ go through labkit's own functions with that protocol's parameters:
 
 * **belief**: from each row's logged belief, state and input (a_h in the authors' units times
   the importer's 0.05 m/s), one :func:`labkit.autonomy.update_belief` with Sorting's own β
-  (3.67 per row, ``tasks[].beta``) predicts the next row's logged belief. Measured on these 203
-  rows with input: the largest entry's error has median 0.0035 and p95 0.017 (max 0.031; with
-  the protocol-wide 2.5 it was 0.0069, 0.019, 0.026), against 0.0145 and 0.043 for no update
-  at all. Rows the authors' script reset (the prior set, the goals it
+  (3.65 per row, ``tasks[].beta``) and the protocol's ``belief_normaliser`` (``no_action``,
+  the original code's) predicts the next row's logged belief. Measured on these 203 rows with
+  input: the largest entry's error has median 0.0021 and p95 0.010 (max 0.019; with eqs.
+  3-4's optimal-action normaliser 0.0035, 0.017, 0.031), against 0.0145 and 0.043 for no
+  update at all. Rows the authors' script reset (the prior set, the goals it
   ruled out) are left out, as :func:`~labkit.design.calibrate_original.belief_change_rows` does.
 * **assistance**: :func:`labkit.autonomy.assistive_action` with the protocol's law
   (``assistance: per_goal``: each goal's action clipped at 0.05 m/s, averaged by the belief,
@@ -20,7 +21,10 @@ go through labkit's own functions with that protocol's parameters:
   (``mean_goal``, which clips the belief's mean offset) misses by a median 0.0053 m/s over all
   rows and 0.032 m/s (64 % of the cap) within 20 cm of the goal, where its robot comes to rest
   at the mean goal.
-* **β** refitted by least squares on these rows alone: 2.91 (correlation 0.85).
+* **β** refitted by least squares on these rows alone: 3.65 (correlation 0.97; with eqs. 3-4's
+  normaliser 2.91, correlation 0.85).
+* **the normaliser**: over Avoiding, Sorting and Forgetting the logged belief changes
+  correlate 0.88 with the evidence of the protocol's normaliser and 0.63 with eqs. 3-4's.
 * **β per task** (``tasks[].beta``): the value at which labkit's update of every participant's
   logged input gains, over the task's rows, the logged belief in the true goal
   (:func:`~labkit.design.calibrate_original.gain_matched_beta`), is the protocol's.
@@ -39,6 +43,7 @@ import pytest
 
 from labkit.autonomy import assistive_action, update_belief
 from labkit.design.calibrate_original import (
+    BETA_TASKS,
     LoggedTrial,
     fit_beta,
     gain_matched_beta,
@@ -89,12 +94,13 @@ def test_the_protocol_beta_predicts_the_logged_belief_rows(sorting: list[LoggedT
                 beta=SORTING_BETA,
                 horizon=AUTONOMY.horizon_s,
                 max_speed=AUTONOMY.max_speed,
+                normaliser=AUTONOMY.belief_normaliser,
             )
             errors.append(np.abs(predicted - after).max())
             unchanged.append(np.abs(before - after).max())
     assert len(errors) > 150
     p50, p95 = np.percentile(errors, [50, 95])
-    assert p50 <= 0.008 and p95 <= 0.022, (p50, p95)
+    assert p50 <= 0.003 and p95 <= 0.013, (p50, p95)
     # ... and the update explains the logged change: far better than no update at all.
     assert p50 <= 0.6 * np.median(unchanged), (p50, np.median(unchanged))
 
@@ -151,25 +157,41 @@ def test_eq2s_law_misses_the_logged_assistance_near_the_goal(
 
 
 def test_beta_refitted_on_these_rows_is_near_the_protocols(sorting: list[LoggedTrial]) -> None:
-    # The protocol's beta is the least-squares fit over three tasks (2.53); Sorting's own rows
-    # give 3.2 over all ten participants, 2.91 over these two. Far from it: the units moved.
+    # Sorting's own rows give 3.60 over all ten participants, 3.65 over these two (the task's
+    # gain-matched 3.65). Far from it: the units moved.
     fit = fit_beta(sorting, horizon=AUTONOMY.horizon_s, max_speed=AUTONOMY.max_speed)
-    assert 1.5 <= fit.beta <= 5.0, fit
-    assert fit.correlation >= 0.75, fit
+    assert 3.0 <= fit.beta <= 4.5, fit
+    assert fit.correlation >= 0.9, fit
 
 
-@pytest.mark.parametrize("task", ["avoiding", "sorting"])
+def test_the_original_code_s_normaliser_fits_the_logged_rows_better_than_eqs_3_4() -> None:
+    # The original code measured the input against standing still (teleop_task1-3.py:
+    # exp(-BETA cost(s, a_h)) / exp(-BETA cost(s, 0))); eqs. 3-4 measure it against the optimal
+    # action, whose regret term charges distant goals on every row with input.
+    _require_external(USERS.is_dir(), f"the original study's data is not at {USERS}")
+    assert AUTONOMY.belief_normaliser == "no_action"
+    trials = list(logged_trials(USERS, tasks=list(BETA_TASKS)))
+    kw = dict(horizon=AUTONOMY.horizon_s, max_speed=AUTONOMY.max_speed)
+    ours = fit_beta(trials, normaliser="no_action", **kw)
+    eqs = fit_beta(trials, normaliser="optimal_action", **kw)
+    assert ours.correlation >= 0.85 and eqs.correlation <= 0.7, (ours, eqs)
+    assert AUTONOMY.beta == pytest.approx(ours.beta, rel=0.01)
+
+
+@pytest.mark.parametrize("task", ["placing", "avoiding", "sorting", "forgetting"])
 def test_each_task_s_beta_gains_the_belief_its_logged_input_gained(task: str) -> None:
-    # With one protocol-wide β (2.5) labkit's update of the logged input gained 0.24 of the
-    # logged belief in Avoiding and 0.68 in Sorting (1.72 in Placing): the original code
-    # learned at another rate in each task. The task's own β is measured to gain it all.
+    # With one protocol-wide β labkit's update of the logged input gained another share of
+    # the logged belief in each task (0.24 in Avoiding, 0.68 in Sorting, 1.72 in Placing at
+    # the 2.5 of eqs. 3-4's fit): the original code learned at another rate in each task.
+    # The task's own β is measured to gain it all, with the protocol's normaliser.
     _require_external(USERS.is_dir(), f"the original study's data is not at {USERS}")
     trials = list(logged_trials(USERS, tasks=[task]))
-    beta, per_row, rows = gain_matched_beta(trials, horizon=1.0, max_speed=0.05)
-    assert rows > 900 and per_row > 0.01
+    beta, per_row, rows = gain_matched_beta(
+        trials, horizon=1.0, max_speed=0.05, normaliser=AUTONOMY.belief_normaliser
+    )
+    assert rows > 900 and per_row > 0.005
     stated = AUTONOMY.for_task(PROTOCOL.task(task)).beta
     assert stated == pytest.approx(beta, rel=0.01), (task, stated, beta)
-    assert abs(AUTONOMY.beta - beta) > 1.0  # the protocol-wide value is not it
 
 
 def test_sorting_certain_s_belief_learned_nothing_from_input_as_its_beta_0_says() -> None:

@@ -271,3 +271,24 @@ def test_prompt_beta_sets_the_prompts_response_model_apart_from_the_update():
     np.testing.assert_array_equal(silent.information_gain, np.zeros(3))
     with pytest.raises(ParameterError, match=r"^prompt_beta: "):
         make(prompt_beta=-1.0)
+
+
+def test_the_no_action_normaliser_measures_the_input_against_standing_still():
+    # b'(g) ∝ b(g) exp(beta [Q_g(s, a_h) - Q_g(s, 0)]) = b(g) exp(2 beta Delta (g - s) . a_h)
+    # after normalisation: eqs. 3-4 without the regret of standing still, the original code's.
+    # Nearer the top shelf than the bottom one, so the two goals' regrets differ.
+    front, down = np.array([0.55, 0.0, 0.45]), np.array([0.0, 0.0, -0.05])
+    kw = dict(beta=10.0, horizon=1.0, max_speed=0.1)
+    logits = np.log([0.3, 0.7]) + 2.0 * 10.0 * 1.0 * ((SHELVES - front) @ down)
+    expected = np.exp(logits - logits.max()) / np.exp(logits - logits.max()).sum()
+    ours = update_belief([0.3, 0.7], front, down, SHELVES, normaliser="no_action", **kw)
+    np.testing.assert_allclose(ours, expected, rtol=1e-12)
+    eqs = update_belief([0.3, 0.7], front, down, SHELVES, **kw)
+    assert not np.allclose(eqs, ours)  # the regret term moves it
+    tick = make(beta=10.0, prior=[0.3, 0.7], belief_normaliser="no_action").step(0.0, front, down)
+    np.testing.assert_array_equal(tick.belief, ours)
+    # a command far outside the speed ball neither overflows nor empties the belief
+    huge = update_belief([0.3, 0.7], front, 1e6 * down, SHELVES, normaliser="no_action", **kw)
+    assert np.isfinite(huge).all() and huge[1] == 1.0
+    with pytest.raises(ParameterError, match=r"^belief_normaliser: "):
+        make(belief_normaliser="none")
