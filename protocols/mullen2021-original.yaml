@@ -66,8 +66,14 @@ prompts:
 
 autonomy:
   alpha: 0.4                 # the paper's and the code's (tasks 1 and 3; the logs: 0.401)
-  beta: 2.5                  # per row, least squares on the logged belief changes (2.53)
-  evidence_rate_per_s: 25.0  # beta x 10 Hz
+  beta: 4.2                  # per row, least squares on the logged belief changes (4.19);
+                             # every task but sorting_certain states its own below
+  evidence_rate_per_s: 42.0  # beta x 10 Hz
+  # The original code measured the input against standing still, exp(-BETA cost(s, a_h)) /
+  # exp(-BETA cost(s, 0)), not against the optimal action as eqs. 3-4 do: the logged belief
+  # changes correlate 0.88 with that evidence (Avoiding, Sorting, Forgetting; 0.63 with eqs.
+  # 3-4's, whose regret term pulls the belief toward nearer goals; protocols/CALIBRATION.md).
+  belief_normaliser: no_action
   horizon_s: 1.0             # the code's a* = clip(g - s, cap) is eq. 2's with horizon 1 s
   max_speed: 0.05            # m/s: the robot's per-goal cap (max |a*| logged: 0.0500) and
                              # full joystick deflection (action_scale), before the blend
@@ -129,7 +135,7 @@ tasks:
     # beta per row: where labkit's update of the logged input gains the logged belief in the
     # true goal (python -m labkit.design.calibrate_original; CALIBRATION.md, "Teaching's
     # belief gain"); the code learned at another rate in each task.
-    beta: 2.15    # teleop_task1.py: BETA 0.7 on 0.01 a_h, plus a rotation term
+    beta: 2.38    # teleop_task1.py: BETA 0.7 on 0.01 a_h, plus a rotation term
     prompts:
       up_down:
         responses: [[0, 0, 0.05, 0, 0, 0], [0, 0, -0.05, 0, 0, 0]]
@@ -169,7 +175,7 @@ tasks:
     # beta per row: where labkit's update of the logged input gains the logged belief in the
     # true goal (python -m labkit.design.calibrate_original; CALIBRATION.md, "Teaching's
     # belief gain"); the code learned at another rate in each task.
-    beta: 10.5      # teleop_task2.py: BETA 0.1 on the raw a_h (about 1 m a row)
+    beta: 10.4      # teleop_task2.py: BETA 0.1 on the raw a_h (about 1 m a row)
     end: {tolerance: 0.03, time_limit_s: 120}
     start_delay_s: *start_delay
     prompts:
@@ -182,7 +188,7 @@ tasks:
     # beta per row: where labkit's update of the logged input gains the logged belief in the
     # true goal (python -m labkit.design.calibrate_original; CALIBRATION.md, "Teaching's
     # belief gain"); the code learned at another rate in each task.
-    beta: 3.67      # teleop_task3.py: BETA 0.05 on 0.4 a_h, several loop iterations a row
+    beta: 3.65      # teleop_task3.py: BETA 0.05 on 0.4 a_h, several loop iterations a row
     state: [x, y, z]
     start: {position: [0.307, 0.001, 0.478]}
     goals: &shelf
@@ -229,7 +235,7 @@ tasks:
     # update), so only the 3 s of effort make it certain; its prompts' information gain used
     # Sorting's BETA 0.05, which is Sorting's beta here.
     beta: 0
-    prompt_beta: 3.67
+    prompt_beta: 3.65
     end: {tolerance: 0.03, time_limit_s: 120}
     start_delay_s: *start_delay
     prompts: *shelf_prompts
@@ -239,7 +245,7 @@ tasks:
     description: >-
       as Sorting, but the script then confused the depth (front/back), so the robot needed
       teaching again
-    beta: 3.41      # as Sorting's script; measured on Forgetting's rows (see Sorting)
+    beta: 3.83      # as Sorting's script; measured on Forgetting's rows (see Sorting)
     state: [x, y, z]
     start: {position: [0.307, 0.001, 0.478]}
     goals: *shelf
