@@ -19,6 +19,9 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
 * ``bout_s``: the participant's median length of the bouts that do not open an answer (its
   own and the follow-ups below); ``bout_log_sd``: the SD of
   :math:`\\log L - \\overline{\\log L}_{participant}` over all bouts (within-participant).
+* ``longest_bout_s`` (a check, not a parameter): the participant's longest bout; the largest
+  of them is the need-driven participant's :data:`~labkit.sim.need_driven.LONGEST_BOUT_S`, the
+  length no drawn bout exceeds (printed with :data:`CHECKS`, not written into a protocol).
 * ``answer_bout_s``: the median :math:`A_{50}` of the model's lognormal answer
   (:math:`A_{50} e^{\\sigma_L z}`, ``bout_log_sd`` :math:`\\sigma_L`) whose mean is the
   participant's mean length :math:`\\bar A` of a prompt's *first answer*, the first bout
@@ -190,13 +193,14 @@ LITERATURE = {
 }
 
 #: Estimates printed as checks of the model, not written into a protocol (not its parameters).
-CHECKS = ("wrong_way_hazard_wristband_hz",)
+CHECKS = ("wrong_way_hazard_wristband_hz", "longest_bout_s")
 
 #: Plausible ranges (low, high) a drawn participant is clipped to, and the unit.
 _RANGES = {
     "first_input_s": (0.0, 60.0, "s"),
     "bout_s": (0.1, 5.0, "s"),
     "bout_log_sd": (0.0, 2.0, "log s"),
+    "longest_bout_s": (0.1, 60.0, "s"),
     "gap_s": (BOUT_GAP_S, 30.0, "s"),  # shorter gaps join two bouts into one
     "prompt_latency_s": (0.5, 10.0, "s"),
     "direction_noise_rad": (0.0, SIGMA_CAP_RAD, "rad"),
@@ -540,6 +544,7 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
         longest.setdefault(u, []).extend(s.wait_s for s in v)
     per["stall_patience_s"] = {u: [max(v)] for u, v in longest.items() if v}
     per["answer_repeat"] = {u: [repeat_probability(*n)] for u, n in answers.items() if n[0] > 0}
+    per["longest_bout_s"] = {u: [math.exp(max(v))] for u, v in log_lengths.items() if v}
     for user, rows in shown.items():
         if user not in per["first_input_s"]:
             continue
@@ -600,6 +605,13 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             unit,
             "SD of log bout length about each participant's mean (within-participant)",
             len(log_lengths),
+        ),
+        summary(
+            "longest_bout_s",
+            per["longest_bout_s"],
+            "mean",
+            "the participant's longest bout, a check: the largest (the range's max) is the "
+            "model's LONGEST_BOUT_S, which no drawn bout exceeds; per participant",
         ),
         summary("gap_s", per["gap_s"], "median", "end of a bout to the next; participant median"),
         summary(

@@ -106,8 +106,17 @@ Haptic and 1.42 in AR+Haptic, the later ones as long as their own
 (``protocols/CALIBRATION.md``, "Answering a prompt"). A new prompt replaces a follow-up still
 to come.
 
-A bout lasts :math:`L = L_{50}\\, e^{\\sigma_L z}`, :math:`z \\sim N(0, 1)` (``bout_s`` is the
-participant's median :math:`L_{50}`, ``bout_log_sd`` :math:`\\sigma_L`). Throughout it pushes
+A bout lasts
+
+.. math:: L = \\min(L_{50}\\, e^{\\sigma_L z},\\; L_{max}), \\qquad z \\sim N(0, 1)
+
+(``bout_s`` is the participant's median :math:`L_{50}`, ``bout_log_sd`` :math:`\\sigma_L`;
+an answer's :math:`A_{50}` in place of :math:`L_{50}`), and :math:`L_{max}` =
+:data:`LONGEST_BOUT_S`, the longest bout anyone pushed in the logs: no one held the stick
+longer, where the lognormal's tail alone gave the model bouts of 20 s and more (a 21 s
+answer to the GUI's alert drove the belief in the true goal from 0.52 to 0.002 and its trial
+to the time limit with 43 s of input; ``protocols/CALIBRATION.md``, "The longest bout").
+Throughout it pushes
 at ``deflection`` × ``max_speed`` (full deflection: the participant's full-deflection speed).
 With probability ``single_axis_fraction`` a bout pushes one stick axis only; people mostly did
 (85 % of the logged rows with input). A bout of its own (not an answer) where a display shows
@@ -157,6 +166,7 @@ __all__ = [
     "ANSWER_WINDOW_S",
     "HAZARDS",
     "HEADING_WINDOW_S",
+    "LONGEST_BOUT_S",
     "NEAR_M",
     "NEEDS",
     "REQUESTS",
@@ -170,6 +180,10 @@ __all__ = [
 #: A bout starting this soon after a prompt answers it (s); the logged answers took 2.7-4.2 s.
 #: Follow-ups of an answer start within it (``answer_repeat`` is measured in it).
 ANSWER_WINDOW_S = 8.0
+#: No bout lasts longer (s): the longest of the 735 bouts in the original study's logs (user5,
+#: GUI, sorting_certain; the next 7.44 s; p99 4.64 s; each participant's longest 3.79-8.25 s,
+#: ``python -m labkit.design.calibrate_participant``'s ``longest_bout_s``).
+LONGEST_BOUT_S = 8.25
 #: The robot's heading is judged from where it was this long ago (s).
 HEADING_WINDOW_S = 0.5
 #: Nearer the true goal than this (m) it does not judge the heading (the robot slows there and
@@ -447,11 +461,13 @@ class NeedDrivenParticipant(SimulatedParticipant):
 
     # ------------------------------------------------------------------ bouts
     def _draw_bout(self, t: float, reason: str, median_s: float | None = None) -> None:
-        """Draw a bout: :math:`L = L_{50}\\, e^{\\sigma_L z}` with :math:`L_{50}` =
-        ``median_s`` (``bout_s`` without it), its axes and its angle."""
+        """Draw a bout: :math:`L = \\min(L_{50}\\, e^{\\sigma_L z}, L_{max})` with
+        :math:`L_{50}` = ``median_s`` (``bout_s`` without it) and :math:`L_{max}` =
+        :data:`LONGEST_BOUT_S`, its axes and its angle."""
         p = self.params
         median = p.bout_s if median_s is None else median_s
-        length = median * math.exp(p.bout_log_sd * float(self._rng.normal()))
+        drawn = median * math.exp(p.bout_log_sd * float(self._rng.normal()))
+        length = min(drawn, LONGEST_BOUT_S)  # the same draws: a shorter bout is unchanged
         self._single_axis = bool(self._rng.random() < p.single_axis_fraction)
         self._angle = (
             0.0 if self._single_axis else truncated_angle(self._rng, p.direction_noise_rad)

@@ -104,6 +104,11 @@ def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participa
     repeats = [1.0 - answered[u][0] / answered[u][1] for u in users]
     assert estimates["answer_repeat"].mean == pytest.approx(float(np.mean(repeats)), abs=1e-9)
     assert estimates["answer_repeat"].participants == 2
+    # each participant's longest bout (a check: the largest is the model's LONGEST_BOUT_S)
+    longest = [max(math.exp(x) for x in logs[u]) for u in users]
+    assert "longest_bout_s" in CHECKS
+    assert estimates["longest_bout_s"].mean == pytest.approx(float(np.mean(longest)), abs=1e-9)
+    assert estimates["longest_bout_s"].high == pytest.approx(max(longest), abs=1e-9)
 
 
 def test_the_wristband_reliance_equals_a_hand_computation_on_two_participants() -> None:

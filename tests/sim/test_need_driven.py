@@ -17,7 +17,12 @@ from labkit.devices.views import GuiView, HapticCue
 from labkit.errors import SimError
 from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.sim import SimulatedParticipant
-from labkit.sim.need_driven import ANSWER_WINDOW_S, NeedDrivenParticipant, truncated_angle
+from labkit.sim.need_driven import (
+    ANSWER_WINDOW_S,
+    LONGEST_BOUT_S,
+    NeedDrivenParticipant,
+    truncated_angle,
+)
 from labkit.sim.params import NEED_DRIVEN, ParticipantParams
 from labkit.study.participant import ParticipantView
 
@@ -355,6 +360,24 @@ def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
         assert b - a <= PARAMS["bout_s"] + PARAMS["gap_s"] + 2 * SLACK
     held = [t for t, deflected in decisions if deflected and starts[0] <= t < starts[1]]
     assert max(held) - min(held) <= PARAMS["bout_s"] + SLACK
+
+
+def test_no_bout_lasts_longer_than_the_longest_logged_bout() -> None:
+    # The lognormal's tail alone gave bouts of 20 s and more, which drove a trial's belief in
+    # the true goal to 0.002 (protocols/CALIBRATION.md, "The longest bout"); no one in the
+    # logs pushed longer than 8.25 s. A median of 3 s and a log SD of 2 draw a third of the
+    # bouts beyond it.
+    sim = participant(first_input_s=0.0, bout_s=3.0, bout_log_sd=2.0, gap_s=0.5)
+    decisions = run(sim, 90.0, lambda t: SORTING.start_state)  # stalled throughout
+    lengths = [b.length_s for b in sim.bouts]
+    assert len(lengths) >= 6, lengths
+    assert max(lengths) == LONGEST_BOUT_S, lengths  # some drawn longer, each let go at it
+    assert min(lengths) < LONGEST_BOUT_S, lengths  # the shorter ones as drawn
+    # and the stick is held no longer than that
+    for bout, after in itertools.pairwise([*sim.bouts, None]):
+        end = after.start_s if after is not None else math.inf
+        held = [t for t, deflected in decisions if deflected and bout.start_s <= t < end]
+        assert max(held) - min(held) <= LONGEST_BOUT_S + SLACK
 
 
 def test_with_the_wristband_a_wrong_heading_is_let_pass_but_a_stopped_robot_has_its_wait() -> None:
