@@ -115,9 +115,9 @@ an answer's :math:`A_{50}` in place of :math:`L_{50}`), and :math:`L_{max}` =
 :data:`LONGEST_BOUT_S`, the longest bout anyone pushed in the logs: no one held the stick
 longer, where the lognormal's tail alone gave the model bouts of 20 s and more (a 21 s
 answer to the GUI's alert drove the belief in the true goal from 0.52 to 0.002 and its trial
-to the time limit with 43 s of input; ``protocols/CALIBRATION.md``, "The longest bout").
-Throughout it pushes
-at ``deflection`` × ``max_speed`` (full deflection: the participant's full-deflection speed).
+to the time limit with 43 s of input; ``protocols/CALIBRATION.md``, "Placing with the
+wristband, and the longest bout"). Throughout it pushes at ``deflection`` × ``max_speed``
+(full deflection: the participant's full-deflection speed).
 With probability ``single_axis_fraction`` a bout pushes one stick axis only; people mostly did
 (85 % of the logged rows with input). A bout of its own (not an answer) where a display shows
 the belief :math:`b` (the AR overlay; the GUI's bars while its eyes are on the screen) takes

@@ -364,9 +364,9 @@ def test_bouts_last_their_length_and_the_next_waits_for_the_gap() -> None:
 
 def test_no_bout_lasts_longer_than_the_longest_logged_bout() -> None:
     # The lognormal's tail alone gave bouts of 20 s and more, which drove a trial's belief in
-    # the true goal to 0.002 (protocols/CALIBRATION.md, "The longest bout"); no one in the
-    # logs pushed longer than 8.25 s. A median of 3 s and a log SD of 2 draw a third of the
-    # bouts beyond it.
+    # the true goal to 0.002 (protocols/CALIBRATION.md, "Placing with the wristband, and the
+    # longest bout"); no one in the logs pushed longer than 8.25 s. A median of 3 s and a log
+    # SD of 2 draw a third of the bouts beyond it.
     sim = participant(first_input_s=0.0, bout_s=3.0, bout_log_sd=2.0, gap_s=0.5)
     decisions = run(sim, 90.0, lambda t: SORTING.start_state)  # stalled throughout
     lengths = [b.length_s for b in sim.bouts]
