@@ -537,8 +537,25 @@ class NeedDrivenParticipant(SimulatedParticipant):
             None,
         )
         idx = self._mode_index[mode] if mode is not None else np.arange(len(wanted))
+        if mode == "rotation":
+            wanted = self._turn_toward_goal(wanted, way, idx)
         self._answer_velocity = self._turned(wanted, idx) * speed
         self._activity = "answer"
+
+    @staticmethod
+    def _turn_toward_goal(wanted: np.ndarray, way: np.ndarray, idx: np.ndarray) -> np.ndarray:
+        """A rotation prompt's answer: the turn toward the goal's orientation (the way's
+        rotation components ``idx``), at the response's speed; the response itself where the
+        orientation is already there. A rotation prompt asks to turn, and people turned the
+        way the gripper was off: in Placing's logged input, 15 % of the rows far from the goal
+        pitch (what tells the upright places from the side ones), none the tool axis the
+        ``circular`` prompt's responses turn about (``protocols/CALIBRATION.md``)."""
+        turn = np.zeros_like(wanted)
+        turn[idx] = way[idx]
+        size = kernel.norm(turn)
+        if size < 1e-9:
+            return wanted
+        return turn * (kernel.norm(wanted) / size)
 
     def _turned(self, wanted: np.ndarray, idx: np.ndarray) -> np.ndarray:
         """The unit direction of ``wanted`` (within components ``idx``): in a single-axis bout

@@ -557,3 +557,18 @@ def test_a_few_simulated_participants_teach_like_the_logged_people_at_a_loose_to
     logged_ratio = own(people, "haptic", "ar_haptic") / own(people, "gui", "ar")
     model_ratio = own(model, "haptic", "ar_haptic") / own(model, "gui", "ar")
     assert logged_ratio < 0.3 and model_ratio < 0.6, (logged_ratio, model_ratio)
+
+
+def test_a_rotation_prompt_is_answered_by_turning_toward_the_goal_s_orientation() -> None:
+    # Placing's circular prompt turns about the tool axis (rz); people answered rotation by
+    # turning the way the gripper was off (pitch, in the logs), never about rz.
+    circular = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.05])
+    rotation = np.array([3, 4, 5])
+    way = np.array([0.1, -0.2, 0.0, 0.0, 0.3, 0.0])
+    turn = NeedDrivenParticipant._turn_toward_goal(circular, way, rotation)
+    np.testing.assert_allclose(turn, [0.0, 0.0, 0.0, 0.0, 0.05, 0.0])
+    # already at the goal's orientation: the prompt's own response
+    at = np.array([0.1, -0.2, 0.0, 0.0, 0.0, 0.0])
+    np.testing.assert_array_equal(
+        NeedDrivenParticipant._turn_toward_goal(circular, at, rotation), circular
+    )
