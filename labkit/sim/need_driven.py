@@ -122,9 +122,10 @@ With probability ``single_axis_fraction`` a bout pushes one stick axis only; peo
 (85 % of the logged rows with input). A bout of its own (not an answer) where a display shows
 the belief :math:`b` (the AR overlay; the GUI's bars while its eyes are on the screen) takes
 the axis that separates its goal from the goal the robot believes in: with
-:math:`\\bar g = \\sum_g b(g)\\, g` and :math:`e = g^* - \\bar g`, the largest component in
-the mode it pushes in, :math:`\\arg\\max_i |e_i|`, with :math:`e_i`'s sign, held for the bout
-(the robot is unsure *between* shelves; the person pushes along what tells them apart:
+:math:`\\bar g = \\sum_g b(g)\\, g` and :math:`e = g^* - \\bar g`, the largest component,
+:math:`\\arg\\max_i |e_i|`, with :math:`e_i`'s sign, held for the bout (a rotation too: the
+stick goes to rotation mode for it; the robot is unsure *between* shelves, or between
+Placing's orientations; the person pushes along what tells them apart:
 ``protocols/CALIBRATION.md``, "Teaching's belief gain"). Without a shown belief, and in an
 answer, it is the axis along which most of the wanted direction lies
 (:math:`\\arg\\max_i |\\hat w_i|` in the current mode, its sign). Otherwise it pushes
@@ -583,15 +584,18 @@ class NeedDrivenParticipant(SimulatedParticipant):
     def separating_axis(self, view: ParticipantView) -> tuple[int, float] | None:
         """The stick axis and sign that separate the true goal from the belief's mean goal
         (module docstring), from the belief a display shows it: :math:`\\arg\\max_i |e_i|`
-        of :math:`e = g^* - \\sum_g b(g)\\, g` in the mode the way asks for, with
-        :math:`e_i`'s sign; None without a shown belief or with the robot already there."""
+        of :math:`e = g^* - \\sum_g b(g)\\, g` over every component of the state (a rotation
+        too, in the state's units, and the stick then goes to rotation mode for the bout), with
+        :math:`e_i`'s sign; None without a shown belief or with the robot already there.
+        In every GUI and AR Placing trial the people pitched the gripper once, for 0.4-2.3 s
+        (4-23 rows), while the belief still held 0.5 on the side orientations; after it they
+        held at most 0.08 (none in 18 of the 20 trials; ``protocols/CALIBRATION.md``)."""
         shown = view.ar_belief
         if shown is None and self._activity == "distractor" and view.gui is not None:
             shown = view.gui.belief  # eyes on the screen
         if shown is None or len(shown) != len(view.goals):
             return None
-        way = view.goals[self._true] - view.s
-        idx = self._mode_index[self._wanted_mode(way)]
+        idx = np.arange(view.goals.shape[1])
         believed = np.zeros(view.goals.shape[1])
         for b, goal in zip(np.asarray(shown, dtype=float).tolist(), view.goals, strict=True):
             believed = believed + b * goal  # elementwise, in goal order: no BLAS
@@ -601,6 +605,13 @@ class NeedDrivenParticipant(SimulatedParticipant):
         if abs(part[k]) < 1e-6:
             return None
         return int(idx[k]), math.copysign(1.0, part[k])
+
+    def _wanted_mode(self, velocity: np.ndarray) -> str:
+        """The mode of a bout's held separating axis while it teaches; else as the base
+        participant chooses (:meth:`SimulatedParticipant._wanted_mode`)."""
+        if self._activity == "teach" and self._axis is not None:
+            return next(m for m, idx in self._mode_index.items() if self._axis[0] in idx)
+        return super()._wanted_mode(velocity)
 
     def _steer(self, way: np.ndarray) -> np.ndarray:
         """Full deflection toward the goal in the current mode, turned by the bout's angle."""

@@ -572,3 +572,25 @@ def test_a_rotation_prompt_is_answered_by_turning_toward_the_goal_s_orientation(
     np.testing.assert_array_equal(
         NeedDrivenParticipant._turn_toward_goal(circular, at, rotation), circular
     )
+
+
+def test_a_bout_s_separating_axis_may_be_a_rotation_the_stick_then_turns() -> None:
+    # In every GUI and AR Placing trial the people pitched the gripper once, about 1 s, while
+    # the belief still held 0.5 on the side orientations, and at most 0.08 after it: with
+    # the belief uniform over Placing's eight places, what tells the true goal from the mean
+    # goal most is the pitch (state component 4), more than any of the position's axes.
+    placing = ORIGINAL.task("placing")
+    sim = SimulatedParticipant.from_protocol(ORIGINAL, 0, 3)
+    assert isinstance(sim, NeedDrivenParticipant)
+    sim.begin_trial(placing, ORIGINAL.condition("ar"))
+    goals = placing.goals_at(0.0, placing.start_state)
+    uniform = np.full(len(goals), 1.0 / len(goals))
+    view = ParticipantView(placing.start_state, goals, ar_belief=uniform)
+    axis, sign = sim.separating_axis(view)
+    apart = goals[placing.true_goal_index] - uniform @ goals
+    assert axis == 4 == int(np.argmax(np.abs(apart))) and sign == math.copysign(1.0, apart[4])
+    assert placing.state[axis] == "ry"
+    # once the side places are ruled out, a position axis separates the rest
+    upright = np.where(np.isclose(goals[:, 4], goals[placing.true_goal_index, 4]), 0.25, 0.0)
+    axis, _ = sim.separating_axis(dataclasses.replace(view, ar_belief=upright))
+    assert placing.state[axis] in ("x", "y", "z")
