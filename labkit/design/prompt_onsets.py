@@ -12,6 +12,13 @@ have prompted beside where the original did::
 
 It also reports the state at each logged onset: the trial time, the distance to the true goal,
 the belief in it, the logged cost and labkit's criticality at that row.
+
+On the GUI trials it replays the GUI's alert the same way (the prompt it names at each row,
+:meth:`SharedAutonomy.alert_prompt`, on a critical row) and, for each bout of input that
+began under a named alert, whether its first row pushed along the named prompt's axis (the
+largest component of the row's a_h is the one its responses move):
+:func:`alert_follow_share`, the need-driven participant's
+:data:`~labkit.sim.need_driven.GUI_ALERT_FOLLOW`.
 """
 
 from __future__ import annotations
@@ -37,10 +44,19 @@ from labkit.record.importers.mullen2021 import (
     load_pickle,
 )
 
-__all__ = ["Onset", "ReplayedTrial", "main", "replay_trial", "replayed_trials"]
+__all__ = [
+    "Onset",
+    "ReplayedTrial",
+    "alert_follow_share",
+    "main",
+    "replay_trial",
+    "replayed_trials",
+]
 
 #: The true goal's index per source folder (the authors' analysis script).
 _TRUE_GOAL = {"task1": 5, "task2": 2, "task3": 3}
+#: The authors' test for "the joystick was used" (their analysis script), authors' units.
+_USED = 0.01
 
 
 @dataclass(frozen=True)
@@ -65,6 +81,8 @@ class ReplayedTrial:
     task: str
     logged: dict[str, Onset]
     replayed: dict[str, Onset]
+    #: Each bout begun under the GUI's alert naming a prompt: (the prompt, pushed along it).
+    alert_bouts: tuple[tuple[str, bool], ...] = ()
 
 
 def _autonomy(protocol: Protocol, condition: str, task: Task) -> SharedAutonomy:
@@ -103,6 +121,9 @@ def replay_trial(
     logged: dict[str, Onset] = {}
     replayed: dict[str, Onset] = {}
     zero = np.zeros(task.dim)
+    named: int | None = None  # the prompt the GUI's alert named at the row before
+    pushed = False  # the row before had input
+    alert_bouts: list[tuple[str, bool]] = []
     for i, row in enumerate(rows):
         pose = np.asarray(row[2], dtype=float)
         goals = np.array([np.asarray(g, dtype=float) for g in row[3]])  # type: ignore[attr-defined]
@@ -115,6 +136,14 @@ def replay_trial(
         sa.restore(kernel.log_of(belief), belief, targets)
         t = float(row[0]) - t0  # type: ignore[arg-type]
         tick = sa.step(t, s, zero)
+        a_h = np.asarray(row[4], dtype=float)
+        used = float(np.linalg.norm(a_h)) > _USED
+        if used and not pushed and named is not None:
+            axis = int(np.argmax(np.abs(task.prompt_array[named][0])))
+            alert_bouts.append((task.prompt_ids[named], int(np.argmax(np.abs(a_h))) == axis))
+        pushed = used
+        normalised = abs(float(belief.sum()) - 1.0) <= 1e-6
+        named = sa.alert_prompt(s, tick.criticality) if tick.critical and normalised else None
 
         state = (
             i,
@@ -130,7 +159,14 @@ def replay_trial(
         if tick.prompt is not None:
             prompt = task.prompt_ids[tick.prompt]
             replayed[prompt] = Onset(prompt, *state)
-    return ReplayedTrial(user, condition, task.id, logged, replayed)
+    return ReplayedTrial(user, condition, task.id, logged, replayed, tuple(alert_bouts))
+
+
+def alert_follow_share(trials: Sequence[ReplayedTrial]) -> tuple[int, int]:
+    """Of the bouts begun under the GUI's alert naming a prompt (the GUI trials of
+    ``trials``), how many pushed along it: ``(along, bouts)``."""
+    bouts = [b for r in trials if r.condition == "gui" for b in r.alert_bouts]
+    return sum(along for _, along in bouts), len(bouts)
 
 
 def replayed_trials(
@@ -214,6 +250,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(f"{len(trials)} trials with the wristband (the only ones whose prompts were logged)")
     for line in _summary(trials):
         print(line)
+    along, bouts = alert_follow_share(
+        list(replayed_trials(args.users, protocol, conditions=("gui",)))
+    )
+    print(
+        f"GUI trials: {bouts} bouts began under the alert naming a prompt, {along} along it "
+        f"({along / max(bouts, 1):.2f})"
+    )
     return 0
 
 

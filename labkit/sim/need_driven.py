@@ -43,7 +43,10 @@ initiative* starts at time :math:`t` when
     first input after a GUI trial's first alert, a participant median of 2.3 s; without the
     parameter, ``gui_reading_delay_s``). It is a request, as a prompt is: the first-input
     latency does not hold it back, only the gap after a bout, and the bout answers it as a
-    prompt is answered (below), pushing the named prompt's response that leads toward the goal.
+    prompt is answered (below), pushing the named prompt's response that leads toward the goal,
+    with probability :data:`GUI_ALERT_FOLLOW` (0.67, the people's share); otherwise it is a
+    bout of its own, as for the ``gui`` need (people under Placing's named alerts pushed
+    the other axis about half the time, and pitched under ``circular``).
     While the alert stays up it is answered again, each time the gap has passed: the alert
     does not go away because it was answered once, and neither does the person's reading of it.
 
@@ -165,6 +168,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "ANSWER_WINDOW_S",
+    "GUI_ALERT_FOLLOW",
     "HAZARDS",
     "HEADING_WINDOW_S",
     "LONGEST_BOUT_S",
@@ -185,6 +189,11 @@ ANSWER_WINDOW_S = 8.0
 #: GUI, sorting_certain; the next 7.44 s; p99 4.64 s; each participant's longest 3.79-8.25 s,
 #: ``python -m labkit.design.calibrate_participant``'s ``longest_bout_s``).
 LONGEST_BOUT_S = 8.25
+#: The share of bouts started under the GUI's alert naming a prompt that push along that
+#: prompt's axis; the others teach on their own initiative (the separating axis). The people's,
+#: pooled: 122 of the 182 bouts their GUI trials began under a named alert
+#: (:func:`labkit.design.prompt_onsets.alert_follow_share`; in Placing 31 of 73).
+GUI_ALERT_FOLLOW = 0.67
 #: The robot's heading is judged from where it was this long ago (s).
 HEADING_WINDOW_S = 0.5
 #: Nearer the true goal than this (m) it does not judge the heading (the robot slows there and
@@ -479,10 +488,12 @@ class NeedDrivenParticipant(SimulatedParticipant):
 
     def _start_bout(self, t: float, reason: str, view: ParticipantView) -> None:
         if reason == "gui_alert" and view.gui is not None and view.gui.alert_prompt is not None:
-            self._exp.alerts_read += 1
-            responses = self._task.prompt(view.gui.alert_prompt).responses
-            self._answer(t, reason, view, responses)
-            return
+            if self._rng.random() < GUI_ALERT_FOLLOW:
+                self._exp.alerts_read += 1
+                responses = self._task.prompt(view.gui.alert_prompt).responses
+                self._answer(t, reason, view, responses)
+                return
+            reason = "gui"  # read, and taught as it sees fit
         self._draw_bout(t, reason)
         self._axis = self.separating_axis(view) if self._single_axis else None
         self._start_teach(t, intervention=True)

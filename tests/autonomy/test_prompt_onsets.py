@@ -27,9 +27,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from labkit.design.prompt_onsets import ReplayedTrial, replayed_trials
+from labkit.design.prompt_onsets import ReplayedTrial, alert_follow_share, replayed_trials
 from labkit.protocol.model import bundled_protocol, load_protocol
 from labkit.record.importers.mullen2021 import load_pickle
+from labkit.sim.need_driven import GUI_ALERT_FOLLOW
 
 REPO = Path(__file__).resolve().parents[2]
 USERS = REPO.parent / "shared" / "datasets" / "mullen2021" / "users"
@@ -130,3 +131,19 @@ def test_labkit_s_criticality_is_the_logged_cost_on_every_row_of_task_3(
     assert first.row == int(np.argmax(cost > 0.011))
     assert first.criticality == pytest.approx(first.logged_cost, abs=1e-12)
     assert trial.replayed["up_down"].row == first.row
+
+
+def test_the_share_of_bouts_that_follow_the_gui_s_named_alert_is_the_model_s(
+    external_part: Callable[[bool, str], None],
+) -> None:
+    # People pushed the named prompt's axis on 122 of the 182 bouts they began under the GUI's
+    # alert naming it (Placing 31 of 73: the other axis under up_down and left_right, the
+    # pitch under circular); the need-driven participant follows it at that share.
+    external_part(USERS.is_dir(), f"the original study's data is not at {USERS}")
+    gui = list(replayed_trials(USERS, PROTOCOL, conditions=("gui",)))
+    along, bouts = alert_follow_share(gui)
+    assert (along, bouts) == (122, 182)
+    assert along / bouts == pytest.approx(GUI_ALERT_FOLLOW, abs=0.005)
+    placing = [b for r in gui if r.task == "placing" for b in r.alert_bouts]
+    assert sum(a for _, a in placing) == 31 and len(placing) == 73
+    assert not any(a for p, a in placing if p == "circular")

@@ -16,7 +16,7 @@ from labkit.devices.joystick_mapping import JoystickMapping
 from labkit.devices.views import GuiView, HapticCue
 from labkit.errors import SimError
 from labkit.protocol.model import bundled_protocol, load_protocol
-from labkit.sim import SimulatedParticipant
+from labkit.sim import SimulatedParticipant, need_driven
 from labkit.sim.need_driven import (
     ANSWER_WINDOW_S,
     LONGEST_BOUT_S,
@@ -216,11 +216,33 @@ def test_a_low_bar_moves_it_at_its_hazard_not_after_every_gap() -> None:
         assert 0.8 + PARAMS["gap_s"] <= b - a <= 0.8 + PARAMS["gap_s"] + 2 * SLACK
 
 
-def test_a_gui_alert_naming_a_prompt_is_answered_along_it_and_again_while_it_stays_up() -> None:
+def _alert_bouts(monkeypatch: pytest.MonkeyPatch, follow: float) -> list[str]:
+    """The reasons of the bouts a participant starts under Sorting's named GUI alert."""
+    monkeypatch.setattr(need_driven, "GUI_ALERT_FOLLOW", follow)
+    names = tuple(g.name for g in SORTING.goals)
+    alert = GuiView(names, np.array([0.0, 0.0, 0.5, 0.5]), alert=True, alert_prompt="up_down")
+    sim = participant("gui", first_input_s=30.0, gui_alert_latency_s=1.2)
+    run(sim, 20.0, heading(0.0), gui=alert)
+    return [b.reason for b in sim.bouts]
+
+
+def test_a_bout_under_a_named_alert_follows_it_at_the_people_s_share(monkeypatch) -> None:
+    # People pushed the named prompt's axis on 67 % of the bouts they began under it; the
+    # others are bouts of their own (the need gui's: the separating axis).
+    assert set(_alert_bouts(monkeypatch, 0.0)) == {"gui"}
+    assert set(_alert_bouts(monkeypatch, 1.0)) == {"gui_alert"}
+    assert set(_alert_bouts(monkeypatch, 0.67)) == {"gui", "gui_alert"}
+
+
+def test_a_gui_alert_naming_a_prompt_is_answered_along_it_and_again_while_it_stays_up(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     # The original GUI's alert ("Critical State Z!", feedback.gui_alert: prompt) stays up while
     # the state is critical. It is a request: answered gui_alert_latency_s after its onset
     # without waiting for the first-input latency, pushing the named prompt's response toward
-    # the goal (−z: the true goal lies below), and answered again each time the gap has passed.
+    # the goal (−z: the true goal lies below), and answered again each time the gap has passed
+    # (here every time: GUI_ALERT_FOLLOW 1, its share is the test above's).
+    monkeypatch.setattr(need_driven, "GUI_ALERT_FOLLOW", 1.0)
     names = tuple(g.name for g in SORTING.goals)
     belief = np.array([0.0, 0.0, 0.5, 0.5])
     alert = GuiView(names, belief, alert=True, alert_text="up down", alert_prompt="up_down")
