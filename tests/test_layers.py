@@ -28,6 +28,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "labkit.seeding",
         "labkit._lazy",
         "labkit.numeric_environment",
+        "labkit.source_fingerprint",
         "labkit.bundled",
         "labkit.json_value",
         "labkit.compiled_schema",

@@ -2,8 +2,9 @@
 
 The original study's ``sorting_certain`` set the belief to certainty on the true goal once
 the participant had given 3 s of input (protocols/CALIBRATION.md). Here the trial loop runs
-that task of ``mullen2021-original`` (10 Hz) with scripted input that teaches the *wrong*
-goal, so nothing but the script can make the belief certain of the true one.
+that task of ``mullen2021-original`` (10 Hz) with scripted input toward the *wrong* goal;
+the task's belief learns nothing from input (``beta: 0``, as the original script's), so
+nothing but the script can make it certain of the true one.
 """
 
 from __future__ import annotations
@@ -37,9 +38,8 @@ def test_the_belief_becomes_certain_after_the_effort_and_stays() -> None:
     run = dry_run(ORIGINAL, TASK, GUI, toward_wrong_goal, sample_every=1, time_limit_s=8.0)
     true = TASK.true_goal_index
     taught_ticks = round(AFTER_S * ORIGINAL.control_rate_hz)  # input on every tick from t = 0
-    before = run.beliefs[:taught_ticks, true]
-    assert before.max() < 0.25  # the input taught the wrong goal...
-    assert run.beliefs[taught_ticks - 1].argmax() == WRONG
+    before = run.beliefs[:taught_ticks]
+    np.testing.assert_array_equal(before, 0.25)  # the input toward the wrong goal taught nothing
     # ... until 3 s of it: then certain of the true goal, and it stays so.
     np.testing.assert_array_equal(run.beliefs[taught_ticks:, true], 1.0)
     np.testing.assert_array_equal(run.final_belief, np.eye(len(TASK.goals))[true])
