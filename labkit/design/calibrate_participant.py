@@ -33,6 +33,8 @@ when it starts within :data:`ANSWER_WINDOW_S` after a prompt, else *on its own i
 * ``answer_repeat``: :func:`repeat_probability` of the participant's answered prompts and the
   bouts in their answer windows: the probability that an answer is followed by another.
 * ``gap_s``: the time from a bout's end to the next bout's start in the same trial; median.
+* ``answer_gap_s``: the same between two bouts in one prompt's answer window (an answer and
+  its follow-up); median.
 * ``prompt_latency_s``: from a prompt's row to the next row with input; median.
 * ``direction_noise_rad``: the :math:`\\sigma` of the model's :math:`|N(0, \\sigma)|` below 90°
   whose RMS is that of the logged angles :math:`\\theta < 90°` between a row's input and the
@@ -217,6 +219,7 @@ _RANGES = {
     "low_bar_hazard_hz": (0.0, 5.0, "1/s"),
     "answer_bout_s": (0.1, 5.0, "s"),
     "answer_repeat": (0.0, 0.9, "probability"),
+    "answer_gap_s": (BOUT_GAP_S, 10.0, "s"),
     "ar_belief_threshold": (0.05, 0.95, "belief"),
 }
 
@@ -440,6 +443,8 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             if w:
                 add("answer_bout_s", user, bouts[w[0]][1])
                 tally[0], tally[1] = tally[0] + 1, tally[1] + len(w)
+            for i, j in itertools.pairwise(w):
+                add("answer_gap_s", user, bouts[j][0] - (bouts[i][0] + bouts[i][1]))
         for index, (_, length) in enumerate(bouts):
             if index not in opens:
                 add("bout_s", user, length)
@@ -719,6 +724,13 @@ def participant_estimates(trials: Sequence[LoggedTrial]) -> list[Estimate]:
             "mean",
             "1 - (prompts answered) / (bouts in their answer windows): the probability that "
             "an answer is followed by another; per participant",
+        ),
+        summary(
+            "answer_gap_s",
+            per["answer_gap_s"],
+            "median",
+            "from the end of a bout to the next one's start within the same prompt's answer "
+            "window (an answer's follow-ups); participant median",
         ),
         summary(
             "ar_belief_threshold",

@@ -96,6 +96,7 @@ DOMAINS: Mapping[str, Domain] = {
     "gui_alert_latency_s": _seconds(60.0),
     "answer_bout_s": Domain("a bout length in seconds", 0.0, 60.0, low_open=True),
     "answer_repeat": Domain("a probability", 0.0, 1.0),
+    "answer_gap_s": Domain("a gap in seconds", 0.0, 60.0),
     "ar_belief_threshold": Domain("a belief (probability)", 0.0, 1.0),
     "low_bar_hazard_hz": Domain("a rate in Hz", 0.0, 10.0),
 }

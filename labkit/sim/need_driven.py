@@ -512,16 +512,19 @@ class NeedDrivenParticipant(SimulatedParticipant):
 
     def _follow_up(self, t: float) -> None:
         """At the end of an answer to a haptic cue: with probability ``answer_repeat`` answer
-        it again ``gap_s`` later, unless a newer prompt is already waiting or that is past the
-        cue's answer window (:data:`ANSWER_WINDOW_S` from its onset)."""
+        it again ``answer_gap_s`` later (``gap_s`` without it), unless a newer prompt is
+        already waiting or that is past the cue's answer window (:data:`ANSWER_WINDOW_S` from
+        its onset)."""
         cue, self._answering = self._answering, None
-        q = self.params.answer_repeat
+        p = self.params
+        q = p.answer_repeat
         if cue is None or self._pending_cue is not None or math.isnan(q):
             return
-        if t + self.params.gap_s >= cue.onset_s + ANSWER_WINDOW_S:
+        gap = p.gap_s if math.isnan(p.answer_gap_s) else p.answer_gap_s
+        if t + gap >= cue.onset_s + ANSWER_WINDOW_S:
             return
         if self._rng.random() < q:
-            self._pending_cue, self._pending_cue_t = cue, t + self.params.gap_s
+            self._pending_cue, self._pending_cue_t = cue, t + gap
             self._again = True
 
     def _answer(

@@ -88,6 +88,9 @@ class ParticipantParams:
     ar_belief_threshold : float
         The need-driven participant's shown belief in the true goal on the AR overlay below
         which it teaches (belief); optional (NaN: ``low_belief_threshold``).
+    answer_gap_s : float
+        The need-driven participant's gap before answering a prompt again (s), drawn last;
+        optional (NaN: ``gap_s``).
     """
 
     decision_interval_s: float
@@ -125,6 +128,7 @@ class ParticipantParams:
     answer_repeat: float = math.nan
     ar_belief_threshold: float = math.nan
     low_bar_hazard_hz: float = math.nan
+    answer_gap_s: float = math.nan
 
     @property
     def need_driven(self) -> bool:

@@ -73,6 +73,7 @@ def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participa
     # each prompt's answer window: to 8 s after it or the next prompt; its first bout opens it
     first_answers: dict[str, list[float]] = {u: [] for u in users}
     answered = {u: [0, 0] for u in users}  # prompts answered, bouts in their windows
+    follow_gaps: dict[str, list[float]] = {u: [] for u in users}  # inside an answer window
     logs: dict[str, list[float]] = {u: [] for u in users}
     for trial in trials:
         bouts, latencies, onsets = _hand(trial)
@@ -85,6 +86,8 @@ def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participa
                 first_answers[trial.user].append(bouts[inside[0]][1])
                 answered[trial.user][0] += 1
                 answered[trial.user][1] += len(inside)
+            for i, j in itertools.pairwise(inside):
+                follow_gaps[trial.user].append(bouts[j][0] - (bouts[i][0] + bouts[i][1]))
         lengths[trial.user] += [b[1] for k, b in enumerate(bouts) if k not in opening]
         logs[trial.user] += [math.log(length) for _, length in bouts]
         gaps[trial.user] += [b[0] - (a[0] + a[1]) for a, b in itertools.pairwise(bouts)]
@@ -104,6 +107,9 @@ def test_bout_gap_and_prompt_estimates_equal_a_hand_computation_on_two_participa
     repeats = [1.0 - answered[u][0] / answered[u][1] for u in users]
     assert estimates["answer_repeat"].mean == pytest.approx(float(np.mean(repeats)), abs=1e-9)
     assert estimates["answer_repeat"].participants == 2
+    gap_medians = [float(np.median(follow_gaps[u])) for u in users if follow_gaps[u]]
+    assert gap_medians and estimates["answer_gap_s"].participants == len(gap_medians)
+    assert estimates["answer_gap_s"].mean == pytest.approx(float(np.mean(gap_medians)), abs=1e-9)
     # each participant's longest bout (a check: the largest is the model's LONGEST_BOUT_S)
     longest = [max(math.exp(x) for x in logs[u]) for u in users]
     assert "longest_bout_s" in CHECKS

@@ -55,6 +55,7 @@ PARAMS = {
     # A prompt answered once, with a bout_s bout (the parameters' absence); their test sets them.
     "answer_bout_s": math.nan,
     "answer_repeat": math.nan,
+    "answer_gap_s": math.nan,
     # The AR overlay read at low_belief_threshold (the parameter's absence); its test sets it.
     "ar_belief_threshold": math.nan,
     # A low bar on the GUI acted on at once (its own test sets the hazard).
@@ -323,6 +324,12 @@ def test_a_prompt_is_answered_with_its_own_bout_length_and_followed_up_at_its_re
     starts = [b.start_s for b in again.bouts]
     assert starts[-1] < cue.onset_s + ANSWER_WINDOW_S, starts
     assert len(starts) == 2, starts
+    # With answer_gap_s (people's gaps inside an answer window, 0.30-1.26 s, were shorter
+    # than their gap_s) the follow-ups come that soon, and more of them fit in the window.
+    quick = answered(answer_bout_s=2.0, answer_repeat=1.0, answer_gap_s=0.3)
+    first, second = quick.bouts[:2]
+    assert 0.3 <= second.start_s - (first.start_s + first.length_s) <= 0.3 + 2 * SLACK
+    assert len(quick.bouts) > len(again.bouts)
     # without the parameters a prompt is answered once, with a bout_s bout (as before)
     plain = answered()
     assert [b.reason for b in plain.bouts] == ["prompt"]
