@@ -434,6 +434,8 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   answer_bout_s: {mean: 1.19, sd: 0.239, min: 0.889, max: 1.592}
   # from the logs: answer_repeat (probability), 1 - (prompts answered) / (bouts in their answer windows): the probability that an answer is followed by another; per participant
   answer_repeat: {mean: 0.3168, sd: 0.122, min: 0.1176, max: 0.5}
+  # from the logs: answer_gap_s (s), from the end of a bout to the next one's start within the same prompt's answer window (an answer's follow-ups); participant median
+  answer_gap_s: {mean: 0.7613, sd: 0.316, min: 0.3, max: 1.26}
   # from the logs: ar_belief_threshold (belief), the shown belief in the true goal below which bouts start on the AR overlay: the change point of the bout-start rate (two-rate Poisson likelihood) over the AR rows left alone from the participant's first_input_s on; per participant
   ar_belief_threshold: {mean: 0.5075, sd: 0.154, min: 0.25, max: 0.8}
   # from the logs: deflection (of full deflection), min(|a_h|, 1) of rows with input; participant median
