@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import os
+import signal
 import sys
-from collections.abc import Callable
+import threading
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import ParamSpec, TypeVar
 
@@ -36,6 +39,35 @@ EXIT_INTERRUPTED = 130
 
 #: Exit status of a long command stopped by Ctrl-C (SIGINT): 128 + 2, as a shell reports it.
 EXIT_INTERRUPTED = 130
+#: Exit status of a long command stopped by SIGTERM (``kill``, systemd, a batch system's time
+#: limit): 128 + 15, as a shell reports it.
+EXIT_TERMINATED = 143
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where Ctrl-C's ``KeyboardInterrupt`` would be (:func:`sigterm_stops`)."""
+
+
+@contextlib.contextmanager
+def sigterm_stops() -> Iterator[None]:
+    """While inside, SIGTERM stops the command as Ctrl-C does (it raises :class:`Terminated`,
+    a ``KeyboardInterrupt``), so a long run stopped by ``kill``, systemd or a batch system
+    stops its workers, keeps what it finished and says so, instead of dying mid-write. A run
+    started in the background of a script (``nohup labkit fit-model ... &``) ignores SIGINT,
+    so SIGTERM is how it is stopped. Outside the main thread it does nothing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def stop(signum: int, frame: object) -> None:
+        raise Terminated
+
+    previous = signal.signal(signal.SIGTERM, stop)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
 
 #: The width of output that goes to a file or a pipe, unless ``COLUMNS`` says otherwise: wide
 #: enough that no table cell is cut and no line is wrapped (as git and kubectl print to a pipe),
@@ -74,10 +106,11 @@ def handle_errors(func: Callable[P, R]) -> Callable[P, R]:
     return wrapper
 
 
-def interrupted(message: str) -> typer.Exit:
-    """After Ctrl-C: ``message`` as one line on stderr; raise the returned exit (status 130)."""
+def interrupted(message: str, stop: BaseException | None = None) -> typer.Exit:
+    """After Ctrl-C or SIGTERM (``stop``, a :class:`Terminated`): ``message`` as one line on
+    stderr; raise the returned exit (status 130, or 143 after SIGTERM)."""
     err_console.print(f"interrupted: {message}", markup=False, highlight=False, soft_wrap=True)
-    return typer.Exit(EXIT_INTERRUPTED)
+    return typer.Exit(EXIT_TERMINATED if isinstance(stop, Terminated) else EXIT_INTERRUPTED)
 
 
 def protocol_file(name: str) -> Path:

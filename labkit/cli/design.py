@@ -6,7 +6,13 @@ from pathlib import Path
 
 import typer
 
-from labkit.cli._common import console, handle_errors, interrupted, protocol_file
+from labkit.cli._common import (
+    console,
+    handle_errors,
+    interrupted,
+    protocol_file,
+    sigterm_stops,
+)
 
 __all__ = ["register"]
 
@@ -94,7 +100,10 @@ def register(app: typer.Typer) -> None:
             highlight=False,
         )
         try:
-            with counted_progress(console, "simulated participants") as on_progress:
+            with (
+                sigterm_stops(),
+                counted_progress(console, "simulated participants") as on_progress,
+            ):
                 result = run(
                     protocol_file(protocol),
                     participants=_counts(participants),
@@ -110,11 +119,12 @@ def register(app: typer.Typer) -> None:
                     validation=validation,
                     validation_source=source,
                 )
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as stop:
             raise interrupted(
                 "the workers are stopped; the participants simulated so far are kept in "
                 "the run's folder (participants.jsonl): the same command with the same --out "
-                "resumes"
+                "resumes",
+                stop,
             ) from None
         if replicates == 1:
             console.print("Dry run, per task and condition:")
@@ -232,7 +242,7 @@ def register(app: typer.Typer) -> None:
         kept = cache_folder(out)
         try:
             # All stages: the main fit's budget, the standard errors and the held-out check.
-            with counted_progress(console, "simulated participants") as update:
+            with sigterm_stops(), counted_progress(console, "simulated participants") as update:
                 result = run(
                     study,
                     budget=budget,
@@ -247,11 +257,12 @@ def register(app: typer.Typer) -> None:
                     on_progress=update,
                     on_plan=announce,
                 )
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as stop:
             saved = len(FitCache(kept).records)
             raise interrupted(
                 f"the workers are stopped; {saved} simulated participants are kept in "
-                f"{kept}/: the same command resumes from them"
+                f"{kept}/: the same command resumes from them",
+                stop,
             ) from None
         wall = time.perf_counter() - started
         path = write_fit_report(

@@ -95,10 +95,11 @@ def _start(study: Path, out: Path, log: Path) -> subprocess.Popen:
     )
 
 
-def _interrupt(proc: subprocess.Popen) -> str:
-    """Ctrl-C as a terminal sends it: SIGINT to the whole process group; stderr."""
+def _interrupt(proc: subprocess.Popen, signum: int = signal.SIGINT) -> str:
+    """Ctrl-C as a terminal sends it (SIGINT to the whole process group), or ``signum`` so;
+    stderr."""
     pgid = os.getpgid(proc.pid)
-    os.killpg(pgid, signal.SIGINT)
+    os.killpg(pgid, signum)
     _, err = proc.communicate(timeout=DEADLINE_S)
     _wait_for(lambda: not _group(pgid), "the fit's processes to end")
     return err
@@ -132,3 +133,19 @@ def test_ctrl_c_stops_every_worker_with_one_line_and_the_rerun_resumes(
     assert f"{saved} kept from an earlier run are not simulated again" in log, log
     keys = [record["key"] for record in _lines(kept)]
     assert len(keys) == len(set(keys)), "the rerun simulated a kept participant again"
+
+
+@pytest.mark.slow
+def test_sigterm_stops_a_background_fit_as_ctrl_c_does(quick_demo, tmp_path: Path) -> None:
+    # A fit started in a script's background (nohup ... &) ignores SIGINT; kill, systemd and
+    # batch systems stop it with SIGTERM. Before, SIGTERM killed it mid-run, with a
+    # resource_tracker warning of leaked semaphores and no word of what was kept.
+    out = tmp_path / "params.yaml"
+    kept = tmp_path / "params.fit" / "participants.jsonl"
+    proc = _start(quick_demo.folder, out, tmp_path / "fit.log")
+    _wait_for(lambda: len(_lines(kept)) >= 1, "a first simulated participant on disk")
+    err = _interrupt(proc, signal.SIGTERM)
+    assert proc.returncode == 143, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("interrupted: the workers are stopped; "), err
+    assert f"{len(_lines(kept))} simulated participants are kept in" in lines[0], lines[0]
