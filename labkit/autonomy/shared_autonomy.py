@@ -308,9 +308,6 @@ class SharedAutonomy:
         self._prompt_gate = min(self._prompt_sigma, default=math.inf)
         self._prompt_once = bool(prompt_once)
         self._given: set[int] = set()
-        # False once prompt_once has given every prompt: no tick can prompt again, and none
-        # computes the information gain only to discard it.
-        self._can_prompt = True
         self._prompt_weights, self._prompt_offsets = _prompt_coefficients(
             self._prompts, beta=self._prompt_beta, horizon=self._horizon
         )
@@ -392,7 +389,7 @@ class SharedAutonomy:
     @property
     def can_prompt(self) -> bool:
         """False once no prompt can be given again (``prompt_once`` and every prompt given)."""
-        return self._can_prompt
+        return not (self._prompt_once and len(self._given) == self._prompts.shape[0])
 
     @property
     def last_prompt_t(self) -> float | None:
@@ -499,10 +496,12 @@ class SharedAutonomy:
         critical = crit > self._sigma
         prompt = None
         gain = None
+        # Once prompt_once has given every prompt, no tick can prompt again: the information
+        # gain is not computed only to be discarded.
         if (
             crit > self._prompt_gate
             and t - self._last_prompt_t >= self._refractory_s
-            and self._can_prompt
+            and self.can_prompt
         ):
             if self._crit_law == kernel.CRIT_DISTANCE:
                 gain = distance_information_gain(
@@ -523,9 +522,6 @@ class SharedAutonomy:
             else:
                 self._given.add(prompt)
                 self._last_prompt_t = t
-                self._can_prompt = not (
-                    self._prompt_once and len(self._given) == self._prompts.shape[0]
-                )
         if updated:
             belief.setflags(write=False)
             self._log_belief, self._belief = log_belief, belief

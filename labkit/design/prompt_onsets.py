@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from labkit.autonomy import SharedAutonomy, kernel
+from labkit.design.calibrate_original import USED
 from labkit.protocol import Protocol, load_protocol
 from labkit.protocol.rotation import rotvec_from_rpy
 from labkit.protocol.tasks import Task
@@ -55,8 +56,6 @@ __all__ = [
 
 #: The true goal's index per source folder (the authors' analysis script).
 _TRUE_GOAL = {"task1": 5, "task2": 2, "task3": 3}
-#: The authors' test for "the joystick was used" (their analysis script), authors' units.
-_USED = 0.01
 
 
 @dataclass(frozen=True)
@@ -137,7 +136,7 @@ def replay_trial(
         t = float(row[0]) - t0  # type: ignore[arg-type]
         tick = sa.step(t, s, zero)
         a_h = np.asarray(row[4], dtype=float)
-        used = float(np.linalg.norm(a_h)) > _USED
+        used = float(np.linalg.norm(a_h)) > USED
         if used and not pushed and named is not None:
             axis = int(np.argmax(np.abs(task.prompt_array[named][0])))
             alert_bouts.append((task.prompt_ids[named], int(np.argmax(np.abs(a_h))) == axis))
