@@ -109,6 +109,20 @@ Haptic and 1.42 in AR+Haptic, the later ones as long as their own
 (``protocols/CALIBRATION.md``, "Answering a prompt"). A new prompt replaces a follow-up still
 to come.
 
+**An answer is held until the robot takes over.** When its drawn length has run out it goes
+on while the robot carries the push but does not join it: while the robot's speed toward the
+goal, :math:`p = v \\cdot \\hat w` over the last :data:`HEADING_WINDOW_S`, stays within
+:data:`TAKEOVER_GAIN` (10 %) of :math:`p_0`, what it was :data:`HEADING_WINDOW_S` into the
+answer. Once :math:`p` has risen past it (the robot joins in) or fallen below it (the push is
+not carried; holding it does no good) the answer ends ``wrong_way_reaction_s`` later; never
+past :data:`LONGEST_BOUT_S` from its start, and a turn of the gripper is not held. In
+``sorting_certain`` (no learning from input, certainty after 3 s of effort) the people held
+their answer until the robot was certain, in all 30 trials run that way (the bout ended a
+median 0.63 s after), and the robot's speed toward the goal on their rows with input, steady
+before it, rose from 0.58 to 0.70 of their push's speed (medians); the model's answers there had
+stopped after their drawn 1-3 s, and its Haptic trials had lasted 64-69 s against the people's
+41 s. In the tasks that learn, the robot joins in during the answer, so it ends at its length.
+
 A bout lasts
 
 .. math:: L = \\min(L_{50}\\, e^{\\sigma_L z},\\; L_{max}), \\qquad z \\sim N(0, 1)
@@ -176,6 +190,7 @@ __all__ = [
     "NEEDS",
     "REQUESTS",
     "STALL_FRACTION",
+    "TAKEOVER_GAIN",
     "WAITED_FOR",
     "Bout",
     "NeedDrivenParticipant",
@@ -194,6 +209,10 @@ LONGEST_BOUT_S = 8.25
 #: pooled: 122 of the 182 bouts their GUI trials began under a named alert
 #: (:func:`labkit.design.prompt_onsets.alert_follow_share`; in Placing 31 of 73).
 GUI_ALERT_FOLLOW = 0.67
+#: An answer is held until the robot's speed toward the goal has moved by this share from
+#: what it was early in the answer (module docstring; half the 20 % rise in
+#: ``sorting_certain``'s logged rows at certainty).
+TAKEOVER_GAIN = 0.1
 #: The robot's heading is judged from where it was this long ago (s).
 HEADING_WINDOW_S = 0.5
 #: Nearer the true goal than this (m) it does not judge the heading (the robot slows there and
@@ -268,6 +287,9 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self._single_axis = False
         self._axis: tuple[int, float] | None = None  # a bout's held axis and sign
         self._answering: Any = None  # the haptic cue the current answer answers
+        self._held = False  # the current answer is held past its drawn length
+        self._answer_turns = False  # the current answer turns the gripper
+        self._progress0: float | None = None  # its progress early in the answer (progress)
         self._again = False  # the pending cue is a follow-up of an answer (answer_repeat)
         self._side = np.zeros(task.dim)
         self._seen: deque[tuple[float, np.ndarray]] = deque()
@@ -303,6 +325,11 @@ class NeedDrivenParticipant(SimulatedParticipant):
             self._exp.prompts += 1
             self._pending_cue, self._pending_cue_t = cue, t + p.prompt_latency_s
             self._again = False
+        if self._activity == "answer":
+            if self._progress0 is None and t >= self.bouts[-1].start_s + HEADING_WINDOW_S:
+                self._progress0 = self.progress(view)  # its push's own effect, seen
+            if t >= self._bout_end:
+                self._bout_end = self._held_until(t, view)
         if self._activity in ("teach", "answer") and t >= self._bout_end:
             self._follow_up(t)
             self._activity = "distractor"
@@ -510,6 +537,44 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self._answer(t, "prompt_again" if again else "prompt", view, cue.responses, median)
         self._answering = cue
 
+    def _held_until(self, t: float, view: ParticipantView) -> float:
+        """When an answer whose drawn length has run out at ``t`` ends (module docstring,
+        "held until the robot takes over"): now if the robot has taken over
+        (:meth:`_taken_over`) or the answer turns the gripper; while it has not, one decision
+        on; the first time it has after that, ``wrong_way_reaction_s`` later; never past
+        :data:`LONGEST_BOUT_S` from its start."""
+        p = self.params
+        cap = self.bouts[-1].start_s + LONGEST_BOUT_S
+        if self._answer_turns or self._taken_over(view):
+            if not self._held:
+                return t
+            self._held = False
+            return min(t + p.wrong_way_reaction_s, cap)
+        self._held = True
+        return min(t + p.decision_interval_s, cap) if t < cap else t
+
+    def _taken_over(self, view: ParticipantView) -> bool:
+        """Whether the robot has taken over the answer: it is near the goal, or its progress
+        toward it (:meth:`progress`) has moved by more than :data:`TAKEOVER_GAIN` from what it
+        was early in the answer (up: the robot joins the push; down: the push is not carried,
+        and holding it does no good)."""
+        p0 = self._progress0
+        if p0 is None or p0 <= 0.0 or kernel.norm(view.goals[self._true] - view.s) <= NEAR_M:
+            return True
+        return abs(self.progress(view) - p0) > TAKEOVER_GAIN * p0
+
+    def progress(self, view: ParticipantView) -> float:
+        """The robot's speed toward the true goal, seen over the last :data:`HEADING_WINDOW_S`
+        (m/s): :math:`v \\cdot \\hat w` in position, :math:`\\hat w` the way to the goal."""
+        t0, s0 = self._seen[0]
+        t1, s1 = self._seen[-1]
+        if t1 - t0 <= 0.0:
+            return 0.0
+        idx = self._mode_index["translation"]
+        way = np.ascontiguousarray((view.goals[self._true] - view.s)[idx])
+        v = np.ascontiguousarray((s1 - s0)[idx] / (t1 - t0))
+        return kernel.dot(v, way) / max(kernel.norm(way), 1e-12)
+
     def _follow_up(self, t: float) -> None:
         """At the end of an answer to a haptic cue: with probability ``answer_repeat`` answer
         it again ``answer_gap_s`` later (``gap_s`` without it), unless a newer prompt is
@@ -538,6 +603,8 @@ class NeedDrivenParticipant(SimulatedParticipant):
         """A bout answering a prompt's responses ``given`` (2, D): the one toward the goal,
         ``median_s`` its median length (``bout_s`` without it)."""
         self._answering = None
+        self._held = False  # held past its drawn length (_held_until)
+        self._progress0 = None  # the robot's progress early in the answer
         self._draw_bout(t, reason, median_s)
         self._axis = None  # the response's own axis
         responses = np.asarray(given, dtype=float)
@@ -552,7 +619,8 @@ class NeedDrivenParticipant(SimulatedParticipant):
             None,
         )
         idx = self._mode_index[mode] if mode is not None else np.arange(len(wanted))
-        if mode == "rotation":
+        self._answer_turns = mode == "rotation"  # a turn: where the robot goes is not asked
+        if self._answer_turns:
             wanted = self._turn_toward_goal(wanted, way, idx)
         self._answer_velocity = self._turned(wanted, idx) * speed
         self._activity = "answer"

@@ -255,8 +255,9 @@ def test_a_gui_alert_naming_a_prompt_is_answered_along_it_and_again_while_it_sta
     for k in range(round(9.0 / DT)):
         t = k * DT
         if t >= sim.next_decision_s:
+            # the robot held still: nothing takes an answer over, nothing holds it either
             view = ParticipantView(
-                heading(0.0)(t), GOALS, gui=alert if t >= 1.0 else GuiView(names, belief)
+                SORTING.start_state, GOALS, gui=alert if t >= 1.0 else GuiView(names, belief)
             )
             action = sim.act(t, view)
             if any(action.joystick.axes):
@@ -303,7 +304,8 @@ def test_a_prompt_is_answered_with_its_own_bout_length_and_followed_up_at_its_re
 
     def answered(**params: float) -> NeedDrivenParticipant:
         sim = participant(first_input_s=30.0, **params)
-        run(sim, 12.0, heading(0.0), haptic=lambda t: cue if t >= 1.0 else None)
+        still = lambda t: SORTING.start_state  # noqa: E731  (nothing takes an answer over)
+        run(sim, 12.0, still, haptic=lambda t: cue if t >= 1.0 else None)
         return sim
 
     once = answered(answer_bout_s=2.0, answer_repeat=0.0)
@@ -334,6 +336,43 @@ def test_a_prompt_is_answered_with_its_own_bout_length_and_followed_up_at_its_re
     plain = answered()
     assert [b.reason for b in plain.bouts] == ["prompt"]
     assert plain.bouts[0].length_s == pytest.approx(PARAMS["bout_s"])
+
+
+def test_an_answer_is_held_until_the_robot_takes_over_it() -> None:
+    # In sorting_certain (no learning from input; certainty after 3 s of effort) people held
+    # their answer until the robot was certain (all 30 trials; the bout ended a median 0.63 s
+    # after), where the robot's speed toward the goal, steady before, rose by a fifth
+    # (logged rows with input: 0.58 to 0.70 of the push's speed).
+    responses = np.asarray(SORTING.prompt("up_down").responses, dtype=float)
+    cue = HapticCue("up_down", responses, onset_s=1.0, duration_s=3.5)
+    way = GOALS[TRUE] - SORTING.start_state
+    u = way / np.linalg.norm(way)
+
+    def speeding_up_at(t_up: float, factor: float = 1.5) -> Callable[[float], np.ndarray]:
+        def state(t: float) -> np.ndarray:
+            d = 0.02 * min(t, t_up) + 0.02 * factor * max(t - t_up, 0.0)
+            return SORTING.start_state + u * d
+
+        return state
+
+    def last_input(state_at: Callable[[float], np.ndarray]) -> float:
+        sim = participant(first_input_s=30.0, gap_s=30.0)  # no bout of its own after it
+        decisions = run(sim, 16.0, state_at, haptic=lambda t: cue if t >= 1.0 else None)
+        assert [b.reason for b in sim.bouts] == ["prompt"]
+        return max(t for t, deflected in decisions if deflected)
+
+    answered = 1.0 + PARAMS["prompt_latency_s"]  # then 0.8 s drawn (bout_s)
+    # taken over before the drawn length ran out: it ends at its length
+    assert last_input(speeding_up_at(4.6)) == pytest.approx(answered + 0.8, abs=2 * SLACK)
+    # the robot carries the push but does not join it: held until it does, then a reaction
+    reaction = PARAMS["wrong_way_reaction_s"]
+    end = last_input(speeding_up_at(7.0))
+    assert 7.0 + reaction <= end <= 7.0 + reaction + 3 * SLACK, end
+    # slowing down (the push is not carried either): let go at once
+    assert last_input(speeding_up_at(5.0, factor=0.5)) <= 5.0 + reaction + 3 * SLACK
+    # never past the longest logged bout
+    end = last_input(speeding_up_at(math.inf))
+    assert answered + LONGEST_BOUT_S - SLACK <= end <= answered + LONGEST_BOUT_S + SLACK, end
 
 
 def test_a_bout_pushes_one_axis_or_the_way_turned_by_its_angle() -> None:
