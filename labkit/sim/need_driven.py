@@ -630,9 +630,10 @@ class NeedDrivenParticipant(SimulatedParticipant):
         """A rotation prompt's answer: the turn toward the goal's orientation (the way's
         rotation components ``idx``), at the response's speed; the response itself where the
         orientation is already there. A rotation prompt asks to turn, and people turned the
-        way the gripper was off: in Placing's logged input, 15 % of the rows far from the goal
-        pitch (what tells the upright places from the side ones), none the tool axis the
-        ``circular`` prompt's responses turn about (``protocols/CALIBRATION.md``)."""
+        way the gripper was off: of Placing's logged rows with input while the gripper's pitch
+        was far from the goal's (the pitch tells the upright places from the side ones), 15 %
+        turned it in pitch and none about the tool axis, which the ``circular`` prompt's
+        responses turn about (``protocols/CALIBRATION.md``)."""
         turn = np.zeros_like(wanted)
         turn[idx] = way[idx]
         size = kernel.norm(turn)
