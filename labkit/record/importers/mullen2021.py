@@ -578,7 +578,7 @@ def _write_trial(
     log_ns = VIRTUAL_EPOCH_NS + np.round((ticks["t"] - t0) * _NS).astype(np.int64)
     period_ns = round(ROW_PERIOD_S * _NS)
     alpha = protocol.autonomy.alpha
-    sigma = protocol.autonomy.sigma if task.sigma is None else task.sigma
+    sigma = protocol.autonomy.for_task(task).sigma
     deadband = protocol.autonomy.input_deadband
     goal_ids = list(task.goal_ids)
     candidates = list(task.prompt_ids)
@@ -716,8 +716,7 @@ def _metrics(
             "trial": 0,
             "t_s": ticks["t"] - ticks["t"][0],
             "a_h_norm": np.linalg.norm(ticks["a_h"], axis=1),
-            "critical": ticks["cost"]
-            > (protocol.autonomy.sigma if task.sigma is None else task.sigma),
+            "critical": ticks["cost"] > protocol.autonomy.for_task(task).sigma,
         }
     )
     for g in range(ticks["belief"].shape[1]):
