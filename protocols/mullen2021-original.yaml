@@ -155,7 +155,13 @@ tasks:
       method-A look-ahead points (an approximation). Prompt flag y_triggered = left_right.
     state: [x, y, z]
     start: {position: [0.307, 0.0, 0.486]}
-    lookahead_m: 0.05
+    # The original's look-ahead is 150 samples (1.5 s of its 20 s playback) past the path's
+    # nearest point (teleop_task2.py next_loc). 0.08 m makes the four goals' directions from the
+    # robot as aligned as the logged ones (|mean of their unit vectors|, median 0.93 in the logs
+    # and here); at 0.05 m (0.865) the robot, its belief split, settled where their pulls
+    # cancelled and crept at 1-5 mm/s for half a minute, which no logged trial did
+    # (hands-off speed, 10th percentile: 10.7-20.3 mm/s; protocols/CALIBRATION.md).
+    lookahead_m: 0.08
     goals:
       - id: through
         name: Through
