@@ -123,6 +123,16 @@ before it, rose from 0.58 to 0.70 of their push's speed (medians); the model's a
 stopped after their drawn 1-3 s, and its Haptic trials had lasted 64-69 s against the people's
 41 s. In the tasks that learn, the robot joins in during the answer, so it ends at its length.
 
+**With the AR overlay in view it lets go once the overlay shows the robot has the goal**: an
+answer (not a turn) ends ``wrong_way_reaction_s`` after the overlay first shows the true goal's
+belief above every other's and at or above ``ar_belief_threshold``, if that comes before its
+drawn length. The people with the overlay and the wristband taught least of all (AR+Haptic
+3.78 s a trial against 4.62 with the wristband alone); their answers ended a median 1.25 s
+after the logged belief put the true goal on top at 0.5 or more (interquartile 0.95-1.65 s, 51
+of 77 answers), where without the overlay they ended 1.59 s after it (0.74-2.86 s, 48 of 78).
+A tie at the top (``sorting_certain``'s 0.5 / 0.5) is not on top, so there the answer is held
+as above.
+
 A bout lasts
 
 .. math:: L = \\min(L_{50}\\, e^{\\sigma_L z},\\; L_{max}), \\qquad z \\sim N(0, 1)
@@ -328,6 +338,8 @@ class NeedDrivenParticipant(SimulatedParticipant):
         if self._activity == "answer":
             if self._progress0 is None and t >= self.bouts[-1].start_s + HEADING_WINDOW_S:
                 self._progress0 = self.progress(view)  # its push's own effect, seen
+            if not self._answer_turns and self._overlay_has_it(view):
+                self._bout_end = min(self._bout_end, t + p.wrong_way_reaction_s)
             if t >= self._bout_end:
                 self._bout_end = self._held_until(t, view)
         if self._activity in ("teach", "answer") and t >= self._bout_end:
@@ -552,6 +564,20 @@ class NeedDrivenParticipant(SimulatedParticipant):
             return min(t + p.wrong_way_reaction_s, cap)
         self._held = True
         return min(t + p.decision_interval_s, cap) if t < cap else t
+
+    def _overlay_has_it(self, view: ParticipantView) -> bool:
+        """Whether the AR overlay shows that the robot has the goal (module docstring): the
+        true goal's belief above every other's and at least ``ar_belief_threshold`` (without
+        it ``low_belief_threshold``, as for the ``ar_belief`` need). False without an
+        overlay."""
+        shown = self._shown(view.ar_belief)
+        if shown is None:
+            return False
+        threshold = self.params.ar_belief_threshold
+        if math.isnan(threshold):
+            threshold = self.params.low_belief_threshold
+        others = np.delete(np.asarray(view.ar_belief, dtype=float), self._true)
+        return bool(shown >= threshold and shown > others.max(initial=0.0))
 
     def _taken_over(self, view: ParticipantView) -> bool:
         """Whether the robot has taken over the answer: it is near the goal, or its progress

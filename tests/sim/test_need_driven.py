@@ -375,6 +375,43 @@ def test_an_answer_is_held_until_the_robot_takes_over_it() -> None:
     assert answered + LONGEST_BOUT_S - SLACK <= end <= answered + LONGEST_BOUT_S + SLACK, end
 
 
+def test_with_the_overlay_an_answer_ends_once_it_shows_the_robot_has_the_goal() -> None:
+    # With AR and the wristband people taught least (3.78 s a trial against Haptic's 4.62):
+    # their answers ended a median 1.25 s after the logged belief put the true goal on top
+    # at 0.5 or more (IQR 0.95-1.65 s; without the overlay 1.59 s, 0.74-2.86 s).
+    responses = np.asarray(SORTING.prompt("up_down").responses, dtype=float)
+    cue = HapticCue("up_down", responses, onset_s=1.0, duration_s=3.5)
+    still = lambda t: SORTING.start_state  # noqa: E731  (nothing takes an answer over)
+    others = [g for g in range(len(GOALS)) if g != TRUE]
+
+    def shows(t_up: float, top: float, runner_up: float) -> Callable[[float], np.ndarray]:
+        def belief(t: float) -> np.ndarray:
+            b = np.full(len(GOALS), 0.25)
+            if t >= t_up:
+                b = np.full(len(GOALS), (1.0 - top - runner_up) / (len(GOALS) - 2))
+                b[TRUE], b[others[0]] = top, runner_up
+            return b
+
+        return belief
+
+    def last_input(belief: Callable[[float], np.ndarray]) -> float:
+        sim = participant("ar_haptic", first_input_s=30.0, gap_s=30.0, answer_bout_s=3.0)
+        decisions = run(
+            sim, 10.0, still, haptic=lambda t: cue if t >= 1.0 else None, ar_belief=belief
+        )
+        assert [b.reason for b in sim.bouts] == ["prompt"]
+        return max(t for t, deflected in decisions if deflected)
+
+    drawn_end = 1.0 + PARAMS["prompt_latency_s"] + 3.0
+    reaction = PARAMS["wrong_way_reaction_s"]
+    # on top at 0.6 from 5 s (the threshold 0.45): let go a reaction time later
+    end = last_input(shows(5.0, 0.6, 0.2))
+    assert 5.0 + reaction <= end <= 5.0 + reaction + 2 * SLACK, end
+    # a tie at the top, or on top below the threshold, is not the robot having it
+    assert last_input(shows(5.0, 0.45, 0.45)) == pytest.approx(drawn_end, abs=2 * SLACK)
+    assert last_input(shows(5.0, 0.40, 0.30)) == pytest.approx(drawn_end, abs=2 * SLACK)
+
+
 def test_a_bout_pushes_one_axis_or_the_way_turned_by_its_angle() -> None:
     mapping = JoystickMapping.from_protocol(
         ORIGINAL.joystick, SORTING.state, ORIGINAL.autonomy.max_speed
