@@ -41,6 +41,9 @@ class ARSink(Link):
     #: Whether :meth:`seen_belief` reports what the overlay showed (a twin can; a real link
     #: does not know); otherwise the simulated participant sees what the AR channel sent.
     reports_seen: bool = False
+    #: Whether the sink can be handed the shown belief alone (:meth:`show_belief`) when no one
+    #: keeps the frames (a design run's twin): the AR channel then builds no frame for it.
+    takes_belief_only: bool = False
 
     @abc.abstractmethod
     def push(self, frame: Mapping[str, Any]) -> None:
@@ -50,11 +53,16 @@ class ARSink(Link):
         """The belief per goal as the overlay shows it, when :attr:`reports_seen`; else None."""
         return None
 
+    def show_belief(self, shown: tuple[float, ...]) -> None:
+        """Take one frame's shown belief without the frame (:attr:`takes_belief_only`)."""
+        raise ARSinkError(f"{type(self).__name__} takes whole frames, not a belief alone")
+
 
 class SimulatedHeadset(ARSink):
     """A headset twin that keeps the latest frame for the simulated participant to look at."""
 
     reports_seen = True
+    takes_belief_only = True
 
     def __init__(self) -> None:
         self._connected = False
@@ -84,17 +92,27 @@ class SimulatedHeadset(ARSink):
         self.frames_received += 1
         self._seen = None
 
+    def show_belief(self, shown: tuple[float, ...]) -> None:
+        """Take one frame's shown belief alone (the AR channel's
+        :func:`~labkit.feedback.ar.belief_as_shown` of its belief: the values its frame's
+        ``belief`` metadata would carry), where no one keeps the frames."""
+        if not self._connected:
+            raise ARSinkError("AR sink is not connected; call connect() before show_belief()")
+        self.latest = None
+        self.frames_received += 1
+        self._seen = tuple(shown)
+
     def seen_belief(self) -> tuple[float, ...] | None:
         """The belief per goal as the overlay shows it (each goal entity's ``belief``), or None.
 
         Goal entities are those whose ``metadata`` carries a ``belief`` key, in frame order.
         The answer is cached until the next frame, so looking every control tick is cheap.
         """
+        if self._seen is not None:
+            return self._seen
         frame = self.latest
         if frame is None:
             return None
-        if self._seen is not None:
-            return self._seen
         out = []
         for entity in frame.get("entities", ()):
             for item in entity.get("metadata", ()):

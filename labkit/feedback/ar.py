@@ -47,6 +47,7 @@ __all__ = [
     "ORANGE_RGB",
     "WAYPOINTS",
     "ARChannel",
+    "belief_as_shown",
     "belief_colour",
     "build_scene_update",
     "effector_transform",
@@ -142,6 +143,27 @@ def quaternions_from_rotvecs(rotvecs: np.ndarray) -> np.ndarray:
     return np.concatenate((r * scale, cos_half), axis=-1)
 
 
+def _opacity(b: float) -> float:
+    """A goal's opacity on the overlay: its belief clipped to [0, 1]."""
+    return min(max(float(b), 0.0), 1.0)
+
+
+def _belief_text(a: float) -> str:
+    """The ``belief`` metadata of a goal's entity: its opacity to 6 decimals."""
+    return f"{a:.6f}"
+
+
+def belief_as_shown(belief: np.ndarray) -> tuple[float, ...]:
+    """The belief a frame of ``belief`` shows, per goal, as its reader parses it back: each
+    entity's ``belief`` metadata (:func:`build_scene_update`) as a float, so the same bits as
+    reading the frame (:meth:`labkit.devices.ar_sink.SimulatedHeadset.seen_belief`).
+
+    >>> belief_as_shown(np.array([0.1234567, 1.2, -0.1]))
+    (0.123457, 1.0, 0.0)
+    """
+    return tuple(float(_belief_text(_opacity(b))) for b in belief)
+
+
 def build_scene_update(
     t_ns: int,
     effector_pose: np.ndarray,
@@ -199,7 +221,7 @@ def build_scene_update(
     dr, dg, db = (o - c for o, c in zip(ORANGE_RGB, GREY_RGB, strict=True))
     entities = []
     for k in range(g):
-        a = min(max(float(belief[k]), 0.0), 1.0)
+        a = _opacity(belief[k])
         colour = {"r": grey_r + a * dr, "g": grey_g + a * dg, "b": grey_b + a * db, "a": a}
         spheres = []
         arrows = []
@@ -237,7 +259,7 @@ def build_scene_update(
                 "frame_locked": False,
                 "metadata": [
                     {"key": "goal_id", "value": goal_id},
-                    {"key": "belief", "value": f"{a:.6f}"},
+                    {"key": "belief", "value": _belief_text(a)},
                     *([] if goal_names is None else [{"key": "goal_name", "value": goal_names[k]}]),
                 ],
                 "arrows": arrows,
@@ -291,8 +313,15 @@ class ARChannel(FeedbackChannel):
             raise FeedbackError("the AR channel got a tick before start(); start it first")
         self.shown_belief = tick.belief
         self.frames += 1
-        if not ctx.keeps_frames and ctx.ar_sink is None:
-            return  # nobody sees or keeps the frame: build none
+        sink = ctx.ar_sink
+        if not ctx.keeps_frames:
+            if sink is None:
+                return  # nobody sees or keeps the frame: build none
+            if sink.takes_belief_only:
+                # A design run's twin: what it would see of the frame, without the frame
+                # (building it was 14 % of a simulated participant's CPU)
+                sink.show_belief(belief_as_shown(tick.belief))
+                return
         effector = self._base.copy()
         effector[self._select] = state
         targets = ctx.targets()
@@ -313,8 +342,8 @@ class ARChannel(FeedbackChannel):
             # Where the end effector is, in the scene's frame: the 3-D view's robot, and the
             # robot positions the headset's calibration pairs its placed points with.
             ctx.write(TF, t_ns, effector_transform(t_ns, effector, ctx.orientation_weight))
-        if ctx.ar_sink is not None:
-            ctx.ar_sink.push(frame)
+        if sink is not None:
+            sink.push(frame)
 
     def stop(self) -> None:
         ctx = self._ctx

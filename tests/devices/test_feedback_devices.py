@@ -122,3 +122,28 @@ def test_simulated_headset_shows_the_latest_frame() -> None:
                 }
             )
         assert headset.seen_belief() == (0.9,) and headset.frames_received == 2
+
+
+def test_a_belief_shown_alone_is_what_its_frame_would_have_shown() -> None:
+    # Where no one keeps the frames (a design run) the AR channel hands the twin the belief
+    # alone: the participant must see the same bits as from the frame's metadata, and a
+    # frame pushed afterwards is read again.
+    from labkit.feedback.ar import belief_as_shown, build_scene_update
+
+    rng = np.random.default_rng(4)
+    goals = np.zeros((4, 6))
+    for belief in [rng.dirichlet(np.ones(4)) for _ in range(200)] + [
+        np.array([1.2, -0.1, 1e-9, 0.4999995])
+    ]:
+        frame = build_scene_update(
+            0, np.zeros(6), goals, belief, ("a", "b", "c", "d"), orientation=False
+        )
+        with SimulatedHeadset() as from_frame, SimulatedHeadset() as alone:
+            from_frame.push(frame)
+            alone.show_belief(belief_as_shown(belief))
+            assert alone.seen_belief() == from_frame.seen_belief()
+            alone.push(frame)
+            assert alone.seen_belief() == from_frame.seen_belief()
+            assert alone.frames_received == 2
+    with pytest.raises(ARSinkError):
+        SimulatedHeadset().show_belief((0.5,))  # not connected
