@@ -393,13 +393,9 @@ class NeedDrivenParticipant(SimulatedParticipant):
         distance = kernel.norm(view.goals[self._true] - view.s)
         if distance <= self._task.tolerance:
             return None
-        t0, s0 = self._seen[0]
-        t1, s1 = self._seen[-1]
-        if t1 - t0 < 0.5 * HEADING_WINDOW_S:
+        watched, way, v = self._seen_motion(view)
+        if watched < 0.5 * HEADING_WINDOW_S:
             return None  # not watched long enough to judge
-        idx = self._mode_index["translation"]  # where the robot goes, not how it turns
-        way = np.ascontiguousarray((view.goals[self._true] - view.s)[idx])
-        v = np.ascontiguousarray((s1 - s0)[idx] / (t1 - t0))
         speed = kernel.norm(v)
         if speed < STALL_FRACTION * self._max_speed:
             return "stalled"  # stopped short of the goal, however near
@@ -411,9 +407,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
     def _needs(self, t: float, view: ParticipantView) -> list[str]:
         """The needs it perceives now (their onset times kept in ``_since``)."""
         threshold = self.params.low_belief_threshold
-        ar_threshold = self.params.ar_belief_threshold
-        if math.isnan(ar_threshold):
-            ar_threshold = threshold
+        ar_threshold = self._ar_threshold()
         gui = view.gui if self._activity == "distractor" else None  # eyes on the screen
         ar = self._shown(view.ar_belief)
         bar = self._shown(gui.belief) if gui is not None else None
@@ -565,6 +559,12 @@ class NeedDrivenParticipant(SimulatedParticipant):
         self._held = True
         return min(t + p.decision_interval_s, cap) if t < cap else t
 
+    def _ar_threshold(self) -> float:
+        """The shown belief in the true goal it reads the AR overlay at: ``ar_belief_threshold``,
+        without it ``low_belief_threshold``."""
+        given = self.params.ar_belief_threshold
+        return self.params.low_belief_threshold if math.isnan(given) else given
+
     def _overlay_has_it(self, view: ParticipantView) -> bool:
         """Whether the AR overlay shows that the robot has the goal (module docstring): the
         true goal's belief above every other's and at least ``ar_belief_threshold`` (without
@@ -573,9 +573,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
         shown = self._shown(view.ar_belief)
         if shown is None:
             return False
-        threshold = self.params.ar_belief_threshold
-        if math.isnan(threshold):
-            threshold = self.params.low_belief_threshold
+        threshold = self._ar_threshold()
         others = np.delete(np.asarray(view.ar_belief, dtype=float), self._true)
         return bool(shown >= threshold and shown > others.max(initial=0.0))
 
@@ -592,14 +590,24 @@ class NeedDrivenParticipant(SimulatedParticipant):
     def progress(self, view: ParticipantView) -> float:
         """The robot's speed toward the true goal, seen over the last :data:`HEADING_WINDOW_S`
         (m/s): :math:`v \\cdot \\hat w` in position, :math:`\\hat w` the way to the goal."""
+        watched, way, v = self._seen_motion(view)
+        if watched <= 0.0:
+            return 0.0
+        return kernel.dot(v, way) / max(kernel.norm(way), 1e-12)
+
+    def _seen_motion(self, view: ParticipantView) -> tuple[float, np.ndarray, np.ndarray]:
+        """``(watched, way, v)``: how long it has watched the robot (s, up to
+        :data:`HEADING_WINDOW_S`), the way to the true goal and the robot's velocity over that
+        time, both in position (where the robot goes, not how it turns); ``v`` is zero before
+        any time has passed."""
         t0, s0 = self._seen[0]
         t1, s1 = self._seen[-1]
-        if t1 - t0 <= 0.0:
-            return 0.0
         idx = self._mode_index["translation"]
         way = np.ascontiguousarray((view.goals[self._true] - view.s)[idx])
-        v = np.ascontiguousarray((s1 - s0)[idx] / (t1 - t0))
-        return kernel.dot(v, way) / max(kernel.norm(way), 1e-12)
+        watched = t1 - t0
+        if watched <= 0.0:
+            return watched, way, np.zeros(len(idx))
+        return watched, way, np.ascontiguousarray((s1 - s0)[idx] / watched)
 
     def _follow_up(self, t: float) -> None:
         """At the end of an answer to a haptic cue: with probability ``answer_repeat`` answer
