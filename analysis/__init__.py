@@ -17,6 +17,7 @@ __all__ = [
     "factorial_anova",
     "factorial_posthoc",
     "friedman",
+    "hypothesis_table",
     "posthoc",
     "rm_anova",
     "score_items",
@@ -31,6 +32,7 @@ _WHERE = {
     "factorial_anova": "analysis.factorial",
     "factorial_posthoc": "analysis.factorial",
     "friedman": "analysis.anova",
+    "hypothesis_table": "analysis.hypotheses",
     "posthoc": "analysis.anova",
     "rm_anova": "analysis.anova",
 }

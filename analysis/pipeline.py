@@ -28,6 +28,7 @@ from analysis.factors import (
     factor_levels,
     is_one_factor,
 )
+from analysis.hypotheses import HYPOTHESIS_COLUMNS, hypothesis_table
 from analysis.reliability import (
     PERSON_MEANS,
     alpha_table,
@@ -138,6 +139,11 @@ class AnalysisResult:
     #: Scales not analysed for failing the plan's reliability check: scale → its α
     #: (:func:`unreliable_scales`).
     dropped_scales: dict[str, float] = field(default_factory=dict)
+    #: The plan's directional hypotheses tested (:func:`analysis.hypotheses.hypothesis_table`;
+    #: no rows when the plan states none).
+    hypotheses: pd.DataFrame = field(
+        default_factory=lambda: pd.DataFrame(columns=HYPOTHESIS_COLUMNS)
+    )
 
 
 def aggregate(
@@ -825,6 +831,10 @@ def analyze_study(
         f"(each participant's trials of a condition)"
     )
     result.plan["trials"] = TRIALS_USED
+    if plan.hypotheses and not result.factorial:
+        result.hypotheses = hypothesis_table(result, plan)
+        result.plan["hypotheses"] = [h.text + f" ({h.measure})" for h in plan.hypotheses]
+        result.plan["hypotheses_correction"] = plan.family_correction
     left_out = selection[selection["left_out"] != ""]
     counts = (
         left_out.groupby("left_out")

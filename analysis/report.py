@@ -36,6 +36,7 @@ from analysis.figures import (
     save_figure,
     subjective_figure,
 )
+from analysis.hypotheses import hypotheses_summary
 from analysis.pipeline import AnalysisResult
 from analysis.table_format import html_table, markdown_table
 from labkit.clock import utc_iso
@@ -145,6 +146,14 @@ def posthoc_console_table(result: AnalysisResult) -> pd.DataFrame:
     ]
 
 
+def hypotheses_console_table(result: AnalysisResult) -> pd.DataFrame:
+    """The plan's hypotheses ``labkit analyze`` prints: each with d_z, corrected p, verdict."""
+    label = f"p ({result.plan.get('hypotheses_correction')})"
+    return result.hypotheses.rename(columns={"p": label})[
+        ["measure", "hypothesis", "n", "mean_difference", "d_z", label, "verdict"]
+    ]
+
+
 def _factor_names(result: AnalysisResult) -> dict[str, str]:
     """Display name by factor id (the ids when the result has no protocol context)."""
     return {f: level.name for f, level in result.context.get("factors", {}).items()}
@@ -200,6 +209,7 @@ def result_tables(result: AnalysisResult) -> dict[str, pd.DataFrame]:
         "anova": result.anova,
         "posthoc": _posthoc_frame(result.posthoc, "measure"),
         "friedman": result.friedman,
+        **({"hypotheses": result.hypotheses} if len(result.hypotheses) else {}),
         "reliability": result.reliability,
         "scale_anova": result.scale_anova,
         "scale_posthoc": _posthoc_frame(result.scale_posthoc, "scale"),
@@ -569,6 +579,33 @@ def _results_prose(result: AnalysisResult) -> str:
     return "\n\n".join(paragraphs)
 
 
+def _hypotheses_section(result: AnalysisResult) -> _Table:
+    """The plan's directional hypotheses, each with its test and verdict."""
+    labels = result.context.get("measure_labels")
+    frame = result.hypotheses.assign(
+        measure=lambda f: [measure_label(m, labels) for m in f["measure"]]
+    ).rename(
+        columns={
+            "mean_lower": "mean, predicted lower",
+            "mean_higher": "mean, predicted higher",
+            "mean_difference": "mean difference",
+        }
+    )
+    plan = result.plan
+    test = TEST_NAMES.get(str(plan.get("posthoc")), str(plan.get("posthoc")))
+    correction = str(plan.get("hypotheses_correction"))
+    notes = [
+        hypotheses_summary(result.hypotheses) or "",
+        "A < B: the measure is predicted lower in A than in B. The mean difference is the mean "
+        "over participants of their (B − A), positive when the prediction holds; d_z is that "
+        f"mean over its SD. p: {test} (two-sided), corrected as one family over all the plan's "
+        f"hypotheses ({CORRECTION_NAMES.get(correction, correction)}).",
+        "supported: p below the plan's α in the stated direction; against: p below α the other "
+        "way; direction only / opposite, n.s.: not significant, with that sign.",
+    ]
+    return _Table(frame, notes)
+
+
 def _scale_descriptives(result: AnalysisResult) -> pd.DataFrame:
     """Mean, SD and n of the scale scores per scale × condition (× group in a mixed
     design)."""
@@ -661,6 +698,10 @@ def _sections(result: AnalysisResult, figures: list[tuple[str, _Figure]]) -> lis
         ),
         ("Results", _results_prose(result)),
     ]
+    if len(result.hypotheses):
+        sections.append(
+            (f"The plan's hypotheses ({len(result.hypotheses)})", _hypotheses_section(result))
+        )
     sections += [(title, figure) for title, figure in figures]
     sections += [
         (

@@ -31,8 +31,15 @@ def analyze_and_report(
     """
     import typer
 
+    from analysis.hypotheses import hypotheses_summary
     from analysis.pipeline import analyze_study
-    from analysis.report import main_table, posthoc_console_table, tables_json, write_report
+    from analysis.report import (
+        hypotheses_console_table,
+        main_table,
+        posthoc_console_table,
+        tables_json,
+        write_report,
+    )
     from analysis.table_format import console_table
     from labkit.cli._common import err_console
     from labkit.cli._progress import counted_progress
@@ -75,5 +82,9 @@ def analyze_and_report(
     if len(pairs):
         typer.echo("")
         typer.echo(console_table(pairs))
+    if len(result.hypotheses):
+        typer.echo("")
+        typer.echo(console_table(hypotheses_console_table(result)))
+        typer.echo(hypotheses_summary(result.hypotheses))
     console.print(f"report: {files.html}", markup=False, highlight=False)
     return files

@@ -46,7 +46,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import pandas as pd
 
-from labkit.protocol.model import AnalysisPlan, Hypothesis, Protocol
+from labkit.protocol.model import AnalysisPlan, Protocol
 from labkit.record.measures import DISTRACTOR_MEASURES, RECORDED_DISTRACTOR_SCORE
 
 if TYPE_CHECKING:
@@ -185,54 +185,6 @@ def _pair_rows(measure: str, table: pd.DataFrame | None, alpha: float) -> list[d
     return rows
 
 
-def _paired_values(result: AnalysisResult, measure: str) -> pd.DataFrame:
-    """Participant × condition values of a plan measure or a ``scale:<id>`` score."""
-    if measure.startswith("scale:"):
-        scores = result.scale_scores
-        part = scores[scores["scale"] == measure.removeprefix("scale:")]
-        return part.pivot_table(index="participant", columns="condition", values="score")
-    agg = result.aggregated
-    part = agg[agg["measure"].astype(str) == measure]
-    return part.pivot_table(index="participant", columns="condition", values="value")
-
-
-def _paired_p(differences: np.ndarray, test: str) -> float:
-    """The two-sided p of the plan's paired test on ``differences`` (NaN when untestable)."""
-    from scipy import stats
-
-    if len(differences) < 2 or not np.any(differences):
-        return math.nan
-    if test == "wilcoxon":
-        return float(stats.wilcoxon(differences).pvalue)
-    if np.ptp(differences) == 0:  # every participant moved by the same non-zero amount
-        return 0.0
-    return float(stats.ttest_1samp(differences, 0.0).pvalue)
-
-
-def _family_adjusted(p_values: Sequence[float], method: str) -> list[float]:
-    """``p_values`` corrected as one family: Holm's step-down, Bonferroni, or none.
-
-    An untestable hypothesis (NaN) counts in the family's size as p = 1. Holm, with the m
-    p values sorted :math:`p_{(1)} \\le … \\le p_{(m)}`:
-    :math:`\\tilde p_{(i)} = \\max_{j \\le i} \\min(1, (m - j + 1)\\, p_{(j)})`.
-
-    >>> _family_adjusted([0.01, 0.04, 0.03], "holm")
-    [0.03, 0.06, 0.06]
-    """
-    ps = [1.0 if not np.isfinite(p) else float(p) for p in p_values]
-    m = len(ps)
-    if method == "none" or m == 0:
-        return ps
-    if method == "bonferroni":
-        return [min(1.0, p * m) for p in ps]
-    adjusted = [0.0] * m
-    running = 0.0
-    for rank, i in enumerate(sorted(range(m), key=lambda k: ps[k])):
-        running = max(running, min(1.0, (m - rank) * ps[i]))
-        adjusted[i] = running
-    return [round(p, 15) for p in adjusted]
-
-
 def hypothesis_rows(
     result: AnalysisResult, plan: AnalysisPlan, omnibus_p: Mapping[str, float]
 ) -> list[dict[str, Any]]:
@@ -246,35 +198,21 @@ def hypothesis_rows(
         p < α in the stated direction, gated by the omnibus when the plan says so) and
         ``wrong_sign`` (p < α the other way).
     """
-    tested: list[tuple[Hypothesis, float, float, float]] = []  # h, p, mean d, d_z
-    for h in plan.hypotheses:
-        values = _paired_values(result, h.measure)
-        d = np.zeros(0)
-        if h.lower in values and h.higher in values:
-            pairs = values[[h.lower, h.higher]].dropna()
-            d = (pairs[h.higher] - pairs[h.lower]).to_numpy(dtype=float)
-        mean = float(d.mean()) if len(d) else math.nan
-        sd = float(d.std(ddof=1)) if len(d) > 1 else math.nan
-        d_z = mean / sd if sd > 0 else math.nan
-        tested.append((h, _paired_p(d, plan.posthoc_test), mean, d_z))
-    adjusted = _family_adjusted([p for _, p, _, _ in tested], plan.family_correction)
-    alpha = plan.significance
-    rows = []
-    for (h, _, mean, d_z), p in zip(tested, adjusted, strict=True):
-        gate = omnibus_p.get(h.measure, math.nan) < alpha if plan.gate_by_omnibus else True
-        significant = p < alpha
-        rows.append(
-            {
-                "kind": "hypothesis",
-                "measure": h.measure,
-                "contrast": h.text,
-                "p": p,
-                "effect": d_z,
-                "significant": bool(significant and mean > 0 and gate),
-                "wrong_sign": bool(significant and mean < 0),
-            }
-        )
-    return rows
+    from analysis.hypotheses import hypothesis_table
+
+    table = hypothesis_table(result, plan, omnibus_p)
+    return [
+        {
+            "kind": "hypothesis",
+            "measure": row.measure,
+            "contrast": row.hypothesis,
+            "p": 1.0 if row.verdict == "not testable" else float(row.p),
+            "effect": float(row.d_z),
+            "significant": row.verdict == "supported",
+            "wrong_sign": row.verdict == "against",
+        }
+        for row in table.itertuples(index=False)
+    ]
 
 
 def analyze_replicate(

@@ -17,8 +17,9 @@ import pandas as pd
 import pingouin as pg
 import pytest
 
+from analysis.hypotheses import family_adjusted
 from analysis.pipeline import analyze
-from labkit.design.power import _family_adjusted, hypothesis_rows, power_table
+from labkit.design.power import hypothesis_rows, power_table
 from labkit.protocol.model import Hypothesis, load_protocol, parse_protocol, validate_protocol
 
 REPO = Path(__file__).resolve().parents[2]
@@ -93,8 +94,8 @@ def test_holm_matches_pingouin() -> None:
     for _ in range(20):
         ps = list(rng.uniform(0, 0.2, size=rng.integers(1, 8)))
         _, expected = pg.multicomp(ps, method="holm")
-        assert _family_adjusted(ps, "holm") == pytest.approx(list(expected), abs=1e-12)
-    assert _family_adjusted([math.nan, 0.01], "holm") == pytest.approx([1.0, 0.02])
+        assert family_adjusted(ps, "holm") == pytest.approx(list(expected), abs=1e-12)
+    assert family_adjusted([math.nan, 0.01], "holm") == pytest.approx([1.0, 0.02])
 
 
 def test_gating_by_the_omnibus() -> None:

@@ -22,6 +22,9 @@ def test_demo_quick_runs_a_whole_simulated_study(quick_demo):
     assert "interaction_time_s" in proc.stdout and "teaching_efficiency" in proc.stdout
     report = out / "reports" / "analysis" / "report.html"
     assert report.is_file() and str(report) in proc.stdout.replace("\n", "")
+    # demo-quick's plan states three directional hypotheses: each is tested and judged
+    assert "The plan's 3 hypotheses: " in proc.stdout
+    assert "hypotheses (3)</h2>" in report.read_text("utf-8")
 
     with open_study(out) as ledger:
         participants = ledger.participants()
