@@ -8,9 +8,11 @@ a unit finished in between) and one at the end:
 The time left is the work still to do at the pace since the first unit finished
 (:class:`Pace`): the first unit carries the one-time costs (starting the worker processes,
 numba compiling the kernels, reading the protocol), so until a second one is in the estimate
-reads ``estimating…``. With the count ``d_1`` at ``t_1`` when the first unit finished (after
-the work found done at the start, e.g. by a resumed run):
-:math:`t_{left} = (total - done) \\cdot (t - t_1) / (done - d_1)`.
+reads ``estimating…``. Units *found* done (kept by an earlier, interrupted run: ``update(done,
+total, found=…)`` counts them among ``done``) take no time and are left out of the pace,
+wherever among the others they come. With ``w = done − found`` the units worked on, and
+``w_1`` at ``t_1`` when the first one finished:
+:math:`t_{left} = (total - done) \\cdot (t - t_1) / (w - w_1)`.
 
 Both forms read the time from :data:`CLOCK` (``time.monotonic``); a test swaps in a fake one.
 """
@@ -41,9 +43,10 @@ ESTIMATING = "estimating…"
 
 
 class ProgressUpdate(Protocol):
-    """``update(done, total=None)``: ``done`` units of ``total`` (None: unchanged)."""
+    """``update(done, total=None, found=None)``: ``done`` units of ``total`` (None:
+    unchanged), ``found`` of them found done rather than worked on (None: unchanged)."""
 
-    def __call__(self, done: int, total: int | None = None) -> None: ...
+    def __call__(self, done: int, total: int | None = None, found: int | None = None) -> None: ...
 
 
 def duration(seconds: float) -> str:
@@ -60,24 +63,29 @@ def duration(seconds: float) -> str:
 class Pace:
     """The time left from the pace since the first finished unit (see the module docstring)."""
 
-    start: int | None = None  # the count at the first update (found done)
-    first: tuple[int, float] | None = None  # (count, time) when the first unit finished
+    start: int | None = None  # units worked on at the first update (0; found ones excluded)
+    first: tuple[int, float] | None = None  # (worked, time) when the first unit finished
+    found: int = 0  # the latest count of units found done, among ``done``
 
-    def observe(self, done: int, now: float) -> None:
-        """Take the count ``done`` at time ``now``."""
+    def observe(self, done: int, now: float, found: int | None = None) -> None:
+        """Take the count ``done`` (``found`` of them found done) at time ``now``."""
+        if found is not None:
+            self.found = found
+        worked = done - self.found
         if self.start is None:
-            self.start = done
-        elif self.first is None and done > self.start:
-            self.first = (done, now)
+            self.start = worked
+        elif self.first is None and worked > self.start:
+            self.first = (worked, now)
 
     def left_s(self, done: int, total: int | None, now: float) -> float | None:
         """Seconds left, or ``None`` while there is no pace to go by (or nothing is left)."""
         if self.first is None or not total or done >= total:
             return None
         count, at = self.first
-        if done <= count or now <= at:
+        worked = done - self.found
+        if worked <= count or now <= at:
             return None
-        return (total - done) * (now - at) / (done - count)
+        return (total - done) * (now - at) / (worked - count)
 
     def text(self, done: int, total: int | None, now: float) -> str:
         """``about 4 min 10 s left``, or :data:`ESTIMATING`."""
@@ -131,8 +139,8 @@ def counted_progress(
         with Progress(*columns, console=console, get_time=lambda: CLOCK()) as bar:
             job = bar.add_task(description, total=total)
 
-            def update(done: int, total: int | None = None) -> None:
-                pace.observe(done, CLOCK())
+            def update(done: int, total: int | None = None, found: int | None = None) -> None:
+                pace.observe(done, CLOCK(), found)
                 if total is None:
                     bar.update(job, completed=done)
                 else:
@@ -169,13 +177,13 @@ class _LogLines:
         self.done: int | None = None  # the latest count (None before the first update)
         self.lock = threading.Lock()
 
-    def update(self, done: int, total: int | None = None) -> None:
+    def update(self, done: int, total: int | None = None, found: int | None = None) -> None:
         """Print a line when ``interval_s`` has passed since the last, and once at the end."""
         with self.lock:
             if total is not None:
                 self.total = total
             self.done = done
-            self.pace.observe(done, CLOCK())
+            self.pace.observe(done, CLOCK(), found)
             self._maybe_print(at_end=bool(self.total) and done >= (self.total or 0))
 
     def _maybe_print(self, *, at_end: bool) -> None:

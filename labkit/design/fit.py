@@ -426,7 +426,7 @@ class _Problem:
     evaluations: int = 0
     history: list[tuple[dict[str, float], float]] = field(default_factory=list)
     #: Called with the number of simulated participants just run or found in the cache.
-    on_simulated: Callable[[int], None] | None = None
+    on_simulated: Callable[[int, bool], None] | None = None  # (count, found in the cache)
     #: The simulated participants run before (an interrupted fit's), and where new ones go.
     cache: FitCache = field(default_factory=lambda: FitCache(None))
 
@@ -488,7 +488,7 @@ class _Problem:
                 todo.append(task)
             else:
                 results[j].append(found)
-        self._simulated(len(pairs) - len(todo))
+        self._simulated(len(pairs) - len(todo), found=True)
 
         def finished(task: ParticipantTask, result: dict[str, Any]) -> None:
             self.cache.put(task, result)
@@ -500,9 +500,9 @@ class _Problem:
                 run_tasks(todo, run_participant_task, factory, finished)
         return [simulated_values(results[j]) for j in range(len(studies))]
 
-    def _simulated(self, count: int) -> None:
+    def _simulated(self, count: int, *, found: bool = False) -> None:
         if count and self.on_simulated is not None:
-            self.on_simulated(count)
+            self.on_simulated(count, found)
 
     def objective(self, simulated: pd.DataFrame, observed: pd.DataFrame | None = None) -> float:
         obs = self.observed if observed is None else observed
@@ -655,7 +655,7 @@ def fit_model(
     folds: int = FOLDS,
     bootstrap: int = BOOTSTRAP,
     protocol: Protocol | None = None,
-    on_progress: Callable[[int, int], None] | None = None,
+    on_progress: Callable[[int, int, int], None] | None = None,
     on_plan: Callable[[FitPlan], None] | None = None,
 ) -> FitResult:
     """Fit the simulated participant to the study at ``study`` (see the module docstring).
@@ -688,8 +688,9 @@ def fit_model(
         The protocol to simulate (default: the study's own, as recorded). It must have the
         study's conditions; its ``simulated_participant`` is the fit's start and box.
     on_progress : callable, optional
-        ``on_progress(done, planned)`` simulated participants of all stages, after each one
-        (and after those found done in the cache).
+        ``on_progress(done, planned, found)`` simulated participants of all stages, after
+        each one and after those found done in the cache (``found`` of ``done``, so a
+        resumed fit's time left goes by the ones it simulates).
     on_plan : callable, optional
         Called once, before any simulation, with the :class:`FitPlan` (what the budget costs).
     """
@@ -732,7 +733,7 @@ def fit_values(
     out: Path | None = None,
     folds: int = FOLDS,
     bootstrap: int = BOOTSTRAP,
-    on_progress: Callable[[int, int], None] | None = None,
+    on_progress: Callable[[int, int, int], None] | None = None,
     on_plan: Callable[[FitPlan], None] | None = None,
 ) -> FitResult:
     """:func:`fit_model` on a table of observed values (:func:`observed_values`'s).
@@ -771,12 +772,13 @@ def fit_values(
     if on_plan is not None:
         on_plan(plan)
     planned = plan.participants
-    done = [0]
+    done, found = [0], [0]
 
-    def simulated(count: int) -> None:
+    def simulated(count: int, from_cache: bool = False) -> None:
         done[0] += count
+        found[0] += count if from_cache else 0
         if on_progress is not None:
-            on_progress(done[0], max(planned, done[0]))
+            on_progress(done[0], max(planned, done[0]), found[0])
 
     def problem_for(rows: pd.DataFrame) -> _Problem:
         return _Problem(

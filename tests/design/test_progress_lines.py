@@ -64,6 +64,23 @@ def test_a_resumed_run_estimates_the_time_left_from_its_own_work(monkeypatch) ->
     ]
 
 
+def test_units_found_done_among_the_worked_ones_take_no_time_in_the_pace(monkeypatch) -> None:
+    # A resumed fit replays its optimiser: the cache's participants come in bursts as the
+    # replayed evaluations ask for them, before and between the ones it simulates.
+    log = _LogClock(monkeypatch)
+    with counted_progress(log.console, "simulated participants", beat_s=None) as update:
+        update(0, 1000, found=0)
+        log.now = 5.0
+        update(600, found=600)  # replayed from the cache in 5 s: no pace yet
+        log.now = 20.0
+        update(601, found=600)  # the first simulated one (start-up)
+        log.now = 25.0
+        update(700, found=690)  # 90 found and 9 simulated in 5 s: 9 in 5 s is the pace
+    assert log.lines()[-1] == (
+        "simulated participants: 700/1000 (70 %), 25 s elapsed, about 2 min 47 s left"
+    )
+
+
 def test_the_first_unit_with_its_compilation_is_left_out_of_the_pace(monkeypatch) -> None:
     # The first participant took 60 s (numba compiling the kernels), the next ones 5 s each:
     # the time left is 5 s a participant, not 60 s or the mean of the two.
