@@ -83,10 +83,11 @@ def register(app: typer.Typer) -> None:
         from labkit.cli._progress import counted_progress
         from labkit.design.simulate import simulate as run
         from labkit.design.validation import headline, read_validation
+        from labkit.protocol import load_protocol
         from labkit.sim import sim_params_factory
 
         simulated, params_sha = sim_params_factory(params)
-        validation, source = read_validation(params)
+        validation, source = read_validation(params, load_protocol(protocol_file(protocol)).id)
         # The model's validation comes first: the power below is only as good as the model.
         console.print(
             headline(validation, source, power=True), markup=False, highlight=False, soft_wrap=True

@@ -225,11 +225,15 @@ def _rate(rate: float) -> str:
     return "not simulated" if not math.isfinite(rate) else f"{rate:.0%}"
 
 
-def read_validation(params: Path | None) -> tuple[Validation | None, str]:
+def read_validation(
+    params: Path | None, protocol_id: str | None = None
+) -> tuple[Validation | None, str]:
     """The validation recorded in a parameters file, or ``None`` and why there is none.
 
-    *None* means: no parameters file (the protocol's own spreads, never fitted), or a file
-    without ``fit.validation`` (written by hand, or by a fit before validation existed).
+    *None* means: no parameters file (the protocol's own spreads, never fitted), a file
+    without ``fit.validation`` (written by hand, or by a fit before validation existed), or a
+    file fitted on another protocol than ``protocol_id`` (the one to be simulated): its
+    validation judged that protocol's robot and tasks, and says nothing of this one's.
     """
     if params is None:
         return None, (
@@ -247,9 +251,18 @@ def read_validation(params: Path | None) -> tuple[Validation | None, str]:
     if not found:
         return None, f"{params} records no validation (not written by a validated fit-model)"
     try:
-        return Validation.from_json(found), str(params)
+        validation = Validation.from_json(found)
     except (KeyError, TypeError, ValueError):
         return None, f"{params}: its fit.validation is not readable; rerun labkit fit-model"
+    fitted_on = data.get("protocol")
+    if protocol_id is not None and fitted_on and fitted_on != protocol_id:
+        verdict = "passed" if validation.passed else "failed"
+        return None, (
+            f"{params} was fitted on protocol {fitted_on!r}, where its validation {verdict}; "
+            f"it is simulated here on {protocol_id!r}, another robot and other tasks, where "
+            "no one has compared it with people"
+        )
+    return validation, str(params)
 
 
 _POWER_CAVEAT = " so the power below is the power of this model, not of a study of people."

@@ -315,6 +315,14 @@ def test_a_params_file_carries_its_validation_to_simulate(tmp_path: Path) -> Non
     write_sim_params(old, dict(QUICK.simulated_participant), protocol_id="demo-quick", fit={})
     missing, why = read_validation(old)
     assert missing is None and "records no validation" in why
+    # the same file simulated on another protocol: its validation judged demo-quick's robot
+    # and tasks, so under mullen2021 there is none, and the line says where it was made
+    same = read_validation(path, "demo-quick")
+    assert same[0] == found
+    elsewhere, why = read_validation(path, "mullen2021")
+    assert elsewhere is None
+    assert "fitted on protocol 'demo-quick', where its validation failed" in why
+    assert headline(elsewhere, why, power=True).startswith("Model validation: NONE — ")
 
 
 def test_fit_md_opens_with_the_validation(synthetic: None, tmp_path: Path) -> None:
