@@ -307,19 +307,20 @@ def test_an_unreproduced_effect_says_whether_a_parameter_could_close_it() -> Non
 
 
 def test_the_original_studys_fitted_file_in_docs_loads() -> None:
-    # The README shows this run's report; its parameters file must be one the commands accept.
+    # The README shows this run's report; its parameters file must be one the commands accept,
+    # and it makes the need-driven participant on the protocol it was fitted on and on labkit's.
+    from labkit.sim.need_driven import NeedDrivenParticipant
+
     path = (
         Path(__file__).resolve().parents[2] / "docs" / "design" / "mullen2021-fit" / "params.yaml"
     )
     spread, _ = load_sim_params(path)
-    assert (
-        spread["teach_effort_s"].min
-        <= spread["teach_effort_s"].mean
-        <= spread["teach_effort_s"].max
-    )
+    assert all(p.min <= p.mean <= p.max for p in spread.values())
     factory, _ = sim_params_factory(path)
-    sim = factory(load_protocol(bundled_protocol("mullen2021")), 0, 1)
-    assert math.isfinite(sim.params.teach_effort_s)
+    for name in ("mullen2021-original", "mullen2021"):
+        sim = factory(load_protocol(bundled_protocol(name)), 0, 1)
+        assert isinstance(sim, NeedDrivenParticipant)
+        assert sim.params.first_input_s == pytest.approx(spread["first_input_s"].mean, rel=0.5)
 
 
 def test_simulated_moments_do_not_depend_on_the_order_tasks_finished() -> None:

@@ -633,13 +633,41 @@ def test_two_original_study_participants_reach_the_goal_and_gui_ar_never_prompt(
     assert prompted > 0  # the haptic conditions do deliver prompts
 
 
+FIT = Path(__file__).resolve().parents[2] / "docs" / "design" / "mullen2021-fit" / "params.yaml"
+
+
+def _fitted_original():  # -> Protocol
+    """mullen2021-original with the committed fit's participant spreads."""
+    from labkit.sim.params_file import load_sim_params
+
+    spread, _ = load_sim_params(FIT)
+    merged = {**ORIGINAL.simulated_participant, **spread}
+    return dataclasses.replace(ORIGINAL, simulated_participant=merged)
+
+
+def test_the_committed_fit_is_of_the_committed_original_protocol() -> None:
+    import yaml
+
+    fit = yaml.safe_load(FIT.read_text("utf-8"))
+    assert fit["protocol"] == "mullen2021-original"
+    assert fit["fit"]["protocol_sha256"] == ORIGINAL.sha256, (
+        "protocols/mullen2021-original.yaml changed since docs/design/mullen2021-fit was "
+        "fitted: rerun labkit fit-model (docs/guide/designer.md, 'Fitting the participant "
+        "model') and commit its params.yaml, fit.md and fit.png"
+    )
+
+
 @pytest.mark.slow
-def test_a_few_simulated_participants_teach_like_the_logged_people_at_a_loose_tolerance() -> None:
+@pytest.mark.parametrize("source", ["protocol", "fit"])
+def test_a_few_simulated_participants_teach_like_the_logged_people_at_a_loose_tolerance(
+    source: str,
+) -> None:
     # The cheap validation of issue 26: two simulated participants (40 trials) against the
     # original study's 200 logged trials, profiled by one function (labkit.bench.
     # teaching_profile), per condition within a factor of 2 on interaction time and teaching
     # efficiency, and relying on the wristband as the people did (fewer bouts on their own
-    # initiative with it than without: the logs 0.19 times as many).
+    # initiative with it than without: the logs 0.19 times as many). Once with the protocol's
+    # own values (measured on the logs), once with the committed fit's.
     from labkit.bench.teaching_profile import condition_profile, logged_tape, simulated_tapes
     from labkit.design.calibrate_original import logged_trials
 
@@ -648,7 +676,8 @@ def test_a_few_simulated_participants_teach_like_the_logged_people_at_a_loose_to
         pytest.skip(f"the original study's data is not at {users}")
     speed = ORIGINAL.autonomy.max_speed
     people = condition_profile(logged_tape(t, speed) for t in logged_trials(users))
-    tapes = [tape for tape, _ in simulated_tapes(ORIGINAL, 2, 21)]
+    protocol = ORIGINAL if source == "protocol" else _fitted_original()
+    tapes = [tape for tape, _ in simulated_tapes(protocol, 2, 21)]
     model = condition_profile(tapes)
     assert len(tapes) == 40
     for c in ("gui", "haptic", "ar", "ar_haptic"):
