@@ -72,7 +72,7 @@ import pandas as pd
 
 from labkit.design.executor import open_executor, run_tasks
 from labkit.design.fit_cache import FitCache, cache_folder
-from labkit.design.identification import Identification, identify
+from labkit.design.identification import Identification, flat_columns, identify, moment_shift
 from labkit.design.task import ParticipantTask, run_participant_task
 from labkit.design.validation import Direction, Validation, bootstrap_p
 from labkit.design.validation import folds as folds_of
@@ -187,7 +187,8 @@ class FitPlan:
     """What a fit's budget costs, known before it starts: its simulated studies by stage.
 
     Every simulated study the fit runs: the main fit's budget (Nelder–Mead may stop sooner),
-    the best point, the Jacobian (one study per parameter), the bootstrap (``B`` studies of
+    the best point, the Jacobian (one study per parameter), at most two more per parameter for
+    those the Jacobian finds flat (:func:`_whole_range`), the bootstrap (``B`` studies of
     the observed size), and with the held-out check each fold's fit and best point. Each
     stage is ``(name, studies, participants per study)``.
     """
@@ -215,6 +216,7 @@ class FitPlan:
             ("main fit", budget, size),
             ("best point", 1, size),
             ("standard errors", parameters, size),
+            ("whole-range checks, for flat parameters only", 2 * parameters, size),
         ]
         if bootstrap:
             stages.append(("bootstrap", bootstrap, observed))
@@ -598,6 +600,29 @@ def _jacobian(problem: _Problem, theta: np.ndarray, base: pd.DataFrame) -> np.nd
     return np.column_stack(columns)
 
 
+def _whole_range(
+    problem: _Problem, theta: np.ndarray, jacobian: np.ndarray, se: np.ndarray
+) -> dict[int, float]:
+    """For each parameter whose Jacobian column is flat (:func:`flat_columns`), the moments'
+    change in SEs between its range's two ends, the others at the estimate: two simulated
+    studies each (see :mod:`labkit.design.identification`, "no local slope")."""
+    lower, upper = problem.lower, problem.upper
+    flat = flat_columns(jacobian, se, lower, upper)
+    ends = []
+    for i in flat:
+        for bound in (lower[i], upper[i]):
+            t = theta.copy()
+            t[i] = bound
+            ends.append(t)
+    sims = problem.simulate(ends) if ends else []
+    return {
+        i: moment_shift(
+            sims[2 * k]["value"].to_numpy(), sims[2 * k + 1]["value"].to_numpy(), jacobian, se
+        )
+        for k, i in enumerate(flat)
+    }
+
+
 #: Simulated studies per fitted parameter in the default budget (the spread factor counted).
 BUDGET_PER_PARAMETER = 50
 #: Bootstrap studies for J's null distribution (p resolves to 1/40).
@@ -801,14 +826,16 @@ def fit_values(
     best_sim = main.simulate([theta])[0]
     jacobian = _jacobian(main, theta, best_sim)
     n_obs = len(codes)
+    observed_se = main.observed["se"].to_numpy(dtype=float)
     status = identify(
         all_names,
         theta,
         lower,
         upper,
         jacobian,
-        main.observed["se"].to_numpy(dtype=float),
+        observed_se,
         1.0 + n_obs / size,
+        whole_range=_whole_range(main, theta, jacobian, observed_se),
     )
     table = main.observed[["condition", "measure", "statistic", "n"]].copy()
     table["observed"] = main.observed["value"]

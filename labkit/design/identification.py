@@ -9,8 +9,13 @@ rank. A parameter is given one only when both hold for it:
 * **moves no moment** — with :math:`G` the Jacobian and :math:`s_j` the moments' (floored)
   standard errors, its column scaled to moments' SEs per whole range,
   :math:`c_i = G_{\\cdot i}\\,(u_i - l_i) / s`, has :math:`\\lVert c_i \\rVert <`
-  :data:`MOVE_MIN`: crossing its whole range changes the moments by less than that many SEs
-  in all;
+  :data:`MOVE_MIN`, and so does the change simulated between the range's two ends,
+  :math:`\\lVert (\\tilde m(u_i) - \\tilde m(l_i)) / s \\rVert` (``whole_range``): crossing its
+  whole range changes the moments by less than that many SEs in all;
+* **no local slope** — the Jacobian's step moved no moment, but its whole range does: under
+  common random numbers a parameter that thresholds a random draw (a probability, say) moves
+  the simulated moments in jumps, and a small step may cross none, so a derivative, and an SE
+  from it, mean nothing there;
 * **collinear** — the unit column :math:`\\hat c_i` lies within an angle
   :math:`\\arcsin(`:data:`COLLINEAR_SIN`:math:`)` of the span of the other remaining columns
   (the sine is the norm of its least-squares residual on them): another combination of
@@ -28,12 +33,20 @@ References
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["BOUND_MARGIN", "COLLINEAR_SIN", "MOVE_MIN", "Identification", "identify"]
+__all__ = [
+    "BOUND_MARGIN",
+    "COLLINEAR_SIN",
+    "MOVE_MIN",
+    "Identification",
+    "flat_columns",
+    "identify",
+    "moment_shift",
+]
 
 #: Within this fraction of the range from a bound counts as at the bound.
 BOUND_MARGIN = 0.01
@@ -58,6 +71,29 @@ class Identification:
         return self.status == "identified"
 
 
+def _kept(jacobian: np.ndarray, se: np.ndarray) -> np.ndarray:
+    """The moments judged: finite Jacobian rows with a finite, positive SE."""
+    return np.isfinite(jacobian).all(axis=1) & np.isfinite(se) & (se > 0)
+
+
+def flat_columns(
+    jacobian: np.ndarray, se: np.ndarray, lower: np.ndarray, upper: np.ndarray
+) -> list[int]:
+    """The parameters whose Jacobian column, scaled to their whole range, moves the moments
+    by less than :data:`MOVE_MIN` SEs: those to simulate at both ends of their range."""
+    keep = _kept(jacobian, se)
+    scaled = jacobian[keep] / se[keep, None] * (upper - lower)[None, :]
+    return [int(i) for i in np.flatnonzero(~(np.linalg.norm(scaled, axis=0) >= MOVE_MIN))]
+
+
+def moment_shift(low: np.ndarray, high: np.ndarray, jacobian: np.ndarray, se: np.ndarray) -> float:
+    """The norm, in SEs, of the change between two simulated moment vectors (the rows
+    :func:`identify` judges)."""
+    keep = _kept(jacobian, se)
+    diff = (np.asarray(high, dtype=float) - np.asarray(low, dtype=float))[keep] / se[keep]
+    return float(np.linalg.norm(np.nan_to_num(diff)))
+
+
 def identify(
     names: Sequence[str],
     theta: np.ndarray,
@@ -66,6 +102,7 @@ def identify(
     jacobian: np.ndarray,
     se: np.ndarray,
     inflate: float,
+    whole_range: Mapping[int, float] | None = None,
 ) -> list[Identification]:
     """Each parameter's :class:`Identification` (see the module docstring).
 
@@ -80,9 +117,13 @@ def identify(
         Jacobian entry are left out.
     inflate : float
         :math:`1 + n/S`, the simulation noise's share of the covariance.
+    whole_range : mapping, optional
+        Parameter index → the norm, in SEs, of the moments' change simulated between its
+        range's two ends (:func:`flat_columns` says which to simulate). Without an entry, a
+        flat column is judged by the Jacobian alone.
     """
     width = upper - lower
-    keep = np.isfinite(jacobian).all(axis=1) & np.isfinite(se) & (se > 0)
+    keep = _kept(jacobian, se)
     weighted = jacobian[keep] / se[keep, None]  # G / s: moments in SEs per unit
     scaled = weighted * width[None, :]
     norms = np.linalg.norm(scaled, axis=0)
@@ -98,11 +139,22 @@ def identify(
                 f"optimum may lie outside the range, so no normal SE",
             )
         elif not norms[i] >= MOVE_MIN:
-            status[i] = (
-                "not identified",
-                f"moves no moment: its whole range moves the moments by "
-                f"{norms[i]:.2g} SE in all (< {MOVE_MIN})",
-            )
+            ends = (whole_range or {}).get(i)
+            if ends is not None and ends >= MOVE_MIN:
+                status[i] = (
+                    "not identified",
+                    f"no local slope: the Jacobian's step moved the moments by {norms[i]:.2g} "
+                    f"SE (scaled to its range), but its whole range, simulated at both ends, "
+                    f"moves them by {ends:.2g} SE: its effect comes in jumps",
+                )
+            else:
+                measured = "simulated at both ends" if ends is not None else "from its slope"
+                moved = norms[i] if ends is None else ends
+                status[i] = (
+                    "not identified",
+                    f"moves no moment: its whole range ({measured}) moves the moments by "
+                    f"{moved:.2g} SE in all (< {MOVE_MIN})",
+                )
     remaining = [i for i in range(len(names)) if i not in status]
     for i in remaining:
         others = [k for k in remaining if k != i]

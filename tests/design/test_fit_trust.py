@@ -22,7 +22,7 @@ import labkit.design.fit as fit
 from labkit.design.fit import FitPlan, default_budget, fit_values, floor_se, moment_count, moments
 from labkit.design.fit_cache import FitCache
 from labkit.design.fit_report import write_fit_report
-from labkit.design.identification import identify
+from labkit.design.identification import flat_columns, identify, moment_shift
 from labkit.design.task import ParticipantTask, participant_code
 from labkit.design.validation import (
     DIRECTION_RATE,
@@ -165,6 +165,48 @@ def test_identification_on_a_synthetic_problem() -> None:
     assert found["a"].se == pytest.approx(math.sqrt(1.5 / float(g @ g)))
 
 
+def test_a_flat_slope_is_checked_across_the_whole_range() -> None:
+    # "jumpy" has a flat Jacobian column, but its two ends, simulated, differ by 3 SE in all:
+    # no local slope, not "moves no moment"; "still" is flat at both ends too.
+    names = ("a", "jumpy", "still")
+    lower, upper = np.zeros(3), np.full(3, 10.0)
+    theta = np.array([5.0, 5.0, 5.0])
+    G = np.array([[1.0, 0.0, 0.0], [0.5, 0.0, 0.0], [0.2, 0.0, 0.0]])
+    se = np.array([0.1, 0.2, 0.1])
+    assert flat_columns(G, se, lower, upper) == [1, 2]
+    jump = moment_shift(np.zeros(3), np.array([0.3, 0.0, 0.0]), G, se)
+    assert jump == pytest.approx(3.0)
+    found = {s.name: s for s in identify(names, theta, lower, upper, G, se, 1.5, {1: jump, 2: 0.0})}
+    assert found["jumpy"].status == "not identified" and math.isnan(found["jumpy"].se)
+    assert found["jumpy"].reason.startswith("no local slope") and "by 3 SE" in found["jumpy"].reason
+    assert "moves no moment: its whole range (simulated at both ends)" in found["still"].reason
+    assert found["a"].identified
+
+
+def _jumpy(task: ParticipantTask) -> dict[str, Any]:
+    """The synthetic participant, and 2 s more interaction time per trial whenever a draw
+    falls below ``glance_rate_hz`` (seeded by the task: common random numbers), so
+    glance_rate_hz moves the moments only where a draw crosses it."""
+    record = _synthetic(task)
+    rate = task.simulated.spread["glance_rate_hz"].mean  # type: ignore[attr-defined]
+    draws = np.random.default_rng([task.seed, task.index, 7]).random(len(record["trials"]))
+    for trial, u in zip(record["trials"], draws, strict=True):
+        trial["interaction_time_s"] += 2.0 * float(u < rate)
+    return record
+
+
+def test_a_parameter_acting_in_jumps_is_found_by_its_ends(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(fit, "run_participant_task", _jumpy)
+    result = _fit(_observed(6, 9.0, 0.7), folds=0)
+    status = {s.name: s for s in result.identification}
+    assert math.isnan(result.stderr["glance_rate_hz"])
+    glance = status["glance_rate_hz"]  # a 5 % step crosses no draw, its whole range many
+    assert glance.status == "not identified" and glance.reason.startswith("no local slope")
+    assert status["teach_guess_s"].reason.startswith(
+        "moves no moment: its whole range (simulated at both ends)"
+    )
+
+
 def test_a_parameter_that_moves_no_moment_gets_no_se(synthetic: None) -> None:
     result = _fit(_observed(6, 9.0, 0.7), folds=0)
     status = {s.name: s for s in result.identification}
@@ -257,9 +299,10 @@ def test_the_default_budget_is_fifty_per_parameter_and_the_plan_counts_every_sta
     plan = FitPlan.of(
         450, 9, 10, FitCache(None), bootstrap=39, observed=10, folds=5, fold_budget=90
     )
-    assert plan.studies == 450 + 1 + 9 + 39 + 5 * 91
-    assert plan.participants == (450 + 1 + 9) * 10 + 39 * 10 + 5 * 91 * 10
+    assert plan.studies == 450 + 1 + 9 + 18 + 39 + 5 * 91
+    assert plan.participants == (450 + 1 + 9 + 18) * 10 + 39 * 10 + 5 * 91 * 10
     assert "bootstrap 39 × 10" in plan.describe(2)
+    assert "whole-range checks, for flat parameters only 18 × 10" in plan.describe(2)
 
 
 # ------------------------------------------------------------------ reports lead with it
