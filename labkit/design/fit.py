@@ -796,14 +796,14 @@ def fit_values(
     )
     if on_plan is not None:
         on_plan(plan)
-    planned = plan.participants
+    planned = [plan.participants]  # an upper bound, lowered as stages turn out smaller
     done, found = [0], [0]
 
     def simulated(count: int, from_cache: bool = False) -> None:
         done[0] += count
         found[0] += count if from_cache else 0
         if on_progress is not None:
-            on_progress(done[0], max(planned, done[0]), found[0])
+            on_progress(done[0], max(planned[0], done[0]), found[0])
 
     def problem_for(rows: pd.DataFrame) -> _Problem:
         return _Problem(
@@ -827,6 +827,8 @@ def fit_values(
     jacobian = _jacobian(main, theta, best_sim)
     n_obs = len(codes)
     observed_se = main.observed["se"].to_numpy(dtype=float)
+    whole_range = _whole_range(main, theta, jacobian, observed_se)
+    planned[0] -= 2 * (len(all_names) - len(whole_range)) * size  # the checks not needed
     status = identify(
         all_names,
         theta,
@@ -835,7 +837,7 @@ def fit_values(
         jacobian,
         observed_se,
         1.0 + n_obs / size,
-        whole_range=_whole_range(main, theta, jacobian, observed_se),
+        whole_range=whole_range,
     )
     table = main.observed[["condition", "measure", "statistic", "n"]].copy()
     table["observed"] = main.observed["value"]
@@ -939,6 +941,8 @@ def fit_values(
                 "validation": validation.to_json(),
             },
         )
+    if on_progress is not None:  # the plan was an upper bound (Nelder–Mead may stop sooner)
+        on_progress(done[0], done[0], found[0])
     return result
 
 
