@@ -76,13 +76,22 @@ def _kept(jacobian: np.ndarray, se: np.ndarray) -> np.ndarray:
     return np.isfinite(jacobian).all(axis=1) & np.isfinite(se) & (se > 0)
 
 
+def _scaled(
+    jacobian: np.ndarray, se: np.ndarray, width: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """:math:`G/s` (the judged moments in SEs per unit) and its columns scaled to each
+    parameter's whole range, :math:`c_i`."""
+    keep = _kept(jacobian, se)
+    weighted = jacobian[keep] / se[keep, None]
+    return weighted, weighted * width[None, :]
+
+
 def flat_columns(
     jacobian: np.ndarray, se: np.ndarray, lower: np.ndarray, upper: np.ndarray
 ) -> list[int]:
     """The parameters whose Jacobian column, scaled to their whole range, moves the moments
     by less than :data:`MOVE_MIN` SEs: those to simulate at both ends of their range."""
-    keep = _kept(jacobian, se)
-    scaled = jacobian[keep] / se[keep, None] * (upper - lower)[None, :]
+    _, scaled = _scaled(jacobian, se, upper - lower)
     return [int(i) for i in np.flatnonzero(~(np.linalg.norm(scaled, axis=0) >= MOVE_MIN))]
 
 
@@ -123,9 +132,7 @@ def identify(
         flat column is judged by the Jacobian alone.
     """
     width = upper - lower
-    keep = _kept(jacobian, se)
-    weighted = jacobian[keep] / se[keep, None]  # G / s: moments in SEs per unit
-    scaled = weighted * width[None, :]
+    weighted, scaled = _scaled(jacobian, se, width)
     norms = np.linalg.norm(scaled, axis=0)
     status: dict[int, tuple[str, str]] = {}
     for i, name in enumerate(names):
