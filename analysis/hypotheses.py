@@ -211,4 +211,9 @@ def hypotheses_summary(table: pd.DataFrame) -> str | None:
         f"{int((verdicts == 'against').sum())} significant the other way"
     )
     untestable = int((verdicts == "not testable").sum())
-    return text + (f", {untestable} not testable." if untestable else ".")
+    if not untestable:
+        return text + "."
+    return text + (
+        f", {untestable} not testable (a test needs 2 or more participants with both "
+        "conditions, whose differences are not all zero)."
+    )

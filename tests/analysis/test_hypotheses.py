@@ -85,6 +85,11 @@ def test_a_hypothesis_on_a_condition_the_study_lacks_is_not_testable() -> None:
     result, _ = _analysed(shift=-1.0)
     [row] = hypothesis_table(result, _plan("ar < gui")).to_dict("records")
     assert row["verdict"] == "not testable" and row["n"] == 0 and np.isnan(row["p"])
+    table = hypothesis_table(result, _plan("ar < gui"))
+    assert hypotheses_summary(table).endswith(
+        "1 not testable (a test needs 2 or more participants with both conditions, whose "
+        "differences are not all zero)."
+    )
     assert hypotheses_summary(pd.DataFrame(columns=HYPOTHESIS_COLUMNS)) is None
 
 
