@@ -28,6 +28,25 @@ def _counts(text: str) -> list[int]:
         ) from None
 
 
+#: The dry run's columns as the console shows them (dry_run.csv keeps the full names), so a
+#: row fits a terminal of 80 columns.
+_DRY_RUN_HEADINGS = {
+    "trials": "n",
+    "duration_mean_s": "mean s",
+    "duration_sd_s": "sd s",
+    "duration_max_s": "max s",
+    "time_limit_reached": "at limit",
+    "prompts_per_trial": "prompts",
+    "critical_fraction": "critical",
+}
+_DRY_RUN_LEGEND = (
+    "n: trials; mean/sd/max s: trial duration; at limit: trials that ran to the time limit; "
+    "prompts: "
+    "prompts delivered a trial; critical: share of control ticks in a critical state "
+    "(dry_run.csv has the same columns, fully named)."
+)
+
+
 def register(app: typer.Typer) -> None:
     @app.command("simulate")
     @handle_errors
@@ -130,10 +149,13 @@ def register(app: typer.Typer) -> None:
         if replicates == 1:
             console.print("Dry run, per task and condition:")
             console.print(
-                result.dry_run.to_string(index=False, float_format="{:.3g}".format),
+                result.dry_run.rename(columns=_DRY_RUN_HEADINGS).to_string(
+                    index=False, float_format="{:.3g}".format
+                ),
                 markup=False,
                 highlight=False,
             )
+            console.print(_DRY_RUN_LEGEND, markup=False, highlight=False, soft_wrap=True)
         else:
             console.print(
                 result.power.to_string(index=False, float_format="{:.3f}".format),

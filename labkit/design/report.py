@@ -148,18 +148,30 @@ def _effects_figure(effects: pd.DataFrame, folder: Path) -> Any:
     for ax, measure in zip(axes.flat, measures, strict=False):
         m = part[(part["measure"] == measure) & (part["contrast"] != "omnibus")]
         labels = list(dict.fromkeys(m["contrast"]))
-        data = [m.loc[m["contrast"] == c, "effect"].dropna().to_numpy() for c in labels]
+        # Finite effects only: with no spread (two participants, a measure that is the same
+        # in every trial) Hedges' g is infinite, which has no box.
+        data = [_finite(m.loc[m["contrast"] == c, "effect"]) for c in labels]
         if labels:
             ax.boxplot(data, orientation="horizontal", tick_labels=labels)
         ax.axvline(0.0, color="grey", linewidth=1)
         ax.set_title(f"{measure} (N = {n})", fontsize=9)
-        ax.set_xlabel("Hedges' g (X − Y)")
+        # Pairs: Hedges' g of X − Y; the plan's hypotheses (their own rows): d_z, positive
+        # in the stated direction (labkit.design.power).
+        ax.set_xlabel("g (X − Y); hypothesis: d_z, + = as stated", fontsize=8)
         ax.tick_params(axis="y", labelsize=7)
     for ax in list(axes.flat)[len(measures) :]:
         ax.set_visible(False)
     fig.tight_layout()
     fig.savefig(folder / "effects.png", dpi=110)
     return fig
+
+
+def _finite(values: pd.Series) -> Any:
+    """The finite values of ``values``, as floats."""
+    import numpy as np
+
+    array = values.to_numpy(dtype=float)
+    return array[np.isfinite(array)]
 
 
 def _dropped_scales(table: pd.DataFrame | None, minimum: float) -> list[str]:

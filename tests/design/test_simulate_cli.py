@@ -33,7 +33,15 @@ def test_a_dry_run_reports_durations_prompts_and_critical_states(tmp_path: Path)
     )
     assert result.exit_code == 0, result.output
     assert "Dry run, per task and condition" in result.output
-    assert "critical_fraction" in result.output and "prompts_per_trial" in result.output
+    # Short headings, each explained, so that a row fits an 80-column terminal; the CSV keeps
+    # the full names.
+    lines = result.output.splitlines()
+    head = lines.index("Dry run, per task and condition:") + 1
+    heading = lines[head]
+    assert heading.split()[:3] == ["task", "condition", "n"], heading
+    assert "mean s" in heading and "at limit" in heading and heading.endswith("critical")
+    assert all(len(line) <= 80 for line in lines[head : head + 5]), lines[head : head + 5]
+    assert "at limit: trials that ran to the time limit" in result.output
     dry = pd.read_csv(out / "dry_run.csv")
     assert len(dry) == 4 and (dry["duration_mean_s"] > 0).all()
     # --record 1: one participant's four trials kept as MCAP files, read back

@@ -95,3 +95,31 @@ def test_the_power_report_lists_the_dropped_scales_with_their_alpha(tmp_path) ->
     )
     text = report.read_text()
     assert "Scales not analysed" in text and "bad (mean α 0.21)" in text
+
+
+def test_an_infinite_effect_has_no_box_and_draws_no_warning(tmp_path) -> None:
+    # Two simulated participants with the same value in every trial give Hedges' g = ±inf;
+    # the effects figure leaves it out instead of handing it to the box plot (numpy's
+    # percentile then warned "invalid value encountered in subtract" on `labkit simulate -n 2`).
+    import math
+    import warnings
+
+    import matplotlib
+
+    from labkit.design.report import _effects_figure
+
+    matplotlib.use("Agg", force=False)
+    effects = pd.DataFrame(
+        {
+            "n": [2, 2, 2, 2],
+            "measure": ["interaction_time_s"] * 4,
+            "contrast": ["ar_haptic-gui", "ar_haptic-gui", "x-y", "x-y"],
+            "effect": [math.inf, 0.5, -math.inf, math.nan],
+        }
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        figure = _effects_figure(effects, tmp_path)
+    boxes = figure.axes[0].get_yticklabels()
+    assert [label.get_text() for label in boxes] == ["ar_haptic-gui", "x-y"]
+    assert (tmp_path / "effects.png").stat().st_size > 0
