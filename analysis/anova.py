@@ -198,6 +198,12 @@ def _degenerate_anova(
 
 
 def _hedges_g(x: np.ndarray, y: np.ndarray) -> float:
+    """Hedges' g of ``x`` against ``y`` (pingouin's, paired); with no variance in either
+    (every subject the same in both, as in a study of one or two) it is 0 for equal means and
+    ±inf otherwise, without dividing by zero."""
+    if x.var(ddof=1) + y.var(ddof=1) == 0.0:
+        gap = float(x.mean() - y.mean())
+        return 0.0 if gap == 0.0 else math.copysign(math.inf, gap)
     return float(pg.compute_effsize(x, y, paired=True, eftype="hedges"))
 
 
@@ -296,7 +302,10 @@ def posthoc(
         half = float(stats.t.ppf(0.975, n - 1) * se)
         row: dict[str, object] = {"A": a, "B": b}
         if parametric:
-            t = mean_diff / se if se > 0 else np.sign(mean_diff) * np.inf
+            if se > 0:
+                t = mean_diff / se
+            else:  # every difference the same: none at all (t = 0, p = 1), or a sure one
+                t = 0.0 if mean_diff == 0.0 else math.copysign(math.inf, mean_diff)
             row.update(T=float(t), dof=n - 1, p_unc=float(2 * stats.t.sf(abs(t), n - 1)))
         else:
             nonzero = diff[diff != 0]
