@@ -1,8 +1,8 @@
 """labkit's one build step beyond pyproject.toml: the wheel carries the top-level data files.
 
-The protocols (``protocols/*.yaml``), the JSON Schemas (``data_schema/*.json``) and the
-wristband's pattern table (``firmware/patterns.json``) live once, in the project's top-level
-folders. ``build_py`` copies each into the wheel under ``labkit/_data/`` at the same relative
+The protocols (``protocols/*.yaml``), the JSON Schemas (``data_schema/*.json``), the
+wristband's pattern table (``firmware/patterns.json``) and the committed fits of the simulated
+participant (``docs/design/*-fit/params.yaml``) live once, in the project's top-level folders. ``build_py`` copies each into the wheel under ``labkit/_data/`` at the same relative
 path, where :func:`labkit.bundled.data_root` finds them after ``pip install .``; an editable
 install copies nothing and labkit reads the top-level files themselves. Why this mechanism
 rather than copies in the package, symlinks or a package-dir mapping: ``labkit/bundled.py``.

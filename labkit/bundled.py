@@ -1,13 +1,16 @@
 """The data files labkit ships, each kept once: where a person looks for it at the top level.
 
-Three kinds of data are read by labkit at run time, and each has exactly one source in the
+Four kinds of data are read by labkit at run time, and each has exactly one source in the
 repository, in the folder of the project's layout:
 
 * the bundled study protocols, ``protocols/*.yaml`` (:func:`protocols_dir`);
 * the JSON Schemas of the MCAP channels and of the protocol, ``data_schema/NAME.json``
   (:func:`schema_file`);
 * the wristband's pattern table, ``firmware/patterns.json``, from which the firmware's build
-  also generates its C tables (:func:`pattern_table_file`).
+  also generates its C tables (:func:`pattern_table_file`);
+* the committed fits of the simulated participant, ``docs/design/NAME-fit/params.yaml``
+  beside their report (:func:`fitted_params_file`): ``labkit demo`` and ``labkit simulate``
+  draw a bundled protocol's participants from its fit.
 
 Where they are found depends only on how labkit was installed, and this module is the one place
 that knows it (:func:`data_root`):
@@ -61,18 +64,28 @@ from pathlib import Path
 from labkit.errors import LabkitError
 
 __all__ = [
+    "FITS",
     "INSTALLED_DIR",
     "SOURCES",
     "BundledDataError",
     "bundled_files",
     "data_root",
+    "fitted_params_file",
     "pattern_table_file",
     "protocols_dir",
     "schema_file",
 ]
 
 #: Every bundled file, as globs relative to the checkout's top level (and to :func:`data_root`).
-SOURCES: tuple[str, ...] = ("protocols/*.yaml", "data_schema/*.json", "firmware/patterns.json")
+SOURCES: tuple[str, ...] = (
+    "protocols/*.yaml",
+    "data_schema/*.json",
+    "firmware/patterns.json",
+    "docs/design/*-fit/params.yaml",
+)
+#: The committed fits of the simulated participant (``labkit fit-model``'s parameters files,
+#: beside their report), by the id of the bundled protocol each was fitted on.
+FITS: dict[str, str] = {"mullen2021-original": "docs/design/mullen2021-fit/params.yaml"}
 #: The folder inside the installed package that holds the wheel's copies, in the same layout.
 INSTALLED_DIR = "_data"
 
@@ -127,6 +140,14 @@ def schema_file(name: str) -> Path:
 def pattern_table_file() -> Path:
     """The wristband's pattern table, the firmware's ``patterns.json``."""
     return data_root() / _PATTERN_TABLE
+
+
+def fitted_params_file(protocol_id: str) -> Path | None:
+    """The committed fit for the bundled protocol ``protocol_id`` (:data:`FITS`), or None when
+    it has none. Whether the fit is of *this* protocol's text is the caller's check
+    (:func:`labkit.sim.params_file.committed_fit`)."""
+    relative = FITS.get(protocol_id)
+    return data_root() / relative if relative is not None else None
 
 
 def bundled_files(root: Path | None = None) -> list[Path]:

@@ -1,7 +1,8 @@
 """The bundled data files have one source each, and labkit finds them however it was installed.
 
-The sources are the top-level ``protocols/*.yaml``, ``data_schema/*.json`` and
-``firmware/patterns.json`` (:mod:`labkit.bundled`). In this checkout (the test suite runs from an
+The sources are the top-level ``protocols/*.yaml``, ``data_schema/*.json``,
+``firmware/patterns.json`` and the committed fits, ``docs/design/*-fit/params.yaml``
+(:mod:`labkit.bundled`). In this checkout (the test suite runs from an
 editable install) labkit must read those very files; nothing under ``labkit/`` may be a copy of
 one; and the build (``setup.py``) must put every one of them, byte for byte, into a wheel, where
 an installed labkit finds them without the checkout. The ``slow`` tests build real wheels from a
@@ -56,6 +57,9 @@ for name in bundled_protocol_names():
 note(bundled.schema_file("protocol.schema"), bundled.schema_file("protocol.schema").read_bytes())
 for channel in CHANNELS.values():
     note(bundled.schema_file(channel.schema_name), schema_bytes(channel.schema_name))
+for protocol_id in bundled.FITS:
+    path = bundled.fitted_params_file(protocol_id)
+    note(path, path.read_bytes())
 table = PatternTable.load()
 note(bundled.pattern_table_file(), bundled.pattern_table_file().read_bytes())
 listed = sorted(p.relative_to(root).as_posix() for p in bundled.bundled_files())
@@ -72,13 +76,15 @@ def source_digests() -> dict[str, str]:
     }
 
 
-def test_sources_are_the_three_kinds_labkit_reads() -> None:
+def test_sources_are_the_four_kinds_labkit_reads() -> None:
     # Everything SOURCES bundles is read by one of the loaders, and every loader's file is
     # bundled: no stray data in the wheel, none missing from it.
     read = {f"protocols/{name}.yaml" for name in bundled_protocol_names()}
     read |= {f"data_schema/{c.schema_name}.json" for c in CHANNELS.values()}
     read |= {"data_schema/protocol.schema.json", "firmware/patterns.json"}
+    read |= set(bundled.FITS.values())
     assert set(source_digests()) == read
+    assert set(bundled.FITS) <= set(bundled_protocol_names())  # each fit is of a bundled one
     assert {
         "protocols/mullen2021.yaml",
         "protocols/demo-quick.yaml",
@@ -99,6 +105,9 @@ def test_a_checkout_reads_the_top_level_files_themselves() -> None:
         assert bundled.schema_file(c.schema_name) == path
         assert schema_bytes(c.schema_name) == path.read_bytes()
     assert bundled.pattern_table_file() == REPO / "firmware" / "patterns.json"
+    fit = REPO / "docs" / "design" / "mullen2021-fit" / "params.yaml"
+    assert bundled.fitted_params_file("mullen2021-original") == fit
+    assert bundled.fitted_params_file("mullen2021") is None  # no fit of labkit's robot
     assert PatternTable.load().source == str(REPO / "firmware" / "patterns.json")
     assert [p.relative_to(REPO).as_posix() for p in bundled.bundled_files()] == sorted(
         source_digests()

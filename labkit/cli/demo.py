@@ -29,14 +29,15 @@ def register(app: typer.Typer) -> None:
             False,
             "--quick",
             help="2 conditions, 2 short tasks (demo-quick) instead of the "
-            "full mullen2021 protocol.",
+            "original study's protocol (mullen2021-original).",
         ),
         protocol: str | None = typer.Option(
             None,
             "--protocol",
             metavar="FILE|NAME",
-            help="Dry-run this protocol (a YAML file, or a bundled protocol's name) instead "
-            "of mullen2021.",
+            help="Dry-run this protocol (a YAML file, or a bundled protocol's name, such as "
+            "mullen2021: the paper's equations on labkit's robot) instead of "
+            "mullen2021-original.",
         ),
         workers: int | None = typer.Option(
             None, "--workers", min=1, help="Worker processes (default: one per core)."
@@ -47,7 +48,8 @@ def register(app: typer.Typer) -> None:
             exists=True,
             dir_okay=False,
             help="Simulated-participant parameters (`labkit fit-model`'s file; its sha256 "
-            "is recorded in the provenance).",
+            "is recorded in the provenance). Default: the protocol's committed fit "
+            "(mullen2021-original's), else its own spreads.",
         ),
     ) -> None:
         """Dry-run a whole study with simulated participants, then analyse it."""
@@ -56,10 +58,15 @@ def register(app: typer.Typer) -> None:
         from labkit.cli._analysis_job import analyze_and_report
         from labkit.cli._common import protocol_file
         from labkit.cli._progress import counted_progress
+        from labkit.protocol.model import bundled_protocol, load_protocol
         from labkit.sim import sim_params_factory
-        from labkit.study.demo import run_demo
+        from labkit.sim.params_file import default_sim_params
+        from labkit.study.demo import DEMO_PROTOCOL, run_demo
 
         protocol_path = protocol_file(protocol) if protocol is not None else None
+        runs = protocol_path or bundled_protocol("demo-quick" if quick else DEMO_PROTOCOL)
+        sim_params, drawn_from = default_sim_params(sim_params, load_protocol(runs))
+        console.print(drawn_from, markup=False, highlight=False, soft_wrap=True)
         simulated, params_sha = sim_params_factory(sim_params)
         started = time.perf_counter()
         with counted_progress(console, "simulated trials") as on_progress:

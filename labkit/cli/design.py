@@ -74,7 +74,8 @@ def register(app: typer.Typer) -> None:
             "--sim-params",
             exists=True,
             dir_okay=False,
-            help="Fitted simulated-participant parameters (`labkit fit-model`'s file).",
+            help="Fitted simulated-participant parameters (`labkit fit-model`'s file; "
+            "default: the protocol's committed fit, for mullen2021-original).",
         ),
         seed: int = typer.Option(0, "--seed", min=0, help="The design's seed."),
         out: Path | None = typer.Option(
@@ -104,13 +105,17 @@ def register(app: typer.Typer) -> None:
         from labkit.design.validation import headline, read_validation
         from labkit.protocol import load_protocol
         from labkit.sim import sim_params_factory
+        from labkit.sim.params_file import default_sim_params
 
+        loaded = load_protocol(protocol_file(protocol))
+        params, drawn_from = default_sim_params(params, loaded)
         simulated, params_sha = sim_params_factory(params)
-        validation, source = read_validation(params, load_protocol(protocol_file(protocol)).id)
+        validation, source = read_validation(params, loaded.id)
         # The model's validation comes first: the power below is only as good as the model.
         console.print(
             headline(validation, source, power=True), markup=False, highlight=False, soft_wrap=True
         )
+        console.print(drawn_from, markup=False, highlight=False, soft_wrap=True)
         sizes = sorted(set(_counts(participants)))
         console.print(
             f"Each N from fresh participants: {replicates} replicate(s) × "

@@ -37,6 +37,8 @@ if TYPE_CHECKING:
 __all__ = [
     "FORMAT",
     "FittedParticipants",
+    "committed_fit",
+    "default_sim_params",
     "load_sim_params",
     "sim_params_factory",
     "write_sim_params",
@@ -105,6 +107,44 @@ def load_sim_params(path: str | Path) -> tuple[dict[str, SpreadParam], str]:
         raise SimError(f"{path}: unknown parameters {unknown}; the model has {list(_NAMES)}")
     spread = {name: _spread(name, entry, str(path)) for name, entry in section.items()}
     return spread, hashlib.sha256(raw).hexdigest()
+
+
+def committed_fit(protocol: Protocol) -> Path | None:
+    """The committed fit to draw ``protocol``'s simulated participants from by default: the
+    bundled fit for its id (:func:`labkit.bundled.fitted_params_file`), when the file records
+    that it was fitted on exactly this protocol text (its ``fit.protocol_sha256`` is the
+    protocol's sha256). An edited copy of the protocol, or one the fit predates, gets None
+    and keeps its own spreads: a fit judged against people on one robot and set of tasks says
+    nothing of another."""
+    from labkit.bundled import fitted_params_file
+
+    path = fitted_params_file(protocol.id)
+    if path is None or not path.is_file():
+        return None
+    try:
+        data = yaml.safe_load(path.read_bytes())
+    except (OSError, yaml.YAMLError):
+        return None
+    fit = data.get("fit") if isinstance(data, Mapping) else None
+    fitted_on = fit.get("protocol_sha256") if isinstance(fit, Mapping) else None
+    return path if fitted_on == protocol.sha256 else None
+
+
+def default_sim_params(path: Path | None, protocol: Protocol) -> tuple[Path | None, str]:
+    """The parameters file a command draws ``protocol``'s simulated participants from, and
+    one line that says which: ``path`` when given, else the protocol's committed fit
+    (:func:`committed_fit`), else None (the protocol's own spreads)."""
+    if path is not None:
+        return path, f"Simulated participants: drawn from {path}."
+    fit = committed_fit(protocol)
+    if fit is None:
+        return None, "Simulated participants: the protocol's own simulated_participant spreads."
+    from labkit.bundled import FITS
+
+    return fit, (
+        f"Simulated participants: {protocol.id}'s committed fit to the original study's people "
+        f"({FITS[protocol.id]}); --sim-params FILE draws them from another."
+    )
 
 
 def sim_params_factory(path: str | Path | None) -> tuple[Any, str | None]:

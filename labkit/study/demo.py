@@ -1,11 +1,11 @@
 """``labkit demo``: a whole simulated study, end to end, on embedded defaults.
 
-It creates a study folder from a protocol (``mullen2021``, ``demo-quick``, or any protocol
-file: ``labkit demo --protocol FILE|NAME`` dry-runs one's own study), enrols N simulated
-participants (their condition orders from the protocol's counterbalancing), runs each one's
-session through the same session runner a person's session uses — simulated robot, simulated
-participant, virtual clock, no familiarisation, no window (the GUI channel's state is still
-computed and recorded) — with participants in parallel worker processes across the cores.
+It creates a study folder from a protocol (:data:`DEMO_PROTOCOL` by default, ``demo-quick``, or
+any protocol file: ``labkit demo --protocol FILE|NAME`` dry-runs one's own study), enrols N
+simulated participants (their condition orders from the protocol's counterbalancing), runs each
+one's session through the same session runner a person's session uses — simulated robot,
+simulated participant, virtual clock, no familiarisation, no window (the GUI channel's state is
+still computed and recorded) — with participants in parallel worker processes across the cores.
 
 Every tick of every stream is recorded; nothing is decimated for speed.
 """
@@ -31,7 +31,18 @@ from labkit.study.participant import ParticipantFactory
 from labkit.study.plan import plan_session
 from labkit.study.session import SessionOptions, run_session
 
-__all__ = ["DemoResult", "default_out", "run_demo", "run_sessions", "simulated_demographics"]
+__all__ = [
+    "DEMO_PROTOCOL",
+    "DemoResult",
+    "default_out",
+    "run_demo",
+    "run_sessions",
+    "simulated_demographics",
+]
+
+#: The bundled protocol ``labkit demo`` dry-runs by default: the original study's, whose
+#: simulated participants have a fit to its people (``docs/design/mullen2021-fit/``).
+DEMO_PROTOCOL = "mullen2021-original"
 
 
 @dataclass
@@ -190,7 +201,7 @@ def run_demo(
     seed : int
         The demo's seed; each participant's session seed derives from it (recorded).
     quick : bool
-        Use ``demo-quick`` (2 conditions, 2 short tasks) instead of ``mullen2021``.
+        Use ``demo-quick`` (2 conditions, 2 short tasks) instead of :data:`DEMO_PROTOCOL`.
     workers : int, optional
         Worker processes; default one per core.
     on_progress : callable, optional
@@ -214,7 +225,7 @@ def run_demo(
     protocol_path = (
         Path(protocol)
         if protocol is not None
-        else bundled_protocol("demo-quick" if quick else "mullen2021")
+        else bundled_protocol("demo-quick" if quick else DEMO_PROTOCOL)
     )
     load_protocol(protocol_path)  # its problems, before any folder is made
     folder = Path(out) if out is not None else default_out()
