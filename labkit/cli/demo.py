@@ -66,8 +66,8 @@ def register(app: typer.Typer) -> None:
         protocol_path = protocol_file(protocol) if protocol is not None else None
         runs = protocol_path or bundled_protocol("demo-quick" if quick else DEMO_PROTOCOL)
         sim_params, drawn_from = default_sim_params(sim_params, load_protocol(runs))
+        simulated, params_sha = sim_params_factory(sim_params)  # a bad file's error first
         console.print(drawn_from, markup=False, highlight=False, soft_wrap=True)
-        simulated, params_sha = sim_params_factory(sim_params)
         started = time.perf_counter()
         with counted_progress(console, "simulated trials") as on_progress:
             result = run_demo(

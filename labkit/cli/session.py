@@ -89,7 +89,8 @@ def register(app: typer.Typer) -> None:
             exists=True,
             dir_okay=False,
             help="With --participant sim: the simulated participant's parameters "
-            "(`labkit fit-model`'s file; its sha256 is recorded in the provenance).",
+            "(`labkit fit-model`'s file; its sha256 is recorded in the provenance). Default: "
+            "the study protocol's committed fit (mullen2021-original's), else its own spreads.",
         ),
         wristband: str = typer.Option(
             "sim",
@@ -131,15 +132,26 @@ def register(app: typer.Typer) -> None:
         )
         from labkit.study.simulated_devices import parse_allow_simulated
 
-        simulated, params_sha = None, None
-        if participant == "sim":
-            from labkit.sim import sim_params_factory
-
-            simulated, params_sha = sim_params_factory(sim_params)
-        elif sim_params is not None:
+        if participant != "sim" and sim_params is not None:
             from labkit.errors import StudyError
 
             raise StudyError("--sim-params is for a simulated participant; add --participant sim")
+        simulated, params_sha = None, None
+        with open_study(study) as ledger:
+            # A clear error for an unknown, withdrawn or unconsented id, before any device.
+            ledger.runnable_participant(participant_id)
+            # And for a session already running: refused before the devices and the timing
+            # check (seconds), not after them. run_session's lock stays the guarantee.
+            holder = session_holder(ledger.folder, participant_id)
+            if holder is not None:
+                raise SessionLockedError(participant_id, holder)
+            if participant == "sim":
+                from labkit.sim import sim_params_factory
+                from labkit.sim.params_file import default_sim_params
+
+                sim_params, drawn_from = default_sim_params(sim_params, study_protocol(ledger))
+                simulated, params_sha = sim_params_factory(sim_params)  # a bad file's error first
+                console.print(drawn_from, markup=False, highlight=False, soft_wrap=True)
         options = SessionOptions(
             robot=robot,
             participant=participant.value,
@@ -157,14 +169,6 @@ def register(app: typer.Typer) -> None:
             wristband=wristband,
             allow_simulated=parse_allow_simulated(allow_simulated),
         )
-        with open_study(study) as ledger:
-            # A clear error for an unknown, withdrawn or unconsented id, before any device.
-            ledger.runnable_participant(participant_id)
-            # And for a session already running: refused before the devices and the timing
-            # check (seconds), not after them. run_session's lock stays the guarantee.
-            holder = session_holder(ledger.folder, participant_id)
-            if holder is not None:
-                raise SessionLockedError(participant_id, holder)
         server = None
         if live is not None:
             from labkit.cli.live import start_live

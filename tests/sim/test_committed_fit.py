@@ -45,9 +45,9 @@ def test_a_file_given_on_the_command_line_wins(tmp_path: Path) -> None:
 def test_simulate_of_the_original_protocol_leads_with_the_committed_fit_s_validation(
     tmp_path: Path,
 ) -> None:
+    args = ["simulate", "mullen2021-original", "-n", "2", "-r", "1", "--workers", "1"]
     proc = subprocess.run(
-        [sys.executable, "-m", "labkit", "simulate", "mullen2021-original", "-n", "2", "-r", "1"]
-        + ["--workers", "1", "--out", str(tmp_path / "run")],
+        [sys.executable, "-m", "labkit", *args, "--out", str(tmp_path / "run")],
         capture_output=True,
         text=True,
         cwd=tmp_path,
