@@ -108,6 +108,7 @@ def register(app: typer.Typer) -> None:
         from labkit.sim.params_file import default_sim_params
 
         loaded = load_protocol(protocol_file(protocol))
+        given = params
         params, drawn_from = default_sim_params(params, loaded)
         simulated, params_sha = sim_params_factory(params)
         validation, source = read_validation(params, loaded.id)
@@ -115,7 +116,8 @@ def register(app: typer.Typer) -> None:
         console.print(
             headline(validation, source, power=True), markup=False, highlight=False, soft_wrap=True
         )
-        console.print(drawn_from, markup=False, highlight=False, soft_wrap=True)
+        if given is None and params is not None:  # the headline names the file; say why
+            console.print(drawn_from, markup=False, highlight=False, soft_wrap=True)
         sizes = sorted(set(_counts(participants)))
         console.print(
             f"Each N from fresh participants: {replicates} replicate(s) × "
