@@ -58,16 +58,22 @@ def register(app: typer.Typer) -> None:
         from labkit.cli._analysis_job import analyze_and_report
         from labkit.cli._common import protocol_file
         from labkit.cli._progress import counted_progress
+        from labkit.design.validation import headline, read_validation
         from labkit.protocol.model import bundled_protocol, load_protocol
         from labkit.sim import sim_params_factory
         from labkit.sim.params_file import default_sim_params
         from labkit.study.demo import DEMO_PROTOCOL, run_demo
 
         protocol_path = protocol_file(protocol) if protocol is not None else None
-        runs = protocol_path or bundled_protocol("demo-quick" if quick else DEMO_PROTOCOL)
-        sim_params, drawn_from = default_sim_params(sim_params, load_protocol(runs))
+        runs = load_protocol(
+            protocol_path or bundled_protocol("demo-quick" if quick else DEMO_PROTOCOL)
+        )
+        sim_params, drawn_from = default_sim_params(sim_params, runs)
         simulated, params_sha = sim_params_factory(sim_params)  # a bad file's error first
         console.print(drawn_from, markup=False, highlight=False, soft_wrap=True)
+        if sim_params is not None:  # a fitted model: how it compared with people
+            validation, source = read_validation(sim_params, runs.id)
+            console.print(headline(validation, source), markup=False, soft_wrap=True)
         started = time.perf_counter()
         with counted_progress(console, "simulated trials") as on_progress:
             result = run_demo(

@@ -57,3 +57,25 @@ def test_simulate_of_the_original_protocol_leads_with_the_committed_fit_s_valida
     first, second = proc.stdout.splitlines()[:2]
     assert first.startswith("Model validation: ") and "no --params file" not in first, first
     assert "committed fit" in second, second
+
+
+def test_the_demo_runs_the_original_protocol_from_its_fit_and_says_how_the_fit_did(
+    tmp_path: Path,
+) -> None:
+    args = ["demo", "-n", "1", "--workers", "1", "--out", str(tmp_path / "demo")]
+    proc = subprocess.run(
+        [sys.executable, "-m", "labkit", *args],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr
+    first, second = proc.stdout.splitlines()[:2]
+    assert "mullen2021-original's committed fit" in first, first
+    assert second.startswith("Model validation: "), second
+    from labkit.record.study_folder import open_study
+    from labkit.study.enrolment import study_protocol
+
+    with open_study(tmp_path / "demo") as ledger:
+        assert study_protocol(ledger).sha256 == ORIGINAL.sha256
