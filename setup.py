@@ -2,10 +2,11 @@
 
 The protocols (``protocols/*.yaml``), the JSON Schemas (``data_schema/*.json``), the
 wristband's pattern table (``firmware/patterns.json``) and the committed fits of the simulated
-participant (``docs/design/*-fit/params.yaml``) live once, in the project's top-level folders. ``build_py`` copies each into the wheel under ``labkit/_data/`` at the same relative
-path, where :func:`labkit.bundled.data_root` finds them after ``pip install .``; an editable
-install copies nothing and labkit reads the top-level files themselves. Why this mechanism
-rather than copies in the package, symlinks or a package-dir mapping: ``labkit/bundled.py``.
+participant (``docs/design/*-fit/params.yaml``) live once, in the project's top-level folders.
+``build_py`` copies each into the wheel under ``labkit/_data/`` at the same relative path,
+where :func:`labkit.bundled.data_root` finds them after ``pip install .``; an editable install
+copies nothing and labkit reads the top-level files themselves. Why this mechanism rather than
+copies in the package, symlinks or a package-dir mapping: ``labkit/bundled.py``.
 
 Which files, and the folder in the wheel, are declared once, in ``labkit/bundled.py``
 (``SOURCES``, ``INSTALLED_DIR``); they are read from its text here, not imported, because the

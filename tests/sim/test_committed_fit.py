@@ -42,19 +42,26 @@ def test_a_file_given_on_the_command_line_wins(tmp_path: Path) -> None:
     assert path == given and str(given) in line
 
 
-def test_simulate_of_the_original_protocol_leads_with_the_committed_fit_s_validation(
-    tmp_path: Path,
-) -> None:
-    args = ["simulate", "mullen2021-original", "-n", "2", "-r", "1", "--workers", "1"]
+def _first_lines(folder: Path, *args: str) -> list[str]:
+    """The first two lines ``labkit ARGS --workers 1``, run in ``folder``, prints (it must
+    succeed)."""
     proc = subprocess.run(
-        [sys.executable, "-m", "labkit", *args, "--out", str(tmp_path / "run")],
+        [sys.executable, "-m", "labkit", *args, "--workers", "1"],
         capture_output=True,
         text=True,
-        cwd=tmp_path,
+        cwd=folder,
         timeout=600,
     )
     assert proc.returncode == 0, proc.stderr
-    first, second = proc.stdout.splitlines()[:2]
+    return proc.stdout.splitlines()[:2]
+
+
+def test_simulate_of_the_original_protocol_leads_with_the_committed_fit_s_validation(
+    tmp_path: Path,
+) -> None:
+    first, second = _first_lines(
+        tmp_path, "simulate", "mullen2021-original", "-n", "2", "-r", "1", "--out", "run"
+    )
     assert first.startswith("Model validation: ") and "no --params file" not in first, first
     assert "committed fit" in second, second
 
@@ -62,16 +69,7 @@ def test_simulate_of_the_original_protocol_leads_with_the_committed_fit_s_valida
 def test_the_demo_runs_the_original_protocol_from_its_fit_and_says_how_the_fit_did(
     tmp_path: Path,
 ) -> None:
-    args = ["demo", "-n", "1", "--workers", "1", "--out", str(tmp_path / "demo")]
-    proc = subprocess.run(
-        [sys.executable, "-m", "labkit", *args],
-        capture_output=True,
-        text=True,
-        cwd=tmp_path,
-        timeout=600,
-    )
-    assert proc.returncode == 0, proc.stderr
-    first, second = proc.stdout.splitlines()[:2]
+    first, second = _first_lines(tmp_path, "demo", "-n", "1", "--out", "demo")
     assert "mullen2021-original's committed fit" in first, first
     assert second.startswith("Model validation: "), second
     from labkit.record.study_folder import open_study
