@@ -240,14 +240,10 @@ def read_validation(
             "no --params file: the protocol's own simulated-participant spreads, never "
             "fitted to people"
         )
-    import yaml
+    from labkit.sim.params_file import fit_record
 
-    try:
-        data = yaml.safe_load(Path(params).read_text("utf-8")) or {}
-        fit = data.get("fit") or {}
-        found = fit.get("validation") if isinstance(fit, dict) else None
-    except (OSError, yaml.YAMLError, AttributeError):
-        found = None
+    data, fit = fit_record(params)
+    found = fit.get("validation")
     if not found:
         return None, f"{params} records no validation (not written by a validated fit-model)"
     try:

@@ -39,6 +39,7 @@ __all__ = [
     "FittedParticipants",
     "committed_fit",
     "default_sim_params",
+    "fit_record",
     "load_sim_params",
     "sim_params_factory",
     "write_sim_params",
@@ -119,15 +120,24 @@ def committed_fit(protocol: Protocol) -> Path | None:
     from labkit.bundled import fitted_params_file
 
     path = fitted_params_file(protocol.id)
-    if path is None or not path.is_file():
+    if path is None:
         return None
+    _, fit = fit_record(path)
+    return path if fit.get("protocol_sha256") == protocol.sha256 else None
+
+
+def fit_record(path: str | Path) -> tuple[Mapping[str, Any], Mapping[str, Any]]:
+    """A parameters file's top level and its ``fit`` section, as written by ``labkit
+    fit-model`` (informative: how, and on what, it was fitted); empty mappings for a file
+    that is missing, unreadable, or has no such section."""
     try:
-        data = yaml.safe_load(path.read_bytes())
+        data = yaml.safe_load(Path(path).read_bytes())
     except (OSError, yaml.YAMLError):
-        return None
-    fit = data.get("fit") if isinstance(data, Mapping) else None
-    fitted_on = fit.get("protocol_sha256") if isinstance(fit, Mapping) else None
-    return path if fitted_on == protocol.sha256 else None
+        return {}, {}
+    if not isinstance(data, Mapping):
+        return {}, {}
+    fit = data.get("fit")
+    return data, fit if isinstance(fit, Mapping) else {}
 
 
 def default_sim_params(path: Path | None, protocol: Protocol) -> tuple[Path | None, str]:

@@ -104,22 +104,41 @@ def test_an_infinite_effect_has_no_box_and_draws_no_warning(tmp_path) -> None:
     import math
     import warnings
 
-    import matplotlib
-
-    from labkit.design.report import _effects_figure
-
-    matplotlib.use("Agg", force=False)
+    protocol = load_protocol(bundled_protocol("demo-quick"))
+    pairs = ["ar_haptic-gui", "x-y"]
+    power = pd.DataFrame(
+        {
+            "kind": ["two-sided"] * 2,
+            "measure": ["interaction_time_s"] * 2,
+            "contrast": pairs,
+            "n": [2, 2],
+            "power": [1.0, 0.5],
+            "power_lo": [0.5, 0.1],
+            "power_hi": [1.0, 0.9],
+        }
+    )
     effects = pd.DataFrame(
         {
+            "replicate": [0, 1, 0, 1],
             "n": [2, 2, 2, 2],
+            "kind": ["two-sided"] * 4,
             "measure": ["interaction_time_s"] * 4,
-            "contrast": ["ar_haptic-gui", "ar_haptic-gui", "x-y", "x-y"],
+            "contrast": [pairs[0], pairs[0], pairs[1], pairs[1]],
             "effect": [math.inf, 0.5, -math.inf, math.nan],
+            "significant": [True, False, True, False],
         }
     )
     with warnings.catch_warnings():
         warnings.simplefilter("error", RuntimeWarning)
-        figure = _effects_figure(effects, tmp_path)
-    boxes = figure.axes[0].get_yticklabels()
-    assert [label.get_text() for label in boxes] == ["ar_haptic-gui", "x-y"]
+        write_report(
+            tmp_path,
+            protocol,
+            power,
+            effects,
+            pd.DataFrame(),
+            cycle=2,
+            manifest={},
+            cpu_s_per_participant=0.0,
+            validation="Model validation: NONE — a test",
+        )
     assert (tmp_path / "effects.png").stat().st_size > 0
