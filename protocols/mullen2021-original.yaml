@@ -387,7 +387,12 @@ simulated_participant:       # unused by an import; the start of `labkit fit-mod
   decision_interval_s: {mean: 0.1, sd: 0.02, min: 0.05, max: 0.15}
   reaction_time_s: {mean: 0.45, sd: 0.1, min: 0.2, max: 0.9}
   rationality: {mean: 12.0, sd: 3.0, min: 4.0, max: 25.0}
-  glance_rate_hz: {mean: 0.2, sd: 0.05, min: 0.05, max: 0.5}
+  # The need-driven participant glances at the robot from the game at glance_rate_hz without
+  # the wristband (times 1 - wristband_reliance with it). Not in the logs directly: the people
+  # scored 0.116 of their mean higher with the wristband at a fixed input share. Simulated at
+  # the committed fit, 0.25/s (30 % of the game at 1.2 s a glance) gives that; 0.11/s gives
+  # half of it. The range, 0-0.5/s (up to 60 % of the game), is fitted (labkit.design.fit).
+  glance_rate_hz: {mean: 0.2, sd: 0.05, min: 0.0, max: 0.5}
   glance_rate_with_alerts_hz: {mean: 0.04, sd: 0.02, min: 0.0, max: 0.15}
   glance_duration_s: {mean: 1.2, sd: 0.3, min: 0.5, max: 2.5}
   gui_reading_delay_s: {mean: 0.6, sd: 0.15, min: 0.3, max: 1.2}

@@ -128,6 +128,7 @@ NEED_DRIVEN_FITTED: dict[str, tuple[str, str]] = {
     "low_belief_threshold": ("belief", "the logs: belief in the true goal at an own bout's start"),
     "wrong_way_hazard_hz": ("1/s", "the logs: wrong-way episodes acted on per second at risk"),
     "distractor_skill": ("fraction of the target", "not in the logs: labkit's placeholder range"),
+    "glance_rate_hz": ("1/s", "the logs: the wristband's distractor gain at a fixed input share"),
 }
 
 
@@ -979,7 +980,8 @@ NEED_DRIVEN_MECHANISMS = {
     "for a prompt (wristband_reliance) and how soon it answers one (prompt_latency_s)",
     "teaching_efficiency": "belief gained per second of input: the robot's inference (the "
     "tasks' beta, alpha) and which axis a bout pushes (single_axis_fraction, the shown belief)",
-    "distractor_score": "time on the screen (time spent teaching) and distractor_skill",
+    "distractor_score": "time on the screen: time spent teaching, glances at the robot "
+    "(glance_rate_hz, fewer with the wristband by wristband_reliance), and distractor_skill",
     "trial_time_s": "the robot's speed and assistance (the protocol) and how soon the belief "
     "points at the true goal",
     "prompt_count": "the robot's criticality and prompt rule (the protocol); the participant "

@@ -8,6 +8,22 @@ labkit.design.calibrate_participant``). This participant does the same by rule. 
 plays the distractor (eyes on the screen, where a GUI condition's bars and alert are); the
 robot and the AR overlay stay in view beside it.
 
+**Glances from the game.** While it plays it also looks at the robot now and then, hands off,
+the game unattended (a glance costs play, as a bout does; the needs below are seen all the
+same): glances of ``glance_duration_s`` start as a Poisson process of rate
+:math:`\\lambda_w` = ``glance_rate_hz`` without the wristband and
+:math:`(1 - r)\\,\\lambda_w` with it (:math:`r` = ``wristband_reliance``, below: the
+wristband watches for it, as it waits for the wristband to ask), from the end of its last bout
+or glance; during a glance a GUI's bars and alert are not seen. The original study's people
+scored 0.131 higher on the distractor (relative to their grand mean) with the wristband than
+without, in all ten of them; their time on the stick, which cost 0.14 of the score per tenth
+of the trial, explained 0.015 of it (8.4 % of the trial with the wristband, 9.5 % without),
+and the AR overlay changed nothing (-0.02): watching the robot when no wristband would ask
+cost them about a tenth of their play (``docs/guide/designer.md``, the model's
+validation). ``glance_rate_hz`` is fitted to the distractor's moments
+(:mod:`labkit.design.fit`); the draws come from a generator of their own, so at rate 0 every
+other draw is as it was.
+
 Trigger rules (checked at every decision, ``decision_interval_s`` apart). A bout *on its own
 initiative* starts at time :math:`t` when
 
@@ -182,6 +198,7 @@ import numpy as np
 
 from labkit.autonomy import kernel
 from labkit.devices.inputs import JoystickReading
+from labkit.seeding import component_rng
 from labkit.sim.action import SimAction
 from labkit.sim.participant import _JITTER, _SLOW_RADIUS_M, SimulatedParticipant
 
@@ -289,7 +306,10 @@ class NeedDrivenParticipant(SimulatedParticipant):
         super().begin_trial(task, condition)
         self._activity = "distractor"
         self._action = SimAction(self._idle, self._pointer, False, "distractor")
-        self._next_glance = math.inf  # no glances: the robot stays in view
+        # Glances at the robot from the game (module docstring), from their own generator so
+        # that every other draw is as it would be without them.
+        self._watch_rng = component_rng(self.seed, "sim", self.index, "watch", self._trial_count)
+        self._watch_end = -math.inf
         self.bouts = []
         self._bout_end = -math.inf
         self._last_bout_end = -math.inf
@@ -308,6 +328,10 @@ class NeedDrivenParticipant(SimulatedParticipant):
         # pass, ignored until they clear.
         self._relies = condition.has("haptic")
         self._let_pass: set[str] = set()
+        # It glances less with the wristband, by its reliance: it lets the wristband watch.
+        share = (1.0 - self.params.wristband_reliance) if self._relies else 1.0
+        self._watch_rate = share * self.params.glance_rate_hz
+        self._next_glance = self._glance_after(0.0)
         # A stop or a wrong heading is acted on after a wait drawn at its onset (module
         # docstring), with the condition's hazard.
         p = self.params
@@ -346,6 +370,11 @@ class NeedDrivenParticipant(SimulatedParticipant):
             self._follow_up(t)
             self._activity = "distractor"
             self._last_bout_end = t
+            self._watch_end = -math.inf  # back to the game
+            self._next_glance = self._glance_after(t)
+        if self._activity == "distractor" and t >= self._next_glance:
+            self._watch_end = t + p.glance_duration_s
+            self._next_glance = self._glance_after(self._watch_end)
         if self._pending_cue is not None and t >= self._pending_cue_t:
             self._start_prompted_bout(t, view, self._pending_cue, again=self._again)
             self._pending_cue, self._pending_cue_t, self._again = None, math.inf, False
@@ -365,7 +394,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
                 self._start_bout(t, due[0], view)
 
         axes, buttons = self._hands(t, view)
-        looking = self._activity in ("teach", "answer")
+        looking = self._activity in ("teach", "answer") or self._watching(t)
         if not looking:
             self._track_target(view)
         self._action = SimAction(
@@ -375,6 +404,23 @@ class NeedDrivenParticipant(SimulatedParticipant):
         ends = self._bout_end if self._activity in ("teach", "answer") else math.inf
         self._next_s = min(t + interval, self._pending_cue_t, ends)
         return self._action
+
+    # ------------------------------------------------------------------ glances
+    def _glance_after(self, t: float) -> float:
+        """The next glance's start after ``t``: a Poisson process of the condition's rate
+        (module docstring), :math:`t + E`, :math:`E \\sim \\mathrm{Exp}(\\lambda_w)`;
+        never at :math:`\\lambda_w = 0`."""
+        if self._watch_rate <= 0.0:
+            return math.inf
+        return t + float(self._watch_rng.exponential(1.0 / self._watch_rate))
+
+    def _watching(self, t: float) -> bool:
+        """Its eyes are on the robot in a glance from the game (hands off)."""
+        return self._activity == "distractor" and t < self._watch_end
+
+    def _on_screen(self, t: float) -> bool:
+        """Its eyes are on the screen: playing, not teaching and not in a glance."""
+        return self._activity == "distractor" and t >= self._watch_end
 
     # ------------------------------------------------------------------ needs
     def _see_motion(self, t: float, s: np.ndarray) -> None:
@@ -408,7 +454,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
         """The needs it perceives now (their onset times kept in ``_since``)."""
         threshold = self.params.low_belief_threshold
         ar_threshold = self._ar_threshold()
-        gui = view.gui if self._activity == "distractor" else None  # eyes on the screen
+        gui = view.gui if self._on_screen(t) else None  # eyes on the screen
         ar = self._shown(view.ar_belief)
         bar = self._shown(gui.belief) if gui is not None else None
         motion = self.motion_need(view)
@@ -708,7 +754,7 @@ class NeedDrivenParticipant(SimulatedParticipant):
         (4-23 rows), while the belief still held 0.5 on the side orientations; after it they
         held at most 0.08 (none in 18 of the 20 trials; ``protocols/CALIBRATION.md``)."""
         shown = view.ar_belief
-        if shown is None and self._activity == "distractor" and view.gui is not None:
+        if shown is None and self._on_screen(self._last_t) and view.gui is not None:
             shown = view.gui.belief  # eyes on the screen
         if shown is None or len(shown) != len(view.goals):
             return None

@@ -60,6 +60,8 @@ PARAMS = {
     "ar_belief_threshold": math.nan,
     # A low bar on the GUI acted on at once (its own test sets the hazard).
     "low_bar_hazard_hz": 1e3,
+    # No glances from the game (their own test sets the rate).
+    "glance_rate_hz": 0.0,
 }
 SLACK = 0.1 * 1.3 + DT  # a decision is at most one (jittered) interval late, on a tick
 
@@ -582,6 +584,49 @@ def test_reliance_lets_that_share_of_need_episodes_pass_drawn_once_per_episode()
     assert 34 <= acted["once"] <= 86, acted
     assert 74 <= acted["twice"] <= 130, acted
     assert acted["twice"] > acted["once"], acted
+
+
+def _glancing_share(condition: str, **params: float) -> tuple[float, bool]:
+    """The share of decisions it spends hands off with its eyes on the robot, over 60
+    participants' 12 s of a robot heading straight for the goal under a confident overlay
+    (no need: no bout), and whether the game's cursor stayed put through every glance."""
+    high = np.full(4, 0.1 / 3)
+    high[TRUE] = 0.9
+    looking = decisions = 0
+    still = True
+    for k in range(60):
+        sim = participant(condition, index=k, seed=5, first_input_s=99.0, **params)
+        pointer = sim._pointer
+        for step in range(round(12.0 / DT)):
+            t = step * DT
+            if t < sim.next_decision_s:
+                continue
+            view = ParticipantView(
+                heading(0.0)(t), GOALS, ar_belief=high, distractor_target=(0.9, 0.1)
+            )
+            action = sim.act(t, view)
+            assert not any(action.joystick.axes) and not sim.bouts
+            decisions += 1
+            if action.looking_at_robot:
+                looking += 1
+                still &= action.pointer == pointer
+            pointer = action.pointer
+    return looking / decisions, still
+
+
+def test_it_glances_at_the_robot_from_the_game_less_with_the_wristband_by_its_reliance() -> None:
+    # Glances of 1.2 s at 0.2/s, each drawn from the end of the last: a share of
+    # 0.24 / (1 + 0.24) = 0.19 of the time; with the wristband at reliance 0.75, 0.05/s and
+    # 0.06 / 1.06 = 0.057 (0.193 and 0.057 in 12 s from a trial's start). Over 60 × 12 s
+    # (about 110 glances without the wristband, 35 with it) the share is within about 3 SD of
+    # it; a glance leaves the game's cursor where it was.
+    glances = {"glance_rate_hz": 0.2, "glance_duration_s": 1.2, "wristband_reliance": 0.75}
+    without, still = _glancing_share("ar", **glances)
+    assert abs(without - 0.193) < 0.06 and still, without
+    with_wristband, still = _glancing_share("ar_haptic", **glances)
+    assert abs(with_wristband - 0.057) < 0.035 and still, with_wristband
+    assert with_wristband < without / 2
+    assert _glancing_share("ar", **{**glances, "glance_rate_hz": 0.0})[0] == 0.0
 
 
 def test_the_spread_is_seeded_and_the_old_model_keeps_its_protocols() -> None:
