@@ -596,7 +596,7 @@ def _glancing_share(condition: str, **params: float) -> tuple[float, bool]:
     still = True
     for k in range(60):
         sim = participant(condition, index=k, seed=5, first_input_s=99.0, **params)
-        pointer = sim._pointer
+        pointer = None  # the cursor at the last decision
         for step in range(round(12.0 / DT)):
             t = step * DT
             if t < sim.next_decision_s:
@@ -609,7 +609,7 @@ def _glancing_share(condition: str, **params: float) -> tuple[float, bool]:
             decisions += 1
             if action.looking_at_robot:
                 looking += 1
-                still &= action.pointer == pointer
+                still &= pointer is None or action.pointer == pointer
             pointer = action.pointer
     return looking / decisions, still
 
